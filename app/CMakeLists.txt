@@ -1,0 +1,6 @@
+add_executable(mpctuner
+  main.cpp
+  CheckCommand.cpp
+  SimulateCommand.cpp
+)
+target_link_libraries(mpctuner PRIVATE mpct_core CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -1,0 +1,72 @@
+// `mpctuner check FILE`: validate a problem document and summarise it.
+#include "Commands.h"
+
+#include "model/Model.h"
+#include "problem/ProblemReader.h"
+
+#include <iostream>
+
+namespace mpct::cli {
+
+namespace {
+
+std::string join(const std::vector<std::string>& v)
+{
+    std::string s;
+    for (const auto& n : v)
+        s += (s.empty() ? "" : ", ") + n;
+    return s;
+}
+
+int runCheck(const std::string& file)
+{
+    ReadResult r = readProblemFile(file);
+    if (!r.problem) {
+        for (const auto& e : r.errors)
+            std::cerr << e.str() << "\n";
+        std::cerr << r.errors.size() << " error" << (r.errors.size() == 1 ? "" : "s") << " in " << file << "\n";
+        return 1;
+    }
+    std::shared_ptr<const Model> m;
+    try {
+        m = Model::compile(*r.problem, file);
+    } catch (const CompileError& e) {
+        for (const auto& d : e.diagnostics)
+            std::cerr << d.str() << "\n";
+        return 1;
+    }
+    const Problem& p = *r.problem;
+    std::cout << file << ": " << (p.name.empty() ? "(unnamed)" : p.name) << " is valid\n";
+    std::cout << "  nx=" << p.nx() << " nu=" << p.nu() << " np=" << p.np() << " nq=" << p.nq()
+              << " nc=" << p.nc() << "  tau=" << p.tau << " s\n";
+    std::cout << "  x: " << join(p.x) << "\n  u: " << join(p.u) << "\n";
+    if (!p.p.empty())
+        std::cout << "  p: " << join(p.p) << "\n";
+    if (!p.q.empty())
+        std::cout << "  q: " << join(p.q) << "\n";
+    std::cout << "  instructions per function:\n";
+    auto line = [](const char* name, const Tape& t) {
+        std::cout << "    " << name << ": " << t.numInstructions() << " (" << t.numOutputs() << " outputs)\n";
+    };
+    line("f              ", m->dynamics());
+    line("f, df/dx, df/du", m->dynamicsJacobian());
+    line("c              ", m->constraints());
+    line("c, dc/dx, dc/du", m->constraintsJacobian());
+    line("l              ", m->stageCost());
+    line("l, grad, Hess  ", m->stageCostDerivatives());
+    line("Psi            ", m->terminalCost());
+    line("Psi, grad, Hess", m->terminalCostDerivatives());
+    return 0;
+}
+
+} // namespace
+
+void addCheckCommand(CLI::App& app, int& exitCode)
+{
+    auto* cmd = app.add_subcommand("check", "Validate a problem document and print a summary");
+    auto file = std::make_shared<std::string>();
+    cmd->add_option("FILE", *file, "problem document (.toml)")->required();
+    cmd->callback([file, &exitCode] { exitCode = runCheck(*file); });
+}
+
+} // namespace mpct::cli

@@ -1,0 +1,4 @@
+#include "Commands.h"
+namespace mpct::cli {
+void addSimulateCommand(CLI::App&, int&) {}
+}

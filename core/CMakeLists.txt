@@ -1,0 +1,14 @@
+# The tuning engine. Links no Qt.
+add_library(mpct_core STATIC
+  expr/ExpressionParser.cpp
+  expr/GinacBridge.cpp
+  expr/Tape.cpp
+  problem/Problem.cpp
+  problem/ProblemReader.cpp
+  problem/ProblemWriter.cpp
+  model/Model.cpp
+)
+target_include_directories(mpct_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mpct_core
+  PUBLIC Eigen3::Eigen PkgConfig::GINAC
+  PRIVATE toml11::toml11)

@@ -1,0 +1,35 @@
+#pragma once
+/// \file Ast.h
+/// The expression tree the problem language parses into. Qt-free and GiNaC-free, so that
+/// documents can be validated on any thread; the compiler turns it into GiNaC expressions.
+
+#include <string>
+#include <vector>
+
+namespace mpct {
+
+/// One node of a parsed expression. `offset` is the 0-based character offset of the node's
+/// first token in the expression text, used to place error messages.
+struct AstNode {
+    enum class Kind { Number, Name, Neg, Add, Sub, Mul, Div, Pow, Call };
+    Kind kind = Kind::Number;
+    double value = 0.0;            ///< Number only
+    std::string name;              ///< Name: the identifier; Call: the function name
+    std::vector<AstNode> args;     ///< operands (1 for Neg, 2 for binary ops, n for Call)
+    int offset = 0;
+};
+
+/// A function of the language: its name and number of arguments.
+struct BuiltinFunction {
+    const char* name;
+    int arity;
+};
+
+/// Every function an expression may call.
+const std::vector<BuiltinFunction>& builtinFunctions();
+/// Named constants an expression may use without declaring them (`pi`).
+bool isBuiltinConstant(const std::string& name);
+/// Names a document may not declare: functions, constants and GiNaC's literals (I, Pi, ...).
+bool isReservedName(const std::string& name);
+
+} // namespace mpct

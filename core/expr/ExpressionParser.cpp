@@ -1,0 +1,381 @@
+#include "expr/ExpressionParser.h"
+
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <algorithm>
+
+namespace mpct {
+
+const std::vector<BuiltinFunction>& builtinFunctions()
+{
+    static const std::vector<BuiltinFunction> functions = {
+        {"sin", 1},  {"cos", 1},  {"tan", 1},   {"asin", 1}, {"acos", 1}, {"atan", 1},
+        {"sinh", 1}, {"cosh", 1}, {"tanh", 1},  {"exp", 1},  {"log", 1},  {"sqrt", 1},
+        {"abs", 1},  {"sign", 1}, {"atan2", 2}, {"min", 2},  {"max", 2},  {"pow", 2},
+    };
+    return functions;
+}
+
+bool isBuiltinConstant(const std::string& name) { return name == "pi"; }
+
+bool isReservedName(const std::string& name)
+{
+    for (const auto& f : builtinFunctions())
+        if (name == f.name)
+            return true;
+    // GiNaC's own literals, plus names the language keeps for itself.
+    static const char* reserved[] = {"pi", "I", "Pi", "Euler", "Catalan", "t", "step"};
+    for (const char* r : reserved)
+        if (name == r)
+            return true;
+    return false;
+}
+
+namespace {
+
+enum class Tok { Number, Name, Plus, Minus, Star, Slash, Caret, LParen, RParen, Comma, End, Bad };
+
+struct Token {
+    Tok kind = Tok::End;
+    std::string_view text;
+    double number = 0.0;
+    int offset = 0;
+};
+
+std::string describe(const Token& t)
+{
+    if (t.kind == Tok::End)
+        return "end of expression";
+    return "'" + std::string(t.text) + "'";
+}
+
+class Lexer {
+public:
+    explicit Lexer(std::string_view s) : m_s(s) {}
+
+    Token next()
+    {
+        while (m_pos < m_s.size() && std::isspace(static_cast<unsigned char>(m_s[m_pos])))
+            ++m_pos;
+        Token t;
+        t.offset = static_cast<int>(m_pos);
+        if (m_pos >= m_s.size())
+            return t;
+        const char c = m_s[m_pos];
+        auto single = [&](Tok k, size_t len = 1) {
+            t.kind = k;
+            t.text = m_s.substr(m_pos, len);
+            m_pos += len;
+            return t;
+        };
+        if (std::isdigit(static_cast<unsigned char>(c)) || c == '.')
+            return number(t);
+        if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
+            size_t end = m_pos;
+            while (end < m_s.size() &&
+                   (std::isalnum(static_cast<unsigned char>(m_s[end])) || m_s[end] == '_'))
+                ++end;
+            return single(Tok::Name, end - m_pos);
+        }
+        switch (c) {
+        case '+': return single(Tok::Plus);
+        case '-': return single(Tok::Minus);
+        case '*':
+            if (m_pos + 1 < m_s.size() && m_s[m_pos + 1] == '*')
+                return single(Tok::Caret, 2);
+            return single(Tok::Star);
+        case '/': return single(Tok::Slash);
+        case '^': return single(Tok::Caret);
+        case '(': return single(Tok::LParen);
+        case ')': return single(Tok::RParen);
+        case ',': return single(Tok::Comma);
+        default: return single(Tok::Bad);
+        }
+    }
+
+private:
+    Token number(Token t)
+    {
+        size_t end = m_pos;
+        auto digits = [&] {
+            while (end < m_s.size() && std::isdigit(static_cast<unsigned char>(m_s[end])))
+                ++end;
+        };
+        digits();
+        if (end < m_s.size() && m_s[end] == '.') {
+            ++end;
+            digits();
+        }
+        if (end < m_s.size() && (m_s[end] == 'e' || m_s[end] == 'E')) {
+            size_t save = end++;
+            if (end < m_s.size() && (m_s[end] == '+' || m_s[end] == '-'))
+                ++end;
+            size_t before = end;
+            digits();
+            if (end == before)
+                end = save; // "2e" is the number 2 followed by the name e
+        }
+        t.text = m_s.substr(m_pos, end - m_pos);
+        std::string copy(t.text);
+        char* stop = nullptr;
+        t.number = std::strtod(copy.c_str(), &stop);
+        t.kind = (stop == copy.c_str() + copy.size() && copy != ".") ? Tok::Number : Tok::Bad;
+        m_pos = end;
+        return t;
+    }
+
+    std::string_view m_s;
+    size_t m_pos = 0;
+};
+
+struct Failure {
+    ExprError error;
+};
+
+class Parser {
+public:
+    Parser(std::string_view s, const NameResolver& r) : m_lex(s), m_resolve(r) { advance(); }
+
+    AstNode parseAll()
+    {
+        AstNode n = expression();
+        if (m_tok.kind != Tok::End)
+            fail("unexpected " + describe(m_tok) + " after a complete expression", m_tok);
+        return n;
+    }
+
+private:
+    [[noreturn]] void fail(const std::string& msg, const Token& at)
+    {
+        throw Failure{ExprError{msg, at.offset}};
+    }
+
+    void advance()
+    {
+        m_tok = m_lex.next();
+        if (m_tok.kind == Tok::Bad)
+            fail("unexpected character " + describe(m_tok), m_tok);
+    }
+
+    static AstNode binary(AstNode::Kind k, AstNode a, AstNode b, int offset)
+    {
+        AstNode n;
+        n.kind = k;
+        n.offset = offset;
+        n.args.push_back(std::move(a));
+        n.args.push_back(std::move(b));
+        return n;
+    }
+
+    // expression := term (('+'|'-') term)*
+    AstNode expression()
+    {
+        AstNode lhs = term();
+        while (m_tok.kind == Tok::Plus || m_tok.kind == Tok::Minus) {
+            const Token op = m_tok;
+            advance();
+            AstNode rhs = term();
+            lhs = binary(op.kind == Tok::Plus ? AstNode::Kind::Add : AstNode::Kind::Sub,
+                         std::move(lhs), std::move(rhs), op.offset);
+        }
+        return lhs;
+    }
+
+    // term := unary (('*'|'/') unary)*
+    AstNode term()
+    {
+        AstNode lhs = unary();
+        while (m_tok.kind == Tok::Star || m_tok.kind == Tok::Slash) {
+            const Token op = m_tok;
+            advance();
+            AstNode rhs = unary();
+            lhs = binary(op.kind == Tok::Star ? AstNode::Kind::Mul : AstNode::Kind::Div,
+                         std::move(lhs), std::move(rhs), op.offset);
+        }
+        return lhs;
+    }
+
+    // unary := ('-'|'+') unary | power      (so -x^2 = -(x^2), as in mathematics)
+    AstNode unary()
+    {
+        if (m_tok.kind == Tok::Minus || m_tok.kind == Tok::Plus) {
+            const Token op = m_tok;
+            advance();
+            AstNode operand = unary();
+            if (op.kind == Tok::Plus)
+                return operand;
+            AstNode n;
+            n.kind = AstNode::Kind::Neg;
+            n.offset = op.offset;
+            n.args.push_back(std::move(operand));
+            return n;
+        }
+        return power();
+    }
+
+    // power := primary ('^' unary)?      (right associative: 2^3^2 = 2^9)
+    AstNode power()
+    {
+        AstNode base = primary();
+        if (m_tok.kind == Tok::Caret) {
+            const Token op = m_tok;
+            advance();
+            AstNode exponent = unary();
+            return binary(AstNode::Kind::Pow, std::move(base), std::move(exponent), op.offset);
+        }
+        return base;
+    }
+
+    AstNode primary()
+    {
+        const Token t = m_tok;
+        switch (t.kind) {
+        case Tok::Number: {
+            advance();
+            if (!std::isfinite(t.number))
+                fail("number " + describe(t) + " is not finite", t);
+            AstNode n;
+            n.kind = AstNode::Kind::Number;
+            n.value = t.number;
+            n.offset = t.offset;
+            return n;
+        }
+        case Tok::Name: {
+            advance();
+            std::string name(t.text);
+            if (m_tok.kind == Tok::LParen)
+                return call(name, t);
+            for (const auto& f : builtinFunctions())
+                if (name == f.name)
+                    fail("function '" + name + "' needs arguments in parentheses", t);
+            if (!isBuiltinConstant(name)) {
+                std::string why = m_resolve ? m_resolve(name) : std::string();
+                if (!why.empty())
+                    fail(why, t);
+            }
+            AstNode n;
+            n.kind = AstNode::Kind::Name;
+            n.name = name;
+            n.offset = t.offset;
+            return n;
+        }
+        case Tok::LParen: {
+            advance();
+            AstNode inner = expression();
+            if (m_tok.kind != Tok::RParen)
+                fail("expected ')' to close '(', got " + describe(m_tok), m_tok);
+            advance();
+            return inner;
+        }
+        default:
+            fail("expected a number, a name or '(' but got " + describe(t), t);
+        }
+    }
+
+    AstNode call(const std::string& name, const Token& at)
+    {
+        const BuiltinFunction* fn = nullptr;
+        for (const auto& f : builtinFunctions())
+            if (name == f.name)
+                fn = &f;
+        if (!fn)
+            fail("unknown function '" + name + "'", at);
+        advance(); // '('
+        AstNode n;
+        n.kind = AstNode::Kind::Call;
+        n.name = name;
+        n.offset = at.offset;
+        if (m_tok.kind != Tok::RParen) {
+            while (true) {
+                n.args.push_back(expression());
+                if (m_tok.kind == Tok::Comma) {
+                    advance();
+                    continue;
+                }
+                break;
+            }
+        }
+        if (m_tok.kind != Tok::RParen)
+            fail("expected ',' or ')' in the arguments of '" + name + "', got " + describe(m_tok),
+                 m_tok);
+        if (static_cast<int>(n.args.size()) != fn->arity)
+            fail("function '" + name + "' takes " + std::to_string(fn->arity) + " argument" +
+                     (fn->arity == 1 ? "" : "s") + ", got " + std::to_string(n.args.size()),
+                 at);
+        advance();
+        return n;
+    }
+
+    Lexer m_lex;
+    const NameResolver& m_resolve;
+    Token m_tok;
+};
+
+} // namespace
+
+ParseResult parseExpression(std::string_view text, const NameResolver& resolve)
+{
+    ParseResult r;
+    try {
+        Parser p(text, resolve);
+        r.tree = p.parseAll();
+    } catch (const Failure& f) {
+        r.error = f.error;
+    }
+    return r;
+}
+
+void collectNames(const AstNode& node, std::vector<std::string>& out)
+{
+    if (node.kind == AstNode::Kind::Name)
+        out.push_back(node.name);
+    for (const auto& a : node.args)
+        collectNames(a, out);
+}
+
+} // namespace mpct
+
+namespace mpct {
+
+double evaluateConstant(const AstNode& n)
+{
+    using K = AstNode::Kind;
+    auto a = [&](size_t i) { return evaluateConstant(n.args[i]); };
+    switch (n.kind) {
+    case K::Number: return n.value;
+    case K::Name: return n.name == "pi" ? M_PI : std::nan("");
+    case K::Neg: return -a(0);
+    case K::Add: return a(0) + a(1);
+    case K::Sub: return a(0) - a(1);
+    case K::Mul: return a(0) * a(1);
+    case K::Div: return a(0) / a(1);
+    case K::Pow: return std::pow(a(0), a(1));
+    case K::Call: {
+        const std::string& f = n.name;
+        if (f == "sin") return std::sin(a(0));
+        if (f == "cos") return std::cos(a(0));
+        if (f == "tan") return std::tan(a(0));
+        if (f == "asin") return std::asin(a(0));
+        if (f == "acos") return std::acos(a(0));
+        if (f == "atan") return std::atan(a(0));
+        if (f == "sinh") return std::sinh(a(0));
+        if (f == "cosh") return std::cosh(a(0));
+        if (f == "tanh") return std::tanh(a(0));
+        if (f == "exp") return std::exp(a(0));
+        if (f == "log") return std::log(a(0));
+        if (f == "sqrt") return std::sqrt(a(0));
+        if (f == "abs") return std::fabs(a(0));
+        if (f == "sign") return a(0) > 0 ? 1.0 : (a(0) < 0 ? -1.0 : 0.0);
+        if (f == "atan2") return std::atan2(a(0), a(1));
+        if (f == "min") return std::min(a(0), a(1));
+        if (f == "max") return std::max(a(0), a(1));
+        if (f == "pow") return std::pow(a(0), a(1));
+        return std::nan("");
+    }
+    }
+    return std::nan("");
+}
+
+} // namespace mpct

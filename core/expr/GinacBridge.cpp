@@ -1,0 +1,345 @@
+#include "expr/GinacBridge.h"
+
+#include <cmath>
+#include <unordered_map>
+
+using namespace GiNaC;
+
+namespace mpct::ginac {
+
+std::mutex& ginacMutex()
+{
+    static std::mutex m;
+    return m;
+}
+
+// ---- functions GiNaC lacks, with real-valued derivatives --------------------------------------
+
+static ex rabs_eval(const ex& x)
+{
+    if (is_exactly_a<numeric>(x))
+        return abs(ex_to<numeric>(x));
+    return rabs(x).hold();
+}
+static ex rabs_deriv(const ex& x, unsigned) { return rsign(x); }
+
+static ex rsign_eval(const ex& x)
+{
+    if (is_exactly_a<numeric>(x))
+        return numeric(csgn(ex_to<numeric>(x)));
+    return rsign(x).hold();
+}
+static ex zero_deriv(const ex&, unsigned) { return 0; }
+
+static ex rstep_eval(const ex& x)
+{
+    if (is_exactly_a<numeric>(x)) {
+        const numeric& n = ex_to<numeric>(x);
+        return n.is_zero() ? ex(numeric(1, 2)) : ex(n.is_positive() ? 1 : 0);
+    }
+    return rstep(x).hold();
+}
+
+static ex rmin_eval(const ex& a, const ex& b)
+{
+    if (is_exactly_a<numeric>(a) && is_exactly_a<numeric>(b))
+        return ex_to<numeric>(a) < ex_to<numeric>(b) ? a : b;
+    return rmin(a, b).hold();
+}
+static ex rmin_deriv(const ex& a, const ex& b, unsigned p)
+{
+    return p == 0 ? ex(rstep(b - a)) : ex(rstep(a - b));
+}
+static ex rmax_eval(const ex& a, const ex& b)
+{
+    if (is_exactly_a<numeric>(a) && is_exactly_a<numeric>(b))
+        return ex_to<numeric>(a) < ex_to<numeric>(b) ? b : a;
+    return rmax(a, b).hold();
+}
+static ex rmax_deriv(const ex& a, const ex& b, unsigned p)
+{
+    return p == 0 ? ex(rstep(a - b)) : ex(rstep(b - a));
+}
+
+static ex rabs_evalf(const ex& x) { return rabs_eval(x.evalf()); }
+static ex rsign_evalf(const ex& x) { return rsign_eval(x.evalf()); }
+static ex rstep_evalf(const ex& x) { return rstep_eval(x.evalf()); }
+static ex rmin_evalf(const ex& a, const ex& b) { return rmin_eval(a.evalf(), b.evalf()); }
+static ex rmax_evalf(const ex& a, const ex& b) { return rmax_eval(a.evalf(), b.evalf()); }
+
+REGISTER_FUNCTION(rabs, eval_func(rabs_eval).evalf_func(rabs_evalf).derivative_func(rabs_deriv))
+REGISTER_FUNCTION(rsign, eval_func(rsign_eval).evalf_func(rsign_evalf).derivative_func(zero_deriv))
+REGISTER_FUNCTION(rstep, eval_func(rstep_eval).evalf_func(rstep_evalf).derivative_func(zero_deriv))
+REGISTER_FUNCTION(rmin, eval_func(rmin_eval).evalf_func(rmin_evalf).derivative_func(rmin_deriv))
+REGISTER_FUNCTION(rmax, eval_func(rmax_eval).evalf_func(rmax_evalf).derivative_func(rmax_deriv))
+
+// ---- AST -> GiNaC -----------------------------------------------------------------------------
+
+static ex numberToEx(double v)
+{
+    // Keep integers exact so that x^2 lowers to a multiplication, not pow().
+    if (std::fabs(v) < 1e15 && v == std::floor(v))
+        return numeric(static_cast<long>(v));
+    return numeric(v);
+}
+
+ex toGinac(const AstNode& n, const NameMap& names)
+{
+    using K = AstNode::Kind;
+    auto arg = [&](size_t i) { return toGinac(n.args[i], names); };
+    try {
+        switch (n.kind) {
+        case K::Number: return numberToEx(n.value);
+        case K::Name: {
+            if (n.name == "pi")
+                return Pi;
+            auto it = names.find(n.name);
+            if (it == names.end())
+                throw ConversionError("unknown name '" + n.name + "'", n.offset);
+            return it->second;
+        }
+        case K::Neg: return -arg(0);
+        case K::Add: return arg(0) + arg(1);
+        case K::Sub: return arg(0) - arg(1);
+        case K::Mul: return arg(0) * arg(1);
+        case K::Div: return arg(0) / arg(1);
+        case K::Pow: return pow(arg(0), arg(1));
+        case K::Call: {
+            const std::string& f = n.name;
+            if (f == "sin") return sin(arg(0));
+            if (f == "cos") return cos(arg(0));
+            if (f == "tan") return tan(arg(0));
+            if (f == "asin") return asin(arg(0));
+            if (f == "acos") return acos(arg(0));
+            if (f == "atan") return atan(arg(0));
+            if (f == "sinh") return sinh(arg(0));
+            if (f == "cosh") return cosh(arg(0));
+            if (f == "tanh") return tanh(arg(0));
+            if (f == "exp") return exp(arg(0));
+            if (f == "log") return log(arg(0));
+            if (f == "sqrt") return sqrt(arg(0));
+            if (f == "abs") return rabs(arg(0));
+            if (f == "sign") return rsign(arg(0));
+            if (f == "atan2") return atan2(arg(0), arg(1));
+            if (f == "min") return rmin(arg(0), arg(1));
+            if (f == "max") return rmax(arg(0), arg(1));
+            if (f == "pow") return pow(arg(0), arg(1));
+            throw ConversionError("unknown function '" + f + "'", n.offset);
+        }
+        }
+    } catch (const ConversionError&) {
+        throw;
+    } catch (const std::exception& e) {
+        // GiNaC evaluates constant sub-expressions eagerly: 1/0, log(0), ... fail here.
+        throw ConversionError(std::string("undefined value: ") + e.what(), n.offset);
+    }
+    throw ConversionError("unsupported expression", n.offset);
+}
+
+// ---- lowering ---------------------------------------------------------------------------------
+
+namespace {
+
+class Lowerer {
+public:
+    explicit Lowerer(const std::vector<ex>& inputs) : m_numInputs(static_cast<int>(inputs.size()))
+    {
+        for (size_t i = 0; i < inputs.size(); ++i)
+            m_symbols.emplace(inputs[i], static_cast<int>(i));
+    }
+
+    int node(const ex& e)
+    {
+        auto it = m_memo.find(e);
+        if (it != m_memo.end())
+            return it->second;
+        int r = build(e);
+        m_memo.emplace(e, r);
+        return r;
+    }
+
+    Tape finish(const std::vector<int>& outputs)
+    {
+        // Registers: inputs, constants, temporaries. Temporaries were numbered from 0 during
+        // building; constants got negative ids -1, -2, ...; remap both now.
+        const int nc = static_cast<int>(m_constants.size());
+        auto map = [&](int id) {
+            if (id >= kTemp)
+                return m_numInputs + nc + (id - kTemp);
+            if (id < 0)
+                return m_numInputs + (-id - 1);
+            return id;
+        };
+        std::vector<Instruction> code = m_code;
+        for (auto& I : code) {
+            I.dst = map(I.dst);
+            I.a = map(I.a);
+            I.b = map(I.b);
+        }
+        std::vector<std::int32_t> outs;
+        for (int o : outputs)
+            outs.push_back(map(o));
+        return Tape(m_numInputs, m_constants, std::move(code), std::move(outs),
+                    m_numInputs + nc + static_cast<int>(m_code.size()));
+    }
+
+private:
+    static constexpr int kTemp = 1 << 28;
+
+    int constant(double v)
+    {
+        auto it = m_constIndex.find(v);
+        if (it != m_constIndex.end())
+            return it->second;
+        m_constants.push_back(v);
+        int id = -static_cast<int>(m_constants.size());
+        m_constIndex.emplace(v, id);
+        return id;
+    }
+
+    int emit(Op op, int a, int b = 0, int n = 0)
+    {
+        // Instruction-level CSE catches equal operations GiNaC did not see as equal ex's.
+        const auto key = std::make_tuple(static_cast<int>(op), a, b, n);
+        auto it = m_instrIndex.find(key);
+        if (it != m_instrIndex.end())
+            return it->second;
+        int dst = kTemp + static_cast<int>(m_code.size());
+        m_code.push_back(Instruction{op, dst, a, b, n});
+        m_instrIndex.emplace(key, dst);
+        return dst;
+    }
+
+    double toDouble(const ex& e)
+    {
+        ex v = e.evalf();
+        if (!is_a<numeric>(v) || !ex_to<numeric>(v).is_real())
+            throw std::runtime_error("non-real constant in expression");
+        return ex_to<numeric>(v).to_double();
+    }
+
+    int build(const ex& e)
+    {
+        if (is_a<symbol>(e)) {
+            auto it = m_symbols.find(e);
+            if (it == m_symbols.end())
+                throw std::runtime_error("expression uses a symbol that is not an input of this function");
+            return it->second;
+        }
+        if (is_a<numeric>(e) || is_a<GiNaC::constant>(e))
+            return constant(toDouble(e));
+        if (is_a<add>(e)) {
+            int acc = -0;
+            bool first = true;
+            for (size_t i = 0; i < e.nops(); ++i) {
+                const ex t = e.op(i);
+                // a + (-1)*b  ->  a - b
+                if (!first && is_a<mul>(t)) {
+                    const ex& c = t.op(t.nops() - 1);
+                    if (is_a<numeric>(c) && ex_to<numeric>(c).is_equal(-1)) {
+                        acc = emit(Op::Sub, acc, node(-t));
+                        continue;
+                    }
+                }
+                int r = node(t);
+                acc = first ? r : emit(Op::Add, acc, r);
+                first = false;
+            }
+            return acc;
+        }
+        if (is_a<mul>(e)) {
+            int acc = 0;
+            bool first = true;
+            bool negate = false;
+            for (size_t i = 0; i < e.nops(); ++i) {
+                const ex f = e.op(i);
+                if (is_a<numeric>(f) && ex_to<numeric>(f).is_equal(-1)) {
+                    negate = !negate;
+                    continue;
+                }
+                // x * y^(-1)  ->  x / y
+                if (!first && is_a<power>(f) && is_a<numeric>(f.op(1)) &&
+                    ex_to<numeric>(f.op(1)).is_equal(-1)) {
+                    acc = emit(Op::Div, acc, node(f.op(0)));
+                    continue;
+                }
+                int r = node(f);
+                acc = first ? r : emit(Op::Mul, acc, r);
+                first = false;
+            }
+            if (first)
+                acc = constant(1.0);
+            return negate ? emit(Op::Neg, acc) : acc;
+        }
+        if (is_a<power>(e)) {
+            const ex base = e.op(0), expo = e.op(1);
+            if (is_a<numeric>(expo)) {
+                const numeric& q = ex_to<numeric>(expo);
+                if (q.is_integer() && abs(q) <= 64) {
+                    int n = q.to_int();
+                    if (n == -1)
+                        return emit(Op::Div, constant(1.0), node(base));
+                    return emit(Op::Powi, node(base), 0, n);
+                }
+                if (q.is_equal(numeric(1, 2)))
+                    return emit(Op::Sqrt, node(base));
+                if (q.is_equal(numeric(-1, 2)))
+                    return emit(Op::Div, constant(1.0), emit(Op::Sqrt, node(base)));
+            }
+            return emit(Op::Pow, node(base), node(expo));
+        }
+        if (is_a<function>(e)) {
+            const std::string name = ex_to<function>(e).get_name();
+            static const std::pair<const char*, Op> unary[] = {
+                {"sin", Op::Sin},   {"cos", Op::Cos},   {"tan", Op::Tan},    {"asin", Op::Asin},
+                {"acos", Op::Acos}, {"atan", Op::Atan}, {"sinh", Op::Sinh},  {"cosh", Op::Cosh},
+                {"tanh", Op::Tanh}, {"exp", Op::Exp},   {"log", Op::Log},    {"rabs", Op::Abs},
+                {"rsign", Op::Sign}, {"rstep", Op::Step},
+            };
+            for (const auto& [n, op] : unary)
+                if (name == n)
+                    return emit(op, node(e.op(0)));
+            if (name == "atan2")
+                return emit(Op::Atan2, node(e.op(0)), node(e.op(1)));
+            if (name == "rmin")
+                return emit(Op::Min, node(e.op(0)), node(e.op(1)));
+            if (name == "rmax")
+                return emit(Op::Max, node(e.op(0)), node(e.op(1)));
+            throw std::runtime_error("cannot lower function '" + name + "'");
+        }
+        throw std::runtime_error(std::string("cannot lower expression of class ") + ex_to<basic>(e).class_name());
+    }
+
+    int m_numInputs;
+    std::map<ex, int, ex_is_less> m_symbols;
+    std::unordered_map<ex, int, std::hash<ex>, ex_is_equal> m_memo;
+    std::vector<double> m_constants;
+    std::map<double, int> m_constIndex;
+    std::vector<Instruction> m_code;
+    std::map<std::tuple<int, int, int, int>, int> m_instrIndex;
+};
+
+} // namespace
+
+Tape lower(const std::vector<ex>& outputs, const std::vector<ex>& inputs)
+{
+    Lowerer L(inputs);
+    std::vector<int> regs;
+    regs.reserve(outputs.size());
+    for (const ex& e : outputs)
+        regs.push_back(L.node(e));
+    return L.finish(regs);
+}
+
+double evaluate(const ex& e, const std::vector<ex>& inputs, const std::vector<double>& values)
+{
+    exmap m;
+    for (size_t i = 0; i < inputs.size(); ++i)
+        m[inputs[i]] = numeric(values[i]);
+    ex v = e.subs(m).evalf();
+    if (!is_a<numeric>(v))
+        throw std::runtime_error("evaluate: result is not numeric");
+    return ex_to<numeric>(v).to_double();
+}
+
+} // namespace mpct::ginac

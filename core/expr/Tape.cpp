@@ -1,0 +1,88 @@
+#include "expr/Tape.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+namespace mpct {
+
+Tape::Tape(int numInputs, std::vector<double> constants, std::vector<Instruction> code,
+           std::vector<std::int32_t> outputs, int numRegisters)
+    : m_numInputs(numInputs), m_numRegisters(numRegisters), m_constants(std::move(constants)),
+      m_code(std::move(code)), m_outputs(std::move(outputs))
+{
+    if (m_numRegisters < m_numInputs + static_cast<int>(m_constants.size()))
+        throw std::logic_error("Tape: register file smaller than inputs and constants");
+}
+
+namespace {
+inline double powi(double x, int n)
+{
+    bool inv = n < 0;
+    unsigned k = static_cast<unsigned>(inv ? -n : n);
+    double r = 1.0;
+    double b = x;
+    while (k) {
+        if (k & 1u)
+            r *= b;
+        b *= b;
+        k >>= 1u;
+    }
+    return inv ? 1.0 / r : r;
+}
+} // namespace
+
+void Tape::eval(const double* in, double* out, double* r) const
+{
+    std::memcpy(r, in, sizeof(double) * static_cast<size_t>(m_numInputs));
+    if (!m_constants.empty())
+        std::memcpy(r + m_numInputs, m_constants.data(), sizeof(double) * m_constants.size());
+    for (const Instruction& I : m_code) {
+        const double a = r[I.a];
+        double v;
+        switch (I.op) {
+        case Op::Add: v = a + r[I.b]; break;
+        case Op::Sub: v = a - r[I.b]; break;
+        case Op::Mul: v = a * r[I.b]; break;
+        case Op::Div: v = a / r[I.b]; break;
+        case Op::Neg: v = -a; break;
+        case Op::Powi: v = I.n == 2 ? a * a : powi(a, I.n); break;
+        case Op::Pow: v = std::pow(a, r[I.b]); break;
+        case Op::Sqrt: v = std::sqrt(a); break;
+        case Op::Sin: v = std::sin(a); break;
+        case Op::Cos: v = std::cos(a); break;
+        case Op::Tan: v = std::tan(a); break;
+        case Op::Asin: v = std::asin(a); break;
+        case Op::Acos: v = std::acos(a); break;
+        case Op::Atan: v = std::atan(a); break;
+        case Op::Sinh: v = std::sinh(a); break;
+        case Op::Cosh: v = std::cosh(a); break;
+        case Op::Tanh: v = std::tanh(a); break;
+        case Op::Exp: v = std::exp(a); break;
+        case Op::Log: v = std::log(a); break;
+        case Op::Abs: v = std::fabs(a); break;
+        case Op::Sign: v = a > 0 ? 1.0 : (a < 0 ? -1.0 : 0.0); break;
+        case Op::Step: v = a > 0 ? 1.0 : (a < 0 ? 0.0 : 0.5); break;
+        case Op::Atan2: v = std::atan2(a, r[I.b]); break;
+        case Op::Min: v = std::min(a, r[I.b]); break;
+        case Op::Max: v = std::max(a, r[I.b]); break;
+        default: v = std::nan(""); break;
+        }
+        r[I.dst] = v;
+    }
+    for (size_t i = 0; i < m_outputs.size(); ++i)
+        out[i] = r[m_outputs[i]];
+}
+
+std::vector<double> Tape::operator()(const std::vector<double>& in) const
+{
+    if (static_cast<int>(in.size()) != m_numInputs)
+        throw std::invalid_argument("Tape: expected " + std::to_string(m_numInputs) + " inputs");
+    std::vector<double> work(static_cast<size_t>(m_numRegisters));
+    std::vector<double> out(m_outputs.size());
+    eval(in.data(), out.data(), work.data());
+    return out;
+}
+
+} // namespace mpct

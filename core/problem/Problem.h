@@ -1,0 +1,80 @@
+#pragma once
+/// \file Problem.h
+/// The problem a user writes (SPEC §1) as a value type: names, sampling period, control bounds,
+/// expressions (kept as text with their source position) and the scenario generator.
+/// A Problem only ever comes out of ProblemReader after full validation.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mpct {
+
+/// 1-based line and column in the document.
+struct SourcePos {
+    int line = 0;
+    int column = 0;
+};
+
+/// An expression as written, and where its first character is in the document.
+struct ExprText {
+    std::string text;
+    SourcePos pos;
+    bool operator==(const ExprText& o) const { return text == o.text; }
+};
+
+/// A named expression: a helper definition or a soft constraint.
+struct NamedExpr {
+    std::string name;
+    ExprText expr;
+    bool operator==(const NamedExpr& o) const { return name == o.name && expr == o.expr; }
+};
+
+/// How one component of x0, p or q is drawn for a scenario.
+struct Distribution {
+    enum class Kind { Constant, Uniform, Normal, RelativeNormal };
+    Kind kind = Kind::Constant;
+    double a = 0.0; ///< Constant: value; Uniform: lo; Normal: mean; RelativeNormal: nominal
+    double b = 0.0; ///< Uniform: hi; Normal: std; RelativeNormal: rel_std; Constant: unused
+    std::string text; ///< as written, e.g. "uniform(-0.8*pi, 0.8*pi)"
+
+    /// The value the controller assumes when it is told to use nominal parameters: the constant,
+    /// the middle of a uniform range, the mean, or the nominal value.
+    double nominal() const;
+    bool operator==(const Distribution& o) const
+    {
+        return kind == o.kind && a == o.a && b == o.b;
+    }
+};
+
+struct Problem {
+    std::string name;
+    std::string description;
+    double tau = 0.0; ///< basic sampling period [s]
+
+    std::vector<std::string> x, u, p, q; ///< component names, in order
+
+    std::vector<double> uMin, uMax;        ///< [nu]
+    std::optional<std::vector<double>> uNom; ///< [nu] first initial guess of the solver
+
+    std::vector<NamedExpr> helpers;    ///< `let` definitions, each using only earlier ones
+    std::vector<ExprText> ode;         ///< [nx], ode[i] = d x[i] / dt
+    std::vector<NamedExpr> constraints; ///< [nc], c_i <= 0, normalised
+    ExprText stageCost;                ///< l(x, u, p, q)
+    ExprText terminalCost;             ///< Psi(x, p, q)
+
+    std::vector<Distribution> x0, pDist, qDist; ///< [nx], [np], [nq]
+
+    int nx() const { return static_cast<int>(x.size()); }
+    int nu() const { return static_cast<int>(u.size()); }
+    int np() const { return static_cast<int>(p.size()); }
+    int nq() const { return static_cast<int>(q.size()); }
+    int nc() const { return static_cast<int>(constraints.size()); }
+
+    /// Nominal model parameters (p drawn at its nominal values).
+    std::vector<double> nominalP() const;
+
+    bool operator==(const Problem& o) const;
+};
+
+} // namespace mpct

@@ -1,0 +1,693 @@
+// Reading a problem document: TOML syntax through toml11, then every field checked here, with
+// each error placed at its line and column. toml11 is heavy to compile; it is included only in
+// this file and ProblemWriter.cpp does not need it.
+#include "problem/ProblemReader.h"
+
+#include "expr/ExpressionParser.h"
+
+#include <toml.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+
+namespace mpct {
+
+namespace {
+
+enum Group : unsigned { GX = 1, GU = 2, GP = 4, GQ = 8 };
+
+const char* groupWord(unsigned g)
+{
+    switch (g) {
+    case GX: return "a state (x)";
+    case GU: return "a control (u)";
+    case GP: return "a model parameter (p)";
+    case GQ: return "a task parameter (q)";
+    }
+    return "a name";
+}
+
+class Reader {
+public:
+    Reader(const std::string& text, const std::string& file) : m_text(text), m_file(file) {}
+
+    ReadResult run()
+    {
+        ReadResult r;
+        toml::value root;
+        try {
+            std::istringstream is(m_text);
+            root = toml::parse(is, m_file);
+        } catch (const toml::exception& e) {
+            error(SourcePos{static_cast<int>(e.location().line()),
+                            static_cast<int>(e.location().column())},
+                  "TOML syntax: " + firstLine(e.what()));
+            r.errors = m_errors;
+            return r;
+        } catch (const std::exception& e) {
+            error(SourcePos{1, 1}, std::string("TOML syntax: ") + e.what());
+            r.errors = m_errors;
+            return r;
+        }
+        if (!root.is_table()) {
+            error(SourcePos{1, 1}, "document: expected a TOML table");
+            r.errors = m_errors;
+            return r;
+        }
+        Problem p;
+        readDocument(root, p);
+        r.errors = m_errors;
+        if (m_errors.empty())
+            r.problem = std::move(p);
+        return r;
+    }
+
+private:
+    // ---- diagnostics ------------------------------------------------------------------------
+    void error(SourcePos pos, const std::string& msg) { m_errors.push_back({m_file, pos, msg}); }
+
+    static SourcePos posOf(const toml::value& v)
+    {
+        const auto loc = v.location();
+        return SourcePos{static_cast<int>(loc.line()), static_cast<int>(loc.column())};
+    }
+
+    static std::string firstLine(const std::string& what)
+    {
+        std::string s = what.substr(0, what.find('\n'));
+        for (const char* prefix : {"[error] ", "[error]"})
+            if (s.rfind(prefix, 0) == 0)
+                s = s.substr(std::string(prefix).size());
+        // toml11 prefixes the name of its internal function: "toml::parse_xxx: message"
+        auto colon = s.find(": ");
+        if (s.rfind("toml::", 0) == 0 && colon != std::string::npos)
+            s = s.substr(colon + 2);
+        return s;
+    }
+
+    /// Where the first character of a string value's content is.
+    static SourcePos contentPos(const toml::value& v)
+    {
+        SourcePos pos = posOf(v);
+        const std::string line = v.location().line_str();
+        const size_t c = static_cast<size_t>(pos.column - 1);
+        if (line.compare(c, 3, "\"\"\"") == 0 || line.compare(c, 3, "'''") == 0)
+            pos.column += 3;
+        else if (c < line.size() && (line[c] == '"' || line[c] == '\''))
+            pos.column += 1;
+        return pos;
+    }
+
+    // ---- typed accessors --------------------------------------------------------------------
+    /// Entries of a table in document order (toml11 stores them unordered).
+    static std::vector<std::pair<std::string, const toml::value*>> ordered(const toml::value& t)
+    {
+        std::vector<std::pair<std::string, const toml::value*>> out;
+        for (const auto& [k, v] : t.as_table())
+            out.emplace_back(k, &v);
+        std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
+            const auto la = a.second->location(), lb = b.second->location();
+            if (la.line() != lb.line())
+                return la.line() < lb.line();
+            return la.column() < lb.column();
+        });
+        return out;
+    }
+
+    const toml::value* find(const toml::value& table, const std::string& key)
+    {
+        const auto& t = table.as_table();
+        auto it = t.find(key);
+        return it == t.end() ? nullptr : &it->second;
+    }
+
+    void checkKeys(const toml::value& table, const std::string& where,
+                   const std::set<std::string>& allowed)
+    {
+        for (const auto& [k, v] : ordered(table)) {
+            if (!allowed.count(k)) {
+                std::string list;
+                for (const auto& a : allowed)
+                    list += (list.empty() ? "" : ", ") + a;
+                error(posOf(*v), (where.empty() ? "" : where + ".") + k + ": unknown key (expected one of " + list + ")");
+            }
+        }
+    }
+
+    std::optional<double> number(const toml::value& v, const std::string& field)
+    {
+        double d;
+        if (v.is_integer())
+            d = static_cast<double>(v.as_integer());
+        else if (v.is_floating())
+            d = v.as_floating();
+        else {
+            error(posOf(v), field + ": expected a number");
+            return std::nullopt;
+        }
+        if (!std::isfinite(d)) {
+            error(posOf(v), field + ": number must be finite, got " + std::to_string(d));
+            return std::nullopt;
+        }
+        return d;
+    }
+
+    std::optional<std::vector<double>> numbers(const toml::value& v, const std::string& field,
+                                               size_t expected, const std::string& what)
+    {
+        if (!v.is_array()) {
+            error(posOf(v), field + ": expected an array of " + std::to_string(expected) + " numbers");
+            return std::nullopt;
+        }
+        const auto& a = v.as_array();
+        if (a.size() != expected) {
+            error(posOf(v), field + ": expected " + std::to_string(expected) + " numbers (one per " +
+                                what + "), got " + std::to_string(a.size()));
+            return std::nullopt;
+        }
+        std::vector<double> out;
+        bool ok = true;
+        for (size_t i = 0; i < a.size(); ++i) {
+            auto d = number(a[i], field + "[" + std::to_string(i + 1) + "]");
+            ok = ok && d.has_value();
+            out.push_back(d.value_or(0.0));
+        }
+        if (!ok)
+            return std::nullopt;
+        return out;
+    }
+
+    std::optional<ExprText> exprText(const toml::value& v, const std::string& field)
+    {
+        if (v.is_string())
+            return ExprText{v.as_string().str, contentPos(v)};
+        if (v.is_integer() || v.is_floating()) {
+            auto d = number(v, field);
+            if (!d)
+                return std::nullopt;
+            std::ostringstream os;
+            os.precision(17);
+            os << *d;
+            return ExprText{os.str(), posOf(v)};
+        }
+        error(posOf(v), field + ": expected an expression in quotes");
+        return std::nullopt;
+    }
+
+    // ---- names ------------------------------------------------------------------------------
+    void readNames(const toml::value& vars, const std::string& key, unsigned group,
+                   std::vector<std::string>& out, bool required)
+    {
+        const toml::value* v = find(vars, key);
+        if (!v) {
+            if (required)
+                error(posOf(vars), "variables." + key + ": missing (list the names of " + groupWord(group) + " components)");
+            return;
+        }
+        if (!v->is_array()) {
+            error(posOf(*v), "variables." + key + ": expected an array of names");
+            return;
+        }
+        static const std::regex ident("[A-Za-z_][A-Za-z0-9_]*");
+        for (const auto& e : v->as_array()) {
+            if (!e.is_string()) {
+                error(posOf(e), "variables." + key + ": expected a name in quotes");
+                continue;
+            }
+            const std::string name = e.as_string().str;
+            if (!std::regex_match(name, ident)) {
+                error(contentPos(e), "variables." + key + ": '" + name + "' is not a valid name (letters, digits and _, not starting with a digit)");
+                continue;
+            }
+            if (!declare(name, group, contentPos(e), "variables." + key))
+                continue;
+            out.push_back(name);
+        }
+        if (required && out.empty() && v->as_array().empty())
+            error(posOf(*v), "variables." + key + ": needs at least one name");
+    }
+
+    bool declare(const std::string& name, unsigned group, SourcePos pos, const std::string& field)
+    {
+        if (isReservedName(name)) {
+            error(pos, field + ": '" + name + "' is reserved (a function or constant of the expression language)");
+            return false;
+        }
+        auto it = m_declared.find(name);
+        if (it != m_declared.end()) {
+            error(pos, field + ": duplicate name '" + name + "' (already declared at line " +
+                           std::to_string(it->second.pos.line) + ")");
+            return false;
+        }
+        m_declared[name] = Declared{group, pos, group};
+        return true;
+    }
+
+    // ---- expressions ------------------------------------------------------------------------
+    /// Parses `e` in a context that allows the groups in `allowed`; reports at the token.
+    void checkExpr(const ExprText& e, const std::string& field, unsigned allowed,
+                   const std::string& contextWord, unsigned* usedGroups = nullptr,
+                   int helperLimitLine = -1)
+    {
+        unsigned used = 0;
+        auto resolve = [&](const std::string& name) -> std::string {
+            auto it = m_declared.find(name);
+            if (it == m_declared.end())
+                return "unknown name '" + name + "'";
+            const Declared& d = it->second;
+            if (d.isHelper && helperLimitLine >= 0 &&
+                (d.pos.line > helperLimitLine))
+                return "helper '" + name + "' is defined later (line " + std::to_string(d.pos.line) +
+                       "); a helper may use only helpers defined above it";
+            if (d.isHelper && !d.valid && helperLimitLine < 0)
+                return {}; // already reported where the helper is defined
+            const unsigned bad = d.deps & ~allowed;
+            if (bad) {
+                unsigned g = bad & (~bad + 1);
+                return std::string(d.isHelper ? "helper '" + name + "' depends on " : "'" + name + "' is ") +
+                       groupWord(g) + "; " + contextWord;
+            }
+            used |= d.deps;
+            return {};
+        };
+        ParseResult r = parseExpression(e.text, resolve);
+        if (r.error) {
+            SourcePos pos = e.pos;
+            // Offsets inside multi-line strings: advance line by line.
+            for (int i = 0; i < r.error->offset && i < static_cast<int>(e.text.size()); ++i) {
+                if (e.text[static_cast<size_t>(i)] == '\n') {
+                    ++pos.line;
+                    pos.column = 1;
+                } else {
+                    ++pos.column;
+                }
+            }
+            error(pos, field + ": " + r.error->message);
+        }
+        if (usedGroups)
+            *usedGroups = used;
+    }
+
+    // ---- the document ----------------------------------------------------------------------
+    void readDocument(const toml::value& root, Problem& p)
+    {
+        checkKeys(root, "", {"name", "description", "tau", "variables", "controls", "let", "ode",
+                             "constraints", "cost", "scenario"});
+        if (auto v = find(root, "name")) {
+            if (v->is_string())
+                p.name = v->as_string().str;
+            else
+                error(posOf(*v), "name: expected a string");
+        }
+        if (auto v = find(root, "description")) {
+            if (v->is_string())
+                p.description = v->as_string().str;
+            else
+                error(posOf(*v), "description: expected a string");
+        }
+        if (auto v = find(root, "tau")) {
+            if (auto d = number(*v, "tau")) {
+                if (*d <= 0)
+                    error(posOf(*v), "tau: the sampling period must be > 0, got " + fmt(*d));
+                p.tau = *d;
+            }
+        } else {
+            error(SourcePos{1, 1}, "tau: missing (the basic sampling period in seconds)");
+        }
+
+        const toml::value* vars = table(root, "variables", true);
+        if (vars) {
+            checkKeys(*vars, "variables", {"x", "u", "p", "q"});
+            readNames(*vars, "x", GX, p.x, true);
+            readNames(*vars, "u", GU, p.u, true);
+            readNames(*vars, "p", GP, p.p, false);
+            readNames(*vars, "q", GQ, p.q, false);
+        }
+        readControls(root, p);
+        readHelpers(root, p);
+        readOde(root, p);
+        readConstraints(root, p);
+        readCost(root, p);
+        readScenario(root, p);
+    }
+
+    const toml::value* table(const toml::value& parent, const std::string& key, bool required,
+                             const std::string& where = "")
+    {
+        const toml::value* v = find(parent, key);
+        const std::string field = where.empty() ? key : where + "." + key;
+        if (!v) {
+            if (required)
+                error(where.empty() ? SourcePos{1, 1} : posOf(parent), field + ": missing section [" + field + "]");
+            return nullptr;
+        }
+        if (!v->is_table()) {
+            error(posOf(*v), field + ": expected a table [" + field + "]");
+            return nullptr;
+        }
+        return v;
+    }
+
+    void readControls(const toml::value& root, Problem& p)
+    {
+        const toml::value* c = table(root, "controls", true);
+        if (!c)
+            return;
+        checkKeys(*c, "controls", {"min", "max", "nominal"});
+        const size_t nu = p.u.size();
+        auto lo = find(*c, "min");
+        auto hi = find(*c, "max");
+        if (!lo)
+            error(posOf(*c), "controls.min: missing (lower bounds of u)");
+        if (!hi)
+            error(posOf(*c), "controls.max: missing (upper bounds of u)");
+        std::optional<std::vector<double>> vmin, vmax;
+        if (lo)
+            vmin = numbers(*lo, "controls.min", nu, "control");
+        if (hi)
+            vmax = numbers(*hi, "controls.max", nu, "control");
+        if (vmin && vmax) {
+            for (size_t i = 0; i < nu; ++i)
+                if ((*vmin)[i] > (*vmax)[i])
+                    error(posOf(lo->as_array()[i]),
+                          "controls.min[" + std::to_string(i + 1) + "]: lower bound " + fmt((*vmin)[i]) +
+                              " of '" + p.u[i] + "' is above its upper bound " + fmt((*vmax)[i]));
+            p.uMin = *vmin;
+            p.uMax = *vmax;
+        }
+        if (auto n = find(*c, "nominal")) {
+            auto v = numbers(*n, "controls.nominal", nu, "control");
+            if (v && vmin && vmax) {
+                for (size_t i = 0; i < nu; ++i)
+                    if ((*v)[i] < (*vmin)[i] || (*v)[i] > (*vmax)[i])
+                        error(posOf(n->as_array()[i]), "controls.nominal[" + std::to_string(i + 1) +
+                                                           "]: " + fmt((*v)[i]) + " is outside [min, max] of '" + p.u[i] + "'");
+            }
+            if (v)
+                p.uNom = *v;
+        }
+    }
+
+    void readHelpers(const toml::value& root, Problem& p)
+    {
+        const toml::value* t = table(root, "let", false);
+        if (!t)
+            return;
+        static const std::regex ident("[A-Za-z_][A-Za-z0-9_]*");
+        // Declare all first so that "defined later" can be told apart from "unknown".
+        std::vector<std::pair<std::string, const toml::value*>> entries = ordered(*t);
+        std::vector<bool> declaredOk;
+        for (const auto& [name, v] : entries) {
+            bool ok = std::regex_match(name, ident);
+            if (!ok)
+                error(posOf(*v), "let." + name + ": not a valid name");
+            ok = ok && declare(name, 0, posOf(*v), "let." + name);
+            if (ok) {
+                m_declared[name].isHelper = true;
+                m_declared[name].valid = false;
+            }
+            declaredOk.push_back(ok);
+        }
+        for (size_t i = 0; i < entries.size(); ++i) {
+            if (!declaredOk[i])
+                continue;
+            const auto& [name, v] = entries[i];
+            auto e = exprText(*v, "let." + name);
+            if (!e)
+                continue;
+            const size_t before = m_errors.size();
+            unsigned used = 0;
+            checkExpr(*e, "let." + name, GX | GU | GP | GQ, "", &used, posOf(*v).line - 1);
+            Declared& d = m_declared[name];
+            d.deps = used;
+            d.valid = m_errors.size() == before;
+            p.helpers.push_back(NamedExpr{name, *e});
+        }
+    }
+
+    void readOde(const toml::value& root, Problem& p)
+    {
+        const toml::value* t = table(root, "ode", true);
+        if (!t)
+            return;
+        std::map<std::string, ExprText> byState;
+        for (const auto& [name, v] : ordered(*t)) {
+            if (std::find(p.x.begin(), p.x.end(), name) == p.x.end()) {
+                error(posOf(*v), "ode." + name + ": '" + name + "' is not a state (states are the names in variables.x)");
+                continue;
+            }
+            auto e = exprText(*v, "ode." + name);
+            if (!e)
+                continue;
+            checkExpr(*e, "ode." + name, GX | GU | GP, "the ODE may depend on x, u and p only");
+            byState[name] = *e;
+        }
+        for (const auto& s : p.x) {
+            auto it = byState.find(s);
+            if (it == byState.end()) {
+                error(posOf(*t), "ode: no equation for state '" + s + "' (the ODE needs one expression per state: " +
+                                     std::to_string(p.x.size()) + " expected, " + std::to_string(byState.size()) + " given)");
+                p.ode.push_back(ExprText{});
+            } else {
+                p.ode.push_back(it->second);
+            }
+        }
+    }
+
+    void readConstraints(const toml::value& root, Problem& p)
+    {
+        const toml::value* t = table(root, "constraints", false);
+        if (!t)
+            return;
+        for (const auto& [name, v] : ordered(*t)) {
+            auto e = exprText(*v, "constraints." + name);
+            if (!e)
+                continue;
+            checkExpr(*e, "constraints." + name, GX | GU | GP | GQ, "");
+            p.constraints.push_back(NamedExpr{name, *e});
+        }
+    }
+
+    void readCost(const toml::value& root, Problem& p)
+    {
+        const toml::value* t = table(root, "cost", true);
+        if (!t)
+            return;
+        checkKeys(*t, "cost", {"stage", "terminal"});
+        if (auto v = find(*t, "stage")) {
+            if (auto e = exprText(*v, "cost.stage")) {
+                checkExpr(*e, "cost.stage", GX | GU | GP | GQ, "");
+                p.stageCost = *e;
+            }
+        } else {
+            error(posOf(*t), "cost.stage: missing (the stage cost l(x, u, p, q))");
+        }
+        if (auto v = find(*t, "terminal")) {
+            if (auto e = exprText(*v, "cost.terminal")) {
+                checkExpr(*e, "cost.terminal", GX | GP | GQ, "the terminal penalty may depend on x, p and q only");
+                p.terminalCost = *e;
+            }
+        } else {
+            p.terminalCost = ExprText{"0", posOf(*t)};
+        }
+    }
+
+    void readScenario(const toml::value& root, Problem& p)
+    {
+        const toml::value* s = table(root, "scenario", true);
+        if (!s)
+            return;
+        checkKeys(*s, "scenario", {"x0", "p", "q"});
+        readDistributions(*s, "x0", p.x, p.x0);
+        readDistributions(*s, "p", p.p, p.pDist);
+        readDistributions(*s, "q", p.q, p.qDist);
+    }
+
+    void readDistributions(const toml::value& s, const std::string& key,
+                           const std::vector<std::string>& names, std::vector<Distribution>& out)
+    {
+        const std::string where = "scenario." + key;
+        const toml::value* t = table(s, key, !names.empty(), "scenario");
+        std::map<std::string, Distribution> byName;
+        if (t) {
+            for (const auto& [name, v] : ordered(*t)) {
+                if (std::find(names.begin(), names.end(), name) == names.end()) {
+                    error(posOf(*v), where + "." + name + ": '" + name + "' is not a component of " + key);
+                    continue;
+                }
+                if (auto d = distribution(*v, where + "." + name))
+                    byName[name] = *d;
+            }
+        }
+        for (const auto& n : names) {
+            auto it = byName.find(n);
+            if (it != byName.end()) {
+                out.push_back(it->second);
+            } else {
+                if (t && !hasKey(*t, n))
+                    error(posOf(*t), where + ": no distribution for '" + n + "'");
+                out.push_back(Distribution{});
+            }
+        }
+    }
+
+    static bool hasKey(const toml::value& t, const std::string& k) { return t.as_table().count(k) > 0; }
+
+    std::optional<Distribution> distribution(const toml::value& v, const std::string& field)
+    {
+        Distribution d;
+        if (v.is_integer() || v.is_floating()) {
+            auto x = number(v, field);
+            if (!x)
+                return std::nullopt;
+            d.kind = Distribution::Kind::Constant;
+            d.a = *x;
+            std::ostringstream os;
+            os.precision(17);
+            os << *x;
+            d.text = os.str();
+            return d;
+        }
+        if (!v.is_string()) {
+            error(posOf(v), field + ": expected a number or a distribution such as \"uniform(-1, 1)\"");
+            return std::nullopt;
+        }
+        const std::string text = v.as_string().str;
+        const SourcePos start = contentPos(v);
+        d.text = text;
+        static const std::regex call(R"(^\s*([A-Za-z_]+)\s*\((.*)\)\s*$)");
+        std::smatch m;
+        auto at = [&](int offset) { return SourcePos{start.line, start.column + offset}; };
+        auto constant = [&](const std::string& s, int offset) -> std::optional<double> {
+            ParseResult r = parseExpression(s, [](const std::string& n) {
+                return "'" + n + "' is not a constant (distribution arguments are numbers)";
+            });
+            if (r.error) {
+                error(at(offset + r.error->offset), field + ": " + r.error->message);
+                return std::nullopt;
+            }
+            double x = evaluateConstant(*r.tree);
+            if (!std::isfinite(x)) {
+                error(at(offset), field + ": value is not finite");
+                return std::nullopt;
+            }
+            return x;
+        };
+        if (!std::regex_match(text, m, call)) {
+            auto x = constant(text, 0);
+            if (!x)
+                return std::nullopt;
+            d.kind = Distribution::Kind::Constant;
+            d.a = *x;
+            return d;
+        }
+        const std::string kind = m[1].str();
+        const int nameOffset = static_cast<int>(m.position(1));
+        int expected;
+        if (kind == "uniform") {
+            d.kind = Distribution::Kind::Uniform;
+            expected = 2;
+        } else if (kind == "normal") {
+            d.kind = Distribution::Kind::Normal;
+            expected = 2;
+        } else if (kind == "relative_normal") {
+            d.kind = Distribution::Kind::RelativeNormal;
+            expected = 2;
+        } else if (kind == "constant") {
+            d.kind = Distribution::Kind::Constant;
+            expected = 1;
+        } else {
+            error(at(nameOffset), field + ": unknown distribution '" + kind +
+                                      "' (use uniform(lo, hi), normal(mean, std), relative_normal(nominal, rel_std), constant(v) or a number)");
+            return std::nullopt;
+        }
+        // Split the arguments at top-level commas.
+        const std::string args = m[2].str();
+        const int argsOffset = static_cast<int>(m.position(2));
+        std::vector<std::pair<std::string, int>> parts;
+        int depth = 0;
+        size_t begin = 0;
+        for (size_t i = 0; i <= args.size(); ++i) {
+            if (i == args.size() || (args[i] == ',' && depth == 0)) {
+                parts.emplace_back(args.substr(begin, i - begin), argsOffset + static_cast<int>(begin));
+                begin = i + 1;
+            } else if (args[i] == '(') {
+                ++depth;
+            } else if (args[i] == ')') {
+                --depth;
+            }
+        }
+        if (parts.size() == 1 && parts[0].first.find_first_not_of(" \t") == std::string::npos)
+            parts.clear();
+        if (static_cast<int>(parts.size()) != expected) {
+            error(at(nameOffset), field + ": " + kind + " takes " + std::to_string(expected) + " argument" +
+                                      (expected == 1 ? "" : "s") + ", got " + std::to_string(parts.size()));
+            return std::nullopt;
+        }
+        std::vector<double> vals;
+        for (const auto& [s, off] : parts) {
+            auto x = constant(s, off);
+            if (!x)
+                return std::nullopt;
+            vals.push_back(*x);
+        }
+        d.a = vals[0];
+        d.b = vals.size() > 1 ? vals[1] : 0.0;
+        if (d.kind == Distribution::Kind::Uniform && d.a > d.b) {
+            error(at(nameOffset), field + ": uniform(lo, hi) needs lo <= hi, got lo = " + fmt(d.a) + " > hi = " + fmt(d.b));
+            return std::nullopt;
+        }
+        if ((d.kind == Distribution::Kind::Normal || d.kind == Distribution::Kind::RelativeNormal) && d.b < 0) {
+            error(at(nameOffset), field + ": " + kind + " needs a standard deviation >= 0, got " + fmt(d.b));
+            return std::nullopt;
+        }
+        return d;
+    }
+
+    static std::string fmt(double d)
+    {
+        std::ostringstream os;
+        os << d;
+        return os.str();
+    }
+
+    struct Declared {
+        unsigned group = 0;
+        SourcePos pos;
+        unsigned deps = 0; ///< groups this name stands for (a helper: the groups it uses)
+        bool isHelper = false;
+        bool valid = true;
+    };
+
+    const std::string& m_text;
+    std::string m_file;
+    Diagnostics m_errors;
+    std::map<std::string, Declared> m_declared;
+};
+
+} // namespace
+
+ReadResult readProblem(const std::string& text, const std::string& fileName)
+{
+    return Reader(text, fileName).run();
+}
+
+ReadResult readProblemFile(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        ReadResult r;
+        r.errors.push_back({path, SourcePos{0, 0}, "cannot open the file for reading"});
+        return r;
+    }
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return readProblem(ss.str(), path);
+}
+
+} // namespace mpct

@@ -1,0 +1,29 @@
+#pragma once
+/// \file ProblemReader.h
+/// Reads and validates problem documents (TOML, see resources/examples/*.toml and the README's
+/// "Problem documents" section). Every error carries its line and column; a Problem is returned
+/// only when there is none.
+
+#include "problem/Diagnostic.h"
+#include "problem/Problem.h"
+
+#include <optional>
+#include <string>
+
+namespace mpct {
+
+struct ReadResult {
+    std::optional<Problem> problem; ///< set iff `errors` is empty
+    Diagnostics errors;
+};
+
+/// Parses and validates `text`; `fileName` only labels the diagnostics.
+ReadResult readProblem(const std::string& text, const std::string& fileName);
+
+/// Reads the file at `path` (a missing or unreadable file is reported as a diagnostic at 0:0).
+ReadResult readProblemFile(const std::string& path);
+
+/// Writes `problem` as a document that reads back to an equal Problem.
+std::string writeProblem(const Problem& problem);
+
+} // namespace mpct

@@ -1,0 +1,103 @@
+// Writing a Problem back as a document. Plain string building: the format is small and the
+// output must stay readable (one key per line, sections in the order a reader expects).
+#include "problem/ProblemReader.h"
+
+#include <sstream>
+
+namespace mpct {
+
+namespace {
+
+std::string quote(const std::string& s)
+{
+    std::string out = "\"";
+    for (char c : s) {
+        switch (c) {
+        case '"': out += "\\\""; break;
+        case '\\': out += "\\\\"; break;
+        case '\n': out += "\\n"; break;
+        case '\t': out += "\\t"; break;
+        default: out += c;
+        }
+    }
+    return out + "\"";
+}
+
+std::string num(double d)
+{
+    std::ostringstream os;
+    os.precision(17);
+    os << d;
+    std::string s = os.str();
+    if (s.find_first_of(".eEn") == std::string::npos)
+        s += ".0";
+    return s;
+}
+
+std::string names(const std::vector<std::string>& v)
+{
+    std::string s = "[";
+    for (size_t i = 0; i < v.size(); ++i)
+        s += (i ? ", " : "") + quote(v[i]);
+    return s + "]";
+}
+
+std::string nums(const std::vector<double>& v)
+{
+    std::string s = "[";
+    for (size_t i = 0; i < v.size(); ++i)
+        s += (i ? ", " : "") + num(v[i]);
+    return s + "]";
+}
+
+void distributions(std::ostringstream& os, const std::string& key,
+                   const std::vector<std::string>& names, const std::vector<Distribution>& d)
+{
+    if (names.empty())
+        return;
+    os << "\n[scenario." << key << "]\n";
+    for (size_t i = 0; i < names.size(); ++i)
+        os << names[i] << " = " << quote(d[i].text) << "\n";
+}
+
+} // namespace
+
+std::string writeProblem(const Problem& p)
+{
+    std::ostringstream os;
+    os << "name = " << quote(p.name) << "\n";
+    if (!p.description.empty())
+        os << "description = " << quote(p.description) << "\n";
+    os << "tau = " << num(p.tau) << "\n";
+    os << "\n[variables]\n";
+    os << "x = " << names(p.x) << "\n";
+    os << "u = " << names(p.u) << "\n";
+    if (!p.p.empty())
+        os << "p = " << names(p.p) << "\n";
+    if (!p.q.empty())
+        os << "q = " << names(p.q) << "\n";
+    os << "\n[controls]\nmin = " << nums(p.uMin) << "\nmax = " << nums(p.uMax) << "\n";
+    if (p.uNom)
+        os << "nominal = " << nums(*p.uNom) << "\n";
+    if (!p.helpers.empty()) {
+        os << "\n[let]\n";
+        for (const auto& h : p.helpers)
+            os << h.name << " = " << quote(h.expr.text) << "\n";
+    }
+    os << "\n[ode]\n";
+    for (size_t i = 0; i < p.x.size(); ++i)
+        os << p.x[i] << " = " << quote(p.ode[i].text) << "\n";
+    if (!p.constraints.empty()) {
+        os << "\n[constraints]\n";
+        for (const auto& c : p.constraints)
+            os << c.name << " = " << quote(c.expr.text) << "\n";
+    }
+    os << "\n[cost]\nstage = " << quote(p.stageCost.text) << "\nterminal = " << quote(p.terminalCost.text) << "\n";
+    os << "\n[scenario]\n";
+    distributions(os, "x0", p.x, p.x0);
+    distributions(os, "p", p.p, p.pDist);
+    distributions(os, "q", p.q, p.qDist);
+    return os.str();
+}
+
+} // namespace mpct
