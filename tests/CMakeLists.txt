@@ -1,1 +1,10 @@
+include(GoogleTest)
+# One GoogleTest executable per core area; tests use the public API only.
+function(mpct_add_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE mpct_core GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE MPCT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             MPCT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
+endfunction()
 add_subdirectory(core)

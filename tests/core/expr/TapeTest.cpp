@@ -1,0 +1,166 @@
+// Tapes against GiNaC's own numeric evaluation, and their derivatives against central finite
+// differences, for generated expressions that together use every function of the language.
+#include "expr/ExpressionParser.h"
+#include "expr/GinacBridge.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace mpct;
+using namespace GiNaC;
+
+namespace {
+
+const char* kExpressions[] = {
+    "sin(a)*cos(b) + tan(c)",
+    "asin(a) - acos(b)*atan(c)",
+    "sinh(a)/cosh(b) + tanh(c)^2",
+    "exp(-a*b)*log(c + 1)",
+    "sqrt(a^2 + b^2 + c)",
+    "abs(a - b)*sign(c - 0.5) + abs(c)",
+    "atan2(a - 0.5, b + 0.1)",
+    "min(a, b)*max(b, c) + min(c, 0.3)",
+    "pow(a, 2.5) + pow(b, c)",
+    "a^3 - 2*a^2*b + b^-2",
+    "1/(1 + exp(-(a - b)/c))",
+    "(a + b + c)^(-1/2)",
+    "log(a)*a^b",
+    "cos(a*b*c)^3 - sin(a + b)^2",
+    "tanh(a)*sqrt(b)/(c + 2)",
+    "exp(sin(a)) + log(cosh(b)) - atan(c^2)",
+    "max(a*b, c^2) - min(a - b, c - a)",
+    "a*b*c + a*b + b*c + a*c",
+    "(a - 0.3)^4/(b + 0.1)^3",
+    "sqrt(abs(a - c) + 0.1) * atan2(c, a)",
+    "-a + -(-b) - c*(-1)",
+    "asin(a*b) + acos(c*b)",
+    "2^a + a^2 + pi*c",
+    "sinh(a - b)*cosh(c) - tanh(a*b)",
+};
+
+struct Compiled {
+    std::vector<ex> syms;
+    ex f;
+    std::vector<ex> grad;
+    std::vector<ex> hess; // row-major 3x3
+    Tape tape;            // outputs: f, grad (3), hess (9)
+};
+
+Compiled compile(const std::string& text)
+{
+    std::lock_guard<std::mutex> lock(ginac::ginacMutex());
+    Compiled c;
+    ginac::NameMap names;
+    for (const char* n : {"a", "b", "c"}) {
+        realsymbol s(n);
+        c.syms.push_back(s);
+        names[n] = s;
+    }
+    auto r = parseExpression(text, [](const std::string&) { return std::string(); });
+    if (!r)
+        throw std::runtime_error(text + ": " + r.error->message);
+    c.f = ginac::toGinac(*r.tree, names);
+    std::vector<ex> out{c.f};
+    for (const ex& s : c.syms)
+        c.grad.push_back(c.f.diff(ex_to<symbol>(s)));
+    for (const ex& g : c.grad)
+        for (const ex& s : c.syms)
+            c.hess.push_back(g.diff(ex_to<symbol>(s)));
+    out.insert(out.end(), c.grad.begin(), c.grad.end());
+    out.insert(out.end(), c.hess.begin(), c.hess.end());
+    c.tape = ginac::lower(out, c.syms);
+    return c;
+}
+
+double relErr(double a, double b) { return std::fabs(a - b) / std::max(1.0, std::fabs(b)); }
+
+} // namespace
+
+TEST(Tape, EveryFunctionIsCovered)
+{
+    std::string all;
+    for (const char* e : kExpressions)
+        all += e;
+    for (const auto& f : builtinFunctions())
+        EXPECT_NE(all.find(std::string(f.name) + "("), std::string::npos) << f.name;
+    EXPECT_GE(std::size(kExpressions), 20u);
+}
+
+TEST(Tape, MatchesGinacNumericEvaluation)
+{
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> U(0.2, 0.8);
+    for (const char* text : kExpressions) {
+        Compiled c = compile(text);
+        for (int k = 0; k < 5; ++k) {
+            std::vector<double> in{U(rng), U(rng), U(rng)};
+            std::vector<double> out = c.tape(in);
+            std::lock_guard<std::mutex> lock(ginac::ginacMutex());
+            EXPECT_LE(relErr(out[0], ginac::evaluate(c.f, c.syms, in)), 1e-12) << text;
+            for (int i = 0; i < 3; ++i)
+                EXPECT_LE(relErr(out[1 + i], ginac::evaluate(c.grad[i], c.syms, in)), 1e-12) << text;
+            for (int i = 0; i < 9; ++i)
+                EXPECT_LE(relErr(out[4 + i], ginac::evaluate(c.hess[i], c.syms, in)), 1e-11) << text;
+        }
+    }
+}
+
+TEST(Tape, DerivativesMatchCentralFiniteDifferences)
+{
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> U(0.2, 0.8);
+    const double h = 1e-6;
+    for (const char* text : kExpressions) {
+        Compiled c = compile(text);
+        for (int k = 0; k < 5; ++k) {
+            std::vector<double> in{U(rng), U(rng), U(rng)};
+            std::vector<double> out = c.tape(in);
+            for (int j = 0; j < 3; ++j) {
+                std::vector<double> ip = in, im = in;
+                ip[j] += h;
+                im[j] -= h;
+                std::vector<double> op = c.tape(ip), om = c.tape(im);
+                const double fd = (op[0] - om[0]) / (2 * h);
+                EXPECT_NEAR(out[1 + j], fd, 1e-6 * std::max(1.0, std::fabs(fd))) << text << " d/d" << "abc"[j];
+                for (int i = 0; i < 3; ++i) {
+                    const double fd2 = (op[1 + i] - om[1 + i]) / (2 * h);
+                    EXPECT_NEAR(out[4 + 3 * i + j], fd2, 2e-5 * std::max(1.0, std::fabs(fd2)))
+                        << text << " d2/d" << "abc"[i] << "d" << "abc"[j];
+                }
+            }
+        }
+    }
+}
+
+TEST(Tape, SharesCommonSubexpressions)
+{
+    std::lock_guard<std::mutex> lock(ginac::ginacMutex());
+    realsymbol a("a"), b("b");
+    ginac::NameMap names{{"a", a}, {"b", b}};
+    auto r = parseExpression("sin(a*b) + sin(a*b)^2 + cos(a*b)", nullptr);
+    ASSERT_TRUE(r);
+    const ex f = ginac::toGinac(*r.tree, names);
+    // a*b, sin, square, cos and two additions: each subexpression once.
+    Tape t = ginac::lower({f}, {a, b});
+    EXPECT_EQ(t.numInstructions(), 6);
+    // Two outputs sharing everything but the last operation.
+    Tape two = ginac::lower({f, f * a}, {a, b});
+    EXPECT_EQ(two.numInstructions(), 7);
+    std::vector<double> out = two({0.3, 0.7});
+    const double ab = 0.21;
+    EXPECT_NEAR(out[0], std::sin(ab) + std::sin(ab) * std::sin(ab) + std::cos(ab), 1e-15);
+    EXPECT_NEAR(out[1], 0.3 * out[0], 1e-15);
+}
+
+TEST(Tape, KinkFunctionsHaveRealDerivatives)
+{
+    // abs, min and max must not produce complex conjugate terms (GiNaC's own abs does).
+    Compiled c = compile("abs(a - b) + max(a, c) + min(b, c)");
+    std::vector<double> out = c.tape({0.7, 0.2, 0.5});
+    EXPECT_DOUBLE_EQ(out[0], 0.5 + 0.7 + 0.2);
+    EXPECT_DOUBLE_EQ(out[1], 1.0 + 1.0);  // d/da: sign(a-b) + [a > c]
+    EXPECT_DOUBLE_EQ(out[2], -1.0 + 1.0); // d/db: -sign(a-b) + [b < c]
+    EXPECT_DOUBLE_EQ(out[3], 0.0);        // d/dc
+}

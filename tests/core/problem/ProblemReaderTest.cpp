@@ -1,0 +1,187 @@
+// Problem documents: valid examples load, malformed ones give the expected message at the
+// expected line:col, and load -> save -> load is the identity.
+#include "problem/ProblemReader.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+using namespace mpct;
+
+namespace {
+
+const std::vector<std::string> kBase = {
+    R"~(name = "pendulum")~",                         // 1
+    R"~(tau = 0.05)~",                                // 2
+    R"~([variables])~",                               // 3
+    R"~(x = ["th", "om"])~",                          // 4
+    R"~(u = ["T"])~",                                 // 5
+    R"~(p = ["g"])~",                                 // 6
+    R"~(q = ["th_ref"])~",                            // 7
+    R"~([controls])~",                                // 8
+    R"~(min = [-2])~",                                // 9
+    R"~(max = [2])~",                                 // 10
+    R"~([let])~",                                     // 11
+    R"~(e = "th - th_ref")~",                         // 12
+    R"~([ode])~",                                     // 13
+    R"~(th = "om")~",                                 // 14
+    R"~(om = "-g*sin(th) + T")~",                     // 15
+    R"~([constraints])~",                             // 16
+    R"~(speed = "om/4 - 1")~",                        // 17
+    R"~([cost])~",                                    // 18
+    R"~(stage = "e^2 + 0.1*om^2 + 0.01*T^2")~",       // 19
+    R"~(terminal = "10*e^2")~",                       // 20
+    R"~([scenario.x0])~",                             // 21
+    R"~(th = "uniform(-1, 1)")~",                     // 22
+    R"~(om = 0)~",                                    // 23
+    R"~([scenario.p])~",                              // 24
+    R"~(g = "relative_normal(9.81, 0.1)")~",          // 25
+    R"~([scenario.q])~",                              // 26
+    R"~(th_ref = 0)~",                                // 27
+};
+
+std::string join(const std::vector<std::string>& lines)
+{
+    std::string s;
+    for (const auto& l : lines)
+        s += l + "\n";
+    return s;
+}
+
+struct Case {
+    int line;                 ///< line of kBase to replace
+    std::string replacement;  ///< may hold "\n" to insert lines
+    int expectLine;           ///< where the error must be reported
+    std::string at;           ///< the error column is where the last occurrence of this text starts
+    std::string message;      ///< fragment of the expected message
+};
+
+const std::vector<Case> kCases = {
+    {2, "tau = -0.05", 2, "-0.05", "tau: the sampling period must be > 0"},
+    {2, "tau = nan", 2, "nan", "tau: number must be finite"},
+    {2, "tua = 0.05", 2, "0.05", "tua: unknown key"},
+    {10, "max = [-3]", 9, "-2", "lower bound -2 of 'T' is above its upper bound -3"},
+    {9, "min = [-2, 0]", 9, "[-2", "controls.min: expected 1 numbers (one per control), got 2"},
+    {5, R"~(u = ["T", "th"])~", 5, R"~(th"])~", "duplicate name 'th' (already declared at line 4)"},
+    {5, R"~(u = ["sin"])~", 5, R"~(sin")~", "'sin' is reserved"},
+    {5, R"~(u = ["2T"])~", 5, R"~(2T")~", "'2T' is not a valid name"},
+    {15, R"~(oom = "-g*sin(th) + T")~", 15, R"~("-g)~", "ode.oom: 'oom' is not a state"},
+    {15, R"~(om = "-g*sin(thx) + T")~", 15, "thx", "ode.om: unknown name 'thx'"},
+    {15, R"~(om = "-g*sin(th) T")~", 15, "T\"", "ode.om: unexpected 'T' after a complete expression"},
+    {15, R"~(om = "-g*sine(th) + T")~", 15, "sine", "ode.om: unknown function 'sine'"},
+    {15, R"~(om = "-g*sin(th, T)")~", 15, "sin", "function 'sin' takes 1 argument, got 2"},
+    {15, R"~(om = "-g*sin(th) + th_ref")~", 15, "th_ref", "'th_ref' is a task parameter (q); the ODE may depend on x, u and p only"},
+    {15, R"~(om = "e + T")~", 15, "e +", "helper 'e' depends on a task parameter (q)"},
+    {20, R"~(terminal = "10*e^2 + T")~", 20, "T\"", "cost.terminal: 'T' is a control (u); the terminal penalty may depend on x, p and q only"},
+    {19, R"~(stage = "e^2 # + om")~", 19, "#", "cost.stage: unexpected character '#'"},
+    {19, R"~(stage = "e^2 + (om")~", 19, "\"", "expected ')' to close '('"},
+    {12, "e = \"th - th_ref + k\"\nk = \"2\"", 12, "k\"", "helper 'k' is defined later (line 13)"},
+    {22, R"~(th = "uniform(1, -1)")~", 22, "uniform", "uniform(lo, hi) needs lo <= hi"},
+    {22, R"~(th = "unifrom(-1, 1)")~", 22, "unifrom", "unknown distribution 'unifrom'"},
+    {22, R"~(th = "uniform(-1)")~", 22, "uniform", "uniform takes 2 arguments, got 1"},
+    {22, R"~(th = "uniform(-1, x)")~", 22, "x)", "'x' is not a constant"},
+    {25, R"~(g = "normal(9.81, -1)")~", 25, "normal", "standard deviation >= 0, got -1"},
+    {23, R"~(omega = 0)~", 23, "0", "scenario.x0.omega: 'omega' is not a component of x0"},
+    {19, R"~(stage = "e^2)~", 19, "", "TOML syntax"},
+};
+
+} // namespace
+
+TEST(ProblemReader, BaseDocumentIsValid)
+{
+    ReadResult r = readProblem(join(kBase), "base.toml");
+    ASSERT_TRUE(r.problem) << (r.errors.empty() ? "" : r.errors[0].str());
+    EXPECT_EQ(r.problem->nx(), 2);
+    EXPECT_EQ(r.problem->nc(), 1);
+    EXPECT_EQ(r.problem->x0[0].kind, Distribution::Kind::Uniform);
+    EXPECT_EQ(r.problem->pDist[0].kind, Distribution::Kind::RelativeNormal);
+    EXPECT_DOUBLE_EQ(r.problem->nominalP()[0], 9.81);
+}
+
+TEST(ProblemReader, MalformedDocumentsReportFieldAndPlace)
+{
+    EXPECT_GE(kCases.size(), 15u);
+    for (const Case& c : kCases) {
+        std::vector<std::string> lines = kBase;
+        lines[static_cast<size_t>(c.line - 1)] = c.replacement;
+        const std::string text = join(lines);
+        ReadResult r = readProblem(text, "bad.toml");
+        ASSERT_FALSE(r.problem) << c.replacement;
+        ASSERT_FALSE(r.errors.empty());
+        // The line as it stands in the document, to find the expected column.
+        std::istringstream is(text);
+        std::string line;
+        for (int i = 0; i < c.expectLine; ++i)
+            std::getline(is, line);
+        bool found = false;
+        for (const auto& e : r.errors) {
+            if (e.message.find(c.message) == std::string::npos)
+                continue;
+            found = true;
+            EXPECT_EQ(e.file, "bad.toml");
+            EXPECT_EQ(e.pos.line, c.expectLine) << e.str();
+            if (!c.at.empty()) {
+                const auto col = line.rfind(c.at);
+                ASSERT_NE(col, std::string::npos) << c.at;
+                EXPECT_EQ(e.pos.column, static_cast<int>(col) + 1) << e.str();
+            }
+            EXPECT_EQ(e.str().rfind("bad.toml:" + std::to_string(c.expectLine) + ":", 0), 0u) << e.str();
+        }
+        std::string all;
+        for (const auto& e : r.errors)
+            all += e.str() + "\n";
+        EXPECT_TRUE(found) << "replacing line " << c.line << " with `" << c.replacement
+                           << "`: expected '" << c.message << "', got\n" << all;
+    }
+}
+
+TEST(ProblemReader, MissingPiecesAreNamed)
+{
+    std::vector<std::string> lines = kBase;
+    lines[14] = "# om has no equation";
+    ReadResult r = readProblem(join(lines), "bad.toml");
+    ASSERT_FALSE(r.problem);
+    EXPECT_NE(r.errors[0].message.find("ode: no equation for state 'om' (the ODE needs one expression per state: 2 expected, 1 given)"), std::string::npos)
+        << r.errors[0].str();
+
+    lines = kBase;
+    lines[26] = "# th_ref not drawn";
+    r = readProblem(join(lines), "bad.toml");
+    ASSERT_FALSE(r.problem);
+    EXPECT_NE(r.errors[0].message.find("scenario.q: no distribution for 'th_ref'"), std::string::npos) << r.errors[0].str();
+
+    r = readProblemFile("/nonexistent/problem.toml");
+    ASSERT_FALSE(r.problem);
+    EXPECT_NE(r.errors[0].message.find("cannot open"), std::string::npos);
+}
+
+TEST(ProblemReader, ExamplesLoadAndRoundTrip)
+{
+    for (const char* name : {"pvtol.toml", "cstr.toml"}) {
+        ReadResult a = readProblemFile(std::string(MPCT_SOURCE_DIR) + "/resources/examples/" + name);
+        ASSERT_TRUE(a.problem) << a.errors.at(0).str();
+        const std::string saved = writeProblem(*a.problem);
+        ReadResult b = readProblem(saved, "saved.toml");
+        ASSERT_TRUE(b.problem) << b.errors.at(0).str() << "\n" << saved;
+        EXPECT_TRUE(*a.problem == *b.problem) << saved;
+        EXPECT_EQ(writeProblem(*b.problem), saved);
+    }
+}
+
+TEST(ProblemReader, PvtolMatchesThePaper)
+{
+    ReadResult r = readProblemFile(std::string(MPCT_SOURCE_DIR) + "/resources/examples/pvtol.toml");
+    ASSERT_TRUE(r.problem);
+    const Problem& p = *r.problem;
+    EXPECT_EQ(p.nx(), 6);
+    EXPECT_EQ(p.nu(), 2);
+    EXPECT_EQ(p.np(), 2);
+    EXPECT_EQ(p.nq(), 4);
+    EXPECT_EQ(p.nc(), 4);
+    EXPECT_DOUBLE_EQ(p.tau, 0.02);
+    EXPECT_EQ(p.uMin, (std::vector<double>{-50, -50}));
+    EXPECT_EQ(*p.uNom, (std::vector<double>{1, 0}));
+    EXPECT_NEAR(p.x0[2].b, 0.8 * M_PI, 1e-15);
+    EXPECT_DOUBLE_EQ(p.qDist[3].a, M_PI);
+}
