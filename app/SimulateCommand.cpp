@@ -1,4 +1,187 @@
+// `mpctuner simulate FILE --setting ...`: one NMPC setting in closed loop on one scenario.
 #include "Commands.h"
+
+#include "model/Model.h"
+#include "problem/ProblemReader.h"
+#include "sim/ClosedLoop.h"
+#include "solver/IpoptSolver.h"
+
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
 namespace mpct::cli {
-void addSimulateCommand(CLI::App&, int&) {}
+
+namespace {
+
+struct SimulateArgs {
+    std::string file;
+    std::string setting = "kappa=2,mu_d=0.5,N_pred=10,n_ctr=4,rho_f=10,rho_cstr=1e6,max_iter=10";
+    std::uint64_t scenarioSeed = 1;
+    std::vector<double> x0, p, q;
+    double T = 0.5, devAcc = 1.0, gamma = 0.98, cMax = 0.1;
+    std::string clock = "wall";
+    std::string hessian = "gauss-newton";
+    bool nominal = false;
+    std::string out;
+};
+
+std::string vec(const std::vector<double>& v)
+{
+    std::ostringstream os;
+    os << "(";
+    for (size_t i = 0; i < v.size(); ++i)
+        os << (i ? ", " : "") << v[i];
+    os << ")";
+    return os.str();
 }
+
+void writeCsv(const std::string& path, const Problem& p, const ClosedLoopResult& r, int kappa)
+{
+    std::ofstream f(path);
+    if (!f)
+        throw std::runtime_error("cannot write " + path);
+    f << std::setprecision(10);
+    f << "t";
+    for (const auto& n : p.x)
+        f << "," << n;
+    for (const auto& n : p.u)
+        f << "," << n;
+    f << ",violation,t_solver,J_ol,iterations\n";
+    for (size_t i = 0; i < r.t.size(); ++i) {
+        f << r.t[i];
+        for (double v : r.x[i])
+            f << "," << v;
+        for (double v : r.u[i])
+            f << "," << v;
+        f << "," << r.violation[i];
+        // Solver quantities belong to the plant sample at which the update happened.
+        const size_t k = i / static_cast<size_t>(kappa);
+        if (i % static_cast<size_t>(kappa) == 0 && k < r.tSolver.size())
+            f << "," << r.tSolver[k] << "," << r.Jol[k] << "," << r.iterations[k];
+        else
+            f << ",,,";
+        f << "\n";
+    }
+}
+
+int runSimulate(const SimulateArgs& a)
+{
+    ReadResult rr = readProblemFile(a.file);
+    if (!rr.problem) {
+        for (const auto& e : rr.errors)
+            std::cerr << e.str() << "\n";
+        return 1;
+    }
+    const Problem& prob = *rr.problem;
+    DesignVector pi;
+    try {
+        pi = DesignVector::parse(a.setting);
+    } catch (const std::exception& e) {
+        std::cerr << "mpctuner simulate: " << e.what() << "\n";
+        return 2;
+    }
+    std::shared_ptr<const Model> model;
+    try {
+        model = Model::compile(prob, a.file);
+    } catch (const CompileError& e) {
+        std::cerr << e.what() << "\n";
+        return 1;
+    }
+
+    Scenario sc = drawScenarios(prob, a.scenarioSeed, 1).front();
+    auto override = [](std::vector<double>& dst, const std::vector<double>& src, const char* what) {
+        if (src.empty())
+            return;
+        if (src.size() != dst.size())
+            throw std::invalid_argument(std::string("--") + what + " needs " + std::to_string(dst.size()) +
+                                        " values, got " + std::to_string(src.size()));
+        dst = src;
+    };
+    std::unique_ptr<Clock> clock;
+    SolverOptions so;
+    try {
+        override(sc.x0, a.x0, "x0");
+        override(sc.p, a.p, "p");
+        override(sc.q, a.q, "q");
+        clock = makeClock(a.clock);
+        so.hessian = hessianModeFromString(a.hessian);
+    } catch (const std::exception& e) {
+        std::cerr << "mpctuner simulate: " << e.what() << "\n";
+        return 2;
+    }
+
+    SimOptions opt;
+    opt.T = a.T;
+    opt.devAcc = a.devAcc;
+    opt.gamma = a.gamma;
+    opt.cMax = a.cMax;
+    opt.nominalModel = a.nominal;
+
+    IpoptSolver solver;
+    ClosedLoopResult r = simulate(model, pi, sc, opt, solver, *clock, so);
+
+    const double tau = prob.tau;
+    std::cout << std::setprecision(4);
+    std::cout << prob.name << " closed loop, T = " << opt.T << " s, clock " << r.clock << ", solver ipopt ("
+              << toString(so.hessian) << ")\n";
+    std::cout << "setting: " << pi.str() << "\n";
+    std::cout << "  tau_u = " << pi.tauU(tau) << " s, n_steps = " << pi.nSteps() << ", T_pred = " << pi.tPred(tau)
+              << " s, m = " << r.m << " updates, budget dev_acc*tau_u = " << r.budget * 1e3 << " ms\n";
+    std::cout << "scenario: x0 = " << vec(sc.x0) << "\n          p = " << vec(sc.p) << "\n          q = " << vec(sc.q)
+              << (opt.nominalModel ? "  (controller uses nominal p)" : "") << "\n";
+    double tmax = 0, tsum = 0;
+    int itSum = 0;
+    for (size_t k = 0; k < r.tSolver.size(); ++k) {
+        tmax = std::max(tmax, r.tSolver[k]);
+        tsum += r.tSolver[k];
+        itSum += r.iterations[k];
+    }
+    if (!r.tSolver.empty())
+        std::cout << "solver: mean " << tsum / r.tSolver.size() * 1e3 << " ms, max " << tmax * 1e3 << " ms, "
+                  << static_cast<double>(itSum) / r.tSolver.size() << " iterations per update\n";
+    std::cout << "indicators: C_RT = " << r.cRT << ", C_gamma = " << r.cGamma << ", C_cstr = " << r.cCstr
+              << ", closed-loop cost = " << r.cost << "\n";
+    auto verdict = [](bool ok) { return ok ? "ok" : "FAILED"; };
+    std::cout << "verdicts: real time " << verdict(r.realTime) << ", constraints " << verdict(r.constraints)
+              << " (c_max = " << opt.cMax << "), contraction " << verdict(r.contraction) << " (gamma = " << opt.gamma
+              << ")\n";
+    if (r.failed)
+        std::cout << "failure: " << r.failure << "\n";
+    if (!r.x.empty())
+        std::cout << "final state: " << vec(r.x.back()) << " at t = " << r.t.back() << " s\n";
+    std::cout << (r.success() ? "=> the setting succeeds on this scenario\n" : "=> the setting fails on this scenario\n");
+    if (!a.out.empty()) {
+        writeCsv(a.out, prob, r, pi.kappa);
+        std::cout << "trajectories written to " << a.out << "\n";
+    }
+    return 0;
+}
+
+} // namespace
+
+void addSimulateCommand(CLI::App& app, int& exitCode)
+{
+    auto a = std::make_shared<SimulateArgs>();
+    auto* cmd = app.add_subcommand("simulate", "Run one NMPC setting in closed loop on one scenario");
+    cmd->add_option("FILE", a->file, "problem document (.toml)")->required();
+    cmd->add_option("--setting", a->setting, "kappa=..,mu_d=..,N_pred=..,n_ctr=..,rho_f=..,rho_cstr=..,max_iter=..")
+        ->capture_default_str();
+    cmd->add_option("--scenario-seed", a->scenarioSeed, "draw the scenario from the problem's generator with this seed")
+        ->capture_default_str();
+    cmd->add_option("--x0", a->x0, "initial state (overrides the drawn one)")->delimiter(',');
+    cmd->add_option("--p", a->p, "plant parameters (override)")->delimiter(',');
+    cmd->add_option("--q", a->q, "task parameters (override)")->delimiter(',');
+    cmd->add_option("--T", a->T, "scenario duration [s]")->capture_default_str();
+    cmd->add_option("--dev-acc", a->devAcc, "target device speed-up over this machine")->capture_default_str();
+    cmd->add_option("--gamma", a->gamma, "contraction rate")->capture_default_str();
+    cmd->add_option("--c-max", a->cMax, "allowed constraint violation")->capture_default_str();
+    cmd->add_option("--clock", a->clock, "wall | cpu | model")->capture_default_str();
+    cmd->add_option("--hessian", a->hessian, "gauss-newton | limited-memory")->capture_default_str();
+    cmd->add_flag("--nominal-model", a->nominal, "controller uses nominal p, plant the scenario's p");
+    cmd->add_option("--out", a->out, "write trajectories as CSV");
+    cmd->callback([a, &exitCode] { exitCode = runSimulate(*a); });
+}
+
+} // namespace mpct::cli

@@ -7,8 +7,17 @@ add_library(mpct_core STATIC
   problem/ProblemReader.cpp
   problem/ProblemWriter.cpp
   model/Model.cpp
+  ocp/DesignVector.cpp
+  ocp/Ocp.cpp
+  ocp/Rk4.cpp
+  sim/ClosedLoop.cpp
+  sim/Clock.cpp
+  sim/Controller.cpp
+  sim/Scenario.cpp
+  solver/IpoptTnlpAdapter.cpp
+  solver/Solver.cpp
 )
 target_include_directories(mpct_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mpct_core
   PUBLIC Eigen3::Eigen PkgConfig::GINAC
-  PRIVATE toml11::toml11)
+  PRIVATE toml11::toml11 PkgConfig::IPOPT)

@@ -1,0 +1,223 @@
+#include "ocp/Ocp.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+
+namespace mpct {
+
+using RowMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using ConstRowMap = Eigen::Map<const RowMat>;
+using ConstVecMap = Eigen::Map<const Eigen::VectorXd>;
+
+Ocp::Ocp(std::shared_ptr<const Model> model, const DesignVector& pi)
+    : m_model(std::move(model)), m_pi(pi)
+{
+    m_pi.validate();
+    m_nSteps = m_pi.nSteps();
+    m_tauU = m_pi.tauU(m_model->problem().tau);
+    m_h = m_tauU / m_nSteps;
+    const Problem& p = m_model->problem();
+    for (int b = 0; b < m_pi.n_ctr; ++b)
+        for (int j = 0; j < m_model->nu(); ++j) {
+            m_zMin.push_back(p.uMin[static_cast<size_t>(j)]);
+            m_zMax.push_back(p.uMax[static_cast<size_t>(j)]);
+        }
+}
+
+std::vector<double> Ocp::initialGuess() const
+{
+    const Problem& p = m_model->problem();
+    std::vector<double> z;
+    for (int b = 0; b < m_pi.n_ctr; ++b)
+        for (int j = 0; j < m_model->nu(); ++j) {
+            const size_t J = static_cast<size_t>(j);
+            z.push_back(p.uNom ? (*p.uNom)[J] : 0.5 * (p.uMin[J] + p.uMax[J]));
+        }
+    return z;
+}
+
+void Ocp::shift(const double* z, double* out) const
+{
+    const int nu = m_model->nu(), n = m_pi.n_ctr;
+    for (int b = 0; b < n; ++b) {
+        const int src = std::min(b + 1, n - 1);
+        std::copy(z + src * nu, z + (src + 1) * nu, out + b * nu);
+    }
+}
+
+std::unique_ptr<OcpWorkspace> Ocp::makeWorkspace() const { return std::make_unique<OcpWorkspace>(*this); }
+
+OcpWorkspace::OcpWorkspace(const Ocp& ocp)
+{
+    const Model& m = ocp.model();
+    const int nx = m.nx(), nu = m.nu(), nz = ocp.nz();
+    in.assign(static_cast<size_t>(m.numInputs()), 0.0);
+    tape.assign(static_cast<size_t>(m.workSize()), 0.0);
+    fOut.assign(static_cast<size_t>(nx + nx * nx + nx * nu), 0.0);
+    cOut.assign(static_cast<size_t>(m.nc() * (1 + nx + nu)), 0.0);
+    lOut.assign(static_cast<size_t>(1 + (nx + nu) * (1 + nx + nu)), 0.0);
+    psiOut.assign(static_cast<size_t>(1 + nx * (1 + nx)), 0.0);
+    x.setZero(nx);
+    xs.setZero(nx);
+    S.setZero(nx, nz);
+    Ss.setZero(nx, nz);
+    for (int i = 0; i < 4; ++i) {
+        k[i].setZero(nx);
+        K[i].setZero(nx, nz);
+    }
+    Z.setZero(nx + nu, nz);
+    W.setZero(nx + nu, nz);
+    row.setZero(nz);
+}
+
+double Ocp::cost(const double* z, const OcpContext& c, OcpWorkspace& ws) const
+{
+    return evaluate(z, c, ws, nullptr, nullptr);
+}
+
+double Ocp::costGradient(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad) const
+{
+    return evaluate(z, c, ws, grad, nullptr);
+}
+
+double Ocp::gaussNewton(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad,
+                        double* hess) const
+{
+    return evaluate(z, c, ws, grad, hess);
+}
+
+double Ocp::evaluate(const double* z, const OcpContext& ctx, OcpWorkspace& ws, double* gradOut,
+                     double* hessOut) const
+{
+    const Model& m = *m_model;
+    const int nx = m.nx(), nu = m.nu(), np = m.np(), nq = m.nq(), nc = m.nc(), nz = this->nz();
+    const bool sens = gradOut != nullptr;
+    const double h = m_h, invN = 1.0 / m_pi.N_pred, rhoC = m_pi.rho_cstr;
+
+    double* in = ws.in.data();
+    double* work = ws.tape.data();
+    std::copy(ctx.p, ctx.p + np, in + nx + nu);
+    std::copy(ctx.q, ctx.q + nq, in + nx + nu + np);
+
+    Eigen::Map<Eigen::VectorXd> grad(gradOut, sens ? nz : 0);
+    Eigen::Map<Eigen::MatrixXd> hess(hessOut, hessOut ? nz : 0, hessOut ? nz : 0);
+    if (sens)
+        grad.setZero();
+    if (hessOut)
+        hess.setZero();
+
+    ws.x = ConstVecMap(ctx.x0, nx);
+    if (sens)
+        ws.S.setZero();
+
+    // Slope of the ODE at (xs, u) and, with sensitivities, K = fx*Ss + fu*E_b.
+    auto slope = [&](int stage, int b, int ncol) {
+        std::copy(ws.xs.data(), ws.xs.data() + nx, in);
+        if (!sens) {
+            m.dynamics().eval(in, ws.k[stage].data(), work);
+            return;
+        }
+        m.dynamicsJacobian().eval(in, ws.fOut.data(), work);
+        ws.k[stage] = ConstVecMap(ws.fOut.data(), nx);
+        ConstRowMap fx(ws.fOut.data() + nx, nx, nx), fu(ws.fOut.data() + nx + nx * nx, nx, nu);
+        ws.K[stage].leftCols(ncol).noalias() = fx * ws.Ss.leftCols(ncol);
+        ws.K[stage].middleCols(b * nu, nu) += fu;
+    };
+
+    double J = 0.0;
+    for (int kstep = 0; kstep < m_pi.N_pred; ++kstep) {
+        const int b = std::min(kstep, m_pi.n_ctr - 1);
+        const int ncol = (b + 1) * nu; // columns of S that can be non-zero
+        const double* u = z + b * nu;
+        std::copy(u, u + nu, in + nx);
+        for (int s = 0; s < m_nSteps; ++s) {
+            // ---- RK4 sub-step with sensitivities --------------------------------------------
+            const double cs[4] = {0.0, 0.5 * h, 0.5 * h, h};
+            for (int st = 0; st < 4; ++st) {
+                if (st == 0) {
+                    ws.xs = ws.x;
+                    if (sens)
+                        ws.Ss.leftCols(ncol) = ws.S.leftCols(ncol);
+                } else {
+                    ws.xs = ws.x + cs[st] * ws.k[st - 1];
+                    if (sens)
+                        ws.Ss.leftCols(ncol) = ws.S.leftCols(ncol) + cs[st] * ws.K[st - 1].leftCols(ncol);
+                }
+                slope(st, b, ncol);
+            }
+            ws.x += (h / 6.0) * (ws.k[0] + 2.0 * ws.k[1] + 2.0 * ws.k[2] + ws.k[3]);
+            if (sens)
+                ws.S.leftCols(ncol) += (h / 6.0) * (ws.K[0].leftCols(ncol) + 2.0 * ws.K[1].leftCols(ncol) +
+                                                      2.0 * ws.K[2].leftCols(ncol) + ws.K[3].leftCols(ncol));
+
+            // ---- stage cost and soft constraints at the end of the sub-step -----------------
+            std::copy(ws.x.data(), ws.x.data() + nx, in);
+            if (!sens) {
+                m.stageCost().eval(in, ws.lOut.data(), work);
+                J += invN * h * ws.lOut[0];
+                if (nc) {
+                    m.constraints().eval(in, ws.cOut.data(), work);
+                    for (int i = 0; i < nc; ++i) {
+                        const double v = ws.cOut[static_cast<size_t>(i)];
+                        if (v > 0)
+                            J += invN * rhoC * v * v;
+                    }
+                }
+                continue;
+            }
+            m.stageCostDerivatives().eval(in, ws.lOut.data(), work);
+            const double* L = ws.lOut.data();
+            J += invN * h * L[0];
+            ConstVecMap lx(L + 1, nx), lu(L + 1 + nx, nu);
+            grad.head(ncol).noalias() += (invN * h) * (ws.S.leftCols(ncol).transpose() * lx);
+            grad.segment(b * nu, nu) += (invN * h) * lu;
+            if (hessOut) {
+                ConstRowMap Lzz(L + 1 + nx + nu, nx + nu, nx + nu);
+                ws.Z.topLeftCorner(nx, ncol) = ws.S.leftCols(ncol);
+                ws.Z.bottomLeftCorner(nu, ncol).setZero();
+                ws.Z.block(nx, b * nu, nu, nu).setIdentity();
+                ws.W.leftCols(ncol).noalias() = Lzz * ws.Z.leftCols(ncol);
+                hess.topLeftCorner(ncol, ncol).noalias() +=
+                    (invN * h) * (ws.Z.leftCols(ncol).transpose() * ws.W.leftCols(ncol));
+            }
+            if (nc) {
+                m.constraintsJacobian().eval(in, ws.cOut.data(), work);
+                ConstRowMap cx(ws.cOut.data() + nc, nc, nx), cu(ws.cOut.data() + nc + nc * nx, nc, nu);
+                for (int i = 0; i < nc; ++i) {
+                    const double v = ws.cOut[static_cast<size_t>(i)];
+                    if (v <= 0)
+                        continue;
+                    J += invN * rhoC * v * v;
+                    // d(c_i)/dz = cx_i S + cu_i E_b
+                    ws.row.head(ncol).noalias() = cx.row(i) * ws.S.leftCols(ncol);
+                    ws.row.segment(b * nu, nu) += cu.row(i);
+                    grad.head(ncol) += (2.0 * invN * rhoC * v) * ws.row.head(ncol).transpose();
+                    if (hessOut)
+                        hess.topLeftCorner(ncol, ncol).noalias() +=
+                            (2.0 * invN * rhoC) * (ws.row.head(ncol).transpose() * ws.row.head(ncol));
+                }
+            }
+        }
+    }
+
+    // ---- terminal penalty ------------------------------------------------------------------
+    std::copy(ws.x.data(), ws.x.data() + nx, in);
+    if (!sens) {
+        m.terminalCost().eval(in, ws.psiOut.data(), work);
+        return J + m_pi.rho_f * ws.psiOut[0];
+    }
+    m.terminalCostDerivatives().eval(in, ws.psiOut.data(), work);
+    J += m_pi.rho_f * ws.psiOut[0];
+    ConstVecMap px(ws.psiOut.data() + 1, nx);
+    grad.noalias() += m_pi.rho_f * (ws.S.transpose() * px);
+    if (hessOut) {
+        ConstRowMap pxx(ws.psiOut.data() + 1 + nx, nx, nx);
+        ws.W.topRows(nx).noalias() = pxx * ws.S;
+        hess.noalias() += m_pi.rho_f * (ws.S.transpose() * ws.W.topRows(nx));
+    }
+    return J;
+}
+
+} // namespace mpct

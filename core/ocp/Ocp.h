@@ -1,0 +1,89 @@
+#pragma once
+/// \file Ocp.h
+/// The single-shooting optimal control problem of one NMPC setting (SPEC §4):
+///
+///   J(z) = (1/N_pred) * sum over sub-steps [ l(x,u,p,q) h + rho_cstr sum_i max(0, c_i)^2 ]
+///          + rho_f Psi(x_N, p, q),
+///
+/// z = n_ctr blocks of nu controls (block k applies on updating period k, the last one after),
+/// N_pred prediction steps of n_steps RK4 sub-steps of h = tau_u / n_steps; stage cost and
+/// constraints at the state reached at the end of each sub-step.
+///
+/// Derivatives are exact: forward sensitivities S = dx/dz through the RK4 recursion give the
+/// gradient and the Gauss-Newton Hessian (exact Hessians of l, Psi and of the squared penalty
+/// in (x, u), second derivatives of the dynamics neglected). The Ocp is immutable; all
+/// per-evaluation state lives in an OcpWorkspace owned by the caller.
+
+#include "model/Model.h"
+#include "ocp/DesignVector.h"
+
+#include <Eigen/Core>
+
+#include <memory>
+
+namespace mpct {
+
+/// The data that changes from one solve to the next.
+struct OcpContext {
+    const double* x0 = nullptr; ///< [nx] current state
+    const double* p = nullptr;  ///< [np] model parameters the controller assumes
+    const double* q = nullptr;  ///< [nq] task parameters
+};
+
+struct OcpWorkspace;
+
+class Ocp {
+public:
+    Ocp(std::shared_ptr<const Model> model, const DesignVector& pi);
+
+    const Model& model() const { return *m_model; }
+    const DesignVector& setting() const { return m_pi; }
+    int nz() const { return m_pi.n_ctr * m_model->nu(); }
+    int nSteps() const { return m_nSteps; }
+    /// Sub-steps of one prediction (N_pred * n_steps): the unit of work of one evaluation.
+    int subSteps() const { return m_pi.N_pred * m_nSteps; }
+    double h() const { return m_h; }
+    double tauU() const { return m_tauU; }
+
+    /// Simple bounds on z: the control bounds repeated per block. [nz]
+    const std::vector<double>& zMin() const { return m_zMin; }
+    const std::vector<double>& zMax() const { return m_zMax; }
+    /// The first initial guess: u_nom per block if the problem has one, else mid-bounds.
+    std::vector<double> initialGuess() const;
+    /// Shifts a solution by one block (last block repeated): the next warm start.
+    void shift(const double* z, double* out) const;
+
+    std::unique_ptr<OcpWorkspace> makeWorkspace() const;
+
+    /// J(z). Allocation-free.
+    double cost(const double* z, const OcpContext& c, OcpWorkspace& ws) const;
+    /// J(z) and its gradient `grad` [nz].
+    double costGradient(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad) const;
+    /// J(z), gradient, and the Gauss-Newton Hessian `hess` [nz x nz], column-major, full.
+    double gaussNewton(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad,
+                       double* hess) const;
+
+private:
+    double evaluate(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad,
+                    double* hess) const;
+
+    std::shared_ptr<const Model> m_model;
+    DesignVector m_pi;
+    int m_nSteps;
+    double m_tauU, m_h;
+    std::vector<double> m_zMin, m_zMax;
+};
+
+/// Scratch of one evaluation, sized for one Ocp. Not shared between threads.
+struct OcpWorkspace {
+    explicit OcpWorkspace(const Ocp& ocp);
+    std::vector<double> in;          ///< [x | u | p | q] tape input
+    std::vector<double> tape;        ///< tape scratch
+    std::vector<double> fOut, cOut, lOut, psiOut; ///< tape outputs
+    Eigen::VectorXd x, xs, k[4];     ///< [nx]
+    Eigen::MatrixXd S, Ss, K[4];     ///< [nx x nz] sensitivities dx/dz
+    Eigen::MatrixXd Z, W;            ///< [(nx+nu) x nz], for the stage Hessian
+    Eigen::RowVectorXd row;          ///< [nz]
+};
+
+} // namespace mpct

@@ -1,0 +1,44 @@
+#include "sim/Clock.h"
+
+#include <chrono>
+#include <ctime>
+#include <stdexcept>
+
+namespace mpct {
+
+double WallClock::mark() const
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+double WallClock::elapsed(double mark, const SolveWork&) const { return this->mark() - mark; }
+
+double ThreadCpuClock::mark() const
+{
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+double ThreadCpuClock::elapsed(double mark, const SolveWork&) const { return this->mark() - mark; }
+
+double ModelClock::elapsed(double, const SolveWork& w) const
+{
+    const double values = w.costEvaluations + w.gradientEvaluations + w.hessianEvaluations;
+    const double columns = static_cast<double>(w.nz) * (w.gradientEvaluations + 2.0 * w.hessianEvaluations);
+    return m_costs.perSolve + m_costs.perIteration * w.iterations +
+           w.subSteps * (m_costs.perSubStep * values + m_costs.perSubStepColumn * columns);
+}
+
+std::unique_ptr<Clock> makeClock(const std::string& name)
+{
+    if (name == "wall")
+        return std::make_unique<WallClock>();
+    if (name == "cpu")
+        return std::make_unique<ThreadCpuClock>();
+    if (name == "model")
+        return std::make_unique<ModelClock>();
+    throw std::invalid_argument("unknown clock '" + name + "' (wall, cpu or model)");
+}
+
+} // namespace mpct

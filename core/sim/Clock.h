@@ -1,0 +1,73 @@
+#pragma once
+/// \file Clock.h
+/// How solve times are measured (SPEC §5). Wall time as in the paper; thread CPU time, robust on
+/// a loaded machine; and a deterministic model of the solver's work, so that verdicts are
+/// reproducible (tests, resumable studies). Every result records which clock produced it.
+
+#include <memory>
+#include <string>
+
+namespace mpct {
+
+/// The work a solve has done so far: what the model clock charges for.
+struct SolveWork {
+    int iterations = 0;
+    int costEvaluations = 0;     ///< J only
+    int gradientEvaluations = 0; ///< J and gradient
+    int hessianEvaluations = 0;  ///< J, gradient and Gauss-Newton Hessian
+    int subSteps = 0;            ///< RK4 sub-steps of one prediction (N_pred * n_steps)
+    int nz = 0;                  ///< decision variables
+};
+
+class Clock {
+public:
+    virtual ~Clock() = default;
+    virtual std::string name() const = 0;
+    /// An opaque reading taken when a solve starts.
+    virtual double mark() const = 0;
+    /// Seconds charged to a solve that started at `mark` and has done `work` so far.
+    virtual double elapsed(double mark, const SolveWork& work) const = 0;
+};
+
+/// steady_clock seconds.
+class WallClock final : public Clock {
+public:
+    std::string name() const override { return "wall"; }
+    double mark() const override;
+    double elapsed(double mark, const SolveWork&) const override;
+};
+
+/// CPU time of the calling thread (CLOCK_THREAD_CPUTIME_ID).
+class ThreadCpuClock final : public Clock {
+public:
+    std::string name() const override { return "cpu"; }
+    double mark() const override;
+    double elapsed(double mark, const SolveWork&) const override;
+};
+
+/// Deterministic: a fixed cost per solver iteration plus a cost per evaluated RK4 sub-step,
+/// larger for derivative evaluations in proportion to nz. The defaults are calibrated against
+/// Ipopt with the Gauss-Newton Hessian on this project's reference machine (README, Benchmarks).
+class ModelClock final : public Clock {
+public:
+    struct Costs {
+        double perSolve = 2.0e-4;      ///< s, fixed set-up of one solve
+        double perIteration = 1.6e-3;  ///< s, the solver's own work per iteration
+        double perSubStep = 1.0e-7;    ///< s, one RK4 sub-step with stage cost, values only
+        double perSubStepColumn = 6.0e-8; ///< s, per sub-step and decision variable (derivatives)
+    };
+    ModelClock() = default;
+    explicit ModelClock(const Costs& c) : m_costs(c) {}
+    std::string name() const override { return "model"; }
+    double mark() const override { return 0.0; }
+    double elapsed(double mark, const SolveWork& w) const override;
+    const Costs& costs() const { return m_costs; }
+
+private:
+    Costs m_costs;
+};
+
+/// "wall", "cpu" or "model"; throws std::invalid_argument otherwise.
+std::unique_ptr<Clock> makeClock(const std::string& name);
+
+} // namespace mpct

@@ -1,0 +1,43 @@
+#pragma once
+/// \file Controller.h
+/// The NMPC feedback of one setting pi: solve the OCP at the current state, apply the first
+/// block, keep the solution shifted by one block as the next warm start.
+
+#include "ocp/Ocp.h"
+#include "solver/Solver.h"
+
+#include <memory>
+#include <vector>
+
+namespace mpct {
+
+struct Feedback {
+    std::vector<double> u; ///< [nu] control to apply over the next updating period
+    SolveResult solve;     ///< the full solve outcome (J_ol = solve.cost, t_solver = clockSeconds)
+};
+
+class Controller {
+public:
+    /// `solver` and `clock` must outlive the controller.
+    Controller(std::shared_ptr<const Model> model, const DesignVector& pi, Solver& solver,
+               const Clock& clock, SolverOptions options);
+
+    /// Solves at state x [nx] with model parameters p [np] and task q [nq], warm-started from
+    /// the previous solution shifted (or the first guess on the first call).
+    Feedback feedback(const double* x, const double* p, const double* q);
+    /// Forgets the warm start.
+    void reset();
+
+    const Ocp& ocp() const { return m_ocp; }
+    const SolverOptions& options() const { return m_options; }
+
+private:
+    Ocp m_ocp;
+    Solver& m_solver;
+    const Clock& m_clock;
+    SolverOptions m_options;
+    std::unique_ptr<OcpWorkspace> m_ws;
+    std::vector<double> m_warm;
+};
+
+} // namespace mpct
