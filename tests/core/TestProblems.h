@@ -1,0 +1,33 @@
+#pragma once
+// Small problems written for the tests, compiled from document text.
+#include "model/Model.h"
+#include "problem/ProblemReader.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace mpct::test {
+
+inline std::shared_ptr<const Model> compileText(const std::string& text)
+{
+    ReadResult r = readProblem(text, "test.toml");
+    if (!r.problem)
+        throw std::runtime_error(r.errors.at(0).str());
+    return Model::compile(*r.problem);
+}
+
+inline std::shared_ptr<const Model> example(const std::string& name)
+{
+    ReadResult r = readProblemFile(std::string(MPCT_SOURCE_DIR) + "/resources/examples/" + name);
+    if (!r.problem)
+        throw std::runtime_error(r.errors.at(0).str());
+    return Model::compile(*r.problem);
+}
+
+/// A problem from its variable part: `body` holds [variables] ... [scenario.*] sections.
+inline std::string document(const std::string& body, double tau = 0.05)
+{
+    return "name = \"test\"\ntau = " + std::to_string(tau) + "\n" + body;
+}
+
+} // namespace mpct::test

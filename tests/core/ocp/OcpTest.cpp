@@ -1,0 +1,254 @@
+// The single-shooting OCP: RK4 order, exact gradient against finite differences, Gauss-Newton
+// Hessian against finite differences where it is exact, and block structure.
+#include "../TestProblems.h"
+#include "ocp/Ocp.h"
+#include "ocp/Rk4.h"
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace mpct;
+
+namespace {
+
+// A damped pendulum with a soft speed limit: nonlinear dynamics, active constraints.
+const std::string kPendulum = test::document(R"~(
+[variables]
+x = ["th", "om"]
+u = ["T"]
+p = ["g"]
+q = ["th_ref"]
+[controls]
+min = [-3]
+max = [3]
+[ode]
+th = "om"
+om = "-g*sin(th) - 0.1*om + T"
+[constraints]
+speed = "om/0.8 - 1"
+[cost]
+stage = "(th - th_ref)^2 + 0.1*om^2 + 0.01*T^2"
+terminal = "10*(th - th_ref)^2 + om^2"
+[scenario.x0]
+th = "uniform(-1, 1)"
+om = 0
+[scenario.p]
+g = 9.81
+[scenario.q]
+th_ref = 0
+)~");
+
+// Linear dynamics, quadratic cost, linear constraint: Gauss-Newton is the exact Hessian.
+const std::string kLinear = test::document(R"~(
+[variables]
+x = ["a", "b"]
+u = ["v"]
+[controls]
+min = [-5]
+max = [5]
+[ode]
+a = "b"
+b = "-0.5*a + v"
+[constraints]
+cap = "b/0.3 - 1"
+[cost]
+stage = "a^2 + 2*b^2 + 0.5*v^2 + a*v"
+terminal = "3*a^2 + b^2"
+[scenario.x0]
+a = 1
+b = 0.5
+)~");
+
+struct Fixture {
+    std::shared_ptr<const Model> model;
+    std::vector<double> x0, p, q;
+    OcpContext ctx() const { return OcpContext{x0.data(), p.data(), q.data()}; }
+};
+
+std::vector<double> randomZ(const Ocp& ocp, std::mt19937_64& rng)
+{
+    std::vector<double> z(static_cast<size_t>(ocp.nz()));
+    for (size_t i = 0; i < z.size(); ++i) {
+        std::uniform_real_distribution<double> U(ocp.zMin()[i] * 0.6, ocp.zMax()[i] * 0.6);
+        z[i] = U(rng);
+    }
+    return z;
+}
+
+} // namespace
+
+TEST(Rk4, FourthOrderConvergence)
+{
+    auto m = test::compileText(kPendulum);
+    Rk4Workspace ws(*m);
+    const double u = 0.5, g = 9.81;
+    auto integrate = [&](int steps) {
+        std::vector<double> x{0.7, 0.0};
+        for (int i = 0; i < steps; ++i)
+            rk4Step(*m, x.data(), &u, &g, 1.0 / steps, ws);
+        return x;
+    };
+    const auto ref = integrate(4096);
+    auto err = [&](int n) {
+        auto x = integrate(n);
+        return std::hypot(x[0] - ref[0], x[1] - ref[1]);
+    };
+    const double e1 = err(16), e2 = err(32), e3 = err(64);
+    EXPECT_NEAR(e1 / e2, 16.0, 1.5);
+    EXPECT_NEAR(e2 / e3, 16.0, 1.5);
+}
+
+TEST(Ocp, BlocksBoundsAndShift)
+{
+    auto m = test::compileText(kPendulum);
+    DesignVector pi;
+    pi.kappa = 3;
+    pi.mu_d = 0.5;
+    pi.N_pred = 6;
+    pi.n_ctr = 3;
+    Ocp ocp(m, pi);
+    EXPECT_EQ(ocp.nz(), 3);
+    EXPECT_EQ(ocp.nSteps(), 2); // ceil(1 + 0.5 * 2)
+    EXPECT_DOUBLE_EQ(ocp.h(), 0.15 / 2);
+    EXPECT_EQ(ocp.zMin(), (std::vector<double>{-3, -3, -3}));
+    EXPECT_EQ(ocp.initialGuess(), (std::vector<double>{0, 0, 0})); // middle of the bounds
+    std::vector<double> z{1, 2, 3}, s(3);
+    ocp.shift(z.data(), s.data());
+    EXPECT_EQ(s, (std::vector<double>{2, 3, 3}));
+}
+
+TEST(Ocp, CostMatchesAHandRolledPrediction)
+{
+    // Recompute J by integrating the prediction separately with rk4Step.
+    auto m = test::compileText(kPendulum);
+    DesignVector pi;
+    pi.kappa = 2;
+    pi.mu_d = 1.0;
+    pi.N_pred = 5;
+    pi.n_ctr = 2;
+    pi.rho_f = 7;
+    pi.rho_cstr = 100;
+    Ocp ocp(m, pi);
+    auto ws = ocp.makeWorkspace();
+    std::vector<double> x0{0.4, 0.7}, p{9.81}, q{0.1}, z{2.0, -1.0};
+    const double J = ocp.cost(z.data(), OcpContext{x0.data(), p.data(), q.data()}, *ws);
+
+    Rk4Workspace rk(*m);
+    std::vector<double> x = x0;
+    double sum = 0;
+    const double h = ocp.h();
+    for (int k = 0; k < 5; ++k) {
+        const double u = z[static_cast<size_t>(std::min(k, 1))];
+        for (int s = 0; s < ocp.nSteps(); ++s) {
+            rk4Step(*m, x.data(), &u, p.data(), h, rk);
+            const double l = std::pow(x[0] - 0.1, 2) + 0.1 * x[1] * x[1] + 0.01 * u * u;
+            const double c = x[1] / 0.8 - 1;
+            sum += l * h + 100 * (c > 0 ? c * c : 0.0);
+        }
+    }
+    const double expected = sum / 5 + 7 * (10 * std::pow(x[0] - 0.1, 2) + x[1] * x[1]);
+    EXPECT_NEAR(J, expected, 1e-12 * std::max(1.0, std::fabs(expected)));
+}
+
+TEST(Ocp, GradientMatchesFiniteDifferences)
+{
+    std::mt19937_64 rng(5);
+    struct Setup {
+        std::string doc;
+        std::vector<double> x0, p, q;
+    };
+    const Setup setups[] = {
+        {kPendulum, {0.9, 0.5}, {9.81}, {0.2}},
+        {kLinear, {1.0, 0.5}, {}, {}},
+    };
+    for (const auto& s : setups) {
+        auto m = test::compileText(s.doc);
+        for (int trial = 0; trial < 8; ++trial) {
+            DesignVector pi;
+            pi.kappa = 1 + static_cast<int>(rng() % 4);
+            pi.mu_d = (rng() % 3) / 2.0;
+            pi.N_pred = 3 + static_cast<int>(rng() % 8);
+            pi.n_ctr = 1 + static_cast<int>(rng() % static_cast<unsigned>(pi.N_pred));
+            pi.rho_f = 5;
+            pi.rho_cstr = 1e3;
+            Ocp ocp(m, pi);
+            auto ws = ocp.makeWorkspace();
+            OcpContext ctx{s.x0.data(), s.p.data(), s.q.data()};
+            std::vector<double> z = randomZ(ocp, rng), g(z.size());
+            const double J = ocp.costGradient(z.data(), ctx, *ws, g.data());
+            EXPECT_NEAR(J, ocp.cost(z.data(), ctx, *ws), 1e-12 * std::max(1.0, std::fabs(J)));
+            for (size_t i = 0; i < z.size(); ++i) {
+                const double h = 1e-6;
+                auto zp = z, zm = z;
+                zp[i] += h;
+                zm[i] -= h;
+                const double fd = (ocp.cost(zp.data(), ctx, *ws) - ocp.cost(zm.data(), ctx, *ws)) / (2 * h);
+                EXPECT_NEAR(g[i], fd, 1e-5 * std::max(1.0, std::fabs(fd))) << pi.str() << " z[" << i << "]";
+            }
+        }
+    }
+}
+
+TEST(Ocp, GaussNewtonIsExactForLinearQuadraticProblems)
+{
+    auto m = test::compileText(kLinear);
+    std::mt19937_64 rng(9);
+    std::vector<double> x0{1.0, 0.5};
+    OcpContext ctx{x0.data(), nullptr, nullptr};
+    for (int trial = 0; trial < 5; ++trial) {
+        DesignVector pi;
+        pi.kappa = 2;
+        pi.mu_d = 1;
+        pi.N_pred = 6;
+        pi.n_ctr = 3 + trial % 3;
+        pi.rho_f = 2;
+        pi.rho_cstr = 50;
+        Ocp ocp(m, pi);
+        auto ws = ocp.makeWorkspace();
+        const int n = ocp.nz();
+        std::vector<double> z = randomZ(ocp, rng), g(static_cast<size_t>(n)), H(static_cast<size_t>(n * n));
+        ocp.gaussNewton(z.data(), ctx, *ws, g.data(), H.data());
+        Eigen::Map<Eigen::MatrixXd> Hm(H.data(), n, n);
+        EXPECT_LE((Hm - Hm.transpose()).norm(), 1e-10 * Hm.norm());
+        for (int j = 0; j < n; ++j) {
+            const double h = 1e-6;
+            auto zp = z, zm = z;
+            zp[static_cast<size_t>(j)] += h;
+            zm[static_cast<size_t>(j)] -= h;
+            std::vector<double> gp(g.size()), gm(g.size());
+            ocp.costGradient(zp.data(), ctx, *ws, gp.data());
+            ocp.costGradient(zm.data(), ctx, *ws, gm.data());
+            for (int i = 0; i < n; ++i) {
+                const double fd = (gp[static_cast<size_t>(i)] - gm[static_cast<size_t>(i)]) / (2 * h);
+                EXPECT_NEAR(Hm(i, j), fd, 1e-5 * std::max(1.0, std::fabs(fd))) << "H(" << i << "," << j << ")";
+            }
+        }
+    }
+}
+
+TEST(Ocp, GaussNewtonIsPositiveSemidefiniteForConvexCosts)
+{
+    auto m = test::example("pvtol.toml");
+    std::mt19937_64 rng(2);
+    std::vector<double> x0{1, -1, 0.3, 0, 0, 0}, p{0.04, 1.0}, q{0, 0, 1, M_PI};
+    OcpContext ctx{x0.data(), p.data(), q.data()};
+    DesignVector pi;
+    pi.kappa = 3;
+    pi.mu_d = 0.5;
+    pi.N_pred = 12;
+    pi.n_ctr = 5;
+    pi.rho_f = 10;
+    pi.rho_cstr = 1e5;
+    Ocp ocp(m, pi);
+    auto ws = ocp.makeWorkspace();
+    const int n = ocp.nz();
+    std::vector<double> z = randomZ(ocp, rng), g(static_cast<size_t>(n)), H(static_cast<size_t>(n * n));
+    ocp.gaussNewton(z.data(), ctx, *ws, g.data(), H.data());
+    Eigen::Map<Eigen::MatrixXd> Hm(H.data(), n, n);
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(Hm);
+    EXPECT_GE(es.eigenvalues().minCoeff(), -1e-8 * es.eigenvalues().maxCoeff());
+    EXPECT_GT(es.eigenvalues().maxCoeff(), 0.0);
+}

@@ -1,0 +1,136 @@
+// Closed loop on PVTOL and small problems: regulation, the three verdicts, recorded failures.
+#include "../TestProblems.h"
+#include "sim/ClosedLoop.h"
+#include "solver/IpoptSolver.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace mpct;
+
+namespace {
+DesignVector reasonable()
+{
+    return DesignVector::parse("kappa=2,mu_d=0.5,N_pred=10,n_ctr=4,rho_f=10,rho_cstr=1e6,max_iter=10");
+}
+Scenario pvtolScenario()
+{
+    return Scenario{{1, -1, 0.3, 0, 0, 0}, {0.04, 1.0}, {0, 0, 1, M_PI}};
+}
+} // namespace
+
+TEST(ClosedLoop, PvtolReachesTheSetPoint)
+{
+    auto m = test::example("pvtol.toml");
+    IpoptSolver solver;
+    ModelClock clock;
+    SimOptions opt;
+    opt.T = 3.0;
+    ClosedLoopResult r = simulate(m, reasonable(), pvtolScenario(), opt, solver, clock);
+    ASSERT_FALSE(r.failed) << r.failure;
+    EXPECT_EQ(r.m, 75);
+    EXPECT_EQ(r.tSolver.size(), 75u);
+    EXPECT_EQ(r.t.size(), 151u); // m * kappa + 1 plant samples
+    EXPECT_NEAR(r.t.back(), 3.0, 1e-9);
+    EXPECT_LT(std::fabs(r.x.back()[0]), 0.05);
+    EXPECT_LT(std::fabs(r.x.back()[1]), 0.05);
+    EXPECT_TRUE(r.contraction);
+    EXPECT_LT(r.cGamma, 0.0);
+    EXPECT_EQ(r.clock, "model");
+    // Controls within their saturation.
+    for (const auto& u : r.u)
+        for (double v : u)
+            EXPECT_LE(std::fabs(v), 50.0 + 1e-9);
+}
+
+TEST(ClosedLoop, TighteningCmaxFlipsTheConstraintVerdict)
+{
+    auto m = test::example("pvtol.toml");
+    IpoptSolver solver;
+    ModelClock clock;
+    // A large tilt with a tight rate limit and a soft penalty: the rate constraint is touched.
+    Scenario sc{{0, 0, 2.0, 0, 0, 0}, {0.04, 1.0}, {0, 0, 0.5, M_PI}};
+    DesignVector pi = reasonable();
+    pi.rho_cstr = 1e2;
+    SimOptions opt;
+    opt.cMax = 1e9;
+    ClosedLoopResult loose = simulate(m, pi, sc, opt, solver, clock);
+    ASSERT_FALSE(loose.failed) << loose.failure;
+    ASSERT_GT(loose.cCstr, 0.01);
+    EXPECT_TRUE(loose.constraints);
+    opt.cMax = 0.5 * loose.cCstr;
+    ClosedLoopResult tight = simulate(m, pi, sc, opt, solver, clock);
+    EXPECT_FALSE(tight.constraints);
+    EXPECT_DOUBLE_EQ(tight.cCstr, loose.cCstr); // same trajectory, only the verdict changed
+    EXPECT_EQ(tight.failedCondition(), "constraints");
+}
+
+TEST(ClosedLoop, ModelClockRealTimeVerdictFlipsWhereItIsPredicted)
+{
+    auto m = test::example("pvtol.toml");
+    IpoptSolver solver;
+    ModelClock clock;
+    const DesignVector pi = reasonable();
+    SimOptions opt;
+    ClosedLoopResult base = simulate(m, pi, pvtolScenario(), opt, solver, clock);
+    ASSERT_FALSE(base.failed);
+    const double tMax = *std::max_element(base.tSolver.begin(), base.tSolver.end());
+    const double tauU = pi.tauU(0.02);
+    const double flip = tMax / tauU; // dev_acc below which the budget is too small
+    opt.devAcc = flip * 1.01;
+    ClosedLoopResult ok = simulate(m, pi, pvtolScenario(), opt, solver, clock);
+    EXPECT_TRUE(ok.realTime);
+    EXPECT_LE(ok.cRT, 0.0);
+    opt.devAcc = flip * 0.99;
+    ClosedLoopResult late = simulate(m, pi, pvtolScenario(), opt, solver, clock);
+    EXPECT_FALSE(late.realTime);
+    EXPECT_GT(late.cRT, 0.0);
+    EXPECT_NEAR(late.cRT, 1.0 / 0.99 - 1.0, 1e-9);
+    // Deterministic: the same run twice gives the same times.
+    EXPECT_EQ(ok.tSolver, base.tSolver);
+}
+
+TEST(ClosedLoop, StopAtFirstFailureAbortsEarly)
+{
+    auto m = test::example("pvtol.toml");
+    IpoptSolver solver;
+    ModelClock clock;
+    SimOptions opt;
+    opt.devAcc = 0.01; // hopeless budget
+    opt.stopAtFirstFailure = true;
+    ClosedLoopResult r = simulate(m, reasonable(), pvtolScenario(), opt, solver, clock);
+    EXPECT_FALSE(r.realTime);
+    EXPECT_TRUE(r.truncated);
+    EXPECT_EQ(r.tSolver.size(), 1u);
+    EXPECT_EQ(r.status.front(), SolveStatus::TimeBudgetExceeded);
+    EXPECT_EQ(r.failedCondition(), "real-time");
+}
+
+TEST(ClosedLoop, NonFiniteModelGivesARecordedFailure)
+{
+    // x runs negative within the first update, where sqrt(a) in the cost is NaN.
+    auto m = test::compileText(test::document(R"~(
+[variables]
+x = ["a"]
+u = ["v"]
+[controls]
+min = [-1]
+max = [1]
+[ode]
+a = "-20 + v"
+[cost]
+stage = "a^2 + v^2 + sqrt(a)"
+[scenario.x0]
+a = 0.1
+)~", 0.02));
+    IpoptSolver solver;
+    ModelClock clock;
+    SimOptions opt;
+    ClosedLoopResult r;
+    EXPECT_NO_THROW(r = simulate(m, reasonable(), Scenario{{0.1}, {}, {}}, opt, solver, clock));
+    EXPECT_TRUE(r.failed);
+    EXPECT_FALSE(r.success());
+    EXPECT_NE(r.failure.find("at t ="), std::string::npos) << r.failure;
+    EXPECT_EQ(r.failedCondition().rfind("failure:", 0), 0u);
+}
