@@ -1,1 +1,8 @@
+# Benchmarks (not tests): `make bench` runs them; figures go to the README.
+add_executable(mpct_bench ExpressionBench.cpp)
+target_link_libraries(mpct_bench PRIVATE mpct_core benchmark::benchmark benchmark::benchmark_main)
+target_compile_definitions(mpct_bench PRIVATE MPCT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+add_executable(mpct_solver_grid SolverGrid.cpp)
+target_link_libraries(mpct_solver_grid PRIVATE mpct_core)
+target_compile_definitions(mpct_solver_grid PRIVATE MPCT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

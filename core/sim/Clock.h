@@ -51,10 +51,10 @@ public:
 class ModelClock final : public Clock {
 public:
     struct Costs {
-        double perSolve = 2.0e-4;      ///< s, fixed set-up of one solve
-        double perIteration = 1.6e-3;  ///< s, the solver's own work per iteration
-        double perSubStep = 1.0e-7;    ///< s, one RK4 sub-step with stage cost, values only
-        double perSubStepColumn = 6.0e-8; ///< s, per sub-step and decision variable (derivatives)
+        double perSolve = 1.5e-3;      ///< s, fixed set-up of one solve (Ipopt + MUMPS)
+        double perIteration = 4.5e-4;  ///< s, the solver's own work per iteration
+        double perSubStep = 3.0e-7;    ///< s, one RK4 sub-step with stage cost, values only
+        double perSubStepColumn = 7.0e-8; ///< s, per sub-step and decision variable (derivatives)
     };
     ModelClock() = default;
     explicit ModelClock(const Costs& c) : m_costs(c) {}

@@ -95,6 +95,10 @@ ClosedLoopResult simulate(std::shared_ptr<const Model> model, const DesignVector
         r.Jol.push_back(fb.solve.cost);
         r.iterations.push_back(fb.solve.stats.work.iterations);
         r.status.push_back(fb.solve.status);
+        const SolveWork& w = fb.solve.stats.work;
+        r.evalSeconds += fb.solve.stats.evalSeconds;
+        r.solverSeconds += fb.solve.stats.totalSeconds;
+        r.evaluations += w.costEvaluations + w.gradientEvaluations + w.hessianEvaluations;
         if (fb.solve.stats.clockSeconds > r.budget)
             r.realTime = false;
         if (fb.solve.status == SolveStatus::EvaluationError || fb.solve.status == SolveStatus::Failed ||

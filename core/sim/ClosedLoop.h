@@ -34,6 +34,10 @@ struct ClosedLoopResult {
     std::vector<double> Jol;               ///< open-loop optimal cost J_ol(k)
     std::vector<int> iterations;
     std::vector<SolveStatus> status;
+    // ---- totals over all solves (benchmarks: where the time goes) ----
+    double evalSeconds = 0.0;   ///< wall time inside our evaluations
+    double solverSeconds = 0.0; ///< wall time of the solves
+    long evaluations = 0;       ///< cost + gradient + Hessian evaluations
 
     int m = 0;                 ///< planned number of updates
     double budget = 0.0;       ///< dev_acc * tau_u [s]

@@ -90,10 +90,18 @@ public:
     {
         if (!(m_haveGrad && same(x))) {
             const double t0 = now();
-            m_cost = m_ocp.costGradient(x, m_ctx, m_ws, m_grad.data());
+            if (m_opt.hessian == HessianMode::GaussNewton) {
+                // Ipopt asks for the Hessian at every point where it asks for the gradient (the
+                // accepted iterate); one pass gives both.
+                m_cost = m_ocp.gaussNewton(x, m_ctx, m_ws, m_grad.data(), m_hess.data());
+                ++m_result.stats.work.hessianEvaluations;
+            } else {
+                m_cost = m_ocp.costGradient(x, m_ctx, m_ws, m_grad.data());
+                ++m_result.stats.work.gradientEvaluations;
+            }
             m_result.stats.evalSeconds += now() - t0;
-            ++m_result.stats.work.gradientEvaluations;
             remember(x, true);
+            m_haveHess = m_opt.hessian == HessianMode::GaussNewton;
         }
         std::copy(m_grad.begin(), m_grad.end(), grad_f);
         for (Index i = 0; i < n; ++i)
@@ -122,11 +130,14 @@ public:
                 }
             return true;
         }
-        const double t0 = now();
-        m_cost = m_ocp.gaussNewton(x, m_ctx, m_ws, m_grad.data(), m_hess.data());
-        m_result.stats.evalSeconds += now() - t0;
-        ++m_result.stats.work.hessianEvaluations;
-        remember(x, true);
+        if (!(m_haveHess && same(x))) {
+            const double t0 = now();
+            m_cost = m_ocp.gaussNewton(x, m_ctx, m_ws, m_grad.data(), m_hess.data());
+            m_result.stats.evalSeconds += now() - t0;
+            ++m_result.stats.work.hessianEvaluations;
+            remember(x, true);
+            m_haveHess = true;
+        }
         Index k = 0;
         for (Index i = 0; i < n; ++i)
             for (Index j = 0; j <= i; ++j) {
@@ -179,6 +190,7 @@ private:
         std::copy(x, x + m_n, m_lastZ.begin());
         m_haveCost = true;
         m_haveGrad = withGrad || (sameAsBefore && m_haveGrad);
+        m_haveHess = sameAsBefore && m_haveHess;
     }
 
     const Ocp& m_ocp;
@@ -190,7 +202,7 @@ private:
     Index m_n;
     std::vector<double> m_grad, m_hess, m_lastZ;
     double m_cost = 0.0;
-    bool m_haveCost = false, m_haveGrad = false;
+    bool m_haveCost = false, m_haveGrad = false, m_haveHess = false;
     bool m_budgetExceeded = false, m_finalized = false;
     double m_mark = 0.0;
     SolveResult m_result;

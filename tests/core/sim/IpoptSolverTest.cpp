@@ -93,8 +93,10 @@ TEST(IpoptSolver, TimeBudgetAbortsTheSolve)
     ModelClock clock;
     SolverOptions o;
     o.maxIter = 100;
-    // Model clock: 0.2 ms per solve + 1.6 ms per iteration: a 3 ms budget allows one iteration.
-    o.timeBudget = 3e-3;
+    // Model clock: 1.5 ms per solve + 0.45 ms per iteration (+ tiny evaluations): a 2.2 ms
+    // budget holds after iteration 1 and is exceeded at iteration 2.
+    const ModelClock::Costs& c = clock.costs();
+    o.timeBudget = c.perSolve + 1.6 * c.perIteration;
     SolveResult r = solver.solve(ocp, OcpContext{&x0, nullptr, nullptr}, *ws, {0.9, 0.9, 0.9}, o, clock);
     EXPECT_EQ(r.status, SolveStatus::TimeBudgetExceeded) << toString(r.status) << " " << r.message;
     EXPECT_EQ(r.stats.work.iterations, 2); // the iteration that crossed the budget

@@ -1,0 +1,63 @@
+// Per-solve and per-iteration time of the Ipopt path on PVTOL over the benchmark grid of the
+// controller issue: N_pred x n_ctr x n_steps x max_iter, for each Hessian option. Each cell is a
+// closed loop (T = 0.5 s, no time budget) on the same 3 scenarios. Prints a Markdown table.
+#include "model/Model.h"
+#include "problem/ProblemReader.h"
+#include "sim/ClosedLoop.h"
+#include "solver/IpoptSolver.h"
+
+#include <cstdio>
+#include <iostream>
+
+using namespace mpct;
+
+int main(int argc, char** argv)
+{
+    const std::string file = argc > 1 ? argv[1] : std::string(MPCT_SOURCE_DIR) + "/resources/examples/pvtol.toml";
+    ReadResult rr = readProblemFile(file);
+    if (!rr.problem) {
+        std::cerr << rr.errors.at(0).str() << "\n";
+        return 1;
+    }
+    auto model = Model::compile(*rr.problem, file);
+    const auto scenarios = drawScenarios(*rr.problem, 42, 3);
+    IpoptSolver solver;
+    ThreadCpuClock clock;
+    std::printf("| Hessian | N_pred | n_ctr | n_steps | max_iter | ms/solve | ms/iteration | iterations | evals/solve | in our evaluations |\n");
+    std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+    for (HessianMode h : {HessianMode::GaussNewton, HessianMode::LimitedMemory})
+        for (int N : {5, 15, 25})
+            for (int nc : {3, 10})
+                for (int ns : {1, 5})
+                    for (int it : {5, 20}) {
+                        DesignVector pi;
+                        pi.kappa = 5;
+                        pi.mu_d = ns == 1 ? 0.0 : 1.0; // n_steps = ceil(1 + mu_d * 4)
+                        pi.N_pred = N;
+                        pi.n_ctr = std::min(nc, N);
+                        pi.rho_f = 10;
+                        pi.rho_cstr = 1e5;
+                        pi.max_iter = it;
+                        SolverOptions so;
+                        so.hessian = h;
+                        SimOptions opt;
+                        double total = 0, eval = 0;
+                        long iters = 0, evals = 0, solves = 0;
+                        for (const auto& sc : scenarios) {
+                            ClosedLoopResult r = simulate(model, pi, sc, opt, solver, clock, so);
+                            for (size_t k = 0; k < r.tSolver.size(); ++k) {
+                                total += r.tSolver[k];
+                                iters += r.iterations[k];
+                                ++solves;
+                            }
+                            eval += r.evalSeconds;
+                            evals += r.evaluations;
+                        }
+                        std::printf("| %s | %d | %d | %d | %d | %.2f | %.3f | %.1f | %.1f | %.0f%% |\n", toString(h), N,
+                                    pi.n_ctr, pi.nSteps(), it, 1e3 * total / solves, 1e3 * total / std::max(1L, iters),
+                                    static_cast<double>(iters) / solves, static_cast<double>(evals) / solves,
+                                    100.0 * eval / total);
+                        std::fflush(stdout);
+                    }
+    return 0;
+}
