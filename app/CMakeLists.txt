@@ -2,5 +2,7 @@ add_executable(mpctuner
   main.cpp
   CheckCommand.cpp
   SimulateCommand.cpp
+  StudyCommand.cpp
+  StudyReport.cpp
 )
 target_link_libraries(mpctuner PRIVATE mpct_core CLI11::CLI11 nlohmann_json::nlohmann_json)

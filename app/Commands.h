@@ -9,5 +9,8 @@ namespace mpct::cli {
 
 void addCheckCommand(CLI::App& app, int& exitCode);
 void addSimulateCommand(CLI::App& app, int& exitCode);
+void addStudyCommand(CLI::App& app, int& exitCode);
+void addCertifyCommand(CLI::App& app, int& exitCode);
+void addWorkerCommand(CLI::App& app, int& exitCode);
 
 } // namespace mpct::cli

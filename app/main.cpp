@@ -11,6 +11,9 @@ int main(int argc, char** argv)
     int exitCode = 0;
     mpct::cli::addCheckCommand(app, exitCode);
     mpct::cli::addSimulateCommand(app, exitCode);
+    mpct::cli::addStudyCommand(app, exitCode);
+    mpct::cli::addCertifyCommand(app, exitCode);
+    mpct::cli::addWorkerCommand(app, exitCode);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

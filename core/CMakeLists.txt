@@ -1,11 +1,17 @@
 # The tuning engine. Links no Qt.
 add_library(mpct_core STATIC
+  exec/Protocol.cpp
+  exec/WorkerPool.cpp
   expr/ExpressionParser.cpp
   expr/GinacBridge.cpp
   expr/Tape.cpp
   problem/Problem.cpp
   problem/ProblemReader.cpp
   problem/ProblemWriter.cpp
+  design/Certification.cpp
+  design/DesignSpace.cpp
+  design/Evaluation.cpp
+  design/Study.cpp
   model/Model.cpp
   ocp/DesignVector.cpp
   ocp/Ocp.cpp
@@ -19,5 +25,5 @@ add_library(mpct_core STATIC
 )
 target_include_directories(mpct_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mpct_core
-  PUBLIC Eigen3::Eigen PkgConfig::GINAC
+  PUBLIC Eigen3::Eigen PkgConfig::GINAC nlohmann_json::nlohmann_json
   PRIVATE toml11::toml11 PkgConfig::IPOPT)

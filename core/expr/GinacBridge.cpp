@@ -1,6 +1,8 @@
 #include "expr/GinacBridge.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <unordered_map>
 
 using namespace GiNaC;
@@ -148,6 +150,60 @@ public:
             m_symbols.emplace(inputs[i], static_cast<int>(i));
     }
 
+    /// A hash of the expression's structure built from names and values only. GiNaC orders the
+    /// operands of sums and products by hashes seeded from addresses, so its order changes from
+    /// one process to the next (ASLR); sorting by this hash makes the emitted instruction order,
+    /// and hence every floating-point result, the same in every run.
+    std::uint64_t structure(const ex& e)
+    {
+        auto it = m_hash.find(e);
+        if (it != m_hash.end())
+            return it->second;
+        auto mix = [](std::uint64_t h, std::uint64_t v) {
+            h ^= v + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
+            return h * 0x100000001B3ull;
+        };
+        auto text = [&](const std::string& s) {
+            std::uint64_t h = 0xCBF29CE484222325ull;
+            for (unsigned char c : s)
+                h = (h ^ c) * 0x100000001B3ull;
+            return h;
+        };
+        std::uint64_t h;
+        if (is_a<symbol>(e)) {
+            h = mix(1, text(ex_to<symbol>(e).get_name()));
+        } else if (is_a<numeric>(e) || is_a<GiNaC::constant>(e)) {
+            const double v = toDouble(e);
+            std::uint64_t bits;
+            std::memcpy(&bits, &v, sizeof bits);
+            h = mix(2, bits);
+        } else if (is_a<add>(e) || is_a<mul>(e)) {
+            std::vector<std::uint64_t> parts;
+            for (size_t i = 0; i < e.nops(); ++i)
+                parts.push_back(structure(e.op(i)));
+            std::sort(parts.begin(), parts.end()); // commutative: order-free
+            h = is_a<add>(e) ? 3 : 4;
+            for (auto p : parts)
+                h = mix(h, p);
+        } else {
+            h = is_a<power>(e) ? 5 : mix(6, is_a<function>(e) ? text(ex_to<function>(e).get_name()) : 0);
+            for (size_t i = 0; i < e.nops(); ++i)
+                h = mix(h, structure(e.op(i)));
+        }
+        m_hash.emplace(e, h);
+        return h;
+    }
+
+    /// Operands of a sum or product in a process-independent order.
+    std::vector<ex> sortedOps(const ex& e)
+    {
+        std::vector<ex> ops;
+        for (size_t i = 0; i < e.nops(); ++i)
+            ops.push_back(e.op(i));
+        std::stable_sort(ops.begin(), ops.end(), [&](const ex& a, const ex& b) { return structure(a) < structure(b); });
+        return ops;
+    }
+
     int node(const ex& e)
     {
         auto it = m_memo.find(e);
@@ -229,10 +285,9 @@ private:
         if (is_a<numeric>(e) || is_a<GiNaC::constant>(e))
             return constant(toDouble(e));
         if (is_a<add>(e)) {
-            int acc = -0;
+            int acc = 0;
             bool first = true;
-            for (size_t i = 0; i < e.nops(); ++i) {
-                const ex t = e.op(i);
+            for (const ex& t : sortedOps(e)) {
                 // a + (-1)*b  ->  a - b
                 if (!first && is_a<mul>(t)) {
                     const ex& c = t.op(t.nops() - 1);
@@ -251,8 +306,7 @@ private:
             int acc = 0;
             bool first = true;
             bool negate = false;
-            for (size_t i = 0; i < e.nops(); ++i) {
-                const ex f = e.op(i);
+            for (const ex& f : sortedOps(e)) {
                 if (is_a<numeric>(f) && ex_to<numeric>(f).is_equal(-1)) {
                     negate = !negate;
                     continue;
@@ -313,6 +367,7 @@ private:
     int m_numInputs;
     std::map<ex, int, ex_is_less> m_symbols;
     std::unordered_map<ex, int, std::hash<ex>, ex_is_equal> m_memo;
+    std::unordered_map<ex, std::uint64_t, std::hash<ex>, ex_is_equal> m_hash;
     std::vector<double> m_constants;
     std::map<double, int> m_constIndex;
     std::vector<Instruction> m_code;

@@ -51,7 +51,10 @@ ClosedLoopResult simulate(std::shared_ptr<const Model> model, const DesignVector
 
     SolverOptions so = solverOptions;
     so.maxIter = pi.max_iter;
-    if (opt.stopAtFirstFailure)
+    const bool abortOnBudget = opt.abortOnBudget || opt.stopAtFirstFailure;
+    const bool stopOnRT = opt.stopOnRealTimeFailure || opt.stopAtFirstFailure;
+    const bool stopOnCstr = opt.stopOnConstraintFailure || opt.stopAtFirstFailure;
+    if (abortOnBudget)
         so.timeBudget = r.budget;
     Controller ctrl(model, pi, solver, clock, so);
     const std::vector<double> pCtrl = opt.nominalModel ? prob.nominalP() : sc.p;
@@ -130,7 +133,7 @@ ClosedLoopResult simulate(std::shared_ptr<const Model> model, const DesignVector
         r.cCstr = *std::max_element(r.violation.begin(), r.violation.end());
         if (r.cCstr > opt.cMax)
             r.constraints = false;
-        if (opt.stopAtFirstFailure && (!r.realTime || !r.constraints) && k + 1 < r.m) {
+        if (((stopOnRT && !r.realTime) || (stopOnCstr && !r.constraints)) && k + 1 < r.m) {
             r.truncated = true;
             break;
         }

@@ -18,8 +18,14 @@ struct SimOptions {
     double gamma = 0.98;     ///< contraction: J_ol(m) <= gamma J_ol(1)
     double cMax = 0.1;       ///< constraint verdict: max violation <= c_max
     bool nominalModel = false; ///< controller uses the nominal p, the plant the scenario's p
-    /// Abort a solve once it exceeds dev_acc * tau_u, and end the scenario at the first failed
-    /// condition (the design algorithm only needs the verdict). Off: full trajectories.
+    /// Abort a solve once it exceeds dev_acc * tau_u (its verdict is known; the rest of its
+    /// iterations would only cost time).
+    bool abortOnBudget = false;
+    /// End the scenario at the first real-time failure / constraint violation beyond c_max (the
+    /// design algorithm only needs the verdicts). Off: full trajectories.
+    bool stopOnRealTimeFailure = false;
+    bool stopOnConstraintFailure = false;
+    /// All three of the above.
     bool stopAtFirstFailure = false;
 };
 

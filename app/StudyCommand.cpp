@@ -1,0 +1,257 @@
+// `mpctuner study FILE ...`: the paper's design procedure end to end, with progress, the
+// admissible table, the exclusion statistics and the certificate.
+// `mpctuner certify ...`: scenario counts for a certificate. `mpctuner worker`: internal.
+#include "Commands.h"
+
+#include "design/Study.h"
+#include "exec/WorkerPool.h"
+#include "model/Model.h"
+#include "problem/ProblemReader.h"
+#include "StudyReport.h"
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <unistd.h>
+
+namespace mpct::cli {
+
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+void onSigint(int) { g_interrupted = true; }
+
+/// Progress on stderr: a bar on a terminal, plain lines otherwise.
+class ConsoleObserver final : public StudyObserver {
+public:
+    ConsoleObserver() : m_tty(::isatty(2)), m_start(std::chrono::steady_clock::now()) {}
+
+    void progress(const StudyProgress& p) override
+    {
+        const double el = elapsed();
+        if (m_tty) {
+            const int width = 30;
+            const double frac = p.phase == 1 ? 0.0 : static_cast<double>(p.batch) / m_batches;
+            const int fill = static_cast<int>(frac * width);
+            std::fprintf(stderr, "\r[%-*s] phase %d  batch %d/%d  %d evaluations  %d excluded  %.1f s   ", width,
+                         std::string(static_cast<size_t>(fill), '#').c_str(), p.phase, p.batch + 1, m_batches,
+                         p.evaluationsDone, p.excluded, el);
+            std::fflush(stderr);
+        } else if (el - m_lastLine >= 5.0) {
+            m_lastLine = el;
+            std::fprintf(stderr, "phase %d, batch %d/%d, %d evaluations, %d excluded, %.1f s\n", p.phase, p.batch + 1,
+                         m_batches, p.evaluationsDone, p.excluded, el);
+        }
+    }
+
+    void batchFinished(int batch, int excluded) override
+    {
+        if (!m_tty)
+            std::fprintf(stderr, "batch %d/%d done: %d excluded so far (%.1f s)\n", batch + 1, m_batches, excluded, elapsed());
+    }
+
+    void evaluated(const EvalRequest&, const BatchEvaluation& e) override { m_solverSeconds += e.solverSeconds; }
+
+    bool cancelRequested() override { return g_interrupted.load(); }
+
+    void finish()
+    {
+        if (m_tty)
+            std::fprintf(stderr, "\n");
+    }
+    void setBatches(int n) { m_batches = n; }
+    double elapsed() const
+    {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count();
+    }
+    double solverSeconds() const { return m_solverSeconds; }
+
+private:
+    bool m_tty;
+    std::chrono::steady_clock::time_point m_start;
+    double m_lastLine = -1e9;
+    int m_batches = 1;
+    double m_solverSeconds = 0.0;
+};
+
+struct StudyArgs {
+    std::string file;
+    StudyOptions o;
+    std::string clock = "model";
+    std::string hessian = "gauss-newton";
+    int jobs = 1;
+    std::string json;
+    bool nominal = false;
+};
+
+int runStudyCommand(StudyArgs& a, const std::string& self)
+{
+    ReadResult rr = readProblemFile(a.file);
+    if (!rr.problem) {
+        for (const auto& e : rr.errors)
+            std::cerr << e.str() << "\n";
+        return 1;
+    }
+    std::shared_ptr<const Model> model;
+    try {
+        model = Model::compile(*rr.problem, a.file);
+        a.o.eval.clock = a.clock;
+        makeClock(a.clock); // validates the name
+        a.o.eval.solver.hessian = hessianModeFromString(a.hessian);
+        a.o.eval.sim.nominalModel = a.nominal;
+        a.o.validate();
+        if (a.jobs < 1)
+            throw std::invalid_argument("--jobs must be >= 1");
+    } catch (const CompileError& e) {
+        std::cerr << e.what() << "\n";
+        return 1;
+    } catch (const std::exception& e) {
+        std::cerr << "mpctuner study: " << e.what() << "\n";
+        return 2;
+    }
+
+    const auto sigmas = sampleCandidates(a.o);
+    const auto batches = drawBatches(*rr.problem, a.o);
+    std::ifstream in(a.file, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+
+    ConsoleObserver obs;
+    obs.setBatches(a.o.nBatches);
+    std::signal(SIGINT, onSigint);
+    EvaluationCache cache;
+    StudyResult res;
+    try {
+        if (a.jobs == 1) {
+            ClosedLoopEvaluator eval(model, batches, a.o.eval);
+            SerialExecutor ex(eval);
+            res = runStudy(a.o, sigmas, ex, cache, &obs);
+        } else {
+            WorkerPool pool(self, a.jobs, protocol::WorkerSetup{text.str(), a.file, batches, a.o.eval});
+            res = runStudy(a.o, sigmas, pool, cache, &obs);
+        }
+    } catch (const std::exception& e) {
+        obs.finish();
+        std::cerr << "mpctuner study: " << e.what() << "\n";
+        return 1;
+    }
+    obs.finish();
+    const double wall = obs.elapsed();
+
+    StudyReport report{*rr.problem, a.o, res, wall, obs.solverSeconds(), a.jobs};
+    report.print(std::cout);
+    if (!a.json.empty()) {
+        std::ofstream f(a.json);
+        if (!f) {
+            std::cerr << "mpctuner study: cannot write " << a.json << "\n";
+            return 1;
+        }
+        f << report.json() << "\n";
+        std::cout << "results written to " << a.json << "\n";
+    }
+    if (res.cancelled) {
+        std::cerr << "mpctuner study: interrupted; the results above are partial\n";
+        return 130;
+    }
+    return 0;
+}
+
+} // namespace
+
+void addStudyCommand(CLI::App& app, int& exitCode)
+{
+    auto a = std::make_shared<StudyArgs>();
+    auto* cmd = app.add_subcommand("study", "Run the design study (paper Sec. III) on a problem");
+    StudyOptions& o = a->o;
+    cmd->add_option("FILE", a->file, "problem document (.toml)")->required();
+    cmd->add_option("--trials", o.nTrials, "N_trials: sigma candidates")->capture_default_str();
+    cmd->add_option("--batches", o.nBatches, "nb: scenario batches (A0 included)")->capture_default_str();
+    cmd->add_option("--batch-size", o.batchSize, "nsb: scenarios per batch")->capture_default_str();
+    cmd->add_option("--dev-acc", o.eval.sim.devAcc, "target device speed-up over this machine")->capture_default_str();
+    cmd->add_option("--gamma", o.eval.sim.gamma, "contraction rate")->capture_default_str();
+    cmd->add_option("--c-max", o.eval.sim.cMax, "allowed constraint violation")->capture_default_str();
+    cmd->add_option("--T", o.eval.sim.T, "scenario duration [s]")->capture_default_str();
+    cmd->add_option("--eps", o.eps, "alpha precision of the dichotomy")->capture_default_str();
+    cmd->add_option("--seed", o.seed, "seed of the sigma sampling")->capture_default_str();
+    cmd->add_option("--scenario-seed", o.scenarioSeed, "seed of the scenario batches")->capture_default_str();
+    cmd->add_option("--clock", a->clock, "wall | cpu | model")->capture_default_str();
+    cmd->add_option("--hessian", a->hessian, "gauss-newton | limited-memory")->capture_default_str();
+    cmd->add_option("--jobs", a->jobs, "worker processes")->capture_default_str();
+    cmd->add_flag("--log-penalties", o.bounds.logPenalties, "interpolate rho_f and rho_cstr on a log scale");
+    cmd->add_flag("--nominal-model", a->nominal, "controllers use nominal p, plants the scenario's p");
+    auto range = [&](const char* name, auto& lo, auto& hi, const char* what) {
+        cmd->add_option(std::string("--") + name + "-min", lo, std::string("lower bound of ") + what)->capture_default_str()->group("Design bounds");
+        cmd->add_option(std::string("--") + name + "-max", hi, std::string("upper bound of ") + what)->capture_default_str()->group("Design bounds");
+    };
+    range("kappa", o.bounds.kappaMin, o.bounds.kappaMax, "kappa");
+    range("mu", o.bounds.muMin, o.bounds.muMax, "mu_d");
+    range("n-pred", o.bounds.nPredMin, o.bounds.nPredMax, "N_pred");
+    range("rho-f", o.bounds.rhoFMin, o.bounds.rhoFMax, "rho_f");
+    range("rho-cstr", o.bounds.rhoCstrMin, o.bounds.rhoCstrMax, "rho_cstr");
+    range("max-iter", o.bounds.maxIterMin, o.bounds.maxIterMax, "max_iter");
+    cmd->add_option("--n-ctr-min", o.bounds.nCtrMin, "minimum number of control instants")->capture_default_str()->group("Design bounds");
+    cmd->add_option("--sigma-max", o.bounds.sigmaMax, "largest shape exponent")->capture_default_str()->group("Design bounds");
+    cmd->add_option("--delta", o.delta, "confidence parameter of the stated certificate")->capture_default_str();
+    cmd->add_option("--json", a->json, "write the full results as JSON");
+    cmd->callback([a, &exitCode] {
+        char buf[4096];
+        const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
+        const std::string self = n > 0 ? std::string(buf, static_cast<size_t>(n)) : std::string("mpctuner");
+        exitCode = runStudyCommand(*a, self);
+    });
+}
+
+void addCertifyCommand(CLI::App& app, int& exitCode)
+{
+    struct Args {
+        int trials = 100;
+        double eta = 0.05, delta = 1e-3;
+        int failures = 1;
+        bool exact = false, paper = false;
+        long scenarios = 0;
+    };
+    auto a = std::make_shared<Args>();
+    auto* cmd = app.add_subcommand("certify", "Scenarios needed to certify a design (paper Table I)");
+    cmd->add_option("--trials", a->trials, "N_trials: candidates compared")->capture_default_str();
+    cmd->add_option("--eta", a->eta, "failure probability to certify")->capture_default_str();
+    cmd->add_option("--delta", a->delta, "1 - confidence")->capture_default_str();
+    cmd->add_option("--failures", a->failures, "r: admitted failures among the scenarios")->capture_default_str();
+    auto* ex = cmd->add_flag("--exact", a->exact, "exact binomial condition (smaller N)");
+    cmd->add_flag("--paper", a->paper, "K rounded down to three decimals, as the paper's Table I")->excludes(ex);
+    cmd->add_option("--scenarios", a->scenarios, "instead: the eta that this many scenarios certify");
+    cmd->callback([a, &exitCode] {
+        const CertificationBound b = a->exact ? CertificationBound::Exact
+                                   : a->paper ? CertificationBound::Paper
+                                              : CertificationBound::Conservative;
+        try {
+            if (a->scenarios > 0) {
+                const double eta = certifiedEta(a->scenarios, a->trials, a->delta, a->failures, b);
+                std::cout << "with " << a->scenarios << " scenarios, " << a->trials << " candidates and <= " << a->failures
+                          << " failure" << (a->failures == 1 ? "" : "s") << ": with confidence " << 1 - a->delta
+                          << ", failure probability <= " << eta << " (" << toString(b) << ")\n";
+            } else {
+                const long n = scenariosNeeded(a->trials, a->eta, a->delta, a->failures, b);
+                std::cout << n << "\n";
+                std::cerr << "scenarios needed for eta = " << a->eta << ", delta = " << a->delta << ", N_trials = "
+                          << a->trials << ", r = " << a->failures << " (" << toString(b) << " bound)\n";
+            }
+            exitCode = 0;
+        } catch (const std::exception& e) {
+            std::cerr << "mpctuner certify: " << e.what() << "\n";
+            exitCode = 2;
+        }
+    });
+}
+
+void addWorkerCommand(CLI::App& app, int& exitCode)
+{
+    auto* cmd = app.add_subcommand("worker", "internal: evaluate requests from stdin (used by --jobs)");
+    cmd->group(""); // hidden
+    cmd->callback([&exitCode] { exitCode = runWorker(stdin, stdout); });
+}
+
+} // namespace mpct::cli

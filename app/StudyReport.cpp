@@ -1,0 +1,126 @@
+#include "StudyReport.h"
+
+#include "exec/Protocol.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <map>
+
+namespace mpct::cli {
+
+namespace {
+std::string fmt(const char* f, double v)
+{
+    char b[64];
+    std::snprintf(b, sizeof b, f, v);
+    return b;
+}
+} // namespace
+
+void StudyReport::print(std::ostream& os) const
+{
+    const StudyResult& r = result;
+    const double tau = problem.tau;
+    const int n = static_cast<int>(r.candidates.size());
+    const auto adm = r.admissibleByCost();
+    os << "\n" << problem.name << ": " << n << " candidates, " << options.nBatches << " batches of " << options.batchSize
+       << " scenarios, dev_acc = " << options.eval.sim.devAcc << ", gamma = " << options.eval.sim.gamma
+       << ", c_max = " << options.eval.sim.cMax << ", T = " << options.eval.sim.T << " s, eps = " << options.eps
+       << ", clock " << options.eval.clock << "\n\n";
+    os << "admissible settings: " << adm.size() << " of " << n << " (" << fmt("%.0f", 100.0 * adm.size() / std::max(1, n))
+       << "%), best first\n";
+    if (!adm.empty()) {
+        os << "    #  kappa  tau_u  n_steps  N_pred  T_pred  n_ctr      rho_f   rho_cstr  max_iter  alpha      cost   C_RT   C_gamma  C_cstr\n";
+        for (int i : adm) {
+            const Candidate& c = r.candidates[static_cast<size_t>(i)];
+            const DesignVector& p = c.pi;
+            char line[256];
+            std::snprintf(line, sizeof line,
+                          "%5d  %5d  %5.3f  %7d  %6d  %6.2f  %5d  %9.3g  %9.3g  %8d  %5.3f  %8.4g  %5.2f  %8.3f  %6.3f\n", c.index,
+                          p.kappa, p.tauU(tau), p.nSteps(), p.N_pred, p.tPred(tau), p.n_ctr, p.rho_f, p.rho_cstr,
+                          p.max_iter, c.alphaHat, c.meanCost(), c.worstCRT, c.worstCGamma, c.worstCCstr);
+            os << line;
+        }
+    }
+    os << "\nexcluded after each batch:";
+    for (int e : r.excludedAfterBatch)
+        os << " " << e;
+    os << "\n";
+    std::map<std::string, int> phase1, phase2;
+    for (const auto& c : r.candidates)
+        if (c.status == Candidate::Status::Excluded) {
+            std::string cond = c.exclusion.condition;
+            if (cond.rfind("failure:", 0) == 0)
+                cond = "numerical failure";
+            if (c.exclusion.batch == 0)
+                ++phase1[cond == "real-time" && c.exclusion.alpha == 0.0 ? "real-time at alpha = 0" : cond + " at alpha_hat"];
+            else
+                ++phase2[cond];
+        }
+    os << "exclusion reasons:\n";
+    for (const auto& [k, v] : phase1)
+        os << "  phase 1 (A0): " << v << " x " << k << "\n";
+    for (const auto& [k, v] : phase2)
+        os << "  phase 2:      " << v << " x " << k << "\n";
+    if (phase1.empty() && phase2.empty())
+        os << "  none\n";
+    if (!r.cancelled)
+        os << "certificate: every admissible setting passed all " << r.scenariosPerSurvivor << " scenarios; with confidence "
+           << 1 - r.delta << ", its failure probability is <= " << fmt("%.4g", r.certifiedEta) << " ("
+           << toString(options.certification) << " bound, N_trials = " << options.nTrials << ", r = "
+           << options.admittedFailures << ")\n";
+    else
+        os << "certificate: none (the study was interrupted)\n";
+    os << "evaluations: " << r.evaluationsRun << " run, " << r.cacheHits << " answered by identical settings\n";
+    os << "time: " << fmt("%.1f", wallSeconds) << " s wall with " << jobs << " job" << (jobs == 1 ? "" : "s") << "; "
+       << fmt("%.0f", wallSeconds > 0 ? 100.0 * solverSeconds / (wallSeconds * jobs) : 0.0)
+       << "% of the workers' time inside the solver\n";
+}
+
+std::string StudyReport::json() const
+{
+    using nlohmann::json;
+    json cands = json::array();
+    for (const auto& c : result.candidates) {
+        json j{{"index", c.index},
+               {"sigma", std::vector<int>(c.sigma.begin(), c.sigma.end())},
+               {"status", toString(c.status)},
+               {"alpha_hat", c.alphaHat},
+               {"pi", protocol::toJson(c.pi)},
+               {"n_steps", c.pi.nSteps()},
+               {"tau_u", c.pi.tauU(problem.tau)},
+               {"T_pred", c.pi.tPred(problem.tau)},
+               {"cost", c.meanCost()},
+               {"scenarios_passed", c.scenariosPassed},
+               {"worst_C_RT", c.worstCRT},
+               {"worst_C_gamma", c.worstCGamma},
+               {"worst_C_cstr", c.worstCCstr}};
+        if (c.status == Candidate::Status::Excluded)
+            j["exclusion"] = json{{"batch", c.exclusion.batch + 1},
+                                  {"scenario", c.exclusion.scenario + 1},
+                                  {"condition", c.exclusion.condition},
+                                  {"alpha", c.exclusion.alpha}};
+        cands.push_back(j);
+    }
+    json j{{"problem", problem.name},
+           {"options",
+            {{"trials", options.nTrials},
+             {"batches", options.nBatches},
+             {"batch_size", options.batchSize},
+             {"eps", options.eps},
+             {"seed", options.seed},
+             {"scenario_seed", options.scenarioSeed},
+             {"evaluation", protocol::toJson(options.eval)}}},
+           {"admissible", result.admissibleByCost()},
+           {"excluded_after_batch", result.excludedAfterBatch},
+           {"certificate", {{"scenarios", result.scenariosPerSurvivor}, {"eta", result.certifiedEta}, {"delta", result.delta}}},
+           {"evaluations_run", result.evaluationsRun},
+           {"cache_hits", result.cacheHits},
+           {"cancelled", result.cancelled},
+           {"wall_seconds", wallSeconds},
+           {"candidates", cands}};
+    return j.dump(2);
+}
+
+} // namespace mpct::cli

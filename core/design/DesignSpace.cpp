@@ -1,0 +1,83 @@
+#include "design/DesignSpace.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace mpct {
+
+void DesignBounds::validate() const
+{
+    auto need = [](bool ok, const char* what) {
+        if (!ok)
+            throw std::invalid_argument(std::string("design bounds: ") + what);
+    };
+    need(kappaMin >= 1 && kappaMin <= kappaMax, "need 1 <= kappa_min <= kappa_max");
+    need(muMin >= 0 && muMin <= muMax && muMax <= 1, "need 0 <= mu_min <= mu_max <= 1");
+    need(nPredMin >= 1 && nPredMin <= nPredMax, "need 1 <= N_pred_min <= N_pred_max");
+    need(nCtrMin >= 1, "need n_ctr_min >= 1");
+    need(rhoFMin >= 0 && rhoFMin <= rhoFMax, "need 0 <= rho_f_min <= rho_f_max");
+    need(rhoCstrMin >= 0 && rhoCstrMin <= rhoCstrMax, "need 0 <= rho_cstr_min <= rho_cstr_max");
+    need(maxIterMin >= 1 && maxIterMin <= maxIterMax, "need 1 <= max_iter_min <= max_iter_max");
+    need(sigmaMax >= 1, "need sigma_max >= 1");
+    if (logPenalties)
+        need(rhoFMin > 0 && rhoCstrMin > 0, "log-scale penalties need positive lower bounds");
+}
+
+const char* componentName(int i)
+{
+    static const char* names[] = {"kappa", "mu_d", "N_pred", "n_ctr", "rho_f", "rho_cstr", "max_iter"};
+    return i >= 0 && i < kNumComponents ? names[i] : "?";
+}
+
+Sigma sampleSigma(Rng& rng, int sigmaMax)
+{
+    Sigma s{};
+    for (int& v : s) {
+        const int k = rng.uniformInt(0, 2 * sigmaMax - 1); // 2*sigma_max equally likely values
+        v = k < sigmaMax ? -(k + 1) : k - sigmaMax + 1;
+    }
+    return s;
+}
+
+std::string toString(const Sigma& s)
+{
+    std::ostringstream os;
+    os << "(";
+    for (size_t i = 0; i < s.size(); ++i)
+        os << (i ? "," : "") << s[i];
+    os << ")";
+    return os.str();
+}
+
+double phi(int s, double a)
+{
+    if (a <= 0.0)
+        return 0.0;
+    if (a >= 1.0)
+        return 1.0;
+    return s > 0 ? std::pow(a, s) : std::pow(a, 1.0 / -s);
+}
+
+namespace {
+double rise(double lo, double hi, double f) { return lo + f * (hi - lo); }
+double riseLog(double lo, double hi, double f) { return std::exp(std::log(lo) + f * (std::log(hi) - std::log(lo))); }
+int trunc(double v) { return static_cast<int>(v); } // toward zero, as the reference package
+} // namespace
+
+DesignVector piOf(const Sigma& s, double a, const DesignBounds& b)
+{
+    DesignVector pi;
+    pi.kappa = trunc(b.kappaMax - phi(s[kKappa], a) * (b.kappaMax - b.kappaMin));
+    pi.mu_d = rise(b.muMin, b.muMax, phi(s[kMu], a));
+    pi.N_pred = trunc(rise(b.nPredMin, b.nPredMax, phi(s[kNPred], a)));
+    pi.n_ctr = std::min(pi.N_pred, b.nCtrMin + static_cast<int>(std::floor(phi(s[kNCtr], a) * (pi.N_pred - b.nCtrMin))));
+    pi.n_ctr = std::max(1, pi.n_ctr);
+    const double fF = phi(s[kRhoF], a), fC = phi(s[kRhoCstr], a);
+    pi.rho_f = b.logPenalties ? riseLog(b.rhoFMin, b.rhoFMax, fF) : rise(b.rhoFMin, b.rhoFMax, fF);
+    pi.rho_cstr = b.logPenalties ? riseLog(b.rhoCstrMin, b.rhoCstrMax, fC) : rise(b.rhoCstrMin, b.rhoCstrMax, fC);
+    pi.max_iter = trunc(rise(b.maxIterMin, b.maxIterMax, phi(s[kMaxIter], a)));
+    return pi;
+}
+
+} // namespace mpct

@@ -1,0 +1,49 @@
+#pragma once
+/// \file DesignSpace.h
+/// The search space of the design algorithm (SPEC §2, §3): bounds on every component of pi,
+/// the shape vector sigma, and the map (sigma, alpha) -> pi.
+
+#include "ocp/DesignVector.h"
+#include "sim/Scenario.h"
+
+#include <array>
+#include <string>
+
+namespace mpct {
+
+/// Bounds of the design vector, defaults from the paper's Table II and the reference package.
+struct DesignBounds {
+    int kappaMin = 1, kappaMax = 10;
+    double muMin = 0.0, muMax = 1.0;
+    int nPredMin = 5, nPredMax = 25;
+    int nCtrMin = 3;
+    double rhoFMin = 1.0, rhoFMax = 1e3;
+    double rhoCstrMin = 1e3, rhoCstrMax = 1e7;
+    int maxIterMin = 5, maxIterMax = 20;
+    int sigmaMax = 10;
+    /// Interpolate rho_f and rho_cstr on a log scale (beyond the paper; off reproduces it).
+    bool logPenalties = false;
+
+    /// Throws std::invalid_argument naming the first inconsistent bound.
+    void validate() const;
+    bool operator==(const DesignBounds&) const = default;
+};
+
+/// Index of each component in Sigma.
+enum Component { kKappa, kMu, kNPred, kNCtr, kRhoF, kRhoCstr, kMaxIter, kNumComponents };
+const char* componentName(int i);
+
+/// One shape integer per component, each in {-sigma_max..-1, 1..sigma_max}.
+using Sigma = std::array<int, kNumComponents>;
+
+Sigma sampleSigma(Rng& rng, int sigmaMax);
+std::string toString(const Sigma& s);
+
+/// phi_s(a) = a^s for s > 0, a^(1/|s|) for s < 0, a in [0, 1].
+double phi(int s, double a);
+
+/// pi(alpha) for shape sigma (SPEC §3): type (+) components rise from lo to hi with alpha,
+/// kappa (type (-)) falls; integers truncated toward zero; n_ctr from n_ctr_min up to N_pred.
+DesignVector piOf(const Sigma& sigma, double alpha, const DesignBounds& b);
+
+} // namespace mpct

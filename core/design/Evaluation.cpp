@@ -1,0 +1,106 @@
+#include "design/Evaluation.h"
+
+#include "solver/IpoptSolver.h"
+
+#include <stdexcept>
+
+namespace mpct {
+
+std::string ScenarioOutcome::failedCondition() const
+{
+    if (failed)
+        return "failure: " + failure;
+    if (!realTime)
+        return "real-time";
+    if (!constraints)
+        return "constraints";
+    if (!contraction)
+        return "contraction";
+    return {};
+}
+
+ScenarioOutcome ScenarioOutcome::from(const ClosedLoopResult& r)
+{
+    ScenarioOutcome o;
+    o.realTime = r.realTime;
+    o.constraints = r.constraints;
+    o.contraction = r.contraction;
+    o.failed = r.failed;
+    o.cRT = r.cRT;
+    o.cGamma = r.cGamma;
+    o.cCstr = r.cCstr;
+    o.cost = r.cost;
+    o.failure = r.failure;
+    return o;
+}
+
+bool BatchEvaluation::allRealTime() const
+{
+    for (const auto& s : scenarios)
+        if (!s.realTime || s.failed)
+            return false;
+    return !scenarios.empty();
+}
+
+bool BatchEvaluation::allSuccess() const
+{
+    for (const auto& s : scenarios)
+        if (!s.success())
+            return false;
+    return !scenarios.empty();
+}
+
+int BatchEvaluation::firstFailure() const
+{
+    for (size_t i = 0; i < scenarios.size(); ++i)
+        if (!scenarios[i].success())
+            return static_cast<int>(i);
+    return -1;
+}
+
+struct ClosedLoopEvaluator::Impl {
+    std::shared_ptr<const Model> model;
+    std::vector<std::vector<Scenario>> batches;
+    EvalOptions options;
+    std::unique_ptr<Clock> clock;
+    IpoptSolver solver;
+};
+
+ClosedLoopEvaluator::ClosedLoopEvaluator(std::shared_ptr<const Model> model,
+                                         std::vector<std::vector<Scenario>> batches, EvalOptions options)
+    : m_impl(std::make_unique<Impl>())
+{
+    m_impl->model = std::move(model);
+    m_impl->batches = std::move(batches);
+    m_impl->options = options;
+    m_impl->clock = makeClock(options.clock);
+}
+
+ClosedLoopEvaluator::~ClosedLoopEvaluator() = default;
+
+BatchEvaluation ClosedLoopEvaluator::evaluate(const EvalRequest& req)
+{
+    if (req.batch < 0 || req.batch >= static_cast<int>(m_impl->batches.size()))
+        throw std::out_of_range("evaluate: no batch " + std::to_string(req.batch));
+    SimOptions sim = m_impl->options.sim;
+    sim.stopAtFirstFailure = false;
+    sim.abortOnBudget = true;
+    sim.stopOnRealTimeFailure = true;
+    sim.stopOnConstraintFailure = req.mode == EvalMode::All;
+    BatchEvaluation out;
+    WallClock wall;
+    const double t0 = wall.mark();
+    for (const Scenario& sc : m_impl->batches[static_cast<size_t>(req.batch)]) {
+        ClosedLoopResult r = simulate(m_impl->model, req.pi, sc, sim, m_impl->solver, *m_impl->clock,
+                                      m_impl->options.solver);
+        out.scenarios.push_back(ScenarioOutcome::from(r));
+        out.solverSeconds += r.solverSeconds;
+        const ScenarioOutcome& o = out.scenarios.back();
+        if (req.mode == EvalMode::RealTime ? (!o.realTime || o.failed) : !o.success())
+            break;
+    }
+    out.seconds = wall.elapsed(t0, {});
+    return out;
+}
+
+} // namespace mpct

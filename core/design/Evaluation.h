@@ -1,0 +1,85 @@
+#pragma once
+/// \file Evaluation.h
+/// The unit of work of a study: one setting pi run in closed loop on one batch of scenarios.
+/// The design algorithm only produces requests and consumes outcomes, so the same algorithm
+/// runs with the real closed loop, a fake evaluator in tests, or worker processes.
+
+#include "ocp/DesignVector.h"
+#include "sim/ClosedLoop.h"
+#include "sim/Scenario.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace mpct {
+
+/// What an evaluation must establish, which decides how early it may stop.
+enum class EvalMode {
+    RealTime, ///< phase-1 dichotomy: every condition recorded, stop at the first scenario that is not real-time
+    All,      ///< phase 2: stop at the first scenario that fails any condition
+};
+
+struct EvalRequest {
+    DesignVector pi;
+    int batch = 0; ///< 0-based index into the study's batches
+    EvalMode mode = EvalMode::All;
+    bool operator==(const EvalRequest&) const = default;
+};
+
+/// The verdicts and indicators of one scenario (the closed-loop trajectories are not kept).
+struct ScenarioOutcome {
+    bool realTime = false, constraints = false, contraction = false, failed = false;
+    double cRT = 0.0, cGamma = 0.0, cCstr = 0.0;
+    double cost = 0.0; ///< closed-loop cost (time average of l)
+    std::string failure;
+
+    bool success() const { return !failed && realTime && constraints && contraction; }
+    /// "real-time", "constraints", "contraction", "failure: ..." or "".
+    std::string failedCondition() const;
+    static ScenarioOutcome from(const ClosedLoopResult& r);
+    bool operator==(const ScenarioOutcome&) const = default;
+};
+
+/// Outcomes of the scenarios of one batch that were run, in order (fewer than the batch
+/// size when the evaluation stopped early).
+struct BatchEvaluation {
+    std::vector<ScenarioOutcome> scenarios;
+    double seconds = 0.0;       ///< wall time of the evaluation (not part of the result)
+    double solverSeconds = 0.0; ///< of which inside the solver (not part of the result)
+    bool allRealTime() const;
+    bool allSuccess() const;
+    int firstFailure() const; ///< index of the first failing scenario, -1 if none
+    /// Same outcomes (timings are measurements, not results).
+    bool operator==(const BatchEvaluation& o) const { return scenarios == o.scenarios; }
+};
+
+/// Options shared by every evaluation of a study.
+struct EvalOptions {
+    SimOptions sim;             ///< T, dev_acc, gamma, c_max, nominal model
+    SolverOptions solver;       ///< Hessian mode, tolerance
+    std::string clock = "model";
+};
+
+/// Evaluates requests. Implementations need not be thread-safe; parallelism comes from one
+/// evaluator per worker.
+class Evaluator {
+public:
+    virtual ~Evaluator() = default;
+    virtual BatchEvaluation evaluate(const EvalRequest& request) = 0;
+};
+
+/// The real thing: Ipopt in closed loop on the study's scenario batches.
+class ClosedLoopEvaluator final : public Evaluator {
+public:
+    ClosedLoopEvaluator(std::shared_ptr<const Model> model, std::vector<std::vector<Scenario>> batches,
+                        EvalOptions options);
+    ~ClosedLoopEvaluator() override;
+    BatchEvaluation evaluate(const EvalRequest& request) override;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
+
+} // namespace mpct

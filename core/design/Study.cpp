@@ -1,0 +1,310 @@
+#include "design/Study.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace mpct {
+
+void StudyOptions::validate() const
+{
+    auto need = [](bool ok, const char* what) {
+        if (!ok)
+            throw std::invalid_argument(std::string("study: ") + what);
+    };
+    need(nTrials >= 1, "--trials must be >= 1");
+    need(nBatches >= 1, "--batches must be >= 1");
+    need(batchSize >= 1, "--batch-size must be >= 1");
+    need(eps > 0 && eps < 1, "--eps must be in (0, 1)");
+    need(eval.sim.T > 0, "--T must be > 0");
+    need(eval.sim.devAcc > 0, "--dev-acc must be > 0");
+    need(eval.sim.gamma > 0, "--gamma must be > 0");
+    need(eval.sim.cMax >= 0, "--c-max must be >= 0");
+    bounds.validate();
+}
+
+const char* toString(Candidate::Status s)
+{
+    switch (s) {
+    case Candidate::Status::Pending: return "pending";
+    case Candidate::Status::Admissible: return "admissible";
+    case Candidate::Status::Excluded: return "excluded";
+    }
+    return "?";
+}
+
+EvaluationCache::Key EvaluationCache::keyOf(const EvalRequest& r)
+{
+    const DesignVector& p = r.pi;
+    return Key{p.kappa, p.nSteps(), p.N_pred, p.n_ctr, p.max_iter, p.rho_f, p.rho_cstr, r.batch,
+               static_cast<int>(r.mode)};
+}
+
+const BatchEvaluation* EvaluationCache::find(const EvalRequest& r) const
+{
+    auto it = m_map.find(keyOf(r));
+    return it == m_map.end() ? nullptr : &it->second;
+}
+
+void EvaluationCache::insert(const EvalRequest& r, const BatchEvaluation& e) { m_map[keyOf(r)] = e; }
+
+void SerialExecutor::run(const std::vector<EvalRequest>& requests,
+                         const std::function<void(size_t, const BatchEvaluation&)>& done,
+                         const std::function<bool()>& cancelled)
+{
+    for (size_t i = 0; i < requests.size(); ++i) {
+        if (cancelled && cancelled())
+            return;
+        done(i, m_eval.evaluate(requests[i]));
+    }
+}
+
+std::vector<int> StudyResult::admissibleByCost() const
+{
+    std::vector<int> idx;
+    for (const auto& c : candidates)
+        if (c.status == Candidate::Status::Admissible)
+            idx.push_back(c.index);
+    std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) {
+        return candidates[static_cast<size_t>(a)].meanCost() < candidates[static_cast<size_t>(b)].meanCost();
+    });
+    return idx;
+}
+
+std::vector<Sigma> sampleCandidates(const StudyOptions& o)
+{
+    Rng rng(o.seed);
+    std::vector<Sigma> out;
+    for (int i = 0; i < o.nTrials; ++i)
+        out.push_back(sampleSigma(rng, o.bounds.sigmaMax));
+    return out;
+}
+
+std::vector<std::vector<Scenario>> drawBatches(const Problem& p, const StudyOptions& o)
+{
+    const auto all = drawScenarios(p, o.scenarioSeed, o.nBatches * o.batchSize);
+    std::vector<std::vector<Scenario>> batches(static_cast<size_t>(o.nBatches));
+    for (size_t i = 0; i < all.size(); ++i)
+        batches[i / static_cast<size_t>(o.batchSize)].push_back(all[i]);
+    return batches;
+}
+
+namespace {
+
+/// Phase-1 state of one candidate: the dichotomy on alpha.
+struct Dichotomy {
+    enum class Stage { AtZero, AtOne, Bisect, Done } stage = Stage::AtZero;
+    double lo = 0.0, hi = 1.0;
+    double pending = 0.0;  ///< alpha of the outstanding request
+    BatchEvaluation atLo;  ///< outcome at lo (real-time feasible)
+};
+
+void absorb(Candidate& c, const BatchEvaluation& e)
+{
+    for (const auto& s : e.scenarios) {
+        c.cumulatedCost += s.cost;
+        c.worstCRT = std::max(c.worstCRT, s.cRT);
+        c.worstCGamma = std::max(c.worstCGamma, s.cGamma);
+        c.worstCCstr = std::max(c.worstCCstr, s.cCstr);
+    }
+    c.scenariosPassed += static_cast<int>(e.scenarios.size());
+    ++c.batchesPassed;
+}
+
+void exclude(Candidate& c, int batch, int scenario, std::string condition, double alpha)
+{
+    c.status = Candidate::Status::Excluded;
+    c.exclusion = Exclusion{batch, scenario, std::move(condition), alpha};
+}
+
+int firstNotRealTime(const BatchEvaluation& e)
+{
+    for (size_t i = 0; i < e.scenarios.size(); ++i)
+        if (!e.scenarios[i].realTime || e.scenarios[i].failed)
+            return static_cast<int>(i);
+    return -1;
+}
+
+} // namespace
+
+StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Executor& executor,
+                     EvaluationCache& cache, StudyObserver* obs)
+{
+    o.validate();
+    StudyResult res;
+    res.delta = o.delta;
+    res.scenariosPerSurvivor = static_cast<long>(o.nBatches) * o.batchSize;
+    res.excludedAfterBatch.assign(static_cast<size_t>(o.nBatches), 0);
+    for (size_t i = 0; i < sigmas.size(); ++i) {
+        Candidate c;
+        c.index = static_cast<int>(i);
+        c.sigma = sigmas[i];
+        res.candidates.push_back(c);
+    }
+    const int n = static_cast<int>(sigmas.size());
+    StudyProgress prog;
+    prog.evaluationsPlanned = n * (2 + static_cast<int>(std::ceil(std::log2(1.0 / o.eps)))) / 2 + n * (o.nBatches - 1) / 4;
+    auto cancelled = [&] { return obs && obs->cancelRequested(); };
+    auto excludedCount = [&] {
+        return static_cast<int>(std::count_if(res.candidates.begin(), res.candidates.end(),
+                                              [](const Candidate& c) { return c.status == Candidate::Status::Excluded; }));
+    };
+
+    // Evaluates a round of requests (one per index in `owners`), with dedup and cache.
+    auto evaluateRound = [&](const std::vector<EvalRequest>& reqs) {
+        std::vector<const BatchEvaluation*> out(reqs.size(), nullptr);
+        std::vector<EvalRequest> todo;
+        std::vector<std::vector<size_t>> users;
+        std::map<EvaluationCache::Key, size_t> inRound;
+        for (size_t i = 0; i < reqs.size(); ++i) {
+            if (const BatchEvaluation* hit = cache.find(reqs[i])) {
+                out[i] = hit;
+                ++res.cacheHits;
+                continue;
+            }
+            auto key = EvaluationCache::keyOf(reqs[i]);
+            auto it = inRound.find(key);
+            if (it != inRound.end()) {
+                users[it->second].push_back(i);
+                ++res.cacheHits;
+                continue;
+            }
+            inRound[key] = todo.size();
+            todo.push_back(reqs[i]);
+            users.push_back({i});
+        }
+        executor.run(
+            todo,
+            [&](size_t k, const BatchEvaluation& e) {
+                cache.insert(todo[k], e);
+                ++res.evaluationsRun;
+                ++prog.evaluationsDone;
+                if (obs) {
+                    obs->evaluated(todo[k], e);
+                    obs->progress(prog);
+                }
+            },
+            cancelled);
+        for (size_t k = 0; k < todo.size(); ++k)
+            for (size_t i : users[k])
+                out[i] = cache.find(todo[k]);
+        return out; // null entries: cancelled before they ran
+    };
+
+    // ---------------- phase 1: dichotomy on A0 ----------------
+    std::vector<Dichotomy> dich(static_cast<size_t>(n));
+    prog.phase = 1;
+    while (true) {
+        std::vector<EvalRequest> reqs;
+        std::vector<int> owners;
+        for (int i = 0; i < n; ++i) {
+            Dichotomy& d = dich[static_cast<size_t>(i)];
+            if (d.stage == Dichotomy::Stage::Done)
+                continue;
+            d.pending = d.stage == Dichotomy::Stage::AtZero ? 0.0 : d.stage == Dichotomy::Stage::AtOne ? 1.0 : 0.5 * (d.lo + d.hi);
+            reqs.push_back(EvalRequest{piOf(sigmas[static_cast<size_t>(i)], d.pending, o.bounds), 0, EvalMode::RealTime});
+            owners.push_back(i);
+        }
+        if (reqs.empty())
+            break;
+        auto outcomes = evaluateRound(reqs);
+        if (cancelled() || std::find(outcomes.begin(), outcomes.end(), nullptr) != outcomes.end()) {
+            res.cancelled = true;
+            return res;
+        }
+        for (size_t k = 0; k < owners.size(); ++k) {
+            Candidate& c = res.candidates[static_cast<size_t>(owners[k])];
+            Dichotomy& d = dich[static_cast<size_t>(owners[k])];
+            const BatchEvaluation& e = *outcomes[k];
+            ++c.dichotomyEvaluations;
+            const bool rt = e.allRealTime();
+            bool finished = false;
+            switch (d.stage) {
+            case Dichotomy::Stage::AtZero:
+                if (!rt) {
+                    exclude(c, 0, firstNotRealTime(e), "real-time", 0.0);
+                    d.stage = Dichotomy::Stage::Done;
+                    continue;
+                }
+                d.atLo = e;
+                d.stage = Dichotomy::Stage::AtOne;
+                break;
+            case Dichotomy::Stage::AtOne:
+                if (rt) {
+                    d.lo = 1.0;
+                    d.atLo = e;
+                    finished = true;
+                } else {
+                    d.stage = Dichotomy::Stage::Bisect;
+                    finished = d.hi - d.lo <= o.eps;
+                }
+                break;
+            case Dichotomy::Stage::Bisect:
+                if (rt) {
+                    d.lo = d.pending;
+                    d.atLo = e;
+                } else {
+                    d.hi = d.pending;
+                }
+                finished = d.hi - d.lo <= o.eps;
+                break;
+            case Dichotomy::Stage::Done: break;
+            }
+            if (!finished)
+                continue;
+            d.stage = Dichotomy::Stage::Done;
+            c.alphaHat = d.lo;
+            c.pi = piOf(c.sigma, d.lo, o.bounds);
+            const int bad = d.atLo.firstFailure();
+            if (bad >= 0) {
+                exclude(c, 0, bad, d.atLo.scenarios[static_cast<size_t>(bad)].failedCondition(), d.lo);
+            } else {
+                c.status = Candidate::Status::Admissible;
+                absorb(c, d.atLo);
+            }
+        }
+        prog.excluded = excludedCount();
+        if (obs)
+            obs->progress(prog);
+    }
+    res.excludedAfterBatch[0] = excludedCount();
+    if (obs)
+        obs->batchFinished(0, res.excludedAfterBatch[0]);
+
+    // ---------------- phase 2: certification batch by batch ----------------
+    prog.phase = 2;
+    for (int b = 1; b < o.nBatches; ++b) {
+        prog.batch = b;
+        std::vector<EvalRequest> reqs;
+        std::vector<int> owners;
+        for (const Candidate& c : res.candidates)
+            if (c.status == Candidate::Status::Admissible) {
+                reqs.push_back(EvalRequest{c.pi, b, EvalMode::All});
+                owners.push_back(c.index);
+            }
+        auto outcomes = evaluateRound(reqs);
+        if (cancelled() || std::find(outcomes.begin(), outcomes.end(), nullptr) != outcomes.end()) {
+            res.cancelled = true;
+            return res;
+        }
+        for (size_t k = 0; k < owners.size(); ++k) {
+            Candidate& c = res.candidates[static_cast<size_t>(owners[k])];
+            const BatchEvaluation& e = *outcomes[k];
+            const int bad = e.firstFailure();
+            if (bad >= 0)
+                exclude(c, b, bad, e.scenarios[static_cast<size_t>(bad)].failedCondition(), c.alphaHat);
+            else
+                absorb(c, e);
+        }
+        res.excludedAfterBatch[static_cast<size_t>(b)] = excludedCount();
+        prog.excluded = res.excludedAfterBatch[static_cast<size_t>(b)];
+        if (obs) {
+            obs->batchFinished(b, prog.excluded);
+            obs->progress(prog);
+        }
+    }
+    res.certifiedEta = certifiedEta(res.scenariosPerSurvivor, o.nTrials, o.delta, o.admittedFailures, o.certification);
+    return res;
+}
+
+} // namespace mpct

@@ -1,0 +1,150 @@
+#pragma once
+/// \file Study.h
+/// The design algorithm (SPEC §6, the paper's tractable version). Phase 1: for each sampled
+/// sigma, a dichotomy on alpha for real-time feasibility on A0, then constraints and contraction
+/// at alpha_hat. Phase 2: the survivors at their frozen alpha_hat, batch by batch, any failure
+/// excludes. The algorithm emits evaluation requests and consumes their outcomes; an executor
+/// runs them (in process or in worker processes), a cache makes identical settings (and
+/// everything already stored, when resuming) free.
+
+#include "design/Certification.h"
+#include "design/DesignSpace.h"
+#include "design/Evaluation.h"
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace mpct {
+
+struct StudyOptions {
+    int nTrials = 100;   ///< sigma candidates
+    int nBatches = 30;   ///< nb, A[1] = A0 included
+    int batchSize = 10;  ///< nsb
+    double eps = 0.15;   ///< alpha precision of the dichotomy
+    std::uint64_t seed = 1;         ///< sigma sampling
+    std::uint64_t scenarioSeed = 1; ///< scenario batches
+    DesignBounds bounds;
+    EvalOptions eval;
+    int admittedFailures = 0; ///< r of the certificate the study states (it admits none)
+    CertificationBound certification = CertificationBound::Conservative;
+    double delta = 1e-3;      ///< confidence parameter of the stated certificate
+    void validate() const;
+};
+
+/// Why and where a candidate was excluded.
+struct Exclusion {
+    int batch = -1;        ///< 0-based; 0 is A0 (phase 1)
+    int scenario = -1;     ///< 0-based within the batch
+    std::string condition; ///< "real-time", "constraints", "contraction", "failure: ..."
+    double alpha = 0.0;    ///< the alpha evaluated
+};
+
+struct Candidate {
+    enum class Status { Pending, Admissible, Excluded };
+    int index = 0;
+    Sigma sigma{};
+    Status status = Status::Pending;
+    double alphaHat = 0.0;
+    DesignVector pi;        ///< pi(alpha_hat)
+    double cumulatedCost = 0.0; ///< sum of closed-loop costs over the scenarios passed
+    int scenariosPassed = 0;
+    int batchesPassed = 0;
+    double worstCRT = -1e300, worstCGamma = -1e300, worstCCstr = 0.0;
+    Exclusion exclusion;    ///< when excluded
+    int dichotomyEvaluations = 0; ///< phase-1 evaluations requested (cache hits included)
+
+    double meanCost() const { return scenariosPassed ? cumulatedCost / scenariosPassed : 0.0; }
+};
+
+const char* toString(Candidate::Status s);
+
+/// Reusable outcomes keyed by the effective setting (mu_d enters only through n_steps), batch
+/// and mode. Pre-filled from a project file, it makes a resumed study skip finished work.
+class EvaluationCache {
+public:
+    struct Key {
+        int kappa, nSteps, N_pred, n_ctr, max_iter;
+        double rho_f, rho_cstr;
+        int batch;
+        int mode;
+        auto operator<=>(const Key&) const = default;
+    };
+    static Key keyOf(const EvalRequest& r);
+    const BatchEvaluation* find(const EvalRequest& r) const;
+    void insert(const EvalRequest& r, const BatchEvaluation& e);
+    size_t size() const { return m_map.size(); }
+
+private:
+    std::map<Key, BatchEvaluation> m_map;
+};
+
+/// Runs a list of requests; calls `done(i, result)` as each finishes (any order).
+class Executor {
+public:
+    virtual ~Executor() = default;
+    virtual void run(const std::vector<EvalRequest>& requests,
+                     const std::function<void(size_t, const BatchEvaluation&)>& done,
+                     const std::function<bool()>& cancelled) = 0;
+};
+
+/// One evaluator, one request after the other.
+class SerialExecutor final : public Executor {
+public:
+    explicit SerialExecutor(Evaluator& e) : m_eval(e) {}
+    void run(const std::vector<EvalRequest>& requests,
+             const std::function<void(size_t, const BatchEvaluation&)>& done,
+             const std::function<bool()>& cancelled) override;
+
+private:
+    Evaluator& m_eval;
+};
+
+struct StudyProgress {
+    int phase = 1;          ///< 1 or 2
+    int batch = 0;          ///< 0-based batch being evaluated
+    int evaluationsDone = 0;   ///< evaluations run (cache hits excluded)
+    int evaluationsPlanned = 0; ///< rough total, for a progress bar
+    int excluded = 0;
+    int admissible = 0;     ///< surviving candidates so far
+};
+
+/// Progress, results as they are produced, and cancellation. Callbacks come from the thread
+/// that runs the study.
+class StudyObserver {
+public:
+    virtual ~StudyObserver() = default;
+    virtual void progress(const StudyProgress&) {}
+    /// Every evaluation actually run (not cache hits): where a project file records it.
+    virtual void evaluated(const EvalRequest&, const BatchEvaluation&) {}
+    virtual void batchFinished(int batch, int excludedSoFar) {}
+    virtual bool cancelRequested() { return false; }
+};
+
+struct StudyResult {
+    std::vector<Candidate> candidates;
+    std::vector<int> excludedAfterBatch; ///< [nb] cumulative count after each batch
+    int evaluationsRun = 0;   ///< evaluations actually run
+    int cacheHits = 0;        ///< requests answered from the cache
+    bool cancelled = false;
+    long scenariosPerSurvivor = 0; ///< nb * nsb
+    double certifiedEta = 1.0;     ///< failure probability bound the study supports at delta
+    double delta = 1e-3;
+
+    /// Indices of the admissible candidates, best (lowest mean cost) first.
+    std::vector<int> admissibleByCost() const;
+};
+
+/// Draws the sigma candidates of a study.
+std::vector<Sigma> sampleCandidates(const StudyOptions& o);
+/// Draws the scenario batches of a study: [nb][nsb].
+std::vector<std::vector<Scenario>> drawBatches(const Problem& p, const StudyOptions& o);
+
+/// Runs the study over `sigmas`. `cache` may hold earlier outcomes (resume); new outcomes are
+/// added to it.
+StudyResult runStudy(const StudyOptions& options, const std::vector<Sigma>& sigmas, Executor& executor,
+                     EvaluationCache& cache, StudyObserver* observer = nullptr);
+
+} // namespace mpct

@@ -1,0 +1,198 @@
+#include "exec/WorkerPool.h"
+
+#include "model/Model.h"
+#include "problem/ProblemReader.h"
+
+#include <cerrno>
+#include <csignal>
+#include <cstring>
+#include <poll.h>
+#include <stdexcept>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace mpct {
+
+namespace {
+
+void writeAll(int fd, const std::string& s)
+{
+    size_t off = 0;
+    while (off < s.size()) {
+        const ssize_t n = ::write(fd, s.data() + off, s.size() - off);
+        if (n < 0) {
+            if (errno == EINTR)
+                continue;
+            throw std::runtime_error(std::string("worker pipe: ") + std::strerror(errno));
+        }
+        off += static_cast<size_t>(n);
+    }
+}
+
+} // namespace
+
+WorkerPool::WorkerPool(const std::string& workerExe, int jobs, const protocol::WorkerSetup& setup)
+{
+    // A worker that dies must not kill us with SIGPIPE; the write error is reported instead.
+    std::signal(SIGPIPE, SIG_IGN);
+    const std::string setupLine = protocol::encodeSetup(setup) + "\n";
+    for (int i = 0; i < jobs; ++i) {
+        int down[2], up[2];
+        if (::pipe(down) != 0 || ::pipe(up) != 0)
+            throw std::runtime_error(std::string("cannot create pipes: ") + std::strerror(errno));
+        const pid_t pid = ::fork();
+        if (pid < 0)
+            throw std::runtime_error(std::string("cannot start a worker: ") + std::strerror(errno));
+        if (pid == 0) {
+            ::dup2(down[0], 0);
+            ::dup2(up[1], 1);
+            ::close(down[0]);
+            ::close(down[1]);
+            ::close(up[0]);
+            ::close(up[1]);
+            // Other workers' pipe ends must not stay open in this child.
+            for (const Worker& w : m_workers) {
+                ::close(w.toChild);
+                ::close(w.fromChild);
+            }
+            const char* argv[] = {workerExe.c_str(), "worker", nullptr};
+            ::execv(workerExe.c_str(), const_cast<char* const*>(argv));
+            std::fprintf(stderr, "mpctuner: cannot run worker %s: %s\n", workerExe.c_str(), std::strerror(errno));
+            ::_exit(127);
+        }
+        ::close(down[0]);
+        ::close(up[1]);
+        Worker w;
+        w.pid = pid;
+        w.toChild = down[1];
+        w.fromChild = up[0];
+        m_workers.push_back(w);
+        writeAll(w.toChild, setupLine);
+    }
+}
+
+WorkerPool::~WorkerPool() { stopAll(); }
+
+void WorkerPool::stopAll()
+{
+    for (Worker& w : m_workers) {
+        if (w.toChild >= 0)
+            ::close(w.toChild);
+        w.toChild = -1;
+    }
+    for (Worker& w : m_workers) {
+        if (w.busyWith >= 0)
+            ::kill(w.pid, SIGTERM); // mid-evaluation after a cancel: no need to wait for it
+        int status = 0;
+        ::waitpid(w.pid, &status, 0);
+        if (w.fromChild >= 0)
+            ::close(w.fromChild);
+        w.fromChild = -1;
+    }
+    m_workers.clear();
+}
+
+void WorkerPool::run(const std::vector<EvalRequest>& requests,
+                     const std::function<void(size_t, const BatchEvaluation&)>& done,
+                     const std::function<bool()>& cancelled)
+{
+    size_t next = 0, finished = 0;
+    auto dispatch = [&](Worker& w) {
+        if (next >= requests.size() || (cancelled && cancelled()))
+            return;
+        w.busyWith = static_cast<long>(next);
+        writeAll(w.toChild, protocol::encodeRequest(static_cast<long>(next), requests[next]) + "\n");
+        ++next;
+    };
+    for (Worker& w : m_workers)
+        dispatch(w);
+    while (finished < next) {
+        std::vector<pollfd> fds;
+        for (const Worker& w : m_workers)
+            fds.push_back(pollfd{w.fromChild, POLLIN, 0});
+        // Wake up regularly so that a cancel is noticed while workers compute.
+        const int rc = ::poll(fds.data(), fds.size(), 200);
+        if (rc < 0 && errno != EINTR)
+            throw std::runtime_error(std::string("poll: ") + std::strerror(errno));
+        for (size_t i = 0; i < fds.size(); ++i) {
+            if (!(fds[i].revents & (POLLIN | POLLHUP | POLLERR)))
+                continue;
+            Worker& w = m_workers[i];
+            char buf[65536];
+            const ssize_t n = ::read(w.fromChild, buf, sizeof buf);
+            if (n <= 0) {
+                if (n < 0 && errno == EINTR)
+                    continue;
+                throw std::runtime_error("worker process " + std::to_string(w.pid) + " ended unexpectedly" +
+                                         (w.busyWith >= 0 ? " while evaluating request " + std::to_string(w.busyWith) : ""));
+            }
+            w.buffer.append(buf, static_cast<size_t>(n));
+            size_t nl;
+            while ((nl = w.buffer.find('\n')) != std::string::npos) {
+                const std::string line = w.buffer.substr(0, nl);
+                w.buffer.erase(0, nl + 1);
+                long id = -1;
+                BatchEvaluation e = protocol::decodeResult(line, id);
+                if (id != w.busyWith)
+                    throw std::runtime_error("worker answered request " + std::to_string(id) + ", expected " +
+                                             std::to_string(w.busyWith));
+                w.busyWith = -1;
+                ++finished;
+                done(static_cast<size_t>(id), e);
+                dispatch(w);
+            }
+        }
+        if (cancelled && cancelled() && next == finished)
+            break;
+    }
+}
+
+int runWorker(std::FILE* in, std::FILE* out)
+{
+    // Ctrl-C in a terminal reaches the whole process group: the parent decides when to stop.
+    std::signal(SIGINT, SIG_IGN);
+    auto readLine = [&](std::string& line) {
+        line.clear();
+        int c;
+        while ((c = std::fgetc(in)) != EOF) {
+            if (c == '\n')
+                return true;
+            line.push_back(static_cast<char>(c));
+        }
+        return !line.empty();
+    };
+    std::string line;
+    if (!readLine(line)) {
+        std::fprintf(stderr, "mpctuner worker: no set-up received\n");
+        return 2;
+    }
+    std::unique_ptr<ClosedLoopEvaluator> eval;
+    try {
+        protocol::WorkerSetup s = protocol::decodeSetup(line);
+        ReadResult r = readProblem(s.problemText, s.problemFile);
+        if (!r.problem) {
+            std::fprintf(stderr, "mpctuner worker: %s\n", r.errors.at(0).str().c_str());
+            return 2;
+        }
+        eval = std::make_unique<ClosedLoopEvaluator>(Model::compile(*r.problem, s.problemFile), s.batches, s.options);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "mpctuner worker: bad set-up: %s\n", e.what());
+        return 2;
+    }
+    while (readLine(line)) {
+        long id = -1;
+        std::string reply;
+        try {
+            EvalRequest req = protocol::decodeRequest(line, id);
+            reply = protocol::encodeResult(id, eval->evaluate(req));
+        } catch (const std::exception& e) {
+            reply = protocol::encodeError(id, e.what());
+        }
+        std::fputs(reply.c_str(), out);
+        std::fputc('\n', out);
+        std::fflush(out);
+    }
+    return 0;
+}
+
+} // namespace mpct

@@ -1,0 +1,47 @@
+#pragma once
+/// \file WorkerPool.h
+/// Evaluations in worker processes: Ipopt (MUMPS) crashes when two threads of one process
+/// solve, so parallelism comes from N copies of `mpctuner worker`, each with its own solver,
+/// fed one request at a time over pipes (JSON lines, see Protocol.h). The same protocol is what
+/// a cluster back end would carry.
+
+#include "design/Study.h"
+#include "exec/Protocol.h"
+
+#include <string>
+#include <vector>
+
+namespace mpct {
+
+class WorkerPool final : public Executor {
+public:
+    /// Starts `jobs` workers running `workerExe worker` and sends them `setup`.
+    /// Throws std::runtime_error if a worker cannot be started.
+    WorkerPool(const std::string& workerExe, int jobs, const protocol::WorkerSetup& setup);
+    ~WorkerPool() override;
+    WorkerPool(const WorkerPool&) = delete;
+    WorkerPool& operator=(const WorkerPool&) = delete;
+
+    void run(const std::vector<EvalRequest>& requests,
+             const std::function<void(size_t, const BatchEvaluation&)>& done,
+             const std::function<bool()>& cancelled) override;
+
+    int size() const { return static_cast<int>(m_workers.size()); }
+
+private:
+    struct Worker {
+        int pid = -1;
+        int toChild = -1;
+        int fromChild = -1;
+        std::string buffer;
+        long busyWith = -1; ///< request index being evaluated, -1 if idle
+    };
+    void stopAll();
+    std::vector<Worker> m_workers;
+};
+
+/// The worker side: reads the set-up line, then answers request lines until end of input.
+/// Returns the process exit code.
+int runWorker(std::FILE* in, std::FILE* out);
+
+} // namespace mpct

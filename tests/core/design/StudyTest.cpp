@@ -1,0 +1,317 @@
+// The design algorithm against fake evaluators with known answers: dichotomy precision and
+// evaluation count, the alpha = 0 / 1 shortcuts, rejections at alpha_hat, phase-2 bookkeeping.
+#include "design/Study.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+using namespace mpct;
+
+namespace {
+
+/// Bounds under which sigma = (1, ..., 1) makes rho_f equal to alpha: the fake evaluators
+/// read alpha back from the setting they are given.
+DesignBounds identityBounds()
+{
+    DesignBounds b;
+    b.rhoFMin = 0.0;
+    b.rhoFMax = 1.0;
+    return b;
+}
+
+Sigma ones()
+{
+    Sigma s;
+    s.fill(1);
+    return s;
+}
+
+struct Fake final : Evaluator {
+    /// (alpha, batch, scenario) -> outcome; default: everything succeeds.
+    std::function<ScenarioOutcome(double, int, int)> decide;
+    std::vector<EvalRequest> calls;
+    int batchSize = 4;
+
+    BatchEvaluation evaluate(const EvalRequest& r) override
+    {
+        calls.push_back(r);
+        BatchEvaluation e;
+        for (int s = 0; s < batchSize; ++s) {
+            ScenarioOutcome o = decide(r.pi.rho_f, r.batch, s);
+            e.scenarios.push_back(o);
+            if (r.mode == EvalMode::RealTime ? !o.realTime : !o.success())
+                break;
+        }
+        return e;
+    }
+};
+
+ScenarioOutcome ok(double cost = 1.0)
+{
+    ScenarioOutcome o;
+    o.realTime = o.constraints = o.contraction = true;
+    o.cost = cost;
+    o.cRT = -0.5;
+    o.cGamma = -0.1;
+    return o;
+}
+
+StudyOptions options(int trials, int batches, double eps)
+{
+    StudyOptions o;
+    o.nTrials = trials;
+    o.nBatches = batches;
+    o.batchSize = 4;
+    o.eps = eps;
+    o.bounds = identityBounds();
+    return o;
+}
+
+} // namespace
+
+TEST(DesignSpace, PhiAndPiOfByHand)
+{
+    EXPECT_DOUBLE_EQ(phi(2, 0.5), 0.25);
+    EXPECT_DOUBLE_EQ(phi(-2, 0.25), 0.5);
+    EXPECT_DOUBLE_EQ(phi(3, 0.0), 0.0);
+    EXPECT_DOUBLE_EQ(phi(-3, 1.0), 1.0);
+
+    DesignBounds b; // paper defaults
+    Sigma s{1, 1, 1, 1, 1, 1, 1};
+    DesignVector lo = piOf(s, 0.0, b), hi = piOf(s, 1.0, b);
+    EXPECT_EQ(lo.kappa, 10); // type (-): cheap = slow updates
+    EXPECT_EQ(hi.kappa, 1);
+    EXPECT_EQ(lo.N_pred, 5);
+    EXPECT_EQ(hi.N_pred, 25);
+    EXPECT_EQ(lo.n_ctr, 3);
+    EXPECT_EQ(hi.n_ctr, 25);
+    EXPECT_EQ(lo.max_iter, 5);
+    EXPECT_EQ(hi.max_iter, 20);
+    EXPECT_DOUBLE_EQ(lo.rho_cstr, 1e3);
+    EXPECT_DOUBLE_EQ(hi.rho_cstr, 1e7);
+    // Middle, sigma = (2, -2, 1, 1, 1, 1, 3): phi = 0.25, 0.707.., 0.5, 0.5, 0.5, 0.5, 0.125
+    Sigma m{2, -2, 1, 1, 1, 1, 3};
+    DesignVector p = piOf(m, 0.5, b);
+    EXPECT_EQ(p.kappa, 7);                       // trunc(10 - 0.25*9) = trunc(7.75)
+    EXPECT_NEAR(p.mu_d, std::sqrt(0.5), 1e-15);
+    EXPECT_EQ(p.N_pred, 15);                     // 5 + 0.5*20
+    EXPECT_EQ(p.n_ctr, 9);                       // min(15, 3 + floor(0.5*12))
+    EXPECT_DOUBLE_EQ(p.rho_f, 1 + 0.5 * 999);
+    EXPECT_EQ(p.max_iter, 6);                    // trunc(5 + 0.125*15) = trunc(6.875)
+    EXPECT_EQ(p.nSteps(), 6);                    // ceil(1 + 0.7071*6) = ceil(5.24)
+    // Log-scale penalties: the geometric middle.
+    b.logPenalties = true;
+    DesignVector g = piOf(s, 0.5, b);
+    EXPECT_NEAR(g.rho_cstr, 1e5, 1e-6);
+    EXPECT_NEAR(g.rho_f, std::sqrt(1e3), 1e-9);
+}
+
+TEST(DesignSpace, SigmaSamplingCoversTheSetAndIsSeeded)
+{
+    Rng a(4), b(4);
+    std::vector<int> seen(21, 0);
+    for (int i = 0; i < 2000; ++i) {
+        Sigma s = sampleSigma(a, 10);
+        EXPECT_EQ(s, sampleSigma(b, 10));
+        for (int v : s) {
+            ASSERT_NE(v, 0);
+            ASSERT_GE(v, -10);
+            ASSERT_LE(v, 10);
+            ++seen[static_cast<size_t>(v + 10)];
+        }
+    }
+    for (int v = -10; v <= 10; ++v)
+        if (v != 0)
+            EXPECT_GT(seen[static_cast<size_t>(v + 10)], 400) << v; // 14000 draws / 20 values
+}
+
+TEST(Dichotomy, FindsTheThresholdWithinEpsAndFewEvaluations)
+{
+    for (double eps : {0.15, 0.1, 0.05, 0.26}) {
+        for (double t : {0.03, 0.2, 0.5, 0.61, 0.77, 0.999}) {
+            Fake f;
+            f.decide = [t](double a, int, int) {
+                ScenarioOutcome o = ok();
+                o.realTime = a <= t;
+                return o;
+            };
+            SerialExecutor ex(f);
+            EvaluationCache cache;
+            StudyResult r = runStudy(options(1, 1, eps), {ones()}, ex, cache);
+            const Candidate& c = r.candidates[0];
+            ASSERT_EQ(c.status, Candidate::Status::Admissible) << "t = " << t;
+            EXPECT_LE(c.alphaHat, t);
+            EXPECT_LE(t - c.alphaHat, eps) << "t = " << t << " eps = " << eps;
+            const int bound = 2 + static_cast<int>(std::ceil(std::log2(1.0 / eps)));
+            EXPECT_LE(static_cast<int>(f.calls.size()), bound) << "t = " << t << " eps = " << eps;
+            EXPECT_EQ(c.dichotomyEvaluations, static_cast<int>(f.calls.size()));
+            EXPECT_DOUBLE_EQ(c.pi.rho_f, c.alphaHat);
+        }
+    }
+}
+
+TEST(Dichotomy, ShortcutsAtZeroAndOne)
+{
+    Fake always;
+    always.decide = [](double, int, int) { return ok(); };
+    SerialExecutor ex1(always);
+    EvaluationCache c1;
+    StudyResult r1 = runStudy(options(1, 1, 0.15), {ones()}, ex1, c1);
+    EXPECT_EQ(r1.candidates[0].alphaHat, 1.0);
+    EXPECT_EQ(always.calls.size(), 2u); // alpha = 0 and alpha = 1 only
+
+    Fake never;
+    never.decide = [](double, int, int s) {
+        ScenarioOutcome o = ok();
+        o.realTime = s != 2; // the third scenario of A0 misses its deadline
+        return o;
+    };
+    SerialExecutor ex2(never);
+    EvaluationCache c2;
+    StudyResult r2 = runStudy(options(1, 3, 0.15), {ones()}, ex2, c2);
+    const Candidate& c = r2.candidates[0];
+    EXPECT_EQ(c.status, Candidate::Status::Excluded);
+    EXPECT_EQ(never.calls.size(), 1u);
+    EXPECT_EQ(c.exclusion.condition, "real-time");
+    EXPECT_EQ(c.exclusion.alpha, 0.0);
+    EXPECT_EQ(c.exclusion.batch, 0);
+    EXPECT_EQ(c.exclusion.scenario, 2);
+    EXPECT_EQ(r2.excludedAfterBatch, (std::vector<int>{1, 1, 1}));
+}
+
+TEST(Dichotomy, ConstraintAndContractionRejectionsAtAlphaHat)
+{
+    for (const char* which : {"constraints", "contraction"}) {
+        Fake f;
+        f.decide = [which](double a, int, int s) {
+            ScenarioOutcome o = ok();
+            o.realTime = a <= 0.4;
+            if (s == 3 && a > 0.2) { // at alpha_hat (in (0.25, 0.4]) the last scenario fails
+                if (std::string(which) == "constraints")
+                    o.constraints = false;
+                else
+                    o.contraction = false;
+            }
+            return o;
+        };
+        SerialExecutor ex(f);
+        EvaluationCache cache;
+        StudyResult r = runStudy(options(1, 2, 0.15), {ones()}, ex, cache);
+        const Candidate& c = r.candidates[0];
+        EXPECT_EQ(c.status, Candidate::Status::Excluded) << which;
+        EXPECT_EQ(c.exclusion.condition, which);
+        EXPECT_EQ(c.exclusion.batch, 0);
+        EXPECT_EQ(c.exclusion.scenario, 3);
+        EXPECT_GT(c.exclusion.alpha, 0.2);
+        EXPECT_LE(c.exclusion.alpha, 0.4);
+        for (const auto& call : f.calls)
+            EXPECT_EQ(call.batch, 0) << "an excluded candidate must not reach phase 2";
+    }
+}
+
+TEST(PhaseTwo, BookkeepingOverBatches)
+{
+    // Five candidates that differ only in sigma_rho_f, so that their settings differ at the
+    // common alpha_hat; candidate j (1..4) fails a constraint in batch j, candidate 0 never.
+    std::vector<Sigma> sigmas;
+    for (int j = 0; j < 5; ++j) {
+        Sigma s = ones();
+        s[kRhoF] = j + 1; // rho_f(alpha) = alpha^(j+1)
+        sigmas.push_back(s);
+    }
+    // Real time is decided on kappa (sigma_kappa = 1 for all): kappa(alpha) = trunc(10 - 9 alpha),
+    // real time iff kappa >= 5, i.e. alpha <= 5/9; fail candidate j at batch j through rho_f.
+    struct Two final : Evaluator {
+        std::vector<EvalRequest> calls;
+        BatchEvaluation evaluate(const EvalRequest& r) override
+        {
+            calls.push_back(r);
+            BatchEvaluation e;
+            for (int s = 0; s < 4; ++s) {
+                ScenarioOutcome o = ok(r.batch + 1.0);
+                o.realTime = r.pi.kappa >= 5;
+                // candidate j has rho_f = alpha_hat^(j+1); it fails at batch j.
+                for (int j = 1; j < 5; ++j)
+                    if (r.batch == j && std::fabs(r.pi.rho_f - std::pow(0.5, j + 1)) < 1e-12 && s == 1)
+                        o.constraints = false;
+                e.scenarios.push_back(o);
+                if (r.mode == EvalMode::RealTime ? !o.realTime : !o.success())
+                    break;
+            }
+            return e;
+        }
+    } two;
+    SerialExecutor ex(two);
+    EvaluationCache cache;
+    StudyOptions o = options(5, 6, 0.1);
+    o.bounds = DesignBounds{};
+    o.bounds.rhoFMin = 0.0;
+    o.bounds.rhoFMax = 1.0;
+    StudyResult r = runStudy(o, sigmas, ex, cache);
+    // alpha_hat: largest dyadic point with kappa >= 5 found by bisection at eps 0.1: 0.5
+    for (const auto& c : r.candidates)
+        EXPECT_DOUBLE_EQ(c.alphaHat, 0.5);
+    EXPECT_EQ(r.excludedAfterBatch, (std::vector<int>{0, 1, 2, 3, 4, 4}));
+    for (size_t b = 1; b < r.excludedAfterBatch.size(); ++b)
+        EXPECT_GE(r.excludedAfterBatch[b], r.excludedAfterBatch[b - 1]);
+    for (int j = 1; j < 5; ++j) {
+        const Candidate& c = r.candidates[static_cast<size_t>(j)];
+        EXPECT_EQ(c.status, Candidate::Status::Excluded);
+        EXPECT_EQ(c.exclusion.batch, j);
+        EXPECT_EQ(c.exclusion.scenario, 1);
+        EXPECT_EQ(c.exclusion.condition, "constraints");
+        // never evaluated after its exclusion
+        for (const auto& call : two.calls)
+            if (std::fabs(call.pi.rho_f - std::pow(0.5, j + 1)) < 1e-12)
+                EXPECT_LE(call.batch, j);
+        // costs of the batches it passed: batches 0..j-1 cost (b+1) per scenario
+        EXPECT_DOUBLE_EQ(c.cumulatedCost, 4.0 * j * (j + 1) / 2.0);
+    }
+    const Candidate& best = r.candidates[0];
+    EXPECT_EQ(best.status, Candidate::Status::Admissible);
+    EXPECT_DOUBLE_EQ(best.cumulatedCost, 4.0 * (1 + 2 + 3 + 4 + 5 + 6));
+    EXPECT_EQ(best.scenariosPassed, 24);
+    EXPECT_DOUBLE_EQ(best.meanCost(), 3.5);
+    EXPECT_EQ(r.admissibleByCost(), (std::vector<int>{0}));
+    EXPECT_EQ(r.scenariosPerSurvivor, 24);
+}
+
+TEST(PhaseOne, IdenticalSettingsAreEvaluatedOnce)
+{
+    // alpha = 0 and alpha = 1 give the same pi for every sigma: with everything real-time, all
+    // candidates need exactly those two evaluations, shared.
+    Fake f;
+    f.decide = [](double, int, int) { return ok(); };
+    SerialExecutor ex(f);
+    EvaluationCache cache;
+    Rng rng(1);
+    std::vector<Sigma> sigmas;
+    for (int i = 0; i < 20; ++i)
+        sigmas.push_back(sampleSigma(rng, 10));
+    StudyResult r = runStudy(options(20, 2, 0.15), sigmas, ex, cache);
+    EXPECT_EQ(r.evaluationsRun, 3);  // alpha 0, alpha 1, then batch 2 at alpha_hat = 1
+    EXPECT_EQ(r.cacheHits, 20 * 2 + 20 - 3);
+    EXPECT_EQ(r.admissibleByCost().size(), 20u);
+}
+
+TEST(Study, CancelledStudyStopsAndSaysSo)
+{
+    struct Cancel final : StudyObserver {
+        int seen = 0;
+        void evaluated(const EvalRequest&, const BatchEvaluation&) override { ++seen; }
+        bool cancelRequested() override { return seen >= 1; }
+    } obs;
+    Fake f;
+    f.decide = [](double a, int, int) {
+        ScenarioOutcome o = ok();
+        o.realTime = a < 0.5;
+        return o;
+    };
+    SerialExecutor ex(f);
+    EvaluationCache cache;
+    StudyResult r = runStudy(options(3, 2, 0.15), {ones(), ones(), ones()}, ex, cache, &obs);
+    EXPECT_TRUE(r.cancelled);
+    EXPECT_EQ(f.calls.size(), 1u);
+}
