@@ -2,6 +2,7 @@ add_executable(mpctuner
   main.cpp
   CheckCommand.cpp
   SimulateCommand.cpp
+  ProjectCommands.cpp
   StudyCommand.cpp
   StudyReport.cpp
 )

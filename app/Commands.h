@@ -5,6 +5,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include <string>
+
+namespace mpct {
+class ProjectStore;
+class StudySession;
+} // namespace mpct
+
 namespace mpct::cli {
 
 void addCheckCommand(CLI::App& app, int& exitCode);
@@ -12,5 +19,9 @@ void addSimulateCommand(CLI::App& app, int& exitCode);
 void addStudyCommand(CLI::App& app, int& exitCode);
 void addCertifyCommand(CLI::App& app, int& exitCode);
 void addWorkerCommand(CLI::App& app, int& exitCode);
+void addProjectCommands(CLI::App& app, int& exitCode); ///< resume, list, export
+
+/// Runs a created or resumed session with console progress and prints its report.
+int runSession(StudySession& session, int jobs, const std::string& json, ProjectStore* store);
 
 } // namespace mpct::cli

@@ -21,7 +21,7 @@ struct SimulateArgs {
     std::uint64_t scenarioSeed = 1;
     std::vector<double> x0, p, q;
     double T = 0.5, devAcc = 1.0, gamma = 0.98, cMax = 0.1;
-    std::string clock = "wall";
+    std::string clock = "cpu";
     std::string hessian = "gauss-newton";
     bool nominal = false;
     std::string out;

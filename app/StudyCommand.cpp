@@ -7,6 +7,7 @@
 #include "exec/WorkerPool.h"
 #include "model/Model.h"
 #include "problem/ProblemReader.h"
+#include "store/StudySession.h"
 #include "StudyReport.h"
 
 #include <atomic>
@@ -81,14 +82,70 @@ private:
 struct StudyArgs {
     std::string file;
     StudyOptions o;
-    std::string clock = "model";
+    // Thread CPU time: unlike wall time it does not grow when workers share the machine
+    // (README, "Parallel load and the clock").
+    std::string clock = "cpu";
     std::string hessian = "gauss-newton";
     int jobs = 1;
     std::string json;
+    std::string project;
     bool nominal = false;
 };
 
-int runStudyCommand(StudyArgs& a, const std::string& self)
+std::string selfExe()
+{
+    char buf[4096];
+    const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
+    return n > 0 ? std::string(buf, static_cast<size_t>(n)) : std::string("mpctuner");
+}
+
+} // namespace
+
+int runSession(StudySession& session, int jobs, const std::string& json, ProjectStore* store)
+{
+    ConsoleObserver obs;
+    obs.setBatches(session.options().nBatches);
+    std::signal(SIGINT, onSigint);
+    if (store)
+        std::cerr << "recording study " << session.studyId() << " into " << store->path()
+                  << (session.storedEvaluations() ? " (resuming: " + std::to_string(session.storedEvaluations()) + " evaluations already stored)" : std::string())
+                  << "\n";
+    StudyResult res;
+    try {
+        res = session.run(SessionOptions{jobs, selfExe()}, &obs);
+    } catch (const std::exception& e) {
+        obs.finish();
+        std::cerr << "mpctuner: " << e.what() << "\n";
+        if (store)
+            std::cerr << "everything evaluated so far is in " << store->path() << "; continue with: mpctuner resume "
+                      << store->path() << " --study " << session.studyId() << "\n";
+        return 1;
+    }
+    obs.finish();
+    StudyReport report{session.problem(), session.options(), res, obs.elapsed(), obs.solverSeconds(), jobs};
+    report.print(std::cout);
+    if (!json.empty()) {
+        std::ofstream f(json);
+        if (!f) {
+            std::cerr << "mpctuner: cannot write " << json << "\n";
+            return 1;
+        }
+        f << report.json() << "\n";
+        std::cout << "results written to " << json << "\n";
+    }
+    if (res.cancelled) {
+        std::cerr << "mpctuner: interrupted; the results above are partial";
+        if (store)
+            std::cerr << "; continue with: mpctuner resume " << store->path() << " --study " << session.studyId();
+        std::cerr << "\n";
+        return 130;
+    }
+    return 0;
+}
+
+namespace {
+
+int runStudyCommand(StudyArgs& a)
 {
     ReadResult rr = readProblemFile(a.file);
     if (!rr.problem) {
@@ -96,9 +153,12 @@ int runStudyCommand(StudyArgs& a, const std::string& self)
             std::cerr << e.str() << "\n";
         return 1;
     }
-    std::shared_ptr<const Model> model;
+    std::ifstream in(a.file, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    std::unique_ptr<ProjectStore> store;
+    std::unique_ptr<StudySession> session;
     try {
-        model = Model::compile(*rr.problem, a.file);
         a.o.eval.clock = a.clock;
         makeClock(a.clock); // validates the name
         a.o.eval.solver.hessian = hessianModeFromString(a.hessian);
@@ -106,58 +166,22 @@ int runStudyCommand(StudyArgs& a, const std::string& self)
         a.o.validate();
         if (a.jobs < 1)
             throw std::invalid_argument("--jobs must be >= 1");
+    } catch (const std::exception& e) {
+        std::cerr << "mpctuner study: " << e.what() << "\n";
+        return 2;
+    }
+    try {
+        if (!a.project.empty())
+            store = ProjectStore::open(a.project, ProjectStore::Mode::Create);
+        session = StudySession::create(store.get(), text.str(), a.file, a.o);
     } catch (const CompileError& e) {
         std::cerr << e.what() << "\n";
         return 1;
     } catch (const std::exception& e) {
         std::cerr << "mpctuner study: " << e.what() << "\n";
-        return 2;
-    }
-
-    const auto sigmas = sampleCandidates(a.o);
-    const auto batches = drawBatches(*rr.problem, a.o);
-    std::ifstream in(a.file, std::ios::binary);
-    std::stringstream text;
-    text << in.rdbuf();
-
-    ConsoleObserver obs;
-    obs.setBatches(a.o.nBatches);
-    std::signal(SIGINT, onSigint);
-    EvaluationCache cache;
-    StudyResult res;
-    try {
-        if (a.jobs == 1) {
-            ClosedLoopEvaluator eval(model, batches, a.o.eval);
-            SerialExecutor ex(eval);
-            res = runStudy(a.o, sigmas, ex, cache, &obs);
-        } else {
-            WorkerPool pool(self, a.jobs, protocol::WorkerSetup{text.str(), a.file, batches, a.o.eval});
-            res = runStudy(a.o, sigmas, pool, cache, &obs);
-        }
-    } catch (const std::exception& e) {
-        obs.finish();
-        std::cerr << "mpctuner study: " << e.what() << "\n";
         return 1;
     }
-    obs.finish();
-    const double wall = obs.elapsed();
-
-    StudyReport report{*rr.problem, a.o, res, wall, obs.solverSeconds(), a.jobs};
-    report.print(std::cout);
-    if (!a.json.empty()) {
-        std::ofstream f(a.json);
-        if (!f) {
-            std::cerr << "mpctuner study: cannot write " << a.json << "\n";
-            return 1;
-        }
-        f << report.json() << "\n";
-        std::cout << "results written to " << a.json << "\n";
-    }
-    if (res.cancelled) {
-        std::cerr << "mpctuner study: interrupted; the results above are partial\n";
-        return 130;
-    }
-    return 0;
+    return runSession(*session, a.jobs, a.json, store.get());
 }
 
 } // namespace
@@ -197,12 +221,8 @@ void addStudyCommand(CLI::App& app, int& exitCode)
     cmd->add_option("--sigma-max", o.bounds.sigmaMax, "largest shape exponent")->capture_default_str()->group("Design bounds");
     cmd->add_option("--delta", o.delta, "confidence parameter of the stated certificate")->capture_default_str();
     cmd->add_option("--json", a->json, "write the full results as JSON");
-    cmd->callback([a, &exitCode] {
-        char buf[4096];
-        const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
-        const std::string self = n > 0 ? std::string(buf, static_cast<size_t>(n)) : std::string("mpctuner");
-        exitCode = runStudyCommand(*a, self);
-    });
+    cmd->add_option("--project", a->project, "record the study into this project file (.mpcproj), created if missing");
+    cmd->callback([a, &exitCode] { exitCode = runStudyCommand(*a); });
 }
 
 void addCertifyCommand(CLI::App& app, int& exitCode)

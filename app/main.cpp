@@ -13,6 +13,7 @@ int main(int argc, char** argv)
     mpct::cli::addSimulateCommand(app, exitCode);
     mpct::cli::addStudyCommand(app, exitCode);
     mpct::cli::addCertifyCommand(app, exitCode);
+    mpct::cli::addProjectCommands(app, exitCode);
     mpct::cli::addWorkerCommand(app, exitCode);
     try {
         app.parse(argc, argv);

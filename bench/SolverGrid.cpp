@@ -1,6 +1,8 @@
 // Per-solve and per-iteration time of the Ipopt path on PVTOL over the benchmark grid of the
 // controller issue: N_pred x n_ctr x n_steps x max_iter, for each Hessian option. Each cell is a
 // closed loop (T = 0.5 s, no time budget) on the same 3 scenarios. Prints a Markdown table.
+// Usage: mpct_solver_grid [problem.toml] [wall|cpu] [--quick]   (--quick: Gauss-Newton only,
+// max_iter 20 only: the cells used for the parallel-load comparison)
 #include "model/Model.h"
 #include "problem/ProblemReader.h"
 #include "sim/ClosedLoop.h"
@@ -14,6 +16,8 @@ using namespace mpct;
 int main(int argc, char** argv)
 {
     const std::string file = argc > 1 ? argv[1] : std::string(MPCT_SOURCE_DIR) + "/resources/examples/pvtol.toml";
+    const std::string clockName = argc > 2 ? argv[2] : "cpu";
+    const bool quick = argc > 3 && std::string(argv[3]) == "--quick";
     ReadResult rr = readProblemFile(file);
     if (!rr.problem) {
         std::cerr << rr.errors.at(0).str() << "\n";
@@ -22,14 +26,21 @@ int main(int argc, char** argv)
     auto model = Model::compile(*rr.problem, file);
     const auto scenarios = drawScenarios(*rr.problem, 42, 3);
     IpoptSolver solver;
-    ThreadCpuClock clock;
+    std::unique_ptr<Clock> clockPtr = makeClock(clockName);
+    const Clock& clock = *clockPtr;
     std::printf("| Hessian | N_pred | n_ctr | n_steps | max_iter | ms/solve | ms/iteration | iterations | evals/solve | in our evaluations |\n");
     std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
-    for (HessianMode h : {HessianMode::GaussNewton, HessianMode::LimitedMemory})
+    std::vector<HessianMode> modes{HessianMode::GaussNewton};
+    if (!quick)
+        modes.push_back(HessianMode::LimitedMemory);
+    std::vector<int> iterLimits{5, 20};
+    if (quick)
+        iterLimits = {20};
+    for (HessianMode h : modes)
         for (int N : {5, 15, 25})
             for (int nc : {3, 10})
                 for (int ns : {1, 5})
-                    for (int it : {5, 20}) {
+                    for (int it : iterLimits) {
                         DesignVector pi;
                         pi.kappa = 5;
                         pi.mu_d = ns == 1 ? 0.0 : 1.0; // n_steps = ceil(1 + mu_d * 4)

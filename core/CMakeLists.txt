@@ -21,9 +21,12 @@ add_library(mpct_core STATIC
   sim/Controller.cpp
   sim/Scenario.cpp
   solver/IpoptTnlpAdapter.cpp
+  store/ProjectStore.cpp
+  store/StudySession.cpp
+  store/Export.cpp
   solver/Solver.cpp
 )
 target_include_directories(mpct_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mpct_core
   PUBLIC Eigen3::Eigen PkgConfig::GINAC nlohmann_json::nlohmann_json
-  PRIVATE toml11::toml11 PkgConfig::IPOPT)
+  PRIVATE toml11::toml11 PkgConfig::IPOPT SQLite::SQLite3)

@@ -159,10 +159,6 @@ public:
         auto it = m_hash.find(e);
         if (it != m_hash.end())
             return it->second;
-        auto mix = [](std::uint64_t h, std::uint64_t v) {
-            h ^= v + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
-            return h * 0x100000001B3ull;
-        };
         auto text = [&](const std::string& s) {
             std::uint64_t h = 0xCBF29CE484222325ull;
             for (unsigned char c : s)
@@ -177,12 +173,20 @@ public:
             std::uint64_t bits;
             std::memcpy(&bits, &v, sizeof bits);
             h = mix(2, bits);
-        } else if (is_a<add>(e) || is_a<mul>(e)) {
+        } else if (is_a<add>(e)) {
+            // GiNaC may write the same sum with either overall sign ((y - r)^2 in one run,
+            // (r - y)^2 in the next); both give bit-identical results, so the hash must not
+            // tell them apart or the order of the enclosing sum would change.
+            h = std::min(sumHash(e), sumHash(-e));
+        } else if (is_a<mul>(e)) {
+            // Likewise the sign of a product's coefficient (sin(-x) may come back as -sin(x)).
             std::vector<std::uint64_t> parts;
-            for (size_t i = 0; i < e.nops(); ++i)
-                parts.push_back(structure(e.op(i)));
+            for (size_t i = 0; i < e.nops(); ++i) {
+                const ex f = e.op(i);
+                parts.push_back(is_a<numeric>(f) ? structure(abs(ex_to<numeric>(f))) : structure(f));
+            }
             std::sort(parts.begin(), parts.end()); // commutative: order-free
-            h = is_a<add>(e) ? 3 : 4;
+            h = 4;
             for (auto p : parts)
                 h = mix(h, p);
         } else {
@@ -192,6 +196,25 @@ public:
         }
         m_hash.emplace(e, h);
         return h;
+    }
+
+    /// Order-free hash of a sum's terms.
+    std::uint64_t sumHash(const ex& e)
+    {
+        std::vector<std::uint64_t> parts;
+        for (size_t i = 0; i < e.nops(); ++i)
+            parts.push_back(structure(e.op(i)));
+        std::sort(parts.begin(), parts.end());
+        std::uint64_t h = 3;
+        for (auto p : parts)
+            h = mix(h, p);
+        return h;
+    }
+
+    static std::uint64_t mix(std::uint64_t h, std::uint64_t v)
+    {
+        h ^= v + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
+        return h * 0x100000001B3ull;
     }
 
     /// Operands of a sum or product in a process-independent order.

@@ -5,9 +5,16 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <chrono>
+#include <csignal>
 #include <cstdio>
+#include <filesystem>
+#include <regex>
+#include <spawn.h>
+#include <thread>
 #include <fstream>
 #include <string>
+#include <fcntl.h>
 #include <sys/wait.h>
 
 namespace {
@@ -136,4 +143,109 @@ TEST(Cli, SmallStudyIsReproducibleAndIndependentOfJobs)
     for (const auto& cand : ja["candidates"])
         interior = interior || (cand["alpha_hat"].get<double>() > 0 && cand["alpha_hat"].get<double>() < 1);
     EXPECT_TRUE(interior) << ja.dump(1);
+}
+
+namespace {
+int storedEvaluations(const std::string& project)
+{
+    Outcome l = run("list " + project);
+    std::smatch m;
+    static const std::regex re("(\\d+) evaluations stored");
+    return std::regex_search(l.out, m, re) ? std::stoi(m[1]) : 0;
+}
+
+void removeProject(const std::string& p)
+{
+    for (const char* ext : {"", "-wal", "-shm"})
+        std::filesystem::remove(p + ext);
+}
+} // namespace
+
+TEST(Cli, StudySurvivesKillMinus9AndResumesToTheSameAnswer)
+{
+    const std::string args = " " + example("pvtol.toml") +
+                             " --trials 6 --batches 3 --batch-size 2 --dev-acc 0.3 --clock model --seed 3";
+    const std::string full = tmp("full.mpcproj");
+    removeProject(full);
+    Outcome ref = run("study" + args + " --project " + full + " --json " + tmp("full.json"));
+    ASSERT_EQ(ref.code, 0) << ref.out;
+    const auto jref = readJson(tmp("full.json"));
+    const int total = jref["evaluations_run"].get<int>();
+    ASSERT_GT(total, 20);
+
+    for (int killAt : {1, 8, 20}) {
+        const std::string proj = tmp("killed.mpcproj");
+        removeProject(proj);
+        // Start the study as a separate process and SIGKILL it once `killAt` evaluations are in.
+        const std::string exe = std::string(MPCT_BINARY_DIR) + "/app/mpctuner";
+        std::vector<std::string> argv{exe, "study", example("pvtol.toml"), "--trials", "6", "--batches", "3",
+                                      "--batch-size", "2", "--dev-acc", "0.3", "--clock", "model", "--seed", "3",
+                                      "--project", proj};
+        std::vector<char*> cargv;
+        for (auto& a : argv)
+            cargv.push_back(a.data());
+        cargv.push_back(nullptr);
+        posix_spawn_file_actions_t fa;
+        posix_spawn_file_actions_init(&fa);
+        posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+        posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
+        pid_t pid = 0;
+        ASSERT_EQ(posix_spawn(&pid, exe.c_str(), &fa, nullptr, cargv.data(), environ), 0);
+        posix_spawn_file_actions_destroy(&fa);
+        int stored = 0;
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+        while ((stored = std::filesystem::exists(proj) ? storedEvaluations(proj) : 0) < killAt &&
+               std::chrono::steady_clock::now() < deadline)
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        ::kill(pid, SIGKILL);
+        int status = 0;
+        ::waitpid(pid, &status, 0);
+        ASSERT_TRUE(WIFSIGNALED(status)) << "the study finished before it could be killed at " << killAt;
+        stored = storedEvaluations(proj);
+        ASSERT_GE(stored, killAt);
+        ASSERT_LT(stored, total);
+        Outcome listed = run("list " + proj);
+        EXPECT_NE(listed.out.find("interrupted"), std::string::npos) << listed.out;
+
+        Outcome res = run("resume " + proj + " --json " + tmp("resumed.json"));
+        ASSERT_EQ(res.code, 0) << res.out;
+        EXPECT_NE(res.out.find("resuming: " + std::to_string(stored) + " evaluations already stored"), std::string::npos)
+            << res.out;
+        const auto jres = readJson(tmp("resumed.json"));
+        EXPECT_EQ(jres["candidates"], jref["candidates"]) << "killed at " << killAt;
+        EXPECT_EQ(jres["excluded_after_batch"], jref["excluded_after_batch"]);
+        EXPECT_EQ(jres["admissible"], jref["admissible"]);
+        // Nothing finished was recomputed.
+        EXPECT_EQ(jres["evaluations_run"].get<int>() + stored, total) << "killed at " << killAt;
+        // The exports of both projects agree.
+        EXPECT_EQ(run("export " + proj + " --format csv").out, run("export " + full + " --format csv").out);
+    }
+}
+
+TEST(Cli, ProjectCommandsOnAFinishedStudy)
+{
+    const std::string proj = tmp("full.mpcproj"); // written by the test above when run first
+    if (!std::filesystem::exists(proj)) {
+        Outcome r = run("study " + example("pvtol.toml") +
+                        " --trials 6 --batches 3 --batch-size 2 --dev-acc 0.3 --clock model --seed 3 --project " + proj);
+        ASSERT_EQ(r.code, 0) << r.out;
+    }
+    Outcome l = run("list " + proj);
+    EXPECT_EQ(l.code, 0);
+    EXPECT_NE(l.out.find("PVTOL"), std::string::npos);
+    EXPECT_NE(l.out.find("finished"), std::string::npos) << l.out;
+    Outcome j = run("export " + proj + " --study 1 --best --format json");
+    ASSERT_EQ(j.code, 0) << j.out;
+    const auto setting = nlohmann::json::parse(j.out);
+    EXPECT_EQ(setting["problem"], "PVTOL");
+    EXPECT_TRUE(setting["setting"].contains("rho_cstr"));
+    EXPECT_EQ(setting["problem_hash"].get<std::string>().size(), 16u);
+    Outcome h = run("export " + proj + " --format header");
+    EXPECT_NE(h.out.find("#define PVTOL_NMPC_KAPPA"), std::string::npos);
+    Outcome bad = run("export " + proj + " --candidate 99 --format json");
+    EXPECT_NE(bad.code, 0);
+    EXPECT_NE(bad.out.find("no candidate 99"), std::string::npos) << bad.out;
+    Outcome notProject = run("list " + example("pvtol.toml"));
+    EXPECT_NE(notProject.code, 0);
+    EXPECT_NE(notProject.out.find("not an SQLite database"), std::string::npos) << notProject.out;
 }

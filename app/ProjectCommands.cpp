@@ -1,0 +1,178 @@
+// `mpctuner resume | list | export`: working with a project file.
+#include "Commands.h"
+
+#include "design/Certification.h"
+#include "problem/ProblemReader.h"
+#include "store/Export.h"
+#include "store/ProjectStore.h"
+#include "store/StudySession.h"
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+namespace mpct::cli {
+
+namespace {
+
+long latestStudy(const ProjectStore& s)
+{
+    const auto all = s.studies();
+    if (all.empty())
+        throw StoreError(s.path() + ": holds no study");
+    return all.back().id;
+}
+
+int resume(const std::string& path, long studyId, int jobs, const std::string& json)
+{
+    std::unique_ptr<ProjectStore> store;
+    std::unique_ptr<StudySession> session;
+    try {
+        store = ProjectStore::open(path, ProjectStore::Mode::ReadWrite);
+        if (studyId <= 0)
+            studyId = latestStudy(*store);
+        if (store->study(studyId).status == "finished")
+            std::cerr << "study " << studyId << " is already finished; reporting it from the stored evaluations\n";
+        session = StudySession::resume(*store, studyId);
+    } catch (const std::exception& e) {
+        std::cerr << "mpctuner resume: " << e.what() << "\n";
+        return 1;
+    }
+    return runSession(*session, jobs, json, store.get());
+}
+
+int list(const std::string& path)
+{
+    try {
+        auto store = ProjectStore::open(path, ProjectStore::Mode::ReadOnly);
+        const bool busy = ProjectStore::inUse(path);
+        std::cout << path << " (schema " << store->schemaVersion() << ")\n";
+        std::cout << "problems:\n";
+        for (const auto& p : store->problems())
+            std::cout << "  " << p.id << "  " << p.name << "  (" << p.file << ", hash " << p.hash << ")\n";
+        std::cout << "studies:\n";
+        for (const auto& s : store->studies()) {
+            std::string status = s.status;
+            if (status == "running" && !busy)
+                status = "interrupted"; // nobody holds the project: the process that ran it is gone
+            const auto cands = store->candidates(s.id);
+            int adm = 0;
+            for (const auto& c : cands)
+                adm += c.status == Candidate::Status::Admissible;
+            const auto excl = store->excludedAfterBatch(s.id);
+            std::printf("  %ld  problem %ld  %-11s  %d candidates, %d x %d scenarios, dev_acc %g, clock %s  "
+                        "%d evaluations stored, batches done %zu/%d",
+                        s.id, s.problemId, status.c_str(), s.options.nTrials, s.options.nBatches, s.options.batchSize,
+                        s.options.eval.sim.devAcc, s.options.eval.clock.c_str(), s.evaluations, excl.size(), s.options.nBatches);
+            if (s.status == "finished")
+                std::printf(", %d admissible, %.1f s", adm, s.wallSeconds);
+            std::printf("  (started %s)\n", s.started.c_str());
+        }
+        return 0;
+    } catch (const std::exception& e) {
+        std::cerr << "mpctuner list: " << e.what() << "\n";
+        return 1;
+    }
+}
+
+struct ExportArgs {
+    std::string path;
+    long study = 0;
+    int candidate = -1;
+    bool best = false;
+    std::string format = "json";
+    std::string out;
+    bool indicators = false;
+};
+
+int exportCmd(const ExportArgs& a)
+{
+    try {
+        auto store = ProjectStore::open(a.path, ProjectStore::Mode::ReadOnly);
+        const long sid = a.study > 0 ? a.study : latestStudy(*store);
+        const StoredStudy st = store->study(sid);
+        if (st.status != "finished")
+            throw StoreError(a.path + ": study " + std::to_string(sid) + " is not finished (resume it first)");
+        const StoredProblem pr = store->problem(st.problemId);
+        ReadResult rr = readProblem(pr.text, pr.file);
+        if (!rr.problem)
+            throw StoreError(a.path + ": the stored problem no longer validates: " + rr.errors.at(0).str());
+        const auto cands = store->candidates(sid);
+        const long n = static_cast<long>(st.options.nBatches) * st.options.batchSize;
+        ExportContext ctx{*rr.problem, pr.hash, sid, st.options, n,
+                          certifiedEta(n, st.options.nTrials, st.options.delta, st.options.admittedFailures, st.options.certification)};
+        std::string text;
+        if (a.format == "csv") {
+            text = a.indicators ? exportIndicatorsCsv(ctx, cands, store->evaluations(sid)) : exportAdmissibleCsv(ctx, cands);
+        } else if (a.format == "json" || a.format == "header") {
+            const Candidate* chosen = nullptr;
+            if (a.candidate >= 0) {
+                for (const auto& c : cands)
+                    if (c.index == a.candidate)
+                        chosen = &c;
+                if (!chosen)
+                    throw StoreError("study " + std::to_string(sid) + " has no candidate " + std::to_string(a.candidate));
+            } else {
+                const auto adm = admissibleByCost(cands);
+                if (adm.empty())
+                    throw StoreError("study " + std::to_string(sid) + " has no admissible setting to export");
+                chosen = adm.front();
+            }
+            text = a.format == "json" ? exportSettingJson(ctx, *chosen) : exportSettingHeader(ctx, *chosen);
+        } else {
+            throw std::invalid_argument("--format must be json, header or csv");
+        }
+        if (a.out.empty()) {
+            std::cout << text;
+        } else {
+            std::ofstream f(a.out);
+            if (!(f << text))
+                throw std::runtime_error("cannot write " + a.out);
+            std::cerr << "written to " << a.out << "\n";
+        }
+        return 0;
+    } catch (const std::exception& e) {
+        std::cerr << "mpctuner export: " << e.what() << "\n";
+        return 1;
+    }
+}
+
+} // namespace
+
+void addProjectCommands(CLI::App& app, int& exitCode)
+{
+    {
+        struct Args {
+            std::string path, json;
+            long study = 0;
+            int jobs = 1;
+        };
+        auto a = std::make_shared<Args>();
+        auto* cmd = app.add_subcommand("resume", "Continue an interrupted study of a project file");
+        cmd->add_option("PROJECT", a->path, "project file (.mpcproj)")->required();
+        cmd->add_option("--study", a->study, "study id (default: the latest)");
+        cmd->add_option("--jobs", a->jobs, "worker processes")->capture_default_str();
+        cmd->add_option("--json", a->json, "write the full results as JSON");
+        cmd->callback([a, &exitCode] { exitCode = resume(a->path, a->study, a->jobs, a->json); });
+    }
+    {
+        auto path = std::make_shared<std::string>();
+        auto* cmd = app.add_subcommand("list", "Show the problems and studies of a project file");
+        cmd->add_option("PROJECT", *path, "project file (.mpcproj)")->required();
+        cmd->callback([path, &exitCode] { exitCode = list(*path); });
+    }
+    {
+        auto a = std::make_shared<ExportArgs>();
+        auto* cmd = app.add_subcommand("export", "Export a chosen setting (JSON, C header) or the results (CSV)");
+        cmd->add_option("PROJECT", a->path, "project file (.mpcproj)")->required();
+        cmd->add_option("--study", a->study, "study id (default: the latest)");
+        auto* cand = cmd->add_option("--candidate", a->candidate, "candidate index");
+        cmd->add_flag("--best", a->best, "the admissible setting of lowest cost (the default)")->excludes(cand);
+        cmd->add_option("--format", a->format, "json | header | csv")->capture_default_str();
+        cmd->add_flag("--indicators", a->indicators, "with --format csv: per-scenario indicators of the admissible settings");
+        cmd->add_option("--out", a->out, "write to this file instead of standard output");
+        cmd->callback([a, &exitCode] { exitCode = exportCmd(*a); });
+    }
+}
+
+} // namespace mpct::cli

@@ -1,0 +1,163 @@
+#include "store/Export.h"
+
+#include "exec/Protocol.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <sstream>
+
+namespace mpct {
+
+namespace {
+std::string num(double v)
+{
+    char b[40];
+    std::snprintf(b, sizeof b, "%.17g", v);
+    return b;
+}
+std::string shortNum(double v)
+{
+    char b[40];
+    std::snprintf(b, sizeof b, "%g", v);
+    return b;
+}
+std::string identifier(const std::string& s)
+{
+    std::string out;
+    for (char c : s)
+        out += std::isalnum(static_cast<unsigned char>(c)) ? static_cast<char>(std::toupper(static_cast<unsigned char>(c))) : '_';
+    if (out.empty() || std::isdigit(static_cast<unsigned char>(out[0])))
+        out = "P_" + out;
+    return out;
+}
+} // namespace
+
+std::vector<const Candidate*> admissibleByCost(const std::vector<Candidate>& candidates)
+{
+    std::vector<const Candidate*> out;
+    for (const auto& c : candidates)
+        if (c.status == Candidate::Status::Admissible)
+            out.push_back(&c);
+    std::stable_sort(out.begin(), out.end(), [](const Candidate* a, const Candidate* b) { return a->meanCost() < b->meanCost(); });
+    return out;
+}
+
+std::string exportSettingJson(const ExportContext& x, const Candidate& c)
+{
+    const double tau = x.problem.tau;
+    nlohmann::json j{{"problem", x.problem.name},
+                     {"problem_hash", x.problemHash},
+                     {"study", x.studyId},
+                     {"candidate", c.index},
+                     {"status", toString(c.status)},
+                     {"setting", protocol::toJson(c.pi)},
+                     {"n_steps", c.pi.nSteps()},
+                     {"tau", tau},
+                     {"tau_u", c.pi.tauU(tau)},
+                     {"T_pred", c.pi.tPred(tau)},
+                     {"alpha", c.alphaHat},
+                     {"sigma", std::vector<int>(c.sigma.begin(), c.sigma.end())},
+                     {"cost", c.meanCost()},
+                     {"worst_C_RT", c.worstCRT},
+                     {"worst_C_gamma", c.worstCGamma},
+                     {"worst_C_cstr", c.worstCCstr},
+                     {"certificate",
+                      {{"scenarios", x.scenariosPerSurvivor},
+                       {"eta", x.certifiedEta},
+                       {"delta", x.options.delta},
+                       {"bound", toString(x.options.certification)},
+                       {"statement", "with confidence " + num(1 - x.options.delta) + ", failure probability <= " + num(x.certifiedEta)}}},
+                     {"conditions",
+                      {{"dev_acc", x.options.eval.sim.devAcc},
+                       {"gamma", x.options.eval.sim.gamma},
+                       {"c_max", x.options.eval.sim.cMax},
+                       {"T", x.options.eval.sim.T},
+                       {"clock", x.options.eval.clock}}}};
+    return j.dump(2) + "\n";
+}
+
+std::string exportSettingHeader(const ExportContext& x, const Candidate& c)
+{
+    const double tau = x.problem.tau;
+    const std::string P = identifier(x.problem.name) + "_NMPC";
+    const std::string guard = P + "_SETTING_H";
+    std::ostringstream os;
+    os << "/* NMPC setting chosen by MPC Tuner Workbench.\n"
+       << " * problem: " << x.problem.name << " (text hash " << x.problemHash << "), study " << x.studyId
+       << ", candidate " << c.index << "\n"
+       << " * certificate: with confidence " << shortNum(1 - x.options.delta) << ", failure probability <= "
+       << shortNum(x.certifiedEta) << " over " << x.scenariosPerSurvivor << " scenarios\n"
+       << " * conditions: dev_acc " << shortNum(x.options.eval.sim.devAcc) << ", gamma " << shortNum(x.options.eval.sim.gamma)
+       << ", c_max " << shortNum(x.options.eval.sim.cMax) << " */\n";
+    os << "#ifndef " << guard << "\n#define " << guard << "\n\n";
+    auto def = [&](const std::string& n, const std::string& v) { os << "#define " << P << "_" << n << " " << v << "\n"; };
+    def("KAPPA", std::to_string(c.pi.kappa));
+    def("MU_D", num(c.pi.mu_d));
+    def("N_STEPS", std::to_string(c.pi.nSteps()));
+    def("N_PRED", std::to_string(c.pi.N_pred));
+    def("N_CTR", std::to_string(c.pi.n_ctr));
+    def("RHO_F", num(c.pi.rho_f));
+    def("RHO_CSTR", num(c.pi.rho_cstr));
+    def("MAX_ITER", std::to_string(c.pi.max_iter));
+    def("TAU", num(tau));
+    def("TAU_U", num(c.pi.tauU(tau)));
+    def("T_PRED", num(c.pi.tPred(tau)));
+    os << "\n";
+    const std::string lower = [&] {
+        std::string s = P;
+        for (char& ch : s)
+            ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+        return s;
+    }();
+    os << "struct " << lower << "_setting {\n"
+       << "    int kappa;\n    double mu_d;\n    int n_steps;\n    int n_pred;\n    int n_ctr;\n"
+       << "    double rho_f;\n    double rho_cstr;\n    int max_iter;\n    double tau;\n    double tau_u;\n    double t_pred;\n};\n\n";
+    os << "static const struct " << lower << "_setting " << lower << "_setting = {\n"
+       << "    " << c.pi.kappa << ", " << num(c.pi.mu_d) << ", " << c.pi.nSteps() << ", " << c.pi.N_pred << ", "
+       << c.pi.n_ctr << ",\n    " << num(c.pi.rho_f) << ", " << num(c.pi.rho_cstr) << ", " << c.pi.max_iter << ",\n    "
+       << num(tau) << ", " << num(c.pi.tauU(tau)) << ", " << num(c.pi.tPred(tau)) << "\n};\n\n#endif\n";
+    return os.str();
+}
+
+std::string exportAdmissibleCsv(const ExportContext& x, const std::vector<Candidate>& candidates)
+{
+    const double tau = x.problem.tau;
+    std::ostringstream os;
+    os << "candidate,kappa,tau_u,n_steps,N_pred,T_pred,n_ctr,rho_f,rho_cstr,max_iter,mu_d,alpha,cost,worst_C_RT,"
+          "worst_C_gamma,worst_C_cstr,scenarios\n";
+    for (const Candidate* c : admissibleByCost(candidates)) {
+        const DesignVector& p = c->pi;
+        os << c->index << "," << p.kappa << "," << num(p.tauU(tau)) << "," << p.nSteps() << "," << p.N_pred << ","
+           << num(p.tPred(tau)) << "," << p.n_ctr << "," << num(p.rho_f) << "," << num(p.rho_cstr) << "," << p.max_iter
+           << "," << num(p.mu_d) << "," << num(c->alphaHat) << "," << num(c->meanCost()) << "," << num(c->worstCRT) << ","
+           << num(c->worstCGamma) << "," << num(c->worstCCstr) << "," << c->scenariosPassed << "\n";
+    }
+    return os.str();
+}
+
+std::string exportIndicatorsCsv(const ExportContext& x, const std::vector<Candidate>& candidates,
+                                const EvaluationCache& evaluations)
+{
+    std::ostringstream os;
+    os << "candidate,batch,scenario,real_time,constraints,contraction,C_RT,C_gamma,C_cstr,cost\n";
+    for (const Candidate* c : admissibleByCost(candidates)) {
+        for (int b = 0; b < x.options.nBatches; ++b) {
+            const EvalRequest r{c->pi, b, b == 0 ? EvalMode::RealTime : EvalMode::All};
+            const BatchEvaluation* e = evaluations.find(r);
+            if (!e)
+                continue;
+            for (size_t s = 0; s < e->scenarios.size(); ++s) {
+                const ScenarioOutcome& o = e->scenarios[s];
+                os << c->index << "," << b + 1 << "," << s + 1 << "," << o.realTime << "," << o.constraints << ","
+                   << o.contraction << "," << num(o.cRT) << "," << num(o.cGamma) << "," << num(o.cCstr) << ","
+                   << num(o.cost) << "\n";
+            }
+        }
+    }
+    return os.str();
+}
+
+} // namespace mpct

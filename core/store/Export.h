@@ -1,0 +1,39 @@
+#pragma once
+/// \file Export.h
+/// Exports of a study's results: the chosen setting as JSON or as a C header (for the
+/// controller's deployment), and the admissible settings or per-scenario indicators as CSV.
+/// The command line and the workbench's export dialog both call these.
+
+#include "design/Study.h"
+#include "problem/Problem.h"
+
+#include <string>
+#include <vector>
+
+namespace mpct {
+
+/// What an export needs to know about the study.
+struct ExportContext {
+    const Problem& problem;
+    std::string problemHash;   ///< ProjectStore::hashText of the document
+    long studyId = 0;
+    const StudyOptions& options;
+    long scenariosPerSurvivor = 0;
+    double certifiedEta = 1.0;
+};
+
+/// Every pi component, n_steps, tau, tau_u, T_pred, the problem's name and text hash, and the
+/// study's certificate.
+std::string exportSettingJson(const ExportContext& ctx, const Candidate& c);
+/// A C header: `#define`s and a `static const struct` with the same content.
+std::string exportSettingHeader(const ExportContext& ctx, const Candidate& c);
+/// One row per admissible setting, best first, with a header row.
+std::string exportAdmissibleCsv(const ExportContext& ctx, const std::vector<Candidate>& candidates);
+/// One row per admissible setting and scenario it was evaluated on.
+std::string exportIndicatorsCsv(const ExportContext& ctx, const std::vector<Candidate>& candidates,
+                                const EvaluationCache& evaluations);
+
+/// Admissible candidates, lowest mean cost first.
+std::vector<const Candidate*> admissibleByCost(const std::vector<Candidate>& candidates);
+
+} // namespace mpct

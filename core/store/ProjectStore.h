@@ -1,0 +1,126 @@
+#pragma once
+/// \file ProjectStore.h
+/// The project file (.mpcproj): one SQLite database holding problem documents, studies, their
+/// scenarios, every evaluation run, candidates, the exclusion sequence and trajectories.
+///
+/// Crash safety: every finished evaluation is committed in its own transaction (WAL journal),
+/// so the file is at any instant a consistent prefix of the study; a resumed study replays the
+/// design algorithm with the stored outcomes and recomputes nothing.
+///
+/// Refusals never modify the file: a missing file, a file that is not SQLite, a foreign SQLite
+/// file (application_id), a newer schema, a corrupted file, a read-only location, or a project
+/// another process is writing to.
+
+#include "design/Study.h"
+
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+struct sqlite3;
+
+namespace mpct {
+
+struct StoreError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+/// Stored row of `problems`.
+struct StoredProblem {
+    long id = 0;
+    std::string name;
+    std::string text;  ///< the document, so that a study can be re-run exactly
+    std::string file;  ///< where it was read from (a label)
+    std::string hash;  ///< fnv1a64 of the text, hex
+};
+
+/// Stored row of `studies`.
+struct StoredStudy {
+    long id = 0;
+    long problemId = 0;
+    StudyOptions options;
+    std::string status;   ///< "running", "interrupted", "finished"
+    std::string machine;  ///< host, CPU, cores
+    std::string started, finished; ///< ISO 8601 UTC
+    double wallSeconds = 0.0;
+    int evaluations = 0;  ///< stored evaluations
+};
+
+/// A closed-loop trajectory kept for the charts.
+struct StoredTrajectory {
+    int candidate = 0, batch = 0, scenario = 0;
+    ClosedLoopResult result;
+};
+
+class ProjectStore {
+public:
+    enum class Mode { ReadOnly, ReadWrite, Create };
+
+    /// Opens (or with Create, creates if missing) a project. Throws StoreError with a message
+    /// that names the file and the cause.
+    static std::unique_ptr<ProjectStore> open(const std::string& path, Mode mode);
+    ~ProjectStore();
+    ProjectStore(const ProjectStore&) = delete;
+    ProjectStore& operator=(const ProjectStore&) = delete;
+
+    static constexpr int kSchemaVersion = 2;
+    static constexpr int kApplicationId = 0x4D504354; // "MPCT"
+
+    const std::string& path() const { return m_path; }
+    int schemaVersion() const;
+
+    // ---- problems and studies ----
+    long addProblem(const std::string& text, const std::string& file, const std::string& name);
+    StoredProblem problem(long id) const;
+    std::vector<StoredProblem> problems() const;
+    long addStudy(long problemId, const StudyOptions& options, const std::vector<std::vector<Scenario>>& batches);
+    StoredStudy study(long id) const;
+    std::vector<StoredStudy> studies() const;
+    void setStudyStatus(long id, const std::string& status, double wallSeconds);
+
+    // ---- the study as it runs ----
+    std::vector<std::vector<Scenario>> scenarios(long studyId) const;
+    /// One finished evaluation, in its own transaction.
+    void addEvaluation(long studyId, const EvalRequest& request, const BatchEvaluation& outcome);
+    /// Every stored evaluation, ready to pre-fill a resumed study's cache.
+    EvaluationCache evaluations(long studyId) const;
+    int evaluationCount(long studyId) const;
+    void setExcludedAfterBatch(long studyId, int batch, int excluded);
+    std::vector<int> excludedAfterBatch(long studyId) const;
+
+    // ---- results ----
+    /// Replaces the study's candidates (one transaction).
+    void saveCandidates(long studyId, const std::vector<Candidate>& candidates);
+    std::vector<Candidate> candidates(long studyId) const;
+    void saveTrajectory(long studyId, const StoredTrajectory& t);
+    std::vector<StoredTrajectory> trajectories(long studyId, int candidate) const;
+
+    /// True when another process holds the project open for writing (a study is running).
+    static bool inUse(const std::string& path);
+
+    /// fnv1a64 of `text`, as 16 hex digits.
+    static std::string hashText(const std::string& text);
+
+private:
+    ProjectStore(sqlite3* db, std::string path, bool writable);
+    void exec(const std::string& sql) const;
+    void createSchema();
+    void migrate(int from);
+    void lockForWriting();
+
+    sqlite3* m_db = nullptr;
+    std::string m_path;
+    bool m_writable = false;
+    int m_lockFd = -1;
+};
+
+/// JSON form of a closed-loop result (trajectories), used by the store and exports.
+std::string closedLoopToJson(const ClosedLoopResult& r);
+ClosedLoopResult closedLoopFromJson(const std::string& s);
+/// JSON form of study options.
+std::string studyOptionsToJson(const StudyOptions& o);
+StudyOptions studyOptionsFromJson(const std::string& s);
+
+} // namespace mpct

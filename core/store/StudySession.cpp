@@ -1,0 +1,141 @@
+#include "store/StudySession.h"
+
+#include "exec/WorkerPool.h"
+#include "model/Model.h"
+#include "problem/ProblemReader.h"
+#include "solver/IpoptSolver.h"
+
+#include <chrono>
+
+namespace mpct {
+
+namespace {
+
+Problem parseOrThrow(const std::string& text, const std::string& file)
+{
+    ReadResult r = readProblem(text, file);
+    if (!r.problem) {
+        std::string msg;
+        for (const auto& e : r.errors)
+            msg += (msg.empty() ? "" : "\n") + e.str();
+        throw std::invalid_argument(msg);
+    }
+    return *r.problem;
+}
+
+/// Forwards to the user's observer and records into the project file.
+class Recorder final : public StudyObserver {
+public:
+    Recorder(ProjectStore* store, long study, StudyObserver* user) : m_store(store), m_study(study), m_user(user) {}
+    void progress(const StudyProgress& p) override
+    {
+        if (m_user)
+            m_user->progress(p);
+    }
+    void evaluated(const EvalRequest& r, const BatchEvaluation& e) override
+    {
+        if (m_store)
+            m_store->addEvaluation(m_study, r, e);
+        if (m_user)
+            m_user->evaluated(r, e);
+    }
+    void batchFinished(int batch, int excluded) override
+    {
+        if (m_store)
+            m_store->setExcludedAfterBatch(m_study, batch, excluded);
+        if (m_user)
+            m_user->batchFinished(batch, excluded);
+    }
+    bool cancelRequested() override { return m_user && m_user->cancelRequested(); }
+
+private:
+    ProjectStore* m_store;
+    long m_study;
+    StudyObserver* m_user;
+};
+
+} // namespace
+
+std::unique_ptr<StudySession> StudySession::create(ProjectStore* store, const std::string& text,
+                                                   const std::string& file, const StudyOptions& options)
+{
+    options.validate();
+    std::unique_ptr<StudySession> s(new StudySession());
+    s->m_store = store;
+    s->m_text = text;
+    s->m_file = file;
+    s->m_problem = parseOrThrow(text, file);
+    s->m_model = Model::compile(s->m_problem, file);
+    s->m_options = options;
+    s->m_batches = drawBatches(s->m_problem, options);
+    if (store) {
+        const long pid = store->addProblem(text, file, s->m_problem.name);
+        s->m_studyId = store->addStudy(pid, options, s->m_batches);
+    }
+    return s;
+}
+
+std::unique_ptr<StudySession> StudySession::resume(ProjectStore& store, long studyId)
+{
+    const StoredStudy st = store.study(studyId);
+    const StoredProblem pr = store.problem(st.problemId);
+    std::unique_ptr<StudySession> s(new StudySession());
+    s->m_store = &store;
+    s->m_studyId = studyId;
+    s->m_text = pr.text;
+    s->m_file = pr.file;
+    s->m_problem = parseOrThrow(pr.text, pr.file);
+    s->m_model = Model::compile(s->m_problem, pr.file);
+    s->m_options = st.options;
+    s->m_batches = store.scenarios(studyId);
+    if (static_cast<int>(s->m_batches.size()) != st.options.nBatches)
+        throw StoreError(store.path() + ": study " + std::to_string(studyId) + " has " +
+                         std::to_string(s->m_batches.size()) + " scenario batches stored, expected " +
+                         std::to_string(st.options.nBatches));
+    s->m_cache = store.evaluations(studyId);
+    s->m_storedEvaluations = static_cast<int>(s->m_cache.size());
+    return s;
+}
+
+StudyResult StudySession::run(const SessionOptions& so, StudyObserver* observer)
+{
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto sigmas = sampleCandidates(m_options);
+    Recorder rec(m_store, m_studyId, observer);
+    StudyResult res;
+    if (so.jobs <= 1) {
+        ClosedLoopEvaluator eval(m_model, m_batches, m_options.eval);
+        SerialExecutor ex(eval);
+        res = runStudy(m_options, sigmas, ex, m_cache, &rec);
+    } else {
+        WorkerPool pool(so.workerExe, so.jobs, protocol::WorkerSetup{m_text, m_file, m_batches, m_options.eval});
+        res = runStudy(m_options, sigmas, pool, m_cache, &rec);
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!m_store)
+        return res;
+    if (res.cancelled) {
+        m_store->setStudyStatus(m_studyId, "interrupted", wall);
+        return res;
+    }
+    m_store->saveCandidates(m_studyId, res.candidates);
+    for (size_t b = 0; b < res.excludedAfterBatch.size(); ++b)
+        m_store->setExcludedAfterBatch(m_studyId, static_cast<int>(b), res.excludedAfterBatch[b]);
+    // Full closed loops of the best admissible settings on A0, for the workbench's charts.
+    IpoptSolver solver;
+    std::unique_ptr<Clock> clock = makeClock(m_options.eval.clock);
+    const auto best = res.admissibleByCost();
+    for (size_t k = 0; k < best.size() && static_cast<int>(k) < so.trajectoriesFor; ++k) {
+        const Candidate& c = res.candidates[static_cast<size_t>(best[k])];
+        for (size_t i = 0; i < m_batches[0].size(); ++i) {
+            if (observer && observer->cancelRequested())
+                break;
+            ClosedLoopResult r = simulate(m_model, c.pi, m_batches[0][i], m_options.eval.sim, solver, *clock, m_options.eval.solver);
+            m_store->saveTrajectory(m_studyId, StoredTrajectory{c.index, 0, static_cast<int>(i), r});
+        }
+    }
+    m_store->setStudyStatus(m_studyId, "finished", wall);
+    return res;
+}
+
+} // namespace mpct

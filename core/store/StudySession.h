@@ -1,0 +1,54 @@
+#pragma once
+/// \file StudySession.h
+/// One study from its problem text to its stored results: creates (or resumes) it in a project
+/// file, runs the design algorithm with the chosen executor, writes every evaluation as it
+/// finishes and the candidates, exclusion sequence and trajectories at the end. The command
+/// line and the workbench both drive studies through this class.
+
+#include "design/Study.h"
+#include "store/ProjectStore.h"
+
+#include <memory>
+#include <string>
+
+namespace mpct {
+
+struct SessionOptions {
+    int jobs = 1;              ///< > 1: worker processes
+    std::string workerExe;     ///< the mpctuner binary (for jobs > 1)
+    /// Admissible settings whose closed loops are re-run with full trajectories on A0's
+    /// scenarios and stored for the charts (best first).
+    int trajectoriesFor = 10;
+};
+
+class StudySession {
+public:
+    /// A new study of `problemText` in `store` (store may be null: nothing is recorded).
+    static std::unique_ptr<StudySession> create(ProjectStore* store, const std::string& problemText,
+                                                const std::string& problemFile, const StudyOptions& options);
+    /// Continues study `studyId` of `store` with its stored options, scenarios and evaluations.
+    static std::unique_ptr<StudySession> resume(ProjectStore& store, long studyId);
+
+    /// Runs (or finishes) the study. `observer` may be null.
+    StudyResult run(const SessionOptions& options, StudyObserver* observer);
+
+    long studyId() const { return m_studyId; }
+    const Problem& problem() const { return m_problem; }
+    const StudyOptions& options() const { return m_options; }
+    /// Evaluations already known when the session started (resumed work).
+    int storedEvaluations() const { return m_storedEvaluations; }
+
+private:
+    StudySession() = default;
+    ProjectStore* m_store = nullptr;
+    long m_studyId = 0;
+    std::string m_text, m_file;
+    Problem m_problem;
+    std::shared_ptr<const Model> m_model;
+    StudyOptions m_options;
+    std::vector<std::vector<Scenario>> m_batches;
+    EvaluationCache m_cache;
+    int m_storedEvaluations = 0;
+};
+
+} // namespace mpct
