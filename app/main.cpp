@@ -1,10 +1,13 @@
 // mpctuner: the headless command line of MPC Tuner Workbench. A thin client of core/.
 #include "Commands.h"
 
+#include "exec/Reproducible.h"
+
 #include <iostream>
 
 int main(int argc, char** argv)
 {
+    mpct::ensureReproducibleLayout(argv); // bit-identical results in every run and worker
     CLI::App app{"mpctuner - real-time NMPC tuning (Alamir's method): check problems, simulate a "
                  "setting, run and certify a design study"};
     app.require_subcommand(1);

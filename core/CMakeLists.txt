@@ -1,6 +1,7 @@
 # The tuning engine. Links no Qt.
 add_library(mpct_core STATIC
   exec/Protocol.cpp
+  exec/Reproducible.cpp
   exec/WorkerPool.cpp
   expr/ExpressionParser.cpp
   expr/GinacBridge.cpp

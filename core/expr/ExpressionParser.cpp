@@ -239,6 +239,7 @@ private:
             AstNode n;
             n.kind = AstNode::Kind::Number;
             n.value = t.number;
+            n.text = std::string(t.text);
             n.offset = t.offset;
             return n;
         }

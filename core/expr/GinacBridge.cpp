@@ -77,12 +77,43 @@ REGISTER_FUNCTION(rmax, eval_func(rmax_eval).evalf_func(rmax_evalf).derivative_f
 
 // ---- AST -> GiNaC -----------------------------------------------------------------------------
 
-static ex numberToEx(double v)
+/// The literal as an exact rational ("0.3" -> 3/10, "1e-3" -> 1/1000). GiNaC would otherwise
+/// keep 0.3 as a CLN float and combine such coefficients in an order that follows its
+/// address-seeded hashes, giving last-bit differences between runs; exact arithmetic makes
+/// the compiled result independent of that order.
+static ex numberToEx(const AstNode& n)
 {
-    // Keep integers exact so that x^2 lowers to a multiplication, not pow().
-    if (std::fabs(v) < 1e15 && v == std::floor(v))
-        return numeric(static_cast<long>(v));
-    return numeric(v);
+    const std::string& t = n.text;
+    std::string digits;
+    long exponent = 0;
+    bool inFraction = false, ok = !t.empty();
+    size_t i = 0;
+    for (; i < t.size() && ok; ++i) {
+        const char c = t[i];
+        if (c >= '0' && c <= '9') {
+            digits += c;
+            if (inFraction)
+                --exponent;
+        } else if (c == '.' && !inFraction) {
+            inFraction = true;
+        } else if (c == 'e' || c == 'E') {
+            try {
+                exponent += std::stol(t.substr(i + 1));
+            } catch (const std::exception&) {
+                ok = false;
+            }
+            break;
+        } else {
+            ok = false;
+        }
+    }
+    if (!ok || digits.empty() || std::labs(exponent) > 400)
+        return numeric(n.value); // not a plain decimal literal: keep the double
+    while (digits.size() > 1 && digits[0] == '0')
+        digits.erase(0, 1);
+    const numeric mantissa(digits.c_str());
+    const numeric scale = GiNaC::pow(numeric(10), numeric(exponent));
+    return mantissa * scale;
 }
 
 ex toGinac(const AstNode& n, const NameMap& names)
@@ -91,7 +122,7 @@ ex toGinac(const AstNode& n, const NameMap& names)
     auto arg = [&](size_t i) { return toGinac(n.args[i], names); };
     try {
         switch (n.kind) {
-        case K::Number: return numberToEx(n.value);
+        case K::Number: return numberToEx(n);
         case K::Name: {
             if (n.name == "pi")
                 return Pi;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
@@ -73,6 +74,34 @@ void Tape::eval(const double* in, double* out, double* r) const
     }
     for (size_t i = 0; i < m_outputs.size(); ++i)
         out[i] = r[m_outputs[i]];
+}
+
+std::string Tape::listing() const
+{
+    static const char* names[] = {"add", "sub", "mul", "div", "neg", "powi", "pow", "sqrt", "sin", "cos", "tan", "asin", "acos",
+                                  "atan", "sinh", "cosh", "tanh", "exp", "log", "abs", "sign", "step", "atan2", "min", "max"};
+    std::string out;
+    for (size_t i = 0; i < m_constants.size(); ++i) {
+        char b[64];
+        std::snprintf(b, sizeof b, "r%zu = %.17g\n", m_numInputs + i, m_constants[i]);
+        out += b;
+    }
+    for (const Instruction& I : m_code) {
+        char b[96];
+        const bool binary = I.op == Op::Add || I.op == Op::Sub || I.op == Op::Mul || I.op == Op::Div || I.op == Op::Pow ||
+                            I.op == Op::Atan2 || I.op == Op::Min || I.op == Op::Max;
+        if (binary)
+            std::snprintf(b, sizeof b, "r%d = %s r%d r%d\n", I.dst, names[static_cast<int>(I.op)], I.a, I.b);
+        else if (I.op == Op::Powi)
+            std::snprintf(b, sizeof b, "r%d = powi r%d %d\n", I.dst, I.a, I.n);
+        else
+            std::snprintf(b, sizeof b, "r%d = %s r%d\n", I.dst, names[static_cast<int>(I.op)], I.a);
+        out += b;
+    }
+    out += "outputs:";
+    for (auto o : m_outputs)
+        out += " r" + std::to_string(o);
+    return out + "\n";
 }
 
 std::vector<double> Tape::operator()(const std::vector<double>& in) const

@@ -41,6 +41,9 @@ public:
     /// in: [numInputs]; out: [numOutputs]; work: [workSize()] scratch owned by the caller.
     void eval(const double* in, double* out, double* work) const;
 
+    /// A readable listing of the instructions ("r7 = mul r2 r5"), for `mpctuner check --listing`.
+    std::string listing() const;
+
     /// Convenience for tests and tools: allocates.
     std::vector<double> operator()(const std::vector<double>& in) const;
 

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <random>
+#include <set>
 
 using namespace mpct;
 using namespace GiNaC;
@@ -163,4 +164,20 @@ TEST(Tape, KinkFunctionsHaveRealDerivatives)
     EXPECT_DOUBLE_EQ(out[1], 1.0 + 1.0);  // d/da: sign(a-b) + [a > c]
     EXPECT_DOUBLE_EQ(out[2], -1.0 + 1.0); // d/db: -sign(a-b) + [b < c]
     EXPECT_DOUBLE_EQ(out[3], 0.0);        // d/dc
+}
+
+TEST(Tape, CompiledModelsAreBitIdenticalAcrossProcesses)
+{
+    const std::string cmd = std::string(MPCT_BINARY_DIR) + "/tests/core/tape_digest " + MPCT_SOURCE_DIR +
+                            "/resources/examples/pvtol.toml " + MPCT_SOURCE_DIR + "/resources/examples/cstr.toml";
+    std::set<std::string> digests;
+    for (int i = 0; i < 20; ++i) {
+        FILE* p = ::popen(cmd.c_str(), "r");
+        ASSERT_NE(p, nullptr);
+        char buf[64] = {};
+        ASSERT_NE(std::fgets(buf, sizeof buf, p), nullptr);
+        ASSERT_EQ(::pclose(p), 0);
+        digests.insert(buf);
+    }
+    EXPECT_EQ(digests.size(), 1u) << "the same document compiled to different tapes in different processes";
 }
