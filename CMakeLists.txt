@@ -11,6 +11,7 @@ endif()
 
 option(MPCT_BUILD_TESTS "Build the tests" ON)
 option(MPCT_BUILD_BENCH "Build the benchmarks" ON)
+option(MPCT_BUILD_GUI "Build the Qt workbench" ON)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
@@ -23,7 +24,15 @@ find_package(SQLite3 REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
+if(MPCT_BUILD_GUI)
+  find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets Charts Test LinguistTools)
+  set(CMAKE_AUTORCC ON)
+endif()
+
 add_subdirectory(core)
+if(MPCT_BUILD_GUI)
+  add_subdirectory(widgets)
+endif()
 add_subdirectory(app)
 
 if(MPCT_BUILD_TESTS)

@@ -1,8 +1,6 @@
 // `mpctuner resume | list | export`: working with a project file.
 #include "Commands.h"
 
-#include "design/Certification.h"
-#include "problem/ProblemReader.h"
 #include "store/Export.h"
 #include "store/ProjectStore.h"
 #include "store/StudySession.h"
@@ -90,43 +88,21 @@ int exportCmd(const ExportArgs& a)
     try {
         auto store = ProjectStore::open(a.path, ProjectStore::Mode::ReadOnly);
         const long sid = a.study > 0 ? a.study : latestStudy(*store);
-        const StoredStudy st = store->study(sid);
-        if (st.status != "finished")
-            throw StoreError(a.path + ": study " + std::to_string(sid) + " is not finished (resume it first)");
-        const StoredProblem pr = store->problem(st.problemId);
-        ReadResult rr = readProblem(pr.text, pr.file);
-        if (!rr.problem)
-            throw StoreError(a.path + ": the stored problem no longer validates: " + rr.errors.at(0).str());
-        const auto cands = store->candidates(sid);
-        const long n = static_cast<long>(st.options.nBatches) * st.options.batchSize;
-        ExportContext ctx{*rr.problem, pr.hash, sid, st.options, n,
-                          certifiedEta(n, st.options.nTrials, st.options.delta, st.options.admittedFailures, st.options.certification)};
-        std::string text;
-        if (a.format == "csv") {
-            text = a.indicators ? exportIndicatorsCsv(ctx, cands, store->evaluations(sid)) : exportAdmissibleCsv(ctx, cands);
-        } else if (a.format == "json" || a.format == "header") {
-            const Candidate* chosen = nullptr;
-            if (a.candidate >= 0) {
-                for (const auto& c : cands)
-                    if (c.index == a.candidate)
-                        chosen = &c;
-                if (!chosen)
-                    throw StoreError("study " + std::to_string(sid) + " has no candidate " + std::to_string(a.candidate));
-            } else {
-                const auto adm = admissibleByCost(cands);
-                if (adm.empty())
-                    throw StoreError("study " + std::to_string(sid) + " has no admissible setting to export");
-                chosen = adm.front();
-            }
-            text = a.format == "json" ? exportSettingJson(ctx, *chosen) : exportSettingHeader(ctx, *chosen);
-        } else {
+        ExportFormat f;
+        if (a.format == "csv")
+            f = a.indicators ? ExportFormat::IndicatorsCsv : ExportFormat::AdmissibleCsv;
+        else if (a.format == "json")
+            f = ExportFormat::SettingJson;
+        else if (a.format == "header")
+            f = ExportFormat::SettingHeader;
+        else
             throw std::invalid_argument("--format must be json, header or csv");
-        }
+        const std::string text = exportFromProject(*store, sid, f, a.candidate);
         if (a.out.empty()) {
             std::cout << text;
         } else {
-            std::ofstream f(a.out);
-            if (!(f << text))
+            std::ofstream out(a.out);
+            if (!(out << text))
                 throw std::runtime_error("cannot write " + a.out);
             std::cerr << "written to " << a.out << "\n";
         }

@@ -15,3 +15,7 @@ target_link_libraries(test_cli PRIVATE GTest::gtest GTest::gtest_main nlohmann_j
 target_compile_definitions(test_cli PRIVATE MPCT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MPCT_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(test_cli mpctuner)
 gtest_discover_tests(test_cli DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)
+
+if(MPCT_BUILD_GUI)
+  add_subdirectory(widgets)
+endif()

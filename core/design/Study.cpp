@@ -264,8 +264,10 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
             }
         }
         prog.excluded = excludedCount();
-        if (obs)
+        if (obs) {
             obs->progress(prog);
+            obs->candidatesUpdated(res.candidates);
+        }
     }
     res.excludedAfterBatch[0] = excludedCount();
     if (obs)
@@ -301,6 +303,7 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
         if (obs) {
             obs->batchFinished(b, prog.excluded);
             obs->progress(prog);
+            obs->candidatesUpdated(res.candidates);
         }
     }
     res.certifiedEta = certifiedEta(res.scenariosPerSurvivor, o.nTrials, o.delta, o.admittedFailures, o.certification);

@@ -120,6 +120,8 @@ public:
     /// Every evaluation actually run (not cache hits): where a project file records it.
     virtual void evaluated(const EvalRequest&, const BatchEvaluation&) {}
     virtual void batchFinished(int batch, int excludedSoFar) {}
+    /// The candidates after each round of phase 1 and each batch of phase 2 (live tables).
+    virtual void candidatesUpdated(const std::vector<Candidate>&) {}
     virtual bool cancelRequested() { return false; }
 };
 

@@ -340,13 +340,15 @@ void collectNames(const AstNode& node, std::vector<std::string>& out)
 
 namespace mpct {
 
-double evaluateConstant(const AstNode& n)
+double evaluateConstant(const AstNode& n) { return evaluate(n, [](const std::string&) { return std::nan(""); }); }
+
+double evaluate(const AstNode& n, const std::function<double(const std::string&)>& value)
 {
     using K = AstNode::Kind;
-    auto a = [&](size_t i) { return evaluateConstant(n.args[i]); };
+    auto a = [&](size_t i) { return evaluate(n.args[i], value); };
     switch (n.kind) {
     case K::Number: return n.value;
-    case K::Name: return n.name == "pi" ? M_PI : std::nan("");
+    case K::Name: return n.name == "pi" ? M_PI : value(n.name);
     case K::Neg: return -a(0);
     case K::Add: return a(0) + a(1);
     case K::Sub: return a(0) - a(1);

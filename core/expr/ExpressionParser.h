@@ -43,4 +43,6 @@ namespace mpct {
 /// Evaluates a tree that contains no names other than built-in constants (used for numbers
 /// written as expressions, e.g. distribution arguments such as `0.8*pi`). NaN when not constant.
 double evaluateConstant(const AstNode& node);
+/// Evaluates a tree with names looked up by `value` (NaN for unknown names).
+double evaluate(const AstNode& node, const std::function<double(const std::string&)>& value);
 } // namespace mpct

@@ -1,5 +1,10 @@
 #include "problem/Problem.h"
 
+#include "expr/ExpressionParser.h"
+
+#include <algorithm>
+#include <cmath>
+
 namespace mpct {
 
 double Distribution::nominal() const
@@ -21,13 +26,36 @@ std::vector<double> Problem::nominalP() const
     return v;
 }
 
+std::vector<std::pair<int, double>> Problem::setpointValues(const std::vector<double>& pv, const std::vector<double>& qv) const
+{
+    std::vector<std::pair<int, double>> out;
+    auto lookup = [&](const std::string& n) -> double {
+        for (size_t i = 0; i < p.size() && i < pv.size(); ++i)
+            if (p[i] == n)
+                return pv[i];
+        for (size_t i = 0; i < q.size() && i < qv.size(); ++i)
+            if (q[i] == n)
+                return qv[i];
+        return std::nan("");
+    };
+    for (const auto& sp : setpoints) {
+        const auto it = std::find(x.begin(), x.end(), sp.name);
+        ParseResult r = parseExpression(sp.expr.text, nullptr);
+        if (it == x.end() || !r.tree)
+            continue;
+        out.emplace_back(static_cast<int>(it - x.begin()), evaluate(*r.tree, lookup));
+    }
+    return out;
+}
+
 bool Problem::operator==(const Problem& o) const
 {
     return name == o.name && description == o.description && tau == o.tau && x == o.x &&
            u == o.u && p == o.p && q == o.q && uMin == o.uMin && uMax == o.uMax &&
            uNom == o.uNom && helpers == o.helpers && ode == o.ode &&
            constraints == o.constraints && stageCost == o.stageCost &&
-           terminalCost == o.terminalCost && x0 == o.x0 && pDist == o.pDist && qDist == o.qDist;
+           terminalCost == o.terminalCost && x0 == o.x0 && pDist == o.pDist && qDist == o.qDist &&
+           setpoints == o.setpoints;
 }
 
 } // namespace mpct

@@ -65,11 +65,17 @@ struct Problem {
 
     std::vector<Distribution> x0, pDist, qDist; ///< [nx], [np], [nq]
 
+    /// Optional targets of some states, as expressions of p and q (drawn in the state charts).
+    std::vector<NamedExpr> setpoints;
+
     int nx() const { return static_cast<int>(x.size()); }
     int nu() const { return static_cast<int>(u.size()); }
     int np() const { return static_cast<int>(p.size()); }
     int nq() const { return static_cast<int>(q.size()); }
     int nc() const { return static_cast<int>(constraints.size()); }
+
+    /// Value of each declared set-point for parameters p [np], q [nq]: (state index, value).
+    std::vector<std::pair<int, double>> setpointValues(const std::vector<double>& p, const std::vector<double>& q) const;
 
     /// Nominal model parameters (p drawn at its nominal values).
     std::vector<double> nominalP() const;

@@ -297,7 +297,7 @@ private:
     void readDocument(const toml::value& root, Problem& p)
     {
         checkKeys(root, "", {"name", "description", "tau", "variables", "controls", "let", "ode",
-                             "constraints", "cost", "scenario"});
+                             "constraints", "cost", "scenario", "setpoints"});
         if (auto v = find(root, "name")) {
             if (v->is_string())
                 p.name = v->as_string().str;
@@ -334,6 +334,25 @@ private:
         readConstraints(root, p);
         readCost(root, p);
         readScenario(root, p);
+        readSetpoints(root, p);
+    }
+
+    void readSetpoints(const toml::value& root, Problem& p)
+    {
+        const toml::value* t = table(root, "setpoints", false);
+        if (!t)
+            return;
+        for (const auto& [name, v] : ordered(*t)) {
+            if (std::find(p.x.begin(), p.x.end(), name) == p.x.end()) {
+                error(posOf(*v), "setpoints." + name + ": '" + name + "' is not a state");
+                continue;
+            }
+            auto e = exprText(*v, "setpoints." + name);
+            if (!e)
+                continue;
+            checkExpr(*e, "setpoints." + name, GP | GQ, "a set-point may depend on p and q only");
+            p.setpoints.push_back(NamedExpr{name, *e});
+        }
     }
 
     const toml::value* table(const toml::value& parent, const std::string& key, bool required,

@@ -93,6 +93,11 @@ std::string writeProblem(const Problem& p)
             os << c.name << " = " << quote(c.expr.text) << "\n";
     }
     os << "\n[cost]\nstage = " << quote(p.stageCost.text) << "\nterminal = " << quote(p.terminalCost.text) << "\n";
+    if (!p.setpoints.empty()) {
+        os << "\n[setpoints]\n";
+        for (const auto& sp : p.setpoints)
+            os << sp.name << " = " << quote(sp.expr.text) << "\n";
+    }
     os << "\n[scenario]\n";
     distributions(os, "x0", p.x, p.x0);
     distributions(os, "p", p.p, p.pDist);

@@ -1,6 +1,9 @@
 #include "store/Export.h"
 
+#include "design/Certification.h"
 #include "exec/Protocol.h"
+#include "problem/ProblemReader.h"
+#include "store/ProjectStore.h"
 
 #include <nlohmann/json.hpp>
 
@@ -158,6 +161,42 @@ std::string exportIndicatorsCsv(const ExportContext& x, const std::vector<Candid
         }
     }
     return os.str();
+}
+
+std::string exportFromProject(const ProjectStore& store, long sid, ExportFormat format, int candidate)
+{
+    const StoredStudy st = store.study(sid);
+    if (st.status != "finished")
+        throw StoreError(store.path() + ": study " + std::to_string(sid) + " is not finished (resume it first)");
+    const StoredProblem pr = store.problem(st.problemId);
+    ReadResult rr = readProblem(pr.text, pr.file);
+    if (!rr.problem)
+        throw StoreError(store.path() + ": the stored problem no longer validates: " + rr.errors.at(0).str());
+    const auto cands = store.candidates(sid);
+    const long n = static_cast<long>(st.options.nBatches) * st.options.batchSize;
+    const ExportContext ctx{*rr.problem, pr.hash, sid, st.options, n,
+                            certifiedEta(n, st.options.nTrials, st.options.delta, st.options.admittedFailures,
+                                         st.options.certification)};
+    switch (format) {
+    case ExportFormat::AdmissibleCsv: return exportAdmissibleCsv(ctx, cands);
+    case ExportFormat::IndicatorsCsv: return exportIndicatorsCsv(ctx, cands, store.evaluations(sid));
+    case ExportFormat::SettingJson:
+    case ExportFormat::SettingHeader: break;
+    }
+    const Candidate* chosen = nullptr;
+    if (candidate >= 0) {
+        for (const auto& c : cands)
+            if (c.index == candidate)
+                chosen = &c;
+        if (!chosen)
+            throw StoreError("study " + std::to_string(sid) + " has no candidate " + std::to_string(candidate));
+    } else {
+        const auto adm = admissibleByCost(cands);
+        if (adm.empty())
+            throw StoreError("study " + std::to_string(sid) + " has no admissible setting to export");
+        chosen = adm.front();
+    }
+    return format == ExportFormat::SettingJson ? exportSettingJson(ctx, *chosen) : exportSettingHeader(ctx, *chosen);
 }
 
 } // namespace mpct

@@ -33,6 +33,15 @@ std::string exportAdmissibleCsv(const ExportContext& ctx, const std::vector<Cand
 std::string exportIndicatorsCsv(const ExportContext& ctx, const std::vector<Candidate>& candidates,
                                 const EvaluationCache& evaluations);
 
+class ProjectStore;
+
+enum class ExportFormat { SettingJson, SettingHeader, AdmissibleCsv, IndicatorsCsv };
+
+/// The export of study `studyId` of `store`: `candidate` < 0 chooses the admissible setting of
+/// lowest cost. The command line and the workbench both export through this. Throws
+/// StoreError naming what is missing (no such study, unfinished, no admissible setting, ...).
+std::string exportFromProject(const ProjectStore& store, long studyId, ExportFormat format, int candidate = -1);
+
 /// Admissible candidates, lowest mean cost first.
 std::vector<const Candidate*> admissibleByCost(const std::vector<Candidate>& candidates);
 

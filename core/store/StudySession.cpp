@@ -46,6 +46,11 @@ public:
         if (m_user)
             m_user->batchFinished(batch, excluded);
     }
+    void candidatesUpdated(const std::vector<Candidate>& c) override
+    {
+        if (m_user)
+            m_user->candidatesUpdated(c);
+    }
     bool cancelRequested() override { return m_user && m_user->cancelRequested(); }
 
 private:

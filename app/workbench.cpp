@@ -1,0 +1,74 @@
+// mpctuner-workbench: the desktop application. Options:
+//   --project P.mpcproj   open a project      --problem F.toml   load a problem document
+//   --tab N               show flow tab N (0 problem, 1 search space, 2 study, 3 results)
+//   --results-tab N       show results sub-tab N (0 exclusions, 1 candidates, 2 trade-off, 3 trajectories)
+//   --screenshot F.png    render the window, save it, exit (works under QT_QPA_PLATFORM=offscreen)
+#include "MainWindow.h"
+#include "ResultsPanel.h"
+#include "exec/Reproducible.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QFile>
+#include <QLibraryInfo>
+#include <QLocale>
+#include <QSettings>
+#include <QTabWidget>
+#include <QTimer>
+#include <QTranslator>
+
+int main(int argc, char** argv)
+{
+    mpct::ensureReproducibleLayout(argv);
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName("MPC Tuner");
+    QApplication::setApplicationName("MPC Tuner Workbench");
+    QApplication::setApplicationVersion("0.1.0");
+
+    // Language: the menu's choice if any, else the system locale.
+    const QString chosen = QSettings().value("language").toString();
+    const QLocale locale = chosen.isEmpty() ? QLocale::system() : QLocale(chosen);
+    QTranslator ours, qt;
+    if (ours.load(locale, "mpctuner", "_", ":/i18n"))
+        app.installTranslator(&ours);
+    if (qt.load(locale, "qtbase", "_", QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
+        app.installTranslator(&qt);
+
+    QCommandLineParser p;
+    p.setApplicationDescription(QApplication::tr("Real-time NMPC tuning workbench"));
+    p.addHelpOption();
+    p.addVersionOption();
+    QCommandLineOption project("project", QApplication::tr("Open this project file."), "file");
+    QCommandLineOption problem("problem", QApplication::tr("Load this problem document."), "file");
+    QCommandLineOption tab("tab", QApplication::tr("Show this flow tab (0-3)."), "n");
+    QCommandLineOption resultsTab("results-tab", QApplication::tr("Show this results tab (0-3)."), "n");
+    QCommandLineOption shot("screenshot", QApplication::tr("Save a screenshot of the window and exit."), "file");
+    p.addOptions({project, problem, tab, resultsTab, shot});
+    p.process(app);
+
+    mpct::gui::MainWindow w;
+    w.resize(1400, 900);
+    if (p.isSet(project) && !w.openProject(p.value(project)))
+        return 1;
+    if (p.isSet(problem)) {
+        QFile f(p.value(problem));
+        if (!f.open(QIODevice::ReadOnly)) {
+            qCritical("cannot read %s", qPrintable(p.value(problem)));
+            return 1;
+        }
+        w.loadProblemText(QString::fromUtf8(f.readAll()), p.value(problem));
+    }
+    if (p.isSet(tab))
+        w.flow()->setCurrentIndex(p.value(tab).toInt());
+    if (p.isSet(resultsTab))
+        w.results()->tabs()->setCurrentIndex(p.value(resultsTab).toInt());
+    w.show();
+    if (p.isSet(shot)) {
+        const QString file = p.value(shot);
+        QTimer::singleShot(300, &w, [&w, file] {
+            const bool ok = w.grab().save(file);
+            QApplication::exit(ok ? 0 : 1);
+        });
+    }
+    return app.exec();
+}

@@ -1,0 +1,6 @@
+qt_add_executable(test_workbench WorkbenchTest.cpp ${PROJECT_SOURCE_DIR}/resources/resources.qrc)
+set_target_properties(test_workbench PROPERTIES AUTOMOC ON)
+target_link_libraries(test_workbench PRIVATE mpct_widgets Qt6::Test)
+target_compile_definitions(test_workbench PRIVATE MPCT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+add_test(NAME test_workbench COMMAND test_workbench)
+set_tests_properties(test_workbench PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;MPCT_NO_DIALOGS=1" TIMEOUT 600)

@@ -1,0 +1,217 @@
+// The workbench driven through its real widgets under QT_QPA_PLATFORM=offscreen.
+#include "CandidateModel.h"
+#include "ExportDialog.h"
+#include "MainWindow.h"
+#include "ProblemEditor.h"
+#include "ResultsPanel.h"
+#include "SearchSpacePanel.h"
+#include "StudyPanel.h"
+#include "StudyRunner.h"
+#include "store/ProjectStore.h"
+
+#include <QAbstractItemModel>
+#include <QAction>
+#include <QApplication>
+#include <QChart>
+#include <QComboBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QLabel>
+#include <QLineSeries>
+#include <QListWidget>
+#include <QPlainTextEdit>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QStandardPaths>
+#include <QTableView>
+#include <QTest>
+#include <QTextBlock>
+#include <QTimer>
+#include <QXYSeries>
+
+using namespace mpct;
+using namespace mpct::gui;
+
+namespace {
+QString tmpPath(const QString& name)
+{
+    const QString dir = QString(MPCT_BINARY_DIR) + "/tests/gui_tmp";
+    QDir().mkpath(dir);
+    for (const char* ext : {"", "-wal", "-shm"})
+        QFile::remove(dir + "/" + name + ext);
+    return dir + "/" + name;
+}
+
+QList<QPointF> pointsOf(QChart* c, int series)
+{
+    auto* s = qobject_cast<QXYSeries*>(c->series().value(series));
+    return s ? s->points() : QList<QPointF>{};
+}
+
+/// A small study with the deterministic clock.
+void configureSmallStudy(MainWindow& w)
+{
+    w.studyPanel()->findChild<QSpinBox*>("trials")->setValue(6);
+    w.studyPanel()->findChild<QSpinBox*>("batches")->setValue(3);
+    w.studyPanel()->findChild<QSpinBox*>("batchSize")->setValue(2);
+    w.studyPanel()->findChild<QDoubleSpinBox*>("devAcc")->setValue(0.3);
+    w.studyPanel()->findChild<QSpinBox*>("seed")->setValue(3);
+    w.studyPanel()->findChild<QSpinBox*>("jobs")->setValue(1);
+    auto* clock = w.studyPanel()->findChild<QComboBox*>("clock");
+    clock->setCurrentIndex(clock->findData("model"));
+}
+} // namespace
+
+class WorkbenchTest : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase()
+    {
+        QStandardPaths::setTestModeEnabled(true);
+        qputenv("MPCT_NO_DIALOGS", "1");
+    }
+
+    void badExpressionIsMarkedWhereItIs()
+    {
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        ProblemEditor* ed = w.editor();
+        QVERIFY(ed->problem().has_value());
+        // Type a typo into the ODE of thetadot: "gain*u2" -> "gain*u3".
+        QPlainTextEdit* text = ed->textEdit();
+        const QTextBlock block = text->document()->findBlockByNumber(27); // line 28
+        QCOMPARE(block.text(), QString("thetadot = \"gain*u2\""));
+        QTextCursor c(block);
+        c.setPosition(block.position() + 18); // the "2" of u2
+        c.setPosition(block.position() + 19, QTextCursor::KeepAnchor);
+        text->setFocus();
+        text->setTextCursor(c);
+        QTest::keyClicks(text, "3");
+        QCOMPARE(text->document()->findBlockByNumber(27).text(), QString("thetadot = \"gain*u3\""));
+        QTRY_VERIFY_WITH_TIMEOUT(!ed->problem().has_value(), 3000); // validation is debounced
+        QCOMPARE(ed->errorList()->count(), 1);
+        QVERIFY2(ed->errorList()->item(0)->text().contains("line 28, column 18"), qPrintable(ed->errorList()->item(0)->text()));
+        QVERIFY(ed->errorList()->item(0)->text().contains("unknown name 'u3'"));
+        const auto marks = text->extraSelections();
+        QCOMPARE(marks.size(), 1);
+        QCOMPARE(marks[0].cursor.selectionStart(), block.position() + 17);
+        QVERIFY(!w.runAction()->isEnabled());
+        // Clicking the error moves the cursor there.
+        text->moveCursor(QTextCursor::Start);
+        QTest::mouseClick(ed->errorList()->viewport(), Qt::LeftButton, {}, ed->errorList()->visualItemRect(ed->errorList()->item(0)).center());
+        QCOMPARE(text->textCursor().blockNumber(), 27);
+        QCOMPARE(text->textCursor().positionInBlock(), 17);
+    }
+
+    void changingABoundUpdatesTheChart()
+    {
+        MainWindow w;
+        SearchSpacePanel* s = w.searchSpace();
+        // Normalised N_pred curve (series 2) at alpha = 0.5 with sigma = 1: (trunc(5 + 10) - 5) / 20 = 0.5
+        QCOMPARE(pointsOf(s->chart(), kNPred).value(25).y(), 0.5);
+        auto* nmax = qobject_cast<QSpinBox*>(s->maxControl(kNPred));
+        nmax->setValue(15); // N_pred(0.5) = trunc(5 + 5) = 10 -> (10 - 5) / 10 = 0.5 again; use alpha = 0.3
+        QCOMPARE(pointsOf(s->chart(), kNPred).value(15).y(), (8 - 5) / 10.0); // trunc(5 + 0.3*10) = 8
+        nmax->setValue(25);
+        QCOMPARE(pointsOf(s->chart(), kNPred).value(15).y(), (11 - 5) / 20.0); // trunc(5 + 0.3*20) = 11
+        s->shapeControl(kNPred)->setValue(2); // alpha^2 at 0.3 = 0.09 -> trunc(5 + 1.8) = 6
+        QCOMPARE(pointsOf(s->chart(), kNPred).value(15).y(), (6 - 5) / 20.0);
+        QCOMPARE(s->bounds().nPredMax, 25);
+        s->sampleCandidates();
+        QCOMPARE(s->chart()->series().size(), 20); // the family of sampled curves
+    }
+
+    void smallStudyFillsTheViewsWhileTheWindowStaysResponsive()
+    {
+        const QString proj = tmpPath("gui_study.mpcproj");
+        int studyId = 0;
+        {
+            MainWindow w;
+            w.show();
+            QVERIFY(w.saveProjectAs(proj));
+            configureSmallStudy(w);
+            int ticks = 0;
+            QTimer beat;
+            connect(&beat, &QTimer::timeout, [&] { ++ticks; });
+            beat.start(20);
+            QSignalSpy done(&w, &MainWindow::studyFinished);
+            QSignalSpy batches(w.runner(), &StudyRunner::batchFinished);
+            w.runAction()->trigger();
+            QVERIFY(w.runner()->isRunning());
+            QVERIFY(done.wait(180000));
+            beat.stop();
+            // The event loop kept turning during the run: at least one tick per 100 ms of it.
+            QVERIFY2(ticks > 10, qPrintable(QString::number(ticks)));
+            QCOMPARE(batches.count(), 3);
+            studyId = static_cast<int>(w.studyId());
+            CandidateModel* m = w.results()->model();
+            QCOMPARE(m->rowCount(), 6);
+            int admissible = 0;
+            for (const auto& c : m->candidates())
+                admissible += c.status == Candidate::Status::Admissible;
+            QVERIFY(admissible > 0);
+            QCOMPARE(pointsOf(w.results()->exclusionChart(), 0).size(), 3); // one point per batch
+            // Selecting an admissible candidate draws its trajectories.
+            int best = -1;
+            for (const auto& c : m->candidates())
+                if (c.status == Candidate::Status::Admissible)
+                    best = c.index;
+            w.results()->selectCandidate(best);
+            QCOMPARE(w.results()->selectedCandidate(), best);
+            QChart* states = w.results()->trajectoryCharts()[0];
+            QVERIFY(states->series().size() >= 6); // nx states (+ set-points)
+            QVERIFY(pointsOf(states, 0).size() > 10);
+            QVERIFY(pointsOf(w.results()->trajectoryCharts()[3], 0).size() > 0); // solver times
+            // Export through the dialog's code path writes JSON that parses.
+            const QString out = tmpPath("setting.json");
+            QString err;
+            QVERIFY2(ExportDialog::exportTo(*w.store(), w.studyId(), ExportFormat::SettingJson, best, out, &err), qPrintable(err));
+            QFile f(out);
+            QVERIFY(f.open(QIODevice::ReadOnly));
+            const QJsonObject j = QJsonDocument::fromJson(f.readAll()).object();
+            QCOMPARE(j["candidate"].toInt(), best);
+            QCOMPARE(j["problem"].toString(), QString("PVTOL"));
+            QVERIFY(j["setting"].toObject().contains("kappa"));
+        }
+        // Reopening shows the study exactly as it was.
+        MainWindow again;
+        QVERIFY(again.openProject(proj));
+        QCOMPARE(again.studyId(), studyId);
+        QCOMPARE(again.results()->model()->rowCount(), 6);
+        QCOMPARE(pointsOf(again.results()->exclusionChart(), 0).size(), 3);
+        QVERIFY(again.results()->selectedCandidate() >= 0); // the best one, preselected
+    }
+
+    void cancelAndResumeFromTheGui()
+    {
+        const QString proj = tmpPath("gui_resume.mpcproj");
+        MainWindow w;
+        QVERIFY(w.saveProjectAs(proj));
+        configureSmallStudy(w);
+        QSignalSpy done(&w, &MainWindow::studyFinished);
+        QSignalSpy progress(w.runner(), &StudyRunner::progress);
+        w.runAction()->trigger();
+        QVERIFY(progress.wait(60000));
+        w.togglePause();
+        QVERIFY(w.runner()->isPaused());
+        w.togglePause();
+        w.cancelStudy();
+        QVERIFY(done.wait(30000));
+        QVERIFY(w.results()->findChild<QLabel*>("studyStatus") != nullptr);
+        const long id = w.studyId();
+        const int storedBefore = w.store()->evaluationCount(id);
+        QVERIFY(w.store()->study(id).status == "interrupted");
+        w.resumeStudy();
+        QVERIFY(done.wait(180000));
+        QCOMPARE(w.store()->study(id).status, std::string("finished"));
+        QVERIFY(w.store()->evaluationCount(id) >= storedBefore);
+        QCOMPARE(w.results()->model()->rowCount(), 6);
+    }
+};
+
+QTEST_MAIN(WorkbenchTest)
+#include "WorkbenchTest.moc"

@@ -1,0 +1,123 @@
+#!/usr/bin/env python3
+"""Fills translations/mpctuner_fr.ts from the table below (run after `ninja update_translations`).
+Strings not in the table stay marked unfinished, so lupdate and Qt Linguist show what is left."""
+import sys
+import xml.etree.ElementTree as ET
+
+FR = {
+    "Real-time NMPC tuning workbench": "Atelier de réglage de NMPC temps réel",
+    "Open this project file.": "Ouvrir ce fichier de projet.",
+    "Load this problem document.": "Charger ce document de problème.",
+    "Save a screenshot of the window and exit.": "Enregistrer une capture de la fenêtre et quitter.",
+    "status": "état", "cost": "coût", "exclusion reason": "motif d'exclusion",
+    "admissible": "admissible", "excluded": "exclu", "pending": "en attente",
+    "%1 in batch %2, scenario %3 (alpha %4)": "%1 au lot %2, scénario %3 (alpha %4)",
+    "Export": "Exporter", "Chosen setting as JSON": "Réglage choisi en JSON",
+    "Chosen setting as a C header": "Réglage choisi en en-tête C",
+    "Admissible settings as CSV": "Réglages admissibles en CSV",
+    "Per-scenario indicators as CSV": "Indicateurs par scénario en CSV",
+    "best admissible": "meilleur admissible", "Browse...": "Parcourir...",
+    "Export to": "Exporter vers", "Format": "Format", "Candidate": "Candidat", "File": "Fichier",
+    "Cannot write %1: %2": "Impossible d'écrire %1 : %2",
+    "Choose a file to export to.": "Choisissez un fichier de destination.",
+    "Export failed": "Échec de l'export",
+    "1 Problem": "1 Problème", "2 Search space": "2 Espace de recherche", "3 Study": "3 Étude", "4 Results": "4 Résultats",
+    "Study %1 interrupted; Study > Resume continues it": "Étude %1 interrompue ; Étude > Reprendre la poursuit",
+    "Study %1 finished": "Étude %1 terminée", "Study failed": "Échec de l'étude",
+    "problem valid": "problème valide", "problem has errors": "le problème contient des erreurs",
+    "&File": "&Fichier", "&New project": "&Nouveau projet", "&Open project...": "&Ouvrir un projet...",
+    "Open project": "Ouvrir un projet", "MPC Tuner projects (*.mpcproj)": "Projets MPC Tuner (*.mpcproj)",
+    "Open problem &document...": "Ouvrir un &document de problème...", "Open problem": "Ouvrir un problème",
+    "Problem documents (*.toml)": "Documents de problème (*.toml)", "Cannot read %1": "Impossible de lire %1",
+    "Open &recent": "Projets &récents", "&Save": "&Enregistrer", "Save project": "Enregistrer le projet",
+    "Saved %1": "%1 enregistré", "Save project &as...": "Enregistrer le projet &sous...",
+    "Save project as": "Enregistrer le projet sous", "&Export...": "E&xporter...",
+    "Run or open a finished study first.": "Lancez ou ouvrez d'abord une étude terminée.",
+    "&Quit": "&Quitter", "E&xamples": "E&xemples", "PVTOL aircraft (paper Sec. V)": "Avion PVTOL (article, sect. V)",
+    "CSTR reactor": "Réacteur CSTR", "&Study": "É&tude", "&Run": "&Lancer", "&Pause": "&Pause", "&Cancel": "&Annuler",
+    "Resume &interrupted study": "Reprendre l'étude &interrompue", "&Language": "&Langue",
+    "System default": "Langue du système", "Language": "Langue",
+    "The language changes the next time the workbench starts.": "La langue change au prochain démarrage de l'atelier.",
+    "&Help": "&Aide", "&About": "À &propos", "About MPC Tuner Workbench": "À propos de MPC Tuner Workbench",
+    "Study": "Étude", "(no project)": "(pas de projet)", "%1 - MPC Tuner Workbench": "%1 - MPC Tuner Workbench",
+    "Opened read-only: %1": "Ouvert en lecture seule : %1", "running": "en cours", "idle": "inactif",
+    "Run study": "Lancer l'étude",
+    "The problem has errors; they are listed under the editor.": "Le problème contient des erreurs ; elles sont listées sous l'éditeur.",
+    "Resume study": "Reprendre l'étude", "Res&ume": "Rep&rendre", "paused": "en pause",
+    "line %1, column %2: %3": "ligne %1, colonne %2 : %3",
+    "Valid: nx = %1, nu = %2, np = %3, nq = %4, nc = %5": "Valide : nx = %1, nu = %2, np = %3, nq = %4, nc = %5",
+    "No study yet: set up the problem and the search space, then Study > Run.":
+        "Pas encore d'étude : préparez le problème et l'espace de recherche, puis Étude > Lancer.",
+    "Excluded configurations vs batch": "Configurations exclues par lot", "Exclusions": "Exclusions",
+    "all candidates": "tous les candidats", "Show": "Afficher", "Candidates": "Candidats",
+    "Cost vs worst real-time margin C_RT (admissible settings; click to select)":
+        "Coût en fonction de la pire marge temps réel C_RT (réglages admissibles ; cliquer pour choisir)",
+    "Trade-off": "Compromis", "States (dashed: set-points)": "États (tirets : consignes)",
+    "Controls (dashed: saturation)": "Commandes (tirets : saturations)",
+    "Constraint violation (dashed: c_max)": "Violation des contraintes (tirets : c_max)",
+    "Solver time per update (dashed: budget)": "Temps de calcul par mise à jour (tirets : budget)",
+    "Open-loop cost J_ol(k)": "Coût en boucle ouverte J_ol(k)",
+    "Scenarios (select several to overlay)": "Scénarios (en choisir plusieurs pour superposer)",
+    "Trajectories": "Trajectoires", "batch %1, scenario %2": "lot %1, scénario %2",
+    "Running: phase 1 (dichotomy on A0)...": "En cours : phase 1 (dichotomie sur A0)...",
+    "Study %1: %2 admissible of %3 candidates": "Étude %1 : %2 admissibles sur %3 candidats",
+    ", about %1 s left": ", environ %1 s restantes",
+    "Running: phase %1, batch %2/%3, %4 evaluations, %5 excluded, %6 s elapsed%7":
+        "En cours : phase %1, lot %2/%3, %4 évaluations, %5 exclus, %6 s écoulées%7",
+    "batch": "lot", "excluded configurations": "configurations exclues",
+    "worst C_RT (negative: margin left)": "pire C_RT (négatif : marge restante)",
+    "violation": "violation", "budget dev_acc*tau_u": "budget dev_acc*tau_u",
+    "Component": "Composante", "Lower bound": "Borne inférieure", "Upper bound": "Borne supérieure",
+    "Shape sigma": "Forme sigma", "kappa (updating period / tau)": "kappa (période de mise à jour / tau)",
+    "mu_d (prediction precision)": "mu_d (précision de prédiction)", "N_pred (horizon)": "N_pred (horizon)",
+    "n_ctr (control instants)": "n_ctr (instants de commande)", "rho_f (terminal weight)": "rho_f (poids terminal)",
+    "rho_cstr (constraint weight)": "rho_cstr (poids des contraintes)",
+    "max_iter (solver iterations)": "max_iter (itérations du solveur)",
+    "n_ctr rises from n_ctr_min to N_pred(alpha)": "n_ctr croît de n_ctr_min à N_pred(alpha)",
+    "Interpolate rho_f and rho_cstr on a log scale": "Interpoler rho_f et rho_cstr en échelle logarithmique",
+    "Sample candidates": "Tirer des candidats", "Show shapes": "Afficher les formes", "Curves of": "Courbes de",
+    "sampled candidates for": "candidats tirés pour",
+    "pi_i(alpha), each normalised to its range": "pi_i(alpha), chacune normalisée sur son intervalle",
+    "Bounds and shapes": "Bornes et formes", "%1(alpha) for %2 sampled candidates": "%1(alpha) pour %2 candidats tirés",
+    "thread CPU time": "temps CPU du fil", "wall time (as in the paper)": "temps réel écoulé (comme l'article)",
+    "deterministic model": "modèle déterministe", "Gauss-Newton": "Gauss-Newton",
+    "limited-memory (Ipopt)": "mémoire limitée (Ipopt)",
+    "Worker processes (Ipopt cannot run in two threads of one process)":
+        "Processus de calcul (Ipopt ne peut pas tourner dans deux fils d'un même processus)",
+    "Candidates N_trials": "Candidats N_trials", "Scenario batches nb": "Lots de scénarios nb",
+    "Scenarios per batch nsb": "Scénarios par lot nsb", "Contraction gamma": "Contraction gamma",
+    "Allowed violation c_max": "Violation admise c_max", "Target speed-up dev_acc": "Accélération de la cible dev_acc",
+    "Scenario duration T [s]": "Durée d'un scénario T [s]", "Alpha precision eps": "Précision sur alpha eps",
+    "Candidate seed": "Graine des candidats", "Scenario seed": "Graine des scénarios", "Clock": "Horloge",
+    "Hessian": "Hessien", "Jobs": "Processus", "Study settings": "Paramètres de l'étude",
+    "conservative (unrounded K)": "prudente (K non arrondi)", "paper's Table I": "table I de l'article",
+    "exact binomial": "binomiale exacte", "Size the batches from (eta, delta)": "Dimensionner les lots depuis (eta, delta)",
+    "Failure probability eta": "Probabilité d'échec eta", "Confidence parameter delta": "Paramètre de confiance delta",
+    "Admitted failures r": "Échecs admis r", "Bound": "Borne", "Scenarios needed": "Scénarios nécessaires",
+    "Current sizes give": "Les tailles actuelles donnent", "Certification (paper Table I)": "Certification (table I de l'article)",
+    "%1 scenarios": "%1 scénarios",
+    "%1 x %2 = %3 scenarios: with confidence %4, failure probability <= %5 (no failure admitted)":
+        "%1 x %2 = %3 scénarios : avec une confiance %4, probabilité d'échec <= %5 (aucun échec admis)",
+}
+
+def main(path):
+    tree = ET.parse(path)
+    done = 0
+    for msg in tree.iter("message"):
+        src = msg.findtext("source")
+        tr = msg.find("translation")
+        if src in FR and tr is not None:
+            tr.text = FR[src]
+            tr.attrib.pop("type", None)
+            done += 1
+        elif src is not None and src.startswith("%n error") and tr is not None:
+            tr.attrib.pop("type", None)
+            for n in list(tr):
+                tr.remove(n)
+            for form in ("%n erreur", "%n erreurs"):
+                ET.SubElement(tr, "numerusform").text = form
+            done += 1
+    tree.write(path, encoding="utf-8", xml_declaration=True)
+    print(f"{done} translations set")
+
+main(sys.argv[1] if len(sys.argv) > 1 else "translations/mpctuner_fr.ts")

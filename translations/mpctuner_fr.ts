@@ -1,0 +1,981 @@
+<?xml version='1.0' encoding='utf-8'?>
+<!DOCTYPE TS>
+<TS version="2.1" language="fr_FR">
+<context>
+    <name>QApplication</name>
+    <message>
+        <location filename="../app/workbench.cpp" line="38" />
+        <source>Real-time NMPC tuning workbench</source>
+        <translation>Atelier de réglage de NMPC temps réel</translation>
+    </message>
+    <message>
+        <location filename="../app/workbench.cpp" line="41" />
+        <source>Open this project file.</source>
+        <translation>Ouvrir ce fichier de projet.</translation>
+    </message>
+    <message>
+        <location filename="../app/workbench.cpp" line="42" />
+        <source>Load this problem document.</source>
+        <translation>Charger ce document de problème.</translation>
+    </message>
+    <message>
+        <location filename="../app/workbench.cpp" line="43" />
+        <source>Show this flow tab (0-3).</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../app/workbench.cpp" line="44" />
+        <source>Show this results tab (0-3).</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../app/workbench.cpp" line="45" />
+        <source>Save a screenshot of the window and exit.</source>
+        <translation>Enregistrer une capture de la fenêtre et quitter.</translation>
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="243" />
+        <source>alpha</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="246" />
+        <source>(pi_i - lower) / (upper - lower)</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>mpct::gui::CandidateModel</name>
+    <message>
+        <location filename="../widgets/CandidateModel.cpp" line="36" />
+        <source>status</source>
+        <translation>état</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidateModel.cpp" line="38" />
+        <source>cost</source>
+        <translation>coût</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidateModel.cpp" line="40" />
+        <source>exclusion reason</source>
+        <translation>motif d'exclusion</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidateModel.cpp" line="62" />
+        <source>admissible</source>
+        <translation>admissible</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidateModel.cpp" line="62" />
+        <source>excluded</source>
+        <translation>exclu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidateModel.cpp" line="62" />
+        <source>pending</source>
+        <translation>en attente</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidateModel.cpp" line="80" />
+        <source>%1 in batch %2, scenario %3 (alpha %4)</source>
+        <translation>%1 au lot %2, scénario %3 (alpha %4)</translation>
+    </message>
+</context>
+<context>
+    <name>mpct::gui::ExportDialog</name>
+    <message>
+        <location filename="../widgets/ExportDialog.cpp" line="21" />
+        <location filename="../widgets/ExportDialog.cpp" line="78" />
+        <source>Export</source>
+        <translation>Exporter</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ExportDialog.cpp" line="23" />
+        <source>Chosen setting as JSON</source>
+        <translation>Réglage choisi en JSON</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ExportDialog.cpp" line="24" />
+        <source>Chosen setting as a C header</source>
+        <translation>Réglage choisi en en-tête C</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ExportDialog.cpp" line="25" />
+        <source>Admissible settings as CSV</source>
+        <translation>Réglages admissibles en CSV</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ExportDialog.cpp" line="26" />
+        <source>Per-scenario indicators as CSV</source>
+        <translation>Indicateurs par scénario en CSV</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ExportDialog.cpp" line="29" />
+        <source>best admissible</source>
+        <translation>meilleur admissible</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ExportDialog.cpp" line="32" />
+        <source>Browse...</source>
+        <translation>Parcourir...</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ExportDialog.cpp" line="35" />
+        <source>JSON (*.json)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/ExportDialog.cpp" line="36" />
+        <source>C header (*.h)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/ExportDialog.cpp" line="37" />
+        <source>CSV (*.csv)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/ExportDialog.cpp" line="38" />
+        <source>Export to</source>
+        <translation>Exporter vers</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ExportDialog.cpp" line="46" />
+        <source>Format</source>
+        <translation>Format</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ExportDialog.cpp" line="47" />
+        <source>Candidate</source>
+        <translation>Candidat</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ExportDialog.cpp" line="48" />
+        <source>File</source>
+        <translation>Fichier</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ExportDialog.cpp" line="63" />
+        <source>Cannot write %1: %2</source>
+        <translation>Impossible d'écrire %1 : %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ExportDialog.cpp" line="78" />
+        <source>Choose a file to export to.</source>
+        <translation>Choisissez un fichier de destination.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ExportDialog.cpp" line="84" />
+        <source>Export failed</source>
+        <translation>Échec de l'export</translation>
+    </message>
+</context>
+<context>
+    <name>mpct::gui::MainWindow</name>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="42" />
+        <source>1 Problem</source>
+        <translation>1 Problème</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="43" />
+        <source>2 Search space</source>
+        <translation>2 Espace de recherche</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="44" />
+        <source>3 Study</source>
+        <translation>3 Étude</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="45" />
+        <source>4 Results</source>
+        <translation>4 Résultats</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="58" />
+        <source>Study %1 interrupted; Study &gt; Resume continues it</source>
+        <translation>Étude %1 interrompue ; Étude &gt; Reprendre la poursuit</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="59" />
+        <source>Study %1 finished</source>
+        <translation>Étude %1 terminée</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="64" />
+        <source>Study failed</source>
+        <translation>Échec de l'étude</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="64" />
+        <source>
+
+Everything evaluated so far is in the project file; Study &gt; Resume continues.</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="68" />
+        <source>problem valid</source>
+        <translation>problème valide</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="68" />
+        <source>problem has errors</source>
+        <translation>le problème contient des erreurs</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="88" />
+        <source>&amp;File</source>
+        <translation>&amp;Fichier</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="89" />
+        <source>&amp;New project</source>
+        <translation>&amp;Nouveau projet</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="100" />
+        <source>&amp;Open project...</source>
+        <translation>&amp;Ouvrir un projet...</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="101" />
+        <location filename="../widgets/MainWindow.cpp" line="256" />
+        <source>Open project</source>
+        <translation>Ouvrir un projet</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="101" />
+        <location filename="../widgets/MainWindow.cpp" line="120" />
+        <location filename="../widgets/MainWindow.cpp" line="131" />
+        <source>MPC Tuner projects (*.mpcproj)</source>
+        <translation>Projets MPC Tuner (*.mpcproj)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="106" />
+        <source>Open problem &amp;document...</source>
+        <translation>Ouvrir un &amp;document de problème...</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="107" />
+        <location filename="../widgets/MainWindow.cpp" line="112" />
+        <source>Open problem</source>
+        <translation>Ouvrir un problème</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="107" />
+        <source>Problem documents (*.toml)</source>
+        <translation>Documents de problème (*.toml)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="112" />
+        <source>Cannot read %1</source>
+        <translation>Impossible de lire %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="116" />
+        <source>Open &amp;recent</source>
+        <translation>Projets &amp;récents</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="118" />
+        <source>&amp;Save</source>
+        <translation>&amp;Enregistrer</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="120" />
+        <location filename="../widgets/MainWindow.cpp" line="310" />
+        <source>Save project</source>
+        <translation>Enregistrer le projet</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="127" />
+        <location filename="../widgets/MainWindow.cpp" line="316" />
+        <source>Saved %1</source>
+        <translation>%1 enregistré</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="130" />
+        <source>Save project &amp;as...</source>
+        <translation>Enregistrer le projet &amp;sous...</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="131" />
+        <source>Save project as</source>
+        <translation>Enregistrer le projet sous</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="136" />
+        <source>&amp;Export...</source>
+        <translation>E&amp;xporter...</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="138" />
+        <source>Export</source>
+        <translation>Exporter</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="138" />
+        <source>Run or open a finished study first.</source>
+        <translation>Lancez ou ouvrez d'abord une étude terminée.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="144" />
+        <source>&amp;Quit</source>
+        <translation>&amp;Quitter</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="147" />
+        <source>E&amp;xamples</source>
+        <translation>E&amp;xemples</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="148" />
+        <source>PVTOL aircraft (paper Sec. V)</source>
+        <translation>Avion PVTOL (article, sect. V)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="149" />
+        <source>CSTR reactor</source>
+        <translation>Réacteur CSTR</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="151" />
+        <source>&amp;Study</source>
+        <translation>É&amp;tude</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="152" />
+        <source>&amp;Run</source>
+        <translation>&amp;Lancer</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="154" />
+        <location filename="../widgets/MainWindow.cpp" line="338" />
+        <location filename="../widgets/MainWindow.cpp" line="397" />
+        <source>&amp;Pause</source>
+        <translation>&amp;Pause</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="156" />
+        <source>&amp;Cancel</source>
+        <translation>&amp;Annuler</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="158" />
+        <source>Resume &amp;interrupted study</source>
+        <translation>Reprendre l'étude &amp;interrompue</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="162" />
+        <source>&amp;Language</source>
+        <translation>&amp;Langue</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="163" />
+        <source>System default</source>
+        <translation>Langue du système</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="167" />
+        <source>Language</source>
+        <translation>Langue</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="167" />
+        <source>The language changes the next time the workbench starts.</source>
+        <translation>La langue change au prochain démarrage de l'atelier.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="170" />
+        <source>&amp;Help</source>
+        <translation>&amp;Aide</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="171" />
+        <source>&amp;About</source>
+        <translation>À &amp;propos</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="172" />
+        <source>About MPC Tuner Workbench</source>
+        <translation>À propos de MPC Tuner Workbench</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="173" />
+        <source>&lt;b&gt;MPC Tuner Workbench&lt;/b&gt; %1&lt;p&gt;Chooses the implementation parameters of a nonlinear MPC controller (updating period, prediction precision, horizon, control parameterization, penalties, iteration limit) so that it is real-time feasible on a target device, keeps its constraints and contracts, certified over random scenarios.&lt;p&gt;Method: M. Alamir, &lt;i&gt;A real-time NMPC tuning package&lt;/i&gt; (the tractable sigma/alpha algorithm, Sec. III).</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="181" />
+        <source>Study</source>
+        <translation>Étude</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="219" />
+        <source>(no project)</source>
+        <translation>(pas de projet)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="220" />
+        <source>%1 - MPC Tuner Workbench</source>
+        <translation>%1 - MPC Tuner Workbench</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="254" />
+        <source>Opened read-only: %1</source>
+        <translation>Ouvert en lecture seule : %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="339" />
+        <location filename="../widgets/MainWindow.cpp" line="398" />
+        <source>running</source>
+        <translation>en cours</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="339" />
+        <source>idle</source>
+        <translation>inactif</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="349" />
+        <location filename="../widgets/MainWindow.cpp" line="359" />
+        <source>Run study</source>
+        <translation>Lancer l'étude</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="349" />
+        <source>The problem has errors; they are listed under the editor.</source>
+        <translation>Le problème contient des erreurs ; elles sont listées sous l'éditeur.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="383" />
+        <source>Resume study</source>
+        <translation>Reprendre l'étude</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="401" />
+        <source>Res&amp;ume</source>
+        <translation>Rep&amp;rendre</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="402" />
+        <source>paused</source>
+        <translation>en pause</translation>
+    </message>
+</context>
+<context>
+    <name>mpct::gui::ProblemEditor</name>
+    <message>
+        <location filename="../widgets/ProblemEditor.cpp" line="73" />
+        <source>line %1, column %2: %3</source>
+        <translation>ligne %1, colonne %2 : %3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ProblemEditor.cpp" line="97" />
+        <source>Valid: nx = %1, nu = %2, np = %3, nq = %4, nc = %5</source>
+        <translation>Valide : nx = %1, nu = %2, np = %3, nq = %4, nc = %5</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../widgets/ProblemEditor.cpp" line="100" />
+        <source>%n error(s)</source>
+        <translation>
+            <numerusform>%n erreur</numerusform><numerusform>%n erreurs</numerusform></translation>
+    </message>
+</context>
+<context>
+    <name>mpct::gui::ResultsPanel</name>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="104" />
+        <source>No study yet: set up the problem and the search space, then Study &gt; Run.</source>
+        <translation>Pas encore d'étude : préparez le problème et l'espace de recherche, puis Étude &gt; Lancer.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="110" />
+        <source>%v / %m</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="113" />
+        <source>Excluded configurations vs batch</source>
+        <translation>Configurations exclues par lot</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="115" />
+        <source>Exclusions</source>
+        <translation>Exclusions</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="133" />
+        <source>all candidates</source>
+        <translation>tous les candidats</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="134" />
+        <source>admissible</source>
+        <translation>admissible</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="135" />
+        <source>excluded</source>
+        <translation>exclu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="141" />
+        <source>Show</source>
+        <translation>Afficher</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="146" />
+        <source>Candidates</source>
+        <translation>Candidats</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="148" />
+        <source>Cost vs worst real-time margin C_RT (admissible settings; click to select)</source>
+        <translation>Coût en fonction de la pire marge temps réel C_RT (réglages admissibles ; cliquer pour choisir)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="150" />
+        <source>Trade-off</source>
+        <translation>Compromis</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="154" />
+        <source>States (dashed: set-points)</source>
+        <translation>États (tirets : consignes)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="154" />
+        <source>Controls (dashed: saturation)</source>
+        <translation>Commandes (tirets : saturations)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="155" />
+        <source>Constraint violation (dashed: c_max)</source>
+        <translation>Violation des contraintes (tirets : c_max)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="155" />
+        <source>Solver time per update (dashed: budget)</source>
+        <translation>Temps de calcul par mise à jour (tirets : budget)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="156" />
+        <source>Open-loop cost J_ol(k)</source>
+        <translation>Coût en boucle ouverte J_ol(k)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="167" />
+        <source>Scenarios (select several to overlay)</source>
+        <translation>Scénarios (en choisir plusieurs pour superposer)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="171" />
+        <source>Trajectories</source>
+        <translation>Trajectoires</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="180" />
+        <source>batch %1, scenario %2</source>
+        <translation>lot %1, scénario %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="226" />
+        <source>Running: phase 1 (dichotomy on A0)...</source>
+        <translation>En cours : phase 1 (dichotomie sur A0)...</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="245" />
+        <source>Study %1: %2 admissible of %3 candidates</source>
+        <translation>Étude %1 : %2 admissibles sur %3 candidats</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="266" />
+        <source>, about %1 s left</source>
+        <translation>, environ %1 s restantes</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="267" />
+        <source>Running: phase %1, batch %2/%3, %4 evaluations, %5 excluded, %6 s elapsed%7</source>
+        <translation>En cours : phase %1, lot %2/%3, %4 évaluations, %5 exclus, %6 s écoulées%7</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="284" />
+        <source>batch</source>
+        <translation>lot</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="284" />
+        <source>excluded configurations</source>
+        <translation>configurations exclues</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="317" />
+        <source>worst C_RT (negative: margin left)</source>
+        <translation>pire C_RT (négatif : marge restante)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="318" />
+        <source>cost</source>
+        <translation>coût</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="385" />
+        <source>violation</source>
+        <translation>violation</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="391" />
+        <source>t_solver [ms]</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="394" />
+        <location filename="../widgets/ResultsPanel.cpp" line="417" />
+        <source>J_ol</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="407" />
+        <source>u_min</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="408" />
+        <source>u_max</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="410" />
+        <source>c_max</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="411" />
+        <source>budget dev_acc*tau_u</source>
+        <translation>budget dev_acc*tau_u</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="413" />
+        <location filename="../widgets/ResultsPanel.cpp" line="414" />
+        <location filename="../widgets/ResultsPanel.cpp" line="415" />
+        <location filename="../widgets/ResultsPanel.cpp" line="416" />
+        <location filename="../widgets/ResultsPanel.cpp" line="417" />
+        <source>t [s]</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="413" />
+        <source>x</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="414" />
+        <source>u</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="415" />
+        <source>max_i max(0, c_i)</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="416" />
+        <source>ms</source>
+        <translation type="unfinished" />
+    </message>
+</context>
+<context>
+    <name>mpct::gui::SearchSpacePanel</name>
+    <message>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="69" />
+        <source>Component</source>
+        <translation>Composante</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="70" />
+        <source>Lower bound</source>
+        <translation>Borne inférieure</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="71" />
+        <source>Upper bound</source>
+        <translation>Borne supérieure</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="72" />
+        <source>Shape sigma</source>
+        <translation>Forme sigma</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="73" />
+        <source>kappa (updating period / tau)</source>
+        <translation>kappa (période de mise à jour / tau)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="73" />
+        <source>mu_d (prediction precision)</source>
+        <translation>mu_d (précision de prédiction)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="73" />
+        <source>N_pred (horizon)</source>
+        <translation>N_pred (horizon)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="74" />
+        <source>n_ctr (control instants)</source>
+        <translation>n_ctr (instants de commande)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="74" />
+        <source>rho_f (terminal weight)</source>
+        <translation>rho_f (poids terminal)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="74" />
+        <source>rho_cstr (constraint weight)</source>
+        <translation>rho_cstr (poids des contraintes)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="75" />
+        <source>max_iter (solver iterations)</source>
+        <translation>max_iter (itérations du solveur)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="97" />
+        <source>n_ctr rises from n_ctr_min to N_pred(alpha)</source>
+        <translation>n_ctr croît de n_ctr_min à N_pred(alpha)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="109" />
+        <source>sigma &gt; 0: pi rises slowly then fast (alpha^sigma); sigma &lt; 0: fast then slowly</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="126" />
+        <source>Interpolate rho_f and rho_cstr on a log scale</source>
+        <translation>Interpoler rho_f et rho_cstr en échelle logarithmique</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="128" />
+        <source>sigma_max</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="130" />
+        <source>n_ctr_min</source>
+        <translation type="unfinished" />
+    </message>
+    <message>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="150" />
+        <source>Sample candidates</source>
+        <translation>Tirer des candidats</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="152" />
+        <source>Show shapes</source>
+        <translation>Afficher les formes</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="153" />
+        <source>Curves of</source>
+        <translation>Courbes de</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="155" />
+        <source>sampled candidates for</source>
+        <translation>candidats tirés pour</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="164" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="280" />
+        <source>pi_i(alpha), each normalised to its range</source>
+        <translation>pi_i(alpha), chacune normalisée sur son intervalle</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="169" />
+        <source>Bounds and shapes</source>
+        <translation>Bornes et formes</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="305" />
+        <source>%1(alpha) for %2 sampled candidates</source>
+        <translation>%1(alpha) pour %2 candidats tirés</translation>
+    </message>
+</context>
+<context>
+    <name>mpct::gui::StudyPanel</name>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="50" />
+        <source>thread CPU time</source>
+        <translation>temps CPU du fil</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="51" />
+        <source>wall time (as in the paper)</source>
+        <translation>temps réel écoulé (comme l'article)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="52" />
+        <source>deterministic model</source>
+        <translation>modèle déterministe</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="54" />
+        <source>Gauss-Newton</source>
+        <translation>Gauss-Newton</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="55" />
+        <source>limited-memory (Ipopt)</source>
+        <translation>mémoire limitée (Ipopt)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="57" />
+        <source>Worker processes (Ipopt cannot run in two threads of one process)</source>
+        <translation>Processus de calcul (Ipopt ne peut pas tourner dans deux fils d'un même processus)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="60" />
+        <source>Candidates N_trials</source>
+        <translation>Candidats N_trials</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="61" />
+        <source>Scenario batches nb</source>
+        <translation>Lots de scénarios nb</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="62" />
+        <source>Scenarios per batch nsb</source>
+        <translation>Scénarios par lot nsb</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="63" />
+        <source>Contraction gamma</source>
+        <translation>Contraction gamma</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="64" />
+        <source>Allowed violation c_max</source>
+        <translation>Violation admise c_max</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="65" />
+        <source>Target speed-up dev_acc</source>
+        <translation>Accélération de la cible dev_acc</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="66" />
+        <source>Scenario duration T [s]</source>
+        <translation>Durée d'un scénario T [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="67" />
+        <source>Alpha precision eps</source>
+        <translation>Précision sur alpha eps</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="68" />
+        <source>Candidate seed</source>
+        <translation>Graine des candidats</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="69" />
+        <source>Scenario seed</source>
+        <translation>Graine des scénarios</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="70" />
+        <source>Clock</source>
+        <translation>Horloge</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="71" />
+        <source>Hessian</source>
+        <translation>Hessien</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="72" />
+        <source>Jobs</source>
+        <translation>Processus</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="73" />
+        <source>Study settings</source>
+        <translation>Paramètres de l'étude</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="80" />
+        <source>conservative (unrounded K)</source>
+        <translation>prudente (K non arrondi)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="81" />
+        <source>paper's Table I</source>
+        <translation>table I de l'article</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="82" />
+        <source>exact binomial</source>
+        <translation>binomiale exacte</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="88" />
+        <source>Size the batches from (eta, delta)</source>
+        <translation>Dimensionner les lots depuis (eta, delta)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="90" />
+        <source>Failure probability eta</source>
+        <translation>Probabilité d'échec eta</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="91" />
+        <source>Confidence parameter delta</source>
+        <translation>Paramètre de confiance delta</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="92" />
+        <source>Admitted failures r</source>
+        <translation>Échecs admis r</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="93" />
+        <source>Bound</source>
+        <translation>Borne</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="94" />
+        <source>Scenarios needed</source>
+        <translation>Scénarios nécessaires</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="96" />
+        <source>Current sizes give</source>
+        <translation>Les tailles actuelles donnent</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="97" />
+        <source>Certification (paper Table I)</source>
+        <translation>Certification (table I de l'article)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="163" />
+        <source>%1 scenarios</source>
+        <translation>%1 scénarios</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="166" />
+        <source>%1 x %2 = %3 scenarios: with confidence %4, failure probability &lt;= %5 (no failure admitted)</source>
+        <translation>%1 x %2 = %3 scénarios : avec une confiance %4, probabilité d'échec &lt;= %5 (aucun échec admis)</translation>
+    </message>
+</context>
+</TS>

@@ -1,0 +1,15 @@
+# The workbench's views: one class per file, each a thin client of core/.
+qt_add_library(mpct_widgets STATIC
+  CandidateModel.cpp
+  ExportDialog.cpp
+  MainWindow.cpp
+  ProblemEditor.cpp
+  ProblemHighlighter.cpp
+  ResultsPanel.cpp
+  SearchSpacePanel.cpp
+  StudyPanel.cpp
+  StudyRunner.cpp
+)
+set_target_properties(mpct_widgets PROPERTIES AUTOMOC ON)
+target_include_directories(mpct_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mpct_widgets PUBLIC mpct_core Qt6::Widgets Qt6::Charts)

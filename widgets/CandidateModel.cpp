@@ -1,0 +1,94 @@
+#include "CandidateModel.h"
+
+#include <QBrush>
+#include <QColor>
+
+namespace mpct::gui {
+
+CandidateModel::CandidateModel(QObject* parent) : QAbstractTableModel(parent) {}
+
+void CandidateModel::setCandidates(const std::vector<Candidate>& c, double tau)
+{
+    beginResetModel();
+    m_c = c;
+    m_tau = tau;
+    endResetModel();
+}
+
+int CandidateModel::rowOf(int index) const
+{
+    for (size_t r = 0; r < m_c.size(); ++r)
+        if (m_c[r].index == index)
+            return static_cast<int>(r);
+    return -1;
+}
+
+int CandidateModel::rowCount(const QModelIndex& p) const { return p.isValid() ? 0 : static_cast<int>(m_c.size()); }
+int CandidateModel::columnCount(const QModelIndex& p) const { return p.isValid() ? 0 : ColumnCount; }
+
+QVariant CandidateModel::headerData(int s, Qt::Orientation o, int role) const
+{
+    if (o != Qt::Horizontal || role != Qt::DisplayRole)
+        return {};
+    static const char* names[] = {"#", "status", "kappa", "tau_u", "n_steps", "N_pred", "T_pred", "n_ctr", "rho_f",
+                                  "rho_cstr", "max_iter", "alpha", "cost", "C_RT", "C_gamma", "C_cstr", "reason"};
+    if (s == Status)
+        return tr("status");
+    if (s == Cost)
+        return tr("cost");
+    if (s == Reason)
+        return tr("exclusion reason");
+    return QString::fromLatin1(names[s]);
+}
+
+QVariant CandidateModel::data(const QModelIndex& idx, int role) const
+{
+    if (!idx.isValid())
+        return {};
+    const Candidate& c = m_c[static_cast<size_t>(idx.row())];
+    const bool adm = c.status == Candidate::Status::Admissible;
+    const bool decided = c.status != Candidate::Status::Pending;
+    if (role == Qt::ForegroundRole && c.status == Candidate::Status::Excluded)
+        return QBrush(QColor(0x90, 0x90, 0x90));
+    if (role == Qt::BackgroundRole && adm)
+        return QBrush(QColor(0xe8, 0xf5, 0xe9));
+    const DesignVector& p = c.pi;
+    double num = 0;
+    QString text;
+    switch (idx.column()) {
+    case Index: num = c.index; text = QString::number(c.index); break;
+    case Status:
+        num = static_cast<int>(c.status);
+        text = adm ? tr("admissible") : c.status == Candidate::Status::Excluded ? tr("excluded") : tr("pending");
+        break;
+    case Kappa: num = p.kappa; text = decided ? QString::number(p.kappa) : QString(); break;
+    case TauU: num = p.tauU(m_tau); text = decided ? QString::number(num, 'g', 4) : QString(); break;
+    case NSteps: num = p.nSteps(); text = decided ? QString::number(p.nSteps()) : QString(); break;
+    case NPred: num = p.N_pred; text = decided ? QString::number(p.N_pred) : QString(); break;
+    case TPred: num = p.tPred(m_tau); text = decided ? QString::number(num, 'g', 4) : QString(); break;
+    case NCtr: num = p.n_ctr; text = decided ? QString::number(p.n_ctr) : QString(); break;
+    case RhoF: num = p.rho_f; text = decided ? QString::number(p.rho_f, 'g', 4) : QString(); break;
+    case RhoCstr: num = p.rho_cstr; text = decided ? QString::number(p.rho_cstr, 'g', 4) : QString(); break;
+    case MaxIter: num = p.max_iter; text = decided ? QString::number(p.max_iter) : QString(); break;
+    case Alpha: num = c.alphaHat; text = decided ? QString::number(c.alphaHat, 'g', 4) : QString(); break;
+    case Cost: num = adm ? c.meanCost() : 1e300; text = adm ? QString::number(c.meanCost(), 'g', 6) : QString(); break;
+    case CRT: num = c.worstCRT; text = adm ? QString::number(c.worstCRT, 'f', 3) : QString(); break;
+    case CGamma: num = c.worstCGamma; text = adm ? QString::number(c.worstCGamma, 'f', 3) : QString(); break;
+    case CCstr: num = c.worstCCstr; text = adm ? QString::number(c.worstCCstr, 'f', 4) : QString(); break;
+    case Reason:
+        if (c.status == Candidate::Status::Excluded)
+            text = tr("%1 in batch %2, scenario %3 (alpha %4)")
+                       .arg(QString::fromStdString(c.exclusion.condition))
+                       .arg(c.exclusion.batch + 1)
+                       .arg(c.exclusion.scenario + 1)
+                       .arg(c.exclusion.alpha, 0, 'g', 3);
+        break;
+    }
+    if (role == Qt::DisplayRole)
+        return text;
+    if (role == Qt::UserRole)
+        return idx.column() == Reason || idx.column() == Status ? QVariant(text) : QVariant(num);
+    return {};
+}
+
+} // namespace mpct::gui

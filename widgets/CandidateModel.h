@@ -1,0 +1,34 @@
+#pragma once
+/// \file CandidateModel.h
+/// Table model of a study's candidates: admissible ones with their pi values, alpha, cost and
+/// worst indicators; excluded ones with the reason (condition, batch, scenario). Sorting uses
+/// the numeric value (Qt::UserRole).
+
+#include "design/Study.h"
+
+#include <QAbstractTableModel>
+
+namespace mpct::gui {
+
+class CandidateModel : public QAbstractTableModel {
+    Q_OBJECT
+public:
+    enum Column { Index, Status, Kappa, TauU, NSteps, NPred, TPred, NCtr, RhoF, RhoCstr, MaxIter, Alpha, Cost, CRT, CGamma, CCstr, Reason, ColumnCount };
+
+    explicit CandidateModel(QObject* parent = nullptr);
+    void setCandidates(const std::vector<Candidate>& c, double tau);
+    const std::vector<Candidate>& candidates() const { return m_c; }
+    /// Row of candidate `index`, -1 if none.
+    int rowOf(int index) const;
+
+    int rowCount(const QModelIndex& = {}) const override;
+    int columnCount(const QModelIndex& = {}) const override;
+    QVariant data(const QModelIndex& index, int role) const override;
+    QVariant headerData(int section, Qt::Orientation o, int role) const override;
+
+private:
+    std::vector<Candidate> m_c;
+    double m_tau = 0.0;
+};
+
+} // namespace mpct::gui

@@ -1,0 +1,90 @@
+#include "ExportDialog.h"
+
+#include "store/ProjectStore.h"
+
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QFile>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSpinBox>
+
+namespace mpct::gui {
+
+ExportDialog::ExportDialog(const ProjectStore& store, long studyId, int candidate, QWidget* parent)
+    : QDialog(parent), m_store(store), m_study(studyId)
+{
+    setWindowTitle(tr("Export"));
+    m_format = new QComboBox(this);
+    m_format->addItem(tr("Chosen setting as JSON"), static_cast<int>(ExportFormat::SettingJson));
+    m_format->addItem(tr("Chosen setting as a C header"), static_cast<int>(ExportFormat::SettingHeader));
+    m_format->addItem(tr("Admissible settings as CSV"), static_cast<int>(ExportFormat::AdmissibleCsv));
+    m_format->addItem(tr("Per-scenario indicators as CSV"), static_cast<int>(ExportFormat::IndicatorsCsv));
+    m_candidate = new QSpinBox(this);
+    m_candidate->setRange(-1, 1000000);
+    m_candidate->setSpecialValueText(tr("best admissible"));
+    m_candidate->setValue(candidate);
+    m_path = new QLineEdit(this);
+    auto* browse = new QPushButton(tr("Browse..."), this);
+    connect(browse, &QPushButton::clicked, this, [this] {
+        const int f = m_format->currentData().toInt();
+        const QString filter = f == static_cast<int>(ExportFormat::SettingJson) ? tr("JSON (*.json)")
+                             : f == static_cast<int>(ExportFormat::SettingHeader) ? tr("C header (*.h)")
+                                                                                  : tr("CSV (*.csv)");
+        const QString p = QFileDialog::getSaveFileName(this, tr("Export to"), m_path->text(), filter);
+        if (!p.isEmpty())
+            m_path->setText(p);
+    });
+    auto* pathRow = new QHBoxLayout();
+    pathRow->addWidget(m_path, 1);
+    pathRow->addWidget(browse);
+    auto* form = new QFormLayout(this);
+    form->addRow(tr("Format"), m_format);
+    form->addRow(tr("Candidate"), m_candidate);
+    form->addRow(tr("File"), pathRow);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
+    connect(buttons, &QDialogButtonBox::accepted, this, &ExportDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, this, &ExportDialog::reject);
+    form->addRow(buttons);
+}
+
+bool ExportDialog::exportTo(const ProjectStore& store, long studyId, ExportFormat format, int candidate,
+                            const QString& path, QString* error)
+{
+    try {
+        const std::string text = exportFromProject(store, studyId, format, candidate);
+        QFile f(path);
+        if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
+            if (error)
+                *error = tr("Cannot write %1: %2").arg(path, f.errorString());
+            return false;
+        }
+        f.write(text.data(), static_cast<qint64>(text.size()));
+        return true;
+    } catch (const std::exception& e) {
+        if (error)
+            *error = QString::fromStdString(e.what());
+        return false;
+    }
+}
+
+void ExportDialog::accept()
+{
+    if (m_path->text().isEmpty()) {
+        QMessageBox::warning(this, tr("Export"), tr("Choose a file to export to."));
+        return;
+    }
+    QString err;
+    if (!exportTo(m_store, m_study, static_cast<ExportFormat>(m_format->currentData().toInt()), m_candidate->value(),
+                  m_path->text(), &err)) {
+        QMessageBox::critical(this, tr("Export failed"), err);
+        return;
+    }
+    QDialog::accept();
+}
+
+} // namespace mpct::gui

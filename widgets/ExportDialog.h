@@ -1,0 +1,34 @@
+#pragma once
+/// \file ExportDialog.h
+/// Export of the chosen setting (JSON, C header) or of the results (CSV), through the same
+/// exportFromProject the command line uses.
+
+#include "store/Export.h"
+
+#include <QDialog>
+
+class QComboBox;
+class QLineEdit;
+class QSpinBox;
+
+namespace mpct::gui {
+
+class ExportDialog : public QDialog {
+    Q_OBJECT
+public:
+    ExportDialog(const ProjectStore& store, long studyId, int candidate, QWidget* parent = nullptr);
+
+    /// Writes the export to `path`; false with `error` set on failure.
+    static bool exportTo(const ProjectStore& store, long studyId, ExportFormat format, int candidate,
+                         const QString& path, QString* error);
+
+private:
+    void accept() override;
+    const ProjectStore& m_store;
+    long m_study;
+    QComboBox* m_format;
+    QSpinBox* m_candidate;
+    QLineEdit* m_path;
+};
+
+} // namespace mpct::gui

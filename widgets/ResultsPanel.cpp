@@ -1,0 +1,420 @@
+#include "ResultsPanel.h"
+
+#include "CandidateModel.h"
+
+#include <QChart>
+#include <QChartView>
+#include <QComboBox>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineSeries>
+#include <QListWidget>
+#include <QProgressBar>
+#include <QScatterSeries>
+#include <QSortFilterProxyModel>
+#include <QSplitter>
+#include <QTabWidget>
+#include <QTableView>
+#include <QValueAxis>
+
+#include <algorithm>
+#include <cmath>
+
+namespace mpct::gui {
+
+namespace {
+
+QChart* makeChart(const QString& title)
+{
+    auto* c = new QChart();
+    c->setTitle(title);
+    c->legend()->setAlignment(Qt::AlignRight);
+    return c;
+}
+
+QChartView* viewOf(QChart* c, QWidget* parent)
+{
+    auto* v = new QChartView(c, parent);
+    v->setRenderHint(QPainter::Antialiasing);
+    v->setMinimumSize(260, 180);
+    return v;
+}
+
+/// Replaces the series of `chart` by `series`, on fresh axes fitted to the data.
+void fill(QChart* chart, const QList<QLineSeries*>& series, const QString& xTitle, const QString& yTitle)
+{
+    chart->removeAllSeries();
+    for (auto* a : chart->axes())
+        chart->removeAxis(a);
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+    for (auto* s : series)
+        for (const QPointF& p : s->points()) {
+            if (!std::isfinite(p.x()) || !std::isfinite(p.y()))
+                continue;
+            x0 = std::min(x0, p.x());
+            x1 = std::max(x1, p.x());
+            y0 = std::min(y0, p.y());
+            y1 = std::max(y1, p.y());
+        }
+    if (x0 > x1) {
+        x0 = 0;
+        x1 = 1;
+        y0 = 0;
+        y1 = 1;
+    }
+    if (y1 - y0 < 1e-12) {
+        y0 -= 0.5;
+        y1 += 0.5;
+    }
+    const double pad = 0.05 * (y1 - y0);
+    auto* ax = new QValueAxis();
+    ax->setRange(x0, x1 > x0 ? x1 : x0 + 1);
+    ax->setTitleText(xTitle);
+    auto* ay = new QValueAxis();
+    ay->setRange(y0 - pad, y1 + pad);
+    ay->setTitleText(yTitle);
+    chart->addAxis(ax, Qt::AlignBottom);
+    chart->addAxis(ay, Qt::AlignLeft);
+    for (auto* s : series) {
+        chart->addSeries(s);
+        s->attachAxis(ax);
+        s->attachAxis(ay);
+    }
+}
+
+QLineSeries* line(const QString& name, double t0, double t1, double v, const QColor& color)
+{
+    auto* s = new QLineSeries();
+    s->setName(name);
+    s->append(t0, v);
+    s->append(t1, v);
+    QPen pen(color);
+    pen.setStyle(Qt::DashLine);
+    pen.setWidthF(1.5);
+    s->setPen(pen);
+    return s;
+}
+
+} // namespace
+
+ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent)
+{
+    m_status = new QLabel(tr("No study yet: set up the problem and the search space, then Study > Run."), this);
+    m_status->setObjectName("studyStatus");
+    m_progress = new QProgressBar(this);
+    m_progress->setObjectName("studyProgress");
+    m_progress->setRange(0, 1);
+    m_progress->setValue(0);
+    m_progress->setFormat(tr("%v / %m"));
+
+    m_tabs = new QTabWidget(this);
+    m_exclusion = makeChart(tr("Excluded configurations vs batch"));
+    m_exclusion->legend()->hide();
+    m_tabs->addTab(viewOf(m_exclusion, this), tr("Exclusions"));
+
+    m_model = new CandidateModel(this);
+    m_proxy = new QSortFilterProxyModel(this);
+    m_proxy->setSourceModel(m_model);
+    m_proxy->setSortRole(Qt::UserRole);
+    m_proxy->setFilterKeyColumn(CandidateModel::Status);
+    m_table = new QTableView(this);
+    m_table->setObjectName("candidateTable");
+    m_table->setModel(m_proxy);
+    m_table->setSortingEnabled(true);
+    m_table->sortByColumn(CandidateModel::Cost, Qt::AscendingOrder);
+    m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
+    m_table->setSelectionMode(QAbstractItemView::SingleSelection);
+    m_table->horizontalHeader()->setStretchLastSection(true);
+    m_table->verticalHeader()->hide();
+    m_filter = new QComboBox(this);
+    m_filter->setObjectName("statusFilter");
+    m_filter->addItem(tr("all candidates"), QString());
+    m_filter->addItem(tr("admissible"), tr("admissible"));
+    m_filter->addItem(tr("excluded"), tr("excluded"));
+    connect(m_filter, qOverload<int>(&QComboBox::currentIndexChanged), this,
+            [this] { m_proxy->setFilterFixedString(m_filter->currentData().toString()); });
+    auto* tablePage = new QWidget(this);
+    auto* tl = new QVBoxLayout(tablePage);
+    auto* fl = new QHBoxLayout();
+    fl->addWidget(new QLabel(tr("Show")));
+    fl->addWidget(m_filter);
+    fl->addStretch();
+    tl->addLayout(fl);
+    tl->addWidget(m_table);
+    m_tabs->addTab(tablePage, tr("Candidates"));
+
+    m_tradeOff = makeChart(tr("Cost vs worst real-time margin C_RT (admissible settings; click to select)"));
+    m_tradeOff->legend()->hide();
+    m_tabs->addTab(viewOf(m_tradeOff, this), tr("Trade-off"));
+
+    auto* trajPage = new QWidget(this);
+    auto* grid = new QGridLayout();
+    const QStringList titles{tr("States (dashed: set-points)"), tr("Controls (dashed: saturation)"),
+                             tr("Constraint violation (dashed: c_max)"), tr("Solver time per update (dashed: budget)"),
+                             tr("Open-loop cost J_ol(k)")};
+    for (int i = 0; i < titles.size(); ++i) {
+        m_traj.push_back(makeChart(titles[i]));
+        grid->addWidget(viewOf(m_traj.back(), trajPage), i / 3, i % 3);
+    }
+    m_scenarios = new QListWidget(trajPage);
+    m_scenarios->setObjectName("scenarioList");
+    m_scenarios->setSelectionMode(QAbstractItemView::MultiSelection);
+    m_scenarios->setMaximumWidth(200);
+    auto* tr2 = new QHBoxLayout(trajPage);
+    auto* side = new QVBoxLayout();
+    side->addWidget(new QLabel(tr("Scenarios (select several to overlay)")));
+    side->addWidget(m_scenarios);
+    tr2->addLayout(side);
+    tr2->addLayout(grid, 1);
+    m_tabs->addTab(trajPage, tr("Trajectories"));
+    connect(m_scenarios, &QListWidget::itemSelectionChanged, this, &ResultsPanel::drawTrajectories);
+
+    connect(m_table->selectionModel(), &QItemSelectionModel::selectionChanged, this, [this] {
+        const int idx = selectedCandidate();
+        m_loaded = (m_store && idx >= 0) ? m_store->trajectories(m_studyId, idx) : std::vector<StoredTrajectory>{};
+        m_scenarios->blockSignals(true);
+        m_scenarios->clear();
+        for (const auto& t : m_loaded)
+            m_scenarios->addItem(tr("batch %1, scenario %2").arg(t.batch + 1).arg(t.scenario + 1));
+        if (m_scenarios->count())
+            m_scenarios->item(0)->setSelected(true);
+        m_scenarios->blockSignals(false);
+        drawTrajectories();
+        emit candidateSelected(idx);
+    });
+
+    auto* l = new QVBoxLayout(this);
+    auto* top = new QHBoxLayout();
+    top->addWidget(m_status, 1);
+    top->addWidget(m_progress, 1);
+    l->addLayout(top);
+    l->addWidget(m_tabs, 1);
+}
+
+int ResultsPanel::selectedCandidate() const
+{
+    const auto rows = m_table->selectionModel()->selectedRows();
+    if (rows.isEmpty())
+        return -1;
+    const int r = m_proxy->mapToSource(rows.first()).row();
+    return m_model->candidates()[static_cast<size_t>(r)].index;
+}
+
+void ResultsPanel::selectCandidate(int index)
+{
+    const int r = m_model->rowOf(index);
+    if (r < 0)
+        return;
+    const QModelIndex p = m_proxy->mapFromSource(m_model->index(r, 0));
+    m_table->selectionModel()->select(p, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+    m_table->scrollTo(p);
+}
+
+void ResultsPanel::beginStudy(const Problem& problem, const StudyOptions& options)
+{
+    m_problem = problem;
+    m_options = options;
+    m_store = nullptr;
+    m_excluded.clear();
+    m_loaded.clear();
+    m_model->setCandidates({}, problem.tau);
+    m_progress->setRange(0, options.nBatches);
+    m_progress->setValue(0);
+    m_clock.start();
+    m_status->setText(tr("Running: phase 1 (dichotomy on A0)..."));
+    onBatchFinished(-1, 0);
+    m_tabs->setCurrentIndex(0);
+}
+
+void ResultsPanel::showStudy(const Problem& problem, const StudyOptions& options, const std::vector<Candidate>& candidates,
+                             const std::vector<int>& excluded, const ProjectStore* store, long studyId)
+{
+    m_problem = problem;
+    m_options = options;
+    m_store = store;
+    m_studyId = studyId;
+    m_excluded = excluded;
+    m_model->setCandidates(candidates, problem.tau);
+    m_progress->setRange(0, options.nBatches);
+    m_progress->setValue(static_cast<int>(excluded.size()));
+    int adm = 0;
+    for (const auto& c : candidates)
+        adm += c.status == Candidate::Status::Admissible;
+    m_status->setText(tr("Study %1: %2 admissible of %3 candidates").arg(studyId).arg(adm).arg(candidates.size()));
+    onBatchFinished(-1, 0);
+    drawTradeOff();
+    // Select the best admissible setting, if any.
+    int best = -1;
+    double cost = 1e300;
+    for (const auto& c : candidates)
+        if (c.status == Candidate::Status::Admissible && c.meanCost() < cost) {
+            cost = c.meanCost();
+            best = c.index;
+        }
+    if (best >= 0)
+        selectCandidate(best);
+}
+
+void ResultsPanel::onProgress(const StudyProgress& p)
+{
+    const double el = m_clock.isValid() ? m_clock.elapsed() / 1000.0 : 0.0;
+    const double done = p.phase == 1 ? 0.0 : static_cast<double>(p.batch) / std::max(1, m_options.nBatches);
+    QString remaining;
+    if (done > 0.05)
+        remaining = tr(", about %1 s left").arg(el * (1 - done) / done, 0, 'f', 0);
+    m_status->setText(tr("Running: phase %1, batch %2/%3, %4 evaluations, %5 excluded, %6 s elapsed%7")
+                          .arg(p.phase).arg(p.batch + 1).arg(m_options.nBatches).arg(p.evaluationsDone)
+                          .arg(p.excluded).arg(el, 0, 'f', 1).arg(remaining));
+}
+
+void ResultsPanel::onBatchFinished(int batch, int excluded)
+{
+    if (batch >= 0) {
+        if (static_cast<int>(m_excluded.size()) <= batch)
+            m_excluded.resize(static_cast<size_t>(batch + 1), excluded);
+        m_excluded[static_cast<size_t>(batch)] = excluded;
+        m_progress->setValue(batch + 1);
+    }
+    auto* s = new QLineSeries();
+    s->setPointsVisible(true);
+    for (size_t b = 0; b < m_excluded.size(); ++b)
+        s->append(static_cast<double>(b + 1), m_excluded[b]);
+    fill(m_exclusion, {s}, tr("batch"), tr("excluded configurations"));
+    if (auto* ay = qobject_cast<QValueAxis*>(m_exclusion->axes(Qt::Vertical).value(0)))
+        ay->setRange(0, std::max(1, m_options.nTrials));
+    if (auto* ax = qobject_cast<QValueAxis*>(m_exclusion->axes(Qt::Horizontal).value(0)))
+        ax->setRange(1, std::max(2, m_options.nBatches));
+}
+
+void ResultsPanel::onCandidates(const std::vector<Candidate>& c)
+{
+    m_model->setCandidates(c, m_problem.tau);
+    drawTradeOff();
+}
+
+void ResultsPanel::drawTradeOff()
+{
+    m_tradeOff->removeAllSeries();
+    for (auto* a : m_tradeOff->axes())
+        m_tradeOff->removeAxis(a);
+    m_points = new QScatterSeries();
+    m_points->setMarkerSize(10);
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+    QList<int> indices;
+    for (const auto& c : m_model->candidates())
+        if (c.status == Candidate::Status::Admissible) {
+            m_points->append(c.worstCRT, c.meanCost());
+            indices.push_back(c.index);
+            x0 = std::min(x0, c.worstCRT);
+            x1 = std::max(x1, c.worstCRT);
+            y0 = std::min(y0, c.meanCost());
+            y1 = std::max(y1, c.meanCost());
+        }
+    auto* ax = new QValueAxis();
+    auto* ay = new QValueAxis();
+    ax->setTitleText(tr("worst C_RT (negative: margin left)"));
+    ay->setTitleText(tr("cost"));
+    if (indices.isEmpty()) {
+        x0 = -1;
+        x1 = 0;
+        y0 = 0;
+        y1 = 1;
+    }
+    const double px = std::max(0.05, 0.1 * (x1 - x0)), py = std::max(1e-9, 0.1 * (y1 - y0)) + 1e-6 * std::fabs(y1);
+    ax->setRange(x0 - px, x1 + px);
+    ay->setRange(y0 - py, y1 + py);
+    m_tradeOff->addAxis(ax, Qt::AlignBottom);
+    m_tradeOff->addAxis(ay, Qt::AlignLeft);
+    m_tradeOff->addSeries(m_points);
+    m_points->attachAxis(ax);
+    m_points->attachAxis(ay);
+    connect(m_points, &QScatterSeries::clicked, this, [this, indices](const QPointF& p) {
+        // The clicked point: the nearest in screen-independent normalised distance.
+        const auto pts = m_points->points();
+        int best = -1;
+        double d = 1e300;
+        for (int i = 0; i < pts.size(); ++i) {
+            const double dd = std::hypot(pts[i].x() - p.x(), (pts[i].y() - p.y()) / std::max(1.0, std::fabs(p.y())));
+            if (dd < d) {
+                d = dd;
+                best = i;
+            }
+        }
+        if (best >= 0)
+            selectCandidate(indices[best]);
+    });
+}
+
+void ResultsPanel::drawTrajectories()
+{
+    QList<QLineSeries*> states, controls, viol, solver, jol;
+    const auto scen = m_store ? m_store->scenarios(m_studyId) : std::vector<std::vector<Scenario>>{};
+    double t1 = 0;
+    const auto sel = m_scenarios->selectedItems();
+    for (QListWidgetItem* item : sel) {
+        const StoredTrajectory& st = m_loaded[static_cast<size_t>(m_scenarios->row(item))];
+        const ClosedLoopResult& r = st.result;
+        const QString tag = sel.size() > 1 ? QString(" [%1]").arg(st.scenario + 1) : QString();
+        if (r.t.empty())
+            continue;
+        t1 = std::max(t1, r.t.back());
+        for (int i = 0; i < m_problem.nx(); ++i) {
+            auto* s = new QLineSeries();
+            s->setName(QString::fromStdString(m_problem.x[static_cast<size_t>(i)]) + tag);
+            for (size_t k = 0; k < r.t.size(); ++k)
+                s->append(r.t[k], r.x[k][static_cast<size_t>(i)]);
+            states << s;
+        }
+        if (st.batch < static_cast<int>(scen.size()) && st.scenario < static_cast<int>(scen[static_cast<size_t>(st.batch)].size())) {
+            const Scenario& sc = scen[static_cast<size_t>(st.batch)][static_cast<size_t>(st.scenario)];
+            for (const auto& [i, v] : m_problem.setpointValues(sc.p, sc.q))
+                states << line(QString::fromStdString(m_problem.x[static_cast<size_t>(i)]) + "_ref" + tag, 0, r.t.back(), v, Qt::darkGray);
+        }
+        for (int j = 0; j < m_problem.nu(); ++j) {
+            auto* s = new QLineSeries();
+            s->setName(QString::fromStdString(m_problem.u[static_cast<size_t>(j)]) + tag);
+            for (size_t k = 0; k + 1 < r.t.size(); ++k) { // piecewise constant
+                s->append(r.t[k], r.u[k][static_cast<size_t>(j)]);
+                s->append(r.t[k + 1], r.u[k][static_cast<size_t>(j)]);
+            }
+            controls << s;
+        }
+        auto* v = new QLineSeries();
+        v->setName(tr("violation") + tag);
+        for (size_t k = 0; k < r.t.size(); ++k)
+            v->append(r.t[k], r.violation[k]);
+        viol << v;
+        const double tauU = r.m > 0 && r.t.size() > 1 ? r.t.back() / r.m : 0.0;
+        auto* ts = new QLineSeries();
+        ts->setName(tr("t_solver [ms]") + tag);
+        ts->setPointsVisible(true);
+        auto* j = new QLineSeries();
+        j->setName(tr("J_ol") + tag);
+        j->setPointsVisible(true);
+        for (size_t k = 0; k < r.tSolver.size(); ++k) {
+            ts->append(k * tauU, 1e3 * r.tSolver[k]);
+            j->append(k * tauU, r.Jol[k]);
+        }
+        solver << ts;
+        jol << j;
+    }
+    // Reference lines once per chart (the same for every scenario of a setting).
+    if (!sel.isEmpty() && !m_loaded.empty()) {
+        const StoredTrajectory& first = m_loaded[static_cast<size_t>(m_scenarios->row(sel.first()))];
+        for (size_t j = 0; j < m_problem.uMin.size(); ++j) {
+            controls << line(tr("u_min"), 0, t1, m_problem.uMin[j], Qt::red);
+            controls << line(tr("u_max"), 0, t1, m_problem.uMax[j], Qt::red);
+        }
+        viol << line(tr("c_max"), 0, t1, m_options.eval.sim.cMax, Qt::red);
+        solver << line(tr("budget dev_acc*tau_u"), 0, t1, 1e3 * first.result.budget, Qt::red);
+    }
+    fill(m_traj[0], states, tr("t [s]"), tr("x"));
+    fill(m_traj[1], controls, tr("t [s]"), tr("u"));
+    fill(m_traj[2], viol, tr("t [s]"), tr("max_i max(0, c_i)"));
+    fill(m_traj[3], solver, tr("t [s]"), tr("ms"));
+    fill(m_traj[4], jol, tr("t [s]"), tr("J_ol"));
+}
+
+} // namespace mpct::gui

@@ -1,0 +1,86 @@
+#pragma once
+/// \file ResultsPanel.h
+/// Results as they arrive and after the fact: progress, the excluded-vs-batch chart, the
+/// sortable candidate table (filter by status), the trade-off scatter of cost against the
+/// worst real-time margin (click selects), and the closed-loop trajectories of the selected
+/// candidate on chosen scenarios (several can be overlaid).
+
+#include "MetaTypes.h"
+#include "design/Study.h"
+#include "problem/Problem.h"
+#include "store/ProjectStore.h"
+
+#include <QElapsedTimer>
+#include <QWidget>
+
+class QChart;
+class QComboBox;
+class QLabel;
+class QListWidget;
+class QProgressBar;
+class QScatterSeries;
+class QSortFilterProxyModel;
+class QTableView;
+class QTabWidget;
+
+namespace mpct::gui {
+
+class CandidateModel;
+
+class ResultsPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit ResultsPanel(QWidget* parent = nullptr);
+
+    /// Clears everything for a study about to run (nb batches, N_trials candidates).
+    void beginStudy(const Problem& problem, const StudyOptions& options);
+    /// Shows a stored study (after it ran, or when a project is reopened).
+    void showStudy(const Problem& problem, const StudyOptions& options, const std::vector<Candidate>& candidates,
+                   const std::vector<int>& excludedAfterBatch, const ProjectStore* store, long studyId);
+
+    CandidateModel* model() const { return m_model; }
+    QTableView* table() const { return m_table; }
+    QChart* exclusionChart() const { return m_exclusion; }
+    QChart* tradeOffChart() const { return m_tradeOff; }
+    /// The five trajectory charts: states, controls, violation, solver time, J_ol.
+    const std::vector<QChart*>& trajectoryCharts() const { return m_traj; }
+    QProgressBar* progressBar() const { return m_progress; }
+    QTabWidget* tabs() const { return m_tabs; }
+    /// Selected candidate index, -1 if none.
+    int selectedCandidate() const;
+    void selectCandidate(int index);
+
+public slots:
+    void onProgress(const mpct::StudyProgress& p);
+    void onBatchFinished(int batch, int excluded);
+    void onCandidates(const std::vector<mpct::Candidate>& c);
+
+signals:
+    void candidateSelected(int index);
+
+private:
+    void drawTrajectories();
+    void drawTradeOff();
+
+    QLabel* m_status;
+    QProgressBar* m_progress;
+    QTabWidget* m_tabs;
+    QChart* m_exclusion;
+    CandidateModel* m_model;
+    QSortFilterProxyModel* m_proxy;
+    QTableView* m_table;
+    QComboBox* m_filter;
+    QChart* m_tradeOff;
+    QScatterSeries* m_points = nullptr;
+    QListWidget* m_scenarios;
+    std::vector<QChart*> m_traj;
+    std::vector<StoredTrajectory> m_loaded;
+    Problem m_problem;
+    StudyOptions m_options;
+    const ProjectStore* m_store = nullptr;
+    long m_studyId = 0;
+    QElapsedTimer m_clock;
+    std::vector<int> m_excluded;
+};
+
+} // namespace mpct::gui

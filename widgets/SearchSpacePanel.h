@@ -1,0 +1,56 @@
+#pragma once
+/// \file SearchSpacePanel.h
+/// The design search space: bounds of every pi component (log-scale steps for the penalties,
+/// integers where integers), sigma_max and n_ctr_min, a shape sigma per component, and a live
+/// chart of pi_i(alpha) (each normalised to its range) for those shapes. "Sample" draws the
+/// family of curves of N sampled candidates for one component.
+
+#include "design/DesignSpace.h"
+
+#include <QWidget>
+
+#include <array>
+
+class QChart;
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QSpinBox;
+class QAbstractSpinBox;
+
+namespace mpct::gui {
+
+class SearchSpacePanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit SearchSpacePanel(QWidget* parent = nullptr);
+
+    DesignBounds bounds() const;
+    void setBounds(const DesignBounds& b);
+    Sigma shapes() const;
+    QChart* chart() const { return m_chart; }
+    QAbstractSpinBox* minControl(int component) const { return m_min[static_cast<size_t>(component)]; }
+    QAbstractSpinBox* maxControl(int component) const { return m_max[static_cast<size_t>(component)]; }
+    QSpinBox* shapeControl(int component) const { return m_sigma[static_cast<size_t>(component)]; }
+
+public slots:
+    void updateChart();
+    /// Shows the curves of `count` candidates sampled with `seed` for the chosen component.
+    void sampleCandidates();
+
+signals:
+    void boundsChanged();
+
+private:
+    std::array<QAbstractSpinBox*, kNumComponents> m_min{}, m_max{};
+    std::array<QSpinBox*, kNumComponents> m_sigma{};
+    QSpinBox* m_sigmaMax;
+    QSpinBox* m_nCtrMin;
+    QCheckBox* m_logPenalties;
+    QSpinBox* m_sampleCount;
+    QComboBox* m_sampleComponent;
+    QChart* m_chart;
+    bool m_updating = false;
+};
+
+} // namespace mpct::gui

@@ -1,0 +1,181 @@
+#include "StudyPanel.h"
+
+#include "design/Certification.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QThread>
+
+namespace mpct::gui {
+
+namespace {
+QSpinBox* intBox(QWidget* p, const char* name, int lo, int hi)
+{
+    auto* b = new QSpinBox(p);
+    b->setObjectName(name);
+    b->setRange(lo, hi);
+    return b;
+}
+QDoubleSpinBox* realBox(QWidget* p, const char* name, double lo, double hi, double step, int decimals)
+{
+    auto* b = new QDoubleSpinBox(p);
+    b->setObjectName(name);
+    b->setRange(lo, hi);
+    b->setSingleStep(step);
+    b->setDecimals(decimals);
+    return b;
+}
+} // namespace
+
+StudyPanel::StudyPanel(QWidget* parent) : QWidget(parent)
+{
+    m_trials = intBox(this, "trials", 1, 100000);
+    m_batches = intBox(this, "batches", 1, 10000);
+    m_batchSize = intBox(this, "batchSize", 1, 10000);
+    m_gamma = realBox(this, "gamma", 0.01, 1.5, 0.01, 3);
+    m_cMax = realBox(this, "cMax", 0, 10, 0.01, 3);
+    m_devAcc = realBox(this, "devAcc", 0.01, 1000, 0.5, 2);
+    m_T = realBox(this, "T", 0.001, 1000, 0.1, 3);
+    m_eps = realBox(this, "eps", 0.001, 0.99, 0.01, 3);
+    m_seed = intBox(this, "seed", 0, 1000000000);
+    m_scenarioSeed = intBox(this, "scenarioSeed", 0, 1000000000);
+    m_clock = new QComboBox(this);
+    m_clock->setObjectName("clock");
+    m_clock->addItem(tr("thread CPU time"), "cpu");
+    m_clock->addItem(tr("wall time (as in the paper)"), "wall");
+    m_clock->addItem(tr("deterministic model"), "model");
+    m_hessian = new QComboBox(this);
+    m_hessian->addItem(tr("Gauss-Newton"), "gauss-newton");
+    m_hessian->addItem(tr("limited-memory (Ipopt)"), "limited-memory");
+    m_jobs = intBox(this, "jobs", 1, 64);
+    m_jobs->setToolTip(tr("Worker processes (Ipopt cannot run in two threads of one process)"));
+
+    auto* form = new QFormLayout();
+    form->addRow(tr("Candidates N_trials"), m_trials);
+    form->addRow(tr("Scenario batches nb"), m_batches);
+    form->addRow(tr("Scenarios per batch nsb"), m_batchSize);
+    form->addRow(tr("Contraction gamma"), m_gamma);
+    form->addRow(tr("Allowed violation c_max"), m_cMax);
+    form->addRow(tr("Target speed-up dev_acc"), m_devAcc);
+    form->addRow(tr("Scenario duration T [s]"), m_T);
+    form->addRow(tr("Alpha precision eps"), m_eps);
+    form->addRow(tr("Candidate seed"), m_seed);
+    form->addRow(tr("Scenario seed"), m_scenarioSeed);
+    form->addRow(tr("Clock"), m_clock);
+    form->addRow(tr("Hessian"), m_hessian);
+    form->addRow(tr("Jobs"), m_jobs);
+    auto* settings = new QGroupBox(tr("Study settings"), this);
+    settings->setLayout(form);
+
+    m_eta = realBox(this, "eta", 1e-5, 0.99, 0.01, 4);
+    m_delta = realBox(this, "delta", 1e-9, 0.5, 1e-3, 6);
+    m_failures = intBox(this, "failures", 0, 100);
+    m_bound = new QComboBox(this);
+    m_bound->addItem(tr("conservative (unrounded K)"), static_cast<int>(CertificationBound::Conservative));
+    m_bound->addItem(tr("paper's Table I"), static_cast<int>(CertificationBound::Paper));
+    m_bound->addItem(tr("exact binomial"), static_cast<int>(CertificationBound::Exact));
+    m_needed = new QLabel(this);
+    m_needed->setObjectName("scenariosNeeded");
+    m_certificate = new QLabel(this);
+    m_certificate->setObjectName("certificate");
+    m_certificate->setWordWrap(true);
+    auto* size = new QPushButton(tr("Size the batches from (eta, delta)"), this);
+    auto* cform = new QFormLayout();
+    cform->addRow(tr("Failure probability eta"), m_eta);
+    cform->addRow(tr("Confidence parameter delta"), m_delta);
+    cform->addRow(tr("Admitted failures r"), m_failures);
+    cform->addRow(tr("Bound"), m_bound);
+    cform->addRow(tr("Scenarios needed"), m_needed);
+    cform->addRow(size);
+    cform->addRow(tr("Current sizes give"), m_certificate);
+    auto* cert = new QGroupBox(tr("Certification (paper Table I)"), this);
+    cert->setLayout(cform);
+
+    auto* l = new QHBoxLayout(this);
+    l->addWidget(settings, 1);
+    l->addWidget(cert, 1);
+
+    for (QSpinBox* b : {m_trials, m_batches, m_batchSize, m_failures})
+        connect(b, qOverload<int>(&QSpinBox::valueChanged), this, &StudyPanel::updateCertification);
+    for (QDoubleSpinBox* b : {m_eta, m_delta})
+        connect(b, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &StudyPanel::updateCertification);
+    connect(m_bound, qOverload<int>(&QComboBox::currentIndexChanged), this, &StudyPanel::updateCertification);
+    connect(size, &QPushButton::clicked, this, &StudyPanel::sizeFromCertificate);
+
+    m_eta->setValue(0.05);
+    m_delta->setValue(1e-3);
+    setOptions(StudyOptions{});
+    m_clock->setCurrentIndex(0);
+    m_jobs->setValue(std::max(1, std::min(2, QThread::idealThreadCount())));
+}
+
+StudyOptions StudyPanel::options() const
+{
+    StudyOptions o;
+    o.nTrials = m_trials->value();
+    o.nBatches = m_batches->value();
+    o.batchSize = m_batchSize->value();
+    o.eps = m_eps->value();
+    o.seed = static_cast<std::uint64_t>(m_seed->value());
+    o.scenarioSeed = static_cast<std::uint64_t>(m_scenarioSeed->value());
+    o.eval.sim.gamma = m_gamma->value();
+    o.eval.sim.cMax = m_cMax->value();
+    o.eval.sim.devAcc = m_devAcc->value();
+    o.eval.sim.T = m_T->value();
+    o.eval.clock = m_clock->currentData().toString().toStdString();
+    o.eval.solver.hessian = hessianModeFromString(m_hessian->currentData().toString().toStdString());
+    o.delta = m_delta->value();
+    o.certification = static_cast<CertificationBound>(m_bound->currentData().toInt());
+    return o;
+}
+
+void StudyPanel::setOptions(const StudyOptions& o)
+{
+    m_trials->setValue(o.nTrials);
+    m_batches->setValue(o.nBatches);
+    m_batchSize->setValue(o.batchSize);
+    m_eps->setValue(o.eps);
+    m_seed->setValue(static_cast<int>(o.seed));
+    m_scenarioSeed->setValue(static_cast<int>(o.scenarioSeed));
+    m_gamma->setValue(o.eval.sim.gamma);
+    m_cMax->setValue(o.eval.sim.cMax);
+    m_devAcc->setValue(o.eval.sim.devAcc);
+    m_T->setValue(o.eval.sim.T);
+    m_clock->setCurrentIndex(std::max(0, m_clock->findData(QString::fromStdString(o.eval.clock))));
+    m_hessian->setCurrentIndex(std::max(0, m_hessian->findData(QString::fromLatin1(toString(o.eval.solver.hessian)))));
+    m_delta->setValue(o.delta);
+    updateCertification();
+}
+
+int StudyPanel::jobs() const { return m_jobs->value(); }
+
+void StudyPanel::updateCertification()
+{
+    const auto b = static_cast<CertificationBound>(m_bound->currentData().toInt());
+    try {
+        const long n = scenariosNeeded(m_trials->value(), m_eta->value(), m_delta->value(), m_failures->value(), b);
+        m_needed->setText(tr("%1 scenarios").arg(n));
+        const long have = static_cast<long>(m_batches->value()) * m_batchSize->value();
+        const double eta = certifiedEta(have, m_trials->value(), m_delta->value(), 0, b);
+        m_certificate->setText(tr("%1 x %2 = %3 scenarios: with confidence %4, failure probability <= %5 (no failure admitted)")
+                                   .arg(m_batches->value()).arg(m_batchSize->value()).arg(have)
+                                   .arg(1 - m_delta->value()).arg(eta, 0, 'g', 4));
+    } catch (const std::exception& e) {
+        m_needed->setText(QString::fromStdString(e.what()));
+    }
+}
+
+void StudyPanel::sizeFromCertificate()
+{
+    const auto b = static_cast<CertificationBound>(m_bound->currentData().toInt());
+    const long n = scenariosNeeded(m_trials->value(), m_eta->value(), m_delta->value(), m_failures->value(), b);
+    m_batches->setValue(static_cast<int>((n + m_batchSize->value() - 1) / m_batchSize->value()));
+}
+
+} // namespace mpct::gui

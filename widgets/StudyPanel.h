@@ -1,0 +1,41 @@
+#pragma once
+/// \file StudyPanel.h
+/// Study settings (N_trials, nb, nsb, gamma, c_max, dev_acc, T, eps, seeds, clock, Hessian,
+/// jobs) with the certification calculator beside nb * nsb: the scenarios (eta, delta) need,
+/// and the certificate the current sizes give.
+
+#include "design/Study.h"
+
+#include <QWidget>
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QSpinBox;
+
+namespace mpct::gui {
+
+class StudyPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit StudyPanel(QWidget* parent = nullptr);
+
+    /// The options on screen (bounds come from the search-space panel).
+    StudyOptions options() const;
+    void setOptions(const StudyOptions& o);
+    int jobs() const;
+    QLabel* certificateLabel() const { return m_certificate; }
+
+public slots:
+    void updateCertification();
+    /// Sets nb so that nb * nsb reaches what (eta, delta) need.
+    void sizeFromCertificate();
+
+private:
+    QSpinBox *m_trials, *m_batches, *m_batchSize, *m_seed, *m_scenarioSeed, *m_jobs, *m_failures;
+    QDoubleSpinBox *m_gamma, *m_cMax, *m_devAcc, *m_T, *m_eps, *m_eta, *m_delta;
+    QComboBox *m_clock, *m_hessian, *m_bound;
+    QLabel *m_needed, *m_certificate;
+};
+
+} // namespace mpct::gui
