@@ -4,7 +4,7 @@
 #include "model/Model.h"
 #include "problem/ProblemReader.h"
 #include "sim/ClosedLoop.h"
-#include "solver/IpoptSolver.h"
+#include "solver/FastSolver.h"
 
 #include <fstream>
 #include <iomanip>
@@ -23,6 +23,7 @@ struct SimulateArgs {
     double T = 0.5, devAcc = 1.0, gamma = 0.98, cMax = 0.1;
     std::string clock = "cpu";
     std::string hessian = "gauss-newton";
+    std::string solver = "ipopt";
     bool nominal = false;
     std::string out;
 };
@@ -105,7 +106,7 @@ int runSimulate(const SimulateArgs& a)
         override(sc.x0, a.x0, "x0");
         override(sc.p, a.p, "p");
         override(sc.q, a.q, "q");
-        clock = makeClock(a.clock);
+        clock = makeClock(a.clock, a.solver);
         so.hessian = hessianModeFromString(a.hessian);
     } catch (const std::exception& e) {
         std::cerr << "mpctuner simulate: " << e.what() << "\n";
@@ -119,13 +120,19 @@ int runSimulate(const SimulateArgs& a)
     opt.cMax = a.cMax;
     opt.nominalModel = a.nominal;
 
-    IpoptSolver solver;
-    ClosedLoopResult r = simulate(model, pi, sc, opt, solver, *clock, so);
+    std::unique_ptr<Solver> solver;
+    try {
+        solver = makeSolver(a.solver);
+    } catch (const std::exception& e) {
+        std::cerr << "mpctuner simulate: " << e.what() << "\n";
+        return 2;
+    }
+    ClosedLoopResult r = simulate(model, pi, sc, opt, *solver, *clock, so);
 
     const double tau = prob.tau;
     std::cout << std::setprecision(4);
-    std::cout << prob.name << " closed loop, T = " << opt.T << " s, clock " << r.clock << ", solver ipopt ("
-              << toString(so.hessian) << ")\n";
+    std::cout << prob.name << " closed loop, T = " << opt.T << " s, clock " << r.clock << ", solver " << solver->name()
+              << " (" << toString(so.hessian) << ")\n";
     std::cout << "setting: " << pi.str() << "\n";
     std::cout << "  tau_u = " << pi.tauU(tau) << " s, n_steps = " << pi.nSteps() << ", T_pred = " << pi.tPred(tau)
               << " s, m = " << r.m << " updates, budget dev_acc*tau_u = " << r.budget * 1e3 << " ms\n";
@@ -178,7 +185,8 @@ void addSimulateCommand(CLI::App& app, int& exitCode)
     cmd->add_option("--gamma", a->gamma, "contraction rate")->capture_default_str();
     cmd->add_option("--c-max", a->cMax, "allowed constraint violation")->capture_default_str();
     cmd->add_option("--clock", a->clock, "wall | cpu | model")->capture_default_str();
-    cmd->add_option("--hessian", a->hessian, "gauss-newton | limited-memory")->capture_default_str();
+    cmd->add_option("--hessian", a->hessian, "gauss-newton | limited-memory (Ipopt only)")->capture_default_str();
+    cmd->add_option("--solver", a->solver, "ipopt | fast")->capture_default_str();
     cmd->add_flag("--nominal-model", a->nominal, "controller uses nominal p, plant the scenario's p");
     cmd->add_option("--out", a->out, "write trajectories as CSV");
     cmd->callback([a, &exitCode] { exitCode = runSimulate(*a); });

@@ -7,6 +7,7 @@
 #include "exec/WorkerPool.h"
 #include "model/Model.h"
 #include "problem/ProblemReader.h"
+#include "solver/FastSolver.h"
 #include "store/StudySession.h"
 #include "StudyReport.h"
 
@@ -86,6 +87,7 @@ struct StudyArgs {
     // (README, "Parallel load and the clock").
     std::string clock = "cpu";
     std::string hessian = "gauss-newton";
+    std::string solver = "ipopt";
     int jobs = 1;
     std::string json;
     std::string project;
@@ -162,6 +164,8 @@ int runStudyCommand(StudyArgs& a)
         a.o.eval.clock = a.clock;
         makeClock(a.clock); // validates the name
         a.o.eval.solver.hessian = hessianModeFromString(a.hessian);
+        makeSolver(a.solver); // validates the name
+        a.o.eval.solverName = a.solver;
         a.o.eval.sim.nominalModel = a.nominal;
         a.o.validate();
         if (a.jobs < 1)
@@ -204,7 +208,8 @@ void addStudyCommand(CLI::App& app, int& exitCode)
     cmd->add_option("--scenario-seed", o.scenarioSeed, "seed of the scenario batches")->capture_default_str();
     cmd->add_option("--clock", a->clock, "wall | cpu | model")->capture_default_str();
     cmd->add_option("--hessian", a->hessian, "gauss-newton | limited-memory")->capture_default_str();
-    cmd->add_option("--jobs", a->jobs, "worker processes")->capture_default_str();
+    cmd->add_option("--solver", a->solver, "ipopt (as in the paper) | fast (dense projected Newton, thread-safe)")->capture_default_str();
+    cmd->add_option("--jobs", a->jobs, "worker processes (ipopt) or threads (fast)")->capture_default_str();
     cmd->add_flag("--log-penalties", o.bounds.logPenalties, "interpolate rho_f and rho_cstr on a log scale");
     cmd->add_flag("--nominal-model", a->nominal, "controllers use nominal p, plants the scenario's p");
     auto range = [&](const char* name, auto& lo, auto& hi, const char* what) {

@@ -2,6 +2,7 @@
 add_library(mpct_core STATIC
   exec/Protocol.cpp
   exec/Reproducible.cpp
+  exec/ThreadExecutor.cpp
   exec/WorkerPool.cpp
   expr/ExpressionParser.cpp
   expr/GinacBridge.cpp
@@ -21,6 +22,7 @@ add_library(mpct_core STATIC
   sim/Clock.cpp
   sim/Controller.cpp
   sim/Scenario.cpp
+  solver/FastSolver.cpp
   solver/IpoptTnlpAdapter.cpp
   store/ProjectStore.cpp
   store/StudySession.cpp
@@ -29,5 +31,5 @@ add_library(mpct_core STATIC
 )
 target_include_directories(mpct_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mpct_core
-  PUBLIC Eigen3::Eigen PkgConfig::GINAC nlohmann_json::nlohmann_json
+  PUBLIC Eigen3::Eigen PkgConfig::GINAC nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE toml11::toml11 PkgConfig::IPOPT SQLite::SQLite3)

@@ -1,6 +1,6 @@
 #include "design/Evaluation.h"
 
-#include "solver/IpoptSolver.h"
+#include "solver/FastSolver.h"
 
 #include <stdexcept>
 
@@ -63,7 +63,7 @@ struct ClosedLoopEvaluator::Impl {
     std::vector<std::vector<Scenario>> batches;
     EvalOptions options;
     std::unique_ptr<Clock> clock;
-    IpoptSolver solver;
+    std::unique_ptr<Solver> solver;
 };
 
 ClosedLoopEvaluator::ClosedLoopEvaluator(std::shared_ptr<const Model> model,
@@ -73,7 +73,8 @@ ClosedLoopEvaluator::ClosedLoopEvaluator(std::shared_ptr<const Model> model,
     m_impl->model = std::move(model);
     m_impl->batches = std::move(batches);
     m_impl->options = options;
-    m_impl->clock = makeClock(options.clock);
+    m_impl->clock = makeClock(options.clock, options.solverName);
+    m_impl->solver = makeSolver(options.solverName);
 }
 
 ClosedLoopEvaluator::~ClosedLoopEvaluator() = default;
@@ -91,7 +92,7 @@ BatchEvaluation ClosedLoopEvaluator::evaluate(const EvalRequest& req)
     WallClock wall;
     const double t0 = wall.mark();
     for (const Scenario& sc : m_impl->batches[static_cast<size_t>(req.batch)]) {
-        ClosedLoopResult r = simulate(m_impl->model, req.pi, sc, sim, m_impl->solver, *m_impl->clock,
+        ClosedLoopResult r = simulate(m_impl->model, req.pi, sc, sim, *m_impl->solver, *m_impl->clock,
                                       m_impl->options.solver);
         out.scenarios.push_back(ScenarioOutcome::from(r));
         out.solverSeconds += r.solverSeconds;

@@ -59,6 +59,7 @@ struct EvalOptions {
     SimOptions sim;             ///< T, dev_acc, gamma, c_max, nominal model
     SolverOptions solver;       ///< Hessian mode, tolerance
     std::string clock = "model";
+    std::string solverName = "ipopt"; ///< "ipopt" (as in the paper) or "fast" (FastSolver)
 };
 
 /// Evaluates requests. Implementations need not be thread-safe; parallelism comes from one

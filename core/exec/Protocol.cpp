@@ -80,7 +80,8 @@ json toJson(const EvalOptions& o)
                 {"nominal_model", o.sim.nominalModel},
                 {"hessian", toString(o.solver.hessian)},
                 {"tol", o.solver.tol},
-                {"clock", o.clock}};
+                {"clock", o.clock},
+                {"solver", o.solverName}};
 }
 
 EvalOptions evalOptionsFromJson(const json& j)
@@ -94,6 +95,7 @@ EvalOptions evalOptionsFromJson(const json& j)
     o.solver.hessian = hessianModeFromString(j.at("hessian").get<std::string>());
     o.solver.tol = j.at("tol").get<double>();
     o.clock = j.at("clock").get<std::string>();
+    o.solverName = j.value("solver", std::string("ipopt")); // projects written before the option
     return o;
 }
 

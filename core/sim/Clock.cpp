@@ -30,14 +30,25 @@ double ModelClock::elapsed(double, const SolveWork& w) const
            w.subSteps * (m_costs.perSubStep * values + m_costs.perSubStepColumn * columns);
 }
 
-std::unique_ptr<Clock> makeClock(const std::string& name)
+ModelClock::Costs ModelClock::calibratedFor(const std::string& solver)
+{
+    Costs c;
+    if (solver == "fast") {
+        // No linear-solver set-up: what remains is the dense factorisation per iteration.
+        c.perSolve = 5e-6;
+        c.perIteration = 3e-6;
+    }
+    return c;
+}
+
+std::unique_ptr<Clock> makeClock(const std::string& name, const std::string& solver)
 {
     if (name == "wall")
         return std::make_unique<WallClock>();
     if (name == "cpu")
         return std::make_unique<ThreadCpuClock>();
     if (name == "model")
-        return std::make_unique<ModelClock>();
+        return std::make_unique<ModelClock>(ModelClock::calibratedFor(solver));
     throw std::invalid_argument("unknown clock '" + name + "' (wall, cpu or model)");
 }
 

@@ -58,6 +58,8 @@ public:
     };
     ModelClock() = default;
     explicit ModelClock(const Costs& c) : m_costs(c) {}
+    /// Costs calibrated for a solver ("ipopt" or "fast") on this project's reference machine.
+    static Costs calibratedFor(const std::string& solver);
     std::string name() const override { return "model"; }
     double mark() const override { return 0.0; }
     double elapsed(double mark, const SolveWork& w) const override;
@@ -67,7 +69,7 @@ private:
     Costs m_costs;
 };
 
-/// "wall", "cpu" or "model"; throws std::invalid_argument otherwise.
-std::unique_ptr<Clock> makeClock(const std::string& name);
+/// "wall", "cpu" or "model" (calibrated for `solver`); throws std::invalid_argument otherwise.
+std::unique_ptr<Clock> makeClock(const std::string& name, const std::string& solver = "ipopt");
 
 } // namespace mpct

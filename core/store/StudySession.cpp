@@ -1,9 +1,10 @@
 #include "store/StudySession.h"
 
+#include "exec/ThreadExecutor.h"
 #include "exec/WorkerPool.h"
 #include "model/Model.h"
 #include "problem/ProblemReader.h"
-#include "solver/IpoptSolver.h"
+#include "solver/FastSolver.h"
 
 #include <chrono>
 
@@ -112,6 +113,10 @@ StudyResult StudySession::run(const SessionOptions& so, StudyObserver* observer)
         ClosedLoopEvaluator eval(m_model, m_batches, m_options.eval);
         SerialExecutor ex(eval);
         res = runStudy(m_options, sigmas, ex, m_cache, &rec);
+    } else if (m_options.eval.solverName == "fast") {
+        // Thread-safe solver: threads of this process, no start-up or protocol cost.
+        ThreadExecutor threads(so.jobs, [&] { return std::make_unique<ClosedLoopEvaluator>(m_model, m_batches, m_options.eval); });
+        res = runStudy(m_options, sigmas, threads, m_cache, &rec);
     } else {
         WorkerPool pool(so.workerExe, so.jobs, protocol::WorkerSetup{m_text, m_file, m_batches, m_options.eval});
         res = runStudy(m_options, sigmas, pool, m_cache, &rec);
@@ -127,15 +132,15 @@ StudyResult StudySession::run(const SessionOptions& so, StudyObserver* observer)
     for (size_t b = 0; b < res.excludedAfterBatch.size(); ++b)
         m_store->setExcludedAfterBatch(m_studyId, static_cast<int>(b), res.excludedAfterBatch[b]);
     // Full closed loops of the best admissible settings on A0, for the workbench's charts.
-    IpoptSolver solver;
-    std::unique_ptr<Clock> clock = makeClock(m_options.eval.clock);
+    std::unique_ptr<Solver> solver = makeSolver(m_options.eval.solverName);
+    std::unique_ptr<Clock> clock = makeClock(m_options.eval.clock, m_options.eval.solverName);
     const auto best = res.admissibleByCost();
     for (size_t k = 0; k < best.size() && static_cast<int>(k) < so.trajectoriesFor; ++k) {
         const Candidate& c = res.candidates[static_cast<size_t>(best[k])];
         for (size_t i = 0; i < m_batches[0].size(); ++i) {
             if (observer && observer->cancelRequested())
                 break;
-            ClosedLoopResult r = simulate(m_model, c.pi, m_batches[0][i], m_options.eval.sim, solver, *clock, m_options.eval.solver);
+            ClosedLoopResult r = simulate(m_model, c.pi, m_batches[0][i], m_options.eval.sim, *solver, *clock, m_options.eval.solver);
             m_store->saveTrajectory(m_studyId, StoredTrajectory{c.index, 0, static_cast<int>(i), r});
         }
     }

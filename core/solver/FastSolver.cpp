@@ -1,0 +1,200 @@
+#include "solver/FastSolver.h"
+
+#include "solver/IpoptSolver.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Dense>
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace mpct {
+
+namespace {
+double now()
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+} // namespace
+
+struct FastSolver::Memory {
+    int n = -1;
+    Eigen::VectorXd z, g, d, trial, best, lo, hi, gFree, dFree;
+    Eigen::MatrixXd H, Hff;
+    Eigen::LLT<Eigen::MatrixXd> llt;
+    std::vector<int> freeIdx;
+    double lambda = 1e-3; ///< Levenberg-Marquardt damping, per solve
+
+    void resize(int size)
+    {
+        if (size == n)
+            return;
+        n = size;
+        for (Eigen::VectorXd* v : {&z, &g, &d, &trial, &best, &lo, &hi, &gFree, &dFree})
+            v->setZero(n);
+        H.setZero(n, n);
+        Hff.setZero(n, n);
+        llt = Eigen::LLT<Eigen::MatrixXd>(n);
+        freeIdx.reserve(static_cast<size_t>(n));
+    }
+};
+
+FastSolver::FastSolver() : m_mem(std::make_unique<Memory>()) {}
+FastSolver::~FastSolver() = default;
+
+SolveResult FastSolver::solve(const Ocp& ocp, const OcpContext& ctx, OcpWorkspace& ws, const std::vector<double>& z0,
+                              const SolverOptions& opt, const Clock& clock)
+{
+    const double tStart = now();
+    const double mark = clock.mark();
+    Memory& m = *m_mem;
+    const int n = ocp.nz();
+    m.resize(n);
+    m.lambda = 1e-3;
+    SolveResult r;
+    SolveWork& w = r.stats.work;
+    w.subSteps = ocp.subSteps();
+    w.nz = n;
+    for (int i = 0; i < n; ++i) {
+        m.lo[i] = ocp.zMin()[static_cast<size_t>(i)];
+        m.hi[i] = ocp.zMax()[static_cast<size_t>(i)];
+        m.z[i] = std::clamp(z0[static_cast<size_t>(i)], m.lo[i], m.hi[i]);
+    }
+    auto timed = [&](auto&& f) {
+        const double t0 = now();
+        const double v = f();
+        r.stats.evalSeconds += now() - t0;
+        return v;
+    };
+    auto cost = [&](const Eigen::VectorXd& z) {
+        ++w.costEvaluations;
+        return timed([&] { return ocp.cost(z.data(), ctx, ws); });
+    };
+    auto project = [&](Eigen::VectorXd& v) { v = v.cwiseMax(m.lo).cwiseMin(m.hi); };
+
+    double J = timed([&] { return ocp.gaussNewton(m.z.data(), ctx, ws, m.g.data(), m.H.data()); });
+    ++w.hessianEvaluations;
+    double bestJ = J;
+    m.best = m.z;
+    r.status = SolveStatus::MaxIterations;
+    if (!std::isfinite(J) || !m.g.allFinite()) {
+        r.status = SolveStatus::EvaluationError;
+        r.message = "the cost or its gradient is not finite at the initial point";
+    }
+
+    while (r.status == SolveStatus::MaxIterations) {
+        // Converged? (projected gradient, scaled like Ipopt's relative tolerance)
+        m.trial = m.z - m.g;
+        project(m.trial);
+        if ((m.trial - m.z).lpNorm<Eigen::Infinity>() <= opt.tol * std::max(1.0, std::fabs(J))) {
+            r.status = SolveStatus::Converged;
+            break;
+        }
+        if (w.iterations >= opt.maxIter)
+            break;
+        ++w.iterations;
+
+        // Free variables: not at a bound that the gradient pushes against.
+        m.freeIdx.clear();
+        const double atBound = 1e-12;
+        for (int i = 0; i < n; ++i) {
+            const bool lower = m.z[i] <= m.lo[i] + atBound * std::max(1.0, std::fabs(m.lo[i])) && m.g[i] > 0;
+            const bool upper = m.z[i] >= m.hi[i] - atBound * std::max(1.0, std::fabs(m.hi[i])) && m.g[i] < 0;
+            if (!lower && !upper)
+                m.freeIdx.push_back(i);
+        }
+        const int nf = static_cast<int>(m.freeIdx.size());
+        auto Hff = m.Hff.topLeftCorner(nf, nf);
+        for (int a = 0; a < nf; ++a)
+            m.gFree[a] = m.g[m.freeIdx[static_cast<size_t>(a)]];
+        double scale = 1e-12;
+        for (int a = 0; a < nf; ++a)
+            scale = std::max(scale, std::fabs(m.H(m.freeIdx[static_cast<size_t>(a)], m.freeIdx[static_cast<size_t>(a)])));
+
+        // Levenberg-Marquardt on the free variables: (H_FF + lambda D) d = -g_F, D the diagonal
+        // of H_FF. lambda adapts to how well the Gauss-Newton model predicted the decrease,
+        // which keeps steps sensible far from the optimum (cold starts, stiff penalties).
+        bool accepted = false;
+        double Jt = J;
+        for (int attempt = 0; attempt < 25 && nf > 0; ++attempt) {
+            for (int a = 0; a < nf; ++a)
+                for (int b = 0; b < nf; ++b)
+                    Hff(a, b) = m.H(m.freeIdx[static_cast<size_t>(a)], m.freeIdx[static_cast<size_t>(b)]);
+            for (int a = 0; a < nf; ++a)
+                Hff(a, a) += m.lambda * std::max(Hff(a, a), 1e-9 * scale) + 1e-14 * scale;
+            m.llt.compute(Hff);
+            if (m.llt.info() != Eigen::Success) {
+                m.lambda = std::max(m.lambda * 10, 1e-6);
+                continue;
+            }
+            m.dFree.head(nf) = m.llt.solve(-m.gFree.head(nf));
+            m.d.setZero();
+            for (int a = 0; a < nf; ++a)
+                m.d[m.freeIdx[static_cast<size_t>(a)]] = m.dFree[a];
+            m.trial = m.z + m.d;
+            project(m.trial);
+            const auto step = m.trial - m.z;
+            const double predicted = -(m.g.dot(step) + 0.5 * step.dot(m.H * step));
+            Jt = cost(m.trial);
+            if (std::isfinite(Jt) && Jt < J && predicted > 0) {
+                const double rho = (J - Jt) / predicted;
+                if (rho > 0.75)
+                    m.lambda = std::max(m.lambda / 3, 1e-12);
+                else if (rho < 0.25)
+                    m.lambda *= 2;
+                accepted = true;
+                break;
+            }
+            m.lambda = std::min(std::max(m.lambda * 4, 1e-6), 1e12);
+        }
+        if (!accepted) {
+            // Projected gradient step with Armijo backtracking.
+            double t = 1.0 / std::max(1.0, scale);
+            for (int ls = 0; ls < 40 && !accepted; ++ls, t *= 0.5) {
+                m.trial = m.z - t * m.g;
+                project(m.trial);
+                Jt = cost(m.trial);
+                accepted = std::isfinite(Jt) && Jt <= J + 1e-4 * m.g.dot(m.trial - m.z);
+            }
+        }
+        if (!accepted) {
+            r.status = (m.trial - m.z).lpNorm<Eigen::Infinity>() < 1e-14 ? SolveStatus::Converged : SolveStatus::Failed;
+            if (r.status == SolveStatus::Failed)
+                r.message = "no descent step found";
+            break;
+        }
+        m.z = m.trial;
+        J = timed([&] { return ocp.gaussNewton(m.z.data(), ctx, ws, m.g.data(), m.H.data()); });
+        ++w.hessianEvaluations;
+        if (!std::isfinite(J) || !m.g.allFinite()) {
+            r.status = SolveStatus::EvaluationError;
+            r.message = "the cost or its gradient is not finite";
+            break;
+        }
+        if (J < bestJ) {
+            bestJ = J;
+            m.best = m.z;
+        }
+        if (clock.elapsed(mark, w) > opt.timeBudget) {
+            r.status = SolveStatus::TimeBudgetExceeded;
+            break;
+        }
+    }
+    r.z.assign(m.best.data(), m.best.data() + n);
+    r.cost = bestJ;
+    r.stats.clockSeconds = clock.elapsed(mark, w);
+    r.stats.totalSeconds = now() - tStart;
+    return r;
+}
+
+std::unique_ptr<Solver> makeSolver(const std::string& name)
+{
+    if (name == "ipopt")
+        return std::make_unique<IpoptSolver>();
+    if (name == "fast")
+        return std::make_unique<FastSolver>();
+    throw std::invalid_argument("unknown solver '" + name + "' (ipopt or fast)");
+}
+
+} // namespace mpct

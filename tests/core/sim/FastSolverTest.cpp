@@ -1,0 +1,155 @@
+// The fast solver against known answers and against Ipopt on seeded sets of PVTOL and CSTR
+// problems: same optimum on converged solves, equal or better cost at equal iteration limits
+// on most of them, and safe use from several threads at once.
+#include "../TestProblems.h"
+#include "solver/FastSolver.h"
+#include "sim/Scenario.h"
+#include "solver/IpoptSolver.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <thread>
+
+using namespace mpct;
+
+namespace {
+
+struct Case {
+    std::shared_ptr<const Model> model;
+    DesignVector pi;
+    std::vector<double> x0, p, q, z0;
+};
+
+/// Seeded random solves: settings from the design bounds, states from the scenario generator.
+std::vector<Case> testSet(const std::string& example, int count, std::uint64_t seed)
+{
+    auto m = test::example(example);
+    std::vector<Case> out;
+    Rng rng(seed);
+    const auto scen = drawScenarios(m->problem(), seed, count);
+    for (int k = 0; k < count; ++k) {
+        Case c;
+        c.model = m;
+        c.pi.kappa = rng.uniformInt(1, 6);
+        c.pi.mu_d = rng.uniform();
+        c.pi.N_pred = rng.uniformInt(5, 20);
+        c.pi.n_ctr = rng.uniformInt(2, std::min(8, c.pi.N_pred));
+        c.pi.rho_f = std::pow(10.0, rng.uniform(0, 3));
+        c.pi.rho_cstr = std::pow(10.0, rng.uniform(3, 7));
+        c.x0 = scen[static_cast<size_t>(k)].x0;
+        c.p = scen[static_cast<size_t>(k)].p;
+        c.q = scen[static_cast<size_t>(k)].q;
+        c.z0 = Ocp(m, c.pi).initialGuess();
+        out.push_back(c);
+    }
+    return out;
+}
+
+} // namespace
+
+TEST(FastSolver, KnownAnswersInteriorAndOnTheBound)
+{
+    for (double hi : {1.0, 0.2}) {
+        auto m = test::compileText(test::document("[variables]\nx = [\"a\"]\nu = [\"v\"]\n[controls]\nmin = [-1]\nmax = [" +
+                                                  std::to_string(hi) + "]\n[ode]\na = \"v - a\"\n[cost]\nstage = \"(v - 0.3)^2\"\n[scenario.x0]\na = 0\n"));
+        DesignVector pi;
+        pi.kappa = 1;
+        pi.N_pred = 4;
+        pi.n_ctr = 3;
+        Ocp ocp(m, pi);
+        auto ws = ocp.makeWorkspace();
+        double x0 = 0;
+        FastSolver s;
+        ModelClock clock;
+        SolverOptions o;
+        o.maxIter = 20;
+        o.tol = 1e-14;
+        SolveResult r = s.solve(ocp, OcpContext{&x0, nullptr, nullptr}, *ws, {0.9, -0.9, 0.0}, o, clock);
+        EXPECT_EQ(r.status, SolveStatus::Converged) << r.message;
+        for (double v : r.z)
+            EXPECT_NEAR(v, std::min(0.3, hi), 1e-10);
+        EXPECT_LE(r.stats.work.iterations, 8); // damped Newton on a quadratic: a few steps
+    }
+}
+
+TEST(FastSolver, SameOptimumAsIpoptOnConvergedSolves)
+{
+    IpoptSolver ipopt;
+    FastSolver fast;
+    ModelClock clock;
+    int compared = 0;
+    for (const char* ex : {"pvtol.toml", "cstr.toml"}) {
+        for (const Case& c : testSet(ex, 12, 17)) {
+            Ocp ocp(c.model, c.pi);
+            auto ws = ocp.makeWorkspace();
+            OcpContext ctx{c.x0.data(), c.p.data(), c.q.data()};
+            SolverOptions o;
+            o.maxIter = 200;
+            o.tol = 1e-10;
+            SolveResult a = ipopt.solve(ocp, ctx, *ws, c.z0, o, clock);
+            SolveResult b = fast.solve(ocp, ctx, *ws, c.z0, o, clock);
+            if (a.status != SolveStatus::Converged || b.status != SolveStatus::Converged)
+                continue;
+            ++compared;
+            // Same minimum (relative to the cost scale), same point.
+            EXPECT_NEAR(b.cost, a.cost, 1e-7 * std::max(1.0, std::fabs(a.cost))) << ex << " " << c.pi.str();
+            for (size_t i = 0; i < a.z.size(); ++i)
+                EXPECT_NEAR(b.z[i], a.z[i], 1e-6 * std::max(1.0, ocp.zMax()[i] - ocp.zMin()[i])) << ex << " " << c.pi.str() << " z[" << i << "]";
+        }
+    }
+    EXPECT_GE(compared, 16) << "too few solves converged with both solvers to compare";
+}
+
+TEST(FastSolver, EqualOrBetterCostAtEqualIterationLimits)
+{
+    IpoptSolver ipopt;
+    FastSolver fast;
+    ModelClock clock;
+    int better = 0, total = 0;
+    for (const char* ex : {"pvtol.toml", "cstr.toml"})
+        for (const Case& c : testSet(ex, 15, 29))
+            for (int iters : {5, 10}) {
+                Ocp ocp(c.model, c.pi);
+                auto ws = ocp.makeWorkspace();
+                OcpContext ctx{c.x0.data(), c.p.data(), c.q.data()};
+                SolverOptions o;
+                o.maxIter = iters;
+                SolveResult a = ipopt.solve(ocp, ctx, *ws, c.z0, o, clock);
+                SolveResult b = fast.solve(ocp, ctx, *ws, c.z0, o, clock);
+                EXPECT_LE(b.stats.work.iterations, iters);
+                ++total;
+                better += b.cost <= a.cost * (1 + 1e-9) + 1e-12;
+                if (std::getenv("MPCT_DEBUG_COMPARE"))
+                    std::printf("%s it %d: ipopt %.10g (%s) fast %.10g (%s)\n", ex, iters, a.cost, toString(a.status), b.cost, toString(b.status));
+            }
+    // "Most": at least two thirds (it loses some cold starts at 5 iterations on PVTOL, where
+    // Ipopt's barrier keeps the first steps away from the saturations).
+    EXPECT_GE(3 * better, 2 * total) << better << " of " << total;
+}
+
+TEST(FastSolver, SolvesInParallelThreadsWithIdenticalResults)
+{
+    const auto cases = testSet("pvtol.toml", 8, 5);
+    ModelClock clock;
+    auto solveAll = [&](std::vector<std::vector<double>>& out) {
+        FastSolver s;
+        for (const Case& c : cases) {
+            Ocp ocp(c.model, c.pi);
+            auto ws = ocp.makeWorkspace();
+            SolverOptions o;
+            o.maxIter = 15;
+            out.push_back(s.solve(ocp, OcpContext{c.x0.data(), c.p.data(), c.q.data()}, *ws, c.z0, o, clock).z);
+        }
+    };
+    std::vector<std::vector<double>> serial, t1, t2;
+    solveAll(serial);
+    std::thread a([&] { solveAll(t1); }), b([&] { solveAll(t2); });
+    a.join();
+    b.join();
+    EXPECT_EQ(t1, serial);
+    EXPECT_EQ(t2, serial);
+}
