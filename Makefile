@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 EXAMPLE ?= resources/examples/pvtol.toml
 
-.PHONY: all setup configure build run test bench clean
+.PHONY: all setup configure build run test bench screenshots clean
 
 all: build
 
@@ -19,16 +19,34 @@ configure: setup $(BUILD)/build.ninja
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
-# The main job on the shipped PVTOL example (headless until the workbench exists).
+# The main job on the shipped PVTOL example: the workbench when there is a display, otherwise
+# the paper-scale headless study (fast solver, recorded into out/pvtol.mpcproj).
 run: build
-	$(BUILD)/app/mpctuner check $(EXAMPLE)
-	$(BUILD)/app/mpctuner simulate $(EXAMPLE) --setting kappa=2,mu_d=0.5,N_pred=10,n_ctr=4,rho_f=10,rho_cstr=1e6,max_iter=10 --scenario-seed 1 --T 3
+	@mkdir -p out
+	@if [ -n "$$DISPLAY$$WAYLAND_DISPLAY" ]; then \
+	  $(BUILD)/app/mpctuner-workbench --problem $(EXAMPLE); \
+	else \
+	  echo "no display: running the headless study (open out/pvtol.mpcproj in the workbench later)"; \
+	  $(BUILD)/app/mpctuner check $(EXAMPLE) && \
+	  $(BUILD)/app/mpctuner study $(EXAMPLE) --trials 100 --batches 30 --batch-size 10 --dev-acc 0.05 \
+	    --solver fast --jobs $(JOBS) --project out/pvtol-$$(date +%Y%m%d-%H%M%S).mpcproj; \
+	fi
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
 bench: build
 	$(BUILD)/bench/mpct_bench
+	$(BUILD)/bench/mpct_solver_grid
+
+# docs/screenshots/*.png from a recorded study (PROJECT=...), rendered offscreen.
+PROJECT ?= out/pvtol.mpcproj
+screenshots: build
+	@mkdir -p docs/screenshots
+	QT_QPA_PLATFORM=offscreen $(BUILD)/app/mpctuner-workbench --tab 0 --screenshot docs/screenshots/problem.png
+	QT_QPA_PLATFORM=offscreen $(BUILD)/app/mpctuner-workbench --tab 1 --screenshot docs/screenshots/search-space.png
+	QT_QPA_PLATFORM=offscreen $(BUILD)/app/mpctuner-workbench --tab 2 --screenshot docs/screenshots/study.png
+	for t in 0 1 2 3; do QT_QPA_PLATFORM=offscreen $(BUILD)/app/mpctuner-workbench --project $(PROJECT) --tab 3 --results-tab $$t --screenshot docs/screenshots/results-$$t.png; done
 
 clean:
 	rm -rf $(BUILD)

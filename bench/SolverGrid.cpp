@@ -1,12 +1,12 @@
-// Per-solve and per-iteration time of the Ipopt path on PVTOL over the benchmark grid of the
-// controller issue: N_pred x n_ctr x n_steps x max_iter, for each Hessian option. Each cell is a
+// Per-solve and per-iteration time of Ipopt (both Hessian options) and of the fast solver on
+// PVTOL over the benchmark grid of the controller issue: N_pred x n_ctr x n_steps x max_iter. Each cell is a
 // closed loop (T = 0.5 s, no time budget) on the same 3 scenarios. Prints a Markdown table.
 // Usage: mpct_solver_grid [problem.toml] [wall|cpu] [--quick]   (--quick: Gauss-Newton only,
 // max_iter 20 only: the cells used for the parallel-load comparison)
 #include "model/Model.h"
 #include "problem/ProblemReader.h"
 #include "sim/ClosedLoop.h"
-#include "solver/IpoptSolver.h"
+#include "solver/FastSolver.h"
 
 #include <cstdio>
 #include <iostream>
@@ -25,18 +25,21 @@ int main(int argc, char** argv)
     }
     auto model = Model::compile(*rr.problem, file);
     const auto scenarios = drawScenarios(*rr.problem, 42, 3);
-    IpoptSolver solver;
     std::unique_ptr<Clock> clockPtr = makeClock(clockName);
     const Clock& clock = *clockPtr;
-    std::printf("| Hessian | N_pred | n_ctr | n_steps | max_iter | ms/solve | ms/iteration | iterations | evals/solve | in our evaluations |\n");
-    std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
-    std::vector<HessianMode> modes{HessianMode::GaussNewton};
+    std::printf("| solver | Hessian | N_pred | n_ctr | n_steps | max_iter | ms/solve | ms/iteration | iterations | evals/solve | in our evaluations | mean J_ol |\n");
+    std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+    struct Variant {
+        const char* solver;
+        HessianMode h;
+    };
+    std::vector<Variant> variants{{"ipopt", HessianMode::GaussNewton}, {"fast", HessianMode::GaussNewton}};
     if (!quick)
-        modes.push_back(HessianMode::LimitedMemory);
+        variants.push_back({"ipopt", HessianMode::LimitedMemory});
     std::vector<int> iterLimits{5, 20};
     if (quick)
         iterLimits = {20};
-    for (HessianMode h : modes)
+    for (const Variant& v : variants)
         for (int N : {5, 15, 25})
             for (int nc : {3, 10})
                 for (int ns : {1, 5})
@@ -50,24 +53,26 @@ int main(int argc, char** argv)
                         pi.rho_cstr = 1e5;
                         pi.max_iter = it;
                         SolverOptions so;
-                        so.hessian = h;
+                        so.hessian = v.h;
+                        std::unique_ptr<Solver> solver = makeSolver(v.solver);
                         SimOptions opt;
-                        double total = 0, eval = 0;
+                        double total = 0, eval = 0, jol = 0;
                         long iters = 0, evals = 0, solves = 0;
                         for (const auto& sc : scenarios) {
-                            ClosedLoopResult r = simulate(model, pi, sc, opt, solver, clock, so);
+                            ClosedLoopResult r = simulate(model, pi, sc, opt, *solver, clock, so);
                             for (size_t k = 0; k < r.tSolver.size(); ++k) {
                                 total += r.tSolver[k];
+                                jol += r.Jol[k];
                                 iters += r.iterations[k];
                                 ++solves;
                             }
                             eval += r.evalSeconds;
                             evals += r.evaluations;
                         }
-                        std::printf("| %s | %d | %d | %d | %d | %.2f | %.3f | %.1f | %.1f | %.0f%% |\n", toString(h), N,
-                                    pi.n_ctr, pi.nSteps(), it, 1e3 * total / solves, 1e3 * total / std::max(1L, iters),
-                                    static_cast<double>(iters) / solves, static_cast<double>(evals) / solves,
-                                    100.0 * eval / total);
+                        std::printf("| %s | %s | %d | %d | %d | %d | %.3f | %.4f | %.1f | %.1f | %.0f%% | %.1f |\n", v.solver,
+                                    toString(v.h), N, pi.n_ctr, pi.nSteps(), it, 1e3 * total / solves,
+                                    1e3 * total / std::max(1L, iters), static_cast<double>(iters) / solves,
+                                    static_cast<double>(evals) / solves, 100.0 * eval / total, jol / solves);
                         std::fflush(stdout);
                     }
     return 0;

@@ -89,7 +89,10 @@ FR = {
     "Allowed violation c_max": "Violation admise c_max", "Target speed-up dev_acc": "Accélération de la cible dev_acc",
     "Scenario duration T [s]": "Durée d'un scénario T [s]", "Alpha precision eps": "Précision sur alpha eps",
     "Candidate seed": "Graine des candidats", "Scenario seed": "Graine des scénarios", "Clock": "Horloge",
-    "Hessian": "Hessien", "Jobs": "Processus", "Study settings": "Paramètres de l'étude",
+    "Hessian": "Hessien", "Solver": "Solveur", "Ipopt (as in the paper)": "Ipopt (comme l'article)",
+    "fast dense solver (thread-safe)": "solveur dense rapide (sûr en parallèle)",
+    "Worker processes for Ipopt (it cannot run in two threads of one process), threads for the fast solver":
+        "Processus de calcul pour Ipopt (il ne peut pas tourner dans deux fils d'un processus), fils pour le solveur rapide", "Jobs": "Processus", "Study settings": "Paramètres de l'étude",
     "conservative (unrounded K)": "prudente (K non arrondi)", "paper's Table I": "table I de l'article",
     "exact binomial": "binomiale exacte", "Size the batches from (eta, delta)": "Dimensionner les lots depuis (eta, delta)",
     "Failure probability eta": "Probabilité d'échec eta", "Confidence parameter delta": "Paramètre de confiance delta",

@@ -838,142 +838,161 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
         <translation>mémoire limitée (Ipopt)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="57" />
         <source>Worker processes (Ipopt cannot run in two threads of one process)</source>
         <translation>Processus de calcul (Ipopt ne peut pas tourner dans deux fils d'un même processus)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="60" />
+        <location filename="../widgets/StudyPanel.cpp" line="58" />
+        <source>Ipopt (as in the paper)</source>
+        <translation>Ipopt (comme l'article)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="59" />
+        <source>fast dense solver (thread-safe)</source>
+        <translation>solveur dense rapide (sûr en parallèle)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="61" />
+        <source>Worker processes for Ipopt (it cannot run in two threads of one process), threads for the fast solver</source>
+        <translation>Processus de calcul pour Ipopt (il ne peut pas tourner dans deux fils d'un processus), fils pour le solveur rapide</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="64" />
         <source>Candidates N_trials</source>
         <translation>Candidats N_trials</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="61" />
+        <location filename="../widgets/StudyPanel.cpp" line="65" />
         <source>Scenario batches nb</source>
         <translation>Lots de scénarios nb</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="62" />
+        <location filename="../widgets/StudyPanel.cpp" line="66" />
         <source>Scenarios per batch nsb</source>
         <translation>Scénarios par lot nsb</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="63" />
+        <location filename="../widgets/StudyPanel.cpp" line="67" />
         <source>Contraction gamma</source>
         <translation>Contraction gamma</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="64" />
+        <location filename="../widgets/StudyPanel.cpp" line="68" />
         <source>Allowed violation c_max</source>
         <translation>Violation admise c_max</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="65" />
+        <location filename="../widgets/StudyPanel.cpp" line="69" />
         <source>Target speed-up dev_acc</source>
         <translation>Accélération de la cible dev_acc</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="66" />
+        <location filename="../widgets/StudyPanel.cpp" line="70" />
         <source>Scenario duration T [s]</source>
         <translation>Durée d'un scénario T [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="67" />
+        <location filename="../widgets/StudyPanel.cpp" line="71" />
         <source>Alpha precision eps</source>
         <translation>Précision sur alpha eps</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="68" />
+        <location filename="../widgets/StudyPanel.cpp" line="72" />
         <source>Candidate seed</source>
         <translation>Graine des candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="69" />
+        <location filename="../widgets/StudyPanel.cpp" line="73" />
         <source>Scenario seed</source>
         <translation>Graine des scénarios</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="70" />
+        <location filename="../widgets/StudyPanel.cpp" line="74" />
         <source>Clock</source>
         <translation>Horloge</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="71" />
+        <location filename="../widgets/StudyPanel.cpp" line="75" />
+        <source>Solver</source>
+        <translation>Solveur</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="76" />
         <source>Hessian</source>
         <translation>Hessien</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="72" />
+        <location filename="../widgets/StudyPanel.cpp" line="77" />
         <source>Jobs</source>
         <translation>Processus</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="73" />
+        <location filename="../widgets/StudyPanel.cpp" line="78" />
         <source>Study settings</source>
         <translation>Paramètres de l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="80" />
+        <location filename="../widgets/StudyPanel.cpp" line="85" />
         <source>conservative (unrounded K)</source>
         <translation>prudente (K non arrondi)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="81" />
+        <location filename="../widgets/StudyPanel.cpp" line="86" />
         <source>paper's Table I</source>
         <translation>table I de l'article</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="82" />
+        <location filename="../widgets/StudyPanel.cpp" line="87" />
         <source>exact binomial</source>
         <translation>binomiale exacte</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="88" />
+        <location filename="../widgets/StudyPanel.cpp" line="93" />
         <source>Size the batches from (eta, delta)</source>
         <translation>Dimensionner les lots depuis (eta, delta)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="90" />
+        <location filename="../widgets/StudyPanel.cpp" line="95" />
         <source>Failure probability eta</source>
         <translation>Probabilité d'échec eta</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="91" />
+        <location filename="../widgets/StudyPanel.cpp" line="96" />
         <source>Confidence parameter delta</source>
         <translation>Paramètre de confiance delta</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="92" />
+        <location filename="../widgets/StudyPanel.cpp" line="97" />
         <source>Admitted failures r</source>
         <translation>Échecs admis r</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="93" />
+        <location filename="../widgets/StudyPanel.cpp" line="98" />
         <source>Bound</source>
         <translation>Borne</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="94" />
+        <location filename="../widgets/StudyPanel.cpp" line="99" />
         <source>Scenarios needed</source>
         <translation>Scénarios nécessaires</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="96" />
+        <location filename="../widgets/StudyPanel.cpp" line="101" />
         <source>Current sizes give</source>
         <translation>Les tailles actuelles donnent</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="97" />
+        <location filename="../widgets/StudyPanel.cpp" line="102" />
         <source>Certification (paper Table I)</source>
         <translation>Certification (table I de l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="163" />
+        <location filename="../widgets/StudyPanel.cpp" line="170" />
         <source>%1 scenarios</source>
         <translation>%1 scénarios</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="166" />
+        <location filename="../widgets/StudyPanel.cpp" line="173" />
         <source>%1 x %2 = %3 scenarios: with confidence %4, failure probability &lt;= %5 (no failure admitted)</source>
         <translation>%1 x %2 = %3 scénarios : avec une confiance %4, probabilité d'échec &lt;= %5 (aucun échec admis)</translation>
     </message>

@@ -53,8 +53,12 @@ StudyPanel::StudyPanel(QWidget* parent) : QWidget(parent)
     m_hessian = new QComboBox(this);
     m_hessian->addItem(tr("Gauss-Newton"), "gauss-newton");
     m_hessian->addItem(tr("limited-memory (Ipopt)"), "limited-memory");
+    m_solver = new QComboBox(this);
+    m_solver->setObjectName("solver");
+    m_solver->addItem(tr("Ipopt (as in the paper)"), "ipopt");
+    m_solver->addItem(tr("fast dense solver (thread-safe)"), "fast");
     m_jobs = intBox(this, "jobs", 1, 64);
-    m_jobs->setToolTip(tr("Worker processes (Ipopt cannot run in two threads of one process)"));
+    m_jobs->setToolTip(tr("Worker processes for Ipopt (it cannot run in two threads of one process), threads for the fast solver"));
 
     auto* form = new QFormLayout();
     form->addRow(tr("Candidates N_trials"), m_trials);
@@ -68,6 +72,7 @@ StudyPanel::StudyPanel(QWidget* parent) : QWidget(parent)
     form->addRow(tr("Candidate seed"), m_seed);
     form->addRow(tr("Scenario seed"), m_scenarioSeed);
     form->addRow(tr("Clock"), m_clock);
+    form->addRow(tr("Solver"), m_solver);
     form->addRow(tr("Hessian"), m_hessian);
     form->addRow(tr("Jobs"), m_jobs);
     auto* settings = new QGroupBox(tr("Study settings"), this);
@@ -130,6 +135,7 @@ StudyOptions StudyPanel::options() const
     o.eval.sim.T = m_T->value();
     o.eval.clock = m_clock->currentData().toString().toStdString();
     o.eval.solver.hessian = hessianModeFromString(m_hessian->currentData().toString().toStdString());
+    o.eval.solverName = m_solver->currentData().toString().toStdString();
     o.delta = m_delta->value();
     o.certification = static_cast<CertificationBound>(m_bound->currentData().toInt());
     return o;
@@ -149,6 +155,7 @@ void StudyPanel::setOptions(const StudyOptions& o)
     m_T->setValue(o.eval.sim.T);
     m_clock->setCurrentIndex(std::max(0, m_clock->findData(QString::fromStdString(o.eval.clock))));
     m_hessian->setCurrentIndex(std::max(0, m_hessian->findData(QString::fromLatin1(toString(o.eval.solver.hessian)))));
+    m_solver->setCurrentIndex(std::max(0, m_solver->findData(QString::fromStdString(o.eval.solverName))));
     m_delta->setValue(o.delta);
     updateCertification();
 }
