@@ -101,8 +101,10 @@ int runSimulate(const SimulateArgs& a)
         dst = src;
     };
     std::unique_ptr<Clock> clock;
+    std::unique_ptr<Solver> solver;
     SolverOptions so;
     try {
+        solver = makeSolver(a.solver);
         override(sc.x0, a.x0, "x0");
         override(sc.p, a.p, "p");
         override(sc.q, a.q, "q");
@@ -120,13 +122,6 @@ int runSimulate(const SimulateArgs& a)
     opt.cMax = a.cMax;
     opt.nominalModel = a.nominal;
 
-    std::unique_ptr<Solver> solver;
-    try {
-        solver = makeSolver(a.solver);
-    } catch (const std::exception& e) {
-        std::cerr << "mpctuner simulate: " << e.what() << "\n";
-        return 2;
-    }
     ClosedLoopResult r = simulate(model, pi, sc, opt, *solver, *clock, so);
 
     const double tau = prob.tau;

@@ -8,15 +8,7 @@ namespace mpct {
 
 std::string ScenarioOutcome::failedCondition() const
 {
-    if (failed)
-        return "failure: " + failure;
-    if (!realTime)
-        return "real-time";
-    if (!constraints)
-        return "constraints";
-    if (!contraction)
-        return "contraction";
-    return {};
+    return describeFailedCondition(failed, failure, realTime, constraints, contraction);
 }
 
 ScenarioOutcome ScenarioOutcome::from(const ClosedLoopResult& r)

@@ -190,6 +190,11 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
                 out[i] = cache.find(todo[k]);
         return out; // null entries: cancelled before they ran
     };
+    // A round is complete unless the study was cancelled during it.
+    auto interrupted = [&](const std::vector<const BatchEvaluation*>& outcomes) {
+        res.cancelled = cancelled() || std::find(outcomes.begin(), outcomes.end(), nullptr) != outcomes.end();
+        return res.cancelled;
+    };
 
     // ---------------- phase 1: dichotomy on A0 ----------------
     std::vector<Dichotomy> dich(static_cast<size_t>(n));
@@ -207,11 +212,9 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
         }
         if (reqs.empty())
             break;
-        auto outcomes = evaluateRound(reqs);
-        if (cancelled() || std::find(outcomes.begin(), outcomes.end(), nullptr) != outcomes.end()) {
-            res.cancelled = true;
+        const auto outcomes = evaluateRound(reqs);
+        if (interrupted(outcomes))
             return res;
-        }
         for (size_t k = 0; k < owners.size(); ++k) {
             Candidate& c = res.candidates[static_cast<size_t>(owners[k])];
             Dichotomy& d = dich[static_cast<size_t>(owners[k])];
@@ -284,11 +287,9 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
                 reqs.push_back(EvalRequest{c.pi, b, EvalMode::All});
                 owners.push_back(c.index);
             }
-        auto outcomes = evaluateRound(reqs);
-        if (cancelled() || std::find(outcomes.begin(), outcomes.end(), nullptr) != outcomes.end()) {
-            res.cancelled = true;
+        const auto outcomes = evaluateRound(reqs);
+        if (interrupted(outcomes))
             return res;
-        }
         for (size_t k = 0; k < owners.size(); ++k) {
             Candidate& c = res.candidates[static_cast<size_t>(owners[k])];
             const BatchEvaluation& e = *outcomes[k];

@@ -8,7 +8,8 @@
 
 namespace mpct {
 
-std::string ClosedLoopResult::failedCondition() const
+std::string describeFailedCondition(bool failed, const std::string& failure, bool realTime, bool constraints,
+                                    bool contraction)
 {
     if (failed)
         return "failure: " + failure;
@@ -19,6 +20,11 @@ std::string ClosedLoopResult::failedCondition() const
     if (!contraction)
         return "contraction";
     return {};
+}
+
+std::string ClosedLoopResult::failedCondition() const
+{
+    return describeFailedCondition(failed, failure, realTime, constraints, contraction);
 }
 
 namespace {

@@ -63,6 +63,10 @@ struct ClosedLoopResult {
     std::string failedCondition() const;
 };
 
+/// "failure: <why>", "real-time", "constraints", "contraction" (the first that failed) or "".
+std::string describeFailedCondition(bool failed, const std::string& failure, bool realTime, bool constraints,
+                                    bool contraction);
+
 /// Runs the closed loop. Never throws for numerical trouble: it is recorded in the result.
 ClosedLoopResult simulate(std::shared_ptr<const Model> model, const DesignVector& pi,
                           const Scenario& scenario, const SimOptions& options, Solver& solver,
