@@ -180,7 +180,7 @@ void addSimulateCommand(CLI::App& app, int& exitCode)
     cmd->add_option("--gamma", a->gamma, "contraction rate")->capture_default_str();
     cmd->add_option("--c-max", a->cMax, "allowed constraint violation")->capture_default_str();
     cmd->add_option("--clock", a->clock, "wall | cpu | model")->capture_default_str();
-    cmd->add_option("--hessian", a->hessian, "gauss-newton | limited-memory (Ipopt only)")->capture_default_str();
+    cmd->add_option("--hessian", a->hessian, "gauss-newton | exact | limited-memory (Ipopt only)")->capture_default_str();
     cmd->add_option("--solver", a->solver, "ipopt | fast")->capture_default_str();
     cmd->add_flag("--nominal-model", a->nominal, "controller uses nominal p, plant the scenario's p");
     cmd->add_option("--out", a->out, "write trajectories as CSV");

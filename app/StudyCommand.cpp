@@ -207,7 +207,7 @@ void addStudyCommand(CLI::App& app, int& exitCode)
     cmd->add_option("--seed", o.seed, "seed of the sigma sampling")->capture_default_str();
     cmd->add_option("--scenario-seed", o.scenarioSeed, "seed of the scenario batches")->capture_default_str();
     cmd->add_option("--clock", a->clock, "wall | cpu | model")->capture_default_str();
-    cmd->add_option("--hessian", a->hessian, "gauss-newton | limited-memory")->capture_default_str();
+    cmd->add_option("--hessian", a->hessian, "gauss-newton | exact | limited-memory")->capture_default_str();
     cmd->add_option("--solver", a->solver, "ipopt (as in the paper) | fast (dense projected Newton, thread-safe)")->capture_default_str();
     cmd->add_option("--jobs", a->jobs, "worker processes (ipopt) or threads (fast)")->capture_default_str();
     cmd->add_flag("--log-penalties", o.bounds.logPenalties, "interpolate rho_f and rho_cstr on a log scale");

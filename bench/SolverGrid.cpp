@@ -34,8 +34,10 @@ int main(int argc, char** argv)
         HessianMode h;
     };
     std::vector<Variant> variants{{"ipopt", HessianMode::GaussNewton}, {"fast", HessianMode::GaussNewton}};
-    if (!quick)
+    if (!quick) {
+        variants.push_back({"ipopt", HessianMode::Exact});
         variants.push_back({"ipopt", HessianMode::LimitedMemory});
+    }
     std::vector<int> iterLimits{5, 20};
     if (quick)
         iterLimits = {20};

@@ -52,6 +52,7 @@ StudyPanel::StudyPanel(QWidget* parent) : QWidget(parent)
     m_clock->addItem(tr("deterministic model"), "model");
     m_hessian = new QComboBox(this);
     m_hessian->addItem(tr("Gauss-Newton"), "gauss-newton");
+    m_hessian->addItem(tr("exact"), "exact");
     m_hessian->addItem(tr("limited-memory (Ipopt)"), "limited-memory");
     m_solver = new QComboBox(this);
     m_solver->setObjectName("solver");

@@ -95,6 +95,18 @@ std::shared_ptr<const Model> Model::compile(const Problem& problem, const std::s
 
         std::vector<ex> xu = xs;
         xu.insert(xu.end(), us.begin(), us.end());
+        auto hessians = [&](const std::vector<ex>& fs) {
+            std::vector<ex> out;
+            for (const ex& fi : fs)
+                for (const ex& a : xu) {
+                    const ex da = fi.diff(ex_to<symbol>(a));
+                    for (const ex& b : xu)
+                        out.push_back(da.diff(ex_to<symbol>(b)));
+                }
+            return out;
+        };
+        m->m_fHess = ginac::lower(hessians(f), in);
+        m->m_cHess = ginac::lower(hessians(c), in);
         std::vector<ex> lgrad = jacobian({l}, xu);
         std::vector<ex> lDer = concat({l}, lgrad);
         lDer = concat(lDer, jacobian(lgrad, xu));
@@ -111,7 +123,8 @@ std::shared_ptr<const Model> Model::compile(const Problem& problem, const std::s
         throw CompileError({{fileName, SourcePos{1, 1}, std::string("compiling the model: ") + e.what()}});
     }
 
-    for (const Tape* t : {&m->m_f, &m->m_fJac, &m->m_c, &m->m_cJac, &m->m_l, &m->m_lDer, &m->m_psi, &m->m_psiDer})
+    for (const Tape* t : {&m->m_f, &m->m_fJac, &m->m_c, &m->m_cJac, &m->m_l, &m->m_lDer, &m->m_psi, &m->m_psiDer,
+                          &m->m_fHess, &m->m_cHess})
         m->m_workSize = std::max(m->m_workSize, t->workSize());
     return m;
 }

@@ -45,6 +45,10 @@ public:
     const Tape& stageCost() const { return m_l; }           ///< -> l
     /// -> l, lx [nx], lu [nu], Hessian of l in (x, u) [(nx+nu) x (nx+nu)]
     const Tape& stageCostDerivatives() const { return m_lDer; }
+    /// -> for each f_i its Hessian in (x, u): [nx x (nx+nu) x (nx+nu)] (the exact-Hessian option)
+    const Tape& dynamicsHessians() const { return m_fHess; }
+    /// -> for each c_i its Hessian in (x, u): [nc x (nx+nu) x (nx+nu)]
+    const Tape& constraintsHessians() const { return m_cHess; }
     const Tape& terminalCost() const { return m_psi; }      ///< -> Psi
     const Tape& terminalCostDerivatives() const { return m_psiDer; } ///< -> Psi, Psix [nx], Psixx [nx x nx]
 
@@ -52,7 +56,7 @@ private:
     Model() = default;
     Problem m_problem;
     int m_nx = 0, m_nu = 0, m_np = 0, m_nq = 0, m_nc = 0, m_workSize = 0;
-    Tape m_f, m_fJac, m_c, m_cJac, m_l, m_lDer, m_psi, m_psiDer;
+    Tape m_f, m_fJac, m_c, m_cJac, m_l, m_lDer, m_psi, m_psiDer, m_fHess, m_cHess;
 };
 
 } // namespace mpct

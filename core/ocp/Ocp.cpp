@@ -70,26 +70,51 @@ OcpWorkspace::OcpWorkspace(const Ocp& ocp)
     Z.setZero(nx + nu, nz);
     W.setZero(nx + nu, nz);
     row.setZero(nz);
+    // Second-order buffers are sized lazily, on the first exact-Hessian evaluation.
 }
+
+namespace {
+void ensureSecondOrder(OcpWorkspace& ws, const Model& m, int nz)
+{
+    if (static_cast<int>(ws.T.size()) == m.nx() && (ws.T.empty() || ws.T[0].rows() == nz))
+        return;
+    auto init = [&](std::vector<Eigen::MatrixXd>& v) { v.assign(static_cast<size_t>(m.nx()), Eigen::MatrixXd::Zero(nz, nz)); };
+    init(ws.T);
+    init(ws.Ts);
+    for (auto& k : ws.KT)
+        init(k);
+    const int nxu = m.nx() + m.nu();
+    ws.fHessOut.assign(static_cast<size_t>(m.nx() * nxu * nxu), 0.0);
+    ws.cHessOut.assign(static_cast<size_t>(m.nc() * nxu * nxu), 0.0);
+    ws.V.setZero(nz, nz);
+}
+} // namespace
 
 double Ocp::cost(const double* z, const OcpContext& c, OcpWorkspace& ws) const
 {
-    return evaluate(z, c, ws, nullptr, nullptr);
+    return evaluate(z, c, ws, nullptr, nullptr, false);
 }
 
 double Ocp::costGradient(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad) const
 {
-    return evaluate(z, c, ws, grad, nullptr);
+    return evaluate(z, c, ws, grad, nullptr, false);
 }
 
 double Ocp::gaussNewton(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad,
                         double* hess) const
 {
-    return evaluate(z, c, ws, grad, hess);
+    return evaluate(z, c, ws, grad, hess, false);
+}
+
+double Ocp::exactHessian(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad,
+                         double* hess) const
+{
+    ensureSecondOrder(ws, *m_model, nz());
+    return evaluate(z, c, ws, grad, hess, true);
 }
 
 double Ocp::evaluate(const double* z, const OcpContext& ctx, OcpWorkspace& ws, double* gradOut,
-                     double* hessOut) const
+                     double* hessOut, bool exact) const
 {
     const Model& m = *m_model;
     const int nx = m.nx(), nu = m.nu(), np = m.np(), nq = m.nq(), nc = m.nc(), nz = this->nz();
@@ -111,6 +136,11 @@ double Ocp::evaluate(const double* z, const OcpContext& ctx, OcpWorkspace& ws, d
     ws.x = ConstVecMap(ctx.x0, nx);
     if (sens)
         ws.S.setZero();
+    exact = exact && hessOut != nullptr;
+    const int nxu = nx + nu;
+    if (exact)
+        for (auto& t : ws.T)
+            t.setZero();
 
     // Slope of the ODE at (xs, u) and, with sensitivities, K = fx*Ss + fu*E_b.
     auto slope = [&](int stage, int b, int ncol) {
@@ -124,6 +154,23 @@ double Ocp::evaluate(const double* z, const OcpContext& ctx, OcpWorkspace& ws, d
         ConstRowMap fx(ws.fOut.data() + nx, nx, nx), fu(ws.fOut.data() + nx + nx * nx, nx, nu);
         ws.K[stage].leftCols(ncol).noalias() = fx * ws.Ss.leftCols(ncol);
         ws.K[stage].middleCols(b * nu, nu) += fu;
+        if (!exact)
+            return;
+        // d2 k_i = sum_j fx_ij d2 xs_j + Z' H_i Z with Z = [Ss; E_b]
+        m.dynamicsHessians().eval(in, ws.fHessOut.data(), work);
+        ws.Z.topLeftCorner(nx, ncol) = ws.Ss.leftCols(ncol);
+        ws.Z.bottomLeftCorner(nu, ncol).setZero();
+        ws.Z.block(nx, b * nu, nu, nu).setIdentity();
+        for (int i = 0; i < nx; ++i) {
+            auto KT = ws.KT[stage][static_cast<size_t>(i)].topLeftCorner(ncol, ncol);
+            KT.setZero();
+            for (int j = 0; j < nx; ++j)
+                if (fx(i, j) != 0.0)
+                    KT += fx(i, j) * ws.Ts[static_cast<size_t>(j)].topLeftCorner(ncol, ncol);
+            ConstRowMap Hi(ws.fHessOut.data() + i * nxu * nxu, nxu, nxu);
+            ws.W.leftCols(ncol).noalias() = Hi * ws.Z.leftCols(ncol);
+            KT.noalias() += ws.Z.leftCols(ncol).transpose() * ws.W.leftCols(ncol);
+        }
     };
 
     double J = 0.0;
@@ -145,12 +192,26 @@ double Ocp::evaluate(const double* z, const OcpContext& ctx, OcpWorkspace& ws, d
                     if (sens)
                         ws.Ss.leftCols(ncol) = ws.S.leftCols(ncol) + cs[st] * ws.K[st - 1].leftCols(ncol);
                 }
+                if (exact)
+                    for (int j = 0; j < nx; ++j) {
+                        const size_t J = static_cast<size_t>(j);
+                        if (st == 0)
+                            ws.Ts[J].topLeftCorner(ncol, ncol) = ws.T[J].topLeftCorner(ncol, ncol);
+                        else
+                            ws.Ts[J].topLeftCorner(ncol, ncol) =
+                                ws.T[J].topLeftCorner(ncol, ncol) + cs[st] * ws.KT[st - 1][J].topLeftCorner(ncol, ncol);
+                    }
                 slope(st, b, ncol);
             }
             ws.x += (h / 6.0) * (ws.k[0] + 2.0 * ws.k[1] + 2.0 * ws.k[2] + ws.k[3]);
             if (sens)
                 ws.S.leftCols(ncol) += (h / 6.0) * (ws.K[0].leftCols(ncol) + 2.0 * ws.K[1].leftCols(ncol) +
                                                       2.0 * ws.K[2].leftCols(ncol) + ws.K[3].leftCols(ncol));
+            if (exact)
+                for (size_t j = 0; j < static_cast<size_t>(nx); ++j)
+                    ws.T[j].topLeftCorner(ncol, ncol) +=
+                        (h / 6.0) * (ws.KT[0][j].topLeftCorner(ncol, ncol) + 2.0 * ws.KT[1][j].topLeftCorner(ncol, ncol) +
+                                     2.0 * ws.KT[2][j].topLeftCorner(ncol, ncol) + ws.KT[3][j].topLeftCorner(ncol, ncol));
 
             // ---- stage cost and soft constraints at the end of the sub-step -----------------
             std::copy(ws.x.data(), ws.x.data() + nx, in);
@@ -181,9 +242,19 @@ double Ocp::evaluate(const double* z, const OcpContext& ctx, OcpWorkspace& ws, d
                 ws.W.leftCols(ncol).noalias() = Lzz * ws.Z.leftCols(ncol);
                 hess.topLeftCorner(ncol, ncol).noalias() +=
                     (invN * h) * (ws.Z.leftCols(ncol).transpose() * ws.W.leftCols(ncol));
+                if (exact)
+                    for (int k = 0; k < nx; ++k)
+                        hess.topLeftCorner(ncol, ncol) += (invN * h * lx[k]) * ws.T[static_cast<size_t>(k)].topLeftCorner(ncol, ncol);
             }
             if (nc) {
                 m.constraintsJacobian().eval(in, ws.cOut.data(), work);
+                if (exact) {
+                    m.constraintsHessians().eval(in, ws.cHessOut.data(), work);
+                    // Z = [S; E_b] at the end of the sub-step (the stage-cost block may not have set it)
+                    ws.Z.topLeftCorner(nx, ncol) = ws.S.leftCols(ncol);
+                    ws.Z.bottomLeftCorner(nu, ncol).setZero();
+                    ws.Z.block(nx, b * nu, nu, nu).setIdentity();
+                }
                 ConstRowMap cx(ws.cOut.data() + nc, nc, nx), cu(ws.cOut.data() + nc + nc * nx, nc, nu);
                 for (int i = 0; i < nc; ++i) {
                     const double v = ws.cOut[static_cast<size_t>(i)];
@@ -197,6 +268,16 @@ double Ocp::evaluate(const double* z, const OcpContext& ctx, OcpWorkspace& ws, d
                     if (hessOut)
                         hess.topLeftCorner(ncol, ncol).noalias() +=
                             (2.0 * invN * rhoC) * (ws.row.head(ncol).transpose() * ws.row.head(ncol));
+                    if (exact) { // + 2 rho c_i d2 c_i
+                        auto V = ws.V.topLeftCorner(ncol, ncol);
+                        ConstRowMap Ci(ws.cHessOut.data() + i * nxu * nxu, nxu, nxu);
+                        ws.W.leftCols(ncol).noalias() = Ci * ws.Z.leftCols(ncol);
+                        V.noalias() = ws.Z.leftCols(ncol).transpose() * ws.W.leftCols(ncol);
+                        for (int k = 0; k < nx; ++k)
+                            if (cx(i, k) != 0.0)
+                                V += cx(i, k) * ws.T[static_cast<size_t>(k)].topLeftCorner(ncol, ncol);
+                        hess.topLeftCorner(ncol, ncol) += (2.0 * invN * rhoC * v) * V;
+                    }
                 }
             }
         }
@@ -216,6 +297,9 @@ double Ocp::evaluate(const double* z, const OcpContext& ctx, OcpWorkspace& ws, d
         ConstRowMap pxx(ws.psiOut.data() + 1 + nx, nx, nx);
         ws.W.topRows(nx).noalias() = pxx * ws.S;
         hess.noalias() += m_pi.rho_f * (ws.S.transpose() * ws.W.topRows(nx));
+        if (exact)
+            for (int k = 0; k < nx; ++k)
+                hess += (m_pi.rho_f * px[k]) * ws.T[static_cast<size_t>(k)];
     }
     return J;
 }

@@ -62,10 +62,14 @@ public:
     /// J(z), gradient, and the Gauss-Newton Hessian `hess` [nz x nz], column-major, full.
     double gaussNewton(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad,
                        double* hess) const;
+    /// J(z), gradient and the exact Hessian [nz x nz] (second-order sensitivities through RK4,
+    /// with the Hessians of f and c; several times the cost of gaussNewton).
+    double exactHessian(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad,
+                        double* hess) const;
 
 private:
     double evaluate(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad,
-                    double* hess) const;
+                    double* hess, bool exact) const;
 
     std::shared_ptr<const Model> m_model;
     DesignVector m_pi;
@@ -84,6 +88,10 @@ struct OcpWorkspace {
     Eigen::MatrixXd S, Ss, K[4];     ///< [nx x nz] sensitivities dx/dz
     Eigen::MatrixXd Z, W;            ///< [(nx+nu) x nz], for the stage Hessian
     Eigen::RowVectorXd row;          ///< [nz]
+    // exact Hessian only: second-order sensitivities d2 x_k / dz2, one [nz x nz] per state
+    std::vector<Eigen::MatrixXd> T, Ts, KT[4];
+    std::vector<double> fHessOut, cHessOut; ///< tape outputs
+    Eigen::MatrixXd V;               ///< [nz x nz] scratch
 };
 
 } // namespace mpct

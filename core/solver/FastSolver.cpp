@@ -73,7 +73,9 @@ SolveResult FastSolver::solve(const Ocp& ocp, const OcpContext& ctx, OcpWorkspac
     };
     auto project = [&](Eigen::VectorXd& v) { v = v.cwiseMax(m.lo).cwiseMin(m.hi); };
 
-    double J = timed([&] { return ocp.gaussNewton(m.z.data(), ctx, ws, m.g.data(), m.H.data()); });
+    // Limited-memory is Ipopt's own; the fast solver then uses Gauss-Newton.
+    const HessianMode mode = opt.hessian == HessianMode::Exact ? HessianMode::Exact : HessianMode::GaussNewton;
+    double J = timed([&] { return evaluateWithHessian(ocp, mode, m.z.data(), ctx, ws, m.g.data(), m.H.data()); });
     ++w.hessianEvaluations;
     double bestJ = J;
     m.best = m.z;
@@ -165,7 +167,7 @@ SolveResult FastSolver::solve(const Ocp& ocp, const OcpContext& ctx, OcpWorkspac
             break;
         }
         m.z = m.trial;
-        J = timed([&] { return ocp.gaussNewton(m.z.data(), ctx, ws, m.g.data(), m.H.data()); });
+        J = timed([&] { return evaluateWithHessian(ocp, mode, m.z.data(), ctx, ws, m.g.data(), m.H.data()); });
         ++w.hessianEvaluations;
         if (!std::isfinite(J) || !m.g.allFinite()) {
             r.status = SolveStatus::EvaluationError;

@@ -3,8 +3,8 @@
 //
 //   min J(z)  s.t.  zMin <= z <= zMax      (no general constraints, m = 0)
 //
-// Start point: the caller's z0 (warm start). Hessian: the Ocp's Gauss-Newton matrix (given to
-// Ipopt as its "exact" Hessian), or Ipopt's own limited-memory quasi-Newton approximation.
+// Start point: the caller's z0 (warm start). Hessian: the Ocp's Gauss-Newton or exact matrix
+// (both given to Ipopt as its "exact" Hessian), or Ipopt's own limited-memory approximation.
 #include "solver/IpoptSolver.h"
 
 #include <IpIpoptApplication.hpp>
@@ -49,7 +49,7 @@ public:
         n = m_n;
         m = 0;
         nnz_jac_g = 0;
-        nnz_h_lag = m_opt.hessian == HessianMode::GaussNewton ? m_n * (m_n + 1) / 2 : 0;
+        nnz_h_lag = m_opt.hessian == HessianMode::LimitedMemory ? 0 : m_n * (m_n + 1) / 2;
         index_style = C_STYLE;
         return true;
     }
@@ -90,10 +90,10 @@ public:
     {
         if (!(m_haveGrad && same(x))) {
             const double t0 = now();
-            if (m_opt.hessian == HessianMode::GaussNewton) {
+            if (m_opt.hessian != HessianMode::LimitedMemory) {
                 // Ipopt asks for the Hessian at every point where it asks for the gradient (the
                 // accepted iterate); one pass gives both.
-                m_cost = m_ocp.gaussNewton(x, m_ctx, m_ws, m_grad.data(), m_hess.data());
+                m_cost = evaluateWithHessian(m_ocp, m_opt.hessian, x, m_ctx, m_ws, m_grad.data(), m_hess.data());
                 ++m_result.stats.work.hessianEvaluations;
             } else {
                 m_cost = m_ocp.costGradient(x, m_ctx, m_ws, m_grad.data());
@@ -101,7 +101,7 @@ public:
             }
             m_result.stats.evalSeconds += now() - t0;
             remember(x, true);
-            m_haveHess = m_opt.hessian == HessianMode::GaussNewton;
+            m_haveHess = m_opt.hessian != HessianMode::LimitedMemory;
         }
         std::copy(m_grad.begin(), m_grad.end(), grad_f);
         for (Index i = 0; i < n; ++i)
@@ -132,7 +132,7 @@ public:
         }
         if (!(m_haveHess && same(x))) {
             const double t0 = now();
-            m_cost = m_ocp.gaussNewton(x, m_ctx, m_ws, m_grad.data(), m_hess.data());
+            m_cost = evaluateWithHessian(m_ocp, m_opt.hessian, x, m_ctx, m_ws, m_grad.data(), m_hess.data());
             m_result.stats.evalSeconds += now() - t0;
             ++m_result.stats.work.hessianEvaluations;
             remember(x, true);
@@ -280,7 +280,7 @@ SolveResult IpoptSolver::solve(const Ocp& ocp, const OcpContext& ctx, OcpWorkspa
     opts->SetIntegerValue("max_iter", opt.maxIter);
     opts->SetNumericValue("tol", opt.tol);
     opts->SetStringValue("hessian_approximation",
-                         opt.hessian == HessianMode::GaussNewton ? "exact" : "limited-memory");
+                         opt.hessian == HessianMode::LimitedMemory ? "limited-memory" : "exact");
 
     Ipopt::SmartPtr<OcpTnlp> nlp = new OcpTnlp(ocp, ctx, z0, opt, clock, ws);
     SolveResult r;

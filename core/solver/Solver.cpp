@@ -8,6 +8,7 @@ const char* toString(HessianMode h)
 {
     switch (h) {
     case HessianMode::GaussNewton: return "gauss-newton";
+    case HessianMode::Exact: return "exact";
     case HessianMode::LimitedMemory: return "limited-memory";
     }
     return "?";
@@ -19,7 +20,16 @@ HessianMode hessianModeFromString(const std::string& s)
         return HessianMode::GaussNewton;
     if (s == "limited-memory")
         return HessianMode::LimitedMemory;
-    throw std::invalid_argument("unknown Hessian option '" + s + "' (gauss-newton or limited-memory)");
+    if (s == "exact")
+        return HessianMode::Exact;
+    throw std::invalid_argument("unknown Hessian option '" + s + "' (gauss-newton, exact or limited-memory)");
+}
+
+double evaluateWithHessian(const Ocp& ocp, HessianMode mode, const double* z, const OcpContext& ctx,
+                           OcpWorkspace& ws, double* grad, double* hess)
+{
+    return mode == HessianMode::Exact ? ocp.exactHessian(z, ctx, ws, grad, hess)
+                                      : ocp.gaussNewton(z, ctx, ws, grad, hess);
 }
 
 const char* toString(SolveStatus s)

@@ -12,10 +12,14 @@
 
 namespace mpct {
 
-enum class HessianMode { GaussNewton, LimitedMemory };
+enum class HessianMode { GaussNewton, Exact, LimitedMemory };
 
 const char* toString(HessianMode h);
-HessianMode hessianModeFromString(const std::string& s); ///< "gauss-newton" | "limited-memory"
+HessianMode hessianModeFromString(const std::string& s); ///< "gauss-newton" | "exact" | "limited-memory"
+
+/// J, gradient and the Hessian of `mode` (Gauss-Newton or exact) in one pass.
+double evaluateWithHessian(const Ocp& ocp, HessianMode mode, const double* z, const OcpContext& ctx,
+                           OcpWorkspace& ws, double* grad, double* hess);
 
 struct SolverOptions {
     int maxIter = 10;                 ///< iteration limit (pi's max_iter)

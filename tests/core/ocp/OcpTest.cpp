@@ -252,3 +252,59 @@ TEST(Ocp, GaussNewtonIsPositiveSemidefiniteForConvexCosts)
     EXPECT_GE(es.eigenvalues().minCoeff(), -1e-8 * es.eigenvalues().maxCoeff());
     EXPECT_GT(es.eigenvalues().maxCoeff(), 0.0);
 }
+
+TEST(Ocp, ExactHessianMatchesFiniteDifferencesOfTheGradient)
+{
+    std::mt19937_64 rng(13);
+    struct Setup {
+        std::shared_ptr<const Model> model;
+        std::vector<double> x0, p, q;
+    };
+    const Setup setups[] = {
+        {test::compileText(kPendulum), {0.9, 0.5}, {9.81}, {0.2}},
+        {test::example("pvtol.toml"), {1, -1, 2.0, 0, 0, 0.5}, {0.04, 1.0}, {0, 0, 0.5, 1.0}},
+        {test::example("cstr.toml"), {0.5, 1.5}, {0.072, 8}, {0.5, 1.6}},
+    };
+    int checked = 0;
+    for (const auto& s : setups) {
+        for (int trial = 0; trial < 4; ++trial) {
+            DesignVector pi;
+            pi.kappa = 1 + static_cast<int>(rng() % 3);
+            pi.mu_d = 1.0;
+            pi.N_pred = 4 + static_cast<int>(rng() % 5);
+            pi.n_ctr = 1 + static_cast<int>(rng() % static_cast<unsigned>(pi.N_pred));
+            pi.rho_f = 3;
+            pi.rho_cstr = 100;
+            Ocp ocp(s.model, pi);
+            auto ws = ocp.makeWorkspace();
+            OcpContext ctx{s.x0.data(), s.p.data(), s.q.data()};
+            const int n = ocp.nz();
+            std::vector<double> z = randomZ(ocp, rng), g(static_cast<size_t>(n)), H(static_cast<size_t>(n * n)),
+                                gn(static_cast<size_t>(n * n));
+            const double J = ocp.exactHessian(z.data(), ctx, *ws, g.data(), H.data());
+            EXPECT_NEAR(J, ocp.cost(z.data(), ctx, *ws), 1e-12 * std::max(1.0, std::fabs(J)));
+            ocp.gaussNewton(z.data(), ctx, *ws, g.data(), gn.data());
+            Eigen::Map<Eigen::MatrixXd> Hm(H.data(), n, n), Gm(gn.data(), n, n);
+            EXPECT_LE((Hm - Hm.transpose()).norm(), 1e-9 * std::max(1.0, Hm.norm()));
+            double scale = 1.0;
+            for (double v : H)
+                scale = std::max(scale, std::fabs(v));
+            for (int j = 0; j < n; ++j) {
+                const double h = 1e-6;
+                auto zp = z, zm = z;
+                zp[static_cast<size_t>(j)] += h;
+                zm[static_cast<size_t>(j)] -= h;
+                std::vector<double> gp(g.size()), gm(g.size());
+                ocp.costGradient(zp.data(), ctx, *ws, gp.data());
+                ocp.costGradient(zm.data(), ctx, *ws, gm.data());
+                for (int i = 0; i < n; ++i) {
+                    const double fd = (gp[static_cast<size_t>(i)] - gm[static_cast<size_t>(i)]) / (2 * h);
+                    EXPECT_NEAR(Hm(i, j), fd, 1e-5 * scale) << pi.str() << " H(" << i << "," << j << ")";
+                }
+            }
+            // On these nonlinear problems the exact matrix differs from the Gauss-Newton one.
+            checked += (Hm - Gm).norm() > 1e-6 * Hm.norm();
+        }
+    }
+    EXPECT_GE(checked, 8);
+}

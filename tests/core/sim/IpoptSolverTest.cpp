@@ -36,7 +36,7 @@ TEST(IpoptSolver, InteriorOptimum)
     double x0 = 0;
     IpoptSolver solver;
     ModelClock clock;
-    for (HessianMode h : {HessianMode::GaussNewton, HessianMode::LimitedMemory}) {
+    for (HessianMode h : {HessianMode::GaussNewton, HessianMode::Exact, HessianMode::LimitedMemory}) {
         SolverOptions o;
         o.maxIter = 50;
         o.hessian = h;
