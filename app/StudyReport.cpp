@@ -83,24 +83,12 @@ std::string StudyReport::json() const
     using nlohmann::json;
     json cands = json::array();
     for (const auto& c : result.candidates) {
-        json j{{"index", c.index},
-               {"sigma", std::vector<int>(c.sigma.begin(), c.sigma.end())},
-               {"status", toString(c.status)},
-               {"alpha_hat", c.alphaHat},
-               {"pi", protocol::toJson(c.pi)},
-               {"n_steps", c.pi.nSteps()},
-               {"tau_u", c.pi.tauU(problem.tau)},
-               {"T_pred", c.pi.tPred(problem.tau)},
-               {"cost", c.meanCost()},
-               {"scenarios_passed", c.scenariosPassed},
-               {"worst_C_RT", c.worstCRT},
-               {"worst_C_gamma", c.worstCGamma},
-               {"worst_C_cstr", c.worstCCstr}};
-        if (c.status == Candidate::Status::Excluded)
-            j["exclusion"] = json{{"batch", c.exclusion.batch + 1},
-                                  {"scenario", c.exclusion.scenario + 1},
-                                  {"condition", c.exclusion.condition},
-                                  {"alpha", c.exclusion.alpha}};
+        // The stored form of a candidate, plus what a reader wants derived from it.
+        json j = protocol::toJson(c);
+        j["n_steps"] = c.pi.nSteps();
+        j["tau_u"] = c.pi.tauU(problem.tau);
+        j["T_pred"] = c.pi.tPred(problem.tau);
+        j["cost"] = c.meanCost();
         cands.push_back(j);
     }
     json j{{"problem", problem.name},

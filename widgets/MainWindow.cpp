@@ -103,7 +103,7 @@ void MainWindow::buildMenus()
             openProject(p);
     });
     openAct->setShortcut(QKeySequence::Open);
-    QAction* openProblem = file->addAction(tr("Open problem &document..."), this, [this] {
+    file->addAction(tr("Open problem &document..."), this, [this] {
         const QString p = QFileDialog::getOpenFileName(this, tr("Open problem"), QString(), tr("Problem documents (*.toml)"));
         if (p.isEmpty())
             return;
@@ -112,7 +112,6 @@ void MainWindow::buildMenus()
             return error(tr("Open problem"), tr("Cannot read %1").arg(p));
         loadProblemText(QString::fromUtf8(f.readAll()), p);
     });
-    (void)openProblem;
     m_recent = file->addMenu(tr("Open &recent"));
     refreshRecentMenu();
     QAction* saveAct = file->addAction(tr("&Save"), this, [this] {

@@ -71,6 +71,53 @@ BatchEvaluation batchFromJson(const json& j)
     return e;
 }
 
+json toJson(const Candidate& c)
+{
+    return json{{"index", c.index},
+                {"sigma", std::vector<int>(c.sigma.begin(), c.sigma.end())},
+                {"status", toString(c.status)},
+                {"alpha_hat", c.alphaHat},
+                {"pi", toJson(c.pi)},
+                {"cumulated_cost", c.cumulatedCost},
+                {"scenarios_passed", c.scenariosPassed},
+                {"batches_passed", c.batchesPassed},
+                {"worst_c_rt", c.worstCRT},
+                {"worst_c_gamma", c.worstCGamma},
+                {"worst_c_cstr", c.worstCCstr},
+                {"exclusion",
+                 {{"batch", c.exclusion.batch},
+                  {"scenario", c.exclusion.scenario},
+                  {"condition", c.exclusion.condition},
+                  {"alpha", c.exclusion.alpha}}},
+                {"dichotomy_evaluations", c.dichotomyEvaluations}};
+}
+
+Candidate candidateFromJson(const json& j)
+{
+    Candidate c;
+    c.index = j.at("index").get<int>();
+    const auto s = j.at("sigma").get<std::vector<int>>();
+    for (size_t i = 0; i < c.sigma.size() && i < s.size(); ++i)
+        c.sigma[i] = s[i];
+    const std::string st = j.at("status").get<std::string>();
+    c.status = st == "admissible" ? Candidate::Status::Admissible
+             : st == "excluded"   ? Candidate::Status::Excluded
+                                  : Candidate::Status::Pending;
+    c.alphaHat = j.at("alpha_hat").get<double>();
+    c.pi = designVectorFromJson(j.at("pi"));
+    c.cumulatedCost = j.at("cumulated_cost").get<double>();
+    c.scenariosPassed = j.at("scenarios_passed").get<int>();
+    c.batchesPassed = j.at("batches_passed").get<int>();
+    c.worstCRT = j.at("worst_c_rt").get<double>();
+    c.worstCGamma = j.at("worst_c_gamma").get<double>();
+    c.worstCCstr = j.at("worst_c_cstr").get<double>();
+    const json& e = j.at("exclusion");
+    c.exclusion = Exclusion{e.at("batch").get<int>(), e.at("scenario").get<int>(), e.at("condition").get<std::string>(),
+                            e.at("alpha").get<double>()};
+    c.dichotomyEvaluations = j.at("dichotomy_evaluations").get<int>();
+    return c;
+}
+
 json toJson(const EvalOptions& o)
 {
     return json{{"T", o.sim.T},

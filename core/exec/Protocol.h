@@ -5,6 +5,7 @@
 /// gives the same results with one process or several.
 
 #include "design/Evaluation.h"
+#include "design/Study.h"
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -29,6 +30,8 @@ nlohmann::json toJson(const ScenarioOutcome& o);
 ScenarioOutcome outcomeFromJson(const nlohmann::json& j);
 nlohmann::json toJson(const BatchEvaluation& e);
 BatchEvaluation batchFromJson(const nlohmann::json& j);
+nlohmann::json toJson(const Candidate& c);
+Candidate candidateFromJson(const nlohmann::json& j);
 nlohmann::json toJson(const EvalOptions& o);
 EvalOptions evalOptionsFromJson(const nlohmann::json& j);
 

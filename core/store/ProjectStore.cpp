@@ -153,53 +153,6 @@ CREATE TABLE trajectories (
   PRIMARY KEY (study_id, candidate, batch, scenario));
 )sql";
 
-json candidateToJson(const Candidate& c)
-{
-    return json{{"index", c.index},
-                {"sigma", std::vector<int>(c.sigma.begin(), c.sigma.end())},
-                {"status", toString(c.status)},
-                {"alpha_hat", c.alphaHat},
-                {"pi", protocol::toJson(c.pi)},
-                {"cumulated_cost", c.cumulatedCost},
-                {"scenarios_passed", c.scenariosPassed},
-                {"batches_passed", c.batchesPassed},
-                {"worst_c_rt", c.worstCRT},
-                {"worst_c_gamma", c.worstCGamma},
-                {"worst_c_cstr", c.worstCCstr},
-                {"exclusion",
-                 {{"batch", c.exclusion.batch},
-                  {"scenario", c.exclusion.scenario},
-                  {"condition", c.exclusion.condition},
-                  {"alpha", c.exclusion.alpha}}},
-                {"dichotomy_evaluations", c.dichotomyEvaluations}};
-}
-
-Candidate candidateFromJson(const json& j)
-{
-    Candidate c;
-    c.index = j.at("index").get<int>();
-    const auto s = j.at("sigma").get<std::vector<int>>();
-    for (size_t i = 0; i < c.sigma.size() && i < s.size(); ++i)
-        c.sigma[i] = s[i];
-    const std::string st = j.at("status").get<std::string>();
-    c.status = st == "admissible" ? Candidate::Status::Admissible
-             : st == "excluded"   ? Candidate::Status::Excluded
-                                  : Candidate::Status::Pending;
-    c.alphaHat = j.at("alpha_hat").get<double>();
-    c.pi = protocol::designVectorFromJson(j.at("pi"));
-    c.cumulatedCost = j.at("cumulated_cost").get<double>();
-    c.scenariosPassed = j.at("scenarios_passed").get<int>();
-    c.batchesPassed = j.at("batches_passed").get<int>();
-    c.worstCRT = j.at("worst_c_rt").get<double>();
-    c.worstCGamma = j.at("worst_c_gamma").get<double>();
-    c.worstCCstr = j.at("worst_c_cstr").get<double>();
-    const json& e = j.at("exclusion");
-    c.exclusion = Exclusion{e.at("batch").get<int>(), e.at("scenario").get<int>(), e.at("condition").get<std::string>(),
-                            e.at("alpha").get<double>()};
-    c.dichotomyEvaluations = j.at("dichotomy_evaluations").get<int>();
-    return c;
-}
-
 } // namespace
 
 // ---- JSON helpers shared with exports ---------------------------------------------------------
@@ -687,7 +640,7 @@ void ProjectStore::saveCandidates(long studyId, const std::vector<Candidate>& ca
     for (const Candidate& c : candidates) {
         Stmt ins(m_db, "INSERT INTO candidates (study_id, idx, status, cost, data) VALUES (?, ?, ?, ?, ?)");
         ins.bind(1, studyId).bind(2, c.index).bind(3, std::string(toString(c.status))).bind(4, c.meanCost());
-        ins.bind(5, candidateToJson(c).dump());
+        ins.bind(5, protocol::toJson(c).dump());
         ins.step();
     }
     t.commit();
@@ -699,7 +652,7 @@ std::vector<Candidate> ProjectStore::candidates(long studyId) const
     Stmt q(m_db, "SELECT data FROM candidates WHERE study_id = ? ORDER BY idx");
     q.bind(1, studyId);
     while (q.step())
-        out.push_back(candidateFromJson(json::parse(q.text(0))));
+        out.push_back(protocol::candidateFromJson(json::parse(q.text(0))));
     return out;
 }
 

@@ -123,8 +123,9 @@ TEST(DesignSpace, SigmaSamplingCoversTheSetAndIsSeeded)
         }
     }
     for (int v = -10; v <= 10; ++v)
-        if (v != 0)
+        if (v != 0) {
             EXPECT_GT(seen[static_cast<size_t>(v + 10)], 400) << v; // 14000 draws / 20 values
+        }
 }
 
 TEST(Dichotomy, FindsTheThresholdWithinEpsAndFewEvaluations)
@@ -264,8 +265,9 @@ TEST(PhaseTwo, BookkeepingOverBatches)
         EXPECT_EQ(c.exclusion.condition, "constraints");
         // never evaluated after its exclusion
         for (const auto& call : two.calls)
-            if (std::fabs(call.pi.rho_f - std::pow(0.5, j + 1)) < 1e-12)
+            if (std::fabs(call.pi.rho_f - std::pow(0.5, j + 1)) < 1e-12) {
                 EXPECT_LE(call.batch, j);
+            }
         // costs of the batches it passed: batches 0..j-1 cost (b+1) per scenario
         EXPECT_DOUBLE_EQ(c.cumulatedCost, 4.0 * j * (j + 1) / 2.0);
     }

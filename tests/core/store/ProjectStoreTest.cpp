@@ -106,8 +106,9 @@ void expectRefused(const std::string& path, ProjectStore::Mode mode, const std::
         EXPECT_EQ(std::string(e.what()).rfind(path, 0), 0u) << "the message names the file: " << e.what();
     }
     EXPECT_EQ(fs::exists(path), existed);
-    if (existed)
+    if (existed) {
         EXPECT_EQ(ProjectStore::hashText(slurp(path)), before) << "a refused file must not change";
+    }
 }
 
 } // namespace
