@@ -71,7 +71,7 @@ ClosedLoopEvaluator::ClosedLoopEvaluator(std::shared_ptr<const Model> model,
 
 ClosedLoopEvaluator::~ClosedLoopEvaluator() = default;
 
-BatchEvaluation ClosedLoopEvaluator::evaluate(const EvalRequest& req)
+BatchEvaluation ClosedLoopEvaluator::evaluate(const EvalRequest& req, const std::function<bool()>& cancelled)
 {
     if (req.batch < 0 || req.batch >= static_cast<int>(m_impl->batches.size()))
         throw std::out_of_range("evaluate: no batch " + std::to_string(req.batch));
@@ -84,6 +84,8 @@ BatchEvaluation ClosedLoopEvaluator::evaluate(const EvalRequest& req)
     WallClock wall;
     const double t0 = wall.mark();
     for (const Scenario& sc : m_impl->batches[static_cast<size_t>(req.batch)]) {
+        if (cancelled && cancelled())
+            throw EvaluationCancelled{};
         ClosedLoopResult r = simulate(m_impl->model, req.pi, sc, sim, *m_impl->solver, *m_impl->clock,
                                       m_impl->options.solver);
         out.scenarios.push_back(ScenarioOutcome::from(r));

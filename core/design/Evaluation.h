@@ -8,6 +8,7 @@
 #include "sim/ClosedLoop.h"
 #include "sim/Scenario.h"
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -62,12 +63,17 @@ struct EvalOptions {
     std::string solverName = "ipopt"; ///< "ipopt" (as in the paper) or "fast" (FastSolver)
 };
 
+/// Thrown by an evaluator that noticed a cancellation between two scenarios: the partial batch
+/// is discarded (never stored), so a resumed study evaluates it again whole.
+struct EvaluationCancelled {};
+
 /// Evaluates requests. Implementations need not be thread-safe; parallelism comes from one
 /// evaluator per worker.
 class Evaluator {
 public:
     virtual ~Evaluator() = default;
-    virtual BatchEvaluation evaluate(const EvalRequest& request) = 0;
+    /// `cancelled`, if given, is polled between scenarios (it may block while paused).
+    virtual BatchEvaluation evaluate(const EvalRequest& request, const std::function<bool()>& cancelled = {}) = 0;
 };
 
 /// The real thing: Ipopt in closed loop on the study's scenario batches.
@@ -76,7 +82,7 @@ public:
     ClosedLoopEvaluator(std::shared_ptr<const Model> model, std::vector<std::vector<Scenario>> batches,
                         EvalOptions options);
     ~ClosedLoopEvaluator() override;
-    BatchEvaluation evaluate(const EvalRequest& request) override;
+    BatchEvaluation evaluate(const EvalRequest& request, const std::function<bool()>& cancelled = {}) override;
 
 private:
     struct Impl;

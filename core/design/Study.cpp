@@ -55,7 +55,11 @@ void SerialExecutor::run(const std::vector<EvalRequest>& requests,
     for (size_t i = 0; i < requests.size(); ++i) {
         if (cancelled && cancelled())
             return;
-        done(i, m_eval.evaluate(requests[i]));
+        try {
+            done(i, m_eval.evaluate(requests[i], cancelled));
+        } catch (const EvaluationCancelled&) {
+            return;
+        }
     }
 }
 

@@ -112,7 +112,8 @@ struct StudyProgress {
 };
 
 /// Progress, results as they are produced, and cancellation. Callbacks come from the thread
-/// that runs the study.
+/// that runs the study, except cancelRequested, which evaluation threads also poll (between
+/// scenarios): it must be thread-safe, and it may block to pause the study.
 class StudyObserver {
 public:
     virtual ~StudyObserver() = default;

@@ -1,6 +1,7 @@
 #include "exec/ThreadExecutor.h"
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <deque>
 #include <exception>
@@ -35,9 +36,11 @@ void ThreadExecutor::run(const std::vector<EvalRequest>& requests,
                 if (i >= requests.size())
                     break;
                 try {
-                    BatchEvaluation r = e->evaluate(requests[i]);
+                    BatchEvaluation r = e->evaluate(requests[i], [&] { return stop.load() || (cancelled && cancelled()); });
                     std::lock_guard<std::mutex> lock(mu);
                     finished.emplace_back(i, std::move(r));
+                } catch (const EvaluationCancelled&) {
+                    break;
                 } catch (...) {
                     std::lock_guard<std::mutex> lock(mu);
                     if (!failure)
@@ -52,7 +55,14 @@ void ThreadExecutor::run(const std::vector<EvalRequest>& requests,
         });
     while (true) {
         std::unique_lock<std::mutex> lock(mu);
-        cv.wait(lock, [&] { return !finished.empty() || running == 0; });
+        // Wake up regularly to notice a cancel while the threads compute.
+        cv.wait_for(lock, std::chrono::milliseconds(100), [&] { return !finished.empty() || running == 0; });
+        if (cancelled && !stop) {
+            lock.unlock();
+            if (cancelled())
+                stop = true;
+            lock.lock();
+        }
         while (!finished.empty()) {
             auto item = std::move(finished.front());
             finished.pop_front();

@@ -142,7 +142,9 @@ void WorkerPool::run(const std::vector<EvalRequest>& requests,
                 dispatch(w);
             }
         }
-        if (cancelled && cancelled() && next == finished)
+        // Cancelled: stop waiting now; the evaluations still running are dropped (their workers
+        // are terminated when the pool ends) and will be redone by a resumed study.
+        if (cancelled && cancelled())
             break;
     }
 }

@@ -34,7 +34,7 @@ struct Fake final : Evaluator {
     std::vector<EvalRequest> calls;
     int batchSize = 4;
 
-    BatchEvaluation evaluate(const EvalRequest& r) override
+    BatchEvaluation evaluate(const EvalRequest& r, const std::function<bool()>& = {}) override
     {
         calls.push_back(r);
         BatchEvaluation e;
@@ -226,7 +226,7 @@ TEST(PhaseTwo, BookkeepingOverBatches)
     // real time iff kappa >= 5, i.e. alpha <= 5/9; fail candidate j at batch j through rho_f.
     struct Two final : Evaluator {
         std::vector<EvalRequest> calls;
-        BatchEvaluation evaluate(const EvalRequest& r) override
+        BatchEvaluation evaluate(const EvalRequest& r, const std::function<bool()>& = {}) override
         {
             calls.push_back(r);
             BatchEvaluation e;
@@ -316,4 +316,36 @@ TEST(Study, CancelledStudyStopsAndSaysSo)
     StudyResult r = runStudy(options(3, 2, 0.15), {ones(), ones(), ones()}, ex, cache, &obs);
     EXPECT_TRUE(r.cancelled);
     EXPECT_EQ(f.calls.size(), 1u);
+}
+
+TEST(Study, CancelBetweenScenariosDiscardsThePartialBatch)
+{
+    // An evaluator that polls for cancellation before each scenario, as the closed loop does.
+    struct Polling final : Evaluator {
+        int scenarios = 0;
+        BatchEvaluation evaluate(const EvalRequest&, const std::function<bool()>& cancelled) override
+        {
+            BatchEvaluation e;
+            for (int s = 0; s < 4; ++s) {
+                if (cancelled && cancelled())
+                    throw EvaluationCancelled{};
+                ++scenarios;
+                e.scenarios.push_back(ok());
+            }
+            return e;
+        }
+    } ev;
+    struct CancelAfter final : StudyObserver {
+        int polls = 0, stored = 0;
+        void evaluated(const EvalRequest&, const BatchEvaluation&) override { ++stored; }
+        bool cancelRequested() override { return ++polls > 3; } // during the first batch
+    } obs;
+    SerialExecutor ex(ev);
+    EvaluationCache cache;
+    StudyResult r = runStudy(options(2, 2, 0.15), {ones(), ones()}, ex, cache, &obs);
+    EXPECT_TRUE(r.cancelled);
+    EXPECT_GT(ev.scenarios, 0);
+    EXPECT_LT(ev.scenarios, 4);   // stopped inside the batch
+    EXPECT_EQ(obs.stored, 0);      // the partial batch was not recorded
+    EXPECT_EQ(cache.size(), 0u);
 }
