@@ -211,6 +211,7 @@ void addStudyCommand(CLI::App& app, int& exitCode)
     cmd->add_option("--solver", a->solver, "ipopt (as in the paper) | fast (dense projected Newton, thread-safe)")->capture_default_str();
     cmd->add_option("--jobs", a->jobs, "worker processes (ipopt) or threads (fast)")->capture_default_str();
     cmd->add_flag("--log-penalties", o.bounds.logPenalties, "interpolate rho_f and rho_cstr on a log scale");
+    cmd->add_flag("--sample-solver", o.sampleSolver, "draw each candidate's solver (ipopt or fast) as a design component");
     cmd->add_flag("--nominal-model", a->nominal, "controllers use nominal p, plants the scenario's p");
     auto range = [&](const char* name, auto& lo, auto& hi, const char* what) {
         cmd->add_option(std::string("--") + name + "-min", lo, std::string("lower bound of ") + what)->capture_default_str()->group("Design bounds");

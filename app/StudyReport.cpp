@@ -31,17 +31,29 @@ void StudyReport::print(std::ostream& os) const
     os << "admissible settings: " << adm.size() << " of " << n << " (" << fmt("%.0f", 100.0 * adm.size() / std::max(1, n))
        << "%), best first\n";
     if (!adm.empty()) {
-        os << "    #  kappa  tau_u  n_steps  N_pred  T_pred  n_ctr      rho_f   rho_cstr  max_iter  alpha      cost   C_RT   C_gamma  C_cstr\n";
+        os << "    #  kappa  tau_u  n_steps  N_pred  T_pred  n_ctr      rho_f   rho_cstr  max_iter  alpha      cost   C_RT   C_gamma  C_cstr"
+           << (options.sampleSolver ? "  solver" : "") << "\n";
         for (int i : adm) {
             const Candidate& c = r.candidates[static_cast<size_t>(i)];
             const DesignVector& p = c.pi;
             char line[256];
             std::snprintf(line, sizeof line,
-                          "%5d  %5d  %5.3f  %7d  %6d  %6.2f  %5d  %9.3g  %9.3g  %8d  %5.3f  %8.4g  %5.2f  %8.3f  %6.3f\n", c.index,
+                          "%5d  %5d  %5.3f  %7d  %6d  %6.2f  %5d  %9.3g  %9.3g  %8d  %5.3f  %8.4g  %5.2f  %8.3f  %6.3f", c.index,
                           p.kappa, p.tauU(tau), p.nSteps(), p.N_pred, p.tPred(tau), p.n_ctr, p.rho_f, p.rho_cstr,
                           p.max_iter, c.alphaHat, c.meanCost(), c.worstCRT, c.worstCGamma, c.worstCCstr);
-            os << line;
+            os << line << (options.sampleSolver ? "  " + c.solver : std::string()) << "\n";
         }
+    }
+    if (options.sampleSolver) {
+        std::map<std::string, std::pair<int, int>> per; // solver -> (admissible, candidates)
+        for (const auto& c : r.candidates) {
+            ++per[c.solver].second;
+            per[c.solver].first += c.status == Candidate::Status::Admissible;
+        }
+        os << "by solver:";
+        for (const auto& [name, v] : per)
+            os << "  " << name << " " << v.first << " of " << v.second << " admissible";
+        os << "\n";
     }
     os << "\nexcluded after each batch:";
     for (int e : r.excludedAfterBatch)

@@ -89,7 +89,8 @@ FR = {
     "Allowed violation c_max": "Violation admise c_max", "Target speed-up dev_acc": "Accélération de la cible dev_acc",
     "Scenario duration T [s]": "Durée d'un scénario T [s]", "Alpha precision eps": "Précision sur alpha eps",
     "Candidate seed": "Graine des candidats", "Scenario seed": "Graine des scénarios", "Clock": "Horloge",
-    "Hessian": "Hessien", "Solver": "Solveur", "Ipopt (as in the paper)": "Ipopt (comme l'article)",
+    "Hessian": "Hessien", "exact": "exact",
+    "Draw the solver per candidate (design component)": "Tirer le solveur de chaque candidat (composante de réglage)", "Solver": "Solveur", "Ipopt (as in the paper)": "Ipopt (comme l'article)",
     "fast dense solver (thread-safe)": "solveur dense rapide (sûr en parallèle)",
     "Worker processes for Ipopt (it cannot run in two threads of one process), threads for the fast solver":
         "Processus de calcul pour Ipopt (il ne peut pas tourner dans deux fils d'un processus), fils pour le solveur rapide", "Jobs": "Processus", "Study settings": "Paramètres de l'étude",

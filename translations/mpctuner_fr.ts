@@ -80,7 +80,7 @@
         <translation>en attente</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="80" />
+        <location filename="../widgets/CandidateModel.cpp" line="81" />
         <source>%1 in batch %2, scenario %3 (alpha %4)</source>
         <translation>%1 au lot %2, scénario %3 (alpha %4)</translation>
     </message>
@@ -245,14 +245,14 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
     </message>
     <message>
         <location filename="../widgets/MainWindow.cpp" line="101" />
-        <location filename="../widgets/MainWindow.cpp" line="256" />
+        <location filename="../widgets/MainWindow.cpp" line="255" />
         <source>Open project</source>
         <translation>Ouvrir un projet</translation>
     </message>
     <message>
         <location filename="../widgets/MainWindow.cpp" line="101" />
-        <location filename="../widgets/MainWindow.cpp" line="120" />
-        <location filename="../widgets/MainWindow.cpp" line="131" />
+        <location filename="../widgets/MainWindow.cpp" line="119" />
+        <location filename="../widgets/MainWindow.cpp" line="130" />
         <source>MPC Tuner projects (*.mpcproj)</source>
         <translation>Projets MPC Tuner (*.mpcproj)</translation>
     </message>
@@ -278,193 +278,193 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
         <translation>Impossible de lire %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="116" />
+        <location filename="../widgets/MainWindow.cpp" line="115" />
         <source>Open &amp;recent</source>
         <translation>Projets &amp;récents</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="118" />
+        <location filename="../widgets/MainWindow.cpp" line="117" />
         <source>&amp;Save</source>
         <translation>&amp;Enregistrer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="120" />
-        <location filename="../widgets/MainWindow.cpp" line="310" />
+        <location filename="../widgets/MainWindow.cpp" line="119" />
+        <location filename="../widgets/MainWindow.cpp" line="309" />
         <source>Save project</source>
         <translation>Enregistrer le projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="127" />
-        <location filename="../widgets/MainWindow.cpp" line="316" />
+        <location filename="../widgets/MainWindow.cpp" line="126" />
+        <location filename="../widgets/MainWindow.cpp" line="315" />
         <source>Saved %1</source>
         <translation>%1 enregistré</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="130" />
+        <location filename="../widgets/MainWindow.cpp" line="129" />
         <source>Save project &amp;as...</source>
         <translation>Enregistrer le projet &amp;sous...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="131" />
+        <location filename="../widgets/MainWindow.cpp" line="130" />
         <source>Save project as</source>
         <translation>Enregistrer le projet sous</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="136" />
+        <location filename="../widgets/MainWindow.cpp" line="135" />
         <source>&amp;Export...</source>
         <translation>E&amp;xporter...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="138" />
+        <location filename="../widgets/MainWindow.cpp" line="137" />
         <source>Export</source>
         <translation>Exporter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="138" />
+        <location filename="../widgets/MainWindow.cpp" line="137" />
         <source>Run or open a finished study first.</source>
         <translation>Lancez ou ouvrez d'abord une étude terminée.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="144" />
+        <location filename="../widgets/MainWindow.cpp" line="143" />
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="147" />
+        <location filename="../widgets/MainWindow.cpp" line="146" />
         <source>E&amp;xamples</source>
         <translation>E&amp;xemples</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="148" />
+        <location filename="../widgets/MainWindow.cpp" line="147" />
         <source>PVTOL aircraft (paper Sec. V)</source>
         <translation>Avion PVTOL (article, sect. V)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="149" />
+        <location filename="../widgets/MainWindow.cpp" line="148" />
         <source>CSTR reactor</source>
         <translation>Réacteur CSTR</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="151" />
+        <location filename="../widgets/MainWindow.cpp" line="150" />
         <source>&amp;Study</source>
         <translation>É&amp;tude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="152" />
+        <location filename="../widgets/MainWindow.cpp" line="151" />
         <source>&amp;Run</source>
         <translation>&amp;Lancer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="154" />
-        <location filename="../widgets/MainWindow.cpp" line="338" />
-        <location filename="../widgets/MainWindow.cpp" line="397" />
+        <location filename="../widgets/MainWindow.cpp" line="153" />
+        <location filename="../widgets/MainWindow.cpp" line="337" />
+        <location filename="../widgets/MainWindow.cpp" line="396" />
         <source>&amp;Pause</source>
         <translation>&amp;Pause</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="156" />
+        <location filename="../widgets/MainWindow.cpp" line="155" />
         <source>&amp;Cancel</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="158" />
+        <location filename="../widgets/MainWindow.cpp" line="157" />
         <source>Resume &amp;interrupted study</source>
         <translation>Reprendre l'étude &amp;interrompue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="162" />
+        <location filename="../widgets/MainWindow.cpp" line="161" />
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="163" />
+        <location filename="../widgets/MainWindow.cpp" line="162" />
         <source>System default</source>
         <translation>Langue du système</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="167" />
+        <location filename="../widgets/MainWindow.cpp" line="166" />
         <source>Language</source>
         <translation>Langue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="167" />
+        <location filename="../widgets/MainWindow.cpp" line="166" />
         <source>The language changes the next time the workbench starts.</source>
         <translation>La langue change au prochain démarrage de l'atelier.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="170" />
+        <location filename="../widgets/MainWindow.cpp" line="169" />
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="171" />
+        <location filename="../widgets/MainWindow.cpp" line="170" />
         <source>&amp;About</source>
         <translation>À &amp;propos</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="172" />
+        <location filename="../widgets/MainWindow.cpp" line="171" />
         <source>About MPC Tuner Workbench</source>
         <translation>À propos de MPC Tuner Workbench</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="173" />
+        <location filename="../widgets/MainWindow.cpp" line="172" />
         <source>&lt;b&gt;MPC Tuner Workbench&lt;/b&gt; %1&lt;p&gt;Chooses the implementation parameters of a nonlinear MPC controller (updating period, prediction precision, horizon, control parameterization, penalties, iteration limit) so that it is real-time feasible on a target device, keeps its constraints and contracts, certified over random scenarios.&lt;p&gt;Method: M. Alamir, &lt;i&gt;A real-time NMPC tuning package&lt;/i&gt; (the tractable sigma/alpha algorithm, Sec. III).</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="181" />
+        <location filename="../widgets/MainWindow.cpp" line="180" />
         <source>Study</source>
         <translation>Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="219" />
+        <location filename="../widgets/MainWindow.cpp" line="218" />
         <source>(no project)</source>
         <translation>(pas de projet)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="220" />
+        <location filename="../widgets/MainWindow.cpp" line="219" />
         <source>%1 - MPC Tuner Workbench</source>
         <translation>%1 - MPC Tuner Workbench</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="254" />
+        <location filename="../widgets/MainWindow.cpp" line="253" />
         <source>Opened read-only: %1</source>
         <translation>Ouvert en lecture seule : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="339" />
-        <location filename="../widgets/MainWindow.cpp" line="398" />
+        <location filename="../widgets/MainWindow.cpp" line="338" />
+        <location filename="../widgets/MainWindow.cpp" line="397" />
         <source>running</source>
         <translation>en cours</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="339" />
+        <location filename="../widgets/MainWindow.cpp" line="338" />
         <source>idle</source>
         <translation>inactif</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="349" />
-        <location filename="../widgets/MainWindow.cpp" line="359" />
+        <location filename="../widgets/MainWindow.cpp" line="348" />
+        <location filename="../widgets/MainWindow.cpp" line="358" />
         <source>Run study</source>
         <translation>Lancer l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="349" />
+        <location filename="../widgets/MainWindow.cpp" line="348" />
         <source>The problem has errors; they are listed under the editor.</source>
         <translation>Le problème contient des erreurs ; elles sont listées sous l'éditeur.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="383" />
+        <location filename="../widgets/MainWindow.cpp" line="382" />
         <source>Resume study</source>
         <translation>Reprendre l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="401" />
+        <location filename="../widgets/MainWindow.cpp" line="400" />
         <source>Res&amp;ume</source>
         <translation>Rep&amp;rendre</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="402" />
+        <location filename="../widgets/MainWindow.cpp" line="401" />
         <source>paused</source>
         <translation>en pause</translation>
     </message>
@@ -813,27 +813,32 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
 <context>
     <name>mpct::gui::StudyPanel</name>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="50" />
+        <location filename="../widgets/StudyPanel.cpp" line="51" />
         <source>thread CPU time</source>
         <translation>temps CPU du fil</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="51" />
+        <location filename="../widgets/StudyPanel.cpp" line="52" />
         <source>wall time (as in the paper)</source>
         <translation>temps réel écoulé (comme l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="52" />
+        <location filename="../widgets/StudyPanel.cpp" line="53" />
         <source>deterministic model</source>
         <translation>modèle déterministe</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="54" />
+        <location filename="../widgets/StudyPanel.cpp" line="55" />
         <source>Gauss-Newton</source>
         <translation>Gauss-Newton</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="55" />
+        <location filename="../widgets/StudyPanel.cpp" line="56" />
+        <source>exact</source>
+        <translation>exact</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="57" />
         <source>limited-memory (Ipopt)</source>
         <translation>mémoire limitée (Ipopt)</translation>
     </message>
@@ -842,157 +847,162 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
         <translation>Processus de calcul (Ipopt ne peut pas tourner dans deux fils d'un même processus)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="58" />
+        <location filename="../widgets/StudyPanel.cpp" line="60" />
         <source>Ipopt (as in the paper)</source>
         <translation>Ipopt (comme l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="59" />
+        <location filename="../widgets/StudyPanel.cpp" line="61" />
         <source>fast dense solver (thread-safe)</source>
         <translation>solveur dense rapide (sûr en parallèle)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="61" />
+        <location filename="../widgets/StudyPanel.cpp" line="62" />
+        <source>Draw the solver per candidate (design component)</source>
+        <translation>Tirer le solveur de chaque candidat (composante de réglage)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="65" />
         <source>Worker processes for Ipopt (it cannot run in two threads of one process), threads for the fast solver</source>
         <translation>Processus de calcul pour Ipopt (il ne peut pas tourner dans deux fils d'un processus), fils pour le solveur rapide</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="64" />
+        <location filename="../widgets/StudyPanel.cpp" line="68" />
         <source>Candidates N_trials</source>
         <translation>Candidats N_trials</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="65" />
+        <location filename="../widgets/StudyPanel.cpp" line="69" />
         <source>Scenario batches nb</source>
         <translation>Lots de scénarios nb</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="66" />
+        <location filename="../widgets/StudyPanel.cpp" line="70" />
         <source>Scenarios per batch nsb</source>
         <translation>Scénarios par lot nsb</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="67" />
+        <location filename="../widgets/StudyPanel.cpp" line="71" />
         <source>Contraction gamma</source>
         <translation>Contraction gamma</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="68" />
+        <location filename="../widgets/StudyPanel.cpp" line="72" />
         <source>Allowed violation c_max</source>
         <translation>Violation admise c_max</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="69" />
+        <location filename="../widgets/StudyPanel.cpp" line="73" />
         <source>Target speed-up dev_acc</source>
         <translation>Accélération de la cible dev_acc</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="70" />
+        <location filename="../widgets/StudyPanel.cpp" line="74" />
         <source>Scenario duration T [s]</source>
         <translation>Durée d'un scénario T [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="71" />
+        <location filename="../widgets/StudyPanel.cpp" line="75" />
         <source>Alpha precision eps</source>
         <translation>Précision sur alpha eps</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="72" />
+        <location filename="../widgets/StudyPanel.cpp" line="76" />
         <source>Candidate seed</source>
         <translation>Graine des candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="73" />
+        <location filename="../widgets/StudyPanel.cpp" line="77" />
         <source>Scenario seed</source>
         <translation>Graine des scénarios</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="74" />
+        <location filename="../widgets/StudyPanel.cpp" line="78" />
         <source>Clock</source>
         <translation>Horloge</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="75" />
+        <location filename="../widgets/StudyPanel.cpp" line="79" />
         <source>Solver</source>
         <translation>Solveur</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="76" />
+        <location filename="../widgets/StudyPanel.cpp" line="81" />
         <source>Hessian</source>
         <translation>Hessien</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="77" />
+        <location filename="../widgets/StudyPanel.cpp" line="82" />
         <source>Jobs</source>
         <translation>Processus</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="78" />
+        <location filename="../widgets/StudyPanel.cpp" line="83" />
         <source>Study settings</source>
         <translation>Paramètres de l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="85" />
+        <location filename="../widgets/StudyPanel.cpp" line="90" />
         <source>conservative (unrounded K)</source>
         <translation>prudente (K non arrondi)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="86" />
+        <location filename="../widgets/StudyPanel.cpp" line="91" />
         <source>paper's Table I</source>
         <translation>table I de l'article</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="87" />
+        <location filename="../widgets/StudyPanel.cpp" line="92" />
         <source>exact binomial</source>
         <translation>binomiale exacte</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="93" />
+        <location filename="../widgets/StudyPanel.cpp" line="98" />
         <source>Size the batches from (eta, delta)</source>
         <translation>Dimensionner les lots depuis (eta, delta)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="95" />
+        <location filename="../widgets/StudyPanel.cpp" line="100" />
         <source>Failure probability eta</source>
         <translation>Probabilité d'échec eta</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="96" />
+        <location filename="../widgets/StudyPanel.cpp" line="101" />
         <source>Confidence parameter delta</source>
         <translation>Paramètre de confiance delta</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="97" />
+        <location filename="../widgets/StudyPanel.cpp" line="102" />
         <source>Admitted failures r</source>
         <translation>Échecs admis r</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="98" />
+        <location filename="../widgets/StudyPanel.cpp" line="103" />
         <source>Bound</source>
         <translation>Borne</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="99" />
+        <location filename="../widgets/StudyPanel.cpp" line="104" />
         <source>Scenarios needed</source>
         <translation>Scénarios nécessaires</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="101" />
+        <location filename="../widgets/StudyPanel.cpp" line="106" />
         <source>Current sizes give</source>
         <translation>Les tailles actuelles donnent</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="102" />
+        <location filename="../widgets/StudyPanel.cpp" line="107" />
         <source>Certification (paper Table I)</source>
         <translation>Certification (table I de l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="170" />
+        <location filename="../widgets/StudyPanel.cpp" line="177" />
         <source>%1 scenarios</source>
         <translation>%1 scénarios</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="173" />
+        <location filename="../widgets/StudyPanel.cpp" line="180" />
         <source>%1 x %2 = %3 scenarios: with confidence %4, failure probability &lt;= %5 (no failure admitted)</source>
         <translation>%1 x %2 = %3 scénarios : avec une confiance %4, probabilité d'échec &lt;= %5 (aucun échec admis)</translation>
     </message>

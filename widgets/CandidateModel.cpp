@@ -30,7 +30,7 @@ QVariant CandidateModel::headerData(int s, Qt::Orientation o, int role) const
 {
     if (o != Qt::Horizontal || role != Qt::DisplayRole)
         return {};
-    static const char* names[] = {"#", "status", "kappa", "tau_u", "n_steps", "N_pred", "T_pred", "n_ctr", "rho_f",
+    static const char* names[] = {"#", "status", "solver", "kappa", "tau_u", "n_steps", "N_pred", "T_pred", "n_ctr", "rho_f",
                                   "rho_cstr", "max_iter", "alpha", "cost", "C_RT", "C_gamma", "C_cstr", "reason"};
     if (s == Status)
         return tr("status");
@@ -61,6 +61,7 @@ QVariant CandidateModel::data(const QModelIndex& idx, int role) const
         num = static_cast<int>(c.status);
         text = adm ? tr("admissible") : c.status == Candidate::Status::Excluded ? tr("excluded") : tr("pending");
         break;
+    case Solver: text = QString::fromStdString(c.solver); break;
     case Kappa: num = p.kappa; text = decided ? QString::number(p.kappa) : QString(); break;
     case TauU: num = p.tauU(m_tau); text = decided ? QString::number(num, 'g', 4) : QString(); break;
     case NSteps: num = p.nSteps(); text = decided ? QString::number(p.nSteps()) : QString(); break;
@@ -87,7 +88,7 @@ QVariant CandidateModel::data(const QModelIndex& idx, int role) const
     if (role == Qt::DisplayRole)
         return text;
     if (role == Qt::UserRole)
-        return idx.column() == Reason || idx.column() == Status ? QVariant(text) : QVariant(num);
+        return idx.column() == Reason || idx.column() == Status || idx.column() == Solver ? QVariant(text) : QVariant(num);
     return {};
 }
 

@@ -2,6 +2,7 @@
 
 #include "design/Certification.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -58,6 +59,8 @@ StudyPanel::StudyPanel(QWidget* parent) : QWidget(parent)
     m_solver->setObjectName("solver");
     m_solver->addItem(tr("Ipopt (as in the paper)"), "ipopt");
     m_solver->addItem(tr("fast dense solver (thread-safe)"), "fast");
+    m_sampleSolver = new QCheckBox(tr("Draw the solver per candidate (design component)"), this);
+    m_sampleSolver->setObjectName("sampleSolver");
     m_jobs = intBox(this, "jobs", 1, 64);
     m_jobs->setToolTip(tr("Worker processes for Ipopt (it cannot run in two threads of one process), threads for the fast solver"));
 
@@ -74,6 +77,7 @@ StudyPanel::StudyPanel(QWidget* parent) : QWidget(parent)
     form->addRow(tr("Scenario seed"), m_scenarioSeed);
     form->addRow(tr("Clock"), m_clock);
     form->addRow(tr("Solver"), m_solver);
+    form->addRow(QString(), m_sampleSolver);
     form->addRow(tr("Hessian"), m_hessian);
     form->addRow(tr("Jobs"), m_jobs);
     auto* settings = new QGroupBox(tr("Study settings"), this);
@@ -137,6 +141,7 @@ StudyOptions StudyPanel::options() const
     o.eval.clock = m_clock->currentData().toString().toStdString();
     o.eval.solver.hessian = hessianModeFromString(m_hessian->currentData().toString().toStdString());
     o.eval.solverName = m_solver->currentData().toString().toStdString();
+    o.sampleSolver = m_sampleSolver->isChecked();
     o.delta = m_delta->value();
     o.certification = static_cast<CertificationBound>(m_bound->currentData().toInt());
     return o;
@@ -157,6 +162,7 @@ void StudyPanel::setOptions(const StudyOptions& o)
     m_clock->setCurrentIndex(std::max(0, m_clock->findData(QString::fromStdString(o.eval.clock))));
     m_hessian->setCurrentIndex(std::max(0, m_hessian->findData(QString::fromLatin1(toString(o.eval.solver.hessian)))));
     m_solver->setCurrentIndex(std::max(0, m_solver->findData(QString::fromStdString(o.eval.solverName))));
+    m_sampleSolver->setChecked(o.sampleSolver);
     m_delta->setValue(o.delta);
     updateCertification();
 }

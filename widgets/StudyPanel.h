@@ -8,6 +8,7 @@
 
 #include <QWidget>
 
+class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -36,6 +37,7 @@ private:
     QDoubleSpinBox *m_gamma, *m_cMax, *m_devAcc, *m_T, *m_eps, *m_eta, *m_delta;
     QComboBox *m_clock, *m_hessian, *m_solver, *m_bound;
     QLabel *m_needed, *m_certificate;
+    QCheckBox* m_sampleSolver;
 };
 
 } // namespace mpct::gui

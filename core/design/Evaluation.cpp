@@ -2,6 +2,7 @@
 
 #include "solver/FastSolver.h"
 
+#include <map>
 #include <stdexcept>
 
 namespace mpct {
@@ -54,8 +55,8 @@ struct ClosedLoopEvaluator::Impl {
     std::shared_ptr<const Model> model;
     std::vector<std::vector<Scenario>> batches;
     EvalOptions options;
-    std::unique_ptr<Clock> clock;
-    std::unique_ptr<Solver> solver;
+    // One solver and one clock (the model clock is calibrated per solver) per solver name.
+    std::map<std::string, std::pair<std::unique_ptr<Solver>, std::unique_ptr<Clock>>> solvers;
 };
 
 ClosedLoopEvaluator::ClosedLoopEvaluator(std::shared_ptr<const Model> model,
@@ -65,8 +66,8 @@ ClosedLoopEvaluator::ClosedLoopEvaluator(std::shared_ptr<const Model> model,
     m_impl->model = std::move(model);
     m_impl->batches = std::move(batches);
     m_impl->options = options;
-    m_impl->clock = makeClock(options.clock, options.solverName);
-    m_impl->solver = makeSolver(options.solverName);
+    makeClock(options.clock, options.solverName); // validates both names now
+    makeSolver(options.solverName);
 }
 
 ClosedLoopEvaluator::~ClosedLoopEvaluator() = default;
@@ -80,13 +81,19 @@ BatchEvaluation ClosedLoopEvaluator::evaluate(const EvalRequest& req, const std:
     sim.abortOnBudget = true;
     sim.stopOnRealTimeFailure = true;
     sim.stopOnConstraintFailure = req.mode == EvalMode::All;
+    const std::string name = req.solver.empty() ? m_impl->options.solverName : req.solver;
+    auto& slot = m_impl->solvers[name];
+    if (!slot.first) {
+        slot.first = makeSolver(name);
+        slot.second = makeClock(m_impl->options.clock, name);
+    }
     BatchEvaluation out;
     WallClock wall;
     const double t0 = wall.mark();
     for (const Scenario& sc : m_impl->batches[static_cast<size_t>(req.batch)]) {
         if (cancelled && cancelled())
             throw EvaluationCancelled{};
-        ClosedLoopResult r = simulate(m_impl->model, req.pi, sc, sim, *m_impl->solver, *m_impl->clock,
+        ClosedLoopResult r = simulate(m_impl->model, req.pi, sc, sim, *slot.first, *slot.second,
                                       m_impl->options.solver);
         out.scenarios.push_back(ScenarioOutcome::from(r));
         out.solverSeconds += r.solverSeconds;

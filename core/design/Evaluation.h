@@ -25,6 +25,7 @@ struct EvalRequest {
     DesignVector pi;
     int batch = 0; ///< 0-based index into the study's batches
     EvalMode mode = EvalMode::All;
+    std::string solver; ///< "ipopt" or "fast"; empty: the study's solver (EvalOptions::solverName)
     bool operator==(const EvalRequest&) const = default;
 };
 

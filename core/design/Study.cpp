@@ -37,7 +37,7 @@ EvaluationCache::Key EvaluationCache::keyOf(const EvalRequest& r)
 {
     const DesignVector& p = r.pi;
     return Key{p.kappa, p.nSteps(), p.N_pred, p.n_ctr, p.max_iter, p.rho_f, p.rho_cstr, r.batch,
-               static_cast<int>(r.mode)};
+               static_cast<int>(r.mode), r.solver};
 }
 
 const BatchEvaluation* EvaluationCache::find(const EvalRequest& r) const
@@ -81,6 +81,17 @@ std::vector<Sigma> sampleCandidates(const StudyOptions& o)
     std::vector<Sigma> out;
     for (int i = 0; i < o.nTrials; ++i)
         out.push_back(sampleSigma(rng, o.bounds.sigmaMax));
+    return out;
+}
+
+std::vector<std::string> candidateSolvers(const StudyOptions& o)
+{
+    std::vector<std::string> out(static_cast<size_t>(o.nTrials), o.eval.solverName);
+    if (o.sampleSolver) {
+        Rng rng(o.seed ^ 0x50173E5D50173E5Dull);
+        for (auto& s : out)
+            s = rng.uniformInt(0, 1) ? "fast" : "ipopt";
+    }
     return out;
 }
 
@@ -139,10 +150,12 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
     res.delta = o.delta;
     res.scenariosPerSurvivor = static_cast<long>(o.nBatches) * o.batchSize;
     res.excludedAfterBatch.assign(static_cast<size_t>(o.nBatches), 0);
+    const auto solvers = candidateSolvers(o);
     for (size_t i = 0; i < sigmas.size(); ++i) {
         Candidate c;
         c.index = static_cast<int>(i);
         c.sigma = sigmas[i];
+        c.solver = i < solvers.size() ? solvers[i] : o.eval.solverName;
         res.candidates.push_back(c);
     }
     const int n = static_cast<int>(sigmas.size());
@@ -211,7 +224,8 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
             if (d.stage == Dichotomy::Stage::Done)
                 continue;
             d.pending = d.stage == Dichotomy::Stage::AtZero ? 0.0 : d.stage == Dichotomy::Stage::AtOne ? 1.0 : 0.5 * (d.lo + d.hi);
-            reqs.push_back(EvalRequest{piOf(sigmas[static_cast<size_t>(i)], d.pending, o.bounds), 0, EvalMode::RealTime});
+            reqs.push_back(EvalRequest{piOf(sigmas[static_cast<size_t>(i)], d.pending, o.bounds), 0, EvalMode::RealTime,
+                                       res.candidates[static_cast<size_t>(i)].solver});
             owners.push_back(i);
         }
         if (reqs.empty())
@@ -288,7 +302,7 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
         std::vector<int> owners;
         for (const Candidate& c : res.candidates)
             if (c.status == Candidate::Status::Admissible) {
-                reqs.push_back(EvalRequest{c.pi, b, EvalMode::All});
+                reqs.push_back(EvalRequest{c.pi, b, EvalMode::All, c.solver});
                 owners.push_back(c.index);
             }
         const auto outcomes = evaluateRound(reqs);

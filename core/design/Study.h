@@ -28,6 +28,9 @@ struct StudyOptions {
     std::uint64_t scenarioSeed = 1; ///< scenario batches
     DesignBounds bounds;
     EvalOptions eval;
+    /// Beyond the paper: draw the solver of each candidate (Ipopt or the fast solver) as an extra
+    /// categorical component, to see which solver makes which settings feasible.
+    bool sampleSolver = false;
     int admittedFailures = 0; ///< r of the certificate the study states (it admits none)
     CertificationBound certification = CertificationBound::Conservative;
     double delta = 1e-3;      ///< confidence parameter of the stated certificate
@@ -46,6 +49,7 @@ struct Candidate {
     enum class Status { Pending, Admissible, Excluded };
     int index = 0;
     Sigma sigma{};
+    std::string solver;     ///< the candidate's solver (the study's, or drawn with sampleSolver)
     Status status = Status::Pending;
     double alphaHat = 0.0;
     DesignVector pi;        ///< pi(alpha_hat)
@@ -70,6 +74,7 @@ public:
         double rho_f, rho_cstr;
         int batch;
         int mode;
+        std::string solver;
         auto operator<=>(const Key&) const = default;
     };
     static Key keyOf(const EvalRequest& r);
@@ -142,6 +147,9 @@ struct StudyResult {
 
 /// Draws the sigma candidates of a study.
 std::vector<Sigma> sampleCandidates(const StudyOptions& o);
+/// The solver of each candidate: the study's, or drawn per candidate with sampleSolver (from a
+/// stream of its own, so the sigmas do not change).
+std::vector<std::string> candidateSolvers(const StudyOptions& o);
 /// Draws the scenario batches of a study: [nb][nsb].
 std::vector<std::vector<Scenario>> drawBatches(const Problem& p, const StudyOptions& o);
 

@@ -75,6 +75,7 @@ json toJson(const Candidate& c)
 {
     return json{{"index", c.index},
                 {"sigma", std::vector<int>(c.sigma.begin(), c.sigma.end())},
+                {"solver", c.solver},
                 {"status", toString(c.status)},
                 {"alpha_hat", c.alphaHat},
                 {"pi", toJson(c.pi)},
@@ -96,6 +97,7 @@ Candidate candidateFromJson(const json& j)
 {
     Candidate c;
     c.index = j.at("index").get<int>();
+    c.solver = j.value("solver", std::string("ipopt"));
     const auto s = j.at("sigma").get<std::vector<int>>();
     for (size_t i = 0; i < c.sigma.size() && i < s.size(); ++i)
         c.sigma[i] = s[i];
@@ -176,7 +178,12 @@ WorkerSetup decodeSetup(const std::string& line)
 
 std::string encodeRequest(long id, const EvalRequest& r)
 {
-    return json{{"id", id}, {"pi", toJson(r.pi)}, {"batch", r.batch}, {"mode", r.mode == EvalMode::RealTime ? "rt" : "all"}}.dump();
+    return json{{"id", id},
+                {"pi", toJson(r.pi)},
+                {"batch", r.batch},
+                {"mode", r.mode == EvalMode::RealTime ? "rt" : "all"},
+                {"solver", r.solver}}
+        .dump();
 }
 
 EvalRequest decodeRequest(const std::string& line, long& id)
@@ -187,6 +194,7 @@ EvalRequest decodeRequest(const std::string& line, long& id)
     r.pi = designVectorFromJson(j.at("pi"));
     r.batch = j.at("batch").get<int>();
     r.mode = j.at("mode").get<std::string>() == "rt" ? EvalMode::RealTime : EvalMode::All;
+    r.solver = j.value("solver", std::string());
     return r;
 }
 

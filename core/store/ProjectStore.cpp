@@ -238,6 +238,7 @@ std::string studyOptionsToJson(const StudyOptions& o)
                   {"log_penalties", b.logPenalties}}},
                 {"evaluation", protocol::toJson(o.eval)},
                 {"admitted_failures", o.admittedFailures},
+                {"sample_solver", o.sampleSolver},
                 {"certification", toString(o.certification)},
                 {"delta", o.delta}}
         .dump();
@@ -271,6 +272,7 @@ StudyOptions studyOptionsFromJson(const std::string& s)
     o.bounds.logPenalties = b.at("log_penalties");
     o.eval = protocol::evalOptionsFromJson(j.at("evaluation"));
     o.admittedFailures = j.at("admitted_failures");
+    o.sampleSolver = j.value("sample_solver", false);
     const std::string cert = j.at("certification");
     o.certification = cert == "paper" ? CertificationBound::Paper
                     : cert == "exact" ? CertificationBound::Exact
@@ -586,7 +588,10 @@ void ProjectStore::addEvaluation(long studyId, const EvalRequest& r, const Batch
     Stmt ins(m_db,
              "INSERT INTO evaluations (study_id, seq, pi, batch, mode, outcomes, seconds) "
              "VALUES (?, (SELECT COALESCE(MAX(seq), 0) + 1 FROM evaluations WHERE study_id = ?), ?, ?, ?, ?, ?)");
-    ins.bind(1, studyId).bind(2, studyId).bind(3, protocol::toJson(r.pi).dump()).bind(4, r.batch);
+    json pi = protocol::toJson(r.pi);
+    if (!r.solver.empty())
+        pi["solver"] = r.solver; // a sampled solver travels with the setting
+    ins.bind(1, studyId).bind(2, studyId).bind(3, pi.dump()).bind(4, r.batch);
     ins.bind(5, std::string(r.mode == EvalMode::RealTime ? "rt" : "all")).bind(6, protocol::toJson(e).dump());
     ins.bind(7, e.seconds);
     ins.step(); // autocommit: one transaction per finished evaluation
@@ -598,8 +603,9 @@ EvaluationCache ProjectStore::evaluations(long studyId) const
     Stmt q(m_db, "SELECT pi, batch, mode, outcomes FROM evaluations WHERE study_id = ? ORDER BY seq");
     q.bind(1, studyId);
     while (q.step()) {
-        EvalRequest r{protocol::designVectorFromJson(json::parse(q.text(0))), static_cast<int>(q.integer(1)),
-                      q.text(2) == "rt" ? EvalMode::RealTime : EvalMode::All};
+        const json pi = json::parse(q.text(0));
+        EvalRequest r{protocol::designVectorFromJson(pi), static_cast<int>(q.integer(1)),
+                      q.text(2) == "rt" ? EvalMode::RealTime : EvalMode::All, pi.value("solver", std::string())};
         c.insert(r, protocol::batchFromJson(json::parse(q.text(3))));
     }
     return c;

@@ -113,7 +113,7 @@ StudyResult StudySession::run(const SessionOptions& so, StudyObserver* observer)
         ClosedLoopEvaluator eval(m_model, m_batches, m_options.eval);
         SerialExecutor ex(eval);
         res = runStudy(m_options, sigmas, ex, m_cache, &rec);
-    } else if (m_options.eval.solverName == "fast") {
+    } else if (m_options.eval.solverName == "fast" && !m_options.sampleSolver) {
         // Thread-safe solver: threads of this process, no start-up or protocol cost.
         ThreadExecutor threads(so.jobs, [&] { return std::make_unique<ClosedLoopEvaluator>(m_model, m_batches, m_options.eval); });
         res = runStudy(m_options, sigmas, threads, m_cache, &rec);
@@ -132,11 +132,12 @@ StudyResult StudySession::run(const SessionOptions& so, StudyObserver* observer)
     for (size_t b = 0; b < res.excludedAfterBatch.size(); ++b)
         m_store->setExcludedAfterBatch(m_studyId, static_cast<int>(b), res.excludedAfterBatch[b]);
     // Full closed loops of the best admissible settings on A0, for the workbench's charts.
-    std::unique_ptr<Solver> solver = makeSolver(m_options.eval.solverName);
-    std::unique_ptr<Clock> clock = makeClock(m_options.eval.clock, m_options.eval.solverName);
     const auto best = res.admissibleByCost();
     for (size_t k = 0; k < best.size() && static_cast<int>(k) < so.trajectoriesFor; ++k) {
         const Candidate& c = res.candidates[static_cast<size_t>(best[k])];
+        const std::string name = c.solver.empty() ? m_options.eval.solverName : c.solver;
+        std::unique_ptr<Solver> solver = makeSolver(name);
+        std::unique_ptr<Clock> clock = makeClock(m_options.eval.clock, name);
         for (size_t i = 0; i < m_batches[0].size(); ++i) {
             if (observer && observer->cancelRequested())
                 break;

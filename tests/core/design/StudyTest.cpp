@@ -349,3 +349,44 @@ TEST(Study, CancelBetweenScenariosDiscardsThePartialBatch)
     EXPECT_EQ(obs.stored, 0);      // the partial batch was not recorded
     EXPECT_EQ(cache.size(), 0u);
 }
+
+TEST(Study, SampledSolverIsACategoricalComponent)
+{
+    // Real time only with the fast solver: the study reports which solver makes settings feasible.
+    struct BySolver final : Evaluator {
+        std::vector<EvalRequest> calls;
+        BatchEvaluation evaluate(const EvalRequest& r, const std::function<bool()>& = {}) override
+        {
+            calls.push_back(r);
+            BatchEvaluation e;
+            ScenarioOutcome o = ok();
+            o.realTime = r.solver == "fast";
+            e.scenarios.push_back(o);
+            return e;
+        }
+    } ev;
+    StudyOptions o = options(12, 2, 0.15);
+    o.sampleSolver = true;
+    const auto solvers = candidateSolvers(o);
+    EXPECT_EQ(candidateSolvers(o), solvers); // seeded
+    EXPECT_NE(std::count(solvers.begin(), solvers.end(), "fast"), 0);
+    EXPECT_NE(std::count(solvers.begin(), solvers.end(), "ipopt"), 0);
+    o.sampleSolver = false;
+    EXPECT_EQ(sampleCandidates(o), [&] { o.sampleSolver = true; return sampleCandidates(o); }()); // sigmas unchanged
+    o.sampleSolver = true;
+    Rng rng(2);
+    std::vector<Sigma> sigmas;
+    for (int i = 0; i < 12; ++i)
+        sigmas.push_back(sampleSigma(rng, 10));
+    SerialExecutor ex(ev);
+    EvaluationCache cache;
+    StudyResult r = runStudy(o, sigmas, ex, cache);
+    for (const auto& c : r.candidates) {
+        EXPECT_EQ(c.solver, solvers[static_cast<size_t>(c.index)]);
+        EXPECT_EQ(c.status == Candidate::Status::Admissible, c.solver == "fast") << c.index;
+    }
+    for (const auto& call : ev.calls)
+        EXPECT_FALSE(call.solver.empty());
+    // The same setting with the two solvers is two evaluations, not one.
+    EXPECT_EQ(r.evaluationsRun, 2 /*alpha 0*/ + 1 /*alpha 1, fast*/ + 1 /*batch 2, fast*/);
+}
