@@ -89,7 +89,11 @@ FR = {
     "Allowed violation c_max": "Violation admise c_max", "Target speed-up dev_acc": "Accélération de la cible dev_acc",
     "Scenario duration T [s]": "Durée d'un scénario T [s]", "Alpha precision eps": "Précision sur alpha eps",
     "Candidate seed": "Graine des candidats", "Scenario seed": "Graine des scénarios", "Clock": "Horloge",
-    "Hessian": "Hessien", "exact": "exact",
+    "Hessian": "Hessien", "Simulate this candidate": "Simuler ce candidat",
+    "Runs the selected setting in closed loop on the scenarios of A0 and stores the trajectories":
+        "Simule le réglage choisi en boucle fermée sur les scénarios de A0 et enregistre les trajectoires",
+    "Simulating candidate %1 on %2 scenarios...": "Simulation du candidat %1 sur %2 scénarios...",
+    "Candidate %1 simulated": "Candidat %1 simulé", "Simulate": "Simuler", "exact": "exact",
     "Draw the solver per candidate (design component)": "Tirer le solveur de chaque candidat (composante de réglage)", "Solver": "Solveur", "Ipopt (as in the paper)": "Ipopt (comme l'article)",
     "fast dense solver (thread-safe)": "solveur dense rapide (sûr en parallèle)",
     "Worker processes for Ipopt (it cannot run in two threads of one process), threads for the fast solver":

@@ -177,296 +177,311 @@
 <context>
     <name>mpct::gui::MainWindow</name>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="42" />
+        <location filename="../widgets/MainWindow.cpp" line="47" />
         <source>1 Problem</source>
         <translation>1 Problème</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="43" />
+        <location filename="../widgets/MainWindow.cpp" line="48" />
         <source>2 Search space</source>
         <translation>2 Espace de recherche</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="44" />
+        <location filename="../widgets/MainWindow.cpp" line="49" />
         <source>3 Study</source>
         <translation>3 Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="45" />
+        <location filename="../widgets/MainWindow.cpp" line="50" />
         <source>4 Results</source>
         <translation>4 Résultats</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="58" />
+        <location filename="../widgets/MainWindow.cpp" line="63" />
         <source>Study %1 interrupted; Study &gt; Resume continues it</source>
         <translation>Étude %1 interrompue ; Étude &gt; Reprendre la poursuit</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="59" />
+        <location filename="../widgets/MainWindow.cpp" line="64" />
         <source>Study %1 finished</source>
         <translation>Étude %1 terminée</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="64" />
+        <location filename="../widgets/MainWindow.cpp" line="69" />
         <source>Study failed</source>
         <translation>Échec de l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="64" />
+        <location filename="../widgets/MainWindow.cpp" line="69" />
         <source>
 
 Everything evaluated so far is in the project file; Study &gt; Resume continues.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="68" />
+        <location filename="../widgets/MainWindow.cpp" line="74" />
         <source>problem valid</source>
         <translation>problème valide</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="68" />
+        <location filename="../widgets/MainWindow.cpp" line="74" />
         <source>problem has errors</source>
         <translation>le problème contient des erreurs</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="88" />
+        <location filename="../widgets/MainWindow.cpp" line="94" />
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="89" />
+        <location filename="../widgets/MainWindow.cpp" line="95" />
         <source>&amp;New project</source>
         <translation>&amp;Nouveau projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="100" />
+        <location filename="../widgets/MainWindow.cpp" line="106" />
         <source>&amp;Open project...</source>
         <translation>&amp;Ouvrir un projet...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="101" />
-        <location filename="../widgets/MainWindow.cpp" line="255" />
+        <location filename="../widgets/MainWindow.cpp" line="107" />
+        <location filename="../widgets/MainWindow.cpp" line="261" />
         <source>Open project</source>
         <translation>Ouvrir un projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="101" />
-        <location filename="../widgets/MainWindow.cpp" line="119" />
-        <location filename="../widgets/MainWindow.cpp" line="130" />
+        <location filename="../widgets/MainWindow.cpp" line="107" />
+        <location filename="../widgets/MainWindow.cpp" line="125" />
+        <location filename="../widgets/MainWindow.cpp" line="136" />
         <source>MPC Tuner projects (*.mpcproj)</source>
         <translation>Projets MPC Tuner (*.mpcproj)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="106" />
+        <location filename="../widgets/MainWindow.cpp" line="112" />
         <source>Open problem &amp;document...</source>
         <translation>Ouvrir un &amp;document de problème...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="107" />
-        <location filename="../widgets/MainWindow.cpp" line="112" />
+        <location filename="../widgets/MainWindow.cpp" line="113" />
+        <location filename="../widgets/MainWindow.cpp" line="118" />
         <source>Open problem</source>
         <translation>Ouvrir un problème</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="107" />
+        <location filename="../widgets/MainWindow.cpp" line="113" />
         <source>Problem documents (*.toml)</source>
         <translation>Documents de problème (*.toml)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="112" />
+        <location filename="../widgets/MainWindow.cpp" line="118" />
         <source>Cannot read %1</source>
         <translation>Impossible de lire %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="115" />
+        <location filename="../widgets/MainWindow.cpp" line="121" />
         <source>Open &amp;recent</source>
         <translation>Projets &amp;récents</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="117" />
+        <location filename="../widgets/MainWindow.cpp" line="123" />
         <source>&amp;Save</source>
         <translation>&amp;Enregistrer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="119" />
-        <location filename="../widgets/MainWindow.cpp" line="309" />
+        <location filename="../widgets/MainWindow.cpp" line="125" />
+        <location filename="../widgets/MainWindow.cpp" line="315" />
         <source>Save project</source>
         <translation>Enregistrer le projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="126" />
-        <location filename="../widgets/MainWindow.cpp" line="315" />
+        <location filename="../widgets/MainWindow.cpp" line="132" />
+        <location filename="../widgets/MainWindow.cpp" line="321" />
         <source>Saved %1</source>
         <translation>%1 enregistré</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="129" />
+        <location filename="../widgets/MainWindow.cpp" line="135" />
         <source>Save project &amp;as...</source>
         <translation>Enregistrer le projet &amp;sous...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="130" />
+        <location filename="../widgets/MainWindow.cpp" line="136" />
         <source>Save project as</source>
         <translation>Enregistrer le projet sous</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="135" />
+        <location filename="../widgets/MainWindow.cpp" line="141" />
         <source>&amp;Export...</source>
         <translation>E&amp;xporter...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="137" />
+        <location filename="../widgets/MainWindow.cpp" line="143" />
         <source>Export</source>
         <translation>Exporter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="137" />
+        <location filename="../widgets/MainWindow.cpp" line="143" />
         <source>Run or open a finished study first.</source>
         <translation>Lancez ou ouvrez d'abord une étude terminée.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="143" />
+        <location filename="../widgets/MainWindow.cpp" line="149" />
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="146" />
+        <location filename="../widgets/MainWindow.cpp" line="152" />
         <source>E&amp;xamples</source>
         <translation>E&amp;xemples</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="147" />
+        <location filename="../widgets/MainWindow.cpp" line="153" />
         <source>PVTOL aircraft (paper Sec. V)</source>
         <translation>Avion PVTOL (article, sect. V)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="148" />
+        <location filename="../widgets/MainWindow.cpp" line="154" />
         <source>CSTR reactor</source>
         <translation>Réacteur CSTR</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="150" />
+        <location filename="../widgets/MainWindow.cpp" line="156" />
         <source>&amp;Study</source>
         <translation>É&amp;tude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="151" />
+        <location filename="../widgets/MainWindow.cpp" line="157" />
         <source>&amp;Run</source>
         <translation>&amp;Lancer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="153" />
-        <location filename="../widgets/MainWindow.cpp" line="337" />
-        <location filename="../widgets/MainWindow.cpp" line="396" />
+        <location filename="../widgets/MainWindow.cpp" line="159" />
+        <location filename="../widgets/MainWindow.cpp" line="344" />
+        <location filename="../widgets/MainWindow.cpp" line="403" />
         <source>&amp;Pause</source>
         <translation>&amp;Pause</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="155" />
+        <location filename="../widgets/MainWindow.cpp" line="161" />
         <source>&amp;Cancel</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="157" />
+        <location filename="../widgets/MainWindow.cpp" line="163" />
         <source>Resume &amp;interrupted study</source>
         <translation>Reprendre l'étude &amp;interrompue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="161" />
+        <location filename="../widgets/MainWindow.cpp" line="167" />
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="162" />
+        <location filename="../widgets/MainWindow.cpp" line="168" />
         <source>System default</source>
         <translation>Langue du système</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="166" />
+        <location filename="../widgets/MainWindow.cpp" line="172" />
         <source>Language</source>
         <translation>Langue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="166" />
+        <location filename="../widgets/MainWindow.cpp" line="172" />
         <source>The language changes the next time the workbench starts.</source>
         <translation>La langue change au prochain démarrage de l'atelier.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="169" />
+        <location filename="../widgets/MainWindow.cpp" line="175" />
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="170" />
+        <location filename="../widgets/MainWindow.cpp" line="176" />
         <source>&amp;About</source>
         <translation>À &amp;propos</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="171" />
+        <location filename="../widgets/MainWindow.cpp" line="177" />
         <source>About MPC Tuner Workbench</source>
         <translation>À propos de MPC Tuner Workbench</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="172" />
+        <location filename="../widgets/MainWindow.cpp" line="178" />
         <source>&lt;b&gt;MPC Tuner Workbench&lt;/b&gt; %1&lt;p&gt;Chooses the implementation parameters of a nonlinear MPC controller (updating period, prediction precision, horizon, control parameterization, penalties, iteration limit) so that it is real-time feasible on a target device, keeps its constraints and contracts, certified over random scenarios.&lt;p&gt;Method: M. Alamir, &lt;i&gt;A real-time NMPC tuning package&lt;/i&gt; (the tractable sigma/alpha algorithm, Sec. III).</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="180" />
+        <location filename="../widgets/MainWindow.cpp" line="186" />
         <source>Study</source>
         <translation>Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="218" />
+        <location filename="../widgets/MainWindow.cpp" line="224" />
         <source>(no project)</source>
         <translation>(pas de projet)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="219" />
+        <location filename="../widgets/MainWindow.cpp" line="225" />
         <source>%1 - MPC Tuner Workbench</source>
         <translation>%1 - MPC Tuner Workbench</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="253" />
+        <location filename="../widgets/MainWindow.cpp" line="259" />
         <source>Opened read-only: %1</source>
         <translation>Ouvert en lecture seule : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="338" />
-        <location filename="../widgets/MainWindow.cpp" line="397" />
+        <location filename="../widgets/MainWindow.cpp" line="345" />
+        <location filename="../widgets/MainWindow.cpp" line="404" />
         <source>running</source>
         <translation>en cours</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="338" />
+        <location filename="../widgets/MainWindow.cpp" line="345" />
         <source>idle</source>
         <translation>inactif</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="348" />
-        <location filename="../widgets/MainWindow.cpp" line="358" />
+        <location filename="../widgets/MainWindow.cpp" line="355" />
+        <location filename="../widgets/MainWindow.cpp" line="365" />
         <source>Run study</source>
         <translation>Lancer l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="348" />
+        <location filename="../widgets/MainWindow.cpp" line="355" />
         <source>The problem has errors; they are listed under the editor.</source>
         <translation>Le problème contient des erreurs ; elles sont listées sous l'éditeur.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="382" />
+        <location filename="../widgets/MainWindow.cpp" line="389" />
         <source>Resume study</source>
         <translation>Reprendre l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="400" />
+        <location filename="../widgets/MainWindow.cpp" line="407" />
         <source>Res&amp;ume</source>
         <translation>Rep&amp;rendre</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="401" />
+        <location filename="../widgets/MainWindow.cpp" line="408" />
         <source>paused</source>
         <translation>en pause</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="429" />
+        <source>Simulate</source>
+        <translation>Simuler</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="437" />
+        <source>Simulating candidate %1 on %2 scenarios...</source>
+        <translation>Simulation du candidat %1 sur %2 scénarios...</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="457" />
+        <source>Candidate %1 simulated</source>
+        <translation>Candidat %1 simulé</translation>
     </message>
 </context>
 <context>
@@ -491,202 +506,212 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
 <context>
     <name>mpct::gui::ResultsPanel</name>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="104" />
+        <location filename="../widgets/ResultsPanel.cpp" line="105" />
         <source>No study yet: set up the problem and the search space, then Study &gt; Run.</source>
         <translation>Pas encore d'étude : préparez le problème et l'espace de recherche, puis Étude &gt; Lancer.</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="110" />
+        <location filename="../widgets/ResultsPanel.cpp" line="111" />
         <source>%v / %m</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="113" />
+        <location filename="../widgets/ResultsPanel.cpp" line="114" />
         <source>Excluded configurations vs batch</source>
         <translation>Configurations exclues par lot</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="115" />
+        <location filename="../widgets/ResultsPanel.cpp" line="116" />
         <source>Exclusions</source>
         <translation>Exclusions</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="133" />
+        <location filename="../widgets/ResultsPanel.cpp" line="134" />
         <source>all candidates</source>
         <translation>tous les candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="134" />
+        <location filename="../widgets/ResultsPanel.cpp" line="135" />
         <source>admissible</source>
         <translation>admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="135" />
+        <location filename="../widgets/ResultsPanel.cpp" line="136" />
         <source>excluded</source>
         <translation>exclu</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="141" />
+        <location filename="../widgets/ResultsPanel.cpp" line="142" />
         <source>Show</source>
         <translation>Afficher</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="146" />
+        <location filename="../widgets/ResultsPanel.cpp" line="147" />
         <source>Candidates</source>
         <translation>Candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="148" />
+        <location filename="../widgets/ResultsPanel.cpp" line="149" />
         <source>Cost vs worst real-time margin C_RT (admissible settings; click to select)</source>
         <translation>Coût en fonction de la pire marge temps réel C_RT (réglages admissibles ; cliquer pour choisir)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="150" />
+        <location filename="../widgets/ResultsPanel.cpp" line="151" />
         <source>Trade-off</source>
         <translation>Compromis</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="154" />
+        <location filename="../widgets/ResultsPanel.cpp" line="155" />
         <source>States (dashed: set-points)</source>
         <translation>États (tirets : consignes)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="154" />
+        <location filename="../widgets/ResultsPanel.cpp" line="155" />
         <source>Controls (dashed: saturation)</source>
         <translation>Commandes (tirets : saturations)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="155" />
+        <location filename="../widgets/ResultsPanel.cpp" line="156" />
         <source>Constraint violation (dashed: c_max)</source>
         <translation>Violation des contraintes (tirets : c_max)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="155" />
+        <location filename="../widgets/ResultsPanel.cpp" line="156" />
         <source>Solver time per update (dashed: budget)</source>
         <translation>Temps de calcul par mise à jour (tirets : budget)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="156" />
+        <location filename="../widgets/ResultsPanel.cpp" line="157" />
         <source>Open-loop cost J_ol(k)</source>
         <translation>Coût en boucle ouverte J_ol(k)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="167" />
+        <location filename="../widgets/ResultsPanel.cpp" line="166" />
+        <source>Simulate this candidate</source>
+        <translation>Simuler ce candidat</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="168" />
+        <source>Runs the selected setting in closed loop on the scenarios of A0 and stores the trajectories</source>
+        <translation>Simule le réglage choisi en boucle fermée sur les scénarios de A0 et enregistre les trajectoires</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="176" />
         <source>Scenarios (select several to overlay)</source>
         <translation>Scénarios (en choisir plusieurs pour superposer)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="171" />
+        <location filename="../widgets/ResultsPanel.cpp" line="181" />
         <source>Trajectories</source>
         <translation>Trajectoires</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="180" />
+        <location filename="../widgets/ResultsPanel.cpp" line="223" />
         <source>batch %1, scenario %2</source>
         <translation>lot %1, scénario %2</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="226" />
+        <location filename="../widgets/ResultsPanel.cpp" line="248" />
         <source>Running: phase 1 (dichotomy on A0)...</source>
         <translation>En cours : phase 1 (dichotomie sur A0)...</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="245" />
+        <location filename="../widgets/ResultsPanel.cpp" line="267" />
         <source>Study %1: %2 admissible of %3 candidates</source>
         <translation>Étude %1 : %2 admissibles sur %3 candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="266" />
+        <location filename="../widgets/ResultsPanel.cpp" line="288" />
         <source>, about %1 s left</source>
         <translation>, environ %1 s restantes</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="267" />
+        <location filename="../widgets/ResultsPanel.cpp" line="289" />
         <source>Running: phase %1, batch %2/%3, %4 evaluations, %5 excluded, %6 s elapsed%7</source>
         <translation>En cours : phase %1, lot %2/%3, %4 évaluations, %5 exclus, %6 s écoulées%7</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="284" />
+        <location filename="../widgets/ResultsPanel.cpp" line="306" />
         <source>batch</source>
         <translation>lot</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="284" />
+        <location filename="../widgets/ResultsPanel.cpp" line="306" />
         <source>excluded configurations</source>
         <translation>configurations exclues</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="317" />
+        <location filename="../widgets/ResultsPanel.cpp" line="339" />
         <source>worst C_RT (negative: margin left)</source>
         <translation>pire C_RT (négatif : marge restante)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="318" />
+        <location filename="../widgets/ResultsPanel.cpp" line="340" />
         <source>cost</source>
         <translation>coût</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="385" />
+        <location filename="../widgets/ResultsPanel.cpp" line="407" />
         <source>violation</source>
         <translation>violation</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="391" />
+        <location filename="../widgets/ResultsPanel.cpp" line="413" />
         <source>t_solver [ms]</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="394" />
-        <location filename="../widgets/ResultsPanel.cpp" line="417" />
+        <location filename="../widgets/ResultsPanel.cpp" line="416" />
+        <location filename="../widgets/ResultsPanel.cpp" line="439" />
         <source>J_ol</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="407" />
+        <location filename="../widgets/ResultsPanel.cpp" line="429" />
         <source>u_min</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="408" />
+        <location filename="../widgets/ResultsPanel.cpp" line="430" />
         <source>u_max</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="410" />
+        <location filename="../widgets/ResultsPanel.cpp" line="432" />
         <source>c_max</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="411" />
+        <location filename="../widgets/ResultsPanel.cpp" line="433" />
         <source>budget dev_acc*tau_u</source>
         <translation>budget dev_acc*tau_u</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="413" />
-        <location filename="../widgets/ResultsPanel.cpp" line="414" />
-        <location filename="../widgets/ResultsPanel.cpp" line="415" />
-        <location filename="../widgets/ResultsPanel.cpp" line="416" />
-        <location filename="../widgets/ResultsPanel.cpp" line="417" />
+        <location filename="../widgets/ResultsPanel.cpp" line="435" />
+        <location filename="../widgets/ResultsPanel.cpp" line="436" />
+        <location filename="../widgets/ResultsPanel.cpp" line="437" />
+        <location filename="../widgets/ResultsPanel.cpp" line="438" />
+        <location filename="../widgets/ResultsPanel.cpp" line="439" />
         <source>t [s]</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="413" />
+        <location filename="../widgets/ResultsPanel.cpp" line="435" />
         <source>x</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="414" />
+        <location filename="../widgets/ResultsPanel.cpp" line="436" />
         <source>u</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="415" />
+        <location filename="../widgets/ResultsPanel.cpp" line="437" />
         <source>max_i max(0, c_i)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="416" />
+        <location filename="../widgets/ResultsPanel.cpp" line="438" />
         <source>ms</source>
         <translation type="unfinished" />
     </message>

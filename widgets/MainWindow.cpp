@@ -7,7 +7,9 @@
 #include "SearchSpacePanel.h"
 #include "StudyPanel.h"
 #include "StudyRunner.h"
+#include "model/Model.h"
 #include "problem/ProblemReader.h"
+#include "solver/FastSolver.h"
 #include "store/ProjectStore.h"
 #include "store/StudySession.h"
 
@@ -26,7 +28,10 @@
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <QThread>
 #include <QToolBar>
+
+#include <algorithm>
 
 namespace mpct::gui {
 
@@ -63,6 +68,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
         setRunning(false);
         error(tr("Study failed"), msg + tr("\n\nEverything evaluated so far is in the project file; Study > Resume continues."));
     });
+    connect(m_results, &ResultsPanel::simulateRequested, this, &MainWindow::simulateCandidate);
     connect(m_editor, &ProblemEditor::validated, this, [this](bool ok) {
         m_run->setEnabled(ok && !m_runner->isRunning());
         m_statusLabel->setText(ok ? tr("problem valid") : tr("problem has errors"));
@@ -330,6 +336,7 @@ bool MainWindow::ensureProject()
 
 void MainWindow::setRunning(bool running)
 {
+    m_results->setSimulationAllowed(!running);
     m_run->setEnabled(!running && m_editor->problem().has_value());
     m_resume->setEnabled(!running);
     m_pause->setEnabled(running);
@@ -403,6 +410,55 @@ void MainWindow::togglePause()
 }
 
 void MainWindow::cancelStudy() { m_runner->cancel(); }
+
+void MainWindow::simulateCandidate(int candidate)
+{
+    // Ipopt cannot share the process with a running study's in-process solver.
+    if (!m_store || !m_studyId || m_runner->isRunning())
+        return;
+    const StoredStudy st = m_store->study(m_studyId);
+    ReadResult rr = readProblem(m_store->problem(st.problemId).text, "stored problem");
+    const auto cands = m_store->candidates(m_studyId);
+    const auto it = std::find_if(cands.begin(), cands.end(), [&](const Candidate& c) { return c.index == candidate; });
+    if (!rr.problem || it == cands.end())
+        return;
+    std::shared_ptr<const Model> model;
+    try {
+        model = Model::compile(*rr.problem);
+    } catch (const std::exception& e) {
+        return error(tr("Simulate"), QString::fromStdString(e.what()));
+    }
+    const Candidate c = *it;
+    const StudyOptions o = st.options;
+    const auto scenarios = m_store->scenarios(m_studyId).at(0);
+    auto results = std::make_shared<std::vector<ClosedLoopResult>>();
+    m_results->setSimulationAllowed(false);
+    m_run->setEnabled(false);
+    statusBar()->showMessage(tr("Simulating candidate %1 on %2 scenarios...").arg(candidate).arg(scenarios.size()));
+    QThread* t = QThread::create([model, c, o, scenarios, results] {
+        const std::string name = c.solver.empty() ? o.eval.solverName : c.solver;
+        std::unique_ptr<Solver> solver = makeSolver(name);
+        std::unique_ptr<Clock> clock = makeClock(o.eval.clock, name);
+        for (const Scenario& sc : scenarios)
+            results->push_back(simulate(model, c.pi, sc, o.eval.sim, *solver, *clock, o.eval.solver));
+    });
+    connect(t, &QThread::finished, this, [this, t, results, candidate] {
+        t->deleteLater();
+        try {
+            if (m_store->path().size())
+                for (size_t i = 0; i < results->size(); ++i)
+                    m_store->saveTrajectory(m_studyId, StoredTrajectory{candidate, 0, static_cast<int>(i), (*results)[i]});
+        } catch (const StoreError& e) {
+            statusBar()->showMessage(QString::fromStdString(e.what()), 10000); // read-only project: shown, not stored
+        }
+        m_results->setSimulationAllowed(true);
+        m_run->setEnabled(m_editor->problem().has_value());
+        m_results->reloadTrajectories();
+        statusBar()->showMessage(tr("Candidate %1 simulated").arg(candidate), 5000);
+        emit candidateSimulated(candidate);
+    });
+    t->start();
+}
 
 void MainWindow::closeEvent(QCloseEvent* e)
 {

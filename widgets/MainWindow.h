@@ -57,8 +57,12 @@ public slots:
     void togglePause();
     void cancelStudy();
 
+    /// Closed loops of `candidate` on A0, on a background thread, stored into the project.
+    void simulateCandidate(int candidate);
+
 signals:
     void studyFinished(long studyId);
+    void candidateSimulated(int candidate);
 
 protected:
     void closeEvent(QCloseEvent* e) override;

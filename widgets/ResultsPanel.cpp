@@ -12,6 +12,7 @@
 #include <QLineSeries>
 #include <QListWidget>
 #include <QProgressBar>
+#include <QPushButton>
 #include <QScatterSeries>
 #include <QSortFilterProxyModel>
 #include <QSplitter>
@@ -162,27 +163,27 @@ ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent)
     m_scenarios->setObjectName("scenarioList");
     m_scenarios->setSelectionMode(QAbstractItemView::MultiSelection);
     m_scenarios->setMaximumWidth(200);
+    m_simulate = new QPushButton(tr("Simulate this candidate"), trajPage);
+    m_simulate->setObjectName("simulateCandidate");
+    m_simulate->setToolTip(tr("Runs the selected setting in closed loop on the scenarios of A0 and stores the trajectories"));
+    m_simulate->setEnabled(false);
+    connect(m_simulate, &QPushButton::clicked, this, [this] {
+        if (selectedCandidate() >= 0)
+            emit simulateRequested(selectedCandidate());
+    });
     auto* tr2 = new QHBoxLayout(trajPage);
     auto* side = new QVBoxLayout();
     side->addWidget(new QLabel(tr("Scenarios (select several to overlay)")));
     side->addWidget(m_scenarios);
+    side->addWidget(m_simulate);
     tr2->addLayout(side);
     tr2->addLayout(grid, 1);
     m_tabs->addTab(trajPage, tr("Trajectories"));
     connect(m_scenarios, &QListWidget::itemSelectionChanged, this, &ResultsPanel::drawTrajectories);
 
     connect(m_table->selectionModel(), &QItemSelectionModel::selectionChanged, this, [this] {
-        const int idx = selectedCandidate();
-        m_loaded = (m_store && idx >= 0) ? m_store->trajectories(m_studyId, idx) : std::vector<StoredTrajectory>{};
-        m_scenarios->blockSignals(true);
-        m_scenarios->clear();
-        for (const auto& t : m_loaded)
-            m_scenarios->addItem(tr("batch %1, scenario %2").arg(t.batch + 1).arg(t.scenario + 1));
-        if (m_scenarios->count())
-            m_scenarios->item(0)->setSelected(true);
-        m_scenarios->blockSignals(false);
-        drawTrajectories();
-        emit candidateSelected(idx);
+        reloadTrajectories();
+        emit candidateSelected(selectedCandidate());
     });
 
     auto* l = new QVBoxLayout(this);
@@ -210,6 +211,27 @@ void ResultsPanel::selectCandidate(int index)
     const QModelIndex p = m_proxy->mapFromSource(m_model->index(r, 0));
     m_table->selectionModel()->select(p, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
     m_table->scrollTo(p);
+}
+
+void ResultsPanel::reloadTrajectories()
+{
+    const int idx = selectedCandidate();
+    m_loaded = (m_store && idx >= 0) ? m_store->trajectories(m_studyId, idx) : std::vector<StoredTrajectory>{};
+    m_scenarios->blockSignals(true);
+    m_scenarios->clear();
+    for (const auto& t : m_loaded)
+        m_scenarios->addItem(tr("batch %1, scenario %2").arg(t.batch + 1).arg(t.scenario + 1));
+    if (m_scenarios->count())
+        m_scenarios->item(0)->setSelected(true);
+    m_scenarios->blockSignals(false);
+    m_simulate->setEnabled(m_simulationAllowed && m_store && idx >= 0 && m_loaded.empty());
+    drawTrajectories();
+}
+
+void ResultsPanel::setSimulationAllowed(bool allowed)
+{
+    m_simulationAllowed = allowed;
+    m_simulate->setEnabled(allowed && m_store && selectedCandidate() >= 0 && m_loaded.empty());
 }
 
 void ResultsPanel::beginStudy(const Problem& problem, const StudyOptions& options)

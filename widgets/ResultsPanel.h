@@ -18,6 +18,7 @@ class QComboBox;
 class QLabel;
 class QListWidget;
 class QProgressBar;
+class QPushButton;
 class QScatterSeries;
 class QSortFilterProxyModel;
 class QTableView;
@@ -49,6 +50,11 @@ public:
     /// Selected candidate index, -1 if none.
     int selectedCandidate() const;
     void selectCandidate(int index);
+    /// Reloads the selected candidate's stored trajectories (after new ones were saved).
+    void reloadTrajectories();
+    /// Whether the "simulate this candidate" action may run (no study running).
+    void setSimulationAllowed(bool allowed);
+    QPushButton* simulateButton() const { return m_simulate; }
 
 public slots:
     void onProgress(const mpct::StudyProgress& p);
@@ -57,6 +63,8 @@ public slots:
 
 signals:
     void candidateSelected(int index);
+    /// The user asked for the closed loops of a candidate that has none stored.
+    void simulateRequested(int index);
 
 private:
     void drawTrajectories();
@@ -73,6 +81,8 @@ private:
     QChart* m_tradeOff;
     QScatterSeries* m_points = nullptr;
     QListWidget* m_scenarios;
+    QPushButton* m_simulate;
+    bool m_simulationAllowed = true;
     std::vector<QChart*> m_traj;
     std::vector<StoredTrajectory> m_loaded;
     Problem m_problem;

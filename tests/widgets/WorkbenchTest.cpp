@@ -23,6 +23,7 @@
 #include <QLineSeries>
 #include <QListWidget>
 #include <QPlainTextEdit>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStandardPaths>
@@ -184,6 +185,21 @@ private slots:
         QCOMPARE(again.results()->model()->rowCount(), 6);
         QCOMPARE(pointsOf(again.results()->exclusionChart(), 0).size(), 3);
         QVERIFY(again.results()->selectedCandidate() >= 0); // the best one, preselected
+        // An excluded candidate has no stored closed loops: the button simulates them.
+        int excluded = -1;
+        for (const auto& c : again.results()->model()->candidates())
+            if (c.status == Candidate::Status::Excluded)
+                excluded = c.index;
+        QVERIFY(excluded >= 0);
+        again.results()->selectCandidate(excluded);
+        QVERIFY(again.results()->simulateButton()->isEnabled());
+        QVERIFY(again.results()->trajectoryCharts()[0]->series().isEmpty());
+        QSignalSpy simulated(&again, &MainWindow::candidateSimulated);
+        QTest::mouseClick(again.results()->simulateButton(), Qt::LeftButton);
+        QVERIFY(simulated.wait(120000));
+        QVERIFY(pointsOf(again.results()->trajectoryCharts()[0], 0).size() > 1);
+        QVERIFY(!again.results()->simulateButton()->isEnabled()); // now stored
+        QCOMPARE(static_cast<int>(again.store()->trajectories(again.studyId(), excluded).size()), 2); // A0 has 2 scenarios
     }
 
     void cancelAndResumeFromTheGui()
