@@ -28,9 +28,14 @@ std::string tmpDir()
     return d;
 }
 
+int run(const std::string& cmd);
+
 std::string freshPath(const std::string& name)
 {
     const std::string p = tmpDir() + "/" + name;
+    // A test that failed half-way may have left the file immutable (see makeReadOnly).
+    if (fs::exists(p))
+        run("chattr -i '" + p + "'");
     for (const char* ext : {"", "-wal", "-shm"})
         fs::remove(p + ext);
     return p;
