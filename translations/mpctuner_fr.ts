@@ -641,77 +641,77 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
         <translation>configurations exclues</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="339" />
+        <location filename="../widgets/ResultsPanel.cpp" line="347" />
         <source>worst C_RT (negative: margin left)</source>
         <translation>pire C_RT (négatif : marge restante)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="340" />
+        <location filename="../widgets/ResultsPanel.cpp" line="348" />
         <source>cost</source>
         <translation>coût</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="407" />
+        <location filename="../widgets/ResultsPanel.cpp" line="415" />
         <source>violation</source>
         <translation>violation</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="413" />
+        <location filename="../widgets/ResultsPanel.cpp" line="421" />
         <source>t_solver [ms]</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="416" />
-        <location filename="../widgets/ResultsPanel.cpp" line="439" />
+        <location filename="../widgets/ResultsPanel.cpp" line="424" />
+        <location filename="../widgets/ResultsPanel.cpp" line="460" />
         <source>J_ol</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="429" />
-        <source>u_min</source>
+        <location filename="../widgets/ResultsPanel.cpp" line="448" />
+        <source>min</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="430" />
-        <source>u_max</source>
+        <location filename="../widgets/ResultsPanel.cpp" line="449" />
+        <source>max</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="432" />
+        <location filename="../widgets/ResultsPanel.cpp" line="453" />
         <source>c_max</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="433" />
+        <location filename="../widgets/ResultsPanel.cpp" line="454" />
         <source>budget dev_acc*tau_u</source>
         <translation>budget dev_acc*tau_u</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="435" />
-        <location filename="../widgets/ResultsPanel.cpp" line="436" />
-        <location filename="../widgets/ResultsPanel.cpp" line="437" />
-        <location filename="../widgets/ResultsPanel.cpp" line="438" />
-        <location filename="../widgets/ResultsPanel.cpp" line="439" />
+        <location filename="../widgets/ResultsPanel.cpp" line="456" />
+        <location filename="../widgets/ResultsPanel.cpp" line="457" />
+        <location filename="../widgets/ResultsPanel.cpp" line="458" />
+        <location filename="../widgets/ResultsPanel.cpp" line="459" />
+        <location filename="../widgets/ResultsPanel.cpp" line="460" />
         <source>t [s]</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="435" />
+        <location filename="../widgets/ResultsPanel.cpp" line="456" />
         <source>x</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="436" />
+        <location filename="../widgets/ResultsPanel.cpp" line="457" />
         <source>u</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="437" />
+        <location filename="../widgets/ResultsPanel.cpp" line="458" />
         <source>max_i max(0, c_i)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="438" />
+        <location filename="../widgets/ResultsPanel.cpp" line="459" />
         <source>ms</source>
         <translation type="unfinished" />
     </message>

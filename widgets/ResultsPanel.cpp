@@ -306,8 +306,16 @@ void ResultsPanel::onBatchFinished(int batch, int excluded)
     fill(m_exclusion, {s}, tr("batch"), tr("excluded configurations"));
     if (auto* ay = qobject_cast<QValueAxis*>(m_exclusion->axes(Qt::Vertical).value(0)))
         ay->setRange(0, std::max(1, m_options.nTrials));
-    if (auto* ax = qobject_cast<QValueAxis*>(m_exclusion->axes(Qt::Horizontal).value(0)))
+    if (auto* ax = qobject_cast<QValueAxis*>(m_exclusion->axes(Qt::Horizontal).value(0))) {
+        // Batches are integers: ticks at 1, 5, 10, ... (or at every batch for short studies).
         ax->setRange(1, std::max(2, m_options.nBatches));
+        ax->setLabelFormat("%d");
+        ax->setTickType(QValueAxis::TicksDynamic);
+        ax->setTickAnchor(0);
+        ax->setTickInterval(m_options.nBatches <= 12 ? 1 : 5);
+    }
+    if (auto* ay = qobject_cast<QValueAxis*>(m_exclusion->axes(Qt::Vertical).value(0)))
+        ay->setLabelFormat("%d");
 }
 
 void ResultsPanel::onCandidates(const std::vector<Candidate>& c)
@@ -425,10 +433,23 @@ void ResultsPanel::drawTrajectories()
     // Reference lines once per chart (the same for every scenario of a setting).
     if (!sel.isEmpty() && !m_loaded.empty()) {
         const StoredTrajectory& first = m_loaded[static_cast<size_t>(m_scenarios->row(sel.first()))];
+        // One dashed line per distinct bound (controls often share theirs): "u1 min", or
+        // "u min" when several controls have it.
+        std::vector<std::pair<double, QString>> bounds;
+        auto addBound = [&](double v, const QString& control, const QString& side) {
+            auto same = std::find_if(bounds.begin(), bounds.end(), [v](const auto& b) { return b.first == v; });
+            if (same == bounds.end())
+                bounds.emplace_back(v, control + " " + side);
+            else
+                same->second = "u " + side;
+        };
         for (size_t j = 0; j < m_problem.uMin.size(); ++j) {
-            controls << line(tr("u_min"), 0, t1, m_problem.uMin[j], Qt::red);
-            controls << line(tr("u_max"), 0, t1, m_problem.uMax[j], Qt::red);
+            const QString u = QString::fromStdString(m_problem.u[j]);
+            addBound(m_problem.uMin[j], u, tr("min"));
+            addBound(m_problem.uMax[j], u, tr("max"));
         }
+        for (const auto& [v, name] : bounds)
+            controls << line(name, 0, t1, v, Qt::red);
         viol << line(tr("c_max"), 0, t1, m_options.eval.sim.cMax, Qt::red);
         solver << line(tr("budget dev_acc*tau_u"), 0, t1, 1e3 * first.result.budget, Qt::red);
     }

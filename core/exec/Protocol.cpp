@@ -97,7 +97,7 @@ Candidate candidateFromJson(const json& j)
 {
     Candidate c;
     c.index = j.at("index").get<int>();
-    c.solver = j.value("solver", std::string("ipopt"));
+    c.solver = j.value("solver", std::string()); // empty: the study's solver (older projects)
     const auto s = j.at("sigma").get<std::vector<int>>();
     for (size_t i = 0; i < c.sigma.size() && i < s.size(); ++i)
         c.sigma[i] = s[i];

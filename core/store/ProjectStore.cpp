@@ -659,6 +659,14 @@ std::vector<Candidate> ProjectStore::candidates(long studyId) const
     q.bind(1, studyId);
     while (q.step())
         out.push_back(protocol::candidateFromJson(json::parse(q.text(0))));
+    // Projects written before candidates recorded their solver: it was the study's.
+    std::string solver;
+    for (auto& c : out)
+        if (c.solver.empty()) {
+            if (solver.empty())
+                solver = study(studyId).options.eval.solverName;
+            c.solver = solver;
+        }
     return out;
 }
 
