@@ -20,9 +20,8 @@ double now()
 
 struct FastSolver::Memory {
     int n = -1;
-    Eigen::VectorXd z, g, d, trial, best, lo, hi, gFree, dFree;
+    Eigen::VectorXd z, g, d, trial, best, lo, hi, gFree, dFree, step, Hstep;
     Eigen::MatrixXd H, Hff;
-    Eigen::LLT<Eigen::MatrixXd> llt;
     std::vector<int> freeIdx;
     double lambda = 1e-3; ///< Levenberg-Marquardt damping, per solve
 
@@ -31,11 +30,10 @@ struct FastSolver::Memory {
         if (size == n)
             return;
         n = size;
-        for (Eigen::VectorXd* v : {&z, &g, &d, &trial, &best, &lo, &hi, &gFree, &dFree})
+        for (Eigen::VectorXd* v : {&z, &g, &d, &trial, &best, &lo, &hi, &gFree, &dFree, &step, &Hstep})
             v->setZero(n);
         H.setZero(n, n);
         Hff.setZero(n, n);
-        llt = Eigen::LLT<Eigen::MatrixXd>(n);
         freeIdx.reserve(static_cast<size_t>(n));
     }
 };
@@ -125,19 +123,23 @@ SolveResult FastSolver::solve(const Ocp& ocp, const OcpContext& ctx, OcpWorkspac
                     Hff(a, b) = m.H(m.freeIdx[static_cast<size_t>(a)], m.freeIdx[static_cast<size_t>(b)]);
             for (int a = 0; a < nf; ++a)
                 Hff(a, a) += m.lambda * std::max(Hff(a, a), 1e-9 * scale) + 1e-14 * scale;
-            m.llt.compute(Hff);
-            if (m.llt.info() != Eigen::Success) {
+            // In place on the preallocated block: no allocation whatever the free-set size.
+            Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(Hff);
+            if (llt.info() != Eigen::Success) {
                 m.lambda = std::max(m.lambda * 10, 1e-6);
                 continue;
             }
-            m.dFree.head(nf) = m.llt.solve(-m.gFree.head(nf));
+            auto rhs = m.dFree.head(nf);
+            rhs = -m.gFree.head(nf);
+            llt.solveInPlace(rhs);
             m.d.setZero();
             for (int a = 0; a < nf; ++a)
                 m.d[m.freeIdx[static_cast<size_t>(a)]] = m.dFree[a];
             m.trial = m.z + m.d;
             project(m.trial);
-            const auto step = m.trial - m.z;
-            const double predicted = -(m.g.dot(step) + 0.5 * step.dot(m.H * step));
+            m.step = m.trial - m.z;
+            m.Hstep.noalias() = m.H * m.step;
+            const double predicted = -(m.g.dot(m.step) + 0.5 * m.step.dot(m.Hstep));
             Jt = cost(m.trial);
             if (std::isfinite(Jt) && Jt < J && predicted > 0) {
                 const double rho = (J - Jt) / predicted;

@@ -9,3 +9,4 @@ target_link_libraries(test_store PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann
 add_executable(tape_digest expr/TapeDigest.cpp)
 target_link_libraries(tape_digest PRIVATE mpct_core)
 add_dependencies(test_expr tape_digest)
+mpct_add_test(test_alloc sim/FastSolverAllocationTest.cpp)
