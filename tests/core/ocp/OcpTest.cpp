@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <random>
 
 using namespace mpct;
@@ -76,6 +77,28 @@ std::vector<double> randomZ(const Ocp& ocp, std::mt19937_64& rng)
         z[i] = U(rng);
     }
     return z;
+}
+
+/// Every entry of the Hessian `H` [n x n] at z against central differences of the exact
+/// gradient; `tol(fd)` is the allowed error for an entry whose difference quotient is fd.
+void expectHessianMatchesGradientDifferences(const Ocp& ocp, const OcpContext& ctx, OcpWorkspace& ws,
+                                             const std::vector<double>& z, const Eigen::MatrixXd& H,
+                                             const std::function<double(double)>& tol, const std::string& what)
+{
+    const int n = ocp.nz();
+    const double h = 1e-6;
+    std::vector<double> gp(z.size()), gm(z.size());
+    for (int j = 0; j < n; ++j) {
+        auto zp = z, zm = z;
+        zp[static_cast<size_t>(j)] += h;
+        zm[static_cast<size_t>(j)] -= h;
+        ocp.costGradient(zp.data(), ctx, ws, gp.data());
+        ocp.costGradient(zm.data(), ctx, ws, gm.data());
+        for (int i = 0; i < n; ++i) {
+            const double fd = (gp[static_cast<size_t>(i)] - gm[static_cast<size_t>(i)]) / (2 * h);
+            EXPECT_NEAR(H(i, j), fd, tol(fd)) << what << " H(" << i << "," << j << ")";
+        }
+    }
 }
 
 } // namespace
@@ -213,19 +236,8 @@ TEST(Ocp, GaussNewtonIsExactForLinearQuadraticProblems)
         ocp.gaussNewton(z.data(), ctx, *ws, g.data(), H.data());
         Eigen::Map<Eigen::MatrixXd> Hm(H.data(), n, n);
         EXPECT_LE((Hm - Hm.transpose()).norm(), 1e-10 * Hm.norm());
-        for (int j = 0; j < n; ++j) {
-            const double h = 1e-6;
-            auto zp = z, zm = z;
-            zp[static_cast<size_t>(j)] += h;
-            zm[static_cast<size_t>(j)] -= h;
-            std::vector<double> gp(g.size()), gm(g.size());
-            ocp.costGradient(zp.data(), ctx, *ws, gp.data());
-            ocp.costGradient(zm.data(), ctx, *ws, gm.data());
-            for (int i = 0; i < n; ++i) {
-                const double fd = (gp[static_cast<size_t>(i)] - gm[static_cast<size_t>(i)]) / (2 * h);
-                EXPECT_NEAR(Hm(i, j), fd, 1e-5 * std::max(1.0, std::fabs(fd))) << "H(" << i << "," << j << ")";
-            }
-        }
+        expectHessianMatchesGradientDifferences(ocp, ctx, *ws, z, Hm, [](double fd) { return 1e-5 * std::max(1.0, std::fabs(fd)); },
+                                                pi.str());
     }
 }
 
@@ -289,19 +301,7 @@ TEST(Ocp, ExactHessianMatchesFiniteDifferencesOfTheGradient)
             double scale = 1.0;
             for (double v : H)
                 scale = std::max(scale, std::fabs(v));
-            for (int j = 0; j < n; ++j) {
-                const double h = 1e-6;
-                auto zp = z, zm = z;
-                zp[static_cast<size_t>(j)] += h;
-                zm[static_cast<size_t>(j)] -= h;
-                std::vector<double> gp(g.size()), gm(g.size());
-                ocp.costGradient(zp.data(), ctx, *ws, gp.data());
-                ocp.costGradient(zm.data(), ctx, *ws, gm.data());
-                for (int i = 0; i < n; ++i) {
-                    const double fd = (gp[static_cast<size_t>(i)] - gm[static_cast<size_t>(i)]) / (2 * h);
-                    EXPECT_NEAR(Hm(i, j), fd, 1e-5 * scale) << pi.str() << " H(" << i << "," << j << ")";
-                }
-            }
+            expectHessianMatchesGradientDifferences(ocp, ctx, *ws, z, Hm, [scale](double) { return 1e-5 * scale; }, pi.str());
             // On these nonlinear problems the exact matrix differs from the Gauss-Newton one.
             checked += (Hm - Gm).norm() > 1e-6 * Hm.norm();
         }
