@@ -9,7 +9,6 @@
 #include "StudyRunner.h"
 #include "model/Model.h"
 #include "problem/ProblemReader.h"
-#include "solver/FastSolver.h"
 #include "store/ProjectStore.h"
 #include "store/StudySession.h"
 
@@ -436,11 +435,7 @@ void MainWindow::simulateCandidate(int candidate)
     m_run->setEnabled(false);
     statusBar()->showMessage(tr("Simulating candidate %1 on %2 scenarios...").arg(candidate).arg(scenarios.size()));
     QThread* t = QThread::create([model, c, o, scenarios, results] {
-        const std::string name = c.solver.empty() ? o.eval.solverName : c.solver;
-        std::unique_ptr<Solver> solver = makeSolver(name);
-        std::unique_ptr<Clock> clock = makeClock(o.eval.clock, name);
-        for (const Scenario& sc : scenarios)
-            results->push_back(simulate(model, c.pi, sc, o.eval.sim, *solver, *clock, o.eval.solver));
+        *results = closedLoops(model, c.pi, c.solver, o.eval, scenarios);
     });
     connect(t, &QThread::finished, this, [this, t, results, candidate] {
         t->deleteLater();

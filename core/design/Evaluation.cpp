@@ -51,6 +51,23 @@ int BatchEvaluation::firstFailure() const
     return -1;
 }
 
+std::vector<ClosedLoopResult> closedLoops(std::shared_ptr<const Model> model, const DesignVector& pi,
+                                          const std::string& solver, const EvalOptions& options,
+                                          const std::vector<Scenario>& scenarios,
+                                          const std::function<bool()>& cancelled)
+{
+    const std::string name = solver.empty() ? options.solverName : solver;
+    std::unique_ptr<Solver> s = makeSolver(name);
+    std::unique_ptr<Clock> clock = makeClock(options.clock, name);
+    std::vector<ClosedLoopResult> out;
+    for (const Scenario& sc : scenarios) {
+        if (cancelled && cancelled())
+            break;
+        out.push_back(simulate(model, pi, sc, options.sim, *s, *clock, options.solver));
+    }
+    return out;
+}
+
 struct ClosedLoopEvaluator::Impl {
     std::shared_ptr<const Model> model;
     std::vector<std::vector<Scenario>> batches;

@@ -77,6 +77,13 @@ public:
     virtual BatchEvaluation evaluate(const EvalRequest& request, const std::function<bool()>& cancelled = {}) = 0;
 };
 
+/// Full closed loops (trajectories kept) of setting `pi` with `solver` (empty: the options')
+/// on `scenarios`, for charts. Stops early, returning those done, when `cancelled` says so.
+std::vector<ClosedLoopResult> closedLoops(std::shared_ptr<const Model> model, const DesignVector& pi,
+                                          const std::string& solver, const EvalOptions& options,
+                                          const std::vector<Scenario>& scenarios,
+                                          const std::function<bool()>& cancelled = {});
+
 /// The real thing: Ipopt in closed loop on the study's scenario batches.
 class ClosedLoopEvaluator final : public Evaluator {
 public:

@@ -4,7 +4,6 @@
 #include "exec/WorkerPool.h"
 #include "model/Model.h"
 #include "problem/ProblemReader.h"
-#include "solver/FastSolver.h"
 
 #include <chrono>
 
@@ -135,15 +134,10 @@ StudyResult StudySession::run(const SessionOptions& so, StudyObserver* observer)
     const auto best = res.admissibleByCost();
     for (size_t k = 0; k < best.size() && static_cast<int>(k) < so.trajectoriesFor; ++k) {
         const Candidate& c = res.candidates[static_cast<size_t>(best[k])];
-        const std::string name = c.solver.empty() ? m_options.eval.solverName : c.solver;
-        std::unique_ptr<Solver> solver = makeSolver(name);
-        std::unique_ptr<Clock> clock = makeClock(m_options.eval.clock, name);
-        for (size_t i = 0; i < m_batches[0].size(); ++i) {
-            if (observer && observer->cancelRequested())
-                break;
-            ClosedLoopResult r = simulate(m_model, c.pi, m_batches[0][i], m_options.eval.sim, *solver, *clock, m_options.eval.solver);
-            m_store->saveTrajectory(m_studyId, StoredTrajectory{c.index, 0, static_cast<int>(i), r});
-        }
+        const auto loops = closedLoops(m_model, c.pi, c.solver, m_options.eval, m_batches[0],
+                                       [observer] { return observer && observer->cancelRequested(); });
+        for (size_t i = 0; i < loops.size(); ++i)
+            m_store->saveTrajectory(m_studyId, StoredTrajectory{c.index, 0, static_cast<int>(i), loops[i]});
     }
     m_store->setStudyStatus(m_studyId, "finished", wall);
     return res;
