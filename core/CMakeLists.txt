@@ -17,6 +17,8 @@ add_library(mpct_core STATIC
   model/Model.cpp
   ocp/DesignVector.cpp
   ocp/Ocp.cpp
+  ocp/OcpSensitivities.cpp
+  ocp/OcpStagewise.cpp
   ocp/Rk4.cpp
   sim/ClosedLoop.cpp
   sim/Clock.cpp

@@ -15,6 +15,41 @@ Tape::Tape(int numInputs, std::vector<double> constants, std::vector<Instruction
 {
     if (m_numRegisters < m_numInputs + static_cast<int>(m_constants.size()))
         throw std::logic_error("Tape: register file smaller than inputs and constants");
+    fuseSinCos();
+}
+
+void Tape::fuseSinCos()
+{
+    // sin(a) and cos(a) of the same register become one SinCos at the first of the two. Both
+    // results then exist from that point on; temporaries are written once, so nothing between
+    // the two positions can have changed r[a] or reused the second destination.
+    for (size_t i = 0; i < m_code.size(); ++i) {
+        Instruction& I = m_code[i];
+        if (I.op != Op::Sin && I.op != Op::Cos)
+            continue;
+        const Op other = I.op == Op::Sin ? Op::Cos : Op::Sin;
+        for (size_t j = i + 1; j < m_code.size(); ++j) {
+            if (m_code[j].op != other || m_code[j].a != I.a)
+                continue;
+            const std::int32_t sinDst = I.op == Op::Sin ? I.dst : m_code[j].dst;
+            const std::int32_t cosDst = I.op == Op::Sin ? m_code[j].dst : I.dst;
+            I = Instruction{Op::SinCos, sinDst, I.a, cosDst, 0};
+            m_code.erase(m_code.begin() + static_cast<std::ptrdiff_t>(j));
+            break;
+        }
+    }
+}
+
+bool Tape::isZeroOutput(int i) const
+{
+    const int reg = m_outputs[static_cast<size_t>(i)];
+    const int c = reg - m_numInputs;
+    return c >= 0 && c < static_cast<int>(m_constants.size()) && m_constants[static_cast<size_t>(c)] == 0.0;
+}
+
+void Tape::loadConstants(double* r) const
+{
+    std::copy(m_constants.begin(), m_constants.end(), r + m_numInputs);
 }
 
 namespace {
@@ -37,8 +72,14 @@ inline double powi(double x, int n)
 void Tape::eval(const double* in, double* out, double* r) const
 {
     std::memcpy(r, in, sizeof(double) * static_cast<size_t>(m_numInputs));
-    if (!m_constants.empty())
-        std::memcpy(r + m_numInputs, m_constants.data(), sizeof(double) * m_constants.size());
+    loadConstants(r);
+    run(r);
+    for (size_t i = 0; i < m_outputs.size(); ++i)
+        out[i] = r[m_outputs[i]];
+}
+
+void Tape::run(double* r) const
+{
     for (const Instruction& I : m_code) {
         const double a = r[I.a];
         double v;
@@ -68,18 +109,17 @@ void Tape::eval(const double* in, double* out, double* r) const
         case Op::Atan2: v = std::atan2(a, r[I.b]); break;
         case Op::Min: v = std::min(a, r[I.b]); break;
         case Op::Max: v = std::max(a, r[I.b]); break;
+        case Op::SinCos: ::sincos(a, &v, &r[I.b]); break;
         default: v = std::nan(""); break;
         }
         r[I.dst] = v;
     }
-    for (size_t i = 0; i < m_outputs.size(); ++i)
-        out[i] = r[m_outputs[i]];
 }
 
 std::string Tape::listing() const
 {
     static const char* names[] = {"add", "sub", "mul", "div", "neg", "powi", "pow", "sqrt", "sin", "cos", "tan", "asin", "acos",
-                                  "atan", "sinh", "cosh", "tanh", "exp", "log", "abs", "sign", "step", "atan2", "min", "max"};
+                                  "atan", "sinh", "cosh", "tanh", "exp", "log", "abs", "sign", "step", "atan2", "min", "max", "sincos"};
     std::string out;
     for (size_t i = 0; i < m_constants.size(); ++i) {
         char b[64];
@@ -92,6 +132,8 @@ std::string Tape::listing() const
                             I.op == Op::Atan2 || I.op == Op::Min || I.op == Op::Max;
         if (binary)
             std::snprintf(b, sizeof b, "r%d = %s r%d r%d\n", I.dst, names[static_cast<int>(I.op)], I.a, I.b);
+        else if (I.op == Op::SinCos)
+            std::snprintf(b, sizeof b, "r%d, r%d = sincos r%d\n", I.dst, I.b, I.a);
         else if (I.op == Op::Powi)
             std::snprintf(b, sizeof b, "r%d = powi r%d %d\n", I.dst, I.a, I.n);
         else

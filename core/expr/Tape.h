@@ -14,9 +14,10 @@ enum class Op : std::uint8_t {
     Add, Sub, Mul, Div, Neg, Powi, Pow, Sqrt,
     Sin, Cos, Tan, Asin, Acos, Atan, Sinh, Cosh, Tanh, Exp, Log,
     Abs, Sign, Step, Atan2, Min, Max,
+    SinCos, ///< r[dst] = sin(r[a]), r[b] = cos(r[a]): one libm call for both (rotations need both)
 };
 
-/// `r[dst] = op(r[a], r[b])`; Powi keeps its integer exponent in `n`.
+/// `r[dst] = op(r[a], r[b])`; Powi keeps its integer exponent in `n`; SinCos writes two registers.
 struct Instruction {
     Op op;
     std::int32_t dst;
@@ -25,7 +26,8 @@ struct Instruction {
     std::int32_t n;
 };
 
-/// Register layout: [inputs | constants | temporaries]. Outputs name registers.
+/// Register layout: [inputs | constants | temporaries]. Outputs name registers. Every
+/// temporary is written by exactly one instruction.
 class Tape {
 public:
     Tape() = default;
@@ -41,6 +43,16 @@ public:
     /// in: [numInputs]; out: [numOutputs]; work: [workSize()] scratch owned by the caller.
     void eval(const double* in, double* out, double* work) const;
 
+    /// The in-place form for hot loops (see TapeFrame): `r` [workSize()] already holds the inputs
+    /// in its first numInputs() registers and the constants after them (`loadConstants`, once);
+    /// results stay in the registers, read through outputRegister(). No copies at all.
+    void run(double* r) const;
+    void loadConstants(double* r) const;
+    int outputRegister(int i) const { return m_outputs[static_cast<size_t>(i)]; }
+    /// True if output i is the constant 0 whatever the inputs (a structural zero of a Jacobian
+    /// or Hessian): the OCP skips those entries.
+    bool isZeroOutput(int i) const;
+
     /// A readable listing of the instructions ("r7 = mul r2 r5"), for `mpctuner check --listing`.
     std::string listing() const;
 
@@ -48,11 +60,30 @@ public:
     std::vector<double> operator()(const std::vector<double>& in) const;
 
 private:
+    void fuseSinCos();
+
     int m_numInputs = 0;
     int m_numRegisters = 0;
     std::vector<double> m_constants;
     std::vector<Instruction> m_code;
     std::vector<std::int32_t> m_outputs;
+};
+
+/// A tape with its own register file: write the inputs, run, read the outputs in place. The
+/// constants are loaded once, when the frame is made. Owned by one thread.
+class TapeFrame {
+public:
+    TapeFrame() = default;
+    explicit TapeFrame(const Tape& t) : m_tape(&t), m_r(static_cast<size_t>(t.workSize()), 0.0) { t.loadConstants(m_r.data()); }
+    double* inputs() { return m_r.data(); }
+    void run() { m_tape->run(m_r.data()); }
+    double out(int i) const { return m_r[static_cast<size_t>(m_tape->outputRegister(i))]; }
+    /// Register of output i, for loops that read the same outputs on every run.
+    const double* registers() const { return m_r.data(); }
+
+private:
+    const Tape* m_tape = nullptr;
+    std::vector<double> m_r;
 };
 
 } // namespace mpct

@@ -9,10 +9,16 @@
 /// N_pred prediction steps of n_steps RK4 sub-steps of h = tau_u / n_steps; stage cost and
 /// constraints at the state reached at the end of each sub-step.
 ///
-/// Derivatives are exact: forward sensitivities S = dx/dz through the RK4 recursion give the
-/// gradient and the Gauss-Newton Hessian (exact Hessians of l, Psi and of the squared penalty
-/// in (x, u), second derivatives of the dynamics neglected). The Ocp is immutable; all
-/// per-evaluation state lives in an OcpWorkspace owned by the caller.
+/// Derivatives are exact. The gradient and the Gauss-Newton Hessian (exact Hessians of l, Psi
+/// and of the squared penalty in (x, u), second derivatives of the dynamics neglected) are
+/// condensed stage by stage (OcpStagewise.cpp): within one prediction step, sensitivities with
+/// respect to (x_k, u) only (nx x (nx+nu), whatever nz) and the local Gauss-Newton model; then an
+/// adjoint sweep for the gradient and a backward cost-to-go recursion for the Hessian, so that
+/// the work per RK4 sub-step does not grow with nz, and the structural zeros of df/dx, df/du,
+/// dc/dx and of the stage-cost Hessian are skipped. The exact Hessian keeps forward
+/// sensitivities S = dx/dz and their second order (OcpSensitivities.cpp), which also give the
+/// Gauss-Newton matrix the direct way, as a reference. The Ocp is immutable; all per-evaluation
+/// state lives in an OcpWorkspace owned by the caller.
 
 #include "model/Model.h"
 #include "ocp/DesignVector.h"
@@ -66,21 +72,51 @@ public:
     /// with the Hessians of f and c; several times the cost of gaussNewton).
     double exactHessian(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad,
                         double* hess) const;
+    /// The same Gauss-Newton matrix as gaussNewton, summed directly from the forward
+    /// sensitivities dx/dz at every sub-step (O(nz^2) per sub-step): the reference of the tests.
+    double gaussNewtonBySensitivities(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad,
+                                      double* hess) const;
+
+    /// A structurally non-zero entry (row i, column j) of a tape's matrix output, and the
+    /// register that holds it after the tape has run.
+    struct Entry {
+        int i, j, reg;
+    };
 
 private:
-    double evaluate(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad,
-                    double* hess, bool exact) const;
+    double evaluateValues(const double* z, const OcpContext& c, OcpWorkspace& ws) const;
+    double evaluateStagewise(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad, double* hess) const;
+    template <int Width>
+    double stagewise(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad, double* hess) const;
+    double evaluateSensitivities(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad,
+                                 double* hess, bool exact) const;
 
     std::shared_ptr<const Model> m_model;
     DesignVector m_pi;
     int m_nSteps;
     double m_tauU, m_h;
     std::vector<double> m_zMin, m_zMax;
+    // Structural non-zeros: df/dx, df/du, dc/dx, dc/du, and the upper triangle (i <= j) of the
+    // stage-cost Hessian in (x, u).
+    std::vector<Entry> m_fx, m_fu, m_cx, m_cu, m_lzz;
 };
 
 /// Scratch of one evaluation, sized for one Ocp. Not shared between threads.
 struct OcpWorkspace {
     explicit OcpWorkspace(const Ocp& ocp);
+
+    // ---- values and the stage-wise derivatives (row-major buffers) ---------------------------
+    int stride;                      ///< row length of the (x, u) buffers: nx+nu padded to 8 or 16
+    TapeFrame f, fJac, c, cJac, l, lDer, psi, psiDer; ///< one register file per tape
+    std::vector<double> xv, kv;      ///< state [nx], RK4 slopes [4 x nx]
+    std::vector<double> G;           ///< [(nx+nu) x (nx+nu)]: [P; 0 I], P = d x / d(x_k, u) in the step
+    std::vector<double> Ps, KP;      ///< P at an RK4 stage [nx x (nx+nu)], slopes of P [4 x nx x (nx+nu)]
+    std::vector<double> q, Q, r;     ///< local gradient [nx+nu], Gauss-Newton matrix, a constraint row
+    std::vector<double> stepP, stepq, stepQ; ///< per prediction step: P, q, Q (then the cost-to-go Q)
+    std::vector<double> lam, vt, Wm, WP;     ///< adjoint [nx], [nx+nu], cost-to-go Hessian [nx x nx], W P
+    std::vector<double> S0, S1;      ///< d x_k / dz [nx x nz], two buffers
+
+    // ---- forward sensitivities (exact Hessian, reference Gauss-Newton) ----------------------
     std::vector<double> in;          ///< [x | u | p | q] tape input
     std::vector<double> tape;        ///< tape scratch
     std::vector<double> fOut, cOut, lOut, psiOut; ///< tape outputs

@@ -25,9 +25,9 @@ double ThreadCpuClock::elapsed(double mark, const SolveWork&) const { return thi
 double ModelClock::elapsed(double, const SolveWork& w) const
 {
     const double values = w.costEvaluations + w.gradientEvaluations + w.hessianEvaluations;
-    const double columns = static_cast<double>(w.nz) * (w.gradientEvaluations + 2.0 * w.hessianEvaluations);
-    return m_costs.perSolve + m_costs.perIteration * w.iterations +
-           w.subSteps * (m_costs.perSubStep * values + m_costs.perSubStepColumn * columns);
+    const double derivatives = m_costs.perSubStepGradient * (w.gradientEvaluations + w.hessianEvaluations) +
+                               m_costs.perSubStepHessian * w.hessianEvaluations;
+    return m_costs.perSolve + m_costs.perIteration * w.iterations + w.subSteps * (m_costs.perSubStep * values + derivatives);
 }
 
 ModelClock::Costs ModelClock::calibratedFor(const std::string& solver)

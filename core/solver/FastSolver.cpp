@@ -20,8 +20,8 @@ double now()
 
 struct FastSolver::Memory {
     int n = -1;
-    Eigen::VectorXd z, g, d, trial, best, lo, hi, gFree, dFree, step, Hstep;
-    Eigen::MatrixXd H, Hff;
+    Eigen::VectorXd z, g, gTrial, d, trial, best, lo, hi, gFree, dFree, step, Hstep;
+    Eigen::MatrixXd H, HTrial, Hff;
     std::vector<int> freeIdx;
     double lambda = 1e-3; ///< Levenberg-Marquardt damping, per solve
 
@@ -30,9 +30,10 @@ struct FastSolver::Memory {
         if (size == n)
             return;
         n = size;
-        for (Eigen::VectorXd* v : {&z, &g, &d, &trial, &best, &lo, &hi, &gFree, &dFree, &step, &Hstep})
+        for (Eigen::VectorXd* v : {&z, &g, &gTrial, &d, &trial, &best, &lo, &hi, &gFree, &dFree, &step, &Hstep})
             v->setZero(n);
         H.setZero(n, n);
+        HTrial.setZero(n, n);
         Hff.setZero(n, n);
         freeIdx.reserve(static_cast<size_t>(n));
     }
@@ -115,7 +116,9 @@ SolveResult FastSolver::solve(const Ocp& ocp, const OcpContext& ctx, OcpWorkspac
         // Levenberg-Marquardt on the free variables: (H_FF + lambda D) d = -g_F, D the diagonal
         // of H_FF. lambda adapts to how well the Gauss-Newton model predicted the decrease,
         // which keeps steps sensible far from the optimum (cold starts, stiff penalties).
-        bool accepted = false;
+        // The first trial is evaluated with its derivatives: it is usually accepted, and then
+        // its gradient and Hessian are the next iteration's, at no extra cost.
+        bool accepted = false, haveDerivatives = false;
         double Jt = J;
         for (int attempt = 0; attempt < 25 && nf > 0; ++attempt) {
             for (int a = 0; a < nf; ++a)
@@ -140,7 +143,13 @@ SolveResult FastSolver::solve(const Ocp& ocp, const OcpContext& ctx, OcpWorkspac
             m.step = m.trial - m.z;
             m.Hstep.noalias() = m.H * m.step;
             const double predicted = -(m.g.dot(m.step) + 0.5 * m.step.dot(m.Hstep));
-            Jt = cost(m.trial);
+            haveDerivatives = attempt == 0;
+            if (haveDerivatives) {
+                Jt = timed([&] { return evaluateWithHessian(ocp, mode, m.trial.data(), ctx, ws, m.gTrial.data(), m.HTrial.data()); });
+                ++w.hessianEvaluations;
+            } else {
+                Jt = cost(m.trial);
+            }
             if (std::isfinite(Jt) && Jt < J && predicted > 0) {
                 const double rho = (J - Jt) / predicted;
                 if (rho > 0.75)
@@ -154,6 +163,7 @@ SolveResult FastSolver::solve(const Ocp& ocp, const OcpContext& ctx, OcpWorkspac
         }
         if (!accepted) {
             // Projected gradient step with Armijo backtracking.
+            haveDerivatives = false;
             double t = 1.0 / std::max(1.0, scale);
             for (int ls = 0; ls < 40 && !accepted; ++ls, t *= 0.5) {
                 m.trial = m.z - t * m.g;
@@ -169,8 +179,14 @@ SolveResult FastSolver::solve(const Ocp& ocp, const OcpContext& ctx, OcpWorkspac
             break;
         }
         m.z = m.trial;
-        J = timed([&] { return evaluateWithHessian(ocp, mode, m.z.data(), ctx, ws, m.g.data(), m.H.data()); });
-        ++w.hessianEvaluations;
+        if (haveDerivatives) {
+            J = Jt;
+            m.g.swap(m.gTrial);
+            m.H.swap(m.HTrial);
+        } else {
+            J = timed([&] { return evaluateWithHessian(ocp, mode, m.z.data(), ctx, ws, m.g.data(), m.H.data()); });
+            ++w.hessianEvaluations;
+        }
         if (!std::isfinite(J) || !m.g.allFinite()) {
             r.status = SolveStatus::EvaluationError;
             r.message = "the cost or its gradient is not finite";

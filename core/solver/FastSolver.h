@@ -7,8 +7,10 @@
 /// variables at a bound whose gradient pushes outward; on the free ones take a projected
 /// Levenberg-Marquardt step (H_FF + lambda diag(H_FF)) d = -g_F by Cholesky, lambda adapted to
 /// the ratio of actual to predicted decrease (rejected trials raise it and retry); if no trial
-/// decreases J, a projected gradient step with Armijo backtracking. One iteration =
-/// one Hessian evaluation, as in Ipopt, so max_iter means the same for both. Converged when the
+/// decreases J, a projected gradient step with Armijo backtracking. The first trial of an
+/// iteration is evaluated with its gradient and Hessian, which become the next iteration's when
+/// it is accepted (most of the time), so an iteration usually costs one evaluation. One
+/// iteration = one accepted step, as in Ipopt, so max_iter means the same for both. Converged when the
 /// projected gradient ||P(z - g) - z||_inf <= tol * max(1, |J|).
 ///
 /// Each instance owns its workspace: no shared state, so one solver per thread runs in

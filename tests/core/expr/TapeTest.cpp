@@ -143,16 +143,35 @@ TEST(Tape, SharesCommonSubexpressions)
     auto r = parseExpression("sin(a*b) + sin(a*b)^2 + cos(a*b)", nullptr);
     ASSERT_TRUE(r);
     const ex f = ginac::toGinac(*r.tree, names);
-    // a*b, sin, square, cos and two additions: each subexpression once.
+    // a*b, sin and cos (fused into one sincos), square and two additions: each subexpression once.
     Tape t = ginac::lower({f}, {a, b});
-    EXPECT_EQ(t.numInstructions(), 6);
+    EXPECT_EQ(t.numInstructions(), 5);
+    EXPECT_NE(t.listing().find("sincos"), std::string::npos) << t.listing();
     // Two outputs sharing everything but the last operation.
     Tape two = ginac::lower({f, f * a}, {a, b});
-    EXPECT_EQ(two.numInstructions(), 7);
+    EXPECT_EQ(two.numInstructions(), 6);
     std::vector<double> out = two({0.3, 0.7});
     const double ab = 0.21;
     EXPECT_NEAR(out[0], std::sin(ab) + std::sin(ab) * std::sin(ab) + std::cos(ab), 1e-15);
     EXPECT_NEAR(out[1], 0.3 * out[0], 1e-15);
+}
+
+TEST(Tape, InPlaceFramesMatchEvalAndKnowStructuralZeros)
+{
+    // d/dc of a function of a and b is structurally zero; the frame gives eval's values in place.
+    Compiled c = compile("a*sin(b) + cos(b)*a^2");
+    const std::vector<double> in{0.4, -1.3, 2.0};
+    const std::vector<double> out = c.tape(in);
+    TapeFrame frame(c.tape);
+    std::copy(in.begin(), in.end(), frame.inputs());
+    frame.run();
+    for (int i = 0; i < c.tape.numOutputs(); ++i)
+        EXPECT_EQ(frame.out(i), out[static_cast<size_t>(i)]) << i;
+    EXPECT_FALSE(c.tape.isZeroOutput(0));
+    EXPECT_FALSE(c.tape.isZeroOutput(1)); // d/da
+    EXPECT_FALSE(c.tape.isZeroOutput(2)); // d/db
+    EXPECT_TRUE(c.tape.isZeroOutput(3));  // d/dc
+    EXPECT_EQ(out[3], 0.0);
 }
 
 TEST(Tape, KinkFunctionsHaveRealDerivatives)

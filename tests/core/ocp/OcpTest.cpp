@@ -265,6 +265,94 @@ TEST(Ocp, GaussNewtonIsPositiveSemidefiniteForConvexCosts)
     EXPECT_GT(es.eigenvalues().maxCoeff(), 0.0);
 }
 
+// A chain of nx states driven by nu inputs: nonlinear couplings, a stage cost with cross terms
+// (off-diagonal Hessian entries) and one soft bound per state, in any size: nx + nu <= 8, <= 16
+// and above exercise the three row widths of the stage-wise evaluation.
+std::string chain(int nx, int nu)
+{
+    auto X = [](int i) { return "x" + std::to_string(i); };
+    auto U = [](int j) { return "u" + std::to_string(j); };
+    std::string xs, us, ode, cstr, stage, terminal, x0;
+    for (int i = 0; i < nx; ++i) {
+        xs += (i ? ", \"" : "\"") + X(i) + "\"";
+        const std::string next = X((i + 1) % nx);
+        ode += X(i) + " = \"" + next + " - 0.3*sin(" + X(i) + ") + 0.5*" + U(i % nu) + (i % 2 ? "*" + X(i) : "") + "\"\n";
+        cstr += "c" + std::to_string(i) + " = \"" + X(i) + "/0.4 - 1\"\n";
+        stage += (i ? " + " : "") + std::to_string(i + 1) + "*" + X(i) + "^2 + 0.2*" + X(i) + "*" + U(i % nu);
+        terminal += (i ? " + " : "") + X(i) + "^2 + 0.1*" + X(i) + "*" + X((i + 1) % nx);
+        x0 += X(i) + " = " + std::to_string(0.8 - 0.2 * i) + "\n";
+    }
+    for (int j = 0; j < nu; ++j) {
+        us += (j ? ", \"" : "\"") + U(j) + "\"";
+        stage += " + 0.1*" + U(j) + "^2";
+    }
+    std::string mins, maxs;
+    for (int j = 0; j < nu; ++j) {
+        mins += (j ? ", " : "") + std::string("-2");
+        maxs += (j ? ", " : "") + std::string("2");
+    }
+    return test::document("[variables]\nx = [" + xs + "]\nu = [" + us + "]\n[controls]\nmin = [" + mins + "]\nmax = [" + maxs +
+                          "]\n[ode]\n" + ode + "[constraints]\n" + cstr + "[cost]\nstage = \"" + stage + "\"\nterminal = \"" +
+                          terminal + "\"\n[scenario.x0]\n" + x0);
+}
+
+TEST(Ocp, StagewiseDerivativesMatchTheDirectSensitivitySums)
+{
+    // The condensed gradient and Gauss-Newton matrix (adjoint and cost-to-go recursions) against
+    // the same quantities summed from dx/dz at every sub-step, with active soft constraints.
+    std::mt19937_64 rng(21);
+    struct Setup {
+        std::shared_ptr<const Model> model;
+        std::vector<double> x0, p, q;
+    };
+    std::vector<Setup> setups{
+        {test::compileText(kPendulum), {0.9, 0.7}, {9.81}, {0.2}},
+        {test::example("pvtol.toml"), {1, -1, 2.0, 0, 0, 0.9}, {0.04, 1.0}, {0, 0, 0.5, 1.0}},
+        {test::example("cstr.toml"), {0.5, 1.5}, {0.072, 8}, {0.5, 1.6}},
+        {test::compileText(chain(7, 3)), {}, {}, {}},
+        {test::compileText(chain(15, 3)), {}, {}, {}},
+    };
+    for (auto& s : setups)
+        if (s.x0.empty())
+            for (int i = 0; i < s.model->nx(); ++i)
+                s.x0.push_back(0.8 - 0.2 * i);
+    int active = 0;
+    for (const auto& s : setups) {
+        for (int trial = 0; trial < 4; ++trial) {
+            DesignVector pi;
+            pi.kappa = 1 + static_cast<int>(rng() % 3);
+            pi.mu_d = (rng() % 3) / 2.0;
+            pi.N_pred = 3 + static_cast<int>(rng() % 8);
+            pi.n_ctr = 1 + static_cast<int>(rng() % static_cast<unsigned>(pi.N_pred));
+            pi.rho_f = 4;
+            pi.rho_cstr = 1e4;
+            Ocp ocp(s.model, pi);
+            auto ws = ocp.makeWorkspace();
+            OcpContext ctx{s.x0.data(), s.p.data(), s.q.data()};
+            const int n = ocp.nz();
+            std::vector<double> z = randomZ(ocp, rng), g(static_cast<size_t>(n)), gRef(g), H(static_cast<size_t>(n * n)), HRef(H);
+            const double J = ocp.gaussNewton(z.data(), ctx, *ws, g.data(), H.data());
+            const double JRef = ocp.gaussNewtonBySensitivities(z.data(), ctx, *ws, gRef.data(), HRef.data());
+            EXPECT_NEAR(J, JRef, 1e-12 * std::max(1.0, std::fabs(JRef))) << pi.str();
+            EXPECT_NEAR(J, ocp.cost(z.data(), ctx, *ws), 1e-12 * std::max(1.0, std::fabs(J)));
+            std::vector<double> gOnly(g.size());
+            EXPECT_NEAR(ocp.costGradient(z.data(), ctx, *ws, gOnly.data()), J, 1e-12 * std::max(1.0, std::fabs(J)));
+            Eigen::Map<Eigen::VectorXd> gm(g.data(), n), gr(gRef.data(), n), go(gOnly.data(), n);
+            Eigen::Map<Eigen::MatrixXd> Hm(H.data(), n, n), Hr(HRef.data(), n, n);
+            EXPECT_LE((gm - gr).norm(), 1e-10 * std::max(1.0, gr.norm())) << pi.str();
+            EXPECT_EQ(gm, go);
+            EXPECT_LE((Hm - Hr).norm(), 1e-10 * std::max(1.0, Hr.norm())) << pi.str() << "\n" << Hm << "\n\n" << Hr;
+            EXPECT_LE((Hm - Hm.transpose()).norm(), 1e-12 * std::max(1.0, Hm.norm()));
+            // Soft constraints active somewhere: the penalty rows are part of what is compared.
+            DesignVector doubled = pi;
+            doubled.rho_cstr = 2 * pi.rho_cstr;
+            Ocp stiffer(s.model, doubled);
+            active += stiffer.cost(z.data(), ctx, *stiffer.makeWorkspace()) > J + 1e-9;
+        }
+    }
+    EXPECT_GE(active, 8);
+}
+
 TEST(Ocp, ExactHessianMatchesFiniteDifferencesOfTheGradient)
 {
     std::mt19937_64 rng(13);
