@@ -18,7 +18,7 @@ std::string join(const std::vector<std::string>& v)
     return s;
 }
 
-int runCheck(const std::string& file)
+int runCheck(const std::string& file, bool listing)
 {
     ReadResult r = readProblemFile(file);
     if (!r.problem) {
@@ -45,8 +45,13 @@ int runCheck(const std::string& file)
     if (!p.q.empty())
         std::cout << "  q: " << join(p.q) << "\n";
     std::cout << "  instructions per function:\n";
+    // Structural zeros are skipped by the OCP's derivative sweeps: worth seeing.
     auto line = [](const char* name, const Tape& t) {
-        std::cout << "    " << name << ": " << t.numInstructions() << " (" << t.numOutputs() << " outputs)\n";
+        int nonzero = 0;
+        for (int i = 0; i < t.numOutputs(); ++i)
+            nonzero += !t.isZeroOutput(i);
+        std::cout << "    " << name << ": " << t.numInstructions() << " (" << t.numOutputs() << " outputs, " << nonzero
+                  << " not structurally zero)\n";
     };
     line("f              ", m->dynamics());
     line("f, df/dx, df/du", m->dynamicsJacobian());
@@ -56,6 +61,16 @@ int runCheck(const std::string& file)
     line("l, grad, Hess  ", m->stageCostDerivatives());
     line("Psi            ", m->terminalCost());
     line("Psi, grad, Hess", m->terminalCostDerivatives());
+    if (listing)
+        for (const auto& [name, t] : {std::pair<const char*, const Tape*>{"f", &m->dynamics()},
+                                      {"f, df/dx, df/du", &m->dynamicsJacobian()},
+                                      {"c", &m->constraints()},
+                                      {"c, dc/dx, dc/du", &m->constraintsJacobian()},
+                                      {"l", &m->stageCost()},
+                                      {"l, grad, Hess", &m->stageCostDerivatives()},
+                                      {"Psi", &m->terminalCost()},
+                                      {"Psi, grad, Hess", &m->terminalCostDerivatives()}})
+            std::cout << "\n# " << name << "\n" << t->listing();
     return 0;
 }
 
@@ -65,8 +80,10 @@ void addCheckCommand(CLI::App& app, int& exitCode)
 {
     auto* cmd = app.add_subcommand("check", "Validate a problem document and print a summary");
     auto file = std::make_shared<std::string>();
+    auto listing = std::make_shared<bool>(false);
     cmd->add_option("FILE", *file, "problem document (.toml)")->required();
-    cmd->callback([file, &exitCode] { exitCode = runCheck(*file); });
+    cmd->add_flag("--listing", *listing, "also print the compiled instructions of every function");
+    cmd->callback([file, listing, &exitCode] { exitCode = runCheck(*file, *listing); });
 }
 
 } // namespace mpct::cli

@@ -84,6 +84,7 @@ SolveResult FastSolver::solve(const Ocp& ocp, const OcpContext& ctx, OcpWorkspac
         r.message = "the cost or its gradient is not finite at the initial point";
     }
 
+    bool fuseFirstTrial = true;
     while (r.status == SolveStatus::MaxIterations) {
         // Converged? (projected gradient, scaled like Ipopt's relative tolerance)
         m.trial = m.z - m.g;
@@ -116,9 +117,10 @@ SolveResult FastSolver::solve(const Ocp& ocp, const OcpContext& ctx, OcpWorkspac
         // Levenberg-Marquardt on the free variables: (H_FF + lambda D) d = -g_F, D the diagonal
         // of H_FF. lambda adapts to how well the Gauss-Newton model predicted the decrease,
         // which keeps steps sensible far from the optimum (cold starts, stiff penalties).
-        // The first trial is evaluated with its derivatives: it is usually accepted, and then
-        // its gradient and Hessian are the next iteration's, at no extra cost.
-        bool accepted = false, haveDerivatives = false;
+        // While first trials keep being accepted, the first trial is evaluated with its
+        // derivatives, which are then the next iteration's at no extra cost; after a rejection
+        // the first trial costs only J again (the penalty kinks make runs of rejections).
+        bool accepted = false, haveDerivatives = false, firstAttempt = false;
         double Jt = J;
         for (int attempt = 0; attempt < 25 && nf > 0; ++attempt) {
             for (int a = 0; a < nf; ++a)
@@ -143,7 +145,7 @@ SolveResult FastSolver::solve(const Ocp& ocp, const OcpContext& ctx, OcpWorkspac
             m.step = m.trial - m.z;
             m.Hstep.noalias() = m.H * m.step;
             const double predicted = -(m.g.dot(m.step) + 0.5 * m.step.dot(m.Hstep));
-            haveDerivatives = attempt == 0;
+            haveDerivatives = attempt == 0 && fuseFirstTrial;
             if (haveDerivatives) {
                 Jt = timed([&] { return evaluateWithHessian(ocp, mode, m.trial.data(), ctx, ws, m.gTrial.data(), m.HTrial.data()); });
                 ++w.hessianEvaluations;
@@ -157,10 +159,12 @@ SolveResult FastSolver::solve(const Ocp& ocp, const OcpContext& ctx, OcpWorkspac
                 else if (rho < 0.25)
                     m.lambda *= 2;
                 accepted = true;
+                firstAttempt = attempt == 0;
                 break;
             }
             m.lambda = std::min(std::max(m.lambda * 4, 1e-6), 1e12);
         }
+        fuseFirstTrial = accepted && firstAttempt;
         if (!accepted) {
             // Projected gradient step with Armijo backtracking.
             haveDerivatives = false;

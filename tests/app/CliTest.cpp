@@ -58,6 +58,11 @@ TEST(Cli, CheckSummarisesPvtol)
     EXPECT_EQ(r.code, 0) << r.out;
     EXPECT_NE(r.out.find("nx=6 nu=2 np=2 nq=4 nc=4"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("f, df/dx, df/du"), std::string::npos);
+    // 6 values, and 5 + 5 non-zeros in df/dx and df/du out of 36 + 12.
+    EXPECT_NE(r.out.find("(54 outputs, 16 not structurally zero)"), std::string::npos) << r.out;
+    Outcome listed = run("check --listing " + example("pvtol.toml"));
+    EXPECT_EQ(listed.code, 0);
+    EXPECT_NE(listed.out.find("= sincos r2"), std::string::npos) << listed.out; // sin and cos of theta, in one call
 }
 
 TEST(Cli, CheckReportsLineAndColumn)
