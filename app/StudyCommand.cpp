@@ -88,6 +88,7 @@ struct StudyArgs {
     std::string clock = "cpu";
     std::string hessian = "gauss-newton";
     std::string solver = "ipopt";
+    std::string alphaSearch = "realtime";
     int jobs = 1;
     std::string json;
     std::string project;
@@ -164,6 +165,7 @@ int runStudyCommand(StudyArgs& a)
         a.o.eval.clock = a.clock;
         makeClock(a.clock); // validates the name
         a.o.eval.solver.hessian = hessianModeFromString(a.hessian);
+        a.o.alphaSearch = alphaSearchFromString(a.alphaSearch);
         makeSolver(a.solver); // validates the name
         a.o.eval.solverName = a.solver;
         a.o.eval.sim.nominalModel = a.nominal;
@@ -212,6 +214,10 @@ void addStudyCommand(CLI::App& app, int& exitCode)
     cmd->add_option("--jobs", a->jobs, "worker processes (ipopt) or threads (fast)")->capture_default_str();
     cmd->add_flag("--log-penalties", o.bounds.logPenalties, "interpolate rho_f and rho_cstr on a log scale");
     cmd->add_flag("--sample-solver", o.sampleSolver, "draw each candidate's solver (ipopt or fast) as a design component");
+    cmd->add_option("--alpha-search", a->alphaSearch,
+                    "phase 1 looks for the largest alpha that is: realtime (real-time feasible, as in the paper) | "
+                    "admissible (passes every condition on A0)")
+        ->capture_default_str();
     cmd->add_flag("--nominal-model", a->nominal, "controllers use nominal p, plants the scenario's p");
     auto range = [&](const char* name, auto& lo, auto& hi, const char* what) {
         cmd->add_option(std::string("--") + name + "-min", lo, std::string("lower bound of ") + what)->capture_default_str()->group("Design bounds");

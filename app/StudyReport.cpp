@@ -27,7 +27,8 @@ void StudyReport::print(std::ostream& os) const
     os << "\n" << problem.name << ": " << n << " candidates, " << options.nBatches << " batches of " << options.batchSize
        << " scenarios, dev_acc = " << options.eval.sim.devAcc << ", gamma = " << options.eval.sim.gamma
        << ", c_max = " << options.eval.sim.cMax << ", T = " << options.eval.sim.T << " s, eps = " << options.eps
-       << ", clock " << options.eval.clock << "\n\n";
+       << ", clock " << options.eval.clock
+       << (options.alphaSearch == AlphaSearch::Admissible ? ", alpha search: largest admissible alpha" : "") << "\n\n";
     os << "admissible settings: " << adm.size() << " of " << n << " (" << fmt("%.0f", 100.0 * adm.size() / std::max(1, n))
        << "%), best first\n";
     if (!adm.empty()) {
@@ -66,7 +67,9 @@ void StudyReport::print(std::ostream& os) const
             if (cond.rfind("failure:", 0) == 0)
                 cond = "numerical failure";
             if (c.exclusion.batch == 0)
-                ++phase1[cond == "real-time" && c.exclusion.alpha == 0.0 ? "real-time at alpha = 0" : cond + " at alpha_hat"];
+                ++phase1[c.exclusion.alpha == 0.0 && (cond == "real-time" || options.alphaSearch == AlphaSearch::Admissible)
+                             ? cond + " at alpha = 0"
+                             : cond + " at alpha_hat"];
             else
                 ++phase2[cond];
         }

@@ -94,6 +94,11 @@ FR = {
         "Simule le réglage choisi en boucle fermée sur les scénarios de A0 et enregistre les trajectoires",
     "Simulating candidate %1 on %2 scenarios...": "Simulation du candidat %1 sur %2 scénarios...",
     "Candidate %1 simulated": "Candidat %1 simulé", "Simulate": "Simuler", "exact": "exact",
+    "Phase 1 looks for": "La phase 1 cherche",
+    "largest real-time alpha (as in the paper)": "le plus grand alpha temps réel (comme l'article)",
+    "largest admissible alpha": "le plus grand alpha admissible",
+    "What phase 1 looks for on A0. On a fast device the paper's search stops every candidate at alpha = 1, the same setting for all; the admissible search backs off to a cheaper alpha that also keeps the constraints and the contraction.":
+        "Ce que la phase 1 cherche sur A0. Sur une cible rapide, la recherche de l'article arrête chaque candidat à alpha = 1, le même réglage pour tous ; la recherche admissible recule vers un alpha moins coûteux qui respecte aussi les contraintes et la contraction.",
     "Draw the solver per candidate (design component)": "Tirer le solveur de chaque candidat (composante de réglage)", "Solver": "Solveur", "Ipopt (as in the paper)": "Ipopt (comme l'article)",
     "fast dense solver (thread-safe)": "solveur dense rapide (sûr en parallèle)",
     "Worker processes for Ipopt (it cannot run in two threads of one process), threads for the fast solver":

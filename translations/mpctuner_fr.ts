@@ -177,309 +177,309 @@
 <context>
     <name>mpct::gui::MainWindow</name>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="47" />
+        <location filename="../widgets/MainWindow.cpp" line="46" />
         <source>1 Problem</source>
         <translation>1 Problème</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="48" />
+        <location filename="../widgets/MainWindow.cpp" line="47" />
         <source>2 Search space</source>
         <translation>2 Espace de recherche</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="49" />
+        <location filename="../widgets/MainWindow.cpp" line="48" />
         <source>3 Study</source>
         <translation>3 Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="50" />
+        <location filename="../widgets/MainWindow.cpp" line="49" />
         <source>4 Results</source>
         <translation>4 Résultats</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="63" />
+        <location filename="../widgets/MainWindow.cpp" line="62" />
         <source>Study %1 interrupted; Study &gt; Resume continues it</source>
         <translation>Étude %1 interrompue ; Étude &gt; Reprendre la poursuit</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="64" />
+        <location filename="../widgets/MainWindow.cpp" line="63" />
         <source>Study %1 finished</source>
         <translation>Étude %1 terminée</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="69" />
+        <location filename="../widgets/MainWindow.cpp" line="68" />
         <source>Study failed</source>
         <translation>Échec de l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="69" />
+        <location filename="../widgets/MainWindow.cpp" line="68" />
         <source>
 
 Everything evaluated so far is in the project file; Study &gt; Resume continues.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="74" />
+        <location filename="../widgets/MainWindow.cpp" line="73" />
         <source>problem valid</source>
         <translation>problème valide</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="74" />
+        <location filename="../widgets/MainWindow.cpp" line="73" />
         <source>problem has errors</source>
         <translation>le problème contient des erreurs</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="94" />
+        <location filename="../widgets/MainWindow.cpp" line="93" />
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="95" />
+        <location filename="../widgets/MainWindow.cpp" line="94" />
         <source>&amp;New project</source>
         <translation>&amp;Nouveau projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="106" />
+        <location filename="../widgets/MainWindow.cpp" line="105" />
         <source>&amp;Open project...</source>
         <translation>&amp;Ouvrir un projet...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="107" />
-        <location filename="../widgets/MainWindow.cpp" line="261" />
+        <location filename="../widgets/MainWindow.cpp" line="106" />
+        <location filename="../widgets/MainWindow.cpp" line="260" />
         <source>Open project</source>
         <translation>Ouvrir un projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="107" />
-        <location filename="../widgets/MainWindow.cpp" line="125" />
-        <location filename="../widgets/MainWindow.cpp" line="136" />
+        <location filename="../widgets/MainWindow.cpp" line="106" />
+        <location filename="../widgets/MainWindow.cpp" line="124" />
+        <location filename="../widgets/MainWindow.cpp" line="135" />
         <source>MPC Tuner projects (*.mpcproj)</source>
         <translation>Projets MPC Tuner (*.mpcproj)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="112" />
+        <location filename="../widgets/MainWindow.cpp" line="111" />
         <source>Open problem &amp;document...</source>
         <translation>Ouvrir un &amp;document de problème...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="113" />
-        <location filename="../widgets/MainWindow.cpp" line="118" />
+        <location filename="../widgets/MainWindow.cpp" line="112" />
+        <location filename="../widgets/MainWindow.cpp" line="117" />
         <source>Open problem</source>
         <translation>Ouvrir un problème</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="113" />
+        <location filename="../widgets/MainWindow.cpp" line="112" />
         <source>Problem documents (*.toml)</source>
         <translation>Documents de problème (*.toml)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="118" />
+        <location filename="../widgets/MainWindow.cpp" line="117" />
         <source>Cannot read %1</source>
         <translation>Impossible de lire %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="121" />
+        <location filename="../widgets/MainWindow.cpp" line="120" />
         <source>Open &amp;recent</source>
         <translation>Projets &amp;récents</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="123" />
+        <location filename="../widgets/MainWindow.cpp" line="122" />
         <source>&amp;Save</source>
         <translation>&amp;Enregistrer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="125" />
-        <location filename="../widgets/MainWindow.cpp" line="315" />
+        <location filename="../widgets/MainWindow.cpp" line="124" />
+        <location filename="../widgets/MainWindow.cpp" line="314" />
         <source>Save project</source>
         <translation>Enregistrer le projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="132" />
-        <location filename="../widgets/MainWindow.cpp" line="321" />
+        <location filename="../widgets/MainWindow.cpp" line="131" />
+        <location filename="../widgets/MainWindow.cpp" line="320" />
         <source>Saved %1</source>
         <translation>%1 enregistré</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="135" />
+        <location filename="../widgets/MainWindow.cpp" line="134" />
         <source>Save project &amp;as...</source>
         <translation>Enregistrer le projet &amp;sous...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="136" />
+        <location filename="../widgets/MainWindow.cpp" line="135" />
         <source>Save project as</source>
         <translation>Enregistrer le projet sous</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="141" />
+        <location filename="../widgets/MainWindow.cpp" line="140" />
         <source>&amp;Export...</source>
         <translation>E&amp;xporter...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="143" />
+        <location filename="../widgets/MainWindow.cpp" line="142" />
         <source>Export</source>
         <translation>Exporter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="143" />
+        <location filename="../widgets/MainWindow.cpp" line="142" />
         <source>Run or open a finished study first.</source>
         <translation>Lancez ou ouvrez d'abord une étude terminée.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="149" />
+        <location filename="../widgets/MainWindow.cpp" line="148" />
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="152" />
+        <location filename="../widgets/MainWindow.cpp" line="151" />
         <source>E&amp;xamples</source>
         <translation>E&amp;xemples</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="153" />
+        <location filename="../widgets/MainWindow.cpp" line="152" />
         <source>PVTOL aircraft (paper Sec. V)</source>
         <translation>Avion PVTOL (article, sect. V)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="154" />
+        <location filename="../widgets/MainWindow.cpp" line="153" />
         <source>CSTR reactor</source>
         <translation>Réacteur CSTR</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="156" />
+        <location filename="../widgets/MainWindow.cpp" line="155" />
         <source>&amp;Study</source>
         <translation>É&amp;tude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="157" />
+        <location filename="../widgets/MainWindow.cpp" line="156" />
         <source>&amp;Run</source>
         <translation>&amp;Lancer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="159" />
-        <location filename="../widgets/MainWindow.cpp" line="344" />
-        <location filename="../widgets/MainWindow.cpp" line="403" />
+        <location filename="../widgets/MainWindow.cpp" line="158" />
+        <location filename="../widgets/MainWindow.cpp" line="343" />
+        <location filename="../widgets/MainWindow.cpp" line="402" />
         <source>&amp;Pause</source>
         <translation>&amp;Pause</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="161" />
+        <location filename="../widgets/MainWindow.cpp" line="160" />
         <source>&amp;Cancel</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="163" />
+        <location filename="../widgets/MainWindow.cpp" line="162" />
         <source>Resume &amp;interrupted study</source>
         <translation>Reprendre l'étude &amp;interrompue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="167" />
+        <location filename="../widgets/MainWindow.cpp" line="166" />
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="168" />
+        <location filename="../widgets/MainWindow.cpp" line="167" />
         <source>System default</source>
         <translation>Langue du système</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="172" />
+        <location filename="../widgets/MainWindow.cpp" line="171" />
         <source>Language</source>
         <translation>Langue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="172" />
+        <location filename="../widgets/MainWindow.cpp" line="171" />
         <source>The language changes the next time the workbench starts.</source>
         <translation>La langue change au prochain démarrage de l'atelier.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="175" />
+        <location filename="../widgets/MainWindow.cpp" line="174" />
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="176" />
+        <location filename="../widgets/MainWindow.cpp" line="175" />
         <source>&amp;About</source>
         <translation>À &amp;propos</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="177" />
+        <location filename="../widgets/MainWindow.cpp" line="176" />
         <source>About MPC Tuner Workbench</source>
         <translation>À propos de MPC Tuner Workbench</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="178" />
+        <location filename="../widgets/MainWindow.cpp" line="177" />
         <source>&lt;b&gt;MPC Tuner Workbench&lt;/b&gt; %1&lt;p&gt;Chooses the implementation parameters of a nonlinear MPC controller (updating period, prediction precision, horizon, control parameterization, penalties, iteration limit) so that it is real-time feasible on a target device, keeps its constraints and contracts, certified over random scenarios.&lt;p&gt;Method: M. Alamir, &lt;i&gt;A real-time NMPC tuning package&lt;/i&gt; (the tractable sigma/alpha algorithm, Sec. III).</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="186" />
+        <location filename="../widgets/MainWindow.cpp" line="185" />
         <source>Study</source>
         <translation>Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="224" />
+        <location filename="../widgets/MainWindow.cpp" line="223" />
         <source>(no project)</source>
         <translation>(pas de projet)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="225" />
+        <location filename="../widgets/MainWindow.cpp" line="224" />
         <source>%1 - MPC Tuner Workbench</source>
         <translation>%1 - MPC Tuner Workbench</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="259" />
+        <location filename="../widgets/MainWindow.cpp" line="258" />
         <source>Opened read-only: %1</source>
         <translation>Ouvert en lecture seule : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="345" />
-        <location filename="../widgets/MainWindow.cpp" line="404" />
+        <location filename="../widgets/MainWindow.cpp" line="344" />
+        <location filename="../widgets/MainWindow.cpp" line="403" />
         <source>running</source>
         <translation>en cours</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="345" />
+        <location filename="../widgets/MainWindow.cpp" line="344" />
         <source>idle</source>
         <translation>inactif</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="355" />
-        <location filename="../widgets/MainWindow.cpp" line="365" />
+        <location filename="../widgets/MainWindow.cpp" line="354" />
+        <location filename="../widgets/MainWindow.cpp" line="364" />
         <source>Run study</source>
         <translation>Lancer l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="355" />
+        <location filename="../widgets/MainWindow.cpp" line="354" />
         <source>The problem has errors; they are listed under the editor.</source>
         <translation>Le problème contient des erreurs ; elles sont listées sous l'éditeur.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="389" />
+        <location filename="../widgets/MainWindow.cpp" line="388" />
         <source>Resume study</source>
         <translation>Reprendre l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="407" />
+        <location filename="../widgets/MainWindow.cpp" line="406" />
         <source>Res&amp;ume</source>
         <translation>Rep&amp;rendre</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="408" />
+        <location filename="../widgets/MainWindow.cpp" line="407" />
         <source>paused</source>
         <translation>en pause</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="429" />
+        <location filename="../widgets/MainWindow.cpp" line="428" />
         <source>Simulate</source>
         <translation>Simuler</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="437" />
+        <location filename="../widgets/MainWindow.cpp" line="436" />
         <source>Simulating candidate %1 on %2 scenarios...</source>
         <translation>Simulation du candidat %1 sur %2 scénarios...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="457" />
+        <location filename="../widgets/MainWindow.cpp" line="452" />
         <source>Candidate %1 simulated</source>
         <translation>Candidat %1 simulé</translation>
     </message>
@@ -887,147 +887,167 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
         <translation>Tirer le solveur de chaque candidat (composante de réglage)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="65" />
+        <location filename="../widgets/StudyPanel.cpp" line="66" />
+        <source>largest real-time alpha (as in the paper)</source>
+        <translation>le plus grand alpha temps réel (comme l'article)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="67" />
+        <source>largest admissible alpha</source>
+        <translation>le plus grand alpha admissible</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="68" />
+        <source>What phase 1 looks for on A0. On a fast device the paper's search stops every candidate at alpha = 1, the same setting for all; the admissible search backs off to a cheaper alpha that also keeps the constraints and the contraction.</source>
+        <translation>Ce que la phase 1 cherche sur A0. Sur une cible rapide, la recherche de l'article arrête chaque candidat à alpha = 1, le même réglage pour tous ; la recherche admissible recule vers un alpha moins coûteux qui respecte aussi les contraintes et la contraction.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="72" />
         <source>Worker processes for Ipopt (it cannot run in two threads of one process), threads for the fast solver</source>
         <translation>Processus de calcul pour Ipopt (il ne peut pas tourner dans deux fils d'un processus), fils pour le solveur rapide</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="68" />
+        <location filename="../widgets/StudyPanel.cpp" line="75" />
         <source>Candidates N_trials</source>
         <translation>Candidats N_trials</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="69" />
+        <location filename="../widgets/StudyPanel.cpp" line="76" />
         <source>Scenario batches nb</source>
         <translation>Lots de scénarios nb</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="70" />
+        <location filename="../widgets/StudyPanel.cpp" line="77" />
         <source>Scenarios per batch nsb</source>
         <translation>Scénarios par lot nsb</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="71" />
+        <location filename="../widgets/StudyPanel.cpp" line="78" />
         <source>Contraction gamma</source>
         <translation>Contraction gamma</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="72" />
+        <location filename="../widgets/StudyPanel.cpp" line="79" />
         <source>Allowed violation c_max</source>
         <translation>Violation admise c_max</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="73" />
+        <location filename="../widgets/StudyPanel.cpp" line="80" />
         <source>Target speed-up dev_acc</source>
         <translation>Accélération de la cible dev_acc</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="74" />
+        <location filename="../widgets/StudyPanel.cpp" line="81" />
         <source>Scenario duration T [s]</source>
         <translation>Durée d'un scénario T [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="75" />
+        <location filename="../widgets/StudyPanel.cpp" line="82" />
         <source>Alpha precision eps</source>
         <translation>Précision sur alpha eps</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="76" />
+        <location filename="../widgets/StudyPanel.cpp" line="83" />
+        <source>Phase 1 looks for</source>
+        <translation>La phase 1 cherche</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="84" />
         <source>Candidate seed</source>
         <translation>Graine des candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="77" />
+        <location filename="../widgets/StudyPanel.cpp" line="85" />
         <source>Scenario seed</source>
         <translation>Graine des scénarios</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="78" />
+        <location filename="../widgets/StudyPanel.cpp" line="86" />
         <source>Clock</source>
         <translation>Horloge</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="79" />
+        <location filename="../widgets/StudyPanel.cpp" line="87" />
         <source>Solver</source>
         <translation>Solveur</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="81" />
+        <location filename="../widgets/StudyPanel.cpp" line="89" />
         <source>Hessian</source>
         <translation>Hessien</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="82" />
+        <location filename="../widgets/StudyPanel.cpp" line="90" />
         <source>Jobs</source>
         <translation>Processus</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="83" />
+        <location filename="../widgets/StudyPanel.cpp" line="91" />
         <source>Study settings</source>
         <translation>Paramètres de l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="90" />
+        <location filename="../widgets/StudyPanel.cpp" line="98" />
         <source>conservative (unrounded K)</source>
         <translation>prudente (K non arrondi)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="91" />
+        <location filename="../widgets/StudyPanel.cpp" line="99" />
         <source>paper's Table I</source>
         <translation>table I de l'article</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="92" />
+        <location filename="../widgets/StudyPanel.cpp" line="100" />
         <source>exact binomial</source>
         <translation>binomiale exacte</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="98" />
+        <location filename="../widgets/StudyPanel.cpp" line="106" />
         <source>Size the batches from (eta, delta)</source>
         <translation>Dimensionner les lots depuis (eta, delta)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="100" />
+        <location filename="../widgets/StudyPanel.cpp" line="108" />
         <source>Failure probability eta</source>
         <translation>Probabilité d'échec eta</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="101" />
+        <location filename="../widgets/StudyPanel.cpp" line="109" />
         <source>Confidence parameter delta</source>
         <translation>Paramètre de confiance delta</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="102" />
+        <location filename="../widgets/StudyPanel.cpp" line="110" />
         <source>Admitted failures r</source>
         <translation>Échecs admis r</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="103" />
+        <location filename="../widgets/StudyPanel.cpp" line="111" />
         <source>Bound</source>
         <translation>Borne</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="104" />
+        <location filename="../widgets/StudyPanel.cpp" line="112" />
         <source>Scenarios needed</source>
         <translation>Scénarios nécessaires</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="106" />
+        <location filename="../widgets/StudyPanel.cpp" line="114" />
         <source>Current sizes give</source>
         <translation>Les tailles actuelles donnent</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="107" />
+        <location filename="../widgets/StudyPanel.cpp" line="115" />
         <source>Certification (paper Table I)</source>
         <translation>Certification (table I de l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="177" />
+        <location filename="../widgets/StudyPanel.cpp" line="187" />
         <source>%1 scenarios</source>
         <translation>%1 scénarios</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="180" />
+        <location filename="../widgets/StudyPanel.cpp" line="190" />
         <source>%1 x %2 = %3 scenarios: with confidence %4, failure probability &lt;= %5 (no failure admitted)</source>
         <translation>%1 x %2 = %3 scénarios : avec une confiance %4, probabilité d'échec &lt;= %5 (aucun échec admis)</translation>
     </message>

@@ -61,6 +61,13 @@ StudyPanel::StudyPanel(QWidget* parent) : QWidget(parent)
     m_solver->addItem(tr("fast dense solver (thread-safe)"), "fast");
     m_sampleSolver = new QCheckBox(tr("Draw the solver per candidate (design component)"), this);
     m_sampleSolver->setObjectName("sampleSolver");
+    m_alphaSearch = new QComboBox(this);
+    m_alphaSearch->setObjectName("alphaSearch");
+    m_alphaSearch->addItem(tr("largest real-time alpha (as in the paper)"), "realtime");
+    m_alphaSearch->addItem(tr("largest admissible alpha"), "admissible");
+    m_alphaSearch->setToolTip(tr("What phase 1 looks for on A0. On a fast device the paper's search stops every candidate at "
+                                 "alpha = 1, the same setting for all; the admissible search backs off to a cheaper alpha "
+                                 "that also keeps the constraints and the contraction."));
     m_jobs = intBox(this, "jobs", 1, 64);
     m_jobs->setToolTip(tr("Worker processes for Ipopt (it cannot run in two threads of one process), threads for the fast solver"));
 
@@ -73,6 +80,7 @@ StudyPanel::StudyPanel(QWidget* parent) : QWidget(parent)
     form->addRow(tr("Target speed-up dev_acc"), m_devAcc);
     form->addRow(tr("Scenario duration T [s]"), m_T);
     form->addRow(tr("Alpha precision eps"), m_eps);
+    form->addRow(tr("Phase 1 looks for"), m_alphaSearch);
     form->addRow(tr("Candidate seed"), m_seed);
     form->addRow(tr("Scenario seed"), m_scenarioSeed);
     form->addRow(tr("Clock"), m_clock);
@@ -142,6 +150,7 @@ StudyOptions StudyPanel::options() const
     o.eval.solver.hessian = hessianModeFromString(m_hessian->currentData().toString().toStdString());
     o.eval.solverName = m_solver->currentData().toString().toStdString();
     o.sampleSolver = m_sampleSolver->isChecked();
+    o.alphaSearch = alphaSearchFromString(m_alphaSearch->currentData().toString().toStdString());
     o.delta = m_delta->value();
     o.certification = static_cast<CertificationBound>(m_bound->currentData().toInt());
     return o;
@@ -163,6 +172,7 @@ void StudyPanel::setOptions(const StudyOptions& o)
     m_hessian->setCurrentIndex(std::max(0, m_hessian->findData(QString::fromLatin1(toString(o.eval.solver.hessian)))));
     m_solver->setCurrentIndex(std::max(0, m_solver->findData(QString::fromStdString(o.eval.solverName))));
     m_sampleSolver->setChecked(o.sampleSolver);
+    m_alphaSearch->setCurrentIndex(std::max(0, m_alphaSearch->findData(QString::fromLatin1(toString(o.alphaSearch)))));
     m_delta->setValue(o.delta);
     updateCertification();
 }

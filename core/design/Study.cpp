@@ -23,6 +23,17 @@ void StudyOptions::validate() const
     bounds.validate();
 }
 
+const char* toString(AlphaSearch a) { return a == AlphaSearch::Admissible ? "admissible" : "realtime"; }
+
+AlphaSearch alphaSearchFromString(const std::string& s)
+{
+    if (s == "realtime")
+        return AlphaSearch::RealTime;
+    if (s == "admissible")
+        return AlphaSearch::Admissible;
+    throw std::invalid_argument("unknown alpha search '" + s + "' (realtime or admissible)");
+}
+
 const char* toString(Candidate::Status s)
 {
     switch (s) {
@@ -108,10 +119,14 @@ namespace {
 
 /// Phase-1 state of one candidate: the dichotomy on alpha.
 struct Dichotomy {
-    enum class Stage { AtZero, AtOne, Bisect, Done } stage = Stage::AtZero;
+    /// AtZero, AtOne, Bisect: the paper's real-time dichotomy. Scan (admissible search only):
+    /// from the real-time alpha down in steps of eps, the first alpha that passes everything.
+    enum class Stage { AtZero, AtOne, Bisect, Scan, Done } stage = Stage::AtZero;
     double lo = 0.0, hi = 1.0;
     double pending = 0.0;  ///< alpha of the outstanding request
     BatchEvaluation atLo;  ///< outcome at lo (real-time feasible)
+    BatchEvaluation atRealTime; ///< the failing outcome at the real-time alpha, while scanning
+    double realTimeAlpha = 0.0;
 };
 
 void absorb(Candidate& c, const BatchEvaluation& e)
@@ -215,6 +230,7 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
 
     // ---------------- phase 1: dichotomy on A0 ----------------
     std::vector<Dichotomy> dich(static_cast<size_t>(n));
+    const bool admissibleSearch = o.alphaSearch == AlphaSearch::Admissible;
     prog.phase = 1;
     while (true) {
         std::vector<EvalRequest> reqs;
@@ -223,8 +239,10 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
             Dichotomy& d = dich[static_cast<size_t>(i)];
             if (d.stage == Dichotomy::Stage::Done)
                 continue;
-            d.pending = d.stage == Dichotomy::Stage::AtZero ? 0.0 : d.stage == Dichotomy::Stage::AtOne ? 1.0 : 0.5 * (d.lo + d.hi);
-            reqs.push_back(EvalRequest{piOf(sigmas[static_cast<size_t>(i)], d.pending, o.bounds), 0, EvalMode::RealTime,
+            if (d.stage != Dichotomy::Stage::Scan)
+                d.pending = d.stage == Dichotomy::Stage::AtZero ? 0.0 : d.stage == Dichotomy::Stage::AtOne ? 1.0 : 0.5 * (d.lo + d.hi);
+            reqs.push_back(EvalRequest{piOf(sigmas[static_cast<size_t>(i)], d.pending, o.bounds), 0,
+                                       d.stage == Dichotomy::Stage::Scan ? EvalMode::All : EvalMode::RealTime,
                                        res.candidates[static_cast<size_t>(i)].solver});
             owners.push_back(i);
         }
@@ -269,10 +287,31 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
                 }
                 finished = d.hi - d.lo <= o.eps;
                 break;
+            case Dichotomy::Stage::Scan:
+                if (e.firstFailure() < 0) {
+                    d.lo = d.pending;
+                    d.atLo = e;
+                    finished = true;
+                } else if (d.pending <= 0.0) {
+                    // Nothing below passes either: excluded for what failed at the real-time alpha.
+                    d.lo = d.realTimeAlpha;
+                    d.atLo = d.atRealTime;
+                    finished = true;
+                } else {
+                    d.pending = std::max(0.0, d.pending - o.eps);
+                }
+                break;
             case Dichotomy::Stage::Done: break;
             }
             if (!finished)
                 continue;
+            if (admissibleSearch && d.stage != Dichotomy::Stage::Scan && d.atLo.firstFailure() >= 0 && d.lo > 0.0) {
+                d.stage = Dichotomy::Stage::Scan;
+                d.realTimeAlpha = d.lo;
+                d.atRealTime = d.atLo;
+                d.pending = std::max(0.0, d.lo - o.eps);
+                continue;
+            }
             d.stage = Dichotomy::Stage::Done;
             c.alphaHat = d.lo;
             c.pi = piOf(c.sigma, d.lo, o.bounds);

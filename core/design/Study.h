@@ -19,6 +19,23 @@
 
 namespace mpct {
 
+/// What the phase-1 dichotomy looks for on A0.
+enum class AlphaSearch {
+    /// The paper: the largest real-time-feasible alpha; constraints and contraction are then
+    /// checked there, and a failure excludes the candidate.
+    RealTime,
+    /// Beyond the paper: when A0 fails at the real-time alpha, scan down from it in steps of eps
+    /// (to 0 included) for the first alpha at which A0 passes every condition. On a fast device
+    /// the paper's search stops every candidate at alpha = 1, the same most expensive setting
+    /// for all, and if that one fails the constraints nothing is admissible; this search backs
+    /// off to a cheaper alpha instead. A scan, not a bisection: in PVTOL both ends fail (too
+    /// crude at alpha = 0, rho_f too high at alpha = 1) and the admissible band is in between.
+    Admissible,
+};
+const char* toString(AlphaSearch a);
+/// "realtime" or "admissible"; throws std::invalid_argument otherwise.
+AlphaSearch alphaSearchFromString(const std::string& s);
+
 struct StudyOptions {
     int nTrials = 100;   ///< sigma candidates
     int nBatches = 30;   ///< nb, A[1] = A0 included
@@ -31,6 +48,7 @@ struct StudyOptions {
     /// Beyond the paper: draw the solver of each candidate (Ipopt or the fast solver) as an extra
     /// categorical component, to see which solver makes which settings feasible.
     bool sampleSolver = false;
+    AlphaSearch alphaSearch = AlphaSearch::RealTime;
     int admittedFailures = 0; ///< r of the certificate the study states (it admits none)
     CertificationBound certification = CertificationBound::Conservative;
     double delta = 1e-3;      ///< confidence parameter of the stated certificate

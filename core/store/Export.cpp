@@ -148,8 +148,11 @@ std::string exportIndicatorsCsv(const ExportContext& x, const std::vector<Candid
     os << "candidate,batch,scenario,real_time,constraints,contraction,C_RT,C_gamma,C_cstr,cost\n";
     for (const Candidate* c : admissibleByCost(candidates)) {
         for (int b = 0; b < x.options.nBatches; ++b) {
-            const EvalRequest r{c->pi, b, b == 0 ? EvalMode::RealTime : EvalMode::All};
-            const BatchEvaluation* e = evaluations.find(r);
+            // The requests the study made, with the candidate's solver: on A0 the real-time
+            // dichotomy's, or the admissible search's scan (all conditions).
+            const BatchEvaluation* e = evaluations.find(EvalRequest{c->pi, b, b == 0 ? EvalMode::RealTime : EvalMode::All, c->solver});
+            if (!e && b == 0)
+                e = evaluations.find(EvalRequest{c->pi, b, EvalMode::All, c->solver});
             if (!e)
                 continue;
             for (size_t s = 0; s < e->scenarios.size(); ++s) {

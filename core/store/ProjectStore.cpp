@@ -239,6 +239,7 @@ std::string studyOptionsToJson(const StudyOptions& o)
                 {"evaluation", protocol::toJson(o.eval)},
                 {"admitted_failures", o.admittedFailures},
                 {"sample_solver", o.sampleSolver},
+                {"alpha_search", toString(o.alphaSearch)},
                 {"certification", toString(o.certification)},
                 {"delta", o.delta}}
         .dump();
@@ -273,6 +274,7 @@ StudyOptions studyOptionsFromJson(const std::string& s)
     o.eval = protocol::evalOptionsFromJson(j.at("evaluation"));
     o.admittedFailures = j.at("admitted_failures");
     o.sampleSolver = j.value("sample_solver", false);
+    o.alphaSearch = alphaSearchFromString(j.value("alpha_search", std::string("realtime"))); // absent before it existed
     const std::string cert = j.at("certification");
     o.certification = cert == "paper" ? CertificationBound::Paper
                     : cert == "exact" ? CertificationBound::Exact

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <algorithm>
 #include <filesystem>
 #include <regex>
 #include <spawn.h>
@@ -227,6 +228,27 @@ TEST(Cli, StudySurvivesKillMinus9AndResumesToTheSameAnswer)
     }
 }
 
+TEST(Cli, AdmissibleAlphaSearchKeepsCandidatesThePaperSearchLoses)
+{
+    // A device fast enough that alpha = 1 is real-time feasible for every candidate: the paper's
+    // search freezes them all at the same setting; the admissible search backs off.
+    const std::string common = " --trials 8 --batches 2 --batch-size 3 --dev-acc 50 --clock model --solver fast --seed 4";
+    Outcome paper = run("study " + example("pvtol.toml") + common);
+    Outcome adm = run("study " + example("pvtol.toml") + common + " --alpha-search admissible");
+    ASSERT_EQ(paper.code, 0) << paper.out;
+    ASSERT_EQ(adm.code, 0) << adm.out;
+    auto admissibleCount = [](const std::string& out) {
+        const auto at = out.find("admissible settings: ");
+        return at == std::string::npos ? -1 : std::stoi(out.substr(at + 21));
+    };
+    EXPECT_EQ(admissibleCount(paper.out), 0) << paper.out;
+    EXPECT_GT(admissibleCount(adm.out), 0) << adm.out;
+    EXPECT_NE(adm.out.find("alpha search: largest admissible alpha"), std::string::npos);
+    Outcome wrong = run("study " + example("pvtol.toml") + common + " --alpha-search widest");
+    EXPECT_NE(wrong.code, 0);
+    EXPECT_NE(wrong.out.find("unknown alpha search 'widest'"), std::string::npos) << wrong.out;
+}
+
 TEST(Cli, ProjectCommandsOnAFinishedStudy)
 {
     const std::string proj = tmp("full.mpcproj"); // written by the test above when run first
@@ -247,6 +269,13 @@ TEST(Cli, ProjectCommandsOnAFinishedStudy)
     EXPECT_EQ(setting["problem_hash"].get<std::string>().size(), 16u);
     Outcome h = run("export " + proj + " --format header");
     EXPECT_NE(h.out.find("#define PVTOL_NMPC_KAPPA"), std::string::npos);
+    // Per-scenario indicators: every admissible setting passed all 3 x 2 scenarios, one row each.
+    auto rows = [](const std::string& csv) { return static_cast<int>(std::count(csv.begin(), csv.end(), '\n')) - 1; };
+    const int admissible = rows(run("export " + proj + " --format csv").out);
+    ASSERT_GE(admissible, 1);
+    Outcome ind = run("export " + proj + " --format csv --indicators");
+    EXPECT_EQ(ind.code, 0);
+    EXPECT_EQ(rows(ind.out), 6 * admissible) << ind.out;
     Outcome bad = run("export " + proj + " --candidate 99 --format json");
     EXPECT_NE(bad.code, 0);
     EXPECT_NE(bad.out.find("no candidate 99"), std::string::npos) << bad.out;

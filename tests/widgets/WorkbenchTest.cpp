@@ -126,6 +126,18 @@ private slots:
         QCOMPARE(s->chart()->series().size(), 20); // the family of sampled curves
     }
 
+    void alphaSearchIsAStudyOption()
+    {
+        MainWindow w;
+        auto* search = w.studyPanel()->findChild<QComboBox*>("alphaSearch");
+        QVERIFY(search);
+        QCOMPARE(w.studyPanel()->options().alphaSearch, AlphaSearch::RealTime); // the paper's, by default
+        search->setCurrentIndex(search->findData("admissible"));
+        QCOMPARE(w.studyPanel()->options().alphaSearch, AlphaSearch::Admissible);
+        w.studyPanel()->setOptions(StudyOptions{});
+        QCOMPARE(search->currentData().toString(), QString("realtime"));
+    }
+
     void smallStudyFillsTheViewsWhileTheWindowStaysResponsive()
     {
         const QString proj = tmpPath("gui_study.mpcproj");

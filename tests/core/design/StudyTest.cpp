@@ -212,6 +212,69 @@ TEST(Dichotomy, ConstraintAndContractionRejectionsAtAlphaHat)
     }
 }
 
+TEST(Dichotomy, AdmissibleSearchBacksOffBelowTheConstraintBoundary)
+{
+    // Real-time feasible everywhere (a fast device), constraints kept only for alpha <= 0.45:
+    // the paper's search stops at alpha = 1 and excludes; the admissible search finds the
+    // boundary within eps, from below, and the candidate survives phase 2 there.
+    for (double eps : {0.15, 0.05}) {
+        auto decide = [](double a, int, int s) {
+            ScenarioOutcome o = ok();
+            o.constraints = !(s == 1 && a > 0.45);
+            return o;
+        };
+        Fake paper;
+        paper.decide = decide;
+        SerialExecutor ex1(paper);
+        EvaluationCache c1;
+        StudyResult r1 = runStudy(options(1, 3, eps), {ones()}, ex1, c1);
+        EXPECT_EQ(r1.candidates[0].status, Candidate::Status::Excluded);
+        EXPECT_EQ(r1.candidates[0].exclusion.condition, "constraints");
+        EXPECT_EQ(r1.candidates[0].exclusion.alpha, 1.0);
+
+        Fake f;
+        f.decide = decide;
+        SerialExecutor ex(f);
+        EvaluationCache cache;
+        StudyOptions o = options(1, 3, eps);
+        o.alphaSearch = AlphaSearch::Admissible;
+        StudyResult r = runStudy(o, {ones()}, ex, cache);
+        const Candidate& c = r.candidates[0];
+        ASSERT_EQ(c.status, Candidate::Status::Admissible) << "eps = " << eps;
+        EXPECT_LE(c.alphaHat, 0.45);
+        EXPECT_GT(c.alphaHat, 0.45 - eps);
+        EXPECT_EQ(c.batchesPassed, 3);
+        // The paper's dichotomy first (alpha = 0 and 1, real-time mode, shared with paper studies),
+        // then the scan down from alpha = 1 with every condition checked.
+        ASSERT_GE(f.calls.size(), 3u);
+        EXPECT_EQ(f.calls[0].mode, EvalMode::RealTime);
+        EXPECT_EQ(f.calls[1].mode, EvalMode::RealTime);
+        for (size_t i = 2; i < static_cast<size_t>(c.dichotomyEvaluations); ++i)
+            EXPECT_EQ(f.calls[i].mode, EvalMode::All);
+        EXPECT_EQ(c.dichotomyEvaluations, 2 + static_cast<int>(std::lround((1.0 - c.alphaHat) / eps)));
+    }
+    // Failing everywhere: excluded for what failed at the real-time alpha, after scanning to 0.
+    Fake bad;
+    bad.decide = [](double, int, int s) {
+        ScenarioOutcome o = ok();
+        o.contraction = s != 2;
+        return o;
+    };
+    SerialExecutor ex(bad);
+    EvaluationCache cache;
+    StudyOptions o = options(1, 2, 0.15);
+    o.alphaSearch = AlphaSearch::Admissible;
+    const Candidate c = runStudy(o, {ones()}, ex, cache).candidates[0];
+    EXPECT_EQ(c.status, Candidate::Status::Excluded);
+    EXPECT_EQ(c.exclusion.condition, "contraction");
+    EXPECT_EQ(c.exclusion.alpha, 1.0);
+    EXPECT_EQ(c.exclusion.scenario, 2);
+    EXPECT_EQ(bad.calls.size(), 2u + 7u); // 0 and 1, then 0.85, 0.7, ..., 0.1 and 0
+    EXPECT_EQ(bad.calls.back().pi.rho_f, 0.0);
+    EXPECT_EQ(alphaSearchFromString(toString(AlphaSearch::Admissible)), AlphaSearch::Admissible);
+    EXPECT_THROW(alphaSearchFromString("largest"), std::invalid_argument);
+}
+
 TEST(PhaseTwo, BookkeepingOverBatches)
 {
     // Five candidates that differ only in sigma_rho_f, so that their settings differ at the

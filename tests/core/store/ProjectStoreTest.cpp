@@ -70,6 +70,7 @@ StudyOptions someOptions()
     o.eval.solver.hessian = HessianMode::LimitedMemory;
     o.eval.clock = "model";
     o.certification = CertificationBound::Exact;
+    o.alphaSearch = AlphaSearch::Admissible;
     o.delta = 1e-4;
     return o;
 }
@@ -186,6 +187,7 @@ TEST(ProjectStore, RoundTripOfEveryStoredType)
     const StoredStudy st = s->study(sid);
     EXPECT_EQ(studyOptionsToJson(st.options), studyOptionsToJson(o));
     EXPECT_EQ(st.options.bounds, o.bounds);
+    EXPECT_EQ(st.options.alphaSearch, AlphaSearch::Admissible);
     EXPECT_EQ(st.status, "finished");
     EXPECT_DOUBLE_EQ(st.wallSeconds, 12.5);
     EXPECT_EQ(st.evaluations, 1);

@@ -1,0 +1,32 @@
+#!/usr/bin/env python3
+"""Turns the output of mpct_solver_grid (one row per solver, Hessian option and cell) into the
+README's side-by-side table: one row per cell, Ipopt's three Hessian options and the fast
+solver next to each other, with the per-iteration ratio and a count of cells meeting 1/20.
+Usage: mpct_solver_grid > grid.md && python3 bench/grid_table.py grid.md"""
+import sys
+
+rows = {}
+for line in open(sys.argv[1]):
+    f = [c.strip() for c in line.strip().strip('|').split('|')]
+    if len(f) != 12 or not f[2].isdigit():
+        continue
+    solver, hess, N, nc, ns, it = f[:6]
+    rows[(solver, hess, N, nc, ns, it)] = dict(ms=float(f[6]), msIter=float(f[7]), iters=float(f[8]),
+                                               share=f[10], jol=float(f[11]))
+cells = sorted({k[2:] for k in rows}, key=lambda c: tuple(int(v) for v in c))
+print('| N_pred | n_ctr | n_steps | max_iter | Ipopt GN ms/solve (iters) | Ipopt exact ms/solve (iters) '
+      '| Ipopt LM ms/solve (iters) | fast ms/solve (iters) | Ipopt GN ms/iter | fast ms/iter | ratio '
+      '| Ipopt GN share in our evaluations | J_ol Ipopt GN / fast |')
+print('|' + '---:|' * 13)
+met = 0
+for c in cells:
+    gn, ex, lm, fa = (rows.get((s, h) + c) for s, h in
+                      [('ipopt', 'gauss-newton'), ('ipopt', 'exact'), ('ipopt', 'limited-memory'), ('fast', 'gauss-newton')])
+    if not gn or not fa:
+        continue
+    cell = lambda r: '%.3f (%.1f)' % (r['ms'], r['iters']) if r else '-'
+    ratio = gn['msIter'] / fa['msIter']
+    met += ratio >= 20
+    print('| %s | %s | %s | %s | %s | %s | %s | %s | %.4f | %.4f | 1/%.0f | %s | %.1f / %.1f |' % (
+        *c, cell(gn), cell(ex), cell(lm), cell(fa), gn['msIter'], fa['msIter'], ratio, gn['share'], gn['jol'], fa['jol']))
+print('\n%d of %d cells at 1/20 or less' % (met, len(cells)))
