@@ -37,7 +37,8 @@ test: build
 
 bench: build
 	$(BUILD)/bench/mpct_bench
-	$(BUILD)/bench/mpct_solver_grid
+	$(BUILD)/bench/mpct_solver_grid > $(BUILD)/solver-grid.md
+	python3 bench/grid_table.py $(BUILD)/solver-grid.md
 
 # docs/screenshots/*.png from a recorded study (PROJECT=...), rendered offscreen.
 PROJECT ?= out/pvtol.mpcproj

@@ -41,11 +41,13 @@ int main(int argc, char** argv)
     std::vector<int> iterLimits{5, 20};
     if (quick)
         iterLimits = {20};
-    for (const Variant& v : variants)
-        for (int N : {5, 15, 25})
-            for (int nc : {3, 10})
-                for (int ns : {1, 5})
-                    for (int it : iterLimits) {
+    // The solvers of one cell run back to back, so that a drift of the machine's speed during
+    // the run (a shared virtual machine) does not bias their ratio.
+    for (int N : {5, 15, 25})
+        for (int nc : {3, 10})
+            for (int ns : {1, 5})
+                for (int it : iterLimits)
+                    for (const Variant& v : variants) {
                         DesignVector pi;
                         pi.kappa = 5;
                         pi.mu_d = ns == 1 ? 0.0 : 1.0; // n_steps = ceil(1 + mu_d * 4)
