@@ -78,7 +78,8 @@ public:
     double* inputs() { return m_r.data(); }
     void run() { m_tape->run(m_r.data()); }
     double out(int i) const { return m_r[static_cast<size_t>(m_tape->outputRegister(i))]; }
-    /// Register of output i, for loops that read the same outputs on every run.
+    /// The register file, for hot loops that read outputs through precomputed register indices
+    /// (Tape::outputRegister, Ocp::Entry::reg).
     const double* registers() const { return m_r.data(); }
 
 private:
