@@ -80,6 +80,9 @@ void StudyReport::print(std::ostream& os) const
         os << "  phase 2:      " << v << " x " << k << "\n";
     if (phase1.empty() && phase2.empty())
         os << "  none\n";
+    if (collapsedAtAlphaOne(options, r.candidates))
+        os << "hint: the candidates reached alpha = 1 (real-time feasible even at the most expensive setting, the same for\n"
+              "  all of them) and that setting failed; --alpha-search admissible backs off to cheaper alphas that pass A0\n";
     if (!r.cancelled)
         os << "certificate: every admissible setting passed all " << r.scenariosPerSurvivor << " scenarios; with confidence "
            << 1 - r.delta << ", its failure probability is <= " << fmt("%.4g", r.certifiedEta) << " ("

@@ -95,6 +95,8 @@ FR = {
     "Simulating candidate %1 on %2 scenarios...": "Simulation du candidat %1 sur %2 scénarios...",
     "Candidate %1 simulated": "Candidat %1 simulé", "Simulate": "Simuler", "exact": "exact",
     "Phase 1 looks for": "La phase 1 cherche",
+    " - they reached alpha = 1, the same setting for all, and it failed: on the Study tab, let phase 1 look for the largest admissible alpha":
+        " - ils ont atteint alpha = 1, le même réglage pour tous, et il a échoué : dans l'onglet Étude, faites chercher à la phase 1 le plus grand alpha admissible",
     "largest real-time alpha (as in the paper)": "le plus grand alpha temps réel (comme l'article)",
     "largest admissible alpha": "le plus grand alpha admissible",
     "What phase 1 looks for on A0. On a fast device the paper's search stops every candidate at alpha = 1, the same setting for all; the admissible search backs off to a cheaper alpha that also keeps the constraints and the contraction.":

@@ -621,97 +621,102 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
         <translation>Étude %1 : %2 admissibles sur %3 candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="288" />
+        <location filename="../widgets/ResultsPanel.cpp" line="269" />
+        <source> - they reached alpha = 1, the same setting for all, and it failed: on the Study tab, let phase 1 look for the largest admissible alpha</source>
+        <translation> - ils ont atteint alpha = 1, le même réglage pour tous, et il a échoué : dans l'onglet Étude, faites chercher à la phase 1 le plus grand alpha admissible</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="292" />
         <source>, about %1 s left</source>
         <translation>, environ %1 s restantes</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="289" />
+        <location filename="../widgets/ResultsPanel.cpp" line="293" />
         <source>Running: phase %1, batch %2/%3, %4 evaluations, %5 excluded, %6 s elapsed%7</source>
         <translation>En cours : phase %1, lot %2/%3, %4 évaluations, %5 exclus, %6 s écoulées%7</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="306" />
+        <location filename="../widgets/ResultsPanel.cpp" line="310" />
         <source>batch</source>
         <translation>lot</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="306" />
+        <location filename="../widgets/ResultsPanel.cpp" line="310" />
         <source>excluded configurations</source>
         <translation>configurations exclues</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="347" />
+        <location filename="../widgets/ResultsPanel.cpp" line="351" />
         <source>worst C_RT (negative: margin left)</source>
         <translation>pire C_RT (négatif : marge restante)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="348" />
+        <location filename="../widgets/ResultsPanel.cpp" line="352" />
         <source>cost</source>
         <translation>coût</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="415" />
+        <location filename="../widgets/ResultsPanel.cpp" line="419" />
         <source>violation</source>
         <translation>violation</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="421" />
+        <location filename="../widgets/ResultsPanel.cpp" line="425" />
         <source>t_solver [ms]</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="424" />
-        <location filename="../widgets/ResultsPanel.cpp" line="460" />
+        <location filename="../widgets/ResultsPanel.cpp" line="428" />
+        <location filename="../widgets/ResultsPanel.cpp" line="464" />
         <source>J_ol</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="448" />
+        <location filename="../widgets/ResultsPanel.cpp" line="452" />
         <source>min</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="449" />
+        <location filename="../widgets/ResultsPanel.cpp" line="453" />
         <source>max</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="453" />
+        <location filename="../widgets/ResultsPanel.cpp" line="457" />
         <source>c_max</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="454" />
+        <location filename="../widgets/ResultsPanel.cpp" line="458" />
         <source>budget dev_acc*tau_u</source>
         <translation>budget dev_acc*tau_u</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="456" />
-        <location filename="../widgets/ResultsPanel.cpp" line="457" />
-        <location filename="../widgets/ResultsPanel.cpp" line="458" />
-        <location filename="../widgets/ResultsPanel.cpp" line="459" />
         <location filename="../widgets/ResultsPanel.cpp" line="460" />
+        <location filename="../widgets/ResultsPanel.cpp" line="461" />
+        <location filename="../widgets/ResultsPanel.cpp" line="462" />
+        <location filename="../widgets/ResultsPanel.cpp" line="463" />
+        <location filename="../widgets/ResultsPanel.cpp" line="464" />
         <source>t [s]</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="456" />
+        <location filename="../widgets/ResultsPanel.cpp" line="460" />
         <source>x</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="457" />
+        <location filename="../widgets/ResultsPanel.cpp" line="461" />
         <source>u</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="458" />
+        <location filename="../widgets/ResultsPanel.cpp" line="462" />
         <source>max_i max(0, c_i)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="459" />
+        <location filename="../widgets/ResultsPanel.cpp" line="463" />
         <source>ms</source>
         <translation type="unfinished" />
     </message>

@@ -264,7 +264,11 @@ void ResultsPanel::showStudy(const Problem& problem, const StudyOptions& options
     int adm = 0;
     for (const auto& c : candidates)
         adm += c.status == Candidate::Status::Admissible;
-    m_status->setText(tr("Study %1: %2 admissible of %3 candidates").arg(studyId).arg(adm).arg(candidates.size()));
+    QString status = tr("Study %1: %2 admissible of %3 candidates").arg(studyId).arg(adm).arg(candidates.size());
+    if (collapsedAtAlphaOne(options, candidates))
+        status += tr(" - they reached alpha = 1, the same setting for all, and it failed: on the Study tab, "
+                     "let phase 1 look for the largest admissible alpha");
+    m_status->setText(status);
     onBatchFinished(-1, 0);
     drawTradeOff();
     // Select the best admissible setting, if any.

@@ -34,6 +34,19 @@ AlphaSearch alphaSearchFromString(const std::string& s)
     throw std::invalid_argument("unknown alpha search '" + s + "' (realtime or admissible)");
 }
 
+bool collapsedAtAlphaOne(const StudyOptions& o, const std::vector<Candidate>& candidates)
+{
+    if (o.alphaSearch != AlphaSearch::RealTime || candidates.empty())
+        return false;
+    int atOne = 0;
+    for (const Candidate& c : candidates) {
+        if (c.status != Candidate::Status::Excluded)
+            return false;
+        atOne += c.exclusion.alpha == 1.0;
+    }
+    return 2 * atOne >= static_cast<int>(candidates.size());
+}
+
 const char* toString(Candidate::Status s)
 {
     switch (s) {

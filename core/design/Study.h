@@ -163,6 +163,12 @@ struct StudyResult {
     std::vector<int> admissibleByCost() const;
 };
 
+/// True when the paper's search froze the candidates at alpha = 1 and that setting failed: on a
+/// fast device every candidate then tries the same most expensive setting. No candidate is
+/// admissible and at least half were excluded at alpha = 1. The admissible search is the remedy;
+/// the command line and the workbench say so.
+bool collapsedAtAlphaOne(const StudyOptions& o, const std::vector<Candidate>& candidates);
+
 /// Draws the sigma candidates of a study.
 std::vector<Sigma> sampleCandidates(const StudyOptions& o);
 /// The solver of each candidate: the study's, or drawn per candidate with sampleSolver (from a

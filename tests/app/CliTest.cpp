@@ -242,6 +242,8 @@ TEST(Cli, AdmissibleAlphaSearchKeepsCandidatesThePaperSearchLoses)
         return at == std::string::npos ? -1 : std::stoi(out.substr(at + 21));
     };
     EXPECT_EQ(admissibleCount(paper.out), 0) << paper.out;
+    EXPECT_NE(paper.out.find("hint: the candidates reached alpha = 1"), std::string::npos) << paper.out;
+    EXPECT_EQ(adm.out.find("hint:"), std::string::npos);
     EXPECT_GT(admissibleCount(adm.out), 0) << adm.out;
     EXPECT_NE(adm.out.find("alpha search: largest admissible alpha"), std::string::npos);
     Outcome wrong = run("study " + example("pvtol.toml") + common + " --alpha-search widest");

@@ -136,6 +136,22 @@ private slots:
         QCOMPARE(w.studyPanel()->options().alphaSearch, AlphaSearch::Admissible);
         w.studyPanel()->setOptions(StudyOptions{});
         QCOMPARE(search->currentData().toString(), QString("realtime"));
+        // A study whose candidates all failed at alpha = 1 says what to try.
+        std::vector<Candidate> frozen(4);
+        for (int i = 0; i < 4; ++i) {
+            frozen[static_cast<size_t>(i)].index = i;
+            frozen[static_cast<size_t>(i)].status = Candidate::Status::Excluded;
+            frozen[static_cast<size_t>(i)].exclusion.alpha = 1.0;
+            frozen[static_cast<size_t>(i)].exclusion.condition = "constraints";
+        }
+        auto* status = w.results()->findChild<QLabel*>("studyStatus");
+        QVERIFY(status);
+        w.results()->showStudy(*w.editor()->problem(), StudyOptions{}, frozen, {4}, nullptr, 1);
+        QVERIFY2(status->text().contains("largest admissible alpha"), qPrintable(status->text()));
+        StudyOptions admissible;
+        admissible.alphaSearch = AlphaSearch::Admissible;
+        w.results()->showStudy(*w.editor()->problem(), admissible, frozen, {4}, nullptr, 1);
+        QVERIFY(!status->text().contains("largest admissible alpha"));
     }
 
     void smallStudyFillsTheViewsWhileTheWindowStaysResponsive()

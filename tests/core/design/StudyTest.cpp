@@ -232,6 +232,8 @@ TEST(Dichotomy, AdmissibleSearchBacksOffBelowTheConstraintBoundary)
         EXPECT_EQ(r1.candidates[0].exclusion.condition, "constraints");
         EXPECT_EQ(r1.candidates[0].exclusion.alpha, 1.0);
 
+        EXPECT_TRUE(collapsedAtAlphaOne(options(1, 3, eps), r1.candidates)); // the case the hint is for
+
         Fake f;
         f.decide = decide;
         SerialExecutor ex(f);
@@ -252,6 +254,7 @@ TEST(Dichotomy, AdmissibleSearchBacksOffBelowTheConstraintBoundary)
         for (size_t i = 2; i < static_cast<size_t>(c.dichotomyEvaluations); ++i)
             EXPECT_EQ(f.calls[i].mode, EvalMode::All);
         EXPECT_EQ(c.dichotomyEvaluations, 2 + static_cast<int>(std::lround((1.0 - c.alphaHat) / eps)));
+        EXPECT_FALSE(collapsedAtAlphaOne(o, r.candidates));
     }
     // Failing everywhere: excluded for what failed at the real-time alpha, after scanning to 0.
     Fake bad;
