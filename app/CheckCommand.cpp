@@ -4,7 +4,9 @@
 #include "model/Model.h"
 #include "problem/ProblemReader.h"
 
+#include <cstdio>
 #include <iostream>
+#include <utility>
 
 namespace mpct::cli {
 
@@ -45,31 +47,24 @@ int runCheck(const std::string& file, bool listing)
     if (!p.q.empty())
         std::cout << "  q: " << join(p.q) << "\n";
     std::cout << "  instructions per function:\n";
-    // Structural zeros are skipped by the OCP's derivative sweeps: worth seeing.
-    auto line = [](const char* name, const Tape& t) {
-        int nonzero = 0;
-        for (int i = 0; i < t.numOutputs(); ++i)
-            nonzero += !t.isZeroOutput(i);
-        std::cout << "    " << name << ": " << t.numInstructions() << " (" << t.numOutputs() << " outputs, " << nonzero
-                  << " not structurally zero)\n";
+    const std::pair<const char*, const Tape*> functions[] = {
+        {"f", &m->dynamics()},          {"f, df/dx, df/du", &m->dynamicsJacobian()},
+        {"c", &m->constraints()},       {"c, dc/dx, dc/du", &m->constraintsJacobian()},
+        {"l", &m->stageCost()},         {"l, grad, Hess", &m->stageCostDerivatives()},
+        {"Psi", &m->terminalCost()},    {"Psi, grad, Hess", &m->terminalCostDerivatives()},
     };
-    line("f              ", m->dynamics());
-    line("f, df/dx, df/du", m->dynamicsJacobian());
-    line("c              ", m->constraints());
-    line("c, dc/dx, dc/du", m->constraintsJacobian());
-    line("l              ", m->stageCost());
-    line("l, grad, Hess  ", m->stageCostDerivatives());
-    line("Psi            ", m->terminalCost());
-    line("Psi, grad, Hess", m->terminalCostDerivatives());
+    // Structural zeros are skipped by the OCP's derivative sweeps: worth seeing.
+    for (const auto& [name, t] : functions) {
+        int nonzero = 0;
+        for (int i = 0; i < t->numOutputs(); ++i)
+            nonzero += !t->isZeroOutput(i);
+        char label[16];
+        std::snprintf(label, sizeof label, "%-15s", name);
+        std::cout << "    " << label << ": " << t->numInstructions() << " (" << t->numOutputs() << " outputs, " << nonzero
+                  << " not structurally zero)\n";
+    }
     if (listing)
-        for (const auto& [name, t] : {std::pair<const char*, const Tape*>{"f", &m->dynamics()},
-                                      {"f, df/dx, df/du", &m->dynamicsJacobian()},
-                                      {"c", &m->constraints()},
-                                      {"c, dc/dx, dc/du", &m->constraintsJacobian()},
-                                      {"l", &m->stageCost()},
-                                      {"l, grad, Hess", &m->stageCostDerivatives()},
-                                      {"Psi", &m->terminalCost()},
-                                      {"Psi, grad, Hess", &m->terminalCostDerivatives()}})
+        for (const auto& [name, t] : functions)
             std::cout << "\n# " << name << "\n" << t->listing();
     return 0;
 }

@@ -57,6 +57,13 @@ inline void addSymmetric(double* Q, const double* a, const double* b, double v, 
     }
 }
 
+/// x += h/6 (k1 + 2 k2 + 2 k3 + k4), the slopes stored one after the other in kv [4 x nx].
+inline void rk4Advance(double* x, const double* kv, int nx, double h)
+{
+    for (int i = 0; i < nx; ++i)
+        x[i] += (h / 6.0) * (kv[i] + 2.0 * kv[nx + i] + 2.0 * kv[2 * nx + i] + kv[3 * nx + i]);
+}
+
 constexpr double kRk4Stage[4] = {0.0, 0.5, 0.5, 1.0}; // stage offsets, in units of h
 constexpr double kRk4Weight[4] = {1.0, 2.0, 2.0, 1.0}; // weights, in units of h / 6
 
@@ -90,8 +97,7 @@ double Ocp::evaluateValues(const double* z, const OcpContext& ctx, OcpWorkspace&
                 for (int i = 0; i < nx; ++i)
                     kv[st * nx + i] = ws.f.out(i);
             }
-            for (int i = 0; i < nx; ++i)
-                x[i] += (h / 6.0) * (kv[i] + 2.0 * kv[nx + i] + 2.0 * kv[2 * nx + i] + kv[3 * nx + i]);
+            rk4Advance(x, kv, nx, h);
             loadState(ws.l, x, nx);
             ws.l.run();
             J += w * ws.l.out(0);
@@ -195,8 +201,7 @@ double Ocp::stagewise(const double* z, const OcpContext& ctx, OcpWorkspace& ws, 
                 for (const Entry& e : m_fu)
                     K[e.i * nxu + nx + e.j] += fReg[e.reg];
             }
-            for (int i = 0; i < nx; ++i)
-                x[i] += (h / 6.0) * (kv[i] + 2.0 * kv[nx + i] + 2.0 * kv[2 * nx + i] + kv[3 * nx + i]);
+            rk4Advance(x, kv, nx, h);
             {
                 const double* K0 = ws.KP.data();
                 for (int e = 0; e < PN; ++e)

@@ -301,11 +301,7 @@ TEST(Ocp, StagewiseDerivativesMatchTheDirectSensitivitySums)
     // The condensed gradient and Gauss-Newton matrix (adjoint and cost-to-go recursions) against
     // the same quantities summed from dx/dz at every sub-step, with active soft constraints.
     std::mt19937_64 rng(21);
-    struct Setup {
-        std::shared_ptr<const Model> model;
-        std::vector<double> x0, p, q;
-    };
-    std::vector<Setup> setups{
+    std::vector<Fixture> setups{
         {test::compileText(kPendulum), {0.9, 0.7}, {9.81}, {0.2}},
         {test::example("pvtol.toml"), {1, -1, 2.0, 0, 0, 0.9}, {0.04, 1.0}, {0, 0, 0.5, 1.0}},
         {test::example("cstr.toml"), {0.5, 1.5}, {0.072, 8}, {0.5, 1.6}},
@@ -328,7 +324,7 @@ TEST(Ocp, StagewiseDerivativesMatchTheDirectSensitivitySums)
             pi.rho_cstr = 1e4;
             Ocp ocp(s.model, pi);
             auto ws = ocp.makeWorkspace();
-            OcpContext ctx{s.x0.data(), s.p.data(), s.q.data()};
+            const OcpContext ctx = s.ctx();
             const int n = ocp.nz();
             std::vector<double> z = randomZ(ocp, rng), g(static_cast<size_t>(n)), gRef(g), H(static_cast<size_t>(n * n)), HRef(H);
             const double J = ocp.gaussNewton(z.data(), ctx, *ws, g.data(), H.data());
@@ -356,11 +352,7 @@ TEST(Ocp, StagewiseDerivativesMatchTheDirectSensitivitySums)
 TEST(Ocp, ExactHessianMatchesFiniteDifferencesOfTheGradient)
 {
     std::mt19937_64 rng(13);
-    struct Setup {
-        std::shared_ptr<const Model> model;
-        std::vector<double> x0, p, q;
-    };
-    const Setup setups[] = {
+    const Fixture setups[] = {
         {test::compileText(kPendulum), {0.9, 0.5}, {9.81}, {0.2}},
         {test::example("pvtol.toml"), {1, -1, 2.0, 0, 0, 0.5}, {0.04, 1.0}, {0, 0, 0.5, 1.0}},
         {test::example("cstr.toml"), {0.5, 1.5}, {0.072, 8}, {0.5, 1.6}},
@@ -377,7 +369,7 @@ TEST(Ocp, ExactHessianMatchesFiniteDifferencesOfTheGradient)
             pi.rho_cstr = 100;
             Ocp ocp(s.model, pi);
             auto ws = ocp.makeWorkspace();
-            OcpContext ctx{s.x0.data(), s.p.data(), s.q.data()};
+            const OcpContext ctx = s.ctx();
             const int n = ocp.nz();
             std::vector<double> z = randomZ(ocp, rng), g(static_cast<size_t>(n)), H(static_cast<size_t>(n * n)),
                                 gn(static_cast<size_t>(n * n));
