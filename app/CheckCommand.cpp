@@ -2,6 +2,7 @@
 #include "Commands.h"
 
 #include "model/Model.h"
+#include "ocp/OcpNative.h"
 #include "problem/ProblemReader.h"
 
 #include <cstdio>
@@ -20,7 +21,7 @@ std::string join(const std::vector<std::string>& v)
     return s;
 }
 
-int runCheck(const std::string& file, bool listing)
+int runCheck(const std::string& file, bool listing, bool nativeSource)
 {
     ReadResult r = readProblemFile(file);
     if (!r.problem) {
@@ -63,9 +64,13 @@ int runCheck(const std::string& file, bool listing)
         std::cout << "    " << label << ": " << t->numInstructions() << " (" << t->numOutputs() << " outputs, " << nonzero
                   << " not structurally zero)\n";
     }
+    // Compiles the model's sweeps now if the cache does not have them yet.
+    std::cout << "  OCP sweeps: " << m->nativeStatus() << "\n";
     if (listing)
         for (const auto& [name, t] : functions)
             std::cout << "\n# " << name << "\n" << t->listing();
+    if (nativeSource)
+        std::cout << "\n" << NativeKernels::source(*m);
     return 0;
 }
 
@@ -78,7 +83,9 @@ void addCheckCommand(CLI::App& app, int& exitCode)
     auto listing = std::make_shared<bool>(false);
     cmd->add_option("FILE", *file, "problem document (.toml)")->required();
     cmd->add_flag("--listing", *listing, "also print the compiled instructions of every function");
-    cmd->callback([file, listing, &exitCode] { exitCode = runCheck(*file, *listing); });
+    auto nativeSource = std::make_shared<bool>(false);
+    cmd->add_flag("--native-source", *nativeSource, "also print the C code generated for the OCP's sweeps");
+    cmd->callback([file, listing, nativeSource, &exitCode] { exitCode = runCheck(*file, *listing, *nativeSource); });
 }
 
 } // namespace mpct::cli

@@ -1,9 +1,11 @@
 # The tuning engine. Links no Qt.
 add_library(mpct_core STATIC
+  exec/NativeLibrary.cpp
   exec/Protocol.cpp
   exec/Reproducible.cpp
   exec/ThreadExecutor.cpp
   exec/WorkerPool.cpp
+  expr/CSource.cpp
   expr/ExpressionParser.cpp
   expr/GinacBridge.cpp
   expr/Tape.cpp
@@ -17,6 +19,7 @@ add_library(mpct_core STATIC
   model/Model.cpp
   ocp/DesignVector.cpp
   ocp/Ocp.cpp
+  ocp/OcpNative.cpp
   ocp/OcpSensitivities.cpp
   ocp/OcpStagewise.cpp
   ocp/Rk4.cpp
@@ -33,5 +36,5 @@ add_library(mpct_core STATIC
 )
 target_include_directories(mpct_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mpct_core
-  PUBLIC Eigen3::Eigen PkgConfig::GINAC nlohmann_json::nlohmann_json Threads::Threads
+  PUBLIC Eigen3::Eigen PkgConfig::GINAC nlohmann_json::nlohmann_json Threads::Threads ${CMAKE_DL_LIBS}
   PRIVATE toml11::toml11 PkgConfig::IPOPT SQLite::SQLite3)

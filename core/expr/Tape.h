@@ -53,6 +53,10 @@ public:
     /// or Hessian): the OCP skips those entries.
     bool isZeroOutput(int i) const;
 
+    /// The program itself, for code generators (expr/CSource.h).
+    const std::vector<double>& constants() const { return m_constants; }
+    const std::vector<Instruction>& code() const { return m_code; }
+
     /// A readable listing of the instructions ("r7 = mul r2 r5"), for `mpctuner check --listing`.
     std::string listing() const;
 

@@ -5,7 +5,7 @@
 
 namespace mpct {
 
-Ocp::Ocp(std::shared_ptr<const Model> model, const DesignVector& pi)
+Ocp::Ocp(std::shared_ptr<const Model> model, const DesignVector& pi, OcpBackend backend)
     : m_model(std::move(model)), m_pi(pi)
 {
     m_pi.validate();
@@ -19,22 +19,31 @@ Ocp::Ocp(std::shared_ptr<const Model> model, const DesignVector& pi)
             m_zMax.push_back(p.uMax[static_cast<size_t>(j)]);
         }
 
-    // Structural non-zeros of the matrix outputs, with the registers that will hold them.
-    const Model& m = *m_model;
+    m_sp = StageSparsity::of(*m_model);
+    if (backend == OcpBackend::Native)
+        m_native = m_model->nativeKernels();
+}
+
+StageSparsity StageSparsity::of(const Model& m)
+{
     const int nx = m.nx(), nu = m.nu(), nc = m.nc(), nxu = nx + nu;
     auto collect = [](const Tape& t, int offset, int rows, int cols, bool upperOnly) {
-        std::vector<Entry> v;
+        std::vector<StageEntry> v;
         for (int i = 0; i < rows; ++i)
-            for (int j = upperOnly ? i : 0; j < cols; ++j)
-                if (!t.isZeroOutput(offset + i * cols + j))
-                    v.push_back(Entry{i, j, t.outputRegister(offset + i * cols + j)});
+            for (int j = upperOnly ? i : 0; j < cols; ++j) {
+                const int out = offset + i * cols + j;
+                if (!t.isZeroOutput(out))
+                    v.push_back(StageEntry{i, j, out, t.outputRegister(out)});
+            }
         return v;
     };
-    m_fx = collect(m.dynamicsJacobian(), nx, nx, nx, false);
-    m_fu = collect(m.dynamicsJacobian(), nx + nx * nx, nx, nu, false);
-    m_cx = collect(m.constraintsJacobian(), nc, nc, nx, false);
-    m_cu = collect(m.constraintsJacobian(), nc + nc * nx, nc, nu, false);
-    m_lzz = collect(m.stageCostDerivatives(), 1 + nxu, nxu, nxu, true);
+    StageSparsity s;
+    s.fx = collect(m.dynamicsJacobian(), nx, nx, nx, false);
+    s.fu = collect(m.dynamicsJacobian(), nx + nx * nx, nx, nu, false);
+    s.cx = collect(m.constraintsJacobian(), nc, nc, nx, false);
+    s.cu = collect(m.constraintsJacobian(), nc + nc * nx, nc, nu, false);
+    s.lzz = collect(m.stageCostDerivatives(), 1 + nxu, nxu, nxu, true);
+    return s;
 }
 
 std::vector<double> Ocp::initialGuess() const
@@ -67,7 +76,7 @@ OcpWorkspace::OcpWorkspace(const Ocp& ocp)
 {
     const Model& m = ocp.model();
     const int nx = m.nx(), nu = m.nu(), nz = ocp.nz();
-    stride = nx + nu <= 8 ? 8 : nx + nu <= 16 ? 16 : nx + nu;
+    stride = stageStride(nx, nu);
     const size_t nxu = static_cast<size_t>(stride), NX = static_cast<size_t>(nx), N = static_cast<size_t>(ocp.setting().N_pred);
     xv.assign(NX, 0.0);
     kv.assign(4 * NX, 0.0);

@@ -37,10 +37,33 @@ struct OcpContext {
 };
 
 struct OcpWorkspace;
+class NativeKernels;
+
+/// A structurally non-zero entry (row i, column j) of a tape's matrix output: its index among
+/// the tape's outputs, and the register that holds it after the tape has run.
+struct StageEntry {
+    int i, j, output, reg;
+};
+
+/// The structural non-zeros the stage-wise sweeps use: df/dx, df/du, dc/dx, dc/du, and the
+/// upper triangle (i <= j) of the stage-cost Hessian in (x, u).
+struct StageSparsity {
+    std::vector<StageEntry> fx, fu, cx, cu, lzz;
+    static StageSparsity of(const Model& m);
+};
+
+/// Row length of the stage-wise (x, u) buffers: nx+nu padded to 8 or 16 where it fits, so that
+/// the inner loops have a fixed length.
+inline int stageStride(int nx, int nu) { return nx + nu <= 8 ? 8 : nx + nu <= 16 ? 16 : nx + nu; }
+
+/// How the sweeps over the prediction run: natively compiled for the model (ocp/OcpNative.h)
+/// when that is available, else interpreted; or interpreted whatever (the reference of tests
+/// and benchmarks). Both give the same bits.
+enum class OcpBackend { Native, Interpreted };
 
 class Ocp {
 public:
-    Ocp(std::shared_ptr<const Model> model, const DesignVector& pi);
+    Ocp(std::shared_ptr<const Model> model, const DesignVector& pi, OcpBackend backend = OcpBackend::Native);
 
     const Model& model() const { return *m_model; }
     const DesignVector& setting() const { return m_pi; }
@@ -50,6 +73,8 @@ public:
     int subSteps() const { return m_pi.N_pred * m_nSteps; }
     double h() const { return m_h; }
     double tauU() const { return m_tauU; }
+    /// True if the sweeps run natively compiled code (see OcpBackend).
+    bool isNative() const { return m_native != nullptr; }
 
     /// Simple bounds on z: the control bounds repeated per block. [nz]
     const std::vector<double>& zMin() const { return m_zMin; }
@@ -77,15 +102,11 @@ public:
     double gaussNewtonBySensitivities(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad,
                                       double* hess) const;
 
-    /// A structurally non-zero entry (row i, column j) of a tape's matrix output, and the
-    /// register that holds it after the tape has run.
-    struct Entry {
-        int i, j, reg;
-    };
-
 private:
     double evaluateValues(const double* z, const OcpContext& c, OcpWorkspace& ws) const;
     double evaluateStagewise(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad, double* hess) const;
+    template <int Width>
+    double forwardSweep(const double* z, const OcpContext& c, OcpWorkspace& ws, bool hess) const;
     template <int Width>
     double stagewise(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad, double* hess) const;
     double evaluateSensitivities(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad,
@@ -96,9 +117,8 @@ private:
     int m_nSteps;
     double m_tauU, m_h;
     std::vector<double> m_zMin, m_zMax;
-    // Structural non-zeros: df/dx, df/du, dc/dx, dc/du, and the upper triangle (i <= j) of the
-    // stage-cost Hessian in (x, u).
-    std::vector<Entry> m_fx, m_fu, m_cx, m_cu, m_lzz;
+    StageSparsity m_sp;
+    const NativeKernels* m_native = nullptr; ///< owned by the model
 };
 
 /// Scratch of one evaluation, sized for one Ocp. Not shared between threads.
@@ -106,7 +126,7 @@ struct OcpWorkspace {
     explicit OcpWorkspace(const Ocp& ocp);
 
     // ---- values and the stage-wise derivatives (row-major buffers) ---------------------------
-    int stride;                      ///< row length of the (x, u) buffers: nx+nu padded to 8 or 16
+    int stride;                      ///< row length of the (x, u) buffers: stageStride(nx, nu)
     TapeFrame f, fJac, c, cJac, l, lDer, psi, psiDer; ///< one register file per tape
     std::vector<double> xv, kv;      ///< state [nx], RK4 slopes [4 x nx]
     std::vector<double> G;           ///< [(nx+nu) x (nx+nu)]: [P; 0 I], P = d x / d(x_k, u) in the step

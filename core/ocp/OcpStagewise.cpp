@@ -16,6 +16,7 @@
 //
 // All buffers are row-major and preallocated in the workspace: nothing is allocated here.
 #include "ocp/Ocp.h"
+#include "ocp/OcpNative.h"
 
 #include <algorithm>
 #include <cmath>
@@ -74,9 +75,18 @@ double Ocp::evaluateValues(const double* z, const OcpContext& ctx, OcpWorkspace&
     const Model& m = *m_model;
     const int nx = m.nx(), nu = m.nu(), nc = m.nc();
     const double h = m_h, w = h / m_pi.N_pred, wc = m_pi.rho_cstr / m_pi.N_pred;
-    for (TapeFrame* fr : {&ws.f, &ws.l, &ws.c, &ws.psi})
-        loadParameters(*fr, m, ctx);
     double* x = ws.xv.data();
+    loadParameters(ws.psi, m, ctx);
+    if (m_native) {
+        const int dims[4] = {m_pi.N_pred, m_pi.n_ctr, m_nSteps, 0};
+        const double scalars[3] = {h, w, wc};
+        const double J = m_native->values(z, ctx.x0, ctx.p, ctx.q, dims, scalars, x);
+        loadState(ws.psi, x, nx);
+        ws.psi.run();
+        return J + m_pi.rho_f * ws.psi.out(0);
+    }
+    for (TapeFrame* fr : {&ws.f, &ws.l, &ws.c})
+        loadParameters(*fr, m, ctx);
     double* kv = ws.kv.data();
     std::copy(ctx.x0, ctx.x0 + nx, x);
 
@@ -130,14 +140,14 @@ double Ocp::evaluateStagewise(const double* z, const OcpContext& ctx, OcpWorkspa
 }
 
 template <int Width>
-double Ocp::stagewise(const double* z, const OcpContext& ctx, OcpWorkspace& ws, double* grad, double* hess) const
+double Ocp::forwardSweep(const double* z, const OcpContext& ctx, OcpWorkspace& ws, bool hess) const
 {
     const Model& m = *m_model;
-    const int nx = m.nx(), nu = m.nu(), nc = m.nc(), nz = this->nz(), N = m_pi.N_pred;
+    const int nx = m.nx(), nu = m.nu(), nc = m.nc(), N = m_pi.N_pred;
     const int nxu = Width > 0 ? Width : nx + nu; // row stride of every (x, u) buffer
     const int PN = nx * nxu; // entries of P
     const double h = m_h, w = h / N, wc = m_pi.rho_cstr / N;
-    for (TapeFrame* fr : {&ws.fJac, &ws.lDer, &ws.cJac, &ws.psiDer})
+    for (TapeFrame* fr : {&ws.fJac, &ws.lDer, &ws.cJac})
         loadParameters(*fr, m, ctx);
     const double* fReg = ws.fJac.registers();
     const double* lReg = ws.lDer.registers();
@@ -191,14 +201,14 @@ double Ocp::stagewise(const double* z, const OcpContext& ctx, OcpWorkspace& ws, 
                     kv[st * nx + i] = fReg[fTape.outputRegister(i)];
                 double* K = ws.KP.data() + st * PN;
                 std::fill(K, K + PN, 0.0);
-                for (const Entry& e : m_fx) {
+                for (const StageEntry& e : m_sp.fx) {
                     const double v = fReg[e.reg];
                     const double* src = Pin + e.j * nxu;
                     double* dst = K + e.i * nxu;
                     for (int c = 0; c < nxu; ++c)
                         dst[c] += v * src[c];
                 }
-                for (const Entry& e : m_fu)
+                for (const StageEntry& e : m_sp.fu)
                     K[e.i * nxu + nx + e.j] += fReg[e.reg];
             }
             rk4Advance(x, kv, nx, h);
@@ -220,7 +230,7 @@ double Ocp::stagewise(const double* z, const OcpContext& ctx, OcpWorkspace& ws, 
             for (int j = 0; j < nu; ++j)
                 q[nx + j] += w * lReg[lTape.outputRegister(1 + nx + j)];
             if (hess)
-                for (const Entry& e : m_lzz)
+                for (const StageEntry& e : m_sp.lzz)
                     addSymmetric(Q, ws.G.data() + e.i * nxu, ws.G.data() + e.j * nxu, w * lReg[e.reg], e.i == e.j, nxu);
 
             // Soft constraints: rho_cstr max(0, c_i)^2, with the row dc_i/d(x_k, u) = cx_i P + [0 cu_i].
@@ -233,13 +243,13 @@ double Ocp::stagewise(const double* z, const OcpContext& ctx, OcpWorkspace& ws, 
                         continue;
                     J += wc * v * v;
                     std::fill(row, row + nxu, 0.0);
-                    for (const Entry& e : m_cx)
+                    for (const StageEntry& e : m_sp.cx)
                         if (e.i == ci) {
                             const double a = cReg[e.reg];
                             for (int c = 0; c < nxu; ++c)
                                 row[c] += a * P[e.j * nxu + c];
                         }
-                    for (const Entry& e : m_cu)
+                    for (const StageEntry& e : m_sp.cu)
                         if (e.i == ci)
                             row[nx + e.j] += cReg[e.reg];
                     for (int c = 0; c < nxu; ++c)
@@ -254,6 +264,27 @@ double Ocp::stagewise(const double* z, const OcpContext& ctx, OcpWorkspace& ws, 
         if (hess)
             std::copy(Q, Q + nxu * nxu, ws.stepQ.data() + k * nxu * nxu);
     }
+    return J;
+}
+
+template <int Width>
+double Ocp::stagewise(const double* z, const OcpContext& ctx, OcpWorkspace& ws, double* grad, double* hess) const
+{
+    const Model& m = *m_model;
+    const int nx = m.nx(), nu = m.nu(), nz = this->nz(), N = m_pi.N_pred;
+    const int nxu = Width > 0 ? Width : nx + nu;
+    const int PN = nx * nxu;
+    double J;
+    if (m_native) {
+        const int dims[4] = {N, m_pi.n_ctr, m_nSteps, hess ? 1 : 0};
+        const double scalars[3] = {m_h, m_h / N, m_pi.rho_cstr / N};
+        J = m_native->forward(z, ctx.x0, ctx.p, ctx.q, dims, scalars, ws.xv.data(), ws.stepP.data(), ws.stepq.data(),
+                              ws.stepQ.data());
+    } else {
+        J = forwardSweep<Width>(z, ctx, ws, hess != nullptr);
+    }
+    const double* x = ws.xv.data();
+    loadParameters(ws.psiDer, m, ctx);
 
     // ---- terminal penalty -------------------------------------------------------------------
     loadState(ws.psiDer, x, nx);

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <functional>
 #include <random>
+#include <set>
 
 using namespace mpct;
 
@@ -387,4 +388,102 @@ TEST(Ocp, ExactHessianMatchesFiniteDifferencesOfTheGradient)
         }
     }
     EXPECT_GE(checked, 8);
+}
+
+// Every function of the expression language, in the dynamics, the costs and the constraints:
+// each instruction kind the C emitter writes.
+const std::string kEveryFunction = test::document(R"~(
+[variables]
+x = ["a", "b", "c"]
+u = ["v", "w"]
+p = ["k"]
+q = ["r"]
+[controls]
+min = [-1, -1]
+max = [1, 1]
+[ode]
+a = "b + tanh(v) - 0.2*sinh(a)/cosh(a) + 0.1*atan(c)"
+b = "-k*sin(a) + 0.3*cos(a)*w + 0.05*exp(-c^2) + 0.1*sqrt(1 + b^2)"
+c = "0.2*atan2(a, 1 + b^2) + 0.1*log(2 + cos(c)) + 0.1*min(a, b) + 0.1*max(b, c) + 0.05*abs(w)*a + 0.02*sign(v)*c"
+[constraints]
+ca = "a^3/0.5 - 1"
+cb = "pow(1 + b^2, 0.7) - 1.3"
+cc = "tan(0.5*c)/0.3 - 1 + 0.01*asin(0.5*sin(a)) + 0.01*acos(0.5*cos(b))"
+[cost]
+stage = "(a - r)^2 + b^2/(1 + c^2) + 0.1*v^2 + 0.1*w^2 + 0.01*a^(-2)*0 + 0.5*b^4"
+terminal = "3*(a - r)^2 + b^2 + c^2"
+[scenario.x0]
+a = 0.7
+b = -0.4
+c = 0.3
+[scenario.p]
+k = 2
+[scenario.q]
+r = 0.1
+)~");
+
+TEST(Ocp, EveryInstructionKindIsInTheNativeTestModel)
+{
+    // So that NativeSweepsGiveTheInterpretersBits exercises the whole C emitter.
+    auto m = test::compileText(kEveryFunction);
+    std::set<Op> seen;
+    bool negativePower = false, otherPower = false;
+    for (const Tape* t : {&m->dynamics(), &m->dynamicsJacobian(), &m->constraints(), &m->constraintsJacobian(), &m->stageCost(),
+                          &m->stageCostDerivatives()})
+        for (const Instruction& I : t->code()) {
+            seen.insert(I.op);
+            negativePower |= I.op == Op::Powi && I.n < 0;
+            otherPower |= I.op == Op::Powi && I.n > 2;
+        }
+    for (int op = 0; op <= static_cast<int>(Op::SinCos); ++op)
+        EXPECT_TRUE(seen.count(static_cast<Op>(op))) << "instruction kind " << op << " missing";
+    EXPECT_TRUE(negativePower);
+    EXPECT_TRUE(otherPower);
+}
+
+TEST(Ocp, NativeSweepsGiveTheInterpretersBits)
+{
+    // The generated C performs the interpreter's operations in its order, without contraction:
+    // cost, gradient and Gauss-Newton matrix must agree exactly, not just to a tolerance.
+    std::mt19937_64 rng(5);
+    std::vector<Fixture> setups{
+        {test::compileText(kPendulum), {0.9, 0.7}, {9.81}, {0.2}},
+        {test::example("pvtol.toml"), {1, -1, 2.0, 0, 0, 0.9}, {0.04, 1.0}, {0, 0, 0.5, 1.0}},
+        {test::example("cstr.toml"), {0.5, 1.5}, {0.072, 8}, {0.5, 1.6}},
+        {test::compileText(kEveryFunction), {0.7, -0.4, 0.3}, {2}, {0.1}},
+        {test::compileText(chain(7, 3)), {}, {}, {}},
+        {test::compileText(chain(15, 3)), {}, {}, {}},
+    };
+    for (auto& s : setups)
+        if (s.x0.empty())
+            for (int i = 0; i < s.model->nx(); ++i)
+                s.x0.push_back(0.8 - 0.2 * i);
+    for (const auto& s : setups) {
+        ASSERT_NE(s.model->nativeKernels(), nullptr) << s.model->nativeStatus();
+        for (int trial = 0; trial < 4; ++trial) {
+            DesignVector pi;
+            pi.kappa = 1 + static_cast<int>(rng() % 3);
+            pi.mu_d = (rng() % 3) / 2.0;
+            pi.N_pred = 3 + static_cast<int>(rng() % 8);
+            pi.n_ctr = 1 + static_cast<int>(rng() % static_cast<unsigned>(pi.N_pred));
+            pi.rho_f = 4;
+            pi.rho_cstr = 1e4;
+            Ocp native(s.model, pi), interpreted(s.model, pi, OcpBackend::Interpreted);
+            ASSERT_TRUE(native.isNative());
+            ASSERT_FALSE(interpreted.isNative());
+            auto wsN = native.makeWorkspace(), wsI = interpreted.makeWorkspace();
+            const OcpContext ctx = s.ctx();
+            const size_t n = static_cast<size_t>(native.nz());
+            const std::vector<double> z = randomZ(native, rng);
+            std::vector<double> gN(n), gI(n), HN(n * n), HI(n * n);
+            EXPECT_EQ(native.cost(z.data(), ctx, *wsN), interpreted.cost(z.data(), ctx, *wsI)) << pi.str();
+            EXPECT_EQ(native.costGradient(z.data(), ctx, *wsN, gN.data()), interpreted.costGradient(z.data(), ctx, *wsI, gI.data()));
+            EXPECT_EQ(gN, gI) << pi.str();
+            EXPECT_EQ(native.gaussNewton(z.data(), ctx, *wsN, gN.data(), HN.data()),
+                      interpreted.gaussNewton(z.data(), ctx, *wsI, gI.data(), HI.data()));
+            EXPECT_EQ(gN, gI) << pi.str();
+            EXPECT_EQ(HN, HI) << pi.str();
+            EXPECT_TRUE(std::isfinite(native.cost(z.data(), ctx, *wsN)));
+        }
+    }
 }

@@ -1,0 +1,159 @@
+#include "exec/NativeLibrary.h"
+
+#include <dlfcn.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+extern char** environ;
+
+namespace mpct {
+
+namespace {
+
+std::string envOr(const char* name, const std::string& fallback)
+{
+    const char* v = std::getenv(name);
+    return v && *v ? std::string(v) : fallback;
+}
+
+std::string cacheDirectory()
+{
+    if (const char* d = std::getenv("MPCT_CACHE_DIR"); d && *d)
+        return d;
+    if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x)
+        return std::string(x) + "/mpctuner";
+    if (const char* h = std::getenv("HOME"); h && *h)
+        return std::string(h) + "/.cache/mpctuner";
+    return envOr("TMPDIR", "/tmp") + "/mpctuner-" + std::to_string(getuid());
+}
+
+bool makeDirectories(const std::string& path)
+{
+    for (size_t i = 1; i <= path.size(); ++i)
+        if (i == path.size() || path[i] == '/') {
+            const std::string part = path.substr(0, i);
+            if (mkdir(part.c_str(), 0755) != 0 && errno != EEXIST)
+                return false;
+        }
+    return true;
+}
+
+/// FNV-1a, 64 bits: a cache key, not a security measure.
+std::uint64_t fnv1a(const std::string& s, std::uint64_t h = 14695981039346656037ull)
+{
+    for (unsigned char c : s) {
+        h ^= c;
+        h *= 1099511628211ull;
+    }
+    return h;
+}
+
+/// What the compiled code depends on besides the source: -march=native makes it specific to
+/// the processor's instruction sets.
+std::string machineSignature()
+{
+    std::ifstream in("/proc/cpuinfo");
+    std::string line, model, flags;
+    while (std::getline(in, line) && (model.empty() || flags.empty())) {
+        if (model.empty() && line.rfind("model name", 0) == 0)
+            model = line;
+        if (flags.empty() && line.rfind("flags", 0) == 0)
+            flags = line;
+    }
+    return model + "\n" + flags;
+}
+
+std::string readFile(const std::string& path)
+{
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+} // namespace
+
+std::shared_ptr<const NativeLibrary> NativeLibrary::compile(const std::string& source, std::string& error)
+{
+    const std::string cc = envOr("MPCT_CC", "cc");
+    // No contraction into fused multiply-adds, no fast-math: the compiled code must round
+    // exactly like the interpreter.
+    const std::vector<std::string> flags{"-std=gnu11", "-O2", "-march=native", "-ffp-contract=off", "-fPIC", "-shared"};
+    std::string key = cc + "\n" + machineSignature() + "\n";
+    for (const auto& f : flags)
+        key += f + " ";
+    char hash[32];
+    std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(fnv1a(source, fnv1a(key))));
+    const std::string dir = cacheDirectory();
+    const std::string so = dir + "/native-" + hash + ".so";
+
+    struct stat st {};
+    if (stat(so.c_str(), &st) != 0) {
+        if (!makeDirectories(dir)) {
+            error = "cannot create the cache directory " + dir + ": " + std::strerror(errno);
+            return nullptr;
+        }
+        const std::string tmp = so + "." + std::to_string(getpid()) + "." + std::to_string(reinterpret_cast<std::uintptr_t>(&source));
+        const std::string src = tmp + ".c", log = tmp + ".log", out = tmp + ".so";
+        {
+            std::ofstream f(src);
+            f << source;
+            if (!f.good()) {
+                error = "cannot write " + src;
+                return nullptr;
+            }
+        }
+        std::vector<std::string> args{cc};
+        args.insert(args.end(), flags.begin(), flags.end());
+        for (const std::string& a : {std::string("-o"), out, src, std::string("-lm")})
+            args.push_back(a);
+        std::vector<char*> argv;
+        for (auto& a : args)
+            argv.push_back(a.data());
+        argv.push_back(nullptr);
+        posix_spawn_file_actions_t fa;
+        posix_spawn_file_actions_init(&fa);
+        posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        posix_spawn_file_actions_adddup2(&fa, 1, 2);
+        pid_t pid = 0;
+        const int rc = posix_spawnp(&pid, cc.c_str(), &fa, nullptr, argv.data(), environ);
+        posix_spawn_file_actions_destroy(&fa);
+        int status = 0;
+        if (rc != 0) {
+            error = "cannot run the C compiler '" + cc + "': " + std::strerror(rc);
+        } else if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+            error = "the C compiler '" + cc + "' failed on " + src + ":\n" + readFile(log);
+        } else if (std::rename(out.c_str(), so.c_str()) != 0) {
+            error = "cannot move the compiled library to " + so + ": " + std::strerror(errno);
+        }
+        std::remove(log.c_str());
+        std::remove(out.c_str());
+        if (!error.empty())
+            return nullptr; // the source stays next to the log's place, for a look
+        std::remove(src.c_str());
+    }
+    void* h = dlopen(so.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!h) {
+        error = std::string("cannot load ") + so + ": " + dlerror();
+        return nullptr;
+    }
+    return std::shared_ptr<const NativeLibrary>(new NativeLibrary(h, so));
+}
+
+NativeLibrary::~NativeLibrary() { dlclose(m_handle); }
+
+void* NativeLibrary::symbol(const char* name) const { return dlsym(m_handle, name); }
+
+} // namespace mpct
