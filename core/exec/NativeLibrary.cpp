@@ -88,9 +88,12 @@ std::string readFile(const std::string& path)
 std::shared_ptr<const NativeLibrary> NativeLibrary::compile(const std::string& source, std::string& error)
 {
     const std::string cc = envOr("MPCT_CC", "cc");
-    // No contraction into fused multiply-adds, no fast-math: the compiled code must round
-    // exactly like the interpreter.
-    const std::vector<std::string> flags{"-std=gnu11", "-O2", "-march=native", "-ffp-contract=off", "-fPIC", "-shared"};
+    // The compiled code must round exactly like the interpreter: no contraction into fused
+    // multiply-adds and no fast-math. GCC 12's straight-line (SLP) vectoriser still forms a
+    // fused multiply-add-subtract despite -ffp-contract=off, so it is off too; loops and the
+    // generated vector types are vectorised all the same.
+    const std::vector<std::string> flags{"-std=gnu11", "-O3", "-march=native", "-ffp-contract=off", "-fno-tree-slp-vectorize",
+                                         "-fno-math-errno", "-fno-trapping-math", "-fPIC", "-shared"};
     std::string key = cc + "\n" + machineSignature() + "\n";
     for (const auto& f : flags)
         key += f + " ";

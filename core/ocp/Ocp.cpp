@@ -95,8 +95,10 @@ OcpWorkspace::OcpWorkspace(const Ocp& ocp)
     vt.assign(nxu, 0.0);
     Wm.assign(NX * NX, 0.0);
     WP.assign(NX * nxu, 0.0);
-    S0.assign(NX * static_cast<size_t>(nz), 0.0);
-    S1.assign(NX * static_cast<size_t>(nz), 0.0);
+    // rows padded to a multiple of 8 columns for the native sweeps (the interpreter uses nz)
+    const size_t nzPadded = (static_cast<size_t>(nz) + 7) / 8 * 8;
+    S0.assign(NX * nzPadded, 0.0);
+    S1.assign(NX * nzPadded, 0.0);
 
     in.assign(static_cast<size_t>(m.numInputs()), 0.0);
     tape.assign(static_cast<size_t>(m.workSize()), 0.0);

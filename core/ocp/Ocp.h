@@ -52,9 +52,16 @@ struct StageSparsity {
     static StageSparsity of(const Model& m);
 };
 
-/// Row length of the stage-wise (x, u) buffers: nx+nu padded to 8 or 16 where it fits, so that
-/// the inner loops have a fixed length.
-inline int stageStride(int nx, int nu) { return nx + nu <= 8 ? 8 : nx + nu <= 16 ? 16 : nx + nu; }
+/// Row length of the stage-wise (x, u) buffers: nx+nu padded to a power of two, at least 8, so
+/// that the inner loops have a fixed length and the native code can hold a row in one vector
+/// type.
+inline int stageStride(int nx, int nu)
+{
+    int w = 8;
+    while (w < nx + nu)
+        w *= 2;
+    return w;
+}
 
 /// How the sweeps over the prediction run: natively compiled for the model (ocp/OcpNative.h)
 /// when that is available, else interpreted; or interpreted whatever (the reference of tests
@@ -134,7 +141,7 @@ struct OcpWorkspace {
     std::vector<double> q, Q, r;     ///< local gradient [nx+nu], Gauss-Newton matrix, a constraint row
     std::vector<double> stepP, stepq, stepQ; ///< per prediction step: P, q, Q (then the cost-to-go Q)
     std::vector<double> lam, vt, Wm, WP;     ///< adjoint [nx], [nx+nu], cost-to-go Hessian [nx x nx], W P
-    std::vector<double> S0, S1;      ///< d x_k / dz [nx x nz], two buffers
+    std::vector<double> S0, S1;      ///< d x_k / dz [nx x nz], two buffers (rows padded to 8k for the native code)
 
     // ---- forward sensitivities (exact Hessian, reference Gauss-Newton) ----------------------
     std::vector<double> in;          ///< [x | u | p | q] tape input

@@ -34,85 +34,82 @@ const char* const kStageArgs = "const double* x, const double* u, const double* 
 // Model-independent parts: the Hessian update and the two sweeps. NX, NU, NC, W, PN and the
 // stage functions are defined before this text.
 const char* const kSweeps = R"(
-/* Q (W x W) += v (a b' + b a') / (1 + same), as addSymmetric in OcpStagewise.cpp */
-static inline void add_symmetric(double* Q, const double* a, const double* b, double v, int same)
+/* Q (W x W) += v (a b' + b a') / (1 + same), as addSymmetric in OcpStagewise.cpp; a row
+   operation is the interpreter's loop over the columns, element for element */
+static inline void add_symmetric(row_t* Q, const row_t* a, const row_t* b, double v, int same)
 {
     for (int i = 0; i < W; ++i) {
-        const double ai = a[i], bi = b[i];
+        const double ai = (*a)[i], bi = (*b)[i];
         if (same) {
             if (ai == 0.0)
                 continue;
             const double w = v * ai;
-            for (int j = 0; j < W; ++j)
-                Q[i * W + j] += w * a[j];
+            Q[i] += w * *a;
         } else {
             if (ai == 0.0 && bi == 0.0)
                 continue;
-            for (int j = 0; j < W; ++j)
-                Q[i * W + j] += v * (ai * b[j] + bi * a[j]);
+            Q[i] += v * (ai * *b + bi * *a);
         }
     }
 }
 
 static const double kStage[4] = {0.0, 0.5, 0.5, 1.0};
 
+/* The rows of P, its RK4 slopes and Q are whole vectors (row_t), held in registers where
+   the machine has enough of them. */
 double mpct_forward(const double* z, const double* x0, const double* p, const double* q, const int* dims,
                     const double* scalars, double* x, double* stepP, double* stepq, double* stepQ)
 {
     const int N = dims[0], n_ctr = dims[1], n_steps = dims[2], hess = dims[3];
     const double h = scalars[0], w = scalars[1], wc = scalars[2];
-    double G[W * W], Ps[PN], KP[4 * PN], kv[4 * NX], xin[NX], qv[W], Q[W * W];
-    double* P = G; /* the top NX rows of G = [P; 0 I] */
-    for (int e = 0; e < W * W; ++e)
-        G[e] = 0.0;
+    row_t G[W], Ps[NX], KP[4][NX], qv, Q[W];
+    double kv[4 * NX], xin[NX];
+    row_t* P = G; /* the top NX rows of G = [P; 0 I] */
+    for (int i = 0; i < W; ++i)
+        G[i] = (row_t){0.0};
     for (int j = NX; j < NX + NU; ++j)
-        G[j * W + j] = 1.0;
+        G[j][j] = 1.0;
     for (int i = 0; i < NX; ++i)
         x[i] = x0[i];
     double J = 0.0;
     for (int k = 0; k < N; ++k) {
         const double* u = z + (k < n_ctr - 1 ? k : n_ctr - 1) * NU;
-        for (int e = 0; e < PN; ++e)
-            P[e] = 0.0;
-        for (int i = 0; i < NX; ++i)
-            P[i * W + i] = 1.0;
-        for (int c = 0; c < W; ++c)
-            qv[c] = 0.0;
+        for (int i = 0; i < NX; ++i) {
+            P[i] = (row_t){0.0};
+            P[i][i] = 1.0;
+        }
+        qv = (row_t){0.0};
         if (hess)
-            for (int e = 0; e < W * W; ++e)
-                Q[e] = 0.0;
+            for (int i = 0; i < W; ++i)
+                Q[i] = (row_t){0.0};
         for (int s = 0; s < n_steps; ++s) {
             for (int st = 0; st < 4; ++st) {
                 const double cs = kStage[st] * h;
-                const double* Pin = P;
+                const row_t* Pin = P;
                 if (st == 0) {
                     for (int i = 0; i < NX; ++i)
                         xin[i] = x[i];
                 } else {
-                    const double* kPrev = KP + (st - 1) * PN;
                     for (int i = 0; i < NX; ++i)
                         xin[i] = x[i] + cs * kv[(st - 1) * NX + i];
-                    for (int e = 0; e < PN; ++e)
-                        Ps[e] = P[e] + cs * kPrev[e];
+                    for (int i = 0; i < NX; ++i)
+                        Ps[i] = P[i] + cs * KP[st - 1][i];
                     Pin = Ps;
                 }
-                stage_jacobian(xin, u, p, q, Pin, kv + st * NX, KP + st * PN);
+                stage_jacobian(xin, u, p, q, Pin, kv + st * NX, KP[st]);
             }
             for (int i = 0; i < NX; ++i)
                 x[i] += (h / 6.0) * (kv[i] + 2.0 * kv[NX + i] + 2.0 * kv[2 * NX + i] + kv[3 * NX + i]);
-            for (int e = 0; e < PN; ++e)
-                P[e] += (h / 6.0) * (KP[e] + 2.0 * KP[PN + e] + 2.0 * KP[2 * PN + e] + KP[3 * PN + e]);
-            J += w * stage_cost_derivatives(x, u, p, q, G, w, qv, Q, hess);
+            for (int i = 0; i < NX; ++i)
+                P[i] += (h / 6.0) * (KP[0][i] + 2.0 * KP[1][i] + 2.0 * KP[2][i] + KP[3][i]);
+            J += w * stage_cost_derivatives(x, u, p, q, G, w, &qv, Q, hess);
             if (NC)
-                constraints_derivatives(x, u, p, q, P, wc, &J, qv, Q, hess);
+                constraints_derivatives(x, u, p, q, P, wc, &J, &qv, Q, hess);
         }
-        for (int e = 0; e < PN; ++e)
-            stepP[k * PN + e] = P[e];
-        for (int c = 0; c < W; ++c)
-            stepq[k * W + c] = qv[c];
+        memcpy(stepP + k * PN, P, sizeof(double) * PN);
+        memcpy(stepq + k * W, &qv, sizeof(double) * W);
         if (hess)
-            for (int e = 0; e < W * W; ++e)
-                stepQ[k * W * W + e] = Q[e];
+            memcpy(stepQ + k * W * W, Q, sizeof(double) * W * W);
     }
     return J;
 }
@@ -144,12 +141,147 @@ double mpct_values(const double* z, const double* x0, const double* p, const dou
     }
     return J;
 }
-)";
 
-std::string rowLoop(const std::string& dst, const std::string& v, const std::string& src)
+/* J(z) with the terminal penalty; scalars = {h, w, wc, rho_f} */
+double mpct_cost(const double* z, const double* x0, const double* p, const double* q, const int* dims,
+                 const double* scalars, double* x)
 {
-    return "    for (int c = 0; c < W; ++c)\n        " + dst + "[c] += " + v + " * " + src + "[c];\n";
+    static const double u0[NU > 0 ? NU : 1];
+    const double J = mpct_values(z, x0, p, q, dims, scalars, x);
+    return J + scalars[3] * terminal_cost(x, u0, p, q);
 }
+
+/* J(z), its gradient and, if hess, the condensed Gauss-Newton Hessian (column-major); the
+   backward sweeps of Ocp::stagewise. dims = {N, n_ctr, n_steps, nz};
+   scalars = {h, w, wc, rho_f}; buffers stepP [N PN], stepq [N W], stepQ [N W W], S0, S1 [NX nz]. */
+double mpct_evaluate(const double* z, const double* x0, const double* p, const double* q, const int* dims,
+                     const double* scalars, double* grad, double* hess, double* x, double* stepP, double* stepq,
+                     double* stepQ, double* S0, double* S1)
+{
+    static const double u0[NU > 0 ? NU : 1];
+    const int N = dims[0], n_ctr = dims[1], nz = dims[3];
+    const double rho_f = scalars[3];
+    const int fdims[4] = {N, n_ctr, dims[2], hess != 0};
+    double J = mpct_forward(z, x0, p, q, fdims, scalars, x, stepP, stepq, stepQ);
+    double lam[NX], Wm[NX * NX], psix[NX], psixx[NX * NX], vt[W], T[PN];
+    J += rho_f * terminal_derivatives(x, u0, p, q, psix, psixx);
+    for (int i = 0; i < NX; ++i) {
+        lam[i] = rho_f * psix[i];
+        if (hess)
+            for (int j = 0; j < NX; ++j)
+                Wm[i * NX + j] = rho_f * psixx[i * NX + j];
+    }
+
+    for (int i = 0; i < nz; ++i)
+        grad[i] = 0.0;
+    for (int k = N - 1; k >= 0; --k) {
+        const int bnu = (k < n_ctr - 1 ? k : n_ctr - 1) * NU;
+        const double* Pk = stepP + k * PN;
+        const double* qk = stepq + k * W;
+        for (int c = 0; c < W; ++c)
+            vt[c] = qk[c];
+        for (int i = 0; i < NX; ++i)
+            for (int c = 0; c < W; ++c)
+                vt[c] += Pk[i * W + c] * lam[i];
+        for (int j = 0; j < NU; ++j)
+            grad[bnu + j] += vt[NX + j];
+        for (int i = 0; i < NX; ++i)
+            lam[i] = vt[i];
+        if (!hess)
+            continue;
+        double* Qk = stepQ + k * W * W;
+        for (int e = 0; e < PN; ++e)
+            T[e] = 0.0;
+        for (int i = 0; i < NX; ++i)
+            for (int j = 0; j < NX; ++j) {
+                const double wij = Wm[i * NX + j];
+                for (int c = 0; c < W; ++c)
+                    T[i * W + c] += wij * Pk[j * W + c];
+            }
+        for (int i = 0; i < NX; ++i)
+            for (int a = 0; a < W; ++a) {
+                const double pa = Pk[i * W + a];
+                if (pa == 0.0)
+                    continue;
+                for (int c = 0; c < W; ++c)
+                    Qk[a * W + c] += pa * T[i * W + c];
+            }
+        for (int i = 0; i < NX; ++i)
+            for (int j = 0; j < NX; ++j)
+                Wm[i * NX + j] = Qk[i * W + j];
+    }
+    if (!hess)
+        return J;
+
+    /* condensed Hessian from S_k = d x_k / dz, rows padded to nzp (a multiple of 8) so that the
+       sums run over whole blocks of columns in registers; each sum in the order of the C++ code.
+       Columns at and beyond ncol are structurally zero: computing them only writes zeros. */
+    for (int e = 0; e < nz * nz; ++e)
+        hess[e] = 0.0;
+    const int nzp = (nz + 7) & ~7;
+    double* S = S0;
+    double* Sn = S1;
+    for (int e = 0; e < NX * nzp; ++e) {
+        S[e] = 0.0;
+        Sn[e] = 0.0;
+    }
+    double sums[NU > 0 ? NU : 1][nzp]; /* a few hundred bytes: nz = n_ctr nu */
+    for (int k = 0; k < N; ++k) {
+        const int b = k < n_ctr - 1 ? k : n_ctr - 1, bnu = b * NU, ncol = (b + 1) * NU, ncolp = (ncol + 7) & ~7;
+        const double* Pk = stepP + k * PN;
+        const double* Qk = stepQ + k * W * W;
+        if (k > 0) {
+            for (int j = 0; j < NU; ++j)
+                for (int c0 = 0; c0 < ncolp; c0 += 8) {
+                    double acc[8];
+                    for (int c = 0; c < 8; ++c)
+                        acc[c] = 0.0;
+                    for (int i = 0; i < NX; ++i) {
+                        const double qij = Qk[i * W + NX + j];
+                        const double* Si = S + i * nzp + c0;
+                        for (int c = 0; c < 8; ++c)
+                            acc[c] += Si[c] * qij;
+                    }
+                    for (int c = 0; c < 8; ++c)
+                        sums[j][c0 + c] = acc[c];
+                }
+            for (int col = 0; col < ncol; ++col)
+                for (int j = 0; j < NU; ++j) {
+                    hess[col + (bnu + j) * nz] += sums[j][col];
+                    hess[bnu + j + col * nz] += sums[j][col];
+                }
+        }
+        for (int i = 0; i < NU; ++i)
+            for (int j = 0; j < NU; ++j)
+                hess[bnu + i + (bnu + j) * nz] += Qk[(NX + i) * W + NX + j];
+        if (k == N - 1)
+            break;
+        for (int i = 0; i < NX; ++i) {
+            double* Si = Sn + i * nzp;
+            for (int c0 = 0; c0 < ncolp; c0 += 8) {
+                double acc[8];
+                for (int c = 0; c < 8; ++c)
+                    acc[c] = 0.0;
+                if (k > 0)
+                    for (int l = 0; l < NX; ++l) {
+                        const double pil = Pk[i * W + l];
+                        const double* Sl = S + l * nzp + c0;
+                        for (int c = 0; c < 8; ++c)
+                            acc[c] += pil * Sl[c];
+                    }
+                for (int c = 0; c < 8; ++c)
+                    Si[c0 + c] = acc[c];
+            }
+            for (int j = 0; j < NU; ++j)
+                Si[bnu + j] += Pk[i * W + NX + j];
+        }
+        double* t = S;
+        S = Sn;
+        Sn = t;
+    }
+    return J;
+}
+)";
 
 } // namespace
 
@@ -159,26 +291,27 @@ std::string NativeKernels::source(const Model& m)
     const StageSparsity sp = StageSparsity::of(m);
     const std::vector<std::string> in = tapeInputs(m);
     auto num = [](int v) { return std::to_string(v); };
-    auto at = [&](const char* base, int offset) { return std::string("(").append(base).append(" + ").append(num(offset)).append(")"); };
     auto out = [](const CStatements& s, int i) { return "(" + s.outputs[static_cast<size_t>(i)] + ")"; };
     std::ostringstream o;
     o << "/* Generated by MPC Tuner Workbench: the forward sweeps of ocp/OcpStagewise.cpp for one model\n"
       << "   (see ocp/OcpNative.h). Do not edit. */\n"
-      << "#define _GNU_SOURCE\n#include <math.h>\n\n"
+      << "#define _GNU_SOURCE\n#include <math.h>\n#include <string.h>\n\n"
       << kCPrelude << "\n"
-      << "enum { NX = " << nx << ", NU = " << nu << ", NC = " << nc << ", W = " << W << ", PN = " << nx * W << " };\n\n";
+      << "enum { NX = " << nx << ", NU = " << nu << ", NC = " << nc << ", W = " << W << ", PN = " << nx * W << " };\n"
+      << "/* one row of the (x, u) matrices; W is a power of two, as vector types need */\n"
+      << "typedef double row_t __attribute__((vector_size(" << 8 * W << ")));\n\n";
 
     // f and the slope of P at one RK4 stage: K = fx Pin + [0 fu]
     {
         const CStatements s = emitC(m.dynamicsJacobian(), in, "t");
-        o << "static inline void stage_jacobian(" << kStageArgs << ", const double* Pin, double* k, double* K)\n{\n" << s.code;
+        o << "static inline void stage_jacobian(" << kStageArgs << ", const row_t* Pin, double* k, row_t* K)\n{\n" << s.code;
         for (int i = 0; i < nx; ++i)
             o << "    k[" << i << "] = " << out(s, i) << ";\n";
-        o << "    for (int e = 0; e < PN; ++e)\n        K[e] = 0.0;\n";
+        o << "    for (int i = 0; i < NX; ++i)\n        K[i] = (row_t){0.0};\n";
         for (const StageEntry& e : sp.fx)
-            o << rowLoop(at("K", e.i * W), out(s, e.output), at("Pin", e.j * W));
+            o << "    K[" << e.i << "] += " << out(s, e.output) << " * Pin[" << e.j << "];\n";
         for (const StageEntry& e : sp.fu)
-            o << "    K[" << e.i * W + nx + e.j << "] += " << out(s, e.output) << ";\n";
+            o << "    K[" << e.i << "][" << nx + e.j << "] += " << out(s, e.output) << ";\n";
         o << "}\n\n";
     }
     {
@@ -192,18 +325,16 @@ std::string NativeKernels::source(const Model& m)
     {
         const CStatements s = emitC(m.stageCostDerivatives(), in, "t");
         o << "static inline double stage_cost_derivatives(" << kStageArgs
-          << ", const double* G, double w, double* qv, double* Q, int hess)\n{\n" << s.code;
-        for (int i = 0; i < nx; ++i) {
-            o << "    {\n        const double v = w * " << out(s, 1 + i) << ";\n";
-            o << "        for (int c = 0; c < W; ++c)\n            qv[c] += v * G[" << i * W << " + c];\n    }\n";
-        }
+          << ", const row_t* G, double w, row_t* qv, row_t* Q, int hess)\n{\n" << s.code;
+        for (int i = 0; i < nx; ++i)
+            o << "    {\n        const double v = w * " << out(s, 1 + i) << ";\n        *qv += v * G[" << i << "];\n    }\n";
         for (int j = 0; j < nu; ++j)
-            o << "    qv[" << nx + j << "] += w * " << out(s, 1 + nx + j) << ";\n";
+            o << "    (*qv)[" << nx + j << "] += w * " << out(s, 1 + nx + j) << ";\n";
         if (!sp.lzz.empty()) {
             o << "    if (hess) {\n";
             for (const StageEntry& e : sp.lzz)
-                o << "        add_symmetric(Q, " << at("G", e.i * W) << ", " << at("G", e.j * W) << ", w * " << out(s, e.output)
-                  << ", " << (e.i == e.j ? 1 : 0) << ");\n";
+                o << "        add_symmetric(Q, &G[" << e.i << "], &G[" << e.j << "], w * " << out(s, e.output) << ", "
+                  << (e.i == e.j ? 1 : 0) << ");\n";
             o << "    }\n";
         }
         o << "    return " << out(s, 0) << ";\n}\n\n";
@@ -216,22 +347,18 @@ std::string NativeKernels::source(const Model& m)
     {
         const CStatements s = emitC(m.constraintsJacobian(), in, "t");
         o << "static inline void constraints_derivatives(" << kStageArgs
-          << ", const double* P, double wc, double* J, double* qv, double* Q, int hess)\n{\n" << s.code
-          << "    double row[W];\n    (void)row;\n";
+          << ", const row_t* P, double wc, double* J, row_t* qv, row_t* Q, int hess)\n{\n" << s.code;
         for (int ci = 0; ci < nc; ++ci) {
             o << "    {\n        const double v = " << out(s, ci) << ";\n        if (v > 0) {\n"
-              << "            *J += wc * v * v;\n"
-              << "            for (int c = 0; c < W; ++c)\n                row[c] = 0.0;\n";
+              << "            *J += wc * v * v;\n            row_t row = {0.0};\n";
             for (const StageEntry& e : sp.cx)
                 if (e.i == ci)
-                    o << "            {\n                const double a = " << out(s, e.output) << ";\n"
-                      << "                for (int c = 0; c < W; ++c)\n                    row[c] += a * P[" << e.j * W
-                      << " + c];\n            }\n";
+                    o << "            row += " << out(s, e.output) << " * P[" << e.j << "];\n";
             for (const StageEntry& e : sp.cu)
                 if (e.i == ci)
                     o << "            row[" << nx + e.j << "] += " << out(s, e.output) << ";\n";
-            o << "            for (int c = 0; c < W; ++c)\n                qv[c] += 2.0 * wc * v * row[c];\n"
-              << "            if (hess)\n                add_symmetric(Q, row, row, 2.0 * wc, 1);\n        }\n    }\n";
+            o << "            *qv += 2.0 * wc * v * row;\n"
+              << "            if (hess)\n                add_symmetric(Q, &row, &row, 2.0 * wc, 1);\n        }\n    }\n";
         }
         o << "}\n\n";
     }
@@ -242,9 +369,22 @@ std::string NativeKernels::source(const Model& m)
             o << "    {\n        const double v = " << out(s, ci) << ";\n        if (v > 0)\n            *J += wc * v * v;\n    }\n";
         o << "}\n";
     }
+    {
+        const CStatements s = emitC(m.terminalCost(), in, "t");
+        o << "\nstatic inline double terminal_cost(" << kStageArgs << ")\n{\n" << s.code << "    return " << out(s, 0) << ";\n}\n\n";
+    }
+    {
+        const CStatements s = emitC(m.terminalCostDerivatives(), in, "t");
+        o << "static inline double terminal_derivatives(" << kStageArgs << ", double* psix, double* psixx)\n{\n" << s.code;
+        for (int i = 0; i < nx; ++i)
+            o << "    psix[" << i << "] = " << out(s, 1 + i) << ";\n";
+        for (int i = 0; i < nx * nx; ++i)
+            o << "    psixx[" << i << "] = " << out(s, 1 + nx + i) << ";\n";
+        o << "    return " << out(s, 0) << ";\n}\n";
+    }
     // add_symmetric is used by the stage functions: declare it first.
     std::string text = o.str();
-    const std::string decl = "static inline void add_symmetric(double* Q, const double* a, const double* b, double v, int same);\n\n";
+    const std::string decl = "static inline void add_symmetric(row_t* Q, const row_t* a, const row_t* b, double v, int same);\n\n";
     text.insert(text.find("static inline void stage_jacobian"), decl);
     return text + kSweeps;
 }
@@ -255,9 +395,9 @@ std::shared_ptr<const NativeKernels> NativeKernels::build(const Model& model, st
     if (!lib)
         return nullptr;
     auto k = std::make_shared<NativeKernels>();
-    k->forward = reinterpret_cast<Forward>(lib->symbol("mpct_forward"));
-    k->values = reinterpret_cast<Values>(lib->symbol("mpct_values"));
-    if (!k->forward || !k->values) {
+    k->evaluate = reinterpret_cast<Evaluate>(lib->symbol("mpct_evaluate"));
+    k->cost = reinterpret_cast<Cost>(lib->symbol("mpct_cost"));
+    if (!k->evaluate || !k->cost) {
         error = "the compiled library " + lib->path() + " lacks the sweep functions";
         return nullptr;
     }

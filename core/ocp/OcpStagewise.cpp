@@ -76,15 +76,12 @@ double Ocp::evaluateValues(const double* z, const OcpContext& ctx, OcpWorkspace&
     const int nx = m.nx(), nu = m.nu(), nc = m.nc();
     const double h = m_h, w = h / m_pi.N_pred, wc = m_pi.rho_cstr / m_pi.N_pred;
     double* x = ws.xv.data();
-    loadParameters(ws.psi, m, ctx);
     if (m_native) {
-        const int dims[4] = {m_pi.N_pred, m_pi.n_ctr, m_nSteps, 0};
-        const double scalars[3] = {h, w, wc};
-        const double J = m_native->values(z, ctx.x0, ctx.p, ctx.q, dims, scalars, x);
-        loadState(ws.psi, x, nx);
-        ws.psi.run();
-        return J + m_pi.rho_f * ws.psi.out(0);
+        const int dims[4] = {m_pi.N_pred, m_pi.n_ctr, m_nSteps, nz()};
+        const double scalars[4] = {h, w, wc, m_pi.rho_f};
+        return m_native->cost(z, ctx.x0, ctx.p, ctx.q, dims, scalars, x);
     }
+    loadParameters(ws.psi, m, ctx);
     for (TapeFrame* fr : {&ws.f, &ws.l, &ws.c})
         loadParameters(*fr, m, ctx);
     double* kv = ws.kv.data();
@@ -132,6 +129,13 @@ double Ocp::evaluateStagewise(const double* z, const OcpContext& ctx, OcpWorkspa
 {
     // Rows of the (x, u) matrices are padded to a compile-time width where they fit, so that the
     // inner loops have fixed length (unrolled and vectorised); padding entries stay zero.
+    if (m_native) {
+        const int N = m_pi.N_pred;
+        const int dims[4] = {N, m_pi.n_ctr, m_nSteps, nz()};
+        const double scalars[4] = {m_h, m_h / N, m_pi.rho_cstr / N, m_pi.rho_f};
+        return m_native->evaluate(z, ctx.x0, ctx.p, ctx.q, dims, scalars, grad, hess, ws.xv.data(), ws.stepP.data(),
+                                  ws.stepq.data(), ws.stepQ.data(), ws.S0.data(), ws.S1.data());
+    }
     switch (ws.stride) {
     case 8: return stagewise<8>(z, ctx, ws, grad, hess);
     case 16: return stagewise<16>(z, ctx, ws, grad, hess);
@@ -144,7 +148,7 @@ double Ocp::forwardSweep(const double* z, const OcpContext& ctx, OcpWorkspace& w
 {
     const Model& m = *m_model;
     const int nx = m.nx(), nu = m.nu(), nc = m.nc(), N = m_pi.N_pred;
-    const int nxu = Width > 0 ? Width : nx + nu; // row stride of every (x, u) buffer
+    const int nxu = Width > 0 ? Width : ws.stride; // row stride of every (x, u) buffer
     const int PN = nx * nxu; // entries of P
     const double h = m_h, w = h / N, wc = m_pi.rho_cstr / N;
     for (TapeFrame* fr : {&ws.fJac, &ws.lDer, &ws.cJac})
@@ -272,17 +276,9 @@ double Ocp::stagewise(const double* z, const OcpContext& ctx, OcpWorkspace& ws, 
 {
     const Model& m = *m_model;
     const int nx = m.nx(), nu = m.nu(), nz = this->nz(), N = m_pi.N_pred;
-    const int nxu = Width > 0 ? Width : nx + nu;
+    const int nxu = Width > 0 ? Width : ws.stride;
     const int PN = nx * nxu;
-    double J;
-    if (m_native) {
-        const int dims[4] = {N, m_pi.n_ctr, m_nSteps, hess ? 1 : 0};
-        const double scalars[3] = {m_h, m_h / N, m_pi.rho_cstr / N};
-        J = m_native->forward(z, ctx.x0, ctx.p, ctx.q, dims, scalars, ws.xv.data(), ws.stepP.data(), ws.stepq.data(),
-                              ws.stepQ.data());
-    } else {
-        J = forwardSweep<Width>(z, ctx, ws, hess != nullptr);
-    }
+    double J = forwardSweep<Width>(z, ctx, ws, hess != nullptr);
     const double* x = ws.xv.data();
     loadParameters(ws.psiDer, m, ctx);
 

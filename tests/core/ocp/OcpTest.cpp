@@ -323,7 +323,10 @@ TEST(Ocp, StagewiseDerivativesMatchTheDirectSensitivitySums)
             pi.n_ctr = 1 + static_cast<int>(rng() % static_cast<unsigned>(pi.N_pred));
             pi.rho_f = 4;
             pi.rho_cstr = 1e4;
-            Ocp ocp(s.model, pi);
+            // Both backends: the native one is also compared bit for bit with the interpreter
+            // below, but this way a fault in either shows here with its size.
+            const OcpBackend backend = trial % 2 ? OcpBackend::Interpreted : OcpBackend::Native;
+            Ocp ocp(s.model, pi, backend);
             auto ws = ocp.makeWorkspace();
             const OcpContext ctx = s.ctx();
             const int n = ocp.nz();
@@ -460,9 +463,9 @@ TEST(Ocp, NativeSweepsGiveTheInterpretersBits)
                 s.x0.push_back(0.8 - 0.2 * i);
     for (const auto& s : setups) {
         ASSERT_NE(s.model->nativeKernels(), nullptr) << s.model->nativeStatus();
-        for (int trial = 0; trial < 4; ++trial) {
+        for (int trial = 0; trial < 12; ++trial) {
             DesignVector pi;
-            pi.kappa = 1 + static_cast<int>(rng() % 3);
+            pi.kappa = 1 + static_cast<int>(rng() % 5);
             pi.mu_d = (rng() % 3) / 2.0;
             pi.N_pred = 3 + static_cast<int>(rng() % 8);
             pi.n_ctr = 1 + static_cast<int>(rng() % static_cast<unsigned>(pi.N_pred));
@@ -474,7 +477,11 @@ TEST(Ocp, NativeSweepsGiveTheInterpretersBits)
             auto wsN = native.makeWorkspace(), wsI = interpreted.makeWorkspace();
             const OcpContext ctx = s.ctx();
             const size_t n = static_cast<size_t>(native.nz());
-            const std::vector<double> z = randomZ(native, rng);
+            // Half of the trials anywhere in the bounds (large controls, saturated constraints).
+            std::vector<double> z = randomZ(native, rng);
+            if (trial % 2)
+                for (size_t i = 0; i < z.size(); ++i)
+                    z[i] = native.zMin()[i] + (native.zMax()[i] - native.zMin()[i]) * std::uniform_real_distribution<double>(0, 1)(rng);
             std::vector<double> gN(n), gI(n), HN(n * n), HI(n * n);
             EXPECT_EQ(native.cost(z.data(), ctx, *wsN), interpreted.cost(z.data(), ctx, *wsI)) << pi.str();
             EXPECT_EQ(native.costGradient(z.data(), ctx, *wsN, gN.data()), interpreted.costGradient(z.data(), ctx, *wsI, gI.data()));

@@ -1,11 +1,14 @@
 // Closed loop on PVTOL and small problems: regulation, the three verdicts, recorded failures.
 #include "../TestProblems.h"
 #include "sim/ClosedLoop.h"
+#include "solver/FastSolver.h"
 #include "solver/IpoptSolver.h"
+#include "sim/Scenario.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 
 using namespace mpct;
 
@@ -133,4 +136,36 @@ a = 0.1
     EXPECT_FALSE(r.success());
     EXPECT_NE(r.failure.find("at t ="), std::string::npos) << r.failure;
     EXPECT_EQ(r.failedCondition().rfind("failure:", 0), 0u);
+}
+
+TEST(ClosedLoop, NativeAndInterpretedSweepsGiveTheSameClosedLoops)
+{
+    // End to end, over the settings of the solver grid (kappa 5, both n_steps, saturating
+    // controls): the native sweeps must reproduce the interpreter's closed loops bit for bit,
+    // so that a study gives the same answer on a machine without a C compiler. MPCT_NATIVE=0
+    // is read when a model first needs its kernels.
+    auto native = test::example("pvtol.toml");
+    ASSERT_NE(native->nativeKernels(), nullptr) << native->nativeStatus();
+    setenv("MPCT_NATIVE", "0", 1);
+    auto interpreted = test::example("pvtol.toml");
+    EXPECT_EQ(interpreted->nativeKernels(), nullptr);
+    unsetenv("MPCT_NATIVE");
+    EXPECT_EQ(interpreted->nativeStatus(), "interpreted (MPCT_NATIVE=0)");
+    ModelClock clock;
+    SimOptions opt;
+    opt.T = 0.5;
+    const auto scenarios = drawScenarios(native->problem(), 42, 3);
+    for (const char* setting : {"kappa=5,mu_d=0,N_pred=5,n_ctr=3,rho_f=10,rho_cstr=1e5,max_iter=20",
+                                "kappa=5,mu_d=1,N_pred=15,n_ctr=3,rho_f=10,rho_cstr=1e5,max_iter=20"})
+        for (const Scenario& sc : scenarios) {
+            FastSolver a, b;
+            const DesignVector pi = DesignVector::parse(setting);
+            ClosedLoopResult ra = simulate(native, pi, sc, opt, a, clock);
+            ClosedLoopResult rb = simulate(interpreted, pi, sc, opt, b, clock);
+            EXPECT_EQ(ra.x, rb.x) << setting;
+            EXPECT_EQ(ra.u, rb.u) << setting;
+            EXPECT_EQ(ra.Jol, rb.Jol) << setting;
+            EXPECT_EQ(ra.iterations, rb.iterations) << setting;
+            EXPECT_EQ(ra.evaluations, rb.evaluations) << setting;
+        }
 }
