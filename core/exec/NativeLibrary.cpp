@@ -83,76 +83,102 @@ std::string readFile(const std::string& path)
     return s.str();
 }
 
+/// Compiles `source` into the shared object `so` (through a temporary file and a rename).
+bool compileTo(const std::string& cc, const std::vector<std::string>& flags, const std::string& source, const std::string& dir,
+               const std::string& so, std::string& error)
+{
+    if (!makeDirectories(dir)) {
+        error = "cannot create the cache directory " + dir + ": " + std::strerror(errno);
+        return false;
+    }
+    const std::string tmp = so + "." + std::to_string(getpid()) + "." + std::to_string(reinterpret_cast<std::uintptr_t>(&source));
+    const std::string src = tmp + ".c", log = tmp + ".log", out = tmp + ".so";
+    {
+        std::ofstream f(src);
+        f << source;
+        if (!f.good()) {
+            error = "cannot write " + src;
+            return false;
+        }
+    }
+    std::vector<std::string> args{cc};
+    args.insert(args.end(), flags.begin(), flags.end());
+    for (const std::string& a : {std::string("-o"), out, src, std::string("-lm")})
+        args.push_back(a);
+    std::vector<char*> argv;
+    for (auto& a : args)
+        argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&fa, 1, 2);
+    pid_t pid = 0;
+    const int rc = posix_spawnp(&pid, cc.c_str(), &fa, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&fa);
+    int status = 0;
+    if (rc != 0) {
+        error = "cannot run the C compiler '" + cc + "': " + std::strerror(rc);
+    } else if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        error = "the C compiler '" + cc + "' failed on " + src + ":\n" + readFile(log);
+    } else if (std::rename(out.c_str(), so.c_str()) != 0) {
+        error = "cannot move the compiled library to " + so + ": " + std::strerror(errno);
+    }
+    std::remove(log.c_str());
+    std::remove(out.c_str());
+    if (!error.empty())
+        return false; // the source stays in the cache directory, for a look
+    std::remove(src.c_str());
+    return true;
+}
+
 } // namespace
+
+namespace {
+
+// The compiled code must round exactly like the interpreter: no contraction into fused
+// multiply-adds and no fast-math. GCC 12's straight-line (SLP) vectoriser still forms a fused
+// multiply-add-subtract despite -ffp-contract=off, so it is off too; loops and the generated
+// vector types are vectorised all the same.
+const std::vector<std::string>& compilerFlags()
+{
+    static const std::vector<std::string> flags{"-std=gnu11", "-O3", "-march=native", "-ffp-contract=off", "-fno-tree-slp-vectorize",
+                                                "-fno-math-errno", "-fno-trapping-math", "-fPIC", "-shared"};
+    return flags;
+}
+
+} // namespace
+
+std::string NativeLibrary::cachePath(const std::string& source)
+{
+    std::string key = envOr("MPCT_CC", "cc") + "\n" + machineSignature() + "\n";
+    for (const auto& f : compilerFlags())
+        key += f + " ";
+    char hash[32];
+    std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(fnv1a(source, fnv1a(key))));
+    return cacheDirectory() + "/native-" + hash + ".so";
+}
 
 std::shared_ptr<const NativeLibrary> NativeLibrary::compile(const std::string& source, std::string& error)
 {
     const std::string cc = envOr("MPCT_CC", "cc");
-    // The compiled code must round exactly like the interpreter: no contraction into fused
-    // multiply-adds and no fast-math. GCC 12's straight-line (SLP) vectoriser still forms a
-    // fused multiply-add-subtract despite -ffp-contract=off, so it is off too; loops and the
-    // generated vector types are vectorised all the same.
-    const std::vector<std::string> flags{"-std=gnu11", "-O3", "-march=native", "-ffp-contract=off", "-fno-tree-slp-vectorize",
-                                         "-fno-math-errno", "-fno-trapping-math", "-fPIC", "-shared"};
-    std::string key = cc + "\n" + machineSignature() + "\n";
-    for (const auto& f : flags)
-        key += f + " ";
-    char hash[32];
-    std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(fnv1a(source, fnv1a(key))));
-    const std::string dir = cacheDirectory();
-    const std::string so = dir + "/native-" + hash + ".so";
+    const std::string so = cachePath(source);
+    const std::string dir = so.substr(0, so.rfind('/'));
+    const std::vector<std::string>& flags = compilerFlags();
 
-    struct stat st {};
-    if (stat(so.c_str(), &st) != 0) {
-        if (!makeDirectories(dir)) {
-            error = "cannot create the cache directory " + dir + ": " + std::strerror(errno);
+    // A cached library that does not load (truncated by a full disk, from another system) is
+    // compiled again, once.
+    for (int attempt = 0; attempt < 2; ++attempt) {
+        error.clear();
+        struct stat st {};
+        if (stat(so.c_str(), &st) != 0 && !compileTo(cc, flags, source, dir, so, error))
             return nullptr;
-        }
-        const std::string tmp = so + "." + std::to_string(getpid()) + "." + std::to_string(reinterpret_cast<std::uintptr_t>(&source));
-        const std::string src = tmp + ".c", log = tmp + ".log", out = tmp + ".so";
-        {
-            std::ofstream f(src);
-            f << source;
-            if (!f.good()) {
-                error = "cannot write " + src;
-                return nullptr;
-            }
-        }
-        std::vector<std::string> args{cc};
-        args.insert(args.end(), flags.begin(), flags.end());
-        for (const std::string& a : {std::string("-o"), out, src, std::string("-lm")})
-            args.push_back(a);
-        std::vector<char*> argv;
-        for (auto& a : args)
-            argv.push_back(a.data());
-        argv.push_back(nullptr);
-        posix_spawn_file_actions_t fa;
-        posix_spawn_file_actions_init(&fa);
-        posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        posix_spawn_file_actions_adddup2(&fa, 1, 2);
-        pid_t pid = 0;
-        const int rc = posix_spawnp(&pid, cc.c_str(), &fa, nullptr, argv.data(), environ);
-        posix_spawn_file_actions_destroy(&fa);
-        int status = 0;
-        if (rc != 0) {
-            error = "cannot run the C compiler '" + cc + "': " + std::strerror(rc);
-        } else if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-            error = "the C compiler '" + cc + "' failed on " + src + ":\n" + readFile(log);
-        } else if (std::rename(out.c_str(), so.c_str()) != 0) {
-            error = "cannot move the compiled library to " + so + ": " + std::strerror(errno);
-        }
-        std::remove(log.c_str());
-        std::remove(out.c_str());
-        if (!error.empty())
-            return nullptr; // the source stays next to the log's place, for a look
-        std::remove(src.c_str());
-    }
-    void* h = dlopen(so.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (!h) {
+        if (void* h = dlopen(so.c_str(), RTLD_NOW | RTLD_LOCAL))
+            return std::shared_ptr<const NativeLibrary>(new NativeLibrary(h, so));
         error = std::string("cannot load ") + so + ": " + dlerror();
-        return nullptr;
+        std::remove(so.c_str());
     }
-    return std::shared_ptr<const NativeLibrary>(new NativeLibrary(h, so));
+    return nullptr;
 }
 
 NativeLibrary::~NativeLibrary() { dlclose(m_handle); }

@@ -20,6 +20,9 @@ public:
     /// compiler's message, or why it could not run) on failure.
     static std::shared_ptr<const NativeLibrary> compile(const std::string& source, std::string& error);
 
+    /// Where the library for `source` is kept (for the current compiler and machine).
+    static std::string cachePath(const std::string& source);
+
     ~NativeLibrary();
     NativeLibrary(const NativeLibrary&) = delete;
     NativeLibrary& operator=(const NativeLibrary&) = delete;

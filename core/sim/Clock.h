@@ -48,15 +48,17 @@ public:
 /// Deterministic: a fixed cost per solver iteration plus a cost per evaluated RK4 sub-step, more
 /// for an evaluation with derivatives (the stage-wise condensing makes that cost independent of
 /// nz, to first order). The defaults are calibrated against Ipopt with the Gauss-Newton Hessian on
-/// this project's reference machine (README, Benchmarks).
+/// this project's reference machine, the sub-step costs for the native sweeps (ocp/OcpNative.h;
+/// README, Benchmarks). They are constants, not measurements, so the verdicts are the same on
+/// every machine, with or without a C compiler.
 class ModelClock final : public Clock {
 public:
     struct Costs {
         double perSolve = 1.5e-3;         ///< s, fixed set-up of one solve (Ipopt + MUMPS)
         double perIteration = 4.5e-4;     ///< s, the solver's own work per iteration
-        double perSubStep = 2.1e-7;       ///< s, one RK4 sub-step with stage cost, values only
-        double perSubStepGradient = 1.4e-7; ///< s, extra per sub-step of a gradient evaluation
-        double perSubStepHessian = 2.2e-7;  ///< s, extra per sub-step of a Gauss-Newton evaluation
+        double perSubStep = 5.2e-8;       ///< s, one RK4 sub-step with stage cost, values only
+        double perSubStepGradient = 6.8e-8; ///< s, extra per sub-step of a gradient evaluation
+        double perSubStepHessian = 6.4e-8;  ///< s, extra per sub-step of a Gauss-Newton evaluation
     };
     ModelClock() = default;
     explicit ModelClock(const Costs& c) : m_costs(c) {}

@@ -2,6 +2,8 @@
 // Hessian against finite differences where it is exact, and block structure.
 #include "../TestProblems.h"
 #include "ocp/Ocp.h"
+#include "exec/NativeLibrary.h"
+#include "ocp/OcpNative.h"
 #include "ocp/Rk4.h"
 
 #include <Eigen/Dense>
@@ -9,7 +11,9 @@
 
 #include <cmath>
 #include <functional>
+#include <fstream>
 #include <random>
+#include <unistd.h>
 #include <set>
 
 using namespace mpct;
@@ -493,4 +497,35 @@ TEST(Ocp, NativeSweepsGiveTheInterpretersBits)
             EXPECT_TRUE(std::isfinite(native.cost(z.data(), ctx, *wsN)));
         }
     }
+}
+
+TEST(Ocp, WithoutACompilerTheInterpreterRunsAndSaysWhy)
+{
+    // A machine without a C compiler (or a broken one) still evaluates, with the same bits.
+    const std::string dir = ::testing::TempDir() + "/mpct-native-" + std::to_string(::getpid());
+    setenv("MPCT_CACHE_DIR", dir.c_str(), 1);
+    setenv("MPCT_CC", "/nonexistent/cc", 1);
+    auto broken = test::compileText(kPendulum);
+    EXPECT_EQ(broken->nativeKernels(), nullptr);
+    EXPECT_NE(broken->nativeStatus().find("interpreted: cannot run the C compiler '/nonexistent/cc'"), std::string::npos)
+        << broken->nativeStatus();
+    unsetenv("MPCT_CC");
+
+    auto good = test::compileText(kPendulum);
+    ASSERT_NE(good->nativeKernels(), nullptr) << good->nativeStatus();
+    const std::string so = good->nativeKernels()->path();
+    EXPECT_EQ(so.rfind(dir, 0), 0u) << so;
+    const DesignVector pi = DesignVector::parse("kappa=2,mu_d=0.5,N_pred=6,n_ctr=3,rho_f=4,rho_cstr=1e4,max_iter=10");
+    Ocp a(broken, pi), b(good, pi);
+    EXPECT_FALSE(a.isNative());
+    EXPECT_TRUE(b.isNative());
+    const std::vector<double> x0{0.9, 0.7}, p{9.81}, q{0.2}, z{0.5, -1.0, 2.0};
+    const OcpContext ctx{x0.data(), p.data(), q.data()};
+    EXPECT_EQ(a.cost(z.data(), ctx, *a.makeWorkspace()), b.cost(z.data(), ctx, *b.makeWorkspace()));
+
+    // A corrupt library in the cache (for a model not loaded yet) is compiled again.
+    auto linear = test::compileText(kLinear);
+    { std::ofstream(NativeLibrary::cachePath(NativeKernels::source(*linear))) << "not an ELF file"; }
+    EXPECT_NE(linear->nativeKernels(), nullptr) << linear->nativeStatus();
+    unsetenv("MPCT_CACHE_DIR");
 }
