@@ -6,12 +6,19 @@
 
 namespace mpct {
 
-double WallClock::mark() const
+double WallClock::now()
 {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-double WallClock::elapsed(double mark, const SolveWork&) const { return this->mark() - mark; }
+SolveTimer::SolveTimer(const Clock& clock) : m_clock(clock), m_mark(clock.mark()), m_wallMark(WallClock::now()) {}
+
+bool SolveTimer::exceeds(double budget, const SolveWork& work) const
+{
+    if (m_clock.boundedByWallTime() && WallClock::now() - m_wallMark <= budget)
+        return false;
+    return elapsed(work) > budget;
+}
 
 double ThreadCpuClock::mark() const
 {

@@ -27,14 +27,34 @@ public:
     virtual double mark() const = 0;
     /// Seconds charged to a solve that started at `mark` and has done `work` so far.
     virtual double elapsed(double mark, const SolveWork& work) const = 0;
+    /// True if elapsed time never runs ahead of wall time (wall and thread CPU time).
+    virtual bool boundedByWallTime() const { return false; }
+};
+
+/// One solve timed on a clock, from construction. `exceeds` runs every iteration, so it must be
+/// cheap: reading the thread CPU clock is a system call (about 1.3 us on this virtual machine,
+/// several per cent of a fast-solver iteration), and while the wall time since the start is
+/// within the budget, a clock bounded by wall time cannot have exceeded it either.
+class SolveTimer {
+public:
+    explicit SolveTimer(const Clock& clock);
+    double elapsed(const SolveWork& work) const { return m_clock.elapsed(m_mark, work); }
+    bool exceeds(double budget, const SolveWork& work) const;
+
+private:
+    const Clock& m_clock;
+    double m_mark, m_wallMark;
 };
 
 /// steady_clock seconds.
 class WallClock final : public Clock {
 public:
     std::string name() const override { return "wall"; }
-    double mark() const override;
-    double elapsed(double mark, const SolveWork&) const override;
+    double mark() const override { return now(); }
+    double elapsed(double mark, const SolveWork&) const override { return now() - mark; }
+    bool boundedByWallTime() const override { return true; }
+    /// steady_clock seconds (a vDSO read, tens of nanoseconds).
+    static double now();
 };
 
 /// CPU time of the calling thread (CLOCK_THREAD_CPUTIME_ID).
@@ -43,6 +63,7 @@ public:
     std::string name() const override { return "cpu"; }
     double mark() const override;
     double elapsed(double mark, const SolveWork&) const override;
+    bool boundedByWallTime() const override { return true; }
 };
 
 /// Deterministic: a fixed cost per solver iteration plus a cost per evaluated RK4 sub-step, more

@@ -46,7 +46,7 @@ SolveResult FastSolver::solve(const Ocp& ocp, const OcpContext& ctx, OcpWorkspac
                               const SolverOptions& opt, const Clock& clock)
 {
     const double tStart = now();
-    const double mark = clock.mark();
+    const SolveTimer timer(clock);
     Memory& m = *m_mem;
     const int n = ocp.nz();
     m.resize(n);
@@ -200,14 +200,14 @@ SolveResult FastSolver::solve(const Ocp& ocp, const OcpContext& ctx, OcpWorkspac
             bestJ = J;
             m.best = m.z;
         }
-        if (clock.elapsed(mark, w) > opt.timeBudget) {
+        if (timer.exceeds(opt.timeBudget, w)) {
             r.status = SolveStatus::TimeBudgetExceeded;
             break;
         }
     }
     r.z.assign(m.best.data(), m.best.data() + n);
     r.cost = bestJ;
-    r.stats.clockSeconds = clock.elapsed(mark, w);
+    r.stats.clockSeconds = timer.elapsed(w);
     r.stats.totalSeconds = now() - tStart;
     return r;
 }

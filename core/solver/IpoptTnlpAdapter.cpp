@@ -30,18 +30,17 @@ class OcpTnlp final : public Ipopt::TNLP {
 public:
     OcpTnlp(const Ocp& ocp, const OcpContext& ctx, const std::vector<double>& z0,
             const SolverOptions& opt, const Clock& clock, OcpWorkspace& ws)
-        : m_ocp(ocp), m_ctx(ctx), m_z0(z0), m_opt(opt), m_clock(clock), m_ws(ws),
+        : m_ocp(ocp), m_ctx(ctx), m_z0(z0), m_opt(opt), m_timer(clock), m_ws(ws),
           m_n(ocp.nz()), m_grad(static_cast<size_t>(m_n)), m_hess(static_cast<size_t>(m_n * m_n)),
           m_lastZ(static_cast<size_t>(m_n), std::nan(""))
     {
         m_result.z = z0;
         m_result.stats.work.subSteps = ocp.subSteps();
         m_result.stats.work.nz = m_n;
-        m_mark = clock.mark();
     }
 
     SolveResult& result() { return m_result; }
-    double mark() const { return m_mark; }
+    const SolveTimer& timer() const { return m_timer; }
 
     bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                       IndexStyleEnum& index_style) override
@@ -154,8 +153,7 @@ public:
                                Ipopt::IpoptCalculatedQuantities*) override
     {
         m_result.stats.work.iterations = iter;
-        const double t = m_clock.elapsed(m_mark, m_result.stats.work);
-        if (t > m_opt.timeBudget) {
+        if (m_timer.exceeds(m_opt.timeBudget, m_result.stats.work)) {
             m_budgetExceeded = true;
             return false;
         }
@@ -197,14 +195,13 @@ private:
     const OcpContext& m_ctx;
     const std::vector<double>& m_z0;
     const SolverOptions& m_opt;
-    const Clock& m_clock;
+    SolveTimer m_timer; ///< started when the adapter is made, just before Ipopt runs
     OcpWorkspace& m_ws;
     Index m_n;
     std::vector<double> m_grad, m_hess, m_lastZ;
     double m_cost = 0.0;
     bool m_haveCost = false, m_haveGrad = false, m_haveHess = false;
     bool m_budgetExceeded = false, m_finalized = false;
-    double m_mark = 0.0;
     SolveResult m_result;
 };
 
@@ -306,7 +303,7 @@ SolveResult IpoptSolver::solve(const Ocp& ocp, const OcpContext& ctx, OcpWorkspa
         r.status = SolveStatus::EvaluationError;
         r.message = "cost is not finite at the returned point";
     }
-    r.stats.clockSeconds = clock.elapsed(nlp->mark(), r.stats.work);
+    r.stats.clockSeconds = nlp->timer().elapsed(r.stats.work);
     r.stats.totalSeconds = now() - t0;
     return r;
 }

@@ -169,3 +169,36 @@ TEST(ClosedLoop, NativeAndInterpretedSweepsGiveTheSameClosedLoops)
             EXPECT_EQ(ra.evaluations, rb.evaluations) << setting;
         }
 }
+
+namespace {
+/// Charges a fixed 10 s to every solve, bounded by wall time or not as asked.
+class FixedClock final : public Clock {
+public:
+    explicit FixedClock(bool bounded) : m_bounded(bounded) {}
+    std::string name() const override { return "fixed"; }
+    double mark() const override { return 0.0; }
+    double elapsed(double, const SolveWork&) const override { return 10.0; }
+    bool boundedByWallTime() const override { return m_bounded; }
+
+private:
+    bool m_bounded;
+};
+} // namespace
+
+TEST(SolveTimer, AClockBoundedByWallTimeIsNotReadWhileTheWallTimeIsWithinTheBudget)
+{
+    // The shortcut saves a system call per iteration with the thread CPU clock; it must only
+    // apply to clocks that promise never to run ahead of wall time.
+    const SolveWork w;
+    EXPECT_FALSE(SolveTimer(FixedClock(true)).exceeds(5.0, w));  // wall time since start << 5 s
+    EXPECT_TRUE(SolveTimer(FixedClock(false)).exceeds(5.0, w));  // the clock itself says 10 s
+    EXPECT_TRUE(SolveTimer(FixedClock(true)).exceeds(-1.0, w));  // wall time over: read the clock
+    EXPECT_DOUBLE_EQ(SolveTimer(FixedClock(true)).elapsed(w), 10.0);
+    // The real clocks: a wall or thread-CPU solve cannot exceed a day; a negative budget always.
+    WallClock wall;
+    ThreadCpuClock cpu;
+    EXPECT_FALSE(SolveTimer(wall).exceeds(86400.0, w));
+    EXPECT_FALSE(SolveTimer(cpu).exceeds(86400.0, w));
+    EXPECT_TRUE(SolveTimer(cpu).exceeds(-1.0, w));
+    EXPECT_FALSE(ModelClock().boundedByWallTime());
+}
