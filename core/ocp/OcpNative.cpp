@@ -165,7 +165,7 @@ double mpct_evaluate(const double* z, const double* x0, const double* p, const d
     const double rho_f = scalars[3];
     const int fdims[4] = {N, n_ctr, dims[2], hess != 0};
     double J = mpct_forward(z, x0, p, q, fdims, scalars, x, stepP, stepq, stepQ);
-    double lam[NX], Wm[NX * NX], psix[NX], psixx[NX * NX], vt[W], T[PN];
+    double lam[NX], Wm[NX * NX], psix[NX], psixx[NX * NX];
     J += rho_f * terminal_derivatives(x, u0, p, q, psix, psixx);
     for (int i = 0; i < NX; ++i) {
         lam[i] = rho_f * psix[i];
@@ -176,41 +176,36 @@ double mpct_evaluate(const double* z, const double* x0, const double* p, const d
 
     for (int i = 0; i < nz; ++i)
         grad[i] = 0.0;
+    /* the step buffers hold rows of W doubles: read and written as whole rows */
     for (int k = N - 1; k >= 0; --k) {
         const int bnu = (k < n_ctr - 1 ? k : n_ctr - 1) * NU;
-        const double* Pk = stepP + k * PN;
-        const double* qk = stepq + k * W;
-        for (int c = 0; c < W; ++c)
-            vt[c] = qk[c];
+        const row_u* Pk = (const row_u*)(stepP + k * PN);
+        row_t vt = *(const row_u*)(stepq + k * W);
         for (int i = 0; i < NX; ++i)
-            for (int c = 0; c < W; ++c)
-                vt[c] += Pk[i * W + c] * lam[i];
+            vt += Pk[i] * lam[i];
         for (int j = 0; j < NU; ++j)
             grad[bnu + j] += vt[NX + j];
         for (int i = 0; i < NX; ++i)
             lam[i] = vt[i];
         if (!hess)
             continue;
-        double* Qk = stepQ + k * W * W;
-        for (int e = 0; e < PN; ++e)
-            T[e] = 0.0;
-        for (int i = 0; i < NX; ++i)
-            for (int j = 0; j < NX; ++j) {
-                const double wij = Wm[i * NX + j];
-                for (int c = 0; c < W; ++c)
-                    T[i * W + c] += wij * Pk[j * W + c];
-            }
+        row_u* Qk = (row_u*)(stepQ + k * W * W);
+        row_t T[NX];
+        for (int i = 0; i < NX; ++i) {
+            T[i] = (row_t){0.0};
+            for (int j = 0; j < NX; ++j)
+                T[i] += Wm[i * NX + j] * Pk[j];
+        }
         for (int i = 0; i < NX; ++i)
             for (int a = 0; a < W; ++a) {
-                const double pa = Pk[i * W + a];
+                const double pa = Pk[i][a];
                 if (pa == 0.0)
                     continue;
-                for (int c = 0; c < W; ++c)
-                    Qk[a * W + c] += pa * T[i * W + c];
+                Qk[a] += pa * T[i];
             }
         for (int i = 0; i < NX; ++i)
             for (int j = 0; j < NX; ++j)
-                Wm[i * NX + j] = Qk[i * W + j];
+                Wm[i * NX + j] = Qk[i][j];
     }
     if (!hess)
         return J;
@@ -235,17 +230,10 @@ double mpct_evaluate(const double* z, const double* x0, const double* p, const d
         if (k > 0) {
             for (int j = 0; j < NU; ++j)
                 for (int c0 = 0; c0 < ncolp; c0 += 8) {
-                    double acc[8];
-                    for (int c = 0; c < 8; ++c)
-                        acc[c] = 0.0;
-                    for (int i = 0; i < NX; ++i) {
-                        const double qij = Qk[i * W + NX + j];
-                        const double* Si = S + i * nzp + c0;
-                        for (int c = 0; c < 8; ++c)
-                            acc[c] += Si[c] * qij;
-                    }
-                    for (int c = 0; c < 8; ++c)
-                        sums[j][c0 + c] = acc[c];
+                    block_t acc = {0.0};
+                    for (int i = 0; i < NX; ++i)
+                        acc += *(const block_u*)(S + i * nzp + c0) * Qk[i * W + NX + j];
+                    *(block_u*)(&sums[j][c0]) = acc;
                 }
             for (int col = 0; col < ncol; ++col)
                 for (int j = 0; j < NU; ++j) {
@@ -261,18 +249,11 @@ double mpct_evaluate(const double* z, const double* x0, const double* p, const d
         for (int i = 0; i < NX; ++i) {
             double* Si = Sn + i * nzp;
             for (int c0 = 0; c0 < ncolp; c0 += 8) {
-                double acc[8];
-                for (int c = 0; c < 8; ++c)
-                    acc[c] = 0.0;
+                block_t acc = {0.0};
                 if (k > 0)
-                    for (int l = 0; l < NX; ++l) {
-                        const double pil = Pk[i * W + l];
-                        const double* Sl = S + l * nzp + c0;
-                        for (int c = 0; c < 8; ++c)
-                            acc[c] += pil * Sl[c];
-                    }
-                for (int c = 0; c < 8; ++c)
-                    Si[c0 + c] = acc[c];
+                    for (int l = 0; l < NX; ++l)
+                        acc += Pk[i * W + l] * *(const block_u*)(S + l * nzp + c0);
+                *(block_u*)(Si + c0) = acc;
             }
             for (int j = 0; j < NU; ++j)
                 Si[bnu + j] += Pk[i * W + NX + j];
@@ -300,7 +281,12 @@ std::string NativeKernels::source(const Model& m)
       << kCPrelude << "\n"
       << "enum { NX = " << nx << ", NU = " << nu << ", NC = " << nc << ", W = " << W << ", PN = " << nx * W << " };\n"
       << "/* one row of the (x, u) matrices; W is a power of two, as vector types need */\n"
-      << "typedef double row_t __attribute__((vector_size(" << 8 * W << ")));\n\n";
+      << "typedef double row_t __attribute__((vector_size(" << 8 * W << ")));\n"
+      << "/* the same, at any address of a double (the workspace's buffers) */\n"
+      << "typedef double row_u __attribute__((vector_size(" << 8 * W << "), aligned(8), may_alias));\n"
+      << "/* eight columns of d x / dz */\n"
+      << "typedef double block_t __attribute__((vector_size(64)));\n"
+      << "typedef double block_u __attribute__((vector_size(64), aligned(8), may_alias));\n\n";
 
     // f and the slope of P at one RK4 stage: K = fx Pin + [0 fu]
     {
