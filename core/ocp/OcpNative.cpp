@@ -64,7 +64,7 @@ double mpct_forward(const double* z, const double* x0, const double* p, const do
 {
     const int N = dims[0], n_ctr = dims[1], n_steps = dims[2], hess = dims[3];
     const double h = scalars[0], w = scalars[1], wc = scalars[2];
-    row_t G[W], Ps[NX], KP[4][NX], qv, Q[W];
+    row_t G[W], Ps[NX], KP[2][NX], Ksum[NX], qv, Q[W];
     double kv[4 * NX], xin[NX];
     row_t* P = G; /* the top NX rows of G = [P; 0 I] */
     for (int i = 0; i < W; ++i)
@@ -85,25 +85,32 @@ double mpct_forward(const double* z, const double* x0, const double* p, const do
             for (int i = 0; i < W; ++i)
                 Q[i] = (row_t){0.0};
         for (int s = 0; s < n_steps; ++s) {
+            /* The slope of P at each stage is needed by the next stage only, and the weighted
+               sum K0 + 2 K1 + 2 K2 + K3 is formed as it goes, left to right as the interpreter
+               adds it: two slopes live at a time instead of four. */
             for (int st = 0; st < 4; ++st) {
                 const double cs = kStage[st] * h;
                 const row_t* Pin = P;
+                row_t* K = KP[st & 1];
                 if (st == 0) {
                     for (int i = 0; i < NX; ++i)
                         xin[i] = x[i];
                 } else {
+                    const row_t* Kprev = KP[(st - 1) & 1];
                     for (int i = 0; i < NX; ++i)
                         xin[i] = x[i] + cs * kv[(st - 1) * NX + i];
                     for (int i = 0; i < NX; ++i)
-                        Ps[i] = P[i] + cs * KP[st - 1][i];
+                        Ps[i] = P[i] + cs * Kprev[i];
                     Pin = Ps;
                 }
-                stage_jacobian(xin, u, p, q, Pin, kv + st * NX, KP[st]);
+                stage_jacobian(xin, u, p, q, Pin, kv + st * NX, K);
+                for (int i = 0; i < NX; ++i)
+                    Ksum[i] = st == 0 ? K[i] : Ksum[i] + (st == 3 ? K[i] : 2.0 * K[i]);
             }
             for (int i = 0; i < NX; ++i)
                 x[i] += (h / 6.0) * (kv[i] + 2.0 * kv[NX + i] + 2.0 * kv[2 * NX + i] + kv[3 * NX + i]);
             for (int i = 0; i < NX; ++i)
-                P[i] += (h / 6.0) * (KP[0][i] + 2.0 * KP[1][i] + 2.0 * KP[2][i] + KP[3][i]);
+                P[i] += (h / 6.0) * Ksum[i];
             J += w * stage_cost_derivatives(x, u, p, q, G, w, &qv, Q, hess);
             if (NC)
                 constraints_derivatives(x, u, p, q, P, wc, &J, &qv, Q, hess);
