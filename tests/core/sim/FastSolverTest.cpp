@@ -126,9 +126,10 @@ TEST(FastSolver, EqualOrBetterCostAtEqualIterationLimits)
                 if (std::getenv("MPCT_DEBUG_COMPARE"))
                     std::printf("%s it %d: ipopt %.10g (%s) fast %.10g (%s)\n", ex, iters, a.cost, toString(a.status), b.cost, toString(b.status));
             }
-    // "Most": at least two thirds (it loses some cold starts at 5 iterations on PVTOL, where
-    // Ipopt's barrier keeps the first steps away from the saturations).
-    EXPECT_GE(3 * better, 2 * total) << better << " of " << total;
+    // "Most": at least 70 % (46 of these 60 at the time of writing; it loses some cold starts at
+    // 5 iterations on PVTOL, where Ipopt's barrier keeps the first steps away from the
+    // saturations).
+    EXPECT_GE(10 * better, 7 * total) << better << " of " << total;
 }
 
 TEST(FastSolver, SolvesInParallelThreadsWithIdenticalResults)
