@@ -82,6 +82,7 @@ TEST(FastSolver, SameOptimumAsIpoptOnConvergedSolves)
     FastSolver fast;
     ModelClock clock;
     int compared = 0;
+    long iterations = 0, costEvaluations = 0;
     for (const char* ex : {"pvtol.toml", "cstr.toml"}) {
         for (const Case& c : testSet(ex, 12, 17)) {
             Ocp ocp(c.model, c.pi);
@@ -92,6 +93,8 @@ TEST(FastSolver, SameOptimumAsIpoptOnConvergedSolves)
             o.tol = 1e-10;
             SolveResult a = ipopt.solve(ocp, ctx, *ws, c.z0, o, clock);
             SolveResult b = fast.solve(ocp, ctx, *ws, c.z0, o, clock);
+            iterations += b.stats.work.iterations;
+            costEvaluations += b.stats.work.costEvaluations;
             if (a.status != SolveStatus::Converged || b.status != SolveStatus::Converged)
                 continue;
             ++compared;
@@ -101,7 +104,10 @@ TEST(FastSolver, SameOptimumAsIpoptOnConvergedSolves)
                 EXPECT_NEAR(b.z[i], a.z[i], 1e-6 * std::max(1.0, ocp.zMax()[i] - ocp.zMin()[i])) << ex << " " << c.pi.str() << " z[" << i << "]";
         }
     }
-    EXPECT_GE(compared, 16) << "too few solves converged with both solvers to compare";
+    EXPECT_GE(compared, 20) << "too few solves converged with both solvers to compare";
+    // At the optimum J stops decreasing measurably: the solver must then stop, not retry
+    // with more and more damping (which once cost 50 evaluations per iteration here).
+    EXPECT_LE(costEvaluations, 2 * iterations) << costEvaluations << " value-only evaluations in " << iterations << " iterations";
 }
 
 TEST(FastSolver, EqualOrBetterCostAtEqualIterationLimits)
