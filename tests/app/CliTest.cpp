@@ -64,6 +64,12 @@ TEST(Cli, CheckSummarisesPvtol)
     Outcome listed = run("check --listing " + example("pvtol.toml"));
     EXPECT_EQ(listed.code, 0);
     EXPECT_NE(listed.out.find("= sincos r2"), std::string::npos) << listed.out; // sin and cos of theta, in one call
+    // Which path the OCP's sweeps take, and the generated code on request.
+    EXPECT_NE(r.out.find("OCP sweeps: native ("), std::string::npos) << r.out;
+    Outcome source = run("check --native-source " + example("pvtol.toml"));
+    EXPECT_EQ(source.code, 0);
+    EXPECT_NE(source.out.find("double mpct_evaluate("), std::string::npos);
+    EXPECT_NE(source.out.find("sincos(x[2], "), std::string::npos) << source.out;
 }
 
 TEST(Cli, CheckReportsLineAndColumn)
