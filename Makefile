@@ -28,7 +28,7 @@ run: build
 	else \
 	  echo "no display: running the headless study (open out/pvtol.mpcproj in the workbench later)"; \
 	  $(BUILD)/app/mpctuner check $(EXAMPLE) && \
-	  $(BUILD)/app/mpctuner study $(EXAMPLE) --trials 100 --batches 30 --batch-size 10 --dev-acc 0.05 \
+	  $(BUILD)/app/mpctuner study $(EXAMPLE) --trials 100 --batches 30 --batch-size 10 --dev-acc 0.05 --alpha-search admissible \
 	    --solver fast --jobs $(JOBS) --project out/pvtol-$$(date +%Y%m%d-%H%M%S).mpcproj; \
 	fi
 
