@@ -149,28 +149,51 @@ const std::vector<std::string>& compilerFlags()
 
 } // namespace
 
-std::string NativeLibrary::cachePath(const std::string& source)
+namespace {
+
+std::string libraryName(const std::string& source)
 {
     std::string key = envOr("MPCT_CC", "cc") + "\n" + machineSignature() + "\n";
     for (const auto& f : compilerFlags())
         key += f + " ";
     char hash[32];
     std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(fnv1a(source, fnv1a(key))));
-    return cacheDirectory() + "/native-" + hash + ".so";
+    return std::string("native-") + hash + ".so";
 }
+
+/// Where a new library can be written: the cache directory, or, if that cannot be created
+/// or written (a read-only home), a directory of this user's in the temporary directory.
+std::string writableDirectory()
+{
+    const std::string dir = cacheDirectory();
+    if (makeDirectories(dir) && access(dir.c_str(), W_OK) == 0)
+        return dir;
+    const std::string fallback = envOr("TMPDIR", "/tmp") + "/mpctuner-" + std::to_string(getuid());
+    makeDirectories(fallback);
+    return fallback;
+}
+
+} // namespace
+
+std::string NativeLibrary::cachePath(const std::string& source) { return cacheDirectory() + "/" + libraryName(source); }
 
 std::shared_ptr<const NativeLibrary> NativeLibrary::compile(const std::string& source, std::string& error)
 {
     const std::string cc = envOr("MPCT_CC", "cc");
-    const std::string so = cachePath(source);
-    const std::string dir = so.substr(0, so.rfind('/'));
     const std::vector<std::string>& flags = compilerFlags();
+    struct stat st {};
+    // A library already in the cache is used even if the cache cannot be written to.
+    std::string so = cachePath(source);
+    if (stat(so.c_str(), &st) != 0) {
+        const std::string dir = writableDirectory();
+        so = dir + "/" + libraryName(source);
+    }
+    const std::string dir = so.substr(0, so.rfind('/'));
 
     // A cached library that does not load (truncated by a full disk, from another system) is
     // compiled again, once.
     for (int attempt = 0; attempt < 2; ++attempt) {
         error.clear();
-        struct stat st {};
         if (stat(so.c_str(), &st) != 0 && !compileTo(cc, flags, source, dir, so, error))
             return nullptr;
         if (void* h = dlopen(so.c_str(), RTLD_NOW | RTLD_LOCAL))

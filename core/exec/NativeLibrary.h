@@ -7,7 +7,8 @@
 /// their own temporary file and rename it into place.
 ///
 /// Environment: MPCT_CC (compiler, default "cc"), MPCT_CACHE_DIR (default
-/// $XDG_CACHE_HOME/mpctuner or ~/.cache/mpctuner, else the temporary directory).
+/// $XDG_CACHE_HOME/mpctuner or ~/.cache/mpctuner; a cache that cannot be written to is replaced
+/// by $TMPDIR/mpctuner-<uid> for new libraries).
 
 #include <memory>
 #include <string>

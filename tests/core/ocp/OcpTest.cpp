@@ -523,6 +523,14 @@ TEST(Ocp, WithoutACompilerTheInterpreterRunsAndSaysWhy)
     const OcpContext ctx{x0.data(), p.data(), q.data()};
     EXPECT_EQ(a.cost(z.data(), ctx, *a.makeWorkspace()), b.cost(z.data(), ctx, *b.makeWorkspace()));
 
+    // A cache that cannot be created (here: under a regular file) falls back to the temporary
+    // directory.
+    setenv("MPCT_CACHE_DIR", (so + "/below-a-file").c_str(), 1);
+    auto elsewhere = test::compileText(kEveryFunction);
+    ASSERT_NE(elsewhere->nativeKernels(), nullptr) << elsewhere->nativeStatus();
+    EXPECT_NE(elsewhere->nativeKernels()->path().find("/mpctuner-"), std::string::npos) << elsewhere->nativeKernels()->path();
+    setenv("MPCT_CACHE_DIR", dir.c_str(), 1);
+
     // A corrupt library in the cache (for a model not loaded yet) is compiled again.
     auto linear = test::compileText(kLinear);
     { std::ofstream(NativeLibrary::cachePath(NativeKernels::source(*linear))) << "not an ELF file"; }
