@@ -48,7 +48,7 @@ std::string describe(const Token& t)
 {
     if (t.kind == Tok::End)
         return "end of expression";
-    return "'" + std::string(t.text) + "'";
+    return std::string("'").append(t.text).append("'");
 }
 
 class Lexer {

@@ -14,7 +14,7 @@ std::string joinMessages(const Diagnostics& d)
 {
     std::string s;
     for (const auto& e : d)
-        s += (s.empty() ? "" : "\n") + e.str();
+        s.append(s.empty() ? "" : "\n").append(e.str());
     return s;
 }
 } // namespace

@@ -17,7 +17,7 @@ Problem parseOrThrow(const std::string& text, const std::string& file)
     if (!r.problem) {
         std::string msg;
         for (const auto& e : r.errors)
-            msg += (msg.empty() ? "" : "\n") + e.str();
+            msg.append(msg.empty() ? "" : "\n").append(e.str());
         throw std::invalid_argument(msg);
     }
     return *r.problem;

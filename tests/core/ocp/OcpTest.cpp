@@ -275,26 +275,26 @@ TEST(Ocp, GaussNewtonIsPositiveSemidefiniteForConvexCosts)
 // and above exercise the three row widths of the stage-wise evaluation.
 std::string chain(int nx, int nu)
 {
-    auto X = [](int i) { return "x" + std::to_string(i); };
-    auto U = [](int j) { return "u" + std::to_string(j); };
+    auto X = [](int i) { return std::string("x") + std::to_string(i); };
+    auto U = [](int j) { return std::string("u") + std::to_string(j); };
     std::string xs, us, ode, cstr, stage, terminal, x0;
     for (int i = 0; i < nx; ++i) {
-        xs += (i ? ", \"" : "\"") + X(i) + "\"";
+        xs += std::string(i ? ", \"" : "\"") + X(i) + "\"";
         const std::string next = X((i + 1) % nx);
-        ode += X(i) + " = \"" + next + " - 0.3*sin(" + X(i) + ") + 0.5*" + U(i % nu) + (i % 2 ? "*" + X(i) : "") + "\"\n";
-        cstr += "c" + std::to_string(i) + " = \"" + X(i) + "/0.4 - 1\"\n";
-        stage += (i ? " + " : "") + std::to_string(i + 1) + "*" + X(i) + "^2 + 0.2*" + X(i) + "*" + U(i % nu);
-        terminal += (i ? " + " : "") + X(i) + "^2 + 0.1*" + X(i) + "*" + X((i + 1) % nx);
+        ode += X(i) + " = \"" + next + " - 0.3*sin(" + X(i) + ") + 0.5*" + U(i % nu) + (i % 2 ? std::string("*") + X(i) : std::string()) + "\"\n";
+        cstr += std::string("c") + std::to_string(i) + " = \"" + X(i) + "/0.4 - 1\"\n";
+        stage += std::string(i ? " + " : "") + std::to_string(i + 1) + "*" + X(i) + "^2 + 0.2*" + X(i) + "*" + U(i % nu);
+        terminal += std::string(i ? " + " : "") + X(i) + "^2 + 0.1*" + X(i) + "*" + X((i + 1) % nx);
         x0 += X(i) + " = " + std::to_string(0.8 - 0.2 * i) + "\n";
     }
     for (int j = 0; j < nu; ++j) {
-        us += (j ? ", \"" : "\"") + U(j) + "\"";
+        us += std::string(j ? ", \"" : "\"") + U(j) + "\"";
         stage += " + 0.1*" + U(j) + "^2";
     }
     std::string mins, maxs;
     for (int j = 0; j < nu; ++j) {
-        mins += (j ? ", " : "") + std::string("-2");
-        maxs += (j ? ", " : "") + std::string("2");
+        mins += std::string(j ? ", " : "") + "-2";
+        maxs += std::string(j ? ", " : "") + "2";
     }
     return test::document("[variables]\nx = [" + xs + "]\nu = [" + us + "]\n[controls]\nmin = [" + mins + "]\nmax = [" + maxs +
                           "]\n[ode]\n" + ode + "[constraints]\n" + cstr + "[cost]\nstage = \"" + stage + "\"\nterminal = \"" +

@@ -124,7 +124,7 @@ TEST(ProjectStore, RoundTripOfEveryStoredType)
     const std::string path = freshPath("roundtrip.mpcproj");
     const StudyOptions o = someOptions();
     long sid;
-    EvalRequest req{DesignVector::parse("kappa=3,mu_d=0.25,N_pred=7,n_ctr=4,rho_f=12.5,rho_cstr=3e5,max_iter=9"), 1, EvalMode::All};
+    EvalRequest req{DesignVector::parse("kappa=3,mu_d=0.25,N_pred=7,n_ctr=4,rho_f=12.5,rho_cstr=3e5,max_iter=9"), 1, EvalMode::All, {}};
     BatchEvaluation ev;
     ScenarioOutcome a;
     a.realTime = true;
