@@ -273,6 +273,21 @@ double mpct_evaluate(const double* z, const double* x0, const double* p, const d
 }
 )";
 
+/// A row vector literal, zero but for the given (column, expression) entries. Adding it to a
+/// row changes the other columns by + 0.0, which leaves every value as it was (the sweeps' rows
+/// start at +0 and sums of doubles never give -0), and it avoids storing single lanes into a
+/// vector that is loaded whole right after (a stall of the store forwarding).
+std::string rowWith(int width, const std::vector<std::pair<int, std::string>>& entries)
+{
+    std::vector<std::string> lanes(static_cast<size_t>(width), "0.0");
+    for (const auto& [c, v] : entries)
+        lanes[static_cast<size_t>(c)] = v;
+    std::string r = "(row_t){";
+    for (int c = 0; c < width; ++c)
+        r.append(c ? ", " : "").append(lanes[static_cast<size_t>(c)]);
+    return r + "}";
+}
+
 } // namespace
 
 std::string NativeKernels::source(const Model& m)
@@ -304,8 +319,14 @@ std::string NativeKernels::source(const Model& m)
         o << "    for (int i = 0; i < NX; ++i)\n        K[i] = (row_t){0.0};\n";
         for (const StageEntry& e : sp.fx)
             o << "    K[" << e.i << "] += " << out(s, e.output) << " * Pin[" << e.j << "];\n";
-        for (const StageEntry& e : sp.fu)
-            o << "    K[" << e.i << "][" << nx + e.j << "] += " << out(s, e.output) << ";\n";
+        for (int i = 0; i < nx; ++i) {
+            std::vector<std::pair<int, std::string>> u;
+            for (const StageEntry& e : sp.fu)
+                if (e.i == i)
+                    u.emplace_back(nx + e.j, out(s, e.output));
+            if (!u.empty())
+                o << "    K[" << i << "] += " << rowWith(W, u) << ";\n";
+        }
         o << "}\n\n";
     }
     {
@@ -322,8 +343,12 @@ std::string NativeKernels::source(const Model& m)
           << ", const row_t* G, double w, row_t* qv, row_t* Q, int hess)\n{\n" << s.code;
         for (int i = 0; i < nx; ++i)
             o << "    {\n        const double v = w * " << out(s, 1 + i) << ";\n        *qv += v * G[" << i << "];\n    }\n";
-        for (int j = 0; j < nu; ++j)
-            o << "    (*qv)[" << nx + j << "] += w * " << out(s, 1 + nx + j) << ";\n";
+        {
+            std::vector<std::pair<int, std::string>> u;
+            for (int j = 0; j < nu; ++j)
+                u.emplace_back(nx + j, "w * " + out(s, 1 + nx + j));
+            o << "    *qv += " << rowWith(W, u) << ";\n";
+        }
         if (!sp.lzz.empty()) {
             o << "    if (hess) {\n";
             for (const StageEntry& e : sp.lzz)
@@ -348,9 +373,12 @@ std::string NativeKernels::source(const Model& m)
             for (const StageEntry& e : sp.cx)
                 if (e.i == ci)
                     o << "            row += " << out(s, e.output) << " * P[" << e.j << "];\n";
+            std::vector<std::pair<int, std::string>> u;
             for (const StageEntry& e : sp.cu)
                 if (e.i == ci)
-                    o << "            row[" << nx + e.j << "] += " << out(s, e.output) << ";\n";
+                    u.emplace_back(nx + e.j, out(s, e.output));
+            if (!u.empty())
+                o << "            row += " << rowWith(W, u) << ";\n";
             o << "            *qv += 2.0 * wc * v * row;\n"
               << "            if (hess)\n                add_symmetric(Q, &row, &row, 2.0 * wc, 1);\n        }\n    }\n";
         }
