@@ -5,7 +5,6 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Dense>
 
-#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -16,10 +15,6 @@ namespace {
 /// hundred terms, each rounded to 1.1e-16).
 constexpr double kMeasurable = 1e-13;
 
-double now()
-{
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 } // namespace
 
 struct FastSolver::Memory {
@@ -49,7 +44,7 @@ FastSolver::~FastSolver() = default;
 SolveResult FastSolver::solve(const Ocp& ocp, const OcpContext& ctx, OcpWorkspace& ws, const std::vector<double>& z0,
                               const SolverOptions& opt, const Clock& clock)
 {
-    const double tStart = now();
+    const double tStart = WallClock::now();
     const SolveTimer timer(clock);
     Memory& m = *m_mem;
     const int n = ocp.nz();
@@ -65,9 +60,9 @@ SolveResult FastSolver::solve(const Ocp& ocp, const OcpContext& ctx, OcpWorkspac
         m.z[i] = std::clamp(z0[static_cast<size_t>(i)], m.lo[i], m.hi[i]);
     }
     auto timed = [&](auto&& f) {
-        const double t0 = now();
+        const double t0 = WallClock::now();
         const double v = f();
-        r.stats.evalSeconds += now() - t0;
+        r.stats.evalSeconds += WallClock::now() - t0;
         return v;
     };
     auto cost = [&](const Eigen::VectorXd& z) {
@@ -233,7 +228,7 @@ SolveResult FastSolver::solve(const Ocp& ocp, const OcpContext& ctx, OcpWorkspac
     r.z.assign(m.best.data(), m.best.data() + n);
     r.cost = bestJ;
     r.stats.clockSeconds = timer.elapsed(w);
-    r.stats.totalSeconds = now() - tStart;
+    r.stats.totalSeconds = WallClock::now() - tStart;
     return r;
 }
 

@@ -11,7 +11,8 @@
 /// iteration is evaluated with its gradient and Hessian, which become the next iteration's when
 /// it is accepted (most of the time), so an iteration usually costs one evaluation. One
 /// iteration = one accepted step, as in Ipopt, so max_iter means the same for both. Converged when the
-/// projected gradient ||P(z - g) - z||_inf <= tol * max(1, |J|).
+/// projected gradient ||P(z - g) - z||_inf <= tol * max(1, |J|), or when a rejected step's model
+/// promised a decrease below what J can resolve (the optimum to the precision of J).
 ///
 /// Each instance owns its workspace: no shared state, so one solver per thread runs in
 /// parallel, and after the first solve of a given size the iteration loop allocates nothing.
