@@ -270,6 +270,38 @@ TEST(Ocp, GaussNewtonIsPositiveSemidefiniteForConvexCosts)
     EXPECT_GT(es.eigenvalues().maxCoeff(), 0.0);
 }
 
+// Every function of the expression language, in the dynamics, the costs and the constraints:
+// each instruction kind the C emitter writes.
+const std::string kEveryFunction = test::document(R"~(
+[variables]
+x = ["a", "b", "c"]
+u = ["v", "w"]
+p = ["k"]
+q = ["r"]
+[controls]
+min = [-1, -1]
+max = [1, 1]
+[ode]
+a = "b + tanh(v) - 0.2*sinh(a)/cosh(a) + 0.1*atan(c)"
+b = "-k*sin(a) + 0.3*cos(a)*w + 0.05*exp(-c^2) + 0.1*sqrt(1 + b^2)"
+c = "0.2*atan2(a, 1 + b^2) + 0.1*log(2 + cos(c)) + 0.1*min(a, b) + 0.1*max(b, c) + 0.05*abs(w)*a + 0.02*sign(v)*c"
+[constraints]
+ca = "a^3/0.5 - 1"
+cb = "pow(1 + b^2, 0.7) - 1.3"
+cc = "tan(0.5*c)/0.3 - 1 + 0.01*asin(0.5*sin(a)) + 0.01*acos(0.5*cos(b))"
+[cost]
+stage = "(a - r)^2 + b^2/(1 + c^2) + 0.1*v^2 + 0.1*w^2 + 0.01*a^(-2)*0 + 0.5*b^4"
+terminal = "3*(a - r)^2 + b^2 + c^2"
+[scenario.x0]
+a = 0.7
+b = -0.4
+c = 0.3
+[scenario.p]
+k = 2
+[scenario.q]
+r = 0.1
+)~");
+
 // A chain of nx states driven by nu inputs: nonlinear couplings, a stage cost with cross terms
 // (off-diagonal Hessian entries) and one soft bound per state, in any size: nx + nu <= 8, <= 16
 // and above exercise the three row widths of the stage-wise evaluation.
@@ -301,32 +333,48 @@ std::string chain(int nx, int nu)
                           terminal + "\"\n[scenario.x0]\n" + x0);
 }
 
+/// The problems the stage-wise comparisons run on (every row width, active soft constraints);
+/// with `everyFunction`, also the model that uses every instruction kind.
+std::vector<Fixture> comparisonSet(bool everyFunction)
+{
+    std::vector<Fixture> setups{
+        {test::compileText(kPendulum), {0.9, 0.7}, {9.81}, {0.2}},
+        {test::example("pvtol.toml"), {1, -1, 2.0, 0, 0, 0.9}, {0.04, 1.0}, {0, 0, 0.5, 1.0}},
+        {test::example("cstr.toml"), {0.5, 1.5}, {0.072, 8}, {0.5, 1.6}},
+    };
+    if (everyFunction)
+        setups.push_back({test::compileText(kEveryFunction), {0.7, -0.4, 0.3}, {2}, {0.1}});
+    for (int n : {7, 15}) {
+        Fixture f{test::compileText(chain(n, 3)), {}, {}, {}};
+        for (int i = 0; i < n; ++i)
+            f.x0.push_back(0.8 - 0.2 * i);
+        setups.push_back(f);
+    }
+    return setups;
+}
+
+/// A short random setting: kappa in 1..maxKappa, mu_d in {0, 0.5, 1}, N_pred in 3..10.
+DesignVector randomSetting(std::mt19937_64& rng, int maxKappa)
+{
+    DesignVector pi;
+    pi.kappa = 1 + static_cast<int>(rng() % static_cast<unsigned>(maxKappa));
+    pi.mu_d = (rng() % 3) / 2.0;
+    pi.N_pred = 3 + static_cast<int>(rng() % 8);
+    pi.n_ctr = 1 + static_cast<int>(rng() % static_cast<unsigned>(pi.N_pred));
+    pi.rho_f = 4;
+    pi.rho_cstr = 1e4;
+    return pi;
+}
+
 TEST(Ocp, StagewiseDerivativesMatchTheDirectSensitivitySums)
 {
     // The condensed gradient and Gauss-Newton matrix (adjoint and cost-to-go recursions) against
     // the same quantities summed from dx/dz at every sub-step, with active soft constraints.
     std::mt19937_64 rng(21);
-    std::vector<Fixture> setups{
-        {test::compileText(kPendulum), {0.9, 0.7}, {9.81}, {0.2}},
-        {test::example("pvtol.toml"), {1, -1, 2.0, 0, 0, 0.9}, {0.04, 1.0}, {0, 0, 0.5, 1.0}},
-        {test::example("cstr.toml"), {0.5, 1.5}, {0.072, 8}, {0.5, 1.6}},
-        {test::compileText(chain(7, 3)), {}, {}, {}},
-        {test::compileText(chain(15, 3)), {}, {}, {}},
-    };
-    for (auto& s : setups)
-        if (s.x0.empty())
-            for (int i = 0; i < s.model->nx(); ++i)
-                s.x0.push_back(0.8 - 0.2 * i);
     int active = 0;
-    for (const auto& s : setups) {
+    for (const auto& s : comparisonSet(false)) {
         for (int trial = 0; trial < 4; ++trial) {
-            DesignVector pi;
-            pi.kappa = 1 + static_cast<int>(rng() % 3);
-            pi.mu_d = (rng() % 3) / 2.0;
-            pi.N_pred = 3 + static_cast<int>(rng() % 8);
-            pi.n_ctr = 1 + static_cast<int>(rng() % static_cast<unsigned>(pi.N_pred));
-            pi.rho_f = 4;
-            pi.rho_cstr = 1e4;
+            const DesignVector pi = randomSetting(rng, 3);
             // Both backends: the native one is also compared bit for bit with the interpreter
             // below, but this way a fault in either shows here with its size.
             const OcpBackend backend = trial % 2 ? OcpBackend::Interpreted : OcpBackend::Native;
@@ -397,38 +445,6 @@ TEST(Ocp, ExactHessianMatchesFiniteDifferencesOfTheGradient)
     EXPECT_GE(checked, 8);
 }
 
-// Every function of the expression language, in the dynamics, the costs and the constraints:
-// each instruction kind the C emitter writes.
-const std::string kEveryFunction = test::document(R"~(
-[variables]
-x = ["a", "b", "c"]
-u = ["v", "w"]
-p = ["k"]
-q = ["r"]
-[controls]
-min = [-1, -1]
-max = [1, 1]
-[ode]
-a = "b + tanh(v) - 0.2*sinh(a)/cosh(a) + 0.1*atan(c)"
-b = "-k*sin(a) + 0.3*cos(a)*w + 0.05*exp(-c^2) + 0.1*sqrt(1 + b^2)"
-c = "0.2*atan2(a, 1 + b^2) + 0.1*log(2 + cos(c)) + 0.1*min(a, b) + 0.1*max(b, c) + 0.05*abs(w)*a + 0.02*sign(v)*c"
-[constraints]
-ca = "a^3/0.5 - 1"
-cb = "pow(1 + b^2, 0.7) - 1.3"
-cc = "tan(0.5*c)/0.3 - 1 + 0.01*asin(0.5*sin(a)) + 0.01*acos(0.5*cos(b))"
-[cost]
-stage = "(a - r)^2 + b^2/(1 + c^2) + 0.1*v^2 + 0.1*w^2 + 0.01*a^(-2)*0 + 0.5*b^4"
-terminal = "3*(a - r)^2 + b^2 + c^2"
-[scenario.x0]
-a = 0.7
-b = -0.4
-c = 0.3
-[scenario.p]
-k = 2
-[scenario.q]
-r = 0.1
-)~");
-
 TEST(Ocp, EveryInstructionKindIsInTheNativeTestModel)
 {
     // So that NativeSweepsGiveTheInterpretersBits exercises the whole C emitter.
@@ -453,28 +469,10 @@ TEST(Ocp, NativeSweepsGiveTheInterpretersBits)
     // The generated C performs the interpreter's operations in its order, without contraction:
     // cost, gradient and Gauss-Newton matrix must agree exactly, not just to a tolerance.
     std::mt19937_64 rng(5);
-    std::vector<Fixture> setups{
-        {test::compileText(kPendulum), {0.9, 0.7}, {9.81}, {0.2}},
-        {test::example("pvtol.toml"), {1, -1, 2.0, 0, 0, 0.9}, {0.04, 1.0}, {0, 0, 0.5, 1.0}},
-        {test::example("cstr.toml"), {0.5, 1.5}, {0.072, 8}, {0.5, 1.6}},
-        {test::compileText(kEveryFunction), {0.7, -0.4, 0.3}, {2}, {0.1}},
-        {test::compileText(chain(7, 3)), {}, {}, {}},
-        {test::compileText(chain(15, 3)), {}, {}, {}},
-    };
-    for (auto& s : setups)
-        if (s.x0.empty())
-            for (int i = 0; i < s.model->nx(); ++i)
-                s.x0.push_back(0.8 - 0.2 * i);
-    for (const auto& s : setups) {
+    for (const auto& s : comparisonSet(true)) {
         ASSERT_NE(s.model->nativeKernels(), nullptr) << s.model->nativeStatus();
         for (int trial = 0; trial < 12; ++trial) {
-            DesignVector pi;
-            pi.kappa = 1 + static_cast<int>(rng() % 5);
-            pi.mu_d = (rng() % 3) / 2.0;
-            pi.N_pred = 3 + static_cast<int>(rng() % 8);
-            pi.n_ctr = 1 + static_cast<int>(rng() % static_cast<unsigned>(pi.N_pred));
-            pi.rho_f = 4;
-            pi.rho_cstr = 1e4;
+            const DesignVector pi = randomSetting(rng, 5);
             Ocp native(s.model, pi), interpreted(s.model, pi, OcpBackend::Interpreted);
             ASSERT_TRUE(native.isNative());
             ASSERT_FALSE(interpreted.isNative());
