@@ -183,11 +183,10 @@ std::shared_ptr<const NativeLibrary> NativeLibrary::compile(const std::string& s
     const std::vector<std::string>& flags = compilerFlags();
     struct stat st {};
     // A library already in the cache is used even if the cache cannot be written to.
-    std::string so = cachePath(source);
-    if (stat(so.c_str(), &st) != 0) {
-        const std::string dir = writableDirectory();
-        so = dir + "/" + libraryName(source);
-    }
+    const std::string name = libraryName(source); // hashes the source and reads /proc/cpuinfo: once
+    std::string so = cacheDirectory() + "/" + name;
+    if (stat(so.c_str(), &st) != 0)
+        so = writableDirectory() + "/" + name;
     const std::string dir = so.substr(0, so.rfind('/'));
 
     // A cached library that does not load (truncated by a full disk, from another system) is
