@@ -153,15 +153,15 @@ SolveResult FastSolver::solve(const Ocp& ocp, const OcpContext& ctx, OcpWorkspac
             }
             if (std::isfinite(Jt) && Jt < J && predicted > 0) {
                 // A good prediction lowers the damping: fast (/20) while steps keep being
-                // accepted at the first try, gently (/3) just after retries, where the model
-                // was wrong a moment ago. Over 720 seeded cold starts (PVTOL, CSTR, 5 and 10
+                // accepted at the first try (the trials that carry their derivatives), gently
+                // (/3) just after retries, where the model was wrong a moment ago. Over 720 seeded cold starts (PVTOL, CSTR, 5 and 10
                 // iterations) this ends at an equal or lower cost than Ipopt in 68-72 % of the
                 // cases, against 62-67 % with /3 always, and with no more evaluations; /20
                 // always reaches 72-76 % but retries so often near the optimum that a solve
                 // takes 18 % longer.
                 const double rho = (J - Jt) / predicted;
                 if (rho > 0.75)
-                    m.lambda = std::max(m.lambda / (fuseFirstTrial && attempt == 0 ? 20.0 : 3.0), 1e-12);
+                    m.lambda = std::max(m.lambda / (haveDerivatives ? 20.0 : 3.0), 1e-12);
                 else if (rho < 0.25)
                     m.lambda *= 2;
                 accepted = true;
