@@ -1,7 +1,7 @@
 // `mpctuner check FILE`: validate a problem document and summarise it.
 #include "Commands.h"
 
-#include "model/Model.h"
+#include "ocp/OcpModel.h"
 #include "ocp/OcpNative.h"
 #include "problem/ProblemReader.h"
 
@@ -30,14 +30,15 @@ int runCheck(const std::string& file, bool listing, bool nativeSource)
         std::cerr << r.errors.size() << " error" << (r.errors.size() == 1 ? "" : "s") << " in " << file << "\n";
         return 1;
     }
-    std::shared_ptr<const Model> m;
+    std::shared_ptr<const OcpModel> om;
     try {
-        m = Model::compile(*r.problem, file);
+        om = OcpModel::compile(*r.problem, file);
     } catch (const CompileError& e) {
         for (const auto& d : e.diagnostics)
             std::cerr << d.str() << "\n";
         return 1;
     }
+    const Model* m = &om->model();
     const Problem& p = *r.problem;
     std::cout << file << ": " << (p.name.empty() ? "(unnamed)" : p.name) << " is valid\n";
     std::cout << "  nx=" << p.nx() << " nu=" << p.nu() << " np=" << p.np() << " nq=" << p.nq()
@@ -65,7 +66,7 @@ int runCheck(const std::string& file, bool listing, bool nativeSource)
                   << " not structurally zero)\n";
     }
     // Compiles the model's sweeps now if the cache does not have them yet.
-    std::cout << "  OCP sweeps: " << m->nativeStatus() << "\n";
+    std::cout << "  OCP sweeps: " << om->nativeStatus() << "\n";
     if (listing)
         for (const auto& [name, t] : functions)
             std::cout << "\n# " << name << "\n" << t->listing();

@@ -3,7 +3,7 @@
 
 #include "store/Export.h"
 #include "store/ProjectStore.h"
-#include "store/StudySession.h"
+#include "session/StudySession.h"
 
 #include <cstdio>
 #include <fstream>
@@ -29,7 +29,7 @@ int resume(const std::string& path, long studyId, int jobs, const std::string& j
         store = ProjectStore::open(path, ProjectStore::Mode::ReadWrite);
         if (studyId <= 0)
             studyId = latestStudy(*store);
-        if (store->study(studyId).status == "finished")
+        if (store->study(studyId).status == StudyStatus::Finished)
             std::cerr << "study " << studyId << " is already finished; reporting it from the stored evaluations\n";
         session = StudySession::resume(*store, studyId);
     } catch (const std::exception& e) {
@@ -50,9 +50,9 @@ int list(const std::string& path)
             std::cout << "  " << p.id << "  " << p.name << "  (" << p.file << ", hash " << p.hash << ")\n";
         std::cout << "studies:\n";
         for (const auto& s : store->studies()) {
-            std::string status = s.status;
-            if (status == "running" && !busy)
-                status = "interrupted"; // nobody holds the project: the process that ran it is gone
+            StudyStatus status = s.status;
+            if (status == StudyStatus::Running && !busy)
+                status = StudyStatus::Interrupted; // nobody holds the project: the process that ran it is gone
             const auto cands = store->candidates(s.id);
             int adm = 0;
             for (const auto& c : cands)
@@ -60,9 +60,9 @@ int list(const std::string& path)
             const auto excl = store->excludedAfterBatch(s.id);
             std::printf("  %ld  problem %ld  %-11s  %d candidates, %d x %d scenarios, dev_acc %g, clock %s  "
                         "%d evaluations stored, batches done %zu/%d",
-                        s.id, s.problemId, status.c_str(), s.options.nTrials, s.options.nBatches, s.options.batchSize,
-                        s.options.eval.sim.devAcc, s.options.eval.clock.c_str(), s.evaluations, excl.size(), s.options.nBatches);
-            if (s.status == "finished")
+                        s.id, s.problemId, toString(status), s.options.nTrials, s.options.nBatches, s.options.batchSize,
+                        s.options.eval.sim.devAcc, toString(s.options.eval.clock), s.evaluations, excl.size(), s.options.nBatches);
+            if (s.status == StudyStatus::Finished)
                 std::printf(", %d admissible, %.1f s", adm, s.wallSeconds);
             std::printf("  (started %s)\n", s.started.c_str());
         }

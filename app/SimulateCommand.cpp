@@ -1,10 +1,10 @@
 // `mpctuner simulate FILE --setting ...`: one NMPC setting in closed loop on one scenario.
 #include "Commands.h"
 
-#include "model/Model.h"
+#include "ocp/OcpModel.h"
 #include "problem/ProblemReader.h"
 #include "sim/ClosedLoop.h"
-#include "solver/FastSolver.h"
+#include "solver/SolverRegistry.h"
 
 #include <fstream>
 #include <iomanip>
@@ -83,9 +83,9 @@ int runSimulate(const SimulateArgs& a)
         std::cerr << "mpctuner simulate: " << e.what() << "\n";
         return 2;
     }
-    std::shared_ptr<const Model> model;
+    std::shared_ptr<const OcpModel> model;
     try {
-        model = Model::compile(prob, a.file);
+        model = OcpModel::compile(prob, a.file);
     } catch (const CompileError& e) {
         std::cerr << e.what() << "\n";
         return 1;
@@ -104,12 +104,13 @@ int runSimulate(const SimulateArgs& a)
     std::unique_ptr<Solver> solver;
     SolverOptions so;
     try {
-        solver = makeSolver(a.solver);
+        const SolverKind kind = parseEnum<SolverKind>(a.solver);
+        solver = makeSolver(kind);
         override(sc.x0, a.x0, "x0");
         override(sc.p, a.p, "p");
         override(sc.q, a.q, "q");
-        clock = makeClock(a.clock, a.solver);
-        so.hessian = hessianModeFromString(a.hessian);
+        clock = makeClock(parseEnum<ClockKind>(a.clock), kind);
+        so.hessian = parseEnum<HessianMode>(a.hessian);
     } catch (const std::exception& e) {
         std::cerr << "mpctuner simulate: " << e.what() << "\n";
         return 2;
@@ -126,7 +127,8 @@ int runSimulate(const SimulateArgs& a)
 
     const double tau = prob.tau;
     std::cout << std::setprecision(4);
-    std::cout << prob.name << " closed loop, T = " << opt.T << " s, clock " << r.clock << ", solver " << solver->name()
+    std::cout << prob.name << " closed loop, T = " << opt.T << " s, clock " << toString(r.clock) << ", solver "
+              << toString(solver->kind())
               << " (" << toString(so.hessian) << ")\n";
     std::cout << "setting: " << pi.str() << "\n";
     std::cout << "  tau_u = " << pi.tauU(tau) << " s, n_steps = " << pi.nSteps() << ", T_pred = " << pi.tPred(tau)

@@ -5,10 +5,8 @@
 
 #include "design/Study.h"
 #include "exec/WorkerPool.h"
-#include "model/Model.h"
 #include "problem/ProblemReader.h"
-#include "solver/FastSolver.h"
-#include "store/StudySession.h"
+#include "session/StudySession.h"
 #include "StudyReport.h"
 
 #include <atomic>
@@ -162,12 +160,10 @@ int runStudyCommand(StudyArgs& a)
     std::unique_ptr<ProjectStore> store;
     std::unique_ptr<StudySession> session;
     try {
-        a.o.eval.clock = a.clock;
-        makeClock(a.clock); // validates the name
-        a.o.eval.solver.hessian = hessianModeFromString(a.hessian);
-        a.o.alphaSearch = alphaSearchFromString(a.alphaSearch);
-        makeSolver(a.solver); // validates the name
-        a.o.eval.solverName = a.solver;
+        a.o.eval.clock = parseEnum<ClockKind>(a.clock);
+        a.o.eval.solver.hessian = parseEnum<HessianMode>(a.hessian);
+        a.o.alphaSearch = parseEnum<AlphaSearch>(a.alphaSearch);
+        a.o.eval.solverKind = parseEnum<SolverKind>(a.solver);
         a.o.eval.sim.nominalModel = a.nominal;
         a.o.validate();
         if (a.jobs < 1)

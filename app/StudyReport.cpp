@@ -1,6 +1,6 @@
 #include "StudyReport.h"
 
-#include "exec/Protocol.h"
+#include "codec/Codec.h"
 
 #include <nlohmann/json.hpp>
 
@@ -27,7 +27,7 @@ void StudyReport::print(std::ostream& os) const
     os << "\n" << problem.name << ": " << n << " candidates, " << options.nBatches << " batches of " << options.batchSize
        << " scenarios, dev_acc = " << options.eval.sim.devAcc << ", gamma = " << options.eval.sim.gamma
        << ", c_max = " << options.eval.sim.cMax << ", T = " << options.eval.sim.T << " s, eps = " << options.eps
-       << ", clock " << options.eval.clock
+       << ", clock " << toString(options.eval.clock)
        << (options.alphaSearch == AlphaSearch::Admissible ? ", alpha search: largest admissible alpha" : "") << "\n\n";
     os << "admissible settings: " << adm.size() << " of " << n << " (" << fmt("%.0f", 100.0 * adm.size() / std::max(1, n))
        << "%), best first\n";
@@ -42,14 +42,14 @@ void StudyReport::print(std::ostream& os) const
                           "%5d  %5d  %5.3f  %7d  %6d  %6.2f  %5d  %9.3g  %9.3g  %8d  %5.3f  %8.4g  %5.2f  %8.3f  %6.3f", c.index,
                           p.kappa, p.tauU(tau), p.nSteps(), p.N_pred, p.tPred(tau), p.n_ctr, p.rho_f, p.rho_cstr,
                           p.max_iter, c.alphaHat, c.meanCost(), c.worstCRT, c.worstCGamma, c.worstCCstr);
-            os << line << (options.sampleSolver ? "  " + c.solver : std::string()) << "\n";
+            os << line << (options.sampleSolver ? std::string("  ") + toString(c.solver) : std::string()) << "\n";
         }
     }
     if (options.sampleSolver) {
-        std::map<std::string, std::pair<int, int>> per; // solver -> (admissible, candidates)
+        std::map<std::string, std::pair<int, int>> per; // solver name -> (admissible, candidates), by name
         for (const auto& c : r.candidates) {
-            ++per[c.solver].second;
-            per[c.solver].first += c.status == Candidate::Status::Admissible;
+            ++per[toString(c.solver)].second;
+            per[toString(c.solver)].first += c.status == Candidate::Status::Admissible;
         }
         os << "by solver:";
         for (const auto& [name, v] : per)
@@ -102,7 +102,7 @@ std::string StudyReport::json() const
     json cands = json::array();
     for (const auto& c : result.candidates) {
         // The stored form of a candidate, plus what a reader wants derived from it.
-        json j = protocol::toJson(c);
+        json j = codec::encode(c);
         j["n_steps"] = c.pi.nSteps();
         j["tau_u"] = c.pi.tauU(problem.tau);
         j["T_pred"] = c.pi.tPred(problem.tau);
@@ -117,7 +117,7 @@ std::string StudyReport::json() const
              {"eps", options.eps},
              {"seed", options.seed},
              {"scenario_seed", options.scenarioSeed},
-             {"evaluation", protocol::toJson(options.eval)}}},
+             {"evaluation", codec::encode(options.eval)}}},
            {"admissible", result.admissibleByCost()},
            {"excluded_after_batch", result.excludedAfterBatch},
            {"certificate", {{"scenarios", result.scenariosPerSurvivor}, {"eta", result.certifiedEta}, {"delta", result.delta}}},

@@ -1,7 +1,7 @@
 // mpctuner: the headless command line of MPC Tuner Workbench. A thin client of core/.
 #include "Commands.h"
 
-#include "exec/Reproducible.h"
+#include "base/Reproducible.h"
 
 #include <iostream>
 

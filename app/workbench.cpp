@@ -5,7 +5,7 @@
 //   --screenshot F.png    render the window, save it, exit (works under QT_QPA_PLATFORM=offscreen)
 #include "MainWindow.h"
 #include "ResultsPanel.h"
-#include "exec/Reproducible.h"
+#include "base/Reproducible.h"
 
 #include <QApplication>
 #include <QCommandLineParser>

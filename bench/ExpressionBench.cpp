@@ -51,7 +51,7 @@ static void BM_PvtolOcp(benchmark::State& state)
     // range(1) = 0: a mid-size setting; 1: the largest cell of the solver grid (N_pred 25, n_ctr 10, n_steps 5)
     DesignVector pi = DesignVector::parse(state.range(1) == 0 ? "kappa=2,mu_d=0.5,N_pred=10,n_ctr=4,rho_f=10,rho_cstr=1e6,max_iter=10"
                                                               : "kappa=5,mu_d=1,N_pred=25,n_ctr=10,rho_f=10,rho_cstr=1e5,max_iter=10");
-    Ocp ocp(m, pi, state.range(2) == 0 ? OcpBackend::Native : OcpBackend::Interpreted);
+    Ocp ocp(OcpModel::make(m, state.range(2) == 0 ? OcpBackend::Native : OcpBackend::Interpreted), pi);
     auto ws = ocp.makeWorkspace();
     std::vector<double> x0{1, -1, 0.3, 0, 0, 0}, p{0.04, 1}, q{0, 0, 1, M_PI};
     OcpContext ctx{x0.data(), p.data(), q.data()};

@@ -3,10 +3,10 @@
 // closed loop (T = 0.5 s, no time budget) on the same 3 scenarios. Prints a Markdown table.
 // Usage: mpct_solver_grid [problem.toml] [wall|cpu] [--quick]   (--quick: Gauss-Newton only,
 // max_iter 20 only: the cells used for the parallel-load comparison)
-#include "model/Model.h"
+#include "ocp/OcpModel.h"
 #include "problem/ProblemReader.h"
 #include "sim/ClosedLoop.h"
-#include "solver/FastSolver.h"
+#include "solver/SolverRegistry.h"
 
 #include <cstdio>
 #include <iostream>
@@ -16,27 +16,27 @@ using namespace mpct;
 int main(int argc, char** argv)
 {
     const std::string file = argc > 1 ? argv[1] : std::string(MPCT_SOURCE_DIR) + "/resources/examples/pvtol.toml";
-    const std::string clockName = argc > 2 ? argv[2] : "cpu";
+    const ClockKind clockKind = parseEnum<ClockKind>(argc > 2 ? argv[2] : "cpu");
     const bool quick = argc > 3 && std::string(argv[3]) == "--quick";
     ReadResult rr = readProblemFile(file);
     if (!rr.problem) {
         std::cerr << rr.errors.at(0).str() << "\n";
         return 1;
     }
-    auto model = Model::compile(*rr.problem, file);
+    auto model = OcpModel::compile(*rr.problem, file);
     const auto scenarios = drawScenarios(*rr.problem, 42, 3);
-    std::unique_ptr<Clock> clockPtr = makeClock(clockName);
+    std::unique_ptr<Clock> clockPtr = makeClock(clockKind, SolverKind::Ipopt); // the model clock is not measured here
     const Clock& clock = *clockPtr;
     std::printf("| solver | Hessian | N_pred | n_ctr | n_steps | max_iter | ms/solve | ms/iteration | iterations | evals/solve | in our evaluations | mean J_ol |\n");
     std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
     struct Variant {
-        const char* solver;
+        SolverKind solver;
         HessianMode h;
     };
-    std::vector<Variant> variants{{"ipopt", HessianMode::GaussNewton}, {"fast", HessianMode::GaussNewton}};
+    std::vector<Variant> variants{{SolverKind::Ipopt, HessianMode::GaussNewton}, {SolverKind::Fast, HessianMode::GaussNewton}};
     if (!quick) {
-        variants.push_back({"ipopt", HessianMode::Exact});
-        variants.push_back({"ipopt", HessianMode::LimitedMemory});
+        variants.push_back({SolverKind::Ipopt, HessianMode::Exact});
+        variants.push_back({SolverKind::Ipopt, HessianMode::LimitedMemory});
     }
     std::vector<int> iterLimits{5, 20};
     if (quick)
@@ -59,11 +59,12 @@ int main(int argc, char** argv)
                         SolverOptions so;
                         so.hessian = v.h;
                         std::unique_ptr<Solver> solver = makeSolver(v.solver);
+                        std::unique_ptr<SolverMemory> mem = solver->makeMemory();
                         SimOptions opt;
                         double total = 0, eval = 0, jol = 0;
                         long iters = 0, evals = 0, solves = 0;
                         for (const auto& sc : scenarios) {
-                            ClosedLoopResult r = simulate(model, pi, sc, opt, *solver, clock, so);
+                            ClosedLoopResult r = simulate(model, pi, sc, opt, *solver, *mem, clock, so);
                             for (size_t k = 0; k < r.tSolver.size(); ++k) {
                                 total += r.tSolver[k];
                                 jol += r.Jol[k];
@@ -73,7 +74,7 @@ int main(int argc, char** argv)
                             eval += r.evalSeconds;
                             evals += r.evaluations;
                         }
-                        std::printf("| %s | %s | %d | %d | %d | %d | %.3f | %.4f | %.1f | %.1f | %.0f%% | %.1f |\n", v.solver,
+                        std::printf("| %s | %s | %d | %d | %d | %d | %.3f | %.4f | %.1f | %.1f | %.0f%% | %.1f |\n", toString(v.solver),
                                     toString(v.h), N, pi.n_ctr, pi.nSteps(), it, 1e3 * total / solves,
                                     1e3 * total / std::max(1L, iters), static_cast<double>(iters) / solves,
                                     static_cast<double>(evals) / solves, 100.0 * eval / total, jol / solves);

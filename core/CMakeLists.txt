@@ -1,40 +1,74 @@
-# The tuning engine. Links no Qt.
-add_library(mpct_core STATIC
-  exec/NativeLibrary.cpp
-  exec/Protocol.cpp
-  exec/Reproducible.cpp
-  exec/ThreadExecutor.cpp
-  exec/WorkerPool.cpp
-  expr/CSource.cpp
-  expr/ExpressionParser.cpp
-  expr/GinacBridge.cpp
-  expr/Tape.cpp
-  problem/Problem.cpp
-  problem/ProblemReader.cpp
-  problem/ProblemWriter.cpp
-  design/Certification.cpp
-  design/DesignSpace.cpp
-  design/Evaluation.cpp
-  design/Study.cpp
-  model/Model.cpp
-  ocp/DesignVector.cpp
-  ocp/Ocp.cpp
-  ocp/OcpNative.cpp
-  ocp/OcpSensitivities.cpp
-  ocp/OcpStagewise.cpp
-  ocp/Rk4.cpp
-  sim/ClosedLoop.cpp
-  sim/Clock.cpp
-  sim/Controller.cpp
-  sim/Scenario.cpp
-  solver/FastSolver.cpp
-  solver/IpoptTnlpAdapter.cpp
-  store/ProjectStore.cpp
-  store/StudySession.cpp
-  store/Export.cpp
-  solver/Solver.cpp
-)
-target_include_directories(mpct_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mpct_core
-  PUBLIC Eigen3::Eigen PkgConfig::GINAC nlohmann_json::nlohmann_json Threads::Threads ${CMAKE_DL_LIBS}
-  PRIVATE toml11::toml11 PkgConfig::IPOPT SQLite::SQLite3)
+# The tuning engine, one static library per folder. Each layer links only the layers below it:
+#
+#   base < expr < problem < model < ocp < solver < sim < design < codec < {exec, store} < session
+#
+# and two checks keep it so, at build time:
+# - includes: a layer's files may include only its own headers and those of the layers below
+#   (cmake/LayerIncludes.cmake, run whenever a file of the layer changes);
+# - the link: mpct_<layer>_layer_check is every object of the layer linked with the layers below
+#   and nothing else, so a symbol from a layer above is undefined and the link fails.
+# core links no Qt.
+
+set(MPCT_LAYER_CHECK_MAIN ${CMAKE_CURRENT_SOURCE_DIR}/base/LayerCheckMain.cpp)
+
+# mpct_layer(NAME SOURCES ... [LAYERS below ...] [PUBLIC libs ...] [PRIVATE libs ...])
+function(mpct_layer name)
+  cmake_parse_arguments(L "" "" "SOURCES;LAYERS;PUBLIC;PRIVATE" ${ARGN})
+  add_library(mpct_${name} STATIC ${L_SOURCES})
+  target_include_directories(mpct_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  set(below "")
+  foreach(l IN LISTS L_LAYERS)
+    list(APPEND below mpct_${l})
+  endforeach()
+  target_link_libraries(mpct_${name} PUBLIC ${below} ${L_PUBLIC} PRIVATE ${L_PRIVATE})
+
+  # The layers this one may see: itself and, transitively, every layer below.
+  set(allowed ${name})
+  foreach(l IN LISTS L_LAYERS)
+    list(APPEND allowed ${l} ${MPCT_LAYERS_BELOW_${l}})
+  endforeach()
+  list(REMOVE_DUPLICATES allowed)
+  set(MPCT_LAYERS_BELOW_${name} ${allowed} PARENT_SCOPE)
+
+  file(GLOB files ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.h ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.c)
+  set(stamp ${CMAKE_CURRENT_BINARY_DIR}/layer-includes-${name}.stamp)
+  string(REPLACE ";" "," allowedList "${allowed}")
+  add_custom_command(OUTPUT ${stamp}
+    COMMAND ${CMAKE_COMMAND} -DLAYER=${name} -DALLOWED=${allowedList} -DDIR=${CMAKE_CURRENT_SOURCE_DIR}
+            -DSTAMP=${stamp} -P ${PROJECT_SOURCE_DIR}/cmake/LayerIncludes.cmake
+    DEPENDS ${files} ${PROJECT_SOURCE_DIR}/cmake/LayerIncludes.cmake
+    COMMENT "Checking that core/${name} includes only the layers below it")
+  add_custom_target(mpct_${name}_includes DEPENDS ${stamp})
+  add_dependencies(mpct_${name} mpct_${name}_includes)
+
+  add_executable(mpct_${name}_layer_check ${MPCT_LAYER_CHECK_MAIN})
+  target_link_libraries(mpct_${name}_layer_check PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,mpct_${name}>" ${below})
+endfunction()
+
+mpct_layer(base SOURCES base/Machine.cpp base/NativeLibrary.cpp base/Reproducible.cpp
+  PRIVATE ${CMAKE_DL_LIBS})
+mpct_layer(expr SOURCES expr/CSource.cpp expr/ExpressionParser.cpp expr/GinacBridge.cpp expr/Symbolic.cpp expr/Tape.cpp
+  PRIVATE PkgConfig::GINAC)
+mpct_layer(problem SOURCES problem/Problem.cpp problem/ProblemReader.cpp problem/ProblemWriter.cpp
+  LAYERS expr PRIVATE toml11::toml11)
+mpct_layer(model SOURCES model/Model.cpp LAYERS problem expr)
+mpct_layer(ocp SOURCES ocp/DesignVector.cpp ocp/Ocp.cpp ocp/OcpModel.cpp ocp/OcpNative.cpp ocp/OcpSensitivities.cpp
+  ocp/OcpStagewise.cpp ocp/Rk4.cpp
+  LAYERS model base PUBLIC Eigen3::Eigen)
+mpct_layer(solver SOURCES solver/Clock.cpp solver/FastSolver.cpp solver/IpoptTnlpAdapter.cpp solver/Solver.cpp
+  solver/SolverRegistry.cpp
+  LAYERS ocp PRIVATE PkgConfig::IPOPT)
+mpct_layer(sim SOURCES sim/ClosedLoop.cpp sim/Controller.cpp sim/Scenario.cpp LAYERS solver)
+mpct_layer(design SOURCES design/Certification.cpp design/DesignSpace.cpp design/Evaluation.cpp design/Study.cpp
+  LAYERS sim)
+mpct_layer(codec SOURCES codec/Codec.cpp LAYERS design PUBLIC nlohmann_json::nlohmann_json)
+mpct_layer(exec SOURCES exec/Protocol.cpp exec/ThreadExecutor.cpp exec/WorkerPool.cpp
+  LAYERS codec PUBLIC Threads::Threads)
+mpct_layer(store SOURCES store/Export.cpp store/ProjectFile.cpp store/ProjectStore.cpp store/Schema.cpp store/Sqlite.cpp
+  LAYERS codec PUBLIC SQLite::SQLite3)
+mpct_layer(session SOURCES session/StudySession.cpp LAYERS exec store)
+
+# Everything, for the executables and the tests.
+add_library(mpct_core INTERFACE)
+target_link_libraries(mpct_core INTERFACE mpct_session)

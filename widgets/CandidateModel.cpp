@@ -61,7 +61,7 @@ QVariant CandidateModel::data(const QModelIndex& idx, int role) const
         num = static_cast<int>(c.status);
         text = adm ? tr("admissible") : c.status == Candidate::Status::Excluded ? tr("excluded") : tr("pending");
         break;
-    case Solver: text = QString::fromStdString(c.solver); break;
+    case Solver: text = QString::fromLatin1(toString(c.solver)); break;
     case Kappa: num = p.kappa; text = decided ? QString::number(p.kappa) : QString(); break;
     case TauU: num = p.tauU(m_tau); text = decided ? QString::number(num, 'g', 4) : QString(); break;
     case NSteps: num = p.nSteps(); text = decided ? QString::number(p.nSteps()) : QString(); break;

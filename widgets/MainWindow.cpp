@@ -7,10 +7,10 @@
 #include "SearchSpacePanel.h"
 #include "StudyPanel.h"
 #include "StudyRunner.h"
-#include "model/Model.h"
+#include "ocp/OcpModel.h"
 #include "problem/ProblemReader.h"
 #include "store/ProjectStore.h"
-#include "store/StudySession.h"
+#include "session/StudySession.h"
 
 #include <QAction>
 #include <QApplication>
@@ -292,7 +292,7 @@ void MainWindow::showStoredStudy(long id)
     if (!rr.problem)
         return;
     m_results->showStudy(*rr.problem, st.options, m_store->candidates(id), m_store->excludedAfterBatch(id), m_store.get(), id);
-    m_resume->setEnabled(st.status != "finished");
+    m_resume->setEnabled(st.status != StudyStatus::Finished);
 }
 
 bool MainWindow::saveProjectAs(const QString& path)
@@ -421,35 +421,32 @@ void MainWindow::simulateCandidate(int candidate)
     const auto it = std::find_if(cands.begin(), cands.end(), [&](const Candidate& c) { return c.index == candidate; });
     if (!rr.problem || it == cands.end())
         return;
-    std::shared_ptr<const Model> model;
+    std::shared_ptr<const OcpModel> model;
     try {
-        model = Model::compile(*rr.problem);
+        model = OcpModel::compile(*rr.problem);
     } catch (const std::exception& e) {
         return error(tr("Simulate"), QString::fromStdString(e.what()));
     }
     const Candidate c = *it;
     const StudyOptions o = st.options;
     const auto scenarios = m_store->scenarios(m_studyId).at(0);
-    auto results = std::make_shared<std::vector<ClosedLoopResult>>();
+    auto error = std::make_shared<QString>();
     m_results->setSimulationAllowed(false);
     m_run->setEnabled(false);
     statusBar()->showMessage(tr("Simulating candidate %1 on %2 scenarios...").arg(candidate).arg(scenarios.size()));
-    QThread* t = QThread::create([model, c, o, scenarios, results] {
-        *results = closedLoops(model, c.pi, c.solver, o.eval, scenarios);
-    });
-    connect(t, &QThread::finished, this, [this, t, results, candidate] {
-        t->deleteLater();
+    QThread* t = QThread::create([store = m_store.get(), id = m_studyId, model, c, o, scenarios, error] {
         try {
-            if (m_store->path().size())
-                for (size_t i = 0; i < results->size(); ++i)
-                    m_store->saveTrajectory(m_studyId, StoredTrajectory{candidate, 0, static_cast<int>(i), (*results)[i]});
-        } catch (const StoreError& e) {
-            statusBar()->showMessage(QString::fromStdString(e.what()), 10000); // read-only project: shown, not stored
+            storeClosedLoops(*store, id, model, c, o.eval, scenarios);
+        } catch (const std::exception& e) {
+            *error = QString::fromStdString(e.what()); // a read-only project: shown, not stored
         }
+    });
+    connect(t, &QThread::finished, this, [this, t, error, candidate] {
+        t->deleteLater();
         m_results->setSimulationAllowed(true);
         m_run->setEnabled(m_editor->problem().has_value());
         m_results->reloadTrajectories();
-        statusBar()->showMessage(tr("Candidate %1 simulated").arg(candidate), 5000);
+        statusBar()->showMessage(error->isEmpty() ? tr("Candidate %1 simulated").arg(candidate) : *error, error->isEmpty() ? 5000 : 10000);
         emit candidateSimulated(candidate);
     });
     t->start();

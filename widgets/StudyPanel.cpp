@@ -48,23 +48,23 @@ StudyPanel::StudyPanel(QWidget* parent) : QWidget(parent)
     m_scenarioSeed = intBox(this, "scenarioSeed", 0, 1000000000);
     m_clock = new QComboBox(this);
     m_clock->setObjectName("clock");
-    m_clock->addItem(tr("thread CPU time"), "cpu");
-    m_clock->addItem(tr("wall time (as in the paper)"), "wall");
-    m_clock->addItem(tr("deterministic model"), "model");
+    m_clock->addItem(tr("thread CPU time"), static_cast<int>(ClockKind::Cpu));
+    m_clock->addItem(tr("wall time (as in the paper)"), static_cast<int>(ClockKind::Wall));
+    m_clock->addItem(tr("deterministic model"), static_cast<int>(ClockKind::Model));
     m_hessian = new QComboBox(this);
-    m_hessian->addItem(tr("Gauss-Newton"), "gauss-newton");
-    m_hessian->addItem(tr("exact"), "exact");
-    m_hessian->addItem(tr("limited-memory (Ipopt)"), "limited-memory");
+    m_hessian->addItem(tr("Gauss-Newton"), static_cast<int>(HessianMode::GaussNewton));
+    m_hessian->addItem(tr("exact"), static_cast<int>(HessianMode::Exact));
+    m_hessian->addItem(tr("limited-memory (Ipopt)"), static_cast<int>(HessianMode::LimitedMemory));
     m_solver = new QComboBox(this);
     m_solver->setObjectName("solver");
-    m_solver->addItem(tr("Ipopt (as in the paper)"), "ipopt");
-    m_solver->addItem(tr("fast dense solver (thread-safe)"), "fast");
+    m_solver->addItem(tr("Ipopt (as in the paper)"), static_cast<int>(SolverKind::Ipopt));
+    m_solver->addItem(tr("fast dense solver (thread-safe)"), static_cast<int>(SolverKind::Fast));
     m_sampleSolver = new QCheckBox(tr("Draw the solver per candidate (design component)"), this);
     m_sampleSolver->setObjectName("sampleSolver");
     m_alphaSearch = new QComboBox(this);
     m_alphaSearch->setObjectName("alphaSearch");
-    m_alphaSearch->addItem(tr("largest real-time alpha (as in the paper)"), "realtime");
-    m_alphaSearch->addItem(tr("largest admissible alpha"), "admissible");
+    m_alphaSearch->addItem(tr("largest real-time alpha (as in the paper)"), static_cast<int>(AlphaSearch::RealTime));
+    m_alphaSearch->addItem(tr("largest admissible alpha"), static_cast<int>(AlphaSearch::Admissible));
     m_alphaSearch->setToolTip(tr("What phase 1 looks for on A0. On a fast device the paper's search stops every candidate at "
                                  "alpha = 1, the same setting for all; the admissible search backs off to a cheaper alpha "
                                  "that also keeps the constraints and the contraction."));
@@ -146,11 +146,11 @@ StudyOptions StudyPanel::options() const
     o.eval.sim.cMax = m_cMax->value();
     o.eval.sim.devAcc = m_devAcc->value();
     o.eval.sim.T = m_T->value();
-    o.eval.clock = m_clock->currentData().toString().toStdString();
-    o.eval.solver.hessian = hessianModeFromString(m_hessian->currentData().toString().toStdString());
-    o.eval.solverName = m_solver->currentData().toString().toStdString();
+    o.eval.clock = static_cast<ClockKind>(m_clock->currentData().toInt());
+    o.eval.solver.hessian = static_cast<HessianMode>(m_hessian->currentData().toInt());
+    o.eval.solverKind = static_cast<SolverKind>(m_solver->currentData().toInt());
     o.sampleSolver = m_sampleSolver->isChecked();
-    o.alphaSearch = alphaSearchFromString(m_alphaSearch->currentData().toString().toStdString());
+    o.alphaSearch = static_cast<AlphaSearch>(m_alphaSearch->currentData().toInt());
     o.delta = m_delta->value();
     o.certification = static_cast<CertificationBound>(m_bound->currentData().toInt());
     return o;
@@ -168,11 +168,11 @@ void StudyPanel::setOptions(const StudyOptions& o)
     m_cMax->setValue(o.eval.sim.cMax);
     m_devAcc->setValue(o.eval.sim.devAcc);
     m_T->setValue(o.eval.sim.T);
-    m_clock->setCurrentIndex(std::max(0, m_clock->findData(QString::fromStdString(o.eval.clock))));
-    m_hessian->setCurrentIndex(std::max(0, m_hessian->findData(QString::fromLatin1(toString(o.eval.solver.hessian)))));
-    m_solver->setCurrentIndex(std::max(0, m_solver->findData(QString::fromStdString(o.eval.solverName))));
+    m_clock->setCurrentIndex(std::max(0, m_clock->findData(static_cast<int>(o.eval.clock))));
+    m_hessian->setCurrentIndex(std::max(0, m_hessian->findData(static_cast<int>(o.eval.solver.hessian))));
+    m_solver->setCurrentIndex(std::max(0, m_solver->findData(static_cast<int>(o.eval.solverKind))));
     m_sampleSolver->setChecked(o.sampleSolver);
-    m_alphaSearch->setCurrentIndex(std::max(0, m_alphaSearch->findData(QString::fromLatin1(toString(o.alphaSearch)))));
+    m_alphaSearch->setCurrentIndex(std::max(0, m_alphaSearch->findData(static_cast<int>(o.alphaSearch))));
     m_delta->setValue(o.delta);
     updateCertification();
 }

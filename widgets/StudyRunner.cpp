@@ -1,6 +1,6 @@
 #include "StudyRunner.h"
 
-#include "store/StudySession.h"
+#include "session/StudySession.h"
 
 #include <chrono>
 #include <thread>

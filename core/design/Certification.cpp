@@ -5,16 +5,6 @@
 
 namespace mpct {
 
-const char* toString(CertificationBound b)
-{
-    switch (b) {
-    case CertificationBound::Conservative: return "conservative";
-    case CertificationBound::Paper: return "paper";
-    case CertificationBound::Exact: return "exact";
-    }
-    return "?";
-}
-
 namespace {
 
 void check(int nTrials, double eta, double delta, int r)

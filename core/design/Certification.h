@@ -4,6 +4,8 @@
 /// r admitted failures among N scenarios, the chosen setting's failure probability is <= eta
 /// with confidence 1 - delta.
 
+#include "base/EnumNames.h"
+
 namespace mpct {
 
 enum class CertificationBound {
@@ -12,7 +14,13 @@ enum class CertificationBound {
     Exact,        ///< smallest N with N_trials * sum_{i<=r} C(N,i) eta^i (1-eta)^(N-i) <= delta
 };
 
-const char* toString(CertificationBound b);
+template <>
+struct EnumNames<CertificationBound> {
+    static constexpr const char* what = "certification bound";
+    static constexpr std::pair<CertificationBound, const char*> names[] = {{CertificationBound::Conservative, "conservative"},
+                                                                           {CertificationBound::Paper, "paper"},
+                                                                           {CertificationBound::Exact, "exact"}};
+};
 
 /// Scenarios needed for (eta, delta) with `nTrials` candidates and `r` admitted failures.
 long scenariosNeeded(int nTrials, double eta, double delta, int r, CertificationBound bound);

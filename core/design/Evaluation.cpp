@@ -1,6 +1,6 @@
 #include "design/Evaluation.h"
 
-#include "solver/FastSolver.h"
+#include "solver/SolverRegistry.h"
 
 #include <map>
 #include <stdexcept>
@@ -51,40 +51,46 @@ int BatchEvaluation::firstFailure() const
     return -1;
 }
 
-std::vector<ClosedLoopResult> closedLoops(std::shared_ptr<const Model> model, const DesignVector& pi,
-                                          const std::string& solver, const EvalOptions& options,
+std::vector<ClosedLoopResult> closedLoops(std::shared_ptr<const OcpModel> model, const DesignVector& pi,
+                                          SolverKind solver, const EvalOptions& options,
                                           const std::vector<Scenario>& scenarios,
                                           const std::function<bool()>& cancelled)
 {
-    const std::string name = solver.empty() ? options.solverName : solver;
-    std::unique_ptr<Solver> s = makeSolver(name);
-    std::unique_ptr<Clock> clock = makeClock(options.clock, name);
+    const std::unique_ptr<Solver> s = makeSolver(solver);
+    const std::unique_ptr<SolverMemory> mem = s->makeMemory();
+    const std::unique_ptr<Clock> clock = makeClock(options.clock, solver);
     std::vector<ClosedLoopResult> out;
     for (const Scenario& sc : scenarios) {
         if (cancelled && cancelled())
             break;
-        out.push_back(simulate(model, pi, sc, options.sim, *s, *clock, options.solver));
+        out.push_back(simulate(model, pi, sc, options.sim, *s, *mem, *clock, options.solver));
     }
     return out;
 }
 
+namespace {
+/// A solver with its memory and its clock (the model clock charges per solver).
+struct SolverSlot {
+    std::unique_ptr<Solver> solver;
+    std::unique_ptr<SolverMemory> memory;
+    std::unique_ptr<Clock> clock;
+};
+} // namespace
+
 struct ClosedLoopEvaluator::Impl {
-    std::shared_ptr<const Model> model;
+    std::shared_ptr<const OcpModel> model;
     std::vector<std::vector<Scenario>> batches;
     EvalOptions options;
-    // One solver and one clock (the model clock is calibrated per solver) per solver name.
-    std::map<std::string, std::pair<std::unique_ptr<Solver>, std::unique_ptr<Clock>>> solvers;
+    std::map<SolverKind, SolverSlot> solvers;
 };
 
-ClosedLoopEvaluator::ClosedLoopEvaluator(std::shared_ptr<const Model> model,
+ClosedLoopEvaluator::ClosedLoopEvaluator(std::shared_ptr<const OcpModel> model,
                                          std::vector<std::vector<Scenario>> batches, EvalOptions options)
     : m_impl(std::make_unique<Impl>())
 {
     m_impl->model = std::move(model);
     m_impl->batches = std::move(batches);
     m_impl->options = options;
-    makeClock(options.clock, options.solverName); // validates both names now
-    makeSolver(options.solverName);
 }
 
 ClosedLoopEvaluator::~ClosedLoopEvaluator() = default;
@@ -98,11 +104,11 @@ BatchEvaluation ClosedLoopEvaluator::evaluate(const EvalRequest& req, const std:
     sim.abortOnBudget = true;
     sim.stopOnRealTimeFailure = true;
     sim.stopOnConstraintFailure = req.mode == EvalMode::All;
-    const std::string name = req.solver.empty() ? m_impl->options.solverName : req.solver;
-    auto& slot = m_impl->solvers[name];
-    if (!slot.first) {
-        slot.first = makeSolver(name);
-        slot.second = makeClock(m_impl->options.clock, name);
+    SolverSlot& slot = m_impl->solvers[req.solver];
+    if (!slot.solver) {
+        slot.solver = makeSolver(req.solver);
+        slot.memory = slot.solver->makeMemory();
+        slot.clock = makeClock(m_impl->options.clock, req.solver);
     }
     BatchEvaluation out;
     WallClock wall;
@@ -110,7 +116,7 @@ BatchEvaluation ClosedLoopEvaluator::evaluate(const EvalRequest& req, const std:
     for (const Scenario& sc : m_impl->batches[static_cast<size_t>(req.batch)]) {
         if (cancelled && cancelled())
             throw EvaluationCancelled{};
-        ClosedLoopResult r = simulate(m_impl->model, req.pi, sc, sim, *slot.first, *slot.second,
+        ClosedLoopResult r = simulate(m_impl->model, req.pi, sc, sim, *slot.solver, *slot.memory, *slot.clock,
                                       m_impl->options.solver);
         out.scenarios.push_back(ScenarioOutcome::from(r));
         out.solverSeconds += r.solverSeconds;

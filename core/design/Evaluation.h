@@ -21,11 +21,17 @@ enum class EvalMode {
     All,      ///< phase 2: stop at the first scenario that fails any condition
 };
 
+template <>
+struct EnumNames<EvalMode> {
+    static constexpr const char* what = "evaluation mode";
+    static constexpr std::pair<EvalMode, const char*> names[] = {{EvalMode::RealTime, "rt"}, {EvalMode::All, "all"}};
+};
+
 struct EvalRequest {
     DesignVector pi;
     int batch = 0; ///< 0-based index into the study's batches
     EvalMode mode = EvalMode::All;
-    std::string solver; ///< "ipopt" or "fast"; empty: the study's solver (EvalOptions::solverName)
+    SolverKind solver = SolverKind::Ipopt; ///< the candidate's solver
     bool operator==(const EvalRequest&) const = default;
 };
 
@@ -60,8 +66,8 @@ struct BatchEvaluation {
 struct EvalOptions {
     SimOptions sim;             ///< T, dev_acc, gamma, c_max, nominal model
     SolverOptions solver;       ///< Hessian mode, tolerance
-    std::string clock = "model";
-    std::string solverName = "ipopt"; ///< "ipopt" (as in the paper) or "fast" (FastSolver)
+    ClockKind clock = ClockKind::Model;
+    SolverKind solverKind = SolverKind::Ipopt; ///< the study's solver: Ipopt as in the paper, or the fast solver
 };
 
 /// Thrown by an evaluator that noticed a cancellation between two scenarios: the partial batch
@@ -77,17 +83,17 @@ public:
     virtual BatchEvaluation evaluate(const EvalRequest& request, const std::function<bool()>& cancelled = {}) = 0;
 };
 
-/// Full closed loops (trajectories kept) of setting `pi` with `solver` (empty: the options')
-/// on `scenarios`, for charts. Stops early, returning those done, when `cancelled` says so.
-std::vector<ClosedLoopResult> closedLoops(std::shared_ptr<const Model> model, const DesignVector& pi,
-                                          const std::string& solver, const EvalOptions& options,
+/// Full closed loops (trajectories kept) of setting `pi` with `solver` on `scenarios`, for
+/// charts. Stops early, returning those done, when `cancelled` says so.
+std::vector<ClosedLoopResult> closedLoops(std::shared_ptr<const OcpModel> model, const DesignVector& pi,
+                                          SolverKind solver, const EvalOptions& options,
                                           const std::vector<Scenario>& scenarios,
                                           const std::function<bool()>& cancelled = {});
 
 /// The real thing: Ipopt in closed loop on the study's scenario batches.
 class ClosedLoopEvaluator final : public Evaluator {
 public:
-    ClosedLoopEvaluator(std::shared_ptr<const Model> model, std::vector<std::vector<Scenario>> batches,
+    ClosedLoopEvaluator(std::shared_ptr<const OcpModel> model, std::vector<std::vector<Scenario>> batches,
                         EvalOptions options);
     ~ClosedLoopEvaluator() override;
     BatchEvaluation evaluate(const EvalRequest& request, const std::function<bool()>& cancelled = {}) override;

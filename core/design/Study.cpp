@@ -23,17 +23,6 @@ void StudyOptions::validate() const
     bounds.validate();
 }
 
-const char* toString(AlphaSearch a) { return a == AlphaSearch::Admissible ? "admissible" : "realtime"; }
-
-AlphaSearch alphaSearchFromString(const std::string& s)
-{
-    if (s == "realtime")
-        return AlphaSearch::RealTime;
-    if (s == "admissible")
-        return AlphaSearch::Admissible;
-    throw std::invalid_argument("unknown alpha search '" + s + "' (realtime or admissible)");
-}
-
 bool collapsedAtAlphaOne(const StudyOptions& o, const std::vector<Candidate>& candidates)
 {
     if (o.alphaSearch != AlphaSearch::RealTime || candidates.empty())
@@ -47,21 +36,11 @@ bool collapsedAtAlphaOne(const StudyOptions& o, const std::vector<Candidate>& ca
     return 2 * atOne >= static_cast<int>(candidates.size());
 }
 
-const char* toString(Candidate::Status s)
-{
-    switch (s) {
-    case Candidate::Status::Pending: return "pending";
-    case Candidate::Status::Admissible: return "admissible";
-    case Candidate::Status::Excluded: return "excluded";
-    }
-    return "?";
-}
-
 EvaluationCache::Key EvaluationCache::keyOf(const EvalRequest& r)
 {
     const DesignVector& p = r.pi;
     return Key{p.kappa, p.nSteps(), p.N_pred, p.n_ctr, p.max_iter, p.rho_f, p.rho_cstr, r.batch,
-               static_cast<int>(r.mode), r.solver};
+               r.mode, r.solver};
 }
 
 const BatchEvaluation* EvaluationCache::find(const EvalRequest& r) const
@@ -87,15 +66,21 @@ void SerialExecutor::run(const std::vector<EvalRequest>& requests,
     }
 }
 
+std::vector<const Candidate*> admissibleByCost(const std::vector<Candidate>& candidates)
+{
+    std::vector<const Candidate*> out;
+    for (const auto& c : candidates)
+        if (c.status == Candidate::Status::Admissible)
+            out.push_back(&c);
+    std::stable_sort(out.begin(), out.end(), [](const Candidate* a, const Candidate* b) { return a->meanCost() < b->meanCost(); });
+    return out;
+}
+
 std::vector<int> StudyResult::admissibleByCost() const
 {
     std::vector<int> idx;
-    for (const auto& c : candidates)
-        if (c.status == Candidate::Status::Admissible)
-            idx.push_back(c.index);
-    std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) {
-        return candidates[static_cast<size_t>(a)].meanCost() < candidates[static_cast<size_t>(b)].meanCost();
-    });
+    for (const Candidate* c : mpct::admissibleByCost(candidates))
+        idx.push_back(c->index);
     return idx;
 }
 
@@ -108,13 +93,13 @@ std::vector<Sigma> sampleCandidates(const StudyOptions& o)
     return out;
 }
 
-std::vector<std::string> candidateSolvers(const StudyOptions& o)
+std::vector<SolverKind> candidateSolvers(const StudyOptions& o)
 {
-    std::vector<std::string> out(static_cast<size_t>(o.nTrials), o.eval.solverName);
+    std::vector<SolverKind> out(static_cast<size_t>(o.nTrials), o.eval.solverKind);
     if (o.sampleSolver) {
         Rng rng(o.seed ^ 0x50173E5D50173E5Dull);
         for (auto& s : out)
-            s = rng.uniformInt(0, 1) ? "fast" : "ipopt";
+            s = rng.uniformInt(0, 1) ? SolverKind::Fast : SolverKind::Ipopt;
     }
     return out;
 }
@@ -183,7 +168,7 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
         Candidate c;
         c.index = static_cast<int>(i);
         c.sigma = sigmas[i];
-        c.solver = i < solvers.size() ? solvers[i] : o.eval.solverName;
+        c.solver = i < solvers.size() ? solvers[i] : o.eval.solverKind;
         res.candidates.push_back(c);
     }
     const int n = static_cast<int>(sigmas.size());

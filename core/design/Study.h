@@ -32,9 +32,12 @@ enum class AlphaSearch {
     /// crude at alpha = 0, rho_f too high at alpha = 1) and the admissible band is in between.
     Admissible,
 };
-const char* toString(AlphaSearch a);
-/// "realtime" or "admissible"; throws std::invalid_argument otherwise.
-AlphaSearch alphaSearchFromString(const std::string& s);
+template <>
+struct EnumNames<AlphaSearch> {
+    static constexpr const char* what = "alpha search";
+    static constexpr std::pair<AlphaSearch, const char*> names[] = {{AlphaSearch::RealTime, "realtime"},
+                                                                    {AlphaSearch::Admissible, "admissible"}};
+};
 
 struct StudyOptions {
     int nTrials = 100;   ///< sigma candidates
@@ -67,7 +70,7 @@ struct Candidate {
     enum class Status { Pending, Admissible, Excluded };
     int index = 0;
     Sigma sigma{};
-    std::string solver;     ///< the candidate's solver (the study's, or drawn with sampleSolver)
+    SolverKind solver = SolverKind::Ipopt; ///< the candidate's solver (the study's, or drawn with sampleSolver)
     Status status = Status::Pending;
     double alphaHat = 0.0;
     DesignVector pi;        ///< pi(alpha_hat)
@@ -81,7 +84,13 @@ struct Candidate {
     double meanCost() const { return scenariosPassed ? cumulatedCost / scenariosPassed : 0.0; }
 };
 
-const char* toString(Candidate::Status s);
+template <>
+struct EnumNames<Candidate::Status> {
+    static constexpr const char* what = "candidate status";
+    static constexpr std::pair<Candidate::Status, const char*> names[] = {{Candidate::Status::Pending, "pending"},
+                                                                          {Candidate::Status::Admissible, "admissible"},
+                                                                          {Candidate::Status::Excluded, "excluded"}};
+};
 
 /// Reusable outcomes keyed by the effective setting (mu_d enters only through n_steps), batch
 /// and mode. Pre-filled from a project file, it makes a resumed study skip finished work.
@@ -91,8 +100,8 @@ public:
         int kappa, nSteps, N_pred, n_ctr, max_iter;
         double rho_f, rho_cstr;
         int batch;
-        int mode;
-        std::string solver;
+        EvalMode mode;
+        SolverKind solver;
         auto operator<=>(const Key&) const = default;
     };
     static Key keyOf(const EvalRequest& r);
@@ -163,6 +172,9 @@ struct StudyResult {
     std::vector<int> admissibleByCost() const;
 };
 
+/// The admissible candidates of `candidates`, lowest mean cost first (ties in index order).
+std::vector<const Candidate*> admissibleByCost(const std::vector<Candidate>& candidates);
+
 /// True when the paper's search froze the candidates at alpha = 1 and that setting failed: on a
 /// fast device every candidate then tries the same most expensive setting. No candidate is
 /// admissible and at least half were excluded at alpha = 1. The admissible search is the remedy;
@@ -173,7 +185,7 @@ bool collapsedAtAlphaOne(const StudyOptions& o, const std::vector<Candidate>& ca
 std::vector<Sigma> sampleCandidates(const StudyOptions& o);
 /// The solver of each candidate: the study's, or drawn per candidate with sampleSolver (from a
 /// stream of its own, so the sigmas do not change).
-std::vector<std::string> candidateSolvers(const StudyOptions& o);
+std::vector<SolverKind> candidateSolvers(const StudyOptions& o);
 /// Draws the scenario batches of a study: [nb][nsb].
 std::vector<std::vector<Scenario>> drawBatches(const Problem& p, const StudyOptions& o);
 

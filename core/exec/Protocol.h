@@ -1,47 +1,25 @@
 #pragma once
 /// \file Protocol.h
-/// What crosses a process boundary, as one JSON object per line: the study set-up sent to a
-/// worker once, evaluation requests, and their outcomes. Doubles round-trip exactly, so a study
-/// gives the same results with one process or several.
+/// What crosses a process boundary, as one JSON object per line (forms in codec/Codec.h): the
+/// study set-up sent to a worker once, evaluation requests, and their outcomes. Doubles
+/// round-trip exactly, so a study gives the same results with one process or several.
 
-#include "design/Evaluation.h"
-#include "design/Study.h"
-
-#include <nlohmann/json_fwd.hpp>
+#include "codec/Codec.h"
 
 #include <string>
-#include <vector>
 
 namespace mpct::protocol {
 
-/// Everything a worker needs to evaluate requests on its own.
-struct WorkerSetup {
-    std::string problemText;
-    std::string problemFile;
-    std::vector<std::vector<Scenario>> batches;
-    EvalOptions options;
-};
-
-nlohmann::json toJson(const DesignVector& pi);
-DesignVector designVectorFromJson(const nlohmann::json& j);
-nlohmann::json toJson(const Scenario& s);
-Scenario scenarioFromJson(const nlohmann::json& j);
-nlohmann::json toJson(const ScenarioOutcome& o);
-ScenarioOutcome outcomeFromJson(const nlohmann::json& j);
-nlohmann::json toJson(const BatchEvaluation& e);
-BatchEvaluation batchFromJson(const nlohmann::json& j);
-nlohmann::json toJson(const Candidate& c);
-Candidate candidateFromJson(const nlohmann::json& j);
-nlohmann::json toJson(const EvalOptions& o);
-EvalOptions evalOptionsFromJson(const nlohmann::json& j);
-
 std::string encodeSetup(const WorkerSetup& s);
+/// Throws codec::DecodeError.
 WorkerSetup decodeSetup(const std::string& line);
 std::string encodeRequest(long id, const EvalRequest& r);
+/// Throws codec::DecodeError; `id` is set as soon as it is known.
 EvalRequest decodeRequest(const std::string& line, long& id);
 std::string encodeResult(long id, const BatchEvaluation& e);
-/// Throws std::runtime_error when the worker reported an error for the request.
-BatchEvaluation decodeResult(const std::string& line, long& id);
 std::string encodeError(long id, const std::string& message);
+/// Throws codec::DecodeError for a line that is not a result, std::runtime_error when the worker
+/// reported an error for the request.
+BatchEvaluation decodeResult(const std::string& line, long& id);
 
 } // namespace mpct::protocol

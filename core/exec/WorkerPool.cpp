@@ -1,6 +1,6 @@
 #include "exec/WorkerPool.h"
 
-#include "model/Model.h"
+#include "ocp/OcpModel.h"
 #include "problem/ProblemReader.h"
 
 #include <cerrno>
@@ -31,7 +31,7 @@ void writeAll(int fd, const std::string& s)
 
 } // namespace
 
-WorkerPool::WorkerPool(const std::string& workerExe, int jobs, const protocol::WorkerSetup& setup)
+WorkerPool::WorkerPool(const std::string& workerExe, int jobs, const WorkerSetup& setup)
 {
     // A worker that dies must not kill us with SIGPIPE; the write error is reported instead.
     std::signal(SIGPIPE, SIG_IGN);
@@ -170,13 +170,13 @@ int runWorker(std::FILE* in, std::FILE* out)
     }
     std::unique_ptr<ClosedLoopEvaluator> eval;
     try {
-        protocol::WorkerSetup s = protocol::decodeSetup(line);
+        WorkerSetup s = protocol::decodeSetup(line);
         ReadResult r = readProblem(s.problemText, s.problemFile);
         if (!r.problem) {
             std::fprintf(stderr, "mpctuner worker: %s\n", r.errors.at(0).str().c_str());
             return 2;
         }
-        eval = std::make_unique<ClosedLoopEvaluator>(Model::compile(*r.problem, s.problemFile), s.batches, s.options);
+        eval = std::make_unique<ClosedLoopEvaluator>(OcpModel::compile(*r.problem, s.problemFile), s.batches, s.options);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "mpctuner worker: bad set-up: %s\n", e.what());
         return 2;

@@ -17,7 +17,7 @@ class WorkerPool final : public Executor {
 public:
     /// Starts `jobs` workers running `workerExe worker` and sends them `setup`.
     /// Throws std::runtime_error if a worker cannot be started.
-    WorkerPool(const std::string& workerExe, int jobs, const protocol::WorkerSetup& setup);
+    WorkerPool(const std::string& workerExe, int jobs, const WorkerSetup& setup);
     ~WorkerPool() override;
     WorkerPool(const WorkerPool&) = delete;
     WorkerPool& operator=(const WorkerPool&) = delete;

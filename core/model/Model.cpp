@@ -1,30 +1,17 @@
 #include "model/Model.h"
 
 #include "expr/ExpressionParser.h"
-#include "expr/GinacBridge.h"
+#include "expr/Symbolic.h"
 
 #include <algorithm>
-
-using namespace GiNaC;
+#include <optional>
 
 namespace mpct {
 
-namespace {
-std::string joinMessages(const Diagnostics& d)
-{
-    std::string s;
-    for (const auto& e : d)
-        s.append(s.empty() ? "" : "\n").append(e.str());
-    return s;
-}
-} // namespace
-
-CompileError::CompileError(Diagnostics d) : std::runtime_error(joinMessages(d)), diagnostics(std::move(d)) {}
+CompileError::CompileError(Diagnostics d) : std::runtime_error(joinDiagnostics(d)), diagnostics(std::move(d)) {}
 
 std::shared_ptr<const Model> Model::compile(const Problem& problem, const std::string& fileName)
 {
-    std::lock_guard<std::mutex> lock(ginac::ginacMutex());
-
     std::shared_ptr<Model> m(new Model());
     m->m_problem = problem;
     m->m_nx = problem.nx();
@@ -33,92 +20,97 @@ std::shared_ptr<const Model> Model::compile(const Problem& problem, const std::s
     m->m_nq = problem.nq();
     m->m_nc = problem.nc();
 
-    std::vector<ex> in;
-    ginac::NameMap names;
-    auto addSymbols = [&](const std::vector<std::string>& v) {
-        for (const auto& n : v) {
-            realsymbol s(n);
-            in.push_back(s);
-            names[n] = s;
-        }
-    };
-    addSymbols(problem.x);
-    addSymbols(problem.u);
-    addSymbols(problem.p);
-    addSymbols(problem.q);
-    const std::vector<ex> xs(in.begin(), in.begin() + m->m_nx);
-    const std::vector<ex> us(in.begin() + m->m_nx, in.begin() + m->m_nx + m->m_nu);
+    std::vector<std::string> inputs = problem.x;
+    for (const auto* names : {&problem.u, &problem.p, &problem.q})
+        inputs.insert(inputs.end(), names->begin(), names->end());
+    Symbolic sym(inputs);
+    using Expr = Symbolic::Expr;
+    const int nx = m->m_nx, nxu = m->m_nx + m->m_nu;
 
     Diagnostics errors;
-    auto build = [&](const ExprText& e, const std::string& field) -> ex {
+    auto tree = [&](const ExprText& e, const std::string& field) -> std::optional<AstNode> {
         ParseResult r = parseExpression(e.text, nullptr);
-        try {
-            if (!r.tree)
-                throw ginac::ConversionError(r.error ? r.error->message : "parse error", r.error ? r.error->offset : 0);
-            return ginac::toGinac(*r.tree, names);
-        } catch (const ginac::ConversionError& c) {
-            errors.push_back({fileName, SourcePos{e.pos.line, e.pos.column + c.offset}, field + ": " + c.what()});
-            return ex(0);
-        }
+        if (!r.tree)
+            errors.push_back({fileName, SourcePos{e.pos.line, e.pos.column + (r.error ? r.error->offset : 0)},
+                              field + ": " + (r.error ? r.error->message : std::string("parse error"))});
+        return r.tree;
     };
-    for (const auto& h : problem.helpers)
-        names[h.name] = build(h.expr, "let." + h.name);
+    auto fail = [&](const ExprText& e, const std::string& field, const SymbolicError& c) {
+        errors.push_back({fileName, SourcePos{e.pos.line, e.pos.column + c.offset}, field + ": " + c.what()});
+    };
+    auto build = [&](const ExprText& e, const std::string& field) -> Expr {
+        if (auto t = tree(e, field)) {
+            try {
+                return sym.build(*t);
+            } catch (const SymbolicError& c) {
+                fail(e, field, c);
+            }
+        }
+        return Expr{};
+    };
+    AstNode zero; // what a helper that failed stands for, so that its users add no errors of their own
+    zero.text = "0";
+    for (const auto& h : problem.helpers) {
+        std::optional<AstNode> t = tree(h.expr, "let." + h.name);
+        try {
+            sym.define(h.name, t ? *t : zero);
+        } catch (const SymbolicError& c) {
+            fail(h.expr, "let." + h.name, c);
+            sym.define(h.name, zero);
+        }
+    }
 
-    std::vector<ex> f, c;
+    std::vector<Expr> f, c;
     for (int i = 0; i < m->m_nx; ++i)
         f.push_back(build(problem.ode[static_cast<size_t>(i)], "ode." + problem.x[static_cast<size_t>(i)]));
     for (const auto& k : problem.constraints)
         c.push_back(build(k.expr, "constraints." + k.name));
-    const ex l = build(problem.stageCost, "cost.stage");
-    const ex psi = build(problem.terminalCost, "cost.terminal");
+    const Expr l = build(problem.stageCost, "cost.stage");
+    const Expr psi = build(problem.terminalCost, "cost.terminal");
     if (!errors.empty())
         throw CompileError(errors);
 
     try {
-        // Jacobians, row-major: row = output, column = variable.
-        auto jacobian = [&](const std::vector<ex>& fs, const std::vector<ex>& vars) {
-            std::vector<ex> J;
-            for (const ex& fi : fs)
-                for (const ex& v : vars)
-                    J.push_back(fi.diff(ex_to<symbol>(v)));
+        // Jacobians, row-major: row = output, column = input in [first, first + count).
+        auto jacobian = [&](const std::vector<Expr>& fs, int first, int count) {
+            std::vector<Expr> J;
+            for (Expr fi : fs)
+                for (int v = first; v < first + count; ++v)
+                    J.push_back(sym.derivative(fi, v));
             return J;
         };
-        auto concat = [](std::vector<ex> a, const std::vector<ex>& b) {
+        auto concat = [](std::vector<Expr> a, const std::vector<Expr>& b) {
             a.insert(a.end(), b.begin(), b.end());
             return a;
         };
-
-        m->m_f = ginac::lower(f, in);
-        m->m_fJac = ginac::lower(concat(concat(f, jacobian(f, xs)), jacobian(f, us)), in);
-        m->m_c = ginac::lower(c, in);
-        m->m_cJac = ginac::lower(concat(concat(c, jacobian(c, xs)), jacobian(c, us)), in);
-
-        std::vector<ex> xu = xs;
-        xu.insert(xu.end(), us.begin(), us.end());
-        auto hessians = [&](const std::vector<ex>& fs) {
-            std::vector<ex> out;
-            for (const ex& fi : fs)
-                for (const ex& a : xu) {
-                    const ex da = fi.diff(ex_to<symbol>(a));
-                    for (const ex& b : xu)
-                        out.push_back(da.diff(ex_to<symbol>(b)));
+        // For each function its Hessian in (x, u), row-major.
+        auto hessians = [&](const std::vector<Expr>& fs) {
+            std::vector<Expr> out;
+            for (Expr fi : fs)
+                for (int a = 0; a < nxu; ++a) {
+                    const Expr da = sym.derivative(fi, a);
+                    for (int b = 0; b < nxu; ++b)
+                        out.push_back(sym.derivative(da, b));
                 }
             return out;
         };
-        m->m_fHess = ginac::lower(hessians(f), in);
-        m->m_cHess = ginac::lower(hessians(c), in);
-        std::vector<ex> lgrad = jacobian({l}, xu);
-        std::vector<ex> lDer = concat({l}, lgrad);
-        lDer = concat(lDer, jacobian(lgrad, xu));
-        m->m_l = ginac::lower({l}, in);
-        m->m_lDer = ginac::lower(lDer, in);
 
-        for (const ex& uS : us)
-            if (!psi.diff(ex_to<symbol>(uS)).is_zero())
+        m->m_f = sym.lower(f);
+        m->m_fJac = sym.lower(concat(concat(f, jacobian(f, 0, nx)), jacobian(f, nx, m->m_nu)));
+        m->m_c = sym.lower(c);
+        m->m_cJac = sym.lower(concat(concat(c, jacobian(c, 0, nx)), jacobian(c, nx, m->m_nu)));
+        m->m_fHess = sym.lower(hessians(f));
+        m->m_cHess = sym.lower(hessians(c));
+        const std::vector<Expr> lgrad = jacobian({l}, 0, nxu);
+        m->m_l = sym.lower({l});
+        m->m_lDer = sym.lower(concat(concat({l}, lgrad), jacobian(lgrad, 0, nxu)));
+
+        for (int j = nx; j < nxu; ++j)
+            if (!sym.isZero(sym.derivative(psi, j)))
                 throw std::runtime_error("the terminal penalty depends on a control");
-        std::vector<ex> pgrad = jacobian({psi}, xs);
-        m->m_psi = ginac::lower({psi}, in);
-        m->m_psiDer = ginac::lower(concat(concat({psi}, pgrad), jacobian(pgrad, xs)), in);
+        const std::vector<Expr> pgrad = jacobian({psi}, 0, nx);
+        m->m_psi = sym.lower({psi});
+        m->m_psiDer = sym.lower(concat(concat({psi}, pgrad), jacobian(pgrad, 0, nx)));
     } catch (const std::exception& e) {
         throw CompileError({{fileName, SourcePos{1, 1}, std::string("compiling the model: ") + e.what()}});
     }

@@ -12,12 +12,9 @@
 #include "problem/Problem.h"
 
 #include <memory>
-#include <mutex>
 #include <stdexcept>
 
 namespace mpct {
-
-class NativeKernels;
 
 /// Compiling failed (e.g. a constant sub-expression such as 1/0); carries positions.
 struct CompileError : std::runtime_error {
@@ -55,18 +52,8 @@ public:
     const Tape& terminalCost() const { return m_psi; }      ///< -> Psi
     const Tape& terminalCostDerivatives() const { return m_psiDer; } ///< -> Psi, Psix [nx], Psixx [nx x nx]
 
-    /// The OCP's sweeps compiled to native code for this model (ocp/OcpNative.h), built on first
-    /// use; null if native code is off or could not be built. Thread-safe.
-    const NativeKernels* nativeKernels() const;
-    /// "native (<library>)" or "interpreted: <why>".
-    const std::string& nativeStatus() const;
-
 private:
     Model() = default;
-    void ensureNative() const;
-    mutable std::once_flag m_nativeOnce;
-    mutable std::shared_ptr<const NativeKernels> m_native;
-    mutable std::string m_nativeStatus;
     Problem m_problem;
     int m_nx = 0, m_nu = 0, m_np = 0, m_nq = 0, m_nc = 0, m_workSize = 0;
     Tape m_f, m_fJac, m_c, m_cJac, m_l, m_lDer, m_psi, m_psiDer, m_fHess, m_cHess;

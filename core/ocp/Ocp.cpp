@@ -5,8 +5,8 @@
 
 namespace mpct {
 
-Ocp::Ocp(std::shared_ptr<const Model> model, const DesignVector& pi, OcpBackend backend)
-    : m_model(std::move(model)), m_pi(pi)
+Ocp::Ocp(std::shared_ptr<const OcpModel> model, const DesignVector& pi)
+    : m_ocpModel(std::move(model)), m_model(&m_ocpModel->model()), m_pi(pi)
 {
     m_pi.validate();
     m_nSteps = m_pi.nSteps();
@@ -20,8 +20,7 @@ Ocp::Ocp(std::shared_ptr<const Model> model, const DesignVector& pi, OcpBackend 
         }
 
     m_sp = StageSparsity::of(*m_model);
-    if (backend == OcpBackend::Native)
-        m_native = m_model->nativeKernels();
+    m_native = m_ocpModel->native();
 }
 
 StageSparsity StageSparsity::of(const Model& m)

@@ -20,8 +20,8 @@
 /// Gauss-Newton matrix the direct way, as a reference. The Ocp is immutable; all per-evaluation
 /// state lives in an OcpWorkspace owned by the caller.
 
-#include "model/Model.h"
 #include "ocp/DesignVector.h"
+#include "ocp/OcpModel.h"
 
 #include <Eigen/Core>
 
@@ -63,16 +63,13 @@ inline int stageStride(int nx, int nu)
     return w;
 }
 
-/// How the sweeps over the prediction run: natively compiled for the model (ocp/OcpNative.h)
-/// when that is available, else interpreted; or interpreted whatever (the reference of tests
-/// and benchmarks). Both give the same bits.
-enum class OcpBackend { Native, Interpreted };
-
 class Ocp {
 public:
-    Ocp(std::shared_ptr<const Model> model, const DesignVector& pi, OcpBackend backend = OcpBackend::Native);
+    /// The OCP of setting `pi` for `model`; its sweeps run as the model says (OcpModel::backend).
+    Ocp(std::shared_ptr<const OcpModel> model, const DesignVector& pi);
 
     const Model& model() const { return *m_model; }
+    const std::shared_ptr<const OcpModel>& ocpModel() const { return m_ocpModel; }
     const DesignVector& setting() const { return m_pi; }
     int nz() const { return m_pi.n_ctr * m_model->nu(); }
     int nSteps() const { return m_nSteps; }
@@ -80,7 +77,7 @@ public:
     int subSteps() const { return m_pi.N_pred * m_nSteps; }
     double h() const { return m_h; }
     double tauU() const { return m_tauU; }
-    /// True if the sweeps run natively compiled code (see OcpBackend).
+    /// True if the sweeps run natively compiled code (OcpModel::native).
     bool isNative() const { return m_native != nullptr; }
 
     /// Simple bounds on z: the control bounds repeated per block. [nz]
@@ -119,13 +116,14 @@ private:
     double evaluateSensitivities(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad,
                                  double* hess, bool exact) const;
 
-    std::shared_ptr<const Model> m_model;
+    std::shared_ptr<const OcpModel> m_ocpModel;
+    const Model* m_model; ///< m_ocpModel's
     DesignVector m_pi;
     int m_nSteps;
     double m_tauU, m_h;
     std::vector<double> m_zMin, m_zMax;
     StageSparsity m_sp;
-    const NativeKernels* m_native = nullptr; ///< owned by the model
+    const NativeKernels* m_native = nullptr; ///< m_ocpModel's
 };
 
 /// Scratch of one evaluation, sized for one Ocp. Not shared between threads.

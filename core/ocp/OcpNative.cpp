@@ -5,11 +5,10 @@
 // them with ==.
 #include "ocp/OcpNative.h"
 
-#include "exec/NativeLibrary.h"
+#include "base/NativeLibrary.h"
 #include "expr/CSource.h"
 #include "ocp/Ocp.h"
 
-#include <cstdlib>
 #include <sstream>
 
 namespace mpct {
@@ -428,32 +427,5 @@ std::shared_ptr<const NativeKernels> NativeKernels::build(const Model& model, st
 }
 
 const std::string& NativeKernels::path() const { return m_lib->path(); }
-
-// Model's lazily built kernels live here, with the code they run.
-void Model::ensureNative() const
-{
-    std::call_once(m_nativeOnce, [this] {
-        const char* env = std::getenv("MPCT_NATIVE");
-        if (env && std::string(env) == "0") {
-            m_nativeStatus = "interpreted (MPCT_NATIVE=0)";
-            return;
-        }
-        std::string error;
-        m_native = NativeKernels::build(*this, error);
-        m_nativeStatus = m_native ? "native (" + m_native->path() + ")" : "interpreted: " + error;
-    });
-}
-
-const NativeKernels* Model::nativeKernels() const
-{
-    ensureNative();
-    return m_native.get();
-}
-
-const std::string& Model::nativeStatus() const
-{
-    ensureNative();
-    return m_nativeStatus;
-}
 
 } // namespace mpct

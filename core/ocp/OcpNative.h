@@ -11,7 +11,7 @@
 /// The generated code performs the interpreter's floating-point operations in the
 /// interpreter's order and is compiled without contraction, so both backends give the same
 /// bits (a test compares them with ==): studies reproduce whether or not a machine can compile.
-/// A model is compiled on first use and kept in a cache (exec/NativeLibrary.h); with no C
+/// A model is compiled on first use and kept in a cache (base/NativeLibrary.h); with no C
 /// compiler, or with MPCT_NATIVE=0, the interpreter runs and Model::nativeStatus says why.
 
 #include "model/Model.h"

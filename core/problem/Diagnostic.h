@@ -23,4 +23,13 @@ struct Diagnostic {
 
 using Diagnostics = std::vector<Diagnostic>;
 
+/// One diagnostic per line.
+inline std::string joinDiagnostics(const Diagnostics& d)
+{
+    std::string s;
+    for (const auto& e : d)
+        s.append(s.empty() ? "" : "\n").append(e.str());
+    return s;
+}
+
 } // namespace mpct

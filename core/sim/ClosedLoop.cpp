@@ -40,18 +40,26 @@ std::string at(double t)
 }
 } // namespace
 
-ClosedLoopResult simulate(std::shared_ptr<const Model> model, const DesignVector& pi,
-                          const Scenario& sc, const SimOptions& opt, Solver& solver,
-                          const Clock& clock, const SolverOptions& solverOptions)
+ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVector& pi, const Scenario& sc,
+                          const SimOptions& options, const Solver& solver, const Clock& clock,
+                          const SolverOptions& solverOptions)
 {
-    const Model& m = *model;
+    const std::unique_ptr<SolverMemory> mem = solver.makeMemory();
+    return simulate(std::move(model), pi, sc, options, solver, *mem, clock, solverOptions);
+}
+
+ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVector& pi, const Scenario& sc,
+                          const SimOptions& opt, const Solver& solver, SolverMemory& mem, const Clock& clock,
+                          const SolverOptions& solverOptions)
+{
+    const Model& m = model->model();
     const Problem& prob = m.problem();
     const int nx = m.nx(), nu = m.nu(), nc = m.nc();
     const double tau = prob.tau;
     const double tauU = pi.tauU(tau);
 
     ClosedLoopResult r;
-    r.clock = clock.name();
+    r.clock = clock.kind();
     r.m = std::max(1, static_cast<int>(std::lround(opt.T / tauU)));
     r.budget = opt.devAcc * tauU;
 
@@ -62,7 +70,7 @@ ClosedLoopResult simulate(std::shared_ptr<const Model> model, const DesignVector
     const bool stopOnCstr = opt.stopOnConstraintFailure || opt.stopAtFirstFailure;
     if (abortOnBudget)
         so.timeBudget = r.budget;
-    Controller ctrl(model, pi, solver, clock, so);
+    Controller ctrl(model, pi, solver, mem, clock, so);
     const std::vector<double> pCtrl = opt.nominalModel ? prob.nominalP() : sc.p;
 
     std::vector<double> x = sc.x0;

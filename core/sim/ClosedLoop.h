@@ -56,7 +56,7 @@ struct ClosedLoopResult {
     bool failed = false;       ///< non-finite state or cost, or a solver error
     std::string failure;       ///< why, when failed
     bool truncated = false;    ///< stopped early at the first failed condition
-    std::string clock;         ///< which clock measured tSolver
+    ClockKind clock = ClockKind::Model; ///< which clock measured tSolver
 
     bool success() const { return !failed && realTime && constraints && contraction; }
     /// "real-time", "constraints", "contraction", "failure: ..." or "" when successful.
@@ -67,9 +67,14 @@ struct ClosedLoopResult {
 std::string describeFailedCondition(bool failed, const std::string& failure, bool realTime, bool constraints,
                                     bool contraction);
 
-/// Runs the closed loop. Never throws for numerical trouble: it is recorded in the result.
-ClosedLoopResult simulate(std::shared_ptr<const Model> model, const DesignVector& pi,
-                          const Scenario& scenario, const SimOptions& options, Solver& solver,
-                          const Clock& clock, const SolverOptions& solverOptions = {});
+/// Runs the closed loop; `mem` is memory of `solver`. Never throws for numerical trouble: it is
+/// recorded in the result.
+ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVector& pi, const Scenario& scenario,
+                          const SimOptions& options, const Solver& solver, SolverMemory& mem, const Clock& clock,
+                          const SolverOptions& solverOptions = {});
+/// The same with a memory of its own for this closed loop.
+ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVector& pi, const Scenario& scenario,
+                          const SimOptions& options, const Solver& solver, const Clock& clock,
+                          const SolverOptions& solverOptions = {});
 
 } // namespace mpct

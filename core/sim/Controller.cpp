@@ -2,9 +2,9 @@
 
 namespace mpct {
 
-Controller::Controller(std::shared_ptr<const Model> model, const DesignVector& pi, Solver& solver,
-                       const Clock& clock, SolverOptions options)
-    : m_ocp(std::move(model), pi), m_solver(solver), m_clock(clock), m_options(options),
+Controller::Controller(std::shared_ptr<const OcpModel> model, const DesignVector& pi, const Solver& solver,
+                       SolverMemory& mem, const Clock& clock, SolverOptions options)
+    : m_ocp(std::move(model), pi), m_solver(solver), m_mem(mem), m_clock(clock), m_options(options),
       m_ws(m_ocp.makeWorkspace())
 {
     m_options.maxIter = pi.max_iter;
@@ -17,7 +17,7 @@ Feedback Controller::feedback(const double* x, const double* p, const double* q)
 {
     Feedback fb;
     OcpContext ctx{x, p, q};
-    fb.solve = m_solver.solve(m_ocp, ctx, *m_ws, m_warm, m_options, m_clock);
+    fb.solve = m_solver.solve(m_ocp, ctx, *m_ws, m_mem, m_warm, m_options, m_clock);
     const int nu = m_ocp.model().nu();
     fb.u.assign(fb.solve.z.begin(), fb.solve.z.begin() + nu);
     m_ocp.shift(fb.solve.z.data(), m_warm.data());

@@ -18,8 +18,8 @@ struct Feedback {
 
 class Controller {
 public:
-    /// `solver` and `clock` must outlive the controller.
-    Controller(std::shared_ptr<const Model> model, const DesignVector& pi, Solver& solver,
+    /// `solver`, its memory `mem` and `clock` must outlive the controller.
+    Controller(std::shared_ptr<const OcpModel> model, const DesignVector& pi, const Solver& solver, SolverMemory& mem,
                const Clock& clock, SolverOptions options);
 
     /// Solves at state x [nx] with model parameters p [np] and task q [nq], warm-started from
@@ -33,7 +33,8 @@ public:
 
 private:
     Ocp m_ocp;
-    Solver& m_solver;
+    const Solver& m_solver;
+    SolverMemory& m_mem;
     const Clock& m_clock;
     SolverOptions m_options;
     std::unique_ptr<OcpWorkspace> m_ws;

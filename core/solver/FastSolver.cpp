@@ -1,12 +1,9 @@
 #include "solver/FastSolver.h"
 
-#include "solver/IpoptSolver.h"
-
 #include <Eigen/Cholesky>
 #include <Eigen/Dense>
 
 #include <cmath>
-#include <stdexcept>
 
 namespace mpct {
 
@@ -15,9 +12,7 @@ namespace {
 /// hundred terms, each rounded to 1.1e-16).
 constexpr double kMeasurable = 1e-13;
 
-} // namespace
-
-struct FastSolver::Memory {
+struct FastMemory final : SolverMemory {
     int n = -1;
     Eigen::VectorXd z, g, gTrial, d, trial, best, lo, hi, gFree, dFree, step, Hstep;
     Eigen::MatrixXd H, HTrial, Hff;
@@ -38,15 +33,16 @@ struct FastSolver::Memory {
     }
 };
 
-FastSolver::FastSolver() : m_mem(std::make_unique<Memory>()) {}
-FastSolver::~FastSolver() = default;
+} // namespace
 
-SolveResult FastSolver::solve(const Ocp& ocp, const OcpContext& ctx, OcpWorkspace& ws, const std::vector<double>& z0,
-                              const SolverOptions& opt, const Clock& clock)
+std::unique_ptr<SolverMemory> FastSolver::makeMemory() const { return std::make_unique<FastMemory>(); }
+
+SolveResult FastSolver::solve(const Ocp& ocp, const OcpContext& ctx, OcpWorkspace& ws, SolverMemory& mem,
+                              const std::vector<double>& z0, const SolverOptions& opt, const Clock& clock) const
 {
     const double tStart = WallClock::now();
     const SolveTimer timer(clock);
-    Memory& m = *m_mem;
+    FastMemory& m = static_cast<FastMemory&>(mem);
     const int n = ocp.nz();
     m.resize(n);
     m.lambda = 1e-3;
@@ -230,15 +226,6 @@ SolveResult FastSolver::solve(const Ocp& ocp, const OcpContext& ctx, OcpWorkspac
     r.stats.clockSeconds = timer.elapsed(w);
     r.stats.totalSeconds = WallClock::now() - tStart;
     return r;
-}
-
-std::unique_ptr<Solver> makeSolver(const std::string& name)
-{
-    if (name == "ipopt")
-        return std::make_unique<IpoptSolver>();
-    if (name == "fast")
-        return std::make_unique<FastSolver>();
-    throw std::invalid_argument("unknown solver '" + name + "' (ipopt or fast)");
 }
 
 } // namespace mpct

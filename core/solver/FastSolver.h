@@ -14,29 +14,20 @@
 /// projected gradient ||P(z - g) - z||_inf <= tol * max(1, |J|), or when a rejected step's model
 /// promised a decrease below what J can resolve (the optimum to the precision of J).
 ///
-/// Each instance owns its workspace: no shared state, so one solver per thread runs in
-/// parallel, and after the first solve of a given size the iteration loop allocates nothing.
+/// The solver is const; each solve works in the caller's memory (makeMemory): threads with one
+/// memory each share a solver, and after the first solve of a given size the iteration loop
+/// allocates nothing.
 
 #include "solver/Solver.h"
-
-#include <memory>
 
 namespace mpct {
 
 class FastSolver final : public Solver {
 public:
-    FastSolver();
-    ~FastSolver() override;
-    std::string name() const override { return "fast"; }
-    SolveResult solve(const Ocp& ocp, const OcpContext& ctx, OcpWorkspace& ws, const std::vector<double>& z0,
-                      const SolverOptions& opt, const Clock& clock) override;
-
-private:
-    struct Memory;
-    std::unique_ptr<Memory> m_mem;
+    SolverKind kind() const override { return SolverKind::Fast; }
+    std::unique_ptr<SolverMemory> makeMemory() const override;
+    SolveResult solve(const Ocp& ocp, const OcpContext& ctx, OcpWorkspace& ws, SolverMemory& mem,
+                      const std::vector<double>& z0, const SolverOptions& opt, const Clock& clock) const override;
 };
-
-/// "ipopt" or "fast"; throws std::invalid_argument otherwise.
-std::unique_ptr<Solver> makeSolver(const std::string& name);
 
 } // namespace mpct

@@ -238,42 +238,42 @@ SolveStatus mapStatus(Ipopt::ApplicationReturnStatus s, bool budgetExceeded, std
     return SolveStatus::Failed;
 }
 
-} // namespace
-
-struct IpoptSolver::Impl {
+/// The Ipopt application, made and initialised once per memory.
+struct IpoptMemory final : SolverMemory {
+    IpoptMemory()
+    {
+        app = IpoptApplicationFactory();
+        auto opts = app->Options();
+        opts->SetStringValue("sb", "yes"); // no banner
+        opts->SetIntegerValue("print_level", 0);
+        opts->SetStringValue("linear_solver", "mumps"); // the only one built in; others exit(1)
+        // Initialize("") reads no ipopt.opt from the working directory.
+        const Ipopt::ApplicationReturnStatus st = app->Initialize("");
+        initialized = st == Ipopt::Solve_Succeeded;
+        if (!initialized)
+            initError = "Ipopt failed to initialise (status " + std::to_string(static_cast<int>(st)) + ")";
+    }
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
     bool initialized = false;
     std::string initError;
 };
 
-IpoptSolver::IpoptSolver() : m_impl(std::make_unique<Impl>())
-{
-    m_impl->app = IpoptApplicationFactory();
-    auto opts = m_impl->app->Options();
-    opts->SetStringValue("sb", "yes"); // no banner
-    opts->SetIntegerValue("print_level", 0);
-    opts->SetStringValue("linear_solver", "mumps"); // the only one built in; others exit(1)
-    // Initialize("") reads no ipopt.opt from the working directory.
-    const Ipopt::ApplicationReturnStatus st = m_impl->app->Initialize("");
-    m_impl->initialized = st == Ipopt::Solve_Succeeded;
-    if (!m_impl->initialized)
-        m_impl->initError = "Ipopt failed to initialise (status " + std::to_string(static_cast<int>(st)) + ")";
-}
+} // namespace
 
-IpoptSolver::~IpoptSolver() = default;
+std::unique_ptr<SolverMemory> IpoptSolver::makeMemory() const { return std::make_unique<IpoptMemory>(); }
 
-SolveResult IpoptSolver::solve(const Ocp& ocp, const OcpContext& ctx, OcpWorkspace& ws,
-                               const std::vector<double>& z0, const SolverOptions& opt,
-                               const Clock& clock)
+SolveResult IpoptSolver::solve(const Ocp& ocp, const OcpContext& ctx, OcpWorkspace& ws, SolverMemory& mem,
+                               const std::vector<double>& z0, const SolverOptions& opt, const Clock& clock) const
 {
     const double t0 = now();
-    if (!m_impl->initialized) {
+    IpoptMemory& m = static_cast<IpoptMemory&>(mem);
+    if (!m.initialized) {
         SolveResult r;
         r.z = z0;
-        r.message = m_impl->initError;
+        r.message = m.initError;
         return r;
     }
-    auto opts = m_impl->app->Options();
+    auto opts = m.app->Options();
     opts->SetIntegerValue("max_iter", opt.maxIter);
     opts->SetNumericValue("tol", opt.tol);
     opts->SetStringValue("hessian_approximation",
@@ -282,11 +282,11 @@ SolveResult IpoptSolver::solve(const Ocp& ocp, const OcpContext& ctx, OcpWorkspa
     Ipopt::SmartPtr<OcpTnlp> nlp = new OcpTnlp(ocp, ctx, z0, opt, clock, ws);
     SolveResult r;
     try {
-        const Ipopt::ApplicationReturnStatus st = m_impl->app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
+        const Ipopt::ApplicationReturnStatus st = m.app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
         r = nlp->result();
         r.status = mapStatus(st, nlp->budgetExceeded(), r.message);
         // Ipopt's iteration count is authoritative when it reports statistics.
-        if (auto stats = m_impl->app->Statistics(); Ipopt::IsValid(stats))
+        if (auto stats = m.app->Statistics(); Ipopt::IsValid(stats))
             r.stats.work.iterations = stats->IterationCount();
     } catch (const std::exception& e) {
         r = nlp->result();

@@ -4,18 +4,33 @@
 /// limit and a time budget. A failed or aborted solve is a recorded outcome, never an exception.
 
 #include "ocp/Ocp.h"
-#include "sim/Clock.h"
+#include "base/EnumNames.h"
+#include "solver/Clock.h"
 
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace mpct {
 
+/// Which solver runs the OCPs: Ipopt (the paper's) or the fast dense solver (FastSolver.h).
+enum class SolverKind { Ipopt, Fast };
+
+template <>
+struct EnumNames<SolverKind> {
+    static constexpr const char* what = "solver";
+    static constexpr std::pair<SolverKind, const char*> names[] = {{SolverKind::Ipopt, "ipopt"}, {SolverKind::Fast, "fast"}};
+};
+
 enum class HessianMode { GaussNewton, Exact, LimitedMemory };
 
-const char* toString(HessianMode h);
-HessianMode hessianModeFromString(const std::string& s); ///< "gauss-newton" | "exact" | "limited-memory"
+template <>
+struct EnumNames<HessianMode> {
+    static constexpr const char* what = "Hessian option";
+    static constexpr std::pair<HessianMode, const char*> names[] = {
+        {HessianMode::GaussNewton, "gauss-newton"}, {HessianMode::Exact, "exact"}, {HessianMode::LimitedMemory, "limited-memory"}};
+};
 
 /// J, gradient and the Hessian of `mode` (Gauss-Newton or exact) in one pass.
 double evaluateWithHessian(const Ocp& ocp, HessianMode mode, const double* z, const OcpContext& ctx,
@@ -38,7 +53,15 @@ enum class SolveStatus {
     Failed,             ///< any other solver failure (message says which)
 };
 
-const char* toString(SolveStatus s);
+template <>
+struct EnumNames<SolveStatus> {
+    static constexpr const char* what = "solve status";
+    static constexpr std::pair<SolveStatus, const char*> names[] = {{SolveStatus::Converged, "converged"},
+                                                                    {SolveStatus::MaxIterations, "max-iterations"},
+                                                                    {SolveStatus::TimeBudgetExceeded, "time-budget-exceeded"},
+                                                                    {SolveStatus::EvaluationError, "evaluation-error"},
+                                                                    {SolveStatus::Failed, "failed"}};
+};
 
 /// Where one solve's time went.
 struct SolveStats {
@@ -56,14 +79,24 @@ struct SolveResult {
     std::string message;   ///< solver's own words for non-converged outcomes
 };
 
+/// What a solver keeps from one solve to the next (its scratch, Ipopt's application): owned by
+/// the caller, one per thread, so that the solver itself is const and can be shared.
+class SolverMemory {
+public:
+    virtual ~SolverMemory() = default;
+};
+
+/// Configured once, then const (as CasADi's solvers): every solve works in the caller's memory.
 class Solver {
 public:
     virtual ~Solver() = default;
-    virtual std::string name() const = 0;
-    /// Solves from `z0`; `ws` is the caller's scratch for this Ocp. Must not throw.
-    virtual SolveResult solve(const Ocp& ocp, const OcpContext& ctx, OcpWorkspace& ws,
-                              const std::vector<double>& z0, const SolverOptions& opt,
-                              const Clock& clock) = 0;
+    virtual SolverKind kind() const = 0;
+    /// Memory for this solver's solves, of any size (it grows on first use).
+    virtual std::unique_ptr<SolverMemory> makeMemory() const = 0;
+    /// Solves from `z0`; `ws` is the caller's scratch for this Ocp, `mem` memory of this solver
+    /// (makeMemory). Must not throw.
+    virtual SolveResult solve(const Ocp& ocp, const OcpContext& ctx, OcpWorkspace& ws, SolverMemory& mem,
+                              const std::vector<double>& z0, const SolverOptions& opt, const Clock& clock) const = 0;
 };
 
 } // namespace mpct

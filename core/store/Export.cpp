@@ -1,7 +1,7 @@
 #include "store/Export.h"
 
 #include "design/Certification.h"
-#include "exec/Protocol.h"
+#include "codec/Codec.h"
 #include "problem/ProblemReader.h"
 #include "store/ProjectStore.h"
 
@@ -38,16 +38,6 @@ std::string identifier(const std::string& s)
 }
 } // namespace
 
-std::vector<const Candidate*> admissibleByCost(const std::vector<Candidate>& candidates)
-{
-    std::vector<const Candidate*> out;
-    for (const auto& c : candidates)
-        if (c.status == Candidate::Status::Admissible)
-            out.push_back(&c);
-    std::stable_sort(out.begin(), out.end(), [](const Candidate* a, const Candidate* b) { return a->meanCost() < b->meanCost(); });
-    return out;
-}
-
 std::string exportSettingJson(const ExportContext& x, const Candidate& c)
 {
     const double tau = x.problem.tau;
@@ -56,7 +46,7 @@ std::string exportSettingJson(const ExportContext& x, const Candidate& c)
                      {"study", x.studyId},
                      {"candidate", c.index},
                      {"status", toString(c.status)},
-                     {"setting", protocol::toJson(c.pi)},
+                     {"setting", codec::encode(c.pi)},
                      {"n_steps", c.pi.nSteps()},
                      {"tau", tau},
                      {"tau_u", c.pi.tauU(tau)},
@@ -78,7 +68,7 @@ std::string exportSettingJson(const ExportContext& x, const Candidate& c)
                        {"gamma", x.options.eval.sim.gamma},
                        {"c_max", x.options.eval.sim.cMax},
                        {"T", x.options.eval.sim.T},
-                       {"clock", x.options.eval.clock}}}};
+                       {"clock", toString(x.options.eval.clock)}}}};
     return j.dump(2) + "\n";
 }
 
@@ -169,7 +159,7 @@ std::string exportIndicatorsCsv(const ExportContext& x, const std::vector<Candid
 std::string exportFromProject(const ProjectStore& store, long sid, ExportFormat format, int candidate)
 {
     const StoredStudy st = store.study(sid);
-    if (st.status != "finished")
+    if (st.status != StudyStatus::Finished)
         throw StoreError(store.path() + ": study " + std::to_string(sid) + " is not finished (resume it first)");
     const StoredProblem pr = store.problem(st.problemId);
     ReadResult rr = readProblem(pr.text, pr.file);

@@ -42,7 +42,4 @@ enum class ExportFormat { SettingJson, SettingHeader, AdmissibleCsv, IndicatorsC
 /// StoreError naming what is missing (no such study, unfinished, no admissible setting, ...).
 std::string exportFromProject(const ProjectStore& store, long studyId, ExportFormat format, int candidate = -1);
 
-/// Admissible candidates, lowest mean cost first.
-std::vector<const Candidate*> admissibleByCost(const std::vector<Candidate>& candidates);
-
 } // namespace mpct

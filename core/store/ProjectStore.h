@@ -1,21 +1,23 @@
 #pragma once
 /// \file ProjectStore.h
 /// The project file (.mpcproj): one SQLite database holding problem documents, studies, their
-/// scenarios, every evaluation run, candidates, the exclusion sequence and trajectories.
+/// scenarios, every evaluation run, candidates, the exclusion sequence and trajectories
+/// (tables: Schema.h; the file itself: ProjectFile.h; payloads: codec/Codec.h).
 ///
 /// Crash safety: every finished evaluation is committed in its own transaction (WAL journal),
 /// so the file is at any instant a consistent prefix of the study; a resumed study replays the
 /// design algorithm with the stored outcomes and recomputes nothing.
 ///
 /// Refusals never modify the file: a missing file, a file that is not SQLite, a foreign SQLite
-/// file (application_id), a newer schema, a corrupted file, a read-only location, or a project
-/// another process is writing to.
+/// file (application_id), a newer schema, a truncated or corrupted file, a missing table, a
+/// read-only location, or a project another process is writing to; and a payload that does
+/// not decode is refused naming the file, the table and the row.
 
 #include "design/Study.h"
+#include "store/StoreError.h"
 
 #include <memory>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -23,8 +25,20 @@ struct sqlite3;
 
 namespace mpct {
 
-struct StoreError : std::runtime_error {
-    using std::runtime_error::runtime_error;
+namespace projectfile {
+class WriteLock;
+}
+namespace sql {
+class Stmt;
+}
+
+enum class StudyStatus { Running, Interrupted, Finished };
+
+template <>
+struct EnumNames<StudyStatus> {
+    static constexpr const char* what = "study status";
+    static constexpr std::pair<StudyStatus, const char*> names[] = {
+        {StudyStatus::Running, "running"}, {StudyStatus::Interrupted, "interrupted"}, {StudyStatus::Finished, "finished"}};
 };
 
 /// Stored row of `problems`.
@@ -41,7 +55,7 @@ struct StoredStudy {
     long id = 0;
     long problemId = 0;
     StudyOptions options;
-    std::string status;   ///< "running", "interrupted", "finished"
+    StudyStatus status = StudyStatus::Running;
     std::string machine;  ///< host, CPU, cores
     std::string started, finished; ///< ISO 8601 UTC
     double wallSeconds = 0.0;
@@ -69,7 +83,8 @@ public:
     static constexpr int kApplicationId = 0x4D504354; // "MPCT"
 
     const std::string& path() const { return m_path; }
-    int schemaVersion() const;
+    bool writable() const { return m_lock != nullptr; }
+    int schemaVersion() const { return m_version; }
 
     // ---- problems and studies ----
     long addProblem(const std::string& text, const std::string& file, const std::string& name);
@@ -78,7 +93,7 @@ public:
     long addStudy(long problemId, const StudyOptions& options, const std::vector<std::vector<Scenario>>& batches);
     StoredStudy study(long id) const;
     std::vector<StoredStudy> studies() const;
-    void setStudyStatus(long id, const std::string& status, double wallSeconds);
+    void setStudyStatus(long id, StudyStatus status, double wallSeconds);
 
     // ---- the study as it runs ----
     std::vector<std::vector<Scenario>> scenarios(long studyId) const;
@@ -104,23 +119,16 @@ public:
     static std::string hashText(const std::string& text);
 
 private:
-    ProjectStore(sqlite3* db, std::string path, bool writable);
-    void exec(const std::string& sql) const;
-    void createSchema();
-    void migrate(int from);
-    void lockForWriting();
+    ProjectStore(sqlite3* db, std::string path, int version, std::unique_ptr<projectfile::WriteLock> lock);
+    /// A payload of `table`'s `row` decoded, or a StoreError naming the file, table and row.
+    template <class T>
+    T decodeColumn(const std::string& text, const char* table, const std::string& row, const char* column) const;
+    StoredStudy readStudy(sql::Stmt& q) const;
 
     sqlite3* m_db = nullptr;
     std::string m_path;
-    bool m_writable = false;
-    int m_lockFd = -1;
+    int m_version;                                  ///< schema version (a read-only file is not migrated)
+    std::unique_ptr<projectfile::WriteLock> m_lock; ///< held while writable
 };
-
-/// JSON form of a closed-loop result (trajectories), used by the store and exports.
-std::string closedLoopToJson(const ClosedLoopResult& r);
-ClosedLoopResult closedLoopFromJson(const std::string& s);
-/// JSON form of study options.
-std::string studyOptionsToJson(const StudyOptions& o);
-StudyOptions studyOptionsFromJson(const std::string& s);
 
 } // namespace mpct

@@ -1,6 +1,6 @@
 #pragma once
 // Small problems written for the tests, compiled from document text.
-#include "model/Model.h"
+#include "ocp/OcpModel.h"
 #include "problem/ProblemReader.h"
 
 #include <stdexcept>
@@ -8,20 +8,20 @@
 
 namespace mpct::test {
 
-inline std::shared_ptr<const Model> compileText(const std::string& text)
+inline std::shared_ptr<const OcpModel> compileText(const std::string& text)
 {
     ReadResult r = readProblem(text, "test.toml");
     if (!r.problem)
         throw std::runtime_error(r.errors.at(0).str());
-    return Model::compile(*r.problem);
+    return OcpModel::compile(*r.problem);
 }
 
-inline std::shared_ptr<const Model> example(const std::string& name)
+inline std::shared_ptr<const OcpModel> example(const std::string& name)
 {
     ReadResult r = readProblemFile(std::string(MPCT_SOURCE_DIR) + "/resources/examples/" + name);
     if (!r.problem)
         throw std::runtime_error(r.errors.at(0).str());
-    return Model::compile(*r.problem);
+    return OcpModel::compile(*r.problem);
 }
 
 /// A problem from its variable part: `body` holds [variables] ... [scenario.*] sections.

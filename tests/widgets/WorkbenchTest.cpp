@@ -62,7 +62,7 @@ void configureSmallStudy(MainWindow& w)
     w.studyPanel()->findChild<QSpinBox*>("seed")->setValue(3);
     w.studyPanel()->findChild<QSpinBox*>("jobs")->setValue(1);
     auto* clock = w.studyPanel()->findChild<QComboBox*>("clock");
-    clock->setCurrentIndex(clock->findData("model"));
+    clock->setCurrentIndex(clock->findData(static_cast<int>(ClockKind::Model)));
 }
 } // namespace
 
@@ -131,11 +131,11 @@ private slots:
         MainWindow w;
         auto* search = w.studyPanel()->findChild<QComboBox*>("alphaSearch");
         QVERIFY(search);
-        QCOMPARE(w.studyPanel()->options().alphaSearch, AlphaSearch::RealTime); // the paper's, by default
-        search->setCurrentIndex(search->findData("admissible"));
-        QCOMPARE(w.studyPanel()->options().alphaSearch, AlphaSearch::Admissible);
+        QVERIFY(w.studyPanel()->options().alphaSearch == AlphaSearch::RealTime); // the paper's, by default
+        search->setCurrentIndex(search->findData(static_cast<int>(AlphaSearch::Admissible)));
+        QVERIFY(w.studyPanel()->options().alphaSearch == AlphaSearch::Admissible);
         w.studyPanel()->setOptions(StudyOptions{});
-        QCOMPARE(search->currentData().toString(), QString("realtime"));
+        QCOMPARE(search->currentData().toInt(), static_cast<int>(AlphaSearch::RealTime));
         // A study whose candidates all failed at alpha = 1 says what to try.
         std::vector<Candidate> frozen(4);
         for (int i = 0; i < 4; ++i) {
@@ -248,10 +248,10 @@ private slots:
         QVERIFY(w.results()->findChild<QLabel*>("studyStatus") != nullptr);
         const long id = w.studyId();
         const int storedBefore = w.store()->evaluationCount(id);
-        QVERIFY(w.store()->study(id).status == "interrupted");
+        QVERIFY(w.store()->study(id).status == StudyStatus::Interrupted);
         w.resumeStudy();
         QVERIFY(done.wait(180000));
-        QCOMPARE(w.store()->study(id).status, std::string("finished"));
+        QVERIFY(w.store()->study(id).status == StudyStatus::Finished);
         QVERIFY(w.store()->evaluationCount(id) >= storedBefore);
         QCOMPARE(w.results()->model()->rowCount(), 6);
     }

@@ -274,8 +274,8 @@ TEST(Dichotomy, AdmissibleSearchBacksOffBelowTheConstraintBoundary)
     EXPECT_EQ(c.exclusion.scenario, 2);
     EXPECT_EQ(bad.calls.size(), 2u + 7u); // 0 and 1, then 0.85, 0.7, ..., 0.1 and 0
     EXPECT_EQ(bad.calls.back().pi.rho_f, 0.0);
-    EXPECT_EQ(alphaSearchFromString(toString(AlphaSearch::Admissible)), AlphaSearch::Admissible);
-    EXPECT_THROW(alphaSearchFromString("largest"), std::invalid_argument);
+    EXPECT_EQ(parseEnum<AlphaSearch>(toString(AlphaSearch::Admissible)), AlphaSearch::Admissible);
+    EXPECT_THROW(parseEnum<AlphaSearch>("largest"), std::invalid_argument);
 }
 
 TEST(PhaseTwo, BookkeepingOverBatches)
@@ -426,7 +426,7 @@ TEST(Study, SampledSolverIsACategoricalComponent)
             calls.push_back(r);
             BatchEvaluation e;
             ScenarioOutcome o = ok();
-            o.realTime = r.solver == "fast";
+            o.realTime = r.solver == SolverKind::Fast;
             e.scenarios.push_back(o);
             return e;
         }
@@ -435,8 +435,8 @@ TEST(Study, SampledSolverIsACategoricalComponent)
     o.sampleSolver = true;
     const auto solvers = candidateSolvers(o);
     EXPECT_EQ(candidateSolvers(o), solvers); // seeded
-    EXPECT_NE(std::count(solvers.begin(), solvers.end(), "fast"), 0);
-    EXPECT_NE(std::count(solvers.begin(), solvers.end(), "ipopt"), 0);
+    EXPECT_NE(std::count(solvers.begin(), solvers.end(), SolverKind::Fast), 0);
+    EXPECT_NE(std::count(solvers.begin(), solvers.end(), SolverKind::Ipopt), 0);
     o.sampleSolver = false;
     EXPECT_EQ(sampleCandidates(o), [&] { o.sampleSolver = true; return sampleCandidates(o); }()); // sigmas unchanged
     o.sampleSolver = true;
@@ -449,10 +449,14 @@ TEST(Study, SampledSolverIsACategoricalComponent)
     StudyResult r = runStudy(o, sigmas, ex, cache);
     for (const auto& c : r.candidates) {
         EXPECT_EQ(c.solver, solvers[static_cast<size_t>(c.index)]);
-        EXPECT_EQ(c.status == Candidate::Status::Admissible, c.solver == "fast") << c.index;
+        EXPECT_EQ(c.status == Candidate::Status::Admissible, c.solver == SolverKind::Fast) << c.index;
     }
-    for (const auto& call : ev.calls)
-        EXPECT_FALSE(call.solver.empty());
+    // The calls carry their candidates' solvers: both kinds reach the evaluator.
+    auto calledWith = [&](SolverKind k) {
+        return std::count_if(ev.calls.begin(), ev.calls.end(), [k](const EvalRequest& c) { return c.solver == k; });
+    };
+    EXPECT_GT(calledWith(SolverKind::Fast), 0);
+    EXPECT_GT(calledWith(SolverKind::Ipopt), 0);
     // The same setting with the two solvers is two evaluations, not one.
     EXPECT_EQ(r.evaluationsRun, 2 /*alpha 0*/ + 1 /*alpha 1, fast*/ + 1 /*batch 2, fast*/);
 }

@@ -1,7 +1,7 @@
 // Prints a digest of every compiled tape's outputs at fixed inputs. TapeTest runs it in fresh
 // processes: GiNaC's term order changes with address-space layout; with the layout made
 // reproducible (as mpctuner does), the tapes must not.
-#include "exec/Reproducible.h"
+#include "base/Reproducible.h"
 #include "model/Model.h"
 #include "problem/ProblemReader.h"
 

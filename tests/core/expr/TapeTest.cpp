@@ -1,7 +1,7 @@
 // Tapes against GiNaC's own numeric evaluation, and their derivatives against central finite
 // differences, for generated expressions that together use every function of the language.
 #include "expr/ExpressionParser.h"
-#include "expr/GinacBridge.h"
+#include "expr/Symbolic.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,6 @@
 #include <set>
 
 using namespace mpct;
-using namespace GiNaC;
 
 namespace {
 
@@ -41,37 +40,36 @@ const char* kExpressions[] = {
     "sinh(a - b)*cosh(c) - tanh(a*b)",
 };
 
+AstNode parse(const std::string& text)
+{
+    auto r = parseExpression(text, [](const std::string&) { return std::string(); });
+    if (!r)
+        throw std::runtime_error(text + ": " + r.error->message);
+    return *r.tree;
+}
+
 struct Compiled {
-    std::vector<ex> syms;
-    ex f;
-    std::vector<ex> grad;
-    std::vector<ex> hess; // row-major 3x3
-    Tape tape;            // outputs: f, grad (3), hess (9)
+    std::unique_ptr<Symbolic> sym; // over a, b, c
+    Symbolic::Expr f;
+    std::vector<Symbolic::Expr> grad;
+    std::vector<Symbolic::Expr> hess; // row-major 3x3
+    Tape tape;                        // outputs: f, grad (3), hess (9)
 };
 
 Compiled compile(const std::string& text)
 {
-    std::lock_guard<std::mutex> lock(ginac::ginacMutex());
     Compiled c;
-    ginac::NameMap names;
-    for (const char* n : {"a", "b", "c"}) {
-        realsymbol s(n);
-        c.syms.push_back(s);
-        names[n] = s;
-    }
-    auto r = parseExpression(text, [](const std::string&) { return std::string(); });
-    if (!r)
-        throw std::runtime_error(text + ": " + r.error->message);
-    c.f = ginac::toGinac(*r.tree, names);
-    std::vector<ex> out{c.f};
-    for (const ex& s : c.syms)
-        c.grad.push_back(c.f.diff(ex_to<symbol>(s)));
-    for (const ex& g : c.grad)
-        for (const ex& s : c.syms)
-            c.hess.push_back(g.diff(ex_to<symbol>(s)));
+    c.sym = std::make_unique<Symbolic>(std::vector<std::string>{"a", "b", "c"});
+    c.f = c.sym->build(parse(text));
+    std::vector<Symbolic::Expr> out{c.f};
+    for (int i = 0; i < 3; ++i)
+        c.grad.push_back(c.sym->derivative(c.f, i));
+    for (Symbolic::Expr g : c.grad)
+        for (int i = 0; i < 3; ++i)
+            c.hess.push_back(c.sym->derivative(g, i));
     out.insert(out.end(), c.grad.begin(), c.grad.end());
     out.insert(out.end(), c.hess.begin(), c.hess.end());
-    c.tape = ginac::lower(out, c.syms);
+    c.tape = c.sym->lower(out);
     return c;
 }
 
@@ -98,12 +96,11 @@ TEST(Tape, MatchesGinacNumericEvaluation)
         for (int k = 0; k < 5; ++k) {
             std::vector<double> in{U(rng), U(rng), U(rng)};
             std::vector<double> out = c.tape(in);
-            std::lock_guard<std::mutex> lock(ginac::ginacMutex());
-            EXPECT_LE(relErr(out[0], ginac::evaluate(c.f, c.syms, in)), 1e-12) << text;
+            EXPECT_LE(relErr(out[0], c.sym->evaluate(c.f, in)), 1e-12) << text;
             for (int i = 0; i < 3; ++i)
-                EXPECT_LE(relErr(out[1 + i], ginac::evaluate(c.grad[i], c.syms, in)), 1e-12) << text;
+                EXPECT_LE(relErr(out[1 + i], c.sym->evaluate(c.grad[static_cast<size_t>(i)], in)), 1e-12) << text;
             for (int i = 0; i < 9; ++i)
-                EXPECT_LE(relErr(out[4 + i], ginac::evaluate(c.hess[i], c.syms, in)), 1e-11) << text;
+                EXPECT_LE(relErr(out[4 + i], c.sym->evaluate(c.hess[static_cast<size_t>(i)], in)), 1e-11) << text;
         }
     }
 }
@@ -137,18 +134,15 @@ TEST(Tape, DerivativesMatchCentralFiniteDifferences)
 
 TEST(Tape, SharesCommonSubexpressions)
 {
-    std::lock_guard<std::mutex> lock(ginac::ginacMutex());
-    realsymbol a("a"), b("b");
-    ginac::NameMap names{{"a", a}, {"b", b}};
-    auto r = parseExpression("sin(a*b) + sin(a*b)^2 + cos(a*b)", nullptr);
-    ASSERT_TRUE(r);
-    const ex f = ginac::toGinac(*r.tree, names);
+    Symbolic sym({"a", "b"});
+    const std::string text = "sin(a*b) + sin(a*b)^2 + cos(a*b)";
+    const Symbolic::Expr f = sym.build(parse(text));
     // a*b, sin and cos (fused into one sincos), square and two additions: each subexpression once.
-    Tape t = ginac::lower({f}, {a, b});
+    Tape t = sym.lower({f});
     EXPECT_EQ(t.numInstructions(), 5);
     EXPECT_NE(t.listing().find("sincos"), std::string::npos) << t.listing();
     // Two outputs sharing everything but the last operation.
-    Tape two = ginac::lower({f, f * a}, {a, b});
+    Tape two = sym.lower({f, sym.build(parse("(" + text + ")*a"))});
     EXPECT_EQ(two.numInstructions(), 6);
     std::vector<double> out = two({0.3, 0.7});
     const double ab = 0.21;

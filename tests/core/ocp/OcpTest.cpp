@@ -2,7 +2,7 @@
 // Hessian against finite differences where it is exact, and block structure.
 #include "../TestProblems.h"
 #include "ocp/Ocp.h"
-#include "exec/NativeLibrary.h"
+#include "base/NativeLibrary.h"
 #include "ocp/OcpNative.h"
 #include "ocp/Rk4.h"
 
@@ -69,7 +69,7 @@ b = 0.5
 )~");
 
 struct Fixture {
-    std::shared_ptr<const Model> model;
+    std::shared_ptr<const OcpModel> model;
     std::vector<double> x0, p, q;
     OcpContext ctx() const { return OcpContext{x0.data(), p.data(), q.data()}; }
 };
@@ -111,12 +111,12 @@ void expectHessianMatchesGradientDifferences(const Ocp& ocp, const OcpContext& c
 TEST(Rk4, FourthOrderConvergence)
 {
     auto m = test::compileText(kPendulum);
-    Rk4Workspace ws(*m);
+    Rk4Workspace ws(m->model());
     const double u = 0.5, g = 9.81;
     auto integrate = [&](int steps) {
         std::vector<double> x{0.7, 0.0};
         for (int i = 0; i < steps; ++i)
-            rk4Step(*m, x.data(), &u, &g, 1.0 / steps, ws);
+            rk4Step(m->model(), x.data(), &u, &g, 1.0 / steps, ws);
         return x;
     };
     const auto ref = integrate(4096);
@@ -164,14 +164,14 @@ TEST(Ocp, CostMatchesAHandRolledPrediction)
     std::vector<double> x0{0.4, 0.7}, p{9.81}, q{0.1}, z{2.0, -1.0};
     const double J = ocp.cost(z.data(), OcpContext{x0.data(), p.data(), q.data()}, *ws);
 
-    Rk4Workspace rk(*m);
+    Rk4Workspace rk(m->model());
     std::vector<double> x = x0;
     double sum = 0;
     const double h = ocp.h();
     for (int k = 0; k < 5; ++k) {
         const double u = z[static_cast<size_t>(std::min(k, 1))];
         for (int s = 0; s < ocp.nSteps(); ++s) {
-            rk4Step(*m, x.data(), &u, p.data(), h, rk);
+            rk4Step(m->model(), x.data(), &u, p.data(), h, rk);
             const double l = std::pow(x[0] - 0.1, 2) + 0.1 * x[1] * x[1] + 0.01 * u * u;
             const double c = x[1] / 0.8 - 1;
             sum += l * h + 100 * (c > 0 ? c * c : 0.0);
@@ -378,7 +378,7 @@ TEST(Ocp, StagewiseDerivativesMatchTheDirectSensitivitySums)
             // Both backends: the native one is also compared bit for bit with the interpreter
             // below, but this way a fault in either shows here with its size.
             const OcpBackend backend = trial % 2 ? OcpBackend::Interpreted : OcpBackend::Native;
-            Ocp ocp(s.model, pi, backend);
+            Ocp ocp(OcpModel::make(s.model->sharedModel(), backend), pi);
             auto ws = ocp.makeWorkspace();
             const OcpContext ctx = s.ctx();
             const int n = ocp.nz();
@@ -448,7 +448,8 @@ TEST(Ocp, ExactHessianMatchesFiniteDifferencesOfTheGradient)
 TEST(Ocp, EveryInstructionKindIsInTheNativeTestModel)
 {
     // So that NativeSweepsGiveTheInterpretersBits exercises the whole C emitter.
-    auto m = test::compileText(kEveryFunction);
+    auto om = test::compileText(kEveryFunction);
+    const Model* m = &om->model();
     std::set<Op> seen;
     bool negativePower = false, otherPower = false;
     for (const Tape* t : {&m->dynamics(), &m->dynamicsJacobian(), &m->constraints(), &m->constraintsJacobian(), &m->stageCost(),
@@ -470,10 +471,11 @@ TEST(Ocp, NativeSweepsGiveTheInterpretersBits)
     // cost, gradient and Gauss-Newton matrix must agree exactly, not just to a tolerance.
     std::mt19937_64 rng(5);
     for (const auto& s : comparisonSet(true)) {
-        ASSERT_NE(s.model->nativeKernels(), nullptr) << s.model->nativeStatus();
+        ASSERT_NE(s.model->native(), nullptr) << s.model->nativeStatus();
+        const auto interpretedModel = OcpModel::make(s.model->sharedModel(), OcpBackend::Interpreted);
         for (int trial = 0; trial < 12; ++trial) {
             const DesignVector pi = randomSetting(rng, 5);
-            Ocp native(s.model, pi), interpreted(s.model, pi, OcpBackend::Interpreted);
+            Ocp native(s.model, pi), interpreted(interpretedModel, pi);
             ASSERT_TRUE(native.isNative());
             ASSERT_FALSE(interpreted.isNative());
             auto wsN = native.makeWorkspace(), wsI = interpreted.makeWorkspace();
@@ -504,14 +506,14 @@ TEST(Ocp, WithoutACompilerTheInterpreterRunsAndSaysWhy)
     setenv("MPCT_CACHE_DIR", dir.c_str(), 1);
     setenv("MPCT_CC", "/nonexistent/cc", 1);
     auto broken = test::compileText(kPendulum);
-    EXPECT_EQ(broken->nativeKernels(), nullptr);
+    EXPECT_EQ(broken->native(), nullptr);
     EXPECT_NE(broken->nativeStatus().find("interpreted: cannot run the C compiler '/nonexistent/cc'"), std::string::npos)
         << broken->nativeStatus();
     unsetenv("MPCT_CC");
 
     auto good = test::compileText(kPendulum);
-    ASSERT_NE(good->nativeKernels(), nullptr) << good->nativeStatus();
-    const std::string so = good->nativeKernels()->path();
+    ASSERT_NE(good->native(), nullptr) << good->nativeStatus();
+    const std::string so = good->native()->path();
     EXPECT_EQ(so.rfind(dir, 0), 0u) << so;
     const DesignVector pi = DesignVector::parse("kappa=2,mu_d=0.5,N_pred=6,n_ctr=3,rho_f=4,rho_cstr=1e4,max_iter=10");
     Ocp a(broken, pi), b(good, pi);
@@ -525,13 +527,13 @@ TEST(Ocp, WithoutACompilerTheInterpreterRunsAndSaysWhy)
     // directory.
     setenv("MPCT_CACHE_DIR", (so + "/below-a-file").c_str(), 1);
     auto elsewhere = test::compileText(kEveryFunction);
-    ASSERT_NE(elsewhere->nativeKernels(), nullptr) << elsewhere->nativeStatus();
-    EXPECT_NE(elsewhere->nativeKernels()->path().find("/mpctuner-"), std::string::npos) << elsewhere->nativeKernels()->path();
+    ASSERT_NE(elsewhere->native(), nullptr) << elsewhere->nativeStatus();
+    EXPECT_NE(elsewhere->native()->path().find("/mpctuner-"), std::string::npos) << elsewhere->native()->path();
     setenv("MPCT_CACHE_DIR", dir.c_str(), 1);
 
     // A corrupt library in the cache (for a model not loaded yet) is compiled again.
     auto linear = test::compileText(kLinear);
-    { std::ofstream(NativeLibrary::cachePath(NativeKernels::source(*linear))) << "not an ELF file"; }
-    EXPECT_NE(linear->nativeKernels(), nullptr) << linear->nativeStatus();
+    { std::ofstream(NativeLibrary::cachePath(NativeKernels::source(linear->model()))) << "not an ELF file"; }
+    EXPECT_NE(linear->native(), nullptr) << linear->nativeStatus();
     unsetenv("MPCT_CACHE_DIR");
 }

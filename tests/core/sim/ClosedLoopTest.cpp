@@ -40,7 +40,7 @@ TEST(ClosedLoop, PvtolReachesTheSetPoint)
     EXPECT_LT(std::fabs(r.x.back()[1]), 0.05);
     EXPECT_TRUE(r.contraction);
     EXPECT_LT(r.cGamma, 0.0);
-    EXPECT_EQ(r.clock, "model");
+    EXPECT_EQ(r.clock, ClockKind::Model);
     // Controls within their saturation.
     for (const auto& u : r.u)
         for (double v : u)
@@ -145,16 +145,16 @@ TEST(ClosedLoop, NativeAndInterpretedSweepsGiveTheSameClosedLoops)
     // so that a study gives the same answer on a machine without a C compiler. MPCT_NATIVE=0
     // is read when a model first needs its kernels.
     auto native = test::example("pvtol.toml");
-    ASSERT_NE(native->nativeKernels(), nullptr) << native->nativeStatus();
+    ASSERT_NE(native->native(), nullptr) << native->nativeStatus();
     setenv("MPCT_NATIVE", "0", 1);
     auto interpreted = test::example("pvtol.toml");
-    EXPECT_EQ(interpreted->nativeKernels(), nullptr);
+    EXPECT_EQ(interpreted->native(), nullptr);
     unsetenv("MPCT_NATIVE");
     EXPECT_EQ(interpreted->nativeStatus(), "interpreted (MPCT_NATIVE=0)");
     ModelClock clock;
     SimOptions opt;
     opt.T = 0.5;
-    const auto scenarios = drawScenarios(native->problem(), 42, 3);
+    const auto scenarios = drawScenarios(native->model().problem(), 42, 3);
     for (const char* setting : {"kappa=5,mu_d=0,N_pred=5,n_ctr=3,rho_f=10,rho_cstr=1e5,max_iter=20",
                                 "kappa=5,mu_d=1,N_pred=15,n_ctr=3,rho_f=10,rho_cstr=1e5,max_iter=20"})
         for (const Scenario& sc : scenarios) {
@@ -175,7 +175,7 @@ namespace {
 class FixedClock final : public Clock {
 public:
     explicit FixedClock(bool bounded) : m_bounded(bounded) {}
-    std::string name() const override { return "fixed"; }
+    ClockKind kind() const override { return ClockKind::Model; } // a label only
     double mark() const override { return 0.0; }
     double elapsed(double, const SolveWork&) const override { return 10.0; }
     bool boundedByWallTime() const override { return m_bounded; }

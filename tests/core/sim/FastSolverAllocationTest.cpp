@@ -33,13 +33,14 @@ TEST(FastSolver, IterationLoopIsAllocationFree)
     std::vector<double> x0{1, -1, 2.0, 0, 0, 0.5}, p{0.04, 1.0}, q{0, 0, 0.5, M_PI};
     OcpContext ctx{x0.data(), p.data(), q.data()};
     FastSolver solver;
+    auto mem = solver.makeMemory();
     ModelClock clock;
     auto count = [&](int iters, int& done) {
         SolverOptions o;
         o.maxIter = iters;
         o.tol = 1e-14;
         const long before = g_allocations.load();
-        SolveResult r = solver.solve(ocp, ctx, *ws, ocp.initialGuess(), o, clock);
+        SolveResult r = solver.solve(ocp, ctx, *ws, *mem, ocp.initialGuess(), o, clock);
         done = r.stats.work.iterations;
         return g_allocations.load() - before;
     };

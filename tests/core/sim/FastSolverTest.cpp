@@ -19,7 +19,7 @@ using namespace mpct;
 namespace {
 
 struct Case {
-    std::shared_ptr<const Model> model;
+    std::shared_ptr<const OcpModel> model;
     DesignVector pi;
     std::vector<double> x0, p, q, z0;
 };
@@ -30,7 +30,7 @@ std::vector<Case> testSet(const std::string& example, int count, std::uint64_t s
     auto m = test::example(example);
     std::vector<Case> out;
     Rng rng(seed);
-    const auto scen = drawScenarios(m->problem(), seed, count);
+    const auto scen = drawScenarios(m->model().problem(), seed, count);
     for (int k = 0; k < count; ++k) {
         Case c;
         c.model = m;
@@ -64,11 +64,12 @@ TEST(FastSolver, KnownAnswersInteriorAndOnTheBound)
         auto ws = ocp.makeWorkspace();
         double x0 = 0;
         FastSolver s;
+        auto mem = s.makeMemory();
         ModelClock clock;
         SolverOptions o;
         o.maxIter = 20;
         o.tol = 1e-14;
-        SolveResult r = s.solve(ocp, OcpContext{&x0, nullptr, nullptr}, *ws, {0.9, -0.9, 0.0}, o, clock);
+        SolveResult r = s.solve(ocp, OcpContext{&x0, nullptr, nullptr}, *ws, *mem, {0.9, -0.9, 0.0}, o, clock);
         EXPECT_EQ(r.status, SolveStatus::Converged) << r.message;
         for (double v : r.z)
             EXPECT_NEAR(v, std::min(0.3, hi), 1e-10);
@@ -80,6 +81,7 @@ TEST(FastSolver, SameOptimumAsIpoptOnConvergedSolves)
 {
     IpoptSolver ipopt;
     FastSolver fast;
+    auto ipoptMem = ipopt.makeMemory(), fastMem = fast.makeMemory();
     ModelClock clock;
     int compared = 0;
     long iterations = 0, costEvaluations = 0;
@@ -91,8 +93,8 @@ TEST(FastSolver, SameOptimumAsIpoptOnConvergedSolves)
             SolverOptions o;
             o.maxIter = 200;
             o.tol = 1e-10;
-            SolveResult a = ipopt.solve(ocp, ctx, *ws, c.z0, o, clock);
-            SolveResult b = fast.solve(ocp, ctx, *ws, c.z0, o, clock);
+            SolveResult a = ipopt.solve(ocp, ctx, *ws, *ipoptMem, c.z0, o, clock);
+            SolveResult b = fast.solve(ocp, ctx, *ws, *fastMem, c.z0, o, clock);
             iterations += b.stats.work.iterations;
             costEvaluations += b.stats.work.costEvaluations;
             if (a.status != SolveStatus::Converged || b.status != SolveStatus::Converged)
@@ -114,6 +116,7 @@ TEST(FastSolver, EqualOrBetterCostAtEqualIterationLimits)
 {
     IpoptSolver ipopt;
     FastSolver fast;
+    auto ipoptMem = ipopt.makeMemory(), fastMem = fast.makeMemory();
     ModelClock clock;
     int better = 0, total = 0;
     for (const char* ex : {"pvtol.toml", "cstr.toml"})
@@ -124,8 +127,8 @@ TEST(FastSolver, EqualOrBetterCostAtEqualIterationLimits)
                 OcpContext ctx{c.x0.data(), c.p.data(), c.q.data()};
                 SolverOptions o;
                 o.maxIter = iters;
-                SolveResult a = ipopt.solve(ocp, ctx, *ws, c.z0, o, clock);
-                SolveResult b = fast.solve(ocp, ctx, *ws, c.z0, o, clock);
+                SolveResult a = ipopt.solve(ocp, ctx, *ws, *ipoptMem, c.z0, o, clock);
+                SolveResult b = fast.solve(ocp, ctx, *ws, *fastMem, c.z0, o, clock);
                 EXPECT_LE(b.stats.work.iterations, iters);
                 ++total;
                 better += b.cost <= a.cost * (1 + 1e-9) + 1e-12;
@@ -142,14 +145,15 @@ TEST(FastSolver, SolvesInParallelThreadsWithIdenticalResults)
 {
     const auto cases = testSet("pvtol.toml", 8, 5);
     ModelClock clock;
+    const FastSolver s; // one const solver, shared; a memory per thread
     auto solveAll = [&](std::vector<std::vector<double>>& out) {
-        FastSolver s;
+        auto mem = s.makeMemory();
         for (const Case& c : cases) {
             Ocp ocp(c.model, c.pi);
             auto ws = ocp.makeWorkspace();
             SolverOptions o;
             o.maxIter = 15;
-            out.push_back(s.solve(ocp, OcpContext{c.x0.data(), c.p.data(), c.q.data()}, *ws, c.z0, o, clock).z);
+            out.push_back(s.solve(ocp, OcpContext{c.x0.data(), c.p.data(), c.q.data()}, *ws, *mem, c.z0, o, clock).z);
         }
     };
     std::vector<std::vector<double>> serial, t1, t2;

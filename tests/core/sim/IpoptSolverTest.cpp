@@ -35,12 +35,13 @@ TEST(IpoptSolver, InteriorOptimum)
     auto ws = ocp.makeWorkspace();
     double x0 = 0;
     IpoptSolver solver;
+    auto mem = solver.makeMemory();
     ModelClock clock;
     for (HessianMode h : {HessianMode::GaussNewton, HessianMode::Exact, HessianMode::LimitedMemory}) {
         SolverOptions o;
         o.maxIter = 50;
         o.hessian = h;
-        SolveResult r = solver.solve(ocp, OcpContext{&x0, nullptr, nullptr}, *ws, {0.9, -0.9, 0.0}, o, clock);
+        SolveResult r = solver.solve(ocp, OcpContext{&x0, nullptr, nullptr}, *ws, *mem, {0.9, -0.9, 0.0}, o, clock);
         EXPECT_EQ(r.status, SolveStatus::Converged) << toString(h) << " " << r.message;
         for (double v : r.z)
             EXPECT_NEAR(v, 0.3, 1e-6) << toString(h);
@@ -58,10 +59,11 @@ TEST(IpoptSolver, OptimumOnTheBound)
     auto ws = ocp.makeWorkspace();
     double x0 = 0;
     IpoptSolver solver;
+    auto mem = solver.makeMemory();
     WallClock clock;
     SolverOptions o;
     o.maxIter = 50;
-    SolveResult r = solver.solve(ocp, OcpContext{&x0, nullptr, nullptr}, *ws, {0.0, 0.0}, o, clock);
+    SolveResult r = solver.solve(ocp, OcpContext{&x0, nullptr, nullptr}, *ws, *mem, {0.0, 0.0}, o, clock);
     EXPECT_EQ(r.status, SolveStatus::Converged);
     for (double v : r.z) // interior point: within its tolerance of the active bound
         EXPECT_NEAR(v, 0.2, 1e-5);
@@ -74,10 +76,11 @@ TEST(IpoptSolver, IterationLimitReturnsTheLastIterate)
     auto ws = ocp.makeWorkspace();
     double x0 = 0;
     IpoptSolver solver;
+    auto mem = solver.makeMemory();
     ModelClock clock;
     SolverOptions o;
     o.maxIter = 1;
-    SolveResult r = solver.solve(ocp, OcpContext{&x0, nullptr, nullptr}, *ws, {0.9, 0.9, 0.9}, o, clock);
+    SolveResult r = solver.solve(ocp, OcpContext{&x0, nullptr, nullptr}, *ws, *mem, {0.9, 0.9, 0.9}, o, clock);
     EXPECT_EQ(r.status, SolveStatus::MaxIterations) << r.message;
     EXPECT_EQ(r.stats.work.iterations, 1);
     EXPECT_NE(r.z, (std::vector<double>{0.9, 0.9, 0.9})); // it moved
@@ -90,6 +93,7 @@ TEST(IpoptSolver, TimeBudgetAbortsTheSolve)
     auto ws = ocp.makeWorkspace();
     double x0 = 0;
     IpoptSolver solver;
+    auto mem = solver.makeMemory();
     ModelClock clock;
     SolverOptions o;
     o.maxIter = 100;
@@ -97,7 +101,7 @@ TEST(IpoptSolver, TimeBudgetAbortsTheSolve)
     // budget holds after iteration 1 and is exceeded at iteration 2.
     const ModelClock::Costs& c = clock.costs();
     o.timeBudget = c.perSolve + 1.6 * c.perIteration;
-    SolveResult r = solver.solve(ocp, OcpContext{&x0, nullptr, nullptr}, *ws, {0.9, 0.9, 0.9}, o, clock);
+    SolveResult r = solver.solve(ocp, OcpContext{&x0, nullptr, nullptr}, *ws, *mem, {0.9, 0.9, 0.9}, o, clock);
     EXPECT_EQ(r.status, SolveStatus::TimeBudgetExceeded) << toString(r.status) << " " << r.message;
     EXPECT_EQ(r.stats.work.iterations, 2); // the iteration that crossed the budget
     EXPECT_GT(r.stats.clockSeconds, o.timeBudget);
@@ -110,10 +114,11 @@ TEST(IpoptSolver, NonFiniteCostIsARecordedOutcome)
     auto ws = ocp.makeWorkspace();
     double x0 = 0;
     IpoptSolver solver;
+    auto mem = solver.makeMemory();
     ModelClock clock;
     SolverOptions o;
     SolveResult r;
-    EXPECT_NO_THROW(r = solver.solve(ocp, OcpContext{&x0, nullptr, nullptr}, *ws, {0.0, 0.0}, o, clock));
+    EXPECT_NO_THROW(r = solver.solve(ocp, OcpContext{&x0, nullptr, nullptr}, *ws, *mem, {0.0, 0.0}, o, clock));
     EXPECT_TRUE(r.status == SolveStatus::EvaluationError || r.status == SolveStatus::Failed) << toString(r.status);
     EXPECT_FALSE(r.message.empty());
 }

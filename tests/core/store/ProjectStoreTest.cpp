@@ -1,6 +1,7 @@
 // The project file: round trips of every stored type, each bad-file case refused without
 // touching the file, migration of an older schema, one writer at a time, and exports that
 // parse back.
+#include "codec/Codec.h"
 #include "problem/ProblemReader.h"
 #include "store/Export.h"
 #include "store/ProjectStore.h"
@@ -68,7 +69,7 @@ StudyOptions someOptions()
     o.eval.sim.devAcc = 2.5;
     o.eval.sim.nominalModel = true;
     o.eval.solver.hessian = HessianMode::LimitedMemory;
-    o.eval.clock = "model";
+    o.eval.clock = ClockKind::Model;
     o.certification = CertificationBound::Exact;
     o.alphaSearch = AlphaSearch::Admissible;
     o.delta = 1e-4;
@@ -166,7 +167,7 @@ TEST(ProjectStore, RoundTripOfEveryStoredType)
     traj.contraction = false;
     traj.cRT = -0.95;
     traj.cost = 3.25;
-    traj.clock = "model";
+    traj.clock = ClockKind::Model;
     {
         auto s = ProjectStore::open(path, ProjectStore::Mode::Create);
         EXPECT_EQ(s->schemaVersion(), ProjectStore::kSchemaVersion);
@@ -178,17 +179,17 @@ TEST(ProjectStore, RoundTripOfEveryStoredType)
         s->setExcludedAfterBatch(sid, 1, 2);
         s->saveCandidates(sid, {c});
         s->saveTrajectory(sid, StoredTrajectory{2, 0, 1, traj});
-        s->setStudyStatus(sid, "finished", 12.5);
+        s->setStudyStatus(sid, StudyStatus::Finished, 12.5);
     }
     auto s = ProjectStore::open(path, ProjectStore::Mode::ReadOnly);
     const StoredProblem p = s->problems().at(0);
     EXPECT_EQ(p.text, problemText());
     EXPECT_EQ(p.hash, ProjectStore::hashText(problemText()));
     const StoredStudy st = s->study(sid);
-    EXPECT_EQ(studyOptionsToJson(st.options), studyOptionsToJson(o));
+    EXPECT_EQ(codec::toText(st.options), codec::toText(o));
     EXPECT_EQ(st.options.bounds, o.bounds);
     EXPECT_EQ(st.options.alphaSearch, AlphaSearch::Admissible);
-    EXPECT_EQ(st.status, "finished");
+    EXPECT_EQ(st.status, StudyStatus::Finished);
     EXPECT_DOUBLE_EQ(st.wallSeconds, 12.5);
     EXPECT_EQ(st.evaluations, 1);
     EXPECT_FALSE(st.machine.empty());
@@ -208,7 +209,7 @@ TEST(ProjectStore, RoundTripOfEveryStoredType)
     const auto trajs = s->trajectories(sid, 2);
     ASSERT_EQ(trajs.size(), 1u);
     EXPECT_EQ(trajs[0].scenario, 1);
-    EXPECT_EQ(closedLoopToJson(trajs[0].result), closedLoopToJson(traj));
+    EXPECT_EQ(codec::toText(trajs[0].result), codec::toText(traj));
     EXPECT_EQ(trajs[0].result.status, traj.status);
 }
 

@@ -4,10 +4,23 @@
 /// a loaded machine; and a deterministic model of the solver's work, so that verdicts are
 /// reproducible (tests, resumable studies). Every result records which clock produced it.
 
+#include "base/EnumNames.h"
+
 #include <memory>
 #include <string>
 
 namespace mpct {
+
+/// Which clock charges solve times: wall time (the paper), the thread's CPU time, or the
+/// deterministic model of the solver's work.
+enum class ClockKind { Wall, Cpu, Model };
+
+template <>
+struct EnumNames<ClockKind> {
+    static constexpr const char* what = "clock";
+    static constexpr std::pair<ClockKind, const char*> names[] = {
+        {ClockKind::Wall, "wall"}, {ClockKind::Cpu, "cpu"}, {ClockKind::Model, "model"}};
+};
 
 /// The work a solve has done so far: what the model clock charges for.
 struct SolveWork {
@@ -22,7 +35,7 @@ struct SolveWork {
 class Clock {
 public:
     virtual ~Clock() = default;
-    virtual std::string name() const = 0;
+    virtual ClockKind kind() const = 0;
     /// An opaque reading taken when a solve starts.
     virtual double mark() const = 0;
     /// Seconds charged to a solve that started at `mark` and has done `work` so far.
@@ -49,7 +62,7 @@ private:
 /// steady_clock seconds.
 class WallClock final : public Clock {
 public:
-    std::string name() const override { return "wall"; }
+    ClockKind kind() const override { return ClockKind::Wall; }
     double mark() const override { return now(); }
     double elapsed(double mark, const SolveWork&) const override { return now() - mark; }
     bool boundedByWallTime() const override { return true; }
@@ -60,7 +73,7 @@ public:
 /// CPU time of the calling thread (CLOCK_THREAD_CPUTIME_ID).
 class ThreadCpuClock final : public Clock {
 public:
-    std::string name() const override { return "cpu"; }
+    ClockKind kind() const override { return ClockKind::Cpu; }
     double mark() const override;
     double elapsed(double mark, const SolveWork&) const override;
     bool boundedByWallTime() const override { return true; }
@@ -68,9 +81,9 @@ public:
 
 /// Deterministic: a fixed cost per solver iteration plus a cost per evaluated RK4 sub-step, more
 /// for an evaluation with derivatives (the stage-wise condensing makes that cost independent of
-/// nz, to first order). The defaults are calibrated against Ipopt with the Gauss-Newton Hessian on
-/// this project's reference machine, the sub-step costs for the native sweeps (ocp/OcpNative.h;
-/// README, Benchmarks). They are constants, not measurements, so the verdicts are the same on
+/// nz, to first order). The costs of each solver, calibrated on this project's reference machine
+/// for the native sweeps (ocp/OcpNative.h; README, Benchmarks), are in the solver registry
+/// (SolverRegistry.h). They are constants, not measurements, so the verdicts are the same on
 /// every machine, with or without a C compiler.
 class ModelClock final : public Clock {
 public:
@@ -83,9 +96,7 @@ public:
     };
     ModelClock() = default;
     explicit ModelClock(const Costs& c) : m_costs(c) {}
-    /// Costs calibrated for a solver ("ipopt" or "fast") on this project's reference machine.
-    static Costs calibratedFor(const std::string& solver);
-    std::string name() const override { return "model"; }
+    ClockKind kind() const override { return ClockKind::Model; }
     double mark() const override { return 0.0; }
     double elapsed(double mark, const SolveWork& w) const override;
     const Costs& costs() const { return m_costs; }
@@ -94,7 +105,7 @@ private:
     Costs m_costs;
 };
 
-/// "wall", "cpu" or "model" (calibrated for `solver`); throws std::invalid_argument otherwise.
-std::unique_ptr<Clock> makeClock(const std::string& name, const std::string& solver = "ipopt");
+/// A clock of `kind`; the model clock charges `modelCosts`.
+std::unique_ptr<Clock> makeClock(ClockKind kind, const ModelClock::Costs& modelCosts);
 
 } // namespace mpct

@@ -1,4 +1,4 @@
-#include "exec/Reproducible.h"
+#include "base/Reproducible.h"
 
 #include <cstdlib>
 #include <sys/personality.h>

@@ -1,9 +1,10 @@
-#include "store/StudySession.h"
+#include "session/StudySession.h"
 
 #include "exec/ThreadExecutor.h"
 #include "exec/WorkerPool.h"
-#include "model/Model.h"
+#include "ocp/OcpModel.h"
 #include "problem/ProblemReader.h"
+#include "solver/SolverRegistry.h"
 
 #include <chrono>
 
@@ -14,12 +15,8 @@ namespace {
 Problem parseOrThrow(const std::string& text, const std::string& file)
 {
     ReadResult r = readProblem(text, file);
-    if (!r.problem) {
-        std::string msg;
-        for (const auto& e : r.errors)
-            msg.append(msg.empty() ? "" : "\n").append(e.str());
-        throw std::invalid_argument(msg);
-    }
+    if (!r.problem)
+        throw std::invalid_argument(joinDiagnostics(r.errors));
     return *r.problem;
 }
 
@@ -61,6 +58,17 @@ private:
 
 } // namespace
 
+std::vector<ClosedLoopResult> storeClosedLoops(ProjectStore& store, long studyId, std::shared_ptr<const OcpModel> model,
+                                               const Candidate& c, const EvalOptions& options,
+                                               const std::vector<Scenario>& scenarios,
+                                               const std::function<bool()>& cancelled)
+{
+    const auto loops = closedLoops(std::move(model), c.pi, c.solver, options, scenarios, cancelled);
+    for (size_t i = 0; i < loops.size(); ++i)
+        store.saveTrajectory(studyId, StoredTrajectory{c.index, 0, static_cast<int>(i), loops[i]});
+    return loops;
+}
+
 std::unique_ptr<StudySession> StudySession::create(ProjectStore* store, const std::string& text,
                                                    const std::string& file, const StudyOptions& options)
 {
@@ -70,7 +78,7 @@ std::unique_ptr<StudySession> StudySession::create(ProjectStore* store, const st
     s->m_text = text;
     s->m_file = file;
     s->m_problem = parseOrThrow(text, file);
-    s->m_model = Model::compile(s->m_problem, file);
+    s->m_model = OcpModel::compile(s->m_problem, file);
     s->m_options = options;
     s->m_batches = drawBatches(s->m_problem, options);
     if (store) {
@@ -90,7 +98,7 @@ std::unique_ptr<StudySession> StudySession::resume(ProjectStore& store, long stu
     s->m_text = pr.text;
     s->m_file = pr.file;
     s->m_problem = parseOrThrow(pr.text, pr.file);
-    s->m_model = Model::compile(s->m_problem, pr.file);
+    s->m_model = OcpModel::compile(s->m_problem, pr.file);
     s->m_options = st.options;
     s->m_batches = store.scenarios(studyId);
     if (static_cast<int>(s->m_batches.size()) != st.options.nBatches)
@@ -112,19 +120,19 @@ StudyResult StudySession::run(const SessionOptions& so, StudyObserver* observer)
         ClosedLoopEvaluator eval(m_model, m_batches, m_options.eval);
         SerialExecutor ex(eval);
         res = runStudy(m_options, sigmas, ex, m_cache, &rec);
-    } else if (m_options.eval.solverName == "fast" && !m_options.sampleSolver) {
+    } else if (solverInfo(m_options.eval.solverKind).threadSafe && !m_options.sampleSolver) {
         // Thread-safe solver: threads of this process, no start-up or protocol cost.
         ThreadExecutor threads(so.jobs, [&] { return std::make_unique<ClosedLoopEvaluator>(m_model, m_batches, m_options.eval); });
         res = runStudy(m_options, sigmas, threads, m_cache, &rec);
     } else {
-        WorkerPool pool(so.workerExe, so.jobs, protocol::WorkerSetup{m_text, m_file, m_batches, m_options.eval});
+        WorkerPool pool(so.workerExe, so.jobs, WorkerSetup{m_text, m_file, m_batches, m_options.eval});
         res = runStudy(m_options, sigmas, pool, m_cache, &rec);
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!m_store)
         return res;
     if (res.cancelled) {
-        m_store->setStudyStatus(m_studyId, "interrupted", wall);
+        m_store->setStudyStatus(m_studyId, StudyStatus::Interrupted, wall);
         return res;
     }
     m_store->saveCandidates(m_studyId, res.candidates);
@@ -132,14 +140,10 @@ StudyResult StudySession::run(const SessionOptions& so, StudyObserver* observer)
         m_store->setExcludedAfterBatch(m_studyId, static_cast<int>(b), res.excludedAfterBatch[b]);
     // Full closed loops of the best admissible settings on A0, for the workbench's charts.
     const auto best = res.admissibleByCost();
-    for (size_t k = 0; k < best.size() && static_cast<int>(k) < so.trajectoriesFor; ++k) {
-        const Candidate& c = res.candidates[static_cast<size_t>(best[k])];
-        const auto loops = closedLoops(m_model, c.pi, c.solver, m_options.eval, m_batches[0],
-                                       [observer] { return observer && observer->cancelRequested(); });
-        for (size_t i = 0; i < loops.size(); ++i)
-            m_store->saveTrajectory(m_studyId, StoredTrajectory{c.index, 0, static_cast<int>(i), loops[i]});
-    }
-    m_store->setStudyStatus(m_studyId, "finished", wall);
+    for (size_t k = 0; k < best.size() && static_cast<int>(k) < so.trajectoriesFor; ++k)
+        storeClosedLoops(*m_store, m_studyId, m_model, res.candidates[static_cast<size_t>(best[k])], m_options.eval,
+                         m_batches[0], [observer] { return observer && observer->cancelRequested(); });
+    m_store->setStudyStatus(m_studyId, StudyStatus::Finished, wall);
     return res;
 }
 

@@ -1,4 +1,6 @@
-#include "exec/NativeLibrary.h"
+#include "base/NativeLibrary.h"
+
+#include "base/Machine.h"
 
 #include <dlfcn.h>
 #include <fcntl.h>
@@ -48,31 +50,6 @@ bool makeDirectories(const std::string& path)
                 return false;
         }
     return true;
-}
-
-/// FNV-1a, 64 bits: a cache key, not a security measure.
-std::uint64_t fnv1a(const std::string& s, std::uint64_t h = 14695981039346656037ull)
-{
-    for (unsigned char c : s) {
-        h ^= c;
-        h *= 1099511628211ull;
-    }
-    return h;
-}
-
-/// What the compiled code depends on besides the source: -march=native makes it specific to
-/// the processor's instruction sets.
-std::string machineSignature()
-{
-    std::ifstream in("/proc/cpuinfo");
-    std::string line, model, flags;
-    while (std::getline(in, line) && (model.empty() || flags.empty())) {
-        if (model.empty() && line.rfind("model name", 0) == 0)
-            model = line;
-        if (flags.empty() && line.rfind("flags", 0) == 0)
-            flags = line;
-    }
-    return model + "\n" + flags;
 }
 
 std::string readFile(const std::string& path)
@@ -157,7 +134,7 @@ std::string libraryName(const std::string& source)
     for (const auto& f : compilerFlags())
         key += f + " ";
     char hash[32];
-    std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(fnv1a(source, fnv1a(key))));
+    std::snprintf(hash, sizeof hash, "%016llx", fnv1a64(source, fnv1a64(key)));
     return std::string("native-") + hash + ".so";
 }
 

@@ -1,4 +1,4 @@
-#include "sim/Clock.h"
+#include "solver/Clock.h"
 
 #include <chrono>
 #include <ctime>
@@ -37,26 +37,14 @@ double ModelClock::elapsed(double, const SolveWork& w) const
     return m_costs.perSolve + m_costs.perIteration * w.iterations + w.subSteps * (m_costs.perSubStep * values + derivatives);
 }
 
-ModelClock::Costs ModelClock::calibratedFor(const std::string& solver)
+std::unique_ptr<Clock> makeClock(ClockKind kind, const ModelClock::Costs& modelCosts)
 {
-    Costs c;
-    if (solver == "fast") {
-        // No linear-solver set-up: what remains is the dense factorisation per iteration.
-        c.perSolve = 5e-6;
-        c.perIteration = 3e-6;
+    switch (kind) {
+    case ClockKind::Wall: return std::make_unique<WallClock>();
+    case ClockKind::Cpu: return std::make_unique<ThreadCpuClock>();
+    case ClockKind::Model: return std::make_unique<ModelClock>(modelCosts);
     }
-    return c;
-}
-
-std::unique_ptr<Clock> makeClock(const std::string& name, const std::string& solver)
-{
-    if (name == "wall")
-        return std::make_unique<WallClock>();
-    if (name == "cpu")
-        return std::make_unique<ThreadCpuClock>();
-    if (name == "model")
-        return std::make_unique<ModelClock>(ModelClock::calibratedFor(solver));
-    throw std::invalid_argument("unknown clock '" + name + "' (wall, cpu or model)");
+    throw std::invalid_argument("makeClock: no such clock");
 }
 
 } // namespace mpct

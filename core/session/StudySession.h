@@ -6,8 +6,10 @@
 /// line and the workbench both drive studies through this class.
 
 #include "design/Study.h"
+#include "ocp/OcpModel.h"
 #include "store/ProjectStore.h"
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -20,6 +22,14 @@ struct SessionOptions {
     /// scenarios and stored for the charts (best first).
     int trajectoriesFor = 10;
 };
+
+/// Full closed loops of candidate `c` on `scenarios` (A0's), stored in `store` as study
+/// `studyId`'s trajectories for the charts. Stops between two closed loops when `cancelled`
+/// says so; returns the closed loops run (all stored).
+std::vector<ClosedLoopResult> storeClosedLoops(ProjectStore& store, long studyId, std::shared_ptr<const OcpModel> model,
+                                               const Candidate& c, const EvalOptions& options,
+                                               const std::vector<Scenario>& scenarios,
+                                               const std::function<bool()>& cancelled = {});
 
 class StudySession {
 public:
@@ -44,7 +54,7 @@ private:
     long m_studyId = 0;
     std::string m_text, m_file;
     Problem m_problem;
-    std::shared_ptr<const Model> m_model;
+    std::shared_ptr<const OcpModel> m_model;
     StudyOptions m_options;
     std::vector<std::vector<Scenario>> m_batches;
     EvaluationCache m_cache;

@@ -1,0 +1,50 @@
+#include "base/Machine.h"
+
+#include <fstream>
+#include <thread>
+#include <unistd.h>
+
+namespace mpct {
+
+namespace {
+/// The first value of each of `keys` in /proc/cpuinfo ("" where absent).
+std::pair<std::string, std::string> cpuinfo(const std::string& a, const std::string& b)
+{
+    std::ifstream in("/proc/cpuinfo");
+    std::string line, va, vb;
+    while (std::getline(in, line) && (va.empty() || vb.empty())) {
+        if (va.empty() && line.rfind(a, 0) == 0)
+            va = line;
+        if (vb.empty() && line.rfind(b, 0) == 0)
+            vb = line;
+    }
+    return {va, vb};
+}
+} // namespace
+
+std::string machineDescription()
+{
+    char host[256] = "?";
+    ::gethostname(host, sizeof host - 1);
+    const std::string line = cpuinfo("model name", "model name").first;
+    const auto colon = line.find(':');
+    const std::string cpu = colon == std::string::npos || colon + 2 > line.size() ? "?" : line.substr(colon + 2);
+    return std::string(host) + ", " + cpu + ", " + std::to_string(std::thread::hardware_concurrency()) + " cores";
+}
+
+std::string machineSignature()
+{
+    const auto [model, flags] = cpuinfo("model name", "flags");
+    return model + "\n" + flags;
+}
+
+unsigned long long fnv1a64(const std::string& s, unsigned long long h)
+{
+    for (unsigned char c : s) {
+        h ^= c;
+        h *= 1099511628211ull;
+    }
+    return h;
+}
+
+} // namespace mpct

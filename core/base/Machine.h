@@ -1,0 +1,18 @@
+#pragma once
+/// \file Machine.h
+/// What this machine is, as the project records it.
+
+#include <string>
+
+namespace mpct {
+
+/// "host, CPU model, N cores": recorded with every study.
+std::string machineDescription();
+/// The processor's model name and instruction-set flags (/proc/cpuinfo): what natively compiled
+/// code depends on besides its source.
+std::string machineSignature();
+/// FNV-1a, 64 bits, continuing from `h`: a content hash for caches and labels, not a security
+/// measure.
+unsigned long long fnv1a64(const std::string& s, unsigned long long h = 14695981039346656037ull);
+
+} // namespace mpct

@@ -1,0 +1,350 @@
+// The field list of every JSON form (see Codec.h). The keys are those of the project files
+// written so far, which must keep reading.
+#include "codec/Codec.h"
+
+#include "codec/Fields.h"
+
+#include <cstdio>
+
+namespace mpct::codec {
+
+DecodeError::DecodeError(std::string p, std::string m)
+    : std::runtime_error(p.empty() ? m : p + ": " + m), path(std::move(p)), message(std::move(m))
+{
+}
+
+namespace detail {
+
+std::string at(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+std::string at(const std::string& path, size_t index) { return path + "[" + std::to_string(index) + "]"; }
+void fail(const std::string& path, const std::string& message) { throw DecodeError(path, message); }
+
+std::string show(double v)
+{
+    char b[32];
+    std::snprintf(b, sizeof b, "%.17g", v);
+    return b;
+}
+
+namespace {
+std::string range(long double lo, long double hi)
+{
+    auto one = [](long double v) {
+        if (v <= -1e300L)
+            return std::string("-inf");
+        if (v >= 1e300L)
+            return std::string("inf");
+        return show(static_cast<double>(v));
+    };
+    return "[" + one(lo) + ", " + one(hi) + "]";
+}
+} // namespace
+
+void decodeValue(const Json& j, bool& v, const std::string& path, const Limits&)
+{
+    if (!j.is_boolean())
+        fail(path, "expected true or false");
+    v = j.get<bool>();
+}
+
+void decodeValue(const Json& j, std::string& v, const std::string& path, const Limits&)
+{
+    if (!j.is_string())
+        fail(path, "expected a string");
+    v = j.get<std::string>();
+}
+
+void decodeValue(const Json& j, double& v, const std::string& path, const Limits& l)
+{
+    if (j.is_number()) {
+        v = j.get<double>();
+    } else if (!l.finite && (j.is_null() || j.is_string())) {
+        // null: how NaN was written before non-finite values were spelled out
+        const std::string s = j.is_null() ? "nan" : j.get<std::string>();
+        if (s == "nan")
+            v = std::numeric_limits<double>::quiet_NaN();
+        else if (s == "inf")
+            v = std::numeric_limits<double>::infinity();
+        else if (s == "-inf")
+            v = -std::numeric_limits<double>::infinity();
+        else
+            fail(path, "expected a number, \"nan\", \"inf\" or \"-inf\", got \"" + s + "\"");
+        return;
+    } else {
+        fail(path, "expected a number");
+    }
+    if (l.finite && !std::isfinite(v))
+        fail(path, "expected a finite number");
+    if (v < l.lo || v > l.hi)
+        fail(path, show(v) + " is out of range " + range(l.lo, l.hi));
+}
+
+void decodeInteger(const Json& j, long double lo, long double hi, long double& out, const std::string& path)
+{
+    if (j.is_number_unsigned())
+        out = static_cast<long double>(j.get<std::uint64_t>());
+    else if (j.is_number_integer())
+        out = static_cast<long double>(j.get<std::int64_t>());
+    else
+        fail(path, "expected an integer in " + range(lo, hi));
+    if (out < lo || out > hi)
+        fail(path, show(static_cast<double>(out)) + " is out of range " + range(lo, hi));
+}
+
+void encodeValue(Json& j, const BatchEvaluation& v, const Limits& l) { encodeValue(j, v.scenarios, l); }
+void decodeValue(const Json& j, BatchEvaluation& v, const std::string& path, const Limits& l)
+{
+    decodeValue(j, v.scenarios, path, l);
+}
+
+namespace {
+
+// Solve statuses are stored as their numbers (the first files did so).
+void encodeStatuses(Json& j, const ClosedLoopResult& r)
+{
+    j = Json::array();
+    for (SolveStatus s : r.status)
+        j.push_back(static_cast<int>(s));
+}
+void decodeStatuses(const Json& j, ClosedLoopResult& r, const std::string& path)
+{
+    std::vector<int> v;
+    decodeValue(j, v, path, within(0, static_cast<double>(SolveStatus::Failed)));
+    r.status.clear();
+    for (int s : v)
+        r.status.push_back(static_cast<SolveStatus>(s));
+}
+
+} // namespace
+
+template <>
+struct Record<DesignVector> {
+    using T = DesignVector;
+    static constexpr auto fields = std::tuple{
+        field("kappa", &T::kappa), field("mu_d", &T::mu_d),         field("N_pred", &T::N_pred),    field("n_ctr", &T::n_ctr),
+        field("rho_f", &T::rho_f), field("rho_cstr", &T::rho_cstr), field("max_iter", &T::max_iter),
+    };
+};
+
+template <>
+struct Record<DesignBounds> {
+    using T = DesignBounds;
+    static constexpr auto fields = std::tuple{
+        pairField<T, int, &T::kappaMin, &T::kappaMax>("kappa"),
+        pairField<T, double, &T::muMin, &T::muMax>("mu_d"),
+        pairField<T, int, &T::nPredMin, &T::nPredMax>("N_pred"),
+        field("n_ctr_min", &T::nCtrMin),
+        pairField<T, double, &T::rhoFMin, &T::rhoFMax>("rho_f"),
+        pairField<T, double, &T::rhoCstrMin, &T::rhoCstrMax>("rho_cstr"),
+        pairField<T, int, &T::maxIterMin, &T::maxIterMax>("max_iter"),
+        field("sigma_max", &T::sigmaMax),
+        field("log_penalties", &T::logPenalties),
+    };
+};
+
+template <>
+struct Record<Scenario> {
+    using T = Scenario;
+    static constexpr auto fields = std::tuple{field("x0", &T::x0), field("p", &T::p), field("q", &T::q)};
+};
+
+template <>
+struct Record<ScenarioOutcome> {
+    using T = ScenarioOutcome;
+    static constexpr auto fields = std::tuple{
+        field("rt", &T::realTime),
+        field("cstr", &T::constraints),
+        field("contr", &T::contraction),
+        field("failed", &T::failed),
+        field("cRT", &T::cRT, kAnyDouble),
+        field("cGamma", &T::cGamma, kAnyDouble),
+        field("cCstr", &T::cCstr, kAnyDouble),
+        field("cost", &T::cost, kAnyDouble),
+        field("failure", &T::failure),
+    };
+};
+
+template <>
+struct Record<Exclusion> {
+    using T = Exclusion;
+    static constexpr auto fields = std::tuple{field("batch", &T::batch, atLeast(-1)), field("scenario", &T::scenario, atLeast(-1)),
+                                              field("condition", &T::condition), field("alpha", &T::alpha, within(0, 1))};
+};
+
+template <>
+struct Record<Candidate> {
+    using T = Candidate;
+    static constexpr auto fields = std::tuple{
+        field("index", &T::index, atLeast(0)),
+        field("sigma", &T::sigma),
+        field("solver", &T::solver),
+        field("status", &T::status),
+        field("alpha_hat", &T::alphaHat, within(0, 1)),
+        field("pi", &T::pi),
+        field("cumulated_cost", &T::cumulatedCost, kAnyDouble),
+        field("scenarios_passed", &T::scenariosPassed, atLeast(0)),
+        field("batches_passed", &T::batchesPassed, atLeast(0)),
+        field("worst_c_rt", &T::worstCRT, kAnyDouble),
+        field("worst_c_gamma", &T::worstCGamma, kAnyDouble),
+        field("worst_c_cstr", &T::worstCCstr, kAnyDouble),
+        field("exclusion", &T::exclusion),
+        field("dichotomy_evaluations", &T::dichotomyEvaluations, atLeast(0)),
+    };
+};
+
+template <>
+struct Record<EvalOptions> {
+    using T = EvalOptions;
+    static constexpr auto fields = std::tuple{
+        subField("T", &T::sim, &SimOptions::T),
+        subField("dev_acc", &T::sim, &SimOptions::devAcc),
+        subField("gamma", &T::sim, &SimOptions::gamma),
+        subField("c_max", &T::sim, &SimOptions::cMax),
+        subField("nominal_model", &T::sim, &SimOptions::nominalModel),
+        subField("hessian", &T::solver, &SolverOptions::hessian),
+        subField("tol", &T::solver, &SolverOptions::tol),
+        field("clock", &T::clock),
+        optionalField("solver", &T::solverKind), // projects written before the option: Ipopt
+    };
+};
+
+template <>
+struct Record<StudyOptions> {
+    using T = StudyOptions;
+    static constexpr auto fields = std::tuple{
+        field("trials", &T::nTrials),
+        field("batches", &T::nBatches),
+        field("batch_size", &T::batchSize),
+        field("eps", &T::eps),
+        field("seed", &T::seed),
+        field("scenario_seed", &T::scenarioSeed),
+        field("bounds", &T::bounds),
+        field("evaluation", &T::eval),
+        field("admitted_failures", &T::admittedFailures, atLeast(0)),
+        optionalField("sample_solver", &T::sampleSolver),
+        optionalField("alpha_search", &T::alphaSearch), // absent before it existed: the paper's
+        field("certification", &T::certification),
+        field("delta", &T::delta),
+    };
+};
+
+template <>
+struct Record<ClosedLoopResult> {
+    using T = ClosedLoopResult;
+    static constexpr auto fields = std::tuple{
+        field("t", &T::t, kAnyDouble),
+        field("x", &T::x, kAnyDouble),
+        field("u", &T::u, kAnyDouble),
+        field("violation", &T::violation, kAnyDouble),
+        field("t_solver", &T::tSolver, kAnyDouble),
+        field("J_ol", &T::Jol, kAnyDouble),
+        field("iterations", &T::iterations, atLeast(0)),
+        Custom<T>{"status", &encodeStatuses, &decodeStatuses},
+        field("m", &T::m, atLeast(0)),
+        field("budget", &T::budget, kAnyDouble),
+        field("real_time", &T::realTime),
+        field("constraints", &T::constraints),
+        field("contraction", &T::contraction),
+        field("c_rt", &T::cRT, kAnyDouble),
+        field("c_gamma", &T::cGamma, kAnyDouble),
+        field("c_cstr", &T::cCstr, kAnyDouble),
+        field("cost", &T::cost, kAnyDouble),
+        field("penalty", &T::penalty, kAnyDouble),
+        field("failed", &T::failed),
+        field("failure", &T::failure),
+        field("truncated", &T::truncated),
+        field("clock", &T::clock),
+    };
+};
+
+template <>
+struct Record<WorkerSetup> {
+    using T = WorkerSetup;
+    static constexpr auto fields = std::tuple{field("problem", &T::problemText), field("file", &T::problemFile),
+                                              field("batches", &T::batches), field("options", &T::options)};
+};
+
+template <>
+struct Record<RequestMessage> {
+    using T = RequestMessage;
+    static constexpr auto fields = std::tuple{
+        field("id", &T::id, atLeast(0)),
+        subField("pi", &T::request, &EvalRequest::pi),
+        subField("batch", &T::request, &EvalRequest::batch, atLeast(0)),
+        subField("mode", &T::request, &EvalRequest::mode),
+        subField("solver", &T::request, &EvalRequest::solver),
+    };
+};
+
+template <>
+struct Record<ResultMessage> {
+    using T = ResultMessage;
+    static constexpr auto fields = std::tuple{
+        field("id", &T::id, atLeast(-1)), // -1: a request that could not even be read
+        optionalField("outcomes", &T::outcome),
+        subField("seconds", &T::outcome, &BatchEvaluation::seconds, kAnyDouble, true),
+        subField("solver_seconds", &T::outcome, &BatchEvaluation::solverSeconds, kAnyDouble, true),
+        optionalField("error", &T::error),
+    };
+};
+
+} // namespace detail
+
+template <class T>
+nlohmann::json encode(const T& value)
+{
+    nlohmann::json j;
+    detail::encodeValue(j, value, detail::Limits{});
+    return j;
+}
+
+template <class T>
+T decode(const nlohmann::json& json)
+{
+    T value{};
+    detail::decodeValue(json, value, "", detail::Limits{});
+    return value;
+}
+
+template <class T>
+std::string toText(const T& value)
+{
+    return encode(value).dump();
+}
+
+template <class T>
+T fromText(const std::string& text)
+{
+    nlohmann::json j;
+    try {
+        j = nlohmann::json::parse(text);
+    } catch (const nlohmann::json::parse_error& e) {
+        // "[json.exception.parse_error.101] parse error at line 1, column 5: ..." without the tag
+        std::string what = e.what();
+        const auto close = what.find("] ");
+        throw DecodeError("", "not valid JSON: " + (close == std::string::npos ? what : what.substr(close + 2)));
+    }
+    return decode<T>(j);
+}
+
+#define MPCT_CODEC_FORM(T)                                                                                             \
+    template nlohmann::json encode<T>(const T&);                                                                      \
+    template T decode<T>(const nlohmann::json&);                                                                      \
+    template std::string toText<T>(const T&);                                                                         \
+    template T fromText<T>(const std::string&);
+MPCT_CODEC_FORM(DesignVector)
+MPCT_CODEC_FORM(DesignBounds)
+MPCT_CODEC_FORM(Scenario)
+MPCT_CODEC_FORM(ScenarioOutcome)
+MPCT_CODEC_FORM(BatchEvaluation)
+MPCT_CODEC_FORM(Candidate)
+MPCT_CODEC_FORM(EvalOptions)
+MPCT_CODEC_FORM(StudyOptions)
+MPCT_CODEC_FORM(ClosedLoopResult)
+MPCT_CODEC_FORM(WorkerSetup)
+MPCT_CODEC_FORM(RequestMessage)
+MPCT_CODEC_FORM(ResultMessage)
+MPCT_CODEC_FORM(std::vector<double>)
+#undef MPCT_CODEC_FORM
+
+} // namespace mpct::codec

@@ -1,0 +1,87 @@
+#pragma once
+/// \file Codec.h
+/// Every JSON form of the project in one module: the worker protocol's messages, the project
+/// file's payloads and the exports. Each type's form is one field list (Codec.cpp), so adding a
+/// field touches one place, and encoding, decoding and checking cannot drift apart.
+///
+/// Decoding trusts nothing: a missing or unknown key, a wrong type, a number out of its range or
+/// not finite, an unknown enum name, or a value its type's validate() refuses, throws
+/// DecodeError naming the path in the document ("bounds.kappa[1]: ..."). Callers add where the
+/// document came from (a file, a table and a row; a worker).
+
+#include "design/Study.h"
+
+#include <nlohmann/json_fwd.hpp>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace mpct {
+
+/// Everything a worker needs to evaluate requests on its own (the first protocol line).
+struct WorkerSetup {
+    std::string problemText;
+    std::string problemFile;
+    std::vector<std::vector<Scenario>> batches;
+    EvalOptions options;
+};
+
+/// One evaluation request on the protocol.
+struct RequestMessage {
+    long id = 0;
+    EvalRequest request;
+};
+
+/// A worker's answer: the outcome of request `id`, or why it could not be evaluated.
+struct ResultMessage {
+    long id = 0;
+    BatchEvaluation outcome;
+    std::string error; ///< empty on success
+};
+
+} // namespace mpct
+
+namespace mpct::codec {
+
+struct DecodeError : std::runtime_error {
+    DecodeError(std::string path, std::string message);
+    std::string path;    ///< where in the document, "" for the whole of it
+    std::string message; ///< what is wrong there
+};
+
+/// The JSON form of `value`.
+template <class T>
+nlohmann::json encode(const T& value);
+/// The value of a JSON form, checked; throws DecodeError.
+template <class T>
+T decode(const nlohmann::json& json);
+/// Compact JSON text.
+template <class T>
+std::string toText(const T& value);
+/// Parses and decodes; text that is not JSON is a DecodeError too.
+template <class T>
+T fromText(const std::string& text);
+
+// The forms there are (instantiated in Codec.cpp).
+#define MPCT_CODEC_FORM(T)                                                                                             \
+    extern template nlohmann::json encode<T>(const T&);                                                               \
+    extern template T decode<T>(const nlohmann::json&);                                                               \
+    extern template std::string toText<T>(const T&);                                                                  \
+    extern template T fromText<T>(const std::string&);
+MPCT_CODEC_FORM(DesignVector)
+MPCT_CODEC_FORM(DesignBounds)
+MPCT_CODEC_FORM(Scenario)
+MPCT_CODEC_FORM(ScenarioOutcome)
+MPCT_CODEC_FORM(BatchEvaluation)
+MPCT_CODEC_FORM(Candidate)
+MPCT_CODEC_FORM(EvalOptions)
+MPCT_CODEC_FORM(StudyOptions)
+MPCT_CODEC_FORM(ClosedLoopResult)
+MPCT_CODEC_FORM(WorkerSetup)
+MPCT_CODEC_FORM(RequestMessage)
+MPCT_CODEC_FORM(ResultMessage)
+MPCT_CODEC_FORM(std::vector<double>)
+#undef MPCT_CODEC_FORM
+
+} // namespace mpct::codec

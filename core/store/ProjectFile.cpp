@@ -1,0 +1,164 @@
+#include "store/ProjectFile.h"
+
+#include "store/Schema.h"
+#include "store/Sqlite.h"
+
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace mpct::projectfile {
+
+namespace {
+
+long bigEndian(const unsigned char* p, int bytes)
+{
+    unsigned long v = 0;
+    for (int i = 0; i < bytes; ++i)
+        v = (v << 8) | p[i];
+    return static_cast<long>(v);
+}
+
+[[noreturn]] void refuse(const std::string& path, const std::string& why) { throw StoreError(path + ": " + why); }
+
+} // namespace
+
+Header readHeader(const std::string& path)
+{
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0)
+        refuse(path, errno == ENOENT ? "no such project file" : "cannot be read (" + std::string(std::strerror(errno)) + ")");
+    unsigned char h[100] = {};
+    struct stat st {};
+    const ssize_t n = ::fstat(fd, &st) == 0 ? ::read(fd, h, sizeof h) : -1;
+    ::close(fd);
+    if (n == 0)
+        refuse(path, "is empty: not an MPC Tuner project");
+    if (n < 16 || std::memcmp(h, "SQLite format 3", 16) != 0)
+        refuse(path, "is not an MPC Tuner project (not an SQLite database)");
+    if (n < 100)
+        refuse(path, "is corrupted (truncated inside its header)");
+    Header r;
+    r.fileSize = st.st_size;
+    const long ps = bigEndian(h + 16, 2);
+    r.pageSize = ps == 1 ? 65536 : static_cast<int>(ps);
+    if (r.pageSize < 512 || (r.pageSize & (r.pageSize - 1)) != 0)
+        refuse(path, "is corrupted (page size " + std::to_string(ps) + " in its header)");
+    r.wal = h[18] == 2 && h[19] == 2;
+    r.pageCount = bigEndian(h + 28, 4);
+    r.pageCountValid = r.pageCount > 0 && bigEndian(h + 24, 4) == bigEndian(h + 92, 4);
+    r.userVersion = bigEndian(h + 60, 4);
+    r.applicationId = bigEndian(h + 68, 4);
+    if (r.fileSize % r.pageSize != 0)
+        refuse(path, "is corrupted (truncated: " + std::to_string(r.fileSize) + " bytes is not a whole number of " +
+                         std::to_string(r.pageSize) + "-byte pages)");
+    // With a journal beside it the file may lag behind its pages in the log; without, its size
+    // is what its header says.
+    if (r.pageCountValid && !hasJournal(path) && r.fileSize != static_cast<long long>(r.pageCount) * r.pageSize)
+        refuse(path, "is corrupted (truncated: " + std::to_string(r.fileSize / r.pageSize) + " of its " +
+                         std::to_string(r.pageCount) + " pages are there)");
+    return r;
+}
+
+std::string directoryOf(const std::string& path)
+{
+    const auto slash = path.find_last_of('/');
+    return slash == std::string::npos ? std::string(".") : (slash == 0 ? std::string("/") : path.substr(0, slash));
+}
+
+bool hasJournal(const std::string& path)
+{
+    struct stat st {};
+    return ::stat((path + "-wal").c_str(), &st) == 0;
+}
+
+sqlite3* openForReading(const std::string& path)
+{
+    const bool immutable = !hasJournal(path) || ::access(directoryOf(path).c_str(), W_OK) != 0;
+    sqlite3* db = nullptr;
+    int rc;
+    if (immutable) {
+        // Percent-encode what a URI path cannot hold as is.
+        std::string uri = "file:";
+        for (unsigned char c : path) {
+            if (c == '%' || c == '?' || c == '#') {
+                char b[4];
+                std::snprintf(b, sizeof b, "%%%02X", c);
+                uri += b;
+            } else {
+                uri += static_cast<char>(c);
+            }
+        }
+        rc = sqlite3_open_v2((uri + "?immutable=1").c_str(), &db, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, nullptr);
+    } else {
+        rc = sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY, nullptr);
+    }
+    if (rc != SQLITE_OK) {
+        const std::string msg = db ? sqlite3_errmsg(db) : "out of memory";
+        sqlite3_close(db);
+        refuse(path, "cannot open: " + msg);
+    }
+    sqlite3_busy_timeout(db, 2000);
+    return db;
+}
+
+void createEmpty(const std::string& path)
+{
+    const std::string tmp = path + ".creating-" + std::to_string(::getpid());
+    ::unlink(tmp.c_str());
+    sqlite3* db = nullptr;
+    if (sqlite3_open_v2(tmp.c_str(), &db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) != SQLITE_OK) {
+        const std::string msg = db ? sqlite3_errmsg(db) : "out of memory";
+        sqlite3_close(db);
+        refuse(path, "cannot create the project: " + msg);
+    }
+    try {
+        sql::exec(db, "PRAGMA journal_mode = WAL", path);
+        schema::create(db, path);
+    } catch (...) {
+        sqlite3_close(db);
+        ::unlink(tmp.c_str());
+        throw;
+    }
+    sqlite3_close(db); // checkpoints: the temporary file alone holds the project now
+    int rc = ::link(tmp.c_str(), path.c_str());
+    int err = errno;
+    if (rc != 0 && err != EEXIST && ::access(path.c_str(), F_OK) != 0) {
+        // A file system without hard links: a rename, which is atomic too (but would replace a
+        // project created in between, which the check just above makes unlikely).
+        rc = ::rename(tmp.c_str(), path.c_str());
+        err = errno;
+    }
+    ::unlink(tmp.c_str());
+    for (const char* ext : {"-wal", "-shm"})
+        ::unlink((tmp + ext).c_str());
+    if (rc != 0 && err != EEXIST)
+        refuse(path, "cannot create the project: " + std::string(std::strerror(err)));
+}
+
+WriteLock::WriteLock(const std::string& path)
+{
+    m_fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (m_fd < 0 || ::flock(m_fd, LOCK_EX | LOCK_NB) != 0) {
+        if (m_fd >= 0)
+            ::close(m_fd);
+        refuse(path, "is in use by another MPC Tuner process (close it, or wait until its study ends)");
+    }
+}
+
+WriteLock::~WriteLock() { ::close(m_fd); }
+
+bool inUse(const std::string& path)
+{
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0)
+        return false;
+    const bool busy = ::flock(fd, LOCK_EX | LOCK_NB) != 0;
+    ::close(fd);
+    return busy;
+}
+
+} // namespace mpct::projectfile

@@ -1,0 +1,24 @@
+#pragma once
+/// \file Schema.h
+/// The project file's tables, and how an older file is brought up to date. Version 1 was the
+/// first release; version 2 added `trajectories`.
+
+#include <sqlite3.h>
+
+#include <string>
+#include <vector>
+
+namespace mpct::schema {
+
+constexpr int kVersion = 2;
+constexpr int kApplicationId = 0x4D504354; // "MPCT"
+
+/// Creates the tables and writes the application id and the schema version, all in one
+/// transaction: a file is either a complete empty project or not one at all.
+void create(sqlite3* db, const std::string& where);
+/// Upgrades a file of version `from` < kVersion, in one transaction.
+void migrate(sqlite3* db, int from, const std::string& where);
+/// The tables a file of `version` has.
+std::vector<std::string> tables(int version);
+
+} // namespace mpct::schema
