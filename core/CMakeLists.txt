@@ -46,7 +46,7 @@ function(mpct_layer name)
   target_link_libraries(mpct_${name}_layer_check PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,mpct_${name}>" ${below})
 endfunction()
 
-mpct_layer(base SOURCES base/Machine.cpp base/NativeLibrary.cpp base/Reproducible.cpp
+mpct_layer(base SOURCES base/Machine.cpp base/NativeLibrary.cpp base/Process.cpp base/Reproducible.cpp
   PRIVATE ${CMAKE_DL_LIBS})
 mpct_layer(expr SOURCES expr/CSource.cpp expr/ExpressionParser.cpp expr/GinacBridge.cpp expr/Symbolic.cpp expr/Tape.cpp
   PRIVATE PkgConfig::GINAC)

@@ -1,10 +1,10 @@
 #include "base/NativeLibrary.h"
 
 #include "base/Machine.h"
+#include "base/Process.h"
 
 #include <dlfcn.h>
 #include <fcntl.h>
-#include <spawn.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -17,8 +17,6 @@
 #include <fstream>
 #include <sstream>
 #include <vector>
-
-extern char** environ;
 
 namespace mpct {
 
@@ -82,21 +80,15 @@ bool compileTo(const std::string& cc, const std::vector<std::string>& flags, con
     args.insert(args.end(), flags.begin(), flags.end());
     for (const std::string& a : {std::string("-o"), out, src, std::string("-lm")})
         args.push_back(a);
-    std::vector<char*> argv;
-    for (auto& a : args)
-        argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&fa, 1, 2);
-    pid_t pid = 0;
-    const int rc = posix_spawnp(&pid, cc.c_str(), &fa, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&fa);
+    SpawnOptions options;
+    options.outputFile = log;
+    options.searchPath = true;
+    std::string why;
+    const Child child = spawn(args, options, why);
     int status = 0;
-    if (rc != 0) {
-        error = "cannot run the C compiler '" + cc + "': " + std::strerror(rc);
-    } else if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    if (child.pid < 0) {
+        error = "cannot run the C compiler '" + cc + "': " + why;
+    } else if ((status = waitFor(child.pid)) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
         error = "the C compiler '" + cc + "' failed on " + src + ":\n" + readFile(log);
     } else if (std::rename(out.c_str(), so.c_str()) != 0) {
         error = "cannot move the compiled library to " + so + ": " + std::strerror(errno);

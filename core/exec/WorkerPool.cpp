@@ -1,5 +1,6 @@
 #include "exec/WorkerPool.h"
 
+#include "base/Process.h"
 #include "ocp/OcpModel.h"
 #include "problem/ProblemReader.h"
 
@@ -36,38 +37,26 @@ WorkerPool::WorkerPool(const std::string& workerExe, int jobs, const WorkerSetup
     // A worker that dies must not kill us with SIGPIPE; the write error is reported instead.
     std::signal(SIGPIPE, SIG_IGN);
     const std::string setupLine = protocol::encodeSetup(setup) + "\n";
-    for (int i = 0; i < jobs; ++i) {
-        int down[2], up[2];
-        if (::pipe(down) != 0 || ::pipe(up) != 0)
-            throw std::runtime_error(std::string("cannot create pipes: ") + std::strerror(errno));
-        const pid_t pid = ::fork();
-        if (pid < 0)
-            throw std::runtime_error(std::string("cannot start a worker: ") + std::strerror(errno));
-        if (pid == 0) {
-            ::dup2(down[0], 0);
-            ::dup2(up[1], 1);
-            ::close(down[0]);
-            ::close(down[1]);
-            ::close(up[0]);
-            ::close(up[1]);
-            // Other workers' pipe ends must not stay open in this child.
-            for (const Worker& w : m_workers) {
-                ::close(w.toChild);
-                ::close(w.fromChild);
+    SpawnOptions pipes;
+    pipes.pipeStdin = true;
+    pipes.pipeStdout = true;
+    try {
+        for (int i = 0; i < jobs; ++i) {
+            std::string why;
+            const Child c = spawn({workerExe, "worker"}, pipes, why);
+            if (c.pid < 0)
+                throw std::runtime_error("cannot start the worker " + workerExe + ": " + why);
+            m_workers.push_back(Worker{c.pid, c.in, c.out, {}, -1});
+            try {
+                writeAll(c.in, setupLine);
+            } catch (const std::runtime_error&) {
+                throw std::runtime_error("worker process " + std::to_string(c.pid) + " (" + workerExe +
+                                         ") ended before it took its set-up");
             }
-            const char* argv[] = {workerExe.c_str(), "worker", nullptr};
-            ::execv(workerExe.c_str(), const_cast<char* const*>(argv));
-            std::fprintf(stderr, "mpctuner: cannot run worker %s: %s\n", workerExe.c_str(), std::strerror(errno));
-            ::_exit(127);
         }
-        ::close(down[0]);
-        ::close(up[1]);
-        Worker w;
-        w.pid = pid;
-        w.toChild = down[1];
-        w.fromChild = up[0];
-        m_workers.push_back(w);
-        writeAll(w.toChild, setupLine);
+    } catch (...) {
+        stopAll(); // the workers started so far end with us
+        throw;
     }
 }
 
@@ -83,8 +72,7 @@ void WorkerPool::stopAll()
     for (Worker& w : m_workers) {
         if (w.busyWith >= 0)
             ::kill(w.pid, SIGTERM); // mid-evaluation after a cancel: no need to wait for it
-        int status = 0;
-        ::waitpid(w.pid, &status, 0);
+        waitFor(w.pid);
         if (w.fromChild >= 0)
             ::close(w.fromChild);
         w.fromChild = -1;
@@ -132,7 +120,13 @@ void WorkerPool::run(const std::vector<EvalRequest>& requests,
                 const std::string line = w.buffer.substr(0, nl);
                 w.buffer.erase(0, nl + 1);
                 long id = -1;
-                BatchEvaluation e = protocol::decodeResult(line, id);
+                BatchEvaluation e;
+                try {
+                    e = protocol::decodeResult(line, id);
+                } catch (const codec::DecodeError& bad) {
+                    throw std::runtime_error("worker process " + std::to_string(w.pid) +
+                                             " answered something that is not a result (" + bad.what() + ")");
+                }
                 if (id != w.busyWith)
                     throw std::runtime_error("worker answered request " + std::to_string(id) + ", expected " +
                                              std::to_string(w.busyWith));

@@ -43,7 +43,14 @@ Outcome run(const std::string& args)
 
 std::string example(const char* name) { return std::string(MPCT_SOURCE_DIR) + "/resources/examples/" + name; }
 
-std::string tmp(const std::string& name) { return std::string(MPCT_BINARY_DIR) + "/tests/" + name; }
+/// A file in a directory of the running test's own: ctest -j runs tests side by side.
+std::string tmp(const std::string& name)
+{
+    const std::string dir = std::string(MPCT_BINARY_DIR) + "/tests/cli/" +
+                            ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    std::filesystem::create_directories(dir);
+    return dir + "/" + name;
+}
 
 nlohmann::json readJson(const std::string& path)
 {
@@ -259,12 +266,11 @@ TEST(Cli, AdmissibleAlphaSearchKeepsCandidatesThePaperSearchLoses)
 
 TEST(Cli, ProjectCommandsOnAFinishedStudy)
 {
-    const std::string proj = tmp("full.mpcproj"); // written by the test above when run first
-    if (!std::filesystem::exists(proj)) {
-        Outcome r = run("study " + example("pvtol.toml") +
-                        " --trials 6 --batches 3 --batch-size 2 --dev-acc 0.3 --clock model --seed 3 --project " + proj);
-        ASSERT_EQ(r.code, 0) << r.out;
-    }
+    const std::string proj = tmp("full.mpcproj");
+    removeProject(proj);
+    Outcome r = run("study " + example("pvtol.toml") +
+                    " --trials 6 --batches 3 --batch-size 2 --dev-acc 0.3 --clock model --seed 3 --project " + proj);
+    ASSERT_EQ(r.code, 0) << r.out;
     Outcome l = run("list " + proj);
     EXPECT_EQ(l.code, 0);
     EXPECT_NE(l.out.find("PVTOL"), std::string::npos);
