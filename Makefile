@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 EXAMPLE ?= resources/examples/pvtol.toml
 
-.PHONY: all setup configure build run test bench screenshots clean
+.PHONY: all setup configure build run test bench screenshots format clean
 
 all: build
 
@@ -48,6 +48,10 @@ screenshots: build
 	QT_QPA_PLATFORM=offscreen $(BUILD)/app/mpctuner-workbench --tab 1 --screenshot docs/screenshots/search-space.png
 	QT_QPA_PLATFORM=offscreen $(BUILD)/app/mpctuner-workbench --tab 2 --screenshot docs/screenshots/study.png
 	for t in 0 1 2 3; do QT_QPA_PLATFORM=offscreen $(BUILD)/app/mpctuner-workbench --project $(PROJECT) --tab 3 --results-tab $$t --screenshot docs/screenshots/results-$$t.png; done
+
+# Rewrites the C++ sources as .clang-format says (the test `format` checks it).
+format:
+	git ls-files '*.cpp' '*.h' '*.c' | xargs clang-format -i
 
 clean:
 	rm -rf $(BUILD)

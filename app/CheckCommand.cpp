@@ -41,8 +41,8 @@ int runCheck(const std::string& file, bool listing, bool nativeSource)
     const Model* m = &om->model();
     const Problem& p = *r.problem;
     std::cout << file << ": " << (p.name.empty() ? "(unnamed)" : p.name) << " is valid\n";
-    std::cout << "  nx=" << p.nx() << " nu=" << p.nu() << " np=" << p.np() << " nq=" << p.nq()
-              << " nc=" << p.nc() << "  tau=" << p.tau << " s\n";
+    std::cout << "  nx=" << p.nx() << " nu=" << p.nu() << " np=" << p.np() << " nq=" << p.nq() << " nc=" << p.nc()
+              << "  tau=" << p.tau << " s\n";
     std::cout << "  x: " << join(p.x) << "\n  u: " << join(p.u) << "\n";
     if (!p.p.empty())
         std::cout << "  p: " << join(p.p) << "\n";
@@ -50,10 +50,10 @@ int runCheck(const std::string& file, bool listing, bool nativeSource)
         std::cout << "  q: " << join(p.q) << "\n";
     std::cout << "  instructions per function:\n";
     const std::pair<const char*, const Tape*> functions[] = {
-        {"f", &m->dynamics()},          {"f, df/dx, df/du", &m->dynamicsJacobian()},
-        {"c", &m->constraints()},       {"c, dc/dx, dc/du", &m->constraintsJacobian()},
-        {"l", &m->stageCost()},         {"l, grad, Hess", &m->stageCostDerivatives()},
-        {"Psi", &m->terminalCost()},    {"Psi, grad, Hess", &m->terminalCostDerivatives()},
+        {"f", &m->dynamics()},       {"f, df/dx, df/du", &m->dynamicsJacobian()},
+        {"c", &m->constraints()},    {"c, dc/dx, dc/du", &m->constraintsJacobian()},
+        {"l", &m->stageCost()},      {"l, grad, Hess", &m->stageCostDerivatives()},
+        {"Psi", &m->terminalCost()}, {"Psi, grad, Hess", &m->terminalCostDerivatives()},
     };
     // Structural zeros are skipped by the OCP's derivative sweeps: worth seeing.
     for (const auto& [name, t] : functions) {
@@ -62,8 +62,8 @@ int runCheck(const std::string& file, bool listing, bool nativeSource)
             nonzero += !t->isZeroOutput(i);
         char label[16];
         std::snprintf(label, sizeof label, "%-15s", name);
-        std::cout << "    " << label << ": " << t->numInstructions() << " (" << t->numOutputs() << " outputs, " << nonzero
-                  << " not structurally zero)\n";
+        std::cout << "    " << label << ": " << t->numInstructions() << " (" << t->numOutputs() << " outputs, "
+                  << nonzero << " not structurally zero)\n";
     }
     // Compiles the model's sweeps now if the cache does not have them yet.
     std::cout << "  OCP sweeps: " << om->nativeStatus() << "\n";

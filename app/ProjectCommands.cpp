@@ -1,9 +1,9 @@
 // `mpctuner resume | list | export`: working with a project file.
 #include "Commands.h"
 
+#include "session/StudySession.h"
 #include "store/Export.h"
 #include "store/ProjectStore.h"
-#include "session/StudySession.h"
 
 #include <cstdio>
 #include <fstream>
@@ -61,7 +61,8 @@ int list(const std::string& path)
             std::printf("  %ld  problem %ld  %-11s  %d candidates, %d x %d scenarios, dev_acc %g, clock %s  "
                         "%d evaluations stored, batches done %zu/%d",
                         s.id, s.problemId, toString(status), s.options.nTrials, s.options.nBatches, s.options.batchSize,
-                        s.options.eval.sim.devAcc, toString(s.options.eval.clock), s.evaluations, excl.size(), s.options.nBatches);
+                        s.options.eval.sim.devAcc, toString(s.options.eval.clock), s.evaluations, excl.size(),
+                        s.options.nBatches);
             if (s.status == StudyStatus::Finished)
                 std::printf(", %d admissible, %.1f s", adm, s.wallSeconds);
             std::printf("  (started %s)\n", s.started.c_str());
@@ -145,7 +146,8 @@ void addProjectCommands(CLI::App& app, int& exitCode)
         auto* cand = cmd->add_option("--candidate", a->candidate, "candidate index");
         cmd->add_flag("--best", a->best, "the admissible setting of lowest cost (the default)")->excludes(cand);
         cmd->add_option("--format", a->format, "json | header | csv")->capture_default_str();
-        cmd->add_flag("--indicators", a->indicators, "with --format csv: per-scenario indicators of the admissible settings");
+        cmd->add_flag("--indicators", a->indicators,
+                      "with --format csv: per-scenario indicators of the admissible settings");
         cmd->add_option("--out", a->out, "write to this file instead of standard output");
         cmd->callback([a, &exitCode] { exitCode = exportCmd(*a); });
     }

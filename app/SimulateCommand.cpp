@@ -128,8 +128,7 @@ int runSimulate(const SimulateArgs& a)
     const double tau = prob.tau;
     std::cout << std::setprecision(4);
     std::cout << prob.name << " closed loop, T = " << opt.T << " s, clock " << toString(r.clock) << ", solver "
-              << toString(solver->kind())
-              << " (" << toString(so.hessian) << ")\n";
+              << toString(solver->kind()) << " (" << toString(so.hessian) << ")\n";
     std::cout << "setting: " << pi.str() << "\n";
     std::cout << "  tau_u = " << pi.tauU(tau) << " s, n_steps = " << pi.nSteps() << ", T_pred = " << pi.tPred(tau)
               << " s, m = " << r.m << " updates, budget dev_acc*tau_u = " << r.budget * 1e3 << " ms\n";
@@ -155,7 +154,8 @@ int runSimulate(const SimulateArgs& a)
         std::cout << "failure: " << r.failure << "\n";
     if (!r.x.empty())
         std::cout << "final state: " << vec(r.x.back()) << " at t = " << r.t.back() << " s\n";
-    std::cout << (r.success() ? "=> the setting succeeds on this scenario\n" : "=> the setting fails on this scenario\n");
+    std::cout << (r.success() ? "=> the setting succeeds on this scenario\n"
+                              : "=> the setting fails on this scenario\n");
     if (!a.out.empty()) {
         writeCsv(a.out, prob, r, pi.kappa);
         std::cout << "trajectories written to " << a.out << "\n";
@@ -182,7 +182,8 @@ void addSimulateCommand(CLI::App& app, int& exitCode)
     cmd->add_option("--gamma", a->gamma, "contraction rate")->capture_default_str();
     cmd->add_option("--c-max", a->cMax, "allowed constraint violation")->capture_default_str();
     cmd->add_option("--clock", a->clock, "wall | cpu | model")->capture_default_str();
-    cmd->add_option("--hessian", a->hessian, "gauss-newton | exact | limited-memory (Ipopt only)")->capture_default_str();
+    cmd->add_option("--hessian", a->hessian, "gauss-newton | exact | limited-memory (Ipopt only)")
+        ->capture_default_str();
     cmd->add_option("--solver", a->solver, "ipopt | fast")->capture_default_str();
     cmd->add_flag("--nominal-model", a->nominal, "controller uses nominal p, plant the scenario's p");
     cmd->add_option("--out", a->out, "write trajectories as CSV");

@@ -3,11 +3,11 @@
 // `mpctuner certify ...`: scenario counts for a certificate. `mpctuner worker`: internal.
 #include "Commands.h"
 
+#include "StudyReport.h"
 #include "design/Study.h"
 #include "exec/WorkerPool.h"
 #include "problem/ProblemReader.h"
 #include "session/StudySession.h"
-#include "StudyReport.h"
 
 #include <atomic>
 #include <chrono>
@@ -51,7 +51,8 @@ public:
     void batchFinished(int batch, int excluded) override
     {
         if (!m_tty)
-            std::fprintf(stderr, "batch %d/%d done: %d excluded so far (%.1f s)\n", batch + 1, m_batches, excluded, elapsed());
+            std::fprintf(stderr, "batch %d/%d done: %d excluded so far (%.1f s)\n", batch + 1, m_batches, excluded,
+                         elapsed());
     }
 
     void evaluated(const EvalRequest&, const BatchEvaluation& e) override { m_solverSeconds += e.solverSeconds; }
@@ -64,10 +65,7 @@ public:
             std::fprintf(stderr, "\n");
     }
     void setBatches(int n) { m_batches = n; }
-    double elapsed() const
-    {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count();
-    }
+    double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count(); }
     double solverSeconds() const { return m_solverSeconds; }
 
 private:
@@ -109,7 +107,9 @@ int runSession(StudySession& session, int jobs, const std::string& json, Project
     std::signal(SIGINT, onSigint);
     if (store)
         std::cerr << "recording study " << session.studyId() << " into " << store->path()
-                  << (session.storedEvaluations() ? " (resuming: " + std::to_string(session.storedEvaluations()) + " evaluations already stored)" : std::string())
+                  << (session.storedEvaluations() ? " (resuming: " + std::to_string(session.storedEvaluations()) +
+                                                        " evaluations already stored)"
+                                                  : std::string())
                   << "\n";
     StudyResult res;
     try {
@@ -206,18 +206,24 @@ void addStudyCommand(CLI::App& app, int& exitCode)
     cmd->add_option("--scenario-seed", o.scenarioSeed, "seed of the scenario batches")->capture_default_str();
     cmd->add_option("--clock", a->clock, "wall | cpu | model")->capture_default_str();
     cmd->add_option("--hessian", a->hessian, "gauss-newton | exact | limited-memory")->capture_default_str();
-    cmd->add_option("--solver", a->solver, "ipopt (as in the paper) | fast (dense projected Newton, thread-safe)")->capture_default_str();
+    cmd->add_option("--solver", a->solver, "ipopt (as in the paper) | fast (dense projected Newton, thread-safe)")
+        ->capture_default_str();
     cmd->add_option("--jobs", a->jobs, "worker processes (ipopt) or threads (fast)")->capture_default_str();
     cmd->add_flag("--log-penalties", o.bounds.logPenalties, "interpolate rho_f and rho_cstr on a log scale");
-    cmd->add_flag("--sample-solver", o.sampleSolver, "draw each candidate's solver (ipopt or fast) as a design component");
+    cmd->add_flag("--sample-solver", o.sampleSolver,
+                  "draw each candidate's solver (ipopt or fast) as a design component");
     cmd->add_option("--alpha-search", a->alphaSearch,
                     "phase 1 looks for the largest alpha that is: realtime (real-time feasible, as in the paper) | "
                     "admissible (passes every condition on A0)")
         ->capture_default_str();
     cmd->add_flag("--nominal-model", a->nominal, "controllers use nominal p, plants the scenario's p");
     auto range = [&](const char* name, auto& lo, auto& hi, const char* what) {
-        cmd->add_option(std::string("--") + name + "-min", lo, std::string("lower bound of ") + what)->capture_default_str()->group("Design bounds");
-        cmd->add_option(std::string("--") + name + "-max", hi, std::string("upper bound of ") + what)->capture_default_str()->group("Design bounds");
+        cmd->add_option(std::string("--") + name + "-min", lo, std::string("lower bound of ") + what)
+            ->capture_default_str()
+            ->group("Design bounds");
+        cmd->add_option(std::string("--") + name + "-max", hi, std::string("upper bound of ") + what)
+            ->capture_default_str()
+            ->group("Design bounds");
     };
     range("kappa", o.bounds.kappaMin, o.bounds.kappaMax, "kappa");
     range("mu", o.bounds.muMin, o.bounds.muMax, "mu_d");
@@ -225,8 +231,12 @@ void addStudyCommand(CLI::App& app, int& exitCode)
     range("rho-f", o.bounds.rhoFMin, o.bounds.rhoFMax, "rho_f");
     range("rho-cstr", o.bounds.rhoCstrMin, o.bounds.rhoCstrMax, "rho_cstr");
     range("max-iter", o.bounds.maxIterMin, o.bounds.maxIterMax, "max_iter");
-    cmd->add_option("--n-ctr-min", o.bounds.nCtrMin, "minimum number of control instants")->capture_default_str()->group("Design bounds");
-    cmd->add_option("--sigma-max", o.bounds.sigmaMax, "largest shape exponent")->capture_default_str()->group("Design bounds");
+    cmd->add_option("--n-ctr-min", o.bounds.nCtrMin, "minimum number of control instants")
+        ->capture_default_str()
+        ->group("Design bounds");
+    cmd->add_option("--sigma-max", o.bounds.sigmaMax, "largest shape exponent")
+        ->capture_default_str()
+        ->group("Design bounds");
     cmd->add_option("--delta", o.delta, "confidence parameter of the stated certificate")->capture_default_str();
     cmd->add_option("--json", a->json, "write the full results as JSON");
     cmd->add_option("--project", a->project, "record the study into this project file (.mpcproj), created if missing");
@@ -252,20 +262,22 @@ void addCertifyCommand(CLI::App& app, int& exitCode)
     cmd->add_flag("--paper", a->paper, "K rounded down to three decimals, as the paper's Table I")->excludes(ex);
     cmd->add_option("--scenarios", a->scenarios, "instead: the eta that this many scenarios certify");
     cmd->callback([a, &exitCode] {
-        const CertificationBound b = a->exact ? CertificationBound::Exact
-                                   : a->paper ? CertificationBound::Paper
-                                              : CertificationBound::Conservative;
+        const CertificationBound b = a->exact   ? CertificationBound::Exact
+                                     : a->paper ? CertificationBound::Paper
+                                                : CertificationBound::Conservative;
         try {
             if (a->scenarios > 0) {
                 const double eta = certifiedEta(a->scenarios, a->trials, a->delta, a->failures, b);
-                std::cout << "with " << a->scenarios << " scenarios, " << a->trials << " candidates and <= " << a->failures
-                          << " failure" << (a->failures == 1 ? "" : "s") << ": with confidence " << 1 - a->delta
-                          << ", failure probability <= " << eta << " (" << toString(b) << ")\n";
+                std::cout << "with " << a->scenarios << " scenarios, " << a->trials
+                          << " candidates and <= " << a->failures << " failure" << (a->failures == 1 ? "" : "s")
+                          << ": with confidence " << 1 - a->delta << ", failure probability <= " << eta << " ("
+                          << toString(b) << ")\n";
             } else {
                 const long n = scenariosNeeded(a->trials, a->eta, a->delta, a->failures, b);
                 std::cout << n << "\n";
-                std::cerr << "scenarios needed for eta = " << a->eta << ", delta = " << a->delta << ", N_trials = "
-                          << a->trials << ", r = " << a->failures << " (" << toString(b) << " bound)\n";
+                std::cerr << "scenarios needed for eta = " << a->eta << ", delta = " << a->delta
+                          << ", N_trials = " << a->trials << ", r = " << a->failures << " (" << toString(b)
+                          << " bound)\n";
             }
             exitCode = 0;
         } catch (const std::exception& e) {

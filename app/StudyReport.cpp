@@ -24,24 +24,26 @@ void StudyReport::print(std::ostream& os) const
     const double tau = problem.tau;
     const int n = static_cast<int>(r.candidates.size());
     const auto adm = r.admissibleByCost();
-    os << "\n" << problem.name << ": " << n << " candidates, " << options.nBatches << " batches of " << options.batchSize
+    os << "\n"
+       << problem.name << ": " << n << " candidates, " << options.nBatches << " batches of " << options.batchSize
        << " scenarios, dev_acc = " << options.eval.sim.devAcc << ", gamma = " << options.eval.sim.gamma
        << ", c_max = " << options.eval.sim.cMax << ", T = " << options.eval.sim.T << " s, eps = " << options.eps
        << ", clock " << toString(options.eval.clock)
        << (options.alphaSearch == AlphaSearch::Admissible ? ", alpha search: largest admissible alpha" : "") << "\n\n";
-    os << "admissible settings: " << adm.size() << " of " << n << " (" << fmt("%.0f", 100.0 * adm.size() / std::max(1, n))
-       << "%), best first\n";
+    os << "admissible settings: " << adm.size() << " of " << n << " ("
+       << fmt("%.0f", 100.0 * adm.size() / std::max(1, n)) << "%), best first\n";
     if (!adm.empty()) {
-        os << "    #  kappa  tau_u  n_steps  N_pred  T_pred  n_ctr      rho_f   rho_cstr  max_iter  alpha      cost   C_RT   C_gamma  C_cstr"
+        os << "    #  kappa  tau_u  n_steps  N_pred  T_pred  n_ctr      rho_f   rho_cstr  max_iter  alpha      cost   "
+              "C_RT   C_gamma  C_cstr"
            << (options.sampleSolver ? "  solver" : "") << "\n";
         for (int i : adm) {
             const Candidate& c = r.candidates[static_cast<size_t>(i)];
             const DesignVector& p = c.pi;
             char line[256];
             std::snprintf(line, sizeof line,
-                          "%5d  %5d  %5.3f  %7d  %6d  %6.2f  %5d  %9.3g  %9.3g  %8d  %5.3f  %8.4g  %5.2f  %8.3f  %6.3f", c.index,
-                          p.kappa, p.tauU(tau), p.nSteps(), p.N_pred, p.tPred(tau), p.n_ctr, p.rho_f, p.rho_cstr,
-                          p.max_iter, c.alphaHat, c.meanCost(), c.worstCRT, c.worstCGamma, c.worstCCstr);
+                          "%5d  %5d  %5.3f  %7d  %6d  %6.2f  %5d  %9.3g  %9.3g  %8d  %5.3f  %8.4g  %5.2f  %8.3f  %6.3f",
+                          c.index, p.kappa, p.tauU(tau), p.nSteps(), p.N_pred, p.tPred(tau), p.n_ctr, p.rho_f,
+                          p.rho_cstr, p.max_iter, c.alphaHat, c.meanCost(), c.worstCRT, c.worstCGamma, c.worstCCstr);
             os << line << (options.sampleSolver ? std::string("  ") + toString(c.solver) : std::string()) << "\n";
         }
     }
@@ -67,7 +69,8 @@ void StudyReport::print(std::ostream& os) const
             if (cond.rfind("failure:", 0) == 0)
                 cond = "numerical failure";
             if (c.exclusion.batch == 0)
-                ++phase1[c.exclusion.alpha == 0.0 && (cond == "real-time" || options.alphaSearch == AlphaSearch::Admissible)
+                ++phase1[c.exclusion.alpha == 0.0 &&
+                                 (cond == "real-time" || options.alphaSearch == AlphaSearch::Admissible)
                              ? cond + " at alpha = 0"
                              : cond + " at alpha_hat"];
             else
@@ -81,13 +84,16 @@ void StudyReport::print(std::ostream& os) const
     if (phase1.empty() && phase2.empty())
         os << "  none\n";
     if (collapsedAtAlphaOne(options, r.candidates))
-        os << "hint: the candidates reached alpha = 1 (real-time feasible even at the most expensive setting, the same for\n"
-              "  all of them) and that setting failed; --alpha-search admissible backs off to cheaper alphas that pass A0\n";
+        os << "hint: the candidates reached alpha = 1 (real-time feasible even at the most expensive setting, the same "
+              "for\n"
+              "  all of them) and that setting failed; --alpha-search admissible backs off to cheaper alphas that pass "
+              "A0\n";
     if (!r.cancelled)
-        os << "certificate: every admissible setting passed all " << r.scenariosPerSurvivor << " scenarios; with confidence "
-           << 1 - r.delta << ", its failure probability is <= " << fmt("%.4g", r.certifiedEta) << " ("
-           << toString(options.certification) << " bound, N_trials = " << options.nTrials << ", r = "
-           << options.admittedFailures << ")\n";
+        os << "certificate: every admissible setting passed all " << r.scenariosPerSurvivor
+           << " scenarios; with confidence " << 1 - r.delta
+           << ", its failure probability is <= " << fmt("%.4g", r.certifiedEta) << " ("
+           << toString(options.certification) << " bound, N_trials = " << options.nTrials
+           << ", r = " << options.admittedFailures << ")\n";
     else
         os << "certificate: none (the study was interrupted)\n";
     os << "evaluations: " << r.evaluationsRun << " run, " << r.cacheHits << " answered by identical settings\n";
@@ -120,7 +126,8 @@ std::string StudyReport::json() const
              {"evaluation", codec::encode(options.eval)}}},
            {"admissible", result.admissibleByCost()},
            {"excluded_after_batch", result.excludedAfterBatch},
-           {"certificate", {{"scenarios", result.scenariosPerSurvivor}, {"eta", result.certifiedEta}, {"delta", result.delta}}},
+           {"certificate",
+            {{"scenarios", result.scenariosPerSurvivor}, {"eta", result.certifiedEta}, {"delta", result.delta}}},
            {"evaluations_run", result.evaluationsRun},
            {"cache_hits", result.cacheHits},
            {"cancelled", result.cancelled},

@@ -27,13 +27,15 @@ int main(int argc, char** argv)
     const auto scenarios = drawScenarios(*rr.problem, 42, 3);
     std::unique_ptr<Clock> clockPtr = makeClock(clockKind, SolverKind::Ipopt); // the model clock is not measured here
     const Clock& clock = *clockPtr;
-    std::printf("| solver | Hessian | N_pred | n_ctr | n_steps | max_iter | ms/solve | ms/iteration | iterations | evals/solve | in our evaluations | mean J_ol |\n");
+    std::printf("| solver | Hessian | N_pred | n_ctr | n_steps | max_iter | ms/solve | ms/iteration | iterations | "
+                "evals/solve | in our evaluations | mean J_ol |\n");
     std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
     struct Variant {
         SolverKind solver;
         HessianMode h;
     };
-    std::vector<Variant> variants{{SolverKind::Ipopt, HessianMode::GaussNewton}, {SolverKind::Fast, HessianMode::GaussNewton}};
+    std::vector<Variant> variants{{SolverKind::Ipopt, HessianMode::GaussNewton},
+                                  {SolverKind::Fast, HessianMode::GaussNewton}};
     if (!quick) {
         variants.push_back({SolverKind::Ipopt, HessianMode::Exact});
         variants.push_back({SolverKind::Ipopt, HessianMode::LimitedMemory});
@@ -74,10 +76,11 @@ int main(int argc, char** argv)
                             eval += r.evalSeconds;
                             evals += r.evaluations;
                         }
-                        std::printf("| %s | %s | %d | %d | %d | %d | %.3f | %.4f | %.1f | %.1f | %.0f%% | %.1f |\n", toString(v.solver),
-                                    toString(v.h), N, pi.n_ctr, pi.nSteps(), it, 1e3 * total / solves,
-                                    1e3 * total / std::max(1L, iters), static_cast<double>(iters) / solves,
-                                    static_cast<double>(evals) / solves, 100.0 * eval / total, jol / solves);
+                        std::printf("| %s | %s | %d | %d | %d | %d | %.3f | %.4f | %.1f | %.1f | %.0f%% | %.1f |\n",
+                                    toString(v.solver), toString(v.h), N, pi.n_ctr, pi.nSteps(), it,
+                                    1e3 * total / solves, 1e3 * total / std::max(1L, iters),
+                                    static_cast<double>(iters) / solves, static_cast<double>(evals) / solves,
+                                    100.0 * eval / total, jol / solves);
                         std::fflush(stdout);
                     }
     return 0;

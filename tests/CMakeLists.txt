@@ -19,3 +19,6 @@ gtest_discover_tests(test_cli DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)
 if(MPCT_BUILD_GUI)
   add_subdirectory(widgets)
 endif()
+
+# The sources are as .clang-format writes them.
+add_test(NAME format COMMAND ${PROJECT_SOURCE_DIR}/tools/check-format.sh)

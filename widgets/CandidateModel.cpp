@@ -30,8 +30,9 @@ QVariant CandidateModel::headerData(int s, Qt::Orientation o, int role) const
 {
     if (o != Qt::Horizontal || role != Qt::DisplayRole)
         return {};
-    static const char* names[] = {"#", "status", "solver", "kappa", "tau_u", "n_steps", "N_pred", "T_pred", "n_ctr", "rho_f",
-                                  "rho_cstr", "max_iter", "alpha", "cost", "C_RT", "C_gamma", "C_cstr", "reason"};
+    static const char* names[] = {"#",      "status", "solver", "kappa",   "tau_u",    "n_steps",
+                                  "N_pred", "T_pred", "n_ctr",  "rho_f",   "rho_cstr", "max_iter",
+                                  "alpha",  "cost",   "C_RT",   "C_gamma", "C_cstr",   "reason"};
     if (s == Status)
         return tr("status");
     if (s == Cost)
@@ -56,26 +57,71 @@ QVariant CandidateModel::data(const QModelIndex& idx, int role) const
     double num = 0;
     QString text;
     switch (idx.column()) {
-    case Index: num = c.index; text = QString::number(c.index); break;
+    case Index:
+        num = c.index;
+        text = QString::number(c.index);
+        break;
     case Status:
         num = static_cast<int>(c.status);
         text = adm ? tr("admissible") : c.status == Candidate::Status::Excluded ? tr("excluded") : tr("pending");
         break;
     case Solver: text = QString::fromLatin1(toString(c.solver)); break;
-    case Kappa: num = p.kappa; text = decided ? QString::number(p.kappa) : QString(); break;
-    case TauU: num = p.tauU(m_tau); text = decided ? QString::number(num, 'g', 4) : QString(); break;
-    case NSteps: num = p.nSteps(); text = decided ? QString::number(p.nSteps()) : QString(); break;
-    case NPred: num = p.N_pred; text = decided ? QString::number(p.N_pred) : QString(); break;
-    case TPred: num = p.tPred(m_tau); text = decided ? QString::number(num, 'g', 4) : QString(); break;
-    case NCtr: num = p.n_ctr; text = decided ? QString::number(p.n_ctr) : QString(); break;
-    case RhoF: num = p.rho_f; text = decided ? QString::number(p.rho_f, 'g', 4) : QString(); break;
-    case RhoCstr: num = p.rho_cstr; text = decided ? QString::number(p.rho_cstr, 'g', 4) : QString(); break;
-    case MaxIter: num = p.max_iter; text = decided ? QString::number(p.max_iter) : QString(); break;
-    case Alpha: num = c.alphaHat; text = decided ? QString::number(c.alphaHat, 'g', 4) : QString(); break;
-    case Cost: num = adm ? c.meanCost() : 1e300; text = adm ? QString::number(c.meanCost(), 'g', 6) : QString(); break;
-    case CRT: num = c.worstCRT; text = adm ? QString::number(c.worstCRT, 'f', 3) : QString(); break;
-    case CGamma: num = c.worstCGamma; text = adm ? QString::number(c.worstCGamma, 'f', 3) : QString(); break;
-    case CCstr: num = c.worstCCstr; text = adm ? QString::number(c.worstCCstr, 'f', 4) : QString(); break;
+    case Kappa:
+        num = p.kappa;
+        text = decided ? QString::number(p.kappa) : QString();
+        break;
+    case TauU:
+        num = p.tauU(m_tau);
+        text = decided ? QString::number(num, 'g', 4) : QString();
+        break;
+    case NSteps:
+        num = p.nSteps();
+        text = decided ? QString::number(p.nSteps()) : QString();
+        break;
+    case NPred:
+        num = p.N_pred;
+        text = decided ? QString::number(p.N_pred) : QString();
+        break;
+    case TPred:
+        num = p.tPred(m_tau);
+        text = decided ? QString::number(num, 'g', 4) : QString();
+        break;
+    case NCtr:
+        num = p.n_ctr;
+        text = decided ? QString::number(p.n_ctr) : QString();
+        break;
+    case RhoF:
+        num = p.rho_f;
+        text = decided ? QString::number(p.rho_f, 'g', 4) : QString();
+        break;
+    case RhoCstr:
+        num = p.rho_cstr;
+        text = decided ? QString::number(p.rho_cstr, 'g', 4) : QString();
+        break;
+    case MaxIter:
+        num = p.max_iter;
+        text = decided ? QString::number(p.max_iter) : QString();
+        break;
+    case Alpha:
+        num = c.alphaHat;
+        text = decided ? QString::number(c.alphaHat, 'g', 4) : QString();
+        break;
+    case Cost:
+        num = adm ? c.meanCost() : 1e300;
+        text = adm ? QString::number(c.meanCost(), 'g', 6) : QString();
+        break;
+    case CRT:
+        num = c.worstCRT;
+        text = adm ? QString::number(c.worstCRT, 'f', 3) : QString();
+        break;
+    case CGamma:
+        num = c.worstCGamma;
+        text = adm ? QString::number(c.worstCGamma, 'f', 3) : QString();
+        break;
+    case CCstr:
+        num = c.worstCCstr;
+        text = adm ? QString::number(c.worstCCstr, 'f', 4) : QString();
+        break;
     case Reason:
         if (c.status == Candidate::Status::Excluded)
             text = tr("%1 in batch %2, scenario %3 (alpha %4)")
@@ -88,7 +134,8 @@ QVariant CandidateModel::data(const QModelIndex& idx, int role) const
     if (role == Qt::DisplayRole)
         return text;
     if (role == Qt::UserRole)
-        return idx.column() == Reason || idx.column() == Status || idx.column() == Solver ? QVariant(text) : QVariant(num);
+        return idx.column() == Reason || idx.column() == Status || idx.column() == Solver ? QVariant(text)
+                                                                                          : QVariant(num);
     return {};
 }
 

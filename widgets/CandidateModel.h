@@ -13,7 +13,27 @@ namespace mpct::gui {
 class CandidateModel : public QAbstractTableModel {
     Q_OBJECT
 public:
-    enum Column { Index, Status, Solver, Kappa, TauU, NSteps, NPred, TPred, NCtr, RhoF, RhoCstr, MaxIter, Alpha, Cost, CRT, CGamma, CCstr, Reason, ColumnCount };
+    enum Column {
+        Index,
+        Status,
+        Solver,
+        Kappa,
+        TauU,
+        NSteps,
+        NPred,
+        TPred,
+        NCtr,
+        RhoF,
+        RhoCstr,
+        MaxIter,
+        Alpha,
+        Cost,
+        CRT,
+        CGamma,
+        CCstr,
+        Reason,
+        ColumnCount
+    };
 
     explicit CandidateModel(QObject* parent = nullptr);
     void setCandidates(const std::vector<Candidate>& c, double tau);

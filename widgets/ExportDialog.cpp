@@ -32,9 +32,9 @@ ExportDialog::ExportDialog(const ProjectStore& store, long studyId, int candidat
     auto* browse = new QPushButton(tr("Browse..."), this);
     connect(browse, &QPushButton::clicked, this, [this] {
         const int f = m_format->currentData().toInt();
-        const QString filter = f == static_cast<int>(ExportFormat::SettingJson) ? tr("JSON (*.json)")
-                             : f == static_cast<int>(ExportFormat::SettingHeader) ? tr("C header (*.h)")
-                                                                                  : tr("CSV (*.csv)");
+        const QString filter = f == static_cast<int>(ExportFormat::SettingJson)     ? tr("JSON (*.json)")
+                               : f == static_cast<int>(ExportFormat::SettingHeader) ? tr("C header (*.h)")
+                                                                                    : tr("CSV (*.csv)");
         const QString p = QFileDialog::getSaveFileName(this, tr("Export to"), m_path->text(), filter);
         if (!p.isEmpty())
             m_path->setText(p);

@@ -9,8 +9,8 @@
 #include "StudyRunner.h"
 #include "ocp/OcpModel.h"
 #include "problem/ProblemReader.h"
-#include "store/ProjectStore.h"
 #include "session/StudySession.h"
+#include "store/ProjectStore.h"
 
 #include <QAction>
 #include <QApplication>
@@ -60,12 +60,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
         m_studyId = id;
         showStoredStudy(id);
         statusBar()->showMessage(r.cancelled ? tr("Study %1 interrupted; Study > Resume continues it").arg(id)
-                                             : tr("Study %1 finished").arg(id), 10000);
+                                             : tr("Study %1 finished").arg(id),
+                                 10000);
         emit studyFinished(id);
     });
     connect(m_runner, &StudyRunner::failed, this, [this](const QString& msg) {
         setRunning(false);
-        error(tr("Study failed"), msg + tr("\n\nEverything evaluated so far is in the project file; Study > Resume continues."));
+        error(tr("Study failed"),
+              msg + tr("\n\nEverything evaluated so far is in the project file; Study > Resume continues."));
     });
     connect(m_results, &ResultsPanel::simulateRequested, this, &MainWindow::simulateCandidate);
     connect(m_editor, &ProblemEditor::validated, this, [this](bool ok) {
@@ -103,13 +105,15 @@ void MainWindow::buildMenus()
     });
     newAct->setShortcut(QKeySequence::New);
     QAction* openAct = file->addAction(tr("&Open project..."), this, [this] {
-        const QString p = QFileDialog::getOpenFileName(this, tr("Open project"), QString(), tr("MPC Tuner projects (*.mpcproj)"));
+        const QString p =
+            QFileDialog::getOpenFileName(this, tr("Open project"), QString(), tr("MPC Tuner projects (*.mpcproj)"));
         if (!p.isEmpty())
             openProject(p);
     });
     openAct->setShortcut(QKeySequence::Open);
     file->addAction(tr("Open problem &document..."), this, [this] {
-        const QString p = QFileDialog::getOpenFileName(this, tr("Open problem"), QString(), tr("Problem documents (*.toml)"));
+        const QString p =
+            QFileDialog::getOpenFileName(this, tr("Open problem"), QString(), tr("Problem documents (*.toml)"));
         if (p.isEmpty())
             return;
         QFile f(p);
@@ -121,18 +125,21 @@ void MainWindow::buildMenus()
     refreshRecentMenu();
     QAction* saveAct = file->addAction(tr("&Save"), this, [this] {
         if (m_projectPath.isEmpty() || m_projectPath.contains("/untitled-")) {
-            const QString p = QFileDialog::getSaveFileName(this, tr("Save project"), "study.mpcproj", tr("MPC Tuner projects (*.mpcproj)"));
+            const QString p = QFileDialog::getSaveFileName(this, tr("Save project"), "study.mpcproj",
+                                                           tr("MPC Tuner projects (*.mpcproj)"));
             if (!p.isEmpty())
                 saveProjectAs(p);
             return;
         }
         if (m_editor->problem())
-            m_store->addProblem(m_editor->text().toStdString(), m_editor->fileName().toStdString(), m_editor->problem()->name);
+            m_store->addProblem(m_editor->text().toStdString(), m_editor->fileName().toStdString(),
+                                m_editor->problem()->name);
         statusBar()->showMessage(tr("Saved %1").arg(m_projectPath), 4000);
     });
     saveAct->setShortcut(QKeySequence::Save);
     QAction* saveAs = file->addAction(tr("Save project &as..."), this, [this] {
-        const QString p = QFileDialog::getSaveFileName(this, tr("Save project as"), "study.mpcproj", tr("MPC Tuner projects (*.mpcproj)"));
+        const QString p = QFileDialog::getSaveFileName(this, tr("Save project as"), "study.mpcproj",
+                                                       tr("MPC Tuner projects (*.mpcproj)"));
         if (!p.isEmpty())
             saveProjectAs(p);
     });
@@ -164,22 +171,25 @@ void MainWindow::buildMenus()
     m_cancel->setEnabled(false);
 
     QMenu* lang = menuBar()->addMenu(tr("&Language"));
-    const QList<QPair<QString, QString>> langs{{tr("System default"), ""}, {"English", "en"}, {QString::fromUtf8("Français"), "fr"}};
+    const QList<QPair<QString, QString>> langs{
+        {tr("System default"), ""}, {"English", "en"}, {QString::fromUtf8("Français"), "fr"}};
     for (const auto& [name, code] : langs)
         lang->addAction(name, this, [this, code = code] {
             QSettings().setValue("language", code);
-            QMessageBox::information(this, tr("Language"), tr("The language changes the next time the workbench starts."));
+            QMessageBox::information(this, tr("Language"),
+                                     tr("The language changes the next time the workbench starts."));
         });
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About"), this, [this] {
-        QMessageBox::about(this, tr("About MPC Tuner Workbench"),
-                           tr("<b>MPC Tuner Workbench</b> %1<p>Chooses the implementation parameters of a nonlinear MPC "
-                              "controller (updating period, prediction precision, horizon, control parameterization, "
-                              "penalties, iteration limit) so that it is real-time feasible on a target device, keeps "
-                              "its constraints and contracts, certified over random scenarios.<p>Method: M. Alamir, "
-                              "<i>A real-time NMPC tuning package</i> (the tractable sigma/alpha algorithm, Sec. III).")
-                               .arg(QApplication::applicationVersion()));
+        QMessageBox::about(
+            this, tr("About MPC Tuner Workbench"),
+            tr("<b>MPC Tuner Workbench</b> %1<p>Chooses the implementation parameters of a nonlinear MPC "
+               "controller (updating period, prediction precision, horizon, control parameterization, "
+               "penalties, iteration limit) so that it is real-time feasible on a target device, keeps "
+               "its constraints and contracts, certified over random scenarios.<p>Method: M. Alamir, "
+               "<i>A real-time NMPC tuning package</i> (the tractable sigma/alpha algorithm, Sec. III).")
+                .arg(QApplication::applicationVersion()));
     });
 
     QToolBar* tb = addToolBar(tr("Study"));
@@ -291,7 +301,8 @@ void MainWindow::showStoredStudy(long id)
     ReadResult rr = readProblem(m_store->problem(st.problemId).text, "stored problem");
     if (!rr.problem)
         return;
-    m_results->showStudy(*rr.problem, st.options, m_store->candidates(id), m_store->excludedAfterBatch(id), m_store.get(), id);
+    m_results->showStudy(*rr.problem, st.options, m_store->candidates(id), m_store->excludedAfterBatch(id),
+                         m_store.get(), id);
     m_resume->setEnabled(st.status != StudyStatus::Finished);
 }
 
@@ -309,7 +320,8 @@ bool MainWindow::saveProjectAs(const QString& path)
         }
         m_store = ProjectStore::open(path.toStdString(), ProjectStore::Mode::Create);
         if (m_editor->problem())
-            m_store->addProblem(m_editor->text().toStdString(), m_editor->fileName().toStdString(), m_editor->problem()->name);
+            m_store->addProblem(m_editor->text().toStdString(), m_editor->fileName().toStdString(),
+                                m_editor->problem()->name);
     } catch (const StoreError& e) {
         error(tr("Save project"), QString::fromStdString(e.what()));
         return false;
@@ -359,7 +371,8 @@ void MainWindow::runStudy()
     o.bounds = m_space->bounds();
     std::unique_ptr<StudySession> session;
     try {
-        session = StudySession::create(m_store.get(), m_editor->text().toStdString(), m_editor->fileName().toStdString(), o);
+        session =
+            StudySession::create(m_store.get(), m_editor->text().toStdString(), m_editor->fileName().toStdString(), o);
     } catch (const std::exception& e) {
         return error(tr("Run study"), QString::fromStdString(e.what()));
     }
@@ -367,7 +380,8 @@ void MainWindow::runStudy()
     m_results->beginStudy(*m_editor->problem(), o);
     m_flow->setCurrentWidget(m_results);
     setRunning(true);
-    m_runner->start(std::move(session), m_store.get(), m_studyPanel->jobs(), QApplication::applicationDirPath() + "/mpctuner");
+    m_runner->start(std::move(session), m_store.get(), m_studyPanel->jobs(),
+                    QApplication::applicationDirPath() + "/mpctuner");
 }
 
 void MainWindow::resumeStudy()
@@ -390,7 +404,8 @@ void MainWindow::resumeStudy()
     m_results->beginStudy(session->problem(), session->options());
     m_flow->setCurrentWidget(m_results);
     setRunning(true);
-    m_runner->start(std::move(session), m_store.get(), m_studyPanel->jobs(), QApplication::applicationDirPath() + "/mpctuner");
+    m_runner->start(std::move(session), m_store.get(), m_studyPanel->jobs(),
+                    QApplication::applicationDirPath() + "/mpctuner");
 }
 
 void MainWindow::togglePause()
@@ -446,7 +461,8 @@ void MainWindow::simulateCandidate(int candidate)
         m_results->setSimulationAllowed(true);
         m_run->setEnabled(m_editor->problem().has_value());
         m_results->reloadTrajectories();
-        statusBar()->showMessage(error->isEmpty() ? tr("Candidate %1 simulated").arg(candidate) : *error, error->isEmpty() ? 5000 : 10000);
+        statusBar()->showMessage(error->isEmpty() ? tr("Candidate %1 simulated").arg(candidate) : *error,
+                                 error->isEmpty() ? 5000 : 10000);
         emit candidateSimulated(candidate);
     });
     t->start();

@@ -43,12 +43,10 @@ ProblemEditor::ProblemEditor(QWidget* parent) : QWidget(parent)
     m_timer->setInterval(300);
     connect(m_timer, &QTimer::timeout, this, &ProblemEditor::validate);
     connect(m_edit, &QPlainTextEdit::textChanged, m_timer, qOverload<>(&QTimer::start));
-    connect(m_list, &QListWidget::itemActivated, this, [this](QListWidgetItem* it) {
-        goTo(it->data(Qt::UserRole).toInt(), it->data(Qt::UserRole + 1).toInt());
-    });
-    connect(m_list, &QListWidget::itemClicked, this, [this](QListWidgetItem* it) {
-        goTo(it->data(Qt::UserRole).toInt(), it->data(Qt::UserRole + 1).toInt());
-    });
+    connect(m_list, &QListWidget::itemActivated, this,
+            [this](QListWidgetItem* it) { goTo(it->data(Qt::UserRole).toInt(), it->data(Qt::UserRole + 1).toInt()); });
+    connect(m_list, &QListWidget::itemClicked, this,
+            [this](QListWidgetItem* it) { goTo(it->data(Qt::UserRole).toInt(), it->data(Qt::UserRole + 1).toInt()); });
 }
 
 QString ProblemEditor::text() const { return m_edit->toPlainText(); }
@@ -70,7 +68,9 @@ void ProblemEditor::validate()
     m_list->clear();
     QList<QTextEdit::ExtraSelection> marks;
     for (const Diagnostic& d : m_errors) {
-        auto* it = new QListWidgetItem(tr("line %1, column %2: %3").arg(d.pos.line).arg(d.pos.column).arg(QString::fromStdString(d.message)), m_list);
+        auto* it = new QListWidgetItem(
+            tr("line %1, column %2: %3").arg(d.pos.line).arg(d.pos.column).arg(QString::fromStdString(d.message)),
+            m_list);
         it->setData(Qt::UserRole, d.pos.line);
         it->setData(Qt::UserRole + 1, d.pos.column);
         it->setForeground(QColor(0xb0, 0x00, 0x20));
@@ -84,7 +84,8 @@ void ProblemEditor::validate()
         // Underline the offending token (up to the next space or quote).
         int end = col;
         const QString t = block.text();
-        while (end < t.size() && !t[end].isSpace() && t[end] != '"' && (end == col || (t[end].isLetterOrNumber() || t[end] == '_')))
+        while (end < t.size() && !t[end].isSpace() && t[end] != '"' &&
+               (end == col || (t[end].isLetterOrNumber() || t[end] == '_')))
             ++end;
         sel.cursor.setPosition(block.position() + std::max(end, col + 1), QTextCursor::KeepAnchor);
         sel.format.setUnderlineStyle(QTextCharFormat::WaveUnderline);
@@ -95,7 +96,11 @@ void ProblemEditor::validate()
     m_edit->setExtraSelections(marks);
     if (m_problem)
         m_status->setText(tr("Valid: nx = %1, nu = %2, np = %3, nq = %4, nc = %5")
-                              .arg(m_problem->nx()).arg(m_problem->nu()).arg(m_problem->np()).arg(m_problem->nq()).arg(m_problem->nc()));
+                              .arg(m_problem->nx())
+                              .arg(m_problem->nu())
+                              .arg(m_problem->np())
+                              .arg(m_problem->nq())
+                              .arg(m_problem->nc()));
     else
         m_status->setText(tr("%n error(s)", "", static_cast<int>(m_errors.size())));
     emit validated(m_problem.has_value());

@@ -20,7 +20,11 @@ ProblemHighlighter::ProblemHighlighter(QTextDocument* doc) : QSyntaxHighlighter(
     QStringList fns;
     for (const auto& f : builtinFunctions())
         fns << QString::fromLatin1(f.name);
-    fns << "uniform" << "normal" << "relative_normal" << "constant" << "pi";
+    fns << "uniform"
+        << "normal"
+        << "relative_normal"
+        << "constant"
+        << "pi";
     m_rules.push_back({QRegularExpression("\\b(" + fns.join('|') + ")\\b"), fmt(QColor(0xb3, 0x5c, 0x00), true)});
     m_rules.push_back({QRegularExpression(R"(^\s*\[[^\]]*\])"), fmt(QColor(0x80, 0x00, 0x40), true)});
     m_rules.push_back({QRegularExpression(R"(#.*$)"), fmt(QColor(0x75, 0x75, 0x75), false, true)});

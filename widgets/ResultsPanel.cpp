@@ -165,7 +165,8 @@ ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent)
     m_scenarios->setMaximumWidth(200);
     m_simulate = new QPushButton(tr("Simulate this candidate"), trajPage);
     m_simulate->setObjectName("simulateCandidate");
-    m_simulate->setToolTip(tr("Runs the selected setting in closed loop on the scenarios of A0 and stores the trajectories"));
+    m_simulate->setToolTip(
+        tr("Runs the selected setting in closed loop on the scenarios of A0 and stores the trajectories"));
     m_simulate->setEnabled(false);
     connect(m_simulate, &QPushButton::clicked, this, [this] {
         if (selectedCandidate() >= 0)
@@ -250,8 +251,9 @@ void ResultsPanel::beginStudy(const Problem& problem, const StudyOptions& option
     m_tabs->setCurrentIndex(0);
 }
 
-void ResultsPanel::showStudy(const Problem& problem, const StudyOptions& options, const std::vector<Candidate>& candidates,
-                             const std::vector<int>& excluded, const ProjectStore* store, long studyId)
+void ResultsPanel::showStudy(const Problem& problem, const StudyOptions& options,
+                             const std::vector<Candidate>& candidates, const std::vector<int>& excluded,
+                             const ProjectStore* store, long studyId)
 {
     m_problem = problem;
     m_options = options;
@@ -291,8 +293,13 @@ void ResultsPanel::onProgress(const StudyProgress& p)
     if (done > 0.05)
         remaining = tr(", about %1 s left").arg(el * (1 - done) / done, 0, 'f', 0);
     m_status->setText(tr("Running: phase %1, batch %2/%3, %4 evaluations, %5 excluded, %6 s elapsed%7")
-                          .arg(p.phase).arg(p.batch + 1).arg(m_options.nBatches).arg(p.evaluationsDone)
-                          .arg(p.excluded).arg(el, 0, 'f', 1).arg(remaining));
+                          .arg(p.phase)
+                          .arg(p.batch + 1)
+                          .arg(m_options.nBatches)
+                          .arg(p.evaluationsDone)
+                          .arg(p.excluded)
+                          .arg(el, 0, 'f', 1)
+                          .arg(remaining));
 }
 
 void ResultsPanel::onBatchFinished(int batch, int excluded)
@@ -401,10 +408,12 @@ void ResultsPanel::drawTrajectories()
                 s->append(r.t[k], r.x[k][static_cast<size_t>(i)]);
             states << s;
         }
-        if (st.batch < static_cast<int>(scen.size()) && st.scenario < static_cast<int>(scen[static_cast<size_t>(st.batch)].size())) {
+        if (st.batch < static_cast<int>(scen.size()) &&
+            st.scenario < static_cast<int>(scen[static_cast<size_t>(st.batch)].size())) {
             const Scenario& sc = scen[static_cast<size_t>(st.batch)][static_cast<size_t>(st.scenario)];
             for (const auto& [i, v] : m_problem.setpointValues(sc.p, sc.q))
-                states << line(QString::fromStdString(m_problem.x[static_cast<size_t>(i)]) + "_ref" + tag, 0, r.t.back(), v, Qt::darkGray);
+                states << line(QString::fromStdString(m_problem.x[static_cast<size_t>(i)]) + "_ref" + tag, 0,
+                               r.t.back(), v, Qt::darkGray);
         }
         for (int j = 0; j < m_problem.nu(); ++j) {
             auto* s = new QLineSeries();

@@ -70,9 +70,10 @@ SearchSpacePanel::SearchSpacePanel(QWidget* parent) : QWidget(parent)
     grid->addWidget(new QLabel(tr("Lower bound")), 0, 1);
     grid->addWidget(new QLabel(tr("Upper bound")), 0, 2);
     grid->addWidget(new QLabel(tr("Shape sigma")), 0, 3);
-    const QStringList labels{tr("kappa (updating period / tau)"), tr("mu_d (prediction precision)"), tr("N_pred (horizon)"),
-                             tr("n_ctr (control instants)"), tr("rho_f (terminal weight)"), tr("rho_cstr (constraint weight)"),
-                             tr("max_iter (solver iterations)")};
+    const QStringList labels{
+        tr("kappa (updating period / tau)"), tr("mu_d (prediction precision)"), tr("N_pred (horizon)"),
+        tr("n_ctr (control instants)"),      tr("rho_f (terminal weight)"),     tr("rho_cstr (constraint weight)"),
+        tr("max_iter (solver iterations)")};
     for (int i = 0; i < kNumComponents; ++i) {
         grid->addWidget(new QLabel(labels[i]), i + 1, 0);
         for (int side = 0; side < 2; ++side) {
@@ -100,7 +101,8 @@ SearchSpacePanel::SearchSpacePanel(QWidget* parent) : QWidget(parent)
             if (auto* s = qobject_cast<QSpinBox*>(box))
                 connect(s, qOverload<int>(&QSpinBox::valueChanged), this, &SearchSpacePanel::updateChart);
             else
-                connect(static_cast<QDoubleSpinBox*>(box), qOverload<double>(&QDoubleSpinBox::valueChanged), this, &SearchSpacePanel::updateChart);
+                connect(static_cast<QDoubleSpinBox*>(box), qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+                        &SearchSpacePanel::updateChart);
         }
         auto* sg = new QSpinBox(this);
         sg->setObjectName(QString("%1_sigma").arg(componentName(i)));

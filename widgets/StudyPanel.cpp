@@ -65,11 +65,13 @@ StudyPanel::StudyPanel(QWidget* parent) : QWidget(parent)
     m_alphaSearch->setObjectName("alphaSearch");
     m_alphaSearch->addItem(tr("largest real-time alpha (as in the paper)"), static_cast<int>(AlphaSearch::RealTime));
     m_alphaSearch->addItem(tr("largest admissible alpha"), static_cast<int>(AlphaSearch::Admissible));
-    m_alphaSearch->setToolTip(tr("What phase 1 looks for on A0. On a fast device the paper's search stops every candidate at "
-                                 "alpha = 1, the same setting for all; the admissible search backs off to a cheaper alpha "
-                                 "that also keeps the constraints and the contraction."));
+    m_alphaSearch->setToolTip(
+        tr("What phase 1 looks for on A0. On a fast device the paper's search stops every candidate at "
+           "alpha = 1, the same setting for all; the admissible search backs off to a cheaper alpha "
+           "that also keeps the constraints and the contraction."));
     m_jobs = intBox(this, "jobs", 1, 64);
-    m_jobs->setToolTip(tr("Worker processes for Ipopt (it cannot run in two threads of one process), threads for the fast solver"));
+    m_jobs->setToolTip(
+        tr("Worker processes for Ipopt (it cannot run in two threads of one process), threads for the fast solver"));
 
     auto* form = new QFormLayout();
     form->addRow(tr("Candidates N_trials"), m_trials);
@@ -187,9 +189,13 @@ void StudyPanel::updateCertification()
         m_needed->setText(tr("%1 scenarios").arg(n));
         const long have = static_cast<long>(m_batches->value()) * m_batchSize->value();
         const double eta = certifiedEta(have, m_trials->value(), m_delta->value(), 0, b);
-        m_certificate->setText(tr("%1 x %2 = %3 scenarios: with confidence %4, failure probability <= %5 (no failure admitted)")
-                                   .arg(m_batches->value()).arg(m_batchSize->value()).arg(have)
-                                   .arg(1 - m_delta->value()).arg(eta, 0, 'g', 4));
+        m_certificate->setText(
+            tr("%1 x %2 = %3 scenarios: with confidence %4, failure probability <= %5 (no failure admitted)")
+                .arg(m_batches->value())
+                .arg(m_batchSize->value())
+                .arg(have)
+                .arg(1 - m_delta->value())
+                .arg(eta, 0, 'g', 4));
     } catch (const std::exception& e) {
         m_needed->setText(QString::fromStdString(e.what()));
     }

@@ -15,7 +15,7 @@
 namespace mpct {
 class ProjectStore;
 class StudySession;
-}
+} // namespace mpct
 
 namespace mpct::gui {
 

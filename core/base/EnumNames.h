@@ -22,7 +22,8 @@ template <class E>
 struct EnumNames;
 
 template <class E>
-concept NamedEnum = requires {
+concept NamedEnum = requires
+{
     EnumNames<E>::what;
     EnumNames<E>::names;
 };

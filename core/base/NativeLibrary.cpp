@@ -59,14 +59,15 @@ std::string readFile(const std::string& path)
 }
 
 /// Compiles `source` into the shared object `so` (through a temporary file and a rename).
-bool compileTo(const std::string& cc, const std::vector<std::string>& flags, const std::string& source, const std::string& dir,
-               const std::string& so, std::string& error)
+bool compileTo(const std::string& cc, const std::vector<std::string>& flags, const std::string& source,
+               const std::string& dir, const std::string& so, std::string& error)
 {
     if (!makeDirectories(dir)) {
         error = "cannot create the cache directory " + dir + ": " + std::strerror(errno);
         return false;
     }
-    const std::string tmp = so + "." + std::to_string(getpid()) + "." + std::to_string(reinterpret_cast<std::uintptr_t>(&source));
+    const std::string tmp =
+        so + "." + std::to_string(getpid()) + "." + std::to_string(reinterpret_cast<std::uintptr_t>(&source));
     const std::string src = tmp + ".c", log = tmp + ".log", out = tmp + ".so";
     {
         std::ofstream f(src);
@@ -111,8 +112,15 @@ namespace {
 // vector types are vectorised all the same.
 const std::vector<std::string>& compilerFlags()
 {
-    static const std::vector<std::string> flags{"-std=gnu11", "-O3", "-march=native", "-ffp-contract=off", "-fno-tree-slp-vectorize",
-                                                "-fno-math-errno", "-fno-trapping-math", "-fPIC", "-shared"};
+    static const std::vector<std::string> flags{"-std=gnu11",
+                                                "-O3",
+                                                "-march=native",
+                                                "-ffp-contract=off",
+                                                "-fno-tree-slp-vectorize",
+                                                "-fno-math-errno",
+                                                "-fno-trapping-math",
+                                                "-fPIC",
+                                                "-shared"};
     return flags;
 }
 

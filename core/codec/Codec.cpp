@@ -36,7 +36,10 @@ std::string range(long double lo, long double hi)
             return std::string("inf");
         return show(static_cast<double>(v));
     };
-    return "[" + one(lo) + ", " + one(hi) + "]";
+    // appended piece by piece: GCC 12 warns (-Wrestrict, wrongly) about "[" + std::string
+    std::string r = "[";
+    r.append(one(lo)).append(", ").append(one(hi)).append("]");
+    return r;
 }
 } // namespace
 
@@ -121,8 +124,9 @@ template <>
 struct Record<DesignVector> {
     using T = DesignVector;
     static constexpr auto fields = std::tuple{
-        field("kappa", &T::kappa), field("mu_d", &T::mu_d),         field("N_pred", &T::N_pred),    field("n_ctr", &T::n_ctr),
-        field("rho_f", &T::rho_f), field("rho_cstr", &T::rho_cstr), field("max_iter", &T::max_iter),
+        field("kappa", &T::kappa),       field("mu_d", &T::mu_d),   field("N_pred", &T::N_pred),
+        field("n_ctr", &T::n_ctr),       field("rho_f", &T::rho_f), field("rho_cstr", &T::rho_cstr),
+        field("max_iter", &T::max_iter),
     };
 };
 
@@ -167,8 +171,9 @@ struct Record<ScenarioOutcome> {
 template <>
 struct Record<Exclusion> {
     using T = Exclusion;
-    static constexpr auto fields = std::tuple{field("batch", &T::batch, atLeast(-1)), field("scenario", &T::scenario, atLeast(-1)),
-                                              field("condition", &T::condition), field("alpha", &T::alpha, within(0, 1))};
+    static constexpr auto fields =
+        std::tuple{field("batch", &T::batch, atLeast(-1)), field("scenario", &T::scenario, atLeast(-1)),
+                   field("condition", &T::condition), field("alpha", &T::alpha, within(0, 1))};
 };
 
 template <>
@@ -328,9 +333,9 @@ T fromText(const std::string& text)
 }
 
 #define MPCT_CODEC_FORM(T)                                                                                             \
-    template nlohmann::json encode<T>(const T&);                                                                      \
-    template T decode<T>(const nlohmann::json&);                                                                      \
-    template std::string toText<T>(const T&);                                                                         \
+    template nlohmann::json encode<T>(const T&);                                                                       \
+    template T decode<T>(const nlohmann::json&);                                                                       \
+    template std::string toText<T>(const T&);                                                                          \
     template T fromText<T>(const std::string&);
 MPCT_CODEC_FORM(DesignVector)
 MPCT_CODEC_FORM(DesignBounds)

@@ -65,9 +65,9 @@ T fromText(const std::string& text);
 
 // The forms there are (instantiated in Codec.cpp).
 #define MPCT_CODEC_FORM(T)                                                                                             \
-    extern template nlohmann::json encode<T>(const T&);                                                               \
-    extern template T decode<T>(const nlohmann::json&);                                                               \
-    extern template std::string toText<T>(const T&);                                                                  \
+    extern template nlohmann::json encode<T>(const T&);                                                                \
+    extern template T decode<T>(const nlohmann::json&);                                                                \
+    extern template std::string toText<T>(const T&);                                                                   \
     extern template T fromText<T>(const std::string&);
 MPCT_CODEC_FORM(DesignVector)
 MPCT_CODEC_FORM(DesignBounds)

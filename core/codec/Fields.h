@@ -47,10 +47,16 @@ template <class T>
 struct Record; ///< specialised per type: `static constexpr auto fields = std::tuple{...}`
 
 template <class T>
-concept IsRecord = requires { Record<T>::fields; };
+concept IsRecord = requires
+{
+    Record<T>::fields;
+};
 
 template <class T>
-concept HasValidate = requires(const T& t) { t.validate(); };
+concept HasValidate = requires(const T& t)
+{
+    t.validate();
+};
 
 /// One member of an object form.
 template <class T, class M>
@@ -120,8 +126,7 @@ void decodeValue(const Json& j, double& v, const std::string& path, const Limits
 void decodeInteger(const Json& j, long double lo, long double hi, long double& out, const std::string& path);
 
 template <std::integral I>
-    requires(!std::same_as<I, bool>)
-void decodeValue(const Json& j, I& v, const std::string& path, const Limits& l)
+requires(!std::same_as<I, bool>) void decodeValue(const Json& j, I& v, const std::string& path, const Limits& l)
 {
     const long double lo = std::max<long double>(std::numeric_limits<I>::min(), l.lo);
     const long double hi = std::min<long double>(std::numeric_limits<I>::max(), l.hi);
@@ -136,8 +141,8 @@ void decodeValue(const Json& j, E& v, const std::string& path, const Limits&)
         fail(path, "expected one of " + enumChoices<E>());
     const auto e = tryParseEnum<E>(j.get_ref<const std::string&>());
     if (!e)
-        fail(path, "unknown " + std::string(EnumNames<E>::what) + " '" + j.get<std::string>() + "' (" + enumChoices<E>() +
-                       ")");
+        fail(path, "unknown " + std::string(EnumNames<E>::what) + " '" + j.get<std::string>() + "' (" +
+                       enumChoices<E>() + ")");
     v = *e;
 }
 template <IsRecord T>
@@ -269,7 +274,8 @@ constexpr Custom<T> pairField(const char* key)
 namespace mpct::codec::detail {
 
 template <class T, class S, class M>
-constexpr SubField<T, S, M> subField(const char* key, S T::*outer, M S::*member, Limits limits = {}, bool optional = false)
+constexpr SubField<T, S, M> subField(const char* key, S T::*outer, M S::*member, Limits limits = {},
+                                     bool optional = false)
 {
     return SubField<T, S, M>{key, outer, member, limits, optional};
 }

@@ -17,9 +17,10 @@ enum class CertificationBound {
 template <>
 struct EnumNames<CertificationBound> {
     static constexpr const char* what = "certification bound";
-    static constexpr std::pair<CertificationBound, const char*> names[] = {{CertificationBound::Conservative, "conservative"},
-                                                                           {CertificationBound::Paper, "paper"},
-                                                                           {CertificationBound::Exact, "exact"}};
+    static constexpr std::pair<CertificationBound, const char*> names[] = {
+        {CertificationBound::Conservative, "conservative"},
+        {CertificationBound::Paper, "paper"},
+        {CertificationBound::Exact, "exact"}};
 };
 
 /// Scenarios needed for (eta, delta) with `nTrials` candidates and `r` admitted failures.

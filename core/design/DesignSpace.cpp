@@ -71,7 +71,8 @@ DesignVector piOf(const Sigma& s, double a, const DesignBounds& b)
     pi.kappa = trunc(b.kappaMax - phi(s[kKappa], a) * (b.kappaMax - b.kappaMin));
     pi.mu_d = rise(b.muMin, b.muMax, phi(s[kMu], a));
     pi.N_pred = trunc(rise(b.nPredMin, b.nPredMax, phi(s[kNPred], a)));
-    pi.n_ctr = std::min(pi.N_pred, b.nCtrMin + static_cast<int>(std::floor(phi(s[kNCtr], a) * (pi.N_pred - b.nCtrMin))));
+    pi.n_ctr =
+        std::min(pi.N_pred, b.nCtrMin + static_cast<int>(std::floor(phi(s[kNCtr], a) * (pi.N_pred - b.nCtrMin))));
     pi.n_ctr = std::max(1, pi.n_ctr);
     const double fF = phi(s[kRhoF], a), fC = phi(s[kRhoCstr], a);
     pi.rho_f = b.logPenalties ? riseLog(b.rhoFMin, b.rhoFMax, fF) : rise(b.rhoFMin, b.rhoFMax, fF);

@@ -116,8 +116,8 @@ BatchEvaluation ClosedLoopEvaluator::evaluate(const EvalRequest& req, const std:
     for (const Scenario& sc : m_impl->batches[static_cast<size_t>(req.batch)]) {
         if (cancelled && cancelled())
             throw EvaluationCancelled{};
-        ClosedLoopResult r = simulate(m_impl->model, req.pi, sc, sim, *slot.solver, *slot.memory, *slot.clock,
-                                      m_impl->options.solver);
+        ClosedLoopResult r =
+            simulate(m_impl->model, req.pi, sc, sim, *slot.solver, *slot.memory, *slot.clock, m_impl->options.solver);
         out.scenarios.push_back(ScenarioOutcome::from(r));
         out.solverSeconds += r.solverSeconds;
         const ScenarioOutcome& o = out.scenarios.back();

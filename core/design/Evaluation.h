@@ -64,8 +64,8 @@ struct BatchEvaluation {
 
 /// Options shared by every evaluation of a study.
 struct EvalOptions {
-    SimOptions sim;             ///< T, dev_acc, gamma, c_max, nominal model
-    SolverOptions solver;       ///< Hessian mode, tolerance
+    SimOptions sim;       ///< T, dev_acc, gamma, c_max, nominal model
+    SolverOptions solver; ///< Hessian mode, tolerance
     ClockKind clock = ClockKind::Model;
     SolverKind solverKind = SolverKind::Ipopt; ///< the study's solver: Ipopt as in the paper, or the fast solver
 };

@@ -39,8 +39,7 @@ bool collapsedAtAlphaOne(const StudyOptions& o, const std::vector<Candidate>& ca
 EvaluationCache::Key EvaluationCache::keyOf(const EvalRequest& r)
 {
     const DesignVector& p = r.pi;
-    return Key{p.kappa, p.nSteps(), p.N_pred, p.n_ctr, p.max_iter, p.rho_f, p.rho_cstr, r.batch,
-               r.mode, r.solver};
+    return Key{p.kappa, p.nSteps(), p.N_pred, p.n_ctr, p.max_iter, p.rho_f, p.rho_cstr, r.batch, r.mode, r.solver};
 }
 
 const BatchEvaluation* EvaluationCache::find(const EvalRequest& r) const
@@ -72,7 +71,8 @@ std::vector<const Candidate*> admissibleByCost(const std::vector<Candidate>& can
     for (const auto& c : candidates)
         if (c.status == Candidate::Status::Admissible)
             out.push_back(&c);
-    std::stable_sort(out.begin(), out.end(), [](const Candidate* a, const Candidate* b) { return a->meanCost() < b->meanCost(); });
+    std::stable_sort(out.begin(), out.end(),
+                     [](const Candidate* a, const Candidate* b) { return a->meanCost() < b->meanCost(); });
     return out;
 }
 
@@ -121,8 +121,8 @@ struct Dichotomy {
     /// from the real-time alpha down in steps of eps, the first alpha that passes everything.
     enum class Stage { AtZero, AtOne, Bisect, Scan, Done } stage = Stage::AtZero;
     double lo = 0.0, hi = 1.0;
-    double pending = 0.0;  ///< alpha of the outstanding request
-    BatchEvaluation atLo;  ///< outcome at lo (real-time feasible)
+    double pending = 0.0;       ///< alpha of the outstanding request
+    BatchEvaluation atLo;       ///< outcome at lo (real-time feasible)
     BatchEvaluation atRealTime; ///< the failing outcome at the real-time alpha, while scanning
     double realTimeAlpha = 0.0;
 };
@@ -173,11 +173,13 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
     }
     const int n = static_cast<int>(sigmas.size());
     StudyProgress prog;
-    prog.evaluationsPlanned = n * (2 + static_cast<int>(std::ceil(std::log2(1.0 / o.eps)))) / 2 + n * (o.nBatches - 1) / 4;
+    prog.evaluationsPlanned =
+        n * (2 + static_cast<int>(std::ceil(std::log2(1.0 / o.eps)))) / 2 + n * (o.nBatches - 1) / 4;
     auto cancelled = [&] { return obs && obs->cancelRequested(); };
     auto excludedCount = [&] {
-        return static_cast<int>(std::count_if(res.candidates.begin(), res.candidates.end(),
-                                              [](const Candidate& c) { return c.status == Candidate::Status::Excluded; }));
+        return static_cast<int>(std::count_if(res.candidates.begin(), res.candidates.end(), [](const Candidate& c) {
+            return c.status == Candidate::Status::Excluded;
+        }));
     };
 
     // Evaluates a round of requests (one per index in `owners`), with dedup and cache.
@@ -238,7 +240,9 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
             if (d.stage == Dichotomy::Stage::Done)
                 continue;
             if (d.stage != Dichotomy::Stage::Scan)
-                d.pending = d.stage == Dichotomy::Stage::AtZero ? 0.0 : d.stage == Dichotomy::Stage::AtOne ? 1.0 : 0.5 * (d.lo + d.hi);
+                d.pending = d.stage == Dichotomy::Stage::AtZero  ? 0.0
+                            : d.stage == Dichotomy::Stage::AtOne ? 1.0
+                                                                 : 0.5 * (d.lo + d.hi);
             reqs.push_back(EvalRequest{piOf(sigmas[static_cast<size_t>(i)], d.pending, o.bounds), 0,
                                        d.stage == Dichotomy::Stage::Scan ? EvalMode::All : EvalMode::RealTime,
                                        res.candidates[static_cast<size_t>(i)].solver});

@@ -40,10 +40,10 @@ struct EnumNames<AlphaSearch> {
 };
 
 struct StudyOptions {
-    int nTrials = 100;   ///< sigma candidates
-    int nBatches = 30;   ///< nb, A[1] = A0 included
-    int batchSize = 10;  ///< nsb
-    double eps = 0.15;   ///< alpha precision of the dichotomy
+    int nTrials = 100;              ///< sigma candidates
+    int nBatches = 30;              ///< nb, A[1] = A0 included
+    int batchSize = 10;             ///< nsb
+    double eps = 0.15;              ///< alpha precision of the dichotomy
     std::uint64_t seed = 1;         ///< sigma sampling
     std::uint64_t scenarioSeed = 1; ///< scenario batches
     DesignBounds bounds;
@@ -54,7 +54,7 @@ struct StudyOptions {
     AlphaSearch alphaSearch = AlphaSearch::RealTime;
     int admittedFailures = 0; ///< r of the certificate the study states (it admits none)
     CertificationBound certification = CertificationBound::Conservative;
-    double delta = 1e-3;      ///< confidence parameter of the stated certificate
+    double delta = 1e-3; ///< confidence parameter of the stated certificate
     void validate() const;
 };
 
@@ -73,12 +73,12 @@ struct Candidate {
     SolverKind solver = SolverKind::Ipopt; ///< the candidate's solver (the study's, or drawn with sampleSolver)
     Status status = Status::Pending;
     double alphaHat = 0.0;
-    DesignVector pi;        ///< pi(alpha_hat)
+    DesignVector pi;            ///< pi(alpha_hat)
     double cumulatedCost = 0.0; ///< sum of closed-loop costs over the scenarios passed
     int scenariosPassed = 0;
     int batchesPassed = 0;
     double worstCRT = -1e300, worstCGamma = -1e300, worstCCstr = 0.0;
-    Exclusion exclusion;    ///< when excluded
+    Exclusion exclusion;          ///< when excluded
     int dichotomyEvaluations = 0; ///< phase-1 evaluations requested (cache hits included)
 
     double meanCost() const { return scenariosPassed ? cumulatedCost / scenariosPassed : 0.0; }
@@ -126,8 +126,7 @@ public:
 class SerialExecutor final : public Executor {
 public:
     explicit SerialExecutor(Evaluator& e) : m_eval(e) {}
-    void run(const std::vector<EvalRequest>& requests,
-             const std::function<void(size_t, const BatchEvaluation&)>& done,
+    void run(const std::vector<EvalRequest>& requests, const std::function<void(size_t, const BatchEvaluation&)>& done,
              const std::function<bool()>& cancelled) override;
 
 private:
@@ -135,12 +134,12 @@ private:
 };
 
 struct StudyProgress {
-    int phase = 1;          ///< 1 or 2
-    int batch = 0;          ///< 0-based batch being evaluated
-    int evaluationsDone = 0;   ///< evaluations run (cache hits excluded)
+    int phase = 1;              ///< 1 or 2
+    int batch = 0;              ///< 0-based batch being evaluated
+    int evaluationsDone = 0;    ///< evaluations run (cache hits excluded)
     int evaluationsPlanned = 0; ///< rough total, for a progress bar
     int excluded = 0;
-    int admissible = 0;     ///< surviving candidates so far
+    int admissible = 0; ///< surviving candidates so far
 };
 
 /// Progress, results as they are produced, and cancellation. Callbacks come from the thread
@@ -161,8 +160,8 @@ public:
 struct StudyResult {
     std::vector<Candidate> candidates;
     std::vector<int> excludedAfterBatch; ///< [nb] cumulative count after each batch
-    int evaluationsRun = 0;   ///< evaluations actually run
-    int cacheHits = 0;        ///< requests answered from the cache
+    int evaluationsRun = 0;              ///< evaluations actually run
+    int cacheHits = 0;                   ///< requests answered from the cache
     bool cancelled = false;
     long scenariosPerSurvivor = 0; ///< nb * nsb
     double certifiedEta = 1.0;     ///< failure probability bound the study supports at delta

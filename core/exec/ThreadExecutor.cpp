@@ -36,7 +36,8 @@ void ThreadExecutor::run(const std::vector<EvalRequest>& requests,
                 if (i >= requests.size())
                     break;
                 try {
-                    BatchEvaluation r = e->evaluate(requests[i], [&] { return stop.load() || (cancelled && cancelled()); });
+                    BatchEvaluation r =
+                        e->evaluate(requests[i], [&] { return stop.load() || (cancelled && cancelled()); });
                     std::lock_guard<std::mutex> lock(mu);
                     finished.emplace_back(i, std::move(r));
                 } catch (const EvaluationCancelled&) {

@@ -15,8 +15,7 @@ class ThreadExecutor final : public Executor {
 public:
     /// One evaluator per thread, made by `make` on the calling thread.
     ThreadExecutor(int threads, const std::function<std::unique_ptr<Evaluator>()>& make);
-    void run(const std::vector<EvalRequest>& requests,
-             const std::function<void(size_t, const BatchEvaluation&)>& done,
+    void run(const std::vector<EvalRequest>& requests, const std::function<void(size_t, const BatchEvaluation&)>& done,
              const std::function<bool()>& cancelled) override;
 
 private:

@@ -111,8 +111,9 @@ void WorkerPool::run(const std::vector<EvalRequest>& requests,
             if (n <= 0) {
                 if (n < 0 && errno == EINTR)
                     continue;
-                throw std::runtime_error("worker process " + std::to_string(w.pid) + " ended unexpectedly" +
-                                         (w.busyWith >= 0 ? " while evaluating request " + std::to_string(w.busyWith) : ""));
+                throw std::runtime_error(
+                    "worker process " + std::to_string(w.pid) + " ended unexpectedly" +
+                    (w.busyWith >= 0 ? " while evaluating request " + std::to_string(w.busyWith) : ""));
             }
             w.buffer.append(buf, static_cast<size_t>(n));
             size_t nl;
@@ -170,7 +171,8 @@ int runWorker(std::FILE* in, std::FILE* out)
             std::fprintf(stderr, "mpctuner worker: %s\n", r.errors.at(0).str().c_str());
             return 2;
         }
-        eval = std::make_unique<ClosedLoopEvaluator>(OcpModel::compile(*r.problem, s.problemFile), s.batches, s.options);
+        eval =
+            std::make_unique<ClosedLoopEvaluator>(OcpModel::compile(*r.problem, s.problemFile), s.batches, s.options);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "mpctuner worker: bad set-up: %s\n", e.what());
         return 2;

@@ -22,8 +22,7 @@ public:
     WorkerPool(const WorkerPool&) = delete;
     WorkerPool& operator=(const WorkerPool&) = delete;
 
-    void run(const std::vector<EvalRequest>& requests,
-             const std::function<void(size_t, const BatchEvaluation&)>& done,
+    void run(const std::vector<EvalRequest>& requests, const std::function<void(size_t, const BatchEvaluation&)>& done,
              const std::function<bool()>& cancelled) override;
 
     int size() const { return static_cast<int>(m_workers.size()); }

@@ -13,10 +13,10 @@ namespace mpct {
 struct AstNode {
     enum class Kind { Number, Name, Neg, Add, Sub, Mul, Div, Pow, Call };
     Kind kind = Kind::Number;
-    double value = 0.0;            ///< Number only
-    std::string text;              ///< Number only: the literal as written (for exact rationals)
-    std::string name;              ///< Name: the identifier; Call: the function name
-    std::vector<AstNode> args;     ///< operands (1 for Neg, 2 for binary ops, n for Call)
+    double value = 0.0;        ///< Number only
+    std::string text;          ///< Number only: the literal as written (for exact rationals)
+    std::string name;          ///< Name: the identifier; Call: the function name
+    std::vector<AstNode> args; ///< operands (1 for Neg, 2 for binary ops, n for Call)
     int offset = 0;
 };
 

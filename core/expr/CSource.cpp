@@ -57,7 +57,9 @@ CStatements emitC(const Tape& tape, const std::vector<std::string>& inputs, cons
         case Op::Mul: v = a + " * " + reg(I.b); break;
         case Op::Div: v = a + " / " + reg(I.b); break;
         case Op::Neg: v = std::string("-") + a; break;
-        case Op::Powi: v = I.n == 2 ? a + " * " + a : std::string("mpct_powi(") + a + ", " + std::to_string(I.n) + ")"; break;
+        case Op::Powi:
+            v = I.n == 2 ? a + " * " + a : std::string("mpct_powi(") + a + ", " + std::to_string(I.n) + ")";
+            break;
         case Op::Pow: v = std::string("pow(") + a + ", " + reg(I.b) + ")"; break;
         case Op::Sqrt: v = call("sqrt"); break;
         case Op::Sin: v = call("sin"); break;
@@ -80,8 +82,9 @@ CStatements emitC(const Tape& tape, const std::vector<std::string>& inputs, cons
         case Op::Max: v = std::string("(") + a + " < " + reg(I.b) + " ? " + reg(I.b) + " : " + a + ")"; break;
         case Op::SinCos: {
             const std::string cd = prefix + std::to_string(I.b);
-            for (const std::string& piece : {std::string("    double "), d, std::string(", "), cd, std::string(";\n    sincos("), a,
-                                             std::string(", &"), d, std::string(", &"), cd, std::string(");\n")})
+            for (const std::string& piece :
+                 {std::string("    double "), d, std::string(", "), cd, std::string(";\n    sincos("), a,
+                  std::string(", &"), d, std::string(", &"), cd, std::string(");\n")})
                 c += piece;
             continue;
         }

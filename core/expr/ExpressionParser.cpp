@@ -1,10 +1,10 @@
 #include "expr/ExpressionParser.h"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
-#include <algorithm>
 
 namespace mpct {
 
@@ -74,8 +74,7 @@ public:
             return number(t);
         if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
             size_t end = m_pos;
-            while (end < m_s.size() &&
-                   (std::isalnum(static_cast<unsigned char>(m_s[end])) || m_s[end] == '_'))
+            while (end < m_s.size() && (std::isalnum(static_cast<unsigned char>(m_s[end])) || m_s[end] == '_'))
                 ++end;
             return single(Tok::Name, end - m_pos);
         }
@@ -147,10 +146,7 @@ public:
     }
 
 private:
-    [[noreturn]] void fail(const std::string& msg, const Token& at)
-    {
-        throw Failure{ExprError{msg, at.offset}};
-    }
+    [[noreturn]] void fail(const std::string& msg, const Token& at) { throw Failure{ExprError{msg, at.offset}}; }
 
     void advance()
     {
@@ -177,8 +173,8 @@ private:
             const Token op = m_tok;
             advance();
             AstNode rhs = term();
-            lhs = binary(op.kind == Tok::Plus ? AstNode::Kind::Add : AstNode::Kind::Sub,
-                         std::move(lhs), std::move(rhs), op.offset);
+            lhs = binary(op.kind == Tok::Plus ? AstNode::Kind::Add : AstNode::Kind::Sub, std::move(lhs), std::move(rhs),
+                         op.offset);
         }
         return lhs;
     }
@@ -191,8 +187,8 @@ private:
             const Token op = m_tok;
             advance();
             AstNode rhs = unary();
-            lhs = binary(op.kind == Tok::Star ? AstNode::Kind::Mul : AstNode::Kind::Div,
-                         std::move(lhs), std::move(rhs), op.offset);
+            lhs = binary(op.kind == Tok::Star ? AstNode::Kind::Mul : AstNode::Kind::Div, std::move(lhs), std::move(rhs),
+                         op.offset);
         }
         return lhs;
     }
@@ -270,8 +266,7 @@ private:
             advance();
             return inner;
         }
-        default:
-            fail("expected a number, a name or '(' but got " + describe(t), t);
+        default: fail("expected a number, a name or '(' but got " + describe(t), t);
         }
     }
 
@@ -299,8 +294,7 @@ private:
             }
         }
         if (m_tok.kind != Tok::RParen)
-            fail("expected ',' or ')' in the arguments of '" + name + "', got " + describe(m_tok),
-                 m_tok);
+            fail("expected ',' or ')' in the arguments of '" + name + "', got " + describe(m_tok), m_tok);
         if (static_cast<int>(n.args.size()) != fn->arity)
             fail("function '" + name + "' takes " + std::to_string(fn->arity) + " argument" +
                      (fn->arity == 1 ? "" : "s") + ", got " + std::to_string(n.args.size()),
@@ -340,7 +334,10 @@ void collectNames(const AstNode& node, std::vector<std::string>& out)
 
 namespace mpct {
 
-double evaluateConstant(const AstNode& n) { return evaluate(n, [](const std::string&) { return std::nan(""); }); }
+double evaluateConstant(const AstNode& n)
+{
+    return evaluate(n, [](const std::string&) { return std::nan(""); });
+}
 
 double evaluate(const AstNode& n, const std::function<double(const std::string&)>& value)
 {
@@ -357,24 +354,42 @@ double evaluate(const AstNode& n, const std::function<double(const std::string&)
     case K::Pow: return std::pow(a(0), a(1));
     case K::Call: {
         const std::string& f = n.name;
-        if (f == "sin") return std::sin(a(0));
-        if (f == "cos") return std::cos(a(0));
-        if (f == "tan") return std::tan(a(0));
-        if (f == "asin") return std::asin(a(0));
-        if (f == "acos") return std::acos(a(0));
-        if (f == "atan") return std::atan(a(0));
-        if (f == "sinh") return std::sinh(a(0));
-        if (f == "cosh") return std::cosh(a(0));
-        if (f == "tanh") return std::tanh(a(0));
-        if (f == "exp") return std::exp(a(0));
-        if (f == "log") return std::log(a(0));
-        if (f == "sqrt") return std::sqrt(a(0));
-        if (f == "abs") return std::fabs(a(0));
-        if (f == "sign") return a(0) > 0 ? 1.0 : (a(0) < 0 ? -1.0 : 0.0);
-        if (f == "atan2") return std::atan2(a(0), a(1));
-        if (f == "min") return std::min(a(0), a(1));
-        if (f == "max") return std::max(a(0), a(1));
-        if (f == "pow") return std::pow(a(0), a(1));
+        if (f == "sin")
+            return std::sin(a(0));
+        if (f == "cos")
+            return std::cos(a(0));
+        if (f == "tan")
+            return std::tan(a(0));
+        if (f == "asin")
+            return std::asin(a(0));
+        if (f == "acos")
+            return std::acos(a(0));
+        if (f == "atan")
+            return std::atan(a(0));
+        if (f == "sinh")
+            return std::sinh(a(0));
+        if (f == "cosh")
+            return std::cosh(a(0));
+        if (f == "tanh")
+            return std::tanh(a(0));
+        if (f == "exp")
+            return std::exp(a(0));
+        if (f == "log")
+            return std::log(a(0));
+        if (f == "sqrt")
+            return std::sqrt(a(0));
+        if (f == "abs")
+            return std::fabs(a(0));
+        if (f == "sign")
+            return a(0) > 0 ? 1.0 : (a(0) < 0 ? -1.0 : 0.0);
+        if (f == "atan2")
+            return std::atan2(a(0), a(1));
+        if (f == "min")
+            return std::min(a(0), a(1));
+        if (f == "max")
+            return std::max(a(0), a(1));
+        if (f == "pow")
+            return std::pow(a(0), a(1));
         return std::nan("");
     }
     }

@@ -48,20 +48,14 @@ static ex rmin_eval(const ex& a, const ex& b)
         return ex_to<numeric>(a) < ex_to<numeric>(b) ? a : b;
     return rmin(a, b).hold();
 }
-static ex rmin_deriv(const ex& a, const ex& b, unsigned p)
-{
-    return p == 0 ? ex(rstep(b - a)) : ex(rstep(a - b));
-}
+static ex rmin_deriv(const ex& a, const ex& b, unsigned p) { return p == 0 ? ex(rstep(b - a)) : ex(rstep(a - b)); }
 static ex rmax_eval(const ex& a, const ex& b)
 {
     if (is_exactly_a<numeric>(a) && is_exactly_a<numeric>(b))
         return ex_to<numeric>(a) < ex_to<numeric>(b) ? b : a;
     return rmax(a, b).hold();
 }
-static ex rmax_deriv(const ex& a, const ex& b, unsigned p)
-{
-    return p == 0 ? ex(rstep(a - b)) : ex(rstep(b - a));
-}
+static ex rmax_deriv(const ex& a, const ex& b, unsigned p) { return p == 0 ? ex(rstep(a - b)) : ex(rstep(b - a)); }
 
 static ex rabs_evalf(const ex& x) { return rabs_eval(x.evalf()); }
 static ex rsign_evalf(const ex& x) { return rsign_eval(x.evalf()); }
@@ -139,24 +133,42 @@ ex toGinac(const AstNode& n, const NameMap& names)
         case K::Pow: return pow(arg(0), arg(1));
         case K::Call: {
             const std::string& f = n.name;
-            if (f == "sin") return sin(arg(0));
-            if (f == "cos") return cos(arg(0));
-            if (f == "tan") return tan(arg(0));
-            if (f == "asin") return asin(arg(0));
-            if (f == "acos") return acos(arg(0));
-            if (f == "atan") return atan(arg(0));
-            if (f == "sinh") return sinh(arg(0));
-            if (f == "cosh") return cosh(arg(0));
-            if (f == "tanh") return tanh(arg(0));
-            if (f == "exp") return exp(arg(0));
-            if (f == "log") return log(arg(0));
-            if (f == "sqrt") return sqrt(arg(0));
-            if (f == "abs") return rabs(arg(0));
-            if (f == "sign") return rsign(arg(0));
-            if (f == "atan2") return atan2(arg(0), arg(1));
-            if (f == "min") return rmin(arg(0), arg(1));
-            if (f == "max") return rmax(arg(0), arg(1));
-            if (f == "pow") return pow(arg(0), arg(1));
+            if (f == "sin")
+                return sin(arg(0));
+            if (f == "cos")
+                return cos(arg(0));
+            if (f == "tan")
+                return tan(arg(0));
+            if (f == "asin")
+                return asin(arg(0));
+            if (f == "acos")
+                return acos(arg(0));
+            if (f == "atan")
+                return atan(arg(0));
+            if (f == "sinh")
+                return sinh(arg(0));
+            if (f == "cosh")
+                return cosh(arg(0));
+            if (f == "tanh")
+                return tanh(arg(0));
+            if (f == "exp")
+                return exp(arg(0));
+            if (f == "log")
+                return log(arg(0));
+            if (f == "sqrt")
+                return sqrt(arg(0));
+            if (f == "abs")
+                return rabs(arg(0));
+            if (f == "sign")
+                return rsign(arg(0));
+            if (f == "atan2")
+                return atan2(arg(0), arg(1));
+            if (f == "min")
+                return rmin(arg(0), arg(1));
+            if (f == "max")
+                return rmax(arg(0), arg(1));
+            if (f == "pow")
+                return pow(arg(0), arg(1));
             throw ConversionError("unknown function '" + f + "'", n.offset);
         }
         }
@@ -366,8 +378,7 @@ private:
                     continue;
                 }
                 // x * y^(-1)  ->  x / y
-                if (!first && is_a<power>(f) && is_a<numeric>(f.op(1)) &&
-                    ex_to<numeric>(f.op(1)).is_equal(-1)) {
+                if (!first && is_a<power>(f) && is_a<numeric>(f.op(1)) && ex_to<numeric>(f.op(1)).is_equal(-1)) {
                     acc = emit(Op::Div, acc, node(f.op(0)));
                     continue;
                 }
@@ -399,10 +410,9 @@ private:
         if (is_a<function>(e)) {
             const std::string name = ex_to<function>(e).get_name();
             static const std::pair<const char*, Op> unary[] = {
-                {"sin", Op::Sin},   {"cos", Op::Cos},   {"tan", Op::Tan},    {"asin", Op::Asin},
-                {"acos", Op::Acos}, {"atan", Op::Atan}, {"sinh", Op::Sinh},  {"cosh", Op::Cosh},
-                {"tanh", Op::Tanh}, {"exp", Op::Exp},   {"log", Op::Log},    {"rabs", Op::Abs},
-                {"rsign", Op::Sign}, {"rstep", Op::Step},
+                {"sin", Op::Sin},   {"cos", Op::Cos},   {"tan", Op::Tan},    {"asin", Op::Asin},  {"acos", Op::Acos},
+                {"atan", Op::Atan}, {"sinh", Op::Sinh}, {"cosh", Op::Cosh},  {"tanh", Op::Tanh},  {"exp", Op::Exp},
+                {"log", Op::Log},   {"rabs", Op::Abs},  {"rsign", Op::Sign}, {"rstep", Op::Step},
             };
             for (const auto& [n, op] : unary)
                 if (name == n)

@@ -23,11 +23,11 @@ namespace mpct::ginac {
 /// only process-wide mutable object in the core and exists because of that library.
 std::mutex& ginacMutex();
 
-DECLARE_FUNCTION_1P(rabs)   ///< |x| for real x; derivative rsign(x)
-DECLARE_FUNCTION_1P(rsign)  ///< sign(x); derivative 0
-DECLARE_FUNCTION_1P(rstep)  ///< Heaviside step (1/2 at 0); derivative 0
-DECLARE_FUNCTION_2P(rmin)   ///< min(a, b); derivative via rstep
-DECLARE_FUNCTION_2P(rmax)   ///< max(a, b); derivative via rstep
+DECLARE_FUNCTION_1P(rabs)  ///< |x| for real x; derivative rsign(x)
+DECLARE_FUNCTION_1P(rsign) ///< sign(x); derivative 0
+DECLARE_FUNCTION_1P(rstep) ///< Heaviside step (1/2 at 0); derivative 0
+DECLARE_FUNCTION_2P(rmin)  ///< min(a, b); derivative via rstep
+DECLARE_FUNCTION_2P(rmax)  ///< max(a, b); derivative via rstep
 
 /// Thrown by toGinac when an operation is undefined for constant operands (e.g. 1/0).
 struct ConversionError : std::runtime_error {
@@ -46,7 +46,6 @@ GiNaC::ex toGinac(const AstNode& node, const NameMap& names);
 Tape lower(const std::vector<GiNaC::ex>& outputs, const std::vector<GiNaC::ex>& inputs);
 
 /// Numeric value of `e` with `inputs` set to `values` (GiNaC's own evaluation; slow, for tests).
-double evaluate(const GiNaC::ex& e, const std::vector<GiNaC::ex>& inputs,
-                const std::vector<double>& values);
+double evaluate(const GiNaC::ex& e, const std::vector<GiNaC::ex>& inputs, const std::vector<double>& values);
 
 } // namespace mpct::ginac

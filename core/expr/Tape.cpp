@@ -10,8 +10,8 @@ namespace mpct {
 
 Tape::Tape(int numInputs, std::vector<double> constants, std::vector<Instruction> code,
            std::vector<std::int32_t> outputs, int numRegisters)
-    : m_numInputs(numInputs), m_numRegisters(numRegisters), m_constants(std::move(constants)),
-      m_code(std::move(code)), m_outputs(std::move(outputs))
+    : m_numInputs(numInputs), m_numRegisters(numRegisters), m_constants(std::move(constants)), m_code(std::move(code)),
+      m_outputs(std::move(outputs))
 {
     if (m_numRegisters < m_numInputs + static_cast<int>(m_constants.size()))
         throw std::logic_error("Tape: register file smaller than inputs and constants");
@@ -47,10 +47,7 @@ bool Tape::isZeroOutput(int i) const
     return c >= 0 && c < static_cast<int>(m_constants.size()) && m_constants[static_cast<size_t>(c)] == 0.0;
 }
 
-void Tape::loadConstants(double* r) const
-{
-    std::copy(m_constants.begin(), m_constants.end(), r + m_numInputs);
-}
+void Tape::loadConstants(double* r) const { std::copy(m_constants.begin(), m_constants.end(), r + m_numInputs); }
 
 namespace {
 inline double powi(double x, int n)
@@ -118,8 +115,9 @@ void Tape::run(double* r) const
 
 std::string Tape::listing() const
 {
-    static const char* names[] = {"add", "sub", "mul", "div", "neg", "powi", "pow", "sqrt", "sin", "cos", "tan", "asin", "acos",
-                                  "atan", "sinh", "cosh", "tanh", "exp", "log", "abs", "sign", "step", "atan2", "min", "max", "sincos"};
+    static const char* names[] = {"add", "sub", "mul",  "div",  "neg",   "powi", "pow",  "sqrt",  "sin",
+                                  "cos", "tan", "asin", "acos", "atan",  "sinh", "cosh", "tanh",  "exp",
+                                  "log", "abs", "sign", "step", "atan2", "min",  "max",  "sincos"};
     std::string out;
     for (size_t i = 0; i < m_constants.size(); ++i) {
         char b[64];
@@ -128,8 +126,8 @@ std::string Tape::listing() const
     }
     for (const Instruction& I : m_code) {
         char b[96];
-        const bool binary = I.op == Op::Add || I.op == Op::Sub || I.op == Op::Mul || I.op == Op::Div || I.op == Op::Pow ||
-                            I.op == Op::Atan2 || I.op == Op::Min || I.op == Op::Max;
+        const bool binary = I.op == Op::Add || I.op == Op::Sub || I.op == Op::Mul || I.op == Op::Div ||
+                            I.op == Op::Pow || I.op == Op::Atan2 || I.op == Op::Min || I.op == Op::Max;
         if (binary)
             std::snprintf(b, sizeof b, "r%d = %s r%d r%d\n", I.dst, names[static_cast<int>(I.op)], I.a, I.b);
         else if (I.op == Op::SinCos)

@@ -11,9 +11,31 @@
 namespace mpct {
 
 enum class Op : std::uint8_t {
-    Add, Sub, Mul, Div, Neg, Powi, Pow, Sqrt,
-    Sin, Cos, Tan, Asin, Acos, Atan, Sinh, Cosh, Tanh, Exp, Log,
-    Abs, Sign, Step, Atan2, Min, Max,
+    Add,
+    Sub,
+    Mul,
+    Div,
+    Neg,
+    Powi,
+    Pow,
+    Sqrt,
+    Sin,
+    Cos,
+    Tan,
+    Asin,
+    Acos,
+    Atan,
+    Sinh,
+    Cosh,
+    Tanh,
+    Exp,
+    Log,
+    Abs,
+    Sign,
+    Step,
+    Atan2,
+    Min,
+    Max,
     SinCos, ///< r[dst] = sin(r[a]), r[b] = cos(r[a]): one libm call for both (rotations need both)
 };
 
@@ -31,8 +53,8 @@ struct Instruction {
 class Tape {
 public:
     Tape() = default;
-    Tape(int numInputs, std::vector<double> constants, std::vector<Instruction> code,
-         std::vector<std::int32_t> outputs, int numRegisters);
+    Tape(int numInputs, std::vector<double> constants, std::vector<Instruction> code, std::vector<std::int32_t> outputs,
+         int numRegisters);
 
     int numInputs() const { return m_numInputs; }
     int numOutputs() const { return static_cast<int>(m_outputs.size()); }
@@ -78,7 +100,10 @@ private:
 class TapeFrame {
 public:
     TapeFrame() = default;
-    explicit TapeFrame(const Tape& t) : m_tape(&t), m_r(static_cast<size_t>(t.workSize()), 0.0) { t.loadConstants(m_r.data()); }
+    explicit TapeFrame(const Tape& t) : m_tape(&t), m_r(static_cast<size_t>(t.workSize()), 0.0)
+    {
+        t.loadConstants(m_r.data());
+    }
     double* inputs() { return m_r.data(); }
     void run() { m_tape->run(m_r.data()); }
     double out(int i) const { return m_r[static_cast<size_t>(m_tape->outputRegister(i))]; }

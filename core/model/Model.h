@@ -38,18 +38,18 @@ public:
     /// Scratch doubles enough for evaluating any of the tapes.
     int workSize() const { return m_workSize; }
 
-    const Tape& dynamics() const { return m_f; }          ///< -> f [nx]
-    const Tape& dynamicsJacobian() const { return m_fJac; } ///< -> f [nx], fx [nx x nx], fu [nx x nu]
-    const Tape& constraints() const { return m_c; }         ///< -> c [nc]
+    const Tape& dynamics() const { return m_f; }               ///< -> f [nx]
+    const Tape& dynamicsJacobian() const { return m_fJac; }    ///< -> f [nx], fx [nx x nx], fu [nx x nu]
+    const Tape& constraints() const { return m_c; }            ///< -> c [nc]
     const Tape& constraintsJacobian() const { return m_cJac; } ///< -> c [nc], cx [nc x nx], cu [nc x nu]
-    const Tape& stageCost() const { return m_l; }           ///< -> l
+    const Tape& stageCost() const { return m_l; }              ///< -> l
     /// -> l, lx [nx], lu [nu], Hessian of l in (x, u) [(nx+nu) x (nx+nu)]
     const Tape& stageCostDerivatives() const { return m_lDer; }
     /// -> for each f_i its Hessian in (x, u): [nx x (nx+nu) x (nx+nu)] (the exact-Hessian option)
     const Tape& dynamicsHessians() const { return m_fHess; }
     /// -> for each c_i its Hessian in (x, u): [nc x (nx+nu) x (nx+nu)]
     const Tape& constraintsHessians() const { return m_cHess; }
-    const Tape& terminalCost() const { return m_psi; }      ///< -> Psi
+    const Tape& terminalCost() const { return m_psi; }               ///< -> Psi
     const Tape& terminalCostDerivatives() const { return m_psiDer; } ///< -> Psi, Psix [nx], Psixx [nx x nx]
 
 private:

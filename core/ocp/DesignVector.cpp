@@ -6,17 +6,14 @@
 
 namespace mpct {
 
-int DesignVector::nSteps() const
-{
-    return static_cast<int>(std::ceil(1.0 + mu_d * (kappa - 1) - 1e-12));
-}
+int DesignVector::nSteps() const { return static_cast<int>(std::ceil(1.0 + mu_d * (kappa - 1) - 1e-12)); }
 
 std::string DesignVector::str() const
 {
     std::ostringstream os;
     os.precision(10);
-    os << "kappa=" << kappa << ",mu_d=" << mu_d << ",N_pred=" << N_pred << ",n_ctr=" << n_ctr
-       << ",rho_f=" << rho_f << ",rho_cstr=" << rho_cstr << ",max_iter=" << max_iter;
+    os << "kappa=" << kappa << ",mu_d=" << mu_d << ",N_pred=" << N_pred << ",n_ctr=" << n_ctr << ",rho_f=" << rho_f
+       << ",rho_cstr=" << rho_cstr << ",max_iter=" << max_iter;
     return os.str();
 }
 
@@ -46,13 +43,20 @@ DesignVector DesignVector::parse(const std::string& text)
                 throw std::invalid_argument("setting: " + key + " must be an integer, got " + value);
             return static_cast<int>(v);
         };
-        if (key == "kappa") d.kappa = integer();
-        else if (key == "mu_d") d.mu_d = v;
-        else if (key == "N_pred") d.N_pred = integer();
-        else if (key == "n_ctr") d.n_ctr = integer();
-        else if (key == "rho_f") d.rho_f = v;
-        else if (key == "rho_cstr") d.rho_cstr = v;
-        else if (key == "max_iter") d.max_iter = integer();
+        if (key == "kappa")
+            d.kappa = integer();
+        else if (key == "mu_d")
+            d.mu_d = v;
+        else if (key == "N_pred")
+            d.N_pred = integer();
+        else if (key == "n_ctr")
+            d.n_ctr = integer();
+        else if (key == "rho_f")
+            d.rho_f = v;
+        else if (key == "rho_cstr")
+            d.rho_cstr = v;
+        else if (key == "max_iter")
+            d.max_iter = integer();
         else
             throw std::invalid_argument("setting: unknown key '" + key +
                                         "' (kappa, mu_d, N_pred, n_ctr, rho_f, rho_cstr, max_iter)");

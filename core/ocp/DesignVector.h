@@ -7,13 +7,13 @@
 namespace mpct {
 
 struct DesignVector {
-    int kappa = 1;          ///< control updating period tau_u = kappa * tau
-    double mu_d = 0.0;      ///< prediction precision in [0, 1]
-    int N_pred = 10;        ///< prediction horizon in updating periods
-    int n_ctr = 3;          ///< number of control decision instants
-    double rho_f = 1.0;     ///< terminal penalty weight
-    double rho_cstr = 1e3;  ///< soft-constraint penalty weight
-    int max_iter = 10;      ///< solver iteration limit per updating instant
+    int kappa = 1;         ///< control updating period tau_u = kappa * tau
+    double mu_d = 0.0;     ///< prediction precision in [0, 1]
+    int N_pred = 10;       ///< prediction horizon in updating periods
+    int n_ctr = 3;         ///< number of control decision instants
+    double rho_f = 1.0;    ///< terminal penalty weight
+    double rho_cstr = 1e3; ///< soft-constraint penalty weight
+    int max_iter = 10;     ///< solver iteration limit per updating instant
 
     /// RK4 sub-steps per prediction step: ceil(1 + mu_d * (kappa - 1)).
     int nSteps() const;

@@ -76,7 +76,8 @@ OcpWorkspace::OcpWorkspace(const Ocp& ocp)
     const Model& m = ocp.model();
     const int nx = m.nx(), nu = m.nu(), nz = ocp.nz();
     stride = stageStride(nx, nu);
-    const size_t nxu = static_cast<size_t>(stride), NX = static_cast<size_t>(nx), N = static_cast<size_t>(ocp.setting().N_pred);
+    const size_t nxu = static_cast<size_t>(stride), NX = static_cast<size_t>(nx),
+                 N = static_cast<size_t>(ocp.setting().N_pred);
     xv.assign(NX, 0.0);
     kv.assign(4 * NX, 0.0);
     G.assign(nxu * nxu, 0.0);
@@ -126,8 +127,7 @@ double Ocp::costGradient(const double* z, const OcpContext& c, OcpWorkspace& ws,
     return evaluateStagewise(z, c, ws, grad, nullptr);
 }
 
-double Ocp::gaussNewton(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad,
-                        double* hess) const
+double Ocp::gaussNewton(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad, double* hess) const
 {
     return evaluateStagewise(z, c, ws, grad, hess);
 }

@@ -95,12 +95,10 @@ public:
     /// J(z) and its gradient `grad` [nz].
     double costGradient(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad) const;
     /// J(z), gradient, and the Gauss-Newton Hessian `hess` [nz x nz], column-major, full.
-    double gaussNewton(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad,
-                       double* hess) const;
+    double gaussNewton(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad, double* hess) const;
     /// J(z), gradient and the exact Hessian [nz x nz] (second-order sensitivities through RK4,
     /// with the Hessians of f and c; several times the cost of gaussNewton).
-    double exactHessian(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad,
-                        double* hess) const;
+    double exactHessian(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad, double* hess) const;
     /// The same Gauss-Newton matrix as gaussNewton, summed directly from the forward
     /// sensitivities dx/dz at every sub-step (O(nz^2) per sub-step): the reference of the tests.
     double gaussNewtonBySensitivities(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad,
@@ -113,8 +111,8 @@ private:
     double forwardSweep(const double* z, const OcpContext& c, OcpWorkspace& ws, bool hess) const;
     template <int Width>
     double stagewise(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad, double* hess) const;
-    double evaluateSensitivities(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad,
-                                 double* hess, bool exact) const;
+    double evaluateSensitivities(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad, double* hess,
+                                 bool exact) const;
 
     std::shared_ptr<const OcpModel> m_ocpModel;
     const Model* m_model; ///< m_ocpModel's
@@ -131,28 +129,28 @@ struct OcpWorkspace {
     explicit OcpWorkspace(const Ocp& ocp);
 
     // ---- values and the stage-wise derivatives (row-major buffers) ---------------------------
-    int stride;                      ///< row length of the (x, u) buffers: stageStride(nx, nu)
+    int stride;                                       ///< row length of the (x, u) buffers: stageStride(nx, nu)
     TapeFrame f, fJac, c, cJac, l, lDer, psi, psiDer; ///< one register file per tape
-    std::vector<double> xv, kv;      ///< state [nx], RK4 slopes [4 x nx]
-    std::vector<double> G;           ///< [(nx+nu) x (nx+nu)]: [P; 0 I], P = d x / d(x_k, u) in the step
-    std::vector<double> Ps, KP;      ///< P at an RK4 stage [nx x (nx+nu)], slopes of P [4 x nx x (nx+nu)]
-    std::vector<double> q, Q, r;     ///< local gradient [nx+nu], Gauss-Newton matrix, a constraint row
+    std::vector<double> xv, kv;                       ///< state [nx], RK4 slopes [4 x nx]
+    std::vector<double> G;                   ///< [(nx+nu) x (nx+nu)]: [P; 0 I], P = d x / d(x_k, u) in the step
+    std::vector<double> Ps, KP;              ///< P at an RK4 stage [nx x (nx+nu)], slopes of P [4 x nx x (nx+nu)]
+    std::vector<double> q, Q, r;             ///< local gradient [nx+nu], Gauss-Newton matrix, a constraint row
     std::vector<double> stepP, stepq, stepQ; ///< per prediction step: P, q, Q (then the cost-to-go Q)
     std::vector<double> lam, vt, Wm, WP;     ///< adjoint [nx], [nx+nu], cost-to-go Hessian [nx x nx], W P
-    std::vector<double> S0, S1;      ///< d x_k / dz [nx x nz], two buffers (rows padded to 8k for the native code)
+    std::vector<double> S0, S1; ///< d x_k / dz [nx x nz], two buffers (rows padded to 8k for the native code)
 
     // ---- forward sensitivities (exact Hessian, reference Gauss-Newton) ----------------------
-    std::vector<double> in;          ///< [x | u | p | q] tape input
-    std::vector<double> tape;        ///< tape scratch
+    std::vector<double> in;                       ///< [x | u | p | q] tape input
+    std::vector<double> tape;                     ///< tape scratch
     std::vector<double> fOut, cOut, lOut, psiOut; ///< tape outputs
-    Eigen::VectorXd x, xs, k[4];     ///< [nx]
-    Eigen::MatrixXd S, Ss, K[4];     ///< [nx x nz] sensitivities dx/dz
-    Eigen::MatrixXd Z, W;            ///< [(nx+nu) x nz], for the stage Hessian
-    Eigen::RowVectorXd row;          ///< [nz]
+    Eigen::VectorXd x, xs, k[4];                  ///< [nx]
+    Eigen::MatrixXd S, Ss, K[4];                  ///< [nx x nz] sensitivities dx/dz
+    Eigen::MatrixXd Z, W;                         ///< [(nx+nu) x nz], for the stage Hessian
+    Eigen::RowVectorXd row;                       ///< [nz]
     // exact Hessian only: second-order sensitivities d2 x_k / dz2, one [nz x nz] per state
     std::vector<Eigen::MatrixXd> T, Ts, KT[4];
     std::vector<double> fHessOut, cHessOut; ///< tape outputs
-    Eigen::MatrixXd V;               ///< [nz x nz] scratch
+    Eigen::MatrixXd V;                      ///< [nz x nz] scratch
 };
 
 } // namespace mpct

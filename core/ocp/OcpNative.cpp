@@ -312,7 +312,8 @@ std::string NativeKernels::source(const Model& m)
     // f and the slope of P at one RK4 stage: K = fx Pin + [0 fu]
     {
         const CStatements s = emitC(m.dynamicsJacobian(), in, "t");
-        o << "static inline void stage_jacobian(" << kStageArgs << ", const row_t* Pin, double* k, row_t* K)\n{\n" << s.code;
+        o << "static inline void stage_jacobian(" << kStageArgs << ", const row_t* Pin, double* k, row_t* K)\n{\n"
+          << s.code;
         for (int i = 0; i < nx; ++i)
             o << "    k[" << i << "] = " << out(s, i) << ";\n";
         o << "    for (int i = 0; i < NX; ++i)\n        K[i] = (row_t){0.0};\n";
@@ -339,9 +340,11 @@ std::string NativeKernels::source(const Model& m)
     {
         const CStatements s = emitC(m.stageCostDerivatives(), in, "t");
         o << "static inline double stage_cost_derivatives(" << kStageArgs
-          << ", const row_t* G, double w, row_t* qv, row_t* Q, int hess)\n{\n" << s.code;
+          << ", const row_t* G, double w, row_t* qv, row_t* Q, int hess)\n{\n"
+          << s.code;
         for (int i = 0; i < nx; ++i)
-            o << "    {\n        const double v = w * " << out(s, 1 + i) << ";\n        *qv += v * G[" << i << "];\n    }\n";
+            o << "    {\n        const double v = w * " << out(s, 1 + i) << ";\n        *qv += v * G[" << i
+              << "];\n    }\n";
         {
             std::vector<std::pair<int, std::string>> u;
             for (int j = 0; j < nu; ++j)
@@ -359,13 +362,15 @@ std::string NativeKernels::source(const Model& m)
     }
     {
         const CStatements s = emitC(m.stageCost(), in, "t");
-        o << "static inline double stage_cost(" << kStageArgs << ")\n{\n" << s.code << "    return " << out(s, 0) << ";\n}\n\n";
+        o << "static inline double stage_cost(" << kStageArgs << ")\n{\n"
+          << s.code << "    return " << out(s, 0) << ";\n}\n\n";
     }
     // soft constraints: rho_cstr max(0, c_i)^2, its row dc_i/d(x_k, u) = cx_i P + [0 cu_i]
     {
         const CStatements s = emitC(m.constraintsJacobian(), in, "t");
         o << "static inline void constraints_derivatives(" << kStageArgs
-          << ", const row_t* P, double wc, double* J, row_t* qv, row_t* Q, int hess)\n{\n" << s.code;
+          << ", const row_t* P, double wc, double* J, row_t* qv, row_t* Q, int hess)\n{\n"
+          << s.code;
         for (int ci = 0; ci < nc; ++ci) {
             o << "    {\n        const double v = " << out(s, ci) << ";\n        if (v > 0) {\n"
               << "            *J += wc * v * v;\n            row_t row = {0.0};\n";
@@ -379,7 +384,8 @@ std::string NativeKernels::source(const Model& m)
             if (!u.empty())
                 o << "            row += " << rowWith(W, u) << ";\n";
             o << "            *qv += 2.0 * wc * v * row;\n"
-              << "            if (hess)\n                add_symmetric(Q, &row, &row, 2.0 * wc, 1);\n        }\n    }\n";
+              << "            if (hess)\n                add_symmetric(Q, &row, &row, 2.0 * wc, 1);\n        }\n    "
+                 "}\n";
         }
         o << "}\n\n";
     }
@@ -387,16 +393,19 @@ std::string NativeKernels::source(const Model& m)
         const CStatements s = emitC(m.constraints(), in, "t");
         o << "static inline void constraints_penalty(" << kStageArgs << ", double wc, double* J)\n{\n" << s.code;
         for (int ci = 0; ci < nc; ++ci)
-            o << "    {\n        const double v = " << out(s, ci) << ";\n        if (v > 0)\n            *J += wc * v * v;\n    }\n";
+            o << "    {\n        const double v = " << out(s, ci)
+              << ";\n        if (v > 0)\n            *J += wc * v * v;\n    }\n";
         o << "}\n";
     }
     {
         const CStatements s = emitC(m.terminalCost(), in, "t");
-        o << "\nstatic inline double terminal_cost(" << kStageArgs << ")\n{\n" << s.code << "    return " << out(s, 0) << ";\n}\n\n";
+        o << "\nstatic inline double terminal_cost(" << kStageArgs << ")\n{\n"
+          << s.code << "    return " << out(s, 0) << ";\n}\n\n";
     }
     {
         const CStatements s = emitC(m.terminalCostDerivatives(), in, "t");
-        o << "static inline double terminal_derivatives(" << kStageArgs << ", double* psix, double* psixx)\n{\n" << s.code;
+        o << "static inline double terminal_derivatives(" << kStageArgs << ", double* psix, double* psixx)\n{\n"
+          << s.code;
         for (int i = 0; i < nx; ++i)
             o << "    psix[" << i << "] = " << out(s, 1 + i) << ";\n";
         for (int i = 0; i < nx * nx; ++i)
@@ -405,7 +414,8 @@ std::string NativeKernels::source(const Model& m)
     }
     // add_symmetric is used by the stage functions: declare it first.
     std::string text = o.str();
-    const std::string decl = "static inline void add_symmetric(row_t* Q, const row_t* a, const row_t* b, double v, int same);\n\n";
+    const std::string decl =
+        "static inline void add_symmetric(row_t* Q, const row_t* a, const row_t* b, double v, int same);\n\n";
     text.insert(text.find("static inline void stage_jacobian"), decl);
     return text + kSweeps;
 }

@@ -19,7 +19,9 @@ void ensureSecondOrder(OcpWorkspace& ws, const Model& m, int nz)
 {
     if (static_cast<int>(ws.T.size()) == m.nx() && (ws.T.empty() || ws.T[0].rows() == nz))
         return;
-    auto init = [&](std::vector<Eigen::MatrixXd>& v) { v.assign(static_cast<size_t>(m.nx()), Eigen::MatrixXd::Zero(nz, nz)); };
+    auto init = [&](std::vector<Eigen::MatrixXd>& v) {
+        v.assign(static_cast<size_t>(m.nx()), Eigen::MatrixXd::Zero(nz, nz));
+    };
     init(ws.T);
     init(ws.Ts);
     for (auto& k : ws.KT)
@@ -31,8 +33,7 @@ void ensureSecondOrder(OcpWorkspace& ws, const Model& m, int nz)
 }
 } // namespace
 
-double Ocp::exactHessian(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad,
-                         double* hess) const
+double Ocp::exactHessian(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad, double* hess) const
 {
     ensureSecondOrder(ws, *m_model, nz());
     return evaluateSensitivities(z, c, ws, grad, hess, true);
@@ -137,12 +138,13 @@ double Ocp::evaluateSensitivities(const double* z, const OcpContext& ctx, OcpWor
             ws.x += (h / 6.0) * (ws.k[0] + 2.0 * ws.k[1] + 2.0 * ws.k[2] + ws.k[3]);
             if (sens)
                 ws.S.leftCols(ncol) += (h / 6.0) * (ws.K[0].leftCols(ncol) + 2.0 * ws.K[1].leftCols(ncol) +
-                                                      2.0 * ws.K[2].leftCols(ncol) + ws.K[3].leftCols(ncol));
+                                                    2.0 * ws.K[2].leftCols(ncol) + ws.K[3].leftCols(ncol));
             if (exact)
                 for (size_t j = 0; j < static_cast<size_t>(nx); ++j)
                     ws.T[j].topLeftCorner(ncol, ncol) +=
-                        (h / 6.0) * (ws.KT[0][j].topLeftCorner(ncol, ncol) + 2.0 * ws.KT[1][j].topLeftCorner(ncol, ncol) +
-                                     2.0 * ws.KT[2][j].topLeftCorner(ncol, ncol) + ws.KT[3][j].topLeftCorner(ncol, ncol));
+                        (h / 6.0) *
+                        (ws.KT[0][j].topLeftCorner(ncol, ncol) + 2.0 * ws.KT[1][j].topLeftCorner(ncol, ncol) +
+                         2.0 * ws.KT[2][j].topLeftCorner(ncol, ncol) + ws.KT[3][j].topLeftCorner(ncol, ncol));
 
             // ---- stage cost and soft constraints at the end of the sub-step -----------------
             std::copy(ws.x.data(), ws.x.data() + nx, in);
@@ -175,7 +177,8 @@ double Ocp::evaluateSensitivities(const double* z, const OcpContext& ctx, OcpWor
                     (invN * h) * (ws.Z.leftCols(ncol).transpose() * ws.W.leftCols(ncol));
                 if (exact)
                     for (int k = 0; k < nx; ++k)
-                        hess.topLeftCorner(ncol, ncol) += (invN * h * lx[k]) * ws.T[static_cast<size_t>(k)].topLeftCorner(ncol, ncol);
+                        hess.topLeftCorner(ncol, ncol) +=
+                            (invN * h * lx[k]) * ws.T[static_cast<size_t>(k)].topLeftCorner(ncol, ncol);
             }
             if (nc) {
                 m.constraintsJacobian().eval(in, ws.cOut.data(), work);

@@ -65,7 +65,7 @@ inline void rk4Advance(double* x, const double* kv, int nx, double h)
         x[i] += (h / 6.0) * (kv[i] + 2.0 * kv[nx + i] + 2.0 * kv[2 * nx + i] + kv[3 * nx + i]);
 }
 
-constexpr double kRk4Stage[4] = {0.0, 0.5, 0.5, 1.0}; // stage offsets, in units of h
+constexpr double kRk4Stage[4] = {0.0, 0.5, 0.5, 1.0};  // stage offsets, in units of h
 constexpr double kRk4Weight[4] = {1.0, 2.0, 2.0, 1.0}; // weights, in units of h / 6
 
 } // namespace
@@ -149,7 +149,7 @@ double Ocp::forwardSweep(const double* z, const OcpContext& ctx, OcpWorkspace& w
     const Model& m = *m_model;
     const int nx = m.nx(), nu = m.nu(), nc = m.nc(), N = m_pi.N_pred;
     const int nxu = Width > 0 ? Width : ws.stride; // row stride of every (x, u) buffer
-    const int PN = nx * nxu; // entries of P
+    const int PN = nx * nxu;                       // entries of P
     const double h = m_h, w = h / N, wc = m_pi.rho_cstr / N;
     for (TapeFrame* fr : {&ws.fJac, &ws.lDer, &ws.cJac})
         loadParameters(*fr, m, ctx);
@@ -219,7 +219,8 @@ double Ocp::forwardSweep(const double* z, const OcpContext& ctx, OcpWorkspace& w
             {
                 const double* K0 = ws.KP.data();
                 for (int e = 0; e < PN; ++e)
-                    P[e] += (h / 6.0) * (K0[e] + kRk4Weight[1] * K0[PN + e] + kRk4Weight[2] * K0[2 * PN + e] + K0[3 * PN + e]);
+                    P[e] += (h / 6.0) *
+                            (K0[e] + kRk4Weight[1] * K0[PN + e] + kRk4Weight[2] * K0[2 * PN + e] + K0[3 * PN + e]);
             }
 
             // Stage cost at the end of the sub-step: q += w G' grad l, Q += w G' Hess(l) G.

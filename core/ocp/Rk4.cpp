@@ -5,8 +5,7 @@
 namespace mpct {
 
 Rk4Workspace::Rk4Workspace(const Model& m)
-    : in(static_cast<size_t>(m.numInputs())), x0(static_cast<size_t>(m.nx())),
-      tape(static_cast<size_t>(m.workSize()))
+    : in(static_cast<size_t>(m.numInputs())), x0(static_cast<size_t>(m.nx())), tape(static_cast<size_t>(m.workSize()))
 {
     for (auto& v : k)
         v.resize(static_cast<size_t>(m.nx()));

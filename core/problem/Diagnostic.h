@@ -16,8 +16,7 @@ struct Diagnostic {
 
     std::string str() const
     {
-        return file + ":" + std::to_string(pos.line) + ":" + std::to_string(pos.column) + ": " +
-               message;
+        return file + ":" + std::to_string(pos.line) + ":" + std::to_string(pos.column) + ": " + message;
     }
 };
 

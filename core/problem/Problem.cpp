@@ -26,7 +26,8 @@ std::vector<double> Problem::nominalP() const
     return v;
 }
 
-std::vector<std::pair<int, double>> Problem::setpointValues(const std::vector<double>& pv, const std::vector<double>& qv) const
+std::vector<std::pair<int, double>> Problem::setpointValues(const std::vector<double>& pv,
+                                                            const std::vector<double>& qv) const
 {
     std::vector<std::pair<int, double>> out;
     auto lookup = [&](const std::string& n) -> double {
@@ -50,12 +51,10 @@ std::vector<std::pair<int, double>> Problem::setpointValues(const std::vector<do
 
 bool Problem::operator==(const Problem& o) const
 {
-    return name == o.name && description == o.description && tau == o.tau && x == o.x &&
-           u == o.u && p == o.p && q == o.q && uMin == o.uMin && uMax == o.uMax &&
-           uNom == o.uNom && helpers == o.helpers && ode == o.ode &&
-           constraints == o.constraints && stageCost == o.stageCost &&
-           terminalCost == o.terminalCost && x0 == o.x0 && pDist == o.pDist && qDist == o.qDist &&
-           setpoints == o.setpoints;
+    return name == o.name && description == o.description && tau == o.tau && x == o.x && u == o.u && p == o.p &&
+           q == o.q && uMin == o.uMin && uMax == o.uMax && uNom == o.uNom && helpers == o.helpers && ode == o.ode &&
+           constraints == o.constraints && stageCost == o.stageCost && terminalCost == o.terminalCost && x0 == o.x0 &&
+           pDist == o.pDist && qDist == o.qDist && setpoints == o.setpoints;
 }
 
 } // namespace mpct

@@ -34,17 +34,14 @@ struct NamedExpr {
 struct Distribution {
     enum class Kind { Constant, Uniform, Normal, RelativeNormal };
     Kind kind = Kind::Constant;
-    double a = 0.0; ///< Constant: value; Uniform: lo; Normal: mean; RelativeNormal: nominal
-    double b = 0.0; ///< Uniform: hi; Normal: std; RelativeNormal: rel_std; Constant: unused
+    double a = 0.0;   ///< Constant: value; Uniform: lo; Normal: mean; RelativeNormal: nominal
+    double b = 0.0;   ///< Uniform: hi; Normal: std; RelativeNormal: rel_std; Constant: unused
     std::string text; ///< as written, e.g. "uniform(-0.8*pi, 0.8*pi)"
 
     /// The value the controller assumes when it is told to use nominal parameters: the constant,
     /// the middle of a uniform range, the mean, or the nominal value.
     double nominal() const;
-    bool operator==(const Distribution& o) const
-    {
-        return kind == o.kind && a == o.a && b == o.b;
-    }
+    bool operator==(const Distribution& o) const { return kind == o.kind && a == o.a && b == o.b; }
 };
 
 struct Problem {
@@ -54,14 +51,14 @@ struct Problem {
 
     std::vector<std::string> x, u, p, q; ///< component names, in order
 
-    std::vector<double> uMin, uMax;        ///< [nu]
+    std::vector<double> uMin, uMax;          ///< [nu]
     std::optional<std::vector<double>> uNom; ///< [nu] first initial guess of the solver
 
-    std::vector<NamedExpr> helpers;    ///< `let` definitions, each using only earlier ones
-    std::vector<ExprText> ode;         ///< [nx], ode[i] = d x[i] / dt
+    std::vector<NamedExpr> helpers;     ///< `let` definitions, each using only earlier ones
+    std::vector<ExprText> ode;          ///< [nx], ode[i] = d x[i] / dt
     std::vector<NamedExpr> constraints; ///< [nc], c_i <= 0, normalised
-    ExprText stageCost;                ///< l(x, u, p, q)
-    ExprText terminalCost;             ///< Psi(x, p, q)
+    ExprText stageCost;                 ///< l(x, u, p, q)
+    ExprText terminalCost;              ///< Psi(x, p, q)
 
     std::vector<Distribution> x0, pDist, qDist; ///< [nx], [np], [nq]
 
@@ -75,7 +72,8 @@ struct Problem {
     int nc() const { return static_cast<int>(constraints.size()); }
 
     /// Value of each declared set-point for parameters p [np], q [nq]: (state index, value).
-    std::vector<std::pair<int, double>> setpointValues(const std::vector<double>& p, const std::vector<double>& q) const;
+    std::vector<std::pair<int, double>> setpointValues(const std::vector<double>& p,
+                                                       const std::vector<double>& q) const;
 
     /// Nominal model parameters (p drawn at its nominal values).
     std::vector<double> nominalP() const;

@@ -44,8 +44,7 @@ public:
             std::istringstream is(m_text);
             root = toml::parse(is, m_file);
         } catch (const toml::exception& e) {
-            error(SourcePos{static_cast<int>(e.location().line()),
-                            static_cast<int>(e.location().column())},
+            error(SourcePos{static_cast<int>(e.location().line()), static_cast<int>(e.location().column())},
                   "TOML syntax: " + firstLine(e.what()));
             r.errors = m_errors;
             return r;
@@ -126,15 +125,15 @@ private:
         return it == t.end() ? nullptr : &it->second;
     }
 
-    void checkKeys(const toml::value& table, const std::string& where,
-                   const std::set<std::string>& allowed)
+    void checkKeys(const toml::value& table, const std::string& where, const std::set<std::string>& allowed)
     {
         for (const auto& [k, v] : ordered(table)) {
             if (!allowed.count(k)) {
                 std::string list;
                 for (const auto& a : allowed)
                     list += (list.empty() ? "" : ", ") + a;
-                error(posOf(*v), (where.empty() ? "" : where + ".") + k + ": unknown key (expected one of " + list + ")");
+                error(posOf(*v),
+                      (where.empty() ? "" : where + ".") + k + ": unknown key (expected one of " + list + ")");
             }
         }
     }
@@ -157,8 +156,8 @@ private:
         return d;
     }
 
-    std::optional<std::vector<double>> numbers(const toml::value& v, const std::string& field,
-                                               size_t expected, const std::string& what)
+    std::optional<std::vector<double>> numbers(const toml::value& v, const std::string& field, size_t expected,
+                                               const std::string& what)
     {
         if (!v.is_array()) {
             error(posOf(v), field + ": expected an array of " + std::to_string(expected) + " numbers");
@@ -166,8 +165,8 @@ private:
         }
         const auto& a = v.as_array();
         if (a.size() != expected) {
-            error(posOf(v), field + ": expected " + std::to_string(expected) + " numbers (one per " +
-                                what + "), got " + std::to_string(a.size()));
+            error(posOf(v), field + ": expected " + std::to_string(expected) + " numbers (one per " + what + "), got " +
+                                std::to_string(a.size()));
             return std::nullopt;
         }
         std::vector<double> out;
@@ -200,13 +199,14 @@ private:
     }
 
     // ---- names ------------------------------------------------------------------------------
-    void readNames(const toml::value& vars, const std::string& key, unsigned group,
-                   std::vector<std::string>& out, bool required)
+    void readNames(const toml::value& vars, const std::string& key, unsigned group, std::vector<std::string>& out,
+                   bool required)
     {
         const toml::value* v = find(vars, key);
         if (!v) {
             if (required)
-                error(posOf(vars), "variables." + key + ": missing (list the names of " + groupWord(group) + " components)");
+                error(posOf(vars),
+                      "variables." + key + ": missing (list the names of " + groupWord(group) + " components)");
             return;
         }
         if (!v->is_array()) {
@@ -221,7 +221,8 @@ private:
             }
             const std::string name = e.as_string().str;
             if (!std::regex_match(name, ident)) {
-                error(contentPos(e), "variables." + key + ": '" + name + "' is not a valid name (letters, digits and _, not starting with a digit)");
+                error(contentPos(e), "variables." + key + ": '" + name +
+                                         "' is not a valid name (letters, digits and _, not starting with a digit)");
                 continue;
             }
             if (!declare(name, group, contentPos(e), "variables." + key))
@@ -250,9 +251,8 @@ private:
 
     // ---- expressions ------------------------------------------------------------------------
     /// Parses `e` in a context that allows the groups in `allowed`; reports at the token.
-    void checkExpr(const ExprText& e, const std::string& field, unsigned allowed,
-                   const std::string& contextWord, unsigned* usedGroups = nullptr,
-                   int helperLimitLine = -1)
+    void checkExpr(const ExprText& e, const std::string& field, unsigned allowed, const std::string& contextWord,
+                   unsigned* usedGroups = nullptr, int helperLimitLine = -1)
     {
         unsigned used = 0;
         auto resolve = [&](const std::string& name) -> std::string {
@@ -260,8 +260,7 @@ private:
             if (it == m_declared.end())
                 return "unknown name '" + name + "'";
             const Declared& d = it->second;
-            if (d.isHelper && helperLimitLine >= 0 &&
-                (d.pos.line > helperLimitLine))
+            if (d.isHelper && helperLimitLine >= 0 && (d.pos.line > helperLimitLine))
                 return "helper '" + name + "' is defined later (line " + std::to_string(d.pos.line) +
                        "); a helper may use only helpers defined above it";
             if (d.isHelper && !d.valid && helperLimitLine < 0)
@@ -296,8 +295,9 @@ private:
     // ---- the document ----------------------------------------------------------------------
     void readDocument(const toml::value& root, Problem& p)
     {
-        checkKeys(root, "", {"name", "description", "tau", "variables", "controls", "let", "ode",
-                             "constraints", "cost", "scenario", "setpoints"});
+        checkKeys(root, "",
+                  {"name", "description", "tau", "variables", "controls", "let", "ode", "constraints", "cost",
+                   "scenario", "setpoints"});
         if (auto v = find(root, "name")) {
             if (v->is_string())
                 p.name = v->as_string().str;
@@ -393,9 +393,9 @@ private:
         if (vmin && vmax) {
             for (size_t i = 0; i < nu; ++i)
                 if ((*vmin)[i] > (*vmax)[i])
-                    error(posOf(lo->as_array()[i]),
-                          "controls.min[" + std::to_string(i + 1) + "]: lower bound " + fmt((*vmin)[i]) +
-                              " of '" + p.u[i] + "' is above its upper bound " + fmt((*vmax)[i]));
+                    error(posOf(lo->as_array()[i]), "controls.min[" + std::to_string(i + 1) + "]: lower bound " +
+                                                        fmt((*vmin)[i]) + " of '" + p.u[i] +
+                                                        "' is above its upper bound " + fmt((*vmax)[i]));
             p.uMin = *vmin;
             p.uMax = *vmax;
         }
@@ -404,8 +404,8 @@ private:
             if (v && vmin && vmax) {
                 for (size_t i = 0; i < nu; ++i)
                     if ((*v)[i] < (*vmin)[i] || (*v)[i] > (*vmax)[i])
-                        error(posOf(n->as_array()[i]), "controls.nominal[" + std::to_string(i + 1) +
-                                                           "]: " + fmt((*v)[i]) + " is outside [min, max] of '" + p.u[i] + "'");
+                        error(posOf(n->as_array()[i]), "controls.nominal[" + std::to_string(i + 1) + "]: " +
+                                                           fmt((*v)[i]) + " is outside [min, max] of '" + p.u[i] + "'");
             }
             if (v)
                 p.uNom = *v;
@@ -457,7 +457,8 @@ private:
         std::map<std::string, ExprText> byState;
         for (const auto& [name, v] : ordered(*t)) {
             if (std::find(p.x.begin(), p.x.end(), name) == p.x.end()) {
-                error(posOf(*v), "ode." + name + ": '" + name + "' is not a state (states are the names in variables.x)");
+                error(posOf(*v),
+                      "ode." + name + ": '" + name + "' is not a state (states are the names in variables.x)");
                 continue;
             }
             auto e = exprText(*v, "ode." + name);
@@ -469,8 +470,9 @@ private:
         for (const auto& s : p.x) {
             auto it = byState.find(s);
             if (it == byState.end()) {
-                error(posOf(*t), "ode: no equation for state '" + s + "' (the ODE needs one expression per state: " +
-                                     std::to_string(p.x.size()) + " expected, " + std::to_string(byState.size()) + " given)");
+                error(posOf(*t), "ode: no equation for state '" + s +
+                                     "' (the ODE needs one expression per state: " + std::to_string(p.x.size()) +
+                                     " expected, " + std::to_string(byState.size()) + " given)");
                 p.ode.push_back(ExprText{});
             } else {
                 p.ode.push_back(it->second);
@@ -527,8 +529,8 @@ private:
         readDistributions(*s, "q", p.q, p.qDist);
     }
 
-    void readDistributions(const toml::value& s, const std::string& key,
-                           const std::vector<std::string>& names, std::vector<Distribution>& out)
+    void readDistributions(const toml::value& s, const std::string& key, const std::vector<std::string>& names,
+                           std::vector<Distribution>& out)
     {
         const std::string where = "scenario." + key;
         const toml::value* t = table(s, key, !names.empty(), "scenario");
@@ -622,7 +624,8 @@ private:
             expected = 1;
         } else {
             error(at(nameOffset), field + ": unknown distribution '" + kind +
-                                      "' (use uniform(lo, hi), normal(mean, std), relative_normal(nominal, rel_std), constant(v) or a number)");
+                                      "' (use uniform(lo, hi), normal(mean, std), relative_normal(nominal, rel_std), "
+                                      "constant(v) or a number)");
             return std::nullopt;
         }
         // Split the arguments at top-level commas.
@@ -658,7 +661,8 @@ private:
         d.a = vals[0];
         d.b = vals.size() > 1 ? vals[1] : 0.0;
         if (d.kind == Distribution::Kind::Uniform && d.a > d.b) {
-            error(at(nameOffset), field + ": uniform(lo, hi) needs lo <= hi, got lo = " + fmt(d.a) + " > hi = " + fmt(d.b));
+            error(at(nameOffset),
+                  field + ": uniform(lo, hi) needs lo <= hi, got lo = " + fmt(d.a) + " > hi = " + fmt(d.b));
             return std::nullopt;
         }
         if ((d.kind == Distribution::Kind::Normal || d.kind == Distribution::Kind::RelativeNormal) && d.b < 0) {
@@ -691,10 +695,7 @@ private:
 
 } // namespace
 
-ReadResult readProblem(const std::string& text, const std::string& fileName)
-{
-    return Reader(text, fileName).run();
-}
+ReadResult readProblem(const std::string& text, const std::string& fileName) { return Reader(text, fileName).run(); }
 
 ReadResult readProblemFile(const std::string& path)
 {

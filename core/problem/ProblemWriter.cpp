@@ -50,8 +50,8 @@ std::string nums(const std::vector<double>& v)
     return s + "]";
 }
 
-void distributions(std::ostringstream& os, const std::string& key,
-                   const std::vector<std::string>& names, const std::vector<Distribution>& d)
+void distributions(std::ostringstream& os, const std::string& key, const std::vector<std::string>& names,
+                   const std::vector<Distribution>& d)
 {
     if (names.empty())
         return;

@@ -122,7 +122,8 @@ StudyResult StudySession::run(const SessionOptions& so, StudyObserver* observer)
         res = runStudy(m_options, sigmas, ex, m_cache, &rec);
     } else if (solverInfo(m_options.eval.solverKind).threadSafe && !m_options.sampleSolver) {
         // Thread-safe solver: threads of this process, no start-up or protocol cost.
-        ThreadExecutor threads(so.jobs, [&] { return std::make_unique<ClosedLoopEvaluator>(m_model, m_batches, m_options.eval); });
+        ThreadExecutor threads(
+            so.jobs, [&] { return std::make_unique<ClosedLoopEvaluator>(m_model, m_batches, m_options.eval); });
         res = runStudy(m_options, sigmas, threads, m_cache, &rec);
     } else {
         WorkerPool pool(so.workerExe, so.jobs, WorkerSetup{m_text, m_file, m_batches, m_options.eval});

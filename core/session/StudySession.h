@@ -16,8 +16,8 @@
 namespace mpct {
 
 struct SessionOptions {
-    int jobs = 1;              ///< > 1: worker processes
-    std::string workerExe;     ///< the mpctuner binary (for jobs > 1)
+    int jobs = 1;          ///< > 1: worker processes
+    std::string workerExe; ///< the mpctuner binary (for jobs > 1)
     /// Admissible settings whose closed loops are re-run with full trajectories on A0's
     /// scenarios and stored for the charts (best first).
     int trajectoriesFor = 10;

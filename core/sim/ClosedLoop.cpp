@@ -74,15 +74,15 @@ ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVec
     const std::vector<double> pCtrl = opt.nominalModel ? prob.nominalP() : sc.p;
 
     std::vector<double> x = sc.x0;
-    std::vector<double> in(static_cast<size_t>(m.numInputs()), 0.0), cval(static_cast<size_t>(nc)),
-        lval(1), work(static_cast<size_t>(m.workSize()));
+    std::vector<double> in(static_cast<size_t>(m.numInputs()), 0.0), cval(static_cast<size_t>(nc)), lval(1),
+        work(static_cast<size_t>(m.workSize()));
     Rk4Workspace rk(m);
     std::copy(sc.p.begin(), sc.p.end(), in.begin() + nx + nu);
     std::copy(sc.q.begin(), sc.q.end(), in.begin() + nx + nu + m.np());
 
     // Violation and stage cost of the plant at (x, u).
-    auto measure = [&](const std::vector<double>& xs, const std::vector<double>& us, double& viol,
-                       double& l, double& pen) {
+    auto measure = [&](const std::vector<double>& xs, const std::vector<double>& us, double& viol, double& l,
+                       double& pen) {
         std::copy(xs.begin(), xs.end(), in.begin());
         std::copy(us.begin(), us.end(), in.begin() + nx);
         viol = 0.0;
@@ -159,7 +159,8 @@ ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVec
             r.failure = "non-finite state" + at(t);
         } else {
             double viol, l, pen;
-            const std::vector<double> uLast = r.u.empty() ? std::vector<double>(static_cast<size_t>(nu), 0.0) : r.u.back();
+            const std::vector<double> uLast =
+                r.u.empty() ? std::vector<double>(static_cast<size_t>(nu), 0.0) : r.u.back();
             measure(x, uLast, viol, l, pen);
             r.t.push_back(t);
             r.x.push_back(x);

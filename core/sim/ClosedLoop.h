@@ -13,10 +13,10 @@
 namespace mpct {
 
 struct SimOptions {
-    double T = 0.5;          ///< s, scenario duration; m = round(T / tau_u) updates
-    double devAcc = 1.0;     ///< target is this much faster than this machine
-    double gamma = 0.98;     ///< contraction: J_ol(m) <= gamma J_ol(1)
-    double cMax = 0.1;       ///< constraint verdict: max violation <= c_max
+    double T = 0.5;            ///< s, scenario duration; m = round(T / tau_u) updates
+    double devAcc = 1.0;       ///< target is this much faster than this machine
+    double gamma = 0.98;       ///< contraction: J_ol(m) <= gamma J_ol(1)
+    double cMax = 0.1;         ///< constraint verdict: max violation <= c_max
     bool nominalModel = false; ///< controller uses the nominal p, the plant the scenario's p
     /// Abort a solve once it exceeds dev_acc * tau_u (its verdict is known; the rest of its
     /// iterations would only cost time).
@@ -31,13 +31,13 @@ struct SimOptions {
 
 struct ClosedLoopResult {
     // ---- per plant step (m * kappa + 1 samples) ----
-    std::vector<double> t;                 ///< s
-    std::vector<std::vector<double>> x;    ///< [nx] each
-    std::vector<std::vector<double>> u;    ///< [nu] each, the control applied from t on
-    std::vector<double> violation;         ///< max_i max(0, c_i) at each plant sample
+    std::vector<double> t;              ///< s
+    std::vector<std::vector<double>> x; ///< [nx] each
+    std::vector<std::vector<double>> u; ///< [nu] each, the control applied from t on
+    std::vector<double> violation;      ///< max_i max(0, c_i) at each plant sample
     // ---- per update (m samples) ----
-    std::vector<double> tSolver;           ///< s, as charged by the clock
-    std::vector<double> Jol;               ///< open-loop optimal cost J_ol(k)
+    std::vector<double> tSolver; ///< s, as charged by the clock
+    std::vector<double> Jol;     ///< open-loop optimal cost J_ol(k)
     std::vector<int> iterations;
     std::vector<SolveStatus> status;
     // ---- totals over all solves (benchmarks: where the time goes) ----
@@ -45,17 +45,17 @@ struct ClosedLoopResult {
     double solverSeconds = 0.0; ///< wall time of the solves
     long evaluations = 0;       ///< cost + gradient + Hessian evaluations
 
-    int m = 0;                 ///< planned number of updates
-    double budget = 0.0;       ///< dev_acc * tau_u [s]
+    int m = 0;           ///< planned number of updates
+    double budget = 0.0; ///< dev_acc * tau_u [s]
     bool realTime = true, constraints = true, contraction = true;
-    double cRT = 0.0;          ///< max_k t_solver / budget - 1   (<= 0: real time)
-    double cGamma = 0.0;       ///< J_ol(m) / J_ol(1) - gamma     (<= 0: contracts)
-    double cCstr = 0.0;        ///< max violation                 (<= c_max: ok)
-    double cost = 0.0;         ///< time average of l along the plant trajectory
-    double penalty = 0.0;      ///< time average of sum_i max(0, c_i)^2
-    bool failed = false;       ///< non-finite state or cost, or a solver error
-    std::string failure;       ///< why, when failed
-    bool truncated = false;    ///< stopped early at the first failed condition
+    double cRT = 0.0;                   ///< max_k t_solver / budget - 1   (<= 0: real time)
+    double cGamma = 0.0;                ///< J_ol(m) / J_ol(1) - gamma     (<= 0: contracts)
+    double cCstr = 0.0;                 ///< max violation                 (<= c_max: ok)
+    double cost = 0.0;                  ///< time average of l along the plant trajectory
+    double penalty = 0.0;               ///< time average of sum_i max(0, c_i)^2
+    bool failed = false;                ///< non-finite state or cost, or a solver error
+    std::string failure;                ///< why, when failed
+    bool truncated = false;             ///< stopped early at the first failed condition
     ClockKind clock = ClockKind::Model; ///< which clock measured tSolver
 
     bool success() const { return !failed && realTime && constraints && contraction; }

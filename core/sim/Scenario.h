@@ -23,9 +23,9 @@ class Rng {
 public:
     explicit Rng(std::uint64_t seed);
     std::uint64_t next();
-    double uniform();            ///< [0, 1)
+    double uniform(); ///< [0, 1)
     double uniform(double lo, double hi);
-    double normal();             ///< standard normal (Box-Muller, no caching)
+    double normal();                ///< standard normal (Box-Muller, no caching)
     int uniformInt(int lo, int hi); ///< inclusive
 
 private:

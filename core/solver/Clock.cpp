@@ -34,7 +34,8 @@ double ModelClock::elapsed(double, const SolveWork& w) const
     const double values = w.costEvaluations + w.gradientEvaluations + w.hessianEvaluations;
     const double derivatives = m_costs.perSubStepGradient * (w.gradientEvaluations + w.hessianEvaluations) +
                                m_costs.perSubStepHessian * w.hessianEvaluations;
-    return m_costs.perSolve + m_costs.perIteration * w.iterations + w.subSteps * (m_costs.perSubStep * values + derivatives);
+    return m_costs.perSolve + m_costs.perIteration * w.iterations +
+           w.subSteps * (m_costs.perSubStep * values + derivatives);
 }
 
 std::unique_ptr<Clock> makeClock(ClockKind kind, const ModelClock::Costs& modelCosts)

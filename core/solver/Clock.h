@@ -88,9 +88,9 @@ public:
 class ModelClock final : public Clock {
 public:
     struct Costs {
-        double perSolve = 1.5e-3;         ///< s, fixed set-up of one solve (Ipopt + MUMPS)
-        double perIteration = 4.5e-4;     ///< s, the solver's own work per iteration
-        double perSubStep = 5.2e-8;       ///< s, one RK4 sub-step with stage cost, values only
+        double perSolve = 1.5e-3;           ///< s, fixed set-up of one solve (Ipopt + MUMPS)
+        double perIteration = 4.5e-4;       ///< s, the solver's own work per iteration
+        double perSubStep = 5.2e-8;         ///< s, one RK4 sub-step with stage cost, values only
         double perSubStepGradient = 6.8e-8; ///< s, extra per sub-step of a gradient evaluation
         double perSubStepHessian = 6.4e-8;  ///< s, extra per sub-step of a Gauss-Newton evaluation
     };

@@ -107,7 +107,8 @@ SolveResult FastSolver::solve(const Ocp& ocp, const OcpContext& ctx, OcpWorkspac
             m.gFree[a] = m.g[m.freeIdx[static_cast<size_t>(a)]];
         double scale = 1e-12;
         for (int a = 0; a < nf; ++a)
-            scale = std::max(scale, std::fabs(m.H(m.freeIdx[static_cast<size_t>(a)], m.freeIdx[static_cast<size_t>(a)])));
+            scale =
+                std::max(scale, std::fabs(m.H(m.freeIdx[static_cast<size_t>(a)], m.freeIdx[static_cast<size_t>(a)])));
 
         // Levenberg-Marquardt on the free variables: (H_FF + lambda D) d = -g_F, D the diagonal
         // of H_FF. lambda adapts to how well the Gauss-Newton model predicted the decrease,
@@ -142,7 +143,9 @@ SolveResult FastSolver::solve(const Ocp& ocp, const OcpContext& ctx, OcpWorkspac
             const double predicted = -(m.g.dot(m.step) + 0.5 * m.step.dot(m.Hstep));
             haveDerivatives = attempt == 0 && fuseFirstTrial;
             if (haveDerivatives) {
-                Jt = timed([&] { return evaluateWithHessian(ocp, mode, m.trial.data(), ctx, ws, m.gTrial.data(), m.HTrial.data()); });
+                Jt = timed([&] {
+                    return evaluateWithHessian(ocp, mode, m.trial.data(), ctx, ws, m.gTrial.data(), m.HTrial.data());
+                });
                 ++w.hessianEvaluations;
             } else {
                 Jt = cost(m.trial);

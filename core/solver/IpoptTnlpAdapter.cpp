@@ -21,17 +21,14 @@ namespace {
 using Ipopt::Index;
 using Ipopt::Number;
 
-double now()
-{
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 class OcpTnlp final : public Ipopt::TNLP {
 public:
-    OcpTnlp(const Ocp& ocp, const OcpContext& ctx, const std::vector<double>& z0,
-            const SolverOptions& opt, const Clock& clock, OcpWorkspace& ws)
-        : m_ocp(ocp), m_ctx(ctx), m_z0(z0), m_opt(opt), m_timer(clock), m_ws(ws),
-          m_n(ocp.nz()), m_grad(static_cast<size_t>(m_n)), m_hess(static_cast<size_t>(m_n * m_n)),
+    OcpTnlp(const Ocp& ocp, const OcpContext& ctx, const std::vector<double>& z0, const SolverOptions& opt,
+            const Clock& clock, OcpWorkspace& ws)
+        : m_ocp(ocp), m_ctx(ctx), m_z0(z0), m_opt(opt), m_timer(clock), m_ws(ws), m_n(ocp.nz()),
+          m_grad(static_cast<size_t>(m_n)), m_hess(static_cast<size_t>(m_n * m_n)),
           m_lastZ(static_cast<size_t>(m_n), std::nan(""))
     {
         m_result.z = z0;
@@ -42,8 +39,7 @@ public:
     SolveResult& result() { return m_result; }
     const SolveTimer& timer() const { return m_timer; }
 
-    bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
-                      IndexStyleEnum& index_style) override
+    bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& index_style) override
     {
         n = m_n;
         m = 0;
@@ -62,8 +58,8 @@ public:
         return true;
     }
 
-    bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*, Index,
-                            bool init_lambda, Number*) override
+    bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*, Index, bool init_lambda,
+                            Number*) override
     {
         if (init_x)
             std::copy(m_z0.begin(), m_z0.end(), x);
@@ -111,13 +107,10 @@ public:
 
     bool eval_g(Index, const Number*, bool, Index, Number*) override { return true; }
 
-    bool eval_jac_g(Index, const Number*, bool, Index, Index, Index*, Index*, Number*) override
-    {
-        return true;
-    }
+    bool eval_jac_g(Index, const Number*, bool, Index, Index, Index*, Index*, Number*) override { return true; }
 
-    bool eval_h(Index n, const Number* x, bool, Number obj_factor, Index, const Number*, bool,
-                Index, Index* iRow, Index* jCol, Number* values) override
+    bool eval_h(Index n, const Number* x, bool, Number obj_factor, Index, const Number*, bool, Index, Index* iRow,
+                Index* jCol, Number* values) override
     {
         if (!values) { // structure: dense lower triangle, row by row
             Index k = 0;
@@ -148,9 +141,8 @@ public:
         return true;
     }
 
-    bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number, Number, Number, Number,
-                               Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
-                               Ipopt::IpoptCalculatedQuantities*) override
+    bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number, Number, Number, Number, Number, Number, Number,
+                               Number, Index, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override
     {
         m_result.stats.work.iterations = iter;
         if (m_timer.exceeds(m_opt.timeBudget, m_result.stats.work)) {
@@ -160,9 +152,9 @@ public:
         return true;
     }
 
-    void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*,
-                           const Number*, Index, const Number*, const Number*, Number obj_value,
-                           const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override
+    void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index,
+                           const Number*, const Number*, Number obj_value, const Ipopt::IpoptData*,
+                           Ipopt::IpoptCalculatedQuantities*) override
     {
         if (x) {
             m_result.z.assign(x, x + n);
@@ -211,12 +203,9 @@ SolveStatus mapStatus(Ipopt::ApplicationReturnStatus s, bool budgetExceeded, std
     switch (s) {
     case Solve_Succeeded:
     case Solved_To_Acceptable_Level:
-    case Feasible_Point_Found:
-        return SolveStatus::Converged;
-    case Maximum_Iterations_Exceeded:
-        return SolveStatus::MaxIterations;
-    case Maximum_CpuTime_Exceeded:
-        return SolveStatus::TimeBudgetExceeded;
+    case Feasible_Point_Found: return SolveStatus::Converged;
+    case Maximum_Iterations_Exceeded: return SolveStatus::MaxIterations;
+    case Maximum_CpuTime_Exceeded: return SolveStatus::TimeBudgetExceeded;
     case User_Requested_Stop:
         if (budgetExceeded)
             return SolveStatus::TimeBudgetExceeded;

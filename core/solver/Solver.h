@@ -3,8 +3,8 @@
 /// The solver interface: minimise an Ocp's J(z) over its simple bounds, within an iteration
 /// limit and a time budget. A failed or aborted solve is a recorded outcome, never an exception.
 
-#include "ocp/Ocp.h"
 #include "base/EnumNames.h"
+#include "ocp/Ocp.h"
 #include "solver/Clock.h"
 
 #include <limits>
@@ -20,7 +20,8 @@ enum class SolverKind { Ipopt, Fast };
 template <>
 struct EnumNames<SolverKind> {
     static constexpr const char* what = "solver";
-    static constexpr std::pair<SolverKind, const char*> names[] = {{SolverKind::Ipopt, "ipopt"}, {SolverKind::Fast, "fast"}};
+    static constexpr std::pair<SolverKind, const char*> names[] = {{SolverKind::Ipopt, "ipopt"},
+                                                                   {SolverKind::Fast, "fast"}};
 };
 
 enum class HessianMode { GaussNewton, Exact, LimitedMemory };
@@ -28,18 +29,19 @@ enum class HessianMode { GaussNewton, Exact, LimitedMemory };
 template <>
 struct EnumNames<HessianMode> {
     static constexpr const char* what = "Hessian option";
-    static constexpr std::pair<HessianMode, const char*> names[] = {
-        {HessianMode::GaussNewton, "gauss-newton"}, {HessianMode::Exact, "exact"}, {HessianMode::LimitedMemory, "limited-memory"}};
+    static constexpr std::pair<HessianMode, const char*> names[] = {{HessianMode::GaussNewton, "gauss-newton"},
+                                                                    {HessianMode::Exact, "exact"},
+                                                                    {HessianMode::LimitedMemory, "limited-memory"}};
 };
 
 /// J, gradient and the Hessian of `mode` (Gauss-Newton or exact) in one pass.
-double evaluateWithHessian(const Ocp& ocp, HessianMode mode, const double* z, const OcpContext& ctx,
-                           OcpWorkspace& ws, double* grad, double* hess);
+double evaluateWithHessian(const Ocp& ocp, HessianMode mode, const double* z, const OcpContext& ctx, OcpWorkspace& ws,
+                           double* grad, double* hess);
 
 struct SolverOptions {
-    int maxIter = 10;                 ///< iteration limit (pi's max_iter)
+    int maxIter = 10; ///< iteration limit (pi's max_iter)
     HessianMode hessian = HessianMode::GaussNewton;
-    double tol = 1e-8;                ///< convergence tolerance
+    double tol = 1e-8; ///< convergence tolerance
     /// Stop as soon as the clock charges more than this (the solve has failed its real-time
     /// budget anyway). Infinite: never abort.
     double timeBudget = std::numeric_limits<double>::infinity();
@@ -56,19 +58,20 @@ enum class SolveStatus {
 template <>
 struct EnumNames<SolveStatus> {
     static constexpr const char* what = "solve status";
-    static constexpr std::pair<SolveStatus, const char*> names[] = {{SolveStatus::Converged, "converged"},
-                                                                    {SolveStatus::MaxIterations, "max-iterations"},
-                                                                    {SolveStatus::TimeBudgetExceeded, "time-budget-exceeded"},
-                                                                    {SolveStatus::EvaluationError, "evaluation-error"},
-                                                                    {SolveStatus::Failed, "failed"}};
+    static constexpr std::pair<SolveStatus, const char*> names[] = {
+        {SolveStatus::Converged, "converged"},
+        {SolveStatus::MaxIterations, "max-iterations"},
+        {SolveStatus::TimeBudgetExceeded, "time-budget-exceeded"},
+        {SolveStatus::EvaluationError, "evaluation-error"},
+        {SolveStatus::Failed, "failed"}};
 };
 
 /// Where one solve's time went.
 struct SolveStats {
-    SolveWork work;             ///< iterations and evaluations
-    double evalSeconds = 0.0;   ///< wall time inside our J / gradient / Hessian evaluations
-    double totalSeconds = 0.0;  ///< wall time of the whole solve
-    double clockSeconds = 0.0;  ///< what the study's clock charged (the real-time verdict uses this)
+    SolveWork work;            ///< iterations and evaluations
+    double evalSeconds = 0.0;  ///< wall time inside our J / gradient / Hessian evaluations
+    double totalSeconds = 0.0; ///< wall time of the whole solve
+    double clockSeconds = 0.0; ///< what the study's clock charged (the real-time verdict uses this)
 };
 
 struct SolveResult {
@@ -76,7 +79,7 @@ struct SolveResult {
     std::vector<double> z; ///< [nz] the returned point (best known when not converged)
     double cost = 0.0;     ///< J(z)
     SolveStats stats;
-    std::string message;   ///< solver's own words for non-converged outcomes
+    std::string message; ///< solver's own words for non-converged outcomes
 };
 
 /// What a solver keeps from one solve to the next (its scratch, Ipopt's application): owned by

@@ -40,6 +40,9 @@ std::unique_ptr<Solver> makeSolver(SolverKind kind)
     throw std::invalid_argument("makeSolver: no such solver");
 }
 
-std::unique_ptr<Clock> makeClock(ClockKind kind, SolverKind solver) { return makeClock(kind, solverInfo(solver).modelClock); }
+std::unique_ptr<Clock> makeClock(ClockKind kind, SolverKind solver)
+{
+    return makeClock(kind, solverInfo(solver).modelClock);
+}
 
 } // namespace mpct

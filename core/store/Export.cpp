@@ -1,7 +1,7 @@
 #include "store/Export.h"
 
-#include "design/Certification.h"
 #include "codec/Codec.h"
+#include "design/Certification.h"
 #include "problem/ProblemReader.h"
 #include "store/ProjectStore.h"
 
@@ -31,7 +31,9 @@ std::string identifier(const std::string& s)
 {
     std::string out;
     for (char c : s)
-        out += std::isalnum(static_cast<unsigned char>(c)) ? static_cast<char>(std::toupper(static_cast<unsigned char>(c))) : '_';
+        out += std::isalnum(static_cast<unsigned char>(c))
+                   ? static_cast<char>(std::toupper(static_cast<unsigned char>(c)))
+                   : '_';
     if (out.empty() || std::isdigit(static_cast<unsigned char>(out[0])))
         out = "P_" + out;
     return out;
@@ -62,7 +64,8 @@ std::string exportSettingJson(const ExportContext& x, const Candidate& c)
                        {"eta", x.certifiedEta},
                        {"delta", x.options.delta},
                        {"bound", toString(x.options.certification)},
-                       {"statement", "with confidence " + num(1 - x.options.delta) + ", failure probability <= " + num(x.certifiedEta)}}},
+                       {"statement", "with confidence " + num(1 - x.options.delta) +
+                                         ", failure probability <= " + num(x.certifiedEta)}}},
                      {"conditions",
                       {{"dev_acc", x.options.eval.sim.devAcc},
                        {"gamma", x.options.eval.sim.gamma},
@@ -81,12 +84,15 @@ std::string exportSettingHeader(const ExportContext& x, const Candidate& c)
     os << "/* NMPC setting chosen by MPC Tuner Workbench.\n"
        << " * problem: " << x.problem.name << " (text hash " << x.problemHash << "), study " << x.studyId
        << ", candidate " << c.index << "\n"
-       << " * certificate: with confidence " << shortNum(1 - x.options.delta) << ", failure probability <= "
-       << shortNum(x.certifiedEta) << " over " << x.scenariosPerSurvivor << " scenarios\n"
-       << " * conditions: dev_acc " << shortNum(x.options.eval.sim.devAcc) << ", gamma " << shortNum(x.options.eval.sim.gamma)
-       << ", c_max " << shortNum(x.options.eval.sim.cMax) << " */\n";
+       << " * certificate: with confidence " << shortNum(1 - x.options.delta)
+       << ", failure probability <= " << shortNum(x.certifiedEta) << " over " << x.scenariosPerSurvivor
+       << " scenarios\n"
+       << " * conditions: dev_acc " << shortNum(x.options.eval.sim.devAcc) << ", gamma "
+       << shortNum(x.options.eval.sim.gamma) << ", c_max " << shortNum(x.options.eval.sim.cMax) << " */\n";
     os << "#ifndef " << guard << "\n#define " << guard << "\n\n";
-    auto def = [&](const std::string& n, const std::string& v) { os << "#define " << P << "_" << n << " " << v << "\n"; };
+    auto def = [&](const std::string& n, const std::string& v) {
+        os << "#define " << P << "_" << n << " " << v << "\n";
+    };
     def("KAPPA", std::to_string(c.pi.kappa));
     def("MU_D", num(c.pi.mu_d));
     def("N_STEPS", std::to_string(c.pi.nSteps()));
@@ -107,7 +113,8 @@ std::string exportSettingHeader(const ExportContext& x, const Candidate& c)
     }();
     os << "struct " << lower << "_setting {\n"
        << "    int kappa;\n    double mu_d;\n    int n_steps;\n    int n_pred;\n    int n_ctr;\n"
-       << "    double rho_f;\n    double rho_cstr;\n    int max_iter;\n    double tau;\n    double tau_u;\n    double t_pred;\n};\n\n";
+       << "    double rho_f;\n    double rho_cstr;\n    int max_iter;\n    double tau;\n    double tau_u;\n    double "
+          "t_pred;\n};\n\n";
     os << "static const struct " << lower << "_setting " << lower << "_setting = {\n"
        << "    " << c.pi.kappa << ", " << num(c.pi.mu_d) << ", " << c.pi.nSteps() << ", " << c.pi.N_pred << ", "
        << c.pi.n_ctr << ",\n    " << num(c.pi.rho_f) << ", " << num(c.pi.rho_cstr) << ", " << c.pi.max_iter << ",\n    "
@@ -125,8 +132,8 @@ std::string exportAdmissibleCsv(const ExportContext& x, const std::vector<Candid
         const DesignVector& p = c->pi;
         os << c->index << "," << p.kappa << "," << num(p.tauU(tau)) << "," << p.nSteps() << "," << p.N_pred << ","
            << num(p.tPred(tau)) << "," << p.n_ctr << "," << num(p.rho_f) << "," << num(p.rho_cstr) << "," << p.max_iter
-           << "," << num(p.mu_d) << "," << num(c->alphaHat) << "," << num(c->meanCost()) << "," << num(c->worstCRT) << ","
-           << num(c->worstCGamma) << "," << num(c->worstCCstr) << "," << c->scenariosPassed << "\n";
+           << "," << num(p.mu_d) << "," << num(c->alphaHat) << "," << num(c->meanCost()) << "," << num(c->worstCRT)
+           << "," << num(c->worstCGamma) << "," << num(c->worstCCstr) << "," << c->scenariosPassed << "\n";
     }
     return os.str();
 }
@@ -140,7 +147,8 @@ std::string exportIndicatorsCsv(const ExportContext& x, const std::vector<Candid
         for (int b = 0; b < x.options.nBatches; ++b) {
             // The requests the study made, with the candidate's solver: on A0 the real-time
             // dichotomy's, or the admissible search's scan (all conditions).
-            const BatchEvaluation* e = evaluations.find(EvalRequest{c->pi, b, b == 0 ? EvalMode::RealTime : EvalMode::All, c->solver});
+            const BatchEvaluation* e =
+                evaluations.find(EvalRequest{c->pi, b, b == 0 ? EvalMode::RealTime : EvalMode::All, c->solver});
             if (!e && b == 0)
                 e = evaluations.find(EvalRequest{c->pi, b, EvalMode::All, c->solver});
             if (!e)
@@ -167,9 +175,13 @@ std::string exportFromProject(const ProjectStore& store, long sid, ExportFormat 
         throw StoreError(store.path() + ": the stored problem no longer validates: " + rr.errors.at(0).str());
     const auto cands = store.candidates(sid);
     const long n = static_cast<long>(st.options.nBatches) * st.options.batchSize;
-    const ExportContext ctx{*rr.problem, pr.hash, sid, st.options, n,
-                            certifiedEta(n, st.options.nTrials, st.options.delta, st.options.admittedFailures,
-                                         st.options.certification)};
+    const ExportContext ctx{
+        *rr.problem,
+        pr.hash,
+        sid,
+        st.options,
+        n,
+        certifiedEta(n, st.options.nTrials, st.options.delta, st.options.admittedFailures, st.options.certification)};
     switch (format) {
     case ExportFormat::AdmissibleCsv: return exportAdmissibleCsv(ctx, cands);
     case ExportFormat::IndicatorsCsv: return exportIndicatorsCsv(ctx, cands, store.evaluations(sid));

@@ -15,7 +15,7 @@ namespace mpct {
 /// What an export needs to know about the study.
 struct ExportContext {
     const Problem& problem;
-    std::string problemHash;   ///< ProjectStore::hashText of the document
+    std::string problemHash; ///< ProjectStore::hashText of the document
     long studyId = 0;
     const StudyOptions& options;
     long scenariosPerSurvivor = 0;

@@ -30,7 +30,8 @@ Header readHeader(const std::string& path)
 {
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0)
-        refuse(path, errno == ENOENT ? "no such project file" : "cannot be read (" + std::string(std::strerror(errno)) + ")");
+        refuse(path,
+               errno == ENOENT ? "no such project file" : "cannot be read (" + std::string(std::strerror(errno)) + ")");
     unsigned char h[100] = {};
     struct stat st {};
     const ssize_t n = ::fstat(fd, &st) == 0 ? ::read(fd, h, sizeof h) : -1;

@@ -13,11 +13,11 @@ namespace mpct::projectfile {
 /// The fields of the SQLite header the store checks (SQLite file format, section 1.3).
 struct Header {
     int pageSize = 0;
-    long pageCount = 0;        ///< pages the header says the file has (if pageCountValid)
+    long pageCount = 0; ///< pages the header says the file has (if pageCountValid)
     bool pageCountValid = false;
-    bool wal = false;          ///< the file is in WAL mode
-    long userVersion = 0;      ///< the project's schema version
-    long applicationId = 0;    ///< "MPCT" for a project
+    bool wal = false;       ///< the file is in WAL mode
+    long userVersion = 0;   ///< the project's schema version
+    long applicationId = 0; ///< "MPCT" for a project
     long long fileSize = 0;
 };
 

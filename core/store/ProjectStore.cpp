@@ -18,7 +18,8 @@ namespace mpct {
 
 using sql::Stmt;
 
-static_assert(ProjectStore::kSchemaVersion == schema::kVersion && ProjectStore::kApplicationId == schema::kApplicationId);
+static_assert(ProjectStore::kSchemaVersion == schema::kVersion &&
+              ProjectStore::kApplicationId == schema::kApplicationId);
 
 namespace {
 
@@ -95,10 +96,11 @@ std::unique_ptr<ProjectStore> ProjectStore::open(const std::string& path, Mode m
     // through a connection that creates nothing: a refused file is left exactly as it was.
     const projectfile::Header h = projectfile::readHeader(path);
     if (h.applicationId != kApplicationId)
-        fail("is an SQLite database but not an MPC Tuner project (application_id " + std::to_string(h.applicationId) + ")");
+        fail("is an SQLite database but not an MPC Tuner project (application_id " + std::to_string(h.applicationId) +
+             ")");
     if (h.userVersion > kSchemaVersion)
-        fail("was written by a newer MPC Tuner (schema " + std::to_string(h.userVersion) + ", this version reads up to " +
-             std::to_string(kSchemaVersion) + ")");
+        fail("was written by a newer MPC Tuner (schema " + std::to_string(h.userVersion) +
+             ", this version reads up to " + std::to_string(kSchemaVersion) + ")");
     if (h.userVersion < 1)
         fail("has no schema version: not a complete MPC Tuner project");
     if (writable && ::access(path.c_str(), W_OK) != 0)
@@ -136,13 +138,14 @@ std::unique_ptr<ProjectStore> ProjectStore::open(const std::string& path, Mode m
 bool ProjectStore::inUse(const std::string& path) { return projectfile::inUse(path); }
 
 template <class T>
-T ProjectStore::decodeColumn(const std::string& text, const char* table, const std::string& row, const char* column) const
+T ProjectStore::decodeColumn(const std::string& text, const char* table, const std::string& row,
+                             const char* column) const
 {
     try {
         return codec::fromText<T>(text);
     } catch (const codec::DecodeError& e) {
-        throw StoreError(m_path + ": table " + table + ", " + row + ": " + column + (e.path.empty() ? "" : "." + e.path) +
-                         ": " + e.message);
+        throw StoreError(m_path + ": table " + table + ", " + row + ": " + column +
+                         (e.path.empty() ? "" : "." + e.path) + ": " + e.message);
     }
 }
 
@@ -181,10 +184,12 @@ std::vector<StoredProblem> ProjectStore::problems() const
     return out;
 }
 
-long ProjectStore::addStudy(long problemId, const StudyOptions& options, const std::vector<std::vector<Scenario>>& batches)
+long ProjectStore::addStudy(long problemId, const StudyOptions& options,
+                            const std::vector<std::vector<Scenario>>& batches)
 {
     sql::Transaction t(m_db, m_path);
-    Stmt ins(m_db, "INSERT INTO studies (problem_id, options, status, machine, started) VALUES (?, ?, ?, ?, ?)", m_path);
+    Stmt ins(m_db, "INSERT INTO studies (problem_id, options, status, machine, started) VALUES (?, ?, ?, ?, ?)",
+             m_path);
     ins.bind(1, problemId).bind(2, codec::toText(options)).bind(3, std::string(toString(StudyStatus::Running)));
     ins.bind(4, machineDescription()).bind(5, nowIso());
     ins.step();
@@ -202,9 +207,8 @@ long ProjectStore::addStudy(long problemId, const StudyOptions& options, const s
 }
 
 namespace {
-const char* kStudyColumns =
-    "SELECT id, problem_id, options, status, machine, started, finished, wall_seconds, "
-    "(SELECT COUNT(*) FROM evaluations e WHERE e.study_id = studies.id) FROM studies ";
+const char* kStudyColumns = "SELECT id, problem_id, options, status, machine, started, finished, wall_seconds, "
+                            "(SELECT COUNT(*) FROM evaluations e WHERE e.study_id = studies.id) FROM studies ";
 } // namespace
 
 StoredStudy ProjectStore::readStudy(Stmt& q) const
@@ -262,14 +266,18 @@ std::vector<std::vector<Scenario>> ProjectStore::scenarios(long studyId) const
     q.bind(1, studyId);
     while (q.step()) {
         const long b = q.integer(0), i = q.integer(1);
-        const std::string row = "study " + std::to_string(studyId) + ", batch " + std::to_string(b) + ", idx " + std::to_string(i);
-        if (b < 0 || b >= 1000000 || i != static_cast<long>(b < static_cast<long>(out.size()) ? out[static_cast<size_t>(b)].size() : 0))
-            throw StoreError(m_path + ": table scenarios, " + row + ": out of sequence (batches and indices must count up from 0)");
+        const std::string row =
+            "study " + std::to_string(studyId) + ", batch " + std::to_string(b) + ", idx " + std::to_string(i);
+        if (b < 0 || b >= 1000000 ||
+            i != static_cast<long>(b < static_cast<long>(out.size()) ? out[static_cast<size_t>(b)].size() : 0))
+            throw StoreError(m_path + ": table scenarios, " + row +
+                             ": out of sequence (batches and indices must count up from 0)");
         if (out.size() <= static_cast<size_t>(b))
             out.resize(static_cast<size_t>(b) + 1);
-        out[static_cast<size_t>(b)].push_back(Scenario{decodeColumn<std::vector<double>>(q.text(2), "scenarios", row, "x0"),
-                                                       decodeColumn<std::vector<double>>(q.text(3), "scenarios", row, "p"),
-                                                       decodeColumn<std::vector<double>>(q.text(4), "scenarios", row, "q")});
+        out[static_cast<size_t>(b)].push_back(
+            Scenario{decodeColumn<std::vector<double>>(q.text(2), "scenarios", row, "x0"),
+                     decodeColumn<std::vector<double>>(q.text(3), "scenarios", row, "p"),
+                     decodeColumn<std::vector<double>>(q.text(4), "scenarios", row, "q")});
     }
     return out;
 }
@@ -296,13 +304,16 @@ EvaluationCache ProjectStore::evaluations(long studyId) const
     q.bind(1, studyId);
     while (q.step()) {
         const std::string row = "study " + std::to_string(studyId) + ", seq " + std::to_string(q.integer(0));
-        auto fail = [&](const std::string& what) { throw StoreError(m_path + ": table evaluations, " + row + ": " + what); };
+        auto fail = [&](const std::string& what) {
+            throw StoreError(m_path + ": table evaluations, " + row + ": " + what);
+        };
         nlohmann::json pi = nlohmann::json::parse(q.text(1), nullptr, false);
         if (!pi.is_object())
             fail("pi: not a JSON object");
         EvalRequest r;
         if (pi.contains("solver")) {
-            const auto s = pi["solver"].is_string() ? tryParseEnum<SolverKind>(pi["solver"].get<std::string>()) : std::nullopt;
+            const auto s =
+                pi["solver"].is_string() ? tryParseEnum<SolverKind>(pi["solver"].get<std::string>()) : std::nullopt;
             if (!s)
                 fail("pi.solver: unknown solver " + pi["solver"].dump() + " (" + enumChoices<SolverKind>() + ")");
             r.solver = *s;
@@ -386,7 +397,8 @@ std::vector<Candidate> ProjectStore::candidates(long studyId) const
 
 void ProjectStore::saveTrajectory(long studyId, const StoredTrajectory& t)
 {
-    Stmt ins(m_db, "INSERT OR REPLACE INTO trajectories (study_id, candidate, batch, scenario, data) VALUES (?, ?, ?, ?, ?)",
+    Stmt ins(m_db,
+             "INSERT OR REPLACE INTO trajectories (study_id, candidate, batch, scenario, data) VALUES (?, ?, ?, ?, ?)",
              m_path);
     ins.bind(1, studyId).bind(2, t.candidate).bind(3, t.batch).bind(4, t.scenario).bind(5, codec::toText(t.result));
     ins.step();
@@ -397,15 +409,17 @@ std::vector<StoredTrajectory> ProjectStore::trajectories(long studyId, int candi
     std::vector<StoredTrajectory> out;
     if (m_version < 2)
         return out; // a first-release file opened read-only: no trajectories were kept
-    Stmt q(m_db,
-           "SELECT batch, scenario, data FROM trajectories WHERE study_id = ? AND candidate = ? ORDER BY batch, scenario",
-           m_path);
+    Stmt q(
+        m_db,
+        "SELECT batch, scenario, data FROM trajectories WHERE study_id = ? AND candidate = ? ORDER BY batch, scenario",
+        m_path);
     q.bind(1, studyId).bind(2, candidate);
     while (q.step()) {
         const int b = static_cast<int>(q.integer(0)), s = static_cast<int>(q.integer(1));
-        const std::string row = "study " + std::to_string(studyId) + ", candidate " + std::to_string(candidate) + ", batch " +
-                                std::to_string(b) + ", scenario " + std::to_string(s);
-        out.push_back(StoredTrajectory{candidate, b, s, decodeColumn<ClosedLoopResult>(q.text(2), "trajectories", row, "data")});
+        const std::string row = "study " + std::to_string(studyId) + ", candidate " + std::to_string(candidate) +
+                                ", batch " + std::to_string(b) + ", scenario " + std::to_string(s);
+        out.push_back(
+            StoredTrajectory{candidate, b, s, decodeColumn<ClosedLoopResult>(q.text(2), "trajectories", row, "data")});
     }
     return out;
 }

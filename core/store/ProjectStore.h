@@ -37,17 +37,18 @@ enum class StudyStatus { Running, Interrupted, Finished };
 template <>
 struct EnumNames<StudyStatus> {
     static constexpr const char* what = "study status";
-    static constexpr std::pair<StudyStatus, const char*> names[] = {
-        {StudyStatus::Running, "running"}, {StudyStatus::Interrupted, "interrupted"}, {StudyStatus::Finished, "finished"}};
+    static constexpr std::pair<StudyStatus, const char*> names[] = {{StudyStatus::Running, "running"},
+                                                                    {StudyStatus::Interrupted, "interrupted"},
+                                                                    {StudyStatus::Finished, "finished"}};
 };
 
 /// Stored row of `problems`.
 struct StoredProblem {
     long id = 0;
     std::string name;
-    std::string text;  ///< the document, so that a study can be re-run exactly
-    std::string file;  ///< where it was read from (a label)
-    std::string hash;  ///< fnv1a64 of the text, hex
+    std::string text; ///< the document, so that a study can be re-run exactly
+    std::string file; ///< where it was read from (a label)
+    std::string hash; ///< fnv1a64 of the text, hex
 };
 
 /// Stored row of `studies`.
@@ -56,10 +57,10 @@ struct StoredStudy {
     long problemId = 0;
     StudyOptions options;
     StudyStatus status = StudyStatus::Running;
-    std::string machine;  ///< host, CPU, cores
+    std::string machine;           ///< host, CPU, cores
     std::string started, finished; ///< ISO 8601 UTC
     double wallSeconds = 0.0;
-    int evaluations = 0;  ///< stored evaluations
+    int evaluations = 0; ///< stored evaluations
 };
 
 /// A closed-loop trajectory kept for the charts.

@@ -39,7 +39,8 @@ bool Stmt::step()
 std::string Stmt::text(int c) const
 {
     const unsigned char* t = sqlite3_column_text(m_s, c);
-    return t ? std::string(reinterpret_cast<const char*>(t), static_cast<size_t>(sqlite3_column_bytes(m_s, c))) : std::string();
+    return t ? std::string(reinterpret_cast<const char*>(t), static_cast<size_t>(sqlite3_column_bytes(m_s, c)))
+             : std::string();
 }
 
 void exec(sqlite3* db, const std::string& sql, const std::string& where)

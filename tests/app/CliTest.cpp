@@ -4,19 +4,19 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
-#include <algorithm>
+#include <fcntl.h>
 #include <filesystem>
+#include <fstream>
 #include <regex>
 #include <spawn.h>
-#include <thread>
-#include <fstream>
 #include <string>
-#include <fcntl.h>
 #include <sys/wait.h>
+#include <thread>
 
 namespace {
 
@@ -46,8 +46,8 @@ std::string example(const char* name) { return std::string(MPCT_SOURCE_DIR) + "/
 /// A file in a directory of the running test's own: ctest -j runs tests side by side.
 std::string tmp(const std::string& name)
 {
-    const std::string dir = std::string(MPCT_BINARY_DIR) + "/tests/cli/" +
-                            ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    const std::string dir =
+        std::string(MPCT_BINARY_DIR) + "/tests/cli/" + ::testing::UnitTest::GetInstance()->current_test_info()->name();
     std::filesystem::create_directories(dir);
     return dir + "/" + name;
 }
@@ -115,8 +115,9 @@ TEST(Cli, SimulateRegulatesAndWritesCsv)
 {
     const std::string csv = tmp("trajectory.csv");
     Outcome r = run("simulate " + example("pvtol.toml") +
-                " --setting kappa=2,mu_d=0.5,N_pred=10,n_ctr=4,rho_f=10,rho_cstr=1e6,max_iter=10"
-                " --x0 1,-1,0.3,0,0,0 --q 0,0,1,3.14159 --T 3 --clock model --out " + csv);
+                    " --setting kappa=2,mu_d=0.5,N_pred=10,n_ctr=4,rho_f=10,rho_cstr=1e6,max_iter=10"
+                    " --x0 1,-1,0.3,0,0,0 --q 0,0,1,3.14159 --T 3 --clock model --out " +
+                    csv);
     EXPECT_EQ(r.code, 0) << r.out;
     EXPECT_NE(r.out.find("verdicts: real time ok, constraints ok"), std::string::npos) << r.out;
     std::ifstream f(csv);
@@ -147,7 +148,8 @@ TEST(Cli, SmallStudyIsReproducibleAndIndependentOfJobs)
     ASSERT_EQ(b.code, 0) << b.out;
     Outcome c = run(common + tmp("study_c.json") + " --jobs 2");
     ASSERT_EQ(c.code, 0) << c.out;
-    const auto ja = readJson(tmp("study_a.json")), jb = readJson(tmp("study_b.json")), jc = readJson(tmp("study_c.json"));
+    const auto ja = readJson(tmp("study_a.json")), jb = readJson(tmp("study_b.json")),
+               jc = readJson(tmp("study_c.json"));
     EXPECT_EQ(ja["candidates"], jb["candidates"]);
     EXPECT_EQ(ja["candidates"], jc["candidates"]);
     EXPECT_EQ(ja["excluded_after_batch"], jc["excluded_after_batch"]);
@@ -182,8 +184,8 @@ void removeProject(const std::string& p)
 
 TEST(Cli, StudySurvivesKillMinus9AndResumesToTheSameAnswer)
 {
-    const std::string args = " " + example("pvtol.toml") +
-                             " --trials 6 --batches 3 --batch-size 2 --dev-acc 0.3 --clock model --seed 3";
+    const std::string args =
+        " " + example("pvtol.toml") + " --trials 6 --batches 3 --batch-size 2 --dev-acc 0.3 --clock model --seed 3";
     const std::string full = tmp("full.mpcproj");
     removeProject(full);
     Outcome ref = run("study" + args + " --project " + full + " --json " + tmp("full.json"));
@@ -197,9 +199,23 @@ TEST(Cli, StudySurvivesKillMinus9AndResumesToTheSameAnswer)
         removeProject(proj);
         // Start the study as a separate process and SIGKILL it once `killAt` evaluations are in.
         const std::string exe = std::string(MPCT_BINARY_DIR) + "/app/mpctuner";
-        std::vector<std::string> argv{exe, "study", example("pvtol.toml"), "--trials", "6", "--batches", "3",
-                                      "--batch-size", "2", "--dev-acc", "0.3", "--clock", "model", "--seed", "3",
-                                      "--project", proj};
+        std::vector<std::string> argv{exe,
+                                      "study",
+                                      example("pvtol.toml"),
+                                      "--trials",
+                                      "6",
+                                      "--batches",
+                                      "3",
+                                      "--batch-size",
+                                      "2",
+                                      "--dev-acc",
+                                      "0.3",
+                                      "--clock",
+                                      "model",
+                                      "--seed",
+                                      "3",
+                                      "--project",
+                                      proj};
         std::vector<char*> cargv;
         for (auto& a : argv)
             cargv.push_back(a.data());
@@ -228,7 +244,8 @@ TEST(Cli, StudySurvivesKillMinus9AndResumesToTheSameAnswer)
 
         Outcome res = run("resume " + proj + " --json " + tmp("resumed.json"));
         ASSERT_EQ(res.code, 0) << res.out;
-        EXPECT_NE(res.out.find("resuming: " + std::to_string(stored) + " evaluations already stored"), std::string::npos)
+        EXPECT_NE(res.out.find("resuming: " + std::to_string(stored) + " evaluations already stored"),
+                  std::string::npos)
             << res.out;
         const auto jres = readJson(tmp("resumed.json"));
         EXPECT_EQ(jres["candidates"], jref["candidates"]) << "killed at " << killAt;
@@ -245,7 +262,8 @@ TEST(Cli, AdmissibleAlphaSearchKeepsCandidatesThePaperSearchLoses)
 {
     // A device fast enough that alpha = 1 is real-time feasible for every candidate: the paper's
     // search freezes them all at the same setting; the admissible search backs off.
-    const std::string common = " --trials 8 --batches 2 --batch-size 3 --dev-acc 50 --clock model --solver fast --seed 4";
+    const std::string common =
+        " --trials 8 --batches 2 --batch-size 3 --dev-acc 50 --clock model --solver fast --seed 4";
     Outcome paper = run("study " + example("pvtol.toml") + common);
     Outcome adm = run("study " + example("pvtol.toml") + common + " --alpha-search admissible");
     ASSERT_EQ(paper.code, 0) << paper.out;

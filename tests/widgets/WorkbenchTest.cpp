@@ -95,7 +95,8 @@ private slots:
         QCOMPARE(text->document()->findBlockByNumber(27).text(), QString("thetadot = \"gain*u3\""));
         QTRY_VERIFY_WITH_TIMEOUT(!ed->problem().has_value(), 3000); // validation is debounced
         QCOMPARE(ed->errorList()->count(), 1);
-        QVERIFY2(ed->errorList()->item(0)->text().contains("line 28, column 18"), qPrintable(ed->errorList()->item(0)->text()));
+        QVERIFY2(ed->errorList()->item(0)->text().contains("line 28, column 18"),
+                 qPrintable(ed->errorList()->item(0)->text()));
         QVERIFY(ed->errorList()->item(0)->text().contains("unknown name 'u3'"));
         const auto marks = text->extraSelections();
         QCOMPARE(marks.size(), 1);
@@ -103,7 +104,8 @@ private slots:
         QVERIFY(!w.runAction()->isEnabled());
         // Clicking the error moves the cursor there.
         text->moveCursor(QTextCursor::Start);
-        QTest::mouseClick(ed->errorList()->viewport(), Qt::LeftButton, {}, ed->errorList()->visualItemRect(ed->errorList()->item(0)).center());
+        QTest::mouseClick(ed->errorList()->viewport(), Qt::LeftButton, {},
+                          ed->errorList()->visualItemRect(ed->errorList()->item(0)).center());
         QCOMPARE(text->textCursor().blockNumber(), 27);
         QCOMPARE(text->textCursor().positionInBlock(), 17);
     }
@@ -198,7 +200,8 @@ private slots:
             // Export through the dialog's code path writes JSON that parses.
             const QString out = tmpPath("setting.json");
             QString err;
-            QVERIFY2(ExportDialog::exportTo(*w.store(), w.studyId(), ExportFormat::SettingJson, best, out, &err), qPrintable(err));
+            QVERIFY2(ExportDialog::exportTo(*w.store(), w.studyId(), ExportFormat::SettingJson, best, out, &err),
+                     qPrintable(err));
             QFile f(out);
             QVERIFY(f.open(QIODevice::ReadOnly));
             const QJsonObject j = QJsonDocument::fromJson(f.readAll()).object();
@@ -227,7 +230,8 @@ private slots:
         QVERIFY(simulated.wait(120000));
         QVERIFY(pointsOf(again.results()->trajectoryCharts()[0], 0).size() > 1);
         QVERIFY(!again.results()->simulateButton()->isEnabled()); // now stored
-        QCOMPARE(static_cast<int>(again.store()->trajectories(again.studyId(), excluded).size()), 2); // A0 has 2 scenarios
+        QCOMPARE(static_cast<int>(again.store()->trajectories(again.studyId(), excluded).size()),
+                 2); // A0 has 2 scenarios
     }
 
     void cancelAndResumeFromTheGui()

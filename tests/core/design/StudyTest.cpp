@@ -94,13 +94,13 @@ TEST(DesignSpace, PhiAndPiOfByHand)
     // Middle, sigma = (2, -2, 1, 1, 1, 1, 3): phi = 0.25, 0.707.., 0.5, 0.5, 0.5, 0.5, 0.125
     Sigma m{2, -2, 1, 1, 1, 1, 3};
     DesignVector p = piOf(m, 0.5, b);
-    EXPECT_EQ(p.kappa, 7);                       // trunc(10 - 0.25*9) = trunc(7.75)
+    EXPECT_EQ(p.kappa, 7); // trunc(10 - 0.25*9) = trunc(7.75)
     EXPECT_NEAR(p.mu_d, std::sqrt(0.5), 1e-15);
-    EXPECT_EQ(p.N_pred, 15);                     // 5 + 0.5*20
-    EXPECT_EQ(p.n_ctr, 9);                       // min(15, 3 + floor(0.5*12))
+    EXPECT_EQ(p.N_pred, 15); // 5 + 0.5*20
+    EXPECT_EQ(p.n_ctr, 9);   // min(15, 3 + floor(0.5*12))
     EXPECT_DOUBLE_EQ(p.rho_f, 1 + 0.5 * 999);
-    EXPECT_EQ(p.max_iter, 6);                    // trunc(5 + 0.125*15) = trunc(6.875)
-    EXPECT_EQ(p.nSteps(), 6);                    // ceil(1 + 0.7071*6) = ceil(5.24)
+    EXPECT_EQ(p.max_iter, 6); // trunc(5 + 0.125*15) = trunc(6.875)
+    EXPECT_EQ(p.nSteps(), 6); // ceil(1 + 0.7071*6) = ceil(5.24)
     // Log-scale penalties: the geometric middle.
     b.logPenalties = true;
     DesignVector g = piOf(s, 0.5, b);
@@ -359,7 +359,7 @@ TEST(PhaseOne, IdenticalSettingsAreEvaluatedOnce)
     for (int i = 0; i < 20; ++i)
         sigmas.push_back(sampleSigma(rng, 10));
     StudyResult r = runStudy(options(20, 2, 0.15), sigmas, ex, cache);
-    EXPECT_EQ(r.evaluationsRun, 3);  // alpha 0, alpha 1, then batch 2 at alpha_hat = 1
+    EXPECT_EQ(r.evaluationsRun, 3); // alpha 0, alpha 1, then batch 2 at alpha_hat = 1
     EXPECT_EQ(r.cacheHits, 20 * 2 + 20 - 3);
     EXPECT_EQ(r.admissibleByCost().size(), 20u);
 }
@@ -411,8 +411,8 @@ TEST(Study, CancelBetweenScenariosDiscardsThePartialBatch)
     StudyResult r = runStudy(options(2, 2, 0.15), {ones(), ones()}, ex, cache, &obs);
     EXPECT_TRUE(r.cancelled);
     EXPECT_GT(ev.scenarios, 0);
-    EXPECT_LT(ev.scenarios, 4);   // stopped inside the batch
-    EXPECT_EQ(obs.stored, 0);      // the partial batch was not recorded
+    EXPECT_LT(ev.scenarios, 4); // stopped inside the batch
+    EXPECT_EQ(obs.stored, 0);   // the partial batch was not recorded
     EXPECT_EQ(cache.size(), 0u);
 }
 
@@ -438,7 +438,10 @@ TEST(Study, SampledSolverIsACategoricalComponent)
     EXPECT_NE(std::count(solvers.begin(), solvers.end(), SolverKind::Fast), 0);
     EXPECT_NE(std::count(solvers.begin(), solvers.end(), SolverKind::Ipopt), 0);
     o.sampleSolver = false;
-    EXPECT_EQ(sampleCandidates(o), [&] { o.sampleSolver = true; return sampleCandidates(o); }()); // sigmas unchanged
+    EXPECT_EQ(sampleCandidates(o), [&] {
+        o.sampleSolver = true;
+        return sampleCandidates(o);
+    }()); // sigmas unchanged
     o.sampleSolver = true;
     Rng rng(2);
     std::vector<Sigma> sigmas;

@@ -87,10 +87,7 @@ WorkerSetup setup()
 }
 
 /// True if this process has no child left (nothing to reap, nothing running).
-bool noChildren()
-{
-    return ::waitpid(-1, nullptr, WNOHANG) < 0 && errno == ECHILD;
-}
+bool noChildren() { return ::waitpid(-1, nullptr, WNOHANG) < 0 && errno == ECHILD; }
 
 } // namespace
 
@@ -105,11 +102,13 @@ TEST(ThreadExecutor, TwoThreadsShareTheRequestsAndReportOnTheCallingThread)
     std::vector<int> seen(reqs.size(), 0);
     const auto caller = std::this_thread::get_id();
     bool onCaller = true;
-    ex.run(reqs, [&](size_t i, const BatchEvaluation& e) {
-        ++seen[i];
-        onCaller = onCaller && std::this_thread::get_id() == caller;
-        EXPECT_EQ(e.scenarios.at(0).cost, static_cast<double>(reqs[i].batch));
-    }, {});
+    ex.run(reqs,
+           [&](size_t i, const BatchEvaluation& e) {
+               ++seen[i];
+               onCaller = onCaller && std::this_thread::get_id() == caller;
+               EXPECT_EQ(e.scenarios.at(0).cost, static_cast<double>(reqs[i].batch));
+           },
+           {});
     EXPECT_EQ(started, 2); // both evaluators were running at once
     EXPECT_EQ(threads.size(), 2u);
     EXPECT_TRUE(onCaller);
@@ -151,7 +150,8 @@ TEST(ThreadExecutor, ACancelStopsHandingOutRequests)
     };
     ThreadExecutor ex(2, [] { return std::make_unique<Slow>(); });
     int done = 0;
-    ex.run(requests(200), [&](size_t, const BatchEvaluation&) { ++done; }, [&] { return done >= 10; });
+    ex.run(
+        requests(200), [&](size_t, const BatchEvaluation&) { ++done; }, [&] { return done >= 10; });
     EXPECT_GE(done, 10);
     EXPECT_LT(done, 200);
 }
@@ -159,7 +159,8 @@ TEST(ThreadExecutor, ACancelStopsHandingOutRequests)
 TEST(WorkerPool, RealWorkersGiveTheInProcessOutcomes)
 {
     const WorkerSetup s = setup();
-    ClosedLoopEvaluator local(OcpModel::compile(*readProblem(s.problemText, s.problemFile).problem), s.batches, s.options);
+    ClosedLoopEvaluator local(OcpModel::compile(*readProblem(s.problemText, s.problemFile).problem), s.batches,
+                              s.options);
     std::vector<EvalRequest> reqs;
     for (int N : {6, 9, 12})
         reqs.push_back(EvalRequest{DesignVector::parse("kappa=2,mu_d=0.5,N_pred=" + std::to_string(N) +
@@ -168,10 +169,12 @@ TEST(WorkerPool, RealWorkersGiveTheInProcessOutcomes)
     {
         WorkerPool pool(std::string(MPCT_BINARY_DIR) + "/app/mpctuner", 2, s);
         int done = 0;
-        pool.run(reqs, [&](size_t i, const BatchEvaluation& e) {
-            ++done;
-            EXPECT_EQ(e, local.evaluate(reqs[i])) << i;
-        }, {});
+        pool.run(reqs,
+                 [&](size_t i, const BatchEvaluation& e) {
+                     ++done;
+                     EXPECT_EQ(e, local.evaluate(reqs[i])) << i;
+                 },
+                 {});
         EXPECT_EQ(done, 3);
     }
     EXPECT_TRUE(noChildren());
@@ -186,7 +189,8 @@ TEST(WorkerPool, AWorkerThatDiesEndsTheRunWithAMessage)
             pool.run(requests(4), [](size_t, const BatchEvaluation&) { ADD_FAILURE() << "no result expected"; }, {});
             ADD_FAILURE() << "expected an error";
         } catch (const std::runtime_error& e) {
-            EXPECT_NE(std::string(e.what()).find("ended unexpectedly while evaluating request"), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find("ended unexpectedly while evaluating request"), std::string::npos)
+                << e.what();
         }
     }
     EXPECT_TRUE(noChildren());
@@ -201,7 +205,8 @@ TEST(WorkerPool, AWorkerThatAnswersGarbageEndsTheRunWithAMessage)
             pool.run(requests(2), [](size_t, const BatchEvaluation&) {}, {});
             ADD_FAILURE() << "expected an error";
         } catch (const std::runtime_error& e) {
-            EXPECT_NE(std::string(e.what()).find("answered something that is not a result (not valid JSON"), std::string::npos)
+            EXPECT_NE(std::string(e.what()).find("answered something that is not a result (not valid JSON"),
+                      std::string::npos)
                 << e.what();
         }
     }
@@ -214,7 +219,8 @@ TEST(WorkerPool, AWorkerThatCannotStartLeavesNoProcessBehind)
         WorkerPool missing("/nonexistent/mpctuner", 2, setup());
         ADD_FAILURE() << "expected an error";
     } catch (const std::runtime_error& e) {
-        EXPECT_NE(std::string(e.what()).find("cannot start the worker /nonexistent/mpctuner"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("cannot start the worker /nonexistent/mpctuner"), std::string::npos)
+            << e.what();
     }
     EXPECT_TRUE(noChildren());
     // The first worker starts and waits; the second ends before reading its set-up (larger
@@ -222,7 +228,9 @@ TEST(WorkerPool, AWorkerThatCannotStartLeavesNoProcessBehind)
     // not be left behind.
     const std::string lock = std::string(MPCT_BINARY_DIR) + "/tests/exec_tmp/first";
     std::filesystem::remove_all(lock);
-    const std::string once = script("once.sh", "if mkdir '" + lock + "' 2>/dev/null; then\n  read setup\n  while read r; do :; done\nelse\n  exit 1\nfi\n");
+    const std::string once =
+        script("once.sh", "if mkdir '" + lock +
+                              "' 2>/dev/null; then\n  read setup\n  while read r; do :; done\nelse\n  exit 1\nfi\n");
     WorkerSetup big = setup();
     big.batches.assign(1, std::vector<Scenario>(5000, big.batches[0][0]));
     try {

@@ -27,10 +27,10 @@ double value(const std::string& text)
 TEST(ExpressionParser, PrecedenceAndAssociativity)
 {
     EXPECT_DOUBLE_EQ(value("1 + 2*3"), 7);
-    EXPECT_DOUBLE_EQ(value("2^3^2"), 512);     // right associative
-    EXPECT_DOUBLE_EQ(value("-2^2"), -4);       // unary minus binds looser than ^
-    EXPECT_DOUBLE_EQ(value("2**3"), 8);        // ** is a synonym of ^
-    EXPECT_DOUBLE_EQ(value("8/2/2"), 2);       // left associative
+    EXPECT_DOUBLE_EQ(value("2^3^2"), 512); // right associative
+    EXPECT_DOUBLE_EQ(value("-2^2"), -4);   // unary minus binds looser than ^
+    EXPECT_DOUBLE_EQ(value("2**3"), 8);    // ** is a synonym of ^
+    EXPECT_DOUBLE_EQ(value("8/2/2"), 2);   // left associative
     EXPECT_DOUBLE_EQ(value("1 - 2 - 3"), -4);
     EXPECT_DOUBLE_EQ(value("2^-1"), 0.5);
     EXPECT_DOUBLE_EQ(value("max(1, min(5, 3))"), 3);

@@ -23,8 +23,9 @@ int main(int argc, char** argv)
         std::vector<double> in(static_cast<size_t>(m->numInputs()));
         for (size_t i = 0; i < in.size(); ++i)
             in[i] = 0.3 + 0.1 * std::sin(1.0 + static_cast<double>(i));
-        for (const Tape* t : {&m->dynamics(), &m->dynamicsJacobian(), &m->constraints(), &m->constraintsJacobian(),
-                              &m->stageCost(), &m->stageCostDerivatives(), &m->terminalCost(), &m->terminalCostDerivatives()})
+        for (const Tape* t :
+             {&m->dynamics(), &m->dynamicsJacobian(), &m->constraints(), &m->constraintsJacobian(), &m->stageCost(),
+              &m->stageCostDerivatives(), &m->terminalCost(), &m->terminalCostDerivatives()})
             for (double v : (*t)(in)) {
                 std::uint64_t bits;
                 std::memcpy(&bits, &v, sizeof bits);

@@ -121,11 +121,13 @@ TEST(Tape, DerivativesMatchCentralFiniteDifferences)
                 im[j] -= h;
                 std::vector<double> op = c.tape(ip), om = c.tape(im);
                 const double fd = (op[0] - om[0]) / (2 * h);
-                EXPECT_NEAR(out[1 + j], fd, 1e-6 * std::max(1.0, std::fabs(fd))) << text << " d/d" << "abc"[j];
+                EXPECT_NEAR(out[1 + j], fd, 1e-6 * std::max(1.0, std::fabs(fd))) << text << " d/d"
+                                                                                 << "abc"[j];
                 for (int i = 0; i < 3; ++i) {
                     const double fd2 = (op[1 + i] - om[1 + i]) / (2 * h);
-                    EXPECT_NEAR(out[4 + 3 * i + j], fd2, 2e-5 * std::max(1.0, std::fabs(fd2)))
-                        << text << " d2/d" << "abc"[i] << "d" << "abc"[j];
+                    EXPECT_NEAR(out[4 + 3 * i + j], fd2, 2e-5 * std::max(1.0, std::fabs(fd2))) << text << " d2/d"
+                                                                                               << "abc"[i] << "d"
+                                                                                               << "abc"[j];
                 }
             }
         }

@@ -21,8 +21,8 @@ std::shared_ptr<const Model> load(const std::string& name)
 /// Checks the row-major Jacobian block stored in `out` from `offset` ([rows x n]) against
 /// central finite differences of outputs [rowBegin, rowBegin + rows) with respect to inputs
 /// [inBegin, inBegin + n).
-void checkJacobian(const Tape& t, const std::vector<double>& in, int rowBegin, int rows, int offset,
-                   int inBegin, int n, const std::string& what)
+void checkJacobian(const Tape& t, const std::vector<double>& in, int rowBegin, int rows, int offset, int inBegin, int n,
+                   const std::string& what)
 {
     const double h = 1e-6;
     std::vector<double> out = t(in);

@@ -1,7 +1,7 @@
 // The single-shooting OCP: RK4 order, exact gradient against finite differences, Gauss-Newton
 // Hessian against finite differences where it is exact, and block structure.
-#include "../TestProblems.h"
 #include "ocp/Ocp.h"
+#include "../TestProblems.h"
 #include "base/NativeLibrary.h"
 #include "ocp/OcpNative.h"
 #include "ocp/Rk4.h"
@@ -10,11 +10,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <functional>
 #include <fstream>
+#include <functional>
 #include <random>
-#include <unistd.h>
 #include <set>
+#include <unistd.h>
 
 using namespace mpct;
 
@@ -241,8 +241,8 @@ TEST(Ocp, GaussNewtonIsExactForLinearQuadraticProblems)
         ocp.gaussNewton(z.data(), ctx, *ws, g.data(), H.data());
         Eigen::Map<Eigen::MatrixXd> Hm(H.data(), n, n);
         EXPECT_LE((Hm - Hm.transpose()).norm(), 1e-10 * Hm.norm());
-        expectHessianMatchesGradientDifferences(ocp, ctx, *ws, z, Hm, [](double fd) { return 1e-5 * std::max(1.0, std::fabs(fd)); },
-                                                pi.str());
+        expectHessianMatchesGradientDifferences(
+            ocp, ctx, *ws, z, Hm, [](double fd) { return 1e-5 * std::max(1.0, std::fabs(fd)); }, pi.str());
     }
 }
 
@@ -313,9 +313,11 @@ std::string chain(int nx, int nu)
     for (int i = 0; i < nx; ++i) {
         xs += std::string(i ? ", \"" : "\"") + X(i) + "\"";
         const std::string next = X((i + 1) % nx);
-        ode += X(i) + " = \"" + next + " - 0.3*sin(" + X(i) + ") + 0.5*" + U(i % nu) + (i % 2 ? std::string("*") + X(i) : std::string()) + "\"\n";
+        ode += X(i) + " = \"" + next + " - 0.3*sin(" + X(i) + ") + 0.5*" + U(i % nu) +
+               (i % 2 ? std::string("*") + X(i) : std::string()) + "\"\n";
         cstr += std::string("c") + std::to_string(i) + " = \"" + X(i) + "/0.4 - 1\"\n";
-        stage += std::string(i ? " + " : "") + std::to_string(i + 1) + "*" + X(i) + "^2 + 0.2*" + X(i) + "*" + U(i % nu);
+        stage +=
+            std::string(i ? " + " : "") + std::to_string(i + 1) + "*" + X(i) + "^2 + 0.2*" + X(i) + "*" + U(i % nu);
         terminal += std::string(i ? " + " : "") + X(i) + "^2 + 0.1*" + X(i) + "*" + X((i + 1) % nx);
         x0 += X(i) + " = " + std::to_string(0.8 - 0.2 * i) + "\n";
     }
@@ -328,9 +330,9 @@ std::string chain(int nx, int nu)
         mins += std::string(j ? ", " : "") + "-2";
         maxs += std::string(j ? ", " : "") + "2";
     }
-    return test::document("[variables]\nx = [" + xs + "]\nu = [" + us + "]\n[controls]\nmin = [" + mins + "]\nmax = [" + maxs +
-                          "]\n[ode]\n" + ode + "[constraints]\n" + cstr + "[cost]\nstage = \"" + stage + "\"\nterminal = \"" +
-                          terminal + "\"\n[scenario.x0]\n" + x0);
+    return test::document("[variables]\nx = [" + xs + "]\nu = [" + us + "]\n[controls]\nmin = [" + mins + "]\nmax = [" +
+                          maxs + "]\n[ode]\n" + ode + "[constraints]\n" + cstr + "[cost]\nstage = \"" + stage +
+                          "\"\nterminal = \"" + terminal + "\"\n[scenario.x0]\n" + x0);
 }
 
 /// The problems the stage-wise comparisons run on (every row width, active soft constraints);
@@ -382,7 +384,8 @@ TEST(Ocp, StagewiseDerivativesMatchTheDirectSensitivitySums)
             auto ws = ocp.makeWorkspace();
             const OcpContext ctx = s.ctx();
             const int n = ocp.nz();
-            std::vector<double> z = randomZ(ocp, rng), g(static_cast<size_t>(n)), gRef(g), H(static_cast<size_t>(n * n)), HRef(H);
+            std::vector<double> z = randomZ(ocp, rng), g(static_cast<size_t>(n)), gRef(g),
+                                H(static_cast<size_t>(n * n)), HRef(H);
             const double J = ocp.gaussNewton(z.data(), ctx, *ws, g.data(), H.data());
             const double JRef = ocp.gaussNewtonBySensitivities(z.data(), ctx, *ws, gRef.data(), HRef.data());
             EXPECT_NEAR(J, JRef, 1e-12 * std::max(1.0, std::fabs(JRef))) << pi.str();
@@ -437,7 +440,8 @@ TEST(Ocp, ExactHessianMatchesFiniteDifferencesOfTheGradient)
             double scale = 1.0;
             for (double v : H)
                 scale = std::max(scale, std::fabs(v));
-            expectHessianMatchesGradientDifferences(ocp, ctx, *ws, z, Hm, [scale](double) { return 1e-5 * scale; }, pi.str());
+            expectHessianMatchesGradientDifferences(
+                ocp, ctx, *ws, z, Hm, [scale](double) { return 1e-5 * scale; }, pi.str());
             // On these nonlinear problems the exact matrix differs from the Gauss-Newton one.
             checked += (Hm - Gm).norm() > 1e-6 * Hm.norm();
         }
@@ -452,8 +456,8 @@ TEST(Ocp, EveryInstructionKindIsInTheNativeTestModel)
     const Model* m = &om->model();
     std::set<Op> seen;
     bool negativePower = false, otherPower = false;
-    for (const Tape* t : {&m->dynamics(), &m->dynamicsJacobian(), &m->constraints(), &m->constraintsJacobian(), &m->stageCost(),
-                          &m->stageCostDerivatives()})
+    for (const Tape* t : {&m->dynamics(), &m->dynamicsJacobian(), &m->constraints(), &m->constraintsJacobian(),
+                          &m->stageCost(), &m->stageCostDerivatives()})
         for (const Instruction& I : t->code()) {
             seen.insert(I.op);
             negativePower |= I.op == Op::Powi && I.n < 0;
@@ -485,10 +489,12 @@ TEST(Ocp, NativeSweepsGiveTheInterpretersBits)
             std::vector<double> z = randomZ(native, rng);
             if (trial % 2)
                 for (size_t i = 0; i < z.size(); ++i)
-                    z[i] = native.zMin()[i] + (native.zMax()[i] - native.zMin()[i]) * std::uniform_real_distribution<double>(0, 1)(rng);
+                    z[i] = native.zMin()[i] +
+                           (native.zMax()[i] - native.zMin()[i]) * std::uniform_real_distribution<double>(0, 1)(rng);
             std::vector<double> gN(n), gI(n), HN(n * n), HI(n * n);
             EXPECT_EQ(native.cost(z.data(), ctx, *wsN), interpreted.cost(z.data(), ctx, *wsI)) << pi.str();
-            EXPECT_EQ(native.costGradient(z.data(), ctx, *wsN, gN.data()), interpreted.costGradient(z.data(), ctx, *wsI, gI.data()));
+            EXPECT_EQ(native.costGradient(z.data(), ctx, *wsN, gN.data()),
+                      interpreted.costGradient(z.data(), ctx, *wsI, gI.data()));
             EXPECT_EQ(gN, gI) << pi.str();
             EXPECT_EQ(native.gaussNewton(z.data(), ctx, *wsN, gN.data(), HN.data()),
                       interpreted.gaussNewton(z.data(), ctx, *wsI, gI.data(), HI.data()));
@@ -507,7 +513,8 @@ TEST(Ocp, WithoutACompilerTheInterpreterRunsAndSaysWhy)
     setenv("MPCT_CC", "/nonexistent/cc", 1);
     auto broken = test::compileText(kPendulum);
     EXPECT_EQ(broken->native(), nullptr);
-    EXPECT_NE(broken->nativeStatus().find("interpreted: cannot run the C compiler '/nonexistent/cc'"), std::string::npos)
+    EXPECT_NE(broken->nativeStatus().find("interpreted: cannot run the C compiler '/nonexistent/cc'"),
+              std::string::npos)
         << broken->nativeStatus();
     unsetenv("MPCT_CC");
 
@@ -533,7 +540,9 @@ TEST(Ocp, WithoutACompilerTheInterpreterRunsAndSaysWhy)
 
     // A corrupt library in the cache (for a model not loaded yet) is compiled again.
     auto linear = test::compileText(kLinear);
-    { std::ofstream(NativeLibrary::cachePath(NativeKernels::source(linear->model()))) << "not an ELF file"; }
+    {
+        std::ofstream(NativeLibrary::cachePath(NativeKernels::source(linear->model()))) << "not an ELF file";
+    }
     EXPECT_NE(linear->native(), nullptr) << linear->nativeStatus();
     unsetenv("MPCT_CACHE_DIR");
 }

@@ -12,33 +12,33 @@ using namespace mpct;
 namespace {
 
 const std::vector<std::string> kBase = {
-    R"~(name = "pendulum")~",                         // 1
-    R"~(tau = 0.05)~",                                // 2
-    R"~([variables])~",                               // 3
-    R"~(x = ["th", "om"])~",                          // 4
-    R"~(u = ["T"])~",                                 // 5
-    R"~(p = ["g"])~",                                 // 6
-    R"~(q = ["th_ref"])~",                            // 7
-    R"~([controls])~",                                // 8
-    R"~(min = [-2])~",                                // 9
-    R"~(max = [2])~",                                 // 10
-    R"~([let])~",                                     // 11
-    R"~(e = "th - th_ref")~",                         // 12
-    R"~([ode])~",                                     // 13
-    R"~(th = "om")~",                                 // 14
-    R"~(om = "-g*sin(th) + T")~",                     // 15
-    R"~([constraints])~",                             // 16
-    R"~(speed = "om/4 - 1")~",                        // 17
-    R"~([cost])~",                                    // 18
-    R"~(stage = "e^2 + 0.1*om^2 + 0.01*T^2")~",       // 19
-    R"~(terminal = "10*e^2")~",                       // 20
-    R"~([scenario.x0])~",                             // 21
-    R"~(th = "uniform(-1, 1)")~",                     // 22
-    R"~(om = 0)~",                                    // 23
-    R"~([scenario.p])~",                              // 24
-    R"~(g = "relative_normal(9.81, 0.1)")~",          // 25
-    R"~([scenario.q])~",                              // 26
-    R"~(th_ref = 0)~",                                // 27
+    R"~(name = "pendulum")~",                   // 1
+    R"~(tau = 0.05)~",                          // 2
+    R"~([variables])~",                         // 3
+    R"~(x = ["th", "om"])~",                    // 4
+    R"~(u = ["T"])~",                           // 5
+    R"~(p = ["g"])~",                           // 6
+    R"~(q = ["th_ref"])~",                      // 7
+    R"~([controls])~",                          // 8
+    R"~(min = [-2])~",                          // 9
+    R"~(max = [2])~",                           // 10
+    R"~([let])~",                               // 11
+    R"~(e = "th - th_ref")~",                   // 12
+    R"~([ode])~",                               // 13
+    R"~(th = "om")~",                           // 14
+    R"~(om = "-g*sin(th) + T")~",               // 15
+    R"~([constraints])~",                       // 16
+    R"~(speed = "om/4 - 1")~",                  // 17
+    R"~([cost])~",                              // 18
+    R"~(stage = "e^2 + 0.1*om^2 + 0.01*T^2")~", // 19
+    R"~(terminal = "10*e^2")~",                 // 20
+    R"~([scenario.x0])~",                       // 21
+    R"~(th = "uniform(-1, 1)")~",               // 22
+    R"~(om = 0)~",                              // 23
+    R"~([scenario.p])~",                        // 24
+    R"~(g = "relative_normal(9.81, 0.1)")~",    // 25
+    R"~([scenario.q])~",                        // 26
+    R"~(th_ref = 0)~",                          // 27
 };
 
 std::string join(const std::vector<std::string>& lines)
@@ -50,11 +50,11 @@ std::string join(const std::vector<std::string>& lines)
 }
 
 struct Case {
-    int line;                 ///< line of kBase to replace
-    std::string replacement;  ///< may hold "\n" to insert lines
-    int expectLine;           ///< where the error must be reported
-    std::string at;           ///< the error column is where the last occurrence of this text starts
-    std::string message;      ///< fragment of the expected message
+    int line;                ///< line of kBase to replace
+    std::string replacement; ///< may hold "\n" to insert lines
+    int expectLine;          ///< where the error must be reported
+    std::string at;          ///< the error column is where the last occurrence of this text starts
+    std::string message;     ///< fragment of the expected message
 };
 
 const std::vector<Case> kCases = {
@@ -71,9 +71,11 @@ const std::vector<Case> kCases = {
     {15, R"~(om = "-g*sin(th) T")~", 15, "T\"", "ode.om: unexpected 'T' after a complete expression"},
     {15, R"~(om = "-g*sine(th) + T")~", 15, "sine", "ode.om: unknown function 'sine'"},
     {15, R"~(om = "-g*sin(th, T)")~", 15, "sin", "function 'sin' takes 1 argument, got 2"},
-    {15, R"~(om = "-g*sin(th) + th_ref")~", 15, "th_ref", "'th_ref' is a task parameter (q); the ODE may depend on x, u and p only"},
+    {15, R"~(om = "-g*sin(th) + th_ref")~", 15, "th_ref",
+     "'th_ref' is a task parameter (q); the ODE may depend on x, u and p only"},
     {15, R"~(om = "e + T")~", 15, "e +", "helper 'e' depends on a task parameter (q)"},
-    {20, R"~(terminal = "10*e^2 + T")~", 20, "T\"", "cost.terminal: 'T' is a control (u); the terminal penalty may depend on x, p and q only"},
+    {20, R"~(terminal = "10*e^2 + T")~", 20, "T\"",
+     "cost.terminal: 'T' is a control (u); the terminal penalty may depend on x, p and q only"},
     {19, R"~(stage = "e^2 # + om")~", 19, "#", "cost.stage: unexpected character '#'"},
     {19, R"~(stage = "e^2 + (om")~", 19, "\"", "expected ')' to close '('"},
     {12, "e = \"th - th_ref + k\"\nk = \"2\"", 12, "k\"", "helper 'k' is defined later (line 13)"},
@@ -131,8 +133,9 @@ TEST(ProblemReader, MalformedDocumentsReportFieldAndPlace)
         std::string all;
         for (const auto& e : r.errors)
             all += e.str() + "\n";
-        EXPECT_TRUE(found) << "replacing line " << c.line << " with `" << c.replacement
-                           << "`: expected '" << c.message << "', got\n" << all;
+        EXPECT_TRUE(found) << "replacing line " << c.line << " with `" << c.replacement << "`: expected '" << c.message
+                           << "', got\n"
+                           << all;
     }
 }
 
@@ -142,14 +145,17 @@ TEST(ProblemReader, MissingPiecesAreNamed)
     lines[14] = "# om has no equation";
     ReadResult r = readProblem(join(lines), "bad.toml");
     ASSERT_FALSE(r.problem);
-    EXPECT_NE(r.errors[0].message.find("ode: no equation for state 'om' (the ODE needs one expression per state: 2 expected, 1 given)"), std::string::npos)
+    EXPECT_NE(r.errors[0].message.find(
+                  "ode: no equation for state 'om' (the ODE needs one expression per state: 2 expected, 1 given)"),
+              std::string::npos)
         << r.errors[0].str();
 
     lines = kBase;
     lines[26] = "# th_ref not drawn";
     r = readProblem(join(lines), "bad.toml");
     ASSERT_FALSE(r.problem);
-    EXPECT_NE(r.errors[0].message.find("scenario.q: no distribution for 'th_ref'"), std::string::npos) << r.errors[0].str();
+    EXPECT_NE(r.errors[0].message.find("scenario.q: no distribution for 'th_ref'"), std::string::npos)
+        << r.errors[0].str();
 
     r = readProblemFile("/nonexistent/problem.toml");
     ASSERT_FALSE(r.problem);

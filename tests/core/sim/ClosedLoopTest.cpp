@@ -1,9 +1,9 @@
 // Closed loop on PVTOL and small problems: regulation, the three verdicts, recorded failures.
-#include "../TestProblems.h"
 #include "sim/ClosedLoop.h"
+#include "../TestProblems.h"
+#include "sim/Scenario.h"
 #include "solver/FastSolver.h"
 #include "solver/IpoptSolver.h"
-#include "sim/Scenario.h"
 
 #include <gtest/gtest.h>
 
@@ -17,10 +17,7 @@ DesignVector reasonable()
 {
     return DesignVector::parse("kappa=2,mu_d=0.5,N_pred=10,n_ctr=4,rho_f=10,rho_cstr=1e6,max_iter=10");
 }
-Scenario pvtolScenario()
-{
-    return Scenario{{1, -1, 0.3, 0, 0, 0}, {0.04, 1.0}, {0, 0, 1, M_PI}};
-}
+Scenario pvtolScenario() { return Scenario{{1, -1, 0.3, 0, 0, 0}, {0.04, 1.0}, {0, 0, 1, M_PI}}; }
 } // namespace
 
 TEST(ClosedLoop, PvtolReachesTheSetPoint)
@@ -126,7 +123,8 @@ a = "-20 + v"
 stage = "a^2 + v^2 + sqrt(a)"
 [scenario.x0]
 a = 0.1
-)~", 0.02));
+)~",
+                                              0.02));
     IpoptSolver solver;
     ModelClock clock;
     SimOptions opt;
@@ -190,9 +188,9 @@ TEST(SolveTimer, AClockBoundedByWallTimeIsNotReadWhileTheWallTimeIsWithinTheBudg
     // The shortcut saves a system call per iteration with the thread CPU clock; it must only
     // apply to clocks that promise never to run ahead of wall time.
     const SolveWork w;
-    EXPECT_FALSE(SolveTimer(FixedClock(true)).exceeds(5.0, w));  // wall time since start << 5 s
-    EXPECT_TRUE(SolveTimer(FixedClock(false)).exceeds(5.0, w));  // the clock itself says 10 s
-    EXPECT_TRUE(SolveTimer(FixedClock(true)).exceeds(-1.0, w));  // wall time over: read the clock
+    EXPECT_FALSE(SolveTimer(FixedClock(true)).exceeds(5.0, w)); // wall time since start << 5 s
+    EXPECT_TRUE(SolveTimer(FixedClock(false)).exceeds(5.0, w)); // the clock itself says 10 s
+    EXPECT_TRUE(SolveTimer(FixedClock(true)).exceeds(-1.0, w)); // wall time over: read the clock
     EXPECT_DOUBLE_EQ(SolveTimer(FixedClock(true)).elapsed(w), 10.0);
     // The real clocks: a wall or thread-CPU solve cannot exceed a day; a negative budget always.
     WallClock wall;

@@ -1,8 +1,8 @@
 // The fast solver against known answers and against Ipopt on seeded sets of PVTOL and CSTR
 // problems: same optimum on converged solves, equal or better cost at equal iteration limits
 // on most of them, and safe use from several threads at once.
-#include "../TestProblems.h"
 #include "solver/FastSolver.h"
+#include "../TestProblems.h"
 #include "sim/Scenario.h"
 #include "solver/IpoptSolver.h"
 
@@ -54,8 +54,9 @@ std::vector<Case> testSet(const std::string& example, int count, std::uint64_t s
 TEST(FastSolver, KnownAnswersInteriorAndOnTheBound)
 {
     for (double hi : {1.0, 0.2}) {
-        auto m = test::compileText(test::document("[variables]\nx = [\"a\"]\nu = [\"v\"]\n[controls]\nmin = [-1]\nmax = [" +
-                                                  std::to_string(hi) + "]\n[ode]\na = \"v - a\"\n[cost]\nstage = \"(v - 0.3)^2\"\n[scenario.x0]\na = 0\n"));
+        auto m = test::compileText(test::document(
+            "[variables]\nx = [\"a\"]\nu = [\"v\"]\n[controls]\nmin = [-1]\nmax = [" + std::to_string(hi) +
+            "]\n[ode]\na = \"v - a\"\n[cost]\nstage = \"(v - 0.3)^2\"\n[scenario.x0]\na = 0\n"));
         DesignVector pi;
         pi.kappa = 1;
         pi.N_pred = 4;
@@ -103,13 +104,15 @@ TEST(FastSolver, SameOptimumAsIpoptOnConvergedSolves)
             // Same minimum (relative to the cost scale), same point.
             EXPECT_NEAR(b.cost, a.cost, 1e-7 * std::max(1.0, std::fabs(a.cost))) << ex << " " << c.pi.str();
             for (size_t i = 0; i < a.z.size(); ++i)
-                EXPECT_NEAR(b.z[i], a.z[i], 1e-6 * std::max(1.0, ocp.zMax()[i] - ocp.zMin()[i])) << ex << " " << c.pi.str() << " z[" << i << "]";
+                EXPECT_NEAR(b.z[i], a.z[i], 1e-6 * std::max(1.0, ocp.zMax()[i] - ocp.zMin()[i]))
+                    << ex << " " << c.pi.str() << " z[" << i << "]";
         }
     }
     EXPECT_GE(compared, 20) << "too few solves converged with both solvers to compare";
     // At the optimum J stops decreasing measurably: the solver must then stop, not retry
     // with more and more damping (which once cost 50 evaluations per iteration here).
-    EXPECT_LE(costEvaluations, 2 * iterations) << costEvaluations << " value-only evaluations in " << iterations << " iterations";
+    EXPECT_LE(costEvaluations, 2 * iterations)
+        << costEvaluations << " value-only evaluations in " << iterations << " iterations";
 }
 
 TEST(FastSolver, EqualOrBetterCostAtEqualIterationLimits)
@@ -133,7 +136,8 @@ TEST(FastSolver, EqualOrBetterCostAtEqualIterationLimits)
                 ++total;
                 better += b.cost <= a.cost * (1 + 1e-9) + 1e-12;
                 if (std::getenv("MPCT_DEBUG_COMPARE"))
-                    std::printf("%s it %d: ipopt %.10g (%s) fast %.10g (%s)\n", ex, iters, a.cost, toString(a.status), b.cost, toString(b.status));
+                    std::printf("%s it %d: ipopt %.10g (%s) fast %.10g (%s)\n", ex, iters, a.cost, toString(a.status),
+                                b.cost, toString(b.status));
             }
     // "Most": at least 70 % (46 of these 60 at the time of writing; it loses some cold starts at
     // 5 iterations on PVTOL, where Ipopt's barrier keeps the first steps away from the

@@ -2,8 +2,8 @@
 //
 // Problem: l = (u - 0.3)^2 with a state that does not enter the cost, u in [lo, hi].
 // Every block's optimum is u* = 0.3 (interior), or the bound nearest to 0.3.
-#include "../TestProblems.h"
 #include "solver/IpoptSolver.h"
+#include "../TestProblems.h"
 
 #include <gtest/gtest.h>
 

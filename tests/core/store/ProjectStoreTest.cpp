@@ -1,10 +1,10 @@
 // The project file: round trips of every stored type, each bad-file case refused without
 // touching the file, migration of an older schema, one writer at a time, and exports that
 // parse back.
+#include "store/ProjectStore.h"
 #include "codec/Codec.h"
 #include "problem/ProblemReader.h"
 #include "store/Export.h"
-#include "store/ProjectStore.h"
 
 #include <nlohmann/json.hpp>
 #include <sqlite3.h>
@@ -50,10 +50,7 @@ std::string slurp(const std::string& path)
     return s.str();
 }
 
-std::string problemText()
-{
-    return slurp(std::string(MPCT_SOURCE_DIR) + "/resources/examples/pvtol.toml");
-}
+std::string problemText() { return slurp(std::string(MPCT_SOURCE_DIR) + "/resources/examples/pvtol.toml"); }
 
 StudyOptions someOptions()
 {
@@ -78,8 +75,10 @@ StudyOptions someOptions()
 
 std::vector<std::vector<Scenario>> someBatches()
 {
-    return {{Scenario{{1, 2, 3, 4, 5, 6}, {0.04, 1.1}, {0.1, 0.2, 1, 3.14}}, Scenario{{-1, 0.5, 0, 0, 0, 0.1}, {0.05, 0.9}, {0, 0, 1, 3}}},
-            {Scenario{{0.3, 0.1, 0.2, 0, 0, 0}, {0.041, 1.0}, {-0.5, 0.5, 1, 3.1}}, Scenario{{0, 0, 0, 0, 0, 0}, {0.04, 1}, {0, 0, 1, 3}}}};
+    return {{Scenario{{1, 2, 3, 4, 5, 6}, {0.04, 1.1}, {0.1, 0.2, 1, 3.14}},
+             Scenario{{-1, 0.5, 0, 0, 0, 0.1}, {0.05, 0.9}, {0, 0, 1, 3}}},
+            {Scenario{{0.3, 0.1, 0.2, 0, 0, 0}, {0.041, 1.0}, {-0.5, 0.5, 1, 3.1}},
+             Scenario{{0, 0, 0, 0, 0, 0}, {0.04, 1}, {0, 0, 1, 3}}}};
 }
 
 int run(const std::string& cmd) { return std::system((cmd + " > /dev/null 2>&1").c_str()); }
@@ -125,7 +124,10 @@ TEST(ProjectStore, RoundTripOfEveryStoredType)
     const std::string path = freshPath("roundtrip.mpcproj");
     const StudyOptions o = someOptions();
     long sid;
-    EvalRequest req{DesignVector::parse("kappa=3,mu_d=0.25,N_pred=7,n_ctr=4,rho_f=12.5,rho_cstr=3e5,max_iter=9"), 1, EvalMode::All, {}};
+    EvalRequest req{DesignVector::parse("kappa=3,mu_d=0.25,N_pred=7,n_ctr=4,rho_f=12.5,rho_cstr=3e5,max_iter=9"),
+                    1,
+                    EvalMode::All,
+                    {}};
     BatchEvaluation ev;
     ScenarioOutcome a;
     a.realTime = true;
@@ -310,10 +312,11 @@ TEST(ProjectStore, OlderSchemaIsMigrated)
         auto s = ProjectStore::open(path, ProjectStore::Mode::Create);
         s->addProblem(problemText(), "pvtol.toml", "PVTOL");
     }
-    {   // make it a version-1 file: no trajectories table
+    { // make it a version-1 file: no trajectories table
         sqlite3* db = nullptr;
         sqlite3_open(path.c_str(), &db);
-        ASSERT_EQ(sqlite3_exec(db, "DROP TABLE trajectories; PRAGMA user_version = 1;", nullptr, nullptr, nullptr), SQLITE_OK);
+        ASSERT_EQ(sqlite3_exec(db, "DROP TABLE trajectories; PRAGMA user_version = 1;", nullptr, nullptr, nullptr),
+                  SQLITE_OK);
         sqlite3_close(db);
     }
     auto s = ProjectStore::open(path, ProjectStore::Mode::ReadWrite);
@@ -344,7 +347,8 @@ TEST(Export, FormatsParseBack)
         Candidate& c = cands[static_cast<size_t>(i)];
         c.index = i;
         c.status = i == 1 ? Candidate::Status::Excluded : Candidate::Status::Admissible;
-        c.pi = DesignVector::parse("kappa=" + std::to_string(i + 2) + ",mu_d=0.5,N_pred=10,n_ctr=4,rho_f=10,rho_cstr=1e6,max_iter=10");
+        c.pi = DesignVector::parse("kappa=" + std::to_string(i + 2) +
+                                   ",mu_d=0.5,N_pred=10,n_ctr=4,rho_f=10,rho_cstr=1e6,max_iter=10");
         c.cumulatedCost = 100.0 - 10 * i;
         c.scenariosPassed = 4;
     }
