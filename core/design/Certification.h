@@ -1,6 +1,6 @@
 #pragma once
 /// \file Certification.h
-/// How many scenarios certify a design (SPEC §7, paper Table I). With N_trials candidates and
+/// How many scenarios certify a design (method.md §7, paper Table I). With N_trials candidates and
 /// r admitted failures among N scenarios, the chosen setting's failure probability is <= eta
 /// with confidence 1 - delta.
 

@@ -1,6 +1,6 @@
 #pragma once
 /// \file DesignSpace.h
-/// The search space of the design algorithm (SPEC §2, §3): bounds on every component of pi,
+/// The search space of the design algorithm (method.md §2, §3): bounds on every component of pi,
 /// the shape vector sigma, and the map (sigma, alpha) -> pi.
 
 #include "ocp/DesignVector.h"
@@ -42,7 +42,7 @@ std::string toString(const Sigma& s);
 /// phi_s(a) = a^s for s > 0, a^(1/|s|) for s < 0, a in [0, 1].
 double phi(int s, double a);
 
-/// pi(alpha) for shape sigma (SPEC §3): type (+) components rise from lo to hi with alpha,
+/// pi(alpha) for shape sigma (method.md §3): type (+) components rise from lo to hi with alpha,
 /// kappa (type (-)) falls; integers truncated toward zero; n_ctr from n_ctr_min up to N_pred.
 DesignVector piOf(const Sigma& sigma, double alpha, const DesignBounds& b);
 

@@ -1,6 +1,6 @@
 #pragma once
 /// \file Study.h
-/// The design algorithm (SPEC §6, the paper's tractable version). Phase 1: for each sampled
+/// The design algorithm (method.md §6, the paper's tractable version). Phase 1: for each sampled
 /// sigma, a dichotomy on alpha for real-time feasibility on A0, then constraints and contraction
 /// at alpha_hat. Phase 2: the survivors at their frozen alpha_hat, batch by batch, any failure
 /// excludes. The algorithm emits evaluation requests and consumes their outcomes; an executor

@@ -1,6 +1,6 @@
 #pragma once
 /// \file DesignVector.h
-/// One NMPC setting pi (SPEC §2) and the quantities derived from it.
+/// One NMPC setting pi (method.md §2) and the quantities derived from it.
 
 #include <string>
 

@@ -1,6 +1,6 @@
 #pragma once
 /// \file Ocp.h
-/// The single-shooting optimal control problem of one NMPC setting (SPEC §4):
+/// The single-shooting optimal control problem of one NMPC setting (method.md §4):
 ///
 ///   J(z) = (1/N_pred) * sum over sub-steps [ l(x,u,p,q) h + rho_cstr sum_i max(0, c_i)^2 ]
 ///          + rho_f Psi(x_N, p, q),

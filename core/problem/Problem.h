@@ -1,6 +1,6 @@
 #pragma once
 /// \file Problem.h
-/// The problem a user writes (SPEC §1) as a value type: names, sampling period, control bounds,
+/// The problem a user writes (method.md §1) as a value type: names, sampling period, control bounds,
 /// expressions (kept as text with their source position) and the scenario generator.
 /// A Problem only ever comes out of ProblemReader after full validation.
 

@@ -1,6 +1,6 @@
 #pragma once
 /// \file ClosedLoop.h
-/// Closed-loop simulation of one setting on one scenario (SPEC §5): the plant integrated by RK4
+/// Closed-loop simulation of one setting on one scenario (method.md §5): the plant integrated by RK4
 /// at tau, the controller updated every kappa plant steps, and the paper's three success
 /// conditions with their indicators.
 

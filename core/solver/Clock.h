@@ -1,6 +1,6 @@
 #pragma once
 /// \file Clock.h
-/// How solve times are measured (SPEC §5). Wall time as in the paper; thread CPU time, robust on
+/// How solve times are measured (method.md §5). Wall time as in the paper; thread CPU time, robust on
 /// a loaded machine; and a deterministic model of the solver's work, so that verdicts are
 /// reproducible (tests, resumable studies). Every result records which clock produced it.
 
