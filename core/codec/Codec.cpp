@@ -332,24 +332,12 @@ T fromText(const std::string& text)
     return decode<T>(j);
 }
 
-#define MPCT_CODEC_FORM(T)                                                                                             \
+#define MPCT_CODEC_INSTANTIATE(T)                                                                                      \
     template nlohmann::json encode<T>(const T&);                                                                       \
     template T decode<T>(const nlohmann::json&);                                                                       \
     template std::string toText<T>(const T&);                                                                          \
     template T fromText<T>(const std::string&);
-MPCT_CODEC_FORM(DesignVector)
-MPCT_CODEC_FORM(DesignBounds)
-MPCT_CODEC_FORM(Scenario)
-MPCT_CODEC_FORM(ScenarioOutcome)
-MPCT_CODEC_FORM(BatchEvaluation)
-MPCT_CODEC_FORM(Candidate)
-MPCT_CODEC_FORM(EvalOptions)
-MPCT_CODEC_FORM(StudyOptions)
-MPCT_CODEC_FORM(ClosedLoopResult)
-MPCT_CODEC_FORM(WorkerSetup)
-MPCT_CODEC_FORM(RequestMessage)
-MPCT_CODEC_FORM(ResultMessage)
-MPCT_CODEC_FORM(std::vector<double>)
-#undef MPCT_CODEC_FORM
+MPCT_CODEC_FORMS(MPCT_CODEC_INSTANTIATE)
+#undef MPCT_CODEC_INSTANTIATE
 
 } // namespace mpct::codec

@@ -63,25 +63,28 @@ std::string toText(const T& value);
 template <class T>
 T fromText(const std::string& text);
 
-// The forms there are (instantiated in Codec.cpp).
-#define MPCT_CODEC_FORM(T)                                                                                             \
+/// The forms there are, each instantiated once in Codec.cpp: X(type) for every one.
+#define MPCT_CODEC_FORMS(X)                                                                                            \
+    X(DesignVector)                                                                                                    \
+    X(DesignBounds)                                                                                                    \
+    X(Scenario)                                                                                                        \
+    X(ScenarioOutcome)                                                                                                 \
+    X(BatchEvaluation)                                                                                                 \
+    X(Candidate)                                                                                                       \
+    X(EvalOptions)                                                                                                     \
+    X(StudyOptions)                                                                                                    \
+    X(ClosedLoopResult)                                                                                                \
+    X(WorkerSetup)                                                                                                     \
+    X(RequestMessage)                                                                                                  \
+    X(ResultMessage)                                                                                                   \
+    X(std::vector<double>)
+
+#define MPCT_CODEC_DECLARE(T)                                                                                          \
     extern template nlohmann::json encode<T>(const T&);                                                                \
     extern template T decode<T>(const nlohmann::json&);                                                                \
     extern template std::string toText<T>(const T&);                                                                   \
     extern template T fromText<T>(const std::string&);
-MPCT_CODEC_FORM(DesignVector)
-MPCT_CODEC_FORM(DesignBounds)
-MPCT_CODEC_FORM(Scenario)
-MPCT_CODEC_FORM(ScenarioOutcome)
-MPCT_CODEC_FORM(BatchEvaluation)
-MPCT_CODEC_FORM(Candidate)
-MPCT_CODEC_FORM(EvalOptions)
-MPCT_CODEC_FORM(StudyOptions)
-MPCT_CODEC_FORM(ClosedLoopResult)
-MPCT_CODEC_FORM(WorkerSetup)
-MPCT_CODEC_FORM(RequestMessage)
-MPCT_CODEC_FORM(ResultMessage)
-MPCT_CODEC_FORM(std::vector<double>)
-#undef MPCT_CODEC_FORM
+MPCT_CODEC_FORMS(MPCT_CODEC_DECLARE)
+#undef MPCT_CODEC_DECLARE
 
 } // namespace mpct::codec

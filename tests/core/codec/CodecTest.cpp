@@ -1,0 +1,156 @@
+// The JSON forms: every one round-trips exactly, and decoding refuses what its field list does
+// not describe (a missing or unknown key, a wrong type, a value out of range or not finite, an
+// unknown enum name), naming the path.
+#include "codec/Codec.h"
+
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace mpct;
+using nlohmann::json;
+
+namespace {
+
+StudyOptions someOptions()
+{
+    StudyOptions o;
+    o.nTrials = 7;
+    o.seed = 0xFFFFFFFFFFFFFFFFull; // the whole uint64 range survives
+    o.bounds.rhoCstrMax = 3.5e6;
+    o.bounds.logPenalties = true;
+    o.eval.sim.devAcc = 0.1 + 0.2; // not a short decimal: digits must round-trip exactly
+    o.eval.clock = ClockKind::Cpu;
+    o.eval.solverKind = SolverKind::Fast;
+    o.eval.solver.hessian = HessianMode::Exact;
+    o.alphaSearch = AlphaSearch::Admissible;
+    o.certification = CertificationBound::Exact;
+    return o;
+}
+
+/// The decode error of `text` as a `T`, or "" if it decodes.
+template <class T>
+std::string refusal(const std::string& text)
+{
+    try {
+        codec::fromText<T>(text);
+    } catch (const codec::DecodeError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+} // namespace
+
+TEST(Codec, EveryFormRoundTrips)
+{
+    const StudyOptions o = someOptions();
+    EXPECT_EQ(codec::toText(codec::fromText<StudyOptions>(codec::toText(o))), codec::toText(o));
+    EXPECT_EQ(codec::fromText<StudyOptions>(codec::toText(o)).eval.sim.devAcc, 0.1 + 0.2);
+    EXPECT_EQ(codec::fromText<StudyOptions>(codec::toText(o)).seed, o.seed);
+
+    Candidate c;
+    c.index = 4;
+    c.sigma = {1, -2, 3, -4, 5, -6, 7};
+    c.solver = SolverKind::Fast;
+    c.status = Candidate::Status::Admissible;
+    c.alphaHat = 0.375;
+    c.pi = DesignVector::parse("kappa=3,mu_d=0.25,N_pred=7,n_ctr=4,rho_f=12.5,rho_cstr=3e5,max_iter=9");
+    c.worstCRT = -1e300;
+    const Candidate back = codec::fromText<Candidate>(codec::toText(c));
+    EXPECT_EQ(codec::toText(back), codec::toText(c));
+    EXPECT_EQ(back.sigma, c.sigma);
+    EXPECT_EQ(back.pi, c.pi);
+
+    // Indicators of a failed closed loop may be non-finite: they survive as such.
+    BatchEvaluation e;
+    ScenarioOutcome s;
+    s.failed = true;
+    s.cost = std::nan("");
+    s.cGamma = INFINITY;
+    s.cRT = -INFINITY;
+    e.scenarios = {s, ScenarioOutcome{}};
+    const BatchEvaluation eb = codec::fromText<BatchEvaluation>(codec::toText(e));
+    ASSERT_EQ(eb.scenarios.size(), 2u);
+    EXPECT_TRUE(std::isnan(eb.scenarios[0].cost));
+    EXPECT_EQ(eb.scenarios[0].cGamma, INFINITY);
+    EXPECT_EQ(eb.scenarios[0].cRT, -INFINITY);
+    EXPECT_EQ(codec::encode(eb), codec::encode(e));
+
+    ClosedLoopResult r;
+    r.x = {{1, 2}, {NAN, 4}};
+    r.status = {SolveStatus::Converged, SolveStatus::Failed};
+    r.clock = ClockKind::Wall;
+    const ClosedLoopResult rb = codec::fromText<ClosedLoopResult>(codec::toText(r));
+    EXPECT_TRUE(std::isnan(rb.x[1][0]));
+    EXPECT_EQ(rb.status, r.status);
+    EXPECT_EQ(rb.clock, ClockKind::Wall);
+
+    WorkerSetup w;
+    w.problemText = "name = \"x\"\n";
+    w.batches = {{Scenario{{1, 2}, {3}, {}}}};
+    w.options = o.eval;
+    EXPECT_EQ(codec::toText(codec::fromText<WorkerSetup>(codec::toText(w))), codec::toText(w));
+    const RequestMessage m{17, EvalRequest{c.pi, 3, EvalMode::RealTime, SolverKind::Fast}};
+    const RequestMessage mb = codec::fromText<RequestMessage>(codec::toText(m));
+    EXPECT_EQ(mb.id, 17);
+    EXPECT_EQ(mb.request, m.request);
+}
+
+TEST(Codec, UnknownValuesAreErrorsNamingThePath)
+{
+    json j = codec::encode(someOptions());
+    j["certification"] = "lenient"; // once silently read as "conservative"
+    EXPECT_EQ(refusal<StudyOptions>(j.dump()),
+              "certification: unknown certification bound 'lenient' (conservative, paper or exact)");
+    j = codec::encode(someOptions());
+    j["evaluation"]["clock"] = 3;
+    EXPECT_EQ(refusal<StudyOptions>(j.dump()), "evaluation.clock: expected one of wall, cpu or model");
+    j = codec::encode(someOptions());
+    j["colour"] = "blue";
+    EXPECT_EQ(refusal<StudyOptions>(j.dump()), "unknown key 'colour'");
+    j = codec::encode(someOptions());
+    j.erase("delta");
+    EXPECT_EQ(refusal<StudyOptions>(j.dump()), "missing key 'delta'");
+    j = codec::encode(someOptions());
+    j["bounds"]["kappa"] = json::array({1});
+    EXPECT_EQ(refusal<StudyOptions>(j.dump()), "bounds.kappa: expected [lower, upper]");
+    j = codec::encode(someOptions());
+    j["bounds"]["kappa"][1] = 0.5;
+    EXPECT_NE(refusal<StudyOptions>(j.dump()).find("bounds.kappa[1]: expected an integer"), std::string::npos);
+    EXPECT_NE(refusal<StudyOptions>("{\"trials\": ").find("not valid JSON"), std::string::npos);
+}
+
+TEST(Codec, NumbersOutOfRangeOrNotFiniteAreRefused)
+{
+    json pi = codec::encode(DesignVector{});
+    pi["N_pred"] = 99999999999999999999.0; // does not fit an int
+    EXPECT_NE(refusal<DesignVector>(pi.dump()).find("N_pred: expected an integer"), std::string::npos);
+    pi["N_pred"] = -2147483648LL;
+    EXPECT_NE(refusal<DesignVector>(pi.dump()).find("N_pred must be >= 1"), std::string::npos)
+        << refusal<DesignVector>(pi.dump());
+    pi["N_pred"] = 4294967296LL;
+    EXPECT_NE(refusal<DesignVector>(pi.dump()).find("N_pred: 4294967296 is out of range"), std::string::npos);
+    pi = codec::encode(DesignVector{});
+    pi["rho_f"] = "inf"; // allowed only where a producer records non-finite values
+    EXPECT_EQ(refusal<DesignVector>(pi.dump()), "rho_f: expected a number");
+    pi["rho_f"] = nullptr;
+    EXPECT_EQ(refusal<DesignVector>(pi.dump()), "rho_f: expected a number");
+    json c = codec::encode(Candidate{});
+    c["alpha_hat"] = 1.5;
+    EXPECT_EQ(refusal<Candidate>(c.dump()), "alpha_hat: 1.5 is out of range [0, 1]");
+}
+
+TEST(Codec, OlderFormsWithoutLaterFieldsStillRead)
+{
+    json j = codec::encode(someOptions());
+    j.erase("alpha_search"); // written before the admissible search existed
+    j.erase("sample_solver");
+    j["evaluation"].erase("solver");
+    const StudyOptions o = codec::decode<StudyOptions>(j);
+    EXPECT_EQ(o.alphaSearch, AlphaSearch::RealTime);
+    EXPECT_FALSE(o.sampleSolver);
+    EXPECT_EQ(o.eval.solverKind, SolverKind::Ipopt);
+}
