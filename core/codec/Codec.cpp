@@ -293,6 +293,46 @@ struct Record<ResultMessage> {
     };
 };
 
+template <>
+struct Record<ExportedCertificate> {
+    using T = ExportedCertificate;
+    static constexpr auto fields = std::tuple{
+        field("scenarios", &T::scenarios, atLeast(0)), field("eta", &T::eta, within(0, 1)),
+        field("delta", &T::delta, within(0, 1)), field("bound", &T::bound), field("statement", &T::statement)};
+};
+
+template <>
+struct Record<ExportedConditions> {
+    using T = ExportedConditions;
+    static constexpr auto fields = std::tuple{field("dev_acc", &T::devAcc), field("gamma", &T::gamma),
+                                              field("c_max", &T::cMax), field("T", &T::T), field("clock", &T::clock)};
+};
+
+template <>
+struct Record<ExportedSetting> {
+    using T = ExportedSetting;
+    static constexpr auto fields = std::tuple{
+        field("problem", &T::problem),
+        field("problem_hash", &T::problemHash),
+        field("study", &T::study),
+        field("candidate", &T::candidate, atLeast(0)),
+        field("status", &T::status),
+        field("setting", &T::setting),
+        field("n_steps", &T::nSteps, atLeast(1)),
+        field("tau", &T::tau),
+        field("tau_u", &T::tauU),
+        field("T_pred", &T::tPred),
+        field("alpha", &T::alpha, within(0, 1)),
+        field("sigma", &T::sigma),
+        field("cost", &T::cost, kAnyDouble),
+        field("worst_C_RT", &T::worstCRT, kAnyDouble),
+        field("worst_C_gamma", &T::worstCGamma, kAnyDouble),
+        field("worst_C_cstr", &T::worstCCstr, kAnyDouble),
+        field("certificate", &T::certificate),
+        field("conditions", &T::conditions),
+    };
+};
+
 } // namespace detail
 
 template <class T>

@@ -40,6 +40,35 @@ struct ResultMessage {
     std::string error; ///< empty on success
 };
 
+/// The certificate an exported setting carries.
+struct ExportedCertificate {
+    long scenarios = 0; ///< passed by every admissible setting (nb nsb)
+    double eta = 1.0, delta = 1e-3;
+    CertificationBound bound = CertificationBound::Conservative;
+    std::string statement; ///< "with confidence 1 - delta, failure probability <= eta"
+};
+
+/// The conditions the certificate holds under.
+struct ExportedConditions {
+    double devAcc = 1.0, gamma = 0.98, cMax = 0.1, T = 0.5;
+    ClockKind clock = ClockKind::Model;
+};
+
+/// `mpctuner export --format json`: one setting of a study, what it implies and what certifies it.
+struct ExportedSetting {
+    std::string problem, problemHash;
+    long study = 0;
+    int candidate = 0;
+    Candidate::Status status = Candidate::Status::Pending;
+    DesignVector setting;
+    int nSteps = 1;
+    double tau = 0, tauU = 0, tPred = 0, alpha = 0;
+    Sigma sigma{};
+    double cost = 0, worstCRT = 0, worstCGamma = 0, worstCCstr = 0;
+    ExportedCertificate certificate;
+    ExportedConditions conditions;
+};
+
 } // namespace mpct
 
 namespace mpct::codec {
@@ -77,6 +106,7 @@ T fromText(const std::string& text);
     X(WorkerSetup)                                                                                                     \
     X(RequestMessage)                                                                                                  \
     X(ResultMessage)                                                                                                   \
+    X(ExportedSetting)                                                                                                 \
     X(std::vector<double>)
 
 #define MPCT_CODEC_DECLARE(T)                                                                                          \

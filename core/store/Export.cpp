@@ -43,36 +43,29 @@ std::string identifier(const std::string& s)
 std::string exportSettingJson(const ExportContext& x, const Candidate& c)
 {
     const double tau = x.problem.tau;
-    nlohmann::json j{{"problem", x.problem.name},
-                     {"problem_hash", x.problemHash},
-                     {"study", x.studyId},
-                     {"candidate", c.index},
-                     {"status", toString(c.status)},
-                     {"setting", codec::encode(c.pi)},
-                     {"n_steps", c.pi.nSteps()},
-                     {"tau", tau},
-                     {"tau_u", c.pi.tauU(tau)},
-                     {"T_pred", c.pi.tPred(tau)},
-                     {"alpha", c.alphaHat},
-                     {"sigma", std::vector<int>(c.sigma.begin(), c.sigma.end())},
-                     {"cost", c.meanCost()},
-                     {"worst_C_RT", c.worstCRT},
-                     {"worst_C_gamma", c.worstCGamma},
-                     {"worst_C_cstr", c.worstCCstr},
-                     {"certificate",
-                      {{"scenarios", x.scenariosPerSurvivor},
-                       {"eta", x.certifiedEta},
-                       {"delta", x.options.delta},
-                       {"bound", toString(x.options.certification)},
-                       {"statement", "with confidence " + num(1 - x.options.delta) +
-                                         ", failure probability <= " + num(x.certifiedEta)}}},
-                     {"conditions",
-                      {{"dev_acc", x.options.eval.sim.devAcc},
-                       {"gamma", x.options.eval.sim.gamma},
-                       {"c_max", x.options.eval.sim.cMax},
-                       {"T", x.options.eval.sim.T},
-                       {"clock", toString(x.options.eval.clock)}}}};
-    return j.dump(2) + "\n";
+    ExportedSetting e;
+    e.problem = x.problem.name;
+    e.problemHash = x.problemHash;
+    e.study = x.studyId;
+    e.candidate = c.index;
+    e.status = c.status;
+    e.setting = c.pi;
+    e.nSteps = c.pi.nSteps();
+    e.tau = tau;
+    e.tauU = c.pi.tauU(tau);
+    e.tPred = c.pi.tPred(tau);
+    e.alpha = c.alphaHat;
+    e.sigma = c.sigma;
+    e.cost = c.meanCost();
+    e.worstCRT = c.worstCRT;
+    e.worstCGamma = c.worstCGamma;
+    e.worstCCstr = c.worstCCstr;
+    e.certificate = ExportedCertificate{
+        x.scenariosPerSurvivor, x.certifiedEta, x.options.delta, x.options.certification,
+        "with confidence " + num(1 - x.options.delta) + ", failure probability <= " + num(x.certifiedEta)};
+    const SimOptions& sim = x.options.eval.sim;
+    e.conditions = ExportedConditions{sim.devAcc, sim.gamma, sim.cMax, sim.T, x.options.eval.clock};
+    return codec::encode(e).dump(2) + "\n";
 }
 
 std::string exportSettingHeader(const ExportContext& x, const Candidate& c)
