@@ -20,6 +20,22 @@ const std::vector<BuiltinFunction>& builtinFunctions()
 
 bool isBuiltinConstant(const std::string& name) { return name == "pi"; }
 
+bool isIdentifier(std::string_view s)
+{
+    if (s.empty() || s.size() > static_cast<size_t>(kMaxNameLength))
+        return false;
+    auto letter = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; };
+    if (!letter(s[0]))
+        return false;
+    return std::all_of(s.begin(), s.end(),
+                       [&](char c) { return letter(c) || std::isdigit(static_cast<unsigned char>(c)); });
+}
+
+std::string shortened(std::string_view s)
+{
+    return s.size() <= 40 ? std::string(s) : std::string(s.substr(0, 37)) + "...";
+}
+
 bool isReservedName(const std::string& name)
 {
     for (const auto& f : builtinFunctions())
@@ -48,7 +64,7 @@ std::string describe(const Token& t)
 {
     if (t.kind == Tok::End)
         return "end of expression";
-    return std::string("'").append(t.text).append("'");
+    return "'" + shortened(t.text) + "'";
 }
 
 class Lexer {
@@ -153,44 +169,58 @@ private:
         m_tok = m_lex.next();
         if (m_tok.kind == Tok::Bad)
             fail("unexpected character " + describe(m_tok), m_tok);
+        if (m_tok.kind != Tok::End && m_tok.kind != Tok::LParen && m_tok.kind != Tok::RParen &&
+            m_tok.kind != Tok::Comma && ++m_nodes > kMaxNodes)
+            fail("the expression has more than " + std::to_string(kMaxNodes) + " operands and operators", m_tok);
     }
 
-    static AstNode binary(AstNode::Kind k, AstNode a, AstNode b, int offset)
+    /// One level of recursion into a nested part (parentheses, a call, a sign, an exponent).
+    class Nested {
+    public:
+        explicit Nested(Parser& p) : m_p(p)
+        {
+            if (++m_p.m_depth > kMaxNesting)
+                m_p.fail("the expression is nested more than " + std::to_string(kMaxNesting) +
+                             " levels deep (parentheses, function calls, signs and exponents)",
+                         m_p.m_tok);
+        }
+        ~Nested() { --m_p.m_depth; }
+        Nested(const Nested&) = delete;
+        Nested& operator=(const Nested&) = delete;
+
+    private:
+        Parser& m_p;
+    };
+
+    /// A chain `first (op operand)*` of one precedence level as one n-ary node.
+    template <class Operand>
+    AstNode chain(AstNode::Kind kind, Tok plain, Tok inverse, Operand operand)
     {
+        AstNode first = operand();
+        if (m_tok.kind != plain && m_tok.kind != inverse)
+            return first;
         AstNode n;
-        n.kind = k;
-        n.offset = offset;
-        n.args.push_back(std::move(a));
-        n.args.push_back(std::move(b));
+        n.kind = kind;
+        n.offset = first.offset;
+        n.args.push_back(std::move(first));
+        while (m_tok.kind == plain || m_tok.kind == inverse) {
+            n.ops.push_back(AstNode::Op{m_tok.kind == inverse, m_tok.offset});
+            advance();
+            n.args.push_back(operand());
+        }
         return n;
     }
 
     // expression := term (('+'|'-') term)*
     AstNode expression()
     {
-        AstNode lhs = term();
-        while (m_tok.kind == Tok::Plus || m_tok.kind == Tok::Minus) {
-            const Token op = m_tok;
-            advance();
-            AstNode rhs = term();
-            lhs = binary(op.kind == Tok::Plus ? AstNode::Kind::Add : AstNode::Kind::Sub, std::move(lhs), std::move(rhs),
-                         op.offset);
-        }
-        return lhs;
+        return chain(AstNode::Kind::Add, Tok::Plus, Tok::Minus, [this] { return term(); });
     }
 
     // term := unary (('*'|'/') unary)*
     AstNode term()
     {
-        AstNode lhs = unary();
-        while (m_tok.kind == Tok::Star || m_tok.kind == Tok::Slash) {
-            const Token op = m_tok;
-            advance();
-            AstNode rhs = unary();
-            lhs = binary(op.kind == Tok::Star ? AstNode::Kind::Mul : AstNode::Kind::Div, std::move(lhs), std::move(rhs),
-                         op.offset);
-        }
-        return lhs;
+        return chain(AstNode::Kind::Mul, Tok::Star, Tok::Slash, [this] { return unary(); });
     }
 
     // unary := ('-'|'+') unary | power      (so -x^2 = -(x^2), as in mathematics)
@@ -199,6 +229,7 @@ private:
         if (m_tok.kind == Tok::Minus || m_tok.kind == Tok::Plus) {
             const Token op = m_tok;
             advance();
+            Nested level(*this);
             AstNode operand = unary();
             if (op.kind == Tok::Plus)
                 return operand;
@@ -218,8 +249,13 @@ private:
         if (m_tok.kind == Tok::Caret) {
             const Token op = m_tok;
             advance();
-            AstNode exponent = unary();
-            return binary(AstNode::Kind::Pow, std::move(base), std::move(exponent), op.offset);
+            AstNode n;
+            n.kind = AstNode::Kind::Pow;
+            n.offset = op.offset;
+            n.args.push_back(std::move(base));
+            Nested level(*this);
+            n.args.push_back(unary());
+            return n;
         }
         return base;
     }
@@ -248,6 +284,10 @@ private:
                 if (name == f.name)
                     fail("function '" + name + "' needs arguments in parentheses", t);
             if (!isBuiltinConstant(name)) {
+                if (name.size() > static_cast<size_t>(kMaxNameLength))
+                    fail("name '" + shortened(name) + "' is too long (at most " + std::to_string(kMaxNameLength) +
+                             " characters)",
+                         t);
                 std::string why = m_resolve ? m_resolve(name) : std::string();
                 if (!why.empty())
                     fail(why, t);
@@ -260,6 +300,7 @@ private:
         }
         case Tok::LParen: {
             advance();
+            Nested level(*this);
             AstNode inner = expression();
             if (m_tok.kind != Tok::RParen)
                 fail("expected ')' to close '(', got " + describe(m_tok), m_tok);
@@ -277,12 +318,13 @@ private:
             if (name == f.name)
                 fn = &f;
         if (!fn)
-            fail("unknown function '" + name + "'", at);
+            fail("unknown function '" + shortened(name) + "'", at);
         advance(); // '('
         AstNode n;
         n.kind = AstNode::Kind::Call;
         n.name = name;
         n.offset = at.offset;
+        Nested level(*this);
         if (m_tok.kind != Tok::RParen) {
             while (true) {
                 n.args.push_back(expression());
@@ -306,6 +348,8 @@ private:
     Lexer m_lex;
     const NameResolver& m_resolve;
     Token m_tok;
+    int m_depth = 0;
+    int m_nodes = 0;
 };
 
 } // namespace
@@ -347,10 +391,17 @@ double evaluate(const AstNode& n, const std::function<double(const std::string&)
     case K::Number: return n.value;
     case K::Name: return n.name == "pi" ? M_PI : value(n.name);
     case K::Neg: return -a(0);
-    case K::Add: return a(0) + a(1);
-    case K::Sub: return a(0) - a(1);
-    case K::Mul: return a(0) * a(1);
-    case K::Div: return a(0) / a(1);
+    case K::Add:
+    case K::Mul: {
+        // left to right, as written
+        double acc = a(0);
+        for (size_t i = 1; i < n.args.size(); ++i) {
+            const double v = a(i);
+            const bool inverse = n.ops[i - 1].inverse;
+            acc = n.kind == K::Add ? (inverse ? acc - v : acc + v) : (inverse ? acc / v : acc * v);
+        }
+        return acc;
+    }
     case K::Pow: return std::pow(a(0), a(1));
     case K::Call: {
         const std::string& f = n.name;

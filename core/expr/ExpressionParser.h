@@ -4,6 +4,10 @@
 /// `^`), unary minus, parentheses, numeric literals, names and calls of the built-in functions.
 /// Written here rather than using GiNaC's parser because that one reports neither the position
 /// of a syntax error nor of an unknown name.
+///
+/// Hostile input is bounded: the parser recurses only into nested parentheses, calls, signs and
+/// exponents, at most kMaxNesting deep, and an expression has at most kMaxNodes operands and
+/// operators; beyond either, a positioned error. It runs in time linear in the text.
 
 #include "expr/Ast.h"
 
@@ -13,6 +17,20 @@
 #include <string_view>
 
 namespace mpct {
+
+/// How deeply an expression may nest parentheses, function calls, signs and exponents (real
+/// models: under 20).
+constexpr int kMaxNesting = 100;
+/// How many operands and operators an expression may have (real models: a few hundred).
+constexpr int kMaxNodes = 100000;
+/// How long a name may be.
+constexpr int kMaxNameLength = 128;
+
+/// True if `s` is a name of the language: a letter or `_`, then letters, digits and `_`, at most
+/// kMaxNameLength characters.
+bool isIdentifier(std::string_view s);
+/// `s` as a message shows it: at most 40 characters, the rest elided.
+std::string shortened(std::string_view s);
 
 /// A parse failure: a message and the 0-based offset of the offending token in the text.
 struct ExprError {

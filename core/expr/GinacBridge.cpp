@@ -126,10 +126,36 @@ ex toGinac(const AstNode& n, const NameMap& names)
             return it->second;
         }
         case K::Neg: return -arg(0);
-        case K::Add: return arg(0) + arg(1);
-        case K::Sub: return arg(0) - arg(1);
-        case K::Mul: return arg(0) * arg(1);
-        case K::Div: return arg(0) / arg(1);
+        case K::Add: {
+            // One sum of all the terms: the same canonical GiNaC sum as adding them one by one,
+            // in time linear rather than quadratic in the number of terms.
+            exvector terms;
+            terms.reserve(n.args.size());
+            for (size_t i = 0; i < n.args.size(); ++i)
+                terms.push_back(i > 0 && n.ops[i - 1].inverse ? -arg(i) : arg(i));
+            return add(terms);
+        }
+        case K::Mul: {
+            exvector factors;
+            factors.reserve(n.args.size());
+            for (size_t i = 0; i < n.args.size(); ++i)
+                factors.push_back(i > 0 && n.ops[i - 1].inverse ? pow(arg(i), -1) : arg(i));
+            try {
+                return mul(factors);
+            } catch (const std::exception&) {
+                // Undefined for constant operands (a division by zero): find which operator, by
+                // multiplying one factor after the other as written.
+                ex acc = factors[0];
+                for (size_t i = 1; i < factors.size(); ++i) {
+                    try {
+                        acc = n.ops[i - 1].inverse ? acc / arg(i) : acc * arg(i);
+                    } catch (const std::exception& e) {
+                        throw ConversionError(std::string("undefined value: ") + e.what(), n.ops[i - 1].offset);
+                    }
+                }
+                throw;
+            }
+        }
         case K::Pow: return pow(arg(0), arg(1));
         case K::Call: {
             const std::string& f = n.name;

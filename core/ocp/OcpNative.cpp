@@ -420,8 +420,23 @@ std::string NativeKernels::source(const Model& m)
     return text + kSweeps;
 }
 
+int NativeKernels::instructions(const Model& m)
+{
+    int n = 0;
+    for (const Tape* t : {&m.dynamics(), &m.dynamicsJacobian(), &m.stageCost(), &m.stageCostDerivatives(),
+                          &m.constraints(), &m.constraintsJacobian(), &m.terminalCost(), &m.terminalCostDerivatives()})
+        n += t->numInstructions();
+    return n;
+}
+
 std::shared_ptr<const NativeKernels> NativeKernels::build(const Model& model, std::string& error)
 {
+    if (const int n = instructions(model); n > kMaxInstructions) {
+        error = "the model has " + std::to_string(n) + " instructions, more than the " +
+                std::to_string(kMaxInstructions) +
+                " compiled natively (the C compiler's time grows faster than the code)";
+        return nullptr;
+    }
     std::shared_ptr<const NativeLibrary> lib = NativeLibrary::compile(source(model), error);
     if (!lib)
         return nullptr;

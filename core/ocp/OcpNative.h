@@ -39,6 +39,11 @@ public:
 
     /// The C source for `model`.
     static std::string source(const Model& model);
+    /// Instructions of the model's tapes the generated code holds.
+    static int instructions(const Model& model);
+    /// Larger models run interpreted (the same bits): GCC takes about 2 s for this many, and its
+    /// time grows quadratically beyond (40 s at 24,000). Real models have a few hundred.
+    static constexpr int kMaxInstructions = 4000;
     /// Generates, compiles (or finds in the cache) and loads; null with `error` set on failure.
     static std::shared_ptr<const NativeKernels> build(const Model& model, std::string& error);
 

@@ -8,10 +8,13 @@
 #include <toml.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
+#include <limits>
 #include <map>
-#include <regex>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -32,9 +35,61 @@ const char* groupWord(unsigned g)
     return "a name";
 }
 
+/// Why a name that isIdentifier refuses is not one.
+std::string nameRule(const std::string& name)
+{
+    if (name.size() > static_cast<size_t>(kMaxNameLength))
+        return " (" + std::to_string(name.size()) + " characters; at most " + std::to_string(kMaxNameLength) + ")";
+    return " (letters, digits and _, not starting with a digit)";
+}
+
+/// A distribution written as `name(arguments)`, with spaces around: the name (letters and _) and
+/// the argument text between the first '(' and the last ')', with their offsets in the text.
+struct CallText {
+    std::string name;
+    int nameOffset = 0;
+    std::string args;
+    int argsOffset = 0;
+};
+
+std::optional<CallText> matchCall(const std::string& t)
+{
+    auto space = [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; };
+    size_t i = 0;
+    while (i < t.size() && space(t[i]))
+        ++i;
+    const size_t nameBegin = i;
+    while (i < t.size() && (std::isalpha(static_cast<unsigned char>(t[i])) || t[i] == '_'))
+        ++i;
+    if (i == nameBegin)
+        return std::nullopt;
+    CallText c{t.substr(nameBegin, i - nameBegin), static_cast<int>(nameBegin), {}, 0};
+    while (i < t.size() && space(t[i]))
+        ++i;
+    if (i >= t.size() || t[i] != '(')
+        return std::nullopt;
+    const size_t argsBegin = i + 1;
+    size_t end = t.size();
+    while (end > argsBegin && space(t[end - 1]))
+        --end;
+    if (end <= argsBegin || t[end - 1] != ')')
+        return std::nullopt;
+    c.args = t.substr(argsBegin, end - 1 - argsBegin);
+    if (c.args.find('\n') != std::string::npos)
+        return std::nullopt; // one line, as before
+    c.argsOffset = static_cast<int>(argsBegin);
+    return c;
+}
+
 class Reader {
 public:
-    Reader(const std::string& text, const std::string& file) : m_text(text), m_file(file) {}
+    Reader(const std::string& text, const std::string& file) : m_text(text), m_file(file)
+    {
+        m_lineStarts.push_back(0);
+        for (size_t i = 0; i < text.size(); ++i)
+            if (text[i] == '\n')
+                m_lineStarts.push_back(i + 1);
+    }
 
     ReadResult run()
     {
@@ -70,8 +125,27 @@ private:
     // ---- diagnostics ------------------------------------------------------------------------
     void error(SourcePos pos, const std::string& msg) { m_errors.push_back({m_file, pos, msg}); }
 
-    static SourcePos posOf(const toml::value& v)
+    /// Where `v` starts in the text, as a byte offset (-1 if toml11 does not say). Read from
+    /// toml11's region directly: its location() counts the newlines from the start of the
+    /// document at every call, which made reading a long document quadratic.
+    static long offsetOf(const toml::value& v)
     {
+        const auto* r = dynamic_cast<const toml::detail::region*>(toml::detail::get_region(v));
+        return r ? static_cast<long>(std::distance(r->begin(), r->first())) : -1;
+    }
+
+    SourcePos posAt(size_t offset) const
+    {
+        const auto it = std::upper_bound(m_lineStarts.begin(), m_lineStarts.end(), offset);
+        const size_t line = static_cast<size_t>(it - m_lineStarts.begin());
+        return SourcePos{static_cast<int>(line), static_cast<int>(offset - m_lineStarts[line - 1] + 1)};
+    }
+
+    SourcePos posOf(const toml::value& v) const
+    {
+        const long o = offsetOf(v);
+        if (o >= 0)
+            return posAt(static_cast<size_t>(o));
         const auto loc = v.location();
         return SourcePos{static_cast<int>(loc.line()), static_cast<int>(loc.column())};
     }
@@ -90,31 +164,35 @@ private:
     }
 
     /// Where the first character of a string value's content is.
-    static SourcePos contentPos(const toml::value& v)
+    SourcePos contentPos(const toml::value& v) const
     {
         SourcePos pos = posOf(v);
-        const std::string line = v.location().line_str();
-        const size_t c = static_cast<size_t>(pos.column - 1);
-        if (line.compare(c, 3, "\"\"\"") == 0 || line.compare(c, 3, "'''") == 0)
+        const long o = offsetOf(v);
+        if (o < 0)
+            return pos;
+        const size_t c = static_cast<size_t>(o);
+        if (m_text.compare(c, 3, "\"\"\"") == 0 || m_text.compare(c, 3, "'''") == 0)
             pos.column += 3;
-        else if (c < line.size() && (line[c] == '"' || line[c] == '\''))
+        else if (c < m_text.size() && (m_text[c] == '"' || m_text[c] == '\''))
             pos.column += 1;
         return pos;
     }
 
     // ---- typed accessors --------------------------------------------------------------------
     /// Entries of a table in document order (toml11 stores them unordered).
-    static std::vector<std::pair<std::string, const toml::value*>> ordered(const toml::value& t)
+    std::vector<std::pair<std::string, const toml::value*>> ordered(const toml::value& t) const
     {
         std::vector<std::pair<std::string, const toml::value*>> out;
         for (const auto& [k, v] : t.as_table())
             out.emplace_back(k, &v);
-        std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
-            const auto la = a.second->location(), lb = b.second->location();
-            if (la.line() != lb.line())
-                return la.line() < lb.line();
-            return la.column() < lb.column();
-        });
+        std::vector<std::pair<long, size_t>> at; // (offset, index): each offset read once
+        for (size_t i = 0; i < out.size(); ++i)
+            at.emplace_back(offsetOf(*out[i].second), i);
+        std::sort(at.begin(), at.end());
+        std::vector<std::pair<std::string, const toml::value*>> sorted;
+        for (const auto& [offset, i] : at)
+            sorted.push_back(std::move(out[i]));
+        out = std::move(sorted);
         return out;
     }
 
@@ -141,11 +219,20 @@ private:
     std::optional<double> number(const toml::value& v, const std::string& field)
     {
         double d;
-        if (v.is_integer())
-            d = static_cast<double>(v.as_integer());
-        else if (v.is_floating())
+        if (v.is_integer()) {
+            // toml11 clamps an integer that does not fit to the int64 range; TOML says it is an
+            // error. A clamped value is told apart by its literal.
+            const std::int64_t i = v.as_integer();
+            if ((i == std::numeric_limits<std::int64_t>::max() || i == std::numeric_limits<std::int64_t>::min()) &&
+                !fitsInt64(literalOf(v))) {
+                error(posOf(v), field + ": the integer " + shortened(literalOf(v)) +
+                                    " does not fit in 64 bits (write it as a float, e.g. 1e26)");
+                return std::nullopt;
+            }
+            d = static_cast<double>(i);
+        } else if (v.is_floating()) {
             d = v.as_floating();
-        else {
+        } else {
             error(posOf(v), field + ": expected a number");
             return std::nullopt;
         }
@@ -154,6 +241,37 @@ private:
             return std::nullopt;
         }
         return d;
+    }
+
+    /// The value's text as written in the document.
+    std::string literalOf(const toml::value& v) const
+    {
+        const auto* r = dynamic_cast<const toml::detail::region*>(toml::detail::get_region(v));
+        const long o = offsetOf(v);
+        return r && o >= 0 ? m_text.substr(static_cast<size_t>(o), r->size()) : std::string();
+    }
+
+    /// True if the TOML integer literal `t` (sign, _ separators, 0x/0o/0b) fits in int64.
+    static bool fitsInt64(const std::string& t)
+    {
+        std::string digits;
+        int base = 10;
+        size_t i = 0;
+        const bool negative = !t.empty() && t[0] == '-';
+        if (!t.empty() && (t[0] == '-' || t[0] == '+'))
+            i = 1;
+        if (t.size() > i + 1 && t[i] == '0' && (t[i + 1] == 'x' || t[i + 1] == 'o' || t[i + 1] == 'b')) {
+            base = t[i + 1] == 'x' ? 16 : t[i + 1] == 'o' ? 8 : 2;
+            i += 2;
+        }
+        for (; i < t.size(); ++i)
+            if (t[i] != '_')
+                digits += t[i];
+        if (negative)
+            digits.insert(digits.begin(), '-');
+        std::int64_t out = 0;
+        const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), out, base);
+        return r.ec == std::errc() && r.ptr == digits.data() + digits.size();
     }
 
     std::optional<std::vector<double>> numbers(const toml::value& v, const std::string& field, size_t expected,
@@ -213,16 +331,15 @@ private:
             error(posOf(*v), "variables." + key + ": expected an array of names");
             return;
         }
-        static const std::regex ident("[A-Za-z_][A-Za-z0-9_]*");
         for (const auto& e : v->as_array()) {
             if (!e.is_string()) {
                 error(posOf(e), "variables." + key + ": expected a name in quotes");
                 continue;
             }
             const std::string name = e.as_string().str;
-            if (!std::regex_match(name, ident)) {
-                error(contentPos(e), "variables." + key + ": '" + name +
-                                         "' is not a valid name (letters, digits and _, not starting with a digit)");
+            if (!isIdentifier(name)) {
+                error(contentPos(e),
+                      "variables." + key + ": '" + shortened(name) + "' is not a valid name" + nameRule(name));
                 continue;
             }
             if (!declare(name, group, contentPos(e), "variables." + key))
@@ -312,8 +429,9 @@ private:
         }
         if (auto v = find(root, "tau")) {
             if (auto d = number(*v, "tau")) {
-                if (*d <= 0)
-                    error(posOf(*v), "tau: the sampling period must be > 0, got " + fmt(*d));
+                if (!(*d >= kMinTau && *d <= kMaxTau))
+                    error(posOf(*v), "tau: the sampling period must be in [" + fmt(kMinTau) + ", " + fmt(kMaxTau) +
+                                         "] s, got " + fmt(*d));
                 p.tau = *d;
             }
         } else {
@@ -417,14 +535,13 @@ private:
         const toml::value* t = table(root, "let", false);
         if (!t)
             return;
-        static const std::regex ident("[A-Za-z_][A-Za-z0-9_]*");
         // Declare all first so that "defined later" can be told apart from "unknown".
         std::vector<std::pair<std::string, const toml::value*>> entries = ordered(*t);
         std::vector<bool> declaredOk;
         for (const auto& [name, v] : entries) {
-            bool ok = std::regex_match(name, ident);
+            bool ok = isIdentifier(name);
             if (!ok)
-                error(posOf(*v), "let." + name + ": not a valid name");
+                error(posOf(*v), "let." + shortened(name) + ": not a valid name" + nameRule(name));
             ok = ok && declare(name, 0, posOf(*v), "let." + name);
             if (ok) {
                 m_declared[name].isHelper = true;
@@ -581,8 +698,6 @@ private:
         const std::string text = v.as_string().str;
         const SourcePos start = contentPos(v);
         d.text = text;
-        static const std::regex call(R"(^\s*([A-Za-z_]+)\s*\((.*)\)\s*$)");
-        std::smatch m;
         auto at = [&](int offset) { return SourcePos{start.line, start.column + offset}; };
         auto constant = [&](const std::string& s, int offset) -> std::optional<double> {
             ParseResult r = parseExpression(s, [](const std::string& n) {
@@ -599,7 +714,8 @@ private:
             }
             return x;
         };
-        if (!std::regex_match(text, m, call)) {
+        const std::optional<CallText> m = matchCall(text);
+        if (!m) {
             auto x = constant(text, 0);
             if (!x)
                 return std::nullopt;
@@ -607,8 +723,8 @@ private:
             d.a = *x;
             return d;
         }
-        const std::string kind = m[1].str();
-        const int nameOffset = static_cast<int>(m.position(1));
+        const std::string& kind = m->name;
+        const int nameOffset = m->nameOffset;
         int expected;
         if (kind == "uniform") {
             d.kind = Distribution::Kind::Uniform;
@@ -629,8 +745,8 @@ private:
             return std::nullopt;
         }
         // Split the arguments at top-level commas.
-        const std::string args = m[2].str();
-        const int argsOffset = static_cast<int>(m.position(2));
+        const std::string& args = m->args;
+        const int argsOffset = m->argsOffset;
         std::vector<std::pair<std::string, int>> parts;
         int depth = 0;
         size_t begin = 0;
@@ -688,6 +804,7 @@ private:
     };
 
     const std::string& m_text;
+    std::vector<size_t> m_lineStarts; ///< offset of the first character of each line
     std::string m_file;
     Diagnostics m_errors;
     std::map<std::string, Declared> m_declared;
@@ -705,9 +822,11 @@ ReadResult readProblemFile(const std::string& path)
         r.errors.push_back({path, SourcePos{0, 0}, "cannot open the file for reading"});
         return r;
     }
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return readProblem(ss.str(), path);
+    // Not more than the limit and a byte: a larger file is refused without reading it all.
+    std::string text(kMaxDocumentBytes + 1, '\0');
+    in.read(text.data(), static_cast<std::streamsize>(text.size()));
+    text.resize(static_cast<size_t>(in.gcount()));
+    return readProblem(text, path);
 }
 
 } // namespace mpct

@@ -12,6 +12,12 @@
 
 namespace mpct {
 
+/// Limits of a document, far above any real model; beyond them, a positioned error (the
+/// expressions have theirs too: expr/ExpressionParser.h).
+constexpr size_t kMaxDocumentBytes = 16u << 20; ///< 16 MiB
+constexpr double kMinTau = 1e-6;                ///< s: the basic sampling period, a microsecond ...
+constexpr double kMaxTau = 1e4;                 ///< ... to nearly three hours
+
 struct ReadResult {
     std::optional<Problem> problem; ///< set iff `errors` is empty
     Diagnostics errors;

@@ -12,8 +12,10 @@
 #include <fcntl.h>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <regex>
 #include <spawn.h>
+#include <sstream>
 #include <string>
 #include <sys/wait.h>
 #include <thread>
@@ -314,4 +316,80 @@ TEST(Cli, ProjectCommandsOnAFinishedStudy)
     Outcome notProject = run("list " + example("pvtol.toml"));
     EXPECT_NE(notProject.code, 0);
     EXPECT_NE(notProject.out.find("not an SQLite database"), std::string::npos) << notProject.out;
+}
+
+namespace {
+/// The PVTOL example with one line replaced (`key = ...` at the start of a line) or text
+/// inserted, written to the test's directory.
+std::string hostile(const std::string& name, const std::function<std::string(std::string)>& edit)
+{
+    std::ifstream in(example("pvtol.toml"));
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string path = tmp(name);
+    std::ofstream(path) << edit(text.str());
+    return path;
+}
+std::string replaceLine(std::string doc, const std::string& key, const std::string& line)
+{
+    const auto at = doc.find("\n" + key + " = ");
+    const auto end = doc.find('\n', at + 1);
+    return doc.replace(at + 1, end - at - 1, line);
+}
+} // namespace
+
+TEST(Cli, HostileDocumentsGetAPositionedMessageAndStatusOne)
+{
+    const std::string deep = std::string(100000, '(') + "y" + std::string(100000, ')');
+    std::string sum = "y";
+    for (int i = 0; i < 5000000; ++i)
+        sum += "+y"; // 10 MB
+    std::string calls;
+    for (int i = 0; i < 5000; ++i)
+        calls += "sin(";
+    calls += "y" + std::string(5000, ')');
+    std::string tower = "u2";
+    for (int i = 0; i < 1000; ++i)
+        tower += "^u2";
+    struct Case {
+        std::string name;
+        std::function<std::string(std::string)> edit;
+        std::string where, message;
+    } cases[] = {
+        {"deep.toml", [&](std::string d) { return replaceLine(d, "stage", "stage = \"" + deep + "\""); },
+         ":37:", "nested more than 100 levels deep"},
+        {"calls.toml", [&](std::string d) { return replaceLine(d, "stage", "stage = \"" + calls + "\""); },
+         ":37:", "nested more than 100 levels deep"},
+        {"tower.toml", [&](std::string d) { return replaceLine(d, "stage", "stage = \"" + tower + "\""); },
+         ":37:", "nested more than 100 levels deep"},
+        {"sum.toml", [&](std::string d) { return replaceLine(d, "stage", "stage = \"" + sum + "\""); },
+         ":37:", "more than 100000 operands and operators"},
+        {"name.toml",
+         [](std::string d) {
+             return replaceLine(d, "x",
+                                "x = [\"" + std::string(100000, 'a') +
+                                    "\", \"z\", \"theta\", \"ydot\", \"zdot\", \"thetadot\"]");
+         },
+         ":8:7:", "is not a valid name (100000 characters; at most 128)"},
+        {"integer.toml", [](std::string d) { return replaceLine(d, "max", "max = [99999999999999999999999999, 50]"); },
+         ":15:8:", "does not fit in 64 bits"},
+        {"tau-small.toml", [](std::string d) { return replaceLine(d, "tau", "tau = 1e-300"); },
+         ":5:7:", "must be in [1e-06, 10000] s"},
+        {"tau-large.toml", [](std::string d) { return replaceLine(d, "tau", "tau = 1e308"); },
+         ":5:7:", "must be in [1e-06, 10000] s"},
+        {"distribution.toml",
+         [&](std::string d) {
+             const std::string from = "y = \"uniform(-2, 2)\"";
+             return d.replace(d.find(from), from.size(),
+                              "y = \"uniform(-2, " + std::string(20000, '(') + "2" + std::string(20000, ')') + ")\"");
+         },
+         ":41:", "nested more than 100 levels deep"},
+    };
+    for (const Case& c : cases) {
+        const std::string path = hostile(c.name, c.edit);
+        const Outcome r = run("check " + path);
+        EXPECT_EQ(r.code, 1) << c.name << ": " << r.out.substr(0, 300);
+        EXPECT_NE(r.out.find(path + c.where), std::string::npos) << c.name << ": " << r.out.substr(0, 300);
+        EXPECT_NE(r.out.find(c.message), std::string::npos) << c.name << ": " << r.out.substr(0, 300);
+    }
 }

@@ -58,7 +58,7 @@ struct Case {
 };
 
 const std::vector<Case> kCases = {
-    {2, "tau = -0.05", 2, "-0.05", "tau: the sampling period must be > 0"},
+    {2, "tau = -0.05", 2, "-0.05", "tau: the sampling period must be in [1e-06, 10000] s"},
     {2, "tau = nan", 2, "nan", "tau: number must be finite"},
     {2, "tua = 0.05", 2, "0.05", "tua: unknown key"},
     {10, "max = [-3]", 9, "-2", "lower bound -2 of 'T' is above its upper bound -3"},
