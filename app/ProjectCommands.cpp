@@ -4,6 +4,7 @@
 #include "session/StudySession.h"
 #include "store/Export.h"
 #include "store/ProjectStore.h"
+#include "store/StudyRecord.h"
 
 #include <cstdio>
 #include <fstream>
@@ -53,11 +54,11 @@ int list(const std::string& path)
             StudyStatus status = s.status;
             if (status == StudyStatus::Running && !busy)
                 status = StudyStatus::Interrupted; // nobody holds the project: the process that ran it is gone
-            const auto cands = store->candidates(s.id);
+            const StudyRecord record = loadStudy(*store, s.id); // checked: a damaged study is reported
             int adm = 0;
-            for (const auto& c : cands)
+            for (const auto& c : record.candidates)
                 adm += c.status == Candidate::Status::Admissible;
-            const auto excl = store->excludedAfterBatch(s.id);
+            const auto& excl = record.excludedAfterBatch;
             std::printf("  %ld  problem %ld  %-11s  %d candidates, %d x %d scenarios, dev_acc %g, clock %s  "
                         "%d evaluations stored, batches done %zu/%d",
                         s.id, s.problemId, toString(status), s.options.nTrials, s.options.nBatches, s.options.batchSize,

@@ -66,6 +66,7 @@ mpct_layer(codec SOURCES codec/Codec.cpp LAYERS design PUBLIC nlohmann_json::nlo
 mpct_layer(exec SOURCES exec/Protocol.cpp exec/ThreadExecutor.cpp exec/WorkerPool.cpp
   LAYERS codec PUBLIC Threads::Threads)
 mpct_layer(store SOURCES store/Export.cpp store/ProjectFile.cpp store/ProjectStore.cpp store/Schema.cpp store/Sqlite.cpp
+  store/StudyRecord.cpp
   LAYERS codec PUBLIC SQLite::SQLite3)
 mpct_layer(session SOURCES session/StudySession.cpp LAYERS exec store)
 

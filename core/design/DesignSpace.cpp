@@ -12,14 +12,17 @@ void DesignBounds::validate() const
         if (!ok)
             throw std::invalid_argument(std::string("design bounds: ") + what);
     };
-    need(kappaMin >= 1 && kappaMin <= kappaMax, "need 1 <= kappa_min <= kappa_max");
+    auto finite = [](double v) { return std::isfinite(v); };
+    need(kappaMin >= 1 && kappaMin <= kappaMax && kappaMax <= kMaxKappa, "need 1 <= kappa_min <= kappa_max <= 1000");
     need(muMin >= 0 && muMin <= muMax && muMax <= 1, "need 0 <= mu_min <= mu_max <= 1");
-    need(nPredMin >= 1 && nPredMin <= nPredMax, "need 1 <= N_pred_min <= N_pred_max");
-    need(nCtrMin >= 1, "need n_ctr_min >= 1");
-    need(rhoFMin >= 0 && rhoFMin <= rhoFMax, "need 0 <= rho_f_min <= rho_f_max");
-    need(rhoCstrMin >= 0 && rhoCstrMin <= rhoCstrMax, "need 0 <= rho_cstr_min <= rho_cstr_max");
-    need(maxIterMin >= 1 && maxIterMin <= maxIterMax, "need 1 <= max_iter_min <= max_iter_max");
-    need(sigmaMax >= 1, "need sigma_max >= 1");
+    need(nPredMin >= 1 && nPredMin <= nPredMax && nPredMax <= kMaxNPred, "need 1 <= N_pred_min <= N_pred_max <= 10000");
+    need(nCtrMin >= 1 && nCtrMin <= kMaxNCtr, "need 1 <= n_ctr_min <= 1000");
+    need(rhoFMin >= 0 && rhoFMin <= rhoFMax && finite(rhoFMax), "need 0 <= rho_f_min <= rho_f_max, finite");
+    need(rhoCstrMin >= 0 && rhoCstrMin <= rhoCstrMax && finite(rhoCstrMax),
+         "need 0 <= rho_cstr_min <= rho_cstr_max, finite");
+    need(maxIterMin >= 1 && maxIterMin <= maxIterMax && maxIterMax <= kMaxMaxIter,
+         "need 1 <= max_iter_min <= max_iter_max <= 100000");
+    need(sigmaMax >= 1 && sigmaMax <= 1000, "need 1 <= sigma_max <= 1000");
     if (logPenalties)
         need(rhoFMin > 0 && rhoCstrMin > 0, "log-scale penalties need positive lower bounds");
 }

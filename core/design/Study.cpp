@@ -12,14 +12,20 @@ void StudyOptions::validate() const
         if (!ok)
             throw std::invalid_argument(std::string("study: ") + what);
     };
-    need(nTrials >= 1, "--trials must be >= 1");
-    need(nBatches >= 1, "--batches must be >= 1");
-    need(batchSize >= 1, "--batch-size must be >= 1");
-    need(eps > 0 && eps < 1, "--eps must be in (0, 1)");
-    need(eval.sim.T > 0, "--T must be > 0");
-    need(eval.sim.devAcc > 0, "--dev-acc must be > 0");
-    need(eval.sim.gamma > 0, "--gamma must be > 0");
-    need(eval.sim.cMax >= 0, "--c-max must be >= 0");
+    auto finite = [](double v) { return std::isfinite(v); };
+    need(nTrials >= 1 && nTrials <= kMaxTrials, "trials (--trials) must be in [1, 1000000]");
+    need(nBatches >= 1 && nBatches <= kMaxBatches, "batches (--batches) must be in [1, 100000]");
+    need(batchSize >= 1 && batchSize <= kMaxBatches, "batch size (--batch-size) must be in [1, 100000]");
+    need(static_cast<long long>(nBatches) * batchSize <= kMaxScenarios,
+         "batches x batch size must be at most 10000000 scenarios");
+    need(eps > 0 && eps < 1, "eps (--eps) must be in (0, 1)");
+    need(finite(eval.sim.T) && eval.sim.T > 0, "T (--T) must be > 0");
+    need(finite(eval.sim.devAcc) && eval.sim.devAcc > 0, "dev_acc (--dev-acc) must be > 0");
+    need(finite(eval.sim.gamma) && eval.sim.gamma > 0, "gamma (--gamma) must be > 0");
+    need(finite(eval.sim.cMax) && eval.sim.cMax >= 0, "c_max (--c-max) must be >= 0");
+    need(finite(eval.solver.tol) && eval.solver.tol > 0, "the solver tolerance must be > 0");
+    need(delta > 0 && delta < 1, "delta (--delta) must be in (0, 1)");
+    need(admittedFailures >= 0, "admitted failures must be >= 0");
     bounds.validate();
 }
 

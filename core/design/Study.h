@@ -39,6 +39,11 @@ struct EnumNames<AlphaSearch> {
                                                                     {AlphaSearch::Admissible, "admissible"}};
 };
 
+/// How large a study may be: far beyond what runs in a day, small enough to fit in memory.
+constexpr int kMaxTrials = 1000000;
+constexpr int kMaxBatches = 100000;           ///< batches, and scenarios per batch
+constexpr long long kMaxScenarios = 10000000; ///< batches x scenarios per batch
+
 struct StudyOptions {
     int nTrials = 100;              ///< sigma candidates
     int nBatches = 30;              ///< nb, A[1] = A0 included

@@ -39,7 +39,7 @@ DesignVector DesignVector::parse(const std::string& text)
             throw std::invalid_argument("setting: " + key + ": '" + value + "' is not a number");
         }
         auto integer = [&]() {
-            if (v != std::floor(v))
+            if (v != std::floor(v) || !(v >= -2147483648.0 && v <= 2147483647.0))
                 throw std::invalid_argument("setting: " + key + " must be an integer, got " + value);
             return static_cast<int>(v);
         };
@@ -72,12 +72,16 @@ void DesignVector::validate() const
             throw std::invalid_argument("setting: " + what);
     };
     need(kappa >= 1, "kappa must be >= 1");
+    need(kappa <= kMaxKappa, "kappa must be <= " + std::to_string(kMaxKappa));
     need(std::isfinite(mu_d) && mu_d >= 0 && mu_d <= 1, "mu_d must be in [0, 1]");
     need(N_pred >= 1, "N_pred must be >= 1");
+    need(N_pred <= kMaxNPred, "N_pred must be <= " + std::to_string(kMaxNPred));
     need(n_ctr >= 1 && n_ctr <= N_pred, "n_ctr must be in [1, N_pred]");
+    need(n_ctr <= kMaxNCtr, "n_ctr must be <= " + std::to_string(kMaxNCtr));
     need(std::isfinite(rho_f) && rho_f >= 0, "rho_f must be >= 0");
     need(std::isfinite(rho_cstr) && rho_cstr >= 0, "rho_cstr must be >= 0");
     need(max_iter >= 1, "max_iter must be >= 1");
+    need(max_iter <= kMaxMaxIter, "max_iter must be <= " + std::to_string(kMaxMaxIter));
 }
 
 } // namespace mpct

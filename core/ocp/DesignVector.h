@@ -6,6 +6,13 @@
 
 namespace mpct {
 
+/// The largest settings there are (far beyond real ones: kappa 10, N_pred 25, max_iter 20), so
+/// that a setting read from anywhere fits in memory and time.
+constexpr int kMaxKappa = 1000;
+constexpr int kMaxNPred = 10000;
+constexpr int kMaxNCtr = 1000;
+constexpr int kMaxMaxIter = 100000;
+
 struct DesignVector {
     int kappa = 1;         ///< control updating period tau_u = kappa * tau
     double mu_d = 0.0;     ///< prediction precision in [0, 1]

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace mpct {
 
@@ -9,6 +11,9 @@ Ocp::Ocp(std::shared_ptr<const OcpModel> model, const DesignVector& pi)
     : m_ocpModel(std::move(model)), m_model(&m_ocpModel->model()), m_pi(pi)
 {
     m_pi.validate();
+    if (nz() > kMaxDecisionVariables)
+        throw std::invalid_argument("setting: n_ctr x nu = " + std::to_string(nz()) + " decision variables, at most " +
+                                    std::to_string(kMaxDecisionVariables) + " (the dense Hessian would not fit)");
     m_nSteps = m_pi.nSteps();
     m_tauU = m_pi.tauU(m_model->problem().tau);
     m_h = m_tauU / m_nSteps;

@@ -63,6 +63,9 @@ inline int stageStride(int nx, int nu)
     return w;
 }
 
+/// Decision variables an OCP may have (n_ctr nu): its dense Hessian is nz^2 doubles.
+constexpr int kMaxDecisionVariables = 2000;
+
 class Ocp {
 public:
     /// The OCP of setting `pi` for `model`; its sweeps run as the model says (OcpModel::backend).

@@ -5,6 +5,7 @@
 #include "ocp/OcpModel.h"
 #include "problem/ProblemReader.h"
 #include "solver/SolverRegistry.h"
+#include "store/StudyRecord.h"
 
 #include <chrono>
 
@@ -90,22 +91,20 @@ std::unique_ptr<StudySession> StudySession::create(ProjectStore* store, const st
 
 std::unique_ptr<StudySession> StudySession::resume(ProjectStore& store, long studyId)
 {
-    const StoredStudy st = store.study(studyId);
-    const StoredProblem pr = store.problem(st.problemId);
+    // Everything is read and checked before anything is written: a damaged file is refused as
+    // it is.
+    StudyRecord record = loadStudy(store, studyId);
+    EvaluationCache cache = loadEvaluations(store, record);
     std::unique_ptr<StudySession> s(new StudySession());
     s->m_store = &store;
     s->m_studyId = studyId;
-    s->m_text = pr.text;
-    s->m_file = pr.file;
-    s->m_problem = parseOrThrow(pr.text, pr.file);
-    s->m_model = OcpModel::compile(s->m_problem, pr.file);
-    s->m_options = st.options;
-    s->m_batches = store.scenarios(studyId);
-    if (static_cast<int>(s->m_batches.size()) != st.options.nBatches)
-        throw StoreError(store.path() + ": study " + std::to_string(studyId) + " has " +
-                         std::to_string(s->m_batches.size()) + " scenario batches stored, expected " +
-                         std::to_string(st.options.nBatches));
-    s->m_cache = store.evaluations(studyId);
+    s->m_text = record.stored.text;
+    s->m_file = record.stored.file;
+    s->m_problem = std::move(record.problem);
+    s->m_model = OcpModel::compile(s->m_problem, s->m_file);
+    s->m_options = record.study.options;
+    s->m_batches = std::move(record.batches);
+    s->m_cache = std::move(cache);
     s->m_storedEvaluations = static_cast<int>(s->m_cache.size());
     return s;
 }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 namespace mpct {
 
@@ -57,6 +58,18 @@ ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVec
     const int nx = m.nx(), nu = m.nu(), nc = m.nc();
     const double tau = prob.tau;
     const double tauU = pi.tauU(tau);
+
+    // A scenario or options that do not fit the model are a caller's error (a damaged project
+    // file is refused before it gets here): refused, not read past their end.
+    if (sc.x0.size() != static_cast<size_t>(nx) || sc.p.size() != static_cast<size_t>(m.np()) ||
+        sc.q.size() != static_cast<size_t>(m.nq()))
+        throw std::invalid_argument("simulate: the scenario has " + std::to_string(sc.x0.size()) + ", " +
+                                    std::to_string(sc.p.size()) + " and " + std::to_string(sc.q.size()) +
+                                    " values of x0, p and q; the model has " + std::to_string(nx) + ", " +
+                                    std::to_string(m.np()) + " and " + std::to_string(m.nq()));
+    if (!(opt.T / tauU <= kMaxUpdates))
+        throw std::invalid_argument("simulate: T / tau_u = " + std::to_string(opt.T / tauU) + " updates, at most " +
+                                    std::to_string(kMaxUpdates));
 
     ClosedLoopResult r;
     r.clock = clock.kind();

@@ -12,6 +12,9 @@
 
 namespace mpct {
 
+/// Updating instants a closed loop may have (T / tau_u): its trajectories are kept in memory.
+constexpr double kMaxUpdates = 1e7;
+
 struct SimOptions {
     double T = 0.5;            ///< s, scenario duration; m = round(T / tau_u) updates
     double devAcc = 1.0;       ///< target is this much faster than this machine
@@ -68,7 +71,8 @@ std::string describeFailedCondition(bool failed, const std::string& failure, boo
                                     bool contraction);
 
 /// Runs the closed loop; `mem` is memory of `solver`. Never throws for numerical trouble: it is
-/// recorded in the result.
+/// recorded in the result. Throws std::invalid_argument for a scenario of other dimensions than
+/// the model's or more than kMaxUpdates updates.
 ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVector& pi, const Scenario& scenario,
                           const SimOptions& options, const Solver& solver, SolverMemory& mem, const Clock& clock,
                           const SolverOptions& solverOptions = {});

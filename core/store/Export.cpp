@@ -2,8 +2,8 @@
 
 #include "codec/Codec.h"
 #include "design/Certification.h"
-#include "problem/ProblemReader.h"
 #include "store/ProjectStore.h"
+#include "store/StudyRecord.h"
 
 #include <nlohmann/json.hpp>
 
@@ -159,25 +159,22 @@ std::string exportIndicatorsCsv(const ExportContext& x, const std::vector<Candid
 
 std::string exportFromProject(const ProjectStore& store, long sid, ExportFormat format, int candidate)
 {
-    const StoredStudy st = store.study(sid);
+    const StudyRecord record = loadStudy(store, sid);
+    const StoredStudy& st = record.study;
     if (st.status != StudyStatus::Finished)
         throw StoreError(store.path() + ": study " + std::to_string(sid) + " is not finished (resume it first)");
-    const StoredProblem pr = store.problem(st.problemId);
-    ReadResult rr = readProblem(pr.text, pr.file);
-    if (!rr.problem)
-        throw StoreError(store.path() + ": the stored problem no longer validates: " + rr.errors.at(0).str());
-    const auto cands = store.candidates(sid);
+    const auto& cands = record.candidates;
     const long n = static_cast<long>(st.options.nBatches) * st.options.batchSize;
     const ExportContext ctx{
-        *rr.problem,
-        pr.hash,
+        record.problem,
+        record.stored.hash,
         sid,
         st.options,
         n,
         certifiedEta(n, st.options.nTrials, st.options.delta, st.options.admittedFailures, st.options.certification)};
     switch (format) {
     case ExportFormat::AdmissibleCsv: return exportAdmissibleCsv(ctx, cands);
-    case ExportFormat::IndicatorsCsv: return exportIndicatorsCsv(ctx, cands, store.evaluations(sid));
+    case ExportFormat::IndicatorsCsv: return exportIndicatorsCsv(ctx, cands, loadEvaluations(store, record));
     case ExportFormat::SettingJson:
     case ExportFormat::SettingHeader: break;
     }

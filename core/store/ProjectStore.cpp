@@ -125,17 +125,29 @@ std::unique_ptr<ProjectStore> ProjectStore::open(const std::string& path, Mode m
         sqlite3_close(db);
         fail("cannot open: " + msg);
     }
-    std::unique_ptr<ProjectStore> s(new ProjectStore(db, path, kSchemaVersion, std::move(lock)));
+    std::unique_ptr<ProjectStore> s(new ProjectStore(db, path, static_cast<int>(h.userVersion), std::move(lock)));
     sqlite3_busy_timeout(db, 2000);
-    sql::exec(db, "PRAGMA journal_mode = WAL", path);
     sql::exec(db, "PRAGMA foreign_keys = ON", path);
     sql::exec(db, "PRAGMA synchronous = NORMAL", path);
-    if (h.userVersion < kSchemaVersion)
-        schema::migrate(db, static_cast<int>(h.userVersion), path);
+    s->m_needsPreparation = !h.wal || h.userVersion < kSchemaVersion;
     return s;
 }
 
 bool ProjectStore::inUse(const std::string& path) { return projectfile::inUse(path); }
+
+void ProjectStore::prepareWrite()
+{
+    if (!m_lock)
+        throw StoreError(m_path + ": opened read-only");
+    if (!m_needsPreparation)
+        return;
+    // Only now, at the first write: a file refused after it was opened stays as it was.
+    sql::exec(m_db, "PRAGMA journal_mode = WAL", m_path);
+    if (m_version < kSchemaVersion)
+        schema::migrate(m_db, m_version, m_path);
+    m_version = kSchemaVersion;
+    m_needsPreparation = false;
+}
 
 template <class T>
 T ProjectStore::decodeColumn(const std::string& text, const char* table, const std::string& row,
@@ -144,8 +156,8 @@ T ProjectStore::decodeColumn(const std::string& text, const char* table, const s
     try {
         return codec::fromText<T>(text);
     } catch (const codec::DecodeError& e) {
-        throw StoreError(m_path + ": table " + table + ", " + row + ": " + column +
-                         (e.path.empty() ? "" : "." + e.path) + ": " + e.message);
+        const std::string at = e.path.empty() ? "" : e.path[0] == '[' ? e.path : "." + e.path;
+        throw StoreError(m_path + ": table " + table + ", " + row + ": " + column + at + ": " + e.message);
     }
 }
 
@@ -153,6 +165,7 @@ T ProjectStore::decodeColumn(const std::string& text, const char* table, const s
 
 long ProjectStore::addProblem(const std::string& text, const std::string& file, const std::string& name)
 {
+    prepareWrite();
     const std::string hash = hashText(text);
     {
         Stmt q(m_db, "SELECT id FROM problems WHERE hash = ? AND text = ?", m_path);
@@ -187,6 +200,7 @@ std::vector<StoredProblem> ProjectStore::problems() const
 long ProjectStore::addStudy(long problemId, const StudyOptions& options,
                             const std::vector<std::vector<Scenario>>& batches)
 {
+    prepareWrite();
     sql::Transaction t(m_db, m_path);
     Stmt ins(m_db, "INSERT INTO studies (problem_id, options, status, machine, started) VALUES (?, ?, ?, ?, ?)",
              m_path);
@@ -251,6 +265,7 @@ std::vector<StoredStudy> ProjectStore::studies() const
 
 void ProjectStore::setStudyStatus(long id, StudyStatus status, double wallSeconds)
 {
+    prepareWrite();
     Stmt u(m_db, "UPDATE studies SET status = ?, finished = ?, wall_seconds = ? WHERE id = ?", m_path);
     u.bind(1, std::string(toString(status))).bind(2, status == StudyStatus::Finished ? nowIso() : std::string());
     u.bind(3, wallSeconds).bind(4, id);
@@ -284,6 +299,7 @@ std::vector<std::vector<Scenario>> ProjectStore::scenarios(long studyId) const
 
 void ProjectStore::addEvaluation(long studyId, const EvalRequest& r, const BatchEvaluation& e)
 {
+    prepareWrite();
     Stmt ins(m_db,
              "INSERT INTO evaluations (study_id, seq, pi, batch, mode, outcomes, seconds) "
              "VALUES (?, (SELECT COALESCE(MAX(seq), 0) + 1 FROM evaluations WHERE study_id = ?), ?, ?, ?, ?, ?)",
@@ -299,6 +315,13 @@ void ProjectStore::addEvaluation(long studyId, const EvalRequest& r, const Batch
 EvaluationCache ProjectStore::evaluations(long studyId) const
 {
     EvaluationCache c;
+    forEachEvaluation(studyId, [&](long, const EvalRequest& r, const BatchEvaluation& e) { c.insert(r, e); });
+    return c;
+}
+
+void ProjectStore::forEachEvaluation(
+    long studyId, const std::function<void(long seq, const EvalRequest&, const BatchEvaluation&)>& visit) const
+{
     std::optional<SolverKind> studySolver; // what evaluations written before solvers were recorded used
     Stmt q(m_db, "SELECT seq, pi, batch, mode, outcomes FROM evaluations WHERE study_id = ? ORDER BY seq", m_path);
     q.bind(1, studyId);
@@ -329,9 +352,8 @@ EvaluationCache ProjectStore::evaluations(long studyId) const
         if (!mode)
             fail("mode: unknown evaluation mode '" + q.text(3) + "' (" + enumChoices<EvalMode>() + ")");
         r.mode = *mode;
-        c.insert(r, decodeColumn<BatchEvaluation>(q.text(4), "evaluations", row, "outcomes"));
+        visit(q.integer(0), r, decodeColumn<BatchEvaluation>(q.text(4), "evaluations", row, "outcomes"));
     }
-    return c;
 }
 
 int ProjectStore::evaluationCount(long studyId) const
@@ -343,6 +365,7 @@ int ProjectStore::evaluationCount(long studyId) const
 
 void ProjectStore::setExcludedAfterBatch(long studyId, int batch, int excluded)
 {
+    prepareWrite();
     Stmt u(m_db, "INSERT OR REPLACE INTO exclusions (study_id, batch, excluded) VALUES (?, ?, ?)", m_path);
     u.bind(1, studyId).bind(2, batch).bind(3, excluded);
     u.step();
@@ -362,6 +385,7 @@ std::vector<int> ProjectStore::excludedAfterBatch(long studyId) const
 
 void ProjectStore::saveCandidates(long studyId, const std::vector<Candidate>& candidates)
 {
+    prepareWrite();
     sql::Transaction t(m_db, m_path);
     Stmt del(m_db, "DELETE FROM candidates WHERE study_id = ?", m_path);
     del.bind(1, studyId);
@@ -397,6 +421,7 @@ std::vector<Candidate> ProjectStore::candidates(long studyId) const
 
 void ProjectStore::saveTrajectory(long studyId, const StoredTrajectory& t)
 {
+    prepareWrite();
     Stmt ins(m_db,
              "INSERT OR REPLACE INTO trajectories (study_id, candidate, batch, scenario, data) VALUES (?, ?, ?, ?, ?)",
              m_path);

@@ -16,6 +16,7 @@
 #include "design/Study.h"
 #include "store/StoreError.h"
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -85,6 +86,7 @@ public:
 
     const std::string& path() const { return m_path; }
     bool writable() const { return m_lock != nullptr; }
+    /// The file's schema version (brought to kSchemaVersion by the first write).
     int schemaVersion() const { return m_version; }
 
     // ---- problems and studies ----
@@ -102,6 +104,9 @@ public:
     void addEvaluation(long studyId, const EvalRequest& request, const BatchEvaluation& outcome);
     /// Every stored evaluation, ready to pre-fill a resumed study's cache.
     EvaluationCache evaluations(long studyId) const;
+    /// Every stored evaluation in order, with its row's sequence number.
+    void forEachEvaluation(
+        long studyId, const std::function<void(long seq, const EvalRequest&, const BatchEvaluation&)>& visit) const;
     int evaluationCount(long studyId) const;
     void setExcludedAfterBatch(long studyId, int batch, int excluded);
     std::vector<int> excludedAfterBatch(long studyId) const;
@@ -125,11 +130,14 @@ private:
     template <class T>
     T decodeColumn(const std::string& text, const char* table, const std::string& row, const char* column) const;
     StoredStudy readStudy(sql::Stmt& q) const;
+    /// Before the first write: WAL journal and the current schema (nothing is changed before).
+    void prepareWrite();
 
     sqlite3* m_db = nullptr;
     std::string m_path;
     int m_version;                                  ///< schema version (a read-only file is not migrated)
     std::unique_ptr<projectfile::WriteLock> m_lock; ///< held while writable
+    bool m_needsPreparation = false;
 };
 
 } // namespace mpct

@@ -1,5 +1,7 @@
 // The command line as a user runs it: check, certify, simulate and study, through the real
 // binary in a subprocess.
+#include "CliSupport.h"
+
 #include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
@@ -20,39 +22,9 @@
 #include <sys/wait.h>
 #include <thread>
 
+using namespace mpct::test;
+
 namespace {
-
-struct Outcome {
-    int code = -1;
-    std::string out; ///< stdout and stderr together
-};
-
-Outcome run(const std::string& args)
-{
-    const std::string cmd = std::string(MPCT_BINARY_DIR) + "/app/mpctuner " + args + " 2>&1";
-    Outcome r;
-    FILE* p = ::popen(cmd.c_str(), "r");
-    if (!p)
-        return r;
-    std::array<char, 4096> buf{};
-    size_t n;
-    while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0)
-        r.out.append(buf.data(), n);
-    const int status = ::pclose(p);
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
-
-std::string example(const char* name) { return std::string(MPCT_SOURCE_DIR) + "/resources/examples/" + name; }
-
-/// A file in a directory of the running test's own: ctest -j runs tests side by side.
-std::string tmp(const std::string& name)
-{
-    const std::string dir =
-        std::string(MPCT_BINARY_DIR) + "/tests/cli/" + ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    std::filesystem::create_directories(dir);
-    return dir + "/" + name;
-}
 
 nlohmann::json readJson(const std::string& path)
 {

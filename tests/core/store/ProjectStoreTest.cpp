@@ -320,9 +320,13 @@ TEST(ProjectStore, OlderSchemaIsMigrated)
         sqlite3_close(db);
     }
     auto s = ProjectStore::open(path, ProjectStore::Mode::ReadWrite);
-    EXPECT_EQ(s->schemaVersion(), 2);
+    EXPECT_EQ(s->schemaVersion(), 1); // nothing changes before the first write
     EXPECT_EQ(s->problems().size(), 1u);
+    s->addProblem(problemText(), "pvtol.toml", "PVTOL"); // the first write migrates
+    EXPECT_EQ(s->schemaVersion(), 2);
     EXPECT_NO_THROW(s->trajectories(1, 0));
+    s.reset();
+    EXPECT_EQ(ProjectStore::open(path, ProjectStore::Mode::ReadOnly)->schemaVersion(), 2);
 }
 
 TEST(ProjectStore, OneWriterAtATime)
