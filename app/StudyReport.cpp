@@ -69,8 +69,8 @@ void StudyReport::print(std::ostream& os) const
             if (cond.rfind("failure:", 0) == 0)
                 cond = "numerical failure";
             if (c.exclusion.batch == 0)
-                ++phase1[c.exclusion.alpha == 0.0 &&
-                                 (cond == "real-time" || options.alphaSearch == AlphaSearch::Admissible)
+                ++phase1[c.exclusion.alpha == 0.0 && (cond == "real-time" || cond == "numerical failure" ||
+                                                      options.alphaSearch == AlphaSearch::Admissible)
                              ? cond + " at alpha = 0"
                              : cond + " at alpha_hat"];
             else

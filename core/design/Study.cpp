@@ -269,7 +269,11 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
             switch (d.stage) {
             case Dichotomy::Stage::AtZero:
                 if (!rt) {
-                    exclude(c, 0, firstNotRealTime(e), "real-time", 0.0);
+                    // Not real-time, or a numerical failure (NaN, Inf, a solver error), which is
+                    // said as such.
+                    const int bad = firstNotRealTime(e);
+                    exclude(c, 0, bad, bad >= 0 ? e.scenarios[static_cast<size_t>(bad)].failedCondition() : "real-time",
+                            0.0);
                     d.stage = Dichotomy::Stage::Done;
                     continue;
                 }

@@ -103,7 +103,9 @@ ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVec
         if (nc) {
             m.constraints().eval(in.data(), cval.data(), work.data());
             for (double c : cval) {
-                viol = std::max(viol, std::max(0.0, c));
+                viol = std::isfinite(c) ? std::max(viol, std::max(0.0, c)) : NAN; // NaN stays NaN: a failure
+                if (!std::isfinite(viol))
+                    break;
                 pen += c > 0 ? c * c : 0.0;
             }
         }
@@ -147,9 +149,10 @@ ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVec
             sumL += l;
             sumPen += pen;
             ++samples;
-            if (!std::isfinite(l)) {
+            if (!std::isfinite(l) || !std::isfinite(viol)) {
                 r.failed = true;
-                r.failure = "non-finite stage cost" + at(t);
+                r.failure =
+                    std::string(std::isfinite(l) ? "non-finite constraint value" : "non-finite stage cost") + at(t);
                 break;
             }
             rk4Step(m, x.data(), fb.u.data(), sc.p.data(), tau, rk);
@@ -179,6 +182,10 @@ ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVec
             r.x.push_back(x);
             r.u.push_back(uLast);
             r.violation.push_back(viol);
+            if (!std::isfinite(viol)) {
+                r.failed = true;
+                r.failure = "non-finite constraint value" + at(t);
+            }
         }
     }
 

@@ -463,3 +463,26 @@ TEST(Study, SampledSolverIsACategoricalComponent)
     // The same setting with the two solvers is two evaluations, not one.
     EXPECT_EQ(r.evaluationsRun, 2 /*alpha 0*/ + 1 /*alpha 1, fast*/ + 1 /*batch 2, fast*/);
 }
+
+TEST(Dichotomy, ANumericalFailureAtAlphaZeroIsSaidAsSuch)
+{
+    // The model produces NaN in scenario 2 whatever the setting: not a real-time failure.
+    Fake fake;
+    fake.decide = [](double, int, int s) {
+        ScenarioOutcome o = ok();
+        if (s == 2) {
+            o.failed = true;
+            o.realTime = false;
+            o.failure = "non-finite state at t = 0.04 s";
+        }
+        return o;
+    };
+    SerialExecutor ex(fake);
+    EvaluationCache cache;
+    const Candidate c = runStudy(options(1, 2, 0.2), {ones()}, ex, cache).candidates[0];
+    EXPECT_EQ(c.status, Candidate::Status::Excluded);
+    EXPECT_EQ(c.exclusion.condition, "failure: non-finite state at t = 0.04 s");
+    EXPECT_EQ(c.exclusion.scenario, 2);
+    EXPECT_EQ(c.exclusion.alpha, 0.0);
+    EXPECT_EQ(fake.calls.size(), 1u);
+}

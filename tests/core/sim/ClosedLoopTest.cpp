@@ -200,3 +200,32 @@ TEST(SolveTimer, AClockBoundedByWallTimeIsNotReadWhileTheWallTimeIsWithinTheBudg
     EXPECT_TRUE(SolveTimer(cpu).exceeds(-1.0, w));
     EXPECT_FALSE(ModelClock().boundedByWallTime());
 }
+
+TEST(ClosedLoop, ANonFiniteConstraintIsANumericalFailure)
+{
+    // a runs negative in the first update; sqrt(a) in the constraint is then NaN, which used to
+    // count as no violation at all.
+    auto m = test::compileText(test::document(R"~(
+[variables]
+x = ["a"]
+u = ["v"]
+[controls]
+min = [-1]
+max = [1]
+[ode]
+a = "-20 + v"
+[constraints]
+root = "sqrt(a) - 10"
+[cost]
+stage = "a^2 + v^2"
+[scenario.x0]
+a = 0.1
+)~",
+                                              0.02));
+    FastSolver solver;
+    ModelClock clock;
+    const ClosedLoopResult r = simulate(m, reasonable(), Scenario{{0.1}, {}, {}}, SimOptions{}, solver, clock);
+    EXPECT_TRUE(r.failed);
+    EXPECT_EQ(r.failure.rfind("non-finite constraint value at t = ", 0), 0u) << r.failure;
+    EXPECT_EQ(r.failedCondition().rfind("failure:", 0), 0u);
+}
