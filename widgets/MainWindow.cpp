@@ -11,6 +11,7 @@
 #include "problem/ProblemReader.h"
 #include "session/StudySession.h"
 #include "store/ProjectStore.h"
+#include "store/StudyRecord.h"
 
 #include <QAction>
 #include <QApplication>
@@ -31,6 +32,7 @@
 #include <QToolBar>
 
 #include <algorithm>
+#include <cmath>
 
 namespace mpct::gui {
 
@@ -100,7 +102,7 @@ void MainWindow::buildMenus()
         m_projectPath.clear();
         m_studyId = 0;
         loadExample("pvtol");
-        m_results->showStudy(*m_editor->problem(), StudyOptions{}, {}, {}, nullptr, 0);
+        m_results->clear(*m_editor->problem());
         updateTitle();
     });
     newAct->setShortcut(QKeySequence::New);
@@ -131,10 +133,14 @@ void MainWindow::buildMenus()
                 saveProjectAs(p);
             return;
         }
-        if (m_editor->problem())
-            m_store->addProblem(m_editor->text().toStdString(), m_editor->fileName().toStdString(),
-                                m_editor->problem()->name);
-        statusBar()->showMessage(tr("Saved %1").arg(m_projectPath), 4000);
+        try {
+            if (m_editor->problem())
+                m_store->addProblem(m_editor->text().toStdString(), m_editor->fileName().toStdString(),
+                                    m_editor->problem()->name);
+            statusBar()->showMessage(tr("Saved %1").arg(m_projectPath), 4000);
+        } catch (const std::exception& e) {
+            error(tr("Save project"), QString::fromStdString(e.what()));
+        }
     });
     saveAct->setShortcut(QKeySequence::Save);
     QAction* saveAs = file->addAction(tr("Save project &as..."), this, [this] {
@@ -271,19 +277,29 @@ bool MainWindow::openProject(const QString& path)
             return false;
         }
     }
+    // Everything it holds is read and checked before the window switches to it: a damaged file
+    // is refused with where it is damaged, and the project shown so far stays.
+    std::vector<StoredProblem> problems;
+    std::optional<StudyRecord> latest;
+    try {
+        problems = store->problems();
+        const auto studies = store->studies();
+        if (!studies.empty())
+            latest = loadStudy(*store, studies.back().id);
+    } catch (const std::exception& e) {
+        error(tr("Open project"), QString::fromStdString(e.what()));
+        return false;
+    }
     m_store = std::move(store);
     m_projectPath = path;
     m_studyId = 0;
-    const auto studies = m_store->studies();
-    const auto problems = m_store->problems();
-    if (!studies.empty()) {
-        const StoredStudy& st = studies.back();
-        const StoredProblem pr = m_store->problem(st.problemId);
-        m_editor->setText(QString::fromStdString(pr.text), QString::fromStdString(pr.file));
-        m_space->setBounds(st.options.bounds);
-        m_studyPanel->setOptions(st.options);
-        m_studyId = st.id;
-        showStoredStudy(st.id);
+    if (latest) {
+        m_editor->setText(QString::fromStdString(latest->stored.text), QString::fromStdString(latest->stored.file));
+        m_space->setBounds(latest->study.options.bounds);
+        m_studyPanel->setOptions(latest->study.options);
+        m_studyId = latest->study.id;
+        m_results->showStudy(*latest, m_store.get());
+        m_resume->setEnabled(latest->study.status != StudyStatus::Finished);
         m_flow->setCurrentWidget(m_results);
     } else if (!problems.empty()) {
         m_editor->setText(QString::fromStdString(problems.back().text), QString::fromStdString(problems.back().file));
@@ -297,13 +313,13 @@ void MainWindow::showStoredStudy(long id)
 {
     if (!m_store)
         return;
-    const StoredStudy st = m_store->study(id);
-    ReadResult rr = readProblem(m_store->problem(st.problemId).text, "stored problem");
-    if (!rr.problem)
-        return;
-    m_results->showStudy(*rr.problem, st.options, m_store->candidates(id), m_store->excludedAfterBatch(id),
-                         m_store.get(), id);
-    m_resume->setEnabled(st.status != StudyStatus::Finished);
+    try {
+        const StudyRecord record = loadStudy(*m_store, id);
+        m_results->showStudy(record, m_store.get());
+        m_resume->setEnabled(record.study.status != StudyStatus::Finished);
+    } catch (const std::exception& e) {
+        error(tr("Show study"), QString::fromStdString(e.what()));
+    }
 }
 
 bool MainWindow::saveProjectAs(const QString& path)
@@ -369,6 +385,8 @@ void MainWindow::runStudy()
         return;
     StudyOptions o = m_studyPanel->options();
     o.bounds = m_space->bounds();
+    if (!confirmSize(o, tr("Run study")))
+        return;
     std::unique_ptr<StudySession> session;
     try {
         session =
@@ -388,24 +406,46 @@ void MainWindow::resumeStudy()
 {
     if (m_runner->isRunning() || !m_store)
         return;
-    long id = m_studyId;
-    if (!id) {
-        const auto all = m_store->studies();
-        if (all.empty())
-            return;
-        id = all.back().id;
-    }
     std::unique_ptr<StudySession> session;
     try {
+        long id = m_studyId;
+        if (!id) {
+            const auto all = m_store->studies();
+            if (all.empty())
+                return;
+            id = all.back().id;
+        }
         session = StudySession::resume(*m_store, id);
     } catch (const std::exception& e) {
         return error(tr("Resume study"), QString::fromStdString(e.what()));
     }
+    if (!confirmSize(session->options(), tr("Resume study")))
+        return;
     m_results->beginStudy(session->problem(), session->options());
     m_flow->setCurrentWidget(m_results);
     setRunning(true);
     m_runner->start(std::move(session), m_store.get(), m_studyPanel->jobs(),
                     QApplication::applicationDirPath() + "/mpctuner");
+}
+
+bool MainWindow::confirmSize(const StudyOptions& o, const QString& title)
+{
+    // At most: phase 1's dichotomy and scan on A0, then every candidate through every batch.
+    const double phase1 = 3.0 + std::ceil(std::log2(1.0 / o.eps)) + std::ceil(1.0 / o.eps);
+    const double loops = static_cast<double>(o.nTrials) * o.batchSize * (phase1 + (o.nBatches - 1));
+    if (loops <= kConfirmClosedLoops)
+        return true;
+    const QString question = tr("This study may run up to %1 closed loops (%2 candidates, %3 x %4 scenarios), "
+                                "hours to days of computing. Run it?")
+                                 .arg(loops, 0, 'g', 3)
+                                 .arg(o.nTrials)
+                                 .arg(o.nBatches)
+                                 .arg(o.batchSize);
+    if (qEnvironmentVariableIsSet("MPCT_NO_DIALOGS")) { // tests and screenshots: the answer is no
+        statusBar()->showMessage(question + tr(" (not run)"), 15000);
+        return false;
+    }
+    return QMessageBox::question(this, title, question) == QMessageBox::Yes;
 }
 
 void MainWindow::togglePause()
@@ -430,21 +470,23 @@ void MainWindow::simulateCandidate(int candidate)
     // Ipopt cannot share the process with a running study's in-process solver.
     if (!m_store || !m_studyId || m_runner->isRunning())
         return;
-    const StoredStudy st = m_store->study(m_studyId);
-    ReadResult rr = readProblem(m_store->problem(st.problemId).text, "stored problem");
-    const auto cands = m_store->candidates(m_studyId);
-    const auto it = std::find_if(cands.begin(), cands.end(), [&](const Candidate& c) { return c.index == candidate; });
-    if (!rr.problem || it == cands.end())
-        return;
     std::shared_ptr<const OcpModel> model;
+    Candidate c;
+    StudyOptions o;
+    std::vector<Scenario> scenarios;
     try {
-        model = OcpModel::compile(*rr.problem);
+        const StudyRecord record = loadStudy(*m_store, m_studyId);
+        const auto it = std::find_if(record.candidates.begin(), record.candidates.end(),
+                                     [&](const Candidate& k) { return k.index == candidate; });
+        if (it == record.candidates.end())
+            return;
+        model = OcpModel::compile(record.problem);
+        c = *it;
+        o = record.study.options;
+        scenarios = record.batches.at(0);
     } catch (const std::exception& e) {
         return error(tr("Simulate"), QString::fromStdString(e.what()));
     }
-    const Candidate c = *it;
-    const StudyOptions o = st.options;
-    const auto scenarios = m_store->scenarios(m_studyId).at(0);
     auto error = std::make_shared<QString>();
     m_results->setSimulationAllowed(false);
     m_run->setEnabled(false);

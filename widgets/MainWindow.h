@@ -76,6 +76,9 @@ private:
     void showStoredStudy(long studyId);
     bool ensureProject();
     void error(const QString& title, const QString& message);
+    /// Asks before a study that may run more than kConfirmClosedLoops closed loops.
+    bool confirmSize(const StudyOptions& options, const QString& title);
+    static constexpr double kConfirmClosedLoops = 2e6;
 
     ProblemEditor* m_editor;
     SearchSpacePanel* m_space;

@@ -217,7 +217,15 @@ void ResultsPanel::selectCandidate(int index)
 void ResultsPanel::reloadTrajectories()
 {
     const int idx = selectedCandidate();
-    m_loaded = (m_store && idx >= 0) ? m_store->trajectories(m_studyId, idx) : std::vector<StoredTrajectory>{};
+    m_loaded.clear();
+    try {
+        if (m_store && idx >= 0)
+            m_loaded = loadTrajectories(*m_store, m_record, idx);
+    } catch (const std::exception& e) {
+        // A damaged row: said where it is, the rest of the study stays on screen.
+        m_status->setText(
+            tr("The closed loops of candidate %1 cannot be shown: %2").arg(idx).arg(QString::fromStdString(e.what())));
+    }
     m_scenarios->blockSignals(true);
     m_scenarios->clear();
     for (const auto& t : m_loaded)
@@ -251,10 +259,21 @@ void ResultsPanel::beginStudy(const Problem& problem, const StudyOptions& option
     m_tabs->setCurrentIndex(0);
 }
 
-void ResultsPanel::showStudy(const Problem& problem, const StudyOptions& options,
-                             const std::vector<Candidate>& candidates, const std::vector<int>& excluded,
-                             const ProjectStore* store, long studyId)
+void ResultsPanel::clear(const Problem& problem)
 {
+    StudyRecord none;
+    none.problem = problem;
+    showStudy(none, nullptr);
+}
+
+void ResultsPanel::showStudy(const StudyRecord& record, const ProjectStore* store)
+{
+    m_record = record;
+    const Problem& problem = record.problem;
+    const StudyOptions& options = record.study.options;
+    const std::vector<Candidate>& candidates = record.candidates;
+    const std::vector<int>& excluded = record.excludedAfterBatch;
+    const long studyId = record.study.id;
     m_problem = problem;
     m_options = options;
     m_store = store;
@@ -391,7 +410,7 @@ void ResultsPanel::drawTradeOff()
 void ResultsPanel::drawTrajectories()
 {
     QList<QLineSeries*> states, controls, viol, solver, jol;
-    const auto scen = m_store ? m_store->scenarios(m_studyId) : std::vector<std::vector<Scenario>>{};
+    const auto& scen = m_record.batches;
     double t1 = 0;
     const auto sel = m_scenarios->selectedItems();
     for (QListWidgetItem* item : sel) {

@@ -9,6 +9,7 @@
 #include "design/Study.h"
 #include "problem/Problem.h"
 #include "store/ProjectStore.h"
+#include "store/StudyRecord.h"
 
 #include <QElapsedTimer>
 #include <QWidget>
@@ -35,9 +36,10 @@ public:
 
     /// Clears everything for a study about to run (nb batches, N_trials candidates).
     void beginStudy(const Problem& problem, const StudyOptions& options);
-    /// Shows a stored study (after it ran, or when a project is reopened).
-    void showStudy(const Problem& problem, const StudyOptions& options, const std::vector<Candidate>& candidates,
-                   const std::vector<int>& excludedAfterBatch, const ProjectStore* store, long studyId);
+    /// Shows a stored study (after it ran, or when a project is reopened), as loadStudy checked it.
+    void showStudy(const StudyRecord& record, const ProjectStore* store);
+    /// Shows no study, for `problem`.
+    void clear(const Problem& problem);
 
     CandidateModel* model() const { return m_model; }
     QTableView* table() const { return m_table; }
@@ -87,6 +89,7 @@ private:
     std::vector<StoredTrajectory> m_loaded;
     Problem m_problem;
     StudyOptions m_options;
+    StudyRecord m_record; ///< the study shown, as loaded (its scenarios give the set-points)
     const ProjectStore* m_store = nullptr;
     long m_studyId = 0;
     QElapsedTimer m_clock;

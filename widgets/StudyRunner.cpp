@@ -56,6 +56,8 @@ void StudyRunner::start(std::unique_ptr<StudySession> session, ProjectStore*, in
             m_resultStudy = owned->studyId();
         } catch (const std::exception& e) {
             m_error = QString::fromStdString(e.what());
+        } catch (...) {
+            m_error = QStringLiteral("the study stopped on an unexpected error");
         }
     });
     // Announced from the thread's own end, so that the runner is idle when listeners hear it.

@@ -9,6 +9,8 @@
 #include "StudyRunner.h"
 #include "store/ProjectStore.h"
 
+#include <sqlite3.h>
+
 #include <QAbstractItemModel>
 #include <QAction>
 #include <QApplication>
@@ -23,10 +25,12 @@
 #include <QLineSeries>
 #include <QListWidget>
 #include <QPlainTextEdit>
+#include <QProcess>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QTableView>
 #include <QTest>
 #include <QTextBlock>
@@ -148,11 +152,17 @@ private slots:
         }
         auto* status = w.results()->findChild<QLabel*>("studyStatus");
         QVERIFY(status);
-        w.results()->showStudy(*w.editor()->problem(), StudyOptions{}, frozen, {4}, nullptr, 1);
+        StudyRecord record;
+        record.problem = *w.editor()->problem();
+        record.study.id = 1;
+        record.candidates = frozen;
+        record.excludedAfterBatch = {4};
+        w.results()->showStudy(record, nullptr);
         QVERIFY2(status->text().contains("largest admissible alpha"), qPrintable(status->text()));
         StudyOptions admissible;
         admissible.alphaSearch = AlphaSearch::Admissible;
-        w.results()->showStudy(*w.editor()->problem(), admissible, frozen, {4}, nullptr, 1);
+        record.study.options = admissible;
+        w.results()->showStudy(record, nullptr);
         QVERIFY(!status->text().contains("largest admissible alpha"));
     }
 
@@ -258,6 +268,84 @@ private slots:
         QVERIFY(w.store()->study(id).status == StudyStatus::Finished);
         QVERIFY(w.store()->evaluationCount(id) >= storedBefore);
         QCOMPARE(w.results()->model()->rowCount(), 6);
+    }
+
+    void damagedProjectsAreRefusedWithoutAborting()
+    {
+        // A finished study with stored closed loops, written by the command line.
+        const QString good = tmpPath("good-for-damage.mpcproj");
+        QProcess cli;
+        cli.start(QString(MPCT_BINARY_DIR) + "/app/mpctuner",
+                  {"study", QString(MPCT_SOURCE_DIR) + "/resources/examples/pvtol.toml", "--trials", "8", "--batches",
+                   "2", "--batch-size", "3", "--clock", "model", "--solver", "fast", "--alpha-search", "admissible",
+                   "--project", good});
+        QVERIFY(cli.waitForFinished(120000));
+        QCOMPARE(cli.exitCode(), 0);
+        struct Damage {
+            const char* name;
+            const char* sql;
+            const char* where; ///< in the message shown
+            bool opens;        ///< damage only in what is read later (closed loops)
+        } damages[] = {
+            {"garbled candidate", "UPDATE candidates SET data = '{\"index\":' WHERE idx = 0",
+             "table candidates, study 1, idx 0", false},
+            {"garbled options", "UPDATE studies SET options = '[1, 2'", "table studies, id 1: options", false},
+            {"garbled scenario", "UPDATE scenarios SET p = 'null' WHERE batch = 0 AND idx = 0",
+             "table scenarios, study 1, batch 0, idx 0: p", false},
+            {"a billion trials", "UPDATE studies SET options = json_set(options, '$.trials', 1000000000)",
+             "trials (--trials) must be in [1, 1000000]", false},
+            {"dropped table", "DROP TABLE candidates", "its table 'candidates' is missing", false},
+            {"garbled closed loop", "UPDATE trajectories SET data = '{\"t\": [1' ", "table trajectories, study 1",
+             true},
+            {"closed loop of another shape", "UPDATE trajectories SET data = json_set(data, '$.x[0]', json('[1]'))",
+             "a state has 1 values, not 6", true},
+        };
+        for (const Damage& d : damages) {
+            const QString path = tmpPath("damaged.mpcproj");
+            QVERIFY(QFile::copy(good, path));
+            sqlite3* db = nullptr;
+            QCOMPARE(sqlite3_open(path.toUtf8().constData(), &db), SQLITE_OK);
+            QCOMPARE(sqlite3_exec(db, d.sql, nullptr, nullptr, nullptr), SQLITE_OK);
+            sqlite3_exec(db, "PRAGMA journal_mode = DELETE", nullptr, nullptr, nullptr);
+            sqlite3_close(db);
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::ReadOnly));
+            const QByteArray before = f.readAll();
+            f.close();
+            MainWindow w;
+            auto* status = w.statusBar();
+            const bool opened = w.openProject(path);
+            QCOMPARE(opened, d.opens);
+            if (!d.opens) {
+                QVERIFY2(status->currentMessage().contains(d.where),
+                         qPrintable(QString(d.name) + ": " + status->currentMessage()));
+            } else {
+                // The study shows; the damaged closed loops are said where they are when asked for.
+                const int best = w.results()->selectedCandidate();
+                QVERIFY(best >= 0);
+                w.results()->reloadTrajectories();
+                auto* label = w.results()->findChild<QLabel*>("studyStatus");
+                QVERIFY2(label->text().contains(d.where), qPrintable(QString(d.name) + ": " + label->text()));
+            }
+            w.close();
+            QVERIFY(f.open(QIODevice::ReadOnly));
+            QVERIFY2(f.readAll() == before, d.name); // nothing written
+            f.close();
+        }
+    }
+
+    void absurdSizesAreAskedAboutBeforeAnythingRuns()
+    {
+        MainWindow w;
+        w.studyPanel()->findChild<QSpinBox*>("trials")->setMaximum(1000000);
+        w.studyPanel()->findChild<QSpinBox*>("trials")->setValue(1000000);
+        w.studyPanel()->findChild<QSpinBox*>("batches")->setValue(30);
+        w.saveProjectAs(tmpPath("absurd.mpcproj"));
+        const auto before = w.store()->studies().size();
+        w.runStudy(); // asked, and (without dialogs) answered no
+        QVERIFY(!w.runner()->isRunning());
+        QCOMPARE(w.store()->studies().size(), before); // nothing was created
+        QVERIFY2(w.statusBar()->currentMessage().contains("closed loops"), qPrintable(w.statusBar()->currentMessage()));
     }
 };
 
