@@ -12,6 +12,9 @@ endif()
 option(MPCT_BUILD_TESTS "Build the tests" ON)
 option(MPCT_BUILD_BENCH "Build the benchmarks" ON)
 option(MPCT_BUILD_GUI "Build the Qt workbench" ON)
+# AddressSanitizer and UndefinedBehaviorSanitizer on everything this project compiles (make
+# sanitize; CI runs the whole test suite so).
+option(MPCT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
@@ -24,6 +27,16 @@ find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(MPCT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  # With clang, the same objects carry libFuzzer's coverage too, so that the fuzz harnesses
+  # (tests/fuzz) link against the sanitizer build instead of a third build of everything.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    add_compile_options(-fsanitize=fuzzer-no-link)
+    set(MPCT_FUZZ ON)
+  endif()
+endif()
 
 if(MPCT_BUILD_GUI)
   find_package(Qt6 6.2 REQUIRED COMPONENTS Widgets Charts Test LinguistTools)

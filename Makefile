@@ -1,10 +1,20 @@
 # Quick start: `make run` and `make test`. Both install what is missing (tools/setup.sh),
 # configure and build first.
 BUILD ?= build
+# The sanitizer build: clang with AddressSanitizer, UndefinedBehaviorSanitizer and libFuzzer's
+# coverage, for the whole test suite and the fuzz harnesses.
+SAN_BUILD ?= build-san
 JOBS ?= $(shell nproc)
 EXAMPLE ?= resources/examples/pvtol.toml
+# make fuzz: seconds per harness (CI runs FUZZ_SMOKE_SECONDS of each as part of make test).
+FUZZ_SECONDS ?= 600
+FUZZ_SMOKE_SECONDS ?= 20
+FUZZERS = expression problem project
+SAN_ENV = ASAN_OPTIONS=detect_leaks=1 \
+  LSAN_OPTIONS=suppressions=$(CURDIR)/tools/sanitizers/lsan.supp:print_suppressions=0 \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 
-.PHONY: all setup configure build run test bench screenshots format clean
+.PHONY: all setup configure build run test unit-test sanitize san-build fuzz fuzz-smoke bench screenshots format clean
 
 all: build
 
@@ -32,8 +42,42 @@ run: build
 	    --solver fast --jobs $(JOBS) --project out/pvtol-$$(date +%Y%m%d-%H%M%S).mpcproj; \
 	fi
 
-test: build
+# Everything CI checks: the tests, the same tests under the sanitizers, and each fuzz harness for
+# a short while.
+test: unit-test sanitize fuzz-smoke
+
+unit-test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+$(SAN_BUILD)/build.ninja: | setup
+	CC=clang CXX=clang++ cmake -S . -B $(SAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DMPCT_SANITIZE=ON -DMPCT_BUILD_BENCH=OFF
+
+san-build: setup $(SAN_BUILD)/build.ninja
+	cmake --build $(SAN_BUILD) -j $(JOBS)
+
+# The whole test suite with AddressSanitizer and UndefinedBehaviorSanitizer (any report fails).
+sanitize: san-build
+	$(SAN_ENV) ctest --test-dir $(SAN_BUILD) --output-on-failure -j $(JOBS)
+
+# Each libFuzzer harness for FUZZ_SECONDS on a copy of its seed corpus; inputs that crash land in
+# $(SAN_BUILD)/fuzz/crashes (add them to tests/fuzz/regressions/<harness>).
+fuzz: san-build
+	@$(MAKE) --no-print-directory run-fuzzers SECONDS=$(FUZZ_SECONDS)
+
+fuzz-smoke: san-build
+	@$(MAKE) --no-print-directory run-fuzzers SECONDS=$(FUZZ_SMOKE_SECONDS)
+
+run-fuzzers:
+	@mkdir -p $(SAN_BUILD)/fuzz/crashes
+	@for f in $(FUZZERS); do \
+	  mkdir -p $(SAN_BUILD)/fuzz/corpus-$$f && cp -n tests/fuzz/corpus/$$f/* $(SAN_BUILD)/fuzz/corpus-$$f/ 2>/dev/null; \
+	  echo "fuzzing $$f for $(SECONDS) s"; \
+	  $(SAN_ENV) $(SAN_BUILD)/tests/fuzz/mpct_fuzz_$$f -max_total_time=$(SECONDS) -timeout=20 -rss_limit_mb=4096 \
+	    -print_final_stats=1 -artifact_prefix=$(SAN_BUILD)/fuzz/crashes/$$f- $(SAN_BUILD)/fuzz/corpus-$$f \
+	    > $(SAN_BUILD)/fuzz/$$f.log 2>&1 || { tail -40 $(SAN_BUILD)/fuzz/$$f.log; exit 1; }; \
+	  grep -E "stat::number_of_executed_units|Done [0-9]+ runs" $(SAN_BUILD)/fuzz/$$f.log | tail -1; \
+	done
 
 bench: build
 	$(BUILD)/bench/mpct_bench
@@ -54,4 +98,4 @@ format:
 	git ls-files '*.cpp' '*.h' '*.c' | xargs clang-format -i
 
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) $(SAN_BUILD)

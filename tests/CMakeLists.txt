@@ -22,3 +22,7 @@ endif()
 
 # The sources are as .clang-format writes them.
 add_test(NAME format COMMAND ${PROJECT_SOURCE_DIR}/tools/check-format.sh)
+
+if(MPCT_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -47,8 +47,10 @@ QChartView* viewOf(QChart* c, QWidget* parent)
 void fill(QChart* chart, const QList<QLineSeries*>& series, const QString& xTitle, const QString& yTitle)
 {
     chart->removeAllSeries();
-    for (auto* a : chart->axes())
+    for (auto* a : chart->axes()) {
         chart->removeAxis(a);
+        delete a; // removeAxis hands the axis back to us
+    }
     double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
     for (auto* s : series)
         for (const QPointF& p : s->points()) {
@@ -357,8 +359,10 @@ void ResultsPanel::onCandidates(const std::vector<Candidate>& c)
 void ResultsPanel::drawTradeOff()
 {
     m_tradeOff->removeAllSeries();
-    for (auto* a : m_tradeOff->axes())
+    for (auto* a : m_tradeOff->axes()) {
         m_tradeOff->removeAxis(a);
+        delete a; // removeAxis hands the axis back to us
+    }
     m_points = new QScatterSeries();
     m_points->setMarkerSize(10);
     double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;

@@ -238,8 +238,10 @@ namespace {
 void plot(QChart* chart, const std::vector<std::pair<QString, std::vector<QPointF>>>& curves)
 {
     chart->removeAllSeries();
-    for (auto* a : chart->axes())
+    for (auto* a : chart->axes()) {
         chart->removeAxis(a);
+        delete a; // removeAxis hands the axis back to us
+    }
     auto* ax = new QValueAxis();
     ax->setRange(0, 1);
     ax->setTitleText(QObject::tr("alpha"));

@@ -41,7 +41,7 @@ StudyPanel::StudyPanel(QWidget* parent) : QWidget(parent)
     m_batchSize = intBox(this, "batchSize", 1, 10000);
     m_gamma = realBox(this, "gamma", 0.01, 1.5, 0.01, 3);
     m_cMax = realBox(this, "cMax", 0, 10, 0.01, 3);
-    m_devAcc = realBox(this, "devAcc", 0.01, 1000, 0.5, 2);
+    m_devAcc = realBox(this, "devAcc", 0.0001, 1000, 0.5, 4); // a microcontroller: hundreds of times slower
     m_T = realBox(this, "T", 0.001, 1000, 0.1, 3);
     m_eps = realBox(this, "eps", 0.001, 0.99, 0.01, 3);
     m_seed = intBox(this, "seed", 0, 1000000000);

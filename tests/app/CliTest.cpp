@@ -2,6 +2,8 @@
 // binary in a subprocess.
 #include "CliSupport.h"
 
+#include <sqlite3.h>
+
 #include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
@@ -114,8 +116,10 @@ TEST(Cli, SimulateRegulatesAndWritesCsv)
 
 TEST(Cli, SmallStudyIsReproducibleAndIndependentOfJobs)
 {
+    // The fast solver: --jobs 2 runs on threads.
     const std::string common = "study " + example("pvtol.toml") +
-                               " --trials 6 --batches 3 --batch-size 2 --dev-acc 0.3 --clock model --seed 3 --json ";
+                               " --trials 6 --batches 3 --batch-size 2 --dev-acc 0.005 --clock model --solver fast "
+                               "--seed 3 --json ";
     Outcome a = run(common + tmp("study_a.json") + " --jobs 1");
     ASSERT_EQ(a.code, 0) << a.out;
     Outcome b = run(common + tmp("study_b.json") + " --jobs 1");
@@ -138,15 +142,33 @@ TEST(Cli, SmallStudyIsReproducibleAndIndependentOfJobs)
     for (const auto& cand : ja["candidates"])
         interior = interior || (cand["alpha_hat"].get<double>() > 0 && cand["alpha_hat"].get<double>() < 1);
     EXPECT_TRUE(interior) << ja.dump(1);
+
+    // Ipopt: --jobs 2 runs worker processes, with the same answer (a small study: Ipopt is
+    // slow under the sanitizers).
+    const std::string ipopt = "study " + example("pvtol.toml") +
+                              " --trials 2 --batches 2 --batch-size 1 --dev-acc 0.3 --clock model --seed 3 --json ";
+    ASSERT_EQ(run(ipopt + tmp("ipopt_1.json") + " --jobs 1").code, 0);
+    const Outcome i2 = run(ipopt + tmp("ipopt_2.json") + " --jobs 2");
+    ASSERT_EQ(i2.code, 0) << i2.out;
+    EXPECT_EQ(readJson(tmp("ipopt_1.json"))["candidates"], readJson(tmp("ipopt_2.json"))["candidates"]);
+    EXPECT_EQ(readJson(tmp("ipopt_1.json"))["options"]["evaluation"]["solver"], "ipopt");
 }
 
 namespace {
+/// Evaluations in `project` so far, read while a study may be writing it (WAL allows that).
 int storedEvaluations(const std::string& project)
 {
-    Outcome l = run("list " + project);
-    std::smatch m;
-    static const std::regex re("(\\d+) evaluations stored");
-    return std::regex_search(l.out, m, re) ? std::stoi(m[1]) : 0;
+    sqlite3* db = nullptr;
+    int n = 0;
+    if (sqlite3_open_v2(project.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK) {
+        sqlite3_stmt* q = nullptr;
+        if (sqlite3_prepare_v2(db, "SELECT COUNT(*) FROM evaluations", -1, &q, nullptr) == SQLITE_OK &&
+            sqlite3_step(q) == SQLITE_ROW)
+            n = sqlite3_column_int(q, 0);
+        sqlite3_finalize(q);
+    }
+    sqlite3_close(db);
+    return n;
 }
 
 void removeProject(const std::string& p)
@@ -159,7 +181,8 @@ void removeProject(const std::string& p)
 TEST(Cli, StudySurvivesKillMinus9AndResumesToTheSameAnswer)
 {
     const std::string args =
-        " " + example("pvtol.toml") + " --trials 6 --batches 3 --batch-size 2 --dev-acc 0.3 --clock model --seed 3";
+        " " + example("pvtol.toml") +
+        " --trials 40 --batches 4 --batch-size 3 --dev-acc 0.005 --clock model --solver fast --seed 3";
     const std::string full = tmp("full.mpcproj");
     removeProject(full);
     Outcome ref = run("study" + args + " --project " + full + " --json " + tmp("full.json"));
@@ -173,23 +196,11 @@ TEST(Cli, StudySurvivesKillMinus9AndResumesToTheSameAnswer)
         removeProject(proj);
         // Start the study as a separate process and SIGKILL it once `killAt` evaluations are in.
         const std::string exe = std::string(MPCT_BINARY_DIR) + "/app/mpctuner";
-        std::vector<std::string> argv{exe,
-                                      "study",
-                                      example("pvtol.toml"),
-                                      "--trials",
-                                      "6",
-                                      "--batches",
-                                      "3",
-                                      "--batch-size",
-                                      "2",
-                                      "--dev-acc",
-                                      "0.3",
-                                      "--clock",
-                                      "model",
-                                      "--seed",
-                                      "3",
-                                      "--project",
-                                      proj};
+        std::vector<std::string> argv{exe, "study", example("pvtol.toml")};
+        for (const char* arg : {"--trials", "40", "--batches", "4", "--batch-size", "3", "--dev-acc", "0.005",
+                                "--clock", "model", "--solver", "fast", "--seed", "3", "--project"})
+            argv.push_back(arg);
+        argv.push_back(proj);
         std::vector<char*> cargv;
         for (auto& a : argv)
             cargv.push_back(a.data());
@@ -260,8 +271,10 @@ TEST(Cli, ProjectCommandsOnAFinishedStudy)
 {
     const std::string proj = tmp("full.mpcproj");
     removeProject(proj);
-    Outcome r = run("study " + example("pvtol.toml") +
-                    " --trials 6 --batches 3 --batch-size 2 --dev-acc 0.3 --clock model --seed 3 --project " + proj);
+    Outcome r =
+        run("study " + example("pvtol.toml") +
+            " --trials 6 --batches 3 --batch-size 2 --dev-acc 0.005 --clock model --solver fast --seed 3 --project " +
+            proj);
     ASSERT_EQ(r.code, 0) << r.out;
     Outcome l = run("list " + proj);
     EXPECT_EQ(l.code, 0);

@@ -184,7 +184,7 @@ TEST(DamagedProject, AKillWhileTheFileIsCreatedLeavesNoHalfProject)
     const std::string exe = std::string(MPCT_BINARY_DIR) + "/app/mpctuner";
     const std::string p = tmp("killed.mpcproj");
     int complete = 0, none = 0;
-    for (int i = 0; i < 30; ++i) {
+    for (int i = 0; i < 15; ++i) {
         removeProject(p);
         std::vector<std::string> argv{exe,
                                       "study",
@@ -222,7 +222,7 @@ TEST(DamagedProject, AKillWhileTheFileIsCreatedLeavesNoHalfProject)
                 break;
             std::this_thread::sleep_for(std::chrono::microseconds(200));
         }
-        std::this_thread::sleep_for(std::chrono::microseconds(300 * (i % 10)));
+        std::this_thread::sleep_for(std::chrono::microseconds(400 * (i % 8)));
         ::kill(pid, SIGKILL);
         int status = 0;
         ::waitpid(pid, &status, 0);

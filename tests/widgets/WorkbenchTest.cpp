@@ -18,6 +18,7 @@
 #include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -56,13 +57,17 @@ QList<QPointF> pointsOf(QChart* c, int series)
     return s ? s->points() : QList<QPointF>{};
 }
 
-/// A small study with the deterministic clock.
-void configureSmallStudy(MainWindow& w)
+/// A small study with the deterministic clock; with the fast solver it runs in well under a
+/// second, with Ipopt (the default) for a few seconds.
+void configureSmallStudy(MainWindow& w, SolverKind solver = SolverKind::Ipopt)
 {
+    auto* solvers = w.studyPanel()->findChild<QComboBox*>("solver");
+    solvers->setCurrentIndex(solvers->findData(static_cast<int>(solver)));
     w.studyPanel()->findChild<QSpinBox*>("trials")->setValue(6);
     w.studyPanel()->findChild<QSpinBox*>("batches")->setValue(3);
     w.studyPanel()->findChild<QSpinBox*>("batchSize")->setValue(2);
-    w.studyPanel()->findChild<QDoubleSpinBox*>("devAcc")->setValue(0.3);
+    w.studyPanel()->findChild<QDoubleSpinBox*>("devAcc")->setValue(
+        solver == SolverKind::Fast ? 0.005 : 0.3); // as tight for both
     w.studyPanel()->findChild<QSpinBox*>("seed")->setValue(3);
     w.studyPanel()->findChild<QSpinBox*>("jobs")->setValue(1);
     auto* clock = w.studyPanel()->findChild<QComboBox*>("clock");
@@ -174,11 +179,13 @@ private slots:
             MainWindow w;
             w.show();
             QVERIFY(w.saveProjectAs(proj));
-            configureSmallStudy(w);
+            configureSmallStudy(w, SolverKind::Fast);
             int ticks = 0;
             QTimer beat;
             connect(&beat, &QTimer::timeout, [&] { ++ticks; });
             beat.start(20);
+            QElapsedTimer running;
+            running.start();
             QSignalSpy done(&w, &MainWindow::studyFinished);
             QSignalSpy batches(w.runner(), &StudyRunner::batchFinished);
             w.runAction()->trigger();
@@ -186,7 +193,8 @@ private slots:
             QVERIFY(done.wait(180000));
             beat.stop();
             // The event loop kept turning during the run: at least one tick per 100 ms of it.
-            QVERIFY2(ticks > 10, qPrintable(QString::number(ticks)));
+            const qint64 ms = running.elapsed();
+            QVERIFY2(ticks >= ms / 100, qPrintable(QString("%1 ticks in %2 ms").arg(ticks).arg(ms)));
             QCOMPARE(batches.count(), 3);
             studyId = static_cast<int>(w.studyId());
             CandidateModel* m = w.results()->model();

@@ -1,7 +1,8 @@
 // The fast solver's iteration loop allocates nothing: a solve allowed 2 iterations and one
 // allowed 10 make exactly as many heap allocations. Counts every malloc of this process (Eigen
 // allocates with malloc, operator new ends there too) by interposing glibc's: a test
-// executable of its own for that reason.
+// executable of its own for that reason. Under AddressSanitizer, which owns malloc, through its
+// allocation hook instead.
 #include "../TestProblems.h"
 #include "solver/FastSolver.h"
 
@@ -15,12 +16,24 @@ namespace {
 std::atomic<long> g_allocations{0};
 }
 
+#if defined(__SANITIZE_ADDRESS__) || defined(__has_feature) && __has_feature(address_sanitizer)
+// <sanitizer/allocator_interface.h>, which GCC does not install
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*)(const volatile void*, size_t),
+                                                         void (*)(const volatile void*));
+namespace {
+void countAllocation(const volatile void*, size_t) { g_allocations.fetch_add(1, std::memory_order_relaxed); }
+void ignoreFree(const volatile void*) {}
+// Both hooks are needed, or none is installed.
+const int g_hooked = __sanitizer_install_malloc_and_free_hooks(countAllocation, ignoreFree);
+} // namespace
+#else
 extern "C" void* __libc_malloc(std::size_t);
 extern "C" void* malloc(std::size_t n)
 {
     g_allocations.fetch_add(1, std::memory_order_relaxed);
     return __libc_malloc(n);
 }
+#endif
 
 using namespace mpct;
 
