@@ -62,18 +62,20 @@ sanitize: san-build
 
 # Each libFuzzer harness for FUZZ_SECONDS on a copy of its seed corpus; inputs that crash land in
 # $(SAN_BUILD)/fuzz/crashes (add them to tests/fuzz/regressions/<harness>).
+# make fuzz draws a new seed each time (new ground); the smoke run in make test a fixed one, so
+# that CI runs the same inputs on the same code.
 fuzz: san-build
-	@$(MAKE) --no-print-directory run-fuzzers SECONDS=$(FUZZ_SECONDS)
+	@$(MAKE) --no-print-directory run-fuzzers SECONDS=$(FUZZ_SECONDS) SEED=0
 
 fuzz-smoke: san-build
-	@$(MAKE) --no-print-directory run-fuzzers SECONDS=$(FUZZ_SMOKE_SECONDS)
+	@$(MAKE) --no-print-directory run-fuzzers SECONDS=$(FUZZ_SMOKE_SECONDS) SEED=1
 
 run-fuzzers:
 	@mkdir -p $(SAN_BUILD)/fuzz/crashes
 	@for f in $(FUZZERS); do \
 	  mkdir -p $(SAN_BUILD)/fuzz/corpus-$$f && cp -n tests/fuzz/corpus/$$f/* $(SAN_BUILD)/fuzz/corpus-$$f/ 2>/dev/null; \
 	  echo "fuzzing $$f for $(SECONDS) s"; \
-	  $(SAN_ENV) $(SAN_BUILD)/tests/fuzz/mpct_fuzz_$$f -max_total_time=$(SECONDS) -timeout=20 -rss_limit_mb=4096 \
+	  $(SAN_ENV) $(SAN_BUILD)/tests/fuzz/mpct_fuzz_$$f -max_total_time=$(SECONDS) -seed=$(SEED) -timeout=20 -rss_limit_mb=4096 \
 	    -print_final_stats=1 -artifact_prefix=$(SAN_BUILD)/fuzz/crashes/$$f- $(SAN_BUILD)/fuzz/corpus-$$f \
 	    > $(SAN_BUILD)/fuzz/$$f.log 2>&1 || { tail -40 $(SAN_BUILD)/fuzz/$$f.log; exit 1; }; \
 	  grep -E "stat::number_of_executed_units|Done [0-9]+ runs" $(SAN_BUILD)/fuzz/$$f.log | tail -1; \
