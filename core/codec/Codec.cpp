@@ -363,7 +363,8 @@ T fromText(const std::string& text)
     nlohmann::json j;
     try {
         j = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {
+        // Syntax, and numbers beyond a double (out_of_range.406; found by the fuzzer).
         // "[json.exception.parse_error.101] parse error at line 1, column 5: ..." without the tag
         std::string what = e.what();
         const auto close = what.find("] ");

@@ -141,6 +141,8 @@ TEST(Codec, NumbersOutOfRangeOrNotFiniteAreRefused)
     json c = codec::encode(Candidate{});
     c["alpha_hat"] = 1.5;
     EXPECT_EQ(refusal<Candidate>(c.dump()), "alpha_hat: 1.5 is out of range [0, 1]");
+    // A number beyond any double is JSON's out_of_range, not a parse error (the fuzzer's find).
+    EXPECT_NE(refusal<Candidate>("{\"alpha_hat\": 2.588436132100e694}").find("not valid JSON"), std::string::npos);
 }
 
 TEST(Codec, OlderFormsWithoutLaterFieldsStillRead)
