@@ -1,5 +1,6 @@
 add_executable(mpctuner
   main.cpp
+  CalibrateCommand.cpp
   CheckCommand.cpp
   SimulateCommand.cpp
   ProjectCommands.cpp

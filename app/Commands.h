@@ -6,8 +6,11 @@
 #include <CLI/CLI.hpp>
 
 #include <string>
+#include <vector>
 
 namespace mpct {
+struct DesignBounds;
+struct DeviceProfile;
 class ProjectStore;
 class StudySession;
 } // namespace mpct
@@ -20,6 +23,12 @@ void addStudyCommand(CLI::App& app, int& exitCode);
 void addCertifyCommand(CLI::App& app, int& exitCode);
 void addWorkerCommand(CLI::App& app, int& exitCode);
 void addProjectCommands(CLI::App& app, int& exitCode); ///< resume, list, export
+void addCalibrateCommand(CLI::App& app, int& exitCode);
+
+/// --kappa-min ... --sigma-max, --log-penalties: the search space (study, calibrate).
+void addDesignBoundOptions(CLI::App* cmd, DesignBounds& bounds);
+/// The profiles of `paths` (--device), checked; throws with FILE:LINE:COL.
+std::vector<DeviceProfile> readDevices(const std::vector<std::string>& paths);
 
 /// Runs a created or resumed session with console progress and prints its report.
 int runSession(StudySession& session, int jobs, const std::string& json, ProjectStore* store);

@@ -1,6 +1,7 @@
 // `mpctuner simulate FILE --setting ...`: one NMPC setting in closed loop on one scenario.
 #include "Commands.h"
 
+#include "design/Evaluation.h"
 #include "ocp/OcpModel.h"
 #include "problem/ProblemReader.h"
 #include "sim/ClosedLoop.h"
@@ -9,6 +10,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 namespace mpct::cli {
@@ -21,7 +23,8 @@ struct SimulateArgs {
     std::uint64_t scenarioSeed = 1;
     std::vector<double> x0, p, q;
     double T = 0.5, devAcc = 1.0, gamma = 0.98, cMax = 0.1;
-    std::string clock = "cpu";
+    std::string clock; ///< empty: cpu, or model with --device
+    std::string device;
     std::string hessian = "gauss-newton";
     std::string solver = "ipopt";
     bool nominal = false;
@@ -101,6 +104,7 @@ int runSimulate(const SimulateArgs& a)
         dst = src;
     };
     std::unique_ptr<Clock> clock;
+    std::optional<DeviceProfile> device;
     std::unique_ptr<Solver> solver;
     SolverOptions so;
     try {
@@ -109,7 +113,19 @@ int runSimulate(const SimulateArgs& a)
         override(sc.x0, a.x0, "x0");
         override(sc.p, a.p, "p");
         override(sc.q, a.q, "q");
-        clock = makeClock(parseEnum<ClockKind>(a.clock), kind);
+        if (!a.device.empty()) {
+            EvalOptions eo;
+            eo.clock = a.clock.empty() ? ClockKind::Model : parseEnum<ClockKind>(a.clock);
+            eo.devices = readDevices({a.device});
+            eo.checkDevices(model->model().hash());
+            if (!eo.deviceFor(kind))
+                throw std::invalid_argument("the device profile " + a.device + " is for the solver " +
+                                            toString(eo.devices.front().solver) + ", not " + toString(kind));
+            clock = eo.clockFor(kind);
+            device = eo.devices.front();
+        } else {
+            clock = makeClock(a.clock.empty() ? ClockKind::Cpu : parseEnum<ClockKind>(a.clock), kind);
+        }
         so.hessian = parseEnum<HessianMode>(a.hessian);
     } catch (const std::exception& e) {
         std::cerr << "mpctuner simulate: " << e.what() << "\n";
@@ -129,6 +145,8 @@ int runSimulate(const SimulateArgs& a)
     std::cout << std::setprecision(4);
     std::cout << prob.name << " closed loop, T = " << opt.T << " s, clock " << toString(r.clock) << ", solver "
               << toString(solver->kind()) << " (" << toString(so.hessian) << ")\n";
+    if (device)
+        std::cout << "device: " << device->summary() << "; solve times modelled\n";
     std::cout << "setting: " << pi.str() << "\n";
     std::cout << "  tau_u = " << pi.tauU(tau) << " s, n_steps = " << pi.nSteps() << ", T_pred = " << pi.tPred(tau)
               << " s, m = " << r.m << " updates, budget dev_acc*tau_u = " << r.budget * 1e3 << " ms\n";
@@ -181,7 +199,8 @@ void addSimulateCommand(CLI::App& app, int& exitCode)
     cmd->add_option("--dev-acc", a->devAcc, "target device speed-up over this machine")->capture_default_str();
     cmd->add_option("--gamma", a->gamma, "contraction rate")->capture_default_str();
     cmd->add_option("--c-max", a->cMax, "allowed constraint violation")->capture_default_str();
-    cmd->add_option("--clock", a->clock, "wall | cpu | model")->capture_default_str();
+    cmd->add_option("--clock", a->clock, "wall | cpu | model (default: cpu; with --device: model)");
+    cmd->add_option("--device", a->device, "device profile (mpctuner calibrate): solve times modelled for that device");
     cmd->add_option("--hessian", a->hessian, "gauss-newton | exact | limited-memory (Ipopt only)")
         ->capture_default_str();
     cmd->add_option("--solver", a->solver, "ipopt | fast")->capture_default_str();

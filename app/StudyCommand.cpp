@@ -81,7 +81,8 @@ struct StudyArgs {
     StudyOptions o;
     // Thread CPU time: unlike wall time it does not grow when workers share the machine
     // (README, "Parallel load and the clock").
-    std::string clock = "cpu";
+    std::string clock; ///< empty: cpu, or model with --device
+    std::vector<std::string> devices;
     std::string hessian = "gauss-newton";
     std::string solver = "ipopt";
     std::string alphaSearch = "realtime";
@@ -160,7 +161,15 @@ int runStudyCommand(StudyArgs& a)
     std::unique_ptr<ProjectStore> store;
     std::unique_ptr<StudySession> session;
     try {
-        a.o.eval.clock = parseEnum<ClockKind>(a.clock);
+        a.o.eval.devices = readDevices(a.devices);
+    } catch (const std::exception& e) {
+        std::cerr << "mpctuner study: " << e.what() << "\n";
+        return 1;
+    }
+    try {
+        a.o.eval.clock = !a.clock.empty()    ? parseEnum<ClockKind>(a.clock)
+                         : a.devices.empty() ? ClockKind::Cpu
+                                             : ClockKind::Model;
         a.o.eval.solver.hessian = parseEnum<HessianMode>(a.hessian);
         a.o.alphaSearch = parseEnum<AlphaSearch>(a.alphaSearch);
         a.o.eval.solverKind = parseEnum<SolverKind>(a.solver);
@@ -188,6 +197,29 @@ int runStudyCommand(StudyArgs& a)
 
 } // namespace
 
+void addDesignBoundOptions(CLI::App* cmd, DesignBounds& b)
+{
+    auto range = [&](const char* name, auto& lo, auto& hi, const char* what) {
+        cmd->add_option(std::string("--") + name + "-min", lo, std::string("lower bound of ") + what)
+            ->capture_default_str()
+            ->group("Design bounds");
+        cmd->add_option(std::string("--") + name + "-max", hi, std::string("upper bound of ") + what)
+            ->capture_default_str()
+            ->group("Design bounds");
+    };
+    range("kappa", b.kappaMin, b.kappaMax, "kappa");
+    range("mu", b.muMin, b.muMax, "mu_d");
+    range("n-pred", b.nPredMin, b.nPredMax, "N_pred");
+    range("rho-f", b.rhoFMin, b.rhoFMax, "rho_f");
+    range("rho-cstr", b.rhoCstrMin, b.rhoCstrMax, "rho_cstr");
+    range("max-iter", b.maxIterMin, b.maxIterMax, "max_iter");
+    cmd->add_option("--n-ctr-min", b.nCtrMin, "minimum number of control instants")
+        ->capture_default_str()
+        ->group("Design bounds");
+    cmd->add_option("--sigma-max", b.sigmaMax, "largest shape exponent")->capture_default_str()->group("Design bounds");
+    cmd->add_flag("--log-penalties", b.logPenalties, "interpolate rho_f and rho_cstr on a log scale");
+}
+
 void addStudyCommand(CLI::App& app, int& exitCode)
 {
     auto a = std::make_shared<StudyArgs>();
@@ -204,12 +236,13 @@ void addStudyCommand(CLI::App& app, int& exitCode)
     cmd->add_option("--eps", o.eps, "alpha precision of the dichotomy")->capture_default_str();
     cmd->add_option("--seed", o.seed, "seed of the sigma sampling")->capture_default_str();
     cmd->add_option("--scenario-seed", o.scenarioSeed, "seed of the scenario batches")->capture_default_str();
-    cmd->add_option("--clock", a->clock, "wall | cpu | model")->capture_default_str();
+    cmd->add_option("--clock", a->clock, "wall | cpu | model (default: cpu; with --device: model)");
+    cmd->add_option("--device", a->devices,
+                    "device profile (mpctuner calibrate): the model clock with its costs and margin; one per solver");
     cmd->add_option("--hessian", a->hessian, "gauss-newton | exact | limited-memory")->capture_default_str();
     cmd->add_option("--solver", a->solver, "ipopt (as in the paper) | fast (dense projected Newton, thread-safe)")
         ->capture_default_str();
     cmd->add_option("--jobs", a->jobs, "worker processes (ipopt) or threads (fast)")->capture_default_str();
-    cmd->add_flag("--log-penalties", o.bounds.logPenalties, "interpolate rho_f and rho_cstr on a log scale");
     cmd->add_flag("--sample-solver", o.sampleSolver,
                   "draw each candidate's solver (ipopt or fast) as a design component");
     cmd->add_option("--alpha-search", a->alphaSearch,
@@ -217,26 +250,7 @@ void addStudyCommand(CLI::App& app, int& exitCode)
                     "admissible (passes every condition on A0)")
         ->capture_default_str();
     cmd->add_flag("--nominal-model", a->nominal, "controllers use nominal p, plants the scenario's p");
-    auto range = [&](const char* name, auto& lo, auto& hi, const char* what) {
-        cmd->add_option(std::string("--") + name + "-min", lo, std::string("lower bound of ") + what)
-            ->capture_default_str()
-            ->group("Design bounds");
-        cmd->add_option(std::string("--") + name + "-max", hi, std::string("upper bound of ") + what)
-            ->capture_default_str()
-            ->group("Design bounds");
-    };
-    range("kappa", o.bounds.kappaMin, o.bounds.kappaMax, "kappa");
-    range("mu", o.bounds.muMin, o.bounds.muMax, "mu_d");
-    range("n-pred", o.bounds.nPredMin, o.bounds.nPredMax, "N_pred");
-    range("rho-f", o.bounds.rhoFMin, o.bounds.rhoFMax, "rho_f");
-    range("rho-cstr", o.bounds.rhoCstrMin, o.bounds.rhoCstrMax, "rho_cstr");
-    range("max-iter", o.bounds.maxIterMin, o.bounds.maxIterMax, "max_iter");
-    cmd->add_option("--n-ctr-min", o.bounds.nCtrMin, "minimum number of control instants")
-        ->capture_default_str()
-        ->group("Design bounds");
-    cmd->add_option("--sigma-max", o.bounds.sigmaMax, "largest shape exponent")
-        ->capture_default_str()
-        ->group("Design bounds");
+    addDesignBoundOptions(cmd, o.bounds);
     cmd->add_option("--delta", o.delta, "confidence parameter of the stated certificate")->capture_default_str();
     cmd->add_option("--json", a->json, "write the full results as JSON");
     cmd->add_option("--project", a->project, "record the study into this project file (.mpcproj), created if missing");

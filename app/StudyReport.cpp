@@ -29,7 +29,10 @@ void StudyReport::print(std::ostream& os) const
        << " scenarios, dev_acc = " << options.eval.sim.devAcc << ", gamma = " << options.eval.sim.gamma
        << ", c_max = " << options.eval.sim.cMax << ", T = " << options.eval.sim.T << " s, eps = " << options.eps
        << ", clock " << toString(options.eval.clock)
-       << (options.alphaSearch == AlphaSearch::Admissible ? ", alpha search: largest admissible alpha" : "") << "\n\n";
+       << (options.alphaSearch == AlphaSearch::Admissible ? ", alpha search: largest admissible alpha" : "") << "\n";
+    for (const DeviceProfile& d : options.eval.devices)
+        os << "device profile " << d.summary() << ": solve times modelled, dev_acc relative to it\n";
+    os << "\n";
     os << "admissible settings: " << adm.size() << " of " << n << " ("
        << fmt("%.0f", 100.0 * adm.size() / std::max(1, n)) << "%), best first\n";
     if (!adm.empty()) {

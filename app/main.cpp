@@ -14,6 +14,7 @@ int main(int argc, char** argv)
     int exitCode = 0;
     mpct::cli::addCheckCommand(app, exitCode);
     mpct::cli::addSimulateCommand(app, exitCode);
+    mpct::cli::addCalibrateCommand(app, exitCode);
     mpct::cli::addStudyCommand(app, exitCode);
     mpct::cli::addCertifyCommand(app, exitCode);
     mpct::cli::addProjectCommands(app, exitCode);

@@ -1,6 +1,7 @@
 # The tuning engine, one static library per folder. Each layer links only the layers below it:
 #
 #   base < expr < problem < model < ocp < solver < sim < design < codec < {exec, store} < session
+#   design < device (calibrations, device-profile files) < session
 #
 # and two checks keep it so, at build time:
 # - includes: a layer's files may include only its own headers and those of the layers below
@@ -52,11 +53,11 @@ mpct_layer(expr SOURCES expr/CSource.cpp expr/ExpressionParser.cpp expr/GinacBri
   PRIVATE PkgConfig::GINAC)
 mpct_layer(problem SOURCES problem/Problem.cpp problem/ProblemReader.cpp problem/ProblemWriter.cpp
   LAYERS expr PRIVATE toml11::toml11)
-mpct_layer(model SOURCES model/Model.cpp LAYERS problem expr)
+mpct_layer(model SOURCES model/Model.cpp LAYERS problem expr base)
 mpct_layer(ocp SOURCES ocp/DesignVector.cpp ocp/Ocp.cpp ocp/OcpModel.cpp ocp/OcpNative.cpp ocp/OcpSensitivities.cpp
   ocp/OcpStagewise.cpp ocp/Rk4.cpp
   LAYERS model base PUBLIC Eigen3::Eigen)
-mpct_layer(solver SOURCES solver/Clock.cpp solver/FastSolver.cpp solver/IpoptTnlpAdapter.cpp solver/Solver.cpp
+mpct_layer(solver SOURCES solver/Clock.cpp solver/DeviceProfile.cpp solver/FastSolver.cpp solver/IpoptTnlpAdapter.cpp solver/Solver.cpp
   solver/SolverRegistry.cpp
   LAYERS ocp PRIVATE PkgConfig::IPOPT)
 mpct_layer(sim SOURCES sim/ClosedLoop.cpp sim/Controller.cpp sim/Scenario.cpp LAYERS solver)
@@ -68,7 +69,9 @@ mpct_layer(exec SOURCES exec/Protocol.cpp exec/ThreadExecutor.cpp exec/WorkerPoo
 mpct_layer(store SOURCES store/Export.cpp store/ProjectFile.cpp store/ProjectStore.cpp store/Schema.cpp store/Sqlite.cpp
   store/StudyRecord.cpp
   LAYERS codec PUBLIC SQLite::SQLite3)
-mpct_layer(session SOURCES session/StudySession.cpp LAYERS exec store)
+mpct_layer(device SOURCES device/Calibration.cpp device/ProfileFile.cpp device/TimesCsv.cpp
+  LAYERS design PRIVATE toml11::toml11)
+mpct_layer(session SOURCES session/StudySession.cpp LAYERS exec store device)
 
 # Everything, for the executables and the tests.
 add_library(mpct_core INTERFACE)

@@ -198,6 +198,58 @@ struct Record<Candidate> {
 };
 
 template <>
+struct Record<ModelClock::Costs> {
+    using T = ModelClock::Costs;
+    static constexpr Limits kSeconds = within(0.0, 1e3);
+    static constexpr auto fields = std::tuple{
+        field(ModelClock::kTermNames[0], &T::perSolve, kSeconds),
+        field(ModelClock::kTermNames[1], &T::perIteration, kSeconds),
+        field(ModelClock::kTermNames[2], &T::perSubStep, kSeconds),
+        field(ModelClock::kTermNames[3], &T::perSubStepGradient, kSeconds),
+        field(ModelClock::kTermNames[4], &T::perSubStepHessian, kSeconds),
+        field(ModelClock::kTermNames[5], &T::perIterationNz2, kSeconds),
+        field(ModelClock::kTermNames[6], &T::perFactorisationNz3, kSeconds),
+        field(ModelClock::kTermNames[7], &T::perHessianNz2, kSeconds),
+        field(ModelClock::kTermNames[8], &T::perHessianStepNz, kSeconds),
+        field(ModelClock::kTermNames[9], &T::perDerivativeStep, kSeconds),
+    };
+};
+
+template <>
+struct Record<ProfileValidation> {
+    using T = ProfileValidation;
+    static constexpr auto fields = std::tuple{
+        field("solves", &T::solves, atLeast(0)),
+        field("closed_loops", &T::closedLoops, atLeast(0)),
+        field("solve_median_error", &T::solveMedianError, atLeast(0)),
+        field("solve_p95_error", &T::solveP95Error, atLeast(0)),
+        field("worst_median_error", &T::worstMedianError, atLeast(0)),
+        field("worst_p95_error", &T::worstP95Error, atLeast(0)),
+        field("worst_ratio_median", &T::worstRatioMedian, atLeast(0)),
+        field("worst_ratio_p95", &T::worstRatioP95, atLeast(0)),
+        field("worst_ratio_p99", &T::worstRatioP99, atLeast(0)),
+        field("worst_ratio_max", &T::worstRatioMax, atLeast(0)),
+        field("coverage", &T::coverage, within(0, 1)),
+    };
+};
+
+template <>
+struct Record<DeviceProfile> {
+    using T = DeviceProfile;
+    static constexpr auto fields = std::tuple{
+        field("name", &T::name),
+        field("processor", &T::processor),
+        field("date", &T::date),
+        field("source", &T::source),
+        field("solver", &T::solver),
+        field("model_hash", &T::modelHash),
+        field("costs", &T::costs),
+        field("margin", &T::margin, within(1, 1000)),
+        field("validation", &T::validation),
+    };
+};
+
+template <>
 struct Record<EvalOptions> {
     using T = EvalOptions;
     static constexpr auto fields = std::tuple{
@@ -210,6 +262,7 @@ struct Record<EvalOptions> {
         subField("tol", &T::solver, &SolverOptions::tol),
         field("clock", &T::clock),
         optionalField("solver", &T::solverKind), // projects written before the option: Ipopt
+        optionalField("devices", &T::devices),   // before device profiles: none
     };
 };
 

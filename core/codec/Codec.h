@@ -100,6 +100,7 @@ T fromText(const std::string& text);
     X(ScenarioOutcome)                                                                                                 \
     X(BatchEvaluation)                                                                                                 \
     X(Candidate)                                                                                                       \
+    X(DeviceProfile)                                                                                                   \
     X(EvalOptions)                                                                                                     \
     X(StudyOptions)                                                                                                    \
     X(ClosedLoopResult)                                                                                                \

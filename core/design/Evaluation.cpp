@@ -1,5 +1,6 @@
 #include "design/Evaluation.h"
 
+#include "ocp/OcpModel.h"
 #include "solver/SolverRegistry.h"
 
 #include <map>
@@ -51,14 +52,49 @@ int BatchEvaluation::firstFailure() const
     return -1;
 }
 
+const DeviceProfile* EvalOptions::deviceFor(SolverKind solver) const
+{
+    for (const DeviceProfile& d : devices)
+        if (d.solver == solver)
+            return &d;
+    return nullptr;
+}
+
+std::unique_ptr<Clock> EvalOptions::clockFor(SolverKind solver) const
+{
+    if (const DeviceProfile* d = deviceFor(solver))
+        return makeClock(ClockKind::Model, d->costs, d->margin);
+    return makeClock(clock, solver);
+}
+
+void EvalOptions::checkDevices(const std::string& modelHash) const
+{
+    for (size_t i = 0; i < devices.size(); ++i) {
+        const DeviceProfile& d = devices[i];
+        const std::string what = "device profile '" + d.name + "'";
+        d.validate();
+        if (clock != ClockKind::Model)
+            throw std::invalid_argument(what + ": a device profile is a model clock; the clock must be 'model', not '" +
+                                        toString(clock) + "'");
+        for (size_t j = 0; j < i; ++j)
+            if (devices[j].solver == d.solver)
+                throw std::invalid_argument(what + ": a second profile for the solver " + toString(d.solver));
+        if (!modelHash.empty() && d.modelHash != modelHash)
+            throw std::invalid_argument(what + " was calibrated for another model (model hash " + d.modelHash +
+                                        ", this problem's is " + modelHash +
+                                        "): calibrate this problem (mpctuner calibrate)");
+    }
+}
+
 std::vector<ClosedLoopResult> closedLoops(std::shared_ptr<const OcpModel> model, const DesignVector& pi,
                                           SolverKind solver, const EvalOptions& options,
                                           const std::vector<Scenario>& scenarios,
                                           const std::function<bool()>& cancelled)
 {
+    options.checkDevices(model->model().hash());
     const std::unique_ptr<Solver> s = makeSolver(solver);
     const std::unique_ptr<SolverMemory> mem = s->makeMemory();
-    const std::unique_ptr<Clock> clock = makeClock(options.clock, solver);
+    const std::unique_ptr<Clock> clock = options.clockFor(solver);
     std::vector<ClosedLoopResult> out;
     for (const Scenario& sc : scenarios) {
         if (cancelled && cancelled())
@@ -88,6 +124,7 @@ ClosedLoopEvaluator::ClosedLoopEvaluator(std::shared_ptr<const OcpModel> model,
                                          std::vector<std::vector<Scenario>> batches, EvalOptions options)
     : m_impl(std::make_unique<Impl>())
 {
+    options.checkDevices(model->model().hash());
     m_impl->model = std::move(model);
     m_impl->batches = std::move(batches);
     m_impl->options = options;
@@ -108,7 +145,7 @@ BatchEvaluation ClosedLoopEvaluator::evaluate(const EvalRequest& req, const std:
     if (!slot.solver) {
         slot.solver = makeSolver(req.solver);
         slot.memory = slot.solver->makeMemory();
-        slot.clock = makeClock(m_impl->options.clock, req.solver);
+        slot.clock = m_impl->options.clockFor(req.solver);
     }
     BatchEvaluation out;
     WallClock wall;

@@ -7,6 +7,7 @@
 #include "ocp/DesignVector.h"
 #include "sim/ClosedLoop.h"
 #include "sim/Scenario.h"
+#include "solver/DeviceProfile.h"
 
 #include <functional>
 #include <memory>
@@ -68,6 +69,19 @@ struct EvalOptions {
     SolverOptions solver; ///< Hessian mode, tolerance
     ClockKind clock = ClockKind::Model;
     SolverKind solverKind = SolverKind::Ipopt; ///< the study's solver: Ipopt as in the paper, or the fast solver
+    /// Device profiles (method.md §8), at most one per solver. With a profile for a solver, that
+    /// solver's model clock charges the profile's costs times its margin, and dev_acc is relative
+    /// to the profiled device. Stored with the study, so it stays reproducible when the file travels.
+    std::vector<DeviceProfile> devices;
+
+    /// The profile for `solver`, or null.
+    const DeviceProfile* deviceFor(SolverKind solver) const;
+    /// The clock that charges `solver`'s solves: the profile's model clock when there is one,
+    /// otherwise `clock` (the model clock with the registry's reference costs).
+    std::unique_ptr<Clock> clockFor(SolverKind solver) const;
+    /// Throws std::invalid_argument when the profiles do not fit: two for one solver, one for a
+    /// model other than `modelHash` (empty: not checked), a clock other than the model clock.
+    void checkDevices(const std::string& modelHash) const;
 };
 
 /// Thrown by an evaluator that noticed a cancellation between two scenarios: the partial batch

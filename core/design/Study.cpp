@@ -27,6 +27,14 @@ void StudyOptions::validate() const
     need(delta > 0 && delta < 1, "delta (--delta) must be in (0, 1)");
     need(admittedFailures >= 0, "admitted failures must be >= 0");
     bounds.validate();
+    eval.checkDevices("");
+    if (!eval.devices.empty()) {
+        for (SolverKind k : {SolverKind::Ipopt, SolverKind::Fast})
+            if ((k == eval.solverKind || sampleSolver) && !eval.deviceFor(k))
+                throw std::invalid_argument(std::string("study: the device profiles have none for the solver ") +
+                                            toString(k) + " (calibrate it: mpctuner calibrate --solver " + toString(k) +
+                                            ")");
+    }
 }
 
 bool collapsedAtAlphaOne(const StudyOptions& o, const std::vector<Candidate>& candidates)

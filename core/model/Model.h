@@ -52,11 +52,17 @@ public:
     const Tape& terminalCost() const { return m_psi; }               ///< -> Psi
     const Tape& terminalCostDerivatives() const { return m_psiDer; } ///< -> Psi, Psix [nx], Psixx [nx x nx]
 
+    /// 16 hex digits that change with what the OCP computes (names, helpers, dynamics,
+    /// constraints, costs, control bounds), not with the document's layout, comments or
+    /// scenario generator: what a device profile is calibrated for.
+    const std::string& hash() const { return m_hash; }
+
 private:
     Model() = default;
     Problem m_problem;
     int m_nx = 0, m_nu = 0, m_np = 0, m_nq = 0, m_nc = 0, m_workSize = 0;
     Tape m_f, m_fJac, m_c, m_cJac, m_l, m_lDer, m_psi, m_psiDer, m_fHess, m_cHess;
+    std::string m_hash;
 };
 
 } // namespace mpct

@@ -78,6 +78,8 @@ public:
     int nSteps() const { return m_nSteps; }
     /// Sub-steps of one prediction (N_pred * n_steps): the unit of work of one evaluation.
     int subSteps() const { return m_pi.N_pred * m_nSteps; }
+    /// Prediction steps N_pred: the unit of work of the derivative sweeps.
+    int steps() const { return m_pi.N_pred; }
     double h() const { return m_h; }
     double tauU() const { return m_tauU; }
     /// True if the sweeps run natively compiled code (OcpModel::native).

@@ -80,6 +80,7 @@ std::unique_ptr<StudySession> StudySession::create(ProjectStore* store, const st
     s->m_file = file;
     s->m_problem = parseOrThrow(text, file);
     s->m_model = OcpModel::compile(s->m_problem, file);
+    options.eval.checkDevices(s->m_model->model().hash()); // before anything is stored
     s->m_options = options;
     s->m_batches = drawBatches(s->m_problem, options);
     if (store) {
@@ -103,6 +104,7 @@ std::unique_ptr<StudySession> StudySession::resume(ProjectStore& store, long stu
     s->m_problem = std::move(record.problem);
     s->m_model = OcpModel::compile(s->m_problem, s->m_file);
     s->m_options = record.study.options;
+    s->m_options.eval.checkDevices(s->m_model->model().hash());
     s->m_batches = std::move(record.batches);
     s->m_cache = std::move(cache);
     s->m_storedEvaluations = static_cast<int>(s->m_cache.size());

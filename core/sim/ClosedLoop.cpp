@@ -124,6 +124,7 @@ ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVec
         }
         Feedback fb = ctrl.feedback(x.data(), pCtrl.data(), sc.q.data());
         r.tSolver.push_back(fb.solve.stats.clockSeconds);
+        r.work.push_back(fb.solve.stats.work);
         r.Jol.push_back(fb.solve.cost);
         r.iterations.push_back(fb.solve.stats.work.iterations);
         r.status.push_back(fb.solve.status);

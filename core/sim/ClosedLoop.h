@@ -40,6 +40,7 @@ struct ClosedLoopResult {
     std::vector<double> violation;      ///< max_i max(0, c_i) at each plant sample
     // ---- per update (m samples) ----
     std::vector<double> tSolver; ///< s, as charged by the clock
+    std::vector<SolveWork> work; ///< what each solve did (calibrations; not stored)
     std::vector<double> Jol;     ///< open-loop optimal cost J_ol(k)
     std::vector<int> iterations;
     std::vector<SolveStatus> status;

@@ -29,21 +29,56 @@ double ThreadCpuClock::mark() const
 
 double ThreadCpuClock::elapsed(double mark, const SolveWork&) const { return this->mark() - mark; }
 
-double ModelClock::elapsed(double, const SolveWork& w) const
+double ModelClock::predict(const Costs& c, const SolveWork& w)
 {
+    // The first three terms grouped as the first, three-term model did (the reference costs give
+    // the same bits, so stored studies resume identically); terms() is the same sum, regrouped.
     const double values = w.costEvaluations + w.gradientEvaluations + w.hessianEvaluations;
-    const double derivatives = m_costs.perSubStepGradient * (w.gradientEvaluations + w.hessianEvaluations) +
-                               m_costs.perSubStepHessian * w.hessianEvaluations;
-    return m_costs.perSolve + m_costs.perIteration * w.iterations +
-           w.subSteps * (m_costs.perSubStep * values + derivatives);
+    const double derivatives = c.perSubStepGradient * (w.gradientEvaluations + w.hessianEvaluations) +
+                               c.perSubStepHessian * w.hessianEvaluations;
+    const double nz = w.nz;
+    return c.perSolve + c.perIteration * w.iterations + w.subSteps * (c.perSubStep * values + derivatives) +
+           c.perIterationNz2 * w.iterations * nz * nz + c.perFactorisationNz3 * w.factorisations * nz * nz * nz +
+           c.perHessianNz2 * w.hessianEvaluations * nz * nz +
+           c.perHessianStepNz * w.hessianEvaluations * static_cast<double>(w.steps) * nz +
+           c.perDerivativeStep * static_cast<double>(w.gradientEvaluations + w.hessianEvaluations) * w.steps;
 }
 
-std::unique_ptr<Clock> makeClock(ClockKind kind, const ModelClock::Costs& modelCosts)
+std::array<double, ModelClock::kTerms> ModelClock::terms(const SolveWork& w)
+{
+    const double values = w.costEvaluations + w.gradientEvaluations + w.hessianEvaluations;
+    const double s = w.subSteps, nz = w.nz;
+    return {1.0,
+            static_cast<double>(w.iterations),
+            s * values,
+            s * (w.gradientEvaluations + w.hessianEvaluations),
+            s * w.hessianEvaluations,
+            w.iterations * nz * nz,
+            w.factorisations * nz * nz * nz,
+            w.hessianEvaluations * nz * nz,
+            w.hessianEvaluations * static_cast<double>(w.steps) * nz,
+            static_cast<double>(w.gradientEvaluations + w.hessianEvaluations) * w.steps};
+}
+
+std::array<double, ModelClock::kTerms> ModelClock::Costs::asArray() const
+{
+    return {perSolve,        perIteration,        perSubStep,    perSubStepGradient, perSubStepHessian,
+            perIterationNz2, perFactorisationNz3, perHessianNz2, perHessianStepNz,   perDerivativeStep};
+}
+
+ModelClock::Costs ModelClock::Costs::fromArray(const std::array<double, kTerms>& c)
+{
+    return Costs{c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8], c[9]};
+}
+
+double ModelClock::elapsed(double, const SolveWork& w) const { return m_margin * predict(m_costs, w); }
+
+std::unique_ptr<Clock> makeClock(ClockKind kind, const ModelClock::Costs& modelCosts, double margin)
 {
     switch (kind) {
     case ClockKind::Wall: return std::make_unique<WallClock>();
     case ClockKind::Cpu: return std::make_unique<ThreadCpuClock>();
-    case ClockKind::Model: return std::make_unique<ModelClock>(modelCosts);
+    case ClockKind::Model: return std::make_unique<ModelClock>(modelCosts, margin);
     }
     throw std::invalid_argument("makeClock: no such clock");
 }

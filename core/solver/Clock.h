@@ -6,6 +6,7 @@
 
 #include "base/EnumNames.h"
 
+#include <array>
 #include <memory>
 #include <string>
 
@@ -29,7 +30,10 @@ struct SolveWork {
     int gradientEvaluations = 0; ///< J and gradient
     int hessianEvaluations = 0;  ///< J, gradient and Gauss-Newton Hessian
     int subSteps = 0;            ///< RK4 sub-steps of one prediction (N_pred * n_steps)
+    int steps = 0;               ///< prediction steps N_pred (the derivative sweeps work per step)
     int nz = 0;                  ///< decision variables
+    int factorisations = 0;      ///< dense Cholesky factorisations (the fast solver); Ipopt: its iterations
+    bool operator==(const SolveWork&) const = default;
 };
 
 class Clock {
@@ -79,33 +83,70 @@ public:
     bool boundedByWallTime() const override { return true; }
 };
 
-/// Deterministic: a fixed cost per solver iteration plus a cost per evaluated RK4 sub-step, more
-/// for an evaluation with derivatives (the stage-wise condensing makes that cost independent of
-/// nz, to first order). The costs of each solver, calibrated on this project's reference machine
-/// for the native sweeps (ocp/OcpNative.h; README, Benchmarks), are in the solver registry
-/// (SolverRegistry.h). They are constants, not measurements, so the verdicts are the same on
-/// every machine, with or without a C compiler.
+/// Deterministic: the solve time as a function of the solver's work (SolveWork), so that the
+/// verdicts are reproducible bit for bit, on any machine and under any load:
+///
+///   t = margin * ( perSolve + perIteration iterations
+///                  + subSteps (perSubStep evaluations + perSubStepGradient (gradient + Hessian
+///                              evaluations) + perSubStepHessian Hessian evaluations)
+///                  + perIterationNz2 iterations nz^2 + perFactorisationNz3 factorisations nz^3
+///                  + perHessianNz2 Hessian evaluations nz^2
+///                  + perHessianStepNz Hessian evaluations steps nz
+///                  + perDerivativeStep (gradient + Hessian evaluations) steps ).
+///
+/// The costs are a device profile's (device/Calibration.h: fitted to measurements of a machine
+/// or a target); the defaults of each solver in the registry are the reference machine's, for
+/// tests. Terms are added in this order, so a profile whose last three costs are zero charges
+/// exactly what the first, three-term model did.
 class ModelClock final : public Clock {
 public:
     struct Costs {
-        double perSolve = 1.5e-3;           ///< s, fixed set-up of one solve (Ipopt + MUMPS)
+        double perSolve = 1.5e-3;           ///< s, fixed set-up of one solve
         double perIteration = 4.5e-4;       ///< s, the solver's own work per iteration
         double perSubStep = 5.2e-8;         ///< s, one RK4 sub-step with stage cost, values only
         double perSubStepGradient = 6.8e-8; ///< s, extra per sub-step of a gradient evaluation
         double perSubStepHessian = 6.4e-8;  ///< s, extra per sub-step of a Gauss-Newton evaluation
+        double perIterationNz2 = 0.0;       ///< s, dense matrix work of an iteration, per nz^2
+        double perFactorisationNz3 = 0.0;   ///< s, one dense factorisation, per nz^3
+        double perHessianNz2 = 0.0;         ///< s, condensing and copying one Hessian, per nz^2
+        double perHessianStepNz = 0.0;      ///< s, the condensing sweep of a Hessian evaluation, per step and nz
+        double perDerivativeStep = 0.0;     ///< s, the backward sweep of a gradient or Hessian evaluation, per step
+        bool operator==(const Costs&) const = default;
+        /// In the order of kTermNames and terms().
+        std::array<double, 10> asArray() const;
+        static Costs fromArray(const std::array<double, 10>& c);
     };
+    static constexpr int kTerms = 10;
+    /// The costs' names in profiles (device/ProfileFile.h), in the order of Costs::asArray.
+    static constexpr const char* kTermNames[kTerms] = {"per_solve",
+                                                       "per_iteration",
+                                                       "per_sub_step",
+                                                       "per_sub_step_gradient",
+                                                       "per_sub_step_hessian",
+                                                       "per_iteration_nz2",
+                                                       "per_factorisation_nz3",
+                                                       "per_hessian_nz2",
+                                                       "per_hessian_step_nz",
+                                                       "per_derivative_step"};
+    /// What each cost multiplies for a solve that did `w`: predict(c, w) is the sum of
+    /// c.asArray()[i] * terms(w)[i] (the fit of a calibration is linear in these).
+    static std::array<double, kTerms> terms(const SolveWork& w);
     ModelClock() = default;
-    explicit ModelClock(const Costs& c) : m_costs(c) {}
+    explicit ModelClock(const Costs& c, double margin = 1.0) : m_costs(c), m_margin(margin) {}
     ClockKind kind() const override { return ClockKind::Model; }
     double mark() const override { return 0.0; }
     double elapsed(double mark, const SolveWork& w) const override;
+    /// The time the costs predict, without the margin.
+    static double predict(const Costs& c, const SolveWork& w);
     const Costs& costs() const { return m_costs; }
+    double margin() const { return m_margin; }
 
 private:
     Costs m_costs;
+    double m_margin = 1.0;
 };
 
-/// A clock of `kind`; the model clock charges `modelCosts`.
-std::unique_ptr<Clock> makeClock(ClockKind kind, const ModelClock::Costs& modelCosts);
+/// A clock of `kind`; the model clock charges `modelCosts` times `margin`.
+std::unique_ptr<Clock> makeClock(ClockKind kind, const ModelClock::Costs& modelCosts, double margin = 1.0);
 
 } // namespace mpct

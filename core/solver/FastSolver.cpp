@@ -49,6 +49,7 @@ SolveResult FastSolver::solve(const Ocp& ocp, const OcpContext& ctx, OcpWorkspac
     SolveResult r;
     SolveWork& w = r.stats.work;
     w.subSteps = ocp.subSteps();
+    w.steps = ocp.steps();
     w.nz = n;
     for (int i = 0; i < n; ++i) {
         m.lo[i] = ocp.zMin()[static_cast<size_t>(i)];
@@ -126,6 +127,7 @@ SolveResult FastSolver::solve(const Ocp& ocp, const OcpContext& ctx, OcpWorkspac
                 Hff(a, a) += m.lambda * std::max(Hff(a, a), 1e-9 * scale) + 1e-14 * scale;
             // In place on the preallocated block: no allocation whatever the free-set size.
             Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(Hff);
+            ++w.factorisations;
             if (llt.info() != Eigen::Success) {
                 m.lambda = std::max(m.lambda * 10, 1e-6);
                 continue;

@@ -33,6 +33,7 @@ public:
     {
         m_result.z = z0;
         m_result.stats.work.subSteps = ocp.subSteps();
+        m_result.stats.work.steps = ocp.steps();
         m_result.stats.work.nz = m_n;
     }
 
@@ -145,6 +146,7 @@ public:
                                Number, Index, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override
     {
         m_result.stats.work.iterations = iter;
+        m_result.stats.work.factorisations = iter; // one factorisation of the KKT system per iteration
         if (m_timer.exceeds(m_opt.timeBudget, m_result.stats.work)) {
             m_budgetExceeded = true;
             return false;
@@ -277,6 +279,7 @@ SolveResult IpoptSolver::solve(const Ocp& ocp, const OcpContext& ctx, OcpWorkspa
         // Ipopt's iteration count is authoritative when it reports statistics.
         if (auto stats = m.app->Statistics(); Ipopt::IsValid(stats))
             r.stats.work.iterations = stats->IterationCount();
+        r.stats.work.factorisations = r.stats.work.iterations;
     } catch (const std::exception& e) {
         r = nlp->result();
         r.status = SolveStatus::Failed;

@@ -378,3 +378,118 @@ TEST(Cli, HostileDocumentsGetAPositionedMessageAndStatusOne)
         EXPECT_NE(r.out.find(c.message), std::string::npos) << c.name << ": " << r.out.substr(0, 300);
     }
 }
+
+namespace {
+std::string readText(const std::string& path)
+{
+    std::ifstream f(path);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+}
+
+void writeText(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+/// A profile with fixed costs for `modelHash`: verdicts that do not depend on this machine.
+std::string fixedProfile(const std::string& modelHash, const std::string& solver = "fast")
+{
+    return "name = \"fixed\"\nprocessor = \"none\"\ndate = \"2026-12-16T00:00:00Z\"\nsource = \"the test\"\n"
+           "solver = \"" +
+           solver + "\"\nmodel_hash = \"" + modelHash +
+           "\"\nmargin = 1.25\n[costs]\nper_solve = 5e-6\nper_iteration = 2e-6\nper_sub_step = 1e-7\n"
+           "per_sub_step_gradient = 3e-8\nper_sub_step_hessian = 0\nper_iteration_nz2 = 1e-9\n"
+           "per_factorisation_nz3 = 3e-11\nper_hessian_nz2 = 5e-9\nper_hessian_step_nz = 0\n"
+           "per_derivative_step = 2e-8\n";
+}
+} // namespace
+
+TEST(Cli, CalibrateWritesAProfileAndAFixedProfileMakesStudiesIdenticalUnderLoad)
+{
+    const std::string profile = tmp("this.toml"), times = tmp("times.csv");
+    const Outcome cal = run("calibrate " + example("pvtol.toml") +
+                            " --solver fast --settings 12 --scenarios 1 --max-updates 8 --name bench --out " + profile +
+                            " --times-out " + times);
+    ASSERT_EQ(cal.code, 0) << cal.out;
+    EXPECT_NE(cal.out.find("device profile 'bench' for the fast solver on PVTOL"), std::string::npos) << cal.out;
+    EXPECT_NE(cal.out.find("per solve:"), std::string::npos);
+    EXPECT_NE(cal.out.find("the reference costs"), std::string::npos);
+    const std::string text = readText(profile);
+    EXPECT_NE(text.find("solver = \"fast\""), std::string::npos) << text;
+    const size_t h = text.find("model_hash = \"");
+    ASSERT_NE(h, std::string::npos);
+    const std::string hash = text.substr(h + 14, 16);
+
+    // The same fit from the times, as a target's CSV would be read.
+    const Outcome from = run("calibrate " + example("pvtol.toml") + " --from-times " + times + " --out " +
+                             tmp("target.toml") + " --name rig");
+    ASSERT_EQ(from.code, 0) << from.out;
+    EXPECT_NE(readText(tmp("target.toml")).find("times measured elsewhere, read from"), std::string::npos);
+    writeText(tmp("bad.csv"), readText(times) + "3,4,5,1,5,20,10,12,6,fast\n");
+    const Outcome badCsv = run("calibrate " + example("pvtol.toml") + " --from-times " + tmp("bad.csv"));
+    EXPECT_EQ(badCsv.code, 1);
+    EXPECT_NE(badCsv.out.find("bad.csv:"), std::string::npos) << badCsv.out;
+    EXPECT_NE(badCsv.out.find(":22: column 'seconds': expected a number, got 'fast'"), std::string::npos) << badCsv.out;
+
+    // A fixed profile: the same answer twice, with one job or two, and beside another study.
+    writeText(tmp("fixed.toml"), fixedProfile(hash));
+    const std::string common =
+        "study " + example("pvtol.toml") +
+        " --trials 6 --batches 3 --batch-size 2 --dev-acc 0.005 --solver fast --seed 3 --device " + tmp("fixed.toml") +
+        " --json ";
+    const Outcome a = run(common + tmp("a.json") + " --jobs 1");
+    ASSERT_EQ(a.code, 0) << a.out;
+    EXPECT_NE(a.out.find("clock model"), std::string::npos) << a.out;
+    EXPECT_NE(a.out.find("device profile 'fixed' (fast solver, margin 1.250"), std::string::npos) << a.out;
+    ASSERT_EQ(run(common + tmp("b.json") + " --jobs 2").code, 0);
+    Outcome beside;
+    std::thread load([&] {
+        beside = run("study " + example("pvtol.toml") +
+                     " --trials 20 --batches 4 --batch-size 4 --dev-acc 0.005 --clock cpu --solver fast --jobs 2");
+    });
+    const Outcome c = run(common + tmp("c.json") + " --jobs 1");
+    load.join();
+    ASSERT_EQ(c.code, 0) << c.out;
+    EXPECT_EQ(beside.code, 0) << beside.out;
+    const auto ja = readJson(tmp("a.json"));
+    EXPECT_EQ(ja["candidates"], readJson(tmp("b.json"))["candidates"]);
+    EXPECT_EQ(ja["candidates"], readJson(tmp("c.json"))["candidates"]);
+    EXPECT_EQ(ja["options"]["evaluation"]["devices"][0]["name"], "fixed");
+    // The profile decides: a device half as fast (costs doubled) excludes at least as much.
+    std::string slow = fixedProfile(hash);
+    slow.replace(slow.find("margin = 1.25"), 13, "margin = 2.5");
+    writeText(tmp("slow.toml"), slow);
+    const Outcome s = run("study " + example("pvtol.toml") +
+                          " --trials 6 --batches 3 --batch-size 2 --dev-acc 0.005 --solver fast --seed 3 --device " +
+                          tmp("slow.toml") + " --json " + tmp("slow.json"));
+    ASSERT_EQ(s.code, 0) << s.out;
+    const auto js = readJson(tmp("slow.json"));
+    double alphaFast = 0, alphaSlow = 0;
+    for (size_t i = 0; i < ja["candidates"].size(); ++i) {
+        alphaFast += ja["candidates"][i]["alpha_hat"].get<double>();
+        alphaSlow += js["candidates"][i]["alpha_hat"].get<double>();
+    }
+    EXPECT_LT(alphaSlow, alphaFast);
+
+    // simulate shows the modelled times.
+    const Outcome sim = run("simulate " + example("pvtol.toml") + " --solver fast --device " + tmp("fixed.toml"));
+    ASSERT_EQ(sim.code, 0) << sim.out;
+    EXPECT_NE(sim.out.find("device: 'fixed'"), std::string::npos) << sim.out;
+    EXPECT_NE(sim.out.find("clock model"), std::string::npos) << sim.out;
+
+    // Refused: a damaged profile (file, line, column, field), another solver's, another model's.
+    std::string negative = fixedProfile(hash);
+    negative.replace(negative.find("per_solve = 5e-6"), 16, "per_solve = -5e-6");
+    writeText(tmp("negative.toml"), negative);
+    const Outcome neg = run(common + tmp("n.json") + " --device " + tmp("negative.toml"));
+    EXPECT_EQ(neg.code, 1);
+    EXPECT_NE(neg.out.find("negative.toml:9:13: costs.per_solve: must be a time in [0, 1000] s"), std::string::npos)
+        << neg.out;
+    const Outcome ipopt =
+        run("study " + example("pvtol.toml") + " --trials 2 --solver ipopt --device " + tmp("fixed.toml"));
+    EXPECT_EQ(ipopt.code, 2);
+    EXPECT_NE(ipopt.out.find("the device profiles have none for the solver ipopt"), std::string::npos) << ipopt.out;
+    const Outcome cstr =
+        run("study " + example("cstr.toml") + " --trials 2 --solver fast --device " + tmp("fixed.toml"));
+    EXPECT_EQ(cstr.code, 1);
+    EXPECT_NE(cstr.out.find("was calibrated for another model"), std::string::npos) << cstr.out;
+}

@@ -97,6 +97,24 @@ TEST(Codec, EveryFormRoundTrips)
     const RequestMessage mb = codec::fromText<RequestMessage>(codec::toText(m));
     EXPECT_EQ(mb.id, 17);
     EXPECT_EQ(mb.request, m.request);
+
+    // A study's device profiles travel with its options (the project file, the workers).
+    DeviceProfile d;
+    d.name = "bench";
+    d.solver = SolverKind::Fast;
+    d.modelHash = "0123456789abcdef";
+    d.costs.perHessianStepNz = 1.0 / 3.0 * 1e-9;
+    d.margin = 1.25;
+    d.validation.coverage = 0.97;
+    StudyOptions od = o;
+    od.eval.clock = ClockKind::Model;
+    od.eval.devices = {d};
+    EXPECT_EQ(codec::fromText<StudyOptions>(codec::toText(od)).eval.devices, od.eval.devices);
+    json bad = codec::encode(od);
+    bad["evaluation"]["devices"][0]["costs"]["per_solve"] = -0.5;
+    EXPECT_NE(refusal<StudyOptions>(bad.dump()).find("evaluation.devices[0].costs.per_solve: -0.5 is out of range"),
+              std::string::npos)
+        << refusal<StudyOptions>(bad.dump());
 }
 
 TEST(Codec, UnknownValuesAreErrorsNamingThePath)
@@ -151,8 +169,10 @@ TEST(Codec, OlderFormsWithoutLaterFieldsStillRead)
     j.erase("alpha_search"); // written before the admissible search existed
     j.erase("sample_solver");
     j["evaluation"].erase("solver");
+    j["evaluation"].erase("devices"); // written before device profiles
     const StudyOptions o = codec::decode<StudyOptions>(j);
     EXPECT_EQ(o.alphaSearch, AlphaSearch::RealTime);
     EXPECT_FALSE(o.sampleSolver);
     EXPECT_EQ(o.eval.solverKind, SolverKind::Ipopt);
+    EXPECT_TRUE(o.eval.devices.empty());
 }

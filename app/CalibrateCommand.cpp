@@ -1,0 +1,210 @@
+// `mpctuner calibrate FILE ...`: a device profile for this machine (or, with --from-times, for a
+// target whose solve times were measured there), and how well it predicts held-out closed loops.
+#include "Commands.h"
+
+#include "base/Machine.h"
+#include "device/Calibration.h"
+#include "device/ProfileFile.h"
+#include "device/TimesCsv.h"
+#include "ocp/OcpModel.h"
+#include "problem/ProblemReader.h"
+#include "solver/SolverRegistry.h"
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <iostream>
+#include <unistd.h>
+
+namespace mpct::cli {
+
+namespace {
+
+struct CalibrateArgs {
+    std::string file;
+    std::string solver = "fast";
+    std::string out;
+    std::string name;
+    std::string processor;
+    std::string fromTimes;
+    std::string timesOut;
+    int settings = 0; ///< 0: 200 for the fast solver, 60 for Ipopt
+    CalibrationOptions o;
+};
+
+std::string utcNow()
+{
+    const std::time_t t = std::time(nullptr);
+    std::tm tm{};
+    gmtime_r(&t, &tm);
+    char b[32];
+    std::strftime(b, sizeof b, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    return b;
+}
+
+std::string percent(double v)
+{
+    char b[32];
+    std::snprintf(b, sizeof b, "%.1f %%", 100.0 * v);
+    return b;
+}
+
+void printValidation(std::ostream& os, const ProfileValidation& v, double margin)
+{
+    char b[512];
+    std::snprintf(b, sizeof b,
+                  "  per solve:                 median error %s, p95 %s (%d solves)\n"
+                  "  worst solve of a loop:     median error %s, p95 %s (%d closed loops)\n"
+                  "  measured/predicted worst:  median %.3f, p95 %.3f, p99 %.3f, max %.3f\n"
+                  "  with margin %.3f:           the modelled worst solve is an upper bound in %s of the closed "
+                  "loops\n",
+                  percent(v.solveMedianError).c_str(), percent(v.solveP95Error).c_str(), v.solves,
+                  percent(v.worstMedianError).c_str(), percent(v.worstP95Error).c_str(), v.closedLoops,
+                  v.worstRatioMedian, v.worstRatioP95, v.worstRatioP99, v.worstRatioMax, margin,
+                  percent(v.coverage).c_str());
+    os << b;
+}
+
+int runCalibrate(CalibrateArgs& a)
+{
+    ReadResult rr = readProblemFile(a.file);
+    if (!rr.problem) {
+        for (const auto& e : rr.errors)
+            std::cerr << e.str() << "\n";
+        return 1;
+    }
+    std::shared_ptr<const OcpModel> model;
+    try {
+        a.o.solver = parseEnum<SolverKind>(a.solver);
+        if (a.settings == 0) // Ipopt's solves cost a hundred times more: fewer, to stay within a minute
+            a.settings = a.o.solver == SolverKind::Ipopt ? 60 : 200;
+        a.o.settings = a.settings;
+        a.o.bounds.validate();
+        if (a.o.settings < 2 || a.o.settings > 10000 || a.o.scenariosPerSetting < 1 ||
+            a.o.scenariosPerSetting > 1000 || a.o.maxUpdates < 1 || a.o.maxUpdates > 100000)
+            throw std::invalid_argument("--settings in [2, 10000], --scenarios in [1, 1000], --max-updates in [1, "
+                                        "100000]");
+        if (!(a.o.T > 0 && a.o.T <= 1e4))
+            throw std::invalid_argument("--T must be in (0, 1e4] s");
+    } catch (const std::exception& e) {
+        std::cerr << "mpctuner calibrate: " << e.what() << "\n";
+        return 2;
+    }
+    try {
+        model = OcpModel::compile(*rr.problem, a.file);
+    } catch (const CompileError& e) {
+        std::cerr << e.what() << "\n";
+        return 1;
+    }
+    const std::string kind = toString(a.o.solver);
+    if (a.out.empty()) {
+        std::string stem = a.file.substr(a.file.find_last_of('/') + 1);
+        stem = stem.substr(0, stem.rfind('.'));
+        a.out = stem + "." + kind + ".device.toml";
+    }
+
+    std::vector<TimedSolve> solves;
+    DeviceProfile d;
+    try {
+        if (!a.fromTimes.empty()) {
+            solves = readTimesCsvFile(a.fromTimes);
+            d = profileFromSolves(solves, a.o.solver, model->model().hash(), a.o.coverage);
+            d.source = "times measured elsewhere, read from " + a.fromTimes;
+            d.name = a.name.empty() ? "target" : a.name;
+            d.processor = a.processor.empty() ? "(not stated)" : a.processor;
+        } else {
+            std::cerr << "calibrating the " << kind << " solver on " << rr.problem->name << ": " << a.o.settings
+                      << " settings drawn across the search space x " << a.o.scenariosPerSetting
+                      << " scenarios, up to " << a.o.maxUpdates << " solves each, thread CPU time\n";
+            const bool tty = ::isatty(2);
+            const auto t0 = std::chrono::steady_clock::now();
+            auto progress = [&](int done, int all) {
+                if (!tty && done != all)
+                    return;
+                const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                const int width = 30, fill = width * done / all;
+                std::fprintf(stderr, "\r[%-*s] %d/%d closed loops  %.1f s   %s", width,
+                             std::string(static_cast<size_t>(fill), '#').c_str(), done, all, s,
+                             done == all ? "\n" : "");
+                std::fflush(stderr);
+            };
+            solves = measureSolves(model, a.o, progress);
+            d = profileFromSolves(solves, a.o.solver, model->model().hash(), a.o.coverage);
+            d.source = "measured on this machine (thread CPU time), " + std::to_string(solves.size()) + " solves";
+            char host[256] = "this machine";
+            ::gethostname(host, sizeof host - 1);
+            d.name = a.name.empty() ? std::string(host) : a.name;
+            d.processor = a.processor.empty() ? machineDescription() : a.processor;
+        }
+        d.date = utcNow();
+        d.validate();
+    } catch (const std::exception& e) {
+        std::cerr << "mpctuner calibrate: " << e.what() << "\n";
+        return 1;
+    }
+
+    std::cout << "device profile '" << d.name << "' for the " << kind << " solver on " << rr.problem->name
+              << " (model " << d.modelHash << ")\n";
+    std::cout << "checked on closed loops kept out of the fit and of the choice of the margin:\n";
+    printValidation(std::cout, d.validation, d.margin);
+    const ModelClock::Costs reference = solverInfo(a.o.solver).modelClock;
+    std::cout << "the reference costs (the model clock without a profile), on all " << solves.size()
+              << " solves:\n";
+    printValidation(std::cout, validateCosts(reference, 1.0, solves), 1.0);
+    std::cout << "costs [s]:";
+    const auto c = d.costs.asArray();
+    for (int i = 0; i < ModelClock::kTerms; ++i)
+        std::cout << (i % 4 == 0 ? "\n  " : "  ") << ModelClock::kTermNames[i] << " " << c[static_cast<size_t>(i)];
+    std::cout << "\n";
+    try {
+        writeProfileFile(a.out, d);
+        if (!a.timesOut.empty()) {
+            std::ofstream f(a.timesOut, std::ios::binary | std::ios::trunc);
+            f << timesToCsv(solves);
+            if (!f.flush())
+                throw std::runtime_error("cannot write " + a.timesOut);
+            std::cout << "solve times written to " << a.timesOut << "\n";
+        }
+    } catch (const std::exception& e) {
+        std::cerr << "mpctuner calibrate: " << e.what() << "\n";
+        return 1;
+    }
+    std::cout << "profile written to " << a.out << " (use it with: mpctuner study " << a.file << " --solver " << kind
+              << " --device " << a.out << ")\n";
+    return 0;
+}
+
+} // namespace
+
+std::vector<DeviceProfile> readDevices(const std::vector<std::string>& paths)
+{
+    std::vector<DeviceProfile> out;
+    for (const std::string& p : paths)
+        out.push_back(readProfileFile(p));
+    return out;
+}
+
+void addCalibrateCommand(CLI::App& app, int& exitCode)
+{
+    auto a = std::make_shared<CalibrateArgs>();
+    auto* cmd = app.add_subcommand(
+        "calibrate", "Measure this machine (or read a target's solve times) and fit a device profile for --device");
+    cmd->add_option("FILE", a->file, "problem document (.toml)")->required();
+    cmd->add_option("--solver", a->solver, "ipopt | fast")->capture_default_str();
+    cmd->add_option("--out", a->out, "the profile to write (default: <problem>.<solver>.device.toml)");
+    cmd->add_option("--name", a->name, "the device's name (default: this host's)");
+    cmd->add_option("--processor", a->processor, "the device's processor (default: this machine's)");
+    cmd->add_option("--from-times", a->fromTimes,
+                    "fit to solve times measured elsewhere: CSV with loop, the work counters and seconds");
+    cmd->add_option("--times-out", a->timesOut, "also write the measured solves in the --from-times format");
+    cmd->add_option("--settings", a->settings, "settings drawn across the search space (default: fast 200, ipopt 60)");
+    cmd->add_option("--scenarios", a->o.scenariosPerSetting, "closed loops per setting")->capture_default_str();
+    cmd->add_option("--max-updates", a->o.maxUpdates, "solves per closed loop at most")->capture_default_str();
+    cmd->add_option("--T", a->o.T, "scenario duration [s], as the study's")->capture_default_str();
+    cmd->add_option("--seed", a->o.seed, "seed of the settings and scenarios")->capture_default_str();
+    addDesignBoundOptions(cmd, a->o.bounds);
+    cmd->callback([a, &exitCode] { exitCode = runCalibrate(*a); });
+}
+
+} // namespace mpct::cli
