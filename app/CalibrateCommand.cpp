@@ -29,7 +29,7 @@ struct CalibrateArgs {
     std::string processor;
     std::string fromTimes;
     std::string timesOut;
-    int settings = 0; ///< 0: 200 for the fast solver, 60 for Ipopt
+    int settings = 0; ///< 0: 200 for the fast solver, 120 for Ipopt
     CalibrationOptions o;
 };
 
@@ -78,11 +78,11 @@ int runCalibrate(CalibrateArgs& a)
     try {
         a.o.solver = parseEnum<SolverKind>(a.solver);
         if (a.settings == 0) // Ipopt's solves cost a hundred times more: fewer, to stay within a minute
-            a.settings = a.o.solver == SolverKind::Ipopt ? 60 : 200;
+            a.settings = a.o.solver == SolverKind::Ipopt ? 120 : 200;
         a.o.settings = a.settings;
         a.o.bounds.validate();
-        if (a.o.settings < 2 || a.o.settings > 10000 || a.o.scenariosPerSetting < 1 ||
-            a.o.scenariosPerSetting > 1000 || a.o.maxUpdates < 1 || a.o.maxUpdates > 100000)
+        if (a.o.settings < 2 || a.o.settings > 10000 || a.o.scenariosPerSetting < 1 || a.o.scenariosPerSetting > 1000 ||
+            a.o.maxUpdates < 1 || a.o.maxUpdates > 100000)
             throw std::invalid_argument("--settings in [2, 10000], --scenarios in [1, 1000], --max-updates in [1, "
                                         "100000]");
         if (!(a.o.T > 0 && a.o.T <= 1e4))
@@ -115,8 +115,8 @@ int runCalibrate(CalibrateArgs& a)
             d.processor = a.processor.empty() ? "(not stated)" : a.processor;
         } else {
             std::cerr << "calibrating the " << kind << " solver on " << rr.problem->name << ": " << a.o.settings
-                      << " settings drawn across the search space x " << a.o.scenariosPerSetting
-                      << " scenarios, up to " << a.o.maxUpdates << " solves each, thread CPU time\n";
+                      << " settings drawn across the search space x " << a.o.scenariosPerSetting << " scenarios, up to "
+                      << a.o.maxUpdates << " solves each, thread CPU time\n";
             const bool tty = ::isatty(2);
             const auto t0 = std::chrono::steady_clock::now();
             auto progress = [&](int done, int all) {
@@ -144,13 +144,12 @@ int runCalibrate(CalibrateArgs& a)
         return 1;
     }
 
-    std::cout << "device profile '" << d.name << "' for the " << kind << " solver on " << rr.problem->name
-              << " (model " << d.modelHash << ")\n";
+    std::cout << "device profile '" << d.name << "' for the " << kind << " solver on " << rr.problem->name << " (model "
+              << d.modelHash << ")\n";
     std::cout << "checked on closed loops kept out of the fit and of the choice of the margin:\n";
     printValidation(std::cout, d.validation, d.margin);
     const ModelClock::Costs reference = solverInfo(a.o.solver).modelClock;
-    std::cout << "the reference costs (the model clock without a profile), on all " << solves.size()
-              << " solves:\n";
+    std::cout << "the reference costs (the model clock without a profile), on all " << solves.size() << " solves:\n";
     printValidation(std::cout, validateCosts(reference, 1.0, solves), 1.0);
     std::cout << "costs [s]:";
     const auto c = d.costs.asArray();
@@ -198,7 +197,7 @@ void addCalibrateCommand(CLI::App& app, int& exitCode)
     cmd->add_option("--from-times", a->fromTimes,
                     "fit to solve times measured elsewhere: CSV with loop, the work counters and seconds");
     cmd->add_option("--times-out", a->timesOut, "also write the measured solves in the --from-times format");
-    cmd->add_option("--settings", a->settings, "settings drawn across the search space (default: fast 200, ipopt 60)");
+    cmd->add_option("--settings", a->settings, "settings drawn across the search space (default: fast 200, ipopt 120)");
     cmd->add_option("--scenarios", a->o.scenariosPerSetting, "closed loops per setting")->capture_default_str();
     cmd->add_option("--max-updates", a->o.maxUpdates, "solves per closed loop at most")->capture_default_str();
     cmd->add_option("--T", a->o.T, "scenario duration [s], as the study's")->capture_default_str();

@@ -212,6 +212,7 @@ struct Record<ModelClock::Costs> {
         field(ModelClock::kTermNames[7], &T::perHessianNz2, kSeconds),
         field(ModelClock::kTermNames[8], &T::perHessianStepNz, kSeconds),
         field(ModelClock::kTermNames[9], &T::perDerivativeStep, kSeconds),
+        field(ModelClock::kTermNames[10], &T::perSolveNz2, kSeconds),
     };
 };
 

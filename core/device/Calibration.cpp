@@ -133,8 +133,8 @@ std::vector<TimedSolve> measureSolves(std::shared_ptr<const OcpModel> model, con
         sim.abortOnBudget = sim.stopOnRealTimeFailure = sim.stopAtFirstFailure = false;
         for (int j = 0; j < o.scenariosPerSetting; ++j) {
             const int loop = i * o.scenariosPerSetting + j;
-            const ClosedLoopResult r = simulate(model, pi, scenarios[static_cast<size_t>(loop)], sim, *solver,
-                                                *memory, clock, o.solverOptions);
+            const ClosedLoopResult r = simulate(model, pi, scenarios[static_cast<size_t>(loop)], sim, *solver, *memory,
+                                                clock, o.solverOptions);
             for (size_t k = 0; k < r.tSolver.size(); ++k)
                 out.push_back(TimedSolve{loop, r.work[k], r.tSolver[k]});
             if (progress)

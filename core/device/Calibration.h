@@ -29,12 +29,12 @@ struct TimedSolve {
 
 struct CalibrationOptions {
     SolverKind solver = SolverKind::Fast;
-    DesignBounds bounds;      ///< where the settings are drawn: the study's search space
-    int settings = 200;       ///< settings drawn (sigma, alpha) -> pi(alpha) as in phase 1
+    DesignBounds bounds; ///< where the settings are drawn: the study's search space
+    int settings = 200;  ///< settings drawn (sigma, alpha) -> pi(alpha) as in phase 1
     int scenariosPerSetting = 2;
-    double T = 0.5;           ///< s, as the study's scenarios
-    int maxUpdates = 40;      ///< a closed loop is cut after this many solves (Ipopt's cost)
-    SimOptions sim;           ///< dev_acc and the rest: only the plant and controller matter here
+    double T = 0.5;      ///< s, as the study's scenarios
+    int maxUpdates = 40; ///< a closed loop is cut after this many solves (Ipopt's cost)
+    SimOptions sim;      ///< dev_acc and the rest: only the plant and controller matter here
     SolverOptions solverOptions;
     std::uint64_t seed = 1;
     /// Margin: this share of the margin set's closed loops has its worst solve covered.
@@ -55,8 +55,8 @@ ModelClock::Costs fitCosts(const std::vector<TimedSolve>& solves);
 /// set and a validation set (a quarter each); costs fitted on the first, the margin chosen on the
 /// second (the `coverage` quantile of measured / predicted worst solve, at least 1), the errors
 /// and the coverage reported on the third. Name, processor, date and source are the caller's.
-DeviceProfile profileFromSolves(const std::vector<TimedSolve>& solves, SolverKind solver,
-                                const std::string& modelHash, double coverage = 0.99);
+DeviceProfile profileFromSolves(const std::vector<TimedSolve>& solves, SolverKind solver, const std::string& modelHash,
+                                double coverage = 0.99);
 
 /// Prediction errors and worst-solve ratios of `costs` x `margin` on `solves`.
 ProfileValidation validateCosts(const ModelClock::Costs& costs, double margin, const std::vector<TimedSolve>& solves);

@@ -53,8 +53,8 @@ public:
                  "TOML syntax: " + what);
         }
         DeviceProfile d;
-        checkKeys(root, "", {"name", "processor", "date", "source", "solver", "model_hash", "margin", "costs",
-                             "validation"});
+        checkKeys(root, "",
+                  {"name", "processor", "date", "source", "solver", "model_hash", "margin", "costs", "validation"});
         d.name = text(root, "name");
         d.processor = text(root, "processor");
         d.date = text(root, "date");
@@ -64,7 +64,8 @@ public:
             fail(solver, "solver", "expected a string, one of " + enumChoices<SolverKind>());
         const auto kind = tryParseEnum<SolverKind>(solver.as_string().str);
         if (!kind)
-            fail(solver, "solver", "unknown solver '" + solver.as_string().str + "' (" + enumChoices<SolverKind>() + ")");
+            fail(solver, "solver",
+                 "unknown solver '" + solver.as_string().str + "' (" + enumChoices<SolverKind>() + ")");
         d.solver = *kind;
         d.modelHash = text(root, "model_hash");
         if (d.modelHash.size() != 16 || d.modelHash.find_first_not_of("0123456789abcdef") != std::string::npos)
@@ -101,8 +102,8 @@ public:
 private:
     [[noreturn]] void fail(int line, int column, const std::string& message) const
     {
-        throw ProfileError(m_file + ":" + std::to_string(std::max(line, 1)) + ":" + std::to_string(std::max(column, 1)) +
-                           ": " + message);
+        throw ProfileError(m_file + ":" + std::to_string(std::max(line, 1)) + ":" +
+                           std::to_string(std::max(column, 1)) + ": " + message);
     }
     [[noreturn]] void fail(const toml::value& v, const std::string& field, const std::string& message) const
     {
@@ -219,7 +220,8 @@ std::string profileToToml(const DeviceProfile& d)
           "#   + per_iteration_nz2 * iterations * nz^2 + per_factorisation_nz3 * factorisations * nz^3\n"
           "#   + per_hessian_nz2 * Hessian evaluations * nz^2\n"
           "#   + per_hessian_step_nz * Hessian evaluations * steps * nz\n"
-          "#   + per_derivative_step * (gradient + Hessian evaluations) * steps)  seconds, steps = N_pred\n"
+          "#   + per_derivative_step * (gradient + Hessian evaluations) * steps\n"
+          "#   + per_solve_nz2 * nz^2)  seconds, steps = N_pred\n"
           "#   (docs/method.md section 8).\n"
           "# With this profile a study's verdicts are the same on every machine and under any load.\n\n";
     os << "name = " << quoted(d.name) << "\n";

@@ -67,8 +67,8 @@ std::vector<TimedSolve> readTimesCsv(const std::string& text, const std::string&
                     std::string all;
                     for (const char* n : kTimesColumns)
                         all += std::string(all.empty() ? "" : ", ") + n;
-                    fail(lineNo, 1, std::string("the header has no column '") + kTimesColumns[c] +
-                                        "' (needed: " + all + ")");
+                    fail(lineNo, 1,
+                         std::string("the header has no column '") + kTimesColumns[c] + "' (needed: " + all + ")");
                 }
             fieldsPerLine = fields.size();
             continue;
@@ -82,13 +82,15 @@ std::vector<TimedSolve> readTimesCsv(const std::string& text, const std::string&
             const char* end = s.data() + s.size();
             const auto [ptr, ec] = std::from_chars(s.data(), end, v[c]);
             if (s.empty() || ec != std::errc() || ptr != end || !std::isfinite(v[c]))
-                fail(lineNo, column, std::string("column '") + kTimesColumns[c] + "': expected a number, got '" +
-                                         s.substr(0, 40) + "'");
+                fail(lineNo, column,
+                     std::string("column '") + kTimesColumns[c] + "': expected a number, got '" + s.substr(0, 40) +
+                         "'");
             const bool seconds = c + 1 == kColumns;
             if (seconds ? !(v[c] >= 0 && v[c] < 1e3) : !(v[c] >= 0 && v[c] <= 2e9 && v[c] == std::floor(v[c])))
-                fail(lineNo, column, std::string("column '") + kTimesColumns[c] + "': " +
-                                         (seconds ? "expected a time in [0, 1000) s" : "expected a count >= 0") +
-                                         ", got '" + s.substr(0, 40) + "'");
+                fail(lineNo, column,
+                     std::string("column '") + kTimesColumns[c] +
+                         "': " + (seconds ? "expected a time in [0, 1000) s" : "expected a count >= 0") + ", got '" +
+                         s.substr(0, 40) + "'");
         }
         TimedSolve t;
         t.loop = static_cast<int>(v[0]);
@@ -128,8 +130,8 @@ std::string timesToCsv(const std::vector<TimedSolve>& solves)
     os << "\n" << std::setprecision(9);
     for (const TimedSolve& t : solves)
         os << t.loop << "," << t.work.iterations << "," << t.work.costEvaluations << "," << t.work.gradientEvaluations
-           << "," << t.work.hessianEvaluations << "," << t.work.subSteps << "," << t.work.steps << "," << t.work.nz << ","
-           << t.work.factorisations << "," << t.seconds << "\n";
+           << "," << t.work.hessianEvaluations << "," << t.work.subSteps << "," << t.work.steps << "," << t.work.nz
+           << "," << t.work.factorisations << "," << t.seconds << "\n";
     return os.str();
 }
 

@@ -14,8 +14,9 @@
 namespace mpct {
 
 /// loop, the work counters of SolveWork, and the measured time in seconds.
-constexpr const char* kTimesColumns[] = {"loop",        "iterations", "cost_evaluations", "gradient_evaluations",
-                                         "hessian_evaluations", "sub_steps", "steps", "nz", "factorisations", "seconds"};
+constexpr const char* kTimesColumns[] = {
+    "loop", "iterations",     "cost_evaluations", "gradient_evaluations", "hessian_evaluations", "sub_steps", "steps",
+    "nz",   "factorisations", "seconds"};
 
 struct TimesCsvError : std::runtime_error {
     using std::runtime_error::runtime_error;

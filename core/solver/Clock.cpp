@@ -41,7 +41,8 @@ double ModelClock::predict(const Costs& c, const SolveWork& w)
            c.perIterationNz2 * w.iterations * nz * nz + c.perFactorisationNz3 * w.factorisations * nz * nz * nz +
            c.perHessianNz2 * w.hessianEvaluations * nz * nz +
            c.perHessianStepNz * w.hessianEvaluations * static_cast<double>(w.steps) * nz +
-           c.perDerivativeStep * static_cast<double>(w.gradientEvaluations + w.hessianEvaluations) * w.steps;
+           c.perDerivativeStep * static_cast<double>(w.gradientEvaluations + w.hessianEvaluations) * w.steps +
+           c.perSolveNz2 * nz * nz;
 }
 
 std::array<double, ModelClock::kTerms> ModelClock::terms(const SolveWork& w)
@@ -57,18 +58,20 @@ std::array<double, ModelClock::kTerms> ModelClock::terms(const SolveWork& w)
             w.factorisations * nz * nz * nz,
             w.hessianEvaluations * nz * nz,
             w.hessianEvaluations * static_cast<double>(w.steps) * nz,
-            static_cast<double>(w.gradientEvaluations + w.hessianEvaluations) * w.steps};
+            static_cast<double>(w.gradientEvaluations + w.hessianEvaluations) * w.steps,
+            nz * nz};
 }
 
 std::array<double, ModelClock::kTerms> ModelClock::Costs::asArray() const
 {
-    return {perSolve,        perIteration,        perSubStep,    perSubStepGradient, perSubStepHessian,
-            perIterationNz2, perFactorisationNz3, perHessianNz2, perHessianStepNz,   perDerivativeStep};
+    return {perSolve,          perIteration,      perSubStep,          perSubStepGradient,
+            perSubStepHessian, perIterationNz2,   perFactorisationNz3, perHessianNz2,
+            perHessianStepNz,  perDerivativeStep, perSolveNz2};
 }
 
 ModelClock::Costs ModelClock::Costs::fromArray(const std::array<double, kTerms>& c)
 {
-    return Costs{c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8], c[9]};
+    return Costs{c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8], c[9], c[10]};
 }
 
 double ModelClock::elapsed(double, const SolveWork& w) const { return m_margin * predict(m_costs, w); }

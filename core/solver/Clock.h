@@ -92,7 +92,8 @@ public:
 ///                  + perIterationNz2 iterations nz^2 + perFactorisationNz3 factorisations nz^3
 ///                  + perHessianNz2 Hessian evaluations nz^2
 ///                  + perHessianStepNz Hessian evaluations steps nz
-///                  + perDerivativeStep (gradient + Hessian evaluations) steps ).
+///                  + perDerivativeStep (gradient + Hessian evaluations) steps
+///                  + perSolveNz2 nz^2 ).
 ///
 /// The costs are a device profile's (device/Calibration.h: fitted to measurements of a machine
 /// or a target); the defaults of each solver in the registry are the reference machine's, for
@@ -111,23 +112,26 @@ public:
         double perHessianNz2 = 0.0;         ///< s, condensing and copying one Hessian, per nz^2
         double perHessianStepNz = 0.0;      ///< s, the condensing sweep of a Hessian evaluation, per step and nz
         double perDerivativeStep = 0.0;     ///< s, the backward sweep of a gradient or Hessian evaluation, per step
+        double perSolveNz2 = 0.0;           ///< s, a solve's set-up of its nz x nz structures (Ipopt: MUMPS' analysis)
         bool operator==(const Costs&) const = default;
         /// In the order of kTermNames and terms().
-        std::array<double, 10> asArray() const;
-        static Costs fromArray(const std::array<double, 10>& c);
+        std::array<double, 11> asArray() const;
+        static Costs fromArray(const std::array<double, 11>& c);
     };
-    static constexpr int kTerms = 10;
+    static constexpr int kTerms = 11;
     /// The costs' names in profiles (device/ProfileFile.h), in the order of Costs::asArray.
-    static constexpr const char* kTermNames[kTerms] = {"per_solve",
-                                                       "per_iteration",
-                                                       "per_sub_step",
-                                                       "per_sub_step_gradient",
-                                                       "per_sub_step_hessian",
-                                                       "per_iteration_nz2",
-                                                       "per_factorisation_nz3",
-                                                       "per_hessian_nz2",
-                                                       "per_hessian_step_nz",
-                                                       "per_derivative_step"};
+    static constexpr const char* kTermNames[] = {"per_solve",
+                                                 "per_iteration",
+                                                 "per_sub_step",
+                                                 "per_sub_step_gradient",
+                                                 "per_sub_step_hessian",
+                                                 "per_iteration_nz2",
+                                                 "per_factorisation_nz3",
+                                                 "per_hessian_nz2",
+                                                 "per_hessian_step_nz",
+                                                 "per_derivative_step",
+                                                 "per_solve_nz2"};
+    static_assert(std::size(kTermNames) == kTerms);
     /// What each cost multiplies for a solve that did `w`: predict(c, w) is the sum of
     /// c.asArray()[i] * terms(w)[i] (the fit of a calibration is linear in these).
     static std::array<double, kTerms> terms(const SolveWork& w);

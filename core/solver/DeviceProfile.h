@@ -16,8 +16,8 @@ namespace mpct {
 
 /// How well a profile predicts solves it was not fitted to.
 struct ProfileValidation {
-    int solves = 0;        ///< held-out solves
-    int closedLoops = 0;   ///< held-out closed loops
+    int solves = 0;                                     ///< held-out solves
+    int closedLoops = 0;                                ///< held-out closed loops
     double solveMedianError = 0.0, solveP95Error = 0.0; ///< |predicted - measured| / measured, per solve
     double worstMedianError = 0.0, worstP95Error = 0.0; ///< the same for each closed loop's worst solve
     /// Measured over margin-free predicted worst solve of the held-out closed loops: median, 95th
@@ -36,7 +36,7 @@ struct DeviceProfile {
     SolverKind solver = SolverKind::Fast;
     std::string modelHash; ///< Model::hash() of the model it was fitted for
     ModelClock::Costs costs;
-    double margin = 1.0;   ///< >= 1: charged time = margin x predicted
+    double margin = 1.0; ///< >= 1: charged time = margin x predicted
     ProfileValidation validation;
 
     /// Throws std::invalid_argument naming the field: costs finite and >= 0, margin in [1, 1000].

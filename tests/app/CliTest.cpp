@@ -399,7 +399,7 @@ std::string fixedProfile(const std::string& modelHash, const std::string& solver
            "\"\nmargin = 1.25\n[costs]\nper_solve = 5e-6\nper_iteration = 2e-6\nper_sub_step = 1e-7\n"
            "per_sub_step_gradient = 3e-8\nper_sub_step_hessian = 0\nper_iteration_nz2 = 1e-9\n"
            "per_factorisation_nz3 = 3e-11\nper_hessian_nz2 = 5e-9\nper_hessian_step_nz = 0\n"
-           "per_derivative_step = 2e-8\n";
+           "per_derivative_step = 2e-8\nper_solve_nz2 = 0\n";
 }
 } // namespace
 

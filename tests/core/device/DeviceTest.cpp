@@ -23,7 +23,7 @@ SolveWork someWork(Rng& rng)
     w.iterations = rng.uniformInt(1, 20);
     w.costEvaluations = rng.uniformInt(0, 2 * w.iterations);
     w.gradientEvaluations = rng.uniformInt(0, 2);
-    w.hessianEvaluations = w.iterations + 1;
+    w.hessianEvaluations = rng.uniformInt(1, w.iterations + 1);
     w.steps = rng.uniformInt(5, 25);
     w.subSteps = w.steps * rng.uniformInt(1, 10);
     w.nz = rng.uniformInt(2, 60);
@@ -44,6 +44,7 @@ ModelClock::Costs knownCosts()
     c.perHessianNz2 = 5e-9;
     c.perHessianStepNz = 3e-10;
     c.perDerivativeStep = 2e-8;
+    c.perSolveNz2 = 1e-9;
     return c;
 }
 
@@ -82,7 +83,7 @@ TEST(ModelClock, PredictIsTheSumOfCostsTimesTerms)
     SolveWork w{2, 3, 1, 3, 10, 5, 4, 3};
     const ModelClock::Costs k = knownCosts();
     const double expected = 4e-6 + 1.5e-6 * 2 + 10 * (9e-8 * 7 + 3e-8 * 4) + 2e-9 * 2 * 16 + 4e-11 * 3 * 64 +
-                            5e-9 * 3 * 16 + 3e-10 * 3 * 5 * 4 + 2e-8 * 4 * 5;
+                            5e-9 * 3 * 16 + 3e-10 * 3 * 5 * 4 + 2e-8 * 4 * 5 + 1e-9 * 16;
     EXPECT_NEAR(ModelClock::predict(k, w), expected, 1e-15);
     // With the reference costs (the last five zero) the charge is the three-term model's, bit for
     // bit, so studies stored before profiles resume identically.
@@ -99,15 +100,30 @@ TEST(ModelClock, PredictIsTheSumOfCostsTimesTerms)
 TEST(Calibration, TheFitRecoversKnownCostsFromSyntheticTimings)
 {
     const ModelClock::Costs truth = knownCosts();
-    const ModelClock::Costs fit = fitCosts(synthetic(truth, 60, 30, 0.01));
+    const std::vector<TimedSolve> solves = synthetic(truth, 60, 30, 0.01);
+    const ModelClock::Costs fit = fitCosts(solves);
     const auto t = truth.asArray(), f = fit.asArray();
-    for (int j = 0; j < ModelClock::kTerms; ++j) {
-        EXPECT_GE(f[static_cast<size_t>(j)], 0.0) << ModelClock::kTermNames[j];
-        // Each cost within 10 % of the truth, measured against the largest share it can take
-        // of a solve (a cost multiplying small terms is not identifiable better than that).
-        EXPECT_NEAR(f[static_cast<size_t>(j)], t[static_cast<size_t>(j)], 0.1 * t[static_cast<size_t>(j)] + 1e-13)
-            << ModelClock::kTermNames[j];
+    std::vector<double> seconds;
+    std::array<double, ModelClock::kTerms> largest{};
+    for (const TimedSolve& s : solves) {
+        seconds.push_back(s.seconds);
+        const auto terms = ModelClock::terms(s.work);
+        for (int j = 0; j < ModelClock::kTerms; ++j)
+            largest[static_cast<size_t>(j)] = std::max(largest[static_cast<size_t>(j)], terms[static_cast<size_t>(j)]);
     }
+    std::sort(seconds.begin(), seconds.end());
+    const double typical = seconds[seconds.size() / 2];
+    for (int j = 0; j < ModelClock::kTerms; ++j) {
+        const size_t k = static_cast<size_t>(j);
+        EXPECT_GE(f[k], 0.0) << ModelClock::kTermNames[j];
+        // Each cost as far from the truth as the data can tell: its error moves no solve by more
+        // than 3 % of a typical solve (terms that are nearly collinear trade a little).
+        EXPECT_LE(std::abs(f[k] - t[k]) * largest[k], 0.03 * typical)
+            << ModelClock::kTermNames[j] << ": " << f[k] << " vs " << t[k];
+    }
+    // The dominant costs themselves within 5 %.
+    EXPECT_NEAR(fit.perSolve, truth.perSolve, 0.05 * truth.perSolve);
+    EXPECT_NEAR(fit.perFactorisationNz3, truth.perFactorisationNz3, 0.05 * truth.perFactorisationNz3);
     // On new solves, the fitted costs predict within the noise; the outliers did not pull it.
     const ProfileValidation v = validateCosts(fit, 1.0, synthetic(truth, 20, 30, 0.0, 99));
     EXPECT_LT(v.solveMedianError, 0.01);
@@ -120,7 +136,7 @@ TEST(Calibration, AProfileFromSolvesHasAMarginThatCoversHeldOutWorstSolves)
     const DeviceProfile d = profileFromSolves(solves, SolverKind::Fast, "0123456789abcdef");
     EXPECT_EQ(d.solver, SolverKind::Fast);
     EXPECT_GE(d.margin, 1.0);
-    EXPECT_LE(d.margin, 1.3); // the worst solve of a loop is at most 1.2 x the model
+    EXPECT_LE(d.margin, 1.3);                // the worst solve of a loop is at most 1.2 x the model
     EXPECT_EQ(d.validation.closedLoops, 20); // a quarter of the closed loops
     EXPECT_EQ(d.validation.solves, 400);
     EXPECT_GE(d.validation.coverage, 0.95);
@@ -215,7 +231,8 @@ TEST(ProfileFile, BadProfilesAreRefusedNamingTheFileLineAndField)
     const std::string good = profileToToml(aProfile());
     const int solveLine = lineOf(good, "per_solve");
     EXPECT_EQ(refusal(edit(good, "per_solve", "per_solve = -1e-6")),
-              "rig.toml:" + std::to_string(solveLine) + ":13: costs.per_solve: must be a time in [0, 1000] s, got -1e-06");
+              "rig.toml:" + std::to_string(solveLine) +
+                  ":13: costs.per_solve: must be a time in [0, 1000] s, got -1e-06");
     EXPECT_NE(refusal(edit(good, "per_solve", "")).find("costs.per_solve: missing"), std::string::npos);
     EXPECT_EQ(refusal(edit(good, "per_solve", "per_solve = \"fast\"")),
               "rig.toml:" + std::to_string(solveLine) + ":13: costs.per_solve: expected a number");
@@ -227,8 +244,9 @@ TEST(ProfileFile, BadProfilesAreRefusedNamingTheFileLineAndField)
               std::string::npos);
     EXPECT_NE(refusal(edit(good, "model_hash", "model_hash = \"xyz\"")).find("model_hash: expected 16 hexadecimal"),
               std::string::npos);
-    EXPECT_NE(refusal(edit(good, "per_solve", "per_solve = 1e-6\nper_flop = 1e-12")).find("costs.per_flop: unknown key"),
-              std::string::npos);
+    EXPECT_NE(
+        refusal(edit(good, "per_solve", "per_solve = 1e-6\nper_flop = 1e-12")).find("costs.per_flop: unknown key"),
+        std::string::npos);
     EXPECT_EQ(refusal("name = \"x\"\nmargin = ["),
               "rig.toml:3:1: TOML syntax: value having invalid format appeared in an array");
     EXPECT_NE(refusal(std::string(2u << 20, '#')).find("a device profile is a few hundred bytes"), std::string::npos);
@@ -326,11 +344,32 @@ TEST(TimesCsv, AMalformedFileGetsLineAndColumn)
               "rig.csv:2:3: column 'iterations': expected a count >= 0, got '4.5'");
     EXPECT_EQ(csvRefusal(header + "0,4,5,1,5,20,10,12,6,inf\n"),
               "rig.csv:2:22: column 'seconds': expected a number, got 'inf'");
-    EXPECT_NE(csvRefusal("loop,iterations,seconds\n0,1,0.1\n").find("rig.csv:1:1: the header has no column "
-                                                                    "'cost_evaluations'"),
+    EXPECT_NE(csvRefusal("loop,iterations,seconds\n0,1,0.1\n")
+                  .find("rig.csv:1:1: the header has no column "
+                        "'cost_evaluations'"),
               std::string::npos);
     EXPECT_EQ(csvRefusal(header), "rig.csv:1:1: no solves after the header");
     EXPECT_EQ(csvRefusal(""), "rig.csv:1:1: no header line");
+}
+
+} // namespace
+} // namespace mpct
+
+namespace mpct {
+namespace {
+
+TEST(ProfileFile, TheShippedProfilesReadAndFitTheirExamples)
+{
+    for (const char* ex : {"pvtol", "cstr"})
+        for (const char* solver : {"fast", "ipopt"}) {
+            const std::string path =
+                std::string(MPCT_SOURCE_DIR) + "/resources/devices/" + ex + "." + solver + ".device.toml";
+            const DeviceProfile d = readProfileFile(path);
+            EXPECT_EQ(toString(d.solver), std::string(solver)) << path;
+            EXPECT_EQ(d.modelHash, test::example(std::string(ex) + ".toml")->model().hash()) << path;
+            EXPECT_GE(d.validation.coverage, 0.95) << path;
+            EXPECT_LE(d.validation.solveMedianError, 0.10) << path;
+        }
 }
 
 } // namespace
