@@ -1,14 +1,17 @@
 #include "StudyPanel.h"
 
 #include "design/Certification.h"
+#include "device/ProfileFile.h"
 
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QThread>
@@ -69,6 +72,29 @@ StudyPanel::StudyPanel(QWidget* parent) : QWidget(parent)
         tr("What phase 1 looks for on A0. On a fast device the paper's search stops every candidate at "
            "alpha = 1, the same setting for all; the admissible search backs off to a cheaper alpha "
            "that also keeps the constraints and the contraction."));
+    m_device = new QComboBox(this);
+    m_device->setObjectName("device");
+    m_device->addItem(tr("this machine, timed by the clock"));
+    m_device->setToolTip(tr("A device profile (mpctuner calibrate) models the solve times of a device: the "
+                            "verdicts are then the same on every machine and under any load, and dev_acc is "
+                            "relative to that device."));
+    auto* loadDevice = new QPushButton(tr("Load profile..."), this);
+    loadDevice->setObjectName("loadDevice");
+    connect(loadDevice, &QPushButton::clicked, this, [this] {
+        if (qEnvironmentVariableIsSet("MPCT_NO_DIALOGS"))
+            return;
+        const QString path = QFileDialog::getOpenFileName(this, tr("Device profile"), QString(),
+                                                          tr("Device profiles (*.toml);;All files (*)"));
+        if (path.isEmpty())
+            return;
+        const QString error = loadDeviceProfile(path);
+        if (!error.isEmpty())
+            QMessageBox::warning(this, tr("Device profile"), error);
+    });
+    connect(m_device, qOverload<int>(&QComboBox::currentIndexChanged), this, &StudyPanel::deviceChanged);
+    auto* deviceRow = new QHBoxLayout();
+    deviceRow->addWidget(m_device, 1);
+    deviceRow->addWidget(loadDevice);
     m_jobs = intBox(this, "jobs", 1, 64);
     m_jobs->setToolTip(
         tr("Worker processes for Ipopt (it cannot run in two threads of one process), threads for the fast solver"));
@@ -85,6 +111,7 @@ StudyPanel::StudyPanel(QWidget* parent) : QWidget(parent)
     form->addRow(tr("Phase 1 looks for"), m_alphaSearch);
     form->addRow(tr("Candidate seed"), m_seed);
     form->addRow(tr("Scenario seed"), m_scenarioSeed);
+    form->addRow(tr("Target device"), deviceRow);
     form->addRow(tr("Clock"), m_clock);
     form->addRow(tr("Solver"), m_solver);
     form->addRow(QString(), m_sampleSolver);
@@ -149,6 +176,10 @@ StudyOptions StudyPanel::options() const
     o.eval.sim.devAcc = m_devAcc->value();
     o.eval.sim.T = m_T->value();
     o.eval.clock = static_cast<ClockKind>(m_clock->currentData().toInt());
+    if (const int d = m_device->currentIndex(); d > 0) {
+        o.eval.devices = {m_profiles[static_cast<size_t>(d - 1)]};
+        o.eval.clock = ClockKind::Model;
+    }
     o.eval.solver.hessian = static_cast<HessianMode>(m_hessian->currentData().toInt());
     o.eval.solverKind = static_cast<SolverKind>(m_solver->currentData().toInt());
     o.sampleSolver = m_sampleSolver->isChecked();
@@ -171,6 +202,9 @@ void StudyPanel::setOptions(const StudyOptions& o)
     m_devAcc->setValue(o.eval.sim.devAcc);
     m_T->setValue(o.eval.sim.T);
     m_clock->setCurrentIndex(std::max(0, m_clock->findData(static_cast<int>(o.eval.clock))));
+    // A reopened study shows the profile it was run with (the one of its solver).
+    const DeviceProfile* d = o.eval.deviceFor(o.eval.solverKind);
+    m_device->setCurrentIndex(d ? addProfile(*d) : 0);
     m_hessian->setCurrentIndex(std::max(0, m_hessian->findData(static_cast<int>(o.eval.solver.hessian))));
     m_solver->setCurrentIndex(std::max(0, m_solver->findData(static_cast<int>(o.eval.solverKind))));
     m_sampleSolver->setChecked(o.sampleSolver);
@@ -180,6 +214,39 @@ void StudyPanel::setOptions(const StudyOptions& o)
 }
 
 int StudyPanel::jobs() const { return m_jobs->value(); }
+
+int StudyPanel::addProfile(const DeviceProfile& d)
+{
+    for (size_t i = 0; i < m_profiles.size(); ++i)
+        if (m_profiles[i] == d)
+            return static_cast<int>(i) + 1;
+    m_profiles.push_back(d);
+    m_device->addItem(tr("%1 (%2 solver, margin %3)")
+                          .arg(QString::fromStdString(d.name), QString::fromStdString(toString(d.solver)))
+                          .arg(d.margin, 0, 'f', 2));
+    m_device->setItemData(m_device->count() - 1, QString::fromStdString(d.summary()), Qt::ToolTipRole);
+    return m_device->count() - 1;
+}
+
+QString StudyPanel::loadDeviceProfile(const QString& path)
+{
+    try {
+        const DeviceProfile d = readProfileFile(path.toStdString());
+        m_device->setCurrentIndex(addProfile(d));
+        // The profile is one solver's: select it, so that the study can use the profile.
+        m_solver->setCurrentIndex(std::max(0, m_solver->findData(static_cast<int>(d.solver))));
+        return {};
+    } catch (const std::exception& e) {
+        return QString::fromStdString(e.what());
+    }
+}
+
+void StudyPanel::deviceChanged()
+{
+    const bool profiled = m_device->currentIndex() > 0;
+    m_clock->setEnabled(!profiled);
+    m_clock->setToolTip(profiled ? tr("With a device profile, solve times are modelled for that device") : QString());
+}
 
 void StudyPanel::updateCertification()
 {

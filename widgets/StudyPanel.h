@@ -26,6 +26,9 @@ public:
     void setOptions(const StudyOptions& o);
     int jobs() const;
     QLabel* certificateLabel() const { return m_certificate; }
+    /// Reads a device profile (mpctuner calibrate) and selects it: the study's solve times are
+    /// then modelled for that device. Returns the error (file:line:column: field) or empty.
+    QString loadDeviceProfile(const QString& path);
 
 public slots:
     void updateCertification();
@@ -38,6 +41,10 @@ private:
     QComboBox *m_clock, *m_hessian, *m_solver, *m_bound, *m_alphaSearch;
     QLabel *m_needed, *m_certificate;
     QCheckBox* m_sampleSolver;
+    QComboBox* m_device;                   ///< "this machine" (index 0), then the loaded profiles
+    std::vector<DeviceProfile> m_profiles; ///< m_profiles[i] is item i + 1 of m_device
+    int addProfile(const DeviceProfile& d);
+    void deviceChanged();
 };
 
 } // namespace mpct::gui

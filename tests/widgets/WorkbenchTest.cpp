@@ -171,6 +171,57 @@ private slots:
         QVERIFY(!status->text().contains("largest admissible alpha"));
     }
 
+    void aDeviceProfileIsChosenStoredAndShownAgain()
+    {
+        const QString proj = tmpPath("gui_device.mpcproj");
+        const QString profile = QString(MPCT_SOURCE_DIR) + "/resources/devices/pvtol.fast.device.toml";
+        const QString bad = tmpPath("bad.device.toml");
+        {
+            QFile f(profile), out(bad);
+            QVERIFY(f.open(QIODevice::ReadOnly) && out.open(QIODevice::WriteOnly));
+            out.write(f.readAll().replace("margin = ", "margin = -"));
+        }
+        long id = 0;
+        {
+            MainWindow w;
+            w.show();
+            QVERIFY(w.saveProjectAs(proj));
+            configureSmallStudy(w, SolverKind::Ipopt);
+            StudyPanel* panel = w.studyPanel();
+            auto* device = panel->findChild<QComboBox*>("device");
+            auto* clock = panel->findChild<QComboBox*>("clock");
+            QCOMPARE(device->count(), 1);
+            const QString error = panel->loadDeviceProfile(bad);
+            QVERIFY2(error.contains("bad.device.toml:") && error.contains(": margin: must be in [1, 1000]"),
+                     qPrintable(error));
+            QCOMPARE(device->count(), 1);
+            QCOMPARE(panel->loadDeviceProfile(profile), QString());
+            QCOMPARE(device->count(), 2);
+            QCOMPARE(device->currentIndex(), 1);
+            QVERIFY(!clock->isEnabled());
+            // The profile is the fast solver's: the solver follows, and the study's options carry it.
+            const StudyOptions o = panel->options();
+            QVERIFY(o.eval.solverKind == SolverKind::Fast);
+            QVERIFY(o.eval.clock == ClockKind::Model);
+            QCOMPARE(o.eval.devices.size(), size_t{1});
+            QCOMPARE(QString::fromStdString(o.eval.devices[0].name), QString("design machine (2 vCPU EPYC)"));
+            QSignalSpy done(&w, &MainWindow::studyFinished);
+            w.runAction()->trigger();
+            QVERIFY(done.wait(180000));
+            id = w.studyId();
+            QVERIFY(w.store()->study(id).options.eval.devices == o.eval.devices);
+            // Back to this machine: no profile, the clock is the user's again.
+            device->setCurrentIndex(0);
+            QVERIFY(clock->isEnabled());
+            QVERIFY(panel->options().eval.devices.empty());
+        }
+        MainWindow again;
+        QVERIFY(again.openProject(proj));
+        auto* device = again.studyPanel()->findChild<QComboBox*>("device");
+        QCOMPARE(device->currentIndex(), 1); // the reopened study shows its profile
+        QCOMPARE(again.studyPanel()->options().eval.devices.size(), size_t{1});
+    }
+
     void smallStudyFillsTheViewsWhileTheWindowStaysResponsive()
     {
         const QString proj = tmpPath("gui_study.mpcproj");
