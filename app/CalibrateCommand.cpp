@@ -12,7 +12,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <unistd.h>
@@ -32,16 +31,6 @@ struct CalibrateArgs {
     int settings = 0; ///< 0: 200 for the fast solver, 120 for Ipopt
     CalibrationOptions o;
 };
-
-std::string utcNow()
-{
-    const std::time_t t = std::time(nullptr);
-    std::tm tm{};
-    gmtime_r(&t, &tm);
-    char b[32];
-    std::strftime(b, sizeof b, "%Y-%m-%dT%H:%M:%SZ", &tm);
-    return b;
-}
 
 std::string percent(double v)
 {
@@ -77,9 +66,7 @@ int runCalibrate(CalibrateArgs& a)
     std::shared_ptr<const OcpModel> model;
     try {
         a.o.solver = parseEnum<SolverKind>(a.solver);
-        if (a.settings == 0) // Ipopt's solves cost a hundred times more: fewer, to stay within a minute
-            a.settings = a.o.solver == SolverKind::Ipopt ? 120 : 200;
-        a.o.settings = a.settings;
+        a.o.settings = a.settings ? a.settings : defaultCalibrationSettings(a.o.solver);
         a.o.bounds.validate();
         if (a.o.settings < 2 || a.o.settings > 10000 || a.o.scenariosPerSetting < 1 || a.o.scenariosPerSetting > 1000 ||
             a.o.maxUpdates < 1 || a.o.maxUpdates > 100000)
@@ -137,7 +124,7 @@ int runCalibrate(CalibrateArgs& a)
             d.name = a.name.empty() ? std::string(host) : a.name;
             d.processor = a.processor.empty() ? machineDescription() : a.processor;
         }
-        d.date = utcNow();
+        d.date = utcTimestamp();
         d.validate();
     } catch (const std::exception& e) {
         std::cerr << "mpctuner calibrate: " << e.what() << "\n";

@@ -5,7 +5,9 @@
 
 #include "StudyReport.h"
 #include "design/Study.h"
+#include "device/ProfileCache.h"
 #include "exec/WorkerPool.h"
+#include "ocp/OcpModel.h"
 #include "problem/ProblemReader.h"
 #include "session/StudySession.h"
 
@@ -13,6 +15,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -81,7 +84,7 @@ struct StudyArgs {
     StudyOptions o;
     // Thread CPU time: unlike wall time it does not grow when workers share the machine
     // (README, "Parallel load and the clock").
-    std::string clock; ///< empty: cpu, or model with --device
+    std::string clock; ///< empty: the model clock of --device, or of this machine's cached profile
     std::vector<std::string> devices;
     std::string hessian = "gauss-newton";
     std::string solver = "ipopt";
@@ -147,6 +150,41 @@ int runSession(StudySession& session, int jobs, const std::string& json, Project
 
 namespace {
 
+/// This machine's profile for each solver the study uses, cached beside the native libraries;
+/// says once what it did.
+std::vector<DeviceProfile> thisMachineProfiles(const Problem& problem, const std::string& file, const StudyOptions& o)
+{
+    o.bounds.validate();
+    std::shared_ptr<const OcpModel> model;
+    std::vector<DeviceProfile> out;
+    for (SolverKind k : {SolverKind::Ipopt, SolverKind::Fast}) {
+        if (k != o.eval.solverKind && !o.sampleSolver)
+            continue;
+        if (!model)
+            model = OcpModel::compile(problem, file);
+        CalibrationOptions co;
+        co.solver = k;
+        co.settings = defaultCalibrationSettings(k);
+        co.bounds = o.bounds;
+        co.T = o.eval.sim.T;
+        co.sim = o.eval.sim;
+        co.solverOptions = o.eval.solver;
+        const auto t0 = std::chrono::steady_clock::now();
+        if (!std::filesystem::exists(cachedProfilePath(model->model().hash(), k)))
+            std::cerr << "calibrating this machine for the " << toString(k)
+                      << " solver on this problem (once; mpctuner calibrate shows the details)...\n";
+        const CachedProfile c = thisMachineProfile(model, co);
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::cerr << "device: this machine's profile for the " << toString(k) << " solver ("
+                  << (c.calibrated ? "calibrated now in " + std::to_string(static_cast<int>(s + 0.5)) + " s, "
+                                   : std::string("calibrated ") + c.profile.date + ", ")
+                  << (c.path.empty() ? std::string("not cached") : "cached in " + c.path)
+                  << "); --device FILE for another device, --clock cpu to time the solves instead\n";
+        out.push_back(c.profile);
+    }
+    return out;
+}
+
 int runStudyCommand(StudyArgs& a)
 {
     ReadResult rr = readProblemFile(a.file);
@@ -166,10 +204,22 @@ int runStudyCommand(StudyArgs& a)
         std::cerr << "mpctuner study: " << e.what() << "\n";
         return 1;
     }
+    if (a.devices.empty() && a.clock.empty()) {
+        // Neither a device nor a clock named: this machine's profile, so that the verdicts do not
+        // move with the load or from run to run.
+        try {
+            a.o.eval.solverKind = parseEnum<SolverKind>(a.solver);
+            a.o.eval.devices = thisMachineProfiles(*rr.problem, a.file, a.o);
+        } catch (const CompileError& e) {
+            std::cerr << e.what() << "\n";
+            return 1;
+        } catch (const std::exception& e) {
+            std::cerr << "mpctuner study: " << e.what() << "\n";
+            return 2;
+        }
+    }
     try {
-        a.o.eval.clock = !a.clock.empty()    ? parseEnum<ClockKind>(a.clock)
-                         : a.devices.empty() ? ClockKind::Cpu
-                                             : ClockKind::Model;
+        a.o.eval.clock = a.clock.empty() ? ClockKind::Model : parseEnum<ClockKind>(a.clock);
         a.o.eval.solver.hessian = parseEnum<HessianMode>(a.hessian);
         a.o.alphaSearch = parseEnum<AlphaSearch>(a.alphaSearch);
         a.o.eval.solverKind = parseEnum<SolverKind>(a.solver);
@@ -236,7 +286,9 @@ void addStudyCommand(CLI::App& app, int& exitCode)
     cmd->add_option("--eps", o.eps, "alpha precision of the dichotomy")->capture_default_str();
     cmd->add_option("--seed", o.seed, "seed of the sigma sampling")->capture_default_str();
     cmd->add_option("--scenario-seed", o.scenarioSeed, "seed of the scenario batches")->capture_default_str();
-    cmd->add_option("--clock", a->clock, "wall | cpu | model (default: cpu; with --device: model)");
+    cmd->add_option("--clock", a->clock,
+                    "wall | cpu | model (the reference costs); default: the --device profile, or this machine's, "
+                    "calibrated on first use and cached");
     cmd->add_option("--device", a->devices,
                     "device profile (mpctuner calibrate): the model clock with its costs and margin; one per solver");
     cmd->add_option("--hessian", a->hessian, "gauss-newton | exact | limited-memory")->capture_default_str();

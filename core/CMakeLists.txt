@@ -69,7 +69,7 @@ mpct_layer(exec SOURCES exec/Protocol.cpp exec/ThreadExecutor.cpp exec/WorkerPoo
 mpct_layer(store SOURCES store/Export.cpp store/ProjectFile.cpp store/ProjectStore.cpp store/Schema.cpp store/Sqlite.cpp
   store/StudyRecord.cpp
   LAYERS codec PUBLIC SQLite::SQLite3)
-mpct_layer(device SOURCES device/Calibration.cpp device/ProfileFile.cpp device/TimesCsv.cpp
+mpct_layer(device SOURCES device/Calibration.cpp device/ProfileCache.cpp device/ProfileFile.cpp device/TimesCsv.cpp
   LAYERS design PRIVATE toml11::toml11)
 mpct_layer(session SOURCES session/StudySession.cpp LAYERS exec store device)
 

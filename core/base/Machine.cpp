@@ -1,6 +1,10 @@
 #include "base/Machine.h"
 
+#include <cerrno>
+#include <cstdlib>
+#include <ctime>
 #include <fstream>
+#include <sys/stat.h>
 #include <thread>
 #include <unistd.h>
 
@@ -45,6 +49,39 @@ unsigned long long fnv1a64(const std::string& s, unsigned long long h)
         h *= 1099511628211ull;
     }
     return h;
+}
+
+std::string cacheDirectory()
+{
+    if (const char* d = std::getenv("MPCT_CACHE_DIR"); d && *d)
+        return d;
+    if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x)
+        return std::string(x) + "/mpctuner";
+    if (const char* h = std::getenv("HOME"); h && *h)
+        return std::string(h) + "/.cache/mpctuner";
+    const char* t = std::getenv("TMPDIR");
+    return std::string(t && *t ? t : "/tmp") + "/mpctuner-" + std::to_string(getuid());
+}
+
+std::string utcTimestamp()
+{
+    const std::time_t t = std::time(nullptr);
+    std::tm tm{};
+    gmtime_r(&t, &tm);
+    char b[32];
+    std::strftime(b, sizeof b, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    return b;
+}
+
+bool makeDirectories(const std::string& path)
+{
+    for (size_t i = 1; i <= path.size(); ++i)
+        if (i == path.size() || path[i] == '/') {
+            const std::string part = path.substr(0, i);
+            if (mkdir(part.c_str(), 0755) != 0 && errno != EEXIST)
+                return false;
+        }
+    return true;
 }
 
 } // namespace mpct

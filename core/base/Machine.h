@@ -13,6 +13,13 @@ std::string machineDescription();
 std::string machineSignature();
 /// FNV-1a, 64 bits, continuing from `h`: a content hash for caches and labels, not a security
 /// measure.
+/// Where mpctuner keeps what it makes once per machine (native libraries, device profiles):
+/// MPCT_CACHE_DIR, else $XDG_CACHE_HOME/mpctuner, ~/.cache/mpctuner, $TMPDIR/mpctuner-<uid>.
+std::string cacheDirectory();
+/// "2026-12-16T13:44:33Z".
+std::string utcTimestamp();
+/// mkdir -p; false if a part cannot be made.
+bool makeDirectories(const std::string& path);
 unsigned long long fnv1a64(const std::string& s, unsigned long long h = 14695981039346656037ull);
 
 } // namespace mpct

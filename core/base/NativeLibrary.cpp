@@ -28,28 +28,6 @@ std::string envOr(const char* name, const std::string& fallback)
     return v && *v ? std::string(v) : fallback;
 }
 
-std::string cacheDirectory()
-{
-    if (const char* d = std::getenv("MPCT_CACHE_DIR"); d && *d)
-        return d;
-    if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x)
-        return std::string(x) + "/mpctuner";
-    if (const char* h = std::getenv("HOME"); h && *h)
-        return std::string(h) + "/.cache/mpctuner";
-    return envOr("TMPDIR", "/tmp") + "/mpctuner-" + std::to_string(getuid());
-}
-
-bool makeDirectories(const std::string& path)
-{
-    for (size_t i = 1; i <= path.size(); ++i)
-        if (i == path.size() || path[i] == '/') {
-            const std::string part = path.substr(0, i);
-            if (mkdir(part.c_str(), 0755) != 0 && errno != EEXIST)
-                return false;
-        }
-    return true;
-}
-
 std::string readFile(const std::string& path)
 {
     std::ifstream in(path);

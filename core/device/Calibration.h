@@ -41,6 +41,10 @@ struct CalibrationOptions {
     double coverage = 0.99;
 };
 
+/// Settings a calibration draws by default: 200 for the fast solver, 120 for Ipopt (whose
+/// solves cost a hundred times more), so that either takes well under a minute on PVTOL.
+int defaultCalibrationSettings(SolverKind solver);
+
 /// Measures this machine: the solves of options.settings x options.scenariosPerSetting closed
 /// loops, in closed-loop order. `progress(done, total)` after each closed loop.
 std::vector<TimedSolve> measureSolves(std::shared_ptr<const OcpModel> model, const CalibrationOptions& options,

@@ -493,3 +493,33 @@ TEST(Cli, CalibrateWritesAProfileAndAFixedProfileMakesStudiesIdenticalUnderLoad)
     EXPECT_EQ(cstr.code, 1);
     EXPECT_NE(cstr.out.find("was calibrated for another model"), std::string::npos) << cstr.out;
 }
+
+TEST(Cli, WithoutDeviceOrClockAStudyUsesThisMachinesCachedProfile)
+{
+    const std::string cache = tmp("cache");
+    std::filesystem::remove_all(cache);
+    ::setenv("MPCT_CACHE_DIR", cache.c_str(), 1);
+    const std::string study =
+        "study " + example("cstr.toml") + " --trials 4 --batches 2 --batch-size 2 --solver fast --seed 2 --json ";
+    const Outcome first = run(study + tmp("first.json"));
+    const Outcome second = run(study + tmp("second.json"));
+    ::unsetenv("MPCT_CACHE_DIR");
+    ASSERT_EQ(first.code, 0) << first.out;
+    ASSERT_EQ(second.code, 0) << second.out;
+    EXPECT_NE(first.out.find("calibrating this machine for the fast solver"), std::string::npos) << first.out;
+    EXPECT_NE(first.out.find("device: this machine's profile for the fast solver (calibrated now in"),
+              std::string::npos)
+        << first.out;
+    EXPECT_EQ(second.out.find("calibrating this machine"), std::string::npos) << second.out;
+    EXPECT_NE(second.out.find("cached in " + cache + "/devices/"), std::string::npos) << second.out;
+    // The cached profile decides: the same verdicts on the second run, whatever the load.
+    const auto a = readJson(tmp("first.json")), b = readJson(tmp("second.json"));
+    EXPECT_EQ(a["candidates"], b["candidates"]);
+    EXPECT_EQ(a["options"]["evaluation"]["clock"], "model");
+    EXPECT_EQ(a["options"]["evaluation"]["devices"][0]["name"], "this machine");
+    EXPECT_EQ(a["options"]["evaluation"]["devices"], b["options"]["evaluation"]["devices"]);
+    size_t files = 0;
+    for (const auto& e : std::filesystem::directory_iterator(cache + "/devices"))
+        files += e.path().string().ends_with(".fast.device.toml");
+    EXPECT_EQ(files, 1u);
+}

@@ -1,0 +1,48 @@
+#include "device/ProfileCache.h"
+
+#include "base/Machine.h"
+#include "device/ProfileFile.h"
+#include "ocp/OcpModel.h"
+
+#include <cstdio>
+
+namespace mpct {
+
+std::string cachedProfilePath(const std::string& modelHash, SolverKind solver)
+{
+    char machine[17];
+    std::snprintf(machine, sizeof machine, "%016llx", fnv1a64(machineSignature()));
+    return cacheDirectory() + "/devices/" + machine + "-" + modelHash + "." + toString(solver) + ".device.toml";
+}
+
+CachedProfile thisMachineProfile(std::shared_ptr<const OcpModel> model, const CalibrationOptions& options,
+                                 const std::function<void(int, int)>& progress)
+{
+    const std::string hash = model->model().hash();
+    CachedProfile c;
+    c.path = cachedProfilePath(hash, options.solver);
+    try {
+        c.profile = readProfileFile(c.path);
+        if (c.profile.modelHash == hash && c.profile.solver == options.solver)
+            return c;
+    } catch (const ProfileError&) {
+        // absent or damaged: made again
+    }
+    const std::vector<TimedSolve> solves = measureSolves(model, options, progress);
+    c.profile = profileFromSolves(solves, options.solver, hash, options.coverage);
+    c.profile.name = "this machine";
+    c.profile.processor = machineDescription();
+    c.profile.source = "measured on this machine (thread CPU time), " + std::to_string(solves.size()) +
+                       " solves, cached on first use";
+    c.profile.date = utcTimestamp();
+    c.calibrated = true;
+    try {
+        makeDirectories(c.path.substr(0, c.path.rfind('/')));
+        writeProfileFile(c.path, c.profile);
+    } catch (const std::exception&) {
+        c.path.clear(); // not cached; the study still has its profile
+    }
+    return c;
+}
+
+} // namespace mpct
