@@ -32,8 +32,8 @@ CachedProfile thisMachineProfile(std::shared_ptr<const OcpModel> model, const Ca
     c.profile = profileFromSolves(solves, options.solver, hash, options.coverage);
     c.profile.name = "this machine";
     c.profile.processor = machineDescription();
-    c.profile.source = "measured on this machine (thread CPU time), " + std::to_string(solves.size()) +
-                       " solves, cached on first use";
+    c.profile.source =
+        "measured on this machine (thread CPU time), " + std::to_string(solves.size()) + " solves, cached on first use";
     c.profile.date = utcTimestamp();
     c.calibrated = true;
     try {

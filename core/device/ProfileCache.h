@@ -14,7 +14,7 @@ namespace mpct {
 
 struct CachedProfile {
     DeviceProfile profile;
-    std::string path;       ///< where it is kept
+    std::string path;        ///< where it is kept
     bool calibrated = false; ///< made now (else read from the cache)
 };
 

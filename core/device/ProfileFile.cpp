@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <set>
@@ -201,9 +202,13 @@ DeviceProfile readProfile(const std::string& text, const std::string& fileName)
 
 DeviceProfile readProfileFile(const std::string& path)
 {
-    std::ifstream f(path, std::ios::binary);
-    if (!f)
+    std::ifstream f(path, std::ios::binary | std::ios::ate);
+    if (!f || !std::filesystem::is_regular_file(path))
         throw ProfileError(path + ": cannot open the device profile");
+    if (f.tellg() > (1 << 20)) // refused before it is read into memory
+        throw ProfileError(path + ":1:1: a device profile is a few hundred bytes; this file has " +
+                           std::to_string(static_cast<long long>(f.tellg())));
+    f.seekg(0);
     std::ostringstream os;
     os << f.rdbuf();
     return readProfile(os.str(), path);

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -114,9 +115,12 @@ std::vector<TimedSolve> readTimesCsv(const std::string& text, const std::string&
 
 std::vector<TimedSolve> readTimesCsvFile(const std::string& path)
 {
-    std::ifstream f(path, std::ios::binary);
-    if (!f)
+    std::ifstream f(path, std::ios::binary | std::ios::ate);
+    if (!f || !std::filesystem::is_regular_file(path))
         throw TimesCsvError(path + ": cannot open");
+    if (static_cast<size_t>(f.tellg()) > kMaxBytes) // refused before it is read into memory
+        throw TimesCsvError(path + ":1:1: larger than 256 MiB");
+    f.seekg(0);
     std::ostringstream os;
     os << f.rdbuf();
     return readTimesCsv(os.str(), path);
