@@ -1,35 +1,35 @@
-<?xml version='1.0' encoding='utf-8'?>
+<?xml version="1.0" encoding="utf-8"?>
 <!DOCTYPE TS>
 <TS version="2.1" language="fr_FR">
 <context>
     <name>QApplication</name>
     <message>
-        <location filename="../app/workbench.cpp" line="38" />
+        <location filename="../app/workbench.cpp" line="38"/>
         <source>Real-time NMPC tuning workbench</source>
         <translation>Atelier de réglage de NMPC temps réel</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="41" />
+        <location filename="../app/workbench.cpp" line="41"/>
         <source>Open this project file.</source>
         <translation>Ouvrir ce fichier de projet.</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="42" />
+        <location filename="../app/workbench.cpp" line="42"/>
         <source>Load this problem document.</source>
         <translation>Charger ce document de problème.</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="43" />
+        <location filename="../app/workbench.cpp" line="43"/>
         <source>Show this flow tab (0-3).</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="44" />
+        <location filename="../app/workbench.cpp" line="44"/>
         <source>Show this results tab (0-3).</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="45" />
+        <location filename="../app/workbench.cpp" line="45"/>
         <source>Save a screenshot of the window and exit.</source>
         <translation>Enregistrer une capture de la fenêtre et quitter.</translation>
     </message>
@@ -37,50 +37,50 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="243" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="247"/>
         <source>alpha</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="246" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="250"/>
         <source>(pi_i - lower) / (upper - lower)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
     <name>mpct::gui::CandidateModel</name>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="36" />
+        <location filename="../widgets/CandidateModel.cpp" line="37"/>
         <source>status</source>
         <translation>état</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="38" />
+        <location filename="../widgets/CandidateModel.cpp" line="39"/>
         <source>cost</source>
         <translation>coût</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="40" />
+        <location filename="../widgets/CandidateModel.cpp" line="41"/>
         <source>exclusion reason</source>
-        <translation>motif d'exclusion</translation>
+        <translation>motif d&apos;exclusion</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="62" />
+        <location filename="../widgets/CandidateModel.cpp" line="66"/>
         <source>admissible</source>
         <translation>admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="62" />
+        <location filename="../widgets/CandidateModel.cpp" line="66"/>
         <source>excluded</source>
         <translation>exclu</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="62" />
+        <location filename="../widgets/CandidateModel.cpp" line="66"/>
         <source>pending</source>
         <translation>en attente</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="81" />
+        <location filename="../widgets/CandidateModel.cpp" line="127"/>
         <source>%1 in batch %2, scenario %3 (alpha %4)</source>
         <translation>%1 au lot %2, scénario %3 (alpha %4)</translation>
     </message>
@@ -88,398 +88,417 @@
 <context>
     <name>mpct::gui::ExportDialog</name>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="21" />
-        <location filename="../widgets/ExportDialog.cpp" line="78" />
+        <location filename="../widgets/ExportDialog.cpp" line="21"/>
+        <location filename="../widgets/ExportDialog.cpp" line="78"/>
         <source>Export</source>
         <translation>Exporter</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="23" />
+        <location filename="../widgets/ExportDialog.cpp" line="23"/>
         <source>Chosen setting as JSON</source>
         <translation>Réglage choisi en JSON</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="24" />
+        <location filename="../widgets/ExportDialog.cpp" line="24"/>
         <source>Chosen setting as a C header</source>
         <translation>Réglage choisi en en-tête C</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="25" />
+        <location filename="../widgets/ExportDialog.cpp" line="25"/>
         <source>Admissible settings as CSV</source>
         <translation>Réglages admissibles en CSV</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="26" />
+        <location filename="../widgets/ExportDialog.cpp" line="26"/>
         <source>Per-scenario indicators as CSV</source>
         <translation>Indicateurs par scénario en CSV</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="29" />
+        <location filename="../widgets/ExportDialog.cpp" line="29"/>
         <source>best admissible</source>
         <translation>meilleur admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="32" />
+        <location filename="../widgets/ExportDialog.cpp" line="32"/>
         <source>Browse...</source>
         <translation>Parcourir...</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="35" />
+        <location filename="../widgets/ExportDialog.cpp" line="35"/>
         <source>JSON (*.json)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="36" />
+        <location filename="../widgets/ExportDialog.cpp" line="36"/>
         <source>C header (*.h)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="37" />
+        <location filename="../widgets/ExportDialog.cpp" line="37"/>
         <source>CSV (*.csv)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="38" />
+        <location filename="../widgets/ExportDialog.cpp" line="38"/>
         <source>Export to</source>
         <translation>Exporter vers</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="46" />
+        <location filename="../widgets/ExportDialog.cpp" line="46"/>
         <source>Format</source>
         <translation>Format</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="47" />
+        <location filename="../widgets/ExportDialog.cpp" line="47"/>
         <source>Candidate</source>
         <translation>Candidat</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="48" />
+        <location filename="../widgets/ExportDialog.cpp" line="48"/>
         <source>File</source>
         <translation>Fichier</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="63" />
+        <location filename="../widgets/ExportDialog.cpp" line="63"/>
         <source>Cannot write %1: %2</source>
-        <translation>Impossible d'écrire %1 : %2</translation>
+        <translation>Impossible d&apos;écrire %1 : %2</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="78" />
+        <location filename="../widgets/ExportDialog.cpp" line="78"/>
         <source>Choose a file to export to.</source>
         <translation>Choisissez un fichier de destination.</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="84" />
+        <location filename="../widgets/ExportDialog.cpp" line="84"/>
         <source>Export failed</source>
-        <translation>Échec de l'export</translation>
+        <translation>Échec de l&apos;export</translation>
     </message>
 </context>
 <context>
     <name>mpct::gui::MainWindow</name>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="46" />
+        <location filename="../widgets/MainWindow.cpp" line="48"/>
         <source>1 Problem</source>
         <translation>1 Problème</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="47" />
+        <location filename="../widgets/MainWindow.cpp" line="49"/>
         <source>2 Search space</source>
         <translation>2 Espace de recherche</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="48" />
+        <location filename="../widgets/MainWindow.cpp" line="50"/>
         <source>3 Study</source>
         <translation>3 Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="49" />
+        <location filename="../widgets/MainWindow.cpp" line="51"/>
         <source>4 Results</source>
         <translation>4 Résultats</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="62" />
+        <location filename="../widgets/MainWindow.cpp" line="64"/>
         <source>Study %1 interrupted; Study &gt; Resume continues it</source>
         <translation>Étude %1 interrompue ; Étude &gt; Reprendre la poursuit</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="63" />
+        <location filename="../widgets/MainWindow.cpp" line="65"/>
         <source>Study %1 finished</source>
         <translation>Étude %1 terminée</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="68" />
+        <location filename="../widgets/MainWindow.cpp" line="71"/>
         <source>Study failed</source>
-        <translation>Échec de l'étude</translation>
+        <translation>Échec de l&apos;étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="68" />
+        <location filename="../widgets/MainWindow.cpp" line="72"/>
         <source>
 
 Everything evaluated so far is in the project file; Study &gt; Resume continues.</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="73" />
+        <location filename="../widgets/MainWindow.cpp" line="77"/>
         <source>problem valid</source>
         <translation>problème valide</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="73" />
+        <location filename="../widgets/MainWindow.cpp" line="77"/>
         <source>problem has errors</source>
         <translation>le problème contient des erreurs</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="93" />
+        <location filename="../widgets/MainWindow.cpp" line="97"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="94" />
+        <location filename="../widgets/MainWindow.cpp" line="98"/>
         <source>&amp;New project</source>
         <translation>&amp;Nouveau projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="105" />
+        <location filename="../widgets/MainWindow.cpp" line="109"/>
         <source>&amp;Open project...</source>
         <translation>&amp;Ouvrir un projet...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="106" />
-        <location filename="../widgets/MainWindow.cpp" line="260" />
+        <location filename="../widgets/MainWindow.cpp" line="111"/>
+        <location filename="../widgets/MainWindow.cpp" line="276"/>
+        <location filename="../widgets/MainWindow.cpp" line="290"/>
         <source>Open project</source>
         <translation>Ouvrir un projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="106" />
-        <location filename="../widgets/MainWindow.cpp" line="124" />
-        <location filename="../widgets/MainWindow.cpp" line="135" />
+        <location filename="../widgets/MainWindow.cpp" line="111"/>
+        <location filename="../widgets/MainWindow.cpp" line="131"/>
+        <location filename="../widgets/MainWindow.cpp" line="148"/>
         <source>MPC Tuner projects (*.mpcproj)</source>
         <translation>Projets MPC Tuner (*.mpcproj)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="111" />
+        <location filename="../widgets/MainWindow.cpp" line="116"/>
         <source>Open problem &amp;document...</source>
         <translation>Ouvrir un &amp;document de problème...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="112" />
-        <location filename="../widgets/MainWindow.cpp" line="117" />
+        <location filename="../widgets/MainWindow.cpp" line="118"/>
+        <location filename="../widgets/MainWindow.cpp" line="123"/>
         <source>Open problem</source>
         <translation>Ouvrir un problème</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="112" />
+        <location filename="../widgets/MainWindow.cpp" line="118"/>
         <source>Problem documents (*.toml)</source>
         <translation>Documents de problème (*.toml)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="117" />
+        <location filename="../widgets/MainWindow.cpp" line="123"/>
         <source>Cannot read %1</source>
         <translation>Impossible de lire %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="120" />
+        <location filename="../widgets/MainWindow.cpp" line="126"/>
         <source>Open &amp;recent</source>
         <translation>Projets &amp;récents</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="122" />
+        <location filename="../widgets/MainWindow.cpp" line="128"/>
         <source>&amp;Save</source>
         <translation>&amp;Enregistrer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="124" />
-        <location filename="../widgets/MainWindow.cpp" line="314" />
+        <location filename="../widgets/MainWindow.cpp" line="130"/>
+        <location filename="../widgets/MainWindow.cpp" line="142"/>
+        <location filename="../widgets/MainWindow.cpp" line="342"/>
         <source>Save project</source>
         <translation>Enregistrer le projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="131" />
-        <location filename="../widgets/MainWindow.cpp" line="320" />
+        <location filename="../widgets/MainWindow.cpp" line="140"/>
+        <location filename="../widgets/MainWindow.cpp" line="348"/>
         <source>Saved %1</source>
         <translation>%1 enregistré</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="134" />
+        <location filename="../widgets/MainWindow.cpp" line="146"/>
         <source>Save project &amp;as...</source>
         <translation>Enregistrer le projet &amp;sous...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="135" />
+        <location filename="../widgets/MainWindow.cpp" line="147"/>
         <source>Save project as</source>
         <translation>Enregistrer le projet sous</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="140" />
+        <location filename="../widgets/MainWindow.cpp" line="153"/>
         <source>&amp;Export...</source>
         <translation>E&amp;xporter...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="142" />
+        <location filename="../widgets/MainWindow.cpp" line="155"/>
         <source>Export</source>
         <translation>Exporter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="142" />
+        <location filename="../widgets/MainWindow.cpp" line="155"/>
         <source>Run or open a finished study first.</source>
-        <translation>Lancez ou ouvrez d'abord une étude terminée.</translation>
+        <translation>Lancez ou ouvrez d&apos;abord une étude terminée.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="148" />
+        <location filename="../widgets/MainWindow.cpp" line="161"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="151" />
+        <location filename="../widgets/MainWindow.cpp" line="164"/>
         <source>E&amp;xamples</source>
         <translation>E&amp;xemples</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="152" />
+        <location filename="../widgets/MainWindow.cpp" line="165"/>
         <source>PVTOL aircraft (paper Sec. V)</source>
         <translation>Avion PVTOL (article, sect. V)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="153" />
+        <location filename="../widgets/MainWindow.cpp" line="166"/>
         <source>CSTR reactor</source>
         <translation>Réacteur CSTR</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="155" />
+        <location filename="../widgets/MainWindow.cpp" line="168"/>
         <source>&amp;Study</source>
         <translation>É&amp;tude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="156" />
+        <location filename="../widgets/MainWindow.cpp" line="169"/>
         <source>&amp;Run</source>
         <translation>&amp;Lancer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="158" />
-        <location filename="../widgets/MainWindow.cpp" line="343" />
-        <location filename="../widgets/MainWindow.cpp" line="402" />
+        <location filename="../widgets/MainWindow.cpp" line="171"/>
+        <location filename="../widgets/MainWindow.cpp" line="371"/>
+        <location filename="../widgets/MainWindow.cpp" line="457"/>
         <source>&amp;Pause</source>
         <translation>&amp;Pause</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="160" />
+        <location filename="../widgets/MainWindow.cpp" line="173"/>
         <source>&amp;Cancel</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="162" />
+        <location filename="../widgets/MainWindow.cpp" line="175"/>
         <source>Resume &amp;interrupted study</source>
-        <translation>Reprendre l'étude &amp;interrompue</translation>
+        <translation>Reprendre l&apos;étude &amp;interrompue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="166" />
+        <location filename="../widgets/MainWindow.cpp" line="179"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="167" />
+        <location filename="../widgets/MainWindow.cpp" line="181"/>
         <source>System default</source>
         <translation>Langue du système</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="171" />
+        <location filename="../widgets/MainWindow.cpp" line="185"/>
         <source>Language</source>
         <translation>Langue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="171" />
+        <location filename="../widgets/MainWindow.cpp" line="186"/>
         <source>The language changes the next time the workbench starts.</source>
-        <translation>La langue change au prochain démarrage de l'atelier.</translation>
+        <translation>La langue change au prochain démarrage de l&apos;atelier.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="174" />
+        <location filename="../widgets/MainWindow.cpp" line="189"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="175" />
+        <location filename="../widgets/MainWindow.cpp" line="190"/>
         <source>&amp;About</source>
         <translation>À &amp;propos</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="176" />
+        <location filename="../widgets/MainWindow.cpp" line="192"/>
         <source>About MPC Tuner Workbench</source>
         <translation>À propos de MPC Tuner Workbench</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="177" />
+        <location filename="../widgets/MainWindow.cpp" line="193"/>
         <source>&lt;b&gt;MPC Tuner Workbench&lt;/b&gt; %1&lt;p&gt;Chooses the implementation parameters of a nonlinear MPC controller (updating period, prediction precision, horizon, control parameterization, penalties, iteration limit) so that it is real-time feasible on a target device, keeps its constraints and contracts, certified over random scenarios.&lt;p&gt;Method: M. Alamir, &lt;i&gt;A real-time NMPC tuning package&lt;/i&gt; (the tractable sigma/alpha algorithm, Sec. III).</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="185" />
+        <location filename="../widgets/MainWindow.cpp" line="201"/>
         <source>Study</source>
         <translation>Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="223" />
+        <location filename="../widgets/MainWindow.cpp" line="239"/>
         <source>(no project)</source>
         <translation>(pas de projet)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="224" />
+        <location filename="../widgets/MainWindow.cpp" line="240"/>
         <source>%1 - MPC Tuner Workbench</source>
         <translation>%1 - MPC Tuner Workbench</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="258" />
+        <location filename="../widgets/MainWindow.cpp" line="274"/>
         <source>Opened read-only: %1</source>
         <translation>Ouvert en lecture seule : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="344" />
-        <location filename="../widgets/MainWindow.cpp" line="403" />
+        <location filename="../widgets/MainWindow.cpp" line="321"/>
+        <source>Show study</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="372"/>
+        <location filename="../widgets/MainWindow.cpp" line="458"/>
         <source>running</source>
         <translation>en cours</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="344" />
+        <location filename="../widgets/MainWindow.cpp" line="372"/>
         <source>idle</source>
         <translation>inactif</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="354" />
-        <location filename="../widgets/MainWindow.cpp" line="364" />
+        <location filename="../widgets/MainWindow.cpp" line="382"/>
+        <location filename="../widgets/MainWindow.cpp" line="388"/>
+        <location filename="../widgets/MainWindow.cpp" line="395"/>
         <source>Run study</source>
-        <translation>Lancer l'étude</translation>
+        <translation>Lancer l&apos;étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="354" />
+        <location filename="../widgets/MainWindow.cpp" line="382"/>
         <source>The problem has errors; they are listed under the editor.</source>
-        <translation>Le problème contient des erreurs ; elles sont listées sous l'éditeur.</translation>
+        <translation>Le problème contient des erreurs ; elles sont listées sous l&apos;éditeur.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="388" />
+        <location filename="../widgets/MainWindow.cpp" line="420"/>
+        <location filename="../widgets/MainWindow.cpp" line="422"/>
         <source>Resume study</source>
-        <translation>Reprendre l'étude</translation>
+        <translation>Reprendre l&apos;étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="406" />
+        <location filename="../widgets/MainWindow.cpp" line="438"/>
+        <source>This study may run up to %1 closed loops (%2 candidates, %3 x %4 scenarios), hours to days of computing. Run it?</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="445"/>
+        <source> (not run)</source>
+        <translation> (non exécutée)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="461"/>
         <source>Res&amp;ume</source>
         <translation>Rep&amp;rendre</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="407" />
+        <location filename="../widgets/MainWindow.cpp" line="462"/>
         <source>paused</source>
         <translation>en pause</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="428" />
+        <location filename="../widgets/MainWindow.cpp" line="488"/>
         <source>Simulate</source>
         <translation>Simuler</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="436" />
+        <location filename="../widgets/MainWindow.cpp" line="493"/>
         <source>Simulating candidate %1 on %2 scenarios...</source>
         <translation>Simulation du candidat %1 sur %2 scénarios...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="452" />
+        <location filename="../widgets/MainWindow.cpp" line="506"/>
         <source>Candidate %1 simulated</source>
         <translation>Candidat %1 simulé</translation>
     </message>
@@ -487,355 +506,372 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
 <context>
     <name>mpct::gui::ProblemEditor</name>
     <message>
-        <location filename="../widgets/ProblemEditor.cpp" line="73" />
+        <location filename="../widgets/ProblemEditor.cpp" line="72"/>
         <source>line %1, column %2: %3</source>
         <translation>ligne %1, colonne %2 : %3</translation>
     </message>
     <message>
-        <location filename="../widgets/ProblemEditor.cpp" line="97" />
+        <location filename="../widgets/ProblemEditor.cpp" line="98"/>
         <source>Valid: nx = %1, nu = %2, np = %3, nq = %4, nc = %5</source>
         <translation>Valide : nx = %1, nu = %2, np = %3, nq = %4, nc = %5</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/ProblemEditor.cpp" line="100" />
+        <location filename="../widgets/ProblemEditor.cpp" line="105"/>
         <source>%n error(s)</source>
         <translation>
-            <numerusform>%n erreur</numerusform><numerusform>%n erreurs</numerusform></translation>
+            <numerusform>%n erreur</numerusform>
+            <numerusform>%n erreurs</numerusform>
+        </translation>
     </message>
 </context>
 <context>
     <name>mpct::gui::ResultsPanel</name>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="105" />
+        <location filename="../widgets/ResultsPanel.cpp" line="107"/>
         <source>No study yet: set up the problem and the search space, then Study &gt; Run.</source>
-        <translation>Pas encore d'étude : préparez le problème et l'espace de recherche, puis Étude &gt; Lancer.</translation>
+        <translation>Pas encore d&apos;étude : préparez le problème et l&apos;espace de recherche, puis Étude &gt; Lancer.</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="111" />
+        <location filename="../widgets/ResultsPanel.cpp" line="113"/>
         <source>%v / %m</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="114" />
+        <location filename="../widgets/ResultsPanel.cpp" line="116"/>
         <source>Excluded configurations vs batch</source>
         <translation>Configurations exclues par lot</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="116" />
+        <location filename="../widgets/ResultsPanel.cpp" line="118"/>
         <source>Exclusions</source>
         <translation>Exclusions</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="134" />
+        <location filename="../widgets/ResultsPanel.cpp" line="136"/>
         <source>all candidates</source>
         <translation>tous les candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="135" />
+        <location filename="../widgets/ResultsPanel.cpp" line="137"/>
         <source>admissible</source>
         <translation>admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="136" />
+        <location filename="../widgets/ResultsPanel.cpp" line="138"/>
         <source>excluded</source>
         <translation>exclu</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="142" />
+        <location filename="../widgets/ResultsPanel.cpp" line="144"/>
         <source>Show</source>
         <translation>Afficher</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="147" />
+        <location filename="../widgets/ResultsPanel.cpp" line="149"/>
         <source>Candidates</source>
         <translation>Candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="149" />
+        <location filename="../widgets/ResultsPanel.cpp" line="151"/>
         <source>Cost vs worst real-time margin C_RT (admissible settings; click to select)</source>
         <translation>Coût en fonction de la pire marge temps réel C_RT (réglages admissibles ; cliquer pour choisir)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="151" />
+        <location filename="../widgets/ResultsPanel.cpp" line="153"/>
         <source>Trade-off</source>
         <translation>Compromis</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="155" />
+        <location filename="../widgets/ResultsPanel.cpp" line="157"/>
         <source>States (dashed: set-points)</source>
         <translation>États (tirets : consignes)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="155" />
+        <location filename="../widgets/ResultsPanel.cpp" line="157"/>
         <source>Controls (dashed: saturation)</source>
         <translation>Commandes (tirets : saturations)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="156" />
+        <location filename="../widgets/ResultsPanel.cpp" line="158"/>
         <source>Constraint violation (dashed: c_max)</source>
         <translation>Violation des contraintes (tirets : c_max)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="156" />
+        <location filename="../widgets/ResultsPanel.cpp" line="158"/>
         <source>Solver time per update (dashed: budget)</source>
         <translation>Temps de calcul par mise à jour (tirets : budget)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="157" />
+        <location filename="../widgets/ResultsPanel.cpp" line="159"/>
         <source>Open-loop cost J_ol(k)</source>
         <translation>Coût en boucle ouverte J_ol(k)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="166" />
+        <location filename="../widgets/ResultsPanel.cpp" line="168"/>
         <source>Simulate this candidate</source>
         <translation>Simuler ce candidat</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="168" />
+        <location filename="../widgets/ResultsPanel.cpp" line="171"/>
         <source>Runs the selected setting in closed loop on the scenarios of A0 and stores the trajectories</source>
         <translation>Simule le réglage choisi en boucle fermée sur les scénarios de A0 et enregistre les trajectoires</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="176" />
+        <location filename="../widgets/ResultsPanel.cpp" line="179"/>
         <source>Scenarios (select several to overlay)</source>
         <translation>Scénarios (en choisir plusieurs pour superposer)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="181" />
+        <location filename="../widgets/ResultsPanel.cpp" line="184"/>
         <source>Trajectories</source>
         <translation>Trajectoires</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="223" />
+        <location filename="../widgets/ResultsPanel.cpp" line="229"/>
+        <source>The closed loops of candidate %1 cannot be shown: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="234"/>
         <source>batch %1, scenario %2</source>
         <translation>lot %1, scénario %2</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="248" />
+        <location filename="../widgets/ResultsPanel.cpp" line="259"/>
         <source>Running: phase 1 (dichotomy on A0)...</source>
         <translation>En cours : phase 1 (dichotomie sur A0)...</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="267" />
+        <location filename="../widgets/ResultsPanel.cpp" line="290"/>
         <source>Study %1: %2 admissible of %3 candidates</source>
         <translation>Étude %1 : %2 admissibles sur %3 candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="269" />
+        <location filename="../widgets/ResultsPanel.cpp" line="292"/>
         <source> - they reached alpha = 1, the same setting for all, and it failed: on the Study tab, let phase 1 look for the largest admissible alpha</source>
-        <translation> - ils ont atteint alpha = 1, le même réglage pour tous, et il a échoué : dans l'onglet Étude, faites chercher à la phase 1 le plus grand alpha admissible</translation>
+        <translation> - ils ont atteint alpha = 1, le même réglage pour tous, et il a échoué : dans l&apos;onglet Étude, faites chercher à la phase 1 le plus grand alpha admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="292" />
+        <location filename="../widgets/ResultsPanel.cpp" line="315"/>
         <source>, about %1 s left</source>
         <translation>, environ %1 s restantes</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="293" />
+        <location filename="../widgets/ResultsPanel.cpp" line="316"/>
         <source>Running: phase %1, batch %2/%3, %4 evaluations, %5 excluded, %6 s elapsed%7</source>
         <translation>En cours : phase %1, lot %2/%3, %4 évaluations, %5 exclus, %6 s écoulées%7</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="310" />
+        <location filename="../widgets/ResultsPanel.cpp" line="338"/>
         <source>batch</source>
         <translation>lot</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="310" />
+        <location filename="../widgets/ResultsPanel.cpp" line="338"/>
         <source>excluded configurations</source>
         <translation>configurations exclues</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="351" />
+        <location filename="../widgets/ResultsPanel.cpp" line="381"/>
         <source>worst C_RT (negative: margin left)</source>
         <translation>pire C_RT (négatif : marge restante)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="352" />
+        <location filename="../widgets/ResultsPanel.cpp" line="382"/>
         <source>cost</source>
         <translation>coût</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="419" />
+        <location filename="../widgets/ResultsPanel.cpp" line="451"/>
         <source>violation</source>
         <translation>violation</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="425" />
+        <location filename="../widgets/ResultsPanel.cpp" line="457"/>
         <source>t_solver [ms]</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="428" />
-        <location filename="../widgets/ResultsPanel.cpp" line="464" />
+        <location filename="../widgets/ResultsPanel.cpp" line="460"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="507"/>
         <source>J_ol</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="452" />
+        <location filename="../widgets/ResultsPanel.cpp" line="468"/>
+        <source>modelled</source>
+        <translation>modélisé</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="470"/>
+        <source>measured</source>
+        <translation>mesuré</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="495"/>
         <source>min</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="453" />
+        <location filename="../widgets/ResultsPanel.cpp" line="496"/>
         <source>max</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="457" />
+        <location filename="../widgets/ResultsPanel.cpp" line="500"/>
         <source>c_max</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="458" />
+        <location filename="../widgets/ResultsPanel.cpp" line="501"/>
         <source>budget dev_acc*tau_u</source>
         <translation>budget dev_acc*tau_u</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="460" />
-        <location filename="../widgets/ResultsPanel.cpp" line="461" />
-        <location filename="../widgets/ResultsPanel.cpp" line="462" />
-        <location filename="../widgets/ResultsPanel.cpp" line="463" />
-        <location filename="../widgets/ResultsPanel.cpp" line="464" />
+        <location filename="../widgets/ResultsPanel.cpp" line="503"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="504"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="505"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="506"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="507"/>
         <source>t [s]</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="460" />
+        <location filename="../widgets/ResultsPanel.cpp" line="503"/>
         <source>x</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="461" />
+        <location filename="../widgets/ResultsPanel.cpp" line="504"/>
         <source>u</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="462" />
+        <location filename="../widgets/ResultsPanel.cpp" line="505"/>
         <source>max_i max(0, c_i)</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="463" />
+        <location filename="../widgets/ResultsPanel.cpp" line="506"/>
         <source>ms</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
     <name>mpct::gui::SearchSpacePanel</name>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="69" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="69"/>
         <source>Component</source>
         <translation>Composante</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="70" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="70"/>
         <source>Lower bound</source>
         <translation>Borne inférieure</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="71" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="71"/>
         <source>Upper bound</source>
         <translation>Borne supérieure</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="72" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="72"/>
         <source>Shape sigma</source>
         <translation>Forme sigma</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="73" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="74"/>
         <source>kappa (updating period / tau)</source>
         <translation>kappa (période de mise à jour / tau)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="73" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="74"/>
         <source>mu_d (prediction precision)</source>
         <translation>mu_d (précision de prédiction)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="73" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="74"/>
         <source>N_pred (horizon)</source>
         <translation>N_pred (horizon)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="74" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="75"/>
         <source>n_ctr (control instants)</source>
         <translation>n_ctr (instants de commande)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="74" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="75"/>
         <source>rho_f (terminal weight)</source>
         <translation>rho_f (poids terminal)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="74" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="75"/>
         <source>rho_cstr (constraint weight)</source>
         <translation>rho_cstr (poids des contraintes)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="75" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="76"/>
         <source>max_iter (solver iterations)</source>
         <translation>max_iter (itérations du solveur)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="97" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="98"/>
         <source>n_ctr rises from n_ctr_min to N_pred(alpha)</source>
         <translation>n_ctr croît de n_ctr_min à N_pred(alpha)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="109" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="111"/>
         <source>sigma &gt; 0: pi rises slowly then fast (alpha^sigma); sigma &lt; 0: fast then slowly</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="126" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="128"/>
         <source>Interpolate rho_f and rho_cstr on a log scale</source>
         <translation>Interpoler rho_f et rho_cstr en échelle logarithmique</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="128" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="130"/>
         <source>sigma_max</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="130" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="132"/>
         <source>n_ctr_min</source>
-        <translation type="unfinished" />
+        <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="150" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="152"/>
         <source>Sample candidates</source>
         <translation>Tirer des candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="152" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="154"/>
         <source>Show shapes</source>
         <translation>Afficher les formes</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="153" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="155"/>
         <source>Curves of</source>
         <translation>Courbes de</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="155" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="157"/>
         <source>sampled candidates for</source>
         <translation>candidats tirés pour</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="164" />
-        <location filename="../widgets/SearchSpacePanel.cpp" line="280" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="166"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="284"/>
         <source>pi_i(alpha), each normalised to its range</source>
         <translation>pi_i(alpha), chacune normalisée sur son intervalle</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="169" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="171"/>
         <source>Bounds and shapes</source>
         <translation>Bornes et formes</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="305" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="309"/>
         <source>%1(alpha) for %2 sampled candidates</source>
         <translation>%1(alpha) pour %2 candidats tirés</translation>
     </message>
@@ -843,218 +879,259 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
 <context>
     <name>mpct::gui::StudyPanel</name>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="51" />
+        <location filename="../widgets/StudyPanel.cpp" line="54"/>
         <source>thread CPU time</source>
         <translation>temps CPU du fil</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="52" />
+        <location filename="../widgets/StudyPanel.cpp" line="55"/>
         <source>wall time (as in the paper)</source>
-        <translation>temps réel écoulé (comme l'article)</translation>
+        <translation>temps réel écoulé (comme l&apos;article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="53" />
+        <location filename="../widgets/StudyPanel.cpp" line="56"/>
         <source>deterministic model</source>
         <translation>modèle déterministe</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="55" />
+        <location filename="../widgets/StudyPanel.cpp" line="58"/>
         <source>Gauss-Newton</source>
         <translation>Gauss-Newton</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="56" />
+        <location filename="../widgets/StudyPanel.cpp" line="59"/>
         <source>exact</source>
         <translation>exact</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="57" />
+        <location filename="../widgets/StudyPanel.cpp" line="60"/>
         <source>limited-memory (Ipopt)</source>
         <translation>mémoire limitée (Ipopt)</translation>
     </message>
     <message>
         <source>Worker processes (Ipopt cannot run in two threads of one process)</source>
-        <translation>Processus de calcul (Ipopt ne peut pas tourner dans deux fils d'un même processus)</translation>
+        <translation type="vanished">Processus de calcul (Ipopt ne peut pas tourner dans deux fils d&apos;un même processus)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="60" />
+        <location filename="../widgets/StudyPanel.cpp" line="63"/>
         <source>Ipopt (as in the paper)</source>
-        <translation>Ipopt (comme l'article)</translation>
+        <translation>Ipopt (comme l&apos;article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="61" />
+        <location filename="../widgets/StudyPanel.cpp" line="64"/>
         <source>fast dense solver (thread-safe)</source>
         <translation>solveur dense rapide (sûr en parallèle)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="62" />
+        <location filename="../widgets/StudyPanel.cpp" line="65"/>
         <source>Draw the solver per candidate (design component)</source>
         <translation>Tirer le solveur de chaque candidat (composante de réglage)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="66" />
+        <location filename="../widgets/StudyPanel.cpp" line="69"/>
         <source>largest real-time alpha (as in the paper)</source>
-        <translation>le plus grand alpha temps réel (comme l'article)</translation>
+        <translation>le plus grand alpha temps réel (comme l&apos;article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="67" />
+        <location filename="../widgets/StudyPanel.cpp" line="70"/>
         <source>largest admissible alpha</source>
         <translation>le plus grand alpha admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="68" />
-        <source>What phase 1 looks for on A0. On a fast device the paper's search stops every candidate at alpha = 1, the same setting for all; the admissible search backs off to a cheaper alpha that also keeps the constraints and the contraction.</source>
-        <translation>Ce que la phase 1 cherche sur A0. Sur une cible rapide, la recherche de l'article arrête chaque candidat à alpha = 1, le même réglage pour tous ; la recherche admissible recule vers un alpha moins coûteux qui respecte aussi les contraintes et la contraction.</translation>
+        <location filename="../widgets/StudyPanel.cpp" line="72"/>
+        <source>What phase 1 looks for on A0. On a fast device the paper&apos;s search stops every candidate at alpha = 1, the same setting for all; the admissible search backs off to a cheaper alpha that also keeps the constraints and the contraction.</source>
+        <translation>Ce que la phase 1 cherche sur A0. Sur une cible rapide, la recherche de l&apos;article arrête chaque candidat à alpha = 1, le même réglage pour tous ; la recherche admissible recule vers un alpha moins coûteux qui respecte aussi les contraintes et la contraction.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="72" />
+        <location filename="../widgets/StudyPanel.cpp" line="77"/>
+        <source>this machine, timed by the clock</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="78"/>
+        <source>A device profile (mpctuner calibrate) models the solve times of a device: the verdicts are then the same on every machine and under any load, and dev_acc is relative to that device.</source>
+        <translation>Un profil de cible (mpctuner calibrate) modélise les temps de résolution d'une cible : les verdicts sont alors les mêmes sur toute machine et sous toute charge, et dev_acc est relatif à cette cible.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="81"/>
+        <source>Load profile...</source>
+        <translation>Charger un profil...</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="86"/>
+        <location filename="../widgets/StudyPanel.cpp" line="92"/>
+        <source>Device profile</source>
+        <translation>Profil de cible</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="87"/>
+        <source>Device profiles (*.toml);;All files (*)</source>
+        <translation>Profils de cible (*.toml);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="100"/>
         <source>Worker processes for Ipopt (it cannot run in two threads of one process), threads for the fast solver</source>
-        <translation>Processus de calcul pour Ipopt (il ne peut pas tourner dans deux fils d'un processus), fils pour le solveur rapide</translation>
+        <translation>Processus de calcul pour Ipopt (il ne peut pas tourner dans deux fils d&apos;un processus), fils pour le solveur rapide</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="75" />
+        <location filename="../widgets/StudyPanel.cpp" line="103"/>
         <source>Candidates N_trials</source>
         <translation>Candidats N_trials</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="76" />
+        <location filename="../widgets/StudyPanel.cpp" line="104"/>
         <source>Scenario batches nb</source>
         <translation>Lots de scénarios nb</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="77" />
+        <location filename="../widgets/StudyPanel.cpp" line="105"/>
         <source>Scenarios per batch nsb</source>
         <translation>Scénarios par lot nsb</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="78" />
+        <location filename="../widgets/StudyPanel.cpp" line="106"/>
         <source>Contraction gamma</source>
         <translation>Contraction gamma</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="79" />
+        <location filename="../widgets/StudyPanel.cpp" line="107"/>
         <source>Allowed violation c_max</source>
         <translation>Violation admise c_max</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="80" />
+        <location filename="../widgets/StudyPanel.cpp" line="108"/>
         <source>Target speed-up dev_acc</source>
         <translation>Accélération de la cible dev_acc</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="81" />
+        <location filename="../widgets/StudyPanel.cpp" line="109"/>
         <source>Scenario duration T [s]</source>
-        <translation>Durée d'un scénario T [s]</translation>
+        <translation>Durée d&apos;un scénario T [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="82" />
+        <location filename="../widgets/StudyPanel.cpp" line="110"/>
         <source>Alpha precision eps</source>
         <translation>Précision sur alpha eps</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="83" />
+        <location filename="../widgets/StudyPanel.cpp" line="111"/>
         <source>Phase 1 looks for</source>
         <translation>La phase 1 cherche</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="84" />
+        <location filename="../widgets/StudyPanel.cpp" line="112"/>
         <source>Candidate seed</source>
         <translation>Graine des candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="85" />
+        <location filename="../widgets/StudyPanel.cpp" line="113"/>
         <source>Scenario seed</source>
         <translation>Graine des scénarios</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="86" />
+        <location filename="../widgets/StudyPanel.cpp" line="114"/>
+        <source>Target device</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="115"/>
         <source>Clock</source>
         <translation>Horloge</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="87" />
+        <location filename="../widgets/StudyPanel.cpp" line="116"/>
         <source>Solver</source>
         <translation>Solveur</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="89" />
+        <location filename="../widgets/StudyPanel.cpp" line="118"/>
         <source>Hessian</source>
         <translation>Hessien</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="90" />
+        <location filename="../widgets/StudyPanel.cpp" line="119"/>
         <source>Jobs</source>
         <translation>Processus</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="91" />
+        <location filename="../widgets/StudyPanel.cpp" line="120"/>
         <source>Study settings</source>
-        <translation>Paramètres de l'étude</translation>
+        <translation>Paramètres de l&apos;étude</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="98" />
+        <location filename="../widgets/StudyPanel.cpp" line="127"/>
         <source>conservative (unrounded K)</source>
         <translation>prudente (K non arrondi)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="99" />
-        <source>paper's Table I</source>
-        <translation>table I de l'article</translation>
+        <location filename="../widgets/StudyPanel.cpp" line="128"/>
+        <source>paper&apos;s Table I</source>
+        <translation>table I de l&apos;article</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="100" />
+        <location filename="../widgets/StudyPanel.cpp" line="129"/>
         <source>exact binomial</source>
         <translation>binomiale exacte</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="106" />
+        <location filename="../widgets/StudyPanel.cpp" line="135"/>
         <source>Size the batches from (eta, delta)</source>
         <translation>Dimensionner les lots depuis (eta, delta)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="108" />
+        <location filename="../widgets/StudyPanel.cpp" line="137"/>
         <source>Failure probability eta</source>
-        <translation>Probabilité d'échec eta</translation>
+        <translation>Probabilité d&apos;échec eta</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="109" />
+        <location filename="../widgets/StudyPanel.cpp" line="138"/>
         <source>Confidence parameter delta</source>
         <translation>Paramètre de confiance delta</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="110" />
+        <location filename="../widgets/StudyPanel.cpp" line="139"/>
         <source>Admitted failures r</source>
         <translation>Échecs admis r</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="111" />
+        <location filename="../widgets/StudyPanel.cpp" line="140"/>
         <source>Bound</source>
         <translation>Borne</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="112" />
+        <location filename="../widgets/StudyPanel.cpp" line="141"/>
         <source>Scenarios needed</source>
         <translation>Scénarios nécessaires</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="114" />
+        <location filename="../widgets/StudyPanel.cpp" line="143"/>
         <source>Current sizes give</source>
         <translation>Les tailles actuelles donnent</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="115" />
+        <location filename="../widgets/StudyPanel.cpp" line="144"/>
         <source>Certification (paper Table I)</source>
-        <translation>Certification (table I de l'article)</translation>
+        <translation>Certification (table I de l&apos;article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="187" />
+        <location filename="../widgets/StudyPanel.cpp" line="224"/>
+        <source>%1 (%2 solver, margin %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="248"/>
+        <source>With a device profile, solve times are modelled for that device</source>
+        <translation>Avec un profil de cible, les temps de résolution sont modélisés pour cette cible</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="256"/>
         <source>%1 scenarios</source>
         <translation>%1 scénarios</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="190" />
+        <location filename="../widgets/StudyPanel.cpp" line="260"/>
         <source>%1 x %2 = %3 scenarios: with confidence %4, failure probability &lt;= %5 (no failure admitted)</source>
-        <translation>%1 x %2 = %3 scénarios : avec une confiance %4, probabilité d'échec &lt;= %5 (aucun échec admis)</translation>
+        <translation>%1 x %2 = %3 scénarios : avec une confiance %4, probabilité d&apos;échec &lt;= %5 (aucun échec admis)</translation>
     </message>
 </context>
 </TS>

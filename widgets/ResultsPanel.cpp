@@ -464,6 +464,17 @@ void ResultsPanel::drawTrajectories()
             j->append(k * tauU, r.Jol[k]);
         }
         solver << ts;
+        if (!r.tSolverMeasured.empty()) { // modelled times (a device profile): this machine's beside them
+            ts->setName(tr("modelled") + tag);
+            auto* measured = new QLineSeries();
+            measured->setName(tr("measured") + tag);
+            QPen pen = measured->pen();
+            pen.setStyle(Qt::DotLine);
+            measured->setPen(pen);
+            for (size_t k = 0; k < r.tSolverMeasured.size(); ++k)
+                measured->append(k * tauU, 1e3 * r.tSolverMeasured[k]);
+            solver << measured;
+        }
         jol << j;
     }
     // Reference lines once per chart (the same for every scenario of a setting).

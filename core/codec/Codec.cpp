@@ -296,6 +296,7 @@ struct Record<ClosedLoopResult> {
         field("u", &T::u, kAnyDouble),
         field("violation", &T::violation, kAnyDouble),
         field("t_solver", &T::tSolver, kAnyDouble),
+        optionalField("t_solver_measured", &T::tSolverMeasured, kAnyDouble),
         field("J_ol", &T::Jol, kAnyDouble),
         field("iterations", &T::iterations, atLeast(0)),
         Custom<T>{"status", &encodeStatuses, &decodeStatuses},

@@ -99,7 +99,9 @@ std::vector<ClosedLoopResult> closedLoops(std::shared_ptr<const OcpModel> model,
     for (const Scenario& sc : scenarios) {
         if (cancelled && cancelled())
             break;
-        out.push_back(simulate(model, pi, sc, options.sim, *s, *mem, *clock, options.solver));
+        SimOptions sim = options.sim;
+        sim.measureCpu = clock->kind() == ClockKind::Model; // modelled times: show the measured ones too
+        out.push_back(simulate(model, pi, sc, sim, *s, *mem, *clock, options.solver));
     }
     return out;
 }

@@ -113,6 +113,7 @@ ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVec
         l = lval[0];
     };
 
+    const ThreadCpuClock cpuClock;
     double sumL = 0.0, sumPen = 0.0;
     int samples = 0;
     double t = 0.0;
@@ -122,7 +123,10 @@ ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVec
             r.failure = "non-finite state" + at(t);
             break;
         }
+        const double cpu0 = opt.measureCpu ? cpuClock.mark() : 0.0;
         Feedback fb = ctrl.feedback(x.data(), pCtrl.data(), sc.q.data());
+        if (opt.measureCpu)
+            r.tSolverMeasured.push_back(cpuClock.mark() - cpu0);
         r.tSolver.push_back(fb.solve.stats.clockSeconds);
         r.work.push_back(fb.solve.stats.work);
         r.Jol.push_back(fb.solve.cost);

@@ -30,6 +30,9 @@ struct SimOptions {
     bool stopOnConstraintFailure = false;
     /// All three of the above.
     bool stopAtFirstFailure = false;
+    /// Also time each solve on the thread CPU clock (ClosedLoopResult::tSolverMeasured), beside
+    /// what the clock charges: the charts set a device's modelled times against this machine's.
+    bool measureCpu = false;
 };
 
 struct ClosedLoopResult {
@@ -39,9 +42,10 @@ struct ClosedLoopResult {
     std::vector<std::vector<double>> u; ///< [nu] each, the control applied from t on
     std::vector<double> violation;      ///< max_i max(0, c_i) at each plant sample
     // ---- per update (m samples) ----
-    std::vector<double> tSolver; ///< s, as charged by the clock
-    std::vector<SolveWork> work; ///< what each solve did (calibrations; not stored)
-    std::vector<double> Jol;     ///< open-loop optimal cost J_ol(k)
+    std::vector<double> tSolver;         ///< s, as charged by the clock
+    std::vector<double> tSolverMeasured; ///< s, thread CPU time (SimOptions::measureCpu), else empty
+    std::vector<SolveWork> work;         ///< what each solve did (calibrations; not stored)
+    std::vector<double> Jol;             ///< open-loop optimal cost J_ol(k)
     std::vector<int> iterations;
     std::vector<SolveStatus> status;
     // ---- totals over all solves (benchmarks: where the time goes) ----

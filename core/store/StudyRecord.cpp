@@ -146,6 +146,8 @@ std::vector<StoredTrajectory> loadTrajectories(const ProjectStore& store, const 
         c.need(r.Jol.size() == r.tSolver.size() && r.iterations.size() == r.tSolver.size() &&
                    r.status.size() == r.tSolver.size(),
                "trajectories", row, "t_solver, J_ol, iterations and status differ in length");
+        c.need(r.tSolverMeasured.empty() || r.tSolverMeasured.size() == r.tSolver.size(), "trajectories", row,
+               "t_solver_measured and t_solver differ in length");
         for (const auto& x : r.x)
             c.need(x.size() == nx, "trajectories", row,
                    "a state has " + std::to_string(x.size()) + " values, not " + std::to_string(nx));

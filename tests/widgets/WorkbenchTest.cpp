@@ -188,6 +188,12 @@ private slots:
             QVERIFY(w.saveProjectAs(proj));
             configureSmallStudy(w, SolverKind::Ipopt);
             StudyPanel* panel = w.studyPanel();
+            // A budget the profiled device meets, and the search that keeps settings admissible.
+            panel->findChild<QDoubleSpinBox*>("devAcc")->setValue(1.0);
+            panel->findChild<QSpinBox*>("batches")->setValue(2);
+            panel->findChild<QSpinBox*>("batchSize")->setValue(1);
+            auto* search = panel->findChild<QComboBox*>("alphaSearch");
+            search->setCurrentIndex(search->findData(static_cast<int>(AlphaSearch::Admissible)));
             auto* device = panel->findChild<QComboBox*>("device");
             auto* clock = panel->findChild<QComboBox*>("clock");
             QCOMPARE(device->count(), 1);
@@ -210,6 +216,26 @@ private slots:
             QVERIFY(done.wait(180000));
             id = w.studyId();
             QVERIFY(w.store()->study(id).options.eval.devices == o.eval.devices);
+            // The solver-time chart of a stored closed loop: the modelled time, this machine's
+            // measured one, and the budget.
+            int best = -1;
+            for (const auto& c : w.results()->model()->candidates())
+                if (c.status == Candidate::Status::Admissible)
+                    best = c.index;
+            QString statuses;
+            for (const auto& c : w.results()->model()->candidates())
+                statuses +=
+                    QString::fromStdString(std::string(toString(c.status)) + " " + c.exclusion.condition + "; ");
+            QVERIFY2(best >= 0, qPrintable(statuses));
+            {
+                w.results()->selectCandidate(best);
+                QStringList names;
+                for (auto* series : w.results()->trajectoryCharts()[3]->series())
+                    names << series->name();
+                QVERIFY2(names.filter("modelled").size() >= 1, qPrintable(names.join(", ")));
+                QVERIFY2(names.filter("measured").size() >= 1, qPrintable(names.join(", ")));
+                QVERIFY2(names.filter("budget").size() == 1, qPrintable(names.join(", ")));
+            }
             // Back to this machine: no profile, the clock is the user's again.
             device->setCurrentIndex(0);
             QVERIFY(clock->isEnabled());
