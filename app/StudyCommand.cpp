@@ -7,6 +7,7 @@
 #include "design/Study.h"
 #include "device/ProfileCache.h"
 #include "exec/WorkerPool.h"
+#include "model/Model.h"
 #include "ocp/OcpModel.h"
 #include "problem/ProblemReader.h"
 #include "session/StudySession.h"
@@ -200,6 +201,20 @@ int runStudyCommand(StudyArgs& a)
     std::unique_ptr<StudySession> session;
     try {
         a.o.eval.devices = readDevices(a.devices);
+        const SolverKind kind = parseEnum<SolverKind>(a.solver);
+        const std::string hash = modelHash(*rr.problem);
+        for (size_t i = 0; i < a.devices.size(); ++i) {
+            const DeviceProfile& d = a.o.eval.devices[i];
+            if (d.solver != kind && !a.o.sampleSolver)
+                throw std::invalid_argument(a.devices[i] + ": solver: the profile is the " + toString(d.solver) +
+                                            " solver's, the study uses " + toString(kind) + " (--solver " +
+                                            toString(d.solver) + ", or mpctuner calibrate --solver " + toString(kind) +
+                                            ")");
+            if (d.modelHash != hash)
+                throw std::invalid_argument(
+                    a.devices[i] + ": model_hash: the profile was calibrated for another model (" + d.modelHash + "; " +
+                    a.file + " is " + hash + "): mpctuner calibrate " + a.file);
+        }
     } catch (const std::exception& e) {
         std::cerr << "mpctuner study: " << e.what() << "\n";
         return 1;

@@ -12,6 +12,36 @@ namespace mpct {
 
 CompileError::CompileError(Diagnostics d) : std::runtime_error(joinDiagnostics(d)), diagnostics(std::move(d)) {}
 
+std::string modelHash(const Problem& problem)
+{
+    // Of what the OCP computes, as written: names, helpers, dynamics, constraints, costs and
+    // control bounds (not the scenario generator, the name or the comments).
+    unsigned long long h = 14695981039346656037ull;
+    auto add = [&](const std::string& s) { h = fnv1a64(s + '\x1f', h); };
+    for (const auto* names : {&problem.x, &problem.u, &problem.p, &problem.q}) {
+        for (const auto& n : *names)
+            add(n);
+        add("|");
+    }
+    for (const auto& e : problem.helpers)
+        add(e.name + "=" + e.expr.text);
+    for (const auto& e : problem.ode)
+        add(e.text);
+    for (const auto& e : problem.constraints)
+        add(e.name + "=" + e.expr.text);
+    add(problem.stageCost.text);
+    add(problem.terminalCost.text);
+    for (const auto* v : {&problem.uMin, &problem.uMax})
+        for (double d : *v) {
+            char b[32];
+            std::snprintf(b, sizeof b, "%.17g", d);
+            add(b);
+        }
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", h);
+    return hex;
+}
+
 std::shared_ptr<const Model> Model::compile(const Problem& problem, const std::string& fileName)
 {
     std::shared_ptr<Model> m(new Model());
@@ -120,32 +150,7 @@ std::shared_ptr<const Model> Model::compile(const Problem& problem, const std::s
     for (const Tape* t : {&m->m_f, &m->m_fJac, &m->m_c, &m->m_cJac, &m->m_l, &m->m_lDer, &m->m_psi, &m->m_psiDer,
                           &m->m_fHess, &m->m_cHess})
         m->m_workSize = std::max(m->m_workSize, t->workSize());
-    // Of what the OCP computes, as written: names, helpers, dynamics, constraints, costs and
-    // control bounds (not the scenario generator, the name or the comments).
-    unsigned long long h = 14695981039346656037ull;
-    auto add = [&](const std::string& s) { h = fnv1a64(s + '\x1f', h); };
-    for (const auto* names : {&problem.x, &problem.u, &problem.p, &problem.q}) {
-        for (const auto& n : *names)
-            add(n);
-        add("|");
-    }
-    for (const auto& e : problem.helpers)
-        add(e.name + "=" + e.expr.text);
-    for (const auto& e : problem.ode)
-        add(e.text);
-    for (const auto& e : problem.constraints)
-        add(e.name + "=" + e.expr.text);
-    add(problem.stageCost.text);
-    add(problem.terminalCost.text);
-    for (const auto* v : {&problem.uMin, &problem.uMax})
-        for (double d : *v) {
-            char b[32];
-            std::snprintf(b, sizeof b, "%.17g", d);
-            add(b);
-        }
-    char hex[17];
-    std::snprintf(hex, sizeof hex, "%016llx", h);
-    m->m_hash = hex;
+    m->m_hash = modelHash(problem);
     return m;
 }
 

@@ -486,12 +486,15 @@ TEST(Cli, CalibrateWritesAProfileAndAFixedProfileMakesStudiesIdenticalUnderLoad)
         << neg.out;
     const Outcome ipopt =
         run("study " + example("pvtol.toml") + " --trials 2 --solver ipopt --device " + tmp("fixed.toml"));
-    EXPECT_EQ(ipopt.code, 2);
-    EXPECT_NE(ipopt.out.find("the device profiles have none for the solver ipopt"), std::string::npos) << ipopt.out;
+    EXPECT_EQ(ipopt.code, 1);
+    EXPECT_NE(ipopt.out.find("fixed.toml: solver: the profile is the fast solver's, the study uses ipopt"),
+              std::string::npos)
+        << ipopt.out;
     const Outcome cstr =
         run("study " + example("cstr.toml") + " --trials 2 --solver fast --device " + tmp("fixed.toml"));
     EXPECT_EQ(cstr.code, 1);
-    EXPECT_NE(cstr.out.find("was calibrated for another model"), std::string::npos) << cstr.out;
+    EXPECT_NE(cstr.out.find("fixed.toml: model_hash: the profile was calibrated for another model"), std::string::npos)
+        << cstr.out;
 }
 
 TEST(Cli, WithoutDeviceOrClockAStudyUsesThisMachinesCachedProfile)
