@@ -77,7 +77,7 @@ struct EvalOptions {
     /// The profile for `solver`, or null.
     const DeviceProfile* deviceFor(SolverKind solver) const;
     /// The clock that charges `solver`'s solves: the profile's model clock when there is one,
-    /// otherwise `clock` (the model clock with the registry's reference costs).
+    /// otherwise a clock of kind `clock` (wall, thread CPU, or the model with the reference costs).
     std::unique_ptr<Clock> clockFor(SolverKind solver) const;
     /// Throws std::invalid_argument when the profiles do not fit: two for one solver, one for a
     /// model other than `modelHash` (empty: not checked), a clock other than the model clock.
