@@ -1,7 +1,10 @@
 #include "device/ProfileFile.h"
 
+#include "problem/ProblemReader.h"
+
 #include <toml.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -40,6 +43,13 @@ public:
     DeviceProfile run()
     {
         toml::value root;
+        if (const size_t bad = invalidUtf8Offset(m_text); bad != std::string::npos) {
+            const std::string before = m_text.substr(0, bad);
+            const size_t nl = before.rfind('\n');
+            fail(1 + static_cast<int>(std::count(before.begin(), before.end(), '\n')),
+                 static_cast<int>(bad - (nl == std::string::npos ? 0 : nl + 1)) + 1,
+                 "invalid UTF-8 (a TOML document is UTF-8 text)");
+        }
         try {
             std::istringstream is(m_text);
             root = toml::parse(is, m_file);

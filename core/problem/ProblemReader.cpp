@@ -95,6 +95,11 @@ public:
     {
         ReadResult r;
         toml::value root;
+        if (const size_t bad = invalidUtf8Offset(m_text); bad != std::string::npos) {
+            error(posAt(bad), "document: invalid UTF-8 (a TOML document is UTF-8 text)");
+            r.errors = m_errors;
+            return r;
+        }
         try {
             std::istringstream is(m_text);
             root = toml::parse(is, m_file);
@@ -811,6 +816,38 @@ private:
 };
 
 } // namespace
+
+size_t invalidUtf8Offset(const std::string& text)
+{
+    const auto* b = reinterpret_cast<const unsigned char*>(text.data());
+    const size_t n = text.size();
+    auto cont = [&](size_t i) { return i < n && (b[i] & 0xC0) == 0x80; };
+    for (size_t i = 0; i < n;) {
+        const unsigned c = b[i];
+        size_t len = 0;
+        bool ok = true;
+        if (c < 0x80)
+            len = 1;
+        else if (c >= 0xC2 && c <= 0xDF)
+            len = 2;
+        else if (c >= 0xE0 && c <= 0xEF) {
+            len = 3;
+            // No overlong forms (E0 80..9F) and no surrogates (ED A0..BF).
+            ok = i + 1 < n && !(c == 0xE0 && b[i + 1] < 0xA0) && !(c == 0xED && b[i + 1] > 0x9F);
+        } else if (c >= 0xF0 && c <= 0xF4) {
+            len = 4;
+            // No overlong forms (F0 80..8F) and nothing beyond U+10FFFF (F4 90..BF).
+            ok = i + 1 < n && !(c == 0xF0 && b[i + 1] < 0x90) && !(c == 0xF4 && b[i + 1] > 0x8F);
+        } else
+            return i;
+        for (size_t k = 1; ok && k < len; ++k)
+            ok = cont(i + k);
+        if (!ok)
+            return i;
+        i += len;
+    }
+    return std::string::npos;
+}
 
 ReadResult readProblem(const std::string& text, const std::string& fileName) { return Reader(text, fileName).run(); }
 

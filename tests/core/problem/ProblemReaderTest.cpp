@@ -162,6 +162,25 @@ TEST(ProblemReader, MissingPiecesAreNamed)
     EXPECT_NE(r.errors[0].message.find("cannot open"), std::string::npos);
 }
 
+TEST(ProblemReader, InvalidUtf8IsRefusedWhereItIs)
+{
+    EXPECT_EQ(invalidUtf8Offset("ab\xc3\xa9 \xf0\x9f\x98\x80"), std::string::npos); // é and an emoji
+    EXPECT_EQ(invalidUtf8Offset("\xc0\x80"), 0u);                                   // overlong
+    EXPECT_EQ(invalidUtf8Offset("ab\xed\xa0\x80"), 2u);                             // a surrogate
+    EXPECT_EQ(invalidUtf8Offset("\xf4\x90\x80\x80"), 0u);                           // beyond U+10FFFF
+    EXPECT_EQ(invalidUtf8Offset("x\xe2\x82"), 1u);                                  // cut short
+    EXPECT_EQ(invalidUtf8Offset("x\x80"), 1u);                                      // a lone continuation
+    // Inside a multi-line literal string, toml11 3.7 read past its buffer to report it (the
+    // fuzzer's find): the reader refuses it first, at its position.
+    std::vector<std::string> lines = kBase;
+    lines[0] = "name = \"x\"";
+    lines.insert(lines.begin() + 1, "description = '''caf\xf3'''");
+    const ReadResult r = readProblem(join(lines), "bad.toml");
+    ASSERT_FALSE(r.problem);
+    ASSERT_EQ(r.errors.size(), 1u);
+    EXPECT_EQ(r.errors[0].str(), "bad.toml:2:21: document: invalid UTF-8 (a TOML document is UTF-8 text)");
+}
+
 TEST(ProblemReader, ExamplesLoadAndRoundTrip)
 {
     for (const char* name : {"pvtol.toml", "cstr.toml"}) {
