@@ -16,9 +16,9 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <unistd.h>
 
@@ -156,11 +156,19 @@ namespace {
 std::vector<DeviceProfile> thisMachineProfiles(const Problem& problem, const std::string& file, const StudyOptions& o)
 {
     o.bounds.validate();
-    std::shared_ptr<const OcpModel> model;
+    const std::string hash = modelHash(problem);
+    std::shared_ptr<const OcpModel> model; // compiled only to calibrate
     std::vector<DeviceProfile> out;
     for (SolverKind k : {SolverKind::Ipopt, SolverKind::Fast}) {
         if (k != o.eval.solverKind && !o.sampleSolver)
             continue;
+        if (std::optional<DeviceProfile> cached = readCachedProfile(hash, k)) {
+            std::cerr << "device: this machine's profile for the " << toString(k) << " solver (calibrated "
+                      << cached->date << ", cached in " << cachedProfilePath(hash, k)
+                      << "); --device FILE for another device, --clock cpu to time the solves instead\n";
+            out.push_back(std::move(*cached));
+            continue;
+        }
         if (!model)
             model = OcpModel::compile(problem, file);
         CalibrationOptions co;
@@ -170,15 +178,13 @@ std::vector<DeviceProfile> thisMachineProfiles(const Problem& problem, const std
         co.T = o.eval.sim.T;
         co.sim = o.eval.sim;
         co.solverOptions = o.eval.solver;
+        std::cerr << "calibrating this machine for the " << toString(k)
+                  << " solver on this problem (once; mpctuner calibrate shows the details)...\n";
         const auto t0 = std::chrono::steady_clock::now();
-        if (!std::filesystem::exists(cachedProfilePath(model->model().hash(), k)))
-            std::cerr << "calibrating this machine for the " << toString(k)
-                      << " solver on this problem (once; mpctuner calibrate shows the details)...\n";
         const CachedProfile c = thisMachineProfile(model, co);
         const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        std::cerr << "device: this machine's profile for the " << toString(k) << " solver ("
-                  << (c.calibrated ? "calibrated now in " + std::to_string(static_cast<int>(s + 0.5)) + " s, "
-                                   : std::string("calibrated ") + c.profile.date + ", ")
+        std::cerr << "device: this machine's profile for the " << toString(k) << " solver (calibrated now in "
+                  << static_cast<int>(s + 0.5) << " s, "
                   << (c.path.empty() ? std::string("not cached") : "cached in " + c.path)
                   << "); --device FILE for another device, --clock cpu to time the solves instead\n";
         out.push_back(c.profile);

@@ -15,18 +15,27 @@ std::string cachedProfilePath(const std::string& modelHash, SolverKind solver)
     return cacheDirectory() + "/devices/" + machine + "-" + modelHash + "." + toString(solver) + ".device.toml";
 }
 
+std::optional<DeviceProfile> readCachedProfile(const std::string& modelHash, SolverKind solver)
+{
+    try {
+        DeviceProfile d = readProfileFile(cachedProfilePath(modelHash, solver));
+        if (d.modelHash == modelHash && d.solver == solver)
+            return d;
+    } catch (const ProfileError&) {
+        // absent or damaged: made again
+    }
+    return std::nullopt;
+}
+
 CachedProfile thisMachineProfile(std::shared_ptr<const OcpModel> model, const CalibrationOptions& options,
                                  const std::function<void(int, int)>& progress)
 {
     const std::string hash = model->model().hash();
     CachedProfile c;
     c.path = cachedProfilePath(hash, options.solver);
-    try {
-        c.profile = readProfileFile(c.path);
-        if (c.profile.modelHash == hash && c.profile.solver == options.solver)
-            return c;
-    } catch (const ProfileError&) {
-        // absent or damaged: made again
+    if (std::optional<DeviceProfile> cached = readCachedProfile(hash, options.solver)) {
+        c.profile = std::move(*cached);
+        return c;
     }
     const std::vector<TimedSolve> solves = measureSolves(model, options, progress);
     c.profile = profileFromSolves(solves, options.solver, hash, options.coverage);

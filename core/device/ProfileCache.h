@@ -8,6 +8,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace mpct {
@@ -21,6 +22,10 @@ struct CachedProfile {
 /// The cache file of this machine's profile for a model and solver: the processor's signature
 /// is part of the name, so a cache copied to another machine is not used there.
 std::string cachedProfilePath(const std::string& modelHash, SolverKind solver);
+
+/// The cached profile of this machine for a model and solver, if there is one that reads and
+/// fits (no model needs compiling to ask).
+std::optional<DeviceProfile> readCachedProfile(const std::string& modelHash, SolverKind solver);
 
 /// This machine's profile for `model` and `options.solver`: the cached one when it reads and fits,
 /// otherwise calibrated now with `options` and cached (a cache that cannot be written is not an
