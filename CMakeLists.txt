@@ -1,9 +1,14 @@
 cmake_minimum_required(VERSION 3.25)
-project(MpcTunerWorkbench VERSION 0.1.0 LANGUAGES CXX)
+project(MpcTunerWorkbench VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+# The fast solver's iteration is C99 (core/solver/mpct_fast_solver.c): the exported controller
+# carries the same text.
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)

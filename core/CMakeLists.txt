@@ -57,8 +57,20 @@ mpct_layer(model SOURCES model/Model.cpp LAYERS problem expr base)
 mpct_layer(ocp SOURCES ocp/DesignVector.cpp ocp/Ocp.cpp ocp/OcpModel.cpp ocp/OcpNative.cpp ocp/OcpSensitivities.cpp
   ocp/OcpStagewise.cpp ocp/Rk4.cpp
   LAYERS model base PUBLIC Eigen3::Eigen)
+# The fast solver's C text, embedded for the controller export (solver/FastSolverSource.h); CMake
+# configures again when it changes.
+foreach(f mpct_fast_solver.h mpct_fast_solver.c)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/solver/${f})
+endforeach()
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/solver/mpct_fast_solver.h MPCT_FAST_SOLVER_H_TEXT)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/solver/mpct_fast_solver.c MPCT_FAST_SOLVER_C_TEXT)
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/solver/FastSolverSource.cpp.in
+               ${CMAKE_CURRENT_BINARY_DIR}/generated/FastSolverSource.cpp @ONLY)
+# Rounded as written, on every machine, like the native sweeps: no contraction into fused
+# multiply-adds.
+set_source_files_properties(solver/mpct_fast_solver.c PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 mpct_layer(solver SOURCES solver/Clock.cpp solver/DeviceProfile.cpp solver/FastSolver.cpp solver/IpoptTnlpAdapter.cpp solver/Solver.cpp
-  solver/SolverRegistry.cpp
+  solver/SolverRegistry.cpp solver/mpct_fast_solver.c ${CMAKE_CURRENT_BINARY_DIR}/generated/FastSolverSource.cpp
   LAYERS ocp PRIVATE PkgConfig::IPOPT)
 mpct_layer(sim SOURCES sim/ClosedLoop.cpp sim/Controller.cpp sim/Scenario.cpp LAYERS solver)
 mpct_layer(design SOURCES design/Certification.cpp design/DesignSpace.cpp design/Evaluation.cpp design/Study.cpp

@@ -14,9 +14,11 @@
 /// projected gradient ||P(z - g) - z||_inf <= tol * max(1, |J|), or when a rejected step's model
 /// promised a decrease below what J can resolve (the optimum to the precision of J).
 ///
-/// The solver is const; each solve works in the caller's memory (makeMemory): threads with one
-/// memory each share a solver, and after the first solve of a given size the iteration loop
-/// allocates nothing.
+/// The iteration itself is C99 (mpct_fast_solver.c), the one copy of its arithmetic: the exported
+/// controller carries the same text. This class gives it the Ocp's evaluations, the clock and the
+/// time budget. The solver is const; each solve works in the caller's memory (makeMemory):
+/// threads with one memory each share a solver, and after the first solve of a given size the
+/// iteration loop allocates nothing.
 
 #include "solver/Solver.h"
 
