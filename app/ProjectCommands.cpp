@@ -2,6 +2,7 @@
 #include "Commands.h"
 
 #include "session/StudySession.h"
+#include "store/ControllerExport.h"
 #include "store/Export.h"
 #include "store/ProjectStore.h"
 #include "store/StudyRecord.h"
@@ -90,6 +91,13 @@ int exportCmd(const ExportArgs& a)
     try {
         auto store = ProjectStore::open(a.path, ProjectStore::Mode::ReadOnly);
         const long sid = a.study > 0 ? a.study : latestStudy(*store);
+        if (a.format == "controller") {
+            if (a.out.empty())
+                throw std::invalid_argument("--format controller writes a directory: give it with --out DIR");
+            writeExportedFiles(a.out, exportControllerFromProject(*store, sid, a.candidate));
+            std::cerr << "controller written to " << a.out << "/ (build it with make; see its README.md)\n";
+            return 0;
+        }
         ExportFormat f;
         if (a.format == "csv")
             f = a.indicators ? ExportFormat::IndicatorsCsv : ExportFormat::AdmissibleCsv;
@@ -98,7 +106,7 @@ int exportCmd(const ExportArgs& a)
         else if (a.format == "header")
             f = ExportFormat::SettingHeader;
         else
-            throw std::invalid_argument("--format must be json, header or csv");
+            throw std::invalid_argument("--format must be json, header, csv or controller");
         const std::string text = exportFromProject(*store, sid, f, a.candidate);
         if (a.out.empty()) {
             std::cout << text;
@@ -141,15 +149,17 @@ void addProjectCommands(CLI::App& app, int& exitCode)
     }
     {
         auto a = std::make_shared<ExportArgs>();
-        auto* cmd = app.add_subcommand("export", "Export a chosen setting (JSON, C header) or the results (CSV)");
+        auto* cmd = app.add_subcommand(
+            "export", "Export a chosen setting (JSON, C header, the certified controller as C) or the results (CSV)");
         cmd->add_option("PROJECT", a->path, "project file (.mpcproj)")->required();
         cmd->add_option("--study", a->study, "study id (default: the latest)");
         auto* cand = cmd->add_option("--candidate", a->candidate, "candidate index");
         cmd->add_flag("--best", a->best, "the admissible setting of lowest cost (the default)")->excludes(cand);
-        cmd->add_option("--format", a->format, "json | header | csv")->capture_default_str();
+        cmd->add_option("--format", a->format, "json | header | csv | controller (a C99 directory, with --out DIR)")
+            ->capture_default_str();
         cmd->add_flag("--indicators", a->indicators,
                       "with --format csv: per-scenario indicators of the admissible settings");
-        cmd->add_option("--out", a->out, "write to this file instead of standard output");
+        cmd->add_option("--out", a->out, "write to this file (a directory for controller) instead of standard output");
         cmd->callback([a, &exitCode] { exitCode = exportCmd(*a); });
     }
 }

@@ -16,6 +16,14 @@ target_compile_definitions(test_cli PRIVATE MPCT_SOURCE_DIR="${PROJECT_SOURCE_DI
 add_dependencies(test_cli mpctuner)
 gtest_discover_tests(test_cli DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)
 
+# The exported controller: a study and an export through the binary, the directory compiled and
+# replayed, the replay checked against the project file.
+add_executable(test_export app/ControllerExportTest.cpp)
+target_link_libraries(test_export PRIVATE mpct_core GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_export PRIVATE MPCT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MPCT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(test_export mpctuner)
+gtest_discover_tests(test_export DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)
+
 if(MPCT_BUILD_GUI)
   add_subdirectory(widgets)
 endif()

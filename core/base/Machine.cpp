@@ -1,6 +1,7 @@
 #include "base/Machine.h"
 
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <fstream>
@@ -81,6 +82,24 @@ bool makeDirectories(const std::string& path)
             if (mkdir(part.c_str(), 0755) != 0 && errno != EEXIST)
                 return false;
         }
+    return true;
+}
+
+bool writeFileAtomically(const std::string& path, const std::string& text)
+{
+    const std::string tmp = path + ".tmp";
+    {
+        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+        f << text;
+        if (!f.flush()) {
+            std::remove(tmp.c_str());
+            return false;
+        }
+    }
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+        std::remove(tmp.c_str());
+        return false;
+    }
     return true;
 }
 

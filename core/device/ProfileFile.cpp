@@ -1,5 +1,6 @@
 #include "device/ProfileFile.h"
 
+#include "base/Machine.h"
 #include "problem/ProblemReader.h"
 
 #include <toml.hpp>
@@ -265,17 +266,8 @@ std::string profileToToml(const DeviceProfile& d)
 
 void writeProfileFile(const std::string& path, const DeviceProfile& profile)
 {
-    const std::string tmp = path + ".tmp";
-    {
-        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-        f << profileToToml(profile);
-        if (!f.flush())
-            throw std::runtime_error("cannot write " + tmp);
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        std::remove(tmp.c_str());
+    if (!writeFileAtomically(path, profileToToml(profile)))
         throw std::runtime_error("cannot write " + path);
-    }
 }
 
 } // namespace mpct

@@ -101,10 +101,9 @@ static void mpct_fast_cholesky_solve(int m, int ld, const double* L, double* b)
     }
 }
 
-MPCT_FAST_API mpct_fast_status mpct_fast_solve(const mpct_fast_problem* pb, int n, const double* lo,
-                                               const double* hi, double* z, double* cost, int max_iter, double tol,
-                                               double* memory, int* free_idx, mpct_fast_work* w,
-                                               const char** message)
+MPCT_FAST_API mpct_fast_status mpct_fast_solve(const mpct_fast_problem* pb, int n, const double* lo, const double* hi,
+                                               double* z, double* cost, int max_iter, double tol, double* memory,
+                                               int* free_idx, mpct_fast_work* w, const char** message)
 {
     const size_t nn = (size_t)n * (size_t)n;
     double* g = memory;

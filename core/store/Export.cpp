@@ -157,41 +157,54 @@ std::string exportIndicatorsCsv(const ExportContext& x, const std::vector<Candid
     return os.str();
 }
 
-std::string exportFromProject(const ProjectStore& store, long sid, ExportFormat format, int candidate)
+const StudyRecord& requireFinished(const ProjectStore& store, const StudyRecord& record, long sid)
 {
-    const StudyRecord record = loadStudy(store, sid);
-    const StoredStudy& st = record.study;
-    if (st.status != StudyStatus::Finished)
+    if (record.study.status != StudyStatus::Finished)
         throw StoreError(store.path() + ": study " + std::to_string(sid) + " is not finished (resume it first)");
-    const auto& cands = record.candidates;
+    return record;
+}
+
+ExportContext exportContext(const StudyRecord& record, long sid)
+{
+    const StoredStudy& st = record.study;
     const long n = static_cast<long>(st.options.nBatches) * st.options.batchSize;
-    const ExportContext ctx{
+    return ExportContext{
         record.problem,
         record.stored.hash,
         sid,
         st.options,
         n,
         certifiedEta(n, st.options.nTrials, st.options.delta, st.options.admittedFailures, st.options.certification)};
+}
+
+const Candidate& chooseCandidate(const StudyRecord& record, long sid, int candidate)
+{
+    if (candidate >= 0) {
+        for (const auto& c : record.candidates)
+            if (c.index == candidate)
+                return c;
+        throw StoreError("study " + std::to_string(sid) + " has no candidate " + std::to_string(candidate));
+    }
+    const auto adm = admissibleByCost(record.candidates);
+    if (adm.empty())
+        throw StoreError("study " + std::to_string(sid) + " has no admissible setting to export");
+    return *adm.front();
+}
+
+std::string exportFromProject(const ProjectStore& store, long sid, ExportFormat format, int candidate)
+{
+    const StudyRecord record = loadStudy(store, sid);
+    requireFinished(store, record, sid);
+    const ExportContext ctx = exportContext(record, sid);
     switch (format) {
-    case ExportFormat::AdmissibleCsv: return exportAdmissibleCsv(ctx, cands);
-    case ExportFormat::IndicatorsCsv: return exportIndicatorsCsv(ctx, cands, loadEvaluations(store, record));
+    case ExportFormat::AdmissibleCsv: return exportAdmissibleCsv(ctx, record.candidates);
+    case ExportFormat::IndicatorsCsv:
+        return exportIndicatorsCsv(ctx, record.candidates, loadEvaluations(store, record));
     case ExportFormat::SettingJson:
     case ExportFormat::SettingHeader: break;
     }
-    const Candidate* chosen = nullptr;
-    if (candidate >= 0) {
-        for (const auto& c : cands)
-            if (c.index == candidate)
-                chosen = &c;
-        if (!chosen)
-            throw StoreError("study " + std::to_string(sid) + " has no candidate " + std::to_string(candidate));
-    } else {
-        const auto adm = admissibleByCost(cands);
-        if (adm.empty())
-            throw StoreError("study " + std::to_string(sid) + " has no admissible setting to export");
-        chosen = adm.front();
-    }
-    return format == ExportFormat::SettingJson ? exportSettingJson(ctx, *chosen) : exportSettingHeader(ctx, *chosen);
+    const Candidate& chosen = chooseCandidate(record, sid, candidate);
+    return format == ExportFormat::SettingJson ? exportSettingJson(ctx, chosen) : exportSettingHeader(ctx, chosen);
 }
 
 } // namespace mpct

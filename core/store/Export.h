@@ -34,6 +34,15 @@ std::string exportIndicatorsCsv(const ExportContext& ctx, const std::vector<Cand
                                 const EvaluationCache& evaluations);
 
 class ProjectStore;
+struct StudyRecord;
+
+/// `record` (study `studyId` of `store`), if the study is finished; else throws StoreError.
+const StudyRecord& requireFinished(const ProjectStore& store, const StudyRecord& record, long studyId);
+/// What the exports of `record` need to know (it refers to `record`, which must outlive it).
+ExportContext exportContext(const StudyRecord& record, long studyId);
+/// Candidate `candidate` of `record`, or with candidate < 0 the admissible one of lowest cost;
+/// throws StoreError when there is none.
+const Candidate& chooseCandidate(const StudyRecord& record, long studyId, int candidate);
 
 enum class ExportFormat { SettingJson, SettingHeader, AdmissibleCsv, IndicatorsCsv };
 

@@ -1,0 +1,214 @@
+// The certified controller as code: a small study with the fast solver, `export --format
+// controller`, the directory compiled as a user would (C99, pedantic, warnings as errors), and
+// its replay of stored scenarios giving the study's stored u(k) bit for bit.
+#include "CliSupport.h"
+
+#include "store/ProjectStore.h"
+#include "store/StudyRecord.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+using namespace mpct;
+using namespace mpct::test;
+
+namespace {
+
+int shell(const std::string& cmd, std::string* output = nullptr)
+{
+    const std::string full = cmd + " 2>&1";
+    FILE* p = ::popen(full.c_str(), "r");
+    if (!p)
+        return -1;
+    std::string out;
+    char buf[4096];
+    size_t n;
+    while ((n = std::fread(buf, 1, sizeof buf, p)) > 0)
+        out.append(buf, n);
+    const int status = ::pclose(p);
+    if (output)
+        *output = out;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string values(const std::vector<double>& v)
+{
+    std::string s;
+    for (size_t i = 0; i < v.size(); ++i) {
+        char b[40];
+        std::snprintf(b, sizeof b, "%.17g", v[i]);
+        s.append(i ? "," : "").append(b);
+    }
+    return s;
+}
+
+/// The rows of a CSV with a header, as column name -> text.
+std::vector<std::map<std::string, std::string>> readCsv(const std::string& text)
+{
+    std::istringstream is(text);
+    std::string line;
+    std::vector<std::string> names;
+    std::vector<std::map<std::string, std::string>> rows;
+    auto split = [](const std::string& l) {
+        std::vector<std::string> f;
+        std::stringstream ss(l);
+        std::string c;
+        while (std::getline(ss, c, ','))
+            f.push_back(c);
+        return f;
+    };
+    if (!std::getline(is, line))
+        return rows;
+    names = split(line);
+    while (std::getline(is, line)) {
+        const auto f = split(line);
+        std::map<std::string, std::string> r;
+        for (size_t i = 0; i < f.size() && i < names.size(); ++i)
+            r[names[i]] = f[i];
+        rows.push_back(r);
+    }
+    return rows;
+}
+
+/// Studies `problem` with the fast solver, exports its best setting as a controller, compiles it
+/// and replays up to three stored scenarios; every u(k), iteration count and J_ol must be the
+/// study's. The export directory is tmp("controller").
+void exportAndReplay(const std::string& problem, const std::string& studyArgs)
+{
+    const std::string project = tmp("study.mpcproj"), dir = tmp("controller");
+    std::filesystem::remove(project);
+    std::filesystem::remove_all(dir);
+    const Outcome study = run("study " + example(problem.c_str()) + " " + studyArgs + " --project " + project);
+    EXPECT_EQ(study.code, 0) << study.out;
+    const Outcome exported = run("export " + project + " --best --format controller --out " + dir);
+    EXPECT_EQ(exported.code, 0) << exported.out;
+    for (const char* f : {"mpct_controller.h", "mpct_controller.c", "replay.c", "README.md", "Makefile"})
+        EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
+
+    // Built as the README says, with every warning an error.
+    std::string log;
+    EXPECT_EQ(shell("cc -std=c99 -pedantic -Wall -Wextra -Werror -O2 -ffp-contract=off -o " + dir + "/replay " + dir +
+                        "/replay.c " + dir + "/mpct_controller.c -lm",
+                    &log),
+              0)
+        << log;
+
+    const auto store = ProjectStore::open(project, ProjectStore::Mode::ReadOnly);
+    const long sid = store->studies().back().id;
+    const StudyRecord record = loadStudy(*store, sid);
+    const auto best = admissibleByCost(record.candidates);
+    EXPECT_FALSE(best.empty()) << study.out;
+    if (best.empty())
+        return;
+    const Candidate& c = *best.front();
+    const auto trajectories = loadTrajectories(*store, record, c.index);
+    EXPECT_GE(trajectories.size(), 2u);
+    int replayed = 0;
+    for (const StoredTrajectory& t : trajectories) {
+        if (replayed == 3)
+            break;
+        ++replayed;
+        const Scenario& sc = record.batches[static_cast<size_t>(t.batch)][static_cast<size_t>(t.scenario)];
+        std::string out;
+        const std::string cmd = dir + "/replay --x0 " + values(sc.x0) + " --p " + values(sc.p) + " --q " +
+                                values(sc.q) + " --loop " + std::to_string(t.scenario);
+        ASSERT_EQ(shell(cmd, &out), 0) << cmd << "\n" << out.substr(0, 2000);
+        const auto rows = readCsv(out);
+        const ClosedLoopResult& r = t.result;
+        ASSERT_EQ(rows.size(), r.Jol.size()) << "one row per update";
+        const int nu = static_cast<int>(r.u.front().size());
+        for (size_t k = 0; k < rows.size(); ++k) {
+            const std::vector<double>& u = r.u[k * static_cast<size_t>(c.pi.kappa)];
+            for (int j = 0; j < nu; ++j)
+                ASSERT_EQ(std::strtod(rows[k].at("u" + std::to_string(j)).c_str(), nullptr), u[static_cast<size_t>(j)])
+                    << "scenario " << t.scenario << ", update " << k << ", u" << j;
+            EXPECT_EQ(std::stoi(rows[k].at("iterations")), r.iterations[k]) << "update " << k;
+            EXPECT_EQ(std::strtod(rows[k].at("cost").c_str(), nullptr), r.Jol[k]) << "update " << k;
+            EXPECT_EQ(std::stoi(rows[k].at("loop")), t.scenario);
+        }
+    }
+    EXPECT_GE(replayed, 2);
+}
+
+/// The exported object's undefined symbols and writable data: no heap, no I/O, no globals.
+void expectSelfContained(const std::string& dir)
+{
+    std::string log;
+    ASSERT_EQ(shell("cc -std=c99 -O2 -ffp-contract=off -c -o " + dir + "/mpct_controller.o " + dir +
+                        "/mpct_controller.c",
+                    &log),
+              0)
+        << log;
+    std::string nm;
+    ASSERT_EQ(shell("nm " + dir + "/mpct_controller.o", &nm), 0) << nm;
+    const std::set<std::string> allowed{"memset", "memcpy", "sqrt", "sin", "cos", "sincos", "tan", "exp", "log",
+                                        "pow", "atan", "atan2", "tanh", "sinh", "cosh", "asin", "acos", "fabs",
+                                        "log1p", "expm1", "hypot", "fmin", "fmax", "floor", "ceil"};
+    std::istringstream is(nm);
+    std::string line;
+    int functions = 0;
+    while (std::getline(is, line)) {
+        std::istringstream ls(line);
+        std::vector<std::string> f;
+        std::string w;
+        while (ls >> w)
+            f.push_back(w);
+        if (f.size() == 2 && f[0] == "U")
+            EXPECT_TRUE(allowed.count(f[1])) << "the controller calls " << f[1];
+        if (f.size() == 3) {
+            const char type = f[1][0];
+            EXPECT_TRUE(type != 'D' && type != 'd' && type != 'B' && type != 'b' && type != 'C')
+                << "writable data in the controller: " << line;
+            functions += type == 'T';
+        }
+    }
+    // The API and nothing else is external.
+    EXPECT_EQ(functions, 5) << nm;
+}
+
+} // namespace
+
+TEST(ControllerExport, PvtolReplaysTheStudysTrajectoriesBitForBit)
+{
+    exportAndReplay("pvtol.toml",
+                    "--trials 6 --batches 3 --batch-size 2 --dev-acc 0.005 --clock model --solver fast --seed 3");
+    const std::string dir = tmp("controller");
+    expectSelfContained(dir);
+    // The README states the setting and the certificate.
+    std::string readme;
+    shell("cat " + dir + "/README.md", &readme);
+    EXPECT_NE(readme.find("## The certificate"), std::string::npos);
+    EXPECT_NE(readme.find("max_iter = "), std::string::npos);
+    EXPECT_NE(readme.find("c_max = 0.1"), std::string::npos) << readme;
+}
+
+TEST(ControllerExport, CstrReplaysTheStudysTrajectoriesBitForBit)
+{
+    exportAndReplay("cstr.toml", "--trials 4 --batches 2 --batch-size 2 --dev-acc 0.05 --clock model --solver fast "
+                                 "--seed 3 --T 2 --gamma 2 --nominal-model");
+}
+
+TEST(ControllerExport, IpoptSettingsAreRefusedWithWhatToDo)
+{
+    const std::string project = tmp("ipopt.mpcproj");
+    std::filesystem::remove(project);
+    const Outcome study = run("study " + example("pvtol.toml") +
+                              " --trials 2 --batches 1 --batch-size 2 --dev-acc 50 --clock model --solver ipopt "
+                              "--seed 4 --alpha-search admissible --project " +
+                              project);
+    ASSERT_EQ(study.code, 0) << study.out;
+    const Outcome refused = run("export " + project + " --candidate 0 --format controller --out " + tmp("ctrl"));
+    EXPECT_EQ(refused.code, 1);
+    EXPECT_NE(refused.out.find("certified with Ipopt, which cannot be exported as dependency-free code"),
+              std::string::npos)
+        << refused.out;
+    EXPECT_FALSE(std::filesystem::exists(tmp("ctrl") + "/mpct_controller.c"));
+    const Outcome noDir = run("export " + project + " --candidate 0 --format controller");
+    EXPECT_EQ(noDir.code, 1);
+    EXPECT_NE(noDir.out.find("give it with --out DIR"), std::string::npos) << noDir.out;
+}
