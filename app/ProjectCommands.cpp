@@ -8,7 +8,6 @@
 #include "store/StudyRecord.h"
 
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 
 namespace mpct::cli {
@@ -91,13 +90,6 @@ int exportCmd(const ExportArgs& a)
     try {
         auto store = ProjectStore::open(a.path, ProjectStore::Mode::ReadOnly);
         const long sid = a.study > 0 ? a.study : latestStudy(*store);
-        if (a.format == "controller") {
-            if (a.out.empty())
-                throw std::invalid_argument("--format controller writes a directory: give it with --out DIR");
-            writeExportedFiles(a.out, exportControllerFromProject(*store, sid, a.candidate));
-            std::cerr << "controller written to " << a.out << "/ (build it with make; see its README.md)\n";
-            return 0;
-        }
         ExportFormat f;
         if (a.format == "csv")
             f = a.indicators ? ExportFormat::IndicatorsCsv : ExportFormat::AdmissibleCsv;
@@ -105,16 +97,20 @@ int exportCmd(const ExportArgs& a)
             f = ExportFormat::SettingJson;
         else if (a.format == "header")
             f = ExportFormat::SettingHeader;
+        else if (a.format == "controller")
+            f = ExportFormat::Controller;
         else
             throw std::invalid_argument("--format must be json, header, csv or controller");
-        const std::string text = exportFromProject(*store, sid, f, a.candidate);
+        if (f == ExportFormat::Controller && a.out.empty())
+            throw std::invalid_argument("--format controller writes a directory: give it with --out DIR");
         if (a.out.empty()) {
-            std::cout << text;
+            std::cout << exportFromProject(*store, sid, f, a.candidate);
         } else {
-            std::ofstream out(a.out);
-            if (!(out << text))
-                throw std::runtime_error("cannot write " + a.out);
-            std::cerr << "written to " << a.out << "\n";
+            exportToPath(*store, sid, f, a.candidate, a.out);
+            std::cerr << (f == ExportFormat::Controller
+                              ? "controller written to " + a.out + "/ (build it with make; see its README.md)"
+                              : "written to " + a.out)
+                      << "\n";
         }
         return 0;
     } catch (const std::exception& e) {

@@ -111,6 +111,10 @@ FR = {
     "Admitted failures r": "Échecs admis r", "Bound": "Borne", "Scenarios needed": "Scénarios nécessaires",
     "Current sizes give": "Les tailles actuelles donnent", "Certification (paper Table I)": "Certification (table I de l'article)",
     "%1 scenarios": "%1 scénarios",
+    "Certified controller as C code (a directory)": "Contrôleur certifié en code C (un répertoire)",
+    "Export the controller into": "Exporter le contrôleur dans", "File or directory": "Fichier ou répertoire",
+    "Choose a file (a directory for the controller) to export to.":
+        "Choisissez un fichier (un répertoire pour le contrôleur) de destination.",
     "%1 x %2 = %3 scenarios: with confidence %4, failure probability <= %5 (no failure admitted)":
         "%1 x %2 = %3 scénarios : avec une confiance %4, probabilité d'échec <= %5 (aucun échec admis)",
 }

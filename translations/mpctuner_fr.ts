@@ -88,30 +88,35 @@
 <context>
     <name>mpct::gui::ExportDialog</name>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="21"/>
-        <location filename="../widgets/ExportDialog.cpp" line="78"/>
+        <location filename="../widgets/ExportDialog.cpp" line="20"/>
+        <location filename="../widgets/ExportDialog.cpp" line="77"/>
         <source>Export</source>
         <translation>Exporter</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="23"/>
+        <location filename="../widgets/ExportDialog.cpp" line="22"/>
         <source>Chosen setting as JSON</source>
         <translation>Réglage choisi en JSON</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="24"/>
+        <location filename="../widgets/ExportDialog.cpp" line="23"/>
         <source>Chosen setting as a C header</source>
         <translation>Réglage choisi en en-tête C</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="25"/>
+        <location filename="../widgets/ExportDialog.cpp" line="24"/>
         <source>Admissible settings as CSV</source>
         <translation>Réglages admissibles en CSV</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="26"/>
+        <location filename="../widgets/ExportDialog.cpp" line="25"/>
         <source>Per-scenario indicators as CSV</source>
         <translation>Indicateurs par scénario en CSV</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ExportDialog.cpp" line="26"/>
+        <source>Certified controller as C code (a directory)</source>
+        <translation>Contrôleur certifié en code C (un répertoire)</translation>
     </message>
     <message>
         <location filename="../widgets/ExportDialog.cpp" line="29"/>
@@ -124,52 +129,64 @@
         <translation>Parcourir...</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="35"/>
+        <location filename="../widgets/ExportDialog.cpp" line="36"/>
+        <source>Export the controller into</source>
+        <translation>Exporter le contrôleur dans</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ExportDialog.cpp" line="41"/>
         <source>JSON (*.json)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="36"/>
+        <location filename="../widgets/ExportDialog.cpp" line="42"/>
         <source>C header (*.h)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="37"/>
+        <location filename="../widgets/ExportDialog.cpp" line="43"/>
         <source>CSV (*.csv)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="38"/>
+        <location filename="../widgets/ExportDialog.cpp" line="44"/>
         <source>Export to</source>
         <translation>Exporter vers</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="46"/>
+        <location filename="../widgets/ExportDialog.cpp" line="52"/>
         <source>Format</source>
         <translation>Format</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="47"/>
+        <location filename="../widgets/ExportDialog.cpp" line="53"/>
         <source>Candidate</source>
         <translation>Candidat</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="48"/>
+        <location filename="../widgets/ExportDialog.cpp" line="54"/>
+        <source>File or directory</source>
+        <translation>Fichier ou répertoire</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ExportDialog.cpp" line="77"/>
+        <source>Choose a file (a directory for the controller) to export to.</source>
+        <translation>Choisissez un fichier (un répertoire pour le contrôleur) de destination.</translation>
+    </message>
+    <message>
         <source>File</source>
-        <translation>Fichier</translation>
+        <translation type="vanished">Fichier</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="63"/>
         <source>Cannot write %1: %2</source>
-        <translation>Impossible d&apos;écrire %1 : %2</translation>
+        <translation type="vanished">Impossible d&apos;écrire %1 : %2</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="78"/>
         <source>Choose a file to export to.</source>
-        <translation>Choisissez un fichier de destination.</translation>
+        <translation type="vanished">Choisissez un fichier de destination.</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="84"/>
+        <location filename="../widgets/ExportDialog.cpp" line="83"/>
         <source>Export failed</source>
         <translation>Échec de l&apos;export</translation>
     </message>
@@ -950,7 +967,7 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
     <message>
         <location filename="../widgets/StudyPanel.cpp" line="78"/>
         <source>A device profile (mpctuner calibrate) models the solve times of a device: the verdicts are then the same on every machine and under any load, and dev_acc is relative to that device.</source>
-        <translation>Un profil de cible (mpctuner calibrate) modélise les temps de résolution d'une cible : les verdicts sont alors les mêmes sur toute machine et sous toute charge, et dev_acc est relatif à cette cible.</translation>
+        <translation>Un profil de cible (mpctuner calibrate) modélise les temps de résolution d&apos;une cible : les verdicts sont alors les mêmes sur toute machine et sous toute charge, et dev_acc est relatif à cette cible.</translation>
     </message>
     <message>
         <location filename="../widgets/StudyPanel.cpp" line="81"/>

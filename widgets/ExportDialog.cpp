@@ -4,7 +4,6 @@
 
 #include <QComboBox>
 #include <QDialogButtonBox>
-#include <QFile>
 #include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -24,6 +23,7 @@ ExportDialog::ExportDialog(const ProjectStore& store, long studyId, int candidat
     m_format->addItem(tr("Chosen setting as a C header"), static_cast<int>(ExportFormat::SettingHeader));
     m_format->addItem(tr("Admissible settings as CSV"), static_cast<int>(ExportFormat::AdmissibleCsv));
     m_format->addItem(tr("Per-scenario indicators as CSV"), static_cast<int>(ExportFormat::IndicatorsCsv));
+    m_format->addItem(tr("Certified controller as C code (a directory)"), static_cast<int>(ExportFormat::Controller));
     m_candidate = new QSpinBox(this);
     m_candidate->setRange(-1, 1000000);
     m_candidate->setSpecialValueText(tr("best admissible"));
@@ -32,6 +32,12 @@ ExportDialog::ExportDialog(const ProjectStore& store, long studyId, int candidat
     auto* browse = new QPushButton(tr("Browse..."), this);
     connect(browse, &QPushButton::clicked, this, [this] {
         const int f = m_format->currentData().toInt();
+        if (f == static_cast<int>(ExportFormat::Controller)) {
+            const QString d = QFileDialog::getExistingDirectory(this, tr("Export the controller into"), m_path->text());
+            if (!d.isEmpty())
+                m_path->setText(d);
+            return;
+        }
         const QString filter = f == static_cast<int>(ExportFormat::SettingJson)     ? tr("JSON (*.json)")
                                : f == static_cast<int>(ExportFormat::SettingHeader) ? tr("C header (*.h)")
                                                                                     : tr("CSV (*.csv)");
@@ -45,7 +51,7 @@ ExportDialog::ExportDialog(const ProjectStore& store, long studyId, int candidat
     auto* form = new QFormLayout(this);
     form->addRow(tr("Format"), m_format);
     form->addRow(tr("Candidate"), m_candidate);
-    form->addRow(tr("File"), pathRow);
+    form->addRow(tr("File or directory"), pathRow);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
     connect(buttons, &QDialogButtonBox::accepted, this, &ExportDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &ExportDialog::reject);
@@ -56,14 +62,7 @@ bool ExportDialog::exportTo(const ProjectStore& store, long studyId, ExportForma
                             const QString& path, QString* error)
 {
     try {
-        const std::string text = exportFromProject(store, studyId, format, candidate);
-        QFile f(path);
-        if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
-            if (error)
-                *error = tr("Cannot write %1: %2").arg(path, f.errorString());
-            return false;
-        }
-        f.write(text.data(), static_cast<qint64>(text.size()));
+        exportToPath(store, studyId, format, candidate, path.toStdString());
         return true;
     } catch (const std::exception& e) {
         if (error)
@@ -75,7 +74,7 @@ bool ExportDialog::exportTo(const ProjectStore& store, long studyId, ExportForma
 void ExportDialog::accept()
 {
     if (m_path->text().isEmpty()) {
-        QMessageBox::warning(this, tr("Export"), tr("Choose a file to export to."));
+        QMessageBox::warning(this, tr("Export"), tr("Choose a file (a directory for the controller) to export to."));
         return;
     }
     QString err;

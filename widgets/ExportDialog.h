@@ -1,7 +1,7 @@
 #pragma once
 /// \file ExportDialog.h
-/// Export of the chosen setting (JSON, C header) or of the results (CSV), through the same
-/// exportFromProject the command line uses.
+/// Export of the chosen setting (JSON, C header, the certified controller as C code) or of the
+/// results (CSV), through the same exportToPath the command line uses.
 
 #include "store/Export.h"
 
@@ -18,7 +18,8 @@ class ExportDialog : public QDialog {
 public:
     ExportDialog(const ProjectStore& store, long studyId, int candidate, QWidget* parent = nullptr);
 
-    /// Writes the export to `path`; false with `error` set on failure.
+    /// Writes the export to `path` (a directory for the controller); false with `error` set on
+    /// failure.
     static bool exportTo(const ProjectStore& store, long studyId, ExportFormat format, int candidate,
                          const QString& path, QString* error);
 

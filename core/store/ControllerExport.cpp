@@ -434,12 +434,12 @@ std::vector<ExportedFile> exportController(const ExportContext& x, const Candida
       << "#define MPCT_TAU " << cLiteral(prob.tau) << " /* plant sampling period [s]: " << shortNum(prob.tau)
       << " */\n\n/* the certified setting */\n"
       << "#define MPCT_KAPPA " << pi.kappa << " /* plant periods per update */\n"
-      << "#define MPCT_TAU_U " << cLiteral(ocp.tauU()) << " /* updating period kappa tau [s]: "
-      << shortNum(ocp.tauU()) << " */\n"
+      << "#define MPCT_TAU_U " << cLiteral(ocp.tauU()) << " /* updating period kappa tau [s]: " << shortNum(ocp.tauU())
+      << " */\n"
       << "#define MPCT_N_PRED " << N << " /* prediction steps of tau_u */\n"
       << "#define MPCT_N_CTR " << pi.n_ctr << " /* control blocks: block k acts on update k, the last one after */\n"
-      << "#define MPCT_N_STEPS " << ocp.nSteps() << " /* RK4 sub-steps per prediction step (mu_d "
-      << shortNum(pi.mu_d) << ") */\n"
+      << "#define MPCT_N_STEPS " << ocp.nSteps() << " /* RK4 sub-steps per prediction step (mu_d " << shortNum(pi.mu_d)
+      << ") */\n"
       << "#define MPCT_MAX_ITER " << pi.max_iter << " /* solver iteration limit */\n"
       << "#define MPCT_NZ " << nz << " /* decision variables n_ctr nu */\n"
       << "#define MPCT_T " << cLiteral(sim.T) << " /* certified scenario duration [s]: " << shortNum(sim.T) << " */\n"
@@ -507,17 +507,15 @@ void mpct_model_dynamics(const double* x, const double* u, const double* p, cons
        << solverText() << "\n"
        << "/* ---- the setting ---- */\n#include \"mpct_controller.h\"\n\n"
        << "#define MPCT_TOL " << cLiteral(x.options.eval.solver.tol) << "\n"
-       << "static const int mpct_dims[4] = {" << N << ", " << pi.n_ctr << ", " << ocp.nSteps() << ", " << nz
-       << "};\n"
+       << "static const int mpct_dims[4] = {" << N << ", " << pi.n_ctr << ", " << ocp.nSteps() << ", " << nz << "};\n"
        << "/* h, h / N_pred, rho_cstr / N_pred, rho_f (rho_f " << shortNum(pi.rho_f) << ", rho_cstr "
        << shortNum(pi.rho_cstr) << ") */\n"
-       << "static const double mpct_scalars[4] = "
-       << initialiser({ocp.h(), ocp.h() / N, pi.rho_cstr / N, pi.rho_f}) << ";\n"
+       << "static const double mpct_scalars[4] = " << initialiser({ocp.h(), ocp.h() / N, pi.rho_cstr / N, pi.rho_f})
+       << ";\n"
        << "static const double mpct_z_min[MPCT_NZ] = " << initialiser(ocp.zMin()) << ";\n"
        << "static const double mpct_z_max[MPCT_NZ] = " << initialiser(ocp.zMax()) << ";\n"
        << "static const double mpct_z_first[MPCT_NZ] = " << initialiser(ocp.initialGuess()) << ";\n"
-       << "static const double mpct_p_nominal[MPCT_NP > 0 ? MPCT_NP : 1] = " << initialiser(prob.nominalP())
-       << ";\n"
+       << "static const double mpct_p_nominal[MPCT_NP > 0 ? MPCT_NP : 1] = " << initialiser(prob.nominalP()) << ";\n"
        << "static const double mpct_q_nominal[MPCT_NQ > 0 ? MPCT_NQ : 1] = " << initialiser(qNominal) << ";\n"
        << kControllerGlue;
 
@@ -553,23 +551,24 @@ void mpct_model_dynamics(const double* x, const double* u, const double* p, cons
          " + rho_f Psi(x_N, p, q)\n\n"
       << "with the stage cost and constraints at the state reached at the end of each sub-step. Control bounds:";
     for (int j = 0; j < nu; ++j)
-        r << (j ? "," : "") << " " << prob.u[static_cast<size_t>(j)] << " in [" << shortNum(prob.uMin[static_cast<size_t>(j)])
-          << ", " << shortNum(prob.uMax[static_cast<size_t>(j)]) << "]";
+        r << (j ? "," : "") << " " << prob.u[static_cast<size_t>(j)] << " in ["
+          << shortNum(prob.uMin[static_cast<size_t>(j)]) << ", " << shortNum(prob.uMax[static_cast<size_t>(j)]) << "]";
     r << ".\n\n## The certificate\n\n"
       << "With confidence " << shortNum(1 - x.options.delta) << ", the probability that a scenario drawn as below "
-      << "fails one of the three conditions is at most eta = " << shortNum(x.certifiedEta) << " (" << toString(x.options.certification)
-      << " bound, " << x.scenariosPerSurvivor << " scenarios, N_trials = " << x.options.nTrials << ", r = "
-      << x.options.admittedFailures << "). Over the scenarios of the study this setting had a mean closed-loop cost of "
-      << shortNum(c.meanCost()) << " and worst indicators C_RT = " << shortNum(c.worstCRT) << ", C_gamma = "
-      << shortNum(c.worstCGamma) << ", C_cstr = " << shortNum(c.worstCCstr) << ". The conditions, over T = "
-      << shortNum(sim.T) << " s of closed loop:\n\n"
+      << "fails one of the three conditions is at most eta = " << shortNum(x.certifiedEta) << " ("
+      << toString(x.options.certification) << " bound, " << x.scenariosPerSurvivor
+      << " scenarios, N_trials = " << x.options.nTrials << ", r = " << x.options.admittedFailures
+      << "). Over the scenarios of the study this setting had a mean closed-loop cost of " << shortNum(c.meanCost())
+      << " and worst indicators C_RT = " << shortNum(c.worstCRT) << ", C_gamma = " << shortNum(c.worstCGamma)
+      << ", C_cstr = " << shortNum(c.worstCCstr) << ". The conditions, over T = " << shortNum(sim.T)
+      << " s of closed loop:\n\n"
       << "- real time: every solve within dev_acc tau_u = " << shortNum(sim.devAcc * ocp.tauU()) << " s on ";
     if (device)
         r << "the device of the profile " << device->summary() << " (the modelled worst solve times its margin)";
     else
-        r << (x.options.eval.clock == ClockKind::Model ? std::string("the reference machine of the model clock's built-in costs")
-                                                       : std::string("the design machine, as its ") +
-                                                             toString(x.options.eval.clock) + " clock measured it")
+        r << (x.options.eval.clock == ClockKind::Model
+                  ? std::string("the reference machine of the model clock's built-in costs")
+                  : std::string("the design machine, as its ") + toString(x.options.eval.clock) + " clock measured it")
           << ", with dev_acc = " << shortNum(sim.devAcc) << " (the target that much faster)";
     r << ";\n- constraints: the largest violation max(0, c_i) at the plant samples <= c_max = " << shortNum(sim.cMax)
       << ";\n- contraction: J_ol(m) <= gamma J_ol(1), gamma = " << shortNum(sim.gamma) << ".\n\n"
@@ -616,6 +615,17 @@ std::vector<ExportedFile> exportControllerFromProject(const ProjectStore& store,
     const Candidate& c = chooseCandidate(record, sid, candidate);
     const std::shared_ptr<const Model> model = Model::compile(record.problem, store.path());
     return exportController(exportContext(record, sid), c, *model);
+}
+
+void exportToPath(const ProjectStore& store, long sid, ExportFormat format, int candidate, const std::string& path)
+{
+    if (format == ExportFormat::Controller) {
+        writeExportedFiles(path, exportControllerFromProject(store, sid, candidate));
+        return;
+    }
+    const std::string text = exportFromProject(store, sid, format, candidate);
+    if (!writeFileAtomically(path, text))
+        throw StoreError("cannot write " + path);
 }
 
 void writeExportedFiles(const std::string& dir, const std::vector<ExportedFile>& files)

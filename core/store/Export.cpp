@@ -200,6 +200,9 @@ std::string exportFromProject(const ProjectStore& store, long sid, ExportFormat 
     case ExportFormat::AdmissibleCsv: return exportAdmissibleCsv(ctx, record.candidates);
     case ExportFormat::IndicatorsCsv:
         return exportIndicatorsCsv(ctx, record.candidates, loadEvaluations(store, record));
+    case ExportFormat::Controller:
+        throw StoreError(
+            "the controller export is a directory of C files, not a text (give a directory to write it to)");
     case ExportFormat::SettingJson:
     case ExportFormat::SettingHeader: break;
     }

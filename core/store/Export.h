@@ -44,11 +44,16 @@ ExportContext exportContext(const StudyRecord& record, long studyId);
 /// throws StoreError when there is none.
 const Candidate& chooseCandidate(const StudyRecord& record, long studyId, int candidate);
 
-enum class ExportFormat { SettingJson, SettingHeader, AdmissibleCsv, IndicatorsCsv };
+/// What an export writes: a text file, or with Controller a directory of C code (ControllerExport.h).
+enum class ExportFormat { SettingJson, SettingHeader, AdmissibleCsv, IndicatorsCsv, Controller };
 
 /// The export of study `studyId` of `store`: `candidate` < 0 chooses the admissible setting of
 /// lowest cost. The command line and the workbench both export through this. Throws
 /// StoreError naming what is missing (no such study, unfinished, no admissible setting, ...).
+/// (Controller is a directory: exportToPath.)
 std::string exportFromProject(const ProjectStore& store, long studyId, ExportFormat format, int candidate = -1);
+/// Writes the export to `path`, a file written whole or not at all, or for Controller a directory
+/// (ControllerExport.cpp). The command line and the workbench's dialog both write through this.
+void exportToPath(const ProjectStore& store, long studyId, ExportFormat format, int candidate, const std::string& path);
 
 } // namespace mpct

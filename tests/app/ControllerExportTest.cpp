@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -78,7 +80,8 @@ std::vector<std::map<std::string, std::string>> readCsv(const std::string& text)
 /// Studies `problem` with the fast solver, exports its best setting as a controller, compiles it
 /// and replays up to three stored scenarios; every u(k), iteration count and J_ol must be the
 /// study's. The export directory is tmp("controller").
-void exportAndReplay(const std::string& problem, const std::string& studyArgs)
+void exportAndReplay(const std::string& problem, const std::string& studyArgs,
+                     std::vector<std::string>* replayArgs = nullptr)
 {
     const std::string project = tmp("study.mpcproj"), dir = tmp("controller");
     std::filesystem::remove(project);
@@ -115,8 +118,11 @@ void exportAndReplay(const std::string& problem, const std::string& studyArgs)
         ++replayed;
         const Scenario& sc = record.batches[static_cast<size_t>(t.batch)][static_cast<size_t>(t.scenario)];
         std::string out;
-        const std::string cmd = dir + "/replay --x0 " + values(sc.x0) + " --p " + values(sc.p) + " --q " +
-                                values(sc.q) + " --loop " + std::to_string(t.scenario);
+        const std::string args = " --x0 " + values(sc.x0) + " --p " + values(sc.p) + " --q " + values(sc.q) +
+                                 " --loop " + std::to_string(t.scenario);
+        if (replayArgs)
+            replayArgs->push_back(args);
+        const std::string cmd = dir + "/replay" + args;
         ASSERT_EQ(shell(cmd, &out), 0) << cmd << "\n" << out.substr(0, 2000);
         const auto rows = readCsv(out);
         const ClosedLoopResult& r = t.result;
@@ -139,16 +145,16 @@ void exportAndReplay(const std::string& problem, const std::string& studyArgs)
 void expectSelfContained(const std::string& dir)
 {
     std::string log;
-    ASSERT_EQ(shell("cc -std=c99 -O2 -ffp-contract=off -c -o " + dir + "/mpct_controller.o " + dir +
-                        "/mpct_controller.c",
-                    &log),
-              0)
+    ASSERT_EQ(
+        shell("cc -std=c99 -O2 -ffp-contract=off -c -o " + dir + "/mpct_controller.o " + dir + "/mpct_controller.c",
+              &log),
+        0)
         << log;
     std::string nm;
     ASSERT_EQ(shell("nm " + dir + "/mpct_controller.o", &nm), 0) << nm;
-    const std::set<std::string> allowed{"memset", "memcpy", "sqrt", "sin", "cos", "sincos", "tan", "exp", "log",
-                                        "pow", "atan", "atan2", "tanh", "sinh", "cosh", "asin", "acos", "fabs",
-                                        "log1p", "expm1", "hypot", "fmin", "fmax", "floor", "ceil"};
+    const std::set<std::string> allowed{"memset", "memcpy", "sqrt",  "sin",  "cos",  "sincos", "tan",  "exp",  "log",
+                                        "pow",    "atan",   "atan2", "tanh", "sinh", "cosh",   "asin", "acos", "fabs",
+                                        "log1p",  "expm1",  "hypot", "fmin", "fmax", "floor",  "ceil"};
     std::istringstream is(nm);
     std::string line;
     int functions = 0;
@@ -175,10 +181,35 @@ void expectSelfContained(const std::string& dir)
 
 TEST(ControllerExport, PvtolReplaysTheStudysTrajectoriesBitForBit)
 {
+    std::vector<std::string> scenarios;
     exportAndReplay("pvtol.toml",
-                    "--trials 6 --batches 3 --batch-size 2 --dev-acc 0.005 --clock model --solver fast --seed 3");
+                    "--trials 6 --batches 3 --batch-size 2 --dev-acc 0.005 --clock model --solver fast --seed 3",
+                    &scenarios);
     const std::string dir = tmp("controller");
     expectSelfContained(dir);
+
+    // A second architecture: cross-compiled for 64-bit ARM, run under qemu (tools/packages.txt
+    // installs both); libm may round differently in the last bits, so u(k) agrees to 1e-9.
+    std::string log;
+    ASSERT_EQ(shell("aarch64-linux-gnu-gcc -std=c99 -pedantic -Wall -Werror -O2 -ffp-contract=off -static -o " + dir +
+                        "/replay-aarch64 " + dir + "/replay.c " + dir + "/mpct_controller.c -lm",
+                    &log),
+              0)
+        << log;
+    ASSERT_FALSE(scenarios.empty());
+    for (const std::string& args : scenarios) {
+        std::string host, arm;
+        ASSERT_EQ(shell(dir + "/replay" + args, &host), 0) << host;
+        ASSERT_EQ(shell("qemu-aarch64 " + dir + "/replay-aarch64" + args, &arm), 0) << arm;
+        const auto h = readCsv(host), a = readCsv(arm);
+        ASSERT_EQ(h.size(), a.size());
+        for (size_t k = 0; k < h.size(); ++k)
+            for (const std::string col : {"u0", "u1", "cost"}) {
+                const double x = std::strtod(h[k].at(col).c_str(), nullptr),
+                             y = std::strtod(a[k].at(col).c_str(), nullptr);
+                EXPECT_LE(std::fabs(x - y), 1e-9 * std::max(1.0, std::fabs(x))) << col << " at update " << k;
+            }
+    }
     // The README states the setting and the certificate.
     std::string readme;
     shell("cat " + dir + "/README.md", &readme);

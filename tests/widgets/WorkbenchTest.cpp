@@ -303,6 +303,14 @@ private slots:
             QCOMPARE(j["candidate"].toInt(), best);
             QCOMPARE(j["problem"].toString(), QString("PVTOL"));
             QVERIFY(j["setting"].toObject().contains("kappa"));
+            // The certified controller, as C code, through the same dialog code.
+            const QString dir = tmpPath("controller");
+            QVERIFY2(ExportDialog::exportTo(*w.store(), w.studyId(), ExportFormat::Controller, best, dir, &err),
+                     qPrintable(err));
+            QFile readme(dir + "/README.md");
+            QVERIFY(readme.open(QIODevice::ReadOnly));
+            QVERIFY(QString::fromUtf8(readme.readAll()).contains(QString("candidate %1 ").arg(best)));
+            QVERIFY(QFile::exists(dir + "/mpct_controller.c"));
         }
         // Reopening shows the study exactly as it was.
         MainWindow again;
