@@ -364,6 +364,23 @@ struct Record<ExportedConditions> {
 };
 
 template <>
+struct Record<ExportedController> {
+    using T = ExportedController;
+    static constexpr auto fields = std::tuple{
+        field("solver", &T::solver),
+        field("hessian", &T::hessian),
+        field("tol", &T::tol, atLeast(0)),
+        field("integration", &T::integration),
+        field("control_parameterisation", &T::parameterisation),
+        field("penalty", &T::penalty),
+        field("u_min", &T::uMin),
+        field("u_max", &T::uMax),
+        field("nominal_model", &T::nominalModel),
+        field("device", &T::device),
+    };
+};
+
+template <>
 struct Record<ExportedSetting> {
     using T = ExportedSetting;
     static constexpr auto fields = std::tuple{
@@ -385,6 +402,7 @@ struct Record<ExportedSetting> {
         field("worst_C_cstr", &T::worstCCstr, kAnyDouble),
         field("certificate", &T::certificate),
         field("conditions", &T::conditions),
+        optionalField("controller", &T::controller), // exports before 0.2 lack it
     };
 };
 

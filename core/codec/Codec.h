@@ -54,6 +54,18 @@ struct ExportedConditions {
     ClockKind clock = ClockKind::Model;
 };
 
+/// How an exported setting computes its control: the solver and the transcription the study
+/// certified (the JSON, the C header and the exported controller's README say the same).
+struct ExportedController {
+    SolverKind solver = SolverKind::Ipopt;
+    HessianMode hessian = HessianMode::GaussNewton;
+    double tol = 1e-8;
+    std::string integration, parameterisation, penalty; ///< the transcription, in words
+    std::vector<double> uMin, uMax;                     ///< [nu] control bounds
+    bool nominalModel = false;                          ///< the controller assumed the nominal p
+    std::string device;                                 ///< the device profile's summary, "" without
+};
+
 /// `mpctuner export --format json`: one setting of a study, what it implies and what certifies it.
 struct ExportedSetting {
     std::string problem, problemHash;
@@ -67,6 +79,7 @@ struct ExportedSetting {
     double cost = 0, worstCRT = 0, worstCGamma = 0, worstCCstr = 0;
     ExportedCertificate certificate;
     ExportedConditions conditions;
+    ExportedController controller;
 };
 
 } // namespace mpct
@@ -107,6 +120,7 @@ T fromText(const std::string& text);
     X(WorkerSetup)                                                                                                     \
     X(RequestMessage)                                                                                                  \
     X(ResultMessage)                                                                                                   \
+    X(ExportedController)                                                                                              \
     X(ExportedSetting)                                                                                                 \
     X(std::vector<double>)
 

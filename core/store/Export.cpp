@@ -40,6 +40,33 @@ std::string identifier(const std::string& s)
 }
 } // namespace
 
+ExportedController describeController(const ExportContext& x, const Candidate& c)
+{
+    const DesignVector& pi = c.pi;
+    const EvalOptions& eval = x.options.eval;
+    ExportedController d;
+    d.solver = c.solver;
+    // Ipopt runs whatever Hessian the study asked for; the fast solver knows Gauss-Newton and exact.
+    d.hessian = c.solver == SolverKind::Fast && eval.solver.hessian == HessianMode::LimitedMemory
+                    ? HessianMode::GaussNewton
+                    : eval.solver.hessian;
+    d.tol = eval.solver.tol;
+    d.integration = "single shooting; RK4 with n_steps = " + std::to_string(pi.nSteps()) +
+                    " sub-steps of h = tau_u / n_steps per prediction step; N_pred = " + std::to_string(pi.N_pred) +
+                    " prediction steps of tau_u";
+    d.parameterisation = "n_ctr = " + std::to_string(pi.n_ctr) + " blocks of " + std::to_string(x.problem.nu()) +
+                         " controls: block k acts over updating period k, the last block from period n_ctr - 1 to "
+                         "the horizon; warm start: the previous solution shifted by one block, the last repeated";
+    d.penalty = "J(z) = (1/N_pred) sum over sub-steps [ l(x,u,p,q) h + rho_cstr sum_i max(0, c_i)^2 ] + rho_f "
+                "Psi(x_N, p, q), l and c at the state reached at the end of each sub-step";
+    d.uMin = x.problem.uMin;
+    d.uMax = x.problem.uMax;
+    d.nominalModel = eval.sim.nominalModel;
+    if (const DeviceProfile* device = eval.deviceFor(c.solver))
+        d.device = device->summary();
+    return d;
+}
+
 std::string exportSettingJson(const ExportContext& x, const Candidate& c)
 {
     const double tau = x.problem.tau;
@@ -65,6 +92,7 @@ std::string exportSettingJson(const ExportContext& x, const Candidate& c)
         "with confidence " + num(1 - x.options.delta) + ", failure probability <= " + num(x.certifiedEta)};
     const SimOptions& sim = x.options.eval.sim;
     e.conditions = ExportedConditions{sim.devAcc, sim.gamma, sim.cMax, sim.T, x.options.eval.clock};
+    e.controller = describeController(x, c);
     return codec::encode(e).dump(2) + "\n";
 }
 
@@ -73,6 +101,7 @@ std::string exportSettingHeader(const ExportContext& x, const Candidate& c)
     const double tau = x.problem.tau;
     const std::string P = identifier(x.problem.name) + "_NMPC";
     const std::string guard = P + "_SETTING_H";
+    const ExportedController d = describeController(x, c);
     std::ostringstream os;
     os << "/* NMPC setting chosen by MPC Tuner Workbench.\n"
        << " * problem: " << x.problem.name << " (text hash " << x.problemHash << "), study " << x.studyId
@@ -81,7 +110,17 @@ std::string exportSettingHeader(const ExportContext& x, const Candidate& c)
        << ", failure probability <= " << shortNum(x.certifiedEta) << " over " << x.scenariosPerSurvivor
        << " scenarios\n"
        << " * conditions: dev_acc " << shortNum(x.options.eval.sim.devAcc) << ", gamma "
-       << shortNum(x.options.eval.sim.gamma) << ", c_max " << shortNum(x.options.eval.sim.cMax) << " */\n";
+       << shortNum(x.options.eval.sim.gamma) << ", c_max " << shortNum(x.options.eval.sim.cMax) << ", T "
+       << shortNum(x.options.eval.sim.T) << " s, clock " << toString(x.options.eval.clock)
+       << (d.device.empty() ? std::string() : ", device " + d.device) << "\n"
+       << " * solver: " << toString(d.solver) << " (" << toString(d.hessian) << " Hessian, tolerance "
+       << shortNum(d.tol) << "), at most MAX_ITER iterations per update\n"
+       << " * transcription: " << d.integration << "\n"
+       << " * controls: " << d.parameterisation << "\n"
+       << " * cost: " << d.penalty << "\n"
+       << " * the controller assumed " << (d.nominalModel ? "the nominal model parameters" : "the plant's parameters")
+       << "\n"
+       << " * The exported controller (export --format controller) is this setting as code. */\n";
     os << "#ifndef " << guard << "\n#define " << guard << "\n\n";
     auto def = [&](const std::string& n, const std::string& v) {
         os << "#define " << P << "_" << n << " " << v << "\n";
@@ -97,6 +136,19 @@ std::string exportSettingHeader(const ExportContext& x, const Candidate& c)
     def("TAU", num(tau));
     def("TAU_U", num(c.pi.tauU(tau)));
     def("T_PRED", num(c.pi.tPred(tau)));
+    def("T", num(x.options.eval.sim.T));
+    def("SOLVER", "\"" + std::string(toString(d.solver)) + "\"");
+    def("HESSIAN", "\"" + std::string(toString(d.hessian)) + "\"");
+    def("NOMINAL_MODEL", d.nominalModel ? "1" : "0");
+    def("NU", std::to_string(x.problem.nu()));
+    auto list = [](const std::vector<double>& v) {
+        std::string s = "{";
+        for (size_t i = 0; i < v.size(); ++i)
+            s.append(i ? ", " : "").append(num(v[i]));
+        return s + "}";
+    };
+    def("U_MIN", list(d.uMin));
+    def("U_MAX", list(d.uMax));
     os << "\n";
     const std::string lower = [&] {
         std::string s = P;

@@ -4,6 +4,7 @@
 /// controller's deployment), and the admissible settings or per-scenario indicators as CSV.
 /// The command line and the workbench's export dialog both call these.
 
+#include "codec/Codec.h"
 #include "design/Study.h"
 #include "problem/Problem.h"
 
@@ -22,6 +23,8 @@ struct ExportContext {
     double certifiedEta = 1.0;
 };
 
+/// How `c` computes its control: solver, Hessian, transcription, bounds, device (codec/Codec.h).
+ExportedController describeController(const ExportContext& ctx, const Candidate& c);
 /// Every pi component, n_steps, tau, tau_u, T_pred, the problem's name and text hash, and the
 /// study's certificate.
 std::string exportSettingJson(const ExportContext& ctx, const Candidate& c);

@@ -366,6 +366,16 @@ TEST(Export, FormatsParseBack)
     EXPECT_DOUBLE_EQ(j["T_pred"].get<double>(), 0.8);
     EXPECT_EQ(j["problem_hash"], ProjectStore::hashText(problemText()));
     EXPECT_DOUBLE_EQ(j["certificate"]["eta"].get<double>(), 0.7);
+    // What the setting runs on: solver, Hessian, bounds, the transcription, T and the clock.
+    EXPECT_EQ(j["controller"]["solver"], "ipopt");
+    EXPECT_EQ(j["controller"]["hessian"], "limited-memory");
+    EXPECT_EQ(j["controller"]["u_min"], nlohmann::json::parse("[-50.0, -50.0]"));
+    EXPECT_NE(j["controller"]["integration"].get<std::string>().find("n_steps = 3"), std::string::npos);
+    EXPECT_EQ(j["controller"]["nominal_model"], true);
+    EXPECT_EQ(j["conditions"]["clock"], "model");
+    EXPECT_DOUBLE_EQ(j["conditions"]["T"].get<double>(), 0.5);
+    // ... and it decodes back as the codec reads exported settings.
+    EXPECT_EQ(codec::decode<ExportedSetting>(j).controller.uMax, (std::vector<double>{50, 50}));
 
     // The header compiles, and its values are what was exported.
     const std::string hdr = tmpDir() + "/setting.h", src = tmpDir() + "/use_setting.c";
@@ -373,7 +383,10 @@ TEST(Export, FormatsParseBack)
     std::ofstream(src) << "#include \"setting.h\"\n#include \"setting.h\"\n"
                           "_Static_assert(PVTOL_NMPC_KAPPA == 4, \"kappa\");\n"
                           "_Static_assert(PVTOL_NMPC_N_STEPS == 3, \"n_steps\");\n"
-                          "int main(void) { return pvtol_nmpc_setting.n_pred == 10 ? 0 : 1; }\n";
+                          "_Static_assert(PVTOL_NMPC_NU == 2 && PVTOL_NMPC_NOMINAL_MODEL == 1, \"nu\");\n"
+                          "static const double u_max[PVTOL_NMPC_NU] = PVTOL_NMPC_U_MAX;\n"
+                          "int main(void) { return pvtol_nmpc_setting.n_pred == 10 && u_max[1] == 50 && "
+                          "PVTOL_NMPC_SOLVER[0] == 'i' ? 0 : 1; }\n";
     EXPECT_EQ(run("cc -std=c11 -Wall -Werror -o " + tmpDir() + "/use_setting " + src), 0);
     EXPECT_EQ(run(tmpDir() + "/use_setting"), 0);
 
