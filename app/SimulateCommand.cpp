@@ -6,11 +6,17 @@
 #include "problem/ProblemReader.h"
 #include "sim/ClosedLoop.h"
 #include "solver/SolverRegistry.h"
+#include "store/Export.h"
+#include "store/ProjectStore.h"
+#include "store/StudyRecord.h"
 
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <nlohmann/json.hpp>
+
 #include <optional>
+#include <set>
 #include <sstream>
 
 namespace mpct::cli {
@@ -29,7 +35,86 @@ struct SimulateArgs {
     std::string solver = "ipopt";
     bool nominal = false;
     std::string out;
+    std::string from; ///< a project file or an exported setting (JSON)
+    long study = 0;
+    int candidate = -1;
+    std::set<std::string> given; ///< the options given on the command line
 };
+
+/// What `--from` supplies: the setting and everything the study ran it with.
+struct FromSetting {
+    std::optional<Problem> problem; ///< a project's stored problem (the document is then optional)
+    std::string file;
+    DesignVector pi;
+    SolverKind solver = SolverKind::Ipopt;
+    SolverOptions solverOptions;
+    SimOptions sim;
+    EvalOptions eval; ///< clock and device profiles
+    std::string problemHash;
+    std::string note; ///< said before the run
+};
+
+std::string slurp(const std::string& path)
+{
+    std::ifstream f(path, std::ios::binary);
+    if (!f)
+        throw std::runtime_error("cannot read " + path);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+}
+
+/// The setting of candidate `candidate` (< 0: the best admissible) of a project's study, or of an
+/// exported setting. Throws with a message naming the file.
+FromSetting readFrom(const SimulateArgs& a)
+{
+    FromSetting f;
+    const std::string text = slurp(a.from);
+    if (text.rfind("SQLite format 3", 0) == 0) {
+        const auto store = ProjectStore::open(a.from, ProjectStore::Mode::ReadOnly);
+        const auto studies = store->studies();
+        if (studies.empty())
+            throw StoreError(a.from + ": holds no study");
+        const long sid = a.study > 0 ? a.study : studies.back().id;
+        const StudyRecord record = loadStudy(*store, sid);
+        const Candidate& c = chooseCandidate(record, sid, a.candidate);
+        f.problem = record.problem;
+        f.file = a.from;
+        f.pi = c.pi;
+        f.solver = c.solver;
+        f.solverOptions = record.study.options.eval.solver;
+        f.sim = record.study.options.eval.sim;
+        f.eval = record.study.options.eval;
+        f.problemHash = record.stored.hash;
+        f.note = "from " + a.from + ", study " + std::to_string(sid) + ", candidate " + std::to_string(c.index) + " (" +
+                 toString(c.status) + ")";
+        return f;
+    }
+    ExportedSetting e;
+    try {
+        e = codec::decode<ExportedSetting>(nlohmann::json::parse(text));
+    } catch (const std::exception& ex) {
+        throw std::runtime_error(a.from + ": neither a project file nor an exported setting (" + ex.what() + ")");
+    }
+    f.pi = e.setting;
+    f.pi.validate();
+    f.solver = e.controller.solver;
+    f.solverOptions.hessian = e.controller.hessian;
+    f.solverOptions.tol = e.controller.tol;
+    f.sim.T = e.conditions.T;
+    f.sim.devAcc = e.conditions.devAcc;
+    f.sim.gamma = e.conditions.gamma;
+    f.sim.cMax = e.conditions.cMax;
+    f.sim.nominalModel = e.controller.nominalModel;
+    f.eval.clock = e.conditions.clock;
+    f.problemHash = e.problemHash;
+    f.note =
+        "from " + a.from + " (study " + std::to_string(e.study) + ", candidate " + std::to_string(e.candidate) + ")";
+    if (!e.controller.device.empty() && a.device.empty())
+        f.note += "; it was certified on the device " + e.controller.device +
+                  ": give that profile with --device to model the same solve times";
+    return f;
+}
 
 std::string vec(const std::vector<double>& v)
 {
@@ -72,23 +157,46 @@ void writeCsv(const std::string& path, const Problem& p, const ClosedLoopResult&
 
 int runSimulate(const SimulateArgs& a)
 {
-    ReadResult rr = readProblemFile(a.file);
-    if (!rr.problem) {
-        for (const auto& e : rr.errors)
-            std::cerr << e.str() << "\n";
-        return 1;
+    std::optional<FromSetting> from;
+    if (!a.from.empty()) {
+        try {
+            from = readFrom(a);
+        } catch (const std::exception& e) {
+            std::cerr << "mpctuner simulate: " << e.what() << "\n";
+            return 1;
+        }
     }
-    const Problem& prob = *rr.problem;
+    std::optional<Problem> document;
+    if (!a.file.empty()) {
+        ReadResult rr = readProblemFile(a.file);
+        if (!rr.problem) {
+            for (const auto& e : rr.errors)
+                std::cerr << e.str() << "\n";
+            return 1;
+        }
+        document = std::move(*rr.problem);
+        if (from && from->problemHash != ProjectStore::hashText(slurp(a.file)))
+            std::cerr << "note: " << a.file << " is not the problem text " << a.from
+                      << " was certified for (its hash differs); simulating it all the same\n";
+    } else if (!from || !from->problem) {
+        std::cerr << "mpctuner simulate: give the problem document (FILE), or a project with --from\n";
+        return 2;
+    }
+    const Problem& prob = document ? *document : *from->problem;
+    const std::string fileName = document ? a.file : from->file;
     DesignVector pi;
     try {
-        pi = DesignVector::parse(a.setting);
+        pi = from ? from->pi : DesignVector::parse(a.setting);
     } catch (const std::exception& e) {
         std::cerr << "mpctuner simulate: " << e.what() << "\n";
         return 2;
     }
+    if (from)
+        std::cerr << "setting " << from->note << "\n";
+    auto given = [&](const char* option) { return a.given.count(option) > 0; };
     std::shared_ptr<const OcpModel> model;
     try {
-        model = OcpModel::compile(prob, a.file);
+        model = OcpModel::compile(prob, fileName);
     } catch (const CompileError& e) {
         std::cerr << e.what() << "\n";
         return 1;
@@ -108,12 +216,18 @@ int runSimulate(const SimulateArgs& a)
     std::unique_ptr<Solver> solver;
     SolverOptions so;
     try {
-        const SolverKind kind = parseEnum<SolverKind>(a.solver);
+        const SolverKind kind = from && !given("--solver") ? from->solver : parseEnum<SolverKind>(a.solver);
         solver = makeSolver(kind);
         override(sc.x0, a.x0, "x0");
         override(sc.p, a.p, "p");
         override(sc.q, a.q, "q");
-        if (!a.device.empty()) {
+        if (from && a.device.empty() && !given("--clock")) {
+            // the study's own clock: its device profile for this solver, or its clock kind
+            from->eval.checkDevices(model->model().hash());
+            clock = from->eval.clockFor(kind);
+            if (const DeviceProfile* d = from->eval.deviceFor(kind))
+                device = *d;
+        } else if (!a.device.empty()) {
             EvalOptions eo;
             eo.clock = a.clock.empty() ? ClockKind::Model : parseEnum<ClockKind>(a.clock);
             eo.devices = readDevices({a.device});
@@ -126,18 +240,29 @@ int runSimulate(const SimulateArgs& a)
         } else {
             clock = makeClock(a.clock.empty() ? ClockKind::Cpu : parseEnum<ClockKind>(a.clock), kind);
         }
-        so.hessian = parseEnum<HessianMode>(a.hessian);
+        if (from)
+            so = from->solverOptions;
+        if (!from || given("--hessian"))
+            so.hessian = parseEnum<HessianMode>(a.hessian);
     } catch (const std::exception& e) {
         std::cerr << "mpctuner simulate: " << e.what() << "\n";
         return 2;
     }
 
-    SimOptions opt;
-    opt.T = a.T;
-    opt.devAcc = a.devAcc;
-    opt.gamma = a.gamma;
-    opt.cMax = a.cMax;
-    opt.nominalModel = a.nominal;
+    // The options given win; with --from, the others are the study's.
+    SimOptions opt = from ? from->sim : SimOptions{};
+    opt.measureCpu = false;
+    opt.abortOnBudget = opt.stopOnRealTimeFailure = opt.stopOnConstraintFailure = opt.stopAtFirstFailure = false;
+    if (!from || given("--T"))
+        opt.T = a.T;
+    if (!from || given("--dev-acc"))
+        opt.devAcc = a.devAcc;
+    if (!from || given("--gamma"))
+        opt.gamma = a.gamma;
+    if (!from || given("--c-max"))
+        opt.cMax = a.cMax;
+    if (!from || given("--nominal-model"))
+        opt.nominalModel = a.nominal;
 
     ClosedLoopResult r = simulate(model, pi, sc, opt, *solver, *clock, so);
 
@@ -187,9 +312,17 @@ void addSimulateCommand(CLI::App& app, int& exitCode)
 {
     auto a = std::make_shared<SimulateArgs>();
     auto* cmd = app.add_subcommand("simulate", "Run one NMPC setting in closed loop on one scenario");
-    cmd->add_option("FILE", a->file, "problem document (.toml)")->required();
-    cmd->add_option("--setting", a->setting, "kappa=..,mu_d=..,N_pred=..,n_ctr=..,rho_f=..,rho_cstr=..,max_iter=..")
-        ->capture_default_str();
+    cmd->add_option("FILE", a->file, "problem document (.toml); optional with --from PROJECT");
+    auto* setting =
+        cmd->add_option("--setting", a->setting, "kappa=..,mu_d=..,N_pred=..,n_ctr=..,rho_f=..,rho_cstr=..,max_iter=..")
+            ->capture_default_str();
+    cmd->add_option("--from", a->from,
+                    "the setting of a project's study (.mpcproj; --study, --candidate, default: the best admissible) "
+                    "or an exported setting (.json), with the solver, Hessian, T, dev_acc, gamma, c_max, nominal "
+                    "model and clock it was certified with (options given here win)")
+        ->excludes(setting);
+    cmd->add_option("--study", a->study, "with --from PROJECT: the study (default: the latest)");
+    cmd->add_option("--candidate", a->candidate, "with --from PROJECT: the candidate (default: the best admissible)");
     cmd->add_option("--scenario-seed", a->scenarioSeed, "draw the scenario from the problem's generator with this seed")
         ->capture_default_str();
     cmd->add_option("--x0", a->x0, "initial state (overrides the drawn one)")->delimiter(',');
@@ -206,7 +339,13 @@ void addSimulateCommand(CLI::App& app, int& exitCode)
     cmd->add_option("--solver", a->solver, "ipopt | fast")->capture_default_str();
     cmd->add_flag("--nominal-model", a->nominal, "controller uses nominal p, plant the scenario's p");
     cmd->add_option("--out", a->out, "write trajectories as CSV");
-    cmd->callback([a, &exitCode] { exitCode = runSimulate(*a); });
+    cmd->callback([a, cmd, &exitCode] {
+        for (const char* o :
+             {"--T", "--dev-acc", "--gamma", "--c-max", "--clock", "--hessian", "--solver", "--nominal-model"})
+            if (cmd->count(o) > 0)
+                a->given.insert(o);
+        exitCode = runSimulate(*a);
+    });
 }
 
 } // namespace mpct::cli

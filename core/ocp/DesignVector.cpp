@@ -1,8 +1,10 @@
 #include "ocp/DesignVector.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace mpct {
 
@@ -22,6 +24,7 @@ DesignVector DesignVector::parse(const std::string& text)
     DesignVector d;
     std::stringstream ss(text);
     std::string item;
+    std::vector<std::string> seen;
     while (std::getline(ss, item, ',')) {
         if (item.empty())
             continue;
@@ -38,6 +41,9 @@ DesignVector DesignVector::parse(const std::string& text)
         } catch (const std::exception&) {
             throw std::invalid_argument("setting: " + key + ": '" + value + "' is not a number");
         }
+        if (std::find(seen.begin(), seen.end(), key) != seen.end())
+            throw std::invalid_argument("setting: " + key + " is given twice");
+        seen.push_back(key);
         auto integer = [&]() {
             if (v != std::floor(v) || !(v >= -2147483648.0 && v <= 2147483647.0))
                 throw std::invalid_argument("setting: " + key + " must be an integer, got " + value);
@@ -61,6 +67,15 @@ DesignVector DesignVector::parse(const std::string& text)
             throw std::invalid_argument("setting: unknown key '" + key +
                                         "' (kappa, mu_d, N_pred, n_ctr, rho_f, rho_cstr, max_iter)");
     }
+    // A partial setting is refused rather than completed with defaults nobody chose.
+    std::string missing;
+    for (const char* key : {"kappa", "mu_d", "N_pred", "n_ctr", "rho_f", "rho_cstr", "max_iter"})
+        if (std::find(seen.begin(), seen.end(), key) == seen.end())
+            missing.append(missing.empty() ? "" : ", ").append(key);
+    if (!missing.empty())
+        throw std::invalid_argument("setting: missing " + missing +
+                                    " (a setting gives all of kappa, mu_d, N_pred, "
+                                    "n_ctr, rho_f, rho_cstr, max_iter)");
     d.validate();
     return d;
 }

@@ -29,8 +29,8 @@ struct DesignVector {
 
     /// "kappa=2,mu_d=0.5,..." (the format `mpctuner simulate --setting` reads).
     std::string str() const;
-    /// Parses the format of str(); missing keys keep their defaults. Throws std::invalid_argument
-    /// naming the offending key or value.
+    /// Parses the format of str(): all seven keys, once each. Throws std::invalid_argument naming
+    /// the offending key or value, or the missing keys.
     static DesignVector parse(const std::string& text);
     /// Throws std::invalid_argument unless every component is in its domain.
     void validate() const;

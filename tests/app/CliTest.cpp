@@ -109,7 +109,8 @@ TEST(Cli, SimulateRegulatesAndWritesCsv)
     EXPECT_EQ(rows, 151);
     EXPECT_EQ(last.rfind("3,", 0), 0u) << last;
 
-    Outcome bad = run("simulate " + example("pvtol.toml") + " --setting kappa=0");
+    Outcome bad = run("simulate " + example("pvtol.toml") +
+                      " --setting kappa=0,mu_d=0.5,N_pred=10,n_ctr=4,rho_f=10,rho_cstr=1e6,max_iter=10");
     EXPECT_NE(bad.code, 0);
     EXPECT_NE(bad.out.find("kappa must be >= 1"), std::string::npos) << bad.out;
 }

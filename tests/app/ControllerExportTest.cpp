@@ -243,3 +243,59 @@ TEST(ControllerExport, IpoptSettingsAreRefusedWithWhatToDo)
     EXPECT_EQ(noDir.code, 1);
     EXPECT_NE(noDir.out.find("give it with --out DIR"), std::string::npos) << noDir.out;
 }
+
+TEST(ControllerExport, SimulateTakesTheSettingFromAProjectOrAnExportedJson)
+{
+    const std::string project = tmp("study.mpcproj");
+    std::filesystem::remove(project);
+    ASSERT_EQ(run("study " + example("pvtol.toml") +
+                  " --trials 6 --batches 3 --batch-size 2 --dev-acc 0.005 --clock model --solver fast --seed 3 "
+                  "--project " +
+                  project)
+                  .code,
+              0);
+    const auto store = ProjectStore::open(project, ProjectStore::Mode::ReadOnly);
+    const StudyRecord record = loadStudy(*store, store->studies().back().id);
+    const auto best = admissibleByCost(record.candidates);
+    ASSERT_FALSE(best.empty());
+    const Candidate& c = *best.front();
+    const std::vector<StoredTrajectory> stored = loadTrajectories(*store, record, c.index);
+    ASSERT_FALSE(stored.empty());
+    const Scenario& sc = record.batches[0][static_cast<size_t>(stored.front().scenario)];
+    const std::string scenario = " --x0 " + values(sc.x0) + " --p " + values(sc.p) + " --q " + values(sc.q);
+
+    // From the project: the best setting, run with the study's solver, clock and T; the problem
+    // is the stored one. Its J_ol(k) are the stored closed loop's.
+    const Outcome fromProject = run("simulate --from " + project + scenario + " --out " + tmp("loop.csv"));
+    ASSERT_EQ(fromProject.code, 0) << fromProject.out;
+    EXPECT_NE(fromProject.out.find("candidate " + std::to_string(c.index) + " (admissible)"), std::string::npos)
+        << fromProject.out;
+    EXPECT_NE(fromProject.out.find("clock model, solver fast"), std::string::npos) << fromProject.out;
+    std::string csv;
+    shell("cat " + tmp("loop.csv"), &csv);
+    std::vector<double> jol;
+    for (const auto& row : readCsv(csv))
+        if (!row.at("J_ol").empty())
+            jol.push_back(std::strtod(row.at("J_ol").c_str(), nullptr));
+    const std::vector<double>& want = stored.front().result.Jol;
+    ASSERT_EQ(jol.size(), want.size());
+    for (size_t k = 0; k < jol.size(); ++k)
+        EXPECT_NEAR(jol[k], want[k], 1e-9 * std::fabs(want[k])) << "update " << k; // the CSV has 10 digits
+
+    // From an exported JSON: the same setting, with the document given.
+    ASSERT_EQ(run("export " + project + " --format json --out " + tmp("setting.json")).code, 0);
+    const Outcome fromJson = run("simulate " + example("pvtol.toml") + " --from " + tmp("setting.json") + scenario);
+    ASSERT_EQ(fromJson.code, 0) << fromJson.out;
+    EXPECT_NE(fromJson.out.find("setting: " + c.pi.str()), std::string::npos) << fromJson.out;
+    EXPECT_EQ(fromJson.out.find("is not the problem text"), std::string::npos) << fromJson.out;
+
+    // A partial setting is refused with what is missing, not completed with defaults.
+    const Outcome partial = run("simulate " + example("pvtol.toml") + " --setting kappa=2,N_pred=10");
+    EXPECT_EQ(partial.code, 2);
+    EXPECT_NE(partial.out.find("setting: missing mu_d, n_ctr, rho_f, rho_cstr, max_iter"), std::string::npos)
+        << partial.out;
+    const Outcome twice =
+        run("simulate " + example("pvtol.toml") +
+            " --setting kappa=2,kappa=3,mu_d=0.5,N_pred=10,n_ctr=4,rho_f=10,rho_cstr=1e6,max_iter=10");
+    EXPECT_NE(twice.out.find("kappa is given twice"), std::string::npos) << twice.out;
+}
