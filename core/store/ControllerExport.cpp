@@ -384,10 +384,14 @@ int main(int argc, char** argv)
 )";
 
 const char* const kMakefile = R"(# Builds the exported controller and its replay with any C99 compiler and libm.
-# -ffp-contract=off keeps every operation rounded as written (no fused multiply-adds), as the
-# study's code was compiled: the results are then the study's, bit for bit (README.md).
+# -ffp-contract=off keeps every operation rounded as written (no fused multiply-adds) and
+# -fno-tree-slp-vectorize stops GCC from forming fused add-subtracts all the same: the study's code
+# was compiled so, and the results are then the study's, bit for bit (README.md). Never -ffast-math.
 CC ?= cc
-CFLAGS ?= -std=c99 -O2 -ffp-contract=off -Wall -pedantic
+# the target's instruction set, e.g. ARCH=-march=native when building on the target itself
+ARCH ?=
+CFLAGS ?= -std=c99 -O3 $(ARCH) -ffp-contract=off -fno-tree-slp-vectorize -fno-math-errno -fno-trapping-math \
+  -Wall -pedantic
 
 replay: replay.c mpct_controller.c mpct_controller.h
 	$(CC) $(CFLAGS) -o $@ replay.c mpct_controller.c -lm
@@ -582,7 +586,7 @@ void mpct_model_dynamics(const double* x, const double* u, const double* p, cons
     dists("parameter", prob.p, prob.pDist);
     dists("task", prob.q, prob.qDist);
     r << "\n## Build and use\n\n"
-      << "    make                # replay, with cc -std=c99 -O2 -ffp-contract=off\n"
+      << "    make [ARCH=-march=native]   # replay, with cc -std=c99 -O3 -ffp-contract=off ... (see the Makefile)\n"
       << "    ./replay --x0 V,... [--p V,...] [--q V,...] [--T SECONDS] > loop.csv\n"
       << "    ./replay --states measured.csv > steps.csv\n"
       << "    mpctuner calibrate PROBLEM --from-times loop.csv ...   # a device profile from the target's times\n\n"

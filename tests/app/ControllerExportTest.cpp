@@ -93,13 +93,14 @@ void exportAndReplay(const std::string& problem, const std::string& studyArgs,
     for (const char* f : {"mpct_controller.h", "mpct_controller.c", "replay.c", "README.md", "Makefile"})
         EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
 
-    // Built as the README says, with every warning an error.
+    // C99 with every warning an error; then built as the README says, with its Makefile.
     std::string log;
-    EXPECT_EQ(shell("cc -std=c99 -pedantic -Wall -Wextra -Werror -O2 -ffp-contract=off -o " + dir + "/replay " + dir +
-                        "/replay.c " + dir + "/mpct_controller.c -lm",
+    EXPECT_EQ(shell("cc -std=c99 -pedantic -Wall -Wextra -Werror -O2 -ffp-contract=off -o " + dir + "/replay-strict " +
+                        dir + "/replay.c " + dir + "/mpct_controller.c -lm",
                     &log),
               0)
         << log;
+    EXPECT_EQ(shell("make -C " + dir + " CC=cc", &log), 0) << log;
 
     const auto store = ProjectStore::open(project, ProjectStore::Mode::ReadOnly);
     const long sid = store->studies().back().id;
@@ -125,6 +126,15 @@ void exportAndReplay(const std::string& problem, const std::string& studyArgs,
         const std::string cmd = dir + "/replay" + args;
         ASSERT_EQ(shell(cmd, &out), 0) << cmd << "\n" << out.substr(0, 2000);
         const auto rows = readCsv(out);
+        if (replayed == 1) {
+            // -O2 without the Makefile's other flags: the same controls
+            std::string strict;
+            ASSERT_EQ(shell(dir + "/replay-strict" + args, &strict), 0) << strict;
+            const auto other = readCsv(strict);
+            ASSERT_EQ(other.size(), rows.size());
+            for (size_t k = 0; k < rows.size(); ++k)
+                EXPECT_EQ(other[k].at("u0"), rows[k].at("u0")) << "update " << k;
+        }
         const ClosedLoopResult& r = t.result;
         ASSERT_EQ(rows.size(), r.Jol.size()) << "one row per update";
         const int nu = static_cast<int>(r.u.front().size());
