@@ -11,6 +11,8 @@
 namespace mpct {
 struct DesignBounds;
 struct DeviceProfile;
+struct Problem;
+struct StudyOptions;
 class ProjectStore;
 class StudySession;
 } // namespace mpct
@@ -29,6 +31,11 @@ void addCalibrateCommand(CLI::App& app, int& exitCode);
 void addDesignBoundOptions(CLI::App* cmd, DesignBounds& bounds);
 /// The profiles of `paths` (--device), checked; throws with FILE:LINE:COL.
 std::vector<DeviceProfile> readDevices(const std::vector<std::string>& paths);
+
+/// This machine's cached profile for each solver `options` uses (calibrated on first use, said on
+/// standard error).
+std::vector<DeviceProfile> thisMachineProfiles(const Problem& problem, const std::string& file,
+                                               const StudyOptions& options);
 
 /// Runs a created or resumed session with console progress and prints its report.
 int runSession(StudySession& session, int jobs, const std::string& json, ProjectStore* store);

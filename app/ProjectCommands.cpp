@@ -119,6 +119,57 @@ int exportCmd(const ExportArgs& a)
     }
 }
 
+struct RecertifyArgs {
+    std::string path;
+    long study = 0;
+    int candidate = -1;
+    std::string solver = "fast";
+    std::vector<std::string> devices;
+    int jobs = 1;
+    std::string json;
+};
+
+/// Phase 2 of one setting again with another solver: a new study in the same project, on the
+/// same scenarios, whose one candidate is that setting (StudyOptions::recertified).
+int recertify(const RecertifyArgs& a)
+{
+    std::unique_ptr<ProjectStore> store;
+    std::unique_ptr<StudySession> session;
+    try {
+        store = ProjectStore::open(a.path, ProjectStore::Mode::ReadWrite);
+        const long sid = a.study > 0 ? a.study : latestStudy(*store);
+        const StudyRecord record = loadStudy(*store, sid);
+        requireFinished(*store, record, sid);
+        const Candidate& c = chooseCandidate(record, sid, a.candidate);
+        StudyOptions o = record.study.options;
+        o.eval.solverKind = parseEnum<SolverKind>(a.solver);
+        o.sampleSolver = false;
+        o.recertified = {c};
+        if (!a.devices.empty()) {
+            // the profiles given replace the stored ones of their solvers
+            for (DeviceProfile& d : readDevices(a.devices)) {
+                std::erase_if(o.eval.devices, [&](const DeviceProfile& s) { return s.solver == d.solver; });
+                o.eval.devices.push_back(std::move(d));
+            }
+        } else if (!o.eval.devices.empty() && !o.eval.deviceFor(o.eval.solverKind)) {
+            // the study modelled its device: so does the re-certification, with this machine's profile
+            for (DeviceProfile& d : thisMachineProfiles(record.problem, record.stored.file, o))
+                o.eval.devices.push_back(std::move(d));
+        }
+        std::cerr << "re-certifying candidate " << c.index << " of study " << sid << " (" << toString(c.solver) << ", "
+                  << toString(c.status) << ") with the " << a.solver << " solver\n";
+        session = StudySession::create(store.get(), record.stored.text, record.stored.file, o);
+    } catch (const std::exception& e) {
+        std::cerr << "mpctuner recertify: " << e.what() << "\n";
+        return 1;
+    }
+    const int rc = runSession(*session, a.jobs, a.json, store.get());
+    if (rc == 0)
+        std::cerr << "export it: mpctuner export " << a.path << " --study " << session->studyId()
+                  << " --format controller --out DIR\n";
+    return rc;
+}
+
 } // namespace
 
 void addProjectCommands(CLI::App& app, int& exitCode)
@@ -157,6 +208,20 @@ void addProjectCommands(CLI::App& app, int& exitCode)
                       "with --format csv: per-scenario indicators of the admissible settings");
         cmd->add_option("--out", a->out, "write to this file (a directory for controller) instead of standard output");
         cmd->callback([a, &exitCode] { exitCode = exportCmd(*a); });
+    }
+    {
+        auto a = std::make_shared<RecertifyArgs>();
+        auto* cmd = app.add_subcommand(
+            "recertify", "Certify one setting of a finished study again with another solver (a new study of the "
+                         "project, on the same scenarios), e.g. an Ipopt setting with the fast solver to export it");
+        cmd->add_option("PROJECT", a->path, "project file (.mpcproj)")->required();
+        cmd->add_option("--study", a->study, "study id (default: the latest)");
+        cmd->add_option("--candidate", a->candidate, "candidate index (default: the best admissible)");
+        cmd->add_option("--solver", a->solver, "ipopt | fast")->capture_default_str();
+        cmd->add_option("--device", a->devices, "device profile for the solver (default: the study's clock)");
+        cmd->add_option("--jobs", a->jobs, "parallel jobs")->capture_default_str();
+        cmd->add_option("--json", a->json, "write the full results as JSON");
+        cmd->callback([a, &exitCode] { exitCode = recertify(*a); });
     }
 }
 

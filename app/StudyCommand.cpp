@@ -149,10 +149,7 @@ int runSession(StudySession& session, int jobs, const std::string& json, Project
     return 0;
 }
 
-namespace {
-
-/// This machine's profile for each solver the study uses, cached beside the native libraries;
-/// says once what it did.
+/// Cached beside the native libraries; says once what it did.
 std::vector<DeviceProfile> thisMachineProfiles(const Problem& problem, const std::string& file, const StudyOptions& o)
 {
     o.bounds.validate();
@@ -191,6 +188,8 @@ std::vector<DeviceProfile> thisMachineProfiles(const Problem& problem, const std
     }
     return out;
 }
+
+namespace {
 
 int runStudyCommand(StudyArgs& a)
 {

@@ -23,7 +23,7 @@ void StudyReport::print(std::ostream& os) const
     const StudyResult& r = result;
     const double tau = problem.tau;
     const int n = static_cast<int>(r.candidates.size());
-    const auto adm = r.admissibleByCost();
+    const auto adm = admissibleByCost(r.candidates);
     os << "\n"
        << problem.name << ": " << n << " candidates, " << options.nBatches << " batches of " << options.batchSize
        << " scenarios, dev_acc = " << options.eval.sim.devAcc << ", gamma = " << options.eval.sim.gamma
@@ -32,6 +32,10 @@ void StudyReport::print(std::ostream& os) const
        << (options.alphaSearch == AlphaSearch::Admissible ? ", alpha search: largest admissible alpha" : "") << "\n";
     for (const DeviceProfile& d : options.eval.devices)
         os << "device profile " << d.summary() << ": solve times modelled, dev_acc relative to it\n";
+    if (!options.recertified.empty())
+        os << "re-certification of candidate " << options.recertified.front().index << " (certified before with "
+           << toString(options.recertified.front().solver) << ") with the " << toString(options.eval.solverKind)
+           << " solver, on the same scenarios; N_trials stays " << options.nTrials << "\n";
     os << "\n";
     os << "admissible settings: " << adm.size() << " of " << n << " ("
        << fmt("%.0f", 100.0 * adm.size() / std::max(1, n)) << "%), best first\n";
@@ -39,8 +43,8 @@ void StudyReport::print(std::ostream& os) const
         os << "    #  kappa  tau_u  n_steps  N_pred  T_pred  n_ctr      rho_f   rho_cstr  max_iter  alpha      cost   "
               "C_RT   C_gamma  C_cstr"
            << (options.sampleSolver ? "  solver" : "") << "\n";
-        for (int i : adm) {
-            const Candidate& c = r.candidates[static_cast<size_t>(i)];
+        for (const Candidate* a : adm) {
+            const Candidate& c = *a;
             const DesignVector& p = c.pi;
             char line[256];
             std::snprintf(line, sizeof line,

@@ -284,6 +284,7 @@ struct Record<StudyOptions> {
         optionalField("alpha_search", &T::alphaSearch), // absent before it existed: the paper's
         field("certification", &T::certification),
         field("delta", &T::delta),
+        optionalField("recertified", &T::recertified), // studies before 0.2 have none
     };
 };
 

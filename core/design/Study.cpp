@@ -27,6 +27,13 @@ void StudyOptions::validate() const
     need(delta > 0 && delta < 1, "delta (--delta) must be in (0, 1)");
     need(admittedFailures >= 0, "admitted failures must be >= 0");
     bounds.validate();
+    need(recertified.size() <= 1, "a re-certification holds one setting");
+    if (!recertified.empty()) {
+        recertified.front().pi.validate();
+        need(recertified.front().index >= 0 && recertified.front().index < nTrials,
+             "the re-certified candidate's index must be below the number of trials");
+        need(!sampleSolver, "a re-certification runs one solver");
+    }
     eval.checkDevices("");
     if (!eval.devices.empty()) {
         for (SolverKind k : {SolverKind::Ipopt, SolverKind::Fast})
@@ -177,18 +184,32 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
     res.delta = o.delta;
     res.scenariosPerSurvivor = static_cast<long>(o.nBatches) * o.batchSize;
     res.excludedAfterBatch.assign(static_cast<size_t>(o.nBatches), 0);
-    const auto solvers = candidateSolvers(o);
-    for (size_t i = 0; i < sigmas.size(); ++i) {
+    const bool recertification = !o.recertified.empty();
+    if (recertification) {
+        // The one setting, as it was, to be certified anew with this study's solver.
+        const Candidate& from = o.recertified.front();
         Candidate c;
-        c.index = static_cast<int>(i);
-        c.sigma = sigmas[i];
-        c.solver = i < solvers.size() ? solvers[i] : o.eval.solverKind;
+        c.index = from.index;
+        c.sigma = from.sigma;
+        c.alphaHat = from.alphaHat;
+        c.pi = from.pi;
+        c.solver = o.eval.solverKind;
         res.candidates.push_back(c);
+    } else {
+        const auto solvers = candidateSolvers(o);
+        for (size_t i = 0; i < sigmas.size(); ++i) {
+            Candidate c;
+            c.index = static_cast<int>(i);
+            c.sigma = sigmas[i];
+            c.solver = i < solvers.size() ? solvers[i] : o.eval.solverKind;
+            res.candidates.push_back(c);
+        }
     }
-    const int n = static_cast<int>(sigmas.size());
+    const int n = recertification ? 0 : static_cast<int>(sigmas.size()); // candidates of the dichotomy
     StudyProgress prog;
     prog.evaluationsPlanned =
-        n * (2 + static_cast<int>(std::ceil(std::log2(1.0 / o.eps)))) / 2 + n * (o.nBatches - 1) / 4;
+        recertification ? o.nBatches
+                        : n * (2 + static_cast<int>(std::ceil(std::log2(1.0 / o.eps)))) / 2 + n * (o.nBatches - 1) / 4;
     auto cancelled = [&] { return obs && obs->cancelRequested(); };
     auto excludedCount = [&] {
         return static_cast<int>(std::count_if(res.candidates.begin(), res.candidates.end(), [](const Candidate& c) {
@@ -246,7 +267,23 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
     std::vector<Dichotomy> dich(static_cast<size_t>(n));
     const bool admissibleSearch = o.alphaSearch == AlphaSearch::Admissible;
     prog.phase = 1;
-    while (true) {
+    if (recertification) {
+        // No dichotomy: the setting is fixed; A0 with every condition, then phase 2 as usual.
+        Candidate& c = res.candidates.front();
+        const auto outcomes = evaluateRound({EvalRequest{c.pi, 0, EvalMode::All, c.solver}});
+        if (interrupted(outcomes))
+            return res;
+        const int bad = outcomes.front()->firstFailure();
+        if (bad >= 0) {
+            exclude(c, 0, bad, outcomes.front()->scenarios[static_cast<size_t>(bad)].failedCondition(), c.alphaHat);
+        } else {
+            c.status = Candidate::Status::Admissible;
+            absorb(c, *outcomes.front());
+        }
+        if (obs)
+            obs->candidatesUpdated(res.candidates);
+    }
+    while (n > 0) {
         std::vector<EvalRequest> reqs;
         std::vector<int> owners;
         for (int i = 0; i < n; ++i) {
@@ -358,11 +395,11 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
     for (int b = 1; b < o.nBatches; ++b) {
         prog.batch = b;
         std::vector<EvalRequest> reqs;
-        std::vector<int> owners;
-        for (const Candidate& c : res.candidates)
-            if (c.status == Candidate::Status::Admissible) {
+        std::vector<int> owners; // positions in res.candidates (a re-certification's one candidate keeps its index)
+        for (size_t i = 0; i < res.candidates.size(); ++i)
+            if (const Candidate& c = res.candidates[i]; c.status == Candidate::Status::Admissible) {
                 reqs.push_back(EvalRequest{c.pi, b, EvalMode::All, c.solver});
-                owners.push_back(c.index);
+                owners.push_back(static_cast<int>(i));
             }
         const auto outcomes = evaluateRound(reqs);
         if (interrupted(outcomes))

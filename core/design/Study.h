@@ -44,25 +44,6 @@ constexpr int kMaxTrials = 1000000;
 constexpr int kMaxBatches = 100000;           ///< batches, and scenarios per batch
 constexpr long long kMaxScenarios = 10000000; ///< batches x scenarios per batch
 
-struct StudyOptions {
-    int nTrials = 100;              ///< sigma candidates
-    int nBatches = 30;              ///< nb, A[1] = A0 included
-    int batchSize = 10;             ///< nsb
-    double eps = 0.15;              ///< alpha precision of the dichotomy
-    std::uint64_t seed = 1;         ///< sigma sampling
-    std::uint64_t scenarioSeed = 1; ///< scenario batches
-    DesignBounds bounds;
-    EvalOptions eval;
-    /// Beyond the paper: draw the solver of each candidate (Ipopt or the fast solver) as an extra
-    /// categorical component, to see which solver makes which settings feasible.
-    bool sampleSolver = false;
-    AlphaSearch alphaSearch = AlphaSearch::RealTime;
-    int admittedFailures = 0; ///< r of the certificate the study states (it admits none)
-    CertificationBound certification = CertificationBound::Conservative;
-    double delta = 1e-3; ///< confidence parameter of the stated certificate
-    void validate() const;
-};
-
 /// Why and where a candidate was excluded.
 struct Exclusion {
     int batch = -1;        ///< 0-based; 0 is A0 (phase 1)
@@ -95,6 +76,31 @@ struct EnumNames<Candidate::Status> {
     static constexpr std::pair<Candidate::Status, const char*> names[] = {{Candidate::Status::Pending, "pending"},
                                                                           {Candidate::Status::Admissible, "admissible"},
                                                                           {Candidate::Status::Excluded, "excluded"}};
+};
+
+struct StudyOptions {
+    int nTrials = 100;              ///< sigma candidates
+    int nBatches = 30;              ///< nb, A[1] = A0 included
+    int batchSize = 10;             ///< nsb
+    double eps = 0.15;              ///< alpha precision of the dichotomy
+    std::uint64_t seed = 1;         ///< sigma sampling
+    std::uint64_t scenarioSeed = 1; ///< scenario batches
+    DesignBounds bounds;
+    EvalOptions eval;
+    /// Beyond the paper: draw the solver of each candidate (Ipopt or the fast solver) as an extra
+    /// categorical component, to see which solver makes which settings feasible.
+    bool sampleSolver = false;
+    AlphaSearch alphaSearch = AlphaSearch::RealTime;
+    int admittedFailures = 0; ///< r of the certificate the study states (it admits none)
+    CertificationBound certification = CertificationBound::Conservative;
+    double delta = 1e-3; ///< confidence parameter of the stated certificate
+    /// Beyond the paper: when it holds a candidate, the study re-certifies that one setting
+    /// (`mpctuner recertify`): its pi evaluated with eval.solverKind on every batch, A0 included,
+    /// with all conditions, as phase 2 does, instead of sampling candidates. The candidate is as
+    /// it was in the study it comes from (index, sigma, alpha_hat, pi); N_trials stays that
+    /// study's, whose selection the certificate still accounts for.
+    std::vector<Candidate> recertified;
+    void validate() const;
 };
 
 /// Reusable outcomes keyed by the effective setting (mu_d enters only through n_steps), batch

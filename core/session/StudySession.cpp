@@ -141,10 +141,10 @@ StudyResult StudySession::run(const SessionOptions& so, StudyObserver* observer)
     for (size_t b = 0; b < res.excludedAfterBatch.size(); ++b)
         m_store->setExcludedAfterBatch(m_studyId, static_cast<int>(b), res.excludedAfterBatch[b]);
     // Full closed loops of the best admissible settings on A0, for the workbench's charts.
-    const auto best = res.admissibleByCost();
+    const auto best = admissibleByCost(res.candidates);
     for (size_t k = 0; k < best.size() && static_cast<int>(k) < so.trajectoriesFor; ++k)
-        storeClosedLoops(*m_store, m_studyId, m_model, res.candidates[static_cast<size_t>(best[k])], m_options.eval,
-                         m_batches[0], [observer] { return observer && observer->cancelRequested(); });
+        storeClosedLoops(*m_store, m_studyId, m_model, *best[k], m_options.eval, m_batches[0],
+                         [observer] { return observer && observer->cancelRequested(); });
     m_store->setStudyStatus(m_studyId, StudyStatus::Finished, wall);
     return res;
 }

@@ -239,7 +239,7 @@ const Candidate& chooseCandidate(const StudyRecord& record, long sid, int candid
     }
     const auto adm = admissibleByCost(record.candidates);
     if (adm.empty())
-        throw StoreError("study " + std::to_string(sid) + " has no admissible setting to export");
+        throw StoreError("study " + std::to_string(sid) + " has no admissible setting (choose one with --candidate K)");
     return *adm.front();
 }
 

@@ -80,15 +80,26 @@ std::vector<std::map<std::string, std::string>> readCsv(const std::string& text)
 /// Studies `problem` with the fast solver, exports its best setting as a controller, compiles it
 /// and replays up to three stored scenarios; every u(k), iteration count and J_ol must be the
 /// study's. The export directory is tmp("controller").
+void replayStudy(const std::string& project, long sid, std::vector<std::string>* replayArgs = nullptr);
+
 void exportAndReplay(const std::string& problem, const std::string& studyArgs,
                      std::vector<std::string>* replayArgs = nullptr)
 {
-    const std::string project = tmp("study.mpcproj"), dir = tmp("controller");
+    const std::string project = tmp("study.mpcproj");
     std::filesystem::remove(project);
-    std::filesystem::remove_all(dir);
     const Outcome study = run("study " + example(problem.c_str()) + " " + studyArgs + " --project " + project);
-    EXPECT_EQ(study.code, 0) << study.out;
-    const Outcome exported = run("export " + project + " --best --format controller --out " + dir);
+    ASSERT_EQ(study.code, 0) << study.out;
+    replayStudy(project, 1, replayArgs);
+}
+
+/// Exports the best setting of study `sid` as a controller into tmp("controller"), builds it and
+/// replays up to three of the study's stored closed loops.
+void replayStudy(const std::string& project, long sid, std::vector<std::string>* replayArgs)
+{
+    const std::string dir = tmp("controller");
+    std::filesystem::remove_all(dir);
+    const Outcome exported =
+        run("export " + project + " --study " + std::to_string(sid) + " --best --format controller --out " + dir);
     EXPECT_EQ(exported.code, 0) << exported.out;
     for (const char* f : {"mpct_controller.h", "mpct_controller.c", "replay.c", "README.md", "Makefile"})
         EXPECT_TRUE(std::filesystem::exists(dir + "/" + f)) << f;
@@ -103,10 +114,9 @@ void exportAndReplay(const std::string& problem, const std::string& studyArgs,
     EXPECT_EQ(shell("make -C " + dir + " CC=cc", &log), 0) << log;
 
     const auto store = ProjectStore::open(project, ProjectStore::Mode::ReadOnly);
-    const long sid = store->studies().back().id;
     const StudyRecord record = loadStudy(*store, sid);
     const auto best = admissibleByCost(record.candidates);
-    EXPECT_FALSE(best.empty()) << study.out;
+    EXPECT_FALSE(best.empty());
     if (best.empty())
         return;
     const Candidate& c = *best.front();
@@ -234,13 +244,13 @@ TEST(ControllerExport, CstrReplaysTheStudysTrajectoriesBitForBit)
                                  "--seed 3 --T 2 --gamma 2 --nominal-model");
 }
 
-TEST(ControllerExport, IpoptSettingsAreRefusedWithWhatToDo)
+TEST(ControllerExport, IpoptSettingsAreRefusedThenRecertifiedWithTheFastSolver)
 {
     const std::string project = tmp("ipopt.mpcproj");
     std::filesystem::remove(project);
     const Outcome study = run("study " + example("pvtol.toml") +
-                              " --trials 2 --batches 1 --batch-size 2 --dev-acc 50 --clock model --solver ipopt "
-                              "--seed 4 --alpha-search admissible --project " +
+                              " --trials 6 --batches 3 --batch-size 2 --dev-acc 0.05 --clock model --solver ipopt "
+                              "--seed 3 --project " +
                               project);
     ASSERT_EQ(study.code, 0) << study.out;
     const Outcome refused = run("export " + project + " --candidate 0 --format controller --out " + tmp("ctrl"));
@@ -248,6 +258,26 @@ TEST(ControllerExport, IpoptSettingsAreRefusedWithWhatToDo)
     EXPECT_NE(refused.out.find("certified with Ipopt, which cannot be exported as dependency-free code"),
               std::string::npos)
         << refused.out;
+    EXPECT_NE(refused.out.find("mpctuner recertify"), std::string::npos) << refused.out;
+
+    // Phase 2 of the best Ipopt setting again, with the fast solver, as study 2 of the project.
+    const Outcome again = run("recertify " + project + " --study 1");
+    ASSERT_EQ(again.code, 0) << again.out;
+    EXPECT_NE(again.out.find("with the fast solver, on the same scenarios; N_trials stays 6"), std::string::npos)
+        << again.out;
+    {
+        const auto store = ProjectStore::open(project, ProjectStore::Mode::ReadOnly);
+        const StudyRecord first = loadStudy(*store, 1), second = loadStudy(*store, 2);
+        EXPECT_EQ(second.batches, first.batches); // the same scenarios
+        ASSERT_EQ(second.candidates.size(), 1u);
+        const Candidate& was = *admissibleByCost(first.candidates).front();
+        EXPECT_EQ(second.candidates.front().index, was.index);
+        EXPECT_EQ(second.candidates.front().pi, was.pi);
+        EXPECT_EQ(second.candidates.front().solver, SolverKind::Fast);
+        ASSERT_EQ(second.candidates.front().status, Candidate::Status::Admissible) << again.out;
+    }
+    // ... and it exports, builds and replays the re-certification's closed loops bit for bit.
+    replayStudy(project, 2);
     EXPECT_FALSE(std::filesystem::exists(tmp("ctrl") + "/mpct_controller.c"));
     const Outcome noDir = run("export " + project + " --candidate 0 --format controller");
     EXPECT_EQ(noDir.code, 1);

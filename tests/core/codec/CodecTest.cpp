@@ -115,6 +115,22 @@ TEST(Codec, EveryFormRoundTrips)
     EXPECT_NE(refusal<StudyOptions>(bad.dump()).find("evaluation.devices[0].costs.per_solve: -0.5 is out of range"),
               std::string::npos)
         << refusal<StudyOptions>(bad.dump());
+
+    // A re-certification's setting travels too; options stored before it existed lack it.
+    StudyOptions orc = o;
+    Candidate rc;
+    rc.index = 2;
+    rc.alphaHat = 0.625;
+    rc.pi = DesignVector::parse("kappa=4,mu_d=0.5,N_pred=6,n_ctr=5,rho_f=153,rho_cstr=3.9e6,max_iter=5");
+    rc.solver = SolverKind::Ipopt;
+    orc.recertified = {rc};
+    const StudyOptions rback = codec::fromText<StudyOptions>(codec::toText(orc));
+    ASSERT_EQ(rback.recertified.size(), 1u);
+    EXPECT_EQ(rback.recertified.front().pi, rc.pi);
+    EXPECT_EQ(rback.recertified.front().solver, SolverKind::Ipopt);
+    json older = codec::encode(o);
+    older.erase("recertified");
+    EXPECT_TRUE(codec::fromText<StudyOptions>(older.dump()).recertified.empty());
 }
 
 TEST(Codec, UnknownValuesAreErrorsNamingThePath)

@@ -486,3 +486,59 @@ TEST(Dichotomy, ANumericalFailureAtAlphaZeroIsSaidAsSuch)
     EXPECT_EQ(c.exclusion.alpha, 0.0);
     EXPECT_EQ(fake.calls.size(), 1u);
 }
+
+TEST(Recertification, OneFixedSettingOnEveryBatchWithAllConditions)
+{
+    // Candidate 3 of a five-candidate study, re-certified with the fast solver: no dichotomy, its
+    // own pi on A0 with every condition, then phase 2 until the batch where it fails.
+    Candidate from;
+    from.index = 3;
+    from.sigma = ones();
+    from.alphaHat = 0.375;
+    from.pi = DesignVector::parse("kappa=4,mu_d=0.5,N_pred=12,n_ctr=3,rho_f=0.25,rho_cstr=1e5,max_iter=7");
+    from.solver = SolverKind::Ipopt;
+    from.status = Candidate::Status::Admissible;
+    from.cumulatedCost = 99;
+    StudyOptions o = options(5, 4, 0.1);
+    o.eval.solverKind = SolverKind::Fast;
+    o.recertified = {from};
+    Fake fake;
+    fake.decide = [](double, int batch, int s) {
+        ScenarioOutcome out = ok(batch + 1.0);
+        out.contraction = !(batch == 2 && s == 3);
+        return out;
+    };
+    SerialExecutor ex(fake);
+    EvaluationCache cache;
+    const StudyResult r = runStudy(o, sampleCandidates(o), ex, cache);
+    ASSERT_EQ(r.candidates.size(), 1u);
+    const Candidate& c = r.candidates.front();
+    EXPECT_EQ(c.index, 3);
+    EXPECT_EQ(c.solver, SolverKind::Fast);
+    EXPECT_EQ(c.pi, from.pi);
+    EXPECT_DOUBLE_EQ(c.alphaHat, 0.375);
+    ASSERT_EQ(fake.calls.size(), 3u); // batches 0, 1, 2; nothing after the failure
+    for (int b = 0; b < 3; ++b) {
+        EXPECT_EQ(fake.calls[static_cast<size_t>(b)].batch, b);
+        EXPECT_EQ(fake.calls[static_cast<size_t>(b)].mode, EvalMode::All);
+        EXPECT_EQ(fake.calls[static_cast<size_t>(b)].pi, from.pi);
+        EXPECT_EQ(fake.calls[static_cast<size_t>(b)].solver, SolverKind::Fast);
+    }
+    EXPECT_EQ(c.status, Candidate::Status::Excluded);
+    EXPECT_EQ(c.exclusion.batch, 2);
+    EXPECT_EQ(c.exclusion.scenario, 3);
+    EXPECT_EQ(c.exclusion.condition, "contraction");
+    EXPECT_DOUBLE_EQ(c.cumulatedCost, 4.0 * (1 + 2)); // batches 0 and 1, the earlier study's forgotten
+    EXPECT_EQ(r.excludedAfterBatch, (std::vector<int>{0, 0, 1, 1}));
+
+    // Passing everywhere, it is admissible over all the scenarios; a second setting is refused.
+    Fake pass;
+    pass.decide = [](double, int, int) { return ok(); };
+    SerialExecutor ex2(pass);
+    EvaluationCache cache2;
+    const StudyResult all = runStudy(o, sampleCandidates(o), ex2, cache2);
+    EXPECT_EQ(all.candidates.front().status, Candidate::Status::Admissible);
+    EXPECT_EQ(all.candidates.front().scenariosPassed, 16);
+    o.recertified.push_back(from);
+    EXPECT_THROW(o.validate(), std::invalid_argument);
+}
