@@ -122,19 +122,13 @@ SearchSpacePanel::SearchSpacePanel(QWidget* parent) : QWidget(parent)
     m_sigmaMax = new QSpinBox(this);
     m_sigmaMax->setObjectName("sigma_max");
     m_sigmaMax->setRange(1, 20);
-    m_nCtrMin = new QSpinBox(this);
-    m_nCtrMin->setObjectName("n_ctr_min");
-    m_nCtrMin->setRange(1, 100);
     m_logPenalties = new QCheckBox(tr("Interpolate rho_f and rho_cstr on a log scale"), this);
     auto* extra = new QHBoxLayout();
     extra->addWidget(new QLabel(tr("sigma_max")));
     extra->addWidget(m_sigmaMax);
-    extra->addWidget(new QLabel(tr("n_ctr_min")));
-    extra->addWidget(m_nCtrMin);
     extra->addWidget(m_logPenalties);
     extra->addStretch();
-    for (QSpinBox* s : {m_sigmaMax, m_nCtrMin})
-        connect(s, qOverload<int>(&QSpinBox::valueChanged), this, &SearchSpacePanel::updateChart);
+    connect(m_sigmaMax, qOverload<int>(&QSpinBox::valueChanged), this, &SearchSpacePanel::updateChart);
     connect(m_sigmaMax, qOverload<int>(&QSpinBox::valueChanged), this, [this](int v) {
         for (QSpinBox* s : m_sigma)
             s->setRange(-v, v);
@@ -190,7 +184,7 @@ DesignBounds SearchSpacePanel::bounds() const
     b.muMax = hi(kMu);
     b.nPredMin = static_cast<int>(lo(kNPred));
     b.nPredMax = static_cast<int>(hi(kNPred));
-    b.nCtrMin = m_nCtrMin->value();
+    b.nCtrMin = static_cast<int>(lo(kNCtr)); // the grid's n_ctr row: its upper end is N_pred(alpha)
     b.rhoFMin = lo(kRhoF);
     b.rhoFMax = hi(kRhoF);
     b.rhoCstrMin = lo(kRhoCstr);
@@ -220,7 +214,6 @@ void SearchSpacePanel::setBounds(const DesignBounds& b)
     setValueOf(m_min[kMaxIter], b.maxIterMin);
     setValueOf(m_max[kMaxIter], b.maxIterMax);
     m_sigmaMax->setValue(b.sigmaMax);
-    m_nCtrMin->setValue(b.nCtrMin);
     m_logPenalties->setChecked(b.logPenalties);
     m_updating = false;
     updateChart();

@@ -45,7 +45,6 @@ private:
     std::array<QAbstractSpinBox*, kNumComponents> m_min{}, m_max{};
     std::array<QSpinBox*, kNumComponents> m_sigma{};
     QSpinBox* m_sigmaMax;
-    QSpinBox* m_nCtrMin;
     QCheckBox* m_logPenalties;
     QSpinBox* m_sampleCount;
     QComboBox* m_sampleComponent;

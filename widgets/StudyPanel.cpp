@@ -210,6 +210,7 @@ void StudyPanel::setOptions(const StudyOptions& o)
     m_sampleSolver->setChecked(o.sampleSolver);
     m_alphaSearch->setCurrentIndex(std::max(0, m_alphaSearch->findData(static_cast<int>(o.alphaSearch))));
     m_delta->setValue(o.delta);
+    m_bound->setCurrentIndex(std::max(0, m_bound->findData(static_cast<int>(o.certification))));
     updateCertification();
 }
 

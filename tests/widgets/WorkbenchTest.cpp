@@ -137,6 +137,20 @@ private slots:
         QCOMPARE(s->chart()->series().size(), 20); // the family of sampled curves
     }
 
+    void theNCtrLowerBoundAndTheCertificationBoundAreKept()
+    {
+        MainWindow w;
+        auto* nCtrMin = w.searchSpace()->findChild<QSpinBox*>("n_ctr_min");
+        QVERIFY(nCtrMin);
+        QCOMPARE(w.searchSpace()->findChildren<QSpinBox*>("n_ctr_min").size(), 1); // one box, the one read
+        nCtrMin->setValue(7);
+        QCOMPARE(w.searchSpace()->bounds().nCtrMin, 7);
+        StudyOptions o = w.studyPanel()->options();
+        o.certification = CertificationBound::Exact;
+        w.studyPanel()->setOptions(o); // as a reopened study does
+        QVERIFY(w.studyPanel()->options().certification == CertificationBound::Exact);
+    }
+
     void alphaSearchIsAStudyOption()
     {
         MainWindow w;
