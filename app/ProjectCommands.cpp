@@ -141,24 +141,19 @@ int recertify(const RecertifyArgs& a)
         const StudyRecord record = loadStudy(*store, sid);
         requireFinished(*store, record, sid);
         const Candidate& c = chooseCandidate(record, sid, a.candidate);
-        StudyOptions o = record.study.options;
-        o.eval.solverKind = parseEnum<SolverKind>(a.solver);
-        o.sampleSolver = false;
-        o.recertified = {c};
-        if (!a.devices.empty()) {
-            // the profiles given replace the stored ones of their solvers
-            for (DeviceProfile& d : readDevices(a.devices)) {
-                std::erase_if(o.eval.devices, [&](const DeviceProfile& s) { return s.solver == d.solver; });
-                o.eval.devices.push_back(std::move(d));
-            }
-        } else if (!o.eval.devices.empty() && !o.eval.deviceFor(o.eval.solverKind)) {
+        const SolverKind solver = parseEnum<SolverKind>(a.solver);
+        std::vector<DeviceProfile> devices = readDevices(a.devices);
+        const EvalOptions& eval = record.study.options.eval;
+        if (devices.empty() && !eval.devices.empty() && !eval.deviceFor(solver)) {
             // the study modelled its device: so does the re-certification, with this machine's profile
-            for (DeviceProfile& d : thisMachineProfiles(record.problem, record.stored.file, o))
-                o.eval.devices.push_back(std::move(d));
+            StudyOptions o = record.study.options;
+            o.eval.solverKind = solver;
+            o.sampleSolver = false;
+            devices = thisMachineProfiles(record.problem, record.stored.file, o);
         }
         std::cerr << "re-certifying candidate " << c.index << " of study " << sid << " (" << toString(c.solver) << ", "
-                  << toString(c.status) << ") with the " << a.solver << " solver\n";
-        session = StudySession::create(store.get(), record.stored.text, record.stored.file, o);
+                  << toString(c.status) << ") with the " << toString(solver) << " solver\n";
+        session = StudySession::recertify(*store, sid, c.index, solver, devices);
     } catch (const std::exception& e) {
         std::cerr << "mpctuner recertify: " << e.what() << "\n";
         return 1;

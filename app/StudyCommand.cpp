@@ -168,13 +168,7 @@ std::vector<DeviceProfile> thisMachineProfiles(const Problem& problem, const std
         }
         if (!model)
             model = OcpModel::compile(problem, file);
-        CalibrationOptions co;
-        co.solver = k;
-        co.settings = defaultCalibrationSettings(k);
-        co.bounds = o.bounds;
-        co.T = o.eval.sim.T;
-        co.sim = o.eval.sim;
-        co.solverOptions = o.eval.solver;
+        const CalibrationOptions co = calibrationForStudy(o, k);
         std::cerr << "calibrating this machine for the " << toString(k)
                   << " solver on this problem (once; mpctuner calibrate shows the details)...\n";
         const auto t0 = std::chrono::steady_clock::now();

@@ -112,6 +112,30 @@ FR = {
     "Current sizes give": "Les tailles actuelles donnent", "Certification (paper Table I)": "Certification (table I de l'article)",
     "%1 scenarios": "%1 scénarios",
     "Certified controller as C code (a directory)": "Contrôleur certifié en code C (un répertoire)",
+    "Candidate %1 was certified with Ipopt, which cannot be exported as dependency-free code. Certify it again with the fast solver (a new study of this project, on the same scenarios), then export that?":
+        "Le candidat %1 a été certifié avec Ipopt, qui ne s'exporte pas en code sans dépendance. Le certifier à nouveau avec le solveur rapide (une nouvelle étude de ce projet, sur les mêmes scénarios), puis exporter celle-ci ?",
+    "Study %1": "Étude %1",
+    "%1: wait for the running job (%2) to finish, or cancel it": "%1 : attendez la fin de la tâche en cours (%2), ou annulez-la",
+    "Calibrate": "Étalonner", "Calibrating this machine (%1 solver)": "Étalonnage de cette machine (solveur %1)",
+    "This machine has no profile for this problem yet: calibrating it first (once; it is cached), then the study runs":
+        "Cette machine n'a pas encore de profil pour ce problème : étalonnage d'abord (une fois ; il est mis en cache), puis l'étude démarre",
+    "Calibrating this machine...": "Étalonnage de cette machine...",
+    "Calibration cancelled": "Étalonnage annulé", "Calibration failed: %1": "Échec de l'étalonnage : %1",
+    "This machine's %1 profile: worst solve predicted within %2 % (p95), margin %3; %4":
+        "Profil %1 de cette machine : pire résolution prédite à %2 % près (p95), marge %3 ; %4",
+    "not cached": "non mis en cache", "cached in %1": "en cache dans %1", "Re-certify": "Recertifier",
+    "The study modelled its device; this machine has no profile for the fast solver yet: calibrate it first (Study > Target device > Calibrate).":
+        "L'étude modélisait son matériel ; cette machine n'a pas encore de profil pour le solveur rapide : étalonnez-la d'abord (Étude > Matériel cible > Étalonner).",
+    "Simulating candidate %1": "Simulation du candidat %1", "Quit": "Quitter",
+    "%1 is running. Cancel it and quit? (Everything finished is in the project file; a study resumes.)":
+        "%1 est en cours. L'annuler et quitter ? (Tout ce qui est terminé est dans le fichier de projet ; une étude reprend.)",
+    "this machine, its profile (calibrated once, then cached)": "cette machine, son profil (étalonné une fois, puis en cache)",
+    "this machine, timed by the clock": "cette machine, chronométrée par l'horloge",
+    "A device profile (mpctuner calibrate) models the solve times of a device: the verdicts are then the same on every machine and under any load, and dev_acc is relative to that device. By default this machine's own profile, measured once per problem and solver, as the command line does.":
+        "Un profil de matériel (mpctuner calibrate) modélise les temps de résolution d'un matériel : les verdicts sont alors les mêmes sur toute machine et sous toute charge, et dev_acc est relatif à ce matériel. Par défaut, le profil de cette machine, mesuré une fois par problème et par solveur, comme en ligne de commande.",
+    "Calibrate this machine": "Étalonner cette machine",
+    "Measure this machine running this problem's solver path (a job with progress; the profile is cached and selected)":
+        "Mesurer cette machine sur le chemin de résolution de ce problème (une tâche avec progression ; le profil est mis en cache et choisi)",
     "Export the controller into": "Exporter le contrôleur dans", "File or directory": "Fichier ou répertoire",
     "Choose a file (a directory for the controller) to export to.":
         "Choisissez un fichier (un répertoire pour le contrôleur) de destination.",

@@ -37,12 +37,12 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="247"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="240"/>
         <source>alpha</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="250"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="243"/>
         <source>(pi_i - lower) / (upper - lower)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -88,90 +88,96 @@
 <context>
     <name>mpct::gui::ExportDialog</name>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="20"/>
-        <location filename="../widgets/ExportDialog.cpp" line="77"/>
+        <location filename="../widgets/ExportDialog.cpp" line="21"/>
+        <location filename="../widgets/ExportDialog.cpp" line="78"/>
+        <location filename="../widgets/ExportDialog.cpp" line="88"/>
         <source>Export</source>
         <translation>Exporter</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="22"/>
+        <location filename="../widgets/ExportDialog.cpp" line="23"/>
         <source>Chosen setting as JSON</source>
         <translation>Réglage choisi en JSON</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="23"/>
+        <location filename="../widgets/ExportDialog.cpp" line="24"/>
         <source>Chosen setting as a C header</source>
         <translation>Réglage choisi en en-tête C</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="24"/>
+        <location filename="../widgets/ExportDialog.cpp" line="25"/>
         <source>Admissible settings as CSV</source>
         <translation>Réglages admissibles en CSV</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="25"/>
+        <location filename="../widgets/ExportDialog.cpp" line="26"/>
         <source>Per-scenario indicators as CSV</source>
         <translation>Indicateurs par scénario en CSV</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="26"/>
+        <location filename="../widgets/ExportDialog.cpp" line="27"/>
         <source>Certified controller as C code (a directory)</source>
         <translation>Contrôleur certifié en code C (un répertoire)</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="29"/>
+        <location filename="../widgets/ExportDialog.cpp" line="30"/>
         <source>best admissible</source>
         <translation>meilleur admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="32"/>
+        <location filename="../widgets/ExportDialog.cpp" line="33"/>
         <source>Browse...</source>
         <translation>Parcourir...</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="36"/>
+        <location filename="../widgets/ExportDialog.cpp" line="37"/>
         <source>Export the controller into</source>
         <translation>Exporter le contrôleur dans</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="41"/>
+        <location filename="../widgets/ExportDialog.cpp" line="42"/>
         <source>JSON (*.json)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="42"/>
+        <location filename="../widgets/ExportDialog.cpp" line="43"/>
         <source>C header (*.h)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="43"/>
+        <location filename="../widgets/ExportDialog.cpp" line="44"/>
         <source>CSV (*.csv)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="44"/>
+        <location filename="../widgets/ExportDialog.cpp" line="45"/>
         <source>Export to</source>
         <translation>Exporter vers</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="52"/>
+        <location filename="../widgets/ExportDialog.cpp" line="53"/>
         <source>Format</source>
         <translation>Format</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="53"/>
+        <location filename="../widgets/ExportDialog.cpp" line="54"/>
         <source>Candidate</source>
         <translation>Candidat</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="54"/>
+        <location filename="../widgets/ExportDialog.cpp" line="55"/>
         <source>File or directory</source>
         <translation>Fichier ou répertoire</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="77"/>
+        <location filename="../widgets/ExportDialog.cpp" line="78"/>
         <source>Choose a file (a directory for the controller) to export to.</source>
         <translation>Choisissez un fichier (un répertoire pour le contrôleur) de destination.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ExportDialog.cpp" line="89"/>
+        <source>Candidate %1 was certified with Ipopt, which cannot be exported as dependency-free code. Certify it again with the fast solver (a new study of this project, on the same scenarios), then export that?</source>
+        <translation>Le candidat %1 a été certifié avec Ipopt, qui ne s&apos;exporte pas en code sans dépendance. Le certifier à nouveau avec le solveur rapide (une nouvelle étude de ce projet, sur les mêmes scénarios), puis exporter celle-ci ?</translation>
     </message>
     <message>
         <source>File</source>
@@ -186,336 +192,425 @@
         <translation type="vanished">Choisissez un fichier de destination.</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="83"/>
+        <location filename="../widgets/ExportDialog.cpp" line="98"/>
         <source>Export failed</source>
         <translation>Échec de l&apos;export</translation>
     </message>
 </context>
 <context>
+    <name>mpct::gui::JobRunner</name>
+    <message>
+        <location filename="../widgets/JobRunner.cpp" line="83"/>
+        <source>Study %1</source>
+        <translation>Étude %1</translation>
+    </message>
+</context>
+<context>
     <name>mpct::gui::MainWindow</name>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="48"/>
+        <location filename="../widgets/MainWindow.cpp" line="51"/>
         <source>1 Problem</source>
         <translation>1 Problème</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="49"/>
+        <location filename="../widgets/MainWindow.cpp" line="52"/>
         <source>2 Search space</source>
         <translation>2 Espace de recherche</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="50"/>
+        <location filename="../widgets/MainWindow.cpp" line="53"/>
         <source>3 Study</source>
         <translation>3 Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="51"/>
+        <location filename="../widgets/MainWindow.cpp" line="54"/>
         <source>4 Results</source>
         <translation>4 Résultats</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="64"/>
+        <location filename="../widgets/MainWindow.cpp" line="77"/>
         <source>Study %1 interrupted; Study &gt; Resume continues it</source>
         <translation>Étude %1 interrompue ; Étude &gt; Reprendre la poursuit</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="65"/>
+        <location filename="../widgets/MainWindow.cpp" line="78"/>
         <source>Study %1 finished</source>
         <translation>Étude %1 terminée</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="71"/>
+        <location filename="../widgets/MainWindow.cpp" line="83"/>
         <source>Study failed</source>
         <translation>Échec de l&apos;étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="72"/>
+        <location filename="../widgets/MainWindow.cpp" line="84"/>
         <source>
 
 Everything evaluated so far is in the project file; Study &gt; Resume continues.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="77"/>
+        <location filename="../widgets/MainWindow.cpp" line="91"/>
         <source>problem valid</source>
         <translation>problème valide</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="77"/>
+        <location filename="../widgets/MainWindow.cpp" line="91"/>
         <source>problem has errors</source>
         <translation>le problème contient des erreurs</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="97"/>
+        <location filename="../widgets/MainWindow.cpp" line="111"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="98"/>
+        <location filename="../widgets/MainWindow.cpp" line="112"/>
         <source>&amp;New project</source>
         <translation>&amp;Nouveau projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="109"/>
+        <location filename="../widgets/MainWindow.cpp" line="123"/>
         <source>&amp;Open project...</source>
         <translation>&amp;Ouvrir un projet...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="111"/>
-        <location filename="../widgets/MainWindow.cpp" line="276"/>
-        <location filename="../widgets/MainWindow.cpp" line="290"/>
+        <location filename="../widgets/MainWindow.cpp" line="125"/>
+        <location filename="../widgets/MainWindow.cpp" line="292"/>
+        <location filename="../widgets/MainWindow.cpp" line="306"/>
         <source>Open project</source>
         <translation>Ouvrir un projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="111"/>
-        <location filename="../widgets/MainWindow.cpp" line="131"/>
-        <location filename="../widgets/MainWindow.cpp" line="148"/>
+        <location filename="../widgets/MainWindow.cpp" line="125"/>
+        <location filename="../widgets/MainWindow.cpp" line="145"/>
+        <location filename="../widgets/MainWindow.cpp" line="162"/>
         <source>MPC Tuner projects (*.mpcproj)</source>
         <translation>Projets MPC Tuner (*.mpcproj)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="116"/>
+        <location filename="../widgets/MainWindow.cpp" line="130"/>
         <source>Open problem &amp;document...</source>
         <translation>Ouvrir un &amp;document de problème...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="118"/>
-        <location filename="../widgets/MainWindow.cpp" line="123"/>
+        <location filename="../widgets/MainWindow.cpp" line="132"/>
+        <location filename="../widgets/MainWindow.cpp" line="137"/>
         <source>Open problem</source>
         <translation>Ouvrir un problème</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="118"/>
+        <location filename="../widgets/MainWindow.cpp" line="132"/>
         <source>Problem documents (*.toml)</source>
         <translation>Documents de problème (*.toml)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="123"/>
+        <location filename="../widgets/MainWindow.cpp" line="137"/>
         <source>Cannot read %1</source>
         <translation>Impossible de lire %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="126"/>
+        <location filename="../widgets/MainWindow.cpp" line="140"/>
         <source>Open &amp;recent</source>
         <translation>Projets &amp;récents</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="128"/>
+        <location filename="../widgets/MainWindow.cpp" line="142"/>
         <source>&amp;Save</source>
         <translation>&amp;Enregistrer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="130"/>
-        <location filename="../widgets/MainWindow.cpp" line="142"/>
-        <location filename="../widgets/MainWindow.cpp" line="342"/>
+        <location filename="../widgets/MainWindow.cpp" line="144"/>
+        <location filename="../widgets/MainWindow.cpp" line="156"/>
+        <location filename="../widgets/MainWindow.cpp" line="358"/>
         <source>Save project</source>
         <translation>Enregistrer le projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="140"/>
-        <location filename="../widgets/MainWindow.cpp" line="348"/>
+        <location filename="../widgets/MainWindow.cpp" line="154"/>
+        <location filename="../widgets/MainWindow.cpp" line="364"/>
         <source>Saved %1</source>
         <translation>%1 enregistré</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="146"/>
+        <location filename="../widgets/MainWindow.cpp" line="160"/>
         <source>Save project &amp;as...</source>
         <translation>Enregistrer le projet &amp;sous...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="147"/>
+        <location filename="../widgets/MainWindow.cpp" line="161"/>
         <source>Save project as</source>
         <translation>Enregistrer le projet sous</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="153"/>
+        <location filename="../widgets/MainWindow.cpp" line="167"/>
         <source>&amp;Export...</source>
         <translation>E&amp;xporter...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="155"/>
+        <location filename="../widgets/MainWindow.cpp" line="169"/>
         <source>Export</source>
         <translation>Exporter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="155"/>
+        <location filename="../widgets/MainWindow.cpp" line="169"/>
         <source>Run or open a finished study first.</source>
         <translation>Lancez ou ouvrez d&apos;abord une étude terminée.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="161"/>
+        <location filename="../widgets/MainWindow.cpp" line="177"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="164"/>
+        <location filename="../widgets/MainWindow.cpp" line="180"/>
         <source>E&amp;xamples</source>
         <translation>E&amp;xemples</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="165"/>
+        <location filename="../widgets/MainWindow.cpp" line="181"/>
         <source>PVTOL aircraft (paper Sec. V)</source>
         <translation>Avion PVTOL (article, sect. V)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="166"/>
+        <location filename="../widgets/MainWindow.cpp" line="182"/>
         <source>CSTR reactor</source>
         <translation>Réacteur CSTR</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="168"/>
+        <location filename="../widgets/MainWindow.cpp" line="184"/>
         <source>&amp;Study</source>
         <translation>É&amp;tude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="169"/>
+        <location filename="../widgets/MainWindow.cpp" line="185"/>
         <source>&amp;Run</source>
         <translation>&amp;Lancer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="171"/>
-        <location filename="../widgets/MainWindow.cpp" line="371"/>
-        <location filename="../widgets/MainWindow.cpp" line="457"/>
+        <location filename="../widgets/MainWindow.cpp" line="187"/>
+        <location filename="../widgets/MainWindow.cpp" line="390"/>
+        <location filename="../widgets/MainWindow.cpp" line="599"/>
         <source>&amp;Pause</source>
         <translation>&amp;Pause</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="173"/>
+        <location filename="../widgets/MainWindow.cpp" line="189"/>
         <source>&amp;Cancel</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="175"/>
+        <location filename="../widgets/MainWindow.cpp" line="191"/>
         <source>Resume &amp;interrupted study</source>
         <translation>Reprendre l&apos;étude &amp;interrompue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="179"/>
+        <location filename="../widgets/MainWindow.cpp" line="195"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="181"/>
+        <location filename="../widgets/MainWindow.cpp" line="197"/>
         <source>System default</source>
         <translation>Langue du système</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="185"/>
+        <location filename="../widgets/MainWindow.cpp" line="201"/>
         <source>Language</source>
         <translation>Langue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="186"/>
+        <location filename="../widgets/MainWindow.cpp" line="202"/>
         <source>The language changes the next time the workbench starts.</source>
         <translation>La langue change au prochain démarrage de l&apos;atelier.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="189"/>
+        <location filename="../widgets/MainWindow.cpp" line="205"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="190"/>
+        <location filename="../widgets/MainWindow.cpp" line="206"/>
         <source>&amp;About</source>
         <translation>À &amp;propos</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="192"/>
+        <location filename="../widgets/MainWindow.cpp" line="208"/>
         <source>About MPC Tuner Workbench</source>
         <translation>À propos de MPC Tuner Workbench</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="193"/>
+        <location filename="../widgets/MainWindow.cpp" line="209"/>
         <source>&lt;b&gt;MPC Tuner Workbench&lt;/b&gt; %1&lt;p&gt;Chooses the implementation parameters of a nonlinear MPC controller (updating period, prediction precision, horizon, control parameterization, penalties, iteration limit) so that it is real-time feasible on a target device, keeps its constraints and contracts, certified over random scenarios.&lt;p&gt;Method: M. Alamir, &lt;i&gt;A real-time NMPC tuning package&lt;/i&gt; (the tractable sigma/alpha algorithm, Sec. III).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="201"/>
+        <location filename="../widgets/MainWindow.cpp" line="217"/>
         <source>Study</source>
         <translation>Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="239"/>
+        <location filename="../widgets/MainWindow.cpp" line="255"/>
         <source>(no project)</source>
         <translation>(pas de projet)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="240"/>
+        <location filename="../widgets/MainWindow.cpp" line="256"/>
         <source>%1 - MPC Tuner Workbench</source>
         <translation>%1 - MPC Tuner Workbench</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="274"/>
+        <location filename="../widgets/MainWindow.cpp" line="290"/>
         <source>Opened read-only: %1</source>
         <translation>Ouvert en lecture seule : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="321"/>
+        <location filename="../widgets/MainWindow.cpp" line="337"/>
         <source>Show study</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="372"/>
+        <location filename="../widgets/MainWindow.cpp" line="401"/>
+        <source>%1: wait for the running job (%2) to finish, or cancel it</source>
+        <translation>%1 : attendez la fin de la tâche en cours (%2), ou annulez-la</translation>
+    </message>
+    <message>
         <location filename="../widgets/MainWindow.cpp" line="458"/>
+        <location filename="../widgets/MainWindow.cpp" line="462"/>
+        <source>Calibrate</source>
+        <translation>Étalonner</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="472"/>
+        <source>Calibrating this machine (%1 solver)</source>
+        <translation>Étalonnage de cette machine (solveur %1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="477"/>
+        <source>This machine has no profile for this problem yet: calibrating it first (once; it is cached), then the study runs</source>
+        <translation>Cette machine n&apos;a pas encore de profil pour ce problème : étalonnage d&apos;abord (une fois ; il est mis en cache), puis l&apos;étude démarre</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="479"/>
+        <source>Calibrating this machine...</source>
+        <translation>Étalonnage de cette machine...</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="496"/>
+        <source>Calibration cancelled</source>
+        <translation>Étalonnage annulé</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="496"/>
+        <source>Calibration failed: %1</source>
+        <translation>Échec de l&apos;étalonnage : %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="503"/>
+        <source>This machine&apos;s %1 profile: worst solve predicted within %2 % (p95), margin %3; %4</source>
+        <translation>Profil %1 de cette machine : pire résolution prédite à %2 % près (p95), marge %3 ; %4</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="508"/>
+        <source>not cached</source>
+        <translation>non mis en cache</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="509"/>
+        <source>cached in %1</source>
+        <translation>en cache dans %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="544"/>
+        <location filename="../widgets/MainWindow.cpp" line="555"/>
+        <location filename="../widgets/MainWindow.cpp" line="563"/>
+        <source>Re-certify</source>
+        <translation>Recertifier</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="555"/>
+        <source>The study modelled its device; this machine has no profile for the fast solver yet: calibrate it first (Study &gt; Target device &gt; Calibrate).</source>
+        <translation>L&apos;étude modélisait son matériel ; cette machine n&apos;a pas encore de profil pour le solveur rapide : étalonnez-la d&apos;abord (Étude &gt; Matériel cible &gt; Étalonner).</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="600"/>
         <source>running</source>
         <translation>en cours</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="372"/>
+        <location filename="../widgets/MainWindow.cpp" line="636"/>
+        <source>Simulating candidate %1</source>
+        <translation>Simulation du candidat %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="648"/>
+        <source>Quit</source>
+        <translation>Quitter</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="649"/>
+        <source>%1 is running. Cancel it and quit? (Everything finished is in the project file; a study resumes.)</source>
+        <translation>%1 est en cours. L&apos;annuler et quitter ? (Tout ce qui est terminé est dans le fichier de projet ; une étude reprend.)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="393"/>
         <source>idle</source>
         <translation>inactif</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="382"/>
-        <location filename="../widgets/MainWindow.cpp" line="388"/>
-        <location filename="../widgets/MainWindow.cpp" line="395"/>
+        <location filename="../widgets/MainWindow.cpp" line="407"/>
+        <location filename="../widgets/MainWindow.cpp" line="412"/>
+        <location filename="../widgets/MainWindow.cpp" line="433"/>
+        <location filename="../widgets/MainWindow.cpp" line="440"/>
         <source>Run study</source>
         <translation>Lancer l&apos;étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="382"/>
+        <location filename="../widgets/MainWindow.cpp" line="412"/>
+        <location filename="../widgets/MainWindow.cpp" line="462"/>
         <source>The problem has errors; they are listed under the editor.</source>
         <translation>Le problème contient des erreurs ; elles sont listées sous l&apos;éditeur.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="420"/>
-        <location filename="../widgets/MainWindow.cpp" line="422"/>
+        <location filename="../widgets/MainWindow.cpp" line="520"/>
+        <location filename="../widgets/MainWindow.cpp" line="533"/>
+        <location filename="../widgets/MainWindow.cpp" line="535"/>
         <source>Resume study</source>
         <translation>Reprendre l&apos;étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="438"/>
+        <location filename="../widgets/MainWindow.cpp" line="580"/>
         <source>This study may run up to %1 closed loops (%2 candidates, %3 x %4 scenarios), hours to days of computing. Run it?</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="445"/>
+        <location filename="../widgets/MainWindow.cpp" line="587"/>
         <source> (not run)</source>
         <translation> (non exécutée)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="461"/>
+        <location filename="../widgets/MainWindow.cpp" line="603"/>
         <source>Res&amp;ume</source>
         <translation>Rep&amp;rendre</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="462"/>
+        <location filename="../widgets/MainWindow.cpp" line="604"/>
         <source>paused</source>
         <translation>en pause</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="488"/>
+        <location filename="../widgets/MainWindow.cpp" line="613"/>
+        <location filename="../widgets/MainWindow.cpp" line="630"/>
         <source>Simulate</source>
         <translation>Simuler</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="493"/>
+        <location filename="../widgets/MainWindow.cpp" line="634"/>
         <source>Simulating candidate %1 on %2 scenarios...</source>
         <translation>Simulation du candidat %1 sur %2 scénarios...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="506"/>
+        <location filename="../widgets/MainWindow.cpp" line="487"/>
         <source>Candidate %1 simulated</source>
         <translation>Candidat %1 simulé</translation>
     </message>
@@ -842,53 +937,48 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="128"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="125"/>
         <source>Interpolate rho_f and rho_cstr on a log scale</source>
         <translation>Interpoler rho_f et rho_cstr en échelle logarithmique</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="130"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="127"/>
         <source>sigma_max</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="132"/>
-        <source>n_ctr_min</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="152"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="146"/>
         <source>Sample candidates</source>
         <translation>Tirer des candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="154"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="148"/>
         <source>Show shapes</source>
         <translation>Afficher les formes</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="155"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="149"/>
         <source>Curves of</source>
         <translation>Courbes de</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="157"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="151"/>
         <source>sampled candidates for</source>
         <translation>candidats tirés pour</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="166"/>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="284"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="160"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="277"/>
         <source>pi_i(alpha), each normalised to its range</source>
         <translation>pi_i(alpha), chacune normalisée sur son intervalle</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="171"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="165"/>
         <source>Bounds and shapes</source>
         <translation>Bornes et formes</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="309"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="302"/>
         <source>%1(alpha) for %2 sampled candidates</source>
         <translation>%1(alpha) pour %2 candidats tirés</translation>
     </message>
@@ -961,192 +1051,211 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
     </message>
     <message>
         <location filename="../widgets/StudyPanel.cpp" line="77"/>
-        <source>this machine, timed by the clock</source>
-        <translation type="unfinished"></translation>
+        <source>this machine, its profile (calibrated once, then cached)</source>
+        <translation>cette machine, son profil (étalonné une fois, puis en cache)</translation>
     </message>
     <message>
         <location filename="../widgets/StudyPanel.cpp" line="78"/>
-        <source>A device profile (mpctuner calibrate) models the solve times of a device: the verdicts are then the same on every machine and under any load, and dev_acc is relative to that device.</source>
-        <translation>Un profil de cible (mpctuner calibrate) modélise les temps de résolution d&apos;une cible : les verdicts sont alors les mêmes sur toute machine et sous toute charge, et dev_acc est relatif à cette cible.</translation>
+        <source>this machine, timed by the clock</source>
+        <translation>cette machine, chronométrée par l&apos;horloge</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="81"/>
+        <source>A device profile (mpctuner calibrate) models the solve times of a device: the verdicts are then the same on every machine and under any load, and dev_acc is relative to that device.</source>
+        <translation type="vanished">Un profil de cible (mpctuner calibrate) modélise les temps de résolution d&apos;une cible : les verdicts sont alors les mêmes sur toute machine et sous toute charge, et dev_acc est relatif à cette cible.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="79"/>
+        <source>A device profile (mpctuner calibrate) models the solve times of a device: the verdicts are then the same on every machine and under any load, and dev_acc is relative to that device. By default this machine&apos;s own profile, measured once per problem and solver, as the command line does.</source>
+        <translation>Un profil de matériel (mpctuner calibrate) modélise les temps de résolution d&apos;un matériel : les verdicts sont alors les mêmes sur toute machine et sous toute charge, et dev_acc est relatif à ce matériel. Par défaut, le profil de cette machine, mesuré une fois par problème et par solveur, comme en ligne de commande.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="83"/>
+        <source>Calibrate this machine</source>
+        <translation>Étalonner cette machine</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="85"/>
+        <source>Measure this machine running this problem&apos;s solver path (a job with progress; the profile is cached and selected)</source>
+        <translation>Mesurer cette machine sur le chemin de résolution de ce problème (une tâche avec progression ; le profil est mis en cache et choisi)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="88"/>
         <source>Load profile...</source>
         <translation>Charger un profil...</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="86"/>
-        <location filename="../widgets/StudyPanel.cpp" line="92"/>
+        <location filename="../widgets/StudyPanel.cpp" line="93"/>
+        <location filename="../widgets/StudyPanel.cpp" line="99"/>
         <source>Device profile</source>
         <translation>Profil de cible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="87"/>
+        <location filename="../widgets/StudyPanel.cpp" line="94"/>
         <source>Device profiles (*.toml);;All files (*)</source>
         <translation>Profils de cible (*.toml);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="100"/>
+        <location filename="../widgets/StudyPanel.cpp" line="109"/>
         <source>Worker processes for Ipopt (it cannot run in two threads of one process), threads for the fast solver</source>
         <translation>Processus de calcul pour Ipopt (il ne peut pas tourner dans deux fils d&apos;un processus), fils pour le solveur rapide</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="103"/>
+        <location filename="../widgets/StudyPanel.cpp" line="112"/>
         <source>Candidates N_trials</source>
         <translation>Candidats N_trials</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="104"/>
+        <location filename="../widgets/StudyPanel.cpp" line="113"/>
         <source>Scenario batches nb</source>
         <translation>Lots de scénarios nb</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="105"/>
+        <location filename="../widgets/StudyPanel.cpp" line="114"/>
         <source>Scenarios per batch nsb</source>
         <translation>Scénarios par lot nsb</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="106"/>
+        <location filename="../widgets/StudyPanel.cpp" line="115"/>
         <source>Contraction gamma</source>
         <translation>Contraction gamma</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="107"/>
+        <location filename="../widgets/StudyPanel.cpp" line="116"/>
         <source>Allowed violation c_max</source>
         <translation>Violation admise c_max</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="108"/>
+        <location filename="../widgets/StudyPanel.cpp" line="117"/>
         <source>Target speed-up dev_acc</source>
         <translation>Accélération de la cible dev_acc</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="109"/>
+        <location filename="../widgets/StudyPanel.cpp" line="118"/>
         <source>Scenario duration T [s]</source>
         <translation>Durée d&apos;un scénario T [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="110"/>
+        <location filename="../widgets/StudyPanel.cpp" line="119"/>
         <source>Alpha precision eps</source>
         <translation>Précision sur alpha eps</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="111"/>
+        <location filename="../widgets/StudyPanel.cpp" line="120"/>
         <source>Phase 1 looks for</source>
         <translation>La phase 1 cherche</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="112"/>
+        <location filename="../widgets/StudyPanel.cpp" line="121"/>
         <source>Candidate seed</source>
         <translation>Graine des candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="113"/>
+        <location filename="../widgets/StudyPanel.cpp" line="122"/>
         <source>Scenario seed</source>
         <translation>Graine des scénarios</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="114"/>
+        <location filename="../widgets/StudyPanel.cpp" line="123"/>
         <source>Target device</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="115"/>
+        <location filename="../widgets/StudyPanel.cpp" line="124"/>
         <source>Clock</source>
         <translation>Horloge</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="116"/>
+        <location filename="../widgets/StudyPanel.cpp" line="125"/>
         <source>Solver</source>
         <translation>Solveur</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="118"/>
+        <location filename="../widgets/StudyPanel.cpp" line="127"/>
         <source>Hessian</source>
         <translation>Hessien</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="119"/>
+        <location filename="../widgets/StudyPanel.cpp" line="128"/>
         <source>Jobs</source>
         <translation>Processus</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="120"/>
+        <location filename="../widgets/StudyPanel.cpp" line="129"/>
         <source>Study settings</source>
         <translation>Paramètres de l&apos;étude</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="127"/>
+        <location filename="../widgets/StudyPanel.cpp" line="136"/>
         <source>conservative (unrounded K)</source>
         <translation>prudente (K non arrondi)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="128"/>
+        <location filename="../widgets/StudyPanel.cpp" line="137"/>
         <source>paper&apos;s Table I</source>
         <translation>table I de l&apos;article</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="129"/>
+        <location filename="../widgets/StudyPanel.cpp" line="138"/>
         <source>exact binomial</source>
         <translation>binomiale exacte</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="135"/>
+        <location filename="../widgets/StudyPanel.cpp" line="144"/>
         <source>Size the batches from (eta, delta)</source>
         <translation>Dimensionner les lots depuis (eta, delta)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="137"/>
+        <location filename="../widgets/StudyPanel.cpp" line="146"/>
         <source>Failure probability eta</source>
         <translation>Probabilité d&apos;échec eta</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="138"/>
+        <location filename="../widgets/StudyPanel.cpp" line="147"/>
         <source>Confidence parameter delta</source>
         <translation>Paramètre de confiance delta</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="139"/>
+        <location filename="../widgets/StudyPanel.cpp" line="148"/>
         <source>Admitted failures r</source>
         <translation>Échecs admis r</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="140"/>
+        <location filename="../widgets/StudyPanel.cpp" line="149"/>
         <source>Bound</source>
         <translation>Borne</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="141"/>
+        <location filename="../widgets/StudyPanel.cpp" line="150"/>
         <source>Scenarios needed</source>
         <translation>Scénarios nécessaires</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="143"/>
+        <location filename="../widgets/StudyPanel.cpp" line="152"/>
         <source>Current sizes give</source>
         <translation>Les tailles actuelles donnent</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="144"/>
+        <location filename="../widgets/StudyPanel.cpp" line="153"/>
         <source>Certification (paper Table I)</source>
         <translation>Certification (table I de l&apos;article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="224"/>
+        <location filename="../widgets/StudyPanel.cpp" line="234"/>
         <source>%1 (%2 solver, margin %3)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="248"/>
+        <location filename="../widgets/StudyPanel.cpp" line="264"/>
         <source>With a device profile, solve times are modelled for that device</source>
         <translation>Avec un profil de cible, les temps de résolution sont modélisés pour cette cible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="256"/>
+        <location filename="../widgets/StudyPanel.cpp" line="272"/>
         <source>%1 scenarios</source>
         <translation>%1 scénarios</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="260"/>
+        <location filename="../widgets/StudyPanel.cpp" line="276"/>
         <source>%1 x %2 = %3 scenarios: with confidence %4, failure probability &lt;= %5 (no failure admitted)</source>
         <translation>%1 x %2 = %3 scénarios : avec une confiance %4, probabilité d&apos;échec &lt;= %5 (aucun échec admis)</translation>
     </message>

@@ -8,7 +8,7 @@ qt_add_library(mpct_widgets STATIC
   ResultsPanel.cpp
   SearchSpacePanel.cpp
   StudyPanel.cpp
-  StudyRunner.cpp
+  JobRunner.cpp
 )
 set_target_properties(mpct_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(mpct_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

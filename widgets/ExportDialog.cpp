@@ -1,6 +1,7 @@
 #include "ExportDialog.h"
 
 #include "store/ProjectStore.h"
+#include "store/StudyRecord.h"
 
 #include <QComboBox>
 #include <QDialogButtonBox>
@@ -78,8 +79,22 @@ void ExportDialog::accept()
         return;
     }
     QString err;
-    if (!exportTo(m_store, m_study, static_cast<ExportFormat>(m_format->currentData().toInt()), m_candidate->value(),
-                  m_path->text(), &err)) {
+    const auto format = static_cast<ExportFormat>(m_format->currentData().toInt());
+    if (!exportTo(m_store, m_study, format, m_candidate->value(), m_path->text(), &err)) {
+        if (format == ExportFormat::Controller && err.contains("certified with Ipopt")) {
+            // Offered as a job: phase 2 of this setting again with the fast solver.
+            const StudyRecord record = loadStudy(m_store, m_study);
+            const int candidate = chooseCandidate(record, m_study, m_candidate->value()).index;
+            if (QMessageBox::question(this, tr("Export"),
+                                      tr("Candidate %1 was certified with Ipopt, which cannot be exported as "
+                                         "dependency-free code. Certify it again with the fast solver (a new study "
+                                         "of this project, on the same scenarios), then export that?")
+                                          .arg(candidate)) == QMessageBox::Yes) {
+                m_recertify = candidate;
+                QDialog::accept();
+            }
+            return;
+        }
         QMessageBox::critical(this, tr("Export failed"), err);
         return;
     }

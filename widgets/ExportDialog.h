@@ -23,8 +23,13 @@ public:
     static bool exportTo(const ProjectStore& store, long studyId, ExportFormat format, int candidate,
                          const QString& path, QString* error);
 
+    /// The candidate the user asked to re-certify with the fast solver (an Ipopt setting asked for
+    /// as code), or -1.
+    int recertifyRequested() const { return m_recertify; }
+
 private:
     void accept() override;
+    int m_recertify = -1;
     const ProjectStore& m_store;
     long m_study;
     QComboBox* m_format;

@@ -2,11 +2,13 @@
 
 #include "CandidateModel.h"
 #include "ExportDialog.h"
+#include "JobRunner.h"
 #include "ProblemEditor.h"
 #include "ResultsPanel.h"
 #include "SearchSpacePanel.h"
 #include "StudyPanel.h"
-#include "StudyRunner.h"
+#include "device/ProfileCache.h"
+#include "model/Model.h"
 #include "ocp/OcpModel.h"
 #include "problem/ProblemReader.h"
 #include "session/StudySession.h"
@@ -24,6 +26,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QProgressBar>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -52,13 +55,23 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     setCentralWidget(m_flow);
     m_statusLabel = new QLabel(this);
     statusBar()->addPermanentWidget(m_statusLabel);
-    m_runner = new StudyRunner(this);
+    m_taskProgress = new QProgressBar(this);
+    m_taskProgress->setObjectName("taskProgress");
+    m_taskProgress->setMaximumWidth(220);
+    m_taskProgress->setVisible(false);
+    statusBar()->addPermanentWidget(m_taskProgress);
+    m_runner = new JobRunner(this);
 
-    connect(m_runner, &StudyRunner::progress, m_results, &ResultsPanel::onProgress);
-    connect(m_runner, &StudyRunner::batchFinished, m_results, &ResultsPanel::onBatchFinished);
-    connect(m_runner, &StudyRunner::candidatesUpdated, m_results, &ResultsPanel::onCandidates);
-    connect(m_runner, &StudyRunner::finished, this, [this](const StudyResult& r, long id) {
-        setRunning(false);
+    connect(m_runner, &JobRunner::busyChanged, this, &MainWindow::setRunning);
+    connect(m_runner, &JobRunner::progress, m_results, &ResultsPanel::onProgress);
+    connect(m_runner, &JobRunner::batchFinished, m_results, &ResultsPanel::onBatchFinished);
+    connect(m_runner, &JobRunner::candidatesUpdated, m_results, &ResultsPanel::onCandidates);
+    connect(m_runner, &JobRunner::taskProgress, this, [this](int done, int total) {
+        m_taskProgress->setRange(0, total);
+        m_taskProgress->setValue(done);
+    });
+    connect(m_runner, &JobRunner::taskFinished, this, &MainWindow::onTaskFinished);
+    connect(m_runner, &JobRunner::finished, this, [this](const StudyResult& r, long id) {
         m_studyId = id;
         showStoredStudy(id);
         statusBar()->showMessage(r.cancelled ? tr("Study %1 interrupted; Study > Resume continues it").arg(id)
@@ -66,12 +79,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
                                  10000);
         emit studyFinished(id);
     });
-    connect(m_runner, &StudyRunner::failed, this, [this](const QString& msg) {
-        setRunning(false);
+    connect(m_runner, &JobRunner::failed, this, [this](const QString& msg) {
         error(tr("Study failed"),
               msg + tr("\n\nEverything evaluated so far is in the project file; Study > Resume continues."));
     });
     connect(m_results, &ResultsPanel::simulateRequested, this, &MainWindow::simulateCandidate);
+    connect(m_studyPanel, &StudyPanel::calibrateRequested, this,
+            [this] { calibrateDevice(m_studyPanel->options().eval.solverKind, false); });
     connect(m_editor, &ProblemEditor::validated, this, [this](bool ok) {
         m_run->setEnabled(ok && !m_runner->isRunning());
         m_statusLabel->setText(ok ? tr("problem valid") : tr("problem has errors"));
@@ -155,6 +169,8 @@ void MainWindow::buildMenus()
             return error(tr("Export"), tr("Run or open a finished study first."));
         ExportDialog d(*m_store, m_studyId, m_results->selectedCandidate(), this);
         d.exec();
+        if (d.recertifyRequested() >= 0)
+            recertifyCandidate(d.recertifyRequested());
     });
     m_export->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
     file->addSeparator();
@@ -363,18 +379,32 @@ bool MainWindow::ensureProject()
 
 void MainWindow::setRunning(bool running)
 {
+    // One busy state for every job: nothing else long starts while one runs.
+    const bool study = running && (m_runner->kind() == JobKind::Study || m_runner->kind() == JobKind::Recertify);
     m_results->setSimulationAllowed(!running);
     m_run->setEnabled(!running && m_editor->problem().has_value());
     m_resume->setEnabled(!running);
-    m_pause->setEnabled(running);
+    m_export->setEnabled(!running);
+    m_pause->setEnabled(study);
     m_cancel->setEnabled(running);
     m_pause->setText(tr("&Pause"));
-    m_statusLabel->setText(running ? tr("running") : tr("idle"));
+    m_taskProgress->setVisible(running && !study);
+    m_taskProgress->setRange(0, 0); // busy until the first report
+    m_statusLabel->setText(running ? m_runner->title() : tr("idle"));
+}
+
+bool MainWindow::refuseWhileBusy(const QString& what)
+{
+    if (!m_runner->isRunning())
+        return false;
+    statusBar()->showMessage(
+        tr("%1: wait for the running job (%2) to finish, or cancel it").arg(what, m_runner->title()), 8000);
+    return true;
 }
 
 void MainWindow::runStudy()
 {
-    if (m_runner->isRunning())
+    if (refuseWhileBusy(tr("Run study")))
         return;
     m_editor->validate();
     if (!m_editor->problem()) {
@@ -385,6 +415,21 @@ void MainWindow::runStudy()
         return;
     StudyOptions o = m_studyPanel->options();
     o.bounds = m_space->bounds();
+    if (m_studyPanel->usesThisMachineProfile()) {
+        // As the command line does: this machine's profile of each solver, calibrated once.
+        const std::string hash = modelHash(*m_editor->problem());
+        for (SolverKind k : {SolverKind::Ipopt, SolverKind::Fast}) {
+            if (k != o.eval.solverKind && !o.sampleSolver)
+                continue;
+            std::optional<DeviceProfile> p = machineProfile(hash, k);
+            if (!p) {
+                calibrateDevice(k, true); // then Run again
+                return;
+            }
+            o.eval.devices.push_back(*p);
+        }
+        o.eval.clock = ClockKind::Model;
+    }
     if (!confirmSize(o, tr("Run study")))
         return;
     std::unique_ptr<StudySession> session;
@@ -397,14 +442,82 @@ void MainWindow::runStudy()
     m_studyId = session->studyId();
     m_results->beginStudy(*m_editor->problem(), o);
     m_flow->setCurrentWidget(m_results);
-    setRunning(true);
-    m_runner->start(std::move(session), m_store.get(), m_studyPanel->jobs(),
-                    QApplication::applicationDirPath() + "/mpctuner");
+    m_runner->start(std::move(session), m_studyPanel->jobs(), QApplication::applicationDirPath() + "/mpctuner");
+}
+
+std::optional<DeviceProfile> MainWindow::machineProfile(const std::string& modelHash, SolverKind solver) const
+{
+    for (const DeviceProfile& p : m_machineProfiles)
+        if (p.modelHash == modelHash && p.solver == solver)
+            return p;
+    return readCachedProfile(modelHash, solver);
+}
+
+void MainWindow::calibrateDevice(SolverKind solver, bool thenRun)
+{
+    if (refuseWhileBusy(tr("Calibrate")))
+        return;
+    m_editor->validate();
+    if (!m_editor->problem())
+        return error(tr("Calibrate"), tr("The problem has errors; they are listed under the editor."));
+    StudyOptions o = m_studyPanel->options();
+    o.bounds = m_space->bounds();
+    const CalibrationOptions co = calibrationForStudy(o, solver);
+    const Problem problem = *m_editor->problem();
+    const std::string file = m_editor->fileName().toStdString();
+    auto result = std::make_shared<CachedProfile>();
+    m_calibrationThenRun = thenRun;
+    m_calibrated = result;
+    m_runner->startTask(JobKind::Calibrate,
+                        tr("Calibrating this machine (%1 solver)").arg(QString::fromStdString(toString(solver))),
+                        [problem, file, co, result](const auto& progress, const auto& cancelled) {
+                            const auto model = OcpModel::compile(problem, file);
+                            *result = thisMachineProfile(model, co, progress, cancelled);
+                        });
+    statusBar()->showMessage(thenRun ? tr("This machine has no profile for this problem yet: calibrating it first "
+                                          "(once; it is cached), then the study runs")
+                                     : tr("Calibrating this machine..."),
+                             15000);
+}
+
+void MainWindow::onTaskFinished(JobKind kind, const QString& message, bool cancelled)
+{
+    if (kind == JobKind::Simulate) {
+        m_results->reloadTrajectories();
+        statusBar()->showMessage(message.isEmpty() ? tr("Candidate %1 simulated").arg(m_simulated) : message,
+                                 message.isEmpty() ? 5000 : 10000);
+        emit candidateSimulated(m_simulated);
+        return;
+    }
+    if (kind != JobKind::Calibrate)
+        return;
+    const std::shared_ptr<CachedProfile> result = std::move(m_calibrated);
+    if (cancelled || !message.isEmpty() || !result || result->profile.modelHash.empty()) {
+        statusBar()->showMessage(cancelled ? tr("Calibration cancelled") : tr("Calibration failed: %1").arg(message),
+                                 10000);
+        emit calibrated(false);
+        return;
+    }
+    m_machineProfiles.push_back(result->profile);
+    const ProfileValidation& v = result->profile.validation;
+    statusBar()->showMessage(tr("This machine's %1 profile: worst solve predicted within %2 % (p95), margin %3; %4")
+                                 .arg(QString::fromStdString(toString(result->profile.solver)))
+                                 .arg(100 * v.worstP95Error, 0, 'f', 1)
+                                 .arg(result->profile.margin, 0, 'f', 2)
+                                 .arg(result->path.empty()
+                                          ? tr("not cached")
+                                          : tr("cached in %1").arg(QString::fromStdString(result->path))),
+                             15000);
+    emit calibrated(true);
+    if (m_calibrationThenRun)
+        runStudy();
+    else
+        m_studyPanel->selectProfile(result->profile);
 }
 
 void MainWindow::resumeStudy()
 {
-    if (m_runner->isRunning() || !m_store)
+    if (refuseWhileBusy(tr("Resume study")) || !m_store)
         return;
     std::unique_ptr<StudySession> session;
     try {
@@ -423,9 +536,38 @@ void MainWindow::resumeStudy()
         return;
     m_results->beginStudy(session->problem(), session->options());
     m_flow->setCurrentWidget(m_results);
-    setRunning(true);
-    m_runner->start(std::move(session), m_store.get(), m_studyPanel->jobs(),
-                    QApplication::applicationDirPath() + "/mpctuner");
+    m_runner->start(std::move(session), m_studyPanel->jobs(), QApplication::applicationDirPath() + "/mpctuner");
+}
+
+bool MainWindow::recertifyCandidate(int candidate)
+{
+    if (refuseWhileBusy(tr("Re-certify")) || !m_store || !m_studyId)
+        return false;
+    std::unique_ptr<StudySession> session;
+    try {
+        const StudyRecord record = loadStudy(*m_store, m_studyId);
+        std::vector<DeviceProfile> devices;
+        const EvalOptions& eval = record.study.options.eval;
+        if (!eval.devices.empty() && !eval.deviceFor(SolverKind::Fast)) {
+            // The study modelled its device: so does the re-certification, with this machine's profile.
+            std::optional<DeviceProfile> p = machineProfile(modelHash(record.problem), SolverKind::Fast);
+            if (!p) {
+                error(tr("Re-certify"), tr("The study modelled its device; this machine has no profile for the fast "
+                                           "solver yet: calibrate it first (Study > Target device > Calibrate)."));
+                return false;
+            }
+            devices.push_back(*p);
+        }
+        session = StudySession::recertify(*m_store, m_studyId, candidate, SolverKind::Fast, devices);
+    } catch (const std::exception& e) {
+        error(tr("Re-certify"), QString::fromStdString(e.what()));
+        return false;
+    }
+    m_studyId = session->studyId();
+    m_results->beginStudy(session->problem(), session->options());
+    m_flow->setCurrentWidget(m_results);
+    return m_runner->start(std::move(session), m_studyPanel->jobs(), QApplication::applicationDirPath() + "/mpctuner",
+                           JobKind::Recertify);
 }
 
 bool MainWindow::confirmSize(const StudyOptions& o, const QString& title)
@@ -465,11 +607,11 @@ void MainWindow::togglePause()
 
 void MainWindow::cancelStudy() { m_runner->cancel(); }
 
-void MainWindow::simulateCandidate(int candidate)
+bool MainWindow::simulateCandidate(int candidate)
 {
-    // Ipopt cannot share the process with a running study's in-process solver.
-    if (!m_store || !m_studyId || m_runner->isRunning())
-        return;
+    // Through the job runner: never beside a study (Ipopt cannot share the process with another).
+    if (refuseWhileBusy(tr("Simulate")) || !m_store || !m_studyId)
+        return false;
     std::shared_ptr<const OcpModel> model;
     Candidate c;
     StudyOptions o;
@@ -479,40 +621,37 @@ void MainWindow::simulateCandidate(int candidate)
         const auto it = std::find_if(record.candidates.begin(), record.candidates.end(),
                                      [&](const Candidate& k) { return k.index == candidate; });
         if (it == record.candidates.end())
-            return;
+            return false;
         model = OcpModel::compile(record.problem);
         c = *it;
         o = record.study.options;
         scenarios = record.batches.at(0);
     } catch (const std::exception& e) {
-        return error(tr("Simulate"), QString::fromStdString(e.what()));
+        error(tr("Simulate"), QString::fromStdString(e.what()));
+        return false;
     }
-    auto error = std::make_shared<QString>();
-    m_results->setSimulationAllowed(false);
-    m_run->setEnabled(false);
+    m_simulated = candidate;
     statusBar()->showMessage(tr("Simulating candidate %1 on %2 scenarios...").arg(candidate).arg(scenarios.size()));
-    QThread* t = QThread::create([store = m_store.get(), id = m_studyId, model, c, o, scenarios, error] {
-        try {
-            storeClosedLoops(*store, id, model, c, o.eval, scenarios);
-        } catch (const std::exception& e) {
-            *error = QString::fromStdString(e.what()); // a read-only project: shown, not stored
-        }
-    });
-    connect(t, &QThread::finished, this, [this, t, error, candidate] {
-        t->deleteLater();
-        m_results->setSimulationAllowed(true);
-        m_run->setEnabled(m_editor->problem().has_value());
-        m_results->reloadTrajectories();
-        statusBar()->showMessage(error->isEmpty() ? tr("Candidate %1 simulated").arg(candidate) : *error,
-                                 error->isEmpty() ? 5000 : 10000);
-        emit candidateSimulated(candidate);
-    });
-    t->start();
+    return m_runner->startTask(
+        JobKind::Simulate, tr("Simulating candidate %1").arg(candidate),
+        [store = m_store.get(), id = m_studyId, model, c, o, scenarios](const auto& progress, const auto& cancelled) {
+            storeClosedLoops(*store, id, model, c, o.eval, scenarios, cancelled);
+            progress(1, 1);
+        });
 }
 
 void MainWindow::closeEvent(QCloseEvent* e)
 {
     if (m_runner->isRunning()) {
+        // Asked, then cancelled and joined: what is finished is in the project file.
+        if (!qEnvironmentVariableIsSet("MPCT_NO_DIALOGS") &&
+            QMessageBox::question(this, tr("Quit"),
+                                  tr("%1 is running. Cancel it and quit? (Everything finished is in the project "
+                                     "file; a study resumes.)")
+                                      .arg(m_runner->title())) != QMessageBox::Yes) {
+            e->ignore();
+            return;
+        }
         m_runner->cancel();
         m_runner->wait();
     }

@@ -8,15 +8,20 @@
 #include <QMainWindow>
 
 #include <memory>
+#include <optional>
+#include <string>
+#include <vector>
 
 class QAction;
 class QLabel;
 class QMenu;
+class QProgressBar;
 class QTabWidget;
 
 namespace mpct {
 class ProjectStore;
-}
+struct CachedProfile;
+} // namespace mpct
 
 namespace mpct::gui {
 
@@ -24,7 +29,8 @@ class ProblemEditor;
 class ResultsPanel;
 class SearchSpacePanel;
 class StudyPanel;
-class StudyRunner;
+class JobRunner;
+enum class JobKind;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -36,7 +42,7 @@ public:
     SearchSpacePanel* searchSpace() const { return m_space; }
     StudyPanel* studyPanel() const { return m_studyPanel; }
     ResultsPanel* results() const { return m_results; }
-    StudyRunner* runner() const { return m_runner; }
+    JobRunner* runner() const { return m_runner; }
     QTabWidget* flow() const { return m_flow; }
     ProjectStore* store() const { return m_store.get(); }
     long studyId() const { return m_studyId; }
@@ -57,12 +63,20 @@ public slots:
     void togglePause();
     void cancelStudy();
 
-    /// Closed loops of `candidate` on A0, on a background thread, stored into the project.
-    void simulateCandidate(int candidate);
+    /// Closed loops of `candidate` on A0, as a job, stored into the project. False (and said in
+    /// the status bar) while another job runs.
+    bool simulateCandidate(int candidate);
+    /// Certifies candidate `candidate` of the shown study again with the fast solver, as a job (a
+    /// new study of the project, StudySession::recertify), so that it can be exported as code.
+    bool recertifyCandidate(int candidate);
+    /// This machine's profile for `solver` on the current problem, measured as a job (cached);
+    /// then selected, or with `thenRun` the study runs with it.
+    void calibrateDevice(SolverKind solver, bool thenRun);
 
 signals:
     void studyFinished(long studyId);
     void candidateSimulated(int candidate);
+    void calibrated(bool ok);
 
 protected:
     void closeEvent(QCloseEvent* e) override;
@@ -70,6 +84,11 @@ protected:
 private:
     void buildMenus();
     void setRunning(bool running);
+    void onTaskFinished(JobKind kind, const QString& error, bool cancelled);
+    /// True, and said in the status bar, while a job runs.
+    bool refuseWhileBusy(const QString& what);
+    /// This machine's profile: calibrated in this session, or cached.
+    std::optional<DeviceProfile> machineProfile(const std::string& modelHash, SolverKind solver) const;
     void updateTitle();
     void addRecent(const QString& path);
     void refreshRecentMenu();
@@ -85,7 +104,12 @@ private:
     StudyPanel* m_studyPanel;
     ResultsPanel* m_results;
     QTabWidget* m_flow;
-    StudyRunner* m_runner;
+    JobRunner* m_runner;
+    QProgressBar* m_taskProgress;
+    std::vector<DeviceProfile> m_machineProfiles; ///< calibrated in this session
+    std::shared_ptr<CachedProfile> m_calibrated;  ///< the running calibration's result
+    bool m_calibrationThenRun = false;
+    int m_simulated = -1; ///< the candidate of the running simulation
     QLabel* m_statusLabel;
     std::unique_ptr<ProjectStore> m_store;
     QString m_projectPath;

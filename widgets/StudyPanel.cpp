@@ -74,10 +74,17 @@ StudyPanel::StudyPanel(QWidget* parent) : QWidget(parent)
            "that also keeps the constraints and the contraction."));
     m_device = new QComboBox(this);
     m_device->setObjectName("device");
+    m_device->addItem(tr("this machine, its profile (calibrated once, then cached)"));
     m_device->addItem(tr("this machine, timed by the clock"));
     m_device->setToolTip(tr("A device profile (mpctuner calibrate) models the solve times of a device: the "
                             "verdicts are then the same on every machine and under any load, and dev_acc is "
-                            "relative to that device."));
+                            "relative to that device. By default this machine's own profile, measured once "
+                            "per problem and solver, as the command line does."));
+    auto* calibrate = new QPushButton(tr("Calibrate this machine"), this);
+    calibrate->setObjectName("calibrateDevice");
+    calibrate->setToolTip(tr("Measure this machine running this problem's solver path (a job with progress; "
+                             "the profile is cached and selected)"));
+    connect(calibrate, &QPushButton::clicked, this, &StudyPanel::calibrateRequested);
     auto* loadDevice = new QPushButton(tr("Load profile..."), this);
     loadDevice->setObjectName("loadDevice");
     connect(loadDevice, &QPushButton::clicked, this, [this] {
@@ -92,8 +99,10 @@ StudyPanel::StudyPanel(QWidget* parent) : QWidget(parent)
             QMessageBox::warning(this, tr("Device profile"), error);
     });
     connect(m_device, qOverload<int>(&QComboBox::currentIndexChanged), this, &StudyPanel::deviceChanged);
+    deviceChanged();
     auto* deviceRow = new QHBoxLayout();
     deviceRow->addWidget(m_device, 1);
+    deviceRow->addWidget(calibrate);
     deviceRow->addWidget(loadDevice);
     m_jobs = intBox(this, "jobs", 1, 64);
     m_jobs->setToolTip(
@@ -176,8 +185,8 @@ StudyOptions StudyPanel::options() const
     o.eval.sim.devAcc = m_devAcc->value();
     o.eval.sim.T = m_T->value();
     o.eval.clock = static_cast<ClockKind>(m_clock->currentData().toInt());
-    if (const int d = m_device->currentIndex(); d > 0) {
-        o.eval.devices = {m_profiles[static_cast<size_t>(d - 1)]};
+    if (const int d = m_device->currentIndex(); d >= kFirstProfile) {
+        o.eval.devices = {m_profiles[static_cast<size_t>(d - kFirstProfile)]};
         o.eval.clock = ClockKind::Model;
     }
     o.eval.solver.hessian = static_cast<HessianMode>(m_hessian->currentData().toInt());
@@ -204,7 +213,7 @@ void StudyPanel::setOptions(const StudyOptions& o)
     m_clock->setCurrentIndex(std::max(0, m_clock->findData(static_cast<int>(o.eval.clock))));
     // A reopened study shows the profile it was run with (the one of its solver).
     const DeviceProfile* d = o.eval.deviceFor(o.eval.solverKind);
-    m_device->setCurrentIndex(d ? addProfile(*d) : 0);
+    m_device->setCurrentIndex(d ? addProfile(*d) : kClock);
     m_hessian->setCurrentIndex(std::max(0, m_hessian->findData(static_cast<int>(o.eval.solver.hessian))));
     m_solver->setCurrentIndex(std::max(0, m_solver->findData(static_cast<int>(o.eval.solverKind))));
     m_sampleSolver->setChecked(o.sampleSolver);
@@ -220,7 +229,7 @@ int StudyPanel::addProfile(const DeviceProfile& d)
 {
     for (size_t i = 0; i < m_profiles.size(); ++i)
         if (m_profiles[i] == d)
-            return static_cast<int>(i) + 1;
+            return static_cast<int>(i) + kFirstProfile;
     m_profiles.push_back(d);
     m_device->addItem(tr("%1 (%2 solver, margin %3)")
                           .arg(QString::fromStdString(d.name), QString::fromStdString(toString(d.solver)))
@@ -232,19 +241,25 @@ int StudyPanel::addProfile(const DeviceProfile& d)
 QString StudyPanel::loadDeviceProfile(const QString& path)
 {
     try {
-        const DeviceProfile d = readProfileFile(path.toStdString());
-        m_device->setCurrentIndex(addProfile(d));
-        // The profile is one solver's: select it, so that the study can use the profile.
-        m_solver->setCurrentIndex(std::max(0, m_solver->findData(static_cast<int>(d.solver))));
+        // The profile is one solver's: that solver is selected with it, so that the study uses it.
+        selectProfile(readProfileFile(path.toStdString()));
         return {};
     } catch (const std::exception& e) {
         return QString::fromStdString(e.what());
     }
 }
 
+bool StudyPanel::usesThisMachineProfile() const { return m_device->currentIndex() == kThisMachine; }
+
+void StudyPanel::selectProfile(const DeviceProfile& d)
+{
+    m_device->setCurrentIndex(addProfile(d));
+    m_solver->setCurrentIndex(std::max(0, m_solver->findData(static_cast<int>(d.solver))));
+}
+
 void StudyPanel::deviceChanged()
 {
-    const bool profiled = m_device->currentIndex() > 0;
+    const bool profiled = m_device->currentIndex() != kClock;
     m_clock->setEnabled(!profiled);
     m_clock->setToolTip(profiled ? tr("With a device profile, solve times are modelled for that device") : QString());
 }

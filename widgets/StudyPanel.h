@@ -29,6 +29,15 @@ public:
     /// Reads a device profile (mpctuner calibrate) and selects it: the study's solve times are
     /// then modelled for that device. Returns the error (file:line:column: field) or empty.
     QString loadDeviceProfile(const QString& path);
+    /// True when the target is this machine through its profile (the default, as on the command
+    /// line): the window resolves it at Run, calibrating once if there is none yet.
+    bool usesThisMachineProfile() const;
+    /// Adds `d` to the devices (once) and selects it.
+    void selectProfile(const DeviceProfile& d);
+
+signals:
+    /// "Calibrate this machine" was pressed.
+    void calibrateRequested();
 
 public slots:
     void updateCertification();
@@ -41,8 +50,10 @@ private:
     QComboBox *m_clock, *m_hessian, *m_solver, *m_bound, *m_alphaSearch;
     QLabel *m_needed, *m_certificate;
     QCheckBox* m_sampleSolver;
-    QComboBox* m_device;                   ///< "this machine" (index 0), then the loaded profiles
-    std::vector<DeviceProfile> m_profiles; ///< m_profiles[i] is item i + 1 of m_device
+    /// kThisMachine, kClock, then the loaded profiles: m_profiles[i] is item kFirstProfile + i
+    QComboBox* m_device;
+    std::vector<DeviceProfile> m_profiles;
+    static constexpr int kThisMachine = 0, kClock = 1, kFirstProfile = 2;
     int addProfile(const DeviceProfile& d);
     void deviceChanged();
 };

@@ -113,7 +113,8 @@ std::vector<Worst> worstPerLoop(const ModelClock::Costs& costs, const std::vecto
 int defaultCalibrationSettings(SolverKind solver) { return solver == SolverKind::Ipopt ? 120 : 200; }
 
 std::vector<TimedSolve> measureSolves(std::shared_ptr<const OcpModel> model, const CalibrationOptions& o,
-                                      const std::function<void(int, int)>& progress)
+                                      const std::function<void(int, int)>& progress,
+                                      const std::function<bool()>& cancelled)
 {
     if (o.settings < 1 || o.scenariosPerSetting < 1 || o.maxUpdates < 1)
         throw std::invalid_argument("calibration: settings, scenarios and updates must be at least 1");
@@ -141,6 +142,8 @@ std::vector<TimedSolve> measureSolves(std::shared_ptr<const OcpModel> model, con
                 out.push_back(TimedSolve{loop, r.work[k], r.tSolver[k]});
             if (progress)
                 progress(loop + 1, total);
+            if (cancelled && cancelled())
+                throw CalibrationCancelled{};
         }
     }
     return out;

@@ -45,10 +45,15 @@ struct CalibrationOptions {
 /// solves cost a hundred times more), so that either takes well under a minute on PVTOL.
 int defaultCalibrationSettings(SolverKind solver);
 
+/// Thrown by a calibration that `cancelled` stopped (nothing is fitted or cached).
+struct CalibrationCancelled {};
+
 /// Measures this machine: the solves of options.settings x options.scenariosPerSetting closed
-/// loops, in closed-loop order. `progress(done, total)` after each closed loop.
+/// loops, in closed-loop order. `progress(done, total)` after each closed loop; `cancelled`, if
+/// given, is polled there too (CalibrationCancelled when it says so).
 std::vector<TimedSolve> measureSolves(std::shared_ptr<const OcpModel> model, const CalibrationOptions& options,
-                                      const std::function<void(int, int)>& progress = {});
+                                      const std::function<void(int, int)>& progress = {},
+                                      const std::function<bool()>& cancelled = {});
 
 /// The costs that minimise the Huber loss of the relative prediction error, all costs >= 0
 /// (non-negative least squares, reweighted). Throws std::invalid_argument with fewer solves than

@@ -27,8 +27,20 @@ std::optional<DeviceProfile> readCachedProfile(const std::string& modelHash, Sol
     return std::nullopt;
 }
 
+CalibrationOptions calibrationForStudy(const StudyOptions& o, SolverKind solver)
+{
+    CalibrationOptions co;
+    co.solver = solver;
+    co.settings = defaultCalibrationSettings(solver);
+    co.bounds = o.bounds;
+    co.T = o.eval.sim.T;
+    co.sim = o.eval.sim;
+    co.solverOptions = o.eval.solver;
+    return co;
+}
+
 CachedProfile thisMachineProfile(std::shared_ptr<const OcpModel> model, const CalibrationOptions& options,
-                                 const std::function<void(int, int)>& progress)
+                                 const std::function<void(int, int)>& progress, const std::function<bool()>& cancelled)
 {
     const std::string hash = model->model().hash();
     CachedProfile c;
@@ -37,7 +49,7 @@ CachedProfile thisMachineProfile(std::shared_ptr<const OcpModel> model, const Ca
         c.profile = std::move(*cached);
         return c;
     }
-    const std::vector<TimedSolve> solves = measureSolves(model, options, progress);
+    const std::vector<TimedSolve> solves = measureSolves(model, options, progress, cancelled);
     c.profile = profileFromSolves(solves, options.solver, hash, options.coverage);
     c.profile.name = "this machine";
     c.profile.processor = machineDescription();

@@ -4,6 +4,7 @@
 /// native libraries (base/Machine.h, cacheDirectory), so that a study without --device still
 /// gives verdicts that do not change with the machine's load or from one run to the next.
 
+#include "design/Study.h"
 #include "device/Calibration.h"
 
 #include <functional>
@@ -19,6 +20,11 @@ struct CachedProfile {
     bool calibrated = false; ///< made now (else read from the cache)
 };
 
+/// The calibration behind the default profile of a study with options `o`, for `solver`: the
+/// default number of settings, drawn from the study's search space, with its T, conditions and
+/// solver options (the command line and the workbench calibrate alike).
+CalibrationOptions calibrationForStudy(const StudyOptions& o, SolverKind solver);
+
 /// The cache file of this machine's profile for a model and solver: the processor's signature
 /// is part of the name, so a cache copied to another machine is not used there.
 std::string cachedProfilePath(const std::string& modelHash, SolverKind solver);
@@ -29,8 +35,9 @@ std::optional<DeviceProfile> readCachedProfile(const std::string& modelHash, Sol
 
 /// This machine's profile for `model` and `options.solver`: the cached one when it reads and fits,
 /// otherwise calibrated now with `options` and cached (a cache that cannot be written is not an
-/// error: the profile is still returned).
+/// error: the profile is still returned). Throws CalibrationCancelled when `cancelled` says so.
 CachedProfile thisMachineProfile(std::shared_ptr<const OcpModel> model, const CalibrationOptions& options,
-                                 const std::function<void(int, int)>& progress = {});
+                                 const std::function<void(int, int)>& progress = {},
+                                 const std::function<bool()>& cancelled = {});
 
 } // namespace mpct

@@ -1,5 +1,7 @@
 #include "session/StudySession.h"
 
+#include "store/Export.h"
+
 #include "exec/ThreadExecutor.h"
 #include "exec/WorkerPool.h"
 #include "ocp/OcpModel.h"
@@ -109,6 +111,23 @@ std::unique_ptr<StudySession> StudySession::resume(ProjectStore& store, long stu
     s->m_cache = std::move(cache);
     s->m_storedEvaluations = static_cast<int>(s->m_cache.size());
     return s;
+}
+
+std::unique_ptr<StudySession> StudySession::recertify(ProjectStore& store, long studyId, int candidate,
+                                                      SolverKind solver, const std::vector<DeviceProfile>& devices)
+{
+    const StudyRecord record = loadStudy(store, studyId);
+    requireFinished(store, record, studyId);
+    const Candidate& c = chooseCandidate(record, studyId, candidate);
+    StudyOptions o = record.study.options;
+    o.eval.solverKind = solver;
+    o.sampleSolver = false;
+    o.recertified = {c};
+    for (const DeviceProfile& d : devices) {
+        std::erase_if(o.eval.devices, [&](const DeviceProfile& s) { return s.solver == d.solver; });
+        o.eval.devices.push_back(d);
+    }
+    return create(&store, record.stored.text, record.stored.file, o);
 }
 
 StudyResult StudySession::run(const SessionOptions& so, StudyObserver* observer)

@@ -36,6 +36,13 @@ public:
     /// A new study of `problemText` in `store` (store may be null: nothing is recorded).
     static std::unique_ptr<StudySession> create(ProjectStore* store, const std::string& problemText,
                                                 const std::string& problemFile, const StudyOptions& options);
+    /// A new study of `store` that certifies candidate `candidate` (< 0: the best admissible) of
+    /// finished study `studyId` again with `solver` (StudyOptions::recertified): the same problem,
+    /// scenarios and conditions; `devices` replace the stored profiles of their solvers. Throws
+    /// naming what is missing (the study, the candidate, a profile for `solver` when the study
+    /// modelled its device).
+    static std::unique_ptr<StudySession> recertify(ProjectStore& store, long studyId, int candidate, SolverKind solver,
+                                                   const std::vector<DeviceProfile>& devices = {});
     /// Continues study `studyId` of `store` with its stored options, scenarios and evaluations.
     static std::unique_ptr<StudySession> resume(ProjectStore& store, long studyId);
 

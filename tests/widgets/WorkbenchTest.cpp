@@ -1,13 +1,16 @@
 // The workbench driven through its real widgets under QT_QPA_PLATFORM=offscreen.
 #include "CandidateModel.h"
 #include "ExportDialog.h"
+#include "JobRunner.h"
 #include "MainWindow.h"
 #include "ProblemEditor.h"
 #include "ResultsPanel.h"
 #include "SearchSpacePanel.h"
 #include "StudyPanel.h"
-#include "StudyRunner.h"
+#include "device/ProfileCache.h"
+#include "model/Model.h"
 #include "store/ProjectStore.h"
+#include "store/StudyRecord.h"
 
 #include <sqlite3.h>
 
@@ -27,6 +30,7 @@
 #include <QListWidget>
 #include <QPlainTextEdit>
 #include <QProcess>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSpinBox>
@@ -70,6 +74,8 @@ void configureSmallStudy(MainWindow& w, SolverKind solver = SolverKind::Ipopt)
         solver == SolverKind::Fast ? 0.005 : 0.3); // as tight for both
     w.studyPanel()->findChild<QSpinBox*>("seed")->setValue(3);
     w.studyPanel()->findChild<QSpinBox*>("jobs")->setValue(1);
+    auto* device = w.studyPanel()->findChild<QComboBox*>("device");
+    device->setCurrentIndex(1); // this machine, timed by the clock (not its profile: no calibration)
     auto* clock = w.studyPanel()->findChild<QComboBox*>("clock");
     clock->setCurrentIndex(clock->findData(static_cast<int>(ClockKind::Model)));
 }
@@ -210,14 +216,14 @@ private slots:
             search->setCurrentIndex(search->findData(static_cast<int>(AlphaSearch::Admissible)));
             auto* device = panel->findChild<QComboBox*>("device");
             auto* clock = panel->findChild<QComboBox*>("clock");
-            QCOMPARE(device->count(), 1);
+            QCOMPARE(device->count(), 2); // this machine's profile, this machine by the clock
             const QString error = panel->loadDeviceProfile(bad);
             QVERIFY2(error.contains("bad.device.toml:") && error.contains(": margin: must be in [1, 1000]"),
                      qPrintable(error));
-            QCOMPARE(device->count(), 1);
-            QCOMPARE(panel->loadDeviceProfile(profile), QString());
             QCOMPARE(device->count(), 2);
-            QCOMPARE(device->currentIndex(), 1);
+            QCOMPARE(panel->loadDeviceProfile(profile), QString());
+            QCOMPARE(device->count(), 3);
+            QCOMPARE(device->currentIndex(), 2);
             QVERIFY(!clock->isEnabled());
             // The profile is the fast solver's: the solver follows, and the study's options carry it.
             const StudyOptions o = panel->options();
@@ -250,15 +256,15 @@ private slots:
                 QVERIFY2(names.filter("measured").size() >= 1, qPrintable(names.join(", ")));
                 QVERIFY2(names.filter("budget").size() == 1, qPrintable(names.join(", ")));
             }
-            // Back to this machine: no profile, the clock is the user's again.
-            device->setCurrentIndex(0);
+            // Back to this machine by its clock: no profile, the clock is the user's again.
+            device->setCurrentIndex(1);
             QVERIFY(clock->isEnabled());
             QVERIFY(panel->options().eval.devices.empty());
         }
         MainWindow again;
         QVERIFY(again.openProject(proj));
         auto* device = again.studyPanel()->findChild<QComboBox*>("device");
-        QCOMPARE(device->currentIndex(), 1); // the reopened study shows its profile
+        QCOMPARE(device->currentIndex(), 2); // the reopened study shows its profile
         QCOMPARE(again.studyPanel()->options().eval.devices.size(), size_t{1});
     }
 
@@ -278,7 +284,7 @@ private slots:
             QElapsedTimer running;
             running.start();
             QSignalSpy done(&w, &MainWindow::studyFinished);
-            QSignalSpy batches(w.runner(), &StudyRunner::batchFinished);
+            QSignalSpy batches(w.runner(), &JobRunner::batchFinished);
             w.runAction()->trigger();
             QVERIFY(w.runner()->isRunning());
             QVERIFY(done.wait(180000));
@@ -358,7 +364,7 @@ private slots:
         QVERIFY(w.saveProjectAs(proj));
         configureSmallStudy(w);
         QSignalSpy done(&w, &MainWindow::studyFinished);
-        QSignalSpy progress(w.runner(), &StudyRunner::progress);
+        QSignalSpy progress(w.runner(), &JobRunner::progress);
         w.runAction()->trigger();
         QVERIFY(progress.wait(60000));
         w.togglePause();
@@ -375,6 +381,112 @@ private slots:
         QVERIFY(w.store()->study(id).status == StudyStatus::Finished);
         QVERIFY(w.store()->evaluationCount(id) >= storedBefore);
         QCOMPARE(w.results()->model()->rowCount(), 6);
+    }
+
+    void oneJobAtATimeAndClosingCancelsAndJoins()
+    {
+        const QString proj = tmpPath("gui_jobs.mpcproj");
+        long id = 0;
+        {
+            MainWindow w;
+            QVERIFY(w.saveProjectAs(proj));
+            configureSmallStudy(w, SolverKind::Ipopt);
+            w.studyPanel()->findChild<QSpinBox*>("trials")->setValue(12);
+            QSignalSpy progress(w.runner(), &JobRunner::progress);
+            w.runAction()->trigger();
+            QVERIFY(w.runner()->isRunning());
+            QVERIFY(w.runner()->kind() == JobKind::Study);
+            // While the study runs nothing else long starts: refused, said, never concurrent.
+            QVERIFY(!w.simulateCandidate(0));
+            QVERIFY(w.statusBar()->currentMessage().contains("wait for the running job"));
+            w.calibrateDevice(SolverKind::Fast, false);
+            QVERIFY(w.runner()->kind() == JobKind::Study);
+            QVERIFY(!w.recertifyCandidate(0));
+            QVERIFY(!w.runAction()->isEnabled());
+            QVERIFY(w.runner()->isRunning());
+            QVERIFY(progress.wait(60000));
+            id = w.studyId();
+            // Closing with the job running cancels it and waits for its thread.
+            QVERIFY(w.close());
+            QVERIFY(!w.runner()->isRunning());
+        }
+        auto store = ProjectStore::open(proj.toStdString(), ProjectStore::Mode::ReadOnly);
+        QVERIFY(store->study(id).status == StudyStatus::Interrupted);
+    }
+
+    void thisMachinesProfileIsCalibratedAsAJobThenTheStudyRuns()
+    {
+        const QString cache = tmpPath("cache");
+        QDir(cache).removeRecursively();
+        qputenv("MPCT_CACHE_DIR", cache.toUtf8());
+        MainWindow w;
+        QVERIFY(w.loadExample("cstr"));
+        QVERIFY(w.saveProjectAs(tmpPath("gui_machine.mpcproj")));
+        configureSmallStudy(w, SolverKind::Fast);
+        w.studyPanel()->findChild<QSpinBox*>("trials")->setValue(3);
+        auto* device = w.studyPanel()->findChild<QComboBox*>("device");
+        device->setCurrentIndex(0); // this machine's profile: the default
+        QVERIFY(w.studyPanel()->usesThisMachineProfile());
+        const std::string hash = modelHash(*w.editor()->problem());
+
+        // Cancelled at once: nothing is cached, nothing runs after it.
+        QSignalSpy calibrated(&w, &MainWindow::calibrated);
+        w.calibrateDevice(SolverKind::Fast, false);
+        QVERIFY(w.runner()->kind() == JobKind::Calibrate);
+        w.cancelStudy();
+        QVERIFY(calibrated.wait(120000));
+        QCOMPARE(calibrated.last().at(0).toBool(), false);
+        QVERIFY(!readCachedProfile(hash, SolverKind::Fast));
+
+        // Run: this machine has no profile yet, so it is calibrated first (a job with progress),
+        // then the study runs with it.
+        QSignalSpy done(&w, &MainWindow::studyFinished);
+        w.runAction()->trigger();
+        QVERIFY(w.runner()->isRunning());
+        QVERIFY(w.runner()->kind() == JobKind::Calibrate);
+        QVERIFY(w.findChild<QProgressBar*>("taskProgress")->isVisible() || !w.isVisible());
+        QVERIFY(calibrated.wait(300000));
+        QCOMPARE(calibrated.last().at(0).toBool(), true);
+        QVERIFY(readCachedProfile(hash, SolverKind::Fast).has_value());
+        QVERIFY(done.wait(300000));
+        const StudyOptions stored = w.store()->study(w.studyId()).options;
+        QCOMPARE(stored.eval.devices.size(), size_t{1});
+        QCOMPARE(QString::fromStdString(stored.eval.devices[0].name), QString("this machine"));
+        QVERIFY(stored.eval.clock == ClockKind::Model);
+        qunsetenv("MPCT_CACHE_DIR");
+    }
+
+    void anIpoptSettingIsRecertifiedAsAJobThenExportsAsCode()
+    {
+        MainWindow w;
+        QVERIFY(w.saveProjectAs(tmpPath("gui_recertify.mpcproj")));
+        configureSmallStudy(w, SolverKind::Ipopt);
+        w.studyPanel()->findChild<QDoubleSpinBox*>("devAcc")->setValue(0.05);
+        QSignalSpy done(&w, &MainWindow::studyFinished);
+        w.runAction()->trigger();
+        QVERIFY(done.wait(180000));
+        const long first = w.studyId();
+        const StudyRecord record = loadStudy(*w.store(), first);
+        const auto best = admissibleByCost(record.candidates);
+        QVERIFY(!best.empty());
+        const int k = best.front()->index;
+        QString err;
+        QVERIFY(!ExportDialog::exportTo(*w.store(), first, ExportFormat::Controller, k, tmpPath("ipopt-ctrl"), &err));
+        QVERIFY2(err.contains("certified with Ipopt"), qPrintable(err));
+        QVERIFY(w.recertifyCandidate(k));
+        QVERIFY(w.runner()->kind() == JobKind::Recertify);
+        QVERIFY(done.wait(180000));
+        const long second = w.studyId();
+        QVERIFY(second != first);
+        const StudyRecord again = loadStudy(*w.store(), second);
+        QCOMPARE(again.candidates.size(), size_t{1});
+        QVERIFY(again.candidates.front().solver == SolverKind::Fast);
+        QVERIFY(again.candidates.front().pi == best.front()->pi);
+        QVERIFY(again.candidates.front().status == Candidate::Status::Admissible);
+        QVERIFY2(ExportDialog::exportTo(*w.store(), second, ExportFormat::Controller, k, tmpPath("fast-ctrl"), &err),
+                 qPrintable(err));
+        QVERIFY(QFile::exists(tmpPath("fast-ctrl") + "/mpct_controller.c"));
+        QVERIFY(w.results()->model()->rowCount() == 1); // the re-certification's study is shown
     }
 
     void damagedProjectsAreRefusedWithoutAborting()

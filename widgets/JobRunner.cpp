@@ -1,0 +1,124 @@
+#include "JobRunner.h"
+
+#include "session/StudySession.h"
+
+#include <chrono>
+#include <thread>
+
+namespace mpct::gui {
+
+/// Lives on the worker thread; only emits (queued) signals and reads the two flags.
+class JobRunner::Observer final : public StudyObserver {
+public:
+    explicit Observer(JobRunner* r) : m_r(r) {}
+    void progress(const StudyProgress& p) override { emit m_r->progress(p); }
+    void batchFinished(int b, int e) override { emit m_r->batchFinished(b, e); }
+    void candidatesUpdated(const std::vector<Candidate>& c) override { emit m_r->candidatesUpdated(c); }
+    bool cancelRequested() override
+    {
+        while (m_r->m_paused.load() && !m_r->m_cancel.load())
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        return m_r->m_cancel.load();
+    }
+
+private:
+    JobRunner* m_r;
+};
+
+JobRunner::JobRunner(QObject* parent) : QObject(parent)
+{
+    qRegisterMetaType<mpct::StudyProgress>();
+    qRegisterMetaType<mpct::StudyResult>();
+    qRegisterMetaType<std::vector<mpct::Candidate>>();
+}
+
+JobRunner::~JobRunner()
+{
+    cancel();
+    wait();
+}
+
+void JobRunner::launch(std::function<void()> body)
+{
+    m_paused = false;
+    m_cancel = false;
+    m_error.clear();
+    m_result = StudyResult{};
+    m_thread = QThread::create([this, body = std::move(body)] {
+        try {
+            body();
+        } catch (const std::exception& e) {
+            m_error = QString::fromStdString(e.what());
+        } catch (...) {
+            m_error = QStringLiteral("the job stopped on an unexpected error");
+        }
+    });
+    // Announced from the thread's own end, so that the runner is idle when listeners hear it.
+    connect(m_thread, &QThread::finished, this, &JobRunner::finish);
+    m_thread->start();
+    emit busyChanged(true);
+}
+
+void JobRunner::finish()
+{
+    if (!m_thread) // already announced by wait()
+        return;
+    m_thread->deleteLater();
+    m_thread = nullptr;
+    emit busyChanged(false);
+    if (m_isTask)
+        emit taskFinished(m_kind, m_error, m_cancel.load());
+    else if (m_error.isEmpty())
+        emit finished(m_result, m_resultStudy);
+    else
+        emit failed(m_error);
+}
+
+bool JobRunner::start(std::unique_ptr<StudySession> session, int jobs, const QString& workerExe, JobKind kind)
+{
+    if (m_thread)
+        return false;
+    m_kind = kind;
+    m_isTask = false;
+    m_title = tr("Study %1").arg(session->studyId());
+    StudySession* s = session.release();
+    const std::string exe = workerExe.toStdString();
+    launch([this, s, jobs, exe] {
+        std::unique_ptr<StudySession> owned(s);
+        Observer obs(this);
+        m_result = owned->run(SessionOptions{jobs, exe}, &obs);
+        m_resultStudy = owned->studyId();
+    });
+    return true;
+}
+
+bool JobRunner::startTask(JobKind kind, const QString& title, Work work)
+{
+    if (m_thread)
+        return false;
+    m_kind = kind;
+    m_isTask = true;
+    m_title = title;
+    launch([this, work = std::move(work)] {
+        work([this](int done, int total) { emit taskProgress(done, total); }, [this] { return m_cancel.load(); });
+    });
+    return true;
+}
+
+void JobRunner::pause() { m_paused = true; }
+void JobRunner::resume() { m_paused = false; }
+void JobRunner::cancel()
+{
+    m_cancel = true;
+    m_paused = false;
+}
+
+void JobRunner::wait()
+{
+    if (!m_thread)
+        return;
+    m_thread->wait();
+    finish(); // idle when wait returns, whatever the event loop does next
+}
+
+} // namespace mpct::gui

@@ -1,0 +1,89 @@
+#pragma once
+/// \file JobRunner.h
+/// Everything long the workbench does runs here: a study (run, resume, re-certify one setting),
+/// the closed loops of a candidate, a calibration of this machine. One worker thread, one job at
+/// a time: a second start is refused (the caller says so), so that two solvers never run at once
+/// (Ipopt must not share the process with another Ipopt) and one busy state drives the window's
+/// actions. A study's observer callbacks become queued signals; Pause holds a study between two
+/// evaluations; Cancel stops any job at its next check (between evaluations, closed loops or
+/// calibration loops: well under a second on PVTOL).
+
+#include "MetaTypes.h"
+
+#include <QObject>
+#include <QThread>
+
+#include <atomic>
+#include <functional>
+#include <memory>
+
+namespace mpct {
+class StudySession;
+} // namespace mpct
+
+namespace mpct::gui {
+
+enum class JobKind { Study, Recertify, Simulate, Calibrate };
+
+class JobRunner : public QObject {
+    Q_OBJECT
+public:
+    /// A task's work, on the job thread: it reports `progress(done, total)` and polls
+    /// `cancelled()`; an exception is its failure (a cancelled task may throw or return).
+    using Work =
+        std::function<void(const std::function<void(int, int)>& progress, const std::function<bool()>& cancelled)>;
+
+    explicit JobRunner(QObject* parent = nullptr);
+    ~JobRunner() override;
+
+    bool isRunning() const { return m_thread != nullptr; }
+    bool isPaused() const { return m_paused.load(); }
+    /// The running job's kind (meaningful while isRunning()).
+    JobKind kind() const { return m_kind; }
+    /// What the running job does, for the status bar ("Study 3", "Calibrating ...").
+    const QString& title() const { return m_title; }
+
+    /// Starts `session` (a study, or a re-certification). False, and nothing started, if a job
+    /// is running.
+    bool start(std::unique_ptr<StudySession> session, int jobs, const QString& workerExe,
+               JobKind kind = JobKind::Study);
+    /// Starts a task. False, and nothing started, if a job is running.
+    bool startTask(JobKind kind, const QString& title, Work work);
+
+public slots:
+    void pause();
+    void resume();
+    void cancel();
+    /// Blocks until the worker thread has ended, then announces its end (used on close).
+    void wait();
+
+signals:
+    void busyChanged(bool busy);
+    // a study's
+    void progress(const mpct::StudyProgress& p);
+    void batchFinished(int batch, int excluded);
+    void candidatesUpdated(const std::vector<mpct::Candidate>& candidates);
+    void finished(const mpct::StudyResult& result, long studyId);
+    void failed(const QString& message);
+    // a task's
+    void taskProgress(int done, int total);
+    /// `error` is empty on success; `cancelled` when Cancel stopped it.
+    void taskFinished(mpct::gui::JobKind kind, const QString& error, bool cancelled);
+
+private:
+    class Observer;
+    void launch(std::function<void()> body);
+    void finish();
+    QThread* m_thread = nullptr;
+    JobKind m_kind = JobKind::Study;
+    QString m_title;
+    bool m_isTask = false;
+    std::atomic<bool> m_paused{false};
+    std::atomic<bool> m_cancel{false};
+    // Written by the worker thread before it ends, read after QThread::finished.
+    StudyResult m_result;
+    long m_resultStudy = 0;
+    QString m_error;
+};
+
+} // namespace mpct::gui
