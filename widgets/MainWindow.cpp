@@ -36,6 +36,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace mpct::gui {
 
@@ -415,6 +416,10 @@ void MainWindow::runStudy()
         return;
     StudyOptions o = m_studyPanel->options();
     o.bounds = m_space->bounds();
+    // Asked once, before anything runs (a calibration first included).
+    const bool confirmed = std::exchange(m_runConfirmed, false);
+    if (!confirmed && !confirmSize(o, tr("Run study")))
+        return;
     if (m_studyPanel->usesThisMachineProfile()) {
         // As the command line does: this machine's profile of each solver, calibrated once.
         const std::string hash = modelHash(*m_editor->problem());
@@ -423,15 +428,14 @@ void MainWindow::runStudy()
                 continue;
             std::optional<DeviceProfile> p = machineProfile(hash, k);
             if (!p) {
-                calibrateDevice(k, true); // then Run again
+                calibrateDevice(k, true); // then Run again, without asking again
+                m_runConfirmed = true;
                 return;
             }
             o.eval.devices.push_back(*p);
         }
         o.eval.clock = ClockKind::Model;
     }
-    if (!confirmSize(o, tr("Run study")))
-        return;
     std::unique_ptr<StudySession> session;
     try {
         session =
@@ -495,6 +499,7 @@ void MainWindow::onTaskFinished(JobKind kind, const QString& message, bool cance
     if (cancelled || !message.isEmpty() || !result || result->profile.modelHash.empty()) {
         statusBar()->showMessage(cancelled ? tr("Calibration cancelled") : tr("Calibration failed: %1").arg(message),
                                  10000);
+        m_runConfirmed = false;
         emit calibrated(false);
         return;
     }

@@ -109,7 +109,8 @@ private:
     std::vector<DeviceProfile> m_machineProfiles; ///< calibrated in this session
     std::shared_ptr<CachedProfile> m_calibrated;  ///< the running calibration's result
     bool m_calibrationThenRun = false;
-    int m_simulated = -1; ///< the candidate of the running simulation
+    bool m_runConfirmed = false; ///< the size of the study that waits for a calibration was confirmed
+    int m_simulated = -1;        ///< the candidate of the running simulation
     QLabel* m_statusLabel;
     std::unique_ptr<ProjectStore> m_store;
     QString m_projectPath;

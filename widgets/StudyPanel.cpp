@@ -167,6 +167,7 @@ StudyPanel::StudyPanel(QWidget* parent) : QWidget(parent)
     m_eta->setValue(0.05);
     m_delta->setValue(1e-3);
     setOptions(StudyOptions{});
+    m_device->setCurrentIndex(kThisMachine); // a new study's default, as on the command line
     m_clock->setCurrentIndex(0);
     m_jobs->setValue(std::max(1, std::min(2, QThread::idealThreadCount())));
 }
