@@ -1,5 +1,7 @@
 #include "CandidateModel.h"
 
+#include <algorithm>
+
 #include <QBrush>
 #include <QColor>
 
@@ -9,10 +11,30 @@ CandidateModel::CandidateModel(QObject* parent) : QAbstractTableModel(parent) {}
 
 void CandidateModel::setCandidates(const std::vector<Candidate>& c, double tau)
 {
-    beginResetModel();
-    m_c = c;
-    m_tau = tau;
-    endResetModel();
+    // While a study runs, the same candidates come again with new results: rows that changed are
+    // updated in place (the views keep their selection and scroll position); anything else is a
+    // new list.
+    const bool sameRows = tau == m_tau && c.size() == m_c.size() &&
+                          std::equal(c.begin(), c.end(), m_c.begin(),
+                                     [](const Candidate& a, const Candidate& b) { return a.index == b.index; });
+    if (!sameRows) {
+        beginResetModel();
+        m_c = c;
+        m_tau = tau;
+        endResetModel();
+        return;
+    }
+    for (size_t r = 0; r < c.size(); ++r) {
+        const Candidate &now = c[r], &was = m_c[r];
+        const bool changed = now.status != was.status || now.alphaHat != was.alphaHat || !(now.pi == was.pi) ||
+                             now.cumulatedCost != was.cumulatedCost || now.scenariosPassed != was.scenariosPassed ||
+                             now.worstCRT != was.worstCRT || now.worstCGamma != was.worstCGamma ||
+                             now.worstCCstr != was.worstCCstr || now.exclusion.batch != was.exclusion.batch ||
+                             now.exclusion.condition != was.exclusion.condition || now.solver != was.solver;
+        m_c[r] = now;
+        if (changed)
+            emit dataChanged(index(static_cast<int>(r), 0), index(static_cast<int>(r), ColumnCount - 1));
+    }
 }
 
 int CandidateModel::rowOf(int index) const

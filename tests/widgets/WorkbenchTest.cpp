@@ -414,6 +414,31 @@ private slots:
         QVERIFY(store->study(id).status == StudyStatus::Interrupted);
     }
 
+    void theSelectionStaysOnItsCandidateWhileAStudyRuns()
+    {
+        MainWindow w;
+        w.show();
+        QVERIFY(w.saveProjectAs(tmpPath("gui_selection.mpcproj")));
+        configureSmallStudy(w, SolverKind::Ipopt);
+        w.studyPanel()->findChild<QDoubleSpinBox*>("devAcc")->setValue(0.05); // cheap settings: a short study
+        QSignalSpy updates(w.runner(), &JobRunner::candidatesUpdated);
+        QSignalSpy done(&w, &MainWindow::studyFinished);
+        w.runAction()->trigger();
+        QVERIFY(updates.wait(60000));
+        w.results()->selectCandidate(5);
+        QCOMPARE(w.results()->selectedCandidate(), 5);
+        int checked = 0;
+        QElapsedTimer limit;
+        limit.start();
+        while (w.runner()->isRunning() && limit.elapsed() < 120000)
+            if (updates.wait(200) && w.runner()->isRunning()) { // a finished study is shown afresh, best first
+                QCOMPARE(w.results()->selectedCandidate(), 5);
+                ++checked;
+            }
+        QVERIFY(checked >= 1);
+        QVERIFY(done.count() == 1 || done.wait(60000));
+    }
+
     void thisMachinesProfileIsCalibratedAsAJobThenTheStudyRuns()
     {
         const QString cache = tmpPath("cache");
