@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 
@@ -37,13 +38,30 @@ void StudyReport::print(std::ostream& os) const
            << toString(options.recertified.front().solver) << ") with the " << toString(options.eval.solverKind)
            << " solver, on the same scenarios; N_trials stays " << options.nTrials << "\n";
     os << "\n";
+    // Identical settings (the same effective pi and solver: several sigma reach it) are one
+    // setting, listed once with how many candidates reached it.
+    std::vector<std::pair<const Candidate*, int>> distinct;
+    for (const Candidate* a : adm) {
+        auto same = std::find_if(distinct.begin(), distinct.end(), [&](const auto& d) {
+            return d.first->solver == a->solver &&
+                   EvaluationCache::keyOf(EvalRequest{d.first->pi, 0, EvalMode::All, d.first->solver}) ==
+                       EvaluationCache::keyOf(EvalRequest{a->pi, 0, EvalMode::All, a->solver});
+        });
+        if (same == distinct.end())
+            distinct.emplace_back(a, 1);
+        else
+            ++same->second;
+    }
     os << "admissible settings: " << adm.size() << " of " << n << " ("
-       << fmt("%.0f", 100.0 * adm.size() / std::max(1, n)) << "%), best first\n";
+       << fmt("%.0f", 100.0 * adm.size() / std::max(1, n)) << "%)";
+    if (distinct.size() < adm.size())
+        os << ", " << distinct.size() << " distinct";
+    os << (adm.empty() ? "" : ", best first") << "\n";
     if (!adm.empty()) {
         os << "    #  kappa  tau_u  n_steps  N_pred  T_pred  n_ctr      rho_f   rho_cstr  max_iter  alpha      cost   "
               "C_RT   C_gamma  C_cstr"
-           << (options.sampleSolver ? "  solver" : "") << "\n";
-        for (const Candidate* a : adm) {
+           << (distinct.size() < adm.size() ? "  times" : "") << (options.sampleSolver ? "  solver" : "") << "\n";
+        for (const auto& [a, times] : distinct) {
             const Candidate& c = *a;
             const DesignVector& p = c.pi;
             char line[256];
@@ -51,7 +69,8 @@ void StudyReport::print(std::ostream& os) const
                           "%5d  %5d  %5.3f  %7d  %6d  %6.2f  %5d  %9.3g  %9.3g  %8d  %5.3f  %8.4g  %5.2f  %8.3f  %6.3f",
                           c.index, p.kappa, p.tauU(tau), p.nSteps(), p.N_pred, p.tPred(tau), p.n_ctr, p.rho_f,
                           p.rho_cstr, p.max_iter, c.alphaHat, c.meanCost(), c.worstCRT, c.worstCGamma, c.worstCCstr);
-            os << line << (options.sampleSolver ? std::string("  ") + toString(c.solver) : std::string()) << "\n";
+            os << line << (distinct.size() < adm.size() ? fmt("  %5.0f", times) : std::string())
+               << (options.sampleSolver ? std::string("  ") + toString(c.solver) : std::string()) << "\n";
         }
     }
     if (options.sampleSolver) {
@@ -95,7 +114,32 @@ void StudyReport::print(std::ostream& os) const
               "for\n"
               "  all of them) and that setting failed; --alpha-search admissible backs off to cheaper alphas that pass "
               "A0\n";
-    if (!r.cancelled)
+    if (!r.cancelled && adm.empty()) {
+        // Nothing to certify: say what failed most and what to try, not a certificate sentence.
+        std::map<std::string, int> all;
+        for (const auto& c : r.candidates)
+            if (c.status == Candidate::Status::Excluded)
+                ++all[c.exclusion.condition.rfind("failure:", 0) == 0 ? "numerical failure" : c.exclusion.condition];
+        const auto most =
+            std::max_element(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+        os << "certificate: none, no setting passed every scenario";
+        if (most != all.end()) {
+            os << "; most were excluded for " << most->first << " (" << most->second << " of " << n << ")\n";
+            const std::string& why = most->first;
+            os << "to try: "
+               << (why == "real-time"
+                       ? "a faster target (a larger --dev-acc), a cheaper search space (smaller N_pred, max_iter or "
+                         "mu_d bounds), or the fast solver"
+                   : why == "constraints"
+                       ? "larger rho_cstr bounds (--rho-cstr-min/max), a larger --c-max, or --alpha-search admissible"
+                   : why == "contraction"
+                       ? "a longer --T, a larger --gamma, larger rho_f bounds, or --alpha-search admissible"
+                       : "the failures' messages (mpctuner simulate on the setting shows them), or other bounds")
+               << "\n";
+        } else {
+            os << "\n";
+        }
+    } else if (!r.cancelled)
         os << "certificate: every admissible setting passed all " << r.scenariosPerSurvivor
            << " scenarios; with confidence " << 1 - r.delta
            << ", its failure probability is <= " << fmt("%.4g", r.certifiedEta) << " ("

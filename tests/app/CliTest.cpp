@@ -527,3 +527,25 @@ TEST(Cli, WithoutDeviceOrClockAStudyUsesThisMachinesCachedProfile)
         files += e.path().string().ends_with(".fast.device.toml");
     EXPECT_EQ(files, 1u);
 }
+
+TEST(Cli, ReportSaysWhatFailedAndCountsDistinctSettings)
+{
+    const std::string common =
+        "study " + example("cstr.toml") +
+        " --trials 6 --batches 3 --batch-size 2 --dev-acc 0.05 --clock model --solver fast --seed 3";
+    // Nothing admissible: no certificate sentence, what failed and what to try instead.
+    const Outcome none = run(common);
+    ASSERT_EQ(none.code, 0) << none.out;
+    EXPECT_NE(none.out.find("certificate: none, no setting passed every scenario; most were excluded for "
+                            "contraction (6 of 6)"),
+              std::string::npos)
+        << none.out;
+    EXPECT_NE(none.out.find("to try: a longer --T, a larger --gamma"), std::string::npos) << none.out;
+    EXPECT_EQ(none.out.find("with confidence"), std::string::npos) << none.out;
+    // Every candidate at alpha = 1 reaches the same setting: listed once, six times.
+    const Outcome same = run(common + " --T 2 --gamma 2");
+    ASSERT_EQ(same.code, 0) << same.out;
+    EXPECT_NE(same.out.find("admissible settings: 6 of 6 (100%), 1 distinct, best first"), std::string::npos)
+        << same.out;
+    EXPECT_NE(same.out.find("C_cstr  times"), std::string::npos) << same.out;
+}
