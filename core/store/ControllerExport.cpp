@@ -18,13 +18,6 @@ namespace mpct {
 
 namespace {
 
-std::string shortNum(double v)
-{
-    char b[40];
-    std::snprintf(b, sizeof b, "%g", v);
-    return b;
-}
-
 /// A C initialiser {a, b, ...} of exact literals; {0} for an empty list (C99 has no empty arrays).
 std::string initialiser(const std::vector<double>& v)
 {
@@ -437,18 +430,19 @@ std::vector<ExportedFile> exportController(const ExportContext& x, const Candida
       << "/* the problem */\n"
       << "#define MPCT_NX " << nx << " /* states */\n#define MPCT_NU " << nu << " /* controls */\n"
       << "#define MPCT_NP " << np << " /* model parameters */\n#define MPCT_NQ " << nq << " /* task parameters */\n"
-      << "#define MPCT_TAU " << cLiteral(prob.tau) << " /* plant sampling period [s]: " << shortNum(prob.tau)
+      << "#define MPCT_TAU " << cLiteral(prob.tau) << " /* plant sampling period [s]: " << shortNumber(prob.tau)
       << " */\n\n/* the certified setting */\n"
       << "#define MPCT_KAPPA " << pi.kappa << " /* plant periods per update */\n"
-      << "#define MPCT_TAU_U " << cLiteral(ocp.tauU()) << " /* updating period kappa tau [s]: " << shortNum(ocp.tauU())
-      << " */\n"
+      << "#define MPCT_TAU_U " << cLiteral(ocp.tauU())
+      << " /* updating period kappa tau [s]: " << shortNumber(ocp.tauU()) << " */\n"
       << "#define MPCT_N_PRED " << N << " /* prediction steps of tau_u */\n"
       << "#define MPCT_N_CTR " << pi.n_ctr << " /* control blocks: block k acts on update k, the last one after */\n"
-      << "#define MPCT_N_STEPS " << ocp.nSteps() << " /* RK4 sub-steps per prediction step (mu_d " << shortNum(pi.mu_d)
-      << ") */\n"
+      << "#define MPCT_N_STEPS " << ocp.nSteps() << " /* RK4 sub-steps per prediction step (mu_d "
+      << shortNumber(pi.mu_d) << ") */\n"
       << "#define MPCT_MAX_ITER " << pi.max_iter << " /* solver iteration limit */\n"
       << "#define MPCT_NZ " << nz << " /* decision variables n_ctr nu */\n"
-      << "#define MPCT_T " << cLiteral(sim.T) << " /* certified scenario duration [s]: " << shortNum(sim.T) << " */\n"
+      << "#define MPCT_T " << cLiteral(sim.T) << " /* certified scenario duration [s]: " << shortNumber(sim.T)
+      << " */\n"
       << "#define MPCT_NOMINAL_MODEL " << (sim.nominalModel ? 1 : 0)
       << " /* 1: the certified controller assumed the nominal p */\n\n"
       << "/* scratch sizes (the sweeps' and the solver's) */\n"
@@ -514,8 +508,8 @@ void mpct_model_dynamics(const double* x, const double* u, const double* p, cons
        << "/* ---- the setting ---- */\n#include \"mpct_controller.h\"\n\n"
        << "#define MPCT_TOL " << cLiteral(x.options.eval.solver.tol) << "\n"
        << "static const int mpct_dims[4] = {" << N << ", " << pi.n_ctr << ", " << ocp.nSteps() << ", " << nz << "};\n"
-       << "/* h, h / N_pred, rho_cstr / N_pred, rho_f (rho_f " << shortNum(pi.rho_f) << ", rho_cstr "
-       << shortNum(pi.rho_cstr) << ") */\n"
+       << "/* h, h / N_pred, rho_cstr / N_pred, rho_f (rho_f " << shortNumber(pi.rho_f) << ", rho_cstr "
+       << shortNumber(pi.rho_cstr) << ") */\n"
        << "static const double mpct_scalars[4] = " << initialiser({ocp.h(), ocp.h() / N, pi.rho_cstr / N, pi.rho_f})
        << ";\n"
        << "static const double mpct_z_min[MPCT_NZ] = " << initialiser(ocp.zMin()) << ";\n"
@@ -546,39 +540,40 @@ void mpct_model_dynamics(const double* x, const double* u, const double* p, cons
     r << ""
       << "## The setting\n\n"
       << "| component | value |\n|---|---|\n"
-      << "| updating period tau_u = kappa tau | " << shortNum(ocp.tauU()) << " s (kappa " << pi.kappa << ", tau "
-      << shortNum(prob.tau) << " s) |\n"
-      << "| transcription | " << d.integration << " (T_pred " << shortNum(pi.tPred(prob.tau)) << " s, mu_d "
-      << shortNum(pi.mu_d) << ") |\n"
+      << "| updating period tau_u = kappa tau | " << shortNumber(ocp.tauU()) << " s (kappa " << pi.kappa << ", tau "
+      << shortNumber(prob.tau) << " s) |\n"
+      << "| transcription | " << d.integration << " (T_pred " << shortNumber(pi.tPred(prob.tau)) << " s, mu_d "
+      << shortNumber(pi.mu_d) << ") |\n"
       << "| control parameterisation | " << d.parameterisation << " |\n"
       << "| cost | " << d.penalty << " |\n"
-      << "| penalties | rho_f = " << shortNum(pi.rho_f) << " (terminal), rho_cstr = " << shortNum(pi.rho_cstr)
+      << "| penalties | rho_f = " << shortNumber(pi.rho_f) << " (terminal), rho_cstr = " << shortNumber(pi.rho_cstr)
       << " (soft constraints) |\n"
       << "| solver | the fast solver (projected Gauss-Newton / Levenberg-Marquardt on the control box), max_iter = "
-      << pi.max_iter << ", tolerance " << shortNum(d.tol) << ", " << toString(d.hessian) << " Hessian |\n\n"
+      << pi.max_iter << ", tolerance " << shortNumber(d.tol) << ", " << toString(d.hessian) << " Hessian |\n\n"
       << "Control bounds:";
     for (int j = 0; j < nu; ++j)
         r << (j ? "," : "") << " " << prob.u[static_cast<size_t>(j)] << " in ["
-          << shortNum(prob.uMin[static_cast<size_t>(j)]) << ", " << shortNum(prob.uMax[static_cast<size_t>(j)]) << "]";
+          << shortNumber(prob.uMin[static_cast<size_t>(j)]) << ", " << shortNumber(prob.uMax[static_cast<size_t>(j)])
+          << "]";
     r << ".\n\n## The certificate\n\n"
-      << "With confidence " << shortNum(1 - x.options.delta) << ", the probability that a scenario drawn as below "
-      << "fails one of the three conditions is at most eta = " << shortNum(x.certifiedEta) << " ("
+      << "With confidence " << shortNumber(1 - x.options.delta) << ", the probability that a scenario drawn as below "
+      << "fails one of the three conditions is at most eta = " << shortNumber(x.certifiedEta) << " ("
       << toString(x.options.certification) << " bound, " << x.scenariosPerSurvivor
       << " scenarios, N_trials = " << x.options.nTrials << ", r = " << x.options.admittedFailures
-      << "). Over the scenarios of the study this setting had a mean closed-loop cost of " << shortNum(c.meanCost())
-      << " and worst indicators C_RT = " << shortNum(c.worstCRT) << ", C_gamma = " << shortNum(c.worstCGamma)
-      << ", C_cstr = " << shortNum(c.worstCCstr) << ". The conditions, over T = " << shortNum(sim.T)
+      << "). Over the scenarios of the study this setting had a mean closed-loop cost of " << shortNumber(c.meanCost())
+      << " and worst indicators C_RT = " << shortNumber(c.worstCRT) << ", C_gamma = " << shortNumber(c.worstCGamma)
+      << ", C_cstr = " << shortNumber(c.worstCCstr) << ". The conditions, over T = " << shortNumber(sim.T)
       << " s of closed loop:\n\n"
-      << "- real time: every solve within dev_acc tau_u = " << shortNum(sim.devAcc * ocp.tauU()) << " s on ";
+      << "- real time: every solve within dev_acc tau_u = " << shortNumber(sim.devAcc * ocp.tauU()) << " s on ";
     if (device)
         r << "the device of the profile " << device->summary() << " (the modelled worst solve times its margin)";
     else
         r << (x.options.eval.clock == ClockKind::Model
                   ? std::string("the reference machine of the model clock's built-in costs")
                   : std::string("the design machine, as its ") + toString(x.options.eval.clock) + " clock measured it")
-          << ", with dev_acc = " << shortNum(sim.devAcc) << " (the target that much faster)";
-    r << ";\n- constraints: the largest violation max(0, c_i) at the plant samples <= c_max = " << shortNum(sim.cMax)
-      << ";\n- contraction: J_ol(m) <= gamma J_ol(1), gamma = " << shortNum(sim.gamma) << ".\n\n"
+          << ", with dev_acc = " << shortNumber(sim.devAcc) << " (the target that much faster)";
+    r << ";\n- constraints: the largest violation max(0, c_i) at the plant samples <= c_max = " << shortNumber(sim.cMax)
+      << ";\n- contraction: J_ol(m) <= gamma J_ol(1), gamma = " << shortNumber(sim.gamma) << ".\n\n"
       << "It holds under the conditions of the study: the plant is the model with its parameters drawn from the "
          "problem's distributions, the state is measured exactly at each update, ";
     r << (sim.nominalModel ? "the controller assumes the nominal parameters p"
@@ -600,7 +595,7 @@ void mpct_model_dynamics(const double* x, const double* u, const double* p, cons
       << "In your code (`mpct_controller.h` documents each call):\n\n"
       << "    static mpct_controller c;          /* " << bytes << " bytes (8-byte doubles and pointers) */\n"
       << "    mpct_controller_init(&c, NULL, NULL);   /* nominal p and q */\n"
-      << "    /* every tau_u = " << shortNum(ocp.tauU()) << " s: */\n"
+      << "    /* every tau_u = " << shortNumber(ocp.tauU()) << " s: */\n"
       << "    mpct_status s = mpct_controller_step(&c, x_measured, NULL, NULL, u, &stats);\n\n"
       << "The step performs no allocation and no I/O, and touches nothing outside `c`: controllers run side by "
          "side. `mpct_controller_set_budget` installs an optional time-budget hook that may stop a solve after any "

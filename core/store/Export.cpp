@@ -21,12 +21,6 @@ std::string num(double v)
     std::snprintf(b, sizeof b, "%.17g", v);
     return b;
 }
-std::string shortNum(double v)
-{
-    char b[40];
-    std::snprintf(b, sizeof b, "%g", v);
-    return b;
-}
 std::string identifier(const std::string& s)
 {
     std::string out;
@@ -39,6 +33,13 @@ std::string identifier(const std::string& s)
     return out;
 }
 } // namespace
+
+std::string shortNumber(double v)
+{
+    char b[40];
+    std::snprintf(b, sizeof b, "%g", v);
+    return b;
+}
 
 ExportedController describeController(const ExportContext& x, const Candidate& c)
 {
@@ -106,15 +107,15 @@ std::string exportSettingHeader(const ExportContext& x, const Candidate& c)
     os << "/* NMPC setting chosen by MPC Tuner Workbench.\n"
        << " * problem: " << x.problem.name << " (text hash " << x.problemHash << "), study " << x.studyId
        << ", candidate " << c.index << "\n"
-       << " * certificate: with confidence " << shortNum(1 - x.options.delta)
-       << ", failure probability <= " << shortNum(x.certifiedEta) << " over " << x.scenariosPerSurvivor
+       << " * certificate: with confidence " << shortNumber(1 - x.options.delta)
+       << ", failure probability <= " << shortNumber(x.certifiedEta) << " over " << x.scenariosPerSurvivor
        << " scenarios\n"
-       << " * conditions: dev_acc " << shortNum(x.options.eval.sim.devAcc) << ", gamma "
-       << shortNum(x.options.eval.sim.gamma) << ", c_max " << shortNum(x.options.eval.sim.cMax) << ", T "
-       << shortNum(x.options.eval.sim.T) << " s, clock " << toString(x.options.eval.clock)
+       << " * conditions: dev_acc " << shortNumber(x.options.eval.sim.devAcc) << ", gamma "
+       << shortNumber(x.options.eval.sim.gamma) << ", c_max " << shortNumber(x.options.eval.sim.cMax) << ", T "
+       << shortNumber(x.options.eval.sim.T) << " s, clock " << toString(x.options.eval.clock)
        << (d.device.empty() ? std::string() : ", device " + d.device) << "\n"
        << " * solver: " << toString(d.solver) << " (" << toString(d.hessian) << " Hessian, tolerance "
-       << shortNum(d.tol) << "), at most MAX_ITER iterations per update\n"
+       << shortNumber(d.tol) << "), at most MAX_ITER iterations per update\n"
        << " * transcription: " << d.integration << "\n"
        << " * controls: " << d.parameterisation << "\n"
        << " * cost: " << d.penalty << "\n"

@@ -23,6 +23,8 @@ struct ExportContext {
     double certifiedEta = 1.0;
 };
 
+/// `v` as the exports' prose prints it (%g).
+std::string shortNumber(double v);
 /// How `c` computes its control: solver, Hessian, transcription, bounds, device (codec/Codec.h).
 ExportedController describeController(const ExportContext& ctx, const Candidate& c);
 /// Every pi component, n_steps, tau, tau_u, T_pred, the problem's name and text hash, and the
