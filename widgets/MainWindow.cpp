@@ -103,6 +103,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
 
 MainWindow::~MainWindow()
 {
+    // The job's end is not announced to a window being destroyed.
+    disconnect(m_runner, nullptr, this, nullptr);
     m_runner->cancel();
     m_runner->wait();
 }
