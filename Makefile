@@ -30,7 +30,8 @@ build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
 # The main job on the shipped PVTOL example: the workbench when there is a display, otherwise
-# the paper-scale headless study (fast solver, recorded into out/pvtol.mpcproj).
+# the paper-scale headless study with the defaults the workbench and the command line share
+# (recorded into out/pvtol-DATE.mpcproj).
 run: build
 	@mkdir -p out
 	@if [ -n "$$DISPLAY$$WAYLAND_DISPLAY" ]; then \
@@ -38,8 +39,7 @@ run: build
 	else \
 	  echo "no display: running the headless study (open out/pvtol.mpcproj in the workbench later)"; \
 	  $(BUILD)/app/mpctuner check $(EXAMPLE) && \
-	  $(BUILD)/app/mpctuner study $(EXAMPLE) --trials 100 --batches 30 --batch-size 10 --dev-acc 0.05 --alpha-search admissible \
-	    --solver fast --jobs $(JOBS) --project out/pvtol-$$(date +%Y%m%d-%H%M%S).mpcproj; \
+	  $(BUILD)/app/mpctuner study $(EXAMPLE) --jobs $(JOBS) --project out/pvtol-$$(date +%Y%m%d-%H%M%S).mpcproj; \
 	fi
 
 # Everything CI checks: the tests, the same tests under the sanitizers, and each fuzz harness for

@@ -82,14 +82,15 @@ private:
 
 struct StudyArgs {
     std::string file;
-    StudyOptions o;
     // Thread CPU time: unlike wall time it does not grow when workers share the machine
     // (README, "Parallel load and the clock").
     std::string clock; ///< empty: the model clock of --device, or of this machine's cached profile
     std::vector<std::string> devices;
     std::string hessian = "gauss-newton";
-    std::string solver = "ipopt";
-    std::string alphaSearch = "realtime";
+    StudyOptions o = recommendedStudyOptions();
+    std::string solver = toString(o.eval.solverKind);
+    std::string alphaSearch = toString(o.alphaSearch);
+    bool paper = false;
     int jobs = 1;
     std::string json;
     std::string project;
@@ -308,6 +309,8 @@ void addStudyCommand(CLI::App& app, int& exitCode)
     cmd->add_option("--hessian", a->hessian, "gauss-newton | exact | limited-memory")->capture_default_str();
     cmd->add_option("--solver", a->solver, "ipopt (as in the paper) | fast (dense projected Newton, thread-safe)")
         ->capture_default_str();
+    cmd->add_flag("--paper", a->paper,
+                  "the paper's configuration (Sec. V): --solver ipopt --alpha-search realtime (options given win)");
     cmd->add_option("--jobs", a->jobs, "worker processes (ipopt) or threads (fast)")->capture_default_str();
     cmd->add_flag("--sample-solver", o.sampleSolver,
                   "draw each candidate's solver (ipopt or fast) as a design component");
@@ -320,7 +323,16 @@ void addStudyCommand(CLI::App& app, int& exitCode)
     cmd->add_option("--delta", o.delta, "confidence parameter of the stated certificate")->capture_default_str();
     cmd->add_option("--json", a->json, "write the full results as JSON");
     cmd->add_option("--project", a->project, "record the study into this project file (.mpcproj), created if missing");
-    cmd->callback([a, &exitCode] { exitCode = runStudyCommand(*a); });
+    cmd->callback([a, cmd, &exitCode] {
+        if (a->paper) {
+            const StudyOptions p = paperStudyOptions();
+            if (cmd->count("--solver") == 0)
+                a->solver = toString(p.eval.solverKind);
+            if (cmd->count("--alpha-search") == 0)
+                a->alphaSearch = toString(p.alphaSearch);
+        }
+        exitCode = runStudyCommand(*a);
+    });
 }
 
 void addCertifyCommand(CLI::App& app, int& exitCode)

@@ -134,6 +134,10 @@ FR = {
     "A device profile (mpctuner calibrate) models the solve times of a device: the verdicts are then the same on every machine and under any load, and dev_acc is relative to that device. By default this machine's own profile, measured once per problem and solver, as the command line does.":
         "Un profil de matériel (mpctuner calibrate) modélise les temps de résolution d'un matériel : les verdicts sont alors les mêmes sur toute machine et sous toute charge, et dev_acc est relatif à ce matériel. Par défaut, le profil de cette machine, mesuré une fois par problème et par solveur, comme en ligne de commande.",
     "Calibrate this machine": "Étalonner cette machine",
+    "Preset": "Préréglage", "Recommended": "Recommandé", "Paper (Sec. V)": "Article (sect. V)",
+    "The fast solver and the admissible alpha search: on PVTOL about a minute for the paper-scale study, with useful settings (the command line's defaults)":
+        "Le solveur rapide et la recherche d'alpha admissible : sur le PVTOL environ une minute pour l'étude à l'échelle de l'article, avec des réglages utiles (les valeurs par défaut de la ligne de commande)",
+    "Ipopt and the largest real-time-feasible alpha, as in the paper": "Ipopt et le plus grand alpha réalisable en temps réel, comme dans l'article",
     "Measure this machine running this problem's solver path (a job with progress; the profile is cached and selected)":
         "Mesurer cette machine sur le chemin de résolution de ce problème (une tâche avec progression ; le profil est mis en cache et choisi)",
     "Export the controller into": "Exporter le contrôleur dans", "File or directory": "Fichier ou répertoire",

@@ -108,7 +108,23 @@ StudyPanel::StudyPanel(QWidget* parent) : QWidget(parent)
     m_jobs->setToolTip(
         tr("Worker processes for Ipopt (it cannot run in two threads of one process), threads for the fast solver"));
 
+    // Presets: the defaults (as on the command line) or the paper's configuration, one click away.
+    auto* recommended = new QPushButton(tr("Recommended"), this);
+    recommended->setObjectName("presetRecommended");
+    recommended->setToolTip(tr("The fast solver and the admissible alpha search: on PVTOL about a minute for the "
+                               "paper-scale study, with useful settings (the command line's defaults)"));
+    auto* paper = new QPushButton(tr("Paper (Sec. V)"), this);
+    paper->setObjectName("presetPaper");
+    paper->setToolTip(tr("Ipopt and the largest real-time-feasible alpha, as in the paper"));
+    connect(recommended, &QPushButton::clicked, this, [this] { applyPreset(recommendedStudyOptions()); });
+    connect(paper, &QPushButton::clicked, this, [this] { applyPreset(paperStudyOptions()); });
+    auto* presets = new QHBoxLayout();
+    presets->addWidget(recommended);
+    presets->addWidget(paper);
+    presets->addStretch();
+
     auto* form = new QFormLayout();
+    form->addRow(tr("Preset"), presets);
     form->addRow(tr("Candidates N_trials"), m_trials);
     form->addRow(tr("Scenario batches nb"), m_batches);
     form->addRow(tr("Scenarios per batch nsb"), m_batchSize);
@@ -166,8 +182,8 @@ StudyPanel::StudyPanel(QWidget* parent) : QWidget(parent)
 
     m_eta->setValue(0.05);
     m_delta->setValue(1e-3);
-    setOptions(StudyOptions{});
-    m_device->setCurrentIndex(kThisMachine); // a new study's default, as on the command line
+    setOptions(recommendedStudyOptions()); // the command line's defaults
+    m_device->setCurrentIndex(kThisMachine);
     m_clock->setCurrentIndex(0);
     m_jobs->setValue(std::max(1, std::min(2, QThread::idealThreadCount())));
 }
@@ -248,6 +264,13 @@ QString StudyPanel::loadDeviceProfile(const QString& path)
     } catch (const std::exception& e) {
         return QString::fromStdString(e.what());
     }
+}
+
+void StudyPanel::applyPreset(const StudyOptions& o)
+{
+    const int device = m_device->currentIndex(); // the target stays the user's choice
+    setOptions(o);
+    m_device->setCurrentIndex(device);
 }
 
 bool StudyPanel::usesThisMachineProfile() const { return m_device->currentIndex() == kThisMachine; }

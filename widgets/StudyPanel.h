@@ -55,6 +55,8 @@ private:
     std::vector<DeviceProfile> m_profiles;
     static constexpr int kThisMachine = 0, kClock = 1, kFirstProfile = 2;
     int addProfile(const DeviceProfile& d);
+    /// The preset's options, the target device kept.
+    void applyPreset(const StudyOptions& o);
     void deviceChanged();
 };
 

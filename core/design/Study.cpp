@@ -44,6 +44,22 @@ void StudyOptions::validate() const
     }
 }
 
+StudyOptions recommendedStudyOptions()
+{
+    StudyOptions o = paperStudyOptions();
+    o.eval.solverKind = SolverKind::Fast;
+    o.alphaSearch = AlphaSearch::Admissible;
+    return o;
+}
+
+StudyOptions paperStudyOptions()
+{
+    StudyOptions o; // the struct's defaults are the paper's sizes and conditions
+    o.eval.solverKind = SolverKind::Ipopt;
+    o.alphaSearch = AlphaSearch::RealTime;
+    return o;
+}
+
 bool collapsedAtAlphaOne(const StudyOptions& o, const std::vector<Candidate>& candidates)
 {
     if (o.alphaSearch != AlphaSearch::RealTime || candidates.empty())

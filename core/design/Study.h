@@ -103,6 +103,13 @@ struct StudyOptions {
     void validate() const;
 };
 
+/// The defaults of the command line, `make run` and the workbench: the fast solver and the
+/// admissible alpha search (on PVTOL, with this machine's profile, about a minute for the
+/// paper-scale study and 45 % admissible settings). The rest is the paper's.
+StudyOptions recommendedStudyOptions();
+/// The paper's configuration (Sec. V): Ipopt and the largest real-time-feasible alpha.
+StudyOptions paperStudyOptions();
+
 /// Reusable outcomes keyed by the effective setting (mu_d enters only through n_steps), batch
 /// and mode. Pre-filled from a project file, it makes a resumed study skip finished work.
 class EvaluationCache {

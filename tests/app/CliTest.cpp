@@ -146,8 +146,9 @@ TEST(Cli, SmallStudyIsReproducibleAndIndependentOfJobs)
 
     // Ipopt: --jobs 2 runs worker processes, with the same answer (a small study: Ipopt is
     // slow under the sanitizers).
-    const std::string ipopt = "study " + example("pvtol.toml") +
-                              " --trials 2 --batches 2 --batch-size 1 --dev-acc 0.3 --clock model --seed 3 --json ";
+    const std::string ipopt =
+        "study " + example("pvtol.toml") +
+        " --trials 2 --batches 2 --batch-size 1 --dev-acc 0.3 --clock model --solver ipopt --seed 3 --json ";
     ASSERT_EQ(run(ipopt + tmp("ipopt_1.json") + " --jobs 1").code, 0);
     const Outcome i2 = run(ipopt + tmp("ipopt_2.json") + " --jobs 2");
     ASSERT_EQ(i2.code, 0) << i2.out;
@@ -250,8 +251,9 @@ TEST(Cli, AdmissibleAlphaSearchKeepsCandidatesThePaperSearchLoses)
     // search freezes them all at the same setting; the admissible search backs off.
     const std::string common =
         " --trials 8 --batches 2 --batch-size 3 --dev-acc 50 --clock model --solver fast --seed 4";
-    Outcome paper = run("study " + example("pvtol.toml") + common);
-    Outcome adm = run("study " + example("pvtol.toml") + common + " --alpha-search admissible");
+    // --paper: the paper's search (the solver given wins); the default: the admissible search.
+    Outcome paper = run("study " + example("pvtol.toml") + common + " --paper");
+    Outcome adm = run("study " + example("pvtol.toml") + common);
     ASSERT_EQ(paper.code, 0) << paper.out;
     ASSERT_EQ(adm.code, 0) << adm.out;
     auto admissibleCount = [](const std::string& out) {

@@ -162,11 +162,22 @@ private slots:
         MainWindow w;
         auto* search = w.studyPanel()->findChild<QComboBox*>("alphaSearch");
         QVERIFY(search);
-        QVERIFY(w.studyPanel()->options().alphaSearch == AlphaSearch::RealTime); // the paper's, by default
-        search->setCurrentIndex(search->findData(static_cast<int>(AlphaSearch::Admissible)));
+        // The defaults are the command line's (the admissible search, the fast solver); the paper's
+        // configuration is one click away, and the target device stays as chosen.
         QVERIFY(w.studyPanel()->options().alphaSearch == AlphaSearch::Admissible);
-        w.studyPanel()->setOptions(StudyOptions{});
-        QCOMPARE(search->currentData().toInt(), static_cast<int>(AlphaSearch::RealTime));
+        QVERIFY(w.studyPanel()->options().eval.solverKind == SolverKind::Fast);
+        auto* device = w.studyPanel()->findChild<QComboBox*>("device");
+        device->setCurrentIndex(1);
+        QTest::mouseClick(w.studyPanel()->findChild<QPushButton*>("presetPaper"), Qt::LeftButton);
+        QVERIFY(w.studyPanel()->options().alphaSearch == AlphaSearch::RealTime);
+        QVERIFY(w.studyPanel()->options().eval.solverKind == SolverKind::Ipopt);
+        QCOMPARE(device->currentIndex(), 1);
+        QTest::mouseClick(w.studyPanel()->findChild<QPushButton*>("presetRecommended"), Qt::LeftButton);
+        QVERIFY(w.studyPanel()->options().alphaSearch == AlphaSearch::Admissible);
+        search->setCurrentIndex(search->findData(static_cast<int>(AlphaSearch::RealTime)));
+        QVERIFY(w.studyPanel()->options().alphaSearch == AlphaSearch::RealTime);
+        w.studyPanel()->setOptions(recommendedStudyOptions());
+        QCOMPARE(search->currentData().toInt(), static_cast<int>(AlphaSearch::Admissible));
         // A study whose candidates all failed at alpha = 1 says what to try.
         std::vector<Candidate> frozen(4);
         for (int i = 0; i < 4; ++i) {
