@@ -134,6 +134,7 @@ FR = {
     "A device profile (mpctuner calibrate) models the solve times of a device: the verdicts are then the same on every machine and under any load, and dev_acc is relative to that device. By default this machine's own profile, measured once per problem and solver, as the command line does.":
         "Un profil de matériel (mpctuner calibrate) modélise les temps de résolution d'un matériel : les verdicts sont alors les mêmes sur toute machine et sous toute charge, et dev_acc est relatif à ce matériel. Par défaut, le profil de cette machine, mesuré une fois par problème et par solveur, comme en ligne de commande.",
     "Calibrate this machine": "Étalonner cette machine",
+    "Lower / upper bound": "Borne inférieure / supérieure", "Shape": "Forme",
     "Preset": "Préréglage", "Recommended": "Recommandé", "Paper (Sec. V)": "Article (sect. V)",
     "The fast solver and the admissible alpha search: on PVTOL about a minute for the paper-scale study, with useful settings (the command line's defaults)":
         "Le solveur rapide et la recherche d'alpha admissible : sur le PVTOL environ une minute pour l'étude à l'échelle de l'article, avec des réglages utiles (les valeurs par défaut de la ligne de commande)",

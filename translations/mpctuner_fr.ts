@@ -37,12 +37,12 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="240"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="323"/>
         <source>alpha</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="243"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="326"/>
         <source>(pi_i - lower) / (upper - lower)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -872,113 +872,123 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
 <context>
     <name>mpct::gui::SearchSpacePanel</name>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="69"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="136"/>
         <source>Component</source>
         <translation>Composante</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="70"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="137"/>
         <source>Lower bound</source>
         <translation>Borne inférieure</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="71"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="138"/>
         <source>Upper bound</source>
         <translation>Borne supérieure</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="72"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="139"/>
         <source>Shape sigma</source>
         <translation>Forme sigma</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="74"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="140"/>
+        <source>Lower / upper bound</source>
+        <translation>Borne inférieure / supérieure</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="141"/>
+        <source>Shape</source>
+        <translation>Forme</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="143"/>
         <source>kappa (updating period / tau)</source>
         <translation>kappa (période de mise à jour / tau)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="74"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="143"/>
         <source>mu_d (prediction precision)</source>
         <translation>mu_d (précision de prédiction)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="74"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="143"/>
         <source>N_pred (horizon)</source>
         <translation>N_pred (horizon)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="75"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="144"/>
         <source>n_ctr (control instants)</source>
         <translation>n_ctr (instants de commande)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="75"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="144"/>
         <source>rho_f (terminal weight)</source>
         <translation>rho_f (poids terminal)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="75"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="144"/>
         <source>rho_cstr (constraint weight)</source>
         <translation>rho_cstr (poids des contraintes)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="76"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="145"/>
         <source>max_iter (solver iterations)</source>
         <translation>max_iter (itérations du solveur)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="98"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="167"/>
         <source>n_ctr rises from n_ctr_min to N_pred(alpha)</source>
         <translation>n_ctr croît de n_ctr_min à N_pred(alpha)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="111"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="180"/>
         <source>sigma &gt; 0: pi rises slowly then fast (alpha^sigma); sigma &lt; 0: fast then slowly</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="125"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="206"/>
         <source>Interpolate rho_f and rho_cstr on a log scale</source>
         <translation>Interpoler rho_f et rho_cstr en échelle logarithmique</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="127"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="208"/>
         <source>sigma_max</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="146"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="229"/>
         <source>Sample candidates</source>
         <translation>Tirer des candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="148"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="231"/>
         <source>Show shapes</source>
         <translation>Afficher les formes</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="149"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="232"/>
         <source>Curves of</source>
         <translation>Courbes de</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="151"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="234"/>
         <source>sampled candidates for</source>
         <translation>candidats tirés pour</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="160"/>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="277"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="243"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="360"/>
         <source>pi_i(alpha), each normalised to its range</source>
         <translation>pi_i(alpha), chacune normalisée sur son intervalle</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="165"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="248"/>
         <source>Bounds and shapes</source>
         <translation>Bornes et formes</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="302"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="385"/>
         <source>%1(alpha) for %2 sampled candidates</source>
         <translation>%1(alpha) pour %2 candidats tirés</translation>
     </message>

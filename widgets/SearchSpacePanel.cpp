@@ -11,7 +11,9 @@
 #include <QLabel>
 #include <QLineSeries>
 #include <QPushButton>
+#include <QSlider>
 #include <QSpinBox>
+#include <QVBoxLayout>
 #include <QValueAxis>
 
 #include <cmath>
@@ -47,6 +49,72 @@ void setValueOf(QAbstractSpinBox* b, double v)
         static_cast<QDoubleSpinBox*>(b)->setValue(v);
 }
 
+/// Where a component's sliders range: integers step by one, the penalties on a log scale.
+struct SliderDomain {
+    double lo, hi;
+    bool log, integer;
+};
+
+SliderDomain domainOf(int component)
+{
+    switch (component) {
+    case kKappa: return {1, 50, false, true};
+    case kMu: return {0, 1, false, false};
+    case kNPred:
+    case kNCtr:
+    case kMaxIter: return {1, 100, false, true};
+    case kRhoF: return {1e-3, 1e9, true, false};
+    case kRhoCstr: return {1e-3, 1e12, true, false};
+    }
+    return {0, 1, false, false};
+}
+
+constexpr int kSliderSteps = 1000; ///< positions of a real-valued slider
+
+/// A slider that moves `box` and follows it: a drag sets the box (whose own signal redraws the
+/// chart), a typed value moves the handle without a second round trip.
+QSlider* linkedSlider(QWidget* parent, QAbstractSpinBox* box, SliderDomain d)
+{
+    auto* slider = new QSlider(Qt::Horizontal, parent);
+    slider->setObjectName(box->objectName() + "_slider");
+    slider->setRange(d.integer ? static_cast<int>(d.lo) : 0, d.integer ? static_cast<int>(d.hi) : kSliderSteps);
+    auto toSlider = [d](double v) {
+        if (d.integer)
+            return static_cast<int>(std::lround(std::clamp(v, d.lo, d.hi)));
+        const double t =
+            d.log ? (std::log10(std::clamp(v, d.lo, d.hi)) - std::log10(d.lo)) / (std::log10(d.hi) - std::log10(d.lo))
+                  : (std::clamp(v, d.lo, d.hi) - d.lo) / (d.hi - d.lo);
+        return static_cast<int>(std::lround(t * kSliderSteps));
+    };
+    auto fromSlider = [d](int pos) {
+        if (d.integer)
+            return static_cast<double>(pos);
+        const double t = static_cast<double>(pos) / kSliderSteps;
+        // a log slider lands on 3 significant digits, as one would type them
+        const double v = d.log ? std::pow(10.0, std::log10(d.lo) + t * (std::log10(d.hi) - std::log10(d.lo)))
+                               : d.lo + t * (d.hi - d.lo);
+        if (!d.log)
+            return v;
+        const double mag = std::pow(10.0, std::floor(std::log10(v)) - 2);
+        return std::round(v / mag) * mag;
+    };
+    auto follow = [slider, box, toSlider] {
+        const QSignalBlocker block(slider);
+        slider->setValue(toSlider(valueOf(box)));
+    };
+    if (auto* i = qobject_cast<QSpinBox*>(box))
+        QObject::connect(i, qOverload<int>(&QSpinBox::valueChanged), slider, follow);
+    else
+        QObject::connect(static_cast<QDoubleSpinBox*>(box), qOverload<double>(&QDoubleSpinBox::valueChanged), slider,
+                         follow);
+    QObject::connect(slider, &QSlider::valueChanged, box,
+                     [box, fromSlider](int pos) { setValueOf(box, fromSlider(pos)); });
+    follow();
+    slider->setEnabled(box->isEnabled());
+    slider->setToolTip(box->toolTip());
+    return slider;
+}
+
 double componentValue(const DesignVector& p, int i)
 {
     switch (i) {
@@ -70,6 +138,8 @@ SearchSpacePanel::SearchSpacePanel(QWidget* parent) : QWidget(parent)
     grid->addWidget(new QLabel(tr("Lower bound")), 0, 1);
     grid->addWidget(new QLabel(tr("Upper bound")), 0, 2);
     grid->addWidget(new QLabel(tr("Shape sigma")), 0, 3);
+    grid->addWidget(new QLabel(tr("Lower / upper bound")), 0, 4);
+    grid->addWidget(new QLabel(tr("Shape")), 0, 5);
     const QStringList labels{
         tr("kappa (updating period / tau)"), tr("mu_d (prediction precision)"), tr("N_pred (horizon)"),
         tr("n_ctr (control instants)"),      tr("rho_f (terminal weight)"),     tr("rho_cstr (constraint weight)"),
@@ -118,7 +188,19 @@ SearchSpacePanel::SearchSpacePanel(QWidget* parent) : QWidget(parent)
         sg->setProperty("last", 1);
         m_sigma[static_cast<size_t>(i)] = sg;
         grid->addWidget(sg, i + 1, 3);
+        // Sliders beside the boxes: the range of the bounds (two linked handles) and the shape.
+        auto* range = new QVBoxLayout();
+        range->setSpacing(0);
+        for (QAbstractSpinBox* b : {m_min[static_cast<size_t>(i)], m_max[static_cast<size_t>(i)]})
+            range->addWidget(linkedSlider(this, b, domainOf(i)));
+        grid->addLayout(range, i + 1, 4);
+        auto* shape = linkedSlider(this, sg, {-10, 10, false, true});
+        shape->setMinimumWidth(120);
+        m_shapeSliders[static_cast<size_t>(i)] = shape;
+        grid->addWidget(shape, i + 1, 5);
     }
+    grid->setColumnStretch(4, 2);
+    grid->setColumnStretch(5, 1);
     m_sigmaMax = new QSpinBox(this);
     m_sigmaMax->setObjectName("sigma_max");
     m_sigmaMax->setRange(1, 20);
@@ -130,6 +212,8 @@ SearchSpacePanel::SearchSpacePanel(QWidget* parent) : QWidget(parent)
     extra->addStretch();
     connect(m_sigmaMax, qOverload<int>(&QSpinBox::valueChanged), this, &SearchSpacePanel::updateChart);
     connect(m_sigmaMax, qOverload<int>(&QSpinBox::valueChanged), this, [this](int v) {
+        for (QSlider* s : m_shapeSliders)
+            s->setRange(-v, v);
         for (QSpinBox* s : m_sigma)
             s->setRange(-v, v);
     });

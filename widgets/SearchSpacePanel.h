@@ -1,7 +1,8 @@
 #pragma once
 /// \file SearchSpacePanel.h
 /// The design search space: bounds of every pi component (log-scale steps for the penalties,
-/// integers where integers), sigma_max and n_ctr_min, a shape sigma per component, and a live
+/// integers where integers), each with a pair of linked sliders beside its boxes (log-scaled for
+/// the penalties), sigma_max, a shape sigma per component with its slider, and a live
 /// chart of pi_i(alpha) (each normalised to its range) for those shapes. "Sample" draws the
 /// family of curves of N sampled candidates for one component.
 
@@ -15,6 +16,7 @@ class QChart;
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QSlider;
 class QSpinBox;
 class QAbstractSpinBox;
 
@@ -44,6 +46,7 @@ signals:
 private:
     std::array<QAbstractSpinBox*, kNumComponents> m_min{}, m_max{};
     std::array<QSpinBox*, kNumComponents> m_sigma{};
+    std::array<QSlider*, kNumComponents> m_shapeSliders{};
     QSpinBox* m_sigmaMax;
     QCheckBox* m_logPenalties;
     QSpinBox* m_sampleCount;

@@ -5,3 +5,17 @@ target_compile_definitions(test_workbench PRIVATE MPCT_BINARY_DIR="${PROJECT_BIN
 add_dependencies(test_workbench mpctuner)
 add_test(NAME test_workbench COMMAND test_workbench)
 set_tests_properties(test_workbench PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;MPCT_NO_DIALOGS=1" TIMEOUT 600)
+# The widgets that take input (sliders, the job runner's states, the table's selection) once more
+# under a real X server (Xvfb), where input and painting go through xcb. Not in the sanitizer
+# build: the X libraries' own allocations are not ours to report.
+if(NOT MPCT_SANITIZE)
+  find_program(XVFB_RUN xvfb-run)
+  if(XVFB_RUN)
+    add_test(NAME test_workbench_x11
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:test_workbench>
+                     boundAndShapeSlidersMoveTheBoxesAndTheChart oneJobAtATimeAndClosingCancelsAndJoins
+                     theSelectionStaysOnItsCandidateWhileAStudyRuns)
+    set_tests_properties(test_workbench_x11 PROPERTIES
+      ENVIRONMENT "QT_QPA_PLATFORM=xcb;MPCT_NO_DIALOGS=1;MPCT_GUI_TMP=gui_tmp_x11" TIMEOUT 300)
+  endif()
+endif()

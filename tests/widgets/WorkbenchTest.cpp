@@ -33,9 +33,12 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QSlider>
 #include <QSpinBox>
 #include <QStandardPaths>
 #include <QStatusBar>
+#include <QStyle>
+#include <QStyleOptionSlider>
 #include <QTableView>
 #include <QTest>
 #include <QTextBlock>
@@ -48,7 +51,8 @@ using namespace mpct::gui;
 namespace {
 QString tmpPath(const QString& name)
 {
-    const QString dir = QString(MPCT_BINARY_DIR) + "/tests/gui_tmp";
+    // MPCT_GUI_TMP: the X11 run beside the offscreen one has a folder of its own.
+    const QString dir = QString(MPCT_BINARY_DIR) + "/tests/" + qEnvironmentVariable("MPCT_GUI_TMP", "gui_tmp");
     QDir().mkpath(dir);
     for (const char* ext : {"", "-wal", "-shm"})
         QFile::remove(dir + "/" + name + ext);
@@ -141,6 +145,48 @@ private slots:
         QCOMPARE(s->bounds().nPredMax, 25);
         s->sampleCandidates();
         QCOMPARE(s->chart()->series().size(), 20); // the family of sampled curves
+    }
+
+    void boundAndShapeSlidersMoveTheBoxesAndTheChart()
+    {
+        MainWindow w;
+        w.show();
+        w.flow()->setCurrentWidget(w.searchSpace());
+        SearchSpacePanel* s = w.searchSpace();
+        auto* nmax = qobject_cast<QSpinBox*>(s->maxControl(kNPred));
+        auto* slider = s->findChild<QSlider*>("N_pred_max_slider");
+        QVERIFY(slider);
+        QCOMPARE(slider->value(), 25); // follows its box
+        // Dragging by the keyboard: one step right, as a user's arrow key.
+        slider->setFocus();
+        QTest::keyClick(slider, Qt::Key_Right);
+        QCOMPARE(nmax->value(), 26);
+        QCOMPARE(pointsOf(s->chart(), kNPred).value(15).y(), (11 - 5) / 21.0); // trunc(5 + 0.3*21) = 11
+        // A mouse drag of the handle to the left end: the box follows, then the chart.
+        QStyleOptionSlider opt;
+        opt.initFrom(slider);
+        opt.orientation = Qt::Horizontal;
+        opt.minimum = slider->minimum();
+        opt.maximum = slider->maximum();
+        opt.sliderPosition = opt.sliderValue = slider->value();
+        const QRect handle = slider->style()->subControlRect(QStyle::CC_Slider, &opt, QStyle::SC_SliderHandle, slider);
+        QTest::mousePress(slider, Qt::LeftButton, {}, handle.center());
+        QTest::mouseMove(slider, QPoint(0, handle.center().y()));
+        QTest::mouseRelease(slider, Qt::LeftButton, {}, QPoint(0, handle.center().y()));
+        QVERIFY2(nmax->value() < 10, qPrintable(QString::number(nmax->value())));
+        QCOMPARE(slider->value(), nmax->value());
+        // Typed into the box, the handle follows; a penalty's slider is logarithmic.
+        nmax->setValue(40);
+        QCOMPARE(slider->value(), 40);
+        auto* rho = s->findChild<QSlider*>("rho_cstr_max_slider");
+        rho->setValue(rho->maximum() / 2); // half way between 1e-3 and 1e12 on a log scale
+        QCOMPARE(s->bounds().rhoCstrMax, 3.16e4);
+        // The shape slider skips sigma = 0, as its box does.
+        auto* shape = s->findChild<QSlider*>("N_pred_sigma_slider");
+        QVERIFY(shape);
+        shape->setValue(0);
+        QCOMPARE(s->shapeControl(kNPred)->value(), -1);
+        QCOMPARE(shape->value(), -1);
     }
 
     void theNCtrLowerBoundAndTheCertificationBoundAreKept()
