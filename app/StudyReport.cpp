@@ -38,20 +38,9 @@ void StudyReport::print(std::ostream& os) const
            << toString(options.recertified.front().solver) << ") with the " << toString(options.eval.solverKind)
            << " solver, on the same scenarios; N_trials stays " << options.nTrials << "\n";
     os << "\n";
-    // Identical settings (the same effective pi and solver: several sigma reach it) are one
-    // setting, listed once with how many candidates reached it.
-    std::vector<std::pair<const Candidate*, int>> distinct;
-    for (const Candidate* a : adm) {
-        auto same = std::find_if(distinct.begin(), distinct.end(), [&](const auto& d) {
-            return d.first->solver == a->solver &&
-                   EvaluationCache::keyOf(EvalRequest{d.first->pi, 0, EvalMode::All, d.first->solver}) ==
-                       EvaluationCache::keyOf(EvalRequest{a->pi, 0, EvalMode::All, a->solver});
-        });
-        if (same == distinct.end())
-            distinct.emplace_back(a, 1);
-        else
-            ++same->second;
-    }
+    // Identical settings (several sigma reach one) are one setting, listed once with how many
+    // candidates reached it.
+    const auto distinct = distinctSettings(adm);
     os << "admissible settings: " << adm.size() << " of " << n << " ("
        << fmt("%.0f", 100.0 * adm.size() / std::max(1, n)) << "%)";
     if (distinct.size() < adm.size())

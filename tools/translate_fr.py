@@ -135,6 +135,7 @@ FR = {
         "Un profil de matériel (mpctuner calibrate) modélise les temps de résolution d'un matériel : les verdicts sont alors les mêmes sur toute machine et sous toute charge, et dev_acc est relatif à ce matériel. Par défaut, le profil de cette machine, mesuré une fois par problème et par solveur, comme en ligne de commande.",
     "Calibrate this machine": "Étalonner cette machine",
     "Lower / upper bound": "Borne inférieure / supérieure", "Shape": "Forme",
+    ", 1 distinct setting": ", 1 réglage distinct", ", %1 distinct settings": ", %1 réglages distincts",
     "Preset": "Préréglage", "Recommended": "Recommandé", "Paper (Sec. V)": "Article (sect. V)",
     "The fast solver and the admissible alpha search: on PVTOL about a minute for the paper-scale study, with useful settings (the command line's defaults)":
         "Le solveur rapide et la recherche d'alpha admissible : sur le PVTOL environ une minute pour l'étude à l'échelle de l'article, avec des réglages utiles (les valeurs par défaut de la ligne de commande)",

@@ -37,12 +37,12 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="323"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="324"/>
         <source>alpha</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="326"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="327"/>
         <source>(pi_i - lower) / (upper - lower)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -754,117 +754,127 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
         <translation>En cours : phase 1 (dichotomie sur A0)...</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="290"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="289"/>
         <source>Study %1: %2 admissible of %3 candidates</source>
         <translation>Étude %1 : %2 admissibles sur %3 candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="292"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="291"/>
+        <source>, 1 distinct setting</source>
+        <translation>, 1 réglage distinct</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="291"/>
+        <source>, %1 distinct settings</source>
+        <translation>, %1 réglages distincts</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="293"/>
         <source> - they reached alpha = 1, the same setting for all, and it failed: on the Study tab, let phase 1 look for the largest admissible alpha</source>
         <translation> - ils ont atteint alpha = 1, le même réglage pour tous, et il a échoué : dans l&apos;onglet Étude, faites chercher à la phase 1 le plus grand alpha admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="315"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="316"/>
         <source>, about %1 s left</source>
         <translation>, environ %1 s restantes</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="316"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="317"/>
         <source>Running: phase %1, batch %2/%3, %4 evaluations, %5 excluded, %6 s elapsed%7</source>
         <translation>En cours : phase %1, lot %2/%3, %4 évaluations, %5 exclus, %6 s écoulées%7</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="338"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="339"/>
         <source>batch</source>
         <translation>lot</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="338"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="339"/>
         <source>excluded configurations</source>
         <translation>configurations exclues</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="381"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="382"/>
         <source>worst C_RT (negative: margin left)</source>
         <translation>pire C_RT (négatif : marge restante)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="382"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="383"/>
         <source>cost</source>
         <translation>coût</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="451"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="452"/>
         <source>violation</source>
         <translation>violation</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="457"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="458"/>
         <source>t_solver [ms]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="460"/>
-        <location filename="../widgets/ResultsPanel.cpp" line="507"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="461"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="508"/>
         <source>J_ol</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="468"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="469"/>
         <source>modelled</source>
         <translation>modélisé</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="470"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="471"/>
         <source>measured</source>
         <translation>mesuré</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="495"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="496"/>
         <source>min</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="496"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="497"/>
         <source>max</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="500"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="501"/>
         <source>c_max</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="501"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="502"/>
         <source>budget dev_acc*tau_u</source>
         <translation>budget dev_acc*tau_u</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="503"/>
         <location filename="../widgets/ResultsPanel.cpp" line="504"/>
         <location filename="../widgets/ResultsPanel.cpp" line="505"/>
         <location filename="../widgets/ResultsPanel.cpp" line="506"/>
         <location filename="../widgets/ResultsPanel.cpp" line="507"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="508"/>
         <source>t [s]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="503"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="504"/>
         <source>x</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="504"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="505"/>
         <source>u</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="505"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="506"/>
         <source>max_i max(0, c_i)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="506"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="507"/>
         <source>ms</source>
         <translation type="unfinished"></translation>
     </message>
@@ -872,123 +882,123 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
 <context>
     <name>mpct::gui::SearchSpacePanel</name>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="136"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="137"/>
         <source>Component</source>
         <translation>Composante</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="137"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="138"/>
         <source>Lower bound</source>
         <translation>Borne inférieure</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="138"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="139"/>
         <source>Upper bound</source>
         <translation>Borne supérieure</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="139"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="140"/>
         <source>Shape sigma</source>
         <translation>Forme sigma</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="140"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="141"/>
         <source>Lower / upper bound</source>
         <translation>Borne inférieure / supérieure</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="141"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="142"/>
         <source>Shape</source>
         <translation>Forme</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="143"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="144"/>
         <source>kappa (updating period / tau)</source>
         <translation>kappa (période de mise à jour / tau)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="143"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="144"/>
         <source>mu_d (prediction precision)</source>
         <translation>mu_d (précision de prédiction)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="143"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="144"/>
         <source>N_pred (horizon)</source>
         <translation>N_pred (horizon)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="144"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="145"/>
         <source>n_ctr (control instants)</source>
         <translation>n_ctr (instants de commande)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="144"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="145"/>
         <source>rho_f (terminal weight)</source>
         <translation>rho_f (poids terminal)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="144"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="145"/>
         <source>rho_cstr (constraint weight)</source>
         <translation>rho_cstr (poids des contraintes)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="145"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="146"/>
         <source>max_iter (solver iterations)</source>
         <translation>max_iter (itérations du solveur)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="167"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="168"/>
         <source>n_ctr rises from n_ctr_min to N_pred(alpha)</source>
         <translation>n_ctr croît de n_ctr_min à N_pred(alpha)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="180"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="181"/>
         <source>sigma &gt; 0: pi rises slowly then fast (alpha^sigma); sigma &lt; 0: fast then slowly</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="206"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="207"/>
         <source>Interpolate rho_f and rho_cstr on a log scale</source>
         <translation>Interpoler rho_f et rho_cstr en échelle logarithmique</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="208"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="209"/>
         <source>sigma_max</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="229"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="230"/>
         <source>Sample candidates</source>
         <translation>Tirer des candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="231"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="232"/>
         <source>Show shapes</source>
         <translation>Afficher les formes</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="232"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="233"/>
         <source>Curves of</source>
         <translation>Courbes de</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="234"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="235"/>
         <source>sampled candidates for</source>
         <translation>candidats tirés pour</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="243"/>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="360"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="244"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="361"/>
         <source>pi_i(alpha), each normalised to its range</source>
         <translation>pi_i(alpha), chacune normalisée sur son intervalle</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="248"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="249"/>
         <source>Bounds and shapes</source>
         <translation>Bornes et formes</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="385"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="386"/>
         <source>%1(alpha) for %2 sampled candidates</source>
         <translation>%1(alpha) pour %2 candidats tirés</translation>
     </message>

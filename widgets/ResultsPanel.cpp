@@ -284,10 +284,11 @@ void ResultsPanel::showStudy(const StudyRecord& record, const ProjectStore* stor
     m_model->setCandidates(candidates, problem.tau);
     m_progress->setRange(0, options.nBatches);
     m_progress->setValue(static_cast<int>(excluded.size()));
-    int adm = 0;
-    for (const auto& c : candidates)
-        adm += c.status == Candidate::Status::Admissible;
+    const auto admissible = admissibleByCost(candidates);
+    const int adm = static_cast<int>(admissible.size());
     QString status = tr("Study %1: %2 admissible of %3 candidates").arg(studyId).arg(adm).arg(candidates.size());
+    if (const size_t distinct = distinctSettings(admissible).size(); distinct < admissible.size())
+        status += distinct == 1 ? tr(", 1 distinct setting") : tr(", %1 distinct settings").arg(distinct);
     if (collapsedAtAlphaOne(options, candidates))
         status += tr(" - they reached alpha = 1, the same setting for all, and it failed: on the Study tab, "
                      "let phase 1 look for the largest admissible alpha");

@@ -44,6 +44,23 @@ void StudyOptions::validate() const
     }
 }
 
+std::vector<std::pair<const Candidate*, int>> distinctSettings(const std::vector<const Candidate*>& settings)
+{
+    std::vector<std::pair<const Candidate*, int>> out;
+    std::vector<EvaluationCache::Key> keys;
+    for (const Candidate* c : settings) {
+        const EvaluationCache::Key k = EvaluationCache::keyOf(EvalRequest{c->pi, 0, EvalMode::All, c->solver});
+        const auto at = std::find(keys.begin(), keys.end(), k);
+        if (at == keys.end()) {
+            keys.push_back(k);
+            out.emplace_back(c, 1);
+        } else {
+            ++out[static_cast<size_t>(at - keys.begin())].second;
+        }
+    }
+    return out;
+}
+
 StudyOptions recommendedStudyOptions()
 {
     StudyOptions o = paperStudyOptions();

@@ -192,6 +192,11 @@ struct StudyResult {
 /// The admissible candidates of `candidates`, lowest mean cost first (ties in index order).
 std::vector<const Candidate*> admissibleByCost(const std::vector<Candidate>& candidates);
 
+/// Identical settings among `settings` (the same effective pi and solver, as the evaluation
+/// cache keys them: several sigma can reach one setting), each once, in order, with how many of
+/// `settings` are it.
+std::vector<std::pair<const Candidate*, int>> distinctSettings(const std::vector<const Candidate*>& settings);
+
 /// True when the paper's search froze the candidates at alpha = 1 and that setting failed: on a
 /// fast device every candidate then tries the same most expensive setting. No candidate is
 /// admissible and at least half were excluded at alpha = 1. The admissible search is the remedy;

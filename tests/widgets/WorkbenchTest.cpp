@@ -241,6 +241,15 @@ private slots:
         record.excludedAfterBatch = {4};
         w.results()->showStudy(record, nullptr);
         QVERIFY2(status->text().contains("largest admissible alpha"), qPrintable(status->text()));
+        // Candidates that reached one setting are counted as one.
+        StudyRecord same = record;
+        for (auto& c : same.candidates) {
+            c.status = Candidate::Status::Admissible;
+            c.pi = DesignVector::parse("kappa=3,mu_d=0.5,N_pred=10,n_ctr=4,rho_f=10,rho_cstr=1e6,max_iter=10");
+        }
+        w.results()->showStudy(same, nullptr);
+        QVERIFY2(status->text().contains("4 admissible of 4 candidates, 1 distinct setting"),
+                 qPrintable(status->text()));
         StudyOptions admissible;
         admissible.alphaSearch = AlphaSearch::Admissible;
         record.study.options = admissible;
