@@ -136,6 +136,8 @@ FR = {
     "Calibrate this machine": "Étalonner cette machine",
     "Lower / upper bound": "Borne inférieure / supérieure", "Shape": "Forme",
     ", 1 distinct setting": ", 1 réglage distinct", ", %1 distinct settings": ", %1 réglages distincts",
+    "Why, per batch": "Pourquoi, par lot", "excluded in the batch": "exclus dans le lot",
+    "numerical failure": "échec numérique",
     "Preset": "Préréglage", "Recommended": "Recommandé", "Paper (Sec. V)": "Article (sect. V)",
     "The fast solver and the admissible alpha search: on PVTOL about a minute for the paper-scale study, with useful settings (the command line's defaults)":
         "Le solveur rapide et la recherche d'alpha admissible : sur le PVTOL environ une minute pour l'étude à l'échelle de l'article, avec des réglages utiles (les valeurs par défaut de la ligne de commande)",

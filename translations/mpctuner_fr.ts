@@ -639,242 +639,273 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
 <context>
     <name>mpct::gui::ResultsPanel</name>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="107"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="110"/>
         <source>No study yet: set up the problem and the search space, then Study &gt; Run.</source>
         <translation>Pas encore d&apos;étude : préparez le problème et l&apos;espace de recherche, puis Étude &gt; Lancer.</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="113"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="116"/>
         <source>%v / %m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="116"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="119"/>
         <source>Excluded configurations vs batch</source>
         <translation>Configurations exclues par lot</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="118"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="121"/>
+        <source>Why, per batch</source>
+        <translation>Pourquoi, par lot</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="128"/>
         <source>Exclusions</source>
         <translation>Exclusions</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="136"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="146"/>
         <source>all candidates</source>
         <translation>tous les candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="137"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="147"/>
         <source>admissible</source>
         <translation>admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="138"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="148"/>
         <source>excluded</source>
         <translation>exclu</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="144"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="154"/>
         <source>Show</source>
         <translation>Afficher</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="149"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="159"/>
         <source>Candidates</source>
         <translation>Candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="151"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="161"/>
         <source>Cost vs worst real-time margin C_RT (admissible settings; click to select)</source>
         <translation>Coût en fonction de la pire marge temps réel C_RT (réglages admissibles ; cliquer pour choisir)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="153"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="163"/>
         <source>Trade-off</source>
         <translation>Compromis</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="157"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="167"/>
         <source>States (dashed: set-points)</source>
         <translation>États (tirets : consignes)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="157"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="167"/>
         <source>Controls (dashed: saturation)</source>
         <translation>Commandes (tirets : saturations)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="158"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="168"/>
         <source>Constraint violation (dashed: c_max)</source>
         <translation>Violation des contraintes (tirets : c_max)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="158"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="168"/>
         <source>Solver time per update (dashed: budget)</source>
         <translation>Temps de calcul par mise à jour (tirets : budget)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="159"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="169"/>
         <source>Open-loop cost J_ol(k)</source>
         <translation>Coût en boucle ouverte J_ol(k)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="168"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="178"/>
         <source>Simulate this candidate</source>
         <translation>Simuler ce candidat</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="171"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="181"/>
         <source>Runs the selected setting in closed loop on the scenarios of A0 and stores the trajectories</source>
         <translation>Simule le réglage choisi en boucle fermée sur les scénarios de A0 et enregistre les trajectoires</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="179"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="189"/>
         <source>Scenarios (select several to overlay)</source>
         <translation>Scénarios (en choisir plusieurs pour superposer)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="184"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="194"/>
         <source>Trajectories</source>
         <translation>Trajectoires</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="229"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="239"/>
         <source>The closed loops of candidate %1 cannot be shown: %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="234"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="244"/>
         <source>batch %1, scenario %2</source>
         <translation>lot %1, scénario %2</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="259"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="269"/>
         <source>Running: phase 1 (dichotomy on A0)...</source>
         <translation>En cours : phase 1 (dichotomie sur A0)...</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="289"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="299"/>
         <source>Study %1: %2 admissible of %3 candidates</source>
         <translation>Étude %1 : %2 admissibles sur %3 candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="291"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="301"/>
         <source>, 1 distinct setting</source>
         <translation>, 1 réglage distinct</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="291"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="301"/>
         <source>, %1 distinct settings</source>
         <translation>, %1 réglages distincts</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="293"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="303"/>
         <source> - they reached alpha = 1, the same setting for all, and it failed: on the Study tab, let phase 1 look for the largest admissible alpha</source>
         <translation> - ils ont atteint alpha = 1, le même réglage pour tous, et il a échoué : dans l&apos;onglet Étude, faites chercher à la phase 1 le plus grand alpha admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="316"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="327"/>
         <source>, about %1 s left</source>
         <translation>, environ %1 s restantes</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="317"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="328"/>
         <source>Running: phase %1, batch %2/%3, %4 evaluations, %5 excluded, %6 s elapsed%7</source>
         <translation>En cours : phase %1, lot %2/%3, %4 évaluations, %5 exclus, %6 s écoulées%7</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="339"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="350"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="404"/>
         <source>batch</source>
         <translation>lot</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="339"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="350"/>
         <source>excluded configurations</source>
         <translation>configurations exclues</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="382"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="377"/>
+        <source>real-time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="377"/>
+        <source>constraints</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="377"/>
+        <source>contraction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="377"/>
+        <source>numerical failure</source>
+        <translation>échec numérique</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="407"/>
+        <source>excluded in the batch</source>
+        <translation>exclus dans le lot</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="437"/>
         <source>worst C_RT (negative: margin left)</source>
         <translation>pire C_RT (négatif : marge restante)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="383"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="438"/>
         <source>cost</source>
         <translation>coût</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="452"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="507"/>
         <source>violation</source>
         <translation>violation</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="458"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="513"/>
         <source>t_solver [ms]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="461"/>
-        <location filename="../widgets/ResultsPanel.cpp" line="508"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="516"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="563"/>
         <source>J_ol</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="469"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="524"/>
         <source>modelled</source>
         <translation>modélisé</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="471"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="526"/>
         <source>measured</source>
         <translation>mesuré</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="496"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="551"/>
         <source>min</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="497"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="552"/>
         <source>max</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="501"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="556"/>
         <source>c_max</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="502"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="557"/>
         <source>budget dev_acc*tau_u</source>
         <translation>budget dev_acc*tau_u</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="504"/>
-        <location filename="../widgets/ResultsPanel.cpp" line="505"/>
-        <location filename="../widgets/ResultsPanel.cpp" line="506"/>
-        <location filename="../widgets/ResultsPanel.cpp" line="507"/>
-        <location filename="../widgets/ResultsPanel.cpp" line="508"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="559"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="560"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="561"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="562"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="563"/>
         <source>t [s]</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="504"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="559"/>
         <source>x</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="505"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="560"/>
         <source>u</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="506"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="561"/>
         <source>max_i max(0, c_i)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="507"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="562"/>
         <source>ms</source>
         <translation type="unfinished"></translation>
     </message>

@@ -2,6 +2,8 @@
 
 #include "CandidateModel.h"
 
+#include <QBarCategoryAxis>
+#include <QBarSet>
 #include <QChart>
 #include <QChartView>
 #include <QComboBox>
@@ -16,6 +18,7 @@
 #include <QScatterSeries>
 #include <QSortFilterProxyModel>
 #include <QSplitter>
+#include <QStackedBarSeries>
 #include <QTabWidget>
 #include <QTableView>
 #include <QValueAxis>
@@ -115,7 +118,14 @@ ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent)
     m_tabs = new QTabWidget(this);
     m_exclusion = makeChart(tr("Excluded configurations vs batch"));
     m_exclusion->legend()->hide();
-    m_tabs->addTab(viewOf(m_exclusion, this), tr("Exclusions"));
+    m_reasons = makeChart(tr("Why, per batch"));
+    m_reasons->legend()->setAlignment(Qt::AlignRight);
+    auto* exclusions = new QSplitter(Qt::Vertical, this);
+    exclusions->addWidget(viewOf(m_exclusion, this));
+    exclusions->addWidget(viewOf(m_reasons, this));
+    exclusions->setStretchFactor(0, 1);
+    exclusions->setStretchFactor(1, 1);
+    m_tabs->addTab(exclusions, tr("Exclusions"));
 
     m_model = new CandidateModel(this);
     m_proxy = new QSortFilterProxyModel(this);
@@ -295,6 +305,7 @@ void ResultsPanel::showStudy(const StudyRecord& record, const ProjectStore* stor
     m_status->setText(status);
     onBatchFinished(-1, 0);
     drawTradeOff();
+    drawReasons();
     // Select the best admissible setting, if any.
     int best = -1;
     double cost = 1e300;
@@ -355,6 +366,51 @@ void ResultsPanel::onCandidates(const std::vector<Candidate>& c)
 {
     m_model->setCandidates(c, m_problem.tau);
     drawTradeOff();
+    drawReasons();
+}
+
+void ResultsPanel::drawReasons()
+{
+    // Exclusions per batch by the condition that failed, stacked: the curve beside says how many,
+    // this says why (phase 1's share is batch 1).
+    const int nb = std::max(1, m_options.nBatches);
+    const QStringList reasons{tr("real-time"), tr("constraints"), tr("contraction"), tr("numerical failure")};
+    std::vector<std::vector<int>> counts(static_cast<size_t>(reasons.size()),
+                                         std::vector<int>(static_cast<size_t>(nb)));
+    for (const Candidate& c : m_model->candidates()) {
+        if (c.status != Candidate::Status::Excluded || c.exclusion.batch < 0 || c.exclusion.batch >= nb)
+            continue;
+        const std::string& why = c.exclusion.condition;
+        const size_t r = why == "real-time" ? 0 : why == "constraints" ? 1 : why == "contraction" ? 2 : 3;
+        ++counts[r][static_cast<size_t>(c.exclusion.batch)];
+    }
+    m_reasons->removeAllSeries();
+    for (auto* a : m_reasons->axes()) {
+        m_reasons->removeAxis(a);
+        delete a;
+    }
+    auto* series = new QStackedBarSeries();
+    for (qsizetype r = 0; r < reasons.size(); ++r) {
+        auto* set = new QBarSet(reasons[r]);
+        for (int b = 0; b < nb; ++b)
+            *set << counts[static_cast<size_t>(r)][static_cast<size_t>(b)];
+        series->append(set);
+    }
+    m_reasons->addSeries(series);
+    auto* ax = new QBarCategoryAxis();
+    QStringList batches;
+    for (int b = 1; b <= nb; ++b)
+        batches << QString::number(b); // categories must differ: every batch is labelled
+    ax->append(batches);
+    ax->setTitleText(tr("batch"));
+    auto* ay = new QValueAxis();
+    ay->setLabelFormat("%d");
+    ay->setTitleText(tr("excluded in the batch"));
+    m_reasons->addAxis(ax, Qt::AlignBottom);
+    m_reasons->addAxis(ay, Qt::AlignLeft);
+    series->attachAxis(ax);
+    series->attachAxis(ay);
+    ay->applyNiceNumbers();
 }
 
 void ResultsPanel::drawTradeOff()

@@ -44,6 +44,8 @@ public:
     CandidateModel* model() const { return m_model; }
     QTableView* table() const { return m_table; }
     QChart* exclusionChart() const { return m_exclusion; }
+    /// Exclusions per batch by reason, stacked.
+    QChart* reasonsChart() const { return m_reasons; }
     QChart* tradeOffChart() const { return m_tradeOff; }
     /// The five trajectory charts: states, controls, violation, solver time, J_ol.
     const std::vector<QChart*>& trajectoryCharts() const { return m_traj; }
@@ -71,11 +73,13 @@ signals:
 private:
     void drawTrajectories();
     void drawTradeOff();
+    void drawReasons();
 
     QLabel* m_status;
     QProgressBar* m_progress;
     QTabWidget* m_tabs;
     QChart* m_exclusion;
+    QChart* m_reasons;
     CandidateModel* m_model;
     QSortFilterProxyModel* m_proxy;
     QTableView* m_table;

@@ -17,6 +17,7 @@
 #include <QAbstractItemModel>
 #include <QAction>
 #include <QApplication>
+#include <QBarSet>
 #include <QChart>
 #include <QComboBox>
 #include <QDir>
@@ -35,6 +36,7 @@
 #include <QSignalSpy>
 #include <QSlider>
 #include <QSpinBox>
+#include <QStackedBarSeries>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QStyle>
@@ -367,6 +369,19 @@ private slots:
                 admissible += c.status == Candidate::Status::Admissible;
             QVERIFY(admissible > 0);
             QCOMPARE(pointsOf(w.results()->exclusionChart(), 0).size(), 3); // one point per batch
+            // ... and why, per batch: the stacked counts add up to the excluded candidates.
+            auto* reasons = qobject_cast<QStackedBarSeries*>(w.results()->reasonsChart()->series().value(0));
+            QVERIFY(reasons);
+            QCOMPARE(reasons->barSets().size(), 4);
+            double stacked = 0;
+            for (QBarSet* set : reasons->barSets())
+                for (int b = 0; b < set->count(); ++b)
+                    stacked += set->at(b);
+            int excludedNow = 0;
+            for (const auto& c : m->candidates())
+                excludedNow += c.status == Candidate::Status::Excluded;
+            QCOMPARE(static_cast<int>(stacked), excludedNow);
+            QCOMPARE(reasons->barSets().front()->count(), 3); // one bar per batch
             // Selecting an admissible candidate draws its trajectories.
             int best = -1;
             for (const auto& c : m->candidates())
