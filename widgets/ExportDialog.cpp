@@ -83,8 +83,14 @@ void ExportDialog::accept()
     if (!exportTo(m_store, m_study, format, m_candidate->value(), m_path->text(), &err)) {
         if (format == ExportFormat::Controller && err.contains("certified with Ipopt")) {
             // Offered as a job: phase 2 of this setting again with the fast solver.
-            const StudyRecord record = loadStudy(m_store, m_study);
-            const int candidate = chooseCandidate(record, m_study, m_candidate->value()).index;
+            int candidate = -1;
+            try {
+                const StudyRecord record = loadStudy(m_store, m_study);
+                candidate = chooseCandidate(record, m_study, m_candidate->value()).index;
+            } catch (const std::exception& e) {
+                QMessageBox::critical(this, tr("Export failed"), QString::fromStdString(e.what()));
+                return;
+            }
             if (QMessageBox::question(this, tr("Export"),
                                       tr("Candidate %1 was certified with Ipopt, which cannot be exported as "
                                          "dependency-free code. Certify it again with the fast solver (a new study "
