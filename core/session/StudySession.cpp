@@ -1,12 +1,11 @@
 #include "session/StudySession.h"
 
-#include "store/Export.h"
-
 #include "exec/ThreadExecutor.h"
 #include "exec/WorkerPool.h"
 #include "ocp/OcpModel.h"
 #include "problem/ProblemReader.h"
 #include "solver/SolverRegistry.h"
+#include "store/Export.h"
 #include "store/StudyRecord.h"
 
 #include <chrono>
