@@ -31,6 +31,10 @@ std::vector<std::string> tapeInputs(const Model& m)
 }
 
 const char* const kStageArgs = "const double* x, const double* u, const double* p, const double* q";
+// The opening of a stage function's body. Not every stage function reads all of x, u, p and q:
+// it says so (an unused parameter is a warning of -Wextra, and an exported controller builds with
+// warnings as errors).
+const char* const kStageBody = "\n{\n    (void)x;\n    (void)u;\n    (void)p;\n    (void)q;\n";
 
 // Model-independent parts: the Hessian update and the sweeps. NX, NU, NC, W, PN, the row types
 // and the stage functions are defined before this text.
@@ -314,8 +318,8 @@ std::string NativeKernels::source(const Model& m)
     // f and the slope of P at one RK4 stage: K = fx Pin + [0 fu]
     {
         const CStatements s = emitC(m.dynamicsJacobian(), in, "t");
-        o << "static inline void stage_jacobian(" << kStageArgs << ", const row_t* Pin, double* k, row_t* K)\n{\n"
-          << s.code;
+        o << "static inline void stage_jacobian(" << kStageArgs << ", const row_t* Pin, double* k, row_t* K)"
+          << kStageBody << s.code;
         for (int i = 0; i < nx; ++i)
             o << "    k[" << i << "] = " << out(s, i) << ";\n";
         o << "    for (int i = 0; i < NX; ++i)\n        K[i] = (row_t){0.0};\n";
@@ -333,7 +337,7 @@ std::string NativeKernels::source(const Model& m)
     }
     {
         const CStatements s = emitC(m.dynamics(), in, "t");
-        o << "static inline void stage_dynamics(" << kStageArgs << ", double* k)\n{\n" << s.code;
+        o << "static inline void stage_dynamics(" << kStageArgs << ", double* k)" << kStageBody << s.code;
         for (int i = 0; i < nx; ++i)
             o << "    k[" << i << "] = " << out(s, i) << ";\n";
         o << "}\n\n";
@@ -342,8 +346,7 @@ std::string NativeKernels::source(const Model& m)
     {
         const CStatements s = emitC(m.stageCostDerivatives(), in, "t");
         o << "static inline double stage_cost_derivatives(" << kStageArgs
-          << ", const row_t* G, double w, row_t* qv, row_t* Q, int hess)\n{\n"
-          << s.code;
+          << ", const row_t* G, double w, row_t* qv, row_t* Q, int hess)" << kStageBody << s.code;
         for (int i = 0; i < nx; ++i)
             o << "    {\n        const double v = w * " << out(s, 1 + i) << ";\n        *qv += v * G[" << i
               << "];\n    }\n";
@@ -364,15 +367,14 @@ std::string NativeKernels::source(const Model& m)
     }
     {
         const CStatements s = emitC(m.stageCost(), in, "t");
-        o << "static inline double stage_cost(" << kStageArgs << ")\n{\n"
-          << s.code << "    return " << out(s, 0) << ";\n}\n\n";
+        o << "static inline double stage_cost(" << kStageArgs << ")" << kStageBody << s.code << "    return "
+          << out(s, 0) << ";\n}\n\n";
     }
     // soft constraints: rho_cstr max(0, c_i)^2, its row dc_i/d(x_k, u) = cx_i P + [0 cu_i]
     {
         const CStatements s = emitC(m.constraintsJacobian(), in, "t");
         o << "static inline void constraints_derivatives(" << kStageArgs
-          << ", const row_t* P, double wc, double* J, row_t* qv, row_t* Q, int hess)\n{\n"
-          << s.code;
+          << ", const row_t* P, double wc, double* J, row_t* qv, row_t* Q, int hess)" << kStageBody << s.code;
         for (int ci = 0; ci < nc; ++ci) {
             o << "    {\n        const double v = " << out(s, ci) << ";\n        if (v > 0) {\n"
               << "            *J += wc * v * v;\n            row_t row = {0.0};\n";
@@ -393,7 +395,8 @@ std::string NativeKernels::source(const Model& m)
     }
     {
         const CStatements s = emitC(m.constraints(), in, "t");
-        o << "static inline void constraints_penalty(" << kStageArgs << ", double wc, double* J)\n{\n" << s.code;
+        o << "static inline void constraints_penalty(" << kStageArgs << ", double wc, double* J)" << kStageBody
+          << s.code;
         for (int ci = 0; ci < nc; ++ci)
             o << "    {\n        const double v = " << out(s, ci)
               << ";\n        if (v > 0)\n            *J += wc * v * v;\n    }\n";
@@ -401,13 +404,13 @@ std::string NativeKernels::source(const Model& m)
     }
     {
         const CStatements s = emitC(m.terminalCost(), in, "t");
-        o << "\nstatic inline double terminal_cost(" << kStageArgs << ")\n{\n"
-          << s.code << "    return " << out(s, 0) << ";\n}\n\n";
+        o << "\nstatic inline double terminal_cost(" << kStageArgs << ")" << kStageBody << s.code << "    return "
+          << out(s, 0) << ";\n}\n\n";
     }
     {
         const CStatements s = emitC(m.terminalCostDerivatives(), in, "t");
-        o << "static inline double terminal_derivatives(" << kStageArgs << ", double* psix, double* psixx)\n{\n"
-          << s.code;
+        o << "static inline double terminal_derivatives(" << kStageArgs << ", double* psix, double* psixx)"
+          << kStageBody << s.code;
         for (int i = 0; i < nx; ++i)
             o << "    psix[" << i << "] = " << out(s, 1 + i) << ";\n";
         for (int i = 0; i < nx * nx; ++i)
@@ -419,14 +422,6 @@ std::string NativeKernels::source(const Model& m)
     const std::string decl =
         "static inline void add_symmetric(row_t* Q, const row_t* a, const row_t* b, double v, int same);\n\n";
     text.insert(text.find("static inline void stage_jacobian"), decl);
-    // Not every stage function reads all of x, u, p and q: say so (an unused parameter is a
-    // warning of -Wextra, and an exported controller should build with any warnings as errors).
-    for (size_t at = text.find(kStageArgs); at != std::string::npos; at = text.find(kStageArgs, at + 1)) {
-        const size_t body = text.find("\n{\n", at);
-        if (body == std::string::npos)
-            break;
-        text.insert(body + 3, "    (void)x;\n    (void)u;\n    (void)p;\n    (void)q;\n");
-    }
     // The prelude's helpers only when the model calls them (an unused static function is a
     // warning for some compilers, and the exported controller builds with -Werror).
     const size_t at = text.find("@PRELUDE@");
