@@ -157,9 +157,7 @@ std::vector<DeviceProfile> thisMachineProfiles(const Problem& problem, const std
     const std::string hash = modelHash(problem);
     std::shared_ptr<const OcpModel> model; // compiled only to calibrate
     std::vector<DeviceProfile> out;
-    for (SolverKind k : {SolverKind::Ipopt, SolverKind::Fast}) {
-        if (k != o.eval.solverKind && !o.sampleSolver)
-            continue;
+    for (SolverKind k : o.solvers()) {
         if (std::optional<DeviceProfile> cached = readCachedProfile(hash, k)) {
             std::cerr << "device: this machine's profile for the " << toString(k) << " solver (calibrated "
                       << cached->date << ", cached in " << cachedProfilePath(hash, k)

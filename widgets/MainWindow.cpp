@@ -425,9 +425,7 @@ void MainWindow::runStudy()
     if (m_studyPanel->usesThisMachineProfile()) {
         // As the command line does: this machine's profile of each solver, calibrated once.
         const std::string hash = modelHash(*m_editor->problem());
-        for (SolverKind k : {SolverKind::Ipopt, SolverKind::Fast}) {
-            if (k != o.eval.solverKind && !o.sampleSolver)
-                continue;
+        for (SolverKind k : o.solvers()) {
             std::optional<DeviceProfile> p = machineProfile(hash, k);
             if (!p) {
                 calibrateDevice(k, true); // then Run again, without asking again

@@ -36,12 +36,19 @@ void StudyOptions::validate() const
     }
     eval.checkDevices("");
     if (!eval.devices.empty()) {
-        for (SolverKind k : {SolverKind::Ipopt, SolverKind::Fast})
-            if ((k == eval.solverKind || sampleSolver) && !eval.deviceFor(k))
+        for (SolverKind k : solvers())
+            if (!eval.deviceFor(k))
                 throw std::invalid_argument(std::string("study: the device profiles have none for the solver ") +
                                             toString(k) + " (calibrate it: mpctuner calibrate --solver " + toString(k) +
                                             ")");
     }
+}
+
+std::vector<SolverKind> StudyOptions::solvers() const
+{
+    if (sampleSolver)
+        return {SolverKind::Ipopt, SolverKind::Fast};
+    return {eval.solverKind};
 }
 
 std::vector<std::pair<const Candidate*, int>> distinctSettings(const std::vector<const Candidate*>& settings)

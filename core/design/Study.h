@@ -101,6 +101,8 @@ struct StudyOptions {
     /// study's, whose selection the certificate still accounts for.
     std::vector<Candidate> recertified;
     void validate() const;
+    /// The solvers the candidates run: eval.solverKind, or both with sampleSolver.
+    std::vector<SolverKind> solvers() const;
 };
 
 /// The defaults of the command line, `make run` and the workbench: the fast solver and the
