@@ -25,13 +25,8 @@ void CandidateModel::setCandidates(const std::vector<Candidate>& c, double tau)
         return;
     }
     for (size_t r = 0; r < c.size(); ++r) {
-        const Candidate &now = c[r], &was = m_c[r];
-        const bool changed = now.status != was.status || now.alphaHat != was.alphaHat || !(now.pi == was.pi) ||
-                             now.cumulatedCost != was.cumulatedCost || now.scenariosPassed != was.scenariosPassed ||
-                             now.worstCRT != was.worstCRT || now.worstCGamma != was.worstCGamma ||
-                             now.worstCCstr != was.worstCCstr || now.exclusion.batch != was.exclusion.batch ||
-                             now.exclusion.condition != was.exclusion.condition || now.solver != was.solver;
-        m_c[r] = now;
+        const bool changed = c[r] != m_c[r];
+        m_c[r] = c[r];
         if (changed)
             emit dataChanged(index(static_cast<int>(r), 0), index(static_cast<int>(r), ColumnCount - 1));
     }

@@ -50,6 +50,7 @@ struct Exclusion {
     int scenario = -1;     ///< 0-based within the batch
     std::string condition; ///< "real-time", "constraints", "contraction", "failure: ..."
     double alpha = 0.0;    ///< the alpha evaluated
+    bool operator==(const Exclusion&) const = default;
 };
 
 struct Candidate {
@@ -68,6 +69,7 @@ struct Candidate {
     int dichotomyEvaluations = 0; ///< phase-1 evaluations requested (cache hits included)
 
     double meanCost() const { return scenariosPassed ? cumulatedCost / scenariosPassed : 0.0; }
+    bool operator==(const Candidate&) const = default;
 };
 
 template <>
