@@ -69,8 +69,10 @@ std::string slurp(const std::string& path)
 FromSetting readFrom(const SimulateArgs& a)
 {
     FromSetting f;
-    const std::string text = slurp(a.from);
-    if (text.rfind("SQLite format 3", 0) == 0) {
+    // A project is told by its first bytes (SQLite's header): it is not read whole to find out.
+    char head[16] = {};
+    std::ifstream(a.from, std::ios::binary).read(head, sizeof head);
+    if (std::string(head, sizeof head).rfind("SQLite format 3", 0) == 0) {
         const auto store = ProjectStore::open(a.from, ProjectStore::Mode::ReadOnly);
         const auto studies = store->studies();
         if (studies.empty())
@@ -90,6 +92,7 @@ FromSetting readFrom(const SimulateArgs& a)
                  toString(c.status) + ")";
         return f;
     }
+    const std::string text = slurp(a.from);
     ExportedSetting e;
     try {
         e = codec::decode<ExportedSetting>(nlohmann::json::parse(text));
