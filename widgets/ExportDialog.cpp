@@ -78,29 +78,30 @@ void ExportDialog::accept()
         QMessageBox::warning(this, tr("Export"), tr("Choose a file (a directory for the controller) to export to."));
         return;
     }
-    QString err;
     const auto format = static_cast<ExportFormat>(m_format->currentData().toInt());
-    if (!exportTo(m_store, m_study, format, m_candidate->value(), m_path->text(), &err)) {
-        if (format == ExportFormat::Controller && err.contains("certified with Ipopt")) {
-            // Offered as a job: phase 2 of this setting again with the fast solver.
-            int candidate = -1;
-            try {
-                const StudyRecord record = loadStudy(m_store, m_study);
-                candidate = chooseCandidate(record, m_study, m_candidate->value()).index;
-            } catch (const std::exception& e) {
-                QMessageBox::critical(this, tr("Export failed"), QString::fromStdString(e.what()));
+    if (format == ExportFormat::Controller) {
+        // An Ipopt setting has no dependency-free code: offered instead, as a job, is phase 2 of
+        // it again with the fast solver.
+        try {
+            const StudyRecord record = loadStudy(m_store, m_study);
+            const Candidate& c = chooseCandidate(record, m_study, m_candidate->value());
+            if (c.solver == SolverKind::Ipopt) {
+                if (QMessageBox::question(this, tr("Export"),
+                                          tr("Candidate %1 was certified with Ipopt, which cannot be exported as "
+                                             "dependency-free code. Certify it again with the fast solver (a new "
+                                             "study of this project, on the same scenarios), then export that?")
+                                              .arg(c.index)) == QMessageBox::Yes) {
+                    m_recertify = c.index;
+                    QDialog::accept();
+                }
                 return;
             }
-            if (QMessageBox::question(this, tr("Export"),
-                                      tr("Candidate %1 was certified with Ipopt, which cannot be exported as "
-                                         "dependency-free code. Certify it again with the fast solver (a new study "
-                                         "of this project, on the same scenarios), then export that?")
-                                          .arg(candidate)) == QMessageBox::Yes) {
-                m_recertify = candidate;
-                QDialog::accept();
-            }
-            return;
+        } catch (const std::exception&) {
+            // said by the export below, as for any format
         }
+    }
+    QString err;
+    if (!exportTo(m_store, m_study, format, m_candidate->value(), m_path->text(), &err)) {
         QMessageBox::critical(this, tr("Export failed"), err);
         return;
     }
