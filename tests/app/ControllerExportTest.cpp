@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -236,6 +237,15 @@ TEST(ControllerExport, PvtolReplaysTheStudysTrajectoriesBitForBit)
     EXPECT_NE(readme.find("## The certificate"), std::string::npos);
     EXPECT_NE(readme.find("max_iter = "), std::string::npos);
     EXPECT_NE(readme.find("c_max = 0.1"), std::string::npos) << readme;
+    // The struct's size the README states is the compiler's.
+    {
+        std::ofstream(dir + "/size.c") << "#include <stdio.h>\n#include \"mpct_controller.h\"\n"
+                                          "int main(void) { printf(\"%zu\", sizeof(mpct_controller)); return 0; }\n";
+    }
+    std::string size;
+    ASSERT_EQ(shell("cc -std=c99 -o " + dir + "/size " + dir + "/size.c && " + dir + "/size", &size), 0) << size;
+    EXPECT_NE(readme.find("static mpct_controller c;          /* " + size + " bytes"), std::string::npos)
+        << "sizeof is " << size;
 }
 
 TEST(ControllerExport, CstrReplaysTheStudysTrajectoriesBitForBit)
