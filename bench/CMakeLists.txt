@@ -6,3 +6,8 @@ target_compile_definitions(mpct_bench PRIVATE MPCT_SOURCE_DIR="${PROJECT_SOURCE_
 add_executable(mpct_solver_grid SolverGrid.cpp)
 target_link_libraries(mpct_solver_grid PRIVATE mpct_core)
 target_compile_definitions(mpct_solver_grid PRIVATE MPCT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(mpct_cold_starts ColdStarts.cpp)
+target_link_libraries(mpct_cold_starts PRIVATE mpct_core)
+target_include_directories(mpct_cold_starts PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
+target_compile_definitions(mpct_cold_starts PRIVATE MPCT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,8 +1,11 @@
 // Per-solve and per-iteration time of Ipopt (both Hessian options) and of the fast solver on
 // PVTOL over the benchmark grid of the controller issue: N_pred x n_ctr x n_steps x max_iter. Each cell is a
 // closed loop (T = 0.5 s, no time budget) on the same 3 scenarios. Prints a Markdown table.
-// Usage: mpct_solver_grid [problem.toml] [wall|cpu] [--quick]   (--quick: Gauss-Newton only,
-// max_iter 20 only: the cells used for the parallel-load comparison)
+// Every cell runs Ipopt Gauss-Newton and the fast solver with max_iter 1, 2, 3, 5 and 20 (the
+// cost reached per iteration), Ipopt's other Hessian options with 5 and 20.
+// Usage: mpct_solver_grid [problem.toml] [wall|cpu] [--quick|--gauss-newton]   (--quick: Gauss-Newton
+// only, max_iter 20 only: the cells used for the parallel-load comparison; --gauss-newton: Ipopt
+// Gauss-Newton and the fast solver only)
 #include "ocp/OcpModel.h"
 #include "problem/ProblemReader.h"
 #include "sim/ClosedLoop.h"
@@ -17,7 +20,8 @@ int main(int argc, char** argv)
 {
     const std::string file = argc > 1 ? argv[1] : std::string(MPCT_SOURCE_DIR) + "/resources/examples/pvtol.toml";
     const ClockKind clockKind = parseEnum<ClockKind>(argc > 2 ? argv[2] : "cpu");
-    const bool quick = argc > 3 && std::string(argv[3]) == "--quick";
+    const std::string mode = argc > 3 ? argv[3] : "";
+    const bool quick = mode == "--quick";
     ReadResult rr = readProblemFile(file);
     if (!rr.problem) {
         std::cerr << rr.errors.at(0).str() << "\n";
@@ -36,11 +40,11 @@ int main(int argc, char** argv)
     };
     std::vector<Variant> variants{{SolverKind::Ipopt, HessianMode::GaussNewton},
                                   {SolverKind::Fast, HessianMode::GaussNewton}};
-    if (!quick) {
+    if (mode.empty()) {
         variants.push_back({SolverKind::Ipopt, HessianMode::Exact});
         variants.push_back({SolverKind::Ipopt, HessianMode::LimitedMemory});
     }
-    std::vector<int> iterLimits{5, 20};
+    std::vector<int> iterLimits{1, 2, 3, 5, 20};
     if (quick)
         iterLimits = {20};
     // The solvers of one cell run back to back, so that a drift of the machine's speed during
@@ -50,6 +54,8 @@ int main(int argc, char** argv)
             for (int ns : {1, 5})
                 for (int it : iterLimits)
                     for (const Variant& v : variants) {
+                        if (v.h != HessianMode::GaussNewton && it != 5 && it != 20)
+                            continue;
                         DesignVector pi;
                         pi.kappa = 5;
                         pi.mu_d = ns == 1 ? 0.0 : 1.0; // n_steps = ceil(1 + mu_d * 4)

@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Turns the output of mpct_solver_grid (one row per solver, Hessian option and cell) into the
 README's side-by-side table: one row per cell, Ipopt's three Hessian options and the fast
-solver next to each other, with the per-iteration ratio and a count of cells meeting 1/20.
+solver next to each other at max_iter 5 and 20, with the per-iteration ratio and a count of
+cells meeting 1/20; then the mean J_ol after 1, 2, 3, 5 and 20 iterations of Ipopt Gauss-Newton
+and the fast solver, and a count of cells where the fast solver is within 5 %.
 Usage: mpct_solver_grid > grid.md && python3 bench/grid_table.py grid.md"""
 import sys
 
@@ -13,7 +15,7 @@ for line in open(sys.argv[1]):
     solver, hess, N, nc, ns, it = f[:6]
     rows[(solver, hess, N, nc, ns, it)] = dict(ms=float(f[6]), msIter=float(f[7]), iters=float(f[8]),
                                                share=f[10], jol=float(f[11]))
-cells = sorted({k[2:] for k in rows}, key=lambda c: tuple(int(v) for v in c))
+cells = sorted({k[2:] for k in rows if k[5] in ('5', '20')}, key=lambda c: tuple(int(v) for v in c))
 print('| N_pred | n_ctr | n_steps | max_iter | Ipopt GN ms/solve (iters) | Ipopt exact ms/solve (iters) '
       '| Ipopt LM ms/solve (iters) | fast ms/solve (iters) | Ipopt GN ms/iter | fast ms/iter | ratio '
       '| Ipopt GN share in our evaluations | J_ol Ipopt GN / fast |')
@@ -30,3 +32,21 @@ for c in cells:
     print('| %s | %s | %s | %s | %s | %s | %s | %s | %.4f | %.4f | 1/%.0f | %s | %.1f / %.1f |' % (
         *c, cell(gn), cell(ex), cell(lm), cell(fa), gn['msIter'], fa['msIter'], ratio, gn['share'], gn['jol'], fa['jol']))
 print('\n%d of %d cells at 1/20 or less' % (met, len(cells)))
+
+print('\n| N_pred | n_ctr | n_steps | ' + ' | '.join('J_ol after %s (Ipopt GN / fast)' % it for it in ('1', '2', '3', '5', '20')) + ' |')
+print('|' + '---:|' * 8)
+within = {}
+for c in sorted({k[2:5] for k in rows}, key=lambda c: tuple(int(v) for v in c)):
+    out = []
+    for it in ('1', '2', '3', '5', '20'):
+        gn, fa = rows.get(('ipopt', 'gauss-newton') + c + (it,)), rows.get(('fast', 'gauss-newton') + c + (it,))
+        if not gn or not fa:
+            out.append('-')
+            continue
+        ok = fa['jol'] <= 1.05 * gn['jol']
+        n, m = within.get(it, (0, 0))
+        within[it] = (n + ok, m + 1)
+        out.append('%.1f / %.1f%s' % (gn['jol'], fa['jol'], '' if ok else ' *'))
+    print('| %s | %s | %s | ' % c + ' | '.join(out) + ' |')
+print('\n* : fast more than 5 % above Ipopt. Within 5 % (or lower): ' +
+      ', '.join('%s of %s cells after %s' % (n, m, it) for it, (n, m) in within.items()))

@@ -3,16 +3,22 @@
 /// A dense projected Gauss-Newton / Levenberg-Marquardt solver for min J(z) s.t. zMin <= z <= zMax, built for the small
 /// box-constrained OCPs of this tool (a few dozen variables).
 ///
-/// Iteration: evaluate J, its exact gradient and the Gauss-Newton Hessian at z; fix the
-/// variables at a bound whose gradient pushes outward; on the free ones take a projected
-/// Levenberg-Marquardt step (H_FF + lambda diag(H_FF)) d = -g_F by Cholesky, lambda adapted to
-/// the ratio of actual to predicted decrease (rejected trials raise it and retry); if no trial
-/// decreases J, a projected gradient step with Armijo backtracking. The first trial of an
-/// iteration is evaluated with its gradient and Hessian, which become the next iteration's when
-/// it is accepted (most of the time), so an iteration usually costs one evaluation. One
-/// iteration = one accepted step, as in Ipopt, so max_iter means the same for both. Converged when the
-/// projected gradient ||P(z - g) - z||_inf <= tol * max(1, |J|), or when a rejected step's model
-/// promised a decrease below what J can resolve (the optimum to the precision of J).
+/// Iteration: evaluate J, its exact gradient and the Gauss-Newton Hessian H at z; minimise the
+/// damped model g'd + d'(H + lambda diag(H))d / 2 over the box exactly (a small box QP by
+/// Bertsekas' projected Newton method, no evaluation of J), so the step is feasible and its
+/// predicted decrease is the model's own; a rejected trial is halved along the same step
+/// (backtracking, as Ipopt's line search does), and lambda follows the ratio of actual to
+/// predicted decrease; if no trial decreases J, a projected gradient step with Armijo
+/// backtracking. The first trial of an iteration is evaluated with its gradient and Hessian,
+/// which become the next iteration's when it is accepted (most of the time), so an iteration
+/// usually costs one evaluation. One iteration = one accepted step, as in Ipopt, so max_iter
+/// means the same for both. Converged when the projected gradient ||P(z - g) - z||_inf <= tol *
+/// max(1, |J|), or when a rejected step's model promised a decrease below what J can resolve.
+///
+/// Work per iteration is bounded, so a device profile's worst case is too: at most 25 trials
+/// (one evaluation of J each, the first with derivatives) and 40 more in the gradient fallback;
+/// the box QP is solved once per iteration (again only after a failed factorisation) with at most
+/// 12 factorisations of at most nz x nz, each with at most 62 products with H.
 ///
 /// The iteration itself is C99 (mpct_fast_solver.c), the one copy of its arithmetic: the exported
 /// controller carries the same text. This class gives it the Ocp's evaluations, the clock and the

@@ -101,6 +101,133 @@ static void mpct_fast_cholesky_solve(int m, int ld, const double* L, double* b)
     }
 }
 
+/* q(dt) = g'dt + dt'(H + diag(B))dt / 2; Bdt receives (H + diag(B)) dt. */
+static double mpct_fast_model(int n, const double* H, const double* B, const double* g, const double* dt, double* Bdt)
+{
+    int i;
+    mpct_fast_gemv(n, H, dt, Bdt);
+    for (i = 0; i < n; ++i)
+        Bdt[i] += B[i] * dt[i];
+    return mpct_fast_dot(n, g, dt) + 0.5 * mpct_fast_dot(n, dt, Bdt);
+}
+
+/* dt = P(d + t s) for t = 1, 1/2, 1/4, ... until q decreases by at least 1e-4 of its first-order
+   prediction qg'(dt - d) (Armijo along the projection arc); returns q(dt), or q itself when 30
+   halvings found no decrease. *clamped tells whether the accepted point was cut by the box. */
+static double mpct_fast_arc_search(int n, const double* H, const double* B, const double* g, const double* dl,
+                                   const double* du, const double* d, double q, const double* qg, const double* s,
+                                   double* dt, double* Bdt, double* t, int* clamped)
+{
+    int i, ls;
+    for (*t = 1.0, ls = 0; ls < 30; ++ls, *t *= 0.5) {
+        double qt, slope = 0.0;
+        *clamped = 0;
+        for (i = 0; i < n; ++i) {
+            const double v = d[i] + *t * s[i];
+            dt[i] = mpct_fast_min(mpct_fast_max(v, dl[i]), du[i]);
+            *clamped = *clamped || dt[i] != v;
+            slope += qg[i] * (dt[i] - d[i]);
+        }
+        qt = mpct_fast_model(n, H, B, g, dt, Bdt);
+        if (qt < q && qt <= q + 1e-4 * slope)
+            return qt;
+    }
+    return q;
+}
+
+/* The damped Gauss-Newton model q(d) = g'd + d'(H + diag(B))d / 2 minimised over the box
+   dl <= d <= du (dl <= 0 <= du) by Bertsekas' projected Newton method (SIAM J. Control Optim.
+   20(2), 1982): the variables within eps of a bound that the model's gradient pushes outward
+   move along that gradient (onto the bound), the others take the Newton step of their block,
+   and the step backtracks along its projection onto the box (Armijo on q, which needs no
+   evaluation of J). eps is the size of the projected gradient, at most 1e-3 of the variable's
+   range: without it a variable next to its bound stays free while its Newton step runs into
+   the bound, the arc search halves until nothing moves, and the solve stopped as if converged
+   (a CSTR case of FastSolverTest); a larger eps (1e-2) or none changes the cold-start figures
+   by a point or two.
+   Should the Newton arc find no decrease (a nearly singular block), a projected gradient step
+   is taken instead, so the result decreases q whenever d = 0 is not stationary. A full Newton
+   step inside the box on an unchanged face solves the QP; at most MPCT_FAST_QP_ITERATIONS steps
+   (each one factorisation of at most n x n), so the work per call is bounded. Returns the
+   predicted decrease -q(d) (d in `d`), or -1 when a factorisation fails.
+   Scratch: qg, s, dt, Bdt [n], mark [n] (1 free, 0 fixed: the face), F [n x n]. */
+#define MPCT_FAST_QP_ITERATIONS 12
+static double mpct_fast_box_qp(int n, const double* H, const double* B, const double* g, const double* dl,
+                               const double* du, double* d, double* qg, double* s, double* dt, double* Bdt,
+                               double* mark, double* F, int* free_idx, int* factorisations)
+{
+    int i, a, b, it, faceSolved = 0;
+    double q = 0.0;
+    for (i = 0; i < n; ++i) {
+        d[i] = 0.0;
+        mark[i] = -1.0;
+    }
+    for (it = 0; it < MPCT_FAST_QP_ITERATIONS; ++it) {
+        int nf = 0, same = 1, clamped = 0;
+        double t = 1.0, qt, eps = 0.0;
+        mpct_fast_gemv(n, H, d, qg);
+        for (i = 0; i < n; ++i) {
+            qg[i] += B[i] * d[i] + g[i];
+            eps = mpct_fast_max(eps, fabs(mpct_fast_min(mpct_fast_max(d[i] - qg[i], dl[i]), du[i]) - d[i]));
+        }
+        if (eps == 0.0)
+            break; /* stationary: d solves the QP */
+        for (i = 0; i < n; ++i) {
+            const double e = mpct_fast_min(eps, 1e-3 * (du[i] - dl[i]));
+            const int atLower = d[i] <= dl[i] + e && qg[i] > 0, atUpper = d[i] >= du[i] - e && qg[i] < 0;
+            const double m = (atLower || atUpper) ? 0.0 : 1.0;
+            same = same && mark[i] == m;
+            mark[i] = m;
+            if (m != 0.0)
+                free_idx[nf++] = i;
+        }
+        /* The last step minimised q on its face and the face is unchanged: every fixed variable
+           still pushes outward, so d solves the QP. */
+        if (faceSolved && same)
+            break;
+        for (i = 0; i < n; ++i)
+            s[i] = -qg[i]; /* the fixed variables: along the gradient, onto their bound */
+        if (nf > 0) {
+            /* Newton step on the free variables: B_FF s_F = -qg_F. */
+            for (b = 0; b < nf; ++b)
+                for (a = 0; a < nf; ++a)
+                    F[a + b * n] = H[free_idx[a] + free_idx[b] * n];
+            for (a = 0; a < nf; ++a)
+                F[a + a * n] += B[free_idx[a]];
+            ++*factorisations;
+            if (!mpct_fast_cholesky(nf, n, F))
+                return -1.0;
+            for (a = 0; a < nf; ++a)
+                dt[a] = -qg[free_idx[a]];
+            mpct_fast_cholesky_solve(nf, n, F, dt);
+            for (a = 0; a < nf; ++a)
+                s[free_idx[a]] = dt[a];
+        }
+        qt = mpct_fast_arc_search(n, H, B, g, dl, du, d, q, qg, s, dt, Bdt, &t, &clamped);
+        if (!(qt < q)) {
+            /* Projected gradient step, scaled by the curvature along the gradient. */
+            double gBg;
+            mpct_fast_gemv(n, H, qg, Bdt);
+            for (i = 0; i < n; ++i)
+                Bdt[i] += B[i] * qg[i];
+            gBg = mpct_fast_dot(n, qg, Bdt);
+            if (!(gBg > 0.0))
+                break;
+            for (i = 0; i < n; ++i)
+                s[i] = -qg[i] * (mpct_fast_dot(n, qg, qg) / gBg);
+            qt = mpct_fast_arc_search(n, H, B, g, dl, du, d, q, qg, s, dt, Bdt, &t, &clamped);
+            if (!(qt < q))
+                break;   /* no decrease of the model left to resolve */
+            clamped = 1; /* a gradient step solves no face */
+        }
+        for (i = 0; i < n; ++i)
+            d[i] = dt[i];
+        q = qt;
+        faceSolved = t == 1.0 && !clamped; /* a full Newton step inside the box: q's minimum on the face */
+    }
+    return -q;
+}
+
 MPCT_FAST_API mpct_fast_status mpct_fast_solve(const mpct_fast_problem* pb, int n, const double* lo, const double* hi,
                                                double* z, double* cost, int max_iter, double tol, double* memory,
                                                int* free_idx, mpct_fast_work* w, const char** message)
@@ -111,17 +238,22 @@ MPCT_FAST_API mpct_fast_status mpct_fast_solve(const mpct_fast_problem* pb, int 
     double* d = gTrial + n;
     double* trial = d + n;
     double* best = trial + n;
-    double* gFree = best + n;
-    double* dFree = gFree + n;
-    double* step = dFree + n;
-    double* Hstep = step + n;
-    double* zc = Hstep + n; /* the iterate (z receives the best point at the end) */
-    double* H = zc + n;
+    double* step = best + n;
+    double* zc = step + n; /* the iterate (z receives the best point at the end) */
+    double* dl = zc + n;   /* the box around zc */
+    double* du = dl + n;
+    double* Bd = du + n; /* the damping's diagonal */
+    double* qg = Bd + n; /* the box QP's scratch */
+    double* s = qg + n;
+    double* dt = s + n;
+    double* Bdt = dt + n;
+    double* mark = Bdt + n;
+    double* H = mark + n;
     double* HTrial = H + nn;
     double* Hff = HTrial + nn;
     double lambda = 1e-3; /* Levenberg-Marquardt damping, per solve */
     double J, bestJ, Jt;
-    int i, a, b, fuseFirstTrial = 1;
+    int i, fuseFirstTrial = 1;
     mpct_fast_status status = MPCT_FAST_MAX_ITERATIONS;
     const char* why = "";
 
@@ -140,9 +272,8 @@ MPCT_FAST_API mpct_fast_status mpct_fast_solve(const mpct_fast_problem* pb, int 
     }
 
     while (status == MPCT_FAST_MAX_ITERATIONS) {
-        int nf = 0, accepted = 0, haveDerivatives = 0, firstAttempt = 0, stalled = 0, attempt;
-        double scale = 1e-12;
-        const double atBound = 1e-12;
+        int accepted = 0, haveDerivatives = 0, firstAttempt = 0, stalled = 0, attempt;
+        double scale = 1e-12, predicted = 0.0, frac = 1.0, gd = 0.0, dBd = 0.0;
 
         /* Converged? (projected gradient, scaled like Ipopt's relative tolerance) */
         for (i = 0; i < n; ++i)
@@ -156,51 +287,54 @@ MPCT_FAST_API mpct_fast_status mpct_fast_solve(const mpct_fast_problem* pb, int 
             break;
         ++w->iterations;
 
-        /* Free variables: not at a bound that the gradient pushes against. */
-        for (i = 0; i < n; ++i) {
-            const int lower = zc[i] <= lo[i] + atBound * mpct_fast_max(1.0, fabs(lo[i])) && g[i] > 0;
-            const int upper = zc[i] >= hi[i] - atBound * mpct_fast_max(1.0, fabs(hi[i])) && g[i] < 0;
-            if (!lower && !upper)
-                free_idx[nf++] = i;
-        }
-        for (a = 0; a < nf; ++a)
-            gFree[a] = g[free_idx[a]];
-        for (a = 0; a < nf; ++a)
-            scale = mpct_fast_max(scale, fabs(H[free_idx[a] + free_idx[a] * n]));
-
-        /* Levenberg-Marquardt on the free variables: (H_FF + lambda D) d = -g_F, D the diagonal
-           of H_FF. lambda adapts to how well the Gauss-Newton model predicted the decrease,
-           which keeps steps sensible far from the optimum (cold starts, stiff penalties).
+        /* The step: the damped Gauss-Newton model g'd + d'(H + lambda D)d / 2 minimised over
+           the box (mpct_fast_box_qp), D the diagonal of H, so the step is feasible and its
+           predicted decrease is the model's own (a step of the unconstrained model cut off at
+           the bounds, as this solver once took, can promise a decrease the projection destroys;
+           on cold starts, where controls saturate, such steps were rejected until the damping
+           made them tiny). A rejected trial is halved along the same step (backtracking, as
+           Ipopt's line search does), not recomputed with more damping: the rejections come from
+           the penalty kinks (max(0, c)^2 has no curvature until c crosses 0, so the model cannot
+           see the wall the full step runs into) and more damping turns the step towards the
+           badly scaled gradient, where halving keeps its Gauss-Newton shape. Each rejection
+           still raises lambda gently (x1.5) for the next iteration. lambda falls with a good
+           prediction: fast (/20) while steps keep being accepted at the first try, gently (/3)
+           just after a backtrack. Tried on the 720 seeded cold starts and the solver grid and not
+           kept: a trust region in the infinity norm (intersected with the box), remembering the
+           last accepted step length, the trial's Hessian added to the model after a rejection,
+           a larger or smaller rejection factor (x1, x2, x3, x4) and first damping (1e-1 to 1e-8).
            While first trials keep being accepted, the first trial is evaluated with its
            derivatives, which are then the next iteration's at no extra cost; after a rejection
-           the first trial costs only J again (the penalty kinks make runs of rejections). */
+           the first trial costs only J again (the kinks make runs of rejections). */
+        for (i = 0; i < n; ++i) {
+            scale = mpct_fast_max(scale, fabs(H[i + i * n]));
+            dl[i] = lo[i] - zc[i];
+            du[i] = hi[i] - zc[i];
+        }
         Jt = J;
-        for (attempt = 0; attempt < 25 && nf > 0; ++attempt) {
-            double predicted;
-            for (b = 0; b < nf; ++b)
-                for (a = 0; a < nf; ++a)
-                    Hff[a + b * n] = H[free_idx[a] + free_idx[b] * n];
-            for (a = 0; a < nf; ++a)
-                Hff[a + a * n] += lambda * mpct_fast_max(Hff[a + a * n], 1e-9 * scale) + 1e-14 * scale;
-            ++w->factorisations;
-            if (!mpct_fast_cholesky(nf, n, Hff)) {
-                lambda = mpct_fast_max(lambda * 10, 1e-6);
-                continue;
+        for (attempt = 0; attempt < 25; ++attempt) {
+            if (attempt > 0 && predicted > 0) {
+                /* Backtrack: the model's decrease along frac d is -(frac g'd + frac^2 d'Bd / 2). */
+                frac *= 0.5;
+                for (i = 0; i < n; ++i)
+                    d[i] *= 0.5;
+                predicted = -(frac * gd + 0.5 * frac * frac * dBd);
+            } else {
+                for (i = 0; i < n; ++i)
+                    Bd[i] = lambda * mpct_fast_max(H[i + i * n], 1e-9 * scale) + 1e-14 * scale;
+                predicted =
+                    mpct_fast_box_qp(n, H, Bd, g, dl, du, d, qg, s, dt, Bdt, mark, Hff, free_idx, &w->factorisations);
+                if (predicted < 0) { /* not positive definite to working precision */
+                    lambda = mpct_fast_max(lambda * 10, 1e-6);
+                    continue;
+                }
+                frac = 1.0;
+                gd = mpct_fast_dot(n, g, d);
+                dBd = -2.0 * (predicted + gd);
             }
-            for (a = 0; a < nf; ++a)
-                dFree[a] = -gFree[a];
-            mpct_fast_cholesky_solve(nf, n, Hff, dFree);
-            for (i = 0; i < n; ++i)
-                d[i] = 0.0;
-            for (a = 0; a < nf; ++a)
-                d[free_idx[a]] = dFree[a];
             for (i = 0; i < n; ++i)
                 trial[i] = zc[i] + d[i];
-            mpct_fast_project(n, trial, lo, hi);
-            for (i = 0; i < n; ++i)
-                step[i] = trial[i] - zc[i];
-            mpct_fast_gemv(n, H, step, Hstep);
-            predicted = -(mpct_fast_dot(n, g, step) + 0.5 * mpct_fast_dot(n, step, Hstep));
+            mpct_fast_project(n, trial, lo, hi); /* zc + (hi - zc) may round past hi */
             haveDerivatives = attempt == 0 && fuseFirstTrial;
             if (haveDerivatives) {
                 Jt = pb->evaluate(pb->user, trial, gTrial, HTrial);
@@ -209,14 +343,7 @@ MPCT_FAST_API mpct_fast_status mpct_fast_solve(const mpct_fast_problem* pb, int 
                 Jt = pb->cost(pb->user, trial);
                 ++w->cost_evaluations;
             }
-            if (isfinite(Jt) && Jt < J && predicted > 0) {
-                /* A good prediction lowers the damping: fast (/20) while steps keep being
-                   accepted at the first try (the trials that carry their derivatives), gently
-                   (/3) just after retries, where the model was wrong a moment ago. Over 720
-                   seeded cold starts (PVTOL, CSTR, 5 and 10 iterations) this ends at an equal or
-                   lower cost than Ipopt in 68-72 % of the cases, against 62-67 % with /3 always,
-                   and with no more evaluations; /20 always reaches 72-76 % but retries so often
-                   near the optimum that a solve takes 18 % longer. */
+            if (isfinite(Jt) && Jt < J) {
                 const double rho = (J - Jt) / predicted;
                 if (rho > 0.75)
                     lambda = mpct_fast_max(lambda / (haveDerivatives ? 20.0 : 3.0), 1e-12);
@@ -226,17 +353,15 @@ MPCT_FAST_API mpct_fast_status mpct_fast_solve(const mpct_fast_problem* pb, int 
                 firstAttempt = attempt == 0;
                 break;
             }
-            mpct_fast_gemv(n, H, d, Hstep); /* the step before projection onto the bounds */
-            if (-(mpct_fast_dot(n, g, d) + 0.5 * mpct_fast_dot(n, d, Hstep)) <=
-                MPCT_FAST_MEASURABLE * mpct_fast_max(1.0, fabs(J))) {
-                /* Rejected, and the model promised less than J can resolve even before the
-                   projection: more damping only shrinks the promise. Either the gradient is at
-                   the level of rounding (a stationary point to the precision of J) or a step this
-                   small could not show a decrease anyway. */
+            if (predicted <= MPCT_FAST_MEASURABLE * mpct_fast_max(1.0, fabs(J))) {
+                /* Rejected, and the model promised less than J can resolve: a shorter or more
+                   damped step only shrinks the promise. Either the gradient is at the level of
+                   rounding (a stationary point to the precision of J) or a step this small could
+                   not show a decrease anyway. */
                 stalled = 1;
                 break;
             }
-            lambda = mpct_fast_min(mpct_fast_max(lambda * 3, 1e-6), 1e12);
+            lambda = mpct_fast_min(mpct_fast_max(lambda * 1.5, 1e-6), 1e12);
         }
         fuseFirstTrial = accepted && firstAttempt;
         if (stalled) {

@@ -48,7 +48,7 @@ typedef enum mpct_fast_status {
 } mpct_fast_status;
 
 /* Scratch a solve of n variables needs: this many doubles and n ints. */
-#define MPCT_FAST_MEMORY_DOUBLES(n) (10 * (size_t)(n) + 3 * (size_t)(n) * (size_t)(n))
+#define MPCT_FAST_MEMORY_DOUBLES(n) (16 * (size_t)(n) + 3 * (size_t)(n) * (size_t)(n))
 
 /* Solves from z (clamped into the box first); on return z holds the best point found and *cost
    its J. max_iter bounds the accepted steps, tol the projected gradient relative to max(1, |J|).

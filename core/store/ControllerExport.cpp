@@ -6,6 +6,7 @@
 #include "ocp/OcpModel.h"
 #include "ocp/OcpNative.h"
 #include "solver/FastSolverSource.h"
+#include "solver/mpct_fast_solver.h"
 #include "store/ProjectStore.h"
 #include "store/StoreError.h"
 #include "store/StudyRecord.h"
@@ -418,6 +419,7 @@ std::vector<ExportedFile> exportController(const ExportContext& x, const Candida
     const DesignVector& pi = c.pi;
     const int nx = model.nx(), nu = model.nu(), np = model.np(), nq = model.nq(), nz = ocp.nz();
     const int W = stageStride(nx, nu), N = pi.N_pred, nzp = (nz + 7) / 8 * 8;
+    const long scratchDoubles = static_cast<long>(MPCT_FAST_MEMORY_DOUBLES(nz));
     std::vector<double> qNominal;
     for (const Distribution& d : prob.qDist)
         qNominal.push_back(d.nominal());
@@ -447,7 +449,8 @@ std::vector<ExportedFile> exportController(const ExportContext& x, const Candida
       << "#define MPCT_NOMINAL_MODEL " << (sim.nominalModel ? 1 : 0)
       << " /* 1: the certified controller assumed the nominal p */\n\n"
       << "/* scratch sizes (the sweeps' and the solver's) */\n"
-      << "#define MPCT_W " << W << "\n#define MPCT_NZP " << nzp << "\n\n"
+      << "#define MPCT_W " << W << "\n#define MPCT_NZP " << nzp << "\n#define MPCT_SCRATCH " << scratchDoubles
+      << " /* the solver's: MPCT_FAST_MEMORY_DOUBLES(MPCT_NZ) */\n\n"
       << R"(typedef enum mpct_status {
     MPCT_CONVERGED = 0,
     MPCT_MAX_ITERATIONS = 1,      /* stopped at MPCT_MAX_ITER: the normal case of a certified setting */
@@ -470,7 +473,7 @@ typedef int (*mpct_budget_hook)(void* user, const mpct_stats* work);
 typedef struct mpct_controller {
     double p[MPCT_NP > 0 ? MPCT_NP : 1], q[MPCT_NQ > 0 ? MPCT_NQ : 1]; /* defaults of step */
     double warm[MPCT_NZ], z[MPCT_NZ];
-    double scratch[10 * MPCT_NZ + 3 * MPCT_NZ * MPCT_NZ];
+    double scratch[MPCT_SCRATCH];
     int free_idx[MPCT_NZ];
     double x[MPCT_NX], stepP[MPCT_N_PRED * MPCT_NX * MPCT_W], stepq[MPCT_N_PRED * MPCT_W];
     double stepQ[MPCT_N_PRED * MPCT_W * MPCT_W], S0[MPCT_NX * MPCT_NZP], S1[MPCT_NX * MPCT_NZP];
@@ -521,7 +524,7 @@ void mpct_model_dynamics(const double* x, const double* u, const double* p, cons
        << kControllerGlue;
 
     // sizeof(mpct_controller) with 8-byte doubles and pointers, 4-byte ints
-    const long doubles = std::max(np, 1) + std::max(nq, 1) + 2L * nz + 10L * nz + 3L * nz * nz + nx +
+    const long doubles = std::max(np, 1) + std::max(nq, 1) + 2L * nz + scratchDoubles + nx +
                          static_cast<long>(N) * nx * W + static_cast<long>(N) * W + static_cast<long>(N) * W * W +
                          2L * nx * nzp;
     const long bytes = 8 * doubles + (4L * nz + 7) / 8 * 8 + 5 * 8;

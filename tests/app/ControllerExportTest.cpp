@@ -185,8 +185,9 @@ void expectSelfContained(const std::string& dir)
         std::string w;
         while (ls >> w)
             f.push_back(w);
-        if (f.size() == 2 && f[0] == "U")
+        if (f.size() == 2 && f[0] == "U") {
             EXPECT_TRUE(allowed.count(f[1])) << "the controller calls " << f[1];
+        }
         if (f.size() == 3) {
             const char type = f[1][0];
             EXPECT_TRUE(type != 'D' && type != 'd' && type != 'B' && type != 'b' && type != 'C')
@@ -258,9 +259,12 @@ TEST(ControllerExport, IpoptSettingsAreRefusedThenRecertifiedWithTheFastSolver)
 {
     const std::string project = tmp("ipopt.mpcproj");
     std::filesystem::remove(project);
+    // Seed 1: a certificate is the solver's too, and with seed 3 the best Ipopt setting
+    // (max_iter 5, N_pred 6) fails A0's constraints with the fast solver, which is what
+    // recertify exists to find out; here it is to pass, to be exported.
     const Outcome study = run("study " + example("pvtol.toml") +
                               " --trials 6 --batches 3 --batch-size 2 --dev-acc 0.05 --clock model --solver ipopt "
-                              "--seed 3 --project " +
+                              "--seed 1 --project " +
                               project);
     ASSERT_EQ(study.code, 0) << study.out;
     const Outcome refused = run("export " + project + " --candidate 0 --format controller --out " + tmp("ctrl"));

@@ -568,6 +568,9 @@ private slots:
         QVERIFY(w.saveProjectAs(tmpPath("gui_recertify.mpcproj")));
         configureSmallStudy(w, SolverKind::Ipopt);
         w.studyPanel()->findChild<QDoubleSpinBox*>("devAcc")->setValue(0.05);
+        // Seed 1: with seed 3 the best Ipopt setting fails with the fast solver (see
+        // ControllerExportTest); here the re-certified setting is to be exported.
+        w.studyPanel()->findChild<QSpinBox*>("seed")->setValue(1);
         QSignalSpy done(&w, &MainWindow::studyFinished);
         w.runAction()->trigger();
         QVERIFY(done.wait(180000));

@@ -2,7 +2,7 @@
 // problems: same optimum on converged solves, equal or better cost at equal iteration limits
 // on most of them, and safe use from several threads at once.
 #include "solver/FastSolver.h"
-#include "../TestProblems.h"
+#include "../SolverCases.h"
 #include "sim/Scenario.h"
 #include "solver/IpoptSolver.h"
 
@@ -16,40 +16,8 @@
 
 using namespace mpct;
 
-namespace {
-
-struct Case {
-    std::shared_ptr<const OcpModel> model;
-    DesignVector pi;
-    std::vector<double> x0, p, q, z0;
-};
-
-/// Seeded random solves: settings from the design bounds, states from the scenario generator.
-std::vector<Case> testSet(const std::string& example, int count, std::uint64_t seed)
-{
-    auto m = test::example(example);
-    std::vector<Case> out;
-    Rng rng(seed);
-    const auto scen = drawScenarios(m->model().problem(), seed, count);
-    for (int k = 0; k < count; ++k) {
-        Case c;
-        c.model = m;
-        c.pi.kappa = rng.uniformInt(1, 6);
-        c.pi.mu_d = rng.uniform();
-        c.pi.N_pred = rng.uniformInt(5, 20);
-        c.pi.n_ctr = rng.uniformInt(2, std::min(8, c.pi.N_pred));
-        c.pi.rho_f = std::pow(10.0, rng.uniform(0, 3));
-        c.pi.rho_cstr = std::pow(10.0, rng.uniform(3, 7));
-        c.x0 = scen[static_cast<size_t>(k)].x0;
-        c.p = scen[static_cast<size_t>(k)].p;
-        c.q = scen[static_cast<size_t>(k)].q;
-        c.z0 = Ocp(m, c.pi).initialGuess();
-        out.push_back(c);
-    }
-    return out;
-}
-
-} // namespace
+using test::coldStarts;
+using Case = test::SolveCase;
 
 TEST(FastSolver, KnownAnswersInteriorAndOnTheBound)
 {
@@ -87,7 +55,7 @@ TEST(FastSolver, SameOptimumAsIpoptOnConvergedSolves)
     int compared = 0;
     long iterations = 0, costEvaluations = 0;
     for (const char* ex : {"pvtol.toml", "cstr.toml"}) {
-        for (const Case& c : testSet(ex, 12, 17)) {
+        for (const Case& c : coldStarts(ex, 12, 17)) {
             Ocp ocp(c.model, c.pi);
             auto ws = ocp.makeWorkspace();
             OcpContext ctx{c.x0.data(), c.p.data(), c.q.data()};
@@ -123,7 +91,7 @@ TEST(FastSolver, EqualOrBetterCostAtEqualIterationLimits)
     ModelClock clock;
     int better = 0, total = 0;
     for (const char* ex : {"pvtol.toml", "cstr.toml"})
-        for (const Case& c : testSet(ex, 15, 29))
+        for (const Case& c : coldStarts(ex, 15, 29))
             for (int iters : {5, 10}) {
                 Ocp ocp(c.model, c.pi);
                 auto ws = ocp.makeWorkspace();
@@ -139,15 +107,14 @@ TEST(FastSolver, EqualOrBetterCostAtEqualIterationLimits)
                     std::printf("%s it %d: ipopt %.10g (%s) fast %.10g (%s)\n", ex, iters, a.cost, toString(a.status),
                                 b.cost, toString(b.status));
             }
-    // "Most": at least 70 % (46 of these 60 at the time of writing; it loses some cold starts at
-    // 5 iterations on PVTOL, where Ipopt's barrier keeps the first steps away from the
-    // saturations).
-    EXPECT_GE(10 * better, 7 * total) << better << " of " << total;
+    // "Most": at least 85 % (56 of these 60 at the time of writing, 46 before the step solved
+    // the box QP and backtracked; what it loses are PVTOL cold starts at 5 iterations).
+    EXPECT_GE(20 * better, 17 * total) << better << " of " << total;
 }
 
 TEST(FastSolver, SolvesInParallelThreadsWithIdenticalResults)
 {
-    const auto cases = testSet("pvtol.toml", 8, 5);
+    const auto cases = coldStarts("pvtol.toml", 8, 5);
     ModelClock clock;
     const FastSolver s; // one const solver, shared; a memory per thread
     auto solveAll = [&](std::vector<std::vector<double>>& out) {
