@@ -18,7 +18,8 @@
 /// Work per iteration is bounded, so a device profile's worst case is too: at most 25 trials
 /// (one evaluation of J each, the first with derivatives) and 40 more in the gradient fallback;
 /// the box QP is solved once per iteration (again only after a failed factorisation) with at most
-/// 12 factorisations of at most nz x nz, each with at most 62 products with H.
+/// 4 factorisations of at most nz x nz, each with at most 4 products with H and 60 halvings
+/// along the projection arc (O(nz) each, plus O(nz) per component the box cut).
 ///
 /// The iteration itself is C99 (mpct_fast_solver.c), the one copy of its arithmetic: the exported
 /// controller carries the same text. This class gives it the Ocp's evaluations, the clock and the

@@ -101,26 +101,24 @@ static void mpct_fast_cholesky_solve(int m, int ld, const double* L, double* b)
     }
 }
 
-/* q(dt) = g'dt + dt'(H + diag(B))dt / 2; Bdt receives (H + diag(B)) dt. */
-static double mpct_fast_model(int n, const double* H, const double* B, const double* g, const double* dt, double* Bdt)
-{
-    int i;
-    mpct_fast_gemv(n, H, dt, Bdt);
-    for (i = 0; i < n; ++i)
-        Bdt[i] += B[i] * dt[i];
-    return mpct_fast_dot(n, g, dt) + 0.5 * mpct_fast_dot(n, dt, Bdt);
-}
-
 /* dt = P(d + t s) for t = 1, 1/2, 1/4, ... until q decreases by at least 1e-4 of its first-order
    prediction qg'(dt - d) (Armijo along the projection arc); returns q(dt), or q itself when 30
-   halvings found no decrease. *clamped tells whether the accepted point was cut by the box. */
-static double mpct_fast_arc_search(int n, const double* H, const double* B, const double* g, const double* dl,
-                                   const double* du, const double* d, double q, const double* qg, const double* s,
-                                   double* dt, double* Bdt, double* t, int* clamped)
+   halvings found no decrease. *clamped tells whether the accepted point was cut by the box.
+   q(dt) = q + qg'r + r'Br / 2 with r = dt - d = t s + c, c nonzero only where the box cut
+   (usually a few components): r'Br = t^2 s'Bs + 2 t c'Bs + c'Bc costs one product with B for
+   the whole search instead of one per halving. Bs: scratch [n]. */
+static double mpct_fast_arc_search(int n, const double* H, const double* B, const double* dl, const double* du,
+                                   const double* d, double q, const double* qg, const double* s, double* dt, double* Bs,
+                                   double* t, int* clamped)
 {
-    int i, ls;
+    int i, j, ls;
+    double sBs;
+    mpct_fast_gemv(n, H, s, Bs);
+    for (i = 0; i < n; ++i)
+        Bs[i] += B[i] * s[i];
+    sBs = mpct_fast_dot(n, s, Bs);
     for (*t = 1.0, ls = 0; ls < 30; ++ls, *t *= 0.5) {
-        double qt, slope = 0.0;
+        double slope = 0.0, cBs = 0.0, cBc = 0.0, qt;
         *clamped = 0;
         for (i = 0; i < n; ++i) {
             const double v = d[i] + *t * s[i];
@@ -128,7 +126,20 @@ static double mpct_fast_arc_search(int n, const double* H, const double* B, cons
             *clamped = *clamped || dt[i] != v;
             slope += qg[i] * (dt[i] - d[i]);
         }
-        qt = mpct_fast_model(n, H, B, g, dt, Bdt);
+        if (*clamped)
+            for (i = 0; i < n; ++i) {
+                const double vi = d[i] + *t * s[i], ci = dt[i] - vi;
+                if (dt[i] == vi)
+                    continue;
+                cBs += ci * Bs[i];
+                cBc += ci * ci * B[i];
+                for (j = 0; j < n; ++j) {
+                    const double vj = d[j] + *t * s[j];
+                    if (dt[j] != vj)
+                        cBc += ci * H[i + j * n] * (dt[j] - vj);
+                }
+            }
+        qt = q + slope + 0.5 * (*t * *t * sBs + 2.0 * *t * cBs + cBc);
         if (qt < q && qt <= q + 1e-4 * slope)
             return qt;
     }
@@ -147,11 +158,15 @@ static double mpct_fast_arc_search(int n, const double* H, const double* B, cons
    by a point or two.
    Should the Newton arc find no decrease (a nearly singular block), a projected gradient step
    is taken instead, so the result decreases q whenever d = 0 is not stationary. A full Newton
-   step inside the box on an unchanged face solves the QP; at most MPCT_FAST_QP_ITERATIONS steps
-   (each one factorisation of at most n x n), so the work per call is bounded. Returns the
-   predicted decrease -q(d) (d in `d`), or -1 when a factorisation fails.
+   step inside the box on an unchanged face solves the QP. At most MPCT_FAST_QP_ITERATIONS steps
+   (each one factorisation of at most n x n), so the work per call is bounded and the QP may be
+   solved inexactly (the predicted decrease is still exact for the d returned): with 12 the
+   720 cold starts of bench/ColdStarts.cpp end at or below Ipopt's cost in 90.7 % of the cases,
+   with 4 in 88.1 %, but a paper-scale study's solver time grew by 65 % with 12 and by 6 % with
+   4 (the factorisations of 20-40 free variables, not the evaluations, then dominate). Returns
+   the predicted decrease -q(d) (d in `d`), or -1 when a factorisation fails.
    Scratch: qg, s, dt, Bdt [n], mark [n] (1 free, 0 fixed: the face), F [n x n]. */
-#define MPCT_FAST_QP_ITERATIONS 12
+#define MPCT_FAST_QP_ITERATIONS 4
 static double mpct_fast_box_qp(int n, const double* H, const double* B, const double* g, const double* dl,
                                const double* du, double* d, double* qg, double* s, double* dt, double* Bdt,
                                double* mark, double* F, int* free_idx, int* factorisations)
@@ -203,7 +218,7 @@ static double mpct_fast_box_qp(int n, const double* H, const double* B, const do
             for (a = 0; a < nf; ++a)
                 s[free_idx[a]] = dt[a];
         }
-        qt = mpct_fast_arc_search(n, H, B, g, dl, du, d, q, qg, s, dt, Bdt, &t, &clamped);
+        qt = mpct_fast_arc_search(n, H, B, dl, du, d, q, qg, s, dt, Bdt, &t, &clamped);
         if (!(qt < q)) {
             /* Projected gradient step, scaled by the curvature along the gradient. */
             double gBg;
@@ -215,7 +230,7 @@ static double mpct_fast_box_qp(int n, const double* H, const double* B, const do
                 break;
             for (i = 0; i < n; ++i)
                 s[i] = -qg[i] * (mpct_fast_dot(n, qg, qg) / gBg);
-            qt = mpct_fast_arc_search(n, H, B, g, dl, du, d, q, qg, s, dt, Bdt, &t, &clamped);
+            qt = mpct_fast_arc_search(n, H, B, dl, du, d, q, qg, s, dt, Bdt, &t, &clamped);
             if (!(qt < q))
                 break;   /* no decrease of the model left to resolve */
             clamped = 1; /* a gradient step solves no face */
