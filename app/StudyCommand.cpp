@@ -314,7 +314,9 @@ void addStudyCommand(CLI::App& app, int& exitCode)
                   "draw each candidate's solver (ipopt or fast) as a design component");
     cmd->add_option("--alpha-search", a->alphaSearch,
                     "phase 1 looks for the largest alpha that is: realtime (real-time feasible, as in the paper) | "
-                    "admissible (passes every condition on A0)")
+                    "admissible (passes every condition on A0) | front (every setting of the real-time interval's eps "
+                    "grid that passes A0 and no other of its sigma beats in cost and load; the answer is the certified "
+                    "cost / load front)")
         ->capture_default_str();
     cmd->add_flag("--nominal-model", a->nominal, "controllers use nominal p, plants the scenario's p");
     addDesignBoundOptions(cmd, o.bounds);

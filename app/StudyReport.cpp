@@ -30,7 +30,11 @@ void StudyReport::print(std::ostream& os) const
        << " scenarios, dev_acc = " << options.eval.sim.devAcc << ", gamma = " << options.eval.sim.gamma
        << ", c_max = " << options.eval.sim.cMax << ", T = " << options.eval.sim.T << " s, eps = " << options.eps
        << ", clock " << toString(options.eval.clock)
-       << (options.alphaSearch == AlphaSearch::Admissible ? ", alpha search: largest admissible alpha" : "") << "\n";
+       << (options.alphaSearch == AlphaSearch::Admissible ? ", alpha search: largest admissible alpha"
+           : options.alphaSearch == AlphaSearch::Front    ? ", alpha search: the cost / load front on A0"
+                                                          : "")
+       << "\n";
+    const int trials = certificateTrials(options, r.candidates);
     for (const DeviceProfile& d : options.eval.devices)
         os << "device profile " << d.summary() << ": solve times modelled, dev_acc relative to it\n";
     if (!options.recertified.empty())
@@ -72,6 +76,26 @@ void StudyReport::print(std::ostream& os) const
         for (const auto& [name, v] : per)
             os << "  " << name << " " << v.first << " of " << v.second << " admissible";
         os << "\n";
+    }
+    if (options.alphaSearch == AlphaSearch::Front && !adm.empty()) {
+        // The answer of the front search: for each load level, the cheapest certified setting.
+        const auto front = certifiedFront(r.candidates);
+        os << "\ncertified front (" << front.size()
+           << " settings no other certified one beats in both cost and load, lowest load first; load = worst solve "
+              "time / budget):\n"
+           << "    #       load      cost  kappa  n_steps  N_pred  n_ctr      rho_f   rho_cstr  max_iter  alpha\n";
+        for (const Candidate* c : front) {
+            const DesignVector& p = c->pi;
+            char line[200];
+            std::snprintf(line, sizeof line, "%5d  %9.3g  %8.4g  %5d  %7d  %6d  %5d  %9.3g  %9.3g  %8d  %5.3f\n",
+                          c->index, c->load(), c->meanCost(), p.kappa, p.nSteps(), p.N_pred, p.n_ctr, p.rho_f,
+                          p.rho_cstr, p.max_iter, c->alphaHat);
+            os << line;
+        }
+        if (front.size() >= 2)
+            os << "  load from " << fmt("%.3g", front.front()->load()) << " to " << fmt("%.3g", front.back()->load())
+               << " (x" << fmt("%.1f", front.back()->load() / std::max(1e-12, front.front()->load())) << "), cost from "
+               << fmt("%.4g", front.back()->meanCost()) << " to " << fmt("%.4g", front.front()->meanCost()) << "\n";
     }
     os << "\nexcluded after each batch:";
     for (int e : r.excludedAfterBatch)
@@ -132,7 +156,11 @@ void StudyReport::print(std::ostream& os) const
         os << "certificate: every admissible setting passed all " << r.scenariosPerSurvivor
            << " scenarios; with confidence " << 1 - r.delta
            << ", its failure probability is <= " << fmt("%.4g", r.certifiedEta) << " ("
-           << toString(options.certification) << " bound, N_trials = " << options.nTrials
+           << toString(options.certification) << " bound, N_trials = " << trials
+           << (trials > options.nTrials
+                   ? ": every setting that entered phase 2 (the front search certifies several per "
+                     "sigma) and each sigma that gave none"
+                   : "")
            << ", r = " << options.admittedFailures << ")\n";
     else
         os << "certificate: none (the study was interrupted)\n";
@@ -158,6 +186,7 @@ std::string StudyReport::json() const
     json j{{"problem", problem.name},
            {"options",
             {{"trials", options.nTrials},
+             {"alpha_search", toString(options.alphaSearch)},
              {"batches", options.nBatches},
              {"batch_size", options.batchSize},
              {"eps", options.eps},
@@ -167,7 +196,10 @@ std::string StudyReport::json() const
            {"admissible", result.admissibleByCost()},
            {"excluded_after_batch", result.excludedAfterBatch},
            {"certificate",
-            {{"scenarios", result.scenariosPerSurvivor}, {"eta", result.certifiedEta}, {"delta", result.delta}}},
+            {{"scenarios", result.scenariosPerSurvivor},
+             {"eta", result.certifiedEta},
+             {"delta", result.delta},
+             {"trials", certificateTrials(options, result.candidates)}}},
            {"evaluations_run", result.evaluationsRun},
            {"cache_hits", result.cacheHits},
            {"cancelled", result.cancelled},

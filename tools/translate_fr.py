@@ -50,8 +50,8 @@ FR = {
         "Pas encore d'étude : préparez le problème et l'espace de recherche, puis Étude > Lancer.",
     "Excluded configurations vs batch": "Configurations exclues par lot", "Exclusions": "Exclusions",
     "all candidates": "tous les candidats", "Show": "Afficher", "Candidates": "Candidats",
-    "Cost vs worst real-time margin C_RT (admissible settings; click to select)":
-        "Coût en fonction de la pire marge temps réel C_RT (réglages admissibles ; cliquer pour choisir)",
+    "Cost vs computational load (admissible settings; click to select, then Export)":
+        "Coût en fonction de la charge de calcul (réglages admissibles ; cliquer pour choisir, puis Exporter)",
     "Trade-off": "Compromis", "States (dashed: set-points)": "États (tirets : consignes)",
     "Controls (dashed: saturation)": "Commandes (tirets : saturations)",
     "Constraint violation (dashed: c_max)": "Violation des contraintes (tirets : c_max)",
@@ -65,7 +65,9 @@ FR = {
     "Running: phase %1, batch %2/%3, %4 evaluations, %5 excluded, %6 s elapsed%7":
         "En cours : phase %1, lot %2/%3, %4 évaluations, %5 exclus, %6 s écoulées%7",
     "batch": "lot", "excluded configurations": "configurations exclues",
-    "worst C_RT (negative: margin left)": "pire C_RT (négatif : marge restante)",
+    "load: worst solve time / budget (1 = the whole budget)":
+        "charge : pire temps de résolution / budget (1 = tout le budget)",
+    "certified front": "front certifié", "cost / load front": "front coût / charge",
     "violation": "violation", "budget dev_acc*tau_u": "budget dev_acc*tau_u",
     "Component": "Composante", "Lower bound": "Borne inférieure", "Upper bound": "Borne supérieure",
     "Shape sigma": "Forme sigma", "kappa (updating period / tau)": "kappa (période de mise à jour / tau)",

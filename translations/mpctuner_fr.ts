@@ -1,35 +1,34 @@
-<?xml version="1.0" encoding="utf-8"?>
-<!DOCTYPE TS>
+<?xml version='1.0' encoding='utf-8'?>
 <TS version="2.1" language="fr_FR">
 <context>
     <name>QApplication</name>
     <message>
-        <location filename="../app/workbench.cpp" line="38"/>
+        <location filename="../app/workbench.cpp" line="38" />
         <source>Real-time NMPC tuning workbench</source>
         <translation>Atelier de réglage de NMPC temps réel</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="41"/>
+        <location filename="../app/workbench.cpp" line="41" />
         <source>Open this project file.</source>
         <translation>Ouvrir ce fichier de projet.</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="42"/>
+        <location filename="../app/workbench.cpp" line="42" />
         <source>Load this problem document.</source>
         <translation>Charger ce document de problème.</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="43"/>
+        <location filename="../app/workbench.cpp" line="43" />
         <source>Show this flow tab (0-3).</source>
-        <translation type="unfinished"></translation>
+        <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="44"/>
+        <location filename="../app/workbench.cpp" line="44" />
         <source>Show this results tab (0-3).</source>
-        <translation type="unfinished"></translation>
+        <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="45"/>
+        <location filename="../app/workbench.cpp" line="45" />
         <source>Save a screenshot of the window and exit.</source>
         <translation>Enregistrer une capture de la fenêtre et quitter.</translation>
     </message>
@@ -37,50 +36,50 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="324"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="324" />
         <source>alpha</source>
-        <translation type="unfinished"></translation>
+        <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="327"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="327" />
         <source>(pi_i - lower) / (upper - lower)</source>
-        <translation type="unfinished"></translation>
+        <translation type="unfinished" />
     </message>
 </context>
 <context>
     <name>mpct::gui::CandidateModel</name>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="59"/>
+        <location filename="../widgets/CandidateModel.cpp" line="54" />
         <source>status</source>
         <translation>état</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="61"/>
+        <location filename="../widgets/CandidateModel.cpp" line="56" />
         <source>cost</source>
         <translation>coût</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="63"/>
+        <location filename="../widgets/CandidateModel.cpp" line="58" />
         <source>exclusion reason</source>
-        <translation>motif d&apos;exclusion</translation>
+        <translation>motif d'exclusion</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="88"/>
+        <location filename="../widgets/CandidateModel.cpp" line="83" />
         <source>admissible</source>
         <translation>admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="88"/>
+        <location filename="../widgets/CandidateModel.cpp" line="83" />
         <source>excluded</source>
         <translation>exclu</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="88"/>
+        <location filename="../widgets/CandidateModel.cpp" line="83" />
         <source>pending</source>
         <translation>en attente</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="149"/>
+        <location filename="../widgets/CandidateModel.cpp" line="144" />
         <source>%1 in batch %2, scenario %3 (alpha %4)</source>
         <translation>%1 au lot %2, scénario %3 (alpha %4)</translation>
     </message>
@@ -88,119 +87,119 @@
 <context>
     <name>mpct::gui::ExportDialog</name>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="21"/>
-        <location filename="../widgets/ExportDialog.cpp" line="78"/>
-        <location filename="../widgets/ExportDialog.cpp" line="88"/>
+        <location filename="../widgets/ExportDialog.cpp" line="21" />
+        <location filename="../widgets/ExportDialog.cpp" line="78" />
+        <location filename="../widgets/ExportDialog.cpp" line="89" />
         <source>Export</source>
         <translation>Exporter</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="23"/>
+        <location filename="../widgets/ExportDialog.cpp" line="23" />
         <source>Chosen setting as JSON</source>
         <translation>Réglage choisi en JSON</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="24"/>
+        <location filename="../widgets/ExportDialog.cpp" line="24" />
         <source>Chosen setting as a C header</source>
         <translation>Réglage choisi en en-tête C</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="25"/>
+        <location filename="../widgets/ExportDialog.cpp" line="25" />
         <source>Admissible settings as CSV</source>
         <translation>Réglages admissibles en CSV</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="26"/>
+        <location filename="../widgets/ExportDialog.cpp" line="26" />
         <source>Per-scenario indicators as CSV</source>
         <translation>Indicateurs par scénario en CSV</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="27"/>
+        <location filename="../widgets/ExportDialog.cpp" line="27" />
         <source>Certified controller as C code (a directory)</source>
         <translation>Contrôleur certifié en code C (un répertoire)</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="30"/>
+        <location filename="../widgets/ExportDialog.cpp" line="30" />
         <source>best admissible</source>
         <translation>meilleur admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="33"/>
+        <location filename="../widgets/ExportDialog.cpp" line="33" />
         <source>Browse...</source>
         <translation>Parcourir...</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="37"/>
+        <location filename="../widgets/ExportDialog.cpp" line="37" />
         <source>Export the controller into</source>
         <translation>Exporter le contrôleur dans</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="42"/>
+        <location filename="../widgets/ExportDialog.cpp" line="42" />
         <source>JSON (*.json)</source>
-        <translation type="unfinished"></translation>
+        <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="43"/>
+        <location filename="../widgets/ExportDialog.cpp" line="43" />
         <source>C header (*.h)</source>
-        <translation type="unfinished"></translation>
+        <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="44"/>
+        <location filename="../widgets/ExportDialog.cpp" line="44" />
         <source>CSV (*.csv)</source>
-        <translation type="unfinished"></translation>
+        <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="45"/>
+        <location filename="../widgets/ExportDialog.cpp" line="45" />
         <source>Export to</source>
         <translation>Exporter vers</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="53"/>
+        <location filename="../widgets/ExportDialog.cpp" line="53" />
         <source>Format</source>
         <translation>Format</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="54"/>
+        <location filename="../widgets/ExportDialog.cpp" line="54" />
         <source>Candidate</source>
         <translation>Candidat</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="55"/>
+        <location filename="../widgets/ExportDialog.cpp" line="55" />
         <source>File or directory</source>
         <translation>Fichier ou répertoire</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="78"/>
+        <location filename="../widgets/ExportDialog.cpp" line="78" />
         <source>Choose a file (a directory for the controller) to export to.</source>
         <translation>Choisissez un fichier (un répertoire pour le contrôleur) de destination.</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="89"/>
+        <location filename="../widgets/ExportDialog.cpp" line="90" />
         <source>Candidate %1 was certified with Ipopt, which cannot be exported as dependency-free code. Certify it again with the fast solver (a new study of this project, on the same scenarios), then export that?</source>
-        <translation>Le candidat %1 a été certifié avec Ipopt, qui ne s&apos;exporte pas en code sans dépendance. Le certifier à nouveau avec le solveur rapide (une nouvelle étude de ce projet, sur les mêmes scénarios), puis exporter celle-ci ?</translation>
+        <translation>Le candidat %1 a été certifié avec Ipopt, qui ne s'exporte pas en code sans dépendance. Le certifier à nouveau avec le solveur rapide (une nouvelle étude de ce projet, sur les mêmes scénarios), puis exporter celle-ci ?</translation>
     </message>
     <message>
         <source>File</source>
-        <translation type="vanished">Fichier</translation>
+        <translation>Fichier</translation>
     </message>
     <message>
         <source>Cannot write %1: %2</source>
-        <translation type="vanished">Impossible d&apos;écrire %1 : %2</translation>
+        <translation>Impossible d'écrire %1 : %2</translation>
     </message>
     <message>
         <source>Choose a file to export to.</source>
-        <translation type="vanished">Choisissez un fichier de destination.</translation>
+        <translation>Choisissez un fichier de destination.</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="98"/>
+        <location filename="../widgets/ExportDialog.cpp" line="105" />
         <source>Export failed</source>
-        <translation>Échec de l&apos;export</translation>
+        <translation>Échec de l'export</translation>
     </message>
 </context>
 <context>
     <name>mpct::gui::JobRunner</name>
     <message>
-        <location filename="../widgets/JobRunner.cpp" line="83"/>
+        <location filename="../widgets/JobRunner.cpp" line="83" />
         <source>Study %1</source>
         <translation>Étude %1</translation>
     </message>
@@ -208,409 +207,409 @@
 <context>
     <name>mpct::gui::MainWindow</name>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="52"/>
+        <location filename="../widgets/MainWindow.cpp" line="52" />
         <source>1 Problem</source>
         <translation>1 Problème</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="53"/>
+        <location filename="../widgets/MainWindow.cpp" line="53" />
         <source>2 Search space</source>
         <translation>2 Espace de recherche</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="54"/>
+        <location filename="../widgets/MainWindow.cpp" line="54" />
         <source>3 Study</source>
         <translation>3 Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="55"/>
+        <location filename="../widgets/MainWindow.cpp" line="55" />
         <source>4 Results</source>
         <translation>4 Résultats</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="78"/>
+        <location filename="../widgets/MainWindow.cpp" line="78" />
         <source>Study %1 interrupted; Study &gt; Resume continues it</source>
         <translation>Étude %1 interrompue ; Étude &gt; Reprendre la poursuit</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="79"/>
+        <location filename="../widgets/MainWindow.cpp" line="79" />
         <source>Study %1 finished</source>
         <translation>Étude %1 terminée</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="84"/>
+        <location filename="../widgets/MainWindow.cpp" line="84" />
         <source>Study failed</source>
-        <translation>Échec de l&apos;étude</translation>
+        <translation>Échec de l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="85"/>
+        <location filename="../widgets/MainWindow.cpp" line="85" />
         <source>
 
 Everything evaluated so far is in the project file; Study &gt; Resume continues.</source>
-        <translation type="unfinished"></translation>
+        <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="92"/>
+        <location filename="../widgets/MainWindow.cpp" line="92" />
         <source>problem valid</source>
         <translation>problème valide</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="92"/>
+        <location filename="../widgets/MainWindow.cpp" line="92" />
         <source>problem has errors</source>
         <translation>le problème contient des erreurs</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="114"/>
+        <location filename="../widgets/MainWindow.cpp" line="114" />
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="115"/>
+        <location filename="../widgets/MainWindow.cpp" line="115" />
         <source>&amp;New project</source>
         <translation>&amp;Nouveau projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="126"/>
+        <location filename="../widgets/MainWindow.cpp" line="126" />
         <source>&amp;Open project...</source>
         <translation>&amp;Ouvrir un projet...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="128"/>
-        <location filename="../widgets/MainWindow.cpp" line="295"/>
-        <location filename="../widgets/MainWindow.cpp" line="309"/>
+        <location filename="../widgets/MainWindow.cpp" line="128" />
+        <location filename="../widgets/MainWindow.cpp" line="295" />
+        <location filename="../widgets/MainWindow.cpp" line="309" />
         <source>Open project</source>
         <translation>Ouvrir un projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="128"/>
-        <location filename="../widgets/MainWindow.cpp" line="148"/>
-        <location filename="../widgets/MainWindow.cpp" line="165"/>
+        <location filename="../widgets/MainWindow.cpp" line="128" />
+        <location filename="../widgets/MainWindow.cpp" line="148" />
+        <location filename="../widgets/MainWindow.cpp" line="165" />
         <source>MPC Tuner projects (*.mpcproj)</source>
         <translation>Projets MPC Tuner (*.mpcproj)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="133"/>
+        <location filename="../widgets/MainWindow.cpp" line="133" />
         <source>Open problem &amp;document...</source>
         <translation>Ouvrir un &amp;document de problème...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="135"/>
-        <location filename="../widgets/MainWindow.cpp" line="140"/>
+        <location filename="../widgets/MainWindow.cpp" line="135" />
+        <location filename="../widgets/MainWindow.cpp" line="140" />
         <source>Open problem</source>
         <translation>Ouvrir un problème</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="135"/>
+        <location filename="../widgets/MainWindow.cpp" line="135" />
         <source>Problem documents (*.toml)</source>
         <translation>Documents de problème (*.toml)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="140"/>
+        <location filename="../widgets/MainWindow.cpp" line="140" />
         <source>Cannot read %1</source>
         <translation>Impossible de lire %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="143"/>
+        <location filename="../widgets/MainWindow.cpp" line="143" />
         <source>Open &amp;recent</source>
         <translation>Projets &amp;récents</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="145"/>
+        <location filename="../widgets/MainWindow.cpp" line="145" />
         <source>&amp;Save</source>
         <translation>&amp;Enregistrer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="147"/>
-        <location filename="../widgets/MainWindow.cpp" line="159"/>
-        <location filename="../widgets/MainWindow.cpp" line="361"/>
+        <location filename="../widgets/MainWindow.cpp" line="147" />
+        <location filename="../widgets/MainWindow.cpp" line="159" />
+        <location filename="../widgets/MainWindow.cpp" line="361" />
         <source>Save project</source>
         <translation>Enregistrer le projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="157"/>
-        <location filename="../widgets/MainWindow.cpp" line="367"/>
+        <location filename="../widgets/MainWindow.cpp" line="157" />
+        <location filename="../widgets/MainWindow.cpp" line="367" />
         <source>Saved %1</source>
         <translation>%1 enregistré</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="163"/>
+        <location filename="../widgets/MainWindow.cpp" line="163" />
         <source>Save project &amp;as...</source>
         <translation>Enregistrer le projet &amp;sous...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="164"/>
+        <location filename="../widgets/MainWindow.cpp" line="164" />
         <source>Save project as</source>
         <translation>Enregistrer le projet sous</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="170"/>
+        <location filename="../widgets/MainWindow.cpp" line="170" />
         <source>&amp;Export...</source>
         <translation>E&amp;xporter...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="172"/>
+        <location filename="../widgets/MainWindow.cpp" line="172" />
         <source>Export</source>
         <translation>Exporter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="172"/>
+        <location filename="../widgets/MainWindow.cpp" line="172" />
         <source>Run or open a finished study first.</source>
-        <translation>Lancez ou ouvrez d&apos;abord une étude terminée.</translation>
+        <translation>Lancez ou ouvrez d'abord une étude terminée.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="180"/>
+        <location filename="../widgets/MainWindow.cpp" line="180" />
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="183"/>
+        <location filename="../widgets/MainWindow.cpp" line="183" />
         <source>E&amp;xamples</source>
         <translation>E&amp;xemples</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="184"/>
+        <location filename="../widgets/MainWindow.cpp" line="184" />
         <source>PVTOL aircraft (paper Sec. V)</source>
         <translation>Avion PVTOL (article, sect. V)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="185"/>
+        <location filename="../widgets/MainWindow.cpp" line="185" />
         <source>CSTR reactor</source>
         <translation>Réacteur CSTR</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="187"/>
+        <location filename="../widgets/MainWindow.cpp" line="187" />
         <source>&amp;Study</source>
         <translation>É&amp;tude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="188"/>
+        <location filename="../widgets/MainWindow.cpp" line="188" />
         <source>&amp;Run</source>
         <translation>&amp;Lancer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="190"/>
-        <location filename="../widgets/MainWindow.cpp" line="393"/>
-        <location filename="../widgets/MainWindow.cpp" line="606"/>
+        <location filename="../widgets/MainWindow.cpp" line="190" />
+        <location filename="../widgets/MainWindow.cpp" line="393" />
+        <location filename="../widgets/MainWindow.cpp" line="604" />
         <source>&amp;Pause</source>
         <translation>&amp;Pause</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="192"/>
+        <location filename="../widgets/MainWindow.cpp" line="192" />
         <source>&amp;Cancel</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="194"/>
+        <location filename="../widgets/MainWindow.cpp" line="194" />
         <source>Resume &amp;interrupted study</source>
-        <translation>Reprendre l&apos;étude &amp;interrompue</translation>
+        <translation>Reprendre l'étude &amp;interrompue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="198"/>
+        <location filename="../widgets/MainWindow.cpp" line="198" />
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="200"/>
+        <location filename="../widgets/MainWindow.cpp" line="200" />
         <source>System default</source>
         <translation>Langue du système</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="204"/>
+        <location filename="../widgets/MainWindow.cpp" line="204" />
         <source>Language</source>
         <translation>Langue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="205"/>
+        <location filename="../widgets/MainWindow.cpp" line="205" />
         <source>The language changes the next time the workbench starts.</source>
-        <translation>La langue change au prochain démarrage de l&apos;atelier.</translation>
+        <translation>La langue change au prochain démarrage de l'atelier.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="208"/>
+        <location filename="../widgets/MainWindow.cpp" line="208" />
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="209"/>
+        <location filename="../widgets/MainWindow.cpp" line="209" />
         <source>&amp;About</source>
         <translation>À &amp;propos</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="211"/>
+        <location filename="../widgets/MainWindow.cpp" line="211" />
         <source>About MPC Tuner Workbench</source>
         <translation>À propos de MPC Tuner Workbench</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="212"/>
+        <location filename="../widgets/MainWindow.cpp" line="212" />
         <source>&lt;b&gt;MPC Tuner Workbench&lt;/b&gt; %1&lt;p&gt;Chooses the implementation parameters of a nonlinear MPC controller (updating period, prediction precision, horizon, control parameterization, penalties, iteration limit) so that it is real-time feasible on a target device, keeps its constraints and contracts, certified over random scenarios.&lt;p&gt;Method: M. Alamir, &lt;i&gt;A real-time NMPC tuning package&lt;/i&gt; (the tractable sigma/alpha algorithm, Sec. III).</source>
-        <translation type="unfinished"></translation>
+        <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="220"/>
+        <location filename="../widgets/MainWindow.cpp" line="220" />
         <source>Study</source>
         <translation>Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="258"/>
+        <location filename="../widgets/MainWindow.cpp" line="258" />
         <source>(no project)</source>
         <translation>(pas de projet)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="259"/>
+        <location filename="../widgets/MainWindow.cpp" line="259" />
         <source>%1 - MPC Tuner Workbench</source>
         <translation>%1 - MPC Tuner Workbench</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="293"/>
+        <location filename="../widgets/MainWindow.cpp" line="293" />
         <source>Opened read-only: %1</source>
         <translation>Ouvert en lecture seule : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="340"/>
+        <location filename="../widgets/MainWindow.cpp" line="340" />
         <source>Show study</source>
-        <translation type="unfinished"></translation>
+        <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="404"/>
+        <location filename="../widgets/MainWindow.cpp" line="404" />
         <source>%1: wait for the running job (%2) to finish, or cancel it</source>
         <translation>%1 : attendez la fin de la tâche en cours (%2), ou annulez-la</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="464"/>
-        <location filename="../widgets/MainWindow.cpp" line="468"/>
+        <location filename="../widgets/MainWindow.cpp" line="462" />
+        <location filename="../widgets/MainWindow.cpp" line="466" />
         <source>Calibrate</source>
         <translation>Étalonner</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="478"/>
+        <location filename="../widgets/MainWindow.cpp" line="476" />
         <source>Calibrating this machine (%1 solver)</source>
         <translation>Étalonnage de cette machine (solveur %1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="483"/>
+        <location filename="../widgets/MainWindow.cpp" line="481" />
         <source>This machine has no profile for this problem yet: calibrating it first (once; it is cached), then the study runs</source>
-        <translation>Cette machine n&apos;a pas encore de profil pour ce problème : étalonnage d&apos;abord (une fois ; il est mis en cache), puis l&apos;étude démarre</translation>
+        <translation>Cette machine n'a pas encore de profil pour ce problème : étalonnage d'abord (une fois ; il est mis en cache), puis l'étude démarre</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="485"/>
+        <location filename="../widgets/MainWindow.cpp" line="483" />
         <source>Calibrating this machine...</source>
         <translation>Étalonnage de cette machine...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="502"/>
+        <location filename="../widgets/MainWindow.cpp" line="500" />
         <source>Calibration cancelled</source>
         <translation>Étalonnage annulé</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="502"/>
+        <location filename="../widgets/MainWindow.cpp" line="500" />
         <source>Calibration failed: %1</source>
-        <translation>Échec de l&apos;étalonnage : %1</translation>
+        <translation>Échec de l'étalonnage : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="510"/>
-        <source>This machine&apos;s %1 profile: worst solve predicted within %2 % (p95), margin %3; %4</source>
+        <location filename="../widgets/MainWindow.cpp" line="508" />
+        <source>This machine's %1 profile: worst solve predicted within %2 % (p95), margin %3; %4</source>
         <translation>Profil %1 de cette machine : pire résolution prédite à %2 % près (p95), marge %3 ; %4</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="515"/>
+        <location filename="../widgets/MainWindow.cpp" line="513" />
         <source>not cached</source>
         <translation>non mis en cache</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="516"/>
+        <location filename="../widgets/MainWindow.cpp" line="514" />
         <source>cached in %1</source>
         <translation>en cache dans %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="551"/>
-        <location filename="../widgets/MainWindow.cpp" line="562"/>
-        <location filename="../widgets/MainWindow.cpp" line="570"/>
+        <location filename="../widgets/MainWindow.cpp" line="549" />
+        <location filename="../widgets/MainWindow.cpp" line="560" />
+        <location filename="../widgets/MainWindow.cpp" line="568" />
         <source>Re-certify</source>
         <translation>Recertifier</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="562"/>
+        <location filename="../widgets/MainWindow.cpp" line="560" />
         <source>The study modelled its device; this machine has no profile for the fast solver yet: calibrate it first (Study &gt; Target device &gt; Calibrate).</source>
-        <translation>L&apos;étude modélisait son matériel ; cette machine n&apos;a pas encore de profil pour le solveur rapide : étalonnez-la d&apos;abord (Étude &gt; Matériel cible &gt; Étalonner).</translation>
+        <translation>L'étude modélisait son matériel ; cette machine n'a pas encore de profil pour le solveur rapide : étalonnez-la d'abord (Étude &gt; Matériel cible &gt; Étalonner).</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="607"/>
+        <location filename="../widgets/MainWindow.cpp" line="605" />
         <source>running</source>
         <translation>en cours</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="643"/>
+        <location filename="../widgets/MainWindow.cpp" line="641" />
         <source>Simulating candidate %1</source>
         <translation>Simulation du candidat %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="655"/>
+        <location filename="../widgets/MainWindow.cpp" line="653" />
         <source>Quit</source>
         <translation>Quitter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="656"/>
+        <location filename="../widgets/MainWindow.cpp" line="654" />
         <source>%1 is running. Cancel it and quit? (Everything finished is in the project file; a study resumes.)</source>
-        <translation>%1 est en cours. L&apos;annuler et quitter ? (Tout ce qui est terminé est dans le fichier de projet ; une étude reprend.)</translation>
+        <translation>%1 est en cours. L'annuler et quitter ? (Tout ce qui est terminé est dans le fichier de projet ; une étude reprend.)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="396"/>
+        <location filename="../widgets/MainWindow.cpp" line="396" />
         <source>idle</source>
         <translation>inactif</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="410"/>
-        <location filename="../widgets/MainWindow.cpp" line="415"/>
-        <location filename="../widgets/MainWindow.cpp" line="423"/>
-        <location filename="../widgets/MainWindow.cpp" line="446"/>
+        <location filename="../widgets/MainWindow.cpp" line="410" />
+        <location filename="../widgets/MainWindow.cpp" line="415" />
+        <location filename="../widgets/MainWindow.cpp" line="423" />
+        <location filename="../widgets/MainWindow.cpp" line="444" />
         <source>Run study</source>
-        <translation>Lancer l&apos;étude</translation>
+        <translation>Lancer l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="415"/>
-        <location filename="../widgets/MainWindow.cpp" line="468"/>
+        <location filename="../widgets/MainWindow.cpp" line="415" />
+        <location filename="../widgets/MainWindow.cpp" line="466" />
         <source>The problem has errors; they are listed under the editor.</source>
-        <translation>Le problème contient des erreurs ; elles sont listées sous l&apos;éditeur.</translation>
+        <translation>Le problème contient des erreurs ; elles sont listées sous l'éditeur.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="527"/>
-        <location filename="../widgets/MainWindow.cpp" line="540"/>
-        <location filename="../widgets/MainWindow.cpp" line="542"/>
+        <location filename="../widgets/MainWindow.cpp" line="525" />
+        <location filename="../widgets/MainWindow.cpp" line="538" />
+        <location filename="../widgets/MainWindow.cpp" line="540" />
         <source>Resume study</source>
-        <translation>Reprendre l&apos;étude</translation>
+        <translation>Reprendre l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="587"/>
+        <location filename="../widgets/MainWindow.cpp" line="585" />
         <source>This study may run up to %1 closed loops (%2 candidates, %3 x %4 scenarios), hours to days of computing. Run it?</source>
-        <translation type="unfinished"></translation>
+        <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="594"/>
+        <location filename="../widgets/MainWindow.cpp" line="592" />
         <source> (not run)</source>
         <translation> (non exécutée)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="610"/>
+        <location filename="../widgets/MainWindow.cpp" line="608" />
         <source>Res&amp;ume</source>
         <translation>Rep&amp;rendre</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="611"/>
+        <location filename="../widgets/MainWindow.cpp" line="609" />
         <source>paused</source>
         <translation>en pause</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="620"/>
-        <location filename="../widgets/MainWindow.cpp" line="637"/>
+        <location filename="../widgets/MainWindow.cpp" line="618" />
+        <location filename="../widgets/MainWindow.cpp" line="635" />
         <source>Simulate</source>
         <translation>Simuler</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="641"/>
+        <location filename="../widgets/MainWindow.cpp" line="639" />
         <source>Simulating candidate %1 on %2 scenarios...</source>
         <translation>Simulation du candidat %1 sur %2 scénarios...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="493"/>
+        <location filename="../widgets/MainWindow.cpp" line="491" />
         <source>Candidate %1 simulated</source>
         <translation>Candidat %1 simulé</translation>
     </message>
@@ -618,418 +617,430 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
 <context>
     <name>mpct::gui::ProblemEditor</name>
     <message>
-        <location filename="../widgets/ProblemEditor.cpp" line="72"/>
+        <location filename="../widgets/ProblemEditor.cpp" line="72" />
         <source>line %1, column %2: %3</source>
         <translation>ligne %1, colonne %2 : %3</translation>
     </message>
     <message>
-        <location filename="../widgets/ProblemEditor.cpp" line="98"/>
+        <location filename="../widgets/ProblemEditor.cpp" line="98" />
         <source>Valid: nx = %1, nu = %2, np = %3, nq = %4, nc = %5</source>
         <translation>Valide : nx = %1, nu = %2, np = %3, nq = %4, nc = %5</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/ProblemEditor.cpp" line="105"/>
+        <location filename="../widgets/ProblemEditor.cpp" line="105" />
         <source>%n error(s)</source>
         <translation>
-            <numerusform>%n erreur</numerusform>
-            <numerusform>%n erreurs</numerusform>
-        </translation>
+            <numerusform>%n erreur</numerusform><numerusform>%n erreurs</numerusform></translation>
     </message>
 </context>
 <context>
     <name>mpct::gui::ResultsPanel</name>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="110"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="110" />
         <source>No study yet: set up the problem and the search space, then Study &gt; Run.</source>
-        <translation>Pas encore d&apos;étude : préparez le problème et l&apos;espace de recherche, puis Étude &gt; Lancer.</translation>
+        <translation>Pas encore d'étude : préparez le problème et l'espace de recherche, puis Étude &gt; Lancer.</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="116"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="116" />
         <source>%v / %m</source>
-        <translation type="unfinished"></translation>
+        <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="119"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="119" />
         <source>Excluded configurations vs batch</source>
         <translation>Configurations exclues par lot</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="121"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="121" />
         <source>Why, per batch</source>
         <translation>Pourquoi, par lot</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="128"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="128" />
         <source>Exclusions</source>
         <translation>Exclusions</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="146"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="146" />
         <source>all candidates</source>
         <translation>tous les candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="147"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="147" />
+        <location filename="../widgets/ResultsPanel.cpp" line="425" />
         <source>admissible</source>
         <translation>admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="148"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="148" />
         <source>excluded</source>
         <translation>exclu</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="154"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="154" />
         <source>Show</source>
         <translation>Afficher</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="159"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="159" />
         <source>Candidates</source>
         <translation>Candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="161"/>
         <source>Cost vs worst real-time margin C_RT (admissible settings; click to select)</source>
-        <translation>Coût en fonction de la pire marge temps réel C_RT (réglages admissibles ; cliquer pour choisir)</translation>
+        <translation type="vanished">Coût en fonction de la pire marge temps réel C_RT (réglages admissibles ; cliquer pour choisir)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="163"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="161" />
+        <source>Cost vs computational load (admissible settings; click to select, then Export)</source>
+        <translation>Coût en fonction de la charge de calcul (réglages admissibles ; cliquer pour choisir, puis Exporter)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="162" />
         <source>Trade-off</source>
         <translation>Compromis</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="167"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="166" />
         <source>States (dashed: set-points)</source>
         <translation>États (tirets : consignes)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="167"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="166" />
         <source>Controls (dashed: saturation)</source>
         <translation>Commandes (tirets : saturations)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="168"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="167" />
         <source>Constraint violation (dashed: c_max)</source>
         <translation>Violation des contraintes (tirets : c_max)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="168"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="167" />
         <source>Solver time per update (dashed: budget)</source>
         <translation>Temps de calcul par mise à jour (tirets : budget)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="169"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="168" />
         <source>Open-loop cost J_ol(k)</source>
         <translation>Coût en boucle ouverte J_ol(k)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="178"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="177" />
         <source>Simulate this candidate</source>
         <translation>Simuler ce candidat</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="181"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="180" />
         <source>Runs the selected setting in closed loop on the scenarios of A0 and stores the trajectories</source>
         <translation>Simule le réglage choisi en boucle fermée sur les scénarios de A0 et enregistre les trajectoires</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="189"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="188" />
         <source>Scenarios (select several to overlay)</source>
         <translation>Scénarios (en choisir plusieurs pour superposer)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="194"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="193" />
         <source>Trajectories</source>
         <translation>Trajectoires</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="239"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="238" />
         <source>The closed loops of candidate %1 cannot be shown: %2</source>
-        <translation type="unfinished"></translation>
+        <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="244"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="243" />
         <source>batch %1, scenario %2</source>
         <translation>lot %1, scénario %2</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="269"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="268" />
         <source>Running: phase 1 (dichotomy on A0)...</source>
         <translation>En cours : phase 1 (dichotomie sur A0)...</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="299"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="298" />
         <source>Study %1: %2 admissible of %3 candidates</source>
         <translation>Étude %1 : %2 admissibles sur %3 candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="301"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="300" />
         <source>, 1 distinct setting</source>
         <translation>, 1 réglage distinct</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="301"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="300" />
         <source>, %1 distinct settings</source>
         <translation>, %1 réglages distincts</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="303"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="302" />
         <source> - they reached alpha = 1, the same setting for all, and it failed: on the Study tab, let phase 1 look for the largest admissible alpha</source>
-        <translation> - ils ont atteint alpha = 1, le même réglage pour tous, et il a échoué : dans l&apos;onglet Étude, faites chercher à la phase 1 le plus grand alpha admissible</translation>
+        <translation> - ils ont atteint alpha = 1, le même réglage pour tous, et il a échoué : dans l'onglet Étude, faites chercher à la phase 1 le plus grand alpha admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="327"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="326" />
         <source>, about %1 s left</source>
         <translation>, environ %1 s restantes</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="328"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="327" />
         <source>Running: phase %1, batch %2/%3, %4 evaluations, %5 excluded, %6 s elapsed%7</source>
         <translation>En cours : phase %1, lot %2/%3, %4 évaluations, %5 exclus, %6 s écoulées%7</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="350"/>
-        <location filename="../widgets/ResultsPanel.cpp" line="404"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="349" />
+        <location filename="../widgets/ResultsPanel.cpp" line="404" />
         <source>batch</source>
         <translation>lot</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="350"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="349" />
         <source>excluded configurations</source>
         <translation>configurations exclues</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="377"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="376" />
         <source>real-time</source>
-        <translation type="unfinished"></translation>
+        <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="377"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="376" />
         <source>constraints</source>
-        <translation type="unfinished"></translation>
+        <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="377"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="376" />
         <source>contraction</source>
-        <translation type="unfinished"></translation>
+        <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="377"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="376" />
         <source>numerical failure</source>
         <translation>échec numérique</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="407"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="407" />
         <source>excluded in the batch</source>
         <translation>exclus dans le lot</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="437"/>
-        <source>worst C_RT (negative: margin left)</source>
-        <translation>pire C_RT (négatif : marge restante)</translation>
+        <location filename="../widgets/ResultsPanel.cpp" line="428" />
+        <source>certified front</source>
+        <translation>front certifié</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="438"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="448" />
+        <source>load: worst solve time / budget (1 = the whole budget)</source>
+        <translation>charge : pire temps de résolution / budget (1 = tout le budget)</translation>
+    </message>
+    <message>
+        <source>worst C_RT (negative: margin left)</source>
+        <translation type="vanished">pire C_RT (négatif : marge restante)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="449" />
         <source>cost</source>
         <translation>coût</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="507"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="528" />
         <source>violation</source>
         <translation>violation</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="513"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="534" />
         <source>t_solver [ms]</source>
-        <translation type="unfinished"></translation>
+        <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="516"/>
-        <location filename="../widgets/ResultsPanel.cpp" line="563"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="537" />
+        <location filename="../widgets/ResultsPanel.cpp" line="584" />
         <source>J_ol</source>
-        <translation type="unfinished"></translation>
+        <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="524"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="545" />
         <source>modelled</source>
         <translation>modélisé</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="526"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="547" />
         <source>measured</source>
         <translation>mesuré</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="551"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="572" />
         <source>min</source>
-        <translation type="unfinished"></translation>
+        <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="552"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="573" />
         <source>max</source>
-        <translation type="unfinished"></translation>
+        <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="556"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="577" />
         <source>c_max</source>
-        <translation type="unfinished"></translation>
+        <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="557"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="578" />
         <source>budget dev_acc*tau_u</source>
         <translation>budget dev_acc*tau_u</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="559"/>
-        <location filename="../widgets/ResultsPanel.cpp" line="560"/>
-        <location filename="../widgets/ResultsPanel.cpp" line="561"/>
-        <location filename="../widgets/ResultsPanel.cpp" line="562"/>
-        <location filename="../widgets/ResultsPanel.cpp" line="563"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="580" />
+        <location filename="../widgets/ResultsPanel.cpp" line="581" />
+        <location filename="../widgets/ResultsPanel.cpp" line="582" />
+        <location filename="../widgets/ResultsPanel.cpp" line="583" />
+        <location filename="../widgets/ResultsPanel.cpp" line="584" />
         <source>t [s]</source>
-        <translation type="unfinished"></translation>
+        <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="559"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="580" />
         <source>x</source>
-        <translation type="unfinished"></translation>
+        <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="560"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="581" />
         <source>u</source>
-        <translation type="unfinished"></translation>
+        <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="561"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="582" />
         <source>max_i max(0, c_i)</source>
-        <translation type="unfinished"></translation>
+        <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="562"/>
+        <location filename="../widgets/ResultsPanel.cpp" line="583" />
         <source>ms</source>
-        <translation type="unfinished"></translation>
+        <translation type="unfinished" />
     </message>
 </context>
 <context>
     <name>mpct::gui::SearchSpacePanel</name>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="137"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="137" />
         <source>Component</source>
         <translation>Composante</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="138"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="138" />
         <source>Lower bound</source>
         <translation>Borne inférieure</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="139"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="139" />
         <source>Upper bound</source>
         <translation>Borne supérieure</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="140"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="140" />
         <source>Shape sigma</source>
         <translation>Forme sigma</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="141"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="141" />
         <source>Lower / upper bound</source>
         <translation>Borne inférieure / supérieure</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="142"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="142" />
         <source>Shape</source>
         <translation>Forme</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="144"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="144" />
         <source>kappa (updating period / tau)</source>
         <translation>kappa (période de mise à jour / tau)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="144"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="144" />
         <source>mu_d (prediction precision)</source>
         <translation>mu_d (précision de prédiction)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="144"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="144" />
         <source>N_pred (horizon)</source>
         <translation>N_pred (horizon)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="145"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="145" />
         <source>n_ctr (control instants)</source>
         <translation>n_ctr (instants de commande)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="145"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="145" />
         <source>rho_f (terminal weight)</source>
         <translation>rho_f (poids terminal)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="145"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="145" />
         <source>rho_cstr (constraint weight)</source>
         <translation>rho_cstr (poids des contraintes)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="146"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="146" />
         <source>max_iter (solver iterations)</source>
         <translation>max_iter (itérations du solveur)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="168"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="168" />
         <source>n_ctr rises from n_ctr_min to N_pred(alpha)</source>
         <translation>n_ctr croît de n_ctr_min à N_pred(alpha)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="181"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="181" />
         <source>sigma &gt; 0: pi rises slowly then fast (alpha^sigma); sigma &lt; 0: fast then slowly</source>
-        <translation type="unfinished"></translation>
+        <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="207"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="207" />
         <source>Interpolate rho_f and rho_cstr on a log scale</source>
         <translation>Interpoler rho_f et rho_cstr en échelle logarithmique</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="209"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="209" />
         <source>sigma_max</source>
-        <translation type="unfinished"></translation>
+        <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="230"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="230" />
         <source>Sample candidates</source>
         <translation>Tirer des candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="232"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="232" />
         <source>Show shapes</source>
         <translation>Afficher les formes</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="233"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="233" />
         <source>Curves of</source>
         <translation>Courbes de</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="235"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="235" />
         <source>sampled candidates for</source>
         <translation>candidats tirés pour</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="244"/>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="361"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="244" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="361" />
         <source>pi_i(alpha), each normalised to its range</source>
         <translation>pi_i(alpha), chacune normalisée sur son intervalle</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="249"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="249" />
         <source>Bounds and shapes</source>
         <translation>Bornes et formes</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="386"/>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="386" />
         <source>%1(alpha) for %2 sampled candidates</source>
         <translation>%1(alpha) pour %2 candidats tirés</translation>
     </message>
@@ -1037,303 +1048,308 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
 <context>
     <name>mpct::gui::StudyPanel</name>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="54"/>
+        <location filename="../widgets/StudyPanel.cpp" line="54" />
         <source>thread CPU time</source>
         <translation>temps CPU du fil</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="55"/>
+        <location filename="../widgets/StudyPanel.cpp" line="55" />
         <source>wall time (as in the paper)</source>
-        <translation>temps réel écoulé (comme l&apos;article)</translation>
+        <translation>temps réel écoulé (comme l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="56"/>
+        <location filename="../widgets/StudyPanel.cpp" line="56" />
         <source>deterministic model</source>
         <translation>modèle déterministe</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="58"/>
+        <location filename="../widgets/StudyPanel.cpp" line="58" />
         <source>Gauss-Newton</source>
         <translation>Gauss-Newton</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="59"/>
+        <location filename="../widgets/StudyPanel.cpp" line="59" />
         <source>exact</source>
         <translation>exact</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="60"/>
+        <location filename="../widgets/StudyPanel.cpp" line="60" />
         <source>limited-memory (Ipopt)</source>
         <translation>mémoire limitée (Ipopt)</translation>
     </message>
     <message>
         <source>Worker processes (Ipopt cannot run in two threads of one process)</source>
-        <translation type="vanished">Processus de calcul (Ipopt ne peut pas tourner dans deux fils d&apos;un même processus)</translation>
+        <translation>Processus de calcul (Ipopt ne peut pas tourner dans deux fils d'un même processus)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="63"/>
+        <location filename="../widgets/StudyPanel.cpp" line="63" />
         <source>Ipopt (as in the paper)</source>
-        <translation>Ipopt (comme l&apos;article)</translation>
+        <translation>Ipopt (comme l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="64"/>
+        <location filename="../widgets/StudyPanel.cpp" line="64" />
         <source>fast dense solver (thread-safe)</source>
         <translation>solveur dense rapide (sûr en parallèle)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="65"/>
+        <location filename="../widgets/StudyPanel.cpp" line="65" />
         <source>Draw the solver per candidate (design component)</source>
         <translation>Tirer le solveur de chaque candidat (composante de réglage)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="69"/>
+        <location filename="../widgets/StudyPanel.cpp" line="69" />
         <source>largest real-time alpha (as in the paper)</source>
-        <translation>le plus grand alpha temps réel (comme l&apos;article)</translation>
+        <translation>le plus grand alpha temps réel (comme l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="70"/>
+        <location filename="../widgets/StudyPanel.cpp" line="70" />
         <source>largest admissible alpha</source>
         <translation>le plus grand alpha admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="72"/>
-        <source>What phase 1 looks for on A0. On a fast device the paper&apos;s search stops every candidate at alpha = 1, the same setting for all; the admissible search backs off to a cheaper alpha that also keeps the constraints and the contraction.</source>
-        <translation>Ce que la phase 1 cherche sur A0. Sur une cible rapide, la recherche de l&apos;article arrête chaque candidat à alpha = 1, le même réglage pour tous ; la recherche admissible recule vers un alpha moins coûteux qui respecte aussi les contraintes et la contraction.</translation>
+        <location filename="../widgets/StudyPanel.cpp" line="71" />
+        <source>cost / load front</source>
+        <translation>front coût / charge</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="77"/>
+        <location filename="../widgets/StudyPanel.cpp" line="73" />
+        <source>What phase 1 looks for on A0. On a fast device the paper's search stops every candidate at alpha = 1, the same setting for all; the admissible search backs off to a cheaper alpha that also keeps the constraints and the contraction.</source>
+        <translation>Ce que la phase 1 cherche sur A0. Sur une cible rapide, la recherche de l'article arrête chaque candidat à alpha = 1, le même réglage pour tous ; la recherche admissible recule vers un alpha moins coûteux qui respecte aussi les contraintes et la contraction.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="78" />
         <source>this machine, its profile (calibrated once, then cached)</source>
         <translation>cette machine, son profil (étalonné une fois, puis en cache)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="78"/>
+        <location filename="../widgets/StudyPanel.cpp" line="79" />
         <source>this machine, timed by the clock</source>
-        <translation>cette machine, chronométrée par l&apos;horloge</translation>
+        <translation>cette machine, chronométrée par l'horloge</translation>
     </message>
     <message>
         <source>A device profile (mpctuner calibrate) models the solve times of a device: the verdicts are then the same on every machine and under any load, and dev_acc is relative to that device.</source>
-        <translation type="vanished">Un profil de cible (mpctuner calibrate) modélise les temps de résolution d&apos;une cible : les verdicts sont alors les mêmes sur toute machine et sous toute charge, et dev_acc est relatif à cette cible.</translation>
+        <translation type="vanished">Un profil de cible (mpctuner calibrate) modélise les temps de résolution d'une cible : les verdicts sont alors les mêmes sur toute machine et sous toute charge, et dev_acc est relatif à cette cible.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="79"/>
-        <source>A device profile (mpctuner calibrate) models the solve times of a device: the verdicts are then the same on every machine and under any load, and dev_acc is relative to that device. By default this machine&apos;s own profile, measured once per problem and solver, as the command line does.</source>
-        <translation>Un profil de matériel (mpctuner calibrate) modélise les temps de résolution d&apos;un matériel : les verdicts sont alors les mêmes sur toute machine et sous toute charge, et dev_acc est relatif à ce matériel. Par défaut, le profil de cette machine, mesuré une fois par problème et par solveur, comme en ligne de commande.</translation>
+        <location filename="../widgets/StudyPanel.cpp" line="80" />
+        <source>A device profile (mpctuner calibrate) models the solve times of a device: the verdicts are then the same on every machine and under any load, and dev_acc is relative to that device. By default this machine's own profile, measured once per problem and solver, as the command line does.</source>
+        <translation>Un profil de matériel (mpctuner calibrate) modélise les temps de résolution d'un matériel : les verdicts sont alors les mêmes sur toute machine et sous toute charge, et dev_acc est relatif à ce matériel. Par défaut, le profil de cette machine, mesuré une fois par problème et par solveur, comme en ligne de commande.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="83"/>
+        <location filename="../widgets/StudyPanel.cpp" line="84" />
         <source>Calibrate this machine</source>
         <translation>Étalonner cette machine</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="85"/>
-        <source>Measure this machine running this problem&apos;s solver path (a job with progress; the profile is cached and selected)</source>
+        <location filename="../widgets/StudyPanel.cpp" line="86" />
+        <source>Measure this machine running this problem's solver path (a job with progress; the profile is cached and selected)</source>
         <translation>Mesurer cette machine sur le chemin de résolution de ce problème (une tâche avec progression ; le profil est mis en cache et choisi)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="88"/>
+        <location filename="../widgets/StudyPanel.cpp" line="89" />
         <source>Load profile...</source>
         <translation>Charger un profil...</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="93"/>
-        <location filename="../widgets/StudyPanel.cpp" line="99"/>
+        <location filename="../widgets/StudyPanel.cpp" line="94" />
+        <location filename="../widgets/StudyPanel.cpp" line="100" />
         <source>Device profile</source>
         <translation>Profil de cible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="94"/>
+        <location filename="../widgets/StudyPanel.cpp" line="95" />
         <source>Device profiles (*.toml);;All files (*)</source>
         <translation>Profils de cible (*.toml);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="109"/>
+        <location filename="../widgets/StudyPanel.cpp" line="110" />
         <source>Worker processes for Ipopt (it cannot run in two threads of one process), threads for the fast solver</source>
-        <translation>Processus de calcul pour Ipopt (il ne peut pas tourner dans deux fils d&apos;un processus), fils pour le solveur rapide</translation>
+        <translation>Processus de calcul pour Ipopt (il ne peut pas tourner dans deux fils d'un processus), fils pour le solveur rapide</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="112"/>
+        <location filename="../widgets/StudyPanel.cpp" line="113" />
         <source>Recommended</source>
         <translation>Recommandé</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="114"/>
-        <source>The fast solver and the admissible alpha search: on PVTOL about a minute for the paper-scale study, with useful settings (the command line&apos;s defaults)</source>
-        <translation>Le solveur rapide et la recherche d&apos;alpha admissible : sur le PVTOL environ une minute pour l&apos;étude à l&apos;échelle de l&apos;article, avec des réglages utiles (les valeurs par défaut de la ligne de commande)</translation>
+        <location filename="../widgets/StudyPanel.cpp" line="115" />
+        <source>The fast solver and the admissible alpha search: on PVTOL about a minute for the paper-scale study, with useful settings (the command line's defaults)</source>
+        <translation>Le solveur rapide et la recherche d'alpha admissible : sur le PVTOL environ une minute pour l'étude à l'échelle de l'article, avec des réglages utiles (les valeurs par défaut de la ligne de commande)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="116"/>
+        <location filename="../widgets/StudyPanel.cpp" line="117" />
         <source>Paper (Sec. V)</source>
         <translation>Article (sect. V)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="118"/>
+        <location filename="../widgets/StudyPanel.cpp" line="119" />
         <source>Ipopt and the largest real-time-feasible alpha, as in the paper</source>
-        <translation>Ipopt et le plus grand alpha réalisable en temps réel, comme dans l&apos;article</translation>
+        <translation>Ipopt et le plus grand alpha réalisable en temps réel, comme dans l'article</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="127"/>
+        <location filename="../widgets/StudyPanel.cpp" line="128" />
         <source>Preset</source>
         <translation>Préréglage</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="128"/>
+        <location filename="../widgets/StudyPanel.cpp" line="129" />
         <source>Candidates N_trials</source>
         <translation>Candidats N_trials</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="129"/>
+        <location filename="../widgets/StudyPanel.cpp" line="130" />
         <source>Scenario batches nb</source>
         <translation>Lots de scénarios nb</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="130"/>
+        <location filename="../widgets/StudyPanel.cpp" line="131" />
         <source>Scenarios per batch nsb</source>
         <translation>Scénarios par lot nsb</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="131"/>
+        <location filename="../widgets/StudyPanel.cpp" line="132" />
         <source>Contraction gamma</source>
         <translation>Contraction gamma</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="132"/>
+        <location filename="../widgets/StudyPanel.cpp" line="133" />
         <source>Allowed violation c_max</source>
         <translation>Violation admise c_max</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="133"/>
+        <location filename="../widgets/StudyPanel.cpp" line="134" />
         <source>Target speed-up dev_acc</source>
         <translation>Accélération de la cible dev_acc</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="134"/>
+        <location filename="../widgets/StudyPanel.cpp" line="135" />
         <source>Scenario duration T [s]</source>
-        <translation>Durée d&apos;un scénario T [s]</translation>
+        <translation>Durée d'un scénario T [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="135"/>
+        <location filename="../widgets/StudyPanel.cpp" line="136" />
         <source>Alpha precision eps</source>
         <translation>Précision sur alpha eps</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="136"/>
+        <location filename="../widgets/StudyPanel.cpp" line="137" />
         <source>Phase 1 looks for</source>
         <translation>La phase 1 cherche</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="137"/>
+        <location filename="../widgets/StudyPanel.cpp" line="138" />
         <source>Candidate seed</source>
         <translation>Graine des candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="138"/>
+        <location filename="../widgets/StudyPanel.cpp" line="139" />
         <source>Scenario seed</source>
         <translation>Graine des scénarios</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="139"/>
+        <location filename="../widgets/StudyPanel.cpp" line="140" />
         <source>Target device</source>
-        <translation type="unfinished"></translation>
+        <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="140"/>
+        <location filename="../widgets/StudyPanel.cpp" line="141" />
         <source>Clock</source>
         <translation>Horloge</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="141"/>
+        <location filename="../widgets/StudyPanel.cpp" line="142" />
         <source>Solver</source>
         <translation>Solveur</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="143"/>
+        <location filename="../widgets/StudyPanel.cpp" line="144" />
         <source>Hessian</source>
         <translation>Hessien</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="144"/>
+        <location filename="../widgets/StudyPanel.cpp" line="145" />
         <source>Jobs</source>
         <translation>Processus</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="145"/>
+        <location filename="../widgets/StudyPanel.cpp" line="146" />
         <source>Study settings</source>
-        <translation>Paramètres de l&apos;étude</translation>
+        <translation>Paramètres de l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="152"/>
+        <location filename="../widgets/StudyPanel.cpp" line="153" />
         <source>conservative (unrounded K)</source>
         <translation>prudente (K non arrondi)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="153"/>
-        <source>paper&apos;s Table I</source>
-        <translation>table I de l&apos;article</translation>
+        <location filename="../widgets/StudyPanel.cpp" line="154" />
+        <source>paper's Table I</source>
+        <translation>table I de l'article</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="154"/>
+        <location filename="../widgets/StudyPanel.cpp" line="155" />
         <source>exact binomial</source>
         <translation>binomiale exacte</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="160"/>
+        <location filename="../widgets/StudyPanel.cpp" line="161" />
         <source>Size the batches from (eta, delta)</source>
         <translation>Dimensionner les lots depuis (eta, delta)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="162"/>
+        <location filename="../widgets/StudyPanel.cpp" line="163" />
         <source>Failure probability eta</source>
-        <translation>Probabilité d&apos;échec eta</translation>
+        <translation>Probabilité d'échec eta</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="163"/>
+        <location filename="../widgets/StudyPanel.cpp" line="164" />
         <source>Confidence parameter delta</source>
         <translation>Paramètre de confiance delta</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="164"/>
+        <location filename="../widgets/StudyPanel.cpp" line="165" />
         <source>Admitted failures r</source>
         <translation>Échecs admis r</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="165"/>
+        <location filename="../widgets/StudyPanel.cpp" line="166" />
         <source>Bound</source>
         <translation>Borne</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="166"/>
+        <location filename="../widgets/StudyPanel.cpp" line="167" />
         <source>Scenarios needed</source>
         <translation>Scénarios nécessaires</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="168"/>
+        <location filename="../widgets/StudyPanel.cpp" line="169" />
         <source>Current sizes give</source>
         <translation>Les tailles actuelles donnent</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="169"/>
+        <location filename="../widgets/StudyPanel.cpp" line="170" />
         <source>Certification (paper Table I)</source>
-        <translation>Certification (table I de l&apos;article)</translation>
+        <translation>Certification (table I de l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="251"/>
+        <location filename="../widgets/StudyPanel.cpp" line="252" />
         <source>%1 (%2 solver, margin %3)</source>
-        <translation type="unfinished"></translation>
+        <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="288"/>
+        <location filename="../widgets/StudyPanel.cpp" line="289" />
         <source>With a device profile, solve times are modelled for that device</source>
         <translation>Avec un profil de cible, les temps de résolution sont modélisés pour cette cible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="296"/>
+        <location filename="../widgets/StudyPanel.cpp" line="297" />
         <source>%1 scenarios</source>
         <translation>%1 scénarios</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="300"/>
+        <location filename="../widgets/StudyPanel.cpp" line="301" />
         <source>%1 x %2 = %3 scenarios: with confidence %4, failure probability &lt;= %5 (no failure admitted)</source>
-        <translation>%1 x %2 = %3 scénarios : avec une confiance %4, probabilité d&apos;échec &lt;= %5 (aucun échec admis)</translation>
+        <translation>%1 x %2 = %3 scénarios : avec une confiance %4, probabilité d'échec &lt;= %5 (aucun échec admis)</translation>
     </message>
 </context>
 </TS>

@@ -158,8 +158,7 @@ ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent)
     tl->addWidget(m_table);
     m_tabs->addTab(tablePage, tr("Candidates"));
 
-    m_tradeOff = makeChart(tr("Cost vs worst real-time margin C_RT (admissible settings; click to select)"));
-    m_tradeOff->legend()->hide();
+    m_tradeOff = makeChart(tr("Cost vs computational load (admissible settings; click to select, then Export)"));
     m_tabs->addTab(viewOf(m_tradeOff, this), tr("Trade-off"));
 
     auto* trajPage = new QWidget(this);
@@ -420,52 +419,73 @@ void ResultsPanel::drawTradeOff()
         m_tradeOff->removeAxis(a);
         delete a; // removeAxis hands the axis back to us
     }
+    // Every admissible setting as a point (load = worst solve time / budget, C_RT + 1), and the
+    // certified front through the ones no other beats in both cost and load.
     m_points = new QScatterSeries();
+    m_points->setName(tr("admissible"));
     m_points->setMarkerSize(10);
+    m_front = new QLineSeries();
+    m_front->setName(tr("certified front"));
+    m_front->setPointsVisible(true);
     double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
     QList<int> indices;
     for (const auto& c : m_model->candidates())
         if (c.status == Candidate::Status::Admissible) {
-            m_points->append(c.worstCRT, c.meanCost());
+            m_points->append(c.load(), c.meanCost());
             indices.push_back(c.index);
-            x0 = std::min(x0, c.worstCRT);
-            x1 = std::max(x1, c.worstCRT);
+            x0 = std::min(x0, c.load());
+            x1 = std::max(x1, c.load());
             y0 = std::min(y0, c.meanCost());
             y1 = std::max(y1, c.meanCost());
         }
+    QList<int> frontIndices;
+    for (const Candidate* c : certifiedFront(m_model->candidates())) {
+        m_front->append(c->load(), c->meanCost());
+        frontIndices.push_back(c->index);
+    }
     auto* ax = new QValueAxis();
     auto* ay = new QValueAxis();
-    ax->setTitleText(tr("worst C_RT (negative: margin left)"));
+    ax->setTitleText(tr("load: worst solve time / budget (1 = the whole budget)"));
     ay->setTitleText(tr("cost"));
     if (indices.isEmpty()) {
-        x0 = -1;
-        x1 = 0;
+        x0 = 0;
+        x1 = 1;
         y0 = 0;
         y1 = 1;
     }
-    const double px = std::max(0.05, 0.1 * (x1 - x0)), py = std::max(1e-9, 0.1 * (y1 - y0)) + 1e-6 * std::fabs(y1);
-    ax->setRange(x0 - px, x1 + px);
+    const double px = std::max(1e-6, 0.1 * (x1 - x0)) + 1e-3 * std::fabs(x1),
+                 py = std::max(1e-9, 0.1 * (y1 - y0)) + 1e-6 * std::fabs(y1);
+    ax->setRange(std::max(0.0, x0 - px), x1 + px);
     ay->setRange(y0 - py, y1 + py);
     m_tradeOff->addAxis(ax, Qt::AlignBottom);
     m_tradeOff->addAxis(ay, Qt::AlignLeft);
     m_tradeOff->addSeries(m_points);
-    m_points->attachAxis(ax);
-    m_points->attachAxis(ay);
-    connect(m_points, &QScatterSeries::clicked, this, [this, indices](const QPointF& p) {
-        // The clicked point: the nearest in screen-independent normalised distance.
-        const auto pts = m_points->points();
-        int best = -1;
-        double d = 1e300;
-        for (int i = 0; i < pts.size(); ++i) {
-            const double dd = std::hypot(pts[i].x() - p.x(), (pts[i].y() - p.y()) / std::max(1.0, std::fabs(p.y())));
-            if (dd < d) {
-                d = dd;
-                best = i;
+    m_tradeOff->addSeries(m_front);
+    for (QXYSeries* s : {static_cast<QXYSeries*>(m_points), static_cast<QXYSeries*>(m_front)}) {
+        s->attachAxis(ax);
+        s->attachAxis(ay);
+    }
+    m_tradeOff->legend()->setVisible(frontIndices.size() > 1);
+    // The clicked point: the nearest of the series, in axis-normalised distance.
+    auto pick = [this, ax, ay](QXYSeries* series, const QList<int>& idx) {
+        return [this, series, idx, ax, ay](const QPointF& p) {
+            const auto pts = series->points();
+            const double sx = std::max(1e-300, ax->max() - ax->min()), sy = std::max(1e-300, ay->max() - ay->min());
+            int best = -1;
+            double d = 1e300;
+            for (int i = 0; i < pts.size(); ++i) {
+                const double dd = std::hypot((pts[i].x() - p.x()) / sx, (pts[i].y() - p.y()) / sy);
+                if (dd < d) {
+                    d = dd;
+                    best = i;
+                }
             }
-        }
-        if (best >= 0)
-            selectCandidate(indices[best]);
-    });
+            if (best >= 0)
+                selectCandidate(idx[best]);
+        };
+    };
+    connect(m_points, &QScatterSeries::clicked, this, pick(m_points, indices));
+    connect(m_front, &QLineSeries::clicked, this, pick(m_front, frontIndices));
 }
 
 void ResultsPanel::drawTrajectories()

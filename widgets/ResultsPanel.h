@@ -21,6 +21,7 @@ class QListWidget;
 class QProgressBar;
 class QPushButton;
 class QScatterSeries;
+class QLineSeries;
 class QSortFilterProxyModel;
 class QTableView;
 class QTabWidget;
@@ -86,6 +87,7 @@ private:
     QComboBox* m_filter;
     QChart* m_tradeOff;
     QScatterSeries* m_points = nullptr;
+    QLineSeries* m_front = nullptr; ///< the certified front (design/Study.h certifiedFront)
     QListWidget* m_scenarios;
     QPushButton* m_simulate;
     bool m_simulationAllowed = true;

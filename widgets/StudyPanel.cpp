@@ -68,6 +68,7 @@ StudyPanel::StudyPanel(QWidget* parent) : QWidget(parent)
     m_alphaSearch->setObjectName("alphaSearch");
     m_alphaSearch->addItem(tr("largest real-time alpha (as in the paper)"), static_cast<int>(AlphaSearch::RealTime));
     m_alphaSearch->addItem(tr("largest admissible alpha"), static_cast<int>(AlphaSearch::Admissible));
+    m_alphaSearch->addItem(tr("cost / load front"), static_cast<int>(AlphaSearch::Front));
     m_alphaSearch->setToolTip(
         tr("What phase 1 looks for on A0. On a fast device the paper's search stops every candidate at "
            "alpha = 1, the same setting for all; the admissible search backs off to a cheaper alpha "

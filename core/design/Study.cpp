@@ -30,8 +30,8 @@ void StudyOptions::validate() const
     need(recertified.size() <= 1, "a re-certification holds one setting");
     if (!recertified.empty()) {
         recertified.front().pi.validate();
-        need(recertified.front().index >= 0 && recertified.front().index < nTrials,
-             "the re-certified candidate's index must be below the number of trials");
+        need(recertified.front().index >= 0 && recertified.front().index < maxCandidates(),
+             "the re-certified candidate's index must be below the number of settings the study may certify");
         need(!sampleSolver, "a re-certification runs one solver");
     }
     eval.checkDevices("");
@@ -42,6 +42,52 @@ void StudyOptions::validate() const
                                             toString(k) + " (calibrate it: mpctuner calibrate --solver " + toString(k) +
                                             ")");
     }
+}
+
+long long StudyOptions::maxCandidates() const
+{
+    // The front's grid: alpha_hat, alpha_hat - eps, ..., and 0: at most floor(1 / eps) + 2 points.
+    const long long perSigma = alphaSearch == AlphaSearch::Front ? static_cast<long long>(1.0 / eps) + 2 : 1;
+    return static_cast<long long>(nTrials) * perSigma;
+}
+
+int certificateTrials(const StudyOptions& options, const std::vector<Candidate>& candidates)
+{
+    return std::max(options.nTrials, static_cast<int>(candidates.size()));
+}
+
+std::vector<size_t> nonDominated(const std::vector<std::pair<double, double>>& costLoad)
+{
+    std::vector<size_t> out;
+    for (size_t i = 0; i < costLoad.size(); ++i) {
+        const auto [ci, li] = costLoad[i];
+        bool dominated = false;
+        for (size_t j = 0; j < costLoad.size() && !dominated; ++j) {
+            const auto [cj, lj] = costLoad[j];
+            dominated = cj <= ci && lj <= li && (cj < ci || lj < li);
+        }
+        if (!dominated)
+            out.push_back(i);
+    }
+    return out;
+}
+
+std::vector<const Candidate*> certifiedFront(const std::vector<Candidate>& candidates)
+{
+    std::vector<const Candidate*> admissible;
+    std::vector<std::pair<double, double>> points;
+    for (const Candidate& c : candidates)
+        if (c.status == Candidate::Status::Admissible) {
+            admissible.push_back(&c);
+            points.emplace_back(c.meanCost(), c.load());
+        }
+    std::vector<const Candidate*> front;
+    for (size_t i : nonDominated(points))
+        front.push_back(admissible[i]);
+    std::stable_sort(front.begin(), front.end(), [](const Candidate* a, const Candidate* b) {
+        return a->load() != b->load() ? a->load() < b->load() : a->meanCost() < b->meanCost();
+    });
+    return front;
 }
 
 std::vector<SolverKind> StudyOptions::solvers() const
@@ -180,13 +226,26 @@ namespace {
 struct Dichotomy {
     /// AtZero, AtOne, Bisect: the paper's real-time dichotomy. Scan (admissible search only):
     /// from the real-time alpha down in steps of eps, the first alpha that passes everything.
-    enum class Stage { AtZero, AtOne, Bisect, Scan, Done } stage = Stage::AtZero;
+    /// Grid (front search only): every alpha from the real-time one down to 0 in steps of eps.
+    enum class Stage { AtZero, AtOne, Bisect, Scan, Grid, Done } stage = Stage::AtZero;
     double lo = 0.0, hi = 1.0;
     double pending = 0.0;       ///< alpha of the outstanding request
     BatchEvaluation atLo;       ///< outcome at lo (real-time feasible)
     BatchEvaluation atRealTime; ///< the failing outcome at the real-time alpha, while scanning
     double realTimeAlpha = 0.0;
+    std::vector<std::pair<double, BatchEvaluation>> grid; ///< front search: (alpha, outcome on A0)
 };
+
+/// Mean closed-loop cost and load (worst C_RT + 1) of an outcome.
+std::pair<double, double> costLoadOf(const BatchEvaluation& e)
+{
+    double cost = 0.0, worst = -1e300;
+    for (const auto& s : e.scenarios) {
+        cost += s.cost;
+        worst = std::max(worst, s.cRT);
+    }
+    return {e.scenarios.empty() ? 0.0 : cost / static_cast<double>(e.scenarios.size()), worst + 1.0};
+}
 
 void absorb(Candidate& c, const BatchEvaluation& e)
 {
@@ -306,6 +365,13 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
     // ---------------- phase 1: dichotomy on A0 ----------------
     std::vector<Dichotomy> dich(static_cast<size_t>(n));
     const bool admissibleSearch = o.alphaSearch == AlphaSearch::Admissible;
+    const bool frontSearch = o.alphaSearch == AlphaSearch::Front;
+    struct Extra {
+        int sigma;
+        double alpha;
+        BatchEvaluation onA0;
+    };
+    std::vector<Extra> frontExtra; // the front's further settings, added after phase 1 (in sigma order)
     prog.phase = 1;
     if (recertification) {
         // No dichotomy: the setting is fixed; A0 with every condition, then phase 2 as usual.
@@ -330,12 +396,13 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
             Dichotomy& d = dich[static_cast<size_t>(i)];
             if (d.stage == Dichotomy::Stage::Done)
                 continue;
-            if (d.stage != Dichotomy::Stage::Scan)
+            const bool everyCondition = d.stage == Dichotomy::Stage::Scan || d.stage == Dichotomy::Stage::Grid;
+            if (!everyCondition)
                 d.pending = d.stage == Dichotomy::Stage::AtZero  ? 0.0
                             : d.stage == Dichotomy::Stage::AtOne ? 1.0
                                                                  : 0.5 * (d.lo + d.hi);
             reqs.push_back(EvalRequest{piOf(sigmas[static_cast<size_t>(i)], d.pending, o.bounds), 0,
-                                       d.stage == Dichotomy::Stage::Scan ? EvalMode::All : EvalMode::RealTime,
+                                       everyCondition ? EvalMode::All : EvalMode::RealTime,
                                        res.candidates[static_cast<size_t>(i)].solver});
             owners.push_back(i);
         }
@@ -398,10 +465,63 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
                     d.pending = std::max(0.0, d.pending - o.eps);
                 }
                 break;
+            case Dichotomy::Stage::Grid:
+                d.grid.emplace_back(d.pending, e);
+                finished = d.pending <= 0.0;
+                d.pending = std::max(0.0, d.pending - o.eps);
+                break;
             case Dichotomy::Stage::Done: break;
             }
             if (!finished)
                 continue;
+            if (frontSearch && d.stage != Dichotomy::Stage::Grid) {
+                // The real-time interval is [0, lo]: its eps grid from the top (lo's outcome is
+                // complete: it was real-time, so nothing stopped it early).
+                d.stage = Dichotomy::Stage::Grid;
+                d.realTimeAlpha = d.lo;
+                d.atRealTime = d.atLo;
+                d.grid.emplace_back(d.lo, d.atLo);
+                d.pending = std::max(0.0, d.lo - o.eps);
+                if (d.lo > 0.0)
+                    continue;
+            }
+            if (frontSearch) {
+                // The settings that pass A0 and that no other of this sigma dominates; identical
+                // settings (the integer components round alike) once, the highest alpha's.
+                std::vector<std::pair<double, double>> points;
+                std::vector<size_t> passing;
+                std::vector<EvaluationCache::Key> keys;
+                for (size_t g = 0; g < d.grid.size(); ++g) {
+                    const auto key = EvaluationCache::keyOf(
+                        EvalRequest{piOf(c.sigma, d.grid[g].first, o.bounds), 0, EvalMode::All, c.solver});
+                    if (d.grid[g].second.firstFailure() >= 0 || std::find(keys.begin(), keys.end(), key) != keys.end())
+                        continue;
+                    keys.push_back(key);
+                    passing.push_back(g);
+                    points.push_back(costLoadOf(d.grid[g].second));
+                }
+                d.stage = Dichotomy::Stage::Done;
+                const std::vector<size_t> kept = nonDominated(points);
+                if (kept.empty()) {
+                    c.alphaHat = d.realTimeAlpha;
+                    c.pi = piOf(c.sigma, c.alphaHat, o.bounds);
+                    const int bad = d.atRealTime.firstFailure();
+                    exclude(c, 0, bad, d.atRealTime.scenarios[static_cast<size_t>(bad)].failedCondition(), c.alphaHat);
+                    continue;
+                }
+                for (size_t m = 0; m < kept.size(); ++m) {
+                    const auto& [alpha, outcome] = d.grid[passing[kept[m]]];
+                    if (m == 0) {
+                        c.alphaHat = alpha;
+                        c.pi = piOf(c.sigma, alpha, o.bounds);
+                        c.status = Candidate::Status::Admissible;
+                        absorb(c, outcome);
+                    } else {
+                        frontExtra.push_back({owners[k], alpha, outcome});
+                    }
+                }
+                continue;
+            }
             if (admissibleSearch && d.stage != Dichotomy::Stage::Scan && d.atLo.firstFailure() >= 0 && d.lo > 0.0) {
                 d.stage = Dichotomy::Stage::Scan;
                 d.realTimeAlpha = d.lo;
@@ -426,6 +546,23 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
             obs->candidatesUpdated(res.candidates);
         }
     }
+    // The front's further settings become candidates of their own, numbered after the sigma, in
+    // the order of their sigma and then of decreasing alpha (the same on every run and resume).
+    std::stable_sort(frontExtra.begin(), frontExtra.end(),
+                     [](const Extra& a, const Extra& b) { return a.sigma < b.sigma; });
+    for (const Extra& x : frontExtra) {
+        Candidate c;
+        c.index = static_cast<int>(res.candidates.size());
+        c.sigma = res.candidates[static_cast<size_t>(x.sigma)].sigma;
+        c.solver = res.candidates[static_cast<size_t>(x.sigma)].solver;
+        c.alphaHat = x.alpha;
+        c.pi = piOf(c.sigma, x.alpha, o.bounds);
+        c.status = Candidate::Status::Admissible;
+        absorb(c, x.onA0);
+        res.candidates.push_back(c);
+    }
+    if (!frontExtra.empty() && obs)
+        obs->candidatesUpdated(res.candidates);
     res.excludedAfterBatch[0] = excludedCount();
     if (obs)
         obs->batchFinished(0, res.excludedAfterBatch[0]);
@@ -461,7 +598,8 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
             obs->candidatesUpdated(res.candidates);
         }
     }
-    res.certifiedEta = certifiedEta(res.scenariosPerSurvivor, o.nTrials, o.delta, o.admittedFailures, o.certification);
+    res.certifiedEta = certifiedEta(res.scenariosPerSurvivor, certificateTrials(o, res.candidates), o.delta,
+                                    o.admittedFailures, o.certification);
     return res;
 }
 

@@ -31,12 +31,19 @@ enum class AlphaSearch {
     /// off to a cheaper alpha instead. A scan, not a bisection: in PVTOL both ends fail (too
     /// crude at alpha = 0, rho_f too high at alpha = 1) and the admissible band is in between.
     Admissible,
+    /// Beyond the paper: a cost / computation front instead of one setting per sigma. After
+    /// the real-time dichotomy, A0 is evaluated with every condition on the eps grid inside the
+    /// real-time interval (alpha_hat, alpha_hat - eps, ..., 0), and every setting that passes and
+    /// is not dominated in (mean cost on A0, load on A0) goes on to phase 2. On a fast device,
+    /// where alpha = 1 is real-time for everything, this keeps the cheaper settings that leave
+    /// the target's CPU to the rest of its software.
+    Front,
 };
 template <>
 struct EnumNames<AlphaSearch> {
     static constexpr const char* what = "alpha search";
-    static constexpr std::pair<AlphaSearch, const char*> names[] = {{AlphaSearch::RealTime, "realtime"},
-                                                                    {AlphaSearch::Admissible, "admissible"}};
+    static constexpr std::pair<AlphaSearch, const char*> names[] = {
+        {AlphaSearch::RealTime, "realtime"}, {AlphaSearch::Admissible, "admissible"}, {AlphaSearch::Front, "front"}};
 };
 
 /// How large a study may be: far beyond what runs in a day, small enough to fit in memory.
@@ -69,6 +76,8 @@ struct Candidate {
     int dichotomyEvaluations = 0; ///< phase-1 evaluations requested (cache hits included)
 
     double meanCost() const { return scenariosPassed ? cumulatedCost / scenariosPassed : 0.0; }
+    /// Computational load: the worst solve time over its budget (C_RT + 1) on the scenarios passed.
+    double load() const { return worstCRT + 1.0; }
     bool operator==(const Candidate&) const = default;
 };
 
@@ -105,7 +114,14 @@ struct StudyOptions {
     void validate() const;
     /// The solvers the candidates run: eval.solverKind, or both with sampleSolver.
     std::vector<SolverKind> solvers() const;
+    /// How many settings the study may certify: one per sigma, or with the front search one per
+    /// point of the eps grid per sigma. A stored study with more is damaged.
+    long long maxCandidates() const;
 };
+
+/// The N_trials of the certificate a study states: every setting that entered phase 2 counts
+/// (with the front search a sigma can give several), and never fewer than the sigma sampled.
+int certificateTrials(const StudyOptions& options, const std::vector<Candidate>& candidates);
 
 /// The defaults of the command line, `make run` and the workbench: the fast solver and the
 /// admissible alpha search (on PVTOL, with this machine's profile, about a minute for the
@@ -195,6 +211,14 @@ struct StudyResult {
 
 /// The admissible candidates of `candidates`, lowest mean cost first (ties in index order).
 std::vector<const Candidate*> admissibleByCost(const std::vector<Candidate>& candidates);
+
+/// Indices of the points (cost, load) that no other point dominates (no higher cost and no
+/// higher load, one of them lower), in the order given; equal points are all kept.
+std::vector<size_t> nonDominated(const std::vector<std::pair<double, double>>& costLoad);
+
+/// The certified front: the admissible candidates no other admissible one dominates in (mean
+/// cost, load), lowest load first; for each load level, the cheapest certified setting.
+std::vector<const Candidate*> certifiedFront(const std::vector<Candidate>& candidates);
 
 /// Identical settings among `settings` (the same effective pi and solver, as the evaluation
 /// cache keys them: several sigma can reach one setting), each once, in order, with how many of

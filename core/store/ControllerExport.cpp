@@ -562,7 +562,7 @@ void mpct_model_dynamics(const double* x, const double* u, const double* p, cons
       << "With confidence " << shortNumber(1 - x.options.delta) << ", the probability that a scenario drawn as below "
       << "fails one of the three conditions is at most eta = " << shortNumber(x.certifiedEta) << " ("
       << toString(x.options.certification) << " bound, " << x.scenariosPerSurvivor
-      << " scenarios, N_trials = " << x.options.nTrials << ", r = " << x.options.admittedFailures
+      << " scenarios, N_trials = " << x.certificateTrials << ", r = " << x.options.admittedFailures
       << "). Over the scenarios of the study this setting had a mean closed-loop cost of " << shortNumber(c.meanCost())
       << " and worst indicators C_RT = " << shortNumber(c.worstCRT) << ", C_gamma = " << shortNumber(c.worstCGamma)
       << ", C_cstr = " << shortNumber(c.worstCCstr) << ". The conditions, over T = " << shortNumber(sim.T)

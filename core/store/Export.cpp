@@ -221,13 +221,15 @@ ExportContext exportContext(const StudyRecord& record, long sid)
 {
     const StoredStudy& st = record.study;
     const long n = static_cast<long>(st.options.nBatches) * st.options.batchSize;
+    const int trials = certificateTrials(st.options, record.candidates);
     return ExportContext{
         record.problem,
         record.stored.hash,
         sid,
         st.options,
         n,
-        certifiedEta(n, st.options.nTrials, st.options.delta, st.options.admittedFailures, st.options.certification)};
+        certifiedEta(n, trials, st.options.delta, st.options.admittedFailures, st.options.certification),
+        trials};
 }
 
 const Candidate& chooseCandidate(const StudyRecord& record, long sid, int candidate)

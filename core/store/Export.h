@@ -21,6 +21,7 @@ struct ExportContext {
     const StudyOptions& options;
     long scenariosPerSurvivor = 0;
     double certifiedEta = 1.0;
+    int certificateTrials = 0; ///< the certificate's N_trials (design/Study.h)
 };
 
 /// `v` as the exports' prose prints it (%g).

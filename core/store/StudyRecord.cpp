@@ -82,14 +82,16 @@ StudyRecord loadStudy(const ProjectStore& store, long studyId)
     }
 
     r.candidates = store.candidates(studyId);
-    c.need(r.candidates.size() <= static_cast<size_t>(o.nTrials), "candidates", c.studyRow(),
-           count(r.candidates.size(), "candidates") + " stored, the study has " + std::to_string(o.nTrials));
+    const long long maxCandidates = o.maxCandidates(); // one per sigma; the front search can certify more
+    const std::string most = std::to_string(maxCandidates);
+    c.need(static_cast<long long>(r.candidates.size()) <= maxCandidates, "candidates", c.studyRow(),
+           count(r.candidates.size(), "candidates") + " stored, the study can have at most " + most);
     const long scenarios = static_cast<long>(o.nBatches) * o.batchSize;
     std::set<int> seen;
     for (const Candidate& k : r.candidates) {
         const std::string row = c.studyRow("idx " + std::to_string(k.index));
-        c.need(k.index < o.nTrials && seen.insert(k.index).second, "candidates", row,
-               "index out of range or repeated (the study has " + std::to_string(o.nTrials) + " candidates)");
+        c.need(k.index >= 0 && k.index < maxCandidates && seen.insert(k.index).second, "candidates", row,
+               "index out of range or repeated (the study can have at most " + most + " candidates)");
         for (int s : k.sigma)
             c.need(s != 0 && s >= -o.bounds.sigmaMax && s <= o.bounds.sigmaMax, "candidates", row,
                    "sigma " + std::to_string(s) + " is outside {-sigma_max..-1, 1..sigma_max}");
@@ -105,9 +107,9 @@ StudyRecord loadStudy(const ProjectStore& store, long studyId)
     c.need(r.excludedAfterBatch.size() <= static_cast<size_t>(o.nBatches), "exclusions", c.studyRow(),
            count(r.excludedAfterBatch.size(), "batches") + " recorded, the study has " + std::to_string(o.nBatches));
     for (size_t b = 0; b < r.excludedAfterBatch.size(); ++b)
-        c.need(r.excludedAfterBatch[b] >= 0 && r.excludedAfterBatch[b] <= o.nTrials, "exclusions",
+        c.need(r.excludedAfterBatch[b] >= 0 && r.excludedAfterBatch[b] <= maxCandidates, "exclusions",
                c.studyRow("batch " + std::to_string(b)),
-               std::to_string(r.excludedAfterBatch[b]) + " excluded of " + std::to_string(o.nTrials) + " candidates");
+               std::to_string(r.excludedAfterBatch[b]) + " excluded of at most " + most + " candidates");
     return r;
 }
 

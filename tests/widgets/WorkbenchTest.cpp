@@ -33,6 +33,7 @@
 #include <QProcess>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScatterSeries>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QSpinBox>
@@ -596,6 +597,52 @@ private slots:
                  qPrintable(err));
         QVERIFY(QFile::exists(tmpPath("fast-ctrl") + "/mpct_controller.c"));
         QVERIFY(w.results()->model()->rowCount() == 1); // the re-certification's study is shown
+    }
+
+    void theTradeOffChartDrawsTheCertifiedFrontAndAClickSelectsItsSetting()
+    {
+        // A front study written by the command line, opened in the workbench.
+        const QString path = tmpPath("front.mpcproj");
+        QProcess cli;
+        cli.start(QString(MPCT_BINARY_DIR) + "/app/mpctuner",
+                  {"study", QString(MPCT_SOURCE_DIR) + "/resources/examples/pvtol.toml", "--trials", "12", "--batches",
+                   "2", "--batch-size", "3", "--clock", "model", "--solver", "fast", "--alpha-search", "front",
+                   "--project", path});
+        QVERIFY(cli.waitForFinished(120000));
+        QCOMPARE(cli.exitCode(), 0);
+        MainWindow w;
+        QVERIFY(w.openProject(path));
+        const StudyRecord record = loadStudy(*w.store(), w.studyId());
+        const auto front = certifiedFront(record.candidates);
+        QVERIFY2(front.size() >= 2, "the study's front has fewer than two settings: nothing to compare");
+        QLineSeries* line = nullptr;
+        QScatterSeries* all = nullptr;
+        for (QAbstractSeries* s : w.results()->tradeOffChart()->series()) {
+            if (s->name() == "certified front")
+                line = qobject_cast<QLineSeries*>(s);
+            if (s->name() == "admissible")
+                all = qobject_cast<QScatterSeries*>(s);
+        }
+        QVERIFY(line && all);
+        QCOMPARE(line->count(), static_cast<int>(front.size()));
+        QCOMPARE(all->count(), static_cast<int>(admissibleByCost(record.candidates).size()));
+        for (int i = 0; i < line->count(); ++i) {
+            QCOMPARE(line->at(i).x(), front[static_cast<size_t>(i)]->load());
+            QCOMPARE(line->at(i).y(), front[static_cast<size_t>(i)]->meanCost());
+        }
+        // A click next to the front's last point selects that setting (the table follows), which
+        // Export then writes.
+        const QPointF last = line->at(line->count() - 1);
+        emit line->clicked(QPointF(last.x() * 1.0001, last.y()));
+        QCOMPARE(w.results()->selectedCandidate(), front.back()->index);
+        QString err;
+        const QString out = tmpPath("front-point.json");
+        QVERIFY2(ExportDialog::exportTo(*w.store(), w.studyId(), ExportFormat::SettingJson,
+                                        w.results()->selectedCandidate(), out, &err),
+                 qPrintable(err));
+        QFile json(out);
+        QVERIFY(json.open(QIODevice::ReadOnly));
+        QVERIFY(json.readAll().contains(QByteArray("\"max_iter\": ") + QByteArray::number(front.back()->pi.max_iter)));
     }
 
     void damagedProjectsAreRefusedWithoutAborting()

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <functional>
+#include <set>
 
 using namespace mpct;
 
@@ -541,4 +542,124 @@ TEST(Recertification, OneFixedSettingOnEveryBatchWithAllConditions)
     EXPECT_EQ(all.candidates.front().scenariosPassed, 16);
     o.recertified.push_back(from);
     EXPECT_THROW(o.validate(), std::invalid_argument);
+}
+
+namespace {
+
+/// The front test's landscape over alpha (= rho_f): real-time up to 0.7, constraints violated
+/// in (0.5, 0.6), cost falling with alpha except a bump on (0.25, 0.45) that makes those
+/// settings dominated by cheaper-to-compute ones, load rising with alpha.
+ScenarioOutcome frontLandscape(double a, int, int s)
+{
+    ScenarioOutcome o = ok(10.0 - 8.0 * a + (a > 0.25 && a < 0.45 ? 5.0 : 0.0) + 0.01 * s);
+    o.realTime = a <= 0.7;
+    o.constraints = !(a > 0.5 && a < 0.6);
+    o.cRT = a - 0.8; // load = C_RT + 1 = 0.2 + a
+    return o;
+}
+
+} // namespace
+
+TEST(FrontSearch, PhaseTwoGetsExactlyTheNonDominatedSettingsOfA0)
+{
+    Fake f;
+    f.decide = frontLandscape;
+    SerialExecutor ex(f);
+    EvaluationCache cache;
+    StudyOptions o = options(1, 3, 0.1);
+    o.alphaSearch = AlphaSearch::Front;
+    const StudyResult r = runStudy(o, {ones()}, ex, cache);
+
+    // Every A0 evaluation with every condition, recomputed from the landscape: the settings that
+    // pass, and among them the ones no other beats in both mean cost and load.
+    // The grid's top is the dichotomy's largest real-time alpha (its outcome, evaluated in
+    // real-time mode, is complete); below it every point is evaluated with every condition.
+    double top = 0.0;
+    for (const EvalRequest& call : f.calls)
+        if (call.batch == 0 && call.mode == EvalMode::RealTime && call.pi.rho_f <= 0.7)
+            top = std::max(top, call.pi.rho_f);
+    std::vector<std::pair<double, std::pair<double, double>>> passing; // alpha, (cost, load)
+    for (const EvalRequest& call : f.calls) {
+        const double a = call.pi.rho_f;
+        if (call.batch != 0 || (call.mode == EvalMode::RealTime && a != top))
+            continue;
+        bool pass = true;
+        double cost = 0;
+        for (int s = 0; s < f.batchSize; ++s) {
+            pass = pass && frontLandscape(a, 0, s).success();
+            cost += frontLandscape(a, 0, s).cost / f.batchSize;
+        }
+        if (pass && std::none_of(passing.begin(), passing.end(), [&](const auto& p) { return p.first == a; }))
+            passing.push_back({a, {cost, 0.2 + a}});
+    }
+    std::set<double> expected;
+    for (const auto& [a, cl] : passing) {
+        const bool dominated = std::any_of(passing.begin(), passing.end(), [&](const auto& p) {
+            return p.second.first <= cl.first && p.second.second <= cl.second && p.second != cl;
+        });
+        if (!dominated)
+            expected.insert(a);
+    }
+    std::set<double> got;
+    for (const Candidate& c : r.candidates) {
+        EXPECT_EQ(c.status, Candidate::Status::Admissible) << c.alphaHat; // all pass phase 2 here
+        EXPECT_EQ(c.batchesPassed, 3);
+        EXPECT_EQ(c.pi.rho_f, c.alphaHat);
+        got.insert(c.alphaHat);
+    }
+    EXPECT_EQ(got, expected);
+    // By hand: the dichotomy ends at 0.6875 (0, 1, 0.5, 0.75, 0.625, 0.6875), the grid is 0.6875,
+    // 0.5875, ..., 0.0875, 0; 0.5875 violates the constraints, 0.2875 and 0.3875 sit on the cost
+    // bump, and each of the other five is cheaper than every point of lower load.
+    EXPECT_EQ(top, 0.6875);
+    ASSERT_EQ(expected.size(), 5u);
+    const std::vector<double> byHand{0.0, 0.0875, 0.1875, 0.4875, 0.6875};
+    size_t h = 0;
+    for (double a : expected) // the grid steps by repeated subtraction of eps: within rounding
+        EXPECT_NEAR(a, byHand[h++], 1e-12);
+    EXPECT_EQ(static_cast<int>(r.candidates.size()), certificateTrials(o, r.candidates));
+    EXPECT_EQ(certificateTrials(o, r.candidates), 5);
+    EXPECT_DOUBLE_EQ(r.certifiedEta, certifiedEta(r.scenariosPerSurvivor, 5, o.delta, 0, o.certification));
+    for (size_t i = 0; i < r.candidates.size(); ++i)
+        EXPECT_EQ(r.candidates[i].index, static_cast<int>(i));
+    EXPECT_LE(static_cast<long long>(r.candidates.size()), o.maxCandidates());
+
+    // The certified front over everything: all five, lowest load first, cost falling.
+    const auto front = certifiedFront(r.candidates);
+    ASSERT_EQ(front.size(), 5u);
+    for (size_t i = 1; i < front.size(); ++i) {
+        EXPECT_LT(front[i - 1]->load(), front[i]->load());
+        EXPECT_GT(front[i - 1]->meanCost(), front[i]->meanCost());
+    }
+}
+
+TEST(FrontSearch, IdenticalSettingsAreCertifiedOnceAndCountedWithTheirMultiplicity)
+{
+    Fake f;
+    f.decide = frontLandscape;
+    SerialExecutor ex(f);
+    EvaluationCache cache;
+    StudyOptions o = options(2, 3, 0.1);
+    o.alphaSearch = AlphaSearch::Front;
+    const StudyResult r = runStudy(o, {ones(), ones()}, ex, cache); // two sigma, one landscape
+    ASSERT_EQ(r.candidates.size(), 10u);
+    const auto distinct = distinctSettings(admissibleByCost(r.candidates));
+    ASSERT_EQ(distinct.size(), 5u);
+    for (const auto& [c, times] : distinct)
+        EXPECT_EQ(times, 2) << c->alphaHat;
+    // Phase 2 ran each distinct setting once per batch: 5 settings x 2 batches.
+    int phase2 = 0;
+    for (const EvalRequest& call : f.calls)
+        phase2 += call.batch > 0;
+    EXPECT_EQ(phase2, 10);
+    EXPECT_EQ(certifiedFront(r.candidates).size(), 10u); // equal points are all kept (each is on the front)
+}
+
+TEST(FrontSearch, NonDominatedByHand)
+{
+    // (cost, load): 1 beats 2 in both; 3 and 4 are equal; 0 and 1 trade off.
+    const std::vector<std::pair<double, double>> p{{1, 5}, {2, 2}, {3, 3}, {2.5, 1}, {2.5, 1}};
+    EXPECT_EQ(nonDominated(p), (std::vector<size_t>{0, 1, 3, 4}));
+    EXPECT_TRUE(nonDominated({}).empty());
+    EXPECT_EQ(parseEnum<AlphaSearch>("front"), AlphaSearch::Front);
 }
