@@ -122,6 +122,9 @@ std::unique_ptr<StudySession> StudySession::recertify(ProjectStore& store, long 
     o.eval.solverKind = solver;
     o.sampleSolver = false;
     o.recertified = {c};
+    // The certificate still accounts for the source study's selection: its N_trials, which for a
+    // front study counts every setting that entered phase 2 (no sigma are drawn here).
+    o.nTrials = certificateTrials(record.study.options, record.candidates);
     for (const DeviceProfile& d : devices) {
         std::erase_if(o.eval.devices, [&](const DeviceProfile& s) { return s.solver == d.solver; });
         o.eval.devices.push_back(d);

@@ -270,6 +270,36 @@ TEST(Cli, AdmissibleAlphaSearchKeepsCandidatesThePaperSearchLoses)
     EXPECT_NE(wrong.out.find("unknown alpha search 'widest'"), std::string::npos) << wrong.out;
 }
 
+TEST(Cli, FrontSearchCertifiesSeveralSettingsPerSigmaAndItsCertificateCountsThem)
+{
+    const std::string project = tmp("front.mpcproj"), json = tmp("front.json");
+    std::filesystem::remove(project);
+    Outcome front = run("study " + example("pvtol.toml") +
+                        " --trials 8 --batches 2 --batch-size 3 --clock model --solver fast --seed 4 "
+                        "--alpha-search front --json " +
+                        json + " --project " + project);
+    ASSERT_EQ(front.code, 0) << front.out;
+    EXPECT_NE(front.out.find("alpha search: the cost / load front on A0"), std::string::npos) << front.out;
+    EXPECT_NE(front.out.find("certified front ("), std::string::npos) << front.out;
+    std::ifstream in(json);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    const int n = static_cast<int>(j.at("candidates").size());
+    ASSERT_GT(n, 8) << "the front search gave no sigma a second setting: " << front.out;
+    EXPECT_EQ(j.at("certificate").at("trials").get<int>(), n);
+    EXPECT_NE(front.out.find("N_trials = " + std::to_string(n) + ": every setting that entered phase 2"),
+              std::string::npos)
+        << front.out;
+    // A setting numbered after the sigma re-certifies, and its certificate keeps the front's N.
+    int extra = -1;
+    for (const auto& c : j.at("candidates"))
+        if (c.at("index").get<int>() >= 8 && c.at("status").get<std::string>() == "admissible")
+            extra = c.at("index").get<int>();
+    ASSERT_GE(extra, 8);
+    Outcome again = run("recertify " + project + " --candidate " + std::to_string(extra));
+    ASSERT_EQ(again.code, 0) << again.out;
+    EXPECT_NE(again.out.find("N_trials stays " + std::to_string(n)), std::string::npos) << again.out;
+}
+
 TEST(Cli, ProjectCommandsOnAFinishedStudy)
 {
     const std::string proj = tmp("full.mpcproj");
