@@ -27,6 +27,8 @@ private:
 
 JobRunner::JobRunner(QObject* parent) : QObject(parent)
 {
+    m_tapTimer.setInterval(250);
+    connect(&m_tapTimer, &QTimer::timeout, this, &JobRunner::pollTap);
     qRegisterMetaType<mpct::StudyProgress>();
     qRegisterMetaType<mpct::StudyResult>();
     qRegisterMetaType<std::vector<mpct::Candidate>>();
@@ -65,6 +67,9 @@ void JobRunner::finish()
         return;
     m_thread->deleteLater();
     m_thread = nullptr;
+    m_tapTimer.stop();
+    pollTap(); // a study shorter than the timer's period still shows one of its closed loops
+    m_tap.reset();
     emit busyChanged(false);
     if (m_isTask)
         emit taskFinished(m_kind, m_error, m_cancel.load());
@@ -83,13 +88,29 @@ bool JobRunner::start(std::unique_ptr<StudySession> session, int jobs, const QSt
     m_title = tr("Study %1").arg(session->studyId());
     StudySession* s = session.release();
     const std::string exe = workerExe.toStdString();
-    launch([this, s, jobs, exe] {
+    m_tap = std::make_unique<ClosedLoopTap>(0.25);
+    m_tapSerial = 0;
+    ClosedLoopTap* tap = m_tap.get();
+    launch([this, s, jobs, exe, tap] {
         std::unique_ptr<StudySession> owned(s);
         Observer obs(this);
-        m_result = owned->run(SessionOptions{jobs, exe}, &obs);
+        SessionOptions so{jobs, exe};
+        so.tap = tap;
+        m_result = owned->run(so, &obs);
         m_resultStudy = owned->studyId();
     });
+    m_tapTimer.start();
     return true;
+}
+
+void JobRunner::pollTap()
+{
+    if (!m_tap)
+        return;
+    if (auto sample = m_tap->latest(); sample && sample->serial != m_tapSerial) {
+        m_tapSerial = sample->serial;
+        emit liveClosedLoop(*sample);
+    }
 }
 
 bool JobRunner::startTask(JobKind kind, const QString& title, Work work)

@@ -6,12 +6,15 @@
 /// (Ipopt must not share the process with another Ipopt) and one busy state drives the window's
 /// actions. A study's observer callbacks become queued signals; Pause holds a study between two
 /// evaluations; Cancel stops any job at its next check (between evaluations, closed loops or
-/// calibration loops: well under a second on PVTOL).
+/// calibration loops: well under a second on PVTOL). While a study runs, a closed loop it just
+/// simulated is sampled at most four times a second (ClosedLoopTap) for a live view.
 
 #include "MetaTypes.h"
+#include "design/Evaluation.h"
 
 #include <QObject>
 #include <QThread>
+#include <QTimer>
 
 #include <atomic>
 #include <functional>
@@ -69,12 +72,19 @@ signals:
     void taskProgress(int done, int total);
     /// `error` is empty on success; `cancelled` when Cancel stopped it.
     void taskFinished(mpct::gui::JobKind kind, const QString& error, bool cancelled);
+    /// A closed loop the running study just simulated (in this process: the fast solver's
+    /// threads, or jobs = 1), at most every 250 ms.
+    void liveClosedLoop(const mpct::ClosedLoopTap::Sample& sample);
 
 private:
     class Observer;
     void launch(std::function<void()> body);
     void finish();
+    void pollTap();
     QThread* m_thread = nullptr;
+    std::unique_ptr<ClosedLoopTap> m_tap; ///< the running study's (replaced per study)
+    long m_tapSerial = 0;
+    QTimer m_tapTimer;
     JobKind m_kind = JobKind::Study;
     QString m_title;
     bool m_isTask = false;

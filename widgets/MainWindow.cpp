@@ -67,6 +67,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     connect(m_runner, &JobRunner::progress, m_results, &ResultsPanel::onProgress);
     connect(m_runner, &JobRunner::batchFinished, m_results, &ResultsPanel::onBatchFinished);
     connect(m_runner, &JobRunner::candidatesUpdated, m_results, &ResultsPanel::onCandidates);
+    connect(m_runner, &JobRunner::liveClosedLoop, m_results, &ResultsPanel::showLive);
     connect(m_runner, &JobRunner::taskProgress, this, [this](int done, int total) {
         m_taskProgress->setRange(0, total);
         m_taskProgress->setValue(done);
@@ -105,6 +106,7 @@ MainWindow::~MainWindow()
 {
     // The job's end is not announced to a window being destroyed.
     disconnect(m_runner, nullptr, this, nullptr);
+    disconnect(m_runner, nullptr, m_results, nullptr);
     m_runner->cancel();
     m_runner->wait();
 }

@@ -6,6 +6,7 @@
 #include <QBarSet>
 #include <QChart>
 #include <QChartView>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QGridLayout>
 #include <QHBoxLayout>
@@ -25,6 +26,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 namespace mpct::gui {
 
@@ -138,7 +140,8 @@ ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent)
     m_table->setSortingEnabled(true);
     m_table->sortByColumn(CandidateModel::Cost, Qt::AscendingOrder);
     m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
-    m_table->setSelectionMode(QAbstractItemView::SingleSelection);
+    // Several rows: their closed loops are overlaid on the Trajectories tab (Ctrl+click).
+    m_table->setSelectionMode(QAbstractItemView::ExtendedSelection);
     m_table->horizontalHeader()->setStretchLastSection(true);
     m_table->verticalHeader()->hide();
     m_filter = new QComboBox(this);
@@ -183,10 +186,17 @@ ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent)
         if (selectedCandidate() >= 0)
             emit simulateRequested(selectedCandidate());
     });
+    m_follow = new QCheckBox(tr("Follow the run"), trajPage);
+    m_follow->setObjectName("followRun");
+    m_follow->setToolTip(tr("While a study runs, show a closed loop it has just simulated (4 times a second; "
+                            "studies in worker processes, Ipopt with several jobs, show none)"));
+    m_follow->setChecked(true);
     auto* tr2 = new QHBoxLayout(trajPage);
     auto* side = new QVBoxLayout();
-    side->addWidget(new QLabel(tr("Scenarios (select several to overlay)")));
+    side->addWidget(new QLabel(tr("Scenarios (select several to overlay; Ctrl+click candidates in the table to "
+                                  "compare them)")));
     side->addWidget(m_scenarios);
+    side->addWidget(m_follow);
     side->addWidget(m_simulate);
     tr2->addLayout(side);
     tr2->addLayout(grid, 1);
@@ -208,11 +218,26 @@ ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent)
 
 int ResultsPanel::selectedCandidate() const
 {
+    const auto all = selectedCandidates();
+    return all.isEmpty() ? -1 : all.first();
+}
+
+QList<int> ResultsPanel::selectedCandidates() const
+{
+    // The current row first (the one Export and Simulate act on), then the others in table order.
+    QList<int> out;
+    const QModelIndex current = m_table->selectionModel()->currentIndex();
+    auto indexOf = [this](const QModelIndex& proxyIndex) {
+        return m_model->candidates()[static_cast<size_t>(m_proxy->mapToSource(proxyIndex).row())].index;
+    };
     const auto rows = m_table->selectionModel()->selectedRows();
-    if (rows.isEmpty())
-        return -1;
-    const int r = m_proxy->mapToSource(rows.first()).row();
-    return m_model->candidates()[static_cast<size_t>(r)].index;
+    for (const QModelIndex& r : rows)
+        if (current.isValid() && r.row() == current.row())
+            out.push_back(indexOf(r));
+    for (const QModelIndex& r : rows)
+        if (!current.isValid() || r.row() != current.row())
+            out.push_back(indexOf(r));
+    return out;
 }
 
 void ResultsPanel::selectCandidate(int index)
@@ -221,37 +246,77 @@ void ResultsPanel::selectCandidate(int index)
     if (r < 0)
         return;
     const QModelIndex p = m_proxy->mapFromSource(m_model->index(r, 0));
-    m_table->selectionModel()->select(p, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+    m_table->selectionModel()->setCurrentIndex(p, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
     m_table->scrollTo(p);
 }
 
 void ResultsPanel::reloadTrajectories()
 {
-    const int idx = selectedCandidate();
+    const QList<int> selected = selectedCandidates();
     m_loaded.clear();
-    try {
-        if (m_store && idx >= 0)
-            m_loaded = loadTrajectories(*m_store, m_record, idx);
-    } catch (const std::exception& e) {
-        // A damaged row: said where it is, the rest of the study stays on screen.
-        m_status->setText(
-            tr("The closed loops of candidate %1 cannot be shown: %2").arg(idx).arg(QString::fromStdString(e.what())));
+    m_live = false;
+    for (int idx : selected) {
+        try {
+            if (m_store)
+                for (StoredTrajectory& t : loadTrajectories(*m_store, m_record, idx))
+                    m_loaded.push_back(std::move(t));
+        } catch (const std::exception& e) {
+            // A damaged row: said where it is, the rest of the study stays on screen.
+            m_status->setText(tr("The closed loops of candidate %1 cannot be shown: %2")
+                                  .arg(idx)
+                                  .arg(QString::fromStdString(e.what())));
+        }
     }
+    // The scenarios: those of the first selected candidate that has closed loops stored (the
+    // others are overlaid where they have the same scenario).
+    m_keys.clear();
+    for (const StoredTrajectory& t : m_loaded)
+        if (t.candidate == m_loaded.front().candidate)
+            m_keys.emplace_back(t.batch, t.scenario);
     m_scenarios->blockSignals(true);
     m_scenarios->clear();
-    for (const auto& t : m_loaded)
-        m_scenarios->addItem(tr("batch %1, scenario %2").arg(t.batch + 1).arg(t.scenario + 1));
+    for (const auto& [b, sc] : m_keys)
+        m_scenarios->addItem(tr("batch %1, scenario %2").arg(b + 1).arg(sc + 1));
     if (m_scenarios->count())
         m_scenarios->item(0)->setSelected(true);
     m_scenarios->blockSignals(false);
-    m_simulate->setEnabled(m_simulationAllowed && m_store && idx >= 0 && m_loaded.empty());
+    updateSimulateButton();
     drawTrajectories();
+}
+
+bool ResultsPanel::currentHasClosedLoops() const
+{
+    const int idx = selectedCandidate();
+    return std::any_of(m_loaded.begin(), m_loaded.end(),
+                       [idx](const StoredTrajectory& t) { return t.candidate == idx; });
+}
+
+void ResultsPanel::updateSimulateButton()
+{
+    m_simulate->setEnabled(m_simulationAllowed && m_store && selectedCandidate() >= 0 && !currentHasClosedLoops());
 }
 
 void ResultsPanel::setSimulationAllowed(bool allowed)
 {
     m_simulationAllowed = allowed;
-    m_simulate->setEnabled(allowed && m_store && selectedCandidate() >= 0 && m_loaded.empty());
+    updateSimulateButton();
+}
+
+void ResultsPanel::showLive(const ClosedLoopTap::Sample& sample)
+{
+    if (!m_follow->isChecked())
+        return;
+    m_live = true;
+    ++m_liveShown;
+    m_loaded = {StoredTrajectory{-1, sample.request.batch, sample.scenario, sample.result}};
+    m_keys = {{sample.request.batch, sample.scenario}};
+    m_scenarios->blockSignals(true);
+    m_scenarios->clear();
+    m_scenarios->addItem(tr("live: batch %1, scenario %2").arg(sample.request.batch + 1).arg(sample.scenario + 1));
+    m_scenarios->item(0)->setToolTip(QString::fromStdString(sample.request.pi.str()));
+    m_scenarios->item(0)->setSelected(true);
+    m_scenarios->blockSignals(false);
+    drawTrajectories();
 }
 
 void ResultsPanel::beginStudy(const Problem& problem, const StudyOptions& options)
@@ -494,10 +559,22 @@ void ResultsPanel::drawTrajectories()
     const auto& scen = m_record.batches;
     double t1 = 0;
     const auto sel = m_scenarios->selectedItems();
+    // Each selected scenario, with the closed loop of every selected candidate that has it.
+    std::vector<const StoredTrajectory*> shown;
+    std::set<int> candidates;
     for (QListWidgetItem* item : sel) {
-        const StoredTrajectory& st = m_loaded[static_cast<size_t>(m_scenarios->row(item))];
+        const auto key = m_keys[static_cast<size_t>(m_scenarios->row(item))];
+        for (const StoredTrajectory& t : m_loaded)
+            if (t.batch == key.first && t.scenario == key.second) {
+                shown.push_back(&t);
+                candidates.insert(t.candidate);
+            }
+    }
+    for (const StoredTrajectory* stp : shown) {
+        const StoredTrajectory& st = *stp;
         const ClosedLoopResult& r = st.result;
-        const QString tag = sel.size() > 1 ? QString(" [%1]").arg(st.scenario + 1) : QString();
+        const QString tag = (candidates.size() > 1 ? QString(" #%1").arg(st.candidate) : QString()) +
+                            (sel.size() > 1 ? QString(" [%1]").arg(st.scenario + 1) : QString());
         if (r.t.empty())
             continue;
         t1 = std::max(t1, r.t.back());
@@ -555,8 +632,8 @@ void ResultsPanel::drawTrajectories()
         jol << j;
     }
     // Reference lines once per chart (the same for every scenario of a setting).
-    if (!sel.isEmpty() && !m_loaded.empty()) {
-        const StoredTrajectory& first = m_loaded[static_cast<size_t>(m_scenarios->row(sel.first()))];
+    if (!shown.empty()) {
+        const StoredTrajectory& first = *shown.front();
         // One dashed line per distinct bound (controls often share theirs): "u1 min", or
         // "u min" when several controls have it.
         std::vector<std::pair<double, QString>> bounds;

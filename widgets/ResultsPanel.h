@@ -6,6 +6,7 @@
 /// candidate on chosen scenarios (several can be overlaid).
 
 #include "MetaTypes.h"
+#include "design/Evaluation.h"
 #include "design/Study.h"
 #include "problem/Problem.h"
 #include "store/ProjectStore.h"
@@ -15,6 +16,7 @@
 #include <QWidget>
 
 class QChart;
+class QCheckBox;
 class QComboBox;
 class QLabel;
 class QListWidget;
@@ -52,8 +54,12 @@ public:
     const std::vector<QChart*>& trajectoryCharts() const { return m_traj; }
     QProgressBar* progressBar() const { return m_progress; }
     QTabWidget* tabs() const { return m_tabs; }
-    /// Selected candidate index, -1 if none.
+    /// Selected candidate index (the current row), -1 if none.
     int selectedCandidate() const;
+    /// Every selected candidate, the current one first: their closed loops are overlaid.
+    QList<int> selectedCandidates() const;
+    /// How many live closed loops were drawn (the live view's test hook).
+    int liveShown() const { return m_liveShown; }
     void selectCandidate(int index);
     /// Reloads the selected candidate's stored trajectories (after new ones were saved).
     void reloadTrajectories();
@@ -65,6 +71,8 @@ public slots:
     void onProgress(const mpct::StudyProgress& p);
     void onBatchFinished(int batch, int excluded);
     void onCandidates(const std::vector<mpct::Candidate>& c);
+    /// A closed loop the running study just simulated: drawn when "Follow the run" is checked.
+    void showLive(const mpct::ClosedLoopTap::Sample& sample);
 
 signals:
     void candidateSelected(int index);
@@ -73,6 +81,8 @@ signals:
 
 private:
     void drawTrajectories();
+    bool currentHasClosedLoops() const;
+    void updateSimulateButton();
     void drawTradeOff();
     void drawReasons();
 
@@ -92,7 +102,11 @@ private:
     QPushButton* m_simulate;
     bool m_simulationAllowed = true;
     std::vector<QChart*> m_traj;
-    std::vector<StoredTrajectory> m_loaded;
+    std::vector<StoredTrajectory> m_loaded;  ///< of every selected candidate (or the live one)
+    std::vector<std::pair<int, int>> m_keys; ///< (batch, scenario) of each scenario list row
+    QCheckBox* m_follow;
+    bool m_live = false;
+    int m_liveShown = 0;
     Problem m_problem;
     StudyOptions m_options;
     StudyRecord m_record; ///< the study shown, as loaded (its scenarios give the set-points)

@@ -3,6 +3,7 @@
 #include "ocp/OcpModel.h"
 #include "solver/SolverRegistry.h"
 
+#include <chrono>
 #include <map>
 #include <stdexcept>
 
@@ -115,17 +116,47 @@ struct SolverSlot {
 };
 } // namespace
 
+namespace {
+double steadySeconds()
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+} // namespace
+
+bool ClosedLoopTap::wants() const { return steadySeconds() >= m_next.load(std::memory_order_relaxed); }
+
+void ClosedLoopTap::offer(const EvalRequest& request, int scenario, const ClosedLoopResult& result)
+{
+    double next = m_next.load(std::memory_order_relaxed);
+    const double now = steadySeconds();
+    // One thread wins the slot; the others go on at once.
+    if (now < next || !m_next.compare_exchange_strong(next, now + m_interval))
+        return;
+    std::lock_guard<std::mutex> lock(m_mutex);
+    const long serial = m_sample ? m_sample->serial + 1 : 1;
+    m_sample = Sample{request, scenario, result, serial};
+}
+
+std::optional<ClosedLoopTap::Sample> ClosedLoopTap::latest() const
+{
+    std::lock_guard<std::mutex> lock(m_mutex);
+    return m_sample;
+}
+
 struct ClosedLoopEvaluator::Impl {
     std::shared_ptr<const OcpModel> model;
     std::vector<std::vector<Scenario>> batches;
     EvalOptions options;
     std::map<SolverKind, SolverSlot> solvers;
+    ClosedLoopTap* tap = nullptr;
 };
 
 ClosedLoopEvaluator::ClosedLoopEvaluator(std::shared_ptr<const OcpModel> model,
-                                         std::vector<std::vector<Scenario>> batches, EvalOptions options)
+                                         std::vector<std::vector<Scenario>> batches, EvalOptions options,
+                                         ClosedLoopTap* tap)
     : m_impl(std::make_unique<Impl>())
 {
+    m_impl->tap = tap;
     options.checkDevices(model->model().hash());
     m_impl->model = std::move(model);
     m_impl->batches = std::move(batches);
@@ -159,6 +190,8 @@ BatchEvaluation ClosedLoopEvaluator::evaluate(const EvalRequest& req, const std:
             simulate(m_impl->model, req.pi, sc, sim, *slot.solver, *slot.memory, *slot.clock, m_impl->options.solver);
         out.scenarios.push_back(ScenarioOutcome::from(r));
         out.solverSeconds += r.solverSeconds;
+        if (m_impl->tap && m_impl->tap->wants())
+            m_impl->tap->offer(req, static_cast<int>(out.scenarios.size()) - 1, r);
         const ScenarioOutcome& o = out.scenarios.back();
         if (req.mode == EvalMode::RealTime ? (!o.realTime || o.failed) : !o.success())
             break;

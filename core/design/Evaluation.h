@@ -9,8 +9,11 @@
 #include "sim/Scenario.h"
 #include "solver/DeviceProfile.h"
 
+#include <atomic>
 #include <functional>
 #include <memory>
+#include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -104,11 +107,38 @@ std::vector<ClosedLoopResult> closedLoops(std::shared_ptr<const OcpModel> model,
                                           const std::vector<Scenario>& scenarios,
                                           const std::function<bool()>& cancelled = {});
 
+/// A sample of the closed loops a running study simulates, for a live view: evaluators offer
+/// every closed loop they finish, and the tap copies one at most every `interval` seconds (the
+/// check before the copy is one atomic load and a clock read, so a study with a tap runs as fast
+/// as one without). Thread-safe: evaluator threads offer, a viewer takes.
+class ClosedLoopTap {
+public:
+    struct Sample {
+        EvalRequest request;
+        int scenario = 0; ///< within request.batch
+        ClosedLoopResult result;
+        long serial = 0; ///< grows with each sample kept
+    };
+    explicit ClosedLoopTap(double intervalSeconds = 0.25) : m_interval(intervalSeconds) {}
+    /// Whether a closed loop finished now would be kept.
+    bool wants() const;
+    void offer(const EvalRequest& request, int scenario, const ClosedLoopResult& result);
+    /// The latest sample, if any.
+    std::optional<Sample> latest() const;
+
+private:
+    const double m_interval;
+    std::atomic<double> m_next{0.0}; ///< steady-clock seconds before which nothing is kept
+    mutable std::mutex m_mutex;
+    std::optional<Sample> m_sample;
+};
+
 /// The real thing: Ipopt in closed loop on the study's scenario batches.
 class ClosedLoopEvaluator final : public Evaluator {
 public:
+    /// `tap`, if given, is offered every closed loop (it must outlive the evaluator).
     ClosedLoopEvaluator(std::shared_ptr<const OcpModel> model, std::vector<std::vector<Scenario>> batches,
-                        EvalOptions options);
+                        EvalOptions options, ClosedLoopTap* tap = nullptr);
     ~ClosedLoopEvaluator() override;
     BatchEvaluation evaluate(const EvalRequest& request, const std::function<bool()>& cancelled = {}) override;
 

@@ -139,13 +139,13 @@ StudyResult StudySession::run(const SessionOptions& so, StudyObserver* observer)
     Recorder rec(m_store, m_studyId, observer);
     StudyResult res;
     if (so.jobs <= 1) {
-        ClosedLoopEvaluator eval(m_model, m_batches, m_options.eval);
+        ClosedLoopEvaluator eval(m_model, m_batches, m_options.eval, so.tap);
         SerialExecutor ex(eval);
         res = runStudy(m_options, sigmas, ex, m_cache, &rec);
     } else if (solverInfo(m_options.eval.solverKind).threadSafe && !m_options.sampleSolver) {
         // Thread-safe solver: threads of this process, no start-up or protocol cost.
         ThreadExecutor threads(
-            so.jobs, [&] { return std::make_unique<ClosedLoopEvaluator>(m_model, m_batches, m_options.eval); });
+            so.jobs, [&] { return std::make_unique<ClosedLoopEvaluator>(m_model, m_batches, m_options.eval, so.tap); });
         res = runStudy(m_options, sigmas, threads, m_cache, &rec);
     } else {
         WorkerPool pool(so.workerExe, so.jobs, WorkerSetup{m_text, m_file, m_batches, m_options.eval});

@@ -21,6 +21,9 @@ struct SessionOptions {
     /// Admissible settings whose closed loops are re-run with full trajectories on A0's
     /// scenarios and stored for the charts (best first).
     int trajectoriesFor = 10;
+    /// Offered every closed loop the study simulates in this process (a live view); the
+    /// worker processes of an Ipopt study with jobs > 1 offer none.
+    ClosedLoopTap* tap = nullptr;
 };
 
 /// Full closed loops of candidate `c` on `scenarios` (A0's), stored in `store` as study

@@ -19,6 +19,7 @@
 #include <QApplication>
 #include <QBarSet>
 #include <QChart>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
@@ -519,6 +520,62 @@ private slots:
             }
         QVERIFY(checked >= 1);
         QVERIFY(done.count() == 1 || done.wait(60000));
+    }
+
+    void theTrajectoriesFollowTheRunThenTwoCandidatesOverlay()
+    {
+        MainWindow w;
+        w.show();
+        QVERIFY(w.saveProjectAs(tmpPath("gui_live.mpcproj")));
+        configureSmallStudy(w, SolverKind::Ipopt); // jobs 1: the closed loops run in this process
+        w.studyPanel()->findChild<QDoubleSpinBox*>("devAcc")->setValue(0.05);
+        auto* follow = w.results()->findChild<QCheckBox*>("followRun");
+        QVERIFY(follow && follow->isChecked());
+        auto* list = w.results()->findChild<QListWidget*>("scenarioList");
+        QSignalSpy live(w.runner(), &JobRunner::liveClosedLoop);
+        QSignalSpy done(&w, &MainWindow::studyFinished);
+        w.runAction()->trigger();
+        // While it runs: the closed loop just simulated, in the trajectory charts.
+        QVERIFY(live.wait(60000));
+        QVERIFY(w.runner()->isRunning());
+        QVERIFY(w.results()->liveShown() >= 1);
+        QCOMPARE(list->count(), 1);
+        QVERIFY(list->item(0)->text().startsWith("live: batch "));
+        QVERIFY(!w.results()->trajectoryCharts()[0]->series().isEmpty());    // states
+        QVERIFY(pointsOf(w.results()->trajectoryCharts()[3], 0).size() > 0); // solver times
+        // Unchecked, the samples that keep coming are not drawn.
+        follow->setChecked(false);
+        const int shown = w.results()->liveShown();
+        if (w.runner()->isRunning())
+            live.wait(2000);
+        QCOMPARE(w.results()->liveShown(), shown);
+        QVERIFY(done.count() == 1 || done.wait(120000));
+        QVERIFY(!list->item(0)->text().startsWith("live"));
+
+        // Two candidates with stored closed loops, selected together: overlaid, tagged by candidate.
+        const StudyRecord record = loadStudy(*w.store(), w.studyId());
+        const auto best = admissibleByCost(record.candidates);
+        QVERIFY2(best.size() >= 2, "the study has fewer than two admissible settings to compare");
+        w.results()->selectCandidate(best[0]->index);
+        const int row = w.results()->model()->rowOf(best[1]->index);
+        auto* proxy = w.results()->table()->model();
+        int proxyRow = -1;
+        for (int r = 0; r < proxy->rowCount(); ++r)
+            if (proxy->index(r, 0).data().toInt() == best[1]->index)
+                proxyRow = r;
+        QVERIFY(row >= 0 && proxyRow >= 0);
+        w.results()->table()->selectionModel()->select(proxy->index(proxyRow, 0),
+                                                       QItemSelectionModel::Select | QItemSelectionModel::Rows);
+        QCOMPARE(w.results()->selectedCandidates().size(), 2);
+        QCOMPARE(w.results()->selectedCandidate(), best[0]->index); // the current row stays first
+        QStringList names;
+        for (QAbstractSeries* series : w.results()->trajectoryCharts()[0]->series())
+            names << series->name();
+        const QString a = QString(" #%1").arg(best[0]->index), b = QString(" #%1").arg(best[1]->index);
+        QVERIFY2(std::any_of(names.begin(), names.end(), [&](const QString& n) { return n.endsWith(a); }),
+                 qPrintable(names.join(", ")));
+        QVERIFY2(std::any_of(names.begin(), names.end(), [&](const QString& n) { return n.endsWith(b); }),
+                 qPrintable(names.join(", ")));
     }
 
     void thisMachinesProfileIsCalibratedAsAJobThenTheStudyRuns()
