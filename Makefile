@@ -93,7 +93,7 @@ screenshots: build
 	QT_QPA_PLATFORM=offscreen $(BUILD)/app/mpctuner-workbench --tab 0 --screenshot docs/screenshots/problem.png
 	QT_QPA_PLATFORM=offscreen $(BUILD)/app/mpctuner-workbench --tab 1 --screenshot docs/screenshots/search-space.png
 	QT_QPA_PLATFORM=offscreen $(BUILD)/app/mpctuner-workbench --tab 2 --screenshot docs/screenshots/study.png
-	for t in 0 1 2 3; do QT_QPA_PLATFORM=offscreen $(BUILD)/app/mpctuner-workbench --project $(PROJECT) --tab 3 --results-tab $$t --screenshot docs/screenshots/results-$$t.png; done
+	for t in 0 1 2 3 4; do QT_QPA_PLATFORM=offscreen $(BUILD)/app/mpctuner-workbench --project $(PROJECT) --tab 3 --results-tab $$t --screenshot docs/screenshots/results-$$t.png; done
 
 # Rewrites the C++ sources as .clang-format says (the test `format` checks it).
 format:

@@ -1,7 +1,8 @@
 // mpctuner-workbench: the desktop application. Options:
 //   --project P.mpcproj   open a project      --problem F.toml   load a problem document
 //   --tab N               show flow tab N (0 problem, 1 search space, 2 study, 3 results)
-//   --results-tab N       show results sub-tab N (0 exclusions, 1 candidates, 2 trade-off, 3 trajectories)
+//   --results-tab N       show results sub-tab N (0 exclusions, 1 candidates, 2 trade-off, 3 trajectories,
+//                         4 parallel coordinates)
 //   --screenshot F.png    render the window, save it, exit (works under QT_QPA_PLATFORM=offscreen)
 #include "MainWindow.h"
 #include "ResultsPanel.h"
@@ -41,7 +42,7 @@ int main(int argc, char** argv)
     QCommandLineOption project("project", QApplication::tr("Open this project file."), "file");
     QCommandLineOption problem("problem", QApplication::tr("Load this problem document."), "file");
     QCommandLineOption tab("tab", QApplication::tr("Show this flow tab (0-3)."), "n");
-    QCommandLineOption resultsTab("results-tab", QApplication::tr("Show this results tab (0-3)."), "n");
+    QCommandLineOption resultsTab("results-tab", QApplication::tr("Show this results tab (0-4)."), "n");
     QCommandLineOption shot("screenshot", QApplication::tr("Save a screenshot of the window and exit."), "file");
     p.addOptions({project, problem, tab, resultsTab, shot});
     p.process(app);

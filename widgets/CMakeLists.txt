@@ -6,6 +6,7 @@ qt_add_library(mpct_widgets STATIC
   ProblemEditor.cpp
   ProblemHighlighter.cpp
   ResultsPanel.cpp
+  ParallelCoordinates.cpp
   SearchSpacePanel.cpp
   StudyPanel.cpp
   JobRunner.cpp

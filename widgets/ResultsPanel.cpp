@@ -1,6 +1,7 @@
 #include "ResultsPanel.h"
 
 #include "CandidateModel.h"
+#include "ParallelCoordinates.h"
 
 #include <QBarCategoryAxis>
 #include <QBarSet>
@@ -105,6 +106,28 @@ QLineSeries* line(const QString& name, double t0, double t1, double v, const QCo
     return s;
 }
 
+/// The table's rows: the status filter (a fixed string on the status column) and the brushes
+/// of the parallel-coordinates chart.
+class CandidateFilter final : public QSortFilterProxyModel {
+public:
+    CandidateFilter(const CandidateModel* model, const ParallelCoordinates* brushes, QObject* parent)
+        : QSortFilterProxyModel(parent), m_model(model), m_brushes(brushes)
+    {
+    }
+    void brushesChanged() { invalidateFilter(); }
+
+protected:
+    bool filterAcceptsRow(int row, const QModelIndex& parent) const override
+    {
+        return QSortFilterProxyModel::filterAcceptsRow(row, parent) &&
+               m_brushes->accepts(m_model->candidates()[static_cast<size_t>(row)]);
+    }
+
+private:
+    const CandidateModel* m_model;
+    const ParallelCoordinates* m_brushes;
+};
+
 } // namespace
 
 ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent)
@@ -130,7 +153,10 @@ ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent)
     m_tabs->addTab(exclusions, tr("Exclusions"));
 
     m_model = new CandidateModel(this);
-    m_proxy = new QSortFilterProxyModel(this);
+    m_parallel = new ParallelCoordinates(this);
+    auto* filter = new CandidateFilter(m_model, m_parallel, this);
+    connect(m_parallel, &ParallelCoordinates::brushChanged, this, [filter] { filter->brushesChanged(); });
+    m_proxy = filter;
     m_proxy->setSourceModel(m_model);
     m_proxy->setSortRole(Qt::UserRole);
     m_proxy->setFilterKeyColumn(CandidateModel::Status);
@@ -201,6 +227,7 @@ ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent)
     tr2->addLayout(side);
     tr2->addLayout(grid, 1);
     m_tabs->addTab(trajPage, tr("Trajectories"));
+    m_tabs->addTab(m_parallel, tr("Parallel coordinates"));
     connect(m_scenarios, &QListWidget::itemSelectionChanged, this, &ResultsPanel::drawTrajectories);
 
     connect(m_table->selectionModel(), &QItemSelectionModel::selectionChanged, this, [this] {
@@ -327,6 +354,8 @@ void ResultsPanel::beginStudy(const Problem& problem, const StudyOptions& option
     m_excluded.clear();
     m_loaded.clear();
     m_model->setCandidates({}, problem.tau);
+    m_parallel->clearBrushes();
+    m_parallel->setCandidates({}, options.bounds);
     m_progress->setRange(0, options.nBatches);
     m_progress->setValue(0);
     m_clock.start();
@@ -356,6 +385,7 @@ void ResultsPanel::showStudy(const StudyRecord& record, const ProjectStore* stor
     m_studyId = studyId;
     m_excluded = excluded;
     m_model->setCandidates(candidates, problem.tau);
+    m_parallel->setCandidates(candidates, options.bounds);
     m_progress->setRange(0, options.nBatches);
     m_progress->setValue(static_cast<int>(excluded.size()));
     const auto admissible = admissibleByCost(candidates);
@@ -413,7 +443,7 @@ void ResultsPanel::onBatchFinished(int batch, int excluded)
         s->append(static_cast<double>(b + 1), m_excluded[b]);
     fill(m_exclusion, {s}, tr("batch"), tr("excluded configurations"));
     if (auto* ay = qobject_cast<QValueAxis*>(m_exclusion->axes(Qt::Vertical).value(0)))
-        ay->setRange(0, std::max(1, m_options.nTrials));
+        ay->setRange(0, std::max({1, m_options.nTrials, static_cast<int>(m_model->candidates().size())}));
     if (auto* ax = qobject_cast<QValueAxis*>(m_exclusion->axes(Qt::Horizontal).value(0))) {
         // Batches are integers: ticks at 1, 5, 10, ... (or at every batch for short studies).
         ax->setRange(1, std::max(2, m_options.nBatches));
@@ -429,6 +459,7 @@ void ResultsPanel::onBatchFinished(int batch, int excluded)
 void ResultsPanel::onCandidates(const std::vector<Candidate>& c)
 {
     m_model->setCandidates(c, m_problem.tau);
+    m_parallel->setCandidates(c, m_options.bounds);
     drawTradeOff();
     drawReasons();
 }

@@ -31,6 +31,7 @@ class QTabWidget;
 namespace mpct::gui {
 
 class CandidateModel;
+class ParallelCoordinates;
 
 class ResultsPanel : public QWidget {
     Q_OBJECT
@@ -50,6 +51,8 @@ public:
     /// Exclusions per batch by reason, stacked.
     QChart* reasonsChart() const { return m_reasons; }
     QChart* tradeOffChart() const { return m_tradeOff; }
+    /// pi of every candidate on parallel axes; its brushes filter the table.
+    ParallelCoordinates* parallelCoordinates() const { return m_parallel; }
     /// The five trajectory charts: states, controls, violation, solver time, J_ol.
     const std::vector<QChart*>& trajectoryCharts() const { return m_traj; }
     QProgressBar* progressBar() const { return m_progress; }
@@ -96,6 +99,7 @@ private:
     QTableView* m_table;
     QComboBox* m_filter;
     QChart* m_tradeOff;
+    ParallelCoordinates* m_parallel;
     QScatterSeries* m_points = nullptr;
     QLineSeries* m_front = nullptr; ///< the certified front (design/Study.h certifiedFront)
     QListWidget* m_scenarios;

@@ -3,6 +3,7 @@
 #include "ExportDialog.h"
 #include "JobRunner.h"
 #include "MainWindow.h"
+#include "ParallelCoordinates.h"
 #include "ProblemEditor.h"
 #include "ResultsPanel.h"
 #include "SearchSpacePanel.h"
@@ -700,6 +701,66 @@ private slots:
         QFile json(out);
         QVERIFY(json.open(QIODevice::ReadOnly));
         QVERIFY(json.readAll().contains(QByteArray("\"max_iter\": ") + QByteArray::number(front.back()->pi.max_iter)));
+    }
+
+    void aBrushOnTheParallelCoordinatesFiltersTheCandidateTable()
+    {
+        const QString path = tmpPath("parallel.mpcproj");
+        QProcess cli;
+        cli.start(QString(MPCT_BINARY_DIR) + "/app/mpctuner",
+                  {"study", QString(MPCT_SOURCE_DIR) + "/resources/examples/pvtol.toml", "--trials", "16", "--batches",
+                   "2", "--batch-size", "3", "--clock", "model", "--solver", "fast", "--project", path});
+        QVERIFY(cli.waitForFinished(120000));
+        QCOMPARE(cli.exitCode(), 0);
+        MainWindow w;
+        w.resize(1400, 900);
+        w.show();
+        QVERIFY(w.openProject(path));
+        const StudyRecord record = loadStudy(*w.store(), w.studyId());
+        ParallelCoordinates* pc = w.results()->parallelCoordinates();
+        w.results()->tabs()->setCurrentWidget(pc);
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        // One polyline per candidate, plus the seven axes.
+        QCOMPARE(pc->chart()->series().size(), static_cast<int>(record.candidates.size()) + kNumComponents);
+        QAbstractItemModel* table = w.results()->table()->model();
+        QCOMPARE(table->rowCount(), static_cast<int>(record.candidates.size()));
+
+        // Drag along the max_iter axis over its lower 40 %, with the mouse.
+        auto at = [pc](double axis, double y) {
+            return pc->mapFromScene(pc->chart()->mapToScene(pc->chart()->mapToPosition(QPointF(axis, y))));
+        };
+        QWidget* vp = pc->viewport();
+        QTest::mousePress(vp, Qt::LeftButton, {}, at(kMaxIter, 0.0));
+        QTest::mouseMove(vp, at(kMaxIter, 0.2));
+        QTest::mouseRelease(vp, Qt::LeftButton, {}, at(kMaxIter, 0.4));
+        QVERIFY(pc->brush(kMaxIter).has_value());
+        const auto [lo, hi] = *pc->brush(kMaxIter);
+        QVERIFY(lo < 0.02 && std::fabs(hi - 0.4) < 0.02);
+        const DesignBounds& b = record.study.options.bounds;
+        int inside = 0;
+        for (const Candidate& c : record.candidates) {
+            const double u = double(c.pi.max_iter - b.maxIterMin) / (b.maxIterMax - b.maxIterMin);
+            inside += c.status != Candidate::Status::Pending && u >= lo && u <= hi;
+        }
+        QVERIFY2(inside > 0 && inside < static_cast<int>(record.candidates.size()), "a brush that keeps all or none");
+        QCOMPARE(table->rowCount(), inside);
+        for (int r = 0; r < table->rowCount(); ++r) {
+            const int idx = table->index(r, CandidateModel::Index).data().toInt();
+            const int maxIter = table->index(r, CandidateModel::MaxIter).data().toInt();
+            QVERIFY2(double(maxIter - b.maxIterMin) / (b.maxIterMax - b.maxIterMin) <= hi + 1e-12,
+                     qPrintable(QString("candidate %1 max_iter %2").arg(idx).arg(maxIter)));
+        }
+        // The status filter and the brush combine; a click on the axis clears the brush.
+        auto* status = w.results()->findChild<QComboBox*>("statusFilter");
+        status->setCurrentIndex(1); // admissible
+        int admissibleInside = 0;
+        for (const Candidate& c : record.candidates)
+            admissibleInside += c.status == Candidate::Status::Admissible && pc->accepts(c);
+        QCOMPARE(table->rowCount(), admissibleInside);
+        status->setCurrentIndex(0);
+        QTest::mouseClick(vp, Qt::LeftButton, {}, at(kMaxIter, 0.7));
+        QVERIFY(!pc->brush(kMaxIter).has_value());
+        QCOMPARE(table->rowCount(), static_cast<int>(record.candidates.size()));
     }
 
     void damagedProjectsAreRefusedWithoutAborting()
