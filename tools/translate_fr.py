@@ -151,6 +151,18 @@ FR = {
         "Choisissez un fichier (un répertoire pour le contrôleur) de destination.",
     "%1 x %2 = %3 scenarios: with confidence %4, failure probability <= %5 (no failure admitted)":
         "%1 x %2 = %3 scénarios : avec une confiance %4, probabilité d'échec <= %5 (aucun échec admis)",
+    "Follow the run": "Suivre le calcul",
+    "While a study runs, show a closed loop it has just simulated (4 times a second; studies in worker processes, Ipopt with several jobs, show none)":
+        "Pendant une étude, montrer une boucle fermée qu'elle vient de simuler (4 fois par seconde ; les études en processus séparés, Ipopt avec plusieurs tâches, n'en montrent pas)",
+    "Scenarios (select several to overlay; Ctrl+click candidates in the table to compare them)":
+        "Scénarios (en choisir plusieurs pour les superposer ; Ctrl+clic sur des candidats du tableau pour les comparer)",
+    "live: batch %1, scenario %2": "en direct : lot %1, scénario %2",
+    "Parallel coordinates": "Coordonnées parallèles",
+    "pi of every candidate (green admissible; excluded: orange real-time, red constraints, purple contraction, grey failure). Drag along an axis to filter the table":
+        "pi de chaque candidat (vert admissible ; exclus : orange temps réel, rouge contraintes, violet contraction, gris échec). Glisser le long d'un axe pour filtrer le tableau",
+    "lower bound 0, upper bound 1 (penalties on a log scale)":
+        "borne inférieure 0, borne supérieure 1 (pénalités en échelle log)",
+    "brush": "sélection",
 }
 
 def main(path):

@@ -3,32 +3,32 @@
 <context>
     <name>QApplication</name>
     <message>
-        <location filename="../app/workbench.cpp" line="38" />
+        <location filename="../app/workbench.cpp" line="39" />
         <source>Real-time NMPC tuning workbench</source>
         <translation>Atelier de réglage de NMPC temps réel</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="41" />
+        <location filename="../app/workbench.cpp" line="42" />
         <source>Open this project file.</source>
         <translation>Ouvrir ce fichier de projet.</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="42" />
+        <location filename="../app/workbench.cpp" line="43" />
         <source>Load this problem document.</source>
         <translation>Charger ce document de problème.</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="43" />
+        <location filename="../app/workbench.cpp" line="44" />
         <source>Show this flow tab (0-3).</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="44" />
-        <source>Show this results tab (0-3).</source>
+        <location filename="../app/workbench.cpp" line="45" />
+        <source>Show this results tab (0-4).</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="45" />
+        <location filename="../app/workbench.cpp" line="46" />
         <source>Save a screenshot of the window and exit.</source>
         <translation>Enregistrer une capture de la fenêtre et quitter.</translation>
     </message>
@@ -199,7 +199,7 @@
 <context>
     <name>mpct::gui::JobRunner</name>
     <message>
-        <location filename="../widgets/JobRunner.cpp" line="83" />
+        <location filename="../widgets/JobRunner.cpp" line="88" />
         <source>Study %1</source>
         <translation>Étude %1</translation>
     </message>
@@ -227,391 +227,409 @@
         <translation>4 Résultats</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="78" />
+        <location filename="../widgets/MainWindow.cpp" line="79" />
         <source>Study %1 interrupted; Study &gt; Resume continues it</source>
         <translation>Étude %1 interrompue ; Étude &gt; Reprendre la poursuit</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="79" />
+        <location filename="../widgets/MainWindow.cpp" line="80" />
         <source>Study %1 finished</source>
         <translation>Étude %1 terminée</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="84" />
+        <location filename="../widgets/MainWindow.cpp" line="85" />
         <source>Study failed</source>
         <translation>Échec de l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="85" />
+        <location filename="../widgets/MainWindow.cpp" line="86" />
         <source>
 
 Everything evaluated so far is in the project file; Study &gt; Resume continues.</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="92" />
+        <location filename="../widgets/MainWindow.cpp" line="93" />
         <source>problem valid</source>
         <translation>problème valide</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="92" />
+        <location filename="../widgets/MainWindow.cpp" line="93" />
         <source>problem has errors</source>
         <translation>le problème contient des erreurs</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="114" />
+        <location filename="../widgets/MainWindow.cpp" line="116" />
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="115" />
+        <location filename="../widgets/MainWindow.cpp" line="117" />
         <source>&amp;New project</source>
         <translation>&amp;Nouveau projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="126" />
+        <location filename="../widgets/MainWindow.cpp" line="128" />
         <source>&amp;Open project...</source>
         <translation>&amp;Ouvrir un projet...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="128" />
-        <location filename="../widgets/MainWindow.cpp" line="295" />
-        <location filename="../widgets/MainWindow.cpp" line="309" />
+        <location filename="../widgets/MainWindow.cpp" line="130" />
+        <location filename="../widgets/MainWindow.cpp" line="297" />
+        <location filename="../widgets/MainWindow.cpp" line="311" />
         <source>Open project</source>
         <translation>Ouvrir un projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="128" />
-        <location filename="../widgets/MainWindow.cpp" line="148" />
-        <location filename="../widgets/MainWindow.cpp" line="165" />
+        <location filename="../widgets/MainWindow.cpp" line="130" />
+        <location filename="../widgets/MainWindow.cpp" line="150" />
+        <location filename="../widgets/MainWindow.cpp" line="167" />
         <source>MPC Tuner projects (*.mpcproj)</source>
         <translation>Projets MPC Tuner (*.mpcproj)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="133" />
+        <location filename="../widgets/MainWindow.cpp" line="135" />
         <source>Open problem &amp;document...</source>
         <translation>Ouvrir un &amp;document de problème...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="135" />
-        <location filename="../widgets/MainWindow.cpp" line="140" />
+        <location filename="../widgets/MainWindow.cpp" line="137" />
+        <location filename="../widgets/MainWindow.cpp" line="142" />
         <source>Open problem</source>
         <translation>Ouvrir un problème</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="135" />
+        <location filename="../widgets/MainWindow.cpp" line="137" />
         <source>Problem documents (*.toml)</source>
         <translation>Documents de problème (*.toml)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="140" />
+        <location filename="../widgets/MainWindow.cpp" line="142" />
         <source>Cannot read %1</source>
         <translation>Impossible de lire %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="143" />
+        <location filename="../widgets/MainWindow.cpp" line="145" />
         <source>Open &amp;recent</source>
         <translation>Projets &amp;récents</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="145" />
+        <location filename="../widgets/MainWindow.cpp" line="147" />
         <source>&amp;Save</source>
         <translation>&amp;Enregistrer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="147" />
-        <location filename="../widgets/MainWindow.cpp" line="159" />
-        <location filename="../widgets/MainWindow.cpp" line="361" />
+        <location filename="../widgets/MainWindow.cpp" line="149" />
+        <location filename="../widgets/MainWindow.cpp" line="161" />
+        <location filename="../widgets/MainWindow.cpp" line="363" />
         <source>Save project</source>
         <translation>Enregistrer le projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="157" />
-        <location filename="../widgets/MainWindow.cpp" line="367" />
+        <location filename="../widgets/MainWindow.cpp" line="159" />
+        <location filename="../widgets/MainWindow.cpp" line="369" />
         <source>Saved %1</source>
         <translation>%1 enregistré</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="163" />
+        <location filename="../widgets/MainWindow.cpp" line="165" />
         <source>Save project &amp;as...</source>
         <translation>Enregistrer le projet &amp;sous...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="164" />
+        <location filename="../widgets/MainWindow.cpp" line="166" />
         <source>Save project as</source>
         <translation>Enregistrer le projet sous</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="170" />
+        <location filename="../widgets/MainWindow.cpp" line="172" />
         <source>&amp;Export...</source>
         <translation>E&amp;xporter...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="172" />
+        <location filename="../widgets/MainWindow.cpp" line="174" />
         <source>Export</source>
         <translation>Exporter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="172" />
+        <location filename="../widgets/MainWindow.cpp" line="174" />
         <source>Run or open a finished study first.</source>
         <translation>Lancez ou ouvrez d'abord une étude terminée.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="180" />
+        <location filename="../widgets/MainWindow.cpp" line="182" />
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="183" />
+        <location filename="../widgets/MainWindow.cpp" line="185" />
         <source>E&amp;xamples</source>
         <translation>E&amp;xemples</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="184" />
+        <location filename="../widgets/MainWindow.cpp" line="186" />
         <source>PVTOL aircraft (paper Sec. V)</source>
         <translation>Avion PVTOL (article, sect. V)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="185" />
+        <location filename="../widgets/MainWindow.cpp" line="187" />
         <source>CSTR reactor</source>
         <translation>Réacteur CSTR</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="187" />
+        <location filename="../widgets/MainWindow.cpp" line="189" />
         <source>&amp;Study</source>
         <translation>É&amp;tude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="188" />
+        <location filename="../widgets/MainWindow.cpp" line="190" />
         <source>&amp;Run</source>
         <translation>&amp;Lancer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="190" />
-        <location filename="../widgets/MainWindow.cpp" line="393" />
-        <location filename="../widgets/MainWindow.cpp" line="604" />
+        <location filename="../widgets/MainWindow.cpp" line="192" />
+        <location filename="../widgets/MainWindow.cpp" line="395" />
+        <location filename="../widgets/MainWindow.cpp" line="606" />
         <source>&amp;Pause</source>
         <translation>&amp;Pause</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="192" />
+        <location filename="../widgets/MainWindow.cpp" line="194" />
         <source>&amp;Cancel</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="194" />
+        <location filename="../widgets/MainWindow.cpp" line="196" />
         <source>Resume &amp;interrupted study</source>
         <translation>Reprendre l'étude &amp;interrompue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="198" />
+        <location filename="../widgets/MainWindow.cpp" line="200" />
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="200" />
+        <location filename="../widgets/MainWindow.cpp" line="202" />
         <source>System default</source>
         <translation>Langue du système</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="204" />
+        <location filename="../widgets/MainWindow.cpp" line="206" />
         <source>Language</source>
         <translation>Langue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="205" />
+        <location filename="../widgets/MainWindow.cpp" line="207" />
         <source>The language changes the next time the workbench starts.</source>
         <translation>La langue change au prochain démarrage de l'atelier.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="208" />
+        <location filename="../widgets/MainWindow.cpp" line="210" />
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="209" />
+        <location filename="../widgets/MainWindow.cpp" line="211" />
         <source>&amp;About</source>
         <translation>À &amp;propos</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="211" />
+        <location filename="../widgets/MainWindow.cpp" line="213" />
         <source>About MPC Tuner Workbench</source>
         <translation>À propos de MPC Tuner Workbench</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="212" />
+        <location filename="../widgets/MainWindow.cpp" line="214" />
         <source>&lt;b&gt;MPC Tuner Workbench&lt;/b&gt; %1&lt;p&gt;Chooses the implementation parameters of a nonlinear MPC controller (updating period, prediction precision, horizon, control parameterization, penalties, iteration limit) so that it is real-time feasible on a target device, keeps its constraints and contracts, certified over random scenarios.&lt;p&gt;Method: M. Alamir, &lt;i&gt;A real-time NMPC tuning package&lt;/i&gt; (the tractable sigma/alpha algorithm, Sec. III).</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="220" />
+        <location filename="../widgets/MainWindow.cpp" line="222" />
         <source>Study</source>
         <translation>Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="258" />
+        <location filename="../widgets/MainWindow.cpp" line="260" />
         <source>(no project)</source>
         <translation>(pas de projet)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="259" />
+        <location filename="../widgets/MainWindow.cpp" line="261" />
         <source>%1 - MPC Tuner Workbench</source>
         <translation>%1 - MPC Tuner Workbench</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="293" />
+        <location filename="../widgets/MainWindow.cpp" line="295" />
         <source>Opened read-only: %1</source>
         <translation>Ouvert en lecture seule : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="340" />
+        <location filename="../widgets/MainWindow.cpp" line="342" />
         <source>Show study</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="404" />
+        <location filename="../widgets/MainWindow.cpp" line="406" />
         <source>%1: wait for the running job (%2) to finish, or cancel it</source>
         <translation>%1 : attendez la fin de la tâche en cours (%2), ou annulez-la</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="462" />
-        <location filename="../widgets/MainWindow.cpp" line="466" />
+        <location filename="../widgets/MainWindow.cpp" line="464" />
+        <location filename="../widgets/MainWindow.cpp" line="468" />
         <source>Calibrate</source>
         <translation>Étalonner</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="476" />
+        <location filename="../widgets/MainWindow.cpp" line="478" />
         <source>Calibrating this machine (%1 solver)</source>
         <translation>Étalonnage de cette machine (solveur %1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="481" />
+        <location filename="../widgets/MainWindow.cpp" line="483" />
         <source>This machine has no profile for this problem yet: calibrating it first (once; it is cached), then the study runs</source>
         <translation>Cette machine n'a pas encore de profil pour ce problème : étalonnage d'abord (une fois ; il est mis en cache), puis l'étude démarre</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="483" />
+        <location filename="../widgets/MainWindow.cpp" line="485" />
         <source>Calibrating this machine...</source>
         <translation>Étalonnage de cette machine...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="500" />
+        <location filename="../widgets/MainWindow.cpp" line="502" />
         <source>Calibration cancelled</source>
         <translation>Étalonnage annulé</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="500" />
+        <location filename="../widgets/MainWindow.cpp" line="502" />
         <source>Calibration failed: %1</source>
         <translation>Échec de l'étalonnage : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="508" />
+        <location filename="../widgets/MainWindow.cpp" line="510" />
         <source>This machine's %1 profile: worst solve predicted within %2 % (p95), margin %3; %4</source>
         <translation>Profil %1 de cette machine : pire résolution prédite à %2 % près (p95), marge %3 ; %4</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="513" />
+        <location filename="../widgets/MainWindow.cpp" line="515" />
         <source>not cached</source>
         <translation>non mis en cache</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="514" />
+        <location filename="../widgets/MainWindow.cpp" line="516" />
         <source>cached in %1</source>
         <translation>en cache dans %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="549" />
-        <location filename="../widgets/MainWindow.cpp" line="560" />
-        <location filename="../widgets/MainWindow.cpp" line="568" />
+        <location filename="../widgets/MainWindow.cpp" line="551" />
+        <location filename="../widgets/MainWindow.cpp" line="562" />
+        <location filename="../widgets/MainWindow.cpp" line="570" />
         <source>Re-certify</source>
         <translation>Recertifier</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="560" />
+        <location filename="../widgets/MainWindow.cpp" line="562" />
         <source>The study modelled its device; this machine has no profile for the fast solver yet: calibrate it first (Study &gt; Target device &gt; Calibrate).</source>
         <translation>L'étude modélisait son matériel ; cette machine n'a pas encore de profil pour le solveur rapide : étalonnez-la d'abord (Étude &gt; Matériel cible &gt; Étalonner).</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="605" />
+        <location filename="../widgets/MainWindow.cpp" line="607" />
         <source>running</source>
         <translation>en cours</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="641" />
+        <location filename="../widgets/MainWindow.cpp" line="643" />
         <source>Simulating candidate %1</source>
         <translation>Simulation du candidat %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="653" />
+        <location filename="../widgets/MainWindow.cpp" line="655" />
         <source>Quit</source>
         <translation>Quitter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="654" />
+        <location filename="../widgets/MainWindow.cpp" line="656" />
         <source>%1 is running. Cancel it and quit? (Everything finished is in the project file; a study resumes.)</source>
         <translation>%1 est en cours. L'annuler et quitter ? (Tout ce qui est terminé est dans le fichier de projet ; une étude reprend.)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="396" />
+        <location filename="../widgets/MainWindow.cpp" line="398" />
         <source>idle</source>
         <translation>inactif</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="410" />
-        <location filename="../widgets/MainWindow.cpp" line="415" />
-        <location filename="../widgets/MainWindow.cpp" line="423" />
-        <location filename="../widgets/MainWindow.cpp" line="444" />
+        <location filename="../widgets/MainWindow.cpp" line="412" />
+        <location filename="../widgets/MainWindow.cpp" line="417" />
+        <location filename="../widgets/MainWindow.cpp" line="425" />
+        <location filename="../widgets/MainWindow.cpp" line="446" />
         <source>Run study</source>
         <translation>Lancer l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="415" />
-        <location filename="../widgets/MainWindow.cpp" line="466" />
+        <location filename="../widgets/MainWindow.cpp" line="417" />
+        <location filename="../widgets/MainWindow.cpp" line="468" />
         <source>The problem has errors; they are listed under the editor.</source>
         <translation>Le problème contient des erreurs ; elles sont listées sous l'éditeur.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="525" />
-        <location filename="../widgets/MainWindow.cpp" line="538" />
+        <location filename="../widgets/MainWindow.cpp" line="527" />
         <location filename="../widgets/MainWindow.cpp" line="540" />
+        <location filename="../widgets/MainWindow.cpp" line="542" />
         <source>Resume study</source>
         <translation>Reprendre l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="585" />
+        <location filename="../widgets/MainWindow.cpp" line="587" />
         <source>This study may run up to %1 closed loops (%2 candidates, %3 x %4 scenarios), hours to days of computing. Run it?</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="592" />
+        <location filename="../widgets/MainWindow.cpp" line="594" />
         <source> (not run)</source>
         <translation> (non exécutée)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="608" />
+        <location filename="../widgets/MainWindow.cpp" line="610" />
         <source>Res&amp;ume</source>
         <translation>Rep&amp;rendre</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="609" />
+        <location filename="../widgets/MainWindow.cpp" line="611" />
         <source>paused</source>
         <translation>en pause</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="618" />
-        <location filename="../widgets/MainWindow.cpp" line="635" />
+        <location filename="../widgets/MainWindow.cpp" line="620" />
+        <location filename="../widgets/MainWindow.cpp" line="637" />
         <source>Simulate</source>
         <translation>Simuler</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="639" />
+        <location filename="../widgets/MainWindow.cpp" line="641" />
         <source>Simulating candidate %1 on %2 scenarios...</source>
         <translation>Simulation du candidat %1 sur %2 scénarios...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="491" />
+        <location filename="../widgets/MainWindow.cpp" line="493" />
         <source>Candidate %1 simulated</source>
         <translation>Candidat %1 simulé</translation>
+    </message>
+</context>
+<context>
+    <name>mpct::gui::ParallelCoordinates</name>
+    <message>
+        <location filename="../widgets/ParallelCoordinates.cpp" line="49" />
+        <source>pi of every candidate (green admissible; excluded: orange real-time, red constraints, purple contraction, grey failure). Drag along an axis to filter the table</source>
+        <translation>pi de chaque candidat (vert admissible ; exclus : orange temps réel, rouge contraintes, violet contraction, gris échec). Glisser le long d'un axe pour filtrer le tableau</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ParallelCoordinates.cpp" line="130" />
+        <source>lower bound 0, upper bound 1 (penalties on a log scale)</source>
+        <translation>borne inférieure 0, borne supérieure 1 (pénalités en échelle log)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ParallelCoordinates.cpp" line="162" />
+        <source>brush</source>
+        <translation>sélection</translation>
     </message>
 </context>
 <context>
@@ -636,53 +654,53 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
 <context>
     <name>mpct::gui::ResultsPanel</name>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="110" />
+        <location filename="../widgets/ResultsPanel.cpp" line="135" />
         <source>No study yet: set up the problem and the search space, then Study &gt; Run.</source>
         <translation>Pas encore d'étude : préparez le problème et l'espace de recherche, puis Étude &gt; Lancer.</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="116" />
+        <location filename="../widgets/ResultsPanel.cpp" line="141" />
         <source>%v / %m</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="119" />
+        <location filename="../widgets/ResultsPanel.cpp" line="144" />
         <source>Excluded configurations vs batch</source>
         <translation>Configurations exclues par lot</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="121" />
+        <location filename="../widgets/ResultsPanel.cpp" line="146" />
         <source>Why, per batch</source>
         <translation>Pourquoi, par lot</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="128" />
+        <location filename="../widgets/ResultsPanel.cpp" line="153" />
         <source>Exclusions</source>
         <translation>Exclusions</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="146" />
+        <location filename="../widgets/ResultsPanel.cpp" line="175" />
         <source>all candidates</source>
         <translation>tous les candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="147" />
-        <location filename="../widgets/ResultsPanel.cpp" line="425" />
+        <location filename="../widgets/ResultsPanel.cpp" line="176" />
+        <location filename="../widgets/ResultsPanel.cpp" line="521" />
         <source>admissible</source>
         <translation>admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="148" />
+        <location filename="../widgets/ResultsPanel.cpp" line="177" />
         <source>excluded</source>
         <translation>exclu</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="154" />
+        <location filename="../widgets/ResultsPanel.cpp" line="183" />
         <source>Show</source>
         <translation>Afficher</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="159" />
+        <location filename="../widgets/ResultsPanel.cpp" line="188" />
         <source>Candidates</source>
         <translation>Candidats</translation>
     </message>
@@ -691,148 +709,172 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
         <translation type="vanished">Coût en fonction de la pire marge temps réel C_RT (réglages admissibles ; cliquer pour choisir)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="161" />
+        <location filename="../widgets/ResultsPanel.cpp" line="190" />
         <source>Cost vs computational load (admissible settings; click to select, then Export)</source>
         <translation>Coût en fonction de la charge de calcul (réglages admissibles ; cliquer pour choisir, puis Exporter)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="162" />
+        <location filename="../widgets/ResultsPanel.cpp" line="191" />
         <source>Trade-off</source>
         <translation>Compromis</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="166" />
+        <location filename="../widgets/ResultsPanel.cpp" line="195" />
         <source>States (dashed: set-points)</source>
         <translation>États (tirets : consignes)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="166" />
+        <location filename="../widgets/ResultsPanel.cpp" line="195" />
         <source>Controls (dashed: saturation)</source>
         <translation>Commandes (tirets : saturations)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="167" />
+        <location filename="../widgets/ResultsPanel.cpp" line="196" />
         <source>Constraint violation (dashed: c_max)</source>
         <translation>Violation des contraintes (tirets : c_max)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="167" />
+        <location filename="../widgets/ResultsPanel.cpp" line="196" />
         <source>Solver time per update (dashed: budget)</source>
         <translation>Temps de calcul par mise à jour (tirets : budget)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="168" />
+        <location filename="../widgets/ResultsPanel.cpp" line="197" />
         <source>Open-loop cost J_ol(k)</source>
         <translation>Coût en boucle ouverte J_ol(k)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="177" />
+        <location filename="../widgets/ResultsPanel.cpp" line="206" />
         <source>Simulate this candidate</source>
         <translation>Simuler ce candidat</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="180" />
+        <location filename="../widgets/ResultsPanel.cpp" line="209" />
         <source>Runs the selected setting in closed loop on the scenarios of A0 and stores the trajectories</source>
         <translation>Simule le réglage choisi en boucle fermée sur les scénarios de A0 et enregistre les trajectoires</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="188" />
         <source>Scenarios (select several to overlay)</source>
         <translation>Scénarios (en choisir plusieurs pour superposer)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="193" />
+        <location filename="../widgets/ResultsPanel.cpp" line="215" />
+        <source>Follow the run</source>
+        <translation>Suivre le calcul</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="217" />
+        <source>While a study runs, show a closed loop it has just simulated (4 times a second; studies in worker processes, Ipopt with several jobs, show none)</source>
+        <translation>Pendant une étude, montrer une boucle fermée qu'elle vient de simuler (4 fois par seconde ; les études en processus séparés, Ipopt avec plusieurs tâches, n'en montrent pas)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="222" />
+        <source>Scenarios (select several to overlay; Ctrl+click candidates in the table to compare them)</source>
+        <translation>Scénarios (en choisir plusieurs pour les superposer ; Ctrl+clic sur des candidats du tableau pour les comparer)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="229" />
         <source>Trajectories</source>
         <translation>Trajectoires</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="238" />
+        <location filename="../widgets/ResultsPanel.cpp" line="230" />
+        <source>Parallel coordinates</source>
+        <translation>Coordonnées parallèles</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="292" />
         <source>The closed loops of candidate %1 cannot be shown: %2</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="243" />
+        <location filename="../widgets/ResultsPanel.cpp" line="306" />
         <source>batch %1, scenario %2</source>
         <translation>lot %1, scénario %2</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="268" />
+        <location filename="../widgets/ResultsPanel.cpp" line="342" />
+        <source>live: batch %1, scenario %2</source>
+        <translation>en direct : lot %1, scénario %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="362" />
         <source>Running: phase 1 (dichotomy on A0)...</source>
         <translation>En cours : phase 1 (dichotomie sur A0)...</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="298" />
+        <location filename="../widgets/ResultsPanel.cpp" line="393" />
         <source>Study %1: %2 admissible of %3 candidates</source>
         <translation>Étude %1 : %2 admissibles sur %3 candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="300" />
+        <location filename="../widgets/ResultsPanel.cpp" line="395" />
         <source>, 1 distinct setting</source>
         <translation>, 1 réglage distinct</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="300" />
+        <location filename="../widgets/ResultsPanel.cpp" line="395" />
         <source>, %1 distinct settings</source>
         <translation>, %1 réglages distincts</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="302" />
+        <location filename="../widgets/ResultsPanel.cpp" line="397" />
         <source> - they reached alpha = 1, the same setting for all, and it failed: on the Study tab, let phase 1 look for the largest admissible alpha</source>
         <translation> - ils ont atteint alpha = 1, le même réglage pour tous, et il a échoué : dans l'onglet Étude, faites chercher à la phase 1 le plus grand alpha admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="326" />
+        <location filename="../widgets/ResultsPanel.cpp" line="421" />
         <source>, about %1 s left</source>
         <translation>, environ %1 s restantes</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="327" />
+        <location filename="../widgets/ResultsPanel.cpp" line="422" />
         <source>Running: phase %1, batch %2/%3, %4 evaluations, %5 excluded, %6 s elapsed%7</source>
         <translation>En cours : phase %1, lot %2/%3, %4 évaluations, %5 exclus, %6 s écoulées%7</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="349" />
-        <location filename="../widgets/ResultsPanel.cpp" line="404" />
+        <location filename="../widgets/ResultsPanel.cpp" line="444" />
+        <location filename="../widgets/ResultsPanel.cpp" line="500" />
         <source>batch</source>
         <translation>lot</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="349" />
+        <location filename="../widgets/ResultsPanel.cpp" line="444" />
         <source>excluded configurations</source>
         <translation>configurations exclues</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="376" />
+        <location filename="../widgets/ResultsPanel.cpp" line="472" />
         <source>real-time</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="376" />
+        <location filename="../widgets/ResultsPanel.cpp" line="472" />
         <source>constraints</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="376" />
+        <location filename="../widgets/ResultsPanel.cpp" line="472" />
         <source>contraction</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="376" />
+        <location filename="../widgets/ResultsPanel.cpp" line="472" />
         <source>numerical failure</source>
         <translation>échec numérique</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="407" />
+        <location filename="../widgets/ResultsPanel.cpp" line="503" />
         <source>excluded in the batch</source>
         <translation>exclus dans le lot</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="428" />
+        <location filename="../widgets/ResultsPanel.cpp" line="524" />
         <source>certified front</source>
         <translation>front certifié</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="448" />
+        <location filename="../widgets/ResultsPanel.cpp" line="544" />
         <source>load: worst solve time / budget (1 = the whole budget)</source>
         <translation>charge : pire temps de résolution / budget (1 = tout le budget)</translation>
     </message>
@@ -841,82 +883,82 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
         <translation type="vanished">pire C_RT (négatif : marge restante)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="449" />
+        <location filename="../widgets/ResultsPanel.cpp" line="545" />
         <source>cost</source>
         <translation>coût</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="528" />
+        <location filename="../widgets/ResultsPanel.cpp" line="636" />
         <source>violation</source>
         <translation>violation</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="534" />
+        <location filename="../widgets/ResultsPanel.cpp" line="642" />
         <source>t_solver [ms]</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="537" />
-        <location filename="../widgets/ResultsPanel.cpp" line="584" />
+        <location filename="../widgets/ResultsPanel.cpp" line="645" />
+        <location filename="../widgets/ResultsPanel.cpp" line="692" />
         <source>J_ol</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="545" />
+        <location filename="../widgets/ResultsPanel.cpp" line="653" />
         <source>modelled</source>
         <translation>modélisé</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="547" />
+        <location filename="../widgets/ResultsPanel.cpp" line="655" />
         <source>measured</source>
         <translation>mesuré</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="572" />
+        <location filename="../widgets/ResultsPanel.cpp" line="680" />
         <source>min</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="573" />
+        <location filename="../widgets/ResultsPanel.cpp" line="681" />
         <source>max</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="577" />
+        <location filename="../widgets/ResultsPanel.cpp" line="685" />
         <source>c_max</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="578" />
+        <location filename="../widgets/ResultsPanel.cpp" line="686" />
         <source>budget dev_acc*tau_u</source>
         <translation>budget dev_acc*tau_u</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="580" />
-        <location filename="../widgets/ResultsPanel.cpp" line="581" />
-        <location filename="../widgets/ResultsPanel.cpp" line="582" />
-        <location filename="../widgets/ResultsPanel.cpp" line="583" />
-        <location filename="../widgets/ResultsPanel.cpp" line="584" />
+        <location filename="../widgets/ResultsPanel.cpp" line="688" />
+        <location filename="../widgets/ResultsPanel.cpp" line="689" />
+        <location filename="../widgets/ResultsPanel.cpp" line="690" />
+        <location filename="../widgets/ResultsPanel.cpp" line="691" />
+        <location filename="../widgets/ResultsPanel.cpp" line="692" />
         <source>t [s]</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="580" />
+        <location filename="../widgets/ResultsPanel.cpp" line="688" />
         <source>x</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="581" />
+        <location filename="../widgets/ResultsPanel.cpp" line="689" />
         <source>u</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="582" />
+        <location filename="../widgets/ResultsPanel.cpp" line="690" />
         <source>max_i max(0, c_i)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="583" />
+        <location filename="../widgets/ResultsPanel.cpp" line="691" />
         <source>ms</source>
         <translation type="unfinished" />
     </message>
