@@ -218,13 +218,18 @@ ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent)
                             "studies in worker processes, Ipopt with several jobs, show none)"));
     m_follow->setChecked(true);
     auto* tr2 = new QHBoxLayout(trajPage);
-    auto* side = new QVBoxLayout();
-    side->addWidget(new QLabel(tr("Scenarios (select several to overlay; Ctrl+click candidates in the table to "
-                                  "compare them)")));
+    auto* sidePanel = new QWidget(trajPage);
+    sidePanel->setMaximumWidth(220); // the charts get the width
+    auto* side = new QVBoxLayout(sidePanel);
+    side->setContentsMargins(0, 0, 0, 0);
+    auto* hint = new QLabel(tr("Scenarios (select several to overlay; Ctrl+click candidates in the table to "
+                               "compare them)"));
+    hint->setWordWrap(true);
+    side->addWidget(hint);
     side->addWidget(m_scenarios);
     side->addWidget(m_follow);
     side->addWidget(m_simulate);
-    tr2->addLayout(side);
+    tr2->addWidget(sidePanel);
     tr2->addLayout(grid, 1);
     m_tabs->addTab(trajPage, tr("Trajectories"));
     m_tabs->addTab(m_parallel, tr("Parallel coordinates"));
