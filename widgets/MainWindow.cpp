@@ -440,8 +440,11 @@ void MainWindow::runStudy()
     }
     std::unique_ptr<StudySession> session;
     try {
+        std::unique_ptr<ProjectStore> own = jobConnection();
         session =
-            StudySession::create(m_store.get(), m_editor->text().toStdString(), m_editor->fileName().toStdString(), o);
+            StudySession::create(own.get(), m_editor->text().toStdString(), m_editor->fileName().toStdString(), o);
+        if (own)
+            session->ownStore(std::move(own));
     } catch (const std::exception& e) {
         return error(tr("Run study"), QString::fromStdString(e.what()));
     }
@@ -535,7 +538,9 @@ void MainWindow::resumeStudy()
                 return;
             id = all.back().id;
         }
-        session = StudySession::resume(*m_store, id);
+        std::unique_ptr<ProjectStore> own = jobConnection();
+        session = StudySession::resume(*own, id);
+        session->ownStore(std::move(own));
     } catch (const std::exception& e) {
         return error(tr("Resume study"), QString::fromStdString(e.what()));
     }
@@ -565,7 +570,9 @@ bool MainWindow::recertifyCandidate(int candidate)
             }
             devices.push_back(*p);
         }
-        session = StudySession::recertify(*m_store, m_studyId, candidate, SolverKind::Fast, devices);
+        std::unique_ptr<ProjectStore> own = jobConnection();
+        session = StudySession::recertify(*own, m_studyId, candidate, SolverKind::Fast, devices);
+        session->ownStore(std::move(own));
     } catch (const std::exception& e) {
         error(tr("Re-certify"), QString::fromStdString(e.what()));
         return false;
@@ -639,13 +646,16 @@ bool MainWindow::simulateCandidate(int candidate)
     }
     m_simulated = candidate;
     statusBar()->showMessage(tr("Simulating candidate %1 on %2 scenarios...").arg(candidate).arg(scenarios.size()));
-    return m_runner->startTask(
-        JobKind::Simulate, tr("Simulating candidate %1").arg(candidate),
-        [store = m_store.get(), id = m_studyId, model, c, o, scenarios](const auto& progress, const auto& cancelled) {
-            storeClosedLoops(*store, id, model, c, o.eval, scenarios, cancelled);
-            progress(1, 1);
-        });
+    return m_runner->startTask(JobKind::Simulate, tr("Simulating candidate %1").arg(candidate),
+                               [store = std::shared_ptr<ProjectStore>(jobConnection()), id = m_studyId, model, c, o,
+                                scenarios](const auto& progress, const auto& cancelled) {
+                                   // The job's own connection: the views keep reading through the window's.
+                                   storeClosedLoops(*store, id, model, c, o.eval, scenarios, cancelled);
+                                   progress(1, 1);
+                               });
 }
+
+std::unique_ptr<ProjectStore> MainWindow::jobConnection() { return m_store ? m_store->anotherConnection() : nullptr; }
 
 void MainWindow::closeEvent(QCloseEvent* e)
 {

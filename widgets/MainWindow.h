@@ -85,6 +85,9 @@ private:
     void buildMenus();
     void setRunning(bool running);
     void onTaskFinished(JobKind kind, const QString& error, bool cancelled);
+    /// A connection of the next job's own to the project file (null without a project): the job
+    /// thread writes through it while the views read through the window's (WAL).
+    std::unique_ptr<ProjectStore> jobConnection();
     /// True, and said in the status bar, while a job runs.
     bool refuseWhileBusy(const QString& what);
     /// This machine's profile: calibrated in this session, or cached.

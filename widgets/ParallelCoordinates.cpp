@@ -13,10 +13,7 @@ namespace mpct::gui {
 
 namespace {
 
-double unit(double v, double lo, double hi)
-{
-    return hi > lo ? std::clamp((v - lo) / (hi - lo), 0.0, 1.0) : 0.5;
-}
+double unit(double v, double lo, double hi) { return hi > lo ? std::clamp((v - lo) / (hi - lo), 0.0, 1.0) : 0.5; }
 
 /// Penalties span decades: a log axis when both bounds are positive.
 double unitLog(double v, double lo, double hi)
@@ -56,12 +53,9 @@ std::array<double, kNumComponents> ParallelCoordinates::positions(const Candidat
 {
     const DesignBounds& b = m_bounds;
     const DesignVector& p = c.pi;
-    return {unit(p.kappa, b.kappaMin, b.kappaMax),
-            unit(p.mu_d, b.muMin, b.muMax),
-            unit(p.N_pred, b.nPredMin, b.nPredMax),
-            unit(p.n_ctr, b.nCtrMin, b.nPredMax),
-            unitLog(p.rho_f, b.rhoFMin, b.rhoFMax),
-            unitLog(p.rho_cstr, b.rhoCstrMin, b.rhoCstrMax),
+    return {unit(p.kappa, b.kappaMin, b.kappaMax),       unit(p.mu_d, b.muMin, b.muMax),
+            unit(p.N_pred, b.nPredMin, b.nPredMax),      unit(p.n_ctr, b.nCtrMin, b.nPredMax),
+            unitLog(p.rho_f, b.rhoFMin, b.rhoFMax),      unitLog(p.rho_cstr, b.rhoCstrMin, b.rhoCstrMax),
             unit(p.max_iter, b.maxIterMin, b.maxIterMax)};
 }
 

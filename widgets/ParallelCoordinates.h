@@ -29,10 +29,7 @@ public:
     void setBrush(int axis, double lo, double hi);
     void clearBrush(int axis);
     void clearBrushes();
-    const std::optional<std::pair<double, double>>& brush(int axis) const
-    {
-        return m_brush[static_cast<size_t>(axis)];
-    }
+    const std::optional<std::pair<double, double>>& brush(int axis) const { return m_brush[static_cast<size_t>(axis)]; }
     /// Whether `c` lies inside every brush (pending candidates only when nothing is brushed).
     bool accepts(const Candidate& c) const;
     /// `c`'s position on each axis.

@@ -9,6 +9,7 @@
 #include "store/StudyRecord.h"
 
 #include <chrono>
+#include <stdexcept>
 
 namespace mpct {
 
@@ -130,6 +131,13 @@ std::unique_ptr<StudySession> StudySession::recertify(ProjectStore& store, long 
         o.eval.devices.push_back(d);
     }
     return create(&store, record.stored.text, record.stored.file, o);
+}
+
+void StudySession::ownStore(std::unique_ptr<ProjectStore> store)
+{
+    if (!store || store.get() != m_store)
+        throw std::invalid_argument("StudySession::ownStore: not the store the session records into");
+    m_ownedStore = std::move(store);
 }
 
 StudyResult StudySession::run(const SessionOptions& so, StudyObserver* observer)

@@ -49,6 +49,11 @@ public:
     /// Continues study `studyId` of `store` with its stored options, scenarios and evaluations.
     static std::unique_ptr<StudySession> resume(ProjectStore& store, long studyId);
 
+    /// Hands the session the connection it was made with (create, recertify or resume on
+    /// `*store`), so that a job thread writes through a connection of its own while the views
+    /// read through theirs (WAL). Throws std::invalid_argument for another store.
+    void ownStore(std::unique_ptr<ProjectStore> store);
+
     /// Runs (or finishes) the study. `observer` may be null.
     StudyResult run(const SessionOptions& options, StudyObserver* observer);
 
@@ -61,6 +66,7 @@ public:
 private:
     StudySession() = default;
     ProjectStore* m_store = nullptr;
+    std::unique_ptr<ProjectStore> m_ownedStore; ///< m_store, when the session owns its connection
     long m_studyId = 0;
     std::string m_text, m_file;
     Problem m_problem;

@@ -64,7 +64,7 @@ std::string ProjectStore::hashText(const std::string& text)
     return b;
 }
 
-ProjectStore::ProjectStore(sqlite3* db, std::string path, int version, std::unique_ptr<projectfile::WriteLock> lock)
+ProjectStore::ProjectStore(sqlite3* db, std::string path, int version, std::shared_ptr<projectfile::WriteLock> lock)
     : m_db(db), m_path(std::move(path)), m_version(version), m_lock(std::move(lock))
 {
 }
@@ -130,6 +130,22 @@ std::unique_ptr<ProjectStore> ProjectStore::open(const std::string& path, Mode m
     sql::exec(db, "PRAGMA foreign_keys = ON", path);
     sql::exec(db, "PRAGMA synchronous = NORMAL", path);
     s->m_needsPreparation = !h.wal || h.userVersion < kSchemaVersion;
+    return s;
+}
+
+std::unique_ptr<ProjectStore> ProjectStore::anotherConnection()
+{
+    prepareWrite(); // throws for a read-only store
+    sqlite3* db = nullptr;
+    if (sqlite3_open_v2(m_path.c_str(), &db, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK) {
+        const std::string msg = db ? sqlite3_errmsg(db) : "out of memory";
+        sqlite3_close(db);
+        throw StoreError(m_path + ": cannot open a second connection: " + msg);
+    }
+    std::unique_ptr<ProjectStore> s(new ProjectStore(db, m_path, m_version, m_lock));
+    sqlite3_busy_timeout(db, 2000);
+    sql::exec(db, "PRAGMA foreign_keys = ON", m_path);
+    sql::exec(db, "PRAGMA synchronous = NORMAL", m_path);
     return s;
 }
 

@@ -77,6 +77,11 @@ public:
     /// Opens (or with Create, creates if missing) a project. Throws StoreError with a message
     /// that names the file and the cause.
     static std::unique_ptr<ProjectStore> open(const std::string& path, Mode mode);
+    /// A second connection to this writable project, for another thread of this process: it
+    /// shares this one's write lock (other processes stay out) and writes as it does; WAL lets
+    /// one connection write while the other reads. Prepares the file for writing first (WAL,
+    /// schema), so that the two never both migrate it. Throws StoreError for a read-only store.
+    std::unique_ptr<ProjectStore> anotherConnection();
     ~ProjectStore();
     ProjectStore(const ProjectStore&) = delete;
     ProjectStore& operator=(const ProjectStore&) = delete;
@@ -125,7 +130,7 @@ public:
     static std::string hashText(const std::string& text);
 
 private:
-    ProjectStore(sqlite3* db, std::string path, int version, std::unique_ptr<projectfile::WriteLock> lock);
+    ProjectStore(sqlite3* db, std::string path, int version, std::shared_ptr<projectfile::WriteLock> lock);
     /// A payload of `table`'s `row` decoded, or a StoreError naming the file, table and row.
     template <class T>
     T decodeColumn(const std::string& text, const char* table, const std::string& row, const char* column) const;
@@ -135,8 +140,9 @@ private:
 
     sqlite3* m_db = nullptr;
     std::string m_path;
-    int m_version;                                  ///< schema version (a read-only file is not migrated)
-    std::unique_ptr<projectfile::WriteLock> m_lock; ///< held while writable
+    int m_version; ///< schema version (a read-only file is not migrated)
+    /// Held while writable; shared by the connections of one process (anotherConnection).
+    std::shared_ptr<projectfile::WriteLock> m_lock;
     bool m_needsPreparation = false;
 };
 

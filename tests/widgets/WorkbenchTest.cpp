@@ -544,6 +544,10 @@ private slots:
         QVERIFY(list->item(0)->text().startsWith("live: batch "));
         QVERIFY(!w.results()->trajectoryCharts()[0]->series().isEmpty());    // states
         QVERIFY(pointsOf(w.results()->trajectoryCharts()[3], 0).size() > 0); // solver times
+        // The job writes through a connection of its own: the window's sees its evaluations
+        // arrive while it runs (WAL: readers and the writer do not block each other).
+        const size_t seen = w.store()->evaluations(w.studyId()).size();
+        QTRY_VERIFY_WITH_TIMEOUT(!w.runner()->isRunning() || w.store()->evaluations(w.studyId()).size() > seen, 30000);
         // Unchecked, the samples that keep coming are not drawn.
         follow->setChecked(false);
         const int shown = w.results()->liveShown();

@@ -341,6 +341,28 @@ TEST(ProjectStore, OneWriterAtATime)
     EXPECT_NO_THROW(ProjectStore::open(path, ProjectStore::Mode::ReadWrite));
 }
 
+TEST(ProjectStore, ASecondConnectionWritesUnderTheSameLockWhileTheFirstReads)
+{
+    const std::string path = freshPath("two-connections.mpcproj");
+    auto window = ProjectStore::open(path, ProjectStore::Mode::Create);
+    auto job = window->anotherConnection();
+    EXPECT_TRUE(job->writable());
+    // Written through one connection, read through the other (WAL: committed rows are seen).
+    const long id = job->addProblem("name = \"a\"", "a.toml", "a");
+    ASSERT_EQ(window->problems().size(), 1u);
+    EXPECT_EQ(window->problems().front().id, id);
+    window->addProblem("name = \"b\"", "b.toml", "b");
+    EXPECT_EQ(job->problems().size(), 2u);
+    // Other processes stay out while either holds the lock, even after the first one closed.
+    window.reset();
+    EXPECT_TRUE(ProjectStore::inUse(path));
+    expectRefused(path, ProjectStore::Mode::ReadWrite, "in use by another MPC Tuner process");
+    job.reset();
+    EXPECT_FALSE(ProjectStore::inUse(path));
+    auto reader = ProjectStore::open(path, ProjectStore::Mode::ReadOnly);
+    EXPECT_THROW(reader->anotherConnection(), StoreError);
+}
+
 TEST(Export, FormatsParseBack)
 {
     ReadResult rr = readProblem(problemText(), "pvtol.toml");
