@@ -64,6 +64,22 @@ QString tmpPath(const QString& name)
     return dir + "/" + name;
 }
 
+/// A small PVTOL study run by the command line into project `name` (fast solver, model clock,
+/// 2 batches of 3), with `extra` options; the project's path.
+QString studyByCommandLine(const QString& name, int trials, const QStringList& extra)
+{
+    const QString path = tmpPath(name);
+    QProcess cli;
+    cli.start(QString(MPCT_BINARY_DIR) + "/app/mpctuner",
+              QStringList{"study", QString(MPCT_SOURCE_DIR) + "/resources/examples/pvtol.toml", "--trials",
+                          QString::number(trials), "--batches", "2", "--batch-size", "3", "--clock", "model",
+                          "--solver", "fast", "--project", path} +
+                  extra);
+    if (!cli.waitForFinished(120000) || cli.exitCode() != 0)
+        return QString();
+    return path;
+}
+
 QList<QPointF> pointsOf(QChart* c, int series)
 {
     auto* s = qobject_cast<QXYSeries*>(c->series().value(series));
@@ -664,14 +680,8 @@ private slots:
     void theTradeOffChartDrawsTheCertifiedFrontAndAClickSelectsItsSetting()
     {
         // A front study written by the command line, opened in the workbench.
-        const QString path = tmpPath("front.mpcproj");
-        QProcess cli;
-        cli.start(QString(MPCT_BINARY_DIR) + "/app/mpctuner",
-                  {"study", QString(MPCT_SOURCE_DIR) + "/resources/examples/pvtol.toml", "--trials", "12", "--batches",
-                   "2", "--batch-size", "3", "--clock", "model", "--solver", "fast", "--alpha-search", "front",
-                   "--project", path});
-        QVERIFY(cli.waitForFinished(120000));
-        QCOMPARE(cli.exitCode(), 0);
+        const QString path = studyByCommandLine("front.mpcproj", 12, {"--alpha-search", "front"});
+        QVERIFY(!path.isEmpty());
         MainWindow w;
         QVERIFY(w.openProject(path));
         const StudyRecord record = loadStudy(*w.store(), w.studyId());
@@ -709,13 +719,8 @@ private slots:
 
     void aBrushOnTheParallelCoordinatesFiltersTheCandidateTable()
     {
-        const QString path = tmpPath("parallel.mpcproj");
-        QProcess cli;
-        cli.start(QString(MPCT_BINARY_DIR) + "/app/mpctuner",
-                  {"study", QString(MPCT_SOURCE_DIR) + "/resources/examples/pvtol.toml", "--trials", "16", "--batches",
-                   "2", "--batch-size", "3", "--clock", "model", "--solver", "fast", "--project", path});
-        QVERIFY(cli.waitForFinished(120000));
-        QCOMPARE(cli.exitCode(), 0);
+        const QString path = studyByCommandLine("parallel.mpcproj", 16, {});
+        QVERIFY(!path.isEmpty());
         MainWindow w;
         w.resize(1400, 900);
         w.show();
@@ -770,14 +775,8 @@ private slots:
     void damagedProjectsAreRefusedWithoutAborting()
     {
         // A finished study with stored closed loops, written by the command line.
-        const QString good = tmpPath("good-for-damage.mpcproj");
-        QProcess cli;
-        cli.start(QString(MPCT_BINARY_DIR) + "/app/mpctuner",
-                  {"study", QString(MPCT_SOURCE_DIR) + "/resources/examples/pvtol.toml", "--trials", "8", "--batches",
-                   "2", "--batch-size", "3", "--clock", "model", "--solver", "fast", "--alpha-search", "admissible",
-                   "--project", good});
-        QVERIFY(cli.waitForFinished(120000));
-        QCOMPARE(cli.exitCode(), 0);
+        const QString good = studyByCommandLine("good-for-damage.mpcproj", 8, {"--alpha-search", "admissible"});
+        QVERIFY(!good.isEmpty());
         struct Damage {
             const char* name;
             const char* sql;

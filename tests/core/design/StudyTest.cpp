@@ -558,17 +558,24 @@ ScenarioOutcome frontLandscape(double a, int, int s)
     return o;
 }
 
+/// A front study of `sigmas` (3 batches, eps 0.1) on the landscape above, evaluated by `f`.
+StudyResult frontStudy(Fake& f, const std::vector<Sigma>& sigmas, StudyOptions& o)
+{
+    f.decide = frontLandscape;
+    SerialExecutor ex(f);
+    EvaluationCache cache;
+    o = options(static_cast<int>(sigmas.size()), 3, 0.1);
+    o.alphaSearch = AlphaSearch::Front;
+    return runStudy(o, sigmas, ex, cache);
+}
+
 } // namespace
 
 TEST(FrontSearch, PhaseTwoGetsExactlyTheNonDominatedSettingsOfA0)
 {
     Fake f;
-    f.decide = frontLandscape;
-    SerialExecutor ex(f);
-    EvaluationCache cache;
-    StudyOptions o = options(1, 3, 0.1);
-    o.alphaSearch = AlphaSearch::Front;
-    const StudyResult r = runStudy(o, {ones()}, ex, cache);
+    StudyOptions o;
+    const StudyResult r = frontStudy(f, {ones()}, o);
 
     // Every A0 evaluation with every condition, recomputed from the landscape: the settings that
     // pass, and among them the ones no other beats in both mean cost and load.
@@ -636,12 +643,8 @@ TEST(FrontSearch, PhaseTwoGetsExactlyTheNonDominatedSettingsOfA0)
 TEST(FrontSearch, IdenticalSettingsAreCertifiedOnceAndCountedWithTheirMultiplicity)
 {
     Fake f;
-    f.decide = frontLandscape;
-    SerialExecutor ex(f);
-    EvaluationCache cache;
-    StudyOptions o = options(2, 3, 0.1);
-    o.alphaSearch = AlphaSearch::Front;
-    const StudyResult r = runStudy(o, {ones(), ones()}, ex, cache); // two sigma, one landscape
+    StudyOptions o;
+    const StudyResult r = frontStudy(f, {ones(), ones()}, o); // two sigma, one landscape
     ASSERT_EQ(r.candidates.size(), 10u);
     const auto distinct = distinctSettings(admissibleByCost(r.candidates));
     ASSERT_EQ(distinct.size(), 5u);
