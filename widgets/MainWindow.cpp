@@ -588,7 +588,9 @@ bool MainWindow::confirmSize(const StudyOptions& o, const QString& title)
 {
     // At most: phase 1's dichotomy and scan on A0, then every candidate through every batch.
     const double phase1 = 3.0 + std::ceil(std::log2(1.0 / o.eps)) + std::ceil(1.0 / o.eps);
-    const double loops = static_cast<double>(o.nTrials) * o.batchSize * (phase1 + (o.nBatches - 1));
+    // Phase 2 certifies up to maxCandidates() settings (several per sigma with the front search).
+    const double loops = o.batchSize * (static_cast<double>(o.nTrials) * phase1 +
+                                        static_cast<double>(o.maxCandidates()) * (o.nBatches - 1));
     if (loops <= kConfirmClosedLoops)
         return true;
     const QString question = tr("This study may run up to %1 closed loops (%2 candidates, %3 x %4 scenarios), "
