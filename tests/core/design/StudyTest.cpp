@@ -600,12 +600,13 @@ TEST(FrontSearch, PhaseTwoGetsExactlyTheNonDominatedSettingsOfA0)
             passing.push_back({a, {cost, 0.2 + a}});
     }
     std::set<double> expected;
-    for (const auto& [a, cl] : passing) {
+    for (const auto& point : passing) {
+        const std::pair<double, double> cl = point.second; // (a lambda may not capture a structured binding)
         const bool dominated = std::any_of(passing.begin(), passing.end(), [&](const auto& p) {
             return p.second.first <= cl.first && p.second.second <= cl.second && p.second != cl;
         });
         if (!dominated)
-            expected.insert(a);
+            expected.insert(point.first);
     }
     std::set<double> got;
     for (const Candidate& c : r.candidates) {
