@@ -286,7 +286,6 @@ void ResultsPanel::reloadTrajectories()
 {
     const QList<int> selected = selectedCandidates();
     m_loaded.clear();
-    m_live = false;
     for (int idx : selected) {
         try {
             if (m_store)
@@ -338,7 +337,6 @@ void ResultsPanel::showLive(const ClosedLoopTap::Sample& sample)
 {
     if (!m_follow->isChecked())
         return;
-    m_live = true;
     ++m_liveShown;
     m_loaded = {StoredTrajectory{-1, sample.request.batch, sample.scenario, sample.result}};
     m_keys = {{sample.request.batch, sample.scenario}};

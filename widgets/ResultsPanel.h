@@ -109,7 +109,6 @@ private:
     std::vector<StoredTrajectory> m_loaded;  ///< of every selected candidate (or the live one)
     std::vector<std::pair<int, int>> m_keys; ///< (batch, scenario) of each scenario list row
     QCheckBox* m_follow;
-    bool m_live = false;
     int m_liveShown = 0;
     Problem m_problem;
     StudyOptions m_options;
