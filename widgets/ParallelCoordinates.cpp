@@ -77,7 +77,17 @@ void ParallelCoordinates::setCandidates(const std::vector<Candidate>& candidates
 {
     m_candidates = candidates;
     m_bounds = bounds;
-    redraw();
+    if (isVisible())
+        redraw();
+    else
+        m_stale = true;
+}
+
+void ParallelCoordinates::showEvent(QShowEvent* e)
+{
+    QChartView::showEvent(e);
+    if (m_stale)
+        redraw();
 }
 
 void ParallelCoordinates::setBrush(int axis, double lo, double hi)
@@ -107,6 +117,7 @@ void ParallelCoordinates::clearBrushes()
 
 void ParallelCoordinates::redraw()
 {
+    m_stale = false;
     QChart* c = chart();
     c->removeAllSeries();
     for (auto* a : c->axes()) {

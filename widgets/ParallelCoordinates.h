@@ -39,6 +39,9 @@ signals:
     void brushChanged();
 
 protected:
+    /// Drawn when shown: a study updates the candidates often, and a hidden chart of a hundred
+    /// polylines redrawn each time would hold up the window.
+    void showEvent(QShowEvent* e) override;
     void mousePressEvent(QMouseEvent* e) override;
     void mouseMoveEvent(QMouseEvent* e) override;
     void mouseReleaseEvent(QMouseEvent* e) override;
@@ -48,6 +51,7 @@ private:
     std::vector<Candidate> m_candidates;
     DesignBounds m_bounds;
     std::array<std::optional<std::pair<double, double>>, kNumComponents> m_brush;
+    bool m_stale = false; ///< candidates changed while hidden
     int m_dragAxis = -1;
     double m_dragFrom = 0.0;
 };

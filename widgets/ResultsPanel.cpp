@@ -232,6 +232,11 @@ ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent)
     tr2->addWidget(sidePanel);
     tr2->addLayout(grid, 1);
     m_tabs->addTab(trajPage, tr("Trajectories"));
+    m_trajPage = trajPage;
+    connect(m_tabs, &QTabWidget::currentChanged, this, [this] {
+        if (m_pendingLive && m_trajPage->isVisible())
+            showLive(*m_pendingLive);
+    });
     m_tabs->addTab(m_parallel, tr("Parallel coordinates"));
     connect(m_scenarios, &QListWidget::itemSelectionChanged, this, &ResultsPanel::drawTrajectories);
 
@@ -286,6 +291,7 @@ void ResultsPanel::reloadTrajectories()
 {
     const QList<int> selected = selectedCandidates();
     m_loaded.clear();
+    m_pendingLive.reset();
     for (int idx : selected) {
         try {
             if (m_store)
@@ -337,6 +343,11 @@ void ResultsPanel::showLive(const ClosedLoopTap::Sample& sample)
 {
     if (!m_follow->isChecked())
         return;
+    if (!m_trajPage->isVisible()) {
+        m_pendingLive = sample; // drawn when the Trajectories tab is shown, not behind the user's back
+        return;
+    }
+    m_pendingLive.reset();
     ++m_liveShown;
     m_loaded = {StoredTrajectory{-1, sample.request.batch, sample.scenario, sample.result}};
     m_keys = {{sample.request.batch, sample.scenario}};

@@ -14,6 +14,7 @@
 
 #include <QElapsedTimer>
 #include <QWidget>
+#include <optional>
 
 class QChart;
 class QCheckBox;
@@ -109,6 +110,8 @@ private:
     std::vector<StoredTrajectory> m_loaded;  ///< of every selected candidate (or the live one)
     std::vector<std::pair<int, int>> m_keys; ///< (batch, scenario) of each scenario list row
     QCheckBox* m_follow;
+    QWidget* m_trajPage = nullptr;
+    std::optional<ClosedLoopTap::Sample> m_pendingLive; ///< arrived while the Trajectories tab was hidden
     int m_liveShown = 0;
     Problem m_problem;
     StudyOptions m_options;

@@ -552,6 +552,7 @@ private slots:
         QSignalSpy live(w.runner(), &JobRunner::liveClosedLoop);
         QSignalSpy done(&w, &MainWindow::studyFinished);
         w.runAction()->trigger();
+        w.results()->tabs()->setCurrentIndex(3); // drawn only where it is seen
         // While it runs: the closed loop just simulated, in the trajectory charts.
         QVERIFY(live.wait(60000));
         QVERIFY(w.runner()->isRunning());
