@@ -64,6 +64,17 @@ std::string ProjectStore::hashText(const std::string& text)
     return b;
 }
 
+namespace {
+/// What every writing connection sets: wait for the other connection's transaction, keep the
+/// foreign keys, and sync at the WAL's checkpoints.
+void configureWriter(sqlite3* db, const std::string& path)
+{
+    sqlite3_busy_timeout(db, 2000);
+    sql::exec(db, "PRAGMA foreign_keys = ON", path);
+    sql::exec(db, "PRAGMA synchronous = NORMAL", path);
+}
+} // namespace
+
 ProjectStore::ProjectStore(sqlite3* db, std::string path, int version, std::shared_ptr<projectfile::WriteLock> lock)
     : m_db(db), m_path(std::move(path)), m_version(version), m_lock(std::move(lock))
 {
@@ -126,9 +137,7 @@ std::unique_ptr<ProjectStore> ProjectStore::open(const std::string& path, Mode m
         fail("cannot open: " + msg);
     }
     std::unique_ptr<ProjectStore> s(new ProjectStore(db, path, static_cast<int>(h.userVersion), std::move(lock)));
-    sqlite3_busy_timeout(db, 2000);
-    sql::exec(db, "PRAGMA foreign_keys = ON", path);
-    sql::exec(db, "PRAGMA synchronous = NORMAL", path);
+    configureWriter(db, path);
     s->m_needsPreparation = !h.wal || h.userVersion < kSchemaVersion;
     return s;
 }
@@ -143,9 +152,7 @@ std::unique_ptr<ProjectStore> ProjectStore::anotherConnection()
         throw StoreError(m_path + ": cannot open a second connection: " + msg);
     }
     std::unique_ptr<ProjectStore> s(new ProjectStore(db, m_path, m_version, m_lock));
-    sqlite3_busy_timeout(db, 2000);
-    sql::exec(db, "PRAGMA foreign_keys = ON", m_path);
-    sql::exec(db, "PRAGMA synchronous = NORMAL", m_path);
+    configureWriter(db, m_path);
     return s;
 }
 
