@@ -78,9 +78,9 @@ mpct_layer(design SOURCES design/Certification.cpp design/DesignSpace.cpp design
 mpct_layer(codec SOURCES codec/Codec.cpp LAYERS design PUBLIC nlohmann_json::nlohmann_json)
 mpct_layer(exec SOURCES exec/Protocol.cpp exec/ThreadExecutor.cpp exec/WorkerPool.cpp
   LAYERS codec PUBLIC Threads::Threads)
-mpct_layer(store SOURCES store/ControllerExport.cpp store/Export.cpp store/ProjectFile.cpp store/ProjectStore.cpp store/Schema.cpp store/Sqlite.cpp
+mpct_layer(store SOURCES store/ControllerExport.cpp store/EvaluationWriter.cpp store/Export.cpp store/ProjectFile.cpp store/ProjectStore.cpp store/Schema.cpp store/Sqlite.cpp
   store/StudyRecord.cpp
-  LAYERS codec PUBLIC SQLite::SQLite3)
+  LAYERS codec PUBLIC SQLite::SQLite3 Threads::Threads)
 mpct_layer(device SOURCES device/Calibration.cpp device/ProfileCache.cpp device/ProfileFile.cpp device/TimesCsv.cpp
   LAYERS design PRIVATE toml11::toml11)
 mpct_layer(session SOURCES session/StudySession.cpp LAYERS exec store device)

@@ -5,6 +5,7 @@
 #include "ocp/OcpModel.h"
 #include "problem/ProblemReader.h"
 #include "solver/SolverRegistry.h"
+#include "store/EvaluationWriter.h"
 #include "store/Export.h"
 #include "store/StudyRecord.h"
 
@@ -26,7 +27,11 @@ Problem parseOrThrow(const std::string& text, const std::string& file)
 /// Forwards to the user's observer and records into the project file.
 class Recorder final : public StudyObserver {
 public:
-    Recorder(ProjectStore* store, long study, StudyObserver* user) : m_store(store), m_study(study), m_user(user) {}
+    Recorder(ProjectStore* store, long study, StudyObserver* user)
+        : m_store(store), m_study(study), m_user(user),
+          m_writer(store ? std::make_unique<EvaluationWriter>(*store, study) : nullptr)
+    {
+    }
     void progress(const StudyProgress& p) override
     {
         if (m_user)
@@ -34,29 +39,39 @@ public:
     }
     void evaluated(const EvalRequest& r, const BatchEvaluation& e) override
     {
-        if (m_store)
-            m_store->addEvaluation(m_study, r, e);
+        if (m_writer)
+            m_writer->add(r, e);
         if (m_user)
             m_user->evaluated(r, e);
     }
     void batchFinished(int batch, int excluded) override
     {
-        if (m_store)
+        if (m_store) {
+            flush();
             m_store->setExcludedAfterBatch(m_study, batch, excluded);
+        }
         if (m_user)
             m_user->batchFinished(batch, excluded);
     }
     void candidatesUpdated(const std::vector<Candidate>& c) override
     {
+        flush(); // a round is over: readers of the file see all of it
         if (m_user)
             m_user->candidatesUpdated(c);
     }
     bool cancelRequested() override { return m_user && m_user->cancelRequested(); }
+    /// Every evaluation so far committed (before the session's own writes).
+    void flush()
+    {
+        if (m_writer)
+            m_writer->flush();
+    }
 
 private:
     ProjectStore* m_store;
     long m_study;
     StudyObserver* m_user;
+    std::unique_ptr<EvaluationWriter> m_writer;
 };
 
 } // namespace
@@ -146,7 +161,10 @@ StudyResult StudySession::run(const SessionOptions& so, StudyObserver* observer)
     const auto sigmas = sampleCandidates(m_options);
     Recorder rec(m_store, m_studyId, observer);
     StudyResult res;
-    if (so.jobs <= 1) {
+    if (so.remote) {
+        const auto remote = so.remote(WorkerSetup{m_text, m_file, m_batches, m_options.eval});
+        res = runStudy(m_options, sigmas, *remote, m_cache, &rec);
+    } else if (so.jobs <= 1) {
         ClosedLoopEvaluator eval(m_model, m_batches, m_options.eval, so.tap);
         SerialExecutor ex(eval);
         res = runStudy(m_options, sigmas, ex, m_cache, &rec);
@@ -159,6 +177,7 @@ StudyResult StudySession::run(const SessionOptions& so, StudyObserver* observer)
         WorkerPool pool(so.workerExe, so.jobs, WorkerSetup{m_text, m_file, m_batches, m_options.eval});
         res = runStudy(m_options, sigmas, pool, m_cache, &rec);
     }
+    rec.flush();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!m_store)
         return res;

@@ -5,6 +5,7 @@
 /// finishes and the candidates, exclusion sequence and trajectories at the end. The command
 /// line and the workbench both drive studies through this class.
 
+#include "codec/Codec.h"
 #include "design/Study.h"
 #include "ocp/OcpModel.h"
 #include "store/ProjectStore.h"
@@ -15,6 +16,9 @@
 
 namespace mpct {
 
+/// Makes the executor of a study elsewhere (an MPI job's other ranks) from what a worker needs.
+using RemoteExecutors = std::function<std::unique_ptr<Executor>(const WorkerSetup&)>;
+
 struct SessionOptions {
     int jobs = 1;          ///< > 1: worker processes
     std::string workerExe; ///< the mpctuner binary (for jobs > 1)
@@ -24,6 +28,8 @@ struct SessionOptions {
     /// Offered every closed loop the study simulates in this process (a live view); the
     /// worker processes of an Ipopt study with jobs > 1 offer none.
     ClosedLoopTap* tap = nullptr;
+    /// Set: evaluations go to the executor it makes (`jobs` and `tap` are not used).
+    RemoteExecutors remote;
 };
 
 /// Full closed loops of candidate `c` on `scenarios` (A0's), stored in `store` as study

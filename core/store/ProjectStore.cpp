@@ -320,19 +320,24 @@ std::vector<std::vector<Scenario>> ProjectStore::scenarios(long studyId) const
     return out;
 }
 
-void ProjectStore::addEvaluation(long studyId, const EvalRequest& r, const BatchEvaluation& e)
+void ProjectStore::addEvaluations(long studyId, const std::vector<EvaluationRow>& rows)
 {
     prepareWrite();
+    sql::Transaction t(m_db, m_path);
     Stmt ins(m_db,
              "INSERT INTO evaluations (study_id, seq, pi, batch, mode, outcomes, seconds) "
              "VALUES (?, (SELECT COALESCE(MAX(seq), 0) + 1 FROM evaluations WHERE study_id = ?), ?, ?, ?, ?, ?)",
              m_path);
-    nlohmann::json pi = codec::encode(r.pi);
-    pi["solver"] = toString(r.solver); // the setting's solver travels with it
-    ins.bind(1, studyId).bind(2, studyId).bind(3, pi.dump()).bind(4, r.batch);
-    ins.bind(5, std::string(toString(r.mode))).bind(6, codec::toText(e));
-    ins.bind(7, e.seconds);
-    ins.step(); // autocommit: one transaction per finished evaluation
+    for (const auto& [r, e] : rows) {
+        ins.reset();
+        nlohmann::json pi = codec::encode(r.pi);
+        pi["solver"] = toString(r.solver); // the setting's solver travels with it
+        ins.bind(1, studyId).bind(2, studyId).bind(3, pi.dump()).bind(4, r.batch);
+        ins.bind(5, std::string(toString(r.mode))).bind(6, codec::toText(e));
+        ins.bind(7, e.seconds);
+        ins.step();
+    }
+    t.commit();
 }
 
 EvaluationCache ProjectStore::evaluations(long studyId) const

@@ -24,6 +24,12 @@ public:
     Stmt& bind(int i, const std::string& v);
     /// True while there is a row.
     bool step();
+    /// Ready to run again with new bindings (a statement kept across many rows).
+    void reset()
+    {
+        sqlite3_reset(m_s);
+        sqlite3_clear_bindings(m_s);
+    }
     long integer(int c) const { return sqlite3_column_int64(m_s, c); }
     double real(int c) const { return sqlite3_column_double(m_s, c); }
     std::string text(int c) const;

@@ -4,6 +4,7 @@
 #include "store/ProjectStore.h"
 #include "codec/Codec.h"
 #include "problem/ProblemReader.h"
+#include "store/EvaluationWriter.h"
 #include "store/Export.h"
 
 #include <nlohmann/json.hpp>
@@ -361,6 +362,55 @@ TEST(ProjectStore, ASecondConnectionWritesUnderTheSameLockWhileTheFirstReads)
     EXPECT_FALSE(ProjectStore::inUse(path));
     auto reader = ProjectStore::open(path, ProjectStore::Mode::ReadOnly);
     EXPECT_THROW(reader->anotherConnection(), StoreError);
+}
+
+TEST(EvaluationWriter, WritesEverythingInOrderFromItsOwnThreadAndConnection)
+{
+    const std::string path = freshPath("writer.mpcproj");
+    auto job = ProjectStore::open(path, ProjectStore::Mode::Create);
+    auto window = job->anotherConnection(); // a reader of the file, as the workbench's views are
+    const long sid = job->addStudy(job->addProblem(problemText(), "pvtol.toml", "PVTOL"), someOptions(), someBatches());
+    auto request = [](int k) {
+        return EvalRequest{DesignVector::parse("kappa=2,mu_d=0.5,N_pred=" + std::to_string(4 + k) +
+                                               ",n_ctr=3,rho_f=10,rho_cstr=1e6,max_iter=8"),
+                           0};
+    };
+    auto outcome = [](int k) {
+        BatchEvaluation e;
+        ScenarioOutcome o;
+        o.cost = k;
+        e.scenarios.push_back(o);
+        return e;
+    };
+    {
+        EvaluationWriter writer(*job, sid);
+        for (int k = 0; k < 200; ++k)
+            writer.add(request(k), outcome(k));
+        writer.flush();
+        EXPECT_EQ(window->evaluationCount(sid), 200) << "flush returns once all of it is committed";
+        for (int k = 200; k < 250; ++k)
+            writer.add(request(k), outcome(k));
+    } // the destructor writes what is still queued
+    EXPECT_EQ(window->evaluationCount(sid), 250);
+    int next = 0;
+    window->forEachEvaluation(sid, [&](long seq, const EvalRequest& r, const BatchEvaluation& e) {
+        EXPECT_EQ(seq, next + 1);
+        EXPECT_EQ(r.pi.N_pred, 4 + next) << "in the order they were added";
+        EXPECT_EQ(e, outcome(next));
+        ++next;
+    });
+    EXPECT_EQ(next, 250);
+
+    // A write that fails (no such study: the foreign key refuses it) reaches the study's thread.
+    {
+        EvaluationWriter writer(*job, sid + 100);
+        writer.add(request(1), outcome(1));
+        EXPECT_THROW(writer.flush(), StoreError);
+        EXPECT_THROW(writer.add(request(2), outcome(2)), StoreError);
+    } // and the destructor does not throw
+    EXPECT_EQ(window->evaluationCount(sid), 250) << "nothing else changed";
+    auto reader = ProjectStore::open(path, ProjectStore::Mode::ReadOnly);
+    EXPECT_THROW(EvaluationWriter(*reader, sid), StoreError);
 }
 
 TEST(Export, FormatsParseBack)
