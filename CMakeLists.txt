@@ -30,6 +30,13 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
+# Studies on an MPI cluster (core/cluster), built when Open MPI's development files are there
+# (tools/packages.txt installs them); `mpctuner --version` says whether it is in.
+option(MPCT_WITH_MPI "Build the MPI executor when MPI is found" ON)
+if(MPCT_WITH_MPI)
+  find_package(MPI COMPONENTS C)
+endif()
+set(MPCT_HAVE_MPI ${MPI_C_FOUND})
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 if(MPCT_SANITIZE)

@@ -7,6 +7,15 @@ add_executable(mpctuner
   StudyCommand.cpp
   StudyReport.cpp
 )
+target_compile_definitions(mpctuner PRIVATE MPCT_VERSION="${PROJECT_VERSION}")
+if(MPCT_HAVE_MPI)
+  # Open MPI first on the link line, so that it comes before Ipopt's sequential MUMPS in the
+  # binary's search order: that MUMPS exports stand-ins for MPI_Init, MPI_Comm_rank,
+  # MPI_Finalize and MPI_Wtime (its libseq), which would otherwise answer our calls (every rank
+  # would be rank 0 of 1). Ipopt and MUMPS never call those C functions themselves;
+  # MpiCluster checks the rank count against the launcher's.
+  target_link_libraries(mpctuner PRIVATE mpct_cluster MPI::MPI_C)
+endif()
 target_link_libraries(mpctuner PRIVATE mpct_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 if(MPCT_BUILD_GUI)

@@ -13,18 +13,26 @@ struct DesignBounds;
 struct DeviceProfile;
 struct Problem;
 struct StudyOptions;
+class MpiCluster;
 class ProjectStore;
 class StudySession;
 } // namespace mpct
 
 namespace mpct::cli {
 
+/// How this process was started: on its own, or as rank 0 of an MPI job (main.cpp).
+struct Launch {
+    /// Set when MPI is built in and the job has two ranks or more: studies evaluate on its other
+    /// ranks, and --jobs is not used.
+    MpiCluster* cluster = nullptr;
+};
+
 void addCheckCommand(CLI::App& app, int& exitCode);
 void addSimulateCommand(CLI::App& app, int& exitCode);
-void addStudyCommand(CLI::App& app, int& exitCode);
+void addStudyCommand(CLI::App& app, int& exitCode, const Launch& launch);
 void addCertifyCommand(CLI::App& app, int& exitCode);
 void addWorkerCommand(CLI::App& app, int& exitCode);
-void addProjectCommands(CLI::App& app, int& exitCode); ///< resume, list, export
+void addProjectCommands(CLI::App& app, int& exitCode, const Launch& launch); ///< resume, list, export, recertify
 void addCalibrateCommand(CLI::App& app, int& exitCode);
 
 /// --kappa-min ... --sigma-max, --log-penalties: the search space (study, calibrate).
@@ -37,7 +45,8 @@ std::vector<DeviceProfile> readDevices(const std::vector<std::string>& paths);
 std::vector<DeviceProfile> thisMachineProfiles(const Problem& problem, const std::string& file,
                                                const StudyOptions& options);
 
-/// Runs a created or resumed session with console progress and prints its report.
-int runSession(StudySession& session, int jobs, const std::string& json, ProjectStore* store);
+/// Runs a created or resumed session with console progress and prints its report; with
+/// `launch.cluster`, on the MPI job's evaluator ranks.
+int runSession(StudySession& session, int jobs, const std::string& json, ProjectStore* store, const Launch& launch);
 
 } // namespace mpct::cli

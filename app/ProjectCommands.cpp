@@ -22,7 +22,7 @@ long latestStudy(const ProjectStore& s)
     return all.back().id;
 }
 
-int resume(const std::string& path, long studyId, int jobs, const std::string& json)
+int resume(const std::string& path, long studyId, int jobs, const std::string& json, const Launch& launch)
 {
     std::unique_ptr<ProjectStore> store;
     std::unique_ptr<StudySession> session;
@@ -37,7 +37,7 @@ int resume(const std::string& path, long studyId, int jobs, const std::string& j
         std::cerr << "mpctuner resume: " << e.what() << "\n";
         return 1;
     }
-    return runSession(*session, jobs, json, store.get());
+    return runSession(*session, jobs, json, store.get(), launch);
 }
 
 int list(const std::string& path)
@@ -131,7 +131,7 @@ struct RecertifyArgs {
 
 /// Phase 2 of one setting again with another solver: a new study in the same project, on the
 /// same scenarios, whose one candidate is that setting (StudyOptions::recertified).
-int recertify(const RecertifyArgs& a)
+int recertify(const RecertifyArgs& a, const Launch& launch)
 {
     std::unique_ptr<ProjectStore> store;
     std::unique_ptr<StudySession> session;
@@ -158,7 +158,7 @@ int recertify(const RecertifyArgs& a)
         std::cerr << "mpctuner recertify: " << e.what() << "\n";
         return 1;
     }
-    const int rc = runSession(*session, a.jobs, a.json, store.get());
+    const int rc = runSession(*session, a.jobs, a.json, store.get(), launch);
     if (rc == 0)
         std::cerr << "export it: mpctuner export " << a.path << " --study " << session->studyId()
                   << " --format controller --out DIR\n";
@@ -167,7 +167,7 @@ int recertify(const RecertifyArgs& a)
 
 } // namespace
 
-void addProjectCommands(CLI::App& app, int& exitCode)
+void addProjectCommands(CLI::App& app, int& exitCode, const Launch& launch)
 {
     {
         struct Args {
@@ -181,7 +181,7 @@ void addProjectCommands(CLI::App& app, int& exitCode)
         cmd->add_option("--study", a->study, "study id (default: the latest)");
         cmd->add_option("--jobs", a->jobs, "worker processes")->capture_default_str();
         cmd->add_option("--json", a->json, "write the full results as JSON");
-        cmd->callback([a, &exitCode] { exitCode = resume(a->path, a->study, a->jobs, a->json); });
+        cmd->callback([a, &exitCode, &launch] { exitCode = resume(a->path, a->study, a->jobs, a->json, launch); });
     }
     {
         auto path = std::make_shared<std::string>();
@@ -216,7 +216,7 @@ void addProjectCommands(CLI::App& app, int& exitCode)
         cmd->add_option("--device", a->devices, "device profile for the solver (default: the study's clock)");
         cmd->add_option("--jobs", a->jobs, "parallel jobs")->capture_default_str();
         cmd->add_option("--json", a->json, "write the full results as JSON");
-        cmd->callback([a, &exitCode] { exitCode = recertify(*a); });
+        cmd->callback([a, &exitCode, &launch] { exitCode = recertify(*a, launch); });
     }
 }
 

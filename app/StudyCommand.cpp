@@ -7,6 +7,9 @@
 #include "design/Study.h"
 #include "device/ProfileCache.h"
 #include "exec/WorkerPool.h"
+#ifdef MPCT_HAVE_MPI
+#include "cluster/MpiCluster.h"
+#endif
 #include "model/Model.h"
 #include "ocp/OcpModel.h"
 #include "problem/ProblemReader.h"
@@ -106,7 +109,29 @@ std::string selfExe()
 
 } // namespace
 
-int runSession(StudySession& session, int jobs, const std::string& json, ProjectStore* store)
+#ifdef MPCT_HAVE_MPI
+namespace {
+/// The report's account of an MPI study: what the README's scaling model takes as inputs.
+nlohmann::json mpiExecution(const MpiCluster& cluster)
+{
+    const MpiTraffic& t = cluster.traffic();
+    const double n = std::max<double>(1.0, static_cast<double>(t.requests));
+    nlohmann::json rounds = nlohmann::json::array();
+    for (const auto& r : t.rounds)
+        if (!r.empty())
+            rounds.push_back(r);
+    return {{"executor", "mpi"},
+            {"ranks", cluster.size()},
+            {"requests", t.requests},
+            {"bytes_per_request", t.requestBytes / n},
+            {"bytes_per_outcome", t.outcomeBytes / n},
+            {"coordinator_seconds_per_request", t.coordinatorSeconds / n},
+            {"rounds", rounds}};
+}
+} // namespace
+#endif
+
+int runSession(StudySession& session, int jobs, const std::string& json, ProjectStore* store, const Launch& launch)
 {
     ConsoleObserver obs;
     obs.setBatches(session.options().nBatches);
@@ -119,7 +144,19 @@ int runSession(StudySession& session, int jobs, const std::string& json, Project
                   << "\n";
     StudyResult res;
     try {
-        res = session.run(SessionOptions{jobs, selfExe()}, &obs);
+        SessionOptions so;
+        so.jobs = jobs;
+        so.workerExe = selfExe();
+#ifdef MPCT_HAVE_MPI
+        if (launch.cluster) {
+            MpiCluster* cluster = launch.cluster;
+            so.remote = [cluster](const WorkerSetup& setup) { return cluster->executor(setup); };
+            jobs = cluster->size() - 1;
+            std::cerr << "evaluating on " << jobs << " MPI rank" << (jobs == 1 ? "" : "s")
+                      << " (rank 0 coordinates and writes the project file)\n";
+        }
+#endif
+        res = session.run(so, &obs);
     } catch (const std::exception& e) {
         obs.finish();
         std::cerr << "mpctuner: " << e.what() << "\n";
@@ -129,7 +166,13 @@ int runSession(StudySession& session, int jobs, const std::string& json, Project
         return 1;
     }
     obs.finish();
-    StudyReport report{session.problem(), session.options(), res, obs.elapsed(), obs.solverSeconds(), jobs};
+    StudyReport report{session.problem(), session.options(), res, obs.elapsed(), obs.solverSeconds(), jobs, "job", {}};
+#ifdef MPCT_HAVE_MPI
+    if (launch.cluster) {
+        report.workers = "MPI evaluator rank";
+        report.execution = mpiExecution(*launch.cluster);
+    }
+#endif
     report.print(std::cout);
     if (!json.empty()) {
         std::ofstream f(json);
@@ -184,7 +227,7 @@ std::vector<DeviceProfile> thisMachineProfiles(const Problem& problem, const std
 
 namespace {
 
-int runStudyCommand(StudyArgs& a)
+int runStudyCommand(StudyArgs& a, const Launch& launch)
 {
     ReadResult rr = readProblemFile(a.file);
     if (!rr.problem) {
@@ -255,7 +298,7 @@ int runStudyCommand(StudyArgs& a)
         std::cerr << "mpctuner study: " << e.what() << "\n";
         return 1;
     }
-    return runSession(*session, a.jobs, a.json, store.get());
+    return runSession(*session, a.jobs, a.json, store.get(), launch);
 }
 
 } // namespace
@@ -283,7 +326,7 @@ void addDesignBoundOptions(CLI::App* cmd, DesignBounds& b)
     cmd->add_flag("--log-penalties", b.logPenalties, "interpolate rho_f and rho_cstr on a log scale");
 }
 
-void addStudyCommand(CLI::App& app, int& exitCode)
+void addStudyCommand(CLI::App& app, int& exitCode, const Launch& launch)
 {
     auto a = std::make_shared<StudyArgs>();
     auto* cmd = app.add_subcommand("study", "Run the design study (paper Sec. III) on a problem");
@@ -323,7 +366,7 @@ void addStudyCommand(CLI::App& app, int& exitCode)
     cmd->add_option("--delta", o.delta, "confidence parameter of the stated certificate")->capture_default_str();
     cmd->add_option("--json", a->json, "write the full results as JSON");
     cmd->add_option("--project", a->project, "record the study into this project file (.mpcproj), created if missing");
-    cmd->callback([a, cmd, &exitCode] {
+    cmd->callback([a, cmd, &exitCode, &launch] {
         if (a->paper) {
             const StudyOptions p = paperStudyOptions();
             if (cmd->count("--solver") == 0)
@@ -331,7 +374,7 @@ void addStudyCommand(CLI::App& app, int& exitCode)
             if (cmd->count("--alpha-search") == 0)
                 a->alphaSearch = toString(p.alphaSearch);
         }
-        exitCode = runStudyCommand(*a);
+        exitCode = runStudyCommand(*a, launch);
     });
 }
 

@@ -165,8 +165,8 @@ void StudyReport::print(std::ostream& os) const
     else
         os << "certificate: none (the study was interrupted)\n";
     os << "evaluations: " << r.evaluationsRun << " run, " << r.cacheHits << " answered by identical settings\n";
-    os << "time: " << fmt("%.1f", wallSeconds) << " s wall with " << jobs << " job" << (jobs == 1 ? "" : "s") << "; "
-       << fmt("%.0f", wallSeconds > 0 ? 100.0 * solverSeconds / (wallSeconds * jobs) : 0.0)
+    os << "time: " << fmt("%.1f", wallSeconds) << " s wall with " << jobs << " " << workers << (jobs == 1 ? "" : "s")
+       << "; " << fmt("%.0f", wallSeconds > 0 ? 100.0 * solverSeconds / (wallSeconds * jobs) : 0.0)
        << "% of the workers' time inside the solver\n";
 }
 
@@ -205,6 +205,8 @@ std::string StudyReport::json() const
            {"cancelled", result.cancelled},
            {"wall_seconds", wallSeconds},
            {"candidates", cands}};
+    if (!execution.is_null())
+        j["execution"] = execution;
     return j.dump(2);
 }
 

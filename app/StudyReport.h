@@ -5,6 +5,8 @@
 #include "design/Study.h"
 #include "problem/Problem.h"
 
+#include <nlohmann/json.hpp>
+
 #include <ostream>
 #include <string>
 
@@ -17,6 +19,9 @@ struct StudyReport {
     double wallSeconds = 0.0;
     double solverSeconds = 0.0; ///< summed over workers
     int jobs = 1;
+    std::string workers = "job"; ///< what `jobs` counts
+    /// Set for a study on other processes that measured them (MPI): the report's "execution".
+    nlohmann::json execution;
 
     void print(std::ostream& os) const;
     std::string json() const;

@@ -2,22 +2,61 @@
 #include "Commands.h"
 
 #include "base/Reproducible.h"
+#ifdef MPCT_HAVE_MPI
+#include "cluster/MpiCluster.h"
+#endif
 
 #include <iostream>
+#include <memory>
+
+namespace {
+
+std::string versionText()
+{
+    std::string v = "mpctuner " MPCT_VERSION;
+#ifdef MPCT_HAVE_MPI
+    v += "\nMPI: built in (" + mpct::mpiLibraryVersion() +
+         "); under mpirun or srun, rank 0 runs the study and "
+         "the other ranks evaluate";
+#else
+    v += "\nMPI: not built in (install libopenmpi-dev and build again)";
+#endif
+    return v;
+}
+
+} // namespace
 
 int main(int argc, char** argv)
 {
     mpct::ensureReproducibleLayout(argv); // bit-identical results in every run and worker
+    mpct::cli::Launch launch;
+#ifdef MPCT_HAVE_MPI
+    // Under an MPI launcher every rank starts here; ranks other than 0 only evaluate.
+    std::unique_ptr<mpct::MpiCluster> cluster;
+    if (mpct::startedByMpiLauncher()) {
+        try {
+            cluster = std::make_unique<mpct::MpiCluster>(&argc, &argv);
+        } catch (const std::exception& e) {
+            std::cerr << "mpctuner: " << e.what() << "\n";
+            return 1;
+        }
+        if (cluster->rank() > 0)
+            return cluster->serve();
+        if (cluster->size() > 1)
+            launch.cluster = cluster.get();
+    }
+#endif
     CLI::App app{"mpctuner - real-time NMPC tuning (Alamir's method): check problems, simulate a "
                  "setting, run and certify a design study"};
+    app.set_version_flag("--version", versionText());
     app.require_subcommand(1);
     int exitCode = 0;
     mpct::cli::addCheckCommand(app, exitCode);
     mpct::cli::addSimulateCommand(app, exitCode);
     mpct::cli::addCalibrateCommand(app, exitCode);
-    mpct::cli::addStudyCommand(app, exitCode);
+    mpct::cli::addStudyCommand(app, exitCode, launch);
     mpct::cli::addCertifyCommand(app, exitCode);
-    mpct::cli::addProjectCommands(app, exitCode);
+    mpct::cli::addProjectCommands(app, exitCode, launch);
     mpct::cli::addWorkerCommand(app, exitCode);
     try {
         app.parse(argc, argv);

@@ -1,5 +1,5 @@
 # Benchmarks (not tests): `make bench` runs them; figures go to the README.
-add_executable(mpct_bench ExpressionBench.cpp)
+add_executable(mpct_bench ExpressionBench.cpp CoordinatorBench.cpp)
 target_link_libraries(mpct_bench PRIVATE mpct_core benchmark::benchmark benchmark::benchmark_main)
 target_compile_definitions(mpct_bench PRIVATE MPCT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
@@ -11,3 +11,10 @@ add_executable(mpct_cold_starts ColdStarts.cpp)
 target_link_libraries(mpct_cold_starts PRIVATE mpct_core)
 target_include_directories(mpct_cold_starts PRIVATE ${PROJECT_SOURCE_DIR}/tests/core)
 target_compile_definitions(mpct_cold_starts PRIVATE MPCT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+if(MPCT_HAVE_MPI)
+  add_executable(mpct_mpi_coordinator MpiCoordinator.cpp)
+  # MPI before Ipopt's sequential MUMPS on the link line (see app/CMakeLists.txt).
+  target_link_libraries(mpct_mpi_coordinator PRIVATE mpct_cluster MPI::MPI_C mpct_core)
+  target_compile_definitions(mpct_mpi_coordinator PRIVATE MPCT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

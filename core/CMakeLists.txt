@@ -2,6 +2,7 @@
 #
 #   base < expr < problem < model < ocp < solver < sim < design < codec < {exec, store} < session
 #   design < device (calibrations, device-profile files) < session
+#   exec < cluster (the MPI executor, when MPI is found)
 #
 # and two checks keep it so, at build time:
 # - includes: a layer's files may include only its own headers and those of the layers below
@@ -84,6 +85,13 @@ mpct_layer(store SOURCES store/ControllerExport.cpp store/EvaluationWriter.cpp s
 mpct_layer(device SOURCES device/Calibration.cpp device/ProfileCache.cpp device/ProfileFile.cpp device/TimesCsv.cpp
   LAYERS design PRIVATE toml11::toml11)
 mpct_layer(session SOURCES session/StudySession.cpp LAYERS exec store device)
+
+# The MPI executor, beside the session (which takes any executor): only the command line links it.
+if(MPCT_HAVE_MPI)
+  mpct_layer(cluster SOURCES cluster/MpiCluster.cpp LAYERS exec PUBLIC MPI::MPI_C)
+  target_compile_definitions(mpct_cluster PUBLIC MPCT_HAVE_MPI=1
+    PRIVATE OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1) # the C API only: MPI-2 C++ bindings are gone from MPI-3
+endif()
 
 # Everything, for the executables and the tests.
 add_library(mpct_core INTERFACE)

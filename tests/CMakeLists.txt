@@ -24,6 +24,27 @@ target_compile_definitions(test_export PRIVATE MPCT_SOURCE_DIR="${PROJECT_SOURCE
 add_dependencies(test_export mpctuner)
 gtest_discover_tests(test_export DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)
 
+# Studies on MPI ranks (mpirun --oversubscribe -n 3 on this machine, as root too). Not in the
+# sanitizer build: Open MPI's own allocations at MPI_Init are not ours to fix, and the executor's
+# logic is the same code in both builds.
+if(MPCT_HAVE_MPI AND MPIEXEC_EXECUTABLE AND NOT MPCT_SANITIZE)
+  set(mpirun ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe)
+  add_executable(test_mpi_ranks core/exec/MpiClusterTest.cpp)
+  # MPI before Ipopt's sequential MUMPS on the link line (see app/CMakeLists.txt).
+  target_link_libraries(test_mpi_ranks PRIVATE mpct_cluster MPI::MPI_C mpct_core GTest::gtest)
+  target_compile_definitions(test_mpi_ranks PRIVATE MPCT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME mpi_ranks COMMAND ${mpirun} -n 3 $<TARGET_FILE:test_mpi_ranks>)
+  set_tests_properties(mpi_ranks PROPERTIES TIMEOUT 120)
+
+  add_executable(test_mpi_study app/MpiStudyTest.cpp)
+  target_link_libraries(test_mpi_study PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
+                                               SQLite::SQLite3)
+  target_compile_definitions(test_mpi_study PRIVATE MPCT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             MPCT_BINARY_DIR="${PROJECT_BINARY_DIR}" MPCT_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(test_mpi_study mpctuner)
+  gtest_discover_tests(test_mpi_study DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)
+endif()
+
 if(MPCT_BUILD_GUI)
   add_subdirectory(widgets)
 endif()

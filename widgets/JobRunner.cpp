@@ -94,7 +94,9 @@ bool JobRunner::start(std::unique_ptr<StudySession> session, int jobs, const QSt
     launch([this, s, jobs, exe, tap] {
         std::unique_ptr<StudySession> owned(s);
         Observer obs(this);
-        SessionOptions so{jobs, exe};
+        SessionOptions so;
+        so.jobs = jobs;
+        so.workerExe = exe;
         so.tap = tap;
         m_result = owned->run(so, &obs);
         m_resultStudy = owned->studyId();

@@ -144,6 +144,34 @@ void WorkerPool::run(const std::vector<EvalRequest>& requests,
     }
 }
 
+std::unique_ptr<RemoteEvaluator> RemoteEvaluator::fromSetup(const std::string& setupLine, std::string& error)
+{
+    try {
+        WorkerSetup s = protocol::decodeSetup(setupLine);
+        ReadResult r = readProblem(s.problemText, s.problemFile);
+        if (!r.problem) {
+            error = r.errors.at(0).str();
+            return nullptr;
+        }
+        return std::make_unique<RemoteEvaluator>(
+            std::make_unique<ClosedLoopEvaluator>(OcpModel::compile(*r.problem, s.problemFile), s.batches, s.options));
+    } catch (const std::exception& e) {
+        error = std::string("bad set-up: ") + e.what();
+        return nullptr;
+    }
+}
+
+std::string RemoteEvaluator::answer(const std::string& requestLine)
+{
+    long id = -1;
+    try {
+        EvalRequest req = protocol::decodeRequest(requestLine, id);
+        return protocol::encodeResult(id, m_eval->evaluate(req));
+    } catch (const std::exception& e) {
+        return protocol::encodeError(id, e.what());
+    }
+}
+
 int runWorker(std::FILE* in, std::FILE* out)
 {
     // Ctrl-C in a terminal reaches the whole process group: the parent decides when to stop.
@@ -163,29 +191,14 @@ int runWorker(std::FILE* in, std::FILE* out)
         std::fprintf(stderr, "mpctuner worker: no set-up received\n");
         return 2;
     }
-    std::unique_ptr<ClosedLoopEvaluator> eval;
-    try {
-        WorkerSetup s = protocol::decodeSetup(line);
-        ReadResult r = readProblem(s.problemText, s.problemFile);
-        if (!r.problem) {
-            std::fprintf(stderr, "mpctuner worker: %s\n", r.errors.at(0).str().c_str());
-            return 2;
-        }
-        eval =
-            std::make_unique<ClosedLoopEvaluator>(OcpModel::compile(*r.problem, s.problemFile), s.batches, s.options);
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "mpctuner worker: bad set-up: %s\n", e.what());
+    std::string why;
+    std::unique_ptr<RemoteEvaluator> eval = RemoteEvaluator::fromSetup(line, why);
+    if (!eval) {
+        std::fprintf(stderr, "mpctuner worker: %s\n", why.c_str());
         return 2;
     }
     while (readLine(line)) {
-        long id = -1;
-        std::string reply;
-        try {
-            EvalRequest req = protocol::decodeRequest(line, id);
-            reply = protocol::encodeResult(id, eval->evaluate(req));
-        } catch (const std::exception& e) {
-            reply = protocol::encodeError(id, e.what());
-        }
+        const std::string reply = eval->answer(line);
         std::fputs(reply.c_str(), out);
         std::fputc('\n', out);
         std::fflush(out);

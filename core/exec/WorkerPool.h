@@ -8,6 +8,7 @@
 #include "design/Study.h"
 #include "exec/Protocol.h"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,27 @@ private:
     void stopAll();
     std::vector<Worker> m_workers;
 };
+
+/// The evaluating side of the protocol, whatever carries its lines (pipes, MPI): made from a
+/// set-up line, it compiles the problem itself and answers each request line with a result line.
+class RemoteEvaluator {
+public:
+    /// Null, with `error` saying why, when the set-up does not decode or its problem does not
+    /// compile.
+    static std::unique_ptr<RemoteEvaluator> fromSetup(const std::string& setupLine, std::string& error);
+    /// The result line of a request line; an error line (naming the request when its id could
+    /// be read) when it cannot be evaluated. No newline.
+    std::string answer(const std::string& requestLine);
+
+    /// Any evaluator behind the protocol (fromSetup's closed loops; a benchmark's canned outcomes).
+    explicit RemoteEvaluator(std::unique_ptr<Evaluator> e) : m_eval(std::move(e)) {}
+
+private:
+    std::unique_ptr<Evaluator> m_eval;
+};
+
+/// Makes the evaluator of a set-up line, or null with the reason (RemoteEvaluator::fromSetup).
+using RemoteEvaluatorFactory = std::function<std::unique_ptr<RemoteEvaluator>(const std::string&, std::string&)>;
 
 /// The worker side: reads the set-up line, then answers request lines until end of input.
 /// Returns the process exit code.
