@@ -85,6 +85,8 @@ bench: build
 	$(BUILD)/bench/mpct_bench
 	$(BUILD)/bench/mpct_solver_grid > $(BUILD)/solver-grid.md
 	python3 bench/grid_table.py $(BUILD)/solver-grid.md
+	@if [ -x $(BUILD)/bench/mpct_mpi_coordinator ]; then \
+	  mpirun --allow-run-as-root --oversubscribe -n 3 $(BUILD)/bench/mpct_mpi_coordinator; fi
 
 # docs/screenshots/*.png from a recorded study (PROJECT=...), rendered offscreen.
 PROJECT ?= out/pvtol.mpcproj

@@ -78,18 +78,17 @@ int main(int argc, char** argv)
     for (int done = 0; done < total;) {
         std::vector<EvalRequest> reqs;
         for (int k = 0; k < round && done + k < total; ++k)
-            reqs.push_back(EvalRequest{DesignVector::parse("kappa=2,mu_d=0.5,N_pred=" + std::to_string(4 + (done + k) % 97) +
-                                                           ",n_ctr=3,rho_f=" + std::to_string(done + k) +
-                                                           ",rho_cstr=1.5e6,max_iter=8"),
-                                       1, EvalMode::All, SolverKind::Fast});
-        executor->run(
-            reqs,
-            [&](size_t i, const BatchEvaluation& e) {
-                cache.insert(reqs[i], e);
-                if (store_)
-                    writer->add(reqs[i], e);
-            },
-            {});
+            reqs.push_back(EvalRequest{
+                DesignVector::parse("kappa=2,mu_d=0.5,N_pred=" + std::to_string(4 + (done + k) % 97) +
+                                    ",n_ctr=3,rho_f=" + std::to_string(done + k) + ",rho_cstr=1.5e6,max_iter=8"),
+                1, EvalMode::All, SolverKind::Fast});
+        executor->run(reqs,
+                      [&](size_t i, const BatchEvaluation& e) {
+                          cache.insert(reqs[i], e);
+                          if (store_)
+                              writer->add(reqs[i], e);
+                      },
+                      {});
         done += static_cast<int>(reqs.size());
     }
     writer->flush();

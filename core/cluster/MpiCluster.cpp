@@ -60,11 +60,12 @@ public:
     {
         // Outcomes still owed (a cancelled or failed round) are received and dropped, so that
         // no rank is left blocked in a send; then every rank forgets the study.
-        try {
-            while (owed() > 0)
+        while (owed() > 0) {
+            try {
                 takeOutcome();
-        } catch (const std::exception&) {
-            // a rank's error: it is answering, which is all that matters here
+            } catch (const std::exception&) {
+                // a rank's error for a request nobody waits for: it answered, which is all that matters
+            }
         }
         for (size_t r = 1; r < m_inFlight.size(); ++r)
             send(std::string(), static_cast<int>(r), kEndStudy);
@@ -219,13 +220,9 @@ int MpiCluster::serve(const RemoteEvaluatorFactory& make)
         case kRequest:
             send(eval ? eval->answer(text) : protocol::encodeError(-1, "request before any set-up"), 0, kOutcome);
             break;
-        case kEndStudy:
-            eval.reset();
-            break;
-        case kQuit:
-            return 0;
-        default:
-            break; // not ours: ignored
+        case kEndStudy: eval.reset(); break;
+        case kQuit: return 0;
+        default: break; // not ours: ignored
         }
     }
 }

@@ -27,7 +27,8 @@ nlohmann::json readJson(const std::string& path)
     return nlohmann::json::parse(f);
 }
 
-const std::string kStudy = " --trials 40 --batches 4 --batch-size 3 --dev-acc 0.005 --clock model --solver fast --seed 3";
+const std::string kStudy =
+    " --trials 40 --batches 4 --batch-size 3 --dev-acc 0.005 --clock model --solver fast --seed 3";
 
 /// `mpctuner ARGS` on `ranks` ranks; every rank carries MPCT_TEST_TAG=`tag` (to find them).
 std::string mpirunCommand(int ranks, const std::string& tag, const std::string& args)
@@ -110,8 +111,9 @@ TEST(MpiStudy, ThreeRanksGiveTheAnswerOfOneJobWithEitherSolver)
     const Outcome one = run("study " + example("pvtol.toml") + kStudy + " --jobs 1 --project " + tmp("one.mpcproj") +
                             " --json " + tmp("one.json"));
     ASSERT_EQ(one.code, 0) << one.out;
-    const Outcome mpi = shell(mpirunCommand(3, "same", "study " + example("pvtol.toml") + kStudy + " --project " +
-                                                           tmp("mpi.mpcproj") + " --json " + tmp("mpi.json")));
+    const Outcome mpi = shell(mpirunCommand(3, "same",
+                                            "study " + example("pvtol.toml") + kStudy + " --project " +
+                                                tmp("mpi.mpcproj") + " --json " + tmp("mpi.json")));
     ASSERT_EQ(mpi.code, 0) << mpi.out;
     EXPECT_NE(mpi.out.find("evaluating on 2 MPI ranks"), std::string::npos) << mpi.out;
     EXPECT_NE(mpi.out.find("with 2 MPI evaluator ranks"), std::string::npos) << mpi.out;
@@ -142,8 +144,8 @@ TEST(MpiStudy, ThreeRanksGiveTheAnswerOfOneJobWithEitherSolver)
     expectSameAnswer(readJson(tmp("ipopt1.json")), readJson(tmp("ipoptm.json")), "ipopt");
 
     // One rank: nothing changes (no evaluator ranks, so the study runs as one job).
-    const Outcome single = shell(mpirunCommand(1, "single", "study " + example("pvtol.toml") + kStudy + " --json " +
-                                                                tmp("single.json")));
+    const Outcome single =
+        shell(mpirunCommand(1, "single", "study " + example("pvtol.toml") + kStudy + " --json " + tmp("single.json")));
     ASSERT_EQ(single.code, 0) << single.out;
     EXPECT_EQ(single.out.find("MPI"), std::string::npos) << single.out;
     expectSameAnswer(j1, readJson(tmp("single.json")), "one rank");

@@ -1,7 +1,7 @@
 // The MPI executor on real ranks: run under `mpirun -n 3` (tests/CMakeLists.txt). Rank 0 runs
 // these tests; ranks 1 and 2 only serve, as in a study.
-#include "../TestProblems.h"
 #include "cluster/MpiCluster.h"
+#include "../TestProblems.h"
 
 #include <gtest/gtest.h>
 
@@ -58,15 +58,14 @@ TEST(MpiCluster, RanksGiveTheInProcessOutcomesForMoreRequestsThanTheyHoldAtOnce)
     std::vector<int> seen(reqs.size(), 0);
     {
         auto ex = g_cluster->executor(s);
-        ex->run(
-            reqs,
-            [&](size_t i, const BatchEvaluation& e) {
-                ASSERT_LT(i, reqs.size());
-                ++seen[i];
-                EXPECT_EQ(e, local.evaluate(reqs[i])) << i;
-                EXPECT_GT(e.seconds, 0.0); // the rank's own measurement came back
-            },
-            {});
+        ex->run(reqs,
+                [&](size_t i, const BatchEvaluation& e) {
+                    ASSERT_LT(i, reqs.size());
+                    ++seen[i];
+                    EXPECT_EQ(e, local.evaluate(reqs[i])) << i;
+                    EXPECT_GT(e.seconds, 0.0); // the rank's own measurement came back
+                },
+                {});
     }
     EXPECT_EQ(seen, std::vector<int>(reqs.size(), 1));
     const MpiTraffic& t = g_cluster->traffic();
@@ -95,13 +94,12 @@ TEST(MpiCluster, ASetUpThatFailsOnTheRanksIsReportedOnceAndTheRanksServeOn)
     ClosedLoopEvaluator local = localEvaluator(s);
     const auto reqs = requests(3);
     int done = 0;
-    g_cluster->executor(s)->run(
-        reqs,
-        [&](size_t i, const BatchEvaluation& e) {
-            ++done;
-            EXPECT_EQ(e, local.evaluate(reqs[i]));
-        },
-        {});
+    g_cluster->executor(s)->run(reqs,
+                                [&](size_t i, const BatchEvaluation& e) {
+                                    ++done;
+                                    EXPECT_EQ(e, local.evaluate(reqs[i]));
+                                },
+                                {});
     EXPECT_EQ(done, 3);
 }
 
@@ -112,20 +110,20 @@ TEST(MpiCluster, OutcomesOfACancelledRoundNeverReachTheNextOne)
     auto ex = g_cluster->executor(s);
     const auto first = requests(8);
     int done = 0;
-    ex->run(first, [&](size_t, const BatchEvaluation&) { ++done; }, [&] { return done >= 1; });
+    ex->run(
+        first, [&](size_t, const BatchEvaluation&) { ++done; }, [&] { return done >= 1; });
     EXPECT_GE(done, 1);
     EXPECT_LT(done, 8);
     // Outcomes of the first round still arrive; they must not be taken for the second's.
     auto second = requests(5);
     std::reverse(second.begin(), second.end());
     std::vector<int> seen(second.size(), 0);
-    ex->run(
-        second,
-        [&](size_t i, const BatchEvaluation& e) {
-            ++seen[i];
-            EXPECT_EQ(e, local.evaluate(second[i])) << i;
-        },
-        {});
+    ex->run(second,
+            [&](size_t i, const BatchEvaluation& e) {
+                ++seen[i];
+                EXPECT_EQ(e, local.evaluate(second[i])) << i;
+            },
+            {});
     EXPECT_EQ(seen, std::vector<int>(second.size(), 1));
 }
 
