@@ -1,6 +1,7 @@
 // What rank 0 of an MPI study (and the parent of worker processes) spends per request: the
 // request's line, the outcome's decoding and its row in the project file. The inputs of the
 // README's scaling model, measured without MPI; the MPI run's own figure is in its JSON report.
+#include "CannedOutcome.h"
 #include "exec/Protocol.h"
 #include "store/ProjectStore.h"
 
@@ -19,24 +20,6 @@ EvalRequest request(int k)
     return EvalRequest{DesignVector::parse("kappa=2,mu_d=0.5,N_pred=" + std::to_string(4 + k) +
                                            ",n_ctr=3,rho_f=10.25,rho_cstr=1.5e6,max_iter=8"),
                        1, EvalMode::All, SolverKind::Fast};
-}
-
-/// An outcome of the paper's batch size (10 scenarios), with full-precision figures.
-BatchEvaluation outcome()
-{
-    BatchEvaluation e;
-    for (int i = 0; i < 10; ++i) {
-        ScenarioOutcome o;
-        o.realTime = o.constraints = o.contraction = true;
-        o.cRT = -0.9731 - 1e-3 * i;
-        o.cGamma = -0.40123456789 + 1e-4 * i;
-        o.cCstr = 0.0123456789 * i;
-        o.cost = 4206.123456789 + i;
-        e.scenarios.push_back(o);
-    }
-    e.seconds = 0.0251234;
-    e.solverSeconds = 0.0231234;
-    return e;
 }
 
 std::string problemText()
@@ -60,7 +43,7 @@ BENCHMARK(BM_EncodeRequest);
 
 static void BM_DecodeOutcome(benchmark::State& state)
 {
-    const std::string line = protocol::encodeResult(7, outcome());
+    const std::string line = protocol::encodeResult(7, bench::cannedOutcome());
     state.counters["bytes"] = static_cast<double>(line.size());
     for (auto _ : state) {
         long id = 0;
@@ -81,7 +64,7 @@ static void BM_StoreEvaluation(benchmark::State& state)
     const int group = static_cast<int>(state.range(0));
     std::vector<ProjectStore::EvaluationRow> rows;
     for (int k = 0; k < group; ++k)
-        rows.push_back({request(k % 40), outcome()});
+        rows.push_back({request(k % 40), bench::cannedOutcome()});
     for (auto _ : state)
         store->addEvaluations(sid, rows);
     state.SetItemsProcessed(state.iterations() * group);

@@ -6,6 +6,7 @@
 //
 // Prints rank 0's time per request; the README's scaling model divides a request's evaluation
 // time by it to find where rank 0 saturates.
+#include "CannedOutcome.h"
 #include "cluster/MpiCluster.h"
 #include "store/EvaluationWriter.h"
 
@@ -24,18 +25,7 @@ class Canned final : public Evaluator {
 public:
     BatchEvaluation evaluate(const EvalRequest&, const std::function<bool()>& = {}) override
     {
-        BatchEvaluation e;
-        for (int i = 0; i < 10; ++i) {
-            ScenarioOutcome o;
-            o.realTime = o.constraints = o.contraction = true;
-            o.cRT = -0.9731 - 1e-3 * i;
-            o.cGamma = -0.40123456789 + 1e-4 * i;
-            o.cCstr = 0.0123456789 * i;
-            o.cost = 4206.123456789 + i;
-            e.scenarios.push_back(o);
-        }
-        e.seconds = 0.0251234;
-        return e;
+        return bench::cannedOutcome();
     }
 };
 

@@ -1,10 +1,13 @@
 #pragma once
 // Running the real `mpctuner` binary from a test, and files of the running test's own.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sqlite3.h>
 
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <sys/wait.h>
 
@@ -15,9 +18,10 @@ struct Outcome {
     std::string out; ///< stdout and stderr together
 };
 
-inline Outcome run(const std::string& args)
+/// A shell command line, its standard error with its output.
+inline Outcome shell(const std::string& command)
 {
-    const std::string cmd = std::string(MPCT_BINARY_DIR) + "/app/mpctuner " + args + " 2>&1";
+    const std::string cmd = command + " 2>&1";
     Outcome r;
     FILE* p = ::popen(cmd.c_str(), "r");
     if (!p)
@@ -29,6 +33,38 @@ inline Outcome run(const std::string& args)
     const int status = ::pclose(p);
     r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return r;
+}
+
+/// `mpctuner ARGS`.
+inline Outcome run(const std::string& args) { return shell(std::string(MPCT_BINARY_DIR) + "/app/mpctuner " + args); }
+
+inline nlohmann::json readJson(const std::string& path)
+{
+    std::ifstream f(path);
+    return nlohmann::json::parse(f);
+}
+
+/// Evaluations in `project` so far, read while a study may be writing it (WAL allows that).
+inline int storedEvaluations(const std::string& project)
+{
+    sqlite3* db = nullptr;
+    int n = 0;
+    if (sqlite3_open_v2(project.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK) {
+        sqlite3_stmt* q = nullptr;
+        if (sqlite3_prepare_v2(db, "SELECT COUNT(*) FROM evaluations", -1, &q, nullptr) == SQLITE_OK &&
+            sqlite3_step(q) == SQLITE_ROW)
+            n = sqlite3_column_int(q, 0);
+        sqlite3_finalize(q);
+    }
+    sqlite3_close(db);
+    return n;
+}
+
+/// A project file and its WAL companions.
+inline void removeProject(const std::string& p)
+{
+    for (const char* ext : {"", "-wal", "-shm"})
+        std::filesystem::remove(p + ext);
 }
 
 inline std::string example(const char* name) { return std::string(MPCT_SOURCE_DIR) + "/resources/examples/" + name; }

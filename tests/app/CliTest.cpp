@@ -26,16 +26,6 @@
 
 using namespace mpct::test;
 
-namespace {
-
-nlohmann::json readJson(const std::string& path)
-{
-    std::ifstream f(path);
-    return nlohmann::json::parse(f);
-}
-
-} // namespace
-
 TEST(Cli, CheckSummarisesPvtol)
 {
     Outcome r = run("check " + example("pvtol.toml"));
@@ -155,30 +145,6 @@ TEST(Cli, SmallStudyIsReproducibleAndIndependentOfJobs)
     EXPECT_EQ(readJson(tmp("ipopt_1.json"))["candidates"], readJson(tmp("ipopt_2.json"))["candidates"]);
     EXPECT_EQ(readJson(tmp("ipopt_1.json"))["options"]["evaluation"]["solver"], "ipopt");
 }
-
-namespace {
-/// Evaluations in `project` so far, read while a study may be writing it (WAL allows that).
-int storedEvaluations(const std::string& project)
-{
-    sqlite3* db = nullptr;
-    int n = 0;
-    if (sqlite3_open_v2(project.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK) {
-        sqlite3_stmt* q = nullptr;
-        if (sqlite3_prepare_v2(db, "SELECT COUNT(*) FROM evaluations", -1, &q, nullptr) == SQLITE_OK &&
-            sqlite3_step(q) == SQLITE_ROW)
-            n = sqlite3_column_int(q, 0);
-        sqlite3_finalize(q);
-    }
-    sqlite3_close(db);
-    return n;
-}
-
-void removeProject(const std::string& p)
-{
-    for (const char* ext : {"", "-wal", "-shm"})
-        std::filesystem::remove(p + ext);
-}
-} // namespace
 
 TEST(Cli, StudySurvivesKillMinus9AndResumesToTheSameAnswer)
 {

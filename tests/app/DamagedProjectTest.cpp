@@ -43,12 +43,6 @@ std::string fnv(const std::string& text)
 
 bool exists(const std::string& p) { return std::filesystem::exists(p); }
 
-void removeProject(const std::string& p)
-{
-    for (const char* ext : {"", "-wal", "-shm"})
-        std::filesystem::remove(p + ext);
-}
-
 /// Runs `sql` on `path` and leaves it a single file (no write-ahead log).
 void edit(const std::string& path, const std::string& sql)
 {

@@ -21,12 +21,6 @@ using namespace mpct::test;
 
 namespace {
 
-nlohmann::json readJson(const std::string& path)
-{
-    std::ifstream f(path);
-    return nlohmann::json::parse(f);
-}
-
 const std::string kStudy =
     " --trials 40 --batches 4 --batch-size 3 --dev-acc 0.005 --clock model --solver fast --seed 3";
 
@@ -35,21 +29,6 @@ std::string mpirunCommand(int ranks, const std::string& tag, const std::string& 
 {
     return std::string(MPCT_MPIEXEC) + " --allow-run-as-root --oversubscribe -n " + std::to_string(ranks) +
            " -x MPCT_TEST_TAG=" + tag + " " + MPCT_BINARY_DIR + "/app/mpctuner " + args;
-}
-
-Outcome shell(const std::string& cmd)
-{
-    Outcome r;
-    FILE* p = ::popen((cmd + " 2>&1").c_str(), "r");
-    if (!p)
-        return r;
-    char buf[4096];
-    size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, p)) > 0)
-        r.out.append(buf, n);
-    const int status = ::pclose(p);
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
 }
 
 /// The pids of the processes whose environment holds MPCT_TEST_TAG=`tag` (and, if `rank` >= 0,
@@ -72,27 +51,6 @@ std::vector<pid_t> tagged(const std::string& tag, int rank = -1)
         pids.push_back(static_cast<pid_t>(std::stol(name)));
     }
     return pids;
-}
-
-int storedEvaluations(const std::string& project)
-{
-    sqlite3* db = nullptr;
-    int n = 0;
-    if (sqlite3_open_v2(project.c_str(), &db, SQLITE_OPEN_READONLY, nullptr) == SQLITE_OK) {
-        sqlite3_stmt* q = nullptr;
-        if (sqlite3_prepare_v2(db, "SELECT COUNT(*) FROM evaluations", -1, &q, nullptr) == SQLITE_OK &&
-            sqlite3_step(q) == SQLITE_ROW)
-            n = sqlite3_column_int(q, 0);
-        sqlite3_finalize(q);
-    }
-    sqlite3_close(db);
-    return n;
-}
-
-void removeProject(const std::string& p)
-{
-    for (const char* ext : {"", "-wal", "-shm"})
-        std::filesystem::remove(p + ext);
 }
 
 void expectSameAnswer(const nlohmann::json& a, const nlohmann::json& b, const std::string& what)

@@ -1,8 +1,11 @@
 #pragma once
 // Small problems written for the tests, compiled from document text.
+#include "codec/Codec.h"
 #include "ocp/OcpModel.h"
 #include "problem/ProblemReader.h"
 
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -22,6 +25,22 @@ inline std::shared_ptr<const OcpModel> example(const std::string& name)
     if (!r.problem)
         throw std::runtime_error(r.errors.at(0).str());
     return OcpModel::compile(*r.problem);
+}
+
+/// What a worker process or rank receives for the PVTOL example on `batches`: the fast solver,
+/// the model clock.
+inline WorkerSetup pvtolSetup(std::vector<std::vector<Scenario>> batches)
+{
+    std::ifstream f(std::string(MPCT_SOURCE_DIR) + "/resources/examples/pvtol.toml");
+    std::stringstream text;
+    text << f.rdbuf();
+    WorkerSetup s;
+    s.problemText = text.str();
+    s.problemFile = "pvtol.toml";
+    s.batches = std::move(batches);
+    s.options.clock = ClockKind::Model;
+    s.options.solverKind = SolverKind::Fast;
+    return s;
 }
 
 /// A problem from its variable part: `body` holds [variables] ... [scenario.*] sections.

@@ -72,19 +72,7 @@ std::string script(const std::string& name, const std::string& body)
     return path;
 }
 
-WorkerSetup setup()
-{
-    std::ifstream f(std::string(MPCT_SOURCE_DIR) + "/resources/examples/pvtol.toml");
-    std::stringstream text;
-    text << f.rdbuf();
-    WorkerSetup s;
-    s.problemText = text.str();
-    s.problemFile = "pvtol.toml";
-    s.batches = {{Scenario{{1, -1, 0.3, 0, 0, 0}, {0.04, 1.0}, {0, 0, 1, M_PI}}}};
-    s.options.clock = ClockKind::Model;
-    s.options.solverKind = SolverKind::Fast;
-    return s;
-}
+WorkerSetup setup() { return test::pvtolSetup({{Scenario{{1, -1, 0.3, 0, 0, 0}, {0.04, 1.0}, {0, 0, 1, M_PI}}}}); }
 
 /// True if this process has no child left (nothing to reap, nothing running).
 bool noChildren() { return ::waitpid(-1, nullptr, WNOHANG) < 0 && errno == ECHILD; }

@@ -16,17 +16,8 @@ MpiCluster* g_cluster = nullptr; // the job's, made in main below
 
 WorkerSetup setup()
 {
-    std::ifstream f(std::string(MPCT_SOURCE_DIR) + "/resources/examples/pvtol.toml");
-    std::stringstream text;
-    text << f.rdbuf();
-    WorkerSetup s;
-    s.problemText = text.str();
-    s.problemFile = "pvtol.toml";
-    s.batches = {{Scenario{{1, -1, 0.3, 0, 0, 0}, {0.04, 1.0}, {0, 0, 1, M_PI}}},
-                 {Scenario{{-1, 1, -0.2, 0, 0, 0}, {0.04, 1.0}, {0, 0, 1, M_PI}}}};
-    s.options.clock = ClockKind::Model;
-    s.options.solverKind = SolverKind::Fast;
-    return s;
+    return test::pvtolSetup({{Scenario{{1, -1, 0.3, 0, 0, 0}, {0.04, 1.0}, {0, 0, 1, M_PI}}},
+                             {Scenario{{-1, 1, -0.2, 0, 0, 0}, {0.04, 1.0}, {0, 0, 1, M_PI}}}});
 }
 
 /// Requests whose work differs (horizons from 4 to 4 + 2n), on both batches.
