@@ -151,6 +151,8 @@ int runSession(StudySession& session, int jobs, const std::string& json, Project
         if (launch.cluster) {
             MpiCluster* cluster = launch.cluster;
             so.remote = [cluster](const WorkerSetup& setup) { return cluster->executor(setup); };
+            if (jobs > 1)
+                std::cerr << "--jobs " << jobs << " is not used under MPI: each rank evaluates one request at a time\n";
             jobs = cluster->size() - 1;
             std::cerr << "evaluating on " << jobs << " MPI rank" << (jobs == 1 ? "" : "s")
                       << " (rank 0 coordinates and writes the project file)\n";

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <deque>
+#include <limits>
 #include <map>
 #include <stdexcept>
 #include <thread>
@@ -23,6 +24,9 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 
 void send(const std::string& text, int to, Tag tag)
 {
+    if (text.size() > static_cast<size_t>(std::numeric_limits<int>::max()))
+        throw std::runtime_error("a message of " + std::to_string(text.size()) +
+                                 " bytes is more than one MPI message carries (2^31 - 1)");
     MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, to, tag, MPI_COMM_WORLD);
 }
 
