@@ -18,10 +18,7 @@ int main(int argc, char** argv)
 {
     const int count = argc > 1 ? std::atoi(argv[1]) : 180;
     const std::uint64_t seed = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 29;
-    IpoptSolver ipopt;
-    FastSolver fast;
-    auto ipoptMem = ipopt.makeMemory(), fastMem = fast.makeMemory();
-    ModelClock clock;
+    test::ColdStartComparison compare;
     std::printf("| example | max_iter | fast <= Ipopt | geomean fast / Ipopt | Ipopt iterations | fast iterations |\n");
     std::printf("|---|---:|---:|---:|---:|---:|\n");
     for (const char* ex : {"pvtol.toml", "cstr.toml"}) {
@@ -30,14 +27,9 @@ int main(int argc, char** argv)
             int better = 0;
             double logRatio = 0, itA = 0, itB = 0;
             for (const test::SolveCase& c : cases) {
-                Ocp ocp(c.model, c.pi);
-                auto ws = ocp.makeWorkspace();
-                OcpContext ctx{c.x0.data(), c.p.data(), c.q.data()};
-                SolverOptions o;
-                o.maxIter = iters;
-                SolveResult a = ipopt.solve(ocp, ctx, *ws, *ipoptMem, c.z0, o, clock);
-                SolveResult b = fast.solve(ocp, ctx, *ws, *fastMem, c.z0, o, clock);
-                better += b.cost <= a.cost * (1 + 1e-9) + 1e-12;
+                const auto pair = compare.solve(c, iters);
+                const SolveResult &a = pair.ipopt, &b = pair.fast;
+                better += pair.fastNoWorse();
                 logRatio += std::log(std::max(b.cost, 1e-300) / std::max(a.cost, 1e-300));
                 itA += a.stats.work.iterations;
                 itB += b.stats.work.iterations;

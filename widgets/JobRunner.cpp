@@ -109,7 +109,7 @@ void JobRunner::pollTap()
 {
     if (!m_tap)
         return;
-    if (auto sample = m_tap->latest(); sample && sample->serial != m_tapSerial) {
+    if (auto sample = m_tap->newerThan(m_tapSerial)) {
         m_tapSerial = sample->serial;
         emit liveClosedLoop(*sample);
     }

@@ -137,9 +137,11 @@ void ClosedLoopTap::offer(const EvalRequest& request, int scenario, const Closed
     m_sample = Sample{request, scenario, result, serial};
 }
 
-std::optional<ClosedLoopTap::Sample> ClosedLoopTap::latest() const
+std::optional<ClosedLoopTap::Sample> ClosedLoopTap::newerThan(long seen) const
 {
     std::lock_guard<std::mutex> lock(m_mutex);
+    if (!m_sample || m_sample->serial <= seen)
+        return std::nullopt;
     return m_sample;
 }
 

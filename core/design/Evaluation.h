@@ -123,8 +123,9 @@ public:
     /// Whether a closed loop finished now would be kept.
     bool wants() const;
     void offer(const EvalRequest& request, int scenario, const ClosedLoopResult& result);
-    /// The latest sample, if any.
-    std::optional<Sample> latest() const;
+    /// The latest sample if it is newer than serial `seen` (0: any); a poll that finds nothing
+    /// new copies nothing.
+    std::optional<Sample> newerThan(long seen) const;
 
 private:
     const double m_interval;

@@ -5,6 +5,8 @@
 #include "TestProblems.h"
 #include "ocp/Ocp.h"
 #include "sim/Scenario.h"
+#include "solver/FastSolver.h"
+#include "solver/IpoptSolver.h"
 
 #include <algorithm>
 #include <cmath>
@@ -42,5 +44,33 @@ inline std::vector<SolveCase> coldStarts(const std::string& file, int count, std
     }
     return out;
 }
+
+/// The fast solver against Ipopt (Gauss-Newton) on one case, from the same cold start, at the
+/// same iteration limit: what FastSolverTest asserts and the cold-start benchmark counts.
+class ColdStartComparison {
+public:
+    struct Pair {
+        SolveResult ipopt, fast;
+        /// The fast solver ended at an equal or lower cost (to rounding).
+        bool fastNoWorse() const { return fast.cost <= ipopt.cost * (1 + 1e-9) + 1e-12; }
+    };
+    Pair solve(const SolveCase& c, int maxIter)
+    {
+        Ocp ocp(c.model, c.pi);
+        auto ws = ocp.makeWorkspace();
+        const OcpContext ctx{c.x0.data(), c.p.data(), c.q.data()};
+        SolverOptions o;
+        o.maxIter = maxIter;
+        Pair r{m_ipopt.solve(ocp, ctx, *ws, *m_ipoptMemory, c.z0, o, m_clock),
+               m_fast.solve(ocp, ctx, *ws, *m_fastMemory, c.z0, o, m_clock)};
+        return r;
+    }
+
+private:
+    IpoptSolver m_ipopt;
+    FastSolver m_fast;
+    std::unique_ptr<SolverMemory> m_ipoptMemory = m_ipopt.makeMemory(), m_fastMemory = m_fast.makeMemory();
+    ModelClock m_clock;
+};
 
 } // namespace mpct::test

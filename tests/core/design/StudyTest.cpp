@@ -667,3 +667,34 @@ TEST(FrontSearch, NonDominatedByHand)
     EXPECT_TRUE(nonDominated({}).empty());
     EXPECT_EQ(parseEnum<AlphaSearch>("front"), AlphaSearch::Front);
 }
+
+TEST(ClosedLoopTap, KeepsAtMostOneClosedLoopPerIntervalAndHandsEachOutOnce)
+{
+    ClosedLoopTap every(0.0); // no interval: every offer is kept
+    EXPECT_FALSE(every.newerThan(0)) << "nothing offered yet";
+    ClosedLoopResult r;
+    r.cost = 1.5;
+    every.offer(EvalRequest{DesignVector{}, 2}, 3, r);
+    const auto first = every.newerThan(0);
+    ASSERT_TRUE(first);
+    EXPECT_EQ(first->serial, 1);
+    EXPECT_EQ(first->request.batch, 2);
+    EXPECT_EQ(first->scenario, 3);
+    EXPECT_EQ(first->result.cost, 1.5);
+    EXPECT_FALSE(every.newerThan(first->serial)) << "a poll that finds nothing new gets nothing";
+    r.cost = 2.5;
+    every.offer(EvalRequest{DesignVector{}, 0}, 0, r);
+    const auto second = every.newerThan(first->serial);
+    ASSERT_TRUE(second);
+    EXPECT_EQ(second->serial, 2);
+    EXPECT_EQ(second->result.cost, 2.5);
+
+    ClosedLoopTap rare(3600.0); // the first offer opens the interval, the rest fall in it
+    rare.offer(EvalRequest{}, 0, r);
+    EXPECT_FALSE(rare.wants());
+    rare.offer(EvalRequest{}, 1, r);
+    const auto kept = rare.newerThan(0);
+    ASSERT_TRUE(kept);
+    EXPECT_EQ(kept->serial, 1);
+    EXPECT_EQ(kept->scenario, 0);
+}

@@ -85,24 +85,16 @@ TEST(FastSolver, SameOptimumAsIpoptOnConvergedSolves)
 
 TEST(FastSolver, EqualOrBetterCostAtEqualIterationLimits)
 {
-    IpoptSolver ipopt;
-    FastSolver fast;
-    auto ipoptMem = ipopt.makeMemory(), fastMem = fast.makeMemory();
-    ModelClock clock;
+    test::ColdStartComparison compare;
     int better = 0, total = 0;
     for (const char* ex : {"pvtol.toml", "cstr.toml"})
         for (const Case& c : coldStarts(ex, 15, 29))
             for (int iters : {5, 10}) {
-                Ocp ocp(c.model, c.pi);
-                auto ws = ocp.makeWorkspace();
-                OcpContext ctx{c.x0.data(), c.p.data(), c.q.data()};
-                SolverOptions o;
-                o.maxIter = iters;
-                SolveResult a = ipopt.solve(ocp, ctx, *ws, *ipoptMem, c.z0, o, clock);
-                SolveResult b = fast.solve(ocp, ctx, *ws, *fastMem, c.z0, o, clock);
+                const auto pair = compare.solve(c, iters);
+                const SolveResult &a = pair.ipopt, &b = pair.fast;
                 EXPECT_LE(b.stats.work.iterations, iters);
                 ++total;
-                better += b.cost <= a.cost * (1 + 1e-9) + 1e-12;
+                better += pair.fastNoWorse();
                 if (std::getenv("MPCT_DEBUG_COMPARE"))
                     std::printf("%s it %d: ipopt %.10g (%s) fast %.10g (%s)\n", ex, iters, a.cost, toString(a.status),
                                 b.cost, toString(b.status));
