@@ -56,6 +56,16 @@ MPI_Status waitForMessage(int source, int tag)
     }
 }
 
+/// The rank count the launcher put in the environment (Open MPI's mpirun, PMI launchers), 0 if
+/// none did.
+int launcherRanks()
+{
+    for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
+        if (const char* n = std::getenv(v))
+            return std::atoi(n);
+    return 0;
+}
+
 class MpiExecutor final : public Executor {
 public:
     MpiExecutor(int ranks, MpiTraffic& traffic) : m_inFlight(static_cast<size_t>(ranks)), m_traffic(traffic) {}
@@ -165,13 +175,7 @@ private:
 
 } // namespace
 
-bool startedByMpiLauncher()
-{
-    for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK"})
-        if (std::getenv(v))
-            return true;
-    return false;
-}
+bool startedByMpiLauncher() { return launcherRanks() > 0 || std::getenv("PMIX_RANK"); }
 
 std::string mpiLibraryVersion()
 {
@@ -193,11 +197,10 @@ MpiCluster::MpiCluster(int* argc, char*** argv)
     MPI_Comm_size(MPI_COMM_WORLD, &m_size);
     // Another library's MPI stand-ins (sequential MUMPS has some) answering instead of MPI's
     // would make every rank rank 0 of 1: all of them would run the study. Refuse instead.
-    for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
-        if (const char* launched = std::getenv(v); launched && std::atoi(launched) != m_size)
-            throw std::runtime_error(std::string("the launcher started ") + launched + " ranks but MPI counts " +
-                                     std::to_string(m_size) +
-                                     ": the binary calls another library's MPI functions (see app/CMakeLists.txt)");
+    if (const int launched = launcherRanks(); launched > 0 && launched != m_size)
+        throw std::runtime_error("the launcher started " + std::to_string(launched) + " ranks but MPI counts " +
+                                 std::to_string(m_size) +
+                                 ": the binary calls another library's MPI functions (see app/CMakeLists.txt)");
 }
 
 MpiCluster::~MpiCluster()

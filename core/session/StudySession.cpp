@@ -162,7 +162,7 @@ StudyResult StudySession::run(const SessionOptions& so, StudyObserver* observer)
     Recorder rec(m_store, m_studyId, observer);
     StudyResult res;
     if (so.remote) {
-        const auto remote = so.remote(WorkerSetup{m_text, m_file, m_batches, m_options.eval});
+        const auto remote = so.remote(workerSetup());
         res = runStudy(m_options, sigmas, *remote, m_cache, &rec);
     } else if (so.jobs <= 1) {
         ClosedLoopEvaluator eval(m_model, m_batches, m_options.eval, so.tap);
@@ -174,7 +174,7 @@ StudyResult StudySession::run(const SessionOptions& so, StudyObserver* observer)
             so.jobs, [&] { return std::make_unique<ClosedLoopEvaluator>(m_model, m_batches, m_options.eval, so.tap); });
         res = runStudy(m_options, sigmas, threads, m_cache, &rec);
     } else {
-        WorkerPool pool(so.workerExe, so.jobs, WorkerSetup{m_text, m_file, m_batches, m_options.eval});
+        WorkerPool pool(so.workerExe, so.jobs, workerSetup());
         res = runStudy(m_options, sigmas, pool, m_cache, &rec);
     }
     rec.flush();

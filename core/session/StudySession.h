@@ -71,6 +71,8 @@ public:
 
 private:
     StudySession() = default;
+    /// What a worker process or rank needs to evaluate this study's requests.
+    WorkerSetup workerSetup() const { return WorkerSetup{m_text, m_file, m_batches, m_options.eval}; }
     ProjectStore* m_store = nullptr;
     std::unique_ptr<ProjectStore> m_ownedStore; ///< m_store, when the session owns its connection
     long m_studyId = 0;

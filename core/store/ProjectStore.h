@@ -112,10 +112,6 @@ public:
         BatchEvaluation outcome;
     };
     void addEvaluations(long studyId, const std::vector<EvaluationRow>& rows);
-    void addEvaluation(long studyId, const EvalRequest& request, const BatchEvaluation& outcome)
-    {
-        addEvaluations(studyId, {EvaluationRow{request, outcome}});
-    }
     /// Every stored evaluation, ready to pre-fill a resumed study's cache.
     EvaluationCache evaluations(long studyId) const;
     /// Every stored evaluation in order, with its row's sequence number.

@@ -177,7 +177,7 @@ TEST(ProjectStore, RoundTripOfEveryStoredType)
         const long pid = s->addProblem(problemText(), "pvtol.toml", "PVTOL");
         EXPECT_EQ(s->addProblem(problemText(), "elsewhere.toml", "PVTOL"), pid) << "same text stored once";
         sid = s->addStudy(pid, o, someBatches());
-        s->addEvaluation(sid, req, ev);
+        s->addEvaluations(sid, {{req, ev}});
         s->setExcludedAfterBatch(sid, 0, 1);
         s->setExcludedAfterBatch(sid, 1, 2);
         s->saveCandidates(sid, {c});
