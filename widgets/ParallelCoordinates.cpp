@@ -128,7 +128,7 @@ void ParallelCoordinates::redraw()
     for (int i = 0; i < kNumComponents; ++i)
         ax->append(QString::fromLatin1(componentName(i)), i);
     ax->setLabelsPosition(QCategoryAxis::AxisLabelsPositionOnValue);
-    ax->setRange(-0.25, kNumComponents - 0.75);
+    ax->setRange(-0.25, static_cast<double>(kNumComponents) - 0.75);
     auto* ay = new QValueAxis();
     ay->setRange(0.0, 1.0);
     ay->setTickCount(5);

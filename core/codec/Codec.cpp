@@ -213,6 +213,7 @@ struct Record<ModelClock::Costs> {
         field(ModelClock::kTermNames[8], &T::perHessianStepNz, kSeconds),
         field(ModelClock::kTermNames[9], &T::perDerivativeStep, kSeconds),
         field(ModelClock::kTermNames[10], &T::perSolveNz2, kSeconds),
+        optionalField(ModelClock::kTermNames[11], &T::perQpStepNz2, kSeconds), // studies stored before it: 0
     };
 };
 

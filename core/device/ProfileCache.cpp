@@ -3,6 +3,7 @@
 #include "base/Machine.h"
 #include "device/ProfileFile.h"
 #include "ocp/OcpModel.h"
+#include "solver/FastSolverSource.h"
 
 #include <cstdio>
 
@@ -10,8 +11,13 @@ namespace mpct {
 
 std::string cachedProfilePath(const std::string& modelHash, SolverKind solver)
 {
+    // What the fast solver does per counted unit changes with its code (its box QP, say), so a
+    // profile fitted to another build of it would mis-charge: its source text is in the key.
+    std::string key = machineSignature();
+    if (solver == SolverKind::Fast)
+        key += std::string(fastSolverHeaderText()) + fastSolverSourceText();
     char machine[17];
-    std::snprintf(machine, sizeof machine, "%016llx", fnv1a64(machineSignature()));
+    std::snprintf(machine, sizeof machine, "%016llx", fnv1a64(key));
     return cacheDirectory() + "/devices/" + machine + "-" + modelHash + "." + toString(solver) + ".device.toml";
 }
 

@@ -26,7 +26,8 @@ struct CachedProfile {
 CalibrationOptions calibrationForStudy(const StudyOptions& o, SolverKind solver);
 
 /// The cache file of this machine's profile for a model and solver: the processor's signature
-/// is part of the name, so a cache copied to another machine is not used there.
+/// (and, for the fast solver, its source text) is part of the name, so a cache copied to another
+/// machine, or made by a build with another fast solver, is not used.
 std::string cachedProfilePath(const std::string& modelHash, SolverKind solver);
 
 /// The cached profile of this machine for a model and solver, if there is one that reads and

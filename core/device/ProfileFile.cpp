@@ -88,8 +88,12 @@ public:
         std::set<std::string> costKeys(std::begin(ModelClock::kTermNames), std::end(ModelClock::kTermNames));
         checkKeys(costs, "costs.", costKeys);
         std::array<double, ModelClock::kTerms> c{};
-        for (int i = 0; i < ModelClock::kTerms; ++i)
-            c[static_cast<size_t>(i)] = number(costs, ModelClock::kTermNames[i], "costs.", 0.0, 1e3, true);
+        for (int i = 0; i < ModelClock::kTerms; ++i) {
+            // per_qp_step_nz2 came last: a profile written before it lacks it and charges 0.
+            const bool optional = i + 1 == ModelClock::kTerms;
+            if (!(optional && !costs.as_table().count(ModelClock::kTermNames[i])))
+                c[static_cast<size_t>(i)] = number(costs, ModelClock::kTermNames[i], "costs.", 0.0, 1e3, true);
+        }
         d.costs = ModelClock::Costs::fromArray(c);
 
         if (root.as_table().count("validation")) {
@@ -237,7 +241,7 @@ std::string profileToToml(const DeviceProfile& d)
           "#   + per_hessian_nz2 * Hessian evaluations * nz^2\n"
           "#   + per_hessian_step_nz * Hessian evaluations * steps * nz\n"
           "#   + per_derivative_step * (gradient + Hessian evaluations) * steps\n"
-          "#   + per_solve_nz2 * nz^2)  seconds, steps = N_pred\n"
+          "#   + per_solve_nz2 * nz^2 + per_qp_step_nz2 * QP steps * nz^2)  seconds, steps = N_pred\n"
           "#   (docs/method.md section 8).\n"
           "# With this profile a study's verdicts are the same on every machine and under any load.\n\n";
     os << "name = " << quoted(d.name) << "\n";

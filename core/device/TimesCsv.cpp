@@ -64,12 +64,14 @@ std::vector<TimedSolve> readTimesCsv(const std::string& text, const std::string&
                         index[c] = static_cast<int>(f);
                     }
             for (size_t c = 0; c < kColumns; ++c)
-                if (index[c] < 0) {
+                if (index[c] < 0 && c != kOptionalTimesColumn) {
                     std::string all;
-                    for (const char* n : kTimesColumns)
-                        all += std::string(all.empty() ? "" : ", ") + n;
+                    for (size_t k = 0; k < kColumns; ++k)
+                        if (k != kOptionalTimesColumn)
+                            all += std::string(all.empty() ? "" : ", ") + kTimesColumns[k];
                     fail(lineNo, 1,
-                         std::string("the header has no column '") + kTimesColumns[c] + "' (needed: " + all + ")");
+                         std::string("the header has no column '") + kTimesColumns[c] + "' (needed: " + all +
+                             "; optional: " + kTimesColumns[kOptionalTimesColumn] + ")");
                 }
             fieldsPerLine = fields.size();
             continue;
@@ -79,6 +81,10 @@ std::vector<TimedSolve> readTimesCsv(const std::string& text, const std::string&
                  std::to_string(fields.size()) + " fields, the header has " + std::to_string(fieldsPerLine));
         double v[kColumns];
         for (size_t c = 0; c < kColumns; ++c) {
+            if (index[c] < 0) {
+                v[c] = 0.0; // the optional column, absent
+                continue;
+            }
             const auto& [s, column] = fields[static_cast<size_t>(index[c])];
             const char* end = s.data() + s.size();
             const auto [ptr, ec] = std::from_chars(s.data(), end, v[c]);
@@ -103,7 +109,8 @@ std::vector<TimedSolve> readTimesCsv(const std::string& text, const std::string&
         t.work.steps = static_cast<int>(v[6]);
         t.work.nz = static_cast<int>(v[7]);
         t.work.factorisations = static_cast<int>(v[8]);
-        t.seconds = v[9];
+        t.work.qpSteps = static_cast<int>(v[9]);
+        t.seconds = v[10];
         out.push_back(t);
     }
     if (fieldsPerLine == 0)
@@ -135,7 +142,7 @@ std::string timesToCsv(const std::vector<TimedSolve>& solves)
     for (const TimedSolve& t : solves)
         os << t.loop << "," << t.work.iterations << "," << t.work.costEvaluations << "," << t.work.gradientEvaluations
            << "," << t.work.hessianEvaluations << "," << t.work.subSteps << "," << t.work.steps << "," << t.work.nz
-           << "," << t.work.factorisations << "," << t.seconds << "\n";
+           << "," << t.work.factorisations << "," << t.work.qpSteps << "," << t.seconds << "\n";
     return os.str();
 }
 

@@ -13,10 +13,20 @@
 
 namespace mpct {
 
-/// loop, the work counters of SolveWork, and the measured time in seconds.
-constexpr const char* kTimesColumns[] = {
-    "loop", "iterations",     "cost_evaluations", "gradient_evaluations", "hessian_evaluations", "sub_steps", "steps",
-    "nz",   "factorisations", "seconds"};
+/// loop, the work counters of SolveWork, and the measured time in seconds. qp_steps may be absent
+/// (files written before the fast solver counted them): then 0.
+constexpr const char* kTimesColumns[] = {"loop",
+                                         "iterations",
+                                         "cost_evaluations",
+                                         "gradient_evaluations",
+                                         "hessian_evaluations",
+                                         "sub_steps",
+                                         "steps",
+                                         "nz",
+                                         "factorisations",
+                                         "qp_steps",
+                                         "seconds"};
+constexpr size_t kOptionalTimesColumn = 9; // qp_steps
 
 struct TimesCsvError : std::runtime_error {
     using std::runtime_error::runtime_error;

@@ -42,7 +42,7 @@ double ModelClock::predict(const Costs& c, const SolveWork& w)
            c.perHessianNz2 * w.hessianEvaluations * nz * nz +
            c.perHessianStepNz * w.hessianEvaluations * static_cast<double>(w.steps) * nz +
            c.perDerivativeStep * static_cast<double>(w.gradientEvaluations + w.hessianEvaluations) * w.steps +
-           c.perSolveNz2 * nz * nz;
+           c.perSolveNz2 * nz * nz + c.perQpStepNz2 * w.qpSteps * nz * nz;
 }
 
 std::array<double, ModelClock::kTerms> ModelClock::terms(const SolveWork& w)
@@ -59,19 +59,20 @@ std::array<double, ModelClock::kTerms> ModelClock::terms(const SolveWork& w)
             w.hessianEvaluations * nz * nz,
             w.hessianEvaluations * static_cast<double>(w.steps) * nz,
             static_cast<double>(w.gradientEvaluations + w.hessianEvaluations) * w.steps,
-            nz * nz};
+            nz * nz,
+            w.qpSteps * nz * nz};
 }
 
 std::array<double, ModelClock::kTerms> ModelClock::Costs::asArray() const
 {
     return {perSolve,          perIteration,      perSubStep,          perSubStepGradient,
             perSubStepHessian, perIterationNz2,   perFactorisationNz3, perHessianNz2,
-            perHessianStepNz,  perDerivativeStep, perSolveNz2};
+            perHessianStepNz,  perDerivativeStep, perSolveNz2,         perQpStepNz2};
 }
 
 ModelClock::Costs ModelClock::Costs::fromArray(const std::array<double, kTerms>& c)
 {
-    return Costs{c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8], c[9], c[10]};
+    return Costs{c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8], c[9], c[10], c[11]};
 }
 
 double ModelClock::elapsed(double, const SolveWork& w) const { return m_margin * predict(m_costs, w); }

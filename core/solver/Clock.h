@@ -33,6 +33,7 @@ struct SolveWork {
     int steps = 0;               ///< prediction steps N_pred (the derivative sweeps work per step)
     int nz = 0;                  ///< decision variables
     int factorisations = 0;      ///< dense Cholesky factorisations (the fast solver); Ipopt: its iterations
+    int qpSteps = 0;             ///< the fast solver's projected-Newton steps in its box QPs; Ipopt: 0
     bool operator==(const SolveWork&) const = default;
 };
 
@@ -93,12 +94,12 @@ public:
 ///                  + perHessianNz2 Hessian evaluations nz^2
 ///                  + perHessianStepNz Hessian evaluations steps nz
 ///                  + perDerivativeStep (gradient + Hessian evaluations) steps
-///                  + perSolveNz2 nz^2 ).
+///                  + perSolveNz2 nz^2 + perQpStepNz2 QP steps nz^2 ).
 ///
 /// The costs are a device profile's (device/Calibration.h: fitted to measurements of a machine
 /// or a target); the defaults of each solver in the registry are the reference machine's, for
-/// tests. Terms are added in this order, so a profile whose last three costs are zero charges
-/// exactly what the first, three-term model did.
+/// tests. Terms are added in this order, so a profile whose later costs are zero charges exactly
+/// what the first, three-term model did (and one without the last, what the eleven-term one did).
 class ModelClock final : public Clock {
 public:
     struct Costs {
@@ -113,12 +114,13 @@ public:
         double perHessianStepNz = 0.0;      ///< s, the condensing sweep of a Hessian evaluation, per step and nz
         double perDerivativeStep = 0.0;     ///< s, the backward sweep of a gradient or Hessian evaluation, per step
         double perSolveNz2 = 0.0;           ///< s, a solve's set-up of its nz x nz structures (Ipopt: MUMPS' analysis)
+        double perQpStepNz2 = 0.0; ///< s, one step of the fast solver's box QP (products, factor updates), per nz^2
         bool operator==(const Costs&) const = default;
         /// In the order of kTermNames and terms().
-        std::array<double, 11> asArray() const;
-        static Costs fromArray(const std::array<double, 11>& c);
+        std::array<double, 12> asArray() const;
+        static Costs fromArray(const std::array<double, 12>& c);
     };
-    static constexpr int kTerms = 11;
+    static constexpr int kTerms = 12;
     /// The costs' names in profiles (device/ProfileFile.h), in the order of Costs::asArray.
     static constexpr const char* kTermNames[] = {"per_solve",
                                                  "per_iteration",
@@ -130,7 +132,8 @@ public:
                                                  "per_hessian_nz2",
                                                  "per_hessian_step_nz",
                                                  "per_derivative_step",
-                                                 "per_solve_nz2"};
+                                                 "per_solve_nz2",
+                                                 "per_qp_step_nz2"};
     static_assert(std::size(kTermNames) == kTerms);
     /// What each cost multiplies for a solve that did `w`: predict(c, w) is the sum of
     /// c.asArray()[i] * terms(w)[i] (the fit of a calibration is linear in these).

@@ -51,6 +51,7 @@ struct Callbacks {
         s.costEvaluations = w.cost_evaluations;
         s.hessianEvaluations = w.hessian_evaluations;
         s.factorisations = w.factorisations;
+        s.qpSteps = w.qp_steps;
     }
     static double evaluate(void* user, const double* z, double* grad, double* hess)
     {

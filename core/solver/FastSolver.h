@@ -17,9 +17,12 @@
 ///
 /// Work per iteration is bounded, so a device profile's worst case is too: at most 25 trials
 /// (one evaluation of J each, the first with derivatives) and 40 more in the gradient fallback;
-/// the box QP is solved once per iteration (again only after a failed factorisation) with at most
-/// 4 factorisations of at most nz x nz, each with at most 4 products with H and 60 halvings
-/// along the projection arc (O(nz) each, plus O(nz) per component the box cut).
+/// the box QP is solved once per iteration (again only after a failed factorisation) in at most
+/// 12 projected-Newton steps, each with at most 4 products with H, 60 halvings along the
+/// projection arc (O(nz) each, plus O(nz) per component the box cut) and either one
+/// factorisation of at most nz x nz or at most nz / 3 updates of the factor (O(nz^2) each).
+/// The work counters count the QP's steps and its fresh factorisations (the device profile
+/// charges both).
 ///
 /// The iteration itself is C99 (mpct_fast_solver.c), the one copy of its arithmetic: the exported
 /// controller carries the same text. This class gives it the Ocp's evaluations, the clock and the

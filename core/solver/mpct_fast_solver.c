@@ -101,18 +101,75 @@ static void mpct_fast_cholesky_solve(int m, int ld, const double* L, double* b)
     }
 }
 
+/* L := the Cholesky factor of L L' + x x' (m x m, leading dimension ld); x is overwritten. The
+   rotations of LINPACK's dchud: O(m^2), and stable (an update, never a downdate). */
+static void mpct_fast_cholesky_update(int m, int ld, double* L, double* x)
+{
+    int i, k;
+    for (k = 0; k < m; ++k) {
+        const double lkk = L[k + k * ld], r = sqrt(lkk * lkk + x[k] * x[k]), c = r / lkk, s = x[k] / lkk;
+        L[k + k * ld] = r;
+        for (i = k + 1; i < m; ++i) {
+            L[i + k * ld] = (L[i + k * ld] + s * x[i]) / c;
+            x[i] = c * x[i] - s * L[i + k * ld];
+        }
+    }
+}
+
+/* Removes row and column p from the matrix whose m x m Cholesky factor is L: the rows and columns
+   after p move up and left by one, and the block after p absorbs p's column (A_33 = L_31 L_31' +
+   l_32 l_32' + L_33 L_33', so the new trailing factor is L_33 updated by l_32). x: scratch [m]. */
+static void mpct_fast_cholesky_delete(int m, int ld, double* L, int p, double* x)
+{
+    int i, j;
+    for (i = p + 1; i < m; ++i)
+        x[i - p - 1] = L[i + p * ld];
+    for (j = 0; j < m - 1; ++j) {
+        const int oj = j < p ? j : j + 1;
+        for (i = j < p ? p : j; i < m - 1; ++i)
+            L[i + j * ld] = L[i + 1 + oj * ld];
+    }
+    mpct_fast_cholesky_update(m - 1 - p, ld, L + p + p * ld, x);
+}
+
+/* Appends row and column a (a[0..m-1] against the factored rows, a[m] the diagonal) to the matrix
+   whose m x m Cholesky factor is L: the new row is L^{-1} a, its pivot sqrt(a_mm - |L^{-1} a|^2).
+   0 when that pivot is lost to cancellation (below 1e-10 of a_mm): the caller factors afresh. */
+static int mpct_fast_cholesky_append(int m, int ld, double* L, const double* a)
+{
+    int i, k;
+    double d = a[m];
+    for (i = 0; i < m; ++i) {
+        double s = a[i];
+        for (k = 0; k < i; ++k)
+            s -= L[i + k * ld] * L[m + k * ld];
+        L[m + i * ld] = s / L[i + i * ld];
+        d -= L[m + i * ld] * L[m + i * ld];
+    }
+    if (!(d > 1e-10 * a[m]))
+        return 0;
+    L[m + m * ld] = sqrt(d);
+    return 1;
+}
+
 /* dt = P(d + t s) for t = 1, 1/2, 1/4, ... until q decreases by at least 1e-4 of its first-order
    prediction qg'(dt - d) (Armijo along the projection arc); returns q(dt), or q itself when 30
    halvings found no decrease. *clamped tells whether the accepted point was cut by the box.
    q(dt) = q + qg'r + r'Br / 2 with r = dt - d = t s + c, c nonzero only where the box cut
    (usually a few components): r'Br = t^2 s'Bs + 2 t c'Bs + c'Bc costs one product with B for
-   the whole search instead of one per halving. Bs: scratch [n]. */
+   the whole search instead of one per halving. The components of s that push a variable already
+   on its bound outward are set to 0 first: the projection keeps such a variable where it is for
+   every t, and on a cold start most of them would otherwise count as cut in every halving
+   (O(n) each). Bs: scratch [n]. */
 static double mpct_fast_arc_search(int n, const double* H, const double* B, const double* dl, const double* du,
-                                   const double* d, double q, const double* qg, const double* s, double* dt, double* Bs,
+                                   const double* d, double q, const double* qg, double* s, double* dt, double* Bs,
                                    double* t, int* clamped)
 {
     int i, j, ls;
     double sBs;
+    for (i = 0; i < n; ++i)
+        if ((d[i] <= dl[i] && s[i] < 0) || (d[i] >= du[i] && s[i] > 0))
+            s[i] = 0.0;
     mpct_fast_gemv(n, H, s, Bs);
     for (i = 0; i < n; ++i)
         Bs[i] += B[i] * s[i];
@@ -158,27 +215,30 @@ static double mpct_fast_arc_search(int n, const double* H, const double* B, cons
    by a point or two.
    Should the Newton arc find no decrease (a nearly singular block), a projected gradient step
    is taken instead, so the result decreases q whenever d = 0 is not stationary. A full Newton
-   step inside the box on an unchanged face solves the QP. At most MPCT_FAST_QP_ITERATIONS steps
-   (each one factorisation of at most n x n), so the work per call is bounded and the QP may be
-   solved inexactly (the predicted decrease is still exact for the d returned): with 12 the
-   720 cold starts of bench/ColdStarts.cpp end at or below Ipopt's cost in 90.7 % of the cases,
-   with 4 in 88.1 %, but a paper-scale study's solver time grew by 65 % with 12 and by 6 % with
-   4 (the factorisations of 20-40 free variables, not the evaluations, then dominate). Returns
-   the predicted decrease -q(d) (d in `d`), or -1 when a factorisation fails.
-   Scratch: qg, s, dt, Bdt [n], mark [n] (1 free, 0 fixed: the face), F [n x n]. */
-#define MPCT_FAST_QP_ITERATIONS 4
+   step inside the box on an unchanged face solves the QP. At most MPCT_FAST_QP_ITERATIONS steps,
+   so the work per call is bounded and the QP may be solved inexactly (the predicted decrease is
+   still exact for the d returned). The free block is factored once, at the first step; later
+   steps update its factor for the few variables that leave or enter the face (O(nf^2) each),
+   and factor afresh only when more than a third of the block changed, so a step costs about as
+   much as two products with H. With a factorisation per step (as this QP first did), 12 steps
+   made a paper-scale study's solver time 65 % longer than 4; updated, 12 cost what 4 did, and
+   the 720 cold starts of bench/ColdStarts.cpp end at or below Ipopt's cost in 90.7 % of the
+   cases against 88.1 % with 4 (24 steps: 90.4 %). Returns the predicted decrease -q(d) (d in
+   `d`), or -1 when a factorisation fails. Counts its steps and fresh factorisations in w.
+   Scratch: qg, s, dt, Bdt [n], mark [n] (the face), F [n x n] (the factor, in free_idx's order). */
+#define MPCT_FAST_QP_ITERATIONS 12
 static double mpct_fast_box_qp(int n, const double* H, const double* B, const double* g, const double* dl,
                                const double* du, double* d, double* qg, double* s, double* dt, double* Bdt,
-                               double* mark, double* F, int* free_idx, int* factorisations)
+                               double* mark, double* F, int* free_idx, mpct_fast_work* w)
 {
-    int i, a, b, it, faceSolved = 0;
+    int i, a, b, it, faceSolved = 0, nf = 0, factored = 0;
     double q = 0.0;
     for (i = 0; i < n; ++i) {
         d[i] = 0.0;
         mark[i] = -1.0;
     }
     for (it = 0; it < MPCT_FAST_QP_ITERATIONS; ++it) {
-        int nf = 0, same = 1, clamped = 0;
+        int leaving = 0, entering = 0, clamped = 0;
         double t = 1.0, qt, eps = 0.0;
         mpct_fast_gemv(n, H, d, qg);
         for (i = 0; i < n; ++i) {
@@ -187,31 +247,66 @@ static double mpct_fast_box_qp(int n, const double* H, const double* B, const do
         }
         if (eps == 0.0)
             break; /* stationary: d solves the QP */
+        /* The face: mark 1 free and factored, 0 fixed, 2 free but not yet in the factor. */
         for (i = 0; i < n; ++i) {
             const double e = mpct_fast_min(eps, 1e-3 * (du[i] - dl[i]));
             const int atLower = d[i] <= dl[i] + e && qg[i] > 0, atUpper = d[i] >= du[i] - e && qg[i] < 0;
-            const double m = (atLower || atUpper) ? 0.0 : 1.0;
-            same = same && mark[i] == m;
-            mark[i] = m;
-            if (m != 0.0)
-                free_idx[nf++] = i;
+            if (atLower || atUpper) {
+                leaving += mark[i] == 1.0;
+                mark[i] = 0.0;
+            } else if (mark[i] != 1.0) {
+                ++entering;
+                mark[i] = 2.0;
+            }
         }
         /* The last step minimised q on its face and the face is unchanged: every fixed variable
            still pushes outward, so d solves the QP. */
-        if (faceSolved && same)
+        if (faceSolved && leaving == 0 && entering == 0)
             break;
+        ++w->qp_steps;
+        /* The free block's factor: updated when a few variables leave or enter the face (each
+           O(nf^2): a deletion costs about 2 (nf - p)^2 / 2 flops, an append nf^2), factored
+           afresh (nf^3 / 6) at the first step or when the face changed much. */
+        if (factored && 3 * (leaving + entering) <= nf) {
+            for (a = nf - 1; a >= 0; --a)
+                if (mark[free_idx[a]] == 0.0) {
+                    mpct_fast_cholesky_delete(nf, n, F, a, dt);
+                    for (b = a; b < nf - 1; ++b)
+                        free_idx[b] = free_idx[b + 1];
+                    --nf;
+                }
+            for (i = 0; i < n && factored; ++i)
+                if (mark[i] == 2.0) {
+                    for (a = 0; a < nf; ++a)
+                        dt[a] = H[free_idx[a] + i * n];
+                    dt[nf] = H[i + i * n] + B[i];
+                    factored = mpct_fast_cholesky_append(nf, n, F, dt);
+                    mark[i] = 1.0;
+                    free_idx[nf++] = i;
+                }
+        } else
+            factored = 0;
+        if (!factored) {
+            nf = 0;
+            for (i = 0; i < n; ++i)
+                if (mark[i] != 0.0) {
+                    mark[i] = 1.0;
+                    free_idx[nf++] = i;
+                }
+            for (b = 0; b < nf; ++b)
+                for (a = b; a < nf; ++a)
+                    F[a + b * n] = H[free_idx[a] + free_idx[b] * n];
+            for (a = 0; a < nf; ++a)
+                F[a + a * n] += B[free_idx[a]];
+            ++w->factorisations;
+            if (!mpct_fast_cholesky(nf, n, F))
+                return -1.0;
+            factored = 1;
+        }
         for (i = 0; i < n; ++i)
             s[i] = -qg[i]; /* the fixed variables: along the gradient, onto their bound */
         if (nf > 0) {
             /* Newton step on the free variables: B_FF s_F = -qg_F. */
-            for (b = 0; b < nf; ++b)
-                for (a = 0; a < nf; ++a)
-                    F[a + b * n] = H[free_idx[a] + free_idx[b] * n];
-            for (a = 0; a < nf; ++a)
-                F[a + a * n] += B[free_idx[a]];
-            ++*factorisations;
-            if (!mpct_fast_cholesky(nf, n, F))
-                return -1.0;
             for (a = 0; a < nf; ++a)
                 dt[a] = -qg[free_idx[a]];
             mpct_fast_cholesky_solve(nf, n, F, dt);
@@ -272,7 +367,7 @@ MPCT_FAST_API mpct_fast_status mpct_fast_solve(const mpct_fast_problem* pb, int 
     mpct_fast_status status = MPCT_FAST_MAX_ITERATIONS;
     const char* why = "";
 
-    w->iterations = w->cost_evaluations = w->hessian_evaluations = w->factorisations = 0;
+    w->iterations = w->cost_evaluations = w->hessian_evaluations = w->factorisations = w->qp_steps = 0;
     for (i = 0; i < n; ++i)
         zc[i] = mpct_fast_min(mpct_fast_max(z[i], lo[i]), hi[i]);
 
@@ -337,8 +432,7 @@ MPCT_FAST_API mpct_fast_status mpct_fast_solve(const mpct_fast_problem* pb, int 
             } else {
                 for (i = 0; i < n; ++i)
                     Bd[i] = lambda * mpct_fast_max(H[i + i * n], 1e-9 * scale) + 1e-14 * scale;
-                predicted =
-                    mpct_fast_box_qp(n, H, Bd, g, dl, du, d, qg, s, dt, Bdt, mark, Hff, free_idx, &w->factorisations);
+                predicted = mpct_fast_box_qp(n, H, Bd, g, dl, du, d, qg, s, dt, Bdt, mark, Hff, free_idx, w);
                 if (predicted < 0) { /* not positive definite to working precision */
                     lambda = mpct_fast_max(lambda * 10, 1e-6);
                     continue;

@@ -24,7 +24,8 @@ typedef struct mpct_fast_work {
     int iterations;          /* accepted steps */
     int cost_evaluations;    /* J alone */
     int hessian_evaluations; /* J, gradient and Gauss-Newton Hessian */
-    int factorisations;      /* Cholesky factorisations of the free block */
+    int factorisations;      /* Cholesky factorisations of the free block, afresh */
+    int qp_steps;            /* projected-Newton steps of the box QPs (each O(n^2), updates included) */
 } mpct_fast_work;
 
 /* The problem: min J(z) over lo <= z <= hi. */

@@ -85,6 +85,7 @@ static void mpct_fill_stats(const mpct_fast_work* w, double cost, mpct_stats* s)
     s->steps = MPCT_N_PRED;
     s->nz = MPCT_NZ;
     s->factorisations = w->factorisations;
+    s->qp_steps = w->qp_steps;
     s->cost = cost;
 }
 
@@ -239,7 +240,7 @@ static void header(void)
     for (i = 0; i < MPCT_NU; ++i)
         printf(",u%d", i);
     printf(",iterations,cost_evaluations,gradient_evaluations,hessian_evaluations,sub_steps,steps,nz,"
-           "factorisations,seconds,status,cost\n");
+           "factorisations,qp_steps,seconds,status,cost\n");
 }
 
 static void row(int loop, int k, double t, const double* x, const double* u, const mpct_stats* s, double seconds,
@@ -251,8 +252,9 @@ static void row(int loop, int k, double t, const double* x, const double* u, con
         printf(",%.17g", x[i]);
     for (i = 0; i < MPCT_NU; ++i)
         printf(",%.17g", u[i]);
-    printf(",%d,%d,%d,%d,%d,%d,%d,%d,%.9g,%d,%.17g\n", s->iterations, s->cost_evaluations, s->gradient_evaluations,
-           s->hessian_evaluations, s->sub_steps, s->steps, s->nz, s->factorisations, seconds, (int)status, s->cost);
+    printf(",%d,%d,%d,%d,%d,%d,%d,%d,%d,%.9g,%d,%.17g\n", s->iterations, s->cost_evaluations, s->gradient_evaluations,
+           s->hessian_evaluations, s->sub_steps, s->steps, s->nz, s->factorisations, s->qp_steps, seconds, (int)status,
+           s->cost);
 }
 
 static int failed(mpct_status s, const mpct_stats* st, const double* u, double t)
@@ -461,7 +463,8 @@ std::vector<ExportedFile> exportController(const ExportContext& x, const Candida
 
 /* What one step did: the work counters of the device profile, and J_ol. */
 typedef struct mpct_stats {
-    int iterations, cost_evaluations, gradient_evaluations, hessian_evaluations, sub_steps, steps, nz, factorisations;
+    int iterations, cost_evaluations, gradient_evaluations, hessian_evaluations, sub_steps, steps, nz, factorisations,
+        qp_steps;
     double cost;
 } mpct_stats;
 

@@ -423,11 +423,11 @@ TEST(Cli, CalibrateWritesAProfileAndAFixedProfileMakesStudiesIdenticalUnderLoad)
                              tmp("target.toml") + " --name rig");
     ASSERT_EQ(from.code, 0) << from.out;
     EXPECT_NE(readText(tmp("target.toml")).find("times measured elsewhere, read from"), std::string::npos);
-    writeText(tmp("bad.csv"), readText(times) + "3,4,5,1,5,20,10,12,6,fast\n");
+    writeText(tmp("bad.csv"), readText(times) + "3,4,5,1,5,20,10,12,6,0,fast\n");
     const Outcome badCsv = run("calibrate " + example("pvtol.toml") + " --from-times " + tmp("bad.csv"));
     EXPECT_EQ(badCsv.code, 1);
     EXPECT_NE(badCsv.out.find("bad.csv:"), std::string::npos) << badCsv.out;
-    EXPECT_NE(badCsv.out.find(":22: column 'seconds': expected a number, got 'fast'"), std::string::npos) << badCsv.out;
+    EXPECT_NE(badCsv.out.find(":24: column 'seconds': expected a number, got 'fast'"), std::string::npos) << badCsv.out;
 
     // A fixed profile: the same answer twice, with one job or two, and beside another study.
     writeText(tmp("fixed.toml"), fixedProfile(hash));

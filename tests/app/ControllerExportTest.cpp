@@ -173,9 +173,11 @@ void expectSelfContained(const std::string& dir)
         << log;
     std::string nm;
     ASSERT_EQ(shell("nm " + dir + "/mpct_controller.o", &nm), 0) << nm;
-    const std::set<std::string> allowed{"memset", "memcpy", "sqrt",  "sin",  "cos",  "sincos", "tan",  "exp",  "log",
-                                        "pow",    "atan",   "atan2", "tanh", "sinh", "cosh",   "asin", "acos", "fabs",
-                                        "log1p",  "expm1",  "hypot", "fmin", "fmax", "floor",  "ceil"};
+    // memset, memcpy and memmove: GCC needs them even freestanding (it emits them for loops).
+    const std::set<std::string> allowed{"memset", "memcpy", "memmove", "sqrt",  "sin",  "cos",   "sincos",
+                                        "tan",    "exp",    "log",     "pow",   "atan", "atan2", "tanh",
+                                        "sinh",   "cosh",   "asin",    "acos",  "fabs", "log1p", "expm1",
+                                        "hypot",  "fmin",   "fmax",    "floor", "ceil"};
     std::istringstream is(nm);
     std::string line;
     int functions = 0;

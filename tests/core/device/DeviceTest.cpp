@@ -28,6 +28,7 @@ SolveWork someWork(Rng& rng)
     w.subSteps = w.steps * rng.uniformInt(1, 10);
     w.nz = rng.uniformInt(2, 60);
     w.factorisations = w.iterations + rng.uniformInt(0, 5);
+    w.qpSteps = w.iterations * (1 + w.nz % 12); // 1 to 12 per iteration, without another draw
     return w;
 }
 
@@ -45,6 +46,7 @@ ModelClock::Costs knownCosts()
     c.perHessianStepNz = 3e-10;
     c.perDerivativeStep = 2e-8;
     c.perSolveNz2 = 1e-9;
+    c.perQpStepNz2 = 1.5e-9;
     return c;
 }
 
@@ -79,11 +81,11 @@ TEST(ModelClock, PredictIsTheSumOfCostsTimesTerms)
         EXPECT_NEAR(ModelClock::predict(knownCosts(), w), sum, 1e-12 * sum);
     }
     // By hand: one solve of 2 iterations, 3 cost, 1 gradient and 3 Hessian evaluations, 10
-    // sub-steps in 5 steps, nz 4, 3 factorisations.
-    SolveWork w{2, 3, 1, 3, 10, 5, 4, 3};
+    // sub-steps in 5 steps, nz 4, 3 factorisations, 7 QP steps.
+    SolveWork w{2, 3, 1, 3, 10, 5, 4, 3, 7};
     const ModelClock::Costs k = knownCosts();
     const double expected = 4e-6 + 1.5e-6 * 2 + 10 * (9e-8 * 7 + 3e-8 * 4) + 2e-9 * 2 * 16 + 4e-11 * 3 * 64 +
-                            5e-9 * 3 * 16 + 3e-10 * 3 * 5 * 4 + 2e-8 * 4 * 5 + 1e-9 * 16;
+                            5e-9 * 3 * 16 + 3e-10 * 3 * 5 * 4 + 2e-8 * 4 * 5 + 1e-9 * 16 + 1.5e-9 * 7 * 16;
     EXPECT_NEAR(ModelClock::predict(k, w), expected, 1e-15);
     // With the reference costs (the last five zero) the charge is the three-term model's, bit for
     // bit, so studies stored before profiles resume identically.
@@ -226,6 +228,26 @@ int lineOf(const std::string& text, const std::string& key)
     return 2 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
 }
 
+TEST(ProfileFile, AProfileWrittenBeforeTheQpStepCostChargesNothingForIt)
+{
+    DeviceProfile d = aProfile();
+    d.costs.perQpStepNz2 = 2.5e-9;
+    const std::string text = profileToToml(d);
+    EXPECT_EQ(readProfile(text, "rig.toml").costs.perQpStepNz2, 2.5e-9);
+    const size_t at = text.find("\nper_qp_step_nz2 ");
+    ASSERT_NE(at, std::string::npos);
+    std::string older = text;
+    older.erase(at + 1, text.find('\n', at + 1) - at);
+    const DeviceProfile back = readProfile(older, "rig.toml");
+    EXPECT_EQ(back.costs.perQpStepNz2, 0.0);
+    EXPECT_EQ(back.costs.perSolveNz2, d.costs.perSolveNz2);
+    // Present, it is checked like every other cost.
+    std::string bad = text;
+    bad.replace(at + 1, text.find('\n', at + 1) - at - 1, "per_qp_step_nz2 = -1");
+    EXPECT_EQ(refusal(bad), "rig.toml:" + std::to_string(lineOf(text, "per_qp_step_nz2")) +
+                                ":19: costs.per_qp_step_nz2: must be a time in [0, 1000] s, got -1");
+}
+
 TEST(ProfileFile, BadProfilesAreRefusedNamingTheFileLineAndField)
 {
     const std::string good = profileToToml(aProfile());
@@ -319,8 +341,14 @@ TEST(TimesCsv, ReadsWhatItWritesAndColumnsInAnyOrder)
                                 "rig.csv");
     ASSERT_EQ(r.size(), 1u);
     EXPECT_EQ(r[0].loop, 3);
-    EXPECT_EQ(r[0].work, (SolveWork{4, 5, 1, 5, 20, 10, 12, 6}));
+    EXPECT_EQ(r[0].work, (SolveWork{4, 5, 1, 5, 20, 10, 12, 6})); // no qp_steps column (older files): 0
     EXPECT_EQ(r[0].seconds, 0.001);
+    const auto q = readTimesCsv("qp_steps,seconds,nz,loop,iterations,cost_evaluations,gradient_evaluations,"
+                                "hessian_evaluations,sub_steps,steps,factorisations\n"
+                                "17,0.002,12,3,4,5,1,5,20,10,6\n",
+                                "rig.csv");
+    ASSERT_EQ(q.size(), 1u);
+    EXPECT_EQ(q[0].work, (SolveWork{4, 5, 1, 5, 20, 10, 12, 6, 17}));
 }
 
 std::string csvRefusal(const std::string& text)
