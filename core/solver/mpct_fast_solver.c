@@ -264,9 +264,8 @@ static double mpct_fast_box_qp(int n, const double* H, const double* B, const do
         if (faceSolved && leaving == 0 && entering == 0)
             break;
         ++w->qp_steps;
-        /* The free block's factor: updated when a few variables leave or enter the face (each
-           O(nf^2): a deletion costs about 2 (nf - p)^2 / 2 flops, an append nf^2), factored
-           afresh (nf^3 / 6) at the first step or when the face changed much. */
+        /* The free block's factor: updated when at most a third of it leaves or enters the face
+           (O(nf^2) per variable), factored afresh (nf^3 / 6) at the first step or otherwise. */
         if (factored && 3 * (leaving + entering) <= nf) {
             for (a = nf - 1; a >= 0; --a)
                 if (mark[free_idx[a]] == 0.0) {

@@ -115,9 +115,9 @@ TEST(BoxQp, ProjectedNewtonSolvesRandomBoxQps)
         std::vector<double> d(n), qg(n), s(n), dt(n), Bdt(n), mark(n), F(n * n);
         std::vector<int> freeIdx(n);
         mpct_fast_work work{};
-        const double decrease = mpct_fast_box_qp(n, H.data(), B.data(), g.data(), dl.data(), du.data(), d.data(),
-                                                 qg.data(), s.data(), dt.data(), Bdt.data(), mark.data(), F.data(),
-                                                 freeIdx.data(), &work);
+        const double decrease =
+            mpct_fast_box_qp(n, H.data(), B.data(), g.data(), dl.data(), du.data(), d.data(), qg.data(), s.data(),
+                             dt.data(), Bdt.data(), mark.data(), F.data(), freeIdx.data(), &work);
         ASSERT_GE(decrease, 0.0);
         // The decrease returned is the model's at the point returned.
         double q = 0.0;
