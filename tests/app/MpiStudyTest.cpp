@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <fcntl.h>
@@ -53,6 +54,26 @@ std::vector<pid_t> tagged(const std::string& tag, int rank = -1)
     return pids;
 }
 
+/// "" when no process carries `tag` (waiting up to 10 s: on a loaded machine a rank may still be
+/// exiting when its launcher has returned), else the pids and command lines left.
+std::string leftBehind(const std::string& tag)
+{
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    std::vector<pid_t> left = tagged(tag);
+    while (!left.empty() && std::chrono::steady_clock::now() < deadline) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        left = tagged(tag);
+    }
+    std::string what;
+    for (pid_t pid : left) {
+        std::ifstream f("/proc/" + std::to_string(pid) + "/cmdline", std::ios::binary);
+        std::string cmd((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+        std::replace(cmd.begin(), cmd.end(), '\0', ' ');
+        what += std::to_string(pid) + ": " + cmd + "\n";
+    }
+    return what;
+}
+
 void expectSameAnswer(const nlohmann::json& a, const nlohmann::json& b, const std::string& what)
 {
     EXPECT_EQ(a["candidates"], b["candidates"]) << what;
@@ -90,7 +111,7 @@ TEST(MpiStudy, ThreeRanksGiveTheAnswerOfOneJobWithEitherSolver)
     // Rank 0 wrote the project file, as one job does.
     EXPECT_EQ(run("export " + tmp("mpi.mpcproj") + " --format csv").out,
               run("export " + tmp("one.mpcproj") + " --format csv").out);
-    EXPECT_TRUE(tagged("same").empty()) << "processes left behind";
+    EXPECT_EQ(leftBehind("same"), "") << "processes left behind";
 
     // Ipopt (one process per rank, as its solver needs), a small study.
     const std::string ipopt = "study " + example("pvtol.toml") +
@@ -150,8 +171,7 @@ TEST(MpiStudy, AKilledEvaluatorRankEndsTheJobAndResumeReachesTheUninterruptedAns
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count();
         EXPECT_LT(seconds, 10.0);
         EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) != 0) << "status " << status;
-        std::this_thread::sleep_for(std::chrono::milliseconds(200));
-        EXPECT_TRUE(tagged(tag).empty()) << "processes of the killed job are left";
+        EXPECT_EQ(leftBehind(tag), "") << "processes of the killed job are left";
 
         const int stored = storedEvaluations(proj);
         ASSERT_GE(stored, killAt);
@@ -165,6 +185,6 @@ TEST(MpiStudy, AKilledEvaluatorRankEndsTheJobAndResumeReachesTheUninterruptedAns
         const auto jres = readJson(tmp(tag + ".json"));
         expectSameAnswer(jres, jref, tag);
         EXPECT_EQ(jres["evaluations_run"].get<int>() + stored, total) << "nothing finished is redone";
-        EXPECT_TRUE(tagged(tag + "r").empty());
+        EXPECT_EQ(leftBehind(tag + "r"), "");
     }
 }
