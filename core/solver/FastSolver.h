@@ -6,8 +6,9 @@
 /// Iteration: evaluate J, its exact gradient and the Gauss-Newton Hessian H at z; minimise the
 /// damped model g'd + d'(H + lambda diag(H))d / 2 over the box exactly (a small box QP by
 /// Bertsekas' projected Newton method, no evaluation of J), so the step is feasible and its
-/// predicted decrease is the model's own; a rejected trial is halved along the same step
-/// (backtracking, as Ipopt's line search does), and lambda follows the ratio of actual to
+/// predicted decrease is the model's own; a rejected trial is cut back along the same step
+/// (backtracking, as Ipopt's line search does: first to where the penalty wall it ran into
+/// begins, as its J and slope tell, then by half), and lambda follows the ratio of actual to
 /// predicted decrease; if no trial decreases J, a projected gradient step with Armijo
 /// backtracking. The first trial of an iteration is evaluated with its gradient and Hessian,
 /// which become the next iteration's when it is accepted (most of the time), so an iteration

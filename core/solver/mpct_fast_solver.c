@@ -337,6 +337,29 @@ static double mpct_fast_box_qp(int n, const double* H, const double* B, const do
     return -q;
 }
 
+/* The fraction of a rejected full step d to try next, from what its trial showed: J there (Jt)
+   and the slope of J along d there (gtd, the trial's gradient times d; the first trial of an
+   iteration is evaluated with its derivatives). The penalty max(0, c)^2 of a constraint that is
+   inactive at the iterate has no curvature in the model m(a) = J + a g'd + a^2 d'Bd / 2, so the
+   excess P(a) = J(a) - m(a) is taken for a wall k (a - a_w)^2 that starts at a_w: its value and
+   slope at a = 1 give 1 - a_w = 2 P / P' and k, and m + P is least at
+   a = (2 k a_w - g'd) / (d'Bd + 2 k), just past the wall's start when it is steep. Safeguarded to
+   [0.1, 0.9] (the usual bounds of an interpolating line search); plain halving when the excess
+   does not look like a wall. Against halving: 91.5 against 90.7 % of the 720 cold starts (90.6
+   against 89.6 % over four seeds of the set), 11 % fewer evaluations per iteration in the grid. */
+static double mpct_fast_wall_fraction(double J, double Jt, double gd, double dBd, double gtd)
+{
+    const double P = Jt - (J + gd + 0.5 * dBd), dP = gtd - (gd + dBd);
+    double aw, k;
+    if (!(P > 0.0 && dP > 0.0))
+        return 0.5;
+    aw = 1.0 - 2.0 * P / dP;
+    if (!(aw > 0.0 && aw < 1.0))
+        return 0.5;
+    k = P / ((1.0 - aw) * (1.0 - aw));
+    return mpct_fast_min(mpct_fast_max((2.0 * k * aw - gd) / (dBd + 2.0 * k), 0.1), 0.9);
+}
+
 MPCT_FAST_API mpct_fast_status mpct_fast_solve(const mpct_fast_problem* pb, int n, const double* lo, const double* hi,
                                                double* z, double* cost, int max_iter, double tol, double* memory,
                                                int* free_idx, mpct_fast_work* w, const char** message)
@@ -401,11 +424,13 @@ MPCT_FAST_API mpct_fast_status mpct_fast_solve(const mpct_fast_problem* pb, int 
            predicted decrease is the model's own (a step of the unconstrained model cut off at
            the bounds, as this solver once took, can promise a decrease the projection destroys;
            on cold starts, where controls saturate, such steps were rejected until the damping
-           made them tiny). A rejected trial is halved along the same step (backtracking, as
+           made them tiny). A rejected trial is cut back along the same step (backtracking, as
            Ipopt's line search does), not recomputed with more damping: the rejections come from
            the penalty kinks (max(0, c)^2 has no curvature until c crosses 0, so the model cannot
            see the wall the full step runs into) and more damping turns the step towards the
-           badly scaled gradient, where halving keeps its Gauss-Newton shape. Each rejection
+           badly scaled gradient, where cutting back keeps its Gauss-Newton shape. The first cut
+           goes to where the wall begins, estimated from the rejected trial's J and slope
+           (mpct_fast_wall_fraction), the later ones halve. Each rejection
            still raises lambda gently (x1.5) for the next iteration. lambda falls with a good
            prediction: fast (/20) while steps keep being accepted at the first try, gently (/3)
            just after a backtrack. Tried on the 720 seeded cold starts and the solver grid and not
@@ -423,10 +448,15 @@ MPCT_FAST_API mpct_fast_status mpct_fast_solve(const mpct_fast_problem* pb, int 
         Jt = J;
         for (attempt = 0; attempt < 25; ++attempt) {
             if (attempt > 0 && predicted > 0) {
-                /* Backtrack: the model's decrease along frac d is -(frac g'd + frac^2 d'Bd / 2). */
-                frac *= 0.5;
+                /* Backtrack: the model's decrease along frac d is -(frac g'd + frac^2 d'Bd / 2).
+                   After the first trial, evaluated with its gradient, to where the wall it ran
+                   into begins; after the others by half. */
+                const double cut = attempt == 1 && haveDerivatives && isfinite(Jt)
+                                       ? mpct_fast_wall_fraction(J, Jt, gd, dBd, mpct_fast_dot(n, gTrial, d))
+                                       : 0.5;
+                frac *= cut;
                 for (i = 0; i < n; ++i)
-                    d[i] *= 0.5;
+                    d[i] *= cut;
                 predicted = -(frac * gd + 0.5 * frac * frac * dBd);
             } else {
                 for (i = 0; i < n; ++i)
