@@ -99,9 +99,10 @@ TEST(FastSolver, EqualOrBetterCostAtEqualIterationLimits)
                     std::printf("%s it %d: ipopt %.10g (%s) fast %.10g (%s)\n", ex, iters, a.cost, toString(a.status),
                                 b.cost, toString(b.status));
             }
-    // "Most": at least 85 % (56 of these 60 at the time of writing, 46 before the step solved
-    // the box QP and backtracked; what it loses are PVTOL cold starts at 5 iterations).
-    EXPECT_GE(20 * better, 17 * total) << better << " of " << total;
+    // At least 90 %, the target (58 of these 60 at the time of writing, 56 with a 4-step
+    // box QP, 46 before the step solved the box QP and backtracked; what it loses are PVTOL cold
+    // starts at 5 iterations).
+    EXPECT_GE(10 * better, 9 * total) << better << " of " << total;
 }
 
 TEST(FastSolver, SolvesInParallelThreadsWithIdenticalResults)
