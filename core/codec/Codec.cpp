@@ -215,6 +215,7 @@ struct Record<ModelClock::Costs> {
         field(ModelClock::kTermNames[10], &T::perSolveNz2, kSeconds),
         optionalField(ModelClock::kTermNames[11], &T::perQpStepNz2, kSeconds), // studies stored before it: 0
     };
+    static_assert(ModelClock::kRequiredTerms == 11 && ModelClock::kTerms == 12, "required fields, then optional");
 };
 
 template <>

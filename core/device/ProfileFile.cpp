@@ -89,8 +89,8 @@ public:
         checkKeys(costs, "costs.", costKeys);
         std::array<double, ModelClock::kTerms> c{};
         for (int i = 0; i < ModelClock::kTerms; ++i) {
-            // per_qp_step_nz2 came last: a profile written before it lacks it and charges 0.
-            const bool optional = i + 1 == ModelClock::kTerms;
+            // A profile written before a later cost existed lacks it and charges 0 for it.
+            const bool optional = i >= ModelClock::kRequiredTerms;
             if (!(optional && !costs.as_table().count(ModelClock::kTermNames[i])))
                 c[static_cast<size_t>(i)] = number(costs, ModelClock::kTermNames[i], "costs.", 0.0, 1e3, true);
         }

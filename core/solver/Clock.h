@@ -135,6 +135,9 @@ public:
                                                  "per_solve_nz2",
                                                  "per_qp_step_nz2"};
     static_assert(std::size(kTermNames) == kTerms);
+    /// Profiles, times files and stored studies written before the later terms existed lack
+    /// them: the costs from this index on may be absent (then 0), the ones before are required.
+    static constexpr int kRequiredTerms = 11;
     /// What each cost multiplies for a solve that did `w`: predict(c, w) is the sum of
     /// c.asArray()[i] * terms(w)[i] (the fit of a calibration is linear in these).
     static std::array<double, kTerms> terms(const SolveWork& w);

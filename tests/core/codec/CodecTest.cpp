@@ -104,6 +104,7 @@ TEST(Codec, EveryFormRoundTrips)
     d.solver = SolverKind::Fast;
     d.modelHash = "0123456789abcdef";
     d.costs.perHessianStepNz = 1.0 / 3.0 * 1e-9;
+    d.costs.perQpStepNz2 = 2e-9;
     d.margin = 1.25;
     d.validation.coverage = 0.97;
     StudyOptions od = o;
@@ -115,6 +116,12 @@ TEST(Codec, EveryFormRoundTrips)
     EXPECT_NE(refusal<StudyOptions>(bad.dump()).find("evaluation.devices[0].costs.per_solve: -0.5 is out of range"),
               std::string::npos)
         << refusal<StudyOptions>(bad.dump());
+    // A study stored before the box QP's steps were charged: its profile costs them nothing.
+    json beforeQp = codec::encode(od);
+    beforeQp["evaluation"]["devices"][0]["costs"].erase("per_qp_step_nz2");
+    const StudyOptions oo = codec::decode<StudyOptions>(beforeQp);
+    EXPECT_EQ(oo.eval.devices.at(0).costs.perQpStepNz2, 0.0);
+    EXPECT_EQ(oo.eval.devices.at(0).costs.perHessianStepNz, d.costs.perHessianStepNz);
 
     // A re-certification's setting travels too; options stored before it existed lack it.
     StudyOptions orc = o;
