@@ -337,27 +337,32 @@ static double mpct_fast_box_qp(int n, const double* H, const double* B, const do
     return -q;
 }
 
-/* The fraction of a rejected full step d to try next, from what its trial showed: J there (Jt)
-   and the slope of J along d there (gtd, the trial's gradient times d; the first trial of an
-   iteration is evaluated with its derivatives). The penalty max(0, c)^2 of a constraint that is
-   inactive at the iterate has no curvature in the model m(a) = J + a g'd + a^2 d'Bd / 2, so the
-   excess P(a) = J(a) - m(a) is taken for a wall k (a - a_w)^2 that starts at a_w: its value and
-   slope at a = 1 give 1 - a_w = 2 P / P' and k, and m + P is least at
-   a = (2 k a_w - g'd) / (d'Bd + 2 k), just past the wall's start when it is steep. Safeguarded to
-   [0.1, 0.9] (the usual bounds of an interpolating line search); plain halving when the excess
-   does not look like a wall. Against halving: 91.5 against 90.7 % of the 720 cold starts (90.6
-   against 89.6 % over four seeds of the set), 11 % fewer evaluations per iteration in the grid. */
-static double mpct_fast_wall_fraction(double J, double Jt, double gd, double dBd, double gtd)
+/* Where along a rejected full step d the penalty wall it ran into begins, and the fraction of d
+   to try next. The penalty max(0, c)^2 of a constraint that is inactive at the iterate has no
+   curvature in the model m(a) = J + a g'd + a^2 d'Bd / 2, so the excess of J over the model,
+   P(a) = J(zc + a d) - m(a), is taken for a wall k (a - a_w)^2 that starts at a_w. P1 is the
+   excess at the full step; a_w comes from its slope dP1 there when the trial was evaluated with
+   its gradient (1 - a_w = 2 P1 / dP1), otherwise from the excess Ph at half the step
+   ((1 - a_w) / (1/2 - a_w) = sqrt(P1 / Ph)); m + P is least at a = (2 k a_w - g'd) / (d'Bd + 2 k),
+   just past the wall's start when it is steep. Returns that a, or -1 when the excess does not look
+   like a wall (the caller then halves). Against halving alone: 92.1 against 90.7 % of the 720 cold
+   starts (91.3 against 89.6 % over four seeds of the set, each at or above 90.3 %), 13 % fewer
+   evaluations per iteration in the grid. */
+static double mpct_fast_wall(double gd, double dBd, double P1, double dP1, double Ph)
 {
-    const double P = Jt - (J + gd + 0.5 * dBd), dP = gtd - (gd + dBd);
     double aw, k;
-    if (!(P > 0.0 && dP > 0.0))
-        return 0.5;
-    aw = 1.0 - 2.0 * P / dP;
+    if (!(P1 > 0.0))
+        return -1.0;
+    if (dP1 > 0.0)
+        aw = 1.0 - 2.0 * P1 / dP1;
+    else if (Ph > 0.0 && P1 > 4.0 * Ph) /* sqrt(P1 / Ph) > 2: the wall starts before d / 2 */
+        aw = (0.5 * sqrt(P1 / Ph) - 1.0) / (sqrt(P1 / Ph) - 1.0);
+    else
+        return -1.0;
     if (!(aw > 0.0 && aw < 1.0))
-        return 0.5;
-    k = P / ((1.0 - aw) * (1.0 - aw));
-    return mpct_fast_min(mpct_fast_max((2.0 * k * aw - gd) / (dBd + 2.0 * k), 0.1), 0.9);
+        return -1.0;
+    k = P1 / ((1.0 - aw) * (1.0 - aw));
+    return (2.0 * k * aw - gd) / (dBd + 2.0 * k);
 }
 
 MPCT_FAST_API mpct_fast_status mpct_fast_solve(const mpct_fast_problem* pb, int n, const double* lo, const double* hi,
@@ -404,8 +409,8 @@ MPCT_FAST_API mpct_fast_status mpct_fast_solve(const mpct_fast_problem* pb, int 
     }
 
     while (status == MPCT_FAST_MAX_ITERATIONS) {
-        int accepted = 0, haveDerivatives = 0, firstAttempt = 0, stalled = 0, attempt;
-        double scale = 1e-12, predicted = 0.0, frac = 1.0, gd = 0.0, dBd = 0.0;
+        int accepted = 0, haveDerivatives = 0, firstAttempt = 0, stalled = 0, attempt, cuts = 0;
+        double scale = 1e-12, predicted = 0.0, frac = 1.0, gd = 0.0, dBd = 0.0, Jfull = 0.0;
 
         /* Converged? (projected gradient, scaled like Ipopt's relative tolerance) */
         for (i = 0; i < n; ++i)
@@ -428,9 +433,10 @@ MPCT_FAST_API mpct_fast_status mpct_fast_solve(const mpct_fast_problem* pb, int 
            Ipopt's line search does), not recomputed with more damping: the rejections come from
            the penalty kinks (max(0, c)^2 has no curvature until c crosses 0, so the model cannot
            see the wall the full step runs into) and more damping turns the step towards the
-           badly scaled gradient, where cutting back keeps its Gauss-Newton shape. The first cut
-           goes to where the wall begins, estimated from the rejected trial's J and slope
-           (mpct_fast_wall_fraction), the later ones halve. Each rejection
+           badly scaled gradient, where cutting back keeps its Gauss-Newton shape. The first or
+           second cut goes to where the wall begins, estimated from the rejected trials' J (and
+           the full trial's slope when it was evaluated with its gradient: mpct_fast_wall), the
+           later ones halve. Each rejection
            still raises lambda gently (x1.5) for the next iteration. lambda falls with a good
            prediction: fast (/20) while steps keep being accepted at the first try, gently (/3)
            just after a backtrack. Tried on the 720 seeded cold starts and the solver grid and not
@@ -449,11 +455,21 @@ MPCT_FAST_API mpct_fast_status mpct_fast_solve(const mpct_fast_problem* pb, int 
         for (attempt = 0; attempt < 25; ++attempt) {
             if (attempt > 0 && predicted > 0) {
                 /* Backtrack: the model's decrease along frac d is -(frac g'd + frac^2 d'Bd / 2).
-                   After the first trial, evaluated with its gradient, to where the wall it ran
-                   into begins; after the others by half. */
-                const double cut = attempt == 1 && haveDerivatives && isfinite(Jt)
-                                       ? mpct_fast_wall_fraction(J, Jt, gd, dBd, mpct_fast_dot(n, gTrial, d))
-                                       : 0.5;
+                   The first cut goes to where the wall the full step ran into begins when the
+                   full trial's gradient tells (mpct_fast_wall), else the second one does, from
+                   the excess at the full and the half step; the others halve. Within [0.1, 0.9]
+                   of the last trial, as an interpolating line search keeps its steps. */
+                double a = -1.0, cut = 0.5;
+                if (cuts == 0)
+                    Jfull = Jt;
+                if (cuts == 0 && haveDerivatives && isfinite(Jt))
+                    a = mpct_fast_wall(gd, dBd, Jt - (J + gd + 0.5 * dBd), mpct_fast_dot(n, gTrial, d) - (gd + dBd),
+                                       0.0);
+                else if (cuts == 1 && frac == 0.5 && isfinite(Jfull) && isfinite(Jt))
+                    a = mpct_fast_wall(gd, dBd, Jfull - (J + gd + 0.5 * dBd), 0.0, Jt - (J + 0.5 * gd + 0.125 * dBd));
+                if (a > 0.0)
+                    cut = mpct_fast_min(mpct_fast_max(a / frac, 0.1), 0.9);
+                ++cuts;
                 frac *= cut;
                 for (i = 0; i < n; ++i)
                     d[i] *= cut;
@@ -467,6 +483,7 @@ MPCT_FAST_API mpct_fast_status mpct_fast_solve(const mpct_fast_problem* pb, int 
                     continue;
                 }
                 frac = 1.0;
+                cuts = 0;
                 gd = mpct_fast_dot(n, g, d);
                 dBd = -2.0 * (predicted + gd);
             }
