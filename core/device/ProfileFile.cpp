@@ -91,7 +91,7 @@ public:
         for (int i = 0; i < ModelClock::kTerms; ++i) {
             // A profile written before a later cost existed lacks it and charges 0 for it.
             const bool optional = i >= ModelClock::kRequiredTerms;
-            if (!(optional && !costs.as_table().count(ModelClock::kTermNames[i])))
+            if (!optional || costs.as_table().count(ModelClock::kTermNames[i]))
                 c[static_cast<size_t>(i)] = number(costs, ModelClock::kTermNames[i], "costs.", 0.0, 1e3, true);
         }
         d.costs = ModelClock::Costs::fromArray(c);

@@ -9,6 +9,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace mpct {
@@ -26,7 +27,8 @@ constexpr const char* kTimesColumns[] = {"loop",
                                          "factorisations",
                                          "qp_steps",
                                          "seconds"};
-constexpr size_t kOptionalTimesColumn = 9; // qp_steps
+constexpr size_t kOptionalTimesColumn = 9;
+static_assert(std::string_view(kTimesColumns[kOptionalTimesColumn]) == "qp_steps");
 
 struct TimesCsvError : std::runtime_error {
     using std::runtime_error::runtime_error;

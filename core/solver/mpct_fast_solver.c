@@ -410,7 +410,7 @@ MPCT_FAST_API mpct_fast_status mpct_fast_solve(const mpct_fast_problem* pb, int 
 
     while (status == MPCT_FAST_MAX_ITERATIONS) {
         int accepted = 0, haveDerivatives = 0, firstAttempt = 0, stalled = 0, attempt, cuts = 0;
-        double scale = 1e-12, predicted = 0.0, frac = 1.0, gd = 0.0, dBd = 0.0, Jfull = 0.0;
+        double scale = 1e-12, predicted = 0.0, frac = 1.0, gd = 0.0, dBd = 0.0, Pfull = 0.0;
 
         /* Converged? (projected gradient, scaled like Ipopt's relative tolerance) */
         for (i = 0; i < n; ++i)
@@ -459,14 +459,14 @@ MPCT_FAST_API mpct_fast_status mpct_fast_solve(const mpct_fast_problem* pb, int 
                    full trial's gradient tells (mpct_fast_wall), else the second one does, from
                    the excess at the full and the half step; the others halve. Within [0.1, 0.9]
                    of the last trial, as an interpolating line search keeps its steps. */
+                const double excess = Jt - (J - predicted); /* of J over the model, at the trial */
                 double a = -1.0, cut = 0.5;
                 if (cuts == 0)
-                    Jfull = Jt;
+                    Pfull = excess;
                 if (cuts == 0 && haveDerivatives && isfinite(Jt))
-                    a = mpct_fast_wall(gd, dBd, Jt - (J + gd + 0.5 * dBd), mpct_fast_dot(n, gTrial, d) - (gd + dBd),
-                                       0.0);
-                else if (cuts == 1 && frac == 0.5 && isfinite(Jfull) && isfinite(Jt))
-                    a = mpct_fast_wall(gd, dBd, Jfull - (J + gd + 0.5 * dBd), 0.0, Jt - (J + 0.5 * gd + 0.125 * dBd));
+                    a = mpct_fast_wall(gd, dBd, excess, mpct_fast_dot(n, gTrial, d) - (gd + dBd), 0.0);
+                else if (cuts == 1 && frac == 0.5 && isfinite(Pfull) && isfinite(Jt))
+                    a = mpct_fast_wall(gd, dBd, Pfull, 0.0, excess);
                 if (a > 0.0)
                     cut = mpct_fast_min(mpct_fast_max(a / frac, 0.1), 0.9);
                 ++cuts;
