@@ -390,7 +390,7 @@ MPCT_FAST_API mpct_fast_status mpct_fast_solve(const mpct_fast_problem* pb, int 
     double* Hff = HTrial + nn;
     double lambda = 1e-3; /* Levenberg-Marquardt damping, per solve */
     double J, bestJ, Jt;
-    int i, fuseFirstTrial = 1;
+    int i, fuseFirstTrial = 1, derivativesAtZc = 1;
     mpct_fast_status status = MPCT_FAST_MAX_ITERATIONS;
     const char* why = "";
 
@@ -413,6 +413,8 @@ MPCT_FAST_API mpct_fast_status mpct_fast_solve(const mpct_fast_problem* pb, int 
         double scale = 1e-12, predicted = 0.0, frac = 1.0, gd = 0.0, dBd = 0.0, Pfull = 0.0;
 
         /* Converged? (projected gradient, scaled like Ipopt's relative tolerance) */
+        if (!derivativesAtZc)
+            break; /* the iteration limit's last step: not evaluated, so not tested */
         for (i = 0; i < n; ++i)
             trial[i] = zc[i] - g[i];
         mpct_fast_project(n, trial, lo, hi);
@@ -490,7 +492,9 @@ MPCT_FAST_API mpct_fast_status mpct_fast_solve(const mpct_fast_problem* pb, int 
             for (i = 0; i < n; ++i)
                 trial[i] = zc[i] + d[i];
             mpct_fast_project(n, trial, lo, hi); /* zc + (hi - zc) may round past hi */
-            haveDerivatives = attempt == 0 && fuseFirstTrial;
+            /* The last iteration's trials cost only J: derivatives at its point would serve only
+               the convergence test, which could change nothing but the status the solve reports. */
+            haveDerivatives = attempt == 0 && fuseFirstTrial && w->iterations < max_iter;
             if (haveDerivatives) {
                 Jt = pb->evaluate(pb->user, trial, gTrial, HTrial);
                 ++w->hessian_evaluations;
@@ -560,6 +564,9 @@ MPCT_FAST_API mpct_fast_status mpct_fast_solve(const mpct_fast_problem* pb, int 
             t = H;
             H = HTrial;
             HTrial = t;
+        } else if (w->iterations >= max_iter) {
+            J = Jt;
+            derivativesAtZc = 0;
         } else {
             J = pb->evaluate(pb->user, zc, g, H);
             ++w->hessian_evaluations;

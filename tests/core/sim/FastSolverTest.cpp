@@ -105,6 +105,38 @@ TEST(FastSolver, EqualOrBetterCostAtEqualIterationLimits)
     EXPECT_GE(10 * better, 9 * total) << better << " of " << total;
 }
 
+// The last iteration the limit allows evaluates J only: derivatives at its point would serve
+// nothing but the convergence test. So a solve of max_iter k that uses all k evaluates the
+// derivatives at most 2k - 1 times (the start, then once or twice per earlier iteration), and
+// what it reports is the cost of the point it returns.
+TEST(FastSolver, TheLastIterationAllowedEvaluatesNoDerivatives)
+{
+    FastSolver fast;
+    auto mem = fast.makeMemory();
+    ModelClock clock;
+    int limited = 0;
+    for (const char* ex : {"pvtol.toml", "cstr.toml"})
+        for (const Case& c : coldStarts(ex, 10, 41))
+            for (int iters : {1, 2, 5}) {
+                Ocp ocp(c.model, c.pi);
+                auto ws = ocp.makeWorkspace();
+                OcpContext ctx{c.x0.data(), c.p.data(), c.q.data()};
+                SolverOptions o;
+                o.maxIter = iters;
+                o.tol = 1e-12;
+                const SolveResult r = fast.solve(ocp, ctx, *ws, *mem, c.z0, o, clock);
+                if (r.status != SolveStatus::MaxIterations)
+                    continue;
+                ++limited;
+                EXPECT_EQ(r.stats.work.iterations, iters);
+                EXPECT_LE(r.stats.work.hessianEvaluations, 2 * iters - 1) << ex << " " << c.pi.str();
+                if (iters == 1) {
+                    EXPECT_EQ(r.stats.work.hessianEvaluations, 1) << ex << " " << c.pi.str();
+                }
+                EXPECT_EQ(r.cost, ocp.cost(r.z.data(), ctx, *ws)) << ex << " " << c.pi.str();
+            }
+    EXPECT_GE(limited, 30) << "too few solves reached the iteration limit";
+}
 TEST(FastSolver, SolvesInParallelThreadsWithIdenticalResults)
 {
     const auto cases = coldStarts("pvtol.toml", 8, 5);
