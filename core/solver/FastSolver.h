@@ -8,16 +8,18 @@
 /// Bertsekas' projected Newton method, no evaluation of J), so the step is feasible and its
 /// predicted decrease is the model's own; a rejected trial is cut back along the same step
 /// (backtracking, as Ipopt's line search does: first to where the penalty wall it ran into
-/// begins, as its J and slope tell, then by half), and lambda follows the ratio of actual to
-/// predicted decrease; if no trial decreases J, a projected gradient step with Armijo
+/// begins, as its J and slope tell, then by half); a full step accepted with less than a quarter
+/// of the predicted decrease is compared with the half step, and the lower one taken; lambda
+/// follows the ratio of actual to predicted decrease; if no trial decreases J, a projected gradient step with Armijo
 /// backtracking. The first trial of an iteration is evaluated with its gradient and Hessian,
 /// which become the next iteration's when it is accepted (most of the time), so an iteration
-/// usually costs one evaluation. One iteration = one accepted step, as in Ipopt, so max_iter
+/// usually costs one evaluation; the last iteration a limit allows evaluates J only. One iteration = one accepted step, as in Ipopt, so max_iter
 /// means the same for both. Converged when the projected gradient ||P(z - g) - z||_inf <= tol *
 /// max(1, |J|), or when a rejected step's model promised a decrease below what J can resolve.
 ///
 /// Work per iteration is bounded, so a device profile's worst case is too: at most 25 trials
-/// (one evaluation of J each, the first with derivatives) and 40 more in the gradient fallback;
+/// (one evaluation of J each, the first with derivatives), one more at the half step when the
+/// full one is accepted with a poor decrease, and 40 more in the gradient fallback;
 /// the box QP is solved once per iteration (again only after a failed factorisation) in at most
 /// 12 projected-Newton steps, each with at most 4 products with H, 60 halvings along the
 /// projection arc (O(nz) each, plus O(nz) per component the box cut) and either one

@@ -508,6 +508,25 @@ MPCT_FAST_API mpct_fast_status mpct_fast_solve(const mpct_fast_problem* pb, int 
                     lambda = mpct_fast_max(lambda / (haveDerivatives ? 20.0 : 3.0), 1e-12);
                 else if (rho < 0.25)
                     lambda *= 2;
+                if (rho < 0.25 && frac == 1.0) {
+                    /* Accepted, but the full step decreased J by less than a quarter of what the
+                       model promised: the model is poor along d (on cold starts, the dynamics'
+                       nonlinearity over a long horizon), and J may be lower short of the full
+                       step. One evaluation of J at the half step tells; the lower point is taken. */
+                    double Jh;
+                    for (i = 0; i < n; ++i)
+                        step[i] = zc[i] + 0.5 * d[i];
+                    mpct_fast_project(n, step, lo, hi);
+                    Jh = pb->cost(pb->user, step);
+                    ++w->cost_evaluations;
+                    if (isfinite(Jh) && Jh < Jt) {
+                        double* t = trial;
+                        trial = step;
+                        step = t;
+                        Jt = Jh;
+                        haveDerivatives = 0; /* those of the full step's point */
+                    }
+                }
                 accepted = 1;
                 firstAttempt = attempt == 0;
                 break;

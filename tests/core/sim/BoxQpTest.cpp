@@ -4,7 +4,7 @@
 // static linkage (MPCT_FAST_API, as the exported controller does) to reach its static functions.
 #define MPCT_FAST_API static
 #pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wunused-function" // mpct_fast_solve: the tool's copy is tested elsewhere
+#pragma GCC diagnostic ignored "-Wunused-function"
 extern "C" {
 #include "solver/mpct_fast_solver.c"
 }
@@ -158,4 +158,59 @@ TEST(BoxQp, ProjectedNewtonSolvesRandomBoxQps)
     EXPECT_GE(solved, cases * 9 / 10) << solved << " of " << cases;
     EXPECT_GE(someActive, cases / 4);
     EXPECT_GE(10 * withUpdates, 9 * someActive) << withUpdates << " of " << someActive;
+}
+
+namespace {
+
+// J(z) = (z - a)^2 with a Hessian 2 s that is too small when s < 1: the model's step from 0 is
+// a / s (damped by 1 + lambda, lambda = 1e-3 at the start).
+struct Parabola {
+    double a, s;
+};
+
+double parabolaEvaluate(void* user, const double* z, double* grad, double* hess)
+{
+    const Parabola& p = *static_cast<const Parabola*>(user);
+    grad[0] = 2.0 * (z[0] - p.a);
+    hess[0] = 2.0 * p.s;
+    return (z[0] - p.a) * (z[0] - p.a);
+}
+
+double parabolaCost(void* user, const double* z)
+{
+    const Parabola& p = *static_cast<const Parabola*>(user);
+    return (z[0] - p.a) * (z[0] - p.a);
+}
+
+} // namespace
+
+// A full step that decreases J by less than a quarter of the model's promise is compared with
+// the half step. With s = 0.55 the step to about 1.82 a is accepted (J from a^2 to 0.67 a^2,
+// against a predicted 1.82 a^2) and the half step, J = 0.008 a^2, is taken; with s = 0.9 the full
+// step keeps 44 % of its promise and stands, without the extra evaluation.
+TEST(FastSolverLineSearch, APoorlyPredictedFullStepIsComparedWithTheHalfStep)
+{
+    for (double s : {0.55, 0.9}) {
+        Parabola p{1.0, s};
+        const mpct_fast_problem problem{parabolaEvaluate, parabolaCost, nullptr, &p};
+        const double lo = -10.0, hi = 10.0;
+        double z = 0.0, J = 0.0;
+        std::vector<double> memory(MPCT_FAST_MEMORY_DOUBLES(1));
+        int freeIdx[1];
+        mpct_fast_work work{};
+        const char* message = nullptr;
+        // n at run time: with the constant 1 inlined, GCC's -Warray-bounds follows face changes
+        // that one variable cannot make.
+        volatile int n = 1;
+        const mpct_fast_status status =
+            mpct_fast_solve(&problem, n, &lo, &hi, &z, &J, 1, 1e-12, memory.data(), freeIdx, &work, &message);
+        EXPECT_EQ(status, MPCT_FAST_MAX_ITERATIONS) << message;
+        const double full = p.a / (s * (1.0 + 1e-3));
+        EXPECT_NEAR(z, s < 0.6 ? 0.5 * full : full, 1e-9) << "s = " << s;
+        EXPECT_EQ(J, parabolaCost(&p, &z));
+        // The one iteration is the last the limit allows: its trial costs J alone, and the half
+        // step one more.
+        EXPECT_EQ(work.hessian_evaluations, 1);
+        EXPECT_EQ(work.cost_evaluations, s < 0.6 ? 2 : 1) << "s = " << s;
+    }
 }
