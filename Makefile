@@ -83,8 +83,8 @@ run-fuzzers:
 
 bench: build
 	$(BUILD)/bench/mpct_bench
-	$(BUILD)/bench/mpct_solver_grid > $(BUILD)/solver-grid.md
-	python3 bench/grid_table.py $(BUILD)/solver-grid.md
+	for r in 1 2 3; do $(BUILD)/bench/mpct_solver_grid > $(BUILD)/solver-grid-$$r.md; done
+	python3 bench/grid_table.py $(BUILD)/solver-grid-1.md $(BUILD)/solver-grid-2.md $(BUILD)/solver-grid-3.md
 	@if [ -x $(BUILD)/bench/mpct_mpi_coordinator ]; then \
 	  mpirun --allow-run-as-root --oversubscribe -n 3 $(BUILD)/bench/mpct_mpi_coordinator; fi
 

@@ -4,17 +4,35 @@ README's side-by-side table: one row per cell, Ipopt's three Hessian options and
 solver next to each other at max_iter 5 and 20, with the per-iteration ratio and a count of
 cells meeting 1/20; then the mean J_ol after 1, 2, 3, 5 and 20 iterations of Ipopt Gauss-Newton
 and the fast solver, and a count of cells where the fast solver is within 5 %.
-Usage: mpct_solver_grid > grid.md && python3 bench/grid_table.py grid.md"""
+Given several runs, times are their medians and a cell's ratio is the median of its runs' ratios
+(the solvers of a cell run back to back, so each run's ratio pairs measurements taken at the
+same speed of the machine); costs and iteration counts are deterministic.
+Usage: mpct_solver_grid > grid.md && python3 bench/grid_table.py grid.md [grid2.md ...]"""
+import statistics
 import sys
 
+runs = []
+for path in sys.argv[1:]:
+    run = {}
+    for line in open(path):
+        f = [c.strip() for c in line.strip().strip('|').split('|')]
+        if len(f) != 12 or not f[2].isdigit():
+            continue
+        solver, hess, N, nc, ns, it = f[:6]
+        run[(solver, hess, N, nc, ns, it)] = dict(ms=float(f[6]), msIter=float(f[7]), iters=float(f[8]),
+                                                  share=f[10], jol=float(f[11]))
+    runs.append(run)
 rows = {}
-for line in open(sys.argv[1]):
-    f = [c.strip() for c in line.strip().strip('|').split('|')]
-    if len(f) != 12 or not f[2].isdigit():
-        continue
-    solver, hess, N, nc, ns, it = f[:6]
-    rows[(solver, hess, N, nc, ns, it)] = dict(ms=float(f[6]), msIter=float(f[7]), iters=float(f[8]),
-                                               share=f[10], jol=float(f[11]))
+for key in {k for r in runs for k in r}:
+    measured = [r[key] for r in runs if key in r]
+    rows[key] = dict(measured[0], ms=statistics.median(m['ms'] for m in measured),
+                     msIter=statistics.median(m['msIter'] for m in measured))
+
+
+def ratioOf(gnKey, faKey):
+    return statistics.median(r[gnKey]['msIter'] / r[faKey]['msIter'] for r in runs if gnKey in r and faKey in r)
+
+
 cells = sorted({k[2:] for k in rows if k[5] in ('5', '20')}, key=lambda c: tuple(int(v) for v in c))
 print('| N_pred | n_ctr | n_steps | max_iter | Ipopt GN ms/solve (iters) | Ipopt exact ms/solve (iters) '
       '| Ipopt LM ms/solve (iters) | fast ms/solve (iters) | Ipopt GN ms/iter | fast ms/iter | ratio '
@@ -27,11 +45,11 @@ for c in cells:
     if not gn or not fa:
         continue
     cell = lambda r: '%.3f (%.1f)' % (r['ms'], r['iters']) if r else '-'
-    ratio = gn['msIter'] / fa['msIter']
+    ratio = ratioOf(('ipopt', 'gauss-newton') + c, ('fast', 'gauss-newton') + c)
     met += ratio >= 20
     print('| %s | %s | %s | %s | %s | %s | %s | %s | %.4f | %.4f | 1/%.0f | %s | %.1f / %.1f |' % (
         *c, cell(gn), cell(ex), cell(lm), cell(fa), gn['msIter'], fa['msIter'], ratio, gn['share'], gn['jol'], fa['jol']))
-print('\n%d of %d cells at 1/20 or less' % (met, len(cells)))
+print('\n%d of %d cells at 1/20 or less%s' % (met, len(cells), ' (median of %d runs)' % len(runs) if len(runs) > 1 else ''))
 
 print('\n| N_pred | n_ctr | n_steps | ' + ' | '.join('J_ol after %s (Ipopt GN / fast)' % it for it in ('1', '2', '3', '5', '20')) + ' |')
 print('|' + '---:|' * 8)
