@@ -124,8 +124,8 @@ struct StudyOptions {
 int certificateTrials(const StudyOptions& options, const std::vector<Candidate>& candidates);
 
 /// The defaults of the command line, `make run` and the workbench: the fast solver and the
-/// admissible alpha search (on PVTOL, with this machine's profile, about a minute for the
-/// paper-scale study and 45 % admissible settings). The rest is the paper's.
+/// admissible alpha search (on PVTOL, with this machine's profile, about 25 s with 2 jobs for
+/// the paper-scale study and half of the settings admissible). The rest is the paper's.
 StudyOptions recommendedStudyOptions();
 /// The paper's configuration (Sec. V): Ipopt and the largest real-time-feasible alpha.
 StudyOptions paperStudyOptions();
