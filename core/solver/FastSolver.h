@@ -10,11 +10,12 @@
 /// (backtracking, as Ipopt's line search does: first to where the penalty wall it ran into
 /// begins, as its J and slope tell, then by half); a full step accepted with less than a quarter
 /// of the predicted decrease is compared with the half step, and the lower one taken; lambda
-/// follows the ratio of actual to predicted decrease; if no trial decreases J, a projected gradient step with Armijo
-/// backtracking. The first trial of an iteration is evaluated with its gradient and Hessian,
-/// which become the next iteration's when it is accepted (most of the time), so an iteration
-/// usually costs one evaluation; the last iteration a limit allows evaluates J only. One iteration = one accepted step, as in Ipopt, so max_iter
-/// means the same for both. Converged when the projected gradient ||P(z - g) - z||_inf <= tol *
+/// follows the ratio of actual to predicted decrease; if no trial decreases J, a projected
+/// gradient step with Armijo backtracking. The first trial of an iteration is evaluated with its
+/// gradient and Hessian, which become the next iteration's when it is accepted (most of the
+/// time), so an iteration usually costs one evaluation; the last iteration a limit allows
+/// evaluates J only. One iteration = one accepted step, as in Ipopt, so max_iter means the same
+/// for both. Converged when the projected gradient ||P(z - g) - z||_inf <= tol *
 /// max(1, |J|), or when a rejected step's model promised a decrease below what J can resolve.
 ///
 /// Work per iteration is bounded, so a device profile's worst case is too: at most 25 trials

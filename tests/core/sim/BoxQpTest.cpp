@@ -187,7 +187,7 @@ double parabolaCost(void* user, const double* z)
 // A full step that decreases J by less than a quarter of the model's promise is compared with
 // the half step. With s = 0.55 the step to about 1.82 a is accepted (J from a^2 to 0.67 a^2,
 // against a predicted 1.82 a^2) and the half step, J = 0.008 a^2, is taken; with s = 0.9 the full
-// step keeps 44 % of its promise and stands, without the extra evaluation.
+// step keeps 89 % of its promise and stands, without the extra evaluation.
 TEST(FastSolverLineSearch, APoorlyPredictedFullStepIsComparedWithTheHalfStep)
 {
     for (double s : {0.55, 0.9}) {
