@@ -3,6 +3,7 @@
 // its replay of stored scenarios giving the study's stored u(k) bit for bit.
 #include "CliSupport.h"
 
+#include "device/TimesCsv.h"
 #include "store/ProjectStore.h"
 #include "store/StudyRecord.h"
 
@@ -158,6 +159,18 @@ void replayStudy(const std::string& project, long sid, std::vector<std::string>*
             EXPECT_EQ(std::strtod(rows[k].at("cost").c_str(), nullptr), r.Jol[k]) << "update " << k;
             EXPECT_EQ(std::stoi(rows[k].at("loop")), t.scenario);
         }
+        // What it prints is what `mpctuner calibrate --from-times` reads: every counter the device
+        // profile charges, the fast solver's QP steps included (its header and rows are written by
+        // hand in the generated C, apart from kTimesColumns).
+        const std::vector<TimedSolve> timed = readTimesCsv(out, "replay");
+        ASSERT_EQ(timed.size(), rows.size());
+        long qpSteps = 0;
+        for (size_t k = 0; k < timed.size(); ++k) {
+            EXPECT_EQ(timed[k].work.iterations, r.iterations[k]) << "update " << k;
+            EXPECT_EQ(timed[k].work.steps, c.pi.N_pred);
+            qpSteps += timed[k].work.qpSteps;
+        }
+        EXPECT_GT(qpSteps, 0);
     }
     EXPECT_GE(replayed, 2);
 }
