@@ -42,7 +42,7 @@ public:
         const double el = elapsed();
         if (m_tty) {
             const int width = 30;
-            const double frac = p.phase == 1 ? 0.0 : static_cast<double>(p.batch) / m_batches;
+            const double frac = p.phase == 1 ? 0.0 : p.phase2Done;
             const int fill = static_cast<int>(frac * width);
             std::fprintf(stderr, "\r[%-*s] phase %d  batch %d/%d  %d evaluations  %d excluded  %.1f s   ", width,
                          std::string(static_cast<size_t>(fill), '#').c_str(), p.phase, p.batch + 1, m_batches,
@@ -93,6 +93,7 @@ struct StudyArgs {
     StudyOptions o = recommendedStudyOptions();
     std::string solver = toString(o.eval.solverKind);
     std::string alphaSearch = toString(o.alphaSearch);
+    std::string workOrder = toString(o.workOrder);
     bool paper = false;
     int jobs = 1;
     std::string json;
@@ -280,6 +281,7 @@ int runStudyCommand(StudyArgs& a, const Launch& launch)
         a.o.eval.clock = a.clock.empty() ? ClockKind::Model : parseEnum<ClockKind>(a.clock);
         a.o.eval.solver.hessian = parseEnum<HessianMode>(a.hessian);
         a.o.alphaSearch = parseEnum<AlphaSearch>(a.alphaSearch);
+        a.o.workOrder = parseEnum<WorkOrder>(a.workOrder);
         a.o.eval.solverKind = parseEnum<SolverKind>(a.solver);
         a.o.eval.sim.nominalModel = a.nominal;
         a.o.validate();
@@ -362,6 +364,12 @@ void addStudyCommand(CLI::App& app, int& exitCode, const Launch& launch)
                     "admissible (passes every condition on A0) | front (every setting of the real-time interval's eps "
                     "grid that passes A0 and no other of its sigma beats in cost and load; the answer is the certified "
                     "cost / load front)")
+        ->capture_default_str();
+    cmd->add_option("--work-order", a->workOrder,
+                    "phase 2 runs: batches (every survivor on batch 1, then on batch 2, ..., as in the paper) | "
+                    "learned (waves of 8 settings, the likeliest to fail first, each wave running first the batches "
+                    "that excluded the most settings so far: the same certified set, less work on the settings that "
+                    "fail)")
         ->capture_default_str();
     cmd->add_flag("--nominal-model", a->nominal, "controllers use nominal p, plants the scenario's p");
     addDesignBoundOptions(cmd, o.bounds);

@@ -33,7 +33,7 @@ void StudyReport::print(std::ostream& os) const
        << (options.alphaSearch == AlphaSearch::Admissible ? ", alpha search: largest admissible alpha"
            : options.alphaSearch == AlphaSearch::Front    ? ", alpha search: the cost / load front on A0"
                                                           : "")
-       << "\n";
+       << (options.workOrder == WorkOrder::Learned ? ", phase 2 in the learned order" : "") << "\n";
     const int trials = certificateTrials(options, r.candidates);
     for (const DeviceProfile& d : options.eval.devices)
         os << "device profile " << d.summary() << ": solve times modelled, dev_acc relative to it\n";
@@ -164,7 +164,8 @@ void StudyReport::print(std::ostream& os) const
            << ", r = " << options.admittedFailures << ")\n";
     else
         os << "certificate: none (the study was interrupted)\n";
-    os << "evaluations: " << r.evaluationsRun << " run, " << r.cacheHits << " answered by identical settings\n";
+    os << "evaluations: " << r.evaluationsRun << " run (" << r.closedLoopsRun << " closed loops), " << r.cacheHits
+       << " answered by identical settings\n";
     os << "time: " << fmt("%.1f", wallSeconds) << " s wall with " << jobs << " " << workers << (jobs == 1 ? "" : "s")
        << "; " << fmt("%.0f", wallSeconds > 0 ? 100.0 * solverSeconds / (wallSeconds * jobs) : 0.0)
        << "% of the workers' time inside the solver\n";
@@ -187,6 +188,7 @@ std::string StudyReport::json() const
            {"options",
             {{"trials", options.nTrials},
              {"alpha_search", toString(options.alphaSearch)},
+             {"work_order", toString(options.workOrder)},
              {"batches", options.nBatches},
              {"batch_size", options.batchSize},
              {"eps", options.eps},
@@ -201,6 +203,7 @@ std::string StudyReport::json() const
              {"delta", result.delta},
              {"trials", certificateTrials(options, result.candidates)}}},
            {"evaluations_run", result.evaluationsRun},
+           {"closed_loops_run", result.closedLoopsRun},
            {"cache_hits", result.cacheHits},
            {"cancelled", result.cancelled},
            {"wall_seconds", wallSeconds},

@@ -68,6 +68,16 @@ FR = {
     "load: worst solve time / budget (1 = the whole budget)":
         "charge : pire temps de résolution / budget (1 = tout le budget)",
     "certified front": "front certifié", "cost / load front": "front coût / charge",
+    "Phase 2 order": "Ordre de la phase 2",
+    "batch by batch (as in the paper)": "lot par lot (comme dans l'article)",
+    "learned: likely failures first": "appris : échecs probables d'abord",
+    "How phase 2 orders its work. The learned order runs the survivors in waves of %1, those a classifier of the "
+    "verdicts so far finds likeliest to fail first, and each wave runs first the batches that excluded the most "
+    "settings before it. The certified settings are the same; the settings that fail cost fewer closed loops.":
+    "Comment la phase 2 ordonne son travail. L'ordre appris fait passer les survivants par vagues de %1, "
+    "d'abord ceux qu'un classifieur des verdicts déjà rendus juge les plus susceptibles d'échouer, et chaque vague "
+    "passe d'abord les lots qui ont exclu le plus de réglages avant elle. Les réglages certifiés sont les mêmes ; "
+    "ceux qui échouent coûtent moins de boucles fermées.",
     "violation": "violation", "budget dev_acc*tau_u": "budget dev_acc*tau_u",
     "Component": "Composante", "Lower bound": "Borne inférieure", "Upper bound": "Borne supérieure",
     "Shape sigma": "Forme sigma", "kappa (updating period / tau)": "kappa (période de mise à jour / tau)",

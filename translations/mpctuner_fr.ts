@@ -389,7 +389,7 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
     <message>
         <location filename="../widgets/MainWindow.cpp" line="192" />
         <location filename="../widgets/MainWindow.cpp" line="395" />
-        <location filename="../widgets/MainWindow.cpp" line="606" />
+        <location filename="../widgets/MainWindow.cpp" line="615" />
         <source>&amp;Pause</source>
         <translation>&amp;Pause</translation>
     </message>
@@ -474,80 +474,80 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
         <translation>%1 : attendez la fin de la tâche en cours (%2), ou annulez-la</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="464" />
-        <location filename="../widgets/MainWindow.cpp" line="468" />
+        <location filename="../widgets/MainWindow.cpp" line="467" />
+        <location filename="../widgets/MainWindow.cpp" line="471" />
         <source>Calibrate</source>
         <translation>Étalonner</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="478" />
+        <location filename="../widgets/MainWindow.cpp" line="481" />
         <source>Calibrating this machine (%1 solver)</source>
         <translation>Étalonnage de cette machine (solveur %1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="483" />
+        <location filename="../widgets/MainWindow.cpp" line="486" />
         <source>This machine has no profile for this problem yet: calibrating it first (once; it is cached), then the study runs</source>
         <translation>Cette machine n'a pas encore de profil pour ce problème : étalonnage d'abord (une fois ; il est mis en cache), puis l'étude démarre</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="485" />
+        <location filename="../widgets/MainWindow.cpp" line="488" />
         <source>Calibrating this machine...</source>
         <translation>Étalonnage de cette machine...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="502" />
+        <location filename="../widgets/MainWindow.cpp" line="505" />
         <source>Calibration cancelled</source>
         <translation>Étalonnage annulé</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="502" />
+        <location filename="../widgets/MainWindow.cpp" line="505" />
         <source>Calibration failed: %1</source>
         <translation>Échec de l'étalonnage : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="510" />
+        <location filename="../widgets/MainWindow.cpp" line="513" />
         <source>This machine's %1 profile: worst solve predicted within %2 % (p95), margin %3; %4</source>
         <translation>Profil %1 de cette machine : pire résolution prédite à %2 % près (p95), marge %3 ; %4</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="515" />
+        <location filename="../widgets/MainWindow.cpp" line="518" />
         <source>not cached</source>
         <translation>non mis en cache</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="516" />
+        <location filename="../widgets/MainWindow.cpp" line="519" />
         <source>cached in %1</source>
         <translation>en cache dans %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="551" />
-        <location filename="../widgets/MainWindow.cpp" line="562" />
-        <location filename="../widgets/MainWindow.cpp" line="570" />
+        <location filename="../widgets/MainWindow.cpp" line="556" />
+        <location filename="../widgets/MainWindow.cpp" line="567" />
+        <location filename="../widgets/MainWindow.cpp" line="577" />
         <source>Re-certify</source>
         <translation>Recertifier</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="562" />
+        <location filename="../widgets/MainWindow.cpp" line="567" />
         <source>The study modelled its device; this machine has no profile for the fast solver yet: calibrate it first (Study &gt; Target device &gt; Calibrate).</source>
         <translation>L'étude modélisait son matériel ; cette machine n'a pas encore de profil pour le solveur rapide : étalonnez-la d'abord (Étude &gt; Matériel cible &gt; Étalonner).</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="607" />
+        <location filename="../widgets/MainWindow.cpp" line="616" />
         <source>running</source>
         <translation>en cours</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="643" />
+        <location filename="../widgets/MainWindow.cpp" line="651" />
         <source>Simulating candidate %1</source>
         <translation>Simulation du candidat %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="655" />
+        <location filename="../widgets/MainWindow.cpp" line="667" />
         <source>Quit</source>
         <translation>Quitter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="656" />
+        <location filename="../widgets/MainWindow.cpp" line="668" />
         <source>%1 is running. Cancel it and quit? (Everything finished is in the project file; a study resumes.)</source>
         <translation>%1 est en cours. L'annuler et quitter ? (Tout ce qui est terminé est dans le fichier de projet ; une étude reprend.)</translation>
     </message>
@@ -560,56 +560,56 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
         <location filename="../widgets/MainWindow.cpp" line="412" />
         <location filename="../widgets/MainWindow.cpp" line="417" />
         <location filename="../widgets/MainWindow.cpp" line="425" />
-        <location filename="../widgets/MainWindow.cpp" line="446" />
+        <location filename="../widgets/MainWindow.cpp" line="449" />
         <source>Run study</source>
         <translation>Lancer l'étude</translation>
     </message>
     <message>
         <location filename="../widgets/MainWindow.cpp" line="417" />
-        <location filename="../widgets/MainWindow.cpp" line="468" />
+        <location filename="../widgets/MainWindow.cpp" line="471" />
         <source>The problem has errors; they are listed under the editor.</source>
         <translation>Le problème contient des erreurs ; elles sont listées sous l'éditeur.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="527" />
-        <location filename="../widgets/MainWindow.cpp" line="540" />
-        <location filename="../widgets/MainWindow.cpp" line="542" />
+        <location filename="../widgets/MainWindow.cpp" line="530" />
+        <location filename="../widgets/MainWindow.cpp" line="545" />
+        <location filename="../widgets/MainWindow.cpp" line="547" />
         <source>Resume study</source>
         <translation>Reprendre l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="587" />
+        <location filename="../widgets/MainWindow.cpp" line="596" />
         <source>This study may run up to %1 closed loops (%2 candidates, %3 x %4 scenarios), hours to days of computing. Run it?</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="594" />
+        <location filename="../widgets/MainWindow.cpp" line="603" />
         <source> (not run)</source>
         <translation> (non exécutée)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="610" />
+        <location filename="../widgets/MainWindow.cpp" line="619" />
         <source>Res&amp;ume</source>
         <translation>Rep&amp;rendre</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="611" />
+        <location filename="../widgets/MainWindow.cpp" line="620" />
         <source>paused</source>
         <translation>en pause</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="620" />
-        <location filename="../widgets/MainWindow.cpp" line="637" />
+        <location filename="../widgets/MainWindow.cpp" line="629" />
+        <location filename="../widgets/MainWindow.cpp" line="646" />
         <source>Simulate</source>
         <translation>Simuler</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="641" />
+        <location filename="../widgets/MainWindow.cpp" line="650" />
         <source>Simulating candidate %1 on %2 scenarios...</source>
         <translation>Simulation du candidat %1 sur %2 scénarios...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="493" />
+        <location filename="../widgets/MainWindow.cpp" line="496" />
         <source>Candidate %1 simulated</source>
         <translation>Candidat %1 simulé</translation>
     </message>
@@ -617,17 +617,17 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
 <context>
     <name>mpct::gui::ParallelCoordinates</name>
     <message>
-        <location filename="../widgets/ParallelCoordinates.cpp" line="49" />
+        <location filename="../widgets/ParallelCoordinates.cpp" line="46" />
         <source>pi of every candidate (green admissible; excluded: orange real-time, red constraints, purple contraction, grey failure). Drag along an axis to filter the table</source>
         <translation>pi de chaque candidat (vert admissible ; exclus : orange temps réel, rouge contraintes, violet contraction, gris échec). Glisser le long d'un axe pour filtrer le tableau</translation>
     </message>
     <message>
-        <location filename="../widgets/ParallelCoordinates.cpp" line="130" />
+        <location filename="../widgets/ParallelCoordinates.cpp" line="135" />
         <source>lower bound 0, upper bound 1 (penalties on a log scale)</source>
         <translation>borne inférieure 0, borne supérieure 1 (pénalités en échelle log)</translation>
     </message>
     <message>
-        <location filename="../widgets/ParallelCoordinates.cpp" line="162" />
+        <location filename="../widgets/ParallelCoordinates.cpp" line="167" />
         <source>brush</source>
         <translation>sélection</translation>
     </message>
@@ -685,7 +685,7 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
     </message>
     <message>
         <location filename="../widgets/ResultsPanel.cpp" line="176" />
-        <location filename="../widgets/ResultsPanel.cpp" line="521" />
+        <location filename="../widgets/ResultsPanel.cpp" line="535" />
         <source>admissible</source>
         <translation>admissible</translation>
     </message>
@@ -768,113 +768,113 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
         <translation>Pendant une étude, montrer une boucle fermée qu'elle vient de simuler (4 fois par seconde ; les études en processus séparés, Ipopt avec plusieurs tâches, n'en montrent pas)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="222" />
+        <location filename="../widgets/ResultsPanel.cpp" line="225" />
         <source>Scenarios (select several to overlay; Ctrl+click candidates in the table to compare them)</source>
         <translation>Scénarios (en choisir plusieurs pour les superposer ; Ctrl+clic sur des candidats du tableau pour les comparer)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="229" />
+        <location filename="../widgets/ResultsPanel.cpp" line="234" />
         <source>Trajectories</source>
         <translation>Trajectoires</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="230" />
+        <location filename="../widgets/ResultsPanel.cpp" line="240" />
         <source>Parallel coordinates</source>
         <translation>Coordonnées parallèles</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="292" />
+        <location filename="../widgets/ResultsPanel.cpp" line="302" />
         <source>The closed loops of candidate %1 cannot be shown: %2</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="306" />
+        <location filename="../widgets/ResultsPanel.cpp" line="316" />
         <source>batch %1, scenario %2</source>
         <translation>lot %1, scénario %2</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="342" />
+        <location filename="../widgets/ResultsPanel.cpp" line="356" />
         <source>live: batch %1, scenario %2</source>
         <translation>en direct : lot %1, scénario %2</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="362" />
+        <location filename="../widgets/ResultsPanel.cpp" line="376" />
         <source>Running: phase 1 (dichotomy on A0)...</source>
         <translation>En cours : phase 1 (dichotomie sur A0)...</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="393" />
+        <location filename="../widgets/ResultsPanel.cpp" line="407" />
         <source>Study %1: %2 admissible of %3 candidates</source>
         <translation>Étude %1 : %2 admissibles sur %3 candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="395" />
+        <location filename="../widgets/ResultsPanel.cpp" line="409" />
         <source>, 1 distinct setting</source>
         <translation>, 1 réglage distinct</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="395" />
+        <location filename="../widgets/ResultsPanel.cpp" line="409" />
         <source>, %1 distinct settings</source>
         <translation>, %1 réglages distincts</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="397" />
+        <location filename="../widgets/ResultsPanel.cpp" line="411" />
         <source> - they reached alpha = 1, the same setting for all, and it failed: on the Study tab, let phase 1 look for the largest admissible alpha</source>
         <translation> - ils ont atteint alpha = 1, le même réglage pour tous, et il a échoué : dans l'onglet Étude, faites chercher à la phase 1 le plus grand alpha admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="421" />
+        <location filename="../widgets/ResultsPanel.cpp" line="435" />
         <source>, about %1 s left</source>
         <translation>, environ %1 s restantes</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="422" />
+        <location filename="../widgets/ResultsPanel.cpp" line="436" />
         <source>Running: phase %1, batch %2/%3, %4 evaluations, %5 excluded, %6 s elapsed%7</source>
         <translation>En cours : phase %1, lot %2/%3, %4 évaluations, %5 exclus, %6 s écoulées%7</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="444" />
-        <location filename="../widgets/ResultsPanel.cpp" line="500" />
+        <location filename="../widgets/ResultsPanel.cpp" line="458" />
+        <location filename="../widgets/ResultsPanel.cpp" line="514" />
         <source>batch</source>
         <translation>lot</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="444" />
+        <location filename="../widgets/ResultsPanel.cpp" line="458" />
         <source>excluded configurations</source>
         <translation>configurations exclues</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="472" />
+        <location filename="../widgets/ResultsPanel.cpp" line="486" />
         <source>real-time</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="472" />
+        <location filename="../widgets/ResultsPanel.cpp" line="486" />
         <source>constraints</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="472" />
+        <location filename="../widgets/ResultsPanel.cpp" line="486" />
         <source>contraction</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="472" />
+        <location filename="../widgets/ResultsPanel.cpp" line="486" />
         <source>numerical failure</source>
         <translation>échec numérique</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="503" />
+        <location filename="../widgets/ResultsPanel.cpp" line="517" />
         <source>excluded in the batch</source>
         <translation>exclus dans le lot</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="524" />
+        <location filename="../widgets/ResultsPanel.cpp" line="538" />
         <source>certified front</source>
         <translation>front certifié</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="544" />
+        <location filename="../widgets/ResultsPanel.cpp" line="558" />
         <source>load: worst solve time / budget (1 = the whole budget)</source>
         <translation>charge : pire temps de résolution / budget (1 = tout le budget)</translation>
     </message>
@@ -883,82 +883,82 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
         <translation type="vanished">pire C_RT (négatif : marge restante)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="545" />
+        <location filename="../widgets/ResultsPanel.cpp" line="559" />
         <source>cost</source>
         <translation>coût</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="636" />
+        <location filename="../widgets/ResultsPanel.cpp" line="650" />
         <source>violation</source>
         <translation>violation</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="642" />
+        <location filename="../widgets/ResultsPanel.cpp" line="656" />
         <source>t_solver [ms]</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="645" />
-        <location filename="../widgets/ResultsPanel.cpp" line="692" />
+        <location filename="../widgets/ResultsPanel.cpp" line="659" />
+        <location filename="../widgets/ResultsPanel.cpp" line="706" />
         <source>J_ol</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="653" />
+        <location filename="../widgets/ResultsPanel.cpp" line="667" />
         <source>modelled</source>
         <translation>modélisé</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="655" />
+        <location filename="../widgets/ResultsPanel.cpp" line="669" />
         <source>measured</source>
         <translation>mesuré</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="680" />
+        <location filename="../widgets/ResultsPanel.cpp" line="694" />
         <source>min</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="681" />
+        <location filename="../widgets/ResultsPanel.cpp" line="695" />
         <source>max</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="685" />
+        <location filename="../widgets/ResultsPanel.cpp" line="699" />
         <source>c_max</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="686" />
+        <location filename="../widgets/ResultsPanel.cpp" line="700" />
         <source>budget dev_acc*tau_u</source>
         <translation>budget dev_acc*tau_u</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="688" />
-        <location filename="../widgets/ResultsPanel.cpp" line="689" />
-        <location filename="../widgets/ResultsPanel.cpp" line="690" />
-        <location filename="../widgets/ResultsPanel.cpp" line="691" />
-        <location filename="../widgets/ResultsPanel.cpp" line="692" />
+        <location filename="../widgets/ResultsPanel.cpp" line="702" />
+        <location filename="../widgets/ResultsPanel.cpp" line="703" />
+        <location filename="../widgets/ResultsPanel.cpp" line="704" />
+        <location filename="../widgets/ResultsPanel.cpp" line="705" />
+        <location filename="../widgets/ResultsPanel.cpp" line="706" />
         <source>t [s]</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="688" />
+        <location filename="../widgets/ResultsPanel.cpp" line="702" />
         <source>x</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="689" />
+        <location filename="../widgets/ResultsPanel.cpp" line="703" />
         <source>u</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="690" />
+        <location filename="../widgets/ResultsPanel.cpp" line="704" />
         <source>max_i max(0, c_i)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="691" />
+        <location filename="../widgets/ResultsPanel.cpp" line="705" />
         <source>ms</source>
         <translation type="unfinished" />
     </message>
@@ -1160,11 +1160,26 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
     </message>
     <message>
         <location filename="../widgets/StudyPanel.cpp" line="78" />
+        <source>batch by batch (as in the paper)</source>
+        <translation>lot par lot (comme dans l'article)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="79" />
+        <source>learned: likely failures first</source>
+        <translation>appris : échecs probables d'abord</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="81" />
+        <source>How phase 2 orders its work. The learned order runs the survivors in waves of %1, those a classifier of the verdicts so far finds likeliest to fail first, and each wave runs first the batches that excluded the most settings before it. The certified settings are the same; the settings that fail cost fewer closed loops.</source>
+        <translation>Comment la phase 2 ordonne son travail. L'ordre appris fait passer les survivants par vagues de %1, d'abord ceux qu'un classifieur des verdicts déjà rendus juge les plus susceptibles d'échouer, et chaque vague passe d'abord les lots qui ont exclu le plus de réglages avant elle. Les réglages certifiés sont les mêmes ; ceux qui échouent coûtent moins de boucles fermées.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="88" />
         <source>this machine, its profile (calibrated once, then cached)</source>
         <translation>cette machine, son profil (étalonné une fois, puis en cache)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="79" />
+        <location filename="../widgets/StudyPanel.cpp" line="89" />
         <source>this machine, timed by the clock</source>
         <translation>cette machine, chronométrée par l'horloge</translation>
     </message>
@@ -1173,223 +1188,228 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
         <translation type="vanished">Un profil de cible (mpctuner calibrate) modélise les temps de résolution d'une cible : les verdicts sont alors les mêmes sur toute machine et sous toute charge, et dev_acc est relatif à cette cible.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="80" />
+        <location filename="../widgets/StudyPanel.cpp" line="90" />
         <source>A device profile (mpctuner calibrate) models the solve times of a device: the verdicts are then the same on every machine and under any load, and dev_acc is relative to that device. By default this machine's own profile, measured once per problem and solver, as the command line does.</source>
         <translation>Un profil de matériel (mpctuner calibrate) modélise les temps de résolution d'un matériel : les verdicts sont alors les mêmes sur toute machine et sous toute charge, et dev_acc est relatif à ce matériel. Par défaut, le profil de cette machine, mesuré une fois par problème et par solveur, comme en ligne de commande.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="84" />
+        <location filename="../widgets/StudyPanel.cpp" line="94" />
         <source>Calibrate this machine</source>
         <translation>Étalonner cette machine</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="86" />
+        <location filename="../widgets/StudyPanel.cpp" line="96" />
         <source>Measure this machine running this problem's solver path (a job with progress; the profile is cached and selected)</source>
         <translation>Mesurer cette machine sur le chemin de résolution de ce problème (une tâche avec progression ; le profil est mis en cache et choisi)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="89" />
+        <location filename="../widgets/StudyPanel.cpp" line="99" />
         <source>Load profile...</source>
         <translation>Charger un profil...</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="94" />
-        <location filename="../widgets/StudyPanel.cpp" line="100" />
+        <location filename="../widgets/StudyPanel.cpp" line="104" />
+        <location filename="../widgets/StudyPanel.cpp" line="110" />
         <source>Device profile</source>
         <translation>Profil de cible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="95" />
+        <location filename="../widgets/StudyPanel.cpp" line="105" />
         <source>Device profiles (*.toml);;All files (*)</source>
         <translation>Profils de cible (*.toml);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="110" />
+        <location filename="../widgets/StudyPanel.cpp" line="120" />
         <source>Worker processes for Ipopt (it cannot run in two threads of one process), threads for the fast solver</source>
         <translation>Processus de calcul pour Ipopt (il ne peut pas tourner dans deux fils d'un processus), fils pour le solveur rapide</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="113" />
+        <location filename="../widgets/StudyPanel.cpp" line="123" />
         <source>Recommended</source>
         <translation>Recommandé</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="115" />
+        <location filename="../widgets/StudyPanel.cpp" line="125" />
         <source>The fast solver and the admissible alpha search: on PVTOL about a minute for the paper-scale study, with useful settings (the command line's defaults)</source>
         <translation>Le solveur rapide et la recherche d'alpha admissible : sur le PVTOL environ une minute pour l'étude à l'échelle de l'article, avec des réglages utiles (les valeurs par défaut de la ligne de commande)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="117" />
+        <location filename="../widgets/StudyPanel.cpp" line="127" />
         <source>Paper (Sec. V)</source>
         <translation>Article (sect. V)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="119" />
+        <location filename="../widgets/StudyPanel.cpp" line="129" />
         <source>Ipopt and the largest real-time-feasible alpha, as in the paper</source>
         <translation>Ipopt et le plus grand alpha réalisable en temps réel, comme dans l'article</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="128" />
+        <location filename="../widgets/StudyPanel.cpp" line="138" />
         <source>Preset</source>
         <translation>Préréglage</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="129" />
+        <location filename="../widgets/StudyPanel.cpp" line="139" />
         <source>Candidates N_trials</source>
         <translation>Candidats N_trials</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="130" />
+        <location filename="../widgets/StudyPanel.cpp" line="140" />
         <source>Scenario batches nb</source>
         <translation>Lots de scénarios nb</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="131" />
+        <location filename="../widgets/StudyPanel.cpp" line="141" />
         <source>Scenarios per batch nsb</source>
         <translation>Scénarios par lot nsb</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="132" />
+        <location filename="../widgets/StudyPanel.cpp" line="142" />
         <source>Contraction gamma</source>
         <translation>Contraction gamma</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="133" />
+        <location filename="../widgets/StudyPanel.cpp" line="143" />
         <source>Allowed violation c_max</source>
         <translation>Violation admise c_max</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="134" />
+        <location filename="../widgets/StudyPanel.cpp" line="144" />
         <source>Target speed-up dev_acc</source>
         <translation>Accélération de la cible dev_acc</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="135" />
+        <location filename="../widgets/StudyPanel.cpp" line="145" />
         <source>Scenario duration T [s]</source>
         <translation>Durée d'un scénario T [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="136" />
+        <location filename="../widgets/StudyPanel.cpp" line="146" />
         <source>Alpha precision eps</source>
         <translation>Précision sur alpha eps</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="137" />
+        <location filename="../widgets/StudyPanel.cpp" line="147" />
         <source>Phase 1 looks for</source>
         <translation>La phase 1 cherche</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="138" />
+        <location filename="../widgets/StudyPanel.cpp" line="148" />
+        <source>Phase 2 order</source>
+        <translation>Ordre de la phase 2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="149" />
         <source>Candidate seed</source>
         <translation>Graine des candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="139" />
+        <location filename="../widgets/StudyPanel.cpp" line="150" />
         <source>Scenario seed</source>
         <translation>Graine des scénarios</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="140" />
+        <location filename="../widgets/StudyPanel.cpp" line="151" />
         <source>Target device</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="141" />
+        <location filename="../widgets/StudyPanel.cpp" line="152" />
         <source>Clock</source>
         <translation>Horloge</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="142" />
+        <location filename="../widgets/StudyPanel.cpp" line="153" />
         <source>Solver</source>
         <translation>Solveur</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="144" />
+        <location filename="../widgets/StudyPanel.cpp" line="155" />
         <source>Hessian</source>
         <translation>Hessien</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="145" />
+        <location filename="../widgets/StudyPanel.cpp" line="156" />
         <source>Jobs</source>
         <translation>Processus</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="146" />
+        <location filename="../widgets/StudyPanel.cpp" line="157" />
         <source>Study settings</source>
         <translation>Paramètres de l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="153" />
+        <location filename="../widgets/StudyPanel.cpp" line="164" />
         <source>conservative (unrounded K)</source>
         <translation>prudente (K non arrondi)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="154" />
+        <location filename="../widgets/StudyPanel.cpp" line="165" />
         <source>paper's Table I</source>
         <translation>table I de l'article</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="155" />
+        <location filename="../widgets/StudyPanel.cpp" line="166" />
         <source>exact binomial</source>
         <translation>binomiale exacte</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="161" />
+        <location filename="../widgets/StudyPanel.cpp" line="172" />
         <source>Size the batches from (eta, delta)</source>
         <translation>Dimensionner les lots depuis (eta, delta)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="163" />
+        <location filename="../widgets/StudyPanel.cpp" line="174" />
         <source>Failure probability eta</source>
         <translation>Probabilité d'échec eta</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="164" />
+        <location filename="../widgets/StudyPanel.cpp" line="175" />
         <source>Confidence parameter delta</source>
         <translation>Paramètre de confiance delta</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="165" />
+        <location filename="../widgets/StudyPanel.cpp" line="176" />
         <source>Admitted failures r</source>
         <translation>Échecs admis r</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="166" />
+        <location filename="../widgets/StudyPanel.cpp" line="177" />
         <source>Bound</source>
         <translation>Borne</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="167" />
+        <location filename="../widgets/StudyPanel.cpp" line="178" />
         <source>Scenarios needed</source>
         <translation>Scénarios nécessaires</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="169" />
+        <location filename="../widgets/StudyPanel.cpp" line="180" />
         <source>Current sizes give</source>
         <translation>Les tailles actuelles donnent</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="170" />
+        <location filename="../widgets/StudyPanel.cpp" line="181" />
         <source>Certification (paper Table I)</source>
         <translation>Certification (table I de l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="252" />
+        <location filename="../widgets/StudyPanel.cpp" line="265" />
         <source>%1 (%2 solver, margin %3)</source>
         <translation type="unfinished" />
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="289" />
+        <location filename="../widgets/StudyPanel.cpp" line="302" />
         <source>With a device profile, solve times are modelled for that device</source>
         <translation>Avec un profil de cible, les temps de résolution sont modélisés pour cette cible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="297" />
+        <location filename="../widgets/StudyPanel.cpp" line="310" />
         <source>%1 scenarios</source>
         <translation>%1 scénarios</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="301" />
+        <location filename="../widgets/StudyPanel.cpp" line="314" />
         <source>%1 x %2 = %3 scenarios: with confidence %4, failure probability &lt;= %5 (no failure admitted)</source>
         <translation>%1 x %2 = %3 scénarios : avec une confiance %4, probabilité d'échec &lt;= %5 (aucun échec admis)</translation>
     </message>

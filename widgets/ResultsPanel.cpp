@@ -429,7 +429,7 @@ void ResultsPanel::showStudy(const StudyRecord& record, const ProjectStore* stor
 void ResultsPanel::onProgress(const StudyProgress& p)
 {
     const double el = m_clock.isValid() ? m_clock.elapsed() / 1000.0 : 0.0;
-    const double done = p.phase == 1 ? 0.0 : static_cast<double>(p.batch) / std::max(1, m_options.nBatches);
+    const double done = p.phase == 1 ? 0.0 : p.phase2Done;
     QString remaining;
     if (done > 0.05)
         remaining = tr(", about %1 s left").arg(el * (1 - done) / done, 0, 'f', 0);

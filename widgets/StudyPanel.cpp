@@ -73,6 +73,16 @@ StudyPanel::StudyPanel(QWidget* parent) : QWidget(parent)
         tr("What phase 1 looks for on A0. On a fast device the paper's search stops every candidate at "
            "alpha = 1, the same setting for all; the admissible search backs off to a cheaper alpha "
            "that also keeps the constraints and the contraction."));
+    m_workOrder = new QComboBox(this);
+    m_workOrder->setObjectName("workOrder");
+    m_workOrder->addItem(tr("batch by batch (as in the paper)"), static_cast<int>(WorkOrder::Batches));
+    m_workOrder->addItem(tr("learned: likely failures first"), static_cast<int>(WorkOrder::Learned));
+    m_workOrder->setToolTip(
+        tr("How phase 2 orders its work. The learned order runs the survivors in waves of %1, those a "
+           "classifier of the verdicts so far finds likeliest to fail first, and each wave runs first the "
+           "batches that excluded the most settings before it. The certified settings are the same; the "
+           "settings that fail cost fewer closed loops.")
+            .arg(kLearnedWave));
     m_device = new QComboBox(this);
     m_device->setObjectName("device");
     m_device->addItem(tr("this machine, its profile (calibrated once, then cached)"));
@@ -135,6 +145,7 @@ StudyPanel::StudyPanel(QWidget* parent) : QWidget(parent)
     form->addRow(tr("Scenario duration T [s]"), m_T);
     form->addRow(tr("Alpha precision eps"), m_eps);
     form->addRow(tr("Phase 1 looks for"), m_alphaSearch);
+    form->addRow(tr("Phase 2 order"), m_workOrder);
     form->addRow(tr("Candidate seed"), m_seed);
     form->addRow(tr("Scenario seed"), m_scenarioSeed);
     form->addRow(tr("Target device"), deviceRow);
@@ -211,6 +222,7 @@ StudyOptions StudyPanel::options() const
     o.eval.solverKind = static_cast<SolverKind>(m_solver->currentData().toInt());
     o.sampleSolver = m_sampleSolver->isChecked();
     o.alphaSearch = static_cast<AlphaSearch>(m_alphaSearch->currentData().toInt());
+    o.workOrder = static_cast<WorkOrder>(m_workOrder->currentData().toInt());
     o.delta = m_delta->value();
     o.certification = static_cast<CertificationBound>(m_bound->currentData().toInt());
     return o;
@@ -236,6 +248,7 @@ void StudyPanel::setOptions(const StudyOptions& o)
     m_solver->setCurrentIndex(std::max(0, m_solver->findData(static_cast<int>(o.eval.solverKind))));
     m_sampleSolver->setChecked(o.sampleSolver);
     m_alphaSearch->setCurrentIndex(std::max(0, m_alphaSearch->findData(static_cast<int>(o.alphaSearch))));
+    m_workOrder->setCurrentIndex(std::max(0, m_workOrder->findData(static_cast<int>(o.workOrder))));
     m_delta->setValue(o.delta);
     m_bound->setCurrentIndex(std::max(0, m_bound->findData(static_cast<int>(o.certification))));
     updateCertification();

@@ -284,6 +284,7 @@ struct Record<StudyOptions> {
         field("admitted_failures", &T::admittedFailures, atLeast(0)),
         optionalField("sample_solver", &T::sampleSolver),
         optionalField("alpha_search", &T::alphaSearch), // absent before it existed: the paper's
+        optionalField("work_order", &T::workOrder),     // likewise
         field("certification", &T::certification),
         field("delta", &T::delta),
         optionalField("recertified", &T::recertified), // studies before 0.2 have none

@@ -1,5 +1,7 @@
 #include "design/Study.h"
 
+#include "design/FailureClassifier.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -265,6 +267,21 @@ void exclude(Candidate& c, int batch, int scenario, std::string condition, doubl
     c.exclusion = Exclusion{batch, scenario, std::move(condition), alpha};
 }
 
+/// Phase 2 recomputes a setting's indicators from what phase 1 left (`from`) and the batches it
+/// passed, in batch order, so that its sums are the same whatever order the batches ran in.
+void reaggregate(Candidate& c, const Candidate& from, const std::vector<const BatchEvaluation*>& passed)
+{
+    c.cumulatedCost = from.cumulatedCost;
+    c.scenariosPassed = from.scenariosPassed;
+    c.batchesPassed = from.batchesPassed;
+    c.worstCRT = from.worstCRT;
+    c.worstCGamma = from.worstCGamma;
+    c.worstCCstr = from.worstCCstr;
+    for (const BatchEvaluation* e : passed)
+        if (e)
+            absorb(c, *e);
+}
+
 int firstNotRealTime(const BatchEvaluation& e)
 {
     for (size_t i = 0; i < e.scenarios.size(); ++i)
@@ -344,6 +361,7 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
             [&](size_t k, const BatchEvaluation& e) {
                 cache.insert(todo[k], e);
                 ++res.evaluationsRun;
+                res.closedLoopsRun += static_cast<long>(e.scenarios.size());
                 ++prog.evaluationsDone;
                 if (obs) {
                     obs->evaluated(todo[k], e);
@@ -372,6 +390,14 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
         BatchEvaluation onA0;
     };
     std::vector<Extra> frontExtra; // the front's further settings, added after phase 1 (in sigma order)
+    // The learned order's classifier starts from every verdict phase 1 reaches with all conditions.
+    const bool learnedOrder = o.workOrder == WorkOrder::Learned;
+    FailureClassifier classifier;
+    auto learnA0 = [&](const Candidate& c, double alpha, const BatchEvaluation& e) {
+        if (learnedOrder)
+            classifier.add(featuresOf(piOf(c.sigma, alpha, o.bounds), o.bounds, A0Margins::of(e), o.eval.sim.cMax),
+                           e.firstFailure() >= 0);
+    };
     prog.phase = 1;
     if (recertification) {
         // No dichotomy: the setting is fixed; A0 with every condition, then phase 2 as usual.
@@ -452,6 +478,8 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
                 finished = d.hi - d.lo <= o.eps;
                 break;
             case Dichotomy::Stage::Scan:
+                if (e.firstFailure() >= 0)
+                    learnA0(c, d.pending, e);
                 if (e.firstFailure() < 0) {
                     d.lo = d.pending;
                     d.atLo = e;
@@ -466,6 +494,7 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
                 }
                 break;
             case Dichotomy::Stage::Grid:
+                learnA0(c, d.pending, e);
                 d.grid.emplace_back(d.pending, e);
                 finished = d.pending <= 0.0;
                 d.pending = std::max(0.0, d.pending - o.eps);
@@ -481,6 +510,7 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
                 d.realTimeAlpha = d.lo;
                 d.atRealTime = d.atLo;
                 d.grid.emplace_back(d.lo, d.atLo);
+                learnA0(c, d.lo, d.atLo);
                 d.pending = std::max(0.0, d.lo - o.eps);
                 if (d.lo > 0.0)
                     continue;
@@ -523,12 +553,16 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
                 continue;
             }
             if (admissibleSearch && d.stage != Dichotomy::Stage::Scan && d.atLo.firstFailure() >= 0 && d.lo > 0.0) {
+                learnA0(c, d.lo, d.atLo);
                 d.stage = Dichotomy::Stage::Scan;
                 d.realTimeAlpha = d.lo;
                 d.atRealTime = d.atLo;
                 d.pending = std::max(0.0, d.lo - o.eps);
                 continue;
             }
+            // A scan that found nothing ends at the real-time alpha, whose verdict was learned.
+            if (d.stage != Dichotomy::Stage::Scan || d.atLo.firstFailure() < 0)
+                learnA0(c, d.lo, d.atLo);
             d.stage = Dichotomy::Stage::Done;
             c.alphaHat = d.lo;
             c.pi = piOf(c.sigma, d.lo, o.bounds);
@@ -569,35 +603,97 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
 
     // ---------------- phase 2: certification batch by batch ----------------
     prog.phase = 2;
-    for (int b = 1; b < o.nBatches; ++b) {
-        prog.batch = b;
-        std::vector<EvalRequest> reqs;
-        std::vector<int> owners; // positions in res.candidates (a re-certification's one candidate keeps its index)
-        for (size_t i = 0; i < res.candidates.size(); ++i)
-            if (const Candidate& c = res.candidates[i]; c.status == Candidate::Status::Admissible) {
-                reqs.push_back(EvalRequest{c.pi, b, EvalMode::All, c.solver});
-                owners.push_back(static_cast<int>(i));
+    const size_t nb = static_cast<size_t>(o.nBatches);
+    std::vector<int> pending; // positions in res.candidates (a re-certification's one candidate keeps its index)
+    for (size_t i = 0; i < res.candidates.size(); ++i)
+        if (res.candidates[i].status == Candidate::Status::Admissible)
+            pending.push_back(static_cast<int>(i));
+    const std::vector<Candidate> afterPhase1 = res.candidates;
+    std::vector<std::vector<const BatchEvaluation*>> passed(res.candidates.size(),
+                                                            std::vector<const BatchEvaluation*>(nb, nullptr));
+    auto featuresOfCandidate = [&](int pos) {
+        const Candidate& c = afterPhase1[static_cast<size_t>(pos)];
+        return featuresOf(c.pi, o.bounds, A0Margins{c.worstCCstr, c.worstCGamma, c.worstCRT}, o.eval.sim.cMax);
+    };
+    std::vector<int> exclusionsAt(nb, 0); // settings excluded at each batch so far
+    std::vector<char> reached(nb, 0);     // batches some wave has run (all of them when nobody is left)
+    std::vector<char> told(nb, 0);        // entries of excludedAfterBatch an observer has heard of
+    // excludedAfterBatch for the batches reached; the observer hears of each new or changed entry
+    // (with the paper's order, of batch b once, after its round).
+    auto publish = [&] {
+        int cumulative = 0;
+        for (size_t b = 0; b < nb; ++b) {
+            for (const Candidate& c : res.candidates)
+                cumulative += c.status == Candidate::Status::Excluded && c.exclusion.batch == static_cast<int>(b);
+            if (b == 0 || !reached[b] || (told[b] && res.excludedAfterBatch[b] == cumulative))
+                continue;
+            res.excludedAfterBatch[b] = cumulative;
+            told[b] = 1;
+            if (obs)
+                obs->batchFinished(static_cast<int>(b), cumulative);
+        }
+    };
+    const size_t wave = learnedOrder ? static_cast<size_t>(kLearnedWave) : std::max<size_t>(1, pending.size());
+    const int rounds = static_cast<int>((pending.size() + wave - 1) / wave) * (o.nBatches - 1);
+    int roundsDone = 0;
+    if (pending.empty()) // nobody to certify: the count after every batch is phase 1's
+        std::fill(reached.begin(), reached.end(), 1);
+    while (!pending.empty()) {
+        if (learnedOrder) {
+            classifier.fit();
+            std::vector<double> risk(res.candidates.size(), 0.0);
+            for (int pos : pending)
+                risk[static_cast<size_t>(pos)] = classifier.probability(featuresOfCandidate(pos));
+            std::stable_sort(pending.begin(), pending.end(),
+                             [&](int a, int b) { return risk[static_cast<size_t>(a)] > risk[static_cast<size_t>(b)]; });
+        }
+        const std::vector<int> members(pending.begin(),
+                                       pending.begin() + static_cast<std::ptrdiff_t>(std::min(wave, pending.size())));
+        pending.erase(pending.begin(), pending.begin() + static_cast<std::ptrdiff_t>(members.size()));
+        std::vector<int> order = learnedBatchOrder(exclusionsAt);
+        if (!learnedOrder)
+            std::sort(order.begin(), order.end());
+        for (int b : order) {
+            prog.batch = b;
+            std::vector<EvalRequest> reqs;
+            std::vector<int> owners;
+            for (int pos : members)
+                if (const Candidate& c = res.candidates[static_cast<size_t>(pos)];
+                    c.status == Candidate::Status::Admissible) {
+                    reqs.push_back(EvalRequest{c.pi, b, EvalMode::All, c.solver});
+                    owners.push_back(pos);
+                }
+            const auto outcomes = evaluateRound(reqs);
+            if (interrupted(outcomes))
+                return res;
+            for (size_t k = 0; k < owners.size(); ++k) {
+                Candidate& c = res.candidates[static_cast<size_t>(owners[k])];
+                const BatchEvaluation& e = *outcomes[k];
+                const int bad = e.firstFailure();
+                if (bad >= 0) {
+                    exclude(c, b, bad, e.scenarios[static_cast<size_t>(bad)].failedCondition(), c.alphaHat);
+                    ++exclusionsAt[static_cast<size_t>(b)];
+                } else {
+                    passed[static_cast<size_t>(owners[k])][static_cast<size_t>(b)] = outcomes[k];
+                }
+                reaggregate(c, afterPhase1[static_cast<size_t>(owners[k])], passed[static_cast<size_t>(owners[k])]);
             }
-        const auto outcomes = evaluateRound(reqs);
-        if (interrupted(outcomes))
-            return res;
-        for (size_t k = 0; k < owners.size(); ++k) {
-            Candidate& c = res.candidates[static_cast<size_t>(owners[k])];
-            const BatchEvaluation& e = *outcomes[k];
-            const int bad = e.firstFailure();
-            if (bad >= 0)
-                exclude(c, b, bad, e.scenarios[static_cast<size_t>(bad)].failedCondition(), c.alphaHat);
-            else
-                absorb(c, e);
+            reached[static_cast<size_t>(b)] = 1;
+            ++roundsDone;
+            publish();
+            prog.excluded = excludedCount();
+            prog.phase2Done = static_cast<double>(roundsDone) / rounds;
+            if (obs) {
+                obs->progress(prog);
+                obs->candidatesUpdated(res.candidates);
+            }
         }
-        res.excludedAfterBatch[static_cast<size_t>(b)] = excludedCount();
-        prog.excluded = res.excludedAfterBatch[static_cast<size_t>(b)];
-        if (obs) {
-            obs->batchFinished(b, prog.excluded);
-            obs->progress(prog);
-            obs->candidatesUpdated(res.candidates);
-        }
+        for (int pos : members)
+            if (learnedOrder)
+                classifier.add(featuresOfCandidate(pos),
+                               res.candidates[static_cast<size_t>(pos)].status == Candidate::Status::Excluded);
     }
+    publish();
     res.certifiedEta = certifiedEta(res.scenariosPerSurvivor, certificateTrials(o, res.candidates), o.delta,
                                     o.admittedFailures, o.certification);
     return res;

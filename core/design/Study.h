@@ -46,6 +46,27 @@ struct EnumNames<AlphaSearch> {
         {AlphaSearch::RealTime, "realtime"}, {AlphaSearch::Admissible, "admissible"}, {AlphaSearch::Front, "front"}};
 };
 
+/// How phase 2 orders its work. The certified set and every admissible setting's indicators do
+/// not depend on it; only how much work the excluded settings cost, and where they are said to fail.
+enum class WorkOrder {
+    /// The paper: every survivor on batch 1, then every survivor on batch 2, and so on.
+    Batches,
+    /// Beyond the paper (its future work): the survivors in waves of kLearnedWave, the ones a
+    /// classifier of the verdicts so far (FailureClassifier) finds likeliest to be excluded first;
+    /// each wave runs first the batches at which the waves before it lost the most settings. A
+    /// setting is still certified only by passing every batch, and excluded only by a failure.
+    Learned,
+};
+template <>
+struct EnumNames<WorkOrder> {
+    static constexpr const char* what = "work order";
+    static constexpr std::pair<WorkOrder, const char*> names[] = {{WorkOrder::Batches, "batches"},
+                                                                  {WorkOrder::Learned, "learned"}};
+};
+/// Settings per wave of the learned order: a wave is what runs at once, so it bounds the
+/// parallelism (enough for a few workers), and the smaller it is, the more later waves learn.
+constexpr int kLearnedWave = 8;
+
 /// How large a study may be: far beyond what runs in a day, small enough to fit in memory.
 constexpr int kMaxTrials = 1000000;
 constexpr int kMaxBatches = 100000;           ///< batches, and scenarios per batch
@@ -102,6 +123,7 @@ struct StudyOptions {
     /// categorical component, to see which solver makes which settings feasible.
     bool sampleSolver = false;
     AlphaSearch alphaSearch = AlphaSearch::RealTime;
+    WorkOrder workOrder = WorkOrder::Batches;
     int admittedFailures = 0; ///< r of the certificate the study states (it admits none)
     CertificationBound certification = CertificationBound::Conservative;
     double delta = 1e-3; ///< confidence parameter of the stated certificate
@@ -174,6 +196,7 @@ private:
 struct StudyProgress {
     int phase = 1;              ///< 1 or 2
     int batch = 0;              ///< 0-based batch being evaluated
+    double phase2Done = 0.0;    ///< share of phase 2's rounds done (the learned order runs several waves)
     int evaluationsDone = 0;    ///< evaluations run (cache hits excluded)
     int evaluationsPlanned = 0; ///< rough total, for a progress bar
     int excluded = 0;
@@ -197,9 +220,11 @@ public:
 
 struct StudyResult {
     std::vector<Candidate> candidates;
-    std::vector<int> excludedAfterBatch; ///< [nb] cumulative count after each batch
-    int evaluationsRun = 0;              ///< evaluations actually run
-    int cacheHits = 0;                   ///< requests answered from the cache
+    /// [nb] how many settings were excluded at or before each batch (cumulative)
+    std::vector<int> excludedAfterBatch;
+    int evaluationsRun = 0;  ///< evaluations actually run
+    long closedLoopsRun = 0; ///< their scenarios (closed-loop simulations)
+    int cacheHits = 0;       ///< requests answered from the cache
     bool cancelled = false;
     long scenariosPerSurvivor = 0; ///< nb * nsb
     double certifiedEta = 1.0;     ///< failure probability bound the study supports at delta

@@ -133,6 +133,16 @@ TEST(Cli, SmallStudyIsReproducibleAndIndependentOfJobs)
     for (const auto& cand : ja["candidates"])
         interior = interior || (cand["alpha_hat"].get<double>() > 0 && cand["alpha_hat"].get<double>() < 1);
     EXPECT_TRUE(interior) << ja.dump(1);
+    // The learned phase-2 order, chosen on the command line, certifies the same settings.
+    Outcome d = run(common + tmp("study_d.json") + " --jobs 2 --work-order learned");
+    ASSERT_EQ(d.code, 0) << d.out;
+    const auto jd = readJson(tmp("study_d.json"));
+    EXPECT_EQ(jd["options"]["work_order"], "learned");
+    EXPECT_EQ(ja["options"]["work_order"], "batches");
+    EXPECT_EQ(jd["admissible"], ja["admissible"]);
+    EXPECT_GT(jd["closed_loops_run"].get<long>(), 0);
+    EXPECT_NE(d.out.find("phase 2 in the learned order"), std::string::npos) << d.out;
+    EXPECT_NE(run(common + tmp("study_e.json") + " --work-order guessed").code, 0);
 
     // Ipopt: --jobs 2 runs worker processes, with the same answer (a small study: Ipopt is
     // slow under the sanitizers).

@@ -245,6 +245,18 @@ private slots:
         QVERIFY(w.studyPanel()->options().alphaSearch == AlphaSearch::RealTime);
         w.studyPanel()->setOptions(recommendedStudyOptions());
         QCOMPARE(search->currentData().toInt(), static_cast<int>(AlphaSearch::Admissible));
+        // The phase-2 order: the paper's by default, the learned one chosen and reopened.
+        auto* order = w.studyPanel()->findChild<QComboBox*>("workOrder");
+        QVERIFY(order);
+        QVERIFY(w.studyPanel()->options().workOrder == WorkOrder::Batches);
+        order->setCurrentIndex(order->findData(static_cast<int>(WorkOrder::Learned)));
+        QVERIFY(w.studyPanel()->options().workOrder == WorkOrder::Learned);
+        w.studyPanel()->setOptions(recommendedStudyOptions());
+        QVERIFY(w.studyPanel()->options().workOrder == WorkOrder::Batches);
+        StudyOptions learned = recommendedStudyOptions();
+        learned.workOrder = WorkOrder::Learned;
+        w.studyPanel()->setOptions(learned); // as a reopened study does
+        QCOMPARE(order->currentData().toInt(), static_cast<int>(WorkOrder::Learned));
         // A study whose candidates all failed at alpha = 1 says what to try.
         std::vector<Candidate> frozen(4);
         for (int i = 0; i < 4; ++i) {

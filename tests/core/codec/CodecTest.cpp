@@ -26,6 +26,7 @@ StudyOptions someOptions()
     o.eval.solverKind = SolverKind::Fast;
     o.eval.solver.hessian = HessianMode::Exact;
     o.alphaSearch = AlphaSearch::Admissible;
+    o.workOrder = WorkOrder::Learned;
     o.certification = CertificationBound::Exact;
     return o;
 }
@@ -50,6 +51,7 @@ TEST(Codec, EveryFormRoundTrips)
     EXPECT_EQ(codec::toText(codec::fromText<StudyOptions>(codec::toText(o))), codec::toText(o));
     EXPECT_EQ(codec::fromText<StudyOptions>(codec::toText(o)).eval.sim.devAcc, 0.1 + 0.2);
     EXPECT_EQ(codec::fromText<StudyOptions>(codec::toText(o)).seed, o.seed);
+    EXPECT_EQ(codec::fromText<StudyOptions>(codec::toText(o)).workOrder, WorkOrder::Learned);
 
     Candidate c;
     c.index = 4;
@@ -191,11 +193,13 @@ TEST(Codec, OlderFormsWithoutLaterFieldsStillRead)
     json j = codec::encode(someOptions());
     j.erase("alpha_search"); // written before the admissible search existed
     j.erase("sample_solver");
+    j.erase("work_order"); // written before the learned order
     j["evaluation"].erase("solver");
     j["evaluation"].erase("devices"); // written before device profiles
     const StudyOptions o = codec::decode<StudyOptions>(j);
     EXPECT_EQ(o.alphaSearch, AlphaSearch::RealTime);
     EXPECT_FALSE(o.sampleSolver);
+    EXPECT_EQ(o.workOrder, WorkOrder::Batches);
     EXPECT_EQ(o.eval.solverKind, SolverKind::Ipopt);
     EXPECT_TRUE(o.eval.devices.empty());
 }
