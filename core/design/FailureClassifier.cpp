@@ -98,13 +98,26 @@ double FailureClassifier::probability(const SettingFeatures& f) const
     return 1.0 / (1.0 + std::exp(-z));
 }
 
-std::vector<int> learnedBatchOrder(const std::vector<int>& exclusionsAt)
+double closestCall(const ScenarioOutcome& s, double cMax)
+{
+    const double margins[] = {cMax > 0 ? s.cCstr / cMax - 1.0 : s.cCstr - cMax, s.cGamma, s.cRT};
+    double closest = -1e300;
+    for (double m : margins)
+        if (std::isfinite(m))
+            closest = std::max(closest, m);
+    return closest;
+}
+
+std::vector<int> learnedBatchOrder(const std::vector<int>& exclusionsAt, const std::vector<double>& closest)
 {
     std::vector<int> order;
     for (int b = 1; b < static_cast<int>(exclusionsAt.size()); ++b)
         order.push_back(b);
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-        return exclusionsAt[static_cast<size_t>(a)] > exclusionsAt[static_cast<size_t>(b)];
+        const auto i = static_cast<size_t>(a), j = static_cast<size_t>(b);
+        if (exclusionsAt[i] != exclusionsAt[j])
+            return exclusionsAt[i] > exclusionsAt[j];
+        return closest[i] > closest[j];
     });
     return order;
 }

@@ -52,9 +52,14 @@ private:
     std::array<double, SettingFeatures::kCount + 1> m_w{};
 };
 
+/// How near a scenario came to failing: the largest of C_cstr / c_max - 1, C_gamma and C_RT, each
+/// at most 0 when its condition holds (non-finite ones ignored).
+double closestCall(const ScenarioOutcome& s, double cMax);
+
 /// The order in which a wave of phase 2 runs the batches 1..nb-1: those at which the most
-/// settings were excluded so far first, ties in batch order. `exclusionsAt[b]` counts the settings
-/// excluded at batch b (index 0, A0, is not part of phase 2 and ignored).
-std::vector<int> learnedBatchOrder(const std::vector<int>& exclusionsAt);
+/// settings were excluded so far first; among equals, the one whose passing scenarios came
+/// closest to failing (`closest[b]`, the largest closestCall seen in batch b), then batch order.
+/// Index 0, A0, is not part of phase 2 and ignored; both vectors have one entry per batch.
+std::vector<int> learnedBatchOrder(const std::vector<int>& exclusionsAt, const std::vector<double>& closest);
 
 } // namespace mpct

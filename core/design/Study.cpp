@@ -615,9 +615,10 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
         const Candidate& c = afterPhase1[static_cast<size_t>(pos)];
         return featuresOf(c.pi, o.bounds, A0Margins{c.worstCCstr, c.worstCGamma, c.worstCRT}, o.eval.sim.cMax);
     };
-    std::vector<int> exclusionsAt(nb, 0); // settings excluded at each batch so far
-    std::vector<char> reached(nb, 0);     // batches some wave has run (all of them when nobody is left)
-    std::vector<char> told(nb, 0);        // entries of excludedAfterBatch an observer has heard of
+    std::vector<int> exclusionsAt(nb, 0);    // settings excluded at each batch so far
+    std::vector<double> closest(nb, -1e300); // the closest call of each batch's passing scenarios
+    std::vector<char> reached(nb, 0);        // batches some wave has run (all of them when nobody is left)
+    std::vector<char> told(nb, 0);           // entries of excludedAfterBatch an observer has heard of
     // excludedAfterBatch for the batches reached; the observer hears of each new or changed entry
     // (with the paper's order, of batch b once, after its round).
     auto publish = [&] {
@@ -650,7 +651,7 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
         const std::vector<int> members(pending.begin(),
                                        pending.begin() + static_cast<std::ptrdiff_t>(std::min(wave, pending.size())));
         pending.erase(pending.begin(), pending.begin() + static_cast<std::ptrdiff_t>(members.size()));
-        std::vector<int> order = learnedBatchOrder(exclusionsAt);
+        std::vector<int> order = learnedBatchOrder(exclusionsAt, closest);
         if (!learnedOrder)
             std::sort(order.begin(), order.end());
         for (int b : order) {
@@ -675,6 +676,9 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
                     ++exclusionsAt[static_cast<size_t>(b)];
                 } else {
                     passed[static_cast<size_t>(owners[k])][static_cast<size_t>(b)] = outcomes[k];
+                    for (const ScenarioOutcome& sc : e.scenarios)
+                        closest[static_cast<size_t>(b)] =
+                            std::max(closest[static_cast<size_t>(b)], closestCall(sc, o.eval.sim.cMax));
                 }
                 reaggregate(c, afterPhase1[static_cast<size_t>(owners[k])], passed[static_cast<size_t>(owners[k])]);
             }

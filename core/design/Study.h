@@ -53,8 +53,9 @@ enum class WorkOrder {
     Batches,
     /// Beyond the paper (its future work): the survivors in waves of kLearnedWave, the ones a
     /// classifier of the verdicts so far (FailureClassifier) finds likeliest to be excluded first;
-    /// each wave runs first the batches at which the waves before it lost the most settings. A
-    /// setting is still certified only by passing every batch, and excluded only by a failure.
+    /// each wave runs first the batches at which the waves before it lost the most settings (then
+    /// those whose scenarios came closest to failing). A setting is still certified only by
+    /// passing every batch, and excluded only by a failure.
     Learned,
 };
 template <>

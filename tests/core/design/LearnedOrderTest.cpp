@@ -193,11 +193,27 @@ TEST(FailureClassifier, FeaturesOfASettingByHand)
         EXPECT_TRUE(std::isfinite(v));
 }
 
-TEST(LearnedOrder, BatchesThatExcludedMostRunFirstTiesInBatchOrder)
+TEST(LearnedOrder, BatchesThatExcludedMostRunFirstThenTheClosestCalls)
 {
-    EXPECT_EQ(learnedBatchOrder({5, 1, 3, 0, 3, 1}), (std::vector<int>{2, 4, 1, 5, 3}));
-    EXPECT_EQ(learnedBatchOrder({0, 0, 0, 0}), (std::vector<int>{1, 2, 3}));
-    EXPECT_TRUE(learnedBatchOrder({2}).empty());
+    const double none = -1e300;
+    EXPECT_EQ(learnedBatchOrder({5, 1, 3, 0, 3, 1}, std::vector<double>(6, none)), (std::vector<int>{2, 4, 1, 5, 3}));
+    // Among batches with as many exclusions, the one that came closest to failing first.
+    EXPECT_EQ(learnedBatchOrder({0, 1, 0, 0, 1}, {none, -0.5, -0.2, -0.01, -0.1}), (std::vector<int>{4, 1, 3, 2}));
+    EXPECT_EQ(learnedBatchOrder({0, 0, 0, 0}, std::vector<double>(4, none)), (std::vector<int>{1, 2, 3}));
+    EXPECT_TRUE(learnedBatchOrder({2}, {none}).empty());
+}
+
+TEST(LearnedOrder, TheClosestCallIsTheLargestMarginByHand)
+{
+    ScenarioOutcome s = ok(1.0); // C_RT -0.5, C_gamma -0.1
+    s.cCstr = 0.05;
+    EXPECT_DOUBLE_EQ(closestCall(s, 0.1), -0.1); // C_cstr / c_max - 1 = -0.5
+    s.cCstr = 0.095;
+    EXPECT_DOUBLE_EQ(closestCall(s, 0.1), 0.095 / 0.1 - 1.0);
+    EXPECT_DOUBLE_EQ(closestCall(s, 0.0), 0.095); // c_max 0: the violation itself
+    s.cGamma = std::nan("");
+    s.cCstr = 0.0;
+    EXPECT_DOUBLE_EQ(closestCall(s, 0.1), -0.5);
 }
 
 TEST(LearnedOrder, SameCertifiedSetAndTheClosedLoopsAHandCountSaves)
@@ -246,7 +262,8 @@ TEST(LearnedOrder, SameCertifiedSetAndTheClosedLoopsAHandCountSaves)
             EXPECT_EQ(c.exclusion.batch, 5);
             EXPECT_EQ(c.exclusion.scenario, 2);
         }
-    // Phase 1 learns nothing (every verdict on A0 is a pass), so the first wave is candidates 0-7,
+    // Phase 1 learns nothing (every verdict on A0 is a pass) and every scenario comes as close to
+    // failing (C_gamma -0.1), so the first wave is candidates 0-7,
     // of which 1, 4 and 7 fail after 4 + 4 + 4 + 4 + 3 closed loops, as in the paper's order. Batch
     // 5 then runs first: candidates 10, 13, 16 and 19 fail after 3 instead of 19.
     EXPECT_EQ(paper.closedLoopsRun - learned.closedLoopsRun, 4 * 16);
