@@ -615,10 +615,11 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
         const Candidate& c = afterPhase1[static_cast<size_t>(pos)];
         return featuresOf(c.pi, o.bounds, A0Margins{c.worstCCstr, c.worstCGamma, c.worstCRT}, o.eval.sim.cMax);
     };
-    std::vector<int> exclusionsAt(nb, 0);    // settings excluded at each batch so far
-    std::vector<double> closest(nb, -1e300); // the closest call of each batch's passing scenarios
-    std::vector<char> reached(nb, 0);        // batches some wave has run (all of them when nobody is left)
-    std::vector<char> told(nb, 0);           // entries of excludedAfterBatch an observer has heard of
+    std::vector<int> exclusionsAt(nb, 0);                        // settings excluded at each batch so far
+    std::vector<double> closest(nb, -1e300);                     // the closest call of each batch's passing scenarios
+    std::vector<double> lastSeconds(res.candidates.size(), 0.0); // each setting's last evaluation
+    std::vector<char> reached(nb, 0); // batches some wave has run (all of them when nobody is left)
+    std::vector<char> told(nb, 0);    // entries of excludedAfterBatch an observer has heard of
     // excludedAfterBatch for the batches reached; the observer hears of each new or changed entry
     // (with the paper's order, of batch b once, after its round).
     auto publish = [&] {
@@ -656,20 +657,27 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
             std::sort(order.begin(), order.end());
         for (int b : order) {
             prog.batch = b;
-            std::vector<EvalRequest> reqs;
             std::vector<int> owners;
             for (int pos : members)
-                if (const Candidate& c = res.candidates[static_cast<size_t>(pos)];
-                    c.status == Candidate::Status::Admissible) {
-                    reqs.push_back(EvalRequest{c.pi, b, EvalMode::All, c.solver});
+                if (res.candidates[static_cast<size_t>(pos)].status == Candidate::Status::Admissible)
                     owners.push_back(pos);
-                }
+            // The slowest settings first (by their last batch), so that a round's tail is short: a
+            // wave's rounds are small, and the workers wait for the last evaluation of each.
+            std::stable_sort(owners.begin(), owners.end(), [&](int a, int c) {
+                return lastSeconds[static_cast<size_t>(a)] > lastSeconds[static_cast<size_t>(c)];
+            });
+            std::vector<EvalRequest> reqs;
+            for (int pos : owners) {
+                const Candidate& c = res.candidates[static_cast<size_t>(pos)];
+                reqs.push_back(EvalRequest{c.pi, b, EvalMode::All, c.solver});
+            }
             const auto outcomes = evaluateRound(reqs);
             if (interrupted(outcomes))
                 return res;
             for (size_t k = 0; k < owners.size(); ++k) {
                 Candidate& c = res.candidates[static_cast<size_t>(owners[k])];
                 const BatchEvaluation& e = *outcomes[k];
+                lastSeconds[static_cast<size_t>(owners[k])] = e.seconds;
                 const int bad = e.firstFailure();
                 if (bad >= 0) {
                     exclude(c, b, bad, e.scenarios[static_cast<size_t>(bad)].failedCondition(), c.alphaHat);
