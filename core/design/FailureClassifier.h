@@ -14,8 +14,7 @@ namespace mpct {
 
 /// What the classifier sees of a setting: its components scaled to [0, 1] by the design bounds
 /// (kappa, n_steps, N_pred, n_ctr, rho_f, rho_cstr, max_iter; penalties on a log scale; n_steps
-/// runs from 1 to kappa), and its
-/// worst indicators on A0 (C_cstr over c_max, C_gamma, C_RT).
+/// runs from 1 to kappa), and its worst indicators on A0 (C_cstr over c_max, C_gamma, C_RT).
 struct SettingFeatures {
     static constexpr int kCount = 10;
     std::array<double, kCount> x{};
@@ -30,9 +29,9 @@ struct A0Margins {
 SettingFeatures featuresOf(const DesignVector& pi, const DesignBounds& bounds, const A0Margins& onA0, double cMax);
 
 /// Logistic regression with a small ridge (the verdicts of a study are often separable, where the
-/// plain maximum likelihood has no finite solution), fitted by Newton's method on Eigen: a few
-/// dozen examples of ten features, for which a library classifier would bring nothing but a
-/// dependency. Deterministic: the same examples in the same order give the same weights.
+/// plain maximum likelihood has no finite solution), fitted by Newton's method on Eigen: hundreds
+/// to thousands of examples of ten features, for which a library classifier would bring nothing
+/// but a dependency. Deterministic: the same examples in the same order give the same weights.
 class FailureClassifier {
 public:
     static constexpr double kRidge = 1e-2; ///< on the weights, not the intercept

@@ -615,34 +615,34 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
         const Candidate& c = afterPhase1[static_cast<size_t>(pos)];
         return featuresOf(c.pi, o.bounds, A0Margins{c.worstCCstr, c.worstCGamma, c.worstCRT}, o.eval.sim.cMax);
     };
-    std::vector<int> exclusionsAt(nb, 0);                        // settings excluded at each batch so far
+    std::vector<int> exclusionsAt(nb, 0); // settings excluded at each batch so far (phase 2)
+    int excludedSoFar = excludedCount();
     std::vector<double> closest(nb, -1e300);                     // the closest call of each batch's passing scenarios
     std::vector<double> lastSeconds(res.candidates.size(), 0.0); // each setting's last evaluation
-    std::vector<char> reached(nb, 0); // batches some wave has run (all of them when nobody is left)
-    std::vector<char> told(nb, 0);    // entries of excludedAfterBatch an observer has heard of
-    // excludedAfterBatch for the batches reached; the observer hears of each new or changed entry
-    // (with the paper's order, of batch b once, after its round).
-    auto publish = [&] {
-        int cumulative = 0;
-        for (size_t b = 0; b < nb; ++b) {
-            for (const Candidate& c : res.candidates)
-                cumulative += c.status == Candidate::Status::Excluded && c.exclusion.batch == static_cast<int>(b);
-            if (b == 0 || !reached[b] || (told[b] && res.excludedAfterBatch[b] == cumulative))
-                continue;
-            res.excludedAfterBatch[b] = cumulative;
-            told[b] = 1;
-            if (obs)
-                obs->batchFinished(static_cast<int>(b), cumulative);
-        }
+    // excludedAfterBatch[b] is set once batch b has run (the first wave runs the batches in order)
+    // and grows with later waves' exclusions at or before b; the observer hears of each entry set
+    // or changed (with the paper's order, of batch b once, after its round).
+    auto tell = [&](size_t b) {
+        if (obs)
+            obs->batchFinished(static_cast<int>(b), res.excludedAfterBatch[b]);
     };
     const size_t wave = learnedOrder ? static_cast<size_t>(kLearnedWave) : std::max<size_t>(1, pending.size());
     const int rounds = static_cast<int>((pending.size() + wave - 1) / wave) * (o.nBatches - 1);
     int roundsDone = 0;
+    bool firstWave = true;
+    size_t fittedOn = 0; // examples of the classifier's last fit
     if (pending.empty()) // nobody to certify: the count after every batch is phase 1's
-        std::fill(reached.begin(), reached.end(), 1);
+        for (size_t b = 1; b < nb; ++b) {
+            res.excludedAfterBatch[b] = res.excludedAfterBatch[0];
+            tell(b);
+        }
     while (!pending.empty()) {
-        if (learnedOrder) {
+        // The classifier is fitted again, and the pending settings ranked by it, once it has 10 %
+        // more verdicts than at its last fit: on a large study a fit per wave would cost more than
+        // the work it orders. Between fits the ranking stands (settings leave it from the front).
+        if (learnedOrder && (fittedOn == 0 || 10 * classifier.size() >= 11 * fittedOn)) {
             classifier.fit();
+            fittedOn = std::max<size_t>(1, classifier.size());
             std::vector<double> risk(res.candidates.size(), 0.0);
             for (int pos : pending)
                 risk[static_cast<size_t>(pos)] = classifier.probability(featuresOfCandidate(pos));
@@ -652,8 +652,9 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
         const std::vector<int> members(pending.begin(),
                                        pending.begin() + static_cast<std::ptrdiff_t>(std::min(wave, pending.size())));
         pending.erase(pending.begin(), pending.begin() + static_cast<std::ptrdiff_t>(members.size()));
+        // Before the first wave nothing is known: it runs the batches in order, as the paper does.
         std::vector<int> order = learnedBatchOrder(exclusionsAt, closest);
-        if (!learnedOrder)
+        if (!learnedOrder || firstWave)
             std::sort(order.begin(), order.end());
         for (int b : order) {
             prog.batch = b;
@@ -674,6 +675,7 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
             const auto outcomes = evaluateRound(reqs);
             if (interrupted(outcomes))
                 return res;
+            int excludedHere = 0;
             for (size_t k = 0; k < owners.size(); ++k) {
                 Candidate& c = res.candidates[static_cast<size_t>(owners[k])];
                 const BatchEvaluation& e = *outcomes[k];
@@ -681,7 +683,7 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
                 const int bad = e.firstFailure();
                 if (bad >= 0) {
                     exclude(c, b, bad, e.scenarios[static_cast<size_t>(bad)].failedCondition(), c.alphaHat);
-                    ++exclusionsAt[static_cast<size_t>(b)];
+                    ++excludedHere;
                 } else {
                     passed[static_cast<size_t>(owners[k])][static_cast<size_t>(b)] = outcomes[k];
                     for (const ScenarioOutcome& sc : e.scenarios)
@@ -690,22 +692,38 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
                 }
                 reaggregate(c, afterPhase1[static_cast<size_t>(owners[k])], passed[static_cast<size_t>(owners[k])]);
             }
-            reached[static_cast<size_t>(b)] = 1;
+            exclusionsAt[static_cast<size_t>(b)] += excludedHere;
+            excludedSoFar += excludedHere;
+            const auto at = static_cast<size_t>(b);
+            if (firstWave) {
+                res.excludedAfterBatch[at] = res.excludedAfterBatch[at - 1] + excludedHere;
+                tell(at);
+            } else if (excludedHere > 0) {
+                for (size_t later = at; later < nb; ++later) {
+                    res.excludedAfterBatch[later] += excludedHere;
+                    tell(later);
+                }
+            }
             ++roundsDone;
-            publish();
-            prog.excluded = excludedCount();
+            prog.excluded = excludedSoFar;
             prog.phase2Done = static_cast<double>(roundsDone) / rounds;
             if (obs) {
                 obs->progress(prog);
-                obs->candidatesUpdated(res.candidates);
+                // The paper's order shows every round; the learned one, whose rounds are a wave's
+                // few settings, every wave.
+                if (!learnedOrder)
+                    obs->candidatesUpdated(res.candidates);
             }
         }
-        for (int pos : members)
-            if (learnedOrder)
+        firstWave = false;
+        if (learnedOrder) {
+            for (int pos : members)
                 classifier.add(featuresOfCandidate(pos),
                                res.candidates[static_cast<size_t>(pos)].status == Candidate::Status::Excluded);
+            if (obs)
+                obs->candidatesUpdated(res.candidates);
+        }
     }
-    publish();
     res.certifiedEta = certifiedEta(res.scenariosPerSurvivor, certificateTrials(o, res.candidates), o.delta,
                                     o.admittedFailures, o.certification);
     return res;

@@ -335,3 +335,38 @@ TEST(LearnedOrder, RandomFailuresGiveTheSameAnswerAndAResumeTheSameWork)
         EXPECT_EQ(first.closedLoopsRun + resumed.closedLoopsRun, learned.closedLoopsRun);
     }
 }
+
+TEST(LearnedOrder, ALargeStudyStaysCheapToOrder)
+{
+    // 4,000 candidates are 500 waves: the classifier is fitted again only when its verdicts have
+    // grown by a tenth, and the live candidate lists go out once per wave, so ordering the work
+    // stays far below the work itself (this test runs in well under a second).
+    Fake fake;
+    fake.batchSize = 2;
+    fake.decide = [](const DesignVector& pi, int b, int s) {
+        ScenarioOutcome o = ok(pi.rho_f + b + s);
+        o.realTime = pi.kappa >= 3;
+        o.cCstr = 0.01 * ((pi.max_iter + b + s) % 7);
+        o.constraints = (pi.kappa * 31 + pi.N_pred * 7 + pi.max_iter * 3 + b * 5 + s) % 23 != 0;
+        return o;
+    };
+    StudyOptions o;
+    o.nTrials = 4000;
+    o.nBatches = 4;
+    o.batchSize = 2;
+    o.alphaSearch = AlphaSearch::Admissible;
+    struct Counting final : StudyObserver {
+        int lists = 0;
+        void candidatesUpdated(const std::vector<Candidate>&) override { ++lists; }
+    } counting;
+    const auto sigmas = sampleCandidates(o);
+    const StudyResult paper = run(o, sigmas, fake, WorkOrder::Batches);
+    const StudyResult learned = run(o, sigmas, fake, WorkOrder::Learned, nullptr, &counting);
+    expectSameAnswer(paper, learned);
+    EXPECT_EQ(paper.excludedAfterBatch.back(), learned.excludedAfterBatch.back());
+    EXPECT_LT(learned.closedLoopsRun, paper.closedLoopsRun);
+    const auto survivors = static_cast<int>(std::count_if(paper.candidates.begin(), paper.candidates.end(),
+                                                          [](const Candidate& c) { return c.exclusion.batch != 0; }));
+    EXPECT_LE(counting.lists,
+              64 + (survivors + kLearnedWave - 1) / kLearnedWave); // phase 1's rounds, then one per wave
+}
