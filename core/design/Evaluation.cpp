@@ -14,6 +14,11 @@ std::string ScenarioOutcome::failedCondition() const
     return describeFailedCondition(failed, failure, realTime, constraints, contraction);
 }
 
+bool stopsAfter(EvalMode mode, const ScenarioOutcome& o)
+{
+    return mode == EvalMode::RealTime ? !o.realTime || o.failed : !o.success();
+}
+
 ScenarioOutcome ScenarioOutcome::from(const ClosedLoopResult& r)
 {
     ScenarioOutcome o;
@@ -195,7 +200,7 @@ BatchEvaluation ClosedLoopEvaluator::evaluate(const EvalRequest& req, const std:
         if (m_impl->tap && m_impl->tap->wants())
             m_impl->tap->offer(req, static_cast<int>(out.scenarios.size()) - 1, r);
         const ScenarioOutcome& o = out.scenarios.back();
-        if (req.mode == EvalMode::RealTime ? (!o.realTime || o.failed) : !o.success())
+        if (stopsAfter(req.mode, o))
             break;
     }
     out.seconds = wall.elapsed(t0, {});

@@ -53,6 +53,11 @@ struct ScenarioOutcome {
     bool operator==(const ScenarioOutcome&) const = default;
 };
 
+/// Whether an evaluation in `mode` stops after a scenario with outcome `o`: the dichotomy's at
+/// the first scenario that is not real-time (or fails numerically), phase 2's at the first that
+/// fails anything. Evaluators, real or fake, stop by this rule.
+bool stopsAfter(EvalMode mode, const ScenarioOutcome& o);
+
 /// Outcomes of the scenarios of one batch that were run, in order (fewer than the batch
 /// size when the evaluation stopped early).
 struct BatchEvaluation {

@@ -5,6 +5,8 @@
 #include "design/FailureClassifier.h"
 #include "design/Study.h"
 
+#include "FakeEvaluation.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -15,18 +17,10 @@
 #include <set>
 
 using namespace mpct;
+using mpct::test::ok;
+using mpct::test::runBatch;
 
 namespace {
-
-ScenarioOutcome ok(double cost)
-{
-    ScenarioOutcome o;
-    o.realTime = o.constraints = o.contraction = true;
-    o.cost = cost;
-    o.cRT = -0.5;
-    o.cGamma = -0.1;
-    return o;
-}
 
 SettingFeatures features(std::initializer_list<double> x)
 {
@@ -46,14 +40,7 @@ struct Fake final : Evaluator {
     BatchEvaluation evaluate(const EvalRequest& r, const std::function<bool()>& = {}) override
     {
         calls.push_back(r);
-        BatchEvaluation e;
-        for (int s = 0; s < batchSize; ++s) {
-            e.scenarios.push_back(decide(r.pi, r.batch, s));
-            const ScenarioOutcome& o = e.scenarios.back();
-            if (r.mode == EvalMode::RealTime ? !o.realTime : !o.success())
-                break;
-        }
-        return e;
+        return runBatch(r.mode, batchSize, [&](int s) { return decide(r.pi, r.batch, s); });
     }
 };
 
@@ -162,28 +149,16 @@ TEST(FailureClassifier, WithoutBothKindsOfVerdictItKnowsNothing)
 TEST(FailureClassifier, FeaturesOfASettingByHand)
 {
     DesignBounds b; // kappa 1..10, N_pred 5..25, n_ctr from 3, rho_f 1..1e3, rho_cstr 1e3..1e7, max_iter 5..20
-    DesignVector low;
-    low.kappa = 1;
-    low.mu_d = 0.0;
-    low.N_pred = 5;
-    low.n_ctr = 3;
-    low.rho_f = 1.0;
-    low.rho_cstr = 1e3;
-    low.max_iter = 5;
+    const DesignVector low = DesignVector::parse("kappa=1,mu_d=0,N_pred=5,n_ctr=3,rho_f=1,rho_cstr=1e3,max_iter=5");
     const SettingFeatures f = featuresOf(low, b, A0Margins{0.05, -0.3, -0.75}, 0.1);
     for (int j = 0; j < 7; ++j)
         EXPECT_DOUBLE_EQ(f.x[static_cast<size_t>(j)], 0.0) << j;
     EXPECT_DOUBLE_EQ(f.x[7], 0.5); // C_cstr over c_max
     EXPECT_DOUBLE_EQ(f.x[8], -0.3);
     EXPECT_DOUBLE_EQ(f.x[9], -0.75);
-    DesignVector high = low;
-    high.kappa = 10;
-    high.mu_d = 1.0; // n_steps = kappa
-    high.N_pred = 25;
-    high.n_ctr = 25;
-    high.rho_f = 1e3;
-    high.rho_cstr = 1e7;
-    high.max_iter = 20;
+    // mu_d 1: n_steps = kappa
+    const DesignVector high =
+        DesignVector::parse("kappa=10,mu_d=1,N_pred=25,n_ctr=25,rho_f=1e3,rho_cstr=1e7,max_iter=20");
     const SettingFeatures g = featuresOf(high, b, A0Margins{}, 0.0);
     for (int j = 0; j < 7; ++j)
         EXPECT_DOUBLE_EQ(g.x[static_cast<size_t>(j)], 1.0) << j;

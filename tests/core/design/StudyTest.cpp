@@ -2,6 +2,8 @@
 // evaluation count, the alpha = 0 / 1 shortcuts, rejections at alpha_hat, phase-2 bookkeeping.
 #include "design/Study.h"
 
+#include "FakeEvaluation.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +11,8 @@
 #include <set>
 
 using namespace mpct;
+using mpct::test::ok;
+using mpct::test::runBatch;
 
 namespace {
 
@@ -38,26 +42,9 @@ struct Fake final : Evaluator {
     BatchEvaluation evaluate(const EvalRequest& r, const std::function<bool()>& = {}) override
     {
         calls.push_back(r);
-        BatchEvaluation e;
-        for (int s = 0; s < batchSize; ++s) {
-            ScenarioOutcome o = decide(r.pi.rho_f, r.batch, s);
-            e.scenarios.push_back(o);
-            if (r.mode == EvalMode::RealTime ? !o.realTime : !o.success())
-                break;
-        }
-        return e;
+        return runBatch(r.mode, batchSize, [&](int s) { return decide(r.pi.rho_f, r.batch, s); });
     }
 };
-
-ScenarioOutcome ok(double cost = 1.0)
-{
-    ScenarioOutcome o;
-    o.realTime = o.constraints = o.contraction = true;
-    o.cost = cost;
-    o.cRT = -0.5;
-    o.cGamma = -0.1;
-    return o;
-}
 
 StudyOptions options(int trials, int batches, double eps)
 {
@@ -296,19 +283,15 @@ TEST(PhaseTwo, BookkeepingOverBatches)
         BatchEvaluation evaluate(const EvalRequest& r, const std::function<bool()>& = {}) override
         {
             calls.push_back(r);
-            BatchEvaluation e;
-            for (int s = 0; s < 4; ++s) {
+            return runBatch(r.mode, 4, [&](int s) {
                 ScenarioOutcome o = ok(r.batch + 1.0);
                 o.realTime = r.pi.kappa >= 5;
                 // candidate j has rho_f = alpha_hat^(j+1); it fails at batch j.
                 for (int j = 1; j < 5; ++j)
                     if (r.batch == j && std::fabs(r.pi.rho_f - std::pow(0.5, j + 1)) < 1e-12 && s == 1)
                         o.constraints = false;
-                e.scenarios.push_back(o);
-                if (r.mode == EvalMode::RealTime ? !o.realTime : !o.success())
-                    break;
-            }
-            return e;
+                return o;
+            });
         }
     } two;
     SerialExecutor ex(two);
