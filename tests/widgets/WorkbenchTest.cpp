@@ -475,6 +475,9 @@ private slots:
         MainWindow w;
         QVERIFY(w.saveProjectAs(proj));
         configureSmallStudy(w);
+        // In the learned phase-2 order, which a resume must keep.
+        auto* order = w.studyPanel()->findChild<QComboBox*>("workOrder");
+        order->setCurrentIndex(order->findData(static_cast<int>(WorkOrder::Learned)));
         QSignalSpy done(&w, &MainWindow::studyFinished);
         QSignalSpy progress(w.runner(), &JobRunner::progress);
         w.runAction()->trigger();
@@ -493,6 +496,7 @@ private slots:
         QVERIFY(w.store()->study(id).status == StudyStatus::Finished);
         QVERIFY(w.store()->evaluationCount(id) >= storedBefore);
         QCOMPARE(w.results()->model()->rowCount(), 6);
+        QVERIFY(w.store()->study(id).options.workOrder == WorkOrder::Learned);
     }
 
     void oneJobAtATimeAndClosingCancelsAndJoins()
