@@ -267,8 +267,9 @@ void exclude(Candidate& c, int batch, int scenario, std::string condition, doubl
     c.exclusion = Exclusion{batch, scenario, std::move(condition), alpha};
 }
 
-/// Phase 2 recomputes a setting's indicators from what phase 1 left (`from`) and the batches it
-/// passed, in batch order, so that its sums are the same whatever order the batches ran in.
+/// A setting's indicators recomputed from what it had before a wave (`from`) and the batches it
+/// passed in the wave, in batch order, so that its sums are the paper order's whatever order the
+/// batches ran in.
 void reaggregate(Candidate& c, const Candidate& from, const std::vector<const BatchEvaluation*>& passed)
 {
     c.cumulatedCost = from.cumulatedCost;
@@ -608,13 +609,14 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
     for (size_t i = 0; i < res.candidates.size(); ++i)
         if (res.candidates[i].status == Candidate::Status::Admissible)
             pending.push_back(static_cast<int>(i));
-    const std::vector<Candidate> afterPhase1 = res.candidates;
-    std::vector<std::vector<const BatchEvaluation*>> passed(res.candidates.size(),
-                                                            std::vector<const BatchEvaluation*>(nb, nullptr));
-    auto featuresOfCandidate = [&](int pos) {
-        const Candidate& c = afterPhase1[static_cast<size_t>(pos)];
-        return featuresOf(c.pi, o.bounds, A0Margins{c.worstCCstr, c.worstCGamma, c.worstCRT}, o.eval.sim.cMax);
-    };
+    // What the classifier sees of a setting: its margins on A0, as phase 1 left them.
+    std::vector<SettingFeatures> features(learnedOrder ? res.candidates.size() : 0);
+    if (learnedOrder)
+        for (int pos : pending) {
+            const Candidate& c = res.candidates[static_cast<size_t>(pos)];
+            features[static_cast<size_t>(pos)] =
+                featuresOf(c.pi, o.bounds, A0Margins{c.worstCCstr, c.worstCGamma, c.worstCRT}, o.eval.sim.cMax);
+        }
     std::vector<int> exclusionsAt(nb, 0); // settings excluded at each batch so far (phase 2)
     int excludedSoFar = excludedCount();
     std::vector<double> closest(nb, -1e300);                     // the closest call of each batch's passing scenarios
@@ -645,7 +647,7 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
             fittedOn = std::max<size_t>(1, classifier.size());
             std::vector<double> risk(res.candidates.size(), 0.0);
             for (int pos : pending)
-                risk[static_cast<size_t>(pos)] = classifier.probability(featuresOfCandidate(pos));
+                risk[static_cast<size_t>(pos)] = classifier.probability(features[static_cast<size_t>(pos)]);
             std::stable_sort(pending.begin(), pending.end(),
                              [&](int a, int b) { return risk[static_cast<size_t>(a)] > risk[static_cast<size_t>(b)]; });
         }
@@ -656,6 +658,13 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
         std::vector<int> order = learnedBatchOrder(exclusionsAt, closest);
         if (!learnedOrder || firstWave)
             std::sort(order.begin(), order.end());
+        // Batches out of order: the members' sums are taken again in batch order after the wave
+        // (until then the live tables show them in the order run).
+        const bool resum = !std::is_sorted(order.begin(), order.end());
+        std::vector<Candidate> beforeWave;
+        if (resum)
+            for (int pos : members)
+                beforeWave.push_back(res.candidates[static_cast<size_t>(pos)]);
         for (int b : order) {
             prog.batch = b;
             std::vector<int> owners;
@@ -685,12 +694,11 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
                     exclude(c, b, bad, e.scenarios[static_cast<size_t>(bad)].failedCondition(), c.alphaHat);
                     ++excludedHere;
                 } else {
-                    passed[static_cast<size_t>(owners[k])][static_cast<size_t>(b)] = outcomes[k];
+                    absorb(c, e);
                     for (const ScenarioOutcome& sc : e.scenarios)
                         closest[static_cast<size_t>(b)] =
                             std::max(closest[static_cast<size_t>(b)], closestCall(sc, o.eval.sim.cMax));
                 }
-                reaggregate(c, afterPhase1[static_cast<size_t>(owners[k])], passed[static_cast<size_t>(owners[k])]);
             }
             exclusionsAt[static_cast<size_t>(b)] += excludedHere;
             excludedSoFar += excludedHere;
@@ -716,9 +724,21 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
             }
         }
         firstWave = false;
+        for (size_t m = 0; m < beforeWave.size(); ++m) {
+            // The batches it passed: all, or those it ran before the one it failed in.
+            Candidate& c = res.candidates[static_cast<size_t>(members[m])];
+            const bool excluded = c.status == Candidate::Status::Excluded;
+            std::vector<int> ran(order.begin(),
+                                 excluded ? std::find(order.begin(), order.end(), c.exclusion.batch) : order.end());
+            std::sort(ran.begin(), ran.end());
+            std::vector<const BatchEvaluation*> passed;
+            for (int b : ran)
+                passed.push_back(cache.find(EvalRequest{c.pi, b, EvalMode::All, c.solver}));
+            reaggregate(c, beforeWave[m], passed);
+        }
         if (learnedOrder) {
             for (int pos : members)
-                classifier.add(featuresOfCandidate(pos),
+                classifier.add(features[static_cast<size_t>(pos)],
                                res.candidates[static_cast<size_t>(pos)].status == Candidate::Status::Excluded);
             if (obs)
                 obs->candidatesUpdated(res.candidates);
