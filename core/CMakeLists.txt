@@ -50,7 +50,13 @@ endfunction()
 
 mpct_layer(base SOURCES base/Machine.cpp base/NativeLibrary.cpp base/Process.cpp base/Reproducible.cpp
   PRIVATE ${CMAKE_DL_LIBS})
-mpct_layer(expr SOURCES expr/CSource.cpp expr/ExpressionParser.cpp expr/GinacBridge.cpp expr/Symbolic.cpp expr/Tape.cpp
+# The C helpers the interpreter and the generated code share (expr/mpct_math.h), embedded as the
+# generated code's prelude; rounded as written in the interpreter too.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/expr/mpct_math.h)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/expr/mpct_math.h MPCT_MATH_H_TEXT)
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/expr/MathPrelude.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/MathPrelude.cpp @ONLY)
+set_source_files_properties(expr/Tape.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+mpct_layer(expr SOURCES ${CMAKE_CURRENT_BINARY_DIR}/generated/MathPrelude.cpp expr/CSource.cpp expr/ExpressionParser.cpp expr/GinacBridge.cpp expr/Symbolic.cpp expr/Tape.cpp
   PRIVATE PkgConfig::GINAC)
 mpct_layer(problem SOURCES problem/Problem.cpp problem/ProblemReader.cpp problem/ProblemWriter.cpp
   LAYERS expr PRIVATE toml11::toml11)

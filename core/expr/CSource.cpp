@@ -6,22 +6,6 @@
 
 namespace mpct {
 
-// The same square-and-multiply as the interpreter's powi (Tape.cpp), so that x^n rounds the same.
-const char* const kCPrelude = R"(static inline double mpct_powi(double x, int n)
-{
-    int inv = n < 0;
-    unsigned k = (unsigned)(inv ? -n : n);
-    double r = 1.0, b = x;
-    while (k) {
-        if (k & 1u)
-            r *= b;
-        b *= b;
-        k >>= 1u;
-    }
-    return inv ? 1.0 / r : r;
-}
-)";
-
 std::string cLiteral(double v)
 {
     if (std::isnan(v))
@@ -62,8 +46,8 @@ CStatements emitC(const Tape& tape, const std::vector<std::string>& inputs, cons
             break;
         case Op::Pow: v = std::string("pow(") + a + ", " + reg(I.b) + ")"; break;
         case Op::Sqrt: v = call("sqrt"); break;
-        case Op::Sin: v = call("sin"); break;
-        case Op::Cos: v = call("cos"); break;
+        case Op::Sin: v = call("mpct_sin"); break;
+        case Op::Cos: v = call("mpct_cos"); break;
         case Op::Tan: v = call("tan"); break;
         case Op::Asin: v = call("asin"); break;
         case Op::Acos: v = call("acos"); break;
@@ -83,7 +67,7 @@ CStatements emitC(const Tape& tape, const std::vector<std::string>& inputs, cons
         case Op::SinCos: {
             const std::string cd = prefix + std::to_string(I.b);
             for (const std::string& piece :
-                 {std::string("    double "), d, std::string(", "), cd, std::string(";\n    sincos("), a,
+                 {std::string("    double "), d, std::string(", "), cd, std::string(";\n    mpct_sincos("), a,
                   std::string(", &"), d, std::string(", &"), cd, std::string(");\n")})
                 c += piece;
             continue;

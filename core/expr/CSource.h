@@ -11,8 +11,8 @@
 
 namespace mpct {
 
-/// C helpers the emitted statements may call (mpct_powi: the interpreter's integer power).
-/// Put once at the top of a translation unit, after <math.h>.
+/// C helpers the emitted statements may call: the text of expr/mpct_math.h (the integer power,
+/// sin and cos the interpreter computes, bit for bit). Put once at the top of a translation unit.
 extern const char* const kCPrelude;
 
 /// A double as an exact C literal (hexadecimal floating point; INFINITY or NAN if need be).

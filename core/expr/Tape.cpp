@@ -1,4 +1,5 @@
 #include "expr/Tape.h"
+#include "expr/mpct_math.h"
 
 #include <algorithm>
 #include <cmath>
@@ -49,23 +50,6 @@ bool Tape::isZeroOutput(int i) const
 
 void Tape::loadConstants(double* r) const { std::copy(m_constants.begin(), m_constants.end(), r + m_numInputs); }
 
-namespace {
-inline double powi(double x, int n)
-{
-    bool inv = n < 0;
-    unsigned k = static_cast<unsigned>(inv ? -n : n);
-    double r = 1.0;
-    double b = x;
-    while (k) {
-        if (k & 1u)
-            r *= b;
-        b *= b;
-        k >>= 1u;
-    }
-    return inv ? 1.0 / r : r;
-}
-} // namespace
-
 void Tape::eval(const double* in, double* out, double* r) const
 {
     std::memcpy(r, in, sizeof(double) * static_cast<size_t>(m_numInputs));
@@ -86,11 +70,11 @@ void Tape::run(double* r) const
         case Op::Mul: v = a * r[I.b]; break;
         case Op::Div: v = a / r[I.b]; break;
         case Op::Neg: v = -a; break;
-        case Op::Powi: v = I.n == 2 ? a * a : powi(a, I.n); break;
+        case Op::Powi: v = I.n == 2 ? a * a : mpct_powi(a, I.n); break;
         case Op::Pow: v = std::pow(a, r[I.b]); break;
         case Op::Sqrt: v = std::sqrt(a); break;
-        case Op::Sin: v = std::sin(a); break;
-        case Op::Cos: v = std::cos(a); break;
+        case Op::Sin: v = mpct_sin(a); break;
+        case Op::Cos: v = mpct_cos(a); break;
         case Op::Tan: v = std::tan(a); break;
         case Op::Asin: v = std::asin(a); break;
         case Op::Acos: v = std::acos(a); break;
@@ -106,7 +90,7 @@ void Tape::run(double* r) const
         case Op::Atan2: v = std::atan2(a, r[I.b]); break;
         case Op::Min: v = std::min(a, r[I.b]); break;
         case Op::Max: v = std::max(a, r[I.b]); break;
-        case Op::SinCos: ::sincos(a, &v, &r[I.b]); break;
+        case Op::SinCos: mpct_sincos(a, &v, &r[I.b]); break;
         default: v = std::nan(""); break;
         }
         r[I.dst] = v;

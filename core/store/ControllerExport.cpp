@@ -40,24 +40,6 @@ std::string solverText()
     return header + "\n" + source;
 }
 
-/// The sweeps as the study's native library is compiled from them; where the C library lacks
-/// the GNU sincos, sin and cos (glibc computes sincos as it computes them).
-std::string sweepsText(const Model& model)
-{
-    std::string text = NativeKernels::source(model);
-    if (text.find("sincos(") == std::string::npos)
-        return text;
-    const std::string after = "#include <string.h>\n";
-    const size_t at = text.find(after);
-    if (at != std::string::npos)
-        text.insert(at + after.size(), "#if !defined(__GLIBC__)\n"
-                                       "/* sincos is a GNU extension: elsewhere, sin and cos */\n"
-                                       "#define sincos mpct_sincos\n"
-                                       "static void mpct_sincos(double x, double* s, double* c)\n"
-                                       "{\n    *s = sin(x);\n    *c = cos(x);\n}\n#endif\n");
-    return text;
-}
-
 // The controller's own code, after the sweeps and the solver; the constants come before it.
 const char* const kControllerGlue = R"(
 /* ---- the controller: warm start by shifting, the solver on the sweeps (sim/Controller.cpp) ---- */
@@ -509,7 +491,7 @@ void mpct_model_dynamics(const double* x, const double* u, const double* p, cons
        << "   iteration (solver/mpct_fast_solver.c), and the controller. Compile without contraction\n"
        << "   (-ffp-contract=off) to compute what the study simulated. */\n"
        << "#define MPCT_API static\n#define MPCT_FAST_API static\n"
-       << sweepsText(model) << "\n"
+       << NativeKernels::source(model) << "\n"
        << "/* ---- the fast solver (solver/mpct_fast_solver.h and .c, verbatim) ---- */\n"
        << solverText() << "\n"
        << "/* ---- the setting ---- */\n#include \"mpct_controller.h\"\n\n"

@@ -42,7 +42,7 @@ TEST(Cli, CheckSummarisesPvtol)
     Outcome source = run("check --native-source " + example("pvtol.toml"));
     EXPECT_EQ(source.code, 0);
     EXPECT_NE(source.out.find("double mpct_evaluate("), std::string::npos);
-    EXPECT_NE(source.out.find("sincos(x[2], "), std::string::npos) << source.out;
+    EXPECT_NE(source.out.find("mpct_sincos(x[2], "), std::string::npos) << source.out;
 }
 
 TEST(Cli, CheckReportsLineAndColumn)

@@ -1,4 +1,4 @@
-mpct_add_test(test_expr expr/ExpressionParserTest.cpp expr/TapeTest.cpp)
+mpct_add_test(test_expr expr/ExpressionParserTest.cpp expr/MathTest.cpp expr/TapeTest.cpp)
 mpct_add_test(test_problem problem/ProblemReaderTest.cpp)
 mpct_add_test(test_model model/ModelTest.cpp)
 mpct_add_test(test_ocp ocp/OcpTest.cpp)
