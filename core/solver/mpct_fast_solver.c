@@ -365,6 +365,27 @@ static double mpct_fast_wall(double gd, double dBd, double P1, double dP1, doubl
     return (2.0 * k * aw - gd) / (dBd + 2.0 * k);
 }
 
+/* The damping a variable needs at least: what keeps its own Newton step |g| / (H_ii + B) within
+   half its range, B = max(0, 2 |g| / range - H_ii). Marquardt's lambda H_ii alone leaves a
+   variable of little curvature, such as a control late in a short horizon, all but undamped: on
+   cold starts its step swings across the whole box, and the trajectory it makes runs into the
+   state constraints' penalty walls, where cutting back keeps a few percent of the step. Ipopt
+   is damped so, by accident of its barrier: the bound multipliers start at 1, so the barrier
+   adds about 4 / range to each diagonal, and its gradient-based scaling of J makes that
+   sizeable against J's curvature (on that cell's first cold solve an absolute damping of 0.5
+   reproduces Ipopt's first step: 33.4 long in the max norm against its 34.3, J 22,615 at a
+   quarter of it against its 22,622). The floor vanishes as g does on free variables (so the local
+   convergence is Gauss-Newton's), and a variable its bound holds is not moved by the QP.
+   Measured (a range of 1/4 to 1 gave the same grid): in the solver grid's N_pred 5, n_ctr 5,
+   n_steps 5 cell at max_iter 5, 3348 against 4432 before (Ipopt 3540), the first cold solve
+   19,961 before; within 5 % of Ipopt in 12 of 12 cells at max_iter 5 (11 before); the 720 cold
+   starts at or below Ipopt in 92.0 % of the cases, 91.8 to 92.7 % over four draws (90.8 to
+   92.8 % before). */
+static double mpct_fast_floor(double g, double Hii, double range)
+{
+    return range > 0.0 ? mpct_fast_max(0.0, 2.0 * fabs(g) / range - Hii) : 0.0; /* a fixed variable never moves */
+}
+
 MPCT_FAST_API mpct_fast_status mpct_fast_solve(const mpct_fast_problem* pb, int n, const double* lo, const double* hi,
                                                double* z, double* cost, int max_iter, double tol, double* memory,
                                                int* free_idx, mpct_fast_work* w, const char** message)
@@ -477,8 +498,11 @@ MPCT_FAST_API mpct_fast_status mpct_fast_solve(const mpct_fast_problem* pb, int 
                     d[i] *= cut;
                 predicted = -(frac * gd + 0.5 * frac * frac * dBd);
             } else {
+                /* Marquardt's damping lambda H_ii, at least what keeps each variable's own
+                   Newton step |g_i| / (H_ii + B_i) within half its range (mpct_fast_floor). */
                 for (i = 0; i < n; ++i)
-                    Bd[i] = lambda * mpct_fast_max(H[i + i * n], 1e-9 * scale) + 1e-14 * scale;
+                    Bd[i] = lambda * mpct_fast_max(H[i + i * n], 1e-9 * scale) + 1e-14 * scale +
+                            mpct_fast_floor(g[i], H[i + i * n], hi[i] - lo[i]);
                 predicted = mpct_fast_box_qp(n, H, Bd, g, dl, du, d, qg, s, dt, Bdt, mark, Hff, free_idx, w);
                 if (predicted < 0) { /* not positive definite to working precision */
                     lambda = mpct_fast_max(lambda * 10, 1e-6);
