@@ -375,12 +375,14 @@ static double mpct_fast_wall(double gd, double dBd, double P1, double dP1, doubl
    sizeable against J's curvature (on that cell's first cold solve an absolute damping of 0.5
    reproduces Ipopt's first step: 33.4 long in the max norm against its 34.3, J 22,615 at a
    quarter of it against its 22,622). The floor vanishes as g does on free variables (so the local
-   convergence is Gauss-Newton's), and a variable its bound holds is not moved by the QP.
-   Measured (a range of 1/4 to 1 gave the same grid): in the solver grid's N_pred 5, n_ctr 5,
-   n_steps 5 cell at max_iter 5, 3348 against 4432 before (Ipopt 3540), the first cold solve
-   19,961 before; within 5 % of Ipopt in 12 of 12 cells at max_iter 5 (11 before); the 720 cold
-   starts at or below Ipopt in 92.0 % of the cases, 91.8 to 92.7 % over four draws (90.8 to
-   92.8 % before). */
+   convergence is Gauss-Newton's), and a variable its bound holds is not moved by the QP; the
+   caller also scales it down as lambda falls, so that a variable whose descent runs straight to
+   a bound is not held to half a range per step for long. Measured (a quarter to a whole range
+   gave the same grid): in the solver grid's N_pred 5, n_ctr 5, n_steps 5 cell at max_iter 5,
+   3348 against 4432 before (Ipopt 3540); within 5 % of Ipopt in 12 of 12 cells at max_iter 5
+   (11 before); the 720 cold starts at or below Ipopt in 92.2 % of the cases, 91.8 to 92.7 %
+   over four draws (90.8 to 92.8 % before; 91.8 to 92.7 % without the relaxation). */
+#define MPCT_FAST_LAMBDA0 1e-3 /* the damping a solve starts with */
 static double mpct_fast_floor(double g, double Hii, double range)
 {
     return range > 0.0 ? mpct_fast_max(0.0, 2.0 * fabs(g) / range - Hii) : 0.0; /* a fixed variable never moves */
@@ -409,7 +411,7 @@ MPCT_FAST_API mpct_fast_status mpct_fast_solve(const mpct_fast_problem* pb, int 
     double* H = mark + n;
     double* HTrial = H + nn;
     double* Hff = HTrial + nn;
-    double lambda = 1e-3; /* Levenberg-Marquardt damping, per solve */
+    double lambda = MPCT_FAST_LAMBDA0; /* Levenberg-Marquardt damping, per solve */
     double J, bestJ, Jt;
     int i, fuseFirstTrial = 1, derivativesAtZc = 1;
     mpct_fast_status status = MPCT_FAST_MAX_ITERATIONS;
@@ -498,11 +500,13 @@ MPCT_FAST_API mpct_fast_status mpct_fast_solve(const mpct_fast_problem* pb, int 
                     d[i] *= cut;
                 predicted = -(frac * gd + 0.5 * frac * frac * dBd);
             } else {
-                /* Marquardt's damping lambda H_ii, at least what keeps each variable's own
-                   Newton step |g_i| / (H_ii + B_i) within half its range (mpct_fast_floor). */
+                /* Marquardt's damping lambda H_ii, plus what keeps each variable's own Newton
+                   step |g_i| / (H_ii + B_i) within half its range (mpct_fast_floor), relaxed as
+                   lambda falls below its start: good predictions earn longer steps. */
+                const double relax = mpct_fast_min(1.0, lambda / MPCT_FAST_LAMBDA0);
                 for (i = 0; i < n; ++i)
                     Bd[i] = lambda * mpct_fast_max(H[i + i * n], 1e-9 * scale) + 1e-14 * scale +
-                            mpct_fast_floor(g[i], H[i + i * n], hi[i] - lo[i]);
+                            relax * mpct_fast_floor(g[i], H[i + i * n], hi[i] - lo[i]);
                 predicted = mpct_fast_box_qp(n, H, Bd, g, dl, du, d, qg, s, dt, Bdt, mark, Hff, free_idx, w);
                 if (predicted < 0) { /* not positive definite to working precision */
                     lambda = mpct_fast_max(lambda * 10, 1e-6);

@@ -214,3 +214,33 @@ TEST(FastSolverLineSearch, APoorlyPredictedFullStepIsComparedWithTheHalfStep)
         EXPECT_EQ(work.cost_evaluations, s < 0.6 ? 2 : 1) << "s = " << s;
     }
 }
+
+// The damping's floor: a variable steps at most half its range per iteration. J = (z - 8)^2 on
+// [-10, 10] (an exact model, s = 1) from the lower bound: the Newton step (18) would end at the
+// minimum; with the floor B = 2 |g| / 20 - H = 1.6 it is 36 / (2 + 1.6 + lambda 2), just under 10.
+// That costs this one-variable case an iteration: the floor is for cold starts, where a variable
+// of little curvature would otherwise swing across its box. It relaxes as lambda falls after
+// good steps (and is 0 once |g| is below H times half the range), so the solve still converges
+// as Gauss-Newton does.
+TEST(FastSolverDamping, EachVariableStepsAtMostHalfItsRange)
+{
+    Parabola p{8.0, 1.0};
+    const mpct_fast_problem problem{parabolaEvaluate, parabolaCost, nullptr, &p};
+    const double lo = -10.0, hi = 10.0;
+    std::vector<double> memory(MPCT_FAST_MEMORY_DOUBLES(1));
+    int freeIdx[1];
+    const char* message = nullptr;
+    volatile int n = 1; // as above
+    double z = lo, J = 0.0;
+    mpct_fast_work work{};
+    EXPECT_EQ(mpct_fast_solve(&problem, n, &lo, &hi, &z, &J, 1, 1e-12, memory.data(), freeIdx, &work, &message),
+              MPCT_FAST_MAX_ITERATIONS)
+        << message;
+    EXPECT_NEAR(z, lo + 36.0 / (2.0 + 1.6 + 1e-3 * 2.0), 1e-9);
+    z = lo;
+    EXPECT_EQ(mpct_fast_solve(&problem, n, &lo, &hi, &z, &J, 20, 1e-10, memory.data(), freeIdx, &work, &message),
+              MPCT_FAST_CONVERGED)
+        << message;
+    EXPECT_NEAR(z, 8.0, 1e-9);
+    EXPECT_LE(work.iterations, 4);
+}

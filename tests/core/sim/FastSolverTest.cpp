@@ -105,6 +105,31 @@ TEST(FastSolver, EqualOrBetterCostAtEqualIterationLimits)
     EXPECT_GE(10 * better, 9 * total) << better << " of " << total;
 }
 
+// The cold solve that decided the solver grid's N_pred 5, n_ctr 5, n_steps 5 cell at max_iter 5
+// (bench/SolverGrid.cpp: its first scenario's first update): every full step ran into the state
+// constraints' penalty walls, and the fast solver ended at 19,961 against Ipopt's 11,815 until
+// each variable's damping had its floor (half a range per step); now it ends below (10,738).
+TEST(FastSolver, TheGridsShortHorizonColdSolveAtFiveIterations)
+{
+    test::SolveCase c;
+    c.model = test::example("pvtol.toml");
+    c.pi.kappa = 5;
+    c.pi.mu_d = 1.0; // n_steps 5
+    c.pi.N_pred = 5;
+    c.pi.n_ctr = 5;
+    c.pi.rho_f = 10;
+    c.pi.rho_cstr = 1e5;
+    const Scenario sc = drawScenarios(c.model->model().problem(), 42, 3).at(0);
+    c.x0 = sc.x0;
+    c.p = sc.p;
+    c.q = sc.q;
+    c.z0 = Ocp(c.model, c.pi).initialGuess();
+    test::ColdStartComparison compare;
+    const auto pair = compare.solve(c, 5);
+    EXPECT_GT(pair.ipopt.cost, 11000); // the case is the hard one it was
+    EXPECT_LE(pair.fast.cost, 1.05 * pair.ipopt.cost) << pair.fast.cost << " against " << pair.ipopt.cost;
+}
+
 // The last iteration the limit allows evaluates J only: derivatives at its point would serve
 // nothing but the convergence test. So a solve of max_iter k that uses all k evaluates the
 // derivatives at most 2k - 1 times (the start, then once or twice per earlier iteration), and
