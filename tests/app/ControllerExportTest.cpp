@@ -226,7 +226,9 @@ TEST(ControllerExport, PvtolReplaysTheStudysTrajectoriesBitForBit)
     expectSelfContained(dir);
 
     // A second architecture: cross-compiled for 64-bit ARM, run under qemu (tools/packages.txt
-    // installs both); libm may round differently in the last bits, so u(k) agrees to 1e-9.
+    // installs both). PVTOL's sweeps call no libm function (sin and cos are expr/mpct_math.h's,
+    // inline in the text; sqrt is correctly rounded everywhere), so the replay is the host's bit
+    // for bit: every number printed with 17 digits, the states too.
     std::string log;
     ASSERT_EQ(shell("aarch64-linux-gnu-gcc -std=c99 -pedantic -Wall -Werror -O2 -ffp-contract=off -static -o " + dir +
                         "/replay-aarch64 " + dir + "/replay.c " + dir + "/mpct_controller.c -lm",
@@ -241,11 +243,8 @@ TEST(ControllerExport, PvtolReplaysTheStudysTrajectoriesBitForBit)
         const auto h = readCsv(host), a = readCsv(arm);
         ASSERT_EQ(h.size(), a.size());
         for (size_t k = 0; k < h.size(); ++k)
-            for (const std::string col : {"u0", "u1", "cost"}) {
-                const double x = std::strtod(h[k].at(col).c_str(), nullptr),
-                             y = std::strtod(a[k].at(col).c_str(), nullptr);
-                EXPECT_LE(std::fabs(x - y), 1e-9 * std::max(1.0, std::fabs(x))) << col << " at update " << k;
-            }
+            for (const std::string col : {"x0", "x2", "x5", "u0", "u1", "cost", "iterations"})
+                EXPECT_EQ(h[k].at(col), a[k].at(col)) << col << " at update " << k;
     }
     // The README states the setting and the certificate.
     std::string readme;
