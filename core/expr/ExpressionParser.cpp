@@ -64,7 +64,10 @@ std::string describe(const Token& t)
 {
     if (t.kind == Tok::End)
         return "end of expression";
-    return "'" + shortened(t.text) + "'";
+    std::string quoted = "'"; // appended, not "'" + ...: GCC 12 warns about that (-Wrestrict)
+    quoted += shortened(t.text);
+    quoted += '\'';
+    return quoted;
 }
 
 class Lexer {

@@ -152,9 +152,12 @@ void replayStudy(const std::string& project, long sid, std::vector<std::string>*
         const int nu = static_cast<int>(r.u.front().size());
         for (size_t k = 0; k < rows.size(); ++k) {
             const std::vector<double>& u = r.u[k * static_cast<size_t>(c.pi.kappa)];
-            for (int j = 0; j < nu; ++j)
-                ASSERT_EQ(std::strtod(rows[k].at("u" + std::to_string(j)).c_str(), nullptr), u[static_cast<size_t>(j)])
-                    << "scenario " << t.scenario << ", update " << k << ", u" << j;
+            for (int j = 0; j < nu; ++j) {
+                std::string column = "u"; // appended, not "u" + ...: GCC 12 warns about that (-Wrestrict)
+                column += std::to_string(j);
+                ASSERT_EQ(std::strtod(rows[k].at(column).c_str(), nullptr), u[static_cast<size_t>(j)])
+                    << "scenario " << t.scenario << ", update " << k << ", " << column;
+            }
             EXPECT_EQ(std::stoi(rows[k].at("iterations")), r.iterations[k]) << "update " << k;
             EXPECT_EQ(std::strtod(rows[k].at("cost").c_str(), nullptr), r.Jol[k]) << "update " << k;
             EXPECT_EQ(std::stoi(rows[k].at("loop")), t.scenario);

@@ -92,8 +92,11 @@ TEST(DamagedProject, EveryDamageIsRefusedNamingTheTableAndTheRow)
     const std::string good = goodProject();
     ASSERT_FALSE(exists(good + "-wal"));
     std::string x32 = "[";
-    for (int i = 0; i < 32; ++i)
-        x32 += (i ? "," : "") + std::to_string(i);
+    for (int i = 0; i < 32; ++i) {
+        if (i)
+            x32 += ",";
+        x32 += std::to_string(i);
+    }
     x32 += "]";
     const std::string pvtol = slurp(example("pvtol.toml"));
     const std::string nested = std::string(5000, '(') + "y" + std::string(5000, ')');
