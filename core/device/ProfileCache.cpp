@@ -3,6 +3,7 @@
 #include "base/Machine.h"
 #include "device/ProfileFile.h"
 #include "ocp/OcpModel.h"
+#include "ocp/OcpNative.h"
 #include "solver/FastSolverSource.h"
 
 #include <cstdio>
@@ -11,9 +12,10 @@ namespace mpct {
 
 std::string cachedProfilePath(const std::string& modelHash, SolverKind solver)
 {
-    // What the fast solver does per counted unit changes with its code (its box QP, say), so a
-    // profile fitted to another build of it would mis-charge: its source text is in the key.
-    std::string key = machineSignature();
+    // What a counted unit costs changes with the code that does it: the fast solver's (its box
+    // QP, say) and the evaluations' (the inline sin and cos made a PVTOL evaluation a fifth
+    // cheaper), so a profile fitted to another build would mis-charge: their text is in the key.
+    std::string key = machineSignature() + NativeKernels::modelIndependentSource();
     if (solver == SolverKind::Fast)
         key += std::string(fastSolverHeaderText()) + fastSolverSourceText();
     char machine[17];

@@ -431,6 +431,8 @@ std::string NativeKernels::source(const Model& m)
     return text + kSweeps;
 }
 
+std::string NativeKernels::modelIndependentSource() { return std::string(kCPrelude) + kSweeps; }
+
 int NativeKernels::instructions(const Model& m)
 {
     int n = 0;

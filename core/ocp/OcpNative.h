@@ -39,6 +39,9 @@ public:
 
     /// The C source for `model`.
     static std::string source(const Model& model);
+    /// The part of every model's source that does not depend on the model: the sweeps' loops
+    /// and the math prelude (expr/mpct_math.h). What an evaluation costs changes with it.
+    static std::string modelIndependentSource();
     /// Instructions of the model's tapes the generated code holds.
     static int instructions(const Model& model);
     /// Larger models run interpreted (the same bits): GCC takes about 2 s for this many, and its
