@@ -369,7 +369,8 @@ void addStudyCommand(CLI::App& app, int& exitCode, const Launch& launch)
                     "phase 2 runs: batches (every survivor on batch 1, then on batch 2, ..., as in the paper) | "
                     "learned (waves of " +
                         std::to_string(kLearnedWave) +
-                        " settings, the likeliest to fail first, each wave running first the batches that excluded "
+                        " settings or one per worker, the likeliest to fail first, each wave running first the batches "
+                        "that excluded "
                         "the most settings so far: the same certified set, less work on the settings that fail)")
         ->capture_default_str();
     cmd->add_flag("--nominal-model", a->nominal, "controllers use nominal p, plants the scenario's p");

@@ -70,6 +70,8 @@ class MpiExecutor final : public Executor {
 public:
     MpiExecutor(int ranks, MpiTraffic& traffic) : m_inFlight(static_cast<size_t>(ranks)), m_traffic(traffic) {}
 
+    int workers() const override { return static_cast<int>(m_inFlight.size()) - 1; } // rank 0 hands out
+
     ~MpiExecutor() override
     {
         // Outcomes still owed (a cancelled or failed round) are received and dropped, so that

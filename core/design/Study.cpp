@@ -628,7 +628,8 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
         if (obs)
             obs->batchFinished(static_cast<int>(b), res.excludedAfterBatch[b]);
     };
-    const size_t wave = learnedOrder ? static_cast<size_t>(kLearnedWave) : std::max<size_t>(1, pending.size());
+    const size_t wave = learnedOrder ? static_cast<size_t>(std::max(kLearnedWave, executor.workers()))
+                                     : std::max<size_t>(1, pending.size());
     const int rounds = static_cast<int>((pending.size() + wave - 1) / wave) * (o.nBatches - 1);
     int roundsDone = 0;
     bool firstWave = true;

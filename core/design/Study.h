@@ -64,8 +64,10 @@ struct EnumNames<WorkOrder> {
     static constexpr std::pair<WorkOrder, const char*> names[] = {{WorkOrder::Batches, "batches"},
                                                                   {WorkOrder::Learned, "learned"}};
 };
-/// Settings per wave of the learned order: a wave is what runs at once, so it bounds the
-/// parallelism (enough for a few workers), and the smaller it is, the more later waves learn.
+/// Settings per wave of the learned order, at least: a wave is what runs at once, so it bounds the
+/// parallelism, and the smaller it is, the more later waves learn. An executor with more workers
+/// gets waves of one setting per worker (Executor::workers), so none idles; its decisions then
+/// differ from a smaller one's, its answer does not.
 constexpr int kLearnedWave = 8;
 
 /// How large a study may be: far beyond what runs in a day, small enough to fit in memory.
@@ -181,6 +183,8 @@ public:
     virtual void run(const std::vector<EvalRequest>& requests,
                      const std::function<void(size_t, const BatchEvaluation&)>& done,
                      const std::function<bool()>& cancelled) = 0;
+    /// How many requests it evaluates at once (the learned order's waves are at least this large).
+    virtual int workers() const { return 1; }
 };
 
 /// One evaluator, one request after the other.

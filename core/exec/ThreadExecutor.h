@@ -17,6 +17,7 @@ public:
     ThreadExecutor(int threads, const std::function<std::unique_ptr<Evaluator>()>& make);
     void run(const std::vector<EvalRequest>& requests, const std::function<void(size_t, const BatchEvaluation&)>& done,
              const std::function<bool()>& cancelled) override;
+    int workers() const override { return static_cast<int>(m_evaluators.size()); }
 
 private:
     std::vector<std::unique_ptr<Evaluator>> m_evaluators;

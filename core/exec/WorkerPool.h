@@ -27,6 +27,7 @@ public:
              const std::function<bool()>& cancelled) override;
 
     int size() const { return static_cast<int>(m_workers.size()); }
+    int workers() const override { return size(); }
 
 private:
     struct Worker {

@@ -4,8 +4,9 @@
 /// box-constrained OCPs of this tool (a few dozen variables).
 ///
 /// Iteration: evaluate J, its exact gradient and the Gauss-Newton Hessian H at z; minimise the
-/// damped model g'd + d'(H + B)d / 2 over the box exactly, B = lambda diag(H) but at least what keeps
-/// each variable's own Newton step within half its range (a small box QP by
+/// damped model g'd + d'(H + B)d / 2 over the box exactly, B = lambda diag(H) plus what keeps each
+/// variable's own Newton step within half its range while lambda is at its start (less as it
+/// falls; a small box QP by
 /// Bertsekas' projected Newton method, no evaluation of J), so the step is feasible and its
 /// predicted decrease is the model's own; a rejected trial is cut back along the same step
 /// (backtracking, as Ipopt's line search does: first to where the penalty wall it ran into

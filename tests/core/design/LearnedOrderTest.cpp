@@ -60,6 +60,23 @@ StudyResult run(StudyOptions o, const std::vector<Sigma>& sigmas, Fake& fake, Wo
     return runStudy(o, sigmas, ex, cache ? *cache : own, obs);
 }
 
+/// A serial executor that says it has `n` workers, and notes the largest round of phase 2 (the
+/// batches after A0) it was given.
+struct Wide final : Executor {
+    Wide(Evaluator& e, int n) : serial(e), n(n) {}
+    void run(const std::vector<EvalRequest>& requests, const std::function<void(size_t, const BatchEvaluation&)>& done,
+             const std::function<bool()>& cancelled) override
+    {
+        if (!requests.empty() && requests.front().batch > 0)
+            largestPhaseTwoRound = std::max(largestPhaseTwoRound, requests.size());
+        serial.run(requests, done, cancelled);
+    }
+    int workers() const override { return n; }
+    SerialExecutor serial;
+    int n;
+    size_t largestPhaseTwoRound = 0;
+};
+
 /// The settings certified, and how, must not depend on the order of the work.
 void expectSameAnswer(const StudyResult& paper, const StudyResult& learned)
 {
@@ -250,6 +267,53 @@ TEST(LearnedOrder, SameCertifiedSetAndTheClosedLoopsAHandCountSaves)
                 batches.insert(r.batch);
         EXPECT_EQ(batches, (std::set<int>{1, 2, 3, 4, 5, 6})) << "candidate " << c->index;
     }
+}
+
+TEST(LearnedOrder, MoreWorkersThanAWaveGetWavesOfOneSettingEach)
+{
+    // The hand-count study above on an executor of 16 workers: waves of 16 (not 8) keep them all
+    // busy. The first wave, candidates 0-15, runs the batches in order and loses 1, 4, 7, 10 and 13
+    // at batch 5; the second, 16-19, runs batch 5 first: 16 and 19 fail after 3 closed loops
+    // instead of 19. The answer is the paper order's.
+    std::vector<Sigma> sigmas;
+    for (int j = 0; j < 20; ++j) {
+        Sigma s;
+        s.fill(1);
+        s[kRhoF] = j + 1;
+        sigmas.push_back(s);
+    }
+    Fake fake;
+    fake.decide = [&](const DesignVector& pi, int b, int s) {
+        bool failing = false;
+        for (int j = 1; j < 20; j += 3)
+            failing = failing || std::fabs(pi.rho_f - std::pow(0.5, j + 1)) < 1e-15;
+        ScenarioOutcome o = ok(0.1 * (b + 1) + 1e-3 * s + pi.rho_f / 3.0);
+        o.realTime = pi.kappa >= 5;
+        o.constraints = !(failing && b == 5 && s == 2);
+        return o;
+    };
+    StudyOptions o;
+    o.nTrials = 20;
+    o.nBatches = 7;
+    o.batchSize = 4;
+    o.eps = 0.1;
+    o.bounds.rhoFMin = 0.0;
+    o.bounds.rhoFMax = 1.0;
+    const StudyResult paper = run(o, sigmas, fake, WorkOrder::Batches);
+    o.workOrder = WorkOrder::Learned;
+    Wide wide(fake, 16);
+    EvaluationCache cache;
+    const StudyResult learned = runStudy(o, sigmas, wide, cache, nullptr);
+    expectSameAnswer(paper, learned);
+    EXPECT_EQ(wide.largestPhaseTwoRound, 16u);
+    EXPECT_EQ(paper.closedLoopsRun - learned.closedLoopsRun, 2 * 16);
+    // Fewer workers than kLearnedWave: waves of 8, as on one worker (the hand count above).
+    Wide narrow(fake, 2);
+    EvaluationCache other;
+    const StudyResult eight = runStudy(o, sigmas, narrow, other, nullptr);
+    expectSameAnswer(paper, eight);
+    EXPECT_EQ(narrow.largestPhaseTwoRound, static_cast<size_t>(kLearnedWave));
+    EXPECT_EQ(paper.closedLoopsRun - eight.closedLoopsRun, 4 * 16);
 }
 
 TEST(LearnedOrder, RandomFailuresGiveTheSameAnswerAndAResumeTheSameWork)
