@@ -60,6 +60,39 @@ StudyResult run(StudyOptions o, const std::vector<Sigma>& sigmas, Fake& fake, Wo
     return runStudy(o, sigmas, ex, cache ? *cache : own, obs);
 }
 
+/// Twenty candidates that differ only in sigma_rho_f (rho_f = alpha^(j+1)); real time iff
+/// kappa >= 5, so alpha_hat = 0.5 for all (the PhaseTwo bookkeeping test's construction).
+/// Candidate j fails a constraint in batch 5, scenario 2, when j % 3 == 1: seven of them.
+struct HandCount {
+    std::vector<Sigma> sigmas;
+    StudyOptions options;
+    std::function<ScenarioOutcome(const DesignVector&, int, int)> decide = [](const DesignVector& pi, int b, int s) {
+        bool failing = false;
+        for (int j = 1; j < 20; j += 3)
+            failing = failing || std::fabs(pi.rho_f - std::pow(0.5, j + 1)) < 1e-15;
+        // Costs whose sum depends on the order of the additions.
+        ScenarioOutcome o = ok(0.1 * (b + 1) + 1e-3 * s + pi.rho_f / 3.0);
+        o.realTime = pi.kappa >= 5;
+        o.constraints = !(failing && b == 5 && s == 2);
+        return o;
+    };
+    HandCount()
+    {
+        for (int j = 0; j < 20; ++j) {
+            Sigma s;
+            s.fill(1);
+            s[kRhoF] = j + 1;
+            sigmas.push_back(s);
+        }
+        options.nTrials = 20;
+        options.nBatches = 7;
+        options.batchSize = 4;
+        options.eps = 0.1;
+        options.bounds.rhoFMin = 0.0;
+        options.bounds.rhoFMax = 1.0;
+    }
+};
+
 /// A serial executor that says it has `n` workers, and notes the largest round of phase 2 (the
 /// batches after A0) it was given.
 struct Wide final : Executor {
@@ -210,37 +243,11 @@ TEST(LearnedOrder, TheClosestCallIsTheLargestMarginByHand)
 
 TEST(LearnedOrder, SameCertifiedSetAndTheClosedLoopsAHandCountSaves)
 {
-    // Twenty candidates that differ only in sigma_rho_f (rho_f = alpha^(j+1)); real time iff
-    // kappa >= 5, so alpha_hat = 0.5 for all (the PhaseTwo bookkeeping test's construction).
-    // Candidate j fails a constraint in batch 5, scenario 2, when j % 3 == 1: seven of them.
-    std::vector<Sigma> sigmas;
-    for (int j = 0; j < 20; ++j) {
-        Sigma s;
-        s.fill(1);
-        s[kRhoF] = j + 1;
-        sigmas.push_back(s);
-    }
-    auto failing = [](const DesignVector& pi) {
-        for (int j = 1; j < 20; j += 3)
-            if (std::fabs(pi.rho_f - std::pow(0.5, j + 1)) < 1e-15)
-                return true;
-        return false;
-    };
+    const HandCount study;
+    const std::vector<Sigma>& sigmas = study.sigmas;
+    const StudyOptions& o = study.options;
     Fake fake;
-    fake.decide = [&](const DesignVector& pi, int b, int s) {
-        // Costs whose sum depends on the order of the additions.
-        ScenarioOutcome o = ok(0.1 * (b + 1) + 1e-3 * s + pi.rho_f / 3.0);
-        o.realTime = pi.kappa >= 5;
-        o.constraints = !(failing(pi) && b == 5 && s == 2);
-        return o;
-    };
-    StudyOptions o;
-    o.nTrials = 20;
-    o.nBatches = 7;
-    o.batchSize = 4;
-    o.eps = 0.1;
-    o.bounds.rhoFMin = 0.0;
-    o.bounds.rhoFMax = 1.0;
+    fake.decide = study.decide;
     const StudyResult paper = run(o, sigmas, fake, WorkOrder::Batches);
     fake.calls.clear();
     const StudyResult learned = run(o, sigmas, fake, WorkOrder::Learned);
@@ -275,30 +282,11 @@ TEST(LearnedOrder, MoreWorkersThanAWaveGetWavesOfOneSettingEach)
     // busy. The first wave, candidates 0-15, runs the batches in order and loses 1, 4, 7, 10 and 13
     // at batch 5; the second, 16-19, runs batch 5 first: 16 and 19 fail after 3 closed loops
     // instead of 19. The answer is the paper order's.
-    std::vector<Sigma> sigmas;
-    for (int j = 0; j < 20; ++j) {
-        Sigma s;
-        s.fill(1);
-        s[kRhoF] = j + 1;
-        sigmas.push_back(s);
-    }
+    const HandCount study;
+    const std::vector<Sigma>& sigmas = study.sigmas;
+    StudyOptions o = study.options;
     Fake fake;
-    fake.decide = [&](const DesignVector& pi, int b, int s) {
-        bool failing = false;
-        for (int j = 1; j < 20; j += 3)
-            failing = failing || std::fabs(pi.rho_f - std::pow(0.5, j + 1)) < 1e-15;
-        ScenarioOutcome o = ok(0.1 * (b + 1) + 1e-3 * s + pi.rho_f / 3.0);
-        o.realTime = pi.kappa >= 5;
-        o.constraints = !(failing && b == 5 && s == 2);
-        return o;
-    };
-    StudyOptions o;
-    o.nTrials = 20;
-    o.nBatches = 7;
-    o.batchSize = 4;
-    o.eps = 0.1;
-    o.bounds.rhoFMin = 0.0;
-    o.bounds.rhoFMax = 1.0;
+    fake.decide = study.decide;
     const StudyResult paper = run(o, sigmas, fake, WorkOrder::Batches);
     o.workOrder = WorkOrder::Learned;
     Wide wide(fake, 16);
