@@ -119,8 +119,9 @@ void expectSameAnswer(const StudyResult& paper, const StudyResult& learned)
         const Candidate& a = paper.candidates[i];
         const Candidate& b = learned.candidates[i];
         EXPECT_EQ(a.status, b.status) << "candidate " << i;
-        if (a.status == Candidate::Status::Admissible)
+        if (a.status == Candidate::Status::Admissible) {
             EXPECT_EQ(a, b) << "candidate " << i; // bit for bit: sums in batch order either way
+        }
     }
     EXPECT_EQ(paper.certifiedEta, learned.certifiedEta);
 }
@@ -177,10 +178,12 @@ TEST(FailureClassifier, SeparableVerdictsRankByTheSeparatingFeature)
         const double p = k.probability(f);
         EXPECT_GT(p, previous) << "margin " << f.x[7];
         previous = p;
-        if (i <= 8)
+        if (i <= 8) {
             EXPECT_LT(p, 0.5);
-        if (i >= 12)
+        }
+        if (i >= 12) {
             EXPECT_GT(p, 0.5);
+        }
     }
 }
 
