@@ -37,7 +37,7 @@ ScenarioOutcome ScenarioOutcome::from(const ClosedLoopResult& r)
 bool BatchEvaluation::allRealTime() const
 {
     for (const auto& s : scenarios)
-        if (!s.realTime || s.failed)
+        if (stopsAfter(EvalMode::RealTime, s))
             return false;
     return !scenarios.empty();
 }

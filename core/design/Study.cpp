@@ -286,7 +286,7 @@ void reaggregate(Candidate& c, const Candidate& from, const std::vector<const Ba
 int firstNotRealTime(const BatchEvaluation& e)
 {
     for (size_t i = 0; i < e.scenarios.size(); ++i)
-        if (!e.scenarios[i].realTime || e.scenarios[i].failed)
+        if (stopsAfter(EvalMode::RealTime, e.scenarios[i]))
             return static_cast<int>(i);
     return -1;
 }
