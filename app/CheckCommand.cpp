@@ -4,6 +4,7 @@
 #include "ocp/OcpModel.h"
 #include "ocp/OcpNative.h"
 #include "problem/ProblemReader.h"
+#include "sim/ClosedLoop.h"
 
 #include <cstdio>
 #include <iostream>
@@ -48,6 +49,10 @@ int runCheck(const std::string& file, bool listing, bool nativeSource)
         std::cout << "  p: " << join(p.p) << "\n";
     if (!p.q.empty())
         std::cout << "  q: " << join(p.q) << "\n";
+    // What the long-run certificate will ask of every closed loop (the dwell defaults to the
+    // study's window T, which the document does not know).
+    std::cout << "  settle: " << describeSettle(p, 0.0) << ", by T_max = " << p.settleTMax() << " s"
+              << (p.settle.tMax ? "" : " (500 tau)") << "\n";
     std::cout << "  instructions per function:\n";
     const std::pair<const char*, const Tape*> functions[] = {
         {"f", &m->dynamics()},       {"f, df/dx, df/du", &m->dynamicsJacobian()},

@@ -29,10 +29,12 @@ struct SimulateArgs {
     std::uint64_t scenarioSeed = 1;
     std::vector<double> x0, p, q;
     double T = 0.5, devAcc = 1.0, gamma = 0.98, cMax = 0.1;
-    std::string clock; ///< empty: cpu, or model with --device
+    std::string horizon = toString(recommendedStudyOptions().eval.sim.horizon);
+    double duration = 0.0; ///< s, 0: what the verdicts cover
+    std::string clock;     ///< empty: cpu, or model with --device
     std::string device;
     std::string hessian = "gauss-newton";
-    std::string solver = "ipopt";
+    std::string solver = toString(recommendedStudyOptions().eval.solverKind);
     bool nominal = false;
     std::string out;
     std::string from; ///< a project file or an exported setting (JSON)
@@ -109,6 +111,7 @@ FromSetting readFrom(const SimulateArgs& a)
     f.sim.gamma = e.conditions.gamma;
     f.sim.cMax = e.conditions.cMax;
     f.sim.nominalModel = e.controller.nominalModel;
+    f.sim.horizon = e.conditions.horizon;
     f.eval.clock = e.conditions.clock;
     f.problemHash = e.problemHash;
     f.note =
@@ -117,6 +120,13 @@ FromSetting readFrom(const SimulateArgs& a)
         f.note += "; it was certified on the device " + e.controller.device +
                   ": give that profile with --device to model the same solve times";
     return f;
+}
+
+std::string shortNum(double v)
+{
+    std::ostringstream os;
+    os << std::setprecision(4) << v;
+    return os.str();
 }
 
 std::string vec(const std::vector<double>& v)
@@ -266,18 +276,32 @@ int runSimulate(const SimulateArgs& a)
         opt.cMax = a.cMax;
     if (!from || given("--nominal-model"))
         opt.nominalModel = a.nominal;
+    opt.duration = a.duration;
+    try {
+        if (!from || given("--horizon"))
+            opt.horizon = parseEnum<Horizon>(a.horizon);
+        checkHorizon(prob, opt);
+    } catch (const std::exception& e) {
+        std::cerr << "mpctuner simulate: " << e.what() << "\n";
+        return 2;
+    }
 
     ClosedLoopResult r = simulate(model, pi, sc, opt, *solver, *clock, so);
 
     const double tau = prob.tau;
     std::cout << std::setprecision(4);
-    std::cout << prob.name << " closed loop, T = " << opt.T << " s, clock " << toString(r.clock) << ", solver "
-              << toString(solver->kind()) << " (" << toString(so.hessian) << ")\n";
+    std::cout << prob.name << " closed loop, "
+              << (opt.horizon == Horizon::LongRun
+                      ? "long run (window T = " + shortNum(opt.T) + " s, T_max = " + shortNum(prob.settleTMax()) + " s)"
+                      : "T = " + shortNum(opt.T) + " s")
+              << ", clock " << toString(r.clock) << ", solver " << toString(solver->kind()) << " ("
+              << toString(so.hessian) << ")\n";
     if (device)
         std::cout << "device: " << device->summary() << "; solve times modelled\n";
     std::cout << "setting: " << pi.str() << "\n";
     std::cout << "  tau_u = " << pi.tauU(tau) << " s, n_steps = " << pi.nSteps() << ", T_pred = " << pi.tPred(tau)
-              << " s, m = " << r.m << " updates, budget dev_acc*tau_u = " << r.budget * 1e3 << " ms\n";
+              << " s, m = " << r.m << " updates" << (opt.horizon == Horizon::LongRun ? " run" : "")
+              << ", budget dev_acc*tau_u = " << r.budget * 1e3 << " ms\n";
     std::cout << "scenario: x0 = " << vec(sc.x0) << "\n          p = " << vec(sc.p) << "\n          q = " << vec(sc.q)
               << (opt.nominalModel ? "  (controller uses nominal p)" : "") << "\n";
     double tmax = 0, tsum = 0;
@@ -292,12 +316,22 @@ int runSimulate(const SimulateArgs& a)
                   << static_cast<double>(itSum) / r.tSolver.size() << " iterations per update\n";
     std::cout << "indicators: C_RT = " << r.cRT << ", C_gamma = " << r.cGamma << ", C_cstr = " << r.cCstr
               << ", closed-loop cost = " << r.cost << "\n";
-    auto verdict = [](bool ok) { return ok ? "ok" : "FAILED"; };
+    // A verdict the loop did not get far enough to establish is not said to hold.
+    const bool ran = !r.failed && !r.truncated;
+    auto verdict = [&](bool ok) { return !ok ? "FAILED" : ran ? "ok" : "not established"; };
     std::cout << "verdicts: real time " << verdict(r.realTime) << ", constraints " << verdict(r.constraints)
               << " (c_max = " << opt.cMax << "), contraction " << verdict(r.contraction) << " (gamma = " << opt.gamma
-              << ")\n";
+              << (opt.horizon == Horizon::LongRun ? ", the first window" : "") << ")";
+    if (opt.horizon == Horizon::LongRun)
+        std::cout << ", settles "
+                  << (r.settles ? "ok (at t = " + shortNum(r.tSettle) + " s: " + describeSettle(prob, opt.T) + ")"
+                      : r.failedCondition() == Condition::Settle ? std::string("FAILED")
+                                                                 : std::string("not established"));
+    std::cout << "\n";
     if (r.failed)
         std::cout << "failure: " << r.failure << "\n";
+    else if (!r.detail.empty())
+        std::cout << conditionWords(r.failedCondition()) << ": " << r.detail << "\n";
     if (!r.x.empty())
         std::cout << "final state: " << vec(r.x.back()) << " at t = " << r.t.back() << " s\n";
     std::cout << (r.success() ? "=> the setting succeeds on this scenario\n"
@@ -331,7 +365,13 @@ void addSimulateCommand(CLI::App& app, int& exitCode)
     cmd->add_option("--x0", a->x0, "initial state (overrides the drawn one)")->delimiter(',');
     cmd->add_option("--p", a->p, "plant parameters (override)")->delimiter(',');
     cmd->add_option("--q", a->q, "task parameters (override)")->delimiter(',');
-    cmd->add_option("--T", a->T, "scenario duration [s]")->capture_default_str();
+    cmd->add_option("--T", a->T, "s: the contraction window (long run), the scenario duration (--horizon window)")
+        ->capture_default_str();
+    cmd->add_option("--horizon", a->horizon,
+                    "long-run (until the loop settles, by the problem's T_max) | window (the paper's: T)")
+        ->capture_default_str();
+    cmd->add_option("--duration", a->duration,
+                    "s: simulate on to this time past what the verdicts cover (the trajectories only)");
     cmd->add_option("--dev-acc", a->devAcc, "target device speed-up over this machine")->capture_default_str();
     cmd->add_option("--gamma", a->gamma, "contraction rate")->capture_default_str();
     cmd->add_option("--c-max", a->cMax, "allowed constraint violation")->capture_default_str();
@@ -343,8 +383,8 @@ void addSimulateCommand(CLI::App& app, int& exitCode)
     cmd->add_flag("--nominal-model", a->nominal, "controller uses nominal p, plant the scenario's p");
     cmd->add_option("--out", a->out, "write trajectories as CSV");
     cmd->callback([a, cmd, &exitCode] {
-        for (const char* o :
-             {"--T", "--dev-acc", "--gamma", "--c-max", "--clock", "--hessian", "--solver", "--nominal-model"})
+        for (const char* o : {"--T", "--dev-acc", "--gamma", "--c-max", "--clock", "--hessian", "--solver",
+                              "--nominal-model", "--horizon"})
             if (cmd->count(o) > 0)
                 a->given.insert(o);
         exitCode = runSimulate(*a);

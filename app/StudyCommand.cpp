@@ -94,6 +94,7 @@ struct StudyArgs {
     std::string solver = toString(o.eval.solverKind);
     std::string alphaSearch = toString(o.alphaSearch);
     std::string workOrder = toString(o.workOrder);
+    std::string horizon = toString(o.eval.sim.horizon);
     bool paper = false;
     int jobs = 1;
     std::string json;
@@ -282,6 +283,8 @@ int runStudyCommand(StudyArgs& a, const Launch& launch)
         a.o.eval.solver.hessian = parseEnum<HessianMode>(a.hessian);
         a.o.alphaSearch = parseEnum<AlphaSearch>(a.alphaSearch);
         a.o.workOrder = parseEnum<WorkOrder>(a.workOrder);
+        a.o.eval.sim.horizon = parseEnum<Horizon>(a.horizon);
+        checkHorizon(*rr.problem, a.o.eval.sim);
         a.o.eval.solverKind = parseEnum<SolverKind>(a.solver);
         a.o.eval.sim.nominalModel = a.nominal;
         a.o.validate();
@@ -342,7 +345,13 @@ void addStudyCommand(CLI::App& app, int& exitCode, const Launch& launch)
     cmd->add_option("--dev-acc", o.eval.sim.devAcc, "target device speed-up over this machine")->capture_default_str();
     cmd->add_option("--gamma", o.eval.sim.gamma, "contraction rate")->capture_default_str();
     cmd->add_option("--c-max", o.eval.sim.cMax, "allowed constraint violation")->capture_default_str();
-    cmd->add_option("--T", o.eval.sim.T, "scenario duration [s]")->capture_default_str();
+    cmd->add_option("--T", o.eval.sim.T,
+                    "s: the contraction window (long run), the scenario duration (--horizon window)")
+        ->capture_default_str();
+    cmd->add_option("--horizon", a->horizon,
+                    "long-run (every closed loop runs until it settles, by the problem's [settle] T_max, with "
+                    "contraction on every window T until then) | window (the paper's: one window T)")
+        ->capture_default_str();
     cmd->add_option("--eps", o.eps, "alpha precision of the dichotomy")->capture_default_str();
     cmd->add_option("--seed", o.seed, "seed of the sigma sampling")->capture_default_str();
     cmd->add_option("--scenario-seed", o.scenarioSeed, "seed of the scenario batches")->capture_default_str();
@@ -354,8 +363,10 @@ void addStudyCommand(CLI::App& app, int& exitCode, const Launch& launch)
     cmd->add_option("--hessian", a->hessian, "gauss-newton | exact | limited-memory")->capture_default_str();
     cmd->add_option("--solver", a->solver, "ipopt (as in the paper) | fast (dense projected Newton, thread-safe)")
         ->capture_default_str();
-    cmd->add_flag("--paper", a->paper,
-                  "the paper's configuration (Sec. V): --solver ipopt --alpha-search realtime (options given win)");
+    cmd->add_flag(
+        "--paper", a->paper,
+        "the paper's configuration (Sec. V): --solver ipopt --alpha-search realtime --horizon window (options "
+        "given win)");
     cmd->add_option("--jobs", a->jobs, "worker processes (ipopt) or threads (fast)")->capture_default_str();
     cmd->add_flag("--sample-solver", o.sampleSolver,
                   "draw each candidate's solver (ipopt or fast) as a design component");
@@ -385,6 +396,8 @@ void addStudyCommand(CLI::App& app, int& exitCode, const Launch& launch)
                 a->solver = toString(p.eval.solverKind);
             if (cmd->count("--alpha-search") == 0)
                 a->alphaSearch = toString(p.alphaSearch);
+            if (cmd->count("--horizon") == 0)
+                a->horizon = toString(p.eval.sim.horizon);
         }
         exitCode = runStudyCommand(*a, launch);
     });

@@ -1,6 +1,7 @@
 #include "StudyReport.h"
 
 #include "codec/Codec.h"
+#include "design/Certificate.h"
 
 #include <nlohmann/json.hpp>
 
@@ -17,6 +18,38 @@ std::string fmt(const char* f, double v)
     std::snprintf(b, sizeof b, f, v);
     return b;
 }
+
+/// What to try when most candidates failed `why`.
+std::string remedy(Condition why, const StudyOptions& o)
+{
+    switch (why) {
+    case Condition::RealTime:
+        return "a faster target (a larger --dev-acc), a cheaper search space (smaller N_pred, max_iter or mu_d "
+               "bounds), or the fast solver";
+    case Condition::Constraints:
+        return std::string("larger rho_cstr bounds (--rho-cstr-min/max), a larger --c-max") +
+               (o.alphaSearch == AlphaSearch::RealTime ? ", or --alpha-search admissible" : "");
+    case Condition::Contraction:
+        return std::string(o.eval.sim.horizon == Horizon::LongRun
+                               ? "a longer window --T, a larger --gamma, larger rho_f bounds"
+                               : "a longer --T, a larger --gamma, larger rho_f bounds") +
+               (o.alphaSearch == AlphaSearch::RealTime ? ", or --alpha-search admissible" : "");
+    case Condition::Settle:
+        return "the problem's [settle] section: a longer T_max, wider tolerances, or none (then settled means at "
+               "rest); mpctuner simulate --from PROJECT --candidate K shows a loop";
+    case Condition::Failure:
+    case Condition::None: break;
+    }
+    return "the failures' messages (mpctuner simulate on the setting shows them), or other bounds";
+}
+
+const Candidate* firstExcludedFor(const std::vector<Candidate>& cs, Condition why)
+{
+    for (const Candidate& c : cs)
+        if (c.status == Candidate::Status::Excluded && c.exclusion.condition == why)
+            return &c;
+    return nullptr;
+}
 } // namespace
 
 void StudyReport::print(std::ostream& os) const
@@ -28,13 +61,15 @@ void StudyReport::print(std::ostream& os) const
     os << "\n"
        << problem.name << ": " << n << " candidates, " << options.nBatches << " batches of " << options.batchSize
        << " scenarios, dev_acc = " << options.eval.sim.devAcc << ", gamma = " << options.eval.sim.gamma
-       << ", c_max = " << options.eval.sim.cMax << ", T = " << options.eval.sim.T << " s, eps = " << options.eps
-       << ", clock " << toString(options.eval.clock)
+       << ", c_max = " << options.eval.sim.cMax
+       << (options.eval.sim.horizon == Horizon::LongRun ? ", long run: window T = " : ", T = ") << options.eval.sim.T
+       << " s"
+       << (options.eval.sim.horizon == Horizon::LongRun ? ", T_max = " + fmt("%g", problem.settleTMax()) + " s" : "")
+       << ", eps = " << options.eps << ", clock " << toString(options.eval.clock)
        << (options.alphaSearch == AlphaSearch::Admissible ? ", alpha search: largest admissible alpha"
            : options.alphaSearch == AlphaSearch::Front    ? ", alpha search: the cost / load front on A0"
                                                           : "")
        << (options.workOrder == WorkOrder::Learned ? ", phase 2 in the learned order" : "") << "\n";
-    const int trials = certificateTrials(options, r.candidates);
     for (const DeviceProfile& d : options.eval.devices)
         os << "device profile " << d.summary() << ": solve times modelled, dev_acc relative to it\n";
     if (!options.recertified.empty())
@@ -104,16 +139,15 @@ void StudyReport::print(std::ostream& os) const
     std::map<std::string, int> phase1, phase2;
     for (const auto& c : r.candidates)
         if (c.status == Candidate::Status::Excluded) {
-            std::string cond = c.exclusion.condition;
-            if (cond.rfind("failure:", 0) == 0)
-                cond = "numerical failure";
+            const Condition cond = c.exclusion.condition;
+            const std::string words = conditionWords(cond);
             if (c.exclusion.batch == 0)
-                ++phase1[c.exclusion.alpha == 0.0 && (cond == "real-time" || cond == "numerical failure" ||
+                ++phase1[c.exclusion.alpha == 0.0 && (cond == Condition::RealTime || cond == Condition::Failure ||
                                                       options.alphaSearch == AlphaSearch::Admissible)
-                             ? cond + " at alpha = 0"
-                             : cond + " at alpha_hat"];
+                             ? words + " at alpha = 0"
+                             : words + " at alpha_hat"];
             else
-                ++phase2[cond];
+                ++phase2[words];
         }
     os << "exclusion reasons:\n";
     for (const auto& [k, v] : phase1)
@@ -129,39 +163,25 @@ void StudyReport::print(std::ostream& os) const
               "A0\n";
     if (!r.cancelled && adm.empty()) {
         // Nothing to certify: say what failed most and what to try, not a certificate sentence.
-        std::map<std::string, int> all;
+        std::map<Condition, int> all;
         for (const auto& c : r.candidates)
             if (c.status == Candidate::Status::Excluded)
-                ++all[c.exclusion.condition.rfind("failure:", 0) == 0 ? "numerical failure" : c.exclusion.condition];
+                ++all[c.exclusion.condition];
         const auto most =
             std::max_element(all.begin(), all.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
         os << "certificate: none, no setting passed every scenario";
         if (most != all.end()) {
-            os << "; most were excluded for " << most->first << " (" << most->second << " of " << n << ")\n";
-            const std::string& why = most->first;
-            os << "to try: "
-               << (why == "real-time"
-                       ? "a faster target (a larger --dev-acc), a cheaper search space (smaller N_pred, max_iter or "
-                         "mu_d bounds), or the fast solver"
-                   : why == "constraints"
-                       ? "larger rho_cstr bounds (--rho-cstr-min/max), a larger --c-max, or --alpha-search admissible"
-                   : why == "contraction"
-                       ? "a longer --T, a larger --gamma, larger rho_f bounds, or --alpha-search admissible"
-                       : "the failures' messages (mpctuner simulate on the setting shows them), or other bounds")
-               << "\n";
+            os << "; most were excluded for " << conditionWords(most->first) << " (" << most->second << " of " << n
+               << ")\n";
+            os << "to try: " << remedy(most->first, options) << "\n";
+            if (most->first == Condition::Settle || most->first == Condition::Contraction)
+                if (const Candidate* first = firstExcludedFor(r.candidates, most->first))
+                    os << "  for instance candidate " << first->index << ": " << first->exclusion.describe() << "\n";
         } else {
             os << "\n";
         }
     } else if (!r.cancelled)
-        os << "certificate: every admissible setting passed all " << r.scenariosPerSurvivor
-           << " scenarios; with confidence " << 1 - r.delta
-           << ", its failure probability is <= " << fmt("%.4g", r.certifiedEta) << " ("
-           << toString(options.certification) << " bound, N_trials = " << trials
-           << (trials > options.nTrials
-                   ? ": every setting that entered phase 2 (the front search certifies several per "
-                     "sigma) and each sigma that gave none"
-                   : "")
-           << ", r = " << options.admittedFailures << ")\n";
+        os << "certificate: " << certificateStatement(problem, options, r.candidates) << "\n";
     else
         os << "certificate: none (the study was interrupted)\n";
     os << "evaluations: " << r.evaluationsRun << " run (" << r.closedLoopsRun << " closed loops), " << r.cacheHits
@@ -201,7 +221,9 @@ std::string StudyReport::json() const
             {{"scenarios", result.scenariosPerSurvivor},
              {"eta", result.certifiedEta},
              {"delta", result.delta},
-             {"trials", certificateTrials(options, result.candidates)}}},
+             {"trials", certificateTrials(options, result.candidates)},
+             {"horizon", toString(options.eval.sim.horizon)},
+             {"conditions", describeConditions(problem, options.eval.sim)}}},
            {"evaluations_run", result.evaluationsRun},
            {"closed_loops_run", result.closedLoopsRun},
            {"cache_hits", result.cacheHits},

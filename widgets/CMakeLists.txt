@@ -1,6 +1,7 @@
 # The workbench's views: one class per file, each a thin client of core/.
 qt_add_library(mpct_widgets STATIC
   CandidateModel.cpp
+  ConditionStyle.cpp
   ExportDialog.cpp
   MainWindow.cpp
   ProblemEditor.cpp

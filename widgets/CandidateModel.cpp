@@ -1,5 +1,7 @@
 #include "CandidateModel.h"
 
+#include "ConditionStyle.h"
+
 #include <algorithm>
 
 #include <QBrush>
@@ -142,7 +144,7 @@ QVariant CandidateModel::data(const QModelIndex& idx, int role) const
     case Reason:
         if (c.status == Candidate::Status::Excluded)
             text = tr("%1 in batch %2, scenario %3 (alpha %4)")
-                       .arg(QString::fromStdString(c.exclusion.condition))
+                       .arg(conditionName(c.exclusion.condition))
                        .arg(c.exclusion.batch + 1)
                        .arg(c.exclusion.scenario + 1)
                        .arg(c.exclusion.alpha, 0, 'g', 3);

@@ -1,5 +1,7 @@
 #include "ParallelCoordinates.h"
 
+#include "ConditionStyle.h"
+
 #include <QCategoryAxis>
 #include <QChart>
 #include <QLineSeries>
@@ -25,16 +27,7 @@ double unitLog(double v, double lo, double hi)
 
 QColor colourOf(const Candidate& c)
 {
-    if (c.status == Candidate::Status::Admissible)
-        return QColor(0, 150, 70);
-    const std::string& why = c.exclusion.condition;
-    if (why == "real-time")
-        return QColor(230, 140, 0);
-    if (why == "constraints")
-        return QColor(200, 30, 30);
-    if (why == "contraction")
-        return QColor(120, 60, 180);
-    return QColor(90, 90, 90); // numerical failures
+    return conditionColour(c.status == Candidate::Status::Admissible ? Condition::None : c.exclusion.condition);
 }
 
 } // namespace
@@ -44,7 +37,8 @@ ParallelCoordinates::ParallelCoordinates(QWidget* parent) : QChartView(parent)
     setObjectName("parallelCoordinates");
     setRenderHint(QPainter::Antialiasing);
     chart()->setTitle(tr("pi of every candidate (green admissible; excluded: orange real-time, red constraints, "
-                         "purple contraction, grey failure). Drag along an axis to filter the table"));
+                         "purple contraction, blue does not settle, grey failure). Drag along an axis to filter the "
+                         "table"));
     chart()->legend()->hide();
     redraw();
 }

@@ -1,7 +1,10 @@
 #include "ResultsPanel.h"
 
 #include "CandidateModel.h"
+#include "ConditionStyle.h"
+
 #include "ParallelCoordinates.h"
+#include "design/Certificate.h"
 
 #include <QBarCategoryAxis>
 #include <QBarSet>
@@ -134,6 +137,11 @@ ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent)
 {
     m_status = new QLabel(tr("No study yet: set up the problem and the search space, then Study > Run."), this);
     m_status->setObjectName("studyStatus");
+    m_certificate = new QLabel(this);
+    m_certificate->setObjectName("certificate");
+    m_certificate->setWordWrap(true);
+    m_certificate->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_certificate->hide();
     m_progress = new QProgressBar(this);
     m_progress->setObjectName("studyProgress");
     m_progress->setRange(0, 1);
@@ -250,6 +258,7 @@ ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent)
     top->addWidget(m_status, 1);
     top->addWidget(m_progress, 1);
     l->addLayout(top);
+    l->addWidget(m_certificate);
     l->addWidget(m_tabs, 1);
 }
 
@@ -411,6 +420,12 @@ void ResultsPanel::showStudy(const StudyRecord& record, const ProjectStore* stor
         status += tr(" - they reached alpha = 1, the same setting for all, and it failed: on the Study tab, "
                      "let phase 1 look for the largest admissible alpha");
     m_status->setText(status);
+    // Core diagnostics and statements stay in English (README, "Languages").
+    const std::string certificate = record.study.status == StudyStatus::Finished
+                                        ? certificateStatement(problem, options, candidates)
+                                        : std::string();
+    m_certificate->setText(tr("Certificate: %1").arg(QString::fromStdString(certificate)));
+    m_certificate->setVisible(!certificate.empty());
     onBatchFinished(-1, 0);
     drawTradeOff();
     drawReasons();
@@ -483,15 +498,14 @@ void ResultsPanel::drawReasons()
     // Exclusions per batch by the condition that failed, stacked: the curve beside says how many,
     // this says why (phase 1's share is batch 1).
     const int nb = std::max(1, m_options.nBatches);
-    const QStringList reasons{tr("real-time"), tr("constraints"), tr("contraction"), tr("numerical failure")};
-    std::vector<std::vector<int>> counts(static_cast<size_t>(reasons.size()),
-                                         std::vector<int>(static_cast<size_t>(nb)));
+    constexpr size_t nr = std::size(kFailedConditions);
+    std::vector<std::vector<int>> counts(nr, std::vector<int>(static_cast<size_t>(nb)));
     for (const Candidate& c : m_model->candidates()) {
         if (c.status != Candidate::Status::Excluded || c.exclusion.batch < 0 || c.exclusion.batch >= nb)
             continue;
-        const std::string& why = c.exclusion.condition;
-        const size_t r = why == "real-time" ? 0 : why == "constraints" ? 1 : why == "contraction" ? 2 : 3;
-        ++counts[r][static_cast<size_t>(c.exclusion.batch)];
+        const auto r = std::find(std::begin(kFailedConditions), std::end(kFailedConditions), c.exclusion.condition);
+        if (r != std::end(kFailedConditions))
+            ++counts[static_cast<size_t>(r - std::begin(kFailedConditions))][static_cast<size_t>(c.exclusion.batch)];
     }
     m_reasons->removeAllSeries();
     for (auto* a : m_reasons->axes()) {
@@ -499,8 +513,10 @@ void ResultsPanel::drawReasons()
         delete a;
     }
     auto* series = new QStackedBarSeries();
-    for (qsizetype r = 0; r < reasons.size(); ++r) {
-        auto* set = new QBarSet(reasons[r]);
+    for (size_t r = 0; r < nr; ++r) {
+        auto* set = new QBarSet(conditionName(kFailedConditions[r]));
+        set->setColor(conditionColour(kFailedConditions[r]));
+        set->setBorderColor(conditionColour(kFailedConditions[r]));
         for (int b = 0; b < nb; ++b)
             *set << counts[static_cast<size_t>(r)][static_cast<size_t>(b)];
         series->append(set);

@@ -91,6 +91,7 @@ private:
     void drawReasons();
 
     QLabel* m_status;
+    QLabel* m_certificate; ///< what a finished study certifies, in the report's words
     QProgressBar* m_progress;
     QTabWidget* m_tabs;
     QChart* m_exclusion;

@@ -83,6 +83,15 @@ StudyPanel::StudyPanel(QWidget* parent) : QWidget(parent)
            "batches that excluded the most settings before it. The certified settings are the same; the "
            "settings that fail cost fewer closed loops.")
             .arg(kLearnedWave));
+    m_horizon = new QComboBox(this);
+    m_horizon->setObjectName("horizon");
+    m_horizon->addItem(tr("until it settles (long run)"), static_cast<int>(Horizon::LongRun));
+    m_horizon->addItem(tr("one window T (as in the paper)"), static_cast<int>(Horizon::Window));
+    m_horizon->setToolTip(
+        tr("How long each closed loop runs and what it must show. Long run: until it settles as the problem's "
+           "[settle] section says (by its T_max), its open-loop cost contracting by gamma over every window T "
+           "until then; the cost ranks the whole loop. The paper's: one window T, J_ol(m) <= gamma J_ol(1), the "
+           "cost over [0, T]; a setting that passes may diverge later."));
     m_device = new QComboBox(this);
     m_device->setObjectName("device");
     m_device->addItem(tr("this machine, its profile (calibrated once, then cached)"));
@@ -142,7 +151,8 @@ StudyPanel::StudyPanel(QWidget* parent) : QWidget(parent)
     form->addRow(tr("Contraction gamma"), m_gamma);
     form->addRow(tr("Allowed violation c_max"), m_cMax);
     form->addRow(tr("Target speed-up dev_acc"), m_devAcc);
-    form->addRow(tr("Scenario duration T [s]"), m_T);
+    form->addRow(tr("Closed loops run"), m_horizon);
+    form->addRow(tr("Contraction window T [s]"), m_T);
     form->addRow(tr("Alpha precision eps"), m_eps);
     form->addRow(tr("Phase 1 looks for"), m_alphaSearch);
     form->addRow(tr("Phase 2 order"), m_workOrder);
@@ -213,6 +223,7 @@ StudyOptions StudyPanel::options() const
     o.eval.sim.cMax = m_cMax->value();
     o.eval.sim.devAcc = m_devAcc->value();
     o.eval.sim.T = m_T->value();
+    o.eval.sim.horizon = static_cast<Horizon>(m_horizon->currentData().toInt());
     o.eval.clock = static_cast<ClockKind>(m_clock->currentData().toInt());
     if (const int d = m_device->currentIndex(); d >= kFirstProfile) {
         o.eval.devices = {m_profiles[static_cast<size_t>(d - kFirstProfile)]};
@@ -240,6 +251,7 @@ void StudyPanel::setOptions(const StudyOptions& o)
     m_cMax->setValue(o.eval.sim.cMax);
     m_devAcc->setValue(o.eval.sim.devAcc);
     m_T->setValue(o.eval.sim.T);
+    m_horizon->setCurrentIndex(std::max(0, m_horizon->findData(static_cast<int>(o.eval.sim.horizon))));
     m_clock->setCurrentIndex(std::max(0, m_clock->findData(static_cast<int>(o.eval.clock))));
     // A reopened study shows the profile it was run with (the one of its solver).
     const DeviceProfile* d = o.eval.deviceFor(o.eval.solverKind);

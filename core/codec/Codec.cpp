@@ -118,6 +118,23 @@ void decodeStatuses(const Json& j, ClosedLoopResult& r, const std::string& path)
         r.status.push_back(static_cast<SolveStatus>(s));
 }
 
+// An exclusion's condition by its name; files before 0.3 wrote a numerical failure as
+// "failure: why", which reads as the condition and its detail.
+void encodeCondition(Json& j, const Exclusion& e) { j = toString(e.condition); }
+void decodeCondition(const Json& j, Exclusion& e, const std::string& path)
+{
+    if (!j.is_string())
+        fail(path, "expected one of " + enumChoices<Condition>());
+    const std::string& s = j.get_ref<const std::string&>();
+    constexpr std::string_view oldFailure = "failure: ";
+    if (s.rfind(oldFailure, 0) == 0) {
+        e.condition = Condition::Failure;
+        e.detail = s.substr(oldFailure.size());
+        return;
+    }
+    decodeValue(j, e.condition, path, Limits{});
+}
+
 } // namespace
 
 template <>
@@ -165,6 +182,9 @@ struct Record<ScenarioOutcome> {
         field("cCstr", &T::cCstr, kAnyDouble),
         field("cost", &T::cost, kAnyDouble),
         field("failure", &T::failure),
+        optionalField("settles", &T::settles), // before the long run: the window, which does not ask
+        optionalField("t_settle", &T::tSettle, kAnyDouble),
+        optionalField("detail", &T::detail),
     };
 };
 
@@ -173,7 +193,8 @@ struct Record<Exclusion> {
     using T = Exclusion;
     static constexpr auto fields =
         std::tuple{field("batch", &T::batch, atLeast(-1)), field("scenario", &T::scenario, atLeast(-1)),
-                   field("condition", &T::condition), field("alpha", &T::alpha, within(0, 1))};
+                   Custom<T>{"condition", &encodeCondition, &decodeCondition}, optionalField("detail", &T::detail),
+                   field("alpha", &T::alpha, within(0, 1))};
 };
 
 template <>
@@ -261,6 +282,7 @@ struct Record<EvalOptions> {
         subField("gamma", &T::sim, &SimOptions::gamma),
         subField("c_max", &T::sim, &SimOptions::cMax),
         subField("nominal_model", &T::sim, &SimOptions::nominalModel),
+        subField("horizon", &T::sim, &SimOptions::horizon, {}, true), // before the long run: the window
         subField("hessian", &T::solver, &SolverOptions::hessian),
         subField("tol", &T::solver, &SolverOptions::tol),
         field("clock", &T::clock),
@@ -309,6 +331,11 @@ struct Record<ClosedLoopResult> {
         field("real_time", &T::realTime),
         field("constraints", &T::constraints),
         field("contraction", &T::contraction),
+        optionalField("horizon", &T::horizon), // before the long run: the window
+        optionalField("settles", &T::settles),
+        optionalField("t_settle", &T::tSettle, kAnyDouble),
+        optionalField("t_certified", &T::tCertified, kAnyDouble),
+        optionalField("detail", &T::detail),
         field("c_rt", &T::cRT, kAnyDouble),
         field("c_gamma", &T::cGamma, kAnyDouble),
         field("c_cstr", &T::cCstr, kAnyDouble),
@@ -363,8 +390,14 @@ struct Record<ExportedCertificate> {
 template <>
 struct Record<ExportedConditions> {
     using T = ExportedConditions;
-    static constexpr auto fields = std::tuple{field("dev_acc", &T::devAcc), field("gamma", &T::gamma),
-                                              field("c_max", &T::cMax), field("T", &T::T), field("clock", &T::clock)};
+    static constexpr auto fields = std::tuple{field("dev_acc", &T::devAcc),
+                                              field("gamma", &T::gamma),
+                                              field("c_max", &T::cMax),
+                                              field("T", &T::T),
+                                              field("clock", &T::clock),
+                                              optionalField("horizon", &T::horizon), // before the long run: window
+                                              optionalField("T_max", &T::tMax, atLeast(0)),
+                                              optionalField("statement", &T::statement)};
 };
 
 template <>

@@ -52,6 +52,9 @@ struct ExportedCertificate {
 struct ExportedConditions {
     double devAcc = 1.0, gamma = 0.98, cMax = 0.1, T = 0.5;
     ClockKind clock = ClockKind::Model;
+    Horizon horizon = Horizon::Window; ///< exports before the long run: the paper's window
+    double tMax = 0.0;                 ///< s, long run: by when every loop settled
+    std::string statement;             ///< describeConditions(): what the certificate covers, in words
 };
 
 /// How an exported setting computes its control: the solver and the transcription the study
@@ -112,6 +115,7 @@ T fromText(const std::string& text);
     X(Scenario)                                                                                                        \
     X(ScenarioOutcome)                                                                                                 \
     X(BatchEvaluation)                                                                                                 \
+    X(Exclusion)                                                                                                       \
     X(Candidate)                                                                                                       \
     X(DeviceProfile)                                                                                                   \
     X(EvalOptions)                                                                                                     \

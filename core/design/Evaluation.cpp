@@ -9,11 +9,6 @@
 
 namespace mpct {
 
-std::string ScenarioOutcome::failedCondition() const
-{
-    return describeFailedCondition(failed, failure, realTime, constraints, contraction);
-}
-
 bool stopsAfter(EvalMode mode, const ScenarioOutcome& o)
 {
     return mode == EvalMode::RealTime ? !o.realTime || o.failed : !o.success();
@@ -25,12 +20,15 @@ ScenarioOutcome ScenarioOutcome::from(const ClosedLoopResult& r)
     o.realTime = r.realTime;
     o.constraints = r.constraints;
     o.contraction = r.contraction;
+    o.settles = r.settles;
     o.failed = r.failed;
     o.cRT = r.cRT;
     o.cGamma = r.cGamma;
     o.cCstr = r.cCstr;
     o.cost = r.cost;
     o.failure = r.failure;
+    o.tSettle = r.tSettle;
+    o.detail = r.detail;
     return o;
 }
 

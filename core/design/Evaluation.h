@@ -42,13 +42,19 @@ struct EvalRequest {
 /// The verdicts and indicators of one scenario (the closed-loop trajectories are not kept).
 struct ScenarioOutcome {
     bool realTime = false, constraints = false, contraction = false, failed = false;
+    /// The long run's: settled by T_max (true in the paper's window, which does not ask; and in
+    /// outcomes stored before the long run existed).
+    bool settles = true;
     double cRT = 0.0, cGamma = 0.0, cCstr = 0.0;
-    double cost = 0.0; ///< closed-loop cost (time average of l)
-    std::string failure;
+    double cost = 0.0;     ///< closed-loop cost (time average of l)
+    double tSettle = -1.0; ///< s, long run: when it had settled (-1: it did not, or the window)
+    std::string failure;   ///< why, when failed
+    std::string detail;    ///< long run: where contraction or settling failed
 
-    bool success() const { return !failed && realTime && constraints && contraction; }
-    /// "real-time", "constraints", "contraction", "failure: ..." or "".
-    std::string failedCondition() const;
+    bool success() const { return failedCondition() == Condition::None; }
+    Condition failedCondition() const { return firstFailed(failed, realTime, constraints, contraction, settles); }
+    /// What is known of the failed condition beyond its name.
+    std::string why() const { return failed ? failure : detail; }
     static ScenarioOutcome from(const ClosedLoopResult& r);
     bool operator==(const ScenarioOutcome&) const = default;
 };

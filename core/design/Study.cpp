@@ -8,6 +8,14 @@
 
 namespace mpct {
 
+std::string Exclusion::describe() const
+{
+    std::string s = conditionWords(condition);
+    if (!detail.empty())
+        s.append(": ").append(detail);
+    return s;
+}
+
 void StudyOptions::validate() const
 {
     auto need = [](bool ok, const char* what) {
@@ -121,6 +129,7 @@ StudyOptions recommendedStudyOptions()
     StudyOptions o = paperStudyOptions();
     o.eval.solverKind = SolverKind::Fast;
     o.alphaSearch = AlphaSearch::Admissible;
+    o.eval.sim.horizon = Horizon::LongRun;
     return o;
 }
 
@@ -129,6 +138,7 @@ StudyOptions paperStudyOptions()
     StudyOptions o; // the struct's defaults are the paper's sizes and conditions
     o.eval.solverKind = SolverKind::Ipopt;
     o.alphaSearch = AlphaSearch::RealTime;
+    o.eval.sim.horizon = Horizon::Window;
     return o;
 }
 
@@ -261,10 +271,17 @@ void absorb(Candidate& c, const BatchEvaluation& e)
     ++c.batchesPassed;
 }
 
-void exclude(Candidate& c, int batch, int scenario, std::string condition, double alpha)
+/// Excluded for what scenario `scenario` of `e` failed (a real-time failure when there is none:
+/// an evaluation that ran no scenario).
+void exclude(Candidate& c, int batch, const BatchEvaluation& e, int scenario, double alpha)
 {
     c.status = Candidate::Status::Excluded;
-    c.exclusion = Exclusion{batch, scenario, std::move(condition), alpha};
+    c.exclusion = Exclusion{batch, scenario, Condition::RealTime, {}, alpha};
+    if (scenario >= 0 && scenario < static_cast<int>(e.scenarios.size())) {
+        const ScenarioOutcome& o = e.scenarios[static_cast<size_t>(scenario)];
+        c.exclusion.condition = o.failedCondition();
+        c.exclusion.detail = o.why();
+    }
 }
 
 /// A setting's indicators recomputed from what it had before a wave (`from`) and the batches it
@@ -408,7 +425,7 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
             return res;
         const int bad = outcomes.front()->firstFailure();
         if (bad >= 0) {
-            exclude(c, 0, bad, outcomes.front()->scenarios[static_cast<size_t>(bad)].failedCondition(), c.alphaHat);
+            exclude(c, 0, *outcomes.front(), bad, c.alphaHat);
         } else {
             c.status = Candidate::Status::Admissible;
             absorb(c, *outcomes.front());
@@ -451,8 +468,7 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
                     // Not real-time, or a numerical failure (NaN, Inf, a solver error), which is
                     // said as such.
                     const int bad = firstNotRealTime(e);
-                    exclude(c, 0, bad, bad >= 0 ? e.scenarios[static_cast<size_t>(bad)].failedCondition() : "real-time",
-                            0.0);
+                    exclude(c, 0, e, bad, 0.0);
                     d.stage = Dichotomy::Stage::Done;
                     continue;
                 }
@@ -537,7 +553,7 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
                     c.alphaHat = d.realTimeAlpha;
                     c.pi = piOf(c.sigma, c.alphaHat, o.bounds);
                     const int bad = d.atRealTime.firstFailure();
-                    exclude(c, 0, bad, d.atRealTime.scenarios[static_cast<size_t>(bad)].failedCondition(), c.alphaHat);
+                    exclude(c, 0, d.atRealTime, bad, c.alphaHat);
                     continue;
                 }
                 for (size_t m = 0; m < kept.size(); ++m) {
@@ -569,7 +585,7 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
             c.pi = piOf(c.sigma, d.lo, o.bounds);
             const int bad = d.atLo.firstFailure();
             if (bad >= 0) {
-                exclude(c, 0, bad, d.atLo.scenarios[static_cast<size_t>(bad)].failedCondition(), d.lo);
+                exclude(c, 0, d.atLo, bad, d.lo);
             } else {
                 c.status = Candidate::Status::Admissible;
                 absorb(c, d.atLo);
@@ -692,7 +708,7 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
                 lastSeconds[static_cast<size_t>(owners[k])] = e.seconds;
                 const int bad = e.firstFailure();
                 if (bad >= 0) {
-                    exclude(c, b, bad, e.scenarios[static_cast<size_t>(bad)].failedCondition(), c.alphaHat);
+                    exclude(c, b, e, bad, c.alphaHat);
                     ++excludedHere;
                 } else {
                     absorb(c, e);

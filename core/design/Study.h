@@ -77,10 +77,13 @@ constexpr long long kMaxScenarios = 10000000; ///< batches x scenarios per batch
 
 /// Why and where a candidate was excluded.
 struct Exclusion {
-    int batch = -1;        ///< 0-based; 0 is A0 (phase 1)
-    int scenario = -1;     ///< 0-based within the batch
-    std::string condition; ///< "real-time", "constraints", "contraction", "failure: ..."
-    double alpha = 0.0;    ///< the alpha evaluated
+    int batch = -1;    ///< 0-based; 0 is A0 (phase 1)
+    int scenario = -1; ///< 0-based within the batch
+    Condition condition = Condition::None;
+    std::string detail; ///< the failure, or where the long run failed ("" when nothing more is known)
+    double alpha = 0.0; ///< the alpha evaluated
+    /// "constraints", "does not settle: not settled by T_max = 10 s: ...", "numerical failure: ...".
+    std::string describe() const;
     bool operator==(const Exclusion&) const = default;
 };
 

@@ -18,6 +18,19 @@ double Distribution::nominal() const
     return a;
 }
 
+double Distribution::spread() const
+{
+    switch (kind) {
+    case Kind::Constant: return 0.0;
+    case Kind::Uniform: return b - a;
+    case Kind::Normal: return 4.0 * b;
+    case Kind::RelativeNormal: return 4.0 * b * std::abs(a);
+    }
+    return 0.0;
+}
+
+double Problem::settleTMax() const { return settle.tMax.value_or(kSettleStepsDefault * tau); }
+
 std::vector<double> Problem::nominalP() const
 {
     std::vector<double> v;
@@ -54,7 +67,7 @@ bool Problem::operator==(const Problem& o) const
     return name == o.name && description == o.description && tau == o.tau && x == o.x && u == o.u && p == o.p &&
            q == o.q && uMin == o.uMin && uMax == o.uMax && uNom == o.uNom && helpers == o.helpers && ode == o.ode &&
            constraints == o.constraints && stageCost == o.stageCost && terminalCost == o.terminalCost && x0 == o.x0 &&
-           pDist == o.pDist && qDist == o.qDist && setpoints == o.setpoints;
+           pDist == o.pDist && qDist == o.qDist && setpoints == o.setpoints && settle == o.settle;
 }
 
 } // namespace mpct

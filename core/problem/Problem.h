@@ -41,8 +41,34 @@ struct Distribution {
     /// The value the controller assumes when it is told to use nominal parameters: the constant,
     /// the middle of a uniform range, the mean, or the nominal value.
     double nominal() const;
+    /// How far apart its values lie: the width of a uniform range, 4 standard deviations of a
+    /// normal (4 rel_std |nominal| for a relative one), 0 for a constant. The at-rest test of
+    /// the long run measures a state's motion against it (method.md §5).
+    double spread() const;
     bool operator==(const Distribution& o) const { return kind == o.kind && a == o.a && b == o.b; }
 };
+
+/// What "settled" means for the long-run certificate (method.md §5, the document's [settle]).
+struct SettleSpec {
+    /// A declared band: |x - setpoint| <= tolerance, for a state with a set-point.
+    struct Tolerance {
+        std::string state;
+        double value = 0.0; ///< in the state's unit
+        bool operator==(const Tolerance&) const = default;
+    };
+    /// Empty: settled means at rest (every state still within `rest` of its range over the dwell).
+    std::vector<Tolerance> tolerances;
+    std::optional<double> dwell; ///< s, how long the criterion must hold; default: the study's window T
+    std::optional<double> tMax;  ///< s, by when the loop must have settled; default: kSettleStepsDefault tau
+    double rest = 1e-3;          ///< at rest: a state's motion over the dwell, as a share of its range
+    bool operator==(const SettleSpec&) const = default;
+};
+
+/// The default T_max in basic sampling periods: tau is the problem's own time scale (the largest
+/// step at which RK4 is accurate, so set by its fastest dynamics); 500 of them are 10 s on PVTOL.
+constexpr double kSettleStepsDefault = 500;
+/// T_max / tau at most: a closed loop keeps its trajectories in memory (and a study stores some).
+constexpr double kSettleStepsMax = 1e5;
 
 struct Problem {
     std::string name;
@@ -64,6 +90,11 @@ struct Problem {
 
     /// Optional targets of some states, as expressions of p and q (drawn in the state charts).
     std::vector<NamedExpr> setpoints;
+    /// The long run's settle criterion and horizon (defaults when the document says nothing).
+    SettleSpec settle;
+
+    /// T_max: the document's, or kSettleStepsDefault tau.
+    double settleTMax() const;
 
     int nx() const { return static_cast<int>(x.size()); }
     int nu() const { return static_cast<int>(u.size()); }

@@ -419,7 +419,7 @@ private:
     {
         checkKeys(root, "",
                   {"name", "description", "tau", "variables", "controls", "let", "ode", "constraints", "cost",
-                   "scenario", "setpoints"});
+                   "scenario", "setpoints", "settle"});
         if (auto v = find(root, "name")) {
             if (v->is_string())
                 p.name = v->as_string().str;
@@ -458,6 +458,60 @@ private:
         readCost(root, p);
         readScenario(root, p);
         readSetpoints(root, p);
+        readSettle(root, p);
+    }
+
+    // [settle]: what the long-run certificate calls settled (method.md §5).
+    void readSettle(const toml::value& root, Problem& p)
+    {
+        const toml::value* t = table(root, "settle", false);
+        if (!t)
+            return;
+        checkKeys(*t, "settle", {"tolerance", "dwell", "T_max", "rest"});
+        SettleSpec& s = p.settle;
+        auto positive = [&](const char* key, double hi, const std::string& range) -> std::optional<double> {
+            const toml::value* v = find(*t, key);
+            if (!v)
+                return std::nullopt;
+            const auto d = number(*v, std::string("settle.") + key);
+            if (d && !(*d > 0 && *d <= hi)) {
+                error(posOf(*v), std::string("settle.") + key + ": must be in " + range + ", got " + fmt(*d));
+                return std::nullopt;
+            }
+            return d;
+        };
+        const double tMaxHi = kSettleStepsMax * p.tau;
+        s.tMax = positive("T_max", tMaxHi, "(0, " + fmt(tMaxHi) + "] s (at most " + fmt(kSettleStepsMax) + " tau)");
+        s.dwell = positive("dwell", s.tMax.value_or(tMaxHi), "(0, T_max] s");
+        if (const auto r = positive("rest", 1.0, "(0, 1]"))
+            s.rest = *r;
+        if (const toml::value* tol = find(*t, "tolerance")) {
+            if (!tol->is_table()) {
+                error(posOf(*tol), "settle.tolerance: expected a table of states, e.g. { y = 0.05 }");
+                return;
+            }
+            for (const auto& [name, v] : ordered(*tol)) {
+                const std::string field = "settle.tolerance." + name;
+                if (std::find(p.x.begin(), p.x.end(), name) == p.x.end()) {
+                    error(posOf(*v), field + ": '" + name + "' is not a state");
+                    continue;
+                }
+                const bool target = std::any_of(p.setpoints.begin(), p.setpoints.end(),
+                                                [&](const NamedExpr& sp) { return sp.name == name; });
+                if (!target) {
+                    error(posOf(*v), field + ": '" + name +
+                                         "' has no set-point (declare it under [setpoints]: the band is around it)");
+                    continue;
+                }
+                const auto d = number(*v, field);
+                if (d && !(*d > 0)) {
+                    error(posOf(*v), field + ": a tolerance must be > 0, got " + fmt(*d));
+                    continue;
+                }
+                if (d)
+                    s.tolerances.push_back(SettleSpec::Tolerance{name, *d});
+            }
+        }
     }
 
     void readSetpoints(const toml::value& root, Problem& p)

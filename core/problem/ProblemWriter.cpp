@@ -98,6 +98,22 @@ std::string writeProblem(const Problem& p)
         for (const auto& sp : p.setpoints)
             os << sp.name << " = " << quote(sp.expr.text) << "\n";
     }
+    const SettleSpec& st = p.settle;
+    if (st != SettleSpec{}) {
+        os << "\n[settle]\n";
+        if (st.tMax)
+            os << "T_max = " << num(*st.tMax) << "\n";
+        if (st.dwell)
+            os << "dwell = " << num(*st.dwell) << "\n";
+        if (st.rest != SettleSpec{}.rest)
+            os << "rest = " << num(st.rest) << "\n";
+        if (!st.tolerances.empty()) {
+            os << "tolerance = {";
+            for (size_t i = 0; i < st.tolerances.size(); ++i)
+                os << (i ? ", " : " ") << st.tolerances[i].state << " = " << num(st.tolerances[i].value);
+            os << " }\n";
+        }
+    }
     os << "\n[scenario]\n";
     distributions(os, "x0", p.x, p.x0);
     distributions(os, "p", p.p, p.pDist);

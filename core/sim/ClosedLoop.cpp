@@ -1,32 +1,17 @@
 #include "sim/ClosedLoop.h"
 
 #include "ocp/Rk4.h"
+#include "sim/Settle.h"
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
+#include <numeric>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
 namespace mpct {
-
-std::string describeFailedCondition(bool failed, const std::string& failure, bool realTime, bool constraints,
-                                    bool contraction)
-{
-    if (failed)
-        return "failure: " + failure;
-    if (!realTime)
-        return "real-time";
-    if (!constraints)
-        return "constraints";
-    if (!contraction)
-        return "contraction";
-    return {};
-}
-
-std::string ClosedLoopResult::failedCondition() const
-{
-    return describeFailedCondition(failed, failure, realTime, constraints, contraction);
-}
 
 namespace {
 bool finite(const std::vector<double>& v)
@@ -39,6 +24,228 @@ std::string at(double t)
     os << " at t = " << t << " s";
     return os.str();
 }
+/// The paper's m = round(T / tau_u), at least one update.
+int windowUpdates(double T, double tauU) { return std::max(1, static_cast<int>(std::lround(T / tauU))); }
+} // namespace
+
+namespace {
+std::string num(double v)
+{
+    std::ostringstream os;
+    os.precision(4);
+    os << v;
+    return os.str();
+}
+} // namespace
+
+std::string describeSettle(const Problem& problem, double window)
+{
+    const SettleSpec& s = problem.settle;
+    const std::string dwell =
+        s.dwell || window > 0 ? num(s.dwell.value_or(window)) + " s" : std::string("the study's window T");
+    if (s.tolerances.empty())
+        return "at rest (every state moving by at most " + num(s.rest) + " of its range) for " + dwell;
+    std::string names, tols;
+    for (size_t i = 0; i < s.tolerances.size(); ++i) {
+        const char* sep = i == 0 ? "" : i + 1 == s.tolerances.size() ? " and " : ", ";
+        names.append(sep).append(s.tolerances[i].state);
+        tols.append(sep).append(num(s.tolerances[i].value));
+    }
+    return names + " within " + tols + " of " + (s.tolerances.size() == 1 ? "its set-point" : "their set-points") +
+           " for " + dwell;
+}
+
+std::string describeConditions(const Problem& problem, const SimOptions& o)
+{
+    const std::string rest = "every solve within dev_acc tau_u (dev_acc = " + num(o.devAcc) +
+                             "), every constraint violation at most c_max = " + num(o.cMax);
+    if (o.horizon == Horizon::Window)
+        return "over the paper's window T = " + num(o.T) + " s: J_ol(m) <= gamma J_ol(1) with gamma = " + num(o.gamma) +
+               ", " + rest;
+    return "each closed loop settled by T_max = " + num(problem.settleTMax()) + " s (" + describeSettle(problem, o.T) +
+           "), its open-loop cost contracting by gamma = " + num(o.gamma) + " over every " + num(o.T) +
+           " s window until then, " + rest;
+}
+
+void checkHorizon(const Problem& problem, const SimOptions& opt)
+{
+    if (opt.horizon != Horizon::LongRun)
+        return;
+    const double dwell = problem.settle.dwell.value_or(opt.T);
+    if (!(dwell <= problem.settleTMax()))
+        throw std::invalid_argument("the loop could never settle: its dwell (" + num(dwell) + " s" +
+                                    (problem.settle.dwell ? "" : ", the window T by default") +
+                                    ") is longer than T_max (" + num(problem.settleTMax()) +
+                                    " s); set [settle] dwell or T_max, or a shorter --T");
+}
+
+namespace {
+
+/// One closed loop in progress: the plant, the controller and what the verdicts need.
+class Run {
+public:
+    Run(std::shared_ptr<const OcpModel> model, const DesignVector& pi, const Scenario& sc, const SimOptions& opt,
+        const Solver& solver, SolverMemory& mem, const Clock& clock, const SolverOptions& so)
+        : m_m(model->model()), m_prob(m_m.problem()), m_pi(pi), m_sc(sc), m_opt(opt),
+          m_ctrl(model, pi, solver, mem, clock, so), m_pCtrl(opt.nominalModel ? m_prob.nominalP() : sc.p), m_x(sc.x0),
+          m_in(static_cast<size_t>(m_m.numInputs()), 0.0), m_cval(static_cast<size_t>(m_m.nc())), m_lval(1),
+          m_work(static_cast<size_t>(m_m.workSize())), m_rk(m_m)
+    {
+        const int nx = m_m.nx(), nu = m_m.nu();
+        std::copy(sc.p.begin(), sc.p.end(), m_in.begin() + nx + nu);
+        std::copy(sc.q.begin(), sc.q.end(), m_in.begin() + nx + nu + m_m.np());
+    }
+
+    enum class Step { Ok, Failed, Stop };
+
+    /// Update k: solve at the current state, then kappa plant steps. `certify`: the step counts
+    /// for the verdicts (not when the loop only goes on for its trajectories).
+    Step update(int k, ClosedLoopResult& r, SettleMonitor* monitor, bool certify)
+    {
+        // Past the certified part a failure only ends the trajectory.
+        auto fail = [&](std::string why) {
+            if (certify) {
+                r.failed = true;
+                r.failure = std::move(why) + at(m_t);
+            }
+            return Step::Failed;
+        };
+        if (!finite(m_x))
+            return fail("non-finite state");
+        const double cpu0 = m_opt.measureCpu ? m_cpuClock.mark() : 0.0;
+        Feedback fb = m_ctrl.feedback(m_x.data(), m_pCtrl.data(), m_sc.q.data());
+        if (m_opt.measureCpu)
+            r.tSolverMeasured.push_back(m_cpuClock.mark() - cpu0);
+        r.tSolver.push_back(fb.solve.stats.clockSeconds);
+        r.work.push_back(fb.solve.stats.work);
+        r.Jol.push_back(fb.solve.cost);
+        r.iterations.push_back(fb.solve.stats.work.iterations);
+        r.status.push_back(fb.solve.status);
+        const SolveWork& w = fb.solve.stats.work;
+        r.evalSeconds += fb.solve.stats.evalSeconds;
+        r.solverSeconds += fb.solve.stats.totalSeconds;
+        r.evaluations += w.costEvaluations + w.gradientEvaluations + w.hessianEvaluations;
+        if (certify && fb.solve.stats.clockSeconds > r.budget)
+            r.realTime = false;
+        if (fb.solve.status == SolveStatus::EvaluationError || fb.solve.status == SolveStatus::Failed ||
+            !std::isfinite(fb.solve.cost) || !finite(fb.u))
+            return fail(fb.solve.message.empty() ? std::string("solver failure") : fb.solve.message);
+        // The window ending here fails already: the loop has failed, its trajectory ends here.
+        if (certify && monitor && !monitor->cost(k, fb.solve.cost))
+            return Step::Stop;
+        const size_t first = r.violation.size();
+        for (int s = 0; s < m_pi.kappa; ++s) {
+            double viol, l, pen;
+            measure(m_x, fb.u, viol, l, pen);
+            r.t.push_back(m_t);
+            r.x.push_back(m_x);
+            r.u.push_back(fb.u);
+            r.violation.push_back(viol);
+            if (certify) {
+                m_certifiedFrom = r.violation.size();
+                m_sumL += l;
+                m_sumPen += pen;
+                ++m_samples;
+                if (monitor) {
+                    m_recentL.push_back(l);
+                    if (m_recentL.size() > static_cast<size_t>(monitor->rule().dwellSteps))
+                        m_recentL.pop_front();
+                }
+            }
+            if (!std::isfinite(l) || !std::isfinite(viol))
+                return fail(std::isfinite(l) ? "non-finite constraint value" : "non-finite stage cost");
+            rk4Step(m_m, m_x.data(), fb.u.data(), m_sc.p.data(), m_prob.tau, m_rk);
+            m_t += m_prob.tau;
+            if (certify && monitor)
+                monitor->sample(m_x.data());
+        }
+        if (certify) {
+            r.cCstr = std::max(r.cCstr, *std::max_element(r.violation.begin() + first, r.violation.end()));
+            if (r.cCstr > m_opt.cMax)
+                r.constraints = false;
+        }
+        return Step::Ok;
+    }
+
+    /// The plant sample at the end (the state reached, the last control held).
+    void finalSample(ClosedLoopResult& r, bool certify)
+    {
+        if (!finite(m_x)) {
+            if (certify) {
+                r.failed = true;
+                r.failure = "non-finite state" + at(m_t);
+            }
+            return;
+        }
+        double viol, l, pen;
+        const std::vector<double> uLast =
+            r.u.empty() ? std::vector<double>(static_cast<size_t>(m_m.nu()), 0.0) : r.u.back();
+        measure(m_x, uLast, viol, l, pen);
+        r.t.push_back(m_t);
+        r.x.push_back(m_x);
+        r.u.push_back(uLast);
+        r.violation.push_back(viol);
+        if (certify && !std::isfinite(viol)) {
+            r.failed = true;
+            r.failure = "non-finite constraint value" + at(m_t);
+        }
+        if (certify)
+            m_certifiedFrom = r.violation.size();
+    }
+
+    double t() const { return m_t; }
+    const std::vector<double>& x() const { return m_x; }
+    size_t certifiedSamples() const { return m_certifiedFrom; }
+    double meanL() const { return m_samples ? m_sumL / m_samples : 0.0; }
+    double meanPenalty() const { return m_samples ? m_sumPen / m_samples : 0.0; }
+    /// The time average of l over `total` plant steps, the last dwell's mean standing for those not run.
+    double meanLOver(long total) const
+    {
+        if (m_recentL.empty() || total <= m_samples)
+            return meanL();
+        const double tail = std::accumulate(m_recentL.begin(), m_recentL.end(), 0.0) / m_recentL.size();
+        return (m_sumL + tail * static_cast<double>(total - m_samples)) / static_cast<double>(total);
+    }
+
+private:
+    // Violation and stage cost of the plant at (x, u).
+    void measure(const std::vector<double>& xs, const std::vector<double>& us, double& viol, double& l, double& pen)
+    {
+        const int nx = m_m.nx();
+        std::copy(xs.begin(), xs.end(), m_in.begin());
+        std::copy(us.begin(), us.end(), m_in.begin() + nx);
+        viol = 0.0;
+        pen = 0.0;
+        if (m_m.nc()) {
+            m_m.constraints().eval(m_in.data(), m_cval.data(), m_work.data());
+            for (double c : m_cval) {
+                viol = std::isfinite(c) ? std::max(viol, std::max(0.0, c)) : NAN; // NaN stays NaN: a failure
+                if (!std::isfinite(viol))
+                    break;
+                pen += c > 0 ? c * c : 0.0;
+            }
+        }
+        m_m.stageCost().eval(m_in.data(), m_lval.data(), m_work.data());
+        l = m_lval[0];
+    }
+
+    const Model& m_m;
+    const Problem& m_prob;
+    const DesignVector& m_pi;
+    const Scenario& m_sc;
+    const SimOptions& m_opt;
+    Controller m_ctrl;
+    const std::vector<double> m_pCtrl;
+    std::vector<double> m_x, m_in, m_cval, m_lval, m_work;
+    Rk4Workspace m_rk;
+    const ThreadCpuClock m_cpuClock;
+    double m_sumL = 0.0, m_sumPen = 0.0;
+    long m_samples = 0;
+    std::deque<double> m_recentL; ///< l over the last dwell (long run)
+    size_t m_certifiedFrom = 0;   ///< plant samples the verdicts cover
+    double m_t = 0.0;
+};
+
 } // namespace
 
 ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVector& pi, const Scenario& sc,
@@ -55,25 +262,26 @@ ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVec
 {
     const Model& m = model->model();
     const Problem& prob = m.problem();
-    const int nx = m.nx(), nu = m.nu(), nc = m.nc();
-    const double tau = prob.tau;
-    const double tauU = pi.tauU(tau);
+    const double tauU = pi.tauU(prob.tau);
 
     // A scenario or options that do not fit the model are a caller's error (a damaged project
     // file is refused before it gets here): refused, not read past their end.
-    if (sc.x0.size() != static_cast<size_t>(nx) || sc.p.size() != static_cast<size_t>(m.np()) ||
+    if (sc.x0.size() != static_cast<size_t>(m.nx()) || sc.p.size() != static_cast<size_t>(m.np()) ||
         sc.q.size() != static_cast<size_t>(m.nq()))
         throw std::invalid_argument("simulate: the scenario has " + std::to_string(sc.x0.size()) + ", " +
                                     std::to_string(sc.p.size()) + " and " + std::to_string(sc.q.size()) +
-                                    " values of x0, p and q; the model has " + std::to_string(nx) + ", " +
+                                    " values of x0, p and q; the model has " + std::to_string(m.nx()) + ", " +
                                     std::to_string(m.np()) + " and " + std::to_string(m.nq()));
-    if (!(opt.T / tauU <= kMaxUpdates))
-        throw std::invalid_argument("simulate: T / tau_u = " + std::to_string(opt.T / tauU) + " updates, at most " +
+    const double updates = std::max(opt.horizon == Horizon::LongRun ? prob.settleTMax() : opt.T, opt.duration) / tauU;
+    if (!(updates <= kMaxUpdates))
+        throw std::invalid_argument("simulate: " + std::to_string(updates) + " updates, at most " +
                                     std::to_string(kMaxUpdates));
+    checkHorizon(prob, opt);
 
     ClosedLoopResult r;
     r.clock = clock.kind();
-    r.m = std::max(1, static_cast<int>(std::lround(opt.T / tauU)));
+    r.horizon = opt.horizon;
+    r.m = windowUpdates(opt.T, tauU);
     r.budget = opt.devAcc * tauU;
 
     SolverOptions so = solverOptions;
@@ -83,133 +291,80 @@ ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVec
     const bool stopOnCstr = opt.stopOnConstraintFailure || opt.stopAtFirstFailure;
     if (abortOnBudget)
         so.timeBudget = r.budget;
-    Controller ctrl(model, pi, solver, mem, clock, so);
-    const std::vector<double> pCtrl = opt.nominalModel ? prob.nominalP() : sc.p;
 
-    std::vector<double> x = sc.x0;
-    std::vector<double> in(static_cast<size_t>(m.numInputs()), 0.0), cval(static_cast<size_t>(nc)), lval(1),
-        work(static_cast<size_t>(m.workSize()));
-    Rk4Workspace rk(m);
-    std::copy(sc.p.begin(), sc.p.end(), in.begin() + nx + nu);
-    std::copy(sc.q.begin(), sc.q.end(), in.begin() + nx + nu + m.np());
+    const bool longRun = opt.horizon == Horizon::LongRun;
+    std::optional<SettleMonitor> monitor;
+    if (longRun) {
+        monitor.emplace(settleRule(prob, sc.p, sc.q, pi.kappa, std::max(1, r.m - 1), opt.gamma, opt.T), m.nx());
+        monitor->sample(sc.x0.data());
+    }
+    Run run(model, pi, sc, opt, solver, mem, clock, so);
 
-    // Violation and stage cost of the plant at (x, u).
-    auto measure = [&](const std::vector<double>& xs, const std::vector<double>& us, double& viol, double& l,
-                       double& pen) {
-        std::copy(xs.begin(), xs.end(), in.begin());
-        std::copy(us.begin(), us.end(), in.begin() + nx);
-        viol = 0.0;
-        pen = 0.0;
-        if (nc) {
-            m.constraints().eval(in.data(), cval.data(), work.data());
-            for (double c : cval) {
-                viol = std::isfinite(c) ? std::max(viol, std::max(0.0, c)) : NAN; // NaN stays NaN: a failure
-                if (!std::isfinite(viol))
-                    break;
-                pen += c > 0 ? c * c : 0.0;
-            }
-        }
-        m.stageCost().eval(in.data(), lval.data(), work.data());
-        l = lval[0];
-    };
-
-    const ThreadCpuClock cpuClock;
-    double sumL = 0.0, sumPen = 0.0;
-    int samples = 0;
-    double t = 0.0;
-    for (int k = 0; k < r.m; ++k) {
-        if (!finite(x)) {
-            r.failed = true;
-            r.failure = "non-finite state" + at(t);
+    // The certified part: m updates, or in the long run until settled, a failed window or T_max.
+    bool settled = false;
+    int k = 0;
+    for (;; ++k) {
+        if (!longRun && k == r.m)
+            break;
+        if (longRun && k > 0 && monitor->settledAt(k)) {
+            settled = true;
             break;
         }
-        const double cpu0 = opt.measureCpu ? cpuClock.mark() : 0.0;
-        Feedback fb = ctrl.feedback(x.data(), pCtrl.data(), sc.q.data());
-        if (opt.measureCpu)
-            r.tSolverMeasured.push_back(cpuClock.mark() - cpu0);
-        r.tSolver.push_back(fb.solve.stats.clockSeconds);
-        r.work.push_back(fb.solve.stats.work);
-        r.Jol.push_back(fb.solve.cost);
-        r.iterations.push_back(fb.solve.stats.work.iterations);
-        r.status.push_back(fb.solve.status);
-        const SolveWork& w = fb.solve.stats.work;
-        r.evalSeconds += fb.solve.stats.evalSeconds;
-        r.solverSeconds += fb.solve.stats.totalSeconds;
-        r.evaluations += w.costEvaluations + w.gradientEvaluations + w.hessianEvaluations;
-        if (fb.solve.stats.clockSeconds > r.budget)
-            r.realTime = false;
-        if (fb.solve.status == SolveStatus::EvaluationError || fb.solve.status == SolveStatus::Failed ||
-            !std::isfinite(fb.solve.cost) || !finite(fb.u)) {
-            r.failed = true;
-            r.failure = (fb.solve.message.empty() ? std::string("solver failure") : fb.solve.message) + at(t);
+        if (longRun && k == monitor->rule().maxUpdates)
             break;
-        }
-        for (int s = 0; s < pi.kappa; ++s) {
-            double viol, l, pen;
-            measure(x, fb.u, viol, l, pen);
-            r.t.push_back(t);
-            r.x.push_back(x);
-            r.u.push_back(fb.u);
-            r.violation.push_back(viol);
-            sumL += l;
-            sumPen += pen;
-            ++samples;
-            if (!std::isfinite(l) || !std::isfinite(viol)) {
-                r.failed = true;
-                r.failure =
-                    std::string(std::isfinite(l) ? "non-finite constraint value" : "non-finite stage cost") + at(t);
-                break;
-            }
-            rk4Step(m, x.data(), fb.u.data(), sc.p.data(), tau, rk);
-            t += tau;
-        }
-        if (r.failed)
+        const Run::Step step = run.update(k, r, monitor ? &*monitor : nullptr, true);
+        if (step == Run::Step::Failed)
             break;
-        r.cCstr = *std::max_element(r.violation.begin(), r.violation.end());
-        if (r.cCstr > opt.cMax)
-            r.constraints = false;
-        if (((stopOnRT && !r.realTime) || (stopOnCstr && !r.constraints)) && k + 1 < r.m) {
+        if (step == Run::Step::Stop)
+            break; // the verdict finds that window again, measured from the settled level
+        if (((stopOnRT && !r.realTime) || (stopOnCstr && !r.constraints)) && (longRun || k + 1 < r.m)) {
             r.truncated = true;
             break;
         }
     }
-    if (!r.failed && !r.truncated) {
-        // Final plant sample (state reached after the last period, last control held).
-        if (!finite(x)) {
-            r.failed = true;
-            r.failure = "non-finite state" + at(t);
-        } else {
-            double viol, l, pen;
-            const std::vector<double> uLast =
-                r.u.empty() ? std::vector<double>(static_cast<size_t>(nu), 0.0) : r.u.back();
-            measure(x, uLast, viol, l, pen);
-            r.t.push_back(t);
-            r.x.push_back(x);
-            r.u.push_back(uLast);
-            r.violation.push_back(viol);
-            if (!std::isfinite(viol)) {
-                r.failed = true;
-                r.failure = "non-finite constraint value" + at(t);
-            }
-        }
-    }
+    if (!r.failed && !r.truncated)
+        run.finalSample(r, true);
+    r.tCertified = run.t();
 
     if (!r.violation.empty())
-        r.cCstr = *std::max_element(r.violation.begin(), r.violation.end());
+        r.cCstr = *std::max_element(r.violation.begin(), r.violation.begin() + run.certifiedSamples());
     r.constraints = r.cCstr <= opt.cMax;
     if (!r.tSolver.empty())
         r.cRT = *std::max_element(r.tSolver.begin(), r.tSolver.end()) / r.budget - 1.0;
     r.realTime = r.cRT <= 0.0;
-    if (r.Jol.size() == static_cast<size_t>(r.m)) {
-        r.contraction = r.Jol.back() <= opt.gamma * r.Jol.front();
-        r.cGamma = r.Jol.front() > 0.0 ? r.Jol.back() / r.Jol.front() - opt.gamma : (r.contraction ? 0.0 : 1.0);
+    if (longRun) {
+        r.m = static_cast<int>(r.Jol.size());
+        const SettleVerdict v = monitor->finish(settled, prob.x, run.x().data());
+        r.contraction = v.contraction;
+        r.settles = v.settles && !r.failed && !r.truncated;
+        r.tSettle = r.settles ? v.tSettle : -1.0;
+        r.cGamma = v.cGamma;
+        const Condition failed = r.failedCondition();
+        if (failed == Condition::Contraction || failed == Condition::Settle)
+            r.detail = v.detail;
+        const long total = std::lround(prob.settleTMax() / prob.tau);
+        r.cost = settled ? run.meanLOver(total) : run.meanL();
     } else {
-        // The loop did not reach J_ol(m): contraction is not established.
-        r.contraction = false;
-        r.cGamma = (!r.Jol.empty() && r.Jol.front() > 0.0) ? r.Jol.back() / r.Jol.front() - opt.gamma : 0.0;
+        if (r.Jol.size() == static_cast<size_t>(r.m)) {
+            r.contraction = r.Jol.back() <= opt.gamma * r.Jol.front();
+            r.cGamma = r.Jol.front() > 0.0 ? r.Jol.back() / r.Jol.front() - opt.gamma : (r.contraction ? 0.0 : 1.0);
+        } else {
+            // The loop did not reach J_ol(m): contraction is not established.
+            r.contraction = false;
+            r.cGamma = (!r.Jol.empty() && r.Jol.front() > 0.0) ? r.Jol.back() / r.Jol.front() - opt.gamma : 0.0;
+        }
+        r.cost = run.meanL();
     }
-    r.cost = samples ? sumL / samples : 0.0;
-    r.penalty = samples ? sumPen / samples : 0.0;
+    r.penalty = run.meanPenalty();
+
+    // Beyond the certified part, for the trajectories only.
+    if (!r.failed && !r.truncated && opt.duration > run.t() + 0.5 * prob.tau) {
+        r.t.pop_back(), r.x.pop_back(), r.u.pop_back(), r.violation.pop_back(); // the final sample comes again
+        for (int j = k; run.t() < opt.duration - 0.5 * prob.tau; ++j)
+            if (run.update(j, r, nullptr, false) != Run::Step::Ok)
+                break;
+        run.finalSample(r, false);
+    }
     return r;
 }
 

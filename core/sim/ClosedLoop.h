@@ -1,9 +1,10 @@
 #pragma once
 /// \file ClosedLoop.h
 /// Closed-loop simulation of one setting on one scenario (method.md §5): the plant integrated by RK4
-/// at tau, the controller updated every kappa plant steps, and the paper's three success
-/// conditions with their indicators.
+/// at tau, the controller updated every kappa plant steps, and the success conditions with their
+/// indicators: the paper's three over one window T, or, in the long run, until the loop settles.
 
+#include "sim/Condition.h"
 #include "sim/Controller.h"
 #include "sim/Scenario.h"
 
@@ -15,8 +16,31 @@ namespace mpct {
 /// Updating instants a closed loop may have (T / tau_u): its trajectories are kept in memory.
 constexpr double kMaxUpdates = 1e7;
 
+/// How long a closed loop runs and what its contraction condition is (method.md §5).
+enum class Horizon {
+    /// The paper's: m = round(T / tau_u) updates, J_ol(m) <= gamma J_ol(1), the cost over [0, T].
+    Window,
+    /// Beyond the paper: until the loop settles (the problem's [settle]) or T_max, with
+    /// contraction on every window of length T until then, and the cost over [0, T_max].
+    LongRun,
+};
+template <>
+struct EnumNames<Horizon> {
+    static constexpr const char* what = "horizon";
+    static constexpr std::pair<Horizon, const char*> names[] = {{Horizon::Window, "window"},
+                                                                {Horizon::LongRun, "long-run"}};
+};
+
 struct SimOptions {
-    double T = 0.5;            ///< s, scenario duration; m = round(T / tau_u) updates
+    /// s: the paper's scenario duration, m = round(T / tau_u) updates; in the long run, the
+    /// contraction window.
+    double T = 0.5;
+    /// The struct's default is the paper's, which is also what a study stored before the long
+    /// run existed reads as; recommendedStudyOptions() and the command line choose LongRun.
+    Horizon horizon = Horizon::Window;
+    /// s: when beyond what the verdicts cover, the loop goes on to this time for its trajectories
+    /// (charts); the verdicts and indicators stay those of the certified part.
+    double duration = 0.0;
     double devAcc = 1.0;       ///< target is this much faster than this machine
     double gamma = 0.98;       ///< contraction: J_ol(m) <= gamma J_ol(1)
     double cMax = 0.1;         ///< constraint verdict: max violation <= c_max
@@ -53,27 +77,43 @@ struct ClosedLoopResult {
     double solverSeconds = 0.0; ///< wall time of the solves
     long evaluations = 0;       ///< cost + gradient + Hessian evaluations
 
-    int m = 0;           ///< planned number of updates
+    Horizon horizon = Horizon::Window;
+    int m = 0;           ///< updates the verdicts cover: planned (window) or run (long run)
     double budget = 0.0; ///< dev_acc * tau_u [s]
     bool realTime = true, constraints = true, contraction = true;
-    double cRT = 0.0;                   ///< max_k t_solver / budget - 1   (<= 0: real time)
-    double cGamma = 0.0;                ///< J_ol(m) / J_ol(1) - gamma     (<= 0: contracts)
-    double cCstr = 0.0;                 ///< max violation                 (<= c_max: ok)
-    double cost = 0.0;                  ///< time average of l along the plant trajectory
+    bool settles = true;     ///< long run: settled by T_max (the window does not ask)
+    double tSettle = -1.0;   ///< s, long run: when it had settled (-1: it did not)
+    double tCertified = 0.0; ///< s, the end of what the verdicts cover (the trajectories may go on)
+    double cRT = 0.0;        ///< max_k t_solver / budget - 1   (<= 0: real time)
+    /// window: J_ol(m) / J_ol(1) - gamma; long run: the worst window's excess ratio - gamma
+    double cGamma = 0.0; ///< (<= 0: contracts)
+    double cCstr = 0.0;  ///< max violation                 (<= c_max: ok)
+    /// window: time average of l over [0, T]; long run: over [0, T_max], the settled loop's last
+    /// dwell standing for the rest
+    double cost = 0.0;
     double penalty = 0.0;               ///< time average of sum_i max(0, c_i)^2
     bool failed = false;                ///< non-finite state or cost, or a solver error
     std::string failure;                ///< why, when failed
+    std::string detail;                 ///< long run: where contraction or settling failed
     bool truncated = false;             ///< stopped early at the first failed condition
     ClockKind clock = ClockKind::Model; ///< which clock measured tSolver
 
-    bool success() const { return !failed && realTime && constraints && contraction; }
-    /// "real-time", "constraints", "contraction", "failure: ..." or "" when successful.
-    std::string failedCondition() const;
+    bool success() const { return failedCondition() == Condition::None; }
+    Condition failedCondition() const { return firstFailed(failed, realTime, constraints, contraction, settles); }
+    /// What is known of the failed condition beyond its name (the failure, or where the long run failed).
+    std::string why() const { return failed ? failure : detail; }
 };
 
-/// "failure: <why>", "real-time", "constraints", "contraction" (the first that failed) or "".
-std::string describeFailedCondition(bool failed, const std::string& failure, bool realTime, bool constraints,
-                                    bool contraction);
+/// What a closed loop of `problem` must do under `options`, in words, for every place that states
+/// a certificate (report, JSON, export, workbench): "each closed loop settled by T_max = 10 s (...)".
+std::string describeConditions(const Problem& problem, const SimOptions& options);
+/// How "settled" is meant for `problem`: "y, z within 0.05, 0.05 of their set-points for 0.5 s"
+/// or "at rest (...) for 0.5 s" (`window`: the study's T, the dwell's default; 0: unknown).
+std::string describeSettle(const Problem& problem, double window);
+
+/// Throws std::invalid_argument when a long run of `problem` could never settle under `options`
+/// (a dwell longer than T_max).
+void checkHorizon(const Problem& problem, const SimOptions& options);
 
 /// Runs the closed loop; `mem` is memory of `solver`. Never throws for numerical trouble: it is
 /// recorded in the result. Throws std::invalid_argument for a scenario of other dimensions than

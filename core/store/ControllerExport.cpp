@@ -408,6 +408,7 @@ std::vector<ExportedFile> exportController(const ExportContext& x, const Candida
     for (const Distribution& d : prob.qDist)
         qNominal.push_back(d.nominal());
     const SimOptions& sim = x.options.eval.sim;
+    const double certified = sim.horizon == Horizon::LongRun ? prob.settleTMax() : sim.T;
 
     std::ostringstream h;
     h << "/* mpct_controller.h: the NMPC controller MPC Tuner Workbench certified for '" << prob.name << "'\n"
@@ -428,7 +429,8 @@ std::vector<ExportedFile> exportController(const ExportContext& x, const Candida
       << shortNumber(pi.mu_d) << ") */\n"
       << "#define MPCT_MAX_ITER " << pi.max_iter << " /* solver iteration limit */\n"
       << "#define MPCT_NZ " << nz << " /* decision variables n_ctr nu */\n"
-      << "#define MPCT_T " << cLiteral(sim.T) << " /* certified scenario duration [s]: " << shortNumber(sim.T)
+      << "#define MPCT_T " << cLiteral(certified) << " /* certified duration [s]: " << shortNumber(certified)
+      << (sim.horizon == Horizon::LongRun ? ", T_max: every loop of the study had settled by then" : ", the window T")
       << " */\n"
       << "#define MPCT_NOMINAL_MODEL " << (sim.nominalModel ? 1 : 0)
       << " /* 1: the certified controller assumed the nominal p */\n\n"
@@ -545,13 +547,13 @@ void mpct_model_dynamics(const double* x, const double* u, const double* p, cons
           << "]";
     r << ".\n\n## The certificate\n\n"
       << "With confidence " << shortNumber(1 - x.options.delta) << ", the probability that a scenario drawn as below "
-      << "fails one of the three conditions is at most eta = " << shortNumber(x.certifiedEta) << " ("
+      << "fails one of the conditions is at most eta = " << shortNumber(x.certifiedEta) << " ("
       << toString(x.options.certification) << " bound, " << x.scenariosPerSurvivor
       << " scenarios, N_trials = " << x.certificateTrials << ", r = " << x.options.admittedFailures
       << "). Over the scenarios of the study this setting had a mean closed-loop cost of " << shortNumber(c.meanCost())
       << " and worst indicators C_RT = " << shortNumber(c.worstCRT) << ", C_gamma = " << shortNumber(c.worstCGamma)
-      << ", C_cstr = " << shortNumber(c.worstCCstr) << ". The conditions, over T = " << shortNumber(sim.T)
-      << " s of closed loop:\n\n"
+      << ", C_cstr = " << shortNumber(c.worstCCstr) << ". The conditions: " << describeConditions(prob, sim)
+      << ". In detail:\n\n"
       << "- real time: every solve within dev_acc tau_u = " << shortNumber(sim.devAcc * ocp.tauU()) << " s on ";
     if (!d.device.empty())
         r << "the device of the profile " << d.device << " (the modelled worst solve times its margin)";
@@ -560,9 +562,21 @@ void mpct_model_dynamics(const double* x, const double* u, const double* p, cons
                   ? std::string("the reference machine of the model clock's built-in costs")
                   : std::string("the design machine, as its ") + toString(x.options.eval.clock) + " clock measured it")
           << ", with dev_acc = " << shortNumber(sim.devAcc) << " (the target that much faster)";
-    r << ";\n- constraints: the largest violation max(0, c_i) at the plant samples <= c_max = " << shortNumber(sim.cMax)
-      << ";\n- contraction: J_ol(m) <= gamma J_ol(1), gamma = " << shortNumber(sim.gamma) << ".\n\n"
-      << "It holds under the conditions of the study: the plant is the model with its parameters drawn from the "
+    r << ";\n- constraints: the largest violation max(0, c_i) at the plant samples <= c_max = "
+      << shortNumber(sim.cMax);
+    if (sim.horizon == Horizon::LongRun)
+        r << ";\n- settling: the closed loop settled by T_max = " << shortNumber(prob.settleTMax()) << " s ("
+          << describeSettle(prob, sim.T) << "), and stopped there: what it does later was not simulated;\n"
+          << "- contraction: until it had settled, J_ol(k) - J_s <= gamma (J_ol(k - m) - J_s) over every window of m "
+             "updates (T = "
+          << shortNumber(sim.T) << " s), J_s the lowest J_ol of the loop, gamma = " << shortNumber(sim.gamma)
+          << " (docs/method.md of MPC Tuner Workbench, section 5).\n\n";
+    else
+        r << ";\n- contraction: J_ol(m) <= gamma J_ol(1) over T = " << shortNumber(sim.T)
+          << " s, gamma = " << shortNumber(sim.gamma)
+          << " (the paper's one window: what the loop does later was not "
+             "simulated).\n\n";
+    r << "It holds under the conditions of the study: the plant is the model with its parameters drawn from the "
          "problem's distributions, the state is measured exactly at each update, ";
     r << (sim.nominalModel ? "the controller assumes the nominal parameters p"
                            : "the controller is given the plant's parameters p");

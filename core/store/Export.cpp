@@ -92,7 +92,14 @@ std::string exportSettingJson(const ExportContext& x, const Candidate& c)
         x.scenariosPerSurvivor, x.certifiedEta, x.options.delta, x.options.certification,
         "with confidence " + num(1 - x.options.delta) + ", failure probability <= " + num(x.certifiedEta)};
     const SimOptions& sim = x.options.eval.sim;
-    e.conditions = ExportedConditions{sim.devAcc, sim.gamma, sim.cMax, sim.T, x.options.eval.clock};
+    e.conditions = ExportedConditions{sim.devAcc,
+                                      sim.gamma,
+                                      sim.cMax,
+                                      sim.T,
+                                      x.options.eval.clock,
+                                      sim.horizon,
+                                      sim.horizon == Horizon::LongRun ? x.problem.settleTMax() : 0.0,
+                                      describeConditions(x.problem, sim)};
     e.controller = describeController(x, c);
     return codec::encode(e).dump(2) + "\n";
 }
@@ -110,10 +117,8 @@ std::string exportSettingHeader(const ExportContext& x, const Candidate& c)
        << " * certificate: with confidence " << shortNumber(1 - x.options.delta)
        << ", failure probability <= " << shortNumber(x.certifiedEta) << " over " << x.scenariosPerSurvivor
        << " scenarios\n"
-       << " * conditions: dev_acc " << shortNumber(x.options.eval.sim.devAcc) << ", gamma "
-       << shortNumber(x.options.eval.sim.gamma) << ", c_max " << shortNumber(x.options.eval.sim.cMax) << ", T "
-       << shortNumber(x.options.eval.sim.T) << " s, clock " << toString(x.options.eval.clock)
-       << (d.device.empty() ? std::string() : ", device " + d.device) << "\n"
+       << " * conditions: " << describeConditions(x.problem, x.options.eval.sim) << "; clock "
+       << toString(x.options.eval.clock) << (d.device.empty() ? std::string() : ", device " + d.device) << "\n"
        << " * solver: " << toString(d.solver) << " (" << toString(d.hessian) << " Hessian, tolerance "
        << shortNumber(d.tol) << "), at most MAX_ITER iterations per update\n"
        << " * transcription: " << d.integration << "\n"
@@ -138,6 +143,8 @@ std::string exportSettingHeader(const ExportContext& x, const Candidate& c)
     def("TAU_U", num(c.pi.tauU(tau)));
     def("T_PRED", num(c.pi.tPred(tau)));
     def("T", num(x.options.eval.sim.T));
+    if (x.options.eval.sim.horizon == Horizon::LongRun)
+        def("T_MAX", num(x.problem.settleTMax()));
     def("SOLVER", "\"" + std::string(toString(d.solver)) + "\"");
     def("HESSIAN", "\"" + std::string(toString(d.hessian)) + "\"");
     def("NOMINAL_MODEL", d.nominalModel ? "1" : "0");

@@ -1,7 +1,9 @@
 #pragma once
 /// \file Schema.h
 /// The project file's tables, and how an older file is brought up to date. Version 1 was the
-/// first release; version 2 added `trajectories`.
+/// first release; version 2 added `trajectories`; version 3 changed no table, but its payloads
+/// hold the long run's fields (a study's horizon, an outcome's settling), which an older reader
+/// would refuse as unknown keys: it is told the file is newer instead.
 
 #include <sqlite3.h>
 
@@ -10,7 +12,7 @@
 
 namespace mpct::schema {
 
-constexpr int kVersion = 2;
+constexpr int kVersion = 3;
 constexpr int kApplicationId = 0x4D504354; // "MPCT"
 
 /// Creates the tables and writes the application id and the schema version, all in one

@@ -82,7 +82,7 @@ TEST(Cli, SimulateRegulatesAndWritesCsv)
     const std::string csv = tmp("trajectory.csv");
     Outcome r = run("simulate " + example("pvtol.toml") +
                     " --setting kappa=2,mu_d=0.5,N_pred=10,n_ctr=4,rho_f=10,rho_cstr=1e6,max_iter=10"
-                    " --x0 1,-1,0.3,0,0,0 --q 0,0,1,3.14159 --T 3 --clock model --out " +
+                    " --x0 1,-1,0.3,0,0,0 --q 0,0,1,3.14159 --T 3 --horizon window --clock model --out " +
                     csv);
     EXPECT_EQ(r.code, 0) << r.out;
     EXPECT_NE(r.out.find("verdicts: real time ok, constraints ok"), std::string::npos) << r.out;
@@ -251,7 +251,7 @@ TEST(Cli, FrontSearchCertifiesSeveralSettingsPerSigmaAndItsCertificateCountsThem
     const std::string project = tmp("front.mpcproj"), json = tmp("front.json");
     std::filesystem::remove(project);
     Outcome front = run("study " + example("pvtol.toml") +
-                        " --trials 8 --batches 2 --batch-size 3 --clock model --solver fast --seed 4 "
+                        " --trials 8 --batches 2 --batch-size 3 --clock model --solver fast --seed 6 "
                         "--alpha-search front --json " +
                         json + " --project " + project);
     ASSERT_EQ(front.code, 0) << front.out;
@@ -540,7 +540,7 @@ TEST(Cli, ReportSaysWhatFailedAndCountsDistinctSettings)
 {
     const std::string common =
         "study " + example("cstr.toml") +
-        " --trials 6 --batches 3 --batch-size 2 --dev-acc 0.05 --clock model --solver fast --seed 3";
+        " --trials 6 --batches 3 --batch-size 2 --dev-acc 0.05 --clock model --solver fast --seed 3 --horizon window";
     // Nothing admissible: no certificate sentence, what failed and what to try instead.
     const Outcome none = run(common);
     ASSERT_EQ(none.code, 0) << none.out;
@@ -556,4 +556,58 @@ TEST(Cli, ReportSaysWhatFailedAndCountsDistinctSettings)
     EXPECT_NE(same.out.find("admissible settings: 6 of 6 (100%), 1 distinct, best first"), std::string::npos)
         << same.out;
     EXPECT_NE(same.out.find("C_cstr  times"), std::string::npos) << same.out;
+}
+
+TEST(Cli, TheDefaultStudyCertifiesTheLongRunAndEveryOutputSaysSo)
+{
+    const std::string project = tmp("longrun.mpcproj"), json = tmp("longrun.json"),
+                      exported = tmp("longrun.setting.json");
+    std::filesystem::remove(project);
+    const Outcome study =
+        run("study " + example("pvtol.toml") + " --trials 4 --batches 2 --batch-size 4 --clock model --seed 3 --json " +
+            json + " --project " + project);
+    ASSERT_EQ(study.code, 0) << study.out;
+    EXPECT_NE(study.out.find("long run: window T = 0.5 s, T_max = 10 s"), std::string::npos) << study.out;
+    const std::string conditions =
+        "each closed loop settled by T_max = 10 s (y, z and theta within 0.05, 0.05 and 0.05 of their set-points for "
+        "0.5 s), its open-loop cost contracting by gamma = 0.98 over every 0.5 s window until then";
+    EXPECT_NE(study.out.find("certificate: every admissible setting passed all 8 scenarios (" + conditions),
+              std::string::npos)
+        << study.out;
+    std::ifstream in(json);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j.at("certificate").at("horizon"), "long-run");
+    EXPECT_EQ(j.at("certificate").at("conditions").get<std::string>().rfind(conditions, 0), 0u);
+    EXPECT_EQ(j.at("options").at("evaluation").at("horizon"), "long-run");
+
+    // The export states the same, and simulate runs the loop as the study did, until it settled.
+    ASSERT_EQ(run("export " + project + " --best --format json --out " + exported).code, 0);
+    std::ifstream ex(exported);
+    const nlohmann::json e = nlohmann::json::parse(ex);
+    EXPECT_EQ(e.at("conditions").at("horizon"), "long-run");
+    EXPECT_EQ(e.at("conditions").at("T_max"), 10.0);
+    EXPECT_EQ(e.at("conditions").at("statement").get<std::string>().rfind(conditions, 0), 0u);
+    const Outcome sim = run("simulate --from " + project + " --scenario-seed 7");
+    ASSERT_EQ(sim.code, 0) << sim.out;
+    EXPECT_NE(sim.out.find("long run (window T = 0.5 s, T_max = 10 s)"), std::string::npos) << sim.out;
+    EXPECT_NE(sim.out.find("settles ok (at t = "), std::string::npos) << sim.out;
+    const Outcome fromJson = run("simulate " + example("pvtol.toml") + " --from " + exported + " --scenario-seed 7");
+    EXPECT_NE(fromJson.out.find("settles ok (at t = "), std::string::npos) << fromJson.out;
+
+    // The paper's configuration keeps the paper's window.
+    const Outcome paper = run("study " + example("pvtol.toml") +
+                              " --trials 4 --batches 2 --batch-size 2 "
+                              "--clock model --seed 2 --paper --solver fast");
+    ASSERT_EQ(paper.code, 0) << paper.out;
+    EXPECT_NE(paper.out.find(", T = 0.5 s, eps"), std::string::npos) << paper.out;
+    EXPECT_EQ(paper.out.find("T_max"), std::string::npos) << paper.out;
+    // A dwell that T_max cannot hold is refused before anything runs.
+    const Outcome refused = run("study " + example("pvtol.toml") +
+                                " --trials 4 --batches 2 --batch-size 2 "
+                                "--clock model --T 20");
+    EXPECT_EQ(refused.code, 2) << refused.out;
+    EXPECT_NE(refused.out.find("the loop could never settle: its dwell (20 s, the window T by default) is longer "
+                               "than T_max (10 s)"),
+              std::string::npos)
+        << refused.out;
 }

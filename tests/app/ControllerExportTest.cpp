@@ -131,8 +131,10 @@ void replayStudy(const std::string& project, long sid, std::vector<std::string>*
         ++replayed;
         const Scenario& sc = record.batches[static_cast<size_t>(t.batch)][static_cast<size_t>(t.scenario)];
         std::string out;
+        // As many updates as the study ran (in the long run, until the loop had settled).
         const std::string args = " --x0 " + values(sc.x0) + " --p " + values(sc.p) + " --q " + values(sc.q) +
-                                 " --loop " + std::to_string(t.scenario);
+                                 " --loop " + std::to_string(t.scenario) + " --T " +
+                                 values({static_cast<double>(t.result.Jol.size()) * c.pi.tauU(record.problem.tau)});
         if (replayArgs)
             replayArgs->push_back(args);
         const std::string cmd = dir + "/replay" + args;

@@ -103,6 +103,10 @@ void configureSmallStudy(MainWindow& w, SolverKind solver = SolverKind::Ipopt)
     device->setCurrentIndex(1); // this machine, timed by the clock (not its profile: no calibration)
     auto* clock = w.studyPanel()->findChild<QComboBox*>("clock");
     clock->setCurrentIndex(clock->findData(static_cast<int>(ClockKind::Model)));
+    // The paper's one window: these tests are about the workbench, and Ipopt's long runs are slow
+    // (theLongRunIsShownWhole runs one).
+    auto* horizon = w.studyPanel()->findChild<QComboBox*>("horizon");
+    horizon->setCurrentIndex(horizon->findData(static_cast<int>(Horizon::Window)));
 }
 } // namespace
 
@@ -263,7 +267,7 @@ private slots:
             frozen[static_cast<size_t>(i)].index = i;
             frozen[static_cast<size_t>(i)].status = Candidate::Status::Excluded;
             frozen[static_cast<size_t>(i)].exclusion.alpha = 1.0;
-            frozen[static_cast<size_t>(i)].exclusion.condition = "constraints";
+            frozen[static_cast<size_t>(i)].exclusion.condition = Condition::Constraints;
         }
         auto* status = w.results()->findChild<QLabel*>("studyStatus");
         QVERIFY(status);
@@ -344,7 +348,7 @@ private slots:
             QString statuses;
             for (const auto& c : w.results()->model()->candidates())
                 statuses +=
-                    QString::fromStdString(std::string(toString(c.status)) + " " + c.exclusion.condition + "; ");
+                    QString::fromStdString(std::string(toString(c.status)) + " " + c.exclusion.describe() + "; ");
             QVERIFY2(best >= 0, qPrintable(statuses));
             {
                 w.results()->selectCandidate(best);
@@ -403,7 +407,7 @@ private slots:
             // ... and why, per batch: the stacked counts add up to the excluded candidates.
             auto* reasons = qobject_cast<QStackedBarSeries*>(w.results()->reasonsChart()->series().value(0));
             QVERIFY(reasons);
-            QCOMPARE(reasons->barSets().size(), 4);
+            QCOMPARE(reasons->barSets().size(), static_cast<qsizetype>(std::size(kFailedConditions)));
             double stacked = 0;
             for (QBarSet* set : reasons->barSets())
                 for (int b = 0; b < set->count(); ++b)

@@ -203,3 +203,43 @@ TEST(Codec, OlderFormsWithoutLaterFieldsStillRead)
     EXPECT_EQ(o.eval.solverKind, SolverKind::Ipopt);
     EXPECT_TRUE(o.eval.devices.empty());
 }
+
+TEST(Codec, TheLongRunsFieldsRoundTripAndOlderFilesReadAsThePapersWindow)
+{
+    StudyOptions o = someOptions();
+    o.eval.sim.horizon = Horizon::LongRun;
+    EXPECT_EQ(codec::fromText<StudyOptions>(codec::toText(o)).eval.sim.horizon, Horizon::LongRun);
+    // A study stored before the long run has no horizon: it was the paper's window.
+    json old = codec::encode(o);
+    old["evaluation"].erase("horizon");
+    EXPECT_EQ(codec::decode<StudyOptions>(old).eval.sim.horizon, Horizon::Window);
+
+    ScenarioOutcome s;
+    s.realTime = s.constraints = s.contraction = true;
+    s.settles = false;
+    s.tSettle = -1;
+    s.detail = "not settled by T_max = 10 s: at t = 10 s, y = 1 (target 0 +- 0.05)";
+    const ScenarioOutcome back = codec::fromText<ScenarioOutcome>(codec::toText(s));
+    EXPECT_EQ(back, s);
+    EXPECT_EQ(back.failedCondition(), Condition::Settle);
+    json before = codec::encode(s);
+    for (const char* k : {"settles", "t_settle", "detail"})
+        before.erase(k);
+    EXPECT_TRUE(codec::decode<ScenarioOutcome>(before).success()) << "the window did not ask";
+
+    // Exclusions by their condition's name; before 0.3 a numerical failure was "failure: why".
+    Exclusion e{3, 1, Condition::Settle, "it turned away", 0.5};
+    EXPECT_EQ(codec::fromText<Exclusion>(codec::toText(e)), e);
+    EXPECT_EQ(codec::encode(e)["condition"], "settle");
+    const Exclusion failure = codec::fromText<Exclusion>(
+        R"({"batch": 0, "scenario": 2, "condition": "failure: non-finite state at t = 0.04 s", "alpha": 0})");
+    EXPECT_EQ(failure.condition, Condition::Failure);
+    EXPECT_EQ(failure.detail, "non-finite state at t = 0.04 s");
+    EXPECT_EQ(failure.describe(), "numerical failure: non-finite state at t = 0.04 s");
+    EXPECT_EQ(
+        codec::fromText<Exclusion>(R"({"batch": 1, "scenario": 0, "condition": "contraction", "alpha": 1})").condition,
+        Condition::Contraction);
+    EXPECT_NE(refusal<Exclusion>(R"({"batch": 1, "scenario": 0, "condition": "diverged", "alpha": 1})")
+                  .find("condition: unknown condition 'diverged'"),
+              std::string::npos);
+}

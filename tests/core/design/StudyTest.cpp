@@ -163,7 +163,7 @@ TEST(Dichotomy, ShortcutsAtZeroAndOne)
     const Candidate& c = r2.candidates[0];
     EXPECT_EQ(c.status, Candidate::Status::Excluded);
     EXPECT_EQ(never.calls.size(), 1u);
-    EXPECT_EQ(c.exclusion.condition, "real-time");
+    EXPECT_EQ(c.exclusion.condition, Condition::RealTime);
     EXPECT_EQ(c.exclusion.alpha, 0.0);
     EXPECT_EQ(c.exclusion.batch, 0);
     EXPECT_EQ(c.exclusion.scenario, 2);
@@ -172,16 +172,20 @@ TEST(Dichotomy, ShortcutsAtZeroAndOne)
 
 TEST(Dichotomy, ConstraintAndContractionRejectionsAtAlphaHat)
 {
-    for (const char* which : {"constraints", "contraction"}) {
+    for (const char* which : {"constraints", "contraction", "settle"}) {
         Fake f;
         f.decide = [which](double a, int, int s) {
             ScenarioOutcome o = ok();
             o.realTime = a <= 0.4;
             if (s == 3 && a > 0.2) { // at alpha_hat (in (0.25, 0.4]) the last scenario fails
-                if (std::string(which) == "constraints")
+                if (std::string(which) == "constraints") {
                     o.constraints = false;
-                else
+                } else if (std::string(which) == "contraction") {
                     o.contraction = false;
+                } else {
+                    o.settles = false;
+                    o.detail = "not settled by T_max = 10 s";
+                }
             }
             return o;
         };
@@ -190,7 +194,8 @@ TEST(Dichotomy, ConstraintAndContractionRejectionsAtAlphaHat)
         StudyResult r = runStudy(options(1, 2, 0.15), {ones()}, ex, cache);
         const Candidate& c = r.candidates[0];
         EXPECT_EQ(c.status, Candidate::Status::Excluded) << which;
-        EXPECT_EQ(c.exclusion.condition, which);
+        EXPECT_EQ(toString(c.exclusion.condition), std::string(which));
+        EXPECT_EQ(c.exclusion.detail, std::string(which) == "settle" ? "not settled by T_max = 10 s" : "");
         EXPECT_EQ(c.exclusion.batch, 0);
         EXPECT_EQ(c.exclusion.scenario, 3);
         EXPECT_GT(c.exclusion.alpha, 0.2);
@@ -217,7 +222,7 @@ TEST(Dichotomy, AdmissibleSearchBacksOffBelowTheConstraintBoundary)
         EvaluationCache c1;
         StudyResult r1 = runStudy(options(1, 3, eps), {ones()}, ex1, c1);
         EXPECT_EQ(r1.candidates[0].status, Candidate::Status::Excluded);
-        EXPECT_EQ(r1.candidates[0].exclusion.condition, "constraints");
+        EXPECT_EQ(r1.candidates[0].exclusion.condition, Condition::Constraints);
         EXPECT_EQ(r1.candidates[0].exclusion.alpha, 1.0);
 
         EXPECT_TRUE(collapsedAtAlphaOne(options(1, 3, eps), r1.candidates)); // the case the hint is for
@@ -257,7 +262,7 @@ TEST(Dichotomy, AdmissibleSearchBacksOffBelowTheConstraintBoundary)
     o.alphaSearch = AlphaSearch::Admissible;
     const Candidate c = runStudy(o, {ones()}, ex, cache).candidates[0];
     EXPECT_EQ(c.status, Candidate::Status::Excluded);
-    EXPECT_EQ(c.exclusion.condition, "contraction");
+    EXPECT_EQ(c.exclusion.condition, Condition::Contraction);
     EXPECT_EQ(c.exclusion.alpha, 1.0);
     EXPECT_EQ(c.exclusion.scenario, 2);
     EXPECT_EQ(bad.calls.size(), 2u + 7u); // 0 and 1, then 0.85, 0.7, ..., 0.1 and 0
@@ -312,7 +317,7 @@ TEST(PhaseTwo, BookkeepingOverBatches)
         EXPECT_EQ(c.status, Candidate::Status::Excluded);
         EXPECT_EQ(c.exclusion.batch, j);
         EXPECT_EQ(c.exclusion.scenario, 1);
-        EXPECT_EQ(c.exclusion.condition, "constraints");
+        EXPECT_EQ(c.exclusion.condition, Condition::Constraints);
         // never evaluated after its exclusion
         for (const auto& call : two.calls)
             if (std::fabs(call.pi.rho_f - std::pow(0.5, j + 1)) < 1e-12) {
@@ -465,7 +470,8 @@ TEST(Dichotomy, ANumericalFailureAtAlphaZeroIsSaidAsSuch)
     EvaluationCache cache;
     const Candidate c = runStudy(options(1, 2, 0.2), {ones()}, ex, cache).candidates[0];
     EXPECT_EQ(c.status, Candidate::Status::Excluded);
-    EXPECT_EQ(c.exclusion.condition, "failure: non-finite state at t = 0.04 s");
+    EXPECT_EQ(c.exclusion.condition, Condition::Failure);
+    EXPECT_EQ(c.exclusion.detail, "non-finite state at t = 0.04 s");
     EXPECT_EQ(c.exclusion.scenario, 2);
     EXPECT_EQ(c.exclusion.alpha, 0.0);
     EXPECT_EQ(fake.calls.size(), 1u);
@@ -511,7 +517,7 @@ TEST(Recertification, OneFixedSettingOnEveryBatchWithAllConditions)
     EXPECT_EQ(c.status, Candidate::Status::Excluded);
     EXPECT_EQ(c.exclusion.batch, 2);
     EXPECT_EQ(c.exclusion.scenario, 3);
-    EXPECT_EQ(c.exclusion.condition, "contraction");
+    EXPECT_EQ(c.exclusion.condition, Condition::Contraction);
     EXPECT_DOUBLE_EQ(c.cumulatedCost, 4.0 * (1 + 2)); // batches 0 and 1, the earlier study's forgotten
     EXPECT_EQ(r.excludedAfterBatch, (std::vector<int>{0, 0, 1, 1}));
 
@@ -680,4 +686,47 @@ TEST(ClosedLoopTap, KeepsAtMostOneClosedLoopPerIntervalAndHandsEachOutOnce)
     ASSERT_TRUE(kept);
     EXPECT_EQ(kept->serial, 1);
     EXPECT_EQ(kept->scenario, 0);
+}
+
+TEST(LongRunStudy, ALoopThatDoesNotSettleExcludesInPhaseTwoAndTheScanBacksOff)
+{
+    // Real time up to alpha 0.9. Above alpha 0.5 the loops of batch 2 do not settle: the paper's
+    // window would have certified those settings. The admissible search keeps A0's verdicts, so
+    // it certifies alpha_hat in (0.75, 0.9], which then fails in phase 2 at batch 2, scenario 1,
+    // for what the loop did, said in the exclusion.
+    Fake f;
+    f.decide = [](double a, int batch, int s) {
+        ScenarioOutcome o = ok();
+        o.realTime = a <= 0.9;
+        if (a > 0.5 && batch == 2 && s == 1) {
+            o.settles = false;
+            o.detail = "it turned away: J_ol - J_s went from 1 at t = 2 s to 3 at t = 2.5 s";
+        }
+        return o;
+    };
+    SerialExecutor ex(f);
+    EvaluationCache cache;
+    StudyOptions o = options(1, 4, 0.15);
+    o.alphaSearch = AlphaSearch::Admissible;
+    StudyResult r = runStudy(o, {ones()}, ex, cache);
+    const Candidate& c = r.candidates[0];
+    ASSERT_EQ(c.status, Candidate::Status::Excluded);
+    EXPECT_EQ(c.exclusion.condition, Condition::Settle);
+    EXPECT_EQ(c.exclusion.batch, 2);
+    EXPECT_EQ(c.exclusion.scenario, 1);
+    EXPECT_EQ(c.exclusion.describe(),
+              "does not settle: it turned away: J_ol - J_s went from 1 at t = 2 s to 3 at t = 2.5 s");
+    EXPECT_EQ(r.excludedAfterBatch, (std::vector<int>{0, 0, 1, 1}));
+    // Where A0 itself shows it, the scan finds the alpha below that settles.
+    f.decide = [](double a, int, int s) {
+        ScenarioOutcome o = ok();
+        o.realTime = a <= 0.9;
+        o.settles = !(a > 0.5 && s == 1);
+        return o;
+    };
+    EvaluationCache fresh;
+    StudyResult scanned = runStudy(o, {ones()}, ex, fresh);
+    EXPECT_EQ(scanned.candidates[0].status, Candidate::Status::Admissible);
+    EXPECT_LE(scanned.candidates[0].alphaHat, 0.5);
+    EXPECT_GT(scanned.candidates[0].alphaHat, 0.5 - 0.15 - 1e-12);
 }

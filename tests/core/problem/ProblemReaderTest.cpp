@@ -49,6 +49,9 @@ std::string join(const std::vector<std::string>& lines)
     return s;
 }
 
+/// Replaces the last line: a set-point for th, then the [settle] section from line 31.
+const std::string kSettle = "th_ref = 0\n[setpoints]\nth = \"th_ref\"\n[settle]\n";
+
 struct Case {
     int line;                ///< line of kBase to replace
     std::string replacement; ///< may hold "\n" to insert lines
@@ -86,6 +89,15 @@ const std::vector<Case> kCases = {
     {25, R"~(g = "normal(9.81, -1)")~", 25, "normal", "standard deviation >= 0, got -1"},
     {23, R"~(omega = 0)~", 23, "0", "scenario.x0.omega: 'omega' is not a component of x0"},
     {19, R"~(stage = "e^2)~", 19, "", "TOML syntax"},
+    // [settle], after a set-point for th (lines 28-29): the band is around a set-point
+    {27, kSettle + "tolerance = { om = 0.1 }", 31, "0.1", "settle.tolerance.om: 'om' has no set-point"},
+    {27, kSettle + "tolerance = { th = -0.1 }", 31, "-0.1", "settle.tolerance.th: a tolerance must be > 0"},
+    {27, kSettle + "tolerance = { thx = 0.1 }", 31, "0.1", "settle.tolerance.thx: 'thx' is not a state"},
+    {27, kSettle + "tolerance = 0.1", 31, "0.1", "settle.tolerance: expected a table of states"},
+    {27, kSettle + "T_max = 1e9", 31, "1e9", "settle.T_max: must be in (0, 5000] s (at most 100000 tau), got 1e+09"},
+    {27, kSettle + "T_max = 2\ndwell = 3", 32, "3", "settle.dwell: must be in (0, T_max] s, got 3"},
+    {27, kSettle + "rest = 2", 31, "2", "settle.rest: must be in (0, 1], got 2"},
+    {27, kSettle + "wait = 3", 31, "3", "settle.wait: unknown key"},
 };
 
 } // namespace
@@ -192,6 +204,30 @@ TEST(ProblemReader, ExamplesLoadAndRoundTrip)
         EXPECT_TRUE(*a.problem == *b.problem) << saved;
         EXPECT_EQ(writeProblem(*b.problem), saved);
     }
+}
+
+TEST(ProblemReader, TheSettleSectionRoundTrips)
+{
+    std::vector<std::string> lines = kBase;
+    lines.back() = kSettle + "T_max = 12.5\ndwell = 0.75\nrest = 0.01\ntolerance = { th = 0.02 }";
+    const ReadResult a = readProblem(join(lines), "settle.toml");
+    ASSERT_TRUE(a.problem) << a.errors.at(0).str();
+    const SettleSpec& s = a.problem->settle;
+    EXPECT_EQ(s.tMax, 12.5);
+    EXPECT_EQ(s.dwell, 0.75);
+    EXPECT_EQ(s.rest, 0.01);
+    EXPECT_EQ(s.tolerances, (std::vector<SettleSpec::Tolerance>{{"th", 0.02}}));
+    EXPECT_EQ(a.problem->settleTMax(), 12.5);
+    const std::string saved = writeProblem(*a.problem);
+    const ReadResult b = readProblem(saved, "saved.toml");
+    ASSERT_TRUE(b.problem) << b.errors.at(0).str() << "\n" << saved;
+    EXPECT_EQ(b.problem->settle, s) << saved;
+    // Without the section: at rest, by 500 tau.
+    const ReadResult base = readProblem(join(kBase), "base.toml");
+    ASSERT_TRUE(base.problem);
+    EXPECT_TRUE(base.problem->settle.tolerances.empty());
+    EXPECT_DOUBLE_EQ(base.problem->settleTMax(), 500 * 0.05);
+    EXPECT_EQ(writeProblem(*base.problem).find("[settle]"), std::string::npos);
 }
 
 TEST(ProblemReader, PvtolMatchesThePaper)

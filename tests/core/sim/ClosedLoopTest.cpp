@@ -63,7 +63,7 @@ TEST(ClosedLoop, TighteningCmaxFlipsTheConstraintVerdict)
     ClosedLoopResult tight = simulate(m, pi, sc, opt, solver, clock);
     EXPECT_FALSE(tight.constraints);
     EXPECT_DOUBLE_EQ(tight.cCstr, loose.cCstr); // same trajectory, only the verdict changed
-    EXPECT_EQ(tight.failedCondition(), "constraints");
+    EXPECT_EQ(tight.failedCondition(), Condition::Constraints);
 }
 
 TEST(ClosedLoop, ModelClockRealTimeVerdictFlipsWhereItIsPredicted)
@@ -104,7 +104,7 @@ TEST(ClosedLoop, StopAtFirstFailureAbortsEarly)
     EXPECT_TRUE(r.truncated);
     EXPECT_EQ(r.tSolver.size(), 1u);
     EXPECT_EQ(r.status.front(), SolveStatus::TimeBudgetExceeded);
-    EXPECT_EQ(r.failedCondition(), "real-time");
+    EXPECT_EQ(r.failedCondition(), Condition::RealTime);
 }
 
 TEST(ClosedLoop, NonFiniteModelGivesARecordedFailure)
@@ -133,7 +133,7 @@ a = 0.1
     EXPECT_TRUE(r.failed);
     EXPECT_FALSE(r.success());
     EXPECT_NE(r.failure.find("at t ="), std::string::npos) << r.failure;
-    EXPECT_EQ(r.failedCondition().rfind("failure:", 0), 0u);
+    EXPECT_EQ(r.failedCondition(), Condition::Failure);
 }
 
 TEST(ClosedLoop, NativeAndInterpretedSweepsGiveTheSameClosedLoops)
@@ -227,5 +227,5 @@ a = 0.1
     const ClosedLoopResult r = simulate(m, reasonable(), Scenario{{0.1}, {}, {}}, SimOptions{}, solver, clock);
     EXPECT_TRUE(r.failed);
     EXPECT_EQ(r.failure.rfind("non-finite constraint value at t = ", 0), 0u) << r.failure;
-    EXPECT_EQ(r.failedCondition().rfind("failure:", 0), 0u);
+    EXPECT_EQ(r.failedCondition(), Condition::Failure);
 }

@@ -154,7 +154,7 @@ TEST(ProjectStore, RoundTripOfEveryStoredType)
     c.worstCRT = -0.1;
     c.worstCGamma = -0.2;
     c.worstCCstr = 0.05;
-    c.exclusion = Exclusion{1, 0, "constraints", 0.625};
+    c.exclusion = Exclusion{1, 0, Condition::Constraints, {}, 0.625};
     c.dichotomyEvaluations = 5;
     ClosedLoopResult traj;
     traj.t = {0, 0.02};
@@ -205,7 +205,7 @@ TEST(ProjectStore, RoundTripOfEveryStoredType)
     EXPECT_EQ(back.sigma, c.sigma);
     EXPECT_EQ(back.status, c.status);
     EXPECT_EQ(back.pi, c.pi);
-    EXPECT_EQ(back.exclusion.condition, "constraints");
+    EXPECT_EQ(back.exclusion.condition, Condition::Constraints);
     EXPECT_EQ(back.exclusion.batch, 1);
     EXPECT_DOUBLE_EQ(back.cumulatedCost, 99.5);
     EXPECT_EQ(back.dichotomyEvaluations, 5);
@@ -324,10 +324,10 @@ TEST(ProjectStore, OlderSchemaIsMigrated)
     EXPECT_EQ(s->schemaVersion(), 1); // nothing changes before the first write
     EXPECT_EQ(s->problems().size(), 1u);
     s->addProblem(problemText(), "pvtol.toml", "PVTOL"); // the first write migrates
-    EXPECT_EQ(s->schemaVersion(), 2);
+    EXPECT_EQ(s->schemaVersion(), ProjectStore::kSchemaVersion);
     EXPECT_NO_THROW(s->trajectories(1, 0));
     s.reset();
-    EXPECT_EQ(ProjectStore::open(path, ProjectStore::Mode::ReadOnly)->schemaVersion(), 2);
+    EXPECT_EQ(ProjectStore::open(path, ProjectStore::Mode::ReadOnly)->schemaVersion(), ProjectStore::kSchemaVersion);
 }
 
 TEST(ProjectStore, OneWriterAtATime)
