@@ -12,7 +12,9 @@ A setting fails a scenario when the loop fails numerically or leaves the band (a
 more than ten times the at-rest share) in that last stretch.
 
 Usage: long_run.py MPCTUNER PROJECT.mpcproj [--study ID] [--scenarios 10] [--factor 10]
-       [--horizon-of long-run|window] [--only K,K,...]
+       [--horizon SECONDS] [--only K,K,...]
+--horizon replaces the certified horizon (to hold a study of the paper's window to the long run's
+T_max, say).
 Prints one line per setting and a summary line; exits 1 if any certified setting fails.
 """
 import argparse
@@ -51,6 +53,7 @@ def main():
     ap.add_argument("--scenarios", type=int, default=10)
     ap.add_argument("--factor", type=float, default=10)
     ap.add_argument("--only", default="")
+    ap.add_argument("--horizon", type=float)
     a = ap.parse_args()
     study, options, text, cands = study_of(a.project, a.study)
     doc = tomllib.loads(text)
@@ -61,7 +64,7 @@ def main():
     window = options["evaluation"]["T"]
     long_run = options["evaluation"].get("horizon", "window") == "long-run"
     t_max = float(settle.get("T_max", 500 * tau))
-    horizon = t_max if long_run else window
+    horizon = a.horizon or (t_max if long_run else window)
     duration = a.factor * horizon
     xs = doc["variables"]["x"]
     admissible = [c for c in cands if c["status"] == "admissible"]

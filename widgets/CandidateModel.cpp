@@ -34,6 +34,12 @@ void CandidateModel::setCandidates(const std::vector<Candidate>& c, double tau)
     }
 }
 
+const Candidate* CandidateModel::candidate(int index) const
+{
+    const int row = rowOf(index);
+    return row < 0 ? nullptr : &m_c[static_cast<size_t>(row)];
+}
+
 int CandidateModel::rowOf(int index) const
 {
     for (size_t r = 0; r < m_c.size(); ++r)

@@ -40,6 +40,8 @@ public:
     const std::vector<Candidate>& candidates() const { return m_c; }
     /// Row of candidate `index`, -1 if none.
     int rowOf(int index) const;
+    /// Candidate `index`, null if none.
+    const Candidate* candidate(int index) const;
 
     int rowCount(const QModelIndex& = {}) const override;
     int columnCount(const QModelIndex& = {}) const override;

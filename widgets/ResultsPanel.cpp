@@ -667,7 +667,26 @@ void ResultsPanel::drawTrajectories()
         for (size_t k = 0; k < r.t.size(); ++k)
             v->append(r.t[k], r.violation[k]);
         viol << v;
-        const double tauU = r.m > 0 && r.t.size() > 1 ? r.t.back() / r.m : 0.0;
+        const Candidate* owner = m_model->candidate(st.candidate);
+        const double tauU = owner ? owner->pi.tauU(m_problem.tau) : r.m > 0 ? r.t.back() / r.m : 0.0;
+        if (r.tSettle >= 0) {
+            // Where the long run found it settled (and stopped, unless simulated on).
+            double lo = INFINITY, hi = -INFINITY;
+            for (const auto& x : r.x)
+                for (double v : x)
+                    lo = std::min(lo, v), hi = std::max(hi, v);
+            if (std::isfinite(lo) && std::isfinite(hi)) {
+                auto* settled = new QLineSeries();
+                settled->setName(tr("settled") + tag);
+                settled->append(r.tSettle, lo);
+                settled->append(r.tSettle, hi);
+                QPen pen(Qt::darkGreen);
+                pen.setStyle(Qt::DotLine);
+                pen.setWidthF(1.5);
+                settled->setPen(pen);
+                states << settled;
+            }
+        }
         auto* ts = new QLineSeries();
         ts->setName(tr("t_solver [ms]") + tag);
         ts->setPointsVisible(true);

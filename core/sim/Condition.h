@@ -51,7 +51,7 @@ inline const char* conditionWords(Condition c)
 /// The first condition that failed, in the order of the enum.
 inline Condition firstFailed(bool failed, bool realTime, bool constraints, bool contraction, bool settles)
 {
-    return failed ? Condition::Failure
+    return failed         ? Condition::Failure
            : !realTime    ? Condition::RealTime
            : !constraints ? Condition::Constraints
            : !contraction ? Condition::Contraction

@@ -49,7 +49,8 @@ SettleRule settleRule(const Problem& problem, const std::vector<double>& p, cons
 }
 
 SettleMonitor::SettleMonitor(SettleRule rule, int nx)
-    : m_rule(std::move(rule)), m_nx(nx), m_lo(static_cast<size_t>(nx), INFINITY), m_hi(static_cast<size_t>(nx), -INFINITY)
+    : m_rule(std::move(rule)), m_nx(nx), m_lo(static_cast<size_t>(nx), INFINITY),
+      m_hi(static_cast<size_t>(nx), -INFINITY)
 {
     m_rule.scale.resize(static_cast<size_t>(nx), 0.0);
 }

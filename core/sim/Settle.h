@@ -15,9 +15,9 @@ namespace mpct {
 
 /// The rule one closed loop is held to, resolved from the problem, the scenario and the setting.
 struct SettleRule {
-    double tau = 0.0;   ///< s, plant step
-    int kappa = 1;      ///< plant steps per update
-    int window = 1;     ///< w: contraction compares J_ol(k) with J_ol(k - w)
+    double tau = 0.0; ///< s, plant step
+    int kappa = 1;    ///< plant steps per update
+    int window = 1;   ///< w: contraction compares J_ol(k) with J_ol(k - w)
     double gamma = 0.98;
     int dwellSteps = 1; ///< D: the criterion must hold at D + 1 consecutive plant samples
     double tMax = 0.0;  ///< s
@@ -77,8 +77,8 @@ private:
 
     SettleRule m_rule;
     int m_nx;
-    long m_samples = 0;           ///< plant samples seen
-    long m_bandRun = 0;           ///< consecutive samples in the band, up to the latest
+    long m_samples = 0;                       ///< plant samples seen
+    long m_bandRun = 0;                       ///< consecutive samples in the band, up to the latest
     std::deque<std::vector<double>> m_recent; ///< the last D + 1 samples (at rest)
     std::vector<double> m_lo, m_hi;           ///< [nx] excursion so far
     std::vector<double> m_jol;

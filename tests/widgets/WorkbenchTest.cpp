@@ -559,6 +559,56 @@ private slots:
         QVERIFY(done.count() == 1 || done.wait(60000));
     }
 
+    void theLongRunIsShownWhole()
+    {
+        MainWindow w;
+        w.show();
+        QVERIFY(w.saveProjectAs(tmpPath("gui_longrun.mpcproj")));
+        configureSmallStudy(w, SolverKind::Fast);
+        auto* horizon = w.studyPanel()->findChild<QComboBox*>("horizon");
+        horizon->setCurrentIndex(horizon->findData(static_cast<int>(Horizon::LongRun)));
+        QVERIFY(w.studyPanel()->options().eval.sim.horizon == Horizon::LongRun);
+        QSignalSpy done(&w, &MainWindow::studyFinished);
+        w.runAction()->trigger();
+        QVERIFY(done.wait(180000));
+        // What is certified, in the report's words.
+        auto* certificate = w.results()->findChild<QLabel*>("certificate");
+        QVERIFY(certificate && certificate->isVisible());
+        QVERIFY2(certificate->text().contains("each closed loop settled by T_max = 10 s (y, z and theta within"),
+                 qPrintable(certificate->text()));
+        // The best setting's stored closed loops last until they settled, past the window T, and the
+        // states chart marks where.
+        const StudyRecord record = loadStudy(*w.store(), w.studyId());
+        const auto best = admissibleByCost(record.candidates);
+        QVERIFY(!best.empty());
+        w.results()->selectCandidate(best.front()->index);
+        const auto loops = loadTrajectories(*w.store(), record, best.front()->index);
+        QVERIFY(!loops.empty());
+        for (const StoredTrajectory& t : loops) {
+            QVERIFY(t.result.settles);
+            QVERIFY(t.result.tSettle > 0.5);
+            QCOMPARE(t.result.t.back(), t.result.tSettle);
+        }
+        w.results()->tabs()->setCurrentIndex(3);
+        QChart* states = w.results()->trajectoryCharts()[0];
+        bool marked = false;
+        for (QAbstractSeries* s : states->series())
+            if (s->name().startsWith("settled")) {
+                const auto* line = qobject_cast<QLineSeries*>(s);
+                QVERIFY(line && line->count() == 2);
+                QCOMPARE(line->at(0).x(), loops.front().result.tSettle);
+                marked = true;
+            }
+        QVERIFY(marked);
+        double last = 0;
+        for (const QPointF& p : pointsOf(states, 0))
+            last = std::max(last, p.x());
+        QCOMPARE(last, loops.front().result.tSettle);
+        // The workbench's own study settings start from the command line's: the long run.
+        MainWindow fresh;
+        QVERIFY(fresh.studyPanel()->options().eval.sim.horizon == Horizon::LongRun);
+    }
+
     void theTrajectoriesFollowTheRunThenTwoCandidatesOverlay()
     {
         MainWindow w;

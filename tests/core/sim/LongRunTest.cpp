@@ -37,7 +37,10 @@ dwell = 0.2
 T_max = 20
 )~";
 
-DesignVector integratorSetting() { return DesignVector::parse("kappa=2,mu_d=1,N_pred=10,n_ctr=4,rho_f=10,rho_cstr=1e3,max_iter=10"); }
+DesignVector integratorSetting()
+{
+    return DesignVector::parse("kappa=2,mu_d=1,N_pred=10,n_ctr=4,rho_f=10,rho_cstr=1e3,max_iter=10");
+}
 
 SimOptions longRun()
 {
@@ -65,7 +68,8 @@ PaperLoop paperLoop(const std::shared_ptr<const OcpModel>& om, const DesignVecto
     const double tauU = pi.tauU(m.problem().tau);
     const int steps = std::max(1, static_cast<int>(std::lround(o.T / tauU)));
     PaperLoop r;
-    std::vector<double> x = sc.x0, in(static_cast<size_t>(m.numInputs())), l(1), work(static_cast<size_t>(m.workSize()));
+    std::vector<double> x = sc.x0, in(static_cast<size_t>(m.numInputs())), l(1),
+                        work(static_cast<size_t>(m.workSize()));
     Rk4Workspace rk(m);
     double sum = 0;
     int samples = 0;
