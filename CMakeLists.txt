@@ -22,7 +22,6 @@ option(MPCT_BUILD_GUI "Build the Qt workbench" ON)
 option(MPCT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)   # adds -DHAVE_CSTDDEF
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(toml11 REQUIRED)

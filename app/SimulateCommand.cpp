@@ -1,6 +1,8 @@
 // `mpctuner simulate FILE --setting ...`: one NMPC setting in closed loop on one scenario.
 #include "Commands.h"
 
+#include "base/Escape.h"
+
 #include "design/Evaluation.h"
 #include "ocp/OcpModel.h"
 #include "problem/ProblemReader.h"
@@ -147,9 +149,9 @@ void writeCsv(const std::string& path, const Problem& p, const ClosedLoopResult&
     f << std::setprecision(10);
     f << "t";
     for (const auto& n : p.x)
-        f << "," << n;
+        f << "," << csvCell(n);
     for (const auto& n : p.u)
-        f << "," << n;
+        f << "," << csvCell(n);
     f << ",violation,t_solver,J_ol,iterations\n";
     for (size_t i = 0; i < r.t.size(); ++i) {
         f << r.t[i];

@@ -1,7 +1,6 @@
 // mpctuner: the headless command line of MPC Tuner Workbench. A thin client of core/.
 #include "Commands.h"
 
-#include "base/Reproducible.h"
 #ifdef MPCT_HAVE_MPI
 #include "cluster/MpiCluster.h"
 #endif
@@ -28,7 +27,6 @@ std::string versionText()
 
 int main(int argc, char** argv)
 {
-    mpct::ensureReproducibleLayout(argv); // bit-identical results in every run and worker
     mpct::cli::Launch launch;
 #ifdef MPCT_HAVE_MPI
     // Under an MPI launcher every rank starts here; ranks other than 0 only evaluate.

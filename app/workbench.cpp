@@ -6,7 +6,6 @@
 //   --screenshot F.png    render the window, save it, exit (works under QT_QPA_PLATFORM=offscreen)
 #include "MainWindow.h"
 #include "ResultsPanel.h"
-#include "base/Reproducible.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -20,7 +19,6 @@
 
 int main(int argc, char** argv)
 {
-    mpct::ensureReproducibleLayout(argv);
     QApplication app(argc, argv);
     QApplication::setOrganizationName("MPC Tuner");
     QApplication::setApplicationName("MPC Tuner Workbench");

@@ -1,4 +1,5 @@
 #include "device/ProfileFile.h"
+#include "base/Escape.h"
 
 #include "base/Machine.h"
 #include "problem/ProblemReader.h"
@@ -188,22 +189,7 @@ private:
     std::string m_file;
 };
 
-std::string quoted(const std::string& s)
-{
-    std::string out = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\')
-            out += '\\';
-        if (static_cast<unsigned char>(c) < 0x20) {
-            char b[8];
-            std::snprintf(b, sizeof b, "\\u%04x", c);
-            out += b;
-            continue;
-        }
-        out += c;
-    }
-    return out + "\"";
-}
+std::string quoted(const std::string& s) { return tomlString(s); }
 
 } // namespace
 

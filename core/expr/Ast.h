@@ -1,7 +1,7 @@
 #pragma once
 /// \file Ast.h
-/// The expression tree the problem language parses into. Qt-free and GiNaC-free, so that
-/// documents can be validated on any thread; the compiler turns it into GiNaC expressions.
+/// The expression tree the problem language parses into. Qt-free, so that documents can be
+/// validated on any thread; the compiler (Symbolic) turns it into an expression graph.
 
 #include <string>
 #include <vector>
@@ -40,7 +40,7 @@ struct BuiltinFunction {
 const std::vector<BuiltinFunction>& builtinFunctions();
 /// Named constants an expression may use without declaring them (`pi`).
 bool isBuiltinConstant(const std::string& name);
-/// Names a document may not declare: functions, constants and GiNaC's literals (I, Pi, ...).
+/// Names a document may not declare: functions, constants and a few reserved literals (I, Pi, ...).
 bool isReservedName(const std::string& name);
 
 } // namespace mpct

@@ -41,7 +41,8 @@ bool isReservedName(const std::string& name)
     for (const auto& f : builtinFunctions())
         if (name == f.name)
             return true;
-    // GiNaC's own literals, plus names the language keeps for itself.
+    // Names the language keeps for itself (and the literals of the symbolic engine it used before,
+    // so that no document that was refused becomes valid with another meaning).
     static const char* reserved[] = {"pi", "I", "Pi", "Euler", "Catalan", "t", "step"};
     for (const char* r : reserved)
         if (name == r)

@@ -2,8 +2,7 @@
 /// \file ExpressionParser.h
 /// Recursive-descent parser for the expression language: `+ - * / ^` (and `**` as a synonym of
 /// `^`), unary minus, parentheses, numeric literals, names and calls of the built-in functions.
-/// Written here rather than using GiNaC's parser because that one reports neither the position
-/// of a syntax error nor of an unknown name.
+/// Every error carries its position in the text.
 ///
 /// Hostile input is bounded: the parser recurses only into nested parentheses, calls, signs and
 /// exponents, at most kMaxNesting deep, and an expression has at most kMaxNodes operands and

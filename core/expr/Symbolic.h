@@ -1,11 +1,17 @@
 #pragma once
 /// \file Symbolic.h
 /// Expressions over a fixed list of named inputs, differentiated exactly and lowered to Tapes.
-/// This is the expression layer's whole interface to GiNaC, which stays a private dependency:
-/// no GiNaC type appears here, so nothing above this layer compiles against it.
 ///
-/// GiNaC keeps global, unsynchronised state, so a Symbolic holds GiNaC's process-wide lock from
-/// construction to destruction: one Symbolic at a time per thread, and others wait.
+/// An expression is a node of a directed acyclic graph that each Symbolic owns: every node is
+/// made once (hash-consing), so a subexpression used twice, a helper used by every equation or a
+/// derivative that repeats a factor is one node, and a chain of helpers stays as long as it was
+/// written. Construction simplifies locally (constants fold, x + 0, x * 1, x * 0, x - x, -(-x)) and
+/// orders the operands of commutative operations by node number. Derivatives are taken by
+/// reverse accumulation on the graph, once per expression, and are graph nodes themselves.
+///
+/// Node numbers follow the order of construction, and nothing depends on addresses, hashes of
+/// pointers or any state outside the Symbolic: the same calls give the same graph, and lowering
+/// (in node order) the same tape, bit for bit, whatever else the process has compiled.
 
 #include "expr/Ast.h"
 #include "expr/Tape.h"
@@ -13,12 +19,14 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mpct {
 
-/// An expression could not be built: an unknown name, or an operation undefined for constant
-/// operands (1/0, log(0)); `offset` is where in the expression text (AstNode::offset).
+/// An expression could not be built: an unknown name, a constant operation that is undefined or
+/// not finite (1/0, log(0), asin(2), exp(1000)), or a model past the size limit; `offset` is where
+/// in the expression text (AstNode::offset).
 struct SymbolicError : std::runtime_error {
     SymbolicError(const std::string& message, int off) : std::runtime_error(message), offset(off) {}
     int offset;
@@ -29,10 +37,15 @@ public:
     /// A handle to an expression of this Symbolic (valid while it lives).
     struct Expr {
         int id = -1;
+        bool operator==(const Expr&) const = default;
     };
 
-    /// The inputs, in the order of the tapes' input vector.
-    explicit Symbolic(const std::vector<std::string>& inputs);
+    /// Graph nodes a Symbolic may hold (a document's expressions and all their derivatives): far
+    /// above real models (PVTOL needs a few hundred), small enough to refuse a runaway in seconds.
+    static constexpr int kMaxNodes = 4'000'000;
+
+    /// The inputs, in the order of the tapes' input vector; at most `maxNodes` nodes.
+    explicit Symbolic(const std::vector<std::string>& inputs, int maxNodes = kMaxNodes);
     ~Symbolic();
     Symbolic(const Symbolic&) = delete;
     Symbolic& operator=(const Symbolic&) = delete;
@@ -43,12 +56,16 @@ public:
     Expr build(const AstNode& tree);
     /// d e / d input[i].
     Expr derivative(Expr e, int input);
+    /// The non-zero partial derivatives of `e`: (input, d e / d input), inputs ascending.
+    const std::vector<std::pair<int, Expr>>& gradient(Expr e);
     /// True if `e` is identically zero.
     bool isZero(Expr e) const;
     /// One tape computing `outputs`, sharing common sub-expressions across all of them.
     Tape lower(const std::vector<Expr>& outputs) const;
-    /// e at inputs = values, by GiNaC's own arithmetic (slow; the reference of tests).
+    /// e at inputs = values, by evaluating the graph node by node (the reference of tests).
     double evaluate(Expr e, const std::vector<double>& values) const;
+    /// Nodes made so far.
+    int size() const;
 
 private:
     struct Impl;

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
+#include <unordered_map>
 
 namespace mpct {
 
@@ -23,22 +24,34 @@ void Tape::fuseSinCos()
 {
     // sin(a) and cos(a) of the same register become one SinCos at the first of the two. Both
     // results then exist from that point on; temporaries are written once, so nothing between
-    // the two positions can have changed r[a] or reused the second destination.
-    for (size_t i = 0; i < m_code.size(); ++i) {
-        Instruction& I = m_code[i];
-        if (I.op != Op::Sin && I.op != Op::Cos)
+    // the two positions can have changed r[a] or reused the second destination. One pass, with
+    // the first unpaired sin and cos of each register remembered: a tape of a long chain of
+    // helpers holds a sin and a cos of each link, far apart.
+    std::unordered_map<std::int32_t, size_t> firstSin, firstCos; // operand register -> instruction
+    std::vector<char> removed(m_code.size(), 0);
+    for (size_t j = 0; j < m_code.size(); ++j) {
+        const Instruction& J = m_code[j];
+        if (J.op != Op::Sin && J.op != Op::Cos)
             continue;
-        const Op other = I.op == Op::Sin ? Op::Cos : Op::Sin;
-        for (size_t j = i + 1; j < m_code.size(); ++j) {
-            if (m_code[j].op != other || m_code[j].a != I.a)
-                continue;
-            const std::int32_t sinDst = I.op == Op::Sin ? I.dst : m_code[j].dst;
-            const std::int32_t cosDst = I.op == Op::Sin ? m_code[j].dst : I.dst;
-            I = Instruction{Op::SinCos, sinDst, I.a, cosDst, 0};
-            m_code.erase(m_code.begin() + static_cast<std::ptrdiff_t>(j));
-            break;
+        auto& mine = J.op == Op::Sin ? firstSin : firstCos;
+        auto& other = J.op == Op::Sin ? firstCos : firstSin;
+        const auto it = other.find(J.a);
+        if (it == other.end()) {
+            mine.emplace(J.a, j); // the first of its kind wins, as before
+            continue;
         }
+        Instruction& I = m_code[it->second];
+        const std::int32_t sinDst = J.op == Op::Sin ? J.dst : I.dst;
+        const std::int32_t cosDst = J.op == Op::Sin ? I.dst : J.dst;
+        I = Instruction{Op::SinCos, sinDst, I.a, cosDst, 0};
+        removed[j] = 1;
+        other.erase(it);
     }
+    size_t kept = 0;
+    for (size_t j = 0; j < m_code.size(); ++j)
+        if (!removed[j])
+            m_code[kept++] = m_code[j];
+    m_code.resize(kept);
 }
 
 bool Tape::isZeroOutput(int i) const
@@ -59,41 +72,52 @@ void Tape::eval(const double* in, double* out, double* r) const
         out[i] = r[m_outputs[i]];
 }
 
+namespace {
+// Inline in both users: run()'s switch is the hot loop of every interpreted evaluation.
+inline double apply(Op op, double a, double b, int n)
+{
+    switch (op) {
+    case Op::Add: return a + b;
+    case Op::Sub: return a - b;
+    case Op::Mul: return a * b;
+    case Op::Div: return a / b;
+    case Op::Neg: return -a;
+    case Op::Powi: return n == 2 ? a * a : mpct_powi(a, n);
+    case Op::Pow: return std::pow(a, b);
+    case Op::Sqrt: return std::sqrt(a);
+    case Op::Sin: return mpct_sin(a);
+    case Op::Cos: return mpct_cos(a);
+    case Op::Tan: return std::tan(a);
+    case Op::Asin: return std::asin(a);
+    case Op::Acos: return std::acos(a);
+    case Op::Atan: return std::atan(a);
+    case Op::Sinh: return std::sinh(a);
+    case Op::Cosh: return std::cosh(a);
+    case Op::Tanh: return std::tanh(a);
+    case Op::Exp: return std::exp(a);
+    case Op::Log: return std::log(a);
+    case Op::Abs: return std::fabs(a);
+    case Op::Sign: return a > 0 ? 1.0 : (a < 0 ? -1.0 : 0.0);
+    case Op::Step: return a > 0 ? 1.0 : (a < 0 ? 0.0 : 0.5);
+    case Op::Atan2: return std::atan2(a, b);
+    case Op::Min: return std::min(a, b);
+    case Op::Max: return std::max(a, b);
+    case Op::SinCos: break;
+    }
+    return std::nan("");
+}
+} // namespace
+
+double applyOp(Op op, double a, double b, int n) { return apply(op, a, b, n); }
+
 void Tape::run(double* r) const
 {
     for (const Instruction& I : m_code) {
-        const double a = r[I.a];
-        double v;
-        switch (I.op) {
-        case Op::Add: v = a + r[I.b]; break;
-        case Op::Sub: v = a - r[I.b]; break;
-        case Op::Mul: v = a * r[I.b]; break;
-        case Op::Div: v = a / r[I.b]; break;
-        case Op::Neg: v = -a; break;
-        case Op::Powi: v = I.n == 2 ? a * a : mpct_powi(a, I.n); break;
-        case Op::Pow: v = std::pow(a, r[I.b]); break;
-        case Op::Sqrt: v = std::sqrt(a); break;
-        case Op::Sin: v = mpct_sin(a); break;
-        case Op::Cos: v = mpct_cos(a); break;
-        case Op::Tan: v = std::tan(a); break;
-        case Op::Asin: v = std::asin(a); break;
-        case Op::Acos: v = std::acos(a); break;
-        case Op::Atan: v = std::atan(a); break;
-        case Op::Sinh: v = std::sinh(a); break;
-        case Op::Cosh: v = std::cosh(a); break;
-        case Op::Tanh: v = std::tanh(a); break;
-        case Op::Exp: v = std::exp(a); break;
-        case Op::Log: v = std::log(a); break;
-        case Op::Abs: v = std::fabs(a); break;
-        case Op::Sign: v = a > 0 ? 1.0 : (a < 0 ? -1.0 : 0.0); break;
-        case Op::Step: v = a > 0 ? 1.0 : (a < 0 ? 0.0 : 0.5); break;
-        case Op::Atan2: v = std::atan2(a, r[I.b]); break;
-        case Op::Min: v = std::min(a, r[I.b]); break;
-        case Op::Max: v = std::max(a, r[I.b]); break;
-        case Op::SinCos: mpct_sincos(a, &v, &r[I.b]); break;
-        default: v = std::nan(""); break;
+        if (I.op == Op::SinCos) {
+            mpct_sincos(r[I.a], &r[I.dst], &r[I.b]);
+            continue;
         }
-        r[I.dst] = v;
+        r[I.dst] = apply(I.op, r[I.a], r[I.b], I.n); // a unary operation's b names a valid register, unused
     }
 }
 

@@ -39,6 +39,10 @@ enum class Op : std::uint8_t {
     SinCos, ///< r[dst] = sin(r[a]), r[b] = cos(r[a]): one libm call for both (rotations need both)
 };
 
+/// What one operation computes, the interpreter's arithmetic (Tape::run) and the compiler's when
+/// it folds constants (Symbolic): op(a, b) with Powi's exponent n. Not for SinCos.
+double applyOp(Op op, double a, double b, int n);
+
 /// `r[dst] = op(r[a], r[b])`; Powi keeps its integer exponent in `n`; SinCos writes two registers.
 struct Instruction {
     Op op;

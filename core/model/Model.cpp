@@ -102,49 +102,76 @@ std::shared_ptr<const Model> Model::compile(const Problem& problem, const std::s
     if (!errors.empty())
         throw CompileError(errors);
 
+    // Where each function comes from, for an error found while differentiating it (the graph's
+    // size limit).
+    std::vector<std::pair<const ExprText*, std::string>> fFrom, cFrom;
+    for (int i = 0; i < nx; ++i)
+        fFrom.emplace_back(&problem.ode[static_cast<size_t>(i)], "ode." + problem.x[static_cast<size_t>(i)]);
+    for (const auto& k : problem.constraints)
+        cFrom.emplace_back(&k.expr, "constraints." + k.name);
+    std::pair<const ExprText*, std::string> where{nullptr, ""};
     try {
         // Jacobians, row-major: row = output, column = input in [first, first + count).
-        auto jacobian = [&](const std::vector<Expr>& fs, int first, int count) {
+        auto jacobian = [&](const std::vector<Expr>& fs, int first, int count,
+                            const std::vector<std::pair<const ExprText*, std::string>>& from) {
             std::vector<Expr> J;
-            for (Expr fi : fs)
+            for (size_t i = 0; i < fs.size(); ++i) {
+                where = from[std::min(i, from.size() - 1)];
                 for (int v = first; v < first + count; ++v)
-                    J.push_back(sym.derivative(fi, v));
+                    J.push_back(sym.derivative(fs[i], v));
+            }
             return J;
         };
         auto concat = [](std::vector<Expr> a, const std::vector<Expr>& b) {
             a.insert(a.end(), b.begin(), b.end());
             return a;
         };
-        // For each function its Hessian in (x, u), row-major.
-        auto hessians = [&](const std::vector<Expr>& fs) {
+        // The non-zero entries of each function's Hessian in (x, u), both triangles, row-major:
+        // found from the non-zero first derivatives, so the work follows the couplings.
+        auto hessians = [&](const std::vector<Expr>& fs,
+                            const std::vector<std::pair<const ExprText*, std::string>>& from,
+                            std::vector<HessianEntry>& entries) {
             std::vector<Expr> out;
-            for (Expr fi : fs)
-                for (int a = 0; a < nxu; ++a) {
-                    const Expr da = sym.derivative(fi, a);
-                    for (int b = 0; b < nxu; ++b)
-                        out.push_back(sym.derivative(da, b));
+            for (size_t i = 0; i < fs.size(); ++i) {
+                where = from[i];
+                const auto first = sym.gradient(fs[i]); // a copy: gradient() may grow the graph
+                for (const auto& [a, da] : first) {
+                    if (a >= nxu)
+                        continue;
+                    const auto second = sym.gradient(da);
+                    for (const auto& [b, dab] : second)
+                        if (b < nxu) {
+                            entries.push_back(HessianEntry{static_cast<int>(i), a, b});
+                            out.push_back(dab);
+                        }
                 }
+            }
             return out;
         };
+        const std::vector<std::pair<const ExprText*, std::string>> lFrom{{&problem.stageCost, "cost.stage"}},
+            psiFrom{{&problem.terminalCost, "cost.terminal"}};
 
         m->m_f = sym.lower(f);
-        m->m_fJac = sym.lower(concat(concat(f, jacobian(f, 0, nx)), jacobian(f, nx, m->m_nu)));
+        m->m_fJac = sym.lower(concat(concat(f, jacobian(f, 0, nx, fFrom)), jacobian(f, nx, m->m_nu, fFrom)));
         m->m_c = sym.lower(c);
-        m->m_cJac = sym.lower(concat(concat(c, jacobian(c, 0, nx)), jacobian(c, nx, m->m_nu)));
-        m->m_fHess = sym.lower(hessians(f));
-        m->m_cHess = sym.lower(hessians(c));
-        const std::vector<Expr> lgrad = jacobian({l}, 0, nxu);
+        m->m_cJac = sym.lower(concat(concat(c, jacobian(c, 0, nx, cFrom)), jacobian(c, nx, m->m_nu, cFrom)));
+        m->m_fHess = sym.lower(hessians(f, fFrom, m->m_fHessEntries));
+        m->m_cHess = sym.lower(hessians(c, cFrom, m->m_cHessEntries));
+        const std::vector<Expr> lgrad = jacobian({l}, 0, nxu, lFrom);
         m->m_l = sym.lower({l});
-        m->m_lDer = sym.lower(concat(concat({l}, lgrad), jacobian(lgrad, 0, nxu)));
+        m->m_lDer = sym.lower(concat(concat({l}, lgrad), jacobian(lgrad, 0, nxu, lFrom)));
 
+        where = psiFrom.front();
         for (int j = nx; j < nxu; ++j)
             if (!sym.isZero(sym.derivative(psi, j)))
                 throw std::runtime_error("the terminal penalty depends on a control");
-        const std::vector<Expr> pgrad = jacobian({psi}, 0, nx);
+        const std::vector<Expr> pgrad = jacobian({psi}, 0, nx, psiFrom);
         m->m_psi = sym.lower({psi});
-        m->m_psiDer = sym.lower(concat(concat({psi}, pgrad), jacobian(pgrad, 0, nx)));
+        m->m_psiDer = sym.lower(concat(concat({psi}, pgrad), jacobian(pgrad, 0, nx, psiFrom)));
     } catch (const std::exception& e) {
-        throw CompileError({{fileName, SourcePos{1, 1}, std::string("compiling the model: ") + e.what()}});
+        const SourcePos pos = where.first ? where.first->pos : SourcePos{1, 1};
+        const std::string field = where.first ? where.second + ": " : std::string();
+        throw CompileError({{fileName, pos, field + "compiling the model: " + e.what()}});
     }
 
     for (const Tape* t : {&m->m_f, &m->m_fJac, &m->m_c, &m->m_cJac, &m->m_l, &m->m_lDer, &m->m_psi, &m->m_psiDer,

@@ -16,6 +16,13 @@
 
 namespace mpct {
 
+/// One structurally non-zero second derivative d2 g_function / d in_row d in_col of a vector
+/// function g, row and col indexing (x, u).
+struct HessianEntry {
+    int function = 0, row = 0, col = 0;
+    bool operator==(const HessianEntry&) const = default;
+};
+
 /// Compiling failed (e.g. a constant sub-expression such as 1/0); carries positions.
 struct CompileError : std::runtime_error {
     explicit CompileError(Diagnostics d);
@@ -24,8 +31,9 @@ struct CompileError : std::runtime_error {
 
 class Model {
 public:
-    /// Compiles `problem` (which must come from ProblemReader). Thread-safe: GiNaC use is
-    /// serialised internally. Throws CompileError.
+    /// Compiles `problem` (which must come from ProblemReader). Thread-safe, and the result is a
+    /// function of the problem alone (nothing a process compiled before changes it). Throws
+    /// CompileError.
     static std::shared_ptr<const Model> compile(const Problem& problem, const std::string& fileName = "problem");
 
     const Problem& problem() const { return m_problem; }
@@ -45,10 +53,14 @@ public:
     const Tape& stageCost() const { return m_l; }              ///< -> l
     /// -> l, lx [nx], lu [nu], Hessian of l in (x, u) [(nx+nu) x (nx+nu)]
     const Tape& stageCostDerivatives() const { return m_lDer; }
-    /// -> for each f_i its Hessian in (x, u): [nx x (nx+nu) x (nx+nu)] (the exact-Hessian option)
+    /// -> the non-zero entries of the Hessians of the f_i in (x, u), as dynamicsHessianEntries()
+    /// lists them (the exact-Hessian option). Sparse: a model of n states with few couplings has
+    /// about n of them, not n (n + nu)^2.
     const Tape& dynamicsHessians() const { return m_fHess; }
-    /// -> for each c_i its Hessian in (x, u): [nc x (nx+nu) x (nx+nu)]
+    const std::vector<HessianEntry>& dynamicsHessianEntries() const { return m_fHessEntries; }
+    /// -> the non-zero entries of the Hessians of the c_i in (x, u), as constraintsHessianEntries()
     const Tape& constraintsHessians() const { return m_cHess; }
+    const std::vector<HessianEntry>& constraintsHessianEntries() const { return m_cHessEntries; }
     const Tape& terminalCost() const { return m_psi; }               ///< -> Psi
     const Tape& terminalCostDerivatives() const { return m_psiDer; } ///< -> Psi, Psix [nx], Psixx [nx x nx]
 
@@ -62,6 +74,7 @@ private:
     Problem m_problem;
     int m_nx = 0, m_nu = 0, m_np = 0, m_nq = 0, m_nc = 0, m_workSize = 0;
     Tape m_f, m_fJac, m_c, m_cJac, m_l, m_lDer, m_psi, m_psiDer, m_fHess, m_cHess;
+    std::vector<HessianEntry> m_fHessEntries, m_cHessEntries;
     std::string m_hash;
 };
 

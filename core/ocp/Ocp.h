@@ -154,7 +154,8 @@ struct OcpWorkspace {
     Eigen::RowVectorXd row;                       ///< [nz]
     // exact Hessian only: second-order sensitivities d2 x_k / dz2, one [nz x nz] per state
     std::vector<Eigen::MatrixXd> T, Ts, KT[4];
-    std::vector<double> fHessOut, cHessOut; ///< tape outputs
+    std::vector<double> fHessOut, cHessOut; ///< the Hessians of f and c, dense [n x nxu x nxu]
+    std::vector<double> hessEntries;        ///< their non-zero entries, as the tapes give them
     Eigen::MatrixXd V;                      ///< [nz x nz] scratch
 };
 

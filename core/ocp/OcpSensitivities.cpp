@@ -29,7 +29,19 @@ void ensureSecondOrder(OcpWorkspace& ws, const Model& m, int nz)
     const int nxu = m.nx() + m.nu();
     ws.fHessOut.assign(static_cast<size_t>(m.nx() * nxu * nxu), 0.0);
     ws.cHessOut.assign(static_cast<size_t>(m.nc() * nxu * nxu), 0.0);
+    ws.hessEntries.assign(std::max(m.dynamicsHessianEntries().size(), m.constraintsHessianEntries().size()), 0.0);
     ws.V.setZero(nz, nz);
+}
+/// The non-zero entries of the Hessians, in their dense places [n x nxu x nxu] (the others stay 0).
+void scatter(const std::vector<HessianEntry>& entries, const std::vector<double>& values, int nxu,
+             std::vector<double>& dense)
+{
+    for (size_t k = 0; k < entries.size(); ++k) {
+        const HessianEntry& e = entries[k];
+        dense[(static_cast<size_t>(e.function) * static_cast<size_t>(nxu) + static_cast<size_t>(e.row)) *
+                  static_cast<size_t>(nxu) +
+              static_cast<size_t>(e.col)] = values[k];
+    }
 }
 } // namespace
 
@@ -89,7 +101,8 @@ double Ocp::evaluateSensitivities(const double* z, const OcpContext& ctx, OcpWor
         if (!exact)
             return;
         // d2 k_i = sum_j fx_ij d2 xs_j + Z' H_i Z with Z = [Ss; E_b]
-        m.dynamicsHessians().eval(in, ws.fHessOut.data(), work);
+        m.dynamicsHessians().eval(in, ws.hessEntries.data(), work);
+        scatter(m.dynamicsHessianEntries(), ws.hessEntries, nxu, ws.fHessOut);
         ws.Z.topLeftCorner(nx, ncol) = ws.Ss.leftCols(ncol);
         ws.Z.bottomLeftCorner(nu, ncol).setZero();
         ws.Z.block(nx, b * nu, nu, nu).setIdentity();
@@ -183,7 +196,8 @@ double Ocp::evaluateSensitivities(const double* z, const OcpContext& ctx, OcpWor
             if (nc) {
                 m.constraintsJacobian().eval(in, ws.cOut.data(), work);
                 if (exact) {
-                    m.constraintsHessians().eval(in, ws.cHessOut.data(), work);
+                    m.constraintsHessians().eval(in, ws.hessEntries.data(), work);
+                    scatter(m.constraintsHessianEntries(), ws.hessEntries, nxu, ws.cHessOut);
                     // Z = [S; E_b] at the end of the sub-step (the stage-cost block may not have set it)
                     ws.Z.topLeftCorner(nx, ncol) = ws.S.leftCols(ncol);
                     ws.Z.bottomLeftCorner(nu, ncol).setZero();

@@ -490,7 +490,9 @@ private:
                 error(posOf(*tol), "settle.tolerance: expected a table of states, e.g. { y = 0.05 }");
                 return;
             }
-            for (const auto& [name, v] : ordered(*tol)) {
+            for (const auto& entry : ordered(*tol)) {
+                const std::string& name = entry.first; // not a structured binding: clang 14 cannot capture one
+                const toml::value* v = entry.second;
                 const std::string field = "settle.tolerance." + name;
                 if (std::find(p.x.begin(), p.x.end(), name) == p.x.end()) {
                     error(posOf(*v), field + ": '" + name + "' is not a state");

@@ -2,26 +2,15 @@
 // output must stay readable (one key per line, sections in the order a reader expects).
 #include "problem/ProblemReader.h"
 
+#include "base/Escape.h"
+
 #include <sstream>
 
 namespace mpct {
 
 namespace {
 
-std::string quote(const std::string& s)
-{
-    std::string out = "\"";
-    for (char c : s) {
-        switch (c) {
-        case '"': out += "\\\""; break;
-        case '\\': out += "\\\\"; break;
-        case '\n': out += "\\n"; break;
-        case '\t': out += "\\t"; break;
-        default: out += c;
-        }
-    }
-    return out + "\"";
-}
+std::string quote(const std::string& s) { return tomlString(s); }
 
 std::string num(double d)
 {

@@ -1,5 +1,7 @@
 #include "store/Export.h"
 
+#include "base/Escape.h"
+
 #include "codec/Codec.h"
 #include "design/Certification.h"
 #include "store/ProjectStore.h"
@@ -21,10 +23,12 @@ std::string num(double v)
     std::snprintf(b, sizeof b, "%.17g", v);
     return b;
 }
+/// An identifier from the problem's name: its letters and digits, upper case, the rest as _, at
+/// most 40 characters.
 std::string identifier(const std::string& s)
 {
     std::string out;
-    for (char c : s)
+    for (char c : s.substr(0, 40))
         out += std::isalnum(static_cast<unsigned char>(c))
                    ? static_cast<char>(std::toupper(static_cast<unsigned char>(c)))
                    : '_';
@@ -112,13 +116,14 @@ std::string exportSettingHeader(const ExportContext& x, const Candidate& c)
     const ExportedController d = describeController(x, c);
     std::ostringstream os;
     os << "/* NMPC setting chosen by MPC Tuner Workbench.\n"
-       << " * problem: " << x.problem.name << " (text hash " << x.problemHash << "), study " << x.studyId
+       << " * problem: " << cCommentText(x.problem.name) << " (text hash " << x.problemHash << "), study " << x.studyId
        << ", candidate " << c.index << "\n"
        << " * certificate: with confidence " << shortNumber(1 - x.options.delta)
        << ", failure probability <= " << shortNumber(x.certifiedEta) << " over " << x.scenariosPerSurvivor
        << " scenarios\n"
-       << " * conditions: " << describeConditions(x.problem, x.options.eval.sim) << "; clock "
-       << toString(x.options.eval.clock) << (d.device.empty() ? std::string() : ", device " + d.device) << "\n"
+       << " * conditions: " << cCommentText(describeConditions(x.problem, x.options.eval.sim)) << "; clock "
+       << toString(x.options.eval.clock) << (d.device.empty() ? std::string() : ", device " + cCommentText(d.device))
+       << "\n"
        << " * solver: " << toString(d.solver) << " (" << toString(d.hessian) << " Hessian, tolerance "
        << shortNumber(d.tol) << "), at most MAX_ITER iterations per update\n"
        << " * transcription: " << d.integration << "\n"

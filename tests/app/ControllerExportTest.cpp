@@ -372,3 +372,72 @@ TEST(ControllerExport, SimulateTakesTheSettingFromAProjectOrAnExportedJson)
             " --setting kappa=2,kappa=3,mu_d=0.5,N_pred=10,n_ctr=4,rho_f=10,rho_cstr=1e6,max_iter=10");
     EXPECT_NE(twice.out.find("kappa is given twice"), std::string::npos) << twice.out;
 }
+
+namespace {
+/// A copy of `from` with every line starting with `key = ` replaced by `key = value`.
+void copyWith(const std::string& from, const std::string& to, const std::string& key, const std::string& value)
+{
+    std::ifstream in(from);
+    std::ofstream out(to);
+    std::string line;
+    while (std::getline(in, line))
+        out << (line.rfind(key + " = ", 0) == 0 ? key + " = " + value : line) << "\n";
+}
+std::string slurp(const std::string& path)
+{
+    std::ifstream f(path);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+}
+} // namespace
+
+TEST(ControllerExport, HostileNamesReachTheGeneratedCodeOnlyEscaped)
+{
+    // A problem name and a device profile name that close the comment they are pasted into, add
+    // code and a directive, and carry quotes, backslashes, a trigraph, control characters and
+    // non-ASCII text (TOML's escapes: the document itself is valid).
+    const std::string hostile =
+        R"("x */ int injected(void) { return 1; } /* \n#include <stdio.h>\n\"quoted\" back\\slash ??/ ` `` \u0000 \u0007 caf\u00e9 =cmd")";
+    const std::string doc = tmp("hostile.toml"), device = tmp("hostile.device.toml"), project = tmp("hostile.mpcproj");
+    copyWith(example("pvtol.toml"), doc, "name", hostile);
+    copyWith(std::string(MPCT_SOURCE_DIR) + "/resources/devices/pvtol.fast.device.toml", device, "name", hostile);
+    std::filesystem::remove(project);
+    const Outcome study = run("study " + doc + " --trials 4 --batches 2 --batch-size 4 --seed 3 --device " + device +
+                              " --project " + project);
+    ASSERT_EQ(study.code, 0) << study.out;
+
+    const std::string dir = tmp("hostile-controller"), header = tmp("hostile-setting.h");
+    std::filesystem::remove_all(dir);
+    ASSERT_EQ(run("export " + project + " --best --format controller --out " + dir).code, 0);
+    ASSERT_EQ(run("export " + project + " --best --format header --out " + header).code, 0);
+    std::string log;
+    ASSERT_EQ(shell("cc -std=c99 -pedantic -Wall -Wextra -Werror -O1 -ffp-contract=off -c -o " + dir + "/c.o " + dir +
+                        "/mpct_controller.c",
+                    &log),
+              0)
+        << log;
+    ASSERT_EQ(shell("make -C " + dir + " CC=cc", &log), 0) << log;
+    {
+        std::ofstream(dir + "/use.c") << "#include \"" << header << "\"\nint main(void) { return 0; }\n";
+    }
+    ASSERT_EQ(shell("cc -std=c99 -pedantic -Wall -Wextra -Werror -o " + dir + "/use " + dir + "/use.c", &log), 0)
+        << log;
+    // Nothing of the name became code: no function of that name (the header's identifiers keep its
+    // letters and digits only), and no unescaped piece of it in any file.
+    std::string symbols;
+    ASSERT_EQ(shell("nm " + dir + "/c.o " + dir + "/replay " + dir + "/use", &symbols), 0);
+    EXPECT_EQ(symbols.find(" injected\n"), std::string::npos) << symbols;
+    for (const std::string& f : {dir + "/mpct_controller.h", dir + "/mpct_controller.c", header}) {
+        const std::string text = slurp(f);
+        EXPECT_EQ(text.find("*/ int injected"), std::string::npos) << f;
+        EXPECT_EQ(text.find("#include <stdio.h>\n\""), std::string::npos) << f;
+        EXPECT_EQ(text.find("?\?/"), std::string::npos) << f;
+        EXPECT_EQ(text.find('\0'), std::string::npos) << f;
+    }
+    EXPECT_NE(slurp(dir + "/mpct_controller.h").find("x \\x2a\\x2f int injected"), std::string::npos);
+    // In the README the name is an inline code span: shown, never markup.
+    const std::string readme = slurp(dir + "/README.md");
+    EXPECT_NE(readme.find("# The certified NMPC controller of ```x */ int injected"), std::string::npos) << readme;
+    EXPECT_EQ(readme.find(std::string(1, '\0')), std::string::npos);
+}

@@ -1,7 +1,6 @@
-// Prints a digest of every compiled tape's outputs at fixed inputs. TapeTest runs it in fresh
-// processes: GiNaC's term order changes with address-space layout; with the layout made
-// reproducible (as mpctuner does), the tapes must not.
-#include "base/Reproducible.h"
+// Prints a digest of every compiled tape's outputs at fixed inputs, for each document given, in
+// one process: TapeTest runs it in fresh processes (address-space layouts differ) and with other
+// documents compiled before, and the tapes must not change.
 #include "model/Model.h"
 #include "problem/ProblemReader.h"
 
@@ -13,7 +12,6 @@
 int main(int argc, char** argv)
 {
     using namespace mpct;
-    ensureReproducibleLayout(argv);
     std::uint64_t h = 0xCBF29CE484222325ull;
     for (int a = 1; a < argc; ++a) {
         ReadResult r = readProblemFile(argv[a]);

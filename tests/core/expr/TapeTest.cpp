@@ -1,5 +1,5 @@
-// Tapes against GiNaC's own numeric evaluation, and their derivatives against central finite
-// differences, for generated expressions that together use every function of the language.
+// Tapes against the expression graph's own evaluation, and their derivatives against central
+// finite differences, for expressions that together use every function of the language.
 #include "expr/ExpressionParser.h"
 #include "expr/Symbolic.h"
 
@@ -87,7 +87,7 @@ TEST(Tape, EveryFunctionIsCovered)
     EXPECT_GE(std::size(kExpressions), 20u);
 }
 
-TEST(Tape, MatchesGinacNumericEvaluation)
+TEST(Tape, MatchesTheGraphsOwnEvaluation)
 {
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> U(0.2, 0.8);
@@ -172,7 +172,7 @@ TEST(Tape, InPlaceFramesMatchEvalAndKnowStructuralZeros)
 
 TEST(Tape, KinkFunctionsHaveRealDerivatives)
 {
-    // abs, min and max must not produce complex conjugate terms (GiNaC's own abs does).
+    // abs, min and max have real derivatives (sign and steps), not complex ones.
     Compiled c = compile("abs(a - b) + max(a, c) + min(b, c)");
     std::vector<double> out = c.tape({0.7, 0.2, 0.5});
     EXPECT_DOUBLE_EQ(out[0], 0.5 + 0.7 + 0.2);

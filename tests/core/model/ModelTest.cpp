@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <random>
+#include <sstream>
 
 using namespace mpct;
 
@@ -92,4 +93,111 @@ TEST(Model, DerivativesMatchFiniteDifferences)
             checkJacobian(m->terminalCostDerivatives(), in, 1, nx, 1 + nx, 0, nx, tag + " d2Psi/dx2");
         }
     }
+}
+
+namespace {
+/// Every tape of two models, instruction by instruction.
+void expectSameTapes(const Model& a, const Model& b, const std::string& what)
+{
+    auto tapes = [](const Model& m) {
+        return std::vector<const Tape*>{
+            &m.dynamics(),         &m.dynamicsJacobian(),     &m.constraints(),  &m.constraintsJacobian(),
+            &m.stageCost(),        &m.stageCostDerivatives(), &m.terminalCost(), &m.terminalCostDerivatives(),
+            &m.dynamicsHessians(), &m.constraintsHessians()};
+    };
+    const auto ta = tapes(a), tb = tapes(b);
+    for (size_t k = 0; k < ta.size(); ++k) {
+        EXPECT_EQ(ta[k]->constants(), tb[k]->constants()) << what << ", tape " << k;
+        EXPECT_EQ(ta[k]->listing(), tb[k]->listing()) << what << ", tape " << k;
+        ASSERT_EQ(ta[k]->numOutputs(), tb[k]->numOutputs());
+        for (int i = 0; i < ta[k]->numOutputs(); ++i)
+            EXPECT_EQ(ta[k]->outputRegister(i), tb[k]->outputRegister(i)) << what << ", tape " << k;
+    }
+    EXPECT_EQ(a.dynamicsHessianEntries(), b.dynamicsHessianEntries());
+}
+} // namespace
+
+TEST(Model, ADocumentsTapesDoNotDependOnWhatWasCompiledBefore)
+{
+    // One document, then two others, then the first again, in one process: the tapes are a
+    // function of the text alone (no state of a compilation outlives it).
+    const auto first = load("pvtol.toml");
+    const auto cstr = load("cstr.toml");
+    const auto cartpole = load("cartpole.toml");
+    const auto again = load("pvtol.toml");
+    expectSameTapes(*first, *again, "pvtol, compiled again after cstr and cart-pole");
+    expectSameTapes(*cstr, *load("cstr.toml"), "cstr, compiled again");
+}
+
+TEST(Model, TheDynamicsHessiansAreSparseAndMatchFiniteDifferences)
+{
+    // Each listed entry against central differences of the Jacobian tape; every entry not listed
+    // is zero there too.
+    for (const char* file : {"pvtol.toml", "cartpole.toml", "cstr.toml"}) {
+        auto m = load(file);
+        const int nx = m->nx(), nxu = m->nx() + m->nu();
+        std::vector<double> in(static_cast<size_t>(m->numInputs()));
+        for (size_t i = 0; i < in.size(); ++i)
+            in[i] = 0.3 + 0.1 * std::sin(1.0 + static_cast<double>(i));
+        const std::vector<double> hess = m->dynamicsHessians()(in);
+        const auto& entries = m->dynamicsHessianEntries();
+        ASSERT_EQ(hess.size(), entries.size());
+        EXPECT_LT(entries.size(), static_cast<size_t>(nx * nxu * nxu)) << file;
+        std::vector<double> dense(static_cast<size_t>(nx * nxu * nxu), 0.0);
+        for (size_t k = 0; k < entries.size(); ++k)
+            dense[static_cast<size_t>((entries[k].function * nxu + entries[k].row) * nxu + entries[k].col)] = hess[k];
+        const double h = 1e-6;
+        for (int b = 0; b < nxu; ++b) {
+            std::vector<double> ip = in, im = in;
+            ip[static_cast<size_t>(b)] += h;
+            im[static_cast<size_t>(b)] -= h;
+            const std::vector<double> jp = m->dynamicsJacobian()(ip), jm = m->dynamicsJacobian()(im);
+            for (int i = 0; i < nx; ++i)
+                for (int a = 0; a < nxu; ++a) {
+                    // f_i's derivative in input a: df/dx block, then df/du
+                    const size_t at = a < nx ? static_cast<size_t>(nx + i * nx + a)
+                                             : static_cast<size_t>(nx + nx * nx + i * m->nu() + (a - nx));
+                    const double fd = (jp[at] - jm[at]) / (2 * h);
+                    EXPECT_NEAR(dense[static_cast<size_t>((i * nxu + a) * nxu + b)], fd,
+                                1e-5 * std::max(1.0, std::fabs(fd)))
+                        << file << " d2 f" << i << " / d" << a << " d" << b;
+                }
+        }
+    }
+}
+
+TEST(Model, ASparseModelCompilesInItsNonZeros)
+{
+    // 1,000 states coupled to their neighbours: 3 non-zeros per row of df/dx, one non-linear term
+    // per state, so about 1,000 Hessian entries where the dense layout had 10^9.
+    const int n = 1000;
+    std::ostringstream xs, ode, cost, x0;
+    for (int i = 0; i < n; ++i) {
+        xs << (i ? ", " : "") << "\"x" << i << "\"";
+        ode << "x" << i << " = \"-x" << i << " + 0.1*sin(x" << i << ")";
+        if (i > 0)
+            ode << " + 0.5*x" << i - 1;
+        if (i + 1 < n)
+            ode << " + 0.1*x" << i + 1;
+        if (i == 0)
+            ode << " + u";
+        ode << "\"\n";
+        cost << (i ? " + " : "") << "x" << i << "^2";
+        x0 << "x" << i << " = \"uniform(-1, 1)\"\n";
+    }
+    std::ostringstream doc;
+    doc << "name = \"chain\"\ntau = 0.05\n[variables]\nx = [" << xs.str() << "]\nu = [\"u\"]\n[controls]\nmin = [-1]\n"
+        << "max = [1]\n[ode]\n"
+        << ode.str() << "[cost]\nstage = \"" << cost.str() << " + 0.1*u^2\"\n[scenario.x0]\n"
+        << x0.str();
+    const std::string text = doc.str();
+    ReadResult r = readProblem(text, "chain.toml");
+    ASSERT_TRUE(r.problem) << r.errors.at(0).str();
+    const auto m = Model::compile(*r.problem);
+    EXPECT_EQ(m->dynamicsHessianEntries().size(), static_cast<size_t>(n)); // d2 (0.1 sin x_i) / dx_i^2
+    int nonzero = 0;
+    for (int i = 0; i < m->dynamicsJacobian().numOutputs(); ++i)
+        nonzero += !m->dynamicsJacobian().isZeroOutput(i);
+    EXPECT_EQ(nonzero, n + 3 * n - 2 + 1); // f, df/dx's tridiagonal, df/du's one entry
+    EXPECT_LT(m->dynamicsJacobian().numInstructions(), 20 * n);
 }
