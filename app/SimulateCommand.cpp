@@ -2,6 +2,7 @@
 #include "Commands.h"
 
 #include "base/Escape.h"
+#include "base/Files.h"
 
 #include "design/Evaluation.h"
 #include "ocp/OcpModel.h"
@@ -60,12 +61,7 @@ struct FromSetting {
 
 std::string slurp(const std::string& path)
 {
-    std::ifstream f(path, std::ios::binary);
-    if (!f)
-        throw std::runtime_error("cannot read " + path);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
+    return readRegularFile(path, kMaxDocumentBytes, "a problem document or an exported setting is at most 16 MiB");
 }
 
 /// The setting of candidate `candidate` (< 0: the best admissible) of a project's study, or of an
@@ -73,7 +69,10 @@ std::string slurp(const std::string& path)
 FromSetting readFrom(const SimulateArgs& a)
 {
     FromSetting f;
-    // A project is told by its first bytes (SQLite's header): it is not read whole to find out.
+    // A project is told by its first bytes (SQLite's header): it is not read whole to find out,
+    // and nothing but a regular file is opened (a FIFO would block).
+    if (const std::string why = notRegularFile(a.from); !why.empty())
+        throw std::runtime_error(a.from + ": " + why);
     char head[16] = {};
     std::ifstream(a.from, std::ios::binary).read(head, sizeof head);
     if (std::string(head, sizeof head).rfind("SQLite format 3", 0) == 0) {
@@ -183,14 +182,21 @@ int runSimulate(const SimulateArgs& a)
     }
     std::optional<Problem> document;
     if (!a.file.empty()) {
-        ReadResult rr = readProblemFile(a.file);
+        std::string text;
+        try {
+            text = slurp(a.file);
+        } catch (const FileError& e) {
+            std::cerr << e.what() << "\n";
+            return 1;
+        }
+        ReadResult rr = readProblem(text, a.file);
         if (!rr.problem) {
             for (const auto& e : rr.errors)
                 std::cerr << e.str() << "\n";
             return 1;
         }
         document = std::move(*rr.problem);
-        if (from && from->problemHash != ProjectStore::hashText(slurp(a.file)))
+        if (from && from->problemHash != ProjectStore::hashText(text))
             std::cerr << "note: " << a.file << " is not the problem text " << a.from
                       << " was certified for (its hash differs); simulating it all the same\n";
     } else if (!from || !from->problem) {

@@ -3,6 +3,8 @@
 // `mpctuner certify ...`: scenario counts for a certificate. `mpctuner worker`: internal.
 #include "Commands.h"
 
+#include "base/Files.h"
+
 #include "StudyReport.h"
 #include "design/Study.h"
 #include "device/ProfileCache.h"
@@ -233,15 +235,20 @@ namespace {
 
 int runStudyCommand(StudyArgs& a, const Launch& launch)
 {
-    ReadResult rr = readProblemFile(a.file);
+    // Read once: the text validated is the text stored and hashed.
+    std::string text;
+    try {
+        text = readRegularFile(a.file, kMaxDocumentBytes, "a problem document is at most 16 MiB");
+    } catch (const FileError& e) {
+        std::cerr << e.what() << "\n";
+        return 1;
+    }
+    ReadResult rr = readProblem(text, a.file);
     if (!rr.problem) {
         for (const auto& e : rr.errors)
             std::cerr << e.str() << "\n";
         return 1;
     }
-    std::ifstream in(a.file, std::ios::binary);
-    std::stringstream text;
-    text << in.rdbuf();
     std::unique_ptr<ProjectStore> store;
     std::unique_ptr<StudySession> session;
     try {
@@ -264,20 +271,6 @@ int runStudyCommand(StudyArgs& a, const Launch& launch)
         std::cerr << "mpctuner study: " << e.what() << "\n";
         return 1;
     }
-    if (a.devices.empty() && a.clock.empty()) {
-        // Neither a device nor a clock named: this machine's profile, so that the verdicts do not
-        // move with the load or from run to run.
-        try {
-            a.o.eval.solverKind = parseEnum<SolverKind>(a.solver);
-            a.o.eval.devices = thisMachineProfiles(*rr.problem, a.file, a.o);
-        } catch (const CompileError& e) {
-            std::cerr << e.what() << "\n";
-            return 1;
-        } catch (const std::exception& e) {
-            std::cerr << "mpctuner study: " << e.what() << "\n";
-            return 2;
-        }
-    }
     try {
         a.o.eval.clock = a.clock.empty() ? ClockKind::Model : parseEnum<ClockKind>(a.clock);
         a.o.eval.solver.hessian = parseEnum<HessianMode>(a.hessian);
@@ -287,17 +280,32 @@ int runStudyCommand(StudyArgs& a, const Launch& launch)
         checkHorizon(*rr.problem, a.o.eval.sim);
         a.o.eval.solverKind = parseEnum<SolverKind>(a.solver);
         a.o.eval.sim.nominalModel = a.nominal;
-        a.o.validate();
+        a.o.validate(); // before calibrating: a refused option costs nothing
         if (a.jobs < 1)
             throw std::invalid_argument("--jobs must be >= 1");
     } catch (const std::exception& e) {
         std::cerr << "mpctuner study: " << e.what() << "\n";
         return 2;
     }
+    if (a.devices.empty() && a.clock.empty()) {
+        // Neither a device nor a clock named: this machine's profile, so that the verdicts do not
+        // move with the load or from run to run.
+        try {
+            a.o.eval.solverKind = parseEnum<SolverKind>(a.solver);
+            a.o.eval.devices = thisMachineProfiles(*rr.problem, a.file, a.o);
+            a.o.validate();
+        } catch (const CompileError& e) {
+            std::cerr << e.what() << "\n";
+            return 1;
+        } catch (const std::exception& e) {
+            std::cerr << "mpctuner study: " << e.what() << "\n";
+            return 2;
+        }
+    }
     try {
         if (!a.project.empty())
             store = ProjectStore::open(a.project, ProjectStore::Mode::Create);
-        session = StudySession::create(store.get(), text.str(), a.file, a.o);
+        session = StudySession::create(store.get(), text, a.file, a.o);
     } catch (const CompileError& e) {
         std::cerr << e.what() << "\n";
         return 1;

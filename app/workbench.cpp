@@ -49,14 +49,11 @@ int main(int argc, char** argv)
     w.resize(1400, 900);
     if (p.isSet(project) && !w.openProject(p.value(project)))
         return 1;
-    if (p.isSet(problem)) {
-        QFile f(p.value(problem));
-        if (!f.open(QIODevice::ReadOnly)) {
-            qCritical("cannot read %s", qPrintable(p.value(problem)));
+    if (p.isSet(problem))
+        if (const QString why = w.loadProblemFile(p.value(problem)); !why.isEmpty()) {
+            qCritical("%s", qPrintable(why));
             return 1;
         }
-        w.loadProblemText(QString::fromUtf8(f.readAll()), p.value(problem));
-    }
     if (p.isSet(tab))
         w.flow()->setCurrentIndex(p.value(tab).toInt());
     if (p.isSet(resultsTab))

@@ -48,7 +48,7 @@ function(mpct_layer name)
   target_link_libraries(mpct_${name}_layer_check PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,mpct_${name}>" ${below})
 endfunction()
 
-mpct_layer(base SOURCES base/Escape.cpp base/Machine.cpp base/NativeLibrary.cpp base/Process.cpp
+mpct_layer(base SOURCES base/Escape.cpp base/Files.cpp base/Machine.cpp base/NativeLibrary.cpp base/Process.cpp
   PRIVATE ${CMAKE_DL_LIBS})
 # The C helpers the interpreter and the generated code share (expr/mpct_math.h), embedded as the
 # generated code's prelude; rounded as written in the interpreter too.
@@ -57,7 +57,7 @@ file(READ ${CMAKE_CURRENT_SOURCE_DIR}/expr/mpct_math.h MPCT_MATH_H_TEXT)
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/expr/MathPrelude.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/MathPrelude.cpp @ONLY)
 set_source_files_properties(expr/Tape.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 mpct_layer(expr SOURCES ${CMAKE_CURRENT_BINARY_DIR}/generated/MathPrelude.cpp expr/CSource.cpp expr/ExpressionParser.cpp expr/Symbolic.cpp expr/Tape.cpp)
-mpct_layer(problem SOURCES problem/Problem.cpp problem/ProblemReader.cpp problem/ProblemWriter.cpp
+mpct_layer(problem SOURCES problem/Problem.cpp problem/ProblemReader.cpp problem/ProblemWriter.cpp problem/TomlBounds.cpp
   LAYERS expr base PRIVATE toml11::toml11)
 mpct_layer(model SOURCES model/Model.cpp LAYERS problem expr base)
 mpct_layer(ocp SOURCES ocp/DesignVector.cpp ocp/Ocp.cpp ocp/OcpModel.cpp ocp/OcpNative.cpp ocp/OcpSensitivities.cpp

@@ -10,7 +10,7 @@ endfunction()
 add_subdirectory(core)
 
 # The command line through the real binary.
-add_executable(test_cli app/CliTest.cpp app/DamagedProjectTest.cpp)
+add_executable(test_cli app/CliTest.cpp app/DamagedProjectTest.cpp app/HostileInputTest.cpp)
 target_link_libraries(test_cli PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json SQLite::SQLite3)
 target_compile_definitions(test_cli PRIVATE MPCT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MPCT_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(test_cli mpctuner)

@@ -1,5 +1,7 @@
 #include "MainWindow.h"
 
+#include "base/Files.h"
+
 #include "CandidateModel.h"
 #include "ExportDialog.h"
 #include "JobRunner.h"
@@ -137,10 +139,8 @@ void MainWindow::buildMenus()
             QFileDialog::getOpenFileName(this, tr("Open problem"), QString(), tr("Problem documents (*.toml)"));
         if (p.isEmpty())
             return;
-        QFile f(p);
-        if (!f.open(QIODevice::ReadOnly))
-            return error(tr("Open problem"), tr("Cannot read %1").arg(p));
-        loadProblemText(QString::fromUtf8(f.readAll()), p);
+        if (const QString why = loadProblemFile(p); !why.isEmpty())
+            error(tr("Open problem"), why);
     });
     m_recent = file->addMenu(tr("Open &recent"));
     refreshRecentMenu();
@@ -235,8 +235,10 @@ void MainWindow::buildMenus()
 void MainWindow::error(const QString& title, const QString& message)
 {
     statusBar()->showMessage(message, 15000);
-    if (qEnvironmentVariableIsSet("MPCT_NO_DIALOGS")) // tests and screenshots: no modal boxes
+    if (qEnvironmentVariableIsSet("MPCT_NO_DIALOGS")) { // tests and screenshots: no modal boxes, but said
+        qWarning("%s: %s", qPrintable(title), qPrintable(message));
         return;
+    }
     QMessageBox::critical(this, title, message);
 }
 
@@ -247,6 +249,18 @@ bool MainWindow::loadExample(const QString& name)
         return false;
     loadProblemText(QString::fromUtf8(f.readAll()), name + ".toml");
     return true;
+}
+
+QString MainWindow::loadProblemFile(const QString& path)
+{
+    try {
+        const std::string text =
+            readRegularFile(path.toStdString(), kMaxDocumentBytes, "a problem document is at most 16 MiB");
+        loadProblemText(QString::fromStdString(text), path);
+        return {};
+    } catch (const FileError& e) {
+        return QString::fromStdString(e.what());
+    }
 }
 
 void MainWindow::loadProblemText(const QString& text, const QString& fileName)

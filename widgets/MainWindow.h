@@ -51,6 +51,8 @@ public:
 
     /// Shows `text` in the editor as the current problem.
     void loadProblemText(const QString& text, const QString& fileName);
+    /// Loads the document at `path` (a regular file of at most 16 MiB); the reason it could not, else "".
+    QString loadProblemFile(const QString& path);
     /// Loads an example shipped with the workbench ("pvtol", "cstr").
     bool loadExample(const QString& name);
 

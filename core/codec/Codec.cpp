@@ -218,10 +218,12 @@ struct Record<Candidate> {
     };
 };
 
+constexpr Limits of(ProfileRange r) { return within(r.lo, r.hi); }
+
 template <>
 struct Record<ModelClock::Costs> {
     using T = ModelClock::Costs;
-    static constexpr Limits kSeconds = within(0.0, 1e3);
+    static constexpr Limits kSeconds = of(kProfileCostRange);
     static constexpr auto fields = std::tuple{
         field(ModelClock::kTermNames[0], &T::perSolve, kSeconds),
         field(ModelClock::kTermNames[1], &T::perIteration, kSeconds),
@@ -243,17 +245,17 @@ template <>
 struct Record<ProfileValidation> {
     using T = ProfileValidation;
     static constexpr auto fields = std::tuple{
-        field("solves", &T::solves, atLeast(0)),
-        field("closed_loops", &T::closedLoops, atLeast(0)),
-        field("solve_median_error", &T::solveMedianError, atLeast(0)),
-        field("solve_p95_error", &T::solveP95Error, atLeast(0)),
-        field("worst_median_error", &T::worstMedianError, atLeast(0)),
-        field("worst_p95_error", &T::worstP95Error, atLeast(0)),
-        field("worst_ratio_median", &T::worstRatioMedian, atLeast(0)),
-        field("worst_ratio_p95", &T::worstRatioP95, atLeast(0)),
-        field("worst_ratio_p99", &T::worstRatioP99, atLeast(0)),
-        field("worst_ratio_max", &T::worstRatioMax, atLeast(0)),
-        field("coverage", &T::coverage, within(0, 1)),
+        field("solves", &T::solves, of(kProfileCountRange)),
+        field("closed_loops", &T::closedLoops, of(kProfileCountRange)),
+        field("solve_median_error", &T::solveMedianError, of(kProfileErrorRange)),
+        field("solve_p95_error", &T::solveP95Error, of(kProfileErrorRange)),
+        field("worst_median_error", &T::worstMedianError, of(kProfileErrorRange)),
+        field("worst_p95_error", &T::worstP95Error, of(kProfileErrorRange)),
+        field("worst_ratio_median", &T::worstRatioMedian, of(kProfileErrorRange)),
+        field("worst_ratio_p95", &T::worstRatioP95, of(kProfileErrorRange)),
+        field("worst_ratio_p99", &T::worstRatioP99, of(kProfileErrorRange)),
+        field("worst_ratio_max", &T::worstRatioMax, of(kProfileErrorRange)),
+        field("coverage", &T::coverage, of(kProfileCoverageRange)),
     };
 };
 
@@ -268,7 +270,7 @@ struct Record<DeviceProfile> {
         field("solver", &T::solver),
         field("model_hash", &T::modelHash),
         field("costs", &T::costs),
-        field("margin", &T::margin, within(1, 1000)),
+        field("margin", &T::margin, of(kProfileMarginRange)),
         field("validation", &T::validation),
     };
 };

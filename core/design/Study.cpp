@@ -28,7 +28,9 @@ void StudyOptions::validate() const
     need(batchSize >= 1 && batchSize <= kMaxBatches, "batch size (--batch-size) must be in [1, 100000]");
     need(static_cast<long long>(nBatches) * batchSize <= kMaxScenarios,
          "batches x batch size must be at most 10000000 scenarios");
-    need(eps > 0 && eps < 1, "eps (--eps) must be in (0, 1)");
+    need(eps >= kMinEps && eps < 1,
+         "eps (--eps) must be in [0.001, 1): the admissible and front searches evaluate up to 1 / eps + 2 alphas per "
+         "candidate");
     need(finite(eval.sim.T) && eval.sim.T > 0, "T (--T) must be > 0");
     need(finite(eval.sim.devAcc) && eval.sim.devAcc > 0, "dev_acc (--dev-acc) must be > 0");
     need(finite(eval.sim.gamma) && eval.sim.gamma > 0, "gamma (--gamma) must be > 0");

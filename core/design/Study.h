@@ -74,6 +74,9 @@ constexpr int kLearnedWave = 8;
 constexpr int kMaxTrials = 1000000;
 constexpr int kMaxBatches = 100000;           ///< batches, and scenarios per batch
 constexpr long long kMaxScenarios = 10000000; ///< batches x scenarios per batch
+/// The finest alpha precision: the admissible scan and the front's grid evaluate A0 at up to
+/// 1 / eps + 2 alphas of each sigma.
+constexpr double kMinEps = 1e-3;
 
 /// Why and where a candidate was excluded.
 struct Exclusion {

@@ -1,5 +1,8 @@
 #include "device/ProfileFile.h"
+
 #include "base/Escape.h"
+#include "base/Files.h"
+#include "problem/TomlBounds.h"
 
 #include "base/Machine.h"
 #include "problem/ProblemReader.h"
@@ -52,6 +55,12 @@ public:
                  static_cast<int>(bad - (nl == std::string::npos ? 0 : nl + 1)) + 1,
                  "invalid UTF-8 (a TOML document is UTF-8 text)");
         }
+        if (const auto beyond = tomlBeyondBounds(m_text)) {
+            const std::string before = m_text.substr(0, beyond->first);
+            const size_t nl = before.rfind('\n');
+            fail(1 + static_cast<int>(std::count(before.begin(), before.end(), '\n')),
+                 static_cast<int>(beyond->first - (nl == std::string::npos ? 0 : nl + 1)) + 1, beyond->second);
+        }
         try {
             std::istringstream is(m_text);
             root = toml::parse(is, m_file);
@@ -83,7 +92,7 @@ public:
         d.modelHash = text(root, "model_hash");
         if (d.modelHash.size() != 16 || d.modelHash.find_first_not_of("0123456789abcdef") != std::string::npos)
             fail(get(root, "model_hash", ""), "model_hash", "expected 16 hexadecimal digits (Model::hash)");
-        d.margin = number(root, "margin", "", 1.0, 1000.0);
+        d.margin = number(root, "margin", "", kProfileMarginRange);
 
         const toml::value& costs = table(root, "costs");
         std::set<std::string> costKeys(std::begin(ModelClock::kTermNames), std::end(ModelClock::kTermNames));
@@ -93,7 +102,7 @@ public:
             // A profile written before a later cost existed lacks it and charges 0 for it.
             const bool optional = i >= ModelClock::kRequiredTerms;
             if (!optional || costs.as_table().count(ModelClock::kTermNames[i]))
-                c[static_cast<size_t>(i)] = number(costs, ModelClock::kTermNames[i], "costs.", 0.0, 1e3, true);
+                c[static_cast<size_t>(i)] = number(costs, ModelClock::kTermNames[i], "costs.", kProfileCostRange, true);
         }
         d.costs = ModelClock::Costs::fromArray(c);
 
@@ -103,10 +112,12 @@ public:
             for (const auto& n : kValidationNumbers)
                 keys.insert(n.key);
             checkKeys(v, "validation.", keys);
-            d.validation.solves = static_cast<int>(number(v, "solves", "validation.", 0, 1e9));
-            d.validation.closedLoops = static_cast<int>(number(v, "closed_loops", "validation.", 0, 1e9));
+            d.validation.solves = static_cast<int>(number(v, "solves", "validation.", kProfileCountRange));
+            d.validation.closedLoops = static_cast<int>(number(v, "closed_loops", "validation.", kProfileCountRange));
             for (const auto& n : kValidationNumbers)
-                d.validation.*(n.member) = number(v, n.key, "validation.", 0.0, 1e9);
+                d.validation.*(n.member) =
+                    number(v, n.key, "validation.",
+                           n.member == &ProfileValidation::coverage ? kProfileCoverageRange : kProfileErrorRange);
         }
         try {
             d.validate();
@@ -165,7 +176,7 @@ private:
         return s;
     }
 
-    double number(const toml::value& t, const std::string& key, const std::string& prefix, double lo, double hi,
+    double number(const toml::value& t, const std::string& key, const std::string& prefix, ProfileRange r,
                   bool seconds = false) const
     {
         const toml::value& v = get(t, key, prefix);
@@ -176,10 +187,10 @@ private:
             d = static_cast<double>(v.as_integer());
         else
             fail(v, prefix + key, "expected a number");
-        if (!(std::isfinite(d) && d >= lo && d <= hi)) {
+        if (!(std::isfinite(d) && d >= r.lo && d <= r.hi)) {
             std::ostringstream os;
-            os << std::setprecision(6) << "must be " << (seconds ? "a time " : "") << "in [" << lo << ", " << hi << "]"
-               << (seconds ? " s" : "") << ", got " << d;
+            os << std::setprecision(6) << "must be " << (seconds ? "a time " : "") << "in [" << r.lo << ", " << r.hi
+               << "]" << (seconds ? " s" : "") << ", got " << d;
             fail(v, prefix + key, os.str());
         }
         return d;
@@ -203,16 +214,12 @@ DeviceProfile readProfile(const std::string& text, const std::string& fileName)
 
 DeviceProfile readProfileFile(const std::string& path)
 {
-    std::ifstream f(path, std::ios::binary | std::ios::ate);
-    if (!f || !std::filesystem::is_regular_file(path))
-        throw ProfileError(path + ": cannot open the device profile");
-    if (f.tellg() > (1 << 20)) // refused before it is read into memory
-        throw ProfileError(path + ":1:1: a device profile is a few hundred bytes; this file has " +
-                           std::to_string(static_cast<long long>(f.tellg())));
-    f.seekg(0);
-    std::ostringstream os;
-    os << f.rdbuf();
-    return readProfile(os.str(), path);
+    try {
+        return readProfile(readRegularFile(path, 1u << 20, "a device profile is a few hundred bytes, at most 1 MiB"),
+                           path);
+    } catch (const FileError& e) {
+        throw ProfileError(e.what());
+    }
 }
 
 std::string profileToToml(const DeviceProfile& d)

@@ -1,5 +1,7 @@
 #include "device/TimesCsv.h"
 
+#include "base/Files.h"
+
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -122,15 +124,11 @@ std::vector<TimedSolve> readTimesCsv(const std::string& text, const std::string&
 
 std::vector<TimedSolve> readTimesCsvFile(const std::string& path)
 {
-    std::ifstream f(path, std::ios::binary | std::ios::ate);
-    if (!f || !std::filesystem::is_regular_file(path))
-        throw TimesCsvError(path + ": cannot open");
-    if (static_cast<size_t>(f.tellg()) > kMaxBytes) // refused before it is read into memory
-        throw TimesCsvError(path + ":1:1: larger than 256 MiB");
-    f.seekg(0);
-    std::ostringstream os;
-    os << f.rdbuf();
-    return readTimesCsv(os.str(), path);
+    try {
+        return readTimesCsv(readRegularFile(path, kMaxBytes, "a solve-time CSV is at most 256 MiB"), path);
+    } catch (const FileError& e) {
+        throw TimesCsvError(e.what());
+    }
 }
 
 std::string timesToCsv(const std::vector<TimedSolve>& solves)

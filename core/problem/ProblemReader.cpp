@@ -3,6 +3,10 @@
 // this file and ProblemWriter.cpp does not need it.
 #include "problem/ProblemReader.h"
 
+#include "problem/TomlBounds.h"
+
+#include "base/Files.h"
+
 #include "expr/ExpressionParser.h"
 
 #include <toml.hpp>
@@ -95,8 +99,20 @@ public:
     {
         ReadResult r;
         toml::value root;
+        if (m_text.size() > kMaxDocumentBytes) {
+            error(SourcePos{1, 1}, "document: " + std::to_string(m_text.size()) +
+                                       " bytes; a problem document is at most 16 MiB (" +
+                                       std::to_string(kMaxDocumentBytes) + " bytes)");
+            r.errors = m_errors;
+            return r;
+        }
         if (const size_t bad = invalidUtf8Offset(m_text); bad != std::string::npos) {
             error(posAt(bad), "document: invalid UTF-8 (a TOML document is UTF-8 text)");
+            r.errors = m_errors;
+            return r;
+        }
+        if (const auto beyond = tomlBeyondBounds(m_text)) {
+            error(posAt(beyond->first), beyond->second);
             r.errors = m_errors;
             return r;
         }
@@ -909,16 +925,16 @@ ReadResult readProblem(const std::string& text, const std::string& fileName) { r
 
 ReadResult readProblemFile(const std::string& path)
 {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
+    std::string text;
+    try {
+        text = readRegularFile(path, kMaxDocumentBytes, "a problem document is at most 16 MiB");
+    } catch (const FileError& e) {
         ReadResult r;
-        r.errors.push_back({path, SourcePos{0, 0}, "cannot open the file for reading"});
+        // the message starts with the path, which the diagnostic carries already
+        const std::string what = e.what();
+        r.errors.push_back({path, SourcePos{0, 0}, what.substr(std::min(what.size(), path.size() + 2))});
         return r;
     }
-    // Not more than the limit and a byte: a larger file is refused without reading it all.
-    std::string text(kMaxDocumentBytes + 1, '\0');
-    in.read(text.data(), static_cast<std::streamsize>(text.size()));
-    text.resize(static_cast<size_t>(in.gcount()));
     return readProblem(text, path);
 }
 

@@ -6,17 +6,36 @@
 
 namespace mpct {
 
+namespace {
+void check(double v, ProfileRange r, const std::string& field, const char* unit = "")
+{
+    if (std::isfinite(v) && v >= r.lo && v <= r.hi)
+        return;
+    char b[160];
+    std::snprintf(b, sizeof b, ": must be in [%g, %g]%s, got %g", r.lo, r.hi, unit, v);
+    throw std::invalid_argument(field + b);
+}
+} // namespace
+
 void DeviceProfile::validate() const
 {
     const auto c = costs.asArray();
-    for (int i = 0; i < ModelClock::kTerms; ++i) {
-        const double v = c[static_cast<size_t>(i)];
-        if (!(std::isfinite(v) && v >= 0 && v < 1e3))
-            throw std::invalid_argument(std::string("costs.") + ModelClock::kTermNames[i] +
-                                        ": must be a time in [0, 1000) s, got " + std::to_string(v));
-    }
-    if (!(std::isfinite(margin) && margin >= 1 && margin <= 1000))
-        throw std::invalid_argument("margin: must be in [1, 1000], got " + std::to_string(margin));
+    for (int i = 0; i < ModelClock::kTerms; ++i)
+        check(c[static_cast<size_t>(i)], kProfileCostRange, std::string("costs.") + ModelClock::kTermNames[i], " s");
+    check(margin, kProfileMarginRange, "margin");
+    const ProfileValidation& v = validation;
+    check(v.solves, kProfileCountRange, "validation.solves");
+    check(v.closedLoops, kProfileCountRange, "validation.closed_loops");
+    for (const auto& [value, name] : {std::pair{v.solveMedianError, "solve_median_error"},
+                                      {v.solveP95Error, "solve_p95_error"},
+                                      {v.worstMedianError, "worst_median_error"},
+                                      {v.worstP95Error, "worst_p95_error"},
+                                      {v.worstRatioMedian, "worst_ratio_median"},
+                                      {v.worstRatioP95, "worst_ratio_p95"},
+                                      {v.worstRatioP99, "worst_ratio_p99"},
+                                      {v.worstRatioMax, "worst_ratio_max"}})
+        check(value, kProfileErrorRange, std::string("validation.") + name);
+    check(v.coverage, kProfileCoverageRange, "validation.coverage");
     if (modelHash.empty())
         throw std::invalid_argument("model_hash: missing");
 }

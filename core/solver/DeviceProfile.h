@@ -28,6 +28,17 @@ struct ProfileValidation {
     bool operator==(const ProfileValidation&) const = default;
 };
 
+/// The one range of each field of a profile, for its TOML reader, its JSON codec and validate():
+/// whatever one accepts the others read back. Closed intervals.
+struct ProfileRange {
+    double lo, hi;
+};
+constexpr ProfileRange kProfileCostRange{0.0, 1e3};     ///< s, each cost
+constexpr ProfileRange kProfileMarginRange{1.0, 1e3};   ///< the margin
+constexpr ProfileRange kProfileCountRange{0.0, 1e9};    ///< validation: solves, closed loops
+constexpr ProfileRange kProfileErrorRange{0.0, 1e9};    ///< validation: relative errors and ratios
+constexpr ProfileRange kProfileCoverageRange{0.0, 1.0}; ///< validation: a share
+
 struct DeviceProfile {
     std::string name;      ///< the user's name for the device
     std::string processor; ///< where the times were measured
@@ -39,7 +50,8 @@ struct DeviceProfile {
     double margin = 1.0; ///< >= 1: charged time = margin x predicted
     ProfileValidation validation;
 
-    /// Throws std::invalid_argument naming the field: costs finite and >= 0, margin in [1, 1000].
+    /// Throws std::invalid_argument naming the field when one is outside its range above (or not
+    /// finite), or the model hash is missing.
     void validate() const;
     /// "'NAME' (fast solver, margin 1.23, measured on ... DATE)": what reports say.
     std::string summary() const;

@@ -28,7 +28,7 @@ long bigEndian(const unsigned char* p, int bytes)
 
 Header readHeader(const std::string& path)
 {
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK); // a FIFO must not block
     if (fd < 0)
         refuse(path,
                errno == ENOENT ? "no such project file" : "cannot be read (" + std::string(std::strerror(errno)) + ")");

@@ -1,5 +1,7 @@
 #include "store/ProjectStore.h"
 
+#include "base/Files.h"
+
 #include "base/Machine.h"
 #include "codec/Codec.h"
 #include "store/ProjectFile.h"
@@ -95,6 +97,8 @@ std::unique_ptr<ProjectStore> ProjectStore::open(const std::string& path, Mode m
         fail("no such project file");
     if (exists && S_ISDIR(st.st_mode))
         fail("is a directory, not a project file");
+    if (exists && !S_ISREG(st.st_mode))
+        fail(notRegularFile(path) + ": not a project file");
     const std::string dir = projectfile::directoryOf(path);
     const bool writable = mode != Mode::ReadOnly;
     if (!exists) {

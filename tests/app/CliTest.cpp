@@ -508,32 +508,39 @@ TEST(Cli, CalibrateWritesAProfileAndAFixedProfileMakesStudiesIdenticalUnderLoad)
 
 TEST(Cli, WithoutDeviceOrClockAStudyUsesThisMachinesCachedProfile)
 {
-    const std::string cache = tmp("cache");
-    std::filesystem::remove_all(cache);
-    ::setenv("MPCT_CACHE_DIR", cache.c_str(), 1);
-    const std::string study =
-        "study " + example("cstr.toml") + " --trials 4 --batches 2 --batch-size 2 --solver fast --seed 2 --json ";
-    const Outcome first = run(study + tmp("first.json"));
-    const Outcome second = run(study + tmp("second.json"));
-    ::unsetenv("MPCT_CACHE_DIR");
-    ASSERT_EQ(first.code, 0) << first.out;
-    ASSERT_EQ(second.code, 0) << second.out;
-    EXPECT_NE(first.out.find("calibrating this machine for the fast solver"), std::string::npos) << first.out;
-    EXPECT_NE(first.out.find("device: this machine's profile for the fast solver (calibrated now in"),
-              std::string::npos)
-        << first.out;
-    EXPECT_EQ(second.out.find("calibrating this machine"), std::string::npos) << second.out;
-    EXPECT_NE(second.out.find("cached in " + cache + "/devices/"), std::string::npos) << second.out;
-    // The cached profile decides: the same verdicts on the second run, whatever the load.
-    const auto a = readJson(tmp("first.json")), b = readJson(tmp("second.json"));
-    EXPECT_EQ(a["candidates"], b["candidates"]);
-    EXPECT_EQ(a["options"]["evaluation"]["clock"], "model");
-    EXPECT_EQ(a["options"]["evaluation"]["devices"][0]["name"], "this machine");
-    EXPECT_EQ(a["options"]["evaluation"]["devices"], b["options"]["evaluation"]["devices"]);
-    size_t files = 0;
-    for (const auto& e : std::filesystem::directory_iterator(cache + "/devices"))
-        files += e.path().string().ends_with(".fast.device.toml");
-    EXPECT_EQ(files, 1u);
+    // The first run calibrates (compiling the model once for that, once for the study) and the
+    // second reads the cached profile: the same candidates in every field. The cart-pole is the
+    // kind of problem whose first study once differed (its tapes followed what the process had
+    // compiled before).
+    for (const char* problem : {"cstr.toml", "cartpole.toml"}) {
+        const std::string cache = tmp(std::string("cache-") + problem);
+        std::filesystem::remove_all(cache);
+        ::setenv("MPCT_CACHE_DIR", cache.c_str(), 1);
+        const std::string study = "study " + example(problem) +
+                                  " --trials 4 --batches 2 --batch-size 3 --solver fast --seed 2 --alpha-search front "
+                                  "--json ";
+        const Outcome first = run(study + tmp("first.json"));
+        const Outcome second = run(study + tmp("second.json"));
+        ::unsetenv("MPCT_CACHE_DIR");
+        ASSERT_EQ(first.code, 0) << first.out;
+        ASSERT_EQ(second.code, 0) << second.out;
+        EXPECT_NE(first.out.find("calibrating this machine for the fast solver"), std::string::npos) << first.out;
+        EXPECT_NE(first.out.find("device: this machine's profile for the fast solver (calibrated now in"),
+                  std::string::npos)
+            << first.out;
+        EXPECT_EQ(second.out.find("calibrating this machine"), std::string::npos) << second.out;
+        EXPECT_NE(second.out.find("cached in " + cache + "/devices/"), std::string::npos) << second.out;
+        // The cached profile decides: the same verdicts on the second run, whatever the load.
+        const auto a = readJson(tmp("first.json")), b = readJson(tmp("second.json"));
+        EXPECT_EQ(a["candidates"], b["candidates"]) << problem;
+        EXPECT_EQ(a["options"]["evaluation"]["clock"], "model");
+        EXPECT_EQ(a["options"]["evaluation"]["devices"][0]["name"], "this machine");
+        EXPECT_EQ(a["options"]["evaluation"]["devices"], b["options"]["evaluation"]["devices"]);
+        size_t files = 0;
+        for (const auto& e : std::filesystem::directory_iterator(cache + "/devices"))
+            files += e.path().string().ends_with(".fast.device.toml");
+        EXPECT_EQ(files, 1u);
+    }
 }
 
 TEST(Cli, ReportSaysWhatFailedAndCountsDistinctSettings)

@@ -106,6 +106,8 @@ TEST(DamagedProject, EveryDamageIsRefusedNamingTheTableAndTheRow)
     oneState.replace(oneState.find("x = ["), 5, "x = [\"extra\", ");
     oneState.replace(oneState.find("[ode]\n"), 6, "[ode]\nextra = \"0\"\n");
     oneState.replace(oneState.find("[scenario.x0]\n"), 14, "[scenario.x0]\nextra = 0\n");
+    const std::string deepArrays = "z = " + std::string(7000, '[') + std::string(7000, ']') + "\n" + pvtol;
+    const std::string hugeText = pvtol + "#" + std::string(20u << 20, 'x') + "\n";
     auto quote = [](const std::string& s) {
         std::string q = "'";
         for (char c : s)
@@ -147,6 +149,14 @@ TEST(DamagedProject, EveryDamageIsRefusedNamingTheTableAndTheRow)
         {"evaluation of a batch the study does not have", "UPDATE evaluations SET batch = 7 WHERE seq = 2",
          "table evaluations, study 1, seq 2: batch 7 of 3", false},
         {"dropped table", "DROP TABLE exclusions", "is damaged: its table 'exclusions' is missing"},
+        {"7,000 nested arrays in the stored problem",
+         "UPDATE problems SET text = " + quote(deepArrays) + ", hash = '" + fnv(deepArrays) + "'",
+         "table problems, id 1: the stored problem does not validate"},
+        {"a 20 MiB stored problem",
+         "UPDATE problems SET text = " + quote(hugeText) + ", hash = '" + fnv(hugeText) + "'",
+         "table problems, id 1: the stored problem does not validate"},
+        {"an alpha precision of 1e-300", "UPDATE studies SET options = json_set(options, '$.eps', 1e-300)",
+         "table studies, id 1: options: study: eps (--eps) must be in [0.001, 1)"},
     };
     for (const Damage& d : damages) {
         const std::string p = tmp("damaged.mpcproj");

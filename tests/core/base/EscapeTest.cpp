@@ -13,7 +13,7 @@ TEST(Escape, CCommentTextCannotEndNestOrSpliceAComment)
     EXPECT_EQ(cCommentText("/* // ?\?/"), "\\x2f\\x2a \\x2f\\x2f \\x3f\\x3f\\x2f");
     EXPECT_EQ(cCommentText("line\nnext\\"), "line\\x0anext\\x5c");
     EXPECT_EQ(cCommentText(std::string("nul\0end", 7)), "nul\\x00end");
-    EXPECT_EQ(cCommentText("caf\xc3\xa9"), "caf\xc3\xa9");       // valid UTF-8 stays
+    EXPECT_EQ(cCommentText("caf\xc3\xa9"), "caf\xc3\xa9");     // valid UTF-8 stays
     EXPECT_EQ(cCommentText("bad\xc3(\xff"), "bad\\xc3(\\xff"); // invalid bytes do not
     for (const char* hostile : {"*/", "a*/b", "\n#define X", "\\\n", "?\?/\n"}) {
         const std::string out = cCommentText(hostile);

@@ -1,7 +1,7 @@
 // The expression graph: constants that are not finite refused where they are, chains of helpers
 // and their derivatives as long as they were written, the size limit, local simplifications.
-#include "expr/ExpressionParser.h"
 #include "expr/Symbolic.h"
+#include "expr/ExpressionParser.h"
 
 #include <gtest/gtest.h>
 
@@ -42,10 +42,9 @@ TEST(Symbolic, ConstantsThatAreNotFiniteAreRefusedWhereTheyAre)
 {
     const std::pair<const char*, const char*> cases[] = {
         // the text, and where the error points (the operator or function that gives the value)
-        {"a + asin(2)", "asin"},        {"a*(-8)^(1/3)", "^"},      {"1e300*1e300 + a", "*"},
-        {"exp(1000)*b", "exp"},         {"9^9^9 - a", "^"},         {"a + 2^1000000000", "^"},
-        {"10^(10^10)", "^"},            {"a/0", "/"},               {"log(0) + a", "log"},
-        {"sqrt(-1) + a", "sqrt"},       {"b*(1/(a - a) + 1)", "/"}, {"-(1e308*10)", "*"},
+        {"a + asin(2)", "asin"}, {"a*(-8)^(1/3)", "^"},     {"1e300*1e300 + a", "*"},   {"exp(1000)*b", "exp"},
+        {"9^9^9 - a", "^"},      {"a + 2^1000000000", "^"}, {"10^(10^10)", "^"},        {"a/0", "/"},
+        {"log(0) + a", "log"},   {"sqrt(-1) + a", "sqrt"},  {"b*(1/(a - a) + 1)", "/"}, {"-(1e308*10)", "*"},
     };
     for (const auto& [text, at] : cases) {
         const auto [offset, message] = refusal(text);

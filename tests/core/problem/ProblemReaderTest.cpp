@@ -171,7 +171,7 @@ TEST(ProblemReader, MissingPiecesAreNamed)
 
     r = readProblemFile("/nonexistent/problem.toml");
     ASSERT_FALSE(r.problem);
-    EXPECT_NE(r.errors[0].message.find("cannot open"), std::string::npos);
+    EXPECT_NE(r.errors[0].message.find("no such file"), std::string::npos) << r.errors[0].str();
 }
 
 TEST(ProblemReader, InvalidUtf8IsRefusedWhereItIs)
