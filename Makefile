@@ -9,7 +9,7 @@ EXAMPLE ?= resources/examples/pvtol.toml
 # make fuzz: seconds per harness (CI runs FUZZ_SMOKE_SECONDS of each as part of make test).
 FUZZ_SECONDS ?= 600
 FUZZ_SMOKE_SECONDS ?= 20
-FUZZERS = expression problem project
+FUZZERS = expression problem document project
 SAN_ENV = ASAN_OPTIONS=detect_leaks=1 \
   LSAN_OPTIONS=suppressions=$(CURDIR)/tools/sanitizers/lsan.supp:print_suppressions=0 \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
@@ -74,8 +74,11 @@ run-fuzzers:
 	@mkdir -p $(SAN_BUILD)/fuzz/crashes
 	@for f in $(FUZZERS); do \
 	  mkdir -p $(SAN_BUILD)/fuzz/corpus-$$f && cp -n tests/fuzz/corpus/$$f/* $(SAN_BUILD)/fuzz/corpus-$$f/ 2>/dev/null; \
+	  dict=""; [ -f tests/fuzz/dict/$$f.dict ] && dict="-dict=tests/fuzz/dict/$$f.dict"; \
+	  case $$f in problem) len=65536;; document) len=8192;; *) len=4096;; esac; \
 	  echo "fuzzing $$f for $(SECONDS) s"; \
 	  $(SAN_ENV) $(SAN_BUILD)/tests/fuzz/mpct_fuzz_$$f -max_total_time=$(SECONDS) -seed=$(SEED) -timeout=20 -rss_limit_mb=4096 \
+	    -max_len=$$len $$dict \
 	    -print_final_stats=1 -artifact_prefix=$(SAN_BUILD)/fuzz/crashes/$$f- $(SAN_BUILD)/fuzz/corpus-$$f \
 	    > $(SAN_BUILD)/fuzz/$$f.log 2>&1 || { tail -40 $(SAN_BUILD)/fuzz/$$f.log; exit 1; }; \
 	  grep -E "stat::number_of_executed_units|Done [0-9]+ runs" $(SAN_BUILD)/fuzz/$$f.log | tail -1; \

@@ -18,7 +18,10 @@ long latestStudy(const ProjectStore& s)
 {
     const auto all = s.studies();
     if (all.empty())
-        throw StoreError(s.path() + ": holds no study");
+        throw StoreError(s.path() +
+                         ": holds no study yet (a study killed before it was recorded leaves the project empty: "
+                         "start one with mpctuner study FILE --project " +
+                         s.path() + ")");
     return all.back().id;
 }
 

@@ -56,7 +56,8 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_S
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/expr/mpct_math.h MPCT_MATH_H_TEXT)
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/expr/MathPrelude.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/MathPrelude.cpp @ONLY)
 set_source_files_properties(expr/Tape.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
-mpct_layer(expr SOURCES ${CMAKE_CURRENT_BINARY_DIR}/generated/MathPrelude.cpp expr/CSource.cpp expr/ExpressionParser.cpp expr/Symbolic.cpp expr/Tape.cpp)
+mpct_layer(expr SOURCES ${CMAKE_CURRENT_BINARY_DIR}/generated/MathPrelude.cpp expr/CSource.cpp expr/ExpressionParser.cpp expr/Symbolic.cpp expr/Tape.cpp
+  LAYERS base)
 mpct_layer(problem SOURCES problem/Problem.cpp problem/ProblemReader.cpp problem/ProblemWriter.cpp problem/TomlBounds.cpp
   LAYERS expr base PRIVATE toml11::toml11)
 mpct_layer(model SOURCES model/Model.cpp LAYERS problem expr base)

@@ -1,9 +1,12 @@
 #include "expr/ExpressionParser.h"
 
+#include "base/Escape.h"
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 namespace mpct {
@@ -65,6 +68,12 @@ std::string describe(const Token& t)
 {
     if (t.kind == Tok::End)
         return "end of expression";
+    if (t.kind == Tok::Bad && (static_cast<unsigned char>(t.text[0]) < 0x20 || t.text[0] == 0x7F ||
+                               (static_cast<unsigned char>(t.text[0]) >= 0x80 && utf8SequenceLength(t.text) == 0))) {
+        char b[40];
+        std::snprintf(b, sizeof b, "(the byte 0x%02x)", static_cast<unsigned char>(t.text[0]));
+        return b;
+    }
     std::string quoted = "'"; // appended, not "'" + ...: GCC 12 warns about that (-Wrestrict)
     quoted += shortened(t.text);
     quoted += '\'';
@@ -110,7 +119,8 @@ public:
         case '(': return single(Tok::LParen);
         case ')': return single(Tok::RParen);
         case ',': return single(Tok::Comma);
-        default: return single(Tok::Bad);
+        default: // the whole character, not its first byte, so that the message shows it
+            return single(Tok::Bad, std::max<size_t>(1, utf8SequenceLength(m_s.substr(m_pos))));
         }
     }
 

@@ -178,8 +178,8 @@ static double cpu_seconds(void)
     return (double)clock() / CLOCKS_PER_SEC;
 }
 
-/* n comma-separated numbers; 0 and a message if the text is not that */
-static int parse_values(const char* what, const char* text, double* v, int n)
+/* n comma-separated numbers; 0 (and a message unless quiet) if the text is not that */
+static int parse_numbers(const char* what, const char* text, double* v, int n, int quiet)
 {
     const char* s = text;
     int i;
@@ -187,11 +187,26 @@ static int parse_values(const char* what, const char* text, double* v, int n)
         char* end;
         v[i] = strtod(s, &end);
         if (end == s || (i + 1 < n && *end != ',') || (i + 1 == n && *end != '\0' && *end != '\n' && *end != '\r')) {
-            fprintf(stderr, "replay: %s needs %d comma-separated numbers, got \"%s\"\n", what, n, text);
+            if (!quiet)
+                fprintf(stderr, "replay: %s needs %d comma-separated numbers, got \"%s\"\n", what, n, text);
             return 0;
         }
         s = end + 1;
     }
+    return 1;
+}
+
+static int parse_values(const char* what, const char* text, double* v, int n)
+{
+    return parse_numbers(what, text, v, n, 0);
+}
+
+static int finite_values(const double* v, int n)
+{
+    int i;
+    for (i = 0; i < n; ++i)
+        if (!isfinite(v[i]))
+            return 0;
     return 1;
 }
 
@@ -283,8 +298,9 @@ int main(int argc, char** argv)
             if (!parse_values(a, v, q, MPCT_NQ))
                 return 1;
         } else if (!strcmp(a, "--T")) {
-            if (!parse_values(a, v, &T, 1) || !(T > 0)) {
-                fprintf(stderr, "replay: --T must be positive\n");
+            /* at most as many updates as a study's closed loop may have */
+            if (!parse_values(a, v, &T, 1) || !(T > 0) || !(T / MPCT_TAU_U <= 1e7)) {
+                fprintf(stderr, "replay: --T must be a duration in (0, %g] s\n", 1e7 * MPCT_TAU_U);
                 return 1;
             }
         } else if (!strcmp(a, "--loop")) {
@@ -310,9 +326,15 @@ int main(int argc, char** argv)
             mpct_status s;
             if (line[0] == '\n' || line[0] == '\r' || line[0] == '\0')
                 continue;
-            if (first && !(line[0] == '-' || line[0] == '+' || line[0] == '.' || (line[0] >= '0' && line[0] <= '9')))
-                continue; /* a header */
+            /* the first line is a header when it is not numbers (" 1,2", "nan,..." are numbers) */
+            if (first && !parse_numbers(states, line, x, MPCT_NX, 1))
+                continue;
             if (!parse_values(states, line, x, MPCT_NX)) {
+                fclose(f);
+                return 1;
+            }
+            if (!finite_values(x, MPCT_NX)) {
+                fprintf(stderr, "replay: %s: a state that is not finite (line %d of the states)\n", states, k + 1);
                 fclose(f);
                 return 1;
             }
@@ -326,7 +348,16 @@ int main(int argc, char** argv)
             }
             ++k;
         }
+        if (ferror(f)) { /* a directory opens, and fails to read */
+            fprintf(stderr, "replay: cannot read %s\n", states);
+            fclose(f);
+            return 1;
+        }
         fclose(f);
+        if (k == 0) {
+            fprintf(stderr, "replay: %s holds no state\n", states);
+            return 1;
+        }
         return 0;
     }
     if (!have_x0) {

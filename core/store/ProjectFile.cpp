@@ -3,12 +3,16 @@
 #include "store/Schema.h"
 #include "store/Sqlite.h"
 
+#include <cctype>
 #include <cerrno>
+#include <csignal>
 #include <cstring>
+#include <dirent.h>
 #include <fcntl.h>
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <vector>
 
 namespace mpct::projectfile {
 
@@ -104,6 +108,35 @@ sqlite3* openForReading(const std::string& path)
     }
     sqlite3_busy_timeout(db, 2000);
     return db;
+}
+
+void removeDebris(const std::string& path)
+{
+    const std::string dir = directoryOf(path);
+    const auto slash = path.find_last_of('/');
+    const std::string prefix = (slash == std::string::npos ? path : path.substr(slash + 1)) + ".creating-";
+    DIR* d = ::opendir(dir.c_str());
+    if (!d)
+        return;
+    std::vector<std::string> dead;
+    while (const dirent* e = ::readdir(d)) {
+        const std::string name = e->d_name;
+        if (name.rfind(prefix, 0) != 0)
+            continue;
+        // PID, then nothing or a journal's suffix
+        size_t end = prefix.size();
+        while (end < name.size() && std::isdigit(static_cast<unsigned char>(name[end])))
+            ++end;
+        const std::string rest = name.substr(end);
+        if (end == prefix.size() || !(rest.empty() || rest == "-journal" || rest == "-wal" || rest == "-shm"))
+            continue;
+        const long pid = std::strtol(name.substr(prefix.size(), end - prefix.size()).c_str(), nullptr, 10);
+        if (pid > 0 && pid != ::getpid() && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
+            dead.push_back(dir + "/" + name);
+    }
+    ::closedir(d);
+    for (const std::string& f : dead)
+        ::unlink(f.c_str());
 }
 
 void createEmpty(const std::string& path)

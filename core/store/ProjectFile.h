@@ -39,6 +39,9 @@ sqlite3* openForReading(const std::string& path);
 /// name and linked into place, so that a kill at any instant leaves either no project or a
 /// complete one. Throws StoreError; if `path` appeared meanwhile, leaves it alone.
 void createEmpty(const std::string& path);
+/// Removes what a process killed while creating `path` left beside it: its `path.creating-PID`
+/// file and that file's journals, for each PID that is no longer running.
+void removeDebris(const std::string& path);
 
 /// One writer per project: a second process gets a clear message instead of interleaving its
 /// study with ours. flock is released by the kernel if we die (kill -9 included).

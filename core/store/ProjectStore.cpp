@@ -46,9 +46,20 @@ void checkContents(sqlite3* db, const std::string& path, long version)
         Stmt t(db, "SELECT name FROM sqlite_master WHERE type = 'table'", path);
         while (t.step())
             present.insert(t.text(0));
-        for (const std::string& table : schema::tables(static_cast<int>(version)))
+        for (const std::string& table : schema::tables(static_cast<int>(version))) {
             if (!present.count(table))
                 fail("is damaged: its table '" + table + "' is missing");
+            // Every column the code reads and writes: a dropped one would be found only by the
+            // statement that needs it, possibly after a write.
+            std::set<std::string> have;
+            Stmt c(db, "SELECT name FROM pragma_table_info(?)", path);
+            c.bind(1, table);
+            while (c.step())
+                have.insert(c.text(0));
+            for (const std::string& col : schema::columns(table))
+                if (!have.count(col))
+                    fail("is damaged: its table '" + table + "' has no column '" + col + "'");
+        }
     } catch (const StoreError& e) {
         const std::string what = e.what();
         if (what.rfind(path + ": is ", 0) == 0)
@@ -101,6 +112,8 @@ std::unique_ptr<ProjectStore> ProjectStore::open(const std::string& path, Mode m
         fail(notRegularFile(path) + ": not a project file");
     const std::string dir = projectfile::directoryOf(path);
     const bool writable = mode != Mode::ReadOnly;
+    if (writable)
+        projectfile::removeDebris(path);
     if (!exists) {
         if (::access(dir.c_str(), W_OK) != 0)
             fail("cannot create the project: directory " + dir + " is not writable");

@@ -62,6 +62,28 @@ void migrate(sqlite3* db, int from, const std::string& where)
     t.commit();
 }
 
+std::vector<std::string> columns(const std::string& table)
+{
+    sqlite3* db = nullptr;
+    if (sqlite3_open_v2(":memory:", &db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_MEMORY, nullptr) != SQLITE_OK) {
+        sqlite3_close(db);
+        throw std::runtime_error("schema: cannot open an in-memory database");
+    }
+    std::vector<std::string> out;
+    try {
+        create(db, "schema");
+        sql::Stmt q(db, "SELECT name FROM pragma_table_info(?)", "schema");
+        q.bind(1, table);
+        while (q.step())
+            out.push_back(q.text(0));
+    } catch (...) {
+        sqlite3_close(db);
+        throw;
+    }
+    sqlite3_close(db);
+    return out;
+}
+
 std::vector<std::string> tables(int version)
 {
     std::vector<std::string> t{"problems", "studies", "scenarios", "evaluations", "exclusions", "candidates"};

@@ -22,5 +22,8 @@ void create(sqlite3* db, const std::string& where);
 void migrate(sqlite3* db, int from, const std::string& where);
 /// The tables a file of `version` has.
 std::vector<std::string> tables(int version);
+/// The columns of `table` as this version creates it, in order: read from the schema's own SQL
+/// (an in-memory database made by create()), so that the check cannot drift from it.
+std::vector<std::string> columns(const std::string& table);
 
 } // namespace mpct::schema

@@ -441,3 +441,30 @@ TEST(ControllerExport, HostileNamesReachTheGeneratedCodeOnlyEscaped)
     EXPECT_NE(readme.find("# The certified NMPC controller of ```x */ int injected"), std::string::npos) << readme;
     EXPECT_EQ(readme.find(std::string(1, '\0')), std::string::npos);
 }
+
+TEST(ControllerExport, ReplayRefusesWhatItCannotRun)
+{
+    exportAndReplay("cstr.toml", "--trials 4 --batches 2 --batch-size 2 --dev-acc 0.05 --clock model --solver fast "
+                                 "--seed 3 --T 2 --gamma 2 --nominal-model");
+    const std::string dir = tmp("controller"), replay = dir + "/replay";
+    auto file = [&](const std::string& name, const std::string& text) {
+        std::ofstream(dir + "/" + name) << text;
+        return dir + "/" + name;
+    };
+    std::string out;
+    // A first line of numbers is data, whatever it starts with: a space; nan is data that is not finite.
+    ASSERT_EQ(shell(replay + " --states " + file("space.csv", " 0.5,0.5\n0.6,0.4\n") + " 2>/dev/null", &out), 0) << out;
+    EXPECT_EQ(readCsv(out).size(), 2u);
+    ASSERT_EQ(shell(replay + " --states " + file("header.csv", "ca,T\n0.5,0.5\n") + " 2>/dev/null", &out), 0) << out;
+    EXPECT_EQ(readCsv(out).size(), 1u) << "a header line is skipped";
+    EXPECT_EQ(shell(replay + " --states " + file("nan.csv", "nan,0.5\n"), &out), 1);
+    EXPECT_NE(out.find("a state that is not finite"), std::string::npos) << out;
+    EXPECT_EQ(shell(replay + " --states " + dir, &out), 1) << "a directory";
+    EXPECT_NE(out.find("cannot read"), std::string::npos) << out;
+    EXPECT_EQ(shell(replay + " --states " + file("empty.csv", ""), &out), 1);
+    EXPECT_NE(out.find("holds no state"), std::string::npos) << out;
+    for (const char* T : {"inf", "1e10", "1e300", "-1", "0"}) {
+        EXPECT_EQ(shell(replay + " --x0 0.5,0.5 --T " + T, &out), 1) << T << ": " << out;
+        EXPECT_NE(out.find("--T must be a duration in (0, "), std::string::npos) << T << ": " << out;
+    }
+}

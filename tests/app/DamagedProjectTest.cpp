@@ -149,6 +149,8 @@ TEST(DamagedProject, EveryDamageIsRefusedNamingTheTableAndTheRow)
         {"evaluation of a batch the study does not have", "UPDATE evaluations SET batch = 7 WHERE seq = 2",
          "table evaluations, study 1, seq 2: batch 7 of 3", false},
         {"dropped table", "DROP TABLE exclusions", "is damaged: its table 'exclusions' is missing"},
+        {"dropped column", "ALTER TABLE candidates DROP COLUMN cost",
+         "is damaged: its table 'candidates' has no column 'cost'"},
         {"7,000 nested arrays in the stored problem",
          "UPDATE problems SET text = " + quote(deepArrays) + ", hash = '" + fnv(deepArrays) + "'",
          "table problems, id 1: the stored problem does not validate"},
@@ -167,6 +169,10 @@ TEST(DamagedProject, EveryDamageIsRefusedNamingTheTableAndTheRow)
         if (d.exportReads) {
             expectRefused(p, "export {} --best --format json", d.message, d.name);
             expectRefused(p, "list {}", d.message, d.name);
+        }
+        if (std::string(d.name) == "dropped column") { // found by the statement that needs it, before
+            expectRefused(p, "recertify {} --candidate 0", d.message, d.name);
+            expectRefused(p, "simulate --from {}", d.message, d.name);
         }
     }
 }
@@ -243,6 +249,10 @@ TEST(DamagedProject, AKillWhileTheFileIsCreatedLeavesNoHalfProject)
         const Outcome again = run("study " + example("pvtol.toml") +
                                   " --trials 2 --batches 1 --batch-size 1 --clock model --solver fast --project " + p);
         EXPECT_EQ(again.code, 0) << "after kill " << i << ": " << again.out;
+        // What the killed process left beside the project is gone with the next that writes it.
+        for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(p).parent_path()))
+            EXPECT_NE(e.path().filename().string().find("killed.mpcproj.creating"), 0u)
+                << "after kill " << i << ": " << e.path() << " is left";
     }
     EXPECT_GT(complete + none, 0);
 }

@@ -14,4 +14,5 @@ endfunction()
 
 mpct_fuzzer(mpct_fuzz_expression FuzzExpression.cpp mpct_expr)
 mpct_fuzzer(mpct_fuzz_problem FuzzProblem.cpp mpct_model)
+mpct_fuzzer(mpct_fuzz_document FuzzDocument.cpp mpct_model)
 mpct_fuzzer(mpct_fuzz_project FuzzProject.cpp mpct_store)

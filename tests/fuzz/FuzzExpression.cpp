@@ -1,5 +1,7 @@
-// libFuzzer harness: the expression parser, and walking what it returns (evaluation, names).
+// libFuzzer harness: the expression parser, walking what it returns (evaluation, names), and the
+// expression graph: the expression, its gradient and Hessian, lowered to a tape and run.
 #include "expr/ExpressionParser.h"
+#include "expr/Symbolic.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -16,6 +18,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         std::vector<std::string> names;
         mpct::collectNames(*r.tree, names);
         (void)mpct::evaluate(*r.tree, [](const std::string&) { return 0.5; });
+        try {
+            mpct::Symbolic sym({"x", "y", "u"}, 200000);
+            const mpct::Symbolic::Expr e = sym.build(*r.tree);
+            std::vector<mpct::Symbolic::Expr> out{e};
+            for (int i = 0; i < 3; ++i) {
+                const mpct::Symbolic::Expr d = sym.derivative(e, i);
+                out.push_back(d);
+                for (int j = 0; j < 3; ++j)
+                    out.push_back(sym.derivative(d, j));
+            }
+            const mpct::Tape t = sym.lower(out);
+            (void)t({0.3, -0.7, 1.1});
+        } catch (const mpct::SymbolicError&) {
+        }
     }
     return 0;
 }

@@ -74,3 +74,15 @@ TEST(ExpressionParser, CollectsNames)
     collectNames(*r.tree, names);
     EXPECT_EQ(names, (std::vector<std::string>{"a", "b", "pi", "a"}));
 }
+
+TEST(ExpressionParser, AnUnexpectedCharacterIsShownWhole)
+{
+    auto message = [](const std::string& text) {
+        const auto r = parseExpression(text, [](const std::string&) { return std::string(); });
+        return r.error ? r.error->message : std::string();
+    };
+    EXPECT_EQ(message("a + \xc3\xa9"), "unexpected character '\xc3\xa9'");         // é, not its lead byte
+    EXPECT_EQ(message("a \xe2\x88\x92 b"), "unexpected character '\xe2\x88\x92'"); // U+2212, a minus sign
+    EXPECT_EQ(message("a + \x01"), "unexpected character (the byte 0x01)");
+    EXPECT_EQ(message("a + \xff"), "unexpected character (the byte 0xff)");
+}
