@@ -64,9 +64,10 @@ int list(const std::string& path)
             const auto& excl = record.excludedAfterBatch;
             std::printf("  %ld  problem %ld  %-11s  %d candidates, %d x %d scenarios, dev_acc %g, clock %s  "
                         "%d evaluations stored, batches done %zu/%d",
-                        s.id, s.problemId, toString(status), s.options.nTrials, s.options.nBatches, s.options.batchSize,
-                        s.options.eval.sim.devAcc, toString(s.options.eval.clock), s.evaluations, excl.size(),
-                        s.options.nBatches);
+                        s.id, s.problemId, toString(status),
+                        std::max(s.options.nTrials, static_cast<int>(record.candidates.size())), s.options.nBatches,
+                        s.options.batchSize, s.options.eval.sim.devAcc, toString(s.options.eval.clock), s.evaluations,
+                        excl.size(), s.options.nBatches);
             if (s.status == StudyStatus::Finished)
                 std::printf(", %d admissible, %.1f s", adm, s.wallSeconds);
             std::printf("  (started %s)\n", s.started.c_str());

@@ -13,6 +13,7 @@
 #include "store/ProjectStore.h"
 #include "store/StudyRecord.h"
 
+#include <cstdio>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -34,7 +35,8 @@ struct SimulateArgs {
     double T = 0.5, devAcc = 1.0, gamma = 0.98, cMax = 0.1;
     std::string horizon = toString(recommendedStudyOptions().eval.sim.horizon);
     double duration = 0.0; ///< s, 0: what the verdicts cover
-    std::string clock;     ///< empty: cpu, or model with --device
+    bool perUpdate = false;
+    std::string clock; ///< empty: cpu, or model with --device
     std::string device;
     std::string hessian = "gauss-newton";
     std::string solver = toString(recommendedStudyOptions().eval.solverKind);
@@ -140,29 +142,45 @@ std::string vec(const std::vector<double>& v)
     return os.str();
 }
 
-void writeCsv(const std::string& path, const Problem& p, const ClosedLoopResult& r, int kappa)
+std::string g17(double v)
+{
+    char b[40];
+    std::snprintf(b, sizeof b, "%.17g", v); // as replay prints: the two files compare with diff
+    return b;
+}
+
+/// Per plant step (t, x, u, violation, and at each update t_solver, J_ol, iterations), or per
+/// update in the format of the exported replay's --format trajectory (t, x, u, J_ol, iterations).
+void writeCsv(const std::string& path, const Problem& p, const ClosedLoopResult& r, int kappa, bool perUpdate)
 {
     std::ofstream f(path);
     if (!f)
         throw std::runtime_error("cannot write " + path);
-    f << std::setprecision(10);
     f << "t";
     for (const auto& n : p.x)
         f << "," << csvCell(n);
     for (const auto& n : p.u)
         f << "," << csvCell(n);
-    f << ",violation,t_solver,J_ol,iterations\n";
+    f << (perUpdate ? ",J_ol,iterations\n" : ",violation,t_solver,J_ol,iterations\n");
+    const size_t step = static_cast<size_t>(kappa);
     for (size_t i = 0; i < r.t.size(); ++i) {
-        f << r.t[i];
+        const size_t k = i / step; // the update this plant sample belongs to
+        const bool update = i % step == 0 && k < r.tSolver.size();
+        if (perUpdate && !update)
+            continue;
+        f << g17(r.t[i]);
         for (double v : r.x[i])
-            f << "," << v;
+            f << "," << g17(v);
         for (double v : r.u[i])
-            f << "," << v;
-        f << "," << r.violation[i];
+            f << "," << g17(v);
+        if (perUpdate) {
+            f << "," << g17(r.Jol[k]) << "," << r.iterations[k] << "\n";
+            continue;
+        }
+        f << "," << g17(r.violation[i]);
         // Solver quantities belong to the plant sample at which the update happened.
-        const size_t k = i / static_cast<size_t>(kappa);
-        if (i % static_cast<size_t>(kappa) == 0 && k < r.tSolver.size())
-            f << "," << r.tSolver[k] << "," << r.Jol[k] << "," << r.iterations[k];
+        if (update)
+            f << "," << g17(r.tSolver[k]) << "," << g17(r.Jol[k]) << "," << r.iterations[k];
         else
             f << ",,,";
         f << "\n";
@@ -345,7 +363,7 @@ int runSimulate(const SimulateArgs& a)
     std::cout << (r.success() ? "=> the setting succeeds on this scenario\n"
                               : "=> the setting fails on this scenario\n");
     if (!a.out.empty()) {
-        writeCsv(a.out, prob, r, pi.kappa);
+        writeCsv(a.out, prob, r, pi.kappa, a.perUpdate);
         std::cout << "trajectories written to " << a.out << "\n";
     }
     return 0;
@@ -389,7 +407,10 @@ void addSimulateCommand(CLI::App& app, int& exitCode)
         ->capture_default_str();
     cmd->add_option("--solver", a->solver, "ipopt | fast")->capture_default_str();
     cmd->add_flag("--nominal-model", a->nominal, "controller uses nominal p, plant the scenario's p");
-    cmd->add_option("--out", a->out, "write trajectories as CSV");
+    cmd->add_option("--out", a->out, "write trajectories as CSV (17 significant digits), one row per plant step");
+    cmd->add_flag("--per-update", a->perUpdate,
+                  "with --out: one row per update, t, the state, the control, J_ol and the iterations: the format of "
+                  "the exported controller's replay --format trajectory (the two files compare with diff)");
     cmd->callback([a, cmd, &exitCode] {
         for (const char* o : {"--T", "--dev-acc", "--gamma", "--c-max", "--clock", "--hessian", "--solver",
                               "--nominal-model", "--horizon"})

@@ -277,7 +277,7 @@ int runStudyCommand(StudyArgs& a, const Launch& launch)
         a.o.alphaSearch = parseEnum<AlphaSearch>(a.alphaSearch);
         a.o.workOrder = parseEnum<WorkOrder>(a.workOrder);
         a.o.eval.sim.horizon = parseEnum<Horizon>(a.horizon);
-        checkHorizon(*rr.problem, a.o.eval.sim);
+        checkStudyForProblem(*rr.problem, a.o);
         a.o.eval.solverKind = parseEnum<SolverKind>(a.solver);
         a.o.eval.sim.nominalModel = a.nominal;
         a.o.validate(); // before calibrating: a refused option costs nothing

@@ -115,17 +115,21 @@ void StudyReport::print(std::ostream& os) const
     if (options.alphaSearch == AlphaSearch::Front && !adm.empty()) {
         // The answer of the front search: for each load level, the cheapest certified setting.
         const auto front = certifiedFront(r.candidates);
-        os << "\ncertified front (" << front.size()
-           << " settings no other certified one beats in both cost and load, lowest load first; load = worst solve "
+        // Identical settings (several sigma reach one) are one point of the front: listed once.
+        const auto points = distinctSettings(front);
+        os << "\ncertified front (" << points.size() << (points.size() == 1 ? " setting" : " settings")
+           << (points.size() < front.size() ? " (" + std::to_string(front.size()) + " candidates)" : std::string())
+           << " no other certified one beats in both cost and load, lowest load first; load = worst solve "
               "time / budget):\n"
-           << "    #       load      cost  kappa  n_steps  N_pred  n_ctr      rho_f   rho_cstr  max_iter  alpha\n";
-        for (const Candidate* c : front) {
+           << "    #       load      cost  kappa  n_steps  N_pred  n_ctr      rho_f   rho_cstr  max_iter  alpha"
+           << (points.size() < front.size() ? "  times" : "") << "\n";
+        for (const auto& [c, times] : points) {
             const DesignVector& p = c->pi;
             char line[200];
-            std::snprintf(line, sizeof line, "%5d  %9.3g  %8.4g  %5d  %7d  %6d  %5d  %9.3g  %9.3g  %8d  %5.3f\n",
+            std::snprintf(line, sizeof line, "%5d  %9.3g  %8.4g  %5d  %7d  %6d  %5d  %9.3g  %9.3g  %8d  %5.3f",
                           c->index, c->load(), c->meanCost(), p.kappa, p.nSteps(), p.N_pred, p.n_ctr, p.rho_f,
                           p.rho_cstr, p.max_iter, c->alphaHat);
-            os << line;
+            os << line << (points.size() < front.size() ? fmt("  %5.0f", times) : std::string()) << "\n";
         }
         if (front.size() >= 2)
             os << "  load from " << fmt("%.3g", front.front()->load()) << " to " << fmt("%.3g", front.back()->load())
@@ -156,6 +160,24 @@ void StudyReport::print(std::ostream& os) const
         os << "  phase 2:      " << v << " x " << k << "\n";
     if (phase1.empty() && phase2.empty())
         os << "  none\n";
+    if (r.alphaZeroFailures > 0) {
+        // Every sigma's alpha = 0 is the same setting, all components at their cheap ends: say
+        // once what it is, why it failed and which bounds make it so.
+        Sigma any;
+        any.fill(1);
+        const DesignVector z = piOf(any, 0.0, options.bounds);
+        const double step = z.tauU(tau) / z.nSteps();
+        os << "note: the cheapest setting, alpha = 0 (the same for every candidate: kappa " << z.kappa << ", n_steps "
+           << z.nSteps() << ", N_pred " << z.N_pred << ", n_ctr " << z.n_ctr << ", max_iter " << z.max_iter
+           << "), fails numerically on A0: " << r.alphaZeroFailure << ".\n  ";
+        if (z.nSteps() < z.kappa)
+            os << "Its prediction takes RK4 steps of " << fmt("%g", step) << " s (" << fmt("%g", step / tau)
+               << " tau: tau_u = " << z.kappa << " tau, from kappa's upper bound, in " << z.nSteps()
+               << (z.nSteps() == 1 ? " step" : " steps") << ", from mu_d's lower bound " << fmt("%g", z.mu_d)
+               << "; a larger --mu-min or a smaller --kappa-max avoids it). ";
+        os << r.alphaZeroFailures << " of the " << n
+           << " candidates went on from larger alphas (the paper's search would have excluded them all).\n";
+    }
     if (collapsedAtAlphaOne(options, r.candidates))
         os << "hint: the candidates reached alpha = 1 (real-time feasible even at the most expensive setting, the same "
               "for\n"

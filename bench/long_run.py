@@ -91,7 +91,8 @@ def main():
                 names = dict(zip(doc["variables"].get("p", []), p)) | dict(zip(doc["variables"].get("q", []), q))
                 rows = [r for r in csv.DictReader(open(out.name)) if r["t"]]
                 tail = [r for r in rows if float(r["t"]) >= duration - horizon - 1e-9]
-                reached = rows and float(rows[-1]["t"]) >= duration - tau
+                tau_u = c["pi"]["kappa"] * tau  # simulate runs round(duration / tau_u) updates
+                reached = rows and float(rows[-1]["t"]) >= duration - tau_u
                 if not reached:
                     bad += 1
                     worst = math.inf

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace mpct {
@@ -54,6 +55,27 @@ void StudyOptions::validate() const
                                             toString(k) + " (calibrate it: mpctuner calibrate --solver " + toString(k) +
                                             ")");
     }
+}
+
+void checkStudyForProblem(const Problem& problem, const StudyOptions& o)
+{
+    checkHorizon(problem, o.eval.sim);
+    if (o.eval.sim.horizon != Horizon::Window)
+        return;
+    // The slowest setting of the search space has the fewest updates in T.
+    const double tauU = o.bounds.kappaMax * problem.tau;
+    if (std::lround(o.eval.sim.T / tauU) >= 2)
+        return;
+    int kappa = o.bounds.kappaMax;
+    while (kappa > 1 && std::lround(o.eval.sim.T / (kappa * problem.tau)) < 2)
+        --kappa;
+    char b[400];
+    std::snprintf(b, sizeof b,
+                  "T (--T) = %g s is shorter than 1.5 updating periods of the slowest setting (kappa %d: tau_u = %g "
+                  "s): it would get one update, and the paper's contraction J_ol(m) <= gamma J_ol(1) cannot hold with "
+                  "m = 1; use --T %g or more, --kappa-max %d, or the long run (--horizon long-run)",
+                  o.eval.sim.T, o.bounds.kappaMax, tauU, 1.5 * tauU, kappa);
+    throw std::invalid_argument(b);
 }
 
 long long StudyOptions::maxCandidates() const
@@ -468,8 +490,20 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
             case Dichotomy::Stage::AtZero:
                 if (!rt) {
                     // Not real-time, or a numerical failure (NaN, Inf, a solver error), which is
-                    // said as such.
+                    // said as such. Every sigma shares the alpha = 0 setting: where it fails
+                    // numerically (too crude, not too slow), the admissible and front searches go
+                    // on from larger alphas, and the candidate is excluded for it only if no
+                    // larger alpha is real-time (lo stays 0 with this outcome).
                     const int bad = firstNotRealTime(e);
+                    const bool numerical = bad >= 0 && e.scenarios[static_cast<size_t>(bad)].failed;
+                    if (numerical && o.alphaSearch != AlphaSearch::RealTime) {
+                        if (res.alphaZeroFailures++ == 0)
+                            res.alphaZeroFailure = e.scenarios[static_cast<size_t>(bad)].failure;
+                        d.atLo = e;
+                        d.stage = Dichotomy::Stage::AtOne;
+                        break;
+                    }
+                    c.pi = piOf(c.sigma, 0.0, o.bounds); // the setting that failed
                     exclude(c, 0, e, bad, 0.0);
                     d.stage = Dichotomy::Stage::Done;
                     continue;

@@ -150,6 +150,11 @@ struct StudyOptions {
     long long maxCandidates() const;
 };
 
+/// Throws std::invalid_argument when `options` cannot mean what they say for `problem`: a long
+/// run that could never settle (checkHorizon), or the paper's window T so short that settings of
+/// the search space get one update in it (J_ol(m) <= gamma J_ol(1) with m = 1 never holds).
+void checkStudyForProblem(const Problem& problem, const StudyOptions& options);
+
 /// The N_trials of the certificate a study states: every setting that entered phase 2 counts
 /// (with the front search a sigma can give several), and never fewer than the sigma sampled.
 int certificateTrials(const StudyOptions& options, const std::vector<Candidate>& candidates);
@@ -240,6 +245,10 @@ struct StudyResult {
     long scenariosPerSurvivor = 0; ///< nb * nsb
     double certifiedEta = 1.0;     ///< failure probability bound the study supports at delta
     double delta = 1e-3;
+    /// Candidates whose alpha = 0 setting (the same for every sigma) failed numerically on A0 and
+    /// that went on from larger alphas, and the first failure's message.
+    int alphaZeroFailures = 0;
+    std::string alphaZeroFailure;
 
     /// Indices of the admissible candidates, best (lowest mean cost) first.
     std::vector<int> admissibleByCost() const;

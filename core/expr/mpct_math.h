@@ -9,8 +9,16 @@
 
 #include <math.h>
 
+/* Not every user calls every function (an exported controller without integer powers): no
+   warning for those it does not. */
+#if defined(__GNUC__) || defined(__clang__)
+#define MPCT_MATH_FN static inline __attribute__((unused))
+#else
+#define MPCT_MATH_FN static inline
+#endif
+
 /* x^n by square-and-multiply, so that x^n rounds the same wherever it is computed. */
-static inline double mpct_powi(double x, int n)
+MPCT_MATH_FN double mpct_powi(double x, int n)
 {
     int inv = n < 0;
     unsigned k = (unsigned)(inv ? -n : n);
@@ -38,7 +46,7 @@ static inline double mpct_powi(double x, int n)
    (Chebyshev fits of degree 13 and 14, tools/sincos_coefficients.py), evaluated by Estrin's scheme
    for a short dependency chain; cos as 1 - r^2/2 with the rounding error of that difference
    added back, since 1 - r^2/2 carries most of the value. */
-static inline void mpct_sincos(double x, double* s, double* c)
+MPCT_MATH_FN void mpct_sincos(double x, double* s, double* c)
 {
     double k = 0.0, r = x, z, z2, z4, sp, cp, sr, cr, hz, w;
     int q = 0;
@@ -93,14 +101,14 @@ static inline void mpct_sincos(double x, double* s, double* c)
 
 /* Alone, as computed together (a model's sin x gives the same bits whether or not it also has
    cos x); the compiler drops the unused half. */
-static inline double mpct_sin(double x)
+MPCT_MATH_FN double mpct_sin(double x)
 {
     double s, c;
     mpct_sincos(x, &s, &c);
     return s;
 }
 
-static inline double mpct_cos(double x)
+MPCT_MATH_FN double mpct_cos(double x)
 {
     double s, c;
     mpct_sincos(x, &s, &c);

@@ -72,6 +72,8 @@ static double mpct_forward(const double* z, const double* x0, const double* p, c
     row_t* P = G; /* the top NX rows of G = [P; 0 I] */
     for (int i = 0; i < W; ++i)
         G[i] = (row_t){0.0};
+    for (int i = 0; i < NX; ++i) /* written at each sub-step's first stage before it is read; set here so */
+        Ksum[i] = (row_t){0.0};  /* that no compiler takes it for uninitialised (GCC 12 at -O3 did) */
     for (int j = NX; j < NX + NU; ++j)
         G[j][j] = 1.0;
     for (int i = 0; i < NX; ++i)
@@ -375,6 +377,8 @@ std::string NativeKernels::source(const Model& m)
         const CStatements s = emitC(m.constraintsJacobian(), in, "t");
         o << "static inline void constraints_derivatives(" << kStageArgs
           << ", const row_t* P, double wc, double* J, row_t* qv, row_t* Q, int hess)" << kStageBody << s.code;
+        if (nc == 0) // a problem without soft constraints: nothing to add, and no warning for it
+            o << "    (void)P;\n    (void)wc;\n    (void)J;\n    (void)qv;\n    (void)Q;\n    (void)hess;\n";
         for (int ci = 0; ci < nc; ++ci) {
             o << "    {\n        const double v = " << out(s, ci) << ";\n        if (v > 0) {\n"
               << "            *J += wc * v * v;\n            row_t row = {0.0};\n";
@@ -397,6 +401,8 @@ std::string NativeKernels::source(const Model& m)
         const CStatements s = emitC(m.constraints(), in, "t");
         o << "static inline void constraints_penalty(" << kStageArgs << ", double wc, double* J)" << kStageBody
           << s.code;
+        if (nc == 0)
+            o << "    (void)wc;\n    (void)J;\n";
         for (int ci = 0; ci < nc; ++ci)
             o << "    {\n        const double v = " << out(s, ci)
               << ";\n        if (v > 0)\n            *J += wc * v * v;\n    }\n";

@@ -96,6 +96,7 @@ std::unique_ptr<StudySession> StudySession::create(ProjectStore* store, const st
     s->m_text = text;
     s->m_file = file;
     s->m_problem = parseOrThrow(text, file);
+    checkStudyForProblem(s->m_problem, options);
     s->m_model = OcpModel::compile(s->m_problem, file);
     options.eval.checkDevices(s->m_model->model().hash()); // before anything is stored
     s->m_options = options;

@@ -357,10 +357,12 @@ ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVec
     }
     r.penalty = run.meanPenalty();
 
-    // Beyond the certified part, for the trajectories only.
-    if (!r.failed && !r.truncated && opt.duration > run.t() + 0.5 * prob.tau) {
+    // Beyond the certified part, for the trajectories only: round(duration / tau_u) updates in
+    // all, as the exported controller's replay counts them for its --T.
+    const long wanted = std::lround(opt.duration / tauU);
+    if (!r.failed && !r.truncated && wanted > static_cast<long>(r.Jol.size())) {
         r.t.pop_back(), r.x.pop_back(), r.u.pop_back(), r.violation.pop_back(); // the final sample comes again
-        for (int j = k; run.t() < opt.duration - 0.5 * prob.tau; ++j)
+        for (int j = k; static_cast<long>(r.Jol.size()) < wanted; ++j)
             if (run.update(j, r, nullptr, false) != Run::Step::Ok)
                 break;
         run.finalSample(r, false);

@@ -38,8 +38,8 @@ struct SimOptions {
     /// The struct's default is the paper's, which is also what a study stored before the long
     /// run existed reads as; recommendedStudyOptions() and the command line choose LongRun.
     Horizon horizon = Horizon::Window;
-    /// s: when beyond what the verdicts cover, the loop goes on to this time for its trajectories
-    /// (charts); the verdicts and indicators stay those of the certified part.
+    /// s: when beyond what the verdicts cover, the loop goes on to round(duration / tau_u) updates
+    /// for its trajectories (charts); the verdicts and indicators stay those of the certified part.
     double duration = 0.0;
     double devAcc = 1.0;       ///< target is this much faster than this machine
     double gamma = 0.98;       ///< contraction: J_ol(m) <= gamma J_ol(1)

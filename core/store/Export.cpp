@@ -229,7 +229,7 @@ const StudyRecord& requireFinished(const ProjectStore& store, const StudyRecord&
     return record;
 }
 
-ExportContext exportContext(const StudyRecord& record, long sid)
+ExportContext exportContext(const StudyRecord& record, long sid, const std::string& project)
 {
     const StoredStudy& st = record.study;
     const long n = static_cast<long>(st.options.nBatches) * st.options.batchSize;
@@ -241,7 +241,8 @@ ExportContext exportContext(const StudyRecord& record, long sid)
         st.options,
         n,
         certifiedEta(n, trials, st.options.delta, st.options.admittedFailures, st.options.certification),
-        trials};
+        trials,
+        project};
 }
 
 const Candidate& chooseCandidate(const StudyRecord& record, long sid, int candidate)
@@ -262,7 +263,7 @@ std::string exportFromProject(const ProjectStore& store, long sid, ExportFormat 
 {
     const StudyRecord record = loadStudy(store, sid);
     requireFinished(store, record, sid);
-    const ExportContext ctx = exportContext(record, sid);
+    const ExportContext ctx = exportContext(record, sid, store.path());
     switch (format) {
     case ExportFormat::AdmissibleCsv: return exportAdmissibleCsv(ctx, record.candidates);
     case ExportFormat::IndicatorsCsv:

@@ -22,6 +22,7 @@ struct ExportContext {
     long scenariosPerSurvivor = 0;
     double certifiedEta = 1.0;
     int certificateTrials = 0; ///< the certificate's N_trials (design/Study.h)
+    std::string project;       ///< the project file's path, for the commands a message suggests
 };
 
 /// `v` as the exports' prose prints it (%g).
@@ -45,7 +46,7 @@ struct StudyRecord;
 /// `record` (study `studyId` of `store`), if the study is finished; else throws StoreError.
 const StudyRecord& requireFinished(const ProjectStore& store, const StudyRecord& record, long studyId);
 /// What the exports of `record` need to know (it refers to `record`, which must outlive it).
-ExportContext exportContext(const StudyRecord& record, long studyId);
+ExportContext exportContext(const StudyRecord& record, long studyId, const std::string& project = "PROJECT");
 /// Candidate `candidate` of `record`, or with candidate < 0 the admissible one of lowest cost;
 /// throws StoreError when there is none.
 const Candidate& chooseCandidate(const StudyRecord& record, long studyId, int candidate);

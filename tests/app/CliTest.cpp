@@ -97,7 +97,7 @@ TEST(Cli, SimulateRegulatesAndWritesCsv)
         last = line;
     }
     EXPECT_EQ(rows, 151);
-    EXPECT_EQ(last.rfind("3,", 0), 0u) << last;
+    EXPECT_EQ(last.rfind("3.0000000000000022,", 0), 0u) << "17 digits: t summed step by step " << last;
 
     Outcome bad = run("simulate " + example("pvtol.toml") +
                       " --setting kappa=0,mu_d=0.5,N_pred=10,n_ctr=4,rho_f=10,rho_cstr=1e6,max_iter=10");
@@ -549,7 +549,7 @@ TEST(Cli, ReportSaysWhatFailedAndCountsDistinctSettings)
         "study " + example("cstr.toml") +
         " --trials 6 --batches 3 --batch-size 2 --dev-acc 0.05 --clock model --solver fast --seed 3 --horizon window";
     // Nothing admissible: no certificate sentence, what failed and what to try instead.
-    const Outcome none = run(common);
+    const Outcome none = run(common + " --T 1 --gamma 0.5");
     ASSERT_EQ(none.code, 0) << none.out;
     EXPECT_NE(none.out.find("certificate: none, no setting passed every scenario; most were excluded for "
                             "contraction (6 of 6)"),
@@ -557,6 +557,16 @@ TEST(Cli, ReportSaysWhatFailedAndCountsDistinctSettings)
         << none.out;
     EXPECT_NE(none.out.find("to try: a longer --T, a larger --gamma"), std::string::npos) << none.out;
     EXPECT_EQ(none.out.find("with confidence"), std::string::npos) << none.out;
+    // A window shorter than 1.5 updating periods of the slowest setting cannot show contraction:
+    // refused, with what would do.
+    const Outcome shortWindow = run(common);
+    EXPECT_EQ(shortWindow.code, 2) << shortWindow.out;
+    EXPECT_NE(shortWindow.out.find("T (--T) = 0.5 s is shorter than 1.5 updating periods of the slowest setting "
+                                   "(kappa 10: tau_u = 0.5 s)"),
+              std::string::npos)
+        << shortWindow.out;
+    EXPECT_NE(shortWindow.out.find("use --T 0.75 or more, --kappa-max 6, or the long run"), std::string::npos)
+        << shortWindow.out;
     // Every candidate at alpha = 1 reaches the same setting: listed once, six times.
     const Outcome same = run(common + " --T 2 --gamma 2");
     ASSERT_EQ(same.code, 0) << same.out;
@@ -617,4 +627,69 @@ TEST(Cli, TheDefaultStudyCertifiesTheLongRunAndEveryOutputSaysSo)
                                "than T_max (10 s)"),
               std::string::npos)
         << refused.out;
+}
+
+TEST(Cli, ANumericalFailureAtAlphaZeroDoesNotEndEveryCandidate)
+{
+    // Stiff: the cheapest setting predicts with RK4 steps of 10 tau, which blow up; every larger
+    // alpha works. All sigma share that setting.
+    const std::string doc = tmp("stiff.toml");
+    std::ofstream(doc) << "name = \"stiff\"\ntau = 0.005\n[variables]\nx = [\"x\"]\nu = [\"u\"]\n[controls]\n"
+                          "min = [-1]\nmax = [1]\n[ode]\nx = \"-100*x^3 + u\"\n[cost]\nstage = \"x^2 + 0.1*u^2\"\n"
+                          "terminal = \"x^2\"\n[scenario.x0]\nx = \"uniform(0.5, 1)\"\n";
+    const std::string json = tmp("stiff.json");
+    const Outcome r = run("study " + doc + " --trials 6 --batches 2 --batch-size 3 --clock model --json " + json);
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_NE(r.out.find("admissible settings: 6 of 6"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("note: the cheapest setting, alpha = 0 (the same for every candidate: kappa 10, n_steps 1"),
+              std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("RK4 steps of 0.05 s (10 tau: tau_u = 10 tau, from kappa's upper bound, in 1 step, from "
+                         "mu_d's lower bound 0; a larger --mu-min or a smaller --kappa-max avoids it)"),
+              std::string::npos)
+        << r.out;
+    // The paper's search excludes them all there, and records the setting that failed.
+    const Outcome paper = run("study " + doc +
+                              " --trials 6 --batches 2 --batch-size 3 --clock model --alpha-search "
+                              "realtime --json " +
+                              json);
+    ASSERT_EQ(paper.code, 0) << paper.out;
+    EXPECT_NE(paper.out.find("6 x numerical failure at alpha = 0"), std::string::npos) << paper.out;
+    const auto j = readJson(json);
+    for (const auto& c : j.at("candidates")) {
+        EXPECT_EQ(c.at("exclusion").at("condition"), "failure");
+        EXPECT_EQ(c.at("pi").at("kappa"), 10) << "the setting that failed, alpha = 0";
+        EXPECT_EQ(c.at("pi").at("N_pred"), 5);
+        EXPECT_EQ(c.at("pi").at("max_iter"), 5);
+    }
+}
+
+TEST(Cli, TheFrontCountsDistinctSettingsAndListIsTold)
+{
+    // On the cart-pole several sigma reach the same settings of the front: each is listed once,
+    // with how many candidates it is, and `list` counts every candidate of the study.
+    const std::string project = tmp("cartpole-front.mpcproj");
+    removeProject(project);
+    const Outcome r =
+        run("study " + example("cartpole.toml") +
+            " --trials 8 --batches 2 --batch-size 3 --clock model --alpha-search front --project " + project);
+    ASSERT_EQ(r.code, 0) << r.out;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(r.out, m, std::regex(R"(certified front \((\d+) settings \((\d+) candidates\))")))
+        << r.out;
+    const int distinct = std::stoi(m[1]), candidates = std::stoi(m[2]);
+    EXPECT_LT(distinct, candidates);
+    const std::string table = r.out.substr(static_cast<size_t>(m.position(0)));
+    int rows = 0, times = 0;
+    std::istringstream lines(table.substr(table.find('\n', table.find("alpha  times")) + 1));
+    for (std::string line; std::getline(lines, line) && line.rfind("  load from", 0) != 0;) {
+        ++rows;
+        times += std::stoi(line.substr(line.find_last_of(' ') + 1));
+    }
+    EXPECT_EQ(rows, distinct);
+    EXPECT_EQ(times, candidates);
+    std::smatch all;
+    ASSERT_TRUE(std::regex_search(r.out, all, std::regex(R"(admissible settings: \d+ of (\d+))")));
+    const Outcome l = run("list " + project);
+    EXPECT_NE(l.out.find(std::string(all[1]) + " candidates"), std::string::npos) << l.out;
 }

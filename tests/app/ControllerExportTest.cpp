@@ -51,6 +51,14 @@ std::string values(const std::vector<double>& v)
     return s;
 }
 
+std::string slurpFile(const std::string& path)
+{
+    std::ifstream f(path);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+}
+
 /// The rows of a CSV with a header, as column name -> text.
 std::vector<std::map<std::string, std::string>> readCsv(const std::string& text)
 {
@@ -77,6 +85,23 @@ std::vector<std::map<std::string, std::string>> readCsv(const std::string& text)
         rows.push_back(r);
     }
     return rows;
+}
+
+/// The controller and replay of `dir` compile without a warning at every optimisation level, with
+/// GCC and with Clang (GCC 12 took a row for uninitialised at -O3; Clang warned of unused helpers).
+void expectWarningFree(const std::string& dir)
+{
+    for (const char* cc : {"gcc", "clang"})
+        for (const char* level : {"-O0", "-O2", "-O3"})
+            for (const char* file : {"mpct_controller.c", "replay.c"}) {
+                std::string log;
+                EXPECT_EQ(shell(std::string(cc) + " -std=c99 -pedantic -Wall -Wextra -Werror " + level +
+                                    " -ffp-contract=off -c -o /dev/null " + dir + "/" + file,
+                                &log),
+                          0)
+                    << cc << " " << level << " " << file << "\n"
+                    << log;
+            }
 }
 
 /// Studies `problem` with the fast solver, exports its best setting as a controller, compiles it
@@ -114,6 +139,7 @@ void replayStudy(const std::string& project, long sid, std::vector<std::string>*
               0)
         << log;
     EXPECT_EQ(shell("make -C " + dir + " CC=cc", &log), 0) << log;
+    expectWarningFree(dir);
 
     const auto store = ProjectStore::open(project, ProjectStore::Mode::ReadOnly);
     const StudyRecord record = loadStudy(*store, sid);
@@ -230,6 +256,21 @@ TEST(ControllerExport, PvtolReplaysTheStudysTrajectoriesBitForBit)
     const std::string dir = tmp("controller");
     expectSelfContained(dir);
 
+    // The study's closed loop and the exported controller's, in one format: byte for byte the
+    // same file, for a scenario of the user's own, past what the study certified.
+    {
+        const std::string sim = tmp("simulated.csv"), rep = tmp("replayed.csv");
+        const std::string scenario = " --x0 1,0.5,0.3,0,0,0.1 --p 0.04,1 --q 0.2,-0.3,1,3.14159";
+        const Outcome s =
+            run("simulate --from " + tmp("study.mpcproj") + scenario + " --duration 4 --per-update --out " + sim);
+        ASSERT_EQ(s.code, 0) << s.out;
+        std::string out;
+        ASSERT_EQ(shell(dir + "/replay" + scenario + " --T 4 --format trajectory > " + rep, &out), 0) << out;
+        std::string diff;
+        EXPECT_EQ(shell("cmp " + sim + " " + rep, &diff), 0) << diff;
+        EXPECT_GT(readCsv(slurpFile(sim)).size(), 10u);
+    }
+
     // A second architecture: cross-compiled for 64-bit ARM, run under qemu (tools/packages.txt
     // installs both). PVTOL's sweeps call no libm function (sin and cos are expr/mpct_math.h's,
     // inline in the text; sqrt is correctly rounded everywhere), so the replay is the host's bit
@@ -291,7 +332,9 @@ TEST(ControllerExport, IpoptSettingsAreRefusedThenRecertifiedWithTheFastSolver)
     EXPECT_NE(refused.out.find("certified with Ipopt, which cannot be exported as dependency-free code"),
               std::string::npos)
         << refused.out;
-    EXPECT_NE(refused.out.find("mpctuner recertify"), std::string::npos) << refused.out;
+    EXPECT_NE(refused.out.find("mpctuner recertify " + project + " --study 1 --candidate 0 --solver fast"),
+              std::string::npos)
+        << refused.out;
 
     // Phase 2 of the best Ipopt setting again, with the fast solver, as study 2 of the project.
     const Outcome again = run("recertify " + project + " --study 1");
@@ -467,4 +510,33 @@ TEST(ControllerExport, ReplayRefusesWhatItCannotRun)
         EXPECT_EQ(shell(replay + " --x0 0.5,0.5 --T " + T, &out), 1) << T << ": " << out;
         EXPECT_NE(out.find("--T must be a duration in (0, "), std::string::npos) << T << ": " << out;
     }
+}
+
+TEST(ControllerExport, EveryShippedKindOfProblemBuildsWithoutWarnings)
+{
+    // The cart-pole is where GCC 12 at -O3 took a row of the sweeps for uninitialised.
+    {
+        const std::string project = tmp("cartpole.mpcproj"), dir = tmp("cartpole-controller");
+        std::filesystem::remove(project);
+        std::filesystem::remove_all(dir);
+        ASSERT_EQ(run("study " + example("cartpole.toml") +
+                      " --trials 4 --batches 2 --batch-size 3 --clock model "
+                      "--project " +
+                      project)
+                      .code,
+                  0);
+        ASSERT_EQ(run("export " + project + " --best --format controller --out " + dir).code, 0);
+        expectWarningFree(dir);
+    }
+    // A problem without soft constraints: the constraint sweeps have nothing to use.
+    const std::string doc = tmp("stiff.toml"), project = tmp("stiff.mpcproj"), dir = tmp("stiff-controller");
+    std::ofstream(doc) << "name = \"stiff\"\ntau = 0.005\n[variables]\nx = [\"x\"]\nu = [\"u\"]\n[controls]\n"
+                          "min = [-1]\nmax = [1]\n[ode]\nx = \"-100*x^3 + u\"\n[cost]\nstage = \"x^2 + 0.1*u^2\"\n"
+                          "terminal = \"x^2\"\n[scenario.x0]\nx = \"uniform(0.5, 1)\"\n";
+    std::filesystem::remove(project);
+    std::filesystem::remove_all(dir);
+    ASSERT_EQ(run("study " + doc + " --trials 4 --batches 2 --batch-size 3 --clock model --project " + project).code,
+              0);
+    ASSERT_EQ(run("export " + project + " --best --format controller --out " + dir).code, 0);
+    expectWarningFree(dir);
 }

@@ -680,6 +680,7 @@ private slots:
         QVERIFY(w.saveProjectAs(tmpPath("gui_machine.mpcproj")));
         configureSmallStudy(w, SolverKind::Fast);
         w.studyPanel()->findChild<QSpinBox*>("trials")->setValue(3);
+        w.studyPanel()->findChild<QDoubleSpinBox*>("T")->setValue(1.0); // CSTR's slowest tau_u is 0.5 s
         auto* device = w.studyPanel()->findChild<QComboBox*>("device");
         device->setCurrentIndex(0); // this machine's profile: the default
         QVERIFY(w.studyPanel()->usesThisMachineProfile());

@@ -428,7 +428,7 @@ TEST(Export, FormatsParseBack)
         c.cumulatedCost = 100.0 - 10 * i;
         c.scenariosPassed = 4;
     }
-    ExportContext ctx{*rr.problem, ProjectStore::hashText(problemText()), 1, o, 4, 0.7};
+    ExportContext ctx{*rr.problem, ProjectStore::hashText(problemText()), 1, o, 4, 0.7, 0, "p.mpcproj"};
 
     const auto j = nlohmann::json::parse(exportSettingJson(ctx, cands[2]));
     EXPECT_EQ(j["problem"], "PVTOL");
