@@ -158,6 +158,11 @@ void createEmpty(const std::string& path)
         throw;
     }
     sqlite3_close(db); // checkpoints: the temporary file alone holds the project now
+    // Journals beside a project that does not exist belong to one deleted without them: SQLite
+    // would replay them into the new file and find it corrupted.
+    if (::access(path.c_str(), F_OK) != 0)
+        for (const char* ext : {"-wal", "-shm", "-journal"})
+            ::unlink((path + ext).c_str());
     int rc = ::link(tmp.c_str(), path.c_str());
     int err = errno;
     if (rc != 0 && err != EEXIST && ::access(path.c_str(), F_OK) != 0) {

@@ -306,6 +306,26 @@ TEST(ProjectStore, ReadOnlyDirectoryIsRefusedWithoutCreatingAnything)
     makeWritable(dir, true);
 }
 
+TEST(ProjectStore, ANewProjectIgnoresTheJournalsOfADeletedOne)
+{
+    // A project deleted without its -wal, then created again under its name: the stale log must
+    // not be replayed into the new file.
+    const std::string path = freshPath("reborn.mpcproj"), other = freshPath("other.mpcproj");
+    {
+        auto s = ProjectStore::open(other, ProjectStore::Mode::Create);
+        for (int i = 0; i < 20; ++i)
+            s->addProblem(problemText() + "# " + std::to_string(i), "pvtol.toml", "PVTOL");
+        ASSERT_TRUE(std::filesystem::exists(other + "-wal"));
+        std::filesystem::copy_file(other + "-wal", path + "-wal");
+        std::filesystem::copy_file(other + "-shm", path + "-shm");
+    }
+    auto s = ProjectStore::open(path, ProjectStore::Mode::Create);
+    EXPECT_TRUE(s->problems().empty());
+    EXPECT_NO_THROW(s->addProblem(problemText(), "pvtol.toml", "PVTOL"));
+    s.reset();
+    EXPECT_EQ(ProjectStore::open(path, ProjectStore::Mode::ReadOnly)->problems().size(), 1u);
+}
+
 TEST(ProjectStore, OlderSchemaIsMigrated)
 {
     const std::string path = freshPath("old.mpcproj");
