@@ -20,6 +20,10 @@ option(MPCT_BUILD_GUI "Build the Qt workbench" ON)
 # AddressSanitizer and UndefinedBehaviorSanitizer on everything this project compiles (make
 # sanitize; CI runs the whole test suite so).
 option(MPCT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# ThreadSanitizer on the threaded parts (make tsan: the executors, the study on threads, the
+# closed-loop tap and the workbench's job runner). A build of its own: TSan cannot be combined
+# with AddressSanitizer.
+option(MPCT_TSAN "Build with ThreadSanitizer" OFF)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)   # adds -DHAVE_CSTDDEF
@@ -47,6 +51,14 @@ if(MPCT_SANITIZE)
     add_compile_options(-fsanitize=fuzzer-no-link)
     set(MPCT_FUZZ ON)
   endif()
+endif()
+
+if(MPCT_TSAN)
+  if(MPCT_SANITIZE)
+    message(FATAL_ERROR "MPCT_TSAN and MPCT_SANITIZE are separate builds")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 if(MPCT_BUILD_GUI)

@@ -4,6 +4,10 @@ BUILD ?= build
 # The sanitizer build: clang with AddressSanitizer, UndefinedBehaviorSanitizer and libFuzzer's
 # coverage, for the whole test suite and the fuzz harnesses.
 SAN_BUILD ?= build-san
+# The ThreadSanitizer build: only what runs threads, and the tests that drive them.
+TSAN_BUILD ?= build-tsan
+TSAN_TARGETS = test_exec test_design test_workbench
+TSAN_TESTS = ^(ThreadExecutor|ClosedLoopTap)[.]|^test_workbench$$
 JOBS ?= $(shell nproc)
 EXAMPLE ?= resources/examples/pvtol.toml
 # make fuzz: seconds per harness (CI runs FUZZ_SMOKE_SECONDS of each as part of make test).
@@ -14,7 +18,7 @@ SAN_ENV = ASAN_OPTIONS=detect_leaks=1 \
   LSAN_OPTIONS=suppressions=$(CURDIR)/tools/sanitizers/lsan.supp:print_suppressions=0 \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 
-.PHONY: all setup configure build run test unit-test sanitize san-build fuzz fuzz-smoke bench screenshots format clean
+.PHONY: all setup configure build run test unit-test sanitize san-build tsan tsan-build fuzz fuzz-smoke bench screenshots format clean
 
 all: build
 
@@ -44,7 +48,7 @@ run: build
 
 # Everything CI checks: the tests, the same tests under the sanitizers, and each fuzz harness for
 # a short while.
-test: unit-test sanitize fuzz-smoke
+test: unit-test sanitize tsan fuzz-smoke
 
 unit-test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
@@ -59,6 +63,18 @@ san-build: setup $(SAN_BUILD)/build.ninja
 # The whole test suite with AddressSanitizer and UndefinedBehaviorSanitizer (any report fails).
 sanitize: san-build
 	$(SAN_ENV) ctest --test-dir $(SAN_BUILD) --output-on-failure -j $(JOBS)
+
+$(TSAN_BUILD)/build.ninja: | setup
+	CC=clang CXX=clang++ cmake -S . -B $(TSAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DMPCT_TSAN=ON -DMPCT_BUILD_BENCH=OFF
+
+tsan-build: setup $(TSAN_BUILD)/build.ninja
+	cmake --build $(TSAN_BUILD) -j $(JOBS) --target $(TSAN_TARGETS)
+
+# The threaded parts under ThreadSanitizer; any report fails the test that made it.
+tsan: tsan-build
+	TSAN_OPTIONS="halt_on_error=1 exitcode=66 ignore_noninstrumented_modules=1 second_deadlock_stack=1 suppressions=$(CURDIR)/tools/sanitizers/tsan.supp" \
+	  ctest --test-dir $(TSAN_BUILD) --output-on-failure -j $(JOBS) -R '$(TSAN_TESTS)'
 
 # Each libFuzzer harness for FUZZ_SECONDS on a copy of its seed corpus; inputs that crash land in
 # $(SAN_BUILD)/fuzz/crashes (add them to tests/fuzz/regressions/<harness>).
@@ -91,7 +107,8 @@ bench: build
 	@if [ -x $(BUILD)/bench/mpct_mpi_coordinator ]; then \
 	  mpirun --allow-run-as-root --oversubscribe -n 3 $(BUILD)/bench/mpct_mpi_coordinator; fi
 
-# docs/screenshots/*.png from a recorded study (PROJECT=...), rendered offscreen.
+# docs/screenshots/*.png from a recorded study (PROJECT=...), rendered offscreen; COMPARE=A,B adds the
+# study list comparing two of its studies.
 PROJECT ?= out/pvtol.mpcproj
 screenshots: build
 	@mkdir -p docs/screenshots
@@ -99,10 +116,13 @@ screenshots: build
 	QT_QPA_PLATFORM=offscreen $(BUILD)/app/mpctuner-workbench --tab 1 --screenshot docs/screenshots/search-space.png
 	QT_QPA_PLATFORM=offscreen $(BUILD)/app/mpctuner-workbench --tab 2 --screenshot docs/screenshots/study.png
 	for t in 0 1 2 3 4; do QT_QPA_PLATFORM=offscreen $(BUILD)/app/mpctuner-workbench --project $(PROJECT) --tab 3 --results-tab $$t --screenshot docs/screenshots/results-$$t.png; done
+	@if [ -n "$(COMPARE)" ]; then \
+	  QT_QPA_PLATFORM=offscreen $(BUILD)/app/mpctuner-workbench --project $(PROJECT) --tab 3 --results-tab 5 \
+	    --compare $(COMPARE) --screenshot docs/screenshots/studies.png; fi
 
 # Rewrites the C++ sources as .clang-format says (the test `format` checks it).
 format:
 	git ls-files '*.cpp' '*.h' '*.c' | xargs clang-format -i
 
 clean:
-	rm -rf $(BUILD) $(SAN_BUILD)
+	rm -rf $(BUILD) $(SAN_BUILD) $(TSAN_BUILD)

@@ -111,7 +111,7 @@ void JobRunner::pollTap()
         return;
     if (auto sample = m_tap->newerThan(m_tapSerial)) {
         m_tapSerial = sample->serial;
-        emit liveClosedLoop(*sample);
+        emit liveClosedLoop(std::move(sample));
     }
 }
 

@@ -74,7 +74,7 @@ signals:
     void taskFinished(mpct::gui::JobKind kind, const QString& error, bool cancelled);
     /// A closed loop the running study just simulated (in this process: the fast solver's
     /// threads, or jobs = 1), at most every 250 ms.
-    void liveClosedLoop(const mpct::ClosedLoopTap::Sample& sample);
+    void liveClosedLoop(mpct::ClosedLoopTap::Snapshot sample);
 
 private:
     class Observer;

@@ -135,16 +135,18 @@ void ClosedLoopTap::offer(const EvalRequest& request, int scenario, const Closed
     // One thread wins the slot; the others go on at once.
     if (now < next || !m_next.compare_exchange_strong(next, now + m_interval))
         return;
+    // Built whole outside the lock, then published: once a reader can see it, nobody writes it.
+    auto sample = std::make_shared<Sample>(Sample{request, scenario, result, 0});
     std::lock_guard<std::mutex> lock(m_mutex);
-    const long serial = m_sample ? m_sample->serial + 1 : 1;
-    m_sample = Sample{request, scenario, result, serial};
+    sample->serial = m_sample ? m_sample->serial + 1 : 1;
+    m_sample = std::move(sample);
 }
 
-std::optional<ClosedLoopTap::Sample> ClosedLoopTap::newerThan(long seen) const
+ClosedLoopTap::Snapshot ClosedLoopTap::newerThan(long seen) const
 {
     std::lock_guard<std::mutex> lock(m_mutex);
     if (!m_sample || m_sample->serial <= seen)
-        return std::nullopt;
+        return nullptr;
     return m_sample;
 }
 

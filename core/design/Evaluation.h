@@ -130,19 +130,23 @@ public:
         ClosedLoopResult result;
         long serial = 0; ///< grows with each sample kept
     };
+    /// What a poll hands out: immutable and shared, so that a reader on another thread never
+    /// sees a sample that is still being filled, and a view that holds one keeps it whole while
+    /// the job publishes the next.
+    using Snapshot = std::shared_ptr<const Sample>;
     explicit ClosedLoopTap(double intervalSeconds = 0.25) : m_interval(intervalSeconds) {}
     /// Whether a closed loop finished now would be kept.
     bool wants() const;
     void offer(const EvalRequest& request, int scenario, const ClosedLoopResult& result);
-    /// The latest sample if it is newer than serial `seen` (0: any); a poll that finds nothing
-    /// new copies nothing.
-    std::optional<Sample> newerThan(long seen) const;
+    /// The latest sample if it is newer than serial `seen` (0: any), else null; a poll copies
+    /// no closed loop, only the pointer.
+    Snapshot newerThan(long seen) const;
 
 private:
     const double m_interval;
     std::atomic<double> m_next{0.0}; ///< steady-clock seconds before which nothing is kept
-    mutable std::mutex m_mutex;
-    std::optional<Sample> m_sample;
+    mutable std::mutex m_mutex;      ///< guards the pointer only: the sample it points to is never written
+    Snapshot m_sample;
 };
 
 /// The real thing: Ipopt in closed loop on the study's scenario batches.

@@ -15,7 +15,9 @@ if(NOT MPCT_SANITIZE)
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:test_workbench>
                      boundAndShapeSlidersMoveTheBoxesAndTheChart oneJobAtATimeAndClosingCancelsAndJoins
                      theSelectionStaysOnItsCandidateWhileAStudyRuns aBrushOnTheParallelCoordinatesFiltersTheCandidateTable
-                     theTradeOffChartDrawsTheCertifiedFrontAndAClickSelectsItsSetting)
+                     theTradeOffChartDrawsTheCertifiedFrontAndAClickSelectsItsSetting
+                     theLiveViewSurvivesTabSwitchesCancelAndResume theStudyListSwitchesStudiesAndComparesTwo
+                     invertedBoundsDisableRunWithTheReason unsavedEditsAskBeforeQuitting)
     set_tests_properties(test_workbench_x11 PROPERTIES
       ENVIRONMENT "QT_QPA_PLATFORM=xcb;MPCT_NO_DIALOGS=1;MPCT_GUI_TMP=gui_tmp_x11" TIMEOUT 300)
   endif()

@@ -6,9 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <functional>
 #include <set>
+#include <thread>
 
 using namespace mpct;
 using mpct::test::ok;
@@ -677,6 +679,7 @@ TEST(ClosedLoopTap, KeepsAtMostOneClosedLoopPerIntervalAndHandsEachOutOnce)
     ASSERT_TRUE(second);
     EXPECT_EQ(second->serial, 2);
     EXPECT_EQ(second->result.cost, 2.5);
+    EXPECT_EQ(first->result.cost, 1.5) << "a sample a view holds is not touched by the next one";
 
     ClosedLoopTap rare(3600.0); // the first offer opens the interval, the rest fall in it
     rare.offer(EvalRequest{}, 0, r);
@@ -686,6 +689,52 @@ TEST(ClosedLoopTap, KeepsAtMostOneClosedLoopPerIntervalAndHandsEachOutOnce)
     ASSERT_TRUE(kept);
     EXPECT_EQ(kept->serial, 1);
     EXPECT_EQ(kept->scenario, 0);
+}
+
+// Jobs offer closed loops while a reader polls and keeps what it got, as the workbench's live view
+// does. Every sample read is whole (its vectors as long as they were written, its values those of
+// one offer) whatever the interleaving; the ThreadSanitizer build runs this too.
+TEST(ClosedLoopTap, ReadersOnOtherThreadsOnlySeeWholeSamples)
+{
+    ClosedLoopTap tap(0.0);
+    std::atomic<bool> stop{false};
+    std::vector<ClosedLoopTap::Snapshot> held;
+    std::thread reader([&] {
+        long seen = 0;
+        auto poll = [&] {
+            if (auto s = tap.newerThan(seen)) {
+                seen = s->serial;
+                held.push_back(std::move(s));
+            }
+        };
+        while (!stop.load())
+            poll();
+        poll(); // the last offer, at least
+    });
+    std::vector<std::thread> writers;
+    for (int w = 0; w < 2; ++w)
+        writers.emplace_back([&, w] {
+            for (int i = 1; i <= 400; ++i) {
+                ClosedLoopResult r;
+                r.cost = w * 1000 + i;
+                r.t.assign(static_cast<size_t>(i), r.cost); // length and values tell one offer
+                tap.offer(EvalRequest{DesignVector{}, w}, i, r);
+            }
+        });
+    for (auto& t : writers)
+        t.join();
+    stop = true;
+    reader.join();
+    ASSERT_FALSE(held.empty());
+    long last = 0;
+    for (const auto& s : held) {
+        EXPECT_GT(s->serial, last) << "each sample handed out once, in order";
+        last = s->serial;
+        ASSERT_EQ(s->result.t.size(), static_cast<size_t>(s->scenario));
+        EXPECT_EQ(s->result.cost, s->request.batch * 1000 + s->scenario);
+        for (double v : s->result.t)
+            ASSERT_EQ(v, s->result.cost);
+    }
 }
 
 TEST(LongRunStudy, ALoopThatDoesNotSettleExcludesInPhaseTwoAndTheScanBacksOff)
@@ -729,4 +778,34 @@ TEST(LongRunStudy, ALoopThatDoesNotSettleExcludesInPhaseTwoAndTheScanBacksOff)
     EXPECT_EQ(scanned.candidates[0].status, Candidate::Status::Admissible);
     EXPECT_LE(scanned.candidates[0].alphaHat, 0.5);
     EXPECT_GT(scanned.candidates[0].alphaHat, 0.5 - 0.15 - 1e-12);
+}
+
+TEST(DesignBounds, IssuesNameTheComponentAndKindAndValidateSaysTheFirst)
+{
+    DesignBounds b;
+    EXPECT_TRUE(b.issues().empty());
+    EXPECT_NO_THROW(b.validate());
+    b.nPredMin = 26; // above N_pred_max 25
+    b.logPenalties = true;
+    b.rhoCstrMin = 0;
+    const auto all = b.issues();
+    ASSERT_EQ(all.size(), 2u);
+    EXPECT_EQ(all[0].kind, BoundsIssue::Kind::Crossed);
+    EXPECT_EQ(all[0].component, kNPred);
+    EXPECT_EQ(all[1].kind, BoundsIssue::Kind::LogScaleNeedsPositive);
+    EXPECT_EQ(all[1].component, kRhoCstr);
+    try {
+        b.validate();
+        ADD_FAILURE() << "crossed bounds validated";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_STREQ(e.what(), "design bounds: need 1 <= N_pred_min <= N_pred_max <= 10000");
+    }
+    DesignBounds far;
+    far.kappaMax = kMaxKappa + 1;
+    far.sigmaMax = 0;
+    const auto out = far.issues();
+    ASSERT_EQ(out.size(), 2u);
+    EXPECT_EQ(out[0].kind, BoundsIssue::Kind::OutOfRange);
+    EXPECT_EQ(out[0].component, kKappa);
+    EXPECT_EQ(out[1].component, -1) << "sigma_max is no component";
 }

@@ -3,6 +3,7 @@
 #include "../TestProblems.h"
 #include "exec/ThreadExecutor.h"
 #include "exec/WorkerPool.h"
+#include "session/StudySession.h"
 
 #include <gtest/gtest.h>
 
@@ -142,6 +143,48 @@ TEST(ThreadExecutor, ACancelStopsHandingOutRequests)
         requests(200), [&](size_t, const BatchEvaluation&) { ++done; }, [&] { return done >= 10; });
     EXPECT_GE(done, 10);
     EXPECT_LT(done, 200);
+}
+
+// The study's own threaded path (StudySession with jobs 2: ThreadExecutor, one ClosedLoopEvaluator
+// per thread sharing the immutable model, the tap) against the serial one, while a reader polls the
+// tap as the workbench's live view does. The ThreadSanitizer build runs this to look for races.
+TEST(ThreadExecutor, AStudyOnTwoThreadsIsTheSerialStudyWhileALiveViewPolls)
+{
+    StudyOptions o = recommendedStudyOptions();
+    o.nTrials = 6;
+    o.nBatches = 2;
+    o.batchSize = 3;
+    o.eval.clock = ClockKind::Model;
+    o.eval.solverKind = SolverKind::Fast;
+    o.eval.sim.horizon = Horizon::Window; // short loops: the test is about threads
+    const std::string text = setup().problemText;
+    auto runWith = [&](int jobs, ClosedLoopTap* tap) {
+        auto session = StudySession::create(nullptr, text, "pvtol.toml", o);
+        SessionOptions so;
+        so.jobs = jobs;
+        so.tap = tap;
+        return session->run(so, nullptr).candidates;
+    };
+    const auto serial = runWith(1, nullptr);
+    ClosedLoopTap tap(0.0);
+    std::atomic<bool> stop{false};
+    int seen = 0;
+    std::thread reader([&] {
+        long serialSeen = 0;
+        while (!stop.load())
+            if (auto s = tap.newerThan(serialSeen)) {
+                serialSeen = s->serial;
+                seen += s->result.t.empty() ? 0 : 1;
+            }
+    });
+    const auto threaded = runWith(2, &tap);
+    stop = true;
+    reader.join();
+    EXPECT_GT(seen, 0) << "the live view saw closed loops of the threads";
+    ASSERT_EQ(threaded.size(), serial.size());
+    for (size_t i = 0; i < serial.size(); ++i)
+        EXPECT_TRUE(threaded[i] == serial[i])
+            << "candidate " << i << ": " << threaded[i].pi.str() << " vs " << serial[i].pi.str();
 }
 
 TEST(WorkerPool, RealWorkersGiveTheInProcessOutcomes)
