@@ -149,6 +149,32 @@ std::unique_ptr<StudySession> StudySession::recertify(ProjectStore& store, long 
     return create(&store, record.stored.text, record.stored.file, o);
 }
 
+namespace {
+/// Runs nothing: every request the cache cannot answer stays unanswered, which ends the replay
+/// where the stored evaluations end.
+class StoredOnly final : public Executor {
+public:
+    void run(const std::vector<EvalRequest>&, const std::function<void(size_t, const BatchEvaluation&)>&,
+             const std::function<bool()>&) override
+    {
+    }
+};
+} // namespace
+
+StudyResult storedProgress(const StudyRecord& record, EvaluationCache cache)
+{
+    StoredOnly none;
+    return runStudy(record.study.options, sampleCandidates(record.study.options), none, cache, nullptr);
+}
+
+StudyRecord loadStudyAsItStands(const ProjectStore& store, long studyId)
+{
+    StudyRecord record = loadStudy(store, studyId);
+    if (record.study.status != StudyStatus::Finished && record.candidates.empty())
+        record.candidates = storedProgress(record, loadEvaluations(store, record)).candidates;
+    return record;
+}
+
 void StudySession::ownStore(std::unique_ptr<ProjectStore> store)
 {
     if (!store || store.get() != m_store)

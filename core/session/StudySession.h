@@ -9,6 +9,7 @@
 #include "design/Study.h"
 #include "ocp/OcpModel.h"
 #include "store/ProjectStore.h"
+#include "store/StudyRecord.h"
 
 #include <functional>
 #include <memory>
@@ -39,6 +40,18 @@ std::vector<ClosedLoopResult> storeClosedLoops(ProjectStore& store, long studyId
                                                const Candidate& c, const EvalOptions& options,
                                                const std::vector<Scenario>& scenarios,
                                                const std::function<bool()>& cancelled = {});
+
+/// Where the study of `record` stands by its stored evaluations `cache` alone: the algorithm
+/// replayed over them up to the first evaluation it lacks; nothing is run, compiled or written.
+/// For a study that did not finish (result.cancelled), what `resume` continues from: phase 1's
+/// outcomes, the survivors' partial costs, the exclusions and the batches done; for a finished
+/// one, its result again.
+StudyResult storedProgress(const StudyRecord& record, EvaluationCache cache);
+
+/// Study `studyId` of `store`, checked (loadStudy). One that did not finish has no candidates
+/// stored yet (they are written at the end): they are as its stored evaluations leave them
+/// (storedProgress), which is what a view of it shows.
+StudyRecord loadStudyAsItStands(const ProjectStore& store, long studyId);
 
 class StudySession {
 public:

@@ -303,12 +303,12 @@ std::vector<StoredStudy> ProjectStore::studies() const
     return out;
 }
 
-void ProjectStore::setStudyStatus(long id, StudyStatus status, double wallSeconds)
+void ProjectStore::setStudyStatus(long id, StudyStatus status, double sessionSeconds)
 {
     prepareWrite();
-    Stmt u(m_db, "UPDATE studies SET status = ?, finished = ?, wall_seconds = ? WHERE id = ?", m_path);
+    Stmt u(m_db, "UPDATE studies SET status = ?, finished = ?, wall_seconds = wall_seconds + ? WHERE id = ?", m_path);
     u.bind(1, std::string(toString(status))).bind(2, status == StudyStatus::Finished ? nowIso() : std::string());
-    u.bind(3, wallSeconds).bind(4, id);
+    u.bind(3, sessionSeconds).bind(4, id);
     u.step();
 }
 

@@ -101,7 +101,9 @@ public:
     long addStudy(long problemId, const StudyOptions& options, const std::vector<std::vector<Scenario>>& batches);
     StoredStudy study(long id) const;
     std::vector<StoredStudy> studies() const;
-    void setStudyStatus(long id, StudyStatus status, double wallSeconds);
+    /// The study's status after a session that ran it for `sessionSeconds`: they add to the time
+    /// of its earlier sessions (a study interrupted and resumed twice took all three).
+    void setStudyStatus(long id, StudyStatus status, double sessionSeconds);
 
     // ---- the study as it runs ----
     std::vector<std::vector<Scenario>> scenarios(long studyId) const;

@@ -182,7 +182,8 @@ TEST(ProjectStore, RoundTripOfEveryStoredType)
         s->setExcludedAfterBatch(sid, 1, 2);
         s->saveCandidates(sid, {c});
         s->saveTrajectory(sid, StoredTrajectory{2, 0, 1, traj});
-        s->setStudyStatus(sid, StudyStatus::Finished, 12.5);
+        s->setStudyStatus(sid, StudyStatus::Interrupted, 10.0);
+        s->setStudyStatus(sid, StudyStatus::Finished, 2.5); // resumed: its sessions add up
     }
     auto s = ProjectStore::open(path, ProjectStore::Mode::ReadOnly);
     const StoredProblem p = s->problems().at(0);
