@@ -178,6 +178,16 @@ void StudyReport::print(std::ostream& os) const
         os << r.alphaZeroFailures << " of the " << n
            << " candidates went on from larger alphas (the paper's search would have excluded them all).\n";
     }
+    if (!r.cancelled && adm.size() > 1 && distinct.size() == 1) {
+        // Many candidates, one setting: say so, and whether another search would give a choice.
+        os << "note: the " << adm.size() << " admissible candidates are one and the same setting";
+        if (options.alphaSearch == AlphaSearch::Front)
+            os << "; no other setting passed every scenario at a lower load, so under these conditions\n"
+                  "  the search space offers no other choice (other bounds may)\n";
+        else
+            os << "; --alpha-search front also tries each\n  candidate's cheaper settings and keeps "
+                  "those that pass\n";
+    }
     if (collapsedAtAlphaOne(options, r.candidates))
         os << "hint: the candidates reached alpha = 1 (real-time feasible even at the most expensive setting, the same "
               "for\n"

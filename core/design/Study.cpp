@@ -152,7 +152,10 @@ StudyOptions recommendedStudyOptions()
 {
     StudyOptions o = paperStudyOptions();
     o.eval.solverKind = SolverKind::Fast;
-    o.alphaSearch = AlphaSearch::Admissible;
+    // The front: on every problem measured it gives a real choice where the admissible search
+    // can collapse to one setting (the cart-pole: 1 distinct of 100, the front 33), at about the
+    // same time on PVTOL (README, "Which alpha search by default").
+    o.alphaSearch = AlphaSearch::Front;
     o.eval.sim.horizon = Horizon::LongRun;
     return o;
 }

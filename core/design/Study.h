@@ -159,9 +159,9 @@ void checkStudyForProblem(const Problem& problem, const StudyOptions& options);
 /// (with the front search a sigma can give several), and never fewer than the sigma sampled.
 int certificateTrials(const StudyOptions& options, const std::vector<Candidate>& candidates);
 
-/// The defaults of the command line, `make run` and the workbench: the fast solver and the
-/// admissible alpha search (on PVTOL, with this machine's profile, about 25 s with 2 jobs for
-/// the paper-scale study and half of the settings admissible). The rest is the paper's.
+/// The defaults of the command line, `make run` and the workbench: the fast solver, the cost /
+/// load front and the long run (on PVTOL, with this machine's profile, about 70 s with 2 jobs for
+/// the paper-scale study, 66 distinct settings certified). The sizes and conditions are the paper's.
 StudyOptions recommendedStudyOptions();
 /// The paper's configuration (Sec. V): Ipopt and the largest real-time-feasible alpha.
 StudyOptions paperStudyOptions();

@@ -123,7 +123,7 @@ TEST(Cli, SmallStudyIsReproducibleAndIndependentOfJobs)
     EXPECT_EQ(ja["candidates"], jc["candidates"]);
     EXPECT_EQ(ja["excluded_after_batch"], jc["excluded_after_batch"]);
     EXPECT_EQ(ja["admissible"], jc["admissible"]);
-    EXPECT_EQ(ja["candidates"].size(), 6u);
+    EXPECT_GE(ja["candidates"].size(), 6u); // the front may certify several settings of a sigma
     // The table and the statistics a user reads.
     EXPECT_NE(a.out.find("admissible settings:"), std::string::npos);
     EXPECT_NE(a.out.find("excluded after each batch:"), std::string::npos);
@@ -227,9 +227,9 @@ TEST(Cli, AdmissibleAlphaSearchKeepsCandidatesThePaperSearchLoses)
     // search freezes them all at the same setting; the admissible search backs off.
     const std::string common =
         " --trials 8 --batches 2 --batch-size 3 --dev-acc 50 --clock model --solver fast --seed 4";
-    // --paper: the paper's search (the solver given wins); the default: the admissible search.
+    // --paper: the paper's search (the solver given wins); the admissible search backs off.
     Outcome paper = run("study " + example("pvtol.toml") + common + " --paper");
-    Outcome adm = run("study " + example("pvtol.toml") + common);
+    Outcome adm = run("study " + example("pvtol.toml") + common + " --alpha-search admissible");
     ASSERT_EQ(paper.code, 0) << paper.out;
     ASSERT_EQ(adm.code, 0) << adm.out;
     auto admissibleCount = [](const std::string& out) {
@@ -244,6 +244,24 @@ TEST(Cli, AdmissibleAlphaSearchKeepsCandidatesThePaperSearchLoses)
     Outcome wrong = run("study " + example("pvtol.toml") + common + " --alpha-search widest");
     EXPECT_NE(wrong.code, 0);
     EXPECT_NE(wrong.out.find("unknown alpha search 'widest'"), std::string::npos) << wrong.out;
+}
+
+// The default search is the front; a study whose admissible candidates are one setting says so,
+// and says what gives a choice.
+TEST(Cli, TheDefaultIsTheFrontAndOneSettingForManyCandidatesIsSaid)
+{
+    const std::string common = " --trials 8 --batches 2 --batch-size 3 --clock model --solver fast --seed 4";
+    Outcome def = run("study " + example("cartpole.toml") + common);
+    ASSERT_EQ(def.code, 0) << def.out;
+    EXPECT_NE(def.out.find("alpha search: the cost / load front on A0"), std::string::npos) << def.out;
+    Outcome adm = run("study " + example("cartpole.toml") + common + " --alpha-search admissible");
+    ASSERT_EQ(adm.code, 0) << adm.out;
+    // The cart-pole's admissible search takes every candidate to alpha = 1, one setting.
+    EXPECT_NE(adm.out.find("8 of 8 (100%), 1 distinct"), std::string::npos) << adm.out;
+    EXPECT_NE(adm.out.find("note: the 8 admissible candidates are one and the same setting; --alpha-search front"),
+              std::string::npos)
+        << adm.out;
+    EXPECT_EQ(def.out.find("one and the same setting; --alpha-search front"), std::string::npos) << def.out;
 }
 
 TEST(Cli, FrontSearchCertifiesSeveralSettingsPerSigmaAndItsCertificateCountsThem)
@@ -473,7 +491,7 @@ TEST(Cli, CalibrateWritesAProfileAndAFixedProfileMakesStudiesIdenticalUnderLoad)
     ASSERT_EQ(s.code, 0) << s.out;
     const auto js = readJson(tmp("slow.json"));
     double alphaFast = 0, alphaSlow = 0;
-    for (size_t i = 0; i < ja["candidates"].size(); ++i) {
+    for (size_t i = 0; i < 6; ++i) { // the sigma's own settings (the front numbers its others after them)
         alphaFast += ja["candidates"][i]["alpha_hat"].get<double>();
         alphaSlow += js["candidates"][i]["alpha_hat"].get<double>();
     }
@@ -567,8 +585,9 @@ TEST(Cli, ReportSaysWhatFailedAndCountsDistinctSettings)
         << shortWindow.out;
     EXPECT_NE(shortWindow.out.find("use --T 0.75 or more, --kappa-max 6, or the long run"), std::string::npos)
         << shortWindow.out;
-    // Every candidate at alpha = 1 reaches the same setting: listed once, six times.
-    const Outcome same = run(common + " --T 2 --gamma 2");
+    // With the admissible search every candidate at alpha = 1 reaches the same setting: listed
+    // once, six times.
+    const Outcome same = run(common + " --T 2 --gamma 2 --alpha-search admissible");
     ASSERT_EQ(same.code, 0) << same.out;
     EXPECT_NE(same.out.find("admissible settings: 6 of 6 (100%), 1 distinct, best first"), std::string::npos)
         << same.out;
@@ -638,7 +657,9 @@ TEST(Cli, ANumericalFailureAtAlphaZeroDoesNotEndEveryCandidate)
                           "min = [-1]\nmax = [1]\n[ode]\nx = \"-100*x^3 + u\"\n[cost]\nstage = \"x^2 + 0.1*u^2\"\n"
                           "terminal = \"x^2\"\n[scenario.x0]\nx = \"uniform(0.5, 1)\"\n";
     const std::string json = tmp("stiff.json");
-    const Outcome r = run("study " + doc + " --trials 6 --batches 2 --batch-size 3 --clock model --json " + json);
+    const Outcome r =
+        run("study " + doc + " --trials 6 --batches 2 --batch-size 3 --clock model --alpha-search admissible --json " +
+            json);
     ASSERT_EQ(r.code, 0) << r.out;
     EXPECT_NE(r.out.find("admissible settings: 6 of 6"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("note: the cheapest setting, alpha = 0 (the same for every candidate: kappa 10, n_steps 1"),
