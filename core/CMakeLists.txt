@@ -32,7 +32,7 @@ function(mpct_layer name)
   list(REMOVE_DUPLICATES allowed)
   set(MPCT_LAYERS_BELOW_${name} ${allowed} PARENT_SCOPE)
 
-  file(GLOB files ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.h ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp
+  file(GLOB_RECURSE files ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.h ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp
        ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.c)
   set(stamp ${CMAKE_CURRENT_BINARY_DIR}/layer-includes-${name}.stamp)
   string(REPLACE ";" "," allowedList "${allowed}")
@@ -82,7 +82,7 @@ mpct_layer(solver SOURCES solver/Clock.cpp solver/DeviceProfile.cpp solver/FastS
 mpct_layer(sim SOURCES sim/ClosedLoop.cpp sim/Controller.cpp sim/Scenario.cpp sim/Settle.cpp LAYERS solver)
 mpct_layer(design SOURCES design/Certificate.cpp design/Certification.cpp design/DesignSpace.cpp design/Evaluation.cpp design/FailureClassifier.cpp design/Study.cpp
   LAYERS sim)
-mpct_layer(codec SOURCES codec/Codec.cpp LAYERS design PUBLIC nlohmann_json::nlohmann_json)
+mpct_layer(codec SOURCES codec/Codec.cpp codec/Differences.cpp LAYERS design PUBLIC nlohmann_json::nlohmann_json)
 mpct_layer(exec SOURCES exec/Protocol.cpp exec/ThreadExecutor.cpp exec/WorkerPool.cpp
   LAYERS codec PUBLIC Threads::Threads)
 mpct_layer(store SOURCES store/ControllerExport.cpp store/EvaluationWriter.cpp store/Export.cpp store/ProjectFile.cpp store/ProjectStore.cpp store/Schema.cpp store/Sqlite.cpp

@@ -6,25 +6,42 @@
 
 namespace mpct {
 
+std::vector<BoundsIssue> DesignBounds::issues() const
+{
+    std::vector<BoundsIssue> out;
+    using Kind = BoundsIssue::Kind;
+    // One component's pair: its lowest and highest allowed values, and the sentence that says so.
+    auto pair = [&](int c, double lo, double hi, double floor, double ceiling, const char* need) {
+        if (!std::isfinite(lo) || !std::isfinite(hi) || lo < floor || hi > ceiling)
+            out.push_back({Kind::OutOfRange, c, need});
+        else if (lo > hi)
+            out.push_back({Kind::Crossed, c, need});
+        else
+            return true;
+        return false;
+    };
+    const double inf = HUGE_VAL;
+    pair(kKappa, kappaMin, kappaMax, 1, kMaxKappa, "need 1 <= kappa_min <= kappa_max <= 1000");
+    pair(kMu, muMin, muMax, 0, 1, "need 0 <= mu_min <= mu_max <= 1");
+    pair(kNPred, nPredMin, nPredMax, 1, kMaxNPred, "need 1 <= N_pred_min <= N_pred_max <= 10000");
+    pair(kNCtr, nCtrMin, nCtrMin, 1, kMaxNCtr, "need 1 <= n_ctr_min <= 1000");
+    const char* positive = "log-scale penalties need positive lower bounds";
+    if (pair(kRhoF, rhoFMin, rhoFMax, 0, inf, "need 0 <= rho_f_min <= rho_f_max, finite") && logPenalties &&
+        rhoFMin <= 0)
+        out.push_back({Kind::LogScaleNeedsPositive, kRhoF, positive});
+    if (pair(kRhoCstr, rhoCstrMin, rhoCstrMax, 0, inf, "need 0 <= rho_cstr_min <= rho_cstr_max, finite") &&
+        logPenalties && rhoCstrMin <= 0)
+        out.push_back({Kind::LogScaleNeedsPositive, kRhoCstr, positive});
+    pair(kMaxIter, maxIterMin, maxIterMax, 1, kMaxMaxIter, "need 1 <= max_iter_min <= max_iter_max <= 100000");
+    pair(-1, sigmaMax, sigmaMax, 1, 1000, "need 1 <= sigma_max <= 1000");
+    return out;
+}
+
 void DesignBounds::validate() const
 {
-    auto need = [](bool ok, const char* what) {
-        if (!ok)
-            throw std::invalid_argument(std::string("design bounds: ") + what);
-    };
-    auto finite = [](double v) { return std::isfinite(v); };
-    need(kappaMin >= 1 && kappaMin <= kappaMax && kappaMax <= kMaxKappa, "need 1 <= kappa_min <= kappa_max <= 1000");
-    need(muMin >= 0 && muMin <= muMax && muMax <= 1, "need 0 <= mu_min <= mu_max <= 1");
-    need(nPredMin >= 1 && nPredMin <= nPredMax && nPredMax <= kMaxNPred, "need 1 <= N_pred_min <= N_pred_max <= 10000");
-    need(nCtrMin >= 1 && nCtrMin <= kMaxNCtr, "need 1 <= n_ctr_min <= 1000");
-    need(rhoFMin >= 0 && rhoFMin <= rhoFMax && finite(rhoFMax), "need 0 <= rho_f_min <= rho_f_max, finite");
-    need(rhoCstrMin >= 0 && rhoCstrMin <= rhoCstrMax && finite(rhoCstrMax),
-         "need 0 <= rho_cstr_min <= rho_cstr_max, finite");
-    need(maxIterMin >= 1 && maxIterMin <= maxIterMax && maxIterMax <= kMaxMaxIter,
-         "need 1 <= max_iter_min <= max_iter_max <= 100000");
-    need(sigmaMax >= 1 && sigmaMax <= 1000, "need 1 <= sigma_max <= 1000");
-    if (logPenalties)
-        need(rhoFMin > 0 && rhoCstrMin > 0, "log-scale penalties need positive lower bounds");
+    const std::vector<BoundsIssue> all = issues();
+    if (!all.empty())
+        throw std::invalid_argument("design bounds: " + all.front().message);
 }
 
 const char* componentName(int i)

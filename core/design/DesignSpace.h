@@ -8,6 +8,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 namespace mpct {
 
@@ -24,9 +25,25 @@ struct DesignBounds {
     /// Interpolate rho_f and rho_cstr on a log scale (beyond the paper; off reproduces it).
     bool logPenalties = false;
 
-    /// Throws std::invalid_argument naming the first inconsistent bound.
+    /// What cannot be studied, component by component, in component order (empty: nothing).
+    std::vector<struct BoundsIssue> issues() const;
+    /// Throws std::invalid_argument naming the first inconsistent bound (issues().front()).
     void validate() const;
     bool operator==(const DesignBounds&) const = default;
+};
+
+/// One bound of DesignBounds that cannot be studied. The kind lets a view say it in its own words
+/// and mark the component; `message` is the core's sentence (what validate() throws, after
+/// "design bounds: ").
+struct BoundsIssue {
+    enum class Kind {
+        Crossed,               ///< the lower bound is above the upper bound
+        OutOfRange,            ///< a bound outside what the search can take (or not finite)
+        LogScaleNeedsPositive, ///< log-scale penalties with a lower bound <= 0
+    };
+    Kind kind = Kind::OutOfRange;
+    int component = -1; ///< Component index; -1 for sigma_max
+    std::string message;
 };
 
 /// Index of each component in Sigma.

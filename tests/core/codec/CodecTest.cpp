@@ -2,6 +2,7 @@
 // not describe (a missing or unknown key, a wrong type, a value out of range or not finite, an
 // unknown enum name), naming the path.
 #include "codec/Codec.h"
+#include "codec/Differences.h"
 
 #include <nlohmann/json.hpp>
 
@@ -242,4 +243,23 @@ TEST(Codec, TheLongRunsFieldsRoundTripAndOlderFilesReadAsThePapersWindow)
     EXPECT_NE(refusal<Exclusion>(R"({"batch": 1, "scenario": 0, "condition": "diverged", "alpha": 1})")
                   .find("condition: unknown condition 'diverged'"),
               std::string::npos);
+}
+
+TEST(Differences, NameEveryOptionThatDiffersAsTheStoredFormDoes)
+{
+    const StudyOptions a = recommendedStudyOptions();
+    EXPECT_TRUE(codec::differences(a, a).empty());
+    StudyOptions b = a;
+    b.eval.solverKind = SolverKind::Ipopt;
+    b.bounds.nPredMax = 40;
+    b.alphaSearch = AlphaSearch::Admissible;
+    DeviceProfile d;
+    d.name = "target board";
+    d.solver = SolverKind::Ipopt;
+    b.eval.devices = {d};
+    const std::vector<std::string> expected{"alpha_search: front / admissible", "bounds.N_pred: [5,25] / [5,40]",
+                                            "evaluation.devices: (none) / target board",
+                                            "evaluation.solver: fast / ipopt"};
+    EXPECT_EQ(codec::differences(a, b), expected);
+    EXPECT_EQ(codec::differences(b, a).size(), expected.size());
 }
