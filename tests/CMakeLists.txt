@@ -9,6 +9,11 @@ function(mpct_add_test name)
 endfunction()
 add_subdirectory(core)
 
+# The layer include check refuses every spelling of an include of a layer above.
+add_test(NAME layer_include_bypasses
+         COMMAND ${CMAKE_COMMAND} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/layers_tmp
+                 -DCHECK=${PROJECT_SOURCE_DIR}/cmake/LayerIncludes.cmake -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/IncludeBypasses.cmake)
+
 # The command line through the real binary.
 add_executable(test_cli app/CliTest.cpp app/DamagedProjectTest.cpp app/HostileInputTest.cpp)
 target_link_libraries(test_cli PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json SQLite::SQLite3)

@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.25)
+# The layer include check (cmake/LayerIncludes.cmake) against every way of reaching a layer above:
+# a fake core/ of two layers, "low" below "high"; each file of low includes high once, spelled
+# differently, and must be refused; low's own and the system's headers must pass.
+set(core ${WORK}/core)
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${core}/low/sub ${core}/high)
+file(WRITE ${core}/high/High.h "#pragma once\n")
+file(WRITE ${core}/low/Low.h "#pragma once\n")
+function(expect what code)
+  file(REMOVE_RECURSE ${core}/low)
+  file(MAKE_DIRECTORY ${core}/low/sub)
+  file(WRITE ${core}/low/Low.h "#pragma once\n")
+  file(WRITE ${ARGN} "${code}")
+  execute_process(COMMAND ${CMAKE_COMMAND} -DLAYER=low -DALLOWED=low -DDIR=${core} -P ${CHECK}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(what STREQUAL "refused" AND (rc EQUAL 0 OR NOT err MATCHES "includes a layer above it"))
+    message(FATAL_ERROR "not refused: ${code} in ${ARGN}")
+  elseif(what STREQUAL "accepted" AND NOT rc EQUAL 0)
+    message(FATAL_ERROR "refused: ${code} in ${ARGN}: ${err}")
+  endif()
+endfunction()
+expect(refused "#include \"high/High.h\"\n" ${core}/low/A.cpp)
+expect(refused "#include <high/High.h>\n" ${core}/low/A.cpp)
+expect(refused "#include \"../high/High.h\"\n" ${core}/low/A.cpp)
+expect(refused "#include \"../../high/High.h\"\n" ${core}/low/sub/B.h)
+expect(refused "#  include \"high/High.h\"\n" ${core}/low/sub/C.cpp)
+expect(accepted "#include \"low/Low.h\"\n#include \"../low/Low.h\"\n#include <nlohmann/json.hpp>\n#include <vector>\n"
+       ${core}/low/D.cpp)
+message(STATUS "every bypass refused")
