@@ -2,10 +2,12 @@
 //   --project P.mpcproj   open a project      --problem F.toml   load a problem document
 //   --tab N               show flow tab N (0 problem, 1 search space, 2 study, 3 results)
 //   --results-tab N       show results sub-tab N (0 exclusions, 1 candidates, 2 trade-off, 3 trajectories,
-//                         4 parallel coordinates)
+//                         4 parallel coordinates, 5 studies)
+//   --compare A,B         compare studies A and B of the project (on the studies tab)
 //   --screenshot F.png    render the window, save it, exit (works under QT_QPA_PLATFORM=offscreen)
 #include "MainWindow.h"
 #include "ResultsPanel.h"
+#include "StudiesPanel.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -40,9 +42,10 @@ int main(int argc, char** argv)
     QCommandLineOption project("project", QApplication::tr("Open this project file."), "file");
     QCommandLineOption problem("problem", QApplication::tr("Load this problem document."), "file");
     QCommandLineOption tab("tab", QApplication::tr("Show this flow tab (0-3)."), "n");
-    QCommandLineOption resultsTab("results-tab", QApplication::tr("Show this results tab (0-4)."), "n");
+    QCommandLineOption resultsTab("results-tab", QApplication::tr("Show this results tab (0-5)."), "n");
+    QCommandLineOption compare("compare", QApplication::tr("Compare these two studies of the project."), "a,b");
     QCommandLineOption shot("screenshot", QApplication::tr("Save a screenshot of the window and exit."), "file");
-    p.addOptions({project, problem, tab, resultsTab, shot});
+    p.addOptions({project, problem, tab, resultsTab, compare, shot});
     p.process(app);
 
     mpct::gui::MainWindow w;
@@ -58,6 +61,13 @@ int main(int argc, char** argv)
         w.flow()->setCurrentIndex(p.value(tab).toInt());
     if (p.isSet(resultsTab))
         w.results()->tabs()->setCurrentIndex(p.value(resultsTab).toInt());
+    if (p.isSet(compare)) {
+        const QStringList ids = p.value(compare).split(',');
+        if (ids.size() != 2 || !w.studies()->compare(ids[0].toLong(), ids[1].toLong())) {
+            qCritical("--compare %s: two studies of the project, as A,B", qPrintable(p.value(compare)));
+            return 1;
+        }
+    }
     w.show();
     if (p.isSet(shot)) {
         const QString file = p.value(shot);

@@ -9,6 +9,7 @@ qt_add_library(mpct_widgets STATIC
   ResultsPanel.cpp
   ParallelCoordinates.cpp
   SearchSpacePanel.cpp
+  StudiesPanel.cpp
   StudyPanel.cpp
   JobRunner.cpp
 )

@@ -8,6 +8,7 @@
 #include "ProblemEditor.h"
 #include "ResultsPanel.h"
 #include "SearchSpacePanel.h"
+#include "StudiesPanel.h"
 #include "StudyPanel.h"
 #include "device/ProfileCache.h"
 #include "model/Model.h"
@@ -49,6 +50,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     m_space = new SearchSpacePanel(this);
     m_studyPanel = new StudyPanel(this);
     m_results = new ResultsPanel(this);
+    m_studies = new StudiesPanel(this);
+    m_results->tabs()->addTab(m_studies, tr("Studies"));
     m_flow = new QTabWidget(this);
     m_flow->setObjectName("flow");
     m_flow->addTab(m_editor, tr("1 Problem"));
@@ -78,6 +81,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     connect(m_runner, &JobRunner::finished, this, [this](const StudyResult& r, long id) {
         m_studyId = id;
         showStoredStudy(id);
+        m_studies->setProject(m_store.get(), id);
         statusBar()->showMessage(r.cancelled ? tr("Study %1 interrupted; Study > Resume continues it").arg(id)
                                              : tr("Study %1 finished").arg(id),
                                  10000);
@@ -90,18 +94,28 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     connect(m_results, &ResultsPanel::simulateRequested, this, &MainWindow::simulateCandidate);
     connect(m_studyPanel, &StudyPanel::calibrateRequested, this,
             [this] { calibrateDevice(m_studyPanel->options().eval.solverKind, false); });
+    buildMenus();
+    connect(m_studies, &StudiesPanel::studyChosen, this, [this](long id) {
+        if (m_runner->isRunning() || id == m_studyId)
+            return; // the running study stays in view
+        m_studyId = id;
+        showStoredStudy(id);
+    });
     connect(m_editor, &ProblemEditor::validated, this, [this](bool ok) {
-        m_run->setEnabled(ok && !m_runner->isRunning());
+        updateRunState();
         m_statusLabel->setText(ok ? tr("problem valid") : tr("problem has errors"));
     });
-
-    buildMenus();
+    connect(m_space, &SearchSpacePanel::boundsChanged, this, &MainWindow::updateRunState);
+    // A preset is a whole configuration: its bounds too, not the ones edited before.
+    connect(m_studyPanel, &StudyPanel::presetApplied, this,
+            [this](const StudyOptions& o) { m_space->setBounds(o.bounds); });
     QSettings s;
     restoreGeometry(s.value("window/geometry").toByteArray());
     restoreState(s.value("window/state").toByteArray());
     if (!loadExample("pvtol"))
         loadProblemText(QString(), QString());
     updateTitle();
+    offerUntitledProjects();
 }
 
 MainWindow::~MainWindow()
@@ -122,6 +136,7 @@ void MainWindow::buildMenus()
         m_store.reset();
         m_projectPath.clear();
         m_studyId = 0;
+        m_studies->setProject(nullptr, 0);
         loadExample("pvtol");
         m_results->clear(*m_editor->problem());
         updateTitle();
@@ -152,14 +167,7 @@ void MainWindow::buildMenus()
                 saveProjectAs(p);
             return;
         }
-        try {
-            if (m_editor->problem())
-                m_store->addProblem(m_editor->text().toStdString(), m_editor->fileName().toStdString(),
-                                    m_editor->problem()->name);
-            statusBar()->showMessage(tr("Saved %1").arg(m_projectPath), 4000);
-        } catch (const std::exception& e) {
-            error(tr("Save project"), QString::fromStdString(e.what()));
-        }
+        saveProblemText();
     });
     saveAct->setShortcut(QKeySequence::Save);
     QAction* saveAs = file->addAction(tr("Save project &as..."), this, [this] {
@@ -194,6 +202,7 @@ void MainWindow::buildMenus()
     m_cancel = study->addAction(tr("&Cancel"), this, &MainWindow::cancelStudy);
     m_cancel->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_F5));
     m_resume = study->addAction(tr("Resume &interrupted study"), this, &MainWindow::resumeStudy);
+    m_resume->setObjectName("resumeAction");
     m_pause->setEnabled(false);
     m_cancel->setEnabled(false);
 
@@ -248,7 +257,20 @@ bool MainWindow::loadExample(const QString& name)
     if (!f.open(QIODevice::ReadOnly))
         return false;
     loadProblemText(QString::fromUtf8(f.readAll()), name + ".toml");
+    m_space->resetBounds(); // an example starts from the defaults, not from another problem's edits
     return true;
+}
+
+void MainWindow::updateRunState()
+{
+    const QString why = !m_editor->problem() ? tr("the problem has errors") : m_space->invalidReason();
+    m_run->setEnabled(!m_runner->isRunning() && why.isEmpty());
+    m_run->setToolTip(why.isEmpty() ? tr("Run the study (F5)") : tr("Run is disabled: %1").arg(why));
+    if (!why.isEmpty() && m_editor->problem())
+        statusBar()->showMessage(tr("Run is disabled: %1").arg(why));
+    else if (m_runBlocked && why.isEmpty())
+        statusBar()->clearMessage();
+    m_runBlocked = !why.isEmpty();
 }
 
 QString MainWindow::loadProblemFile(const QString& path)
@@ -284,7 +306,32 @@ void MainWindow::addRecent(const QString& path)
     while (r.size() > 8)
         r.removeLast();
     s.setValue("recentProjects", r);
+    s.sync(); // on disk now: a crash must not lose where the results are
     refreshRecentMenu();
+}
+
+void MainWindow::offerUntitledProjects()
+{
+    // Results land in an untitled project before the user names one; after a crash it is offered
+    // again here (newest first), as long as it holds a study.
+    const QDir dir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation));
+    const QStringList recent = QSettings().value("recentProjects").toStringList();
+    QStringList found;
+    for (const QFileInfo& f : dir.entryInfoList({"untitled-*.mpcproj"}, QDir::Files, QDir::Time | QDir::Reversed)) {
+        try {
+            if (ProjectStore::open(f.absoluteFilePath().toStdString(), ProjectStore::Mode::ReadOnly)->studies().empty())
+                continue;
+        } catch (const std::exception&) {
+            continue; // not ours to judge here: Open says why if the user picks it
+        }
+        if (!recent.contains(f.absoluteFilePath()))
+            addRecent(f.absoluteFilePath());
+        found << f.fileName();
+    }
+    if (!found.isEmpty())
+        statusBar()->showMessage(
+            tr("Untitled projects with studies from earlier sessions: %1 (File > Open recent)").arg(found.join(", ")),
+            30000);
 }
 
 void MainWindow::refreshRecentMenu()
@@ -320,7 +367,7 @@ bool MainWindow::openProject(const QString& path)
         problems = store->problems();
         const auto studies = store->studies();
         if (!studies.empty())
-            latest = loadStudy(*store, studies.back().id);
+            latest = loadStudyAsItStands(*store, studies.back().id);
     } catch (const std::exception& e) {
         error(tr("Open project"), QString::fromStdString(e.what()));
         return false;
@@ -339,6 +386,7 @@ bool MainWindow::openProject(const QString& path)
     } else if (!problems.empty()) {
         m_editor->setText(QString::fromStdString(problems.back().text), QString::fromStdString(problems.back().file));
     }
+    m_studies->setProject(m_store.get(), m_studyId);
     addRecent(path);
     updateTitle();
     return true;
@@ -349,7 +397,7 @@ void MainWindow::showStoredStudy(long id)
     if (!m_store)
         return;
     try {
-        const StudyRecord record = loadStudy(*m_store, id);
+        const StudyRecord record = loadStudyAsItStands(*m_store, id);
         m_results->showStudy(record, m_store.get());
         m_resume->setEnabled(record.study.status != StudyStatus::Finished);
     } catch (const std::exception& e) {
@@ -368,20 +416,47 @@ bool MainWindow::saveProjectAs(const QString& path)
             QFile::remove(path);
             if (!QFile::copy(QString::fromStdString(old), path))
                 throw StoreError(path.toStdString() + ": cannot write the copy");
+            // An untitled project saved under a name is that name now: not offered again later.
+            const QFileInfo was(QString::fromStdString(old));
+            if (was.fileName().startsWith("untitled-") &&
+                was.absolutePath() == QStandardPaths::writableLocation(QStandardPaths::AppDataLocation))
+                for (const char* ext : {"", "-wal", "-shm"})
+                    QFile::remove(was.absoluteFilePath() + ext);
         }
         m_store = ProjectStore::open(path.toStdString(), ProjectStore::Mode::Create);
-        if (m_editor->problem())
+        if (m_editor->problem()) {
             m_store->addProblem(m_editor->text().toStdString(), m_editor->fileName().toStdString(),
                                 m_editor->problem()->name);
+            m_editor->markSaved();
+        }
     } catch (const StoreError& e) {
         error(tr("Save project"), QString::fromStdString(e.what()));
         return false;
     }
     m_projectPath = path;
+    m_studies->setProject(m_store.get(), m_studyId);
     addRecent(path);
     updateTitle();
     statusBar()->showMessage(tr("Saved %1").arg(path), 4000);
     return true;
+}
+
+bool MainWindow::saveProblemText()
+{
+    if (!m_store)
+        return false;
+    try {
+        if (m_editor->problem()) {
+            m_store->addProblem(m_editor->text().toStdString(), m_editor->fileName().toStdString(),
+                                m_editor->problem()->name);
+            m_editor->markSaved();
+        }
+        statusBar()->showMessage(tr("Saved %1").arg(m_projectPath), 4000);
+        return true;
+    } catch (const std::exception& e) {
+        error(tr("Save project"), QString::fromStdString(e.what()));
+        return false;
+    }
 }
 
 bool MainWindow::ensureProject()
@@ -401,7 +476,7 @@ void MainWindow::setRunning(bool running)
     // One busy state for every job: nothing else long starts while one runs.
     const bool study = running && (m_runner->kind() == JobKind::Study || m_runner->kind() == JobKind::Recertify);
     m_results->setSimulationAllowed(!running);
-    m_run->setEnabled(!running && m_editor->problem().has_value());
+    updateRunState();
     m_resume->setEnabled(!running);
     m_export->setEnabled(!running);
     m_pause->setEnabled(study);
@@ -457,8 +532,10 @@ void MainWindow::runStudy()
         std::unique_ptr<ProjectStore> own = jobConnection();
         session =
             StudySession::create(own.get(), m_editor->text().toStdString(), m_editor->fileName().toStdString(), o);
-        if (own)
+        if (own) {
             session->ownStore(std::move(own));
+            m_editor->markSaved(); // the study recorded the text
+        }
     } catch (const std::exception& e) {
         return error(tr("Run study"), QString::fromStdString(e.what()));
     }
@@ -628,10 +705,12 @@ void MainWindow::togglePause()
         m_runner->resume();
         m_pause->setText(tr("&Pause"));
         m_statusLabel->setText(tr("running"));
+        m_results->setPaused(false);
     } else {
         m_runner->pause();
         m_pause->setText(tr("Res&ume"));
         m_statusLabel->setText(tr("paused"));
+        m_results->setPaused(true);
     }
 }
 
@@ -675,6 +754,23 @@ std::unique_ptr<ProjectStore> MainWindow::jobConnection() { return m_store ? m_s
 
 void MainWindow::closeEvent(QCloseEvent* e)
 {
+    if (m_editor->isModified() && m_editor->problem()) {
+        // Edits not in the project yet: saved, dropped, or the window stays.
+        const auto answer =
+            qEnvironmentVariableIsSet("MPCT_NO_DIALOGS")
+                ? QMessageBox::Discard
+                : QMessageBox::question(
+                      this, tr("Quit"), tr("The problem has changes that are not in the project. Save them first?"),
+                      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+        if (answer == QMessageBox::Cancel) {
+            e->ignore();
+            return;
+        }
+        if (answer == QMessageBox::Save && (!ensureProject() || !saveProblemText())) {
+            e->ignore();
+            return;
+        }
+    }
     if (m_runner->isRunning()) {
         // Asked, then cancelled and joined: what is finished is in the project file.
         if (!qEnvironmentVariableIsSet("MPCT_NO_DIALOGS") &&

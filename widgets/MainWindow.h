@@ -29,6 +29,7 @@ class ProblemEditor;
 class ResultsPanel;
 class SearchSpacePanel;
 class StudyPanel;
+class StudiesPanel;
 class JobRunner;
 enum class JobKind;
 
@@ -42,6 +43,7 @@ public:
     SearchSpacePanel* searchSpace() const { return m_space; }
     StudyPanel* studyPanel() const { return m_studyPanel; }
     ResultsPanel* results() const { return m_results; }
+    StudiesPanel* studies() const { return m_studies; }
     JobRunner* runner() const { return m_runner; }
     QTabWidget* flow() const { return m_flow; }
     ProjectStore* store() const { return m_store.get(); }
@@ -86,6 +88,9 @@ protected:
 private:
     void buildMenus();
     void setRunning(bool running);
+    /// Run is enabled when nothing runs and the problem and the bounds can be studied; otherwise
+    /// its tooltip and the status bar say why.
+    void updateRunState();
     void onTaskFinished(JobKind kind, const QString& error, bool cancelled);
     /// A connection of the next job's own to the project file (null without a project): the job
     /// thread writes through it while the views read through the window's (WAL).
@@ -97,8 +102,12 @@ private:
     void updateTitle();
     void addRecent(const QString& path);
     void refreshRecentMenu();
+    /// Untitled projects of earlier sessions that hold studies, put back in the recent menu.
+    void offerUntitledProjects();
     void showStoredStudy(long studyId);
     bool ensureProject();
+    /// Stores the editor's problem text in the project (a study of it can then be reopened).
+    bool saveProblemText();
     void error(const QString& title, const QString& message);
     /// Asks before a study that may run more than kConfirmClosedLoops closed loops.
     bool confirmSize(const StudyOptions& options, const QString& title);
@@ -108,6 +117,7 @@ private:
     SearchSpacePanel* m_space;
     StudyPanel* m_studyPanel;
     ResultsPanel* m_results;
+    StudiesPanel* m_studies;
     QTabWidget* m_flow;
     JobRunner* m_runner;
     QProgressBar* m_taskProgress;
@@ -122,6 +132,7 @@ private:
     long m_studyId = 0;
     QAction *m_run, *m_pause, *m_cancel, *m_resume, *m_export;
     QMenu* m_recent;
+    bool m_runBlocked = false; ///< the status bar says why Run is disabled
 };
 
 } // namespace mpct::gui

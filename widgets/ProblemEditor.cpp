@@ -55,8 +55,13 @@ void ProblemEditor::setText(const QString& text, const QString& fileName)
 {
     m_fileName = fileName;
     m_edit->setPlainText(text);
+    markSaved(); // what was loaded is what the file or the project holds
     validate();
 }
+
+bool ProblemEditor::isModified() const { return m_edit->document()->isModified(); }
+
+void ProblemEditor::markSaved() { m_edit->document()->setModified(false); }
 
 void ProblemEditor::validate()
 {

@@ -25,6 +25,10 @@ public:
     QString text() const;
     void setText(const QString& text, const QString& fileName = QString());
     QString fileName() const { return m_fileName; }
+    /// Whether the text was edited since it was loaded or stored in the project.
+    bool isModified() const;
+    /// The text as it is now is stored (in the project, or by a study that recorded it).
+    void markSaved();
     /// The last valid problem, if the current text validates.
     const std::optional<Problem>& problem() const { return m_problem; }
     const Diagnostics& diagnostics() const { return m_errors; }

@@ -137,6 +137,7 @@ ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent)
 {
     m_status = new QLabel(tr("No study yet: set up the problem and the search space, then Study > Run."), this);
     m_status->setObjectName("studyStatus");
+    m_status->setWordWrap(true); // an interrupted study says where it stands in a sentence or two
     m_certificate = new QLabel(this);
     m_certificate->setObjectName("certificate");
     m_certificate->setWordWrap(true);
@@ -243,7 +244,7 @@ ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent)
     m_trajPage = trajPage;
     connect(m_tabs, &QTabWidget::currentChanged, this, [this] {
         if (m_pendingLive && m_trajPage->isVisible())
-            showLive(*m_pendingLive);
+            showLive(m_pendingLive);
     });
     m_tabs->addTab(m_parallel, tr("Parallel coordinates"));
     connect(m_scenarios, &QListWidget::itemSelectionChanged, this, &ResultsPanel::drawTrajectories);
@@ -348,16 +349,18 @@ void ResultsPanel::setSimulationAllowed(bool allowed)
     updateSimulateButton();
 }
 
-void ResultsPanel::showLive(const ClosedLoopTap::Sample& sample)
+void ResultsPanel::showLive(ClosedLoopTap::Snapshot live)
 {
-    if (!m_follow->isChecked())
+    // By value: the pointer keeps the sample alive while the pending one is dropped below.
+    if (!live || !m_follow->isChecked())
         return;
     if (!m_trajPage->isVisible()) {
-        m_pendingLive = sample; // drawn when the Trajectories tab is shown, not behind the user's back
+        m_pendingLive = std::move(live); // drawn when the Trajectories tab is shown, not behind the user's back
         return;
     }
     m_pendingLive.reset();
     ++m_liveShown;
+    const ClosedLoopTap::Sample& sample = *live;
     m_loaded = {StoredTrajectory{-1, sample.request.batch, sample.scenario, sample.result}};
     m_keys = {{sample.request.batch, sample.scenario}};
     m_scenarios->blockSignals(true);
@@ -382,6 +385,8 @@ void ResultsPanel::beginStudy(const Problem& problem, const StudyOptions& option
     m_progress->setRange(0, options.nBatches);
     m_progress->setValue(0);
     m_clock.start();
+    m_paused = false;
+    m_lastProgress.reset();
     m_status->setText(tr("Running: phase 1 (dichotomy on A0)..."));
     onBatchFinished(-1, 0);
     m_tabs->setCurrentIndex(0);
@@ -413,12 +418,37 @@ void ResultsPanel::showStudy(const StudyRecord& record, const ProjectStore* stor
     m_progress->setValue(static_cast<int>(excluded.size()));
     const auto admissible = admissibleByCost(candidates);
     const int adm = static_cast<int>(admissible.size());
-    QString status = tr("Study %1: %2 admissible of %3 candidates").arg(studyId).arg(adm).arg(candidates.size());
-    if (const size_t distinct = distinctSettings(admissible).size(); distinct < admissible.size())
-        status += distinct == 1 ? tr(", 1 distinct setting") : tr(", %1 distinct settings").arg(distinct);
-    if (collapsedAtAlphaOne(options, candidates))
-        status += tr(" - they reached alpha = 1, the same setting for all, and it failed: on the Study tab, "
-                     "let phase 1 look for the largest admissible alpha");
+    QString status;
+    if (record.study.status != StudyStatus::Finished && studyId > 0) {
+        // Where an unfinished study stands, from what is stored, and what Resume will do.
+        const int excludedNow =
+            static_cast<int>(std::count_if(candidates.begin(), candidates.end(),
+                                           [](const Candidate& c) { return c.status == Candidate::Status::Excluded; }));
+        const QString where = excluded.empty() ? tr("in phase 1 (the dichotomy on A0)")
+                                               : tr("after batch %1 of %2").arg(excluded.size()).arg(options.nBatches);
+        status = tr("Study %1, %2 %3: %4 surviving so far (their costs over the batches they passed), %5 excluded, "
+                    "of %6 candidates; %7 evaluations stored. Resume continues from there without running them "
+                    "again.")
+                     .arg(studyId)
+                     .arg(record.study.status == StudyStatus::Running ? tr("not finished (running, or stopped "
+                                                                           "without a word)")
+                                                                      : tr("interrupted"))
+                     .arg(where)
+                     .arg(adm)
+                     .arg(excludedNow)
+                     .arg(candidates.size())
+                     .arg(record.study.evaluations);
+    } else {
+        status = tr("Study %1: %2 admissible of %3 candidates").arg(studyId).arg(adm).arg(candidates.size());
+        if (const size_t distinct = distinctSettings(admissible).size(); distinct < admissible.size()) {
+            status += distinct == 1 ? tr(", 1 distinct setting") : tr(", %1 distinct settings").arg(distinct);
+            if (distinct == 1 && options.alphaSearch != AlphaSearch::Front)
+                status += tr(" - the cost / load front (Study tab, alpha search) also tries cheaper settings");
+        }
+        if (collapsedAtAlphaOne(options, candidates))
+            status += tr(" - they reached alpha = 1, the same setting for all, and it failed: on the Study tab, "
+                         "let phase 1 look for the largest admissible alpha");
+    }
     m_status->setText(status);
     // Core diagnostics and statements stay in English (README, "Languages").
     const std::string certificate = record.study.status == StudyStatus::Finished
@@ -443,12 +473,15 @@ void ResultsPanel::showStudy(const StudyRecord& record, const ProjectStore* stor
 
 void ResultsPanel::onProgress(const StudyProgress& p)
 {
+    m_lastProgress = p;
     const double el = m_clock.isValid() ? m_clock.elapsed() / 1000.0 : 0.0;
     const double done = p.phase == 1 ? 0.0 : p.phase2Done;
     QString remaining;
-    if (done > 0.05)
+    if (done > 0.05 && !m_paused)
         remaining = tr(", about %1 s left").arg(el * (1 - done) / done, 0, 'f', 0);
-    m_status->setText(tr("Running: phase %1, batch %2/%3, %4 evaluations, %5 excluded, %6 s elapsed%7")
+    const QString state = m_paused ? tr("Paused") : tr("Running");
+    m_status->setText(tr("%1: phase %2, batch %3/%4, %5 evaluations, %6 excluded, %7 s elapsed%8")
+                          .arg(state)
                           .arg(p.phase)
                           .arg(p.batch + 1)
                           .arg(m_options.nBatches)
@@ -456,6 +489,16 @@ void ResultsPanel::onProgress(const StudyProgress& p)
                           .arg(p.excluded)
                           .arg(el, 0, 'f', 1)
                           .arg(remaining));
+}
+
+void ResultsPanel::setPaused(bool paused)
+{
+    m_paused = paused;
+    if (m_lastProgress)
+        onProgress(*m_lastProgress);
+    else
+        m_status->setText(paused ? tr("Paused: phase 1 (dichotomy on A0)")
+                                 : tr("Running: phase 1 (dichotomy on A0)..."));
 }
 
 void ResultsPanel::onBatchFinished(int batch, int excluded)
@@ -471,8 +514,11 @@ void ResultsPanel::onBatchFinished(int batch, int excluded)
     for (size_t b = 0; b < m_excluded.size(); ++b)
         s->append(static_cast<double>(b + 1), m_excluded[b]);
     fill(m_exclusion, {s}, tr("batch"), tr("excluded configurations"));
-    if (auto* ay = qobject_cast<QValueAxis*>(m_exclusion->axes(Qt::Vertical).value(0)))
+    if (auto* ay = qobject_cast<QValueAxis*>(m_exclusion->axes(Qt::Vertical).value(0))) {
+        // Up to every candidate, on round ticks (0, 5, 10, 15, 20; not 0, 4.75, 9.5, ...).
         ay->setRange(0, std::max({1, m_options.nTrials, static_cast<int>(m_model->candidates().size())}));
+        ay->applyNiceNumbers();
+    }
     if (auto* ax = qobject_cast<QValueAxis*>(m_exclusion->axes(Qt::Horizontal).value(0))) {
         // Batches are integers: ticks at 1, 5, 10, ... (or at every batch for short studies).
         ax->setRange(1, std::max(2, m_options.nBatches));
@@ -535,7 +581,18 @@ void ResultsPanel::drawReasons()
     m_reasons->addAxis(ay, Qt::AlignLeft);
     series->attachAxis(ax);
     series->attachAxis(ay);
-    ay->applyNiceNumbers();
+    // The stacked height of the fullest batch; with no exclusion yet the axis still has a range
+    // (Qt's own would be [nan, nan]).
+    int most = 0;
+    for (int b = 0; b < nb; ++b) {
+        int stacked = 0;
+        for (size_t r = 0; r < nr; ++r)
+            stacked += counts[r][static_cast<size_t>(b)];
+        most = std::max(most, stacked);
+    }
+    ay->setRange(0, std::max(1, most));
+    if (most > 0)
+        ay->applyNiceNumbers();
 }
 
 void ResultsPanel::drawTradeOff()

@@ -73,10 +73,12 @@ public:
 
 public slots:
     void onProgress(const mpct::StudyProgress& p);
+    /// The status line says Paused (not Running) while the job waits.
+    void setPaused(bool paused);
     void onBatchFinished(int batch, int excluded);
     void onCandidates(const std::vector<mpct::Candidate>& c);
     /// A closed loop the running study just simulated: drawn when "Follow the run" is checked.
-    void showLive(const mpct::ClosedLoopTap::Sample& sample);
+    void showLive(mpct::ClosedLoopTap::Snapshot sample);
 
 signals:
     void candidateSelected(int index);
@@ -112,7 +114,7 @@ private:
     std::vector<std::pair<int, int>> m_keys; ///< (batch, scenario) of each scenario list row
     QCheckBox* m_follow;
     QWidget* m_trajPage = nullptr;
-    std::optional<ClosedLoopTap::Sample> m_pendingLive; ///< arrived while the Trajectories tab was hidden
+    ClosedLoopTap::Snapshot m_pendingLive; ///< arrived while the Trajectories tab was hidden
     int m_liveShown = 0;
     Problem m_problem;
     StudyOptions m_options;
@@ -120,6 +122,8 @@ private:
     const ProjectStore* m_store = nullptr;
     long m_studyId = 0;
     QElapsedTimer m_clock;
+    bool m_paused = false;
+    std::optional<StudyProgress> m_lastProgress;
     std::vector<int> m_excluded;
 };
 

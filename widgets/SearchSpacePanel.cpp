@@ -1,5 +1,7 @@
 #include "SearchSpacePanel.h"
 
+#include "design/Study.h"
+
 #include <QChart>
 #include <QChartView>
 #include <QCheckBox>
@@ -227,6 +229,11 @@ SearchSpacePanel::SearchSpacePanel(QWidget* parent) : QWidget(parent)
     for (int i = 0; i < kNumComponents; ++i)
         m_sampleComponent->addItem(componentName(i));
     m_sampleComponent->setCurrentIndex(kNPred);
+    auto* reset = new QPushButton(tr("Reset bounds"), this);
+    reset->setObjectName("resetBounds");
+    reset->setToolTip(tr("The bounds and shapes of the defaults (the Recommended preset)"));
+    extra->addWidget(reset);
+    connect(reset, &QPushButton::clicked, this, &SearchSpacePanel::resetBounds);
     auto* sampleButton = new QPushButton(tr("Sample candidates"), this);
     sampleButton->setObjectName("sampleButton");
     auto* shapesButton = new QPushButton(tr("Show shapes"), this);
@@ -303,6 +310,57 @@ void SearchSpacePanel::setBounds(const DesignBounds& b)
     updateChart();
 }
 
+void SearchSpacePanel::resetBounds()
+{
+    const DesignBounds defaults = recommendedStudyOptions().bounds;
+    m_updating = true;
+    for (QSpinBox* sg : m_sigma) {
+        sg->setValue(1);
+        sg->setProperty("last", 1);
+    }
+    m_updating = false;
+    setBounds(defaults);
+}
+
+void SearchSpacePanel::checkBounds()
+{
+    // The core decides what cannot be studied (DesignBounds::issues); this says it in the user's
+    // language and marks the boxes of each component at fault.
+    m_invalid.clear();
+    std::array<QString, kNumComponents> why{};
+    for (const BoundsIssue& issue : bounds().issues()) {
+        const int c = issue.component;
+        QString text;
+        switch (issue.kind) {
+        case BoundsIssue::Kind::Crossed:
+            text = tr("%1: the lower bound %2 is above the upper bound %3")
+                       .arg(componentName(c))
+                       .arg(valueOf(m_min[static_cast<size_t>(c)]))
+                       .arg(valueOf(m_max[static_cast<size_t>(c)]));
+            break;
+        case BoundsIssue::Kind::LogScaleNeedsPositive:
+            text = tr("%1: a log scale needs a positive lower bound").arg(componentName(c));
+            break;
+        case BoundsIssue::Kind::OutOfRange: text = QString::fromStdString(issue.message); break;
+        }
+        if (c >= 0 && why[static_cast<size_t>(c)].isEmpty())
+            why[static_cast<size_t>(c)] = text;
+        if (m_invalid.isEmpty())
+            m_invalid = text;
+    }
+    for (int i = 0; i < kNumComponents; ++i) {
+        const QString& reason = why[static_cast<size_t>(i)];
+        const QString style = reason.isEmpty() ? QString() : QStringLiteral("background-color: #ffd6d6;");
+        // n_ctr's upper box follows N_pred(alpha) and is not the user's: only its lower one is marked.
+        for (QAbstractSpinBox* box : {m_min[static_cast<size_t>(i)], m_max[static_cast<size_t>(i)]}) {
+            if (i == kNCtr && box == m_max[kNCtr])
+                continue;
+            box->setStyleSheet(style);
+            box->setToolTip(reason);
+        }
+    }
+}
+
 Sigma SearchSpacePanel::shapes() const
 {
     Sigma s{};
@@ -343,6 +401,7 @@ void SearchSpacePanel::updateChart()
     if (m_updating)
         return;
     setValueOf(m_max[kNCtr], valueOf(m_max[kNPred]));
+    checkBounds();
     const DesignBounds b = bounds();
     const Sigma s = shapes();
     std::vector<std::pair<QString, std::vector<QPointF>>> curves;

@@ -34,11 +34,16 @@ public:
     QAbstractSpinBox* minControl(int component) const { return m_min[static_cast<size_t>(component)]; }
     QAbstractSpinBox* maxControl(int component) const { return m_max[static_cast<size_t>(component)]; }
     QSpinBox* shapeControl(int component) const { return m_sigma[static_cast<size_t>(component)]; }
+    /// Why the bounds as edited cannot be studied ("N_pred: the lower bound 26 is above the upper
+    /// bound 25"), or "" when they can. The boxes at fault are marked while it is not "".
+    QString invalidReason() const { return m_invalid; }
 
 public slots:
     void updateChart();
     /// Shows the curves of `count` candidates sampled with `seed` for the chosen component.
     void sampleCandidates();
+    /// The bounds and shapes of the defaults (the Recommended preset's).
+    void resetBounds();
 
 signals:
     void boundsChanged();
@@ -53,6 +58,9 @@ private:
     QComboBox* m_sampleComponent;
     QChart* m_chart;
     bool m_updating = false;
+    QString m_invalid;
+    /// Marks the boxes whose bounds cross, and says why; m_invalid is the first reason.
+    void checkBounds();
 };
 
 } // namespace mpct::gui

@@ -131,8 +131,9 @@ StudyPanel::StudyPanel(QWidget* parent) : QWidget(parent)
     // Presets: the defaults (as on the command line) or the paper's configuration, one click away.
     auto* recommended = new QPushButton(tr("Recommended"), this);
     recommended->setObjectName("presetRecommended");
-    recommended->setToolTip(tr("The fast solver and the admissible alpha search: on PVTOL about a minute for the "
-                               "paper-scale study, with useful settings (the command line's defaults)"));
+    recommended->setToolTip(tr("The fast solver, the cost / load front and the long run: on PVTOL about a minute for "
+                               "the paper-scale study, with a choice of certified settings (the command line's "
+                               "defaults)"));
     auto* paper = new QPushButton(tr("Paper (Sec. V)"), this);
     paper->setObjectName("presetPaper");
     paper->setToolTip(tr("Ipopt and the largest real-time-feasible alpha, as in the paper"));
@@ -297,6 +298,7 @@ void StudyPanel::applyPreset(const StudyOptions& o)
     const int device = m_device->currentIndex(); // the target stays the user's choice
     setOptions(o);
     m_device->setCurrentIndex(device);
+    emit presetApplied(o);
 }
 
 bool StudyPanel::usesThisMachineProfile() const { return m_device->currentIndex() == kThisMachine; }

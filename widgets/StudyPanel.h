@@ -38,6 +38,8 @@ public:
 signals:
     /// "Calibrate this machine" was pressed.
     void calibrateRequested();
+    /// A preset button set these options (their bounds belong to the search space).
+    void presetApplied(const mpct::StudyOptions& options);
 
 public slots:
     void updateCertification();

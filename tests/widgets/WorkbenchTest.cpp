@@ -7,9 +7,11 @@
 #include "ProblemEditor.h"
 #include "ResultsPanel.h"
 #include "SearchSpacePanel.h"
+#include "StudiesPanel.h"
 #include "StudyPanel.h"
 #include "device/ProfileCache.h"
 #include "model/Model.h"
+#include "session/StudySession.h"
 #include "store/ProjectStore.h"
 #include "store/StudyRecord.h"
 
@@ -31,11 +33,15 @@
 #include <QLabel>
 #include <QLineSeries>
 #include <QListWidget>
+#include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QProcess>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QScatterSeries>
+#include <QScopeGuard>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QSpinBox>
@@ -45,13 +51,31 @@
 #include <QStyle>
 #include <QStyleOptionSlider>
 #include <QTableView>
+#include <QTableWidget>
 #include <QTest>
 #include <QTextBlock>
+#include <QTextCursor>
 #include <QTimer>
 #include <QXYSeries>
 
+#include <cmath>
+
 using namespace mpct;
 using namespace mpct::gui;
+
+// ThreadSanitizer (make tsan) aborts in its own fork handler when a threaded process starts a
+// child (clang 14: "CHECK failed: tsan_rtl.cpp:234" in ForkAfter), so the tests that run the command
+// line as a child process are left to the other builds.
+#if defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define MPCT_UNDER_TSAN 1
+#endif
+#endif
+#ifdef MPCT_UNDER_TSAN
+#define SKIP_IF_NO_FORK() QSKIP("starts a child process, which ThreadSanitizer cannot follow here")
+#else
+#define SKIP_IF_NO_FORK() (void)0
+#endif
 
 namespace {
 QString tmpPath(const QString& name)
@@ -86,6 +110,26 @@ QList<QPointF> pointsOf(QChart* c, int series)
     return s ? s->points() : QList<QPointF>{};
 }
 
+/// The shipped PVTOL document's text.
+std::string pvtolText()
+{
+    QFile f(QString(MPCT_SOURCE_DIR) + "/resources/examples/pvtol.toml");
+    return f.open(QIODevice::ReadOnly) ? f.readAll().toStdString() : std::string();
+}
+
+/// The defaults at a size the tests run in a blink: the model clock and the paper's window.
+StudyOptions smallDefaults(int trials, int batches, int batchSize, std::uint64_t seed)
+{
+    StudyOptions o = recommendedStudyOptions();
+    o.nTrials = trials;
+    o.nBatches = batches;
+    o.batchSize = batchSize;
+    o.seed = seed;
+    o.eval.clock = ClockKind::Model;
+    o.eval.sim.horizon = Horizon::Window;
+    return o;
+}
+
 /// A small study with the deterministic clock; with the fast solver it runs in well under a
 /// second, with Ipopt (the default) for a few seconds.
 void configureSmallStudy(MainWindow& w, SolverKind solver = SolverKind::Ipopt)
@@ -107,12 +151,18 @@ void configureSmallStudy(MainWindow& w, SolverKind solver = SolverKind::Ipopt)
     // (theLongRunIsShownWhole runs one).
     auto* horizon = w.studyPanel()->findChild<QComboBox*>("horizon");
     horizon->setCurrentIndex(horizon->findData(static_cast<int>(Horizon::Window)));
+    // One setting per sigma, so that the tests know the table's rows.
+    auto* search = w.studyPanel()->findChild<QComboBox*>("alphaSearch");
+    search->setCurrentIndex(search->findData(static_cast<int>(AlphaSearch::Admissible)));
 }
 } // namespace
 
 class WorkbenchTest : public QObject {
     Q_OBJECT
 private slots:
+    // Every chart keeps a valid range: Qt says "invalid range for value axis: [nan - nan]" otherwise.
+    void init() { QTest::failOnWarning(QRegularExpression("invalid range for value axis")); }
+
     void initTestCase()
     {
         QStandardPaths::setTestModeEnabled(true);
@@ -214,6 +264,45 @@ private slots:
         QCOMPARE(shape->value(), -1);
     }
 
+    // Bounds that cross are flagged on the field at once and keep Run disabled with the reason;
+    // a preset, an example or "Reset bounds" start from the defaults again.
+    void invertedBoundsDisableRunWithTheReason()
+    {
+        MainWindow w;
+        QVERIFY(w.runAction()->isEnabled());
+        auto* lo = qobject_cast<QSpinBox*>(w.searchSpace()->minControl(kNPred));
+        auto* hi = qobject_cast<QSpinBox*>(w.searchSpace()->maxControl(kNPred));
+        QVERIFY(lo && hi);
+        QCOMPARE(hi->value(), 25);
+        lo->setValue(26);
+        const QString why = w.searchSpace()->invalidReason();
+        QCOMPARE(why, QString("N_pred: the lower bound 26 is above the upper bound 25"));
+        QVERIFY(!w.runAction()->isEnabled());
+        QVERIFY2(w.runAction()->toolTip().contains(why), qPrintable(w.runAction()->toolTip()));
+        QVERIFY2(w.statusBar()->currentMessage().contains("Run is disabled: " + why),
+                 qPrintable(w.statusBar()->currentMessage()));
+        QVERIFY(!lo->styleSheet().isEmpty() && !hi->styleSheet().isEmpty());
+        QCOMPARE(lo->toolTip(), why);
+        lo->setValue(20);
+        QVERIFY(w.searchSpace()->invalidReason().isEmpty());
+        QVERIFY(w.runAction()->isEnabled());
+        QVERIFY(lo->styleSheet().isEmpty());
+        QVERIFY(w.statusBar()->currentMessage().isEmpty());
+        const int defaultMin = DesignBounds{}.nPredMin;
+        QTest::mouseClick(w.studyPanel()->findChild<QPushButton*>("presetPaper"), Qt::LeftButton);
+        QCOMPARE(lo->value(), defaultMin);
+        lo->setValue(12);
+        QVERIFY(w.loadExample("cstr"));
+        QCOMPARE(lo->value(), defaultMin);
+        lo->setValue(12);
+        hi->setValue(30);
+        w.searchSpace()->shapeControl(kNPred)->setValue(4);
+        QTest::mouseClick(w.searchSpace()->findChild<QPushButton*>("resetBounds"), Qt::LeftButton);
+        QCOMPARE(lo->value(), defaultMin);
+        QCOMPARE(hi->value(), DesignBounds{}.nPredMax);
+        QCOMPARE(w.searchSpace()->shapeControl(kNPred)->value(), 1);
+    }
+
     void theNCtrLowerBoundAndTheCertificationBoundAreKept()
     {
         MainWindow w;
@@ -233,9 +322,9 @@ private slots:
         MainWindow w;
         auto* search = w.studyPanel()->findChild<QComboBox*>("alphaSearch");
         QVERIFY(search);
-        // The defaults are the command line's (the admissible search, the fast solver); the paper's
+        // The defaults are the command line's (the front, the fast solver); the paper's
         // configuration is one click away, and the target device stays as chosen.
-        QVERIFY(w.studyPanel()->options().alphaSearch == AlphaSearch::Admissible);
+        QVERIFY(w.studyPanel()->options().alphaSearch == AlphaSearch::Front);
         QVERIFY(w.studyPanel()->options().eval.solverKind == SolverKind::Fast);
         auto* device = w.studyPanel()->findChild<QComboBox*>("device");
         device->setCurrentIndex(1);
@@ -244,11 +333,11 @@ private slots:
         QVERIFY(w.studyPanel()->options().eval.solverKind == SolverKind::Ipopt);
         QCOMPARE(device->currentIndex(), 1);
         QTest::mouseClick(w.studyPanel()->findChild<QPushButton*>("presetRecommended"), Qt::LeftButton);
-        QVERIFY(w.studyPanel()->options().alphaSearch == AlphaSearch::Admissible);
+        QVERIFY(w.studyPanel()->options().alphaSearch == AlphaSearch::Front);
         search->setCurrentIndex(search->findData(static_cast<int>(AlphaSearch::RealTime)));
         QVERIFY(w.studyPanel()->options().alphaSearch == AlphaSearch::RealTime);
         w.studyPanel()->setOptions(recommendedStudyOptions());
-        QCOMPARE(search->currentData().toInt(), static_cast<int>(AlphaSearch::Admissible));
+        QCOMPARE(search->currentData().toInt(), static_cast<int>(AlphaSearch::Front));
         // The phase-2 order: the paper's by default, the learned one chosen and reopened.
         auto* order = w.studyPanel()->findChild<QComboBox*>("workOrder");
         QVERIFY(order);
@@ -274,6 +363,7 @@ private slots:
         StudyRecord record;
         record.problem = *w.editor()->problem();
         record.study.id = 1;
+        record.study.status = StudyStatus::Finished;
         record.candidates = frozen;
         record.excludedAfterBatch = {4};
         w.results()->showStudy(record, nullptr);
@@ -287,6 +377,11 @@ private slots:
         w.results()->showStudy(same, nullptr);
         QVERIFY2(status->text().contains("4 admissible of 4 candidates, 1 distinct setting"),
                  qPrintable(status->text()));
+        QVERIFY2(status->text().contains("the cost / load front (Study tab, alpha search) also tries"),
+                 qPrintable(status->text()));
+        same.study.options.alphaSearch = AlphaSearch::Front; // the front found no other: nothing to suggest
+        w.results()->showStudy(same, nullptr);
+        QVERIFY(!status->text().contains("also tries"));
         StudyOptions admissible;
         admissible.alphaSearch = AlphaSearch::Admissible;
         record.study.options = admissible;
@@ -486,9 +581,12 @@ private slots:
         QSignalSpy progress(w.runner(), &JobRunner::progress);
         w.runAction()->trigger();
         QVERIFY(progress.wait(60000));
+        auto* studyStatus = w.results()->findChild<QLabel*>("studyStatus");
         w.togglePause();
         QVERIFY(w.runner()->isPaused());
+        QVERIFY2(studyStatus->text().startsWith("Paused"), qPrintable(studyStatus->text()));
         w.togglePause();
+        QVERIFY2(studyStatus->text().startsWith("Running"), qPrintable(studyStatus->text()));
         w.cancelStudy();
         QVERIFY(done.wait(30000));
         QVERIFY(w.results()->findChild<QLabel*>("studyStatus") != nullptr);
@@ -501,6 +599,186 @@ private slots:
         QVERIFY(w.store()->evaluationCount(id) >= storedBefore);
         QCOMPARE(w.results()->model()->rowCount(), 6);
         QVERIFY(w.store()->study(id).options.workOrder == WorkOrder::Learned);
+    }
+
+    // A study stopped after two batches of phase 2, reopened: the window shows where it stands
+    // from the stored evaluations (the candidates are only written at the end), not an empty study.
+    void anInterruptedStudyReopensWithWhatIsStored()
+    {
+        const QString proj = tmpPath("gui_interrupted.mpcproj");
+        StudyResult stopped;
+        {
+            auto store = ProjectStore::open(proj.toStdString(), ProjectStore::Mode::Create);
+            auto session = StudySession::create(store.get(), pvtolText(), "pvtol.toml", smallDefaults(8, 5, 2, 4));
+            struct StopAfterTwo final : StudyObserver {
+                bool stop = false;
+                void batchFinished(int batch, int) override { stop = stop || batch >= 2; }
+                bool cancelRequested() override { return stop; }
+            } observer;
+            stopped = session->run(SessionOptions{}, &observer);
+            QVERIFY(stopped.cancelled);
+        }
+        MainWindow w;
+        QVERIFY(w.openProject(proj));
+        QCOMPARE(w.results()->model()->rowCount(), static_cast<int>(stopped.candidates.size()));
+        auto* status = w.results()->findChild<QLabel*>("studyStatus");
+        QVERIFY2(status->text().contains("interrupted after batch 3 of 5"), qPrintable(status->text()));
+        QVERIFY2(status->text().contains("Resume continues"), qPrintable(status->text()));
+        int excluded = 0, surviving = 0;
+        for (const Candidate& c : stopped.candidates) {
+            excluded += c.status == Candidate::Status::Excluded;
+            surviving += c.status == Candidate::Status::Admissible;
+        }
+        QVERIFY2(status->text().contains(QString("%1 surviving so far").arg(surviving)), qPrintable(status->text()));
+        QVERIFY2(status->text().contains(QString("%1 excluded").arg(excluded)), qPrintable(status->text()));
+        // The table holds each candidate's stored state: its partial cost, its exclusion.
+        auto* model = w.results()->model();
+        for (int r = 0; r < model->rowCount(); ++r) {
+            const int index = model->index(r, 0).data().toInt();
+            const Candidate& c = stopped.candidates[static_cast<size_t>(index)];
+            const QString shown = model->index(r, 1).data().toString();
+            QCOMPARE(shown, c.status == Candidate::Status::Excluded ? QString("excluded") : QString("admissible"));
+        }
+        auto* resume = w.findChild<QAction*>("resumeAction");
+        QVERIFY(resume && resume->isEnabled());
+        QVERIFY2(w.results()->findChild<QLabel*>("certificate")->isHidden(), "no certificate for an unfinished study");
+    }
+
+    // Quitting with edits that are not in the project asks: Cancel keeps the window, Save stores
+    // the text, Discard drops it.
+    void unsavedEditsAskBeforeQuitting()
+    {
+        qunsetenv("MPCT_NO_DIALOGS");
+        // Back on however the test ends: a later test must never wait for a dialog.
+        const auto dialogsOff = qScopeGuard([] { qputenv("MPCT_NO_DIALOGS", "1"); });
+        auto answer = [](QMessageBox::StandardButton b) {
+            QTimer::singleShot(100, [b] {
+                auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+                if (box && box->button(b))
+                    box->button(b)->click();
+            });
+        };
+        const QString proj = tmpPath("gui_unsaved.mpcproj");
+        {
+            MainWindow w;
+            w.show();
+            QVERIFY(w.saveProjectAs(proj));
+            QVERIFY(!w.editor()->isModified());
+            QVERIFY2(w.close(), "nothing edited: no question");
+        }
+        MainWindow w;
+        w.show();
+        QVERIFY(w.openProject(proj));
+        QPlainTextEdit* text = w.editor()->textEdit();
+        text->moveCursor(QTextCursor::End);
+        text->insertPlainText("\n# an edit\n");
+        QVERIFY(w.editor()->isModified());
+        answer(QMessageBox::Cancel);
+        QVERIFY(!w.close());
+        QVERIFY(w.isVisible());
+        answer(QMessageBox::Save);
+        QVERIFY(w.close());
+        QVERIFY(w.store()->problems().back().text.find("# an edit") != std::string::npos);
+        w.show();
+        text->insertPlainText("# dropped\n");
+        const size_t stored = w.store()->problems().size();
+        answer(QMessageBox::Discard);
+        QVERIFY(w.close());
+        QCOMPARE(w.store()->problems().size(), stored);
+    }
+
+    // A project of two studies: both listed with what differs, a click shows one, and the two
+    // compared overlay their fronts and exclusion curves and list the options they differ in.
+    void theStudyListSwitchesStudiesAndComparesTwo()
+    {
+        const QString proj = tmpPath("gui_two_studies.mpcproj");
+        {
+            auto store = ProjectStore::open(proj.toStdString(), ProjectStore::Mode::Create);
+            const std::string text = pvtolText();
+            StudyOptions o = smallDefaults(6, 3, 2, 3);
+            StudySession::create(store.get(), text, "pvtol.toml", o)->run(SessionOptions{}, nullptr);
+            o.alphaSearch = AlphaSearch::Admissible;
+            o.bounds.nPredMax = 15;
+            StudySession::create(store.get(), text, "pvtol.toml", o)->run(SessionOptions{}, nullptr);
+        }
+        MainWindow w;
+        w.show();
+        QVERIFY(w.openProject(proj));
+        QCOMPARE(w.studyId(), 2L); // the latest, shown and selected
+        QTableWidget* list = w.studies()->table();
+        QCOMPARE(list->rowCount(), 2);
+        QCOMPARE(list->selectionModel()->selectedRows().size(), 1);
+        QCOMPARE(list->selectionModel()->selectedRows().front().row(), 1);
+        for (int r = 0; r < 2; ++r) {
+            const StudyRecord record = loadStudy(*w.store(), r + 1);
+            const auto admissible = admissibleByCost(record.candidates);
+            QCOMPARE(list->item(r, 0)->text(), QString::number(r + 1));
+            QCOMPARE(list->item(r, 2)->text(), QString("PVTOL"));
+            QCOMPARE(list->item(r, 4)->text(), QString("finished"));
+            QCOMPARE(list->item(r, 5)->text(), QString::number(admissible.size()));
+            QCOMPARE(list->item(r, 6)->text(), QString::number(distinctSettings(admissible).size()));
+        }
+        QVERIFY2(list->item(1, 3)->toolTip().contains("alpha_search: front / admissible"),
+                 qPrintable(list->item(1, 3)->toolTip()));
+        QVERIFY(!list->item(0, 3)->toolTip().contains("alpha_search"));
+        // A click shows study 1.
+        QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, list->visualItemRect(list->item(0, 0)).center());
+        QCOMPARE(w.studyId(), 1L);
+        QVERIFY(w.results()->findChild<QLabel*>("studyStatus")->text().startsWith("Study 1:"));
+        // Both selected: compared.
+        auto* compare = w.studies()->findChild<QPushButton*>("compareStudies");
+        QVERIFY(!compare->isEnabled());
+        QTest::mouseClick(list->viewport(), Qt::LeftButton, Qt::ControlModifier,
+                          list->visualItemRect(list->item(1, 0)).center());
+        QCOMPARE(list->selectionModel()->selectedRows().size(), 2);
+        QCOMPARE(w.studyId(), 1L); // selecting a second study compares, it does not switch
+        QVERIFY(compare->isEnabled());
+        QTest::mouseClick(compare, Qt::LeftButton);
+        QCOMPARE(w.studies()->frontChart()->series().size(), 4);     // a line and its points per study
+        QCOMPARE(w.studies()->exclusionChart()->series().size(), 2); // one curve per study
+        const QString diff = w.studies()->differences()->text();
+        QVERIFY2(diff.contains("Studies 1 / 2 differ in:"), qPrintable(diff));
+        QVERIFY2(diff.contains("alpha_search: front / admissible"), qPrintable(diff));
+        QVERIFY2(diff.contains("bounds.N_pred: [5,25] / [5,15]"), qPrintable(diff));
+        QVERIFY(!diff.contains("seed"));
+        const StudyRecord second = loadStudy(*w.store(), 2);
+        const auto* curve = qobject_cast<QXYSeries*>(w.studies()->exclusionChart()->series()[1]);
+        QCOMPARE(curve->count(), static_cast<int>(second.excludedAfterBatch.size()));
+        QCOMPARE(curve->at(2).y(), 100.0 * second.excludedAfterBatch[2] / second.candidates.size());
+    }
+
+    // An untitled project that holds a study (the window that made it crashed) is offered again.
+    void anUntitledProjectWithAStudyIsOfferedAgain()
+    {
+        const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+        QDir().mkpath(dir);
+        const QString lost = dir + "/untitled-20261219-010203-004.mpcproj";
+        const QString empty = dir + "/untitled-20261219-010203-005.mpcproj";
+        for (const QString& p : {lost, empty})
+            for (const char* ext : {"", "-wal", "-shm"})
+                QFile::remove(p + ext);
+        {
+            auto store = ProjectStore::open(lost.toStdString(), ProjectStore::Mode::Create);
+            StudySession::create(store.get(), pvtolText(), "pvtol.toml", smallDefaults(2, 2, 1, 1))
+                ->run(SessionOptions{}, nullptr);
+            ProjectStore::open(empty.toStdString(), ProjectStore::Mode::Create);
+        }
+        QSettings().remove("recentProjects");
+        MainWindow w;
+        const QStringList recent = QSettings().value("recentProjects").toStringList();
+        QVERIFY2(recent.contains(lost), qPrintable(recent.join(", ")));
+        QVERIFY(!recent.contains(empty));
+        QVERIFY2(w.statusBar()->currentMessage().contains("untitled-20261219-010203-004.mpcproj"),
+                 qPrintable(w.statusBar()->currentMessage()));
+        // Saved under a name, it is that project now: the untitled file is gone, its study kept.
+        QVERIFY(w.openProject(lost));
+        const QString named = tmpPath("gui_recovered.mpcproj");
+        QVERIFY(w.saveProjectAs(named));
+        QVERIFY(!QFile::exists(lost));
+        QCOMPARE(static_cast<int>(w.store()->studies().size()), 1);
+        for (const QString& p : {lost, empty})
+            for (const char* ext : {"", "-wal", "-shm"})
+                QFile::remove(p + ext);
     }
 
     void oneJobAtATimeAndClosingCancelsAndJoins()
@@ -607,6 +885,70 @@ private slots:
         // The workbench's own study settings start from the command line's: the long run.
         MainWindow fresh;
         QVERIFY(fresh.studyPanel()->options().eval.sim.horizon == Horizon::LongRun);
+    }
+
+    // The sequence that aborted the workbench: Run, Follow the run, tab switches while closed loops
+    // arrive (a sample kept while the tab was hidden, drawn when it comes back), Cancel, Resume.
+    // Every sample drawn must be one the job finished: its controls within their bounds.
+    void theLiveViewSurvivesTabSwitchesCancelAndResume()
+    {
+        MainWindow w;
+        w.show();
+        QVERIFY(w.saveProjectAs(tmpPath("gui_live_tabs.mpcproj")));
+        configureSmallStudy(w, SolverKind::Ipopt);
+        // Long enough to run through the switches on a fast machine (about 10 s with Ipopt here).
+        w.studyPanel()->findChild<QSpinBox*>("batches")->setValue(30);
+        w.studyPanel()->findChild<QSpinBox*>("batchSize")->setValue(3);
+        auto* follow = w.results()->findChild<QCheckBox*>("followRun");
+        QVERIFY(follow && follow->isChecked());
+        const Problem problem = *w.editor()->problem();
+        auto controlsWithinBounds = [&] {
+            const QChart* controls = w.results()->trajectoryCharts()[1];
+            for (QAbstractSeries* series : controls->series()) {
+                const auto* line = qobject_cast<QXYSeries*>(series);
+                if (!line)
+                    continue;
+                for (const QPointF& p : line->points()) {
+                    if (!std::isfinite(p.y()))
+                        return false;
+                    for (size_t i = 0; i < problem.uMin.size(); ++i)
+                        if (series->name().startsWith(QString::fromStdString(problem.u[i])) &&
+                            (p.y() < problem.uMin[i] - 1e-9 || p.y() > problem.uMax[i] + 1e-9))
+                            return false;
+                }
+            }
+            return true;
+        };
+        QSignalSpy live(w.runner(), &JobRunner::liveClosedLoop);
+        w.runAction()->trigger();
+        w.results()->tabs()->setCurrentIndex(3);
+        QVERIFY(live.wait(60000));
+        int switches = 0;
+        const int shownBefore = w.results()->liveShown();
+        for (; switches < 20 && w.runner()->isRunning(); ++switches) {
+            w.results()->tabs()->setCurrentIndex(switches % 2 == 0 ? 0 : 3);
+            QTest::qWait(60); // about four switches per sample (the tap keeps one per 250 ms)
+            QVERIFY(controlsWithinBounds());
+        }
+        QCOMPARE(switches, 20);
+        QVERIFY2(w.results()->liveShown() > shownBefore, "no sample kept while hidden was drawn on return");
+        w.cancelStudy();
+        QTRY_VERIFY_WITH_TIMEOUT(!w.runner()->isRunning(), 60000);
+        w.results()->tabs()->setCurrentIndex(3);
+        QVERIFY(controlsWithinBounds());
+
+        QSignalSpy done(&w, &MainWindow::studyFinished);
+        w.resumeStudy();
+        QVERIFY(w.runner()->isRunning());
+        for (int i = 0; i < 6 && w.runner()->isRunning(); ++i) {
+            w.results()->tabs()->setCurrentIndex(i % 2 == 0 ? 0 : 3);
+            QTest::qWait(60);
+        }
+        QVERIFY(done.count() == 1 || done.wait(240000));
+        const StudyRecord record = loadStudy(*w.store(), w.studyId());
+        QCOMPARE(static_cast<int>(record.excludedAfterBatch.size()), 30);
+        w.results()->tabs()->setCurrentIndex(3);
+        QVERIFY(controlsWithinBounds());
     }
 
     void theTrajectoriesFollowTheRunThenTwoCandidatesOverlay()
@@ -751,6 +1093,7 @@ private slots:
 
     void theTradeOffChartDrawsTheCertifiedFrontAndAClickSelectsItsSetting()
     {
+        SKIP_IF_NO_FORK();
         // A front study written by the command line, opened in the workbench.
         const QString path = studyByCommandLine("front.mpcproj", 12, {"--alpha-search", "front"});
         QVERIFY(!path.isEmpty());
@@ -791,6 +1134,7 @@ private slots:
 
     void aBrushOnTheParallelCoordinatesFiltersTheCandidateTable()
     {
+        SKIP_IF_NO_FORK();
         const QString path = studyByCommandLine("parallel.mpcproj", 16, {});
         QVERIFY(!path.isEmpty());
         MainWindow w;
@@ -846,6 +1190,7 @@ private slots:
 
     void damagedProjectsAreRefusedWithoutAborting()
     {
+        SKIP_IF_NO_FORK();
         // A finished study with stored closed loops, written by the command line.
         const QString good = studyByCommandLine("good-for-damage.mpcproj", 8, {"--alpha-search", "admissible"});
         QVERIFY(!good.isEmpty());
