@@ -36,11 +36,10 @@ MPCT_MATH_FN double mpct_powi(double x, int n)
    2.5 up to 1e5 (tests/core/expr/MathTest.cpp; libm's are within 0.52), libm's sin and cos
    beyond. Why not libm's sincos: it is a call the compiler cannot inline, with a reduction for
    the whole double range, and in the largest PVTOL cell of the solver grid (4 per RK4 sub-step,
-   on the sweep's critical path) it was 29 % of the fast solver's time. Inlined, an angle within
-   pi/4 (no reduction) costs 11 ns on the critical path instead of 19, 4.4 ns of throughput
-   instead of 12, and that cell's solves 20 % less; the same bits in the interpreter, the
-   native sweeps and the exported controller, on any machine with IEEE double arithmetic (not
-   x87 registers) for angles up to 1e5, where libm is not asked.
+   on the sweep's critical path) that call is a large share of the fast solver's time
+   (bench/RESULTS.md). Inlined, an angle within pi/4 needs no reduction at all, and the bits are
+   the same in the interpreter, the native sweeps and the exported controller, on any machine
+   with IEEE double arithmetic (not x87 registers) for angles up to 1e5, where libm is not asked.
    Method: x = k pi/2 + r with |r| <= pi/4 (Cody and Waite: pi/2 in three parts, the first two of
    33 bits, so k p1 and k p2 are exact for |k| < 2^20), then near-minimax polynomials in r^2
    (Chebyshev fits of degree 13 and 14, tools/sincos_coefficients.py), evaluated by Estrin's scheme

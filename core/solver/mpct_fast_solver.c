@@ -377,12 +377,8 @@ static double mpct_fast_wall(double gd, double dBd, double P1, double dP1, doubl
    quarter of it against its 22,622). The floor vanishes as g does on free variables (so the local
    convergence is Gauss-Newton's), and a variable its bound holds is not moved by the QP; the
    caller also scales it down as lambda falls, so that a variable whose descent runs straight to
-   a bound is not held to half a range per step for long. Measured: in the solver grid's N_pred 5,
-   n_ctr 5, n_steps 5 cell at max_iter 5, 3350 against 4432 before (Ipopt 3540); within 5 % of
-   Ipopt in 12 of 12 cells at max_iter 5 (11 before; without the relaxation, a quarter to a whole
-   range instead of half gave 12 too); the 720 cold starts at or below Ipopt in 92.2 % of the
-   cases, 91.8 to 92.7 % over four draws (90.8 to 92.8 % before, 91.8 to 92.7 % without the
-   relaxation). */
+   a bound is not held to half a range per step for long (what it changed in the solver grid and
+   on cold starts: bench/RESULTS.md). */
 #define MPCT_FAST_LAMBDA0 1e-3 /* the damping a solve starts with */
 static double mpct_fast_floor(double g, double Hii, double range)
 {

@@ -99,9 +99,7 @@ TEST(FastSolver, EqualOrBetterCostAtEqualIterationLimits)
                     std::printf("%s it %d: ipopt %.10g (%s) fast %.10g (%s)\n", ex, iters, a.cost, toString(a.status),
                                 b.cost, toString(b.status));
             }
-    // At least 90 %, the target (58 of these 60 at the time of writing, 56 with a 4-step
-    // box QP, 46 before the step solved the box QP and backtracked; what it loses are PVTOL cold
-    // starts at 5 iterations).
+    // At least 90 % (what it loses are PVTOL cold starts at 5 iterations).
     EXPECT_GE(10 * better, 9 * total) << better << " of " << total;
 }
 
