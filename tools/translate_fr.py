@@ -173,6 +173,88 @@ FR = {
     "lower bound 0, upper bound 1 (penalties on a log scale)":
         "borne inférieure 0, borne supérieure 1 (pénalités en échelle log)",
     "brush": "sélection",
+    # Conditions, the long run, the study list, bounds, unsaved edits (2026-12-19).
+    "real-time": "temps réel", "constraints": "contraintes", "contraction": "contraction",
+    "does not settle": "ne se stabilise pas", "settled": "stabilisé",
+    "Show this flow tab (0-3).": "Afficher cet onglet du flux (0-3).",
+    "Show this results tab (0-5).": "Afficher cet onglet des résultats (0-5).",
+    "Compare these two studies of the project.": "Comparer ces deux études du projet.",
+    "alpha": "alpha", "(pi_i - lower) / (upper - lower)": "(pi_i - borne inf.) / (borne sup. - borne inf.)",
+    "%1 s": "%1 s", "%1 min %2 s": "%1 min %2 s",
+    "JSON (*.json)": "JSON (*.json)", "C header (*.h)": "En-tête C (*.h)", "CSV (*.csv)": "CSV (*.csv)",
+    "\n\nEverything evaluated so far is in the project file; Study > Resume continues.":
+        "\n\nTout ce qui a été évalué est dans le fichier de projet ; Étude > Reprendre poursuit.",
+    "Studies": "Études",
+    "the problem has errors": "le problème contient des erreurs",
+    "Run the study (F5)": "Lancer l'étude (F5)", "Run is disabled: %1": "Lancement impossible : %1",
+    "Untitled projects with studies from earlier sessions: %1 (File > Open recent)":
+        "Projets sans nom contenant des études de sessions précédentes : %1 (Fichier > Projets récents)",
+    "Show study": "Afficher l'étude",
+    "The problem has changes that are not in the project. Save them first?":
+        "Le problème a des modifications absentes du projet. Les enregistrer d'abord ?",
+    "This study may run up to %1 closed loops (%2 candidates, %3 x %4 scenarios), hours to days of computing. Run it?":
+        "Cette étude peut simuler jusqu'à %1 boucles fermées (%2 candidats, %3 x %4 scénarios), des heures à des jours de calcul. La lancer ?",
+    "pi of every candidate (green admissible; excluded: orange real-time, red constraints, purple contraction, blue does not settle, grey failure). Drag along an axis to filter the table":
+        "pi de chaque candidat (vert admissible ; exclus : orange temps réel, rouge contraintes, violet contraction, bleu ne se stabilise pas, gris échec). Faites glisser le long d'un axe pour filtrer le tableau",
+    "%v / %m": "%v / %m",
+    "The closed loops of candidate %1 cannot be shown: %2": "Les boucles fermées du candidat %1 ne peuvent pas être affichées : %2",
+    " - the cost / load front (Study tab, alpha search) also tries cheaper settings":
+        " - le front coût / charge (onglet Étude, recherche d'alpha) essaie aussi des réglages moins coûteux",
+    "in phase 1 (the dichotomy on A0)": "en phase 1 (la dichotomie sur A0)",
+    "after batch %1 of %2": "après le lot %1 sur %2",
+    "Study %1, %2 %3: %4 surviving so far (their costs over the batches they passed), %5 excluded, of %6 candidates; %7 evaluations stored. Resume continues from there without running them again.":
+        "Étude %1, %2 %3 : %4 encore en lice (leur coût sur les lots réussis), %5 exclus, sur %6 candidats ; %7 évaluations enregistrées. Reprendre continue à partir de là sans les refaire.",
+    "not finished (running, or stopped without a word)": "non terminée (en cours, ou arrêtée sans prévenir)",
+    "interrupted": "interrompue", "Certificate: %1": "Certificat : %1",
+    "Paused": "En pause", "Running": "En cours",
+    "%1: phase %2, batch %3/%4, %5 evaluations, %6 excluded, %7 s elapsed%8":
+        "%1 : phase %2, lot %3/%4, %5 évaluations, %6 exclus, %7 s écoulées%8",
+    "Paused: phase 1 (dichotomy on A0)": "En pause : phase 1 (dichotomie sur A0)",
+    "t_solver [ms]": "t_solveur [ms]", "J_ol": "J_ol", "min": "min", "max": "max", "c_max": "c_max",
+    "t [s]": "t [s]", "x": "x", "u": "u", "max_i max(0, c_i)": "max_i max(0, c_i)", "ms": "ms",
+    "sigma > 0: pi rises slowly then fast (alpha^sigma); sigma < 0: fast then slowly":
+        "sigma > 0 : pi monte lentement puis vite (alpha^sigma) ; sigma < 0 : vite puis lentement",
+    "sigma_max": "sigma_max", "Reset bounds": "Réinitialiser les bornes",
+    "The bounds and shapes of the defaults (the Recommended preset)":
+        "Les bornes et les formes par défaut (le préréglage Recommandé)",
+    "%1: the lower bound %2 is above the upper bound %3": "%1 : la borne inférieure %2 dépasse la borne supérieure %3",
+    "%1: a log scale needs a positive lower bound": "%1 : une échelle logarithmique exige une borne inférieure positive",
+    "Started (UTC)": "Début (UTC)", "Problem": "Problème", "Differs from the defaults": "Diffère des valeurs par défaut",
+    "Status": "État", "Certified": "Certifiés", "Distinct": "Distincts", "Time": "Durée",
+    "Settings that passed every scenario (so far, for a study that did not finish)":
+        "Réglages qui ont réussi tous les scénarios (jusqu'ici, pour une étude non terminée)",
+    "Distinct settings among them (several candidates can reach one setting)":
+        "Réglages distincts parmi eux (plusieurs candidats peuvent aboutir au même réglage)",
+    "Wall time over all the sessions that ran it": "Temps écoulé sur toutes les sessions qui l'ont exécutée",
+    "Compare the two selected": "Comparer les deux sélectionnées",
+    "Select two studies (Ctrl+click) to overlay their fronts and exclusion curves":
+        "Sélectionnez deux études (Ctrl+clic) pour superposer leurs fronts et leurs courbes d'exclusion",
+    "Certified fronts": "Fronts certifiés", "Excluded after each batch": "Exclus après chaque lot",
+    "Select two studies and press Compare.": "Sélectionnez deux études et appuyez sur Comparer.",
+    "Click a study to show it; select two to compare them.":
+        "Cliquez sur une étude pour l'afficher ; sélectionnez-en deux pour les comparer.",
+    "(cannot be read)": "(illisible)", "(the defaults)": "(les valeurs par défaut)", " (+%1 more)": " (+%1 autres)",
+    "%1 so far": "%1 jusqu'ici", "study %1": "étude %1", "%1, its settings": "%1, ses réglages",
+    "load: worst solve time / budget": "charge : pire temps de résolution / budget",
+    "mean closed-loop cost": "coût moyen en boucle fermée",
+    "excluded [% of candidates]": "exclus [% des candidats]",
+    "problem: %1 / %2 (other texts)": "problème : %1 / %2 (textes différents)",
+    "Studies %1 / %2: the same options and problem.": "Études %1 / %2 : mêmes options et même problème.",
+    "Studies %1 / %2 differ in:\n%3": "Les études %1 / %2 diffèrent par :\n%3",
+    "until it settles (long run)": "jusqu'à stabilisation (long terme)",
+    "one window T (as in the paper)": "une fenêtre T (comme dans l'article)",
+    "How long each closed loop runs and what it must show. Long run: until it settles as the problem's [settle] section says (by its T_max), its open-loop cost contracting by gamma over every window T until then; the cost ranks the whole loop. The paper's: one window T, J_ol(m) <= gamma J_ol(1), the cost over [0, T]; a setting that passes may diverge later.":
+        "Durée de chaque boucle fermée et ce qu'elle doit montrer. Long terme : jusqu'à stabilisation selon la section [settle] du problème (avant son T_max), le coût en boucle ouverte se contractant de gamma sur chaque fenêtre T jusque-là ; le coût classe toute la boucle. Celui de l'article : une fenêtre T, J_ol(m) <= gamma J_ol(1), le coût sur [0, T] ; un réglage qui réussit peut diverger ensuite.",
+    "The fast solver, the cost / load front and the long run: on PVTOL about a minute for the paper-scale study, with a choice of certified settings (the command line's defaults)":
+        "Le solveur rapide, le front coût / charge et le long terme : sur PVTOL environ une minute pour l'étude à l'échelle de l'article, avec un choix de réglages certifiés (les valeurs par défaut de la ligne de commande)",
+    "Closed loops run": "Boucles fermées simulées", "Contraction window T [s]": "Fenêtre de contraction T [s]",
+    "Target device": "Cible", "%1 (%2 solver, margin %3)": "%1 (solveur %2, marge %3)",
+
+    "<b>MPC Tuner Workbench</b> %1<p>Chooses the implementation parameters of a nonlinear MPC controller (updating period, prediction precision, horizon, control parameterization, penalties, iteration limit) so that it is real-time feasible on a target device, keeps its constraints and contracts, certified over random scenarios.<p>Method: M. Alamir, <i>A real-time NMPC tuning package</i> (the tractable sigma/alpha algorithm, Sec. III).":
+        "<b>MPC Tuner Workbench</b> %1<p>Choisit les paramètres d'implémentation d'un contrôleur MPC non linéaire (période de mise à jour, précision de prédiction, horizon, paramétrisation de la commande, pénalités, limite d'itérations) pour qu'il tienne le temps réel sur une cible, respecte ses contraintes et se contracte, certifié sur des scénarios aléatoires.<p>Méthode : M. Alamir, <i>A real-time NMPC tuning package</i> (l'algorithme sigma/alpha, sect. III).",
+
+    "finished": "terminée", "running or stopped": "en cours ou arrêtée",
+
 }
 
 def main(path):

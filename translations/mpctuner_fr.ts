@@ -1,6 +1,39 @@
 <?xml version='1.0' encoding='utf-8'?>
 <TS version="2.1" language="fr_FR">
 <context>
+    <name>ConditionStyle</name>
+    <message>
+        <location filename="../widgets/ConditionStyle.cpp" line="10" />
+        <source>admissible</source>
+        <translation>admissible</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ConditionStyle.cpp" line="11" />
+        <source>numerical failure</source>
+        <translation>échec numérique</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ConditionStyle.cpp" line="12" />
+        <source>real-time</source>
+        <translation>temps réel</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ConditionStyle.cpp" line="13" />
+        <source>constraints</source>
+        <translation>contraintes</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ConditionStyle.cpp" line="14" />
+        <source>contraction</source>
+        <translation>contraction</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ConditionStyle.cpp" line="15" />
+        <source>does not settle</source>
+        <translation>ne se stabilise pas</translation>
+    </message>
+</context>
+<context>
     <name>QApplication</name>
     <message>
         <location filename="../app/workbench.cpp" line="39" />
@@ -20,15 +53,20 @@
     <message>
         <location filename="../app/workbench.cpp" line="44" />
         <source>Show this flow tab (0-3).</source>
-        <translation type="unfinished" />
+        <translation>Afficher cet onglet du flux (0-3).</translation>
     </message>
     <message>
         <location filename="../app/workbench.cpp" line="45" />
-        <source>Show this results tab (0-4).</source>
-        <translation type="unfinished" />
+        <source>Show this results tab (0-5).</source>
+        <translation>Afficher cet onglet des résultats (0-5).</translation>
     </message>
     <message>
         <location filename="../app/workbench.cpp" line="46" />
+        <source>Compare these two studies of the project.</source>
+        <translation>Comparer ces deux études du projet.</translation>
+    </message>
+    <message>
+        <location filename="../app/workbench.cpp" line="47" />
         <source>Save a screenshot of the window and exit.</source>
         <translation>Enregistrer une capture de la fenêtre et quitter.</translation>
     </message>
@@ -36,50 +74,60 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="324" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="376" />
         <source>alpha</source>
-        <translation type="unfinished" />
+        <translation>alpha</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="327" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="379" />
         <source>(pi_i - lower) / (upper - lower)</source>
-        <translation type="unfinished" />
+        <translation>(pi_i - borne inf.) / (borne sup. - borne inf.)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="46" />
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="47" />
+        <source>%1 min %2 s</source>
+        <translation>%1 min %2 s</translation>
     </message>
 </context>
 <context>
     <name>mpct::gui::CandidateModel</name>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="54" />
+        <location filename="../widgets/CandidateModel.cpp" line="62" />
         <source>status</source>
         <translation>état</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="56" />
+        <location filename="../widgets/CandidateModel.cpp" line="64" />
         <source>cost</source>
         <translation>coût</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="58" />
+        <location filename="../widgets/CandidateModel.cpp" line="66" />
         <source>exclusion reason</source>
         <translation>motif d'exclusion</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="83" />
+        <location filename="../widgets/CandidateModel.cpp" line="91" />
         <source>admissible</source>
         <translation>admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="83" />
+        <location filename="../widgets/CandidateModel.cpp" line="91" />
         <source>excluded</source>
         <translation>exclu</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="83" />
+        <location filename="../widgets/CandidateModel.cpp" line="91" />
         <source>pending</source>
         <translation>en attente</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="144" />
+        <location filename="../widgets/CandidateModel.cpp" line="152" />
         <source>%1 in batch %2, scenario %3 (alpha %4)</source>
         <translation>%1 au lot %2, scénario %3 (alpha %4)</translation>
     </message>
@@ -136,17 +184,17 @@
     <message>
         <location filename="../widgets/ExportDialog.cpp" line="42" />
         <source>JSON (*.json)</source>
-        <translation type="unfinished" />
+        <translation>JSON (*.json)</translation>
     </message>
     <message>
         <location filename="../widgets/ExportDialog.cpp" line="43" />
         <source>C header (*.h)</source>
-        <translation type="unfinished" />
+        <translation>En-tête C (*.h)</translation>
     </message>
     <message>
         <location filename="../widgets/ExportDialog.cpp" line="44" />
         <source>CSV (*.csv)</source>
-        <translation type="unfinished" />
+        <translation>CSV (*.csv)</translation>
     </message>
     <message>
         <location filename="../widgets/ExportDialog.cpp" line="45" />
@@ -207,409 +255,442 @@
 <context>
     <name>mpct::gui::MainWindow</name>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="52" />
+        <location filename="../widgets/MainWindow.cpp" line="57" />
         <source>1 Problem</source>
         <translation>1 Problème</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="53" />
+        <location filename="../widgets/MainWindow.cpp" line="58" />
         <source>2 Search space</source>
         <translation>2 Espace de recherche</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="54" />
+        <location filename="../widgets/MainWindow.cpp" line="59" />
         <source>3 Study</source>
         <translation>3 Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="55" />
+        <location filename="../widgets/MainWindow.cpp" line="60" />
         <source>4 Results</source>
         <translation>4 Résultats</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="79" />
+        <location filename="../widgets/MainWindow.cpp" line="85" />
         <source>Study %1 interrupted; Study &gt; Resume continues it</source>
         <translation>Étude %1 interrompue ; Étude &gt; Reprendre la poursuit</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="80" />
+        <location filename="../widgets/MainWindow.cpp" line="86" />
         <source>Study %1 finished</source>
         <translation>Étude %1 terminée</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="85" />
+        <location filename="../widgets/MainWindow.cpp" line="91" />
         <source>Study failed</source>
         <translation>Échec de l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="86" />
+        <location filename="../widgets/MainWindow.cpp" line="92" />
         <source>
 
 Everything evaluated so far is in the project file; Study &gt; Resume continues.</source>
-        <translation type="unfinished" />
+        <translation>
+
+Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprendre poursuit.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="93" />
+        <location filename="../widgets/MainWindow.cpp" line="106" />
         <source>problem valid</source>
         <translation>problème valide</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="93" />
+        <location filename="../widgets/MainWindow.cpp" line="106" />
         <source>problem has errors</source>
         <translation>le problème contient des erreurs</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="116" />
+        <location filename="../widgets/MainWindow.cpp" line="132" />
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="117" />
+        <location filename="../widgets/MainWindow.cpp" line="133" />
         <source>&amp;New project</source>
         <translation>&amp;Nouveau projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="128" />
+        <location filename="../widgets/MainWindow.cpp" line="145" />
         <source>&amp;Open project...</source>
         <translation>&amp;Ouvrir un projet...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="130" />
-        <location filename="../widgets/MainWindow.cpp" line="297" />
-        <location filename="../widgets/MainWindow.cpp" line="311" />
+        <location filename="../widgets/MainWindow.cpp" line="147" />
+        <location filename="../widgets/MainWindow.cpp" line="358" />
+        <location filename="../widgets/MainWindow.cpp" line="372" />
         <source>Open project</source>
         <translation>Ouvrir un projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="130" />
-        <location filename="../widgets/MainWindow.cpp" line="150" />
-        <location filename="../widgets/MainWindow.cpp" line="167" />
+        <location filename="../widgets/MainWindow.cpp" line="147" />
+        <location filename="../widgets/MainWindow.cpp" line="165" />
+        <location filename="../widgets/MainWindow.cpp" line="175" />
         <source>MPC Tuner projects (*.mpcproj)</source>
         <translation>Projets MPC Tuner (*.mpcproj)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="135" />
+        <location filename="../widgets/MainWindow.cpp" line="152" />
         <source>Open problem &amp;document...</source>
         <translation>Ouvrir un &amp;document de problème...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="137" />
-        <location filename="../widgets/MainWindow.cpp" line="142" />
+        <location filename="../widgets/MainWindow.cpp" line="154" />
+        <location filename="../widgets/MainWindow.cpp" line="158" />
         <source>Open problem</source>
         <translation>Ouvrir un problème</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="137" />
+        <location filename="../widgets/MainWindow.cpp" line="154" />
         <source>Problem documents (*.toml)</source>
         <translation>Documents de problème (*.toml)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="142" />
         <source>Cannot read %1</source>
         <translation>Impossible de lire %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="145" />
+        <location filename="../widgets/MainWindow.cpp" line="160" />
         <source>Open &amp;recent</source>
         <translation>Projets &amp;récents</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="147" />
+        <location filename="../widgets/MainWindow.cpp" line="162" />
         <source>&amp;Save</source>
         <translation>&amp;Enregistrer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="149" />
-        <location filename="../widgets/MainWindow.cpp" line="161" />
-        <location filename="../widgets/MainWindow.cpp" line="363" />
+        <location filename="../widgets/MainWindow.cpp" line="164" />
+        <location filename="../widgets/MainWindow.cpp" line="427" />
+        <location filename="../widgets/MainWindow.cpp" line="451" />
         <source>Save project</source>
         <translation>Enregistrer le projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="159" />
-        <location filename="../widgets/MainWindow.cpp" line="369" />
+        <location filename="../widgets/MainWindow.cpp" line="434" />
+        <location filename="../widgets/MainWindow.cpp" line="448" />
         <source>Saved %1</source>
         <translation>%1 enregistré</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="165" />
+        <location filename="../widgets/MainWindow.cpp" line="173" />
         <source>Save project &amp;as...</source>
         <translation>Enregistrer le projet &amp;sous...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="166" />
+        <location filename="../widgets/MainWindow.cpp" line="54" />
+        <source>Studies</source>
+        <translation>Études</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="174" />
         <source>Save project as</source>
         <translation>Enregistrer le projet sous</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="172" />
+        <location filename="../widgets/MainWindow.cpp" line="180" />
         <source>&amp;Export...</source>
         <translation>E&amp;xporter...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="174" />
+        <location filename="../widgets/MainWindow.cpp" line="182" />
         <source>Export</source>
         <translation>Exporter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="174" />
+        <location filename="../widgets/MainWindow.cpp" line="182" />
         <source>Run or open a finished study first.</source>
         <translation>Lancez ou ouvrez d'abord une étude terminée.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="182" />
+        <location filename="../widgets/MainWindow.cpp" line="190" />
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="185" />
+        <location filename="../widgets/MainWindow.cpp" line="193" />
         <source>E&amp;xamples</source>
         <translation>E&amp;xemples</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="186" />
+        <location filename="../widgets/MainWindow.cpp" line="194" />
         <source>PVTOL aircraft (paper Sec. V)</source>
         <translation>Avion PVTOL (article, sect. V)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="187" />
+        <location filename="../widgets/MainWindow.cpp" line="195" />
         <source>CSTR reactor</source>
         <translation>Réacteur CSTR</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="189" />
+        <location filename="../widgets/MainWindow.cpp" line="197" />
         <source>&amp;Study</source>
         <translation>É&amp;tude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="190" />
+        <location filename="../widgets/MainWindow.cpp" line="198" />
         <source>&amp;Run</source>
         <translation>&amp;Lancer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="192" />
-        <location filename="../widgets/MainWindow.cpp" line="395" />
-        <location filename="../widgets/MainWindow.cpp" line="615" />
+        <location filename="../widgets/MainWindow.cpp" line="200" />
+        <location filename="../widgets/MainWindow.cpp" line="478" />
+        <location filename="../widgets/MainWindow.cpp" line="700" />
         <source>&amp;Pause</source>
         <translation>&amp;Pause</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="194" />
+        <location filename="../widgets/MainWindow.cpp" line="202" />
         <source>&amp;Cancel</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="196" />
+        <location filename="../widgets/MainWindow.cpp" line="204" />
         <source>Resume &amp;interrupted study</source>
         <translation>Reprendre l'étude &amp;interrompue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="200" />
+        <location filename="../widgets/MainWindow.cpp" line="209" />
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="202" />
+        <location filename="../widgets/MainWindow.cpp" line="211" />
         <source>System default</source>
         <translation>Langue du système</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="206" />
+        <location filename="../widgets/MainWindow.cpp" line="215" />
         <source>Language</source>
         <translation>Langue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="207" />
+        <location filename="../widgets/MainWindow.cpp" line="216" />
         <source>The language changes the next time the workbench starts.</source>
         <translation>La langue change au prochain démarrage de l'atelier.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="210" />
+        <location filename="../widgets/MainWindow.cpp" line="219" />
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="211" />
+        <location filename="../widgets/MainWindow.cpp" line="220" />
         <source>&amp;About</source>
         <translation>À &amp;propos</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="213" />
+        <location filename="../widgets/MainWindow.cpp" line="222" />
         <source>About MPC Tuner Workbench</source>
         <translation>À propos de MPC Tuner Workbench</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="214" />
+        <location filename="../widgets/MainWindow.cpp" line="223" />
         <source>&lt;b&gt;MPC Tuner Workbench&lt;/b&gt; %1&lt;p&gt;Chooses the implementation parameters of a nonlinear MPC controller (updating period, prediction precision, horizon, control parameterization, penalties, iteration limit) so that it is real-time feasible on a target device, keeps its constraints and contracts, certified over random scenarios.&lt;p&gt;Method: M. Alamir, &lt;i&gt;A real-time NMPC tuning package&lt;/i&gt; (the tractable sigma/alpha algorithm, Sec. III).</source>
-        <translation type="unfinished" />
+        <translation>&lt;b&gt;MPC Tuner Workbench&lt;/b&gt; %1&lt;p&gt;Choisit les paramètres d'implémentation d'un contrôleur MPC non linéaire (période de mise à jour, précision de prédiction, horizon, paramétrisation de la commande, pénalités, limite d'itérations) pour qu'il tienne le temps réel sur une cible, respecte ses contraintes et se contracte, certifié sur des scénarios aléatoires.&lt;p&gt;Méthode : M. Alamir, &lt;i&gt;A real-time NMPC tuning package&lt;/i&gt; (l'algorithme sigma/alpha, sect. III).</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="222" />
+        <location filename="../widgets/MainWindow.cpp" line="231" />
         <source>Study</source>
         <translation>Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="260" />
+        <location filename="../widgets/MainWindow.cpp" line="266" />
+        <source>the problem has errors</source>
+        <translation>le problème contient des erreurs</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="268" />
+        <source>Run the study (F5)</source>
+        <translation>Lancer l'étude (F5)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="268" />
+        <location filename="../widgets/MainWindow.cpp" line="270" />
+        <source>Run is disabled: %1</source>
+        <translation>Lancement impossible : %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="296" />
         <source>(no project)</source>
         <translation>(pas de projet)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="261" />
+        <location filename="../widgets/MainWindow.cpp" line="297" />
         <source>%1 - MPC Tuner Workbench</source>
         <translation>%1 - MPC Tuner Workbench</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="295" />
+        <location filename="../widgets/MainWindow.cpp" line="333" />
+        <source>Untitled projects with studies from earlier sessions: %1 (File &gt; Open recent)</source>
+        <translation>Projets sans nom contenant des études de sessions précédentes : %1 (Fichier &gt; Projets récents)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="356" />
         <source>Opened read-only: %1</source>
         <translation>Ouvert en lecture seule : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="342" />
+        <location filename="../widgets/MainWindow.cpp" line="404" />
         <source>Show study</source>
-        <translation type="unfinished" />
+        <translation>Afficher l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="406" />
+        <location filename="../widgets/MainWindow.cpp" line="489" />
         <source>%1: wait for the running job (%2) to finish, or cancel it</source>
         <translation>%1 : attendez la fin de la tâche en cours (%2), ou annulez-la</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="467" />
-        <location filename="../widgets/MainWindow.cpp" line="471" />
+        <location filename="../widgets/MainWindow.cpp" line="552" />
+        <location filename="../widgets/MainWindow.cpp" line="556" />
         <source>Calibrate</source>
         <translation>Étalonner</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="481" />
+        <location filename="../widgets/MainWindow.cpp" line="566" />
         <source>Calibrating this machine (%1 solver)</source>
         <translation>Étalonnage de cette machine (solveur %1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="486" />
+        <location filename="../widgets/MainWindow.cpp" line="571" />
         <source>This machine has no profile for this problem yet: calibrating it first (once; it is cached), then the study runs</source>
         <translation>Cette machine n'a pas encore de profil pour ce problème : étalonnage d'abord (une fois ; il est mis en cache), puis l'étude démarre</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="488" />
+        <location filename="../widgets/MainWindow.cpp" line="573" />
         <source>Calibrating this machine...</source>
         <translation>Étalonnage de cette machine...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="505" />
+        <location filename="../widgets/MainWindow.cpp" line="590" />
         <source>Calibration cancelled</source>
         <translation>Étalonnage annulé</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="505" />
+        <location filename="../widgets/MainWindow.cpp" line="590" />
         <source>Calibration failed: %1</source>
         <translation>Échec de l'étalonnage : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="513" />
+        <location filename="../widgets/MainWindow.cpp" line="598" />
         <source>This machine's %1 profile: worst solve predicted within %2 % (p95), margin %3; %4</source>
         <translation>Profil %1 de cette machine : pire résolution prédite à %2 % près (p95), marge %3 ; %4</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="518" />
+        <location filename="../widgets/MainWindow.cpp" line="603" />
         <source>not cached</source>
         <translation>non mis en cache</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="519" />
+        <location filename="../widgets/MainWindow.cpp" line="604" />
         <source>cached in %1</source>
         <translation>en cache dans %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="556" />
-        <location filename="../widgets/MainWindow.cpp" line="567" />
-        <location filename="../widgets/MainWindow.cpp" line="577" />
+        <location filename="../widgets/MainWindow.cpp" line="641" />
+        <location filename="../widgets/MainWindow.cpp" line="652" />
+        <location filename="../widgets/MainWindow.cpp" line="662" />
         <source>Re-certify</source>
         <translation>Recertifier</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="567" />
+        <location filename="../widgets/MainWindow.cpp" line="652" />
         <source>The study modelled its device; this machine has no profile for the fast solver yet: calibrate it first (Study &gt; Target device &gt; Calibrate).</source>
         <translation>L'étude modélisait son matériel ; cette machine n'a pas encore de profil pour le solveur rapide : étalonnez-la d'abord (Étude &gt; Matériel cible &gt; Étalonner).</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="616" />
+        <location filename="../widgets/MainWindow.cpp" line="701" />
         <source>running</source>
         <translation>en cours</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="651" />
+        <location filename="../widgets/MainWindow.cpp" line="738" />
         <source>Simulating candidate %1</source>
         <translation>Simulation du candidat %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="667" />
+        <location filename="../widgets/MainWindow.cpp" line="757" />
+        <location filename="../widgets/MainWindow.cpp" line="771" />
         <source>Quit</source>
         <translation>Quitter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="668" />
+        <location filename="../widgets/MainWindow.cpp" line="757" />
+        <source>The problem has changes that are not in the project. Save them first?</source>
+        <translation>Le problème a des modifications absentes du projet. Les enregistrer d'abord ?</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="772" />
         <source>%1 is running. Cancel it and quit? (Everything finished is in the project file; a study resumes.)</source>
         <translation>%1 est en cours. L'annuler et quitter ? (Tout ce qui est terminé est dans le fichier de projet ; une étude reprend.)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="398" />
+        <location filename="../widgets/MainWindow.cpp" line="481" />
         <source>idle</source>
         <translation>inactif</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="412" />
-        <location filename="../widgets/MainWindow.cpp" line="417" />
-        <location filename="../widgets/MainWindow.cpp" line="425" />
-        <location filename="../widgets/MainWindow.cpp" line="449" />
+        <location filename="../widgets/MainWindow.cpp" line="495" />
+        <location filename="../widgets/MainWindow.cpp" line="500" />
+        <location filename="../widgets/MainWindow.cpp" line="508" />
+        <location filename="../widgets/MainWindow.cpp" line="534" />
         <source>Run study</source>
         <translation>Lancer l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="417" />
-        <location filename="../widgets/MainWindow.cpp" line="471" />
+        <location filename="../widgets/MainWindow.cpp" line="500" />
+        <location filename="../widgets/MainWindow.cpp" line="556" />
         <source>The problem has errors; they are listed under the editor.</source>
         <translation>Le problème contient des erreurs ; elles sont listées sous l'éditeur.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="530" />
-        <location filename="../widgets/MainWindow.cpp" line="545" />
-        <location filename="../widgets/MainWindow.cpp" line="547" />
+        <location filename="../widgets/MainWindow.cpp" line="615" />
+        <location filename="../widgets/MainWindow.cpp" line="630" />
+        <location filename="../widgets/MainWindow.cpp" line="632" />
         <source>Resume study</source>
         <translation>Reprendre l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="596" />
+        <location filename="../widgets/MainWindow.cpp" line="681" />
         <source>This study may run up to %1 closed loops (%2 candidates, %3 x %4 scenarios), hours to days of computing. Run it?</source>
-        <translation type="unfinished" />
+        <translation>Cette étude peut simuler jusqu'à %1 boucles fermées (%2 candidats, %3 x %4 scénarios), des heures à des jours de calcul. La lancer ?</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="603" />
+        <location filename="../widgets/MainWindow.cpp" line="688" />
         <source> (not run)</source>
         <translation> (non exécutée)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="619" />
+        <location filename="../widgets/MainWindow.cpp" line="705" />
         <source>Res&amp;ume</source>
         <translation>Rep&amp;rendre</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="620" />
+        <location filename="../widgets/MainWindow.cpp" line="706" />
         <source>paused</source>
         <translation>en pause</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="629" />
-        <location filename="../widgets/MainWindow.cpp" line="646" />
+        <location filename="../widgets/MainWindow.cpp" line="716" />
+        <location filename="../widgets/MainWindow.cpp" line="733" />
         <source>Simulate</source>
         <translation>Simuler</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="650" />
+        <location filename="../widgets/MainWindow.cpp" line="737" />
         <source>Simulating candidate %1 on %2 scenarios...</source>
         <translation>Simulation du candidat %1 sur %2 scénarios...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="496" />
+        <location filename="../widgets/MainWindow.cpp" line="581" />
         <source>Candidate %1 simulated</source>
         <translation>Candidat %1 simulé</translation>
     </message>
@@ -617,17 +698,21 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
 <context>
     <name>mpct::gui::ParallelCoordinates</name>
     <message>
-        <location filename="../widgets/ParallelCoordinates.cpp" line="46" />
         <source>pi of every candidate (green admissible; excluded: orange real-time, red constraints, purple contraction, grey failure). Drag along an axis to filter the table</source>
         <translation>pi de chaque candidat (vert admissible ; exclus : orange temps réel, rouge contraintes, violet contraction, gris échec). Glisser le long d'un axe pour filtrer le tableau</translation>
     </message>
     <message>
-        <location filename="../widgets/ParallelCoordinates.cpp" line="135" />
+        <location filename="../widgets/ParallelCoordinates.cpp" line="39" />
+        <source>pi of every candidate (green admissible; excluded: orange real-time, red constraints, purple contraction, blue does not settle, grey failure). Drag along an axis to filter the table</source>
+        <translation>pi de chaque candidat (vert admissible ; exclus : orange temps réel, rouge contraintes, violet contraction, bleu ne se stabilise pas, gris échec). Faites glisser le long d'un axe pour filtrer le tableau</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ParallelCoordinates.cpp" line="129" />
         <source>lower bound 0, upper bound 1 (penalties on a log scale)</source>
         <translation>borne inférieure 0, borne supérieure 1 (pénalités en échelle log)</translation>
     </message>
     <message>
-        <location filename="../widgets/ParallelCoordinates.cpp" line="167" />
+        <location filename="../widgets/ParallelCoordinates.cpp" line="161" />
         <source>brush</source>
         <translation>sélection</translation>
     </message>
@@ -635,17 +720,17 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
 <context>
     <name>mpct::gui::ProblemEditor</name>
     <message>
-        <location filename="../widgets/ProblemEditor.cpp" line="72" />
+        <location filename="../widgets/ProblemEditor.cpp" line="77" />
         <source>line %1, column %2: %3</source>
         <translation>ligne %1, colonne %2 : %3</translation>
     </message>
     <message>
-        <location filename="../widgets/ProblemEditor.cpp" line="98" />
+        <location filename="../widgets/ProblemEditor.cpp" line="103" />
         <source>Valid: nx = %1, nu = %2, np = %3, nq = %4, nc = %5</source>
         <translation>Valide : nx = %1, nu = %2, np = %3, nq = %4, nc = %5</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/ProblemEditor.cpp" line="105" />
+        <location filename="../widgets/ProblemEditor.cpp" line="110" />
         <source>%n error(s)</source>
         <translation>
             <numerusform>%n erreur</numerusform><numerusform>%n erreurs</numerusform></translation>
@@ -654,53 +739,53 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
 <context>
     <name>mpct::gui::ResultsPanel</name>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="135" />
+        <location filename="../widgets/ResultsPanel.cpp" line="138" />
         <source>No study yet: set up the problem and the search space, then Study &gt; Run.</source>
         <translation>Pas encore d'étude : préparez le problème et l'espace de recherche, puis Étude &gt; Lancer.</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="141" />
+        <location filename="../widgets/ResultsPanel.cpp" line="150" />
         <source>%v / %m</source>
-        <translation type="unfinished" />
+        <translation>%v / %m</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="144" />
+        <location filename="../widgets/ResultsPanel.cpp" line="153" />
         <source>Excluded configurations vs batch</source>
         <translation>Configurations exclues par lot</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="146" />
+        <location filename="../widgets/ResultsPanel.cpp" line="155" />
         <source>Why, per batch</source>
         <translation>Pourquoi, par lot</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="153" />
+        <location filename="../widgets/ResultsPanel.cpp" line="162" />
         <source>Exclusions</source>
         <translation>Exclusions</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="175" />
+        <location filename="../widgets/ResultsPanel.cpp" line="184" />
         <source>all candidates</source>
         <translation>tous les candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="176" />
-        <location filename="../widgets/ResultsPanel.cpp" line="535" />
+        <location filename="../widgets/ResultsPanel.cpp" line="185" />
+        <location filename="../widgets/ResultsPanel.cpp" line="606" />
         <source>admissible</source>
         <translation>admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="177" />
+        <location filename="../widgets/ResultsPanel.cpp" line="186" />
         <source>excluded</source>
         <translation>exclu</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="183" />
+        <location filename="../widgets/ResultsPanel.cpp" line="192" />
         <source>Show</source>
         <translation>Afficher</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="188" />
+        <location filename="../widgets/ResultsPanel.cpp" line="197" />
         <source>Candidates</source>
         <translation>Candidats</translation>
     </message>
@@ -709,47 +794,47 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
         <translation type="vanished">Coût en fonction de la pire marge temps réel C_RT (réglages admissibles ; cliquer pour choisir)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="190" />
+        <location filename="../widgets/ResultsPanel.cpp" line="199" />
         <source>Cost vs computational load (admissible settings; click to select, then Export)</source>
         <translation>Coût en fonction de la charge de calcul (réglages admissibles ; cliquer pour choisir, puis Exporter)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="191" />
+        <location filename="../widgets/ResultsPanel.cpp" line="200" />
         <source>Trade-off</source>
         <translation>Compromis</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="195" />
+        <location filename="../widgets/ResultsPanel.cpp" line="204" />
         <source>States (dashed: set-points)</source>
         <translation>États (tirets : consignes)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="195" />
+        <location filename="../widgets/ResultsPanel.cpp" line="204" />
         <source>Controls (dashed: saturation)</source>
         <translation>Commandes (tirets : saturations)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="196" />
+        <location filename="../widgets/ResultsPanel.cpp" line="205" />
         <source>Constraint violation (dashed: c_max)</source>
         <translation>Violation des contraintes (tirets : c_max)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="196" />
+        <location filename="../widgets/ResultsPanel.cpp" line="205" />
         <source>Solver time per update (dashed: budget)</source>
         <translation>Temps de calcul par mise à jour (tirets : budget)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="197" />
+        <location filename="../widgets/ResultsPanel.cpp" line="206" />
         <source>Open-loop cost J_ol(k)</source>
         <translation>Coût en boucle ouverte J_ol(k)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="206" />
+        <location filename="../widgets/ResultsPanel.cpp" line="215" />
         <source>Simulate this candidate</source>
         <translation>Simuler ce candidat</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="209" />
+        <location filename="../widgets/ResultsPanel.cpp" line="218" />
         <source>Runs the selected setting in closed loop on the scenarios of A0 and stores the trajectories</source>
         <translation>Simule le réglage choisi en boucle fermée sur les scénarios de A0 et enregistre les trajectoires</translation>
     </message>
@@ -758,123 +843,162 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
         <translation>Scénarios (en choisir plusieurs pour superposer)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="215" />
+        <location filename="../widgets/ResultsPanel.cpp" line="224" />
         <source>Follow the run</source>
         <translation>Suivre le calcul</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="217" />
+        <location filename="../widgets/ResultsPanel.cpp" line="226" />
         <source>While a study runs, show a closed loop it has just simulated (4 times a second; studies in worker processes, Ipopt with several jobs, show none)</source>
         <translation>Pendant une étude, montrer une boucle fermée qu'elle vient de simuler (4 fois par seconde ; les études en processus séparés, Ipopt avec plusieurs tâches, n'en montrent pas)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="225" />
+        <location filename="../widgets/ResultsPanel.cpp" line="234" />
         <source>Scenarios (select several to overlay; Ctrl+click candidates in the table to compare them)</source>
         <translation>Scénarios (en choisir plusieurs pour les superposer ; Ctrl+clic sur des candidats du tableau pour les comparer)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="234" />
+        <location filename="../widgets/ResultsPanel.cpp" line="243" />
         <source>Trajectories</source>
         <translation>Trajectoires</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="240" />
+        <location filename="../widgets/ResultsPanel.cpp" line="249" />
         <source>Parallel coordinates</source>
         <translation>Coordonnées parallèles</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="302" />
+        <location filename="../widgets/ResultsPanel.cpp" line="312" />
         <source>The closed loops of candidate %1 cannot be shown: %2</source>
-        <translation type="unfinished" />
+        <translation>Les boucles fermées du candidat %1 ne peuvent pas être affichées : %2</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="316" />
+        <location filename="../widgets/ResultsPanel.cpp" line="326" />
         <source>batch %1, scenario %2</source>
         <translation>lot %1, scénario %2</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="356" />
+        <location filename="../widgets/ResultsPanel.cpp" line="368" />
         <source>live: batch %1, scenario %2</source>
         <translation>en direct : lot %1, scénario %2</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="376" />
+        <location filename="../widgets/ResultsPanel.cpp" line="390" />
+        <location filename="../widgets/ResultsPanel.cpp" line="499" />
         <source>Running: phase 1 (dichotomy on A0)...</source>
         <translation>En cours : phase 1 (dichotomie sur A0)...</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="407" />
+        <location filename="../widgets/ResultsPanel.cpp" line="421" />
         <source>Study %1: %2 admissible of %3 candidates</source>
         <translation>Étude %1 : %2 admissibles sur %3 candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="409" />
+        <location filename="../widgets/ResultsPanel.cpp" line="423" />
         <source>, 1 distinct setting</source>
         <translation>, 1 réglage distinct</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="409" />
+        <location filename="../widgets/ResultsPanel.cpp" line="423" />
         <source>, %1 distinct settings</source>
         <translation>, %1 réglages distincts</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="411" />
+        <location filename="../widgets/ResultsPanel.cpp" line="425" />
+        <source> - the cost / load front (Study tab, alpha search) also tries cheaper settings</source>
+        <translation> - le front coût / charge (onglet Étude, recherche d'alpha) essaie aussi des réglages moins coûteux</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="428" />
         <source> - they reached alpha = 1, the same setting for all, and it failed: on the Study tab, let phase 1 look for the largest admissible alpha</source>
         <translation> - ils ont atteint alpha = 1, le même réglage pour tous, et il a échoué : dans l'onglet Étude, faites chercher à la phase 1 le plus grand alpha admissible</translation>
     </message>
     <message>
         <location filename="../widgets/ResultsPanel.cpp" line="435" />
+        <source>in phase 1 (the dichotomy on A0)</source>
+        <translation>en phase 1 (la dichotomie sur A0)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="436" />
+        <source>after batch %1 of %2</source>
+        <translation>après le lot %1 sur %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="437" />
+        <source>Study %1, %2 %3: %4 surviving so far (their costs over the batches they passed), %5 excluded, of %6 candidates; %7 evaluations stored. Resume continues from there without running them again.</source>
+        <translation>Étude %1, %2 %3 : %4 encore en lice (leur coût sur les lots réussis), %5 exclus, sur %6 candidats ; %7 évaluations enregistrées. Reprendre continue à partir de là sans les refaire.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="441" />
+        <source>not finished (running, or stopped without a word)</source>
+        <translation>non terminée (en cours, ou arrêtée sans prévenir)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="443" />
+        <source>interrupted</source>
+        <translation>interrompue</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="455" />
+        <source>Certificate: %1</source>
+        <translation>Certificat : %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="479" />
         <source>, about %1 s left</source>
         <translation>, environ %1 s restantes</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="436" />
+        <location filename="../widgets/ResultsPanel.cpp" line="480" />
+        <source>Paused</source>
+        <translation>En pause</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="480" />
+        <source>Running</source>
+        <translation>En cours</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="481" />
+        <source>%1: phase %2, batch %3/%4, %5 evaluations, %6 excluded, %7 s elapsed%8</source>
+        <translation>%1 : phase %2, lot %3/%4, %5 évaluations, %6 exclus, %7 s écoulées%8</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="498" />
+        <source>Paused: phase 1 (dichotomy on A0)</source>
+        <translation>En pause : phase 1 (dichotomie sur A0)</translation>
+    </message>
+    <message>
         <source>Running: phase %1, batch %2/%3, %4 evaluations, %5 excluded, %6 s elapsed%7</source>
         <translation>En cours : phase %1, lot %2/%3, %4 évaluations, %5 exclus, %6 s écoulées%7</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="458" />
         <location filename="../widgets/ResultsPanel.cpp" line="514" />
+        <location filename="../widgets/ResultsPanel.cpp" line="574" />
         <source>batch</source>
         <translation>lot</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="458" />
+        <location filename="../widgets/ResultsPanel.cpp" line="514" />
         <source>excluded configurations</source>
         <translation>configurations exclues</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="486" />
-        <source>real-time</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="486" />
-        <source>constraints</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="486" />
-        <source>contraction</source>
-        <translation type="unfinished" />
-    </message>
-    <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="486" />
         <source>numerical failure</source>
         <translation>échec numérique</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="517" />
+        <location filename="../widgets/ResultsPanel.cpp" line="577" />
         <source>excluded in the batch</source>
         <translation>exclus dans le lot</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="538" />
+        <location filename="../widgets/ResultsPanel.cpp" line="609" />
         <source>certified front</source>
         <translation>front certifié</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="558" />
+        <location filename="../widgets/ResultsPanel.cpp" line="629" />
         <source>load: worst solve time / budget (1 = the whole budget)</source>
         <translation>charge : pire temps de résolution / budget (1 = tout le budget)</translation>
     </message>
@@ -883,208 +1007,404 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
         <translation type="vanished">pire C_RT (négatif : marge restante)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="559" />
+        <location filename="../widgets/ResultsPanel.cpp" line="630" />
         <source>cost</source>
         <translation>coût</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="650" />
+        <location filename="../widgets/ResultsPanel.cpp" line="721" />
         <source>violation</source>
         <translation>violation</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="656" />
+        <location filename="../widgets/ResultsPanel.cpp" line="735" />
+        <source>settled</source>
+        <translation>stabilisé</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="746" />
         <source>t_solver [ms]</source>
-        <translation type="unfinished" />
+        <translation>t_solveur [ms]</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="659" />
-        <location filename="../widgets/ResultsPanel.cpp" line="706" />
+        <location filename="../widgets/ResultsPanel.cpp" line="749" />
+        <location filename="../widgets/ResultsPanel.cpp" line="796" />
         <source>J_ol</source>
-        <translation type="unfinished" />
+        <translation>J_ol</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="667" />
+        <location filename="../widgets/ResultsPanel.cpp" line="757" />
         <source>modelled</source>
         <translation>modélisé</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="669" />
+        <location filename="../widgets/ResultsPanel.cpp" line="759" />
         <source>measured</source>
         <translation>mesuré</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="694" />
+        <location filename="../widgets/ResultsPanel.cpp" line="784" />
         <source>min</source>
-        <translation type="unfinished" />
+        <translation>min</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="695" />
+        <location filename="../widgets/ResultsPanel.cpp" line="785" />
         <source>max</source>
-        <translation type="unfinished" />
+        <translation>max</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="699" />
+        <location filename="../widgets/ResultsPanel.cpp" line="789" />
         <source>c_max</source>
-        <translation type="unfinished" />
+        <translation>c_max</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="700" />
+        <location filename="../widgets/ResultsPanel.cpp" line="790" />
         <source>budget dev_acc*tau_u</source>
         <translation>budget dev_acc*tau_u</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="702" />
-        <location filename="../widgets/ResultsPanel.cpp" line="703" />
-        <location filename="../widgets/ResultsPanel.cpp" line="704" />
-        <location filename="../widgets/ResultsPanel.cpp" line="705" />
-        <location filename="../widgets/ResultsPanel.cpp" line="706" />
+        <location filename="../widgets/ResultsPanel.cpp" line="792" />
+        <location filename="../widgets/ResultsPanel.cpp" line="793" />
+        <location filename="../widgets/ResultsPanel.cpp" line="794" />
+        <location filename="../widgets/ResultsPanel.cpp" line="795" />
+        <location filename="../widgets/ResultsPanel.cpp" line="796" />
         <source>t [s]</source>
-        <translation type="unfinished" />
+        <translation>t [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="702" />
+        <location filename="../widgets/ResultsPanel.cpp" line="792" />
         <source>x</source>
-        <translation type="unfinished" />
+        <translation>x</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="703" />
+        <location filename="../widgets/ResultsPanel.cpp" line="793" />
         <source>u</source>
-        <translation type="unfinished" />
+        <translation>u</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="704" />
+        <location filename="../widgets/ResultsPanel.cpp" line="794" />
         <source>max_i max(0, c_i)</source>
-        <translation type="unfinished" />
+        <translation>max_i max(0, c_i)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="705" />
+        <location filename="../widgets/ResultsPanel.cpp" line="795" />
         <source>ms</source>
-        <translation type="unfinished" />
+        <translation>ms</translation>
     </message>
 </context>
 <context>
     <name>mpct::gui::SearchSpacePanel</name>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="137" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="139" />
         <source>Component</source>
         <translation>Composante</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="138" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="140" />
         <source>Lower bound</source>
         <translation>Borne inférieure</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="139" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="141" />
         <source>Upper bound</source>
         <translation>Borne supérieure</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="140" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="142" />
         <source>Shape sigma</source>
         <translation>Forme sigma</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="141" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="143" />
         <source>Lower / upper bound</source>
         <translation>Borne inférieure / supérieure</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="142" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="144" />
         <source>Shape</source>
         <translation>Forme</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="144" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="146" />
         <source>kappa (updating period / tau)</source>
         <translation>kappa (période de mise à jour / tau)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="144" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="146" />
         <source>mu_d (prediction precision)</source>
         <translation>mu_d (précision de prédiction)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="144" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="146" />
         <source>N_pred (horizon)</source>
         <translation>N_pred (horizon)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="145" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="147" />
         <source>n_ctr (control instants)</source>
         <translation>n_ctr (instants de commande)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="145" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="147" />
         <source>rho_f (terminal weight)</source>
         <translation>rho_f (poids terminal)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="145" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="147" />
         <source>rho_cstr (constraint weight)</source>
         <translation>rho_cstr (poids des contraintes)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="146" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="148" />
         <source>max_iter (solver iterations)</source>
         <translation>max_iter (itérations du solveur)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="168" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="170" />
         <source>n_ctr rises from n_ctr_min to N_pred(alpha)</source>
         <translation>n_ctr croît de n_ctr_min à N_pred(alpha)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="181" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="183" />
         <source>sigma &gt; 0: pi rises slowly then fast (alpha^sigma); sigma &lt; 0: fast then slowly</source>
-        <translation type="unfinished" />
+        <translation>sigma &gt; 0 : pi monte lentement puis vite (alpha^sigma) ; sigma &lt; 0 : vite puis lentement</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="207" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="209" />
         <source>Interpolate rho_f and rho_cstr on a log scale</source>
         <translation>Interpoler rho_f et rho_cstr en échelle logarithmique</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="209" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="211" />
         <source>sigma_max</source>
-        <translation type="unfinished" />
+        <translation>sigma_max</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="230" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="232" />
+        <source>Reset bounds</source>
+        <translation>Réinitialiser les bornes</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="234" />
+        <source>The bounds and shapes of the defaults (the Recommended preset)</source>
+        <translation>Les bornes et les formes par défaut (le préréglage Recommandé)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="237" />
         <source>Sample candidates</source>
         <translation>Tirer des candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="232" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="239" />
         <source>Show shapes</source>
         <translation>Afficher les formes</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="233" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="240" />
         <source>Curves of</source>
         <translation>Courbes de</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="235" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="242" />
         <source>sampled candidates for</source>
         <translation>candidats tirés pour</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="244" />
-        <location filename="../widgets/SearchSpacePanel.cpp" line="361" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="251" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="414" />
         <source>pi_i(alpha), each normalised to its range</source>
         <translation>pi_i(alpha), chacune normalisée sur son intervalle</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="249" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="256" />
         <source>Bounds and shapes</source>
         <translation>Bornes et formes</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="386" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="335" />
+        <source>%1: the lower bound %2 is above the upper bound %3</source>
+        <translation>%1 : la borne inférieure %2 dépasse la borne supérieure %3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="340" />
+        <source>%1: a log scale needs a positive lower bound</source>
+        <translation>%1 : une échelle logarithmique exige une borne inférieure positive</translation>
+    </message>
+    <message>
+        <location filename="../widgets/SearchSpacePanel.cpp" line="439" />
         <source>%1(alpha) for %2 sampled candidates</source>
         <translation>%1(alpha) pour %2 candidats tirés</translation>
+    </message>
+</context>
+<context>
+    <name>mpct::gui::StudiesPanel</name>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="74" />
+        <source>Study</source>
+        <translation>Étude</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="74" />
+        <source>Started (UTC)</source>
+        <translation>Début (UTC)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="74" />
+        <source>Problem</source>
+        <translation>Problème</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="75" />
+        <source>Differs from the defaults</source>
+        <translation>Diffère des valeurs par défaut</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="75" />
+        <source>Status</source>
+        <translation>État</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="75" />
+        <source>Certified</source>
+        <translation>Certifiés</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="75" />
+        <source>Distinct</source>
+        <translation>Distincts</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="76" />
+        <source>Time</source>
+        <translation>Durée</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="77" />
+        <source>Settings that passed every scenario (so far, for a study that did not finish)</source>
+        <translation>Réglages qui ont réussi tous les scénarios (jusqu'ici, pour une étude non terminée)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="79" />
+        <source>Distinct settings among them (several candidates can reach one setting)</source>
+        <translation>Réglages distincts parmi eux (plusieurs candidats peuvent aboutir au même réglage)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="81" />
+        <source>Wall time over all the sessions that ran it</source>
+        <translation>Temps écoulé sur toutes les sessions qui l'ont exécutée</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="89" />
+        <source>Compare the two selected</source>
+        <translation>Comparer les deux sélectionnées</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="92" />
+        <source>Select two studies (Ctrl+click) to overlay their fronts and exclusion curves</source>
+        <translation>Sélectionnez deux études (Ctrl+clic) pour superposer leurs fronts et leurs courbes d'exclusion</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="100" />
+        <source>Certified fronts</source>
+        <translation>Fronts certifiés</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="102" />
+        <source>Excluded after each batch</source>
+        <translation>Exclus après chaque lot</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="110" />
+        <location filename="../widgets/StudiesPanel.cpp" line="132" />
+        <source>Select two studies and press Compare.</source>
+        <translation>Sélectionnez deux études et appuyez sur Comparer.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="116" />
+        <source>Click a study to show it; select two to compare them.</source>
+        <translation>Cliquez sur une étude pour l'afficher ; sélectionnez-en deux pour les comparer.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="160" />
+        <source>finished</source>
+        <translation>terminée</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="161" />
+        <source>interrupted</source>
+        <translation>interrompue</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="162" />
+        <source>running or stopped</source>
+        <translation>en cours ou arrêtée</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="165" />
+        <source>(cannot be read)</source>
+        <translation>(illisible)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="175" />
+        <source>(the defaults)</source>
+        <translation>(les valeurs par défaut)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="177" />
+        <source> (+%1 more)</source>
+        <translation> (+%1 autres)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="181" />
+        <source>%1 so far</source>
+        <translation>%1 jusqu'ici</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="225" />
+        <source>study %1</source>
+        <translation>étude %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="234" />
+        <source>%1, its settings</source>
+        <translation>%1, ses réglages</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="262" />
+        <source>load: worst solve time / budget</source>
+        <translation>charge : pire temps de résolution / budget</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="263" />
+        <source>mean closed-loop cost</source>
+        <translation>coût moyen en boucle fermée</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="276" />
+        <source>batch</source>
+        <translation>lot</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="284" />
+        <source>excluded [% of candidates]</source>
+        <translation>exclus [% des candidats]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="298" />
+        <source>problem: %1 / %2 (other texts)</source>
+        <translation>problème : %1 / %2 (textes différents)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="301" />
+        <source>Studies %1 / %2: the same options and problem.</source>
+        <translation>Études %1 / %2 : mêmes options et même problème.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="302" />
+        <source>Studies %1 / %2 differ in:
+%3</source>
+        <translation>Les études %1 / %2 diffèrent par :
+%3</translation>
     </message>
 </context>
 <context>
@@ -1175,11 +1495,26 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
     </message>
     <message>
         <location filename="../widgets/StudyPanel.cpp" line="88" />
+        <source>until it settles (long run)</source>
+        <translation>jusqu'à stabilisation (long terme)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="89" />
+        <source>one window T (as in the paper)</source>
+        <translation>une fenêtre T (comme dans l'article)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="91" />
+        <source>How long each closed loop runs and what it must show. Long run: until it settles as the problem's [settle] section says (by its T_max), its open-loop cost contracting by gamma over every window T until then; the cost ranks the whole loop. The paper's: one window T, J_ol(m) &lt;= gamma J_ol(1), the cost over [0, T]; a setting that passes may diverge later.</source>
+        <translation>Durée de chaque boucle fermée et ce qu'elle doit montrer. Long terme : jusqu'à stabilisation selon la section [settle] du problème (avant son T_max), le coût en boucle ouverte se contractant de gamma sur chaque fenêtre T jusque-là ; le coût classe toute la boucle. Celui de l'article : une fenêtre T, J_ol(m) &lt;= gamma J_ol(1), le coût sur [0, T] ; un réglage qui réussit peut diverger ensuite.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="97" />
         <source>this machine, its profile (calibrated once, then cached)</source>
         <translation>cette machine, son profil (étalonné une fois, puis en cache)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="89" />
+        <location filename="../widgets/StudyPanel.cpp" line="98" />
         <source>this machine, timed by the clock</source>
         <translation>cette machine, chronométrée par l'horloge</translation>
     </message>
@@ -1188,228 +1523,241 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
         <translation type="vanished">Un profil de cible (mpctuner calibrate) modélise les temps de résolution d'une cible : les verdicts sont alors les mêmes sur toute machine et sous toute charge, et dev_acc est relatif à cette cible.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="90" />
+        <location filename="../widgets/StudyPanel.cpp" line="99" />
         <source>A device profile (mpctuner calibrate) models the solve times of a device: the verdicts are then the same on every machine and under any load, and dev_acc is relative to that device. By default this machine's own profile, measured once per problem and solver, as the command line does.</source>
         <translation>Un profil de matériel (mpctuner calibrate) modélise les temps de résolution d'un matériel : les verdicts sont alors les mêmes sur toute machine et sous toute charge, et dev_acc est relatif à ce matériel. Par défaut, le profil de cette machine, mesuré une fois par problème et par solveur, comme en ligne de commande.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="94" />
+        <location filename="../widgets/StudyPanel.cpp" line="103" />
         <source>Calibrate this machine</source>
         <translation>Étalonner cette machine</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="96" />
+        <location filename="../widgets/StudyPanel.cpp" line="105" />
         <source>Measure this machine running this problem's solver path (a job with progress; the profile is cached and selected)</source>
         <translation>Mesurer cette machine sur le chemin de résolution de ce problème (une tâche avec progression ; le profil est mis en cache et choisi)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="99" />
+        <location filename="../widgets/StudyPanel.cpp" line="108" />
         <source>Load profile...</source>
         <translation>Charger un profil...</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="104" />
-        <location filename="../widgets/StudyPanel.cpp" line="110" />
+        <location filename="../widgets/StudyPanel.cpp" line="113" />
+        <location filename="../widgets/StudyPanel.cpp" line="119" />
         <source>Device profile</source>
         <translation>Profil de cible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="105" />
+        <location filename="../widgets/StudyPanel.cpp" line="114" />
         <source>Device profiles (*.toml);;All files (*)</source>
         <translation>Profils de cible (*.toml);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="120" />
+        <location filename="../widgets/StudyPanel.cpp" line="129" />
         <source>Worker processes for Ipopt (it cannot run in two threads of one process), threads for the fast solver</source>
         <translation>Processus de calcul pour Ipopt (il ne peut pas tourner dans deux fils d'un processus), fils pour le solveur rapide</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="123" />
+        <location filename="../widgets/StudyPanel.cpp" line="132" />
         <source>Recommended</source>
         <translation>Recommandé</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="125" />
         <source>The fast solver and the admissible alpha search: on PVTOL about a minute for the paper-scale study, with useful settings (the command line's defaults)</source>
         <translation>Le solveur rapide et la recherche d'alpha admissible : sur le PVTOL environ une minute pour l'étude à l'échelle de l'article, avec des réglages utiles (les valeurs par défaut de la ligne de commande)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="127" />
+        <location filename="../widgets/StudyPanel.cpp" line="137" />
         <source>Paper (Sec. V)</source>
         <translation>Article (sect. V)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="129" />
+        <location filename="../widgets/StudyPanel.cpp" line="139" />
         <source>Ipopt and the largest real-time-feasible alpha, as in the paper</source>
         <translation>Ipopt et le plus grand alpha réalisable en temps réel, comme dans l'article</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="138" />
+        <location filename="../widgets/StudyPanel.cpp" line="148" />
         <source>Preset</source>
         <translation>Préréglage</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="139" />
+        <location filename="../widgets/StudyPanel.cpp" line="149" />
         <source>Candidates N_trials</source>
         <translation>Candidats N_trials</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="140" />
+        <location filename="../widgets/StudyPanel.cpp" line="150" />
         <source>Scenario batches nb</source>
         <translation>Lots de scénarios nb</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="141" />
+        <location filename="../widgets/StudyPanel.cpp" line="151" />
         <source>Scenarios per batch nsb</source>
         <translation>Scénarios par lot nsb</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="142" />
+        <location filename="../widgets/StudyPanel.cpp" line="152" />
         <source>Contraction gamma</source>
         <translation>Contraction gamma</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="143" />
+        <location filename="../widgets/StudyPanel.cpp" line="153" />
         <source>Allowed violation c_max</source>
         <translation>Violation admise c_max</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="144" />
+        <location filename="../widgets/StudyPanel.cpp" line="154" />
         <source>Target speed-up dev_acc</source>
         <translation>Accélération de la cible dev_acc</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="145" />
         <source>Scenario duration T [s]</source>
         <translation>Durée d'un scénario T [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="146" />
+        <location filename="../widgets/StudyPanel.cpp" line="134" />
+        <source>The fast solver, the cost / load front and the long run: on PVTOL about a minute for the paper-scale study, with a choice of certified settings (the command line's defaults)</source>
+        <translation>Le solveur rapide, le front coût / charge et le long terme : sur PVTOL environ une minute pour l'étude à l'échelle de l'article, avec un choix de réglages certifiés (les valeurs par défaut de la ligne de commande)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="155" />
+        <source>Closed loops run</source>
+        <translation>Boucles fermées simulées</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="156" />
+        <source>Contraction window T [s]</source>
+        <translation>Fenêtre de contraction T [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="157" />
         <source>Alpha precision eps</source>
         <translation>Précision sur alpha eps</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="147" />
+        <location filename="../widgets/StudyPanel.cpp" line="158" />
         <source>Phase 1 looks for</source>
         <translation>La phase 1 cherche</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="148" />
+        <location filename="../widgets/StudyPanel.cpp" line="159" />
         <source>Phase 2 order</source>
         <translation>Ordre de la phase 2</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="149" />
+        <location filename="../widgets/StudyPanel.cpp" line="160" />
         <source>Candidate seed</source>
         <translation>Graine des candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="150" />
+        <location filename="../widgets/StudyPanel.cpp" line="161" />
         <source>Scenario seed</source>
         <translation>Graine des scénarios</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="151" />
+        <location filename="../widgets/StudyPanel.cpp" line="162" />
         <source>Target device</source>
-        <translation type="unfinished" />
+        <translation>Cible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="152" />
+        <location filename="../widgets/StudyPanel.cpp" line="163" />
         <source>Clock</source>
         <translation>Horloge</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="153" />
+        <location filename="../widgets/StudyPanel.cpp" line="164" />
         <source>Solver</source>
         <translation>Solveur</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="155" />
+        <location filename="../widgets/StudyPanel.cpp" line="166" />
         <source>Hessian</source>
         <translation>Hessien</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="156" />
+        <location filename="../widgets/StudyPanel.cpp" line="167" />
         <source>Jobs</source>
         <translation>Processus</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="157" />
+        <location filename="../widgets/StudyPanel.cpp" line="168" />
         <source>Study settings</source>
         <translation>Paramètres de l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="164" />
+        <location filename="../widgets/StudyPanel.cpp" line="175" />
         <source>conservative (unrounded K)</source>
         <translation>prudente (K non arrondi)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="165" />
+        <location filename="../widgets/StudyPanel.cpp" line="176" />
         <source>paper's Table I</source>
         <translation>table I de l'article</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="166" />
+        <location filename="../widgets/StudyPanel.cpp" line="177" />
         <source>exact binomial</source>
         <translation>binomiale exacte</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="172" />
+        <location filename="../widgets/StudyPanel.cpp" line="183" />
         <source>Size the batches from (eta, delta)</source>
         <translation>Dimensionner les lots depuis (eta, delta)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="174" />
+        <location filename="../widgets/StudyPanel.cpp" line="185" />
         <source>Failure probability eta</source>
         <translation>Probabilité d'échec eta</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="175" />
+        <location filename="../widgets/StudyPanel.cpp" line="186" />
         <source>Confidence parameter delta</source>
         <translation>Paramètre de confiance delta</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="176" />
+        <location filename="../widgets/StudyPanel.cpp" line="187" />
         <source>Admitted failures r</source>
         <translation>Échecs admis r</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="177" />
+        <location filename="../widgets/StudyPanel.cpp" line="188" />
         <source>Bound</source>
         <translation>Borne</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="178" />
+        <location filename="../widgets/StudyPanel.cpp" line="189" />
         <source>Scenarios needed</source>
         <translation>Scénarios nécessaires</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="180" />
+        <location filename="../widgets/StudyPanel.cpp" line="191" />
         <source>Current sizes give</source>
         <translation>Les tailles actuelles donnent</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="181" />
+        <location filename="../widgets/StudyPanel.cpp" line="192" />
         <source>Certification (paper Table I)</source>
         <translation>Certification (table I de l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="265" />
+        <location filename="../widgets/StudyPanel.cpp" line="278" />
         <source>%1 (%2 solver, margin %3)</source>
-        <translation type="unfinished" />
+        <translation>%1 (solveur %2, marge %3)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="302" />
+        <location filename="../widgets/StudyPanel.cpp" line="316" />
         <source>With a device profile, solve times are modelled for that device</source>
         <translation>Avec un profil de cible, les temps de résolution sont modélisés pour cette cible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="310" />
+        <location filename="../widgets/StudyPanel.cpp" line="324" />
         <source>%1 scenarios</source>
         <translation>%1 scénarios</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="314" />
+        <location filename="../widgets/StudyPanel.cpp" line="328" />
         <source>%1 x %2 = %3 scenarios: with confidence %4, failure probability &lt;= %5 (no failure admitted)</source>
         <translation>%1 x %2 = %3 scénarios : avec une confiance %4, probabilité d'échec &lt;= %5 (aucun échec admis)</translation>
     </message>
