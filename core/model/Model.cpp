@@ -42,23 +42,23 @@ std::string modelHash(const Problem& problem)
     return hex;
 }
 
-std::shared_ptr<const Model> Model::compile(const Problem& problem, const std::string& fileName)
+namespace {
+
+using Expr = Symbolic::Expr;
+
+/// Where a function comes from in the document, for an error found while differentiating it.
+using Origin = std::pair<const ExprText*, std::string>;
+
+/// The functions of the OCP as expressions of the inputs (helpers defined), with every error of
+/// the document at its position.
+struct ModelFunctions {
+    std::vector<Expr> f, c;
+    Expr l, psi;
+    std::vector<Origin> fFrom, cFrom, lFrom, psiFrom;
+};
+
+ModelFunctions buildFunctions(const Problem& problem, const std::string& fileName, Symbolic& sym)
 {
-    std::shared_ptr<Model> m(new Model());
-    m->m_problem = problem;
-    m->m_nx = problem.nx();
-    m->m_nu = problem.nu();
-    m->m_np = problem.np();
-    m->m_nq = problem.nq();
-    m->m_nc = problem.nc();
-
-    std::vector<std::string> inputs = problem.x;
-    for (const auto* names : {&problem.u, &problem.p, &problem.q})
-        inputs.insert(inputs.end(), names->begin(), names->end());
-    Symbolic sym(inputs);
-    using Expr = Symbolic::Expr;
-    const int nx = m->m_nx, nxu = m->m_nx + m->m_nu;
-
     Diagnostics errors;
     auto tree = [&](const ExprText& e, const std::string& field) -> std::optional<AstNode> {
         ParseResult r = parseExpression(e.text, nullptr);
@@ -92,85 +92,120 @@ std::shared_ptr<const Model> Model::compile(const Problem& problem, const std::s
         }
     }
 
-    std::vector<Expr> f, c;
-    for (int i = 0; i < m->m_nx; ++i)
-        f.push_back(build(problem.ode[static_cast<size_t>(i)], "ode." + problem.x[static_cast<size_t>(i)]));
-    for (const auto& k : problem.constraints)
-        c.push_back(build(k.expr, "constraints." + k.name));
-    const Expr l = build(problem.stageCost, "cost.stage");
-    const Expr psi = build(problem.terminalCost, "cost.terminal");
+    ModelFunctions m;
+    for (size_t i = 0; i < problem.x.size(); ++i) {
+        m.fFrom.emplace_back(&problem.ode[i], "ode." + problem.x[i]);
+        m.f.push_back(build(problem.ode[i], m.fFrom.back().second));
+    }
+    for (const auto& k : problem.constraints) {
+        m.cFrom.emplace_back(&k.expr, "constraints." + k.name);
+        m.c.push_back(build(k.expr, m.cFrom.back().second));
+    }
+    m.lFrom = {{&problem.stageCost, "cost.stage"}};
+    m.psiFrom = {{&problem.terminalCost, "cost.terminal"}};
+    m.l = build(problem.stageCost, "cost.stage");
+    m.psi = build(problem.terminalCost, "cost.terminal");
     if (!errors.empty())
         throw CompileError(errors);
+    return m;
+}
 
-    // Where each function comes from, for an error found while differentiating it (the graph's
-    // size limit).
-    std::vector<std::pair<const ExprText*, std::string>> fFrom, cFrom;
-    for (int i = 0; i < nx; ++i)
-        fFrom.emplace_back(&problem.ode[static_cast<size_t>(i)], "ode." + problem.x[static_cast<size_t>(i)]);
-    for (const auto& k : problem.constraints)
-        cFrom.emplace_back(&k.expr, "constraints." + k.name);
-    std::pair<const ExprText*, std::string> where{nullptr, ""};
+/// Derivatives of the model's functions, remembering which function it is working on so that
+/// an error (the graph's size limit) names it.
+class Derivatives {
+public:
+    Derivatives(Symbolic& sym, int nxu) : m_sym(sym), m_nxu(nxu) {}
+
+    /// Row-major: row = output, column = input in [first, first + count).
+    std::vector<Expr> jacobian(const std::vector<Expr>& fs, int first, int count, const std::vector<Origin>& from)
+    {
+        std::vector<Expr> J;
+        for (size_t i = 0; i < fs.size(); ++i) {
+            where = from[std::min(i, from.size() - 1)];
+            for (int v = first; v < first + count; ++v)
+                J.push_back(m_sym.derivative(fs[i], v));
+        }
+        return J;
+    }
+
+    /// The non-zero entries of each function's Hessian in (x, u), both triangles, row-major:
+    /// found from the non-zero first derivatives, so the work follows the couplings.
+    std::vector<Expr> hessians(const std::vector<Expr>& fs, const std::vector<Origin>& from,
+                               std::vector<HessianEntry>& entries)
+    {
+        std::vector<Expr> out;
+        for (size_t i = 0; i < fs.size(); ++i) {
+            where = from[i];
+            const auto first = m_sym.gradient(fs[i]); // a copy: gradient() may grow the graph
+            for (const auto& [a, da] : first) {
+                if (a >= m_nxu)
+                    continue;
+                const auto second = m_sym.gradient(da);
+                for (const auto& [b, dab] : second)
+                    if (b < m_nxu) {
+                        entries.push_back(HessianEntry{static_cast<int>(i), a, b});
+                        out.push_back(dab);
+                    }
+            }
+        }
+        return out;
+    }
+
+    Origin where{nullptr, ""};
+
+private:
+    Symbolic& m_sym;
+    const int m_nxu;
+};
+
+std::vector<Expr> concat(std::vector<Expr> a, const std::vector<Expr>& b)
+{
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
+}
+
+} // namespace
+
+std::shared_ptr<const Model> Model::compile(const Problem& problem, const std::string& fileName)
+{
+    std::shared_ptr<Model> m(new Model());
+    m->m_problem = problem;
+    m->m_nx = problem.nx();
+    m->m_nu = problem.nu();
+    m->m_np = problem.np();
+    m->m_nq = problem.nq();
+    m->m_nc = problem.nc();
+
+    std::vector<std::string> inputs = problem.x;
+    for (const auto* names : {&problem.u, &problem.p, &problem.q})
+        inputs.insert(inputs.end(), names->begin(), names->end());
+    Symbolic sym(inputs);
+    const ModelFunctions fn = buildFunctions(problem, fileName, sym);
+    const int nx = m->m_nx, nu = m->m_nu, nxu = nx + nu;
+    Derivatives d(sym, nxu);
     try {
-        // Jacobians, row-major: row = output, column = input in [first, first + count).
-        auto jacobian = [&](const std::vector<Expr>& fs, int first, int count,
-                            const std::vector<std::pair<const ExprText*, std::string>>& from) {
-            std::vector<Expr> J;
-            for (size_t i = 0; i < fs.size(); ++i) {
-                where = from[std::min(i, from.size() - 1)];
-                for (int v = first; v < first + count; ++v)
-                    J.push_back(sym.derivative(fs[i], v));
-            }
-            return J;
-        };
-        auto concat = [](std::vector<Expr> a, const std::vector<Expr>& b) {
-            a.insert(a.end(), b.begin(), b.end());
-            return a;
-        };
-        // The non-zero entries of each function's Hessian in (x, u), both triangles, row-major:
-        // found from the non-zero first derivatives, so the work follows the couplings.
-        auto hessians = [&](const std::vector<Expr>& fs,
-                            const std::vector<std::pair<const ExprText*, std::string>>& from,
-                            std::vector<HessianEntry>& entries) {
-            std::vector<Expr> out;
-            for (size_t i = 0; i < fs.size(); ++i) {
-                where = from[i];
-                const auto first = sym.gradient(fs[i]); // a copy: gradient() may grow the graph
-                for (const auto& [a, da] : first) {
-                    if (a >= nxu)
-                        continue;
-                    const auto second = sym.gradient(da);
-                    for (const auto& [b, dab] : second)
-                        if (b < nxu) {
-                            entries.push_back(HessianEntry{static_cast<int>(i), a, b});
-                            out.push_back(dab);
-                        }
-                }
-            }
-            return out;
-        };
-        const std::vector<std::pair<const ExprText*, std::string>> lFrom{{&problem.stageCost, "cost.stage"}},
-            psiFrom{{&problem.terminalCost, "cost.terminal"}};
+        m->m_f = sym.lower(fn.f);
+        m->m_fJac =
+            sym.lower(concat(concat(fn.f, d.jacobian(fn.f, 0, nx, fn.fFrom)), d.jacobian(fn.f, nx, nu, fn.fFrom)));
+        m->m_c = sym.lower(fn.c);
+        m->m_cJac =
+            sym.lower(concat(concat(fn.c, d.jacobian(fn.c, 0, nx, fn.cFrom)), d.jacobian(fn.c, nx, nu, fn.cFrom)));
+        m->m_fHess = sym.lower(d.hessians(fn.f, fn.fFrom, m->m_fHessEntries));
+        m->m_cHess = sym.lower(d.hessians(fn.c, fn.cFrom, m->m_cHessEntries));
+        const std::vector<Expr> lgrad = d.jacobian({fn.l}, 0, nxu, fn.lFrom);
+        m->m_l = sym.lower({fn.l});
+        m->m_lDer = sym.lower(concat(concat({fn.l}, lgrad), d.jacobian(lgrad, 0, nxu, fn.lFrom)));
 
-        m->m_f = sym.lower(f);
-        m->m_fJac = sym.lower(concat(concat(f, jacobian(f, 0, nx, fFrom)), jacobian(f, nx, m->m_nu, fFrom)));
-        m->m_c = sym.lower(c);
-        m->m_cJac = sym.lower(concat(concat(c, jacobian(c, 0, nx, cFrom)), jacobian(c, nx, m->m_nu, cFrom)));
-        m->m_fHess = sym.lower(hessians(f, fFrom, m->m_fHessEntries));
-        m->m_cHess = sym.lower(hessians(c, cFrom, m->m_cHessEntries));
-        const std::vector<Expr> lgrad = jacobian({l}, 0, nxu, lFrom);
-        m->m_l = sym.lower({l});
-        m->m_lDer = sym.lower(concat(concat({l}, lgrad), jacobian(lgrad, 0, nxu, lFrom)));
-
-        where = psiFrom.front();
+        d.where = fn.psiFrom.front();
         for (int j = nx; j < nxu; ++j)
-            if (!sym.isZero(sym.derivative(psi, j)))
+            if (!sym.isZero(sym.derivative(fn.psi, j)))
                 throw std::runtime_error("the terminal penalty depends on a control");
-        const std::vector<Expr> pgrad = jacobian({psi}, 0, nx, psiFrom);
-        m->m_psi = sym.lower({psi});
-        m->m_psiDer = sym.lower(concat(concat({psi}, pgrad), jacobian(pgrad, 0, nx, psiFrom)));
+        const std::vector<Expr> pgrad = d.jacobian({fn.psi}, 0, nx, fn.psiFrom);
+        m->m_psi = sym.lower({fn.psi});
+        m->m_psiDer = sym.lower(concat(concat({fn.psi}, pgrad), d.jacobian(pgrad, 0, nx, fn.psiFrom)));
     } catch (const std::exception& e) {
-        const SourcePos pos = where.first ? where.first->pos : SourcePos{1, 1};
-        const std::string field = where.first ? where.second + ": " : std::string();
+        const SourcePos pos = d.where.first ? d.where.first->pos : SourcePos{1, 1};
+        const std::string field = d.where.first ? d.where.second + ": " : std::string();
         throw CompileError({{fileName, pos, field + "compiling the model: " + e.what()}});
     }
 
