@@ -1,6 +1,7 @@
 add_executable(mpctuner
   main.cpp
   CalibrateCommand.cpp
+  Environment.cpp
   CheckCommand.cpp
   SimulateCommand.cpp
   ProjectCommands.cpp
@@ -19,7 +20,7 @@ endif()
 target_link_libraries(mpctuner PRIVATE mpct_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 if(MPCT_BUILD_GUI)
-  qt_add_executable(mpctuner-workbench workbench.cpp ${PROJECT_SOURCE_DIR}/resources/resources.qrc)
+  qt_add_executable(mpctuner-workbench workbench.cpp Environment.cpp ${PROJECT_SOURCE_DIR}/resources/resources.qrc)
   target_link_libraries(mpctuner-workbench PRIVATE mpct_widgets)
   # French translation, kept with lupdate (target update_translations) and compiled by lrelease
   # into the binary's resources at :/i18n.

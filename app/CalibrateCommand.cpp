@@ -22,6 +22,7 @@ namespace {
 
 struct CalibrateArgs {
     std::string file;
+    OcpBackend backend = OcpBackend::Native;
     std::string solver = "fast";
     std::string out;
     std::string name;
@@ -79,7 +80,7 @@ int runCalibrate(CalibrateArgs& a)
         return 2;
     }
     try {
-        model = OcpModel::compile(*rr.problem, a.file);
+        model = OcpModel::compile(*rr.problem, a.file, a.backend);
     } catch (const CompileError& e) {
         std::cerr << e.what() << "\n";
         return 1;
@@ -171,9 +172,10 @@ std::vector<DeviceProfile> readDevices(const std::vector<std::string>& paths)
     return out;
 }
 
-void addCalibrateCommand(CLI::App& app, int& exitCode)
+void addCalibrateCommand(CLI::App& app, int& exitCode, const Launch& launch)
 {
     auto a = std::make_shared<CalibrateArgs>();
+    a->backend = launch.backend;
     auto* cmd = app.add_subcommand(
         "calibrate", "Measure this machine (or read a target's solve times) and fit a device profile for --device");
     cmd->add_option("FILE", a->file, "problem document (.toml)")->required();

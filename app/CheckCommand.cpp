@@ -22,7 +22,7 @@ std::string join(const std::vector<std::string>& v)
     return s;
 }
 
-int runCheck(const std::string& file, bool listing, bool nativeSource)
+int runCheck(const std::string& file, bool listing, bool nativeSource, OcpBackend backend)
 {
     ReadResult r = readProblemFile(file);
     if (!r.problem) {
@@ -33,7 +33,7 @@ int runCheck(const std::string& file, bool listing, bool nativeSource)
     }
     std::shared_ptr<const OcpModel> om;
     try {
-        om = OcpModel::compile(*r.problem, file);
+        om = OcpModel::compile(*r.problem, file, backend);
     } catch (const CompileError& e) {
         for (const auto& d : e.diagnostics)
             std::cerr << d.str() << "\n";
@@ -82,7 +82,7 @@ int runCheck(const std::string& file, bool listing, bool nativeSource)
 
 } // namespace
 
-void addCheckCommand(CLI::App& app, int& exitCode)
+void addCheckCommand(CLI::App& app, int& exitCode, const Launch& launch)
 {
     auto* cmd = app.add_subcommand("check", "Validate a problem document and print a summary");
     auto file = std::make_shared<std::string>();
@@ -91,7 +91,9 @@ void addCheckCommand(CLI::App& app, int& exitCode)
     cmd->add_flag("--listing", *listing, "also print the compiled instructions of every function");
     auto nativeSource = std::make_shared<bool>(false);
     cmd->add_flag("--native-source", *nativeSource, "also print the C code generated for the OCP's sweeps");
-    cmd->callback([file, listing, nativeSource, &exitCode] { exitCode = runCheck(*file, *listing, *nativeSource); });
+    cmd->callback([file, listing, nativeSource, backend = launch.backend, &exitCode] {
+        exitCode = runCheck(*file, *listing, *nativeSource, backend);
+    });
 }
 
 } // namespace mpct::cli

@@ -3,6 +3,8 @@
 /// The sub-commands of `mpctuner`. Each adds itself to the CLI11 app and returns the code the
 /// process exits with through `exitCode`.
 
+#include "ocp/OcpModel.h"
+
 #include <CLI/CLI.hpp>
 
 #include <string>
@@ -25,15 +27,17 @@ struct Launch {
     /// Set when MPI is built in and the job has two ranks or more: studies evaluate on its other
     /// ranks, and --jobs is not used.
     MpiCluster* cluster = nullptr;
+    /// How the OCP sweeps run (app/Environment.h reads it from MPCT_NATIVE).
+    OcpBackend backend = OcpBackend::Native;
 };
 
-void addCheckCommand(CLI::App& app, int& exitCode);
-void addSimulateCommand(CLI::App& app, int& exitCode);
+void addCheckCommand(CLI::App& app, int& exitCode, const Launch& launch);
+void addSimulateCommand(CLI::App& app, int& exitCode, const Launch& launch);
 void addStudyCommand(CLI::App& app, int& exitCode, const Launch& launch);
 void addCertifyCommand(CLI::App& app, int& exitCode);
 void addWorkerCommand(CLI::App& app, int& exitCode);
 void addProjectCommands(CLI::App& app, int& exitCode, const Launch& launch); ///< resume, list, export, recertify
-void addCalibrateCommand(CLI::App& app, int& exitCode);
+void addCalibrateCommand(CLI::App& app, int& exitCode, const Launch& launch);
 
 /// --kappa-min ... --sigma-max, --log-penalties: the search space (study, calibrate).
 void addDesignBoundOptions(CLI::App* cmd, DesignBounds& bounds);
@@ -41,9 +45,9 @@ void addDesignBoundOptions(CLI::App* cmd, DesignBounds& bounds);
 std::vector<DeviceProfile> readDevices(const std::vector<std::string>& paths);
 
 /// This machine's cached profile for each solver `options` uses (calibrated on first use, said on
-/// standard error).
+/// standard error): the session's device policy (session/StudyLaunch.h).
 std::vector<DeviceProfile> thisMachineProfiles(const Problem& problem, const std::string& file,
-                                               const StudyOptions& options);
+                                               const StudyOptions& options, OcpBackend backend);
 
 /// Runs a created or resumed session with console progress and prints its report; with
 /// `launch.cluster`, on the MPI job's evaluator ranks.

@@ -35,7 +35,7 @@ int resume(const std::string& path, long studyId, int jobs, const std::string& j
             studyId = latestStudy(*store);
         if (store->study(studyId).status == StudyStatus::Finished)
             std::cerr << "study " << studyId << " is already finished; reporting it from the stored evaluations\n";
-        session = StudySession::resume(*store, studyId);
+        session = StudySession::resume(*store, studyId, launch.backend);
     } catch (const std::exception& e) {
         std::cerr << "mpctuner resume: " << e.what() << "\n";
         return 1;
@@ -153,11 +153,11 @@ int recertify(const RecertifyArgs& a, const Launch& launch)
             StudyOptions o = record.study.options;
             o.eval.solverKind = solver;
             o.sampleSolver = false;
-            devices = thisMachineProfiles(record.problem, record.stored.file, o);
+            devices = thisMachineProfiles(record.problem, record.stored.file, o, launch.backend);
         }
         std::cerr << "re-certifying candidate " << c.index << " of study " << sid << " (" << toString(c.solver) << ", "
                   << toString(c.status) << ") with the " << toString(solver) << " solver\n";
-        session = StudySession::recertify(*store, sid, c.index, solver, devices);
+        session = StudySession::recertify(*store, sid, c.index, solver, devices, launch.backend);
     } catch (const std::exception& e) {
         std::cerr << "mpctuner recertify: " << e.what() << "\n";
         return 1;

@@ -29,6 +29,7 @@ namespace {
 
 struct SimulateArgs {
     std::string file;
+    OcpBackend backend = OcpBackend::Native;
     std::string setting = "kappa=2,mu_d=0.5,N_pred=10,n_ctr=4,rho_f=10,rho_cstr=1e6,max_iter=10";
     std::uint64_t scenarioSeed = 1;
     std::vector<double> x0, p, q;
@@ -235,7 +236,7 @@ int runSimulate(const SimulateArgs& a)
     auto given = [&](const char* option) { return a.given.count(option) > 0; };
     std::shared_ptr<const OcpModel> model;
     try {
-        model = OcpModel::compile(prob, fileName);
+        model = OcpModel::compile(prob, fileName, a.backend);
     } catch (const CompileError& e) {
         std::cerr << e.what() << "\n";
         return 1;
@@ -371,9 +372,10 @@ int runSimulate(const SimulateArgs& a)
 
 } // namespace
 
-void addSimulateCommand(CLI::App& app, int& exitCode)
+void addSimulateCommand(CLI::App& app, int& exitCode, const Launch& launch)
 {
     auto a = std::make_shared<SimulateArgs>();
+    a->backend = launch.backend;
     auto* cmd = app.add_subcommand("simulate", "Run one NMPC setting in closed loop on one scenario");
     cmd->add_option("FILE", a->file, "problem document (.toml); optional with --from PROJECT");
     auto* setting =

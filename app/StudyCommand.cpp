@@ -15,6 +15,7 @@
 #include "model/Model.h"
 #include "ocp/OcpModel.h"
 #include "problem/ProblemReader.h"
+#include "session/StudyLaunch.h"
 #include "session/StudySession.h"
 
 #include <atomic>
@@ -199,36 +200,38 @@ int runSession(StudySession& session, int jobs, const std::string& json, Project
     return 0;
 }
 
-/// Cached beside the native libraries; says once what it did.
-std::vector<DeviceProfile> thisMachineProfiles(const Problem& problem, const std::string& file, const StudyOptions& o)
-{
-    o.bounds.validate();
-    const std::string hash = modelHash(problem);
-    std::shared_ptr<const OcpModel> model; // compiled only to calibrate
-    std::vector<DeviceProfile> out;
-    for (SolverKind k : o.solvers()) {
-        if (std::optional<DeviceProfile> cached = readCachedProfile(hash, k)) {
-            std::cerr << "device: this machine's profile for the " << toString(k) << " solver (calibrated "
-                      << cached->date << ", cached in " << cachedProfilePath(hash, k)
-                      << "); --device FILE for another device, --clock cpu to time the solves instead\n";
-            out.push_back(std::move(*cached));
-            continue;
-        }
-        if (!model)
-            model = OcpModel::compile(problem, file);
-        const CalibrationOptions co = calibrationForStudy(o, k);
+/// The device policy's account on standard error, one line per solver.
+class ConsoleLaunch final : public LaunchObserver {
+public:
+    void profileFound(const DeviceProfile& p, const std::string& path) override
+    {
+        std::cerr << "device: this machine's profile for the " << toString(p.solver) << " solver (calibrated " << p.date
+                  << (path.empty() ? std::string() : ", cached in " + path)
+                  << "); --device FILE for another device, --clock cpu to time the solves instead\n";
+    }
+    void calibrating(SolverKind k) override
+    {
         std::cerr << "calibrating this machine for the " << toString(k)
                   << " solver on this problem (once; mpctuner calibrate shows the details)...\n";
-        const auto t0 = std::chrono::steady_clock::now();
-        const CachedProfile c = thisMachineProfile(model, co);
-        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        std::cerr << "device: this machine's profile for the " << toString(k) << " solver (calibrated now in "
-                  << static_cast<int>(s + 0.5) << " s, "
+    }
+    void calibrated(const CachedProfile& c, double seconds) override
+    {
+        std::cerr << "device: this machine's profile for the " << toString(c.profile.solver)
+                  << " solver (calibrated now in " << static_cast<int>(seconds + 0.5) << " s, "
                   << (c.path.empty() ? std::string("not cached") : "cached in " + c.path)
                   << "); --device FILE for another device, --clock cpu to time the solves instead\n";
-        out.push_back(c.profile);
     }
-    return out;
+};
+
+std::vector<DeviceProfile> thisMachineProfiles(const Problem& problem, const std::string& file, const StudyOptions& o,
+                                               OcpBackend backend)
+{
+    ConsoleLaunch console;
+    StudyLaunch launch;
+    launch.file = file;
+    launch.options = o;
+    launch.backend = backend;
+    return mpct::thisMachineProfiles(problem, launch, console);
 }
 
 namespace {
@@ -287,25 +290,21 @@ int runStudyCommand(StudyArgs& a, const Launch& launch)
         std::cerr << "mpctuner study: " << e.what() << "\n";
         return 2;
     }
-    if (a.devices.empty() && a.clock.empty()) {
-        // Neither a device nor a clock named: this machine's profile, so that the verdicts do not
-        // move with the load or from run to run.
-        try {
-            a.o.eval.solverKind = parseEnum<SolverKind>(a.solver);
-            a.o.eval.devices = thisMachineProfiles(*rr.problem, a.file, a.o);
-            a.o.validate();
-        } catch (const CompileError& e) {
-            std::cerr << e.what() << "\n";
-            return 1;
-        } catch (const std::exception& e) {
-            std::cerr << "mpctuner study: " << e.what() << "\n";
-            return 2;
-        }
-    }
+    StudyLaunch request;
+    request.text = text;
+    request.file = a.file;
+    request.options = a.o;
+    // Neither a device nor a clock named: this machine's profile, so that the verdicts do not
+    // move with the load or from run to run.
+    request.thisMachine = a.devices.empty() && a.clock.empty();
+    request.backend = launch.backend;
     try {
-        if (!a.project.empty())
-            store = ProjectStore::open(a.project, ProjectStore::Mode::Create);
-        session = StudySession::create(store.get(), text, a.file, a.o);
+        ConsoleLaunch console;
+        session = startStudy(request, console, [&]() -> ProjectStore* {
+            if (!a.project.empty())
+                store = ProjectStore::open(a.project, ProjectStore::Mode::Create);
+            return store.get();
+        });
     } catch (const CompileError& e) {
         std::cerr << e.what() << "\n";
         return 1;

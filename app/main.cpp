@@ -1,5 +1,6 @@
 // mpctuner: the headless command line of MPC Tuner Workbench. A thin client of core/.
 #include "Commands.h"
+#include "Environment.h"
 
 #ifdef MPCT_HAVE_MPI
 #include "cluster/MpiCluster.h"
@@ -28,6 +29,7 @@ std::string versionText()
 int main(int argc, char** argv)
 {
     mpct::cli::Launch launch;
+    launch.backend = mpct::app::ocpBackendFromEnvironment();
 #ifdef MPCT_HAVE_MPI
     // Under an MPI launcher every rank starts here; ranks other than 0 only evaluate.
     std::unique_ptr<mpct::MpiCluster> cluster;
@@ -49,9 +51,9 @@ int main(int argc, char** argv)
     app.set_version_flag("--version", versionText());
     app.require_subcommand(1);
     int exitCode = 0;
-    mpct::cli::addCheckCommand(app, exitCode);
-    mpct::cli::addSimulateCommand(app, exitCode);
-    mpct::cli::addCalibrateCommand(app, exitCode);
+    mpct::cli::addCheckCommand(app, exitCode, launch);
+    mpct::cli::addSimulateCommand(app, exitCode, launch);
+    mpct::cli::addCalibrateCommand(app, exitCode, launch);
     mpct::cli::addStudyCommand(app, exitCode, launch);
     mpct::cli::addCertifyCommand(app, exitCode);
     mpct::cli::addProjectCommands(app, exitCode, launch);

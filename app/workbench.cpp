@@ -5,6 +5,7 @@
 //                         4 parallel coordinates, 5 studies)
 //   --compare A,B         compare studies A and B of the project (on the studies tab)
 //   --screenshot F.png    render the window, save it, exit (works under QT_QPA_PLATFORM=offscreen)
+#include "Environment.h"
 #include "MainWindow.h"
 #include "ResultsPanel.h"
 #include "StudiesPanel.h"
@@ -48,7 +49,10 @@ int main(int argc, char** argv)
     p.addOptions({project, problem, tab, resultsTab, compare, shot});
     p.process(app);
 
-    mpct::gui::MainWindow w;
+    mpct::gui::WorkbenchOptions options;
+    options.dialogs = !mpct::app::noDialogsFromEnvironment();
+    options.backend = mpct::app::ocpBackendFromEnvironment();
+    mpct::gui::MainWindow w(options);
     w.resize(1400, 900);
     if (p.isSet(project) && !w.openProject(p.value(project)))
         return 1;

@@ -90,7 +90,7 @@ mpct_layer(store SOURCES store/ControllerExport.cpp store/EvaluationWriter.cpp s
   LAYERS codec PUBLIC SQLite::SQLite3 Threads::Threads)
 mpct_layer(device SOURCES device/Calibration.cpp device/ProfileCache.cpp device/ProfileFile.cpp device/TimesCsv.cpp
   LAYERS design PRIVATE toml11::toml11)
-mpct_layer(session SOURCES session/StudySession.cpp LAYERS exec store device)
+mpct_layer(session SOURCES session/StudyLaunch.cpp session/StudySession.cpp LAYERS exec store device)
 
 # The MPI executor, beside the session (which takes any executor): only the command line links it.
 if(MPCT_HAVE_MPI)

@@ -1,6 +1,8 @@
 #include "JobRunner.h"
 
+#include "session/StudyLaunch.h"
 #include "session/StudySession.h"
+#include "store/ProjectStore.h"
 
 #include <chrono>
 #include <thread>
@@ -8,8 +10,12 @@
 namespace mpct::gui {
 
 /// Lives on the worker thread; only emits (queued) signals and reads the two flags.
-class JobRunner::Observer final : public StudyObserver {
+class JobRunner::Observer final : public StudyObserver, public LaunchObserver {
 public:
+    void calibrating(SolverKind k) override { emit m_r->calibrating(k); }
+    void calibrationProgress(int done, int total) override { emit m_r->taskProgress(done, total); }
+    void calibrated(const CachedProfile& made, double) override { emit m_r->profileCalibrated(made); }
+    bool cancelled() override { return m_r->m_cancel.load(); }
     explicit Observer(JobRunner* r) : m_r(r) {}
     void progress(const StudyProgress& p) override { emit m_r->progress(p); }
     void batchFinished(int b, int e) override { emit m_r->batchFinished(b, e); }
@@ -32,6 +38,9 @@ JobRunner::JobRunner(QObject* parent) : QObject(parent)
     qRegisterMetaType<mpct::StudyProgress>();
     qRegisterMetaType<mpct::StudyResult>();
     qRegisterMetaType<std::vector<mpct::Candidate>>();
+    qRegisterMetaType<mpct::CachedProfile>();
+    qRegisterMetaType<mpct::SolverKind>();
+    connect(this, &JobRunner::studyStarted, this, [this](long id) { m_title = tr("Study %1").arg(id); });
 }
 
 JobRunner::~JobRunner()
@@ -46,6 +55,8 @@ void JobRunner::launch(std::function<void()> body)
     m_cancel = false;
     m_error.clear();
     m_result = StudyResult{};
+    m_resultStudy = 0;
+    m_startCancelled = false;
     m_thread = QThread::create([this, body = std::move(body)] {
         try {
             body();
@@ -71,7 +82,9 @@ void JobRunner::finish()
     pollTap(); // a study shorter than the timer's period still shows one of its closed loops
     m_tap.reset();
     emit busyChanged(false);
-    if (m_isTask)
+    if (m_startCancelled)
+        emit taskFinished(JobKind::Calibrate, QString(), true);
+    else if (m_isTask)
         emit taskFinished(m_kind, m_error, m_cancel.load());
     else if (m_error.isEmpty())
         emit finished(m_result, m_resultStudy);
@@ -93,16 +106,53 @@ bool JobRunner::start(std::unique_ptr<StudySession> session, int jobs, const QSt
     ClosedLoopTap* tap = m_tap.get();
     launch([this, s, jobs, exe, tap] {
         std::unique_ptr<StudySession> owned(s);
-        Observer obs(this);
-        SessionOptions so;
-        so.jobs = jobs;
-        so.workerExe = exe;
-        so.tap = tap;
-        m_result = owned->run(so, &obs);
-        m_resultStudy = owned->studyId();
+        runSession(*owned, jobs, exe, tap);
     });
     m_tapTimer.start();
     return true;
+}
+
+bool JobRunner::startStudy(const StudyLaunch& launch, std::unique_ptr<ProjectStore> connection, int jobs,
+                           const QString& workerExe)
+{
+    if (m_thread)
+        return false;
+    m_kind = JobKind::Study;
+    m_isTask = false;
+    m_title = tr("Study");
+    const std::string exe = workerExe.toStdString();
+    m_tap = std::make_unique<ClosedLoopTap>(0.25);
+    m_tapSerial = 0;
+    ClosedLoopTap* tap = m_tap.get();
+    // The connection moves to the job thread with the job (a std::function must be copyable).
+    auto store = std::shared_ptr<ProjectStore>(std::move(connection));
+    this->launch([this, launch, store, jobs, exe, tap]() mutable {
+        Observer obs(this);
+        std::unique_ptr<StudySession> session;
+        try {
+            session = mpct::startStudy(launch, obs, [&] { return store.get(); });
+        } catch (const CalibrationCancelled&) {
+            m_startCancelled = true;
+            return;
+        }
+        emit studyStarted(session->studyId());
+        runSession(*session, jobs, exe, tap);
+        session.reset(); // then its connection, both on this thread
+        store.reset();
+    });
+    m_tapTimer.start();
+    return true;
+}
+
+void JobRunner::runSession(StudySession& session, int jobs, const std::string& exe, ClosedLoopTap* tap)
+{
+    Observer obs(this);
+    SessionOptions so;
+    so.jobs = jobs;
+    so.workerExe = exe;
+    so.tap = tap;
+    m_result = session.run(so, &obs);
+    m_resultStudy = session.studyId();
 }
 
 void JobRunner::pollTap()

@@ -21,7 +21,9 @@
 #include <memory>
 
 namespace mpct {
+class ProjectStore;
 class StudySession;
+struct StudyLaunch;
 } // namespace mpct
 
 namespace mpct::gui {
@@ -50,6 +52,13 @@ public:
     /// is running.
     bool start(std::unique_ptr<StudySession> session, int jobs, const QString& workerExe,
                JobKind kind = JobKind::Study);
+    /// Starts the study `launch` asks for (session/StudyLaunch.h): this machine calibrated first
+    /// where the policy needs it (calibrating, taskProgress, profileCalibrated), the study
+    /// recorded through `connection` (studyStarted), then run. A cancel while calibrating ends
+    /// the job as a cancelled calibration (taskFinished), with nothing stored. False, and nothing
+    /// started, if a job is running.
+    bool startStudy(const StudyLaunch& launch, std::unique_ptr<ProjectStore> connection, int jobs,
+                    const QString& workerExe);
     /// Starts a task. False, and nothing started, if a job is running.
     bool startTask(JobKind kind, const QString& title, Work work);
 
@@ -68,6 +77,12 @@ signals:
     void candidatesUpdated(const std::vector<mpct::Candidate>& candidates);
     void finished(const mpct::StudyResult& result, long studyId);
     void failed(const QString& message);
+    /// startStudy's study is recorded as `studyId` and runs now.
+    void studyStarted(long studyId);
+    /// startStudy calibrates this machine for `solver` first.
+    void calibrating(mpct::SolverKind solver);
+    /// This machine's profile, just calibrated by startStudy.
+    void profileCalibrated(const mpct::CachedProfile& made);
     // a task's
     void taskProgress(int done, int total);
     /// `error` is empty on success; `cancelled` when Cancel stopped it.
@@ -78,6 +93,8 @@ signals:
 
 private:
     class Observer;
+    /// The study's run, on the job thread, once its session exists.
+    void runSession(StudySession& session, int jobs, const std::string& workerExe, ClosedLoopTap* tap);
     void launch(std::function<void()> body);
     void finish();
     void pollTap();
@@ -88,6 +105,7 @@ private:
     JobKind m_kind = JobKind::Study;
     QString m_title;
     bool m_isTask = false;
+    bool m_startCancelled = false; ///< startStudy's calibration was cancelled: no study
     std::atomic<bool> m_paused{false};
     std::atomic<bool> m_cancel{false};
     // Written by the worker thread before it ends, read after QThread::finished.

@@ -14,6 +14,7 @@
 #include "model/Model.h"
 #include "ocp/OcpModel.h"
 #include "problem/ProblemReader.h"
+#include "session/StudyLaunch.h"
 #include "session/StudySession.h"
 #include "store/ProjectStore.h"
 #include "store/StudyRecord.h"
@@ -43,12 +44,12 @@
 
 namespace mpct::gui {
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
+MainWindow::MainWindow(const WorkbenchOptions& options, QWidget* parent) : QMainWindow(parent), m_options(options)
 {
     setObjectName("MainWindow");
     m_editor = new ProblemEditor(this);
     m_space = new SearchSpacePanel(this);
-    m_studyPanel = new StudyPanel(this);
+    m_studyPanel = new StudyPanel(options.dialogs, this);
     m_results = new ResultsPanel(this);
     m_studies = new StudiesPanel(this);
     m_results->tabs()->addTab(m_studies, tr("Studies"));
@@ -88,12 +89,30 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
         emit studyFinished(id);
     });
     connect(m_runner, &JobRunner::failed, this, [this](const QString& msg) {
+        if (std::exchange(m_starting, false)) // refused before anything was recorded
+            return error(tr("Run study"), msg);
         error(tr("Study failed"),
               msg + tr("\n\nEverything evaluated so far is in the project file; Study > Resume continues."));
     });
+    connect(m_runner, &JobRunner::calibrating, this, [this](SolverKind k) {
+        statusBar()->showMessage(tr("This machine has no %1 profile for this problem yet: calibrating it first (once; "
+                                    "it is cached), then the study runs")
+                                     .arg(QString::fromStdString(toString(k))),
+                                 15000);
+        m_taskProgress->setRange(0, 0);
+        m_taskProgress->setVisible(true);
+    });
+    connect(m_runner, &JobRunner::profileCalibrated, this, &MainWindow::profileCalibrated);
+    connect(m_runner, &JobRunner::studyStarted, this, [this](long id) {
+        m_starting = false;
+        m_studyId = id;
+        m_editor->markSaved(); // the study recorded the text
+        m_taskProgress->setVisible(false);
+        m_statusLabel->setText(m_runner->title());
+    });
     connect(m_results, &ResultsPanel::simulateRequested, this, &MainWindow::simulateCandidate);
     connect(m_studyPanel, &StudyPanel::calibrateRequested, this,
-            [this] { calibrateDevice(m_studyPanel->options().eval.solverKind, false); });
+            [this] { calibrateDevice(m_studyPanel->options().eval.solverKind); });
     buildMenus();
     connect(m_studies, &StudiesPanel::studyChosen, this, [this](long id) {
         if (m_runner->isRunning() || id == m_studyId)
@@ -244,7 +263,7 @@ void MainWindow::buildMenus()
 void MainWindow::error(const QString& title, const QString& message)
 {
     statusBar()->showMessage(message, 15000);
-    if (qEnvironmentVariableIsSet("MPCT_NO_DIALOGS")) { // tests and screenshots: no modal boxes, but said
+    if (!m_options.dialogs) { // tests and screenshots: no modal boxes, but said
         qWarning("%s: %s", qPrintable(title), qPrintable(message));
         return;
     }
@@ -507,42 +526,28 @@ void MainWindow::runStudy()
     }
     if (!ensureProject())
         return;
-    StudyOptions o = m_studyPanel->options();
-    o.bounds = m_space->bounds();
-    // Asked once, before anything runs (a calibration first included).
-    const bool confirmed = std::exchange(m_runConfirmed, false);
-    if (!confirmed && !confirmSize(o, tr("Run study")))
-        return;
-    if (m_studyPanel->usesThisMachineProfile()) {
-        // As the command line does: this machine's profile of each solver, calibrated once.
-        const std::string hash = modelHash(*m_editor->problem());
-        for (SolverKind k : o.solvers()) {
-            std::optional<DeviceProfile> p = machineProfile(hash, k);
-            if (!p) {
-                calibrateDevice(k, true); // then Run again, without asking again
-                m_runConfirmed = true;
-                return;
-            }
-            o.eval.devices.push_back(*p);
-        }
-        o.eval.clock = ClockKind::Model;
-    }
-    std::unique_ptr<StudySession> session;
+    StudyLaunch launch;
+    launch.text = m_editor->text().toStdString();
+    launch.file = m_editor->fileName().toStdString();
+    launch.options = m_studyPanel->options();
+    launch.options.bounds = m_space->bounds();
+    // As the command line does: this machine's profile of each solver, calibrated first where
+    // there is none (part of the study's job).
+    launch.thisMachine = m_studyPanel->usesThisMachineProfile();
+    launch.known = m_machineProfiles;
+    launch.backend = m_options.backend;
     try {
-        std::unique_ptr<ProjectStore> own = jobConnection();
-        session =
-            StudySession::create(own.get(), m_editor->text().toStdString(), m_editor->fileName().toStdString(), o);
-        if (own) {
-            session->ownStore(std::move(own));
-            m_editor->markSaved(); // the study recorded the text
-        }
+        launch.options.validate();
+        checkStudyForProblem(*m_editor->problem(), launch.options);
     } catch (const std::exception& e) {
         return error(tr("Run study"), QString::fromStdString(e.what()));
     }
-    m_studyId = session->studyId();
-    m_results->beginStudy(*m_editor->problem(), o);
+    if (!confirmSize(launch.options, tr("Run study")))
+        return;
+    m_results->beginStudy(*m_editor->problem(), launch.options);
     m_flow->setCurrentWidget(m_results);
-    m_runner->start(std::move(session), m_studyPanel->jobs(), QApplication::applicationDirPath() + "/mpctuner");
+    m_starting = m_runner->startStudy(launch, jobConnection(), m_studyPanel->jobs(),
+                                      QApplication::applicationDirPath() + "/mpctuner");
 }
 
 std::optional<DeviceProfile> MainWindow::machineProfile(const std::string& modelHash, SolverKind solver) const
@@ -553,7 +558,7 @@ std::optional<DeviceProfile> MainWindow::machineProfile(const std::string& model
     return readCachedProfile(modelHash, solver);
 }
 
-void MainWindow::calibrateDevice(SolverKind solver, bool thenRun)
+void MainWindow::calibrateDevice(SolverKind solver)
 {
     if (refuseWhileBusy(tr("Calibrate")))
         return;
@@ -566,18 +571,28 @@ void MainWindow::calibrateDevice(SolverKind solver, bool thenRun)
     const Problem problem = *m_editor->problem();
     const std::string file = m_editor->fileName().toStdString();
     auto result = std::make_shared<CachedProfile>();
-    m_calibrationThenRun = thenRun;
     m_calibrated = result;
-    m_runner->startTask(JobKind::Calibrate,
-                        tr("Calibrating this machine (%1 solver)").arg(QString::fromStdString(toString(solver))),
-                        [problem, file, co, result](const auto& progress, const auto& cancelled) {
-                            const auto model = OcpModel::compile(problem, file);
-                            *result = thisMachineProfile(model, co, progress, cancelled);
-                        });
-    statusBar()->showMessage(thenRun ? tr("This machine has no profile for this problem yet: calibrating it first "
-                                          "(once; it is cached), then the study runs")
-                                     : tr("Calibrating this machine..."),
-                             15000);
+    m_runner->startTask(
+        JobKind::Calibrate, tr("Calibrating this machine (%1 solver)").arg(QString::fromStdString(toString(solver))),
+        [problem, file, co, result, backend = m_options.backend](const auto& progress, const auto& cancelled) {
+            const auto model = OcpModel::compile(problem, file, backend);
+            *result = thisMachineProfile(model, co, progress, cancelled);
+        });
+    statusBar()->showMessage(tr("Calibrating this machine..."), 15000);
+}
+
+void MainWindow::profileCalibrated(const CachedProfile& made)
+{
+    m_machineProfiles.push_back(made.profile);
+    const ProfileValidation& v = made.profile.validation;
+    statusBar()->showMessage(
+        tr("This machine's %1 profile: worst solve predicted within %2 % (p95), margin %3; %4")
+            .arg(QString::fromStdString(toString(made.profile.solver)))
+            .arg(100 * v.worstP95Error, 0, 'f', 1)
+            .arg(made.profile.margin, 0, 'f', 2)
+            .arg(made.path.empty() ? tr("not cached") : tr("cached in %1").arg(QString::fromStdString(made.path))),
+        15000);
+    emit calibrated(true);
 }
 
 void MainWindow::onTaskFinished(JobKind kind, const QString& message, bool cancelled)
@@ -593,27 +608,14 @@ void MainWindow::onTaskFinished(JobKind kind, const QString& message, bool cance
         return;
     const std::shared_ptr<CachedProfile> result = std::move(m_calibrated);
     if (cancelled || !message.isEmpty() || !result || result->profile.modelHash.empty()) {
-        statusBar()->showMessage(cancelled ? tr("Calibration cancelled") : tr("Calibration failed: %1").arg(message),
+        statusBar()->showMessage(cancelled ? tr("Calibration cancelled; nothing was stored")
+                                           : tr("Calibration failed: %1").arg(message),
                                  10000);
-        m_runConfirmed = false;
         emit calibrated(false);
         return;
     }
-    m_machineProfiles.push_back(result->profile);
-    const ProfileValidation& v = result->profile.validation;
-    statusBar()->showMessage(tr("This machine's %1 profile: worst solve predicted within %2 % (p95), margin %3; %4")
-                                 .arg(QString::fromStdString(toString(result->profile.solver)))
-                                 .arg(100 * v.worstP95Error, 0, 'f', 1)
-                                 .arg(result->profile.margin, 0, 'f', 2)
-                                 .arg(result->path.empty()
-                                          ? tr("not cached")
-                                          : tr("cached in %1").arg(QString::fromStdString(result->path))),
-                             15000);
-    emit calibrated(true);
-    if (m_calibrationThenRun)
-        runStudy();
-    else
-        m_studyPanel->selectProfile(result->profile);
+    profileCalibrated(*result);
+    m_studyPanel->selectProfile(result->profile);
 }
 
 void MainWindow::resumeStudy()
@@ -630,7 +632,7 @@ void MainWindow::resumeStudy()
             id = all.back().id;
         }
         std::unique_ptr<ProjectStore> own = jobConnection();
-        session = StudySession::resume(*own, id);
+        session = StudySession::resume(*own, id, m_options.backend);
         session->ownStore(std::move(own));
     } catch (const std::exception& e) {
         return error(tr("Resume study"), QString::fromStdString(e.what()));
@@ -662,7 +664,7 @@ bool MainWindow::recertifyCandidate(int candidate)
             devices.push_back(*p);
         }
         std::unique_ptr<ProjectStore> own = jobConnection();
-        session = StudySession::recertify(*own, m_studyId, candidate, SolverKind::Fast, devices);
+        session = StudySession::recertify(*own, m_studyId, candidate, SolverKind::Fast, devices, m_options.backend);
         session->ownStore(std::move(own));
     } catch (const std::exception& e) {
         error(tr("Re-certify"), QString::fromStdString(e.what()));
@@ -690,7 +692,7 @@ bool MainWindow::confirmSize(const StudyOptions& o, const QString& title)
                                  .arg(o.nTrials)
                                  .arg(o.nBatches)
                                  .arg(o.batchSize);
-    if (qEnvironmentVariableIsSet("MPCT_NO_DIALOGS")) { // tests and screenshots: the answer is no
+    if (!m_options.dialogs) { // tests and screenshots: the answer is no
         statusBar()->showMessage(question + tr(" (not run)"), 15000);
         return false;
     }
@@ -731,7 +733,7 @@ bool MainWindow::simulateCandidate(int candidate)
                                      [&](const Candidate& k) { return k.index == candidate; });
         if (it == record.candidates.end())
             return false;
-        model = OcpModel::compile(record.problem);
+        model = OcpModel::compile(record.problem, record.stored.file, m_options.backend);
         c = *it;
         o = record.study.options;
         scenarios = record.batches.at(0);
@@ -757,7 +759,7 @@ void MainWindow::closeEvent(QCloseEvent* e)
     if (m_editor->isModified() && m_editor->problem()) {
         // Edits not in the project yet: saved, dropped, or the window stays.
         const auto answer =
-            qEnvironmentVariableIsSet("MPCT_NO_DIALOGS")
+            !m_options.dialogs
                 ? QMessageBox::Discard
                 : QMessageBox::question(
                       this, tr("Quit"), tr("The problem has changes that are not in the project. Save them first?"),
@@ -773,7 +775,7 @@ void MainWindow::closeEvent(QCloseEvent* e)
     }
     if (m_runner->isRunning()) {
         // Asked, then cancelled and joined: what is finished is in the project file.
-        if (!qEnvironmentVariableIsSet("MPCT_NO_DIALOGS") &&
+        if (!!m_options.dialogs &&
             QMessageBox::question(this, tr("Quit"),
                                   tr("%1 is running. Cancel it and quit? (Everything finished is in the project "
                                      "file; a study resumes.)")

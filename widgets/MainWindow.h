@@ -3,6 +3,7 @@
 /// The workbench: Problem -> Search space -> Study -> Results, with menus, toolbar, recent
 /// projects and window state remembered, and the project file (.mpcproj) behind it all.
 
+#include "WorkbenchOptions.h"
 #include "design/Study.h"
 
 #include <QMainWindow>
@@ -36,7 +37,7 @@ enum class JobKind;
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
-    explicit MainWindow(QWidget* parent = nullptr);
+    explicit MainWindow(const WorkbenchOptions& options = {}, QWidget* parent = nullptr);
     ~MainWindow() override;
 
     ProblemEditor* editor() const { return m_editor; }
@@ -73,9 +74,9 @@ public slots:
     /// Certifies candidate `candidate` of the shown study again with the fast solver, as a job (a
     /// new study of the project, StudySession::recertify), so that it can be exported as code.
     bool recertifyCandidate(int candidate);
-    /// This machine's profile for `solver` on the current problem, measured as a job (cached);
-    /// then selected, or with `thenRun` the study runs with it.
-    void calibrateDevice(SolverKind solver, bool thenRun);
+    /// This machine's profile for `solver` on the current problem, measured as a job (cached),
+    /// then selected. (Run calibrates what it lacks itself, as part of the study's job.)
+    void calibrateDevice(SolverKind solver);
 
 signals:
     void studyFinished(long studyId);
@@ -123,15 +124,17 @@ private:
     QProgressBar* m_taskProgress;
     std::vector<DeviceProfile> m_machineProfiles; ///< calibrated in this session
     std::shared_ptr<CachedProfile> m_calibrated;  ///< the running calibration's result
-    bool m_calibrationThenRun = false;
-    bool m_runConfirmed = false; ///< the size of the study that waits for a calibration was confirmed
-    int m_simulated = -1;        ///< the candidate of the running simulation
+    /// This machine's profile just made (by a calibration or a study's start): kept and told.
+    void profileCalibrated(const CachedProfile& made);
+    int m_simulated = -1; ///< the candidate of the running simulation
     QLabel* m_statusLabel;
     std::unique_ptr<ProjectStore> m_store;
     QString m_projectPath;
     long m_studyId = 0;
     QAction *m_run, *m_pause, *m_cancel, *m_resume, *m_export;
     QMenu* m_recent;
+    const WorkbenchOptions m_options;
+    bool m_starting = false;   ///< Run's job has not recorded its study yet
     bool m_runBlocked = false; ///< the status bar says why Run is disabled
 };
 

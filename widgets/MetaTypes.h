@@ -4,6 +4,7 @@
 /// Included by every header whose signals or slots use them, before moc sees those.
 
 #include "design/Study.h"
+#include "device/ProfileCache.h"
 
 #include <QMetaType>
 
@@ -12,3 +13,5 @@
 Q_DECLARE_METATYPE(mpct::StudyProgress)
 Q_DECLARE_METATYPE(mpct::StudyResult)
 Q_DECLARE_METATYPE(std::vector<mpct::Candidate>)
+Q_DECLARE_METATYPE(mpct::CachedProfile)
+Q_DECLARE_METATYPE(mpct::SolverKind)

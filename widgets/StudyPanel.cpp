@@ -37,7 +37,7 @@ QDoubleSpinBox* realBox(QWidget* p, const char* name, double lo, double hi, doub
 }
 } // namespace
 
-StudyPanel::StudyPanel(QWidget* parent) : QWidget(parent)
+StudyPanel::StudyPanel(bool dialogs, QWidget* parent) : QWidget(parent)
 {
     m_trials = intBox(this, "trials", 1, 100000);
     m_batches = intBox(this, "batches", 1, 10000);
@@ -107,8 +107,8 @@ StudyPanel::StudyPanel(QWidget* parent) : QWidget(parent)
     connect(calibrate, &QPushButton::clicked, this, &StudyPanel::calibrateRequested);
     auto* loadDevice = new QPushButton(tr("Load profile..."), this);
     loadDevice->setObjectName("loadDevice");
-    connect(loadDevice, &QPushButton::clicked, this, [this] {
-        if (qEnvironmentVariableIsSet("MPCT_NO_DIALOGS"))
+    connect(loadDevice, &QPushButton::clicked, this, [this, dialogs] {
+        if (!dialogs)
             return;
         const QString path = QFileDialog::getOpenFileName(this, tr("Device profile"), QString(),
                                                           tr("Device profiles (*.toml);;All files (*)"));

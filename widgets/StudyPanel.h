@@ -19,7 +19,8 @@ namespace mpct::gui {
 class StudyPanel : public QWidget {
     Q_OBJECT
 public:
-    explicit StudyPanel(QWidget* parent = nullptr);
+    /// `dialogs` false: Load profile opens no file dialog (WorkbenchOptions::dialogs).
+    explicit StudyPanel(bool dialogs = true, QWidget* parent = nullptr);
 
     /// The options on screen (bounds come from the search-space panel).
     StudyOptions options() const;

@@ -353,8 +353,9 @@ struct Record<ClosedLoopResult> {
 template <>
 struct Record<WorkerSetup> {
     using T = WorkerSetup;
-    static constexpr auto fields = std::tuple{field("problem", &T::problemText), field("file", &T::problemFile),
-                                              field("batches", &T::batches), field("options", &T::options)};
+    static constexpr auto fields =
+        std::tuple{field("problem", &T::problemText), field("file", &T::problemFile), field("batches", &T::batches),
+                   field("options", &T::options), optionalField("backend", &T::backend)};
 };
 
 template <>

@@ -10,6 +10,7 @@
 /// document came from (a file, a table and a row; a worker).
 
 #include "design/Study.h"
+#include "ocp/OcpModel.h"
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -25,6 +26,8 @@ struct WorkerSetup {
     std::string problemFile;
     std::vector<std::vector<Scenario>> batches;
     EvalOptions options;
+    /// How the worker runs the sweeps: as the study's own process does.
+    OcpBackend backend = OcpBackend::Native;
 };
 
 /// One evaluation request on the protocol.

@@ -153,8 +153,8 @@ std::unique_ptr<RemoteEvaluator> RemoteEvaluator::fromSetup(const std::string& s
             error = r.errors.at(0).str();
             return nullptr;
         }
-        return std::make_unique<RemoteEvaluator>(
-            std::make_unique<ClosedLoopEvaluator>(OcpModel::compile(*r.problem, s.problemFile), s.batches, s.options));
+        return std::make_unique<RemoteEvaluator>(std::make_unique<ClosedLoopEvaluator>(
+            OcpModel::compile(*r.problem, s.problemFile, s.backend), s.batches, s.options));
     } catch (const std::exception& e) {
         error = std::string("bad set-up: ") + e.what();
         return nullptr;

@@ -2,8 +2,6 @@
 
 #include "ocp/OcpNative.h"
 
-#include <cstdlib>
-
 namespace mpct {
 
 std::shared_ptr<const OcpModel> OcpModel::make(std::shared_ptr<const Model> model, OcpBackend backend)
@@ -11,9 +9,10 @@ std::shared_ptr<const OcpModel> OcpModel::make(std::shared_ptr<const Model> mode
     return std::shared_ptr<const OcpModel>(new OcpModel(std::move(model), backend));
 }
 
-std::shared_ptr<const OcpModel> OcpModel::compile(const Problem& problem, const std::string& fileName)
+std::shared_ptr<const OcpModel> OcpModel::compile(const Problem& problem, const std::string& fileName,
+                                                  OcpBackend backend)
 {
-    return make(Model::compile(problem, fileName));
+    return make(Model::compile(problem, fileName), backend);
 }
 
 void OcpModel::ensureNative() const
@@ -21,11 +20,6 @@ void OcpModel::ensureNative() const
     std::call_once(m_once, [this] {
         if (m_backend == OcpBackend::Interpreted) {
             m_status = "interpreted (asked for)";
-            return;
-        }
-        const char* env = std::getenv("MPCT_NATIVE");
-        if (env && std::string(env) == "0") {
-            m_status = "interpreted (MPCT_NATIVE=0)";
             return;
         }
         std::string error;

@@ -6,6 +6,7 @@
 /// Controller and thread of a study; the native code is built (or found in the cache) on first
 /// use, once, thread-safe.
 
+#include "base/EnumNames.h"
 #include "model/Model.h"
 
 #include <memory>
@@ -16,16 +17,24 @@ namespace mpct {
 
 class NativeKernels;
 
-/// How the sweeps run: natively compiled when that is available (MPCT_NATIVE=0 turns it off),
-/// or interpreted whatever (the reference of tests and benchmarks).
+/// How the sweeps run: natively compiled when that is available, or interpreted whatever (the
+/// reference of tests and benchmarks; a machine without a C compiler). The programs take it from
+/// their environment at their edge (app/Environment.h: MPCT_NATIVE=0) and pass it down.
 enum class OcpBackend { Native, Interpreted };
+template <>
+struct EnumNames<OcpBackend> {
+    static constexpr const char* what = "OCP backend";
+    static constexpr std::pair<OcpBackend, const char*> names[] = {{OcpBackend::Native, "native"},
+                                                                   {OcpBackend::Interpreted, "interpreted"}};
+};
 
 class OcpModel {
 public:
     static std::shared_ptr<const OcpModel> make(std::shared_ptr<const Model> model,
                                                 OcpBackend backend = OcpBackend::Native);
     /// Model::compile, then make. Throws CompileError.
-    static std::shared_ptr<const OcpModel> compile(const Problem& problem, const std::string& fileName = "problem");
+    static std::shared_ptr<const OcpModel> compile(const Problem& problem, const std::string& fileName = "problem",
+                                                   OcpBackend backend = OcpBackend::Native);
 
     const Model& model() const { return *m_model; }
     const std::shared_ptr<const Model>& sharedModel() const { return m_model; }

@@ -12,7 +12,8 @@
 /// interpreter's order and is compiled without contraction, so both backends give the same
 /// bits (a test compares them with ==): studies reproduce whether or not a machine can compile.
 /// A model is compiled on first use and kept in a cache (base/NativeLibrary.h); with no C
-/// compiler, or with MPCT_NATIVE=0, the interpreter runs and Model::nativeStatus says why.
+/// compiler, or with OcpBackend::Interpreted, the interpreter runs and OcpModel::nativeStatus
+/// says why.
 
 #include "model/Model.h"
 

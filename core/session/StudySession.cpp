@@ -88,7 +88,8 @@ std::vector<ClosedLoopResult> storeClosedLoops(ProjectStore& store, long studyId
 }
 
 std::unique_ptr<StudySession> StudySession::create(ProjectStore* store, const std::string& text,
-                                                   const std::string& file, const StudyOptions& options)
+                                                   const std::string& file, const StudyOptions& options,
+                                                   OcpBackend backend)
 {
     options.validate();
     std::unique_ptr<StudySession> s(new StudySession());
@@ -97,7 +98,7 @@ std::unique_ptr<StudySession> StudySession::create(ProjectStore* store, const st
     s->m_file = file;
     s->m_problem = parseOrThrow(text, file);
     checkStudyForProblem(s->m_problem, options);
-    s->m_model = OcpModel::compile(s->m_problem, file);
+    s->m_model = OcpModel::compile(s->m_problem, file, backend);
     options.eval.checkDevices(s->m_model->model().hash()); // before anything is stored
     s->m_options = options;
     s->m_batches = drawBatches(s->m_problem, options);
@@ -108,7 +109,7 @@ std::unique_ptr<StudySession> StudySession::create(ProjectStore* store, const st
     return s;
 }
 
-std::unique_ptr<StudySession> StudySession::resume(ProjectStore& store, long studyId)
+std::unique_ptr<StudySession> StudySession::resume(ProjectStore& store, long studyId, OcpBackend backend)
 {
     // Everything is read and checked before anything is written: a damaged file is refused as
     // it is.
@@ -120,7 +121,7 @@ std::unique_ptr<StudySession> StudySession::resume(ProjectStore& store, long stu
     s->m_text = record.stored.text;
     s->m_file = record.stored.file;
     s->m_problem = std::move(record.problem);
-    s->m_model = OcpModel::compile(s->m_problem, s->m_file);
+    s->m_model = OcpModel::compile(s->m_problem, s->m_file, backend);
     s->m_options = record.study.options;
     s->m_options.eval.checkDevices(s->m_model->model().hash());
     s->m_batches = std::move(record.batches);
@@ -130,7 +131,8 @@ std::unique_ptr<StudySession> StudySession::resume(ProjectStore& store, long stu
 }
 
 std::unique_ptr<StudySession> StudySession::recertify(ProjectStore& store, long studyId, int candidate,
-                                                      SolverKind solver, const std::vector<DeviceProfile>& devices)
+                                                      SolverKind solver, const std::vector<DeviceProfile>& devices,
+                                                      OcpBackend backend)
 {
     const StudyRecord record = loadStudy(store, studyId);
     requireFinished(store, record, studyId);
@@ -146,7 +148,7 @@ std::unique_ptr<StudySession> StudySession::recertify(ProjectStore& store, long 
         std::erase_if(o.eval.devices, [&](const DeviceProfile& s) { return s.solver == d.solver; });
         o.eval.devices.push_back(d);
     }
-    return create(&store, record.stored.text, record.stored.file, o);
+    return create(&store, record.stored.text, record.stored.file, o, backend);
 }
 
 namespace {

@@ -55,18 +55,22 @@ StudyRecord loadStudyAsItStands(const ProjectStore& store, long studyId);
 
 class StudySession {
 public:
-    /// A new study of `problemText` in `store` (store may be null: nothing is recorded).
+    /// A new study of `problemText` in `store` (store may be null: nothing is recorded), its
+    /// sweeps run by `backend` (in worker processes and ranks too).
     static std::unique_ptr<StudySession> create(ProjectStore* store, const std::string& problemText,
-                                                const std::string& problemFile, const StudyOptions& options);
+                                                const std::string& problemFile, const StudyOptions& options,
+                                                OcpBackend backend = OcpBackend::Native);
     /// A new study of `store` that certifies candidate `candidate` (< 0: the best admissible) of
     /// finished study `studyId` again with `solver` (StudyOptions::recertified): the same problem,
     /// scenarios and conditions; `devices` replace the stored profiles of their solvers. Throws
     /// naming what is missing (the study, the candidate, a profile for `solver` when the study
     /// modelled its device).
     static std::unique_ptr<StudySession> recertify(ProjectStore& store, long studyId, int candidate, SolverKind solver,
-                                                   const std::vector<DeviceProfile>& devices = {});
+                                                   const std::vector<DeviceProfile>& devices = {},
+                                                   OcpBackend backend = OcpBackend::Native);
     /// Continues study `studyId` of `store` with its stored options, scenarios and evaluations.
-    static std::unique_ptr<StudySession> resume(ProjectStore& store, long studyId);
+    static std::unique_ptr<StudySession> resume(ProjectStore& store, long studyId,
+                                                OcpBackend backend = OcpBackend::Native);
 
     /// Hands the session the connection it was made with (create, recertify or resume on
     /// `*store`), so that a job thread writes through a connection of its own while the views
@@ -85,7 +89,10 @@ public:
 private:
     StudySession() = default;
     /// What a worker process or rank needs to evaluate this study's requests.
-    WorkerSetup workerSetup() const { return WorkerSetup{m_text, m_file, m_batches, m_options.eval}; }
+    WorkerSetup workerSetup() const
+    {
+        return WorkerSetup{m_text, m_file, m_batches, m_options.eval, m_model->backend()};
+    }
     ProjectStore* m_store = nullptr;
     std::unique_ptr<ProjectStore> m_ownedStore; ///< m_store, when the session owns its connection
     long m_studyId = 0;

@@ -156,6 +156,24 @@ TEST(Cli, SmallStudyIsReproducibleAndIndependentOfJobs)
     EXPECT_EQ(readJson(tmp("ipopt_1.json"))["options"]["evaluation"]["solver"], "ipopt");
 }
 
+TEST(Cli, MpctNativeZeroIsReadAtTheEdgeAndGivesTheSameStudy)
+{
+    // The one environment switch of the command line: read by main() and passed down, to the
+    // worker processes too (in their set-up line), with the same answer.
+    const std::string ipopt =
+        "study " + example("pvtol.toml") +
+        " --trials 2 --batches 2 --batch-size 1 --dev-acc 0.3 --clock model --solver ipopt --seed 3 --jobs 2 --json ";
+    ASSERT_EQ(run(ipopt + tmp("native_1.json")).code, 0);
+    setenv("MPCT_NATIVE", "0", 1);
+    const Outcome check = run("check " + example("pvtol.toml"));
+    const Outcome interpreted = run(ipopt + tmp("native_0.json"));
+    unsetenv("MPCT_NATIVE");
+    EXPECT_NE(check.out.find("OCP sweeps: interpreted"), std::string::npos) << check.out;
+    EXPECT_NE(run("check " + example("pvtol.toml")).out.find("OCP sweeps: native"), std::string::npos);
+    ASSERT_EQ(interpreted.code, 0) << interpreted.out;
+    EXPECT_EQ(readJson(tmp("native_1.json"))["candidates"], readJson(tmp("native_0.json"))["candidates"]);
+}
+
 TEST(Cli, StudySurvivesKillMinus9AndResumesToTheSameAnswer)
 {
     const std::string args =

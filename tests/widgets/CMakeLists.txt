@@ -4,7 +4,7 @@ target_link_libraries(test_workbench PRIVATE mpct_widgets Qt6::Test SQLite::SQLi
 target_compile_definitions(test_workbench PRIVATE MPCT_BINARY_DIR="${PROJECT_BINARY_DIR}" MPCT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_workbench mpctuner)
 add_test(NAME test_workbench COMMAND test_workbench)
-set_tests_properties(test_workbench PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;MPCT_NO_DIALOGS=1" TIMEOUT 600)
+set_tests_properties(test_workbench PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600)
 # The widgets that take input (sliders, the job runner's states, the table's selection) once more
 # under a real X server (Xvfb), where input and painting go through xcb. Not in the sanitizer
 # build: the X libraries' own allocations are not ours to report.
@@ -19,6 +19,6 @@ if(NOT MPCT_SANITIZE)
                      theLiveViewSurvivesTabSwitchesCancelAndResume theStudyListSwitchesStudiesAndComparesTwo
                      invertedBoundsDisableRunWithTheReason unsavedEditsAskBeforeQuitting)
     set_tests_properties(test_workbench_x11 PROPERTIES
-      ENVIRONMENT "QT_QPA_PLATFORM=xcb;MPCT_NO_DIALOGS=1;MPCT_GUI_TMP=gui_tmp_x11" TIMEOUT 300)
+      ENVIRONMENT "QT_QPA_PLATFORM=xcb;MPCT_GUI_TMP=gui_tmp_x11" TIMEOUT 300)
   endif()
 endif()

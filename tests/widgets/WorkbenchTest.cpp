@@ -78,6 +78,9 @@ using namespace mpct::gui;
 #endif
 
 namespace {
+/// Every window of these tests but the one that answers dialogs: a modal box would wait forever.
+const WorkbenchOptions kNoDialogs{false};
+
 QString tmpPath(const QString& name)
 {
     // MPCT_GUI_TMP: the X11 run beside the offscreen one has a folder of its own.
@@ -163,15 +166,11 @@ private slots:
     // Every chart keeps a valid range: Qt says "invalid range for value axis: [nan - nan]" otherwise.
     void init() { QTest::failOnWarning(QRegularExpression("invalid range for value axis")); }
 
-    void initTestCase()
-    {
-        QStandardPaths::setTestModeEnabled(true);
-        qputenv("MPCT_NO_DIALOGS", "1");
-    }
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
 
     void badExpressionIsMarkedWhereItIs()
     {
-        MainWindow w;
+        MainWindow w(kNoDialogs);
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         ProblemEditor* ed = w.editor();
@@ -206,7 +205,7 @@ private slots:
 
     void changingABoundUpdatesTheChart()
     {
-        MainWindow w;
+        MainWindow w(kNoDialogs);
         SearchSpacePanel* s = w.searchSpace();
         // Normalised N_pred curve (series 2) at alpha = 0.5 with sigma = 1: (trunc(5 + 10) - 5) / 20 = 0.5
         QCOMPARE(pointsOf(s->chart(), kNPred).value(25).y(), 0.5);
@@ -224,7 +223,7 @@ private slots:
 
     void boundAndShapeSlidersMoveTheBoxesAndTheChart()
     {
-        MainWindow w;
+        MainWindow w(kNoDialogs);
         w.show();
         w.flow()->setCurrentWidget(w.searchSpace());
         SearchSpacePanel* s = w.searchSpace();
@@ -268,7 +267,7 @@ private slots:
     // a preset, an example or "Reset bounds" start from the defaults again.
     void invertedBoundsDisableRunWithTheReason()
     {
-        MainWindow w;
+        MainWindow w(kNoDialogs);
         QVERIFY(w.runAction()->isEnabled());
         auto* lo = qobject_cast<QSpinBox*>(w.searchSpace()->minControl(kNPred));
         auto* hi = qobject_cast<QSpinBox*>(w.searchSpace()->maxControl(kNPred));
@@ -305,7 +304,7 @@ private slots:
 
     void theNCtrLowerBoundAndTheCertificationBoundAreKept()
     {
-        MainWindow w;
+        MainWindow w(kNoDialogs);
         auto* nCtrMin = w.searchSpace()->findChild<QSpinBox*>("n_ctr_min");
         QVERIFY(nCtrMin);
         QCOMPARE(w.searchSpace()->findChildren<QSpinBox*>("n_ctr_min").size(), 1); // one box, the one read
@@ -319,7 +318,7 @@ private slots:
 
     void alphaSearchIsAStudyOption()
     {
-        MainWindow w;
+        MainWindow w(kNoDialogs);
         auto* search = w.studyPanel()->findChild<QComboBox*>("alphaSearch");
         QVERIFY(search);
         // The defaults are the command line's (the front, the fast solver); the paper's
@@ -401,7 +400,7 @@ private slots:
         }
         long id = 0;
         {
-            MainWindow w;
+            MainWindow w(kNoDialogs);
             w.show();
             QVERIFY(w.saveProjectAs(proj));
             configureSmallStudy(w, SolverKind::Ipopt);
@@ -459,7 +458,7 @@ private slots:
             QVERIFY(clock->isEnabled());
             QVERIFY(panel->options().eval.devices.empty());
         }
-        MainWindow again;
+        MainWindow again(kNoDialogs);
         QVERIFY(again.openProject(proj));
         auto* device = again.studyPanel()->findChild<QComboBox*>("device");
         QCOMPARE(device->currentIndex(), 2); // the reopened study shows its profile
@@ -471,7 +470,7 @@ private slots:
         const QString proj = tmpPath("gui_study.mpcproj");
         int studyId = 0;
         {
-            MainWindow w;
+            MainWindow w(kNoDialogs);
             w.show();
             QVERIFY(w.saveProjectAs(proj));
             configureSmallStudy(w, SolverKind::Fast);
@@ -544,7 +543,7 @@ private slots:
             QVERIFY(QFile::exists(dir + "/mpct_controller.c"));
         }
         // Reopening shows the study exactly as it was.
-        MainWindow again;
+        MainWindow again(kNoDialogs);
         QVERIFY(again.openProject(proj));
         QCOMPARE(again.studyId(), studyId);
         QCOMPARE(again.results()->model()->rowCount(), 6);
@@ -571,7 +570,7 @@ private slots:
     void cancelAndResumeFromTheGui()
     {
         const QString proj = tmpPath("gui_resume.mpcproj");
-        MainWindow w;
+        MainWindow w(kNoDialogs);
         QVERIFY(w.saveProjectAs(proj));
         configureSmallStudy(w);
         // In the learned phase-2 order, which a resume must keep.
@@ -618,7 +617,7 @@ private slots:
             stopped = session->run(SessionOptions{}, &observer);
             QVERIFY(stopped.cancelled);
         }
-        MainWindow w;
+        MainWindow w(kNoDialogs);
         QVERIFY(w.openProject(proj));
         QCOMPARE(w.results()->model()->rowCount(), static_cast<int>(stopped.candidates.size()));
         auto* status = w.results()->findChild<QLabel*>("studyStatus");
@@ -648,9 +647,6 @@ private slots:
     // the text, Discard drops it.
     void unsavedEditsAskBeforeQuitting()
     {
-        qunsetenv("MPCT_NO_DIALOGS");
-        // Back on however the test ends: a later test must never wait for a dialog.
-        const auto dialogsOff = qScopeGuard([] { qputenv("MPCT_NO_DIALOGS", "1"); });
         auto answer = [](QMessageBox::StandardButton b) {
             QTimer::singleShot(100, [b] {
                 auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
@@ -660,13 +656,13 @@ private slots:
         };
         const QString proj = tmpPath("gui_unsaved.mpcproj");
         {
-            MainWindow w;
+            MainWindow w; // with its dialogs: the questions are the test
             w.show();
             QVERIFY(w.saveProjectAs(proj));
             QVERIFY(!w.editor()->isModified());
             QVERIFY2(w.close(), "nothing edited: no question");
         }
-        MainWindow w;
+        MainWindow w; // with its dialogs: the questions are the test
         w.show();
         QVERIFY(w.openProject(proj));
         QPlainTextEdit* text = w.editor()->textEdit();
@@ -701,7 +697,7 @@ private slots:
             o.bounds.nPredMax = 15;
             StudySession::create(store.get(), text, "pvtol.toml", o)->run(SessionOptions{}, nullptr);
         }
-        MainWindow w;
+        MainWindow w(kNoDialogs);
         w.show();
         QVERIFY(w.openProject(proj));
         QCOMPARE(w.studyId(), 2L); // the latest, shown and selected
@@ -764,7 +760,7 @@ private slots:
             ProjectStore::open(empty.toStdString(), ProjectStore::Mode::Create);
         }
         QSettings().remove("recentProjects");
-        MainWindow w;
+        MainWindow w(kNoDialogs);
         const QStringList recent = QSettings().value("recentProjects").toStringList();
         QVERIFY2(recent.contains(lost), qPrintable(recent.join(", ")));
         QVERIFY(!recent.contains(empty));
@@ -786,7 +782,7 @@ private slots:
         const QString proj = tmpPath("gui_jobs.mpcproj");
         long id = 0;
         {
-            MainWindow w;
+            MainWindow w(kNoDialogs);
             QVERIFY(w.saveProjectAs(proj));
             configureSmallStudy(w, SolverKind::Ipopt);
             w.studyPanel()->findChild<QSpinBox*>("trials")->setValue(12);
@@ -797,7 +793,7 @@ private slots:
             // While the study runs nothing else long starts: refused, said, never concurrent.
             QVERIFY(!w.simulateCandidate(0));
             QVERIFY(w.statusBar()->currentMessage().contains("wait for the running job"));
-            w.calibrateDevice(SolverKind::Fast, false);
+            w.calibrateDevice(SolverKind::Fast);
             QVERIFY(w.runner()->kind() == JobKind::Study);
             QVERIFY(!w.recertifyCandidate(0));
             QVERIFY(!w.runAction()->isEnabled());
@@ -814,7 +810,7 @@ private slots:
 
     void theSelectionStaysOnItsCandidateWhileAStudyRuns()
     {
-        MainWindow w;
+        MainWindow w(kNoDialogs);
         w.show();
         QVERIFY(w.saveProjectAs(tmpPath("gui_selection.mpcproj")));
         configureSmallStudy(w, SolverKind::Ipopt);
@@ -839,7 +835,7 @@ private slots:
 
     void theLongRunIsShownWhole()
     {
-        MainWindow w;
+        MainWindow w(kNoDialogs);
         w.show();
         QVERIFY(w.saveProjectAs(tmpPath("gui_longrun.mpcproj")));
         configureSmallStudy(w, SolverKind::Fast);
@@ -883,7 +879,7 @@ private slots:
             last = std::max(last, p.x());
         QCOMPARE(last, loops.front().result.tSettle);
         // The workbench's own study settings start from the command line's: the long run.
-        MainWindow fresh;
+        MainWindow fresh(kNoDialogs);
         QVERIFY(fresh.studyPanel()->options().eval.sim.horizon == Horizon::LongRun);
     }
 
@@ -892,7 +888,7 @@ private slots:
     // Every sample drawn must be one the job finished: its controls within their bounds.
     void theLiveViewSurvivesTabSwitchesCancelAndResume()
     {
-        MainWindow w;
+        MainWindow w(kNoDialogs);
         w.show();
         QVERIFY(w.saveProjectAs(tmpPath("gui_live_tabs.mpcproj")));
         configureSmallStudy(w, SolverKind::Ipopt);
@@ -953,7 +949,7 @@ private slots:
 
     void theTrajectoriesFollowTheRunThenTwoCandidatesOverlay()
     {
-        MainWindow w;
+        MainWindow w(kNoDialogs);
         w.show();
         QVERIFY(w.saveProjectAs(tmpPath("gui_live.mpcproj")));
         configureSmallStudy(w, SolverKind::Ipopt); // jobs 1: the closed loops run in this process
@@ -1017,7 +1013,7 @@ private slots:
         const QString cache = tmpPath("cache");
         QDir(cache).removeRecursively();
         qputenv("MPCT_CACHE_DIR", cache.toUtf8());
-        MainWindow w;
+        MainWindow w(kNoDialogs);
         QVERIFY(w.loadExample("cstr"));
         QVERIFY(w.saveProjectAs(tmpPath("gui_machine.mpcproj")));
         configureSmallStudy(w, SolverKind::Fast);
@@ -1030,20 +1026,22 @@ private slots:
 
         // Cancelled at once: nothing is cached, nothing runs after it.
         QSignalSpy calibrated(&w, &MainWindow::calibrated);
-        w.calibrateDevice(SolverKind::Fast, false);
+        w.calibrateDevice(SolverKind::Fast);
         QVERIFY(w.runner()->kind() == JobKind::Calibrate);
         w.cancelStudy();
         QVERIFY(calibrated.wait(120000));
         QCOMPARE(calibrated.last().at(0).toBool(), false);
         QVERIFY(!readCachedProfile(hash, SolverKind::Fast));
 
-        // Run: this machine has no profile yet, so it is calibrated first (a job with progress),
-        // then the study runs with it.
+        // Run: this machine has no profile yet, so the study's job calibrates it first (the
+        // session's device policy, with progress), then runs the study with it.
         QSignalSpy done(&w, &MainWindow::studyFinished);
+        QSignalSpy calibrating(w.runner(), &JobRunner::calibrating);
         w.runAction()->trigger();
         QVERIFY(w.runner()->isRunning());
-        QVERIFY(w.runner()->kind() == JobKind::Calibrate);
-        QVERIFY(w.findChild<QProgressBar*>("taskProgress")->isVisible() || !w.isVisible());
+        QVERIFY(w.runner()->kind() == JobKind::Study);
+        QVERIFY(calibrating.wait(60000));
+        QVERIFY(calibrating.first().at(0).value<SolverKind>() == SolverKind::Fast);
         QVERIFY(calibrated.wait(300000));
         QCOMPARE(calibrated.last().at(0).toBool(), true);
         QVERIFY(readCachedProfile(hash, SolverKind::Fast).has_value());
@@ -1057,7 +1055,7 @@ private slots:
 
     void anIpoptSettingIsRecertifiedAsAJobThenExportsAsCode()
     {
-        MainWindow w;
+        MainWindow w(kNoDialogs);
         QVERIFY(w.saveProjectAs(tmpPath("gui_recertify.mpcproj")));
         configureSmallStudy(w, SolverKind::Ipopt);
         w.studyPanel()->findChild<QDoubleSpinBox*>("devAcc")->setValue(0.05);
@@ -1097,7 +1095,7 @@ private slots:
         // A front study written by the command line, opened in the workbench.
         const QString path = studyByCommandLine("front.mpcproj", 12, {"--alpha-search", "front"});
         QVERIFY(!path.isEmpty());
-        MainWindow w;
+        MainWindow w(kNoDialogs);
         QVERIFY(w.openProject(path));
         const StudyRecord record = loadStudy(*w.store(), w.studyId());
         const auto front = certifiedFront(record.candidates);
@@ -1137,7 +1135,7 @@ private slots:
         SKIP_IF_NO_FORK();
         const QString path = studyByCommandLine("parallel.mpcproj", 16, {});
         QVERIFY(!path.isEmpty());
-        MainWindow w;
+        MainWindow w(kNoDialogs);
         w.resize(1400, 900);
         w.show();
         QVERIFY(w.openProject(path));
@@ -1225,7 +1223,7 @@ private slots:
             QVERIFY(f.open(QIODevice::ReadOnly));
             const QByteArray before = f.readAll();
             f.close();
-            MainWindow w;
+            MainWindow w(kNoDialogs);
             auto* status = w.statusBar();
             const bool opened = w.openProject(path);
             QCOMPARE(opened, d.opens);
@@ -1249,7 +1247,7 @@ private slots:
 
     void absurdSizesAreAskedAboutBeforeAnythingRuns()
     {
-        MainWindow w;
+        MainWindow w(kNoDialogs);
         w.studyPanel()->findChild<QSpinBox*>("trials")->setMaximum(1000000);
         w.studyPanel()->findChild<QSpinBox*>("trials")->setValue(1000000);
         w.studyPanel()->findChild<QSpinBox*>("batches")->setValue(30);

@@ -96,6 +96,9 @@ TEST(Codec, EveryFormRoundTrips)
     w.batches = {{Scenario{{1, 2}, {3}, {}}}};
     w.options = o.eval;
     EXPECT_EQ(codec::toText(codec::fromText<WorkerSetup>(codec::toText(w))), codec::toText(w));
+    // The backend travels to the workers: an interpreting study's workers interpret too.
+    w.backend = OcpBackend::Interpreted;
+    EXPECT_EQ(codec::fromText<WorkerSetup>(codec::toText(w)).backend, OcpBackend::Interpreted);
     const RequestMessage m{17, EvalRequest{c.pi, 3, EvalMode::RealTime, SolverKind::Fast}};
     const RequestMessage mb = codec::fromText<RequestMessage>(codec::toText(m));
     EXPECT_EQ(mb.id, 17);

@@ -140,15 +140,13 @@ TEST(ClosedLoop, NativeAndInterpretedSweepsGiveTheSameClosedLoops)
 {
     // End to end, over the settings of the solver grid (kappa 5, both n_steps, saturating
     // controls): the native sweeps must reproduce the interpreter's closed loops bit for bit,
-    // so that a study gives the same answer on a machine without a C compiler. MPCT_NATIVE=0
-    // is read when a model first needs its kernels.
+    // so that a study gives the same answer on a machine without a C compiler (or with
+    // MPCT_NATIVE=0, which the programs turn into OcpBackend::Interpreted).
     auto native = test::example("pvtol.toml");
     ASSERT_NE(native->native(), nullptr) << native->nativeStatus();
-    setenv("MPCT_NATIVE", "0", 1);
-    auto interpreted = test::example("pvtol.toml");
+    auto interpreted = OcpModel::make(native->sharedModel(), OcpBackend::Interpreted);
     EXPECT_EQ(interpreted->native(), nullptr);
-    unsetenv("MPCT_NATIVE");
-    EXPECT_EQ(interpreted->nativeStatus(), "interpreted (MPCT_NATIVE=0)");
+    EXPECT_EQ(interpreted->nativeStatus(), "interpreted (asked for)");
     ModelClock clock;
     SimOptions opt;
     opt.T = 0.5;
