@@ -1,9 +1,9 @@
 // `mpctuner resume | list | export`: working with a project file.
 #include "Commands.h"
 
+#include "export/ControllerExport.h"
+#include "export/Export.h"
 #include "session/StudySession.h"
-#include "store/ControllerExport.h"
-#include "store/Export.h"
 #include "store/ProjectStore.h"
 #include "store/StudyRecord.h"
 

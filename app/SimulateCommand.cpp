@@ -5,11 +5,11 @@
 #include "base/Files.h"
 
 #include "design/Evaluation.h"
+#include "export/Export.h"
 #include "ocp/OcpModel.h"
 #include "problem/ProblemReader.h"
 #include "sim/ClosedLoop.h"
 #include "solver/SolverRegistry.h"
-#include "store/Export.h"
 #include "store/ProjectStore.h"
 #include "store/StudyRecord.h"
 

@@ -1,6 +1,7 @@
 # The tuning engine, one static library per folder. Each layer links only the layers below it:
 #
 #   base < expr < problem < model < ocp < solver < sim < design < codec < {exec, store} < session
+#   store < export (the exports: the certified controller as C, its templates in export/templates)
 #   design < device (calibrations, device-profile files) < session
 #   exec < cluster (the MPI executor, when MPI is found)
 #
@@ -85,11 +86,25 @@ mpct_layer(design SOURCES design/AdmissibleScan.cpp design/BatchCertification.cp
 mpct_layer(codec SOURCES codec/Codec.cpp codec/Differences.cpp LAYERS design PUBLIC nlohmann_json::nlohmann_json)
 mpct_layer(exec SOURCES exec/Protocol.cpp exec/ThreadExecutor.cpp exec/WorkerPool.cpp
   LAYERS codec PUBLIC Threads::Threads)
-mpct_layer(store SOURCES store/ControllerExport.cpp store/EvaluationWriter.cpp store/Export.cpp store/ProjectFile.cpp store/ProjectStore.cpp store/Schema.cpp store/Sqlite.cpp
+mpct_layer(store SOURCES store/EvaluationWriter.cpp store/ProjectFile.cpp store/ProjectStore.cpp store/Schema.cpp store/Sqlite.cpp
   store/StudyRecord.cpp
   LAYERS codec PUBLIC SQLite::SQLite3 Threads::Threads)
 mpct_layer(device SOURCES device/Calibration.cpp device/ProfileCache.cpp device/ProfileFile.cpp device/TimesCsv.cpp
   LAYERS design PRIVATE toml11::toml11)
+# The exports: the certified controller's fixed C text is kept as files in export/templates/,
+# embedded here (CMake configures again when one changes).
+set(templates controller_api.h:MPCT_CONTROLLER_API_TEXT controller_glue.c:MPCT_CONTROLLER_GLUE_TEXT
+    replay.c:MPCT_REPLAY_TEXT Makefile:MPCT_MAKEFILE_TEXT)
+foreach(t ${templates})
+  string(REPLACE ":" ";" t ${t})
+  list(GET t 0 file)
+  list(GET t 1 var)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/export/templates/${file})
+  file(READ ${CMAKE_CURRENT_SOURCE_DIR}/export/templates/${file} ${var})
+endforeach()
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/export/Templates.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/Templates.cpp @ONLY)
+mpct_layer(export SOURCES export/ControllerExport.cpp export/Export.cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/Templates.cpp
+  LAYERS store)
 mpct_layer(session SOURCES session/StudyLaunch.cpp session/StudySession.cpp LAYERS exec store device)
 
 # The MPI executor, beside the session (which takes any executor): only the command line links it.
@@ -101,4 +116,4 @@ endif()
 
 # Everything, for the executables and the tests.
 add_library(mpct_core INTERFACE)
-target_link_libraries(mpct_core INTERFACE mpct_session)
+target_link_libraries(mpct_core INTERFACE mpct_session mpct_export)

@@ -6,7 +6,6 @@
 #include "problem/ProblemReader.h"
 #include "solver/SolverRegistry.h"
 #include "store/EvaluationWriter.h"
-#include "store/Export.h"
 #include "store/StudyRecord.h"
 
 #include <chrono>

@@ -160,4 +160,25 @@ std::vector<StoredTrajectory> loadTrajectories(const ProjectStore& store, const 
     return out;
 }
 
+const StudyRecord& requireFinished(const ProjectStore& store, const StudyRecord& record, long sid)
+{
+    if (record.study.status != StudyStatus::Finished)
+        throw StoreError(store.path() + ": study " + std::to_string(sid) + " is not finished (resume it first)");
+    return record;
+}
+
+const Candidate& chooseCandidate(const StudyRecord& record, long sid, int candidate)
+{
+    if (candidate >= 0) {
+        for (const auto& c : record.candidates)
+            if (c.index == candidate)
+                return c;
+        throw StoreError("study " + std::to_string(sid) + " has no candidate " + std::to_string(candidate));
+    }
+    const auto adm = admissibleByCost(record.candidates);
+    if (adm.empty())
+        throw StoreError("study " + std::to_string(sid) + " has no admissible setting (choose one with --candidate K)");
+    return *adm.front();
+}
+
 } // namespace mpct

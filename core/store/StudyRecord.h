@@ -34,4 +34,11 @@ EvaluationCache loadEvaluations(const ProjectStore& store, const StudyRecord& re
 /// The stored closed loops of `candidate`, checked against the problem.
 std::vector<StoredTrajectory> loadTrajectories(const ProjectStore& store, const StudyRecord& record, int candidate);
 
+/// `record` (study `studyId` of `store`), if the study is finished; else throws StoreError.
+const StudyRecord& requireFinished(const ProjectStore& store, const StudyRecord& record, long studyId);
+
+/// Candidate `candidate` of `record`, or with candidate < 0 the admissible one of lowest cost;
+/// throws StoreError when there is none.
+const Candidate& chooseCandidate(const StudyRecord& record, long studyId, int candidate);
+
 } // namespace mpct

@@ -3,9 +3,9 @@
 // parse back.
 #include "store/ProjectStore.h"
 #include "codec/Codec.h"
+#include "export/Export.h"
 #include "problem/ProblemReader.h"
 #include "store/EvaluationWriter.h"
-#include "store/Export.h"
 
 #include <nlohmann/json.hpp>
 #include <sqlite3.h>

@@ -1,4 +1,4 @@
-#include "store/Export.h"
+#include "export/Export.h"
 
 #include "base/Escape.h"
 
@@ -222,13 +222,6 @@ std::string exportIndicatorsCsv(const ExportContext& x, const std::vector<Candid
     return os.str();
 }
 
-const StudyRecord& requireFinished(const ProjectStore& store, const StudyRecord& record, long sid)
-{
-    if (record.study.status != StudyStatus::Finished)
-        throw StoreError(store.path() + ": study " + std::to_string(sid) + " is not finished (resume it first)");
-    return record;
-}
-
 ExportContext exportContext(const StudyRecord& record, long sid, const std::string& project)
 {
     const StoredStudy& st = record.study;
@@ -243,20 +236,6 @@ ExportContext exportContext(const StudyRecord& record, long sid, const std::stri
         certifiedEta(n, trials, st.options.delta, st.options.admittedFailures, st.options.certification),
         trials,
         project};
-}
-
-const Candidate& chooseCandidate(const StudyRecord& record, long sid, int candidate)
-{
-    if (candidate >= 0) {
-        for (const auto& c : record.candidates)
-            if (c.index == candidate)
-                return c;
-        throw StoreError("study " + std::to_string(sid) + " has no candidate " + std::to_string(candidate));
-    }
-    const auto adm = admissibleByCost(record.candidates);
-    if (adm.empty())
-        throw StoreError("study " + std::to_string(sid) + " has no admissible setting (choose one with --candidate K)");
-    return *adm.front();
 }
 
 std::string exportFromProject(const ProjectStore& store, long sid, ExportFormat format, int candidate)

@@ -43,13 +43,8 @@ std::string exportIndicatorsCsv(const ExportContext& ctx, const std::vector<Cand
 class ProjectStore;
 struct StudyRecord;
 
-/// `record` (study `studyId` of `store`), if the study is finished; else throws StoreError.
-const StudyRecord& requireFinished(const ProjectStore& store, const StudyRecord& record, long studyId);
 /// What the exports of `record` need to know (it refers to `record`, which must outlive it).
 ExportContext exportContext(const StudyRecord& record, long studyId, const std::string& project = "PROJECT");
-/// Candidate `candidate` of `record`, or with candidate < 0 the admissible one of lowest cost;
-/// throws StoreError when there is none.
-const Candidate& chooseCandidate(const StudyRecord& record, long studyId, int candidate);
 
 /// What an export writes: a text file, or with Controller a directory of C code (ControllerExport.h).
 enum class ExportFormat { SettingJson, SettingHeader, AdmissibleCsv, IndicatorsCsv, Controller };

@@ -14,9 +14,10 @@
 /// Only settings certified with the fast solver and the Gauss-Newton Hessian have such code
 /// (Ipopt is not dependency-free); exporting another is refused with what to do instead.
 
+#include "export/Export.h"
 #include "model/Model.h"
-#include "store/Export.h"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,8 @@ struct ExportedFile {
 
 /// The controller of candidate `c` for `model` (compiled from ctx.problem). Throws StoreError
 /// when the candidate was not certified with the fast solver and Gauss-Newton.
-std::vector<ExportedFile> exportController(const ExportContext& ctx, const Candidate& c, const Model& model);
+std::vector<ExportedFile> exportController(const ExportContext& ctx, const Candidate& c,
+                                           std::shared_ptr<const Model> model);
 
 /// The same for study `studyId` of `store` (candidate < 0: the admissible setting of lowest cost).
 std::vector<ExportedFile> exportControllerFromProject(const ProjectStore& store, long studyId, int candidate = -1);

@@ -1,0 +1,48 @@
+/* The fixed part of mpct_controller.h, after the problem's and the setting's #defines, which the
+   export writes before it (and the include guard's #endif after it). */
+typedef enum mpct_status {
+    MPCT_CONVERGED = 0,
+    MPCT_MAX_ITERATIONS = 1,       /* stopped at MPCT_MAX_ITER: the normal case of a certified setting */
+    MPCT_TIME_BUDGET_EXCEEDED = 2, /* the budget hook stopped it; u is the best point so far */
+    MPCT_EVALUATION_ERROR = 3,     /* J or its gradient not finite */
+    MPCT_FAILED = 4                /* no descent step found */
+} mpct_status;
+
+/* What one step did: the work counters of the device profile, and J_ol. */
+typedef struct mpct_stats {
+    int iterations, cost_evaluations, gradient_evaluations, hessian_evaluations, sub_steps, steps, nz, factorisations,
+        qp_steps;
+    double cost;
+} mpct_stats;
+
+/* Called after every solver iteration with the work so far: nonzero stops the solve. */
+typedef int (*mpct_budget_hook)(void* user, const mpct_stats* work);
+
+/* All of a controller's state: allocate it where you like (static, stack, a pool); several run
+   side by side. Fields are private. */
+typedef struct mpct_controller {
+    double p[MPCT_NP > 0 ? MPCT_NP : 1], q[MPCT_NQ > 0 ? MPCT_NQ : 1]; /* defaults of step */
+    double warm[MPCT_NZ], z[MPCT_NZ];
+    double scratch[MPCT_SCRATCH];
+    int free_idx[MPCT_NZ];
+    double x[MPCT_NX], stepP[MPCT_N_PRED * MPCT_NX * MPCT_W], stepq[MPCT_N_PRED * MPCT_W];
+    double stepQ[MPCT_N_PRED * MPCT_W * MPCT_W], S0[MPCT_NX * MPCT_NZP], S1[MPCT_NX * MPCT_NZP];
+    const double *x_now, *p_now, *q_now;
+    mpct_budget_hook budget;
+    void* budget_user;
+} mpct_controller;
+
+/* Clears c; p [NP] and q [NQ] become step's defaults (null: the problem's nominal values); the
+   first solve starts from the problem's first guess. */
+void mpct_controller_init(mpct_controller* c, const double* p, const double* q);
+/* Forgets the warm start. */
+void mpct_controller_reset(mpct_controller* c);
+/* An optional time budget (null: none), e.g. a check of a hardware timer. */
+void mpct_controller_set_budget(mpct_controller* c, mpct_budget_hook hook, void* user);
+/* One update: solves at the measured state x [NX] with model parameters p [NP] and task q [NQ]
+   (null: init's), writes the control to apply for the next tau_u into u [NU], the work into
+   *stats (may be null), and keeps the solution shifted by one block as the next warm start. */
+mpct_status mpct_controller_step(mpct_controller* c, const double* x, const double* p, const double* q, double* u,
+                                 mpct_stats* stats);
+/* dx/dt = f(x, u, p, q): the model (to simulate a plant). */
+void mpct_model_dynamics(const double* x, const double* u, const double* p, const double* q, double* dxdt);

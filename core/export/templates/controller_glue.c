@@ -1,0 +1,100 @@
+/* The controller of mpct_controller.c, after the model's sweeps, the fast solver and the setting's
+   constants (mpct_dims, mpct_scalars, mpct_z_min, ...), which the export writes before it. */
+/* ---- the controller: warm start by shifting, the solver on the sweeps (sim/Controller.cpp) ---- */
+
+static double mpct_cb_evaluate(void* user, const double* z, double* grad, double* hess)
+{
+    mpct_controller* c = (mpct_controller*)user;
+    return mpct_evaluate(z, c->x_now, c->p_now, c->q_now, mpct_dims, mpct_scalars, grad, hess, c->x, c->stepP, c->stepq,
+                         c->stepQ, c->S0, c->S1);
+}
+
+static double mpct_cb_cost(void* user, const double* z)
+{
+    mpct_controller* c = (mpct_controller*)user;
+    return mpct_cost(z, c->x_now, c->p_now, c->q_now, mpct_dims, mpct_scalars, c->x);
+}
+
+static void mpct_fill_stats(const mpct_fast_work* w, double cost, mpct_stats* s)
+{
+    s->iterations = w->iterations;
+    s->cost_evaluations = w->cost_evaluations;
+    s->gradient_evaluations = 0;
+    s->hessian_evaluations = w->hessian_evaluations;
+    s->sub_steps = MPCT_N_PRED * MPCT_N_STEPS;
+    s->steps = MPCT_N_PRED;
+    s->nz = MPCT_NZ;
+    s->factorisations = w->factorisations;
+    s->qp_steps = w->qp_steps;
+    s->cost = cost;
+}
+
+static int mpct_cb_stop(void* user, const mpct_fast_work* w)
+{
+    mpct_controller* c = (mpct_controller*)user;
+    mpct_stats s;
+    mpct_fill_stats(w, 0.0, &s);
+    return c->budget(c->budget_user, &s);
+}
+
+void mpct_controller_init(mpct_controller* c, const double* p, const double* q)
+{
+    int i;
+    memset(c, 0, sizeof *c);
+    for (i = 0; i < MPCT_NP; ++i)
+        c->p[i] = p ? p[i] : mpct_p_nominal[i];
+    for (i = 0; i < MPCT_NQ; ++i)
+        c->q[i] = q ? q[i] : mpct_q_nominal[i];
+    mpct_controller_reset(c);
+}
+
+void mpct_controller_reset(mpct_controller* c)
+{
+    int i;
+    for (i = 0; i < MPCT_NZ; ++i)
+        c->warm[i] = mpct_z_first[i];
+}
+
+void mpct_controller_set_budget(mpct_controller* c, mpct_budget_hook hook, void* user)
+{
+    c->budget = hook;
+    c->budget_user = user;
+}
+
+mpct_status mpct_controller_step(mpct_controller* c, const double* x, const double* p, const double* q, double* u,
+                                 mpct_stats* stats)
+{
+    mpct_fast_problem problem;
+    mpct_fast_work work;
+    mpct_fast_status status;
+    double cost = 0.0;
+    int b, j;
+    problem.evaluate = mpct_cb_evaluate;
+    problem.cost = mpct_cb_cost;
+    problem.stop = c->budget ? mpct_cb_stop : 0;
+    problem.user = c;
+    c->x_now = x;
+    c->p_now = p ? p : c->p;
+    c->q_now = q ? q : c->q;
+    for (j = 0; j < MPCT_NZ; ++j)
+        c->z[j] = c->warm[j];
+    status = mpct_fast_solve(&problem, MPCT_NZ, mpct_z_min, mpct_z_max, c->z, &cost, MPCT_MAX_ITER, MPCT_TOL,
+                             c->scratch, c->free_idx, &work, 0);
+    for (j = 0; j < MPCT_NU; ++j)
+        u[j] = c->z[j];
+    /* the next warm start: the solution shifted by one block, the last block repeated */
+    for (b = 0; b < MPCT_N_CTR; ++b) {
+        const int src = b + 1 < MPCT_N_CTR ? b + 1 : MPCT_N_CTR - 1;
+        for (j = 0; j < MPCT_NU; ++j)
+            c->warm[b * MPCT_NU + j] = c->z[src * MPCT_NU + j];
+    }
+    if (stats)
+        mpct_fill_stats(&work, cost, stats);
+    c->x_now = c->p_now = c->q_now = 0;
+    return (mpct_status)status;
+}
+
+void mpct_model_dynamics(const double* x, const double* u, const double* p, const double* q, double* dxdt)
+{
+    stage_dynamics(x, u, p, q, dxdt);
+}
