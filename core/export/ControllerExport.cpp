@@ -58,33 +58,41 @@ std::string nameList(const std::vector<std::string>& names)
 }
 } // namespace
 
-std::vector<ExportedFile> exportController(const ExportContext& x, const Candidate& c,
-                                           std::shared_ptr<const Model> shared)
-{
-    const Model& model = *shared;
-    if (c.solver != SolverKind::Fast)
-        throw StoreError("candidate " + std::to_string(c.index) +
-                         " was certified with Ipopt, which cannot be exported as dependency-free code: certify the "
-                         "setting with the fast solver (mpctuner recertify " +
-                         x.project + " --study " + std::to_string(x.studyId) + " --candidate " +
-                         std::to_string(c.index) + " --solver fast) and export that");
-    if (x.options.eval.solver.hessian == HessianMode::Exact)
-        throw StoreError("candidate " + std::to_string(c.index) +
-                         " was certified with exact Hessians; the exported controller uses Gauss-Newton: certify the "
-                         "setting with the Gauss-Newton Hessian and export that");
-    const Problem& prob = x.problem;
-    // The Ocp the study built for this setting: its bounds, first guess and scalars, as computed there.
-    const Ocp ocp(OcpModel::make(shared, OcpBackend::Interpreted), c.pi);
-    const DesignVector& pi = c.pi;
+namespace {
+
+/// The text of each file of one exported controller: what the setting's Ocp computed (its
+/// bounds, first guess and scalars), written into the C and the README.
+class ControllerText {
+public:
+    ControllerText(const ExportContext& ctx, const Candidate& candidate, std::shared_ptr<const Model> shared)
+        : x(ctx), c(candidate), model(*shared), prob(ctx.problem),
+          ocp(OcpModel::make(shared, OcpBackend::Interpreted), candidate.pi), pi(candidate.pi),
+          sim(ctx.options.eval.sim)
+    {
+        for (const Distribution& d : prob.qDist)
+            qNominal.push_back(d.nominal());
+    }
+    std::string header() const;
+    std::string source() const;
+    std::string readme() const;
+
+private:
+    const ExportContext& x;
+    const Candidate& c;
+    const Model& model;
+    const Problem& prob;
+    const Ocp ocp; ///< the Ocp the study built for this setting
+    const DesignVector& pi;
+    const SimOptions& sim;
     const int nx = model.nx(), nu = model.nu(), np = model.np(), nq = model.nq(), nz = ocp.nz();
     const int W = stageStride(nx, nu), N = pi.N_pred, nzp = (nz + 7) / 8 * 8;
     const long scratchDoubles = static_cast<long>(MPCT_FAST_MEMORY_DOUBLES(nz));
-    std::vector<double> qNominal;
-    for (const Distribution& d : prob.qDist)
-        qNominal.push_back(d.nominal());
-    const SimOptions& sim = x.options.eval.sim;
     const double certified = sim.horizon == Horizon::LongRun ? prob.settleTMax() : sim.T;
+    std::vector<double> qNominal;
+};
 
+std::string ControllerText::header() const
+{
     std::ostringstream h;
     h << "/* mpct_controller.h: the NMPC controller MPC Tuner Workbench certified for '" << cCommentText(prob.name)
       << "'\n"
@@ -116,6 +124,11 @@ std::vector<ExportedFile> exportController(const ExportContext& x, const Candida
       << "#define MPCT_W " << W << "\n#define MPCT_NZP " << nzp << "\n#define MPCT_SCRATCH " << scratchDoubles
       << " /* the solver's: MPCT_FAST_MEMORY_DOUBLES(MPCT_NZ) */\n\n"
       << controllerApiTemplate() << "#endif\n";
+    return h.str();
+}
+
+std::string ControllerText::source() const
+{
     std::ostringstream cs;
     cs << "/* mpct_controller.c: see mpct_controller.h. Generated; do not edit.\n"
        << "   Three parts: the model's sweeps (the study's native code, ocp/OcpNative.cpp), the fast solver's\n"
@@ -139,6 +152,11 @@ std::vector<ExportedFile> exportController(const ExportContext& x, const Candida
        << "static const double mpct_q_nominal[MPCT_NQ > 0 ? MPCT_NQ : 1] = " << initialiser(qNominal) << ";\n"
        << controllerGlueTemplate();
 
+    return cs.str();
+}
+
+std::string ControllerText::readme() const
+{
     // sizeof(mpct_controller) with 8-byte doubles and pointers, 4-byte ints
     const long doubles = std::max(np, 1) + std::max(nq, 1) + 2L * nz + scratchDoubles + nx +
                          static_cast<long>(N) * nx * W + static_cast<long>(N) * W + static_cast<long>(N) * W * W +
@@ -232,13 +250,30 @@ std::vector<ExportedFile> exportController(const ExportContext& x, const Candida
          "side. `mpct_controller_set_budget` installs an optional time-budget hook that may stop a solve after any "
          "iteration (the certified setting never needed it on the study's device).\n";
 
-    std::vector<ExportedFile> files;
-    files.push_back({"README.md", r.str()});
-    files.push_back({"mpct_controller.h", h.str()});
-    files.push_back({"mpct_controller.c", cs.str()});
-    files.push_back({"replay.c", replayTemplate()});
-    files.push_back({"Makefile", makefileTemplate()});
-    return files;
+    return r.str();
+}
+
+} // namespace
+
+std::vector<ExportedFile> exportController(const ExportContext& x, const Candidate& c,
+                                           std::shared_ptr<const Model> model)
+{
+    if (c.solver != SolverKind::Fast)
+        throw StoreError("candidate " + std::to_string(c.index) +
+                         " was certified with Ipopt, which cannot be exported as dependency-free code: certify the "
+                         "setting with the fast solver (mpctuner recertify " +
+                         x.project + " --study " + std::to_string(x.studyId) + " --candidate " +
+                         std::to_string(c.index) + " --solver fast) and export that");
+    if (x.options.eval.solver.hessian == HessianMode::Exact)
+        throw StoreError("candidate " + std::to_string(c.index) +
+                         " was certified with exact Hessians; the exported controller uses Gauss-Newton: certify the "
+                         "setting with the Gauss-Newton Hessian and export that");
+    const ControllerText text(x, c, std::move(model));
+    return {{"README.md", text.readme()},
+            {"mpct_controller.h", text.header()},
+            {"mpct_controller.c", text.source()},
+            {"replay.c", replayTemplate()},
+            {"Makefile", makefileTemplate()}};
 }
 
 std::vector<ExportedFile> exportControllerFromProject(const ProjectStore& store, long sid, int candidate)
