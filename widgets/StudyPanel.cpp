@@ -39,6 +39,27 @@ QDoubleSpinBox* realBox(QWidget* p, const char* name, double lo, double hi, doub
 
 StudyPanel::StudyPanel(bool dialogs, QWidget* parent) : QWidget(parent)
 {
+    createChoices();
+    auto* l = new QHBoxLayout(this);
+    l->addWidget(createSettings(createDeviceRow(dialogs)), 1);
+    l->addWidget(createCertification(), 1);
+
+    for (QSpinBox* b : {m_trials, m_batches, m_batchSize, m_failures})
+        connect(b, qOverload<int>(&QSpinBox::valueChanged), this, &StudyPanel::updateCertification);
+    for (QDoubleSpinBox* b : {m_eta, m_delta})
+        connect(b, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &StudyPanel::updateCertification);
+    connect(m_bound, qOverload<int>(&QComboBox::currentIndexChanged), this, &StudyPanel::updateCertification);
+
+    m_eta->setValue(0.05);
+    m_delta->setValue(1e-3);
+    setOptions(recommendedStudyOptions()); // the command line's defaults
+    m_device->setCurrentIndex(kThisMachine);
+    m_clock->setCurrentIndex(0);
+    m_jobs->setValue(std::max(1, std::min(2, QThread::idealThreadCount())));
+}
+
+void StudyPanel::createChoices()
+{
     m_trials = intBox(this, "trials", 1, 100000);
     m_batches = intBox(this, "batches", 1, 10000);
     m_batchSize = intBox(this, "batchSize", 1, 10000);
@@ -92,6 +113,10 @@ StudyPanel::StudyPanel(bool dialogs, QWidget* parent) : QWidget(parent)
            "[settle] section says (by its T_max), its open-loop cost contracting by gamma over every window T "
            "until then; the cost ranks the whole loop. The paper's: one window T, J_ol(m) <= gamma J_ol(1), the "
            "cost over [0, T]; a setting that passes may diverge later."));
+}
+
+QLayout* StudyPanel::createDeviceRow(bool dialogs)
+{
     m_device = new QComboBox(this);
     m_device->setObjectName("device");
     m_device->addItem(tr("this machine, its profile (calibrated once, then cached)"));
@@ -124,6 +149,11 @@ StudyPanel::StudyPanel(bool dialogs, QWidget* parent) : QWidget(parent)
     deviceRow->addWidget(m_device, 1);
     deviceRow->addWidget(calibrate);
     deviceRow->addWidget(loadDevice);
+    return deviceRow;
+}
+
+QGroupBox* StudyPanel::createSettings(QLayout* deviceRow)
+{
     m_jobs = intBox(this, "jobs", 1, 64);
     m_jobs->setToolTip(
         tr("Worker processes for Ipopt (it cannot run in two threads of one process), threads for the fast solver"));
@@ -168,6 +198,11 @@ StudyPanel::StudyPanel(bool dialogs, QWidget* parent) : QWidget(parent)
     auto* settings = new QGroupBox(tr("Study settings"), this);
     settings->setLayout(form);
 
+    return settings;
+}
+
+QGroupBox* StudyPanel::createCertification()
+{
     m_eta = realBox(this, "eta", 1e-5, 0.99, 0.01, 4);
     m_delta = realBox(this, "delta", 1e-9, 0.5, 1e-3, 6);
     m_failures = intBox(this, "failures", 0, 100);
@@ -191,24 +226,8 @@ StudyPanel::StudyPanel(bool dialogs, QWidget* parent) : QWidget(parent)
     cform->addRow(tr("Current sizes give"), m_certificate);
     auto* cert = new QGroupBox(tr("Certification (paper Table I)"), this);
     cert->setLayout(cform);
-
-    auto* l = new QHBoxLayout(this);
-    l->addWidget(settings, 1);
-    l->addWidget(cert, 1);
-
-    for (QSpinBox* b : {m_trials, m_batches, m_batchSize, m_failures})
-        connect(b, qOverload<int>(&QSpinBox::valueChanged), this, &StudyPanel::updateCertification);
-    for (QDoubleSpinBox* b : {m_eta, m_delta})
-        connect(b, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &StudyPanel::updateCertification);
-    connect(m_bound, qOverload<int>(&QComboBox::currentIndexChanged), this, &StudyPanel::updateCertification);
     connect(size, &QPushButton::clicked, this, &StudyPanel::sizeFromCertificate);
-
-    m_eta->setValue(0.05);
-    m_delta->setValue(1e-3);
-    setOptions(recommendedStudyOptions()); // the command line's defaults
-    m_device->setCurrentIndex(kThisMachine);
-    m_clock->setCurrentIndex(0);
-    m_jobs->setValue(std::max(1, std::min(2, QThread::idealThreadCount())));
+    return cert;
 }
 
 StudyOptions StudyPanel::options() const

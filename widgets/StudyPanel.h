@@ -11,7 +11,9 @@
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QGroupBox;
 class QLabel;
+class QLayout;
 class QSpinBox;
 
 namespace mpct::gui {
@@ -48,6 +50,15 @@ public slots:
     void sizeFromCertificate();
 
 private:
+    /// The boxes and choices of the study settings.
+    void createChoices();
+    /// The device choice with Calibrate and Load profile (`dialogs`: WorkbenchOptions::dialogs).
+    QLayout* createDeviceRow(bool dialogs);
+    /// The presets and the settings form.
+    QGroupBox* createSettings(QLayout* deviceRow);
+    /// The certification group: eta, delta, r, the bound and what the sizes give.
+    QGroupBox* createCertification();
+
     QSpinBox *m_trials, *m_batches, *m_batchSize, *m_seed, *m_scenarioSeed, *m_jobs, *m_failures;
     QDoubleSpinBox *m_gamma, *m_cMax, *m_devAcc, *m_T, *m_eps, *m_eta, *m_delta;
     QComboBox *m_clock, *m_hessian, *m_solver, *m_bound, *m_alphaSearch, *m_workOrder, *m_horizon;
