@@ -254,6 +254,22 @@ FR = {
         "<b>MPC Tuner Workbench</b> %1<p>Choisit les paramètres d'implémentation d'un contrôleur MPC non linéaire (période de mise à jour, précision de prédiction, horizon, paramétrisation de la commande, pénalités, limite d'itérations) pour qu'il tienne le temps réel sur une cible, respecte ses contraintes et se contracte, certifié sur des scénarios aléatoires.<p>Méthode : M. Alamir, <i>A real-time NMPC tuning package</i> (l'algorithme sigma/alpha, sect. III).",
 
     "finished": "terminée", "running or stopped": "en cours ou arrêtée",
+    "This machine has no %1 profile for this problem yet: calibrating it first (once; it is cached), then the study runs":
+        "Cette machine n'a pas encore de profil %1 pour ce problème : elle est d'abord étalonnée (une fois ; le profil est mis en cache), puis l'étude s'exécute",
+    "Calibration cancelled; nothing was stored": "Étalonnage annulé ; rien n'a été enregistré",
+    "selected": "sélectionné",
+    "Select a candidate in the table, the trade-off chart or the parallel coordinates to see its closed loops.":
+        "Choisissez un candidat dans le tableau, le graphique de compromis ou les coordonnées parallèles pour voir ses boucles fermées.",
+    "Candidate %1 has no stored closed loops: Simulate this candidate runs them on the scenarios of A0.":
+        "Le candidat %1 n'a pas de boucles fermées enregistrées : Simuler ce candidat les calcule sur les scénarios de A0.",
+    "Candidate %1: its closed loops are stored when the study ends.":
+        "Candidat %1 : ses boucles fermées sont enregistrées à la fin de l'étude.",
+    "a closed loop the study has just simulated": "une boucle fermée que l'étude vient de simuler",
+    "candidate %1 (%2)": "candidat %1 (%2)", "candidate %1": "candidat %1",
+    ": x0 = %1": " : x0 = %1", ", p = %1": ", p = %1", ", q = %1": ", q = %1",
+    "%1 scenarios overlaid (tagged [n])": "%1 scénarios superposés (marqués [n])",
+    "%1 on %2": "%1 sur %2", "modelled": "modélisé", "measured": "mesuré",
+
 
 }
 

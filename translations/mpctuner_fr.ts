@@ -36,37 +36,37 @@
 <context>
     <name>QApplication</name>
     <message>
-        <location filename="../app/workbench.cpp" line="39" />
+        <location filename="../app/workbench.cpp" line="40" />
         <source>Real-time NMPC tuning workbench</source>
         <translation>Atelier de réglage de NMPC temps réel</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="42" />
+        <location filename="../app/workbench.cpp" line="43" />
         <source>Open this project file.</source>
         <translation>Ouvrir ce fichier de projet.</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="43" />
+        <location filename="../app/workbench.cpp" line="44" />
         <source>Load this problem document.</source>
         <translation>Charger ce document de problème.</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="44" />
+        <location filename="../app/workbench.cpp" line="45" />
         <source>Show this flow tab (0-3).</source>
         <translation>Afficher cet onglet du flux (0-3).</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="45" />
+        <location filename="../app/workbench.cpp" line="46" />
         <source>Show this results tab (0-5).</source>
         <translation>Afficher cet onglet des résultats (0-5).</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="46" />
+        <location filename="../app/workbench.cpp" line="47" />
         <source>Compare these two studies of the project.</source>
         <translation>Comparer ces deux études du projet.</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="47" />
+        <location filename="../app/workbench.cpp" line="48" />
         <source>Save a screenshot of the window and exit.</source>
         <translation>Enregistrer une capture de la fenêtre et quitter.</translation>
     </message>
@@ -74,12 +74,12 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="376" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="382" />
         <source>alpha</source>
         <translation>alpha</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="379" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="385" />
         <source>(pi_i - lower) / (upper - lower)</source>
         <translation>(pi_i - borne inf.) / (borne sup. - borne inf.)</translation>
     </message>
@@ -130,6 +130,58 @@
         <location filename="../widgets/CandidateModel.cpp" line="152" />
         <source>%1 in batch %2, scenario %3 (alpha %4)</source>
         <translation>%1 au lot %2, scénario %3 (alpha %4)</translation>
+    </message>
+</context>
+<context>
+    <name>mpct::gui::CandidatesView</name>
+    <message>
+        <location filename="../widgets/CandidatesView.cpp" line="37" />
+        <source>all candidates</source>
+        <translation>tous les candidats</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidatesView.cpp" line="38" />
+        <source>admissible</source>
+        <translation>admissible</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidatesView.cpp" line="39" />
+        <source>excluded</source>
+        <translation>exclu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidatesView.cpp" line="44" />
+        <source>Show</source>
+        <translation>Afficher</translation>
+    </message>
+</context>
+<context>
+    <name>mpct::gui::ExclusionsView</name>
+    <message>
+        <location filename="../widgets/ExclusionsView.cpp" line="22" />
+        <source>Excluded configurations vs batch</source>
+        <translation>Configurations exclues par lot</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ExclusionsView.cpp" line="24" />
+        <source>Why, per batch</source>
+        <translation>Pourquoi, par lot</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ExclusionsView.cpp" line="53" />
+        <location filename="../widgets/ExclusionsView.cpp" line="105" />
+        <source>batch</source>
+        <translation>lot</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ExclusionsView.cpp" line="53" />
+        <source>excluded configurations</source>
+        <translation>configurations exclues</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ExclusionsView.cpp" line="108" />
+        <source>excluded in the batch</source>
+        <translation>exclus dans le lot</translation>
     </message>
 </context>
 <context>
@@ -247,50 +299,56 @@
 <context>
     <name>mpct::gui::JobRunner</name>
     <message>
-        <location filename="../widgets/JobRunner.cpp" line="88" />
+        <location filename="../widgets/JobRunner.cpp" line="43" />
+        <location filename="../widgets/JobRunner.cpp" line="101" />
         <source>Study %1</source>
         <translation>Étude %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/JobRunner.cpp" line="122" />
+        <source>Study</source>
+        <translation>Étude</translation>
     </message>
 </context>
 <context>
     <name>mpct::gui::MainWindow</name>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="57" />
+        <location filename="../widgets/MainWindow.cpp" line="58" />
         <source>1 Problem</source>
         <translation>1 Problème</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="58" />
+        <location filename="../widgets/MainWindow.cpp" line="59" />
         <source>2 Search space</source>
         <translation>2 Espace de recherche</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="59" />
+        <location filename="../widgets/MainWindow.cpp" line="60" />
         <source>3 Study</source>
         <translation>3 Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="60" />
+        <location filename="../widgets/MainWindow.cpp" line="61" />
         <source>4 Results</source>
         <translation>4 Résultats</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="85" />
+        <location filename="../widgets/MainWindow.cpp" line="86" />
         <source>Study %1 interrupted; Study &gt; Resume continues it</source>
         <translation>Étude %1 interrompue ; Étude &gt; Reprendre la poursuit</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="86" />
+        <location filename="../widgets/MainWindow.cpp" line="87" />
         <source>Study %1 finished</source>
         <translation>Étude %1 terminée</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="91" />
+        <location filename="../widgets/MainWindow.cpp" line="94" />
         <source>Study failed</source>
         <translation>Échec de l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="92" />
+        <location filename="../widgets/MainWindow.cpp" line="95" />
         <source>
 
 Everything evaluated so far is in the project file; Study &gt; Resume continues.</source>
@@ -299,57 +357,57 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
 Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprendre poursuit.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="106" />
+        <location filename="../widgets/MainWindow.cpp" line="125" />
         <source>problem valid</source>
         <translation>problème valide</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="106" />
+        <location filename="../widgets/MainWindow.cpp" line="125" />
         <source>problem has errors</source>
         <translation>le problème contient des erreurs</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="132" />
+        <location filename="../widgets/MainWindow.cpp" line="151" />
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="133" />
+        <location filename="../widgets/MainWindow.cpp" line="152" />
         <source>&amp;New project</source>
         <translation>&amp;Nouveau projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="145" />
+        <location filename="../widgets/MainWindow.cpp" line="164" />
         <source>&amp;Open project...</source>
         <translation>&amp;Ouvrir un projet...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="147" />
-        <location filename="../widgets/MainWindow.cpp" line="358" />
-        <location filename="../widgets/MainWindow.cpp" line="372" />
+        <location filename="../widgets/MainWindow.cpp" line="166" />
+        <location filename="../widgets/MainWindow.cpp" line="377" />
+        <location filename="../widgets/MainWindow.cpp" line="391" />
         <source>Open project</source>
         <translation>Ouvrir un projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="147" />
-        <location filename="../widgets/MainWindow.cpp" line="165" />
-        <location filename="../widgets/MainWindow.cpp" line="175" />
+        <location filename="../widgets/MainWindow.cpp" line="166" />
+        <location filename="../widgets/MainWindow.cpp" line="184" />
+        <location filename="../widgets/MainWindow.cpp" line="194" />
         <source>MPC Tuner projects (*.mpcproj)</source>
         <translation>Projets MPC Tuner (*.mpcproj)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="152" />
+        <location filename="../widgets/MainWindow.cpp" line="171" />
         <source>Open problem &amp;document...</source>
         <translation>Ouvrir un &amp;document de problème...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="154" />
-        <location filename="../widgets/MainWindow.cpp" line="158" />
+        <location filename="../widgets/MainWindow.cpp" line="173" />
+        <location filename="../widgets/MainWindow.cpp" line="177" />
         <source>Open problem</source>
         <translation>Ouvrir un problème</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="154" />
+        <location filename="../widgets/MainWindow.cpp" line="173" />
         <source>Problem documents (*.toml)</source>
         <translation>Documents de problème (*.toml)</translation>
     </message>
@@ -358,339 +416,348 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Impossible de lire %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="160" />
+        <location filename="../widgets/MainWindow.cpp" line="179" />
         <source>Open &amp;recent</source>
         <translation>Projets &amp;récents</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="162" />
+        <location filename="../widgets/MainWindow.cpp" line="181" />
         <source>&amp;Save</source>
         <translation>&amp;Enregistrer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="164" />
-        <location filename="../widgets/MainWindow.cpp" line="427" />
-        <location filename="../widgets/MainWindow.cpp" line="451" />
+        <location filename="../widgets/MainWindow.cpp" line="183" />
+        <location filename="../widgets/MainWindow.cpp" line="452" />
+        <location filename="../widgets/MainWindow.cpp" line="476" />
         <source>Save project</source>
         <translation>Enregistrer le projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="434" />
-        <location filename="../widgets/MainWindow.cpp" line="448" />
+        <location filename="../widgets/MainWindow.cpp" line="459" />
+        <location filename="../widgets/MainWindow.cpp" line="473" />
         <source>Saved %1</source>
         <translation>%1 enregistré</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="173" />
+        <location filename="../widgets/MainWindow.cpp" line="192" />
         <source>Save project &amp;as...</source>
         <translation>Enregistrer le projet &amp;sous...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="54" />
+        <location filename="../widgets/MainWindow.cpp" line="55" />
         <source>Studies</source>
         <translation>Études</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="174" />
+        <location filename="../widgets/MainWindow.cpp" line="98" />
+        <source>This machine has no %1 profile for this problem yet: calibrating it first (once; it is cached), then the study runs</source>
+        <translation>Cette machine n'a pas encore de profil %1 pour ce problème : elle est d'abord étalonnée (une fois ; le profil est mis en cache), puis l'étude s'exécute</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="193" />
         <source>Save project as</source>
         <translation>Enregistrer le projet sous</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="180" />
+        <location filename="../widgets/MainWindow.cpp" line="199" />
         <source>&amp;Export...</source>
         <translation>E&amp;xporter...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="182" />
+        <location filename="../widgets/MainWindow.cpp" line="201" />
         <source>Export</source>
         <translation>Exporter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="182" />
+        <location filename="../widgets/MainWindow.cpp" line="201" />
         <source>Run or open a finished study first.</source>
         <translation>Lancez ou ouvrez d'abord une étude terminée.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="190" />
+        <location filename="../widgets/MainWindow.cpp" line="209" />
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="193" />
+        <location filename="../widgets/MainWindow.cpp" line="212" />
         <source>E&amp;xamples</source>
         <translation>E&amp;xemples</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="194" />
+        <location filename="../widgets/MainWindow.cpp" line="213" />
         <source>PVTOL aircraft (paper Sec. V)</source>
         <translation>Avion PVTOL (article, sect. V)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="195" />
+        <location filename="../widgets/MainWindow.cpp" line="214" />
         <source>CSTR reactor</source>
         <translation>Réacteur CSTR</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="197" />
+        <location filename="../widgets/MainWindow.cpp" line="216" />
         <source>&amp;Study</source>
         <translation>É&amp;tude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="198" />
+        <location filename="../widgets/MainWindow.cpp" line="217" />
         <source>&amp;Run</source>
         <translation>&amp;Lancer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="200" />
-        <location filename="../widgets/MainWindow.cpp" line="478" />
-        <location filename="../widgets/MainWindow.cpp" line="700" />
+        <location filename="../widgets/MainWindow.cpp" line="219" />
+        <location filename="../widgets/MainWindow.cpp" line="503" />
+        <location filename="../widgets/MainWindow.cpp" line="708" />
         <source>&amp;Pause</source>
         <translation>&amp;Pause</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="202" />
+        <location filename="../widgets/MainWindow.cpp" line="221" />
         <source>&amp;Cancel</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="204" />
+        <location filename="../widgets/MainWindow.cpp" line="223" />
         <source>Resume &amp;interrupted study</source>
         <translation>Reprendre l'étude &amp;interrompue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="209" />
+        <location filename="../widgets/MainWindow.cpp" line="228" />
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="211" />
+        <location filename="../widgets/MainWindow.cpp" line="230" />
         <source>System default</source>
         <translation>Langue du système</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="215" />
+        <location filename="../widgets/MainWindow.cpp" line="234" />
         <source>Language</source>
         <translation>Langue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="216" />
+        <location filename="../widgets/MainWindow.cpp" line="235" />
         <source>The language changes the next time the workbench starts.</source>
         <translation>La langue change au prochain démarrage de l'atelier.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="219" />
+        <location filename="../widgets/MainWindow.cpp" line="238" />
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="220" />
+        <location filename="../widgets/MainWindow.cpp" line="239" />
         <source>&amp;About</source>
         <translation>À &amp;propos</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="222" />
+        <location filename="../widgets/MainWindow.cpp" line="241" />
         <source>About MPC Tuner Workbench</source>
         <translation>À propos de MPC Tuner Workbench</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="223" />
+        <location filename="../widgets/MainWindow.cpp" line="242" />
         <source>&lt;b&gt;MPC Tuner Workbench&lt;/b&gt; %1&lt;p&gt;Chooses the implementation parameters of a nonlinear MPC controller (updating period, prediction precision, horizon, control parameterization, penalties, iteration limit) so that it is real-time feasible on a target device, keeps its constraints and contracts, certified over random scenarios.&lt;p&gt;Method: M. Alamir, &lt;i&gt;A real-time NMPC tuning package&lt;/i&gt; (the tractable sigma/alpha algorithm, Sec. III).</source>
         <translation>&lt;b&gt;MPC Tuner Workbench&lt;/b&gt; %1&lt;p&gt;Choisit les paramètres d'implémentation d'un contrôleur MPC non linéaire (période de mise à jour, précision de prédiction, horizon, paramétrisation de la commande, pénalités, limite d'itérations) pour qu'il tienne le temps réel sur une cible, respecte ses contraintes et se contracte, certifié sur des scénarios aléatoires.&lt;p&gt;Méthode : M. Alamir, &lt;i&gt;A real-time NMPC tuning package&lt;/i&gt; (l'algorithme sigma/alpha, sect. III).</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="231" />
+        <location filename="../widgets/MainWindow.cpp" line="250" />
         <source>Study</source>
         <translation>Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="266" />
+        <location filename="../widgets/MainWindow.cpp" line="285" />
         <source>the problem has errors</source>
         <translation>le problème contient des erreurs</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="268" />
+        <location filename="../widgets/MainWindow.cpp" line="287" />
         <source>Run the study (F5)</source>
         <translation>Lancer l'étude (F5)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="268" />
-        <location filename="../widgets/MainWindow.cpp" line="270" />
+        <location filename="../widgets/MainWindow.cpp" line="287" />
+        <location filename="../widgets/MainWindow.cpp" line="289" />
         <source>Run is disabled: %1</source>
         <translation>Lancement impossible : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="296" />
+        <location filename="../widgets/MainWindow.cpp" line="315" />
         <source>(no project)</source>
         <translation>(pas de projet)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="297" />
+        <location filename="../widgets/MainWindow.cpp" line="316" />
         <source>%1 - MPC Tuner Workbench</source>
         <translation>%1 - MPC Tuner Workbench</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="333" />
+        <location filename="../widgets/MainWindow.cpp" line="352" />
         <source>Untitled projects with studies from earlier sessions: %1 (File &gt; Open recent)</source>
         <translation>Projets sans nom contenant des études de sessions précédentes : %1 (Fichier &gt; Projets récents)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="356" />
+        <location filename="../widgets/MainWindow.cpp" line="375" />
         <source>Opened read-only: %1</source>
         <translation>Ouvert en lecture seule : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="404" />
+        <location filename="../widgets/MainWindow.cpp" line="423" />
         <source>Show study</source>
         <translation>Afficher l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="489" />
+        <location filename="../widgets/MainWindow.cpp" line="514" />
         <source>%1: wait for the running job (%2) to finish, or cancel it</source>
         <translation>%1 : attendez la fin de la tâche en cours (%2), ou annulez-la</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="552" />
-        <location filename="../widgets/MainWindow.cpp" line="556" />
+        <location filename="../widgets/MainWindow.cpp" line="563" />
+        <location filename="../widgets/MainWindow.cpp" line="567" />
         <source>Calibrate</source>
         <translation>Étalonner</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="566" />
+        <location filename="../widgets/MainWindow.cpp" line="576" />
         <source>Calibrating this machine (%1 solver)</source>
         <translation>Étalonnage de cette machine (solveur %1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="571" />
         <source>This machine has no profile for this problem yet: calibrating it first (once; it is cached), then the study runs</source>
         <translation>Cette machine n'a pas encore de profil pour ce problème : étalonnage d'abord (une fois ; il est mis en cache), puis l'étude démarre</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="573" />
+        <location filename="../widgets/MainWindow.cpp" line="581" />
         <source>Calibrating this machine...</source>
         <translation>Étalonnage de cette machine...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="590" />
         <source>Calibration cancelled</source>
         <translation>Étalonnage annulé</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="590" />
+        <location filename="../widgets/MainWindow.cpp" line="612" />
         <source>Calibration failed: %1</source>
         <translation>Échec de l'étalonnage : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="598" />
+        <location filename="../widgets/MainWindow.cpp" line="589" />
         <source>This machine's %1 profile: worst solve predicted within %2 % (p95), margin %3; %4</source>
         <translation>Profil %1 de cette machine : pire résolution prédite à %2 % près (p95), marge %3 ; %4</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="603" />
+        <location filename="../widgets/MainWindow.cpp" line="593" />
         <source>not cached</source>
         <translation>non mis en cache</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="604" />
+        <location filename="../widgets/MainWindow.cpp" line="593" />
         <source>cached in %1</source>
         <translation>en cache dans %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="641" />
-        <location filename="../widgets/MainWindow.cpp" line="652" />
-        <location filename="../widgets/MainWindow.cpp" line="662" />
+        <location filename="../widgets/MainWindow.cpp" line="611" />
+        <source>Calibration cancelled; nothing was stored</source>
+        <translation>Étalonnage annulé ; rien n'a été enregistré</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="649" />
+        <location filename="../widgets/MainWindow.cpp" line="660" />
+        <location filename="../widgets/MainWindow.cpp" line="670" />
         <source>Re-certify</source>
         <translation>Recertifier</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="652" />
+        <location filename="../widgets/MainWindow.cpp" line="660" />
         <source>The study modelled its device; this machine has no profile for the fast solver yet: calibrate it first (Study &gt; Target device &gt; Calibrate).</source>
         <translation>L'étude modélisait son matériel ; cette machine n'a pas encore de profil pour le solveur rapide : étalonnez-la d'abord (Étude &gt; Matériel cible &gt; Étalonner).</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="701" />
+        <location filename="../widgets/MainWindow.cpp" line="709" />
         <source>running</source>
         <translation>en cours</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="738" />
+        <location filename="../widgets/MainWindow.cpp" line="746" />
         <source>Simulating candidate %1</source>
         <translation>Simulation du candidat %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="757" />
-        <location filename="../widgets/MainWindow.cpp" line="771" />
+        <location filename="../widgets/MainWindow.cpp" line="765" />
+        <location filename="../widgets/MainWindow.cpp" line="779" />
         <source>Quit</source>
         <translation>Quitter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="757" />
+        <location filename="../widgets/MainWindow.cpp" line="765" />
         <source>The problem has changes that are not in the project. Save them first?</source>
         <translation>Le problème a des modifications absentes du projet. Les enregistrer d'abord ?</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="772" />
+        <location filename="../widgets/MainWindow.cpp" line="780" />
         <source>%1 is running. Cancel it and quit? (Everything finished is in the project file; a study resumes.)</source>
         <translation>%1 est en cours. L'annuler et quitter ? (Tout ce qui est terminé est dans le fichier de projet ; une étude reprend.)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="481" />
+        <location filename="../widgets/MainWindow.cpp" line="506" />
         <source>idle</source>
         <translation>inactif</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="495" />
-        <location filename="../widgets/MainWindow.cpp" line="500" />
-        <location filename="../widgets/MainWindow.cpp" line="508" />
-        <location filename="../widgets/MainWindow.cpp" line="534" />
+        <location filename="../widgets/MainWindow.cpp" line="93" />
+        <location filename="../widgets/MainWindow.cpp" line="520" />
+        <location filename="../widgets/MainWindow.cpp" line="525" />
+        <location filename="../widgets/MainWindow.cpp" line="543" />
+        <location filename="../widgets/MainWindow.cpp" line="545" />
         <source>Run study</source>
         <translation>Lancer l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="500" />
-        <location filename="../widgets/MainWindow.cpp" line="556" />
+        <location filename="../widgets/MainWindow.cpp" line="525" />
+        <location filename="../widgets/MainWindow.cpp" line="567" />
         <source>The problem has errors; they are listed under the editor.</source>
         <translation>Le problème contient des erreurs ; elles sont listées sous l'éditeur.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="615" />
-        <location filename="../widgets/MainWindow.cpp" line="630" />
-        <location filename="../widgets/MainWindow.cpp" line="632" />
+        <location filename="../widgets/MainWindow.cpp" line="623" />
+        <location filename="../widgets/MainWindow.cpp" line="638" />
+        <location filename="../widgets/MainWindow.cpp" line="640" />
         <source>Resume study</source>
         <translation>Reprendre l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="681" />
+        <location filename="../widgets/MainWindow.cpp" line="689" />
         <source>This study may run up to %1 closed loops (%2 candidates, %3 x %4 scenarios), hours to days of computing. Run it?</source>
         <translation>Cette étude peut simuler jusqu'à %1 boucles fermées (%2 candidats, %3 x %4 scénarios), des heures à des jours de calcul. La lancer ?</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="688" />
+        <location filename="../widgets/MainWindow.cpp" line="696" />
         <source> (not run)</source>
         <translation> (non exécutée)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="705" />
+        <location filename="../widgets/MainWindow.cpp" line="713" />
         <source>Res&amp;ume</source>
         <translation>Rep&amp;rendre</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="706" />
+        <location filename="../widgets/MainWindow.cpp" line="714" />
         <source>paused</source>
         <translation>en pause</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="716" />
-        <location filename="../widgets/MainWindow.cpp" line="733" />
+        <location filename="../widgets/MainWindow.cpp" line="724" />
+        <location filename="../widgets/MainWindow.cpp" line="741" />
         <source>Simulate</source>
         <translation>Simuler</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="737" />
+        <location filename="../widgets/MainWindow.cpp" line="745" />
         <source>Simulating candidate %1 on %2 scenarios...</source>
         <translation>Simulation du candidat %1 sur %2 scénarios...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="581" />
+        <location filename="../widgets/MainWindow.cpp" line="602" />
         <source>Candidate %1 simulated</source>
         <translation>Candidat %1 simulé</translation>
     </message>
@@ -739,53 +806,46 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
 <context>
     <name>mpct::gui::ResultsPanel</name>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="138" />
+        <location filename="../widgets/ResultsPanel.cpp" line="25" />
         <source>No study yet: set up the problem and the search space, then Study &gt; Run.</source>
         <translation>Pas encore d'étude : préparez le problème et l'espace de recherche, puis Étude &gt; Lancer.</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="150" />
+        <location filename="../widgets/ResultsPanel.cpp" line="37" />
         <source>%v / %m</source>
         <translation>%v / %m</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="153" />
         <source>Excluded configurations vs batch</source>
         <translation>Configurations exclues par lot</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="155" />
         <source>Why, per batch</source>
         <translation>Pourquoi, par lot</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="162" />
+        <location filename="../widgets/ResultsPanel.cpp" line="53" />
         <source>Exclusions</source>
         <translation>Exclusions</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="184" />
         <source>all candidates</source>
         <translation>tous les candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="185" />
-        <location filename="../widgets/ResultsPanel.cpp" line="606" />
         <source>admissible</source>
         <translation>admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="186" />
         <source>excluded</source>
         <translation>exclu</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="192" />
         <source>Show</source>
         <translation>Afficher</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="197" />
+        <location filename="../widgets/ResultsPanel.cpp" line="54" />
         <source>Candidates</source>
         <translation>Candidats</translation>
     </message>
@@ -794,47 +854,39 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Coût en fonction de la pire marge temps réel C_RT (réglages admissibles ; cliquer pour choisir)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="199" />
         <source>Cost vs computational load (admissible settings; click to select, then Export)</source>
         <translation>Coût en fonction de la charge de calcul (réglages admissibles ; cliquer pour choisir, puis Exporter)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="200" />
+        <location filename="../widgets/ResultsPanel.cpp" line="55" />
         <source>Trade-off</source>
         <translation>Compromis</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="204" />
         <source>States (dashed: set-points)</source>
         <translation>États (tirets : consignes)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="204" />
         <source>Controls (dashed: saturation)</source>
         <translation>Commandes (tirets : saturations)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="205" />
         <source>Constraint violation (dashed: c_max)</source>
         <translation>Violation des contraintes (tirets : c_max)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="205" />
         <source>Solver time per update (dashed: budget)</source>
         <translation>Temps de calcul par mise à jour (tirets : budget)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="206" />
         <source>Open-loop cost J_ol(k)</source>
         <translation>Coût en boucle ouverte J_ol(k)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="215" />
         <source>Simulate this candidate</source>
         <translation>Simuler ce candidat</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="218" />
         <source>Runs the selected setting in closed loop on the scenarios of A0 and stores the trajectories</source>
         <translation>Simule le réglage choisi en boucle fermée sur les scénarios de A0 et enregistre les trajectoires</translation>
     </message>
@@ -843,128 +895,122 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Scénarios (en choisir plusieurs pour superposer)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="224" />
         <source>Follow the run</source>
         <translation>Suivre le calcul</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="226" />
         <source>While a study runs, show a closed loop it has just simulated (4 times a second; studies in worker processes, Ipopt with several jobs, show none)</source>
         <translation>Pendant une étude, montrer une boucle fermée qu'elle vient de simuler (4 fois par seconde ; les études en processus séparés, Ipopt avec plusieurs tâches, n'en montrent pas)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="234" />
         <source>Scenarios (select several to overlay; Ctrl+click candidates in the table to compare them)</source>
         <translation>Scénarios (en choisir plusieurs pour les superposer ; Ctrl+clic sur des candidats du tableau pour les comparer)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="243" />
+        <location filename="../widgets/ResultsPanel.cpp" line="56" />
         <source>Trajectories</source>
         <translation>Trajectoires</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="249" />
+        <location filename="../widgets/ResultsPanel.cpp" line="57" />
         <source>Parallel coordinates</source>
         <translation>Coordonnées parallèles</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="312" />
         <source>The closed loops of candidate %1 cannot be shown: %2</source>
         <translation>Les boucles fermées du candidat %1 ne peuvent pas être affichées : %2</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="326" />
         <source>batch %1, scenario %2</source>
         <translation>lot %1, scénario %2</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="368" />
         <source>live: batch %1, scenario %2</source>
         <translation>en direct : lot %1, scénario %2</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="390" />
-        <location filename="../widgets/ResultsPanel.cpp" line="499" />
+        <location filename="../widgets/ResultsPanel.cpp" line="104" />
+        <location filename="../widgets/ResultsPanel.cpp" line="215" />
         <source>Running: phase 1 (dichotomy on A0)...</source>
         <translation>En cours : phase 1 (dichotomie sur A0)...</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="421" />
+        <location filename="../widgets/ResultsPanel.cpp" line="154" />
         <source>Study %1: %2 admissible of %3 candidates</source>
         <translation>Étude %1 : %2 admissibles sur %3 candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="423" />
+        <location filename="../widgets/ResultsPanel.cpp" line="156" />
         <source>, 1 distinct setting</source>
         <translation>, 1 réglage distinct</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="423" />
+        <location filename="../widgets/ResultsPanel.cpp" line="156" />
         <source>, %1 distinct settings</source>
         <translation>, %1 réglages distincts</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="425" />
+        <location filename="../widgets/ResultsPanel.cpp" line="158" />
         <source> - the cost / load front (Study tab, alpha search) also tries cheaper settings</source>
         <translation> - le front coût / charge (onglet Étude, recherche d'alpha) essaie aussi des réglages moins coûteux</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="428" />
+        <location filename="../widgets/ResultsPanel.cpp" line="161" />
         <source> - they reached alpha = 1, the same setting for all, and it failed: on the Study tab, let phase 1 look for the largest admissible alpha</source>
         <translation> - ils ont atteint alpha = 1, le même réglage pour tous, et il a échoué : dans l'onglet Étude, faites chercher à la phase 1 le plus grand alpha admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="435" />
+        <location filename="../widgets/ResultsPanel.cpp" line="139" />
         <source>in phase 1 (the dichotomy on A0)</source>
         <translation>en phase 1 (la dichotomie sur A0)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="436" />
+        <location filename="../widgets/ResultsPanel.cpp" line="140" />
         <source>after batch %1 of %2</source>
         <translation>après le lot %1 sur %2</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="437" />
+        <location filename="../widgets/ResultsPanel.cpp" line="141" />
         <source>Study %1, %2 %3: %4 surviving so far (their costs over the batches they passed), %5 excluded, of %6 candidates; %7 evaluations stored. Resume continues from there without running them again.</source>
         <translation>Étude %1, %2 %3 : %4 encore en lice (leur coût sur les lots réussis), %5 exclus, sur %6 candidats ; %7 évaluations enregistrées. Reprendre continue à partir de là sans les refaire.</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="441" />
+        <location filename="../widgets/ResultsPanel.cpp" line="145" />
         <source>not finished (running, or stopped without a word)</source>
         <translation>non terminée (en cours, ou arrêtée sans prévenir)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="443" />
+        <location filename="../widgets/ResultsPanel.cpp" line="147" />
         <source>interrupted</source>
         <translation>interrompue</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="455" />
+        <location filename="../widgets/ResultsPanel.cpp" line="169" />
         <source>Certificate: %1</source>
         <translation>Certificat : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="479" />
+        <location filename="../widgets/ResultsPanel.cpp" line="195" />
         <source>, about %1 s left</source>
         <translation>, environ %1 s restantes</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="480" />
+        <location filename="../widgets/ResultsPanel.cpp" line="196" />
         <source>Paused</source>
         <translation>En pause</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="480" />
+        <location filename="../widgets/ResultsPanel.cpp" line="196" />
         <source>Running</source>
         <translation>En cours</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="481" />
+        <location filename="../widgets/ResultsPanel.cpp" line="197" />
         <source>%1: phase %2, batch %3/%4, %5 evaluations, %6 excluded, %7 s elapsed%8</source>
         <translation>%1 : phase %2, lot %3/%4, %5 évaluations, %6 exclus, %7 s écoulées%8</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="498" />
+        <location filename="../widgets/ResultsPanel.cpp" line="214" />
         <source>Paused: phase 1 (dichotomy on A0)</source>
         <translation>En pause : phase 1 (dichotomie sur A0)</translation>
     </message>
@@ -973,13 +1019,10 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>En cours : phase %1, lot %2/%3, %4 évaluations, %5 exclus, %6 s écoulées%7</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="514" />
-        <location filename="../widgets/ResultsPanel.cpp" line="574" />
         <source>batch</source>
         <translation>lot</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="514" />
         <source>excluded configurations</source>
         <translation>configurations exclues</translation>
     </message>
@@ -988,17 +1031,14 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>échec numérique</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="577" />
         <source>excluded in the batch</source>
         <translation>exclus dans le lot</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="609" />
         <source>certified front</source>
         <translation>front certifié</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="629" />
         <source>load: worst solve time / budget (1 = the whole budget)</source>
         <translation>charge : pire temps de résolution / budget (1 = tout le budget)</translation>
     </message>
@@ -1007,87 +1047,66 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">pire C_RT (négatif : marge restante)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="630" />
         <source>cost</source>
         <translation>coût</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="721" />
         <source>violation</source>
         <translation>violation</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="735" />
         <source>settled</source>
         <translation>stabilisé</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="746" />
         <source>t_solver [ms]</source>
         <translation>t_solveur [ms]</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="749" />
-        <location filename="../widgets/ResultsPanel.cpp" line="796" />
         <source>J_ol</source>
         <translation>J_ol</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="757" />
         <source>modelled</source>
         <translation>modélisé</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="759" />
         <source>measured</source>
         <translation>mesuré</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="784" />
         <source>min</source>
         <translation>min</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="785" />
         <source>max</source>
         <translation>max</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="789" />
         <source>c_max</source>
         <translation>c_max</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="790" />
         <source>budget dev_acc*tau_u</source>
         <translation>budget dev_acc*tau_u</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="792" />
-        <location filename="../widgets/ResultsPanel.cpp" line="793" />
-        <location filename="../widgets/ResultsPanel.cpp" line="794" />
-        <location filename="../widgets/ResultsPanel.cpp" line="795" />
-        <location filename="../widgets/ResultsPanel.cpp" line="796" />
         <source>t [s]</source>
         <translation>t [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="792" />
         <source>x</source>
         <translation>x</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="793" />
         <source>u</source>
         <translation>u</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="794" />
         <source>max_i max(0, c_i)</source>
         <translation>max_i max(0, c_i)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="795" />
         <source>ms</source>
         <translation>ms</translation>
     </message>
@@ -1211,7 +1230,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
     </message>
     <message>
         <location filename="../widgets/SearchSpacePanel.cpp" line="251" />
-        <location filename="../widgets/SearchSpacePanel.cpp" line="414" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="420" />
         <source>pi_i(alpha), each normalised to its range</source>
         <translation>pi_i(alpha), chacune normalisée sur son intervalle</translation>
     </message>
@@ -1221,17 +1240,17 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Bornes et formes</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="335" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="336" />
         <source>%1: the lower bound %2 is above the upper bound %3</source>
         <translation>%1 : la borne inférieure %2 dépasse la borne supérieure %3</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="340" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="342" />
         <source>%1: a log scale needs a positive lower bound</source>
         <translation>%1 : une échelle logarithmique exige une borne inférieure positive</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="439" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="445" />
         <source>%1(alpha) for %2 sampled candidates</source>
         <translation>%1(alpha) pour %2 candidats tirés</translation>
     </message>
@@ -1410,32 +1429,32 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
 <context>
     <name>mpct::gui::StudyPanel</name>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="54" />
+        <location filename="../widgets/StudyPanel.cpp" line="75" />
         <source>thread CPU time</source>
         <translation>temps CPU du fil</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="55" />
+        <location filename="../widgets/StudyPanel.cpp" line="76" />
         <source>wall time (as in the paper)</source>
         <translation>temps réel écoulé (comme l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="56" />
+        <location filename="../widgets/StudyPanel.cpp" line="77" />
         <source>deterministic model</source>
         <translation>modèle déterministe</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="58" />
+        <location filename="../widgets/StudyPanel.cpp" line="79" />
         <source>Gauss-Newton</source>
         <translation>Gauss-Newton</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="59" />
+        <location filename="../widgets/StudyPanel.cpp" line="80" />
         <source>exact</source>
         <translation>exact</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="60" />
+        <location filename="../widgets/StudyPanel.cpp" line="81" />
         <source>limited-memory (Ipopt)</source>
         <translation>mémoire limitée (Ipopt)</translation>
     </message>
@@ -1444,77 +1463,77 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Processus de calcul (Ipopt ne peut pas tourner dans deux fils d'un même processus)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="63" />
+        <location filename="../widgets/StudyPanel.cpp" line="84" />
         <source>Ipopt (as in the paper)</source>
         <translation>Ipopt (comme l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="64" />
+        <location filename="../widgets/StudyPanel.cpp" line="85" />
         <source>fast dense solver (thread-safe)</source>
         <translation>solveur dense rapide (sûr en parallèle)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="65" />
+        <location filename="../widgets/StudyPanel.cpp" line="86" />
         <source>Draw the solver per candidate (design component)</source>
         <translation>Tirer le solveur de chaque candidat (composante de réglage)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="69" />
+        <location filename="../widgets/StudyPanel.cpp" line="90" />
         <source>largest real-time alpha (as in the paper)</source>
         <translation>le plus grand alpha temps réel (comme l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="70" />
+        <location filename="../widgets/StudyPanel.cpp" line="91" />
         <source>largest admissible alpha</source>
         <translation>le plus grand alpha admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="71" />
+        <location filename="../widgets/StudyPanel.cpp" line="92" />
         <source>cost / load front</source>
         <translation>front coût / charge</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="73" />
+        <location filename="../widgets/StudyPanel.cpp" line="94" />
         <source>What phase 1 looks for on A0. On a fast device the paper's search stops every candidate at alpha = 1, the same setting for all; the admissible search backs off to a cheaper alpha that also keeps the constraints and the contraction.</source>
         <translation>Ce que la phase 1 cherche sur A0. Sur une cible rapide, la recherche de l'article arrête chaque candidat à alpha = 1, le même réglage pour tous ; la recherche admissible recule vers un alpha moins coûteux qui respecte aussi les contraintes et la contraction.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="78" />
+        <location filename="../widgets/StudyPanel.cpp" line="99" />
         <source>batch by batch (as in the paper)</source>
         <translation>lot par lot (comme dans l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="79" />
+        <location filename="../widgets/StudyPanel.cpp" line="100" />
         <source>learned: likely failures first</source>
         <translation>appris : échecs probables d'abord</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="81" />
+        <location filename="../widgets/StudyPanel.cpp" line="102" />
         <source>How phase 2 orders its work. The learned order runs the survivors in waves of %1, those a classifier of the verdicts so far finds likeliest to fail first, and each wave runs first the batches that excluded the most settings before it. The certified settings are the same; the settings that fail cost fewer closed loops.</source>
         <translation>Comment la phase 2 ordonne son travail. L'ordre appris fait passer les survivants par vagues de %1, d'abord ceux qu'un classifieur des verdicts déjà rendus juge les plus susceptibles d'échouer, et chaque vague passe d'abord les lots qui ont exclu le plus de réglages avant elle. Les réglages certifiés sont les mêmes ; ceux qui échouent coûtent moins de boucles fermées.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="88" />
+        <location filename="../widgets/StudyPanel.cpp" line="109" />
         <source>until it settles (long run)</source>
         <translation>jusqu'à stabilisation (long terme)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="89" />
+        <location filename="../widgets/StudyPanel.cpp" line="110" />
         <source>one window T (as in the paper)</source>
         <translation>une fenêtre T (comme dans l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="91" />
+        <location filename="../widgets/StudyPanel.cpp" line="112" />
         <source>How long each closed loop runs and what it must show. Long run: until it settles as the problem's [settle] section says (by its T_max), its open-loop cost contracting by gamma over every window T until then; the cost ranks the whole loop. The paper's: one window T, J_ol(m) &lt;= gamma J_ol(1), the cost over [0, T]; a setting that passes may diverge later.</source>
         <translation>Durée de chaque boucle fermée et ce qu'elle doit montrer. Long terme : jusqu'à stabilisation selon la section [settle] du problème (avant son T_max), le coût en boucle ouverte se contractant de gamma sur chaque fenêtre T jusque-là ; le coût classe toute la boucle. Celui de l'article : une fenêtre T, J_ol(m) &lt;= gamma J_ol(1), le coût sur [0, T] ; un réglage qui réussit peut diverger ensuite.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="97" />
+        <location filename="../widgets/StudyPanel.cpp" line="122" />
         <source>this machine, its profile (calibrated once, then cached)</source>
         <translation>cette machine, son profil (étalonné une fois, puis en cache)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="98" />
+        <location filename="../widgets/StudyPanel.cpp" line="123" />
         <source>this machine, timed by the clock</source>
         <translation>cette machine, chronométrée par l'horloge</translation>
     </message>
@@ -1523,43 +1542,43 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Un profil de cible (mpctuner calibrate) modélise les temps de résolution d'une cible : les verdicts sont alors les mêmes sur toute machine et sous toute charge, et dev_acc est relatif à cette cible.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="99" />
+        <location filename="../widgets/StudyPanel.cpp" line="124" />
         <source>A device profile (mpctuner calibrate) models the solve times of a device: the verdicts are then the same on every machine and under any load, and dev_acc is relative to that device. By default this machine's own profile, measured once per problem and solver, as the command line does.</source>
         <translation>Un profil de matériel (mpctuner calibrate) modélise les temps de résolution d'un matériel : les verdicts sont alors les mêmes sur toute machine et sous toute charge, et dev_acc est relatif à ce matériel. Par défaut, le profil de cette machine, mesuré une fois par problème et par solveur, comme en ligne de commande.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="103" />
+        <location filename="../widgets/StudyPanel.cpp" line="128" />
         <source>Calibrate this machine</source>
         <translation>Étalonner cette machine</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="105" />
+        <location filename="../widgets/StudyPanel.cpp" line="130" />
         <source>Measure this machine running this problem's solver path (a job with progress; the profile is cached and selected)</source>
         <translation>Mesurer cette machine sur le chemin de résolution de ce problème (une tâche avec progression ; le profil est mis en cache et choisi)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="108" />
+        <location filename="../widgets/StudyPanel.cpp" line="133" />
         <source>Load profile...</source>
         <translation>Charger un profil...</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="113" />
-        <location filename="../widgets/StudyPanel.cpp" line="119" />
+        <location filename="../widgets/StudyPanel.cpp" line="138" />
+        <location filename="../widgets/StudyPanel.cpp" line="144" />
         <source>Device profile</source>
         <translation>Profil de cible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="114" />
+        <location filename="../widgets/StudyPanel.cpp" line="139" />
         <source>Device profiles (*.toml);;All files (*)</source>
         <translation>Profils de cible (*.toml);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="129" />
+        <location filename="../widgets/StudyPanel.cpp" line="159" />
         <source>Worker processes for Ipopt (it cannot run in two threads of one process), threads for the fast solver</source>
         <translation>Processus de calcul pour Ipopt (il ne peut pas tourner dans deux fils d'un processus), fils pour le solveur rapide</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="132" />
+        <location filename="../widgets/StudyPanel.cpp" line="162" />
         <source>Recommended</source>
         <translation>Recommandé</translation>
     </message>
@@ -1568,47 +1587,47 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Le solveur rapide et la recherche d'alpha admissible : sur le PVTOL environ une minute pour l'étude à l'échelle de l'article, avec des réglages utiles (les valeurs par défaut de la ligne de commande)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="137" />
+        <location filename="../widgets/StudyPanel.cpp" line="167" />
         <source>Paper (Sec. V)</source>
         <translation>Article (sect. V)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="139" />
+        <location filename="../widgets/StudyPanel.cpp" line="169" />
         <source>Ipopt and the largest real-time-feasible alpha, as in the paper</source>
         <translation>Ipopt et le plus grand alpha réalisable en temps réel, comme dans l'article</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="148" />
+        <location filename="../widgets/StudyPanel.cpp" line="178" />
         <source>Preset</source>
         <translation>Préréglage</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="149" />
+        <location filename="../widgets/StudyPanel.cpp" line="179" />
         <source>Candidates N_trials</source>
         <translation>Candidats N_trials</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="150" />
+        <location filename="../widgets/StudyPanel.cpp" line="180" />
         <source>Scenario batches nb</source>
         <translation>Lots de scénarios nb</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="151" />
+        <location filename="../widgets/StudyPanel.cpp" line="181" />
         <source>Scenarios per batch nsb</source>
         <translation>Scénarios par lot nsb</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="152" />
+        <location filename="../widgets/StudyPanel.cpp" line="182" />
         <source>Contraction gamma</source>
         <translation>Contraction gamma</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="153" />
+        <location filename="../widgets/StudyPanel.cpp" line="183" />
         <source>Allowed violation c_max</source>
         <translation>Violation admise c_max</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="154" />
+        <location filename="../widgets/StudyPanel.cpp" line="184" />
         <source>Target speed-up dev_acc</source>
         <translation>Accélération de la cible dev_acc</translation>
     </message>
@@ -1617,149 +1636,386 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Durée d'un scénario T [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="134" />
+        <location filename="../widgets/StudyPanel.cpp" line="164" />
         <source>The fast solver, the cost / load front and the long run: on PVTOL about a minute for the paper-scale study, with a choice of certified settings (the command line's defaults)</source>
         <translation>Le solveur rapide, le front coût / charge et le long terme : sur PVTOL environ une minute pour l'étude à l'échelle de l'article, avec un choix de réglages certifiés (les valeurs par défaut de la ligne de commande)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="155" />
+        <location filename="../widgets/StudyPanel.cpp" line="185" />
         <source>Closed loops run</source>
         <translation>Boucles fermées simulées</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="156" />
+        <location filename="../widgets/StudyPanel.cpp" line="186" />
         <source>Contraction window T [s]</source>
         <translation>Fenêtre de contraction T [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="157" />
+        <location filename="../widgets/StudyPanel.cpp" line="187" />
         <source>Alpha precision eps</source>
         <translation>Précision sur alpha eps</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="158" />
+        <location filename="../widgets/StudyPanel.cpp" line="188" />
         <source>Phase 1 looks for</source>
         <translation>La phase 1 cherche</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="159" />
+        <location filename="../widgets/StudyPanel.cpp" line="189" />
         <source>Phase 2 order</source>
         <translation>Ordre de la phase 2</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="160" />
+        <location filename="../widgets/StudyPanel.cpp" line="190" />
         <source>Candidate seed</source>
         <translation>Graine des candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="161" />
+        <location filename="../widgets/StudyPanel.cpp" line="191" />
         <source>Scenario seed</source>
         <translation>Graine des scénarios</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="162" />
+        <location filename="../widgets/StudyPanel.cpp" line="192" />
         <source>Target device</source>
         <translation>Cible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="163" />
+        <location filename="../widgets/StudyPanel.cpp" line="193" />
         <source>Clock</source>
         <translation>Horloge</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="164" />
+        <location filename="../widgets/StudyPanel.cpp" line="194" />
         <source>Solver</source>
         <translation>Solveur</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="166" />
+        <location filename="../widgets/StudyPanel.cpp" line="196" />
         <source>Hessian</source>
         <translation>Hessien</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="167" />
+        <location filename="../widgets/StudyPanel.cpp" line="197" />
         <source>Jobs</source>
         <translation>Processus</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="168" />
+        <location filename="../widgets/StudyPanel.cpp" line="198" />
         <source>Study settings</source>
         <translation>Paramètres de l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="175" />
+        <location filename="../widgets/StudyPanel.cpp" line="210" />
         <source>conservative (unrounded K)</source>
         <translation>prudente (K non arrondi)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="176" />
+        <location filename="../widgets/StudyPanel.cpp" line="211" />
         <source>paper's Table I</source>
         <translation>table I de l'article</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="177" />
+        <location filename="../widgets/StudyPanel.cpp" line="212" />
         <source>exact binomial</source>
         <translation>binomiale exacte</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="183" />
+        <location filename="../widgets/StudyPanel.cpp" line="218" />
         <source>Size the batches from (eta, delta)</source>
         <translation>Dimensionner les lots depuis (eta, delta)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="185" />
+        <location filename="../widgets/StudyPanel.cpp" line="220" />
         <source>Failure probability eta</source>
         <translation>Probabilité d'échec eta</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="186" />
+        <location filename="../widgets/StudyPanel.cpp" line="221" />
         <source>Confidence parameter delta</source>
         <translation>Paramètre de confiance delta</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="187" />
+        <location filename="../widgets/StudyPanel.cpp" line="222" />
         <source>Admitted failures r</source>
         <translation>Échecs admis r</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="188" />
+        <location filename="../widgets/StudyPanel.cpp" line="223" />
         <source>Bound</source>
         <translation>Borne</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="189" />
+        <location filename="../widgets/StudyPanel.cpp" line="224" />
         <source>Scenarios needed</source>
         <translation>Scénarios nécessaires</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="191" />
+        <location filename="../widgets/StudyPanel.cpp" line="226" />
         <source>Current sizes give</source>
         <translation>Les tailles actuelles donnent</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="192" />
+        <location filename="../widgets/StudyPanel.cpp" line="227" />
         <source>Certification (paper Table I)</source>
         <translation>Certification (table I de l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="278" />
+        <location filename="../widgets/StudyPanel.cpp" line="297" />
         <source>%1 (%2 solver, margin %3)</source>
         <translation>%1 (solveur %2, marge %3)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="316" />
+        <location filename="../widgets/StudyPanel.cpp" line="335" />
         <source>With a device profile, solve times are modelled for that device</source>
         <translation>Avec un profil de cible, les temps de résolution sont modélisés pour cette cible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="324" />
+        <location filename="../widgets/StudyPanel.cpp" line="343" />
         <source>%1 scenarios</source>
         <translation>%1 scénarios</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="328" />
+        <location filename="../widgets/StudyPanel.cpp" line="347" />
         <source>%1 x %2 = %3 scenarios: with confidence %4, failure probability &lt;= %5 (no failure admitted)</source>
         <translation>%1 x %2 = %3 scénarios : avec une confiance %4, probabilité d'échec &lt;= %5 (aucun échec admis)</translation>
+    </message>
+</context>
+<context>
+    <name>mpct::gui::TradeOffView</name>
+    <message>
+        <location filename="../widgets/TradeOffView.cpp" line="22" />
+        <source>Cost vs computational load (admissible settings; click to select, then Export)</source>
+        <translation>Coût en fonction de la charge de calcul (réglages admissibles ; cliquer pour choisir, puis Exporter)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TradeOffView.cpp" line="50" />
+        <source>admissible</source>
+        <translation>admissible</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TradeOffView.cpp" line="53" />
+        <source>certified front</source>
+        <translation>front certifié</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TradeOffView.cpp" line="73" />
+        <source>load: worst solve time / budget (1 = the whole budget)</source>
+        <translation>charge : pire temps de résolution / budget (1 = tout le budget)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TradeOffView.cpp" line="74" />
+        <source>cost</source>
+        <translation>coût</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TradeOffView.cpp" line="95" />
+        <source>selected</source>
+        <translation>sélectionné</translation>
+    </message>
+</context>
+<context>
+    <name>mpct::gui::TrajectoriesView</name>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="29" />
+        <source>States (dashed: set-points)</source>
+        <translation>États (tirets : consignes)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="29" />
+        <source>Controls (dashed: saturation)</source>
+        <translation>Commandes (tirets : saturations)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="30" />
+        <source>Constraint violation (dashed: c_max)</source>
+        <translation>Violation des contraintes (tirets : c_max)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="30" />
+        <source>Solver time per update (dashed: budget)</source>
+        <translation>Temps de calcul par mise à jour (tirets : budget)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="31" />
+        <source>Open-loop cost J_ol(k)</source>
+        <translation>Coût en boucle ouverte J_ol(k)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="40" />
+        <source>Simulate this candidate</source>
+        <translation>Simuler ce candidat</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="43" />
+        <source>Runs the selected setting in closed loop on the scenarios of A0 and stores the trajectories</source>
+        <translation>Simule le réglage choisi en boucle fermée sur les scénarios de A0 et enregistre les trajectoires</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="49" />
+        <source>Follow the run</source>
+        <translation>Suivre le calcul</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="51" />
+        <source>While a study runs, show a closed loop it has just simulated (4 times a second; studies in worker processes, Ipopt with several jobs, show none)</source>
+        <translation>Pendant une étude, montrer une boucle fermée qu'elle vient de simuler (4 fois par seconde ; les études en processus séparés, Ipopt avec plusieurs tâches, n'en montrent pas)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="59" />
+        <source>Scenarios (select several to overlay; Ctrl+click candidates in the table to compare them)</source>
+        <translation>Scénarios (en choisir plusieurs pour les superposer ; Ctrl+clic sur des candidats du tableau pour les comparer)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="94" />
+        <source>Select a candidate in the table, the trade-off chart or the parallel coordinates to see its closed loops.</source>
+        <translation>Choisissez un candidat dans le tableau, le graphique de compromis ou les coordonnées parallèles pour voir ses boucles fermées.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="96" />
+        <source>Candidate %1 has no stored closed loops: Simulate this candidate runs them on the scenarios of A0.</source>
+        <translation>Le candidat %1 n'a pas de boucles fermées enregistrées : Simuler ce candidat les calcule sur les scénarios de A0.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="99" />
+        <source>Candidate %1: its closed loops are stored when the study ends.</source>
+        <translation>Candidat %1 : ses boucles fermées sont enregistrées à la fin de l'étude.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="111" />
+        <source>a closed loop the study has just simulated</source>
+        <translation>une boucle fermée que l'étude vient de simuler</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="112" />
+        <source>candidate %1 (%2)</source>
+        <translation>candidat %1 (%2)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="113" />
+        <source>candidate %1</source>
+        <translation>candidat %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="118" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="174" />
+        <source>batch %1, scenario %2</source>
+        <translation>lot %1, scénario %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="122" />
+        <source>: x0 = %1</source>
+        <translation> : x0 = %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="124" />
+        <source>, p = %1</source>
+        <translation>, p = %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="126" />
+        <source>, q = %1</source>
+        <translation>, q = %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="129" />
+        <source>%1 scenarios overlaid (tagged [n])</source>
+        <translation>%1 scénarios superposés (marqués [n])</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="131" />
+        <source>%1 on %2</source>
+        <translation>%1 sur %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="160" />
+        <source>The closed loops of candidate %1 cannot be shown: %2</source>
+        <translation>Les boucles fermées du candidat %1 ne peuvent pas être affichées : %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="216" />
+        <source>live: batch %1, scenario %2</source>
+        <translation>en direct : lot %1, scénario %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="272" />
+        <source>violation</source>
+        <translation>violation</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="286" />
+        <source>settled</source>
+        <translation>stabilisé</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="297" />
+        <source>t_solver [ms]</source>
+        <translation>t_solveur [ms]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="300" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="348" />
+        <source>J_ol</source>
+        <translation>J_ol</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="308" />
+        <source>modelled</source>
+        <translation>modélisé</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="310" />
+        <source>measured</source>
+        <translation>mesuré</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="335" />
+        <source>min</source>
+        <translation>min</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="336" />
+        <source>max</source>
+        <translation>max</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="340" />
+        <source>c_max</source>
+        <translation>c_max</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="341" />
+        <source>budget dev_acc*tau_u</source>
+        <translation>budget dev_acc*tau_u</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="344" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="345" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="346" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="347" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="348" />
+        <source>t [s]</source>
+        <translation>t [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="344" />
+        <source>x</source>
+        <translation>x</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="345" />
+        <source>u</source>
+        <translation>u</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="346" />
+        <source>max_i max(0, c_i)</source>
+        <translation>max_i max(0, c_i)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="347" />
+        <source>ms</source>
+        <translation>ms</translation>
     </message>
 </context>
 </TS>

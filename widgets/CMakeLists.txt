@@ -7,6 +7,12 @@ qt_add_library(mpct_widgets STATIC
   ProblemEditor.cpp
   ProblemHighlighter.cpp
   ResultsPanel.cpp
+  CandidateSelection.cpp
+  CandidatesView.cpp
+  Charts.cpp
+  ExclusionsView.cpp
+  TradeOffView.cpp
+  TrajectoriesView.cpp
   ParallelCoordinates.cpp
   SearchSpacePanel.cpp
   StudiesPanel.cpp

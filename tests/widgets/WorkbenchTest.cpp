@@ -1,5 +1,6 @@
 // The workbench driven through its real widgets under QT_QPA_PLATFORM=offscreen.
 #include "CandidateModel.h"
+#include "CandidateSelection.h"
 #include "ExportDialog.h"
 #include "JobRunner.h"
 #include "MainWindow.h"
@@ -14,6 +15,7 @@
 #include "session/StudySession.h"
 #include "store/ProjectStore.h"
 #include "store/StudyRecord.h"
+#include <QSortFilterProxyModel>
 
 #include <sqlite3.h>
 
@@ -1120,6 +1122,43 @@ private slots:
         const QPointF last = line->at(line->count() - 1);
         emit line->clicked(QPointF(last.x() * 1.0001, last.y()));
         QCOMPARE(w.results()->selectedCandidate(), front.back()->index);
+        // One selection for every view: the chart rings that point, the table's current row is
+        // it, and the Trajectories tab says whose closed loops it draws.
+        auto ring = [&w]() -> QScatterSeries* {
+            for (QAbstractSeries* s : w.results()->tradeOffChart()->series())
+                if (s->name() == "selected")
+                    return qobject_cast<QScatterSeries*>(s);
+            return nullptr;
+        };
+        QVERIFY(ring());
+        QCOMPARE(ring()->count(), 1);
+        QCOMPARE(ring()->at(0), last);
+        const QModelIndex row = w.results()->table()->selectionModel()->currentIndex();
+        QCOMPARE(w.results()
+                     ->model()
+                     ->candidates()[static_cast<size_t>(w.results()->selection()->proxy()->mapToSource(row).row())]
+                     .index,
+                 front.back()->index);
+        auto* caption = w.results()->findChild<QLabel*>("trajectoriesCaption");
+        QVERIFY(caption);
+        QVERIFY2(caption->text().contains(QString("candidate %1 (").arg(front.back()->index)),
+                 qPrintable(caption->text()));
+        QVERIFY2(caption->text().contains("x0 = ("), qPrintable(caption->text()));
+        // Back from the table: another row moves the ring to its point.
+        const Candidate* other = front.front();
+        w.results()->table()->selectionModel()->setCurrentIndex(
+            w.results()->selection()->proxy()->mapFromSource(
+                w.results()->model()->index(w.results()->model()->rowOf(other->index), 0)),
+            QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+        QCOMPARE(ring()->count(), 1);
+        QCOMPARE(ring()->at(0), QPointF(other->load(), other->meanCost()));
+        // Its closed loops, or why there are none.
+        const bool stored = !loadTrajectories(*w.store(), record, other->index).empty();
+        QVERIFY2(caption->text().contains(stored
+                                              ? QString("candidate %1 (").arg(other->index)
+                                              : QString("Candidate %1 has no stored closed loops").arg(other->index)),
+                 qPrintable(caption->text()));
+        emit line->clicked(QPointF(last.x() * 1.0001, last.y()));
         QString err;
         const QString out = tmpPath("front-point.json");
         QVERIFY2(ExportDialog::exportTo(*w.store(), w.studyId(), ExportFormat::SettingJson,

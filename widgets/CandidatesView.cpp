@@ -1,0 +1,51 @@
+#include "CandidatesView.h"
+
+#include "CandidateModel.h"
+#include "CandidateSelection.h"
+
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QItemSelectionModel>
+#include <QLabel>
+#include <QSortFilterProxyModel>
+#include <QTableView>
+#include <QVBoxLayout>
+
+namespace mpct::gui {
+
+CandidatesView::CandidatesView(CandidateSelection* selection, QWidget* parent) : QWidget(parent)
+{
+    m_table = new QTableView(this);
+    m_table->setObjectName("candidateTable");
+    m_table->setModel(selection->proxy());
+    m_table->setSelectionModel(selection->selectionModel());
+    m_table->setSortingEnabled(true);
+    m_table->sortByColumn(CandidateModel::Cost, Qt::AscendingOrder);
+    m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
+    // Several rows: their closed loops are overlaid on the Trajectories tab (Ctrl+click).
+    m_table->setSelectionMode(QAbstractItemView::ExtendedSelection);
+    m_table->horizontalHeader()->setStretchLastSection(true);
+    m_table->verticalHeader()->hide();
+    // A candidate chosen in another view is brought into sight here.
+    connect(selection->selectionModel(), &QItemSelectionModel::currentChanged, this, [this](const QModelIndex& now) {
+        if (now.isValid())
+            m_table->scrollTo(now);
+    });
+    m_filter = new QComboBox(this);
+    m_filter->setObjectName("statusFilter");
+    m_filter->addItem(tr("all candidates"), QString());
+    m_filter->addItem(tr("admissible"), tr("admissible"));
+    m_filter->addItem(tr("excluded"), tr("excluded"));
+    connect(m_filter, qOverload<int>(&QComboBox::currentIndexChanged), this,
+            [this, selection] { selection->filterStatus(m_filter->currentData().toString()); });
+    auto* l = new QVBoxLayout(this);
+    auto* fl = new QHBoxLayout();
+    fl->addWidget(new QLabel(tr("Show")));
+    fl->addWidget(m_filter);
+    fl->addStretch();
+    l->addLayout(fl);
+    l->addWidget(m_table);
+}
+
+} // namespace mpct::gui

@@ -1,0 +1,87 @@
+#include "Charts.h"
+
+#include <QChart>
+#include <QChartView>
+#include <QLineSeries>
+#include <QPen>
+#include <QValueAxis>
+
+#include <algorithm>
+#include <cmath>
+
+namespace mpct::gui {
+
+QChart* makeChart(const QString& title)
+{
+    auto* c = new QChart();
+    c->setTitle(title);
+    c->legend()->setAlignment(Qt::AlignRight);
+    return c;
+}
+
+QChartView* viewOf(QChart* c, QWidget* parent)
+{
+    auto* v = new QChartView(c, parent);
+    v->setRenderHint(QPainter::Antialiasing);
+    v->setMinimumSize(260, 180);
+    return v;
+}
+
+/// Replaces the series of `chart` by `series`, on fresh axes fitted to the data.
+void fill(QChart* chart, const QList<QLineSeries*>& series, const QString& xTitle, const QString& yTitle)
+{
+    chart->removeAllSeries();
+    for (auto* a : chart->axes()) {
+        chart->removeAxis(a);
+        delete a; // removeAxis hands the axis back to us
+    }
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+    for (auto* s : series)
+        for (const QPointF& p : s->points()) {
+            if (!std::isfinite(p.x()) || !std::isfinite(p.y()))
+                continue;
+            x0 = std::min(x0, p.x());
+            x1 = std::max(x1, p.x());
+            y0 = std::min(y0, p.y());
+            y1 = std::max(y1, p.y());
+        }
+    if (x0 > x1) {
+        x0 = 0;
+        x1 = 1;
+        y0 = 0;
+        y1 = 1;
+    }
+    if (y1 - y0 < 1e-12) {
+        y0 -= 0.5;
+        y1 += 0.5;
+    }
+    const double pad = 0.05 * (y1 - y0);
+    auto* ax = new QValueAxis();
+    ax->setRange(x0, x1 > x0 ? x1 : x0 + 1);
+    ax->setTitleText(xTitle);
+    auto* ay = new QValueAxis();
+    ay->setRange(y0 - pad, y1 + pad);
+    ay->setTitleText(yTitle);
+    chart->addAxis(ax, Qt::AlignBottom);
+    chart->addAxis(ay, Qt::AlignLeft);
+    for (auto* s : series) {
+        chart->addSeries(s);
+        s->attachAxis(ax);
+        s->attachAxis(ay);
+    }
+}
+
+QLineSeries* line(const QString& name, double t0, double t1, double v, const QColor& color)
+{
+    auto* s = new QLineSeries();
+    s->setName(name);
+    s->append(t0, v);
+    s->append(t1, v);
+    QPen pen(color);
+    pen.setStyle(Qt::DashLine);
+    pen.setWidthF(1.5);
+    s->setPen(pen);
+    return s;
+}
+
+} // namespace mpct::gui

@@ -1,0 +1,25 @@
+#pragma once
+/// \file Charts.h
+/// What the result views share to draw their charts.
+
+#include <QColor>
+#include <QList>
+#include <QString>
+
+class QChart;
+class QChartView;
+class QLineSeries;
+class QWidget;
+
+namespace mpct::gui {
+
+/// A chart titled `title`, its legend on the right.
+QChart* makeChart(const QString& title);
+/// An antialiased view of `chart`, owned by `parent`.
+QChartView* viewOf(QChart* chart, QWidget* parent);
+/// Replaces the series of `chart` by `series`, on fresh axes fitted to the finite data.
+void fill(QChart* chart, const QList<QLineSeries*>& series, const QString& xTitle, const QString& yTitle);
+/// A dashed horizontal line at `v` over [t0, t1].
+QLineSeries* line(const QString& name, double t0, double t1, double v, const QColor& color);
+
+} // namespace mpct::gui

@@ -1,0 +1,132 @@
+#include "TradeOffView.h"
+
+#include "CandidateSelection.h"
+#include "Charts.h"
+
+#include <QChart>
+#include <QChartView>
+#include <QLegendMarker>
+#include <QLineSeries>
+#include <QPen>
+#include <QScatterSeries>
+#include <QVBoxLayout>
+#include <QValueAxis>
+
+#include <algorithm>
+#include <cmath>
+
+namespace mpct::gui {
+
+TradeOffView::TradeOffView(CandidateSelection* selection, QWidget* parent) : QWidget(parent), m_selection(selection)
+{
+    m_chart = makeChart(tr("Cost vs computational load (admissible settings; click to select, then Export)"));
+    auto* l = new QVBoxLayout(this);
+    l->setContentsMargins(0, 0, 0, 0);
+    l->addWidget(viewOf(m_chart, this));
+    connect(selection, &CandidateSelection::changed, this, &TradeOffView::markSelection);
+}
+
+void TradeOffView::markSelection()
+{
+    if (!m_ring)
+        return;
+    m_ring->clear();
+    const int now = m_selection->current();
+    for (const Candidate& c : m_candidates)
+        if (c.index == now && c.status == Candidate::Status::Admissible)
+            m_ring->append(c.load(), c.meanCost());
+}
+
+void TradeOffView::draw(const std::vector<Candidate>& candidates)
+{
+    m_chart->removeAllSeries();
+    for (auto* a : m_chart->axes()) {
+        m_chart->removeAxis(a);
+        delete a; // removeAxis hands the axis back to us
+    }
+    // Every admissible setting as a point (load = worst solve time / budget, C_RT + 1), and the
+    // certified front through the ones no other beats in both cost and load.
+    auto* points = new QScatterSeries();
+    points->setName(tr("admissible"));
+    points->setMarkerSize(10);
+    auto* front = new QLineSeries();
+    front->setName(tr("certified front"));
+    front->setPointsVisible(true);
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+    QList<int> indices;
+    for (const auto& c : candidates)
+        if (c.status == Candidate::Status::Admissible) {
+            points->append(c.load(), c.meanCost());
+            indices.push_back(c.index);
+            x0 = std::min(x0, c.load());
+            x1 = std::max(x1, c.load());
+            y0 = std::min(y0, c.meanCost());
+            y1 = std::max(y1, c.meanCost());
+        }
+    QList<int> frontIndices;
+    for (const Candidate* c : certifiedFront(candidates)) {
+        front->append(c->load(), c->meanCost());
+        frontIndices.push_back(c->index);
+    }
+    auto* ax = new QValueAxis();
+    auto* ay = new QValueAxis();
+    ax->setTitleText(tr("load: worst solve time / budget (1 = the whole budget)"));
+    ay->setTitleText(tr("cost"));
+    if (indices.isEmpty()) {
+        x0 = 0;
+        x1 = 1;
+        y0 = 0;
+        y1 = 1;
+    }
+    const double px = std::max(1e-6, 0.1 * (x1 - x0)) + 1e-3 * std::fabs(x1),
+                 py = std::max(1e-9, 0.1 * (y1 - y0)) + 1e-6 * std::fabs(y1);
+    ax->setRange(std::max(0.0, x0 - px), x1 + px);
+    ay->setRange(y0 - py, y1 + py);
+    m_chart->addAxis(ax, Qt::AlignBottom);
+    m_chart->addAxis(ay, Qt::AlignLeft);
+    m_chart->addSeries(points);
+    m_chart->addSeries(front);
+    for (QXYSeries* s : {static_cast<QXYSeries*>(points), static_cast<QXYSeries*>(front)}) {
+        s->attachAxis(ax);
+        s->attachAxis(ay);
+    }
+    // The selected candidate, ringed: the same selection as the table's row.
+    m_ring = new QScatterSeries();
+    m_ring->setName(tr("selected"));
+    m_ring->setMarkerSize(20);
+    m_ring->setColor(Qt::transparent);
+    m_ring->setBorderColor(Qt::black);
+    QPen ringPen(Qt::black);
+    ringPen.setWidthF(2.0);
+    m_ring->setPen(ringPen);
+    m_chart->addSeries(m_ring);
+    m_ring->attachAxis(ax);
+    m_ring->attachAxis(ay);
+    m_candidates = candidates;
+    markSelection();
+    m_chart->legend()->setVisible(frontIndices.size() > 1);
+    if (auto* marker = m_chart->legend()->markers(m_ring).value(0))
+        marker->setVisible(false);
+    // The clicked point: the nearest of the series, in axis-normalised distance.
+    auto pick = [this, ax, ay](QXYSeries* series, const QList<int>& idx) {
+        return [this, series, idx, ax, ay](const QPointF& p) {
+            const auto pts = series->points();
+            const double sx = std::max(1e-300, ax->max() - ax->min()), sy = std::max(1e-300, ay->max() - ay->min());
+            int best = -1;
+            double d = 1e300;
+            for (int i = 0; i < pts.size(); ++i) {
+                const double dd = std::hypot((pts[i].x() - p.x()) / sx, (pts[i].y() - p.y()) / sy);
+                if (dd < d) {
+                    d = dd;
+                    best = i;
+                }
+            }
+            if (best >= 0)
+                m_selection->select(idx[best]);
+        };
+    };
+    connect(points, &QScatterSeries::clicked, this, pick(points, indices));
+    connect(front, &QLineSeries::clicked, this, pick(front, frontIndices));
+}
+
+} // namespace mpct::gui

@@ -1,0 +1,351 @@
+#include "TrajectoriesView.h"
+
+#include "CandidateModel.h"
+#include "CandidateSelection.h"
+#include "Charts.h"
+
+#include <QChart>
+#include <QChartView>
+#include <QCheckBox>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineSeries>
+#include <QListWidget>
+#include <QLocale>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace mpct::gui {
+
+TrajectoriesView::TrajectoriesView(CandidateSelection* selection, QWidget* parent)
+    : QWidget(parent), m_selection(selection)
+{
+    auto* grid = new QGridLayout();
+    const QStringList titles{tr("States (dashed: set-points)"), tr("Controls (dashed: saturation)"),
+                             tr("Constraint violation (dashed: c_max)"), tr("Solver time per update (dashed: budget)"),
+                             tr("Open-loop cost J_ol(k)")};
+    for (int i = 0; i < titles.size(); ++i) {
+        m_charts.push_back(makeChart(titles[i]));
+        grid->addWidget(viewOf(m_charts.back(), this), i / 3, i % 3);
+    }
+    m_scenarios = new QListWidget(this);
+    m_scenarios->setObjectName("scenarioList");
+    m_scenarios->setSelectionMode(QAbstractItemView::MultiSelection);
+    m_scenarios->setMaximumWidth(200);
+    m_simulate = new QPushButton(tr("Simulate this candidate"), this);
+    m_simulate->setObjectName("simulateCandidate");
+    m_simulate->setToolTip(
+        tr("Runs the selected setting in closed loop on the scenarios of A0 and stores the trajectories"));
+    m_simulate->setEnabled(false);
+    connect(m_simulate, &QPushButton::clicked, this, [this] {
+        if (m_selection->current() >= 0)
+            emit simulateRequested(m_selection->current());
+    });
+    m_follow = new QCheckBox(tr("Follow the run"), this);
+    m_follow->setObjectName("followRun");
+    m_follow->setToolTip(tr("While a study runs, show a closed loop it has just simulated (4 times a second; "
+                            "studies in worker processes, Ipopt with several jobs, show none)"));
+    m_follow->setChecked(true);
+    auto* tr2 = new QHBoxLayout(this);
+    auto* sidePanel = new QWidget(this);
+    sidePanel->setMaximumWidth(220); // the charts get the width
+    auto* side = new QVBoxLayout(sidePanel);
+    side->setContentsMargins(0, 0, 0, 0);
+    auto* hint = new QLabel(tr("Scenarios (select several to overlay; Ctrl+click candidates in the table to "
+                               "compare them)"));
+    hint->setWordWrap(true);
+    side->addWidget(hint);
+    side->addWidget(m_scenarios);
+    side->addWidget(m_follow);
+    side->addWidget(m_simulate);
+    tr2->addWidget(sidePanel);
+    m_caption = new QLabel(this);
+    m_caption->setObjectName("trajectoriesCaption");
+    m_caption->setWordWrap(true);
+    m_caption->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    auto* chartsColumn = new QVBoxLayout();
+    chartsColumn->addWidget(m_caption);
+    chartsColumn->addLayout(grid, 1);
+    tr2->addLayout(chartsColumn, 1);
+    connect(m_scenarios, &QListWidget::itemSelectionChanged, this, &TrajectoriesView::draw);
+}
+
+namespace {
+
+QString numbers(const std::vector<double>& v)
+{
+    QStringList out;
+    for (double d : v)
+        out << QLocale().toString(d, 'g', 4);
+    return "(" + out.join(", ") + ")";
+}
+
+} // namespace
+
+void TrajectoriesView::describe(const std::vector<const StoredTrajectory*>& shown)
+{
+    if (shown.empty()) {
+        const int now = m_selection->current();
+        m_caption->setText(now < 0   ? tr("Select a candidate in the table, the trade-off chart or the parallel "
+                                            "coordinates to see its closed loops.")
+                           : m_store ? tr("Candidate %1 has no stored closed loops: Simulate this candidate runs "
+                                          "them on the scenarios of A0.")
+                                           .arg(now)
+                                     : tr("Candidate %1: its closed loops are stored when the study ends.").arg(now));
+        return;
+    }
+    std::set<int> candidates;
+    std::set<std::pair<int, int>> scenarios;
+    for (const StoredTrajectory* t : shown) {
+        candidates.insert(t->candidate);
+        scenarios.emplace(t->batch, t->scenario);
+    }
+    QStringList who;
+    for (int idx : candidates) {
+        const Candidate* c = m_selection->model()->candidate(idx);
+        who << (idx < 0 ? tr("a closed loop the study has just simulated")
+                : c     ? tr("candidate %1 (%2)").arg(idx).arg(QString::fromStdString(c->pi.str()))
+                        : tr("candidate %1").arg(idx));
+    }
+    QString where;
+    if (scenarios.size() == 1) {
+        const auto [b, sc] = *scenarios.begin();
+        where = tr("batch %1, scenario %2").arg(b + 1).arg(sc + 1);
+        const auto& batches = m_record.batches;
+        if (b < static_cast<int>(batches.size()) && sc < static_cast<int>(batches[static_cast<size_t>(b)].size())) {
+            const Scenario& s = batches[static_cast<size_t>(b)][static_cast<size_t>(sc)];
+            where += tr(": x0 = %1").arg(numbers(s.x0));
+            if (!s.p.empty())
+                where += tr(", p = %1").arg(numbers(s.p));
+            if (!s.q.empty())
+                where += tr(", q = %1").arg(numbers(s.q));
+        }
+    } else {
+        where = tr("%1 scenarios overlaid (tagged [n])").arg(scenarios.size());
+    }
+    m_caption->setText(tr("%1 on %2").arg(who.join(QStringLiteral("; ")), where));
+}
+
+void TrajectoriesView::setStudy(const StudyRecord& record, const ProjectStore* store)
+{
+    m_record = record;
+    m_store = store;
+    m_loaded.clear();
+    m_pendingLive.reset();
+}
+
+void TrajectoriesView::showPendingLive()
+{
+    if (m_pendingLive && isVisible())
+        showLive(m_pendingLive);
+}
+
+void TrajectoriesView::reload()
+{
+    const QList<int> selected = m_selection->selected();
+    m_loaded.clear();
+    m_pendingLive.reset();
+    for (int idx : selected) {
+        try {
+            if (m_store)
+                for (StoredTrajectory& t : loadTrajectories(*m_store, m_record, idx))
+                    m_loaded.push_back(std::move(t));
+        } catch (const std::exception& e) {
+            // A damaged row: said where it is, the rest of the study stays on screen.
+            emit unavailable(tr("The closed loops of candidate %1 cannot be shown: %2")
+                                 .arg(idx)
+                                 .arg(QString::fromStdString(e.what())));
+        }
+    }
+    // The scenarios: those of the first selected candidate that has closed loops stored (the
+    // others are overlaid where they have the same scenario).
+    m_keys.clear();
+    for (const StoredTrajectory& t : m_loaded)
+        if (t.candidate == m_loaded.front().candidate)
+            m_keys.emplace_back(t.batch, t.scenario);
+    m_scenarios->blockSignals(true);
+    m_scenarios->clear();
+    for (const auto& [b, sc] : m_keys)
+        m_scenarios->addItem(tr("batch %1, scenario %2").arg(b + 1).arg(sc + 1));
+    if (m_scenarios->count())
+        m_scenarios->item(0)->setSelected(true);
+    m_scenarios->blockSignals(false);
+    updateSimulateButton();
+    draw();
+}
+
+bool TrajectoriesView::currentHasClosedLoops() const
+{
+    const int idx = m_selection->current();
+    return std::any_of(m_loaded.begin(), m_loaded.end(),
+                       [idx](const StoredTrajectory& t) { return t.candidate == idx; });
+}
+
+void TrajectoriesView::updateSimulateButton()
+{
+    m_simulate->setEnabled(m_simulationAllowed && m_store && m_selection->current() >= 0 && !currentHasClosedLoops());
+}
+
+void TrajectoriesView::setSimulationAllowed(bool allowed)
+{
+    m_simulationAllowed = allowed;
+    updateSimulateButton();
+}
+
+void TrajectoriesView::showLive(ClosedLoopTap::Snapshot live)
+{
+    // By value: the pointer keeps the sample alive while the pending one is dropped below.
+    if (!live || !m_follow->isChecked())
+        return;
+    if (!isVisible()) {
+        m_pendingLive = std::move(live); // drawn when the Trajectories tab is shown, not behind the user's back
+        return;
+    }
+    m_pendingLive.reset();
+    ++m_liveShown;
+    const ClosedLoopTap::Sample& sample = *live;
+    m_loaded = {StoredTrajectory{-1, sample.request.batch, sample.scenario, sample.result}};
+    m_keys = {{sample.request.batch, sample.scenario}};
+    m_scenarios->blockSignals(true);
+    m_scenarios->clear();
+    m_scenarios->addItem(tr("live: batch %1, scenario %2").arg(sample.request.batch + 1).arg(sample.scenario + 1));
+    m_scenarios->item(0)->setToolTip(QString::fromStdString(sample.request.pi.str()));
+    m_scenarios->item(0)->setSelected(true);
+    m_scenarios->blockSignals(false);
+    draw();
+}
+
+void TrajectoriesView::draw()
+{
+    QList<QLineSeries*> states, controls, viol, solver, jol;
+    const auto& scen = m_record.batches;
+    double t1 = 0;
+    const auto sel = m_scenarios->selectedItems();
+    // Each selected scenario, with the closed loop of every selected candidate that has it.
+    std::vector<const StoredTrajectory*> shown;
+    std::set<int> candidates;
+    for (QListWidgetItem* item : sel) {
+        const auto key = m_keys[static_cast<size_t>(m_scenarios->row(item))];
+        for (const StoredTrajectory& t : m_loaded)
+            if (t.batch == key.first && t.scenario == key.second) {
+                shown.push_back(&t);
+                candidates.insert(t.candidate);
+            }
+    }
+    for (const StoredTrajectory* stp : shown) {
+        const StoredTrajectory& st = *stp;
+        const ClosedLoopResult& r = st.result;
+        const QString tag = (candidates.size() > 1 ? QString(" #%1").arg(st.candidate) : QString()) +
+                            (sel.size() > 1 ? QString(" [%1]").arg(st.scenario + 1) : QString());
+        if (r.t.empty())
+            continue;
+        t1 = std::max(t1, r.t.back());
+        for (int i = 0; i < m_record.problem.nx(); ++i) {
+            auto* s = new QLineSeries();
+            s->setName(QString::fromStdString(m_record.problem.x[static_cast<size_t>(i)]) + tag);
+            for (size_t k = 0; k < r.t.size(); ++k)
+                s->append(r.t[k], r.x[k][static_cast<size_t>(i)]);
+            states << s;
+        }
+        if (st.batch < static_cast<int>(scen.size()) &&
+            st.scenario < static_cast<int>(scen[static_cast<size_t>(st.batch)].size())) {
+            const Scenario& sc = scen[static_cast<size_t>(st.batch)][static_cast<size_t>(st.scenario)];
+            for (const auto& [i, v] : m_record.problem.setpointValues(sc.p, sc.q))
+                states << line(QString::fromStdString(m_record.problem.x[static_cast<size_t>(i)]) + "_ref" + tag, 0,
+                               r.t.back(), v, Qt::darkGray);
+        }
+        for (int j = 0; j < m_record.problem.nu(); ++j) {
+            auto* s = new QLineSeries();
+            s->setName(QString::fromStdString(m_record.problem.u[static_cast<size_t>(j)]) + tag);
+            for (size_t k = 0; k + 1 < r.t.size(); ++k) { // piecewise constant
+                s->append(r.t[k], r.u[k][static_cast<size_t>(j)]);
+                s->append(r.t[k + 1], r.u[k][static_cast<size_t>(j)]);
+            }
+            controls << s;
+        }
+        auto* v = new QLineSeries();
+        v->setName(tr("violation") + tag);
+        for (size_t k = 0; k < r.t.size(); ++k)
+            v->append(r.t[k], r.violation[k]);
+        viol << v;
+        const Candidate* owner = m_selection->model()->candidate(st.candidate);
+        const double tauU = owner ? owner->pi.tauU(m_record.problem.tau) : r.m > 0 ? r.t.back() / r.m : 0.0;
+        if (r.tSettle >= 0) {
+            // Where the long run found it settled (and stopped, unless simulated on).
+            double lo = INFINITY, hi = -INFINITY;
+            for (const auto& x : r.x)
+                for (double v : x)
+                    lo = std::min(lo, v), hi = std::max(hi, v);
+            if (std::isfinite(lo) && std::isfinite(hi)) {
+                auto* settled = new QLineSeries();
+                settled->setName(tr("settled") + tag);
+                settled->append(r.tSettle, lo);
+                settled->append(r.tSettle, hi);
+                QPen pen(Qt::darkGreen);
+                pen.setStyle(Qt::DotLine);
+                pen.setWidthF(1.5);
+                settled->setPen(pen);
+                states << settled;
+            }
+        }
+        auto* ts = new QLineSeries();
+        ts->setName(tr("t_solver [ms]") + tag);
+        ts->setPointsVisible(true);
+        auto* j = new QLineSeries();
+        j->setName(tr("J_ol") + tag);
+        j->setPointsVisible(true);
+        for (size_t k = 0; k < r.tSolver.size(); ++k) {
+            ts->append(k * tauU, 1e3 * r.tSolver[k]);
+            j->append(k * tauU, r.Jol[k]);
+        }
+        solver << ts;
+        if (!r.tSolverMeasured.empty()) { // modelled times (a device profile): this machine's beside them
+            ts->setName(tr("modelled") + tag);
+            auto* measured = new QLineSeries();
+            measured->setName(tr("measured") + tag);
+            QPen pen = measured->pen();
+            pen.setStyle(Qt::DotLine);
+            measured->setPen(pen);
+            for (size_t k = 0; k < r.tSolverMeasured.size(); ++k)
+                measured->append(k * tauU, 1e3 * r.tSolverMeasured[k]);
+            solver << measured;
+        }
+        jol << j;
+    }
+    // Reference lines once per chart (the same for every scenario of a setting).
+    if (!shown.empty()) {
+        const StoredTrajectory& first = *shown.front();
+        // One dashed line per distinct bound (controls often share theirs): "u1 min", or
+        // "u min" when several controls have it.
+        std::vector<std::pair<double, QString>> bounds;
+        auto addBound = [&](double v, const QString& control, const QString& side) {
+            auto same = std::find_if(bounds.begin(), bounds.end(), [v](const auto& b) { return b.first == v; });
+            if (same == bounds.end())
+                bounds.emplace_back(v, control + " " + side);
+            else
+                same->second = "u " + side;
+        };
+        for (size_t j = 0; j < m_record.problem.uMin.size(); ++j) {
+            const QString u = QString::fromStdString(m_record.problem.u[j]);
+            addBound(m_record.problem.uMin[j], u, tr("min"));
+            addBound(m_record.problem.uMax[j], u, tr("max"));
+        }
+        for (const auto& [v, name] : bounds)
+            controls << line(name, 0, t1, v, Qt::red);
+        viol << line(tr("c_max"), 0, t1, m_record.study.options.eval.sim.cMax, Qt::red);
+        solver << line(tr("budget dev_acc*tau_u"), 0, t1, 1e3 * first.result.budget, Qt::red);
+    }
+    describe(shown);
+    fill(m_charts[0], states, tr("t [s]"), tr("x"));
+    fill(m_charts[1], controls, tr("t [s]"), tr("u"));
+    fill(m_charts[2], viol, tr("t [s]"), tr("max_i max(0, c_i)"));
+    fill(m_charts[3], solver, tr("t [s]"), tr("ms"));
+    fill(m_charts[4], jol, tr("t [s]"), tr("J_ol"));
+}
+
+} // namespace mpct::gui

@@ -1,0 +1,81 @@
+#pragma once
+/// \file TrajectoriesView.h
+/// The Trajectories tab: the closed loops of the selected candidates on the chosen scenarios
+/// (states with set-points, controls with saturations, violation with c_max, solver time with
+/// its budget, J_ol), several overlaid; "Simulate this candidate" for one without stored loops;
+/// while a study runs, a closed loop it has just simulated ("Follow the run").
+
+#include "design/Evaluation.h"
+#include "design/Study.h"
+#include "problem/Problem.h"
+#include "store/ProjectStore.h"
+#include "store/StudyRecord.h"
+
+#include <QWidget>
+
+#include <utility>
+#include <vector>
+
+class QChart;
+class QCheckBox;
+class QLabel;
+class QListWidget;
+class QPushButton;
+
+namespace mpct::gui {
+
+class CandidateSelection;
+
+class TrajectoriesView : public QWidget {
+    Q_OBJECT
+public:
+    TrajectoriesView(CandidateSelection* selection, QWidget* parent = nullptr);
+
+    /// The five charts: states, controls, violation, solver time, J_ol.
+    const std::vector<QChart*>& charts() const { return m_charts; }
+    QPushButton* simulateButton() const { return m_simulate; }
+    int liveShown() const { return m_liveShown; }
+    /// What the charts show: which candidate (its setting) and scenario (x0, p, q), or why
+    /// nothing.
+    QLabel* caption() const { return m_caption; }
+
+    /// The study whose closed loops are shown (`store` null: none stored, a study running).
+    void setStudy(const StudyRecord& record, const ProjectStore* store);
+    /// Reloads the stored closed loops of the selected candidates.
+    void reload();
+    void setSimulationAllowed(bool allowed);
+    /// A closed loop the running study just simulated, if "Follow the run" is checked: drawn at
+    /// once when the tab is visible, else when it is shown next.
+    void showLive(ClosedLoopTap::Snapshot sample);
+    /// The live sample that arrived while the tab was hidden, drawn now that it is shown.
+    void showPendingLive();
+
+signals:
+    /// The user asked for the closed loops of a candidate that has none stored.
+    void simulateRequested(int index);
+    /// A stored closed loop could not be read (a damaged row): why.
+    void unavailable(const QString& why);
+
+private:
+    bool currentHasClosedLoops() const;
+    void updateSimulateButton();
+    void draw();
+    /// The caption for the closed loops drawn (`shown`).
+    void describe(const std::vector<const StoredTrajectory*>& shown);
+
+    CandidateSelection* m_selection;
+    std::vector<QChart*> m_charts;
+    QListWidget* m_scenarios;
+    QPushButton* m_simulate;
+    QCheckBox* m_follow;
+    QLabel* m_caption;
+    bool m_simulationAllowed = true;
+    std::vector<StoredTrajectory> m_loaded;  ///< of every selected candidate (or the live one)
+    std::vector<std::pair<int, int>> m_keys; ///< (batch, scenario) of each scenario list row
+    ClosedLoopTap::Snapshot m_pendingLive;   ///< arrived while the tab was hidden
+    int m_liveShown = 0;
+    StudyRecord m_record; ///< the study shown (its scenarios give the set-points)
+    const ProjectStore* m_store = nullptr;
+};
+
+} // namespace mpct::gui
