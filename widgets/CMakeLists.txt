@@ -10,6 +10,7 @@ qt_add_library(mpct_widgets STATIC
   CandidateSelection.cpp
   CandidatesView.cpp
   Charts.cpp
+  CodeEditor.cpp
   ExclusionsView.cpp
   TradeOffView.cpp
   TrajectoriesView.cpp

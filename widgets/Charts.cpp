@@ -55,13 +55,17 @@ void fill(QChart* chart, const QList<QLineSeries*>& series, const QString& xTitl
         y0 -= 0.5;
         y1 += 0.5;
     }
+    // Quantities that cannot be negative (time, load, violation, cost) start their axis at 0,
+    // and every axis ends on round ticks (0, 0.5, 1.0; not 0.13, 0.38).
     const double pad = 0.05 * (y1 - y0);
     auto* ax = new QValueAxis();
-    ax->setRange(x0, x1 > x0 ? x1 : x0 + 1);
+    ax->setRange(x0 >= 0 ? 0.0 : x0, x1 > x0 ? x1 : x0 + 1);
     ax->setTitleText(xTitle);
+    ax->applyNiceNumbers();
     auto* ay = new QValueAxis();
-    ay->setRange(y0 - pad, y1 + pad);
+    ay->setRange(y0 >= 0 ? 0.0 : y0 - pad, y1 + pad);
     ay->setTitleText(yTitle);
+    ay->applyNiceNumbers();
     chart->addAxis(ax, Qt::AlignBottom);
     chart->addAxis(ay, Qt::AlignLeft);
     for (auto* s : series) {

@@ -1,5 +1,7 @@
 #include "ProblemEditor.h"
 
+#include "CodeEditor.h"
+
 #include "ProblemHighlighter.h"
 #include "problem/ProblemReader.h"
 
@@ -16,7 +18,7 @@ namespace mpct::gui {
 
 ProblemEditor::ProblemEditor(QWidget* parent) : QWidget(parent)
 {
-    m_edit = new QPlainTextEdit(this);
+    m_edit = new CodeEditor(this);
     m_edit->setObjectName("problemText");
     m_edit->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
     m_edit->setLineWrapMode(QPlainTextEdit::NoWrap);

@@ -80,8 +80,11 @@ void TradeOffView::draw(const std::vector<Candidate>& candidates)
     }
     const double px = std::max(1e-6, 0.1 * (x1 - x0)) + 1e-3 * std::fabs(x1),
                  py = std::max(1e-9, 0.1 * (y1 - y0)) + 1e-6 * std::fabs(y1);
-    ax->setRange(std::max(0.0, x0 - px), x1 + px);
+    // Load from 0 (no load at all), both on round ticks.
+    ax->setRange(0.0, x1 + px);
     ay->setRange(y0 - py, y1 + py);
+    ax->applyNiceNumbers();
+    ay->applyNiceNumbers();
     m_chart->addAxis(ax, Qt::AlignBottom);
     m_chart->addAxis(ay, Qt::AlignLeft);
     m_chart->addSeries(points);

@@ -338,7 +338,7 @@ void TrajectoriesView::draw()
         for (const auto& [v, name] : bounds)
             controls << line(name, 0, t1, v, Qt::red);
         viol << line(tr("c_max"), 0, t1, m_record.study.options.eval.sim.cMax, Qt::red);
-        solver << line(tr("budget dev_acc*tau_u"), 0, t1, 1e3 * first.result.budget, Qt::red);
+        solver << line(tr("budget"), 0, t1, 1e3 * first.result.budget, Qt::red);
     }
     describe(shown);
     fill(m_charts[0], states, tr("t [s]"), tr("x"));

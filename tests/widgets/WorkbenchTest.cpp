@@ -1,6 +1,7 @@
 // The workbench driven through its real widgets under QT_QPA_PLATFORM=offscreen.
 #include "CandidateModel.h"
 #include "CandidateSelection.h"
+#include "CodeEditor.h"
 #include "ExportDialog.h"
 #include "JobRunner.h"
 #include "MainWindow.h"
@@ -169,6 +170,35 @@ private slots:
     void init() { QTest::failOnWarning(QRegularExpression("invalid range for value axis")); }
 
     void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    // The errors cite lines: the editor numbers them, its gutter as wide as the largest number.
+    void theEditorNumbersItsLines()
+    {
+        MainWindow w(kNoDialogs);
+        w.resize(1000, 700);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        auto* editor = qobject_cast<CodeEditor*>(w.editor()->textEdit());
+        QVERIFY(editor);
+        QVERIFY(editor->gutter()->isVisible());
+        QCOMPARE(editor->gutter()->objectName(), QString("lineNumbers"));
+        const int small = editor->gutterWidth();
+        QVERIFY(editor->viewport()->x() >= small); // the text starts right of the gutter
+        QString many;
+        for (int i = 0; i < 12000; ++i)
+            many += "# a line\n";
+        editor->setPlainText(many);
+        QVERIFY(editor->gutterWidth() > small); // five digits instead of two or three
+        QVERIFY(editor->viewport()->x() >= editor->gutterWidth());
+        // Painted: the gutter is not the background alone.
+        const QImage gutter = editor->gutter()->grab().toImage();
+        const QRgb background = gutter.pixel(1, 1);
+        bool ink = false;
+        for (int y = 0; y < gutter.height() && !ink; ++y)
+            for (int x = 0; x < gutter.width() && !ink; ++x)
+                ink = gutter.pixel(x, y) != background;
+        QVERIFY2(ink, "no line number painted");
+    }
 
     void badExpressionIsMarkedWhereItIs()
     {
