@@ -254,6 +254,16 @@ FR = {
         "<b>MPC Tuner Workbench</b> %1<p>Choisit les paramètres d'implémentation d'un contrôleur MPC non linéaire (période de mise à jour, précision de prédiction, horizon, paramétrisation de la commande, pénalités, limite d'itérations) pour qu'il tienne le temps réel sur une cible, respecte ses contraintes et se contracte, certifié sur des scénarios aléatoires.<p>Méthode : M. Alamir, <i>A real-time NMPC tuning package</i> (l'algorithme sigma/alpha, sect. III).",
 
     "finished": "terminée", "running or stopped": "en cours ou arrêtée",
+    "same": "identiques", "x%1": "x%1",
+    "%1 candidates of this study are this same setting (their sigma reach the same effective pi)":
+        "%1 candidats de cette étude sont ce même réglage (leurs sigma donnent le même pi effectif)",
+    "One row per distinct setting": "Une ligne par réglage distinct",
+    "Several sigma can reach the same setting (the integer components round alike, or every component at its bound): show each once; the column \"same\" says how many candidates it stands for":
+        "Plusieurs sigma peuvent donner le même réglage (les composantes entières s'arrondissent pareil, ou chaque composante est à sa borne) : chacun n'est montré qu'une fois ; la colonne « identiques » dit combien de candidats il représente",
+    " (1 distinct setting in all)": " (1 réglage distinct en tout)",
+    " (%1 distinct settings in all)": " (%1 réglages distincts en tout)",
+    "budget": "budget",
+
     "This machine has no %1 profile for this problem yet: calibrating it first (once; it is cached), then the study runs":
         "Cette machine n'a pas encore de profil %1 pour ce problème : elle est d'abord étalonnée (une fois ; le profil est mis en cache), puis l'étude s'exécute",
     "Calibration cancelled; nothing was stored": "Étalonnage annulé ; rien n'a été enregistré",

@@ -97,37 +97,52 @@
 <context>
     <name>mpct::gui::CandidateModel</name>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="62" />
+        <location filename="../widgets/CandidateModel.cpp" line="88" />
+        <source>same</source>
+        <translation>identiques</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidateModel.cpp" line="90" />
         <source>status</source>
         <translation>état</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="64" />
+        <location filename="../widgets/CandidateModel.cpp" line="92" />
         <source>cost</source>
         <translation>coût</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="66" />
+        <location filename="../widgets/CandidateModel.cpp" line="94" />
         <source>exclusion reason</source>
         <translation>motif d'exclusion</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="91" />
+        <location filename="../widgets/CandidateModel.cpp" line="119" />
         <source>admissible</source>
         <translation>admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="91" />
+        <location filename="../widgets/CandidateModel.cpp" line="119" />
         <source>excluded</source>
         <translation>exclu</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="91" />
+        <location filename="../widgets/CandidateModel.cpp" line="119" />
         <source>pending</source>
         <translation>en attente</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="152" />
+        <location filename="../widgets/CandidateModel.cpp" line="123" />
+        <source>x%1</source>
+        <translation>x%1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidateModel.cpp" line="125" />
+        <source>%1 candidates of this study are this same setting (their sigma reach the same effective pi)</source>
+        <translation>%1 candidats de cette étude sont ce même réglage (leurs sigma donnent le même pi effectif)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidateModel.cpp" line="188" />
         <source>%1 in batch %2, scenario %3 (alpha %4)</source>
         <translation>%1 au lot %2, scénario %3 (alpha %4)</translation>
     </message>
@@ -135,22 +150,32 @@
 <context>
     <name>mpct::gui::CandidatesView</name>
     <message>
-        <location filename="../widgets/CandidatesView.cpp" line="37" />
+        <location filename="../widgets/CandidatesView.cpp" line="38" />
         <source>all candidates</source>
         <translation>tous les candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidatesView.cpp" line="38" />
+        <location filename="../widgets/CandidatesView.cpp" line="39" />
         <source>admissible</source>
         <translation>admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidatesView.cpp" line="39" />
+        <location filename="../widgets/CandidatesView.cpp" line="40" />
         <source>excluded</source>
         <translation>exclu</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidatesView.cpp" line="44" />
+        <location filename="../widgets/CandidatesView.cpp" line="43" />
+        <source>One row per distinct setting</source>
+        <translation>Une ligne par réglage distinct</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidatesView.cpp" line="45" />
+        <source>Several sigma can reach the same setting (the integer components round alike, or every component at its bound): show each once; the column "same" says how many candidates it stands for</source>
+        <translation>Plusieurs sigma peuvent donner le même réglage (les composantes entières s'arrondissent pareil, ou chaque composante est à sa borne) : chacun n'est montré qu'une fois ; la colonne « identiques » dit combien de candidats il représente</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidatesView.cpp" line="51" />
         <source>Show</source>
         <translation>Afficher</translation>
     </message>
@@ -787,17 +812,17 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
 <context>
     <name>mpct::gui::ProblemEditor</name>
     <message>
-        <location filename="../widgets/ProblemEditor.cpp" line="77" />
+        <location filename="../widgets/ProblemEditor.cpp" line="79" />
         <source>line %1, column %2: %3</source>
         <translation>ligne %1, colonne %2 : %3</translation>
     </message>
     <message>
-        <location filename="../widgets/ProblemEditor.cpp" line="103" />
+        <location filename="../widgets/ProblemEditor.cpp" line="105" />
         <source>Valid: nx = %1, nu = %2, np = %3, nq = %4, nc = %5</source>
         <translation>Valide : nx = %1, nu = %2, np = %3, nq = %4, nc = %5</translation>
     </message>
     <message numerus="yes">
-        <location filename="../widgets/ProblemEditor.cpp" line="110" />
+        <location filename="../widgets/ProblemEditor.cpp" line="112" />
         <source>%n error(s)</source>
         <translation>
             <numerusform>%n erreur</numerusform><numerusform>%n erreurs</numerusform></translation>
@@ -930,7 +955,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
     </message>
     <message>
         <location filename="../widgets/ResultsPanel.cpp" line="104" />
-        <location filename="../widgets/ResultsPanel.cpp" line="215" />
+        <location filename="../widgets/ResultsPanel.cpp" line="220" />
         <source>Running: phase 1 (dichotomy on A0)...</source>
         <translation>En cours : phase 1 (dichotomie sur A0)...</translation>
     </message>
@@ -940,22 +965,22 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Étude %1 : %2 admissibles sur %3 candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="156" />
+        <location filename="../widgets/ResultsPanel.cpp" line="161" />
         <source>, 1 distinct setting</source>
         <translation>, 1 réglage distinct</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="156" />
+        <location filename="../widgets/ResultsPanel.cpp" line="161" />
         <source>, %1 distinct settings</source>
         <translation>, %1 réglages distincts</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="158" />
+        <location filename="../widgets/ResultsPanel.cpp" line="163" />
         <source> - the cost / load front (Study tab, alpha search) also tries cheaper settings</source>
         <translation> - le front coût / charge (onglet Étude, recherche d'alpha) essaie aussi des réglages moins coûteux</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="161" />
+        <location filename="../widgets/ResultsPanel.cpp" line="166" />
         <source> - they reached alpha = 1, the same setting for all, and it failed: on the Study tab, let phase 1 look for the largest admissible alpha</source>
         <translation> - ils ont atteint alpha = 1, le même réglage pour tous, et il a échoué : dans l'onglet Étude, faites chercher à la phase 1 le plus grand alpha admissible</translation>
     </message>
@@ -985,32 +1010,42 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>interrompue</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="169" />
+        <location filename="../widgets/ResultsPanel.cpp" line="158" />
+        <source> (1 distinct setting in all)</source>
+        <translation> (1 réglage distinct en tout)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="159" />
+        <source> (%1 distinct settings in all)</source>
+        <translation> (%1 réglages distincts en tout)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="174" />
         <source>Certificate: %1</source>
         <translation>Certificat : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="195" />
+        <location filename="../widgets/ResultsPanel.cpp" line="200" />
         <source>, about %1 s left</source>
         <translation>, environ %1 s restantes</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="196" />
+        <location filename="../widgets/ResultsPanel.cpp" line="201" />
         <source>Paused</source>
         <translation>En pause</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="196" />
+        <location filename="../widgets/ResultsPanel.cpp" line="201" />
         <source>Running</source>
         <translation>En cours</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="197" />
+        <location filename="../widgets/ResultsPanel.cpp" line="202" />
         <source>%1: phase %2, batch %3/%4, %5 evaluations, %6 excluded, %7 s elapsed%8</source>
         <translation>%1 : phase %2, lot %3/%4, %5 évaluations, %6 exclus, %7 s écoulées%8</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="214" />
+        <location filename="../widgets/ResultsPanel.cpp" line="219" />
         <source>Paused: phase 1 (dichotomy on A0)</source>
         <translation>En pause : phase 1 (dichotomie sur A0)</translation>
     </message>
@@ -1809,7 +1844,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>coût</translation>
     </message>
     <message>
-        <location filename="../widgets/TradeOffView.cpp" line="95" />
+        <location filename="../widgets/TradeOffView.cpp" line="98" />
         <source>selected</source>
         <translation>sélectionné</translation>
     </message>
@@ -1985,6 +2020,10 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
     </message>
     <message>
         <location filename="../widgets/TrajectoriesView.cpp" line="341" />
+        <source>budget</source>
+        <translation>budget</translation>
+    </message>
+    <message>
         <source>budget dev_acc*tau_u</source>
         <translation>budget dev_acc*tau_u</translation>
     </message>

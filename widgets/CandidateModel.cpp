@@ -3,6 +3,7 @@
 #include "ConditionStyle.h"
 
 #include <algorithm>
+#include <map>
 
 #include <QBrush>
 #include <QColor>
@@ -23,15 +24,40 @@ void CandidateModel::setCandidates(const std::vector<Candidate>& c, double tau)
         beginResetModel();
         m_c = c;
         m_tau = tau;
+        groupIdentical();
         endResetModel();
         return;
     }
+    std::vector<bool> changed(c.size());
     for (size_t r = 0; r < c.size(); ++r) {
-        const bool changed = c[r] != m_c[r];
+        changed[r] = c[r] != m_c[r];
         m_c[r] = c[r];
-        if (changed)
-            emit dataChanged(index(static_cast<int>(r), 0), index(static_cast<int>(r), ColumnCount - 1));
     }
+    const std::vector<int> before = m_same;
+    groupIdentical();
+    for (size_t r = 0; r < c.size(); ++r)
+        if (changed[r] || before[r] != m_same[r])
+            emit dataChanged(index(static_cast<int>(r), 0), index(static_cast<int>(r), ColumnCount - 1));
+}
+
+void CandidateModel::groupIdentical()
+{
+    m_same.assign(m_c.size(), 1);
+    m_first.assign(m_c.size(), true);
+    std::map<EvaluationCache::Key, std::vector<size_t>> groups;
+    for (size_t r = 0; r < m_c.size(); ++r)
+        if (m_c[r].status != Candidate::Status::Pending)
+            groups[EvaluationCache::keyOf(EvalRequest{m_c[r].pi, 0, EvalMode::All, m_c[r].solver})].push_back(r);
+    for (const auto& [key, rows] : groups)
+        for (size_t k = 0; k < rows.size(); ++k) {
+            m_same[rows[k]] = static_cast<int>(rows.size());
+            m_first[rows[k]] = k == 0;
+        }
+}
+
+int CandidateModel::distinctSettings() const
+{
+    return static_cast<int>(std::count(m_first.begin(), m_first.end(), true));
 }
 
 const Candidate* CandidateModel::candidate(int index) const
@@ -55,9 +81,11 @@ QVariant CandidateModel::headerData(int s, Qt::Orientation o, int role) const
 {
     if (o != Qt::Horizontal || role != Qt::DisplayRole)
         return {};
-    static const char* names[] = {"#",      "status", "solver", "kappa",   "tau_u",    "n_steps",
-                                  "N_pred", "T_pred", "n_ctr",  "rho_f",   "rho_cstr", "max_iter",
-                                  "alpha",  "cost",   "C_RT",   "C_gamma", "C_cstr",   "reason"};
+    static const char* names[] = {"#",      "status", "same",    "solver", "kappa",    "tau_u",    "n_steps",
+                                  "N_pred", "T_pred", "n_ctr",   "rho_f",  "rho_cstr", "max_iter", "alpha",
+                                  "cost",   "C_RT",   "C_gamma", "C_cstr", "reason"};
+    if (s == Same)
+        return tr("same");
     if (s == Status)
         return tr("status");
     if (s == Cost)
@@ -89,6 +117,14 @@ QVariant CandidateModel::data(const QModelIndex& idx, int role) const
     case Status:
         num = static_cast<int>(c.status);
         text = adm ? tr("admissible") : c.status == Candidate::Status::Excluded ? tr("excluded") : tr("pending");
+        break;
+    case Same:
+        num = m_same[static_cast<size_t>(idx.row())];
+        text = num > 1 ? tr("x%1").arg(static_cast<int>(num)) : QString();
+        if (role == Qt::ToolTipRole && num > 1)
+            return tr("%1 candidates of this study are this same setting (their sigma reach the same "
+                      "effective pi)")
+                .arg(static_cast<int>(num));
         break;
     case Solver: text = QString::fromLatin1(toString(c.solver)); break;
     case Kappa:

@@ -16,6 +16,7 @@ public:
     enum Column {
         Index,
         Status,
+        Same,
         Solver,
         Kappa,
         TauU,
@@ -42,6 +43,13 @@ public:
     int rowOf(int index) const;
     /// Candidate `index`, null if none.
     const Candidate* candidate(int index) const;
+    /// How many candidates of the study are the same setting as row `row` (the same effective
+    /// pi and solver, as the evaluation cache keys them: several sigma can reach one setting).
+    int multiplicity(int row) const { return m_same[static_cast<size_t>(row)]; }
+    /// Whether row `row` is the first of its identical settings (a pending candidate is its own).
+    bool firstOfItsSetting(int row) const { return m_first[static_cast<size_t>(row)]; }
+    /// Distinct settings among the candidates.
+    int distinctSettings() const;
 
     int rowCount(const QModelIndex& = {}) const override;
     int columnCount(const QModelIndex& = {}) const override;
@@ -49,7 +57,10 @@ public:
     QVariant headerData(int section, Qt::Orientation o, int role) const override;
 
 private:
+    void groupIdentical();
     std::vector<Candidate> m_c;
+    std::vector<int> m_same;
+    std::vector<bool> m_first;
     double m_tau = 0.0;
 };
 

@@ -17,17 +17,24 @@ public:
     {
     }
     void refilter() { invalidateFilter(); }
+    void setGrouped(bool grouped)
+    {
+        m_grouped = grouped;
+        invalidateFilter();
+    }
 
 protected:
     bool filterAcceptsRow(int row, const QModelIndex& parent) const override
     {
         return QSortFilterProxyModel::filterAcceptsRow(row, parent) &&
+               (!m_grouped || m_model->firstOfItsSetting(row)) &&
                (!m_accepts || m_accepts(m_model->candidates()[static_cast<size_t>(row)]));
     }
 
 private:
     const CandidateModel* m_model;
     std::function<bool(const Candidate&)> m_accepts;
+    bool m_grouped = false;
 };
 
 } // namespace
@@ -48,6 +55,8 @@ CandidateSelection::CandidateSelection(CandidateModel* model, std::function<bool
 void CandidateSelection::filterStatus(const QString& status) { m_proxy->setFilterFixedString(status); }
 
 void CandidateSelection::refilter() { static_cast<CandidateFilter*>(m_proxy)->refilter(); }
+
+void CandidateSelection::groupIdentical(bool group) { static_cast<CandidateFilter*>(m_proxy)->setGrouped(group); }
 
 int CandidateSelection::current() const
 {

@@ -35,6 +35,8 @@ public:
     void filterStatus(const QString& status);
     /// The filters beyond the status changed (a brush).
     void refilter();
+    /// One row per distinct setting (the first candidate of each), or every candidate.
+    void groupIdentical(bool group);
 
     /// The current candidate's index, -1 if none.
     int current() const;

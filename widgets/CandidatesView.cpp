@@ -3,6 +3,7 @@
 #include "CandidateModel.h"
 #include "CandidateSelection.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -39,10 +40,17 @@ CandidatesView::CandidatesView(CandidateSelection* selection, QWidget* parent) :
     m_filter->addItem(tr("excluded"), tr("excluded"));
     connect(m_filter, qOverload<int>(&QComboBox::currentIndexChanged), this,
             [this, selection] { selection->filterStatus(m_filter->currentData().toString()); });
+    m_group = new QCheckBox(tr("One row per distinct setting"), this);
+    m_group->setObjectName("groupIdentical");
+    m_group->setToolTip(tr("Several sigma can reach the same setting (the integer components round alike, or "
+                           "every component at its bound): show each once; the column \"same\" says how many "
+                           "candidates it stands for"));
+    connect(m_group, &QCheckBox::toggled, selection, &CandidateSelection::groupIdentical);
     auto* l = new QVBoxLayout(this);
     auto* fl = new QHBoxLayout();
     fl->addWidget(new QLabel(tr("Show")));
     fl->addWidget(m_filter);
+    fl->addWidget(m_group);
     fl->addStretch();
     l->addLayout(fl);
     l->addWidget(m_table);

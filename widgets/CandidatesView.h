@@ -5,6 +5,7 @@
 
 #include <QWidget>
 
+class QCheckBox;
 class QComboBox;
 class QTableView;
 
@@ -17,10 +18,13 @@ class CandidatesView : public QWidget {
 public:
     CandidatesView(CandidateSelection* selection, QWidget* parent = nullptr);
     QTableView* table() const { return m_table; }
+    /// "One row per distinct setting".
+    QCheckBox* groupBox() const { return m_group; }
 
 private:
     QTableView* m_table;
     QComboBox* m_filter;
+    QCheckBox* m_group;
 };
 
 } // namespace mpct::gui

@@ -61,11 +61,11 @@ void fill(QChart* chart, const QList<QLineSeries*>& series, const QString& xTitl
     auto* ax = new QValueAxis();
     ax->setRange(x0 >= 0 ? 0.0 : x0, x1 > x0 ? x1 : x0 + 1);
     ax->setTitleText(xTitle);
-    ax->applyNiceNumbers();
+    niceNumbers(ax);
     auto* ay = new QValueAxis();
     ay->setRange(y0 >= 0 ? 0.0 : y0 - pad, y1 + pad);
     ay->setTitleText(yTitle);
-    ay->applyNiceNumbers();
+    niceNumbers(ay);
     chart->addAxis(ax, Qt::AlignBottom);
     chart->addAxis(ay, Qt::AlignLeft);
     for (auto* s : series) {
@@ -73,6 +73,13 @@ void fill(QChart* chart, const QList<QLineSeries*>& series, const QString& xTitl
         s->attachAxis(ax);
         s->attachAxis(ay);
     }
+}
+
+void niceNumbers(QValueAxis* axis)
+{
+    const double lo = axis->min(), hi = axis->max();
+    if (std::isfinite(lo) && std::isfinite(hi) && hi - lo > 1e-9 * std::max({1.0, std::fabs(lo), std::fabs(hi)}))
+        axis->applyNiceNumbers();
 }
 
 QLineSeries* line(const QString& name, double t0, double t1, double v, const QColor& color)

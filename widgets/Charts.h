@@ -9,6 +9,7 @@
 class QChart;
 class QChartView;
 class QLineSeries;
+class QValueAxis;
 class QWidget;
 
 namespace mpct::gui {
@@ -19,6 +20,9 @@ QChart* makeChart(const QString& title);
 QChartView* viewOf(QChart* chart, QWidget* parent);
 /// Replaces the series of `chart` by `series`, on fresh axes fitted to the finite data.
 void fill(QChart* chart, const QList<QLineSeries*>& series, const QString& xTitle, const QString& yTitle);
+/// Round ticks on `axis` (Qt's nice numbers) when its range is wide enough to have them: on a
+/// range of a few ulps Qt's rounding gives NaN.
+void niceNumbers(QValueAxis* axis);
 /// A dashed horizontal line at `v` over [t0, t1].
 QLineSeries* line(const QString& name, double t0, double t1, double v, const QColor& color);
 

@@ -152,6 +152,11 @@ void ResultsPanel::showStudy(const StudyRecord& record, const ProjectStore* stor
                      .arg(record.study.evaluations);
     } else {
         status = tr("Study %1: %2 admissible of %3 candidates").arg(studyId).arg(adm).arg(candidates.size());
+        // Over every candidate, excluded ones included (the admissible ones' count follows).
+        if (const int distinctAll = m_model->distinctSettings();
+            adm < static_cast<int>(candidates.size()) && distinctAll < static_cast<int>(candidates.size()))
+            status += distinctAll == 1 ? tr(" (1 distinct setting in all)")
+                                       : tr(" (%1 distinct settings in all)").arg(distinctAll);
         if (const size_t distinct = distinctSettings(admissible).size(); distinct < admissible.size()) {
             status += distinct == 1 ? tr(", 1 distinct setting") : tr(", %1 distinct settings").arg(distinct);
             if (distinct == 1 && options.alphaSearch != AlphaSearch::Front)

@@ -83,8 +83,8 @@ void TradeOffView::draw(const std::vector<Candidate>& candidates)
     // Load from 0 (no load at all), both on round ticks.
     ax->setRange(0.0, x1 + px);
     ay->setRange(y0 - py, y1 + py);
-    ax->applyNiceNumbers();
-    ay->applyNiceNumbers();
+    niceNumbers(ax);
+    niceNumbers(ay);
     m_chart->addAxis(ax, Qt::AlignBottom);
     m_chart->addAxis(ay, Qt::AlignLeft);
     m_chart->addSeries(points);

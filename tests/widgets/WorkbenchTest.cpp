@@ -1072,7 +1072,7 @@ private slots:
         w.runAction()->trigger();
         QVERIFY(w.runner()->isRunning());
         QVERIFY(w.runner()->kind() == JobKind::Study);
-        QVERIFY(calibrating.wait(60000));
+        QVERIFY(!calibrating.isEmpty() || calibrating.wait(60000)); // it may have come already
         QVERIFY(calibrating.first().at(0).value<SolverKind>() == SolverKind::Fast);
         QVERIFY(calibrated.wait(300000));
         QCOMPARE(calibrated.last().at(0).toBool(), true);
@@ -1197,6 +1197,44 @@ private slots:
         QFile json(out);
         QVERIFY(json.open(QIODevice::ReadOnly));
         QVERIFY(json.readAll().contains(QByteArray("\"max_iter\": ") + QByteArray::number(front.back()->pi.max_iter)));
+    }
+
+    // The paper's search on a fast device stops every candidate at alpha = 1, one and the same
+    // setting: the table says how many each row stands for, groups them on request, and the
+    // status counts the distinct ones.
+    void identicalSettingsAreGroupedAndCounted()
+    {
+        SKIP_IF_NO_FORK();
+        const QString path = studyByCommandLine("same.mpcproj", 10, {"--alpha-search", "realtime"});
+        QVERIFY(!path.isEmpty());
+        MainWindow w(kNoDialogs);
+        QVERIFY(w.openProject(path));
+        const StudyRecord record = loadStudy(*w.store(), w.studyId());
+        std::vector<const Candidate*> all;
+        for (const Candidate& c : record.candidates)
+            all.push_back(&c);
+        const auto distinct = distinctSettings(all);
+        QVERIFY2(distinct.size() < record.candidates.size(), "no two candidates are one setting here");
+        CandidateModel* model = w.results()->model();
+        QCOMPARE(model->distinctSettings(), static_cast<int>(distinct.size()));
+        // The "same" column of a row of the largest group says how many it stands for.
+        const auto largest = std::max_element(distinct.begin(), distinct.end(),
+                                              [](const auto& a, const auto& b) { return a.second < b.second; });
+        const int row = model->rowOf(largest->first->index);
+        QCOMPARE(model->data(model->index(row, CandidateModel::Same), Qt::DisplayRole).toString(),
+                 QString("x%1").arg(largest->second));
+        const QString status = w.results()->findChild<QLabel*>("studyStatus")->text();
+        QVERIFY2(status.contains(distinct.size() == 1 ? QString("1 distinct setting in all")
+                                                      : QString("%1 distinct settings in all").arg(distinct.size())),
+                 qPrintable(status));
+        QAbstractItemModel* table = w.results()->table()->model();
+        QCOMPARE(table->rowCount(), static_cast<int>(record.candidates.size()));
+        auto* group = w.results()->findChild<QCheckBox*>("groupIdentical");
+        QVERIFY(group);
+        group->setChecked(true);
+        QCOMPARE(table->rowCount(), static_cast<int>(distinct.size()));
+        group->setChecked(false);
+        QCOMPARE(table->rowCount(), static_cast<int>(record.candidates.size()));
     }
 
     void aBrushOnTheParallelCoordinatesFiltersTheCandidateTable()
