@@ -254,6 +254,18 @@ FR = {
         "<b>MPC Tuner Workbench</b> %1<p>Choisit les paramètres d'implémentation d'un contrôleur MPC non linéaire (période de mise à jour, précision de prédiction, horizon, paramétrisation de la commande, pénalités, limite d'itérations) pour qu'il tienne le temps réel sur une cible, respecte ses contraintes et se contracte, certifié sur des scénarios aléatoires.<p>Méthode : M. Alamir, <i>A real-time NMPC tuning package</i> (l'algorithme sigma/alpha, sect. III).",
 
     "finished": "terminée", "running or stopped": "en cours ou arrêtée",
+    "The longer closed loops are drawn over the stored ones": "Les boucles fermées plus longues sont tracées par-dessus celles enregistrées",
+    "Simulation cancelled": "Simulation annulée", "Simulation failed: %1": "Échec de la simulation : %1",
+    "Simulate for longer": "Simuler plus longtemps",
+    "Simulating candidate %1 for %2 s...": "Simulation du candidat %1 sur %2 s...",
+    "Simulating %1 candidates for %2 s...": "Simulation de %1 candidats sur %2 s...",
+    "Simulating for %1 s": "Simulation sur %1 s", " s": " s",
+    "How long \"Simulate for longer\" runs the selected candidates' closed loops on the chosen scenario (by default 10 T, or twice the problem's T_max in the long run)":
+        "Durée pendant laquelle « Simuler plus longtemps » fait tourner les boucles fermées des candidats choisis sur le scénario choisi (par défaut 10 T, ou deux fois le T_max du problème en long terme)",
+    "Runs the selected candidates on the chosen scenario for the time beside, as a job, and draws those closed loops over the stored ones":
+        "Simule les candidats choisis sur le scénario choisi pendant la durée indiquée, comme une tâche, et trace ces boucles fermées par-dessus celles enregistrées",
+    "Run for longer:": "Simuler plus longtemps :", " (to %1 s)": " (jusqu'à %1 s)",
+
     "same": "identiques", "x%1": "x%1",
     "%1 candidates of this study are this same setting (their sigma reach the same effective pi)":
         "%1 candidats de cette étude sont ce même réglage (leurs sigma donnent le même pi effectif)",

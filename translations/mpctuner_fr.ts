@@ -338,42 +338,42 @@
 <context>
     <name>mpct::gui::MainWindow</name>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="58" />
+        <location filename="../widgets/MainWindow.cpp" line="59" />
         <source>1 Problem</source>
         <translation>1 Problème</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="59" />
+        <location filename="../widgets/MainWindow.cpp" line="60" />
         <source>2 Search space</source>
         <translation>2 Espace de recherche</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="60" />
+        <location filename="../widgets/MainWindow.cpp" line="61" />
         <source>3 Study</source>
         <translation>3 Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="61" />
+        <location filename="../widgets/MainWindow.cpp" line="62" />
         <source>4 Results</source>
         <translation>4 Résultats</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="86" />
+        <location filename="../widgets/MainWindow.cpp" line="87" />
         <source>Study %1 interrupted; Study &gt; Resume continues it</source>
         <translation>Étude %1 interrompue ; Étude &gt; Reprendre la poursuit</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="87" />
+        <location filename="../widgets/MainWindow.cpp" line="88" />
         <source>Study %1 finished</source>
         <translation>Étude %1 terminée</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="94" />
+        <location filename="../widgets/MainWindow.cpp" line="95" />
         <source>Study failed</source>
         <translation>Échec de l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="95" />
+        <location filename="../widgets/MainWindow.cpp" line="96" />
         <source>
 
 Everything evaluated so far is in the project file; Study &gt; Resume continues.</source>
@@ -382,57 +382,57 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
 Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprendre poursuit.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="125" />
+        <location filename="../widgets/MainWindow.cpp" line="127" />
         <source>problem valid</source>
         <translation>problème valide</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="125" />
+        <location filename="../widgets/MainWindow.cpp" line="127" />
         <source>problem has errors</source>
         <translation>le problème contient des erreurs</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="151" />
+        <location filename="../widgets/MainWindow.cpp" line="153" />
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="152" />
+        <location filename="../widgets/MainWindow.cpp" line="154" />
         <source>&amp;New project</source>
         <translation>&amp;Nouveau projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="164" />
+        <location filename="../widgets/MainWindow.cpp" line="166" />
         <source>&amp;Open project...</source>
         <translation>&amp;Ouvrir un projet...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="166" />
-        <location filename="../widgets/MainWindow.cpp" line="377" />
-        <location filename="../widgets/MainWindow.cpp" line="391" />
+        <location filename="../widgets/MainWindow.cpp" line="168" />
+        <location filename="../widgets/MainWindow.cpp" line="379" />
+        <location filename="../widgets/MainWindow.cpp" line="393" />
         <source>Open project</source>
         <translation>Ouvrir un projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="166" />
-        <location filename="../widgets/MainWindow.cpp" line="184" />
-        <location filename="../widgets/MainWindow.cpp" line="194" />
+        <location filename="../widgets/MainWindow.cpp" line="168" />
+        <location filename="../widgets/MainWindow.cpp" line="186" />
+        <location filename="../widgets/MainWindow.cpp" line="196" />
         <source>MPC Tuner projects (*.mpcproj)</source>
         <translation>Projets MPC Tuner (*.mpcproj)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="171" />
+        <location filename="../widgets/MainWindow.cpp" line="173" />
         <source>Open problem &amp;document...</source>
         <translation>Ouvrir un &amp;document de problème...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="173" />
-        <location filename="../widgets/MainWindow.cpp" line="177" />
+        <location filename="../widgets/MainWindow.cpp" line="175" />
+        <location filename="../widgets/MainWindow.cpp" line="179" />
         <source>Open problem</source>
         <translation>Ouvrir un problème</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="173" />
+        <location filename="../widgets/MainWindow.cpp" line="175" />
         <source>Problem documents (*.toml)</source>
         <translation>Documents de problème (*.toml)</translation>
     </message>
@@ -441,218 +441,228 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Impossible de lire %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="179" />
+        <location filename="../widgets/MainWindow.cpp" line="181" />
         <source>Open &amp;recent</source>
         <translation>Projets &amp;récents</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="181" />
+        <location filename="../widgets/MainWindow.cpp" line="183" />
         <source>&amp;Save</source>
         <translation>&amp;Enregistrer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="183" />
-        <location filename="../widgets/MainWindow.cpp" line="452" />
-        <location filename="../widgets/MainWindow.cpp" line="476" />
+        <location filename="../widgets/MainWindow.cpp" line="185" />
+        <location filename="../widgets/MainWindow.cpp" line="454" />
+        <location filename="../widgets/MainWindow.cpp" line="478" />
         <source>Save project</source>
         <translation>Enregistrer le projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="459" />
-        <location filename="../widgets/MainWindow.cpp" line="473" />
+        <location filename="../widgets/MainWindow.cpp" line="461" />
+        <location filename="../widgets/MainWindow.cpp" line="475" />
         <source>Saved %1</source>
         <translation>%1 enregistré</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="192" />
+        <location filename="../widgets/MainWindow.cpp" line="194" />
         <source>Save project &amp;as...</source>
         <translation>Enregistrer le projet &amp;sous...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="55" />
+        <location filename="../widgets/MainWindow.cpp" line="56" />
         <source>Studies</source>
         <translation>Études</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="98" />
+        <location filename="../widgets/MainWindow.cpp" line="99" />
         <source>This machine has no %1 profile for this problem yet: calibrating it first (once; it is cached), then the study runs</source>
         <translation>Cette machine n'a pas encore de profil %1 pour ce problème : elle est d'abord étalonnée (une fois ; le profil est mis en cache), puis l'étude s'exécute</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="193" />
+        <location filename="../widgets/MainWindow.cpp" line="195" />
         <source>Save project as</source>
         <translation>Enregistrer le projet sous</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="199" />
+        <location filename="../widgets/MainWindow.cpp" line="201" />
         <source>&amp;Export...</source>
         <translation>E&amp;xporter...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="201" />
+        <location filename="../widgets/MainWindow.cpp" line="203" />
         <source>Export</source>
         <translation>Exporter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="201" />
+        <location filename="../widgets/MainWindow.cpp" line="203" />
         <source>Run or open a finished study first.</source>
         <translation>Lancez ou ouvrez d'abord une étude terminée.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="209" />
+        <location filename="../widgets/MainWindow.cpp" line="211" />
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="212" />
+        <location filename="../widgets/MainWindow.cpp" line="214" />
         <source>E&amp;xamples</source>
         <translation>E&amp;xemples</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="213" />
+        <location filename="../widgets/MainWindow.cpp" line="215" />
         <source>PVTOL aircraft (paper Sec. V)</source>
         <translation>Avion PVTOL (article, sect. V)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="214" />
+        <location filename="../widgets/MainWindow.cpp" line="216" />
         <source>CSTR reactor</source>
         <translation>Réacteur CSTR</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="216" />
+        <location filename="../widgets/MainWindow.cpp" line="218" />
         <source>&amp;Study</source>
         <translation>É&amp;tude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="217" />
+        <location filename="../widgets/MainWindow.cpp" line="219" />
         <source>&amp;Run</source>
         <translation>&amp;Lancer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="219" />
-        <location filename="../widgets/MainWindow.cpp" line="503" />
-        <location filename="../widgets/MainWindow.cpp" line="708" />
+        <location filename="../widgets/MainWindow.cpp" line="221" />
+        <location filename="../widgets/MainWindow.cpp" line="505" />
+        <location filename="../widgets/MainWindow.cpp" line="722" />
         <source>&amp;Pause</source>
         <translation>&amp;Pause</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="221" />
+        <location filename="../widgets/MainWindow.cpp" line="223" />
         <source>&amp;Cancel</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="223" />
+        <location filename="../widgets/MainWindow.cpp" line="225" />
         <source>Resume &amp;interrupted study</source>
         <translation>Reprendre l'étude &amp;interrompue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="228" />
+        <location filename="../widgets/MainWindow.cpp" line="230" />
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="230" />
+        <location filename="../widgets/MainWindow.cpp" line="232" />
         <source>System default</source>
         <translation>Langue du système</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="234" />
+        <location filename="../widgets/MainWindow.cpp" line="236" />
         <source>Language</source>
         <translation>Langue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="235" />
+        <location filename="../widgets/MainWindow.cpp" line="237" />
         <source>The language changes the next time the workbench starts.</source>
         <translation>La langue change au prochain démarrage de l'atelier.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="238" />
+        <location filename="../widgets/MainWindow.cpp" line="240" />
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="239" />
+        <location filename="../widgets/MainWindow.cpp" line="241" />
         <source>&amp;About</source>
         <translation>À &amp;propos</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="241" />
+        <location filename="../widgets/MainWindow.cpp" line="243" />
         <source>About MPC Tuner Workbench</source>
         <translation>À propos de MPC Tuner Workbench</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="242" />
+        <location filename="../widgets/MainWindow.cpp" line="244" />
         <source>&lt;b&gt;MPC Tuner Workbench&lt;/b&gt; %1&lt;p&gt;Chooses the implementation parameters of a nonlinear MPC controller (updating period, prediction precision, horizon, control parameterization, penalties, iteration limit) so that it is real-time feasible on a target device, keeps its constraints and contracts, certified over random scenarios.&lt;p&gt;Method: M. Alamir, &lt;i&gt;A real-time NMPC tuning package&lt;/i&gt; (the tractable sigma/alpha algorithm, Sec. III).</source>
         <translation>&lt;b&gt;MPC Tuner Workbench&lt;/b&gt; %1&lt;p&gt;Choisit les paramètres d'implémentation d'un contrôleur MPC non linéaire (période de mise à jour, précision de prédiction, horizon, paramétrisation de la commande, pénalités, limite d'itérations) pour qu'il tienne le temps réel sur une cible, respecte ses contraintes et se contracte, certifié sur des scénarios aléatoires.&lt;p&gt;Méthode : M. Alamir, &lt;i&gt;A real-time NMPC tuning package&lt;/i&gt; (l'algorithme sigma/alpha, sect. III).</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="250" />
+        <location filename="../widgets/MainWindow.cpp" line="252" />
         <source>Study</source>
         <translation>Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="285" />
+        <location filename="../widgets/MainWindow.cpp" line="287" />
         <source>the problem has errors</source>
         <translation>le problème contient des erreurs</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="287" />
+        <location filename="../widgets/MainWindow.cpp" line="289" />
         <source>Run the study (F5)</source>
         <translation>Lancer l'étude (F5)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="287" />
         <location filename="../widgets/MainWindow.cpp" line="289" />
+        <location filename="../widgets/MainWindow.cpp" line="291" />
         <source>Run is disabled: %1</source>
         <translation>Lancement impossible : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="315" />
+        <location filename="../widgets/MainWindow.cpp" line="317" />
         <source>(no project)</source>
         <translation>(pas de projet)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="316" />
+        <location filename="../widgets/MainWindow.cpp" line="318" />
         <source>%1 - MPC Tuner Workbench</source>
         <translation>%1 - MPC Tuner Workbench</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="352" />
+        <location filename="../widgets/MainWindow.cpp" line="354" />
         <source>Untitled projects with studies from earlier sessions: %1 (File &gt; Open recent)</source>
         <translation>Projets sans nom contenant des études de sessions précédentes : %1 (Fichier &gt; Projets récents)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="375" />
+        <location filename="../widgets/MainWindow.cpp" line="377" />
         <source>Opened read-only: %1</source>
         <translation>Ouvert en lecture seule : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="423" />
+        <location filename="../widgets/MainWindow.cpp" line="425" />
         <source>Show study</source>
         <translation>Afficher l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="514" />
+        <location filename="../widgets/MainWindow.cpp" line="516" />
         <source>%1: wait for the running job (%2) to finish, or cancel it</source>
         <translation>%1 : attendez la fin de la tâche en cours (%2), ou annulez-la</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="563" />
-        <location filename="../widgets/MainWindow.cpp" line="567" />
+        <location filename="../widgets/MainWindow.cpp" line="565" />
+        <location filename="../widgets/MainWindow.cpp" line="569" />
         <source>Calibrate</source>
         <translation>Étalonner</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="576" />
+        <location filename="../widgets/MainWindow.cpp" line="578" />
         <source>Calibrating this machine (%1 solver)</source>
         <translation>Étalonnage de cette machine (solveur %1)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="795" />
+        <source>Simulating candidate %1 for %2 s...</source>
+        <translation>Simulation du candidat %1 sur %2 s...</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="796" />
+        <source>Simulating %1 candidates for %2 s...</source>
+        <translation>Simulation de %1 candidats sur %2 s...</translation>
     </message>
     <message>
         <source>This machine has no profile for this problem yet: calibrating it first (once; it is cached), then the study runs</source>
         <translation>Cette machine n'a pas encore de profil pour ce problème : étalonnage d'abord (une fois ; il est mis en cache), puis l'étude démarre</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="581" />
+        <location filename="../widgets/MainWindow.cpp" line="583" />
         <source>Calibrating this machine...</source>
         <translation>Étalonnage de cette machine...</translation>
     </message>
@@ -661,128 +671,154 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Étalonnage annulé</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="612" />
+        <location filename="../widgets/MainWindow.cpp" line="626" />
         <source>Calibration failed: %1</source>
         <translation>Échec de l'étalonnage : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="589" />
+        <location filename="../widgets/MainWindow.cpp" line="591" />
         <source>This machine's %1 profile: worst solve predicted within %2 % (p95), margin %3; %4</source>
         <translation>Profil %1 de cette machine : pire résolution prédite à %2 % près (p95), marge %3 ; %4</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="593" />
+        <location filename="../widgets/MainWindow.cpp" line="595" />
         <source>not cached</source>
         <translation>non mis en cache</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="593" />
+        <location filename="../widgets/MainWindow.cpp" line="595" />
         <source>cached in %1</source>
         <translation>en cache dans %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="611" />
+        <location filename="../widgets/MainWindow.cpp" line="606" />
+        <source>The longer closed loops are drawn over the stored ones</source>
+        <translation>Les boucles fermées plus longues sont tracées par-dessus celles enregistrées</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="608" />
+        <source>Simulation cancelled</source>
+        <translation>Simulation annulée</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="608" />
+        <source>Simulation failed: %1</source>
+        <translation>Échec de la simulation : %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="625" />
         <source>Calibration cancelled; nothing was stored</source>
         <translation>Étalonnage annulé ; rien n'a été enregistré</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="649" />
-        <location filename="../widgets/MainWindow.cpp" line="660" />
-        <location filename="../widgets/MainWindow.cpp" line="670" />
+        <location filename="../widgets/MainWindow.cpp" line="663" />
+        <location filename="../widgets/MainWindow.cpp" line="674" />
+        <location filename="../widgets/MainWindow.cpp" line="684" />
         <source>Re-certify</source>
         <translation>Recertifier</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="660" />
+        <location filename="../widgets/MainWindow.cpp" line="674" />
         <source>The study modelled its device; this machine has no profile for the fast solver yet: calibrate it first (Study &gt; Target device &gt; Calibrate).</source>
         <translation>L'étude modélisait son matériel ; cette machine n'a pas encore de profil pour le solveur rapide : étalonnez-la d'abord (Étude &gt; Matériel cible &gt; Étalonner).</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="709" />
+        <location filename="../widgets/MainWindow.cpp" line="723" />
         <source>running</source>
         <translation>en cours</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="746" />
+        <location filename="../widgets/MainWindow.cpp" line="760" />
         <source>Simulating candidate %1</source>
         <translation>Simulation du candidat %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="765" />
-        <location filename="../widgets/MainWindow.cpp" line="779" />
+        <location filename="../widgets/MainWindow.cpp" line="771" />
+        <location filename="../widgets/MainWindow.cpp" line="787" />
+        <source>Simulate for longer</source>
+        <translation>Simuler plus longtemps</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="798" />
+        <source>Simulating for %1 s</source>
+        <translation>Simulation sur %1 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="819" />
+        <location filename="../widgets/MainWindow.cpp" line="833" />
         <source>Quit</source>
         <translation>Quitter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="765" />
+        <location filename="../widgets/MainWindow.cpp" line="819" />
         <source>The problem has changes that are not in the project. Save them first?</source>
         <translation>Le problème a des modifications absentes du projet. Les enregistrer d'abord ?</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="780" />
+        <location filename="../widgets/MainWindow.cpp" line="834" />
         <source>%1 is running. Cancel it and quit? (Everything finished is in the project file; a study resumes.)</source>
         <translation>%1 est en cours. L'annuler et quitter ? (Tout ce qui est terminé est dans le fichier de projet ; une étude reprend.)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="506" />
+        <location filename="../widgets/MainWindow.cpp" line="508" />
         <source>idle</source>
         <translation>inactif</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="93" />
-        <location filename="../widgets/MainWindow.cpp" line="520" />
-        <location filename="../widgets/MainWindow.cpp" line="525" />
-        <location filename="../widgets/MainWindow.cpp" line="543" />
+        <location filename="../widgets/MainWindow.cpp" line="94" />
+        <location filename="../widgets/MainWindow.cpp" line="522" />
+        <location filename="../widgets/MainWindow.cpp" line="527" />
         <location filename="../widgets/MainWindow.cpp" line="545" />
+        <location filename="../widgets/MainWindow.cpp" line="547" />
         <source>Run study</source>
         <translation>Lancer l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="525" />
-        <location filename="../widgets/MainWindow.cpp" line="567" />
+        <location filename="../widgets/MainWindow.cpp" line="527" />
+        <location filename="../widgets/MainWindow.cpp" line="569" />
         <source>The problem has errors; they are listed under the editor.</source>
         <translation>Le problème contient des erreurs ; elles sont listées sous l'éditeur.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="623" />
-        <location filename="../widgets/MainWindow.cpp" line="638" />
-        <location filename="../widgets/MainWindow.cpp" line="640" />
+        <location filename="../widgets/MainWindow.cpp" line="637" />
+        <location filename="../widgets/MainWindow.cpp" line="652" />
+        <location filename="../widgets/MainWindow.cpp" line="654" />
         <source>Resume study</source>
         <translation>Reprendre l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="689" />
+        <location filename="../widgets/MainWindow.cpp" line="703" />
         <source>This study may run up to %1 closed loops (%2 candidates, %3 x %4 scenarios), hours to days of computing. Run it?</source>
         <translation>Cette étude peut simuler jusqu'à %1 boucles fermées (%2 candidats, %3 x %4 scénarios), des heures à des jours de calcul. La lancer ?</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="696" />
+        <location filename="../widgets/MainWindow.cpp" line="710" />
         <source> (not run)</source>
         <translation> (non exécutée)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="713" />
+        <location filename="../widgets/MainWindow.cpp" line="727" />
         <source>Res&amp;ume</source>
         <translation>Rep&amp;rendre</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="714" />
+        <location filename="../widgets/MainWindow.cpp" line="728" />
         <source>paused</source>
         <translation>en pause</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="724" />
-        <location filename="../widgets/MainWindow.cpp" line="741" />
+        <location filename="../widgets/MainWindow.cpp" line="738" />
+        <location filename="../widgets/MainWindow.cpp" line="755" />
         <source>Simulate</source>
         <translation>Simuler</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="745" />
+        <location filename="../widgets/MainWindow.cpp" line="759" />
         <source>Simulating candidate %1 on %2 scenarios...</source>
         <translation>Simulation du candidat %1 sur %2 scénarios...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="602" />
+        <location filename="../widgets/MainWindow.cpp" line="616" />
         <source>Candidate %1 simulated</source>
         <translation>Candidat %1 simulé</translation>
     </message>
@@ -1852,174 +1888,204 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
 <context>
     <name>mpct::gui::TrajectoriesView</name>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="29" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="30" />
         <source>States (dashed: set-points)</source>
         <translation>États (tirets : consignes)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="29" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="30" />
         <source>Controls (dashed: saturation)</source>
         <translation>Commandes (tirets : saturations)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="30" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="31" />
         <source>Constraint violation (dashed: c_max)</source>
         <translation>Violation des contraintes (tirets : c_max)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="30" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="31" />
         <source>Solver time per update (dashed: budget)</source>
         <translation>Temps de calcul par mise à jour (tirets : budget)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="31" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="32" />
         <source>Open-loop cost J_ol(k)</source>
         <translation>Coût en boucle ouverte J_ol(k)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="40" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="41" />
         <source>Simulate this candidate</source>
         <translation>Simuler ce candidat</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="43" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="44" />
         <source>Runs the selected setting in closed loop on the scenarios of A0 and stores the trajectories</source>
         <translation>Simule le réglage choisi en boucle fermée sur les scénarios de A0 et enregistre les trajectoires</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="49" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="50" />
         <source>Follow the run</source>
         <translation>Suivre le calcul</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="51" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="52" />
         <source>While a study runs, show a closed loop it has just simulated (4 times a second; studies in worker processes, Ipopt with several jobs, show none)</source>
         <translation>Pendant une étude, montrer une boucle fermée qu'elle vient de simuler (4 fois par seconde ; les études en processus séparés, Ipopt avec plusieurs tâches, n'en montrent pas)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="59" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="60" />
         <source>Scenarios (select several to overlay; Ctrl+click candidates in the table to compare them)</source>
         <translation>Scénarios (en choisir plusieurs pour les superposer ; Ctrl+clic sur des candidats du tableau pour les comparer)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="94" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="73" />
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="74" />
+        <source>How long "Simulate for longer" runs the selected candidates' closed loops on the chosen scenario (by default 10 T, or twice the problem's T_max in the long run)</source>
+        <translation>Durée pendant laquelle « Simuler plus longtemps » fait tourner les boucles fermées des candidats choisis sur le scénario choisi (par défaut 10 T, ou deux fois le T_max du problème en long terme)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="76" />
+        <source>Simulate for longer</source>
+        <translation>Simuler plus longtemps</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="78" />
+        <source>Runs the selected candidates on the chosen scenario for the time beside, as a job, and draws those closed loops over the stored ones</source>
+        <translation>Simule les candidats choisis sur le scénario choisi pendant la durée indiquée, comme une tâche, et trace ces boucles fermées par-dessus celles enregistrées</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="88" />
+        <source>Run for longer:</source>
+        <translation>Simuler plus longtemps :</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="118" />
         <source>Select a candidate in the table, the trade-off chart or the parallel coordinates to see its closed loops.</source>
         <translation>Choisissez un candidat dans le tableau, le graphique de compromis ou les coordonnées parallèles pour voir ses boucles fermées.</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="96" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="120" />
         <source>Candidate %1 has no stored closed loops: Simulate this candidate runs them on the scenarios of A0.</source>
         <translation>Le candidat %1 n'a pas de boucles fermées enregistrées : Simuler ce candidat les calcule sur les scénarios de A0.</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="99" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="123" />
         <source>Candidate %1: its closed loops are stored when the study ends.</source>
         <translation>Candidat %1 : ses boucles fermées sont enregistrées à la fin de l'étude.</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="111" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="135" />
         <source>a closed loop the study has just simulated</source>
         <translation>une boucle fermée que l'étude vient de simuler</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="112" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="136" />
         <source>candidate %1 (%2)</source>
         <translation>candidat %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="113" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="137" />
         <source>candidate %1</source>
         <translation>candidat %1</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="118" />
-        <location filename="../widgets/TrajectoriesView.cpp" line="174" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="142" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="209" />
         <source>batch %1, scenario %2</source>
         <translation>lot %1, scénario %2</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="122" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="146" />
         <source>: x0 = %1</source>
         <translation> : x0 = %1</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="124" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="148" />
         <source>, p = %1</source>
         <translation>, p = %1</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="126" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="150" />
         <source>, q = %1</source>
         <translation>, q = %1</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="129" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="153" />
         <source>%1 scenarios overlaid (tagged [n])</source>
         <translation>%1 scénarios superposés (marqués [n])</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="131" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="155" />
         <source>%1 on %2</source>
         <translation>%1 sur %2</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="160" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="195" />
         <source>The closed loops of candidate %1 cannot be shown: %2</source>
         <translation>Les boucles fermées du candidat %1 ne peuvent pas être affichées : %2</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="216" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="252" />
         <source>live: batch %1, scenario %2</source>
         <translation>en direct : lot %1, scénario %2</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="272" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="295" />
+        <source> (to %1 s)</source>
+        <translation> (jusqu'à %1 s)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="323" />
         <source>violation</source>
         <translation>violation</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="286" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="337" />
         <source>settled</source>
         <translation>stabilisé</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="297" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="348" />
         <source>t_solver [ms]</source>
         <translation>t_solveur [ms]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="300" />
-        <location filename="../widgets/TrajectoriesView.cpp" line="348" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="351" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="399" />
         <source>J_ol</source>
         <translation>J_ol</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="308" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="359" />
         <source>modelled</source>
         <translation>modélisé</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="310" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="361" />
         <source>measured</source>
         <translation>mesuré</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="335" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="386" />
         <source>min</source>
         <translation>min</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="336" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="387" />
         <source>max</source>
         <translation>max</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="340" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="391" />
         <source>c_max</source>
         <translation>c_max</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="341" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="392" />
         <source>budget</source>
         <translation>budget</translation>
     </message>
@@ -2028,31 +2094,31 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>budget dev_acc*tau_u</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="344" />
-        <location filename="../widgets/TrajectoriesView.cpp" line="345" />
-        <location filename="../widgets/TrajectoriesView.cpp" line="346" />
-        <location filename="../widgets/TrajectoriesView.cpp" line="347" />
-        <location filename="../widgets/TrajectoriesView.cpp" line="348" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="395" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="396" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="397" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="398" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="399" />
         <source>t [s]</source>
         <translation>t [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="344" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="395" />
         <source>x</source>
         <translation>x</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="345" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="396" />
         <source>u</source>
         <translation>u</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="346" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="397" />
         <source>max_i max(0, c_i)</source>
         <translation>max_i max(0, c_i)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="347" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="398" />
         <source>ms</source>
         <translation>ms</translation>
     </message>

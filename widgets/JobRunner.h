@@ -28,7 +28,7 @@ struct StudyLaunch;
 
 namespace mpct::gui {
 
-enum class JobKind { Study, Recertify, Simulate, Calibrate };
+enum class JobKind { Study, Recertify, Simulate, SimulateLonger, Calibrate };
 
 class JobRunner : public QObject {
     Q_OBJECT

@@ -10,6 +10,7 @@
 #include "SearchSpacePanel.h"
 #include "StudiesPanel.h"
 #include "StudyPanel.h"
+#include "TrajectoriesView.h"
 #include "device/ProfileCache.h"
 #include "model/Model.h"
 #include "ocp/OcpModel.h"
@@ -111,6 +112,7 @@ MainWindow::MainWindow(const WorkbenchOptions& options, QWidget* parent) : QMain
         m_statusLabel->setText(m_runner->title());
     });
     connect(m_results, &ResultsPanel::simulateRequested, this, &MainWindow::simulateCandidate);
+    connect(m_results->trajectories(), &TrajectoriesView::simulateLongerRequested, this, &MainWindow::simulateLonger);
     connect(m_studyPanel, &StudyPanel::calibrateRequested, this,
             [this] { calibrateDevice(m_studyPanel->options().eval.solverKind); });
     buildMenus();
@@ -597,6 +599,18 @@ void MainWindow::profileCalibrated(const CachedProfile& made)
 
 void MainWindow::onTaskFinished(JobKind kind, const QString& message, bool cancelled)
 {
+    if (kind == JobKind::SimulateLonger) {
+        std::shared_ptr<std::vector<StoredTrajectory>> loops = std::move(m_longer);
+        if (loops && message.isEmpty() && !cancelled) {
+            m_results->trajectories()->showLonger(std::move(*loops));
+            statusBar()->showMessage(tr("The longer closed loops are drawn over the stored ones"), 5000);
+        } else {
+            statusBar()->showMessage(cancelled ? tr("Simulation cancelled") : tr("Simulation failed: %1").arg(message),
+                                     10000);
+        }
+        emit longerSimulated(!cancelled && message.isEmpty());
+        return;
+    }
     if (kind == JobKind::Simulate) {
         m_results->reloadTrajectories();
         statusBar()->showMessage(message.isEmpty() ? tr("Candidate %1 simulated").arg(m_simulated) : message,
@@ -750,6 +764,46 @@ bool MainWindow::simulateCandidate(int candidate)
                                    storeClosedLoops(*store, id, model, c, o.eval, scenarios, cancelled);
                                    progress(1, 1);
                                });
+}
+
+bool MainWindow::simulateLonger(const QList<int>& candidates, int batch, int scenario, double duration)
+{
+    if (refuseWhileBusy(tr("Simulate for longer")) || !m_store || !m_studyId || candidates.isEmpty())
+        return false;
+    std::shared_ptr<const OcpModel> model;
+    std::vector<Candidate> chosen;
+    StudyOptions o;
+    Scenario sc;
+    try {
+        const StudyRecord record = loadStudy(*m_store, m_studyId);
+        for (int idx : candidates)
+            for (const Candidate& c : record.candidates)
+                if (c.index == idx && c.status != Candidate::Status::Pending)
+                    chosen.push_back(c);
+        sc = record.batches.at(static_cast<size_t>(batch)).at(static_cast<size_t>(scenario));
+        model = OcpModel::compile(record.problem, record.stored.file, m_options.backend);
+        o = record.study.options;
+    } catch (const std::exception& e) {
+        error(tr("Simulate for longer"), QString::fromStdString(e.what()));
+        return false;
+    }
+    // The certified part as the study ran it, then on to `duration` for the charts only.
+    o.eval.sim.duration = duration;
+    auto loops = std::make_shared<std::vector<StoredTrajectory>>();
+    m_longer = loops;
+    statusBar()->showMessage(chosen.size() == 1
+                                 ? tr("Simulating candidate %1 for %2 s...").arg(chosen.front().index).arg(duration)
+                                 : tr("Simulating %1 candidates for %2 s...").arg(chosen.size()).arg(duration));
+    return m_runner->startTask(
+        JobKind::SimulateLonger, tr("Simulating for %1 s").arg(duration),
+        [model, chosen, o, sc, batch, scenario, loops](const auto& progress, const auto& cancelled) {
+            for (size_t i = 0; i < chosen.size() && !(cancelled && cancelled()); ++i) {
+                const Candidate& c = chosen[i];
+                for (ClosedLoopResult& r : closedLoops(model, c.pi, c.solver, o.eval, {sc}, cancelled))
+                    loops->push_back(StoredTrajectory{c.index, batch, scenario, std::move(r)});
+                progress(static_cast<int>(i + 1), static_cast<int>(chosen.size()));
+            }
+        });
 }
 
 std::unique_ptr<ProjectStore> MainWindow::jobConnection() { return m_store ? m_store->anotherConnection() : nullptr; }

@@ -21,6 +21,7 @@ class QTabWidget;
 
 namespace mpct {
 class ProjectStore;
+struct StoredTrajectory;
 struct CachedProfile;
 } // namespace mpct
 
@@ -74,6 +75,9 @@ public slots:
     /// Certifies candidate `candidate` of the shown study again with the fast solver, as a job (a
     /// new study of the project, StudySession::recertify), so that it can be exported as code.
     bool recertifyCandidate(int candidate);
+    /// The closed loops of `candidates` on scenario `scenario` of batch `batch` over `duration`
+    /// s, as a job; drawn over the stored ones (TrajectoriesView::showLonger), not stored.
+    bool simulateLonger(const QList<int>& candidates, int batch, int scenario, double duration);
     /// This machine's profile for `solver` on the current problem, measured as a job (cached),
     /// then selected. (Run calibrates what it lacks itself, as part of the study's job.)
     void calibrateDevice(SolverKind solver);
@@ -82,6 +86,7 @@ signals:
     void studyFinished(long studyId);
     void candidateSimulated(int candidate);
     void calibrated(bool ok);
+    void longerSimulated(bool ok);
 
 protected:
     void closeEvent(QCloseEvent* e) override;
@@ -126,7 +131,8 @@ private:
     std::shared_ptr<CachedProfile> m_calibrated;  ///< the running calibration's result
     /// This machine's profile just made (by a calibration or a study's start): kept and told.
     void profileCalibrated(const CachedProfile& made);
-    int m_simulated = -1; ///< the candidate of the running simulation
+    int m_simulated = -1;                                    ///< the candidate of the running simulation
+    std::shared_ptr<std::vector<StoredTrajectory>> m_longer; ///< the running longer simulation's loops
     QLabel* m_statusLabel;
     std::unique_ptr<ProjectStore> m_store;
     QString m_projectPath;

@@ -76,6 +76,7 @@ public:
     /// Whether the "simulate this candidate" action may run (no study running).
     void setSimulationAllowed(bool allowed);
     QPushButton* simulateButton() const;
+    TrajectoriesView* trajectories() const { return m_trajectories; }
 
 public slots:
     void onProgress(const mpct::StudyProgress& p);

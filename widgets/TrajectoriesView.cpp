@@ -7,6 +7,7 @@
 #include <QChart>
 #include <QChartView>
 #include <QCheckBox>
+#include <QDoubleSpinBox>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -64,6 +65,29 @@ TrajectoriesView::TrajectoriesView(CandidateSelection* selection, QWidget* paren
     side->addWidget(m_follow);
     side->addWidget(m_simulate);
     tr2->addWidget(sidePanel);
+    // A longer closed loop than the study stored: does it converge and stay?
+    m_longT = new QDoubleSpinBox(this);
+    m_longT->setObjectName("longerHorizon");
+    m_longT->setRange(0.01, 1e5);
+    m_longT->setDecimals(2);
+    m_longT->setSuffix(tr(" s"));
+    m_longT->setToolTip(tr("How long \"Simulate for longer\" runs the selected candidates' closed loops on the "
+                           "chosen scenario (by default 10 T, or twice the problem's T_max in the long run)"));
+    m_longer = new QPushButton(tr("Simulate for longer"), this);
+    m_longer->setObjectName("simulateLonger");
+    m_longer->setToolTip(tr("Runs the selected candidates on the chosen scenario for the time beside, as a job, "
+                            "and draws those closed loops over the stored ones"));
+    m_longer->setEnabled(false);
+    connect(m_longer, &QPushButton::clicked, this, [this] {
+        const auto items = m_scenarios->selectedItems();
+        if (items.isEmpty() || m_selection->selected().isEmpty())
+            return;
+        const auto key = m_keys[static_cast<size_t>(m_scenarios->row(items.first()))];
+        emit simulateLongerRequested(m_selection->selected(), key.first, key.second, m_longT->value());
+    });
+    side->addWidget(new QLabel(tr("Run for longer:")));
+    side->addWidget(m_longT);
+    side->addWidget(m_longer);
     m_caption = new QLabel(this);
     m_caption->setObjectName("trajectoriesCaption");
     m_caption->setWordWrap(true);
@@ -136,7 +160,16 @@ void TrajectoriesView::setStudy(const StudyRecord& record, const ProjectStore* s
     m_record = record;
     m_store = store;
     m_loaded.clear();
+    m_longerLoops.clear();
     m_pendingLive.reset();
+    const SimOptions& sim = record.study.options.eval.sim;
+    m_longT->setValue(sim.horizon == Horizon::LongRun ? 2 * record.problem.settleTMax() : 10 * sim.T);
+}
+
+void TrajectoriesView::showLonger(std::vector<StoredTrajectory> loops)
+{
+    m_longerLoops = std::move(loops);
+    draw();
 }
 
 void TrajectoriesView::showPendingLive()
@@ -148,6 +181,8 @@ void TrajectoriesView::showPendingLive()
 void TrajectoriesView::reload()
 {
     const QList<int> selected = m_selection->selected();
+    // The longer loops of candidates no longer selected go.
+    std::erase_if(m_longerLoops, [&](const StoredTrajectory& t) { return !selected.contains(t.candidate); });
     m_loaded.clear();
     m_pendingLive.reset();
     for (int idx : selected) {
@@ -188,6 +223,7 @@ bool TrajectoriesView::currentHasClosedLoops() const
 
 void TrajectoriesView::updateSimulateButton()
 {
+    m_longer->setEnabled(m_simulationAllowed && m_store && !m_keys.empty() && m_selection->current() >= 0);
     m_simulate->setEnabled(m_simulationAllowed && m_store && m_selection->current() >= 0 && !currentHasClosedLoops());
 }
 
@@ -231,7 +267,19 @@ void TrajectoriesView::draw()
     std::set<int> candidates;
     for (QListWidgetItem* item : sel) {
         const auto key = m_keys[static_cast<size_t>(m_scenarios->row(item))];
+        // A stored loop is the beginning of the longer one of its candidate and scenario, the same
+        // bits: only the longer one is drawn.
+        auto longerOf = [&](const StoredTrajectory& t) {
+            return std::any_of(m_longerLoops.begin(), m_longerLoops.end(), [&](const StoredTrajectory& l) {
+                return l.candidate == t.candidate && l.batch == t.batch && l.scenario == t.scenario;
+            });
+        };
         for (const StoredTrajectory& t : m_loaded)
+            if (t.batch == key.first && t.scenario == key.second && !longerOf(t)) {
+                shown.push_back(&t);
+                candidates.insert(t.candidate);
+            }
+        for (const StoredTrajectory& t : m_longerLoops)
             if (t.batch == key.first && t.scenario == key.second) {
                 shown.push_back(&t);
                 candidates.insert(t.candidate);
@@ -240,8 +288,11 @@ void TrajectoriesView::draw()
     for (const StoredTrajectory* stp : shown) {
         const StoredTrajectory& st = *stp;
         const ClosedLoopResult& r = st.result;
+        const bool longer =
+            !m_longerLoops.empty() && stp >= m_longerLoops.data() && stp < m_longerLoops.data() + m_longerLoops.size();
         const QString tag = (candidates.size() > 1 ? QString(" #%1").arg(st.candidate) : QString()) +
-                            (sel.size() > 1 ? QString(" [%1]").arg(st.scenario + 1) : QString());
+                            (sel.size() > 1 ? QString(" [%1]").arg(st.scenario + 1) : QString()) +
+                            (longer && !r.t.empty() ? tr(" (to %1 s)").arg(r.t.back(), 0, 'g', 3) : QString());
         if (r.t.empty())
             continue;
         t1 = std::max(t1, r.t.back());

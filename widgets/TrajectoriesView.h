@@ -18,6 +18,7 @@
 
 class QChart;
 class QCheckBox;
+class QDoubleSpinBox;
 class QLabel;
 class QListWidget;
 class QPushButton;
@@ -49,10 +50,18 @@ public:
     void showLive(ClosedLoopTap::Snapshot sample);
     /// The live sample that arrived while the tab was hidden, drawn now that it is shown.
     void showPendingLive();
+    /// Closed loops run past what the study stored ("Simulate for longer"), drawn over the
+    /// stored ones of their scenario until another study or candidate is shown.
+    void showLonger(std::vector<StoredTrajectory> loops);
+    /// s: how long "Simulate for longer" runs.
+    QDoubleSpinBox* longerHorizon() const { return m_longT; }
+    QPushButton* longerButton() const { return m_longer; }
 
 signals:
     /// The user asked for the closed loops of a candidate that has none stored.
     void simulateRequested(int index);
+    /// The user asked for the closed loops of `candidates` on one scenario over `duration` s.
+    void simulateLongerRequested(const QList<int>& candidates, int batch, int scenario, double duration);
     /// A stored closed loop could not be read (a damaged row): why.
     void unavailable(const QString& why);
 
@@ -68,6 +77,9 @@ private:
     QListWidget* m_scenarios;
     QPushButton* m_simulate;
     QCheckBox* m_follow;
+    QDoubleSpinBox* m_longT;
+    QPushButton* m_longer;
+    std::vector<StoredTrajectory> m_longerLoops; ///< "Simulate for longer"'s, of the study shown
     QLabel* m_caption;
     bool m_simulationAllowed = true;
     std::vector<StoredTrajectory> m_loaded;  ///< of every selected candidate (or the live one)

@@ -11,12 +11,14 @@
 #include "SearchSpacePanel.h"
 #include "StudiesPanel.h"
 #include "StudyPanel.h"
+#include "TrajectoriesView.h"
 #include "device/ProfileCache.h"
 #include "model/Model.h"
 #include "session/StudySession.h"
 #include "store/ProjectStore.h"
 #include "store/StudyRecord.h"
 #include <QSortFilterProxyModel>
+#include <set>
 
 #include <sqlite3.h>
 
@@ -1235,6 +1237,57 @@ private slots:
         QCOMPARE(table->rowCount(), static_cast<int>(distinct.size()));
         group->setChecked(false);
         QCOMPARE(table->rowCount(), static_cast<int>(record.candidates.size()));
+    }
+
+    // Is it a good controller? Its closed loop run past what the study stored, as a job, for two
+    // candidates at once, drawn over the stored loops.
+    void aLongerClosedLoopRunsAsAJobAndIsOverlaid()
+    {
+        SKIP_IF_NO_FORK();
+        const QString path = studyByCommandLine("longer.mpcproj", 8, {});
+        QVERIFY(!path.isEmpty());
+        MainWindow w(kNoDialogs);
+        QVERIFY(w.openProject(path));
+        const StudyRecord record = loadStudy(*w.store(), w.studyId());
+        const auto best = admissibleByCost(record.candidates);
+        QVERIFY2(best.size() >= 2, "fewer than two admissible settings to overlay");
+        TrajectoriesView* view = w.results()->trajectories();
+        w.results()->tabs()->setCurrentWidget(view);
+        // The default: twice T_max in the long run.
+        QCOMPARE(view->longerHorizon()->value(), 2 * record.problem.settleTMax());
+        // Two candidates selected (the table's Ctrl+click), both with stored loops.
+        auto* sel = w.results()->selection();
+        sel->select(best[0]->index);
+        const QModelIndex second =
+            sel->proxy()->mapFromSource(w.results()->model()->index(w.results()->model()->rowOf(best[1]->index), 0));
+        sel->selectionModel()->select(second, QItemSelectionModel::Select | QItemSelectionModel::Rows);
+        QCOMPARE(sel->selected().size(), 2);
+        view->longerHorizon()->setValue(12.0);
+        QVERIFY(view->longerButton()->isEnabled());
+        QSignalSpy done(&w, &MainWindow::longerSimulated);
+        view->longerButton()->click();
+        QVERIFY(w.runner()->isRunning());
+        QVERIFY(w.runner()->kind() == JobKind::SimulateLonger);
+        QVERIFY(done.wait(120000));
+        QCOMPARE(done.first().at(0).toBool(), true);
+        // The states chart: each candidate's longer loop, to 12 s, beside its stored one.
+        std::set<QString> longer;
+        double end = 0;
+        for (QAbstractSeries* a : w.results()->trajectoryCharts()[0]->series())
+            if (a->name().contains("(to 12")) { // round(12 s / tau_u) updates
+                longer.insert(a->name().section(' ', 1, 1)); // the candidate tag "#k"
+                auto* xy = qobject_cast<QXYSeries*>(a);
+                end = std::max(end, xy->at(xy->count() - 1).x());
+            }
+        QStringList names;
+        for (QAbstractSeries* a : w.results()->trajectoryCharts()[0]->series())
+            names << a->name();
+        QVERIFY2(longer.size() == 2, qPrintable(names.join(", ")));
+        QVERIFY(longer.count(QString("#%1").arg(best[0]->index)) && longer.count(QString("#%1").arg(best[1]->index)));
+        QVERIFY2(std::fabs(end - 12.0) < 0.2, qPrintable(QString::number(end)));
+        // Nothing of it is stored: the project's closed loops are the study's.
+        for (const StoredTrajectory& t : loadTrajectories(*w.store(), record, best[0]->index))
+            QVERIFY(t.result.t.back() < 11.0);
     }
 
     void aBrushOnTheParallelCoordinatesFiltersTheCandidateTable()
