@@ -204,7 +204,8 @@ void addProjectCommands(CLI::App& app, int& exitCode, const Launch& launch)
         cmd->add_option("--format", a->format, "json | header | csv | controller (a C99 directory, with --out DIR)")
             ->capture_default_str();
         cmd->add_flag("--indicators", a->indicators,
-                      "with --format csv: per-scenario indicators of the admissible settings");
+                      "with --format csv: per-scenario indicators of the admissible settings (of the one "
+                      "given with --candidate)");
         cmd->add_option("--out", a->out, "write to this file (a directory for controller) instead of standard output");
         cmd->callback([a, &exitCode] { exitCode = exportCmd(*a); });
     }

@@ -254,6 +254,10 @@ FR = {
         "<b>MPC Tuner Workbench</b> %1<p>Choisit les paramètres d'implémentation d'un contrôleur MPC non linéaire (période de mise à jour, précision de prédiction, horizon, paramétrisation de la commande, pénalités, limite d'itérations) pour qu'il tienne le temps réel sur une cible, respecte ses contraintes et se contracte, certifié sur des scénarios aléatoires.<p>Méthode : M. Alamir, <i>A real-time NMPC tuning package</i> (l'algorithme sigma/alpha, sect. III).",
 
     "finished": "terminée", "running or stopped": "en cours ou arrêtée",
+    "The certified controller is in %1 (make there builds it and its replay; see its README.md)":
+        "Le contrôleur certifié est dans %1 (make y construit le contrôleur et son rejeu ; voir son README.md)",
+    "Exported to %1": "Exporté vers %1",
+
     "The longer closed loops are drawn over the stored ones": "Les boucles fermées plus longues sont tracées par-dessus celles enregistrées",
     "Simulation cancelled": "Simulation annulée", "Simulation failed: %1": "Échec de la simulation : %1",
     "Simulate for longer": "Simuler plus longtemps",

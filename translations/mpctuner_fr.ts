@@ -212,96 +212,106 @@
 <context>
     <name>mpct::gui::ExportDialog</name>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="21" />
-        <location filename="../widgets/ExportDialog.cpp" line="78" />
-        <location filename="../widgets/ExportDialog.cpp" line="89" />
+        <location filename="../widgets/ExportDialog.cpp" line="23" />
+        <location filename="../widgets/ExportDialog.cpp" line="83" />
+        <location filename="../widgets/ExportDialog.cpp" line="96" />
         <source>Export</source>
         <translation>Exporter</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="23" />
+        <location filename="../widgets/ExportDialog.cpp" line="26" />
         <source>Chosen setting as JSON</source>
         <translation>Réglage choisi en JSON</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="24" />
+        <location filename="../widgets/ExportDialog.cpp" line="27" />
         <source>Chosen setting as a C header</source>
         <translation>Réglage choisi en en-tête C</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="25" />
+        <location filename="../widgets/ExportDialog.cpp" line="28" />
         <source>Admissible settings as CSV</source>
         <translation>Réglages admissibles en CSV</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="26" />
+        <location filename="../widgets/ExportDialog.cpp" line="29" />
         <source>Per-scenario indicators as CSV</source>
         <translation>Indicateurs par scénario en CSV</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="27" />
+        <location filename="../widgets/ExportDialog.cpp" line="30" />
         <source>Certified controller as C code (a directory)</source>
         <translation>Contrôleur certifié en code C (un répertoire)</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="30" />
+        <location filename="../widgets/ExportDialog.cpp" line="33" />
         <source>best admissible</source>
         <translation>meilleur admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="33" />
+        <location filename="../widgets/ExportDialog.cpp" line="37" />
         <source>Browse...</source>
         <translation>Parcourir...</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="37" />
+        <location filename="../widgets/ExportDialog.cpp" line="41" />
         <source>Export the controller into</source>
         <translation>Exporter le contrôleur dans</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="42" />
+        <location filename="../widgets/ExportDialog.cpp" line="46" />
         <source>JSON (*.json)</source>
         <translation>JSON (*.json)</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="43" />
+        <location filename="../widgets/ExportDialog.cpp" line="47" />
         <source>C header (*.h)</source>
         <translation>En-tête C (*.h)</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="44" />
+        <location filename="../widgets/ExportDialog.cpp" line="48" />
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="45" />
+        <location filename="../widgets/ExportDialog.cpp" line="49" />
         <source>Export to</source>
         <translation>Exporter vers</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="53" />
+        <location filename="../widgets/ExportDialog.cpp" line="57" />
         <source>Format</source>
         <translation>Format</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="54" />
+        <location filename="../widgets/ExportDialog.cpp" line="58" />
         <source>Candidate</source>
         <translation>Candidat</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="55" />
+        <location filename="../widgets/ExportDialog.cpp" line="59" />
         <source>File or directory</source>
         <translation>Fichier ou répertoire</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="78" />
+        <location filename="../widgets/ExportDialog.cpp" line="84" />
         <source>Choose a file (a directory for the controller) to export to.</source>
         <translation>Choisissez un fichier (un répertoire pour le contrôleur) de destination.</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="90" />
+        <location filename="../widgets/ExportDialog.cpp" line="97" />
         <source>Candidate %1 was certified with Ipopt, which cannot be exported as dependency-free code. Certify it again with the fast solver (a new study of this project, on the same scenarios), then export that?</source>
         <translation>Le candidat %1 a été certifié avec Ipopt, qui ne s'exporte pas en code sans dépendance. Le certifier à nouveau avec le solveur rapide (une nouvelle étude de ce projet, sur les mêmes scénarios), puis exporter celle-ci ?</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ExportDialog.cpp" line="126" />
+        <source>The certified controller is in %1 (make there builds it and its replay; see its README.md)</source>
+        <translation>Le contrôleur certifié est dans %1 (make y construit le contrôleur et son rejeu ; voir son README.md)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ExportDialog.cpp" line="128" />
+        <source>Exported to %1</source>
+        <translation>Exporté vers %1</translation>
     </message>
     <message>
         <source>File</source>
@@ -316,7 +326,7 @@
         <translation>Choisissez un fichier de destination.</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="105" />
+        <location filename="../widgets/ExportDialog.cpp" line="113" />
         <source>Export failed</source>
         <translation>Échec de l'export</translation>
     </message>
@@ -408,8 +418,8 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
     </message>
     <message>
         <location filename="../widgets/MainWindow.cpp" line="168" />
-        <location filename="../widgets/MainWindow.cpp" line="379" />
-        <location filename="../widgets/MainWindow.cpp" line="393" />
+        <location filename="../widgets/MainWindow.cpp" line="381" />
+        <location filename="../widgets/MainWindow.cpp" line="395" />
         <source>Open project</source>
         <translation>Ouvrir un projet</translation>
     </message>
@@ -452,14 +462,14 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
     </message>
     <message>
         <location filename="../widgets/MainWindow.cpp" line="185" />
-        <location filename="../widgets/MainWindow.cpp" line="454" />
-        <location filename="../widgets/MainWindow.cpp" line="478" />
+        <location filename="../widgets/MainWindow.cpp" line="456" />
+        <location filename="../widgets/MainWindow.cpp" line="480" />
         <source>Save project</source>
         <translation>Enregistrer le projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="461" />
-        <location filename="../widgets/MainWindow.cpp" line="475" />
+        <location filename="../widgets/MainWindow.cpp" line="463" />
+        <location filename="../widgets/MainWindow.cpp" line="477" />
         <source>Saved %1</source>
         <translation>%1 enregistré</translation>
     </message>
@@ -499,161 +509,161 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Lancez ou ouvrez d'abord une étude terminée.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="211" />
+        <location filename="../widgets/MainWindow.cpp" line="213" />
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="214" />
+        <location filename="../widgets/MainWindow.cpp" line="216" />
         <source>E&amp;xamples</source>
         <translation>E&amp;xemples</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="215" />
+        <location filename="../widgets/MainWindow.cpp" line="217" />
         <source>PVTOL aircraft (paper Sec. V)</source>
         <translation>Avion PVTOL (article, sect. V)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="216" />
+        <location filename="../widgets/MainWindow.cpp" line="218" />
         <source>CSTR reactor</source>
         <translation>Réacteur CSTR</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="218" />
+        <location filename="../widgets/MainWindow.cpp" line="220" />
         <source>&amp;Study</source>
         <translation>É&amp;tude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="219" />
+        <location filename="../widgets/MainWindow.cpp" line="221" />
         <source>&amp;Run</source>
         <translation>&amp;Lancer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="221" />
-        <location filename="../widgets/MainWindow.cpp" line="505" />
-        <location filename="../widgets/MainWindow.cpp" line="722" />
+        <location filename="../widgets/MainWindow.cpp" line="223" />
+        <location filename="../widgets/MainWindow.cpp" line="507" />
+        <location filename="../widgets/MainWindow.cpp" line="724" />
         <source>&amp;Pause</source>
         <translation>&amp;Pause</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="223" />
+        <location filename="../widgets/MainWindow.cpp" line="225" />
         <source>&amp;Cancel</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="225" />
+        <location filename="../widgets/MainWindow.cpp" line="227" />
         <source>Resume &amp;interrupted study</source>
         <translation>Reprendre l'étude &amp;interrompue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="230" />
+        <location filename="../widgets/MainWindow.cpp" line="232" />
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="232" />
+        <location filename="../widgets/MainWindow.cpp" line="234" />
         <source>System default</source>
         <translation>Langue du système</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="236" />
+        <location filename="../widgets/MainWindow.cpp" line="238" />
         <source>Language</source>
         <translation>Langue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="237" />
+        <location filename="../widgets/MainWindow.cpp" line="239" />
         <source>The language changes the next time the workbench starts.</source>
         <translation>La langue change au prochain démarrage de l'atelier.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="240" />
+        <location filename="../widgets/MainWindow.cpp" line="242" />
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="241" />
+        <location filename="../widgets/MainWindow.cpp" line="243" />
         <source>&amp;About</source>
         <translation>À &amp;propos</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="243" />
+        <location filename="../widgets/MainWindow.cpp" line="245" />
         <source>About MPC Tuner Workbench</source>
         <translation>À propos de MPC Tuner Workbench</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="244" />
+        <location filename="../widgets/MainWindow.cpp" line="246" />
         <source>&lt;b&gt;MPC Tuner Workbench&lt;/b&gt; %1&lt;p&gt;Chooses the implementation parameters of a nonlinear MPC controller (updating period, prediction precision, horizon, control parameterization, penalties, iteration limit) so that it is real-time feasible on a target device, keeps its constraints and contracts, certified over random scenarios.&lt;p&gt;Method: M. Alamir, &lt;i&gt;A real-time NMPC tuning package&lt;/i&gt; (the tractable sigma/alpha algorithm, Sec. III).</source>
         <translation>&lt;b&gt;MPC Tuner Workbench&lt;/b&gt; %1&lt;p&gt;Choisit les paramètres d'implémentation d'un contrôleur MPC non linéaire (période de mise à jour, précision de prédiction, horizon, paramétrisation de la commande, pénalités, limite d'itérations) pour qu'il tienne le temps réel sur une cible, respecte ses contraintes et se contracte, certifié sur des scénarios aléatoires.&lt;p&gt;Méthode : M. Alamir, &lt;i&gt;A real-time NMPC tuning package&lt;/i&gt; (l'algorithme sigma/alpha, sect. III).</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="252" />
+        <location filename="../widgets/MainWindow.cpp" line="254" />
         <source>Study</source>
         <translation>Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="287" />
+        <location filename="../widgets/MainWindow.cpp" line="289" />
         <source>the problem has errors</source>
         <translation>le problème contient des erreurs</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="289" />
+        <location filename="../widgets/MainWindow.cpp" line="291" />
         <source>Run the study (F5)</source>
         <translation>Lancer l'étude (F5)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="289" />
         <location filename="../widgets/MainWindow.cpp" line="291" />
+        <location filename="../widgets/MainWindow.cpp" line="293" />
         <source>Run is disabled: %1</source>
         <translation>Lancement impossible : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="317" />
+        <location filename="../widgets/MainWindow.cpp" line="319" />
         <source>(no project)</source>
         <translation>(pas de projet)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="318" />
+        <location filename="../widgets/MainWindow.cpp" line="320" />
         <source>%1 - MPC Tuner Workbench</source>
         <translation>%1 - MPC Tuner Workbench</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="354" />
+        <location filename="../widgets/MainWindow.cpp" line="356" />
         <source>Untitled projects with studies from earlier sessions: %1 (File &gt; Open recent)</source>
         <translation>Projets sans nom contenant des études de sessions précédentes : %1 (Fichier &gt; Projets récents)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="377" />
+        <location filename="../widgets/MainWindow.cpp" line="379" />
         <source>Opened read-only: %1</source>
         <translation>Ouvert en lecture seule : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="425" />
+        <location filename="../widgets/MainWindow.cpp" line="427" />
         <source>Show study</source>
         <translation>Afficher l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="516" />
+        <location filename="../widgets/MainWindow.cpp" line="518" />
         <source>%1: wait for the running job (%2) to finish, or cancel it</source>
         <translation>%1 : attendez la fin de la tâche en cours (%2), ou annulez-la</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="565" />
-        <location filename="../widgets/MainWindow.cpp" line="569" />
+        <location filename="../widgets/MainWindow.cpp" line="567" />
+        <location filename="../widgets/MainWindow.cpp" line="571" />
         <source>Calibrate</source>
         <translation>Étalonner</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="578" />
+        <location filename="../widgets/MainWindow.cpp" line="580" />
         <source>Calibrating this machine (%1 solver)</source>
         <translation>Étalonnage de cette machine (solveur %1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="795" />
+        <location filename="../widgets/MainWindow.cpp" line="797" />
         <source>Simulating candidate %1 for %2 s...</source>
         <translation>Simulation du candidat %1 sur %2 s...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="796" />
+        <location filename="../widgets/MainWindow.cpp" line="798" />
         <source>Simulating %1 candidates for %2 s...</source>
         <translation>Simulation de %1 candidats sur %2 s...</translation>
     </message>
@@ -662,7 +672,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Cette machine n'a pas encore de profil pour ce problème : étalonnage d'abord (une fois ; il est mis en cache), puis l'étude démarre</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="583" />
+        <location filename="../widgets/MainWindow.cpp" line="585" />
         <source>Calibrating this machine...</source>
         <translation>Étalonnage de cette machine...</translation>
     </message>
@@ -671,154 +681,154 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Étalonnage annulé</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="626" />
+        <location filename="../widgets/MainWindow.cpp" line="628" />
         <source>Calibration failed: %1</source>
         <translation>Échec de l'étalonnage : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="591" />
+        <location filename="../widgets/MainWindow.cpp" line="593" />
         <source>This machine's %1 profile: worst solve predicted within %2 % (p95), margin %3; %4</source>
         <translation>Profil %1 de cette machine : pire résolution prédite à %2 % près (p95), marge %3 ; %4</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="595" />
+        <location filename="../widgets/MainWindow.cpp" line="597" />
         <source>not cached</source>
         <translation>non mis en cache</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="595" />
+        <location filename="../widgets/MainWindow.cpp" line="597" />
         <source>cached in %1</source>
         <translation>en cache dans %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="606" />
+        <location filename="../widgets/MainWindow.cpp" line="608" />
         <source>The longer closed loops are drawn over the stored ones</source>
         <translation>Les boucles fermées plus longues sont tracées par-dessus celles enregistrées</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="608" />
+        <location filename="../widgets/MainWindow.cpp" line="610" />
         <source>Simulation cancelled</source>
         <translation>Simulation annulée</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="608" />
+        <location filename="../widgets/MainWindow.cpp" line="610" />
         <source>Simulation failed: %1</source>
         <translation>Échec de la simulation : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="625" />
+        <location filename="../widgets/MainWindow.cpp" line="627" />
         <source>Calibration cancelled; nothing was stored</source>
         <translation>Étalonnage annulé ; rien n'a été enregistré</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="663" />
-        <location filename="../widgets/MainWindow.cpp" line="674" />
-        <location filename="../widgets/MainWindow.cpp" line="684" />
+        <location filename="../widgets/MainWindow.cpp" line="665" />
+        <location filename="../widgets/MainWindow.cpp" line="676" />
+        <location filename="../widgets/MainWindow.cpp" line="686" />
         <source>Re-certify</source>
         <translation>Recertifier</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="674" />
+        <location filename="../widgets/MainWindow.cpp" line="676" />
         <source>The study modelled its device; this machine has no profile for the fast solver yet: calibrate it first (Study &gt; Target device &gt; Calibrate).</source>
         <translation>L'étude modélisait son matériel ; cette machine n'a pas encore de profil pour le solveur rapide : étalonnez-la d'abord (Étude &gt; Matériel cible &gt; Étalonner).</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="723" />
+        <location filename="../widgets/MainWindow.cpp" line="725" />
         <source>running</source>
         <translation>en cours</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="760" />
+        <location filename="../widgets/MainWindow.cpp" line="762" />
         <source>Simulating candidate %1</source>
         <translation>Simulation du candidat %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="771" />
-        <location filename="../widgets/MainWindow.cpp" line="787" />
+        <location filename="../widgets/MainWindow.cpp" line="773" />
+        <location filename="../widgets/MainWindow.cpp" line="789" />
         <source>Simulate for longer</source>
         <translation>Simuler plus longtemps</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="798" />
+        <location filename="../widgets/MainWindow.cpp" line="800" />
         <source>Simulating for %1 s</source>
         <translation>Simulation sur %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="819" />
-        <location filename="../widgets/MainWindow.cpp" line="833" />
+        <location filename="../widgets/MainWindow.cpp" line="821" />
+        <location filename="../widgets/MainWindow.cpp" line="835" />
         <source>Quit</source>
         <translation>Quitter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="819" />
+        <location filename="../widgets/MainWindow.cpp" line="821" />
         <source>The problem has changes that are not in the project. Save them first?</source>
         <translation>Le problème a des modifications absentes du projet. Les enregistrer d'abord ?</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="834" />
+        <location filename="../widgets/MainWindow.cpp" line="836" />
         <source>%1 is running. Cancel it and quit? (Everything finished is in the project file; a study resumes.)</source>
         <translation>%1 est en cours. L'annuler et quitter ? (Tout ce qui est terminé est dans le fichier de projet ; une étude reprend.)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="508" />
+        <location filename="../widgets/MainWindow.cpp" line="510" />
         <source>idle</source>
         <translation>inactif</translation>
     </message>
     <message>
         <location filename="../widgets/MainWindow.cpp" line="94" />
-        <location filename="../widgets/MainWindow.cpp" line="522" />
-        <location filename="../widgets/MainWindow.cpp" line="527" />
-        <location filename="../widgets/MainWindow.cpp" line="545" />
+        <location filename="../widgets/MainWindow.cpp" line="524" />
+        <location filename="../widgets/MainWindow.cpp" line="529" />
         <location filename="../widgets/MainWindow.cpp" line="547" />
+        <location filename="../widgets/MainWindow.cpp" line="549" />
         <source>Run study</source>
         <translation>Lancer l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="527" />
-        <location filename="../widgets/MainWindow.cpp" line="569" />
+        <location filename="../widgets/MainWindow.cpp" line="529" />
+        <location filename="../widgets/MainWindow.cpp" line="571" />
         <source>The problem has errors; they are listed under the editor.</source>
         <translation>Le problème contient des erreurs ; elles sont listées sous l'éditeur.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="637" />
-        <location filename="../widgets/MainWindow.cpp" line="652" />
+        <location filename="../widgets/MainWindow.cpp" line="639" />
         <location filename="../widgets/MainWindow.cpp" line="654" />
+        <location filename="../widgets/MainWindow.cpp" line="656" />
         <source>Resume study</source>
         <translation>Reprendre l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="703" />
+        <location filename="../widgets/MainWindow.cpp" line="705" />
         <source>This study may run up to %1 closed loops (%2 candidates, %3 x %4 scenarios), hours to days of computing. Run it?</source>
         <translation>Cette étude peut simuler jusqu'à %1 boucles fermées (%2 candidats, %3 x %4 scénarios), des heures à des jours de calcul. La lancer ?</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="710" />
+        <location filename="../widgets/MainWindow.cpp" line="712" />
         <source> (not run)</source>
         <translation> (non exécutée)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="727" />
+        <location filename="../widgets/MainWindow.cpp" line="729" />
         <source>Res&amp;ume</source>
         <translation>Rep&amp;rendre</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="728" />
+        <location filename="../widgets/MainWindow.cpp" line="730" />
         <source>paused</source>
         <translation>en pause</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="738" />
-        <location filename="../widgets/MainWindow.cpp" line="755" />
+        <location filename="../widgets/MainWindow.cpp" line="740" />
+        <location filename="../widgets/MainWindow.cpp" line="757" />
         <source>Simulate</source>
         <translation>Simuler</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="759" />
+        <location filename="../widgets/MainWindow.cpp" line="761" />
         <source>Simulating candidate %1 on %2 scenarios...</source>
         <translation>Simulation du candidat %1 sur %2 scénarios...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="616" />
+        <location filename="../widgets/MainWindow.cpp" line="618" />
         <source>Candidate %1 simulated</source>
         <translation>Candidat %1 simulé</translation>
     </message>

@@ -1,5 +1,7 @@
 #include "ExportDialog.h"
 
+#include <QFileInfo>
+
 #include "store/ProjectStore.h"
 #include "store/StudyRecord.h"
 
@@ -15,11 +17,12 @@
 
 namespace mpct::gui {
 
-ExportDialog::ExportDialog(const ProjectStore& store, long studyId, int candidate, QWidget* parent)
-    : QDialog(parent), m_store(store), m_study(studyId)
+ExportDialog::ExportDialog(const ProjectStore& store, long studyId, int candidate, bool dialogs, QWidget* parent)
+    : QDialog(parent), m_store(store), m_study(studyId), m_dialogs(dialogs)
 {
     setWindowTitle(tr("Export"));
     m_format = new QComboBox(this);
+    m_format->setObjectName("exportFormat");
     m_format->addItem(tr("Chosen setting as JSON"), static_cast<int>(ExportFormat::SettingJson));
     m_format->addItem(tr("Chosen setting as a C header"), static_cast<int>(ExportFormat::SettingHeader));
     m_format->addItem(tr("Admissible settings as CSV"), static_cast<int>(ExportFormat::AdmissibleCsv));
@@ -30,6 +33,7 @@ ExportDialog::ExportDialog(const ProjectStore& store, long studyId, int candidat
     m_candidate->setSpecialValueText(tr("best admissible"));
     m_candidate->setValue(candidate);
     m_path = new QLineEdit(this);
+    m_path->setObjectName("exportPath");
     auto* browse = new QPushButton(tr("Browse..."), this);
     connect(browse, &QPushButton::clicked, this, [this] {
         const int f = m_format->currentData().toInt();
@@ -75,7 +79,9 @@ bool ExportDialog::exportTo(const ProjectStore& store, long studyId, ExportForma
 void ExportDialog::accept()
 {
     if (m_path->text().isEmpty()) {
-        QMessageBox::warning(this, tr("Export"), tr("Choose a file (a directory for the controller) to export to."));
+        if (m_dialogs)
+            QMessageBox::warning(this, tr("Export"),
+                                 tr("Choose a file (a directory for the controller) to export to."));
         return;
     }
     const auto format = static_cast<ExportFormat>(m_format->currentData().toInt());
@@ -86,7 +92,8 @@ void ExportDialog::accept()
             const StudyRecord record = loadStudy(m_store, m_study);
             const Candidate& c = chooseCandidate(record, m_study, m_candidate->value());
             if (c.solver == SolverKind::Ipopt) {
-                if (QMessageBox::question(this, tr("Export"),
+                if (m_dialogs &&
+                    QMessageBox::question(this, tr("Export"),
                                           tr("Candidate %1 was certified with Ipopt, which cannot be exported as "
                                              "dependency-free code. Certify it again with the fast solver (a new "
                                              "study of this project, on the same scenarios), then export that?")
@@ -102,10 +109,23 @@ void ExportDialog::accept()
     }
     QString err;
     if (!exportTo(m_store, m_study, format, m_candidate->value(), m_path->text(), &err)) {
-        QMessageBox::critical(this, tr("Export failed"), err);
+        if (m_dialogs)
+            QMessageBox::critical(this, tr("Export failed"), err);
         return;
     }
+    m_written = QFileInfo(m_path->text()).absoluteFilePath();
+    m_writtenFormat = format;
     QDialog::accept();
+}
+
+QString ExportDialog::writtenMessage() const
+{
+    if (m_written.isEmpty())
+        return {};
+    return m_writtenFormat == ExportFormat::Controller
+               ? tr("The certified controller is in %1 (make there builds it and its replay; see its README.md)")
+                     .arg(m_written)
+               : tr("Exported to %1").arg(m_written);
 }
 
 } // namespace mpct::gui

@@ -16,7 +16,10 @@ namespace mpct::gui {
 class ExportDialog : public QDialog {
     Q_OBJECT
 public:
-    ExportDialog(const ProjectStore& store, long studyId, int candidate, QWidget* parent = nullptr);
+    /// `dialogs` false: no message box of its own (WorkbenchOptions::dialogs); a refused export
+    /// is then only not written, and an Ipopt setting asked for as code is not re-certified.
+    ExportDialog(const ProjectStore& store, long studyId, int candidate, bool dialogs = true,
+                 QWidget* parent = nullptr);
 
     /// Writes the export to `path` (a directory for the controller); false with `error` set on
     /// failure.
@@ -26,15 +29,23 @@ public:
     /// The candidate the user asked to re-certify with the fast solver (an Ipopt setting asked for
     /// as code), or -1.
     int recertifyRequested() const { return m_recertify; }
+    /// Where the export was written (absolute), empty until it was.
+    const QString& writtenTo() const { return m_written; }
+    /// What the window's status bar says of it.
+    QString writtenMessage() const;
+
+    void accept() override;
 
 private:
-    void accept() override;
     int m_recertify = -1;
     const ProjectStore& m_store;
     long m_study;
     QComboBox* m_format;
     QSpinBox* m_candidate;
     QLineEdit* m_path;
+    QString m_written;
+    ExportFormat m_writtenFormat = ExportFormat::SettingJson;
+    const bool m_dialogs;
 };
 
 } // namespace mpct::gui

@@ -201,8 +201,10 @@ void MainWindow::buildMenus()
     m_export = file->addAction(tr("&Export..."), this, [this] {
         if (!m_store || !m_studyId)
             return error(tr("Export"), tr("Run or open a finished study first."));
-        ExportDialog d(*m_store, m_studyId, m_results->selectedCandidate(), this);
+        ExportDialog d(*m_store, m_studyId, m_results->selectedCandidate(), m_options.dialogs, this);
         d.exec();
+        if (!d.writtenTo().isEmpty())
+            statusBar()->showMessage(d.writtenMessage(), 15000);
         if (d.recertifyRequested() >= 0)
             recertifyCandidate(d.recertifyRequested());
     });

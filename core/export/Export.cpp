@@ -197,11 +197,17 @@ std::string exportAdmissibleCsv(const ExportContext& x, const std::vector<Candid
 }
 
 std::string exportIndicatorsCsv(const ExportContext& x, const std::vector<Candidate>& candidates,
-                                const EvaluationCache& evaluations)
+                                const EvaluationCache& evaluations, bool everyCandidate)
 {
     std::ostringstream os;
     os << "candidate,batch,scenario,real_time,constraints,contraction,C_RT,C_gamma,C_cstr,cost\n";
-    for (const Candidate* c : admissibleByCost(candidates)) {
+    std::vector<const Candidate*> rows;
+    if (everyCandidate)
+        for (const Candidate& c : candidates)
+            rows.push_back(&c);
+    else
+        rows = admissibleByCost(candidates);
+    for (const Candidate* c : rows) {
         for (int b = 0; b < x.options.nBatches; ++b) {
             // The requests the study made, with the candidate's solver: on A0 the real-time
             // dichotomy's, or the admissible search's scan (all conditions).
@@ -246,6 +252,11 @@ std::string exportFromProject(const ProjectStore& store, long sid, ExportFormat 
     switch (format) {
     case ExportFormat::AdmissibleCsv: return exportAdmissibleCsv(ctx, record.candidates);
     case ExportFormat::IndicatorsCsv:
+        // A chosen candidate's rows only (each batch it ran, to the one that excluded it); none
+        // chosen: every admissible one's.
+        if (candidate >= 0)
+            return exportIndicatorsCsv(ctx, {chooseCandidate(record, sid, candidate)}, loadEvaluations(store, record),
+                                       true);
         return exportIndicatorsCsv(ctx, record.candidates, loadEvaluations(store, record));
     case ExportFormat::Controller:
         throw StoreError(

@@ -36,9 +36,10 @@ std::string exportSettingJson(const ExportContext& ctx, const Candidate& c);
 std::string exportSettingHeader(const ExportContext& ctx, const Candidate& c);
 /// One row per admissible setting, best first, with a header row.
 std::string exportAdmissibleCsv(const ExportContext& ctx, const std::vector<Candidate>& candidates);
-/// One row per admissible setting and scenario it was evaluated on.
+/// One row per admissible setting (with `everyCandidate`, per candidate of `candidates`, the
+/// excluded ones to the batch that excluded them) and scenario it was evaluated on.
 std::string exportIndicatorsCsv(const ExportContext& ctx, const std::vector<Candidate>& candidates,
-                                const EvaluationCache& evaluations);
+                                const EvaluationCache& evaluations, bool everyCandidate = false);
 
 class ProjectStore;
 struct StudyRecord;

@@ -340,6 +340,17 @@ TEST(Cli, ProjectCommandsOnAFinishedStudy)
     Outcome ind = run("export " + proj + " --format csv --indicators");
     EXPECT_EQ(ind.code, 0);
     EXPECT_EQ(rows(ind.out), 6 * admissible) << ind.out;
+    // With a candidate, its rows only: an admissible one's every scenario.
+    const std::string first =
+        ind.out.substr(ind.out.find('\n') + 1, ind.out.find(',', ind.out.find('\n')) - ind.out.find('\n') - 1);
+    Outcome one = run("export " + proj + " --format csv --indicators --candidate " + first);
+    ASSERT_EQ(one.code, 0) << one.out;
+    EXPECT_EQ(rows(one.out), 6) << one.out;
+    std::istringstream lines(one.out);
+    std::string line;
+    std::getline(lines, line); // the header
+    while (std::getline(lines, line))
+        EXPECT_EQ(line.substr(0, line.find(',')), first) << one.out;
     Outcome bad = run("export " + proj + " --candidate 99 --format json");
     EXPECT_NE(bad.code, 0);
     EXPECT_NE(bad.out.find("no candidate 99"), std::string::npos) << bad.out;

@@ -36,6 +36,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
+#include <QLineEdit>
 #include <QLineSeries>
 #include <QListWidget>
 #include <QMessageBox>
@@ -1199,6 +1200,21 @@ private slots:
         QFile json(out);
         QVERIFY(json.open(QIODevice::ReadOnly));
         QVERIFY(json.readAll().contains(QByteArray("\"max_iter\": ") + QByteArray::number(front.back()->pi.max_iter)));
+        // The dialog, driven: it writes the chosen candidate's rows only and says where.
+        ExportDialog d(*w.store(), w.studyId(), front.back()->index, false);
+        auto* format = d.findChild<QComboBox*>("exportFormat");
+        format->setCurrentIndex(format->findData(static_cast<int>(ExportFormat::IndicatorsCsv)));
+        const QString csv = tmpPath("front-point.csv");
+        d.findChild<QLineEdit*>("exportPath")->setText(csv);
+        d.accept();
+        QCOMPARE(d.writtenTo(), QFileInfo(csv).absoluteFilePath());
+        QVERIFY2(d.writtenMessage().contains(QFileInfo(csv).absoluteFilePath()), qPrintable(d.writtenMessage()));
+        QFile rows(csv);
+        QVERIFY(rows.open(QIODevice::ReadOnly));
+        const QStringList lines = QString::fromUtf8(rows.readAll()).split('\n', Qt::SkipEmptyParts);
+        QVERIFY(lines.size() > 1);
+        for (int i = 1; i < lines.size(); ++i)
+            QCOMPARE(lines[i].section(',', 0, 0).toInt(), front.back()->index);
     }
 
     // The paper's search on a fast device stops every candidate at alpha = 1, one and the same
@@ -1274,7 +1290,7 @@ private slots:
         std::set<QString> longer;
         double end = 0;
         for (QAbstractSeries* a : w.results()->trajectoryCharts()[0]->series())
-            if (a->name().contains("(to 12")) { // round(12 s / tau_u) updates
+            if (a->name().contains("(to 12")) {              // round(12 s / tau_u) updates
                 longer.insert(a->name().section(' ', 1, 1)); // the candidate tag "#k"
                 auto* xy = qobject_cast<QXYSeries*>(a);
                 end = std::max(end, xy->at(xy->count() - 1).x());
