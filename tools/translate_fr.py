@@ -254,6 +254,34 @@ FR = {
         "<b>MPC Tuner Workbench</b> %1<p>Choisit les paramètres d'implémentation d'un contrôleur MPC non linéaire (période de mise à jour, précision de prédiction, horizon, paramétrisation de la commande, pénalités, limite d'itérations) pour qu'il tienne le temps réel sur une cible, respecte ses contraintes et se contracte, certifié sur des scénarios aléatoires.<p>Méthode : M. Alamir, <i>A real-time NMPC tuning package</i> (l'algorithme sigma/alpha, sect. III).",
 
     "finished": "terminée", "running or stopped": "en cours ou arrêtée",
+    "Candidate index (sigma drawn in this order; the front's further settings after them)":
+        "Indice du candidat (sigma tirés dans cet ordre ; les réglages supplémentaires du front ensuite)",
+    "admissible: passed every scenario so far; excluded: failed one":
+        "admissible : a réussi tous les scénarios jusqu'ici ; exclu : en a échoué un",
+    "How many candidates of the study are this same setting": "Combien de candidats de l'étude sont ce même réglage",
+    "The NMPC solver the candidate runs": "Le solveur NMPC qu'utilise le candidat",
+    "Plant sampling periods per controller update": "Périodes d'échantillonnage du procédé par mise à jour du contrôleur",
+    "Updating period kappa tau, in seconds": "Période de mise à jour kappa tau, en secondes",
+    "RK4 sub-steps per prediction step (from mu_d)": "Sous-pas RK4 par pas de prédiction (selon mu_d)",
+    "Prediction steps of tau_u": "Pas de prédiction de tau_u",
+    "Prediction horizon N_pred tau_u, in seconds": "Horizon de prédiction N_pred tau_u, en secondes",
+    "Control blocks (degrees of freedom per control)": "Blocs de commande (degrés de liberté par commande)",
+    "Terminal penalty weight": "Poids de la pénalité terminale",
+    "Soft-constraint penalty weight": "Poids de la pénalité des contraintes souples",
+    "Solver iteration limit per update": "Limite d'itérations du solveur par mise à jour",
+    "alpha_hat: where on the sigma curve the candidate sits (0 cheapest, 1 most precise)":
+        "alpha_hat : position du candidat sur la courbe sigma (0 le moins coûteux, 1 le plus précis)",
+    "Mean closed-loop cost over the scenarios passed (the problem's stage cost)":
+        "Coût moyen en boucle fermée sur les scénarios réussis (le coût d'étape du problème)",
+    "Worst real-time indicator: solve time / budget - 1 (<= 0 holds)":
+        "Pire indicateur temps réel : temps de résolution / budget - 1 (tenu si <= 0)",
+    "Worst contraction indicator (<= 0 holds)": "Pire indicateur de contraction (tenu si <= 0)",
+    "Worst constraint violation max_i max(0, c_i) (<= c_max holds)":
+        "Pire violation des contraintes max_i max(0, c_i) (tenue si <= c_max)",
+    "Why and where it was excluded": "Pourquoi et où il a été exclu",
+    "Candidate %1 (%2 solver)\n%3\ncost %4, load %5 (worst solve time / budget)":
+        "Candidat %1 (solveur %2)\n%3\ncoût %4, charge %5 (pire temps de résolution / budget)",
+
     "The certified controller is in %1 (make there builds it and its replay; see its README.md)":
         "Le contrôleur certifié est dans %1 (make y construit le contrôleur et son rejeu ; voir son README.md)",
     "Exported to %1": "Exporté vers %1",

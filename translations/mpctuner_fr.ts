@@ -97,52 +97,147 @@
 <context>
     <name>mpct::gui::CandidateModel</name>
     <message>
+        <location filename="../widgets/CandidateModel.cpp" line="86" />
+        <source>Candidate index (sigma drawn in this order; the front's further settings after them)</source>
+        <translation>Indice du candidat (sigma tirés dans cet ordre ; les réglages supplémentaires du front ensuite)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidateModel.cpp" line="87" />
+        <source>admissible: passed every scenario so far; excluded: failed one</source>
+        <translation>admissible : a réussi tous les scénarios jusqu'ici ; exclu : en a échoué un</translation>
+    </message>
+    <message>
         <location filename="../widgets/CandidateModel.cpp" line="88" />
+        <source>How many candidates of the study are this same setting</source>
+        <translation>Combien de candidats de l'étude sont ce même réglage</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidateModel.cpp" line="89" />
+        <source>The NMPC solver the candidate runs</source>
+        <translation>Le solveur NMPC qu'utilise le candidat</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidateModel.cpp" line="90" />
+        <source>Plant sampling periods per controller update</source>
+        <translation>Périodes d'échantillonnage du procédé par mise à jour du contrôleur</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidateModel.cpp" line="91" />
+        <source>Updating period kappa tau, in seconds</source>
+        <translation>Période de mise à jour kappa tau, en secondes</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidateModel.cpp" line="92" />
+        <source>RK4 sub-steps per prediction step (from mu_d)</source>
+        <translation>Sous-pas RK4 par pas de prédiction (selon mu_d)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidateModel.cpp" line="93" />
+        <source>Prediction steps of tau_u</source>
+        <translation>Pas de prédiction de tau_u</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidateModel.cpp" line="94" />
+        <source>Prediction horizon N_pred tau_u, in seconds</source>
+        <translation>Horizon de prédiction N_pred tau_u, en secondes</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidateModel.cpp" line="95" />
+        <source>Control blocks (degrees of freedom per control)</source>
+        <translation>Blocs de commande (degrés de liberté par commande)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidateModel.cpp" line="96" />
+        <source>Terminal penalty weight</source>
+        <translation>Poids de la pénalité terminale</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidateModel.cpp" line="97" />
+        <source>Soft-constraint penalty weight</source>
+        <translation>Poids de la pénalité des contraintes souples</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidateModel.cpp" line="98" />
+        <source>Solver iteration limit per update</source>
+        <translation>Limite d'itérations du solveur par mise à jour</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidateModel.cpp" line="99" />
+        <source>alpha_hat: where on the sigma curve the candidate sits (0 cheapest, 1 most precise)</source>
+        <translation>alpha_hat : position du candidat sur la courbe sigma (0 le moins coûteux, 1 le plus précis)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidateModel.cpp" line="100" />
+        <source>Mean closed-loop cost over the scenarios passed (the problem's stage cost)</source>
+        <translation>Coût moyen en boucle fermée sur les scénarios réussis (le coût d'étape du problème)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidateModel.cpp" line="101" />
+        <source>Worst real-time indicator: solve time / budget - 1 (&lt;= 0 holds)</source>
+        <translation>Pire indicateur temps réel : temps de résolution / budget - 1 (tenu si &lt;= 0)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidateModel.cpp" line="102" />
+        <source>Worst contraction indicator (&lt;= 0 holds)</source>
+        <translation>Pire indicateur de contraction (tenu si &lt;= 0)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidateModel.cpp" line="103" />
+        <source>Worst constraint violation max_i max(0, c_i) (&lt;= c_max holds)</source>
+        <translation>Pire violation des contraintes max_i max(0, c_i) (tenue si &lt;= c_max)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidateModel.cpp" line="104" />
+        <source>Why and where it was excluded</source>
+        <translation>Pourquoi et où il a été exclu</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidateModel.cpp" line="112" />
         <source>same</source>
         <translation>identiques</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="90" />
+        <location filename="../widgets/CandidateModel.cpp" line="114" />
         <source>status</source>
         <translation>état</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="92" />
+        <location filename="../widgets/CandidateModel.cpp" line="116" />
         <source>cost</source>
         <translation>coût</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="94" />
+        <location filename="../widgets/CandidateModel.cpp" line="118" />
         <source>exclusion reason</source>
         <translation>motif d'exclusion</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="119" />
+        <location filename="../widgets/CandidateModel.cpp" line="143" />
         <source>admissible</source>
         <translation>admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="119" />
+        <location filename="../widgets/CandidateModel.cpp" line="143" />
         <source>excluded</source>
         <translation>exclu</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="119" />
+        <location filename="../widgets/CandidateModel.cpp" line="143" />
         <source>pending</source>
         <translation>en attente</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="123" />
+        <location filename="../widgets/CandidateModel.cpp" line="147" />
         <source>x%1</source>
         <translation>x%1</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="125" />
+        <location filename="../widgets/CandidateModel.cpp" line="149" />
         <source>%1 candidates of this study are this same setting (their sigma reach the same effective pi)</source>
         <translation>%1 candidats de cette étude sont ce même réglage (leurs sigma donnent le même pi effectif)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="188" />
+        <location filename="../widgets/CandidateModel.cpp" line="212" />
         <source>%1 in batch %2, scenario %3 (alpha %4)</source>
         <translation>%1 au lot %2, scénario %3 (alpha %4)</translation>
     </message>
@@ -1865,32 +1960,41 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
 <context>
     <name>mpct::gui::TradeOffView</name>
     <message>
-        <location filename="../widgets/TradeOffView.cpp" line="22" />
+        <location filename="../widgets/TradeOffView.cpp" line="25" />
         <source>Cost vs computational load (admissible settings; click to select, then Export)</source>
         <translation>Coût en fonction de la charge de calcul (réglages admissibles ; cliquer pour choisir, puis Exporter)</translation>
     </message>
     <message>
-        <location filename="../widgets/TradeOffView.cpp" line="50" />
+        <location filename="../widgets/TradeOffView.cpp" line="36" />
+        <source>Candidate %1 (%2 solver)
+%3
+cost %4, load %5 (worst solve time / budget)</source>
+        <translation>Candidat %1 (solveur %2)
+%3
+coût %4, charge %5 (pire temps de résolution / budget)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TradeOffView.cpp" line="67" />
         <source>admissible</source>
         <translation>admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/TradeOffView.cpp" line="53" />
+        <location filename="../widgets/TradeOffView.cpp" line="70" />
         <source>certified front</source>
         <translation>front certifié</translation>
     </message>
     <message>
-        <location filename="../widgets/TradeOffView.cpp" line="73" />
+        <location filename="../widgets/TradeOffView.cpp" line="90" />
         <source>load: worst solve time / budget (1 = the whole budget)</source>
         <translation>charge : pire temps de résolution / budget (1 = tout le budget)</translation>
     </message>
     <message>
-        <location filename="../widgets/TradeOffView.cpp" line="74" />
+        <location filename="../widgets/TradeOffView.cpp" line="91" />
         <source>cost</source>
         <translation>coût</translation>
     </message>
     <message>
-        <location filename="../widgets/TradeOffView.cpp" line="98" />
+        <location filename="../widgets/TradeOffView.cpp" line="115" />
         <source>selected</source>
         <translation>sélectionné</translation>
     </message>

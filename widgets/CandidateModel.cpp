@@ -79,11 +79,35 @@ int CandidateModel::columnCount(const QModelIndex& p) const { return p.isValid()
 
 QVariant CandidateModel::headerData(int s, Qt::Orientation o, int role) const
 {
-    if (o != Qt::Horizontal || role != Qt::DisplayRole)
+    if (o != Qt::Horizontal || (role != Qt::DisplayRole && role != Qt::ToolTipRole))
         return {};
-    static const char* names[] = {"#",      "status", "same",    "solver", "kappa",    "tau_u",    "n_steps",
-                                  "N_pred", "T_pred", "n_ctr",   "rho_f",  "rho_cstr", "max_iter", "alpha",
-                                  "cost",   "C_RT",   "C_gamma", "C_cstr", "reason"};
+    if (role == Qt::ToolTipRole) {
+        switch (s) {
+        case Index: return tr("Candidate index (sigma drawn in this order; the front's further settings after them)");
+        case Status: return tr("admissible: passed every scenario so far; excluded: failed one");
+        case Same: return tr("How many candidates of the study are this same setting");
+        case Solver: return tr("The NMPC solver the candidate runs");
+        case Kappa: return tr("Plant sampling periods per controller update");
+        case TauU: return tr("Updating period kappa tau, in seconds");
+        case NSteps: return tr("RK4 sub-steps per prediction step (from mu_d)");
+        case NPred: return tr("Prediction steps of tau_u");
+        case TPred: return tr("Prediction horizon N_pred tau_u, in seconds");
+        case NCtr: return tr("Control blocks (degrees of freedom per control)");
+        case RhoF: return tr("Terminal penalty weight");
+        case RhoCstr: return tr("Soft-constraint penalty weight");
+        case MaxIter: return tr("Solver iteration limit per update");
+        case Alpha: return tr("alpha_hat: where on the sigma curve the candidate sits (0 cheapest, 1 most precise)");
+        case Cost: return tr("Mean closed-loop cost over the scenarios passed (the problem's stage cost)");
+        case CRT: return tr("Worst real-time indicator: solve time / budget - 1 (<= 0 holds)");
+        case CGamma: return tr("Worst contraction indicator (<= 0 holds)");
+        case CCstr: return tr("Worst constraint violation max_i max(0, c_i) (<= c_max holds)");
+        case Reason: return tr("Why and where it was excluded");
+        default: return {};
+        }
+    }
+    static const char* names[] = {"#",      "status",     "same",    "solver", "kappa",    "tau_u [s]", "n_steps",
+                                  "N_pred", "T_pred [s]", "n_ctr",   "rho_f",  "rho_cstr", "max_iter",  "alpha",
+                                  "cost",   "C_RT",       "C_gamma", "C_cstr", "reason"};
     if (s == Same)
         return tr("same");
     if (s == Status)

@@ -5,10 +5,13 @@
 
 #include <QChart>
 #include <QChartView>
+#include <QCursor>
 #include <QLegendMarker>
 #include <QLineSeries>
+#include <QLocale>
 #include <QPen>
 #include <QScatterSeries>
+#include <QToolTip>
 #include <QVBoxLayout>
 #include <QValueAxis>
 
@@ -26,6 +29,19 @@ TradeOffView::TradeOffView(CandidateSelection* selection, QWidget* parent) : QWi
     connect(selection, &CandidateSelection::changed, this, &TradeOffView::markSelection);
 }
 
+QString TradeOffView::tipFor(int index) const
+{
+    for (const Candidate& c : m_candidates)
+        if (c.index == index)
+            return tr("Candidate %1 (%2 solver)\n%3\ncost %4, load %5 (worst solve time / budget)")
+                .arg(c.index)
+                .arg(QString::fromLatin1(toString(c.solver)))
+                .arg(QString::fromStdString(c.pi.str()))
+                .arg(QLocale().toString(c.meanCost(), 'g', 5))
+                .arg(QLocale().toString(c.load(), 'g', 3));
+    return {};
+}
+
 void TradeOffView::markSelection()
 {
     if (!m_ring)
@@ -39,6 +55,7 @@ void TradeOffView::markSelection()
 
 void TradeOffView::draw(const std::vector<Candidate>& candidates)
 {
+    m_lastTip.clear();
     m_chart->removeAllSeries();
     for (auto* a : m_chart->axes()) {
         m_chart->removeAxis(a);
@@ -130,6 +147,31 @@ void TradeOffView::draw(const std::vector<Candidate>& candidates)
     };
     connect(points, &QScatterSeries::clicked, this, pick(points, indices));
     connect(front, &QLineSeries::clicked, this, pick(front, frontIndices));
+    // Hovering a point says which setting it is.
+    auto tip = [this](QXYSeries* series, const QList<int>& idx) {
+        return [this, series, idx](const QPointF& p, bool entered) {
+            if (!entered) {
+                QToolTip::hideText();
+                return;
+            }
+            const auto pts = series->points();
+            int best = -1;
+            double d = 1e300;
+            for (int i = 0; i < pts.size(); ++i) {
+                const double dd = std::hypot(pts[i].x() - p.x(), pts[i].y() - p.y());
+                if (dd < d) {
+                    d = dd;
+                    best = i;
+                }
+            }
+            if (best < 0)
+                return;
+            m_lastTip = tipFor(idx[best]);
+            QToolTip::showText(QCursor::pos(), m_lastTip, this);
+        };
+    };
+    connect(points, &QScatterSeries::hovered, this, tip(points, indices));
+    connect(front, &QLineSeries::hovered, this, tip(front, frontIndices));
 }
 
 } // namespace mpct::gui

@@ -25,6 +25,10 @@ public:
     void draw(const std::vector<Candidate>& candidates);
     /// The ring around the selected candidate's point (empty when it is not admissible).
     const QScatterSeries* ring() const { return m_ring; }
+    /// What hovering candidate `index`'s point says: its setting, cost, load and solver.
+    QString tipFor(int index) const;
+    /// The tooltip shown last (empty: none since the chart was drawn).
+    const QString& lastTip() const { return m_lastTip; }
 
 private:
     /// Moves the ring to the shared selection's current candidate.
@@ -34,6 +38,7 @@ private:
     QChart* m_chart;
     QScatterSeries* m_ring = nullptr;
     std::vector<Candidate> m_candidates;
+    QString m_lastTip;
 };
 
 } // namespace mpct::gui

@@ -11,6 +11,7 @@
 #include "SearchSpacePanel.h"
 #include "StudiesPanel.h"
 #include "StudyPanel.h"
+#include "TradeOffView.h"
 #include "TrajectoriesView.h"
 #include "device/ProfileCache.h"
 #include "model/Model.h"
@@ -1150,6 +1151,14 @@ private slots:
             QCOMPARE(line->at(i).x(), front[static_cast<size_t>(i)]->load());
             QCOMPARE(line->at(i).y(), front[static_cast<size_t>(i)]->meanCost());
         }
+        // Hovering a point of the front says which setting it is, with its cost and load.
+        auto* tradeOff = w.results()->findChild<TradeOffView*>();
+        QVERIFY(tradeOff);
+        emit line->hovered(line->at(0), true);
+        const QString tip = tradeOff->lastTip();
+        QVERIFY2(tip.startsWith(QString("Candidate %1 (").arg(front.front()->index)), qPrintable(tip));
+        QVERIFY2(tip.contains(QString::fromStdString(front.front()->pi.str())), qPrintable(tip));
+        QVERIFY2(tip.contains("cost ") && tip.contains("load "), qPrintable(tip));
         // A click next to the front's last point selects that setting (the table follows), which
         // Export then writes.
         const QPointF last = line->at(line->count() - 1);
