@@ -43,7 +43,11 @@ int runCheck(const std::string& file, bool listing, bool nativeSource, OcpBacken
     const Problem& p = *r.problem;
     std::cout << file << ": " << (p.name.empty() ? "(unnamed)" : p.name) << " is valid\n";
     std::cout << "  nx=" << p.nx() << " nu=" << p.nu() << " np=" << p.np() << " nq=" << p.nq() << " nc=" << p.nc()
-              << "  tau=" << p.tau << " s\n";
+              << "  tau=" << p.tau << p.unitSuffix()
+              << (p.timeUnit == TimeUnit::Seconds ? ""
+                                                  : " (budgets in seconds: dev_acc tau_u x " +
+                                                        std::to_string(static_cast<int>(p.secondsPerTimeUnit())) + ")")
+              << "\n";
     std::cout << "  x: " << join(p.x) << "\n  u: " << join(p.u) << "\n";
     if (!p.p.empty())
         std::cout << "  p: " << join(p.p) << "\n";
@@ -51,7 +55,7 @@ int runCheck(const std::string& file, bool listing, bool nativeSource, OcpBacken
         std::cout << "  q: " << join(p.q) << "\n";
     // What the long-run certificate will ask of every closed loop (the dwell defaults to the
     // study's window T, which the document does not know).
-    std::cout << "  settle: " << describeSettle(p, 0.0) << ", by T_max = " << p.settleTMax() << " s"
+    std::cout << "  settle: " << describeSettle(p, 0.0) << ", by T_max = " << p.settleTMax() << p.unitSuffix()
               << (p.settle.tMax ? "" : " (500 tau)") << "\n";
     std::cout << "  instructions per function:\n";
     const std::pair<const char*, const Tape*> functions[] = {

@@ -254,6 +254,9 @@ FR = {
         "<b>MPC Tuner Workbench</b> %1<p>Choisit les paramètres d'implémentation d'un contrôleur MPC non linéaire (période de mise à jour, précision de prédiction, horizon, paramétrisation de la commande, pénalités, limite d'itérations) pour qu'il tienne le temps réel sur une cible, respecte ses contraintes et se contracte, certifié sur des scénarios aléatoires.<p>Méthode : M. Alamir, <i>A real-time NMPC tuning package</i> (l'algorithme sigma/alpha, sect. III).",
 
     "finished": "terminée", "running or stopped": "en cours ou arrêtée",
+    "t [%1]": "t [%1]", "ms of computation": "ms de calcul",
+    "Contraction window T (the document's time unit)": "Fenêtre de contraction T (unité de temps du document)",
+
     "Candidate index (sigma drawn in this order; the front's further settings after them)":
         "Indice du candidat (sigma tirés dans cet ordre ; les réglages supplémentaires du front ensuite)",
     "admissible: passed every scenario so far; excluded: failed one":

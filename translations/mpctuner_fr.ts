@@ -97,147 +97,147 @@
 <context>
     <name>mpct::gui::CandidateModel</name>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="86" />
+        <location filename="../widgets/CandidateModel.cpp" line="90" />
         <source>Candidate index (sigma drawn in this order; the front's further settings after them)</source>
         <translation>Indice du candidat (sigma tirés dans cet ordre ; les réglages supplémentaires du front ensuite)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="87" />
+        <location filename="../widgets/CandidateModel.cpp" line="91" />
         <source>admissible: passed every scenario so far; excluded: failed one</source>
         <translation>admissible : a réussi tous les scénarios jusqu'ici ; exclu : en a échoué un</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="88" />
+        <location filename="../widgets/CandidateModel.cpp" line="92" />
         <source>How many candidates of the study are this same setting</source>
         <translation>Combien de candidats de l'étude sont ce même réglage</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="89" />
+        <location filename="../widgets/CandidateModel.cpp" line="93" />
         <source>The NMPC solver the candidate runs</source>
         <translation>Le solveur NMPC qu'utilise le candidat</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="90" />
+        <location filename="../widgets/CandidateModel.cpp" line="94" />
         <source>Plant sampling periods per controller update</source>
         <translation>Périodes d'échantillonnage du procédé par mise à jour du contrôleur</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="91" />
+        <location filename="../widgets/CandidateModel.cpp" line="95" />
         <source>Updating period kappa tau, in seconds</source>
         <translation>Période de mise à jour kappa tau, en secondes</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="92" />
+        <location filename="../widgets/CandidateModel.cpp" line="96" />
         <source>RK4 sub-steps per prediction step (from mu_d)</source>
         <translation>Sous-pas RK4 par pas de prédiction (selon mu_d)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="93" />
+        <location filename="../widgets/CandidateModel.cpp" line="97" />
         <source>Prediction steps of tau_u</source>
         <translation>Pas de prédiction de tau_u</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="94" />
+        <location filename="../widgets/CandidateModel.cpp" line="98" />
         <source>Prediction horizon N_pred tau_u, in seconds</source>
         <translation>Horizon de prédiction N_pred tau_u, en secondes</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="95" />
+        <location filename="../widgets/CandidateModel.cpp" line="99" />
         <source>Control blocks (degrees of freedom per control)</source>
         <translation>Blocs de commande (degrés de liberté par commande)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="96" />
+        <location filename="../widgets/CandidateModel.cpp" line="100" />
         <source>Terminal penalty weight</source>
         <translation>Poids de la pénalité terminale</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="97" />
+        <location filename="../widgets/CandidateModel.cpp" line="101" />
         <source>Soft-constraint penalty weight</source>
         <translation>Poids de la pénalité des contraintes souples</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="98" />
+        <location filename="../widgets/CandidateModel.cpp" line="102" />
         <source>Solver iteration limit per update</source>
         <translation>Limite d'itérations du solveur par mise à jour</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="99" />
+        <location filename="../widgets/CandidateModel.cpp" line="103" />
         <source>alpha_hat: where on the sigma curve the candidate sits (0 cheapest, 1 most precise)</source>
         <translation>alpha_hat : position du candidat sur la courbe sigma (0 le moins coûteux, 1 le plus précis)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="100" />
+        <location filename="../widgets/CandidateModel.cpp" line="104" />
         <source>Mean closed-loop cost over the scenarios passed (the problem's stage cost)</source>
         <translation>Coût moyen en boucle fermée sur les scénarios réussis (le coût d'étape du problème)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="101" />
+        <location filename="../widgets/CandidateModel.cpp" line="105" />
         <source>Worst real-time indicator: solve time / budget - 1 (&lt;= 0 holds)</source>
         <translation>Pire indicateur temps réel : temps de résolution / budget - 1 (tenu si &lt;= 0)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="102" />
+        <location filename="../widgets/CandidateModel.cpp" line="106" />
         <source>Worst contraction indicator (&lt;= 0 holds)</source>
         <translation>Pire indicateur de contraction (tenu si &lt;= 0)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="103" />
+        <location filename="../widgets/CandidateModel.cpp" line="107" />
         <source>Worst constraint violation max_i max(0, c_i) (&lt;= c_max holds)</source>
         <translation>Pire violation des contraintes max_i max(0, c_i) (tenue si &lt;= c_max)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="104" />
+        <location filename="../widgets/CandidateModel.cpp" line="108" />
         <source>Why and where it was excluded</source>
         <translation>Pourquoi et où il a été exclu</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="112" />
+        <location filename="../widgets/CandidateModel.cpp" line="116" />
         <source>same</source>
         <translation>identiques</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="114" />
+        <location filename="../widgets/CandidateModel.cpp" line="118" />
         <source>status</source>
         <translation>état</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="116" />
+        <location filename="../widgets/CandidateModel.cpp" line="120" />
         <source>cost</source>
         <translation>coût</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="118" />
+        <location filename="../widgets/CandidateModel.cpp" line="122" />
         <source>exclusion reason</source>
         <translation>motif d'exclusion</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="143" />
+        <location filename="../widgets/CandidateModel.cpp" line="149" />
         <source>admissible</source>
         <translation>admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="143" />
+        <location filename="../widgets/CandidateModel.cpp" line="149" />
         <source>excluded</source>
         <translation>exclu</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="143" />
+        <location filename="../widgets/CandidateModel.cpp" line="149" />
         <source>pending</source>
         <translation>en attente</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="147" />
+        <location filename="../widgets/CandidateModel.cpp" line="153" />
         <source>x%1</source>
         <translation>x%1</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="149" />
+        <location filename="../widgets/CandidateModel.cpp" line="155" />
         <source>%1 candidates of this study are this same setting (their sigma reach the same effective pi)</source>
         <translation>%1 candidats de cette étude sont ce même réglage (leurs sigma donnent le même pi effectif)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="212" />
+        <location filename="../widgets/CandidateModel.cpp" line="218" />
         <source>%1 in batch %2, scenario %3 (alpha %4)</source>
         <translation>%1 au lot %2, scénario %3 (alpha %4)</translation>
     </message>
@@ -1822,9 +1822,13 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Boucles fermées simulées</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="186" />
         <source>Contraction window T [s]</source>
         <translation>Fenêtre de contraction T [s]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="186" />
+        <source>Contraction window T (the document's time unit)</source>
+        <translation>Fenêtre de contraction T (unité de temps du document)</translation>
     </message>
     <message>
         <location filename="../widgets/StudyPanel.cpp" line="187" />
@@ -2108,7 +2112,7 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
     </message>
     <message>
         <location filename="../widgets/TrajectoriesView.cpp" line="142" />
-        <location filename="../widgets/TrajectoriesView.cpp" line="209" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="210" />
         <source>batch %1, scenario %2</source>
         <translation>lot %1, scénario %2</translation>
     </message>
@@ -2138,101 +2142,105 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
         <translation>%1 sur %2</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="195" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="196" />
         <source>The closed loops of candidate %1 cannot be shown: %2</source>
         <translation>Les boucles fermées du candidat %1 ne peuvent pas être affichées : %2</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="252" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="253" />
         <source>live: batch %1, scenario %2</source>
         <translation>en direct : lot %1, scénario %2</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="295" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="296" />
         <source> (to %1 s)</source>
         <translation> (jusqu'à %1 s)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="323" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="324" />
         <source>violation</source>
         <translation>violation</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="337" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="338" />
         <source>settled</source>
         <translation>stabilisé</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="348" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="349" />
         <source>t_solver [ms]</source>
         <translation>t_solveur [ms]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="351" />
-        <location filename="../widgets/TrajectoriesView.cpp" line="399" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="352" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="402" />
         <source>J_ol</source>
         <translation>J_ol</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="359" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="360" />
         <source>modelled</source>
         <translation>modélisé</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="361" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="362" />
         <source>measured</source>
         <translation>mesuré</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="386" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="387" />
         <source>min</source>
         <translation>min</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="387" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="388" />
         <source>max</source>
         <translation>max</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="391" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="392" />
         <source>c_max</source>
         <translation>c_max</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="392" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="393" />
         <source>budget</source>
         <translation>budget</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="397" />
+        <source>t [%1]</source>
+        <translation>t [%1]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="401" />
+        <source>ms of computation</source>
+        <translation>ms de calcul</translation>
     </message>
     <message>
         <source>budget dev_acc*tau_u</source>
         <translation>budget dev_acc*tau_u</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="395" />
-        <location filename="../widgets/TrajectoriesView.cpp" line="396" />
-        <location filename="../widgets/TrajectoriesView.cpp" line="397" />
-        <location filename="../widgets/TrajectoriesView.cpp" line="398" />
-        <location filename="../widgets/TrajectoriesView.cpp" line="399" />
         <source>t [s]</source>
         <translation>t [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="395" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="398" />
         <source>x</source>
         <translation>x</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="396" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="399" />
         <source>u</source>
         <translation>u</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="397" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="400" />
         <source>max_i max(0, c_i)</source>
         <translation>max_i max(0, c_i)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="398" />
         <source>ms</source>
         <translation>ms</translation>
     </message>

@@ -12,8 +12,12 @@ namespace mpct::gui {
 
 CandidateModel::CandidateModel(QObject* parent) : QAbstractTableModel(parent) {}
 
-void CandidateModel::setCandidates(const std::vector<Candidate>& c, double tau)
+void CandidateModel::setCandidates(const std::vector<Candidate>& c, double tau, const QString& unit)
 {
+    if (unit != m_unit) {
+        m_unit = unit;
+        emit headerDataChanged(Qt::Horizontal, TauU, TPred);
+    }
     // While a study runs, the same candidates come again with new results: rows that changed are
     // updated in place (the views keep their selection and scroll position); anything else is a
     // new list.
@@ -116,6 +120,8 @@ QVariant CandidateModel::headerData(int s, Qt::Orientation o, int role) const
         return tr("cost");
     if (s == Reason)
         return tr("exclusion reason");
+    if (s == TauU || s == TPred) // in the document's time unit
+        return QString::fromLatin1(names[s]).replace("[s]", QString("[%1]").arg(m_unit));
     return QString::fromLatin1(names[s]);
 }
 

@@ -37,7 +37,8 @@ public:
     };
 
     explicit CandidateModel(QObject* parent = nullptr);
-    void setCandidates(const std::vector<Candidate>& c, double tau);
+    /// `tau` and the times shown are in `unit`, the document's time unit.
+    void setCandidates(const std::vector<Candidate>& c, double tau, const QString& unit = QStringLiteral("s"));
     const std::vector<Candidate>& candidates() const { return m_c; }
     /// Row of candidate `index`, -1 if none.
     int rowOf(int index) const;
@@ -62,6 +63,7 @@ private:
     std::vector<int> m_same;
     std::vector<bool> m_first;
     double m_tau = 0.0;
+    QString m_unit = QStringLiteral("s");
 };
 
 } // namespace mpct::gui

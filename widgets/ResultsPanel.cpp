@@ -93,7 +93,7 @@ void ResultsPanel::beginStudy(const Problem& problem, const StudyOptions& option
     running.study.options = options;
     m_trajectories->setStudy(running, nullptr);
     m_exclusions->setStudy(options, {});
-    m_model->setCandidates({}, problem.tau);
+    m_model->setCandidates({}, problem.tau, QString::fromLatin1(timeUnitSymbol(problem.timeUnit)));
     m_parallel->clearBrushes();
     m_parallel->setCandidates({}, options.bounds);
     m_progress->setRange(0, options.nBatches);
@@ -124,7 +124,7 @@ void ResultsPanel::showStudy(const StudyRecord& record, const ProjectStore* stor
     m_options = options;
     m_exclusions->setStudy(options, excluded);
     m_trajectories->setStudy(record, store);
-    m_model->setCandidates(candidates, problem.tau);
+    m_model->setCandidates(candidates, problem.tau, QString::fromLatin1(timeUnitSymbol(problem.timeUnit)));
     m_parallel->setCandidates(candidates, options.bounds);
     m_progress->setRange(0, options.nBatches);
     m_progress->setValue(static_cast<int>(excluded.size()));
@@ -229,7 +229,7 @@ void ResultsPanel::onBatchFinished(int batch, int excluded)
 
 void ResultsPanel::onCandidates(const std::vector<Candidate>& c)
 {
-    m_model->setCandidates(c, m_problem.tau);
+    m_model->setCandidates(c, m_problem.tau, QString::fromLatin1(timeUnitSymbol(m_problem.timeUnit)));
     m_parallel->setCandidates(c, m_options.bounds);
     m_tradeOff->draw(c);
     m_exclusions->drawReasons(c);

@@ -183,7 +183,7 @@ QGroupBox* StudyPanel::createSettings(QLayout* deviceRow)
     form->addRow(tr("Allowed violation c_max"), m_cMax);
     form->addRow(tr("Target speed-up dev_acc"), m_devAcc);
     form->addRow(tr("Closed loops run"), m_horizon);
-    form->addRow(tr("Contraction window T [s]"), m_T);
+    form->addRow(tr("Contraction window T (the document's time unit)"), m_T);
     form->addRow(tr("Alpha precision eps"), m_eps);
     form->addRow(tr("Phase 1 looks for"), m_alphaSearch);
     form->addRow(tr("Phase 2 order"), m_workOrder);

@@ -164,6 +164,7 @@ void TrajectoriesView::setStudy(const StudyRecord& record, const ProjectStore* s
     m_pendingLive.reset();
     const SimOptions& sim = record.study.options.eval.sim;
     m_longT->setValue(sim.horizon == Horizon::LongRun ? 2 * record.problem.settleTMax() : 10 * sim.T);
+    m_longT->setSuffix(QString::fromStdString(record.problem.unitSuffix()));
 }
 
 void TrajectoriesView::showLonger(std::vector<StoredTrajectory> loops)
@@ -392,11 +393,13 @@ void TrajectoriesView::draw()
         solver << line(tr("budget"), 0, t1, 1e3 * first.result.budget, Qt::red);
     }
     describe(shown);
-    fill(m_charts[0], states, tr("t [s]"), tr("x"));
-    fill(m_charts[1], controls, tr("t [s]"), tr("u"));
-    fill(m_charts[2], viol, tr("t [s]"), tr("max_i max(0, c_i)"));
-    fill(m_charts[3], solver, tr("t [s]"), tr("ms"));
-    fill(m_charts[4], jol, tr("t [s]"), tr("J_ol"));
+    // The document's time unit on every time axis; solve times are milliseconds of computation.
+    const QString t = tr("t [%1]").arg(QString::fromLatin1(timeUnitSymbol(m_record.problem.timeUnit)));
+    fill(m_charts[0], states, t, tr("x"));
+    fill(m_charts[1], controls, t, tr("u"));
+    fill(m_charts[2], viol, t, tr("max_i max(0, c_i)"));
+    fill(m_charts[3], solver, t, tr("ms of computation"));
+    fill(m_charts[4], jol, t, tr("J_ol"));
 }
 
 } // namespace mpct::gui

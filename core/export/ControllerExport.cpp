@@ -93,6 +93,7 @@ private:
 
 std::string ControllerText::header() const
 {
+    const char* u = timeUnitSymbol(prob.timeUnit);
     std::ostringstream h;
     h << "/* mpct_controller.h: the NMPC controller MPC Tuner Workbench certified for '" << cCommentText(prob.name)
       << "'\n"
@@ -102,22 +103,23 @@ std::string ControllerText::header() const
       << "/* the problem */\n"
       << "#define MPCT_NX " << nx << " /* states */\n#define MPCT_NU " << nu << " /* controls */\n"
       << "#define MPCT_NP " << np << " /* model parameters */\n#define MPCT_NQ " << nq << " /* task parameters */\n"
-      << "#define MPCT_TAU " << cLiteral(prob.tau) << " /* plant sampling period [s]: " << shortNumber(prob.tau)
-      << " */\n\n/* the certified setting */\n"
+      << "#define MPCT_TAU " << cLiteral(prob.tau) << " /* plant sampling period [" << u
+      << "]: " << shortNumber(prob.tau) << " */\n\n/* the certified setting */\n"
       << "#define MPCT_KAPPA " << pi.kappa << " /* plant periods per update */\n"
-      << "#define MPCT_TAU_U " << cLiteral(ocp.tauU())
-      << " /* updating period kappa tau [s]: " << shortNumber(ocp.tauU()) << " */\n"
+      << "#define MPCT_TAU_U " << cLiteral(ocp.tauU()) << " /* updating period kappa tau [" << u
+      << "]: " << shortNumber(ocp.tauU()) << " */\n"
       << "#define MPCT_N_PRED " << N << " /* prediction steps of tau_u */\n"
       << "#define MPCT_N_CTR " << pi.n_ctr << " /* control blocks: block k acts on update k, the last one after */\n"
       << "#define MPCT_N_STEPS " << ocp.nSteps() << " /* RK4 sub-steps per prediction step (mu_d "
       << shortNumber(pi.mu_d) << ") */\n"
       << "#define MPCT_MAX_ITER " << pi.max_iter << " /* solver iteration limit */\n"
       << "#define MPCT_NZ " << nz << " /* decision variables n_ctr nu */\n"
-      << "#define MPCT_T " << cLiteral(certified) << " /* certified duration [s]: " << shortNumber(certified)
+      << "#define MPCT_T " << cLiteral(certified) << " /* certified duration [" << u << "]: " << shortNumber(certified)
       << (sim.horizon == Horizon::LongRun ? ", T_max: every loop of the study had settled by then" : ", the window T")
       << " */\n"
       << "#define MPCT_STATE_NAMES " << nameList(prob.x) << " /* for replay's columns */\n"
       << "#define MPCT_CONTROL_NAMES " << nameList(prob.u) << "\n"
+      << "#define MPCT_TIME_UNIT \"" << u << "\" /* of every time of the model: tau, t, T */\n"
       << "#define MPCT_NOMINAL_MODEL " << (sim.nominalModel ? 1 : 0)
       << " /* 1: the certified controller assumed the nominal p */\n\n"
       << "/* scratch sizes (the sweeps' and the solver's) */\n"
@@ -177,10 +179,10 @@ std::string ControllerText::readme() const
           << toString(x.options.recertified.front().solver) << " (mpctuner recertify).\n\n";
     r << "## The setting\n\n"
       << "| component | value |\n|---|---|\n"
-      << "| updating period tau_u = kappa tau | " << shortNumber(ocp.tauU()) << " s (kappa " << pi.kappa << ", tau "
-      << shortNumber(prob.tau) << " s) |\n"
-      << "| transcription | " << d.integration << " (T_pred " << shortNumber(pi.tPred(prob.tau)) << " s, mu_d "
-      << shortNumber(pi.mu_d) << ") |\n"
+      << "| updating period tau_u = kappa tau | " << shortNumber(ocp.tauU()) << prob.unitSuffix() << " (kappa "
+      << pi.kappa << ", tau " << shortNumber(prob.tau) << prob.unitSuffix() << ") |\n"
+      << "| transcription | " << d.integration << " (T_pred " << shortNumber(pi.tPred(prob.tau)) << prob.unitSuffix()
+      << ", mu_d " << shortNumber(pi.mu_d) << ") |\n"
       << "| control parameterisation | " << d.parameterisation << " |\n"
       << "| cost | " << d.penalty << " |\n"
       << "| penalties | rho_f = " << shortNumber(pi.rho_f) << " (terminal), rho_cstr = " << shortNumber(pi.rho_cstr)
@@ -201,7 +203,8 @@ std::string ControllerText::readme() const
       << " and worst indicators C_RT = " << shortNumber(c.worstCRT) << ", C_gamma = " << shortNumber(c.worstCGamma)
       << ", C_cstr = " << shortNumber(c.worstCCstr) << ". The conditions: " << describeConditions(prob, sim)
       << ". In detail:\n\n"
-      << "- real time: every solve within dev_acc tau_u = " << shortNumber(sim.devAcc * ocp.tauU()) << " s on ";
+      << "- real time: every solve within dev_acc tau_u = "
+      << shortNumber(sim.devAcc * ocp.tauU() * prob.secondsPerTimeUnit()) << " s of computation on ";
     if (!d.device.empty())
         r << "the device of the profile " << markdownCode(d.device) << " (the modelled worst solve times its margin)";
     else
@@ -212,15 +215,16 @@ std::string ControllerText::readme() const
     r << ";\n- constraints: the largest violation max(0, c_i) at the plant samples <= c_max = "
       << shortNumber(sim.cMax);
     if (sim.horizon == Horizon::LongRun)
-        r << ";\n- settling: the closed loop settled by T_max = " << shortNumber(prob.settleTMax()) << " s ("
-          << describeSettle(prob, sim.T) << "), and stopped there: what it does later was not simulated;\n"
+        r << ";\n- settling: the closed loop settled by T_max = " << shortNumber(prob.settleTMax()) << prob.unitSuffix()
+          << " (" << describeSettle(prob, sim.T) << "), and stopped there: what it does later was not simulated;\n"
           << "- contraction: until it had settled, J_ol(k) - J_s <= gamma (J_ol(k - m) - J_s) over every window of m "
              "updates (T = "
-          << shortNumber(sim.T) << " s), J_s the lowest J_ol of the loop, gamma = " << shortNumber(sim.gamma)
+          << shortNumber(sim.T) << prob.unitSuffix()
+          << "), J_s the lowest J_ol of the loop, gamma = " << shortNumber(sim.gamma)
           << " (docs/method.md of MPC Tuner Workbench, section 5).\n\n";
     else
-        r << ";\n- contraction: J_ol(m) <= gamma J_ol(1) over T = " << shortNumber(sim.T)
-          << " s, gamma = " << shortNumber(sim.gamma)
+        r << ";\n- contraction: J_ol(m) <= gamma J_ol(1) over T = " << shortNumber(sim.T) << prob.unitSuffix()
+          << ", gamma = " << shortNumber(sim.gamma)
           << " (the paper's one window: what the loop does later was not "
              "simulated).\n\n";
     r << "It holds under the conditions of the study: the plant is the model with its parameters drawn from the "
@@ -244,7 +248,7 @@ std::string ControllerText::readme() const
       << "In your code (`mpct_controller.h` documents each call):\n\n"
       << "    static mpct_controller c;          /* " << bytes << " bytes (8-byte doubles and pointers) */\n"
       << "    mpct_controller_init(&c, NULL, NULL);   /* nominal p and q */\n"
-      << "    /* every tau_u = " << shortNumber(ocp.tauU()) << " s: */\n"
+      << "    /* every tau_u = " << shortNumber(ocp.tauU()) << prob.unitSuffix() << ": */\n"
       << "    mpct_status s = mpct_controller_step(&c, x_measured, NULL, NULL, u, &stats);\n\n"
       << "The step performs no allocation and no I/O, and touches nothing outside `c`: controllers run side by "
          "side. `mpct_controller_set_budget` installs an optional time-budget hook that may stop a solve after any "

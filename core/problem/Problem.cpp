@@ -31,6 +31,26 @@ double Distribution::spread() const
 
 double Problem::settleTMax() const { return settle.tMax.value_or(kSettleStepsDefault * tau); }
 
+const char* timeUnitSymbol(TimeUnit unit)
+{
+    switch (unit) {
+    case TimeUnit::Minutes: return "min";
+    case TimeUnit::Hours: return "h";
+    case TimeUnit::Seconds: break;
+    }
+    return "s";
+}
+
+double Problem::secondsPerTimeUnit() const
+{
+    switch (timeUnit) {
+    case TimeUnit::Minutes: return 60.0;
+    case TimeUnit::Hours: return 3600.0;
+    case TimeUnit::Seconds: break;
+    }
+    return 1.0;
+}
+
 std::vector<double> Problem::nominalP() const
 {
     std::vector<double> v;

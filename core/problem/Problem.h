@@ -70,10 +70,18 @@ constexpr double kSettleStepsDefault = 500;
 /// T_max / tau at most: a closed loop keeps its trajectories in memory (and a study stores some).
 constexpr double kSettleStepsMax = 1e5;
 
+/// The unit of every time of a document (tau, the rates of its ODE, [settle]'s dwell and T_max)
+/// and of a study of it (T); the real-time budget alone is in seconds of computation, converted
+/// once (Problem::secondsPerTimeUnit, method.md §2).
+enum class TimeUnit { Seconds, Minutes, Hours };
+/// The unit's symbol, as a document writes it: "s", "min", "h".
+const char* timeUnitSymbol(TimeUnit unit);
+
 struct Problem {
     std::string name;
     std::string description;
-    double tau = 0.0; ///< basic sampling period [s]
+    TimeUnit timeUnit = TimeUnit::Seconds;
+    double tau = 0.0; ///< basic sampling period, in timeUnit
 
     std::vector<std::string> x, u, p, q; ///< component names, in order
 
@@ -95,6 +103,11 @@ struct Problem {
 
     /// T_max: the document's, or kSettleStepsDefault tau.
     double settleTMax() const;
+    /// Seconds per unit of the document's time: what turns dev_acc tau_u into a budget of
+    /// seconds of computation.
+    double secondsPerTimeUnit() const;
+    /// " s", " min", " h": what follows every time shown.
+    std::string unitSuffix() const { return std::string(" ") + timeUnitSymbol(timeUnit); }
 
     int nx() const { return static_cast<int>(x.size()); }
     int nu() const { return static_cast<int>(u.size()); }

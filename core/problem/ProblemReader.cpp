@@ -434,8 +434,8 @@ private:
     void readDocument(const toml::value& root, Problem& p)
     {
         checkKeys(root, "",
-                  {"name", "description", "tau", "variables", "controls", "let", "ode", "constraints", "cost",
-                   "scenario", "setpoints", "settle"});
+                  {"name", "description", "time_unit", "tau", "variables", "controls", "let", "ode", "constraints",
+                   "cost", "scenario", "setpoints", "settle"});
         if (auto v = find(root, "name")) {
             if (v->is_string())
                 p.name = v->as_string().str;
@@ -448,15 +448,29 @@ private:
             else
                 error(posOf(*v), "description: expected a string");
         }
+        if (auto v = find(root, "time_unit")) {
+            const std::string unit = v->is_string() ? v->as_string().str : std::string();
+            if (unit == "s")
+                p.timeUnit = TimeUnit::Seconds;
+            else if (unit == "min")
+                p.timeUnit = TimeUnit::Minutes;
+            else if (unit == "h")
+                p.timeUnit = TimeUnit::Hours;
+            else
+                error(posOf(*v), "time_unit: expected \"s\", \"min\" or \"h\" (the unit of tau, of the rates of the "
+                                 "ode and of every time of the document)");
+        }
+        const std::string unit = p.unitSuffix();
         if (auto v = find(root, "tau")) {
             if (auto d = number(*v, "tau")) {
                 if (!(*d >= kMinTau && *d <= kMaxTau))
                     error(posOf(*v), "tau: the sampling period must be in [" + fmt(kMinTau) + ", " + fmt(kMaxTau) +
-                                         "] s, got " + fmt(*d));
+                                         "]" + unit + ", got " + fmt(*d));
                 p.tau = *d;
             }
         } else {
-            error(SourcePos{1, 1}, "tau: missing (the basic sampling period in seconds)");
+            error(SourcePos{1, 1}, "tau: missing (the basic sampling period, in the document's time_unit: seconds "
+                                   "unless it says otherwise)");
         }
 
         const toml::value* vars = table(root, "variables", true);
@@ -497,8 +511,10 @@ private:
             return d;
         };
         const double tMaxHi = kSettleStepsMax * p.tau;
-        s.tMax = positive("T_max", tMaxHi, "(0, " + fmt(tMaxHi) + "] s (at most " + fmt(kSettleStepsMax) + " tau)");
-        s.dwell = positive("dwell", s.tMax.value_or(tMaxHi), "(0, T_max] s");
+        const std::string unit = p.unitSuffix();
+        s.tMax = positive("T_max", tMaxHi,
+                          "(0, " + fmt(tMaxHi) + "]" + unit + " (at most " + fmt(kSettleStepsMax) + " tau)");
+        s.dwell = positive("dwell", s.tMax.value_or(tMaxHi), "(0, T_max]" + unit);
         if (const auto r = positive("rest", 1.0, "(0, 1]"))
             s.rest = *r;
         if (const toml::value* tol = find(*t, "tolerance")) {

@@ -57,6 +57,8 @@ std::string writeProblem(const Problem& p)
     os << "name = " << quote(p.name) << "\n";
     if (!p.description.empty())
         os << "description = " << quote(p.description) << "\n";
+    if (p.timeUnit != TimeUnit::Seconds)
+        os << "time_unit = \"" << timeUnitSymbol(p.timeUnit) << "\"\n";
     os << "tau = " << num(p.tau) << "\n";
     os << "\n[variables]\n";
     os << "x = " << names(p.x) << "\n";

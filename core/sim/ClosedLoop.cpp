@@ -18,10 +18,10 @@ bool finite(const std::vector<double>& v)
 {
     return std::all_of(v.begin(), v.end(), [](double d) { return std::isfinite(d); });
 }
-std::string at(double t)
+std::string at(double t, const Problem& problem)
 {
     std::ostringstream os;
-    os << " at t = " << t << " s";
+    os << " at t = " << t << problem.unitSuffix();
     return os.str();
 }
 /// The paper's m = round(T / tau_u), at least one update.
@@ -41,8 +41,8 @@ std::string num(double v)
 std::string describeSettle(const Problem& problem, double window)
 {
     const SettleSpec& s = problem.settle;
-    const std::string dwell =
-        s.dwell || window > 0 ? num(s.dwell.value_or(window)) + " s" : std::string("the study's window T");
+    const std::string dwell = s.dwell || window > 0 ? num(s.dwell.value_or(window)) + problem.unitSuffix()
+                                                    : std::string("the study's window T");
     if (s.tolerances.empty())
         return "at rest (every state moving by at most " + num(s.rest) + " of its range) for " + dwell;
     std::string names, tols;
@@ -60,11 +60,11 @@ std::string describeConditions(const Problem& problem, const SimOptions& o)
     const std::string rest = "every solve within dev_acc tau_u (dev_acc = " + num(o.devAcc) +
                              "), every constraint violation at most c_max = " + num(o.cMax);
     if (o.horizon == Horizon::Window)
-        return "over the paper's window T = " + num(o.T) + " s: J_ol(m) <= gamma J_ol(1) with gamma = " + num(o.gamma) +
-               ", " + rest;
-    return "each closed loop settled by T_max = " + num(problem.settleTMax()) + " s (" + describeSettle(problem, o.T) +
-           "), its open-loop cost contracting by gamma = " + num(o.gamma) + " over every " + num(o.T) +
-           " s window until then, " + rest;
+        return "over the paper's window T = " + num(o.T) + problem.unitSuffix() +
+               ": J_ol(m) <= gamma J_ol(1) with gamma = " + num(o.gamma) + ", " + rest;
+    return "each closed loop settled by T_max = " + num(problem.settleTMax()) + problem.unitSuffix() + " (" +
+           describeSettle(problem, o.T) + "), its open-loop cost contracting by gamma = " + num(o.gamma) +
+           " over every " + num(o.T) + problem.unitSuffix() + " window until then, " + rest;
 }
 
 void checkHorizon(const Problem& problem, const SimOptions& opt)
@@ -73,10 +73,10 @@ void checkHorizon(const Problem& problem, const SimOptions& opt)
         return;
     const double dwell = problem.settle.dwell.value_or(opt.T);
     if (!(dwell <= problem.settleTMax()))
-        throw std::invalid_argument("the loop could never settle: its dwell (" + num(dwell) + " s" +
+        throw std::invalid_argument("the loop could never settle: its dwell (" + num(dwell) + problem.unitSuffix() +
                                     (problem.settle.dwell ? "" : ", the window T by default") +
-                                    ") is longer than T_max (" + num(problem.settleTMax()) +
-                                    " s); set [settle] dwell or T_max, or a shorter --T");
+                                    ") is longer than T_max (" + num(problem.settleTMax()) + problem.unitSuffix() +
+                                    "); set [settle] dwell or T_max, or a shorter --T");
 }
 
 namespace {
@@ -106,7 +106,7 @@ public:
         auto fail = [&](std::string why) {
             if (certify) {
                 r.failed = true;
-                r.failure = std::move(why) + at(m_t);
+                r.failure = std::move(why) + at(m_t, m_prob);
             }
             return Step::Failed;
         };
@@ -173,7 +173,7 @@ public:
         if (!finite(m_x)) {
             if (certify) {
                 r.failed = true;
-                r.failure = "non-finite state" + at(m_t);
+                r.failure = "non-finite state" + at(m_t, m_prob);
             }
             return;
         }
@@ -187,7 +187,7 @@ public:
         r.violation.push_back(viol);
         if (certify && !std::isfinite(viol)) {
             r.failed = true;
-            r.failure = "non-finite constraint value" + at(m_t);
+            r.failure = "non-finite constraint value" + at(m_t, m_prob);
         }
         if (certify)
             m_certifiedFrom = r.violation.size();
@@ -282,7 +282,8 @@ ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVec
     r.clock = clock.kind();
     r.horizon = opt.horizon;
     r.m = windowUpdates(opt.T, tauU);
-    r.budget = opt.devAcc * tauU;
+    // The one conversion of the document's time into seconds of computation (method.md §2).
+    r.budget = opt.devAcc * tauU * prob.secondsPerTimeUnit();
 
     SolverOptions so = solverOptions;
     so.maxIter = pi.max_iter;

@@ -22,6 +22,7 @@ SettleRule settleRule(const Problem& problem, const std::vector<double>& p, cons
 {
     SettleRule r;
     r.tau = problem.tau;
+    r.unit = problem.unitSuffix();
     r.kappa = std::max(1, kappa);
     r.window = std::max(1, windowUpdates);
     r.gamma = gamma;
@@ -155,8 +156,8 @@ SettleVerdict SettleMonitor::finish(bool settled, const std::vector<std::string>
                 diverged = true;
             v.failedWindowEnd = k;
             v.detail = std::string(s == 0 ? "" : "it turned away: ") + "J_ol - J_s went from " +
-                       num(m_jol[static_cast<size_t>(s)] - js) + " at t = " + num(s * tauU) + " s to " +
-                       num(m_jol[static_cast<size_t>(k)] - js) + " at t = " + num(k * tauU) + " s (ratio " +
+                       num(m_jol[static_cast<size_t>(s)] - js) + " at t = " + num(s * tauU) + m_rule.unit + " to " +
+                       num(m_jol[static_cast<size_t>(k)] - js) + " at t = " + num(k * tauU) + m_rule.unit + " (ratio " +
                        num(ratio) + " > gamma; J_s = " + num(js) + ", the lowest J_ol of the loop)";
         }
     }
@@ -168,12 +169,12 @@ SettleVerdict SettleMonitor::finish(bool settled, const std::vector<std::string>
         return v;
     const double t = static_cast<double>(m_samples - 1) * m_rule.tau;
     std::ostringstream os;
-    os << "not settled by T_max = " << num(m_rule.tMax) << " s: at t = " << num(t) << " s, ";
+    os << "not settled by T_max = " << num(m_rule.tMax) << m_rule.unit << ": at t = " << num(t) << m_rule.unit << ", ";
     if (m_rule.banded()) {
         os << describeBand(names, x);
     } else {
         os << "still moving (at rest: every state within " << num(m_rule.rest) << " of its range over "
-           << num(m_rule.dwellSteps * m_rule.tau) << " s); state (";
+           << num(m_rule.dwellSteps * m_rule.tau) << m_rule.unit << "); state (";
         for (int i = 0; i < m_nx; ++i)
             os << (i ? ", " : "") << names[static_cast<size_t>(i)] << " = " << num(x[i]);
         os << ")";

@@ -15,9 +15,10 @@ namespace mpct {
 
 /// The rule one closed loop is held to, resolved from the problem, the scenario and the setting.
 struct SettleRule {
-    double tau = 0.0; ///< s, plant step
-    int kappa = 1;    ///< plant steps per update
-    int window = 1;   ///< w: contraction compares J_ol(k) with J_ol(k - w)
+    double tau = 0.0;        ///< plant step, in the document's time unit
+    std::string unit = " s"; ///< that unit, as messages show it
+    int kappa = 1;           ///< plant steps per update
+    int window = 1;          ///< w: contraction compares J_ol(k) with J_ol(k - w)
     double gamma = 0.98;
     int dwellSteps = 1; ///< D: the criterion must hold at D + 1 consecutive plant samples
     double tMax = 0.0;  ///< s

@@ -528,15 +528,24 @@ TEST(ControllerExport, EveryShippedKindOfProblemBuildsWithoutWarnings)
         ASSERT_EQ(run("export " + project + " --best --format controller --out " + dir).code, 0);
         expectWarningFree(dir);
     }
-    // A problem without soft constraints: the constraint sweeps have nothing to use.
+    // A problem without soft constraints (the constraint sweeps have nothing to use), its times in
+    // minutes.
     const std::string doc = tmp("stiff.toml"), project = tmp("stiff.mpcproj"), dir = tmp("stiff-controller");
-    std::ofstream(doc) << "name = \"stiff\"\ntau = 0.005\n[variables]\nx = [\"x\"]\nu = [\"u\"]\n[controls]\n"
-                          "min = [-1]\nmax = [1]\n[ode]\nx = \"-100*x^3 + u\"\n[cost]\nstage = \"x^2 + 0.1*u^2\"\n"
-                          "terminal = \"x^2\"\n[scenario.x0]\nx = \"uniform(0.5, 1)\"\n";
+    std::ofstream(doc)
+        << "name = \"stiff\"\ntime_unit = \"min\"\ntau = 0.005\n[variables]\nx = [\"x\"]\nu = [\"u\"]\n[controls]\n"
+           "min = [-1]\nmax = [1]\n[ode]\nx = \"-100*x^3 + u\"\n[cost]\nstage = \"x^2 + 0.1*u^2\"\n"
+           "terminal = \"x^2\"\n[scenario.x0]\nx = \"uniform(0.5, 1)\"\n";
     std::filesystem::remove(project);
     std::filesystem::remove_all(dir);
     ASSERT_EQ(run("study " + doc + " --trials 4 --batches 2 --batch-size 3 --clock model --project " + project).code,
               0);
     ASSERT_EQ(run("export " + project + " --best --format controller --out " + dir).code, 0);
     expectWarningFree(dir);
+    std::ifstream header(dir + "/mpct_controller.h"), readme(dir + "/README.md");
+    std::stringstream h, r;
+    h << header.rdbuf();
+    r << readme.rdbuf();
+    EXPECT_NE(h.str().find("#define MPCT_TIME_UNIT \"min\""), std::string::npos);
+    EXPECT_NE(h.str().find("plant sampling period [min]"), std::string::npos);
+    EXPECT_NE(r.str().find(" s of computation"), std::string::npos); // the budget, in seconds
 }

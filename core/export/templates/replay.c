@@ -177,7 +177,7 @@ int main(int argc, char** argv)
         } else if (!strcmp(a, "--T")) {
             /* at most as many updates as a study's closed loop may have */
             if (!parse_values(a, v, &T, 1) || !(T > 0) || !(T / MPCT_TAU_U <= 1e7)) {
-                fprintf(stderr, "replay: --T must be a duration in (0, %g] s\n", 1e7 * MPCT_TAU_U);
+                fprintf(stderr, "replay: --T must be a duration in (0, %g] %s\n", 1e7 * MPCT_TAU_U, MPCT_TIME_UNIT);
                 return 1;
             }
         } else if (!strcmp(a, "--loop")) {

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <tuple>
 
 using namespace mpct;
 
@@ -228,6 +229,44 @@ TEST(ProblemReader, TheSettleSectionRoundTrips)
     EXPECT_TRUE(base.problem->settle.tolerances.empty());
     EXPECT_DOUBLE_EQ(base.problem->settleTMax(), 500 * 0.05);
     EXPECT_EQ(writeProblem(*base.problem).find("[settle]"), std::string::npos);
+}
+
+TEST(ProblemReader, TheTimeUnitIsReadCheckedAndWrittenBack)
+{
+    // Seconds unless the document says otherwise.
+    const ReadResult base = readProblem(join(kBase), "base.toml");
+    ASSERT_TRUE(base.problem);
+    EXPECT_EQ(base.problem->timeUnit, TimeUnit::Seconds);
+    EXPECT_EQ(writeProblem(*base.problem).find("time_unit"), std::string::npos);
+    for (const auto& [text, unit, seconds] :
+         {std::tuple{"\"h\"", TimeUnit::Hours, 3600.0}, std::tuple{"\"min\"", TimeUnit::Minutes, 60.0},
+          std::tuple{"\"s\"", TimeUnit::Seconds, 1.0}}) {
+        std::vector<std::string> lines = kBase;
+        lines[1] = std::string("time_unit = ") + text + "\ntau = 0.05";
+        const ReadResult a = readProblem(join(lines), "unit.toml");
+        ASSERT_TRUE(a.problem) << a.errors.at(0).str();
+        EXPECT_EQ(a.problem->timeUnit, unit);
+        EXPECT_EQ(a.problem->secondsPerTimeUnit(), seconds);
+        const ReadResult b = readProblem(writeProblem(*a.problem), "saved.toml");
+        ASSERT_TRUE(b.problem);
+        EXPECT_EQ(b.problem->timeUnit, unit);
+    }
+    // An unknown unit, or a number, at its place; the other limits say the unit.
+    for (const char* bad : {"\"days\"", "3600"}) {
+        std::vector<std::string> lines = kBase;
+        lines[1] = std::string("time_unit = ") + bad + "\ntau = 0.05";
+        const ReadResult r = readProblem(join(lines), "unit.toml");
+        ASSERT_FALSE(r.problem);
+        EXPECT_EQ(r.errors.at(0).pos.line, 2) << r.errors[0].str();
+        EXPECT_EQ(r.errors[0].pos.column, 13) << r.errors[0].str();
+        EXPECT_NE(r.errors[0].message.find("time_unit: expected \"s\", \"min\" or \"h\""), std::string::npos)
+            << r.errors[0].str();
+    }
+    std::vector<std::string> lines = kBase;
+    lines[1] = "time_unit = \"h\"\ntau = 1e9";
+    const ReadResult r = readProblem(join(lines), "unit.toml");
+    ASSERT_FALSE(r.problem);
+    EXPECT_NE(r.errors.at(0).message.find("] h, got"), std::string::npos) << r.errors[0].str();
 }
 
 TEST(ProblemReader, PvtolMatchesThePaper)

@@ -9,6 +9,8 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 
 using namespace mpct;
 
@@ -226,4 +228,76 @@ a = 0.1
     EXPECT_TRUE(r.failed);
     EXPECT_EQ(r.failure.rfind("non-finite constraint value at t = ", 0), 0u) << r.failure;
     EXPECT_EQ(r.failedCondition(), Condition::Failure);
+}
+
+namespace {
+std::string exampleText(const std::string& name)
+{
+    std::ifstream f(std::string(MPCT_SOURCE_DIR) + "/resources/examples/" + name);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+}
+std::string replaced(std::string text, const std::string& from, const std::string& to)
+{
+    const size_t at = text.find(from);
+    if (at == std::string::npos)
+        throw std::runtime_error("not in the example: " + from);
+    return text.replace(at, from.size(), to);
+}
+} // namespace
+
+TEST(ClosedLoop, ADocumentInHoursIsTheSameLoopAsItsRescalingToSeconds)
+{
+    // The CSTR as its source writes it, with rates per hour (time_unit = "h", tau = 0.05 h), and
+    // the same model rescaled by hand to seconds: tau 180 s, every rate and the stage cost's rate
+    // divided by 3600. The same closed loop, within rounding, and the same verdicts: the budget
+    // dev_acc tau_u is the same number of seconds of computation.
+    const std::string text = exampleText("cstr.toml");
+    const std::string hours = replaced(text, "tau = 0.05\n", "time_unit = \"h\"\ntau = 0.05\n");
+    std::string seconds = replaced(text, "tau = 0.05\n", "tau = 180\n");
+    seconds = replaced(seconds, "ca = \"1 - ca - rate\"", "ca = \"(1 - ca - rate)/3600\"");
+    seconds = replaced(seconds, "T = \"-T + dH*rate + 0.3*(Tc - T)\"", "T = \"(-T + dH*rate + 0.3*(Tc - T))/3600\"");
+    seconds = replaced(seconds, "stage = \"10*(ca - ca_ref)^2 + (T - T_ref)^2 + 0.01*Tc^2\"",
+                       "stage = \"(10*(ca - ca_ref)^2 + (T - T_ref)^2 + 0.01*Tc^2)/3600\"");
+    const auto h = test::compileText(hours), s = test::compileText(seconds);
+    ASSERT_EQ(h->model().problem().timeUnit, TimeUnit::Hours);
+    EXPECT_EQ(h->model().problem().secondsPerTimeUnit(), 3600.0);
+    EXPECT_EQ(s->model().problem().timeUnit, TimeUnit::Seconds);
+    const DesignVector pi = DesignVector::parse("kappa=2,mu_d=0.5,N_pred=10,n_ctr=4,rho_f=10,rho_cstr=1e4,max_iter=10");
+    const Scenario sc{{0.5, 0.4}, {0.072, 8.0}, {0.5, 3.0}};
+    for (const Horizon horizon : {Horizon::Window, Horizon::LongRun}) {
+        SimOptions oh, os;
+        oh.horizon = os.horizon = horizon;
+        oh.T = 0.5;                   // h
+        os.T = 1800.0;                // s
+        oh.devAcc = os.devAcc = 1e-7; // a budget that binds: tau_u = 0.1 h is 0.036 ms of computation
+        ModelClock ch, cs;
+        FastSolver fh, fs;
+        const ClosedLoopResult rh = simulate(h, pi, sc, oh, fh, ch);
+        const ClosedLoopResult rs = simulate(s, pi, sc, os, fs, cs);
+        EXPECT_EQ(rh.budget, rs.budget);
+        EXPECT_DOUBLE_EQ(rh.budget, 1e-7 * 0.1 * 3600);
+        ASSERT_EQ(rh.x.size(), rs.x.size());
+        ASSERT_EQ(rh.u.size(), rs.u.size());
+        for (size_t k = 0; k < rh.x.size(); ++k) {
+            EXPECT_NEAR(3600 * rh.t[k], rs.t[k], 1e-9 * std::max(1.0, rs.t[k]));
+            for (size_t i = 0; i < rh.x[k].size(); ++i)
+                EXPECT_NEAR(rh.x[k][i], rs.x[k][i], 1e-9 * std::max(1.0, std::fabs(rs.x[k][i]))) << k;
+            for (size_t j = 0; j < rh.u[k].size(); ++j)
+                EXPECT_NEAR(rh.u[k][j], rs.u[k][j], 1e-9 * std::max(1.0, std::fabs(rs.u[k][j]))) << k;
+        }
+        EXPECT_EQ(rh.tSolver, rs.tSolver); // the model clock charges the same work the same seconds
+        EXPECT_EQ(rh.realTime, rs.realTime);
+        EXPECT_FALSE(rh.realTime) << "the budget was meant to bind: the comparison covers a failed verdict";
+        EXPECT_EQ(rh.constraints, rs.constraints);
+        EXPECT_EQ(rh.contraction, rs.contraction);
+        EXPECT_EQ(rh.settles, rs.settles);
+        EXPECT_NEAR(rh.cRT, rs.cRT, 1e-12);
+        EXPECT_NEAR(rh.cGamma, rs.cGamma, 1e-9);
+        // What a failure or the settle rule says is in the document's unit.
+        if (rh.failed || !rh.failure.empty())
+            EXPECT_NE(rh.failure.find(" h"), std::string::npos) << rh.failure;
+    }
+    EXPECT_NE(describeConditions(h->model().problem(), SimOptions{}).find("T = 0.5 h"), std::string::npos);
 }
