@@ -928,8 +928,14 @@ private slots:
         w.show();
         QVERIFY(w.saveProjectAs(tmpPath("gui_live_tabs.mpcproj")));
         configureSmallStudy(w, SolverKind::Ipopt);
-        // Long enough to run through the switches on a fast machine (about 10 s with Ipopt here).
-        w.studyPanel()->findChild<QSpinBox*>("batches")->setValue(30);
+        // Long enough to run through the switches on a fast machine (about 10 s with Ipopt here;
+        // ThreadSanitizer makes Ipopt's callbacks 30 times slower, and 8 batches are a minute).
+#ifdef MPCT_UNDER_TSAN
+        const int batches = 8;
+#else
+        const int batches = 30;
+#endif
+        w.studyPanel()->findChild<QSpinBox*>("batches")->setValue(batches);
         w.studyPanel()->findChild<QSpinBox*>("batchSize")->setValue(3);
         auto* follow = w.results()->findChild<QCheckBox*>("followRun");
         QVERIFY(follow && follow->isChecked());
@@ -978,7 +984,7 @@ private slots:
         }
         QVERIFY(done.count() == 1 || done.wait(240000));
         const StudyRecord record = loadStudy(*w.store(), w.studyId());
-        QCOMPARE(static_cast<int>(record.excludedAfterBatch.size()), 30);
+        QCOMPARE(static_cast<int>(record.excludedAfterBatch.size()), batches);
         w.results()->tabs()->setCurrentIndex(3);
         QVERIFY(controlsWithinBounds());
     }
