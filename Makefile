@@ -7,7 +7,7 @@ SAN_BUILD ?= build-san
 # The ThreadSanitizer build: only what runs threads, and the tests that drive them.
 TSAN_BUILD ?= build-tsan
 TSAN_TARGETS = test_exec test_design test_workbench
-TSAN_TESTS = ^(ThreadExecutor|ClosedLoopTap)[.]|^test_workbench$$
+TSAN_TESTS = ^(ThreadExecutor|ClosedLoopTap)[.]|^test_workbench_threads$$
 JOBS ?= $(shell nproc)
 EXAMPLE ?= resources/examples/pvtol.toml
 # make fuzz: seconds per harness (CI runs FUZZ_SMOKE_SECONDS of each as part of make test).

@@ -158,15 +158,16 @@ TEST(Cli, SmallStudyIsReproducibleAndIndependentOfJobs)
 
 TEST(Cli, MpctNativeZeroIsReadAtTheEdgeAndGivesTheSameStudy)
 {
-    // The one environment switch of the command line: read by main() and passed down, to the
-    // worker processes too (in their set-up line), with the same answer.
-    const std::string ipopt =
+    // The one environment switch of the command line: read by main() and passed down (to worker
+    // processes in their set-up line: CodecTest), with the same answer. The fast solver on two
+    // threads: the interpreted sweeps are slow under the sanitizers, Ipopt more so.
+    const std::string study =
         "study " + example("pvtol.toml") +
-        " --trials 2 --batches 2 --batch-size 1 --dev-acc 0.3 --clock model --solver ipopt --seed 3 --jobs 2 --json ";
-    ASSERT_EQ(run(ipopt + tmp("native_1.json")).code, 0);
+        " --trials 3 --batches 2 --batch-size 2 --dev-acc 0.005 --clock model --solver fast --seed 3 --jobs 2 --json ";
+    ASSERT_EQ(run(study + tmp("native_1.json")).code, 0);
     setenv("MPCT_NATIVE", "0", 1);
     const Outcome check = run("check " + example("pvtol.toml"));
-    const Outcome interpreted = run(ipopt + tmp("native_0.json"));
+    const Outcome interpreted = run(study + tmp("native_0.json"));
     unsetenv("MPCT_NATIVE");
     EXPECT_NE(check.out.find("OCP sweeps: interpreted"), std::string::npos) << check.out;
     EXPECT_NE(run("check " + example("pvtol.toml")).out.find("OCP sweeps: native"), std::string::npos);

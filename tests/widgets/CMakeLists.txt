@@ -5,6 +5,16 @@ target_compile_definitions(test_workbench PRIVATE MPCT_BINARY_DIR="${PROJECT_BIN
 add_dependencies(test_workbench mpctuner)
 add_test(NAME test_workbench COMMAND test_workbench)
 set_tests_properties(test_workbench PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600)
+# Under ThreadSanitizer (make tsan), the tests in which a job's thread runs beside the window's:
+# the others only repeat the release build's single-threaded checks, 30 times slower there.
+if(MPCT_TSAN)
+  add_test(NAME test_workbench_threads
+           COMMAND test_workbench smallStudyFillsTheViewsWhileTheWindowStaysResponsive cancelAndResumeFromTheGui
+                   oneJobAtATimeAndClosingCancelsAndJoins theSelectionStaysOnItsCandidateWhileAStudyRuns
+                   theLiveViewSurvivesTabSwitchesCancelAndResume theTrajectoriesFollowTheRunThenTwoCandidatesOverlay
+                   thisMachinesProfileIsCalibratedAsAJobThenTheStudyRuns anIpoptSettingIsRecertifiedAsAJobThenExportsAsCode)
+  set_tests_properties(test_workbench_threads PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600)
+endif()
 # The widgets that take input (sliders, the job runner's states, the table's selection) once more
 # under a real X server (Xvfb), where input and painting go through xcb. Not in the sanitizer
 # build: the X libraries' own allocations are not ours to report.

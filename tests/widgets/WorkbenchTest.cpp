@@ -189,10 +189,10 @@ private slots:
         const int small = editor->gutterWidth();
         QVERIFY(editor->viewport()->x() >= small); // the text starts right of the gutter
         QString many;
-        for (int i = 0; i < 12000; ++i)
+        for (int i = 0; i < 1200; ++i)
             many += "# a line\n";
         editor->setPlainText(many);
-        QVERIFY(editor->gutterWidth() > small); // five digits instead of two or three
+        QVERIFY(editor->gutterWidth() > small); // four digits instead of two or three
         QVERIFY(editor->viewport()->x() >= editor->gutterWidth());
         // Painted: the gutter is not the background alone.
         const QImage gutter = editor->gutter()->grab().toImage();
@@ -1301,7 +1301,7 @@ private slots:
         QVERIFY(w.runner()->kind() == JobKind::SimulateLonger);
         QVERIFY(done.wait(120000));
         QCOMPARE(done.first().at(0).toBool(), true);
-        // The states chart: each candidate's longer loop, to 12 s, beside its stored one.
+        // The states chart: each candidate's longer loop, to 12 s (past T_max), in place of its stored one.
         std::set<QString> longer;
         double end = 0;
         for (QAbstractSeries* a : w.results()->trajectoryCharts()[0]->series())
