@@ -81,6 +81,7 @@ MainWindow::MainWindow(const WorkbenchOptions& options, QWidget* parent) : QMain
     });
     connect(m_runner, &JobRunner::taskFinished, this, &MainWindow::onTaskFinished);
     connect(m_runner, &JobRunner::finished, this, [this](const StudyResult& r, long id) {
+        m_starting = false;
         m_studyId = id;
         showStoredStudy(id);
         m_studies->setProject(m_store.get(), id);
@@ -622,6 +623,7 @@ void MainWindow::onTaskFinished(JobKind kind, const QString& message, bool cance
     }
     if (kind != JobKind::Calibrate)
         return;
+    m_starting = false; // a Run whose calibration was cancelled started no study
     const std::shared_ptr<CachedProfile> result = std::move(m_calibrated);
     if (cancelled || !message.isEmpty() || !result || result->profile.modelHash.empty()) {
         statusBar()->showMessage(cancelled ? tr("Calibration cancelled; nothing was stored")
