@@ -51,7 +51,7 @@ void CandidateModel::groupIdentical()
     std::map<EvaluationCache::Key, std::vector<size_t>> groups;
     for (size_t r = 0; r < m_c.size(); ++r)
         if (m_c[r].status != Candidate::Status::Pending)
-            groups[EvaluationCache::keyOf(EvalRequest{m_c[r].pi, 0, EvalMode::All, m_c[r].solver})].push_back(r);
+            groups[EvaluationCache::settingKey(m_c[r].pi, m_c[r].solver)].push_back(r);
     for (const auto& [key, rows] : groups)
         for (size_t k = 0; k < rows.size(); ++k) {
             m_same[rows[k]] = static_cast<int>(rows.size());

@@ -53,7 +53,7 @@ std::vector<std::pair<const Candidate*, int>> distinctSettings(const std::vector
     std::vector<std::pair<const Candidate*, int>> out;
     std::vector<EvaluationCache::Key> keys;
     for (const Candidate* c : settings) {
-        const EvaluationCache::Key k = EvaluationCache::keyOf(EvalRequest{c->pi, 0, EvalMode::All, c->solver});
+        const EvaluationCache::Key k = EvaluationCache::settingKey(c->pi, c->solver);
         const auto at = std::find(keys.begin(), keys.end(), k);
         if (at == keys.end()) {
             keys.push_back(k);

@@ -8,6 +8,11 @@ EvaluationCache::Key EvaluationCache::keyOf(const EvalRequest& r)
     return Key{p.kappa, p.nSteps(), p.N_pred, p.n_ctr, p.max_iter, p.rho_f, p.rho_cstr, r.batch, r.mode, r.solver};
 }
 
+EvaluationCache::Key EvaluationCache::settingKey(const DesignVector& pi, SolverKind solver)
+{
+    return keyOf(EvalRequest{pi, 0, EvalMode::All, solver});
+}
+
 const BatchEvaluation* EvaluationCache::find(const EvalRequest& r) const
 {
     auto it = m_map.find(keyOf(r));

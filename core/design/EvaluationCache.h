@@ -21,6 +21,9 @@ public:
         auto operator<=>(const Key&) const = default;
     };
     static Key keyOf(const EvalRequest& r);
+    /// The key of a setting as such (its A0 evaluation with every condition): two settings with
+    /// the same key are one setting (distinctSettings, the front's grid, the workbench's table).
+    static Key settingKey(const DesignVector& pi, SolverKind solver);
     const BatchEvaluation* find(const EvalRequest& r) const;
     void insert(const EvalRequest& r, const BatchEvaluation& e);
     size_t size() const { return m_map.size(); }

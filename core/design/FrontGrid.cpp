@@ -52,8 +52,7 @@ void FrontGrid::conclude(Candidate& c, AlphaSearchContext& ctx)
     std::vector<size_t> passing;
     std::vector<EvaluationCache::Key> keys;
     for (size_t g = 0; g < m_grid.size(); ++g) {
-        const auto key =
-            EvaluationCache::keyOf(EvalRequest{piOf(c.sigma, m_grid[g].first, bounds), 0, EvalMode::All, c.solver});
+        const auto key = EvaluationCache::settingKey(piOf(c.sigma, m_grid[g].first, bounds), c.solver);
         if (m_grid[g].second.firstFailure() >= 0 || std::find(keys.begin(), keys.end(), key) != keys.end())
             continue;
         keys.push_back(key);
