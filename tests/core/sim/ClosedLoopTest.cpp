@@ -296,8 +296,9 @@ TEST(ClosedLoop, ADocumentInHoursIsTheSameLoopAsItsRescalingToSeconds)
         EXPECT_NEAR(rh.cRT, rs.cRT, 1e-12);
         EXPECT_NEAR(rh.cGamma, rs.cGamma, 1e-9);
         // What a failure or the settle rule says is in the document's unit.
-        if (rh.failed || !rh.failure.empty())
+        if (rh.failed || !rh.failure.empty()) {
             EXPECT_NE(rh.failure.find(" h"), std::string::npos) << rh.failure;
+        }
     }
     EXPECT_NE(describeConditions(h->model().problem(), SimOptions{}).find("T = 0.5 h"), std::string::npos);
 }
