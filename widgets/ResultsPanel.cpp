@@ -174,7 +174,7 @@ void ResultsPanel::showStudy(const StudyRecord& record, const ProjectStore* stor
     m_certificate->setText(tr("Certificate: %1").arg(QString::fromStdString(certificate)));
     m_certificate->setVisible(!certificate.empty());
     onBatchFinished(-1, 0);
-    m_tradeOff->draw(candidates);
+    m_tradeOff->draw();
     m_exclusions->drawReasons(candidates);
     // Select the best admissible setting, if any.
     int best = -1;
@@ -231,7 +231,7 @@ void ResultsPanel::onCandidates(const std::vector<Candidate>& c)
 {
     m_model->setCandidates(c, m_problem.tau, QString::fromLatin1(timeUnitSymbol(m_problem.timeUnit)));
     m_parallel->setCandidates(c, m_options.bounds);
-    m_tradeOff->draw(c);
+    m_tradeOff->draw();
     m_exclusions->drawReasons(c);
 }
 

@@ -1,5 +1,6 @@
 #include "TradeOffView.h"
 
+#include "CandidateModel.h"
 #include "CandidateSelection.h"
 #include "Charts.h"
 
@@ -31,15 +32,15 @@ TradeOffView::TradeOffView(CandidateSelection* selection, QWidget* parent) : QWi
 
 QString TradeOffView::tipFor(int index) const
 {
-    for (const Candidate& c : m_candidates)
-        if (c.index == index)
-            return tr("Candidate %1 (%2 solver)\n%3\ncost %4, load %5 (worst solve time / budget)")
-                .arg(c.index)
-                .arg(QString::fromLatin1(toString(c.solver)))
-                .arg(QString::fromStdString(c.pi.str()))
-                .arg(QLocale().toString(c.meanCost(), 'g', 5))
-                .arg(QLocale().toString(c.load(), 'g', 3));
-    return {};
+    const Candidate* c = m_selection->model()->candidate(index);
+    if (!c)
+        return {};
+    return tr("Candidate %1 (%2 solver)\n%3\ncost %4, load %5 (worst solve time / budget)")
+        .arg(c->index)
+        .arg(QString::fromLatin1(toString(c->solver)))
+        .arg(QString::fromStdString(c->pi.str()))
+        .arg(QLocale().toString(c->meanCost(), 'g', 5))
+        .arg(QLocale().toString(c->load(), 'g', 3));
 }
 
 void TradeOffView::markSelection()
@@ -48,13 +49,14 @@ void TradeOffView::markSelection()
         return;
     m_ring->clear();
     const int now = m_selection->current();
-    for (const Candidate& c : m_candidates)
+    for (const Candidate& c : m_selection->model()->candidates())
         if (c.index == now && c.status == Candidate::Status::Admissible)
             m_ring->append(c.load(), c.meanCost());
 }
 
-void TradeOffView::draw(const std::vector<Candidate>& candidates)
+void TradeOffView::draw()
 {
+    const std::vector<Candidate>& candidates = m_selection->model()->candidates();
     m_lastTip.clear();
     m_chart->removeAllSeries();
     for (auto* a : m_chart->axes()) {
@@ -122,56 +124,43 @@ void TradeOffView::draw(const std::vector<Candidate>& candidates)
     m_chart->addSeries(m_ring);
     m_ring->attachAxis(ax);
     m_ring->attachAxis(ay);
-    m_candidates = candidates;
     markSelection();
     m_chart->legend()->setVisible(frontIndices.size() > 1);
     if (auto* marker = m_chart->legend()->markers(m_ring).value(0))
         marker->setVisible(false);
-    // The clicked point: the nearest of the series, in axis-normalised distance.
-    auto pick = [this, ax, ay](QXYSeries* series, const QList<int>& idx) {
-        return [this, series, idx, ax, ay](const QPointF& p) {
-            const auto pts = series->points();
-            const double sx = std::max(1e-300, ax->max() - ax->min()), sy = std::max(1e-300, ay->max() - ay->min());
-            int best = -1;
-            double d = 1e300;
-            for (int i = 0; i < pts.size(); ++i) {
-                const double dd = std::hypot((pts[i].x() - p.x()) / sx, (pts[i].y() - p.y()) / sy);
-                if (dd < d) {
-                    d = dd;
-                    best = i;
-                }
+    // A click selects, a hover names, the candidate of the nearest point of the series, in
+    // axis-normalised distance.
+    auto nearest = [ax, ay](const QXYSeries* series, const QPointF& p) {
+        const auto pts = series->points();
+        const double sx = std::max(1e-300, ax->max() - ax->min()), sy = std::max(1e-300, ay->max() - ay->min());
+        int best = -1;
+        double d = 1e300;
+        for (int i = 0; i < pts.size(); ++i) {
+            const double dd = std::hypot((pts[i].x() - p.x()) / sx, (pts[i].y() - p.y()) / sy);
+            if (dd < d) {
+                d = dd;
+                best = i;
             }
-            if (best >= 0)
-                m_selection->select(idx[best]);
-        };
+        }
+        return best;
     };
-    connect(points, &QScatterSeries::clicked, this, pick(points, indices));
-    connect(front, &QLineSeries::clicked, this, pick(front, frontIndices));
-    // Hovering a point says which setting it is.
-    auto tip = [this](QXYSeries* series, const QList<int>& idx) {
-        return [this, series, idx](const QPointF& p, bool entered) {
-            if (!entered) {
+    auto listen = [this, nearest](QXYSeries* series, const QList<int>& idx) {
+        connect(series, &QXYSeries::clicked, this, [this, nearest, series, idx](const QPointF& p) {
+            if (const int best = nearest(series, p); best >= 0)
+                m_selection->select(idx[best]);
+        });
+        connect(series, &QXYSeries::hovered, this, [this, nearest, series, idx](const QPointF& p, bool entered) {
+            const int best = entered ? nearest(series, p) : -1;
+            if (best < 0) {
                 QToolTip::hideText();
                 return;
             }
-            const auto pts = series->points();
-            int best = -1;
-            double d = 1e300;
-            for (int i = 0; i < pts.size(); ++i) {
-                const double dd = std::hypot(pts[i].x() - p.x(), pts[i].y() - p.y());
-                if (dd < d) {
-                    d = dd;
-                    best = i;
-                }
-            }
-            if (best < 0)
-                return;
             m_lastTip = tipFor(idx[best]);
             QToolTip::showText(QCursor::pos(), m_lastTip, this);
-        };
+        });
     };
-    connect(points, &QScatterSeries::hovered, this, tip(points, indices));
-    connect(front, &QLineSeries::hovered, this, tip(front, frontIndices));
+    listen(points, indices);
+    listen(front, frontIndices);
 }
 
 } // namespace mpct::gui

@@ -8,8 +8,6 @@
 
 #include <QWidget>
 
-#include <vector>
-
 class QChart;
 class QScatterSeries;
 
@@ -22,7 +20,8 @@ class TradeOffView : public QWidget {
 public:
     TradeOffView(CandidateSelection* selection, QWidget* parent = nullptr);
     QChart* chart() const { return m_chart; }
-    void draw(const std::vector<Candidate>& candidates);
+    /// Draws the candidates of the selection's model.
+    void draw();
     /// The ring around the selected candidate's point (empty when it is not admissible).
     const QScatterSeries* ring() const { return m_ring; }
     /// What hovering candidate `index`'s point says: its setting, cost, load and solver.
@@ -37,7 +36,6 @@ private:
     CandidateSelection* m_selection;
     QChart* m_chart;
     QScatterSeries* m_ring = nullptr;
-    std::vector<Candidate> m_candidates;
     QString m_lastTip;
 };
 
