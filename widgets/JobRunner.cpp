@@ -92,19 +92,23 @@ void JobRunner::finish()
         emit failed(m_error);
 }
 
+ClosedLoopTap* JobRunner::beginStudyJob(JobKind kind, const QString& title)
+{
+    m_kind = kind;
+    m_isTask = false;
+    m_title = title;
+    m_tap = std::make_unique<ClosedLoopTap>(0.25);
+    m_tapSerial = 0;
+    return m_tap.get();
+}
+
 bool JobRunner::start(std::unique_ptr<StudySession> session, int jobs, const QString& workerExe, JobKind kind)
 {
     if (m_thread)
         return false;
-    m_kind = kind;
-    m_isTask = false;
-    m_title = tr("Study %1").arg(session->studyId());
+    ClosedLoopTap* tap = beginStudyJob(kind, tr("Study %1").arg(session->studyId()));
     StudySession* s = session.release();
-    const std::string exe = workerExe.toStdString();
-    m_tap = std::make_unique<ClosedLoopTap>(0.25);
-    m_tapSerial = 0;
-    ClosedLoopTap* tap = m_tap.get();
-    launch([this, s, jobs, exe, tap] {
+    launch([this, s, jobs, exe = workerExe.toStdString(), tap] {
         std::unique_ptr<StudySession> owned(s);
         runSession(*owned, jobs, exe, tap);
     });
@@ -117,16 +121,10 @@ bool JobRunner::startStudy(const StudyLaunch& launch, std::unique_ptr<ProjectSto
 {
     if (m_thread)
         return false;
-    m_kind = JobKind::Study;
-    m_isTask = false;
-    m_title = tr("Study");
-    const std::string exe = workerExe.toStdString();
-    m_tap = std::make_unique<ClosedLoopTap>(0.25);
-    m_tapSerial = 0;
-    ClosedLoopTap* tap = m_tap.get();
+    ClosedLoopTap* tap = beginStudyJob(JobKind::Study, tr("Study"));
     // The connection moves to the job thread with the job (a std::function must be copyable).
     auto store = std::shared_ptr<ProjectStore>(std::move(connection));
-    this->launch([this, launch, store, jobs, exe, tap]() mutable {
+    this->launch([this, launch, store, jobs, exe = workerExe.toStdString(), tap]() mutable {
         Observer obs(this);
         std::unique_ptr<StudySession> session;
         try {

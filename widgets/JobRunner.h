@@ -93,6 +93,8 @@ signals:
 
 private:
     class Observer;
+    /// A study job's kind, title and live-view tap (which the job offers its closed loops to).
+    ClosedLoopTap* beginStudyJob(JobKind kind, const QString& title);
     /// The study's run, on the job thread, once its session exists.
     void runSession(StudySession& session, int jobs, const std::string& workerExe, ClosedLoopTap* tap);
     void launch(std::function<void()> body);
