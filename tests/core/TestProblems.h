@@ -19,6 +19,15 @@ inline std::shared_ptr<const OcpModel> compileText(const std::string& text)
     return OcpModel::compile(*r.problem);
 }
 
+/// The text of the shipped example `name`.
+inline std::string exampleText(const std::string& name)
+{
+    std::ifstream f(std::string(MPCT_SOURCE_DIR) + "/resources/examples/" + name);
+    std::stringstream text;
+    text << f.rdbuf();
+    return text.str();
+}
+
 inline std::shared_ptr<const OcpModel> example(const std::string& name)
 {
     ReadResult r = readProblemFile(std::string(MPCT_SOURCE_DIR) + "/resources/examples/" + name);
@@ -31,11 +40,8 @@ inline std::shared_ptr<const OcpModel> example(const std::string& name)
 /// the model clock.
 inline WorkerSetup pvtolSetup(std::vector<std::vector<Scenario>> batches)
 {
-    std::ifstream f(std::string(MPCT_SOURCE_DIR) + "/resources/examples/pvtol.toml");
-    std::stringstream text;
-    text << f.rdbuf();
     WorkerSetup s;
-    s.problemText = text.str();
+    s.problemText = exampleText("pvtol.toml");
     s.problemFile = "pvtol.toml";
     s.batches = std::move(batches);
     s.options.clock = ClockKind::Model;

@@ -9,8 +9,6 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 
 using namespace mpct;
 
@@ -231,13 +229,6 @@ a = 0.1
 }
 
 namespace {
-std::string exampleText(const std::string& name)
-{
-    std::ifstream f(std::string(MPCT_SOURCE_DIR) + "/resources/examples/" + name);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
 std::string replaced(std::string text, const std::string& from, const std::string& to)
 {
     const size_t at = text.find(from);
@@ -253,7 +244,7 @@ TEST(ClosedLoop, ADocumentInHoursIsTheSameLoopAsItsRescalingToSeconds)
     // the same model rescaled by hand to seconds: tau 180 s, every rate and the stage cost's rate
     // divided by 3600. The same closed loop, within rounding, and the same verdicts: the budget
     // dev_acc tau_u is the same number of seconds of computation.
-    const std::string text = exampleText("cstr.toml");
+    const std::string text = test::exampleText("cstr.toml");
     const std::string hours = replaced(text, "tau = 0.05\n", "time_unit = \"h\"\ntau = 0.05\n");
     std::string seconds = replaced(text, "tau = 0.05\n", "tau = 180\n");
     seconds = replaced(seconds, "ca = \"1 - ca - rate\"", "ca = \"(1 - ca - rate)/3600\"");
