@@ -316,18 +316,19 @@ int runSimulate(const SimulateArgs& a)
     ClosedLoopResult r = simulate(model, pi, sc, opt, *solver, *clock, so);
 
     const double tau = prob.tau;
+    const std::string unit = prob.unitSuffix();
     std::cout << std::setprecision(4);
     std::cout << prob.name << " closed loop, "
-              << (opt.horizon == Horizon::LongRun
-                      ? "long run (window T = " + shortNum(opt.T) + " s, T_max = " + shortNum(prob.settleTMax()) + " s)"
-                      : "T = " + shortNum(opt.T) + " s")
+              << (opt.horizon == Horizon::LongRun ? "long run (window T = " + shortNum(opt.T) + unit +
+                                                        ", T_max = " + shortNum(prob.settleTMax()) + unit + ")"
+                                                  : "T = " + shortNum(opt.T) + unit)
               << ", clock " << toString(r.clock) << ", solver " << toString(solver->kind()) << " ("
               << toString(so.hessian) << ")\n";
     if (device)
         std::cout << "device: " << device->summary() << "; solve times modelled\n";
     std::cout << "setting: " << pi.str() << "\n";
-    std::cout << "  tau_u = " << pi.tauU(tau) << " s, n_steps = " << pi.nSteps() << ", T_pred = " << pi.tPred(tau)
-              << " s, m = " << r.m << " updates" << (opt.horizon == Horizon::LongRun ? " run" : "")
+    std::cout << "  tau_u = " << pi.tauU(tau) << unit << ", n_steps = " << pi.nSteps() << ", T_pred = " << pi.tPred(tau)
+              << unit << ", m = " << r.m << " updates" << (opt.horizon == Horizon::LongRun ? " run" : "")
               << ", budget dev_acc*tau_u = " << r.budget * 1e3 << " ms\n";
     std::cout << "scenario: x0 = " << vec(sc.x0) << "\n          p = " << vec(sc.p) << "\n          q = " << vec(sc.q)
               << (opt.nominalModel ? "  (controller uses nominal p)" : "") << "\n";
@@ -351,7 +352,7 @@ int runSimulate(const SimulateArgs& a)
               << (opt.horizon == Horizon::LongRun ? ", the first window" : "") << ")";
     if (opt.horizon == Horizon::LongRun)
         std::cout << ", settles "
-                  << (r.settles ? "ok (at t = " + shortNum(r.tSettle) + " s: " + describeSettle(prob, opt.T) + ")"
+                  << (r.settles ? "ok (at t = " + shortNum(r.tSettle) + unit + ": " + describeSettle(prob, opt.T) + ")"
                       : r.failedCondition() == Condition::Settle ? std::string("FAILED")
                                                                  : std::string("not established"));
     std::cout << "\n";
@@ -360,7 +361,7 @@ int runSimulate(const SimulateArgs& a)
     else if (!r.detail.empty())
         std::cout << conditionWords(r.failedCondition()) << ": " << r.detail << "\n";
     if (!r.x.empty())
-        std::cout << "final state: " << vec(r.x.back()) << " at t = " << r.t.back() << " s\n";
+        std::cout << "final state: " << vec(r.x.back()) << " at t = " << r.t.back() << unit << "\n";
     std::cout << (r.success() ? "=> the setting succeeds on this scenario\n"
                               : "=> the setting fails on this scenario\n");
     if (!a.out.empty()) {
@@ -393,13 +394,16 @@ void addSimulateCommand(CLI::App& app, int& exitCode, const Launch& launch)
     cmd->add_option("--x0", a->x0, "initial state (overrides the drawn one)")->delimiter(',');
     cmd->add_option("--p", a->p, "plant parameters (override)")->delimiter(',');
     cmd->add_option("--q", a->q, "task parameters (override)")->delimiter(',');
-    cmd->add_option("--T", a->T, "s: the contraction window (long run), the scenario duration (--horizon window)")
+    cmd->add_option(
+           "--T", a->T,
+           "the contraction window (long run), the scenario duration (--horizon window), in the document's time_unit")
         ->capture_default_str();
     cmd->add_option("--horizon", a->horizon,
                     "long-run (until the loop settles, by the problem's T_max) | window (the paper's: T)")
         ->capture_default_str();
-    cmd->add_option("--duration", a->duration,
-                    "s: simulate on to this time past what the verdicts cover (the trajectories only)");
+    cmd->add_option(
+        "--duration", a->duration,
+        "simulate on to this time past what the verdicts cover (the trajectories only), in the document's time_unit");
     cmd->add_option("--dev-acc", a->devAcc, "target device speed-up over this machine")->capture_default_str();
     cmd->add_option("--gamma", a->gamma, "contraction rate")->capture_default_str();
     cmd->add_option("--c-max", a->cMax, "allowed constraint violation")->capture_default_str();

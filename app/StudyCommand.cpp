@@ -353,7 +353,8 @@ void addStudyCommand(CLI::App& app, int& exitCode, const Launch& launch)
     cmd->add_option("--gamma", o.eval.sim.gamma, "contraction rate")->capture_default_str();
     cmd->add_option("--c-max", o.eval.sim.cMax, "allowed constraint violation")->capture_default_str();
     cmd->add_option("--T", o.eval.sim.T,
-                    "s: the contraction window (long run), the scenario duration (--horizon window)")
+                    "the contraction window (long run), the scenario duration (--horizon window), in the document's "
+                    "time_unit")
         ->capture_default_str();
     cmd->add_option("--horizon", a->horizon,
                     "long-run (every closed loop runs until it settles, by the problem's [settle] T_max, with "

@@ -63,8 +63,10 @@ void StudyReport::print(std::ostream& os) const
        << " scenarios, dev_acc = " << options.eval.sim.devAcc << ", gamma = " << options.eval.sim.gamma
        << ", c_max = " << options.eval.sim.cMax
        << (options.eval.sim.horizon == Horizon::LongRun ? ", long run: window T = " : ", T = ") << options.eval.sim.T
-       << " s"
-       << (options.eval.sim.horizon == Horizon::LongRun ? ", T_max = " + fmt("%g", problem.settleTMax()) + " s" : "")
+       << problem.unitSuffix()
+       << (options.eval.sim.horizon == Horizon::LongRun
+               ? ", T_max = " + fmt("%g", problem.settleTMax()) + problem.unitSuffix()
+               : "")
        << ", eps = " << options.eps << ", clock " << toString(options.eval.clock)
        << (options.alphaSearch == AlphaSearch::Admissible ? ", alpha search: largest admissible alpha"
            : options.alphaSearch == AlphaSearch::Front    ? ", alpha search: the cost / load front on A0"
@@ -171,10 +173,10 @@ void StudyReport::print(std::ostream& os) const
            << z.nSteps() << ", N_pred " << z.N_pred << ", n_ctr " << z.n_ctr << ", max_iter " << z.max_iter
            << "), fails numerically on A0: " << r.alphaZeroFailure << ".\n  ";
         if (z.nSteps() < z.kappa)
-            os << "Its prediction takes RK4 steps of " << fmt("%g", step) << " s (" << fmt("%g", step / tau)
-               << " tau: tau_u = " << z.kappa << " tau, from kappa's upper bound, in " << z.nSteps()
-               << (z.nSteps() == 1 ? " step" : " steps") << ", from mu_d's lower bound " << fmt("%g", z.mu_d)
-               << "; a larger --mu-min or a smaller --kappa-max avoids it). ";
+            os << "Its prediction takes RK4 steps of " << fmt("%g", step) << problem.unitSuffix() << " ("
+               << fmt("%g", step / tau) << " tau: tau_u = " << z.kappa << " tau, from kappa's upper bound, in "
+               << z.nSteps() << (z.nSteps() == 1 ? " step" : " steps") << ", from mu_d's lower bound "
+               << fmt("%g", z.mu_d) << "; a larger --mu-min or a smaller --kappa-max avoids it). ";
         os << r.alphaZeroFailures << " of the " << n
            << " candidates went on from larger alphas (the paper's search would have excluded them all).\n";
     }
