@@ -6,6 +6,7 @@
 #include "problem/ProblemReader.h"
 #include "sim/ClosedLoop.h"
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <utility>
@@ -13,6 +14,13 @@
 namespace mpct::cli {
 
 namespace {
+
+std::string fmtShort(double v)
+{
+    char b[32];
+    std::snprintf(b, sizeof b, "%g", v);
+    return b;
+}
 
 std::string join(const std::vector<std::string>& v)
 {
@@ -53,6 +61,35 @@ int runCheck(const std::string& file, bool listing, bool nativeSource, OcpBacken
         std::cout << "  p: " << join(p.p) << "\n";
     if (!p.q.empty())
         std::cout << "  q: " << join(p.q) << "\n";
+    // Every soft constraint, the state bounds' as the document declared them.
+    const size_t fromDocument = p.constraints.size() - static_cast<size_t>(p.boundConstraints());
+    for (size_t i = 0; i < p.constraints.size(); ++i)
+        std::cout << (i == 0 ? "  constraints (c <= 0): " : ", ") << p.constraints[i].name
+                  << (i >= fromDocument ? " [states]" : "");
+    if (!p.constraints.empty())
+        std::cout << "\n";
+    for (const StateBound& b : p.stateBounds) {
+        std::cout << "    " << b.state << " in [" << (b.min ? b.min->text : "-inf") << ", "
+                  << (b.max ? b.max->text : "inf") << "]";
+        if (b.scale)
+            std::cout << ", scale " << *b.scale << " (1 = violated by " << *b.scale << ")";
+        else
+            std::cout << ", scale: the bound's magnitude";
+        std::cout << "\n";
+    }
+    if (p.moves.any()) {
+        const std::vector<double> first = p.firstUPrev();
+        std::cout << "  moves du = u - u_prev:";
+        for (size_t j = 0; j < p.u.size(); ++j) {
+            const double w = p.moves.weight.empty() ? 0.0 : p.moves.weight[j];
+            const double r = p.moves.rateMax.empty() ? HUGE_VAL : p.moves.rateMax[j];
+            std::cout << (j ? ";" : "") << " " << p.u[j] << ": weight " << w << ", "
+                      << (std::isfinite(r) ? "|du| <= " + fmtShort(r) + " per" + p.unitSuffix() + " x tau_u"
+                                           : std::string("no rate limit"))
+                      << ", first u_prev " << first[j];
+        }
+        std::cout << "\n";
+    }
     // What the long-run certificate will ask of every closed loop (the dwell defaults to the
     // study's window T, which the document does not know).
     std::cout << "  settle: " << describeSettle(p, 0.0) << ", by T_max = " << p.settleTMax() << p.unitSuffix()

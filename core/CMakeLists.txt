@@ -62,8 +62,10 @@ mpct_layer(expr SOURCES ${CMAKE_CURRENT_BINARY_DIR}/generated/MathPrelude.cpp ex
 mpct_layer(problem SOURCES problem/Problem.cpp problem/ProblemReader.cpp problem/ProblemWriter.cpp problem/TomlBounds.cpp
   LAYERS expr base PRIVATE toml11::toml11)
 mpct_layer(model SOURCES model/Model.cpp LAYERS problem expr base)
+# The control moves' term, C that the exported controller holds too (export/Templates.h).
+set_source_files_properties(ocp/mpct_moves.c PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 mpct_layer(ocp SOURCES ocp/DesignVector.cpp ocp/Ocp.cpp ocp/OcpModel.cpp ocp/OcpNative.cpp ocp/OcpSensitivities.cpp
-  ocp/OcpStagewise.cpp ocp/Rk4.cpp
+  ocp/OcpStagewise.cpp ocp/Rk4.cpp ocp/mpct_moves.c
   LAYERS model base PUBLIC Eigen3::Eigen)
 # The fast solver's C text, embedded for the controller export (solver/FastSolverSource.h); CMake
 # configures again when it changes.
@@ -101,6 +103,13 @@ foreach(t ${templates})
   list(GET t 1 var)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/export/templates/${file})
   file(READ ${CMAKE_CURRENT_SOURCE_DIR}/export/templates/${file} ${var})
+endforeach()
+foreach(f mpct_moves.h:MPCT_MOVES_H_TEXT mpct_moves.c:MPCT_MOVES_C_TEXT)
+  string(REPLACE ":" ";" f ${f})
+  list(GET f 0 file)
+  list(GET f 1 var)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ocp/${file})
+  file(READ ${CMAKE_CURRENT_SOURCE_DIR}/ocp/${file} ${var})
 endforeach()
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/export/Templates.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/Templates.cpp @ONLY)
 mpct_layer(export SOURCES export/ControllerExport.cpp export/Export.cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/Templates.cpp

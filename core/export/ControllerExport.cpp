@@ -15,6 +15,7 @@
 #include "store/StudyRecord.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -43,7 +44,24 @@ std::string solverText()
     return header + "\n" + source;
 }
 
-// The controller's own code, after the sweeps and the solver; the constants come before it.
+/// The moves' C text without its include of itself.
+std::string movesText()
+{
+    std::string source = movesSourceText();
+    const std::string self = "#include \"ocp/mpct_moves.h\"\n";
+    if (const size_t at = source.find(self); at != std::string::npos)
+        source.erase(at, self.size());
+    return std::string(movesHeaderText()) + "\n" + source;
+}
+
+/// A C initialiser of the moves' limits, HUGE_VAL for "no limit".
+std::string limitInitialiser(const std::vector<double>& v)
+{
+    std::string s = "{";
+    for (size_t i = 0; i < v.size(); ++i)
+        s.append(i ? ", " : "").append(std::isfinite(v[i]) ? cLiteral(v[i]) : std::string("HUGE_VAL"));
+    return s + "}";
+}
 
 } // namespace
 
@@ -139,8 +157,13 @@ std::string ControllerText::source() const
        << "#define MPCT_API static\n#define MPCT_FAST_API static\n"
        << NativeKernels::source(model) << "\n"
        << "/* ---- the fast solver (solver/mpct_fast_solver.h and .c, verbatim) ---- */\n"
-       << solverText() << "\n"
-       << "/* ---- the setting ---- */\n#include \"mpct_controller.h\"\n\n"
+       << solverText() << "\n";
+    if (ocp.hasMoves())
+        cs << "/* ---- the control moves' term (ocp/mpct_moves.h and .c, verbatim) ---- */\n"
+           << "#define MPCT_MOVES_API static\n#define MPCT_MOVES_COST_ONLY\n"
+           << movesText() << "\n";
+    cs << "/* ---- the setting ---- */\n#include \"mpct_controller.h\"\n\n"
+       << "#define MPCT_MOVES " << (ocp.hasMoves() ? 1 : 0) << " /* J has the control moves' term */\n"
        << "#define MPCT_TOL " << cLiteral(x.options.eval.solver.tol) << "\n"
        << "static const int mpct_dims[4] = {" << N << ", " << pi.n_ctr << ", " << ocp.nSteps() << ", " << nz << "};\n"
        << "/* h, h / N_pred, rho_cstr / N_pred, rho_f (rho_f " << shortNumber(pi.rho_f) << ", rho_cstr "
@@ -152,7 +175,14 @@ std::string ControllerText::source() const
        << "static const double mpct_z_first[MPCT_NZ] = " << initialiser(ocp.initialGuess()) << ";\n"
        << "static const double mpct_p_nominal[MPCT_NP > 0 ? MPCT_NP : 1] = " << initialiser(prob.nominalP()) << ";\n"
        << "static const double mpct_q_nominal[MPCT_NQ > 0 ? MPCT_NQ : 1] = " << initialiser(qNominal) << ";\n"
-       << controllerGlueTemplate();
+       << "/* u_prev at the first update, the first move's reference (moves.initial, else the nominal u) */\n"
+       << "static const double mpct_u_prev_first[MPCT_NU] = " << initialiser(prob.firstUPrev()) << ";\n";
+    if (ocp.hasMoves())
+        cs << "/* the moves' weights, limits rate_max tau_u, and tau_u / N_pred, rho_cstr / N_pred */\n"
+           << "static const double mpct_move_weight[MPCT_NU] = " << initialiser(ocp.moveWeight()) << ";\n"
+           << "static const double mpct_move_limit[MPCT_NU] = " << limitInitialiser(ocp.moveLimit()) << ";\n"
+           << "static const double mpct_move_scalars[2] = " << initialiser({ocp.tauU() / N, pi.rho_cstr / N}) << ";\n";
+    cs << controllerGlueTemplate();
 
     return cs.str();
 }
@@ -160,7 +190,7 @@ std::string ControllerText::source() const
 std::string ControllerText::readme() const
 {
     // sizeof(mpct_controller) with 8-byte doubles and pointers, 4-byte ints
-    const long doubles = std::max(np, 1) + std::max(nq, 1) + 2L * nz + scratchDoubles + nx +
+    const long doubles = std::max(np, 1) + std::max(nq, 1) + 2L * nz + nu + scratchDoubles + nx +
                          static_cast<long>(N) * nx * W + static_cast<long>(N) * W + static_cast<long>(N) * W * W +
                          2L * nx * nzp;
     const long bytes = 8 * doubles + (4L * nz + 7) / 8 * 8 + 5 * 8;
@@ -194,7 +224,19 @@ std::string ControllerText::readme() const
         r << (j ? "," : "") << " " << markdownCode(prob.u[static_cast<size_t>(j)]) << " in ["
           << shortNumber(prob.uMin[static_cast<size_t>(j)]) << ", " << shortNumber(prob.uMax[static_cast<size_t>(j)])
           << "]";
-    r << ".\n\n## The certificate\n\n"
+    r << ".\n\n";
+    if (ocp.hasMoves()) {
+        r << "Control moves du = u - u_prev (the control applied at the last update, which the controller keeps "
+             "in its state; `mpct_controller_reset` sets it back to the problem's first u_prev):";
+        for (int j = 0; j < nu; ++j) {
+            const size_t J = static_cast<size_t>(j);
+            r << (j ? ";" : "") << " " << markdownCode(prob.u[J]) << " weight " << shortNumber(ocp.moveWeight()[J]);
+            if (std::isfinite(ocp.moveLimit()[J]))
+                r << ", |du| <= " << shortNumber(ocp.moveLimit()[J]) << " per update";
+        }
+        r << ".\n\n";
+    }
+    r << "## The certificate\n\n"
       << "With confidence " << shortNumber(1 - x.options.delta) << ", the probability that a scenario drawn as below "
       << "fails one of the conditions is at most eta = " << shortNumber(x.certifiedEta) << " ("
       << toString(x.options.certification) << " bound, " << x.scenariosPerSurvivor

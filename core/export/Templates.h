@@ -16,4 +16,8 @@ const char* replayTemplate();
 /// The Makefile of the export.
 const char* makefileTemplate();
 
+/// The control moves' term (ocp/mpct_moves.h and .c), as the study's Ocp compiles it.
+const char* movesHeaderText();
+const char* movesSourceText();
+
 } // namespace mpct

@@ -15,7 +15,7 @@ CompileError::CompileError(Diagnostics d) : std::runtime_error(joinDiagnostics(d
 std::string modelHash(const Problem& problem)
 {
     // Of what the OCP computes, as written: names, helpers, dynamics, constraints, costs and
-    // control bounds (not the scenario generator, the name or the comments).
+    // control bounds, move weights and rate limits (not the scenario generator, the name or the comments).
     unsigned long long h = 14695981039346656037ull;
     auto add = [&](const std::string& s) { h = fnv1a64(s + '\x1f', h); };
     for (const auto* names : {&problem.x, &problem.u, &problem.p, &problem.q}) {
@@ -31,7 +31,7 @@ std::string modelHash(const Problem& problem)
         add(e.name + "=" + e.expr.text);
     add(problem.stageCost.text);
     add(problem.terminalCost.text);
-    for (const auto* v : {&problem.uMin, &problem.uMax})
+    for (const auto* v : {&problem.uMin, &problem.uMax, &problem.moves.weight, &problem.moves.rateMax})
         for (double d : *v) {
             char b[32];
             std::snprintf(b, sizeof b, "%.17g", d);
@@ -97,8 +97,10 @@ ModelFunctions buildFunctions(const Problem& problem, const std::string& fileNam
         m.fFrom.emplace_back(&problem.ode[i], "ode." + problem.x[i]);
         m.f.push_back(build(problem.ode[i], m.fFrom.back().second));
     }
+    const size_t fromDocument = problem.constraints.size() - static_cast<size_t>(problem.boundConstraints());
     for (const auto& k : problem.constraints) {
-        m.cFrom.emplace_back(&k.expr, "constraints." + k.name);
+        const bool bound = static_cast<size_t>(&k - problem.constraints.data()) >= fromDocument;
+        m.cFrom.emplace_back(&k.expr, (bound ? "states." : "constraints.") + k.name);
         m.c.push_back(build(k.expr, m.cFrom.back().second));
     }
     m.lFrom = {{&problem.stageCost, "cost.stage"}};

@@ -1,5 +1,7 @@
 #include "ocp/Ocp.h"
 
+#include "ocp/mpct_moves.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -24,8 +26,27 @@ Ocp::Ocp(std::shared_ptr<const OcpModel> model, const DesignVector& pi)
             m_zMax.push_back(p.uMax[static_cast<size_t>(j)]);
         }
 
+    if (p.moves.any()) {
+        const size_t nu = static_cast<size_t>(m_model->nu());
+        m_moveWeight = p.moves.weight.empty() ? std::vector<double>(nu, 0.0) : p.moves.weight;
+        m_moveLimit.assign(nu, HUGE_VAL);
+        for (size_t j = 0; j < p.moves.rateMax.size(); ++j)
+            if (std::isfinite(p.moves.rateMax[j]))
+                m_moveLimit[j] = p.moves.rateMax[j] * m_tauU;
+        m_firstUPrev = p.firstUPrev();
+    }
+
     m_sp = StageSparsity::of(*m_model);
     m_native = m_ocpModel->native();
+}
+
+double Ocp::withMoves(const double* z, const OcpContext& c, double J, double* grad, double* hess) const
+{
+    if (!hasMoves())
+        return J;
+    const double N = m_pi.N_pred;
+    return J + mpct_moves(z, c.uPrev ? c.uPrev : m_firstUPrev.data(), m_pi.n_ctr, m_model->nu(), m_moveWeight.data(),
+                          m_moveLimit.data(), m_tauU / N, m_pi.rho_cstr / N, grad, hess);
 }
 
 StageSparsity StageSparsity::of(const Model& m)
@@ -52,13 +73,10 @@ StageSparsity StageSparsity::of(const Model& m)
 
 std::vector<double> Ocp::initialGuess() const
 {
-    const Problem& p = m_model->problem();
+    const std::vector<double> u = m_model->problem().nominalU();
     std::vector<double> z;
     for (int b = 0; b < m_pi.n_ctr; ++b)
-        for (int j = 0; j < m_model->nu(); ++j) {
-            const size_t J = static_cast<size_t>(j);
-            z.push_back(p.uNom ? (*p.uNom)[J] : 0.5 * (p.uMin[J] + p.uMax[J]));
-        }
+        z.insert(z.end(), u.begin(), u.end());
     return z;
 }
 
@@ -125,16 +143,19 @@ OcpWorkspace::OcpWorkspace(const Ocp& ocp)
     // Second-order buffers are sized lazily, on the first exact-Hessian evaluation.
 }
 
-double Ocp::cost(const double* z, const OcpContext& c, OcpWorkspace& ws) const { return evaluateValues(z, c, ws); }
+double Ocp::cost(const double* z, const OcpContext& c, OcpWorkspace& ws) const
+{
+    return withMoves(z, c, evaluateValues(z, c, ws), nullptr, nullptr);
+}
 
 double Ocp::costGradient(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad) const
 {
-    return evaluateStagewise(z, c, ws, grad, nullptr);
+    return withMoves(z, c, evaluateStagewise(z, c, ws, grad, nullptr), grad, nullptr);
 }
 
 double Ocp::gaussNewton(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad, double* hess) const
 {
-    return evaluateStagewise(z, c, ws, grad, hess);
+    return withMoves(z, c, evaluateStagewise(z, c, ws, grad, hess), grad, hess);
 }
 
 } // namespace mpct

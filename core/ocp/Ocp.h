@@ -34,6 +34,9 @@ struct OcpContext {
     const double* x0 = nullptr; ///< [nx] current state
     const double* p = nullptr;  ///< [np] model parameters the controller assumes
     const double* q = nullptr;  ///< [nq] task parameters
+    /// [nu] the control applied at the last updating instant, which the first block's move is
+    /// measured from (null: Problem::firstUPrev). Read only if the problem has moves.
+    const double* uPrev = nullptr;
 };
 
 struct OcpWorkspace;
@@ -109,7 +112,16 @@ public:
     double gaussNewtonBySensitivities(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad,
                                       double* hess) const;
 
+    /// True if J has the control moves' term (Problem::moves, method.md §4).
+    bool hasMoves() const { return !m_moveLimit.empty(); }
+    /// The moves' weights [nu] and limits rate_max tau_u [nu] (HUGE_VAL: none), empty without moves.
+    const std::vector<double>& moveWeight() const { return m_moveWeight; }
+    const std::vector<double>& moveLimit() const { return m_moveLimit; }
+
 private:
+    /// J + the moves' term (ocp/mpct_moves.c), its gradient and Hessian added to grad and hess
+    /// (each when not null): every evaluation's last step, whichever sweeps ran.
+    double withMoves(const double* z, const OcpContext& c, double J, double* grad, double* hess) const;
     double evaluateValues(const double* z, const OcpContext& c, OcpWorkspace& ws) const;
     double evaluateStagewise(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad, double* hess) const;
     template <int Width>
@@ -125,6 +137,9 @@ private:
     int m_nSteps;
     double m_tauU, m_h;
     std::vector<double> m_zMin, m_zMax;
+    /// The moves' weights and limits rate_max tau_u [nu] (HUGE_VAL: none), empty without moves;
+    /// u_prev when the context has none.
+    std::vector<double> m_moveWeight, m_moveLimit, m_firstUPrev;
     StageSparsity m_sp;
     const NativeKernels* m_native = nullptr; ///< m_ocpModel's
 };

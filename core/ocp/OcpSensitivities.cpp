@@ -48,13 +48,13 @@ void scatter(const std::vector<HessianEntry>& entries, const std::vector<double>
 double Ocp::exactHessian(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad, double* hess) const
 {
     ensureSecondOrder(ws, *m_model, nz());
-    return evaluateSensitivities(z, c, ws, grad, hess, true);
+    return withMoves(z, c, evaluateSensitivities(z, c, ws, grad, hess, true), grad, hess);
 }
 
 double Ocp::gaussNewtonBySensitivities(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad,
                                        double* hess) const
 {
-    return evaluateSensitivities(z, c, ws, grad, hess, false);
+    return withMoves(z, c, evaluateSensitivities(z, c, ws, grad, hess, false), grad, hess);
 }
 
 namespace {

@@ -51,6 +51,33 @@ double Problem::secondsPerTimeUnit() const
     return 1.0;
 }
 
+bool ControlMoves::any() const
+{
+    const auto positive = [](double w) { return w > 0; };
+    const auto finite = [](double r) { return std::isfinite(r); };
+    return std::any_of(weight.begin(), weight.end(), positive) || std::any_of(rateMax.begin(), rateMax.end(), finite);
+}
+
+int Problem::boundConstraints() const
+{
+    int n = 0;
+    for (const StateBound& b : stateBounds)
+        n += (b.min ? 1 : 0) + (b.max ? 1 : 0);
+    return n;
+}
+
+std::vector<double> Problem::nominalU() const
+{
+    if (uNom)
+        return *uNom;
+    std::vector<double> v;
+    for (size_t j = 0; j < uMin.size() && j < uMax.size(); ++j)
+        v.push_back(0.5 * (uMin[j] + uMax[j]));
+    return v;
+}
+
+std::vector<double> Problem::firstUPrev() const { return moves.initial ? *moves.initial : nominalU(); }
+
 std::vector<double> Problem::nominalP() const
 {
     std::vector<double> v;
@@ -84,10 +111,11 @@ std::vector<std::pair<int, double>> Problem::setpointValues(const std::vector<do
 
 bool Problem::operator==(const Problem& o) const
 {
-    return name == o.name && description == o.description && tau == o.tau && x == o.x && u == o.u && p == o.p &&
-           q == o.q && uMin == o.uMin && uMax == o.uMax && uNom == o.uNom && helpers == o.helpers && ode == o.ode &&
-           constraints == o.constraints && stageCost == o.stageCost && terminalCost == o.terminalCost && x0 == o.x0 &&
-           pDist == o.pDist && qDist == o.qDist && setpoints == o.setpoints && settle == o.settle;
+    return name == o.name && description == o.description && timeUnit == o.timeUnit && tau == o.tau && x == o.x &&
+           u == o.u && p == o.p && q == o.q && uMin == o.uMin && uMax == o.uMax && uNom == o.uNom &&
+           helpers == o.helpers && ode == o.ode && constraints == o.constraints && stageCost == o.stageCost &&
+           terminalCost == o.terminalCost && x0 == o.x0 && pDist == o.pDist && qDist == o.qDist &&
+           setpoints == o.setpoints && settle == o.settle && stateBounds == o.stateBounds && moves == o.moves;
 }
 
 } // namespace mpct

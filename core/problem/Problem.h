@@ -70,6 +70,28 @@ constexpr double kSettleStepsDefault = 500;
 /// T_max / tau at most: a closed loop keeps its trajectories in memory (and a study stores some).
 constexpr double kSettleStepsMax = 1e5;
 
+/// Bounds of one state (the document's [states]): soft constraints with the meaning of every
+/// other one, c <= 0 and 1 = violated by 100 % (method.md §1), where 100 % is `scale` in the
+/// state's unit. They follow the document's [constraints] in Problem::constraints.
+struct StateBound {
+    std::string state;
+    std::optional<ExprText> min, max; ///< expressions of p and q
+    std::optional<double> scale;      ///< as declared; default: the bound's magnitude
+    bool operator==(const StateBound&) const = default;
+};
+
+/// The control moves du = u - u_prev (the document's [moves], method.md §4): du_0 is the first
+/// block's difference from the control applied at the last updating instant, du_k the
+/// difference between blocks k and k-1 (none inside a block, which is held for tau_u).
+struct ControlMoves {
+    std::vector<double> weight;  ///< [nu] or empty: J gains sum_i weight_i du_i^2 per instant
+    std::vector<double> rateMax; ///< [nu] or empty: |du_i| <= rateMax_i tau_u, per unit of time (inf: none)
+    std::optional<std::vector<double>> initial; ///< [nu] u_prev at the first instant (default: nominal u)
+    /// True if the document declares a weight or a rate limit (else the moves change nothing).
+    bool any() const;
+    bool operator==(const ControlMoves&) const = default;
+};
+
 /// The unit of every time of a document (tau, the rates of its ODE, [settle]'s dwell and T_max)
 /// and of a study of it (T); the real-time budget alone is in seconds of computation, converted
 /// once (Problem::secondsPerTimeUnit, method.md §2).
@@ -88,11 +110,15 @@ struct Problem {
     std::vector<double> uMin, uMax;          ///< [nu]
     std::optional<std::vector<double>> uNom; ///< [nu] first initial guess of the solver
 
-    std::vector<NamedExpr> helpers;     ///< `let` definitions, each using only earlier ones
-    std::vector<ExprText> ode;          ///< [nx], ode[i] = d x[i] / dt
-    std::vector<NamedExpr> constraints; ///< [nc], c_i <= 0, normalised
-    ExprText stageCost;                 ///< l(x, u, p, q)
-    ExprText terminalCost;              ///< Psi(x, p, q)
+    std::vector<NamedExpr> helpers; ///< `let` definitions, each using only earlier ones
+    std::vector<ExprText> ode;      ///< [nx], ode[i] = d x[i] / dt
+    /// [nc], c_i <= 0, normalised: the document's [constraints], then one per declared state
+    /// bound (StateBound, boundConstraints() of them), each "state.max" or "state.min".
+    std::vector<NamedExpr> constraints;
+    std::vector<StateBound> stateBounds;
+    ControlMoves moves;
+    ExprText stageCost;    ///< l(x, u, p, q)
+    ExprText terminalCost; ///< Psi(x, p, q)
 
     std::vector<Distribution> x0, pDist, qDist; ///< [nx], [np], [nq]
 
@@ -100,6 +126,14 @@ struct Problem {
     std::vector<NamedExpr> setpoints;
     /// The long run's settle criterion and horizon (defaults when the document says nothing).
     SettleSpec settle;
+
+    /// Constraints that come from stateBounds (the last ones of `constraints`).
+    int boundConstraints() const;
+    /// The control every first guess starts from: u_nom if the document has one, else the middle
+    /// of the bounds (the solver's first initial guess, and u_prev before the first instant).
+    std::vector<double> nominalU() const;
+    /// u_prev at the first updating instant: moves.initial, else nominalU().
+    std::vector<double> firstUPrev() const;
 
     /// T_max: the document's, or kSettleStepsDefault tau.
     double settleTMax() const;

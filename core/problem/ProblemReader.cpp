@@ -388,6 +388,18 @@ private:
     }
 
     // ---- expressions ------------------------------------------------------------------------
+    /// For an unknown name that looks like a control move (u_prev, du_F, F_prev): where moves are.
+    std::string moveHint(const std::string& name) const
+    {
+        const bool control = std::any_of(m_declared.begin(), m_declared.end(), [&](const auto& d) {
+            return d.second.group == GU && (name == "du_" + d.first || name == d.first + "_prev");
+        });
+        if (!control && name != "u_prev" && name != "du")
+            return {};
+        return " (an expression sees u, not its moves: penalise and limit the moves du = u - u_prev under "
+               "[moves] with weight and rate_max)";
+    }
+
     /// Parses `e` in a context that allows the groups in `allowed`; reports at the token.
     void checkExpr(const ExprText& e, const std::string& field, unsigned allowed, const std::string& contextWord,
                    unsigned* usedGroups = nullptr, int helperLimitLine = -1)
@@ -396,7 +408,7 @@ private:
         auto resolve = [&](const std::string& name) -> std::string {
             auto it = m_declared.find(name);
             if (it == m_declared.end())
-                return "unknown name '" + name + "'";
+                return "unknown name '" + name + "'" + moveHint(name);
             const Declared& d = it->second;
             if (d.isHelper && helperLimitLine >= 0 && (d.pos.line > helperLimitLine))
                 return "helper '" + name + "' is defined later (line " + std::to_string(d.pos.line) +
@@ -435,7 +447,7 @@ private:
     {
         checkKeys(root, "",
                   {"name", "description", "time_unit", "tau", "variables", "controls", "let", "ode", "constraints",
-                   "cost", "scenario", "setpoints", "settle"});
+                   "cost", "scenario", "setpoints", "settle", "states", "moves"});
         if (auto v = find(root, "name")) {
             if (v->is_string())
                 p.name = v->as_string().str;
@@ -482,9 +494,11 @@ private:
             readNames(*vars, "q", GQ, p.q, false);
         }
         readControls(root, p);
+        readMoves(root, p);
         readHelpers(root, p);
         readOde(root, p);
         readConstraints(root, p);
+        readStateBounds(root, p);
         readCost(root, p);
         readScenario(root, p);
         readSetpoints(root, p);
@@ -620,6 +634,152 @@ private:
             }
             if (v)
                 p.uNom = *v;
+        }
+    }
+
+    // [moves]: the control moves' weights, rate limits and u_prev at the first instant (method.md §4).
+    void readMoves(const toml::value& root, Problem& p)
+    {
+        const toml::value* t = table(root, "moves", false);
+        if (!t)
+            return;
+        checkKeys(*t, "moves", {"weight", "rate_max", "initial"});
+        const size_t nu = p.u.size();
+        ControlMoves& m = p.moves;
+        if (const toml::value* v = find(*t, "weight")) {
+            if (auto w = numbers(*v, "moves.weight", nu, "control")) {
+                for (size_t i = 0; i < nu; ++i)
+                    if ((*w)[i] < 0)
+                        error(posOf(v->as_array()[i]), "moves.weight[" + std::to_string(i + 1) + "]: a weight of '" +
+                                                           p.u[i] + "''s moves must be >= 0, got " + fmt((*w)[i]));
+                m.weight = *w;
+            }
+        }
+        if (const toml::value* v = find(*t, "rate_max")) {
+            // inf: no limit on that control (TOML's inf; every other value finite and > 0)
+            std::vector<double> r;
+            bool ok = v->is_array() && v->as_array().size() == nu;
+            if (!ok)
+                numbers(*v, "moves.rate_max", nu, "control"); // reports the shape
+            for (size_t i = 0; ok && i < nu; ++i) {
+                const toml::value& e = v->as_array()[i];
+                const std::string field = "moves.rate_max[" + std::to_string(i + 1) + "]";
+                if (e.is_floating() && std::isinf(e.as_floating()) && e.as_floating() > 0) {
+                    r.push_back(e.as_floating());
+                    continue;
+                }
+                const auto d = number(e, field);
+                if (d && !(*d > 0))
+                    error(posOf(e), field + ": the rate limit of '" + p.u[i] + "' must be > 0 (per" + p.unitSuffix() +
+                                        "; inf for none), got " + fmt(*d));
+                r.push_back(d.value_or(1.0));
+            }
+            if (ok)
+                m.rateMax = r;
+        }
+        if (const toml::value* v = find(*t, "initial")) {
+            auto u = numbers(*v, "moves.initial", nu, "control");
+            if (u && p.uMin.size() == nu && p.uMax.size() == nu)
+                for (size_t i = 0; i < nu; ++i)
+                    if ((*u)[i] < p.uMin[i] || (*u)[i] > p.uMax[i])
+                        error(posOf(v->as_array()[i]), "moves.initial[" + std::to_string(i + 1) + "]: " + fmt((*u)[i]) +
+                                                           " is outside [min, max] of '" + p.u[i] + "'");
+            if (u)
+                m.initial = *u;
+        }
+    }
+
+    // [states]: bounds of states, each a soft constraint after the document's own (method.md §1).
+    void readStateBounds(const toml::value& root, Problem& p)
+    {
+        const toml::value* t = table(root, "states", false);
+        if (!t)
+            return;
+        std::vector<NamedExpr> derived;
+        for (const auto& entry : ordered(*t)) {
+            const std::string& name = entry.first;
+            const toml::value* v = entry.second;
+            const std::string field = "states." + name;
+            if (std::find(p.x.begin(), p.x.end(), name) == p.x.end()) {
+                error(posOf(*v), field + ": '" + name + "' is not a state");
+                continue;
+            }
+            if (!v->is_table()) {
+                error(posOf(*v), field + ": expected a table of bounds, e.g. { max = 3, scale = 0.5 }");
+                continue;
+            }
+            checkKeys(*v, field, {"min", "max", "scale"});
+            StateBound b;
+            b.state = name;
+            std::optional<double> lo, hi; // the bounds that are numbers
+            auto bound = [&](const char* key, std::optional<double>& value) -> std::optional<ExprText> {
+                const toml::value* e = find(*v, key);
+                if (!e)
+                    return std::nullopt;
+                auto text = exprText(*e, field + "." + key);
+                if (!text)
+                    return std::nullopt;
+                unsigned used = 0;
+                const size_t before = m_errors.size();
+                checkExpr(*text, field + "." + key, GP | GQ, "a state bound may depend on p and q only", &used);
+                // A constant bound (a number, or a text of one such as "0.8*pi") has a value.
+                if (used == 0 && m_errors.size() == before)
+                    if (const ParseResult r = parseExpression(text->text, nullptr); r.tree) {
+                        const double d = evaluate(*r.tree, [](const std::string&) { return std::nan(""); });
+                        if (std::isfinite(d))
+                            value = d;
+                    }
+                return text;
+            };
+            b.min = bound("min", lo);
+            b.max = bound("max", hi);
+            if (!b.min && !b.max && !find(*v, "min") && !find(*v, "max"))
+                error(posOf(*v), field + ": declares no bound (give min, max or both)");
+            if (const toml::value* s = find(*v, "scale")) {
+                const auto d = number(*s, field + ".scale");
+                if (d && !(*d > 0))
+                    error(posOf(*s),
+                          field + ".scale: must be > 0 (the state's unit per 100 % violation), got " + fmt(*d));
+                b.scale = d;
+            }
+            if (lo && hi && *lo > *hi)
+                error(posOf(*find(*v, "min")), field + ".min: lower bound " + fmt(*lo) + " of '" + name +
+                                                   "' is above its upper bound " + fmt(*hi));
+            // c = (x - max) / scale and (min - x) / scale; a bound's magnitude is its default scale
+            auto scaleOf = [&](const char* key, const std::optional<double>& value) -> std::optional<double> {
+                if (b.scale)
+                    return b.scale;
+                if (value && *value != 0)
+                    return std::abs(*value);
+                error(posOf(*find(*v, key)), field + "." + key + ": give states." + name +
+                                                 ".scale (the state's unit per 100 % violation): the bound is " +
+                                                 (value ? "0" : "an expression") +
+                                                 ", so its magnitude cannot be the scale");
+                return std::nullopt;
+            };
+            auto add = [&](const char* key, const std::optional<ExprText>& e, const std::optional<double>& value,
+                           bool upper) {
+                if (!e)
+                    return;
+                const auto sc = scaleOf(key, value);
+                if (!sc)
+                    return;
+                std::ostringstream os;
+                os.precision(17);
+                os << (upper ? "((" + name + ") - (" + e->text + "))" : "((" + e->text + ") - (" + name + "))") << " / "
+                   << *sc;
+                derived.push_back(NamedExpr{name + "." + key, ExprText{os.str(), e->pos}});
+            };
+            add("min", b.min, lo, false);
+            add("max", b.max, hi, true);
+            p.stateBounds.push_back(std::move(b));
+        }
+        for (NamedExpr& c : derived) {
+            if (std::any_of(p.constraints.begin(), p.constraints.end(),
+                            [&](const NamedExpr& o) { return o.name == c.name; }))
+                error(c.expr.pos, "states." + c.name + ": the bound's constraint is named '" + c.name +
+                                      "', which [constraints] already uses");
+            p.constraints.push_back(std::move(c));
         }
     }
 

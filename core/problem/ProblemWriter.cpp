@@ -78,10 +78,36 @@ std::string writeProblem(const Problem& p)
     os << "\n[ode]\n";
     for (size_t i = 0; i < p.x.size(); ++i)
         os << p.x[i] << " = " << quote(p.ode[i].text) << "\n";
-    if (!p.constraints.empty()) {
+    const size_t fromDocument = p.constraints.size() - static_cast<size_t>(p.boundConstraints());
+    if (fromDocument > 0) {
         os << "\n[constraints]\n";
-        for (const auto& c : p.constraints)
-            os << c.name << " = " << quote(c.expr.text) << "\n";
+        for (size_t i = 0; i < fromDocument; ++i)
+            os << p.constraints[i].name << " = " << quote(p.constraints[i].expr.text) << "\n";
+    }
+    if (!p.stateBounds.empty()) {
+        os << "\n[states]\n";
+        for (const StateBound& b : p.stateBounds) {
+            os << b.state << " = {";
+            const char* sep = " ";
+            for (const auto& [key, e] : {std::pair{"min", &b.min}, std::pair{"max", &b.max}})
+                if (*e) {
+                    os << sep << key << " = " << quote((*e)->text);
+                    sep = ", ";
+                }
+            if (b.scale)
+                os << sep << "scale = " << num(*b.scale);
+            os << " }\n";
+        }
+    }
+    const ControlMoves& mv = p.moves;
+    if (mv != ControlMoves{}) {
+        os << "\n[moves]\n";
+        if (!mv.weight.empty())
+            os << "weight = " << nums(mv.weight) << "\n";
+        if (!mv.rateMax.empty())
+            os << "rate_max = " << nums(mv.rateMax) << "\n";
+        if (mv.initial)
+            os << "initial = " << nums(*mv.initial) << "\n";
     }
     os << "\n[cost]\nstage = " << quote(p.stageCost.text) << "\nterminal = " << quote(p.terminalCost.text) << "\n";
     if (!p.setpoints.empty()) {

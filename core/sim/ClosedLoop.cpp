@@ -1,5 +1,7 @@
 #include "sim/ClosedLoop.h"
 
+#include "ocp/mpct_moves.h"
+
 #include "ocp/Rk4.h"
 #include "sim/Settle.h"
 
@@ -133,10 +135,25 @@ public:
         // The window ending here fails already: the loop has failed, its trajectory ends here.
         if (certify && monitor && !monitor->cost(k, fb.solve.cost))
             return Step::Stop;
+        // The move applied now: its cost is added to l over the period it starts (as the OCP
+        // weighs it, tau_u w du^2), its rate-limit violation to each of the period's plant
+        // steps (method.md §5).
+        double moveCost = 0.0, moveViol = 0.0;
+        const Ocp& ocp = m_ctrl.ocp();
+        if (ocp.hasMoves()) {
+            moveCost = mpct_move_measure(fb.u.data(), m_uApplied.data(), m_m.nu(), ocp.moveWeight().data(),
+                                         ocp.moveLimit().data(), &moveViol);
+            m_uApplied = fb.u;
+        }
         const size_t first = r.violation.size();
         for (int s = 0; s < m_pi.kappa; ++s) {
             double viol, l, pen;
             measure(m_x, fb.u, viol, l, pen);
+            if (ocp.hasMoves()) {
+                l += moveCost;
+                pen += moveViol * moveViol;
+                viol = std::max(viol, moveViol);
+            }
             r.t.push_back(m_t);
             r.x.push_back(m_x);
             r.u.push_back(fb.u);
@@ -237,6 +254,7 @@ private:
     Controller m_ctrl;
     const std::vector<double> m_pCtrl;
     std::vector<double> m_x, m_in, m_cval, m_lval, m_work;
+    std::vector<double> m_uApplied = m_prob.firstUPrev(); ///< the last control applied (the moves' u_prev)
     Rk4Workspace m_rk;
     const ThreadCpuClock m_cpuClock;
     double m_sumL = 0.0, m_sumPen = 0.0;

@@ -11,15 +11,20 @@ Controller::Controller(std::shared_ptr<const OcpModel> model, const DesignVector
     reset();
 }
 
-void Controller::reset() { m_warm = m_ocp.initialGuess(); }
+void Controller::reset()
+{
+    m_warm = m_ocp.initialGuess();
+    m_uPrev = m_ocp.model().problem().firstUPrev();
+}
 
 Feedback Controller::feedback(const double* x, const double* p, const double* q)
 {
     Feedback fb;
-    OcpContext ctx{x, p, q};
+    OcpContext ctx{x, p, q, m_uPrev.data()};
     fb.solve = m_solver.solve(m_ocp, ctx, *m_ws, m_mem, m_warm, m_options, m_clock);
     const int nu = m_ocp.model().nu();
     fb.u.assign(fb.solve.z.begin(), fb.solve.z.begin() + nu);
+    m_uPrev = fb.u;
     m_ocp.shift(fb.solve.z.data(), m_warm.data());
     return fb;
 }

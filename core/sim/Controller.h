@@ -1,7 +1,9 @@
 #pragma once
 /// \file Controller.h
 /// The NMPC feedback of one setting pi: solve the OCP at the current state, apply the first
-/// block, keep the solution shifted by one block as the next warm start.
+/// block, keep the solution shifted by one block as the next warm start. The control applied
+/// is the controller's state too: the next instant's first move is measured from it
+/// (Problem::moves, method.md §4).
 
 #include "ocp/Ocp.h"
 #include "solver/Solver.h"
@@ -25,7 +27,7 @@ public:
     /// Solves at state x [nx] with model parameters p [np] and task q [nq], warm-started from
     /// the previous solution shifted (or the first guess on the first call).
     Feedback feedback(const double* x, const double* p, const double* q);
-    /// Forgets the warm start.
+    /// Forgets the warm start, and the last control (u_prev becomes Problem::firstUPrev).
     void reset();
 
     const Ocp& ocp() const { return m_ocp; }
@@ -38,7 +40,7 @@ private:
     const Clock& m_clock;
     SolverOptions m_options;
     std::unique_ptr<OcpWorkspace> m_ws;
-    std::vector<double> m_warm;
+    std::vector<double> m_warm, m_uPrev;
 };
 
 } // namespace mpct

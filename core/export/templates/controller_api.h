@@ -22,7 +22,7 @@ typedef int (*mpct_budget_hook)(void* user, const mpct_stats* work);
    side by side. Fields are private. */
 typedef struct mpct_controller {
     double p[MPCT_NP > 0 ? MPCT_NP : 1], q[MPCT_NQ > 0 ? MPCT_NQ : 1]; /* defaults of step */
-    double warm[MPCT_NZ], z[MPCT_NZ];
+    double warm[MPCT_NZ], z[MPCT_NZ], u_prev[MPCT_NU];
     double scratch[MPCT_SCRATCH];
     int free_idx[MPCT_NZ];
     double x[MPCT_NX], stepP[MPCT_N_PRED * MPCT_NX * MPCT_W], stepq[MPCT_N_PRED * MPCT_W];
@@ -35,7 +35,8 @@ typedef struct mpct_controller {
 /* Clears c; p [NP] and q [NQ] become step's defaults (null: the problem's nominal values); the
    first solve starts from the problem's first guess. */
 void mpct_controller_init(mpct_controller* c, const double* p, const double* q);
-/* Forgets the warm start. */
+/* Forgets the warm start and the last control (the next first move is measured from the
+   problem's first u_prev again). */
 void mpct_controller_reset(mpct_controller* c);
 /* An optional time budget (null: none), e.g. a check of a hardware timer. */
 void mpct_controller_set_budget(mpct_controller* c, mpct_budget_hook hook, void* user);

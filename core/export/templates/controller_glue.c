@@ -5,14 +5,26 @@
 static double mpct_cb_evaluate(void* user, const double* z, double* grad, double* hess)
 {
     mpct_controller* c = (mpct_controller*)user;
-    return mpct_evaluate(z, c->x_now, c->p_now, c->q_now, mpct_dims, mpct_scalars, grad, hess, c->x, c->stepP, c->stepq,
-                         c->stepQ, c->S0, c->S1);
+    const double J = mpct_evaluate(z, c->x_now, c->p_now, c->q_now, mpct_dims, mpct_scalars, grad, hess, c->x, c->stepP,
+                                   c->stepq, c->stepQ, c->S0, c->S1);
+#if MPCT_MOVES
+    return J + mpct_moves(z, c->u_prev, MPCT_N_CTR, MPCT_NU, mpct_move_weight, mpct_move_limit, mpct_move_scalars[0],
+                          mpct_move_scalars[1], grad, hess);
+#else
+    return J;
+#endif
 }
 
 static double mpct_cb_cost(void* user, const double* z)
 {
     mpct_controller* c = (mpct_controller*)user;
-    return mpct_cost(z, c->x_now, c->p_now, c->q_now, mpct_dims, mpct_scalars, c->x);
+    const double J = mpct_cost(z, c->x_now, c->p_now, c->q_now, mpct_dims, mpct_scalars, c->x);
+#if MPCT_MOVES
+    return J + mpct_moves(z, c->u_prev, MPCT_N_CTR, MPCT_NU, mpct_move_weight, mpct_move_limit, mpct_move_scalars[0],
+                          mpct_move_scalars[1], 0, 0);
+#else
+    return J;
+#endif
 }
 
 static void mpct_fill_stats(const mpct_fast_work* w, double cost, mpct_stats* s)
@@ -53,6 +65,8 @@ void mpct_controller_reset(mpct_controller* c)
     int i;
     for (i = 0; i < MPCT_NZ; ++i)
         c->warm[i] = mpct_z_first[i];
+    for (i = 0; i < MPCT_NU; ++i)
+        c->u_prev[i] = mpct_u_prev_first[i];
 }
 
 void mpct_controller_set_budget(mpct_controller* c, mpct_budget_hook hook, void* user)
@@ -81,7 +95,7 @@ mpct_status mpct_controller_step(mpct_controller* c, const double* x, const doub
     status = mpct_fast_solve(&problem, MPCT_NZ, mpct_z_min, mpct_z_max, c->z, &cost, MPCT_MAX_ITER, MPCT_TOL,
                              c->scratch, c->free_idx, &work, 0);
     for (j = 0; j < MPCT_NU; ++j)
-        u[j] = c->z[j];
+        u[j] = c->u_prev[j] = c->z[j]; /* u_prev: the next update's first move is measured from it */
     /* the next warm start: the solution shifted by one block, the last block repeated */
     for (b = 0; b < MPCT_N_CTR; ++b) {
         const int src = b + 1 < MPCT_N_CTR ? b + 1 : MPCT_N_CTR - 1;

@@ -1,6 +1,7 @@
 // Problem documents: valid examples load, malformed ones give the expected message at the
 // expected line:col, and load -> save -> load is the identity.
 #include "problem/ProblemReader.h"
+#include "model/Model.h"
 
 #include <gtest/gtest.h>
 
@@ -61,6 +62,9 @@ struct Case {
     std::string message;     ///< fragment of the expected message
 };
 
+const std::string kStates = "th_ref = 0\n[states]\n";
+const std::string kMoves = "th_ref = 0\n[moves]\n";
+
 const std::vector<Case> kCases = {
     {2, "tau = -0.05", 2, "-0.05", "tau: the sampling period must be in [1e-06, 10000] s"},
     {2, "tau = nan", 2, "nan", "tau: number must be finite"},
@@ -99,6 +103,30 @@ const std::vector<Case> kCases = {
     {27, kSettle + "T_max = 2\ndwell = 3", 32, "3", "settle.dwell: must be in (0, T_max] s, got 3"},
     {27, kSettle + "rest = 2", 31, "2", "settle.rest: must be in (0, 1], got 2"},
     {27, kSettle + "wait = 3", 31, "3", "settle.wait: unknown key"},
+    // [states]: bounds of states (line 29), soft constraints after the document's own
+    {27, kStates + "om = { min = 2, max = 1 }", 29, "2",
+     "states.om.min: lower bound 2 of 'om' is above its upper bound 1"},
+    {27, kStates + "omega = { max = 1 }", 29, "{", "states.omega: 'omega' is not a state"},
+    {27, kStates + "om = { max = \"th_ref\" }", 29, "\"th_ref\"",
+     "states.om.max: give states.om.scale (the state's unit per 100 % violation): the bound is an expression"},
+    {27, kStates + "om = { max = 0 }", 29, "0", "the bound is 0, so its magnitude cannot be the scale"},
+    {27, kStates + "om = { max = \"th\", scale = 1 }", 29, "th\"",
+     "'th' is a state (x); a state bound may depend on p and q only"},
+    {27, kStates + "om = { max = 1, scale = -1 }", 29, "-1", "states.om.scale: must be > 0"},
+    {27, kStates + "om = { max = 1, step = 1 }", 29, "1 }", "states.om.step: unknown key"},
+    {27, kStates + "om = { scale = 1 }", 29, "{", "states.om: declares no bound"},
+    {27, kStates + "om = 3", 29, "3", "states.om: expected a table of bounds"},
+    // [moves]: weights, rate limits and the first u_prev (line 29)
+    {27, kMoves + "weight = [-1]", 29, "-1", "moves.weight[1]: a weight of 'T''s moves must be >= 0, got -1"},
+    {27, kMoves + "weight = [1, 2]", 29, "[", "moves.weight: expected 1 numbers (one per control), got 2"},
+    {27, kMoves + "rate_max = [0]", 29, "0",
+     "moves.rate_max[1]: the rate limit of 'T' must be > 0 (per s; inf for none)"},
+    {27, kMoves + "rate_max = [-inf]", 29, "-inf", "moves.rate_max[1]: number must be finite"},
+    {27, kMoves + "initial = [3]", 29, "3", "moves.initial[1]: 3 is outside [min, max] of 'T'"},
+    {27, kMoves + "delta = 1", 29, "1", "moves.delta: unknown key"},
+    {19, R"~(stage = "e^2 + du_T^2")~", 19, "du_T", "unknown name 'du_T' (an expression sees u, not its moves"},
+    {20, R"~(terminal = "10*e^2 + u_prev")~", 20, "u_prev", "unknown name 'u_prev' (an expression sees u"},
+    {20, R"~(terminal = "10*e^2 + T_prev")~", 20, "T_prev", "[moves] with weight and rate_max"},
 };
 
 } // namespace
@@ -267,6 +295,54 @@ TEST(ProblemReader, TheTimeUnitIsReadCheckedAndWrittenBack)
     const ReadResult r = readProblem(join(lines), "unit.toml");
     ASSERT_FALSE(r.problem);
     EXPECT_NE(r.errors.at(0).message.find("] h, got"), std::string::npos) << r.errors[0].str();
+}
+
+TEST(ProblemReader, StateBoundsAndMovesAreReadAndWrittenBack)
+{
+    std::vector<std::string> lines = kBase;
+    lines[26] = "th_ref = 0\n[states]\nom = { min = -3, max = \"2*g\", scale = 0.5 }\nth = { max = 1.5 }\n"
+                "[moves]\nweight = [0.25]\nrate_max = [inf]\ninitial = [0.5]";
+    const ReadResult r = readProblem(join(lines), "bounds.toml");
+    ASSERT_TRUE(r.problem) << r.errors.at(0).str();
+    const Problem& p = *r.problem;
+    // The document's constraint, then one per bound, in the document's order.
+    ASSERT_EQ(p.nc(), 4);
+    EXPECT_EQ(p.boundConstraints(), 3);
+    EXPECT_EQ(p.constraints[0].name, "speed");
+    EXPECT_EQ(p.constraints[1].name, "om.min");
+    EXPECT_EQ(p.constraints[2].name, "om.max");
+    EXPECT_EQ(p.constraints[3].name, "th.max");
+    EXPECT_EQ(p.constraints[1].expr.pos.line, 29);
+    // Their values: (min - x) / scale and (x - max) / scale, the scale defaulting to |bound|.
+    const auto model = Model::compile(p);
+    std::vector<double> in{0.9, -4.0, 0.0, 9.81, 0.0}, c(4), work(static_cast<size_t>(model->workSize()));
+    model->constraints().eval(in.data(), c.data(), work.data());
+    EXPECT_DOUBLE_EQ(c[1], (-3 - -4.0) / 0.5);
+    EXPECT_DOUBLE_EQ(c[2], (-4.0 - 2 * 9.81) / 0.5);
+    EXPECT_DOUBLE_EQ(c[3], (0.9 - 1.5) / 1.5);
+    EXPECT_TRUE(p.moves.any());
+    EXPECT_EQ(p.moves.weight, std::vector<double>{0.25});
+    EXPECT_TRUE(std::isinf(p.moves.rateMax.at(0)));
+    EXPECT_EQ(p.firstUPrev(), std::vector<double>{0.5});
+    // The writer gives the same problem back, the bounds as [states] (not as constraints).
+    const std::string written = writeProblem(p);
+    EXPECT_EQ(written.find("om.max"), std::string::npos) << written;
+    const ReadResult again = readProblem(written, "saved.toml");
+    ASSERT_TRUE(again.problem) << again.errors.at(0).str() << "\n" << written;
+    EXPECT_EQ(*again.problem, p);
+    EXPECT_EQ(again.problem->constraints[2].expr.text, p.constraints[2].expr.text);
+    EXPECT_EQ(modelHash(*again.problem), modelHash(p));
+    // The moves' weights change what the OCP computes, so the model's hash; u_prev's start does not.
+    Problem heavier = p, elsewhere = p;
+    heavier.moves.weight = {1.0};
+    elsewhere.moves.initial = std::vector<double>{0.0};
+    EXPECT_NE(modelHash(heavier), modelHash(p));
+    EXPECT_EQ(modelHash(elsewhere), modelHash(p));
+    // Without [moves], u_prev starts at the nominal control (here mid-bounds).
+    const ReadResult base = readProblem(join(kBase), "base.toml");
+    ASSERT_TRUE(base.problem);
+    EXPECT_FALSE(base.problem->moves.any());
+    EXPECT_EQ(base.problem->firstUPrev(), std::vector<double>{0.0});
 }
 
 TEST(ProblemReader, PvtolMatchesThePaper)
