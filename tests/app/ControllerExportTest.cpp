@@ -315,6 +315,19 @@ TEST(ControllerExport, CstrReplaysTheStudysTrajectoriesBitForBit)
                                  "--seed 3 --T 2 --gamma 2 --nominal-model");
 }
 
+TEST(ControllerExport, MovesReplayBitForBitInHours)
+{
+    // The CSTR in hours: its controller carries the last control applied (the moves' u_prev) from
+    // one update to the next, and weighs and limits each move as the study's Ocp did.
+    exportAndReplay("cstr_hours.toml", "--trials 8 --batches 2 --batch-size 2 --clock model --solver fast --seed 3");
+    std::ifstream source(tmp("controller") + "/mpct_controller.c");
+    std::stringstream text;
+    text << source.rdbuf();
+    EXPECT_NE(text.str().find("#define MPCT_MOVES 1"), std::string::npos);
+    EXPECT_NE(text.str().find("static const double mpct_move_weight[MPCT_NU] = {0x1p-1};"), std::string::npos)
+        << "0.5, exactly";
+}
+
 TEST(ControllerExport, IpoptSettingsAreRefusedThenRecertifiedWithTheFastSolver)
 {
     const std::string project = tmp("ipopt.mpcproj");
