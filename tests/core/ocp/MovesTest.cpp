@@ -118,7 +118,8 @@ TEST(Moves, DerivativesAgreeWithFiniteDifferences)
             for (int i = 0; i < n; ++i) {
                 const size_t I = static_cast<size_t>(i), at = static_cast<size_t>(j * n + i);
                 const double d2 = (gp[I] - gm[I]) / (2 * h);
-                EXPECT_NEAR(He[at], d2, 1e-4 * std::max(1.0, std::fabs(d2))) << pi.str() << " H(" << i << "," << j << ")";
+                EXPECT_NEAR(He[at], d2, 1e-4 * std::max(1.0, std::fabs(d2)))
+                    << pi.str() << " H(" << i << "," << j << ")";
             }
         }
         // The moves' part of the Gauss-Newton matrix is exact: the matrix with moves minus the
