@@ -257,16 +257,10 @@ void TrajectoriesView::showLive(ClosedLoopTap::Snapshot live)
     draw();
 }
 
-void TrajectoriesView::draw()
+std::vector<const StoredTrajectory*> TrajectoriesView::selectedLoops(std::set<int>& candidates) const
 {
-    QList<QLineSeries*> states, controls, viol, solver, jol;
-    const auto& scen = m_record.batches;
-    double t1 = 0;
-    const auto sel = m_scenarios->selectedItems();
-    // Each selected scenario, with the closed loop of every selected candidate that has it.
     std::vector<const StoredTrajectory*> shown;
-    std::set<int> candidates;
-    for (QListWidgetItem* item : sel) {
+    for (QListWidgetItem* item : m_scenarios->selectedItems()) {
         const auto key = m_keys[static_cast<size_t>(m_scenarios->row(item))];
         // A stored loop is the beginning of the longer one of its candidate and scenario, the same
         // bits: only the longer one is drawn.
@@ -286,120 +280,142 @@ void TrajectoriesView::draw()
                 candidates.insert(t.candidate);
             }
     }
+    return shown;
+}
+
+void TrajectoriesView::addLoop(const StoredTrajectory& st, const QString& tag, Series& out) const
+{
+    const ClosedLoopResult& r = st.result;
+    const Problem& prob = m_record.problem;
+    const auto& scen = m_record.batches;
+    for (int i = 0; i < prob.nx(); ++i) {
+        auto* s = new QLineSeries();
+        s->setName(QString::fromStdString(prob.x[static_cast<size_t>(i)]) + tag);
+        for (size_t k = 0; k < r.t.size(); ++k)
+            s->append(r.t[k], r.x[k][static_cast<size_t>(i)]);
+        out.states << s;
+    }
+    if (st.batch < static_cast<int>(scen.size()) &&
+        st.scenario < static_cast<int>(scen[static_cast<size_t>(st.batch)].size())) {
+        const Scenario& sc = scen[static_cast<size_t>(st.batch)][static_cast<size_t>(st.scenario)];
+        for (const auto& [i, v] : prob.setpointValues(sc.p, sc.q))
+            out.states << line(QString::fromStdString(prob.x[static_cast<size_t>(i)]) + "_ref" + tag, 0, r.t.back(), v,
+                               Qt::darkGray);
+    }
+    for (int j = 0; j < prob.nu(); ++j) {
+        auto* s = new QLineSeries();
+        s->setName(QString::fromStdString(prob.u[static_cast<size_t>(j)]) + tag);
+        for (size_t k = 0; k + 1 < r.t.size(); ++k) { // piecewise constant
+            s->append(r.t[k], r.u[k][static_cast<size_t>(j)]);
+            s->append(r.t[k + 1], r.u[k][static_cast<size_t>(j)]);
+        }
+        out.controls << s;
+    }
+    auto* v = new QLineSeries();
+    v->setName(tr("violation") + tag);
+    for (size_t k = 0; k < r.t.size(); ++k)
+        v->append(r.t[k], r.violation[k]);
+    out.viol << v;
+    const Candidate* owner = m_selection->model()->candidate(st.candidate);
+    const double tauU = owner ? owner->pi.tauU(prob.tau) : r.m > 0 ? r.t.back() / r.m : 0.0;
+    if (r.tSettle >= 0) {
+        // Where the long run found it settled (and stopped, unless simulated on).
+        double lo = INFINITY, hi = -INFINITY;
+        for (const auto& x : r.x)
+            for (double xi : x)
+                lo = std::min(lo, xi), hi = std::max(hi, xi);
+        if (std::isfinite(lo) && std::isfinite(hi)) {
+            auto* settled = new QLineSeries();
+            settled->setName(tr("settled") + tag);
+            settled->append(r.tSettle, lo);
+            settled->append(r.tSettle, hi);
+            QPen pen(Qt::darkGreen);
+            pen.setStyle(Qt::DotLine);
+            pen.setWidthF(1.5);
+            settled->setPen(pen);
+            out.states << settled;
+        }
+    }
+    auto* ts = new QLineSeries();
+    ts->setName(tr("t_solver [ms]") + tag);
+    ts->setPointsVisible(true);
+    auto* j = new QLineSeries();
+    j->setName(tr("J_ol") + tag);
+    j->setPointsVisible(true);
+    for (size_t k = 0; k < r.tSolver.size(); ++k) {
+        ts->append(k * tauU, 1e3 * r.tSolver[k]);
+        j->append(k * tauU, r.Jol[k]);
+    }
+    out.solver << ts;
+    if (!r.tSolverMeasured.empty()) { // modelled times (a device profile): this machine's beside them
+        ts->setName(tr("modelled") + tag);
+        auto* measured = new QLineSeries();
+        measured->setName(tr("measured") + tag);
+        QPen pen = measured->pen();
+        pen.setStyle(Qt::DotLine);
+        measured->setPen(pen);
+        for (size_t k = 0; k < r.tSolverMeasured.size(); ++k)
+            measured->append(k * tauU, 1e3 * r.tSolverMeasured[k]);
+        out.solver << measured;
+    }
+    out.jol << j;
+}
+
+void TrajectoriesView::addReferences(const StoredTrajectory& first, double t1, Series& out) const
+{
+    const Problem& prob = m_record.problem;
+    // One dashed line per distinct bound (controls often share theirs): "u1 min", or "u min" when
+    // several controls have it.
+    std::vector<std::pair<double, QString>> bounds;
+    auto addBound = [&](double v, const QString& control, const QString& side) {
+        auto same = std::find_if(bounds.begin(), bounds.end(), [v](const auto& b) { return b.first == v; });
+        if (same == bounds.end())
+            bounds.emplace_back(v, control + " " + side);
+        else
+            same->second = "u " + side;
+    };
+    for (size_t j = 0; j < prob.uMin.size(); ++j) {
+        const QString u = QString::fromStdString(prob.u[j]);
+        addBound(prob.uMin[j], u, tr("min"));
+        addBound(prob.uMax[j], u, tr("max"));
+    }
+    for (const auto& [v, name] : bounds)
+        out.controls << line(name, 0, t1, v, Qt::red);
+    out.viol << line(tr("c_max"), 0, t1, m_record.study.options.eval.sim.cMax, Qt::red);
+    out.solver << line(tr("budget"), 0, t1, 1e3 * first.result.budget, Qt::red);
+}
+
+void TrajectoriesView::draw()
+{
+    std::set<int> candidates;
+    const std::vector<const StoredTrajectory*> shown = selectedLoops(candidates);
+    const bool severalScenarios = m_scenarios->selectedItems().size() > 1;
+    const QString unit = QString::fromLatin1(timeUnitSymbol(m_record.problem.timeUnit));
+    Series series;
+    double t1 = 0;
     for (const StoredTrajectory* stp : shown) {
-        const StoredTrajectory& st = *stp;
-        const ClosedLoopResult& r = st.result;
-        const bool longer =
-            !m_longerLoops.empty() && stp >= m_longerLoops.data() && stp < m_longerLoops.data() + m_longerLoops.size();
-        const QString tag = (candidates.size() > 1 ? QString(" #%1").arg(st.candidate) : QString()) +
-                            (sel.size() > 1 ? QString(" [%1]").arg(st.scenario + 1) : QString()) +
-                            (longer && !r.t.empty() ? tr(" (to %1 s)").arg(r.t.back(), 0, 'g', 3) : QString());
+        const ClosedLoopResult& r = stp->result;
         if (r.t.empty())
             continue;
+        const bool longer =
+            !m_longerLoops.empty() && stp >= m_longerLoops.data() && stp < m_longerLoops.data() + m_longerLoops.size();
+        const QString tag = (candidates.size() > 1 ? QString(" #%1").arg(stp->candidate) : QString()) +
+                            (severalScenarios ? QString(" [%1]").arg(stp->scenario + 1) : QString()) +
+                            (longer ? tr(" (to %1 %2)").arg(r.t.back(), 0, 'g', 3).arg(unit) : QString());
         t1 = std::max(t1, r.t.back());
-        for (int i = 0; i < m_record.problem.nx(); ++i) {
-            auto* s = new QLineSeries();
-            s->setName(QString::fromStdString(m_record.problem.x[static_cast<size_t>(i)]) + tag);
-            for (size_t k = 0; k < r.t.size(); ++k)
-                s->append(r.t[k], r.x[k][static_cast<size_t>(i)]);
-            states << s;
-        }
-        if (st.batch < static_cast<int>(scen.size()) &&
-            st.scenario < static_cast<int>(scen[static_cast<size_t>(st.batch)].size())) {
-            const Scenario& sc = scen[static_cast<size_t>(st.batch)][static_cast<size_t>(st.scenario)];
-            for (const auto& [i, v] : m_record.problem.setpointValues(sc.p, sc.q))
-                states << line(QString::fromStdString(m_record.problem.x[static_cast<size_t>(i)]) + "_ref" + tag, 0,
-                               r.t.back(), v, Qt::darkGray);
-        }
-        for (int j = 0; j < m_record.problem.nu(); ++j) {
-            auto* s = new QLineSeries();
-            s->setName(QString::fromStdString(m_record.problem.u[static_cast<size_t>(j)]) + tag);
-            for (size_t k = 0; k + 1 < r.t.size(); ++k) { // piecewise constant
-                s->append(r.t[k], r.u[k][static_cast<size_t>(j)]);
-                s->append(r.t[k + 1], r.u[k][static_cast<size_t>(j)]);
-            }
-            controls << s;
-        }
-        auto* v = new QLineSeries();
-        v->setName(tr("violation") + tag);
-        for (size_t k = 0; k < r.t.size(); ++k)
-            v->append(r.t[k], r.violation[k]);
-        viol << v;
-        const Candidate* owner = m_selection->model()->candidate(st.candidate);
-        const double tauU = owner ? owner->pi.tauU(m_record.problem.tau) : r.m > 0 ? r.t.back() / r.m : 0.0;
-        if (r.tSettle >= 0) {
-            // Where the long run found it settled (and stopped, unless simulated on).
-            double lo = INFINITY, hi = -INFINITY;
-            for (const auto& x : r.x)
-                for (double v : x)
-                    lo = std::min(lo, v), hi = std::max(hi, v);
-            if (std::isfinite(lo) && std::isfinite(hi)) {
-                auto* settled = new QLineSeries();
-                settled->setName(tr("settled") + tag);
-                settled->append(r.tSettle, lo);
-                settled->append(r.tSettle, hi);
-                QPen pen(Qt::darkGreen);
-                pen.setStyle(Qt::DotLine);
-                pen.setWidthF(1.5);
-                settled->setPen(pen);
-                states << settled;
-            }
-        }
-        auto* ts = new QLineSeries();
-        ts->setName(tr("t_solver [ms]") + tag);
-        ts->setPointsVisible(true);
-        auto* j = new QLineSeries();
-        j->setName(tr("J_ol") + tag);
-        j->setPointsVisible(true);
-        for (size_t k = 0; k < r.tSolver.size(); ++k) {
-            ts->append(k * tauU, 1e3 * r.tSolver[k]);
-            j->append(k * tauU, r.Jol[k]);
-        }
-        solver << ts;
-        if (!r.tSolverMeasured.empty()) { // modelled times (a device profile): this machine's beside them
-            ts->setName(tr("modelled") + tag);
-            auto* measured = new QLineSeries();
-            measured->setName(tr("measured") + tag);
-            QPen pen = measured->pen();
-            pen.setStyle(Qt::DotLine);
-            measured->setPen(pen);
-            for (size_t k = 0; k < r.tSolverMeasured.size(); ++k)
-                measured->append(k * tauU, 1e3 * r.tSolverMeasured[k]);
-            solver << measured;
-        }
-        jol << j;
+        addLoop(*stp, tag, series);
     }
     // Reference lines once per chart (the same for every scenario of a setting).
-    if (!shown.empty()) {
-        const StoredTrajectory& first = *shown.front();
-        // One dashed line per distinct bound (controls often share theirs): "u1 min", or
-        // "u min" when several controls have it.
-        std::vector<std::pair<double, QString>> bounds;
-        auto addBound = [&](double v, const QString& control, const QString& side) {
-            auto same = std::find_if(bounds.begin(), bounds.end(), [v](const auto& b) { return b.first == v; });
-            if (same == bounds.end())
-                bounds.emplace_back(v, control + " " + side);
-            else
-                same->second = "u " + side;
-        };
-        for (size_t j = 0; j < m_record.problem.uMin.size(); ++j) {
-            const QString u = QString::fromStdString(m_record.problem.u[j]);
-            addBound(m_record.problem.uMin[j], u, tr("min"));
-            addBound(m_record.problem.uMax[j], u, tr("max"));
-        }
-        for (const auto& [v, name] : bounds)
-            controls << line(name, 0, t1, v, Qt::red);
-        viol << line(tr("c_max"), 0, t1, m_record.study.options.eval.sim.cMax, Qt::red);
-        solver << line(tr("budget"), 0, t1, 1e3 * first.result.budget, Qt::red);
-    }
+    if (!shown.empty())
+        addReferences(*shown.front(), t1, series);
     describe(shown);
     // The document's time unit on every time axis; solve times are milliseconds of computation.
-    const QString t = tr("t [%1]").arg(QString::fromLatin1(timeUnitSymbol(m_record.problem.timeUnit)));
-    fill(m_charts[0], states, t, tr("x"));
-    fill(m_charts[1], controls, t, tr("u"));
-    fill(m_charts[2], viol, t, tr("max_i max(0, c_i)"));
-    fill(m_charts[3], solver, t, tr("ms of computation"));
-    fill(m_charts[4], jol, t, tr("J_ol"));
+    const QString t = tr("t [%1]").arg(unit);
+    fill(m_charts[0], series.states, t, tr("x"));
+    fill(m_charts[1], series.controls, t, tr("u"));
+    fill(m_charts[2], series.viol, t, tr("max_i max(0, c_i)"));
+    fill(m_charts[3], series.solver, t, tr("ms of computation"));
+    fill(m_charts[4], series.jol, t, tr("J_ol"));
 }
 
 } // namespace mpct::gui

@@ -11,12 +11,15 @@
 #include "store/ProjectStore.h"
 #include "store/StudyRecord.h"
 
+#include <QList>
 #include <QWidget>
 
+#include <set>
 #include <utility>
 #include <vector>
 
 class QChart;
+class QLineSeries;
 class QCheckBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -69,6 +72,17 @@ private:
     bool currentHasClosedLoops() const;
     void updateSimulateButton();
     void draw();
+    /// The series of every chart, filled loop by loop.
+    struct Series {
+        QList<QLineSeries*> states, controls, viol, solver, jol;
+    };
+    /// The closed loops of the selected scenarios, each selected candidate's (the longer one
+    /// where "Simulate for longer" ran), and the candidates among them.
+    std::vector<const StoredTrajectory*> selectedLoops(std::set<int>& candidates) const;
+    /// One loop's states, set-points, settle mark, controls, violation, solve times and J_ol.
+    void addLoop(const StoredTrajectory& st, const QString& tag, Series& out) const;
+    /// The bounds, c_max and the budget, once per chart, up to t1.
+    void addReferences(const StoredTrajectory& first, double t1, Series& out) const;
     /// The caption for the closed loops drawn (`shown`).
     void describe(const std::vector<const StoredTrajectory*>& shown);
 
