@@ -133,7 +133,7 @@ double componentValue(const DesignVector& p, int i)
 
 } // namespace
 
-SearchSpacePanel::SearchSpacePanel(QWidget* parent) : QWidget(parent)
+QGridLayout* SearchSpacePanel::componentGrid()
 {
     auto* grid = new QGridLayout();
     grid->addWidget(new QLabel(tr("Component")), 0, 0);
@@ -146,63 +146,72 @@ SearchSpacePanel::SearchSpacePanel(QWidget* parent) : QWidget(parent)
         tr("kappa (updating period / tau)"), tr("mu_d (prediction precision)"), tr("N_pred (horizon)"),
         tr("n_ctr (control instants)"),      tr("rho_f (terminal weight)"),     tr("rho_cstr (constraint weight)"),
         tr("max_iter (solver iterations)")};
-    for (int i = 0; i < kNumComponents; ++i) {
-        grid->addWidget(new QLabel(labels[i]), i + 1, 0);
-        for (int side = 0; side < 2; ++side) {
-            QAbstractSpinBox* box;
-            if (i == kMu) {
-                auto* d = new QDoubleSpinBox(this);
-                d->setRange(0, 1);
-                d->setSingleStep(0.05);
-                d->setDecimals(2);
-                box = d;
-            } else if (i == kRhoF || i == kRhoCstr) {
-                box = new LogSpinBox(this);
-            } else {
-                auto* s = new QSpinBox(this);
-                s->setRange(1, 500);
-                box = s;
-            }
-            box->setObjectName(QString("%1_%2").arg(componentName(i), side ? "max" : "min"));
-            (side ? m_max : m_min)[static_cast<size_t>(i)] = box;
-            if (i == kNCtr && side == 1) {
-                box->setEnabled(false); // n_ctr's upper bound is N_pred(alpha)
-                box->setToolTip(tr("n_ctr rises from n_ctr_min to N_pred(alpha)"));
-            }
-            grid->addWidget(box, i + 1, 1 + side);
-            if (auto* s = qobject_cast<QSpinBox*>(box))
-                connect(s, qOverload<int>(&QSpinBox::valueChanged), this, &SearchSpacePanel::updateChart);
-            else
-                connect(static_cast<QDoubleSpinBox*>(box), qOverload<double>(&QDoubleSpinBox::valueChanged), this,
-                        &SearchSpacePanel::updateChart);
-        }
-        auto* sg = new QSpinBox(this);
-        sg->setObjectName(QString("%1_sigma").arg(componentName(i)));
-        sg->setRange(-10, 10);
-        sg->setValue(1);
-        sg->setToolTip(tr("sigma > 0: pi rises slowly then fast (alpha^sigma); sigma < 0: fast then slowly"));
-        connect(sg, qOverload<int>(&QSpinBox::valueChanged), this, [this, sg](int v) {
-            if (v == 0) // 0 is not a shape: skip over it in the direction of travel
-                sg->setValue(sg->property("last").toInt() > 0 ? -1 : 1);
-            sg->setProperty("last", sg->value());
-            updateChart();
-        });
-        sg->setProperty("last", 1);
-        m_sigma[static_cast<size_t>(i)] = sg;
-        grid->addWidget(sg, i + 1, 3);
-        // Sliders beside the boxes: the range of the bounds (two linked handles) and the shape.
-        auto* range = new QVBoxLayout();
-        range->setSpacing(0);
-        for (QAbstractSpinBox* b : {m_min[static_cast<size_t>(i)], m_max[static_cast<size_t>(i)]})
-            range->addWidget(linkedSlider(this, b, domainOf(i)));
-        grid->addLayout(range, i + 1, 4);
-        auto* shape = linkedSlider(this, sg, {-10, 10, false, true});
-        shape->setMinimumWidth(120);
-        m_shapeSliders[static_cast<size_t>(i)] = shape;
-        grid->addWidget(shape, i + 1, 5);
-    }
+    for (int i = 0; i < kNumComponents; ++i)
+        addComponentRow(grid, i, labels[i]);
     grid->setColumnStretch(4, 2);
     grid->setColumnStretch(5, 1);
+    return grid;
+}
+
+void SearchSpacePanel::addComponentRow(QGridLayout* grid, int i, const QString& label)
+{
+    grid->addWidget(new QLabel(label), i + 1, 0);
+    for (int side = 0; side < 2; ++side) {
+        QAbstractSpinBox* box;
+        if (i == kMu) {
+            auto* d = new QDoubleSpinBox(this);
+            d->setRange(0, 1);
+            d->setSingleStep(0.05);
+            d->setDecimals(2);
+            box = d;
+        } else if (i == kRhoF || i == kRhoCstr) {
+            box = new LogSpinBox(this);
+        } else {
+            auto* s = new QSpinBox(this);
+            s->setRange(1, 500);
+            box = s;
+        }
+        box->setObjectName(QString("%1_%2").arg(componentName(i), side ? "max" : "min"));
+        (side ? m_max : m_min)[static_cast<size_t>(i)] = box;
+        if (i == kNCtr && side == 1) {
+            box->setEnabled(false); // n_ctr's upper bound is N_pred(alpha)
+            box->setToolTip(tr("n_ctr rises from n_ctr_min to N_pred(alpha)"));
+        }
+        grid->addWidget(box, i + 1, 1 + side);
+        if (auto* s = qobject_cast<QSpinBox*>(box))
+            connect(s, qOverload<int>(&QSpinBox::valueChanged), this, &SearchSpacePanel::updateChart);
+        else
+            connect(static_cast<QDoubleSpinBox*>(box), qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+                    &SearchSpacePanel::updateChart);
+    }
+    auto* sg = new QSpinBox(this);
+    sg->setObjectName(QString("%1_sigma").arg(componentName(i)));
+    sg->setRange(-10, 10);
+    sg->setValue(1);
+    sg->setToolTip(tr("sigma > 0: pi rises slowly then fast (alpha^sigma); sigma < 0: fast then slowly"));
+    connect(sg, qOverload<int>(&QSpinBox::valueChanged), this, [this, sg](int v) {
+        if (v == 0) // 0 is not a shape: skip over it in the direction of travel
+            sg->setValue(sg->property("last").toInt() > 0 ? -1 : 1);
+        sg->setProperty("last", sg->value());
+        updateChart();
+    });
+    sg->setProperty("last", 1);
+    m_sigma[static_cast<size_t>(i)] = sg;
+    grid->addWidget(sg, i + 1, 3);
+    // Sliders beside the boxes: the range of the bounds (two linked handles) and the shape.
+    auto* range = new QVBoxLayout();
+    range->setSpacing(0);
+    for (QAbstractSpinBox* b : {m_min[static_cast<size_t>(i)], m_max[static_cast<size_t>(i)]})
+        range->addWidget(linkedSlider(this, b, domainOf(i)));
+    grid->addLayout(range, i + 1, 4);
+    auto* shape = linkedSlider(this, sg, {-10, 10, false, true});
+    shape->setMinimumWidth(120);
+    m_shapeSliders[static_cast<size_t>(i)] = shape;
+    grid->addWidget(shape, i + 1, 5);
+}
+
+QHBoxLayout* SearchSpacePanel::shapeOptions()
+{
     m_sigmaMax = new QSpinBox(this);
     m_sigmaMax->setObjectName("sigma_max");
     m_sigmaMax->setRange(1, 20);
@@ -221,6 +230,16 @@ SearchSpacePanel::SearchSpacePanel(QWidget* parent) : QWidget(parent)
     });
     connect(m_logPenalties, &QCheckBox::toggled, this, &SearchSpacePanel::updateChart);
 
+    auto* reset = new QPushButton(tr("Reset bounds"), this);
+    reset->setObjectName("resetBounds");
+    reset->setToolTip(tr("The bounds and shapes of the defaults (the Recommended preset)"));
+    extra->addWidget(reset);
+    connect(reset, &QPushButton::clicked, this, &SearchSpacePanel::resetBounds);
+    return extra;
+}
+
+QHBoxLayout* SearchSpacePanel::samplingRow()
+{
     auto* sample = new QHBoxLayout();
     m_sampleCount = new QSpinBox(this);
     m_sampleCount->setRange(1, 200);
@@ -229,11 +248,6 @@ SearchSpacePanel::SearchSpacePanel(QWidget* parent) : QWidget(parent)
     for (int i = 0; i < kNumComponents; ++i)
         m_sampleComponent->addItem(componentName(i));
     m_sampleComponent->setCurrentIndex(kNPred);
-    auto* reset = new QPushButton(tr("Reset bounds"), this);
-    reset->setObjectName("resetBounds");
-    reset->setToolTip(tr("The bounds and shapes of the defaults (the Recommended preset)"));
-    extra->addWidget(reset);
-    connect(reset, &QPushButton::clicked, this, &SearchSpacePanel::resetBounds);
     auto* sampleButton = new QPushButton(tr("Sample candidates"), this);
     sampleButton->setObjectName("sampleButton");
     auto* shapesButton = new QPushButton(tr("Show shapes"), this);
@@ -247,6 +261,14 @@ SearchSpacePanel::SearchSpacePanel(QWidget* parent) : QWidget(parent)
     connect(sampleButton, &QPushButton::clicked, this, &SearchSpacePanel::sampleCandidates);
     connect(shapesButton, &QPushButton::clicked, this, &SearchSpacePanel::updateChart);
 
+    return sample;
+}
+
+SearchSpacePanel::SearchSpacePanel(QWidget* parent) : QWidget(parent)
+{
+    QGridLayout* grid = componentGrid();
+    QHBoxLayout* extra = shapeOptions();
+    QHBoxLayout* sample = samplingRow();
     m_chart = new QChart();
     m_chart->setTitle(tr("pi_i(alpha), each normalised to its range"));
     auto* view = new QChartView(m_chart, this);

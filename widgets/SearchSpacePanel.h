@@ -13,6 +13,8 @@
 #include <array>
 
 class QChart;
+class QGridLayout;
+class QHBoxLayout;
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
@@ -49,6 +51,14 @@ signals:
     void boundsChanged();
 
 private:
+    /// The table of the seven components: bounds, shape sigma, their sliders.
+    QGridLayout* componentGrid();
+    /// One component's row of componentGrid.
+    void addComponentRow(QGridLayout* grid, int i, const QString& label);
+    /// sigma_max, the log-scale option and "Reset bounds".
+    QHBoxLayout* shapeOptions();
+    /// "Curves of N sampled candidates for ..." and "Show shapes".
+    QHBoxLayout* samplingRow();
     std::array<QAbstractSpinBox*, kNumComponents> m_min{}, m_max{};
     std::array<QSpinBox*, kNumComponents> m_sigma{};
     std::array<QSlider*, kNumComponents> m_shapeSliders{};
