@@ -124,6 +124,15 @@ private:
     double withMoves(const double* z, const OcpContext& c, double J, double* grad, double* hess) const;
     double evaluateValues(const double* z, const OcpContext& c, OcpWorkspace& ws) const;
     double evaluateStagewise(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad, double* hess) const;
+    /// One RK4 sub-step of x and of P = d x / d(x_k, u) (the workspace's xv and G).
+    template <int Width>
+    void rk4WithSensitivities(OcpWorkspace& ws) const;
+    /// The stage cost at the sub-step's end into J and the step's local model q, Q.
+    template <int Width>
+    void addStageCost(OcpWorkspace& ws, double w, bool hess, double& J) const;
+    /// The soft constraints' penalty at the sub-step's end into J, q and Q.
+    template <int Width>
+    void addConstraints(OcpWorkspace& ws, double wc, bool hess, double& J) const;
     template <int Width>
     double forwardSweep(const double* z, const OcpContext& c, OcpWorkspace& ws, bool hess) const;
     template <int Width>

@@ -144,32 +144,129 @@ double Ocp::evaluateStagewise(const double* z, const OcpContext& ctx, OcpWorkspa
 }
 
 template <int Width>
+void Ocp::rk4WithSensitivities(OcpWorkspace& ws) const
+{
+    const int nx = m_model->nx(), nxu = Width > 0 ? Width : ws.stride, PN = nx * nxu;
+    const double h = m_h;
+    const double* fReg = ws.fJac.registers();
+    const Tape& fTape = m_model->dynamicsJacobian();
+    double* x = ws.xv.data();
+    double* kv = ws.kv.data();
+    double* P = ws.G.data(); // the top nx rows of G = [P; 0 I]
+    double* Ps = ws.Ps.data();
+    // RK4 on (x, P): the slope of P at a stage is fx Ps + [0 fu].
+    for (int st = 0; st < 4; ++st) {
+        double* xin = ws.fJac.inputs();
+        const double cs = kRk4Stage[st] * h;
+        const double* Pin = P;
+        if (st == 0) {
+            std::copy(x, x + nx, xin);
+        } else {
+            const double* kPrev = ws.KP.data() + (st - 1) * PN;
+            for (int i = 0; i < nx; ++i)
+                xin[i] = x[i] + cs * kv[(st - 1) * nx + i];
+            for (int e = 0; e < PN; ++e)
+                Ps[e] = P[e] + cs * kPrev[e];
+            Pin = Ps;
+        }
+        ws.fJac.run();
+        for (int i = 0; i < nx; ++i)
+            kv[st * nx + i] = fReg[fTape.outputRegister(i)];
+        double* K = ws.KP.data() + st * PN;
+        std::fill(K, K + PN, 0.0);
+        for (const StageEntry& e : m_sp.fx) {
+            const double v = fReg[e.reg];
+            const double* src = Pin + e.j * nxu;
+            double* dst = K + e.i * nxu;
+            for (int c = 0; c < nxu; ++c)
+                dst[c] += v * src[c];
+        }
+        for (const StageEntry& e : m_sp.fu)
+            K[e.i * nxu + nx + e.j] += fReg[e.reg];
+    }
+    rk4Advance(x, kv, nx, h);
+    const double* K0 = ws.KP.data();
+    for (int e = 0; e < PN; ++e)
+        P[e] += (h / 6.0) * (K0[e] + kRk4Weight[1] * K0[PN + e] + kRk4Weight[2] * K0[2 * PN + e] + K0[3 * PN + e]);
+}
+
+template <int Width>
+void Ocp::addStageCost(OcpWorkspace& ws, double w, bool hess, double& J) const
+{
+    // At the end of the sub-step: q += w G' grad l, Q += w G' Hess(l) G.
+    const Model& m = *m_model;
+    const int nx = m.nx(), nu = m.nu(), nxu = Width > 0 ? Width : ws.stride;
+    const double* lReg = ws.lDer.registers();
+    const Tape& lTape = m.stageCostDerivatives();
+    const double* P = ws.G.data();
+    double* q = ws.q.data();
+    loadState(ws.lDer, ws.xv.data(), nx);
+    ws.lDer.run();
+    J += w * lReg[lTape.outputRegister(0)];
+    for (int i = 0; i < nx; ++i) {
+        const double v = w * lReg[lTape.outputRegister(1 + i)];
+        for (int c = 0; c < nxu; ++c)
+            q[c] += v * P[i * nxu + c];
+    }
+    for (int j = 0; j < nu; ++j)
+        q[nx + j] += w * lReg[lTape.outputRegister(1 + nx + j)];
+    if (hess)
+        for (const StageEntry& e : m_sp.lzz)
+            addSymmetric(ws.Q.data(), ws.G.data() + e.i * nxu, ws.G.data() + e.j * nxu, w * lReg[e.reg], e.i == e.j,
+                         nxu);
+}
+
+template <int Width>
+void Ocp::addConstraints(OcpWorkspace& ws, double wc, bool hess, double& J) const
+{
+    // rho_cstr max(0, c_i)^2, with the row dc_i/d(x_k, u) = cx_i P + [0 cu_i].
+    const Model& m = *m_model;
+    const int nx = m.nx(), nc = m.nc(), nxu = Width > 0 ? Width : ws.stride;
+    const double* cReg = ws.cJac.registers();
+    const Tape& cTape = m.constraintsJacobian();
+    const double* P = ws.G.data();
+    double* q = ws.q.data();
+    double* row = ws.r.data();
+    loadState(ws.cJac, ws.xv.data(), nx);
+    ws.cJac.run();
+    for (int ci = 0; ci < nc; ++ci) {
+        const double v = cReg[cTape.outputRegister(ci)];
+        if (!(v > 0))
+            continue;
+        J += wc * v * v;
+        std::fill(row, row + nxu, 0.0);
+        for (const StageEntry& e : m_sp.cx)
+            if (e.i == ci) {
+                const double a = cReg[e.reg];
+                for (int c = 0; c < nxu; ++c)
+                    row[c] += a * P[e.j * nxu + c];
+            }
+        for (const StageEntry& e : m_sp.cu)
+            if (e.i == ci)
+                row[nx + e.j] += cReg[e.reg];
+        for (int c = 0; c < nxu; ++c)
+            q[c] += 2.0 * wc * v * row[c];
+        if (hess)
+            addSymmetric(ws.Q.data(), row, row, 2.0 * wc, true, nxu);
+    }
+}
+
+template <int Width>
 double Ocp::forwardSweep(const double* z, const OcpContext& ctx, OcpWorkspace& ws, bool hess) const
 {
     const Model& m = *m_model;
     const int nx = m.nx(), nu = m.nu(), nc = m.nc(), N = m_pi.N_pred;
     const int nxu = Width > 0 ? Width : ws.stride; // row stride of every (x, u) buffer
     const int PN = nx * nxu;                       // entries of P
-    const double h = m_h, w = h / N, wc = m_pi.rho_cstr / N;
+    const double w = m_h / N, wc = m_pi.rho_cstr / N;
     for (TapeFrame* fr : {&ws.fJac, &ws.lDer, &ws.cJac})
         loadParameters(*fr, m, ctx);
-    const double* fReg = ws.fJac.registers();
-    const double* lReg = ws.lDer.registers();
-    const double* cReg = ws.cJac.registers();
-    const Tape& fTape = m.dynamicsJacobian();
-    const Tape& lTape = m.stageCostDerivatives();
-    const Tape& cTape = m.constraintsJacobian();
-
-    double* x = ws.xv.data();
-    double* kv = ws.kv.data();
     double* P = ws.G.data(); // the top nx rows of G = [P; 0 I]
-    double* Ps = ws.Ps.data();
     double* q = ws.q.data();
     double* Q = ws.Q.data();
-    double* row = ws.r.data();
-    std::copy(ctx.x0, ctx.x0 + nx, x);
+    std::copy(ctx.x0, ctx.x0 + nx, ws.xv.data());
 
-    // ---- forward: simulate, and per step P, q_k, Q_k ------------------------------------------
+    // Simulate, and per step P, q_k, Q_k.
     double J = 0.0;
     for (int k = 0; k < N; ++k) {
         const double* u = z + std::min(k, m_pi.n_ctr - 1) * nu;
@@ -183,86 +280,11 @@ double Ocp::forwardSweep(const double* z, const OcpContext& ctx, OcpWorkspace& w
         std::fill(q, q + nxu, 0.0);
         if (hess)
             std::fill(Q, Q + nxu * nxu, 0.0);
-
         for (int s = 0; s < m_nSteps; ++s) {
-            // RK4 on (x, P): the slope of P at a stage is fx Ps + [0 fu].
-            for (int st = 0; st < 4; ++st) {
-                double* xin = ws.fJac.inputs();
-                const double cs = kRk4Stage[st] * h;
-                const double* Pin = P;
-                if (st == 0) {
-                    std::copy(x, x + nx, xin);
-                } else {
-                    const double* kPrev = ws.KP.data() + (st - 1) * PN;
-                    for (int i = 0; i < nx; ++i)
-                        xin[i] = x[i] + cs * kv[(st - 1) * nx + i];
-                    for (int e = 0; e < PN; ++e)
-                        Ps[e] = P[e] + cs * kPrev[e];
-                    Pin = Ps;
-                }
-                ws.fJac.run();
-                for (int i = 0; i < nx; ++i)
-                    kv[st * nx + i] = fReg[fTape.outputRegister(i)];
-                double* K = ws.KP.data() + st * PN;
-                std::fill(K, K + PN, 0.0);
-                for (const StageEntry& e : m_sp.fx) {
-                    const double v = fReg[e.reg];
-                    const double* src = Pin + e.j * nxu;
-                    double* dst = K + e.i * nxu;
-                    for (int c = 0; c < nxu; ++c)
-                        dst[c] += v * src[c];
-                }
-                for (const StageEntry& e : m_sp.fu)
-                    K[e.i * nxu + nx + e.j] += fReg[e.reg];
-            }
-            rk4Advance(x, kv, nx, h);
-            {
-                const double* K0 = ws.KP.data();
-                for (int e = 0; e < PN; ++e)
-                    P[e] += (h / 6.0) *
-                            (K0[e] + kRk4Weight[1] * K0[PN + e] + kRk4Weight[2] * K0[2 * PN + e] + K0[3 * PN + e]);
-            }
-
-            // Stage cost at the end of the sub-step: q += w G' grad l, Q += w G' Hess(l) G.
-            loadState(ws.lDer, x, nx);
-            ws.lDer.run();
-            J += w * lReg[lTape.outputRegister(0)];
-            for (int i = 0; i < nx; ++i) {
-                const double v = w * lReg[lTape.outputRegister(1 + i)];
-                for (int c = 0; c < nxu; ++c)
-                    q[c] += v * P[i * nxu + c];
-            }
-            for (int j = 0; j < nu; ++j)
-                q[nx + j] += w * lReg[lTape.outputRegister(1 + nx + j)];
-            if (hess)
-                for (const StageEntry& e : m_sp.lzz)
-                    addSymmetric(Q, ws.G.data() + e.i * nxu, ws.G.data() + e.j * nxu, w * lReg[e.reg], e.i == e.j, nxu);
-
-            // Soft constraints: rho_cstr max(0, c_i)^2, with the row dc_i/d(x_k, u) = cx_i P + [0 cu_i].
-            if (nc) {
-                loadState(ws.cJac, x, nx);
-                ws.cJac.run();
-                for (int ci = 0; ci < nc; ++ci) {
-                    const double v = cReg[cTape.outputRegister(ci)];
-                    if (!(v > 0))
-                        continue;
-                    J += wc * v * v;
-                    std::fill(row, row + nxu, 0.0);
-                    for (const StageEntry& e : m_sp.cx)
-                        if (e.i == ci) {
-                            const double a = cReg[e.reg];
-                            for (int c = 0; c < nxu; ++c)
-                                row[c] += a * P[e.j * nxu + c];
-                        }
-                    for (const StageEntry& e : m_sp.cu)
-                        if (e.i == ci)
-                            row[nx + e.j] += cReg[e.reg];
-                    for (int c = 0; c < nxu; ++c)
-                        q[c] += 2.0 * wc * v * row[c];
-                    if (hess)
-                        addSymmetric(Q, row, row, 2.0 * wc, true, nxu);
-                }
-            }
+            rk4WithSensitivities<Width>(ws);
+            addStageCost<Width>(ws, w, hess, J);
+            if (nc)
+                addConstraints<Width>(ws, wc, hess, J);
         }
         std::copy(P, P + PN, ws.stepP.data() + k * PN);
         std::copy(q, q + nxu, ws.stepq.data() + k * nxu);
