@@ -117,13 +117,11 @@ int runCalibrate(CalibrateArgs& a)
                              done == all ? "\n" : "");
                 std::fflush(stderr);
             };
-            solves = measureSolves(model, a.o, progress);
-            d = profileFromSolves(solves, a.o.solver, model->model().hash(), a.o.coverage);
-            d.source = "measured on this machine (thread CPU time), " + std::to_string(solves.size()) + " solves";
             char host[256] = "this machine";
             ::gethostname(host, sizeof host - 1);
-            d.name = a.name.empty() ? std::string(host) : a.name;
-            d.processor = a.processor.empty() ? machineDescription() : a.processor;
+            d = calibrateThisMachine(model, a.o, a.name.empty() ? std::string(host) : a.name, progress, {}, &solves);
+            if (!a.processor.empty())
+                d.processor = a.processor;
         }
         d.date = utcTimestamp();
         d.validate();

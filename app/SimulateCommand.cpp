@@ -251,47 +251,43 @@ int runSimulate(const SimulateArgs& a)
                                         " values, got " + std::to_string(src.size()));
         dst = src;
     };
-    std::unique_ptr<Clock> clock;
-    std::optional<DeviceProfile> device;
-    std::unique_ptr<Solver> solver;
-    SolverOptions so;
+    // The clock and the device as `closedLoops` reads them from evaluation options: the study's
+    // (with --from), the profile given, or a clock.
+    EvalOptions eval;
+    SolverKind kind = SolverKind::Fast;
     try {
-        const SolverKind kind = from && !given("--solver") ? from->solver : parseEnum<SolverKind>(a.solver);
-        solver = makeSolver(kind);
+        kind = from && !given("--solver") ? from->solver : parseEnum<SolverKind>(a.solver);
         override(sc.x0, a.x0, "x0");
         override(sc.p, a.p, "p");
         override(sc.q, a.q, "q");
         if (from && a.device.empty() && !given("--clock")) {
-            // the study's own clock: its device profile for this solver, or its clock kind
-            from->eval.checkDevices(model->model().hash());
-            clock = from->eval.clockFor(kind);
-            if (const DeviceProfile* d = from->eval.deviceFor(kind))
-                device = *d;
+            eval.clock = from->eval.clock;
+            eval.devices = from->eval.devices;
         } else if (!a.device.empty()) {
-            EvalOptions eo;
-            eo.clock = a.clock.empty() ? ClockKind::Model : parseEnum<ClockKind>(a.clock);
-            eo.devices = readDevices({a.device});
-            eo.checkDevices(model->model().hash());
-            if (!eo.deviceFor(kind))
+            eval.clock = a.clock.empty() ? ClockKind::Model : parseEnum<ClockKind>(a.clock);
+            eval.devices = readDevices({a.device});
+            if (!eval.deviceFor(kind))
                 throw std::invalid_argument("the device profile " + a.device + " is for the solver " +
-                                            toString(eo.devices.front().solver) + ", not " + toString(kind));
-            clock = eo.clockFor(kind);
-            device = eo.devices.front();
+                                            toString(eval.devices.front().solver) + ", not " + toString(kind));
         } else {
-            clock = makeClock(a.clock.empty() ? ClockKind::Cpu : parseEnum<ClockKind>(a.clock), kind);
+            eval.clock = a.clock.empty() ? ClockKind::Cpu : parseEnum<ClockKind>(a.clock);
         }
+        eval.checkDevices(model->model().hash());
         if (from)
-            so = from->solverOptions;
+            eval.solver = from->solverOptions;
         if (!from || given("--hessian"))
-            so.hessian = parseEnum<HessianMode>(a.hessian);
+            eval.solver.hessian = parseEnum<HessianMode>(a.hessian);
     } catch (const std::exception& e) {
         std::cerr << "mpctuner simulate: " << e.what() << "\n";
         return 2;
     }
+    const DeviceProfile* device = eval.deviceFor(kind);
+    const SolverOptions& so = eval.solver;
 
     // The options given win; with --from, the others are the study's.
-    SimOptions opt = from ? from->sim : SimOptions{};
-    opt.measureCpu = false;
+    SimOptions& opt = eval.sim;
+    if (from)
+        opt = from->sim;
     opt.abortOnBudget = opt.stopOnRealTimeFailure = opt.stopOnConstraintFailure = opt.stopAtFirstFailure = false;
     if (!from || given("--T"))
         opt.T = a.T;
@@ -313,7 +309,7 @@ int runSimulate(const SimulateArgs& a)
         return 2;
     }
 
-    ClosedLoopResult r = simulate(model, pi, sc, opt, *solver, *clock, so);
+    const ClosedLoopResult r = closedLoops(model, pi, kind, eval, {sc}).front();
 
     const double tau = prob.tau;
     const std::string unit = prob.unitSuffix();
@@ -322,7 +318,7 @@ int runSimulate(const SimulateArgs& a)
               << (opt.horizon == Horizon::LongRun ? "long run (window T = " + shortNum(opt.T) + unit +
                                                         ", T_max = " + shortNum(prob.settleTMax()) + unit + ")"
                                                   : "T = " + shortNum(opt.T) + unit)
-              << ", clock " << toString(r.clock) << ", solver " << toString(solver->kind()) << " ("
+              << ", clock " << toString(r.clock) << ", solver " << toString(kind) << " ("
               << toString(so.hessian) << ")\n";
     if (device)
         std::cout << "device: " << device->summary() << "; solve times modelled\n";

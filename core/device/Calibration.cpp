@@ -1,5 +1,6 @@
 #include "device/Calibration.h"
 
+#include "base/Machine.h"
 #include "ocp/OcpModel.h"
 #include "solver/SolverRegistry.h"
 
@@ -251,6 +252,22 @@ DeviceProfile profileFromSolves(const std::vector<TimedSolve>& solves, SolverKin
             ratio.push_back(w.measured / w.predicted);
     d.margin = std::clamp(quantile(ratio, coverage), 1.0, 1000.0);
     d.validation = validateCosts(d.costs, d.margin, check);
+    return d;
+}
+
+DeviceProfile calibrateThisMachine(std::shared_ptr<const OcpModel> model, const CalibrationOptions& options,
+                                   const std::string& name, const std::function<void(int, int)>& progress,
+                                   const std::function<bool()>& cancelled, std::vector<TimedSolve>* solvesOut)
+{
+    const std::string hash = model->model().hash();
+    std::vector<TimedSolve> solves = measureSolves(std::move(model), options, progress, cancelled);
+    DeviceProfile d = profileFromSolves(solves, options.solver, hash, options.coverage);
+    d.name = name;
+    d.processor = machineDescription();
+    d.source = "measured on this machine (thread CPU time), " + std::to_string(solves.size()) + " solves";
+    d.date = utcTimestamp();
+    if (solvesOut)
+        *solvesOut = std::move(solves);
     return d;
 }
 

@@ -67,6 +67,15 @@ ModelClock::Costs fitCosts(const std::vector<TimedSolve>& solves);
 DeviceProfile profileFromSolves(const std::vector<TimedSolve>& solves, SolverKind solver, const std::string& modelHash,
                                 double coverage = 0.99);
 
+/// This machine's profile: measureSolves then profileFromSolves, with the processor
+/// (machineDescription), the date and the source ("measured on this machine (thread CPU time),
+/// N solves") filled in, and `name`. What `mpctuner calibrate` writes and the cache keeps. The
+/// measured solves go to `solves` if given.
+DeviceProfile calibrateThisMachine(std::shared_ptr<const OcpModel> model, const CalibrationOptions& options,
+                                   const std::string& name, const std::function<void(int, int)>& progress = {},
+                                   const std::function<bool()>& cancelled = {},
+                                   std::vector<TimedSolve>* solves = nullptr);
+
 /// Prediction errors and worst-solve ratios of `costs` x `margin` on `solves`.
 ProfileValidation validateCosts(const ModelClock::Costs& costs, double margin, const std::vector<TimedSolve>& solves);
 

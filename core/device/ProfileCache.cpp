@@ -57,13 +57,8 @@ CachedProfile thisMachineProfile(std::shared_ptr<const OcpModel> model, const Ca
         c.profile = std::move(*cached);
         return c;
     }
-    const std::vector<TimedSolve> solves = measureSolves(model, options, progress, cancelled);
-    c.profile = profileFromSolves(solves, options.solver, hash, options.coverage);
-    c.profile.name = "this machine";
-    c.profile.processor = machineDescription();
-    c.profile.source =
-        "measured on this machine (thread CPU time), " + std::to_string(solves.size()) + " solves, cached on first use";
-    c.profile.date = utcTimestamp();
+    c.profile = calibrateThisMachine(model, options, "this machine", progress, cancelled);
+    c.profile.source += ", cached on first use";
     c.calibrated = true;
     try {
         makeDirectories(c.path.substr(0, c.path.rfind('/')));
