@@ -318,8 +318,8 @@ int runSimulate(const SimulateArgs& a)
               << (opt.horizon == Horizon::LongRun ? "long run (window T = " + shortNum(opt.T) + unit +
                                                         ", T_max = " + shortNum(prob.settleTMax()) + unit + ")"
                                                   : "T = " + shortNum(opt.T) + unit)
-              << ", clock " << toString(r.clock) << ", solver " << toString(kind) << " ("
-              << toString(so.hessian) << ")\n";
+              << ", clock " << toString(r.clock) << ", solver " << toString(kind) << " (" << toString(so.hessian)
+              << ")\n";
     if (device)
         std::cout << "device: " << device->summary() << "; solve times modelled\n";
     std::cout << "setting: " << pi.str() << "\n";

@@ -30,6 +30,7 @@ int main(int argc, char** argv)
     // Language: the menu's choice if any, else the system locale.
     const QString chosen = QSettings().value("language").toString();
     const QLocale locale = chosen.isEmpty() ? QLocale::system() : QLocale(chosen);
+    QLocale::setDefault(locale); // numbers in the boxes, the charts, the table and the certificate follow the language
     QTranslator ours, qt;
     if (ours.load(locale, "mpctuner", "_", ":/i18n"))
         app.installTranslator(&ours);

@@ -7,6 +7,7 @@
 
 #include <QBrush>
 #include <QColor>
+#include <QLocale>
 
 namespace mpct::gui {
 
@@ -137,12 +138,14 @@ QVariant CandidateModel::data(const QModelIndex& idx, int role) const
     if (role == Qt::BackgroundRole && adm)
         return QBrush(QColor(0xe8, 0xf5, 0xe9));
     const DesignVector& p = c.pi;
+    QLocale locale; // the default locale: 0,5 in French
+    locale.setNumberOptions(QLocale::OmitGroupSeparator);
     double num = 0;
     QString text;
     switch (idx.column()) {
     case Index:
         num = c.index;
-        text = QString::number(c.index);
+        text = locale.toString(c.index);
         break;
     case Status:
         num = static_cast<int>(c.status);
@@ -159,59 +162,59 @@ QVariant CandidateModel::data(const QModelIndex& idx, int role) const
     case Solver: text = QString::fromLatin1(toString(c.solver)); break;
     case Kappa:
         num = p.kappa;
-        text = decided ? QString::number(p.kappa) : QString();
+        text = decided ? locale.toString(p.kappa) : QString();
         break;
     case TauU:
         num = p.tauU(m_tau);
-        text = decided ? QString::number(num, 'g', 4) : QString();
+        text = decided ? locale.toString(num, 'g', 4) : QString();
         break;
     case NSteps:
         num = p.nSteps();
-        text = decided ? QString::number(p.nSteps()) : QString();
+        text = decided ? locale.toString(p.nSteps()) : QString();
         break;
     case NPred:
         num = p.N_pred;
-        text = decided ? QString::number(p.N_pred) : QString();
+        text = decided ? locale.toString(p.N_pred) : QString();
         break;
     case TPred:
         num = p.tPred(m_tau);
-        text = decided ? QString::number(num, 'g', 4) : QString();
+        text = decided ? locale.toString(num, 'g', 4) : QString();
         break;
     case NCtr:
         num = p.n_ctr;
-        text = decided ? QString::number(p.n_ctr) : QString();
+        text = decided ? locale.toString(p.n_ctr) : QString();
         break;
     case RhoF:
         num = p.rho_f;
-        text = decided ? QString::number(p.rho_f, 'g', 4) : QString();
+        text = decided ? locale.toString(p.rho_f, 'g', 4) : QString();
         break;
     case RhoCstr:
         num = p.rho_cstr;
-        text = decided ? QString::number(p.rho_cstr, 'g', 4) : QString();
+        text = decided ? locale.toString(p.rho_cstr, 'g', 4) : QString();
         break;
     case MaxIter:
         num = p.max_iter;
-        text = decided ? QString::number(p.max_iter) : QString();
+        text = decided ? locale.toString(p.max_iter) : QString();
         break;
     case Alpha:
         num = c.alphaHat;
-        text = decided ? QString::number(c.alphaHat, 'g', 4) : QString();
+        text = decided ? locale.toString(c.alphaHat, 'g', 4) : QString();
         break;
     case Cost:
         num = adm ? c.meanCost() : 1e300;
-        text = adm ? QString::number(c.meanCost(), 'g', 6) : QString();
+        text = adm ? locale.toString(c.meanCost(), 'g', 6) : QString();
         break;
     case CRT:
         num = c.worstCRT;
-        text = adm ? QString::number(c.worstCRT, 'f', 3) : QString();
+        text = adm ? locale.toString(c.worstCRT, 'f', 3) : QString();
         break;
     case CGamma:
         num = c.worstCGamma;
-        text = adm ? QString::number(c.worstCGamma, 'f', 3) : QString();
+        text = adm ? locale.toString(c.worstCGamma, 'f', 3) : QString();
         break;
     case CCstr:
         num = c.worstCCstr;
-        text = adm ? QString::number(c.worstCCstr, 'f', 4) : QString();
+        text = adm ? locale.toString(c.worstCCstr, 'f', 4) : QString();
         break;
     case Reason:
         if (c.status == Candidate::Status::Excluded)
@@ -219,7 +222,7 @@ QVariant CandidateModel::data(const QModelIndex& idx, int role) const
                        .arg(conditionName(c.exclusion.condition))
                        .arg(c.exclusion.batch + 1)
                        .arg(c.exclusion.scenario + 1)
-                       .arg(c.exclusion.alpha, 0, 'g', 3);
+                       .arg(locale.toString(c.exclusion.alpha, 'g', 3));
         break;
     }
     if (role == Qt::DisplayRole)

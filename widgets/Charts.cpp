@@ -3,6 +3,7 @@
 #include <QChart>
 #include <QChartView>
 #include <QLineSeries>
+#include <QLocale>
 #include <QPen>
 #include <QValueAxis>
 
@@ -16,7 +17,33 @@ QChart* makeChart(const QString& title)
     auto* c = new QChart();
     c->setTitle(title);
     c->legend()->setAlignment(Qt::AlignRight);
+    c->setLocalizeNumbers(true);
+    c->setLocale(QLocale());
     return c;
+}
+
+namespace {
+const char* const kStyled = "mpctStyled"; ///< a series' property: it has its own pen
+} // namespace
+
+QColor seriesColour(int i)
+{
+    // Tableau's 10 (as matplotlib and Optuna draw), then two darker ones.
+    static const QRgb colours[] = {0x1f77b4, 0xff7f0e, 0x2ca02c, 0xd62728, 0x9467bd, 0x8c564b,
+                                   0xe377c2, 0x7f7f7f, 0xbcbd22, 0x17becf, 0x393b79, 0x637939};
+    constexpr int n = sizeof colours / sizeof colours[0];
+    return QColor(colours[((i % n) + n) % n]);
+}
+
+void styleSeries(QLineSeries* series, int colour, int style)
+{
+    static const Qt::PenStyle styles[] = {Qt::SolidLine, Qt::DashLine, Qt::DotLine, Qt::DashDotLine,
+                                          Qt::DashDotDotLine};
+    QPen pen(seriesColour(colour));
+    pen.setWidthF(style == 0 ? 2.0 : 1.8);
+    pen.setStyle(styles[((style % 5) + 5) % 5]);
+    series->setPen(pen);
+    series->setProperty(kStyled, true);
 }
 
 QChartView* viewOf(QChart* c, QWidget* parent)
@@ -68,10 +95,20 @@ void fill(QChart* chart, const QList<QLineSeries*>& series, const QString& xTitl
     niceNumbers(ay);
     chart->addAxis(ax, Qt::AlignBottom);
     chart->addAxis(ay, Qt::AlignLeft);
+    int next = 0;
     for (auto* s : series) {
+        const bool styled = s->property(kStyled).toBool();
+        const QPen own = s->pen();
         chart->addSeries(s);
         s->attachAxis(ax);
         s->attachAxis(ay);
+        if (styled) {
+            s->setPen(own); // the theme's colour would replace it
+        } else {
+            QPen pen = s->pen();
+            pen.setColor(seriesColour(next++));
+            s->setPen(pen);
+        }
     }
 }
 
@@ -92,6 +129,7 @@ QLineSeries* line(const QString& name, double t0, double t1, double v, const QCo
     pen.setStyle(Qt::DashLine);
     pen.setWidthF(1.5);
     s->setPen(pen);
+    s->setProperty(kStyled, true);
     return s;
 }
 

@@ -14,11 +14,19 @@ class QWidget;
 
 namespace mpct::gui {
 
-/// A chart titled `title`, its legend on the right.
+/// A chart titled `title`, its legend on the right, its numbers in the default locale's format
+/// (0,5 in French).
 QChart* makeChart(const QString& title);
+/// The i-th of the charts' 12 distinguishable colours (the chart theme's 5 repeat over the 7 to
+/// 16 series of a trajectory chart).
+QColor seriesColour(int i);
+/// Gives `series` the i-th colour and the j-th line style (solid, dashed, dotted, dash-dot, ...):
+/// in overlays a variable keeps its colour and each candidate has its style. fill() leaves it so.
+void styleSeries(QLineSeries* series, int colour, int style);
 /// An antialiased view of `chart`, owned by `parent`.
 QChartView* viewOf(QChart* chart, QWidget* parent);
-/// Replaces the series of `chart` by `series`, on fresh axes fitted to the finite data.
+/// Replaces the series of `chart` by `series`, on fresh axes fitted to the finite data; the
+/// series that have no style of their own (styleSeries, line) get the colours in turn.
 void fill(QChart* chart, const QList<QLineSeries*>& series, const QString& xTitle, const QString& yTitle);
 /// Round ticks on `axis` (Qt's nice numbers) when its range is wide enough to have them: on a
 /// range of a few ulps Qt's rounding gives NaN.

@@ -29,6 +29,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
+#include <QLocale>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressBar>
@@ -593,8 +594,8 @@ void MainWindow::profileCalibrated(const CachedProfile& made)
     statusBar()->showMessage(
         tr("This machine's %1 profile: worst solve predicted within %2 % (p95), margin %3; %4")
             .arg(QString::fromStdString(toString(made.profile.solver)))
-            .arg(100 * v.worstP95Error, 0, 'f', 1)
-            .arg(made.profile.margin, 0, 'f', 2)
+            .arg(QLocale().toString(100 * v.worstP95Error, 'f', 1))
+            .arg(QLocale().toString(made.profile.margin, 'f', 2))
             .arg(made.path.empty() ? tr("not cached") : tr("cached in %1").arg(QString::fromStdString(made.path))),
         15000);
     emit calibrated(true);
@@ -706,7 +707,7 @@ bool MainWindow::confirmSize(const StudyOptions& o, const QString& title)
         return true;
     const QString question = tr("This study may run up to %1 closed loops (%2 candidates, %3 x %4 scenarios), "
                                 "hours to days of computing. Run it?")
-                                 .arg(loops, 0, 'g', 3)
+                                 .arg(QLocale().toString(loops, 'g', 3))
                                  .arg(o.nTrials)
                                  .arg(o.nBatches)
                                  .arg(o.batchSize);
@@ -778,6 +779,7 @@ bool MainWindow::simulateLonger(const QList<int>& candidates, int batch, int sce
     std::vector<Candidate> chosen;
     StudyOptions o;
     Scenario sc;
+    QString unit; // the document's time unit
     try {
         const StudyRecord record = loadStudy(*m_store, m_studyId);
         for (int idx : candidates)
@@ -787,6 +789,7 @@ bool MainWindow::simulateLonger(const QList<int>& candidates, int batch, int sce
         sc = record.batches.at(static_cast<size_t>(batch)).at(static_cast<size_t>(scenario));
         model = OcpModel::compile(record.problem, record.stored.file, m_options.backend);
         o = record.study.options;
+        unit = QString::fromLatin1(timeUnitSymbol(record.problem.timeUnit));
     } catch (const std::exception& e) {
         error(tr("Simulate for longer"), QString::fromStdString(e.what()));
         return false;
@@ -795,11 +798,12 @@ bool MainWindow::simulateLonger(const QList<int>& candidates, int batch, int sce
     o.eval.sim.duration = duration;
     auto loops = std::make_shared<std::vector<StoredTrajectory>>();
     m_longer = loops;
-    statusBar()->showMessage(chosen.size() == 1
-                                 ? tr("Simulating candidate %1 for %2 s...").arg(chosen.front().index).arg(duration)
-                                 : tr("Simulating %1 candidates for %2 s...").arg(chosen.size()).arg(duration));
+    statusBar()->showMessage(
+        chosen.size() == 1
+            ? tr("Simulating candidate %1 for %2 %3...").arg(chosen.front().index).arg(duration).arg(unit)
+            : tr("Simulating %1 candidates for %2 %3...").arg(chosen.size()).arg(duration).arg(unit));
     return m_runner->startTask(
-        JobKind::SimulateLonger, tr("Simulating for %1 s").arg(duration),
+        JobKind::SimulateLonger, tr("Simulating for %1 %2").arg(duration).arg(unit),
         [model, chosen, o, sc, batch, scenario, loops](const auto& progress, const auto& cancelled) {
             for (size_t i = 0; i < chosen.size() && !(cancelled && cancelled()); ++i) {
                 const Candidate& c = chosen[i];

@@ -8,10 +8,13 @@
 #include "TradeOffView.h"
 #include "TrajectoriesView.h"
 #include "design/Certificate.h"
+#include "design/Certification.h"
+#include "design/StudyOptions.h"
 
 #include <QHBoxLayout>
 #include <QItemSelectionModel>
 #include <QLabel>
+#include <QLocale>
 #include <QProgressBar>
 #include <QTabWidget>
 #include <QVBoxLayout>
@@ -19,6 +22,59 @@
 #include <algorithm>
 
 namespace mpct::gui {
+
+namespace {
+
+/// core's certificateStatement in the workbench's language, its numbers in the locale's format.
+QString certificateText(const Problem& problem, const StudyOptions& o, const std::vector<Candidate>& candidates)
+{
+    if (admissibleByCost(candidates).empty())
+        return {};
+    const QLocale l;
+    auto n = [&](double v) { return l.toString(v, 'g', 4); };
+    const QString unit = QString::fromLatin1(timeUnitSymbol(problem.timeUnit));
+    const SimOptions& sim = o.eval.sim;
+    const long scenarios = static_cast<long>(o.nBatches) * o.batchSize;
+    const int trials = certificateTrials(o, candidates);
+    const double eta = certifiedEta(scenarios, trials, o.delta, o.admittedFailures, o.certification);
+    // What "settled" means (core's describeSettle, in words of the workbench's language).
+    const SettleSpec& st = problem.settle;
+    const QString dwell = n(st.dwell.value_or(sim.T)) + " " + unit;
+    QString settled;
+    if (st.tolerances.empty()) {
+        settled = QObject::tr("at rest (every state moving by at most %1 of its range) for %2").arg(n(st.rest), dwell);
+    } else {
+        QStringList names, values;
+        for (const SettleSpec::Tolerance& t : st.tolerances) {
+            names << QString::fromStdString(t.state);
+            values << n(t.value);
+        }
+        auto join = [](const QStringList& v) {
+            return v.size() < 2 ? v.join(QString())
+                                : v.mid(0, v.size() - 1).join(", ") + QObject::tr(" and ") + v.last();
+        };
+        settled = (st.tolerances.size() == 1 ? QObject::tr("%1 within %2 of its set-point for %3")
+                                             : QObject::tr("%1 within %2 of their set-points for %3"))
+                      .arg(join(names), join(values), dwell);
+    }
+    const QString conditions =
+        sim.horizon == Horizon::LongRun
+            ? QObject::tr("each closed loop settled by T_max = %1 %2 (%3), its open-loop cost contracting by gamma = "
+                          "%4 over every %5 %2 window until then")
+                  .arg(n(problem.settleTMax()), unit, settled, n(sim.gamma), n(sim.T))
+            : QObject::tr("over the window T = %1 %2, J_ol(m) <= gamma J_ol(1) with gamma = %3")
+                  .arg(n(sim.T), unit, n(sim.gamma));
+    const QString bound = o.certification == CertificationBound::Exact   ? QObject::tr("exact binomial")
+                          : o.certification == CertificationBound::Paper ? QObject::tr("the paper's")
+                                                                         : QObject::tr("conservative");
+    return QObject::tr("every admissible setting passed all %1 scenarios (%2, every solve within dev_acc tau_u "
+                       "(dev_acc = %3), every constraint violation at most c_max = %4); with confidence %5, its "
+                       "failure probability is at most %6 (%7 bound, N_trials = %8, r = %9)")
+        .arg(l.toString(static_cast<qlonglong>(scenarios)), conditions, n(sim.devAcc), n(sim.cMax), n(1 - o.delta),
+             n(eta), bound, l.toString(trials), l.toString(o.admittedFailures));
+}
+
+} // namespace
 
 ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent)
 {
@@ -167,12 +223,10 @@ void ResultsPanel::showStudy(const StudyRecord& record, const ProjectStore* stor
                          "let phase 1 look for the largest admissible alpha");
     }
     m_status->setText(status);
-    // Core diagnostics and statements stay in English (README, "Languages").
-    const std::string certificate = record.study.status == StudyStatus::Finished
-                                        ? certificateStatement(problem, options, candidates)
-                                        : std::string();
-    m_certificate->setText(tr("Certificate: %1").arg(QString::fromStdString(certificate)));
-    m_certificate->setVisible(!certificate.empty());
+    const QString certificate =
+        record.study.status == StudyStatus::Finished ? certificateText(problem, options, candidates) : QString();
+    m_certificate->setText(tr("Certificate: %1").arg(certificate));
+    m_certificate->setVisible(!certificate.isEmpty());
     onBatchFinished(-1, 0);
     m_tradeOff->draw();
     m_exclusions->drawReasons(candidates);
@@ -197,7 +251,7 @@ void ResultsPanel::onProgress(const StudyProgress& p)
     const double done = p.phase == 1 ? 0.0 : p.phase2Done;
     QString remaining;
     if (done > 0.05 && !m_paused)
-        remaining = tr(", about %1 s left").arg(el * (1 - done) / done, 0, 'f', 0);
+        remaining = tr(", about %1 s left").arg(QLocale().toString(el * (1 - done) / done, 'f', 0));
     const QString state = m_paused ? tr("Paused") : tr("Running");
     m_status->setText(tr("%1: phase %2, batch %3/%4, %5 evaluations, %6 excluded, %7 s elapsed%8")
                           .arg(state)
@@ -206,7 +260,7 @@ void ResultsPanel::onProgress(const StudyProgress& p)
                           .arg(m_options.nBatches)
                           .arg(p.evaluationsDone)
                           .arg(p.excluded)
-                          .arg(el, 0, 'f', 1)
+                          .arg(QLocale().toString(el, 'f', 1))
                           .arg(remaining));
 }
 

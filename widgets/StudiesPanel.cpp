@@ -12,6 +12,7 @@
 #include <QLegend>
 #include <QLegendMarker>
 #include <QLineSeries>
+#include <QLocale>
 #include <QPushButton>
 #include <QScatterSeries>
 #include <QSplitter>
@@ -43,7 +44,7 @@ QString shortLine(const std::string& line)
 QString duration(double seconds)
 {
     if (seconds < 60)
-        return QObject::tr("%1 s").arg(seconds, 0, 'f', 1);
+        return QObject::tr("%1 s").arg(QLocale().toString(seconds, 'f', 1));
     return QObject::tr("%1 min %2 s").arg(static_cast<int>(seconds) / 60).arg(static_cast<int>(seconds) % 60);
 }
 

@@ -11,6 +11,7 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLocale>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSpinBox>
@@ -296,7 +297,7 @@ int StudyPanel::addProfile(const DeviceProfile& d)
     m_profiles.push_back(d);
     m_device->addItem(tr("%1 (%2 solver, margin %3)")
                           .arg(QString::fromStdString(d.name), QString::fromStdString(toString(d.solver)))
-                          .arg(d.margin, 0, 'f', 2));
+                          .arg(QLocale().toString(d.margin, 'f', 2)));
     m_device->setItemData(m_device->count() - 1, QString::fromStdString(d.summary()), Qt::ToolTipRole);
     return m_device->count() - 1;
 }
@@ -348,8 +349,8 @@ void StudyPanel::updateCertification()
                 .arg(m_batches->value())
                 .arg(m_batchSize->value())
                 .arg(have)
-                .arg(1 - m_delta->value())
-                .arg(eta, 0, 'g', 4));
+                .arg(QLocale().toString(1 - m_delta->value()))
+                .arg(QLocale().toString(eta, 'g', 4)));
     } catch (const std::exception& e) {
         m_needed->setText(QString::fromStdString(e.what()));
     }

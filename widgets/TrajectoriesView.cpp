@@ -283,7 +283,7 @@ std::vector<const StoredTrajectory*> TrajectoriesView::selectedLoops(std::set<in
     return shown;
 }
 
-void TrajectoriesView::addLoop(const StoredTrajectory& st, const QString& tag, Series& out) const
+void TrajectoriesView::addLoop(const StoredTrajectory& st, const QString& tag, int style, Series& out) const
 {
     const ClosedLoopResult& r = st.result;
     const Problem& prob = m_record.problem;
@@ -293,6 +293,7 @@ void TrajectoriesView::addLoop(const StoredTrajectory& st, const QString& tag, S
         s->setName(QString::fromStdString(prob.x[static_cast<size_t>(i)]) + tag);
         for (size_t k = 0; k < r.t.size(); ++k)
             s->append(r.t[k], r.x[k][static_cast<size_t>(i)]);
+        styleSeries(s, i, style);
         out.states << s;
     }
     if (st.batch < static_cast<int>(scen.size()) &&
@@ -300,7 +301,7 @@ void TrajectoriesView::addLoop(const StoredTrajectory& st, const QString& tag, S
         const Scenario& sc = scen[static_cast<size_t>(st.batch)][static_cast<size_t>(st.scenario)];
         for (const auto& [i, v] : prob.setpointValues(sc.p, sc.q))
             out.states << line(QString::fromStdString(prob.x[static_cast<size_t>(i)]) + "_ref" + tag, 0, r.t.back(), v,
-                               Qt::darkGray);
+                               seriesColour(i)); // dashed, in its state's colour
     }
     for (int j = 0; j < prob.nu(); ++j) {
         auto* s = new QLineSeries();
@@ -309,12 +310,14 @@ void TrajectoriesView::addLoop(const StoredTrajectory& st, const QString& tag, S
             s->append(r.t[k], r.u[k][static_cast<size_t>(j)]);
             s->append(r.t[k + 1], r.u[k][static_cast<size_t>(j)]);
         }
+        styleSeries(s, j, style);
         out.controls << s;
     }
     auto* v = new QLineSeries();
     v->setName(tr("violation") + tag);
     for (size_t k = 0; k < r.t.size(); ++k)
         v->append(r.t[k], r.violation[k]);
+    styleSeries(v, 0, style);
     out.viol << v;
     const Candidate* owner = m_selection->model()->candidate(st.candidate);
     const double tauU = owner ? owner->pi.tauU(prob.tau) : r.m > 0 ? r.t.back() / r.m : 0.0;
@@ -329,6 +332,7 @@ void TrajectoriesView::addLoop(const StoredTrajectory& st, const QString& tag, S
             settled->setName(tr("settled") + tag);
             settled->append(r.tSettle, lo);
             settled->append(r.tSettle, hi);
+            styleSeries(settled, 0, style); // then its own pen
             QPen pen(Qt::darkGreen);
             pen.setStyle(Qt::DotLine);
             pen.setWidthF(1.5);
@@ -346,14 +350,14 @@ void TrajectoriesView::addLoop(const StoredTrajectory& st, const QString& tag, S
         ts->append(k * tauU, 1e3 * r.tSolver[k]);
         j->append(k * tauU, r.Jol[k]);
     }
+    styleSeries(ts, 0, style);
+    styleSeries(j, 0, style);
     out.solver << ts;
     if (!r.tSolverMeasured.empty()) { // modelled times (a device profile): this machine's beside them
         ts->setName(tr("modelled") + tag);
         auto* measured = new QLineSeries();
         measured->setName(tr("measured") + tag);
-        QPen pen = measured->pen();
-        pen.setStyle(Qt::DotLine);
-        measured->setPen(pen);
+        styleSeries(measured, 1, style);
         for (size_t k = 0; k < r.tSolverMeasured.size(); ++k)
             measured->append(k * tauU, 1e3 * r.tSolverMeasured[k]);
         out.solver << measured;
@@ -393,17 +397,19 @@ void TrajectoriesView::draw()
     const QString unit = QString::fromLatin1(timeUnitSymbol(m_record.problem.timeUnit));
     Series series;
     double t1 = 0;
+    int style = 0; // one line style per loop drawn
     for (const StoredTrajectory* stp : shown) {
         const ClosedLoopResult& r = stp->result;
         if (r.t.empty())
             continue;
         const bool longer =
             !m_longerLoops.empty() && stp >= m_longerLoops.data() && stp < m_longerLoops.data() + m_longerLoops.size();
-        const QString tag = (candidates.size() > 1 ? QString(" #%1").arg(stp->candidate) : QString()) +
-                            (severalScenarios ? QString(" [%1]").arg(stp->scenario + 1) : QString()) +
-                            (longer ? tr(" (to %1 %2)").arg(r.t.back(), 0, 'g', 3).arg(unit) : QString());
+        const QString tag =
+            (candidates.size() > 1 ? QString(" #%1").arg(stp->candidate) : QString()) +
+            (severalScenarios ? QString(" [%1]").arg(stp->scenario + 1) : QString()) +
+            (longer ? tr(" (to %1 %2)").arg(QLocale().toString(r.t.back(), 'g', 3)).arg(unit) : QString());
         t1 = std::max(t1, r.t.back());
-        addLoop(*stp, tag, series);
+        addLoop(*stp, tag, style++, series);
     }
     // Reference lines once per chart (the same for every scenario of a setting).
     if (!shown.empty())

@@ -79,8 +79,9 @@ private:
     /// The closed loops of the selected scenarios, each selected candidate's (the longer one
     /// where "Simulate for longer" ran), and the candidates among them.
     std::vector<const StoredTrajectory*> selectedLoops(std::set<int>& candidates) const;
-    /// One loop's states, set-points, settle mark, controls, violation, solve times and J_ol.
-    void addLoop(const StoredTrajectory& st, const QString& tag, Series& out) const;
+    /// One loop's states, set-points, settle mark, controls, violation, solve times and J_ol, each
+    /// variable in its colour and the loop in line style `style` (styleSeries).
+    void addLoop(const StoredTrajectory& st, const QString& tag, int style, Series& out) const;
     /// The bounds, c_max and the budget, once per chart, up to t1.
     void addReferences(const StoredTrajectory& first, double t1, Series& out) const;
     /// The caption for the closed loops drawn (`shown`).

@@ -34,6 +34,9 @@
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QGraphicsScene>
+#include <QGraphicsSimpleTextItem>
+#include <QGraphicsTextItem>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
@@ -57,6 +60,7 @@
 #include <QStatusBar>
 #include <QStyle>
 #include <QStyleOptionSlider>
+#include <QTabWidget>
 #include <QTableView>
 #include <QTableWidget>
 #include <QTest>
@@ -1235,6 +1239,62 @@ private slots:
     // The paper's search on a fast device stops every candidate at alpha = 1, one and the same
     // setting: the table says how many each row stands for, groups them on request, and the
     // status counts the distinct ones.
+    void frenchNumbersUseTheDecimalComma()
+    {
+        SKIP_IF_NO_FORK();
+        const QString path = studyByCommandLine("french.mpcproj", 8, {});
+        QVERIFY(!path.isEmpty());
+        const QLocale before;
+        QLocale::setDefault(QLocale(QLocale::French, QLocale::France));
+        struct Restore {
+            QLocale l;
+            ~Restore() { QLocale::setDefault(l); }
+        } restore{before};
+        MainWindow w(kNoDialogs);
+        w.resize(1600, 1000);
+        w.show();
+        QVERIFY(w.openProject(path));
+        const QRegularExpression comma("\\d,\\d");
+        // The certificate: "avec une confiance de 0,999" or, untranslated, "with confidence 0,999".
+        auto* certificate = w.results()->findChild<QLabel*>("certificate");
+        QVERIFY(certificate && certificate->isVisible());
+        QVERIFY2(certificate->text().contains("0,999") && !certificate->text().contains("0.999"),
+                 qPrintable(certificate->text()));
+        // The table: every cost and C_RT of an admissible setting.
+        auto* table = w.results()->findChild<QTableView*>("candidateTable");
+        QVERIFY(table);
+        QAbstractItemModel* m = table->model();
+        int costs = 0;
+        for (int r = 0; r < m->rowCount(); ++r) {
+            const QString cost = m->index(r, CandidateModel::Cost).data().toString();
+            if (cost.isEmpty())
+                continue;
+            ++costs;
+            QVERIFY2(!cost.contains('.'), qPrintable(cost));
+            const QString crt = m->index(r, CandidateModel::CRT).data().toString();
+            QVERIFY2(comma.match(crt).hasMatch(), qPrintable(crt));
+        }
+        QVERIFY(costs > 0);
+        // A chart's axis labels, as drawn: the trade-off chart's tick labels in the scene.
+        w.results()->findChild<QTabWidget*>()->setCurrentIndex(2);
+        QTest::qWait(200);
+        QChart* chart = w.results()->tradeOffChart();
+        QVERIFY(chart && chart->scene());
+        int withComma = 0, withPoint = 0;
+        const QRegularExpression point("\\d\\.\\d");
+        for (QGraphicsItem* item : chart->scene()->items()) {
+            QString text;
+            if (auto* t = dynamic_cast<QGraphicsTextItem*>(item))
+                text = t->toPlainText();
+            else if (auto* t = dynamic_cast<QGraphicsSimpleTextItem*>(item))
+                text = t->text();
+            withComma += comma.match(text).hasMatch();
+            withPoint += point.match(text).hasMatch();
+        }
+        QVERIFY2(withComma >= 2, qPrintable(QString("%1 tick labels with a comma").arg(withComma)));
+        QCOMPARE(withPoint, 0);
+    }
+
     void identicalSettingsAreGroupedAndCounted()
     {
         SKIP_IF_NO_FORK();
