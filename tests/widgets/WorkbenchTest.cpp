@@ -1394,8 +1394,37 @@ private slots:
         ParallelCoordinates* pc = w.results()->parallelCoordinates();
         w.results()->tabs()->setCurrentWidget(pc);
         QVERIFY(QTest::qWaitForWindowExposed(&w));
-        // One polyline per candidate, plus the seven axes.
-        QCOMPARE(pc->chart()->series().size(), static_cast<int>(record.candidates.size()) + kNumComponents);
+        // One polyline per candidate, plus the axes: the seven components, the cost and the load.
+        QCOMPARE(pc->chart()->series().size(), static_cast<int>(record.candidates.size()) + ParallelCoordinates::kAxes);
+        int admissible = 0;
+        double c0 = INFINITY, c1 = -INFINITY;
+        for (const Candidate& c : record.candidates)
+            if (c.status == Candidate::Status::Admissible) {
+                ++admissible;
+                c0 = std::min(c0, c.meanCost());
+                c1 = std::max(c1, c.meanCost());
+            }
+        QVERIFY(admissible > 0 && admissible < static_cast<int>(record.candidates.size()));
+        // Each axis is labelled with real values: the bounds at its ends, decades on the penalties',
+        // the admissible costs' range on the cost axis; the admissible lines go on to cost and load.
+        {
+            const DesignBounds& b = record.study.options.bounds;
+            const auto iter = pc->tickLabels(kMaxIter);
+            QCOMPARE(iter.front().second, QLocale().toString(b.maxIterMin));
+            QCOMPARE(iter.back().second, QLocale().toString(b.maxIterMax));
+            const auto rho = pc->tickLabels(kRhoCstr);
+            QVERIFY(rho.size() >= 3);
+            for (size_t i = 1; i + 1 < rho.size(); ++i)
+                QVERIFY2(rho[i].second.startsWith("1e"), qPrintable(rho[i].second));
+            QCOMPARE(pc->axis(ParallelCoordinates::kCostAxis).lo, c0);
+            QCOMPARE(pc->axis(ParallelCoordinates::kCostAxis).hi, c1);
+            int longLines = 0;
+            for (QAbstractSeries* series : pc->chart()->series())
+                if (auto* line = qobject_cast<QLineSeries*>(series);
+                    line && line->count() == ParallelCoordinates::kAxes)
+                    ++longLines;
+            QCOMPARE(longLines, admissible);
+        }
         QAbstractItemModel* table = w.results()->table()->model();
         QCOMPARE(table->rowCount(), static_cast<int>(record.candidates.size()));
 
@@ -1435,6 +1464,14 @@ private slots:
         QTest::mouseClick(vp, Qt::LeftButton, {}, at(kMaxIter, 0.7));
         QVERIFY(!pc->brush(kMaxIter).has_value());
         QCOMPARE(table->rowCount(), static_cast<int>(record.candidates.size()));
+        // A brush over the whole cost axis keeps the admissible settings (the others have no cost),
+        // and the title says what is filtered.
+        QTest::mousePress(vp, Qt::LeftButton, {}, at(ParallelCoordinates::kCostAxis, -0.05)); // clamped to the ends
+        QTest::mouseRelease(vp, Qt::LeftButton, {}, at(ParallelCoordinates::kCostAxis, 1.05));
+        QCOMPARE(table->rowCount(), admissible);
+        QVERIFY2(pc->chart()->title().contains("cost in ["), qPrintable(pc->chart()->title()));
+        pc->clearBrushes();
+        QVERIFY(!pc->chart()->title().contains("cost in ["));
     }
 
     void damagedProjectsAreRefusedWithoutAborting()
