@@ -2,7 +2,7 @@ qt_add_executable(test_workbench WorkbenchTest.cpp ${PROJECT_SOURCE_DIR}/resourc
 set_target_properties(test_workbench PROPERTIES AUTOMOC ON)
 target_link_libraries(test_workbench PRIVATE mpct_widgets Qt6::Test SQLite::SQLite3)
 target_compile_definitions(test_workbench PRIVATE MPCT_BINARY_DIR="${PROJECT_BINARY_DIR}" MPCT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(test_workbench mpctuner)
+add_dependencies(test_workbench mpctuner mpctuner-workbench)
 add_test(NAME test_workbench COMMAND test_workbench)
 set_tests_properties(test_workbench PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600)
 # Under ThreadSanitizer (make tsan), the tests in which a job's thread runs beside the window's:

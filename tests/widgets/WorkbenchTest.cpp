@@ -37,6 +37,7 @@
 #include <QGraphicsScene>
 #include <QGraphicsSimpleTextItem>
 #include <QGraphicsTextItem>
+#include <QImage>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
@@ -46,6 +47,7 @@
 #include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QProcess>
+#include <QProcessEnvironment>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QRegularExpression>
@@ -80,6 +82,14 @@ using namespace mpct::gui;
 #if defined(__has_feature)
 #if __has_feature(thread_sanitizer)
 #define MPCT_UNDER_TSAN 1
+#endif
+#endif
+// AddressSanitizer in a child under Xvfb reports the X libraries' own allocations.
+#if defined(__SANITIZE_ADDRESS__)
+#define MPCT_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define MPCT_UNDER_ASAN 1
 #endif
 #endif
 #ifdef MPCT_UNDER_TSAN
@@ -1427,7 +1437,6 @@ private slots:
         }
         QAbstractItemModel* table = w.results()->table()->model();
         QCOMPARE(table->rowCount(), static_cast<int>(record.candidates.size()));
-
         // Drag along the max_iter axis over its lower 40 %, with the mouse.
         auto at = [pc](double axis, double y) {
             return pc->mapFromScene(pc->chart()->mapToScene(pc->chart()->mapToPosition(QPointF(axis, y))));
@@ -1472,6 +1481,53 @@ private slots:
         QVERIFY2(pc->chart()->title().contains("cost in ["), qPrintable(pc->chart()->title()));
         pc->clearBrushes();
         QVERIFY(!pc->chart()->title().contains("cost in ["));
+    }
+
+    void everyResultsTabLooksTheSameHeadlessAndOnAnXServer()
+    {
+        // The screenshots of the README are taken headless (QT_QPA_PLATFORM=offscreen): each results
+        // tab must look as it does on a real X server, within antialiasing.
+        SKIP_IF_NO_FORK();
+#ifdef MPCT_UNDER_ASAN
+        QSKIP("under AddressSanitizer the X libraries' allocations are reported in the child");
+#endif
+        const QString xvfb = QStandardPaths::findExecutable("xvfb-run");
+        if (xvfb.isEmpty())
+            QSKIP("no xvfb-run (tools/packages.txt has it)");
+        const QString path = studyByCommandLine("shots.mpcproj", 10, {});
+        QVERIFY(!path.isEmpty());
+        const QString app = QString(MPCT_BINARY_DIR) + "/app/mpctuner-workbench";
+        for (int tab = 0; tab < 5; ++tab) {
+            auto shot = [&](bool x11) {
+                const QString file = tmpPath(QString("tab%1-%2.png").arg(tab).arg(x11 ? "x11" : "offscreen"));
+                QFile::remove(file);
+                QProcess p;
+                QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+                env.insert("QT_QPA_PLATFORM", x11 ? "xcb" : "offscreen");
+                p.setProcessEnvironment(env);
+                const QStringList args{"--project",          path,           "--tab", "3", "--results-tab",
+                                       QString::number(tab), "--screenshot", file};
+                if (x11)
+                    p.start(xvfb, QStringList{"-a", "-s", "-screen 0 1920x1200x24", app} + args);
+                else
+                    p.start(app, args);
+                p.waitForFinished(60000);
+                return QImage(file).convertToFormat(QImage::Format_RGB32);
+            };
+            const QImage headless = shot(false), onScreen = shot(true);
+            QVERIFY2(!headless.isNull() && !onScreen.isNull(), qPrintable(QString("tab %1").arg(tab)));
+            QCOMPARE(headless.size(), onScreen.size());
+            long differ = 0;
+            for (int y = 0; y < headless.height(); ++y)
+                for (int x = 0; x < headless.width(); ++x) {
+                    const QRgb a = headless.pixel(x, y), b = onScreen.pixel(x, y);
+                    differ += std::abs(qRed(a) - qRed(b)) > 32 || std::abs(qGreen(a) - qGreen(b)) > 32 ||
+                              std::abs(qBlue(a) - qBlue(b)) > 32;
+                }
+            const long pixels = static_cast<long>(headless.width()) * headless.height();
+            QVERIFY2(differ <= pixels / 200,
+                     qPrintable(QString("tab %1: %2 of %3 pixels differ").arg(tab).arg(differ).arg(pixels)));
+        }
     }
 
     void damagedProjectsAreRefusedWithoutAborting()
