@@ -2,7 +2,7 @@
 //   --project P.mpcproj   open a project      --problem F.toml   load a problem document
 //   --tab N               show flow tab N (0 problem, 1 search space, 2 study, 3 results)
 //   --results-tab N       show results sub-tab N (0 exclusions, 1 candidates, 2 trade-off, 3 trajectories,
-//                         4 parallel coordinates, 5 studies)
+//                         4 parallel coordinates, 5 importance, 6 studies)
 //   --compare A,B         compare studies A and B of the project (on the studies tab)
 //   --screenshot F.png    render the window, save it, exit (works under QT_QPA_PLATFORM=offscreen)
 #include "Environment.h"
@@ -44,7 +44,7 @@ int main(int argc, char** argv)
     QCommandLineOption project("project", QApplication::tr("Open this project file."), "file");
     QCommandLineOption problem("problem", QApplication::tr("Load this problem document."), "file");
     QCommandLineOption tab("tab", QApplication::tr("Show this flow tab (0-3)."), "n");
-    QCommandLineOption resultsTab("results-tab", QApplication::tr("Show this results tab (0-5)."), "n");
+    QCommandLineOption resultsTab("results-tab", QApplication::tr("Show this results tab (0-6)."), "n");
     QCommandLineOption compare("compare", QApplication::tr("Compare these two studies of the project."), "a,b");
     QCommandLineOption shot("screenshot", QApplication::tr("Save a screenshot of the window and exit."), "file");
     p.addOptions({project, problem, tab, resultsTab, compare, shot});

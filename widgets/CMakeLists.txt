@@ -15,6 +15,7 @@ qt_add_library(mpct_widgets STATIC
   TradeOffView.cpp
   TrajectoriesView.cpp
   ParallelCoordinates.cpp
+  ImportanceView.cpp
   SearchSpacePanel.cpp
   StudiesPanel.cpp
   StudyPanel.cpp

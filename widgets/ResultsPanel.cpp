@@ -4,6 +4,7 @@
 #include "CandidateSelection.h"
 #include "CandidatesView.h"
 #include "ExclusionsView.h"
+#include "ImportanceView.h"
 #include "ParallelCoordinates.h"
 #include "TradeOffView.h"
 #include "TrajectoriesView.h"
@@ -111,6 +112,8 @@ ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent)
     m_tabs->addTab(m_tradeOff, tr("Trade-off"));
     m_tabs->addTab(m_trajectories, tr("Trajectories"));
     m_tabs->addTab(m_parallel, tr("Parallel coordinates"));
+    m_importance = new ImportanceView(this);
+    m_tabs->addTab(m_importance, tr("Importance"));
     connect(m_tabs, &QTabWidget::currentChanged, m_trajectories, &TrajectoriesView::showPendingLive);
     connect(m_selection, &CandidateSelection::changed, this, [this] {
         m_trajectories->reload();
@@ -152,6 +155,7 @@ void ResultsPanel::beginStudy(const Problem& problem, const StudyOptions& option
     m_model->setCandidates({}, problem.tau, QString::fromLatin1(timeUnitSymbol(problem.timeUnit)));
     m_parallel->clearBrushes();
     m_parallel->setCandidates({}, options.bounds);
+    m_importance->setCandidates({}, options.bounds);
     m_progress->setRange(0, options.nBatches);
     m_progress->setValue(0);
     m_clock.start();
@@ -182,6 +186,7 @@ void ResultsPanel::showStudy(const StudyRecord& record, const ProjectStore* stor
     m_trajectories->setStudy(record, store);
     m_model->setCandidates(candidates, problem.tau, QString::fromLatin1(timeUnitSymbol(problem.timeUnit)));
     m_parallel->setCandidates(candidates, options.bounds);
+    m_importance->setCandidates(candidates, options.bounds);
     m_progress->setRange(0, options.nBatches);
     m_progress->setValue(static_cast<int>(excluded.size()));
     const auto admissible = admissibleByCost(candidates);
@@ -285,6 +290,7 @@ void ResultsPanel::onCandidates(const std::vector<Candidate>& c)
 {
     m_model->setCandidates(c, m_problem.tau, QString::fromLatin1(timeUnitSymbol(m_problem.timeUnit)));
     m_parallel->setCandidates(c, m_options.bounds);
+    m_importance->setCandidates(c, m_options.bounds);
     m_tradeOff->draw();
     m_exclusions->drawReasons(c);
 }

@@ -36,6 +36,7 @@ class CandidateSelection;
 class CandidatesView;
 class ExclusionsView;
 class ParallelCoordinates;
+class ImportanceView;
 class TradeOffView;
 class TrajectoriesView;
 
@@ -60,6 +61,7 @@ public:
     QChart* tradeOffChart() const;
     /// pi of every candidate on parallel axes; its brushes filter the table.
     ParallelCoordinates* parallelCoordinates() const { return m_parallel; }
+    ImportanceView* importance() const { return m_importance; }
     /// The five trajectory charts: states, controls, violation, solver time, J_ol.
     const std::vector<QChart*>& trajectoryCharts() const;
     QProgressBar* progressBar() const { return m_progress; }
@@ -104,6 +106,7 @@ private:
     TradeOffView* m_tradeOff;
     TrajectoriesView* m_trajectories;
     ParallelCoordinates* m_parallel;
+    ImportanceView* m_importance;
     Problem m_problem;
     StudyOptions m_options;
     QElapsedTimer m_clock;

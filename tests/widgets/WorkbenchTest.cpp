@@ -3,6 +3,7 @@
 #include "CandidateSelection.h"
 #include "CodeEditor.h"
 #include "ExportDialog.h"
+#include "ImportanceView.h"
 #include "JobRunner.h"
 #include "MainWindow.h"
 #include "ParallelCoordinates.h"
@@ -37,6 +38,7 @@
 #include <QGraphicsScene>
 #include <QGraphicsSimpleTextItem>
 #include <QGraphicsTextItem>
+#include <QHorizontalBarSeries>
 #include <QImage>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -1481,6 +1483,22 @@ private slots:
         QVERIFY2(pc->chart()->title().contains("cost in ["), qPrintable(pc->chart()->title()));
         pc->clearBrushes();
         QVERIFY(!pc->chart()->title().contains("cost in ["));
+        // The Importance tab draws the study's own statistics, one bar pair per component, top down in
+        // the component order.
+        ImportanceView* imp = w.results()->importance();
+        w.results()->tabs()->setCurrentWidget(imp);
+        QTest::qWait(50);
+        const auto expected = componentImportance(record.candidates, record.study.options.bounds);
+        auto* bars = qobject_cast<QHorizontalBarSeries*>(imp->chart()->series().value(0));
+        QVERIFY(bars && bars->count() == 2);
+        for (int i = 0; i < kNumComponents; ++i) {
+            const int row = kNumComponents - 1 - i;
+            QCOMPARE(bars->barSets()[0]->at(row), expected[static_cast<size_t>(i)].admission);
+            QCOMPARE(bars->barSets()[1]->at(row), expected[static_cast<size_t>(i)].cost);
+        }
+        QVERIFY(
+            std::any_of(expected.begin(), expected.end(), [](const auto& c) { return std::fabs(c.admission) > 0.05; }));
+        QVERIFY(imp->findChild<QLabel*>("importanceNote")->text().contains("rank correlation"));
     }
 
     void everyResultsTabLooksTheSameHeadlessAndOnAnXServer()
