@@ -36,37 +36,41 @@
 <context>
     <name>QApplication</name>
     <message>
-        <location filename="../app/workbench.cpp" line="40" />
+        <location filename="../app/workbench.cpp" line="41" />
         <source>Real-time NMPC tuning workbench</source>
         <translation>Atelier de réglage de NMPC temps réel</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="43" />
+        <location filename="../app/workbench.cpp" line="44" />
         <source>Open this project file.</source>
         <translation>Ouvrir ce fichier de projet.</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="44" />
+        <location filename="../app/workbench.cpp" line="45" />
         <source>Load this problem document.</source>
         <translation>Charger ce document de problème.</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="45" />
+        <location filename="../app/workbench.cpp" line="46" />
         <source>Show this flow tab (0-3).</source>
         <translation>Afficher cet onglet du flux (0-3).</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="46" />
+        <location filename="../app/workbench.cpp" line="47" />
+        <source>Show this results tab (0-6).</source>
+        <translation>Afficher cet onglet de résultats (0-6).</translation>
+    </message>
+    <message>
         <source>Show this results tab (0-5).</source>
         <translation>Afficher cet onglet des résultats (0-5).</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="47" />
+        <location filename="../app/workbench.cpp" line="48" />
         <source>Compare these two studies of the project.</source>
         <translation>Comparer ces deux études du projet.</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="48" />
+        <location filename="../app/workbench.cpp" line="49" />
         <source>Save a screenshot of the window and exit.</source>
         <translation>Enregistrer une capture de la fenêtre et quitter.</translation>
     </message>
@@ -74,170 +78,220 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="382" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="404" />
         <source>alpha</source>
         <translation>alpha</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="385" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="407" />
         <source>(pi_i - lower) / (upper - lower)</source>
         <translation>(pi_i - borne inf.) / (borne sup. - borne inf.)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="46" />
+        <location filename="../widgets/StudiesPanel.cpp" line="47" />
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="47" />
+        <location filename="../widgets/StudiesPanel.cpp" line="48" />
         <source>%1 min %2 s</source>
         <translation>%1 min %2 s</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="46" />
+        <source>at rest (every state moving by at most %1 of its range) for %2</source>
+        <translation>au repos (chaque état bouge d'au plus %1 de son étendue) pendant %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="55" />
+        <source> and </source>
+        <translation> et </translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="57" />
+        <source>%1 within %2 of its set-point for %3</source>
+        <translation>%1 à moins de %2 de sa consigne pendant %3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="58" />
+        <source>%1 within %2 of their set-points for %3</source>
+        <translation>%1 à moins de %2 de leurs consignes pendant %3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="63" />
+        <source>each closed loop settled by T_max = %1 %2 (%3), its open-loop cost contracting by gamma = %4 over every %5 %2 window until then</source>
+        <translation>chaque boucle fermée stabilisée avant T_max = %1 %2 (%3), son coût en boucle ouverte se contractant d'un facteur gamma = %4 sur chaque fenêtre de %5 %2 jusque-là</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="66" />
+        <source>over the window T = %1 %2, J_ol(m) &lt;= gamma J_ol(1) with gamma = %3</source>
+        <translation>sur la fenêtre T = %1 %2, J_ol(m) &lt;= gamma J_ol(1) avec gamma = %3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="68" />
+        <source>exact binomial</source>
+        <translation>binomiale exacte</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="69" />
+        <source>the paper's</source>
+        <translation>de l'article</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="70" />
+        <source>conservative</source>
+        <translation>prudente</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="71" />
+        <source>every admissible setting passed all %1 scenarios (%2, every solve within dev_acc tau_u (dev_acc = %3), every constraint violation at most c_max = %4); with confidence %5, its failure probability is at most %6 (%7 bound, N_trials = %8, r = %9)</source>
+        <translation>chaque réglage admissible a passé les %1 scénarios (%2, chaque résolution en moins de dev_acc tau_u (dev_acc = %3), chaque violation de contrainte d'au plus c_max = %4) ; avec une confiance de %5, sa probabilité d'échec est d'au plus %6 (borne %7, N_trials = %8, r = %9)</translation>
     </message>
 </context>
 <context>
     <name>mpct::gui::CandidateModel</name>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="90" />
+        <location filename="../widgets/CandidateModel.cpp" line="91" />
         <source>Candidate index (sigma drawn in this order; the front's further settings after them)</source>
         <translation>Indice du candidat (sigma tirés dans cet ordre ; les réglages supplémentaires du front ensuite)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="91" />
+        <location filename="../widgets/CandidateModel.cpp" line="92" />
         <source>admissible: passed every scenario so far; excluded: failed one</source>
         <translation>admissible : a réussi tous les scénarios jusqu'ici ; exclu : en a échoué un</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="92" />
+        <location filename="../widgets/CandidateModel.cpp" line="93" />
         <source>How many candidates of the study are this same setting</source>
         <translation>Combien de candidats de l'étude sont ce même réglage</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="93" />
+        <location filename="../widgets/CandidateModel.cpp" line="94" />
         <source>The NMPC solver the candidate runs</source>
         <translation>Le solveur NMPC qu'utilise le candidat</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="94" />
+        <location filename="../widgets/CandidateModel.cpp" line="95" />
         <source>Plant sampling periods per controller update</source>
         <translation>Périodes d'échantillonnage du procédé par mise à jour du contrôleur</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="95" />
+        <location filename="../widgets/CandidateModel.cpp" line="96" />
         <source>Updating period kappa tau, in seconds</source>
         <translation>Période de mise à jour kappa tau, en secondes</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="96" />
+        <location filename="../widgets/CandidateModel.cpp" line="97" />
         <source>RK4 sub-steps per prediction step (from mu_d)</source>
         <translation>Sous-pas RK4 par pas de prédiction (selon mu_d)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="97" />
+        <location filename="../widgets/CandidateModel.cpp" line="98" />
         <source>Prediction steps of tau_u</source>
         <translation>Pas de prédiction de tau_u</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="98" />
+        <location filename="../widgets/CandidateModel.cpp" line="99" />
         <source>Prediction horizon N_pred tau_u, in seconds</source>
         <translation>Horizon de prédiction N_pred tau_u, en secondes</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="99" />
+        <location filename="../widgets/CandidateModel.cpp" line="100" />
         <source>Control blocks (degrees of freedom per control)</source>
         <translation>Blocs de commande (degrés de liberté par commande)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="100" />
+        <location filename="../widgets/CandidateModel.cpp" line="101" />
         <source>Terminal penalty weight</source>
         <translation>Poids de la pénalité terminale</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="101" />
+        <location filename="../widgets/CandidateModel.cpp" line="102" />
         <source>Soft-constraint penalty weight</source>
         <translation>Poids de la pénalité des contraintes souples</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="102" />
+        <location filename="../widgets/CandidateModel.cpp" line="103" />
         <source>Solver iteration limit per update</source>
         <translation>Limite d'itérations du solveur par mise à jour</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="103" />
+        <location filename="../widgets/CandidateModel.cpp" line="104" />
         <source>alpha_hat: where on the sigma curve the candidate sits (0 cheapest, 1 most precise)</source>
         <translation>alpha_hat : position du candidat sur la courbe sigma (0 le moins coûteux, 1 le plus précis)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="104" />
+        <location filename="../widgets/CandidateModel.cpp" line="105" />
         <source>Mean closed-loop cost over the scenarios passed (the problem's stage cost)</source>
         <translation>Coût moyen en boucle fermée sur les scénarios réussis (le coût d'étape du problème)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="105" />
+        <location filename="../widgets/CandidateModel.cpp" line="106" />
         <source>Worst real-time indicator: solve time / budget - 1 (&lt;= 0 holds)</source>
         <translation>Pire indicateur temps réel : temps de résolution / budget - 1 (tenu si &lt;= 0)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="106" />
+        <location filename="../widgets/CandidateModel.cpp" line="107" />
         <source>Worst contraction indicator (&lt;= 0 holds)</source>
         <translation>Pire indicateur de contraction (tenu si &lt;= 0)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="107" />
+        <location filename="../widgets/CandidateModel.cpp" line="108" />
         <source>Worst constraint violation max_i max(0, c_i) (&lt;= c_max holds)</source>
         <translation>Pire violation des contraintes max_i max(0, c_i) (tenue si &lt;= c_max)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="108" />
+        <location filename="../widgets/CandidateModel.cpp" line="109" />
         <source>Why and where it was excluded</source>
         <translation>Pourquoi et où il a été exclu</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="116" />
+        <location filename="../widgets/CandidateModel.cpp" line="117" />
         <source>same</source>
         <translation>identiques</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="118" />
+        <location filename="../widgets/CandidateModel.cpp" line="119" />
         <source>status</source>
         <translation>état</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="120" />
+        <location filename="../widgets/CandidateModel.cpp" line="121" />
         <source>cost</source>
         <translation>coût</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="122" />
+        <location filename="../widgets/CandidateModel.cpp" line="123" />
         <source>exclusion reason</source>
         <translation>motif d'exclusion</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="149" />
+        <location filename="../widgets/CandidateModel.cpp" line="152" />
         <source>admissible</source>
         <translation>admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="149" />
+        <location filename="../widgets/CandidateModel.cpp" line="152" />
         <source>excluded</source>
         <translation>exclu</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="149" />
+        <location filename="../widgets/CandidateModel.cpp" line="152" />
         <source>pending</source>
         <translation>en attente</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="153" />
+        <location filename="../widgets/CandidateModel.cpp" line="156" />
         <source>x%1</source>
         <translation>x%1</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="155" />
+        <location filename="../widgets/CandidateModel.cpp" line="158" />
         <source>%1 candidates of this study are this same setting (their sigma reach the same effective pi)</source>
         <translation>%1 candidats de cette étude sont ce même réglage (leurs sigma donnent le même pi effectif)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="218" />
+        <location filename="../widgets/CandidateModel.cpp" line="221" />
         <source>%1 in batch %2, scenario %3 (alpha %4)</source>
         <translation>%1 au lot %2, scénario %3 (alpha %4)</translation>
     </message>
@@ -427,15 +481,43 @@
     </message>
 </context>
 <context>
+    <name>mpct::gui::ImportanceView</name>
+    <message>
+        <location filename="../widgets/ImportanceView.cpp" line="22" />
+        <source>What decided this study, component by component</source>
+        <translation>Ce qui a décidé cette étude, composante par composante</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ImportanceView.cpp" line="28" />
+        <source>&lt;b&gt;Admission&lt;/b&gt;: the admissible settings' mean position minus the excluded ones', a position being where the component lies between its bounds (0 lower, 1 upper; the penalties on a log scale). Positive: admission favours large values; near 0: the component did not decide it. &lt;b&gt;Cost&lt;/b&gt;: Spearman's rank correlation of the component with the cost over the admissible settings (positive: larger values cost more). Both range over [-1, 1]; a missing bar has too few settings.</source>
+        <translation>&lt;b&gt;Admission&lt;/b&gt; : position moyenne des réglages admissibles moins celle des exclus, la position étant l'endroit où la composante se situe entre ses bornes (0 basse, 1 haute ; les pénalités en échelle logarithmique). Positive : l'admission favorise les grandes valeurs ; proche de 0 : la composante n'a pas décidé. &lt;b&gt;Coût&lt;/b&gt; : corrélation de rang de Spearman de la composante avec le coût sur les réglages admissibles (positive : les grandes valeurs coûtent plus). Les deux vont de -1 à 1 ; une barre absente a trop peu de réglages.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ImportanceView.cpp" line="64" />
+        <source>admission (admissible - excluded)</source>
+        <translation>admission (admissibles - exclus)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ImportanceView.cpp" line="65" />
+        <source>cost (rank correlation)</source>
+        <translation>coût (corrélation de rang)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ImportanceView.cpp" line="88" />
+        <source>-1 to 1</source>
+        <translation>de -1 à 1</translation>
+    </message>
+</context>
+<context>
     <name>mpct::gui::JobRunner</name>
     <message>
         <location filename="../widgets/JobRunner.cpp" line="43" />
-        <location filename="../widgets/JobRunner.cpp" line="101" />
+        <location filename="../widgets/JobRunner.cpp" line="109" />
         <source>Study %1</source>
         <translation>Étude %1</translation>
     </message>
     <message>
-        <location filename="../widgets/JobRunner.cpp" line="122" />
+        <location filename="../widgets/JobRunner.cpp" line="124" />
         <source>Study</source>
         <translation>Étude</translation>
     </message>
@@ -443,42 +525,42 @@
 <context>
     <name>mpct::gui::MainWindow</name>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="59" />
+        <location filename="../widgets/MainWindow.cpp" line="60" />
         <source>1 Problem</source>
         <translation>1 Problème</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="60" />
+        <location filename="../widgets/MainWindow.cpp" line="61" />
         <source>2 Search space</source>
         <translation>2 Espace de recherche</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="61" />
+        <location filename="../widgets/MainWindow.cpp" line="62" />
         <source>3 Study</source>
         <translation>3 Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="62" />
+        <location filename="../widgets/MainWindow.cpp" line="63" />
         <source>4 Results</source>
         <translation>4 Résultats</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="87" />
+        <location filename="../widgets/MainWindow.cpp" line="89" />
         <source>Study %1 interrupted; Study &gt; Resume continues it</source>
         <translation>Étude %1 interrompue ; Étude &gt; Reprendre la poursuit</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="88" />
+        <location filename="../widgets/MainWindow.cpp" line="90" />
         <source>Study %1 finished</source>
         <translation>Étude %1 terminée</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="95" />
+        <location filename="../widgets/MainWindow.cpp" line="97" />
         <source>Study failed</source>
         <translation>Échec de l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="96" />
+        <location filename="../widgets/MainWindow.cpp" line="98" />
         <source>
 
 Everything evaluated so far is in the project file; Study &gt; Resume continues.</source>
@@ -487,57 +569,57 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
 Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprendre poursuit.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="127" />
+        <location filename="../widgets/MainWindow.cpp" line="129" />
         <source>problem valid</source>
         <translation>problème valide</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="127" />
+        <location filename="../widgets/MainWindow.cpp" line="129" />
         <source>problem has errors</source>
         <translation>le problème contient des erreurs</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="153" />
+        <location filename="../widgets/MainWindow.cpp" line="155" />
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="154" />
+        <location filename="../widgets/MainWindow.cpp" line="156" />
         <source>&amp;New project</source>
         <translation>&amp;Nouveau projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="166" />
+        <location filename="../widgets/MainWindow.cpp" line="168" />
         <source>&amp;Open project...</source>
         <translation>&amp;Ouvrir un projet...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="168" />
-        <location filename="../widgets/MainWindow.cpp" line="381" />
-        <location filename="../widgets/MainWindow.cpp" line="395" />
+        <location filename="../widgets/MainWindow.cpp" line="170" />
+        <location filename="../widgets/MainWindow.cpp" line="384" />
+        <location filename="../widgets/MainWindow.cpp" line="398" />
         <source>Open project</source>
         <translation>Ouvrir un projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="168" />
-        <location filename="../widgets/MainWindow.cpp" line="186" />
-        <location filename="../widgets/MainWindow.cpp" line="196" />
+        <location filename="../widgets/MainWindow.cpp" line="170" />
+        <location filename="../widgets/MainWindow.cpp" line="188" />
+        <location filename="../widgets/MainWindow.cpp" line="198" />
         <source>MPC Tuner projects (*.mpcproj)</source>
         <translation>Projets MPC Tuner (*.mpcproj)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="173" />
+        <location filename="../widgets/MainWindow.cpp" line="175" />
         <source>Open problem &amp;document...</source>
         <translation>Ouvrir un &amp;document de problème...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="175" />
-        <location filename="../widgets/MainWindow.cpp" line="179" />
+        <location filename="../widgets/MainWindow.cpp" line="177" />
+        <location filename="../widgets/MainWindow.cpp" line="181" />
         <source>Open problem</source>
         <translation>Ouvrir un problème</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="175" />
+        <location filename="../widgets/MainWindow.cpp" line="177" />
         <source>Problem documents (*.toml)</source>
         <translation>Documents de problème (*.toml)</translation>
     </message>
@@ -546,219 +628,237 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Impossible de lire %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="181" />
+        <location filename="../widgets/MainWindow.cpp" line="183" />
         <source>Open &amp;recent</source>
         <translation>Projets &amp;récents</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="183" />
+        <location filename="../widgets/MainWindow.cpp" line="185" />
         <source>&amp;Save</source>
         <translation>&amp;Enregistrer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="185" />
-        <location filename="../widgets/MainWindow.cpp" line="456" />
-        <location filename="../widgets/MainWindow.cpp" line="480" />
+        <location filename="../widgets/MainWindow.cpp" line="187" />
+        <location filename="../widgets/MainWindow.cpp" line="459" />
+        <location filename="../widgets/MainWindow.cpp" line="483" />
         <source>Save project</source>
         <translation>Enregistrer le projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="463" />
-        <location filename="../widgets/MainWindow.cpp" line="477" />
+        <location filename="../widgets/MainWindow.cpp" line="466" />
+        <location filename="../widgets/MainWindow.cpp" line="480" />
         <source>Saved %1</source>
         <translation>%1 enregistré</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="194" />
+        <location filename="../widgets/MainWindow.cpp" line="196" />
         <source>Save project &amp;as...</source>
         <translation>Enregistrer le projet &amp;sous...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="56" />
+        <location filename="../widgets/MainWindow.cpp" line="57" />
         <source>Studies</source>
         <translation>Études</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="99" />
+        <location filename="../widgets/MainWindow.cpp" line="101" />
         <source>This machine has no %1 profile for this problem yet: calibrating it first (once; it is cached), then the study runs</source>
         <translation>Cette machine n'a pas encore de profil %1 pour ce problème : elle est d'abord étalonnée (une fois ; le profil est mis en cache), puis l'étude s'exécute</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="195" />
+        <location filename="../widgets/MainWindow.cpp" line="197" />
         <source>Save project as</source>
         <translation>Enregistrer le projet sous</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="201" />
+        <location filename="../widgets/MainWindow.cpp" line="203" />
         <source>&amp;Export...</source>
         <translation>E&amp;xporter...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="203" />
+        <location filename="../widgets/MainWindow.cpp" line="205" />
         <source>Export</source>
         <translation>Exporter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="203" />
+        <location filename="../widgets/MainWindow.cpp" line="205" />
         <source>Run or open a finished study first.</source>
         <translation>Lancez ou ouvrez d'abord une étude terminée.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="213" />
+        <location filename="../widgets/MainWindow.cpp" line="215" />
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="216" />
+        <location filename="../widgets/MainWindow.cpp" line="218" />
         <source>E&amp;xamples</source>
         <translation>E&amp;xemples</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="217" />
+        <location filename="../widgets/MainWindow.cpp" line="219" />
         <source>PVTOL aircraft (paper Sec. V)</source>
         <translation>Avion PVTOL (article, sect. V)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="218" />
+        <location filename="../widgets/MainWindow.cpp" line="220" />
         <source>CSTR reactor</source>
         <translation>Réacteur CSTR</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="220" />
+        <location filename="../widgets/MainWindow.cpp" line="221" />
+        <source>CSTR in hours (control moves, temperature bounds)</source>
+        <translation>CSTR en heures (mouvements de commande, bornes de température)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="223" />
         <source>&amp;Study</source>
         <translation>É&amp;tude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="221" />
+        <location filename="../widgets/MainWindow.cpp" line="224" />
         <source>&amp;Run</source>
         <translation>&amp;Lancer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="223" />
-        <location filename="../widgets/MainWindow.cpp" line="507" />
-        <location filename="../widgets/MainWindow.cpp" line="724" />
+        <location filename="../widgets/MainWindow.cpp" line="226" />
+        <location filename="../widgets/MainWindow.cpp" line="510" />
+        <location filename="../widgets/MainWindow.cpp" line="728" />
         <source>&amp;Pause</source>
         <translation>&amp;Pause</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="225" />
+        <location filename="../widgets/MainWindow.cpp" line="228" />
         <source>&amp;Cancel</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="227" />
+        <location filename="../widgets/MainWindow.cpp" line="230" />
         <source>Resume &amp;interrupted study</source>
         <translation>Reprendre l'étude &amp;interrompue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="232" />
+        <location filename="../widgets/MainWindow.cpp" line="235" />
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="234" />
+        <location filename="../widgets/MainWindow.cpp" line="237" />
         <source>System default</source>
         <translation>Langue du système</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="238" />
+        <location filename="../widgets/MainWindow.cpp" line="241" />
         <source>Language</source>
         <translation>Langue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="239" />
+        <location filename="../widgets/MainWindow.cpp" line="242" />
         <source>The language changes the next time the workbench starts.</source>
         <translation>La langue change au prochain démarrage de l'atelier.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="242" />
+        <location filename="../widgets/MainWindow.cpp" line="245" />
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="243" />
+        <location filename="../widgets/MainWindow.cpp" line="246" />
         <source>&amp;About</source>
         <translation>À &amp;propos</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="245" />
+        <location filename="../widgets/MainWindow.cpp" line="248" />
         <source>About MPC Tuner Workbench</source>
         <translation>À propos de MPC Tuner Workbench</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="246" />
+        <location filename="../widgets/MainWindow.cpp" line="249" />
         <source>&lt;b&gt;MPC Tuner Workbench&lt;/b&gt; %1&lt;p&gt;Chooses the implementation parameters of a nonlinear MPC controller (updating period, prediction precision, horizon, control parameterization, penalties, iteration limit) so that it is real-time feasible on a target device, keeps its constraints and contracts, certified over random scenarios.&lt;p&gt;Method: M. Alamir, &lt;i&gt;A real-time NMPC tuning package&lt;/i&gt; (the tractable sigma/alpha algorithm, Sec. III).</source>
         <translation>&lt;b&gt;MPC Tuner Workbench&lt;/b&gt; %1&lt;p&gt;Choisit les paramètres d'implémentation d'un contrôleur MPC non linéaire (période de mise à jour, précision de prédiction, horizon, paramétrisation de la commande, pénalités, limite d'itérations) pour qu'il tienne le temps réel sur une cible, respecte ses contraintes et se contracte, certifié sur des scénarios aléatoires.&lt;p&gt;Méthode : M. Alamir, &lt;i&gt;A real-time NMPC tuning package&lt;/i&gt; (l'algorithme sigma/alpha, sect. III).</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="254" />
+        <location filename="../widgets/MainWindow.cpp" line="257" />
         <source>Study</source>
         <translation>Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="289" />
+        <location filename="../widgets/MainWindow.cpp" line="292" />
         <source>the problem has errors</source>
         <translation>le problème contient des erreurs</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="291" />
+        <location filename="../widgets/MainWindow.cpp" line="294" />
         <source>Run the study (F5)</source>
         <translation>Lancer l'étude (F5)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="291" />
-        <location filename="../widgets/MainWindow.cpp" line="293" />
+        <location filename="../widgets/MainWindow.cpp" line="294" />
+        <location filename="../widgets/MainWindow.cpp" line="296" />
         <source>Run is disabled: %1</source>
         <translation>Lancement impossible : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="319" />
+        <location filename="../widgets/MainWindow.cpp" line="322" />
         <source>(no project)</source>
         <translation>(pas de projet)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="320" />
+        <location filename="../widgets/MainWindow.cpp" line="323" />
         <source>%1 - MPC Tuner Workbench</source>
         <translation>%1 - MPC Tuner Workbench</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="356" />
+        <location filename="../widgets/MainWindow.cpp" line="359" />
         <source>Untitled projects with studies from earlier sessions: %1 (File &gt; Open recent)</source>
         <translation>Projets sans nom contenant des études de sessions précédentes : %1 (Fichier &gt; Projets récents)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="379" />
+        <location filename="../widgets/MainWindow.cpp" line="382" />
         <source>Opened read-only: %1</source>
         <translation>Ouvert en lecture seule : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="427" />
+        <location filename="../widgets/MainWindow.cpp" line="430" />
         <source>Show study</source>
         <translation>Afficher l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="518" />
+        <location filename="../widgets/MainWindow.cpp" line="521" />
         <source>%1: wait for the running job (%2) to finish, or cancel it</source>
         <translation>%1 : attendez la fin de la tâche en cours (%2), ou annulez-la</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="567" />
-        <location filename="../widgets/MainWindow.cpp" line="571" />
+        <location filename="../widgets/MainWindow.cpp" line="570" />
+        <location filename="../widgets/MainWindow.cpp" line="574" />
         <source>Calibrate</source>
         <translation>Étalonner</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="580" />
+        <location filename="../widgets/MainWindow.cpp" line="583" />
         <source>Calibrating this machine (%1 solver)</source>
         <translation>Étalonnage de cette machine (solveur %1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="797" />
+        <location filename="../widgets/MainWindow.cpp" line="804" />
+        <source>Simulating candidate %1 for %2 %3...</source>
+        <translation>Simulation du candidat %1 sur %2 %3...</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="805" />
+        <source>Simulating %1 candidates for %2 %3...</source>
+        <translation>Simulation de %1 candidats sur %2 %3...</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="807" />
+        <source>Simulating for %1 %2</source>
+        <translation>Simulation sur %1 %2</translation>
+    </message>
+    <message>
         <source>Simulating candidate %1 for %2 s...</source>
         <translation>Simulation du candidat %1 sur %2 s...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="798" />
         <source>Simulating %1 candidates for %2 s...</source>
         <translation>Simulation de %1 candidats sur %2 s...</translation>
     </message>
@@ -767,7 +867,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Cette machine n'a pas encore de profil pour ce problème : étalonnage d'abord (une fois ; il est mis en cache), puis l'étude démarre</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="585" />
+        <location filename="../widgets/MainWindow.cpp" line="588" />
         <source>Calibrating this machine...</source>
         <translation>Étalonnage de cette machine...</translation>
     </message>
@@ -776,154 +876,153 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Étalonnage annulé</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="628" />
+        <location filename="../widgets/MainWindow.cpp" line="632" />
         <source>Calibration failed: %1</source>
         <translation>Échec de l'étalonnage : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="593" />
+        <location filename="../widgets/MainWindow.cpp" line="596" />
         <source>This machine's %1 profile: worst solve predicted within %2 % (p95), margin %3; %4</source>
         <translation>Profil %1 de cette machine : pire résolution prédite à %2 % près (p95), marge %3 ; %4</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="597" />
+        <location filename="../widgets/MainWindow.cpp" line="600" />
         <source>not cached</source>
         <translation>non mis en cache</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="597" />
+        <location filename="../widgets/MainWindow.cpp" line="600" />
         <source>cached in %1</source>
         <translation>en cache dans %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="608" />
+        <location filename="../widgets/MainWindow.cpp" line="611" />
         <source>The longer closed loops are drawn over the stored ones</source>
         <translation>Les boucles fermées plus longues sont tracées par-dessus celles enregistrées</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="610" />
+        <location filename="../widgets/MainWindow.cpp" line="613" />
         <source>Simulation cancelled</source>
         <translation>Simulation annulée</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="610" />
+        <location filename="../widgets/MainWindow.cpp" line="613" />
         <source>Simulation failed: %1</source>
         <translation>Échec de la simulation : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="627" />
+        <location filename="../widgets/MainWindow.cpp" line="631" />
         <source>Calibration cancelled; nothing was stored</source>
         <translation>Étalonnage annulé ; rien n'a été enregistré</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="665" />
-        <location filename="../widgets/MainWindow.cpp" line="676" />
-        <location filename="../widgets/MainWindow.cpp" line="686" />
+        <location filename="../widgets/MainWindow.cpp" line="669" />
+        <location filename="../widgets/MainWindow.cpp" line="680" />
+        <location filename="../widgets/MainWindow.cpp" line="690" />
         <source>Re-certify</source>
         <translation>Recertifier</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="676" />
+        <location filename="../widgets/MainWindow.cpp" line="680" />
         <source>The study modelled its device; this machine has no profile for the fast solver yet: calibrate it first (Study &gt; Target device &gt; Calibrate).</source>
         <translation>L'étude modélisait son matériel ; cette machine n'a pas encore de profil pour le solveur rapide : étalonnez-la d'abord (Étude &gt; Matériel cible &gt; Étalonner).</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="725" />
+        <location filename="../widgets/MainWindow.cpp" line="729" />
         <source>running</source>
         <translation>en cours</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="762" />
+        <location filename="../widgets/MainWindow.cpp" line="766" />
         <source>Simulating candidate %1</source>
         <translation>Simulation du candidat %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="773" />
-        <location filename="../widgets/MainWindow.cpp" line="789" />
+        <location filename="../widgets/MainWindow.cpp" line="777" />
+        <location filename="../widgets/MainWindow.cpp" line="795" />
         <source>Simulate for longer</source>
         <translation>Simuler plus longtemps</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="800" />
         <source>Simulating for %1 s</source>
         <translation>Simulation sur %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="821" />
-        <location filename="../widgets/MainWindow.cpp" line="835" />
+        <location filename="../widgets/MainWindow.cpp" line="828" />
+        <location filename="../widgets/MainWindow.cpp" line="842" />
         <source>Quit</source>
         <translation>Quitter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="821" />
+        <location filename="../widgets/MainWindow.cpp" line="828" />
         <source>The problem has changes that are not in the project. Save them first?</source>
         <translation>Le problème a des modifications absentes du projet. Les enregistrer d'abord ?</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="836" />
+        <location filename="../widgets/MainWindow.cpp" line="843" />
         <source>%1 is running. Cancel it and quit? (Everything finished is in the project file; a study resumes.)</source>
         <translation>%1 est en cours. L'annuler et quitter ? (Tout ce qui est terminé est dans le fichier de projet ; une étude reprend.)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="510" />
+        <location filename="../widgets/MainWindow.cpp" line="513" />
         <source>idle</source>
         <translation>inactif</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="94" />
-        <location filename="../widgets/MainWindow.cpp" line="524" />
-        <location filename="../widgets/MainWindow.cpp" line="529" />
-        <location filename="../widgets/MainWindow.cpp" line="547" />
-        <location filename="../widgets/MainWindow.cpp" line="549" />
+        <location filename="../widgets/MainWindow.cpp" line="96" />
+        <location filename="../widgets/MainWindow.cpp" line="527" />
+        <location filename="../widgets/MainWindow.cpp" line="532" />
+        <location filename="../widgets/MainWindow.cpp" line="550" />
+        <location filename="../widgets/MainWindow.cpp" line="552" />
         <source>Run study</source>
         <translation>Lancer l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="529" />
-        <location filename="../widgets/MainWindow.cpp" line="571" />
+        <location filename="../widgets/MainWindow.cpp" line="532" />
+        <location filename="../widgets/MainWindow.cpp" line="574" />
         <source>The problem has errors; they are listed under the editor.</source>
         <translation>Le problème contient des erreurs ; elles sont listées sous l'éditeur.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="639" />
-        <location filename="../widgets/MainWindow.cpp" line="654" />
-        <location filename="../widgets/MainWindow.cpp" line="656" />
+        <location filename="../widgets/MainWindow.cpp" line="643" />
+        <location filename="../widgets/MainWindow.cpp" line="658" />
+        <location filename="../widgets/MainWindow.cpp" line="660" />
         <source>Resume study</source>
         <translation>Reprendre l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="705" />
+        <location filename="../widgets/MainWindow.cpp" line="709" />
         <source>This study may run up to %1 closed loops (%2 candidates, %3 x %4 scenarios), hours to days of computing. Run it?</source>
         <translation>Cette étude peut simuler jusqu'à %1 boucles fermées (%2 candidats, %3 x %4 scénarios), des heures à des jours de calcul. La lancer ?</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="712" />
+        <location filename="../widgets/MainWindow.cpp" line="716" />
         <source> (not run)</source>
         <translation> (non exécutée)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="729" />
+        <location filename="../widgets/MainWindow.cpp" line="733" />
         <source>Res&amp;ume</source>
         <translation>Rep&amp;rendre</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="730" />
+        <location filename="../widgets/MainWindow.cpp" line="734" />
         <source>paused</source>
         <translation>en pause</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="740" />
-        <location filename="../widgets/MainWindow.cpp" line="757" />
+        <location filename="../widgets/MainWindow.cpp" line="744" />
+        <location filename="../widgets/MainWindow.cpp" line="761" />
         <source>Simulate</source>
         <translation>Simuler</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="761" />
+        <location filename="../widgets/MainWindow.cpp" line="765" />
         <source>Simulating candidate %1 on %2 scenarios...</source>
         <translation>Simulation du candidat %1 sur %2 scénarios...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="618" />
+        <location filename="../widgets/MainWindow.cpp" line="621" />
         <source>Candidate %1 simulated</source>
         <translation>Candidat %1 simulé</translation>
     </message>
@@ -935,19 +1034,42 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>pi de chaque candidat (vert admissible ; exclus : orange temps réel, rouge contraintes, violet contraction, gris échec). Glisser le long d'un axe pour filtrer le tableau</translation>
     </message>
     <message>
-        <location filename="../widgets/ParallelCoordinates.cpp" line="39" />
         <source>pi of every candidate (green admissible; excluded: orange real-time, red constraints, purple contraction, blue does not settle, grey failure). Drag along an axis to filter the table</source>
         <translation>pi de chaque candidat (vert admissible ; exclus : orange temps réel, rouge contraintes, violet contraction, bleu ne se stabilise pas, gris échec). Faites glisser le long d'un axe pour filtrer le tableau</translation>
     </message>
     <message>
-        <location filename="../widgets/ParallelCoordinates.cpp" line="129" />
         <source>lower bound 0, upper bound 1 (penalties on a log scale)</source>
         <translation>borne inférieure 0, borne supérieure 1 (pénalités en échelle log)</translation>
     </message>
     <message>
-        <location filename="../widgets/ParallelCoordinates.cpp" line="161" />
+        <location filename="../widgets/ParallelCoordinates.cpp" line="78" />
+        <source>Green: admissible, on to its cost and load. Excluded: orange real-time, red constraints, purple contraction, blue does not settle, grey failure.&lt;br&gt;Drag along an axis to filter the table.</source>
+        <translation>Vert : admissible, jusqu'à son coût et sa charge. Exclus : orange temps réel, rouge contraintes, violet contraction, bleu ne se stabilise pas, gris échec.&lt;br&gt;Faites glisser le long d'un axe pour filtrer le tableau.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ParallelCoordinates.cpp" line="111" />
+        <source>cost</source>
+        <translation>coût</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ParallelCoordinates.cpp" line="116" />
+        <source>load</source>
+        <translation>charge</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ParallelCoordinates.cpp" line="261" />
         <source>brush</source>
         <translation>sélection</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ParallelCoordinates.cpp" line="267" />
+        <source>%1 in [%2, %3]</source>
+        <translation>%1 dans [%2, %3]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ParallelCoordinates.cpp" line="273" />
+        <source>Filtered: %1 (click an axis to clear)</source>
+        <translation>Filtré : %1 (cliquez sur un axe pour effacer)</translation>
     </message>
 </context>
 <context>
@@ -972,12 +1094,12 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
 <context>
     <name>mpct::gui::ResultsPanel</name>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="25" />
+        <location filename="../widgets/ResultsPanel.cpp" line="82" />
         <source>No study yet: set up the problem and the search space, then Study &gt; Run.</source>
         <translation>Pas encore d'étude : préparez le problème et l'espace de recherche, puis Étude &gt; Lancer.</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="37" />
+        <location filename="../widgets/ResultsPanel.cpp" line="94" />
         <source>%v / %m</source>
         <translation>%v / %m</translation>
     </message>
@@ -990,7 +1112,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Pourquoi, par lot</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="53" />
+        <location filename="../widgets/ResultsPanel.cpp" line="110" />
         <source>Exclusions</source>
         <translation>Exclusions</translation>
     </message>
@@ -1011,7 +1133,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Afficher</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="54" />
+        <location filename="../widgets/ResultsPanel.cpp" line="111" />
         <source>Candidates</source>
         <translation>Candidats</translation>
     </message>
@@ -1024,7 +1146,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Coût en fonction de la charge de calcul (réglages admissibles ; cliquer pour choisir, puis Exporter)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="55" />
+        <location filename="../widgets/ResultsPanel.cpp" line="112" />
         <source>Trade-off</source>
         <translation>Compromis</translation>
     </message>
@@ -1073,12 +1195,12 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Scénarios (en choisir plusieurs pour les superposer ; Ctrl+clic sur des candidats du tableau pour les comparer)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="56" />
+        <location filename="../widgets/ResultsPanel.cpp" line="113" />
         <source>Trajectories</source>
         <translation>Trajectoires</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="57" />
+        <location filename="../widgets/ResultsPanel.cpp" line="114" />
         <source>Parallel coordinates</source>
         <translation>Coordonnées parallèles</translation>
     </message>
@@ -1095,98 +1217,103 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>en direct : lot %1, scénario %2</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="104" />
-        <location filename="../widgets/ResultsPanel.cpp" line="220" />
+        <location filename="../widgets/ResultsPanel.cpp" line="164" />
+        <location filename="../widgets/ResultsPanel.cpp" line="279" />
         <source>Running: phase 1 (dichotomy on A0)...</source>
         <translation>En cours : phase 1 (dichotomie sur A0)...</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="154" />
+        <location filename="../widgets/ResultsPanel.cpp" line="215" />
         <source>Study %1: %2 admissible of %3 candidates</source>
         <translation>Étude %1 : %2 admissibles sur %3 candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="161" />
+        <location filename="../widgets/ResultsPanel.cpp" line="222" />
         <source>, 1 distinct setting</source>
         <translation>, 1 réglage distinct</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="161" />
+        <location filename="../widgets/ResultsPanel.cpp" line="222" />
         <source>, %1 distinct settings</source>
         <translation>, %1 réglages distincts</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="163" />
+        <location filename="../widgets/ResultsPanel.cpp" line="224" />
         <source> - the cost / load front (Study tab, alpha search) also tries cheaper settings</source>
         <translation> - le front coût / charge (onglet Étude, recherche d'alpha) essaie aussi des réglages moins coûteux</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="166" />
+        <location filename="../widgets/ResultsPanel.cpp" line="227" />
         <source> - they reached alpha = 1, the same setting for all, and it failed: on the Study tab, let phase 1 look for the largest admissible alpha</source>
         <translation> - ils ont atteint alpha = 1, le même réglage pour tous, et il a échoué : dans l'onglet Étude, faites chercher à la phase 1 le plus grand alpha admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="139" />
+        <location filename="../widgets/ResultsPanel.cpp" line="200" />
         <source>in phase 1 (the dichotomy on A0)</source>
         <translation>en phase 1 (la dichotomie sur A0)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="140" />
+        <location filename="../widgets/ResultsPanel.cpp" line="116" />
+        <source>Importance</source>
+        <translation>Importance</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="201" />
         <source>after batch %1 of %2</source>
         <translation>après le lot %1 sur %2</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="141" />
+        <location filename="../widgets/ResultsPanel.cpp" line="202" />
         <source>Study %1, %2 %3: %4 surviving so far (their costs over the batches they passed), %5 excluded, of %6 candidates; %7 evaluations stored. Resume continues from there without running them again.</source>
         <translation>Étude %1, %2 %3 : %4 encore en lice (leur coût sur les lots réussis), %5 exclus, sur %6 candidats ; %7 évaluations enregistrées. Reprendre continue à partir de là sans les refaire.</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="145" />
+        <location filename="../widgets/ResultsPanel.cpp" line="206" />
         <source>not finished (running, or stopped without a word)</source>
         <translation>non terminée (en cours, ou arrêtée sans prévenir)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="147" />
+        <location filename="../widgets/ResultsPanel.cpp" line="208" />
         <source>interrupted</source>
         <translation>interrompue</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="158" />
+        <location filename="../widgets/ResultsPanel.cpp" line="219" />
         <source> (1 distinct setting in all)</source>
         <translation> (1 réglage distinct en tout)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="159" />
+        <location filename="../widgets/ResultsPanel.cpp" line="220" />
         <source> (%1 distinct settings in all)</source>
         <translation> (%1 réglages distincts en tout)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="174" />
+        <location filename="../widgets/ResultsPanel.cpp" line="233" />
         <source>Certificate: %1</source>
         <translation>Certificat : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="200" />
+        <location filename="../widgets/ResultsPanel.cpp" line="259" />
         <source>, about %1 s left</source>
         <translation>, environ %1 s restantes</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="201" />
+        <location filename="../widgets/ResultsPanel.cpp" line="260" />
         <source>Paused</source>
         <translation>En pause</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="201" />
+        <location filename="../widgets/ResultsPanel.cpp" line="260" />
         <source>Running</source>
         <translation>En cours</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="202" />
+        <location filename="../widgets/ResultsPanel.cpp" line="261" />
         <source>%1: phase %2, batch %3/%4, %5 evaluations, %6 excluded, %7 s elapsed%8</source>
         <translation>%1 : phase %2, lot %3/%4, %5 évaluations, %6 exclus, %7 s écoulées%8</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="219" />
+        <location filename="../widgets/ResultsPanel.cpp" line="278" />
         <source>Paused: phase 1 (dichotomy on A0)</source>
         <translation>En pause : phase 1 (dichotomie sur A0)</translation>
     </message>
@@ -1355,78 +1482,78 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>max_iter (itérations du solveur)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="170" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="178" />
         <source>n_ctr rises from n_ctr_min to N_pred(alpha)</source>
         <translation>n_ctr croît de n_ctr_min à N_pred(alpha)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="183" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="191" />
         <source>sigma &gt; 0: pi rises slowly then fast (alpha^sigma); sigma &lt; 0: fast then slowly</source>
         <translation>sigma &gt; 0 : pi monte lentement puis vite (alpha^sigma) ; sigma &lt; 0 : vite puis lentement</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="209" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="218" />
         <source>Interpolate rho_f and rho_cstr on a log scale</source>
         <translation>Interpoler rho_f et rho_cstr en échelle logarithmique</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="211" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="220" />
         <source>sigma_max</source>
         <translation>sigma_max</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="232" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="233" />
         <source>Reset bounds</source>
         <translation>Réinitialiser les bornes</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="234" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="235" />
         <source>The bounds and shapes of the defaults (the Recommended preset)</source>
         <translation>Les bornes et les formes par défaut (le préréglage Recommandé)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="237" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="251" />
         <source>Sample candidates</source>
         <translation>Tirer des candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="239" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="253" />
         <source>Show shapes</source>
         <translation>Afficher les formes</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="240" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="254" />
         <source>Curves of</source>
         <translation>Courbes de</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="242" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="256" />
         <source>sampled candidates for</source>
         <translation>candidats tirés pour</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="251" />
-        <location filename="../widgets/SearchSpacePanel.cpp" line="420" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="273" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="442" />
         <source>pi_i(alpha), each normalised to its range</source>
         <translation>pi_i(alpha), chacune normalisée sur son intervalle</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="256" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="278" />
         <source>Bounds and shapes</source>
         <translation>Bornes et formes</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="336" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="358" />
         <source>%1: the lower bound %2 is above the upper bound %3</source>
         <translation>%1 : la borne inférieure %2 dépasse la borne supérieure %3</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="342" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="364" />
         <source>%1: a log scale needs a positive lower bound</source>
         <translation>%1 : une échelle logarithmique exige une borne inférieure positive</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="445" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="467" />
         <source>%1(alpha) for %2 sampled candidates</source>
         <translation>%1(alpha) pour %2 candidats tirés</translation>
     </message>
@@ -1434,168 +1561,168 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
 <context>
     <name>mpct::gui::StudiesPanel</name>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="74" />
+        <location filename="../widgets/StudiesPanel.cpp" line="75" />
         <source>Study</source>
         <translation>Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="74" />
+        <location filename="../widgets/StudiesPanel.cpp" line="75" />
         <source>Started (UTC)</source>
         <translation>Début (UTC)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="74" />
+        <location filename="../widgets/StudiesPanel.cpp" line="75" />
         <source>Problem</source>
         <translation>Problème</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="75" />
+        <location filename="../widgets/StudiesPanel.cpp" line="76" />
         <source>Differs from the defaults</source>
         <translation>Diffère des valeurs par défaut</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="75" />
+        <location filename="../widgets/StudiesPanel.cpp" line="76" />
         <source>Status</source>
         <translation>État</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="75" />
+        <location filename="../widgets/StudiesPanel.cpp" line="76" />
         <source>Certified</source>
         <translation>Certifiés</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="75" />
+        <location filename="../widgets/StudiesPanel.cpp" line="76" />
         <source>Distinct</source>
         <translation>Distincts</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="76" />
+        <location filename="../widgets/StudiesPanel.cpp" line="77" />
         <source>Time</source>
         <translation>Durée</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="77" />
+        <location filename="../widgets/StudiesPanel.cpp" line="78" />
         <source>Settings that passed every scenario (so far, for a study that did not finish)</source>
         <translation>Réglages qui ont réussi tous les scénarios (jusqu'ici, pour une étude non terminée)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="79" />
+        <location filename="../widgets/StudiesPanel.cpp" line="80" />
         <source>Distinct settings among them (several candidates can reach one setting)</source>
         <translation>Réglages distincts parmi eux (plusieurs candidats peuvent aboutir au même réglage)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="81" />
+        <location filename="../widgets/StudiesPanel.cpp" line="82" />
         <source>Wall time over all the sessions that ran it</source>
         <translation>Temps écoulé sur toutes les sessions qui l'ont exécutée</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="89" />
+        <location filename="../widgets/StudiesPanel.cpp" line="90" />
         <source>Compare the two selected</source>
         <translation>Comparer les deux sélectionnées</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="92" />
+        <location filename="../widgets/StudiesPanel.cpp" line="93" />
         <source>Select two studies (Ctrl+click) to overlay their fronts and exclusion curves</source>
         <translation>Sélectionnez deux études (Ctrl+clic) pour superposer leurs fronts et leurs courbes d'exclusion</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="100" />
+        <location filename="../widgets/StudiesPanel.cpp" line="101" />
         <source>Certified fronts</source>
         <translation>Fronts certifiés</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="102" />
+        <location filename="../widgets/StudiesPanel.cpp" line="103" />
         <source>Excluded after each batch</source>
         <translation>Exclus après chaque lot</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="110" />
-        <location filename="../widgets/StudiesPanel.cpp" line="132" />
+        <location filename="../widgets/StudiesPanel.cpp" line="111" />
+        <location filename="../widgets/StudiesPanel.cpp" line="133" />
         <source>Select two studies and press Compare.</source>
         <translation>Sélectionnez deux études et appuyez sur Comparer.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="116" />
+        <location filename="../widgets/StudiesPanel.cpp" line="117" />
         <source>Click a study to show it; select two to compare them.</source>
         <translation>Cliquez sur une étude pour l'afficher ; sélectionnez-en deux pour les comparer.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="160" />
+        <location filename="../widgets/StudiesPanel.cpp" line="161" />
         <source>finished</source>
         <translation>terminée</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="161" />
+        <location filename="../widgets/StudiesPanel.cpp" line="162" />
         <source>interrupted</source>
         <translation>interrompue</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="162" />
+        <location filename="../widgets/StudiesPanel.cpp" line="163" />
         <source>running or stopped</source>
         <translation>en cours ou arrêtée</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="165" />
+        <location filename="../widgets/StudiesPanel.cpp" line="166" />
         <source>(cannot be read)</source>
         <translation>(illisible)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="175" />
+        <location filename="../widgets/StudiesPanel.cpp" line="176" />
         <source>(the defaults)</source>
         <translation>(les valeurs par défaut)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="177" />
+        <location filename="../widgets/StudiesPanel.cpp" line="178" />
         <source> (+%1 more)</source>
         <translation> (+%1 autres)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="181" />
+        <location filename="../widgets/StudiesPanel.cpp" line="182" />
         <source>%1 so far</source>
         <translation>%1 jusqu'ici</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="225" />
+        <location filename="../widgets/StudiesPanel.cpp" line="226" />
         <source>study %1</source>
         <translation>étude %1</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="234" />
+        <location filename="../widgets/StudiesPanel.cpp" line="235" />
         <source>%1, its settings</source>
         <translation>%1, ses réglages</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="262" />
+        <location filename="../widgets/StudiesPanel.cpp" line="263" />
         <source>load: worst solve time / budget</source>
         <translation>charge : pire temps de résolution / budget</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="263" />
+        <location filename="../widgets/StudiesPanel.cpp" line="264" />
         <source>mean closed-loop cost</source>
         <translation>coût moyen en boucle fermée</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="276" />
+        <location filename="../widgets/StudiesPanel.cpp" line="277" />
         <source>batch</source>
         <translation>lot</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="284" />
+        <location filename="../widgets/StudiesPanel.cpp" line="285" />
         <source>excluded [% of candidates]</source>
         <translation>exclus [% des candidats]</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="298" />
+        <location filename="../widgets/StudiesPanel.cpp" line="299" />
         <source>problem: %1 / %2 (other texts)</source>
         <translation>problème : %1 / %2 (textes différents)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="301" />
+        <location filename="../widgets/StudiesPanel.cpp" line="302" />
         <source>Studies %1 / %2: the same options and problem.</source>
         <translation>Études %1 / %2 : mêmes options et même problème.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="302" />
+        <location filename="../widgets/StudiesPanel.cpp" line="303" />
         <source>Studies %1 / %2 differ in:
 %3</source>
         <translation>Les études %1 / %2 diffèrent par :
@@ -1605,32 +1732,32 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
 <context>
     <name>mpct::gui::StudyPanel</name>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="75" />
+        <location filename="../widgets/StudyPanel.cpp" line="76" />
         <source>thread CPU time</source>
         <translation>temps CPU du fil</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="76" />
+        <location filename="../widgets/StudyPanel.cpp" line="77" />
         <source>wall time (as in the paper)</source>
         <translation>temps réel écoulé (comme l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="77" />
+        <location filename="../widgets/StudyPanel.cpp" line="78" />
         <source>deterministic model</source>
         <translation>modèle déterministe</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="79" />
+        <location filename="../widgets/StudyPanel.cpp" line="80" />
         <source>Gauss-Newton</source>
         <translation>Gauss-Newton</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="80" />
+        <location filename="../widgets/StudyPanel.cpp" line="81" />
         <source>exact</source>
         <translation>exact</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="81" />
+        <location filename="../widgets/StudyPanel.cpp" line="82" />
         <source>limited-memory (Ipopt)</source>
         <translation>mémoire limitée (Ipopt)</translation>
     </message>
@@ -1639,77 +1766,77 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Processus de calcul (Ipopt ne peut pas tourner dans deux fils d'un même processus)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="84" />
+        <location filename="../widgets/StudyPanel.cpp" line="85" />
         <source>Ipopt (as in the paper)</source>
         <translation>Ipopt (comme l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="85" />
+        <location filename="../widgets/StudyPanel.cpp" line="86" />
         <source>fast dense solver (thread-safe)</source>
         <translation>solveur dense rapide (sûr en parallèle)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="86" />
+        <location filename="../widgets/StudyPanel.cpp" line="87" />
         <source>Draw the solver per candidate (design component)</source>
         <translation>Tirer le solveur de chaque candidat (composante de réglage)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="90" />
+        <location filename="../widgets/StudyPanel.cpp" line="91" />
         <source>largest real-time alpha (as in the paper)</source>
         <translation>le plus grand alpha temps réel (comme l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="91" />
+        <location filename="../widgets/StudyPanel.cpp" line="92" />
         <source>largest admissible alpha</source>
         <translation>le plus grand alpha admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="92" />
+        <location filename="../widgets/StudyPanel.cpp" line="93" />
         <source>cost / load front</source>
         <translation>front coût / charge</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="94" />
+        <location filename="../widgets/StudyPanel.cpp" line="95" />
         <source>What phase 1 looks for on A0. On a fast device the paper's search stops every candidate at alpha = 1, the same setting for all; the admissible search backs off to a cheaper alpha that also keeps the constraints and the contraction.</source>
         <translation>Ce que la phase 1 cherche sur A0. Sur une cible rapide, la recherche de l'article arrête chaque candidat à alpha = 1, le même réglage pour tous ; la recherche admissible recule vers un alpha moins coûteux qui respecte aussi les contraintes et la contraction.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="99" />
+        <location filename="../widgets/StudyPanel.cpp" line="100" />
         <source>batch by batch (as in the paper)</source>
         <translation>lot par lot (comme dans l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="100" />
+        <location filename="../widgets/StudyPanel.cpp" line="101" />
         <source>learned: likely failures first</source>
         <translation>appris : échecs probables d'abord</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="102" />
+        <location filename="../widgets/StudyPanel.cpp" line="103" />
         <source>How phase 2 orders its work. The learned order runs the survivors in waves of %1, those a classifier of the verdicts so far finds likeliest to fail first, and each wave runs first the batches that excluded the most settings before it. The certified settings are the same; the settings that fail cost fewer closed loops.</source>
         <translation>Comment la phase 2 ordonne son travail. L'ordre appris fait passer les survivants par vagues de %1, d'abord ceux qu'un classifieur des verdicts déjà rendus juge les plus susceptibles d'échouer, et chaque vague passe d'abord les lots qui ont exclu le plus de réglages avant elle. Les réglages certifiés sont les mêmes ; ceux qui échouent coûtent moins de boucles fermées.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="109" />
+        <location filename="../widgets/StudyPanel.cpp" line="110" />
         <source>until it settles (long run)</source>
         <translation>jusqu'à stabilisation (long terme)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="110" />
+        <location filename="../widgets/StudyPanel.cpp" line="111" />
         <source>one window T (as in the paper)</source>
         <translation>une fenêtre T (comme dans l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="112" />
+        <location filename="../widgets/StudyPanel.cpp" line="113" />
         <source>How long each closed loop runs and what it must show. Long run: until it settles as the problem's [settle] section says (by its T_max), its open-loop cost contracting by gamma over every window T until then; the cost ranks the whole loop. The paper's: one window T, J_ol(m) &lt;= gamma J_ol(1), the cost over [0, T]; a setting that passes may diverge later.</source>
         <translation>Durée de chaque boucle fermée et ce qu'elle doit montrer. Long terme : jusqu'à stabilisation selon la section [settle] du problème (avant son T_max), le coût en boucle ouverte se contractant de gamma sur chaque fenêtre T jusque-là ; le coût classe toute la boucle. Celui de l'article : une fenêtre T, J_ol(m) &lt;= gamma J_ol(1), le coût sur [0, T] ; un réglage qui réussit peut diverger ensuite.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="122" />
+        <location filename="../widgets/StudyPanel.cpp" line="123" />
         <source>this machine, its profile (calibrated once, then cached)</source>
         <translation>cette machine, son profil (étalonné une fois, puis en cache)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="123" />
+        <location filename="../widgets/StudyPanel.cpp" line="124" />
         <source>this machine, timed by the clock</source>
         <translation>cette machine, chronométrée par l'horloge</translation>
     </message>
@@ -1718,43 +1845,43 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Un profil de cible (mpctuner calibrate) modélise les temps de résolution d'une cible : les verdicts sont alors les mêmes sur toute machine et sous toute charge, et dev_acc est relatif à cette cible.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="124" />
+        <location filename="../widgets/StudyPanel.cpp" line="125" />
         <source>A device profile (mpctuner calibrate) models the solve times of a device: the verdicts are then the same on every machine and under any load, and dev_acc is relative to that device. By default this machine's own profile, measured once per problem and solver, as the command line does.</source>
         <translation>Un profil de matériel (mpctuner calibrate) modélise les temps de résolution d'un matériel : les verdicts sont alors les mêmes sur toute machine et sous toute charge, et dev_acc est relatif à ce matériel. Par défaut, le profil de cette machine, mesuré une fois par problème et par solveur, comme en ligne de commande.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="128" />
+        <location filename="../widgets/StudyPanel.cpp" line="129" />
         <source>Calibrate this machine</source>
         <translation>Étalonner cette machine</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="130" />
+        <location filename="../widgets/StudyPanel.cpp" line="131" />
         <source>Measure this machine running this problem's solver path (a job with progress; the profile is cached and selected)</source>
         <translation>Mesurer cette machine sur le chemin de résolution de ce problème (une tâche avec progression ; le profil est mis en cache et choisi)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="133" />
+        <location filename="../widgets/StudyPanel.cpp" line="134" />
         <source>Load profile...</source>
         <translation>Charger un profil...</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="138" />
-        <location filename="../widgets/StudyPanel.cpp" line="144" />
+        <location filename="../widgets/StudyPanel.cpp" line="139" />
+        <location filename="../widgets/StudyPanel.cpp" line="145" />
         <source>Device profile</source>
         <translation>Profil de cible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="139" />
+        <location filename="../widgets/StudyPanel.cpp" line="140" />
         <source>Device profiles (*.toml);;All files (*)</source>
         <translation>Profils de cible (*.toml);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="159" />
+        <location filename="../widgets/StudyPanel.cpp" line="160" />
         <source>Worker processes for Ipopt (it cannot run in two threads of one process), threads for the fast solver</source>
         <translation>Processus de calcul pour Ipopt (il ne peut pas tourner dans deux fils d'un processus), fils pour le solveur rapide</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="162" />
+        <location filename="../widgets/StudyPanel.cpp" line="163" />
         <source>Recommended</source>
         <translation>Recommandé</translation>
     </message>
@@ -1763,47 +1890,47 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Le solveur rapide et la recherche d'alpha admissible : sur le PVTOL environ une minute pour l'étude à l'échelle de l'article, avec des réglages utiles (les valeurs par défaut de la ligne de commande)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="167" />
+        <location filename="../widgets/StudyPanel.cpp" line="168" />
         <source>Paper (Sec. V)</source>
         <translation>Article (sect. V)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="169" />
+        <location filename="../widgets/StudyPanel.cpp" line="170" />
         <source>Ipopt and the largest real-time-feasible alpha, as in the paper</source>
         <translation>Ipopt et le plus grand alpha réalisable en temps réel, comme dans l'article</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="178" />
+        <location filename="../widgets/StudyPanel.cpp" line="179" />
         <source>Preset</source>
         <translation>Préréglage</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="179" />
+        <location filename="../widgets/StudyPanel.cpp" line="180" />
         <source>Candidates N_trials</source>
         <translation>Candidats N_trials</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="180" />
+        <location filename="../widgets/StudyPanel.cpp" line="181" />
         <source>Scenario batches nb</source>
         <translation>Lots de scénarios nb</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="181" />
+        <location filename="../widgets/StudyPanel.cpp" line="182" />
         <source>Scenarios per batch nsb</source>
         <translation>Scénarios par lot nsb</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="182" />
+        <location filename="../widgets/StudyPanel.cpp" line="183" />
         <source>Contraction gamma</source>
         <translation>Contraction gamma</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="183" />
+        <location filename="../widgets/StudyPanel.cpp" line="184" />
         <source>Allowed violation c_max</source>
         <translation>Violation admise c_max</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="184" />
+        <location filename="../widgets/StudyPanel.cpp" line="185" />
         <source>Target speed-up dev_acc</source>
         <translation>Accélération de la cible dev_acc</translation>
     </message>
@@ -1812,12 +1939,12 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Durée d'un scénario T [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="164" />
+        <location filename="../widgets/StudyPanel.cpp" line="165" />
         <source>The fast solver, the cost / load front and the long run: on PVTOL about a minute for the paper-scale study, with a choice of certified settings (the command line's defaults)</source>
         <translation>Le solveur rapide, le front coût / charge et le long terme : sur PVTOL environ une minute pour l'étude à l'échelle de l'article, avec un choix de réglages certifiés (les valeurs par défaut de la ligne de commande)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="185" />
+        <location filename="../widgets/StudyPanel.cpp" line="186" />
         <source>Closed loops run</source>
         <translation>Boucles fermées simulées</translation>
     </message>
@@ -1826,137 +1953,137 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Fenêtre de contraction T [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="186" />
+        <location filename="../widgets/StudyPanel.cpp" line="187" />
         <source>Contraction window T (the document's time unit)</source>
         <translation>Fenêtre de contraction T (unité de temps du document)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="187" />
+        <location filename="../widgets/StudyPanel.cpp" line="188" />
         <source>Alpha precision eps</source>
         <translation>Précision sur alpha eps</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="188" />
+        <location filename="../widgets/StudyPanel.cpp" line="189" />
         <source>Phase 1 looks for</source>
         <translation>La phase 1 cherche</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="189" />
+        <location filename="../widgets/StudyPanel.cpp" line="190" />
         <source>Phase 2 order</source>
         <translation>Ordre de la phase 2</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="190" />
+        <location filename="../widgets/StudyPanel.cpp" line="191" />
         <source>Candidate seed</source>
         <translation>Graine des candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="191" />
+        <location filename="../widgets/StudyPanel.cpp" line="192" />
         <source>Scenario seed</source>
         <translation>Graine des scénarios</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="192" />
+        <location filename="../widgets/StudyPanel.cpp" line="193" />
         <source>Target device</source>
         <translation>Cible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="193" />
+        <location filename="../widgets/StudyPanel.cpp" line="194" />
         <source>Clock</source>
         <translation>Horloge</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="194" />
+        <location filename="../widgets/StudyPanel.cpp" line="195" />
         <source>Solver</source>
         <translation>Solveur</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="196" />
+        <location filename="../widgets/StudyPanel.cpp" line="197" />
         <source>Hessian</source>
         <translation>Hessien</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="197" />
+        <location filename="../widgets/StudyPanel.cpp" line="198" />
         <source>Jobs</source>
         <translation>Processus</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="198" />
+        <location filename="../widgets/StudyPanel.cpp" line="199" />
         <source>Study settings</source>
         <translation>Paramètres de l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="210" />
+        <location filename="../widgets/StudyPanel.cpp" line="211" />
         <source>conservative (unrounded K)</source>
         <translation>prudente (K non arrondi)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="211" />
+        <location filename="../widgets/StudyPanel.cpp" line="212" />
         <source>paper's Table I</source>
         <translation>table I de l'article</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="212" />
+        <location filename="../widgets/StudyPanel.cpp" line="213" />
         <source>exact binomial</source>
         <translation>binomiale exacte</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="218" />
+        <location filename="../widgets/StudyPanel.cpp" line="219" />
         <source>Size the batches from (eta, delta)</source>
         <translation>Dimensionner les lots depuis (eta, delta)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="220" />
+        <location filename="../widgets/StudyPanel.cpp" line="221" />
         <source>Failure probability eta</source>
         <translation>Probabilité d'échec eta</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="221" />
+        <location filename="../widgets/StudyPanel.cpp" line="222" />
         <source>Confidence parameter delta</source>
         <translation>Paramètre de confiance delta</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="222" />
+        <location filename="../widgets/StudyPanel.cpp" line="223" />
         <source>Admitted failures r</source>
         <translation>Échecs admis r</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="223" />
+        <location filename="../widgets/StudyPanel.cpp" line="224" />
         <source>Bound</source>
         <translation>Borne</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="224" />
+        <location filename="../widgets/StudyPanel.cpp" line="225" />
         <source>Scenarios needed</source>
         <translation>Scénarios nécessaires</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="226" />
+        <location filename="../widgets/StudyPanel.cpp" line="227" />
         <source>Current sizes give</source>
         <translation>Les tailles actuelles donnent</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="227" />
+        <location filename="../widgets/StudyPanel.cpp" line="228" />
         <source>Certification (paper Table I)</source>
         <translation>Certification (table I de l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="297" />
+        <location filename="../widgets/StudyPanel.cpp" line="298" />
         <source>%1 (%2 solver, margin %3)</source>
         <translation>%1 (solveur %2, marge %3)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="335" />
+        <location filename="../widgets/StudyPanel.cpp" line="336" />
         <source>With a device profile, solve times are modelled for that device</source>
         <translation>Avec un profil de cible, les temps de résolution sont modélisés pour cette cible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="343" />
+        <location filename="../widgets/StudyPanel.cpp" line="344" />
         <source>%1 scenarios</source>
         <translation>%1 scénarios</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="347" />
+        <location filename="../widgets/StudyPanel.cpp" line="348" />
         <source>%1 x %2 = %3 scenarios: with confidence %4, failure probability &lt;= %5 (no failure admitted)</source>
         <translation>%1 x %2 = %3 scénarios : avec une confiance %4, probabilité d'échec &lt;= %5 (aucun échec admis)</translation>
     </message>
@@ -1964,12 +2091,12 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
 <context>
     <name>mpct::gui::TradeOffView</name>
     <message>
-        <location filename="../widgets/TradeOffView.cpp" line="25" />
+        <location filename="../widgets/TradeOffView.cpp" line="26" />
         <source>Cost vs computational load (admissible settings; click to select, then Export)</source>
         <translation>Coût en fonction de la charge de calcul (réglages admissibles ; cliquer pour choisir, puis Exporter)</translation>
     </message>
     <message>
-        <location filename="../widgets/TradeOffView.cpp" line="36" />
+        <location filename="../widgets/TradeOffView.cpp" line="38" />
         <source>Candidate %1 (%2 solver)
 %3
 cost %4, load %5 (worst solve time / budget)</source>
@@ -1978,27 +2105,27 @@ cost %4, load %5 (worst solve time / budget)</source>
 coût %4, charge %5 (pire temps de résolution / budget)</translation>
     </message>
     <message>
-        <location filename="../widgets/TradeOffView.cpp" line="67" />
+        <location filename="../widgets/TradeOffView.cpp" line="69" />
         <source>admissible</source>
         <translation>admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/TradeOffView.cpp" line="70" />
+        <location filename="../widgets/TradeOffView.cpp" line="72" />
         <source>certified front</source>
         <translation>front certifié</translation>
     </message>
     <message>
-        <location filename="../widgets/TradeOffView.cpp" line="90" />
+        <location filename="../widgets/TradeOffView.cpp" line="92" />
         <source>load: worst solve time / budget (1 = the whole budget)</source>
         <translation>charge : pire temps de résolution / budget (1 = tout le budget)</translation>
     </message>
     <message>
-        <location filename="../widgets/TradeOffView.cpp" line="91" />
+        <location filename="../widgets/TradeOffView.cpp" line="93" />
         <source>cost</source>
         <translation>coût</translation>
     </message>
     <message>
-        <location filename="../widgets/TradeOffView.cpp" line="115" />
+        <location filename="../widgets/TradeOffView.cpp" line="117" />
         <source>selected</source>
         <translation>sélectionné</translation>
     </message>
@@ -2152,68 +2279,72 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
         <translation>en direct : lot %1, scénario %2</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="296" />
         <source> (to %1 s)</source>
         <translation> (jusqu'à %1 s)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="324" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="317" />
         <source>violation</source>
         <translation>violation</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="338" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="332" />
         <source>settled</source>
         <translation>stabilisé</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="349" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="344" />
         <source>t_solver [ms]</source>
         <translation>t_solveur [ms]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="352" />
-        <location filename="../widgets/TrajectoriesView.cpp" line="402" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="347" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="424" />
         <source>J_ol</source>
         <translation>J_ol</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="360" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="357" />
         <source>modelled</source>
         <translation>modélisé</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="362" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="359" />
         <source>measured</source>
         <translation>mesuré</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="387" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="383" />
         <source>min</source>
         <translation>min</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="388" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="384" />
         <source>max</source>
         <translation>max</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="392" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="388" />
         <source>c_max</source>
         <translation>c_max</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="393" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="389" />
         <source>budget</source>
         <translation>budget</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="397" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="410" />
+        <source> (to %1 %2)</source>
+        <translation> (jusqu'à %1 %2)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="419" />
         <source>t [%1]</source>
         <translation>t [%1]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="401" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="423" />
         <source>ms of computation</source>
         <translation>ms de calcul</translation>
     </message>
@@ -2226,17 +2357,17 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
         <translation>t [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="398" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="420" />
         <source>x</source>
         <translation>x</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="399" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="421" />
         <source>u</source>
         <translation>u</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="400" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="422" />
         <source>max_i max(0, c_i)</source>
         <translation>max_i max(0, c_i)</translation>
     </message>

@@ -9,8 +9,8 @@
 #include <QHorizontalBarSeries>
 #include <QLabel>
 #include <QLocale>
-#include <QValueAxis>
 #include <QVBoxLayout>
+#include <QValueAxis>
 
 #include <cmath>
 

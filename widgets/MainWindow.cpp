@@ -218,6 +218,8 @@ void MainWindow::buildMenus()
     QMenu* examples = menuBar()->addMenu(tr("E&xamples"));
     examples->addAction(tr("PVTOL aircraft (paper Sec. V)"), this, [this] { loadExample("pvtol"); });
     examples->addAction(tr("CSTR reactor"), this, [this] { loadExample("cstr"); });
+    examples->addAction(tr("CSTR in hours (control moves, temperature bounds)"), this,
+                        [this] { loadExample("cstr_hours"); });
 
     QMenu* study = menuBar()->addMenu(tr("&Study"));
     m_run = study->addAction(tr("&Run"), this, &MainWindow::runStudy);

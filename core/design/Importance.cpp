@@ -65,7 +65,7 @@ double pearson(const std::vector<double>& a, const std::vector<double>& b)
 } // namespace
 
 std::array<ComponentImportance, kNumComponents> componentImportance(const std::vector<Candidate>& candidates,
-                                                                   const DesignBounds& bounds)
+                                                                    const DesignBounds& bounds)
 {
     std::array<ComponentImportance, kNumComponents> out;
     std::vector<const Candidate*> admitted, excluded;

@@ -30,6 +30,6 @@ double componentPosition(const DesignVector& pi, int i, const DesignBounds& boun
 
 /// The importance of each component over the decided candidates (admissible or excluded).
 std::array<ComponentImportance, kNumComponents> componentImportance(const std::vector<Candidate>& candidates,
-                                                                   const DesignBounds& bounds);
+                                                                    const DesignBounds& bounds);
 
 } // namespace mpct

@@ -43,8 +43,8 @@ TEST(Importance, AdmissionAndCostOnAHandWorkedStudy)
     // 1.5, 1.5, 3 and the costs' 3, 1, 2 give a Pearson correlation of the ranks of 0.
     // rho_f 1, 10, 1000 (positions 0, 1/3, 1) with costs 3, 1, 2: ranks 1, 2, 3 against 3, 1, 2:
     // correlation -0.5.
-    const std::vector<Candidate> cs{decided(1, 1, true, 3),    decided(1, 10, true, 1), decided(4, 1000, true, 2),
-                                    decided(10, 1, false),     decided(7, 1, false),    Candidate{}};
+    const std::vector<Candidate> cs{decided(1, 1, true, 3), decided(1, 10, true, 1), decided(4, 1000, true, 2),
+                                    decided(10, 1, false),  decided(7, 1, false),    Candidate{}};
     const auto imp = componentImportance(cs, b);
     EXPECT_NEAR(imp[kKappa].admission, 1.0 / 9.0 - 5.0 / 6.0, 1e-15);
     EXPECT_NEAR(imp[kKappa].cost, 0.0, 1e-15);
