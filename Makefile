@@ -112,12 +112,13 @@ bench: build
 PROJECT ?= out/pvtol.mpcproj
 screenshots: build
 	@mkdir -p docs/screenshots
-	QT_QPA_PLATFORM=offscreen $(BUILD)/app/mpctuner-workbench --tab 0 --screenshot docs/screenshots/problem.png
-	QT_QPA_PLATFORM=offscreen $(BUILD)/app/mpctuner-workbench --tab 1 --screenshot docs/screenshots/search-space.png
-	QT_QPA_PLATFORM=offscreen $(BUILD)/app/mpctuner-workbench --tab 2 --screenshot docs/screenshots/study.png
-	for t in 0 1 2 3 4; do QT_QPA_PLATFORM=offscreen $(BUILD)/app/mpctuner-workbench --project $(PROJECT) --tab 3 --results-tab $$t --screenshot docs/screenshots/results-$$t.png; done
+	QT_QPA_PLATFORM=offscreen $(BUILD)/app/mpctuner-workbench --tab 0 --size 1600x1000 --screenshot docs/screenshots/problem.png
+	QT_QPA_PLATFORM=offscreen $(BUILD)/app/mpctuner-workbench --tab 1 --size 1600x1000 --screenshot docs/screenshots/search-space.png
+	QT_QPA_PLATFORM=offscreen $(BUILD)/app/mpctuner-workbench --tab 2 --size 1600x1000 --screenshot docs/screenshots/study.png
+	for t in 0 1 2 3 4 5; do QT_QPA_PLATFORM=offscreen $(BUILD)/app/mpctuner-workbench --project $(PROJECT) --tab 3 --results-tab $$t --size 1600x1000 --screenshot docs/screenshots/results-$$t.png; done
+	for t in 3 4; do QT_QPA_PLATFORM=offscreen $(BUILD)/app/mpctuner-workbench --project $(PROJECT) --tab 3 --results-tab $$t --size 1280x800 --screenshot docs/screenshots/results-$$t-1280.png; done
 	@if [ -n "$(COMPARE)" ]; then \
-	  QT_QPA_PLATFORM=offscreen $(BUILD)/app/mpctuner-workbench --project $(PROJECT) --tab 3 --results-tab 5 \
+	  QT_QPA_PLATFORM=offscreen $(BUILD)/app/mpctuner-workbench --project $(PROJECT) --tab 3 --results-tab 6 \
 	    --compare $(COMPARE) --screenshot docs/screenshots/studies.png; fi
 
 # Rewrites the C++ sources as .clang-format says (the test `format` checks it).

@@ -5,6 +5,7 @@
 //                         4 parallel coordinates, 5 importance, 6 studies)
 //   --compare A,B         compare studies A and B of the project (on the studies tab)
 //   --screenshot F.png    render the window, save it, exit (works under QT_QPA_PLATFORM=offscreen)
+//   --size WxH            the window's size (default 1400x900)
 #include "Environment.h"
 #include "MainWindow.h"
 #include "ResultsPanel.h"
@@ -16,6 +17,7 @@
 #include <QLibraryInfo>
 #include <QLocale>
 #include <QSettings>
+#include <QSize>
 #include <QTabWidget>
 #include <QTimer>
 #include <QTranslator>
@@ -47,14 +49,27 @@ int main(int argc, char** argv)
     QCommandLineOption resultsTab("results-tab", QApplication::tr("Show this results tab (0-6)."), "n");
     QCommandLineOption compare("compare", QApplication::tr("Compare these two studies of the project."), "a,b");
     QCommandLineOption shot("screenshot", QApplication::tr("Save a screenshot of the window and exit."), "file");
-    p.addOptions({project, problem, tab, resultsTab, compare, shot});
+    QCommandLineOption size("size", QApplication::tr("The window's size (default 1400x900)."), "WxH");
+    p.addOptions({project, problem, tab, resultsTab, compare, shot, size});
     p.process(app);
 
     mpct::gui::WorkbenchOptions options;
     options.dialogs = !mpct::app::noDialogsFromEnvironment();
     options.backend = mpct::app::ocpBackendFromEnvironment();
     mpct::gui::MainWindow w(options);
-    w.resize(1400, 900);
+    QSize windowSize(1400, 900);
+    if (p.isSet(size)) {
+        const QStringList wh = p.value(size).split('x');
+        bool okW = false, okH = false;
+        if (wh.size() == 2)
+            windowSize = QSize(wh[0].toInt(&okW), wh[1].toInt(&okH));
+        if (!okW || !okH || windowSize.width() < 200 || windowSize.height() < 200 || windowSize.width() > 10000 ||
+            windowSize.height() > 10000) {
+            qCritical("--size %s: the window's width and height in pixels, as 1280x800", qPrintable(p.value(size)));
+            return 2;
+        }
+    }
+    w.resize(windowSize);
     if (p.isSet(project) && !w.openProject(p.value(project)))
         return 1;
     if (p.isSet(problem))

@@ -26,6 +26,9 @@ CandidatesView::CandidatesView(CandidateSelection* selection, QWidget* parent) :
     m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
     // Several rows: their closed loops are overlaid on the Trajectories tab (Ctrl+click).
     m_table->setSelectionMode(QAbstractItemView::ExtendedSelection);
+    // Columns as wide as their contents, so that the cost and the indicators are on screen at
+    // 1280 pixels; the exclusion reason takes the rest.
+    m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_table->horizontalHeader()->setStretchLastSection(true);
     m_table->verticalHeader()->hide();
     // A candidate chosen in another view is brought into sight here.
