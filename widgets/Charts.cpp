@@ -2,6 +2,8 @@
 
 #include <QChart>
 #include <QChartView>
+#include <QLegend>
+#include <QLegendMarker>
 #include <QLineSeries>
 #include <QLocale>
 #include <QPen>
@@ -23,7 +25,8 @@ QChart* makeChart(const QString& title)
 }
 
 namespace {
-const char* const kStyled = "mpctStyled"; ///< a series' property: it has its own pen
+const char* const kStyled = "mpctStyled";       ///< a series' property: it has its own pen
+const char* const kReference = "mpctReference"; ///< a line() (a bound, a set-point): the title names it
 } // namespace
 
 QColor seriesColour(int i)
@@ -102,6 +105,11 @@ void fill(QChart* chart, const QList<QLineSeries*>& series, const QString& xTitl
         chart->addSeries(s);
         s->attachAxis(ax);
         s->attachAxis(ay);
+        // Reference lines stay out of the legend (each chart's title says what its dashes are), so
+        // that the legend lists the loops' own series and fits.
+        if (s->property(kReference).toBool())
+            for (QLegendMarker* m : chart->legend()->markers(s))
+                m->setVisible(false);
         if (styled) {
             s->setPen(own); // the theme's colour would replace it
         } else {
@@ -130,6 +138,7 @@ QLineSeries* line(const QString& name, double t0, double t1, double v, const QCo
     pen.setWidthF(1.5);
     s->setPen(pen);
     s->setProperty(kStyled, true);
+    s->setProperty(kReference, true);
     return s;
 }
 

@@ -31,7 +31,8 @@ void fill(QChart* chart, const QList<QLineSeries*>& series, const QString& xTitl
 /// Round ticks on `axis` (Qt's nice numbers) when its range is wide enough to have them: on a
 /// range of a few ulps Qt's rounding gives NaN.
 void niceNumbers(QValueAxis* axis);
-/// A dashed horizontal line at `v` over [t0, t1].
+/// A dashed horizontal line at `v` over [t0, t1], left out of the legend (the chart's title names
+/// its dashes).
 QLineSeries* line(const QString& name, double t0, double t1, double v, const QColor& color);
 
 } // namespace mpct::gui

@@ -206,6 +206,17 @@ void ParallelCoordinates::clearBrushes()
     emit brushChanged();
 }
 
+void ParallelCoordinates::setSelected(const QList<int>& indices)
+{
+    if (indices == m_selected)
+        return;
+    m_selected = indices;
+    if (isVisible())
+        redraw();
+    else
+        m_stale = true;
+}
+
 void ParallelCoordinates::redraw()
 {
     m_stale = false;
@@ -231,18 +242,21 @@ void ParallelCoordinates::redraw()
         s->attachAxis(ax);
         s->attachAxis(ay);
     };
-    // The candidates outside a brush first (grey, below), then the others in their colours.
-    for (int pass = 0; pass < 2; ++pass)
+    // The candidates outside a brush first (grey, below), then the others in their colours, then
+    // the selected ones, bold.
+    for (int pass = 0; pass < 3; ++pass)
         for (const Candidate& k : m_candidates) {
-            if (k.status == Candidate::Status::Pending || accepts(k) != (pass == 1))
+            const bool chosen = m_selected.contains(k.index);
+            if (k.status == Candidate::Status::Pending || (pass == 2) != chosen ||
+                (pass < 2 && accepts(k) != (pass == 1)))
                 continue;
             auto* s = new QLineSeries();
             const auto at = positions(k);
             for (int i = 0; i < kAxes; ++i)
                 if (!std::isnan(at[static_cast<size_t>(i)]))
                     s->append(i, at[static_cast<size_t>(i)]);
-            QPen pen(pass == 1 ? colourOf(k) : QColor(200, 200, 200));
-            pen.setWidthF(pass == 1 ? 1.5 : 1.0);
+            QPen pen(pass == 0 ? QColor(200, 200, 200) : colourOf(k));
+            pen.setWidthF(pass == 2 ? 4.0 : pass == 1 ? 1.5 : 1.0);
             s->setPen(pen);
             s->setName(QString::number(k.index));
             add(s);

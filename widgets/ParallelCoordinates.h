@@ -46,6 +46,9 @@ public:
     void setBrush(int axis, double lo, double hi);
     void clearBrush(int axis);
     void clearBrushes();
+    /// The candidates selected in the other views: drawn bold, on top.
+    void setSelected(const QList<int>& indices);
+    const QList<int>& selected() const { return m_selected; }
     const std::optional<std::pair<double, double>>& brush(int axis) const { return m_brush[static_cast<size_t>(axis)]; }
     /// Whether `c` lies inside every brush (pending candidates only when nothing is brushed).
     bool accepts(const Candidate& c) const;
@@ -83,6 +86,7 @@ private:
     };
     std::vector<Tick> m_ticks;
     QString m_title;
+    QList<int> m_selected;
     bool m_stale = false; ///< candidates changed while hidden
     int m_dragAxis = -1;
     double m_dragFrom = 0.0;

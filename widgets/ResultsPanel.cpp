@@ -116,6 +116,7 @@ ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent)
     m_tabs->addTab(m_importance, tr("Importance"));
     connect(m_tabs, &QTabWidget::currentChanged, m_trajectories, &TrajectoriesView::showPendingLive);
     connect(m_selection, &CandidateSelection::changed, this, [this] {
+        m_parallel->setSelected(m_selection->selected());
         m_trajectories->reload();
         emit candidateSelected(selectedCandidate());
     });

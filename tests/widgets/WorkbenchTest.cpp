@@ -1483,6 +1483,15 @@ private slots:
         QVERIFY2(pc->chart()->title().contains("cost in ["), qPrintable(pc->chart()->title()));
         pc->clearBrushes();
         QVERIFY(!pc->chart()->title().contains("cost in ["));
+        // The selection of the other views is drawn bold, on top.
+        const int chosen = admissibleByCost(record.candidates).front()->index;
+        w.results()->selectCandidate(chosen);
+        QVERIFY(pc->selected().contains(chosen));
+        QLineSeries* bold = nullptr;
+        for (QAbstractSeries* series : pc->chart()->series())
+            if (series->name() == QString::number(chosen))
+                bold = qobject_cast<QLineSeries*>(series);
+        QVERIFY(bold && bold->pen().widthF() > 3);
         // The Importance tab draws the study's own statistics, one bar pair per component, top down in
         // the component order.
         ImportanceView* imp = w.results()->importance();
