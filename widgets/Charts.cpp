@@ -27,6 +27,7 @@ QChart* makeChart(const QString& title)
 namespace {
 const char* const kStyled = "mpctStyled";       ///< a series' property: it has its own pen
 const char* const kReference = "mpctReference"; ///< a line() (a bound, a set-point): the title names it
+const char* const kStyle = "mpctStyle";         ///< styleSeries' line style: only style 0 is in the legend
 } // namespace
 
 QColor seriesColour(int i)
@@ -47,6 +48,7 @@ void styleSeries(QLineSeries* series, int colour, int style)
     pen.setStyle(styles[((style % 5) + 5) % 5]);
     series->setPen(pen);
     series->setProperty(kStyled, true);
+    series->setProperty(kStyle, style);
 }
 
 QChartView* viewOf(QChart* c, QWidget* parent)
@@ -105,9 +107,10 @@ void fill(QChart* chart, const QList<QLineSeries*>& series, const QString& xTitl
         chart->addSeries(s);
         s->attachAxis(ax);
         s->attachAxis(ay);
-        // Reference lines stay out of the legend (each chart's title says what its dashes are), so
-        // that the legend lists the loops' own series and fits.
-        if (s->property(kReference).toBool())
+        // Reference lines stay out of the legend (each chart's title says what its dashes are), and
+        // so do the overlaid loops after the first (the legend names each variable's colour once,
+        // the caption each loop's line style): the legend has as many entries as one loop has.
+        if (s->property(kReference).toBool() || s->property(kStyle).toInt() > 0)
             for (QLegendMarker* m : chart->legend()->markers(s))
                 m->setVisible(false);
         if (styled) {

@@ -21,7 +21,8 @@ QChart* makeChart(const QString& title);
 /// 16 series of a trajectory chart).
 QColor seriesColour(int i);
 /// Gives `series` the i-th colour and the j-th line style (solid, dashed, dotted, dash-dot, ...):
-/// in overlays a variable keeps its colour and each candidate has its style. fill() leaves it so.
+/// in overlays a variable keeps its colour and each candidate has its style. fill() leaves it so,
+/// and puts only style 0 in the legend.
 void styleSeries(QLineSeries* series, int colour, int style);
 /// An antialiased view of `chart`, owned by `parent`.
 QChartView* viewOf(QChart* chart, QWidget* parent);

@@ -152,7 +152,16 @@ void TrajectoriesView::describe(const std::vector<const StoredTrajectory*>& show
     } else {
         where = tr("%1 scenarios overlaid (tagged [n])").arg(scenarios.size());
     }
-    m_caption->setText(tr("%1 on %2").arg(who.join(QStringLiteral("; ")), where));
+    QString styles;
+    if (shown.size() > 1) { // the line style of each loop, in the order draw() gives them
+        static const char* const names[] = {QT_TR_NOOP("solid"), QT_TR_NOOP("dashed"), QT_TR_NOOP("dotted"),
+                                            QT_TR_NOOP("dash-dot"), QT_TR_NOOP("dash-dot-dot")};
+        QStringList each;
+        for (size_t i = 0; i < shown.size(); ++i)
+            each << tr("%1 #%2 [%3]").arg(tr(names[i % 5])).arg(shown[i]->candidate).arg(shown[i]->scenario + 1);
+        styles = tr(". Lines: %1 (the legend names the first)").arg(each.join(", "));
+    }
+    m_caption->setText(tr("%1 on %2").arg(who.join(QStringLiteral("; ")), where) + styles);
 }
 
 void TrajectoriesView::setStudy(const StudyRecord& record, const ProjectStore* store)
@@ -392,7 +401,10 @@ void TrajectoriesView::addReferences(const StoredTrajectory& first, double t1, S
 void TrajectoriesView::draw()
 {
     std::set<int> candidates;
-    const std::vector<const StoredTrajectory*> shown = selectedLoops(candidates);
+    std::vector<const StoredTrajectory*> shown = selectedLoops(candidates);
+    shown.erase(
+        std::remove_if(shown.begin(), shown.end(), [](const StoredTrajectory* t) { return t->result.t.empty(); }),
+        shown.end()); // nothing to draw: not counted among the loops and their line styles
     const bool severalScenarios = m_scenarios->selectedItems().size() > 1;
     const QString unit = QString::fromLatin1(timeUnitSymbol(m_record.problem.timeUnit));
     Series series;
@@ -400,8 +412,6 @@ void TrajectoriesView::draw()
     int style = 0; // one line style per loop drawn
     for (const StoredTrajectory* stp : shown) {
         const ClosedLoopResult& r = stp->result;
-        if (r.t.empty())
-            continue;
         const bool longer =
             !m_longerLoops.empty() && stp >= m_longerLoops.data() && stp < m_longerLoops.data() + m_longerLoops.size();
         const QString tag =

@@ -43,6 +43,8 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
+#include <QLegend>
+#include <QLegendMarker>
 #include <QLineEdit>
 #include <QLineSeries>
 #include <QListWidget>
@@ -1064,6 +1066,23 @@ private slots:
                  qPrintable(names.join(", ")));
         QVERIFY2(std::any_of(names.begin(), names.end(), [&](const QString& n) { return n.endsWith(b); }),
                  qPrintable(names.join(", ")));
+        // The two loops differ by their line style; the legend names each state once (the first
+        // loop's), so it does not grow with the overlay, and the caption says which style is which.
+        QChart* states = w.results()->trajectoryCharts()[0];
+        std::set<Qt::PenStyle> styles;
+        int shownMarkers = 0;
+        for (QAbstractSeries* series : states->series()) {
+            auto* line = qobject_cast<QLineSeries*>(series);
+            if (line && (line->name().endsWith(a) || line->name().endsWith(b)) && line->name().startsWith("y "))
+                styles.insert(line->pen().style());
+            for (QLegendMarker* m : states->legend()->markers(series))
+                shownMarkers += m->isVisible();
+        }
+        QCOMPARE(styles.size(), size_t{2});
+        QVERIFY2(shownMarkers <= static_cast<int>(record.problem.x.size()) + 1,
+                 qPrintable(QString::number(shownMarkers)));
+        const QString caption = w.results()->findChild<QLabel*>("trajectoriesCaption")->text();
+        QVERIFY2(caption.contains("solid") && caption.contains("dashed"), qPrintable(caption));
     }
 
     void thisMachinesProfileIsCalibratedAsAJobThenTheStudyRuns()
