@@ -5,6 +5,9 @@ import sys
 import xml.etree.ElementTree as ET
 
 FR = {
+    "solid": "plein", "dashed": "tirets", "dotted": "pointillés", "dash-dot": "tiret-point",
+    "dash-dot-dot": "tiret-point-point", "%1 #%2 [%3]": "%1 n°%2 [%3]",
+    ". Lines: %1 (the legend names the first)": ". Lignes : %1 (la légende nomme la première)",
     "Show this results tab (0-6).": "Afficher cet onglet de résultats (0-6).",
     "at rest (every state moving by at most %1 of its range) for %2": "au repos (chaque état bouge d'au plus %1 de son étendue) pendant %2",
     " and ": " et ",

@@ -36,41 +36,46 @@
 <context>
     <name>QApplication</name>
     <message>
-        <location filename="../app/workbench.cpp" line="41" />
+        <location filename="../app/workbench.cpp" line="43" />
         <source>Real-time NMPC tuning workbench</source>
         <translation>Atelier de réglage de NMPC temps réel</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="44" />
+        <location filename="../app/workbench.cpp" line="46" />
         <source>Open this project file.</source>
         <translation>Ouvrir ce fichier de projet.</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="45" />
+        <location filename="../app/workbench.cpp" line="47" />
         <source>Load this problem document.</source>
         <translation>Charger ce document de problème.</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="46" />
+        <location filename="../app/workbench.cpp" line="48" />
         <source>Show this flow tab (0-3).</source>
         <translation>Afficher cet onglet du flux (0-3).</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="47" />
+        <location filename="../app/workbench.cpp" line="49" />
         <source>Show this results tab (0-6).</source>
         <translation>Afficher cet onglet de résultats (0-6).</translation>
+    </message>
+    <message>
+        <location filename="../app/workbench.cpp" line="52" />
+        <source>The window's size (default 1400x900).</source>
+        <translation type="unfinished" />
     </message>
     <message>
         <source>Show this results tab (0-5).</source>
         <translation>Afficher cet onglet des résultats (0-5).</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="48" />
+        <location filename="../app/workbench.cpp" line="50" />
         <source>Compare these two studies of the project.</source>
         <translation>Comparer ces deux études du projet.</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="49" />
+        <location filename="../app/workbench.cpp" line="51" />
         <source>Save a screenshot of the window and exit.</source>
         <translation>Enregistrer une capture de la fenêtre et quitter.</translation>
     </message>
@@ -299,32 +304,32 @@
 <context>
     <name>mpct::gui::CandidatesView</name>
     <message>
-        <location filename="../widgets/CandidatesView.cpp" line="38" />
+        <location filename="../widgets/CandidatesView.cpp" line="41" />
         <source>all candidates</source>
         <translation>tous les candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidatesView.cpp" line="39" />
+        <location filename="../widgets/CandidatesView.cpp" line="42" />
         <source>admissible</source>
         <translation>admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidatesView.cpp" line="40" />
+        <location filename="../widgets/CandidatesView.cpp" line="43" />
         <source>excluded</source>
         <translation>exclu</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidatesView.cpp" line="43" />
+        <location filename="../widgets/CandidatesView.cpp" line="46" />
         <source>One row per distinct setting</source>
         <translation>Une ligne par réglage distinct</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidatesView.cpp" line="45" />
+        <location filename="../widgets/CandidatesView.cpp" line="48" />
         <source>Several sigma can reach the same setting (the integer components round alike, or every component at its bound): show each once; the column "same" says how many candidates it stands for</source>
         <translation>Plusieurs sigma peuvent donner le même réglage (les composantes entières s'arrondissent pareil, ou chaque composante est à sa borne) : chacun n'est montré qu'une fois ; la colonne « identiques » dit combien de candidats il représente</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidatesView.cpp" line="51" />
+        <location filename="../widgets/CandidatesView.cpp" line="54" />
         <source>Show</source>
         <translation>Afficher</translation>
     </message>
@@ -595,8 +600,8 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
     </message>
     <message>
         <location filename="../widgets/MainWindow.cpp" line="170" />
-        <location filename="../widgets/MainWindow.cpp" line="384" />
-        <location filename="../widgets/MainWindow.cpp" line="398" />
+        <location filename="../widgets/MainWindow.cpp" line="385" />
+        <location filename="../widgets/MainWindow.cpp" line="399" />
         <source>Open project</source>
         <translation>Ouvrir un projet</translation>
     </message>
@@ -639,14 +644,14 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
     </message>
     <message>
         <location filename="../widgets/MainWindow.cpp" line="187" />
-        <location filename="../widgets/MainWindow.cpp" line="459" />
-        <location filename="../widgets/MainWindow.cpp" line="483" />
+        <location filename="../widgets/MainWindow.cpp" line="460" />
+        <location filename="../widgets/MainWindow.cpp" line="484" />
         <source>Save project</source>
         <translation>Enregistrer le projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="466" />
-        <location filename="../widgets/MainWindow.cpp" line="480" />
+        <location filename="../widgets/MainWindow.cpp" line="467" />
+        <location filename="../widgets/MainWindow.cpp" line="481" />
         <source>Saved %1</source>
         <translation>%1 enregistré</translation>
     </message>
@@ -711,146 +716,146 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>CSTR en heures (mouvements de commande, bornes de température)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="223" />
+        <location filename="../widgets/MainWindow.cpp" line="224" />
         <source>&amp;Study</source>
         <translation>É&amp;tude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="224" />
+        <location filename="../widgets/MainWindow.cpp" line="225" />
         <source>&amp;Run</source>
         <translation>&amp;Lancer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="226" />
-        <location filename="../widgets/MainWindow.cpp" line="510" />
-        <location filename="../widgets/MainWindow.cpp" line="728" />
+        <location filename="../widgets/MainWindow.cpp" line="227" />
+        <location filename="../widgets/MainWindow.cpp" line="511" />
+        <location filename="../widgets/MainWindow.cpp" line="729" />
         <source>&amp;Pause</source>
         <translation>&amp;Pause</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="228" />
+        <location filename="../widgets/MainWindow.cpp" line="229" />
         <source>&amp;Cancel</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="230" />
+        <location filename="../widgets/MainWindow.cpp" line="231" />
         <source>Resume &amp;interrupted study</source>
         <translation>Reprendre l'étude &amp;interrompue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="235" />
+        <location filename="../widgets/MainWindow.cpp" line="236" />
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="237" />
+        <location filename="../widgets/MainWindow.cpp" line="238" />
         <source>System default</source>
         <translation>Langue du système</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="241" />
+        <location filename="../widgets/MainWindow.cpp" line="242" />
         <source>Language</source>
         <translation>Langue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="242" />
+        <location filename="../widgets/MainWindow.cpp" line="243" />
         <source>The language changes the next time the workbench starts.</source>
         <translation>La langue change au prochain démarrage de l'atelier.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="245" />
+        <location filename="../widgets/MainWindow.cpp" line="246" />
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="246" />
+        <location filename="../widgets/MainWindow.cpp" line="247" />
         <source>&amp;About</source>
         <translation>À &amp;propos</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="248" />
+        <location filename="../widgets/MainWindow.cpp" line="249" />
         <source>About MPC Tuner Workbench</source>
         <translation>À propos de MPC Tuner Workbench</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="249" />
+        <location filename="../widgets/MainWindow.cpp" line="250" />
         <source>&lt;b&gt;MPC Tuner Workbench&lt;/b&gt; %1&lt;p&gt;Chooses the implementation parameters of a nonlinear MPC controller (updating period, prediction precision, horizon, control parameterization, penalties, iteration limit) so that it is real-time feasible on a target device, keeps its constraints and contracts, certified over random scenarios.&lt;p&gt;Method: M. Alamir, &lt;i&gt;A real-time NMPC tuning package&lt;/i&gt; (the tractable sigma/alpha algorithm, Sec. III).</source>
         <translation>&lt;b&gt;MPC Tuner Workbench&lt;/b&gt; %1&lt;p&gt;Choisit les paramètres d'implémentation d'un contrôleur MPC non linéaire (période de mise à jour, précision de prédiction, horizon, paramétrisation de la commande, pénalités, limite d'itérations) pour qu'il tienne le temps réel sur une cible, respecte ses contraintes et se contracte, certifié sur des scénarios aléatoires.&lt;p&gt;Méthode : M. Alamir, &lt;i&gt;A real-time NMPC tuning package&lt;/i&gt; (l'algorithme sigma/alpha, sect. III).</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="257" />
+        <location filename="../widgets/MainWindow.cpp" line="258" />
         <source>Study</source>
         <translation>Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="292" />
+        <location filename="../widgets/MainWindow.cpp" line="293" />
         <source>the problem has errors</source>
         <translation>le problème contient des erreurs</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="294" />
+        <location filename="../widgets/MainWindow.cpp" line="295" />
         <source>Run the study (F5)</source>
         <translation>Lancer l'étude (F5)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="294" />
-        <location filename="../widgets/MainWindow.cpp" line="296" />
+        <location filename="../widgets/MainWindow.cpp" line="295" />
+        <location filename="../widgets/MainWindow.cpp" line="297" />
         <source>Run is disabled: %1</source>
         <translation>Lancement impossible : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="322" />
+        <location filename="../widgets/MainWindow.cpp" line="323" />
         <source>(no project)</source>
         <translation>(pas de projet)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="323" />
+        <location filename="../widgets/MainWindow.cpp" line="324" />
         <source>%1 - MPC Tuner Workbench</source>
         <translation>%1 - MPC Tuner Workbench</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="359" />
+        <location filename="../widgets/MainWindow.cpp" line="360" />
         <source>Untitled projects with studies from earlier sessions: %1 (File &gt; Open recent)</source>
         <translation>Projets sans nom contenant des études de sessions précédentes : %1 (Fichier &gt; Projets récents)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="382" />
+        <location filename="../widgets/MainWindow.cpp" line="383" />
         <source>Opened read-only: %1</source>
         <translation>Ouvert en lecture seule : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="430" />
+        <location filename="../widgets/MainWindow.cpp" line="431" />
         <source>Show study</source>
         <translation>Afficher l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="521" />
+        <location filename="../widgets/MainWindow.cpp" line="522" />
         <source>%1: wait for the running job (%2) to finish, or cancel it</source>
         <translation>%1 : attendez la fin de la tâche en cours (%2), ou annulez-la</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="570" />
-        <location filename="../widgets/MainWindow.cpp" line="574" />
+        <location filename="../widgets/MainWindow.cpp" line="571" />
+        <location filename="../widgets/MainWindow.cpp" line="575" />
         <source>Calibrate</source>
         <translation>Étalonner</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="583" />
+        <location filename="../widgets/MainWindow.cpp" line="584" />
         <source>Calibrating this machine (%1 solver)</source>
         <translation>Étalonnage de cette machine (solveur %1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="804" />
+        <location filename="../widgets/MainWindow.cpp" line="805" />
         <source>Simulating candidate %1 for %2 %3...</source>
         <translation>Simulation du candidat %1 sur %2 %3...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="805" />
+        <location filename="../widgets/MainWindow.cpp" line="806" />
         <source>Simulating %1 candidates for %2 %3...</source>
         <translation>Simulation de %1 candidats sur %2 %3...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="807" />
+        <location filename="../widgets/MainWindow.cpp" line="808" />
         <source>Simulating for %1 %2</source>
         <translation>Simulation sur %1 %2</translation>
     </message>
@@ -867,7 +872,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Cette machine n'a pas encore de profil pour ce problème : étalonnage d'abord (une fois ; il est mis en cache), puis l'étude démarre</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="588" />
+        <location filename="../widgets/MainWindow.cpp" line="589" />
         <source>Calibrating this machine...</source>
         <translation>Étalonnage de cette machine...</translation>
     </message>
@@ -876,70 +881,70 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Étalonnage annulé</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="632" />
+        <location filename="../widgets/MainWindow.cpp" line="633" />
         <source>Calibration failed: %1</source>
         <translation>Échec de l'étalonnage : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="596" />
+        <location filename="../widgets/MainWindow.cpp" line="597" />
         <source>This machine's %1 profile: worst solve predicted within %2 % (p95), margin %3; %4</source>
         <translation>Profil %1 de cette machine : pire résolution prédite à %2 % près (p95), marge %3 ; %4</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="600" />
+        <location filename="../widgets/MainWindow.cpp" line="601" />
         <source>not cached</source>
         <translation>non mis en cache</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="600" />
+        <location filename="../widgets/MainWindow.cpp" line="601" />
         <source>cached in %1</source>
         <translation>en cache dans %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="611" />
+        <location filename="../widgets/MainWindow.cpp" line="612" />
         <source>The longer closed loops are drawn over the stored ones</source>
         <translation>Les boucles fermées plus longues sont tracées par-dessus celles enregistrées</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="613" />
+        <location filename="../widgets/MainWindow.cpp" line="614" />
         <source>Simulation cancelled</source>
         <translation>Simulation annulée</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="613" />
+        <location filename="../widgets/MainWindow.cpp" line="614" />
         <source>Simulation failed: %1</source>
         <translation>Échec de la simulation : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="631" />
+        <location filename="../widgets/MainWindow.cpp" line="632" />
         <source>Calibration cancelled; nothing was stored</source>
         <translation>Étalonnage annulé ; rien n'a été enregistré</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="669" />
-        <location filename="../widgets/MainWindow.cpp" line="680" />
-        <location filename="../widgets/MainWindow.cpp" line="690" />
+        <location filename="../widgets/MainWindow.cpp" line="670" />
+        <location filename="../widgets/MainWindow.cpp" line="681" />
+        <location filename="../widgets/MainWindow.cpp" line="691" />
         <source>Re-certify</source>
         <translation>Recertifier</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="680" />
+        <location filename="../widgets/MainWindow.cpp" line="681" />
         <source>The study modelled its device; this machine has no profile for the fast solver yet: calibrate it first (Study &gt; Target device &gt; Calibrate).</source>
         <translation>L'étude modélisait son matériel ; cette machine n'a pas encore de profil pour le solveur rapide : étalonnez-la d'abord (Étude &gt; Matériel cible &gt; Étalonner).</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="729" />
+        <location filename="../widgets/MainWindow.cpp" line="730" />
         <source>running</source>
         <translation>en cours</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="766" />
+        <location filename="../widgets/MainWindow.cpp" line="767" />
         <source>Simulating candidate %1</source>
         <translation>Simulation du candidat %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="777" />
-        <location filename="../widgets/MainWindow.cpp" line="795" />
+        <location filename="../widgets/MainWindow.cpp" line="778" />
+        <location filename="../widgets/MainWindow.cpp" line="796" />
         <source>Simulate for longer</source>
         <translation>Simuler plus longtemps</translation>
     </message>
@@ -948,81 +953,81 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Simulation sur %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="828" />
-        <location filename="../widgets/MainWindow.cpp" line="842" />
+        <location filename="../widgets/MainWindow.cpp" line="829" />
+        <location filename="../widgets/MainWindow.cpp" line="843" />
         <source>Quit</source>
         <translation>Quitter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="828" />
+        <location filename="../widgets/MainWindow.cpp" line="829" />
         <source>The problem has changes that are not in the project. Save them first?</source>
         <translation>Le problème a des modifications absentes du projet. Les enregistrer d'abord ?</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="843" />
+        <location filename="../widgets/MainWindow.cpp" line="844" />
         <source>%1 is running. Cancel it and quit? (Everything finished is in the project file; a study resumes.)</source>
         <translation>%1 est en cours. L'annuler et quitter ? (Tout ce qui est terminé est dans le fichier de projet ; une étude reprend.)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="513" />
+        <location filename="../widgets/MainWindow.cpp" line="514" />
         <source>idle</source>
         <translation>inactif</translation>
     </message>
     <message>
         <location filename="../widgets/MainWindow.cpp" line="96" />
-        <location filename="../widgets/MainWindow.cpp" line="527" />
-        <location filename="../widgets/MainWindow.cpp" line="532" />
-        <location filename="../widgets/MainWindow.cpp" line="550" />
-        <location filename="../widgets/MainWindow.cpp" line="552" />
+        <location filename="../widgets/MainWindow.cpp" line="528" />
+        <location filename="../widgets/MainWindow.cpp" line="533" />
+        <location filename="../widgets/MainWindow.cpp" line="551" />
+        <location filename="../widgets/MainWindow.cpp" line="553" />
         <source>Run study</source>
         <translation>Lancer l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="532" />
-        <location filename="../widgets/MainWindow.cpp" line="574" />
+        <location filename="../widgets/MainWindow.cpp" line="533" />
+        <location filename="../widgets/MainWindow.cpp" line="575" />
         <source>The problem has errors; they are listed under the editor.</source>
         <translation>Le problème contient des erreurs ; elles sont listées sous l'éditeur.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="643" />
-        <location filename="../widgets/MainWindow.cpp" line="658" />
-        <location filename="../widgets/MainWindow.cpp" line="660" />
+        <location filename="../widgets/MainWindow.cpp" line="644" />
+        <location filename="../widgets/MainWindow.cpp" line="659" />
+        <location filename="../widgets/MainWindow.cpp" line="661" />
         <source>Resume study</source>
         <translation>Reprendre l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="709" />
+        <location filename="../widgets/MainWindow.cpp" line="710" />
         <source>This study may run up to %1 closed loops (%2 candidates, %3 x %4 scenarios), hours to days of computing. Run it?</source>
         <translation>Cette étude peut simuler jusqu'à %1 boucles fermées (%2 candidats, %3 x %4 scénarios), des heures à des jours de calcul. La lancer ?</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="716" />
+        <location filename="../widgets/MainWindow.cpp" line="717" />
         <source> (not run)</source>
         <translation> (non exécutée)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="733" />
+        <location filename="../widgets/MainWindow.cpp" line="734" />
         <source>Res&amp;ume</source>
         <translation>Rep&amp;rendre</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="734" />
+        <location filename="../widgets/MainWindow.cpp" line="735" />
         <source>paused</source>
         <translation>en pause</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="744" />
-        <location filename="../widgets/MainWindow.cpp" line="761" />
+        <location filename="../widgets/MainWindow.cpp" line="745" />
+        <location filename="../widgets/MainWindow.cpp" line="762" />
         <source>Simulate</source>
         <translation>Simuler</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="765" />
+        <location filename="../widgets/MainWindow.cpp" line="766" />
         <source>Simulating candidate %1 on %2 scenarios...</source>
         <translation>Simulation du candidat %1 sur %2 scénarios...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="621" />
+        <location filename="../widgets/MainWindow.cpp" line="622" />
         <source>Candidate %1 simulated</source>
         <translation>Candidat %1 simulé</translation>
     </message>
@@ -1057,17 +1062,17 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>charge</translation>
     </message>
     <message>
-        <location filename="../widgets/ParallelCoordinates.cpp" line="261" />
+        <location filename="../widgets/ParallelCoordinates.cpp" line="275" />
         <source>brush</source>
         <translation>sélection</translation>
     </message>
     <message>
-        <location filename="../widgets/ParallelCoordinates.cpp" line="267" />
+        <location filename="../widgets/ParallelCoordinates.cpp" line="281" />
         <source>%1 in [%2, %3]</source>
         <translation>%1 dans [%2, %3]</translation>
     </message>
     <message>
-        <location filename="../widgets/ParallelCoordinates.cpp" line="273" />
+        <location filename="../widgets/ParallelCoordinates.cpp" line="287" />
         <source>Filtered: %1 (click an axis to clear)</source>
         <translation>Filtré : %1 (cliquez sur un axe pour effacer)</translation>
     </message>
@@ -1217,38 +1222,38 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>en direct : lot %1, scénario %2</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="164" />
-        <location filename="../widgets/ResultsPanel.cpp" line="279" />
+        <location filename="../widgets/ResultsPanel.cpp" line="165" />
+        <location filename="../widgets/ResultsPanel.cpp" line="280" />
         <source>Running: phase 1 (dichotomy on A0)...</source>
         <translation>En cours : phase 1 (dichotomie sur A0)...</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="215" />
+        <location filename="../widgets/ResultsPanel.cpp" line="216" />
         <source>Study %1: %2 admissible of %3 candidates</source>
         <translation>Étude %1 : %2 admissibles sur %3 candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="222" />
+        <location filename="../widgets/ResultsPanel.cpp" line="223" />
         <source>, 1 distinct setting</source>
         <translation>, 1 réglage distinct</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="222" />
+        <location filename="../widgets/ResultsPanel.cpp" line="223" />
         <source>, %1 distinct settings</source>
         <translation>, %1 réglages distincts</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="224" />
+        <location filename="../widgets/ResultsPanel.cpp" line="225" />
         <source> - the cost / load front (Study tab, alpha search) also tries cheaper settings</source>
         <translation> - le front coût / charge (onglet Étude, recherche d'alpha) essaie aussi des réglages moins coûteux</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="227" />
+        <location filename="../widgets/ResultsPanel.cpp" line="228" />
         <source> - they reached alpha = 1, the same setting for all, and it failed: on the Study tab, let phase 1 look for the largest admissible alpha</source>
         <translation> - ils ont atteint alpha = 1, le même réglage pour tous, et il a échoué : dans l'onglet Étude, faites chercher à la phase 1 le plus grand alpha admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="200" />
+        <location filename="../widgets/ResultsPanel.cpp" line="201" />
         <source>in phase 1 (the dichotomy on A0)</source>
         <translation>en phase 1 (la dichotomie sur A0)</translation>
     </message>
@@ -1258,62 +1263,62 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Importance</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="201" />
+        <location filename="../widgets/ResultsPanel.cpp" line="202" />
         <source>after batch %1 of %2</source>
         <translation>après le lot %1 sur %2</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="202" />
+        <location filename="../widgets/ResultsPanel.cpp" line="203" />
         <source>Study %1, %2 %3: %4 surviving so far (their costs over the batches they passed), %5 excluded, of %6 candidates; %7 evaluations stored. Resume continues from there without running them again.</source>
         <translation>Étude %1, %2 %3 : %4 encore en lice (leur coût sur les lots réussis), %5 exclus, sur %6 candidats ; %7 évaluations enregistrées. Reprendre continue à partir de là sans les refaire.</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="206" />
+        <location filename="../widgets/ResultsPanel.cpp" line="207" />
         <source>not finished (running, or stopped without a word)</source>
         <translation>non terminée (en cours, ou arrêtée sans prévenir)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="208" />
+        <location filename="../widgets/ResultsPanel.cpp" line="209" />
         <source>interrupted</source>
         <translation>interrompue</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="219" />
+        <location filename="../widgets/ResultsPanel.cpp" line="220" />
         <source> (1 distinct setting in all)</source>
         <translation> (1 réglage distinct en tout)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="220" />
+        <location filename="../widgets/ResultsPanel.cpp" line="221" />
         <source> (%1 distinct settings in all)</source>
         <translation> (%1 réglages distincts en tout)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="233" />
+        <location filename="../widgets/ResultsPanel.cpp" line="234" />
         <source>Certificate: %1</source>
         <translation>Certificat : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="259" />
+        <location filename="../widgets/ResultsPanel.cpp" line="260" />
         <source>, about %1 s left</source>
         <translation>, environ %1 s restantes</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="260" />
+        <location filename="../widgets/ResultsPanel.cpp" line="261" />
         <source>Paused</source>
         <translation>En pause</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="260" />
+        <location filename="../widgets/ResultsPanel.cpp" line="261" />
         <source>Running</source>
         <translation>En cours</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="261" />
+        <location filename="../widgets/ResultsPanel.cpp" line="262" />
         <source>%1: phase %2, batch %3/%4, %5 evaluations, %6 excluded, %7 s elapsed%8</source>
         <translation>%1 : phase %2, lot %3/%4, %5 évaluations, %6 exclus, %7 s écoulées%8</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="278" />
+        <location filename="../widgets/ResultsPanel.cpp" line="279" />
         <source>Paused: phase 1 (dichotomy on A0)</source>
         <translation>En pause : phase 1 (dichotomie sur A0)</translation>
     </message>
@@ -2239,7 +2244,7 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
     </message>
     <message>
         <location filename="../widgets/TrajectoriesView.cpp" line="142" />
-        <location filename="../widgets/TrajectoriesView.cpp" line="210" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="219" />
         <source>batch %1, scenario %2</source>
         <translation>lot %1, scénario %2</translation>
     </message>
@@ -2264,17 +2269,52 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
         <translation>%1 scénarios superposés (marqués [n])</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="155" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="157" />
+        <source>solid</source>
+        <translation>plein</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="157" />
+        <source>dashed</source>
+        <translation>tirets</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="157" />
+        <source>dotted</source>
+        <translation>pointillés</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="158" />
+        <source>dash-dot</source>
+        <translation>tiret-point</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="158" />
+        <source>dash-dot-dot</source>
+        <translation>tiret-point-point</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="161" />
+        <source>%1 #%2 [%3]</source>
+        <translation>%1 n°%2 [%3]</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="162" />
+        <source>. Lines: %1 (the legend names the first)</source>
+        <translation>. Lignes : %1 (la légende nomme la première)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="164" />
         <source>%1 on %2</source>
         <translation>%1 sur %2</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="196" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="205" />
         <source>The closed loops of candidate %1 cannot be shown: %2</source>
         <translation>Les boucles fermées du candidat %1 ne peuvent pas être affichées : %2</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="253" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="262" />
         <source>live: batch %1, scenario %2</source>
         <translation>en direct : lot %1, scénario %2</translation>
     </message>
@@ -2283,68 +2323,68 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
         <translation> (jusqu'à %1 s)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="317" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="326" />
         <source>violation</source>
         <translation>violation</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="332" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="341" />
         <source>settled</source>
         <translation>stabilisé</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="344" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="353" />
         <source>t_solver [ms]</source>
         <translation>t_solveur [ms]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="347" />
-        <location filename="../widgets/TrajectoriesView.cpp" line="424" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="356" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="434" />
         <source>J_ol</source>
         <translation>J_ol</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="357" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="366" />
         <source>modelled</source>
         <translation>modélisé</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="359" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="368" />
         <source>measured</source>
         <translation>mesuré</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="383" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="392" />
         <source>min</source>
         <translation>min</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="384" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="393" />
         <source>max</source>
         <translation>max</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="388" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="397" />
         <source>c_max</source>
         <translation>c_max</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="389" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="398" />
         <source>budget</source>
         <translation>budget</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="410" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="420" />
         <source> (to %1 %2)</source>
         <translation> (jusqu'à %1 %2)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="419" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="429" />
         <source>t [%1]</source>
         <translation>t [%1]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="423" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="433" />
         <source>ms of computation</source>
         <translation>ms de calcul</translation>
     </message>
@@ -2357,17 +2397,17 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
         <translation>t [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="420" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="430" />
         <source>x</source>
         <translation>x</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="421" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="431" />
         <source>u</source>
         <translation>u</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="422" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="432" />
         <source>max_i max(0, c_i)</source>
         <translation>max_i max(0, c_i)</translation>
     </message>
