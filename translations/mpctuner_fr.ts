@@ -63,7 +63,7 @@
     <message>
         <location filename="../app/workbench.cpp" line="52" />
         <source>The window's size (default 1400x900).</source>
-        <translation type="unfinished" />
+        <translation>La taille de la fenêtre (par défaut 1400x900).</translation>
     </message>
     <message>
         <source>Show this results tab (0-5).</source>
