@@ -5,6 +5,7 @@ import sys
 import xml.etree.ElementTree as ET
 
 FR = {
+    "fast": "rapide",
     "The window's size (default 1400x900).": "La taille de la fenêtre (par défaut 1400x900).",
     "solid": "plein", "dashed": "tirets", "dotted": "pointillés", "dash-dot": "tiret-point",
     "dash-dot-dot": "tiret-point-point", "%1 #%2 [%3]": "%1 n°%2 [%3]",

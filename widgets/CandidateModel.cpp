@@ -159,7 +159,7 @@ QVariant CandidateModel::data(const QModelIndex& idx, int role) const
                       "effective pi)")
                 .arg(static_cast<int>(num));
         break;
-    case Solver: text = QString::fromLatin1(toString(c.solver)); break;
+    case Solver: text = solverName(c.solver); break;
     case Kappa:
         num = p.kappa;
         text = decided ? locale.toString(p.kappa) : QString();

@@ -17,6 +17,11 @@ QString conditionName(Condition c)
     return {};
 }
 
+QString solverName(SolverKind s)
+{
+    return s == SolverKind::Ipopt ? QStringLiteral("Ipopt") : QCoreApplication::translate("ConditionStyle", "fast");
+}
+
 QColor conditionColour(Condition c)
 {
     // Apart in hue and lightness, so that they stay apart for the common colour-vision deficiencies.

@@ -1,4 +1,5 @@
 #include "MainWindow.h"
+#include "ConditionStyle.h"
 
 #include "base/Files.h"
 
@@ -581,7 +582,7 @@ void MainWindow::calibrateDevice(SolverKind solver)
     auto result = std::make_shared<CachedProfile>();
     m_calibrated = result;
     m_runner->startTask(
-        JobKind::Calibrate, tr("Calibrating this machine (%1 solver)").arg(QString::fromStdString(toString(solver))),
+        JobKind::Calibrate, tr("Calibrating this machine (%1 solver)").arg(solverName(solver)),
         [problem, file, co, result, backend = m_options.backend](const auto& progress, const auto& cancelled) {
             const auto model = OcpModel::compile(problem, file, backend);
             *result = thisMachineProfile(model, co, progress, cancelled);
@@ -595,7 +596,7 @@ void MainWindow::profileCalibrated(const CachedProfile& made)
     const ProfileValidation& v = made.profile.validation;
     statusBar()->showMessage(
         tr("This machine's %1 profile: worst solve predicted within %2 % (p95), margin %3; %4")
-            .arg(QString::fromStdString(toString(made.profile.solver)))
+            .arg(solverName(made.profile.solver))
             .arg(QLocale().toString(100 * v.worstP95Error, 'f', 1))
             .arg(QLocale().toString(made.profile.margin, 'f', 2))
             .arg(made.path.empty() ? tr("not cached") : tr("cached in %1").arg(QString::fromStdString(made.path))),

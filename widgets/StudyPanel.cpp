@@ -1,4 +1,5 @@
 #include "StudyPanel.h"
+#include "ConditionStyle.h"
 
 #include "design/Certification.h"
 #include "device/ProfileFile.h"
@@ -296,7 +297,7 @@ int StudyPanel::addProfile(const DeviceProfile& d)
             return static_cast<int>(i) + kFirstProfile;
     m_profiles.push_back(d);
     m_device->addItem(tr("%1 (%2 solver, margin %3)")
-                          .arg(QString::fromStdString(d.name), QString::fromStdString(toString(d.solver)))
+                          .arg(QString::fromStdString(d.name), solverName(d.solver))
                           .arg(QLocale().toString(d.margin, 'f', 2)));
     m_device->setItemData(m_device->count() - 1, QString::fromStdString(d.summary()), Qt::ToolTipRole);
     return m_device->count() - 1;

@@ -1,4 +1,5 @@
 #include "TradeOffView.h"
+#include "ConditionStyle.h"
 
 #include "CandidateModel.h"
 #include "CandidateSelection.h"
@@ -37,7 +38,7 @@ QString TradeOffView::tipFor(int index) const
         return {};
     return tr("Candidate %1 (%2 solver)\n%3\ncost %4, load %5 (worst solve time / budget)")
         .arg(c->index)
-        .arg(QString::fromLatin1(toString(c->solver)))
+        .arg(solverName(c->solver))
         .arg(QString::fromStdString(c->pi.str()))
         .arg(QLocale().toString(c->meanCost(), 'g', 5))
         .arg(QLocale().toString(c->load(), 'g', 3));
