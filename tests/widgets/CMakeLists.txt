@@ -4,7 +4,10 @@ target_link_libraries(test_workbench PRIVATE mpct_widgets Qt6::Test SQLite::SQLi
 target_compile_definitions(test_workbench PRIVATE MPCT_BINARY_DIR="${PROJECT_BINARY_DIR}" MPCT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_workbench mpctuner mpctuner-workbench)
 add_test(NAME test_workbench COMMAND test_workbench)
-set_tests_properties(test_workbench PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600)
+# QtTest 6.4's watchdog (QTEST_FUNCTION_TIMEOUT, 300 s) fired on the whole run under AddressSanitizer
+# (about 300 s there), though no one function takes more than a minute: ctest's TIMEOUT bounds it.
+set_tests_properties(test_workbench PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=900000"
+                                               TIMEOUT 600)
 # Under ThreadSanitizer (make tsan), the tests in which a job's thread runs beside the window's:
 # the others only repeat the release build's single-threaded checks, 30 times slower there.
 if(MPCT_TSAN)
@@ -13,7 +16,8 @@ if(MPCT_TSAN)
                    oneJobAtATimeAndClosingCancelsAndJoins theSelectionStaysOnItsCandidateWhileAStudyRuns
                    theLiveViewSurvivesTabSwitchesCancelAndResume theTrajectoriesFollowTheRunThenTwoCandidatesOverlay
                    thisMachinesProfileIsCalibratedAsAJobThenTheStudyRuns anIpoptSettingIsRecertifiedAsAJobThenExportsAsCode)
-  set_tests_properties(test_workbench_threads PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600)
+  set_tests_properties(test_workbench_threads PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=900000" TIMEOUT 600)
 endif()
 # The widgets that take input (sliders, the job runner's states, the table's selection) once more
 # under a real X server (Xvfb), where input and painting go through xcb. Not in the sanitizer
