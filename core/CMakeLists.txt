@@ -64,8 +64,20 @@ mpct_layer(problem SOURCES problem/Problem.cpp problem/ProblemReader.cpp problem
 mpct_layer(model SOURCES model/Model.cpp LAYERS problem expr base)
 # The control moves' term, C that the exported controller holds too (export/Templates.h).
 set_source_files_properties(ocp/mpct_moves.c PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# The sweeps' C text: compiled here for any model (mpct_sweeps_interpreted.c includes it) and
+# embedded with its vector row operations in every model's native source (ocp/SweepsSource.h).
+# Rounded as written.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ocp/mpct_sweeps.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/ocp/mpct_sweeps_vector.h)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/ocp/mpct_sweeps.c MPCT_SWEEPS_C_TEXT)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/ocp/mpct_sweeps_vector.h MPCT_SWEEPS_VECTOR_H_TEXT)
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/ocp/SweepsSource.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/SweepsSource.cpp @ONLY)
+set_source_files_properties(ocp/mpct_sweeps_interpreted.c ocp/mpct_sweeps_interpreted_w8.c ocp/mpct_sweeps_interpreted_w16.c
+  PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 mpct_layer(ocp SOURCES ocp/DesignVector.cpp ocp/Ocp.cpp ocp/OcpModel.cpp ocp/OcpNative.cpp ocp/OcpSensitivities.cpp
-  ocp/OcpStagewise.cpp ocp/Rk4.cpp ocp/mpct_moves.c
+  ocp/OcpStagewise.cpp ocp/Rk4.cpp ocp/mpct_moves.c ocp/mpct_sweeps_interpreted.c ocp/mpct_sweeps_interpreted_w8.c
+  ocp/mpct_sweeps_interpreted_w16.c
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/SweepsSource.cpp
   LAYERS model base PUBLIC Eigen3::Eigen)
 # The fast solver's C text, embedded for the controller export (solver/FastSolverSource.h); CMake
 # configures again when it changes.

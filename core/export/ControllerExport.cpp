@@ -151,9 +151,9 @@ std::string ControllerText::source() const
 {
     std::ostringstream cs;
     cs << "/* mpct_controller.c: see mpct_controller.h. Generated; do not edit.\n"
-       << "   Three parts: the model's sweeps (the study's native code, ocp/OcpNative.cpp), the fast solver's\n"
-       << "   iteration (solver/mpct_fast_solver.c), and the controller. Compile without contraction\n"
-       << "   (-ffp-contract=off) to compute what the study simulated. */\n"
+       << "   Three parts: the model's sweeps (the study's native code: ocp/OcpNative.cpp, ocp/mpct_sweeps.c),\n"
+       << "   the fast solver's iteration (solver/mpct_fast_solver.c), and the controller. Compile without\n"
+       << "   contraction (-ffp-contract=off) to compute what the study simulated. */\n"
        << "#define MPCT_API static\n#define MPCT_FAST_API static\n"
        << NativeKernels::source(model) << "\n"
        << "/* ---- the fast solver (solver/mpct_fast_solver.h and .c, verbatim) ---- */\n"

@@ -36,8 +36,9 @@ Ocp::Ocp(std::shared_ptr<const OcpModel> model, const DesignVector& pi)
         m_firstUPrev = p.firstUPrev();
     }
 
-    m_sp = StageSparsity::of(*m_model);
     m_native = m_ocpModel->native();
+    if (!m_native)
+        m_tables = sweepTables(*m_model);
 }
 
 double Ocp::withMoves(const double* z, const OcpContext& c, double J, double* grad, double* hess) const
@@ -107,7 +108,7 @@ OcpWorkspace::OcpWorkspace(const Ocp& ocp)
     for (size_t j = NX; j < static_cast<size_t>(nx + nu); ++j)
         G[j * nxu + j] = 1.0; // the bottom rows [0 I] never change
     Ps.assign(NX * nxu, 0.0);
-    KP.assign(4 * NX * nxu, 0.0);
+    KP.assign(2 * NX * nxu, 0.0);
     q.assign(nxu, 0.0);
     Q.assign(nxu * nxu, 0.0);
     r.assign(nxu, 0.0);
@@ -118,10 +119,15 @@ OcpWorkspace::OcpWorkspace(const Ocp& ocp)
     vt.assign(nxu, 0.0);
     Wm.assign(NX * NX, 0.0);
     WP.assign(NX * nxu, 0.0);
-    // rows padded to a multiple of 8 columns for the native sweeps (the interpreter uses nz)
-    const size_t nzPadded = (static_cast<size_t>(nz) + 7) / 8 * 8;
+    // rows padded to a multiple of 8 columns, so that the sweeps sum whole blocks of them
+    const size_t nzPadded = (static_cast<size_t>(nz) + 7) / 8 * 8, NU = static_cast<size_t>(std::max(nu, 1));
     S0.assign(NX * nzPadded, 0.0);
     S1.assign(NX * nzPadded, 0.0);
+    Ksum.assign(NX * nxu, 0.0);
+    psix.assign(NX, 0.0);
+    psixx.assign(NX * NX, 0.0);
+    sums.assign(NU * nzPadded, 0.0);
+    zeros.assign(NU, 0.0);
 
     in.assign(static_cast<size_t>(m.numInputs()), 0.0);
     tape.assign(static_cast<size_t>(m.workSize()), 0.0);

@@ -11,7 +11,7 @@
 ///
 /// Derivatives are exact. The gradient and the Gauss-Newton Hessian (exact Hessians of l, Psi
 /// and of the squared penalty in (x, u), second derivatives of the dynamics neglected) are
-/// condensed stage by stage (OcpStagewise.cpp): within one prediction step, sensitivities with
+/// condensed stage by stage (ocp/mpct_sweeps.c): within one prediction step, sensitivities with
 /// respect to (x_k, u) only (nx x (nx+nu), whatever nz) and the local Gauss-Newton model; then an
 /// adjoint sweep for the gradient and a backward cost-to-go recursion for the Hessian, so that
 /// the work per RK4 sub-step does not grow with nz, and the structural zeros of df/dx, df/du,
@@ -41,6 +41,9 @@ struct OcpContext {
 
 struct OcpWorkspace;
 class NativeKernels;
+} // namespace mpct
+struct mpct_interpreted;
+namespace mpct {
 
 /// A structurally non-zero entry (row i, column j) of a tape's matrix output: its index among
 /// the tape's outputs, and the register that holds it after the tape has run.
@@ -124,19 +127,11 @@ private:
     double withMoves(const double* z, const OcpContext& c, double J, double* grad, double* hess) const;
     double evaluateValues(const double* z, const OcpContext& c, OcpWorkspace& ws) const;
     double evaluateStagewise(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad, double* hess) const;
-    /// One RK4 sub-step of x and of P = d x / d(x_k, u) (the workspace's xv and G).
-    template <int Width>
-    void rk4WithSensitivities(OcpWorkspace& ws) const;
-    /// The stage cost at the sub-step's end into J and the step's local model q, Q.
-    template <int Width>
-    void addStageCost(OcpWorkspace& ws, double w, bool hess, double& J) const;
-    /// The soft constraints' penalty at the sub-step's end into J, q and Q.
-    template <int Width>
-    void addConstraints(OcpWorkspace& ws, double wc, bool hess, double& J) const;
-    template <int Width>
-    double forwardSweep(const double* z, const OcpContext& c, OcpWorkspace& ws, bool hess) const;
-    template <int Width>
-    double stagewise(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad, double* hess) const;
+    struct SweepTables;
+    static std::shared_ptr<const SweepTables> sweepTables(const Model& m);
+    /// The interpreted sweeps' context over this OCP's tables and the workspace `ws`, with the
+    /// context's p and q loaded.
+    mpct_interpreted interpreted(const OcpContext& c, OcpWorkspace& ws) const;
     double evaluateSensitivities(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad, double* hess,
                                  bool exact) const;
 
@@ -149,8 +144,8 @@ private:
     /// The moves' weights and limits rate_max tau_u [nu] (HUGE_VAL: none), empty without moves;
     /// u_prev when the context has none.
     std::vector<double> m_moveWeight, m_moveLimit, m_firstUPrev;
-    StageSparsity m_sp;
-    const NativeKernels* m_native = nullptr; ///< m_ocpModel's
+    const NativeKernels* m_native = nullptr;     ///< m_ocpModel's
+    std::shared_ptr<const SweepTables> m_tables; ///< without native code
 };
 
 /// Scratch of one evaluation, sized for one Ocp. Not shared between threads.
@@ -162,11 +157,12 @@ struct OcpWorkspace {
     TapeFrame f, fJac, c, cJac, l, lDer, psi, psiDer; ///< one register file per tape
     std::vector<double> xv, kv;                       ///< state [nx], RK4 slopes [4 x nx]
     std::vector<double> G;                   ///< [(nx+nu) x (nx+nu)]: [P; 0 I], P = d x / d(x_k, u) in the step
-    std::vector<double> Ps, KP;              ///< P at an RK4 stage [nx x (nx+nu)], slopes of P [4 x nx x (nx+nu)]
+    std::vector<double> Ps, KP;              ///< P at an RK4 stage [nx x (nx+nu)], two slopes of P [2 x nx x (nx+nu)]
     std::vector<double> q, Q, r;             ///< local gradient [nx+nu], Gauss-Newton matrix, a constraint row
     std::vector<double> stepP, stepq, stepQ; ///< per prediction step: P, q, Q (then the cost-to-go Q)
     std::vector<double> lam, vt, Wm, WP;     ///< adjoint [nx], [nx+nu], cost-to-go Hessian [nx x nx], W P
-    std::vector<double> S0, S1; ///< d x_k / dz [nx x nz], two buffers (rows padded to 8k for the native code)
+    std::vector<double> S0, S1; ///< d x_k / dz [nx x nzp], two buffers (rows padded to nzp, a multiple of 8)
+    std::vector<double> Ksum, psix, psixx, sums, zeros; ///< the rest of the sweeps' scratch (mpct_interpreted)
 
     // ---- forward sensitivities (exact Hessian, reference Gauss-Newton) ----------------------
     std::vector<double> in;                       ///< [x | u | p | q] tape input

@@ -1,16 +1,16 @@
 #pragma once
 /// \file OcpNative.h
-/// The OCP's forward sweeps over the prediction (OcpStagewise.cpp) generated as C for one model
-/// and compiled to native code, as acados and CasADi generate theirs: the model's tapes become
-/// straight-line code with their constants folded in, the sensitivity kernels are unrolled
-/// over the structural non-zeros, and every loop over a row of (x, u) has a fixed length, which
-/// the compiler vectorises for the machine it runs on. The whole evaluation is generated: the
-/// forward sweep (RK4, sensitivities, the local Gauss-Newton models), the terminal penalty and
-/// the backward sweeps.
+/// The OCP's sweeps over the prediction (ocp/mpct_sweeps.c) compiled to native code for one
+/// model, as acados and CasADi generate theirs: the model's tapes become straight-line stage
+/// functions with their constants folded in, the sensitivity kernels are unrolled over the
+/// structural non-zeros, and a row of (x, u) is one vector type of fixed length, which the
+/// compiler vectorises for the machine it runs on. The sweeps themselves (RK4, sensitivities, the
+/// local Gauss-Newton models, the terminal penalty and the backward sweeps) are the text the
+/// interpreter runs too (ocp/mpct_sweeps_interpreted.c), appended verbatim.
 ///
-/// The generated code performs the interpreter's floating-point operations in the
-/// interpreter's order and is compiled without contraction, so both backends give the same
-/// bits (a test compares them with ==): studies reproduce whether or not a machine can compile.
+/// Both stage functions perform the same floating-point operations in the same order and are
+/// compiled without contraction, so both backends give the same bits (a test compares them with
+/// ==): studies reproduce whether or not a machine can compile.
 /// A model is compiled on first use and kept in a cache (base/NativeLibrary.h); with no C
 /// compiler, or with OcpBackend::Interpreted, the interpreter runs and OcpModel::nativeStatus
 /// says why.

@@ -1,405 +1,136 @@
-// J(z) and its stage-wise condensed derivatives (see Ocp.h).
-//
-// Prediction step k applies block b(k) = min(k, n_ctr - 1) and maps x_k to x_{k+1} through
-// n_steps RK4 sub-steps. Within the step we carry P = d x / d(x_k, u) [nx x (nx+nu)] and sum the
-// local Gauss-Newton model of the step's stage costs and penalties in (x_k, u):
-//     q_k = sum_s G_s' grad(l_s),   Q_k = sum_s G_s' Hess(l_s) G_s  (+ the penalty rows),
-// with G_s = [P_s; 0 I]. With A_k, B_k the two blocks of P at the step's end, the terminal
-// Psi and (lambda, W) the gradient and Gauss-Newton Hessian of the cost-to-go in x:
-//     lambda_N = rho_f Psi_x,   W_N = rho_f Psi_xx,
-//     [W_k M_k; M_k' R_k] = Q_k + P_k' W_{k+1} P_k,   lambda_k = q_k,x + A_k' lambda_{k+1},
-//     dJ/du_b += q_k,u + B_k' lambda_{k+1}.
-// Telescoping sum_k S_k' Q_k,xx S_k with S_{k+1} = A_k S_k + B_k E_b (S_k = d x_k / dz) gives
-// the condensed Hessian
-//     H = sum_k E_b' R_k E_b + S_k' M_k E_b + E_b' M_k' S_k,
-// so only the final forward sweep touches nz, once per prediction step.
-//
-// All buffers are row-major and preallocated in the workspace: nothing is allocated here.
+// J(z) and its stage-wise condensed derivatives (see Ocp.h): the sweeps of ocp/mpct_sweeps.c,
+// natively compiled for the model (ocp/OcpNative.h) or interpreted over its tapes
+// (ocp/mpct_sweeps_interpreted.c). All buffers are the workspace's: nothing is allocated here.
 #include "ocp/Ocp.h"
 #include "ocp/OcpNative.h"
+#include "ocp/mpct_sweeps_interpreted.h"
 
 #include <algorithm>
-#include <cmath>
+
+extern "C" void mpct_tape_run(const void* tape, double* registers)
+{
+    static_cast<const mpct::Tape*>(tape)->run(registers);
+}
 
 namespace mpct {
 
-namespace {
+/// The interpreted sweeps' view of a model: its structural non-zeros and output registers.
+struct Ocp::SweepTables {
+    std::vector<mpct_entry> fx, fu, cx, cu, lzz;
+    std::vector<std::vector<int>> out; ///< per tape, in mpct_interpreted's order f, fJac, l, lDer, c, cJac, psi, psiDer
+    explicit SweepTables(const Model& m);
+};
 
-/// Writes p and q after x and u in a frame's inputs.
-void loadParameters(TapeFrame& fr, const Model& m, const OcpContext& ctx)
+std::shared_ptr<const Ocp::SweepTables> Ocp::sweepTables(const Model& m)
 {
-    double* in = fr.inputs() + m.nx() + m.nu();
-    std::copy(ctx.p, ctx.p + m.np(), in);
-    std::copy(ctx.q, ctx.q + m.nq(), in + m.np());
+    return std::make_shared<const SweepTables>(m);
 }
 
-void loadControls(TapeFrame& fr, const Model& m, const double* u) { std::copy(u, u + m.nu(), fr.inputs() + m.nx()); }
-
-void loadState(TapeFrame& fr, const double* x, int nx) { std::copy(x, x + nx, fr.inputs()); }
-
-/// Q (n x n) += v (a b' + b a') / (1 + [a == b]) for rows a, b: the symmetric contribution
-/// of one upper-triangle entry of a Hessian.
-inline void addSymmetric(double* Q, const double* a, const double* b, double v, bool same, int n)
+Ocp::SweepTables::SweepTables(const Model& m)
 {
-    for (int i = 0; i < n; ++i) {
-        const double ai = a[i], bi = b[i];
-        if (same) {
-            if (ai == 0.0)
-                continue;
-            const double w = v * ai;
-            for (int j = 0; j < n; ++j)
-                Q[i * n + j] += w * a[j];
-        } else {
-            if (ai == 0.0 && bi == 0.0)
-                continue;
-            for (int j = 0; j < n; ++j)
-                Q[i * n + j] += v * (ai * b[j] + bi * a[j]);
-        }
+    const StageSparsity sp = StageSparsity::of(m);
+    auto entries = [](const std::vector<StageEntry>& v) {
+        std::vector<mpct_entry> c;
+        for (const StageEntry& e : v)
+            c.push_back(mpct_entry{e.i, e.j, e.reg});
+        return c;
+    };
+    fx = entries(sp.fx);
+    fu = entries(sp.fu);
+    cx = entries(sp.cx);
+    cu = entries(sp.cu);
+    lzz = entries(sp.lzz);
+    for (const Tape* t :
+         {&m.dynamics(), &m.dynamicsJacobian(), &m.stageCost(), &m.stageCostDerivatives(), &m.constraints(),
+          &m.constraintsJacobian(), &m.terminalCost(), &m.terminalCostDerivatives()}) {
+        std::vector<int> r;
+        for (int i = 0; i < t->numOutputs(); ++i)
+            r.push_back(t->outputRegister(i));
+        out.push_back(std::move(r));
     }
 }
 
-/// x += h/6 (k1 + 2 k2 + 2 k3 + k4), the slopes stored one after the other in kv [4 x nx].
-inline void rk4Advance(double* x, const double* kv, int nx, double h)
+mpct_interpreted Ocp::interpreted(const OcpContext& ctx, OcpWorkspace& ws) const
 {
-    for (int i = 0; i < nx; ++i)
-        x[i] += (h / 6.0) * (kv[i] + 2.0 * kv[nx + i] + 2.0 * kv[2 * nx + i] + kv[3 * nx + i]);
+    const Model& m = *m_model;
+    const SweepTables& t = *m_tables;
+    mpct_interpreted c{};
+    c.nx = m.nx();
+    c.nu = m.nu();
+    c.nc = m.nc();
+    c.np = m.np();
+    c.nq = m.nq();
+    c.w = ws.stride;
+    TapeFrame* frames[8] = {&ws.f, &ws.fJac, &ws.l, &ws.lDer, &ws.c, &ws.cJac, &ws.psi, &ws.psiDer};
+    const Tape* tapes[8] = {
+        &m.dynamics(),    &m.dynamicsJacobian(),    &m.stageCost(),    &m.stageCostDerivatives(),
+        &m.constraints(), &m.constraintsJacobian(), &m.terminalCost(), &m.terminalCostDerivatives()};
+    mpct_tape* slots[8] = {&c.f, &c.fJac, &c.l, &c.lDer, &c.c, &c.cJac, &c.psi, &c.psiDer};
+    for (int i = 0; i < 8; ++i) {
+        double* in = frames[i]->inputs();
+        // p and q once per evaluation, after x and u; the sweeps load x and u
+        std::copy(ctx.p, ctx.p + c.np, in + c.nx + c.nu);
+        std::copy(ctx.q, ctx.q + c.nq, in + c.nx + c.nu + c.np);
+        *slots[i] = mpct_tape{tapes[i], in, t.out[static_cast<size_t>(i)].data(), nullptr};
+    }
+    c.fx = t.fx.data();
+    c.fu = t.fu.data();
+    c.cx = t.cx.data();
+    c.cu = t.cu.data();
+    c.lzz = t.lzz.data();
+    c.nfx = static_cast<int>(t.fx.size());
+    c.nfu = static_cast<int>(t.fu.size());
+    c.ncx = static_cast<int>(t.cx.size());
+    c.ncu = static_cast<int>(t.cu.size());
+    c.nlzz = static_cast<int>(t.lzz.size());
+    c.G = ws.G.data();
+    c.Ps = ws.Ps.data();
+    c.KP = ws.KP.data();
+    c.Ksum = ws.Ksum.data();
+    c.qv = ws.q.data();
+    c.Q = ws.Q.data();
+    c.vt = ws.vt.data();
+    c.T = ws.WP.data();
+    c.row = ws.r.data();
+    c.kv = ws.kv.data();
+    c.lam = ws.lam.data();
+    c.Wm = ws.Wm.data();
+    c.psix = ws.psix.data();
+    c.psixx = ws.psixx.data();
+    c.sums = ws.sums.data();
+    c.zeros = ws.zeros.data();
+    return c;
 }
-
-constexpr double kRk4Stage[4] = {0.0, 0.5, 0.5, 1.0};  // stage offsets, in units of h
-constexpr double kRk4Weight[4] = {1.0, 2.0, 2.0, 1.0}; // weights, in units of h / 6
-
-} // namespace
 
 double Ocp::evaluateValues(const double* z, const OcpContext& ctx, OcpWorkspace& ws) const
 {
-    const Model& m = *m_model;
-    const int nx = m.nx(), nu = m.nu(), nc = m.nc();
-    const double h = m_h, w = h / m_pi.N_pred, wc = m_pi.rho_cstr / m_pi.N_pred;
-    double* x = ws.xv.data();
-    if (m_native) {
-        const int dims[4] = {m_pi.N_pred, m_pi.n_ctr, m_nSteps, nz()};
-        const double scalars[4] = {h, w, wc, m_pi.rho_f};
-        return m_native->cost(z, ctx.x0, ctx.p, ctx.q, dims, scalars, x);
-    }
-    loadParameters(ws.psi, m, ctx);
-    for (TapeFrame* fr : {&ws.f, &ws.l, &ws.c})
-        loadParameters(*fr, m, ctx);
-    double* kv = ws.kv.data();
-    std::copy(ctx.x0, ctx.x0 + nx, x);
-
-    double J = 0.0;
-    for (int k = 0; k < m_pi.N_pred; ++k) {
-        const double* u = z + std::min(k, m_pi.n_ctr - 1) * nu;
-        loadControls(ws.f, m, u);
-        loadControls(ws.l, m, u);
-        if (nc)
-            loadControls(ws.c, m, u);
-        for (int s = 0; s < m_nSteps; ++s) {
-            for (int st = 0; st < 4; ++st) {
-                double* xin = ws.f.inputs();
-                const double cs = kRk4Stage[st] * h;
-                for (int i = 0; i < nx; ++i)
-                    xin[i] = st == 0 ? x[i] : x[i] + cs * kv[(st - 1) * nx + i];
-                ws.f.run();
-                for (int i = 0; i < nx; ++i)
-                    kv[st * nx + i] = ws.f.out(i);
-            }
-            rk4Advance(x, kv, nx, h);
-            loadState(ws.l, x, nx);
-            ws.l.run();
-            J += w * ws.l.out(0);
-            if (nc) {
-                loadState(ws.c, x, nx);
-                ws.c.run();
-                for (int i = 0; i < nc; ++i) {
-                    const double v = ws.c.out(i);
-                    if (v > 0)
-                        J += wc * v * v;
-                }
-            }
-        }
-    }
-    loadState(ws.psi, x, nx);
-    ws.psi.run();
-    return J + m_pi.rho_f * ws.psi.out(0);
+    const int dims[4] = {m_pi.N_pred, m_pi.n_ctr, m_nSteps, nz()};
+    const double scalars[4] = {m_h, m_h / m_pi.N_pred, m_pi.rho_cstr / m_pi.N_pred, m_pi.rho_f};
+    if (m_native)
+        return m_native->cost(z, ctx.x0, ctx.p, ctx.q, dims, scalars, ws.xv.data());
+    mpct_interpreted c = interpreted(ctx, ws);
+    c.xin = ws.f.inputs(); // the RK4 stages write x where the dynamics tape reads it
+    auto cost = ws.stride == 8    ? mpct_interpreted_cost_w8
+                : ws.stride == 16 ? mpct_interpreted_cost_w16
+                                  : mpct_interpreted_cost;
+    return cost(&c, z, ctx.x0, ctx.p, ctx.q, dims, scalars, ws.xv.data());
 }
 
 double Ocp::evaluateStagewise(const double* z, const OcpContext& ctx, OcpWorkspace& ws, double* grad,
                               double* hess) const
 {
-    // Rows of the (x, u) matrices are padded to a compile-time width where they fit, so that the
-    // inner loops have fixed length (unrolled and vectorised); padding entries stay zero.
-    if (m_native) {
-        const int N = m_pi.N_pred;
-        const int dims[4] = {N, m_pi.n_ctr, m_nSteps, nz()};
-        const double scalars[4] = {m_h, m_h / N, m_pi.rho_cstr / N, m_pi.rho_f};
+    const int dims[4] = {m_pi.N_pred, m_pi.n_ctr, m_nSteps, nz()};
+    const double scalars[4] = {m_h, m_h / m_pi.N_pred, m_pi.rho_cstr / m_pi.N_pred, m_pi.rho_f};
+    if (m_native)
         return m_native->evaluate(z, ctx.x0, ctx.p, ctx.q, dims, scalars, grad, hess, ws.xv.data(), ws.stepP.data(),
                                   ws.stepq.data(), ws.stepQ.data(), ws.S0.data(), ws.S1.data());
-    }
-    switch (ws.stride) {
-    case 8: return stagewise<8>(z, ctx, ws, grad, hess);
-    case 16: return stagewise<16>(z, ctx, ws, grad, hess);
-    default: return stagewise<0>(z, ctx, ws, grad, hess);
-    }
-}
-
-template <int Width>
-void Ocp::rk4WithSensitivities(OcpWorkspace& ws) const
-{
-    const int nx = m_model->nx(), nxu = Width > 0 ? Width : ws.stride, PN = nx * nxu;
-    const double h = m_h;
-    const double* fReg = ws.fJac.registers();
-    const Tape& fTape = m_model->dynamicsJacobian();
-    double* x = ws.xv.data();
-    double* kv = ws.kv.data();
-    double* P = ws.G.data(); // the top nx rows of G = [P; 0 I]
-    double* Ps = ws.Ps.data();
-    // RK4 on (x, P): the slope of P at a stage is fx Ps + [0 fu].
-    for (int st = 0; st < 4; ++st) {
-        double* xin = ws.fJac.inputs();
-        const double cs = kRk4Stage[st] * h;
-        const double* Pin = P;
-        if (st == 0) {
-            std::copy(x, x + nx, xin);
-        } else {
-            const double* kPrev = ws.KP.data() + (st - 1) * PN;
-            for (int i = 0; i < nx; ++i)
-                xin[i] = x[i] + cs * kv[(st - 1) * nx + i];
-            for (int e = 0; e < PN; ++e)
-                Ps[e] = P[e] + cs * kPrev[e];
-            Pin = Ps;
-        }
-        ws.fJac.run();
-        for (int i = 0; i < nx; ++i)
-            kv[st * nx + i] = fReg[fTape.outputRegister(i)];
-        double* K = ws.KP.data() + st * PN;
-        std::fill(K, K + PN, 0.0);
-        for (const StageEntry& e : m_sp.fx) {
-            const double v = fReg[e.reg];
-            const double* src = Pin + e.j * nxu;
-            double* dst = K + e.i * nxu;
-            for (int c = 0; c < nxu; ++c)
-                dst[c] += v * src[c];
-        }
-        for (const StageEntry& e : m_sp.fu)
-            K[e.i * nxu + nx + e.j] += fReg[e.reg];
-    }
-    rk4Advance(x, kv, nx, h);
-    const double* K0 = ws.KP.data();
-    for (int e = 0; e < PN; ++e)
-        P[e] += (h / 6.0) * (K0[e] + kRk4Weight[1] * K0[PN + e] + kRk4Weight[2] * K0[2 * PN + e] + K0[3 * PN + e]);
-}
-
-template <int Width>
-void Ocp::addStageCost(OcpWorkspace& ws, double w, bool hess, double& J) const
-{
-    // At the end of the sub-step: q += w G' grad l, Q += w G' Hess(l) G.
-    const Model& m = *m_model;
-    const int nx = m.nx(), nu = m.nu(), nxu = Width > 0 ? Width : ws.stride;
-    const double* lReg = ws.lDer.registers();
-    const Tape& lTape = m.stageCostDerivatives();
-    const double* P = ws.G.data();
-    double* q = ws.q.data();
-    loadState(ws.lDer, ws.xv.data(), nx);
-    ws.lDer.run();
-    J += w * lReg[lTape.outputRegister(0)];
-    for (int i = 0; i < nx; ++i) {
-        const double v = w * lReg[lTape.outputRegister(1 + i)];
-        for (int c = 0; c < nxu; ++c)
-            q[c] += v * P[i * nxu + c];
-    }
-    for (int j = 0; j < nu; ++j)
-        q[nx + j] += w * lReg[lTape.outputRegister(1 + nx + j)];
-    if (hess)
-        for (const StageEntry& e : m_sp.lzz)
-            addSymmetric(ws.Q.data(), ws.G.data() + e.i * nxu, ws.G.data() + e.j * nxu, w * lReg[e.reg], e.i == e.j,
-                         nxu);
-}
-
-template <int Width>
-void Ocp::addConstraints(OcpWorkspace& ws, double wc, bool hess, double& J) const
-{
-    // rho_cstr max(0, c_i)^2, with the row dc_i/d(x_k, u) = cx_i P + [0 cu_i].
-    const Model& m = *m_model;
-    const int nx = m.nx(), nc = m.nc(), nxu = Width > 0 ? Width : ws.stride;
-    const double* cReg = ws.cJac.registers();
-    const Tape& cTape = m.constraintsJacobian();
-    const double* P = ws.G.data();
-    double* q = ws.q.data();
-    double* row = ws.r.data();
-    loadState(ws.cJac, ws.xv.data(), nx);
-    ws.cJac.run();
-    for (int ci = 0; ci < nc; ++ci) {
-        const double v = cReg[cTape.outputRegister(ci)];
-        if (!(v > 0))
-            continue;
-        J += wc * v * v;
-        std::fill(row, row + nxu, 0.0);
-        for (const StageEntry& e : m_sp.cx)
-            if (e.i == ci) {
-                const double a = cReg[e.reg];
-                for (int c = 0; c < nxu; ++c)
-                    row[c] += a * P[e.j * nxu + c];
-            }
-        for (const StageEntry& e : m_sp.cu)
-            if (e.i == ci)
-                row[nx + e.j] += cReg[e.reg];
-        for (int c = 0; c < nxu; ++c)
-            q[c] += 2.0 * wc * v * row[c];
-        if (hess)
-            addSymmetric(ws.Q.data(), row, row, 2.0 * wc, true, nxu);
-    }
-}
-
-template <int Width>
-double Ocp::forwardSweep(const double* z, const OcpContext& ctx, OcpWorkspace& ws, bool hess) const
-{
-    const Model& m = *m_model;
-    const int nx = m.nx(), nu = m.nu(), nc = m.nc(), N = m_pi.N_pred;
-    const int nxu = Width > 0 ? Width : ws.stride; // row stride of every (x, u) buffer
-    const int PN = nx * nxu;                       // entries of P
-    const double w = m_h / N, wc = m_pi.rho_cstr / N;
-    for (TapeFrame* fr : {&ws.fJac, &ws.lDer, &ws.cJac})
-        loadParameters(*fr, m, ctx);
-    double* P = ws.G.data(); // the top nx rows of G = [P; 0 I]
-    double* q = ws.q.data();
-    double* Q = ws.Q.data();
-    std::copy(ctx.x0, ctx.x0 + nx, ws.xv.data());
-
-    // Simulate, and per step P, q_k, Q_k.
-    double J = 0.0;
-    for (int k = 0; k < N; ++k) {
-        const double* u = z + std::min(k, m_pi.n_ctr - 1) * nu;
-        loadControls(ws.fJac, m, u);
-        loadControls(ws.lDer, m, u);
-        if (nc)
-            loadControls(ws.cJac, m, u);
-        std::fill(P, P + PN, 0.0);
-        for (int i = 0; i < nx; ++i)
-            P[i * nxu + i] = 1.0;
-        std::fill(q, q + nxu, 0.0);
-        if (hess)
-            std::fill(Q, Q + nxu * nxu, 0.0);
-        for (int s = 0; s < m_nSteps; ++s) {
-            rk4WithSensitivities<Width>(ws);
-            addStageCost<Width>(ws, w, hess, J);
-            if (nc)
-                addConstraints<Width>(ws, wc, hess, J);
-        }
-        std::copy(P, P + PN, ws.stepP.data() + k * PN);
-        std::copy(q, q + nxu, ws.stepq.data() + k * nxu);
-        if (hess)
-            std::copy(Q, Q + nxu * nxu, ws.stepQ.data() + k * nxu * nxu);
-    }
-    return J;
-}
-
-template <int Width>
-double Ocp::stagewise(const double* z, const OcpContext& ctx, OcpWorkspace& ws, double* grad, double* hess) const
-{
-    const Model& m = *m_model;
-    const int nx = m.nx(), nu = m.nu(), nz = this->nz(), N = m_pi.N_pred;
-    const int nxu = Width > 0 ? Width : ws.stride;
-    const int PN = nx * nxu;
-    double J = forwardSweep<Width>(z, ctx, ws, hess != nullptr);
-    const double* x = ws.xv.data();
-    loadParameters(ws.psiDer, m, ctx);
-
-    // ---- terminal penalty -------------------------------------------------------------------
-    loadState(ws.psiDer, x, nx);
-    ws.psiDer.run();
-    J += m_pi.rho_f * ws.psiDer.out(0);
-    if (!grad)
-        return J;
-    double* lam = ws.lam.data();
-    double* W = ws.Wm.data();
-    for (int i = 0; i < nx; ++i) {
-        lam[i] = m_pi.rho_f * ws.psiDer.out(1 + i);
-        if (hess)
-            for (int j = 0; j < nx; ++j)
-                W[i * nx + j] = m_pi.rho_f * ws.psiDer.out(1 + nx + i * nx + j);
-    }
-
-    // ---- backward: adjoint gradient and cost-to-go Hessian ----------------------------------
-    std::fill(grad, grad + nz, 0.0);
-    double* vt = ws.vt.data();
-    double* T = ws.WP.data();
-    for (int k = N - 1; k >= 0; --k) {
-        const int bnu = std::min(k, m_pi.n_ctr - 1) * nu;
-        const double* Pk = ws.stepP.data() + k * PN;
-        const double* qk = ws.stepq.data() + k * nxu;
-        std::copy(qk, qk + nxu, vt);
-        for (int i = 0; i < nx; ++i)
-            for (int c = 0; c < nxu; ++c)
-                vt[c] += Pk[i * nxu + c] * lam[i];
-        for (int j = 0; j < nu; ++j)
-            grad[bnu + j] += vt[nx + j];
-        std::copy(vt, vt + nx, lam);
-        if (!hess)
-            continue;
-        // Q_k + P' W P, in place: it then holds [W_k M_k; M_k' R_k].
-        double* Qk = ws.stepQ.data() + k * nxu * nxu;
-        std::fill(T, T + nx * nxu, 0.0);
-        for (int i = 0; i < nx; ++i)
-            for (int j = 0; j < nx; ++j) {
-                const double wij = W[i * nx + j];
-                for (int c = 0; c < nxu; ++c)
-                    T[i * nxu + c] += wij * Pk[j * nxu + c];
-            }
-        for (int i = 0; i < nx; ++i)
-            for (int a = 0; a < nxu; ++a) {
-                const double pa = Pk[i * nxu + a];
-                if (pa == 0.0)
-                    continue;
-                for (int c = 0; c < nxu; ++c)
-                    Qk[a * nxu + c] += pa * T[i * nxu + c];
-            }
-        for (int i = 0; i < nx; ++i)
-            for (int j = 0; j < nx; ++j)
-                W[i * nx + j] = Qk[i * nxu + j];
-    }
-    if (!hess)
-        return J;
-
-    // ---- forward: condensed Hessian from S_k = d x_k / dz -----------------------------------
-    std::fill(hess, hess + nz * nz, 0.0);
-    double* S = ws.S0.data();
-    double* Sn = ws.S1.data();
-    std::fill(S, S + nx * nz, 0.0);
-    std::fill(Sn, Sn + nx * nz, 0.0);
-    auto H = [&](int r, int c) -> double& { return hess[r + c * nz]; }; // column-major
-    for (int k = 0; k < N; ++k) {
-        const int b = std::min(k, m_pi.n_ctr - 1), bnu = b * nu, ncol = (b + 1) * nu;
-        const double* Pk = ws.stepP.data() + k * PN;
-        const double* Qk = ws.stepQ.data() + k * nxu * nxu;
-        if (k > 0)
-            for (int col = 0; col < ncol; ++col)
-                for (int j = 0; j < nu; ++j) {
-                    double sum = 0.0;
-                    for (int i = 0; i < nx; ++i)
-                        sum += S[i * nz + col] * Qk[i * nxu + nx + j];
-                    H(col, bnu + j) += sum;
-                    H(bnu + j, col) += sum;
-                }
-        for (int i = 0; i < nu; ++i)
-            for (int j = 0; j < nu; ++j)
-                H(bnu + i, bnu + j) += Qk[(nx + i) * nxu + nx + j];
-        if (k == N - 1)
-            break;
-        for (int i = 0; i < nx; ++i) {
-            for (int col = 0; col < ncol; ++col) {
-                double sum = 0.0;
-                if (k > 0)
-                    for (int l = 0; l < nx; ++l)
-                        sum += Pk[i * nxu + l] * S[l * nz + col];
-                Sn[i * nz + col] = sum;
-            }
-            for (int j = 0; j < nu; ++j)
-                Sn[i * nz + bnu + j] += Pk[i * nxu + nx + j];
-        }
-        std::swap(S, Sn);
-    }
-    return J;
+    mpct_interpreted c = interpreted(ctx, ws);
+    c.xin = ws.fJac.inputs();
+    auto evaluate = ws.stride == 8    ? mpct_interpreted_evaluate_w8
+                    : ws.stride == 16 ? mpct_interpreted_evaluate_w16
+                                      : mpct_interpreted_evaluate;
+    return evaluate(&c, z, ctx.x0, ctx.p, ctx.q, dims, scalars, grad, hess, ws.xv.data(), ws.stepP.data(),
+                    ws.stepq.data(), ws.stepQ.data(), ws.S0.data(), ws.S1.data());
 }
 
 } // namespace mpct
