@@ -85,6 +85,7 @@ FR = {
     "Controls (dashed: saturation)": "Commandes (tirets : saturations)",
     "Constraint violation (dashed: c_max)": "Violation des contraintes (tirets : c_max)",
     "Solver time per update (dashed: budget)": "Temps de calcul par mise à jour (tirets : budget)",
+    "; each red budget line has the style of its loop": " ; chaque ligne rouge de budget a le style de sa boucle",
     "Open-loop cost J_ol(k)": "Coût en boucle ouverte J_ol(k)",
     "Scenarios (select several to overlay)": "Scénarios (en choisir plusieurs pour superposer)",
     "Trajectories": "Trajectoires", "batch %1, scenario %2": "lot %1, scénario %2",

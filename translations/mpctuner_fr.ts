@@ -2249,7 +2249,7 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
     </message>
     <message>
         <location filename="../widgets/TrajectoriesView.cpp" line="142" />
-        <location filename="../widgets/TrajectoriesView.cpp" line="219" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="222" />
         <source>batch %1, scenario %2</source>
         <translation>lot %1, scénario %2</translation>
     </message>
@@ -2309,17 +2309,22 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
         <translation>. Lignes : %1 (la légende nomme la première)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="164" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="165" />
+        <source>; each red budget line has the style of its loop</source>
+        <translation> ; chaque ligne rouge de budget a le style de sa boucle</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="167" />
         <source>%1 on %2</source>
         <translation>%1 sur %2</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="205" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="208" />
         <source>The closed loops of candidate %1 cannot be shown: %2</source>
         <translation>Les boucles fermées du candidat %1 ne peuvent pas être affichées : %2</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="262" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="265" />
         <source>live: batch %1, scenario %2</source>
         <translation>en direct : lot %1, scénario %2</translation>
     </message>
@@ -2328,68 +2333,68 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
         <translation> (jusqu'à %1 s)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="326" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="329" />
         <source>violation</source>
         <translation>violation</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="341" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="344" />
         <source>settled</source>
         <translation>stabilisé</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="353" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="356" />
         <source>t_solver [ms]</source>
         <translation>t_solveur [ms]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="356" />
-        <location filename="../widgets/TrajectoriesView.cpp" line="434" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="359" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="454" />
         <source>J_ol</source>
         <translation>J_ol</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="366" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="369" />
         <source>modelled</source>
         <translation>modélisé</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="368" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="371" />
         <source>measured</source>
         <translation>mesuré</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="392" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="395" />
         <source>min</source>
         <translation>min</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="393" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="396" />
         <source>max</source>
         <translation>max</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="397" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="400" />
         <source>c_max</source>
         <translation>c_max</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="398" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="411" />
         <source>budget</source>
         <translation>budget</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="420" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="440" />
         <source> (to %1 %2)</source>
         <translation> (jusqu'à %1 %2)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="429" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="449" />
         <source>t [%1]</source>
         <translation>t [%1]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="433" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="453" />
         <source>ms of computation</source>
         <translation>ms de calcul</translation>
     </message>
@@ -2402,17 +2407,17 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
         <translation>t [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="430" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="450" />
         <source>x</source>
         <translation>x</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="431" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="451" />
         <source>u</source>
         <translation>u</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="432" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="452" />
         <source>max_i max(0, c_i)</source>
         <translation>max_i max(0, c_i)</translation>
     </message>

@@ -39,13 +39,18 @@ QColor seriesColour(int i)
     return QColor(colours[((i % n) + n) % n]);
 }
 
-void styleSeries(QLineSeries* series, int colour, int style)
+Qt::PenStyle lineStyle(int style)
 {
     static const Qt::PenStyle styles[] = {Qt::SolidLine, Qt::DashLine, Qt::DotLine, Qt::DashDotLine,
                                           Qt::DashDotDotLine};
+    return styles[((style % 5) + 5) % 5];
+}
+
+void styleSeries(QLineSeries* series, int colour, int style)
+{
     QPen pen(seriesColour(colour));
     pen.setWidthF(style == 0 ? 2.0 : 1.8);
-    pen.setStyle(styles[((style % 5) + 5) % 5]);
+    pen.setStyle(lineStyle(style));
     series->setPen(pen);
     series->setProperty(kStyled, true);
     series->setProperty(kStyle, style);

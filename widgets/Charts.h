@@ -24,6 +24,8 @@ QColor seriesColour(int i);
 /// in overlays a variable keeps its colour and each candidate has its style. fill() leaves it so,
 /// and puts only style 0 in the legend.
 void styleSeries(QLineSeries* series, int colour, int style);
+/// The pen style of styleSeries' line style `style`: solid, dashed, dotted, dash-dot, dash-dot-dot.
+Qt::PenStyle lineStyle(int style);
 /// An antialiased view of `chart`, owned by `parent`.
 QChartView* viewOf(QChart* chart, QWidget* parent);
 /// Replaces the series of `chart` by `series`, on fresh axes fitted to the finite data; the

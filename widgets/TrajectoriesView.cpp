@@ -160,6 +160,9 @@ void TrajectoriesView::describe(const std::vector<const StoredTrajectory*>& show
         for (size_t i = 0; i < shown.size(); ++i)
             each << tr("%1 #%2 [%3]").arg(tr(names[i % 5])).arg(shown[i]->candidate).arg(shown[i]->scenario + 1);
         styles = tr(". Lines: %1 (the legend names the first)").arg(each.join(", "));
+        if (std::any_of(shown.begin(), shown.end(),
+                        [&](const StoredTrajectory* t) { return t->result.budget != shown.front()->result.budget; }))
+            styles += tr("; each red budget line has the style of its loop");
     }
     m_caption->setText(tr("%1 on %2").arg(who.join(QStringLiteral("; ")), where) + styles);
 }
@@ -374,7 +377,7 @@ void TrajectoriesView::addLoop(const StoredTrajectory& st, const QString& tag, i
     out.jol << j;
 }
 
-void TrajectoriesView::addReferences(const StoredTrajectory& first, double t1, Series& out) const
+void TrajectoriesView::addReferences(const std::vector<const StoredTrajectory*>& shown, double t1, Series& out) const
 {
     const Problem& prob = m_record.problem;
     // One dashed line per distinct bound (controls often share theirs): "u1 min", or "u min" when
@@ -395,7 +398,24 @@ void TrajectoriesView::addReferences(const StoredTrajectory& first, double t1, S
     for (const auto& [v, name] : bounds)
         out.controls << line(name, 0, t1, v, Qt::red);
     out.viol << line(tr("c_max"), 0, t1, m_record.study.options.eval.sim.cMax, Qt::red);
-    out.solver << line(tr("budget"), 0, t1, 1e3 * first.result.budget, Qt::red);
+    // One budget line per distinct budget: overlaid candidates may have different updating
+    // periods. When they differ, each red line takes the line style of the first loop that has it.
+    std::vector<double> budgets;
+    std::vector<int> styles; // the line style of the first loop with each budget
+    for (size_t i = 0; i < shown.size(); ++i)
+        if (std::find(budgets.begin(), budgets.end(), shown[i]->result.budget) == budgets.end()) {
+            budgets.push_back(shown[i]->result.budget);
+            styles.push_back(static_cast<int>(i));
+        }
+    for (size_t k = 0; k < budgets.size(); ++k) {
+        QLineSeries* l = line(tr("budget"), 0, t1, 1e3 * budgets[k], Qt::red);
+        if (budgets.size() > 1) {
+            QPen pen = l->pen();
+            pen.setStyle(lineStyle(styles[k]));
+            l->setPen(pen);
+        }
+        out.solver << l;
+    }
 }
 
 void TrajectoriesView::draw()
@@ -423,7 +443,7 @@ void TrajectoriesView::draw()
     }
     // Reference lines once per chart (the same for every scenario of a setting).
     if (!shown.empty())
-        addReferences(*shown.front(), t1, series);
+        addReferences(shown, t1, series);
     describe(shown);
     // The document's time unit on every time axis; solve times are milliseconds of computation.
     const QString t = tr("t [%1]").arg(unit);

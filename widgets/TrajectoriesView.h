@@ -82,8 +82,8 @@ private:
     /// One loop's states, set-points, settle mark, controls, violation, solve times and J_ol, each
     /// variable in its colour and the loop in line style `style` (styleSeries).
     void addLoop(const StoredTrajectory& st, const QString& tag, int style, Series& out) const;
-    /// The bounds, c_max and the budget, once per chart, up to t1.
-    void addReferences(const StoredTrajectory& first, double t1, Series& out) const;
+    /// Bounds, set-points, c_max and the budgets of the loops `shown`.
+    void addReferences(const std::vector<const StoredTrajectory*>& shown, double t1, Series& out) const;
     /// The caption for the closed loops drawn (`shown`).
     void describe(const std::vector<const StoredTrajectory*>& shown);
 

@@ -1083,6 +1083,29 @@ private slots:
                  qPrintable(QString::number(shownMarkers)));
         const QString caption = w.results()->findChild<QLabel*>("trajectoriesCaption")->text();
         QVERIFY2(caption.contains("solid") && caption.contains("dashed"), qPrintable(caption));
+
+        // One budget line per distinct budget (dev_acc tau_u): two updating periods, two red
+        // lines at their levels in their loops' styles; one period, one line.
+        const double tau = record.problem.tau;
+        const bool samePeriod = best[0]->pi.tauU(tau) == best[1]->pi.tauU(tau);
+        std::set<double> levels;
+        std::set<Qt::PenStyle> budgetStyles;
+        int budgetLines = 0;
+        for (QAbstractSeries* series : w.results()->trajectoryCharts()[3]->series()) {
+            auto* line = qobject_cast<QLineSeries*>(series);
+            if (!line || line->name() != "budget")
+                continue;
+            ++budgetLines;
+            levels.insert(line->points().front().y());
+            budgetStyles.insert(line->pen().style());
+            QCOMPARE(line->pen().color(), QColor(Qt::red));
+        }
+        QCOMPARE(budgetLines, samePeriod ? 1 : 2);
+        QCOMPARE(levels.size(), static_cast<size_t>(budgetLines));
+        if (!samePeriod) {
+            QCOMPARE(budgetStyles, (std::set<Qt::PenStyle>{Qt::SolidLine, Qt::DashLine}));
+            QVERIFY2(caption.contains("each red budget line"), qPrintable(caption));
+        }
     }
 
     void thisMachinesProfileIsCalibratedAsAJobThenTheStudyRuns()
