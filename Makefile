@@ -119,7 +119,7 @@ screenshots: build
 	for t in 3 4; do QT_QPA_PLATFORM=offscreen $(BUILD)/app/mpctuner-workbench --project $(PROJECT) --tab 3 --results-tab $$t --size 1280x800 --screenshot docs/screenshots/results-$$t-1280.png; done
 	@if [ -n "$(COMPARE)" ]; then \
 	  QT_QPA_PLATFORM=offscreen $(BUILD)/app/mpctuner-workbench --project $(PROJECT) --tab 3 --results-tab 6 \
-	    --compare $(COMPARE) --screenshot docs/screenshots/studies.png; fi
+	    --compare $(COMPARE) --size 1600x1000 --screenshot docs/screenshots/studies.png; fi
 
 # Rewrites the C++ sources as .clang-format says (the test `format` checks it).
 format:

@@ -128,6 +128,16 @@ void fill(QChart* chart, const QList<QLineSeries*>& series, const QString& xTitl
     }
 }
 
+void integerLabels(QValueAxis* axis)
+{
+    axis->setLabelFormat(QStringLiteral("%.0f"));
+    // Ticks on whole numbers only: a range of a few units gets one tick per unit (0 to 1 with
+    // Qt's five ticks would read 0, 0, 1, 1, 1).
+    const double span = axis->max() - axis->min();
+    if (axis->tickType() == QValueAxis::TicksFixed && span > 0 && span < axis->tickCount() - 1)
+        axis->setTickCount(static_cast<int>(std::lround(span)) + 1);
+}
+
 void niceNumbers(QValueAxis* axis)
 {
     const double lo = axis->min(), hi = axis->max();

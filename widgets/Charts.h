@@ -31,6 +31,10 @@ QChartView* viewOf(QChart* chart, QWidget* parent);
 /// Replaces the series of `chart` by `series`, on fresh axes fitted to the finite data; the
 /// series that have no style of their own (styleSeries, line) get the colours in turn.
 void fill(QChart* chart, const QList<QLineSeries*>& series, const QString& xTitle, const QString& yTitle);
+/// Labels `axis` with whole numbers (batches, counts), on whole-number ticks of its range as set.
+/// Qt 6.4's charts draw no label at all for the integer format "%d" when they localize numbers
+/// (makeChart does): this is "%.0f".
+void integerLabels(QValueAxis* axis);
 /// Round ticks on `axis` (Qt's nice numbers) when its range is wide enough to have them: on a
 /// range of a few ulps Qt's rounding gives NaN.
 void niceNumbers(QValueAxis* axis);

@@ -55,17 +55,16 @@ void ExclusionsView::batchFinished(int batch, int excluded, size_t candidates)
         // Up to every candidate, on round ticks (0, 5, 10, 15, 20; not 0, 4.75, 9.5, ...).
         ay->setRange(0, std::max({1, m_options.nTrials, static_cast<int>(candidates)}));
         ay->applyNiceNumbers();
+        integerLabels(ay);
     }
     if (auto* ax = qobject_cast<QValueAxis*>(m_exclusion->axes(Qt::Horizontal).value(0))) {
         // Batches are integers: ticks at 1, 5, 10, ... (or at every batch for short studies).
         ax->setRange(1, std::max(2, m_options.nBatches));
-        ax->setLabelFormat("%d");
         ax->setTickType(QValueAxis::TicksDynamic);
         ax->setTickAnchor(0);
         ax->setTickInterval(m_options.nBatches <= 12 ? 1 : 5);
+        integerLabels(ax);
     }
-    if (auto* ay = qobject_cast<QValueAxis*>(m_exclusion->axes(Qt::Vertical).value(0)))
-        ay->setLabelFormat("%d");
 }
 
 void ExclusionsView::drawReasons(const std::vector<Candidate>& candidates)
@@ -104,7 +103,6 @@ void ExclusionsView::drawReasons(const std::vector<Candidate>& candidates)
     ax->append(batches);
     ax->setTitleText(tr("batch"));
     auto* ay = new QValueAxis();
-    ay->setLabelFormat("%d");
     ay->setTitleText(tr("excluded in the batch"));
     m_reasons->addAxis(ax, Qt::AlignBottom);
     m_reasons->addAxis(ay, Qt::AlignLeft);
@@ -122,6 +120,7 @@ void ExclusionsView::drawReasons(const std::vector<Candidate>& candidates)
     ay->setRange(0, std::max(1, most));
     if (most > 0)
         ay->applyNiceNumbers();
+    integerLabels(ay);
 }
 
 } // namespace mpct::gui

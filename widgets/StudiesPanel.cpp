@@ -1,5 +1,7 @@
 #include "StudiesPanel.h"
 
+#include "Charts.h"
+
 #include "codec/Differences.h"
 #include "session/StudySession.h"
 #include "store/ProjectStore.h"
@@ -97,10 +99,10 @@ StudiesPanel::StudiesPanel(QWidget* parent) : QWidget(parent)
             compare(m_studies[static_cast<size_t>(rows[0].row())].id, m_studies[static_cast<size_t>(rows[1].row())].id);
     });
 
-    m_fronts = new QChart();
-    m_fronts->setTitle(tr("Certified fronts"));
-    m_exclusions = new QChart();
-    m_exclusions->setTitle(tr("Excluded after each batch"));
+    m_fronts = makeChart(tr("Certified fronts"));
+    m_exclusions = makeChart(tr("Excluded after each batch"));
+    for (QChart* c : {m_fronts, m_exclusions})
+        c->legend()->setAlignment(Qt::AlignTop); // two entries: above, the charts keep their width
     auto* charts = new QHBoxLayout();
     for (QChart* c : {m_fronts, m_exclusions}) {
         auto* view = new QChartView(c, this);
@@ -276,12 +278,12 @@ bool StudiesPanel::compare(long a, long b)
     auto* batchAxis = new QValueAxis();
     batchAxis->setTitleText(tr("batch"));
     batchAxis->setRange(1, std::max(2, batches));
-    batchAxis->setLabelFormat("%d");
     // One tick per batch while they fit, else round steps: never two ticks with one label.
     if (batches <= 11)
         batchAxis->setTickCount(std::max(2, batches));
     else
         batchAxis->applyNiceNumbers();
+    integerLabels(batchAxis);
     auto* shareAxis = axis(tr("excluded [% of candidates]"), 0, std::max(1.0, shareMax));
     m_exclusions->addAxis(batchAxis, Qt::AlignBottom);
     m_exclusions->addAxis(shareAxis, Qt::AlignLeft);

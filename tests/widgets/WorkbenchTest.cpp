@@ -1,7 +1,9 @@
 // The workbench driven through its real widgets under QT_QPA_PLATFORM=offscreen.
 #include "CandidateModel.h"
 #include "CandidateSelection.h"
+#include "Charts.h"
 #include "CodeEditor.h"
+#include "ExclusionsView.h"
 #include "ExportDialog.h"
 #include "ImportanceView.h"
 #include "JobRunner.h"
@@ -73,6 +75,7 @@
 #include <QTextBlock>
 #include <QTextCursor>
 #include <QTimer>
+#include <QValueAxis>
 #include <QXYSeries>
 
 #include <cmath>
@@ -1347,6 +1350,39 @@ private slots:
         }
         QVERIFY2(withComma >= 2, qPrintable(QString("%1 tick labels with a comma").arg(withComma)));
         QCOMPARE(withPoint, 0);
+
+        // The Exclusions tab's whole-number axes are labelled too (Qt 6.4 draws none for "%d" in
+        // a chart that localizes its numbers): a count of 0 and at least two more whole numbers
+        // (batches, counts) on both charts.
+        w.results()->findChild<QTabWidget*>()->setCurrentIndex(0);
+        QTest::qWait(200);
+        auto* exclusions = w.results()->findChild<ExclusionsView*>();
+        QVERIFY(exclusions);
+        for (QChart* c : {exclusions->exclusionChart(), exclusions->reasonsChart()}) {
+            QVERIFY(c->scene());
+            QStringList texts;
+            for (QGraphicsItem* item : c->scene()->items())
+                if (auto* t = dynamic_cast<QGraphicsTextItem*>(item); t && t->isVisible())
+                    texts << t->toPlainText();
+            const QRegularExpression whole("^\\d+$");
+            QVERIFY2(texts.contains("0") && texts.filter(whole).size() >= 3,
+                     qPrintable(c->title() + ": " + texts.join(" | ")));
+        }
+    }
+
+    void wholeNumberAxesTickOnWholeNumbers()
+    {
+        // Counts and batches: "%.0f" labels (Qt 6.4 draws none for "%d" in a localized chart), and
+        // a short range gets one tick per unit instead of Qt's five (0 to 1 read 0, 0, 1, 1, 1).
+        for (const auto& [hi, ticks] : std::vector<std::pair<double, int>>{{1, 2}, {2, 3}, {3, 4}, {4, 5}, {20, 5}}) {
+            QValueAxis axis;
+            axis.setRange(0, hi);
+            integerLabels(&axis);
+            QCOMPARE(axis.labelFormat(), QString("%.0f"));
+            QCOMPARE(axis.tickCount(), ticks);
+            const double step = hi / (axis.tickCount() - 1);
+            QCOMPARE(step, std::round(step));
+        }
     }
 
     void identicalSettingsAreGroupedAndCounted()
