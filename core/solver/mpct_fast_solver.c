@@ -385,60 +385,230 @@ static double mpct_fast_floor(double g, double Hii, double range)
     return range > 0.0 ? mpct_fast_max(0.0, 2.0 * fabs(g) / range - Hii) : 0.0; /* a fixed variable never moves */
 }
 
+/* The solve's vectors and matrices, carved from the caller's memory. g, H and trial are the
+   current ones: a step swaps them with gTrial, HTrial and step rather than copying. */
+typedef struct {
+    double *g, *gTrial, *d, *trial, *best, *step;
+    double* zc;                             /* the iterate (z receives the best point at the end) */
+    double *dl, *du;                        /* the box around zc */
+    double* Bd;                             /* the damping's diagonal */
+    double *qg, *s, *dt, *Bdt, *mark, *Hff; /* the box QP's scratch */
+    double *H, *HTrial;
+} mpct_fast_buffers;
+
+static mpct_fast_buffers mpct_fast_carve(int n, double* memory)
+{
+    const size_t nn = (size_t)n * (size_t)n;
+    mpct_fast_buffers b;
+    b.g = memory;
+    b.gTrial = b.g + n;
+    b.d = b.gTrial + n;
+    b.trial = b.d + n;
+    b.best = b.trial + n;
+    b.step = b.best + n;
+    b.zc = b.step + n;
+    b.dl = b.zc + n;
+    b.du = b.dl + n;
+    b.Bd = b.du + n;
+    b.qg = b.Bd + n;
+    b.s = b.qg + n;
+    b.dt = b.s + n;
+    b.Bdt = b.dt + n;
+    b.mark = b.Bdt + n;
+    b.H = b.mark + n;
+    b.HTrial = b.H + nn;
+    b.Hff = b.HTrial + nn;
+    return b;
+}
+
+static void mpct_fast_swap(double** a, double** b)
+{
+    double* t = *a;
+    *a = *b;
+    *b = t;
+}
+
+/* What one iteration's search for a step found: the trial point is b->trial, its J Jt, and its
+   gradient and Hessian are in b->gTrial and b->HTrial if have_derivatives. */
+typedef struct {
+    int accepted, first_attempt, stalled, have_derivatives;
+    double Jt;
+} mpct_fast_trial;
+
+/* The step: the damped Gauss-Newton model g'd + d'(H + lambda D)d / 2 minimised over the box
+   (mpct_fast_box_qp), D the diagonal of H, so the step is feasible and its predicted decrease
+   is the model's own (a step of the unconstrained model cut off at the bounds can promise a
+   decrease the projection destroys; on cold starts, where controls saturate, such steps were
+   rejected until the damping made them tiny). A rejected trial is cut back along the same step
+   (backtracking, as Ipopt's line search does), not recomputed with more damping: the rejections
+   come from the penalty kinks (max(0, c)^2 has no curvature until c crosses 0, so the model
+   cannot see the wall the full step runs into) and more damping turns the step towards the
+   badly scaled gradient, where cutting back keeps its Gauss-Newton shape. The first or second
+   cut goes to where the wall begins, estimated from the rejected trials' J (and the full
+   trial's slope when it was evaluated with its gradient: mpct_fast_wall), the later ones halve.
+   Each rejection still raises lambda gently (x1.5) for the next iteration. lambda falls with a
+   good prediction: fast (/20) while steps keep being accepted at the first try, gently (/3)
+   just after a backtrack. While first trials keep being accepted, the first trial is evaluated
+   with its derivatives (fuse), which are then the next iteration's at no extra cost; after a
+   rejection the first trial costs only J again (the kinks make runs of rejections). */
+static mpct_fast_trial mpct_fast_damped_step(const mpct_fast_problem* pb, int n, const double* lo, const double* hi,
+                                             double J, double scale, int fuse, int max_iter, double* lambda,
+                                             mpct_fast_buffers* b, int* free_idx, mpct_fast_work* w)
+{
+    mpct_fast_trial r = {0, 0, 0, 0, J};
+    double predicted = 0.0, frac = 1.0, gd = 0.0, dBd = 0.0, Pfull = 0.0;
+    int attempt, cuts = 0, i;
+    for (attempt = 0; attempt < 25; ++attempt) {
+        if (attempt > 0 && predicted > 0) {
+            /* Backtrack: the model's decrease along frac d is -(frac g'd + frac^2 d'Bd / 2).
+               The first cut goes to where the wall the full step ran into begins when the
+               full trial's gradient tells (mpct_fast_wall), else the second one does, from
+               the excess at the full and the half step; the others halve. Within [0.1, 0.9]
+               of the last trial, as an interpolating line search keeps its steps. */
+            const double excess = r.Jt - (J - predicted); /* of J over the model, at the trial */
+            double a = -1.0, cut = 0.5;
+            if (cuts == 0)
+                Pfull = excess;
+            if (cuts == 0 && r.have_derivatives && isfinite(r.Jt))
+                a = mpct_fast_wall(gd, dBd, excess, mpct_fast_dot(n, b->gTrial, b->d) - (gd + dBd), 0.0);
+            else if (cuts == 1 && frac == 0.5 && isfinite(Pfull) && isfinite(r.Jt))
+                a = mpct_fast_wall(gd, dBd, Pfull, 0.0, excess);
+            if (a > 0.0)
+                cut = mpct_fast_min(mpct_fast_max(a / frac, 0.1), 0.9);
+            ++cuts;
+            frac *= cut;
+            for (i = 0; i < n; ++i)
+                b->d[i] *= cut;
+            predicted = -(frac * gd + 0.5 * frac * frac * dBd);
+        } else {
+            /* Marquardt's damping lambda H_ii, plus what keeps each variable's own Newton
+               step |g_i| / (H_ii + B_i) within half its range (mpct_fast_floor), relaxed as
+               lambda falls below its start: good predictions earn longer steps. */
+            const double relax = mpct_fast_min(1.0, *lambda / MPCT_FAST_LAMBDA0);
+            for (i = 0; i < n; ++i)
+                b->Bd[i] = *lambda * mpct_fast_max(b->H[i + i * n], 1e-9 * scale) + 1e-14 * scale +
+                           relax * mpct_fast_floor(b->g[i], b->H[i + i * n], hi[i] - lo[i]);
+            predicted = mpct_fast_box_qp(n, b->H, b->Bd, b->g, b->dl, b->du, b->d, b->qg, b->s, b->dt, b->Bdt, b->mark,
+                                         b->Hff, free_idx, w);
+            if (predicted < 0) { /* not positive definite to working precision */
+                *lambda = mpct_fast_max(*lambda * 10, 1e-6);
+                continue;
+            }
+            frac = 1.0;
+            cuts = 0;
+            gd = mpct_fast_dot(n, b->g, b->d);
+            dBd = -2.0 * (predicted + gd);
+        }
+        for (i = 0; i < n; ++i)
+            b->trial[i] = b->zc[i] + b->d[i];
+        mpct_fast_project(n, b->trial, lo, hi); /* zc + (hi - zc) may round past hi */
+        /* The last iteration's trials cost only J: derivatives at its point would serve only
+           the convergence test, which could change nothing but the status the solve reports. */
+        r.have_derivatives = attempt == 0 && fuse && w->iterations < max_iter;
+        if (r.have_derivatives) {
+            r.Jt = pb->evaluate(pb->user, b->trial, b->gTrial, b->HTrial);
+            ++w->hessian_evaluations;
+        } else {
+            r.Jt = pb->cost(pb->user, b->trial);
+            ++w->cost_evaluations;
+        }
+        if (isfinite(r.Jt) && r.Jt < J) {
+            const double rho = (J - r.Jt) / predicted;
+            if (rho > 0.75)
+                *lambda = mpct_fast_max(*lambda / (r.have_derivatives ? 20.0 : 3.0), 1e-12);
+            else if (rho < 0.25)
+                *lambda *= 2;
+            if (rho < 0.25 && frac == 1.0) {
+                /* Accepted, but the full step decreased J by less than a quarter of what the
+                   model promised: the model is poor along d (on cold starts, the dynamics'
+                   nonlinearity over a long horizon), and J may be lower short of the full
+                   step. One evaluation of J at the half step tells; the lower point is taken. */
+                double Jh;
+                for (i = 0; i < n; ++i)
+                    b->step[i] = b->zc[i] + 0.5 * b->d[i];
+                mpct_fast_project(n, b->step, lo, hi);
+                Jh = pb->cost(pb->user, b->step);
+                ++w->cost_evaluations;
+                if (isfinite(Jh) && Jh < r.Jt) {
+                    mpct_fast_swap(&b->trial, &b->step);
+                    r.Jt = Jh;
+                    r.have_derivatives = 0; /* those of the full step's point */
+                }
+            }
+            r.accepted = 1;
+            r.first_attempt = attempt == 0;
+            return r;
+        }
+        if (predicted <= MPCT_FAST_MEASURABLE * mpct_fast_max(1.0, fabs(J))) {
+            /* Rejected, and the model promised less than J can resolve: a shorter or more
+               damped step only shrinks the promise. Either the gradient is at the level of
+               rounding (a stationary point to the precision of J) or a step this small could
+               not show a decrease anyway. */
+            r.stalled = 1;
+            return r;
+        }
+        *lambda = mpct_fast_min(mpct_fast_max(*lambda * 1.5, 1e-6), 1e12);
+    }
+    return r;
+}
+
+/* When no damped step was accepted: a projected gradient step with Armijo backtracking, the
+   trial in b->trial. Returns whether it was accepted, with its J in *Jt. */
+static int mpct_fast_gradient_step(const mpct_fast_problem* pb, int n, const double* lo, const double* hi, double J,
+                                   double scale, mpct_fast_buffers* b, mpct_fast_work* w, double* Jt)
+{
+    double t = 1.0 / mpct_fast_max(1.0, scale);
+    int ls, i, accepted = 0;
+    for (ls = 0; ls < 40 && !accepted; ++ls, t *= 0.5) {
+        for (i = 0; i < n; ++i)
+            b->trial[i] = b->zc[i] - t * b->g[i];
+        mpct_fast_project(n, b->trial, lo, hi);
+        *Jt = pb->cost(pb->user, b->trial);
+        ++w->cost_evaluations;
+        for (i = 0; i < n; ++i)
+            b->step[i] = b->trial[i] - b->zc[i];
+        /* Strictly lower: an "accepted" step that leaves J where it was is no progress. */
+        accepted = isfinite(*Jt) && *Jt < J && *Jt <= J + 1e-4 * mpct_fast_dot(n, b->g, b->step);
+    }
+    return accepted;
+}
+
 MPCT_FAST_API mpct_fast_status mpct_fast_solve(const mpct_fast_problem* pb, int n, const double* lo, const double* hi,
                                                double* z, double* cost, int max_iter, double tol, double* memory,
                                                int* free_idx, mpct_fast_work* w, const char** message)
 {
-    const size_t nn = (size_t)n * (size_t)n;
-    double* g = memory;
-    double* gTrial = g + n;
-    double* d = gTrial + n;
-    double* trial = d + n;
-    double* best = trial + n;
-    double* step = best + n;
-    double* zc = step + n; /* the iterate (z receives the best point at the end) */
-    double* dl = zc + n;   /* the box around zc */
-    double* du = dl + n;
-    double* Bd = du + n; /* the damping's diagonal */
-    double* qg = Bd + n; /* the box QP's scratch */
-    double* s = qg + n;
-    double* dt = s + n;
-    double* Bdt = dt + n;
-    double* mark = Bdt + n;
-    double* H = mark + n;
-    double* HTrial = H + nn;
-    double* Hff = HTrial + nn;
+    mpct_fast_buffers b = mpct_fast_carve(n, memory);
     double lambda = MPCT_FAST_LAMBDA0; /* Levenberg-Marquardt damping, per solve */
-    double J, bestJ, Jt;
+    double J, bestJ;
     int i, fuseFirstTrial = 1, derivativesAtZc = 1;
     mpct_fast_status status = MPCT_FAST_MAX_ITERATIONS;
     const char* why = "";
 
     w->iterations = w->cost_evaluations = w->hessian_evaluations = w->factorisations = w->qp_steps = 0;
     for (i = 0; i < n; ++i)
-        zc[i] = mpct_fast_min(mpct_fast_max(z[i], lo[i]), hi[i]);
+        b.zc[i] = mpct_fast_min(mpct_fast_max(z[i], lo[i]), hi[i]);
 
-    J = pb->evaluate(pb->user, zc, g, H);
+    J = pb->evaluate(pb->user, b.zc, b.g, b.H);
     ++w->hessian_evaluations;
     bestJ = J;
     for (i = 0; i < n; ++i)
-        best[i] = zc[i];
-    if (!isfinite(J) || !mpct_fast_finite(n, g)) {
+        b.best[i] = b.zc[i];
+    if (!isfinite(J) || !mpct_fast_finite(n, b.g)) {
         status = MPCT_FAST_EVALUATION_ERROR;
         why = "the cost or its gradient is not finite at the initial point";
     }
 
     while (status == MPCT_FAST_MAX_ITERATIONS) {
-        int accepted = 0, haveDerivatives = 0, firstAttempt = 0, stalled = 0, attempt, cuts = 0;
-        double scale = 1e-12, predicted = 0.0, frac = 1.0, gd = 0.0, dBd = 0.0, Pfull = 0.0;
+        mpct_fast_trial r;
+        double scale = 1e-12;
 
         /* Converged? (projected gradient, scaled like Ipopt's relative tolerance) */
         if (!derivativesAtZc)
             break; /* the iteration limit's last step: not evaluated, so not tested */
         for (i = 0; i < n; ++i)
-            trial[i] = zc[i] - g[i];
-        mpct_fast_project(n, trial, lo, hi);
-        if (mpct_fast_distance(n, trial, zc) <= tol * mpct_fast_max(1.0, fabs(J))) {
+            b.trial[i] = b.zc[i] - b.g[i];
+        mpct_fast_project(n, b.trial, lo, hi);
+        if (mpct_fast_distance(n, b.trial, b.zc) <= tol * mpct_fast_max(1.0, fabs(J))) {
             status = MPCT_FAST_CONVERGED;
             break;
         }
@@ -446,150 +616,23 @@ MPCT_FAST_API mpct_fast_status mpct_fast_solve(const mpct_fast_problem* pb, int 
             break;
         ++w->iterations;
 
-        /* The step: the damped Gauss-Newton model g'd + d'(H + lambda D)d / 2 minimised over
-           the box (mpct_fast_box_qp), D the diagonal of H, so the step is feasible and its
-           predicted decrease is the model's own (a step of the unconstrained model cut off at
-           the bounds, as this solver once took, can promise a decrease the projection destroys;
-           on cold starts, where controls saturate, such steps were rejected until the damping
-           made them tiny). A rejected trial is cut back along the same step (backtracking, as
-           Ipopt's line search does), not recomputed with more damping: the rejections come from
-           the penalty kinks (max(0, c)^2 has no curvature until c crosses 0, so the model cannot
-           see the wall the full step runs into) and more damping turns the step towards the
-           badly scaled gradient, where cutting back keeps its Gauss-Newton shape. The first or
-           second cut goes to where the wall begins, estimated from the rejected trials' J (and
-           the full trial's slope when it was evaluated with its gradient: mpct_fast_wall), the
-           later ones halve. Each rejection
-           still raises lambda gently (x1.5) for the next iteration. lambda falls with a good
-           prediction: fast (/20) while steps keep being accepted at the first try, gently (/3)
-           just after a backtrack. Tried on the 720 seeded cold starts and the solver grid and not
-           kept: a trust region in the infinity norm (intersected with the box), remembering the
-           last accepted step length, the trial's Hessian added to the model after a rejection,
-           a larger or smaller rejection factor (x1, x2, x3, x4) and first damping (1e-1 to 1e-8).
-           While first trials keep being accepted, the first trial is evaluated with its
-           derivatives, which are then the next iteration's at no extra cost; after a rejection
-           the first trial costs only J again (the kinks make runs of rejections). */
         for (i = 0; i < n; ++i) {
-            scale = mpct_fast_max(scale, fabs(H[i + i * n]));
-            dl[i] = lo[i] - zc[i];
-            du[i] = hi[i] - zc[i];
+            scale = mpct_fast_max(scale, fabs(b.H[i + i * n]));
+            b.dl[i] = lo[i] - b.zc[i];
+            b.du[i] = hi[i] - b.zc[i];
         }
-        Jt = J;
-        for (attempt = 0; attempt < 25; ++attempt) {
-            if (attempt > 0 && predicted > 0) {
-                /* Backtrack: the model's decrease along frac d is -(frac g'd + frac^2 d'Bd / 2).
-                   The first cut goes to where the wall the full step ran into begins when the
-                   full trial's gradient tells (mpct_fast_wall), else the second one does, from
-                   the excess at the full and the half step; the others halve. Within [0.1, 0.9]
-                   of the last trial, as an interpolating line search keeps its steps. */
-                const double excess = Jt - (J - predicted); /* of J over the model, at the trial */
-                double a = -1.0, cut = 0.5;
-                if (cuts == 0)
-                    Pfull = excess;
-                if (cuts == 0 && haveDerivatives && isfinite(Jt))
-                    a = mpct_fast_wall(gd, dBd, excess, mpct_fast_dot(n, gTrial, d) - (gd + dBd), 0.0);
-                else if (cuts == 1 && frac == 0.5 && isfinite(Pfull) && isfinite(Jt))
-                    a = mpct_fast_wall(gd, dBd, Pfull, 0.0, excess);
-                if (a > 0.0)
-                    cut = mpct_fast_min(mpct_fast_max(a / frac, 0.1), 0.9);
-                ++cuts;
-                frac *= cut;
-                for (i = 0; i < n; ++i)
-                    d[i] *= cut;
-                predicted = -(frac * gd + 0.5 * frac * frac * dBd);
-            } else {
-                /* Marquardt's damping lambda H_ii, plus what keeps each variable's own Newton
-                   step |g_i| / (H_ii + B_i) within half its range (mpct_fast_floor), relaxed as
-                   lambda falls below its start: good predictions earn longer steps. */
-                const double relax = mpct_fast_min(1.0, lambda / MPCT_FAST_LAMBDA0);
-                for (i = 0; i < n; ++i)
-                    Bd[i] = lambda * mpct_fast_max(H[i + i * n], 1e-9 * scale) + 1e-14 * scale +
-                            relax * mpct_fast_floor(g[i], H[i + i * n], hi[i] - lo[i]);
-                predicted = mpct_fast_box_qp(n, H, Bd, g, dl, du, d, qg, s, dt, Bdt, mark, Hff, free_idx, w);
-                if (predicted < 0) { /* not positive definite to working precision */
-                    lambda = mpct_fast_max(lambda * 10, 1e-6);
-                    continue;
-                }
-                frac = 1.0;
-                cuts = 0;
-                gd = mpct_fast_dot(n, g, d);
-                dBd = -2.0 * (predicted + gd);
-            }
-            for (i = 0; i < n; ++i)
-                trial[i] = zc[i] + d[i];
-            mpct_fast_project(n, trial, lo, hi); /* zc + (hi - zc) may round past hi */
-            /* The last iteration's trials cost only J: derivatives at its point would serve only
-               the convergence test, which could change nothing but the status the solve reports. */
-            haveDerivatives = attempt == 0 && fuseFirstTrial && w->iterations < max_iter;
-            if (haveDerivatives) {
-                Jt = pb->evaluate(pb->user, trial, gTrial, HTrial);
-                ++w->hessian_evaluations;
-            } else {
-                Jt = pb->cost(pb->user, trial);
-                ++w->cost_evaluations;
-            }
-            if (isfinite(Jt) && Jt < J) {
-                const double rho = (J - Jt) / predicted;
-                if (rho > 0.75)
-                    lambda = mpct_fast_max(lambda / (haveDerivatives ? 20.0 : 3.0), 1e-12);
-                else if (rho < 0.25)
-                    lambda *= 2;
-                if (rho < 0.25 && frac == 1.0) {
-                    /* Accepted, but the full step decreased J by less than a quarter of what the
-                       model promised: the model is poor along d (on cold starts, the dynamics'
-                       nonlinearity over a long horizon), and J may be lower short of the full
-                       step. One evaluation of J at the half step tells; the lower point is taken. */
-                    double Jh;
-                    for (i = 0; i < n; ++i)
-                        step[i] = zc[i] + 0.5 * d[i];
-                    mpct_fast_project(n, step, lo, hi);
-                    Jh = pb->cost(pb->user, step);
-                    ++w->cost_evaluations;
-                    if (isfinite(Jh) && Jh < Jt) {
-                        double* t = trial;
-                        trial = step;
-                        step = t;
-                        Jt = Jh;
-                        haveDerivatives = 0; /* those of the full step's point */
-                    }
-                }
-                accepted = 1;
-                firstAttempt = attempt == 0;
-                break;
-            }
-            if (predicted <= MPCT_FAST_MEASURABLE * mpct_fast_max(1.0, fabs(J))) {
-                /* Rejected, and the model promised less than J can resolve: a shorter or more
-                   damped step only shrinks the promise. Either the gradient is at the level of
-                   rounding (a stationary point to the precision of J) or a step this small could
-                   not show a decrease anyway. */
-                stalled = 1;
-                break;
-            }
-            lambda = mpct_fast_min(mpct_fast_max(lambda * 1.5, 1e-6), 1e12);
-        }
-        fuseFirstTrial = accepted && firstAttempt;
-        if (stalled) {
+        r = mpct_fast_damped_step(pb, n, lo, hi, J, scale, fuseFirstTrial, max_iter, &lambda, &b, free_idx, w);
+        fuseFirstTrial = r.accepted && r.first_attempt;
+        if (r.stalled) {
             status = MPCT_FAST_CONVERGED;
             break;
         }
-        if (!accepted) {
-            /* Projected gradient step with Armijo backtracking. */
-            double t = 1.0 / mpct_fast_max(1.0, scale);
-            int ls;
-            haveDerivatives = 0;
-            for (ls = 0; ls < 40 && !accepted; ++ls, t *= 0.5) {
-                for (i = 0; i < n; ++i)
-                    trial[i] = zc[i] - t * g[i];
-                mpct_fast_project(n, trial, lo, hi);
-                Jt = pb->cost(pb->user, trial);
-                ++w->cost_evaluations;
-                for (i = 0; i < n; ++i)
-                    step[i] = trial[i] - zc[i];
-                /* Strictly lower: an "accepted" step that leaves J where it was is no progress. */
-                accepted = isfinite(Jt) && Jt < J && Jt <= J + 1e-4 * mpct_fast_dot(n, g, step);
-            }
+        if (!r.accepted) {
+            r.have_derivatives = 0;
+            r.accepted = mpct_fast_gradient_step(pb, n, lo, hi, J, scale, &b, w, &r.Jt);
         }
-        if (!accepted) {
-            if (mpct_fast_distance(n, trial, zc) < 1e-14) {
+        if (!r.accepted) {
+            if (mpct_fast_distance(n, b.trial, b.zc) < 1e-14) {
                 status = MPCT_FAST_CONVERGED;
             } else {
                 status = MPCT_FAST_FAILED;
@@ -598,24 +641,19 @@ MPCT_FAST_API mpct_fast_status mpct_fast_solve(const mpct_fast_problem* pb, int 
             break;
         }
         for (i = 0; i < n; ++i)
-            zc[i] = trial[i];
-        if (haveDerivatives) {
-            double* t;
-            J = Jt;
-            t = g;
-            g = gTrial;
-            gTrial = t;
-            t = H;
-            H = HTrial;
-            HTrial = t;
+            b.zc[i] = b.trial[i];
+        if (r.have_derivatives) {
+            J = r.Jt;
+            mpct_fast_swap(&b.g, &b.gTrial);
+            mpct_fast_swap(&b.H, &b.HTrial);
         } else if (w->iterations >= max_iter) {
-            J = Jt;
+            J = r.Jt;
             derivativesAtZc = 0;
         } else {
-            J = pb->evaluate(pb->user, zc, g, H);
+            J = pb->evaluate(pb->user, b.zc, b.g, b.H);
             ++w->hessian_evaluations;
         }
-        if (!isfinite(J) || !mpct_fast_finite(n, g)) {
+        if (!isfinite(J) || !mpct_fast_finite(n, b.g)) {
             status = MPCT_FAST_EVALUATION_ERROR;
             why = "the cost or its gradient is not finite";
             break;
@@ -623,7 +661,7 @@ MPCT_FAST_API mpct_fast_status mpct_fast_solve(const mpct_fast_problem* pb, int 
         if (J < bestJ) {
             bestJ = J;
             for (i = 0; i < n; ++i)
-                best[i] = zc[i];
+                b.best[i] = b.zc[i];
         }
         if (pb->stop && pb->stop(pb->user, w)) {
             status = MPCT_FAST_STOPPED;
@@ -631,7 +669,7 @@ MPCT_FAST_API mpct_fast_status mpct_fast_solve(const mpct_fast_problem* pb, int 
         }
     }
     for (i = 0; i < n; ++i)
-        z[i] = best[i];
+        z[i] = b.best[i];
     *cost = bestJ;
     if (message)
         *message = why;

@@ -138,24 +138,21 @@ static int failed(mpct_status s, const mpct_stats* st, const double* u, double t
     for (i = 0; i < MPCT_NU; ++i)
         bad = bad || !isfinite(u[i]);
     if (bad)
-        fprintf(stderr, "replay: the solve failed (status %d) at t = %g s\n", (int)s, t);
+        fprintf(stderr, "replay: the solve failed (status %d) at t = %g %s\n", (int)s, t, MPCT_TIME_UNIT);
     return bad;
 }
 
-int main(int argc, char** argv)
+/* The options: x, p and q hold their defaults and receive --x0, --p, --q. Returns 0, or 1 after
+   saying what is wrong. */
+typedef struct {
+    double T;
+    const char* states;
+    int have_x0, loop;
+} options;
+
+static int parse_options(int argc, char** argv, options* o, double* x, double* p, double* q)
 {
-    static mpct_controller ctrl; /* about sizeof(mpct_controller) bytes: too large for some stacks */
-    double x[MPCT_NX], p[ONE(MPCT_NP)], q[ONE(MPCT_NQ)], u[MPCT_NU], T = MPCT_T;
-    const char* states = 0;
-    int have_x0 = 0, loop = 0, i, k;
-    mpct_stats st;
-    mpct_controller_init(&ctrl, 0, 0);
-    for (i = 0; i < MPCT_NX; ++i)
-        x[i] = 0.0;
-    for (i = 0; i < MPCT_NP; ++i)
-        p[i] = ctrl.p[i];
-    for (i = 0; i < MPCT_NQ; ++i)
-        q[i] = ctrl.q[i];
+    int i;
     for (i = 1; i < argc; ++i) {
         const char* a = argv[i];
         const char* v = i + 1 < argc ? argv[i + 1] : 0;
@@ -167,7 +164,7 @@ int main(int argc, char** argv)
         if (!strcmp(a, "--x0")) {
             if (!parse_values(a, v, x, MPCT_NX))
                 return 1;
-            have_x0 = 1;
+            o->have_x0 = 1;
         } else if (!strcmp(a, "--p")) {
             if (!parse_values(a, v, p, MPCT_NP))
                 return 1;
@@ -176,12 +173,12 @@ int main(int argc, char** argv)
                 return 1;
         } else if (!strcmp(a, "--T")) {
             /* at most as many updates as a study's closed loop may have */
-            if (!parse_values(a, v, &T, 1) || !(T > 0) || !(T / MPCT_TAU_U <= 1e7)) {
+            if (!parse_values(a, v, &o->T, 1) || !(o->T > 0) || !(o->T / MPCT_TAU_U <= 1e7)) {
                 fprintf(stderr, "replay: --T must be a duration in (0, %g] %s\n", 1e7 * MPCT_TAU_U, MPCT_TIME_UNIT);
                 return 1;
             }
         } else if (!strcmp(a, "--loop")) {
-            loop = atoi(v);
+            o->loop = atoi(v);
         } else if (!strcmp(a, "--format")) {
             if (strcmp(v, "times") && strcmp(v, "trajectory")) {
                 fprintf(stderr, "replay: --format is times or trajectory, not %s\n", v);
@@ -189,88 +186,123 @@ int main(int argc, char** argv)
             }
             trajectory_format = !strcmp(v, "trajectory");
         } else if (!strcmp(a, "--states")) {
-            states = v;
+            o->states = v;
         } else {
             fprintf(stderr, "replay: unknown option %s (see the top of replay.c)\n", a);
             return 1;
         }
     }
-    header();
-    if (states) {
-        char line[65536];
-        FILE* f = fopen(states, "r");
-        int first = 1;
-        if (!f) {
-            fprintf(stderr, "replay: cannot open %s\n", states);
-            return 1;
-        }
-        for (k = 0; fgets(line, sizeof line, f); first = 0) {
-            double t0, seconds;
-            mpct_status s;
-            if (line[0] == '\n' || line[0] == '\r' || line[0] == '\0')
-                continue;
-            /* the first line is a header when it is not numbers (" 1,2", "nan,..." are numbers) */
-            if (first && !parse_numbers(states, line, x, MPCT_NX, 1))
-                continue;
-            if (!parse_values(states, line, x, MPCT_NX)) {
-                fclose(f);
-                return 1;
-            }
-            if (!finite_values(x, MPCT_NX)) {
-                fprintf(stderr, "replay: %s: a state that is not finite (line %d of the states)\n", states, k + 1);
-                fclose(f);
-                return 1;
-            }
-            t0 = cpu_seconds();
-            s = mpct_controller_step(&ctrl, x, p, q, u, &st);
-            seconds = cpu_seconds() - t0;
-            row(loop, k, k * MPCT_TAU_U, x, u, &st, seconds, s);
-            if (failed(s, &st, u, k * MPCT_TAU_U)) {
-                fclose(f);
-                return 2;
-            }
-            ++k;
-        }
-        if (ferror(f)) { /* a directory opens, and fails to read */
-            fprintf(stderr, "replay: cannot read %s\n", states);
+    return 0;
+}
+
+/* One control step per line of measured states in the file `states`. */
+static int replay_states(mpct_controller* ctrl, const char* states, const double* p, const double* q, int loop)
+{
+    char line[65536];
+    double x[MPCT_NX], u[MPCT_NU];
+    mpct_stats st;
+    FILE* f = fopen(states, "r");
+    int first = 1, k;
+    if (!f) {
+        fprintf(stderr, "replay: cannot open %s\n", states);
+        return 1;
+    }
+    for (k = 0; fgets(line, sizeof line, f); first = 0) {
+        double t0, seconds;
+        mpct_status s;
+        if (line[0] == '\n' || line[0] == '\r' || line[0] == '\0')
+            continue;
+        /* the first line is a header when it is not numbers (" 1,2", "nan,..." are numbers) */
+        if (first && !parse_numbers(states, line, x, MPCT_NX, 1))
+            continue;
+        if (!parse_values(states, line, x, MPCT_NX)) {
             fclose(f);
             return 1;
         }
-        fclose(f);
-        if (k == 0) {
-            fprintf(stderr, "replay: %s holds no state\n", states);
+        if (!finite_values(x, MPCT_NX)) {
+            fprintf(stderr, "replay: %s: a state that is not finite (line %d of the states)\n", states, k + 1);
+            fclose(f);
             return 1;
         }
-        return 0;
+        t0 = cpu_seconds();
+        s = mpct_controller_step(ctrl, x, p, q, u, &st);
+        seconds = cpu_seconds() - t0;
+        row(loop, k, k * MPCT_TAU_U, x, u, &st, seconds, s);
+        if (failed(s, &st, u, k * MPCT_TAU_U)) {
+            fclose(f);
+            return 2;
+        }
+        ++k;
     }
-    if (!have_x0) {
-        fprintf(stderr, "replay: give --x0 (or --states FILE)\n");
+    if (ferror(f)) { /* a directory opens, and fails to read */
+        fprintf(stderr, "replay: cannot read %s\n", states);
+        fclose(f);
         return 1;
     }
-    {
-        const int m = (int)lround(T / MPCT_TAU_U) > 1 ? (int)lround(T / MPCT_TAU_U) : 1;
-        const double* pc = MPCT_NOMINAL_MODEL ? ctrl.p : p;
-        double t = 0.0;
-        for (k = 0; k < m; ++k) {
-            double t0, seconds;
-            mpct_status s;
-            int j;
-            for (j = 0; j < MPCT_NX; ++j)
-                if (!isfinite(x[j])) {
-                    fprintf(stderr, "replay: non-finite state at t = %g s\n", t);
-                    return 2;
-                }
-            t0 = cpu_seconds();
-            s = mpct_controller_step(&ctrl, x, pc, q, u, &st);
-            seconds = cpu_seconds() - t0;
-            row(loop, k, t, x, u, &st, seconds, s);
-            if (failed(s, &st, u, t))
+    fclose(f);
+    if (k == 0) {
+        fprintf(stderr, "replay: %s holds no state\n", states);
+        return 1;
+    }
+    return 0;
+}
+
+/* The closed loop from x over T: the controller assumes its own p when it was certified with the
+   nominal model, the plant (RK4 at tau) runs the given p. */
+static int closed_loop(mpct_controller* ctrl, double* x, const double* p, const double* q, double T, int loop)
+{
+    const int m = (int)lround(T / MPCT_TAU_U) > 1 ? (int)lround(T / MPCT_TAU_U) : 1;
+    const double* pc = MPCT_NOMINAL_MODEL ? ctrl->p : p;
+    double t = 0.0, u[MPCT_NU];
+    mpct_stats st;
+    int k;
+    for (k = 0; k < m; ++k) {
+        double t0, seconds;
+        mpct_status s;
+        int j;
+        for (j = 0; j < MPCT_NX; ++j)
+            if (!isfinite(x[j])) {
+                fprintf(stderr, "replay: non-finite state at t = %g %s\n", t, MPCT_TIME_UNIT);
                 return 2;
-            for (j = 0; j < MPCT_KAPPA; ++j) {
-                plant_step(x, u, p, MPCT_TAU);
-                t += MPCT_TAU;
             }
+        t0 = cpu_seconds();
+        s = mpct_controller_step(ctrl, x, pc, q, u, &st);
+        seconds = cpu_seconds() - t0;
+        row(loop, k, t, x, u, &st, seconds, s);
+        if (failed(s, &st, u, t))
+            return 2;
+        for (j = 0; j < MPCT_KAPPA; ++j) {
+            plant_step(x, u, p, MPCT_TAU);
+            t += MPCT_TAU;
         }
     }
     return 0;
+}
+
+int main(int argc, char** argv)
+{
+    static mpct_controller ctrl; /* about sizeof(mpct_controller) bytes: too large for some stacks */
+    double x[MPCT_NX], p[ONE(MPCT_NP)], q[ONE(MPCT_NQ)];
+    options o;
+    int i, bad;
+    o.T = MPCT_T;
+    o.states = 0;
+    o.have_x0 = o.loop = 0;
+    mpct_controller_init(&ctrl, 0, 0);
+    for (i = 0; i < MPCT_NX; ++i)
+        x[i] = 0.0;
+    for (i = 0; i < MPCT_NP; ++i)
+        p[i] = ctrl.p[i];
+    for (i = 0; i < MPCT_NQ; ++i)
+        q[i] = ctrl.q[i];
+    if ((bad = parse_options(argc, argv, &o, x, p, q)) != 0)
+        return bad;
+    header();
+    if (o.states)
+        return replay_states(&ctrl, o.states, p, q, o.loop);
+    if (!o.have_x0) {
+        fprintf(stderr, "replay: give --x0 (or --states FILE)\n");
+        return 1;
+    }
+    return closed_loop(&ctrl, x, p, q, o.T, o.loop);
 }
