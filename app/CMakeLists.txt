@@ -18,6 +18,9 @@ if(MPCT_HAVE_MPI)
   target_link_libraries(mpctuner PRIVATE mpct_cluster MPI::MPI_C)
 endif()
 target_link_libraries(mpctuner PRIVATE mpct_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+# CLI11 is header-only (Debian ships no compiled form) and costs about 5 s per command file:
+# compiled once as the target's precompiled header.
+target_precompile_headers(mpctuner PRIVATE <CLI/CLI.hpp>)
 
 if(MPCT_BUILD_GUI)
   qt_add_executable(mpctuner-workbench workbench.cpp Environment.cpp ${PROJECT_SOURCE_DIR}/resources/resources.qrc)
