@@ -54,8 +54,11 @@ if(MPCT_BUILD_GUI)
   add_subdirectory(widgets)
 endif()
 
-# The sources are as .clang-format writes them.
-add_test(NAME format COMMAND ${PROJECT_SOURCE_DIR}/tools/check-format.sh)
+# The sources are as .clang-format writes them: once, in the release build (the sanitizer builds
+# would read the same files again, 20 s each).
+if(NOT MPCT_SANITIZE AND NOT MPCT_TSAN)
+  add_test(NAME format COMMAND ${PROJECT_SOURCE_DIR}/tools/check-format.sh)
+endif()
 
 if(MPCT_FUZZ)
   add_subdirectory(fuzz)

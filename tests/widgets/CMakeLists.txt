@@ -3,11 +3,15 @@ set_target_properties(test_workbench PROPERTIES AUTOMOC ON)
 target_link_libraries(test_workbench PRIVATE mpct_widgets Qt6::Test SQLite::SQLite3)
 target_compile_definitions(test_workbench PRIVATE MPCT_BINARY_DIR="${PROJECT_BINARY_DIR}" MPCT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_workbench mpctuner mpctuner-workbench)
-add_test(NAME test_workbench COMMAND test_workbench)
-# QtTest 6.4's watchdog (QTEST_FUNCTION_TIMEOUT, 300 s) fired on the whole run under AddressSanitizer
-# (about 300 s there), though no one function takes more than a minute: ctest's TIMEOUT bounds it.
-set_tests_properties(test_workbench PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=900000"
-                                               TIMEOUT 600)
+# Four shards (every fourth test function, WorkbenchTest.cpp's main), each with a folder of its own,
+# so that ctest runs them side by side: as one process it was the sanitizer build's longest test
+# (300 s), which the others could not fill the second core beside. QtTest 6.4's watchdog
+# (QTEST_FUNCTION_TIMEOUT, 300 s) measures a whole run, not a function: ctest's TIMEOUT bounds it.
+foreach(shard 0 1 2 3)
+  add_test(NAME test_workbench_${shard} COMMAND test_workbench --shard ${shard} 4)
+  set_tests_properties(test_workbench_${shard} PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=900000;MPCT_GUI_TMP=gui_tmp_${shard}" TIMEOUT 600)
+endforeach()
 # Under ThreadSanitizer (make tsan), the tests in which a job's thread runs beside the window's:
 # the others only repeat the release build's single-threaded checks, 30 times slower there.
 if(MPCT_TSAN)

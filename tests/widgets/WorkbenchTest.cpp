@@ -51,6 +51,7 @@
 #include <QLineSeries>
 #include <QListWidget>
 #include <QMessageBox>
+#include <QMetaMethod>
 #include <QPlainTextEdit>
 #include <QProcess>
 #include <QProcessEnvironment>
@@ -78,7 +79,10 @@
 #include <QValueAxis>
 #include <QXYSeries>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 
 using namespace mpct;
 using namespace mpct::gui;
@@ -1709,5 +1713,37 @@ private slots:
     }
 };
 
-QTEST_MAIN(WorkbenchTest)
+/// QTEST_MAIN's, plus "--shard I N": only every N-th test function from the I-th (0-based), so
+/// that ctest runs the shards side by side (the whole suite is one process otherwise, the
+/// longest test of the sanitizer build).
+int main(int argc, char** argv)
+{
+    QApplication app(argc, argv);
+    WorkbenchTest test;
+    std::vector<QByteArray> names;
+    std::vector<char*> args;
+    for (int i = 0; i < argc; ++i) {
+        if (std::strcmp(argv[i], "--shard") == 0 && i + 2 < argc) {
+            const int shard = std::atoi(argv[i + 1]), shards = std::max(1, std::atoi(argv[i + 2]));
+            const QMetaObject* mo = test.metaObject();
+            int index = 0;
+            for (int m = mo->methodOffset(); m < mo->methodCount(); ++m) {
+                const QMetaMethod method = mo->method(m);
+                const QByteArray name = method.name();
+                if (method.methodType() != QMetaMethod::Slot || method.access() != QMetaMethod::Private ||
+                    name == "initTestCase" || name == "cleanupTestCase" || name == "init" || name == "cleanup" ||
+                    name.endsWith("_data"))
+                    continue;
+                if (index++ % shards == shard)
+                    names.push_back(name);
+            }
+            i += 2;
+            continue;
+        }
+        args.push_back(argv[i]);
+    }
+    for (QByteArray& n : names)
+        args.push_back(n.data());
+    return QTest::qExec(&test, static_cast<int>(args.size()), args.data());
+}
 #include "WorkbenchTest.moc"
