@@ -149,6 +149,9 @@ std::string ControllerText::header() const
 
 std::string ControllerText::source() const
 {
+    const std::array<int, 4> dims = ocp.sweepDims(); // as this program evaluates J
+    const std::array<double, 4> scalars = ocp.sweepScalars();
+    const std::array<double, 2> moves = ocp.moveScalars();
     std::ostringstream cs;
     cs << "/* mpct_controller.c: see mpct_controller.h. Generated; do not edit.\n"
        << "   Three parts: the model's sweeps (the study's native code: ocp/OcpNative.cpp, ocp/mpct_sweeps.c),\n"
@@ -165,11 +168,11 @@ std::string ControllerText::source() const
     cs << "/* ---- the setting ---- */\n#include \"mpct_controller.h\"\n\n"
        << "#define MPCT_MOVES " << (ocp.hasMoves() ? 1 : 0) << " /* J has the control moves' term */\n"
        << "#define MPCT_TOL " << cLiteral(x.options.eval.solver.tol) << "\n"
-       << "static const int mpct_dims[4] = {" << N << ", " << pi.n_ctr << ", " << ocp.nSteps() << ", " << nz << "};\n"
+       << "static const int mpct_dims[4] = {" << dims[0] << ", " << dims[1] << ", " << dims[2] << ", " << dims[3]
+       << "};\n"
        << "/* h, h / N_pred, rho_cstr / N_pred, rho_f (rho_f " << shortNumber(pi.rho_f) << ", rho_cstr "
        << shortNumber(pi.rho_cstr) << ") */\n"
-       << "static const double mpct_scalars[4] = " << initialiser({ocp.h(), ocp.h() / N, pi.rho_cstr / N, pi.rho_f})
-       << ";\n"
+       << "static const double mpct_scalars[4] = " << initialiser({scalars.begin(), scalars.end()}) << ";\n"
        << "static const double mpct_z_min[MPCT_NZ] = " << initialiser(ocp.zMin()) << ";\n"
        << "static const double mpct_z_max[MPCT_NZ] = " << initialiser(ocp.zMax()) << ";\n"
        << "static const double mpct_z_first[MPCT_NZ] = " << initialiser(ocp.initialGuess()) << ";\n"
@@ -181,7 +184,7 @@ std::string ControllerText::source() const
         cs << "/* the moves' weights, limits rate_max tau_u, and tau_u / N_pred, rho_cstr / N_pred */\n"
            << "static const double mpct_move_weight[MPCT_NU] = " << initialiser(ocp.moveWeight()) << ";\n"
            << "static const double mpct_move_limit[MPCT_NU] = " << limitInitialiser(ocp.moveLimit()) << ";\n"
-           << "static const double mpct_move_scalars[2] = " << initialiser({ocp.tauU() / N, pi.rho_cstr / N}) << ";\n";
+           << "static const double mpct_move_scalars[2] = " << initialiser({moves.begin(), moves.end()}) << ";\n";
     cs << controllerGlueTemplate();
 
     return cs.str();

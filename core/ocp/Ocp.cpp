@@ -45,9 +45,9 @@ double Ocp::withMoves(const double* z, const OcpContext& c, double J, double* gr
 {
     if (!hasMoves())
         return J;
-    const double N = m_pi.N_pred;
+    const std::array<double, 2> s = moveScalars();
     return J + mpct_moves(z, c.uPrev ? c.uPrev : m_firstUPrev.data(), m_pi.n_ctr, m_model->nu(), m_moveWeight.data(),
-                          m_moveLimit.data(), m_tauU / N, m_pi.rho_cstr / N, grad, hess);
+                          m_moveLimit.data(), s[0], s[1], grad, hess);
 }
 
 StageSparsity StageSparsity::of(const Model& m)

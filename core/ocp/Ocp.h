@@ -25,6 +25,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <memory>
 
 namespace mpct {
@@ -88,6 +89,13 @@ public:
     int steps() const { return m_pi.N_pred; }
     double h() const { return m_h; }
     double tauU() const { return m_tauU; }
+    /// The sweeps' arguments (ocp/mpct_sweeps.c), for this program's evaluations and the exported
+    /// controller's alike: {N_pred, n_ctr, n_steps, nz} and {h, h / N_pred, rho_cstr / N_pred, rho_f}.
+    std::array<int, 4> sweepDims() const { return {m_pi.N_pred, m_pi.n_ctr, m_nSteps, nz()}; }
+    std::array<double, 4> sweepScalars() const
+    {
+        return {m_h, m_h / m_pi.N_pred, m_pi.rho_cstr / m_pi.N_pred, m_pi.rho_f};
+    }
     /// True if the sweeps run natively compiled code (OcpModel::native).
     bool isNative() const { return m_native != nullptr; }
 
@@ -120,6 +128,9 @@ public:
     /// The moves' weights [nu] and limits rate_max tau_u [nu] (HUGE_VAL: none), empty without moves.
     const std::vector<double>& moveWeight() const { return m_moveWeight; }
     const std::vector<double>& moveLimit() const { return m_moveLimit; }
+    /// The moves' term's scalars (ocp/mpct_moves.h), here and in the exported controller:
+    /// {tau_u / N_pred, rho_cstr / N_pred}.
+    std::array<double, 2> moveScalars() const { return {m_tauU / m_pi.N_pred, m_pi.rho_cstr / m_pi.N_pred}; }
 
 private:
     /// J + the moves' term (ocp/mpct_moves.c), its gradient and Hessian added to grad and hess
@@ -130,8 +141,9 @@ private:
     struct SweepTables;
     static std::shared_ptr<const SweepTables> sweepTables(const Model& m);
     /// The interpreted sweeps' context over this OCP's tables and the workspace `ws`, with the
-    /// context's p and q loaded.
-    mpct_interpreted interpreted(const OcpContext& c, OcpWorkspace& ws) const;
+    /// context's p and q loaded into the tapes that run: the derivatives' (mpct_evaluate) or
+    /// the values' (mpct_cost).
+    mpct_interpreted interpreted(const OcpContext& c, OcpWorkspace& ws, bool derivatives) const;
     double evaluateSensitivities(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad, double* hess,
                                  bool exact) const;
 

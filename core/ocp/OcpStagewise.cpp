@@ -17,7 +17,10 @@ namespace mpct {
 /// The interpreted sweeps' view of a model: its structural non-zeros and output registers.
 struct Ocp::SweepTables {
     std::vector<mpct_entry> fx, fu, cx, cu, lzz;
-    std::vector<std::vector<int>> out; ///< per tape, in mpct_interpreted's order f, fJac, l, lDer, c, cJac, psi, psiDer
+    /// The tapes in mpct_interpreted's order: f, fJac, l, lDer, c, cJac, psi, psiDer (the values'
+    /// at even places, the derivatives' at odd ones), and the register of each one's outputs.
+    std::array<const Tape*, 8> tapes;
+    std::array<std::vector<int>, 8> out;
     explicit SweepTables(const Model& m);
 };
 
@@ -40,17 +43,14 @@ Ocp::SweepTables::SweepTables(const Model& m)
     cx = entries(sp.cx);
     cu = entries(sp.cu);
     lzz = entries(sp.lzz);
-    for (const Tape* t :
-         {&m.dynamics(), &m.dynamicsJacobian(), &m.stageCost(), &m.stageCostDerivatives(), &m.constraints(),
-          &m.constraintsJacobian(), &m.terminalCost(), &m.terminalCostDerivatives()}) {
-        std::vector<int> r;
-        for (int i = 0; i < t->numOutputs(); ++i)
-            r.push_back(t->outputRegister(i));
-        out.push_back(std::move(r));
-    }
+    tapes = {&m.dynamics(),    &m.dynamicsJacobian(),    &m.stageCost(),    &m.stageCostDerivatives(),
+             &m.constraints(), &m.constraintsJacobian(), &m.terminalCost(), &m.terminalCostDerivatives()};
+    for (size_t t = 0; t < tapes.size(); ++t)
+        for (int i = 0; i < tapes[t]->numOutputs(); ++i)
+            out[t].push_back(tapes[t]->outputRegister(i));
 }
 
-mpct_interpreted Ocp::interpreted(const OcpContext& ctx, OcpWorkspace& ws) const
+mpct_interpreted Ocp::interpreted(const OcpContext& ctx, OcpWorkspace& ws, bool derivatives) const
 {
     const Model& m = *m_model;
     const SweepTables& t = *m_tables;
@@ -62,17 +62,16 @@ mpct_interpreted Ocp::interpreted(const OcpContext& ctx, OcpWorkspace& ws) const
     c.nq = m.nq();
     c.w = ws.stride;
     TapeFrame* frames[8] = {&ws.f, &ws.fJac, &ws.l, &ws.lDer, &ws.c, &ws.cJac, &ws.psi, &ws.psiDer};
-    const Tape* tapes[8] = {
-        &m.dynamics(),    &m.dynamicsJacobian(),    &m.stageCost(),    &m.stageCostDerivatives(),
-        &m.constraints(), &m.constraintsJacobian(), &m.terminalCost(), &m.terminalCostDerivatives()};
     mpct_tape* slots[8] = {&c.f, &c.fJac, &c.l, &c.lDer, &c.c, &c.cJac, &c.psi, &c.psiDer};
-    for (int i = 0; i < 8; ++i) {
+    for (size_t i = derivatives ? 1 : 0; i < 8; i += 2) {
         double* in = frames[i]->inputs();
         // p and q once per evaluation, after x and u; the sweeps load x and u
         std::copy(ctx.p, ctx.p + c.np, in + c.nx + c.nu);
         std::copy(ctx.q, ctx.q + c.nq, in + c.nx + c.nu + c.np);
-        *slots[i] = mpct_tape{tapes[i], in, t.out[static_cast<size_t>(i)].data(), nullptr};
+        *slots[i] = mpct_tape{t.tapes[i], in, t.out[i].data(), nullptr};
     }
+    // The RK4 stages write x where the dynamics tape reads it.
+    c.xin = derivatives ? ws.fJac.inputs() : ws.f.inputs();
     c.fx = t.fx.data();
     c.fu = t.fu.data();
     c.cx = t.cx.data();
@@ -104,32 +103,30 @@ mpct_interpreted Ocp::interpreted(const OcpContext& ctx, OcpWorkspace& ws) const
 
 double Ocp::evaluateValues(const double* z, const OcpContext& ctx, OcpWorkspace& ws) const
 {
-    const int dims[4] = {m_pi.N_pred, m_pi.n_ctr, m_nSteps, nz()};
-    const double scalars[4] = {m_h, m_h / m_pi.N_pred, m_pi.rho_cstr / m_pi.N_pred, m_pi.rho_f};
+    const std::array<int, 4> dims = sweepDims();
+    const std::array<double, 4> scalars = sweepScalars();
     if (m_native)
-        return m_native->cost(z, ctx.x0, ctx.p, ctx.q, dims, scalars, ws.xv.data());
-    mpct_interpreted c = interpreted(ctx, ws);
-    c.xin = ws.f.inputs(); // the RK4 stages write x where the dynamics tape reads it
+        return m_native->cost(z, ctx.x0, ctx.p, ctx.q, dims.data(), scalars.data(), ws.xv.data());
+    mpct_interpreted c = interpreted(ctx, ws, false);
     auto cost = ws.stride == 8    ? mpct_interpreted_cost_w8
                 : ws.stride == 16 ? mpct_interpreted_cost_w16
                                   : mpct_interpreted_cost;
-    return cost(&c, z, ctx.x0, ctx.p, ctx.q, dims, scalars, ws.xv.data());
+    return cost(&c, z, ctx.x0, ctx.p, ctx.q, dims.data(), scalars.data(), ws.xv.data());
 }
 
 double Ocp::evaluateStagewise(const double* z, const OcpContext& ctx, OcpWorkspace& ws, double* grad,
                               double* hess) const
 {
-    const int dims[4] = {m_pi.N_pred, m_pi.n_ctr, m_nSteps, nz()};
-    const double scalars[4] = {m_h, m_h / m_pi.N_pred, m_pi.rho_cstr / m_pi.N_pred, m_pi.rho_f};
+    const std::array<int, 4> dims = sweepDims();
+    const std::array<double, 4> scalars = sweepScalars();
     if (m_native)
-        return m_native->evaluate(z, ctx.x0, ctx.p, ctx.q, dims, scalars, grad, hess, ws.xv.data(), ws.stepP.data(),
-                                  ws.stepq.data(), ws.stepQ.data(), ws.S0.data(), ws.S1.data());
-    mpct_interpreted c = interpreted(ctx, ws);
-    c.xin = ws.fJac.inputs();
+        return m_native->evaluate(z, ctx.x0, ctx.p, ctx.q, dims.data(), scalars.data(), grad, hess, ws.xv.data(),
+                                  ws.stepP.data(), ws.stepq.data(), ws.stepQ.data(), ws.S0.data(), ws.S1.data());
+    mpct_interpreted c = interpreted(ctx, ws, true);
     auto evaluate = ws.stride == 8    ? mpct_interpreted_evaluate_w8
                     : ws.stride == 16 ? mpct_interpreted_evaluate_w16
                                       : mpct_interpreted_evaluate;
-    return evaluate(&c, z, ctx.x0, ctx.p, ctx.q, dims, scalars, grad, hess, ws.xv.data(), ws.stepP.data(),
+    return evaluate(&c, z, ctx.x0, ctx.p, ctx.q, dims.data(), scalars.data(), grad, hess, ws.xv.data(), ws.stepP.data(),
                     ws.stepq.data(), ws.stepQ.data(), ws.S0.data(), ws.S1.data());
 }
 
