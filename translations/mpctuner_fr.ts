@@ -98,12 +98,12 @@
         <translation>(pi_i - borne inf.) / (borne sup. - borne inf.)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="47" />
+        <location filename="../widgets/StudiesPanel.cpp" line="49" />
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="48" />
+        <location filename="../widgets/StudiesPanel.cpp" line="50" />
         <source>%1 min %2 s</source>
         <translation>%1 min %2 s</translation>
     </message>
@@ -340,6 +340,34 @@
     </message>
 </context>
 <context>
+    <name>mpct::gui::Charts</name>
+    <message>
+        <location filename="../widgets/Charts.cpp" line="48" />
+        <source>solid</source>
+        <translation>plein</translation>
+    </message>
+    <message>
+        <location filename="../widgets/Charts.cpp" line="49" />
+        <source>dashed</source>
+        <translation>tirets</translation>
+    </message>
+    <message>
+        <location filename="../widgets/Charts.cpp" line="50" />
+        <source>dotted</source>
+        <translation>pointillés</translation>
+    </message>
+    <message>
+        <location filename="../widgets/Charts.cpp" line="51" />
+        <source>dash-dot</source>
+        <translation>tiret-point</translation>
+    </message>
+    <message>
+        <location filename="../widgets/Charts.cpp" line="52" />
+        <source>dash-dot-dot</source>
+        <translation>tiret-point-point</translation>
+    </message>
+</context>
+<context>
     <name>mpct::gui::ExclusionsView</name>
     <message>
         <location filename="../widgets/ExclusionsView.cpp" line="22" />
@@ -353,7 +381,7 @@
     </message>
     <message>
         <location filename="../widgets/ExclusionsView.cpp" line="53" />
-        <location filename="../widgets/ExclusionsView.cpp" line="105" />
+        <location filename="../widgets/ExclusionsView.cpp" line="104" />
         <source>batch</source>
         <translation>lot</translation>
     </message>
@@ -363,7 +391,7 @@
         <translation>configurations exclues</translation>
     </message>
     <message>
-        <location filename="../widgets/ExclusionsView.cpp" line="108" />
+        <location filename="../widgets/ExclusionsView.cpp" line="106" />
         <source>excluded in the batch</source>
         <translation>exclus dans le lot</translation>
     </message>
@@ -1571,72 +1599,72 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
 <context>
     <name>mpct::gui::StudiesPanel</name>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="75" />
+        <location filename="../widgets/StudiesPanel.cpp" line="77" />
         <source>Study</source>
         <translation>Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="75" />
+        <location filename="../widgets/StudiesPanel.cpp" line="77" />
         <source>Started (UTC)</source>
         <translation>Début (UTC)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="75" />
+        <location filename="../widgets/StudiesPanel.cpp" line="77" />
         <source>Problem</source>
         <translation>Problème</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="76" />
+        <location filename="../widgets/StudiesPanel.cpp" line="78" />
         <source>Differs from the defaults</source>
         <translation>Diffère des valeurs par défaut</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="76" />
+        <location filename="../widgets/StudiesPanel.cpp" line="78" />
         <source>Status</source>
         <translation>État</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="76" />
+        <location filename="../widgets/StudiesPanel.cpp" line="78" />
         <source>Certified</source>
         <translation>Certifiés</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="76" />
+        <location filename="../widgets/StudiesPanel.cpp" line="78" />
         <source>Distinct</source>
         <translation>Distincts</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="77" />
+        <location filename="../widgets/StudiesPanel.cpp" line="79" />
         <source>Time</source>
         <translation>Durée</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="78" />
+        <location filename="../widgets/StudiesPanel.cpp" line="80" />
         <source>Settings that passed every scenario (so far, for a study that did not finish)</source>
         <translation>Réglages qui ont réussi tous les scénarios (jusqu'ici, pour une étude non terminée)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="80" />
+        <location filename="../widgets/StudiesPanel.cpp" line="82" />
         <source>Distinct settings among them (several candidates can reach one setting)</source>
         <translation>Réglages distincts parmi eux (plusieurs candidats peuvent aboutir au même réglage)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="82" />
+        <location filename="../widgets/StudiesPanel.cpp" line="84" />
         <source>Wall time over all the sessions that ran it</source>
         <translation>Temps écoulé sur toutes les sessions qui l'ont exécutée</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="90" />
+        <location filename="../widgets/StudiesPanel.cpp" line="92" />
         <source>Compare the two selected</source>
         <translation>Comparer les deux sélectionnées</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="93" />
+        <location filename="../widgets/StudiesPanel.cpp" line="95" />
         <source>Select two studies (Ctrl+click) to overlay their fronts and exclusion curves</source>
         <translation>Sélectionnez deux études (Ctrl+clic) pour superposer leurs fronts et leurs courbes d'exclusion</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="101" />
+        <location filename="../widgets/StudiesPanel.cpp" line="102" />
         <source>Certified fronts</source>
         <translation>Fronts certifiés</translation>
     </message>
@@ -1646,93 +1674,93 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Exclus après chaque lot</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="111" />
-        <location filename="../widgets/StudiesPanel.cpp" line="133" />
+        <location filename="../widgets/StudiesPanel.cpp" line="113" />
+        <location filename="../widgets/StudiesPanel.cpp" line="135" />
         <source>Select two studies and press Compare.</source>
         <translation>Sélectionnez deux études et appuyez sur Comparer.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="117" />
+        <location filename="../widgets/StudiesPanel.cpp" line="119" />
         <source>Click a study to show it; select two to compare them.</source>
         <translation>Cliquez sur une étude pour l'afficher ; sélectionnez-en deux pour les comparer.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="161" />
+        <location filename="../widgets/StudiesPanel.cpp" line="163" />
         <source>finished</source>
         <translation>terminée</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="162" />
+        <location filename="../widgets/StudiesPanel.cpp" line="164" />
         <source>interrupted</source>
         <translation>interrompue</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="163" />
+        <location filename="../widgets/StudiesPanel.cpp" line="165" />
         <source>running or stopped</source>
         <translation>en cours ou arrêtée</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="166" />
+        <location filename="../widgets/StudiesPanel.cpp" line="168" />
         <source>(cannot be read)</source>
         <translation>(illisible)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="176" />
+        <location filename="../widgets/StudiesPanel.cpp" line="178" />
         <source>(the defaults)</source>
         <translation>(les valeurs par défaut)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="178" />
+        <location filename="../widgets/StudiesPanel.cpp" line="180" />
         <source> (+%1 more)</source>
         <translation> (+%1 autres)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="182" />
+        <location filename="../widgets/StudiesPanel.cpp" line="184" />
         <source>%1 so far</source>
         <translation>%1 jusqu'ici</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="226" />
+        <location filename="../widgets/StudiesPanel.cpp" line="228" />
         <source>study %1</source>
         <translation>étude %1</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="235" />
+        <location filename="../widgets/StudiesPanel.cpp" line="237" />
         <source>%1, its settings</source>
         <translation>%1, ses réglages</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="263" />
+        <location filename="../widgets/StudiesPanel.cpp" line="265" />
         <source>load: worst solve time / budget</source>
         <translation>charge : pire temps de résolution / budget</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="264" />
+        <location filename="../widgets/StudiesPanel.cpp" line="266" />
         <source>mean closed-loop cost</source>
         <translation>coût moyen en boucle fermée</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="277" />
+        <location filename="../widgets/StudiesPanel.cpp" line="279" />
         <source>batch</source>
         <translation>lot</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="285" />
+        <location filename="../widgets/StudiesPanel.cpp" line="287" />
         <source>excluded [% of candidates]</source>
         <translation>exclus [% des candidats]</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="299" />
+        <location filename="../widgets/StudiesPanel.cpp" line="301" />
         <source>problem: %1 / %2 (other texts)</source>
         <translation>problème : %1 / %2 (textes différents)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="302" />
+        <location filename="../widgets/StudiesPanel.cpp" line="304" />
         <source>Studies %1 / %2: the same options and problem.</source>
         <translation>Études %1 / %2 : mêmes options et même problème.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="303" />
+        <location filename="../widgets/StudiesPanel.cpp" line="305" />
         <source>Studies %1 / %2 differ in:
 %3</source>
         <translation>Les études %1 / %2 diffèrent par :
@@ -2218,113 +2246,108 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
         <translation>Simuler plus longtemps :</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="118" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="131" />
         <source>Select a candidate in the table, the trade-off chart or the parallel coordinates to see its closed loops.</source>
         <translation>Choisissez un candidat dans le tableau, le graphique de compromis ou les coordonnées parallèles pour voir ses boucles fermées.</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="120" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="133" />
         <source>Candidate %1 has no stored closed loops: Simulate this candidate runs them on the scenarios of A0.</source>
         <translation>Le candidat %1 n'a pas de boucles fermées enregistrées : Simuler ce candidat les calcule sur les scénarios de A0.</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="123" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="136" />
         <source>Candidate %1: its closed loops are stored when the study ends.</source>
         <translation>Candidat %1 : ses boucles fermées sont enregistrées à la fin de l'étude.</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="135" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="148" />
         <source>a closed loop the study has just simulated</source>
         <translation>une boucle fermée que l'étude vient de simuler</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="136" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="149" />
         <source>candidate %1 (%2)</source>
         <translation>candidat %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="137" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="150" />
         <source>candidate %1</source>
         <translation>candidat %1</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="142" />
-        <location filename="../widgets/TrajectoriesView.cpp" line="222" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="155" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="235" />
         <source>batch %1, scenario %2</source>
         <translation>lot %1, scénario %2</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="146" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="159" />
         <source>: x0 = %1</source>
         <translation> : x0 = %1</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="148" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="161" />
         <source>, p = %1</source>
         <translation>, p = %1</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="150" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="163" />
         <source>, q = %1</source>
         <translation>, q = %1</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="153" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="166" />
         <source>%1 scenarios overlaid (tagged [n])</source>
         <translation>%1 scénarios superposés (marqués [n])</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="157" />
         <source>solid</source>
         <translation>plein</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="157" />
         <source>dashed</source>
         <translation>tirets</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="157" />
         <source>dotted</source>
         <translation>pointillés</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="158" />
         <source>dash-dot</source>
         <translation>tiret-point</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="158" />
         <source>dash-dot-dot</source>
         <translation>tiret-point-point</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="161" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="172" />
         <source>%1 #%2 [%3]</source>
         <translation>%1 n°%2 [%3]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="162" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="176" />
         <source>. Lines: %1 (the legend names the first)</source>
         <translation>. Lignes : %1 (la légende nomme la première)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="165" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="178" />
         <source>; each red budget line has the style of its loop</source>
         <translation> ; chaque ligne rouge de budget a le style de sa boucle</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="167" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="180" />
         <source>%1 on %2</source>
         <translation>%1 sur %2</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="208" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="221" />
         <source>The closed loops of candidate %1 cannot be shown: %2</source>
         <translation>Les boucles fermées du candidat %1 ne peuvent pas être affichées : %2</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="265" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="278" />
         <source>live: batch %1, scenario %2</source>
         <translation>en direct : lot %1, scénario %2</translation>
     </message>
@@ -2333,68 +2356,68 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
         <translation> (jusqu'à %1 s)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="329" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="342" />
         <source>violation</source>
         <translation>violation</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="344" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="357" />
         <source>settled</source>
         <translation>stabilisé</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="356" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="369" />
         <source>t_solver [ms]</source>
         <translation>t_solveur [ms]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="359" />
-        <location filename="../widgets/TrajectoriesView.cpp" line="454" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="372" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="461" />
         <source>J_ol</source>
         <translation>J_ol</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="369" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="382" />
         <source>modelled</source>
         <translation>modélisé</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="371" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="384" />
         <source>measured</source>
         <translation>mesuré</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="395" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="408" />
         <source>min</source>
         <translation>min</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="396" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="409" />
         <source>max</source>
         <translation>max</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="400" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="413" />
         <source>c_max</source>
         <translation>c_max</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="411" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="418" />
         <source>budget</source>
         <translation>budget</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="440" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="447" />
         <source> (to %1 %2)</source>
         <translation> (jusqu'à %1 %2)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="449" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="456" />
         <source>t [%1]</source>
         <translation>t [%1]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="453" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="460" />
         <source>ms of computation</source>
         <translation>ms de calcul</translation>
     </message>
@@ -2407,17 +2430,17 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
         <translation>t [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="450" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="457" />
         <source>x</source>
         <translation>x</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="451" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="458" />
         <source>u</source>
         <translation>u</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="452" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="459" />
         <source>max_i max(0, c_i)</source>
         <translation>max_i max(0, c_i)</translation>
     </message>

@@ -2,6 +2,7 @@
 
 #include <QChart>
 #include <QChartView>
+#include <QCoreApplication>
 #include <QLegend>
 #include <QLegendMarker>
 #include <QLineSeries>
@@ -39,12 +40,26 @@ QColor seriesColour(int i)
     return QColor(colours[((i % n) + n) % n]);
 }
 
-Qt::PenStyle lineStyle(int style)
+namespace {
+struct LineStyle {
+    Qt::PenStyle pen;
+    const char* name;
+};
+const LineStyle kLineStyles[] = {{Qt::SolidLine, QT_TRANSLATE_NOOP("mpct::gui::Charts", "solid")},
+                                 {Qt::DashLine, QT_TRANSLATE_NOOP("mpct::gui::Charts", "dashed")},
+                                 {Qt::DotLine, QT_TRANSLATE_NOOP("mpct::gui::Charts", "dotted")},
+                                 {Qt::DashDotLine, QT_TRANSLATE_NOOP("mpct::gui::Charts", "dash-dot")},
+                                 {Qt::DashDotDotLine, QT_TRANSLATE_NOOP("mpct::gui::Charts", "dash-dot-dot")}};
+const LineStyle& lineStyleOf(int style)
 {
-    static const Qt::PenStyle styles[] = {Qt::SolidLine, Qt::DashLine, Qt::DotLine, Qt::DashDotLine,
-                                          Qt::DashDotDotLine};
-    return styles[((style % 5) + 5) % 5];
+    constexpr int n = sizeof kLineStyles / sizeof kLineStyles[0];
+    return kLineStyles[((style % n) + n) % n];
 }
+} // namespace
+
+Qt::PenStyle lineStyle(int style) { return lineStyleOf(style).pen; }
+
+QString lineStyleName(int style) { return QCoreApplication::translate("mpct::gui::Charts", lineStyleOf(style).name); }
 
 void styleSeries(QLineSeries* series, int colour, int style)
 {

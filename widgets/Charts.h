@@ -26,6 +26,8 @@ QColor seriesColour(int i);
 void styleSeries(QLineSeries* series, int colour, int style);
 /// The pen style of styleSeries' line style `style`: solid, dashed, dotted, dash-dot, dash-dot-dot.
 Qt::PenStyle lineStyle(int style);
+/// Its name, translated: "solid", "dashed", ...
+QString lineStyleName(int style);
 /// An antialiased view of `chart`, owned by `parent`.
 QChartView* viewOf(QChart* chart, QWidget* parent);
 /// Replaces the series of `chart` by `series`, on fresh axes fitted to the finite data; the

@@ -109,6 +109,19 @@ QString numbers(const std::vector<double>& v)
     return "(" + out.join(", ") + ")";
 }
 
+/// The distinct budgets of the loops `shown`, each with the index of the first loop that has it
+/// (whose line style its budget line takes when there are several).
+std::vector<std::pair<double, int>> distinctBudgets(const std::vector<const StoredTrajectory*>& shown)
+{
+    std::vector<std::pair<double, int>> budgets;
+    for (size_t i = 0; i < shown.size(); ++i) {
+        const double b = shown[i]->result.budget;
+        if (std::none_of(budgets.begin(), budgets.end(), [b](const auto& e) { return e.first == b; }))
+            budgets.emplace_back(b, static_cast<int>(i));
+    }
+    return budgets;
+}
+
 } // namespace
 
 void TrajectoriesView::describe(const std::vector<const StoredTrajectory*>& shown)
@@ -154,14 +167,14 @@ void TrajectoriesView::describe(const std::vector<const StoredTrajectory*>& show
     }
     QString styles;
     if (shown.size() > 1) { // the line style of each loop, in the order draw() gives them
-        static const char* const names[] = {QT_TR_NOOP("solid"), QT_TR_NOOP("dashed"), QT_TR_NOOP("dotted"),
-                                            QT_TR_NOOP("dash-dot"), QT_TR_NOOP("dash-dot-dot")};
         QStringList each;
         for (size_t i = 0; i < shown.size(); ++i)
-            each << tr("%1 #%2 [%3]").arg(tr(names[i % 5])).arg(shown[i]->candidate).arg(shown[i]->scenario + 1);
+            each << tr("%1 #%2 [%3]")
+                        .arg(lineStyleName(static_cast<int>(i)))
+                        .arg(shown[i]->candidate)
+                        .arg(shown[i]->scenario + 1);
         styles = tr(". Lines: %1 (the legend names the first)").arg(each.join(", "));
-        if (std::any_of(shown.begin(), shown.end(),
-                        [&](const StoredTrajectory* t) { return t->result.budget != shown.front()->result.budget; }))
+        if (distinctBudgets(shown).size() > 1)
             styles += tr("; each red budget line has the style of its loop");
     }
     m_caption->setText(tr("%1 on %2").arg(who.join(QStringLiteral("; ")), where) + styles);
@@ -400,18 +413,12 @@ void TrajectoriesView::addReferences(const std::vector<const StoredTrajectory*>&
     out.viol << line(tr("c_max"), 0, t1, m_record.study.options.eval.sim.cMax, Qt::red);
     // One budget line per distinct budget: overlaid candidates may have different updating
     // periods. When they differ, each red line takes the line style of the first loop that has it.
-    std::vector<double> budgets;
-    std::vector<int> styles; // the line style of the first loop with each budget
-    for (size_t i = 0; i < shown.size(); ++i)
-        if (std::find(budgets.begin(), budgets.end(), shown[i]->result.budget) == budgets.end()) {
-            budgets.push_back(shown[i]->result.budget);
-            styles.push_back(static_cast<int>(i));
-        }
-    for (size_t k = 0; k < budgets.size(); ++k) {
-        QLineSeries* l = line(tr("budget"), 0, t1, 1e3 * budgets[k], Qt::red);
+    const auto budgets = distinctBudgets(shown);
+    for (const auto& [budget, firstLoop] : budgets) {
+        QLineSeries* l = line(tr("budget"), 0, t1, 1e3 * budget, Qt::red);
         if (budgets.size() > 1) {
             QPen pen = l->pen();
-            pen.setStyle(lineStyle(styles[k]));
+            pen.setStyle(lineStyle(firstLoop));
             l->setPen(pen);
         }
         out.solver << l;
