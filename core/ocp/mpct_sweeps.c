@@ -56,6 +56,23 @@ static inline void add_symmetric(SWEEP_CTX ROWP Q, CROWP a, CROWP b, double v, i
 
 static const double kStage[4] = {0.0, 0.5, 0.5, 1.0};
 
+/* b(k) = min(k, n_ctr - 1): the block of controls prediction step k applies */
+static inline int block_of(int k, int n_ctr) { return k < n_ctr - 1 ? k : n_ctr - 1; }
+
+/* The state at RK4 stage st of a sub-step from x: x itself, then x + cs k_{st-1} (cs = kStage[st] h) */
+static inline void rk4_stage_state(SWEEP_CTX double* xin, const double* x, const double* kv, double cs, int st)
+{
+    for (int i = 0; i < NX; ++i)
+        xin[i] = st == 0 ? x[i] : x[i] + cs * kv[(st - 1) * NX + i];
+}
+
+/* x += h/6 (k1 + 2 k2 + 2 k3 + k4), the slopes one after the other in kv */
+static inline void rk4_advance(SWEEP_CTX double* x, const double* kv, double h)
+{
+    for (int i = 0; i < NX; ++i)
+        x[i] += (h / 6.0) * (kv[i] + 2.0 * kv[NX + i] + 2.0 * kv[2 * NX + i] + kv[3 * NX + i]);
+}
+
 /* x_N, J without the terminal penalty, and per prediction step P, q_k and (if hess) Q_k */
 static double mpct_forward(SWEEP_CTX const double* z, const double* x0, const double* p, const double* q,
                            const int* dims, const double* scalars, double* x, double* stepP, double* stepq,
@@ -82,7 +99,7 @@ static double mpct_forward(SWEEP_CTX const double* z, const double* x0, const do
         x[i] = x0[i];
     double J = 0.0;
     for (int k = 0; k < N; ++k) {
-        const double* u = z + (k < n_ctr - 1 ? k : n_ctr - 1) * NU;
+        const double* u = z + block_of(k, n_ctr) * NU;
         for (int i = 0; i < NX; ++i) {
             row_zero(ROW(P, i));
             LANE(ROW(P, i), i) = 1.0;
@@ -99,13 +116,9 @@ static double mpct_forward(SWEEP_CTX const double* z, const double* x0, const do
                 const double cs = kStage[st] * h;
                 CROWP Pin = P;
                 ROWP K = ROW(KP, (st & 1) * NX);
-                if (st == 0) {
-                    for (int i = 0; i < NX; ++i)
-                        xin[i] = x[i];
-                } else {
+                rk4_stage_state(SWEEP_ARG xin, x, kv, cs, st);
+                if (st > 0) {
                     CROWP Kprev = ROW(KP, ((st - 1) & 1) * NX);
-                    for (int i = 0; i < NX; ++i)
-                        xin[i] = x[i] + cs * kv[(st - 1) * NX + i];
                     for (int i = 0; i < NX; ++i)
                         row_sum_axpy(ROW(Ps, i), ROW(P, i), cs, ROW(Kprev, i));
                     Pin = Ps;
@@ -120,8 +133,7 @@ static double mpct_forward(SWEEP_CTX const double* z, const double* x0, const do
                         row_axpy(ROW(Ksum, i), 2.0, ROW(K, i));
                 }
             }
-            for (int i = 0; i < NX; ++i)
-                x[i] += (h / 6.0) * (kv[i] + 2.0 * kv[NX + i] + 2.0 * kv[2 * NX + i] + kv[3 * NX + i]);
+            rk4_advance(SWEEP_ARG x, kv, h);
             for (int i = 0; i < NX; ++i)
                 row_axpy(ROW(P, i), h / 6.0, ROW(Ksum, i));
             /* at the end of the sub-step: q += w G' grad l, Q += w G' Hess(l) G, and the penalties */
@@ -149,16 +161,14 @@ static double mpct_values(SWEEP_CTX const double* z, const double* x0, const dou
         x[i] = x0[i];
     double J = 0.0;
     for (int k = 0; k < N; ++k) {
-        const double* u = z + (k < n_ctr - 1 ? k : n_ctr - 1) * NU;
+        const double* u = z + block_of(k, n_ctr) * NU;
         for (int s = 0; s < n_steps; ++s) {
             for (int st = 0; st < 4; ++st) {
                 const double cs = kStage[st] * h;
-                for (int i = 0; i < NX; ++i)
-                    xin[i] = st == 0 ? x[i] : x[i] + cs * kv[(st - 1) * NX + i];
+                rk4_stage_state(SWEEP_ARG xin, x, kv, cs, st);
                 stage_dynamics(SWEEP_ARG xin, u, p, q, kv + st * NX);
             }
-            for (int i = 0; i < NX; ++i)
-                x[i] += (h / 6.0) * (kv[i] + 2.0 * kv[NX + i] + 2.0 * kv[2 * NX + i] + kv[3 * NX + i]);
+            rk4_advance(SWEEP_ARG x, kv, h);
             J += w * stage_cost(SWEEP_ARG x, u, p, q);
             if (NC)
                 constraints_penalty(SWEEP_ARG x, u, p, q, wc, &J);
@@ -204,7 +214,7 @@ MPCT_API double mpct_evaluate(SWEEP_CTX const double* z, const double* x0, const
     for (int i = 0; i < nz; ++i)
         grad[i] = 0.0;
     for (int k = N - 1; k >= 0; --k) {
-        const int bnu = (k < n_ctr - 1 ? k : n_ctr - 1) * NU;
+        const int bnu = block_of(k, n_ctr) * NU;
         CROWU Pk = CROWS_AT(stepP + k * PN);
         ROW_BUFFER(vt, 1, vt);
         row_copy(vt, CROWS_AT(stepq + k * W));
@@ -252,7 +262,7 @@ MPCT_API double mpct_evaluate(SWEEP_CTX const double* z, const double* x0, const
     }
     DOUBLE_BUFFER(sums, (NU > 0 ? NU : 1) * nzp, sums); /* [NU x nzp] */
     for (int k = 0; k < N; ++k) {
-        const int b = k < n_ctr - 1 ? k : n_ctr - 1, bnu = b * NU, ncol = (b + 1) * NU, ncolp = (ncol + 7) & ~7;
+        const int b = block_of(k, n_ctr), bnu = b * NU, ncol = (b + 1) * NU, ncolp = (ncol + 7) & ~7;
         const double* Pk = stepP + k * PN;
         const double* Qk = stepQ + k * W * W;
         if (k > 0) {
