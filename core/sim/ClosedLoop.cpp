@@ -114,27 +114,24 @@ public:
         };
         if (!finite(m_x))
             return fail("non-finite state");
-        const double cpu0 = m_opt.measureCpu ? m_cpuClock.mark() : 0.0;
-        Feedback fb = m_ctrl.feedback(m_x.data(), m_pCtrl.data(), m_sc.q.data());
-        if (m_opt.measureCpu)
-            r.tSolverMeasured.push_back(m_cpuClock.mark() - cpu0);
-        r.tSolver.push_back(fb.solve.stats.clockSeconds);
-        r.work.push_back(fb.solve.stats.work);
-        r.Jol.push_back(fb.solve.cost);
-        r.iterations.push_back(fb.solve.stats.work.iterations);
-        r.status.push_back(fb.solve.status);
-        const SolveWork& w = fb.solve.stats.work;
-        r.evalSeconds += fb.solve.stats.evalSeconds;
-        r.solverSeconds += fb.solve.stats.totalSeconds;
-        r.evaluations += w.costEvaluations + w.gradientEvaluations + w.hessianEvaluations;
-        if (certify && fb.solve.stats.clockSeconds > r.budget)
-            r.realTime = false;
-        if (fb.solve.status == SolveStatus::EvaluationError || fb.solve.status == SolveStatus::Failed ||
-            !std::isfinite(fb.solve.cost) || !finite(fb.u))
-            return fail(fb.solve.message.empty() ? std::string("solver failure") : fb.solve.message);
-        // The window ending here fails already: the loop has failed, its trajectory ends here.
-        if (certify && monitor && !monitor->cost(k, fb.solve.cost))
-            return Step::Stop;
+        // One solve per instant, whatever the verdict: when the certified part ended at this
+        // instant's solve (a failed window), the loop goes on with that solve's control, as the
+        // deployed controller does.
+        Feedback fb;
+        if (m_pending) {
+            fb = std::move(*m_pending);
+            m_pending.reset();
+        } else {
+            fb = solve(r, certify);
+            if (fb.solve.status == SolveStatus::EvaluationError || fb.solve.status == SolveStatus::Failed ||
+                !std::isfinite(fb.solve.cost) || !finite(fb.u))
+                return fail(fb.solve.message.empty() ? std::string("solver failure") : fb.solve.message);
+            // The window ending here fails already: the loop has failed, its certified part ends here.
+            if (certify && monitor && !monitor->cost(k, fb.solve.cost)) {
+                m_pending = std::move(fb);
+                return Step::Stop;
+            }
+        }
         // The move applied now: its cost is added to l over the period it starts (as the OCP
         // weighs it, tau_u w du^2), its rate-limit violation to each of the period's plant
         // steps (method.md §5).
@@ -176,12 +173,34 @@ public:
             if (certify && monitor)
                 monitor->sample(m_x.data());
         }
+        ++m_periods;
         if (certify) {
             r.cCstr = std::max(r.cCstr, *std::max_element(r.violation.begin() + first, r.violation.end()));
             if (r.cCstr > m_opt.cMax)
                 r.constraints = false;
         }
         return Step::Ok;
+    }
+
+    /// The solve at the current state, its statistics recorded in `r`.
+    Feedback solve(ClosedLoopResult& r, bool certify)
+    {
+        const double cpu0 = m_opt.measureCpu ? m_cpuClock.mark() : 0.0;
+        Feedback fb = m_ctrl.feedback(m_x.data(), m_pCtrl.data(), m_sc.q.data());
+        if (m_opt.measureCpu)
+            r.tSolverMeasured.push_back(m_cpuClock.mark() - cpu0);
+        r.tSolver.push_back(fb.solve.stats.clockSeconds);
+        r.work.push_back(fb.solve.stats.work);
+        r.Jol.push_back(fb.solve.cost);
+        r.iterations.push_back(fb.solve.stats.work.iterations);
+        r.status.push_back(fb.solve.status);
+        const SolveWork& w = fb.solve.stats.work;
+        r.evalSeconds += fb.solve.stats.evalSeconds;
+        r.solverSeconds += fb.solve.stats.totalSeconds;
+        r.evaluations += w.costEvaluations + w.gradientEvaluations + w.hessianEvaluations;
+        if (certify && fb.solve.stats.clockSeconds > r.budget)
+            r.realTime = false;
+        return fb;
     }
 
     /// The plant sample at the end (the state reached, the last control held).
@@ -211,6 +230,8 @@ public:
     }
 
     double t() const { return m_t; }
+    /// Updating periods the plant has run.
+    long periods() const { return m_periods; }
     const std::vector<double>& x() const { return m_x; }
     size_t certifiedSamples() const { return m_certifiedFrom; }
     double meanL() const { return m_samples ? m_sumL / m_samples : 0.0; }
@@ -261,7 +282,9 @@ private:
     long m_samples = 0;
     std::deque<double> m_recentL; ///< l over the last dwell (long run)
     size_t m_certifiedFrom = 0;   ///< plant samples the verdicts cover
+    std::optional<Feedback> m_pending; ///< the solve whose window failed: the next update applies it
     double m_t = 0.0;
+    long m_periods = 0;
 };
 
 } // namespace
@@ -381,7 +404,7 @@ ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVec
     const long wanted = std::lround(opt.duration / tauU);
     if (!r.failed && !r.truncated && wanted > static_cast<long>(r.Jol.size())) {
         r.t.pop_back(), r.x.pop_back(), r.u.pop_back(), r.violation.pop_back(); // the final sample comes again
-        for (int j = k; static_cast<long>(r.Jol.size()) < wanted; ++j)
+        for (int j = k; run.periods() < wanted; ++j)
             if (run.update(j, r, nullptr, false) != Run::Step::Ok)
                 break;
         run.finalSample(r, false);

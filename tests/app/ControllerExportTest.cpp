@@ -309,6 +309,39 @@ TEST(ControllerExport, PvtolReplaysTheStudysTrajectoriesBitForBit)
         << "sizeof is " << size;
 }
 
+TEST(ControllerExport, ALoopGoesOnPastItsFailedWindowAsTheExportedControllerDoes)
+{
+    // Candidate 12 of this study is excluded; on this scenario its long run fails at the window
+    // ending at t = 1.08 s. `simulate --duration` goes on past it with one solve per instant, as the
+    // deployed controller does: the trajectory is the exported replay's, byte for byte.
+    const std::string project = tmp("failed-window.mpcproj"), dir = tmp("failed-window");
+    std::filesystem::remove(project);
+    std::filesystem::remove_all(dir);
+    ASSERT_EQ(run("study " + example("pvtol.toml") +
+                  " --trials 6 --batches 3 --batch-size 2 --dev-acc 0.005 --clock model --solver fast --seed 3 "
+                  "--project " +
+                  project)
+                  .code,
+              0);
+    ASSERT_EQ(run("export " + project + " --candidate 12 --format controller --out " + dir).code, 0);
+    std::string log;
+    ASSERT_EQ(shell("make -C " + dir + " CC=cc", &log), 0) << log;
+    const std::string scenario = " --x0 -1.36755,-0.0370658,-0.457988,0.0700659,0.0733534,0.0826955"
+                                 " --p 0.0451821,0.962062 --q 0.568631,0.818001,1,3.14159";
+    const std::string sim = tmp("failed-window-simulated.csv"), rep = tmp("failed-window-replayed.csv");
+    const Outcome s = run("simulate --from " + project + " --candidate 12" + scenario +
+                          " --duration 4 --per-update --out " + sim);
+    ASSERT_EQ(s.code, 0) << s.out;
+    ASSERT_NE(s.out.find("it turned away: J_ol - J_s went from 6.247 at t = 0.72 s to 10.29 at t = 1.08 s"),
+              std::string::npos)
+        << "the premise: this loop's window fails\n"
+        << s.out;
+    ASSERT_EQ(shell(dir + "/replay" + scenario + " --T 4 --format trajectory > " + rep, &log), 0) << log;
+    EXPECT_EQ(readCsv(slurpFile(sim)).size(), 22u) << "round(4 s / tau_u) updates, tau_u = 0.18 s";
+    std::string diff;
+    EXPECT_EQ(shell("cmp " + sim + " " + rep, &diff), 0) << diff;
+}
+
 TEST(ControllerExport, CstrReplaysTheStudysTrajectoriesBitForBit)
 {
     exportAndReplay("cstr.toml", "--trials 4 --batches 2 --batch-size 2 --dev-acc 0.05 --clock model --solver fast "
