@@ -35,6 +35,7 @@ struct SimulateArgs {
     std::vector<double> x0, p, q;
     double T = 0.5, devAcc = 1.0, gamma = 0.98, cMax = 0.1;
     std::string horizon = toString(recommendedStudyOptions().eval.sim.horizon);
+    std::string delay = toString(recommendedStudyOptions().eval.sim.delay);
     double duration = 0.0; ///< s, 0: what the verdicts cover
     bool perUpdate = false;
     std::string clock; ///< empty: cpu, or model with --device
@@ -116,6 +117,7 @@ FromSetting readFrom(const SimulateArgs& a)
     f.sim.cMax = e.conditions.cMax;
     f.sim.nominalModel = e.controller.nominalModel;
     f.sim.horizon = e.conditions.horizon;
+    f.sim.delay = e.conditions.delay;
     f.eval.clock = e.conditions.clock;
     f.problemHash = e.problemHash;
     f.note =
@@ -303,6 +305,8 @@ int runSimulate(const SimulateArgs& a)
     try {
         if (!from || given("--horizon"))
             opt.horizon = parseEnum<Horizon>(a.horizon);
+        if (!from || given("--delay"))
+            opt.delay = parseEnum<Delay>(a.delay);
         checkHorizon(prob, opt);
     } catch (const std::exception& e) {
         std::cerr << "mpctuner simulate: " << e.what() << "\n";
@@ -318,8 +322,8 @@ int runSimulate(const SimulateArgs& a)
               << (opt.horizon == Horizon::LongRun ? "long run (window T = " + shortNum(opt.T) + unit +
                                                         ", T_max = " + shortNum(prob.settleTMax()) + unit + ")"
                                                   : "T = " + shortNum(opt.T) + unit)
-              << ", clock " << toString(r.clock) << ", solver " << toString(kind) << " (" << toString(so.hessian)
-              << ")\n";
+              << ", delay " << toString(opt.delay) << ", clock " << toString(r.clock) << ", solver " << toString(kind)
+              << " (" << toString(so.hessian) << ")\n";
     if (device)
         std::cout << "device: " << device->summary() << "; solve times modelled\n";
     std::cout << "setting: " << pi.str() << "\n";
@@ -397,6 +401,10 @@ void addSimulateCommand(CLI::App& app, int& exitCode, const Launch& launch)
     cmd->add_option("--horizon", a->horizon,
                     "long-run (until the loop settles, by the problem's T_max) | window (the paper's: T)")
         ->capture_default_str();
+    cmd->add_option("--delay", a->delay,
+                    "update (a solve's control applies at the next updating instant, the controller predicting the "
+                    "state there) | update-uncompensated | none (at once, the paper's)")
+        ->capture_default_str();
     cmd->add_option(
         "--duration", a->duration,
         "simulate on to this time past what the verdicts cover (the trajectories only), in the document's time_unit");
@@ -415,7 +423,7 @@ void addSimulateCommand(CLI::App& app, int& exitCode, const Launch& launch)
                   "the exported controller's replay --format trajectory (the two files compare with diff)");
     cmd->callback([a, cmd, &exitCode] {
         for (const char* o : {"--T", "--dev-acc", "--gamma", "--c-max", "--clock", "--hessian", "--solver",
-                              "--nominal-model", "--horizon"})
+                              "--nominal-model", "--horizon", "--delay"})
             if (cmd->count(o) > 0)
                 a->given.insert(o);
         exitCode = runSimulate(*a);

@@ -98,6 +98,7 @@ struct StudyArgs {
     std::string alphaSearch = toString(o.alphaSearch);
     std::string workOrder = toString(o.workOrder);
     std::string horizon = toString(o.eval.sim.horizon);
+    std::string delay = toString(o.eval.sim.delay);
     bool paper = false;
     int jobs = 1;
     std::string json;
@@ -280,6 +281,7 @@ int runStudyCommand(StudyArgs& a, const Launch& launch)
         a.o.alphaSearch = parseEnum<AlphaSearch>(a.alphaSearch);
         a.o.workOrder = parseEnum<WorkOrder>(a.workOrder);
         a.o.eval.sim.horizon = parseEnum<Horizon>(a.horizon);
+        a.o.eval.sim.delay = parseEnum<Delay>(a.delay);
         checkStudyForProblem(*rr.problem, a.o);
         a.o.eval.solverKind = parseEnum<SolverKind>(a.solver);
         a.o.eval.sim.nominalModel = a.nominal;
@@ -360,6 +362,12 @@ void addStudyCommand(CLI::App& app, int& exitCode, const Launch& launch)
                     "long-run (every closed loop runs until it settles, by the problem's [settle] T_max, with "
                     "contraction on every window T until then) | window (the paper's: one window T)")
         ->capture_default_str();
+    cmd->add_option("--delay", a->delay,
+                    "when a solve's control applies: update (at the next updating instant, the controller predicting "
+                    "the state there from the control it committed: the real-time scheme) | update-uncompensated (at "
+                    "the next instant, optimised from the state measured now) | none (at once, as if the solve took "
+                    "no time: the paper's)")
+        ->capture_default_str();
     cmd->add_option("--eps", o.eps, "alpha precision of the dichotomy")->capture_default_str();
     cmd->add_option("--seed", o.seed, "seed of the sigma sampling")->capture_default_str();
     cmd->add_option("--scenario-seed", o.scenarioSeed, "seed of the scenario batches")->capture_default_str();
@@ -373,8 +381,8 @@ void addStudyCommand(CLI::App& app, int& exitCode, const Launch& launch)
         ->capture_default_str();
     cmd->add_flag(
         "--paper", a->paper,
-        "the paper's configuration (Sec. V): --solver ipopt --alpha-search realtime --horizon window (options "
-        "given win)");
+        "the paper's configuration (Sec. V): --solver ipopt --alpha-search realtime --horizon window --delay none "
+        "(options given win)");
     cmd->add_option("--jobs", a->jobs, "worker processes (ipopt) or threads (fast)")->capture_default_str();
     cmd->add_flag("--sample-solver", o.sampleSolver,
                   "draw each candidate's solver (ipopt or fast) as a design component");
@@ -406,6 +414,8 @@ void addStudyCommand(CLI::App& app, int& exitCode, const Launch& launch)
                 a->alphaSearch = toString(p.alphaSearch);
             if (cmd->count("--horizon") == 0)
                 a->horizon = toString(p.eval.sim.horizon);
+            if (cmd->count("--delay") == 0)
+                a->delay = toString(p.eval.sim.delay);
         }
         exitCode = runStudyCommand(*a, launch);
     });

@@ -285,6 +285,7 @@ struct Record<EvalOptions> {
         subField("c_max", &T::sim, &SimOptions::cMax),
         subField("nominal_model", &T::sim, &SimOptions::nominalModel),
         subField("horizon", &T::sim, &SimOptions::horizon, {}, true), // before the long run: the window
+        subField("delay", &T::sim, &SimOptions::delay, {}, true),     // before the delay: none, the paper's
         subField("hessian", &T::solver, &SolverOptions::hessian),
         subField("tol", &T::solver, &SolverOptions::tol),
         field("clock", &T::clock),
@@ -399,6 +400,7 @@ struct Record<ExportedConditions> {
                                               field("T", &T::T),
                                               field("clock", &T::clock),
                                               optionalField("horizon", &T::horizon), // before the long run: window
+                                              optionalField("delay", &T::delay),     // before the delay: none
                                               optionalField("T_max", &T::tMax, atLeast(0)),
                                               optionalField("statement", &T::statement)};
 };

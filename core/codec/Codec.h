@@ -56,6 +56,7 @@ struct ExportedConditions {
     double devAcc = 1.0, gamma = 0.98, cMax = 0.1, T = 0.5;
     ClockKind clock = ClockKind::Model;
     Horizon horizon = Horizon::Window; ///< exports before the long run: the paper's window
+    Delay delay = Delay::None;         ///< exports before the delay: the paper's, none
     double tMax = 0.0;                 ///< s, long run: by when every loop settled
     std::string statement;             ///< describeConditions(): what the certificate covers, in words
 };

@@ -96,6 +96,9 @@ StudyOptions recommendedStudyOptions()
     // same time on PVTOL (README, "Which alpha search by default").
     o.alphaSearch = AlphaSearch::Front;
     o.eval.sim.horizon = Horizon::LongRun;
+    // The loop as a real-time controller runs it: a solve's control applies at the next instant,
+    // the controller predicting the state there (method.md §5, "The loop as deployed").
+    o.eval.sim.delay = Delay::Update;
     return o;
 }
 
@@ -105,6 +108,7 @@ StudyOptions paperStudyOptions()
     o.eval.solverKind = SolverKind::Ipopt;
     o.alphaSearch = AlphaSearch::RealTime;
     o.eval.sim.horizon = Horizon::Window;
+    o.eval.sim.delay = Delay::None;
     return o;
 }
 

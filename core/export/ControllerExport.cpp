@@ -66,6 +66,17 @@ std::string limitInitialiser(const std::vector<double>& v)
 } // namespace
 
 namespace {
+/// MPCT_DELAY's value in the exported header.
+const char* delayMacro(Delay d)
+{
+    switch (d) {
+    case Delay::None: return "MPCT_DELAY_NONE";
+    case Delay::Update: return "MPCT_DELAY_UPDATE";
+    case Delay::UpdateUncompensated: return "MPCT_DELAY_UPDATE_UNCOMPENSATED";
+    }
+    return "MPCT_DELAY_NONE";
+}
+
 /// "y", "z", ... as C string literals (names are identifiers; escaped all the same).
 std::string nameList(const std::vector<std::string>& names)
 {
@@ -139,7 +150,10 @@ std::string ControllerText::header() const
       << "#define MPCT_CONTROL_NAMES " << nameList(prob.u) << "\n"
       << "#define MPCT_TIME_UNIT \"" << u << "\" /* of every time of the model: tau, t, T */\n"
       << "#define MPCT_NOMINAL_MODEL " << (sim.nominalModel ? 1 : 0)
-      << " /* 1: the certified controller assumed the nominal p */\n\n"
+      << " /* 1: the certified controller assumed the nominal p */\n"
+      << "#define MPCT_DELAY_NONE 0\n#define MPCT_DELAY_UPDATE 1\n#define MPCT_DELAY_UPDATE_UNCOMPENSATED 2\n"
+      << "#define MPCT_DELAY " << delayMacro(sim.delay)
+      << " /* when a step's control applies (mpct_controller_step) */\n\n"
       << "/* scratch sizes (the sweeps' and the solver's) */\n"
       << "#define MPCT_W " << W << "\n#define MPCT_NZP " << nzp << "\n#define MPCT_SCRATCH " << scratchDoubles
       << " /* the solver's: MPCT_FAST_MEMORY_DOUBLES(MPCT_NZ) */\n\n"
@@ -150,6 +164,7 @@ std::string ControllerText::header() const
 std::string ControllerText::source() const
 {
     const std::array<int, 4> dims = ocp.sweepDims(); // as this program evaluates J
+    const std::array<int, 4> predict = ocp.predictDims();
     const std::array<double, 4> scalars = ocp.sweepScalars();
     const std::array<double, 2> moves = ocp.moveScalars();
     std::ostringstream cs;
@@ -170,6 +185,12 @@ std::string ControllerText::source() const
        << "#define MPCT_TOL " << cLiteral(x.options.eval.solver.tol) << "\n"
        << "static const int mpct_dims[4] = {" << dims[0] << ", " << dims[1] << ", " << dims[2] << ", " << dims[3]
        << "};\n"
+       << (sim.delay != Delay::Update
+               ? std::string()
+               : "/* one prediction step under one block: where a delayed control applies (Ocp::predictDims) */\n"
+                 "static const int mpct_predict_dims[4] = {" +
+                     std::to_string(predict[0]) + ", " + std::to_string(predict[1]) + ", " +
+                     std::to_string(predict[2]) + ", " + std::to_string(predict[3]) + "};\n")
        << "/* h, h / N_pred, rho_cstr / N_pred, rho_f (rho_f " << shortNumber(pi.rho_f) << ", rho_cstr "
        << shortNumber(pi.rho_cstr) << ") */\n"
        << "static const double mpct_scalars[4] = " << initialiser({scalars.begin(), scalars.end()}) << ";\n"
@@ -193,7 +214,7 @@ std::string ControllerText::source() const
 std::string ControllerText::readme() const
 {
     // sizeof(mpct_controller) with 8-byte doubles and pointers, 4-byte ints
-    const long doubles = std::max(np, 1) + std::max(nq, 1) + 2L * nz + nu + scratchDoubles + nx +
+    const long doubles = std::max(np, 1) + std::max(nq, 1) + 2L * nz + nu + scratchDoubles + 2L * nx +
                          static_cast<long>(N) * nx * W + static_cast<long>(N) * W + static_cast<long>(N) * W * W +
                          2L * nx * nzp;
     const long bytes = 8 * doubles + (4L * nz + 7) / 8 * 8 + 5 * 8;

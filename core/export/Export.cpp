@@ -102,6 +102,7 @@ std::string exportSettingJson(const ExportContext& x, const Candidate& c)
                                       sim.T,
                                       x.options.eval.clock,
                                       sim.horizon,
+                                      sim.delay,
                                       sim.horizon == Horizon::LongRun ? x.problem.settleTMax() : 0.0,
                                       describeConditions(x.problem, sim)};
     e.controller = describeController(x, c);
@@ -153,6 +154,7 @@ std::string exportSettingHeader(const ExportContext& x, const Candidate& c)
     def("SOLVER", "\"" + std::string(toString(d.solver)) + "\"");
     def("HESSIAN", "\"" + std::string(toString(d.hessian)) + "\"");
     def("NOMINAL_MODEL", d.nominalModel ? "1" : "0");
+    def("DELAY", "\"" + std::string(toString(x.options.eval.sim.delay)) + "\"");
     def("NU", std::to_string(x.problem.nu()));
     auto list = [](const std::vector<double>& v) {
         std::string s = "{";

@@ -151,7 +151,13 @@ OcpWorkspace::OcpWorkspace(const Ocp& ocp)
 
 double Ocp::cost(const double* z, const OcpContext& c, OcpWorkspace& ws) const
 {
-    return withMoves(z, c, evaluateValues(z, c, ws), nullptr, nullptr);
+    return withMoves(z, c, evaluateValues(z, c, ws, sweepDims()), nullptr, nullptr);
+}
+
+void Ocp::predict(const double* u, const OcpContext& c, OcpWorkspace& ws, double* x) const
+{
+    evaluateValues(u, c, ws, predictDims());
+    std::copy(ws.xv.begin(), ws.xv.end(), x);
 }
 
 double Ocp::costGradient(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad) const

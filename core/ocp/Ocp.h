@@ -96,6 +96,9 @@ public:
     {
         return {m_h, m_h / m_pi.N_pred, m_pi.rho_cstr / m_pi.N_pred, m_pi.rho_f};
     }
+    /// The sweeps' dims of one prediction step under one block, for Ocp::predict here and in the
+    /// exported controller: {1, 1, n_steps, nu}.
+    std::array<int, 4> predictDims() const { return {1, 1, m_nSteps, m_model->nu()}; }
     /// True if the sweeps run natively compiled code (OcpModel::native).
     bool isNative() const { return m_native != nullptr; }
 
@@ -109,6 +112,12 @@ public:
 
     std::unique_ptr<OcpWorkspace> makeWorkspace() const;
 
+    /// x [nx]: the state one updating period after c.x0 with the control u [nu] held, integrated
+    /// as the prediction integrates (n_steps RK4 sub-steps of h): where a controller whose control
+    /// applies one period late optimises from (method.md §5). The values' sweep of one prediction
+    /// step computes it, the same function as J's, so the exported controller gets the same bits;
+    /// its cost is not used. Allocation-free.
+    void predict(const double* u, const OcpContext& c, OcpWorkspace& ws, double* x) const;
     /// J(z). Allocation-free.
     double cost(const double* z, const OcpContext& c, OcpWorkspace& ws) const;
     /// J(z) and its gradient `grad` [nz].
@@ -136,7 +145,8 @@ private:
     /// J + the moves' term (ocp/mpct_moves.c), its gradient and Hessian added to grad and hess
     /// (each when not null): every evaluation's last step, whichever sweeps ran.
     double withMoves(const double* z, const OcpContext& c, double J, double* grad, double* hess) const;
-    double evaluateValues(const double* z, const OcpContext& c, OcpWorkspace& ws) const;
+    /// The values' sweep (mpct_cost) with `dims`: J without the moves' term, x_N in ws.xv.
+    double evaluateValues(const double* z, const OcpContext& c, OcpWorkspace& ws, const std::array<int, 4>& dims) const;
     double evaluateStagewise(const double* z, const OcpContext& c, OcpWorkspace& ws, double* grad, double* hess) const;
     struct SweepTables;
     static std::shared_ptr<const SweepTables> sweepTables(const Model& m);

@@ -101,9 +101,9 @@ mpct_interpreted Ocp::interpreted(const OcpContext& ctx, OcpWorkspace& ws, bool 
     return c;
 }
 
-double Ocp::evaluateValues(const double* z, const OcpContext& ctx, OcpWorkspace& ws) const
+double Ocp::evaluateValues(const double* z, const OcpContext& ctx, OcpWorkspace& ws,
+                           const std::array<int, 4>& dims) const
 {
-    const std::array<int, 4> dims = sweepDims();
     const std::array<double, 4> scalars = sweepScalars();
     if (m_native)
         return m_native->cost(z, ctx.x0, ctx.p, ctx.q, dims.data(), scalars.data(), ws.xv.data());

@@ -57,10 +57,25 @@ std::string describeSettle(const Problem& problem, double window)
            " for " + dwell;
 }
 
+std::string describeDeployment(const SimOptions& o)
+{
+    switch (o.delay) {
+    case Delay::None: return "each solve's control applied at the instant it was computed for (no computation delay)";
+    case Delay::Update:
+        return "each solve's control applied at the next updating instant, the controller optimising from the state "
+               "it predicts there";
+    case Delay::UpdateUncompensated:
+        return "each solve's control applied at the next updating instant, optimised from the state measured one "
+               "updating period before";
+    }
+    return {};
+}
+
 std::string describeConditions(const Problem& problem, const SimOptions& o)
 {
     const std::string rest = "every solve within dev_acc tau_u (dev_acc = " + num(o.devAcc) +
-                             "), every constraint violation at most c_max = " + num(o.cMax);
+                             "), every constraint violation at most c_max = " + num(o.cMax) + ", " +
+                             describeDeployment(o);
     if (o.horizon == Horizon::Window)
         return "over the paper's window T = " + num(o.T) + problem.unitSuffix() +
                ": J_ol(m) <= gamma J_ol(1) with gamma = " + num(o.gamma) + ", " + rest;
@@ -89,7 +104,8 @@ public:
     Run(std::shared_ptr<const OcpModel> model, const DesignVector& pi, const Scenario& sc, const SimOptions& opt,
         const Solver& solver, SolverMemory& mem, const Clock& clock, const SolverOptions& so)
         : m_m(model->model()), m_prob(m_m.problem()), m_pi(pi), m_sc(sc), m_opt(opt),
-          m_ctrl(model, pi, solver, mem, clock, so), m_pCtrl(opt.nominalModel ? m_prob.nominalP() : sc.p), m_x(sc.x0),
+          m_ctrl(model, pi, solver, mem, clock, so, opt.delay), m_delayed(opt.delay != Delay::None),
+          m_pCtrl(opt.nominalModel ? m_prob.nominalP() : sc.p), m_x(sc.x0),
           m_in(static_cast<size_t>(m_m.numInputs()), 0.0), m_cval(static_cast<size_t>(m_m.nc())), m_lval(1),
           m_work(static_cast<size_t>(m_m.workSize())), m_rk(m_m)
     {
@@ -100,7 +116,8 @@ public:
 
     enum class Step { Ok, Failed, Stop };
 
-    /// Update k: solve at the current state, then kappa plant steps. `certify`: the step counts
+    /// Update k: solve at the current state, then kappa plant steps under the control that applies
+    /// in this period: the solve's, or with a delay the one committed at the last instant. `certify`: the step counts
     /// for the verdicts (not when the loop only goes on for its trajectories).
     Step update(int k, ClosedLoopResult& r, SettleMonitor* monitor, bool certify)
     {
@@ -122,6 +139,8 @@ public:
             fb = std::move(*m_pending);
             m_pending.reset();
         } else {
+            if (m_delayed)
+                m_uNow = m_ctrl.committed(); // applied while this solve runs
             fb = solve(r, certify);
             if (fb.solve.status == SolveStatus::EvaluationError || fb.solve.status == SolveStatus::Failed ||
                 !std::isfinite(fb.solve.cost) || !finite(fb.u))
@@ -132,20 +151,22 @@ public:
                 return Step::Stop;
             }
         }
+        if (!m_delayed)
+            m_uNow = fb.u;
         // The move applied now: its cost is added to l over the period it starts (as the OCP
         // weighs it, tau_u w du^2), its rate-limit violation to each of the period's plant
         // steps (method.md §5).
         double moveCost = 0.0, moveViol = 0.0;
         const Ocp& ocp = m_ctrl.ocp();
         if (ocp.hasMoves()) {
-            moveCost = mpct_move_measure(fb.u.data(), m_uApplied.data(), m_m.nu(), ocp.moveWeight().data(),
+            moveCost = mpct_move_measure(m_uNow.data(), m_uApplied.data(), m_m.nu(), ocp.moveWeight().data(),
                                          ocp.moveLimit().data(), &moveViol);
-            m_uApplied = fb.u;
+            m_uApplied = m_uNow;
         }
         const size_t first = r.violation.size();
         for (int s = 0; s < m_pi.kappa; ++s) {
             double viol, l, pen;
-            measure(m_x, fb.u, viol, l, pen);
+            measure(m_x, m_uNow, viol, l, pen);
             if (ocp.hasMoves()) {
                 l += moveCost;
                 pen += moveViol * moveViol;
@@ -153,7 +174,7 @@ public:
             }
             r.t.push_back(m_t);
             r.x.push_back(m_x);
-            r.u.push_back(fb.u);
+            r.u.push_back(m_uNow);
             r.violation.push_back(viol);
             if (certify) {
                 m_certifiedFrom = r.violation.size();
@@ -168,7 +189,7 @@ public:
             }
             if (!std::isfinite(l) || !std::isfinite(viol))
                 return fail(std::isfinite(l) ? "non-finite constraint value" : "non-finite stage cost");
-            rk4Step(m_m, m_x.data(), fb.u.data(), m_sc.p.data(), m_prob.tau, m_rk);
+            rk4Step(m_m, m_x.data(), m_uNow.data(), m_sc.p.data(), m_prob.tau, m_rk);
             m_t += m_prob.tau;
             if (certify && monitor)
                 monitor->sample(m_x.data());
@@ -273,15 +294,17 @@ private:
     const Scenario& m_sc;
     const SimOptions& m_opt;
     Controller m_ctrl;
+    const bool m_delayed; ///< a solve's control applies at the next instant
     const std::vector<double> m_pCtrl;
     std::vector<double> m_x, m_in, m_cval, m_lval, m_work;
     std::vector<double> m_uApplied = m_prob.firstUPrev(); ///< the last control applied (the moves' u_prev)
+    std::vector<double> m_uNow;                           ///< the control applied in the current period
     Rk4Workspace m_rk;
     const ThreadCpuClock m_cpuClock;
     double m_sumL = 0.0, m_sumPen = 0.0;
     long m_samples = 0;
-    std::deque<double> m_recentL; ///< l over the last dwell (long run)
-    size_t m_certifiedFrom = 0;   ///< plant samples the verdicts cover
+    std::deque<double> m_recentL;      ///< l over the last dwell (long run)
+    size_t m_certifiedFrom = 0;        ///< plant samples the verdicts cover
     std::optional<Feedback> m_pending; ///< the solve whose window failed: the next update applies it
     double m_t = 0.0;
     long m_periods = 0;

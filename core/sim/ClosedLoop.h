@@ -45,6 +45,9 @@ struct SimOptions {
     double gamma = 0.98;       ///< contraction: J_ol(m) <= gamma J_ol(1)
     double cMax = 0.1;         ///< constraint verdict: max violation <= c_max
     bool nominalModel = false; ///< controller uses the nominal p, the plant the scenario's p
+    /// When a solve's control applies (method.md §5): the struct's default is the paper's, which a
+    /// study stored before the option reads as; recommendedStudyOptions() chooses Delay::Update.
+    Delay delay = Delay::None;
     /// Abort a solve once it exceeds dev_acc * tau_u (its verdict is known; the rest of its
     /// iterations would only cost time).
     bool abortOnBudget = false;
@@ -107,6 +110,8 @@ struct ClosedLoopResult {
 /// What a closed loop of `problem` must do under `options`, in words, for every place that states
 /// a certificate (report, JSON, export, workbench): "each closed loop settled by T_max = 10 s (...)".
 std::string describeConditions(const Problem& problem, const SimOptions& options);
+/// How the loop is deployed, in words: when a solve's control applies and from what state.
+std::string describeDeployment(const SimOptions& options);
 /// How "settled" is meant for `problem`: "y, z within 0.05, 0.05 of their set-points for 0.5 s"
 /// or "at rest (...) for 0.5 s" (`window`: the study's T, the dwell's default; 0: unknown).
 std::string describeSettle(const Problem& problem, double window);

@@ -242,7 +242,7 @@ void expectSelfContained(const std::string& dir)
         }
     }
     // The API and nothing else is external.
-    EXPECT_EQ(functions, 5) << nm;
+    EXPECT_EQ(functions, 6) << nm;
 }
 
 } // namespace
@@ -311,15 +311,16 @@ TEST(ControllerExport, PvtolReplaysTheStudysTrajectoriesBitForBit)
 
 TEST(ControllerExport, ALoopGoesOnPastItsFailedWindowAsTheExportedControllerDoes)
 {
-    // Candidate 12 of this study is excluded; on this scenario its long run fails at the window
-    // ending at t = 1.08 s. `simulate --duration` goes on past it with one solve per instant, as the
-    // deployed controller does: the trajectory is the exported replay's, byte for byte.
+    // Candidate 12 of this study (the paper's loop, no delay) is excluded; on this scenario its
+    // long run fails at the window ending at t = 1.08 s. `simulate --duration` goes on past it with
+    // one solve per instant, as the deployed controller does: the trajectory is the exported
+    // replay's, byte for byte.
     const std::string project = tmp("failed-window.mpcproj"), dir = tmp("failed-window");
     std::filesystem::remove(project);
     std::filesystem::remove_all(dir);
     ASSERT_EQ(run("study " + example("pvtol.toml") +
                   " --trials 6 --batches 3 --batch-size 2 --dev-acc 0.005 --clock model --solver fast --seed 3 "
-                  "--project " +
+                  "--delay none --project " +
                   project)
                   .code,
               0);
@@ -329,8 +330,8 @@ TEST(ControllerExport, ALoopGoesOnPastItsFailedWindowAsTheExportedControllerDoes
     const std::string scenario = " --x0 -1.36755,-0.0370658,-0.457988,0.0700659,0.0733534,0.0826955"
                                  " --p 0.0451821,0.962062 --q 0.568631,0.818001,1,3.14159";
     const std::string sim = tmp("failed-window-simulated.csv"), rep = tmp("failed-window-replayed.csv");
-    const Outcome s = run("simulate --from " + project + " --candidate 12" + scenario +
-                          " --duration 4 --per-update --out " + sim);
+    const Outcome s =
+        run("simulate --from " + project + " --candidate 12" + scenario + " --duration 4 --per-update --out " + sim);
     ASSERT_EQ(s.code, 0) << s.out;
     ASSERT_NE(s.out.find("it turned away: J_ol - J_s went from 6.247 at t = 0.72 s to 10.29 at t = 1.08 s"),
               std::string::npos)
@@ -365,12 +366,12 @@ TEST(ControllerExport, IpoptSettingsAreRefusedThenRecertifiedWithTheFastSolver)
 {
     const std::string project = tmp("ipopt.mpcproj");
     std::filesystem::remove(project);
-    // Seed 1: a certificate is the solver's too, and with seed 3 the best Ipopt setting
-    // (max_iter 5, N_pred 6) fails A0's constraints with the fast solver, which is what
-    // recertify exists to find out; here it is to pass, to be exported.
+    // Seed 2: a certificate is the solver's too, and with seeds 1 and 8 the best Ipopt setting
+    // does not settle with the fast solver, which is what recertify exists to find out; here it is
+    // to pass, to be exported.
     const Outcome study = run("study " + example("pvtol.toml") +
                               " --trials 6 --batches 3 --batch-size 2 --dev-acc 0.05 --clock model --solver ipopt "
-                              "--seed 1 --project " +
+                              "--seed 2 --project " +
                               project);
     ASSERT_EQ(study.code, 0) << study.out;
     const Outcome refused = run("export " + project + " --candidate 0 --format controller --out " + tmp("ctrl"));
@@ -385,11 +386,14 @@ TEST(ControllerExport, IpoptSettingsAreRefusedThenRecertifiedWithTheFastSolver)
     // Phase 2 of the best Ipopt setting again, with the fast solver, as study 2 of the project.
     const Outcome again = run("recertify " + project + " --study 1");
     ASSERT_EQ(again.code, 0) << again.out;
-    EXPECT_NE(again.out.find("with the fast solver, on the same scenarios; N_trials stays 6"), std::string::npos)
-        << again.out;
     {
         const auto store = ProjectStore::open(project, ProjectStore::Mode::ReadOnly);
         const StudyRecord first = loadStudy(*store, 1), second = loadStudy(*store, 2);
+        // every setting that entered the first study's phase 2 (the front gives several per sigma)
+        EXPECT_NE(again.out.find("with the fast solver, on the same scenarios; N_trials stays " +
+                                 std::to_string(std::max<size_t>(6, first.candidates.size()))),
+                  std::string::npos)
+            << again.out;
         EXPECT_EQ(second.batches, first.batches); // the same scenarios
         ASSERT_EQ(second.candidates.size(), 1u);
         const Candidate& was = *admissibleByCost(first.candidates).front();

@@ -2,7 +2,7 @@ mpct_add_test(test_expr expr/ExpressionParserTest.cpp expr/MathTest.cpp expr/Sym
 mpct_add_test(test_problem problem/ProblemReaderTest.cpp)
 mpct_add_test(test_model model/ModelTest.cpp)
 mpct_add_test(test_ocp ocp/OcpTest.cpp ocp/MovesTest.cpp)
-mpct_add_test(test_sim sim/ClosedLoopTest.cpp sim/SettleTest.cpp sim/LongRunTest.cpp sim/IpoptSolverTest.cpp sim/FastSolverTest.cpp sim/BoxQpTest.cpp)
+mpct_add_test(test_sim sim/ClosedLoopTest.cpp sim/SettleTest.cpp sim/LongRunTest.cpp sim/DeployedLoopTest.cpp sim/IpoptSolverTest.cpp sim/FastSolverTest.cpp sim/BoxQpTest.cpp)
 mpct_add_test(test_design design/StudyTest.cpp design/CertificationTest.cpp design/LearnedOrderTest.cpp design/ImportanceTest.cpp)
 mpct_add_test(test_store store/ProjectStoreTest.cpp session/StoredProgressTest.cpp)
 target_link_libraries(test_store PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json)

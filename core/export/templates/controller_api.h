@@ -25,7 +25,7 @@ typedef struct mpct_controller {
     double warm[MPCT_NZ], z[MPCT_NZ], u_prev[MPCT_NU];
     double scratch[MPCT_SCRATCH];
     int free_idx[MPCT_NZ];
-    double x[MPCT_NX], stepP[MPCT_N_PRED * MPCT_NX * MPCT_W], stepq[MPCT_N_PRED * MPCT_W];
+    double x[MPCT_NX], x_pred[MPCT_NX], stepP[MPCT_N_PRED * MPCT_NX * MPCT_W], stepq[MPCT_N_PRED * MPCT_W];
     double stepQ[MPCT_N_PRED * MPCT_W * MPCT_W], S0[MPCT_NX * MPCT_NZP], S1[MPCT_NX * MPCT_NZP];
     const double *x_now, *p_now, *q_now;
     mpct_budget_hook budget;
@@ -36,14 +36,23 @@ typedef struct mpct_controller {
    first solve starts from the problem's first guess. */
 void mpct_controller_init(mpct_controller* c, const double* p, const double* q);
 /* Forgets the warm start and the last control (the next first move is measured from the
-   problem's first u_prev again). */
+   problem's first u_prev again, which is also the control committed before the first step). */
 void mpct_controller_reset(mpct_controller* c);
 /* An optional time budget (null: none), e.g. a check of a hardware timer. */
 void mpct_controller_set_budget(mpct_controller* c, mpct_budget_hook hook, void* user);
-/* One update: solves at the measured state x [NX] with model parameters p [NP] and task q [NQ]
-   (null: init's), writes the control to apply for the next tau_u into u [NU], the work into
-   *stats (may be null), and keeps the solution shifted by one block as the next warm start. */
+/* One update, at an updating instant t_k: solves for the state x [NX] measured at t_k with model
+   parameters p [NP] and task q [NQ] (null: init's), writes the control into u [NU], the work into
+   *stats (may be null), and keeps the solution shifted by one block as the next warm start.
+   MPCT_DELAY says when u applies, as the study certified it:
+   - MPCT_DELAY_UPDATE (the real-time scheme): from the next instant t_k+1, for tau_u; until then
+     the control committed at the last step applies (mpct_controller_committed). The controller
+     optimises from the state it predicts at t_k+1 from x and that committed control.
+   - MPCT_DELAY_UPDATE_UNCOMPENSATED: from t_k+1 too, optimised from x itself.
+   - MPCT_DELAY_NONE: at once, from t_k (a solve that takes no time). */
 mpct_status mpct_controller_step(mpct_controller* c, const double* x, const double* p, const double* q, double* u,
                                  mpct_stats* stats);
+/* u [NU]: the control the last step computed, the one applied now with a delay (before the first
+   step: the problem's first u_prev). */
+void mpct_controller_committed(const mpct_controller* c, double* u);
 /* dx/dt = f(x, u, p, q): the model (to simulate a plant). */
 void mpct_model_dynamics(const double* x, const double* u, const double* p, const double* q, double* dxdt);

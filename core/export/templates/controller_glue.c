@@ -87,9 +87,17 @@ mpct_status mpct_controller_step(mpct_controller* c, const double* x, const doub
     problem.cost = mpct_cb_cost;
     problem.stop = c->budget ? mpct_cb_stop : 0;
     problem.user = c;
-    c->x_now = x;
     c->p_now = p ? p : c->p;
     c->q_now = q ? q : c->q;
+#if MPCT_DELAY == MPCT_DELAY_UPDATE
+    /* u applies at the next instant: optimise from the state there, x one updating period ahead
+       under the committed control, integrated as the prediction is (Ocp::predict: the values'
+       sweep of one prediction step; its cost is not used) */
+    mpct_cost(c->u_prev, x, c->p_now, c->q_now, mpct_predict_dims, mpct_scalars, c->x_pred);
+    c->x_now = c->x_pred;
+#else
+    c->x_now = x;
+#endif
     for (j = 0; j < MPCT_NZ; ++j)
         c->z[j] = c->warm[j];
     status = mpct_fast_solve(&problem, MPCT_NZ, mpct_z_min, mpct_z_max, c->z, &cost, MPCT_MAX_ITER, MPCT_TOL,
@@ -106,6 +114,13 @@ mpct_status mpct_controller_step(mpct_controller* c, const double* x, const doub
         mpct_fill_stats(&work, cost, stats);
     c->x_now = c->p_now = c->q_now = 0;
     return (mpct_status)status;
+}
+
+void mpct_controller_committed(const mpct_controller* c, double* u)
+{
+    int j;
+    for (j = 0; j < MPCT_NU; ++j)
+        u[j] = c->u_prev[j];
 }
 
 void mpct_model_dynamics(const double* x, const double* u, const double* p, const double* q, double* dxdt)

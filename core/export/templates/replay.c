@@ -10,7 +10,9 @@
    the nominal parameters if the study's did (MPCT_NOMINAL_MODEL), else the plant's. With
    --states, each line of FILE is one measured state (a header line is skipped) and the
    controller steps once per line. Writes CSV on stdout, one row per update, numbers to 17
-   significant digits. --format times (the default): the state, u(k), the work counters and the
+   significant digits; u(k) is the control applied over the update's period, which with a delay
+   (MPCT_DELAY) is the one the previous step computed (with --states: the one the step computed).
+   --format times (the default): the state, u(k), the work counters and the
    solve's thread CPU time in seconds, the columns `mpctuner calibrate --from-times` reads.
    --format trajectory: t, the state, u(k), J_ol and the iterations, the columns of
    `mpctuner simulate --out F --per-update`, so that the two files of one scenario compare with
@@ -253,9 +255,10 @@ static int closed_loop(mpct_controller* ctrl, double* x, const double* p, const 
 {
     const int m = (int)lround(T / MPCT_TAU_U) > 1 ? (int)lround(T / MPCT_TAU_U) : 1;
     const double* pc = MPCT_NOMINAL_MODEL ? ctrl->p : p;
-    double t = 0.0, u[MPCT_NU];
+    double t = 0.0, u[MPCT_NU], u_now[MPCT_NU]; /* computed, applied over this period */
     mpct_stats st;
     int k;
+    mpct_controller_committed(ctrl, u_now);
     for (k = 0; k < m; ++k) {
         double t0, seconds;
         mpct_status s;
@@ -268,13 +271,18 @@ static int closed_loop(mpct_controller* ctrl, double* x, const double* p, const 
         t0 = cpu_seconds();
         s = mpct_controller_step(ctrl, x, pc, q, u, &st);
         seconds = cpu_seconds() - t0;
-        row(loop, k, t, x, u, &st, seconds, s);
+        if (MPCT_DELAY == MPCT_DELAY_NONE)
+            for (j = 0; j < MPCT_NU; ++j)
+                u_now[j] = u[j];
+        row(loop, k, t, x, u_now, &st, seconds, s);
         if (failed(s, &st, u, t))
             return 2;
         for (j = 0; j < MPCT_KAPPA; ++j) {
-            plant_step(x, u, p, MPCT_TAU);
+            plant_step(x, u_now, p, MPCT_TAU);
             t += MPCT_TAU;
         }
+        for (j = 0; j < MPCT_NU; ++j) /* with a delay, u applies from the next instant */
+            u_now[j] = u[j];
     }
     return 0;
 }
