@@ -115,6 +115,16 @@ void StudyPanel::createChoices()
            "[settle] section says (by its T_max), its open-loop cost contracting by gamma over every window T "
            "until then; the cost ranks the whole loop. The paper's: one window T, J_ol(m) <= gamma J_ol(1), the "
            "cost over [0, T]; a setting that passes may diverge later."));
+    m_delay = new QComboBox(this);
+    m_delay->setObjectName("delay");
+    m_delay->addItem(tr("at the next update, from the predicted state (real time)"), static_cast<int>(Delay::Update));
+    m_delay->addItem(tr("at the next update, from the measured state"), static_cast<int>(Delay::UpdateUncompensated));
+    m_delay->addItem(tr("at once (as in the paper)"), static_cast<int>(Delay::None));
+    m_delay->setToolTip(
+        tr("When a solve's control reaches the plant. A real-time controller computes during the updating period "
+           "and applies its result at the next instant, holding the control it committed meanwhile; it then "
+           "optimises from the state it predicts there. The paper's loop applies it at once, as if the solve took "
+           "no time: a setting certified so may diverge on the target."));
 }
 
 QLayout* StudyPanel::createDeviceRow(bool dialogs)
@@ -185,6 +195,7 @@ QGroupBox* StudyPanel::createSettings(QLayout* deviceRow)
     form->addRow(tr("Allowed violation c_max"), m_cMax);
     form->addRow(tr("Target speed-up dev_acc"), m_devAcc);
     form->addRow(tr("Closed loops run"), m_horizon);
+    form->addRow(tr("Control applied"), m_delay);
     form->addRow(tr("Contraction window T (the document's time unit)"), m_T);
     form->addRow(tr("Alpha precision eps"), m_eps);
     form->addRow(tr("Phase 1 looks for"), m_alphaSearch);
@@ -246,6 +257,7 @@ StudyOptions StudyPanel::options() const
     o.eval.sim.devAcc = m_devAcc->value();
     o.eval.sim.T = m_T->value();
     o.eval.sim.horizon = static_cast<Horizon>(m_horizon->currentData().toInt());
+    o.eval.sim.delay = static_cast<Delay>(m_delay->currentData().toInt());
     o.eval.clock = static_cast<ClockKind>(m_clock->currentData().toInt());
     if (const int d = m_device->currentIndex(); d >= kFirstProfile) {
         o.eval.devices = {m_profiles[static_cast<size_t>(d - kFirstProfile)]};
@@ -274,6 +286,7 @@ void StudyPanel::setOptions(const StudyOptions& o)
     m_devAcc->setValue(o.eval.sim.devAcc);
     m_T->setValue(o.eval.sim.T);
     m_horizon->setCurrentIndex(std::max(0, m_horizon->findData(static_cast<int>(o.eval.sim.horizon))));
+    m_delay->setCurrentIndex(std::max(0, m_delay->findData(static_cast<int>(o.eval.sim.delay))));
     m_clock->setCurrentIndex(std::max(0, m_clock->findData(static_cast<int>(o.eval.clock))));
     // A reopened study shows the profile it was run with (the one of its solver).
     const DeviceProfile* d = o.eval.deviceFor(o.eval.solverKind);

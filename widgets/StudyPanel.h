@@ -61,7 +61,7 @@ private:
 
     QSpinBox *m_trials, *m_batches, *m_batchSize, *m_seed, *m_scenarioSeed, *m_jobs, *m_failures;
     QDoubleSpinBox *m_gamma, *m_cMax, *m_devAcc, *m_T, *m_eps, *m_eta, *m_delta;
-    QComboBox *m_clock, *m_hessian, *m_solver, *m_bound, *m_alphaSearch, *m_workOrder, *m_horizon;
+    QComboBox *m_clock, *m_hessian, *m_solver, *m_bound, *m_alphaSearch, *m_workOrder, *m_horizon, *m_delay;
     QLabel *m_needed, *m_certificate;
     QCheckBox* m_sampleSolver;
     /// kThisMachine, kClock, then the loaded profiles: m_profiles[i] is item kFirstProfile + i
