@@ -39,6 +39,9 @@ void addWorkerCommand(CLI::App& app, int& exitCode);
 void addProjectCommands(CLI::App& app, int& exitCode, const Launch& launch); ///< resume, list, export, recertify
 void addCalibrateCommand(CLI::App& app, int& exitCode, const Launch& launch);
 
+/// "on" or "off" of an option such as --signals; throws std::invalid_argument naming `option`.
+bool parseOnOff(const std::string& value, const char* option);
+
 /// --kappa-min ... --sigma-max, --log-penalties: the search space (study, calibrate).
 void addDesignBoundOptions(CLI::App* cmd, DesignBounds& bounds);
 /// The profiles of `paths` (--device), checked; throws with FILE:LINE:COL.

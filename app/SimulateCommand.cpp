@@ -9,6 +9,7 @@
 #include "ocp/OcpModel.h"
 #include "problem/ProblemReader.h"
 #include "sim/ClosedLoop.h"
+#include "sim/Signals.h"
 #include "solver/SolverRegistry.h"
 #include "store/ProjectStore.h"
 #include "store/StudyRecord.h"
@@ -36,6 +37,7 @@ struct SimulateArgs {
     double T = 0.5, devAcc = 1.0, gamma = 0.98, cMax = 0.1;
     std::string horizon = toString(recommendedStudyOptions().eval.sim.horizon);
     std::string delay = toString(recommendedStudyOptions().eval.sim.delay);
+    std::string signals = recommendedStudyOptions().eval.sim.scenarioSignals ? "on" : "off";
     double duration = 0.0; ///< s, 0: what the verdicts cover
     bool perUpdate = false;
     std::string clock; ///< empty: cpu, or model with --device
@@ -44,10 +46,12 @@ struct SimulateArgs {
     std::string solver = toString(recommendedStudyOptions().eval.solverKind);
     bool nominal = false;
     std::string out;
-    std::string from; ///< a project file or an exported setting (JSON)
+    std::string signalsOut; ///< the signals the loop met, for the exported replay's --signals
+    std::string from;       ///< a project file or an exported setting (JSON)
     long study = 0;
     int candidate = -1;
-    std::set<std::string> given; ///< the options given on the command line
+    int batch = -1, scenario = -1; ///< with --from PROJECT: a scenario the study ran
+    std::set<std::string> given;   ///< the options given on the command line
 };
 
 /// What `--from` supplies: the setting and everything the study ran it with.
@@ -60,7 +64,8 @@ struct FromSetting {
     SimOptions sim;
     EvalOptions eval; ///< clock and device profiles
     std::string problemHash;
-    std::string note; ///< said before the run
+    std::string note;                           ///< said before the run
+    std::vector<std::vector<Scenario>> batches; ///< a project study's scenarios
 };
 
 std::string slurp(const std::string& path)
@@ -95,6 +100,7 @@ FromSetting readFrom(const SimulateArgs& a)
         f.sim = record.study.options.eval.sim;
         f.eval = record.study.options.eval;
         f.problemHash = record.stored.hash;
+        f.batches = record.batches;
         f.note = "from " + a.from + ", study " + std::to_string(sid) + ", candidate " + std::to_string(c.index) + " (" +
                  toString(c.status) + ")";
         return f;
@@ -118,6 +124,7 @@ FromSetting readFrom(const SimulateArgs& a)
     f.sim.nominalModel = e.controller.nominalModel;
     f.sim.horizon = e.conditions.horizon;
     f.sim.delay = e.conditions.delay;
+    f.sim.scenarioSignals = e.conditions.scenarioSignals;
     f.eval.clock = e.conditions.clock;
     f.problemHash = e.problemHash;
     f.note =
@@ -135,16 +142,6 @@ std::string shortNum(double v)
     return os.str();
 }
 
-std::string vec(const std::vector<double>& v)
-{
-    std::ostringstream os;
-    os << "(";
-    for (size_t i = 0; i < v.size(); ++i)
-        os << (i ? ", " : "") << v[i];
-    os << ")";
-    return os.str();
-}
-
 std::string g17(double v)
 {
     char b[40];
@@ -152,8 +149,19 @@ std::string g17(double v)
     return b;
 }
 
-/// Per plant step (t, x, u, violation, and at each update t_solver, J_ol, iterations), or per
-/// update in the format of the exported replay's --format trajectory (t, x, u, J_ol, iterations).
+/// (a, b, ...) to 17 significant digits: a value printed is the value run.
+std::string vec(const std::vector<double>& v)
+{
+    std::string s = "(";
+    for (size_t i = 0; i < v.size(); ++i)
+        s.append(i ? ", " : "").append(g17(v[i]));
+    return s + ")";
+}
+
+/// Per plant step (t, x, u, violation, and at each update t_solver, J_ol, iterations; then the
+/// disturbances, the task parameters when they step, and the state the controller was given at
+/// each update when it was measured with noise), or per update in the format of the exported
+/// replay's --format trajectory (t, x, u, J_ol, iterations).
 void writeCsv(const std::string& path, const Problem& p, const ClosedLoopResult& r, int kappa, bool perUpdate)
 {
     std::ofstream f(path);
@@ -164,7 +172,15 @@ void writeCsv(const std::string& path, const Problem& p, const ClosedLoopResult&
         f << "," << csvCell(n);
     for (const auto& n : p.u)
         f << "," << csvCell(n);
-    f << (perUpdate ? ",J_ol,iterations\n" : ",violation,t_solver,J_ol,iterations\n");
+    f << (perUpdate ? ",J_ol,iterations" : ",violation,t_solver,J_ol,iterations");
+    const bool d = !perUpdate && !r.d.empty(), q = !perUpdate && !r.q.empty(), xm = !perUpdate && !r.xMeasured.empty();
+    for (const auto& n : d ? p.d : std::vector<std::string>{})
+        f << "," << csvCell(n);
+    for (const auto& n : q ? p.q : std::vector<std::string>{})
+        f << "," << csvCell(n);
+    for (const auto& n : xm ? p.x : std::vector<std::string>{})
+        f << "," << csvCell(n + " measured");
+    f << "\n";
     const size_t step = static_cast<size_t>(kappa);
     for (size_t i = 0; i < r.t.size(); ++i) {
         const size_t k = i / step; // the update this plant sample belongs to
@@ -186,65 +202,67 @@ void writeCsv(const std::string& path, const Problem& p, const ClosedLoopResult&
             f << "," << g17(r.tSolver[k]) << "," << g17(r.Jol[k]) << "," << r.iterations[k];
         else
             f << ",,,";
+        for (double v : d ? r.d[i] : std::vector<double>{})
+            f << "," << g17(v);
+        for (double v : q ? r.q[i] : std::vector<double>{})
+            f << "," << g17(v);
+        for (size_t j = 0; xm && j < p.x.size(); ++j)
+            f << "," << (update && k < r.xMeasured.size() ? g17(r.xMeasured[k][j]) : std::string());
         f << "\n";
     }
 }
 
-int runSimulate(const SimulateArgs& a)
+/// The problem to simulate: the document given, else the project's stored one; nullopt after
+/// printing why (`code`: the exit status).
+std::optional<Problem> readDocument(const SimulateArgs& a, const std::optional<FromSetting>& from, int& code)
 {
-    std::optional<FromSetting> from;
-    if (!a.from.empty()) {
-        try {
-            from = readFrom(a);
-        } catch (const std::exception& e) {
-            std::cerr << "mpctuner simulate: " << e.what() << "\n";
-            return 1;
-        }
-    }
-    std::optional<Problem> document;
-    if (!a.file.empty()) {
-        std::string text;
-        try {
-            text = slurp(a.file);
-        } catch (const FileError& e) {
-            std::cerr << e.what() << "\n";
-            return 1;
-        }
-        ReadResult rr = readProblem(text, a.file);
-        if (!rr.problem) {
-            for (const auto& e : rr.errors)
-                std::cerr << e.str() << "\n";
-            return 1;
-        }
-        document = std::move(*rr.problem);
-        if (from && from->problemHash != ProjectStore::hashText(text))
-            std::cerr << "note: " << a.file << " is not the problem text " << a.from
-                      << " was certified for (its hash differs); simulating it all the same\n";
-    } else if (!from || !from->problem) {
+    if (a.file.empty()) {
+        if (from && from->problem)
+            return from->problem;
         std::cerr << "mpctuner simulate: give the problem document (FILE), or a project with --from\n";
-        return 2;
+        code = 2;
+        return std::nullopt;
     }
-    const Problem& prob = document ? *document : *from->problem;
-    const std::string fileName = document ? a.file : from->file;
-    DesignVector pi;
+    std::string text;
     try {
-        pi = from ? from->pi : DesignVector::parse(a.setting);
-    } catch (const std::exception& e) {
-        std::cerr << "mpctuner simulate: " << e.what() << "\n";
-        return 2;
-    }
-    if (from)
-        std::cerr << "setting " << from->note << "\n";
-    auto given = [&](const char* option) { return a.given.count(option) > 0; };
-    std::shared_ptr<const OcpModel> model;
-    try {
-        model = OcpModel::compile(prob, fileName, a.backend);
-    } catch (const CompileError& e) {
+        text = slurp(a.file);
+    } catch (const FileError& e) {
         std::cerr << e.what() << "\n";
-        return 1;
+        code = 1;
+        return std::nullopt;
     }
+    ReadResult rr = readProblem(text, a.file);
+    if (!rr.problem) {
+        for (const auto& e : rr.errors)
+            std::cerr << e.str() << "\n";
+        code = 1;
+        return std::nullopt;
+    }
+    if (from && from->problemHash != ProjectStore::hashText(text))
+        std::cerr << "note: " << a.file << " is not the problem text " << a.from
+                  << " was certified for (its hash differs); simulating it all the same\n";
+    return std::move(*rr.problem);
+}
 
-    Scenario sc = drawScenarios(prob, a.scenarioSeed, 1).front();
+/// The scenario: one the study ran (--batch, --scenario), or drawn with --scenario-seed, with the
+/// --x0, --p and --q given. Throws std::invalid_argument.
+Scenario chooseScenario(const SimulateArgs& a, const Problem& prob, const std::optional<FromSetting>& from)
+{
+    Scenario sc;
+    if (a.batch >= 0 || a.scenario >= 0) {
+        if (!from || from->batches.empty())
+            throw std::invalid_argument("--batch and --scenario name a scenario of a project's study: give --from "
+                                        "PROJECT");
+        const int b = std::max(a.batch, 0), i = std::max(a.scenario, 0);
+        if (b >= static_cast<int>(from->batches.size()) || i >= static_cast<int>(from->batches[b].size()))
+            throw std::invalid_argument("the study has " + std::to_string(from->batches.size()) + " batches of " +
+                                        std::to_string(from->batches.front().size()) + " scenarios (--batch 0.." +
+                                        std::to_string(from->batches.size() - 1) + ", --scenario 0.." +
+                                        std::to_string(from->batches.front().size() - 1) + ")");
+        sc = from->batches[b][i];
+    } else {
+        sc = drawScenarios(prob, a.scenarioSeed, 1).front();
+    }
     auto override = [](std::vector<double>& dst, const std::vector<double>& src, const char* what) {
         if (src.empty())
             return;
@@ -253,38 +271,36 @@ int runSimulate(const SimulateArgs& a)
                                         " values, got " + std::to_string(src.size()));
         dst = src;
     };
-    // The clock and the device as `closedLoops` reads them from evaluation options: the study's
-    // (with --from), the profile given, or a clock.
+    override(sc.x0, a.x0, "x0");
+    override(sc.p, a.p, "p");
+    override(sc.q, a.q, "q");
+    return sc;
+}
+
+/// The clock, the device and the solver options as `closedLoops` reads them: the study's (with
+/// --from), the profile given, or a clock. Throws std::invalid_argument.
+EvalOptions evaluationOptions(const SimulateArgs& a, const std::optional<FromSetting>& from, SolverKind kind,
+                              const std::string& modelHash)
+{
+    auto given = [&](const char* option) { return a.given.count(option) > 0; };
     EvalOptions eval;
-    SolverKind kind = SolverKind::Fast;
-    try {
-        kind = from && !given("--solver") ? from->solver : parseEnum<SolverKind>(a.solver);
-        override(sc.x0, a.x0, "x0");
-        override(sc.p, a.p, "p");
-        override(sc.q, a.q, "q");
-        if (from && a.device.empty() && !given("--clock")) {
-            eval.clock = from->eval.clock;
-            eval.devices = from->eval.devices;
-        } else if (!a.device.empty()) {
-            eval.clock = a.clock.empty() ? ClockKind::Model : parseEnum<ClockKind>(a.clock);
-            eval.devices = readDevices({a.device});
-            if (!eval.deviceFor(kind))
-                throw std::invalid_argument("the device profile " + a.device + " is for the solver " +
-                                            toString(eval.devices.front().solver) + ", not " + toString(kind));
-        } else {
-            eval.clock = a.clock.empty() ? ClockKind::Cpu : parseEnum<ClockKind>(a.clock);
-        }
-        eval.checkDevices(model->model().hash());
-        if (from)
-            eval.solver = from->solverOptions;
-        if (!from || given("--hessian"))
-            eval.solver.hessian = parseEnum<HessianMode>(a.hessian);
-    } catch (const std::exception& e) {
-        std::cerr << "mpctuner simulate: " << e.what() << "\n";
-        return 2;
+    if (from && a.device.empty() && !given("--clock")) {
+        eval.clock = from->eval.clock;
+        eval.devices = from->eval.devices;
+    } else if (!a.device.empty()) {
+        eval.clock = a.clock.empty() ? ClockKind::Model : parseEnum<ClockKind>(a.clock);
+        eval.devices = readDevices({a.device});
+        if (!eval.deviceFor(kind))
+            throw std::invalid_argument("the device profile " + a.device + " is for the solver " +
+                                        toString(eval.devices.front().solver) + ", not " + toString(kind));
+    } else {
+        eval.clock = a.clock.empty() ? ClockKind::Cpu : parseEnum<ClockKind>(a.clock);
     }
-    const DeviceProfile* device = eval.deviceFor(kind);
-    const SolverOptions& so = eval.solver;
+    eval.checkDevices(modelHash);
+    if (from)
+        eval.solver = from->solverOptions;
+    if (!from || given("--hessian"))
+        eval.solver.hessian = parseEnum<HessianMode>(a.hessian);
 
     // The options given win; with --from, the others are the study's.
     SimOptions& opt = eval.sim;
@@ -301,20 +317,53 @@ int runSimulate(const SimulateArgs& a)
         opt.cMax = a.cMax;
     if (!from || given("--nominal-model"))
         opt.nominalModel = a.nominal;
+    if (!from || given("--horizon"))
+        opt.horizon = parseEnum<Horizon>(a.horizon);
+    if (!from || given("--delay"))
+        opt.delay = parseEnum<Delay>(a.delay);
+    if (!from || given("--signals"))
+        opt.scenarioSignals = parseOnOff(a.signals, "--signals");
     opt.duration = a.duration;
-    try {
-        if (!from || given("--horizon"))
-            opt.horizon = parseEnum<Horizon>(a.horizon);
-        if (!from || given("--delay"))
-            opt.delay = parseEnum<Delay>(a.delay);
-        checkHorizon(prob, opt);
-    } catch (const std::exception& e) {
-        std::cerr << "mpctuner simulate: " << e.what() << "\n";
-        return 2;
+    return eval;
+}
+
+/// What the plant and the sensor met at each plant sample of `r`, the file the exported replay's
+/// --signals reads: t, the disturbances, the task parameters, the noise of each measured state.
+void writeSignals(const std::string& path, const Problem& p, const Scenario& sc, const SimOptions& opt,
+                  const ClosedLoopResult& r)
+{
+    std::ofstream f(path);
+    if (!f)
+        throw std::runtime_error("cannot write " + path);
+    f << "t";
+    for (const auto& n : p.d)
+        f << "," << csvCell(n);
+    for (const auto& n : p.q)
+        f << "," << csvCell(n);
+    for (const auto& n : p.x)
+        f << "," << csvCell("noise " + n);
+    f << "\n";
+    const ScenarioSignals signals(p, sc, opt.scenarioSignals);
+    std::vector<double> d(p.d.size()), noise(p.x.size());
+    for (size_t i = 0; i < r.t.size(); ++i) {
+        signals.disturbances(static_cast<long>(i), d.data());
+        signals.noise(static_cast<long>(i), noise.data());
+        f << g17(r.t[i]);
+        for (double v : d)
+            f << "," << g17(v);
+        for (double v : r.q.empty() ? sc.q : r.q[i])
+            f << "," << g17(v);
+        for (double v : noise)
+            f << "," << g17(v);
+        f << "\n";
     }
+}
 
-    const ClosedLoopResult r = closedLoops(model, pi, kind, eval, {sc}).front();
-
+void printReport(const Problem& prob, const DesignVector& pi, SolverKind kind, const EvalOptions& eval,
+                 const Scenario& sc, const ClosedLoopResult& r)
+{
+    const SimOptions& opt = eval.sim;
+    const DeviceProfile* device = eval.deviceFor(kind);
     const double tau = prob.tau;
     const std::string unit = prob.unitSuffix();
     std::cout << std::setprecision(4);
@@ -323,15 +372,18 @@ int runSimulate(const SimulateArgs& a)
                                                         ", T_max = " + shortNum(prob.settleTMax()) + unit + ")"
                                                   : "T = " + shortNum(opt.T) + unit)
               << ", delay " << toString(opt.delay) << ", clock " << toString(r.clock) << ", solver " << toString(kind)
-              << " (" << toString(so.hessian) << ")\n";
+              << " (" << toString(eval.solver.hessian) << ")\n";
     if (device)
         std::cout << "device: " << device->summary() << "; solve times modelled\n";
     std::cout << "setting: " << pi.str() << "\n";
     std::cout << "  tau_u = " << pi.tauU(tau) << unit << ", n_steps = " << pi.nSteps() << ", T_pred = " << pi.tPred(tau)
               << unit << ", m = " << r.m << " updates" << (opt.horizon == Horizon::LongRun ? " run" : "")
               << ", budget dev_acc*tau_u = " << r.budget * 1e3 << " ms\n";
+    // to 17 digits: --x0, --p and --q of the exported replay take them back exactly
     std::cout << "scenario: x0 = " << vec(sc.x0) << "\n          p = " << vec(sc.p) << "\n          q = " << vec(sc.q)
               << (opt.nominalModel ? "  (controller uses nominal p)" : "") << "\n";
+    if (opt.scenarioSignals && prob.hasSignals())
+        std::cout << "          signals: " << describeDeployment(prob, opt) << " (seed " << sc.seed << ")\n";
     double tmax = 0, tsum = 0;
     int itSum = 0;
     for (size_t k = 0; k < r.tSolver.size(); ++k) {
@@ -364,9 +416,68 @@ int runSimulate(const SimulateArgs& a)
         std::cout << "final state: " << vec(r.x.back()) << " at t = " << r.t.back() << unit << "\n";
     std::cout << (r.success() ? "=> the setting succeeds on this scenario\n"
                               : "=> the setting fails on this scenario\n");
-    if (!a.out.empty()) {
-        writeCsv(a.out, prob, r, pi.kappa, a.perUpdate);
-        std::cout << "trajectories written to " << a.out << "\n";
+}
+
+int runSimulate(const SimulateArgs& a)
+{
+    std::optional<FromSetting> from;
+    if (!a.from.empty()) {
+        try {
+            from = readFrom(a);
+        } catch (const std::exception& e) {
+            std::cerr << "mpctuner simulate: " << e.what() << "\n";
+            return 1;
+        }
+    }
+    int code = 0;
+    const std::optional<Problem> document = readDocument(a, from, code);
+    if (!document)
+        return code;
+    const Problem& prob = *document;
+    const std::string fileName = a.file.empty() ? from->file : a.file;
+    DesignVector pi;
+    try {
+        pi = from ? from->pi : DesignVector::parse(a.setting);
+    } catch (const std::exception& e) {
+        std::cerr << "mpctuner simulate: " << e.what() << "\n";
+        return 2;
+    }
+    if (from)
+        std::cerr << "setting " << from->note << "\n";
+    std::shared_ptr<const OcpModel> model;
+    try {
+        model = OcpModel::compile(prob, fileName, a.backend);
+    } catch (const CompileError& e) {
+        std::cerr << e.what() << "\n";
+        return 1;
+    }
+    Scenario sc;
+    EvalOptions eval;
+    SolverKind kind = SolverKind::Fast;
+    try {
+        kind = from && !a.given.count("--solver") ? from->solver : parseEnum<SolverKind>(a.solver);
+        sc = chooseScenario(a, prob, from);
+        eval = evaluationOptions(a, from, kind, model->model().hash());
+        checkHorizon(prob, eval.sim);
+    } catch (const std::exception& e) {
+        std::cerr << "mpctuner simulate: " << e.what() << "\n";
+        return 2;
+    }
+
+    const ClosedLoopResult r = closedLoops(model, pi, kind, eval, {sc}).front();
+    printReport(prob, pi, kind, eval, sc, r);
+    try {
+        if (!a.out.empty()) {
+            writeCsv(a.out, prob, r, pi.kappa, a.perUpdate);
+            std::cout << "trajectories written to " << a.out << "\n";
+        }
+        if (!a.signalsOut.empty()) {
+            writeSignals(a.signalsOut, prob, sc, eval.sim, r);
+            std::cout << "signals written to " << a.signalsOut << " (the exported replay's --signals)\n";
+        }
+    } catch (const std::exception& e) {
+        std::cerr << "mpctuner simulate: " << e.what() << "\n";
+        return 1;
     }
     return 0;
 }
@@ -405,6 +516,10 @@ void addSimulateCommand(CLI::App& app, int& exitCode, const Launch& launch)
                     "update (a solve's control applies at the next updating instant, the controller predicting the "
                     "state there) | update-uncompensated | none (at once, the paper's)")
         ->capture_default_str();
+    cmd->add_option("--signals", a->signals,
+                    "on (the document's measurement noise, disturbance signals and set-point steps, drawn from the "
+                    "scenario's seed) | off (the exact state, nominal disturbances, constant set-points: the paper's)")
+        ->capture_default_str();
     cmd->add_option(
         "--duration", a->duration,
         "simulate on to this time past what the verdicts cover (the trajectories only), in the document's time_unit");
@@ -418,12 +533,18 @@ void addSimulateCommand(CLI::App& app, int& exitCode, const Launch& launch)
     cmd->add_option("--solver", a->solver, "ipopt | fast")->capture_default_str();
     cmd->add_flag("--nominal-model", a->nominal, "controller uses nominal p, plant the scenario's p");
     cmd->add_option("--out", a->out, "write trajectories as CSV (17 significant digits), one row per plant step");
+    cmd->add_option("--signals-out", a->signalsOut,
+                    "write what the plant and the sensor met (t, d, q, the noise of each state, per plant sample): "
+                    "the exported replay's --signals, to replay this loop bit for bit");
+    cmd->add_option("--batch", a->batch, "with --from PROJECT: the batch of the study's scenario to run (0-based)");
+    cmd->add_option("--scenario", a->scenario,
+                    "with --from PROJECT: the scenario of that batch (0-based): exactly the loop the study ran");
     cmd->add_flag("--per-update", a->perUpdate,
                   "with --out: one row per update, t, the state, the control, J_ol and the iterations: the format of "
                   "the exported controller's replay --format trajectory (the two files compare with diff)");
     cmd->callback([a, cmd, &exitCode] {
         for (const char* o : {"--T", "--dev-acc", "--gamma", "--c-max", "--clock", "--hessian", "--solver",
-                              "--nominal-model", "--horizon", "--delay"})
+                              "--nominal-model", "--horizon", "--delay", "--signals"})
             if (cmd->count(o) > 0)
                 a->given.insert(o);
         exitCode = runSimulate(*a);

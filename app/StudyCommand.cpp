@@ -99,6 +99,7 @@ struct StudyArgs {
     std::string workOrder = toString(o.workOrder);
     std::string horizon = toString(o.eval.sim.horizon);
     std::string delay = toString(o.eval.sim.delay);
+    std::string signals = o.eval.sim.scenarioSignals ? "on" : "off";
     bool paper = false;
     int jobs = 1;
     std::string json;
@@ -282,6 +283,7 @@ int runStudyCommand(StudyArgs& a, const Launch& launch)
         a.o.workOrder = parseEnum<WorkOrder>(a.workOrder);
         a.o.eval.sim.horizon = parseEnum<Horizon>(a.horizon);
         a.o.eval.sim.delay = parseEnum<Delay>(a.delay);
+        a.o.eval.sim.scenarioSignals = parseOnOff(a.signals, "--signals");
         checkStudyForProblem(*rr.problem, a.o);
         a.o.eval.solverKind = parseEnum<SolverKind>(a.solver);
         a.o.eval.sim.nominalModel = a.nominal;
@@ -318,6 +320,13 @@ int runStudyCommand(StudyArgs& a, const Launch& launch)
 }
 
 } // namespace
+
+bool parseOnOff(const std::string& value, const char* option)
+{
+    if (value == "on" || value == "off")
+        return value == "on";
+    throw std::invalid_argument(std::string(option) + " is on or off, not '" + value + "'");
+}
 
 void addDesignBoundOptions(CLI::App* cmd, DesignBounds& b)
 {
@@ -368,6 +377,11 @@ void addStudyCommand(CLI::App& app, int& exitCode, const Launch& launch)
                     "the next instant, optimised from the state measured now) | none (at once, as if the solve took "
                     "no time: the paper's)")
         ->capture_default_str();
+    cmd->add_option("--signals", a->signals,
+                    "on (every closed loop meets the document's measurement noise, disturbance signals and "
+                    "set-point steps, drawn per scenario) | off (the exact state, nominal disturbances, constant "
+                    "set-points: the paper's)")
+        ->capture_default_str();
     cmd->add_option("--eps", o.eps, "alpha precision of the dichotomy")->capture_default_str();
     cmd->add_option("--seed", o.seed, "seed of the sigma sampling")->capture_default_str();
     cmd->add_option("--scenario-seed", o.scenarioSeed, "seed of the scenario batches")->capture_default_str();
@@ -382,7 +396,7 @@ void addStudyCommand(CLI::App& app, int& exitCode, const Launch& launch)
     cmd->add_flag(
         "--paper", a->paper,
         "the paper's configuration (Sec. V): --solver ipopt --alpha-search realtime --horizon window --delay none "
-        "(options given win)");
+        "--signals off (options given win)");
     cmd->add_option("--jobs", a->jobs, "worker processes (ipopt) or threads (fast)")->capture_default_str();
     cmd->add_flag("--sample-solver", o.sampleSolver,
                   "draw each candidate's solver (ipopt or fast) as a design component");
@@ -416,6 +430,8 @@ void addStudyCommand(CLI::App& app, int& exitCode, const Launch& launch)
                 a->horizon = toString(p.eval.sim.horizon);
             if (cmd->count("--delay") == 0)
                 a->delay = toString(p.eval.sim.delay);
+            if (cmd->count("--signals") == 0)
+                a->signals = p.eval.sim.scenarioSignals ? "on" : "off";
         }
         exitCode = runStudyCommand(*a, launch);
     });

@@ -166,7 +166,8 @@ struct Record<DesignBounds> {
 template <>
 struct Record<Scenario> {
     using T = Scenario;
-    static constexpr auto fields = std::tuple{field("x0", &T::x0), field("p", &T::p), field("q", &T::q)};
+    static constexpr auto fields = std::tuple{field("x0", &T::x0), field("p", &T::p), field("q", &T::q),
+                                              optionalField("seed", &T::seed)}; // its signals' (sim/Signals.h)
 };
 
 template <>
@@ -284,8 +285,9 @@ struct Record<EvalOptions> {
         subField("gamma", &T::sim, &SimOptions::gamma),
         subField("c_max", &T::sim, &SimOptions::cMax),
         subField("nominal_model", &T::sim, &SimOptions::nominalModel),
-        subField("horizon", &T::sim, &SimOptions::horizon, {}, true), // before the long run: the window
-        subField("delay", &T::sim, &SimOptions::delay, {}, true),     // before the delay: none, the paper's
+        subField("horizon", &T::sim, &SimOptions::horizon, {}, true),         // before the long run: the window
+        subField("delay", &T::sim, &SimOptions::delay, {}, true),             // before the delay: none, the paper's
+        subField("signals", &T::sim, &SimOptions::scenarioSignals, {}, true), // before them: none
         subField("hessian", &T::solver, &SolverOptions::hessian),
         subField("tol", &T::solver, &SolverOptions::tol),
         field("clock", &T::clock),
@@ -324,6 +326,9 @@ struct Record<ClosedLoopResult> {
         field("x", &T::x, kAnyDouble),
         field("u", &T::u, kAnyDouble),
         field("violation", &T::violation, kAnyDouble),
+        optionalField("d", &T::d, kAnyDouble),                  // without disturbances: none
+        optionalField("q", &T::q, kAnyDouble),                  // without set-point steps: none
+        optionalField("x_measured", &T::xMeasured, kAnyDouble), // without noise: none
         field("t_solver", &T::tSolver, kAnyDouble),
         optionalField("t_solver_measured", &T::tSolverMeasured, kAnyDouble),
         field("J_ol", &T::Jol, kAnyDouble),
@@ -401,6 +406,7 @@ struct Record<ExportedConditions> {
                                               field("clock", &T::clock),
                                               optionalField("horizon", &T::horizon), // before the long run: window
                                               optionalField("delay", &T::delay),     // before the delay: none
+                                              optionalField("signals", &T::scenarioSignals), // before them: none
                                               optionalField("T_max", &T::tMax, atLeast(0)),
                                               optionalField("statement", &T::statement)};
 };

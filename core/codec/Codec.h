@@ -57,6 +57,7 @@ struct ExportedConditions {
     ClockKind clock = ClockKind::Model;
     Horizon horizon = Horizon::Window; ///< exports before the long run: the paper's window
     Delay delay = Delay::None;         ///< exports before the delay: the paper's, none
+    bool scenarioSignals = false;      ///< the document's noise, disturbances and set-point steps were met
     double tMax = 0.0;                 ///< s, long run: by when every loop settled
     std::string statement;             ///< describeConditions(): what the certificate covers, in words
 };

@@ -99,6 +99,9 @@ StudyOptions recommendedStudyOptions()
     // The loop as a real-time controller runs it: a solve's control applies at the next instant,
     // the controller predicting the state there (method.md §5, "The loop as deployed").
     o.eval.sim.delay = Delay::Update;
+    // ... and meets what the document says the target meets: measurement noise, disturbances,
+    // set-point steps.
+    o.eval.sim.scenarioSignals = true;
     return o;
 }
 
@@ -109,6 +112,7 @@ StudyOptions paperStudyOptions()
     o.alphaSearch = AlphaSearch::RealTime;
     o.eval.sim.horizon = Horizon::Window;
     o.eval.sim.delay = Delay::None;
+    o.eval.sim.scenarioSignals = false;
     return o;
 }
 

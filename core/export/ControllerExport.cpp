@@ -113,7 +113,9 @@ private:
     const Ocp ocp; ///< the Ocp the study built for this setting
     const DesignVector& pi;
     const SimOptions& sim;
-    const int nx = model.nx(), nu = model.nu(), np = model.np(), nq = model.nq(), nz = ocp.nz();
+    // np: the API's model parameters; the model's parameter block holds them and then the nd
+    // disturbances, at their nominal values in the controller (Model.h)
+    const int nx = model.nx(), nu = model.nu(), np = prob.np(), nd = prob.nd(), nq = model.nq(), nz = ocp.nz();
     const int W = stageStride(nx, nu), N = pi.N_pred, nzp = (nz + 7) / 8 * 8;
     const long scratchDoubles = static_cast<long>(MPCT_FAST_MEMORY_DOUBLES(nz));
     const double certified = sim.horizon == Horizon::LongRun ? prob.settleTMax() : sim.T;
@@ -132,6 +134,8 @@ std::string ControllerText::header() const
       << "/* the problem */\n"
       << "#define MPCT_NX " << nx << " /* states */\n#define MPCT_NU " << nu << " /* controls */\n"
       << "#define MPCT_NP " << np << " /* model parameters */\n#define MPCT_NQ " << nq << " /* task parameters */\n"
+      << "#define MPCT_ND " << nd
+      << " /* disturbances: inputs of the plant the controller predicts at their nominal values */\n"
       << "#define MPCT_TAU " << cLiteral(prob.tau) << " /* plant sampling period [" << u
       << "]: " << shortNumber(prob.tau) << " */\n\n/* the certified setting */\n"
       << "#define MPCT_KAPPA " << pi.kappa << " /* plant periods per update */\n"
@@ -199,6 +203,7 @@ std::string ControllerText::source() const
        << "static const double mpct_z_first[MPCT_NZ] = " << initialiser(ocp.initialGuess()) << ";\n"
        << "static const double mpct_p_nominal[MPCT_NP > 0 ? MPCT_NP : 1] = " << initialiser(prob.nominalP()) << ";\n"
        << "static const double mpct_q_nominal[MPCT_NQ > 0 ? MPCT_NQ : 1] = " << initialiser(qNominal) << ";\n"
+       << "static const double mpct_d_nominal[MPCT_ND > 0 ? MPCT_ND : 1] = " << initialiser(prob.nominalD()) << ";\n"
        << "/* u_prev at the first update, the first move's reference (moves.initial, else the nominal u) */\n"
        << "static const double mpct_u_prev_first[MPCT_NU] = " << initialiser(prob.firstUPrev()) << ";\n";
     if (ocp.hasMoves())
@@ -214,9 +219,9 @@ std::string ControllerText::source() const
 std::string ControllerText::readme() const
 {
     // sizeof(mpct_controller) with 8-byte doubles and pointers, 4-byte ints
-    const long doubles = std::max(np, 1) + std::max(nq, 1) + 2L * nz + nu + scratchDoubles + 2L * nx +
-                         static_cast<long>(N) * nx * W + static_cast<long>(N) * W + static_cast<long>(N) * W * W +
-                         2L * nx * nzp;
+    const long doubles = std::max(np, 1) + std::max(nq, 1) + std::max(np + nd, 1) + 2L * nz + nu + scratchDoubles +
+                         2L * nx + static_cast<long>(N) * nx * W + static_cast<long>(N) * W +
+                         static_cast<long>(N) * W * W + 2L * nx * nzp;
     const long bytes = 8 * doubles + (4L * nz + 7) / 8 * 8 + 5 * 8;
 
     std::ostringstream r;

@@ -103,6 +103,7 @@ std::string exportSettingJson(const ExportContext& x, const Candidate& c)
                                       x.options.eval.clock,
                                       sim.horizon,
                                       sim.delay,
+                                      sim.scenarioSignals,
                                       sim.horizon == Horizon::LongRun ? x.problem.settleTMax() : 0.0,
                                       describeConditions(x.problem, sim)};
     e.controller = describeController(x, c);

@@ -23,6 +23,18 @@ std::string modelHash(const Problem& problem)
             add(n);
         add("|");
     }
+    // The disturbances and the nominal values the controller predicts with (a model without
+    // them keeps the hash it had before they existed, so its device profiles stay valid).
+    if (!problem.d.empty()) {
+        for (const auto& n : problem.d)
+            add(n);
+        for (double v : problem.nominalD()) {
+            char b[32];
+            std::snprintf(b, sizeof b, "%.17g", v);
+            add(b);
+        }
+        add("|d");
+    }
     for (const auto& e : problem.helpers)
         add(e.name + "=" + e.expr.text);
     for (const auto& e : problem.ode)
@@ -174,12 +186,12 @@ std::shared_ptr<const Model> Model::compile(const Problem& problem, const std::s
     m->m_problem = problem;
     m->m_nx = problem.nx();
     m->m_nu = problem.nu();
-    m->m_np = problem.np();
+    m->m_np = problem.np() + problem.nd(); // the parameter block: p, then d
     m->m_nq = problem.nq();
     m->m_nc = problem.nc();
 
     std::vector<std::string> inputs = problem.x;
-    for (const auto* names : {&problem.u, &problem.p, &problem.q})
+    for (const auto* names : {&problem.u, &problem.p, &problem.d, &problem.q})
         inputs.insert(inputs.end(), names->begin(), names->end());
     Symbolic sym(inputs);
     const ModelFunctions fn = buildFunctions(problem, fileName, sym);

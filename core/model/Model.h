@@ -4,7 +4,9 @@
 /// derivatives. Immutable after `compile`, so one Model is shared read-only by all evaluations
 /// (and threads) of a study.
 ///
-/// Every tape takes the same input vector `[x (nx) | u (nu) | p (np) | q (nq)]`.
+/// Every tape takes the same input vector `[x (nx) | u (nu) | p (np) | q (nq)]`, where the
+/// parameter block p holds the problem's model parameters and then its disturbances d (np() is
+/// Problem::np() + Problem::nd(): the plant gives d its signal, the controller its nominal value).
 /// Matrices are stored row-major; shapes are given in the comments.
 
 #include "expr/Tape.h"

@@ -78,6 +78,22 @@ std::vector<double> Problem::nominalU() const
 
 std::vector<double> Problem::firstUPrev() const { return moves.initial ? *moves.initial : nominalU(); }
 
+bool Problem::hasSignals() const
+{
+    const bool noisy = std::any_of(noise.begin(), noise.end(), [](const Distribution& n) {
+        return !(n.kind == Distribution::Kind::Constant && n.a == 0.0);
+    });
+    return noisy || !d.empty() || steps.count > 0;
+}
+
+std::vector<double> Problem::nominalD() const
+{
+    std::vector<double> v;
+    for (const Disturbance& s : disturbances)
+        v.push_back(s.nominal);
+    return v;
+}
+
 std::vector<double> Problem::nominalP() const
 {
     std::vector<double> v;
@@ -115,7 +131,8 @@ bool Problem::operator==(const Problem& o) const
            u == o.u && p == o.p && q == o.q && uMin == o.uMin && uMax == o.uMax && uNom == o.uNom &&
            helpers == o.helpers && ode == o.ode && constraints == o.constraints && stageCost == o.stageCost &&
            terminalCost == o.terminalCost && x0 == o.x0 && pDist == o.pDist && qDist == o.qDist &&
-           setpoints == o.setpoints && settle == o.settle && stateBounds == o.stateBounds && moves == o.moves;
+           setpoints == o.setpoints && settle == o.settle && stateBounds == o.stateBounds && moves == o.moves &&
+           d == o.d && noise == o.noise && disturbances == o.disturbances && steps == o.steps;
 }
 
 } // namespace mpct

@@ -92,6 +92,33 @@ struct ControlMoves {
     bool operator==(const ControlMoves&) const = default;
 };
 
+/// What the plant meets beyond the controller's model, drawn per scenario (method.md §5, "The loop
+/// as deployed"): the document's [scenario.noise], [scenario.d] and [scenario.q_steps].
+struct Disturbance {
+    /// How the signal of one disturbance input d (a fourth kind of variable: the ODE's input
+    /// the controller does not know, predicting with `nominal`) goes in a scenario.
+    enum class Kind {
+        Constant,  ///< `value` drawn once, held from t = 0
+        Step,      ///< `nominal` until a drawn time `at`, then nominal + a drawn `size`
+        Piecewise, ///< a drawn `value` held for each `period` (drawn once per scenario)
+    };
+    Kind kind = Kind::Constant;
+    double nominal = 0.0;
+    Distribution value;  ///< Constant and Piecewise: the value; Step: the size of the step
+    Distribution at;     ///< Step: when, in the document's time unit
+    Distribution period; ///< Piecewise: how long each value holds
+    bool operator==(const Disturbance&) const = default;
+};
+
+/// Set-points that change: `count` steps of q, each a drawn time `at` after the one before (the
+/// first after t = 0), each q listed taking a new drawn value.
+struct SetpointSteps {
+    int count = 0;
+    Distribution at;
+    std::vector<std::optional<Distribution>> q; ///< [nq] empty or a distribution per q: the q that step
+    bool operator==(const SetpointSteps&) const = default;
+};
+
 /// The unit of every time of a document (tau, the rates of its ODE, [settle]'s dwell and T_max)
 /// and of a study of it (T); the real-time budget alone is in seconds of computation, converted
 /// once (Problem::secondsPerTimeUnit, method.md §2).
@@ -106,6 +133,8 @@ struct Problem {
     double tau = 0.0; ///< basic sampling period, in timeUnit
 
     std::vector<std::string> x, u, p, q; ///< component names, in order
+    /// Disturbance inputs of the ODE, in order: the model's parameter block holds p, then d.
+    std::vector<std::string> d;
 
     std::vector<double> uMin, uMax;          ///< [nu]
     std::optional<std::vector<double>> uNom; ///< [nu] first initial guess of the solver
@@ -121,6 +150,10 @@ struct Problem {
     ExprText terminalCost; ///< Psi(x, p, q)
 
     std::vector<Distribution> x0, pDist, qDist; ///< [nx], [np], [nq]
+    /// [nx] additive measurement noise of each state, seen by the controller only (empty: none).
+    std::vector<Distribution> noise;
+    std::vector<Disturbance> disturbances; ///< [nd], the signals of d
+    SetpointSteps steps;
 
     /// Optional targets of some states, as expressions of p and q (drawn in the state charts).
     std::vector<NamedExpr> setpoints;
@@ -148,6 +181,11 @@ struct Problem {
     int np() const { return static_cast<int>(p.size()); }
     int nq() const { return static_cast<int>(q.size()); }
     int nc() const { return static_cast<int>(constraints.size()); }
+    int nd() const { return static_cast<int>(d.size()); }
+    /// True if a scenario of this problem has signals: noise, disturbances or set-point steps.
+    bool hasSignals() const;
+    /// [nd] the disturbances' nominal values: what the controller predicts with.
+    std::vector<double> nominalD() const;
 
     /// Value of each declared set-point for parameters p [np], q [nq]: (state index, value).
     std::vector<std::pair<int, double>> setpointValues(const std::vector<double>& p,

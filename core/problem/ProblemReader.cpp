@@ -26,7 +26,7 @@ namespace mpct {
 
 namespace {
 
-enum Group : unsigned { GX = 1, GU = 2, GP = 4, GQ = 8 };
+enum Group : unsigned { GX = 1, GU = 2, GP = 4, GQ = 8, GD = 16 };
 
 const char* groupWord(unsigned g)
 {
@@ -35,6 +35,7 @@ const char* groupWord(unsigned g)
     case GU: return "a control (u)";
     case GP: return "a model parameter (p)";
     case GQ: return "a task parameter (q)";
+    case GD: return "a disturbance (d)";
     }
     return "a name";
 }
@@ -473,6 +474,7 @@ private:
                                  "ode and of every time of the document)");
         }
         const std::string unit = p.unitSuffix();
+        m_unit = unit;
         if (auto v = find(root, "tau")) {
             if (auto d = number(*v, "tau")) {
                 if (!(*d >= kMinTau && *d <= kMaxTau))
@@ -487,11 +489,12 @@ private:
 
         const toml::value* vars = table(root, "variables", true);
         if (vars) {
-            checkKeys(*vars, "variables", {"x", "u", "p", "q"});
+            checkKeys(*vars, "variables", {"x", "u", "p", "q", "d"});
             readNames(*vars, "x", GX, p.x, true);
             readNames(*vars, "u", GU, p.u, true);
             readNames(*vars, "p", GP, p.p, false);
             readNames(*vars, "q", GQ, p.q, false);
+            readNames(*vars, "d", GD, p.d, false);
         }
         readControls(root, p);
         readMoves(root, p);
@@ -554,6 +557,14 @@ private:
                 const auto d = number(*v, field);
                 if (d && !(*d > 0)) {
                     error(posOf(*v), field + ": a tolerance must be > 0, got " + fmt(*d));
+                    continue;
+                }
+                const size_t i = static_cast<size_t>(std::find(p.x.begin(), p.x.end(), name) - p.x.begin());
+                if (d && i < p.noise.size() && *d < noiseReach(p.noise[i])) {
+                    error(posOf(*v), field + ": the band (" + fmt(*d) +
+                                         ") is narrower than the measurement noise of '" + name + "' (" +
+                                         p.noise[i].text + ", which reaches " + fmt(noiseReach(p.noise[i])) +
+                                         "): a loop that settled would seem to leave it by the noise alone; widen it");
                     continue;
                 }
                 if (d)
@@ -811,7 +822,7 @@ private:
                 continue;
             const size_t before = m_errors.size();
             unsigned used = 0;
-            checkExpr(*e, "let." + name, GX | GU | GP | GQ, "", &used, posOf(*v).line - 1);
+            checkExpr(*e, "let." + name, GX | GU | GP | GQ | GD, "", &used, posOf(*v).line - 1);
             Declared& d = m_declared[name];
             d.deps = used;
             d.valid = m_errors.size() == before;
@@ -834,7 +845,7 @@ private:
             auto e = exprText(*v, "ode." + name);
             if (!e)
                 continue;
-            checkExpr(*e, "ode." + name, GX | GU | GP, "the ODE may depend on x, u and p only");
+            checkExpr(*e, "ode." + name, GX | GU | GP | GD, "the ODE may depend on x, u, p and d only");
             byState[name] = *e;
         }
         for (const auto& s : p.x) {
@@ -893,10 +904,194 @@ private:
         const toml::value* s = table(root, "scenario", true);
         if (!s)
             return;
-        checkKeys(*s, "scenario", {"x0", "p", "q"});
+        checkKeys(*s, "scenario", {"x0", "p", "q", "noise", "d", "q_steps"});
         readDistributions(*s, "x0", p.x, p.x0);
         readDistributions(*s, "p", p.p, p.pDist);
         readDistributions(*s, "q", p.q, p.qDist);
+        readNoise(*s, p);
+        readDisturbances(*s, p);
+        readSteps(*s, p);
+    }
+
+    // [scenario.noise]: additive measurement noise per state, seen by the controller only.
+    void readNoise(const toml::value& s, Problem& p)
+    {
+        const toml::value* t = table(s, "noise", false, "scenario");
+        if (!t)
+            return;
+        p.noise.assign(p.x.size(), Distribution{});
+        for (const auto& [name, v] : ordered(*t)) {
+            const std::string field = "scenario.noise." + name;
+            const auto it = std::find(p.x.begin(), p.x.end(), name);
+            if (it == p.x.end()) {
+                error(posOf(*v), field + ": '" + name + "' is not a state (noise is per measured state)");
+                continue;
+            }
+            const auto d = distribution(*v, field);
+            if (!d)
+                continue;
+            if (d->kind == Distribution::Kind::RelativeNormal) {
+                error(posOf(*v), field + ": measurement noise is additive: normal(0, std), uniform(lo, hi) or a "
+                                         "constant bias, not relative_normal");
+                continue;
+            }
+            p.noise[static_cast<size_t>(it - p.x.begin())] = *d;
+        }
+    }
+
+    /// How far noise drawn from `d` reaches from 0 in most draws: two standard deviations of a
+    /// normal one beyond its mean, the farther end of a uniform range, a constant bias.
+    static double noiseReach(const Distribution& d)
+    {
+        switch (d.kind) {
+        case Distribution::Kind::Constant: return std::abs(d.a);
+        case Distribution::Kind::Uniform: return std::max(std::abs(d.a), std::abs(d.b));
+        case Distribution::Kind::Normal:
+        case Distribution::Kind::RelativeNormal: break;
+        }
+        return std::abs(d.a) + 2.0 * d.b;
+    }
+
+    /// The smallest value `d` draws, -inf for a normal one.
+    static double lowest(const Distribution& d)
+    {
+        switch (d.kind) {
+        case Distribution::Kind::Constant:
+        case Distribution::Kind::Uniform: return d.a;
+        case Distribution::Kind::Normal:
+        case Distribution::Kind::RelativeNormal: break;
+        }
+        return -INFINITY;
+    }
+
+    /// A distribution under `key` of the table `t` that draws only values >= `lo` (times, periods).
+    std::optional<Distribution> timeDistribution(const toml::value& t, const char* key, const std::string& where,
+                                                 double lo, const std::string& why)
+    {
+        const toml::value* v = find(t, key);
+        if (!v) {
+            error(posOf(t), where + "." + key + ": missing (" + why + ")");
+            return std::nullopt;
+        }
+        auto d = distribution(*v, where + "." + key);
+        if (d && !(lowest(*d) >= lo)) {
+            error(posOf(*v), where + "." + key + ": " + why + " must be at least " + fmt(lo) + m_unit +
+                                 " whatever is drawn: a constant or uniform(lo, hi) with lo >= " + fmt(lo));
+            return std::nullopt;
+        }
+        return d;
+    }
+
+    // [scenario.d]: the signal of each disturbance input (method.md §5).
+    void readDisturbances(const toml::value& s, Problem& p)
+    {
+        const toml::value* t = table(s, "d", !p.d.empty(), "scenario");
+        if (!t)
+            return;
+        std::map<std::string, Disturbance> byName;
+        for (const auto& [name, v] : ordered(*t)) {
+            const std::string field = "scenario.d." + name;
+            if (std::find(p.d.begin(), p.d.end(), name) == p.d.end()) {
+                error(posOf(*v), field + ": '" + name + "' is not a disturbance (declare it in variables.d)");
+                continue;
+            }
+            if (!v->is_table()) {
+                error(posOf(*v), field + ": expected a table, e.g. { signal = \"step\", at = \"uniform(1, 3)\", "
+                                         "size = \"normal(0, 0.1)\" }");
+                continue;
+            }
+            Disturbance d;
+            const toml::value* sig = find(*v, "signal");
+            const std::string kind = sig && sig->is_string() ? sig->as_string().str : std::string();
+            std::set<std::string> keys{"signal", "nominal"};
+            if (kind == "constant") {
+                d.kind = Disturbance::Kind::Constant;
+                keys.insert("value");
+            } else if (kind == "step") {
+                d.kind = Disturbance::Kind::Step;
+                keys.insert({"at", "size"});
+            } else if (kind == "piecewise") {
+                d.kind = Disturbance::Kind::Piecewise;
+                keys.insert({"period", "value"});
+            } else {
+                error(sig ? posOf(*sig) : posOf(*v),
+                      field + ".signal: expected \"constant\" (a drawn value), \"step\" (at a drawn time, by a "
+                              "drawn size) or \"piecewise\" (a drawn value every drawn period)");
+                continue;
+            }
+            checkKeys(*v, field, keys);
+            if (const toml::value* n = find(*v, "nominal"))
+                d.nominal = number(*n, field + ".nominal").value_or(0.0);
+            auto need = [&](const char* key, Distribution& out) {
+                const toml::value* e = find(*v, key);
+                if (!e) {
+                    error(posOf(*v), field + "." + key + ": missing");
+                    return;
+                }
+                if (auto x = distribution(*e, field + "." + key))
+                    out = *x;
+            };
+            if (d.kind == Disturbance::Kind::Step) {
+                need("size", d.value);
+                if (auto at = timeDistribution(*v, "at", field, 0.0, "the step's time"))
+                    d.at = *at;
+            } else {
+                need("value", d.value);
+            }
+            if (d.kind == Disturbance::Kind::Piecewise)
+                if (auto per = timeDistribution(*v, "period", field, p.tau, "a period (one tau at least)"))
+                    d.period = *per;
+            byName[name] = d;
+        }
+        for (const auto& n : p.d) {
+            const auto it = byName.find(n);
+            if (it == byName.end()) {
+                if (!hasKey(*t, n))
+                    error(posOf(*t), "scenario.d: no signal for the disturbance '" + n + "'");
+                p.disturbances.push_back(Disturbance{});
+            } else {
+                p.disturbances.push_back(it->second);
+            }
+        }
+    }
+
+    // [scenario.q_steps]: set-points that change, as steps of q at drawn times.
+    void readSteps(const toml::value& s, Problem& p)
+    {
+        const toml::value* t = table(s, "q_steps", false, "scenario");
+        if (!t)
+            return;
+        const std::string where = "scenario.q_steps";
+        SetpointSteps& st = p.steps;
+        st.count = 1;
+        st.q.assign(p.q.size(), std::nullopt);
+        bool any = false;
+        for (const auto& [name, v] : ordered(*t)) {
+            if (name == "count") {
+                const auto n = number(*v, where + ".count");
+                if (n && !(*n >= 1 && *n <= 100 && *n == std::floor(*n)))
+                    error(posOf(*v), where + ".count: the number of steps must be a whole number in [1, 100]");
+                else if (n)
+                    st.count = static_cast<int>(*n);
+                continue;
+            }
+            if (name == "at")
+                continue;
+            const auto it = std::find(p.q.begin(), p.q.end(), name);
+            if (it == p.q.end()) {
+                error(posOf(*v), where + "." + name + ": '" + name +
+                                     "' is not a task parameter (count, at, or a q that steps to a new drawn value)");
+                continue;
+            }
+            if (auto d = distribution(*v, where + "." + name)) {
+                st.q[static_cast<size_t>(it - p.q.begin())] = *d;
+                any = true;
+            }
+        }
+        if (auto at = timeDistribution(*t, "at", where, p.tau, "the time from one step to the next"))
+            st.at = *at;
+        if (!any)
+            error(posOf(*t), where + ": no task parameter steps (give the new value of at least one q)");
     }
 
     void readDistributions(const toml::value& s, const std::string& key, const std::vector<std::string>& names,
@@ -1056,6 +1251,7 @@ private:
         bool valid = true;
     };
 
+    std::string m_unit = " s"; ///< the document's time unit, as messages show it
     const std::string& m_text;
     std::vector<size_t> m_lineStarts; ///< offset of the first character of each line
     std::string m_file;

@@ -4,6 +4,7 @@
 
 #include "ocp/Rk4.h"
 #include "sim/Settle.h"
+#include "sim/Signals.h"
 
 #include <algorithm>
 #include <cmath>
@@ -25,6 +26,16 @@ std::string at(double t, const Problem& problem)
     std::ostringstream os;
     os << " at t = " << t << problem.unitSuffix();
     return os.str();
+}
+/// The latest time a step (a set-point's or a disturbance's) can come: 0 without.
+double lastStepBound(const Problem& problem)
+{
+    auto highest = [](const Distribution& d) { return d.kind == Distribution::Kind::Uniform ? d.b : d.a; };
+    double t = problem.steps.count * highest(problem.steps.at);
+    for (const Disturbance& d : problem.disturbances)
+        if (d.kind == Disturbance::Kind::Step)
+            t = std::max(t, highest(d.at));
+    return t;
 }
 /// The paper's m = round(T / tau_u), at least one update.
 int windowUpdates(double T, double tauU) { return std::max(1, static_cast<int>(std::lround(T / tauU))); }
@@ -57,37 +68,81 @@ std::string describeSettle(const Problem& problem, double window)
            " for " + dwell;
 }
 
-std::string describeDeployment(const SimOptions& o)
+std::string describeDeployment(const Problem& problem, const SimOptions& o)
 {
+    std::string s;
     switch (o.delay) {
-    case Delay::None: return "each solve's control applied at the instant it was computed for (no computation delay)";
+    case Delay::None:
+        s = "each solve's control applied at the instant it was computed for (no computation delay)";
+        break;
     case Delay::Update:
-        return "each solve's control applied at the next updating instant, the controller optimising from the state "
-               "it predicts there";
+        s = "each solve's control applied at the next updating instant, the controller optimising from the state it "
+            "predicts there";
+        break;
     case Delay::UpdateUncompensated:
-        return "each solve's control applied at the next updating instant, optimised from the state measured one "
-               "updating period before";
+        s = "each solve's control applied at the next updating instant, optimised from the state measured one "
+            "updating period before";
+        break;
     }
-    return {};
+    if (!o.scenarioSignals || !problem.hasSignals())
+        return s + ", the state measured exactly";
+    std::string noise;
+    for (size_t i = 0; i < problem.noise.size(); ++i)
+        if (!(problem.noise[i].kind == Distribution::Kind::Constant && problem.noise[i].a == 0.0))
+            noise += (noise.empty() ? "" : ", ") + problem.x[i] + " " + problem.noise[i].text;
+    s += noise.empty() ? ", the state measured exactly" : ", the state measured with noise (" + noise + ")";
+    if (!problem.d.empty()) {
+        std::string d;
+        for (size_t j = 0; j < problem.d.size(); ++j) {
+            const Disturbance& v = problem.disturbances[j];
+            d += (j ? ", " : "") + problem.d[j] + ": ";
+            switch (v.kind) {
+            case Disturbance::Kind::Constant: d += v.value.text; break;
+            case Disturbance::Kind::Step: d += "a step of " + v.value.text + " at " + v.at.text; break;
+            case Disturbance::Kind::Piecewise: d += v.value.text + " every " + v.period.text; break;
+            }
+        }
+        s += ", disturbances the controller does not know (" + d + "; it predicts with their nominal values)";
+    }
+    if (problem.steps.count > 0) {
+        std::string q;
+        for (size_t i = 0; i < problem.steps.q.size(); ++i)
+            if (problem.steps.q[i])
+                q += (q.empty() ? "" : ", ") + problem.q[i] + " " + problem.steps.q[i]->text;
+        s += ", " + std::to_string(problem.steps.count) + " set-point step" + (problem.steps.count == 1 ? "" : "s") +
+             " (" + q + ", each " + problem.steps.at.text + problem.unitSuffix() +
+             " after the one before), the loop settling again after each";
+    }
+    return s;
 }
 
 std::string describeConditions(const Problem& problem, const SimOptions& o)
 {
     const std::string rest = "every solve within dev_acc tau_u (dev_acc = " + num(o.devAcc) +
                              "), every constraint violation at most c_max = " + num(o.cMax) + ", " +
-                             describeDeployment(o);
+                             describeDeployment(problem, o);
     if (o.horizon == Horizon::Window)
         return "over the paper's window T = " + num(o.T) + problem.unitSuffix() +
                ": J_ol(m) <= gamma J_ol(1) with gamma = " + num(o.gamma) + ", " + rest;
+    const std::string window = num(o.T) + problem.unitSuffix() + " window";
+    if (o.scenarioSignals && problem.hasSignals())
+        return "each closed loop settled by T_max = " + num(problem.settleTMax()) + problem.unitSuffix() +
+               " after the start and after every step (" + describeSettle(problem, o.T) +
+               ") and stayed so until the next, its open-loop cost contracting by gamma = " + num(o.gamma) +
+               " over the first " + window + " after the start and after each set-point step, " + rest;
     return "each closed loop settled by T_max = " + num(problem.settleTMax()) + problem.unitSuffix() + " (" +
            describeSettle(problem, o.T) + "), its open-loop cost contracting by gamma = " + num(o.gamma) +
-           " over every " + num(o.T) + problem.unitSuffix() + " window until then, " + rest;
+           " over every " + window + " until then, " + rest;
 }
 
 void checkHorizon(const Problem& problem, const SimOptions& opt)
 {
-    if (opt.horizon != Horizon::LongRun)
+    if (opt.horizon != Horizon::LongRun) {
+        if (opt.scenarioSignals && problem.steps.count > 0)
+            throw std::invalid_argument("the problem's set-points step ([scenario.q_steps]): the loop must settle "
+                                        "after each step, which only the long run asks (--horizon long-run)");
         return;
+    }
     const double dwell = problem.settle.dwell.value_or(opt.T);
     if (!(dwell <= problem.settleTMax()))
         throw std::invalid_argument("the loop could never settle: its dwell (" + num(dwell) + problem.unitSuffix() +
@@ -105,14 +160,36 @@ public:
         const Solver& solver, SolverMemory& mem, const Clock& clock, const SolverOptions& so)
         : m_m(model->model()), m_prob(m_m.problem()), m_pi(pi), m_sc(sc), m_opt(opt),
           m_ctrl(model, pi, solver, mem, clock, so, opt.delay), m_delayed(opt.delay != Delay::None),
-          m_pCtrl(opt.nominalModel ? m_prob.nominalP() : sc.p), m_x(sc.x0),
+          m_signals(m_prob, sc, opt.scenarioSignals), m_pCtrl(parameters(opt.nominalModel ? m_prob.nominalP() : sc.p)),
+          m_pPlant(parameters(sc.p)), m_q(sc.q), m_x(sc.x0), m_xMeasured(sc.x0), m_noise(sc.x0.size()),
           m_in(static_cast<size_t>(m_m.numInputs()), 0.0), m_cval(static_cast<size_t>(m_m.nc())), m_lval(1),
           m_work(static_cast<size_t>(m_m.workSize())), m_rk(m_m)
     {
         const int nx = m_m.nx(), nu = m_m.nu();
-        std::copy(sc.p.begin(), sc.p.end(), m_in.begin() + nx + nu);
+        std::copy(m_pPlant.begin(), m_pPlant.end(), m_in.begin() + nx + nu);
         std::copy(sc.q.begin(), sc.q.end(), m_in.begin() + nx + nu + m_m.np());
+        loadDisturbances();
     }
+
+    /// True when a set-point step is due at this instant (steps apply at updating instants).
+    bool stepDue() const
+    {
+        const auto& steps = m_signals.steps();
+        return m_nextStep < steps.size() && steps[m_nextStep].sample <= m_sample;
+    }
+    /// Applies the step that is due: q from here on, for the controller and the stage cost. True
+    /// for a set-point step, false for a disturbance's (the plant meets it from its own sample).
+    bool applyStep()
+    {
+        const ScenarioSignals::Step& s = m_signals.steps()[m_nextStep++];
+        m_q = s.q;
+        std::copy(m_q.begin(), m_q.end(), m_in.begin() + m_m.nx() + m_m.nu() + m_m.np());
+        return s.setpoint;
+    }
+    const std::vector<double>& q() const { return m_q; }
+    /// True while set-point steps are to come.
+    bool stepsLeft() const { return m_nextStep < m_signals.steps().size(); }
+    long sample() const { return m_sample; }
 
     enum class Step { Ok, Failed, Stop };
 
@@ -141,6 +218,12 @@ public:
         } else {
             if (m_delayed)
                 m_uNow = m_ctrl.committed(); // applied while this solve runs
+            if (m_signals.noisy()) {
+                m_signals.noise(m_sample, m_noise.data());
+                for (size_t i = 0; i < m_x.size(); ++i) // a noise of 0 leaves the state as it is (-0 stays -0)
+                    m_xMeasured[i] = m_noise[i] != 0.0 ? m_x[i] + m_noise[i] : m_x[i];
+                r.xMeasured.push_back(m_xMeasured);
+            }
             fb = solve(r, certify);
             if (fb.solve.status == SolveStatus::EvaluationError || fb.solve.status == SolveStatus::Failed ||
                 !std::isfinite(fb.solve.cost) || !finite(fb.u))
@@ -172,10 +255,7 @@ public:
                 pen += moveViol * moveViol;
                 viol = std::max(viol, moveViol);
             }
-            r.t.push_back(m_t);
-            r.x.push_back(m_x);
-            r.u.push_back(m_uNow);
-            r.violation.push_back(viol);
+            record(r, viol);
             if (certify) {
                 m_certifiedFrom = r.violation.size();
                 m_sumL += l;
@@ -189,8 +269,10 @@ public:
             }
             if (!std::isfinite(l) || !std::isfinite(viol))
                 return fail(std::isfinite(l) ? "non-finite constraint value" : "non-finite stage cost");
-            rk4Step(m_m, m_x.data(), m_uNow.data(), m_sc.p.data(), m_prob.tau, m_rk);
+            rk4Step(m_m, m_x.data(), m_uNow.data(), m_pPlant.data(), m_prob.tau, m_rk);
             m_t += m_prob.tau;
+            ++m_sample;
+            loadDisturbances();
             if (certify && monitor)
                 monitor->sample(m_x.data());
         }
@@ -207,7 +289,7 @@ public:
     Feedback solve(ClosedLoopResult& r, bool certify)
     {
         const double cpu0 = m_opt.measureCpu ? m_cpuClock.mark() : 0.0;
-        Feedback fb = m_ctrl.feedback(m_x.data(), m_pCtrl.data(), m_sc.q.data());
+        Feedback fb = m_ctrl.feedback(m_signals.noisy() ? m_xMeasured.data() : m_x.data(), m_pCtrl.data(), m_q.data());
         if (m_opt.measureCpu)
             r.tSolverMeasured.push_back(m_cpuClock.mark() - cpu0);
         r.tSolver.push_back(fb.solve.stats.clockSeconds);
@@ -237,11 +319,10 @@ public:
         double viol, l, pen;
         const std::vector<double> uLast =
             r.u.empty() ? std::vector<double>(static_cast<size_t>(m_m.nu()), 0.0) : r.u.back();
-        measure(m_x, uLast, viol, l, pen);
-        r.t.push_back(m_t);
-        r.x.push_back(m_x);
-        r.u.push_back(uLast);
-        r.violation.push_back(viol);
+        if (m_uNow.empty())
+            m_uNow = uLast;
+        measure(m_x, m_uNow, viol, l, pen);
+        record(r, viol);
         if (certify && !std::isfinite(viol)) {
             r.failed = true;
             r.failure = "non-finite constraint value" + at(m_t, m_prob);
@@ -266,7 +347,47 @@ public:
         return (m_sumL + tail * static_cast<double>(total - m_samples)) / static_cast<double>(total);
     }
 
+    /// Takes the final sample back, before the loop goes on past it.
+    static void dropFinalSample(ClosedLoopResult& r)
+    {
+        r.t.pop_back(), r.x.pop_back(), r.u.pop_back(), r.violation.pop_back();
+        if (!r.d.empty())
+            r.d.pop_back();
+        if (!r.q.empty())
+            r.q.pop_back();
+    }
+
 private:
+    /// [np + nd]: `p`, then the disturbances' nominal values (the model's parameter block).
+    std::vector<double> parameters(std::vector<double> p) const
+    {
+        const std::vector<double> d = m_prob.nominalD();
+        p.insert(p.end(), d.begin(), d.end());
+        return p;
+    }
+    /// The disturbances of the plant step that starts at the current sample.
+    void loadDisturbances()
+    {
+        if (m_prob.d.empty())
+            return;
+        const size_t np = m_sc.p.size();
+        m_signals.disturbances(m_sample, m_pPlant.data() + np);
+        std::copy(m_pPlant.begin() + static_cast<long>(np), m_pPlant.end(),
+                  m_in.begin() + m_m.nx() + m_m.nu() + static_cast<long>(np));
+    }
+    /// The plant sample now: time, state, applied control, violation, and the signals.
+    void record(ClosedLoopResult& r, double viol) const
+    {
+        r.t.push_back(m_t);
+        r.x.push_back(m_x);
+        r.u.push_back(m_uNow);
+        r.violation.push_back(viol);
+        if (!m_prob.d.empty())
+            r.d.emplace_back(m_pPlant.begin() + static_cast<long>(m_sc.p.size()), m_pPlant.end());
+        if (m_prob.steps.count > 0 && m_signals.active())
+            r.q.push_back(m_q);
+    }
+
     // Violation and stage cost of the plant at (x, u).
     void measure(const std::vector<double>& xs, const std::vector<double>& us, double& viol, double& l, double& pen)
     {
@@ -295,8 +416,13 @@ private:
     const SimOptions& m_opt;
     Controller m_ctrl;
     const bool m_delayed; ///< a solve's control applies at the next instant
-    const std::vector<double> m_pCtrl;
-    std::vector<double> m_x, m_in, m_cval, m_lval, m_work;
+    const ScenarioSignals m_signals;
+    const std::vector<double> m_pCtrl; ///< [np + nd] the controller's parameters: p, then the nominal d
+    std::vector<double> m_pPlant;      ///< [np + nd] the plant's: the scenario's p, then d now
+    std::vector<double> m_q;           ///< [nq] the task parameters now
+    size_t m_nextStep = 0;             ///< the next set-point step
+    long m_sample = 0;                 ///< the plant sample now
+    std::vector<double> m_x, m_xMeasured, m_noise, m_in, m_cval, m_lval, m_work;
     std::vector<double> m_uApplied = m_prob.firstUPrev(); ///< the last control applied (the moves' u_prev)
     std::vector<double> m_uNow;                           ///< the control applied in the current period
     Rk4Workspace m_rk;
@@ -330,13 +456,16 @@ ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVec
 
     // A scenario or options that do not fit the model are a caller's error (a damaged project
     // file is refused before it gets here): refused, not read past their end.
-    if (sc.x0.size() != static_cast<size_t>(m.nx()) || sc.p.size() != static_cast<size_t>(m.np()) ||
-        sc.q.size() != static_cast<size_t>(m.nq()))
+    if (sc.x0.size() != static_cast<size_t>(prob.nx()) || sc.p.size() != static_cast<size_t>(prob.np()) ||
+        sc.q.size() != static_cast<size_t>(prob.nq()))
         throw std::invalid_argument("simulate: the scenario has " + std::to_string(sc.x0.size()) + ", " +
                                     std::to_string(sc.p.size()) + " and " + std::to_string(sc.q.size()) +
-                                    " values of x0, p and q; the model has " + std::to_string(m.nx()) + ", " +
-                                    std::to_string(m.np()) + " and " + std::to_string(m.nq()));
-    const double updates = std::max(opt.horizon == Horizon::LongRun ? prob.settleTMax() : opt.T, opt.duration) / tauU;
+                                    " values of x0, p and q; the model has " + std::to_string(prob.nx()) + ", " +
+                                    std::to_string(prob.np()) + " and " + std::to_string(prob.nq()));
+    // In the long run with set-point steps, T_max after the last one at most.
+    const double stepsEnd = opt.scenarioSignals ? lastStepBound(prob) : 0.0;
+    const double updates =
+        std::max(opt.horizon == Horizon::LongRun ? stepsEnd + prob.settleTMax() : opt.T, opt.duration) / tauU;
     if (!(updates <= kMaxUpdates))
         throw std::invalid_argument("simulate: " + std::to_string(updates) + " updates, at most " +
                                     std::to_string(kMaxUpdates));
@@ -358,12 +487,12 @@ ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVec
         so.timeBudget = r.budget;
 
     const bool longRun = opt.horizon == Horizon::LongRun;
-    std::optional<SettleMonitor> monitor;
-    if (longRun) {
-        monitor.emplace(settleRule(prob, sc.p, sc.q, pi.kappa, std::max(1, r.m - 1), opt.gamma, opt.T), m.nx());
-        monitor->sample(sc.x0.data());
-    }
     Run run(model, pi, sc, opt, solver, mem, clock, so);
+    // The long run holds each set-point to the settle rule from where it starts: a set-point step
+    // ends one segment (which must have settled by then) and starts the next (method.md §5).
+    SettleSegments segments(prob, sc.p, pi.kappa, std::max(1, r.m - 1), opt.gamma, opt.T, opt.scenarioSignals);
+    if (longRun)
+        segments.start(0, 0, run.q(), run.x());
 
     // The certified part: m updates, or in the long run until settled, a failed window or T_max.
     bool settled = false;
@@ -371,13 +500,27 @@ ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVec
     for (;; ++k) {
         if (!longRun && k == r.m)
             break;
-        if (longRun && k > 0 && monitor->settledAt(k)) {
-            settled = true;
-            break;
+        if (longRun) {
+            bool settledNow = segments.settledAt(k, run.x());
+            if (segments.left())
+                break; // it left the criterion while waiting for a step: the verdict is known
+            bool open = true;
+            while (open && run.stepDue()) {
+                const bool setpoint = run.applyStep();
+                open = segments.close(run.x(), k * tauU, setpoint);
+                segments.start(k, run.sample(), run.q(), run.x(), setpoint);
+                settledNow = false;
+            }
+            if (!open)
+                break; // not settled before a set-point step: the verdict is known
+            if (settledNow && !run.stepsLeft()) {
+                settled = true;
+                break;
+            }
+            if (segments.pastTMax(k))
+                break;
         }
-        if (longRun && k == monitor->rule().maxUpdates)
-            break;
-        const Run::Step step = run.update(k, r, monitor ? &*monitor : nullptr, true);
+        const Run::Step step = run.update(k - segments.first(), r, longRun ? segments.monitor() : nullptr, true);
         if (step == Run::Step::Failed)
             break;
         if (step == Run::Step::Stop)
@@ -399,7 +542,7 @@ ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVec
     r.realTime = r.cRT <= 0.0;
     if (longRun) {
         r.m = static_cast<int>(r.Jol.size());
-        const SettleVerdict v = monitor->finish(settled, prob.x, run.x().data());
+        const SettleVerdict v = segments.finish(settled, run.x());
         r.contraction = v.contraction;
         r.settles = v.settles && !r.failed && !r.truncated;
         r.tSettle = r.settles ? v.tSettle : -1.0;
@@ -407,7 +550,8 @@ ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVec
         const Condition failed = r.failedCondition();
         if (failed == Condition::Contraction || failed == Condition::Settle)
             r.detail = v.detail;
-        const long total = std::lround(prob.settleTMax() / prob.tau);
+        // over the last set-point's T_max, from where it started
+        const long total = segments.startSample() + std::lround(prob.settleTMax() / prob.tau);
         r.cost = settled ? run.meanLOver(total) : run.meanL();
     } else {
         if (r.Jol.size() == static_cast<size_t>(r.m)) {
@@ -426,7 +570,7 @@ ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVec
     // all, as the exported controller's replay counts them for its --T.
     const long wanted = std::lround(opt.duration / tauU);
     if (!r.failed && !r.truncated && wanted > static_cast<long>(r.Jol.size())) {
-        r.t.pop_back(), r.x.pop_back(), r.u.pop_back(), r.violation.pop_back(); // the final sample comes again
+        Run::dropFinalSample(r); // the final sample comes again
         for (int j = k; run.periods() < wanted; ++j)
             if (run.update(j, r, nullptr, false) != Run::Step::Ok)
                 break;

@@ -48,6 +48,10 @@ struct SimOptions {
     /// When a solve's control applies (method.md §5): the struct's default is the paper's, which a
     /// study stored before the option reads as; recommendedStudyOptions() chooses Delay::Update.
     Delay delay = Delay::None;
+    /// The document's measurement noise, disturbance signals and set-point steps (sim/Signals.h);
+    /// off, the paper's loop: the exact state, the disturbances at their nominal values, q
+    /// constant. The struct's default is the paper's, as with `delay`.
+    bool scenarioSignals = false;
     /// Abort a solve once it exceeds dev_acc * tau_u (its verdict is known; the rest of its
     /// iterations would only cost time).
     bool abortOnBudget = false;
@@ -68,11 +72,14 @@ struct ClosedLoopResult {
     std::vector<std::vector<double>> x; ///< [nx] each
     std::vector<std::vector<double>> u; ///< [nu] each, the control applied from t on
     std::vector<double> violation;      ///< max_i max(0, c_i) at each plant sample
+    std::vector<std::vector<double>> d; ///< [nd] the disturbances at each plant sample (empty without)
+    std::vector<std::vector<double>> q; ///< [nq] the task parameters at each plant sample (empty without steps)
     // ---- per update (m samples) ----
-    std::vector<double> tSolver;         ///< s, as charged by the clock
-    std::vector<double> tSolverMeasured; ///< s, thread CPU time (SimOptions::measureCpu), else empty
-    std::vector<SolveWork> work;         ///< what each solve did (calibrations; not stored)
-    std::vector<double> Jol;             ///< open-loop optimal cost J_ol(k)
+    std::vector<std::vector<double>> xMeasured; ///< [nx] the state the controller was given (empty without noise)
+    std::vector<double> tSolver;                ///< s, as charged by the clock
+    std::vector<double> tSolverMeasured;        ///< s, thread CPU time (SimOptions::measureCpu), else empty
+    std::vector<SolveWork> work;                ///< what each solve did (calibrations; not stored)
+    std::vector<double> Jol;                    ///< open-loop optimal cost J_ol(k)
     std::vector<int> iterations;
     std::vector<SolveStatus> status;
     // ---- totals over all solves (benchmarks: where the time goes) ----
@@ -110,8 +117,9 @@ struct ClosedLoopResult {
 /// What a closed loop of `problem` must do under `options`, in words, for every place that states
 /// a certificate (report, JSON, export, workbench): "each closed loop settled by T_max = 10 s (...)".
 std::string describeConditions(const Problem& problem, const SimOptions& options);
-/// How the loop is deployed, in words: when a solve's control applies and from what state.
-std::string describeDeployment(const SimOptions& options);
+/// How the loop is deployed, in words: when a solve's control applies and from what state, and
+/// what the scenarios' signals add (noise, disturbances, set-point steps).
+std::string describeDeployment(const Problem& problem, const SimOptions& options);
 /// How "settled" is meant for `problem`: "y, z within 0.05, 0.05 of their set-points for 0.5 s"
 /// or "at rest (...) for 0.5 s" (`window`: the study's T, the dwell's default; 0: unknown).
 std::string describeSettle(const Problem& problem, double window);

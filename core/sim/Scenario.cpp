@@ -51,8 +51,7 @@ int Rng::uniformInt(int lo, int hi)
     return lo + static_cast<int>(next() % span);
 }
 
-namespace {
-double draw(const Distribution& d, Rng& rng)
+double drawValue(const Distribution& d, Rng& rng)
 {
     switch (d.kind) {
     case Distribution::Kind::Constant: return d.a;
@@ -62,26 +61,32 @@ double draw(const Distribution& d, Rng& rng)
     }
     return d.a;
 }
-} // namespace
 
 Scenario drawScenario(const Problem& problem, Rng& rng)
 {
     Scenario s;
     for (const auto& d : problem.x0)
-        s.x0.push_back(draw(d, rng));
+        s.x0.push_back(drawValue(d, rng));
     for (const auto& d : problem.pDist)
-        s.p.push_back(draw(d, rng));
+        s.p.push_back(drawValue(d, rng));
     for (const auto& d : problem.qDist)
-        s.q.push_back(draw(d, rng));
+        s.q.push_back(drawValue(d, rng));
     return s;
+}
+
+std::uint64_t scenarioSeed(std::uint64_t seed, int i)
+{
+    return seed * 0x100000001B3ull + static_cast<std::uint64_t>(i);
 }
 
 std::vector<Scenario> drawScenarios(const Problem& problem, std::uint64_t seed, int count)
 {
     std::vector<Scenario> out;
     for (int i = 0; i < count; ++i) {
-        Rng rng(seed * 0x100000001B3ull + static_cast<std::uint64_t>(i));
+        const std::uint64_t s = scenarioSeed(seed, i);
+        Rng rng(s);
         out.push_back(drawScenario(problem, rng));
+        out.back().seed = s;
     }
     return out;
 }

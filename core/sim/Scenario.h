@@ -14,6 +14,9 @@ struct Scenario {
     std::vector<double> x0; ///< [nx]
     std::vector<double> p;  ///< [np] the plant's parameters
     std::vector<double> q;  ///< [nq]
+    /// The seed of its signals (sim/Signals.h): noise, disturbances, set-point steps. A drawn
+    /// scenario's is the seed its x0, p and q came from (scenarioSeed), stored nowhere else.
+    std::uint64_t seed = 0;
     bool operator==(const Scenario&) const = default;
 };
 
@@ -32,8 +35,15 @@ private:
     std::uint64_t m_s[4];
 };
 
-/// Draws one scenario.
+/// One value drawn from `d`.
+double drawValue(const Distribution& d, Rng& rng);
+
+/// Draws one scenario's x0, p and q.
 Scenario drawScenario(const Problem& problem, Rng& rng);
+
+/// The seed of the i-th scenario of the stream `seed`: what its x0, p and q are drawn from, and its
+/// signals' seed.
+std::uint64_t scenarioSeed(std::uint64_t seed, int i);
 
 /// `count` scenarios from `seed` (the i-th depends only on seed and i).
 std::vector<Scenario> drawScenarios(const Problem& problem, std::uint64_t seed, int count);

@@ -96,7 +96,8 @@ bool SettleMonitor::settledAt(int k)
             const size_t u = static_cast<size_t>(i);
             const double range = std::max(m_rule.scale[u], m_hi[u] - m_lo[u]);
             // The absolute term keeps a state that never moved (a constant x0 held exactly) at rest.
-            settled = hi - lo <= m_rule.rest * range + 1e-12 * std::max(1.0, std::abs(hi));
+            const double noise = m_rule.noise.empty() ? 0.0 : m_rule.noise[u];
+            settled = hi - lo <= m_rule.rest * range + noise + 1e-12 * std::max(1.0, std::abs(hi));
         }
     }
     if (settled && m_settledAt < 0)
@@ -106,6 +107,8 @@ bool SettleMonitor::settledAt(int k)
 
 double SettleMonitor::windowRatio(int k, double js) const
 {
+    if (m_rule.countedWindows >= 0 && k - m_rule.window >= m_rule.countedWindows)
+        return NAN;
     const double start = m_jol[static_cast<size_t>(k - m_rule.window)] - js;
     const double initial = m_jol.front() - js;
     if (!(start > m_rule.floor * initial))
@@ -115,6 +118,8 @@ double SettleMonitor::windowRatio(int k, double js) const
 
 bool SettleMonitor::cost(int k, double jol)
 {
+    if (m_settledAt >= 0)
+        return true; // settled: its windows no longer count
     m_jol.push_back(jol);
     m_min = k == 0 ? jol : std::min(m_min, jol);
     if (k < m_rule.window)
@@ -134,8 +139,10 @@ std::string SettleMonitor::describeBand(const std::vector<std::string>& names, c
     return os.str();
 }
 
-SettleVerdict SettleMonitor::finish(bool settled, const std::vector<std::string>& names, const double* x) const
+SettleVerdict SettleMonitor::finish(bool settled, const std::vector<std::string>& names, const double* x,
+                                    const std::string& deadline) const
 {
+    const double t0 = m_rule.t0;
     SettleVerdict v;
     const double tauU = m_rule.kappa * m_rule.tau;
     // Every window, against the loop's lowest open-loop cost (its settled level). The first one is
@@ -156,31 +163,125 @@ SettleVerdict SettleMonitor::finish(bool settled, const std::vector<std::string>
                 diverged = true;
             v.failedWindowEnd = k;
             v.detail = std::string(s == 0 ? "" : "it turned away: ") + "J_ol - J_s went from " +
-                       num(m_jol[static_cast<size_t>(s)] - js) + " at t = " + num(s * tauU) + m_rule.unit + " to " +
-                       num(m_jol[static_cast<size_t>(k)] - js) + " at t = " + num(k * tauU) + m_rule.unit + " (ratio " +
-                       num(ratio) + " > gamma; J_s = " + num(js) + ", the lowest J_ol of the loop)";
+                       num(m_jol[static_cast<size_t>(s)] - js) + " at t = " + num(t0 + s * tauU) + m_rule.unit +
+                       " to " + num(m_jol[static_cast<size_t>(k)] - js) + " at t = " + num(t0 + k * tauU) +
+                       m_rule.unit + " (ratio " + num(ratio) + " > gamma; J_s = " + num(js) +
+                       ", the lowest J_ol of the loop)";
         }
     }
     v.cGamma = std::isfinite(worst) ? worst - m_rule.gamma : -m_rule.gamma;
     v.settles = settled && !diverged;
     if (v.settles)
-        v.tSettle = m_settledAt * tauU;
+        v.tSettle = t0 + m_settledAt * tauU;
     if (!v.contraction || diverged || settled)
         return v;
-    const double t = static_cast<double>(m_samples - 1) * m_rule.tau;
-    std::ostringstream os;
-    os << "not settled by T_max = " << num(m_rule.tMax) << m_rule.unit << ": at t = " << num(t) << m_rule.unit << ", ";
-    if (m_rule.banded()) {
-        os << describeBand(names, x);
-    } else {
-        os << "still moving (at rest: every state within " << num(m_rule.rest) << " of its range over "
-           << num(m_rule.dwellSteps * m_rule.tau) << m_rule.unit << "); state (";
-        for (int i = 0; i < m_nx; ++i)
-            os << (i ? ", " : "") << names[static_cast<size_t>(i)] << " = " << num(x[i]);
-        os << ")";
-    }
-    v.detail = os.str();
+    const double t = t0 + static_cast<double>(m_samples - 1) * m_rule.tau;
+    v.detail = "not settled " + (deadline.empty() ? "by T_max = " + num(m_rule.tMax) + m_rule.unit : deadline) +
+               ": at t = " + num(t) + m_rule.unit + ", " + describeState(names, x);
     return v;
+}
+
+std::string SettleMonitor::describeState(const std::vector<std::string>& names, const double* x) const
+{
+    if (m_rule.banded())
+        return describeBand(names, x);
+    std::ostringstream os;
+    os << "still moving (at rest: every state within " << num(m_rule.rest) << " of its range over "
+       << num(m_rule.dwellSteps * m_rule.tau) << m_rule.unit << "); state (";
+    for (int i = 0; i < m_nx; ++i)
+        os << (i ? ", " : "") << names[static_cast<size_t>(i)] << " = " << num(x[i]);
+    os << ")";
+    return os.str();
+}
+
+SettleSegments::SettleSegments(const Problem& problem, std::vector<double> p, int kappa, int windowUpdates,
+                               double gamma, double windowSeconds, bool signals)
+    : m_problem(problem), m_p(std::move(p)), m_kappa(kappa), m_window(windowUpdates), m_gamma(gamma),
+      m_windowSeconds(windowSeconds), m_signals(signals && problem.hasSignals())
+{
+    m_closed.settles = true;
+    m_closed.cGamma = -INFINITY;
+}
+
+void SettleSegments::start(int k, long sample, const std::vector<double>& q, const std::vector<double>& x,
+                           bool setpoint)
+{
+    m_afterSetpoint = setpoint;
+    SettleRule rule = settleRule(m_problem, m_p, q, m_kappa, m_window, m_gamma, m_windowSeconds);
+    rule.t0 = k * m_kappa * m_problem.tau;
+    if (m_signals) {
+        rule.countedWindows = setpoint ? 1 : 0;
+        for (const Distribution& n : m_problem.noise)
+            rule.noise.push_back(n.spread() + std::abs(n.a) * (n.kind == Distribution::Kind::Constant));
+    }
+    m_monitor.emplace(std::move(rule), m_problem.nx());
+    m_monitor->sample(x.data());
+    m_first = k;
+    m_sample = sample;
+    m_settled = false;
+    ++m_index;
+}
+
+bool SettleSegments::close(const std::vector<double>& x, double t, bool setpoint)
+{
+    SettleVerdict v = m_monitor->finish(!setpoint || m_settled, m_problem.x, x.data(),
+                                        "before the set-point step at t = " + num(t) + m_problem.unitSuffix());
+    if (left()) {
+        v.settles = false;
+        v.detail = m_leftDetail;
+    }
+    merge(m_closed, v);
+    return m_closed.settles && m_closed.contraction;
+}
+
+bool SettleSegments::settledAt(int k, const std::vector<double>& x)
+{
+    if (!m_settled) {
+        if (k > m_first && m_monitor->settledAt(k - m_first))
+            m_settled = true;
+        return m_settled;
+    }
+    // Settled, waiting for a step: the criterion must go on holding.
+    if (!left() && !m_monitor->settledAt(k - m_first))
+        m_leftDetail = "it left what settled means after it had settled: at t = " + num(k * m_kappa * m_problem.tau) +
+                       m_problem.unitSuffix() + ", " + m_monitor->describeState(m_problem.x, x.data());
+    return m_settled;
+}
+
+bool SettleSegments::pastTMax(int k) const { return !m_settled && k - m_first == m_monitor->rule().maxUpdates; }
+
+SettleVerdict SettleSegments::finish(bool settled, const std::vector<double>& x) const
+{
+    SettleVerdict all = m_closed;
+    SettleVerdict v = m_monitor->finish(settled, m_problem.x, x.data());
+    if (left()) {
+        v.settles = false;
+        v.detail = m_leftDetail;
+    }
+    merge(all, v);
+    if (!std::isfinite(all.cGamma))
+        all.cGamma = -m_gamma;
+    return all;
+}
+
+void SettleSegments::merge(SettleVerdict& into, SettleVerdict v) const
+{
+    const int index = m_index;
+    if (index == 0)
+        into.contraction = v.contraction;
+    else if (!v.contraction)
+        v.settles = false; // the first window after a step failed: the loop did not settle on the new set-point
+    into.settles = into.settles && v.settles;
+    into.cGamma = std::max(into.cGamma, v.cGamma);
+    into.tSettle = v.tSettle;
+    if (into.failedWindowEnd < 0)
+        into.failedWindowEnd = v.failedWindowEnd;
+    if (into.detail.empty() && !v.detail.empty())
+        into.detail =
+            (index == 0 ? std::string()
+                        : std::string(m_afterSetpoint ? "after the set-point step" : "after the disturbance's step") +
+                              " at t = " + num(m_monitor->rule().t0) + m_problem.unitSuffix() + ": ") +
+            v.detail;
 }
 
 } // namespace mpct

@@ -73,7 +73,9 @@ StudyRecord loadStudy(const ProjectStore& store, long studyId)
                c.studyRow("batch " + std::to_string(b)),
                count(r.batches[b].size(), "scenarios") + ", the study's options say " + std::to_string(o.batchSize));
         for (size_t i = 0; i < r.batches[b].size(); ++i) {
-            const Scenario& s = r.batches[b][i];
+            Scenario& s = r.batches[b][i];
+            // its signals' seed is its place in the study's stream, as drawBatches drew it
+            s.seed = scenarioSeed(o.scenarioSeed, static_cast<int>(b) * o.batchSize + static_cast<int>(i));
             const std::string row = c.studyRow("batch " + std::to_string(b) + ", idx " + std::to_string(i));
             checkVector(c, s.x0, r.problem.x.size(), "scenarios", row, "x0", "states");
             checkVector(c, s.p, r.problem.p.size(), "scenarios", row, "p", "model parameters");

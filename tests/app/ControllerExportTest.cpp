@@ -242,7 +242,7 @@ void expectSelfContained(const std::string& dir)
         }
     }
     // The API and nothing else is external.
-    EXPECT_EQ(functions, 6) << nm;
+    EXPECT_EQ(functions, 7) << nm;
 }
 
 } // namespace

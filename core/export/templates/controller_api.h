@@ -22,6 +22,7 @@ typedef int (*mpct_budget_hook)(void* user, const mpct_stats* work);
    side by side. Fields are private. */
 typedef struct mpct_controller {
     double p[MPCT_NP > 0 ? MPCT_NP : 1], q[MPCT_NQ > 0 ? MPCT_NQ : 1]; /* defaults of step */
+    double pd[MPCT_NP + MPCT_ND > 0 ? MPCT_NP + MPCT_ND : 1]; /* the model's parameters: p, then the nominal d */
     double warm[MPCT_NZ], z[MPCT_NZ], u_prev[MPCT_NU];
     double scratch[MPCT_SCRATCH];
     int free_idx[MPCT_NZ];
@@ -54,5 +55,9 @@ mpct_status mpct_controller_step(mpct_controller* c, const double* x, const doub
 /* u [NU]: the control the last step computed, the one applied now with a delay (before the first
    step: the problem's first u_prev). */
 void mpct_controller_committed(const mpct_controller* c, double* u);
-/* dx/dt = f(x, u, p, q): the model (to simulate a plant). */
+/* dx/dt = f(x, u, p, d, q): the model the controller predicts with, the disturbances d at their
+   nominal values. */
 void mpct_model_dynamics(const double* x, const double* u, const double* p, const double* q, double* dxdt);
+/* dx/dt with the disturbances d [ND] the plant meets (to simulate a plant; null: nominal). */
+void mpct_plant_dynamics(const double* x, const double* u, const double* p, const double* d, const double* q,
+                         double* dxdt);

@@ -2,6 +2,16 @@
    constants (mpct_dims, mpct_scalars, mpct_z_min, ...), which the export writes before it. */
 /* ---- the controller: warm start by shifting, the solver on the sweeps (sim/Controller.cpp) ---- */
 
+/* The model's parameter block pd [NP + ND]: p, then d (null: the nominal disturbances). */
+static void mpct_parameters(const double* p, const double* d, double* pd)
+{
+    int i;
+    for (i = 0; i < MPCT_NP; ++i)
+        pd[i] = p[i];
+    for (i = 0; i < MPCT_ND; ++i)
+        pd[MPCT_NP + i] = d ? d[i] : mpct_d_nominal[i];
+}
+
 static double mpct_cb_evaluate(void* user, const double* z, double* grad, double* hess)
 {
     mpct_controller* c = (mpct_controller*)user;
@@ -87,7 +97,8 @@ mpct_status mpct_controller_step(mpct_controller* c, const double* x, const doub
     problem.cost = mpct_cb_cost;
     problem.stop = c->budget ? mpct_cb_stop : 0;
     problem.user = c;
-    c->p_now = p ? p : c->p;
+    mpct_parameters(p ? p : c->p, 0, c->pd);
+    c->p_now = c->pd;
     c->q_now = q ? q : c->q;
 #if MPCT_DELAY == MPCT_DELAY_UPDATE
     /* u applies at the next instant: optimise from the state there, x one updating period ahead
@@ -125,5 +136,13 @@ void mpct_controller_committed(const mpct_controller* c, double* u)
 
 void mpct_model_dynamics(const double* x, const double* u, const double* p, const double* q, double* dxdt)
 {
-    stage_dynamics(x, u, p, q, dxdt);
+    mpct_plant_dynamics(x, u, p, 0, q, dxdt);
+}
+
+void mpct_plant_dynamics(const double* x, const double* u, const double* p, const double* d, const double* q,
+                         double* dxdt)
+{
+    double pd[MPCT_NP + MPCT_ND > 0 ? MPCT_NP + MPCT_ND : 1];
+    mpct_parameters(p, d, pd);
+    stage_dynamics(x, u, pd, q, dxdt);
 }

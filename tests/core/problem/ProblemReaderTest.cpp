@@ -80,7 +80,7 @@ const std::vector<Case> kCases = {
     {15, R"~(om = "-g*sine(th) + T")~", 15, "sine", "ode.om: unknown function 'sine'"},
     {15, R"~(om = "-g*sin(th, T)")~", 15, "sin", "function 'sin' takes 1 argument, got 2"},
     {15, R"~(om = "-g*sin(th) + th_ref")~", 15, "th_ref",
-     "'th_ref' is a task parameter (q); the ODE may depend on x, u and p only"},
+     "'th_ref' is a task parameter (q); the ODE may depend on x, u, p and d only"},
     {15, R"~(om = "e + T")~", 15, "e +", "helper 'e' depends on a task parameter (q)"},
     {20, R"~(terminal = "10*e^2 + T")~", 20, "T\"",
      "cost.terminal: 'T' is a control (u); the terminal penalty may depend on x, p and q only"},
