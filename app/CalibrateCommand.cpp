@@ -3,6 +3,7 @@
 #include "Commands.h"
 
 #include "base/Machine.h"
+#include "design/StudyOptions.h"
 #include "device/Calibration.h"
 #include "device/ProfileFile.h"
 #include "device/TimesCsv.h"
@@ -22,6 +23,7 @@ namespace {
 
 struct CalibrateArgs {
     std::string file;
+    bool windowGiven = false; ///< --T given; else the problem's default
     OcpBackend backend = OcpBackend::Native;
     std::string solver = "fast";
     std::string out;
@@ -73,8 +75,10 @@ int runCalibrate(CalibrateArgs& a)
             a.o.maxUpdates < 1 || a.o.maxUpdates > 100000)
             throw std::invalid_argument("--settings in [2, 10000], --scenarios in [1, 1000], --max-updates in [1, "
                                         "100000]");
+        if (!a.windowGiven)
+            a.o.T = defaultWindow(*rr.problem, a.o.bounds);
         if (!(a.o.T > 0 && a.o.T <= 1e4))
-            throw std::invalid_argument("--T must be in (0, 1e4] s");
+            throw std::invalid_argument("--T must be in (0, 1e4]" + rr.problem->unitSuffix());
     } catch (const std::exception& e) {
         std::cerr << "mpctuner calibrate: " << e.what() << "\n";
         return 2;
@@ -187,10 +191,15 @@ void addCalibrateCommand(CLI::App& app, int& exitCode, const Launch& launch)
     cmd->add_option("--settings", a->settings, "settings drawn across the search space (default: fast 200, ipopt 120)");
     cmd->add_option("--scenarios", a->o.scenariosPerSetting, "closed loops per setting")->capture_default_str();
     cmd->add_option("--max-updates", a->o.maxUpdates, "solves per closed loop at most")->capture_default_str();
-    cmd->add_option("--T", a->o.T, "scenario duration [s], as the study's")->capture_default_str();
+    cmd->add_option("--T", a->o.T,
+                    "scenario duration, in the document's time_unit, as the study's (default: the problem's window, 25 "
+                    "tau)");
     cmd->add_option("--seed", a->o.seed, "seed of the settings and scenarios")->capture_default_str();
     addDesignBoundOptions(cmd, a->o.bounds);
-    cmd->callback([a, &exitCode] { exitCode = runCalibrate(*a); });
+    cmd->callback([a, cmd, &exitCode] {
+        a->windowGiven = cmd->count("--T") > 0;
+        exitCode = runCalibrate(*a);
+    });
 }
 
 } // namespace mpct::cli

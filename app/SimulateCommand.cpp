@@ -5,6 +5,7 @@
 #include "base/Files.h"
 
 #include "design/Evaluation.h"
+#include "design/StudyOptions.h"
 #include "export/Export.h"
 #include "ocp/OcpModel.h"
 #include "problem/ProblemReader.h"
@@ -34,7 +35,7 @@ struct SimulateArgs {
     std::string setting = "kappa=2,mu_d=0.5,N_pred=10,n_ctr=4,rho_f=10,rho_cstr=1e6,max_iter=10";
     std::uint64_t scenarioSeed = 1;
     std::vector<double> x0, p, q;
-    double T = 0.5, devAcc = 1.0, gamma = 0.98, cMax = 0.1;
+    double T = 0.0, devAcc = 1.0, gamma = 0.98, cMax = 0.1; ///< T: given with --T only
     std::string horizon = toString(recommendedStudyOptions().eval.sim.horizon);
     std::string delay = toString(recommendedStudyOptions().eval.sim.delay);
     std::string signals = recommendedStudyOptions().eval.sim.scenarioSignals ? "on" : "off";
@@ -280,7 +281,7 @@ Scenario chooseScenario(const SimulateArgs& a, const Problem& prob, const std::o
 /// The clock, the device and the solver options as `closedLoops` reads them: the study's (with
 /// --from), the profile given, or a clock. Throws std::invalid_argument.
 EvalOptions evaluationOptions(const SimulateArgs& a, const std::optional<FromSetting>& from, SolverKind kind,
-                              const std::string& modelHash)
+                              const Problem& prob, const std::string& modelHash)
 {
     auto given = [&](const char* option) { return a.given.count(option) > 0; };
     EvalOptions eval;
@@ -307,8 +308,10 @@ EvalOptions evaluationOptions(const SimulateArgs& a, const std::optional<FromSet
     if (from)
         opt = from->sim;
     opt.abortOnBudget = opt.stopOnRealTimeFailure = opt.stopOnConstraintFailure = opt.stopAtFirstFailure = false;
-    if (!from || given("--T"))
+    if (given("--T"))
         opt.T = a.T;
+    else if (!from)
+        opt.T = defaultWindow(prob, DesignBounds{});
     if (!from || given("--dev-acc"))
         opt.devAcc = a.devAcc;
     if (!from || given("--gamma"))
@@ -457,7 +460,7 @@ int runSimulate(const SimulateArgs& a)
     try {
         kind = from && !a.given.count("--solver") ? from->solver : parseEnum<SolverKind>(a.solver);
         sc = chooseScenario(a, prob, from);
-        eval = evaluationOptions(a, from, kind, model->model().hash());
+        eval = evaluationOptions(a, from, kind, prob, model->model().hash());
         checkHorizon(prob, eval.sim);
     } catch (const std::exception& e) {
         std::cerr << "mpctuner simulate: " << e.what() << "\n";
@@ -506,9 +509,9 @@ void addSimulateCommand(CLI::App& app, int& exitCode, const Launch& launch)
     cmd->add_option("--p", a->p, "plant parameters (override)")->delimiter(',');
     cmd->add_option("--q", a->q, "task parameters (override)")->delimiter(',');
     cmd->add_option(
-           "--T", a->T,
-           "the contraction window (long run), the scenario duration (--horizon window), in the document's time_unit")
-        ->capture_default_str();
+        "--T", a->T,
+        "the contraction window (long run), the scenario duration (--horizon window), in the document's time_unit "
+        "(default: the study's with --from, else the problem's: 25 tau, 0.5 s on PVTOL)");
     cmd->add_option("--horizon", a->horizon,
                     "long-run (until the loop settles, by the problem's T_max) | window (the paper's: T)")
         ->capture_default_str();

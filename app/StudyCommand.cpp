@@ -101,6 +101,7 @@ struct StudyArgs {
     std::string delay = toString(o.eval.sim.delay);
     std::string signals = o.eval.sim.scenarioSignals ? "on" : "off";
     bool paper = false;
+    bool windowGiven = false; ///< --T given; else the problem's default (defaultWindow)
     int jobs = 1;
     std::string json;
     std::string project;
@@ -282,6 +283,8 @@ int runStudyCommand(StudyArgs& a, const Launch& launch)
         a.o.alphaSearch = parseEnum<AlphaSearch>(a.alphaSearch);
         a.o.workOrder = parseEnum<WorkOrder>(a.workOrder);
         a.o.eval.sim.horizon = parseEnum<Horizon>(a.horizon);
+        if (!a.windowGiven)
+            a.o.eval.sim.T = defaultWindow(*rr.problem, a.o.bounds);
         a.o.eval.sim.delay = parseEnum<Delay>(a.delay);
         a.o.eval.sim.scenarioSignals = parseOnOff(a.signals, "--signals");
         checkStudyForProblem(*rr.problem, a.o);
@@ -365,8 +368,8 @@ void addStudyCommand(CLI::App& app, int& exitCode, const Launch& launch)
     cmd->add_option("--c-max", o.eval.sim.cMax, "allowed constraint violation")->capture_default_str();
     cmd->add_option("--T", o.eval.sim.T,
                     "the contraction window (long run), the scenario duration (--horizon window), in the document's "
-                    "time_unit")
-        ->capture_default_str();
+                    "time_unit (default: 25 tau of the problem, at least 2.5 updating periods of the slowest setting: "
+                    "0.5 s on PVTOL)");
     cmd->add_option("--horizon", a->horizon,
                     "long-run (every closed loop runs until it settles, by the problem's [settle] T_max, with "
                     "contraction on every window T until then) | window (the paper's: one window T)")
@@ -420,6 +423,7 @@ void addStudyCommand(CLI::App& app, int& exitCode, const Launch& launch)
     cmd->add_option("--json", a->json, "write the full results as JSON");
     cmd->add_option("--project", a->project, "record the study into this project file (.mpcproj), created if missing");
     cmd->callback([a, cmd, &exitCode, &launch] {
+        a->windowGiven = cmd->count("--T") > 0;
         if (a->paper) {
             const StudyOptions p = paperStudyOptions();
             if (cmd->count("--solver") == 0)

@@ -126,6 +126,8 @@ MainWindow::MainWindow(const WorkbenchOptions& options, QWidget* parent) : QMain
         showStoredStudy(id);
     });
     connect(m_editor, &ProblemEditor::validated, this, [this](bool ok) {
+        if (ok && m_editor->problem())
+            m_studyPanel->setDefaultWindow(defaultWindow(*m_editor->problem(), m_space->bounds()));
         updateRunState();
         m_statusLabel->setText(ok ? tr("problem valid") : tr("problem has errors"));
     });

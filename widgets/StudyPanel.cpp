@@ -327,9 +327,20 @@ QString StudyPanel::loadDeviceProfile(const QString& path)
     }
 }
 
-void StudyPanel::applyPreset(const StudyOptions& o)
+void StudyPanel::setDefaultWindow(double T)
+{
+    // A window the user typed stays; the previous problem's default follows the problem.
+    if (m_defaultWindow == 0.0 || std::abs(m_T->value() - m_defaultWindow) < 1e-9 * m_defaultWindow)
+        m_T->setValue(T);
+    m_defaultWindow = T;
+}
+
+void StudyPanel::applyPreset(const StudyOptions& preset)
 {
     const int device = m_device->currentIndex(); // the target stays the user's choice
+    StudyOptions o = preset;
+    if (m_defaultWindow > 0) // the presets' window is the problem's, in its own time scale
+        o.eval.sim.T = m_defaultWindow;
     setOptions(o);
     m_device->setCurrentIndex(device);
     emit presetApplied(o);

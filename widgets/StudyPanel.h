@@ -37,6 +37,9 @@ public:
     bool usesThisMachineProfile() const;
     /// Adds `d` to the devices (once) and selects it.
     void selectProfile(const DeviceProfile& d);
+    /// The problem's default window T (defaultWindow): shown unless the user set another, and what
+    /// the presets use.
+    void setDefaultWindow(double T);
 
 signals:
     /// "Calibrate this machine" was pressed.
@@ -72,6 +75,7 @@ private:
     /// The preset's options, the target device kept.
     void applyPreset(const StudyOptions& o);
     void deviceChanged();
+    double m_defaultWindow = 0.0; ///< the problem's T (0: none yet)
 };
 
 } // namespace mpct::gui

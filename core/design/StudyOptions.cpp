@@ -47,11 +47,31 @@ void StudyOptions::validate() const
     }
 }
 
+double defaultWindow(const Problem& problem, const DesignBounds& bounds)
+{
+    const double T = std::max(25.0 * problem.tau, 2.5 * bounds.kappaMax * problem.tau);
+    return std::min(T, 0.5 * problem.settleTMax());
+}
+
 void checkStudyForProblem(const Problem& problem, const StudyOptions& o)
 {
     checkHorizon(problem, o.eval.sim);
-    if (o.eval.sim.horizon != Horizon::Window)
+    if (o.eval.sim.horizon != Horizon::Window) {
+        // A window of the long run holds at least one update of every setting.
+        const double tauU = o.bounds.kappaMax * problem.tau;
+        if (o.eval.sim.T < tauU * (1 - 1e-9)) {
+            char b[400];
+            std::snprintf(b, sizeof b,
+                          "T (--T) = %g%s is shorter than one updating period of the slowest setting (kappa %d: "
+                          "tau_u = %g%s): a contraction window must hold one update at least; use --T %g (the "
+                          "default for this problem) or --kappa-max %d",
+                          o.eval.sim.T, problem.unitSuffix().c_str(), o.bounds.kappaMax, tauU,
+                          problem.unitSuffix().c_str(), defaultWindow(problem, o.bounds),
+                          std::max(1, static_cast<int>(o.eval.sim.T / problem.tau)));
+            throw std::invalid_argument(b);
+        }
         return;
+    }
     // The slowest setting of the search space has the fewest updates in T.
     const double tauU = o.bounds.kappaMax * problem.tau;
     if (std::lround(o.eval.sim.T / tauU) >= 2)
@@ -60,11 +80,13 @@ void checkStudyForProblem(const Problem& problem, const StudyOptions& o)
     while (kappa > 1 && std::lround(o.eval.sim.T / (kappa * problem.tau)) < 2)
         --kappa;
     char b[400];
-    std::snprintf(b, sizeof b,
-                  "T (--T) = %g s is shorter than 1.5 updating periods of the slowest setting (kappa %d: tau_u = %g "
-                  "s): it would get one update, and the paper's contraction J_ol(m) <= gamma J_ol(1) cannot hold with "
-                  "m = 1; use --T %g or more, --kappa-max %d, or the long run (--horizon long-run)",
-                  o.eval.sim.T, o.bounds.kappaMax, tauU, 1.5 * tauU, kappa);
+    std::snprintf(
+        b, sizeof b,
+        "T (--T) = %g%s is shorter than 1.5 updating periods of the slowest setting (kappa %d: tau_u = %g%s): "
+        "it would get one update, and the paper's contraction J_ol(m) <= gamma J_ol(1) cannot hold with "
+        "m = 1; use --T %g or more, --kappa-max %d, or the long run (--horizon long-run)",
+        o.eval.sim.T, problem.unitSuffix().c_str(), o.bounds.kappaMax, tauU, problem.unitSuffix().c_str(), 1.5 * tauU,
+        kappa);
     throw std::invalid_argument(b);
 }
 

@@ -108,6 +108,11 @@ struct StudyOptions {
 /// the search space get one update in it (J_ol(m) <= gamma J_ol(1) with m = 1 never holds).
 void checkStudyForProblem(const Problem& problem, const StudyOptions& options);
 
+/// The window T when none is given: 25 tau, the paper's 0.5 s on PVTOL (tau = 0.02 s) in every
+/// problem's own time scale (tau is set by its fastest dynamics), and at least 2.5 updating periods
+/// of the slowest setting the bounds allow, at most half the problem's T_max.
+double defaultWindow(const Problem& problem, const DesignBounds& bounds);
+
 /// The N_trials of the certificate a study states: every setting that entered phase 2 counts
 /// (with the front search a sigma can give several), and never fewer than the sigma sampled.
 int certificateTrials(const StudyOptions& options, const std::vector<Candidate>& candidates);

@@ -32,7 +32,7 @@ struct CalibrationOptions {
     DesignBounds bounds; ///< where the settings are drawn: the study's search space
     int settings = 200;  ///< settings drawn (sigma, alpha) -> pi(alpha) as in phase 1
     int scenariosPerSetting = 2;
-    double T = 0.5;      ///< s, as the study's scenarios
+    double T = 0.5;      ///< in the document's time unit, as the study's scenarios
     int maxUpdates = 40; ///< a closed loop is cut after this many solves (Ipopt's cost)
     SimOptions sim;      ///< dev_acc and the rest: only the plant and controller matter here
     SolverOptions solverOptions;

@@ -419,8 +419,11 @@ private:
             const unsigned bad = d.deps & ~allowed;
             if (bad) {
                 unsigned g = bad & (~bad + 1);
+                const std::string why = contextWord.empty() && g == GD
+                                            ? "a disturbance enters the ODE only (the controller does not know it)"
+                                            : contextWord;
                 return std::string(d.isHelper ? "helper '" + name + "' depends on " : "'" + name + "' is ") +
-                       groupWord(g) + "; " + contextWord;
+                       groupWord(g) + "; " + why;
             }
             used |= d.deps;
             return {};

@@ -126,8 +126,9 @@ public:
     bool left() const { return !m_leftDetail.empty(); }
     /// At update k: the segment's T_max has passed and it has not settled.
     bool pastTMax(int k) const;
-    /// The monitor the loop feeds, null once the segment has settled.
-    SettleMonitor* monitor() { return m_monitor && !m_settled ? &*m_monitor : nullptr; }
+    /// The monitor the loop feeds: its samples always, its costs until the segment has settled
+    /// (then they no longer count).
+    SettleMonitor* monitor() { return m_monitor ? &*m_monitor : nullptr; }
     int first() const { return m_first; }         ///< the update the segment started at
     long startSample() const { return m_sample; } ///< the plant sample it started at
     /// The verdict over every segment, the last one closed as it stands (`settled`: settledAt said

@@ -42,9 +42,7 @@ ScenarioSignals::ScenarioSignals(const Problem& problem, const Scenario& scenari
                 from = sampleAt(drawValue(d.at, rng), tau);
                 value = drawValue(d.value, rng);
                 break;
-            case Disturbance::Kind::Piecewise:
-                period = std::max(1.0, drawValue(d.period, rng) / tau);
-                break;
+            case Disturbance::Kind::Piecewise: period = std::max(1.0, drawValue(d.period, rng) / tau); break;
             }
         m_from.push_back(from);
         m_value.push_back(value);

@@ -606,8 +606,8 @@ TEST(Cli, ReportSaysWhatFailedAndCountsDistinctSettings)
     EXPECT_NE(none.out.find("to try: a longer --T, a larger --gamma"), std::string::npos) << none.out;
     EXPECT_EQ(none.out.find("with confidence"), std::string::npos) << none.out;
     // A window shorter than 1.5 updating periods of the slowest setting cannot show contraction:
-    // refused, with what would do.
-    const Outcome shortWindow = run(common);
+    // refused, with what would do (the problem's default, 25 tau = 1.25 s, is not).
+    const Outcome shortWindow = run(common + " --T 0.5");
     EXPECT_EQ(shortWindow.code, 2) << shortWindow.out;
     EXPECT_NE(shortWindow.out.find("T (--T) = 0.5 s is shorter than 1.5 updating periods of the slowest setting "
                                    "(kappa 10: tau_u = 0.5 s)"),

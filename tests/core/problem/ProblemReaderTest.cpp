@@ -63,6 +63,11 @@ struct Case {
 };
 
 const std::string kStates = "th_ref = 0\n[states]\n";
+/// The last line replaced: noise of th (line 29), then a [settle] band around th's set-point (line 33).
+const std::string kNoise =
+    "th_ref = 0\n[scenario.noise]\nth = \"normal(0, 0.05)\"\n[setpoints]\nth = \"th_ref\"\n[settle]\n";
+const std::string kSteps = "th_ref = 0\n[scenario.q_steps]\n";
+const std::string kForce = "th_ref = 0\n[scenario.d]\n";
 const std::string kMoves = "th_ref = 0\n[moves]\n";
 
 const std::vector<Case> kCases = {
@@ -127,6 +132,22 @@ const std::vector<Case> kCases = {
     {19, R"~(stage = "e^2 + du_T^2")~", 19, "du_T", "unknown name 'du_T' (an expression sees u, not its moves"},
     {20, R"~(terminal = "10*e^2 + u_prev")~", 20, "u_prev", "unknown name 'u_prev' (an expression sees u"},
     {20, R"~(terminal = "10*e^2 + T_prev")~", 20, "T_prev", "[moves] with weight and rate_max"},
+    // the scenarios' signals: noise (line 29), set-point steps and disturbances (line 29)
+    {27, kNoise + "tolerance = { th = 0.05 }", 33, "0.05",
+     "settle.tolerance.th: the band (0.05) is narrower than the measurement noise of 'th' (normal(0, 0.05), "
+     "which reaches 0.1)"},
+    {27, "th_ref = 0\n[scenario.noise]\nth = \"relative_normal(0, 0.05)\"", 29, "\"relative",
+     "measurement noise is additive"},
+    {27, "th_ref = 0\n[scenario.noise]\nomega = 0.1", 29, "0.1", "scenario.noise.omega: 'omega' is not a state"},
+    {27, kSteps + "at = \"normal(3, 1)\"\nth_ref = 1", 29, "\"normal",
+     "scenario.q_steps.at: the time from one step to the next must be at least 0.05 s whatever is drawn"},
+    {27, kSteps + "at = 3\ng = 1", 30, "1", "scenario.q_steps.g: 'g' is not a task parameter"},
+    {27, kSteps + "at = 3\ncount = 0\nth_ref = 1", 30, "0", "scenario.q_steps.count: the number of steps must be"},
+    {27, kSteps + "count = 2", 28, "", "scenario.q_steps.at: missing"},
+    {6, R"~(p = ["g"]
+d = ["F"])~",
+     22, "", "scenario.d: missing section [scenario.d]"},
+    {27, kForce + "th = { signal = \"step\", at = 1, size = 1 }", 29, "{", "scenario.d.th: 'th' is not a disturbance"},
 };
 
 } // namespace
@@ -178,6 +199,33 @@ TEST(ProblemReader, MalformedDocumentsReportFieldAndPlace)
                            << "', got\n"
                            << all;
     }
+}
+
+TEST(ProblemReader, ADisturbanceEntersTheOdeAndNothingTheControllerWeighs)
+{
+    std::vector<std::string> lines = kBase;
+    lines[6] = "q = [\"th_ref\"]\nd = [\"F\"]";
+    lines[14] = "om = \"-g*sin(th) + T + F\"";
+    lines[26] =
+        "th_ref = 0\n[scenario.d]\nF = { signal = \"step\", at = \"uniform(1, 2)\", size = 0.5, nominal = 0.1 }";
+    ReadResult r = readProblem(join(lines), "ok.toml");
+    ASSERT_TRUE(r.problem) << r.errors.at(0).str();
+    ASSERT_EQ(r.problem->d, std::vector<std::string>{"F"});
+    EXPECT_EQ(r.problem->disturbances[0].kind, Disturbance::Kind::Step);
+    EXPECT_EQ(r.problem->nominalD(), std::vector<double>{0.1});
+    EXPECT_TRUE(r.problem->hasSignals());
+    // the model's parameter block: g, then F; the hash knows the disturbance and its nominal value
+    const auto model = Model::compile(*r.problem);
+    EXPECT_EQ(model->np(), 2);
+    lines[26] =
+        "th_ref = 0\n[scenario.d]\nF = { signal = \"step\", at = \"uniform(1, 2)\", size = 0.5, nominal = 0.2 }";
+    EXPECT_NE(Model::compile(*readProblem(join(lines), "ok.toml").problem)->hash(), model->hash());
+
+    lines[18] = "stage = \"e^2 + F\"";
+    r = readProblem(join(lines), "bad.toml");
+    ASSERT_FALSE(r.problem);
+    EXPECT_NE(r.errors[0].str().find("bad.toml:20:"), std::string::npos) << r.errors[0].str();
+    EXPECT_NE(r.errors[0].message.find("'F' is a disturbance (d)"), std::string::npos) << r.errors[0].str();
 }
 
 TEST(ProblemReader, MissingPiecesAreNamed)

@@ -2,6 +2,8 @@
 // with and without the controller's compensation, against what can be worked out by hand.
 #include "../TestProblems.h"
 #include "sim/ClosedLoop.h"
+#include "sim/Settle.h"
+#include "sim/Signals.h"
 #include "solver/FastSolver.h"
 
 #include <gtest/gtest.h>
@@ -117,4 +119,166 @@ TEST(DeployedLoop, TheDelayExcludesTheHighGainSettingAndCompensationCertifiesItA
     for (size_t k = 0; k + 1 < compensated.Jol.size(); ++k)
         EXPECT_NEAR(compensated.u[(k + 1) * 5][0], -kGain * compensated.x[(k + 1) * 5][0] / 0.25, 1e-9)
             << "instant " << k;
+}
+
+namespace {
+
+/// x' = u + F, the integrator with a force F the controller does not know; its set-point x_ref steps.
+std::string integratorWith(const std::string& extra, const std::string& force = "constant", double at = 3.0)
+{
+    std::string doc = R"~(
+[variables]
+x = ["x"]
+u = ["u"]
+q = ["x_ref"]
+d = ["F"]
+[controls]
+min = [-100]
+max = [100]
+[ode]
+x = "u + F"
+[cost]
+stage = "(x - x_ref)^2"
+[scenario.x0]
+x = "uniform(-1, 1)"
+[scenario.q]
+x_ref = 0
+[setpoints]
+x = "x_ref"
+[settle]
+tolerance = { x = 0.05 }
+dwell = 0.5
+T_max = 20
+)~";
+    if (force == "constant")
+        doc += "[scenario.d]\nF = { signal = \"constant\", value = 0 }\n";
+    else
+        doc += "[scenario.d]\nF = { signal = \"step\", at = " + std::to_string(at) + ", size = 0.1 }\n";
+    return doc + extra;
+}
+
+ClosedLoopResult signalLoop(const std::shared_ptr<const OcpModel>& model, double x0, Horizon horizon = Horizon::LongRun,
+                            Delay delay = Delay::None, double duration = 0)
+{
+    FastSolver solver;
+    ModelClock clock;
+    SimOptions o;
+    o.horizon = horizon;
+    o.delay = delay;
+    o.scenarioSignals = true;
+    o.duration = duration;
+    SolverOptions exact;
+    exact.tol = 1e-14;
+    Scenario sc = drawScenarios(model->model().problem(), 5, 1).front();
+    sc.x0 = {x0};
+    return simulate(model, DesignVector::parse(kSetting), sc, o, solver, clock, exact);
+}
+
+} // namespace
+
+TEST(DeployedLoop, AnUnknownForceLeavesTheOffsetWorkedOutByHand)
+{
+    // x_k+1 = x_k + tau_u (u_k + F) with u_k = -g x_k / tau_u: x* = tau_u F / g, here
+    // 0.25 * 0.1 * 11 / 15; the step comes at t = 1 s, the loop restarts its rule there.
+    const auto model = test::compileText(test::document(integratorWith("", "step", 1.0), 0.05));
+    const ClosedLoopResult r = signalLoop(model, 0.8, Horizon::LongRun, Delay::None, 10);
+    ASSERT_TRUE(r.success()) << toString(r.failedCondition()) << ": " << r.why();
+    EXPECT_GT(r.tSettle, 1.0) << "settled after the force's step";
+    ASSERT_EQ(r.d.size(), r.x.size());
+    EXPECT_EQ(r.d[19][0], 0.0) << "nominal before t = 1 s";
+    EXPECT_EQ(r.d[20][0], 0.1);
+    EXPECT_NEAR(r.x.back()[0], 0.25 * 0.1 * 11.0 / 15.0, 1e-9);
+}
+
+TEST(DeployedLoop, TheLoopSettlesOnEachSetPointItIsGiven)
+{
+    const auto model = test::compileText(
+        test::document(integratorWith("[scenario.q_steps]\ncount = 2\nat = 3\nx_ref = \"uniform(0.5, 1)\"\n"), 0.05));
+    const ClosedLoopResult r = signalLoop(model, 0.8, Horizon::LongRun, Delay::Update);
+    ASSERT_TRUE(r.success()) << toString(r.failedCondition()) << ": " << r.why();
+    ASSERT_EQ(r.q.size(), r.x.size());
+    // q steps at the updating instants at or after 3 s and 6 s (tau_u = 0.25 s: exactly there)
+    EXPECT_EQ(r.q[59][0], 0.0);
+    EXPECT_NE(r.q[60][0], 0.0);
+    EXPECT_EQ(r.q[119][0], r.q[60][0]);
+    EXPECT_NE(r.q[120][0], r.q[60][0]);
+    EXPECT_GT(r.tSettle, 6.0) << "settled after the last step";
+    EXPECT_LE(std::fabs(r.x.back()[0] - r.q.back()[0]), 0.05);
+    // The same steps whatever the setting: the signals are the scenario's.
+    const ClosedLoopResult none = signalLoop(model, 0.8, Horizon::LongRun, Delay::None);
+    EXPECT_EQ(none.q[120][0], r.q[120][0]);
+}
+
+TEST(DeployedLoop, ASetPointStepBeforeTheLoopSettledFailsItWithTheReason)
+{
+    // the step at 0.5 s: the loop from 0.8 is not inside 0.05 for 0.5 s by then
+    const auto model = test::compileText(
+        test::document(integratorWith("[scenario.q_steps]\nat = 0.5\nx_ref = \"uniform(0.5, 1)\"\n"), 0.05));
+    const ClosedLoopResult r = signalLoop(model, 0.8);
+    EXPECT_EQ(r.failedCondition(), Condition::Settle);
+    EXPECT_EQ(r.detail.rfind("not settled before the set-point step at t = 0.5 s: ", 0), 0u) << r.detail;
+}
+
+TEST(DeployedLoop, SetPointStepsNeedTheLongRun)
+{
+    const auto model = test::compileText(
+        test::document(integratorWith("[scenario.q_steps]\nat = 3\nx_ref = \"uniform(0.5, 1)\"\n"), 0.05));
+    EXPECT_THROW(signalLoop(model, 0.8, Horizon::Window), std::invalid_argument);
+}
+
+TEST(DeployedLoop, TheControllerSeesTheNoiseTheScenarioDrawsThePlantDoesNot)
+{
+    const auto model =
+        test::compileText(test::document(integratorWith("[scenario.noise]\nx = \"normal(0, 0.01)\"\n"), 0.05));
+    const Problem& prob = model->model().problem();
+    const ClosedLoopResult r = signalLoop(model, 0.8);
+    ASSERT_FALSE(r.xMeasured.empty());
+    Scenario sc = drawScenarios(prob, 5, 1).front();
+    const ScenarioSignals signals(prob, sc, true);
+    double n = 0, sum2 = 0;
+    for (size_t k = 0; k < r.xMeasured.size(); ++k) {
+        signals.noise(static_cast<long>(k) * 5, &n);
+        EXPECT_EQ(r.xMeasured[k][0], r.x[k * 5][0] + n) << "update " << k;
+        sum2 += n * n;
+    }
+    EXPECT_NEAR(std::sqrt(sum2 / r.xMeasured.size()), 0.01, 0.004) << "the declared standard deviation";
+    // The same seed, the same noise; another seed, another.
+    double again = 0, other = 0;
+    ScenarioSignals(prob, sc, true).noise(10, &again);
+    signals.noise(10, &n);
+    EXPECT_EQ(again, n);
+    sc.seed += 1;
+    ScenarioSignals(prob, sc, true).noise(10, &other);
+    EXPECT_NE(other, n);
+    // Off, the paper's loop: the exact state, nominal disturbances, constant q.
+    EXPECT_FALSE(ScenarioSignals(prob, sc, false).noisy());
+}
+
+TEST(DeployedLoop, ASettledLoopThatLeavesItsBandWhileWaitingForAStepHasFailed)
+{
+    const auto model = test::compileText(
+        test::document(integratorWith("[scenario.q_steps]\nat = 3\nx_ref = \"uniform(0.5, 1)\"\n"), 0.05));
+    const Problem& prob = model->model().problem();
+    // kappa 5 at tau = 0.05, the dwell 0.5 s: 10 plant samples in the band, two updates
+    SettleSegments s(prob, {}, 5, 1, 0.98, 0.5, true);
+    std::vector<double> x{0.0};
+    s.start(0, 0, {0.0}, x);
+    int k = 0;
+    for (; !s.settledAt(k, x); ++k) {
+        ASSERT_LT(k, 4) << "in the band for the dwell: settled";
+        for (int j = 0; j < 5; ++j)
+            s.monitor()->sample(x.data());
+    }
+    EXPECT_EQ(k, 2) << "x0 and two periods: the 11 samples of a dwell of 10 steps";
+    EXPECT_TRUE(s.monitor()->cost(k, 1.0)) << "settled: its costs no longer count";
+    x[0] = 0.2; // out of the band while the step is still to come
+    s.monitor()->sample(x.data());
+    EXPECT_TRUE(s.settledAt(k + 1, x));
+    ASSERT_TRUE(s.left());
+    const SettleVerdict v = s.finish(false, x);
+    EXPECT_FALSE(v.settles);
+    EXPECT_EQ(
+        v.detail.rfind("it left what settled means after it had settled: at t = 0.75 s, x = 0.2 (target 0 +- 0.05)", 0),
+        0u)
+        << v.detail;
 }
