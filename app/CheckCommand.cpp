@@ -1,6 +1,7 @@
 // `mpctuner check FILE`: validate a problem document and summarise it.
 #include "Commands.h"
 
+#include "design/StudyOptions.h"
 #include "ocp/OcpModel.h"
 #include "ocp/OcpNative.h"
 #include "problem/ProblemReader.h"
@@ -50,7 +51,8 @@ int runCheck(const std::string& file, bool listing, bool nativeSource, OcpBacken
     const Model* m = &om->model();
     const Problem& p = *r.problem;
     std::cout << file << ": " << (p.name.empty() ? "(unnamed)" : p.name) << " is valid\n";
-    std::cout << "  nx=" << p.nx() << " nu=" << p.nu() << " np=" << p.np() << " nq=" << p.nq() << " nc=" << p.nc()
+    std::cout << "  nx=" << p.nx() << " nu=" << p.nu() << " np=" << p.np() << " nq=" << p.nq()
+              << (p.d.empty() ? std::string() : " nd=" + std::to_string(p.nd())) << " nc=" << p.nc()
               << "  tau=" << p.tau << p.unitSuffix()
               << (p.timeUnit == TimeUnit::Seconds ? ""
                                                   : " (budgets in seconds: dev_acc tau_u x " +
@@ -61,6 +63,9 @@ int runCheck(const std::string& file, bool listing, bool nativeSource, OcpBacken
         std::cout << "  p: " << join(p.p) << "\n";
     if (!p.q.empty())
         std::cout << "  q: " << join(p.q) << "\n";
+    if (!p.d.empty())
+        std::cout << "  d: " << join(p.d) << " (disturbances: the plant meets their signals, the controller predicts "
+                  << "with their nominal values)\n";
     // Every soft constraint, the state bounds' as the document declared them.
     const size_t fromDocument = p.constraints.size() - static_cast<size_t>(p.boundConstraints());
     for (size_t i = 0; i < p.constraints.size(); ++i)
@@ -89,6 +94,11 @@ int runCheck(const std::string& file, bool listing, bool nativeSource, OcpBacken
                       << ", first u_prev " << first[j];
         }
         std::cout << "\n";
+    }
+    // What the scenarios' signals add to every closed loop of a study (method.md §5).
+    if (p.hasSignals()) {
+        SimOptions deployed = recommendedStudyOptions().eval.sim;
+        std::cout << "  deployed: " << describeDeployment(p, deployed) << "\n";
     }
     // What the long-run certificate will ask of every closed loop (the dwell defaults to the
     // study's window T, which the document does not know).

@@ -299,7 +299,8 @@ std::string ControllerText::readme() const
           << " (the paper's one window: what the loop does later was not "
              "simulated).\n\n";
     r << "It holds under the conditions of the study: the plant is the model with its parameters drawn from the "
-         "problem's distributions, the state is measured exactly at each update, ";
+         "problem's distributions, "
+      << describeDeployment(prob, sim) << ", ";
     r << (sim.nominalModel ? "the controller assumes the nominal parameters p"
                            : "the controller is given the plant's parameters p");
     r << ", and the code is compiled without contraction of floating-point operations (`-ffp-contract=off`; "
@@ -313,15 +314,33 @@ std::string ControllerText::readme() const
     dists("task", prob.q, prob.qDist);
     r << "\n## Build and use\n\n"
       << "    make [ARCH=-march=native]   # replay, with cc -std=c99 -O3 -ffp-contract=off ... (see the Makefile)\n"
-      << "    ./replay --x0 V,... [--p V,...] [--q V,...] [--T SECONDS] > loop.csv\n"
+      << "    ./replay --x0 V,... [--p V,...] [--q V,...] [--T SECONDS] [--signals FILE] > loop.csv\n"
+      << "    # FILE: what the plant and the sensor met (disturbances, set-points, noise), from mpctuner simulate "
+         "--signals-out\n"
       << "    ./replay --states measured.csv > steps.csv\n"
       << "    mpctuner calibrate PROBLEM --from-times loop.csv ...   # a device profile from the target's times\n\n"
       << "In your code (`mpct_controller.h` documents each call):\n\n"
       << "    static mpct_controller c;          /* " << bytes << " bytes (8-byte doubles and pointers) */\n"
-      << "    mpct_controller_init(&c, NULL, NULL);   /* nominal p and q */\n"
-      << "    /* every tau_u = " << shortNumber(ocp.tauU()) << prob.unitSuffix() << ": */\n"
-      << "    mpct_status s = mpct_controller_step(&c, x_measured, NULL, NULL, u, &stats);\n\n"
-      << "The step performs no allocation and no I/O, and touches nothing outside `c`: controllers run side by "
+      << "    mpct_controller_init(&c, NULL, NULL);   /* nominal p and q */\n";
+    if (sim.delay == Delay::None)
+        r << "    /* every tau_u = " << shortNumber(ocp.tauU()) << prob.unitSuffix() << ": */\n"
+          << "    mpct_status s = mpct_controller_step(&c, x_measured, NULL, NULL, u, &stats);\n"
+          << "    apply(u);                          /* at once: the study assumed a solve that takes no time */\n\n";
+    else
+        r << "    mpct_controller_committed(&c, u);  /* the control before the first step's is ready */\n"
+          << "    apply(u);\n"
+          << "    /* at every updating instant t_k, every tau_u = " << shortNumber(ocp.tauU()) << prob.unitSuffix()
+          << ": */\n"
+          << "    mpct_status s = mpct_controller_step(&c, x_measured, NULL, NULL, u, &stats);\n"
+          << "    wait_until_next_instant();\n"
+          << "    apply(u);                          /* at t_k+1, as the study certified it (MPCT_DELAY) */\n\n"
+          << "The study certified the loop as a real-time target runs it: the step at t_k computes, during the "
+             "period, the control that applies from t_k+1"
+          << (sim.delay == Delay::Update ? ", optimising from the state it predicts there from x_measured and the "
+                                           "control it committed"
+                                         : "")
+          << ". Applying it at once, or later than t_k+1, is another loop than the certified one.\n\n";
+    r << "The step performs no allocation and no I/O, and touches nothing outside `c`: controllers run side by "
          "side. `mpct_controller_set_budget` installs an optional time-budget hook that may stop a solve after any "
          "iteration (the certified setting never needed it on the study's device).\n";
 

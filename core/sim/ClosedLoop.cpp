@@ -98,8 +98,12 @@ std::string describeDeployment(const Problem& problem, const SimOptions& o)
             d += (j ? ", " : "") + problem.d[j] + ": ";
             switch (v.kind) {
             case Disturbance::Kind::Constant: d += v.value.text; break;
-            case Disturbance::Kind::Step: d += "a step of " + v.value.text + " at " + v.at.text; break;
-            case Disturbance::Kind::Piecewise: d += v.value.text + " every " + v.period.text; break;
+            case Disturbance::Kind::Step:
+                d += "a step of " + v.value.text + " at " + v.at.text + problem.unitSuffix();
+                break;
+            case Disturbance::Kind::Piecewise:
+                d += v.value.text + " every " + v.period.text + problem.unitSuffix();
+                break;
             }
         }
         s += ", disturbances the controller does not know (" + d + "; it predicts with their nominal values)";

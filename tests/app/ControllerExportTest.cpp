@@ -343,6 +343,86 @@ TEST(ControllerExport, ALoopGoesOnPastItsFailedWindowAsTheExportedControllerDoes
     EXPECT_EQ(shell("cmp " + sim + " " + rep, &diff), 0) << diff;
 }
 
+TEST(ControllerExport, ALoopWithNoiseAForceAndASetPointStepReplaysBitForBit)
+{
+    // The study's own stored loops first: simulate --batch B --scenario I runs exactly the scenario
+    // the study ran, its signals included (they come from the scenario's seed).
+    const std::string project = tmp("deployed.mpcproj"), dir = tmp("deployed");
+    std::filesystem::remove(project);
+    std::filesystem::remove_all(dir);
+    const Outcome study = run("study " + example("pvtol_deployed.toml") +
+                              " --trials 8 --batches 3 --batch-size 4 --clock model --seed 3 --project " + project);
+    ASSERT_EQ(study.code, 0) << study.out;
+    const auto store = ProjectStore::open(project, ProjectStore::Mode::ReadOnly);
+    const StudyRecord record = loadStudy(*store, 1);
+    const auto best = admissibleByCost(record.candidates);
+    ASSERT_FALSE(best.empty()) << study.out;
+    const Candidate& c = *best.front();
+    const std::vector<StoredTrajectory> stored = loadTrajectories(*store, record, c.index);
+    ASSERT_FALSE(stored.empty());
+    const StoredTrajectory& t = stored.front();
+    ASSERT_FALSE(t.result.xMeasured.empty()) << "measured with noise";
+    ASSERT_FALSE(t.result.d.empty()) << "a disturbance";
+    ASSERT_FALSE(t.result.q.empty()) << "a set-point step";
+    const std::string which = " --batch " + std::to_string(t.batch) + " --scenario " + std::to_string(t.scenario);
+    const std::string again = tmp("again.csv");
+    const Outcome rerun = run("simulate --from " + project + " --candidate " + std::to_string(c.index) + which +
+                              " --per-update --out " + again);
+    ASSERT_EQ(rerun.code, 0) << rerun.out;
+    const auto rows = readCsv(slurpFile(again));
+    ASSERT_EQ(rows.size(), t.result.Jol.size());
+    for (size_t k = 0; k < rows.size(); ++k)
+        ASSERT_EQ(std::strtod(rows[k].at("J_ol").c_str(), nullptr), t.result.Jol[k]) << "update " << k;
+
+    // Then past the certified part, with what the plant and the sensor met written out: the exported
+    // controller and its replay compute the same loop, byte for byte.
+    ASSERT_EQ(
+        run("export " + project + " --candidate " + std::to_string(c.index) + " --format controller --out " + dir).code,
+        0);
+    std::string log;
+    ASSERT_EQ(shell("make -C " + dir + " CC=cc", &log), 0) << log;
+    const std::string sim = tmp("simulated.csv"), rep = tmp("replayed.csv"), signals = tmp("signals.csv");
+    const Outcome s = run("simulate --from " + project + " --candidate " + std::to_string(c.index) + which +
+                          " --duration 16 --per-update --out " + sim + " --signals-out " + signals);
+    ASSERT_EQ(s.code, 0) << s.out;
+    const Scenario& sc = record.batches[static_cast<size_t>(t.batch)][static_cast<size_t>(t.scenario)];
+    for (const std::vector<double>* v : {&sc.x0, &sc.p, &sc.q})
+        EXPECT_NE(s.out.find(std::string("(") +
+                             [&] {
+                                 std::string r;
+                                 for (size_t i = 0; i < v->size(); ++i) {
+                                     char b[40];
+                                     std::snprintf(b, sizeof b, "%.17g", (*v)[i]);
+                                     r.append(i ? ", " : "").append(b);
+                                 }
+                                 return r;
+                             }() +
+                             ")"),
+                  std::string::npos)
+            << "the scenario printed to 17 digits\n"
+            << s.out;
+    ASSERT_EQ(shell(dir + "/replay --x0 " + values(sc.x0) + " --p " + values(sc.p) + " --q " + values(sc.q) +
+                        " --signals " + signals + " --T 16 --format trajectory > " + rep,
+                    &log),
+              0)
+        << log;
+    EXPECT_GE(readCsv(slurpFile(sim)).size() + 0.0, std::floor(16 / c.pi.tauU(record.problem.tau))) << "past the step";
+    std::string diff;
+    EXPECT_EQ(shell("cmp " + sim + " " + rep, &diff), 0) << diff;
+    // The same replay without the signals is another loop: they are what makes it the study's.
+    ASSERT_EQ(shell(dir + "/replay --x0 " + values(sc.x0) + " --p " + values(sc.p) + " --q " + values(sc.q) +
+                        " --T 16 --format trajectory > " + rep,
+                    &log),
+              0);
+    EXPECT_NE(shell("cmp -s " + sim + " " + rep, &log), 0);
+    // A signals file shorter than the loop is refused.
+    const Outcome shortFile = run("simulate --from " + project + " --candidate " + std::to_string(c.index) + which +
+                                  " --duration 2 --signals-out " + signals);
+    ASSERT_EQ(shortFile.code, 0) << shortFile.out;
+    EXPECT_EQ(shell(dir + "/replay --x0 " + values(sc.x0) + " --signals " + signals + " --T 16", &log), 1);
+    EXPECT_NE(log.find("replay: --signals has"), std::string::npos) << log;
+}
+
 TEST(ControllerExport, CstrReplaysTheStudysTrajectoriesBitForBit)
 {
     exportAndReplay("cstr.toml", "--trials 4 --batches 2 --batch-size 2 --dev-acc 0.05 --clock model --solver fast "

@@ -88,7 +88,8 @@ std::vector<Fresh> freshScenarios(const Problem& prob, int count, double duratio
             signals.disturbances(i, d.data());
             for (size_t j = 0; j < d.size(); ++j)
                 if (d[j] != before[j])
-                    f.events += ";" + g17(static_cast<double>(i) * prob.tau) + ",0," + std::to_string(j) + "," + g17(d[j]);
+                    f.events +=
+                        ";" + g17(static_cast<double>(i) * prob.tau) + ",0," + std::to_string(j) + "," + g17(d[j]);
             before = d;
         }
         for (const ScenarioSignals::Step& s : signals.steps())
@@ -162,8 +163,8 @@ void everyCertifiedSettingHoldsItsBand(const Deployment& d)
     for (const Disturbance& s : prob.disturbances)
         if (s.kind == Disturbance::Kind::Step)
             last = std::max(last, s.at.kind == Distribution::Kind::Uniform ? s.at.b : s.at.a);
-    last = std::max(last, prob.steps.count * (prob.steps.at.kind == Distribution::Kind::Uniform ? prob.steps.at.b
-                                                                                                : prob.steps.at.a));
+    last = std::max(last, prob.steps.count *
+                              (prob.steps.at.kind == Distribution::Kind::Uniform ? prob.steps.at.b : prob.steps.at.a));
     const double duration = last + 2 * prob.settleTMax();
     const std::vector<Fresh> fresh = freshScenarios(prob, d.scenarios, duration);
     const std::string scenarios = tmp("fresh.csv");
@@ -184,16 +185,15 @@ void everyCertifiedSettingHoldsItsBand(const Deployment& d)
         ++settings;
         const std::string dir = tmp("c" + std::to_string(c.index));
         std::filesystem::remove_all(dir);
-        const Outcome exported = run("export " + project + " --candidate " + std::to_string(c.index) +
-                                     " --format controller --out " + dir);
+        const Outcome exported =
+            run("export " + project + " --candidate " + std::to_string(c.index) + " --format controller --out " + dir);
         ASSERT_EQ(exported.code, 0) << exported.out;
-        const Outcome built = shell("cc -std=c99 -O2 -ffp-contract=off -I " + dir + " -o " + dir + "/loop " +
-                                    MPCT_SOURCE_DIR + "/tests/app/deployed/independent_loop.c " + dir +
-                                    "/mpct_controller.c -lm");
+        const Outcome built =
+            shell("cc -std=c99 -O2 -ffp-contract=off -I " + dir + " -o " + dir + "/loop " + MPCT_SOURCE_DIR +
+                  "/tests/app/deployed/independent_loop.c " + dir + "/mpct_controller.c -lm");
         ASSERT_EQ(built.code, 0) << built.out;
-        const Outcome ran =
-            shell(dir + "/loop " + scenarios + " " + g17(duration) + (noise.empty() ? "" : " " + csv(noise)) +
-                  " > " + dir + "/loops.csv");
+        const Outcome ran = shell(dir + "/loop " + scenarios + " " + g17(duration) +
+                                  (noise.empty() ? "" : " " + csv(noise)) + " > " + dir + "/loops.csv");
         ASSERT_EQ(ran.code, 0) << ran.out;
         const double tauU = c.pi.tauU(prob.tau);
         const std::vector<double> w =
