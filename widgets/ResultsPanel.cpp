@@ -65,14 +65,25 @@ QString certificateText(const Problem& problem, const StudyOptions& o, const std
                   .arg(n(problem.settleTMax()), unit, settled, n(sim.gamma), n(sim.T))
             : QObject::tr("over the window T = %1 %2, J_ol(m) <= gamma J_ol(1) with gamma = %3")
                   .arg(n(sim.T), unit, n(sim.gamma));
+    // How the loop was deployed (core's describeDeployment, in the workbench's language)
+    QString deployed = sim.delay == Delay::None
+                           ? QObject::tr("each solve's control applied at once (no computation delay)")
+                       : sim.delay == Delay::Update
+                           ? QObject::tr("each solve's control applied at the next updating instant, the controller "
+                                         "optimising from the state it predicts there")
+                           : QObject::tr("each solve's control applied at the next updating instant, optimised from "
+                                         "the state measured before");
+    if (sim.scenarioSignals && problem.hasSignals())
+        deployed += QObject::tr(", with the problem's measurement noise, disturbances and set-point steps");
     const QString bound = o.certification == CertificationBound::Exact   ? QObject::tr("exact binomial")
                           : o.certification == CertificationBound::Paper ? QObject::tr("the paper's")
                                                                          : QObject::tr("conservative");
     return QObject::tr("every admissible setting passed all %1 scenarios (%2, every solve within dev_acc tau_u "
-                       "(dev_acc = %3), every constraint violation at most c_max = %4); with confidence %5, its "
-                       "failure probability is at most %6 (%7 bound, N_trials = %8, r = %9)")
-        .arg(l.toString(static_cast<qlonglong>(scenarios)), conditions, n(sim.devAcc), n(sim.cMax), n(1 - o.delta),
-             n(eta), bound, l.toString(trials), l.toString(o.admittedFailures));
+                       "(dev_acc = %3), every constraint violation at most c_max = %4, %5); with confidence %6, its "
+                       "failure probability is at most %7 (%8 bound, N_trials = %9, r = %10)")
+        .arg(l.toString(static_cast<qlonglong>(scenarios)), conditions, n(sim.devAcc), n(sim.cMax), deployed,
+             n(1 - o.delta), n(eta), bound, l.toString(trials))
+        .arg(l.toString(o.admittedFailures));
 }
 
 } // namespace

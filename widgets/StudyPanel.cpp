@@ -87,6 +87,13 @@ void StudyPanel::createChoices()
     m_solver->addItem(tr("fast dense solver (thread-safe)"), static_cast<int>(SolverKind::Fast));
     m_sampleSolver = new QCheckBox(tr("Draw the solver per candidate (design component)"), this);
     m_sampleSolver->setObjectName("sampleSolver");
+    m_signals = new QCheckBox(tr("Meet the document's noise, disturbances and set-point steps"), this);
+    m_signals->setObjectName("signals");
+    m_signals->setToolTip(tr("What the problem's [scenario.noise], [scenario.d] and [scenario.q_steps] declare, drawn "
+                             "per scenario: the controller sees the state with noise and does not know the "
+                             "disturbances, and every loop must settle again after each step. Off: the paper's "
+                             "loop (the exact state, nominal disturbances, constant set-points). Edit them in the "
+                             "problem and run again to see what they change."));
     m_alphaSearch = new QComboBox(this);
     m_alphaSearch->setObjectName("alphaSearch");
     m_alphaSearch->addItem(tr("largest real-time alpha (as in the paper)"), static_cast<int>(AlphaSearch::RealTime));
@@ -196,6 +203,7 @@ QGroupBox* StudyPanel::createSettings(QLayout* deviceRow)
     form->addRow(tr("Target speed-up dev_acc"), m_devAcc);
     form->addRow(tr("Closed loops run"), m_horizon);
     form->addRow(tr("Control applied"), m_delay);
+    form->addRow(QString(), m_signals);
     form->addRow(tr("Contraction window T (the document's time unit)"), m_T);
     form->addRow(tr("Alpha precision eps"), m_eps);
     form->addRow(tr("Phase 1 looks for"), m_alphaSearch);
@@ -266,6 +274,7 @@ StudyOptions StudyPanel::options() const
     o.eval.solver.hessian = static_cast<HessianMode>(m_hessian->currentData().toInt());
     o.eval.solverKind = static_cast<SolverKind>(m_solver->currentData().toInt());
     o.sampleSolver = m_sampleSolver->isChecked();
+    o.eval.sim.scenarioSignals = m_signals->isChecked();
     o.alphaSearch = static_cast<AlphaSearch>(m_alphaSearch->currentData().toInt());
     o.workOrder = static_cast<WorkOrder>(m_workOrder->currentData().toInt());
     o.delta = m_delta->value();
@@ -294,6 +303,7 @@ void StudyPanel::setOptions(const StudyOptions& o)
     m_hessian->setCurrentIndex(std::max(0, m_hessian->findData(static_cast<int>(o.eval.solver.hessian))));
     m_solver->setCurrentIndex(std::max(0, m_solver->findData(static_cast<int>(o.eval.solverKind))));
     m_sampleSolver->setChecked(o.sampleSolver);
+    m_signals->setChecked(o.eval.sim.scenarioSignals);
     m_alphaSearch->setCurrentIndex(std::max(0, m_alphaSearch->findData(static_cast<int>(o.alphaSearch))));
     m_workOrder->setCurrentIndex(std::max(0, m_workOrder->findData(static_cast<int>(o.workOrder))));
     m_delta->setValue(o.delta);

@@ -66,7 +66,7 @@ private:
     QDoubleSpinBox *m_gamma, *m_cMax, *m_devAcc, *m_T, *m_eps, *m_eta, *m_delta;
     QComboBox *m_clock, *m_hessian, *m_solver, *m_bound, *m_alphaSearch, *m_workOrder, *m_horizon, *m_delay;
     QLabel *m_needed, *m_certificate;
-    QCheckBox* m_sampleSolver;
+    QCheckBox *m_sampleSolver, *m_signals;
     /// kThisMachine, kClock, then the loaded profiles: m_profiles[i] is item kFirstProfile + i
     QComboBox* m_device;
     std::vector<DeviceProfile> m_profiles;

@@ -321,12 +321,60 @@ void TrajectoriesView::addLoop(const StoredTrajectory& st, const QString& tag, i
         styleSeries(s, i, style);
         out.states << s;
     }
+    // What the controller was given: the state measured with noise, faint in its state's colour.
+    const size_t kappa = r.xMeasured.empty() || r.x.size() < 2 ? 1 : (r.x.size() - 1) / r.xMeasured.size();
+    for (int i = 0; i < prob.nx() && !r.xMeasured.empty(); ++i) {
+        auto* s = new QLineSeries();
+        s->setName(QString::fromStdString(prob.x[static_cast<size_t>(i)]) + tr(" measured") + tag);
+        for (size_t k = 0; k < r.xMeasured.size() && k * kappa < r.t.size(); ++k)
+            s->append(r.t[k * kappa], r.xMeasured[k][static_cast<size_t>(i)]);
+        QColor c = seriesColour(i);
+        c.setAlphaF(0.35);
+        QPen pen(c);
+        pen.setWidthF(1.0);
+        s->setPen(pen);
+        out.states << s;
+    }
     if (st.batch < static_cast<int>(scen.size()) &&
         st.scenario < static_cast<int>(scen[static_cast<size_t>(st.batch)].size())) {
         const Scenario& sc = scen[static_cast<size_t>(st.batch)][static_cast<size_t>(st.scenario)];
-        for (const auto& [i, v] : prob.setpointValues(sc.p, sc.q))
-            out.states << line(QString::fromStdString(prob.x[static_cast<size_t>(i)]) + "_ref" + tag, 0, r.t.back(), v,
-                               seriesColour(i)); // dashed, in its state's colour
+        if (r.q.empty()) {
+            for (const auto& [i, v] : prob.setpointValues(sc.p, sc.q))
+                out.states << line(QString::fromStdString(prob.x[static_cast<size_t>(i)]) + "_ref" + tag, 0, r.t.back(),
+                                   v, seriesColour(i)); // dashed, in its state's colour
+        } else {
+            // Set-points that step: each one's steps, dashed in its state's colour.
+            const auto first = prob.setpointValues(sc.p, r.q.front());
+            for (size_t n = 0; n < first.size(); ++n) {
+                const int i = first[n].first;
+                QLineSeries* l = line(QString::fromStdString(prob.x[static_cast<size_t>(i)]) + "_ref" + tag, 0,
+                                      r.t.back(), first[n].second, seriesColour(i));
+                l->clear();
+                double last = NAN;
+                for (size_t k = 0; k < r.q.size(); ++k) {
+                    const double v = prob.setpointValues(sc.p, r.q[k])[n].second;
+                    if (v != last && k > 0)
+                        l->append(r.t[k], last);
+                    if (v != last)
+                        l->append(r.t[k], v);
+                    last = v;
+                }
+                l->append(r.t.back(), last);
+                out.states << l;
+            }
+        }
+    }
+    // The disturbances the plant met, dashed beside the controls.
+    for (int j = 0; j < prob.nd() && !r.d.empty(); ++j) {
+        auto* s = new QLineSeries();
+        s->setName(QString::fromStdString(prob.d[static_cast<size_t>(j)]) + tr(" (disturbance)") + tag);
+        for (size_t k = 0; k < r.d.size() && k < r.t.size(); ++k)
+            s->append(r.t[k], r.d[k][static_cast<size_t>(j)]);
+        styleSeries(s, prob.nu() + j, style);
+        QPen pen = s->pen();
+        pen.setStyle(Qt::DashLine);
+        s->setPen(pen);
+        out.controls << s;
     }
     for (int j = 0; j < prob.nu(); ++j) {
         auto* s = new QLineSeries();
