@@ -17,6 +17,8 @@ Usage: deployed_loop.py MPCTUNER PROJECT.mpcproj [--study ID] [--scenarios 20] [
 --duration: how long each loop runs (default: the last step the document can draw + 2 T_max).
 --noise REL adds measurement noise of REL times each state's x0 spread (the document's x0
 distribution: its width, or 4 standard deviations) as a standard deviation, beyond the document's.
+--noise-from DOC.toml takes the [scenario.noise] of another document (a study certified without
+noise, run with it).
 Prints one line per setting and a summary line: settings settling on every scenario.
 """
 import argparse
@@ -97,6 +99,7 @@ def main():
     ap.add_argument("--duration", type=float)
     ap.add_argument("--noise", type=float, default=0.0)
     ap.add_argument("--seed", type=int, default=7)
+    ap.add_argument("--noise-from")
     a = ap.parse_args()
     db = sqlite3.connect(f"file:{a.project}?mode=ro", uri=True)
     study = a.study or db.execute("SELECT max(id) FROM studies").fetchone()[0]
@@ -143,7 +146,8 @@ def main():
                     q_last[i] = draw(steps[n], rng)
                     events.append((t, 1, i, q_last[i]))
         scenarios.append((x0, p, q, events, q_last))
-    noise = [a.noise * spread(sc["x0"][n]) + std_of(sc.get("noise", {}).get(n, "0")) for n in xs]
+    declared = tomllib.load(open(a.noise_from, "rb"))["scenario"] if a.noise_from else sc
+    noise = [a.noise * spread(sc["x0"][n]) + std_of(declared.get("noise", {}).get(n, "0")) for n in xs]
     admissible = [c for c in cands if c["status"] == "admissible"]
     admissible.sort(key=lambda c: (c["cumulated_cost"] / max(1, c["scenarios_passed"]), c["index"]))
     seen, distinct = set(), []
@@ -155,7 +159,8 @@ def main():
     print(f"study {study} (delay {options['evaluation'].get('delay', 'none')}): {len(distinct)} distinct certified "
           f"settings, each exported and run {duration:g} s on {a.scenarios} fresh scenarios, the control applied one "
           f"updating period late{', noise ' + str(a.noise) + ' of the x0 spread' if a.noise else ''}"
-          f"{', the document noise, disturbances and set-point steps' if sc.get('noise') or ds or steps else ''}; "
+          f"{', the document noise, disturbances and set-point steps' if sc.get('noise') or ds or steps else ''}"
+          f"{', the noise of ' + a.noise_from if a.noise_from else ''}; "
           f"distance to the "
           f"band over the last second, in band widths")
     settled_all = 0
