@@ -992,7 +992,9 @@ private:
         if (!t)
             return;
         std::map<std::string, Disturbance> byName;
-        for (const auto& [name, v] : ordered(*t)) {
+        for (const auto& entry : ordered(*t)) {
+            const std::string& name = entry.first; // not a structured binding: clang 14 cannot capture one
+            const toml::value* v = entry.second;
             const std::string field = "scenario.d." + name;
             if (std::find(p.d.begin(), p.d.end(), name) == p.d.end()) {
                 error(posOf(*v), field + ": '" + name + "' is not a disturbance (declare it in variables.d)");

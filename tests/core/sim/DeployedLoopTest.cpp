@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 using namespace mpct;
@@ -119,6 +120,95 @@ TEST(DeployedLoop, TheDelayExcludesTheHighGainSettingAndCompensationCertifiesItA
     for (size_t k = 0; k + 1 < compensated.Jol.size(); ++k)
         EXPECT_NEAR(compensated.u[(k + 1) * 5][0], -kGain * compensated.x[(k + 1) * 5][0] / 0.25, 1e-9)
             << "instant " << k;
+}
+
+namespace {
+
+/// The double integrator p'' = u, one block of one sub-step (N_pred = n_ctr = 1, mu_d = 0: n_steps
+/// = 1, h = tau_u = T), the stage cost p^2 and the terminal penalty (p + c v)^2 at its end: RK4 is
+/// exact, so with p1 = b1 + a1 u, b1 = p + v T, a1 = T^2 / 2, and p1 + c v1 = b2 + a2 u,
+/// b2 = p + (T + c) v, a2 = T^2 / 2 + c T, J = T p1^2 + (p1 + c v1)^2 is least at
+/// u = -(T a1 b1 + a2 b2) / (T a1^2 + a2^2) = -K x. With c = 0.1 and T = 0.25 the loop without
+/// delay, x_k+1 = (A - B K) x_k, shrinks by 0.18 per update; applied one update late from x_k,
+/// z_k+1 = [A B; -K 0] z_k grows by 1.6; compensated it is A - B K again, one period later.
+const char* kDoubleIntegrator = R"~(
+[variables]
+x = ["p", "v"]
+u = ["a"]
+[controls]
+min = [-1000]
+max = [1000]
+[ode]
+p = "v"
+v = "a"
+[cost]
+stage = "p^2"
+terminal = "(p + 0.1*v)^2"
+[scenario.x0]
+p = "uniform(-1, 1)"
+v = 0
+[setpoints]
+p = "0"
+[settle]
+tolerance = { p = 0.001 }
+dwell = 0.5
+T_max = 20
+)~";
+
+} // namespace
+
+TEST(DeployedLoop, TheDoubleIntegratorIsTheLinearLoopWorkedOutByHandWithEachDelay)
+{
+    const auto model = test::compileText(test::document(kDoubleIntegrator, 0.05));
+    const DesignVector pi = DesignVector::parse("kappa=5,mu_d=0,N_pred=1,n_ctr=1,rho_f=1,rho_cstr=1e3,max_iter=10");
+    const double T = 0.25, c = 0.1, a1 = T * T / 2, a2 = T * T / 2 + c * T, den = T * a1 * a1 + a2 * a2;
+    const double K[2] = {(T * a1 + a2) / den, (T * a1 * T + a2 * (T + c)) / den};
+    const double A[2][2] = {{1, T}, {0, 1}}, B[2] = {T * T / 2, T};
+    auto loop = [&](Delay delay, Horizon horizon, double duration) {
+        FastSolver solver;
+        ModelClock clock;
+        SimOptions o;
+        o.T = duration;
+        o.horizon = horizon;
+        o.delay = delay;
+        SolverOptions exact;
+        exact.tol = 1e-14;
+        return simulate(model, pi, Scenario{{0.01, 0.0}, {}, {}}, o, solver, clock, exact);
+    };
+    // By hand, 8 updates from p = 0.01 (the control before the first solve is the middle of the
+    // bounds, 0).
+    std::vector<std::array<double, 2>> none{{0.01, 0}}, late{{0.01, 0}}, compensated{{0.01, 0}};
+    double uLate = 0, uComp = 0;
+    auto step = [&](const std::array<double, 2>& x, double u) {
+        return std::array<double, 2>{A[0][0] * x[0] + A[0][1] * x[1] + B[0] * u, A[1][1] * x[1] + B[1] * u};
+    };
+    for (int k = 0; k < 8; ++k) {
+        const std::array<double, 2> x = none.back(), xl = late.back(), xc = compensated.back();
+        none.push_back(step(x, -(K[0] * x[0] + K[1] * x[1])));
+        late.push_back(step(xl, uLate));
+        uLate = -(K[0] * xl[0] + K[1] * xl[1]); // computed from x_k, applied over period k + 1
+        const std::array<double, 2> predicted = step(xc, uComp);
+        compensated.push_back(predicted);
+        uComp = -(K[0] * predicted[0] + K[1] * predicted[1]); // from the state it predicts at k + 1
+    }
+    const ClosedLoopResult a = loop(Delay::None, Horizon::Window, 2.0), b = loop(Delay::UpdateUncompensated, Horizon::Window, 2.0),
+                           d = loop(Delay::Update, Horizon::Window, 2.0);
+    for (size_t k = 0; k <= 8; ++k)
+        for (size_t i = 0; i < 2; ++i) {
+            EXPECT_NEAR(a.x[k * 5][i], none[k][i], 1e-11) << "no delay, instant " << k;
+            EXPECT_NEAR(b.x[k * 5][i], late[k][i], 1e-11 * std::max(1.0, std::fabs(late[k][i]))) << "late, instant " << k;
+            EXPECT_NEAR(d.x[k * 5][i], compensated[k][i], 1e-11) << "compensated, instant " << k;
+        }
+    // 0.18 per update against 1.6: after 8 updates the late loop is far out, the others at rest.
+    EXPECT_GT(std::fabs(late[8][0]) + std::fabs(late[7][0]), 0.1);
+    EXPECT_LT(std::fabs(none[8][0]), 1e-6);
+    // The long run's verdicts: settled, excluded, settled again one period later.
+    const ClosedLoopResult x = loop(Delay::None, Horizon::LongRun, 0.5), y = loop(Delay::UpdateUncompensated, Horizon::LongRun, 0.5),
+                           z = loop(Delay::Update, Horizon::LongRun, 0.5);
+    EXPECT_TRUE(x.success()) << toString(x.failedCondition()) << ": " << x.why();
+    EXPECT_FALSE(y.success());
+    EXPECT_TRUE(z.success()) << toString(z.failedCondition()) << ": " << z.why();
+    EXPECT_NEAR(z.tSettle, x.tSettle + 0.25, 1e-9);
 }
 
 namespace {
