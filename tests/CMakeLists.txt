@@ -29,18 +29,18 @@ target_compile_definitions(test_export PRIVATE MPCT_SOURCE_DIR="${PROJECT_SOURCE
 add_dependencies(test_export mpctuner)
 gtest_discover_tests(test_export DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)
 
-# The loop as deployed: studies through the binary, their certified settings exported and run by a
-# closed loop of the tests' own (tests/app/deployed/independent_loop.c), compiled with cc. In the
-# release build only: it checks what the tool certifies, which the sanitizers do not change, and
-# every path of the tool it runs is under the sanitizers in the tests above.
+# What the tool certifies: studies through the binary, their certified settings exported and run by
+# a closed loop of the tests' own (tests/app/deployed/independent_loop.c, compiled with cc), and the
+# default answer against the other searches. In the release build only: the sanitizers do not change
+# what is certified, and every path of the tool these studies run is under them in the tests above.
 if(NOT MPCT_SANITIZE AND NOT MPCT_TSAN)
-  add_executable(test_deployed app/DeployedLoopTest.cpp)
-  target_link_libraries(test_deployed PRIVATE mpct_core GTest::gtest GTest::gtest_main SQLite::SQLite3
-                                              nlohmann_json::nlohmann_json)
-  target_compile_definitions(test_deployed PRIVATE MPCT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  add_executable(test_certified app/DeployedLoopTest.cpp app/DefaultAnswerTest.cpp)
+  target_link_libraries(test_certified PRIVATE mpct_core GTest::gtest GTest::gtest_main SQLite::SQLite3
+                                               nlohmann_json::nlohmann_json)
+  target_compile_definitions(test_certified PRIVATE MPCT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              MPCT_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  add_dependencies(test_deployed mpctuner)
-  gtest_discover_tests(test_deployed DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 600)
+  add_dependencies(test_certified mpctuner)
+  gtest_discover_tests(test_certified DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 600)
 endif()
 
 # Studies on MPI ranks (mpirun --oversubscribe -n 3 on this machine, as root too). Not in the

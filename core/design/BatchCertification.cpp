@@ -1,5 +1,7 @@
 #include "design/BatchCertification.h"
 
+#include "design/FrontGrid.h"
+
 #include <algorithm>
 
 namespace mpct {
@@ -24,10 +26,13 @@ void reaggregate(Candidate& c, const Candidate& from, const std::vector<const Ba
 
 } // namespace
 
-BatchCertification::BatchCertification(StudyRun& run, FailureClassifier* classifier)
+BatchCertification::BatchCertification(StudyRun& run, FailureClassifier* classifier,
+                                       std::vector<AlphaSearchContext::FrontSetting> reserves)
     : m_run(run), m_classifier(classifier), m_nb(static_cast<size_t>(run.options.nBatches)), m_exclusionsAt(m_nb, 0),
-      m_closest(m_nb, -1e300), m_lastSeconds(run.result.candidates.size(), 0.0)
+      m_closest(m_nb, -1e300), m_lastSeconds(run.result.candidates.size(), 0.0), m_reserves(std::move(reserves))
 {
+    std::stable_sort(m_reserves.begin(), m_reserves.end(),
+                     [](const auto& a, const auto& b) { return a.sigma < b.sigma; });
     const std::vector<Candidate>& candidates = run.result.candidates;
     for (size_t i = 0; i < candidates.size(); ++i)
         if (candidates[i].status == Candidate::Status::Admissible)
@@ -87,8 +92,73 @@ bool BatchCertification::run()
                                   res.candidates[static_cast<size_t>(pos)].status == Candidate::Status::Excluded);
             m_run.reportCandidates();
         }
+        promoteReserves();
     }
     return true;
+}
+
+void BatchCertification::promoteReserves()
+{
+    if (m_reserves.empty() || !m_pending.empty())
+        return; // a sigma's settings may all be excluded only once none of them is still to run
+    std::vector<Candidate>& candidates = m_run.result.candidates;
+    auto sameSigma = [&](const Candidate& c, int owner) {
+        const Candidate& o = candidates[static_cast<size_t>(owner)];
+        return c.sigma == o.sigma && c.solver == o.solver;
+    };
+    std::vector<AlphaSearchContext::FrontSetting> kept;
+    for (size_t i = 0; i < m_reserves.size();) {
+        const int owner = m_reserves[i].sigma;
+        size_t end = i;
+        while (end < m_reserves.size() && m_reserves[end].sigma == owner)
+            ++end;
+        const bool lost = std::none_of(candidates.begin(), candidates.end(), [&](const Candidate& c) {
+            return sameSigma(c, owner) && c.status != Candidate::Status::Excluded;
+        });
+        if (!lost) {
+            kept.insert(kept.end(), m_reserves.begin() + static_cast<long>(i),
+                        m_reserves.begin() + static_cast<long>(end));
+            i = end;
+            continue;
+        }
+        // The non-dominated of its reserve on A0 go on; the rest wait for them.
+        std::vector<std::pair<double, double>> points;
+        for (size_t r = i; r < end; ++r)
+            points.push_back(costLoadOnA0(m_reserves[r].onA0));
+        const std::vector<size_t> front = nonDominated(points);
+        for (size_t r = i; r < end; ++r) {
+            const AlphaSearchContext::FrontSetting& x = m_reserves[r];
+            if (std::find(front.begin(), front.end(), r - i) == front.end()) {
+                kept.push_back(x);
+                continue;
+            }
+            Candidate c;
+            c.index = static_cast<int>(candidates.size());
+            c.sigma = candidates[static_cast<size_t>(owner)].sigma;
+            c.solver = candidates[static_cast<size_t>(owner)].solver;
+            c.alphaHat = x.alpha;
+            c.pi = piOf(c.sigma, x.alpha, m_run.options.bounds);
+            c.status = Candidate::Status::Admissible;
+            c.absorb(x.onA0);
+            candidates.push_back(c);
+            m_pending.push_back(c.index);
+            m_lastSeconds.push_back(0.0);
+            if (m_classifier) {
+                m_features.resize(candidates.size());
+                const StudyOptions& o = m_run.options;
+                m_features.back() =
+                    featuresOf(c.pi, o.bounds, A0Margins{c.worstCCstr, c.worstCGamma, c.worstCRT}, o.eval.sim.cMax);
+            }
+        }
+        i = end;
+    }
+    m_reserves = std::move(kept);
+    if (!m_pending.empty()) {
+        if (!m_classifier) // the paper's order: one wave of all of them
+            m_wave = std::max(m_wave, m_pending.size());
+        m_rounds += static_cast<int>((m_pending.size() + m_wave - 1) / m_wave) * (m_run.options.nBatches - 1);
+        m_run.reportCandidates();
+    }
 }
 
 void BatchCertification::rankPending()

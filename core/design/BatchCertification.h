@@ -8,6 +8,7 @@
 /// the paper order's.
 
 #include "design/FailureClassifier.h"
+#include "design/RealTimeDichotomy.h"
 #include "design/StudyRun.h"
 
 #include <vector>
@@ -16,8 +17,10 @@ namespace mpct {
 
 class BatchCertification {
 public:
-    /// `classifier`: the learned order's, trained by phase 1 (null: the paper's order).
-    BatchCertification(StudyRun& run, FailureClassifier* classifier);
+    /// `classifier`: the learned order's, trained by phase 1 (null: the paper's order);
+    /// `reserves`: the front search's settings held back (AlphaSearchContext::reserves).
+    BatchCertification(StudyRun& run, FailureClassifier* classifier,
+                       std::vector<AlphaSearchContext::FrontSetting> reserves = {});
     /// False when the study was cancelled.
     bool run();
 
@@ -29,6 +32,9 @@ private:
     bool runWave(const std::vector<int>& members, const std::vector<int>& order);
     /// The settings of `members` still admissible on batch `b`; false when cancelled.
     bool runRound(int b, const std::vector<int>& members);
+    /// After a wave: each sigma whose every setting is now excluded sends on the non-dominated ones
+    /// (on A0) of its reserve, new candidates in sigma order, to the next wave.
+    void promoteReserves();
     /// After a wave out of batch order: each member's sums as the paper order takes them.
     void resum(const std::vector<int>& members, const std::vector<Candidate>& beforeWave,
                const std::vector<int>& order);
@@ -46,6 +52,7 @@ private:
     int m_excludedSoFar = 0;
     bool m_firstWave = true;
     size_t m_fittedOn = 0; ///< examples of the classifier's last fit
+    std::vector<AlphaSearchContext::FrontSetting> m_reserves;
 };
 
 } // namespace mpct

@@ -4,10 +4,7 @@
 
 namespace mpct {
 
-namespace {
-
-/// Mean closed-loop cost and load (worst C_RT + 1) of an outcome.
-std::pair<double, double> costLoadOf(const BatchEvaluation& e)
+std::pair<double, double> costLoadOnA0(const BatchEvaluation& e)
 {
     double cost = 0.0, worst = -1e300;
     for (const auto& s : e.scenarios) {
@@ -16,8 +13,6 @@ std::pair<double, double> costLoadOf(const BatchEvaluation& e)
     }
     return {e.scenarios.empty() ? 0.0 : cost / static_cast<double>(e.scenarios.size()), worst + 1.0};
 }
-
-} // namespace
 
 void FrontGrid::realTimeFound(Candidate& c, AlphaSearchContext& ctx)
 {
@@ -57,7 +52,7 @@ void FrontGrid::conclude(Candidate& c, AlphaSearchContext& ctx)
             continue;
         keys.push_back(key);
         passing.push_back(g);
-        points.push_back(costLoadOf(m_grid[g].second));
+        points.push_back(costLoadOnA0(m_grid[g].second));
     }
     m_stage = Stage::Done;
     const std::vector<size_t> kept = nonDominated(points);
@@ -67,6 +62,9 @@ void FrontGrid::conclude(Candidate& c, AlphaSearchContext& ctx)
         c.exclude(0, m_atRealTime, m_atRealTime.firstFailure(), c.alphaHat);
         return;
     }
+    for (size_t m = 0; m < passing.size(); ++m)
+        if (std::find(kept.begin(), kept.end(), m) == kept.end())
+            ctx.reserves.push_back({c.index, m_grid[passing[m]].first, m_grid[passing[m]].second});
     for (size_t m = 0; m < kept.size(); ++m) {
         const auto& [alpha, outcome] = m_grid[passing[kept[m]]];
         if (m == 0) {

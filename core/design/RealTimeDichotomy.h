@@ -27,6 +27,10 @@ struct AlphaSearchContext {
         BatchEvaluation onA0;
     };
     std::vector<FrontSetting> frontSettings;
+    /// Settings of the front search that passed A0 but that another of their sigma dominated there:
+    /// held back, they enter phase 2 when every setting of their sigma has been excluded
+    /// (BatchCertification; a dominance on A0's few scenarios must not discard what phase 2 keeps).
+    std::vector<FrontSetting> reserves;
 
     /// Tells the classifier (if any) the verdict of `c`'s sigma at `alpha` on A0.
     void learn(const Candidate& c, double alpha, const BatchEvaluation& onA0);

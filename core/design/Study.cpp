@@ -158,7 +158,7 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
     res.excludedAfterBatch[0] = run.excludedCount();
     run.reportBatch(0);
 
-    if (!BatchCertification(run, learned).run())
+    if (!BatchCertification(run, learned, std::move(ctx.reserves)).run())
         return std::move(run.result);
     res.certifiedEta = certifiedEta(res.scenariosPerSurvivor, certificateTrials(o, res.candidates), o.delta,
                                     o.admittedFailures, o.certification);

@@ -212,17 +212,20 @@ TEST(DeployedLoop, AStudyExcludesTheHighGainSettingLateAndCertifiesItCompensated
     // tests/core/sim/DeployedLoopTest.cpp works this double integrator out by hand; here the design
     // space holds that one setting, and the study says so in every form.
     const std::string doc = tmp("double-integrator.toml");
-    std::ofstream(doc) << "name = \"double integrator\"\ntau = 0.05\n[variables]\nx = [\"p\", \"v\"]\nu = [\"a\"]\n"
-                          "[controls]\nmin = [-1000]\nmax = [1000]\n[ode]\np = \"v\"\nv = \"a\"\n[cost]\nstage = \"p^2\"\n"
-                          "terminal = \"(p + 0.1*v)^2\"\n[scenario.x0]\np = \"uniform(-1, 1)\"\nv = 0\n[setpoints]\n"
-                          "p = \"0\"\n[settle]\ntolerance = { p = 0.001 }\ndwell = 0.5\nT_max = 20\n";
-    const std::string pinned = " --kappa-min 5 --kappa-max 5 --mu-min 0 --mu-max 0 --n-pred-min 1 --n-pred-max 1 "
-                               "--n-ctr-min 1 --rho-f-min 1 --rho-f-max 1 --rho-cstr-min 1e3 --rho-cstr-max 1e3 "
-                               "--max-iter-min 10 --max-iter-max 10 --trials 3 --batches 3 --batch-size 4 --clock model";
+    std::ofstream(doc)
+        << "name = \"double integrator\"\ntau = 0.05\n[variables]\nx = [\"p\", \"v\"]\nu = [\"a\"]\n"
+           "[controls]\nmin = [-1000]\nmax = [1000]\n[ode]\np = \"v\"\nv = \"a\"\n[cost]\nstage = \"p^2\"\n"
+           "terminal = \"(p + 0.1*v)^2\"\n[scenario.x0]\np = \"uniform(-1, 1)\"\nv = 0\n[setpoints]\n"
+           "p = \"0\"\n[settle]\ntolerance = { p = 0.001 }\ndwell = 0.5\nT_max = 20\n";
+    const std::string pinned =
+        " --kappa-min 5 --kappa-max 5 --mu-min 0 --mu-max 0 --n-pred-min 1 --n-pred-max 1 "
+        "--n-ctr-min 1 --rho-f-min 1 --rho-f-max 1 --rho-cstr-min 1e3 --rho-cstr-max 1e3 "
+        "--max-iter-min 10 --max-iter-max 10 --trials 3 --batches 3 --batch-size 4 --clock model";
     const Outcome late = run("study " + doc + pinned + " --delay update-uncompensated --json " + tmp("late.json"));
     ASSERT_EQ(late.code, 0) << late.out;
     EXPECT_NE(late.out.find("admissible settings: 0 of 3"), std::string::npos) << late.out;
-    EXPECT_NE(late.out.find("3 x contraction at alpha_hat"), std::string::npos) << "it diverges: J_ol grows\n" << late.out;
+    EXPECT_NE(late.out.find("3 x contraction at alpha_hat"), std::string::npos) << "it diverges: J_ol grows\n"
+                                                                                << late.out;
     EXPECT_EQ(readJson(tmp("late.json"))["options"]["evaluation"]["delay"], "update-uncompensated");
     const Outcome compensated = run("study " + doc + pinned + " --json " + tmp("compensated.json"));
     ASSERT_EQ(compensated.code, 0) << compensated.out;
@@ -256,9 +259,9 @@ TEST(DeployedLoop, TheWindowComesFromTheProblemsTimeScaleAndAShorterOneIsRefused
     replace("T2 = \"(0.5*(T1 - T2) - h_loss*(T2 - 20))/10\"", "T2 = \"(0.5*(T1 - T2) - h_loss*(T2 - 20))/600\"");
     const std::string file = tmp("slow.toml");
     std::ofstream(file) << doc;
-    const Outcome sim =
-        run("simulate " + file + " --clock model --setting kappa=10,mu_d=0.5,N_pred=10,n_ctr=4,rho_f=10,rho_cstr=1e6,"
-                                 "max_iter=10");
+    const Outcome sim = run("simulate " + file +
+                            " --clock model --setting kappa=10,mu_d=0.5,N_pred=10,n_ctr=4,rho_f=10,rho_cstr=1e6,"
+                            "max_iter=10");
     ASSERT_EQ(sim.code, 0) << sim.out;
     EXPECT_NE(sim.out.find("long run (window T = 450 s, T_max = 9000 s)"), std::string::npos) << sim.out;
     const Outcome study = run("study " + file + " --trials 3 --batches 2 --batch-size 2 --clock model");

@@ -809,3 +809,45 @@ TEST(DesignBounds, IssuesNameTheComponentAndKindAndValidateSaysTheFirst)
     EXPECT_EQ(out[0].component, kKappa);
     EXPECT_EQ(out[1].component, -1) << "sigma_max is no component";
 }
+
+TEST(FrontSearch, ASettingDominatedOnA0TakesItsSigmasPlaceWhenTheFrontFailsPhaseTwo)
+{
+    // One sigma, alpha = rho_f, real-time everywhere, equal loads: on A0 the cheapest setting,
+    // alpha = 0, dominates all the others. It fails batch 2; every other setting passes everything.
+    // The settings A0 dominated are not lost: the cheapest of them, alpha = 0.25, goes on and is
+    // certified.
+    Fake f;
+    f.decide = [](double a, int batch, int s) {
+        ScenarioOutcome o = ok(1.0 + a + 0.01 * s);
+        o.cRT = -0.5; // one load for all
+        o.constraints = !(a == 0.0 && batch == 2);
+        return o;
+    };
+    SerialExecutor ex(f);
+    EvaluationCache cache;
+    StudyOptions o = options(1, 4, 0.25);
+    o.alphaSearch = AlphaSearch::Front;
+    const StudyResult r = runStudy(o, {ones()}, ex, cache);
+    ASSERT_EQ(r.candidates.size(), 2u) << "the sigma's setting, then the one its reserve sent on";
+    EXPECT_EQ(r.candidates[0].alphaHat, 0.0);
+    EXPECT_EQ(r.candidates[0].status, Candidate::Status::Excluded);
+    EXPECT_EQ(r.candidates[0].exclusion.batch, 2);
+    EXPECT_EQ(r.candidates[1].index, 1);
+    EXPECT_EQ(r.candidates[1].alphaHat, 0.25);
+    EXPECT_EQ(r.candidates[1].status, Candidate::Status::Admissible);
+    EXPECT_EQ(r.candidates[1].batchesPassed, 4) << "A0 and batches 1 to 3, the batch that excluded the other too";
+    EXPECT_EQ(r.admissibleByCost(), std::vector<int>{1});
+    // Both entered phase 2: the certificate counts both.
+    EXPECT_EQ(certificateTrials(o, r.candidates), 2);
+    EXPECT_EQ(r.excludedAfterBatch, (std::vector<int>{0, 0, 1, 1}));
+    // Only the reserve's cheapest went on: 0.5, 0.75 and 1 never ran a batch after A0.
+    for (const EvalRequest& call : f.calls)
+        if (call.batch > 0)
+            EXPECT_TRUE(call.pi.rho_f == 0.0 || call.pi.rho_f == 0.25) << call.pi.rho_f << " on batch " << call.batch;
+    // A study resumed from what was stored gives the same, with nothing evaluated again.
+    Fake again;
+    again.decide = [](double, int, int) -> ScenarioOutcome { throw std::logic_error("evaluated again"); };
+    SerialExecutor ex2(again);
+    const StudyResult resumed = runStudy(o, {ones()}, ex2, cache);
+    EXPECT_EQ(resumed.candidates, r.candidates);
+}

@@ -191,19 +191,22 @@ TEST(DeployedLoop, TheDoubleIntegratorIsTheLinearLoopWorkedOutByHandWithEachDela
         compensated.push_back(predicted);
         uComp = -(K[0] * predicted[0] + K[1] * predicted[1]); // from the state it predicts at k + 1
     }
-    const ClosedLoopResult a = loop(Delay::None, Horizon::Window, 2.0), b = loop(Delay::UpdateUncompensated, Horizon::Window, 2.0),
+    const ClosedLoopResult a = loop(Delay::None, Horizon::Window, 2.0),
+                           b = loop(Delay::UpdateUncompensated, Horizon::Window, 2.0),
                            d = loop(Delay::Update, Horizon::Window, 2.0);
     for (size_t k = 0; k <= 8; ++k)
         for (size_t i = 0; i < 2; ++i) {
             EXPECT_NEAR(a.x[k * 5][i], none[k][i], 1e-11) << "no delay, instant " << k;
-            EXPECT_NEAR(b.x[k * 5][i], late[k][i], 1e-11 * std::max(1.0, std::fabs(late[k][i]))) << "late, instant " << k;
+            EXPECT_NEAR(b.x[k * 5][i], late[k][i], 1e-11 * std::max(1.0, std::fabs(late[k][i])))
+                << "late, instant " << k;
             EXPECT_NEAR(d.x[k * 5][i], compensated[k][i], 1e-11) << "compensated, instant " << k;
         }
     // 0.18 per update against 1.6: after 8 updates the late loop is far out, the others at rest.
     EXPECT_GT(std::fabs(late[8][0]) + std::fabs(late[7][0]), 0.1);
     EXPECT_LT(std::fabs(none[8][0]), 1e-6);
     // The long run's verdicts: settled, excluded, settled again one period later.
-    const ClosedLoopResult x = loop(Delay::None, Horizon::LongRun, 0.5), y = loop(Delay::UpdateUncompensated, Horizon::LongRun, 0.5),
+    const ClosedLoopResult x = loop(Delay::None, Horizon::LongRun, 0.5),
+                           y = loop(Delay::UpdateUncompensated, Horizon::LongRun, 0.5),
                            z = loop(Delay::Update, Horizon::LongRun, 0.5);
     EXPECT_TRUE(x.success()) << toString(x.failedCondition()) << ": " << x.why();
     EXPECT_FALSE(y.success());
