@@ -45,18 +45,21 @@ MPCT_MOVES_API double mpct_moves(const double* z, const double* u_prev, int n_ct
 
 #ifndef MPCT_MOVES_COST_ONLY
 MPCT_MOVES_API double mpct_move_measure(const double* u, const double* u_prev, int nu, const double* weight,
-                                        const double* limit, double* violation)
+                                        const double* limit, double* violation, int* which)
 {
     double cost = 0.0, v = 0.0;
     int i;
+    *which = -1;
     for (i = 0; i < nu; ++i) {
         const double d = u[i] - u_prev[i];
         if (weight[i] > 0.0)
             cost += weight[i] * d * d;
         if (limit[i] < HUGE_VAL) {
             const double c = fabs(d) / limit[i] - 1.0;
-            if (c > v)
+            if (c > v) {
                 v = c;
+                *which = i;
+            }
         }
     }
     *violation = v;

@@ -25,9 +25,10 @@ MPCT_MOVES_API double mpct_moves(const double* z, const double* u_prev, int n_ct
 #ifndef MPCT_MOVES_COST_ONLY /* the exported controller has no closed loop to measure */
 /* One applied move du = u - u_prev [nu] as the closed loop measures it: returns
    sum_i weight_i du_i^2 and writes max_i max(0, |du_i| / limit_i - 1) to *violation, the rate
-   limits' share of the constraint violation at that instant. */
+   limits' share of the constraint violation at that instant, and the i of that largest one to
+   *which (-1: none violated). */
 MPCT_MOVES_API double mpct_move_measure(const double* u, const double* u_prev, int nu, const double* weight,
-                                        const double* limit, double* violation);
+                                        const double* limit, double* violation, int* which);
 #endif
 
 #ifdef __cplusplus

@@ -244,22 +244,27 @@ public:
         // weighs it, tau_u w du^2), its rate-limit violation to each of the period's plant
         // steps (method.md §5).
         double moveCost = 0.0, moveViol = 0.0;
+        int moveWhich = -1;
         const Ocp& ocp = m_ctrl.ocp();
         if (ocp.hasMoves()) {
             moveCost = mpct_move_measure(m_uNow.data(), m_uApplied.data(), m_m.nu(), ocp.moveWeight().data(),
-                                         ocp.moveLimit().data(), &moveViol);
+                                         ocp.moveLimit().data(), &moveViol, &moveWhich);
             m_uApplied = m_uNow;
         }
         const size_t first = r.violation.size();
         for (int s = 0; s < m_pi.kappa; ++s) {
             double viol, l, pen;
-            measure(m_x, m_uNow, viol, l, pen);
+            int which = measure(m_x, m_uNow, viol, l, pen);
             if (ocp.hasMoves()) {
                 l += moveCost;
                 pen += moveViol * moveViol;
+                if (moveViol > viol)
+                    which = m_m.nc() + moveWhich;
                 viol = std::max(viol, moveViol);
             }
             record(r, viol);
+            if (certify && viol > m_worst.value) // where the largest violation is: named if it fails the loop
+                m_worst = {viol, which, m_t};
             if (certify) {
                 m_certifiedFrom = r.violation.size();
                 m_sumL += l;
@@ -361,6 +366,22 @@ public:
             r.q.pop_back();
     }
 
+    /// "theta_upper violated by 12.3 % at t = 0.41 s": the largest violation of the certified
+    /// part (c_max is a share of 100 %, method.md §1); empty without one.
+    std::string worstViolation() const
+    {
+        if (m_worst.which < 0)
+            return {};
+        const int nc = m_m.nc();
+        const std::string name = m_worst.which < nc ? m_prob.constraints[static_cast<size_t>(m_worst.which)].name
+                                                    : m_prob.u[static_cast<size_t>(m_worst.which - nc)] + ".rate";
+        std::ostringstream os;
+        os.precision(3);
+        os << name << " violated by " << 100 * m_worst.value << " %" << at(m_worst.t, m_prob)
+           << " (c_max = " << 100 * m_opt.cMax << " %)";
+        return os.str();
+    }
+
 private:
     /// [np + nd]: `p`, then the disturbances' nominal values (the model's parameter block).
     std::vector<double> parameters(std::vector<double> p) const
@@ -392,9 +413,11 @@ private:
             r.q.push_back(m_q);
     }
 
-    // Violation and stage cost of the plant at (x, u).
-    void measure(const std::vector<double>& xs, const std::vector<double>& us, double& viol, double& l, double& pen)
+    // Violation and stage cost of the plant at (x, u); returns the constraint of the largest
+    // violation (-1: none violated).
+    int measure(const std::vector<double>& xs, const std::vector<double>& us, double& viol, double& l, double& pen)
     {
+        int which = -1;
         const int nx = m_m.nx();
         std::copy(xs.begin(), xs.end(), m_in.begin());
         std::copy(us.begin(), us.end(), m_in.begin() + nx);
@@ -402,7 +425,10 @@ private:
         pen = 0.0;
         if (m_m.nc()) {
             m_m.constraints().eval(m_in.data(), m_cval.data(), m_work.data());
-            for (double c : m_cval) {
+            for (size_t i = 0; i < m_cval.size(); ++i) {
+                const double c = m_cval[i];
+                if (std::isfinite(c) && c > viol)
+                    which = static_cast<int>(i);
                 viol = std::isfinite(c) ? std::max(viol, std::max(0.0, c)) : NAN; // NaN stays NaN: a failure
                 if (!std::isfinite(viol))
                     break;
@@ -411,6 +437,7 @@ private:
         }
         m_m.stageCost().eval(m_in.data(), m_lval.data(), m_work.data());
         l = m_lval[0];
+        return which;
     }
 
     const Model& m_m;
@@ -438,6 +465,11 @@ private:
     std::optional<Feedback> m_pending; ///< the solve whose window failed: the next update applies it
     double m_t = 0.0;
     long m_periods = 0;
+    struct {
+        double value = 0.0;
+        int which = -1; ///< a constraint, or nc + a control's rate limit
+        double t = 0.0;
+    } m_worst; ///< the largest violation of the certified part
 };
 
 } // namespace
@@ -541,6 +573,8 @@ ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVec
     if (!r.violation.empty())
         r.cCstr = *std::max_element(r.violation.begin(), r.violation.begin() + run.certifiedSamples());
     r.constraints = r.cCstr <= opt.cMax;
+    if (!r.constraints && !r.failed && r.detail.empty())
+        r.detail = run.worstViolation();
     if (!r.tSolver.empty())
         r.cRT = *std::max_element(r.tSolver.begin(), r.tSolver.end()) / r.budget - 1.0;
     r.realTime = r.cRT <= 0.0;

@@ -744,3 +744,52 @@ TEST(Cli, TheFrontCountsDistinctSettingsAndListIsTold)
     const Outcome l = run("list " + project);
     EXPECT_NE(l.out.find(std::string(all[1]) + " candidates"), std::string::npos) << l.out;
 }
+
+TEST(Cli, AConstraintExclusionNamesTheConstraintWhenAndByHowMuch)
+{
+    const std::string json = tmp("tight.json");
+    const Outcome study = run("study " + example("pvtol.toml") +
+                              " --trials 4 --batches 2 --batch-size 3 --clock model --c-max 0.001 --json " + json);
+    ASSERT_EQ(study.code, 0) << study.out;
+    int named = 0;
+    const nlohmann::json results = readJson(json);
+    for (const auto& c : results["candidates"])
+        if (c["exclusion"]["condition"] == "constraints") {
+            const std::string d = c["exclusion"]["detail"];
+            // "thetadot_lower violated by 6.03 % at t = 0.08 s (c_max = 0.1 %)"
+            EXPECT_NE(d.find(" violated by "), std::string::npos) << d;
+            EXPECT_NE(d.find(" % at t = "), std::string::npos) << d;
+            EXPECT_NE(d.find(" s (c_max = 0.1 %)"), std::string::npos) << d;
+            EXPECT_TRUE(d.rfind("thetadot_", 0) == 0 || d.rfind("theta_", 0) == 0) << d;
+            ++named;
+        }
+    EXPECT_GT(named, 0) << study.out;
+
+    // simulate --out: one column per constraint and rate limit, whose largest is the violation
+    const std::string out = tmp("moves.csv");
+    const Outcome sim = run("simulate " + example("cstr_hours.toml") +
+                            " --clock model --c-max 0.001 --setting kappa=2,mu_d=0.5,N_pred=10,n_ctr=4,rho_f=10,"
+                            "rho_cstr=1e6,max_iter=10 --out " +
+                            out);
+    ASSERT_EQ(sim.code, 0) << sim.out;
+    std::ifstream f(out);
+    std::string header, line;
+    std::getline(f, header);
+    EXPECT_NE(header.find(",violation T.min,violation T.max,violation Tc.rate"), std::string::npos) << header;
+    int rows = 0;
+    double largest = 0;
+    while (std::getline(f, line)) {
+        std::vector<double> v;
+        std::stringstream ss(line);
+        std::string cell;
+        while (std::getline(ss, cell, ','))
+            v.push_back(cell.empty() ? NAN : std::strtod(cell.c_str(), nullptr));
+        ASSERT_GE(v.size(), 11u);
+        const double each = std::max({v[8], v[9], v[10]});
+        EXPECT_EQ(v[4], each) << "row " << rows;
+        largest = std::max(largest, each);
+        ++rows;
+    }
+    EXPECT_GT(rows, 10);
+    EXPECT_GT(largest, 0.0) << "a violation to see";
+}

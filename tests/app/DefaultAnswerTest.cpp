@@ -44,8 +44,9 @@ Answer answerOf(const Outcome& o)
 
 TEST(DefaultAnswer, OnTheCarTheFrontCertifiesAtLeastTheAdmissibleSearchsBestAndAChoice)
 {
-    const std::string common = "study " + example("car.toml") + " --trials 20 --batches 5 --batch-size 10 --seed 1 "
-                                                                  "--clock model --jobs 2";
+    const std::string common = "study " + example("car.toml") +
+                               " --trials 20 --batches 5 --batch-size 10 --seed 1 "
+                               "--clock model --jobs 2";
     const Outcome front = run(common);
     ASSERT_EQ(front.code, 0) << front.out;
     const Outcome admissible = run(common + " --alpha-search admissible");
