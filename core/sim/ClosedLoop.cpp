@@ -3,6 +3,7 @@
 #include "ocp/mpct_moves.h"
 
 #include "ocp/Rk4.h"
+#include "problem/NonFinite.h"
 #include "sim/Settle.h"
 #include "sim/Signals.h"
 
@@ -231,7 +232,8 @@ public:
             fb = solve(r, certify);
             if (fb.solve.status == SolveStatus::EvaluationError || fb.solve.status == SolveStatus::Failed ||
                 !std::isfinite(fb.solve.cost) || !finite(fb.u))
-                return fail(fb.solve.message.empty() ? std::string("solver failure") : fb.solve.message);
+                return fail((fb.solve.message.empty() ? std::string("solver failure") : fb.solve.message) +
+                            explain(m_ctrl.committed()));
             // The window ending here fails already: the loop has failed, its certified part ends here.
             if (certify && monitor && !monitor->cost(k, fb.solve.cost)) {
                 m_pending = std::move(fb);
@@ -277,7 +279,8 @@ public:
                 }
             }
             if (!std::isfinite(l) || !std::isfinite(viol))
-                return fail(std::isfinite(l) ? "non-finite constraint value" : "non-finite stage cost");
+                return fail((std::isfinite(l) ? "non-finite constraint value" : "non-finite stage cost") +
+                            explain(m_uNow));
             rk4Step(m_m, m_x.data(), m_uNow.data(), m_pPlant.data(), m_prob.tau, m_rk);
             m_t += m_prob.tau;
             ++m_sample;
@@ -383,6 +386,17 @@ public:
     }
 
 private:
+    /// Why the problem's functions are not finite at the current state with control u, in the
+    /// document's words ("; cost.stage: sqrt(h) at 0: ..."), or nothing when they all are.
+    std::string explain(const std::vector<double>& u) const
+    {
+        const size_t np = m_sc.p.size();
+        const std::string why = explainNonFinite(
+            m_prob, m_x, u, std::vector<double>(m_pCtrl.begin(), m_pCtrl.begin() + static_cast<long>(np)),
+            std::vector<double>(m_pPlant.begin() + static_cast<long>(np), m_pPlant.end()), m_q);
+        return why.empty() ? std::string() : "; " + why;
+    }
+
     /// [np + nd]: `p`, then the disturbances' nominal values (the model's parameter block).
     std::vector<double> parameters(std::vector<double> p) const
     {

@@ -87,16 +87,24 @@ std::vector<Fresh> freshScenarios(const Problem& prob, int count, double duratio
         for (long i = 0; i <= samples && !prob.d.empty(); ++i) {
             signals.disturbances(i, d.data());
             for (size_t j = 0; j < d.size(); ++j)
-                if (d[j] != before[j])
-                    f.events +=
-                        ";" + g17(static_cast<double>(i) * prob.tau) + ",0," + std::to_string(j) + "," + g17(d[j]);
+                if (d[j] != before[j]) // appended: GCC 12 takes ";" + a string for an overlap (-Wrestrict)
+                    f.events.append(";")
+                        .append(g17(static_cast<double>(i) * prob.tau))
+                        .append(",0,")
+                        .append(std::to_string(j))
+                        .append(",")
+                        .append(g17(d[j]));
             before = d;
         }
         for (const ScenarioSignals::Step& s : signals.steps())
             if (s.setpoint) {
                 for (size_t i = 0; i < s.q.size(); ++i)
-                    f.events += ";" + g17(static_cast<double>(s.sample) * prob.tau) + ",1," + std::to_string(i) + "," +
-                                g17(s.q[i]);
+                    f.events.append(";")
+                        .append(g17(static_cast<double>(s.sample) * prob.tau))
+                        .append(",1,")
+                        .append(std::to_string(i))
+                        .append(",")
+                        .append(g17(s.q[i]));
                 f.qLast = s.q;
             }
         out.push_back(f);
@@ -183,7 +191,7 @@ void everyCertifiedSettingHoldsItsBand(const Deployment& d)
         if (c.status != Candidate::Status::Admissible || !seen.insert(c.pi.str()).second)
             continue;
         ++settings;
-        const std::string dir = tmp("c" + std::to_string(c.index));
+        const std::string dir = tmp(std::string("c").append(std::to_string(c.index)));
         std::filesystem::remove_all(dir);
         const Outcome exported =
             run("export " + project + " --candidate " + std::to_string(c.index) + " --format controller --out " + dir);
@@ -192,8 +200,9 @@ void everyCertifiedSettingHoldsItsBand(const Deployment& d)
             shell("cc -std=c99 -O2 -ffp-contract=off -I " + dir + " -o " + dir + "/loop " + MPCT_SOURCE_DIR +
                   "/tests/app/deployed/independent_loop.c " + dir + "/mpct_controller.c -lm");
         ASSERT_EQ(built.code, 0) << built.out;
-        const Outcome ran = shell(dir + "/loop " + scenarios + " " + g17(duration) +
-                                  (noise.empty() ? "" : " " + csv(noise)) + " > " + dir + "/loops.csv");
+        const std::string noiseArg = noise.empty() ? std::string() : std::string(" ").append(csv(noise));
+        const Outcome ran =
+            shell(dir + "/loop " + scenarios + " " + g17(duration) + noiseArg + " > " + dir + "/loops.csv");
         ASSERT_EQ(ran.code, 0) << ran.out;
         const double tauU = c.pi.tauU(prob.tau);
         const std::vector<double> w =

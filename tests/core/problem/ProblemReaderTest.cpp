@@ -2,6 +2,7 @@
 // expected line:col, and load -> save -> load is the identity.
 #include "problem/ProblemReader.h"
 #include "model/Model.h"
+#include "problem/NonFinite.h"
 
 #include <gtest/gtest.h>
 
@@ -408,4 +409,32 @@ TEST(ProblemReader, PvtolMatchesThePaper)
     EXPECT_EQ(*p.uNom, (std::vector<double>{1, 0}));
     EXPECT_NEAR(p.x0[2].b, 0.8 * M_PI, 1e-15);
     EXPECT_DOUBLE_EQ(p.qDist[3].a, M_PI);
+}
+
+TEST(NonFinite, TheOperationThatIsNotFiniteIsNamedWithItsExpressionAndPlace)
+{
+    auto problemWith = [](const std::string& let, const std::string& stage) {
+        std::vector<std::string> lines = kBase;
+        lines[11] = let;
+        lines[18] = "stage = \"" + stage + "\"";
+        const ReadResult r = readProblem(join(lines), "nf.toml");
+        EXPECT_TRUE(r.problem) << r.errors.at(0).str();
+        return *r.problem;
+    };
+    // x = (th, om), u = T, p = g, q = th_ref
+    auto why = [&](const std::string& let, const std::string& stage, double th) {
+        return explainNonFinite(problemWith(let, stage), {th, 0.5}, {0.25}, {9.81}, {}, {0.0});
+    };
+    EXPECT_EQ(why("e = \"th - th_ref\"", "sqrt(max(th, 0)) + T^2", 0.0),
+              "cost.stage: sqrt(max(th, 0)) at 0: the derivative of sqrt at 0 is not finite (where th = 0, om = 0.5, "
+              "T = 0.25)");
+    EXPECT_EQ(why("e = \"th - th_ref\"", "log(th) + e^2", 0.0),
+              "cost.stage: log(th) at 0: its value is not finite (where th = 0, om = 0.5, T = 0.25)");
+    EXPECT_NE(why("e = \"1/(th - th_ref)\"", "e^2", 0.0).find("let.e: 1/(th - th_ref) at (1, 0): a division by 0"),
+              std::string::npos);
+    EXPECT_NE(why("e = \"th - th_ref\"", "asin(th) + e^2", 1.0).find("the derivative of asin at 1 is not finite"),
+              std::string::npos);
+    EXPECT_NE(why("e = \"th - th_ref\"", "th^0.5 + e^2", 0.0).find("the derivative of x^0.5 at x = 0 is not finite"),
+              std::string::npos);
+    EXPECT_EQ(why("e = \"th - th_ref\"", "sqrt(max(th, 0)) + T^2", 0.3), "") << "finite there";
 }
