@@ -118,8 +118,8 @@ int runCheck(const std::string& file, bool listing, bool nativeSource, OcpBacken
             nonzero += !t->isZeroOutput(i);
         char label[16];
         std::snprintf(label, sizeof label, "%-15s", name);
-        std::cout << "    " << label << ": " << t->numInstructions() << " (" << t->numOutputs() << " outputs, "
-                  << nonzero << " not structurally zero)\n";
+        std::cout << "    " << label << ": " << t->numInstructions() << " (" << t->numOutputs()
+                  << (t->numOutputs() == 1 ? " output, " : " outputs, ") << nonzero << " not structurally zero)\n";
     }
     // Compiles the model's sweeps now if the cache does not have them yet.
     std::cout << "  OCP sweeps: " << om->nativeStatus() << "\n";

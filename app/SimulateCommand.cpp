@@ -525,6 +525,9 @@ int runSimulate(const SimulateArgs& a)
         kind = from && !a.given.count("--solver") ? from->solver : parseEnum<SolverKind>(a.solver);
         sc = chooseScenario(a, prob, from);
         eval = evaluationOptions(a, from, kind, prob, model->model().hash());
+        if (kind == SolverKind::Fast && eval.solver.hessian == HessianMode::LimitedMemory)
+            throw std::invalid_argument("the fast solver takes the gauss-newton or the exact Hessian (--hessian); "
+                                        "limited-memory is Ipopt's");
         checkHorizon(prob, eval.sim);
     } catch (const std::exception& e) {
         std::cerr << "mpctuner simulate: " << e.what() << "\n";
@@ -593,9 +596,13 @@ void addSimulateCommand(CLI::App& app, int& exitCode, const Launch& launch)
     cmd->add_option("--dev-acc", a->devAcc, "target device speed-up over this machine")->capture_default_str();
     cmd->add_option("--gamma", a->gamma, "contraction rate")->capture_default_str();
     cmd->add_option("--c-max", a->cMax, "allowed constraint violation")->capture_default_str();
-    cmd->add_option("--clock", a->clock, "wall | cpu | model (default: cpu; with --device: model)");
+    cmd->add_option("--clock", a->clock,
+                    "wall | cpu | model (default: the study's with --from; with --device: model; else cpu, this "
+                    "machine's thread CPU time, where study uses this machine's profile: --device FILE models it)");
     cmd->add_option("--device", a->device, "device profile (mpctuner calibrate): solve times modelled for that device");
-    cmd->add_option("--hessian", a->hessian, "gauss-newton | exact | limited-memory (Ipopt only)")
+    cmd->add_option("--hessian", a->hessian,
+                    "gauss-newton | exact (both solvers: the exact Hessian of the OCP, several times the work) | "
+                    "limited-memory (Ipopt only)")
         ->capture_default_str();
     cmd->add_option("--solver", a->solver, "ipopt | fast")->capture_default_str();
     cmd->add_flag("--nominal-model", a->nominal, "controller uses nominal p, plant the scenario's p");

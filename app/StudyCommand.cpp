@@ -257,9 +257,15 @@ int runStudyCommand(StudyArgs& a, const Launch& launch)
     }
     std::unique_ptr<ProjectStore> store;
     std::unique_ptr<StudySession> session;
+    SolverKind kind;
+    try { // an option that is not one of its names is a usage error, as every other (status 2)
+        kind = parseEnum<SolverKind>(a.solver);
+    } catch (const std::exception& e) {
+        std::cerr << "mpctuner study: " << e.what() << "\n";
+        return 2;
+    }
     try {
         a.o.eval.devices = readDevices(a.devices);
-        const SolverKind kind = parseEnum<SolverKind>(a.solver);
         const std::string hash = modelHash(*rr.problem);
         for (size_t i = 0; i < a.devices.size(); ++i) {
             const DeviceProfile& d = a.o.eval.devices[i];
@@ -393,7 +399,9 @@ void addStudyCommand(CLI::App& app, int& exitCode, const Launch& launch)
                     "calibrated on first use and cached");
     cmd->add_option("--device", a->devices,
                     "device profile (mpctuner calibrate): the model clock with its costs and margin; one per solver");
-    cmd->add_option("--hessian", a->hessian, "gauss-newton | exact | limited-memory")->capture_default_str();
+    cmd->add_option("--hessian", a->hessian,
+                    "gauss-newton | exact (both solvers) | limited-memory (Ipopt only; refused with the fast solver)")
+        ->capture_default_str();
     cmd->add_option("--solver", a->solver, "ipopt (as in the paper) | fast (dense projected Newton, thread-safe)")
         ->capture_default_str();
     cmd->add_flag(

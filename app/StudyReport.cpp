@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <set>
 
 namespace mpct::cli {
 
@@ -142,24 +143,34 @@ void StudyReport::print(std::ostream& os) const
     for (int e : r.excludedAfterBatch)
         os << " " << e;
     os << "\n";
-    std::map<std::string, int> phase1, phase2;
+    // Per reason: the candidates, and the distinct settings among them (many candidates can be one
+    // setting, excluded by one scenario).
+    std::map<std::string, std::pair<int, std::set<std::string>>> phase1, phase2;
     for (const auto& c : r.candidates)
         if (c.status == Candidate::Status::Excluded) {
             const Condition cond = c.exclusion.condition;
             const std::string words = conditionWords(cond);
-            if (c.exclusion.batch == 0)
-                ++phase1[c.exclusion.alpha == 0.0 && (cond == Condition::RealTime || cond == Condition::Failure ||
-                                                      options.alphaSearch == AlphaSearch::Admissible)
-                             ? words + " at alpha = 0"
-                             : words + " at alpha_hat"];
-            else
-                ++phase2[words];
+            auto& entry =
+                c.exclusion.batch != 0
+                    ? phase2[words]
+                    : phase1[c.exclusion.alpha == 0.0 && (cond == Condition::RealTime || cond == Condition::Failure ||
+                                                          options.alphaSearch == AlphaSearch::Admissible)
+                                 ? words + " at alpha = 0"
+                                 : words + " at alpha_hat"];
+            ++entry.first;
+            entry.second.insert(c.pi.str() + toString(c.solver));
         }
+    auto times = [](const std::pair<int, std::set<std::string>>& v) {
+        const size_t d = v.second.size();
+        return std::to_string(v.first) + (d == static_cast<size_t>(v.first)
+                                              ? std::string()
+                                              : " (" + std::to_string(d) + (d == 1 ? " setting)" : " settings)"));
+    };
     os << "exclusion reasons:\n";
     for (const auto& [k, v] : phase1)
-        os << "  phase 1 (A0): " << v << " x " << k << "\n";
+        os << "  phase 1 (A0): " << times(v) << " x " << k << "\n";
     for (const auto& [k, v] : phase2)
-        os << "  phase 2:      " << v << " x " << k << "\n";
+        os << "  phase 2:      " << times(v) << " x " << k << "\n";
     if (phase1.empty() && phase2.empty())
         os << "  none\n";
     if (r.alphaZeroFailures > 0) {
@@ -177,8 +188,8 @@ void StudyReport::print(std::ostream& os) const
                << fmt("%g", step / tau) << " tau: tau_u = " << z.kappa << " tau, from kappa's upper bound, in "
                << z.nSteps() << (z.nSteps() == 1 ? " step" : " steps") << ", from mu_d's lower bound "
                << fmt("%g", z.mu_d) << "; a larger --mu-min or a smaller --kappa-max avoids it). ";
-        os << r.alphaZeroFailures << " of the " << n
-           << " candidates went on from larger alphas (the paper's search would have excluded them all).\n";
+        os << r.alphaZeroFailures << " of the " << options.nTrials
+           << " sigma went on from larger alphas (the paper's search would have excluded them all).\n";
     }
     if (!r.cancelled && adm.size() > 1 && distinct.size() == 1) {
         // Many candidates, one setting: say so, and whether another search would give a choice.

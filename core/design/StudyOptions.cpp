@@ -11,7 +11,7 @@ void StudyOptions::validate() const
 {
     auto need = [](bool ok, const char* what) {
         if (!ok)
-            throw std::invalid_argument(std::string("study: ") + what);
+            throw std::invalid_argument(what);
     };
     auto finite = [](double v) { return std::isfinite(v); };
     need(nTrials >= 1 && nTrials <= kMaxTrials, "trials (--trials) must be in [1, 1000000]");
@@ -37,13 +37,15 @@ void StudyOptions::validate() const
              "the re-certified candidate's index must be below the number of settings the study may certify");
         need(!sampleSolver, "a re-certification runs one solver");
     }
+    for (SolverKind k : solvers())
+        need(!(k == SolverKind::Fast && eval.solver.hessian == HessianMode::LimitedMemory),
+             "the fast solver takes the gauss-newton or the exact Hessian (--hessian); limited-memory is Ipopt's");
     eval.checkDevices("");
     if (!eval.devices.empty()) {
         for (SolverKind k : solvers())
             if (!eval.deviceFor(k))
-                throw std::invalid_argument(std::string("study: the device profiles have none for the solver ") +
-                                            toString(k) + " (calibrate it: mpctuner calibrate --solver " + toString(k) +
-                                            ")");
+                throw std::invalid_argument(std::string("the device profiles have none for the solver ") + toString(k) +
+                                            " (calibrate it: mpctuner calibrate --solver " + toString(k) + ")");
     }
 }
 

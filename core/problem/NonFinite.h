@@ -16,7 +16,6 @@ namespace mpct {
 /// finite at the state x [nx], control u [nu], parameters p [np], disturbances d [nd] and task q
 /// [nq]; empty when every one is finite there (the failure then arose inside the prediction).
 std::string explainNonFinite(const Problem& problem, const std::vector<double>& x, const std::vector<double>& u,
-                             const std::vector<double>& p, const std::vector<double>& d,
-                             const std::vector<double>& q);
+                             const std::vector<double>& p, const std::vector<double>& d, const std::vector<double>& q);
 
 } // namespace mpct

@@ -204,10 +204,11 @@ public:
     Step update(int k, ClosedLoopResult& r, SettleMonitor* monitor, bool certify)
     {
         // Past the certified part a failure only ends the trajectory.
-        auto fail = [&](std::string why) {
+        // "<why> at t = ...", then what the document's expressions say of it
+        auto fail = [&](const std::string& why, const std::string& explained = {}) {
             if (certify) {
                 r.failed = true;
-                r.failure = std::move(why) + at(m_t, m_prob);
+                r.failure = why + at(m_t, m_prob) + explained;
             }
             return Step::Failed;
         };
@@ -232,7 +233,7 @@ public:
             fb = solve(r, certify);
             if (fb.solve.status == SolveStatus::EvaluationError || fb.solve.status == SolveStatus::Failed ||
                 !std::isfinite(fb.solve.cost) || !finite(fb.u))
-                return fail((fb.solve.message.empty() ? std::string("solver failure") : fb.solve.message) +
+                return fail(fb.solve.message.empty() ? std::string("solver failure") : fb.solve.message,
                             explain(m_ctrl.committed()));
             // The window ending here fails already: the loop has failed, its certified part ends here.
             if (certify && monitor && !monitor->cost(k, fb.solve.cost)) {
@@ -279,11 +280,11 @@ public:
                 }
             }
             if (!std::isfinite(l) || !std::isfinite(viol))
-                return fail((std::isfinite(l) ? "non-finite constraint value" : "non-finite stage cost") +
+                return fail(std::isfinite(l) ? "non-finite constraint value" : "non-finite stage cost",
                             explain(m_uNow));
             rk4Step(m_m, m_x.data(), m_uNow.data(), m_pPlant.data(), m_prob.tau, m_rk);
-            m_t += m_prob.tau;
             ++m_sample;
+            m_t = static_cast<double>(m_sample) * m_prob.tau; // counted, not summed: no rounding builds up
             loadDisturbances();
             if (certify && monitor)
                 monitor->sample(m_x.data());

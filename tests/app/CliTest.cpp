@@ -89,7 +89,8 @@ TEST(Cli, SimulateRegulatesAndWritesCsv)
     std::ifstream f(csv);
     std::string header;
     std::getline(f, header);
-    EXPECT_EQ(header, "t,y,z,theta,ydot,zdot,thetadot,u1,u2,violation,t_solver,J_ol,iterations");
+    EXPECT_EQ(header, "t,y,z,theta,ydot,zdot,thetadot,u1,u2,violation,t_solver,J_ol,iterations,violation "
+                      "thetadot_upper,violation thetadot_lower,violation theta_upper,violation theta_lower");
     int rows = 0;
     std::string line, last;
     while (std::getline(f, line)) {
@@ -97,7 +98,8 @@ TEST(Cli, SimulateRegulatesAndWritesCsv)
         last = line;
     }
     EXPECT_EQ(rows, 151);
-    EXPECT_EQ(last.rfind("3.0000000000000022,", 0), 0u) << "17 digits: t summed step by step " << last;
+    // 17 digits, and t counted (150 tau), not summed step by step (that gave 3.0000000000000022)
+    EXPECT_EQ(last.rfind("3,", 0), 0u) << last;
 
     Outcome bad = run("simulate " + example("pvtol.toml") +
                       " --setting kappa=0,mu_d=0.5,N_pred=10,n_ctr=4,rho_f=10,rho_cstr=1e6,max_iter=10");
@@ -705,7 +707,7 @@ TEST(Cli, ANumericalFailureAtAlphaZeroDoesNotEndEveryCandidate)
                               "realtime --json " +
                               json);
     ASSERT_EQ(paper.code, 0) << paper.out;
-    EXPECT_NE(paper.out.find("6 x numerical failure at alpha = 0"), std::string::npos) << paper.out;
+    EXPECT_NE(paper.out.find("6 (1 setting) x numerical failure at alpha = 0"), std::string::npos) << paper.out;
     const auto j = readJson(json);
     for (const auto& c : j.at("candidates")) {
         EXPECT_EQ(c.at("exclusion").at("condition"), "failure");
@@ -792,4 +794,25 @@ TEST(Cli, AConstraintExclusionNamesTheConstraintWhenAndByHowMuch)
     }
     EXPECT_GT(rows, 10);
     EXPECT_GT(largest, 0.0) << "a violation to see";
+}
+
+TEST(Cli, UsageErrorsExitTwoAndOptionsSayWhatTheyDo)
+{
+    // An unknown name of an option is a usage error (status 2), whichever option it is.
+    const std::string base = "study " + example("pvtol.toml") + " --trials 2 --batches 1 --batch-size 1 --clock model";
+    for (const char* bad : {" --solver quick", " --horizon 10", " --delay later", " --signals maybe"}) {
+        const Outcome o = run(base + bad);
+        EXPECT_EQ(o.code, 2) << bad << "\n" << o.out;
+    }
+    // limited-memory is Ipopt's: refused with the fast solver, not run as Gauss-Newton
+    const Outcome lm = run(base + " --hessian limited-memory");
+    EXPECT_EQ(lm.code, 2) << lm.out;
+    EXPECT_NE(lm.out.find("limited-memory is Ipopt's"), std::string::npos) << lm.out;
+    EXPECT_EQ(lm.out.find("study: study:"), std::string::npos) << lm.out;
+    const Outcome sim = run("simulate " + example("pvtol.toml") + " --clock model --hessian limited-memory");
+    EXPECT_EQ(sim.code, 2) << sim.out;
+    // check counts one output in the singular
+    const Outcome check = run("check " + example("pvtol.toml"));
+    EXPECT_NE(check.out.find("(1 output, 1 not structurally zero)"), std::string::npos) << check.out;
+    EXPECT_EQ(check.out.find("1 outputs"), std::string::npos) << check.out;
 }

@@ -640,6 +640,10 @@ TEST(ControllerExport, ReplayRefusesWhatItCannotRun)
         EXPECT_EQ(shell(replay + " --x0 0.5,0.5 --T " + T, &out), 1) << T << ": " << out;
         EXPECT_NE(out.find("--T must be a duration in (0, "), std::string::npos) << T << ": " << out;
     }
+    // --help says how to use it (it was taken for an option missing its value)
+    EXPECT_EQ(shell(replay + " --help", &out), 0) << out;
+    EXPECT_NE(out.find("replay [--x0 V,...]"), std::string::npos) << out;
+    EXPECT_NE(out.find("--format times"), std::string::npos) << out;
 }
 
 TEST(ControllerExport, EveryShippedKindOfProblemBuildsWithoutWarnings)

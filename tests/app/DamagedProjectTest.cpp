@@ -137,9 +137,9 @@ TEST(DamagedProject, EveryDamageIsRefusedNamingTheTableAndTheRow)
         {"unknown certification", "UPDATE studies SET options = json_set(options, '$.certification', 'lenient')",
          "table studies, id 1: options.certification: unknown certification bound 'lenient'"},
         {"a billion trials", "UPDATE studies SET options = json_set(options, '$.trials', 1000000000)",
-         "table studies, id 1: options: study: trials (--trials) must be in [1, 1000000]"},
+         "table studies, id 1: options: trials (--trials) must be in [1, 1000000]"},
         {"a billion batches", "UPDATE studies SET options = json_set(options, '$.batches', 1000000000)",
-         "table studies, id 1: options: study: batches (--batches) must be in [1, 100000]"},
+         "table studies, id 1: options: batches (--batches) must be in [1, 100000]"},
         {"N_pred out of range", "UPDATE candidates SET data = json_set(data, '$.pi.N_pred', -2147483648) WHERE idx = 0",
          "table candidates, study 1, idx 0: data.pi: setting: N_pred must be >= 1"},
         {"alpha out of range", "UPDATE candidates SET data = json_set(data, '$.alpha_hat', 1e308) WHERE idx = 1",
@@ -158,7 +158,7 @@ TEST(DamagedProject, EveryDamageIsRefusedNamingTheTableAndTheRow)
          "UPDATE problems SET text = " + quote(hugeText) + ", hash = '" + fnv(hugeText) + "'",
          "table problems, id 1: the stored problem does not validate"},
         {"an alpha precision of 1e-300", "UPDATE studies SET options = json_set(options, '$.eps', 1e-300)",
-         "table studies, id 1: options: study: eps (--eps) must be in [0.001, 1)"},
+         "table studies, id 1: options: eps (--eps) must be in [0.001, 1)"},
     };
     for (const Damage& d : damages) {
         const std::string p = tmp("damaged.mpcproj");

@@ -233,8 +233,9 @@ TEST(DeployedLoop, AStudyExcludesTheHighGainSettingLateAndCertifiesItCompensated
     const Outcome late = run("study " + doc + pinned + " --delay update-uncompensated --json " + tmp("late.json"));
     ASSERT_EQ(late.code, 0) << late.out;
     EXPECT_NE(late.out.find("admissible settings: 0 of 3"), std::string::npos) << late.out;
-    EXPECT_NE(late.out.find("3 x contraction at alpha_hat"), std::string::npos) << "it diverges: J_ol grows\n"
-                                                                                << late.out;
+    EXPECT_NE(late.out.find("3 (1 setting) x contraction at alpha_hat"), std::string::npos)
+        << "it diverges: J_ol grows\n"
+        << late.out;
     EXPECT_EQ(readJson(tmp("late.json"))["options"]["evaluation"]["delay"], "update-uncompensated");
     const Outcome compensated = run("study " + doc + pinned + " --json " + tmp("compensated.json"));
     ASSERT_EQ(compensated.code, 0) << compensated.out;

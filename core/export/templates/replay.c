@@ -148,8 +148,8 @@ static int failed(mpct_status s, const mpct_stats* st, const double* u, double t
     return bad;
 }
 
-/* The options: x, p and q hold their defaults and receive --x0, --p, --q. Returns 0, or 1 after
-   saying what is wrong. */
+/* The options: x, p and q hold their defaults and receive --x0, --p, --q (parse_options returns 0,
+   1 after saying what is wrong, or -1 after --help's usage). */
 typedef struct {
     double T;
     const char* states;
@@ -207,12 +207,29 @@ static signal_row* read_signals(const char* path, long* rows)
     return out;
 }
 
+static void usage(void)
+{
+    printf("replay [--x0 V,...] [--p V,...] [--q V,...] [--T T] [--signals FILE] [--loop N] [--format F]\n"
+           "replay --states FILE [--p V,...] [--q V,...] [--loop N] [--format F]\n\n"
+           "The study's closed loop with this controller: the plant by RK4 at tau from x0 for T (default: the\n"
+           "certified duration, %g %s), or one step per line of measured states. --signals FILE: the\n"
+           "disturbances, set-points and noise the loop met (mpctuner simulate --signals-out). --format times\n"
+           "(the default: the state, u, the work counters and the solve's CPU time, for mpctuner calibrate\n"
+           "--from-times) or trajectory (t, the state, u, J_ol, iterations: simulate --out F --per-update's\n"
+           "format). Writes CSV on stdout, one row per update.\n",
+           MPCT_T, MPCT_TIME_UNIT);
+}
+
 static int parse_options(int argc, char** argv, options* o, double* x, double* p, double* q)
 {
     int i;
     for (i = 1; i < argc; ++i) {
         const char* a = argv[i];
         const char* v = i + 1 < argc ? argv[i + 1] : 0;
+        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+            usage();
+            return -1;
+        }
         if (!v) {
             fprintf(stderr, "replay: %s needs a value (see the top of replay.c)\n", a);
             return 1;
@@ -349,7 +366,7 @@ static int closed_loop(mpct_controller* ctrl, double* x, const double* p, const 
             return 2;
         for (j = 0; j < MPCT_KAPPA; ++j, ++sample) {
             plant_step(x, u_now, p, signals ? signals[sample].v + 1 : 0, MPCT_TAU);
-            t += MPCT_TAU;
+            t = (double)(sample + 1) * MPCT_TAU; /* counted, not summed, as the study's loop */
         }
         for (j = 0; j < MPCT_NU; ++j) /* with a delay, u applies from the next instant */
             u_now[j] = u[j];
@@ -375,7 +392,7 @@ int main(int argc, char** argv)
     for (i = 0; i < MPCT_NQ; ++i)
         q[i] = ctrl.q[i];
     if ((bad = parse_options(argc, argv, &o, x, p, q)) != 0)
-        return bad;
+        return bad < 0 ? 0 : bad; /* -1: --help */
     header();
     if (o.states)
         return replay_states(&ctrl, o.states, p, q, o.loop);
