@@ -357,6 +357,24 @@ FR = {
     "%1 scenarios overlaid (tagged [n])": "%1 scénarios superposés (marqués [n])",
     "%1 on %2": "%1 sur %2", "modelled": "modélisé", "measured": "mesuré",
 
+    # the loop as deployed
+    "at the next update, from the predicted state (real time)": "à la mise à jour suivante, depuis l'état prédit (temps réel)",
+    "at the next update, from the measured state": "à la mise à jour suivante, depuis l'état mesuré",
+    "at once (as in the paper)": "aussitôt (comme dans l'article)",
+    "Control applied": "Commande appliquée",
+    "When a solve's control reaches the plant. A real-time controller computes during the updating period and applies its result at the next instant, holding the control it committed meanwhile; it then optimises from the state it predicts there. The paper's loop applies it at once, as if the solve took no time: a setting certified so may diverge on the target.": "Quand la commande d'une résolution atteint le procédé. Un contrôleur temps réel calcule pendant la période de mise à jour et applique son résultat à l'instant suivant, en maintenant entre-temps la commande engagée ; il optimise alors depuis l'état qu'il y prédit. La boucle de l'article l'applique aussitôt, comme si la résolution ne prenait aucun temps : un réglage certifié ainsi peut diverger sur la cible.",
+    "Meet the document's noise, disturbances and set-point steps": "Subir le bruit, les perturbations et les échelons de consigne du document",
+    "What the problem's [scenario.noise], [scenario.d] and [scenario.q_steps] declare, drawn per scenario: the controller sees the state with noise and does not know the disturbances, and every loop must settle again after each step. Off: the paper's loop (the exact state, nominal disturbances, constant set-points). Edit them in the problem and run again to see what they change.": "Ce que déclarent [scenario.noise], [scenario.d] et [scenario.q_steps] du problème, tiré par scénario : le contrôleur voit l'état bruité et ne connaît pas les perturbations, et chaque boucle doit se stabiliser de nouveau après chaque échelon. Désactivé : la boucle de l'article (l'état exact, les perturbations nominales, des consignes constantes). Modifiez-les dans le problème et relancez pour voir ce qu'ils changent.",
+    " measured": " mesuré", " (disturbance)": " (perturbation)",
+    "each solve's control applied at once (no computation delay)": "la commande de chaque résolution appliquée aussitôt (sans délai de calcul)",
+    "each solve's control applied at the next updating instant, the controller optimising from the state it predicts there": "la commande de chaque résolution appliquée à l'instant de mise à jour suivant, le contrôleur optimisant depuis l'état qu'il y prédit",
+    "each solve's control applied at the next updating instant, optimised from the state measured before": "la commande de chaque résolution appliquée à l'instant de mise à jour suivant, optimisée depuis l'état mesuré avant",
+    ", with the problem's measurement noise, disturbances and set-point steps": ", avec le bruit de mesure, les perturbations et les échelons de consigne du problème",
+    "every admissible setting passed all %1 scenarios (%2, every solve within dev_acc tau_u (dev_acc = %3), every constraint violation at most c_max = %4, %5); with confidence %6, its failure probability is at most %7 (%8 bound, N_trials = %9, r = %10)": "chaque réglage admissible a passé les %1 scénarios (%2, chaque résolution en moins de dev_acc tau_u (dev_acc = %3), chaque violation de contrainte d'au plus c_max = %4, %5) ; avec une confiance de %6, sa probabilité d'échec est d'au plus %7 (borne %8, N_trials = %9, r = %10)",
+    "PVTOL as deployed (noise, an unknown force, a set-point step)": "PVTOL tel que déployé (bruit, une force inconnue, un échelon de consigne)",
+    "Cart-pole (an unstable open loop)": "Pendule sur chariot (une boucle ouverte instable)",
+    "Kinematic car (driven to a point)": "Voiture cinématique (conduite jusqu'à un point)",
+    "Furnace (slow, in minutes)": "Four (lent, en minutes)",
 
 }
 

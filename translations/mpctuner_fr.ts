@@ -138,22 +138,46 @@
         <translation>sur la fenêtre T = %1 %2, J_ol(m) &lt;= gamma J_ol(1) avec gamma = %3</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="68" />
+        <location filename="../widgets/ResultsPanel.cpp" line="70" />
+        <source>each solve's control applied at once (no computation delay)</source>
+        <translation>la commande de chaque résolution appliquée aussitôt (sans délai de calcul)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="72" />
+        <source>each solve's control applied at the next updating instant, the controller optimising from the state it predicts there</source>
+        <translation>la commande de chaque résolution appliquée à l'instant de mise à jour suivant, le contrôleur optimisant depuis l'état qu'il y prédit</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="74" />
+        <source>each solve's control applied at the next updating instant, optimised from the state measured before</source>
+        <translation>la commande de chaque résolution appliquée à l'instant de mise à jour suivant, optimisée depuis l'état mesuré avant</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="77" />
+        <source>, with the problem's measurement noise, disturbances and set-point steps</source>
+        <translation>, avec le bruit de mesure, les perturbations et les échelons de consigne du problème</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ResultsPanel.cpp" line="78" />
         <source>exact binomial</source>
         <translation>binomiale exacte</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="69" />
+        <location filename="../widgets/ResultsPanel.cpp" line="79" />
         <source>the paper's</source>
         <translation>de l'article</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="70" />
+        <location filename="../widgets/ResultsPanel.cpp" line="80" />
         <source>conservative</source>
         <translation>prudente</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="71" />
+        <location filename="../widgets/ResultsPanel.cpp" line="81" />
+        <source>every admissible setting passed all %1 scenarios (%2, every solve within dev_acc tau_u (dev_acc = %3), every constraint violation at most c_max = %4, %5); with confidence %6, its failure probability is at most %7 (%8 bound, N_trials = %9, r = %10)</source>
+        <translation>chaque réglage admissible a passé les %1 scénarios (%2, chaque résolution en moins de dev_acc tau_u (dev_acc = %3), chaque violation de contrainte d'au plus c_max = %4, %5) ; avec une confiance de %6, sa probabilité d'échec est d'au plus %7 (borne %8, N_trials = %9, r = %10)</translation>
+    </message>
+    <message>
         <source>every admissible setting passed all %1 scenarios (%2, every solve within dev_acc tau_u (dev_acc = %3), every constraint violation at most c_max = %4); with confidence %5, its failure probability is at most %6 (%7 bound, N_trials = %8, r = %9)</source>
         <translation>chaque réglage admissible a passé les %1 scénarios (%2, chaque résolution en moins de dev_acc tau_u (dev_acc = %3), chaque violation de contrainte d'au plus c_max = %4) ; avec une confiance de %5, sa probabilité d'échec est d'au plus %6 (borne %7, N_trials = %8, r = %9)</translation>
     </message>
@@ -607,57 +631,57 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
 Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprendre poursuit.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="130" />
+        <location filename="../widgets/MainWindow.cpp" line="132" />
         <source>problem valid</source>
         <translation>problème valide</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="130" />
+        <location filename="../widgets/MainWindow.cpp" line="132" />
         <source>problem has errors</source>
         <translation>le problème contient des erreurs</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="156" />
+        <location filename="../widgets/MainWindow.cpp" line="158" />
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="157" />
+        <location filename="../widgets/MainWindow.cpp" line="159" />
         <source>&amp;New project</source>
         <translation>&amp;Nouveau projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="169" />
+        <location filename="../widgets/MainWindow.cpp" line="171" />
         <source>&amp;Open project...</source>
         <translation>&amp;Ouvrir un projet...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="171" />
-        <location filename="../widgets/MainWindow.cpp" line="386" />
-        <location filename="../widgets/MainWindow.cpp" line="400" />
+        <location filename="../widgets/MainWindow.cpp" line="173" />
+        <location filename="../widgets/MainWindow.cpp" line="393" />
+        <location filename="../widgets/MainWindow.cpp" line="407" />
         <source>Open project</source>
         <translation>Ouvrir un projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="171" />
-        <location filename="../widgets/MainWindow.cpp" line="189" />
-        <location filename="../widgets/MainWindow.cpp" line="199" />
+        <location filename="../widgets/MainWindow.cpp" line="173" />
+        <location filename="../widgets/MainWindow.cpp" line="191" />
+        <location filename="../widgets/MainWindow.cpp" line="201" />
         <source>MPC Tuner projects (*.mpcproj)</source>
         <translation>Projets MPC Tuner (*.mpcproj)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="176" />
+        <location filename="../widgets/MainWindow.cpp" line="178" />
         <source>Open problem &amp;document...</source>
         <translation>Ouvrir un &amp;document de problème...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="178" />
-        <location filename="../widgets/MainWindow.cpp" line="182" />
+        <location filename="../widgets/MainWindow.cpp" line="180" />
+        <location filename="../widgets/MainWindow.cpp" line="184" />
         <source>Open problem</source>
         <translation>Ouvrir un problème</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="178" />
+        <location filename="../widgets/MainWindow.cpp" line="180" />
         <source>Problem documents (*.toml)</source>
         <translation>Documents de problème (*.toml)</translation>
     </message>
@@ -666,30 +690,30 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Impossible de lire %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="184" />
+        <location filename="../widgets/MainWindow.cpp" line="186" />
         <source>Open &amp;recent</source>
         <translation>Projets &amp;récents</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="186" />
+        <location filename="../widgets/MainWindow.cpp" line="188" />
         <source>&amp;Save</source>
         <translation>&amp;Enregistrer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="188" />
-        <location filename="../widgets/MainWindow.cpp" line="461" />
-        <location filename="../widgets/MainWindow.cpp" line="485" />
+        <location filename="../widgets/MainWindow.cpp" line="190" />
+        <location filename="../widgets/MainWindow.cpp" line="468" />
+        <location filename="../widgets/MainWindow.cpp" line="492" />
         <source>Save project</source>
         <translation>Enregistrer le projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="468" />
-        <location filename="../widgets/MainWindow.cpp" line="482" />
+        <location filename="../widgets/MainWindow.cpp" line="475" />
+        <location filename="../widgets/MainWindow.cpp" line="489" />
         <source>Saved %1</source>
         <translation>%1 enregistré</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="197" />
+        <location filename="../widgets/MainWindow.cpp" line="199" />
         <source>Save project &amp;as...</source>
         <translation>Enregistrer le projet &amp;sous...</translation>
     </message>
@@ -704,191 +728,211 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Cette machine n'a pas encore de profil %1 pour ce problème : elle est d'abord étalonnée (une fois ; le profil est mis en cache), puis l'étude s'exécute</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="198" />
+        <location filename="../widgets/MainWindow.cpp" line="200" />
         <source>Save project as</source>
         <translation>Enregistrer le projet sous</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="204" />
+        <location filename="../widgets/MainWindow.cpp" line="206" />
         <source>&amp;Export...</source>
         <translation>E&amp;xporter...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="206" />
+        <location filename="../widgets/MainWindow.cpp" line="208" />
         <source>Export</source>
         <translation>Exporter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="206" />
+        <location filename="../widgets/MainWindow.cpp" line="208" />
         <source>Run or open a finished study first.</source>
         <translation>Lancez ou ouvrez d'abord une étude terminée.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="216" />
+        <location filename="../widgets/MainWindow.cpp" line="218" />
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="219" />
+        <location filename="../widgets/MainWindow.cpp" line="221" />
         <source>E&amp;xamples</source>
         <translation>E&amp;xemples</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="220" />
+        <location filename="../widgets/MainWindow.cpp" line="222" />
         <source>PVTOL aircraft (paper Sec. V)</source>
         <translation>Avion PVTOL (article, sect. V)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="221" />
+        <location filename="../widgets/MainWindow.cpp" line="223" />
         <source>CSTR reactor</source>
         <translation>Réacteur CSTR</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="222" />
+        <location filename="../widgets/MainWindow.cpp" line="224" />
         <source>CSTR in hours (control moves, temperature bounds)</source>
         <translation>CSTR en heures (mouvements de commande, bornes de température)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="225" />
+        <location filename="../widgets/MainWindow.cpp" line="226" />
+        <source>PVTOL as deployed (noise, an unknown force, a set-point step)</source>
+        <translation>PVTOL tel que déployé (bruit, une force inconnue, un échelon de consigne)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="228" />
+        <source>Cart-pole (an unstable open loop)</source>
+        <translation>Pendule sur chariot (une boucle ouverte instable)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="229" />
+        <source>Kinematic car (driven to a point)</source>
+        <translation>Voiture cinématique (conduite jusqu'à un point)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="230" />
+        <source>Furnace (slow, in minutes)</source>
+        <translation>Four (lent, en minutes)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="232" />
         <source>&amp;Study</source>
         <translation>É&amp;tude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="226" />
+        <location filename="../widgets/MainWindow.cpp" line="233" />
         <source>&amp;Run</source>
         <translation>&amp;Lancer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="228" />
-        <location filename="../widgets/MainWindow.cpp" line="512" />
-        <location filename="../widgets/MainWindow.cpp" line="730" />
+        <location filename="../widgets/MainWindow.cpp" line="235" />
+        <location filename="../widgets/MainWindow.cpp" line="519" />
+        <location filename="../widgets/MainWindow.cpp" line="737" />
         <source>&amp;Pause</source>
         <translation>&amp;Pause</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="230" />
+        <location filename="../widgets/MainWindow.cpp" line="237" />
         <source>&amp;Cancel</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="232" />
+        <location filename="../widgets/MainWindow.cpp" line="239" />
         <source>Resume &amp;interrupted study</source>
         <translation>Reprendre l'étude &amp;interrompue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="237" />
+        <location filename="../widgets/MainWindow.cpp" line="244" />
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="239" />
+        <location filename="../widgets/MainWindow.cpp" line="246" />
         <source>System default</source>
         <translation>Langue du système</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="243" />
+        <location filename="../widgets/MainWindow.cpp" line="250" />
         <source>Language</source>
         <translation>Langue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="244" />
+        <location filename="../widgets/MainWindow.cpp" line="251" />
         <source>The language changes the next time the workbench starts.</source>
         <translation>La langue change au prochain démarrage de l'atelier.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="247" />
+        <location filename="../widgets/MainWindow.cpp" line="254" />
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="248" />
+        <location filename="../widgets/MainWindow.cpp" line="255" />
         <source>&amp;About</source>
         <translation>À &amp;propos</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="250" />
+        <location filename="../widgets/MainWindow.cpp" line="257" />
         <source>About MPC Tuner Workbench</source>
         <translation>À propos de MPC Tuner Workbench</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="251" />
+        <location filename="../widgets/MainWindow.cpp" line="258" />
         <source>&lt;b&gt;MPC Tuner Workbench&lt;/b&gt; %1&lt;p&gt;Chooses the implementation parameters of a nonlinear MPC controller (updating period, prediction precision, horizon, control parameterization, penalties, iteration limit) so that it is real-time feasible on a target device, keeps its constraints and contracts, certified over random scenarios.&lt;p&gt;Method: M. Alamir, &lt;i&gt;A real-time NMPC tuning package&lt;/i&gt; (the tractable sigma/alpha algorithm, Sec. III).</source>
         <translation>&lt;b&gt;MPC Tuner Workbench&lt;/b&gt; %1&lt;p&gt;Choisit les paramètres d'implémentation d'un contrôleur MPC non linéaire (période de mise à jour, précision de prédiction, horizon, paramétrisation de la commande, pénalités, limite d'itérations) pour qu'il tienne le temps réel sur une cible, respecte ses contraintes et se contracte, certifié sur des scénarios aléatoires.&lt;p&gt;Méthode : M. Alamir, &lt;i&gt;A real-time NMPC tuning package&lt;/i&gt; (l'algorithme sigma/alpha, sect. III).</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="259" />
+        <location filename="../widgets/MainWindow.cpp" line="266" />
         <source>Study</source>
         <translation>Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="294" />
+        <location filename="../widgets/MainWindow.cpp" line="301" />
         <source>the problem has errors</source>
         <translation>le problème contient des erreurs</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="296" />
+        <location filename="../widgets/MainWindow.cpp" line="303" />
         <source>Run the study (F5)</source>
         <translation>Lancer l'étude (F5)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="296" />
-        <location filename="../widgets/MainWindow.cpp" line="298" />
+        <location filename="../widgets/MainWindow.cpp" line="303" />
+        <location filename="../widgets/MainWindow.cpp" line="305" />
         <source>Run is disabled: %1</source>
         <translation>Lancement impossible : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="324" />
+        <location filename="../widgets/MainWindow.cpp" line="331" />
         <source>(no project)</source>
         <translation>(pas de projet)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="325" />
+        <location filename="../widgets/MainWindow.cpp" line="332" />
         <source>%1 - MPC Tuner Workbench</source>
         <translation>%1 - MPC Tuner Workbench</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="361" />
+        <location filename="../widgets/MainWindow.cpp" line="368" />
         <source>Untitled projects with studies from earlier sessions: %1 (File &gt; Open recent)</source>
         <translation>Projets sans nom contenant des études de sessions précédentes : %1 (Fichier &gt; Projets récents)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="384" />
+        <location filename="../widgets/MainWindow.cpp" line="391" />
         <source>Opened read-only: %1</source>
         <translation>Ouvert en lecture seule : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="432" />
+        <location filename="../widgets/MainWindow.cpp" line="439" />
         <source>Show study</source>
         <translation>Afficher l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="523" />
+        <location filename="../widgets/MainWindow.cpp" line="530" />
         <source>%1: wait for the running job (%2) to finish, or cancel it</source>
         <translation>%1 : attendez la fin de la tâche en cours (%2), ou annulez-la</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="572" />
-        <location filename="../widgets/MainWindow.cpp" line="576" />
+        <location filename="../widgets/MainWindow.cpp" line="579" />
+        <location filename="../widgets/MainWindow.cpp" line="583" />
         <source>Calibrate</source>
         <translation>Étalonner</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="585" />
+        <location filename="../widgets/MainWindow.cpp" line="592" />
         <source>Calibrating this machine (%1 solver)</source>
         <translation>Étalonnage de cette machine (solveur %1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="806" />
+        <location filename="../widgets/MainWindow.cpp" line="813" />
         <source>Simulating candidate %1 for %2 %3...</source>
         <translation>Simulation du candidat %1 sur %2 %3...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="807" />
+        <location filename="../widgets/MainWindow.cpp" line="814" />
         <source>Simulating %1 candidates for %2 %3...</source>
         <translation>Simulation de %1 candidats sur %2 %3...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="809" />
+        <location filename="../widgets/MainWindow.cpp" line="816" />
         <source>Simulating for %1 %2</source>
         <translation>Simulation sur %1 %2</translation>
     </message>
@@ -905,7 +949,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Cette machine n'a pas encore de profil pour ce problème : étalonnage d'abord (une fois ; il est mis en cache), puis l'étude démarre</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="590" />
+        <location filename="../widgets/MainWindow.cpp" line="597" />
         <source>Calibrating this machine...</source>
         <translation>Étalonnage de cette machine...</translation>
     </message>
@@ -914,70 +958,70 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Étalonnage annulé</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="634" />
+        <location filename="../widgets/MainWindow.cpp" line="641" />
         <source>Calibration failed: %1</source>
         <translation>Échec de l'étalonnage : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="598" />
+        <location filename="../widgets/MainWindow.cpp" line="605" />
         <source>This machine's %1 profile: worst solve predicted within %2 % (p95), margin %3; %4</source>
         <translation>Profil %1 de cette machine : pire résolution prédite à %2 % près (p95), marge %3 ; %4</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="602" />
+        <location filename="../widgets/MainWindow.cpp" line="609" />
         <source>not cached</source>
         <translation>non mis en cache</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="602" />
+        <location filename="../widgets/MainWindow.cpp" line="609" />
         <source>cached in %1</source>
         <translation>en cache dans %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="613" />
+        <location filename="../widgets/MainWindow.cpp" line="620" />
         <source>The longer closed loops are drawn over the stored ones</source>
         <translation>Les boucles fermées plus longues sont tracées par-dessus celles enregistrées</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="615" />
+        <location filename="../widgets/MainWindow.cpp" line="622" />
         <source>Simulation cancelled</source>
         <translation>Simulation annulée</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="615" />
+        <location filename="../widgets/MainWindow.cpp" line="622" />
         <source>Simulation failed: %1</source>
         <translation>Échec de la simulation : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="633" />
+        <location filename="../widgets/MainWindow.cpp" line="640" />
         <source>Calibration cancelled; nothing was stored</source>
         <translation>Étalonnage annulé ; rien n'a été enregistré</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="671" />
-        <location filename="../widgets/MainWindow.cpp" line="682" />
-        <location filename="../widgets/MainWindow.cpp" line="692" />
+        <location filename="../widgets/MainWindow.cpp" line="678" />
+        <location filename="../widgets/MainWindow.cpp" line="689" />
+        <location filename="../widgets/MainWindow.cpp" line="699" />
         <source>Re-certify</source>
         <translation>Recertifier</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="682" />
+        <location filename="../widgets/MainWindow.cpp" line="689" />
         <source>The study modelled its device; this machine has no profile for the fast solver yet: calibrate it first (Study &gt; Target device &gt; Calibrate).</source>
         <translation>L'étude modélisait son matériel ; cette machine n'a pas encore de profil pour le solveur rapide : étalonnez-la d'abord (Étude &gt; Matériel cible &gt; Étalonner).</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="731" />
+        <location filename="../widgets/MainWindow.cpp" line="738" />
         <source>running</source>
         <translation>en cours</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="768" />
+        <location filename="../widgets/MainWindow.cpp" line="775" />
         <source>Simulating candidate %1</source>
         <translation>Simulation du candidat %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="779" />
-        <location filename="../widgets/MainWindow.cpp" line="797" />
+        <location filename="../widgets/MainWindow.cpp" line="786" />
+        <location filename="../widgets/MainWindow.cpp" line="804" />
         <source>Simulate for longer</source>
         <translation>Simuler plus longtemps</translation>
     </message>
@@ -986,81 +1030,81 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Simulation sur %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="830" />
-        <location filename="../widgets/MainWindow.cpp" line="844" />
+        <location filename="../widgets/MainWindow.cpp" line="837" />
+        <location filename="../widgets/MainWindow.cpp" line="851" />
         <source>Quit</source>
         <translation>Quitter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="830" />
+        <location filename="../widgets/MainWindow.cpp" line="837" />
         <source>The problem has changes that are not in the project. Save them first?</source>
         <translation>Le problème a des modifications absentes du projet. Les enregistrer d'abord ?</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="845" />
+        <location filename="../widgets/MainWindow.cpp" line="852" />
         <source>%1 is running. Cancel it and quit? (Everything finished is in the project file; a study resumes.)</source>
         <translation>%1 est en cours. L'annuler et quitter ? (Tout ce qui est terminé est dans le fichier de projet ; une étude reprend.)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="515" />
+        <location filename="../widgets/MainWindow.cpp" line="522" />
         <source>idle</source>
         <translation>inactif</translation>
     </message>
     <message>
         <location filename="../widgets/MainWindow.cpp" line="97" />
-        <location filename="../widgets/MainWindow.cpp" line="529" />
-        <location filename="../widgets/MainWindow.cpp" line="534" />
-        <location filename="../widgets/MainWindow.cpp" line="552" />
-        <location filename="../widgets/MainWindow.cpp" line="554" />
+        <location filename="../widgets/MainWindow.cpp" line="536" />
+        <location filename="../widgets/MainWindow.cpp" line="541" />
+        <location filename="../widgets/MainWindow.cpp" line="559" />
+        <location filename="../widgets/MainWindow.cpp" line="561" />
         <source>Run study</source>
         <translation>Lancer l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="534" />
-        <location filename="../widgets/MainWindow.cpp" line="576" />
+        <location filename="../widgets/MainWindow.cpp" line="541" />
+        <location filename="../widgets/MainWindow.cpp" line="583" />
         <source>The problem has errors; they are listed under the editor.</source>
         <translation>Le problème contient des erreurs ; elles sont listées sous l'éditeur.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="645" />
-        <location filename="../widgets/MainWindow.cpp" line="660" />
-        <location filename="../widgets/MainWindow.cpp" line="662" />
+        <location filename="../widgets/MainWindow.cpp" line="652" />
+        <location filename="../widgets/MainWindow.cpp" line="667" />
+        <location filename="../widgets/MainWindow.cpp" line="669" />
         <source>Resume study</source>
         <translation>Reprendre l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="711" />
+        <location filename="../widgets/MainWindow.cpp" line="718" />
         <source>This study may run up to %1 closed loops (%2 candidates, %3 x %4 scenarios), hours to days of computing. Run it?</source>
         <translation>Cette étude peut simuler jusqu'à %1 boucles fermées (%2 candidats, %3 x %4 scénarios), des heures à des jours de calcul. La lancer ?</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="718" />
+        <location filename="../widgets/MainWindow.cpp" line="725" />
         <source> (not run)</source>
         <translation> (non exécutée)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="735" />
+        <location filename="../widgets/MainWindow.cpp" line="742" />
         <source>Res&amp;ume</source>
         <translation>Rep&amp;rendre</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="736" />
+        <location filename="../widgets/MainWindow.cpp" line="743" />
         <source>paused</source>
         <translation>en pause</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="746" />
-        <location filename="../widgets/MainWindow.cpp" line="763" />
+        <location filename="../widgets/MainWindow.cpp" line="753" />
+        <location filename="../widgets/MainWindow.cpp" line="770" />
         <source>Simulate</source>
         <translation>Simuler</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="767" />
+        <location filename="../widgets/MainWindow.cpp" line="774" />
         <source>Simulating candidate %1 on %2 scenarios...</source>
         <translation>Simulation du candidat %1 sur %2 scénarios...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="623" />
+        <location filename="../widgets/MainWindow.cpp" line="630" />
         <source>Candidate %1 simulated</source>
         <translation>Candidat %1 simulé</translation>
     </message>
@@ -1132,12 +1176,12 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
 <context>
     <name>mpct::gui::ResultsPanel</name>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="82" />
+        <location filename="../widgets/ResultsPanel.cpp" line="93" />
         <source>No study yet: set up the problem and the search space, then Study &gt; Run.</source>
         <translation>Pas encore d'étude : préparez le problème et l'espace de recherche, puis Étude &gt; Lancer.</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="94" />
+        <location filename="../widgets/ResultsPanel.cpp" line="105" />
         <source>%v / %m</source>
         <translation>%v / %m</translation>
     </message>
@@ -1150,7 +1194,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Pourquoi, par lot</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="110" />
+        <location filename="../widgets/ResultsPanel.cpp" line="121" />
         <source>Exclusions</source>
         <translation>Exclusions</translation>
     </message>
@@ -1171,7 +1215,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Afficher</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="111" />
+        <location filename="../widgets/ResultsPanel.cpp" line="122" />
         <source>Candidates</source>
         <translation>Candidats</translation>
     </message>
@@ -1184,7 +1228,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Coût en fonction de la charge de calcul (réglages admissibles ; cliquer pour choisir, puis Exporter)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="112" />
+        <location filename="../widgets/ResultsPanel.cpp" line="123" />
         <source>Trade-off</source>
         <translation>Compromis</translation>
     </message>
@@ -1233,12 +1277,12 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Scénarios (en choisir plusieurs pour les superposer ; Ctrl+clic sur des candidats du tableau pour les comparer)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="113" />
+        <location filename="../widgets/ResultsPanel.cpp" line="124" />
         <source>Trajectories</source>
         <translation>Trajectoires</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="114" />
+        <location filename="../widgets/ResultsPanel.cpp" line="125" />
         <source>Parallel coordinates</source>
         <translation>Coordonnées parallèles</translation>
     </message>
@@ -1255,103 +1299,103 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>en direct : lot %1, scénario %2</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="165" />
-        <location filename="../widgets/ResultsPanel.cpp" line="280" />
+        <location filename="../widgets/ResultsPanel.cpp" line="176" />
+        <location filename="../widgets/ResultsPanel.cpp" line="291" />
         <source>Running: phase 1 (dichotomy on A0)...</source>
         <translation>En cours : phase 1 (dichotomie sur A0)...</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="216" />
+        <location filename="../widgets/ResultsPanel.cpp" line="227" />
         <source>Study %1: %2 admissible of %3 candidates</source>
         <translation>Étude %1 : %2 admissibles sur %3 candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="223" />
+        <location filename="../widgets/ResultsPanel.cpp" line="234" />
         <source>, 1 distinct setting</source>
         <translation>, 1 réglage distinct</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="223" />
+        <location filename="../widgets/ResultsPanel.cpp" line="234" />
         <source>, %1 distinct settings</source>
         <translation>, %1 réglages distincts</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="225" />
+        <location filename="../widgets/ResultsPanel.cpp" line="236" />
         <source> - the cost / load front (Study tab, alpha search) also tries cheaper settings</source>
         <translation> - le front coût / charge (onglet Étude, recherche d'alpha) essaie aussi des réglages moins coûteux</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="228" />
+        <location filename="../widgets/ResultsPanel.cpp" line="239" />
         <source> - they reached alpha = 1, the same setting for all, and it failed: on the Study tab, let phase 1 look for the largest admissible alpha</source>
         <translation> - ils ont atteint alpha = 1, le même réglage pour tous, et il a échoué : dans l'onglet Étude, faites chercher à la phase 1 le plus grand alpha admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="201" />
+        <location filename="../widgets/ResultsPanel.cpp" line="212" />
         <source>in phase 1 (the dichotomy on A0)</source>
         <translation>en phase 1 (la dichotomie sur A0)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="116" />
+        <location filename="../widgets/ResultsPanel.cpp" line="127" />
         <source>Importance</source>
         <translation>Importance</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="202" />
+        <location filename="../widgets/ResultsPanel.cpp" line="213" />
         <source>after batch %1 of %2</source>
         <translation>après le lot %1 sur %2</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="203" />
+        <location filename="../widgets/ResultsPanel.cpp" line="214" />
         <source>Study %1, %2 %3: %4 surviving so far (their costs over the batches they passed), %5 excluded, of %6 candidates; %7 evaluations stored. Resume continues from there without running them again.</source>
         <translation>Étude %1, %2 %3 : %4 encore en lice (leur coût sur les lots réussis), %5 exclus, sur %6 candidats ; %7 évaluations enregistrées. Reprendre continue à partir de là sans les refaire.</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="207" />
+        <location filename="../widgets/ResultsPanel.cpp" line="218" />
         <source>not finished (running, or stopped without a word)</source>
         <translation>non terminée (en cours, ou arrêtée sans prévenir)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="209" />
+        <location filename="../widgets/ResultsPanel.cpp" line="220" />
         <source>interrupted</source>
         <translation>interrompue</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="220" />
+        <location filename="../widgets/ResultsPanel.cpp" line="231" />
         <source> (1 distinct setting in all)</source>
         <translation> (1 réglage distinct en tout)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="221" />
+        <location filename="../widgets/ResultsPanel.cpp" line="232" />
         <source> (%1 distinct settings in all)</source>
         <translation> (%1 réglages distincts en tout)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="234" />
+        <location filename="../widgets/ResultsPanel.cpp" line="245" />
         <source>Certificate: %1</source>
         <translation>Certificat : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="260" />
+        <location filename="../widgets/ResultsPanel.cpp" line="271" />
         <source>, about %1 s left</source>
         <translation>, environ %1 s restantes</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="261" />
+        <location filename="../widgets/ResultsPanel.cpp" line="272" />
         <source>Paused</source>
         <translation>En pause</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="261" />
+        <location filename="../widgets/ResultsPanel.cpp" line="272" />
         <source>Running</source>
         <translation>En cours</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="262" />
+        <location filename="../widgets/ResultsPanel.cpp" line="273" />
         <source>%1: phase %2, batch %3/%4, %5 evaluations, %6 excluded, %7 s elapsed%8</source>
         <translation>%1 : phase %2, lot %3/%4, %5 évaluations, %6 exclus, %7 s écoulées%8</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="279" />
+        <location filename="../widgets/ResultsPanel.cpp" line="290" />
         <source>Paused: phase 1 (dichotomy on A0)</source>
         <translation>En pause : phase 1 (dichotomie sur A0)</translation>
     </message>
@@ -1819,62 +1863,92 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Tirer le solveur de chaque candidat (composante de réglage)</translation>
     </message>
     <message>
+        <location filename="../widgets/StudyPanel.cpp" line="90" />
+        <source>Meet the document's noise, disturbances and set-point steps</source>
+        <translation>Subir le bruit, les perturbations et les échelons de consigne du document</translation>
+    </message>
+    <message>
         <location filename="../widgets/StudyPanel.cpp" line="92" />
+        <source>What the problem's [scenario.noise], [scenario.d] and [scenario.q_steps] declare, drawn per scenario: the controller sees the state with noise and does not know the disturbances, and every loop must settle again after each step. Off: the paper's loop (the exact state, nominal disturbances, constant set-points). Edit them in the problem and run again to see what they change.</source>
+        <translation>Ce que déclarent [scenario.noise], [scenario.d] et [scenario.q_steps] du problème, tiré par scénario : le contrôleur voit l'état bruité et ne connaît pas les perturbations, et chaque boucle doit se stabiliser de nouveau après chaque échelon. Désactivé : la boucle de l'article (l'état exact, les perturbations nominales, des consignes constantes). Modifiez-les dans le problème et relancez pour voir ce qu'ils changent.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="99" />
         <source>largest real-time alpha (as in the paper)</source>
         <translation>le plus grand alpha temps réel (comme l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="93" />
+        <location filename="../widgets/StudyPanel.cpp" line="100" />
         <source>largest admissible alpha</source>
         <translation>le plus grand alpha admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="94" />
+        <location filename="../widgets/StudyPanel.cpp" line="101" />
         <source>cost / load front</source>
         <translation>front coût / charge</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="96" />
+        <location filename="../widgets/StudyPanel.cpp" line="103" />
         <source>What phase 1 looks for on A0. On a fast device the paper's search stops every candidate at alpha = 1, the same setting for all; the admissible search backs off to a cheaper alpha that also keeps the constraints and the contraction.</source>
         <translation>Ce que la phase 1 cherche sur A0. Sur une cible rapide, la recherche de l'article arrête chaque candidat à alpha = 1, le même réglage pour tous ; la recherche admissible recule vers un alpha moins coûteux qui respecte aussi les contraintes et la contraction.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="101" />
+        <location filename="../widgets/StudyPanel.cpp" line="108" />
         <source>batch by batch (as in the paper)</source>
         <translation>lot par lot (comme dans l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="102" />
+        <location filename="../widgets/StudyPanel.cpp" line="109" />
         <source>learned: likely failures first</source>
         <translation>appris : échecs probables d'abord</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="104" />
+        <location filename="../widgets/StudyPanel.cpp" line="111" />
         <source>How phase 2 orders its work. The learned order runs the survivors in waves of %1, those a classifier of the verdicts so far finds likeliest to fail first, and each wave runs first the batches that excluded the most settings before it. The certified settings are the same; the settings that fail cost fewer closed loops.</source>
         <translation>Comment la phase 2 ordonne son travail. L'ordre appris fait passer les survivants par vagues de %1, d'abord ceux qu'un classifieur des verdicts déjà rendus juge les plus susceptibles d'échouer, et chaque vague passe d'abord les lots qui ont exclu le plus de réglages avant elle. Les réglages certifiés sont les mêmes ; ceux qui échouent coûtent moins de boucles fermées.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="111" />
+        <location filename="../widgets/StudyPanel.cpp" line="118" />
         <source>until it settles (long run)</source>
         <translation>jusqu'à stabilisation (long terme)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="112" />
+        <location filename="../widgets/StudyPanel.cpp" line="119" />
         <source>one window T (as in the paper)</source>
         <translation>une fenêtre T (comme dans l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="114" />
+        <location filename="../widgets/StudyPanel.cpp" line="121" />
         <source>How long each closed loop runs and what it must show. Long run: until it settles as the problem's [settle] section says (by its T_max), its open-loop cost contracting by gamma over every window T until then; the cost ranks the whole loop. The paper's: one window T, J_ol(m) &lt;= gamma J_ol(1), the cost over [0, T]; a setting that passes may diverge later.</source>
         <translation>Durée de chaque boucle fermée et ce qu'elle doit montrer. Long terme : jusqu'à stabilisation selon la section [settle] du problème (avant son T_max), le coût en boucle ouverte se contractant de gamma sur chaque fenêtre T jusque-là ; le coût classe toute la boucle. Celui de l'article : une fenêtre T, J_ol(m) &lt;= gamma J_ol(1), le coût sur [0, T] ; un réglage qui réussit peut diverger ensuite.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="124" />
+        <location filename="../widgets/StudyPanel.cpp" line="127" />
+        <source>at the next update, from the predicted state (real time)</source>
+        <translation>à la mise à jour suivante, depuis l'état prédit (temps réel)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="128" />
+        <source>at the next update, from the measured state</source>
+        <translation>à la mise à jour suivante, depuis l'état mesuré</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="129" />
+        <source>at once (as in the paper)</source>
+        <translation>aussitôt (comme dans l'article)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="131" />
+        <source>When a solve's control reaches the plant. A real-time controller computes during the updating period and applies its result at the next instant, holding the control it committed meanwhile; it then optimises from the state it predicts there. The paper's loop applies it at once, as if the solve took no time: a setting certified so may diverge on the target.</source>
+        <translation>Quand la commande d'une résolution atteint le procédé. Un contrôleur temps réel calcule pendant la période de mise à jour et applique son résultat à l'instant suivant, en maintenant entre-temps la commande engagée ; il optimise alors depuis l'état qu'il y prédit. La boucle de l'article l'applique aussitôt, comme si la résolution ne prenait aucun temps : un réglage certifié ainsi peut diverger sur la cible.</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="141" />
         <source>this machine, its profile (calibrated once, then cached)</source>
         <translation>cette machine, son profil (étalonné une fois, puis en cache)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="125" />
+        <location filename="../widgets/StudyPanel.cpp" line="142" />
         <source>this machine, timed by the clock</source>
         <translation>cette machine, chronométrée par l'horloge</translation>
     </message>
@@ -1883,43 +1957,43 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Un profil de cible (mpctuner calibrate) modélise les temps de résolution d'une cible : les verdicts sont alors les mêmes sur toute machine et sous toute charge, et dev_acc est relatif à cette cible.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="126" />
+        <location filename="../widgets/StudyPanel.cpp" line="143" />
         <source>A device profile (mpctuner calibrate) models the solve times of a device: the verdicts are then the same on every machine and under any load, and dev_acc is relative to that device. By default this machine's own profile, measured once per problem and solver, as the command line does.</source>
         <translation>Un profil de matériel (mpctuner calibrate) modélise les temps de résolution d'un matériel : les verdicts sont alors les mêmes sur toute machine et sous toute charge, et dev_acc est relatif à ce matériel. Par défaut, le profil de cette machine, mesuré une fois par problème et par solveur, comme en ligne de commande.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="130" />
+        <location filename="../widgets/StudyPanel.cpp" line="147" />
         <source>Calibrate this machine</source>
         <translation>Étalonner cette machine</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="132" />
+        <location filename="../widgets/StudyPanel.cpp" line="149" />
         <source>Measure this machine running this problem's solver path (a job with progress; the profile is cached and selected)</source>
         <translation>Mesurer cette machine sur le chemin de résolution de ce problème (une tâche avec progression ; le profil est mis en cache et choisi)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="135" />
+        <location filename="../widgets/StudyPanel.cpp" line="152" />
         <source>Load profile...</source>
         <translation>Charger un profil...</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="140" />
-        <location filename="../widgets/StudyPanel.cpp" line="146" />
+        <location filename="../widgets/StudyPanel.cpp" line="157" />
+        <location filename="../widgets/StudyPanel.cpp" line="163" />
         <source>Device profile</source>
         <translation>Profil de cible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="141" />
+        <location filename="../widgets/StudyPanel.cpp" line="158" />
         <source>Device profiles (*.toml);;All files (*)</source>
         <translation>Profils de cible (*.toml);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="161" />
+        <location filename="../widgets/StudyPanel.cpp" line="178" />
         <source>Worker processes for Ipopt (it cannot run in two threads of one process), threads for the fast solver</source>
         <translation>Processus de calcul pour Ipopt (il ne peut pas tourner dans deux fils d'un processus), fils pour le solveur rapide</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="164" />
+        <location filename="../widgets/StudyPanel.cpp" line="181" />
         <source>Recommended</source>
         <translation>Recommandé</translation>
     </message>
@@ -1928,47 +2002,47 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Le solveur rapide et la recherche d'alpha admissible : sur le PVTOL environ une minute pour l'étude à l'échelle de l'article, avec des réglages utiles (les valeurs par défaut de la ligne de commande)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="169" />
+        <location filename="../widgets/StudyPanel.cpp" line="186" />
         <source>Paper (Sec. V)</source>
         <translation>Article (sect. V)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="171" />
+        <location filename="../widgets/StudyPanel.cpp" line="188" />
         <source>Ipopt and the largest real-time-feasible alpha, as in the paper</source>
         <translation>Ipopt et le plus grand alpha réalisable en temps réel, comme dans l'article</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="180" />
+        <location filename="../widgets/StudyPanel.cpp" line="197" />
         <source>Preset</source>
         <translation>Préréglage</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="181" />
+        <location filename="../widgets/StudyPanel.cpp" line="198" />
         <source>Candidates N_trials</source>
         <translation>Candidats N_trials</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="182" />
+        <location filename="../widgets/StudyPanel.cpp" line="199" />
         <source>Scenario batches nb</source>
         <translation>Lots de scénarios nb</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="183" />
+        <location filename="../widgets/StudyPanel.cpp" line="200" />
         <source>Scenarios per batch nsb</source>
         <translation>Scénarios par lot nsb</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="184" />
+        <location filename="../widgets/StudyPanel.cpp" line="201" />
         <source>Contraction gamma</source>
         <translation>Contraction gamma</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="185" />
+        <location filename="../widgets/StudyPanel.cpp" line="202" />
         <source>Allowed violation c_max</source>
         <translation>Violation admise c_max</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="186" />
+        <location filename="../widgets/StudyPanel.cpp" line="203" />
         <source>Target speed-up dev_acc</source>
         <translation>Accélération de la cible dev_acc</translation>
     </message>
@@ -1977,12 +2051,12 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Durée d'un scénario T [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="166" />
+        <location filename="../widgets/StudyPanel.cpp" line="183" />
         <source>The fast solver, the cost / load front and the long run: on PVTOL about a minute for the paper-scale study, with a choice of certified settings (the command line's defaults)</source>
         <translation>Le solveur rapide, le front coût / charge et le long terme : sur PVTOL environ une minute pour l'étude à l'échelle de l'article, avec un choix de réglages certifiés (les valeurs par défaut de la ligne de commande)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="187" />
+        <location filename="../widgets/StudyPanel.cpp" line="204" />
         <source>Closed loops run</source>
         <translation>Boucles fermées simulées</translation>
     </message>
@@ -1991,137 +2065,142 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Fenêtre de contraction T [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="188" />
+        <location filename="../widgets/StudyPanel.cpp" line="205" />
+        <source>Control applied</source>
+        <translation>Commande appliquée</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="207" />
         <source>Contraction window T (the document's time unit)</source>
         <translation>Fenêtre de contraction T (unité de temps du document)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="189" />
+        <location filename="../widgets/StudyPanel.cpp" line="208" />
         <source>Alpha precision eps</source>
         <translation>Précision sur alpha eps</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="190" />
+        <location filename="../widgets/StudyPanel.cpp" line="209" />
         <source>Phase 1 looks for</source>
         <translation>La phase 1 cherche</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="191" />
+        <location filename="../widgets/StudyPanel.cpp" line="210" />
         <source>Phase 2 order</source>
         <translation>Ordre de la phase 2</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="192" />
+        <location filename="../widgets/StudyPanel.cpp" line="211" />
         <source>Candidate seed</source>
         <translation>Graine des candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="193" />
+        <location filename="../widgets/StudyPanel.cpp" line="212" />
         <source>Scenario seed</source>
         <translation>Graine des scénarios</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="194" />
+        <location filename="../widgets/StudyPanel.cpp" line="213" />
         <source>Target device</source>
         <translation>Cible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="195" />
+        <location filename="../widgets/StudyPanel.cpp" line="214" />
         <source>Clock</source>
         <translation>Horloge</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="196" />
+        <location filename="../widgets/StudyPanel.cpp" line="215" />
         <source>Solver</source>
         <translation>Solveur</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="198" />
+        <location filename="../widgets/StudyPanel.cpp" line="217" />
         <source>Hessian</source>
         <translation>Hessien</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="199" />
+        <location filename="../widgets/StudyPanel.cpp" line="218" />
         <source>Jobs</source>
         <translation>Processus</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="200" />
+        <location filename="../widgets/StudyPanel.cpp" line="219" />
         <source>Study settings</source>
         <translation>Paramètres de l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="212" />
+        <location filename="../widgets/StudyPanel.cpp" line="231" />
         <source>conservative (unrounded K)</source>
         <translation>prudente (K non arrondi)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="213" />
+        <location filename="../widgets/StudyPanel.cpp" line="232" />
         <source>paper's Table I</source>
         <translation>table I de l'article</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="214" />
+        <location filename="../widgets/StudyPanel.cpp" line="233" />
         <source>exact binomial</source>
         <translation>binomiale exacte</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="220" />
+        <location filename="../widgets/StudyPanel.cpp" line="239" />
         <source>Size the batches from (eta, delta)</source>
         <translation>Dimensionner les lots depuis (eta, delta)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="222" />
+        <location filename="../widgets/StudyPanel.cpp" line="241" />
         <source>Failure probability eta</source>
         <translation>Probabilité d'échec eta</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="223" />
+        <location filename="../widgets/StudyPanel.cpp" line="242" />
         <source>Confidence parameter delta</source>
         <translation>Paramètre de confiance delta</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="224" />
+        <location filename="../widgets/StudyPanel.cpp" line="243" />
         <source>Admitted failures r</source>
         <translation>Échecs admis r</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="225" />
+        <location filename="../widgets/StudyPanel.cpp" line="244" />
         <source>Bound</source>
         <translation>Borne</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="226" />
+        <location filename="../widgets/StudyPanel.cpp" line="245" />
         <source>Scenarios needed</source>
         <translation>Scénarios nécessaires</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="228" />
+        <location filename="../widgets/StudyPanel.cpp" line="247" />
         <source>Current sizes give</source>
         <translation>Les tailles actuelles donnent</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="229" />
+        <location filename="../widgets/StudyPanel.cpp" line="248" />
         <source>Certification (paper Table I)</source>
         <translation>Certification (table I de l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="299" />
+        <location filename="../widgets/StudyPanel.cpp" line="322" />
         <source>%1 (%2 solver, margin %3)</source>
         <translation>%1 (solveur %2, marge %3)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="337" />
+        <location filename="../widgets/StudyPanel.cpp" line="371" />
         <source>With a device profile, solve times are modelled for that device</source>
         <translation>Avec un profil de cible, les temps de résolution sont modélisés pour cette cible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="345" />
+        <location filename="../widgets/StudyPanel.cpp" line="379" />
         <source>%1 scenarios</source>
         <translation>%1 scénarios</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="349" />
+        <location filename="../widgets/StudyPanel.cpp" line="383" />
         <source>%1 x %2 = %3 scenarios: with confidence %4, failure probability &lt;= %5 (no failure admitted)</source>
         <translation>%1 x %2 = %3 scénarios : avec une confiance %4, probabilité d'échec &lt;= %5 (aucun échec admis)</translation>
     </message>
@@ -2302,6 +2381,16 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
         <translation>%1 scénarios superposés (marqués [n])</translation>
     </message>
     <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="328" />
+        <source> measured</source>
+        <translation> mesuré</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="370" />
+        <source> (disturbance)</source>
+        <translation> (perturbation)</translation>
+    </message>
+    <message>
         <source>solid</source>
         <translation>plein</translation>
     </message>
@@ -2356,68 +2445,68 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
         <translation> (jusqu'à %1 s)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="342" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="390" />
         <source>violation</source>
         <translation>violation</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="357" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="405" />
         <source>settled</source>
         <translation>stabilisé</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="369" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="417" />
         <source>t_solver [ms]</source>
         <translation>t_solveur [ms]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="372" />
-        <location filename="../widgets/TrajectoriesView.cpp" line="461" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="420" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="509" />
         <source>J_ol</source>
         <translation>J_ol</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="382" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="430" />
         <source>modelled</source>
         <translation>modélisé</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="384" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="432" />
         <source>measured</source>
         <translation>mesuré</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="408" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="456" />
         <source>min</source>
         <translation>min</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="409" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="457" />
         <source>max</source>
         <translation>max</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="413" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="461" />
         <source>c_max</source>
         <translation>c_max</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="418" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="466" />
         <source>budget</source>
         <translation>budget</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="447" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="495" />
         <source> (to %1 %2)</source>
         <translation> (jusqu'à %1 %2)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="456" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="504" />
         <source>t [%1]</source>
         <translation>t [%1]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="460" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="508" />
         <source>ms of computation</source>
         <translation>ms de calcul</translation>
     </message>
@@ -2430,17 +2519,17 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
         <translation>t [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="457" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="505" />
         <source>x</source>
         <translation>x</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="458" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="506" />
         <source>u</source>
         <translation>u</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="459" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="507" />
         <source>max_i max(0, c_i)</source>
         <translation>max_i max(0, c_i)</translation>
     </message>

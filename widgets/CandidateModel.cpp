@@ -217,12 +217,19 @@ QVariant CandidateModel::data(const QModelIndex& idx, int role) const
         text = adm ? locale.toString(c.worstCCstr, 'f', 4) : QString();
         break;
     case Reason:
-        if (c.status == Candidate::Status::Excluded)
+        if (c.status == Candidate::Status::Excluded) {
             text = tr("%1 in batch %2, scenario %3 (alpha %4)")
                        .arg(conditionName(c.exclusion.condition))
                        .arg(c.exclusion.batch + 1)
                        .arg(c.exclusion.scenario + 1)
                        .arg(locale.toString(c.exclusion.alpha, 'g', 3));
+            // what failed, where and by how much (core's words: "theta_upper violated by 12 % at t = 0.4 s")
+            const QString why = QString::fromStdString(c.exclusion.detail);
+            if (!why.isEmpty())
+                text += ": " + why;
+            if (role == Qt::ToolTipRole && !why.isEmpty())
+                return why;
+        }
         break;
     }
     if (role == Qt::DisplayRole)

@@ -223,6 +223,11 @@ void MainWindow::buildMenus()
     examples->addAction(tr("CSTR reactor"), this, [this] { loadExample("cstr"); });
     examples->addAction(tr("CSTR in hours (control moves, temperature bounds)"), this,
                         [this] { loadExample("cstr_hours"); });
+    examples->addAction(tr("PVTOL as deployed (noise, an unknown force, a set-point step)"), this,
+                        [this] { loadExample("pvtol_deployed"); });
+    examples->addAction(tr("Cart-pole (an unstable open loop)"), this, [this] { loadExample("cartpole"); });
+    examples->addAction(tr("Kinematic car (driven to a point)"), this, [this] { loadExample("car"); });
+    examples->addAction(tr("Furnace (slow, in minutes)"), this, [this] { loadExample("thermal"); });
 
     QMenu* study = menuBar()->addMenu(tr("&Study"));
     m_run = study->addAction(tr("&Run"), this, &MainWindow::runStudy);

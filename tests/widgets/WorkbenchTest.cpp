@@ -1711,6 +1711,46 @@ private slots:
         QCOMPARE(w.store()->studies().size(), before); // nothing was created
         QVERIFY2(w.statusBar()->currentMessage().contains("closed loops"), qPrintable(w.statusBar()->currentMessage()));
     }
+
+    void theWindowFollowsTheProblemsTimeScaleUnlessTheUserSetIt()
+    {
+        MainWindow w(kNoDialogs);
+        auto* T = w.studyPanel()->findChild<QDoubleSpinBox*>("T");
+        QVERIFY(T);
+        QVERIFY(w.loadExample("thermal")); // tau = 0.5 min: 25 tau
+        QCOMPARE(T->value(), 12.5);
+        QCOMPARE(w.studyPanel()->options().eval.sim.T, 12.5);
+        QVERIFY(w.loadExample("pvtol")); // tau = 0.02 s: the paper's 0.5 s
+        QCOMPARE(T->value(), 0.5);
+        T->setValue(0.7); // the user's window stays
+        QVERIFY(w.loadExample("cstr"));
+        QCOMPARE(T->value(), 0.7);
+        // a preset takes the problem's window, in its own time scale
+        QVERIFY(w.loadExample("thermal"));
+        QTest::mouseClick(w.studyPanel()->findChild<QPushButton*>("presetRecommended"), Qt::LeftButton);
+        QCOMPARE(T->value(), 12.5);
+    }
+
+    void anExclusionSaysWhatFailedWhereAndByHowMuch()
+    {
+        const QString path = studyByCommandLine("tight.mpcproj", 4, {"--c-max", "0.001"});
+        QVERIFY(!path.isEmpty());
+        MainWindow w(kNoDialogs);
+        QVERIFY(w.openProject(path));
+        QAbstractItemModel* table = w.results()->table()->model();
+        int named = 0;
+        for (int r = 0; r < table->rowCount(); ++r) {
+            const QString reason = table->index(r, CandidateModel::Reason).data().toString();
+            if (!reason.contains(QString("constraints")))
+                continue;
+            QVERIFY2(reason.contains(" violated by ") && reason.contains(" % at t = ") &&
+                         reason.contains("(c_max = 0.1 %)"),
+                     qPrintable(reason));
+            QVERIFY(table->index(r, CandidateModel::Reason).data(Qt::ToolTipRole).toString().contains("violated by"));
+            ++named;
+        }
+        QVERIFY(named > 0);
+    }
 };
 
 /// QTEST_MAIN's, plus "--shard I N": only every N-th test function from the I-th (0-based), so
