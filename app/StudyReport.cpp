@@ -146,6 +146,7 @@ void StudyReport::print(std::ostream& os) const
     // Per reason: the candidates, and the distinct settings among them (many candidates can be one
     // setting, excluded by one scenario).
     std::map<std::string, std::pair<int, std::set<std::string>>> phase1, phase2;
+    std::map<std::string, const Candidate*> example; ///< the first candidate of each reason, when it says more
     for (const auto& c : r.candidates)
         if (c.status == Candidate::Status::Excluded) {
             const Condition cond = c.exclusion.condition;
@@ -159,6 +160,9 @@ void StudyReport::print(std::ostream& os) const
                                  : words + " at alpha_hat"];
             ++entry.first;
             entry.second.insert(c.pi.str() + toString(c.solver));
+            const std::string key = (c.exclusion.batch != 0 ? "2" : "1") + words;
+            if (!c.exclusion.detail.empty() && !example.count(key))
+                example[key] = &c;
         }
     auto times = [](const std::pair<int, std::set<std::string>>& v) {
         const size_t d = v.second.size();
@@ -166,11 +170,18 @@ void StudyReport::print(std::ostream& os) const
                                               ? std::string()
                                               : " (" + std::to_string(d) + (d == 1 ? " setting)" : " settings)"));
     };
+    // one case of each condition, in the words of its failure ("thetadot_lower violated by ...")
+    auto instance = [&](char phase, const std::string& k) {
+        for (const auto& [key, c] : example)
+            if (key[0] == phase && k.rfind(key.substr(1), 0) == 0)
+                return "\n                  e.g. candidate " + std::to_string(c->index) + ": " + c->exclusion.detail;
+        return std::string();
+    };
     os << "exclusion reasons:\n";
     for (const auto& [k, v] : phase1)
-        os << "  phase 1 (A0): " << times(v) << " x " << k << "\n";
+        os << "  phase 1 (A0): " << times(v) << " x " << k << instance('1', k) << "\n";
     for (const auto& [k, v] : phase2)
-        os << "  phase 2:      " << times(v) << " x " << k << "\n";
+        os << "  phase 2:      " << times(v) << " x " << k << instance('2', k) << "\n";
     if (phase1.empty() && phase2.empty())
         os << "  none\n";
     if (r.alphaZeroFailures > 0) {

@@ -766,6 +766,10 @@ TEST(Cli, AConstraintExclusionNamesTheConstraintWhenAndByHowMuch)
             ++named;
         }
     EXPECT_GT(named, 0) << study.out;
+    // and the report gives one case of it in those words
+    const size_t eg = study.out.find("x constraints at alpha_hat\n                  e.g. candidate ");
+    ASSERT_NE(eg, std::string::npos) << study.out;
+    EXPECT_NE(study.out.find(" violated by ", eg), std::string::npos) << study.out;
 
     // simulate --out: one column per constraint and rate limit, whose largest is the violation
     const std::string out = tmp("moves.csv");
