@@ -7,6 +7,7 @@ add_executable(mpctuner
   ProjectCommands.cpp
   StudyCommand.cpp
   StudyReport.cpp
+  PrintableOutput.cpp
 )
 target_compile_definitions(mpctuner PRIVATE MPCT_VERSION="${PROJECT_VERSION}")
 if(MPCT_HAVE_MPI)

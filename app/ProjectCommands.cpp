@@ -9,6 +9,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <sstream>
 
 namespace mpct::cli {
 
@@ -46,13 +47,15 @@ int resume(const std::string& path, long studyId, int jobs, const std::string& j
 int list(const std::string& path)
 {
     try {
+        // The whole listing first: a damaged study is refused before anything is printed.
         auto store = ProjectStore::open(path, ProjectStore::Mode::ReadOnly);
         const bool busy = ProjectStore::inUse(path);
-        std::cout << path << " (schema " << store->schemaVersion() << ")\n";
-        std::cout << "problems:\n";
+        std::ostringstream os;
+        os << path << " (schema " << store->schemaVersion() << ")\n";
+        os << "problems:\n";
         for (const auto& p : store->problems())
-            std::cout << "  " << p.id << "  " << p.name << "  (" << p.file << ", hash " << p.hash << ")\n";
-        std::cout << "studies:\n";
+            os << "  " << p.id << "  " << p.name << "  (" << p.file << ", hash " << p.hash << ")\n";
+        os << "studies:\n";
         for (const auto& s : store->studies()) {
             StudyStatus status = s.status;
             if (status == StudyStatus::Running && !busy)
@@ -62,16 +65,22 @@ int list(const std::string& path)
             for (const auto& c : record.candidates)
                 adm += c.status == Candidate::Status::Admissible;
             const auto& excl = record.excludedAfterBatch;
-            std::printf("  %ld  problem %ld  %-11s  %d candidates, %d x %d scenarios, dev_acc %g, clock %s  "
-                        "%d evaluations stored, batches done %zu/%d",
-                        s.id, s.problemId, toString(status),
-                        std::max(s.options.nTrials, static_cast<int>(record.candidates.size())), s.options.nBatches,
-                        s.options.batchSize, s.options.eval.sim.devAcc, toString(s.options.eval.clock), s.evaluations,
-                        excl.size(), s.options.nBatches);
-            if (s.status == StudyStatus::Finished)
-                std::printf(", %d admissible, %.1f s", adm, s.wallSeconds);
-            std::printf("  (started %s)\n", s.started.c_str());
+            char line[400];
+            std::snprintf(line, sizeof line,
+                          "  %ld  problem %ld  %-11s  %d candidates, %d x %d scenarios, dev_acc %g, clock %s  "
+                          "%d evaluations stored, batches done %zu/%d",
+                          s.id, s.problemId, toString(status),
+                          std::max(s.options.nTrials, static_cast<int>(record.candidates.size())), s.options.nBatches,
+                          s.options.batchSize, s.options.eval.sim.devAcc, toString(s.options.eval.clock), s.evaluations,
+                          excl.size(), s.options.nBatches);
+            os << line;
+            if (s.status == StudyStatus::Finished) {
+                std::snprintf(line, sizeof line, ", %d admissible, %.1f s", adm, s.wallSeconds);
+                os << line;
+            }
+            os << "  (started " << s.started << ")\n";
         }
+        std::cout << os.str();
         return 0;
     } catch (const std::exception& e) {
         std::cerr << "mpctuner list: " << e.what() << "\n";

@@ -1,6 +1,7 @@
 // mpctuner: the headless command line of MPC Tuner Workbench. A thin client of core/.
 #include "Commands.h"
 #include "Environment.h"
+#include "PrintableOutput.h"
 
 #ifdef MPCT_HAVE_MPI
 #include "cluster/MpiCluster.h"
@@ -46,6 +47,14 @@ int main(int argc, char** argv)
             launch.cluster = cluster.get();
     }
 #endif
+    // Everything printed for a person is made printable; a worker's protocol lines are JSON,
+    // escaped as JSON is, and go out as they are.
+    const bool worker = argc > 1 && std::string(argv[1]) == "worker";
+    std::unique_ptr<mpct::cli::PrintableOutput> out, err;
+    if (!worker) {
+        out = std::make_unique<mpct::cli::PrintableOutput>(std::cout);
+        err = std::make_unique<mpct::cli::PrintableOutput>(std::cerr);
+    }
     CLI::App app{"mpctuner - real-time NMPC tuning (Alamir's method): check problems, simulate a "
                  "setting, run and certify a design study"};
     app.set_version_flag("--version", versionText());

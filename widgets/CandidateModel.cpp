@@ -1,4 +1,5 @@
 #include "CandidateModel.h"
+#include "Shown.h"
 
 #include "ConditionStyle.h"
 
@@ -224,7 +225,7 @@ QVariant CandidateModel::data(const QModelIndex& idx, int role) const
                        .arg(c.exclusion.scenario + 1)
                        .arg(locale.toString(c.exclusion.alpha, 'g', 3));
             // what failed, where and by how much (core's words: "theta_upper violated by 12 % at t = 0.4 s")
-            const QString why = QString::fromStdString(c.exclusion.detail);
+            const QString why = shown(c.exclusion.detail);
             if (!why.isEmpty())
                 text += ": " + why;
             if (role == Qt::ToolTipRole && !why.isEmpty())

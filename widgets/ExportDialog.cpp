@@ -1,4 +1,5 @@
 #include "ExportDialog.h"
+#include "Shown.h"
 
 #include <QFileInfo>
 
@@ -71,7 +72,7 @@ bool ExportDialog::exportTo(const ProjectStore& store, long studyId, ExportForma
         return true;
     } catch (const std::exception& e) {
         if (error)
-            *error = QString::fromStdString(e.what());
+            *error = shown(e.what());
         return false;
     }
 }

@@ -1,4 +1,5 @@
 #include "JobRunner.h"
+#include "Shown.h"
 
 #include "session/StudyLaunch.h"
 #include "session/StudySession.h"
@@ -61,7 +62,7 @@ void JobRunner::launch(std::function<void()> body)
         try {
             body();
         } catch (const std::exception& e) {
-            m_error = QString::fromStdString(e.what());
+            m_error = shown(e.what());
         } catch (...) {
             m_error = QStringLiteral("the job stopped on an unexpected error");
         }

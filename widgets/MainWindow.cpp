@@ -1,5 +1,6 @@
 #include "MainWindow.h"
 #include "ConditionStyle.h"
+#include "Shown.h"
 
 #include "base/Files.h"
 
@@ -101,7 +102,7 @@ MainWindow::MainWindow(const WorkbenchOptions& options, QWidget* parent) : QMain
     connect(m_runner, &JobRunner::calibrating, this, [this](SolverKind k) {
         statusBar()->showMessage(tr("This machine has no %1 profile for this problem yet: calibrating it first (once; "
                                     "it is cached), then the study runs")
-                                     .arg(QString::fromStdString(toString(k))),
+                                     .arg(shown(toString(k))),
                                  15000);
         m_taskProgress->setRange(0, 0);
         m_taskProgress->setVisible(true);
@@ -316,7 +317,7 @@ QString MainWindow::loadProblemFile(const QString& path)
         loadProblemText(QString::fromStdString(text), path);
         return {};
     } catch (const FileError& e) {
-        return QString::fromStdString(e.what());
+        return shown(e.what());
     }
 }
 
@@ -388,9 +389,9 @@ bool MainWindow::openProject(const QString& path)
         // Still readable? Then show it read-only rather than nothing.
         try {
             store = ProjectStore::open(path.toStdString(), ProjectStore::Mode::ReadOnly);
-            statusBar()->showMessage(tr("Opened read-only: %1").arg(QString::fromStdString(e.what())), 15000);
+            statusBar()->showMessage(tr("Opened read-only: %1").arg(shown(e.what())), 15000);
         } catch (const StoreError&) {
-            error(tr("Open project"), QString::fromStdString(e.what()));
+            error(tr("Open project"), shown(e.what()));
             return false;
         }
     }
@@ -404,7 +405,7 @@ bool MainWindow::openProject(const QString& path)
         if (!studies.empty())
             latest = loadStudyAsItStands(*store, studies.back().id);
     } catch (const std::exception& e) {
-        error(tr("Open project"), QString::fromStdString(e.what()));
+        error(tr("Open project"), shown(e.what()));
         return false;
     }
     m_store = std::move(store);
@@ -436,7 +437,7 @@ void MainWindow::showStoredStudy(long id)
         m_results->showStudy(record, m_store.get());
         m_resume->setEnabled(record.study.status != StudyStatus::Finished);
     } catch (const std::exception& e) {
-        error(tr("Show study"), QString::fromStdString(e.what()));
+        error(tr("Show study"), shown(e.what()));
     }
 }
 
@@ -465,7 +466,7 @@ bool MainWindow::saveProjectAs(const QString& path)
             m_editor->markSaved();
         }
     } catch (const StoreError& e) {
-        error(tr("Save project"), QString::fromStdString(e.what()));
+        error(tr("Save project"), shown(e.what()));
         return false;
     }
     m_projectPath = path;
@@ -489,7 +490,7 @@ bool MainWindow::saveProblemText()
         statusBar()->showMessage(tr("Saved %1").arg(m_projectPath), 4000);
         return true;
     } catch (const std::exception& e) {
-        error(tr("Save project"), QString::fromStdString(e.what()));
+        error(tr("Save project"), shown(e.what()));
         return false;
     }
 }
@@ -556,7 +557,7 @@ void MainWindow::runStudy()
         launch.options.validate();
         checkStudyForProblem(*m_editor->problem(), launch.options);
     } catch (const std::exception& e) {
-        return error(tr("Run study"), QString::fromStdString(e.what()));
+        return error(tr("Run study"), shown(e.what()));
     }
     if (!confirmSize(launch.options, tr("Run study")))
         return;
@@ -601,13 +602,12 @@ void MainWindow::profileCalibrated(const CachedProfile& made)
 {
     m_machineProfiles.push_back(made.profile);
     const ProfileValidation& v = made.profile.validation;
-    statusBar()->showMessage(
-        tr("This machine's %1 profile: worst solve predicted within %2 % (p95), margin %3; %4")
-            .arg(solverName(made.profile.solver))
-            .arg(QLocale().toString(100 * v.worstP95Error, 'f', 1))
-            .arg(QLocale().toString(made.profile.margin, 'f', 2))
-            .arg(made.path.empty() ? tr("not cached") : tr("cached in %1").arg(QString::fromStdString(made.path))),
-        15000);
+    statusBar()->showMessage(tr("This machine's %1 profile: worst solve predicted within %2 % (p95), margin %3; %4")
+                                 .arg(solverName(made.profile.solver))
+                                 .arg(QLocale().toString(100 * v.worstP95Error, 'f', 1))
+                                 .arg(QLocale().toString(made.profile.margin, 'f', 2))
+                                 .arg(made.path.empty() ? tr("not cached") : tr("cached in %1").arg(shown(made.path))),
+                             15000);
     emit calibrated(true);
 }
 
@@ -664,7 +664,7 @@ void MainWindow::resumeStudy()
         session = StudySession::resume(*own, id, m_options.backend);
         session->ownStore(std::move(own));
     } catch (const std::exception& e) {
-        return error(tr("Resume study"), QString::fromStdString(e.what()));
+        return error(tr("Resume study"), shown(e.what()));
     }
     if (!confirmSize(session->options(), tr("Resume study")))
         return;
@@ -696,7 +696,7 @@ bool MainWindow::recertifyCandidate(int candidate)
         session = StudySession::recertify(*own, m_studyId, candidate, SolverKind::Fast, devices, m_options.backend);
         session->ownStore(std::move(own));
     } catch (const std::exception& e) {
-        error(tr("Re-certify"), QString::fromStdString(e.what()));
+        error(tr("Re-certify"), shown(e.what()));
         return false;
     }
     m_studyId = session->studyId();
@@ -767,7 +767,7 @@ bool MainWindow::simulateCandidate(int candidate)
         o = record.study.options;
         scenarios = record.batches.at(0);
     } catch (const std::exception& e) {
-        error(tr("Simulate"), QString::fromStdString(e.what()));
+        error(tr("Simulate"), shown(e.what()));
         return false;
     }
     m_simulated = candidate;
@@ -801,7 +801,7 @@ bool MainWindow::simulateLonger(const QList<int>& candidates, int batch, int sce
         o = record.study.options;
         unit = QString::fromLatin1(timeUnitSymbol(record.problem.timeUnit));
     } catch (const std::exception& e) {
-        error(tr("Simulate for longer"), QString::fromStdString(e.what()));
+        error(tr("Simulate for longer"), shown(e.what()));
         return false;
     }
     // The certified part as the study ran it, then on to `duration` for the charts only.

@@ -1,4 +1,5 @@
 #include "ResultsPanel.h"
+#include "Shown.h"
 
 #include "CandidateModel.h"
 #include "CandidateSelection.h"
@@ -47,7 +48,7 @@ QString certificateText(const Problem& problem, const StudyOptions& o, const std
     } else {
         QStringList names, values;
         for (const SettleSpec::Tolerance& t : st.tolerances) {
-            names << QString::fromStdString(t.state);
+            names << shown(t.state);
             values << n(t.value);
         }
         auto join = [](const QStringList& v) {

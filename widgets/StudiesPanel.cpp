@@ -1,4 +1,5 @@
 #include "StudiesPanel.h"
+#include "Shown.h"
 
 #include "Charts.h"
 
@@ -38,7 +39,7 @@ const Qt::PenStyle kStyle[2] = {Qt::SolidLine, Qt::DashLine};
 /// "evaluation.solver: fast / ipopt" read by a user: the stored form's grouping dropped.
 QString shortLine(const std::string& line)
 {
-    QString s = QString::fromStdString(line);
+    QString s = shown(line);
     s.remove(QStringLiteral("evaluation."));
     return s;
 }
@@ -148,7 +149,7 @@ void StudiesPanel::setProject(const ProjectStore* store, long current)
             item.record = loadStudyAsItStands(*store, s.id);
             item.readable = true;
         } catch (const std::exception& e) {
-            why = QString::fromStdString(e.what());
+            why = shown(e.what());
             item.record.study = s;
         }
         const int row = m_table->rowCount();
@@ -159,7 +160,7 @@ void StudiesPanel::setProject(const ProjectStore* store, long current)
             m_table->setItem(row, column, cell);
         };
         set(Id, QString::number(s.id));
-        set(Started, QString::fromStdString(s.started).replace('T', ' ').left(19));
+        set(Started, shown(s.started).replace('T', ' ').left(19));
         set(Status, s.status == StudyStatus::Finished      ? tr("finished")
                     : s.status == StudyStatus::Interrupted ? tr("interrupted")
                                                            : tr("running or stopped"));
@@ -170,7 +171,7 @@ void StudiesPanel::setProject(const ProjectStore* store, long current)
             m_studies.push_back(std::move(item));
             continue;
         }
-        set(Problem, QString::fromStdString(item.record.problem.name));
+        set(Problem, shown(item.record.problem.name));
         const std::vector<std::string> diff = codec::differences(defaults, s.options);
         QStringList lines;
         for (const std::string& d : diff)
@@ -299,8 +300,7 @@ bool StudiesPanel::compare(long a, long b)
         lines << shortLine(d);
     if (pair[0]->record.stored.hash != pair[1]->record.stored.hash)
         lines.prepend(tr("problem: %1 / %2 (other texts)")
-                          .arg(QString::fromStdString(pair[0]->record.problem.name),
-                               QString::fromStdString(pair[1]->record.problem.name)));
+                          .arg(shown(pair[0]->record.problem.name), shown(pair[1]->record.problem.name)));
     m_differences->setText(lines.isEmpty() ? tr("Studies %1 / %2: the same options and problem.").arg(a).arg(b)
                                            : tr("Studies %1 / %2 differ in:\n%3").arg(a).arg(b).arg(lines.join("\n")));
     return true;

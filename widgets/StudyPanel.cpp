@@ -1,5 +1,6 @@
 #include "StudyPanel.h"
 #include "ConditionStyle.h"
+#include "Shown.h"
 
 #include "design/Certification.h"
 #include "device/ProfileFile.h"
@@ -320,9 +321,9 @@ int StudyPanel::addProfile(const DeviceProfile& d)
             return static_cast<int>(i) + kFirstProfile;
     m_profiles.push_back(d);
     m_device->addItem(tr("%1 (%2 solver, margin %3)")
-                          .arg(QString::fromStdString(d.name), solverName(d.solver))
+                          .arg(shown(d.name), solverName(d.solver))
                           .arg(QLocale().toString(d.margin, 'f', 2)));
-    m_device->setItemData(m_device->count() - 1, QString::fromStdString(d.summary()), Qt::ToolTipRole);
+    m_device->setItemData(m_device->count() - 1, shown(d.summary()), Qt::ToolTipRole);
     return m_device->count() - 1;
 }
 
@@ -333,7 +334,7 @@ QString StudyPanel::loadDeviceProfile(const QString& path)
         selectProfile(readProfileFile(path.toStdString()));
         return {};
     } catch (const std::exception& e) {
-        return QString::fromStdString(e.what());
+        return shown(e.what());
     }
 }
 
@@ -387,7 +388,7 @@ void StudyPanel::updateCertification()
                 .arg(QLocale().toString(1 - m_delta->value()))
                 .arg(QLocale().toString(eta, 'g', 4)));
     } catch (const std::exception& e) {
-        m_needed->setText(QString::fromStdString(e.what()));
+        m_needed->setText(shown(e.what()));
     }
 }
 

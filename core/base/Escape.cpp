@@ -36,11 +36,33 @@ size_t utf8SequenceLength(std::string_view s)
     return n;
 }
 
+unsigned utf8CodePoint(std::string_view s, size_t n)
+{
+    const unsigned char c = static_cast<unsigned char>(s[0]);
+    unsigned cp = n == 1 ? c : n == 2 ? (c & 0x1Fu) : n == 3 ? (c & 0x0Fu) : (c & 0x07u);
+    for (size_t i = 1; i < n; ++i)
+        cp = (cp << 6) | (static_cast<unsigned char>(s[i]) & 0x3Fu);
+    return cp;
+}
+
+bool invisibleCodePoint(unsigned cp)
+{
+    return cp < 0x20 || (cp >= 0x7F && cp <= 0x9F) || (cp >= 0x200B && cp <= 0x200F) ||
+           (cp >= 0x202A && cp <= 0x202E) || (cp >= 0x2060 && cp <= 0x2069) || cp == 0x061C || cp == 0xFEFF ||
+           cp == 0x2028 || cp == 0x2029 || (cp >= 0xFFF9 && cp <= 0xFFFB);
+}
+
 namespace {
 std::string hexByte(unsigned char c)
 {
     char b[8];
     std::snprintf(b, sizeof b, "\\x%02x", c);
+    return b;
+}
+std::string codePoint(unsigned cp)
+{
+    char b[16];
+    std::snprintf(b, sizeof b, cp > 0xFFFF ? "\\U%08x" : "\\u%04x", cp);
     return b;
 }
 bool commentSafe(char c)
@@ -67,12 +89,42 @@ std::string cCommentText(std::string_view t)
         }
         const size_t n = utf8SequenceLength(t.substr(i));
         if (n) {
-            out.append(t.substr(i, n));
+            out += codePoint(utf8CodePoint(t.substr(i), n));
             i += n;
         } else {
             out += hexByte(c);
             ++i;
         }
+    }
+    return out;
+}
+
+std::string printable(std::string_view t)
+{
+    std::string out;
+    for (size_t i = 0; i < t.size();) {
+        const unsigned char c = static_cast<unsigned char>(t[i]);
+        if (c == '\n' || c == '\t' || (c >= 0x20 && c < 0x7F)) {
+            out += t[i++];
+            continue;
+        }
+        if (c < 0x80) {
+            out += hexByte(c);
+            ++i;
+            continue;
+        }
+        const size_t n = utf8SequenceLength(t.substr(i));
+        if (!n) {
+            out += hexByte(c);
+            ++i;
+            continue;
+        }
+        const unsigned cp = utf8CodePoint(t.substr(i), n);
+        if (invisibleCodePoint(cp))
+            out += codePoint(cp);
+        else
+            out.append(t.substr(i, n));
+        i += n;
     }
     return out;
 }
@@ -115,7 +167,11 @@ std::string markdownCode(std::string_view t)
         } else if (c < 0x80) {
             body += t[i++];
         } else if (const size_t n = utf8SequenceLength(t.substr(i))) {
-            body.append(t.substr(i, n));
+            const unsigned cp = utf8CodePoint(t.substr(i), n);
+            if (invisibleCodePoint(cp))
+                body += codePoint(cp);
+            else
+                body.append(t.substr(i, n));
             i += n;
         } else {
             body += "\xEF\xBF\xBD"; // U+FFFD

@@ -9,10 +9,11 @@
 
 namespace mpct {
 
-/// Text that may stand inside a C comment (/* ... */, or after //): letters, digits, spaces and
-/// punctuation that cannot end, nest or splice a comment stay; valid UTF-8 beyond ASCII stays;
-/// every other byte ('*', '/', '\\', '?', control characters, invalid UTF-8) is written as
-/// \xHH (a backslash followed by x, never by a newline). One line.
+/// Text that may stand inside a C comment (/* ... */, or after //), in ASCII: letters, digits,
+/// spaces and punctuation that cannot end, nest or splice a comment stay; a code point beyond
+/// ASCII is written \uXXXX (bidirectional controls could reorder the code for a reader, and GCC
+/// refuses unpaired ones), every other byte ('*', '/', '\\', '?', control characters, invalid
+/// UTF-8) as \xHH (a backslash followed by u or x, never by a newline). One line.
 std::string cCommentText(std::string_view text);
 
 /// A C string literal with its quotes: printable ASCII but '"', '\\' and '?' as themselves, those
@@ -21,7 +22,7 @@ std::string cStringLiteral(std::string_view text);
 
 /// Markdown: the text as an inline code span, whose content is shown literally (no emphasis,
 /// links or HTML): backticks longer than any run inside it, line breaks and control characters
-/// as spaces.
+/// as spaces, the invisible and bidirectional controls (invisibleCodePoint) as \uXXXX.
 std::string markdownCode(std::string_view text);
 
 /// A CSV cell (RFC 4180): quoted when it holds a comma, a quote or a line break, quotes doubled;
@@ -33,8 +34,23 @@ std::string csvCell(std::string_view text);
 /// UTF-8 as U+FFFD.
 std::string tomlString(std::string_view text);
 
+/// Text from a document, a project or a profile as a terminal, a log or a label may show it: a
+/// line break and a tab stay, every other control character (ESC, BEL, CR, NUL, C1) and every
+/// invisible or bidirectional control (invisibleCodePoint) is written \xHH or \uXXXX, invalid
+/// UTF-8 as \xHH; the rest of UTF-8 stays. Nothing it writes can move a cursor, retitle a
+/// terminal, hide text or reorder it.
+std::string printable(std::string_view text);
+
+/// True for a code point no reader should meet unseen: C0 and C1 controls, DEL, the bidirectional
+/// embeddings, overrides, isolates and marks (U+202A-202E, U+2066-2069, U+200E, U+200F, U+061C),
+/// zero-width characters (U+200B-200D, U+2060-2064, U+FEFF), the line and paragraph separators
+/// (U+2028, U+2029) and the interlinear annotations (U+FFF9-FFFB).
+bool invisibleCodePoint(unsigned codePoint);
+
 /// The length of the valid UTF-8 sequence at the start of `s`, 0 if there is none (a lone or
 /// overlong lead byte, a surrogate, beyond U+10FFFF, cut short).
 size_t utf8SequenceLength(std::string_view s);
+/// The code point of the valid UTF-8 sequence of `n` bytes (utf8SequenceLength) at the start of `s`.
+unsigned utf8CodePoint(std::string_view s, size_t n);
 
 } // namespace mpct

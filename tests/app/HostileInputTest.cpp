@@ -187,3 +187,65 @@ TEST(HostileInput, AnAlphaPrecisionTheSearchCannotMeetIsRefused)
     EXPECT_EQ(r.code, 2) << r.out;
     EXPECT_NE(r.out.find("eps (--eps) must be in [0.001, 1)"), std::string::npos) << r.out;
 }
+
+namespace {
+/// `doc` with the line `key = ...` replaced by `key = value`.
+std::string with(std::string doc, const std::string& key, const std::string& value)
+{
+    const size_t at = doc.find("\n" + key + " = ");
+    const size_t end = doc.find('\n', at + 1);
+    return doc.replace(at + 1, end - at - 1, key + " = " + value);
+}
+/// True when `out` holds a byte a terminal acts on (C0 but line break and tab, DEL, a C1 control
+/// in UTF-8) or a bidirectional control.
+bool actsOnATerminal(const std::string& out)
+{
+    for (size_t i = 0; i < out.size(); ++i) {
+        const unsigned char c = static_cast<unsigned char>(out[i]);
+        if ((c < 0x20 && c != '\n' && c != '\t') || c == 0x7f)
+            return true;
+        if (c == 0xc2 && i + 1 < out.size() && static_cast<unsigned char>(out[i + 1]) >= 0x80 &&
+            static_cast<unsigned char>(out[i + 1]) <= 0x9f)
+            return true;
+        if (out.compare(i, 3, "\xe2\x80\xae") == 0 || out.compare(i, 3, "\xe2\x81\xa6") == 0)
+            return true;
+    }
+    return false;
+}
+} // namespace
+
+TEST(HostileInput, TextThatWouldActOnATerminalIsPrintedEscaped)
+{
+    // ESC ] 0 ; owned BEL retitles a terminal, ESC [ 2 J clears it, ESC [ 8 m hides what follows;
+    // U+202E reverses it; a CR and a NUL for good measure. In the name, a constraint's name, a
+    // device profile's name and an unknown key.
+    const std::string hostile = "\\u001b]0;owned\\u0007\\u001b[2J\\u001b[8m\\u202e\\r\\u0000x";
+    std::string doc = with(slurp(example("pvtol.toml")), "name", "\"" + hostile + "\"");
+    doc = doc.replace(doc.find("thetadot_upper ="), 14, "\"t" + hostile + "\"");
+    const std::string file = write("hostile.toml", doc);
+    const std::string project = tmp("hostile.mpcproj");
+    removeProject(project);
+    for (const std::string& cmd :
+         {"check " + file,
+          "study " + file + " --trials 2 --batches 1 --batch-size 2 --clock model --project " + project,
+          "list " + project}) {
+        const Outcome o = bounded(cmd);
+        EXPECT_EQ(o.code, 0) << cmd << "\n" << o.out;
+        EXPECT_FALSE(actsOnATerminal(o.out)) << cmd << "\n" << o.out;
+        EXPECT_NE(o.out.find("\\x1b]0;owned\\x07\\x1b[2J\\x1b[8m\\u202e\\x0d\\x00x"), std::string::npos) << cmd << "\n"
+                                                                                                         << o.out;
+    }
+    // In an unknown key: the error names it, escaped.
+    const Outcome key =
+        bounded("check " + write("key.toml", "\"k" + hostile + "\" = 1\n" + slurp(example("pvtol.toml"))));
+    EXPECT_EQ(key.code, 1) << key.out;
+    EXPECT_FALSE(actsOnATerminal(key.out)) << key.out;
+    EXPECT_NE(key.out.find("unknown key"), std::string::npos) << key.out;
+    // In a device profile's name: study reports it.
+    const Outcome device =
+        bounded("study " + example("pvtol.toml") + " --trials 2 --batches 1 --batch-size 2 --device " +
+                write("hostile.device.toml", with(slurp(kDevice), "name", "\"" + hostile + "\"")));
+    EXPECT_EQ(device.code, 0) << device.out;
+    EXPECT_FALSE(actsOnATerminal(device.out)) << device.out;
+    EXPECT_NE(device.out.find("\\x1b]0;owned"), std::string::npos) << device.out;
+}
