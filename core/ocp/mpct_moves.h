@@ -1,4 +1,4 @@
-/* The control moves' part of the OCP's cost (docs/method.md §4), in C99: the study's Ocp and the
+/* The control moves' part of the OCP's cost (docs/method.md section 4), in C99: the study's Ocp and the
    exported controller compile this one text, so that both compute the same bits. */
 #ifndef MPCT_MOVES_H
 #define MPCT_MOVES_H

@@ -1,4 +1,4 @@
-/* The sweeps of the single-shooting OCP (ocp/Ocp.h, method.md §4), written once for both
+/* The sweeps of the single-shooting OCP (ocp/Ocp.h, method.md section 4), written once for both
    backends: J(z), its gradient and the condensed Gauss-Newton Hessian, stage by stage.
 
    Prediction step k applies block b(k) = min(k, n_ctr - 1) and maps x_k to x_{k+1} through

@@ -568,10 +568,12 @@ std::string slurp(const std::string& path)
 TEST(ControllerExport, HostileNamesReachTheGeneratedCodeOnlyEscaped)
 {
     // A problem name and a device profile name that close the comment they are pasted into, add
-    // code and a directive, and carry quotes, backslashes, a trigraph, control characters and
-    // non-ASCII text (TOML's escapes: the document itself is valid).
+    // code and a directive, and carry quotes, backslashes, a trigraph, control characters,
+    // bidirectional controls (an override and an isolate, unpaired: GCC refuses those in source
+    // under -Werror, and they reorder code for a reader) and non-ASCII text (TOML's escapes: the
+    // document itself is valid).
     const std::string hostile =
-        R"("x */ int injected(void) { return 1; } /* \n#include <stdio.h>\n\"quoted\" back\\slash ??/ ` `` \u0000 \u0007 caf\u00e9 =cmd")";
+        R"("x */ int injected(void) { return 1; } /* \n#include <stdio.h>\n\"quoted\" back\\slash ??/ ` `` \u0000 \u0007 \u202e \u2066 \u200f caf\u00e9 =cmd")";
     const std::string doc = tmp("hostile.toml"), device = tmp("hostile.device.toml"), project = tmp("hostile.mpcproj");
     copyWith(example("pvtol.toml"), doc, "name", hostile);
     copyWith(std::string(MPCT_SOURCE_DIR) + "/resources/devices/pvtol.fast.device.toml", device, "name", hostile);
@@ -609,10 +611,18 @@ TEST(ControllerExport, HostileNamesReachTheGeneratedCodeOnlyEscaped)
         EXPECT_EQ(text.find('\0'), std::string::npos) << f;
     }
     EXPECT_NE(slurp(dir + "/mpct_controller.h").find("x \\x2a\\x2f int injected"), std::string::npos);
+    // The generated C is ASCII: the name's code points beyond it are escapes a reader sees.
+    for (const std::string& f : {dir + "/mpct_controller.h", dir + "/mpct_controller.c", dir + "/replay.c", header})
+        for (const char c : slurp(f))
+            ASSERT_TRUE(static_cast<unsigned char>(c) < 0x80) << f << " holds a byte beyond ASCII";
+    EXPECT_NE(slurp(dir + "/mpct_controller.h").find("\\u202e \\u2066 \\u200f caf\\u00e9"), std::string::npos);
     // In the README the name is an inline code span: shown, never markup.
     const std::string readme = slurp(dir + "/README.md");
     EXPECT_NE(readme.find("# The certified NMPC controller of ```x */ int injected"), std::string::npos) << readme;
     EXPECT_EQ(readme.find(std::string(1, '\0')), std::string::npos);
+    EXPECT_EQ(readme.find("\xe2\x80\xae"), std::string::npos) << "no bidirectional control in the README either";
+    // Built at every level with both compilers, warnings as errors (GCC 12 refused it before).
+    expectWarningFree(dir);
 }
 
 TEST(ControllerExport, ReplayRefusesWhatItCannotRun)
