@@ -140,6 +140,8 @@ std::string describeConditions(const Problem& problem, const SimOptions& o)
            " over every " + window + " until then, " + rest;
 }
 
+double longRunBound(const Problem& problem) { return lastStepBound(problem) + problem.settleTMax(); }
+
 void checkHorizon(const Problem& problem, const SimOptions& opt)
 {
     if (opt.horizon != Horizon::LongRun) {

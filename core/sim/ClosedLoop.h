@@ -124,6 +124,10 @@ std::string describeDeployment(const Problem& problem, const SimOptions& options
 /// or "at rest (...) for 0.5 s" (`window`: the study's T, the dwell's default; 0: unknown).
 std::string describeSettle(const Problem& problem, double window);
 
+/// The longest a long run of `problem` can be certified for: T_max after the latest step (a
+/// set-point's or a disturbance's) its scenarios can draw. What a stored t_settle lies within.
+double longRunBound(const Problem& problem);
+
 /// Throws std::invalid_argument when a long run of `problem` could never settle under `options`
 /// (a dwell longer than T_max).
 void checkHorizon(const Problem& problem, const SimOptions& options);

@@ -1,8 +1,10 @@
 #include "store/StudyRecord.h"
 
+#include "design/StudyOptions.h"
 #include "problem/ProblemReader.h"
 #include "sim/ClosedLoop.h"
 
+#include <cmath>
 #include <set>
 #include <string>
 
@@ -35,6 +37,16 @@ private:
 
 std::string count(size_t n, const char* what) { return std::to_string(n) + " " + what; }
 
+/// A stored t_settle: -1 (did not settle, or the window, which does not ask) or a time within the
+/// longest certified loop `bound`; a settled long-run outcome (`settled`) has a time.
+void checkSettleTime(const Checker& c, double t, bool settled, double bound, const char* table, const std::string& row)
+{
+    const bool time = t >= 0.0 && t <= bound * (1 + 1e-9);
+    c.need(settled ? time : t == -1.0 || time, table, row,
+           "t_settle " + std::to_string(t) + (settled ? " for a loop that settled" : "") + ": not -1 nor within [0, " +
+               std::to_string(bound) + "]");
+}
+
 void checkVector(const Checker& c, const std::vector<double>& v, size_t expected, const char* table,
                  const std::string& row, const std::string& what, const std::string& dimension)
 {
@@ -64,6 +76,13 @@ StudyRecord loadStudy(const ProjectStore& store, long studyId)
     c.need(o.eval.sim.T / r.problem.tau <= kMaxUpdates, "studies", studyRow,
            "T / tau = " + std::to_string(o.eval.sim.T / r.problem.tau) +
                " plant steps, more than a closed loop can hold");
+    // What a study must be to run on its problem, as resume checks it: every reader refuses what
+    // resume would (a problem edited with its hash cannot make list or an export believe it).
+    try {
+        checkStudyForProblem(r.problem, o);
+    } catch (const std::invalid_argument& e) {
+        c.fail("studies", studyRow, std::string("the study cannot run on its problem: ") + e.what());
+    }
 
     r.batches = store.scenarios(studyId);
     c.need(r.batches.size() == static_cast<size_t>(o.nBatches), "scenarios", c.studyRow(),
@@ -119,6 +138,7 @@ EvaluationCache loadEvaluations(const ProjectStore& store, const StudyRecord& re
 {
     const Checker c(store, record.study.id);
     const StudyOptions& o = record.study.options;
+    const double bound = longRunBound(record.problem);
     EvaluationCache cache;
     store.forEachEvaluation(record.study.id, [&](long seq, const EvalRequest& req, const BatchEvaluation& e) {
         const std::string row = c.studyRow("seq " + std::to_string(seq));
@@ -128,6 +148,9 @@ EvaluationCache loadEvaluations(const ProjectStore& store, const StudyRecord& re
                count(e.scenarios.size(), "outcomes") + " for a batch of " + std::to_string(o.batchSize));
         c.need(o.sampleSolver || req.solver == o.eval.solverKind, "evaluations", row,
                std::string("solver ") + toString(req.solver) + " in a study of " + toString(o.eval.solverKind));
+        for (const ScenarioOutcome& s : e.scenarios)
+            checkSettleTime(c, s.tSettle, s.success() && o.eval.sim.horizon == Horizon::LongRun, bound, "evaluations",
+                            row);
         cache.insert(req, e);
     });
     return cache;
@@ -158,6 +181,27 @@ std::vector<StoredTrajectory> loadTrajectories(const ProjectStore& store, const 
         for (const auto& u : r.u)
             c.need(u.size() == nu, "trajectories", row,
                    "a control has " + std::to_string(u.size()) + " values, not " + std::to_string(nu));
+        // the signals the loop met, per plant sample and per update, as wide as the problem says
+        auto rows = [&](const std::vector<std::vector<double>>& v, size_t samples, size_t width, const char* what) {
+            c.need(v.empty() || v.size() == samples, "trajectories", row,
+                   std::string(what) + " has " + std::to_string(v.size()) + " rows, not " + std::to_string(samples));
+            for (const auto& x : v)
+                c.need(x.size() == width, "trajectories", row,
+                       std::string(what) + " has a row of " + std::to_string(x.size()) + " values, not " +
+                           std::to_string(width));
+        };
+        rows(r.d, r.t.size(), record.problem.d.size(), "d");
+        rows(r.q, r.t.size(), record.problem.q.size(), "q");
+        rows(r.xMeasured, r.tSolver.size(), nx, "x_measured");
+        // the times and the budget a chart draws: within the loop, a budget that is one
+        const double end = r.t.empty() ? 0.0 : r.t.back();
+        c.need(r.tCertified >= 0.0 && r.tCertified <= end * (1 + 1e-9), "trajectories", row,
+               "t_certified " + std::to_string(r.tCertified) + " outside the loop's [0, " + std::to_string(end) + "]");
+        c.need(std::isfinite(r.budget) && r.budget > 0.0, "trajectories", row,
+               "budget " + std::to_string(r.budget) + " is not a duration");
+        checkSettleTime(c, r.tSettle, false, longRunBound(record.problem), "trajectories", row);
+        for (size_t i = 1; i < r.t.size(); ++i)
+            c.need(r.t[i] >= r.t[i - 1], "trajectories", row, "its times go back");
     }
     return out;
 }

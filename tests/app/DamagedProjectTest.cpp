@@ -108,6 +108,8 @@ TEST(DamagedProject, EveryDamageIsRefusedNamingTheTableAndTheRow)
     oneState.replace(oneState.find("[scenario.x0]\n"), 14, "[scenario.x0]\nextra = 0\n");
     const std::string deepArrays = "z = " + std::string(7000, '[') + std::string(7000, ']') + "\n" + pvtol;
     const std::string hugeText = pvtol + "#" + std::string(20u << 20, 'x') + "\n";
+    std::string finerTau = pvtol; // a consistent edit: valid, its hash right, its study impossible
+    finerTau.replace(finerTau.find("tau = 0.02"), 10, "tau = 0.0001");
     auto quote = [](const std::string& s) {
         std::string q = "'";
         for (char c : s)
@@ -159,6 +161,16 @@ TEST(DamagedProject, EveryDamageIsRefusedNamingTheTableAndTheRow)
          "table problems, id 1: the stored problem does not validate"},
         {"an alpha precision of 1e-300", "UPDATE studies SET options = json_set(options, '$.eps', 1e-300)",
          "table studies, id 1: options: eps (--eps) must be in [0.001, 1)"},
+        // values that lie, each within its type: one range per stored field, for every reader
+        {"a problem edited with its hash into one its study cannot run on",
+         "UPDATE problems SET text = " + quote(finerTau) + ", hash = '" + fnv(finerTau) + "'",
+         "table studies, id 1: the study cannot run on its problem: the loop could never settle"},
+        {"a settling time beyond any loop",
+         "UPDATE evaluations SET outcomes = json_set(outcomes, '$[0].t_settle', 1e308) WHERE seq = 1",
+         "table evaluations, study 1, seq 1: t_settle ", false},
+        {"a negative settling time",
+         "UPDATE evaluations SET outcomes = json_set(outcomes, '$[0].t_settle', -5) WHERE seq = 1",
+         "table evaluations, study 1, seq 1: t_settle -5", false},
     };
     for (const Damage& d : damages) {
         const std::string p = tmp("damaged.mpcproj");

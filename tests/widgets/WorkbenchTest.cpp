@@ -1663,6 +1663,13 @@ private slots:
              true},
             {"closed loop of another shape", "UPDATE trajectories SET data = json_set(data, '$.x[0]', json('[1]'))",
              "a state has 1 values, not 6", true},
+            // values that lie, each of its type, each drawn before: refused with their range
+            {"closed loop certified to t = -1", "UPDATE trajectories SET data = json_set(data, '$.t_certified', -1)",
+             "t_certified -1", true},
+            {"closed loop with a budget of -1 s", "UPDATE trajectories SET data = json_set(data, '$.budget', -1)",
+             "budget -1", true},
+            {"closed loop settled at 1e308 s", "UPDATE trajectories SET data = json_set(data, '$.t_settle', 1e308)",
+             "t_settle ", true},
         };
         for (const Damage& d : damages) {
             const QString path = tmpPath("damaged.mpcproj");
