@@ -139,30 +139,77 @@ void removeDebris(const std::string& path)
         ::unlink(f.c_str());
 }
 
-void createEmpty(const std::string& path)
+namespace {
+
+/// The empty project's bytes: the schema built in memory and serialised (no file, no journal).
+std::string emptyImage(const std::string& path)
 {
-    const std::string tmp = path + ".creating-" + std::to_string(::getpid());
-    ::unlink(tmp.c_str());
     sqlite3* db = nullptr;
-    if (sqlite3_open_v2(tmp.c_str(), &db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) != SQLITE_OK) {
-        const std::string msg = db ? sqlite3_errmsg(db) : "out of memory";
+    if (sqlite3_open_v2(":memory:", &db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_MEMORY, nullptr) != SQLITE_OK) {
         sqlite3_close(db);
-        refuse(path, "cannot create the project: " + msg);
+        refuse(path, "cannot create the project: out of memory");
     }
     try {
-        sql::exec(db, "PRAGMA journal_mode = WAL", path);
         schema::create(db, path);
     } catch (...) {
         sqlite3_close(db);
-        ::unlink(tmp.c_str());
         throw;
     }
-    sqlite3_close(db); // checkpoints: the temporary file alone holds the project now
-    // Journals beside a project that does not exist belong to one deleted without them: SQLite
-    // would replay them into the new file and find it corrupted.
-    if (::access(path.c_str(), F_OK) != 0)
-        for (const char* ext : {"-wal", "-shm", "-journal"})
-            ::unlink((path + ext).c_str());
+    sqlite3_int64 size = 0;
+    unsigned char* bytes = sqlite3_serialize(db, "main", &size, 0);
+    std::string image = bytes ? std::string(reinterpret_cast<const char*>(bytes), static_cast<size_t>(size)) : "";
+    sqlite3_free(bytes);
+    sqlite3_close(db);
+    if (image.size() < 100)
+        refuse(path, "cannot create the project: the empty database could not be serialised");
+    // In WAL mode from its first byte (the file format's write and read versions, offsets 18 and
+    // 19, are 2): the store's switch to WAL then writes nothing, so the project's first writes
+    // leave no rollback journal beside it for a kill to find.
+    image[18] = image[19] = 2;
+    return image;
+}
+
+bool writeAll(int fd, const std::string& bytes)
+{
+    for (size_t done = 0; done < bytes.size();) {
+        const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n <= 0)
+            return false;
+        done += static_cast<size_t>(n);
+    }
+    return ::fsync(fd) == 0;
+}
+
+/// The image as an unnamed file of `path`'s directory, linked as `path`: 0 when done (or when
+/// `path` appeared meanwhile), else the errno of what failed (the file system may have no unnamed
+/// files: EOPNOTSUPP, EISDIR, EINVAL).
+int linkUnnamed(const std::string& path, const std::string& image)
+{
+#ifdef O_TMPFILE
+    const int fd = ::open(directoryOf(path).c_str(), O_TMPFILE | O_RDWR | O_CLOEXEC, 0644);
+    if (fd < 0)
+        return errno;
+    int err = 0;
+    if (!writeAll(fd, image))
+        err = errno ? errno : EIO;
+    else if (::linkat(AT_FDCWD, ("/proc/self/fd/" + std::to_string(fd)).c_str(), AT_FDCWD, path.c_str(),
+                      AT_SYMLINK_FOLLOW) != 0 &&
+             errno != EEXIST)
+        err = errno;
+    ::close(fd);
+    return err;
+#else
+    (void)path;
+    (void)image;
+    return EOPNOTSUPP;
+#endif
+}
+
+/// The complete file `tmp` linked as `path` (renamed where there are no hard links), then removed.
+void linkIntoPlace(const std::string& tmp, const std::string& path)
+{
     int rc = ::link(tmp.c_str(), path.c_str());
     int err = errno;
     if (rc != 0 && err != EEXIST && ::access(path.c_str(), F_OK) != 0) {
@@ -176,6 +223,35 @@ void createEmpty(const std::string& path)
         ::unlink((tmp + ext).c_str());
     if (rc != 0 && err != EEXIST)
         refuse(path, "cannot create the project: " + std::string(std::strerror(err)));
+}
+
+} // namespace
+
+void createEmpty(const std::string& path)
+{
+    // Journals beside a project that does not exist belong to one deleted without them: SQLite
+    // would replay them into the new file and find it corrupted.
+    if (::access(path.c_str(), F_OK) != 0)
+        for (const char* ext : {"-wal", "-shm", "-journal"})
+            ::unlink((path + ext).c_str());
+    const std::string image = emptyImage(path);
+    const int unnamed = linkUnnamed(path, image);
+    if (unnamed == 0)
+        return;
+    if (unnamed != EOPNOTSUPP && unnamed != EISDIR && unnamed != EINVAL && unnamed != ENOENT)
+        refuse(path, "cannot create the project: " + std::string(std::strerror(unnamed)));
+    // No unnamed files here: the same bytes under a temporary name, linked into place.
+    const std::string tmp = path + ".creating-" + std::to_string(::getpid());
+    const int fd = ::open(tmp.c_str(), O_CREAT | O_TRUNC | O_WRONLY | O_CLOEXEC, 0644);
+    if (fd < 0 || !writeAll(fd, image)) {
+        const int err = errno;
+        if (fd >= 0)
+            ::close(fd);
+        ::unlink(tmp.c_str());
+        refuse(path, "cannot create the project: " + std::string(std::strerror(err)));
+    }
+    ::close(fd);
+    linkIntoPlace(tmp, path);
 }
 
 WriteLock::WriteLock(const std::string& path)

@@ -35,9 +35,11 @@ bool hasJournal(const std::string& path);
 /// connection otherwise (the journal files exist already). Throws StoreError.
 sqlite3* openForReading(const std::string& path);
 
-/// Creates an empty, complete project at `path` that did not exist: built under a temporary
-/// name and linked into place, so that a kill at any instant leaves either no project or a
-/// complete one. Throws StoreError; if `path` appeared meanwhile, leaves it alone.
+/// Creates an empty, complete project at `path` that did not exist: built in memory, written to an
+/// unnamed file of its directory (O_TMPFILE) and linked into place whole, so that a kill at any
+/// instant leaves either no file at all or a complete project; where the file system has no
+/// unnamed files, built under a temporary name (which removeDebris clears after a kill). Throws
+/// StoreError; if `path` appeared meanwhile, leaves it alone.
 void createEmpty(const std::string& path);
 /// Removes what a process killed while creating `path` left beside it: its `path.creating-PID`
 /// file and that file's journals, for each PID that is no longer running.

@@ -205,11 +205,12 @@ TEST(DamagedProject, ATruncatedFileIsRefused)
 TEST(DamagedProject, AKillWhileTheFileIsCreatedLeavesNoHalfProject)
 {
     // Killed at any instant of its first milliseconds, `study --project` leaves either no file
-    // or a complete project that the next `study --project` takes.
+    // or a complete project that the next `study --project` takes, and nothing beside it: the
+    // empty project is written to an unnamed file and linked into place whole.
     const std::string exe = std::string(MPCT_BINARY_DIR) + "/app/mpctuner";
     const std::string p = tmp("killed.mpcproj");
     int complete = 0, none = 0;
-    for (int i = 0; i < 15; ++i) {
+    for (int i = 0; i < 24; ++i) {
         removeProject(p);
         std::vector<std::string> argv{exe,
                                       "study",
@@ -237,9 +238,12 @@ TEST(DamagedProject, AKillWhileTheFileIsCreatedLeavesNoHalfProject)
         pid_t pid = 0;
         ASSERT_EQ(posix_spawn(&pid, exe.c_str(), &fa, nullptr, cargv.data(), environ), 0);
         posix_spawn_file_actions_destroy(&fa);
-        // Wait for the file to appear (or its temporary sibling), then kill at once or a few ms later.
+        // Half the kills come 0 to 44 ms after the start (before the file can be there), the others
+        // once the file (or a temporary sibling) is seen, at once or a few ms later.
         const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-        while (std::chrono::steady_clock::now() < deadline) {
+        if (i % 2 == 0)
+            std::this_thread::sleep_for(std::chrono::milliseconds(4 * (i / 2)));
+        while (i % 2 == 1 && std::chrono::steady_clock::now() < deadline) {
             bool seen = exists(p);
             for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(p).parent_path()))
                 seen = seen || e.path().filename().string().find("killed.mpcproj.creating") == 0;
@@ -251,6 +255,10 @@ TEST(DamagedProject, AKillWhileTheFileIsCreatedLeavesNoHalfProject)
         ::kill(pid, SIGKILL);
         int status = 0;
         ::waitpid(pid, &status, 0);
+        for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(p).parent_path()))
+            EXPECT_EQ(e.path().filename().string().find("killed.mpcproj.creating"), std::string::npos)
+                << "kill " << i << " left " << e.path();
+        EXPECT_FALSE(exists(p + "-journal")) << "kill " << i;
         if (!exists(p)) {
             ++none;
         } else {
