@@ -292,7 +292,7 @@ std::optional<Problem> readDocument(const SimulateArgs& a, const std::optional<F
     try {
         text = slurp(a.file);
     } catch (const FileError& e) {
-        std::cerr << e.what() << "\n";
+        std::cerr << e.positioned() << "\n";
         code = 1;
         return std::nullopt;
     }

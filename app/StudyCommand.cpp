@@ -246,7 +246,7 @@ int runStudyCommand(StudyArgs& a, const Launch& launch)
     try {
         text = readRegularFile(a.file, kMaxDocumentBytes, "a problem document is at most 16 MiB");
     } catch (const FileError& e) {
-        std::cerr << e.what() << "\n";
+        std::cerr << e.positioned() << "\n";
         return 1;
     }
     ReadResult rr = readProblem(text, a.file);

@@ -317,7 +317,7 @@ QString MainWindow::loadProblemFile(const QString& path)
         loadProblemText(QString::fromStdString(text), path);
         return {};
     } catch (const FileError& e) {
-        return shown(e.what());
+        return shown(e.positioned());
     }
 }
 

@@ -37,18 +37,17 @@ std::string readRegularFile(const std::string& path, size_t maxBytes, const std:
     // tell what it is.
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
     if (fd < 0)
-        throw FileError(path + ": " +
-                        (errno == ENOENT ? std::string("no such file")
-                                         : "cannot be read (" + std::string(std::strerror(errno)) + ")"));
+        throw FileError(path, (errno == ENOENT ? std::string("no such file")
+                                               : "cannot be read (" + std::string(std::strerror(errno)) + ")"));
     struct stat st {};
     if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
         const std::string why = ::fstat(fd, &st) != 0 ? std::string("cannot be read") : kindOf(st.st_mode);
         ::close(fd);
-        throw FileError(path + ": " + why);
+        throw FileError(path, why);
     }
     if (static_cast<unsigned long long>(st.st_size) > maxBytes) {
         ::close(fd);
-        throw FileError(path + ": " + std::to_string(st.st_size) + " bytes; " + what);
+        throw FileError(path, std::to_string(st.st_size) + " bytes; " + what);
     }
     std::string text;
     char buf[65536];
@@ -59,14 +58,14 @@ std::string readRegularFile(const std::string& path, size_t maxBytes, const std:
         if (n < 0) {
             const int e = errno;
             ::close(fd);
-            throw FileError(path + ": cannot be read (" + std::strerror(e) + ")");
+            throw FileError(path, std::string("cannot be read (") + std::strerror(e) + ")");
         }
         if (n == 0)
             break;
         text.append(buf, static_cast<size_t>(n));
         if (text.size() > maxBytes) { // it grew while being read
             ::close(fd);
-            throw FileError(path + ": more than " + std::to_string(maxBytes) + " bytes; " + what);
+            throw FileError(path, "more than " + std::to_string(maxBytes) + " bytes; " + what);
         }
     }
     ::close(fd);

@@ -9,8 +9,15 @@
 namespace mpct {
 
 /// Why a file could not be read, with the path first ("x.toml: is not a regular file ...").
+/// "PATH: reason"; a reader of a document places it at the file's first line and column.
 struct FileError : std::runtime_error {
-    using std::runtime_error::runtime_error;
+    FileError(const std::string& path, const std::string& why)
+        : std::runtime_error(path + ": " + why), file(path), reason(why)
+    {
+    }
+    std::string file, reason;
+    /// "PATH:1:1: reason": the position every refusal of a document carries.
+    std::string positioned() const { return file + ":1:1: " + reason; }
 };
 
 /// The whole file at `path`. Throws FileError when it does not exist or cannot be read, is not a

@@ -218,7 +218,7 @@ DeviceProfile readProfileFile(const std::string& path)
         return readProfile(readRegularFile(path, 1u << 20, "a device profile is a few hundred bytes, at most 1 MiB"),
                            path);
     } catch (const FileError& e) {
-        throw ProfileError(e.what());
+        throw ProfileError(e.positioned());
     }
 }
 

@@ -127,7 +127,7 @@ std::vector<TimedSolve> readTimesCsvFile(const std::string& path)
     try {
         return readTimesCsv(readRegularFile(path, kMaxBytes, "a solve-time CSV is at most 256 MiB"), path);
     } catch (const FileError& e) {
-        throw TimesCsvError(e.what());
+        throw TimesCsvError(e.positioned());
     }
 }
 

@@ -534,6 +534,11 @@ private:
         const std::string unit = p.unitSuffix();
         s.tMax = positive("T_max", tMaxHi,
                           "(0, " + fmt(tMaxHi) + "]" + unit + " (at most " + fmt(kSettleStepsMax) + " tau)");
+        if (s.tMax && *s.tMax < p.tau) { // a loop could not run one plant step: every study would refuse it
+            error(posOf(*find(*t, "T_max")),
+                  "settle.T_max: must be at least one tau (" + fmt(p.tau) + unit + "), got " + fmt(*s.tMax));
+            s.tMax.reset();
+        }
         s.dwell = positive("dwell", s.tMax.value_or(tMaxHi), "(0, T_max]" + unit);
         if (const auto r = positive("rest", 1.0, "(0, 1]"))
             s.rest = *r;
@@ -1307,9 +1312,7 @@ ReadResult readProblemFile(const std::string& path)
         text = readRegularFile(path, kMaxDocumentBytes, "a problem document is at most 16 MiB");
     } catch (const FileError& e) {
         ReadResult r;
-        // the message starts with the path, which the diagnostic carries already
-        const std::string what = e.what();
-        r.errors.push_back({path, SourcePos{0, 0}, what.substr(std::min(what.size(), path.size() + 2))});
+        r.errors.push_back({path, SourcePos{1, 1}, e.reason}); // the file as a whole: its first place
         return r;
     }
     return readProblem(text, path);

@@ -640,6 +640,9 @@ TEST(ControllerExport, ReplayRefusesWhatItCannotRun)
     EXPECT_EQ(readCsv(out).size(), 2u);
     ASSERT_EQ(shell(replay + " --states " + file("header.csv", "ca,T\n0.5,0.5\n") + " 2>/dev/null", &out), 0) << out;
     EXPECT_EQ(readCsv(out).size(), 1u) << "a header line is skipped";
+    // A first line that starts with a number is data: a malformed one is refused, not skipped.
+    EXPECT_EQ(shell(replay + " --states " + file("malformed.csv", "0.5,x\n0.6,0.4\n"), &out), 1) << out;
+    EXPECT_NE(out.find("needs 2 comma-separated numbers"), std::string::npos) << out;
     EXPECT_EQ(shell(replay + " --states " + file("nan.csv", "nan,0.5\n"), &out), 1);
     EXPECT_NE(out.find("a state that is not finite"), std::string::npos) << out;
     EXPECT_EQ(shell(replay + " --states " + dir, &out), 1) << "a directory";

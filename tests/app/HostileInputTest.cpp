@@ -87,6 +87,8 @@ TEST(HostileInput, ADocumentPastItsLimitIsRefusedNotTruncated)
     EXPECT_EQ(r.code, 1) << r.out.substr(0, 300);
     EXPECT_NE(r.out.find("16777223 bytes; a problem document is at most 16 MiB"), std::string::npos)
         << r.out.substr(0, 300);
+    EXPECT_NE(r.out.find(doc + ":1:1: "), std::string::npos) << "placed at the file's first place, not 0:0\n"
+                                                             << r.out.substr(0, 300);
     text.resize(text.size() - 7 - last.size());
     text += last;
     ASSERT_LE(text.size(), 16u << 20);
@@ -120,6 +122,13 @@ TEST(HostileInput, WhatIsNotARegularFileIsRefusedAtOnce)
         const Outcome r = bounded(cmd);
         EXPECT_EQ(r.code, 1) << cmd << "\n" << r.out;
         EXPECT_NE(r.out.find(message), std::string::npos) << cmd << "\n" << r.out;
+    }
+    // A document, a device profile and a solve-time CSV are refused at their file's first place.
+    for (const std::string& cmd : {"check " + fifo, "study " + example("pvtol.toml") + " --trials 2 --device " + fifo,
+                                   "calibrate " + example("pvtol.toml") + " --from-times " + zero,
+                                   "study " + example("pvtol.toml") + " --trials 2 --device " + tmp("missing.toml")}) {
+        const Outcome r = bounded(cmd);
+        EXPECT_NE(r.out.find(":1:1: "), std::string::npos) << cmd << "\n" << r.out;
     }
 }
 

@@ -60,6 +60,13 @@ static int parse_numbers(const char* what, const char* text, double* v, int n, i
     return 1;
 }
 
+static int starts_with_number(const char* text)
+{
+    char* end;
+    (void)strtod(text, &end);
+    return end != text;
+}
+
 static int parse_values(const char* what, const char* text, double* v, int n)
 {
     return parse_numbers(what, text, v, n, 0);
@@ -288,8 +295,9 @@ static int replay_states(mpct_controller* ctrl, const char* states, const double
         mpct_status s;
         if (line[0] == '\n' || line[0] == '\r' || line[0] == '\0')
             continue;
-        /* the first line is a header when it is not numbers (" 1,2", "nan,..." are numbers) */
-        if (first && !parse_numbers(states, line, x, MPCT_NX, 1))
+        /* the first line is a header when it does not start with a number (" 1,2", "nan,..." do);
+           one that does is data, and a malformed one is refused as any other */
+        if (first && !starts_with_number(line))
             continue;
         if (!parse_values(states, line, x, MPCT_NX)) {
             fclose(f);

@@ -108,6 +108,7 @@ const std::vector<Case> kCases = {
     {27, kSettle + "T_max = 1e9", 31, "1e9", "settle.T_max: must be in (0, 5000] s (at most 100000 tau), got 1e+09"},
     {27, kSettle + "T_max = 2\ndwell = 3", 32, "3", "settle.dwell: must be in (0, T_max] s, got 3"},
     {27, kSettle + "rest = 2", 31, "2", "settle.rest: must be in (0, 1], got 2"},
+    {27, kSettle + "T_max = 0.01", 31, "0.01", "settle.T_max: must be at least one tau (0.05 s), got 0.01"},
     {27, kSettle + "wait = 3", 31, "3", "settle.wait: unknown key"},
     // [states]: bounds of states (line 29), soft constraints after the document's own
     {27, kStates + "om = { min = 2, max = 1 }", 29, "2",
