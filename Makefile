@@ -13,7 +13,7 @@ EXAMPLE ?= resources/examples/pvtol.toml
 # make fuzz: seconds per harness (CI runs FUZZ_SMOKE_SECONDS of each as part of make test).
 FUZZ_SECONDS ?= 600
 FUZZ_SMOKE_SECONDS ?= 20
-FUZZERS = expression problem document project
+FUZZERS = expression problem document project names
 SAN_ENV = ASAN_OPTIONS=detect_leaks=1 \
   LSAN_OPTIONS=suppressions=$(CURDIR)/tools/sanitizers/lsan.supp:print_suppressions=0 \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
