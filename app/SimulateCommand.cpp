@@ -210,8 +210,9 @@ std::vector<std::vector<double>> violations(const Model& m, const DesignVector& 
 }
 
 /// Per plant step (t, x, u, violation, and at each update t_solver, J_ol, iterations; then the
-/// disturbances, the task parameters when they step, the state the controller was given at each
-/// update when it was measured with noise, and each constraint's violation), or per update in the
+/// disturbances, the plant's parameters p and the task parameters q at full precision, so that a
+/// row says which scenario it belongs to, the state the controller was given at each update when
+/// it was measured with noise, and each constraint's violation), or per update in the
 /// format of the exported replay's --format trajectory (t, x, u, J_ol, iterations).
 void writeCsv(const std::string& path, const Model& m, const DesignVector& pi, const Scenario& sc,
               const ClosedLoopResult& r, bool perUpdate)
@@ -227,10 +228,12 @@ void writeCsv(const std::string& path, const Model& m, const DesignVector& pi, c
     for (const auto& n : p.u)
         f << "," << csvCell(n);
     f << (perUpdate ? ",J_ol,iterations" : ",violation,t_solver,J_ol,iterations");
-    const bool d = !perUpdate && !r.d.empty(), q = !perUpdate && !r.q.empty(), xm = !perUpdate && !r.xMeasured.empty();
+    const bool d = !perUpdate && !r.d.empty(), xm = !perUpdate && !r.xMeasured.empty();
     for (const auto& n : d ? p.d : std::vector<std::string>{})
         f << "," << csvCell(n);
-    for (const auto& n : q ? p.q : std::vector<std::string>{})
+    for (const auto& n : perUpdate ? std::vector<std::string>{} : p.p)
+        f << "," << csvCell(n);
+    for (const auto& n : perUpdate ? std::vector<std::string>{} : p.q)
         f << "," << csvCell(n);
     for (const auto& n : xm ? p.x : std::vector<std::string>{})
         f << "," << csvCell(n + " measured");
@@ -267,7 +270,9 @@ void writeCsv(const std::string& path, const Model& m, const DesignVector& pi, c
             f << ",,,";
         for (double v : d ? r.d[i] : std::vector<double>{})
             f << "," << g17(v);
-        for (double v : q ? r.q[i] : std::vector<double>{})
+        for (double v : sc.p)
+            f << "," << g17(v);
+        for (double v : r.q.empty() ? sc.q : r.q[i]) // q as it steps, else the scenario's
             f << "," << g17(v);
         for (size_t j = 0; xm && j < p.x.size(); ++j)
             f << "," << (update && k < r.xMeasured.size() ? g17(r.xMeasured[k][j]) : std::string());
@@ -606,7 +611,10 @@ void addSimulateCommand(CLI::App& app, int& exitCode, const Launch& launch)
         ->capture_default_str();
     cmd->add_option("--solver", a->solver, "ipopt | fast")->capture_default_str();
     cmd->add_flag("--nominal-model", a->nominal, "controller uses nominal p, plant the scenario's p");
-    cmd->add_option("--out", a->out, "write trajectories as CSV (17 significant digits), one row per plant step");
+    cmd->add_option(
+        "--out", a->out,
+        "write trajectories as CSV (17 significant digits), one row per plant step: t, x, u, violations, solver "
+        "figures, d, p, q and the measured state");
     cmd->add_option("--signals-out", a->signalsOut,
                     "write what the plant and the sensor met (t, d, q, the noise of each state, per plant sample): "
                     "the exported replay's --signals, to replay this loop bit for bit");

@@ -89,13 +89,16 @@ TEST(Cli, SimulateRegulatesAndWritesCsv)
     std::ifstream f(csv);
     std::string header;
     std::getline(f, header);
-    EXPECT_EQ(header, "t,y,z,theta,ydot,zdot,thetadot,u1,u2,violation,t_solver,J_ol,iterations,violation "
-                      "thetadot_upper,violation thetadot_lower,violation theta_upper,violation theta_lower");
+    EXPECT_EQ(header, "t,y,z,theta,ydot,zdot,thetadot,u1,u2,violation,t_solver,J_ol,iterations,eps,gain,y_ref,z_ref,"
+                      "thetadot_max,theta_max,violation thetadot_upper,violation thetadot_lower,violation "
+                      "theta_upper,violation theta_lower");
     int rows = 0;
     std::string line, last;
     while (std::getline(f, line)) {
         ++rows;
         last = line;
+        // every row says its scenario's q, at full precision
+        EXPECT_NE(line.find(",0,0,1,3.1415899999999999,"), std::string::npos) << line;
     }
     EXPECT_EQ(rows, 151);
     // 17 digits, and t counted (150 tau), not summed step by step (that gave 3.0000000000000022)
@@ -791,7 +794,7 @@ TEST(Cli, AConstraintExclusionNamesTheConstraintWhenAndByHowMuch)
         while (std::getline(ss, cell, ','))
             v.push_back(cell.empty() ? NAN : std::strtod(cell.c_str(), nullptr));
         ASSERT_GE(v.size(), 11u);
-        const double each = std::max({v[8], v[9], v[10]});
+        const double each = std::max({v[v.size() - 3], v[v.size() - 2], v[v.size() - 1]}); // the last three
         EXPECT_EQ(v[4], each) << "row " << rows;
         largest = std::max(largest, each);
         ++rows;
