@@ -59,7 +59,8 @@ configure_file(${CMAKE_CURRENT_SOURCE_DIR}/expr/MathPrelude.cpp.in ${CMAKE_CURRE
 set_source_files_properties(expr/Tape.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 mpct_layer(expr SOURCES ${CMAKE_CURRENT_BINARY_DIR}/generated/MathPrelude.cpp expr/CSource.cpp expr/ExpressionParser.cpp expr/Symbolic.cpp expr/Tape.cpp
   LAYERS base)
-mpct_layer(problem SOURCES problem/NonFinite.cpp problem/Problem.cpp problem/ProblemReader.cpp problem/ProblemWriter.cpp problem/TomlBounds.cpp
+mpct_layer(problem SOURCES problem/NonFinite.cpp problem/Problem.cpp problem/ProblemReader.cpp
+  problem/ScenarioReader.cpp problem/TomlBounds.cpp problem/TomlDocument.cpp
   LAYERS expr base PRIVATE toml11::toml11)
 mpct_layer(model SOURCES model/Model.cpp LAYERS problem expr base)
 # The control moves' term, C that the exported controller holds too (export/Templates.h).

@@ -2,12 +2,8 @@
 
 #include "base/Escape.h"
 #include "base/Files.h"
-#include "problem/TomlBounds.h"
-
 #include "base/Machine.h"
-#include "problem/ProblemReader.h"
-
-#include <toml.hpp>
+#include "problem/TomlDocument.h"
 
 #include <algorithm>
 #include <cmath>
@@ -21,6 +17,8 @@
 namespace mpct {
 
 namespace {
+
+constexpr size_t kMaxProfileBytes = 1u << 20;
 
 /// The numbers of [validation], in the order they are written.
 struct ValidationNumber {
@@ -41,42 +39,22 @@ constexpr ValidationNumber kValidationNumbers[] = {
     {"coverage", &ProfileValidation::coverage, "share of closed loops whose worst solve is <= margin x predicted"},
 };
 
-class Reader {
+/// A profile through the tool's TOML reading (problem/TomlDocument.h), stopping at the first error:
+/// a profile is small and written by a tool, so one error is the whole story.
+class Reader : public TomlDocument {
 public:
-    Reader(const std::string& text, std::string file) : m_text(text), m_file(std::move(file)) {}
+    Reader(const std::string& text, std::string file) : TomlDocument(text, std::move(file)) {}
 
     DeviceProfile run()
     {
-        toml::value root;
-        if (const size_t bad = invalidUtf8Offset(m_text); bad != std::string::npos) {
-            const std::string before = m_text.substr(0, bad);
-            const size_t nl = before.rfind('\n');
-            fail(1 + static_cast<int>(std::count(before.begin(), before.end(), '\n')),
-                 static_cast<int>(bad - (nl == std::string::npos ? 0 : nl + 1)) + 1,
-                 "invalid UTF-8 (a TOML document is UTF-8 text)");
-        }
-        if (const auto beyond = tomlBeyondBounds(m_text)) {
-            const std::string before = m_text.substr(0, beyond->first);
-            const size_t nl = before.rfind('\n');
-            fail(1 + static_cast<int>(std::count(before.begin(), before.end(), '\n')),
-                 static_cast<int>(beyond->first - (nl == std::string::npos ? 0 : nl + 1)) + 1, beyond->second);
-        }
-        try {
-            std::istringstream is(m_text);
-            root = toml::parse(is, m_file);
-        } catch (const toml::exception& e) {
-            std::string what = e.what();
-            what = what.substr(0, what.find('\n'));
-            if (what.rfind("[error] ", 0) == 0)
-                what = what.substr(8);
-            if (const size_t colon = what.find(": "); what.rfind("toml::", 0) == 0 && colon != std::string::npos)
-                what = what.substr(colon + 2); // toml11's internal function name
-            fail(static_cast<int>(e.location().line()), static_cast<int>(e.location().column()),
-                 "TOML syntax: " + what);
-        }
+        const std::optional<toml::value> parsed =
+            parse(kMaxProfileBytes, "a device profile is a few hundred bytes, at most 1 MiB");
+        stopAtAnError();
+        const toml::value& root = *parsed;
         DeviceProfile d;
         checkKeys(root, "",
                   {"name", "processor", "date", "source", "solver", "model_hash", "margin", "costs", "validation"});
+        stopAtAnError();
         d.name = text(root, "name");
         d.processor = text(root, "processor");
         d.date = text(root, "date");
@@ -94,24 +72,26 @@ public:
             fail(get(root, "model_hash", ""), "model_hash", "expected 16 hexadecimal digits (Model::hash)");
         d.margin = number(root, "margin", "", kProfileMarginRange);
 
-        const toml::value& costs = table(root, "costs");
+        const toml::value& costs = section(root, "costs");
         std::set<std::string> costKeys(std::begin(ModelClock::kTermNames), std::end(ModelClock::kTermNames));
-        checkKeys(costs, "costs.", costKeys);
+        checkKeys(costs, "costs", costKeys);
+        stopAtAnError();
         std::array<double, ModelClock::kTerms> c{};
         for (int i = 0; i < ModelClock::kTerms; ++i) {
             // A profile written before a later cost existed lacks it and charges 0 for it.
             const bool optional = i >= ModelClock::kRequiredTerms;
-            if (!optional || costs.as_table().count(ModelClock::kTermNames[i]))
+            if (!optional || hasKey(costs, ModelClock::kTermNames[i]))
                 c[static_cast<size_t>(i)] = number(costs, ModelClock::kTermNames[i], "costs.", kProfileCostRange, true);
         }
         d.costs = ModelClock::Costs::fromArray(c);
 
-        if (root.as_table().count("validation")) {
-            const toml::value& v = table(root, "validation");
+        if (hasKey(root, "validation")) {
+            const toml::value& v = section(root, "validation");
             std::set<std::string> keys{"solves", "closed_loops"};
             for (const auto& n : kValidationNumbers)
                 keys.insert(n.key);
-            checkKeys(v, "validation.", keys);
+            checkKeys(v, "validation", keys);
+            stopAtAnError();
             d.validation.solves = static_cast<int>(number(v, "solves", "validation.", kProfileCountRange));
             d.validation.closedLoops = static_cast<int>(number(v, "closed_loops", "validation.", kProfileCountRange));
             for (const auto& n : kValidationNumbers)
@@ -122,50 +102,40 @@ public:
         try {
             d.validate();
         } catch (const std::exception& e) {
-            fail(1, 1, e.what());
+            throw ProfileError(m_file + ":1:1: " + e.what());
         }
         return d;
     }
 
 private:
-    [[noreturn]] void fail(int line, int column, const std::string& message) const
+    void stopAtAnError() const
     {
-        throw ProfileError(m_file + ":" + std::to_string(std::max(line, 1)) + ":" +
-                           std::to_string(std::max(column, 1)) + ": " + message);
+        if (!errors().empty())
+            throw ProfileError(errors().front().str());
     }
-    [[noreturn]] void fail(const toml::value& v, const std::string& field, const std::string& message) const
+    [[noreturn]] void fail(const toml::value& v, const std::string& field, const std::string& message)
     {
-        const auto loc = v.location();
-        fail(static_cast<int>(loc.line()), static_cast<int>(loc.column()), field + ": " + message);
-    }
-
-    void checkKeys(const toml::value& t, const std::string& prefix, const std::set<std::string>& allowed) const
-    {
-        if (!t.is_table())
-            fail(t, prefix.empty() ? "document" : prefix.substr(0, prefix.size() - 1), "expected a table");
-        for (const auto& [k, v] : t.as_table())
-            if (!allowed.count(k))
-                fail(v, prefix + k, "unknown key");
+        error(posOf(v), field + ": " + message);
+        stopAtAnError();
+        throw ProfileError(m_file); // not reached: stopAtAnError threw
     }
 
-    const toml::value& get(const toml::value& t, const std::string& key, const std::string& prefix) const
+    const toml::value& get(const toml::value& t, const std::string& key, const std::string& prefix)
     {
-        const auto& tab = t.as_table();
-        const auto it = tab.find(key);
-        if (it == tab.end())
+        const toml::value* v = find(t, key);
+        if (!v)
             fail(t, prefix + key, "missing");
-        return it->second;
+        return *v;
     }
 
-    const toml::value& table(const toml::value& root, const std::string& key) const
+    const toml::value& section(const toml::value& root, const std::string& key)
     {
-        const toml::value& v = get(root, key, "");
-        if (!v.is_table())
-            fail(v, key, "expected a table [" + key + "]");
-        return v;
+        const toml::value* v = table(root, key, true);
+        stopAtAnError();
+        return *v;
     }
 
-    std::string text(const toml::value& t, const std::string& key) const
+    std::string text(const toml::value& t, const std::string& key)
     {
         const toml::value& v = get(t, key, "");
         if (!v.is_string())
@@ -177,16 +147,17 @@ private:
     }
 
     double number(const toml::value& t, const std::string& key, const std::string& prefix, ProfileRange r,
-                  bool seconds = false) const
+                  bool seconds = false)
     {
         const toml::value& v = get(t, key, prefix);
         double d;
-        if (v.is_floating())
-            d = v.as_floating();
-        else if (v.is_integer())
-            d = static_cast<double>(v.as_integer());
-        else
-            fail(v, prefix + key, "expected a number");
+        if (v.is_floating() && !std::isfinite(v.as_floating())) {
+            d = v.as_floating(); // refused below by the range, which says what is wanted
+        } else {
+            const std::optional<double> n = TomlDocument::number(v, prefix + key);
+            stopAtAnError();
+            d = *n;
+        }
         if (!(std::isfinite(d) && d >= r.lo && d <= r.hi)) {
             std::ostringstream os;
             os << std::setprecision(6) << "must be " << (seconds ? "a time " : "") << "in [" << r.lo << ", " << r.hi
@@ -195,28 +166,19 @@ private:
         }
         return d;
     }
-
-    const std::string& m_text;
-    std::string m_file;
 };
 
 std::string quoted(const std::string& s) { return tomlString(s); }
 
 } // namespace
 
-DeviceProfile readProfile(const std::string& text, const std::string& fileName)
-{
-    if (text.size() > (1u << 20))
-        throw ProfileError(fileName + ":1:1: a device profile is a few hundred bytes; this file has " +
-                           std::to_string(text.size()));
-    return Reader(text, fileName).run();
-}
+DeviceProfile readProfile(const std::string& text, const std::string& fileName) { return Reader(text, fileName).run(); }
 
 DeviceProfile readProfileFile(const std::string& path)
 {
     try {
-        return readProfile(readRegularFile(path, 1u << 20, "a device profile is a few hundred bytes, at most 1 MiB"),
-                           path);
+        return readProfile(
+            readRegularFile(path, kMaxProfileBytes, "a device profile is a few hundred bytes, at most 1 MiB"), path);
     } catch (const FileError& e) {
         throw ProfileError(e.positioned());
     }

@@ -34,7 +34,4 @@ ReadResult readProblem(const std::string& text, const std::string& fileName);
 /// Reads the file at `path` (a missing or unreadable file is reported as a diagnostic at 0:0).
 ReadResult readProblemFile(const std::string& path);
 
-/// Writes `problem` as a document that reads back to an equal Problem.
-std::string writeProblem(const Problem& problem);
-
 } // namespace mpct

@@ -273,7 +273,7 @@ TEST(ProfileFile, BadProfilesAreRefusedNamingTheFileLineAndField)
               "rig.toml:3:1: TOML syntax: value having invalid format appeared in an array");
     EXPECT_NE(refusal(std::string(2u << 20, '#')).find("a device profile is a few hundred bytes"), std::string::npos);
     EXPECT_EQ(refusal("name = \"x\"\nprocessor = '''\xff'''\n"),
-              "rig.toml:2:16: invalid UTF-8 (a TOML document is UTF-8 text)");
+              "rig.toml:2:16: document: invalid UTF-8 (a TOML document is UTF-8 text)");
     EXPECT_THROW(readProfileFile("/nonexistent/rig.toml"), ProfileError);
 }
 

@@ -272,20 +272,17 @@ TEST(ProblemReader, InvalidUtf8IsRefusedWhereItIs)
     EXPECT_EQ(r.errors[0].str(), "bad.toml:2:21: document: invalid UTF-8 (a TOML document is UTF-8 text)");
 }
 
-TEST(ProblemReader, ExamplesLoadAndRoundTrip)
+TEST(ProblemReader, EveryShippedExampleLoads)
 {
-    for (const char* name : {"pvtol.toml", "cstr.toml"}) {
+    for (const char* name : {"pvtol.toml", "pvtol_deployed.toml", "cstr.toml", "cstr_hours.toml", "cartpole.toml",
+                             "car.toml", "thermal.toml"}) {
         ReadResult a = readProblemFile(std::string(MPCT_SOURCE_DIR) + "/resources/examples/" + name);
         ASSERT_TRUE(a.problem) << a.errors.at(0).str();
-        const std::string saved = writeProblem(*a.problem);
-        ReadResult b = readProblem(saved, "saved.toml");
-        ASSERT_TRUE(b.problem) << b.errors.at(0).str() << "\n" << saved;
-        EXPECT_TRUE(*a.problem == *b.problem) << saved;
-        EXPECT_EQ(writeProblem(*b.problem), saved);
+        EXPECT_FALSE(a.problem->name.empty()) << name;
     }
 }
 
-TEST(ProblemReader, TheSettleSectionRoundTrips)
+TEST(ProblemReader, TheSettleSectionIsRead)
 {
     std::vector<std::string> lines = kBase;
     lines.back() = kSettle + "T_max = 12.5\ndwell = 0.75\nrest = 0.01\ntolerance = { th = 0.02 }";
@@ -297,16 +294,11 @@ TEST(ProblemReader, TheSettleSectionRoundTrips)
     EXPECT_EQ(s.rest, 0.01);
     EXPECT_EQ(s.tolerances, (std::vector<SettleSpec::Tolerance>{{"th", 0.02}}));
     EXPECT_EQ(a.problem->settleTMax(), 12.5);
-    const std::string saved = writeProblem(*a.problem);
-    const ReadResult b = readProblem(saved, "saved.toml");
-    ASSERT_TRUE(b.problem) << b.errors.at(0).str() << "\n" << saved;
-    EXPECT_EQ(b.problem->settle, s) << saved;
     // Without the section: at rest, by 500 tau.
     const ReadResult base = readProblem(join(kBase), "base.toml");
     ASSERT_TRUE(base.problem);
     EXPECT_TRUE(base.problem->settle.tolerances.empty());
     EXPECT_DOUBLE_EQ(base.problem->settleTMax(), 500 * 0.05);
-    EXPECT_EQ(writeProblem(*base.problem).find("[settle]"), std::string::npos);
 }
 
 TEST(ProblemReader, TheTimeUnitIsReadCheckedAndWrittenBack)
@@ -315,7 +307,6 @@ TEST(ProblemReader, TheTimeUnitIsReadCheckedAndWrittenBack)
     const ReadResult base = readProblem(join(kBase), "base.toml");
     ASSERT_TRUE(base.problem);
     EXPECT_EQ(base.problem->timeUnit, TimeUnit::Seconds);
-    EXPECT_EQ(writeProblem(*base.problem).find("time_unit"), std::string::npos);
     for (const auto& [text, unit, seconds] :
          {std::tuple{"\"h\"", TimeUnit::Hours, 3600.0}, std::tuple{"\"min\"", TimeUnit::Minutes, 60.0},
           std::tuple{"\"s\"", TimeUnit::Seconds, 1.0}}) {
@@ -325,9 +316,6 @@ TEST(ProblemReader, TheTimeUnitIsReadCheckedAndWrittenBack)
         ASSERT_TRUE(a.problem) << a.errors.at(0).str();
         EXPECT_EQ(a.problem->timeUnit, unit);
         EXPECT_EQ(a.problem->secondsPerTimeUnit(), seconds);
-        const ReadResult b = readProblem(writeProblem(*a.problem), "saved.toml");
-        ASSERT_TRUE(b.problem);
-        EXPECT_EQ(b.problem->timeUnit, unit);
     }
     // An unknown unit, or a number, at its place; the other limits say the unit.
     for (const char* bad : {"\"days\"", "3600"}) {
@@ -347,7 +335,7 @@ TEST(ProblemReader, TheTimeUnitIsReadCheckedAndWrittenBack)
     EXPECT_NE(r.errors.at(0).message.find("] h, got"), std::string::npos) << r.errors[0].str();
 }
 
-TEST(ProblemReader, StateBoundsAndMovesAreReadAndWrittenBack)
+TEST(ProblemReader, StateBoundsAndMovesAreRead)
 {
     std::vector<std::string> lines = kBase;
     lines[26] = "th_ref = 0\n[states]\nom = { min = -3, max = \"2*g\", scale = 0.5 }\nth = { max = 1.5 }\n"
@@ -374,14 +362,6 @@ TEST(ProblemReader, StateBoundsAndMovesAreReadAndWrittenBack)
     EXPECT_EQ(p.moves.weight, std::vector<double>{0.25});
     EXPECT_TRUE(std::isinf(p.moves.rateMax.at(0)));
     EXPECT_EQ(p.firstUPrev(), std::vector<double>{0.5});
-    // The writer gives the same problem back, the bounds as [states] (not as constraints).
-    const std::string written = writeProblem(p);
-    EXPECT_EQ(written.find("om.max"), std::string::npos) << written;
-    const ReadResult again = readProblem(written, "saved.toml");
-    ASSERT_TRUE(again.problem) << again.errors.at(0).str() << "\n" << written;
-    EXPECT_EQ(*again.problem, p);
-    EXPECT_EQ(again.problem->constraints[2].expr.text, p.constraints[2].expr.text);
-    EXPECT_EQ(modelHash(*again.problem), modelHash(p));
     // The moves' weights change what the OCP computes, so the model's hash; u_prev's start does not.
     Problem heavier = p, elsewhere = p;
     heavier.moves.weight = {1.0};
