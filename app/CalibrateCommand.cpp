@@ -8,7 +8,7 @@
 #include "device/ProfileFile.h"
 #include "device/TimesCsv.h"
 #include "ocp/OcpModel.h"
-#include "problem/ProblemReader.h"
+#include "session/Documents.h"
 #include "solver/SolverRegistry.h"
 
 #include <chrono>
@@ -60,10 +60,9 @@ void printValidation(std::ostream& os, const ProfileValidation& v, double margin
 
 int runCalibrate(CalibrateArgs& a)
 {
-    ReadResult rr = readProblemFile(a.file);
+    Document rr = readDocumentFile(a.file);
     if (!rr.problem) {
-        for (const auto& e : rr.errors)
-            std::cerr << e.str() << "\n";
+        std::cerr << rr.errorReport() << "\n";
         return 1;
     }
     std::shared_ptr<const OcpModel> model;

@@ -4,7 +4,7 @@
 #include "design/StudyOptions.h"
 #include "ocp/OcpModel.h"
 #include "ocp/OcpNative.h"
-#include "problem/ProblemReader.h"
+#include "session/Documents.h"
 #include "sim/ClosedLoop.h"
 
 #include <cmath>
@@ -33,11 +33,9 @@ std::string join(const std::vector<std::string>& v)
 
 int runCheck(const std::string& file, bool listing, bool nativeSource, OcpBackend backend)
 {
-    ReadResult r = readProblemFile(file);
+    Document r = readDocumentFile(file);
     if (!r.problem) {
-        for (const auto& e : r.errors)
-            std::cerr << e.str() << "\n";
-        std::cerr << r.errors.size() << " error" << (r.errors.size() == 1 ? "" : "s") << " in " << file << "\n";
+        std::cerr << r.errorReport() << "\n";
         return 1;
     }
     std::shared_ptr<const OcpModel> om;

@@ -10,7 +10,7 @@
 #include "ocp/Ocp.h"
 #include "ocp/OcpModel.h"
 #include "ocp/mpct_moves.h"
-#include "problem/ProblemReader.h"
+#include "session/Documents.h"
 #include "sim/ClosedLoop.h"
 #include "sim/Signals.h"
 #include "solver/SolverRegistry.h"
@@ -293,22 +293,13 @@ std::optional<Problem> readDocument(const SimulateArgs& a, const std::optional<F
         code = 2;
         return std::nullopt;
     }
-    std::string text;
-    try {
-        text = slurp(a.file);
-    } catch (const FileError& e) {
-        std::cerr << e.positioned() << "\n";
-        code = 1;
-        return std::nullopt;
-    }
-    ReadResult rr = readProblem(text, a.file);
+    Document rr = readDocumentFile(a.file);
     if (!rr.problem) {
-        for (const auto& e : rr.errors)
-            std::cerr << e.str() << "\n";
+        std::cerr << rr.errorReport() << "\n";
         code = 1;
         return std::nullopt;
     }
-    if (from && from->problemHash != ProjectStore::hashText(text))
+    if (from && from->problemHash != ProjectStore::hashText(rr.text))
         std::cerr << "note: " << a.file << " is not the problem text " << a.from
                   << " was certified for (its hash differs); simulating it all the same\n";
     return std::move(*rr.problem);

@@ -14,7 +14,7 @@
 #endif
 #include "model/Model.h"
 #include "ocp/OcpModel.h"
-#include "problem/ProblemReader.h"
+#include "session/Documents.h"
 #include "session/StudyLaunch.h"
 #include "session/StudySession.h"
 
@@ -242,19 +242,12 @@ namespace {
 int runStudyCommand(StudyArgs& a, const Launch& launch)
 {
     // Read once: the text validated is the text stored and hashed.
-    std::string text;
-    try {
-        text = readRegularFile(a.file, kMaxDocumentBytes, "a problem document is at most 16 MiB");
-    } catch (const FileError& e) {
-        std::cerr << e.positioned() << "\n";
-        return 1;
-    }
-    ReadResult rr = readProblem(text, a.file);
+    const Document rr = readDocumentFile(a.file);
     if (!rr.problem) {
-        for (const auto& e : rr.errors)
-            std::cerr << e.str() << "\n";
+        std::cerr << rr.errorReport() << "\n";
         return 1;
     }
+    const std::string& text = rr.text;
     std::unique_ptr<ProjectStore> store;
     std::unique_ptr<StudySession> session;
     SolverKind kind;

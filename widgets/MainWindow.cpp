@@ -16,7 +16,7 @@
 #include "device/ProfileCache.h"
 #include "model/Model.h"
 #include "ocp/OcpModel.h"
-#include "problem/ProblemReader.h"
+#include "session/Documents.h"
 #include "session/StudyLaunch.h"
 #include "session/StudySession.h"
 #include "store/ProjectStore.h"
@@ -311,14 +311,11 @@ void MainWindow::updateRunState()
 
 QString MainWindow::loadProblemFile(const QString& path)
 {
-    try {
-        const std::string text =
-            readRegularFile(path.toStdString(), kMaxDocumentBytes, "a problem document is at most 16 MiB");
-        loadProblemText(QString::fromStdString(text), path);
-        return {};
-    } catch (const FileError& e) {
-        return shown(e.positioned());
-    }
+    const Document d = readDocumentFile(path.toStdString());
+    if (!d.readable)
+        return shown(d.errors.front().str());
+    loadProblemText(QString::fromStdString(d.text), path); // its errors, if any, show under the editor
+    return {};
 }
 
 void MainWindow::loadProblemText(const QString& text, const QString& fileName)

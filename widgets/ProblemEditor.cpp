@@ -3,7 +3,7 @@
 #include "CodeEditor.h"
 
 #include "ProblemHighlighter.h"
-#include "problem/ProblemReader.h"
+#include "session/Documents.h"
 
 #include <QFontDatabase>
 #include <QLabel>
@@ -69,7 +69,7 @@ void ProblemEditor::validate()
 {
     m_timer->stop();
     const std::string name = m_fileName.isEmpty() ? std::string("problem.toml") : m_fileName.toStdString();
-    ReadResult r = readProblem(m_edit->toPlainText().toStdString(), name);
+    Document r = readDocument(m_edit->toPlainText().toStdString(), name);
     m_errors = r.errors;
     m_problem = r.problem;
     m_list->clear();

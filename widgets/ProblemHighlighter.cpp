@@ -1,6 +1,6 @@
 #include "ProblemHighlighter.h"
 
-#include "expr/Ast.h"
+#include "session/Documents.h"
 
 namespace mpct::gui {
 
@@ -18,13 +18,8 @@ ProblemHighlighter::ProblemHighlighter(QTextDocument* doc) : QSyntaxHighlighter(
     m_rules.push_back({QRegularExpression(R"("[^"]*"|'[^']*')"), fmt(QColor(0x2e, 0x7d, 0x32))});
     m_rules.push_back({QRegularExpression(R"(\b[-+]?\d+(\.\d*)?([eE][-+]?\d+)?\b)"), fmt(QColor(0x8e, 0x44, 0xad))});
     QStringList fns;
-    for (const auto& f : builtinFunctions())
-        fns << QString::fromLatin1(f.name);
-    fns << "uniform"
-        << "normal"
-        << "relative_normal"
-        << "constant"
-        << "pi";
+    for (const std::string& w : languageWords())
+        fns << QString::fromStdString(w);
     m_rules.push_back({QRegularExpression("\\b(" + fns.join('|') + ")\\b"), fmt(QColor(0xb3, 0x5c, 0x00), true)});
     m_rules.push_back({QRegularExpression(R"(^\s*\[[^\]]*\])"), fmt(QColor(0x80, 0x00, 0x40), true)});
     m_rules.push_back({QRegularExpression(R"(#.*$)"), fmt(QColor(0x75, 0x75, 0x75), false, true)});

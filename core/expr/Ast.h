@@ -39,6 +39,8 @@ struct BuiltinFunction {
 /// Every function an expression may call.
 const std::vector<BuiltinFunction>& builtinFunctions();
 /// Named constants an expression may use without declaring them (`pi`).
+/// The constants an expression may name (pi).
+const std::vector<std::string>& builtinConstants();
 bool isBuiltinConstant(const std::string& name);
 /// Names a document may not declare: functions, constants and a few reserved literals (I, Pi, ...).
 bool isReservedName(const std::string& name);

@@ -21,7 +21,17 @@ const std::vector<BuiltinFunction>& builtinFunctions()
     return functions;
 }
 
-bool isBuiltinConstant(const std::string& name) { return name == "pi"; }
+const std::vector<std::string>& builtinConstants()
+{
+    static const std::vector<std::string> names{"pi"};
+    return names;
+}
+
+bool isBuiltinConstant(const std::string& name)
+{
+    const auto& c = builtinConstants();
+    return std::find(c.begin(), c.end(), name) != c.end();
+}
 
 bool isIdentifier(std::string_view s)
 {

@@ -9,6 +9,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace mpct {
 
@@ -30,6 +31,9 @@ struct ReadResult {
 
 /// Parses and validates `text`; `fileName` only labels the diagnostics.
 ReadResult readProblem(const std::string& text, const std::string& fileName);
+
+/// The words [scenario] knows beside numbers and names: its distributions and signal kinds.
+std::vector<std::string> scenarioWords();
 
 /// Reads the file at `path` (a missing or unreadable file is reported as a diagnostic at 0:0).
 ReadResult readProblemFile(const std::string& path);

@@ -9,7 +9,9 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
+#include <vector>
 
 namespace mpct {
 
@@ -32,6 +34,27 @@ double noiseReach(const Distribution& d)
 }
 
 namespace {
+
+/// The distributions a document may write, with the number of arguments each takes.
+struct DistributionForm {
+    const char* name;
+    Distribution::Kind kind;
+    int arguments;
+};
+const DistributionForm kDistributions[] = {{"uniform", Distribution::Kind::Uniform, 2},
+                                           {"normal", Distribution::Kind::Normal, 2},
+                                           {"relative_normal", Distribution::Kind::RelativeNormal, 2},
+                                           {"constant", Distribution::Kind::Constant, 1}};
+
+/// The signals of [scenario.d], with the keys each takes beside `signal` and `nominal`.
+struct SignalForm {
+    const char* name;
+    Disturbance::Kind kind;
+    std::vector<std::string> keys;
+};
+const SignalForm kSignals[] = {{"constant", Disturbance::Kind::Constant, {"value"}},
+                               {"step", Disturbance::Kind::Step, {"at", "size"}},
+                               {"piecewise", Disturbance::Kind::Piecewise, {"period", "value"}}};
 
 /// A distribution written as `name(arguments)`, with spaces around: the name (letters and _) and
 /// the argument text between the first '(' and the last ')', with their offsets in the text.
@@ -119,8 +142,9 @@ public:
             if (!d)
                 continue;
             if (d->kind == Distribution::Kind::RelativeNormal) {
-                m_doc.error(m_doc.posOf(*v), field + ": measurement noise is additive: normal(0, std), uniform(lo, hi) or a "
-                                         "constant bias, not relative_normal");
+                m_doc.error(m_doc.posOf(*v),
+                            field + ": measurement noise is additive: normal(0, std), uniform(lo, hi) or a "
+                                    "constant bias, not relative_normal");
                 continue;
             }
             p.noise[static_cast<size_t>(it - p.x.begin())] = *d;
@@ -138,8 +162,9 @@ public:
         }
         auto d = distribution(*v, where + "." + key);
         if (d && !(lowest(*d) >= lo)) {
-            m_doc.error(m_doc.posOf(*v), where + "." + key + ": " + why + " must be at least " + formatted(lo) + m_unit +
-                                 " whatever is drawn: a constant or uniform(lo, hi) with lo >= " + formatted(lo));
+            m_doc.error(m_doc.posOf(*v),
+                        where + "." + key + ": " + why + " must be at least " + formatted(lo) + m_unit +
+                            " whatever is drawn: a constant or uniform(lo, hi) with lo >= " + formatted(lo));
             return std::nullopt;
         }
         return d;
@@ -157,33 +182,30 @@ public:
             const toml::value* v = entry.second;
             const std::string field = "scenario.d." + name;
             if (std::find(p.d.begin(), p.d.end(), name) == p.d.end()) {
-                m_doc.error(m_doc.posOf(*v), field + ": '" + name + "' is not a disturbance (declare it in variables.d)");
+                m_doc.error(m_doc.posOf(*v),
+                            field + ": '" + name + "' is not a disturbance (declare it in variables.d)");
                 continue;
             }
             if (!v->is_table()) {
-                m_doc.error(m_doc.posOf(*v), field + ": expected a table, e.g. { signal = \"step\", at = \"uniform(1, 3)\", "
-                                         "size = \"normal(0, 0.1)\" }");
+                m_doc.error(m_doc.posOf(*v),
+                            field + ": expected a table, e.g. { signal = \"step\", at = \"uniform(1, 3)\", "
+                                    "size = \"normal(0, 0.1)\" }");
                 continue;
             }
             Disturbance d;
             const toml::value* sig = m_doc.find(*v, "signal");
             const std::string kind = sig && sig->is_string() ? sig->as_string().str : std::string();
             std::set<std::string> keys{"signal", "nominal"};
-            if (kind == "constant") {
-                d.kind = Disturbance::Kind::Constant;
-                keys.insert("value");
-            } else if (kind == "step") {
-                d.kind = Disturbance::Kind::Step;
-                keys.insert({"at", "size"});
-            } else if (kind == "piecewise") {
-                d.kind = Disturbance::Kind::Piecewise;
-                keys.insert({"period", "value"});
-            } else {
+            const auto form = std::find_if(std::begin(kSignals), std::end(kSignals),
+                                           [&](const SignalForm& f) { return kind == f.name; });
+            if (form == std::end(kSignals)) {
                 m_doc.error(sig ? m_doc.posOf(*sig) : m_doc.posOf(*v),
-                      field + ".signal: expected \"constant\" (a drawn value), \"step\" (at a drawn time, by a "
-                              "drawn size) or \"piecewise\" (a drawn value every drawn period)");
+                            field + ".signal: expected \"constant\" (a drawn value), \"step\" (at a drawn time, by a "
+                                    "drawn size) or \"piecewise\" (a drawn value every drawn period)");
                 continue;
             }
+            d.kind = form->kind;
+            keys.insert(form->keys.begin(), form->keys.end());
             m_doc.checkKeys(*v, field, keys);
             if (const toml::value* n = m_doc.find(*v, "nominal"))
                 d.nominal = m_doc.number(*n, field + ".nominal").value_or(0.0);
@@ -235,7 +257,8 @@ public:
             if (name == "count") {
                 const auto n = m_doc.number(*v, where + ".count");
                 if (n && !(*n >= 1 && *n <= 100 && *n == std::floor(*n)))
-                    m_doc.error(m_doc.posOf(*v), where + ".count: the number of steps must be a whole number in [1, 100]");
+                    m_doc.error(m_doc.posOf(*v),
+                                where + ".count: the number of steps must be a whole number in [1, 100]");
                 else if (n)
                     st.count = static_cast<int>(*n);
                 continue;
@@ -244,8 +267,9 @@ public:
                 continue;
             const auto it = std::find(p.q.begin(), p.q.end(), name);
             if (it == p.q.end()) {
-                m_doc.error(m_doc.posOf(*v), where + "." + name + ": '" + name +
-                                     "' is not a task parameter (count, at, or a q that steps to a new drawn value)");
+                m_doc.error(m_doc.posOf(*v),
+                            where + "." + name + ": '" + name +
+                                "' is not a task parameter (count, at, or a q that steps to a new drawn value)");
                 continue;
             }
             if (auto d = distribution(*v, where + "." + name)) {
@@ -336,25 +360,16 @@ public:
         }
         const std::string& kind = m->name;
         const int nameOffset = m->nameOffset;
-        int expected;
-        if (kind == "uniform") {
-            d.kind = Distribution::Kind::Uniform;
-            expected = 2;
-        } else if (kind == "normal") {
-            d.kind = Distribution::Kind::Normal;
-            expected = 2;
-        } else if (kind == "relative_normal") {
-            d.kind = Distribution::Kind::RelativeNormal;
-            expected = 2;
-        } else if (kind == "constant") {
-            d.kind = Distribution::Kind::Constant;
-            expected = 1;
-        } else {
+        const auto form = std::find_if(std::begin(kDistributions), std::end(kDistributions),
+                                       [&](const DistributionForm& f) { return kind == f.name; });
+        if (form == std::end(kDistributions)) {
             m_doc.error(at(nameOffset), field + ": unknown distribution '" + kind +
-                                      "' (use uniform(lo, hi), normal(mean, std), relative_normal(nominal, rel_std), "
-                                      "constant(v) or a number)");
+                                            "' (use uniform(lo, hi), normal(mean, std), relative_normal(nominal, "
+                                            "rel_std), constant(v) or a number)");
             return std::nullopt;
         }
+        d.kind = form->kind;
+        const int expected = form->arguments;
         // Split the arguments at top-level commas.
         const std::string& args = m->args;
         const int argsOffset = m->argsOffset;
@@ -375,7 +390,7 @@ public:
             parts.clear();
         if (static_cast<int>(parts.size()) != expected) {
             m_doc.error(at(nameOffset), field + ": " + kind + " takes " + std::to_string(expected) + " argument" +
-                                      (expected == 1 ? "" : "s") + ", got " + std::to_string(parts.size()));
+                                            (expected == 1 ? "" : "s") + ", got " + std::to_string(parts.size()));
             return std::nullopt;
         }
         std::vector<double> vals;
@@ -388,12 +403,13 @@ public:
         d.a = vals[0];
         d.b = vals.size() > 1 ? vals[1] : 0.0;
         if (d.kind == Distribution::Kind::Uniform && d.a > d.b) {
-            m_doc.error(at(nameOffset),
-                  field + ": uniform(lo, hi) needs lo <= hi, got lo = " + formatted(d.a) + " > hi = " + formatted(d.b));
+            m_doc.error(at(nameOffset), field + ": uniform(lo, hi) needs lo <= hi, got lo = " + formatted(d.a) +
+                                            " > hi = " + formatted(d.b));
             return std::nullopt;
         }
         if ((d.kind == Distribution::Kind::Normal || d.kind == Distribution::Kind::RelativeNormal) && d.b < 0) {
-            m_doc.error(at(nameOffset), field + ": " + kind + " needs a standard deviation >= 0, got " + formatted(d.b));
+            m_doc.error(at(nameOffset),
+                        field + ": " + kind + " needs a standard deviation >= 0, got " + formatted(d.b));
             return std::nullopt;
         }
         return d;
@@ -405,6 +421,17 @@ private:
 };
 
 } // namespace
+
+std::vector<std::string> scenarioWords()
+{
+    std::vector<std::string> words;
+    for (const DistributionForm& f : kDistributions)
+        words.emplace_back(f.name);
+    for (const SignalForm& f : kSignals)
+        if (std::find(words.begin(), words.end(), f.name) == words.end())
+            words.emplace_back(f.name);
+    return words;
+}
 
 void readScenario(TomlDocument& doc, const toml::value& root, Problem& p, const std::string& unit)
 {
