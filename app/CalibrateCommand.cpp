@@ -4,12 +4,8 @@
 
 #include "base/Machine.h"
 #include "design/StudyOptions.h"
-#include "device/Calibration.h"
-#include "device/ProfileFile.h"
-#include "device/TimesCsv.h"
-#include "ocp/OcpModel.h"
+#include "session/Devices.h"
 #include "session/Documents.h"
-#include "solver/SolverRegistry.h"
 
 #include <chrono>
 #include <cstdio>
@@ -65,7 +61,6 @@ int runCalibrate(CalibrateArgs& a)
         std::cerr << rr.errorReport() << "\n";
         return 1;
     }
-    std::shared_ptr<const OcpModel> model;
     try {
         a.o.solver = parseEnum<SolverKind>(a.solver);
         a.o.settings = a.settings ? a.settings : defaultCalibrationSettings(a.o.solver);
@@ -82,12 +77,6 @@ int runCalibrate(CalibrateArgs& a)
         std::cerr << "mpctuner calibrate: " << e.what() << "\n";
         return 2;
     }
-    try {
-        model = OcpModel::compile(*rr.problem, a.file, a.backend);
-    } catch (const CompileError& e) {
-        std::cerr << e.what() << "\n";
-        return 1;
-    }
     const std::string kind = toString(a.o.solver);
     if (a.out.empty()) {
         std::string stem = a.file.substr(a.file.find_last_of('/') + 1);
@@ -95,13 +84,11 @@ int runCalibrate(CalibrateArgs& a)
         a.out = stem + "." + kind + ".device.toml";
     }
 
-    std::vector<TimedSolve> solves;
-    DeviceProfile d;
+    Calibration cal;
+    DeviceProfile& d = cal.profile;
     try {
         if (!a.fromTimes.empty()) {
-            solves = readTimesCsvFile(a.fromTimes);
-            d = profileFromSolves(solves, a.o.solver, model->model().hash(), a.o.coverage);
-            d.source = "times measured elsewhere, read from " + a.fromTimes;
+            cal = calibrateFromTimes(*rr.problem, a.fromTimes, a.o.solver, a.o.coverage);
             d.name = a.name.empty() ? "target" : a.name;
             d.processor = a.processor.empty() ? "(not stated)" : a.processor;
         } else {
@@ -122,12 +109,16 @@ int runCalibrate(CalibrateArgs& a)
             };
             char host[256] = "this machine";
             ::gethostname(host, sizeof host - 1);
-            d = calibrateThisMachine(model, a.o, a.name.empty() ? std::string(host) : a.name, progress, {}, &solves);
+            cal = calibrateMachine(*rr.problem, a.file, a.o, a.name.empty() ? std::string(host) : a.name, a.backend,
+                                   progress);
             if (!a.processor.empty())
                 d.processor = a.processor;
         }
         d.date = utcTimestamp();
         d.validate();
+    } catch (const CompileError& e) {
+        std::cerr << e.what() << "\n";
+        return 1;
     } catch (const std::exception& e) {
         std::cerr << "mpctuner calibrate: " << e.what() << "\n";
         return 1;
@@ -137,19 +128,19 @@ int runCalibrate(CalibrateArgs& a)
               << d.modelHash << ")\n";
     std::cout << "checked on closed loops kept out of the fit and of the choice of the margin:\n";
     printValidation(std::cout, d.validation, d.margin);
-    const ModelClock::Costs reference = solverInfo(a.o.solver).modelClock;
-    std::cout << "the reference costs (the model clock without a profile), on all " << solves.size() << " solves:\n";
-    printValidation(std::cout, validateCosts(reference, 1.0, solves), 1.0);
+    std::cout << "the reference costs (the model clock without a profile), on all " << cal.solves.size()
+              << " solves:\n";
+    printValidation(std::cout, cal.reference, 1.0);
     std::cout << "costs [s]:";
     const auto c = d.costs.asArray();
     for (int i = 0; i < ModelClock::kTerms; ++i)
         std::cout << (i % 4 == 0 ? "\n  " : "  ") << ModelClock::kTermNames[i] << " " << c[static_cast<size_t>(i)];
     std::cout << "\n";
     try {
-        writeProfileFile(a.out, d);
+        writeDeviceProfile(a.out, d);
         if (!a.timesOut.empty()) {
             std::ofstream f(a.timesOut, std::ios::binary | std::ios::trunc);
-            f << timesToCsv(solves);
+            f << solveTimesCsv(cal.solves);
             if (!f.flush())
                 throw std::runtime_error("cannot write " + a.timesOut);
             std::cout << "solve times written to " << a.timesOut << "\n";
@@ -164,14 +155,6 @@ int runCalibrate(CalibrateArgs& a)
 }
 
 } // namespace
-
-std::vector<DeviceProfile> readDevices(const std::vector<std::string>& paths)
-{
-    std::vector<DeviceProfile> out;
-    for (const std::string& p : paths)
-        out.push_back(readProfileFile(p));
-    return out;
-}
 
 void addCalibrateCommand(CLI::App& app, int& exitCode, const Launch& launch)
 {

@@ -3,7 +3,8 @@
 /// The sub-commands of `mpctuner`. Each adds itself to the CLI11 app and returns the code the
 /// process exits with through `exitCode`.
 
-#include "ocp/OcpModel.h"
+#include "ocp/OcpBackend.h"
+#include "session/StudyLaunch.h"
 
 #include <CLI/CLI.hpp>
 
@@ -44,13 +45,14 @@ bool parseOnOff(const std::string& value, const char* option);
 
 /// --kappa-min ... --sigma-max, --log-penalties: the search space (study, calibrate).
 void addDesignBoundOptions(CLI::App* cmd, DesignBounds& bounds);
-/// The profiles of `paths` (--device), checked; throws with FILE:LINE:COL.
-std::vector<DeviceProfile> readDevices(const std::vector<std::string>& paths);
 
-/// This machine's cached profile for each solver `options` uses (calibrated on first use, said on
-/// standard error): the session's device policy (session/StudyLaunch.h).
-std::vector<DeviceProfile> thisMachineProfiles(const Problem& problem, const std::string& file,
-                                               const StudyOptions& options, OcpBackend backend);
+/// The device policy's account on standard error, one line per solver (study, recertify).
+class ConsoleLaunch final : public LaunchObserver {
+public:
+    void profileFound(const DeviceProfile& p, const std::string& path) override;
+    void calibrating(SolverKind k) override;
+    void calibrated(const CachedProfile& c, double seconds) override;
+};
 
 /// Runs a created or resumed session with console progress and prints its report; with
 /// `launch.cluster`, on the MPI job's evaluator ranks.

@@ -3,6 +3,8 @@
 
 #include "export/ControllerExport.h"
 #include "export/Export.h"
+#include "session/Devices.h"
+#include "session/Project.h"
 #include "session/StudySession.h"
 #include "store/ProjectStore.h"
 #include "store/StudyRecord.h"
@@ -15,17 +17,6 @@ namespace mpct::cli {
 
 namespace {
 
-long latestStudy(const ProjectStore& s)
-{
-    const auto all = s.studies();
-    if (all.empty())
-        throw StoreError(s.path() +
-                         ": holds no study yet (a study killed before it was recorded leaves the project empty: "
-                         "start one with mpctuner study FILE --project " +
-                         s.path() + ")");
-    return all.back().id;
-}
-
 int resume(const std::string& path, long studyId, int jobs, const std::string& json, const Launch& launch)
 {
     std::unique_ptr<ProjectStore> store;
@@ -33,7 +24,7 @@ int resume(const std::string& path, long studyId, int jobs, const std::string& j
     try {
         store = ProjectStore::open(path, ProjectStore::Mode::ReadWrite);
         if (studyId <= 0)
-            studyId = latestStudy(*store);
+            studyId = latestStudyId(*store);
         if (store->study(studyId).status == StudyStatus::Finished)
             std::cerr << "study " << studyId << " is already finished; reporting it from the stored evaluations\n";
         session = StudySession::resume(*store, studyId, launch.backend);
@@ -102,7 +93,7 @@ int exportCmd(const ExportArgs& a)
 {
     try {
         auto store = ProjectStore::open(a.path, ProjectStore::Mode::ReadOnly);
-        const long sid = a.study > 0 ? a.study : latestStudy(*store);
+        const long sid = a.study > 0 ? a.study : latestStudyId(*store);
         ExportFormat f;
         if (a.format == "csv")
             f = a.indicators ? ExportFormat::IndicatorsCsv : ExportFormat::AdmissibleCsv;
@@ -150,23 +141,18 @@ int recertify(const RecertifyArgs& a, const Launch& launch)
     std::unique_ptr<StudySession> session;
     try {
         store = ProjectStore::open(a.path, ProjectStore::Mode::ReadWrite);
-        const long sid = a.study > 0 ? a.study : latestStudy(*store);
-        const StudyRecord record = loadStudy(*store, sid);
-        requireFinished(*store, record, sid);
-        const Candidate& c = chooseCandidate(record, sid, a.candidate);
-        const SolverKind solver = parseEnum<SolverKind>(a.solver);
-        std::vector<DeviceProfile> devices = readDevices(a.devices);
-        const EvalOptions& eval = record.study.options.eval;
-        if (devices.empty() && !eval.devices.empty() && !eval.deviceFor(solver)) {
-            // the study modelled its device: so does the re-certification, with this machine's profile
-            StudyOptions o = record.study.options;
-            o.eval.solverKind = solver;
-            o.sampleSolver = false;
-            devices = thisMachineProfiles(record.problem, record.stored.file, o, launch.backend);
-        }
-        std::cerr << "re-certifying candidate " << c.index << " of study " << sid << " (" << toString(c.solver) << ", "
-                  << toString(c.status) << ") with the " << toString(solver) << " solver\n";
-        session = StudySession::recertify(*store, sid, c.index, solver, devices, launch.backend);
+        RecertifyLaunch r;
+        r.studyId = a.study;
+        r.candidate = a.candidate;
+        r.solver = parseEnum<SolverKind>(a.solver);
+        r.devices = readDeviceProfiles(a.devices);
+        r.backend = launch.backend;
+        ConsoleLaunch console;
+        session = startRecertification(*store, r, console);
+        const Candidate& c = session->options().recertified.front();
+        std::cerr << "re-certifying candidate " << c.index << " of the study (" << toString(c.solver) << ", "
+                  << toString(c.status) << ") with the " << toString(r.solver) << " solver as study "
+                  << session->studyId() << "\n";
     } catch (const std::exception& e) {
         std::cerr << "mpctuner recertify: " << e.what() << "\n";
         return 1;

@@ -7,10 +7,9 @@
 #include "design/Evaluation.h"
 #include "design/StudyOptions.h"
 #include "export/Export.h"
-#include "ocp/Ocp.h"
-#include "ocp/OcpModel.h"
-#include "ocp/mpct_moves.h"
+#include "session/Devices.h"
 #include "session/Documents.h"
+#include "session/Simulation.h"
 #include "sim/ClosedLoop.h"
 #include "sim/Signals.h"
 #include "solver/SolverRegistry.h"
@@ -161,63 +160,15 @@ std::string vec(const std::vector<double>& v)
     return s + ")";
 }
 
-/// Each soft constraint's violation max(0, c_i) at every plant sample of `r`, then each rate
-/// limit's (the moves' share, held over the period a move starts), as the closed loop measures
-/// them: [samples][nc + nu with a rate limit].
-std::vector<std::vector<double>> violations(const Model& m, const DesignVector& pi, const Scenario& sc,
-                                            const ClosedLoopResult& r)
-{
-    const Problem& p = m.problem();
-    const Ocp ocp(OcpModel::make(std::shared_ptr<const Model>(&m, [](const Model*) {}), OcpBackend::Interpreted), pi);
-    std::vector<double> in(static_cast<size_t>(m.numInputs())), c(static_cast<size_t>(m.nc())),
-        work(static_cast<size_t>(m.workSize()));
-    std::vector<double> uPrev = p.firstUPrev();
-    std::vector<std::vector<double>> out;
-    std::vector<double> rates;
-    const double* w = ocp.moveWeight().data();
-    const double* limit = ocp.moveLimit().data();
-    for (size_t i = 0; i < r.t.size(); ++i) {
-        std::copy(r.x[i].begin(), r.x[i].end(), in.begin());
-        std::copy(r.u[i].begin(), r.u[i].end(), in.begin() + m.nx());
-        std::copy(sc.p.begin(), sc.p.end(), in.begin() + m.nx() + m.nu());
-        const std::vector<double> d = r.d.empty() ? p.nominalD() : r.d[i];
-        std::copy(d.begin(), d.end(), in.begin() + m.nx() + m.nu() + p.np());
-        const std::vector<double>& q = r.q.empty() ? sc.q : r.q[i];
-        std::copy(q.begin(), q.end(), in.begin() + m.nx() + m.nu() + m.np());
-        if (m.nc())
-            m.constraints().eval(in.data(), c.data(), work.data());
-        std::vector<double> row;
-        for (double v : c)
-            row.push_back(std::isfinite(v) ? std::max(0.0, v) : v);
-        if (ocp.hasMoves()) {
-            if (i % static_cast<size_t>(pi.kappa) == 0 && i + 1 < r.t.size()) { // a move starts this period
-                rates.clear();
-                for (int j = 0; j < m.nu(); ++j) {
-                    double v = 0;
-                    int which;
-                    mpct_move_measure(&r.u[i][static_cast<size_t>(j)], &uPrev[static_cast<size_t>(j)], 1, &w[j],
-                                      &limit[j], &v, &which);
-                    if (std::isfinite(limit[j]))
-                        rates.push_back(v);
-                }
-                uPrev = r.u[i];
-            }
-            row.insert(row.end(), rates.begin(), rates.end());
-        }
-        out.push_back(row);
-    }
-    return out;
-}
-
 /// Per plant step (t, x, u, violation, and at each update t_solver, J_ol, iterations; then the
 /// disturbances, the plant's parameters p and the task parameters q at full precision, so that a
 /// row says which scenario it belongs to, the state the controller was given at each update when
 /// it was measured with noise, and each constraint's violation), or per update in the
 /// format of the exported replay's --format trajectory (t, x, u, J_ol, iterations).
-void writeCsv(const std::string& path, const Model& m, const DesignVector& pi, const Scenario& sc,
-              const ClosedLoopResult& r, bool perUpdate)
+void writeCsv(const std::string& path, const Problem& p, const DesignVector& pi, const Scenario& sc,
+              const Simulation& s, bool perUpdate)
 {
-    const Problem& p = m.problem();
+    const ClosedLoopResult& r = s.loop;
     const int kappa = pi.kappa;
     std::ofstream f(path);
     if (!f)
@@ -237,9 +188,8 @@ void writeCsv(const std::string& path, const Model& m, const DesignVector& pi, c
         f << "," << csvCell(n);
     for (const auto& n : xm ? p.x : std::vector<std::string>{})
         f << "," << csvCell(n + " measured");
-    std::vector<std::vector<double>> each;
+    const std::vector<std::vector<double>>& each = s.violations;
     if (!perUpdate) {
-        each = violations(m, pi, sc, r);
         for (const NamedExpr& c : p.constraints)
             f << "," << csvCell("violation " + c.name);
         for (size_t j = 0; j < p.moves.rateMax.size(); ++j)
@@ -350,7 +300,7 @@ EvalOptions evaluationOptions(const SimulateArgs& a, const std::optional<FromSet
         eval.devices = from->eval.devices;
     } else if (!a.device.empty()) {
         eval.clock = a.clock.empty() ? ClockKind::Model : parseEnum<ClockKind>(a.clock);
-        eval.devices = readDevices({a.device});
+        eval.devices = readDeviceProfiles({a.device});
         if (!eval.deviceFor(kind))
             throw std::invalid_argument("the device profile " + a.device + " is for the solver " +
                                         toString(eval.devices.front().solver) + ", not " + toString(kind));
@@ -507,20 +457,13 @@ int runSimulate(const SimulateArgs& a)
     }
     if (from)
         std::cerr << "setting " << from->note << "\n";
-    std::shared_ptr<const OcpModel> model;
-    try {
-        model = OcpModel::compile(prob, fileName, a.backend);
-    } catch (const CompileError& e) {
-        std::cerr << e.what() << "\n";
-        return 1;
-    }
     Scenario sc;
     EvalOptions eval;
     SolverKind kind = SolverKind::Fast;
     try {
         kind = from && !a.given.count("--solver") ? from->solver : parseEnum<SolverKind>(a.solver);
         sc = chooseScenario(a, prob, from);
-        eval = evaluationOptions(a, from, kind, prob, model->model().hash());
+        eval = evaluationOptions(a, from, kind, prob, modelHash(prob));
         if (kind == SolverKind::Fast && eval.solver.hessian == HessianMode::LimitedMemory)
             throw std::invalid_argument("the fast solver takes the gauss-newton or the exact Hessian (--hessian); "
                                         "limited-memory is Ipopt's");
@@ -530,11 +473,18 @@ int runSimulate(const SimulateArgs& a)
         return 2;
     }
 
-    const ClosedLoopResult r = closedLoops(model, pi, kind, eval, {sc}).front();
+    Simulation run;
+    try {
+        run = simulate(SimulationRequest{prob, fileName, pi, kind, eval, sc, a.backend});
+    } catch (const CompileError& e) {
+        std::cerr << e.what() << "\n";
+        return 1;
+    }
+    const ClosedLoopResult& r = run.loop;
     printReport(prob, pi, kind, eval, sc, r);
     try {
         if (!a.out.empty()) {
-            writeCsv(a.out, model->model(), pi, sc, r, a.perUpdate);
+            writeCsv(a.out, prob, pi, sc, run, a.perUpdate);
             std::cout << "trajectories written to " << a.out << "\n";
         }
         if (!a.signalsOut.empty()) {

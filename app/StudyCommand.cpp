@@ -14,6 +14,7 @@
 #endif
 #include "model/Model.h"
 #include "ocp/OcpModel.h"
+#include "session/Devices.h"
 #include "session/Documents.h"
 #include "session/StudyLaunch.h"
 #include "session/StudySession.h"
@@ -203,38 +204,25 @@ int runSession(StudySession& session, int jobs, const std::string& json, Project
     return 0;
 }
 
-/// The device policy's account on standard error, one line per solver.
-class ConsoleLaunch final : public LaunchObserver {
-public:
-    void profileFound(const DeviceProfile& p, const std::string& path) override
-    {
-        std::cerr << "device: this machine's profile for the " << toString(p.solver) << " solver (calibrated " << p.date
-                  << (path.empty() ? std::string() : ", cached in " + path)
-                  << "); --device FILE for another device, --clock cpu to time the solves instead\n";
-    }
-    void calibrating(SolverKind k) override
-    {
-        std::cerr << "calibrating this machine for the " << toString(k)
-                  << " solver on this problem (once; mpctuner calibrate shows the details)...\n";
-    }
-    void calibrated(const CachedProfile& c, double seconds) override
-    {
-        std::cerr << "device: this machine's profile for the " << toString(c.profile.solver)
-                  << " solver (calibrated now in " << static_cast<int>(seconds + 0.5) << " s, "
-                  << (c.path.empty() ? std::string("not cached") : "cached in " + c.path)
-                  << "); --device FILE for another device, --clock cpu to time the solves instead\n";
-    }
-};
-
-std::vector<DeviceProfile> thisMachineProfiles(const Problem& problem, const std::string& file, const StudyOptions& o,
-                                               OcpBackend backend)
+void ConsoleLaunch::profileFound(const DeviceProfile& p, const std::string& path)
 {
-    ConsoleLaunch console;
-    StudyLaunch launch;
-    launch.file = file;
-    launch.options = o;
-    launch.backend = backend;
-    return mpct::thisMachineProfiles(problem, launch, console);
+    std::cerr << "device: this machine's profile for the " << toString(p.solver) << " solver (calibrated " << p.date
+              << (path.empty() ? std::string() : ", cached in " + path)
+              << "); --device FILE for another device, --clock cpu to time the solves instead\n";
+}
+
+void ConsoleLaunch::calibrating(SolverKind k)
+{
+    std::cerr << "calibrating this machine for the " << toString(k)
+              << " solver on this problem (once; mpctuner calibrate shows the details)...\n";
+}
+
+void ConsoleLaunch::calibrated(const CachedProfile& c, double seconds)
+{
+    std::cerr << "device: this machine's profile for the " << toString(c.profile.solver)
+              << " solver (calibrated now in " << static_cast<int>(seconds + 0.5) << " s, "
+              << (c.path.empty() ? std::string("not cached") : "cached in " + c.path)
+              << "); --device FILE for another device, --clock cpu to time the solves instead\n";
 }
 
 namespace {
@@ -258,7 +246,7 @@ int runStudyCommand(StudyArgs& a, const Launch& launch)
         return 2;
     }
     try {
-        a.o.eval.devices = readDevices(a.devices);
+        a.o.eval.devices = readDeviceProfiles(a.devices);
         const std::string hash = modelHash(*rr.problem);
         for (size_t i = 0; i < a.devices.size(); ++i) {
             const DeviceProfile& d = a.o.eval.devices[i];

@@ -127,7 +127,8 @@ endforeach()
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/export/Templates.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/Templates.cpp @ONLY)
 mpct_layer(export SOURCES export/ControllerExport.cpp export/Export.cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/Templates.cpp
   LAYERS store)
-mpct_layer(session SOURCES session/Documents.cpp session/StudyLaunch.cpp session/StudySession.cpp LAYERS exec store device)
+mpct_layer(session SOURCES session/Devices.cpp session/Documents.cpp session/Project.cpp session/Simulation.cpp session/StudyLaunch.cpp
+  session/StudySession.cpp LAYERS exec store device)
 
 # The MPI executor, beside the session (which takes any executor): only the command line links it.
 if(MPCT_HAVE_MPI)

@@ -80,7 +80,4 @@ private:
     std::string m_hash;
 };
 
-/// Model::hash of the model `problem` compiles to, without compiling it.
-std::string modelHash(const Problem& problem);
-
 } // namespace mpct

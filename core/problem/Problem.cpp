@@ -1,9 +1,11 @@
 #include "problem/Problem.h"
 
+#include "base/Machine.h"
 #include "expr/ExpressionParser.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace mpct {
 
@@ -133,6 +135,48 @@ bool Problem::operator==(const Problem& o) const
            terminalCost == o.terminalCost && x0 == o.x0 && pDist == o.pDist && qDist == o.qDist &&
            setpoints == o.setpoints && settle == o.settle && stateBounds == o.stateBounds && moves == o.moves &&
            d == o.d && noise == o.noise && disturbances == o.disturbances && steps == o.steps;
+}
+
+std::string modelHash(const Problem& problem)
+{
+    // Of what the OCP computes, as written: names, helpers, dynamics, constraints, costs and
+    // control bounds, move weights and rate limits (not the scenario generator, the name or the comments).
+    unsigned long long h = 14695981039346656037ull;
+    auto add = [&](const std::string& s) { h = fnv1a64(s + '\x1f', h); };
+    for (const auto* names : {&problem.x, &problem.u, &problem.p, &problem.q}) {
+        for (const auto& n : *names)
+            add(n);
+        add("|");
+    }
+    // The disturbances and the nominal values the controller predicts with (a model without
+    // them keeps the hash it had before they existed, so its device profiles stay valid).
+    if (!problem.d.empty()) {
+        for (const auto& n : problem.d)
+            add(n);
+        for (double v : problem.nominalD()) {
+            char b[32];
+            std::snprintf(b, sizeof b, "%.17g", v);
+            add(b);
+        }
+        add("|d");
+    }
+    for (const auto& e : problem.helpers)
+        add(e.name + "=" + e.expr.text);
+    for (const auto& e : problem.ode)
+        add(e.text);
+    for (const auto& e : problem.constraints)
+        add(e.name + "=" + e.expr.text);
+    add(problem.stageCost.text);
+    add(problem.terminalCost.text);
+    for (const auto* v : {&problem.uMin, &problem.uMax, &problem.moves.weight, &problem.moves.rateMax})
+        for (double d : *v) {
+            char b[32];
+            std::snprintf(b, sizeof b, "%.17g", d);
+            add(b);
+        }
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", h);
+    return hex;
 }
 
 } // namespace mpct

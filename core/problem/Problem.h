@@ -197,4 +197,8 @@ struct Problem {
     bool operator==(const Problem& o) const;
 };
 
+/// The hash of what the OCP of `problem` computes (Model::hash of the model it compiles to, without
+/// compiling it): what a device profile records as the model it was calibrated for.
+std::string modelHash(const Problem& problem);
+
 } // namespace mpct

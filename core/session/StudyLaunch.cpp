@@ -1,6 +1,7 @@
 #include "session/StudyLaunch.h"
 
 #include "problem/ProblemReader.h"
+#include "session/Project.h"
 
 #include <algorithm>
 #include <chrono>
@@ -56,6 +57,30 @@ std::unique_ptr<StudySession> startStudy(const StudyLaunch& launch, LaunchObserv
     }
     ProjectStore* store = openStore ? openStore() : nullptr;
     return StudySession::create(store, launch.text, launch.file, o, launch.backend);
+}
+
+std::unique_ptr<StudySession> startRecertification(ProjectStore& store, const RecertifyLaunch& launch,
+                                                   LaunchObserver& observer)
+{
+    const long sid = launch.studyId > 0 ? launch.studyId : latestStudyId(store);
+    const StudyRecord record = loadStudy(store, sid);
+    requireFinished(store, record, sid);
+    const Candidate& c = chooseCandidate(record, sid, launch.candidate);
+    std::vector<DeviceProfile> devices = launch.devices;
+    const EvalOptions& eval = record.study.options.eval;
+    if (devices.empty() && !eval.devices.empty() && !eval.deviceFor(launch.solver)) {
+        // The study modelled its device: so does the re-certification, with this machine's profile.
+        StudyLaunch study;
+        study.text = record.stored.text;
+        study.file = record.stored.file;
+        study.options = record.study.options;
+        study.options.eval.solverKind = launch.solver;
+        study.options.sampleSolver = false;
+        study.known = launch.known;
+        study.backend = launch.backend;
+        devices = thisMachineProfiles(record.problem, study, observer);
+    }
+    return StudySession::recertify(store, sid, c.index, launch.solver, devices, launch.backend);
 }
 
 } // namespace mpct

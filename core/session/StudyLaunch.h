@@ -61,4 +61,25 @@ using StoreOpener = std::function<ProjectStore*()>;
 std::unique_ptr<StudySession> startStudy(const StudyLaunch& launch, LaunchObserver& observer,
                                          const StoreOpener& openStore = {});
 
+/// Re-certifying one setting of a finished study with another solver (StudySession::recertify),
+/// the command line's and the workbench's one call.
+struct RecertifyLaunch {
+    long studyId = 0;   ///< <= 0: the project's latest
+    int candidate = -1; ///< < 0: the best admissible
+    SolverKind solver = SolverKind::Fast;
+    /// Profiles the user gave; they replace the study's for their solvers.
+    std::vector<DeviceProfile> devices;
+    /// Profiles of this machine the caller already holds (as StudyLaunch::known).
+    std::vector<DeviceProfile> known;
+    OcpBackend backend = OcpBackend::Native;
+};
+
+/// The re-certification `launch` asks for, in `store`, with one device policy: the profiles given;
+/// else, when the study modelled its device and has no profile for the solver, this machine's
+/// (held, cached, or calibrated now: `observer` is told, as for a study); else the study's clock.
+/// Throws StoreError naming what is missing (the study, a finished study, the candidate),
+/// CalibrationCancelled.
+std::unique_ptr<StudySession> startRecertification(ProjectStore& store, const RecertifyLaunch& launch,
+                                                   LaunchObserver& observer);
+
 } // namespace mpct

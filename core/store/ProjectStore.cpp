@@ -208,9 +208,10 @@ long ProjectStore::addProblem(const std::string& text, const std::string& file, 
     prepareWrite();
     const std::string hash = hashText(text);
     {
-        Stmt q(m_db, "SELECT id FROM problems WHERE hash = ? AND text = ?", m_path);
-        q.bind(1, hash).bind(2, text);
-        if (q.step())
+        // Stored once while it stays the newest; a text saved again after another is stored again,
+        // so that the newest problem is always the one saved last (what a project reopens with).
+        Stmt q(m_db, "SELECT id, hash, text FROM problems ORDER BY id DESC LIMIT 1", m_path);
+        if (q.step() && q.text(1) == hash && q.text(2) == text)
             return q.integer(0);
     }
     Stmt ins(m_db, "INSERT INTO problems (name, text, file, hash, created) VALUES (?, ?, ?, ?, ?)", m_path);

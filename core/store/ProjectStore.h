@@ -95,6 +95,8 @@ public:
     int schemaVersion() const { return m_version; }
 
     // ---- problems and studies ----
+    /// The id of `text` as the newest problem: the newest's if it is that text, else a new one
+    /// (so problems().back() is always the text saved last).
     long addProblem(const std::string& text, const std::string& file, const std::string& name);
     StoredProblem problem(long id) const;
     std::vector<StoredProblem> problems() const;

@@ -176,6 +176,12 @@ TEST(ProjectStore, RoundTripOfEveryStoredType)
         EXPECT_EQ(s->schemaVersion(), ProjectStore::kSchemaVersion);
         const long pid = s->addProblem(problemText(), "pvtol.toml", "PVTOL");
         EXPECT_EQ(s->addProblem(problemText(), "elsewhere.toml", "PVTOL"), pid) << "same text stored once";
+        // Saved A, then B, then A again: the project reopens with A, the one saved last.
+        const long other = s->addProblem(problemText() + "# edited\n", "pvtol.toml", "PVTOL");
+        EXPECT_NE(other, pid);
+        const long again = s->addProblem(problemText(), "pvtol.toml", "PVTOL");
+        EXPECT_GT(again, other);
+        EXPECT_EQ(s->problems().back().text, problemText());
         sid = s->addStudy(pid, o, someBatches());
         s->addEvaluations(sid, {{req, ev}});
         s->setExcludedAfterBatch(sid, 0, 1);
