@@ -6,6 +6,7 @@ qt_add_library(mpct_widgets STATIC
   MainWindow.cpp
   ProblemEditor.cpp
   ProblemHighlighter.cpp
+  ProjectController.cpp
   ResultsPanel.cpp
   CandidateSelection.cpp
   CandidatesView.cpp

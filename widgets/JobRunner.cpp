@@ -120,16 +120,36 @@ bool JobRunner::start(std::unique_ptr<StudySession> session, int jobs, const QSt
 bool JobRunner::startStudy(const StudyLaunch& launch, std::unique_ptr<ProjectStore> connection, int jobs,
                            const QString& workerExe)
 {
+    auto store = std::shared_ptr<ProjectStore>(std::move(connection));
+    return startWithPolicy(
+        JobKind::Study, tr("Study"),
+        [launch, store](LaunchObserver& obs) { return mpct::startStudy(launch, obs, [&] { return store.get(); }); },
+        store, jobs, workerExe);
+}
+
+bool JobRunner::startRecertification(const RecertifyLaunch& launch, std::unique_ptr<ProjectStore> connection, int jobs,
+                                     const QString& workerExe)
+{
+    auto store = std::shared_ptr<ProjectStore>(std::move(connection));
+    return startWithPolicy(
+        JobKind::Recertify, tr("Re-certification"),
+        [launch, store](LaunchObserver& obs) { return mpct::startRecertification(*store, launch, obs); }, store, jobs,
+        workerExe);
+}
+
+bool JobRunner::startWithPolicy(JobKind kind, const QString& title,
+                                std::function<std::unique_ptr<StudySession>(LaunchObserver&)> start,
+                                std::shared_ptr<ProjectStore> store, int jobs, const QString& workerExe)
+{
     if (m_thread)
         return false;
-    ClosedLoopTap* tap = beginStudyJob(JobKind::Study, tr("Study"));
+    ClosedLoopTap* tap = beginStudyJob(kind, title);
     // The connection moves to the job thread with the job (a std::function must be copyable).
-    auto store = std::shared_ptr<ProjectStore>(std::move(connection));
-    this->launch([this, launch, store, jobs, exe = workerExe.toStdString(), tap]() mutable {
+    this->launch([this, start = std::move(start), store, jobs, exe = workerExe.toStdString(), tap]() mutable {
         Observer obs(this);
         std::unique_ptr<StudySession> session;
         try {
-            session = mpct::startStudy(launch, obs, [&] { return store.get(); });
+            session = start(obs);
         } catch (const CalibrationCancelled&) {
             m_startCancelled = true;
             return;

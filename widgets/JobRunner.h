@@ -22,7 +22,9 @@
 
 namespace mpct {
 class ProjectStore;
+class LaunchObserver;
 class StudySession;
+struct RecertifyLaunch;
 struct StudyLaunch;
 } // namespace mpct
 
@@ -59,6 +61,10 @@ public:
     /// started, if a job is running.
     bool startStudy(const StudyLaunch& launch, std::unique_ptr<ProjectStore> connection, int jobs,
                     const QString& workerExe);
+    /// Starts the re-certification `launch` asks for (session/StudyLaunch.h), with the same
+    /// device policy and signals as startStudy.
+    bool startRecertification(const RecertifyLaunch& launch, std::unique_ptr<ProjectStore> connection, int jobs,
+                              const QString& workerExe);
     /// Starts a task. False, and nothing started, if a job is running.
     bool startTask(JobKind kind, const QString& title, Work work);
 
@@ -77,7 +83,7 @@ signals:
     void candidatesUpdated(const std::vector<mpct::Candidate>& candidates);
     void finished(const mpct::StudyResult& result, long studyId);
     void failed(const QString& message);
-    /// startStudy's study is recorded as `studyId` and runs now.
+    /// startStudy's (startRecertification's) study is recorded as `studyId` and runs now.
     void studyStarted(long studyId);
     /// startStudy calibrates this machine for `solver` first.
     void calibrating(mpct::SolverKind solver);
@@ -95,6 +101,11 @@ private:
     class Observer;
     /// A study job's kind, title and live-view tap (which the job offers its closed loops to).
     ClosedLoopTap* beginStudyJob(JobKind kind, const QString& title);
+    /// A study job whose session `start` makes on the job thread (the device policy may calibrate
+    /// first), recorded through `store`.
+    bool startWithPolicy(JobKind kind, const QString& title,
+                         std::function<std::unique_ptr<StudySession>(LaunchObserver&)> start,
+                         std::shared_ptr<ProjectStore> store, int jobs, const QString& workerExe);
     /// The study's run, on the job thread, once its session exists.
     void runSession(StudySession& session, int jobs, const std::string& workerExe, ClosedLoopTap* tap);
     void launch(std::function<void()> body);

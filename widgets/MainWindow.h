@@ -21,7 +21,6 @@ class QTabWidget;
 
 namespace mpct {
 class ProjectStore;
-struct StoredTrajectory;
 struct CachedProfile;
 } // namespace mpct
 
@@ -33,7 +32,7 @@ class SearchSpacePanel;
 class StudyPanel;
 class StudiesPanel;
 class JobRunner;
-enum class JobKind;
+class ProjectController;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -46,11 +45,12 @@ public:
     StudyPanel* studyPanel() const { return m_studyPanel; }
     ResultsPanel* results() const { return m_results; }
     StudiesPanel* studies() const { return m_studies; }
-    JobRunner* runner() const { return m_runner; }
+    JobRunner* runner() const;
+    ProjectController* project() const { return m_project; }
     QTabWidget* flow() const { return m_flow; }
-    ProjectStore* store() const { return m_store.get(); }
-    long studyId() const { return m_studyId; }
-    QString projectPath() const { return m_projectPath; }
+    ProjectStore* store() const;
+    long studyId() const;
+    QString projectPath() const;
     QAction* runAction() const { return m_run; }
 
     /// Shows `text` in the editor as the current problem.
@@ -92,32 +92,31 @@ protected:
     void closeEvent(QCloseEvent* e) override;
 
 private:
+    void connectJobs();
+    void connectViews();
     void buildMenus();
+    void buildExamplesMenu();
+    void buildStudyMenu();
+    void buildLanguageAndHelpMenus();
     void setRunning(bool running);
     /// Run is enabled when nothing runs and the problem and the bounds can be studied; otherwise
     /// its tooltip and the status bar say why.
     void updateRunState();
-    void onTaskFinished(JobKind kind, const QString& error, bool cancelled);
-    /// A connection of the next job's own to the project file (null without a project): the job
-    /// thread writes through it while the views read through the window's (WAL).
-    std::unique_ptr<ProjectStore> jobConnection();
     /// True, and said in the status bar, while a job runs.
     bool refuseWhileBusy(const QString& what);
-    /// This machine's profile: calibrated in this session, or cached.
-    std::optional<DeviceProfile> machineProfile(const std::string& modelHash, SolverKind solver) const;
     void updateTitle();
-    void addRecent(const QString& path);
     void refreshRecentMenu();
-    /// Untitled projects of earlier sessions that hold studies, put back in the recent menu.
-    void offerUntitledProjects();
     void showStoredStudy(long studyId);
     bool ensureProject();
-    /// Stores the editor's problem text in the project (a study of it can then be reopened).
+    /// Stores the editor's problem text in the project (the project reopens with it).
     bool saveProblemText();
+    void exportStudy();
     void error(const QString& title, const QString& message);
     /// Asks before a study that may run more than kConfirmClosedLoops closed loops.
     bool confirmSize(const StudyOptions& options, const QString& title);
     static constexpr double kConfirmClosedLoops = 2e6;
+    /// This machine's profile just made (by a calibration or a study's start): told.
+    void profileCalibrated(const CachedProfile& made);
 
     ProblemEditor* m_editor;
     SearchSpacePanel* m_space;
@@ -125,18 +124,9 @@ private:
     ResultsPanel* m_results;
     StudiesPanel* m_studies;
     QTabWidget* m_flow;
-    JobRunner* m_runner;
     QProgressBar* m_taskProgress;
-    std::vector<DeviceProfile> m_machineProfiles; ///< calibrated in this session
-    std::shared_ptr<CachedProfile> m_calibrated;  ///< the running calibration's result
-    /// This machine's profile just made (by a calibration or a study's start): kept and told.
-    void profileCalibrated(const CachedProfile& made);
-    int m_simulated = -1;                                    ///< the candidate of the running simulation
-    std::shared_ptr<std::vector<StoredTrajectory>> m_longer; ///< the running longer simulation's loops
     QLabel* m_statusLabel;
-    std::unique_ptr<ProjectStore> m_store;
-    QString m_projectPath;
-    long m_studyId = 0;
+    ProjectController* m_project;
     QAction *m_run, *m_pause, *m_cancel, *m_resume, *m_export;
     QMenu* m_recent;
     const WorkbenchOptions m_options;

@@ -180,6 +180,8 @@ void TrajectoriesView::describe(const std::vector<const StoredTrajectory*>& show
     m_caption->setText(tr("%1 on %2").arg(who.join(QStringLiteral("; ")), where) + styles);
 }
 
+QString TrajectoriesView::timeUnit() const { return QString::fromLatin1(timeUnitSymbol(m_record.problem.timeUnit)); }
+
 void TrajectoriesView::setStudy(const StudyRecord& record, const ProjectStore* store)
 {
     m_record = record;

@@ -59,6 +59,8 @@ public:
     /// s: how long "Simulate for longer" runs.
     QDoubleSpinBox* longerHorizon() const { return m_longT; }
     QPushButton* longerButton() const { return m_longer; }
+    /// The shown study's time unit ("s", "min", "h").
+    QString timeUnit() const;
 
 signals:
     /// The user asked for the closed loops of a candidate that has none stored.

@@ -99,6 +99,12 @@ long long StudyOptions::maxCandidates() const
     return static_cast<long long>(nTrials) * perSigma;
 }
 
+double StudyOptions::maxClosedLoops() const
+{
+    const double phase1 = 3.0 + std::ceil(std::log2(1.0 / eps)) + std::ceil(1.0 / eps);
+    return batchSize * (static_cast<double>(nTrials) * phase1 + static_cast<double>(maxCandidates()) * (nBatches - 1));
+}
+
 int certificateTrials(const StudyOptions& options, const std::vector<Candidate>& candidates)
 {
     return std::max(options.nTrials, static_cast<int>(candidates.size()));

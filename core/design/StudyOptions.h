@@ -101,6 +101,10 @@ struct StudyOptions {
     /// How many settings the study may certify: one per sigma, or with the front search one per
     /// point of the eps grid per sigma. A stored study with more is damaged.
     long long maxCandidates() const;
+    /// The most closed loops the study may run: phase 1's dichotomy and scan on A0 for every
+    /// sigma, then every setting it may certify through every other batch. What a client asks
+    /// before a study that may take days.
+    double maxClosedLoops() const;
 };
 
 /// Throws std::invalid_argument when `options` cannot mean what they say for `problem`: a long

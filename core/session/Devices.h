@@ -49,8 +49,7 @@ Calibration calibrateMachine(const Problem& problem, const std::string& file, co
                              const std::string& name, OcpBackend backend,
                              const std::function<void(int, int)>& progress = {});
 /// Fitted to the solve times of `timesCsv` (measured on a target: TimesCsv.h). Throws.
-Calibration calibrateFromTimes(const Problem& problem, const std::string& timesCsv, SolverKind solver,
-                               double coverage);
+Calibration calibrateFromTimes(const Problem& problem, const std::string& timesCsv, SolverKind solver, double coverage);
 /// The solves in the format calibrateFromTimes reads.
 std::string solveTimesCsv(const std::vector<TimedSolve>& solves);
 

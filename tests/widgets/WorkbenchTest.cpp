@@ -744,6 +744,49 @@ private slots:
         QCOMPARE(w.store()->problems().size(), stored);
     }
 
+    // An edit saved on quit is what the project reopens with, and what its next study runs: the
+    // editor showed the study's text before, and the saved edit was lost.
+    void anEditSavedOnQuitIsWhatReopensAndWhatTheNextStudyRuns()
+    {
+        const QString proj = tmpPath("gui_saved_on_quit.mpcproj");
+        for (const char* ext : {"", "-wal", "-shm"})
+            QFile::remove(proj + ext);
+        {
+            auto store = ProjectStore::open(proj.toStdString(), ProjectStore::Mode::Create);
+            StudySession::create(store.get(), pvtolText(), "pvtol.toml", smallDefaults(4, 2, 2, 3))
+                ->run(SessionOptions{}, nullptr);
+        }
+        {
+            MainWindow w; // with its dialogs: Save is answered on quit
+            w.show();
+            QVERIFY(w.openProject(proj));
+            QPlainTextEdit* text = w.editor()->textEdit();
+            text->moveCursor(QTextCursor::End);
+            text->insertPlainText("\n# saved on quit\n");
+            QTimer::singleShot(100, [] {
+                auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+                if (box && box->button(QMessageBox::Save))
+                    box->button(QMessageBox::Save)->click();
+            });
+            QVERIFY(w.close());
+        }
+        MainWindow w(kNoDialogs);
+        QVERIFY(w.openProject(proj));
+        QVERIFY2(w.editor()->text().contains("# saved on quit"), "the project reopens with the text saved last");
+        QVERIFY(!w.editor()->isModified());
+        configureSmallStudy(w, SolverKind::Fast);
+        QSignalSpy done(&w, &MainWindow::studyFinished);
+        w.runAction()->trigger();
+        QVERIFY(done.wait(120000));
+        const StudyRecord next = loadStudy(*w.store(), w.studyId());
+        QCOMPARE(w.studyId(), 2L);
+        QVERIFY(next.stored.text.find("# saved on quit") != std::string::npos);
+        // Reopened once more, the project still shows that text (the study saved the same one).
+        MainWindow again(kNoDialogs);
+        QVERIFY(again.openProject(proj));
+        QVERIFY(again.editor()->text().contains("# saved on quit"));
+    }
+
     // A project of two studies: both listed with what differs, a click shows one, and the two
     // compared overlay their fronts and exclusion curves and list the options they differ in.
     void theStudyListSwitchesStudiesAndComparesTwo()
