@@ -421,23 +421,35 @@ void MainWindow::showStoredStudy(long id)
     }
 }
 
-bool MainWindow::saveProjectAs(const QString& path)
+ProblemText MainWindow::editorProblem() const
 {
     const std::optional<Problem>& problem = m_editor->problem();
-    const QString why = m_project->saveAs(path, problem ? m_editor->text().toStdString() : std::string(),
-                                          m_editor->fileName().toStdString(), problem ? problem->name : std::string());
+    if (!problem) // a text with errors is not stored
+        return {};
+    return {m_editor->text().toStdString(), m_editor->fileName().toStdString(), problem->name};
+}
+
+bool MainWindow::saved(const QString& why)
+{
     if (!why.isEmpty()) {
         error(tr("Save project"), why);
         return false;
     }
-    if (problem)
+    if (m_editor->problem())
         m_editor->markSaved();
-    // The views read through the project's connection, which is the new file's now.
+    // The views read through the project's connection, which may be another file's now.
     if (studyId())
         showStoredStudy(studyId());
     m_studies->setProject(store(), studyId());
     refreshRecentMenu();
     updateTitle();
+    return true;
+}
+
+bool MainWindow::saveProjectAs(const QString& path)
+{
+    if (!saved(m_project->saveAs(path, editorProblem())))
+        return false;
     statusBar()->showMessage(tr("Saved %1").arg(path), 4000);
     return true;
 }
@@ -446,38 +458,13 @@ bool MainWindow::saveProblemText()
 {
     if (!m_project->hasProject())
         return false;
-    if (const std::optional<Problem>& problem = m_editor->problem()) {
-        const QString why =
-            m_project->saveProblem(m_editor->text().toStdString(), m_editor->fileName().toStdString(), problem->name);
-        if (!why.isEmpty()) {
-            error(tr("Save project"), why);
-            return false;
-        }
-        m_editor->markSaved();
-    }
+    if (!saved(m_project->saveProblem(editorProblem())))
+        return false;
     statusBar()->showMessage(tr("Saved %1").arg(projectPath()), 4000);
     return true;
 }
 
-bool MainWindow::ensureProject()
-{
-    if (m_project->hasProject())
-        return true;
-    const std::optional<Problem>& problem = m_editor->problem();
-    const QString why =
-        m_project->ensureProject(problem ? m_editor->text().toStdString() : std::string(),
-                                 m_editor->fileName().toStdString(), problem ? problem->name : std::string());
-    if (!why.isEmpty()) {
-        error(tr("Save project"), why);
-        return false;
-    }
-    if (problem)
-        m_editor->markSaved();
-    m_studies->setProject(store(), studyId());
-    refreshRecentMenu();
-    updateTitle();
-    return true;
-}
+bool MainWindow::ensureProject() { return m_project->hasProject() || saved(m_project->ensureProject(editorProblem())); }
 
 void MainWindow::setRunning(bool running)
 {

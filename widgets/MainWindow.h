@@ -3,6 +3,7 @@
 /// The workbench: Problem -> Search space -> Study -> Results, with menus, toolbar, recent
 /// projects and window state remembered, and the project file (.mpcproj) behind it all.
 
+#include "ProjectController.h"
 #include "WorkbenchOptions.h"
 #include "design/Study.h"
 
@@ -110,6 +111,10 @@ private:
     bool ensureProject();
     /// Stores the editor's problem text in the project (the project reopens with it).
     bool saveProblemText();
+    /// The editor's text as the project stores it (empty while it has errors).
+    ProblemText editorProblem() const;
+    /// After a save: `why` it failed said, or the views pointed at the project as it is now.
+    bool saved(const QString& why);
     void exportStudy();
     void error(const QString& title, const QString& message);
     /// Asks before a study that may run more than kConfirmClosedLoops closed loops.

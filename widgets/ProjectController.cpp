@@ -39,10 +39,7 @@ ProjectController::~ProjectController()
 
 ProjectStore* ProjectController::store() const { return m_project ? &m_project->store() : nullptr; }
 
-QString ProjectController::path() const
-{
-    return m_project ? QString::fromStdString(m_project->path()) : QString();
-}
+QString ProjectController::path() const { return m_project ? QString::fromStdString(m_project->path()) : QString(); }
 
 QString ProjectController::open(const QString& path, QString* readOnly)
 {
@@ -61,8 +58,7 @@ QString ProjectController::open(const QString& path, QString* readOnly)
     return {};
 }
 
-QString ProjectController::saveAs(const QString& path, const std::string& text, const std::string& file,
-                                  const std::string& name)
+QString ProjectController::saveAs(const QString& path, const ProblemText& problem)
 {
     if (m_runner->isRunning())
         return tr("a job is running");
@@ -71,8 +67,8 @@ QString ProjectController::saveAs(const QString& path, const std::string& text, 
             m_project->saveAs(path.toStdString(), untitledDirectory().toStdString());
         else
             m_project = Project::create(path.toStdString());
-        if (!text.empty())
-            m_project->saveProblem(text, file, name);
+        if (!problem.text.empty())
+            m_project->saveProblem(problem.text, problem.file, problem.name);
     } catch (const std::exception& e) {
         return shown(e.what());
     }
@@ -80,26 +76,28 @@ QString ProjectController::saveAs(const QString& path, const std::string& text, 
     return {};
 }
 
-QString ProjectController::saveProblem(const std::string& text, const std::string& file, const std::string& name)
+QString ProjectController::saveProblem(const ProblemText& problem)
 {
     if (!m_project)
         return tr("no project is open");
+    if (problem.text.empty())
+        return {};
     try {
-        m_project->saveProblem(text, file, name);
+        m_project->saveProblem(problem.text, problem.file, problem.name);
         return {};
     } catch (const std::exception& e) {
         return shown(e.what());
     }
 }
 
-QString ProjectController::ensureProject(const std::string& text, const std::string& file, const std::string& name)
+QString ProjectController::ensureProject(const ProblemText& problem)
 {
     if (m_project)
         return {};
     const QString dir = untitledDirectory();
     QDir().mkpath(dir);
-    return saveAs(dir + "/untitled-" + QDateTime::currentDateTime().toString("yyyyMMdd-hhmmss-zzz") + ".mpcproj", text,
-                  file, name);
+    return saveAs(dir + "/untitled-" + QDateTime::currentDateTime().toString("yyyyMMdd-hhmmss-zzz") + ".mpcproj",
+                  problem);
 }
 
 void ProjectController::close()
@@ -248,12 +246,12 @@ bool ProjectController::calibrate(const Problem& problem, const std::string& fil
 {
     auto result = std::make_shared<CachedProfile>();
     m_calibrated = result;
-    return m_runner->startTask(JobKind::Calibrate, tr("Calibrating this machine (%1 solver)").arg(shown(toString(solver))),
-                               [problem, file, options, solver, result,
-                                backend = m_options.backend](const auto& progress, const auto& cancelled) {
-                                   *result = calibrateForStudy(problem, file, options, solver, backend, progress,
-                                                               cancelled);
-                               });
+    return m_runner->startTask(
+        JobKind::Calibrate, tr("Calibrating this machine (%1 solver)").arg(shown(toString(solver))),
+        [problem, file, options, solver, result, backend = m_options.backend](const auto& progress,
+                                                                              const auto& cancelled) {
+            *result = calibrateForStudy(problem, file, options, solver, backend, progress, cancelled);
+        });
 }
 
 void ProjectController::onTaskFinished(JobKind kind, const QString& error, bool cancelled)

@@ -28,6 +28,11 @@ namespace mpct::gui {
 class JobRunner;
 enum class JobKind;
 
+/// A problem document as the project stores it (text empty: nothing to store).
+struct ProblemText {
+    std::string text, file, name;
+};
+
 class ProjectController : public QObject {
     Q_OBJECT
 public:
@@ -47,14 +52,14 @@ public:
     /// Opens `path` (read-write, else read-only: `readOnly` says why). Everything it holds is
     /// read and checked first; on failure the current project stays and the reason is returned.
     QString open(const QString& path, QString* readOnly = nullptr);
-    /// Copies the project (or creates one) at `path` and stores `text` as its problem (if not
-    /// empty). The reason it could not, else "".
-    QString saveAs(const QString& path, const std::string& text, const std::string& file, const std::string& name);
-    /// Stores `text` as the problem the project reopens with. The reason it could not, else "".
-    QString saveProblem(const std::string& text, const std::string& file, const std::string& name);
+    /// Copies the project (or creates one) at `path` and stores `problem` in it (if any). The
+    /// reason it could not, else "".
+    QString saveAs(const QString& path, const ProblemText& problem);
+    /// Stores `problem` as the one the project reopens with. The reason it could not, else "".
+    QString saveProblem(const ProblemText& problem);
     /// An untitled project in the data directory when none is open (results land in a file as
     /// they are produced; Save As names it). The reason it could not, else "".
-    QString ensureProject(const std::string& text, const std::string& file, const std::string& name);
+    QString ensureProject(const ProblemText& problem);
     /// Forgets the project (New project).
     void close();
     /// The problem text the open project reopens with, and the latest study as it stands.

@@ -851,3 +851,20 @@ TEST(FrontSearch, ASettingDominatedOnA0TakesItsSigmasPlaceWhenTheFrontFailsPhase
     const StudyResult resumed = runStudy(o, {ones()}, ex2, cache);
     EXPECT_EQ(resumed.candidates, r.candidates);
 }
+
+TEST(StudyOptions, TheLargestStudyIsCountedByHand)
+{
+    // eps = 0.15: phase 1 runs at most 3 + ceil(log2(1/eps)) + ceil(1/eps) = 3 + 3 + 7 = 13 loops
+    // per sigma on A0; phase 2 at most every setting it may certify through the other batches.
+    StudyOptions o = recommendedStudyOptions();
+    o.eps = 0.15;
+    o.nTrials = 10;
+    o.nBatches = 3;
+    o.batchSize = 4;
+    o.alphaSearch = AlphaSearch::Admissible; // one setting per sigma
+    EXPECT_EQ(o.maxCandidates(), 10);
+    EXPECT_DOUBLE_EQ(o.maxClosedLoops(), 4.0 * (10 * 13 + 10 * 2));
+    o.alphaSearch = AlphaSearch::Front; // floor(1/eps) + 2 = 8 points of the grid per sigma
+    EXPECT_EQ(o.maxCandidates(), 80);
+    EXPECT_DOUBLE_EQ(o.maxClosedLoops(), 4.0 * (10 * 13 + 80 * 2));
+}
