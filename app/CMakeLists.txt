@@ -29,9 +29,12 @@ if(MPCT_BUILD_GUI)
   # French translation, kept with lupdate (target update_translations) and compiled by lrelease
   # into the binary's resources at :/i18n.
   file(GLOB widget_sources ${PROJECT_SOURCE_DIR}/widgets/*.cpp ${PROJECT_SOURCE_DIR}/widgets/*.h)
+  # core's phrases (core/base/Phrase.h) are marked MPCT_PHRASE("Phrase", ...), read as QT_TRANSLATE_NOOP.
+  set(phrase_sources ${PROJECT_SOURCE_DIR}/core/sim/ClosedLoop.cpp ${PROJECT_SOURCE_DIR}/core/design/Certificate.cpp)
   qt_add_translations(mpctuner-workbench
     TS_FILES ${PROJECT_SOURCE_DIR}/translations/mpctuner_fr.ts
-    SOURCES ${widget_sources} ${CMAKE_CURRENT_SOURCE_DIR}/workbench.cpp
+    SOURCES ${widget_sources} ${phrase_sources} ${CMAKE_CURRENT_SOURCE_DIR}/workbench.cpp
+    LUPDATE_OPTIONS -tr-function-alias QT_TRANSLATE_NOOP+=MPCT_PHRASE
     RESOURCE_PREFIX /i18n)
   add_dependencies(mpctuner-workbench mpctuner) # its worker processes
 endif()

@@ -49,7 +49,7 @@ function(mpct_layer name)
   target_link_libraries(mpct_${name}_layer_check PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,mpct_${name}>" ${below})
 endfunction()
 
-mpct_layer(base SOURCES base/Escape.cpp base/Files.cpp base/Machine.cpp base/NativeLibrary.cpp base/Process.cpp
+mpct_layer(base SOURCES base/Escape.cpp base/Files.cpp base/Machine.cpp base/NativeLibrary.cpp base/Phrase.cpp base/Process.cpp
   PRIVATE ${CMAKE_DL_LIBS})
 # The C helpers the interpreter and the generated code share (expr/mpct_math.h), embedded as the
 # generated code's prelude; rounded as written in the interpreter too.

@@ -375,6 +375,30 @@ FR = {
     "Cart-pole (an unstable open loop)": "Pendule sur chariot (une boucle ouverte instable)",
     "Kinematic car (driven to a point)": "Voiture cinématique (conduite jusqu'à un point)",
     "Furnace (slow, in minutes)": "Four (lent, en minutes)",
+    # core's phrases (context Phrase: core/base/Phrase.h)
+    ", ": ", ", "%1 %2": "%1 %2", "%1%2": "%1%2", "%1: %2": "%1 : %2",
+    "the study's window T": "la fenêtre T de l'étude",
+    "%1: a step of %2 at %3%4": "%1 : un échelon de %2 à %3%4",
+    "%1: %2 every %3%4": "%1 : %2 toutes les %3%4",
+    "each solve's control applied at the instant it was computed for (no computation delay)": "la commande de chaque résolution appliquée à l'instant pour lequel elle a été calculée (sans délai de calcul)",
+    "each solve's control applied at the next updating instant, optimised from the state measured one updating period before": "la commande de chaque résolution appliquée à l'instant de mise à jour suivant, optimisée depuis l'état mesuré une période de mise à jour plus tôt",
+    "%1, the state measured exactly": "%1, l'état mesuré exactement",
+    "%1, the state measured with noise (%2)": "%1, l'état mesuré avec du bruit (%2)",
+    "%1, disturbances the controller does not know (%2; it predicts with their nominal values)": "%1, des perturbations que le contrôleur ne connaît pas (%2 ; il prédit avec leurs valeurs nominales)",
+    "%1, %2 set-point step (%3, each %4%5 after the one before), the loop settling again after each": "%1, %2 échelon de consigne (%3, chacun %4%5 après le précédent), la boucle se stabilisant de nouveau après chacun",
+    "%1, %2 set-point steps (%3, each %4%5 after the one before), the loop settling again after each": "%1, %2 échelons de consigne (%3, chacun %4%5 après le précédent), la boucle se stabilisant de nouveau après chacun",
+    "every solve within dev_acc tau_u (dev_acc = %1), every constraint violation at most c_max = %2, %3": "chaque résolution en moins de dev_acc tau_u (dev_acc = %1), chaque violation de contrainte d'au plus c_max = %2, %3",
+    "over the paper's window T = %1%2: J_ol(m) <= gamma J_ol(1) with gamma = %3, %4": "sur la fenêtre de l'article T = %1%2 : J_ol(m) <= gamma J_ol(1) avec gamma = %3, %4",
+    "each closed loop settled by T_max = %1%2 after the start and after every step (%3) and stayed so until the next, its open-loop cost contracting by gamma = %4 over the first %5%2 window after the start and after each set-point step, %6": "chaque boucle fermée stabilisée avant T_max = %1%2 après le départ et après chaque échelon (%3) et restée ainsi jusqu'au suivant, son coût en boucle ouverte se contractant d'un facteur gamma = %4 sur la première fenêtre de %5%2 après le départ et après chaque échelon de consigne, %6",
+    "each closed loop settled by T_max = %1%2 (%3), its open-loop cost contracting by gamma = %4 over every %5%2 window until then, %6": "chaque boucle fermée stabilisée avant T_max = %1%2 (%3), son coût en boucle ouverte se contractant d'un facteur gamma = %4 sur chaque fenêtre de %5%2 jusque-là, %6",
+    "exact": "exacte", "paper": "de l'article",
+    ": every setting that entered phase 2 (the front search certifies several per sigma) and each sigma that gave none": " : chaque réglage entré en phase 2 (la recherche de front en certifie plusieurs par sigma) et chaque sigma qui n'en a donné aucun",
+    "every admissible setting passed all %1 scenarios (%2); with confidence %3, its failure probability is <= %4 (%5 bound, N_trials = %6%7, r = %8)": "chaque réglage admissible a passé les %1 scénarios (%2) ; avec une confiance de %3, sa probabilité d'échec est d'au plus %4 (borne %5, N_trials = %6%7, r = %8)",
+    # the project controller's
+    "Re-certification": "Re-certification", "Simulating candidate %1...": "Simulation du candidat %1...",
+    "Study": "Étude", "a job is running": "une tâche est en cours", "no project is open": "aucun projet n'est ouvert",
+    "Simulating candidate %1": "Simulation du candidat %1", "Simulating for %1": "Simulation sur %1",
+    "Calibrating this machine (%1 solver)": "Calibrage de cette machine (solveur %1)",
 
 }
 
@@ -384,6 +408,8 @@ def main(path):
     for msg in tree.iter("message"):
         src = msg.findtext("source")
         tr = msg.find("translation")
+        if tr is not None and tr.get("type") in ("vanished", "obsolete"):
+            continue  # no longer in the sources: left as lupdate marked it
         if src in FR and tr is not None:
             tr.text = FR[src]
             tr.attrib.pop("type", None)

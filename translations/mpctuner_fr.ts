@@ -39,6 +39,149 @@
     </message>
 </context>
 <context>
+    <name>Phrase</name>
+    <message>
+        <location filename="../widgets/Shown.cpp" line="23" />
+        <source> and </source>
+        <translation> et </translation>
+    </message>
+    <message>
+        <location filename="../widgets/Shown.cpp" line="24" />
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <location filename="../core/sim/ClosedLoop.cpp" line="51" />
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <location filename="../core/sim/ClosedLoop.cpp" line="59" />
+        <source>%1%2</source>
+        <translation>%1%2</translation>
+    </message>
+    <message>
+        <location filename="../core/sim/ClosedLoop.cpp" line="60" />
+        <source>the study's window T</source>
+        <translation>la fenêtre T de l'étude</translation>
+    </message>
+    <message>
+        <location filename="../core/sim/ClosedLoop.cpp" line="62" />
+        <source>at rest (every state moving by at most %1 of its range) for %2</source>
+        <translation>au repos (chaque état bouge d'au plus %1 de son étendue) pendant %2</translation>
+    </message>
+    <message>
+        <location filename="../core/sim/ClosedLoop.cpp" line="70" />
+        <source>%1 within %2 of its set-point for %3</source>
+        <translation>%1 à moins de %2 de sa consigne pendant %3</translation>
+    </message>
+    <message>
+        <location filename="../core/sim/ClosedLoop.cpp" line="71" />
+        <source>%1 within %2 of their set-points for %3</source>
+        <translation>%1 à moins de %2 de leurs consignes pendant %3</translation>
+    </message>
+    <message>
+        <location filename="../core/sim/ClosedLoop.cpp" line="89" />
+        <source>%1: %2</source>
+        <translation>%1 : %2</translation>
+    </message>
+    <message>
+        <location filename="../core/sim/ClosedLoop.cpp" line="92" />
+        <source>%1: a step of %2 at %3%4</source>
+        <translation>%1 : un échelon de %2 à %3%4</translation>
+    </message>
+    <message>
+        <location filename="../core/sim/ClosedLoop.cpp" line="99" />
+        <source>%1: %2 every %3%4</source>
+        <translation>%1 : %2 toutes les %3%4</translation>
+    </message>
+    <message>
+        <location filename="../core/sim/ClosedLoop.cpp" line="117" />
+        <source>each solve's control applied at the instant it was computed for (no computation delay)</source>
+        <translation>la commande de chaque résolution appliquée à l'instant pour lequel elle a été calculée (sans délai de calcul)</translation>
+    </message>
+    <message>
+        <location filename="../core/sim/ClosedLoop.cpp" line="121" />
+        <source>each solve's control applied at the next updating instant, the controller optimising from the state it predicts there</source>
+        <translation>la commande de chaque résolution appliquée à l'instant de mise à jour suivant, le contrôleur optimisant depuis l'état qu'il y prédit</translation>
+    </message>
+    <message>
+        <location filename="../core/sim/ClosedLoop.cpp" line="125" />
+        <source>each solve's control applied at the next updating instant, optimised from the state measured one updating period before</source>
+        <translation>la commande de chaque résolution appliquée à l'instant de mise à jour suivant, optimisée depuis l'état mesuré une période de mise à jour plus tôt</translation>
+    </message>
+    <message>
+        <location filename="../core/sim/ClosedLoop.cpp" line="129" />
+        <source>%1, the state measured exactly</source>
+        <translation>%1, l'état mesuré exactement</translation>
+    </message>
+    <message>
+        <location filename="../core/sim/ClosedLoop.cpp" line="137" />
+        <source>%1, the state measured with noise (%2)</source>
+        <translation>%1, l'état mesuré avec du bruit (%2)</translation>
+    </message>
+    <message>
+        <location filename="../core/sim/ClosedLoop.cpp" line="141" />
+        <source>%1, disturbances the controller does not know (%2; it predicts with their nominal values)</source>
+        <translation>%1, des perturbations que le contrôleur ne connaît pas (%2 ; il prédit avec leurs valeurs nominales)</translation>
+    </message>
+    <message>
+        <location filename="../core/sim/ClosedLoop.cpp" line="152" />
+        <source>%1, %2 set-point step (%3, each %4%5 after the one before), the loop settling again after each</source>
+        <translation>%1, %2 échelon de consigne (%3, chacun %4%5 après le précédent), la boucle se stabilisant de nouveau après chacun</translation>
+    </message>
+    <message>
+        <location filename="../core/sim/ClosedLoop.cpp" line="154" />
+        <source>%1, %2 set-point steps (%3, each %4%5 after the one before), the loop settling again after each</source>
+        <translation>%1, %2 échelons de consigne (%3, chacun %4%5 après le précédent), la boucle se stabilisant de nouveau après chacun</translation>
+    </message>
+    <message>
+        <location filename="../core/sim/ClosedLoop.cpp" line="169" />
+        <source>every solve within dev_acc tau_u (dev_acc = %1), every constraint violation at most c_max = %2, %3</source>
+        <translation>chaque résolution en moins de dev_acc tau_u (dev_acc = %1), chaque violation de contrainte d'au plus c_max = %2, %3</translation>
+    </message>
+    <message>
+        <location filename="../core/sim/ClosedLoop.cpp" line="176" />
+        <source>over the paper's window T = %1%2: J_ol(m) &lt;= gamma J_ol(1) with gamma = %3, %4</source>
+        <translation>sur la fenêtre de l'article T = %1%2 : J_ol(m) &lt;= gamma J_ol(1) avec gamma = %3, %4</translation>
+    </message>
+    <message>
+        <location filename="../core/sim/ClosedLoop.cpp" line="183" />
+        <source>each closed loop settled by T_max = %1%2 after the start and after every step (%3) and stayed so until the next, its open-loop cost contracting by gamma = %4 over the first %5%2 window after the start and after each set-point step, %6</source>
+        <translation>chaque boucle fermée stabilisée avant T_max = %1%2 après le départ et après chaque échelon (%3) et restée ainsi jusqu'au suivant, son coût en boucle ouverte se contractant d'un facteur gamma = %4 sur la première fenêtre de %5%2 après le départ et après chaque échelon de consigne, %6</translation>
+    </message>
+    <message>
+        <location filename="../core/sim/ClosedLoop.cpp" line="193" />
+        <source>each closed loop settled by T_max = %1%2 (%3), its open-loop cost contracting by gamma = %4 over every %5%2 window until then, %6</source>
+        <translation>chaque boucle fermée stabilisée avant T_max = %1%2 (%3), son coût en boucle ouverte se contractant d'un facteur gamma = %4 sur chaque fenêtre de %5%2 jusque-là, %6</translation>
+    </message>
+    <message>
+        <location filename="../core/design/Certificate.cpp" line="14" />
+        <source>conservative</source>
+        <translation>prudente</translation>
+    </message>
+    <message>
+        <location filename="../core/design/Certificate.cpp" line="15" />
+        <source>exact</source>
+        <translation>exacte</translation>
+    </message>
+    <message>
+        <location filename="../core/design/Certificate.cpp" line="16" />
+        <source>paper</source>
+        <translation>de l'article</translation>
+    </message>
+    <message>
+        <location filename="../core/design/Certificate.cpp" line="18" />
+        <source>: every setting that entered phase 2 (the front search certifies several per sigma) and each sigma that gave none</source>
+        <translation> : chaque réglage entré en phase 2 (la recherche de front en certifie plusieurs par sigma) et chaque sigma qui n'en a donné aucun</translation>
+    </message>
+    <message>
+        <location filename="../core/design/Certificate.cpp" line="22" />
+        <source>every admissible setting passed all %1 scenarios (%2); with confidence %3, its failure probability is &lt;= %4 (%5 bound, N_trials = %6%7, r = %8)</source>
+        <translation>chaque réglage admissible a passé les %1 scénarios (%2) ; avec une confiance de %3, sa probabilité d'échec est d'au plus %4 (borne %5, N_trials = %6%7, r = %8)</translation>
+    </message>
+</context>
+<context>
     <name>QApplication</name>
     <message>
         <location filename="../app/workbench.cpp" line="43" />
@@ -72,7 +215,7 @@
     </message>
     <message>
         <source>Show this results tab (0-5).</source>
-        <translation>Afficher cet onglet des résultats (0-5).</translation>
+        <translation type="vanished">Afficher cet onglet des résultats (0-5).</translation>
     </message>
     <message>
         <location filename="../app/workbench.cpp" line="50" />
@@ -98,234 +241,220 @@
         <translation>(pi_i - borne inf.) / (borne sup. - borne inf.)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="49" />
+        <location filename="../widgets/StudiesPanel.cpp" line="50" />
         <source>%1 s</source>
         <translation>%1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="50" />
+        <location filename="../widgets/StudiesPanel.cpp" line="51" />
         <source>%1 min %2 s</source>
         <translation>%1 min %2 s</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="46" />
         <source>at rest (every state moving by at most %1 of its range) for %2</source>
-        <translation>au repos (chaque état bouge d'au plus %1 de son étendue) pendant %2</translation>
+        <translation type="vanished">au repos (chaque état bouge d'au plus %1 de son étendue) pendant %2</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="55" />
         <source> and </source>
-        <translation> et </translation>
+        <translation type="vanished"> et </translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="57" />
         <source>%1 within %2 of its set-point for %3</source>
-        <translation>%1 à moins de %2 de sa consigne pendant %3</translation>
+        <translation type="vanished">%1 à moins de %2 de sa consigne pendant %3</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="58" />
         <source>%1 within %2 of their set-points for %3</source>
-        <translation>%1 à moins de %2 de leurs consignes pendant %3</translation>
+        <translation type="vanished">%1 à moins de %2 de leurs consignes pendant %3</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="63" />
         <source>each closed loop settled by T_max = %1 %2 (%3), its open-loop cost contracting by gamma = %4 over every %5 %2 window until then</source>
-        <translation>chaque boucle fermée stabilisée avant T_max = %1 %2 (%3), son coût en boucle ouverte se contractant d'un facteur gamma = %4 sur chaque fenêtre de %5 %2 jusque-là</translation>
+        <translation type="vanished">chaque boucle fermée stabilisée avant T_max = %1 %2 (%3), son coût en boucle ouverte se contractant d'un facteur gamma = %4 sur chaque fenêtre de %5 %2 jusque-là</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="66" />
         <source>over the window T = %1 %2, J_ol(m) &lt;= gamma J_ol(1) with gamma = %3</source>
-        <translation>sur la fenêtre T = %1 %2, J_ol(m) &lt;= gamma J_ol(1) avec gamma = %3</translation>
+        <translation type="vanished">sur la fenêtre T = %1 %2, J_ol(m) &lt;= gamma J_ol(1) avec gamma = %3</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="70" />
         <source>each solve's control applied at once (no computation delay)</source>
-        <translation>la commande de chaque résolution appliquée aussitôt (sans délai de calcul)</translation>
+        <translation type="vanished">la commande de chaque résolution appliquée aussitôt (sans délai de calcul)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="72" />
         <source>each solve's control applied at the next updating instant, the controller optimising from the state it predicts there</source>
-        <translation>la commande de chaque résolution appliquée à l'instant de mise à jour suivant, le contrôleur optimisant depuis l'état qu'il y prédit</translation>
+        <translation type="vanished">la commande de chaque résolution appliquée à l'instant de mise à jour suivant, le contrôleur optimisant depuis l'état qu'il y prédit</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="74" />
         <source>each solve's control applied at the next updating instant, optimised from the state measured before</source>
-        <translation>la commande de chaque résolution appliquée à l'instant de mise à jour suivant, optimisée depuis l'état mesuré avant</translation>
+        <translation type="vanished">la commande de chaque résolution appliquée à l'instant de mise à jour suivant, optimisée depuis l'état mesuré avant</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="77" />
         <source>, with the problem's measurement noise, disturbances and set-point steps</source>
-        <translation>, avec le bruit de mesure, les perturbations et les échelons de consigne du problème</translation>
+        <translation type="vanished">, avec le bruit de mesure, les perturbations et les échelons de consigne du problème</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="78" />
         <source>exact binomial</source>
-        <translation>binomiale exacte</translation>
+        <translation type="vanished">binomiale exacte</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="79" />
         <source>the paper's</source>
-        <translation>de l'article</translation>
+        <translation type="vanished">de l'article</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="80" />
         <source>conservative</source>
-        <translation>prudente</translation>
+        <translation type="vanished">prudente</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="81" />
         <source>every admissible setting passed all %1 scenarios (%2, every solve within dev_acc tau_u (dev_acc = %3), every constraint violation at most c_max = %4, %5); with confidence %6, its failure probability is at most %7 (%8 bound, N_trials = %9, r = %10)</source>
-        <translation>chaque réglage admissible a passé les %1 scénarios (%2, chaque résolution en moins de dev_acc tau_u (dev_acc = %3), chaque violation de contrainte d'au plus c_max = %4, %5) ; avec une confiance de %6, sa probabilité d'échec est d'au plus %7 (borne %8, N_trials = %9, r = %10)</translation>
+        <translation type="vanished">chaque réglage admissible a passé les %1 scénarios (%2, chaque résolution en moins de dev_acc tau_u (dev_acc = %3), chaque violation de contrainte d'au plus c_max = %4, %5) ; avec une confiance de %6, sa probabilité d'échec est d'au plus %7 (borne %8, N_trials = %9, r = %10)</translation>
     </message>
     <message>
         <source>every admissible setting passed all %1 scenarios (%2, every solve within dev_acc tau_u (dev_acc = %3), every constraint violation at most c_max = %4); with confidence %5, its failure probability is at most %6 (%7 bound, N_trials = %8, r = %9)</source>
-        <translation>chaque réglage admissible a passé les %1 scénarios (%2, chaque résolution en moins de dev_acc tau_u (dev_acc = %3), chaque violation de contrainte d'au plus c_max = %4) ; avec une confiance de %5, sa probabilité d'échec est d'au plus %6 (borne %7, N_trials = %8, r = %9)</translation>
+        <translation type="vanished">chaque réglage admissible a passé les %1 scénarios (%2, chaque résolution en moins de dev_acc tau_u (dev_acc = %3), chaque violation de contrainte d'au plus c_max = %4) ; avec une confiance de %5, sa probabilité d'échec est d'au plus %6 (borne %7, N_trials = %8, r = %9)</translation>
     </message>
 </context>
 <context>
     <name>mpct::gui::CandidateModel</name>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="91" />
+        <location filename="../widgets/CandidateModel.cpp" line="92" />
         <source>Candidate index (sigma drawn in this order; the front's further settings after them)</source>
         <translation>Indice du candidat (sigma tirés dans cet ordre ; les réglages supplémentaires du front ensuite)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="92" />
+        <location filename="../widgets/CandidateModel.cpp" line="93" />
         <source>admissible: passed every scenario so far; excluded: failed one</source>
         <translation>admissible : a réussi tous les scénarios jusqu'ici ; exclu : en a échoué un</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="93" />
+        <location filename="../widgets/CandidateModel.cpp" line="94" />
         <source>How many candidates of the study are this same setting</source>
         <translation>Combien de candidats de l'étude sont ce même réglage</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="94" />
+        <location filename="../widgets/CandidateModel.cpp" line="95" />
         <source>The NMPC solver the candidate runs</source>
         <translation>Le solveur NMPC qu'utilise le candidat</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="95" />
+        <location filename="../widgets/CandidateModel.cpp" line="96" />
         <source>Plant sampling periods per controller update</source>
         <translation>Périodes d'échantillonnage du procédé par mise à jour du contrôleur</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="96" />
+        <location filename="../widgets/CandidateModel.cpp" line="97" />
         <source>Updating period kappa tau, in seconds</source>
         <translation>Période de mise à jour kappa tau, en secondes</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="97" />
+        <location filename="../widgets/CandidateModel.cpp" line="98" />
         <source>RK4 sub-steps per prediction step (from mu_d)</source>
         <translation>Sous-pas RK4 par pas de prédiction (selon mu_d)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="98" />
+        <location filename="../widgets/CandidateModel.cpp" line="99" />
         <source>Prediction steps of tau_u</source>
         <translation>Pas de prédiction de tau_u</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="99" />
+        <location filename="../widgets/CandidateModel.cpp" line="100" />
         <source>Prediction horizon N_pred tau_u, in seconds</source>
         <translation>Horizon de prédiction N_pred tau_u, en secondes</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="100" />
+        <location filename="../widgets/CandidateModel.cpp" line="101" />
         <source>Control blocks (degrees of freedom per control)</source>
         <translation>Blocs de commande (degrés de liberté par commande)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="101" />
+        <location filename="../widgets/CandidateModel.cpp" line="102" />
         <source>Terminal penalty weight</source>
         <translation>Poids de la pénalité terminale</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="102" />
+        <location filename="../widgets/CandidateModel.cpp" line="103" />
         <source>Soft-constraint penalty weight</source>
         <translation>Poids de la pénalité des contraintes souples</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="103" />
+        <location filename="../widgets/CandidateModel.cpp" line="104" />
         <source>Solver iteration limit per update</source>
         <translation>Limite d'itérations du solveur par mise à jour</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="104" />
+        <location filename="../widgets/CandidateModel.cpp" line="105" />
         <source>alpha_hat: where on the sigma curve the candidate sits (0 cheapest, 1 most precise)</source>
         <translation>alpha_hat : position du candidat sur la courbe sigma (0 le moins coûteux, 1 le plus précis)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="105" />
+        <location filename="../widgets/CandidateModel.cpp" line="106" />
         <source>Mean closed-loop cost over the scenarios passed (the problem's stage cost)</source>
         <translation>Coût moyen en boucle fermée sur les scénarios réussis (le coût d'étape du problème)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="106" />
+        <location filename="../widgets/CandidateModel.cpp" line="107" />
         <source>Worst real-time indicator: solve time / budget - 1 (&lt;= 0 holds)</source>
         <translation>Pire indicateur temps réel : temps de résolution / budget - 1 (tenu si &lt;= 0)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="107" />
+        <location filename="../widgets/CandidateModel.cpp" line="108" />
         <source>Worst contraction indicator (&lt;= 0 holds)</source>
         <translation>Pire indicateur de contraction (tenu si &lt;= 0)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="108" />
+        <location filename="../widgets/CandidateModel.cpp" line="109" />
         <source>Worst constraint violation max_i max(0, c_i) (&lt;= c_max holds)</source>
         <translation>Pire violation des contraintes max_i max(0, c_i) (tenue si &lt;= c_max)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="109" />
+        <location filename="../widgets/CandidateModel.cpp" line="110" />
         <source>Why and where it was excluded</source>
         <translation>Pourquoi et où il a été exclu</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="117" />
+        <location filename="../widgets/CandidateModel.cpp" line="118" />
         <source>same</source>
         <translation>identiques</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="119" />
+        <location filename="../widgets/CandidateModel.cpp" line="120" />
         <source>status</source>
         <translation>état</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="121" />
+        <location filename="../widgets/CandidateModel.cpp" line="122" />
         <source>cost</source>
         <translation>coût</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="123" />
+        <location filename="../widgets/CandidateModel.cpp" line="124" />
         <source>exclusion reason</source>
         <translation>motif d'exclusion</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="152" />
+        <location filename="../widgets/CandidateModel.cpp" line="153" />
         <source>admissible</source>
         <translation>admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="152" />
+        <location filename="../widgets/CandidateModel.cpp" line="153" />
         <source>excluded</source>
         <translation>exclu</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="152" />
+        <location filename="../widgets/CandidateModel.cpp" line="153" />
         <source>pending</source>
         <translation>en attente</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="156" />
+        <location filename="../widgets/CandidateModel.cpp" line="157" />
         <source>x%1</source>
         <translation>x%1</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="158" />
+        <location filename="../widgets/CandidateModel.cpp" line="159" />
         <source>%1 candidates of this study are this same setting (their sigma reach the same effective pi)</source>
         <translation>%1 candidats de cette étude sont ce même réglage (leurs sigma donnent le même pi effectif)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="221" />
+        <location filename="../widgets/CandidateModel.cpp" line="222" />
         <source>%1 in batch %2, scenario %3 (alpha %4)</source>
         <translation>%1 au lot %2, scénario %3 (alpha %4)</translation>
     </message>
@@ -423,121 +552,121 @@
 <context>
     <name>mpct::gui::ExportDialog</name>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="23" />
-        <location filename="../widgets/ExportDialog.cpp" line="83" />
-        <location filename="../widgets/ExportDialog.cpp" line="96" />
+        <location filename="../widgets/ExportDialog.cpp" line="24" />
+        <location filename="../widgets/ExportDialog.cpp" line="84" />
+        <location filename="../widgets/ExportDialog.cpp" line="97" />
         <source>Export</source>
         <translation>Exporter</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="26" />
+        <location filename="../widgets/ExportDialog.cpp" line="27" />
         <source>Chosen setting as JSON</source>
         <translation>Réglage choisi en JSON</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="27" />
+        <location filename="../widgets/ExportDialog.cpp" line="28" />
         <source>Chosen setting as a C header</source>
         <translation>Réglage choisi en en-tête C</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="28" />
+        <location filename="../widgets/ExportDialog.cpp" line="29" />
         <source>Admissible settings as CSV</source>
         <translation>Réglages admissibles en CSV</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="29" />
+        <location filename="../widgets/ExportDialog.cpp" line="30" />
         <source>Per-scenario indicators as CSV</source>
         <translation>Indicateurs par scénario en CSV</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="30" />
+        <location filename="../widgets/ExportDialog.cpp" line="31" />
         <source>Certified controller as C code (a directory)</source>
         <translation>Contrôleur certifié en code C (un répertoire)</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="33" />
+        <location filename="../widgets/ExportDialog.cpp" line="34" />
         <source>best admissible</source>
         <translation>meilleur admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="37" />
+        <location filename="../widgets/ExportDialog.cpp" line="38" />
         <source>Browse...</source>
         <translation>Parcourir...</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="41" />
+        <location filename="../widgets/ExportDialog.cpp" line="42" />
         <source>Export the controller into</source>
         <translation>Exporter le contrôleur dans</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="46" />
+        <location filename="../widgets/ExportDialog.cpp" line="47" />
         <source>JSON (*.json)</source>
         <translation>JSON (*.json)</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="47" />
+        <location filename="../widgets/ExportDialog.cpp" line="48" />
         <source>C header (*.h)</source>
         <translation>En-tête C (*.h)</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="48" />
+        <location filename="../widgets/ExportDialog.cpp" line="49" />
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="49" />
+        <location filename="../widgets/ExportDialog.cpp" line="50" />
         <source>Export to</source>
         <translation>Exporter vers</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="57" />
+        <location filename="../widgets/ExportDialog.cpp" line="58" />
         <source>Format</source>
         <translation>Format</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="58" />
+        <location filename="../widgets/ExportDialog.cpp" line="59" />
         <source>Candidate</source>
         <translation>Candidat</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="59" />
+        <location filename="../widgets/ExportDialog.cpp" line="60" />
         <source>File or directory</source>
         <translation>Fichier ou répertoire</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="84" />
+        <location filename="../widgets/ExportDialog.cpp" line="85" />
         <source>Choose a file (a directory for the controller) to export to.</source>
         <translation>Choisissez un fichier (un répertoire pour le contrôleur) de destination.</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="97" />
+        <location filename="../widgets/ExportDialog.cpp" line="98" />
         <source>Candidate %1 was certified with Ipopt, which cannot be exported as dependency-free code. Certify it again with the fast solver (a new study of this project, on the same scenarios), then export that?</source>
         <translation>Le candidat %1 a été certifié avec Ipopt, qui ne s'exporte pas en code sans dépendance. Le certifier à nouveau avec le solveur rapide (une nouvelle étude de ce projet, sur les mêmes scénarios), puis exporter celle-ci ?</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="126" />
+        <location filename="../widgets/ExportDialog.cpp" line="127" />
         <source>The certified controller is in %1 (make there builds it and its replay; see its README.md)</source>
         <translation>Le contrôleur certifié est dans %1 (make y construit le contrôleur et son rejeu ; voir son README.md)</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="128" />
+        <location filename="../widgets/ExportDialog.cpp" line="129" />
         <source>Exported to %1</source>
         <translation>Exporté vers %1</translation>
     </message>
     <message>
         <source>File</source>
-        <translation>Fichier</translation>
+        <translation type="vanished">Fichier</translation>
     </message>
     <message>
         <source>Cannot write %1: %2</source>
-        <translation>Impossible d'écrire %1 : %2</translation>
+        <translation type="vanished">Impossible d'écrire %1 : %2</translation>
     </message>
     <message>
         <source>Choose a file to export to.</source>
-        <translation>Choisissez un fichier de destination.</translation>
+        <translation type="vanished">Choisissez un fichier de destination.</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="113" />
+        <location filename="../widgets/ExportDialog.cpp" line="114" />
         <source>Export failed</source>
         <translation>Échec de l'export</translation>
     </message>
@@ -573,56 +702,61 @@
 <context>
     <name>mpct::gui::JobRunner</name>
     <message>
-        <location filename="../widgets/JobRunner.cpp" line="43" />
-        <location filename="../widgets/JobRunner.cpp" line="109" />
+        <location filename="../widgets/JobRunner.cpp" line="44" />
+        <location filename="../widgets/JobRunner.cpp" line="110" />
         <source>Study %1</source>
         <translation>Étude %1</translation>
     </message>
     <message>
-        <location filename="../widgets/JobRunner.cpp" line="124" />
+        <location filename="../widgets/JobRunner.cpp" line="125" />
         <source>Study</source>
         <translation>Étude</translation>
+    </message>
+    <message>
+        <location filename="../widgets/JobRunner.cpp" line="135" />
+        <source>Re-certification</source>
+        <translation>Re-certification</translation>
     </message>
 </context>
 <context>
     <name>mpct::gui::MainWindow</name>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="61" />
+        <location filename="../widgets/MainWindow.cpp" line="51" />
         <source>1 Problem</source>
         <translation>1 Problème</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="62" />
+        <location filename="../widgets/MainWindow.cpp" line="52" />
         <source>2 Search space</source>
         <translation>2 Espace de recherche</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="63" />
+        <location filename="../widgets/MainWindow.cpp" line="53" />
         <source>3 Study</source>
         <translation>3 Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="64" />
+        <location filename="../widgets/MainWindow.cpp" line="54" />
         <source>4 Results</source>
         <translation>4 Résultats</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="90" />
+        <location filename="../widgets/MainWindow.cpp" line="113" />
         <source>Study %1 interrupted; Study &gt; Resume continues it</source>
         <translation>Étude %1 interrompue ; Étude &gt; Reprendre la poursuit</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="91" />
+        <location filename="../widgets/MainWindow.cpp" line="114" />
         <source>Study %1 finished</source>
         <translation>Étude %1 terminée</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="98" />
+        <location filename="../widgets/MainWindow.cpp" line="121" />
         <source>Study failed</source>
         <translation>Échec de l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="99" />
+        <location filename="../widgets/MainWindow.cpp" line="122" />
         <source>
 
 Everything evaluated so far is in the project file; Study &gt; Resume continues.</source>
@@ -631,480 +765,479 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
 Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprendre poursuit.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="132" />
+        <location filename="../widgets/MainWindow.cpp" line="192" />
         <source>problem valid</source>
         <translation>problème valide</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="132" />
+        <location filename="../widgets/MainWindow.cpp" line="192" />
         <source>problem has errors</source>
         <translation>le problème contient des erreurs</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="158" />
+        <location filename="../widgets/MainWindow.cpp" line="202" />
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="159" />
+        <location filename="../widgets/MainWindow.cpp" line="203" />
         <source>&amp;New project</source>
         <translation>&amp;Nouveau projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="171" />
+        <location filename="../widgets/MainWindow.cpp" line="213" />
         <source>&amp;Open project...</source>
         <translation>&amp;Ouvrir un projet...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="173" />
-        <location filename="../widgets/MainWindow.cpp" line="393" />
-        <location filename="../widgets/MainWindow.cpp" line="407" />
+        <location filename="../widgets/MainWindow.cpp" line="215" />
+        <location filename="../widgets/MainWindow.cpp" line="390" />
         <source>Open project</source>
         <translation>Ouvrir un projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="173" />
-        <location filename="../widgets/MainWindow.cpp" line="191" />
-        <location filename="../widgets/MainWindow.cpp" line="201" />
+        <location filename="../widgets/MainWindow.cpp" line="215" />
+        <location filename="../widgets/MainWindow.cpp" line="232" />
+        <location filename="../widgets/MainWindow.cpp" line="242" />
         <source>MPC Tuner projects (*.mpcproj)</source>
         <translation>Projets MPC Tuner (*.mpcproj)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="178" />
+        <location filename="../widgets/MainWindow.cpp" line="220" />
         <source>Open problem &amp;document...</source>
         <translation>Ouvrir un &amp;document de problème...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="180" />
-        <location filename="../widgets/MainWindow.cpp" line="184" />
+        <location filename="../widgets/MainWindow.cpp" line="222" />
+        <location filename="../widgets/MainWindow.cpp" line="226" />
         <source>Open problem</source>
         <translation>Ouvrir un problème</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="180" />
+        <location filename="../widgets/MainWindow.cpp" line="222" />
         <source>Problem documents (*.toml)</source>
         <translation>Documents de problème (*.toml)</translation>
     </message>
     <message>
         <source>Cannot read %1</source>
-        <translation>Impossible de lire %1</translation>
+        <translation type="vanished">Impossible de lire %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="186" />
+        <location filename="../widgets/MainWindow.cpp" line="228" />
         <source>Open &amp;recent</source>
         <translation>Projets &amp;récents</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="188" />
+        <location filename="../widgets/MainWindow.cpp" line="229" />
         <source>&amp;Save</source>
         <translation>&amp;Enregistrer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="190" />
-        <location filename="../widgets/MainWindow.cpp" line="468" />
-        <location filename="../widgets/MainWindow.cpp" line="492" />
+        <location filename="../widgets/MainWindow.cpp" line="231" />
+        <location filename="../widgets/MainWindow.cpp" line="435" />
         <source>Save project</source>
         <translation>Enregistrer le projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="475" />
-        <location filename="../widgets/MainWindow.cpp" line="489" />
+        <location filename="../widgets/MainWindow.cpp" line="453" />
+        <location filename="../widgets/MainWindow.cpp" line="463" />
         <source>Saved %1</source>
         <translation>%1 enregistré</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="199" />
+        <location filename="../widgets/MainWindow.cpp" line="240" />
         <source>Save project &amp;as...</source>
         <translation>Enregistrer le projet &amp;sous...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="58" />
+        <location filename="../widgets/MainWindow.cpp" line="48" />
         <source>Studies</source>
         <translation>Études</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="102" />
+        <location filename="../widgets/MainWindow.cpp" line="125" />
         <source>This machine has no %1 profile for this problem yet: calibrating it first (once; it is cached), then the study runs</source>
         <translation>Cette machine n'a pas encore de profil %1 pour ce problème : elle est d'abord étalonnée (une fois ; le profil est mis en cache), puis l'étude s'exécute</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="200" />
+        <location filename="../widgets/MainWindow.cpp" line="241" />
         <source>Save project as</source>
         <translation>Enregistrer le projet sous</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="206" />
+        <location filename="../widgets/MainWindow.cpp" line="247" />
         <source>&amp;Export...</source>
         <translation>E&amp;xporter...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="208" />
+        <location filename="../widgets/MainWindow.cpp" line="631" />
         <source>Export</source>
         <translation>Exporter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="208" />
+        <location filename="../widgets/MainWindow.cpp" line="631" />
         <source>Run or open a finished study first.</source>
         <translation>Lancez ou ouvrez d'abord une étude terminée.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="218" />
+        <location filename="../widgets/MainWindow.cpp" line="250" />
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="221" />
+        <location filename="../widgets/MainWindow.cpp" line="271" />
         <source>E&amp;xamples</source>
         <translation>E&amp;xemples</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="222" />
+        <location filename="../widgets/MainWindow.cpp" line="273" />
         <source>PVTOL aircraft (paper Sec. V)</source>
         <translation>Avion PVTOL (article, sect. V)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="223" />
+        <location filename="../widgets/MainWindow.cpp" line="274" />
         <source>CSTR reactor</source>
         <translation>Réacteur CSTR</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="224" />
+        <location filename="../widgets/MainWindow.cpp" line="275" />
         <source>CSTR in hours (control moves, temperature bounds)</source>
         <translation>CSTR en heures (mouvements de commande, bornes de température)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="226" />
+        <location filename="../widgets/MainWindow.cpp" line="276" />
         <source>PVTOL as deployed (noise, an unknown force, a set-point step)</source>
         <translation>PVTOL tel que déployé (bruit, une force inconnue, un échelon de consigne)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="228" />
+        <location filename="../widgets/MainWindow.cpp" line="277" />
         <source>Cart-pole (an unstable open loop)</source>
         <translation>Pendule sur chariot (une boucle ouverte instable)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="229" />
+        <location filename="../widgets/MainWindow.cpp" line="278" />
         <source>Kinematic car (driven to a point)</source>
         <translation>Voiture cinématique (conduite jusqu'à un point)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="230" />
+        <location filename="../widgets/MainWindow.cpp" line="279" />
         <source>Furnace (slow, in minutes)</source>
         <translation>Four (lent, en minutes)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="232" />
+        <location filename="../widgets/MainWindow.cpp" line="286" />
         <source>&amp;Study</source>
         <translation>É&amp;tude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="233" />
+        <location filename="../widgets/MainWindow.cpp" line="287" />
         <source>&amp;Run</source>
         <translation>&amp;Lancer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="235" />
-        <location filename="../widgets/MainWindow.cpp" line="519" />
-        <location filename="../widgets/MainWindow.cpp" line="737" />
+        <location filename="../widgets/MainWindow.cpp" line="289" />
+        <location filename="../widgets/MainWindow.cpp" line="479" />
+        <location filename="../widgets/MainWindow.cpp" line="621" />
         <source>&amp;Pause</source>
         <translation>&amp;Pause</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="237" />
+        <location filename="../widgets/MainWindow.cpp" line="291" />
         <source>&amp;Cancel</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="239" />
+        <location filename="../widgets/MainWindow.cpp" line="293" />
         <source>Resume &amp;interrupted study</source>
         <translation>Reprendre l'étude &amp;interrompue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="244" />
+        <location filename="../widgets/MainWindow.cpp" line="301" />
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="246" />
+        <location filename="../widgets/MainWindow.cpp" line="303" />
         <source>System default</source>
         <translation>Langue du système</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="250" />
+        <location filename="../widgets/MainWindow.cpp" line="307" />
         <source>Language</source>
         <translation>Langue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="251" />
+        <location filename="../widgets/MainWindow.cpp" line="308" />
         <source>The language changes the next time the workbench starts.</source>
         <translation>La langue change au prochain démarrage de l'atelier.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="254" />
+        <location filename="../widgets/MainWindow.cpp" line="311" />
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="255" />
+        <location filename="../widgets/MainWindow.cpp" line="312" />
         <source>&amp;About</source>
         <translation>À &amp;propos</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="257" />
+        <location filename="../widgets/MainWindow.cpp" line="314" />
         <source>About MPC Tuner Workbench</source>
         <translation>À propos de MPC Tuner Workbench</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="258" />
+        <location filename="../widgets/MainWindow.cpp" line="315" />
         <source>&lt;b&gt;MPC Tuner Workbench&lt;/b&gt; %1&lt;p&gt;Chooses the implementation parameters of a nonlinear MPC controller (updating period, prediction precision, horizon, control parameterization, penalties, iteration limit) so that it is real-time feasible on a target device, keeps its constraints and contracts, certified over random scenarios.&lt;p&gt;Method: M. Alamir, &lt;i&gt;A real-time NMPC tuning package&lt;/i&gt; (the tractable sigma/alpha algorithm, Sec. III).</source>
         <translation>&lt;b&gt;MPC Tuner Workbench&lt;/b&gt; %1&lt;p&gt;Choisit les paramètres d'implémentation d'un contrôleur MPC non linéaire (période de mise à jour, précision de prédiction, horizon, paramétrisation de la commande, pénalités, limite d'itérations) pour qu'il tienne le temps réel sur une cible, respecte ses contraintes et se contracte, certifié sur des scénarios aléatoires.&lt;p&gt;Méthode : M. Alamir, &lt;i&gt;A real-time NMPC tuning package&lt;/i&gt; (l'algorithme sigma/alpha, sect. III).</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="266" />
+        <location filename="../widgets/MainWindow.cpp" line="644" />
+        <source>Simulating candidate %1...</source>
+        <translation>Simulation du candidat %1...</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="256" />
         <source>Study</source>
         <translation>Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="301" />
+        <location filename="../widgets/MainWindow.cpp" line="346" />
         <source>the problem has errors</source>
         <translation>le problème contient des erreurs</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="303" />
+        <location filename="../widgets/MainWindow.cpp" line="348" />
         <source>Run the study (F5)</source>
         <translation>Lancer l'étude (F5)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="303" />
-        <location filename="../widgets/MainWindow.cpp" line="305" />
+        <location filename="../widgets/MainWindow.cpp" line="348" />
+        <location filename="../widgets/MainWindow.cpp" line="350" />
         <source>Run is disabled: %1</source>
         <translation>Lancement impossible : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="331" />
+        <location filename="../widgets/MainWindow.cpp" line="374" />
         <source>(no project)</source>
         <translation>(pas de projet)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="332" />
+        <location filename="../widgets/MainWindow.cpp" line="375" />
         <source>%1 - MPC Tuner Workbench</source>
         <translation>%1 - MPC Tuner Workbench</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="368" />
+        <location filename="../widgets/MainWindow.cpp" line="76" />
         <source>Untitled projects with studies from earlier sessions: %1 (File &gt; Open recent)</source>
         <translation>Projets sans nom contenant des études de sessions précédentes : %1 (Fichier &gt; Projets récents)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="391" />
+        <location filename="../widgets/MainWindow.cpp" line="394" />
         <source>Opened read-only: %1</source>
         <translation>Ouvert en lecture seule : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="439" />
+        <location filename="../widgets/MainWindow.cpp" line="420" />
         <source>Show study</source>
         <translation>Afficher l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="530" />
+        <location filename="../widgets/MainWindow.cpp" line="490" />
         <source>%1: wait for the running job (%2) to finish, or cancel it</source>
         <translation>%1 : attendez la fin de la tâche en cours (%2), ou annulez-la</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="579" />
-        <location filename="../widgets/MainWindow.cpp" line="583" />
+        <location filename="../widgets/MainWindow.cpp" line="528" />
+        <location filename="../widgets/MainWindow.cpp" line="532" />
         <source>Calibrate</source>
         <translation>Étalonner</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="592" />
         <source>Calibrating this machine (%1 solver)</source>
-        <translation>Étalonnage de cette machine (solveur %1)</translation>
+        <translation type="vanished">Étalonnage de cette machine (solveur %1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="813" />
+        <location filename="../widgets/MainWindow.cpp" line="655" />
         <source>Simulating candidate %1 for %2 %3...</source>
         <translation>Simulation du candidat %1 sur %2 %3...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="814" />
+        <location filename="../widgets/MainWindow.cpp" line="656" />
         <source>Simulating %1 candidates for %2 %3...</source>
         <translation>Simulation de %1 candidats sur %2 %3...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="816" />
         <source>Simulating for %1 %2</source>
-        <translation>Simulation sur %1 %2</translation>
+        <translation type="vanished">Simulation sur %1 %2</translation>
     </message>
     <message>
         <source>Simulating candidate %1 for %2 s...</source>
-        <translation>Simulation du candidat %1 sur %2 s...</translation>
+        <translation type="vanished">Simulation du candidat %1 sur %2 s...</translation>
     </message>
     <message>
         <source>Simulating %1 candidates for %2 s...</source>
-        <translation>Simulation de %1 candidats sur %2 s...</translation>
+        <translation type="vanished">Simulation de %1 candidats sur %2 s...</translation>
     </message>
     <message>
         <source>This machine has no profile for this problem yet: calibrating it first (once; it is cached), then the study runs</source>
-        <translation>Cette machine n'a pas encore de profil pour ce problème : étalonnage d'abord (une fois ; il est mis en cache), puis l'étude démarre</translation>
+        <translation type="vanished">Cette machine n'a pas encore de profil pour ce problème : étalonnage d'abord (une fois ; il est mis en cache), puis l'étude démarre</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="597" />
+        <location filename="../widgets/MainWindow.cpp" line="536" />
         <source>Calibrating this machine...</source>
         <translation>Étalonnage de cette machine...</translation>
     </message>
     <message>
         <source>Calibration cancelled</source>
-        <translation>Étalonnage annulé</translation>
+        <translation type="vanished">Étalonnage annulé</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="641" />
+        <location filename="../widgets/MainWindow.cpp" line="166" />
         <source>Calibration failed: %1</source>
         <translation>Échec de l'étalonnage : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="605" />
+        <location filename="../widgets/MainWindow.cpp" line="542" />
         <source>This machine's %1 profile: worst solve predicted within %2 % (p95), margin %3; %4</source>
         <translation>Profil %1 de cette machine : pire résolution prédite à %2 % près (p95), marge %3 ; %4</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="609" />
+        <location filename="../widgets/MainWindow.cpp" line="546" />
         <source>not cached</source>
         <translation>non mis en cache</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="609" />
+        <location filename="../widgets/MainWindow.cpp" line="546" />
         <source>cached in %1</source>
         <translation>en cache dans %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="620" />
+        <location filename="../widgets/MainWindow.cpp" line="154" />
         <source>The longer closed loops are drawn over the stored ones</source>
         <translation>Les boucles fermées plus longues sont tracées par-dessus celles enregistrées</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="622" />
+        <location filename="../widgets/MainWindow.cpp" line="142" />
+        <location filename="../widgets/MainWindow.cpp" line="157" />
         <source>Simulation cancelled</source>
         <translation>Simulation annulée</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="622" />
+        <location filename="../widgets/MainWindow.cpp" line="157" />
         <source>Simulation failed: %1</source>
         <translation>Échec de la simulation : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="640" />
+        <location filename="../widgets/MainWindow.cpp" line="165" />
         <source>Calibration cancelled; nothing was stored</source>
         <translation>Étalonnage annulé ; rien n'a été enregistré</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="678" />
-        <location filename="../widgets/MainWindow.cpp" line="689" />
-        <location filename="../widgets/MainWindow.cpp" line="699" />
+        <location filename="../widgets/MainWindow.cpp" line="120" />
+        <location filename="../widgets/MainWindow.cpp" line="579" />
+        <location filename="../widgets/MainWindow.cpp" line="585" />
         <source>Re-certify</source>
         <translation>Recertifier</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="689" />
         <source>The study modelled its device; this machine has no profile for the fast solver yet: calibrate it first (Study &gt; Target device &gt; Calibrate).</source>
-        <translation>L'étude modélisait son matériel ; cette machine n'a pas encore de profil pour le solveur rapide : étalonnez-la d'abord (Étude &gt; Matériel cible &gt; Étalonner).</translation>
+        <translation type="vanished">L'étude modélisait son matériel ; cette machine n'a pas encore de profil pour le solveur rapide : étalonnez-la d'abord (Étude &gt; Matériel cible &gt; Étalonner).</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="738" />
+        <location filename="../widgets/MainWindow.cpp" line="622" />
         <source>running</source>
         <translation>en cours</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="775" />
         <source>Simulating candidate %1</source>
-        <translation>Simulation du candidat %1</translation>
+        <translation type="vanished">Simulation du candidat %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="786" />
-        <location filename="../widgets/MainWindow.cpp" line="804" />
+        <location filename="../widgets/MainWindow.cpp" line="650" />
         <source>Simulate for longer</source>
         <translation>Simuler plus longtemps</translation>
     </message>
     <message>
         <source>Simulating for %1 s</source>
-        <translation>Simulation sur %1 s</translation>
+        <translation type="vanished">Simulation sur %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="837" />
-        <location filename="../widgets/MainWindow.cpp" line="851" />
+        <location filename="../widgets/MainWindow.cpp" line="668" />
+        <location filename="../widgets/MainWindow.cpp" line="682" />
         <source>Quit</source>
         <translation>Quitter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="837" />
+        <location filename="../widgets/MainWindow.cpp" line="668" />
         <source>The problem has changes that are not in the project. Save them first?</source>
         <translation>Le problème a des modifications absentes du projet. Les enregistrer d'abord ?</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="852" />
+        <location filename="../widgets/MainWindow.cpp" line="683" />
         <source>%1 is running. Cancel it and quit? (Everything finished is in the project file; a study resumes.)</source>
         <translation>%1 est en cours. L'annuler et quitter ? (Tout ce qui est terminé est dans le fichier de projet ; une étude reprend.)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="522" />
+        <location filename="../widgets/MainWindow.cpp" line="482" />
         <source>idle</source>
         <translation>inactif</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="97" />
-        <location filename="../widgets/MainWindow.cpp" line="536" />
-        <location filename="../widgets/MainWindow.cpp" line="541" />
-        <location filename="../widgets/MainWindow.cpp" line="559" />
-        <location filename="../widgets/MainWindow.cpp" line="561" />
+        <location filename="../widgets/MainWindow.cpp" line="120" />
+        <location filename="../widgets/MainWindow.cpp" line="496" />
+        <location filename="../widgets/MainWindow.cpp" line="501" />
+        <location filename="../widgets/MainWindow.cpp" line="517" />
+        <location filename="../widgets/MainWindow.cpp" line="519" />
         <source>Run study</source>
         <translation>Lancer l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="541" />
-        <location filename="../widgets/MainWindow.cpp" line="583" />
+        <location filename="../widgets/MainWindow.cpp" line="501" />
+        <location filename="../widgets/MainWindow.cpp" line="532" />
         <source>The problem has errors; they are listed under the editor.</source>
         <translation>Le problème contient des erreurs ; elles sont listées sous l'éditeur.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="652" />
-        <location filename="../widgets/MainWindow.cpp" line="667" />
-        <location filename="../widgets/MainWindow.cpp" line="669" />
+        <location filename="../widgets/MainWindow.cpp" line="553" />
+        <location filename="../widgets/MainWindow.cpp" line="561" />
+        <location filename="../widgets/MainWindow.cpp" line="566" />
+        <location filename="../widgets/MainWindow.cpp" line="571" />
         <source>Resume study</source>
         <translation>Reprendre l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="718" />
+        <location filename="../widgets/MainWindow.cpp" line="599" />
         <source>This study may run up to %1 closed loops (%2 candidates, %3 x %4 scenarios), hours to days of computing. Run it?</source>
         <translation>Cette étude peut simuler jusqu'à %1 boucles fermées (%2 candidats, %3 x %4 scénarios), des heures à des jours de calcul. La lancer ?</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="725" />
+        <location filename="../widgets/MainWindow.cpp" line="606" />
         <source> (not run)</source>
         <translation> (non exécutée)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="742" />
+        <location filename="../widgets/MainWindow.cpp" line="621" />
         <source>Res&amp;ume</source>
         <translation>Rep&amp;rendre</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="743" />
+        <location filename="../widgets/MainWindow.cpp" line="622" />
         <source>paused</source>
         <translation>en pause</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="753" />
-        <location filename="../widgets/MainWindow.cpp" line="770" />
+        <location filename="../widgets/MainWindow.cpp" line="144" />
+        <location filename="../widgets/MainWindow.cpp" line="642" />
         <source>Simulate</source>
         <translation>Simuler</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="774" />
         <source>Simulating candidate %1 on %2 scenarios...</source>
-        <translation>Simulation du candidat %1 sur %2 scénarios...</translation>
+        <translation type="vanished">Simulation du candidat %1 sur %2 scénarios...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="630" />
+        <location filename="../widgets/MainWindow.cpp" line="146" />
         <source>Candidate %1 simulated</source>
         <translation>Candidat %1 simulé</translation>
     </message>
@@ -1113,15 +1246,15 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
     <name>mpct::gui::ParallelCoordinates</name>
     <message>
         <source>pi of every candidate (green admissible; excluded: orange real-time, red constraints, purple contraction, grey failure). Drag along an axis to filter the table</source>
-        <translation>pi de chaque candidat (vert admissible ; exclus : orange temps réel, rouge contraintes, violet contraction, gris échec). Glisser le long d'un axe pour filtrer le tableau</translation>
+        <translation type="vanished">pi de chaque candidat (vert admissible ; exclus : orange temps réel, rouge contraintes, violet contraction, gris échec). Glisser le long d'un axe pour filtrer le tableau</translation>
     </message>
     <message>
         <source>pi of every candidate (green admissible; excluded: orange real-time, red constraints, purple contraction, blue does not settle, grey failure). Drag along an axis to filter the table</source>
-        <translation>pi de chaque candidat (vert admissible ; exclus : orange temps réel, rouge contraintes, violet contraction, bleu ne se stabilise pas, gris échec). Faites glisser le long d'un axe pour filtrer le tableau</translation>
+        <translation type="vanished">pi de chaque candidat (vert admissible ; exclus : orange temps réel, rouge contraintes, violet contraction, bleu ne se stabilise pas, gris échec). Faites glisser le long d'un axe pour filtrer le tableau</translation>
     </message>
     <message>
         <source>lower bound 0, upper bound 1 (penalties on a log scale)</source>
-        <translation>borne inférieure 0, borne supérieure 1 (pénalités en échelle log)</translation>
+        <translation type="vanished">borne inférieure 0, borne supérieure 1 (pénalités en échelle log)</translation>
     </message>
     <message>
         <location filename="../widgets/ParallelCoordinates.cpp" line="78" />
@@ -1174,48 +1307,77 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
     </message>
 </context>
 <context>
+    <name>mpct::gui::ProjectController</name>
+    <message>
+        <location filename="../widgets/ProjectController.cpp" line="47" />
+        <location filename="../widgets/ProjectController.cpp" line="64" />
+        <source>a job is running</source>
+        <translation>une tâche est en cours</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ProjectController.cpp" line="82" />
+        <source>no project is open</source>
+        <translation>aucun projet n'est ouvert</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ProjectController.cpp" line="220" />
+        <source>Simulating candidate %1</source>
+        <translation>Simulation du candidat %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ProjectController.cpp" line="236" />
+        <source>Simulating for %1</source>
+        <translation>Simulation sur %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ProjectController.cpp" line="250" />
+        <source>Calibrating this machine (%1 solver)</source>
+        <translation>Calibrage de cette machine (solveur %1)</translation>
+    </message>
+</context>
+<context>
     <name>mpct::gui::ResultsPanel</name>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="93" />
+        <location filename="../widgets/ResultsPanel.cpp" line="31" />
         <source>No study yet: set up the problem and the search space, then Study &gt; Run.</source>
         <translation>Pas encore d'étude : préparez le problème et l'espace de recherche, puis Étude &gt; Lancer.</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="105" />
+        <location filename="../widgets/ResultsPanel.cpp" line="43" />
         <source>%v / %m</source>
         <translation>%v / %m</translation>
     </message>
     <message>
         <source>Excluded configurations vs batch</source>
-        <translation>Configurations exclues par lot</translation>
+        <translation type="vanished">Configurations exclues par lot</translation>
     </message>
     <message>
         <source>Why, per batch</source>
-        <translation>Pourquoi, par lot</translation>
+        <translation type="vanished">Pourquoi, par lot</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="121" />
+        <location filename="../widgets/ResultsPanel.cpp" line="59" />
         <source>Exclusions</source>
         <translation>Exclusions</translation>
     </message>
     <message>
         <source>all candidates</source>
-        <translation>tous les candidats</translation>
+        <translation type="vanished">tous les candidats</translation>
     </message>
     <message>
         <source>admissible</source>
-        <translation>admissible</translation>
+        <translation type="vanished">admissible</translation>
     </message>
     <message>
         <source>excluded</source>
-        <translation>exclu</translation>
+        <translation type="vanished">exclu</translation>
     </message>
     <message>
         <source>Show</source>
-        <translation>Afficher</translation>
+        <translation type="vanished">Afficher</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="122" />
+        <location filename="../widgets/ResultsPanel.cpp" line="60" />
         <source>Candidates</source>
         <translation>Candidats</translation>
     </message>
@@ -1225,207 +1387,207 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
     </message>
     <message>
         <source>Cost vs computational load (admissible settings; click to select, then Export)</source>
-        <translation>Coût en fonction de la charge de calcul (réglages admissibles ; cliquer pour choisir, puis Exporter)</translation>
+        <translation type="vanished">Coût en fonction de la charge de calcul (réglages admissibles ; cliquer pour choisir, puis Exporter)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="123" />
+        <location filename="../widgets/ResultsPanel.cpp" line="61" />
         <source>Trade-off</source>
         <translation>Compromis</translation>
     </message>
     <message>
         <source>States (dashed: set-points)</source>
-        <translation>États (tirets : consignes)</translation>
+        <translation type="vanished">États (tirets : consignes)</translation>
     </message>
     <message>
         <source>Controls (dashed: saturation)</source>
-        <translation>Commandes (tirets : saturations)</translation>
+        <translation type="vanished">Commandes (tirets : saturations)</translation>
     </message>
     <message>
         <source>Constraint violation (dashed: c_max)</source>
-        <translation>Violation des contraintes (tirets : c_max)</translation>
+        <translation type="vanished">Violation des contraintes (tirets : c_max)</translation>
     </message>
     <message>
         <source>Solver time per update (dashed: budget)</source>
-        <translation>Temps de calcul par mise à jour (tirets : budget)</translation>
+        <translation type="vanished">Temps de calcul par mise à jour (tirets : budget)</translation>
     </message>
     <message>
         <source>Open-loop cost J_ol(k)</source>
-        <translation>Coût en boucle ouverte J_ol(k)</translation>
+        <translation type="vanished">Coût en boucle ouverte J_ol(k)</translation>
     </message>
     <message>
         <source>Simulate this candidate</source>
-        <translation>Simuler ce candidat</translation>
+        <translation type="vanished">Simuler ce candidat</translation>
     </message>
     <message>
         <source>Runs the selected setting in closed loop on the scenarios of A0 and stores the trajectories</source>
-        <translation>Simule le réglage choisi en boucle fermée sur les scénarios de A0 et enregistre les trajectoires</translation>
+        <translation type="vanished">Simule le réglage choisi en boucle fermée sur les scénarios de A0 et enregistre les trajectoires</translation>
     </message>
     <message>
         <source>Scenarios (select several to overlay)</source>
-        <translation>Scénarios (en choisir plusieurs pour superposer)</translation>
+        <translation type="vanished">Scénarios (en choisir plusieurs pour superposer)</translation>
     </message>
     <message>
         <source>Follow the run</source>
-        <translation>Suivre le calcul</translation>
+        <translation type="vanished">Suivre le calcul</translation>
     </message>
     <message>
         <source>While a study runs, show a closed loop it has just simulated (4 times a second; studies in worker processes, Ipopt with several jobs, show none)</source>
-        <translation>Pendant une étude, montrer une boucle fermée qu'elle vient de simuler (4 fois par seconde ; les études en processus séparés, Ipopt avec plusieurs tâches, n'en montrent pas)</translation>
+        <translation type="vanished">Pendant une étude, montrer une boucle fermée qu'elle vient de simuler (4 fois par seconde ; les études en processus séparés, Ipopt avec plusieurs tâches, n'en montrent pas)</translation>
     </message>
     <message>
         <source>Scenarios (select several to overlay; Ctrl+click candidates in the table to compare them)</source>
-        <translation>Scénarios (en choisir plusieurs pour les superposer ; Ctrl+clic sur des candidats du tableau pour les comparer)</translation>
+        <translation type="vanished">Scénarios (en choisir plusieurs pour les superposer ; Ctrl+clic sur des candidats du tableau pour les comparer)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="124" />
+        <location filename="../widgets/ResultsPanel.cpp" line="62" />
         <source>Trajectories</source>
         <translation>Trajectoires</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="125" />
+        <location filename="../widgets/ResultsPanel.cpp" line="63" />
         <source>Parallel coordinates</source>
         <translation>Coordonnées parallèles</translation>
     </message>
     <message>
         <source>The closed loops of candidate %1 cannot be shown: %2</source>
-        <translation>Les boucles fermées du candidat %1 ne peuvent pas être affichées : %2</translation>
+        <translation type="vanished">Les boucles fermées du candidat %1 ne peuvent pas être affichées : %2</translation>
     </message>
     <message>
         <source>batch %1, scenario %2</source>
-        <translation>lot %1, scénario %2</translation>
+        <translation type="vanished">lot %1, scénario %2</translation>
     </message>
     <message>
         <source>live: batch %1, scenario %2</source>
-        <translation>en direct : lot %1, scénario %2</translation>
+        <translation type="vanished">en direct : lot %1, scénario %2</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="176" />
-        <location filename="../widgets/ResultsPanel.cpp" line="291" />
+        <location filename="../widgets/ResultsPanel.cpp" line="114" />
+        <location filename="../widgets/ResultsPanel.cpp" line="229" />
         <source>Running: phase 1 (dichotomy on A0)...</source>
         <translation>En cours : phase 1 (dichotomie sur A0)...</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="227" />
+        <location filename="../widgets/ResultsPanel.cpp" line="165" />
         <source>Study %1: %2 admissible of %3 candidates</source>
         <translation>Étude %1 : %2 admissibles sur %3 candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="234" />
+        <location filename="../widgets/ResultsPanel.cpp" line="172" />
         <source>, 1 distinct setting</source>
         <translation>, 1 réglage distinct</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="234" />
+        <location filename="../widgets/ResultsPanel.cpp" line="172" />
         <source>, %1 distinct settings</source>
         <translation>, %1 réglages distincts</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="236" />
+        <location filename="../widgets/ResultsPanel.cpp" line="174" />
         <source> - the cost / load front (Study tab, alpha search) also tries cheaper settings</source>
         <translation> - le front coût / charge (onglet Étude, recherche d'alpha) essaie aussi des réglages moins coûteux</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="239" />
+        <location filename="../widgets/ResultsPanel.cpp" line="177" />
         <source> - they reached alpha = 1, the same setting for all, and it failed: on the Study tab, let phase 1 look for the largest admissible alpha</source>
         <translation> - ils ont atteint alpha = 1, le même réglage pour tous, et il a échoué : dans l'onglet Étude, faites chercher à la phase 1 le plus grand alpha admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="212" />
+        <location filename="../widgets/ResultsPanel.cpp" line="150" />
         <source>in phase 1 (the dichotomy on A0)</source>
         <translation>en phase 1 (la dichotomie sur A0)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="127" />
+        <location filename="../widgets/ResultsPanel.cpp" line="65" />
         <source>Importance</source>
         <translation>Importance</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="213" />
+        <location filename="../widgets/ResultsPanel.cpp" line="151" />
         <source>after batch %1 of %2</source>
         <translation>après le lot %1 sur %2</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="214" />
+        <location filename="../widgets/ResultsPanel.cpp" line="152" />
         <source>Study %1, %2 %3: %4 surviving so far (their costs over the batches they passed), %5 excluded, of %6 candidates; %7 evaluations stored. Resume continues from there without running them again.</source>
         <translation>Étude %1, %2 %3 : %4 encore en lice (leur coût sur les lots réussis), %5 exclus, sur %6 candidats ; %7 évaluations enregistrées. Reprendre continue à partir de là sans les refaire.</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="218" />
+        <location filename="../widgets/ResultsPanel.cpp" line="156" />
         <source>not finished (running, or stopped without a word)</source>
         <translation>non terminée (en cours, ou arrêtée sans prévenir)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="220" />
+        <location filename="../widgets/ResultsPanel.cpp" line="158" />
         <source>interrupted</source>
         <translation>interrompue</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="231" />
+        <location filename="../widgets/ResultsPanel.cpp" line="169" />
         <source> (1 distinct setting in all)</source>
         <translation> (1 réglage distinct en tout)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="232" />
+        <location filename="../widgets/ResultsPanel.cpp" line="170" />
         <source> (%1 distinct settings in all)</source>
         <translation> (%1 réglages distincts en tout)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="245" />
+        <location filename="../widgets/ResultsPanel.cpp" line="183" />
         <source>Certificate: %1</source>
         <translation>Certificat : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="271" />
+        <location filename="../widgets/ResultsPanel.cpp" line="209" />
         <source>, about %1 s left</source>
         <translation>, environ %1 s restantes</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="272" />
+        <location filename="../widgets/ResultsPanel.cpp" line="210" />
         <source>Paused</source>
         <translation>En pause</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="272" />
+        <location filename="../widgets/ResultsPanel.cpp" line="210" />
         <source>Running</source>
         <translation>En cours</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="273" />
+        <location filename="../widgets/ResultsPanel.cpp" line="211" />
         <source>%1: phase %2, batch %3/%4, %5 evaluations, %6 excluded, %7 s elapsed%8</source>
         <translation>%1 : phase %2, lot %3/%4, %5 évaluations, %6 exclus, %7 s écoulées%8</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="290" />
+        <location filename="../widgets/ResultsPanel.cpp" line="228" />
         <source>Paused: phase 1 (dichotomy on A0)</source>
         <translation>En pause : phase 1 (dichotomie sur A0)</translation>
     </message>
     <message>
         <source>Running: phase %1, batch %2/%3, %4 evaluations, %5 excluded, %6 s elapsed%7</source>
-        <translation>En cours : phase %1, lot %2/%3, %4 évaluations, %5 exclus, %6 s écoulées%7</translation>
+        <translation type="vanished">En cours : phase %1, lot %2/%3, %4 évaluations, %5 exclus, %6 s écoulées%7</translation>
     </message>
     <message>
         <source>batch</source>
-        <translation>lot</translation>
+        <translation type="vanished">lot</translation>
     </message>
     <message>
         <source>excluded configurations</source>
-        <translation>configurations exclues</translation>
+        <translation type="vanished">configurations exclues</translation>
     </message>
     <message>
         <source>numerical failure</source>
-        <translation>échec numérique</translation>
+        <translation type="vanished">échec numérique</translation>
     </message>
     <message>
         <source>excluded in the batch</source>
-        <translation>exclus dans le lot</translation>
+        <translation type="vanished">exclus dans le lot</translation>
     </message>
     <message>
         <source>certified front</source>
-        <translation>front certifié</translation>
+        <translation type="vanished">front certifié</translation>
     </message>
     <message>
         <source>load: worst solve time / budget (1 = the whole budget)</source>
-        <translation>charge : pire temps de résolution / budget (1 = tout le budget)</translation>
+        <translation type="vanished">charge : pire temps de résolution / budget (1 = tout le budget)</translation>
     </message>
     <message>
         <source>worst C_RT (negative: margin left)</source>
@@ -1433,67 +1595,67 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
     </message>
     <message>
         <source>cost</source>
-        <translation>coût</translation>
+        <translation type="vanished">coût</translation>
     </message>
     <message>
         <source>violation</source>
-        <translation>violation</translation>
+        <translation type="vanished">violation</translation>
     </message>
     <message>
         <source>settled</source>
-        <translation>stabilisé</translation>
+        <translation type="vanished">stabilisé</translation>
     </message>
     <message>
         <source>t_solver [ms]</source>
-        <translation>t_solveur [ms]</translation>
+        <translation type="vanished">t_solveur [ms]</translation>
     </message>
     <message>
         <source>J_ol</source>
-        <translation>J_ol</translation>
+        <translation type="vanished">J_ol</translation>
     </message>
     <message>
         <source>modelled</source>
-        <translation>modélisé</translation>
+        <translation type="vanished">modélisé</translation>
     </message>
     <message>
         <source>measured</source>
-        <translation>mesuré</translation>
+        <translation type="vanished">mesuré</translation>
     </message>
     <message>
         <source>min</source>
-        <translation>min</translation>
+        <translation type="vanished">min</translation>
     </message>
     <message>
         <source>max</source>
-        <translation>max</translation>
+        <translation type="vanished">max</translation>
     </message>
     <message>
         <source>c_max</source>
-        <translation>c_max</translation>
+        <translation type="vanished">c_max</translation>
     </message>
     <message>
         <source>budget dev_acc*tau_u</source>
-        <translation>budget dev_acc*tau_u</translation>
+        <translation type="vanished">budget dev_acc*tau_u</translation>
     </message>
     <message>
         <source>t [s]</source>
-        <translation>t [s]</translation>
+        <translation type="vanished">t [s]</translation>
     </message>
     <message>
         <source>x</source>
-        <translation>x</translation>
+        <translation type="vanished">x</translation>
     </message>
     <message>
         <source>u</source>
-        <translation>u</translation>
+        <translation type="vanished">u</translation>
     </message>
     <message>
         <source>max_i max(0, c_i)</source>
-        <translation>max_i max(0, c_i)</translation>
+        <translation type="vanished">max_i max(0, c_i)</translation>
     </message>
     <message>
         <source>ms</source>
-        <translation>ms</translation>
+        <translation type="vanished">ms</translation>
     </message>
 </context>
 <context>
@@ -1643,158 +1805,158 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
 <context>
     <name>mpct::gui::StudiesPanel</name>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="77" />
+        <location filename="../widgets/StudiesPanel.cpp" line="78" />
         <source>Study</source>
         <translation>Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="77" />
+        <location filename="../widgets/StudiesPanel.cpp" line="78" />
         <source>Started (UTC)</source>
         <translation>Début (UTC)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="77" />
+        <location filename="../widgets/StudiesPanel.cpp" line="78" />
         <source>Problem</source>
         <translation>Problème</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="78" />
+        <location filename="../widgets/StudiesPanel.cpp" line="79" />
         <source>Differs from the defaults</source>
         <translation>Diffère des valeurs par défaut</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="78" />
+        <location filename="../widgets/StudiesPanel.cpp" line="79" />
         <source>Status</source>
         <translation>État</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="78" />
+        <location filename="../widgets/StudiesPanel.cpp" line="79" />
         <source>Certified</source>
         <translation>Certifiés</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="78" />
+        <location filename="../widgets/StudiesPanel.cpp" line="79" />
         <source>Distinct</source>
         <translation>Distincts</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="79" />
+        <location filename="../widgets/StudiesPanel.cpp" line="80" />
         <source>Time</source>
         <translation>Durée</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="80" />
+        <location filename="../widgets/StudiesPanel.cpp" line="81" />
         <source>Settings that passed every scenario (so far, for a study that did not finish)</source>
         <translation>Réglages qui ont réussi tous les scénarios (jusqu'ici, pour une étude non terminée)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="82" />
+        <location filename="../widgets/StudiesPanel.cpp" line="83" />
         <source>Distinct settings among them (several candidates can reach one setting)</source>
         <translation>Réglages distincts parmi eux (plusieurs candidats peuvent aboutir au même réglage)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="84" />
+        <location filename="../widgets/StudiesPanel.cpp" line="85" />
         <source>Wall time over all the sessions that ran it</source>
         <translation>Temps écoulé sur toutes les sessions qui l'ont exécutée</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="92" />
+        <location filename="../widgets/StudiesPanel.cpp" line="93" />
         <source>Compare the two selected</source>
         <translation>Comparer les deux sélectionnées</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="95" />
+        <location filename="../widgets/StudiesPanel.cpp" line="96" />
         <source>Select two studies (Ctrl+click) to overlay their fronts and exclusion curves</source>
         <translation>Sélectionnez deux études (Ctrl+clic) pour superposer leurs fronts et leurs courbes d'exclusion</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="102" />
+        <location filename="../widgets/StudiesPanel.cpp" line="103" />
         <source>Certified fronts</source>
         <translation>Fronts certifiés</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="103" />
+        <location filename="../widgets/StudiesPanel.cpp" line="104" />
         <source>Excluded after each batch</source>
         <translation>Exclus après chaque lot</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="113" />
-        <location filename="../widgets/StudiesPanel.cpp" line="135" />
+        <location filename="../widgets/StudiesPanel.cpp" line="114" />
+        <location filename="../widgets/StudiesPanel.cpp" line="136" />
         <source>Select two studies and press Compare.</source>
         <translation>Sélectionnez deux études et appuyez sur Comparer.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="119" />
+        <location filename="../widgets/StudiesPanel.cpp" line="120" />
         <source>Click a study to show it; select two to compare them.</source>
         <translation>Cliquez sur une étude pour l'afficher ; sélectionnez-en deux pour les comparer.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="163" />
+        <location filename="../widgets/StudiesPanel.cpp" line="164" />
         <source>finished</source>
         <translation>terminée</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="164" />
+        <location filename="../widgets/StudiesPanel.cpp" line="165" />
         <source>interrupted</source>
         <translation>interrompue</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="165" />
+        <location filename="../widgets/StudiesPanel.cpp" line="166" />
         <source>running or stopped</source>
         <translation>en cours ou arrêtée</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="168" />
+        <location filename="../widgets/StudiesPanel.cpp" line="169" />
         <source>(cannot be read)</source>
         <translation>(illisible)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="178" />
+        <location filename="../widgets/StudiesPanel.cpp" line="179" />
         <source>(the defaults)</source>
         <translation>(les valeurs par défaut)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="180" />
+        <location filename="../widgets/StudiesPanel.cpp" line="181" />
         <source> (+%1 more)</source>
         <translation> (+%1 autres)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="184" />
+        <location filename="../widgets/StudiesPanel.cpp" line="185" />
         <source>%1 so far</source>
         <translation>%1 jusqu'ici</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="228" />
+        <location filename="../widgets/StudiesPanel.cpp" line="229" />
         <source>study %1</source>
         <translation>étude %1</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="237" />
+        <location filename="../widgets/StudiesPanel.cpp" line="238" />
         <source>%1, its settings</source>
         <translation>%1, ses réglages</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="265" />
+        <location filename="../widgets/StudiesPanel.cpp" line="266" />
         <source>load: worst solve time / budget</source>
         <translation>charge : pire temps de résolution / budget</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="266" />
+        <location filename="../widgets/StudiesPanel.cpp" line="267" />
         <source>mean closed-loop cost</source>
         <translation>coût moyen en boucle fermée</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="279" />
+        <location filename="../widgets/StudiesPanel.cpp" line="280" />
         <source>batch</source>
         <translation>lot</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="287" />
+        <location filename="../widgets/StudiesPanel.cpp" line="288" />
         <source>excluded [% of candidates]</source>
         <translation>exclus [% des candidats]</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="301" />
+        <location filename="../widgets/StudiesPanel.cpp" line="302" />
         <source>problem: %1 / %2 (other texts)</source>
         <translation>problème : %1 / %2 (textes différents)</translation>
     </message>
@@ -1814,141 +1976,141 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
 <context>
     <name>mpct::gui::StudyPanel</name>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="77" />
+        <location filename="../widgets/StudyPanel.cpp" line="78" />
         <source>thread CPU time</source>
         <translation>temps CPU du fil</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="78" />
+        <location filename="../widgets/StudyPanel.cpp" line="79" />
         <source>wall time (as in the paper)</source>
         <translation>temps réel écoulé (comme l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="79" />
+        <location filename="../widgets/StudyPanel.cpp" line="80" />
         <source>deterministic model</source>
         <translation>modèle déterministe</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="81" />
+        <location filename="../widgets/StudyPanel.cpp" line="82" />
         <source>Gauss-Newton</source>
         <translation>Gauss-Newton</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="82" />
+        <location filename="../widgets/StudyPanel.cpp" line="83" />
         <source>exact</source>
-        <translation>exact</translation>
+        <translation>exacte</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="83" />
+        <location filename="../widgets/StudyPanel.cpp" line="84" />
         <source>limited-memory (Ipopt)</source>
         <translation>mémoire limitée (Ipopt)</translation>
     </message>
     <message>
         <source>Worker processes (Ipopt cannot run in two threads of one process)</source>
-        <translation>Processus de calcul (Ipopt ne peut pas tourner dans deux fils d'un même processus)</translation>
+        <translation type="vanished">Processus de calcul (Ipopt ne peut pas tourner dans deux fils d'un même processus)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="86" />
+        <location filename="../widgets/StudyPanel.cpp" line="87" />
         <source>Ipopt (as in the paper)</source>
         <translation>Ipopt (comme l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="87" />
+        <location filename="../widgets/StudyPanel.cpp" line="88" />
         <source>fast dense solver (thread-safe)</source>
         <translation>solveur dense rapide (sûr en parallèle)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="88" />
+        <location filename="../widgets/StudyPanel.cpp" line="89" />
         <source>Draw the solver per candidate (design component)</source>
         <translation>Tirer le solveur de chaque candidat (composante de réglage)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="90" />
+        <location filename="../widgets/StudyPanel.cpp" line="91" />
         <source>Meet the document's noise, disturbances and set-point steps</source>
         <translation>Subir le bruit, les perturbations et les échelons de consigne du document</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="92" />
+        <location filename="../widgets/StudyPanel.cpp" line="93" />
         <source>What the problem's [scenario.noise], [scenario.d] and [scenario.q_steps] declare, drawn per scenario: the controller sees the state with noise and does not know the disturbances, and every loop must settle again after each step. Off: the paper's loop (the exact state, nominal disturbances, constant set-points). Edit them in the problem and run again to see what they change.</source>
         <translation>Ce que déclarent [scenario.noise], [scenario.d] et [scenario.q_steps] du problème, tiré par scénario : le contrôleur voit l'état bruité et ne connaît pas les perturbations, et chaque boucle doit se stabiliser de nouveau après chaque échelon. Désactivé : la boucle de l'article (l'état exact, les perturbations nominales, des consignes constantes). Modifiez-les dans le problème et relancez pour voir ce qu'ils changent.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="99" />
+        <location filename="../widgets/StudyPanel.cpp" line="100" />
         <source>largest real-time alpha (as in the paper)</source>
         <translation>le plus grand alpha temps réel (comme l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="100" />
+        <location filename="../widgets/StudyPanel.cpp" line="101" />
         <source>largest admissible alpha</source>
         <translation>le plus grand alpha admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="101" />
+        <location filename="../widgets/StudyPanel.cpp" line="102" />
         <source>cost / load front</source>
         <translation>front coût / charge</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="103" />
+        <location filename="../widgets/StudyPanel.cpp" line="104" />
         <source>What phase 1 looks for on A0. On a fast device the paper's search stops every candidate at alpha = 1, the same setting for all; the admissible search backs off to a cheaper alpha that also keeps the constraints and the contraction.</source>
         <translation>Ce que la phase 1 cherche sur A0. Sur une cible rapide, la recherche de l'article arrête chaque candidat à alpha = 1, le même réglage pour tous ; la recherche admissible recule vers un alpha moins coûteux qui respecte aussi les contraintes et la contraction.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="108" />
+        <location filename="../widgets/StudyPanel.cpp" line="109" />
         <source>batch by batch (as in the paper)</source>
         <translation>lot par lot (comme dans l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="109" />
+        <location filename="../widgets/StudyPanel.cpp" line="110" />
         <source>learned: likely failures first</source>
         <translation>appris : échecs probables d'abord</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="111" />
+        <location filename="../widgets/StudyPanel.cpp" line="112" />
         <source>How phase 2 orders its work. The learned order runs the survivors in waves of %1, those a classifier of the verdicts so far finds likeliest to fail first, and each wave runs first the batches that excluded the most settings before it. The certified settings are the same; the settings that fail cost fewer closed loops.</source>
         <translation>Comment la phase 2 ordonne son travail. L'ordre appris fait passer les survivants par vagues de %1, d'abord ceux qu'un classifieur des verdicts déjà rendus juge les plus susceptibles d'échouer, et chaque vague passe d'abord les lots qui ont exclu le plus de réglages avant elle. Les réglages certifiés sont les mêmes ; ceux qui échouent coûtent moins de boucles fermées.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="118" />
+        <location filename="../widgets/StudyPanel.cpp" line="119" />
         <source>until it settles (long run)</source>
         <translation>jusqu'à stabilisation (long terme)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="119" />
+        <location filename="../widgets/StudyPanel.cpp" line="120" />
         <source>one window T (as in the paper)</source>
         <translation>une fenêtre T (comme dans l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="121" />
+        <location filename="../widgets/StudyPanel.cpp" line="122" />
         <source>How long each closed loop runs and what it must show. Long run: until it settles as the problem's [settle] section says (by its T_max), its open-loop cost contracting by gamma over every window T until then; the cost ranks the whole loop. The paper's: one window T, J_ol(m) &lt;= gamma J_ol(1), the cost over [0, T]; a setting that passes may diverge later.</source>
         <translation>Durée de chaque boucle fermée et ce qu'elle doit montrer. Long terme : jusqu'à stabilisation selon la section [settle] du problème (avant son T_max), le coût en boucle ouverte se contractant de gamma sur chaque fenêtre T jusque-là ; le coût classe toute la boucle. Celui de l'article : une fenêtre T, J_ol(m) &lt;= gamma J_ol(1), le coût sur [0, T] ; un réglage qui réussit peut diverger ensuite.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="127" />
+        <location filename="../widgets/StudyPanel.cpp" line="128" />
         <source>at the next update, from the predicted state (real time)</source>
         <translation>à la mise à jour suivante, depuis l'état prédit (temps réel)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="128" />
+        <location filename="../widgets/StudyPanel.cpp" line="129" />
         <source>at the next update, from the measured state</source>
         <translation>à la mise à jour suivante, depuis l'état mesuré</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="129" />
+        <location filename="../widgets/StudyPanel.cpp" line="130" />
         <source>at once (as in the paper)</source>
         <translation>aussitôt (comme dans l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="131" />
+        <location filename="../widgets/StudyPanel.cpp" line="132" />
         <source>When a solve's control reaches the plant. A real-time controller computes during the updating period and applies its result at the next instant, holding the control it committed meanwhile; it then optimises from the state it predicts there. The paper's loop applies it at once, as if the solve took no time: a setting certified so may diverge on the target.</source>
         <translation>Quand la commande d'une résolution atteint le procédé. Un contrôleur temps réel calcule pendant la période de mise à jour et applique son résultat à l'instant suivant, en maintenant entre-temps la commande engagée ; il optimise alors depuis l'état qu'il y prédit. La boucle de l'article l'applique aussitôt, comme si la résolution ne prenait aucun temps : un réglage certifié ainsi peut diverger sur la cible.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="141" />
+        <location filename="../widgets/StudyPanel.cpp" line="142" />
         <source>this machine, its profile (calibrated once, then cached)</source>
         <translation>cette machine, son profil (étalonné une fois, puis en cache)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="142" />
+        <location filename="../widgets/StudyPanel.cpp" line="143" />
         <source>this machine, timed by the clock</source>
         <translation>cette machine, chronométrée par l'horloge</translation>
     </message>
@@ -1957,250 +2119,250 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Un profil de cible (mpctuner calibrate) modélise les temps de résolution d'une cible : les verdicts sont alors les mêmes sur toute machine et sous toute charge, et dev_acc est relatif à cette cible.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="143" />
+        <location filename="../widgets/StudyPanel.cpp" line="144" />
         <source>A device profile (mpctuner calibrate) models the solve times of a device: the verdicts are then the same on every machine and under any load, and dev_acc is relative to that device. By default this machine's own profile, measured once per problem and solver, as the command line does.</source>
         <translation>Un profil de matériel (mpctuner calibrate) modélise les temps de résolution d'un matériel : les verdicts sont alors les mêmes sur toute machine et sous toute charge, et dev_acc est relatif à ce matériel. Par défaut, le profil de cette machine, mesuré une fois par problème et par solveur, comme en ligne de commande.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="147" />
+        <location filename="../widgets/StudyPanel.cpp" line="148" />
         <source>Calibrate this machine</source>
         <translation>Étalonner cette machine</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="149" />
+        <location filename="../widgets/StudyPanel.cpp" line="150" />
         <source>Measure this machine running this problem's solver path (a job with progress; the profile is cached and selected)</source>
         <translation>Mesurer cette machine sur le chemin de résolution de ce problème (une tâche avec progression ; le profil est mis en cache et choisi)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="152" />
+        <location filename="../widgets/StudyPanel.cpp" line="153" />
         <source>Load profile...</source>
         <translation>Charger un profil...</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="157" />
-        <location filename="../widgets/StudyPanel.cpp" line="163" />
+        <location filename="../widgets/StudyPanel.cpp" line="158" />
+        <location filename="../widgets/StudyPanel.cpp" line="164" />
         <source>Device profile</source>
         <translation>Profil de cible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="158" />
+        <location filename="../widgets/StudyPanel.cpp" line="159" />
         <source>Device profiles (*.toml);;All files (*)</source>
         <translation>Profils de cible (*.toml);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="178" />
+        <location filename="../widgets/StudyPanel.cpp" line="179" />
         <source>Worker processes for Ipopt (it cannot run in two threads of one process), threads for the fast solver</source>
         <translation>Processus de calcul pour Ipopt (il ne peut pas tourner dans deux fils d'un processus), fils pour le solveur rapide</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="181" />
+        <location filename="../widgets/StudyPanel.cpp" line="182" />
         <source>Recommended</source>
         <translation>Recommandé</translation>
     </message>
     <message>
         <source>The fast solver and the admissible alpha search: on PVTOL about a minute for the paper-scale study, with useful settings (the command line's defaults)</source>
-        <translation>Le solveur rapide et la recherche d'alpha admissible : sur le PVTOL environ une minute pour l'étude à l'échelle de l'article, avec des réglages utiles (les valeurs par défaut de la ligne de commande)</translation>
+        <translation type="vanished">Le solveur rapide et la recherche d'alpha admissible : sur le PVTOL environ une minute pour l'étude à l'échelle de l'article, avec des réglages utiles (les valeurs par défaut de la ligne de commande)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="186" />
+        <location filename="../widgets/StudyPanel.cpp" line="187" />
         <source>Paper (Sec. V)</source>
         <translation>Article (sect. V)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="188" />
+        <location filename="../widgets/StudyPanel.cpp" line="189" />
         <source>Ipopt and the largest real-time-feasible alpha, as in the paper</source>
         <translation>Ipopt et le plus grand alpha réalisable en temps réel, comme dans l'article</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="197" />
+        <location filename="../widgets/StudyPanel.cpp" line="198" />
         <source>Preset</source>
         <translation>Préréglage</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="198" />
+        <location filename="../widgets/StudyPanel.cpp" line="199" />
         <source>Candidates N_trials</source>
         <translation>Candidats N_trials</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="199" />
+        <location filename="../widgets/StudyPanel.cpp" line="200" />
         <source>Scenario batches nb</source>
         <translation>Lots de scénarios nb</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="200" />
+        <location filename="../widgets/StudyPanel.cpp" line="201" />
         <source>Scenarios per batch nsb</source>
         <translation>Scénarios par lot nsb</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="201" />
+        <location filename="../widgets/StudyPanel.cpp" line="202" />
         <source>Contraction gamma</source>
         <translation>Contraction gamma</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="202" />
+        <location filename="../widgets/StudyPanel.cpp" line="203" />
         <source>Allowed violation c_max</source>
         <translation>Violation admise c_max</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="203" />
+        <location filename="../widgets/StudyPanel.cpp" line="204" />
         <source>Target speed-up dev_acc</source>
         <translation>Accélération de la cible dev_acc</translation>
     </message>
     <message>
         <source>Scenario duration T [s]</source>
-        <translation>Durée d'un scénario T [s]</translation>
+        <translation type="vanished">Durée d'un scénario T [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="183" />
+        <location filename="../widgets/StudyPanel.cpp" line="184" />
         <source>The fast solver, the cost / load front and the long run: on PVTOL about a minute for the paper-scale study, with a choice of certified settings (the command line's defaults)</source>
         <translation>Le solveur rapide, le front coût / charge et le long terme : sur PVTOL environ une minute pour l'étude à l'échelle de l'article, avec un choix de réglages certifiés (les valeurs par défaut de la ligne de commande)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="204" />
+        <location filename="../widgets/StudyPanel.cpp" line="205" />
         <source>Closed loops run</source>
         <translation>Boucles fermées simulées</translation>
     </message>
     <message>
         <source>Contraction window T [s]</source>
-        <translation>Fenêtre de contraction T [s]</translation>
+        <translation type="vanished">Fenêtre de contraction T [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="205" />
+        <location filename="../widgets/StudyPanel.cpp" line="206" />
         <source>Control applied</source>
         <translation>Commande appliquée</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="207" />
+        <location filename="../widgets/StudyPanel.cpp" line="208" />
         <source>Contraction window T (the document's time unit)</source>
         <translation>Fenêtre de contraction T (unité de temps du document)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="208" />
+        <location filename="../widgets/StudyPanel.cpp" line="209" />
         <source>Alpha precision eps</source>
         <translation>Précision sur alpha eps</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="209" />
+        <location filename="../widgets/StudyPanel.cpp" line="210" />
         <source>Phase 1 looks for</source>
         <translation>La phase 1 cherche</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="210" />
+        <location filename="../widgets/StudyPanel.cpp" line="211" />
         <source>Phase 2 order</source>
         <translation>Ordre de la phase 2</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="211" />
+        <location filename="../widgets/StudyPanel.cpp" line="212" />
         <source>Candidate seed</source>
         <translation>Graine des candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="212" />
+        <location filename="../widgets/StudyPanel.cpp" line="213" />
         <source>Scenario seed</source>
         <translation>Graine des scénarios</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="213" />
+        <location filename="../widgets/StudyPanel.cpp" line="214" />
         <source>Target device</source>
         <translation>Cible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="214" />
+        <location filename="../widgets/StudyPanel.cpp" line="215" />
         <source>Clock</source>
         <translation>Horloge</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="215" />
+        <location filename="../widgets/StudyPanel.cpp" line="216" />
         <source>Solver</source>
         <translation>Solveur</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="217" />
+        <location filename="../widgets/StudyPanel.cpp" line="218" />
         <source>Hessian</source>
         <translation>Hessien</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="218" />
+        <location filename="../widgets/StudyPanel.cpp" line="219" />
         <source>Jobs</source>
         <translation>Processus</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="219" />
+        <location filename="../widgets/StudyPanel.cpp" line="220" />
         <source>Study settings</source>
         <translation>Paramètres de l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="231" />
+        <location filename="../widgets/StudyPanel.cpp" line="232" />
         <source>conservative (unrounded K)</source>
         <translation>prudente (K non arrondi)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="232" />
+        <location filename="../widgets/StudyPanel.cpp" line="233" />
         <source>paper's Table I</source>
         <translation>table I de l'article</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="233" />
+        <location filename="../widgets/StudyPanel.cpp" line="234" />
         <source>exact binomial</source>
         <translation>binomiale exacte</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="239" />
+        <location filename="../widgets/StudyPanel.cpp" line="240" />
         <source>Size the batches from (eta, delta)</source>
         <translation>Dimensionner les lots depuis (eta, delta)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="241" />
+        <location filename="../widgets/StudyPanel.cpp" line="242" />
         <source>Failure probability eta</source>
         <translation>Probabilité d'échec eta</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="242" />
+        <location filename="../widgets/StudyPanel.cpp" line="243" />
         <source>Confidence parameter delta</source>
         <translation>Paramètre de confiance delta</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="243" />
+        <location filename="../widgets/StudyPanel.cpp" line="244" />
         <source>Admitted failures r</source>
         <translation>Échecs admis r</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="244" />
+        <location filename="../widgets/StudyPanel.cpp" line="245" />
         <source>Bound</source>
         <translation>Borne</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="245" />
+        <location filename="../widgets/StudyPanel.cpp" line="246" />
         <source>Scenarios needed</source>
         <translation>Scénarios nécessaires</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="247" />
+        <location filename="../widgets/StudyPanel.cpp" line="248" />
         <source>Current sizes give</source>
         <translation>Les tailles actuelles donnent</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="248" />
+        <location filename="../widgets/StudyPanel.cpp" line="249" />
         <source>Certification (paper Table I)</source>
         <translation>Certification (table I de l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="322" />
+        <location filename="../widgets/StudyPanel.cpp" line="323" />
         <source>%1 (%2 solver, margin %3)</source>
         <translation>%1 (solveur %2, marge %3)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="371" />
+        <location filename="../widgets/StudyPanel.cpp" line="372" />
         <source>With a device profile, solve times are modelled for that device</source>
         <translation>Avec un profil de cible, les temps de résolution sont modélisés pour cette cible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="379" />
+        <location filename="../widgets/StudyPanel.cpp" line="380" />
         <source>%1 scenarios</source>
         <translation>%1 scénarios</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="383" />
+        <location filename="../widgets/StudyPanel.cpp" line="384" />
         <source>%1 x %2 = %3 scenarios: with confidence %4, failure probability &lt;= %5 (no failure admitted)</source>
         <translation>%1 x %2 = %3 scénarios : avec une confiance %4, probabilité d'échec &lt;= %5 (aucun échec admis)</translation>
     </message>
@@ -2356,7 +2518,7 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
     </message>
     <message>
         <location filename="../widgets/TrajectoriesView.cpp" line="155" />
-        <location filename="../widgets/TrajectoriesView.cpp" line="235" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="237" />
         <source>batch %1, scenario %2</source>
         <translation>lot %1, scénario %2</translation>
     </message>
@@ -2381,34 +2543,34 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
         <translation>%1 scénarios superposés (marqués [n])</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="328" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="330" />
         <source> measured</source>
         <translation> mesuré</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="370" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="372" />
         <source> (disturbance)</source>
         <translation> (perturbation)</translation>
     </message>
     <message>
         <source>solid</source>
-        <translation>plein</translation>
+        <translation type="vanished">plein</translation>
     </message>
     <message>
         <source>dashed</source>
-        <translation>tirets</translation>
+        <translation type="vanished">tirets</translation>
     </message>
     <message>
         <source>dotted</source>
-        <translation>pointillés</translation>
+        <translation type="vanished">pointillés</translation>
     </message>
     <message>
         <source>dash-dot</source>
-        <translation>tiret-point</translation>
+        <translation type="vanished">tiret-point</translation>
     </message>
     <message>
         <source>dash-dot-dot</source>
-        <translation>tiret-point-point</translation>
+        <translation type="vanished">tiret-point-point</translation>
     </message>
     <message>
         <location filename="../widgets/TrajectoriesView.cpp" line="172" />
@@ -2431,111 +2593,111 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
         <translation>%1 sur %2</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="221" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="223" />
         <source>The closed loops of candidate %1 cannot be shown: %2</source>
         <translation>Les boucles fermées du candidat %1 ne peuvent pas être affichées : %2</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="278" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="280" />
         <source>live: batch %1, scenario %2</source>
         <translation>en direct : lot %1, scénario %2</translation>
     </message>
     <message>
         <source> (to %1 s)</source>
-        <translation> (jusqu'à %1 s)</translation>
+        <translation type="vanished"> (jusqu'à %1 s)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="390" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="392" />
         <source>violation</source>
         <translation>violation</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="405" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="407" />
         <source>settled</source>
         <translation>stabilisé</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="417" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="419" />
         <source>t_solver [ms]</source>
         <translation>t_solveur [ms]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="420" />
-        <location filename="../widgets/TrajectoriesView.cpp" line="509" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="422" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="511" />
         <source>J_ol</source>
         <translation>J_ol</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="430" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="432" />
         <source>modelled</source>
         <translation>modélisé</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="432" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="434" />
         <source>measured</source>
         <translation>mesuré</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="456" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="458" />
         <source>min</source>
         <translation>min</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="457" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="459" />
         <source>max</source>
         <translation>max</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="461" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="463" />
         <source>c_max</source>
         <translation>c_max</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="466" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="468" />
         <source>budget</source>
         <translation>budget</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="495" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="497" />
         <source> (to %1 %2)</source>
         <translation> (jusqu'à %1 %2)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="504" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="506" />
         <source>t [%1]</source>
         <translation>t [%1]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="508" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="510" />
         <source>ms of computation</source>
         <translation>ms de calcul</translation>
     </message>
     <message>
         <source>budget dev_acc*tau_u</source>
-        <translation>budget dev_acc*tau_u</translation>
+        <translation type="vanished">budget dev_acc*tau_u</translation>
     </message>
     <message>
         <source>t [s]</source>
-        <translation>t [s]</translation>
+        <translation type="vanished">t [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="505" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="507" />
         <source>x</source>
         <translation>x</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="506" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="508" />
         <source>u</source>
         <translation>u</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="507" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="509" />
         <source>max_i max(0, c_i)</source>
         <translation>max_i max(0, c_i)</translation>
     </message>
     <message>
         <source>ms</source>
-        <translation>ms</translation>
+        <translation type="vanished">ms</translation>
     </message>
 </context>
 </TS>

@@ -7,6 +7,7 @@ qt_add_library(mpct_widgets STATIC
   ProblemEditor.cpp
   ProblemHighlighter.cpp
   ProjectController.cpp
+  Shown.cpp
   ResultsPanel.cpp
   CandidateSelection.cpp
   CandidatesView.cpp

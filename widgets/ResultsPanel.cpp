@@ -25,70 +25,6 @@
 
 namespace mpct::gui {
 
-namespace {
-
-/// core's certificateStatement in the workbench's language, its numbers in the locale's format.
-QString certificateText(const Problem& problem, const StudyOptions& o, const std::vector<Candidate>& candidates)
-{
-    if (admissibleByCost(candidates).empty())
-        return {};
-    const QLocale l;
-    auto n = [&](double v) { return l.toString(v, 'g', 4); };
-    const QString unit = QString::fromLatin1(timeUnitSymbol(problem.timeUnit));
-    const SimOptions& sim = o.eval.sim;
-    const long scenarios = static_cast<long>(o.nBatches) * o.batchSize;
-    const int trials = certificateTrials(o, candidates);
-    const double eta = certifiedEta(scenarios, trials, o.delta, o.admittedFailures, o.certification);
-    // What "settled" means (core's describeSettle, in words of the workbench's language).
-    const SettleSpec& st = problem.settle;
-    const QString dwell = n(st.dwell.value_or(sim.T)) + " " + unit;
-    QString settled;
-    if (st.tolerances.empty()) {
-        settled = QObject::tr("at rest (every state moving by at most %1 of its range) for %2").arg(n(st.rest), dwell);
-    } else {
-        QStringList names, values;
-        for (const SettleSpec::Tolerance& t : st.tolerances) {
-            names << shown(t.state);
-            values << n(t.value);
-        }
-        auto join = [](const QStringList& v) {
-            return v.size() < 2 ? v.join(QString())
-                                : v.mid(0, v.size() - 1).join(", ") + QObject::tr(" and ") + v.last();
-        };
-        settled = (st.tolerances.size() == 1 ? QObject::tr("%1 within %2 of its set-point for %3")
-                                             : QObject::tr("%1 within %2 of their set-points for %3"))
-                      .arg(join(names), join(values), dwell);
-    }
-    const QString conditions =
-        sim.horizon == Horizon::LongRun
-            ? QObject::tr("each closed loop settled by T_max = %1 %2 (%3), its open-loop cost contracting by gamma = "
-                          "%4 over every %5 %2 window until then")
-                  .arg(n(problem.settleTMax()), unit, settled, n(sim.gamma), n(sim.T))
-            : QObject::tr("over the window T = %1 %2, J_ol(m) <= gamma J_ol(1) with gamma = %3")
-                  .arg(n(sim.T), unit, n(sim.gamma));
-    // How the loop was deployed (core's describeDeployment, in the workbench's language)
-    QString deployed = sim.delay == Delay::None
-                           ? QObject::tr("each solve's control applied at once (no computation delay)")
-                       : sim.delay == Delay::Update
-                           ? QObject::tr("each solve's control applied at the next updating instant, the controller "
-                                         "optimising from the state it predicts there")
-                           : QObject::tr("each solve's control applied at the next updating instant, optimised from "
-                                         "the state measured before");
-    if (sim.scenarioSignals && problem.hasSignals())
-        deployed += QObject::tr(", with the problem's measurement noise, disturbances and set-point steps");
-    const QString bound = o.certification == CertificationBound::Exact   ? QObject::tr("exact binomial")
-                          : o.certification == CertificationBound::Paper ? QObject::tr("the paper's")
-                                                                         : QObject::tr("conservative");
-    return QObject::tr("every admissible setting passed all %1 scenarios (%2, every solve within dev_acc tau_u "
-                       "(dev_acc = %3), every constraint violation at most c_max = %4, %5); with confidence %6, its "
-                       "failure probability is at most %7 (%8 bound, N_trials = %9, r = %10)")
-        .arg(l.toString(static_cast<qlonglong>(scenarios)), conditions, n(sim.devAcc), n(sim.cMax), deployed,
-             n(1 - o.delta), n(eta), bound, l.toString(trials))
-        .arg(l.toString(o.admittedFailures));
-}
-
-} // namespace
-
 ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent)
 {
     m_status = new QLabel(tr("No study yet: set up the problem and the search space, then Study > Run."), this);
@@ -241,8 +177,9 @@ void ResultsPanel::showStudy(const StudyRecord& record, const ProjectStore* stor
                          "let phase 1 look for the largest admissible alpha");
     }
     m_status->setText(status);
-    const QString certificate =
-        record.study.status == StudyStatus::Finished ? certificateText(problem, options, candidates) : QString();
+    const QString certificate = record.study.status == StudyStatus::Finished
+                                    ? shown(certificatePhrase(problem, options, candidates))
+                                    : QString();
     m_certificate->setText(tr("Certificate: %1").arg(certificate));
     m_certificate->setVisible(!certificate.isEmpty());
     onBatchFinished(-1, 0);

@@ -15,5 +15,7 @@ namespace mpct {
 /// N_trials = 100, r = 0)". Empty when nothing is admissible.
 std::string certificateStatement(const Problem& problem, const StudyOptions& options,
                                  const std::vector<Candidate>& candidates);
+/// The same as a phrase, for a client to render in its language (empty when nothing is admissible).
+Phrase certificatePhrase(const Problem& problem, const StudyOptions& options, const std::vector<Candidate>& candidates);
 
 } // namespace mpct

@@ -137,17 +137,18 @@ std::string ControllerText::header() const
       << "#define MPCT_ND " << nd
       << " /* disturbances: inputs of the plant the controller predicts at their nominal values */\n"
       << "#define MPCT_TAU " << cLiteral(prob.tau) << " /* plant sampling period [" << u
-      << "]: " << shortNumber(prob.tau) << " */\n\n/* the certified setting */\n"
+      << "]: " << shortNumber(prob.tau, 6) << " */\n\n/* the certified setting */\n"
       << "#define MPCT_KAPPA " << pi.kappa << " /* plant periods per update */\n"
       << "#define MPCT_TAU_U " << cLiteral(ocp.tauU()) << " /* updating period kappa tau [" << u
-      << "]: " << shortNumber(ocp.tauU()) << " */\n"
+      << "]: " << shortNumber(ocp.tauU(), 6) << " */\n"
       << "#define MPCT_N_PRED " << N << " /* prediction steps of tau_u */\n"
       << "#define MPCT_N_CTR " << pi.n_ctr << " /* control blocks: block k acts on update k, the last one after */\n"
       << "#define MPCT_N_STEPS " << ocp.nSteps() << " /* RK4 sub-steps per prediction step (mu_d "
-      << shortNumber(pi.mu_d) << ") */\n"
+      << shortNumber(pi.mu_d, 6) << ") */\n"
       << "#define MPCT_MAX_ITER " << pi.max_iter << " /* solver iteration limit */\n"
       << "#define MPCT_NZ " << nz << " /* decision variables n_ctr nu */\n"
-      << "#define MPCT_T " << cLiteral(certified) << " /* certified duration [" << u << "]: " << shortNumber(certified)
+      << "#define MPCT_T " << cLiteral(certified) << " /* certified duration [" << u
+      << "]: " << shortNumber(certified, 6)
       << (sim.horizon == Horizon::LongRun ? ", T_max: every loop of the study had settled by then" : ", the window T")
       << " */\n"
       << "#define MPCT_STATE_NAMES " << nameList(prob.x) << " /* for replay's columns */\n"
@@ -195,8 +196,8 @@ std::string ControllerText::source() const
                  "static const int mpct_predict_dims[4] = {" +
                      std::to_string(predict[0]) + ", " + std::to_string(predict[1]) + ", " +
                      std::to_string(predict[2]) + ", " + std::to_string(predict[3]) + "};\n")
-       << "/* h, h / N_pred, rho_cstr / N_pred, rho_f (rho_f " << shortNumber(pi.rho_f) << ", rho_cstr "
-       << shortNumber(pi.rho_cstr) << ") */\n"
+       << "/* h, h / N_pred, rho_cstr / N_pred, rho_f (rho_f " << shortNumber(pi.rho_f, 6) << ", rho_cstr "
+       << shortNumber(pi.rho_cstr, 6) << ") */\n"
        << "static const double mpct_scalars[4] = " << initialiser({scalars.begin(), scalars.end()}) << ";\n"
        << "static const double mpct_z_min[MPCT_NZ] = " << initialiser(ocp.zMin()) << ";\n"
        << "static const double mpct_z_max[MPCT_NZ] = " << initialiser(ocp.zMax()) << ";\n"
@@ -238,64 +239,66 @@ std::string ControllerText::readme() const
           << toString(x.options.recertified.front().solver) << " (mpctuner recertify).\n\n";
     r << "## The setting\n\n"
       << "| component | value |\n|---|---|\n"
-      << "| updating period tau_u = kappa tau | " << shortNumber(ocp.tauU()) << prob.unitSuffix() << " (kappa "
-      << pi.kappa << ", tau " << shortNumber(prob.tau) << prob.unitSuffix() << ") |\n"
-      << "| transcription | " << d.integration << " (T_pred " << shortNumber(pi.tPred(prob.tau)) << prob.unitSuffix()
-      << ", mu_d " << shortNumber(pi.mu_d) << ") |\n"
+      << "| updating period tau_u = kappa tau | " << shortNumber(ocp.tauU(), 6) << prob.unitSuffix() << " (kappa "
+      << pi.kappa << ", tau " << shortNumber(prob.tau, 6) << prob.unitSuffix() << ") |\n"
+      << "| transcription | " << d.integration << " (T_pred " << shortNumber(pi.tPred(prob.tau), 6) << prob.unitSuffix()
+      << ", mu_d " << shortNumber(pi.mu_d, 6) << ") |\n"
       << "| control parameterisation | " << d.parameterisation << " |\n"
       << "| cost | " << d.penalty << " |\n"
-      << "| penalties | rho_f = " << shortNumber(pi.rho_f) << " (terminal), rho_cstr = " << shortNumber(pi.rho_cstr)
-      << " (soft constraints) |\n"
+      << "| penalties | rho_f = " << shortNumber(pi.rho_f, 6)
+      << " (terminal), rho_cstr = " << shortNumber(pi.rho_cstr, 6) << " (soft constraints) |\n"
       << "| solver | the fast solver (projected Gauss-Newton / Levenberg-Marquardt on the control box), max_iter = "
-      << pi.max_iter << ", tolerance " << shortNumber(d.tol) << ", " << toString(d.hessian) << " Hessian |\n\n"
+      << pi.max_iter << ", tolerance " << shortNumber(d.tol, 6) << ", " << toString(d.hessian) << " Hessian |\n\n"
       << "Control bounds:";
     for (int j = 0; j < nu; ++j)
         r << (j ? "," : "") << " " << markdownCode(prob.u[static_cast<size_t>(j)]) << " in ["
-          << shortNumber(prob.uMin[static_cast<size_t>(j)]) << ", " << shortNumber(prob.uMax[static_cast<size_t>(j)])
-          << "]";
+          << shortNumber(prob.uMin[static_cast<size_t>(j)], 6) << ", "
+          << shortNumber(prob.uMax[static_cast<size_t>(j)], 6) << "]";
     r << ".\n\n";
     if (ocp.hasMoves()) {
         r << "Control moves du = u - u_prev (the control applied at the last update, which the controller keeps "
              "in its state; `mpct_controller_reset` sets it back to the problem's first u_prev):";
         for (int j = 0; j < nu; ++j) {
             const size_t J = static_cast<size_t>(j);
-            r << (j ? ";" : "") << " " << markdownCode(prob.u[J]) << " weight " << shortNumber(ocp.moveWeight()[J]);
+            r << (j ? ";" : "") << " " << markdownCode(prob.u[J]) << " weight " << shortNumber(ocp.moveWeight()[J], 6);
             if (std::isfinite(ocp.moveLimit()[J]))
-                r << ", |du| <= " << shortNumber(ocp.moveLimit()[J]) << " per update";
+                r << ", |du| <= " << shortNumber(ocp.moveLimit()[J], 6) << " per update";
         }
         r << ".\n\n";
     }
     r << "## The certificate\n\n"
-      << "With confidence " << shortNumber(1 - x.options.delta) << ", the probability that a scenario drawn as below "
-      << "fails one of the conditions is at most eta = " << shortNumber(x.certifiedEta) << " ("
+      << "With confidence " << shortNumber(1 - x.options.delta, 6)
+      << ", the probability that a scenario drawn as below "
+      << "fails one of the conditions is at most eta = " << shortNumber(x.certifiedEta, 6) << " ("
       << toString(x.options.certification) << " bound, " << x.scenariosPerSurvivor
       << " scenarios, N_trials = " << x.certificateTrials << ", r = " << x.options.admittedFailures
-      << "). Over the scenarios of the study this setting had a mean closed-loop cost of " << shortNumber(c.meanCost())
-      << " and worst indicators C_RT = " << shortNumber(c.worstCRT) << ", C_gamma = " << shortNumber(c.worstCGamma)
-      << ", C_cstr = " << shortNumber(c.worstCCstr) << ". The conditions: " << describeConditions(prob, sim)
-      << ". In detail:\n\n"
+      << "). Over the scenarios of the study this setting had a mean closed-loop cost of "
+      << shortNumber(c.meanCost(), 6) << " and worst indicators C_RT = " << shortNumber(c.worstCRT, 6)
+      << ", C_gamma = " << shortNumber(c.worstCGamma, 6) << ", C_cstr = " << shortNumber(c.worstCCstr, 6)
+      << ". The conditions: " << describeConditions(prob, sim) << ". In detail:\n\n"
       << "- real time: every solve within dev_acc tau_u = "
-      << shortNumber(sim.devAcc * ocp.tauU() * prob.secondsPerTimeUnit()) << " s of computation on ";
+      << shortNumber(sim.devAcc * ocp.tauU() * prob.secondsPerTimeUnit(), 6) << " s of computation on ";
     if (!d.device.empty())
         r << "the device of the profile " << markdownCode(d.device) << " (the modelled worst solve times its margin)";
     else
         r << (x.options.eval.clock == ClockKind::Model
                   ? std::string("the reference machine of the model clock's built-in costs")
                   : std::string("the design machine, as its ") + toString(x.options.eval.clock) + " clock measured it")
-          << ", with dev_acc = " << shortNumber(sim.devAcc) << " (the target that much faster)";
+          << ", with dev_acc = " << shortNumber(sim.devAcc, 6) << " (the target that much faster)";
     r << ";\n- constraints: the largest violation max(0, c_i) at the plant samples <= c_max = "
-      << shortNumber(sim.cMax);
+      << shortNumber(sim.cMax, 6);
     if (sim.horizon == Horizon::LongRun)
-        r << ";\n- settling: the closed loop settled by T_max = " << shortNumber(prob.settleTMax()) << prob.unitSuffix()
-          << " (" << describeSettle(prob, sim.T) << "), and stopped there: what it does later was not simulated;\n"
+        r << ";\n- settling: the closed loop settled by T_max = " << shortNumber(prob.settleTMax(), 6)
+          << prob.unitSuffix() << " (" << describeSettle(prob, sim.T)
+          << "), and stopped there: what it does later was not simulated;\n"
           << "- contraction: until it had settled, J_ol(k) - J_s <= gamma (J_ol(k - m) - J_s) over every window of m "
              "updates (T = "
-          << shortNumber(sim.T) << prob.unitSuffix()
-          << "), J_s the lowest J_ol of the loop, gamma = " << shortNumber(sim.gamma)
+          << shortNumber(sim.T, 6) << prob.unitSuffix()
+          << "), J_s the lowest J_ol of the loop, gamma = " << shortNumber(sim.gamma, 6)
           << " (docs/method.md of MPC Tuner Workbench, section 5).\n\n";
     else
-        r << ";\n- contraction: J_ol(m) <= gamma J_ol(1) over T = " << shortNumber(sim.T) << prob.unitSuffix()
-          << ", gamma = " << shortNumber(sim.gamma)
+        r << ";\n- contraction: J_ol(m) <= gamma J_ol(1) over T = " << shortNumber(sim.T, 6) << prob.unitSuffix()
+          << ", gamma = " << shortNumber(sim.gamma, 6)
           << " (the paper's one window: what the loop does later was not "
              "simulated).\n\n";
     r << "It holds under the conditions of the study: the plant is the model with its parameters drawn from the "
@@ -323,13 +326,13 @@ std::string ControllerText::readme() const
       << "    static mpct_controller c;          /* " << bytes << " bytes (8-byte doubles and pointers) */\n"
       << "    mpct_controller_init(&c, NULL, NULL);   /* nominal p and q */\n";
     if (sim.delay == Delay::None)
-        r << "    /* every tau_u = " << shortNumber(ocp.tauU()) << prob.unitSuffix() << ": */\n"
+        r << "    /* every tau_u = " << shortNumber(ocp.tauU(), 6) << prob.unitSuffix() << ": */\n"
           << "    mpct_status s = mpct_controller_step(&c, x_measured, NULL, NULL, u, &stats);\n"
           << "    apply(u);                          /* at once: the study assumed a solve that takes no time */\n\n";
     else
         r << "    mpct_controller_committed(&c, u);  /* the control before the first step's is ready */\n"
           << "    apply(u);\n"
-          << "    /* at every updating instant t_k, every tau_u = " << shortNumber(ocp.tauU()) << prob.unitSuffix()
+          << "    /* at every updating instant t_k, every tau_u = " << shortNumber(ocp.tauU(), 6) << prob.unitSuffix()
           << ": */\n"
           << "    mpct_status s = mpct_controller_step(&c, x_measured, NULL, NULL, u, &stats);\n"
           << "    wait_until_next_instant();\n"

@@ -38,13 +38,6 @@ std::string identifier(const std::string& s)
 }
 } // namespace
 
-std::string shortNumber(double v)
-{
-    char b[40];
-    std::snprintf(b, sizeof b, "%g", v);
-    return b;
-}
-
 ExportedController describeController(const ExportContext& x, const Candidate& c)
 {
     const DesignVector& pi = c.pi;
@@ -120,14 +113,14 @@ std::string exportSettingHeader(const ExportContext& x, const Candidate& c)
     os << "/* NMPC setting chosen by MPC Tuner Workbench.\n"
        << " * problem: " << cCommentText(x.problem.name) << " (text hash " << x.problemHash << "), study " << x.studyId
        << ", candidate " << c.index << "\n"
-       << " * certificate: with confidence " << shortNumber(1 - x.options.delta)
-       << ", failure probability <= " << shortNumber(x.certifiedEta) << " over " << x.scenariosPerSurvivor
+       << " * certificate: with confidence " << shortNumber(1 - x.options.delta, 6)
+       << ", failure probability <= " << shortNumber(x.certifiedEta, 6) << " over " << x.scenariosPerSurvivor
        << " scenarios\n"
        << " * conditions: " << cCommentText(describeConditions(x.problem, x.options.eval.sim)) << "; clock "
        << toString(x.options.eval.clock) << (d.device.empty() ? std::string() : ", device " + cCommentText(d.device))
        << "\n"
        << " * solver: " << toString(d.solver) << " (" << toString(d.hessian) << " Hessian, tolerance "
-       << shortNumber(d.tol) << "), at most MAX_ITER iterations per update\n"
+       << shortNumber(d.tol, 6) << "), at most MAX_ITER iterations per update\n"
        << " * transcription: " << d.integration << "\n"
        << " * controls: " << d.parameterisation << "\n"
        << " * cost: " << d.penalty << "\n"

@@ -24,9 +24,6 @@ struct ExportContext {
     int certificateTrials = 0; ///< the certificate's N_trials (design/Study.h)
     std::string project;       ///< the project file's path, for the commands a message suggests
 };
-
-/// `v` as the exports' prose prints it (%g).
-std::string shortNumber(double v);
 /// How `c` computes its control: solver, Hessian, transcription, bounds, device (codec/Codec.h).
 ExportedController describeController(const ExportContext& ctx, const Candidate& c);
 /// Every pi component, n_steps, tau, tau_u, T_pred, the problem's name and text hash, and the

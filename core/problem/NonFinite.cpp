@@ -1,4 +1,5 @@
 #include "problem/NonFinite.h"
+#include "base/Phrase.h"
 
 #include "expr/ExpressionParser.h"
 
@@ -11,13 +12,7 @@ namespace mpct {
 
 namespace {
 
-std::string num(double v)
-{
-    std::ostringstream os;
-    os.precision(4);
-    os << v;
-    return os.str();
-}
+std::string num(double v) { return shortNumber(v); }
 
 /// The node as an expression again (the language's syntax, parenthesised where it must be). Built
 /// by append: GCC 12 takes "literal" + std::string for an overlapping copy (-Wrestrict).

@@ -1,4 +1,5 @@
 #include "sim/Settle.h"
+#include "base/Phrase.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,13 +9,7 @@
 namespace mpct {
 
 namespace {
-std::string num(double v)
-{
-    std::ostringstream os;
-    os.precision(4);
-    os << v;
-    return os.str();
-}
+std::string num(double v) { return shortNumber(v); }
 } // namespace
 
 SettleRule settleRule(const Problem& problem, const std::vector<double>& p, const std::vector<double>& q, int kappa,

@@ -16,6 +16,7 @@
 #include "StudyPanel.h"
 #include "TradeOffView.h"
 #include "TrajectoriesView.h"
+#include "design/Certificate.h"
 #include "device/ProfileCache.h"
 #include "model/Model.h"
 #include "session/StudySession.h"
@@ -742,6 +743,37 @@ private slots:
         answer(QMessageBox::Discard);
         QVERIFY(w.close());
         QCOMPARE(w.store()->problems().size(), stored);
+    }
+
+    // One certificate: the workbench states the conditions the report states, word for word in
+    // English (a long run with noise, a disturbance step and a set-point step: every phrase).
+    void theCertificateIsTheReportsInEnglish()
+    {
+        const QString proj = tmpPath("gui_certificate.mpcproj");
+        for (const char* ext : {"", "-wal", "-shm"})
+            QFile::remove(proj + ext);
+        QFile f(QString(MPCT_SOURCE_DIR) + "/resources/examples/pvtol_deployed.toml");
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        {
+            auto store = ProjectStore::open(proj.toStdString(), ProjectStore::Mode::Create);
+            StudyOptions o = smallDefaults(4, 2, 2, 2);
+            o.eval.sim.horizon = Horizon::LongRun;
+            o.eval.sim.scenarioSignals = true;
+            StudySession::create(store.get(), f.readAll().toStdString(), "pvtol_deployed.toml", o)
+                ->run(SessionOptions{}, nullptr);
+        }
+        const QLocale before;
+        QLocale::setDefault(QLocale::c());
+        MainWindow w(kNoDialogs);
+        QVERIFY(w.openProject(proj));
+        const StudyRecord record = loadStudy(*w.store(), w.studyId());
+        const std::string report = certificateStatement(record.problem, record.study.options, record.candidates);
+        QLocale::setDefault(before);
+        QVERIFY2(!report.empty(), "the study certified nothing: no sentence to compare");
+        QVERIFY(report.find("set-point step") != std::string::npos && report.find("with noise") != std::string::npos);
+        auto* certificate = w.results()->findChild<QLabel*>("certificate");
+        QVERIFY(certificate);
+        QCOMPARE(certificate->text(), "Certificate: " + QString::fromStdString(report));
     }
 
     // An edit saved on quit is what the project reopens with, and what its next study runs: the
