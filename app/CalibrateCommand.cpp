@@ -6,6 +6,7 @@
 #include "design/StudyOptions.h"
 #include "session/Devices.h"
 #include "session/Documents.h"
+#include "solver/SolverRegistry.h"
 
 #include <chrono>
 #include <cstdio>
@@ -163,7 +164,7 @@ void addCalibrateCommand(CLI::App& app, int& exitCode, const Launch& launch)
     auto* cmd = app.add_subcommand(
         "calibrate", "Measure this machine (or read a target's solve times) and fit a device profile for --device");
     cmd->add_option("FILE", a->file, "problem document (.toml)")->required();
-    cmd->add_option("--solver", a->solver, "ipopt | fast")->capture_default_str();
+    cmd->add_option("--solver", a->solver, solverChoices())->capture_default_str();
     cmd->add_option("--out", a->out, "the profile to write (default: <problem>.<solver>.device.toml)");
     cmd->add_option("--name", a->name, "the device's name (default: this host's)");
     cmd->add_option("--processor", a->processor, "the device's processor (default: this machine's)");

@@ -6,6 +6,7 @@
 #include "session/Devices.h"
 #include "session/Project.h"
 #include "session/StudySession.h"
+#include "solver/SolverRegistry.h"
 #include "store/ProjectStore.h"
 #include "store/StudyRecord.h"
 
@@ -212,7 +213,7 @@ void addProjectCommands(CLI::App& app, int& exitCode, const Launch& launch)
         cmd->add_option("PROJECT", a->path, "project file (.mpcproj)")->required();
         cmd->add_option("--study", a->study, "study id (default: the latest)");
         cmd->add_option("--candidate", a->candidate, "candidate index (default: the best admissible)");
-        cmd->add_option("--solver", a->solver, "ipopt | fast")->capture_default_str();
+        cmd->add_option("--solver", a->solver, solverChoices())->capture_default_str();
         cmd->add_option("--device", a->devices, "device profile for the solver (default: the study's clock)");
         cmd->add_option("--jobs", a->jobs, "parallel jobs")->capture_default_str();
         cmd->add_option("--json", a->json, "write the full results as JSON");

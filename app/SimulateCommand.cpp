@@ -464,9 +464,7 @@ int runSimulate(const SimulateArgs& a)
         kind = from && !a.given.count("--solver") ? from->solver : parseEnum<SolverKind>(a.solver);
         sc = chooseScenario(a, prob, from);
         eval = evaluationOptions(a, from, kind, prob, modelHash(prob));
-        if (kind == SolverKind::Fast && eval.solver.hessian == HessianMode::LimitedMemory)
-            throw std::invalid_argument("the fast solver takes the gauss-newton or the exact Hessian (--hessian); "
-                                        "limited-memory is Ipopt's");
+        checkHessian(kind, eval.solver.hessian);
         checkHorizon(prob, eval.sim);
     } catch (const std::exception& e) {
         std::cerr << "mpctuner simulate: " << e.what() << "\n";
@@ -550,7 +548,7 @@ void addSimulateCommand(CLI::App& app, int& exitCode, const Launch& launch)
                     "gauss-newton | exact (both solvers: the exact Hessian of the OCP, several times the work) | "
                     "limited-memory (Ipopt only)")
         ->capture_default_str();
-    cmd->add_option("--solver", a->solver, "ipopt | fast")->capture_default_str();
+    cmd->add_option("--solver", a->solver, solverChoices())->capture_default_str();
     cmd->add_flag("--nominal-model", a->nominal, "controller uses nominal p, plant the scenario's p");
     cmd->add_option(
         "--out", a->out,

@@ -4,6 +4,7 @@
 #include "Commands.h"
 
 #include "base/Files.h"
+#include "solver/SolverRegistry.h"
 
 #include "StudyReport.h"
 #include "design/Study.h"
@@ -383,7 +384,8 @@ void addStudyCommand(CLI::App& app, int& exitCode, const Launch& launch)
     cmd->add_option("--hessian", a->hessian,
                     "gauss-newton | exact (both solvers) | limited-memory (Ipopt only; refused with the fast solver)")
         ->capture_default_str();
-    cmd->add_option("--solver", a->solver, "ipopt (as in the paper) | fast (dense projected Newton, thread-safe)")
+    cmd->add_option("--solver", a->solver,
+                    solverChoices() + " (ipopt as in the paper; fast: dense projected Newton, thread-safe)")
         ->capture_default_str();
     cmd->add_flag(
         "--paper", a->paper,

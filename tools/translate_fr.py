@@ -394,6 +394,8 @@ FR = {
     "exact": "exacte", "paper": "de l'article",
     ": every setting that entered phase 2 (the front search certifies several per sigma) and each sigma that gave none": " : chaque réglage entré en phase 2 (la recherche de front en certifie plusieurs par sigma) et chaque sigma qui n'en a donné aucun",
     "every admissible setting passed all %1 scenarios (%2); with confidence %3, its failure probability is <= %4 (%5 bound, N_trials = %6%7, r = %8)": "chaque réglage admissible a passé les %1 scénarios (%2) ; avec une confiance de %3, sa probabilité d'échec est d'au plus %4 (borne %5, N_trials = %6%7, r = %8)",
+    "Ipopt": "Ipopt",
+    "Candidate %1 was certified with %2, which cannot be exported as dependency-free code. Certify it again with the fast solver (a new study of this project, on the same scenarios), then export that?": "Le candidat %1 a été certifié avec %2, qui ne s'exporte pas en code sans dépendance. Le certifier de nouveau avec le solveur rapide (une nouvelle étude de ce projet, sur les mêmes scénarios), puis exporter celle-ci ?",
     # the project controller's
     "Re-certification": "Re-certification", "Simulating candidate %1...": "Simulation du candidat %1...",
     "Study": "Étude", "a job is running": "une tâche est en cours", "no project is open": "aucun projet n'est ouvert",

@@ -3,39 +3,38 @@
 <context>
     <name>ConditionStyle</name>
     <message>
-        <location filename="../widgets/ConditionStyle.cpp" line="10" />
+        <location filename="../widgets/ConditionStyle.cpp" line="12" />
         <source>admissible</source>
         <translation>admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/ConditionStyle.cpp" line="11" />
+        <location filename="../widgets/ConditionStyle.cpp" line="13" />
         <source>numerical failure</source>
         <translation>échec numérique</translation>
     </message>
     <message>
-        <location filename="../widgets/ConditionStyle.cpp" line="12" />
+        <location filename="../widgets/ConditionStyle.cpp" line="14" />
         <source>real-time</source>
         <translation>temps réel</translation>
     </message>
     <message>
-        <location filename="../widgets/ConditionStyle.cpp" line="13" />
+        <location filename="../widgets/ConditionStyle.cpp" line="15" />
         <source>constraints</source>
         <translation>contraintes</translation>
     </message>
     <message>
-        <location filename="../widgets/ConditionStyle.cpp" line="14" />
+        <location filename="../widgets/ConditionStyle.cpp" line="16" />
         <source>contraction</source>
         <translation>contraction</translation>
     </message>
     <message>
-        <location filename="../widgets/ConditionStyle.cpp" line="15" />
+        <location filename="../widgets/ConditionStyle.cpp" line="17" />
         <source>does not settle</source>
         <translation>ne se stabilise pas</translation>
     </message>
     <message>
-        <location filename="../widgets/ConditionStyle.cpp" line="22" />
         <source>fast</source>
-        <translation>rapide</translation>
+        <translation type="vanished">rapide</translation>
     </message>
 </context>
 <context>
@@ -56,102 +55,102 @@
         <translation>%1 %2</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="59" />
+        <location filename="../core/sim/ClosedLoop.cpp" line="60" />
         <source>%1%2</source>
         <translation>%1%2</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="60" />
+        <location filename="../core/sim/ClosedLoop.cpp" line="61" />
         <source>the study's window T</source>
         <translation>la fenêtre T de l'étude</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="62" />
+        <location filename="../core/sim/ClosedLoop.cpp" line="63" />
         <source>at rest (every state moving by at most %1 of its range) for %2</source>
         <translation>au repos (chaque état bouge d'au plus %1 de son étendue) pendant %2</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="70" />
+        <location filename="../core/sim/ClosedLoop.cpp" line="71" />
         <source>%1 within %2 of its set-point for %3</source>
         <translation>%1 à moins de %2 de sa consigne pendant %3</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="71" />
+        <location filename="../core/sim/ClosedLoop.cpp" line="72" />
         <source>%1 within %2 of their set-points for %3</source>
         <translation>%1 à moins de %2 de leurs consignes pendant %3</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="89" />
+        <location filename="../core/sim/ClosedLoop.cpp" line="90" />
         <source>%1: %2</source>
         <translation>%1 : %2</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="92" />
+        <location filename="../core/sim/ClosedLoop.cpp" line="93" />
         <source>%1: a step of %2 at %3%4</source>
         <translation>%1 : un échelon de %2 à %3%4</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="99" />
+        <location filename="../core/sim/ClosedLoop.cpp" line="100" />
         <source>%1: %2 every %3%4</source>
         <translation>%1 : %2 toutes les %3%4</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="117" />
+        <location filename="../core/sim/ClosedLoop.cpp" line="118" />
         <source>each solve's control applied at the instant it was computed for (no computation delay)</source>
         <translation>la commande de chaque résolution appliquée à l'instant pour lequel elle a été calculée (sans délai de calcul)</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="121" />
+        <location filename="../core/sim/ClosedLoop.cpp" line="122" />
         <source>each solve's control applied at the next updating instant, the controller optimising from the state it predicts there</source>
         <translation>la commande de chaque résolution appliquée à l'instant de mise à jour suivant, le contrôleur optimisant depuis l'état qu'il y prédit</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="125" />
+        <location filename="../core/sim/ClosedLoop.cpp" line="126" />
         <source>each solve's control applied at the next updating instant, optimised from the state measured one updating period before</source>
         <translation>la commande de chaque résolution appliquée à l'instant de mise à jour suivant, optimisée depuis l'état mesuré une période de mise à jour plus tôt</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="129" />
+        <location filename="../core/sim/ClosedLoop.cpp" line="130" />
         <source>%1, the state measured exactly</source>
         <translation>%1, l'état mesuré exactement</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="137" />
+        <location filename="../core/sim/ClosedLoop.cpp" line="138" />
         <source>%1, the state measured with noise (%2)</source>
         <translation>%1, l'état mesuré avec du bruit (%2)</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="141" />
+        <location filename="../core/sim/ClosedLoop.cpp" line="142" />
         <source>%1, disturbances the controller does not know (%2; it predicts with their nominal values)</source>
         <translation>%1, des perturbations que le contrôleur ne connaît pas (%2 ; il prédit avec leurs valeurs nominales)</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="152" />
+        <location filename="../core/sim/ClosedLoop.cpp" line="153" />
         <source>%1, %2 set-point step (%3, each %4%5 after the one before), the loop settling again after each</source>
         <translation>%1, %2 échelon de consigne (%3, chacun %4%5 après le précédent), la boucle se stabilisant de nouveau après chacun</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="154" />
+        <location filename="../core/sim/ClosedLoop.cpp" line="155" />
         <source>%1, %2 set-point steps (%3, each %4%5 after the one before), the loop settling again after each</source>
         <translation>%1, %2 échelons de consigne (%3, chacun %4%5 après le précédent), la boucle se stabilisant de nouveau après chacun</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="169" />
+        <location filename="../core/sim/ClosedLoop.cpp" line="173" />
         <source>every solve within dev_acc tau_u (dev_acc = %1), every constraint violation at most c_max = %2, %3</source>
         <translation>chaque résolution en moins de dev_acc tau_u (dev_acc = %1), chaque violation de contrainte d'au plus c_max = %2, %3</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="176" />
+        <location filename="../core/sim/ClosedLoop.cpp" line="180" />
         <source>over the paper's window T = %1%2: J_ol(m) &lt;= gamma J_ol(1) with gamma = %3, %4</source>
         <translation>sur la fenêtre de l'article T = %1%2 : J_ol(m) &lt;= gamma J_ol(1) avec gamma = %3, %4</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="183" />
+        <location filename="../core/sim/ClosedLoop.cpp" line="187" />
         <source>each closed loop settled by T_max = %1%2 after the start and after every step (%3) and stayed so until the next, its open-loop cost contracting by gamma = %4 over the first %5%2 window after the start and after each set-point step, %6</source>
         <translation>chaque boucle fermée stabilisée avant T_max = %1%2 après le départ et après chaque échelon (%3) et restée ainsi jusqu'au suivant, son coût en boucle ouverte se contractant d'un facteur gamma = %4 sur la première fenêtre de %5%2 après le départ et après chaque échelon de consigne, %6</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="193" />
+        <location filename="../core/sim/ClosedLoop.cpp" line="197" />
         <source>each closed loop settled by T_max = %1%2 (%3), its open-loop cost contracting by gamma = %4 over every %5%2 window until then, %6</source>
         <translation>chaque boucle fermée stabilisée avant T_max = %1%2 (%3), son coût en boucle ouverte se contractant d'un facteur gamma = %4 sur chaque fenêtre de %5%2 jusque-là, %6</translation>
     </message>
@@ -179,6 +178,26 @@
         <location filename="../core/design/Certificate.cpp" line="22" />
         <source>every admissible setting passed all %1 scenarios (%2); with confidence %3, its failure probability is &lt;= %4 (%5 bound, N_trials = %6%7, r = %8)</source>
         <translation>chaque réglage admissible a passé les %1 scénarios (%2) ; avec une confiance de %3, sa probabilité d'échec est d'au plus %4 (borne %5, N_trials = %6%7, r = %8)</translation>
+    </message>
+    <message>
+        <location filename="../core/solver/SolverRegistry.cpp" line="25" />
+        <source>Ipopt</source>
+        <translation>Ipopt</translation>
+    </message>
+    <message>
+        <location filename="../core/solver/SolverRegistry.cpp" line="25" />
+        <source>Ipopt (as in the paper)</source>
+        <translation>Ipopt (comme l'article)</translation>
+    </message>
+    <message>
+        <location filename="../core/solver/SolverRegistry.cpp" line="27" />
+        <source>fast</source>
+        <translation>rapide</translation>
+    </message>
+    <message>
+        <location filename="../core/solver/SolverRegistry.cpp" line="27" />
+        <source>fast dense solver (thread-safe)</source>
+        <translation>solveur dense rapide (sûr en parallèle)</translation>
     </message>
 </context>
 <context>
@@ -552,104 +571,108 @@
 <context>
     <name>mpct::gui::ExportDialog</name>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="24" />
-        <location filename="../widgets/ExportDialog.cpp" line="84" />
-        <location filename="../widgets/ExportDialog.cpp" line="97" />
+        <location filename="../widgets/ExportDialog.cpp" line="26" />
+        <location filename="../widgets/ExportDialog.cpp" line="86" />
+        <location filename="../widgets/ExportDialog.cpp" line="99" />
         <source>Export</source>
         <translation>Exporter</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="27" />
+        <location filename="../widgets/ExportDialog.cpp" line="29" />
         <source>Chosen setting as JSON</source>
         <translation>Réglage choisi en JSON</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="28" />
+        <location filename="../widgets/ExportDialog.cpp" line="30" />
         <source>Chosen setting as a C header</source>
         <translation>Réglage choisi en en-tête C</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="29" />
+        <location filename="../widgets/ExportDialog.cpp" line="31" />
         <source>Admissible settings as CSV</source>
         <translation>Réglages admissibles en CSV</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="30" />
+        <location filename="../widgets/ExportDialog.cpp" line="32" />
         <source>Per-scenario indicators as CSV</source>
         <translation>Indicateurs par scénario en CSV</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="31" />
+        <location filename="../widgets/ExportDialog.cpp" line="33" />
         <source>Certified controller as C code (a directory)</source>
         <translation>Contrôleur certifié en code C (un répertoire)</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="34" />
+        <location filename="../widgets/ExportDialog.cpp" line="36" />
         <source>best admissible</source>
         <translation>meilleur admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="38" />
+        <location filename="../widgets/ExportDialog.cpp" line="40" />
         <source>Browse...</source>
         <translation>Parcourir...</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="42" />
+        <location filename="../widgets/ExportDialog.cpp" line="44" />
         <source>Export the controller into</source>
         <translation>Exporter le contrôleur dans</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="47" />
+        <location filename="../widgets/ExportDialog.cpp" line="49" />
         <source>JSON (*.json)</source>
         <translation>JSON (*.json)</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="48" />
+        <location filename="../widgets/ExportDialog.cpp" line="50" />
         <source>C header (*.h)</source>
         <translation>En-tête C (*.h)</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="49" />
+        <location filename="../widgets/ExportDialog.cpp" line="51" />
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="50" />
+        <location filename="../widgets/ExportDialog.cpp" line="52" />
         <source>Export to</source>
         <translation>Exporter vers</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="58" />
+        <location filename="../widgets/ExportDialog.cpp" line="60" />
         <source>Format</source>
         <translation>Format</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="59" />
+        <location filename="../widgets/ExportDialog.cpp" line="61" />
         <source>Candidate</source>
         <translation>Candidat</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="60" />
+        <location filename="../widgets/ExportDialog.cpp" line="62" />
         <source>File or directory</source>
         <translation>Fichier ou répertoire</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="85" />
+        <location filename="../widgets/ExportDialog.cpp" line="87" />
         <source>Choose a file (a directory for the controller) to export to.</source>
         <translation>Choisissez un fichier (un répertoire pour le contrôleur) de destination.</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="98" />
-        <source>Candidate %1 was certified with Ipopt, which cannot be exported as dependency-free code. Certify it again with the fast solver (a new study of this project, on the same scenarios), then export that?</source>
-        <translation>Le candidat %1 a été certifié avec Ipopt, qui ne s'exporte pas en code sans dépendance. Le certifier à nouveau avec le solveur rapide (une nouvelle étude de ce projet, sur les mêmes scénarios), puis exporter celle-ci ?</translation>
+        <location filename="../widgets/ExportDialog.cpp" line="100" />
+        <source>Candidate %1 was certified with %2, which cannot be exported as dependency-free code. Certify it again with the fast solver (a new study of this project, on the same scenarios), then export that?</source>
+        <translation>Le candidat %1 a été certifié avec %2, qui ne s'exporte pas en code sans dépendance. Le certifier de nouveau avec le solveur rapide (une nouvelle étude de ce projet, sur les mêmes scénarios), puis exporter celle-ci ?</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="127" />
+        <source>Candidate %1 was certified with Ipopt, which cannot be exported as dependency-free code. Certify it again with the fast solver (a new study of this project, on the same scenarios), then export that?</source>
+        <translation type="vanished">Le candidat %1 a été certifié avec Ipopt, qui ne s'exporte pas en code sans dépendance. Le certifier à nouveau avec le solveur rapide (une nouvelle étude de ce projet, sur les mêmes scénarios), puis exporter celle-ci ?</translation>
+    </message>
+    <message>
+        <location filename="../widgets/ExportDialog.cpp" line="130" />
         <source>The certified controller is in %1 (make there builds it and its replay; see its README.md)</source>
         <translation>Le contrôleur certifié est dans %1 (make y construit le contrôleur et son rejeu ; voir son README.md)</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="129" />
+        <location filename="../widgets/ExportDialog.cpp" line="132" />
         <source>Exported to %1</source>
         <translation>Exporté vers %1</translation>
     </message>
@@ -666,7 +689,7 @@
         <translation type="vanished">Choisissez un fichier de destination.</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="114" />
+        <location filename="../widgets/ExportDialog.cpp" line="117" />
         <source>Export failed</source>
         <translation>Échec de l'export</translation>
     </message>
@@ -1338,12 +1361,12 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
 <context>
     <name>mpct::gui::ResultsPanel</name>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="31" />
+        <location filename="../widgets/ResultsPanel.cpp" line="30" />
         <source>No study yet: set up the problem and the search space, then Study &gt; Run.</source>
         <translation>Pas encore d'étude : préparez le problème et l'espace de recherche, puis Étude &gt; Lancer.</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="43" />
+        <location filename="../widgets/ResultsPanel.cpp" line="42" />
         <source>%v / %m</source>
         <translation>%v / %m</translation>
     </message>
@@ -1356,7 +1379,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Pourquoi, par lot</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="59" />
+        <location filename="../widgets/ResultsPanel.cpp" line="58" />
         <source>Exclusions</source>
         <translation>Exclusions</translation>
     </message>
@@ -1377,7 +1400,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Afficher</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="60" />
+        <location filename="../widgets/ResultsPanel.cpp" line="59" />
         <source>Candidates</source>
         <translation>Candidats</translation>
     </message>
@@ -1390,7 +1413,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Coût en fonction de la charge de calcul (réglages admissibles ; cliquer pour choisir, puis Exporter)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="61" />
+        <location filename="../widgets/ResultsPanel.cpp" line="60" />
         <source>Trade-off</source>
         <translation>Compromis</translation>
     </message>
@@ -1439,12 +1462,12 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Scénarios (en choisir plusieurs pour les superposer ; Ctrl+clic sur des candidats du tableau pour les comparer)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="62" />
+        <location filename="../widgets/ResultsPanel.cpp" line="61" />
         <source>Trajectories</source>
         <translation>Trajectoires</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="63" />
+        <location filename="../widgets/ResultsPanel.cpp" line="62" />
         <source>Parallel coordinates</source>
         <translation>Coordonnées parallèles</translation>
     </message>
@@ -1461,73 +1484,73 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">en direct : lot %1, scénario %2</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="114" />
+        <location filename="../widgets/ResultsPanel.cpp" line="113" />
         <location filename="../widgets/ResultsPanel.cpp" line="229" />
         <source>Running: phase 1 (dichotomy on A0)...</source>
         <translation>En cours : phase 1 (dichotomie sur A0)...</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="165" />
+        <location filename="../widgets/ResultsPanel.cpp" line="164" />
         <source>Study %1: %2 admissible of %3 candidates</source>
         <translation>Étude %1 : %2 admissibles sur %3 candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="172" />
+        <location filename="../widgets/ResultsPanel.cpp" line="171" />
         <source>, 1 distinct setting</source>
         <translation>, 1 réglage distinct</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="172" />
+        <location filename="../widgets/ResultsPanel.cpp" line="171" />
         <source>, %1 distinct settings</source>
         <translation>, %1 réglages distincts</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="174" />
+        <location filename="../widgets/ResultsPanel.cpp" line="173" />
         <source> - the cost / load front (Study tab, alpha search) also tries cheaper settings</source>
         <translation> - le front coût / charge (onglet Étude, recherche d'alpha) essaie aussi des réglages moins coûteux</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="177" />
+        <location filename="../widgets/ResultsPanel.cpp" line="176" />
         <source> - they reached alpha = 1, the same setting for all, and it failed: on the Study tab, let phase 1 look for the largest admissible alpha</source>
         <translation> - ils ont atteint alpha = 1, le même réglage pour tous, et il a échoué : dans l'onglet Étude, faites chercher à la phase 1 le plus grand alpha admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="150" />
+        <location filename="../widgets/ResultsPanel.cpp" line="149" />
         <source>in phase 1 (the dichotomy on A0)</source>
         <translation>en phase 1 (la dichotomie sur A0)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="65" />
+        <location filename="../widgets/ResultsPanel.cpp" line="64" />
         <source>Importance</source>
         <translation>Importance</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="151" />
+        <location filename="../widgets/ResultsPanel.cpp" line="150" />
         <source>after batch %1 of %2</source>
         <translation>après le lot %1 sur %2</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="152" />
+        <location filename="../widgets/ResultsPanel.cpp" line="151" />
         <source>Study %1, %2 %3: %4 surviving so far (their costs over the batches they passed), %5 excluded, of %6 candidates; %7 evaluations stored. Resume continues from there without running them again.</source>
         <translation>Étude %1, %2 %3 : %4 encore en lice (leur coût sur les lots réussis), %5 exclus, sur %6 candidats ; %7 évaluations enregistrées. Reprendre continue à partir de là sans les refaire.</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="156" />
+        <location filename="../widgets/ResultsPanel.cpp" line="155" />
         <source>not finished (running, or stopped without a word)</source>
         <translation>non terminée (en cours, ou arrêtée sans prévenir)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="158" />
+        <location filename="../widgets/ResultsPanel.cpp" line="157" />
         <source>interrupted</source>
         <translation>interrompue</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="169" />
+        <location filename="../widgets/ResultsPanel.cpp" line="168" />
         <source> (1 distinct setting in all)</source>
         <translation> (1 réglage distinct en tout)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="170" />
+        <location filename="../widgets/ResultsPanel.cpp" line="169" />
         <source> (%1 distinct settings in all)</source>
         <translation> (%1 réglages distincts en tout)</translation>
     </message>
@@ -1976,32 +1999,32 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
 <context>
     <name>mpct::gui::StudyPanel</name>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="78" />
+        <location filename="../widgets/StudyPanel.cpp" line="79" />
         <source>thread CPU time</source>
         <translation>temps CPU du fil</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="79" />
+        <location filename="../widgets/StudyPanel.cpp" line="80" />
         <source>wall time (as in the paper)</source>
         <translation>temps réel écoulé (comme l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="80" />
+        <location filename="../widgets/StudyPanel.cpp" line="81" />
         <source>deterministic model</source>
         <translation>modèle déterministe</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="82" />
+        <location filename="../widgets/StudyPanel.cpp" line="83" />
         <source>Gauss-Newton</source>
         <translation>Gauss-Newton</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="83" />
+        <location filename="../widgets/StudyPanel.cpp" line="84" />
         <source>exact</source>
         <translation>exacte</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="84" />
+        <location filename="../widgets/StudyPanel.cpp" line="85" />
         <source>limited-memory (Ipopt)</source>
         <translation>mémoire limitée (Ipopt)</translation>
     </message>
@@ -2010,107 +2033,105 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Processus de calcul (Ipopt ne peut pas tourner dans deux fils d'un même processus)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="87" />
         <source>Ipopt (as in the paper)</source>
-        <translation>Ipopt (comme l'article)</translation>
+        <translation type="vanished">Ipopt (comme l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="88" />
         <source>fast dense solver (thread-safe)</source>
-        <translation>solveur dense rapide (sûr en parallèle)</translation>
+        <translation type="vanished">solveur dense rapide (sûr en parallèle)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="89" />
+        <location filename="../widgets/StudyPanel.cpp" line="90" />
         <source>Draw the solver per candidate (design component)</source>
         <translation>Tirer le solveur de chaque candidat (composante de réglage)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="91" />
+        <location filename="../widgets/StudyPanel.cpp" line="92" />
         <source>Meet the document's noise, disturbances and set-point steps</source>
         <translation>Subir le bruit, les perturbations et les échelons de consigne du document</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="93" />
+        <location filename="../widgets/StudyPanel.cpp" line="94" />
         <source>What the problem's [scenario.noise], [scenario.d] and [scenario.q_steps] declare, drawn per scenario: the controller sees the state with noise and does not know the disturbances, and every loop must settle again after each step. Off: the paper's loop (the exact state, nominal disturbances, constant set-points). Edit them in the problem and run again to see what they change.</source>
         <translation>Ce que déclarent [scenario.noise], [scenario.d] et [scenario.q_steps] du problème, tiré par scénario : le contrôleur voit l'état bruité et ne connaît pas les perturbations, et chaque boucle doit se stabiliser de nouveau après chaque échelon. Désactivé : la boucle de l'article (l'état exact, les perturbations nominales, des consignes constantes). Modifiez-les dans le problème et relancez pour voir ce qu'ils changent.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="100" />
+        <location filename="../widgets/StudyPanel.cpp" line="101" />
         <source>largest real-time alpha (as in the paper)</source>
         <translation>le plus grand alpha temps réel (comme l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="101" />
+        <location filename="../widgets/StudyPanel.cpp" line="102" />
         <source>largest admissible alpha</source>
         <translation>le plus grand alpha admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="102" />
+        <location filename="../widgets/StudyPanel.cpp" line="103" />
         <source>cost / load front</source>
         <translation>front coût / charge</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="104" />
+        <location filename="../widgets/StudyPanel.cpp" line="105" />
         <source>What phase 1 looks for on A0. On a fast device the paper's search stops every candidate at alpha = 1, the same setting for all; the admissible search backs off to a cheaper alpha that also keeps the constraints and the contraction.</source>
         <translation>Ce que la phase 1 cherche sur A0. Sur une cible rapide, la recherche de l'article arrête chaque candidat à alpha = 1, le même réglage pour tous ; la recherche admissible recule vers un alpha moins coûteux qui respecte aussi les contraintes et la contraction.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="109" />
+        <location filename="../widgets/StudyPanel.cpp" line="110" />
         <source>batch by batch (as in the paper)</source>
         <translation>lot par lot (comme dans l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="110" />
+        <location filename="../widgets/StudyPanel.cpp" line="111" />
         <source>learned: likely failures first</source>
         <translation>appris : échecs probables d'abord</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="112" />
+        <location filename="../widgets/StudyPanel.cpp" line="113" />
         <source>How phase 2 orders its work. The learned order runs the survivors in waves of %1, those a classifier of the verdicts so far finds likeliest to fail first, and each wave runs first the batches that excluded the most settings before it. The certified settings are the same; the settings that fail cost fewer closed loops.</source>
         <translation>Comment la phase 2 ordonne son travail. L'ordre appris fait passer les survivants par vagues de %1, d'abord ceux qu'un classifieur des verdicts déjà rendus juge les plus susceptibles d'échouer, et chaque vague passe d'abord les lots qui ont exclu le plus de réglages avant elle. Les réglages certifiés sont les mêmes ; ceux qui échouent coûtent moins de boucles fermées.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="119" />
+        <location filename="../widgets/StudyPanel.cpp" line="120" />
         <source>until it settles (long run)</source>
         <translation>jusqu'à stabilisation (long terme)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="120" />
+        <location filename="../widgets/StudyPanel.cpp" line="121" />
         <source>one window T (as in the paper)</source>
         <translation>une fenêtre T (comme dans l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="122" />
+        <location filename="../widgets/StudyPanel.cpp" line="123" />
         <source>How long each closed loop runs and what it must show. Long run: until it settles as the problem's [settle] section says (by its T_max), its open-loop cost contracting by gamma over every window T until then; the cost ranks the whole loop. The paper's: one window T, J_ol(m) &lt;= gamma J_ol(1), the cost over [0, T]; a setting that passes may diverge later.</source>
         <translation>Durée de chaque boucle fermée et ce qu'elle doit montrer. Long terme : jusqu'à stabilisation selon la section [settle] du problème (avant son T_max), le coût en boucle ouverte se contractant de gamma sur chaque fenêtre T jusque-là ; le coût classe toute la boucle. Celui de l'article : une fenêtre T, J_ol(m) &lt;= gamma J_ol(1), le coût sur [0, T] ; un réglage qui réussit peut diverger ensuite.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="128" />
+        <location filename="../widgets/StudyPanel.cpp" line="129" />
         <source>at the next update, from the predicted state (real time)</source>
         <translation>à la mise à jour suivante, depuis l'état prédit (temps réel)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="129" />
+        <location filename="../widgets/StudyPanel.cpp" line="130" />
         <source>at the next update, from the measured state</source>
         <translation>à la mise à jour suivante, depuis l'état mesuré</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="130" />
+        <location filename="../widgets/StudyPanel.cpp" line="131" />
         <source>at once (as in the paper)</source>
         <translation>aussitôt (comme dans l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="132" />
+        <location filename="../widgets/StudyPanel.cpp" line="133" />
         <source>When a solve's control reaches the plant. A real-time controller computes during the updating period and applies its result at the next instant, holding the control it committed meanwhile; it then optimises from the state it predicts there. The paper's loop applies it at once, as if the solve took no time: a setting certified so may diverge on the target.</source>
         <translation>Quand la commande d'une résolution atteint le procédé. Un contrôleur temps réel calcule pendant la période de mise à jour et applique son résultat à l'instant suivant, en maintenant entre-temps la commande engagée ; il optimise alors depuis l'état qu'il y prédit. La boucle de l'article l'applique aussitôt, comme si la résolution ne prenait aucun temps : un réglage certifié ainsi peut diverger sur la cible.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="142" />
+        <location filename="../widgets/StudyPanel.cpp" line="143" />
         <source>this machine, its profile (calibrated once, then cached)</source>
         <translation>cette machine, son profil (étalonné une fois, puis en cache)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="143" />
+        <location filename="../widgets/StudyPanel.cpp" line="144" />
         <source>this machine, timed by the clock</source>
         <translation>cette machine, chronométrée par l'horloge</translation>
     </message>
@@ -2119,43 +2140,43 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Un profil de cible (mpctuner calibrate) modélise les temps de résolution d'une cible : les verdicts sont alors les mêmes sur toute machine et sous toute charge, et dev_acc est relatif à cette cible.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="144" />
+        <location filename="../widgets/StudyPanel.cpp" line="145" />
         <source>A device profile (mpctuner calibrate) models the solve times of a device: the verdicts are then the same on every machine and under any load, and dev_acc is relative to that device. By default this machine's own profile, measured once per problem and solver, as the command line does.</source>
         <translation>Un profil de matériel (mpctuner calibrate) modélise les temps de résolution d'un matériel : les verdicts sont alors les mêmes sur toute machine et sous toute charge, et dev_acc est relatif à ce matériel. Par défaut, le profil de cette machine, mesuré une fois par problème et par solveur, comme en ligne de commande.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="148" />
+        <location filename="../widgets/StudyPanel.cpp" line="149" />
         <source>Calibrate this machine</source>
         <translation>Étalonner cette machine</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="150" />
+        <location filename="../widgets/StudyPanel.cpp" line="151" />
         <source>Measure this machine running this problem's solver path (a job with progress; the profile is cached and selected)</source>
         <translation>Mesurer cette machine sur le chemin de résolution de ce problème (une tâche avec progression ; le profil est mis en cache et choisi)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="153" />
+        <location filename="../widgets/StudyPanel.cpp" line="154" />
         <source>Load profile...</source>
         <translation>Charger un profil...</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="158" />
-        <location filename="../widgets/StudyPanel.cpp" line="164" />
+        <location filename="../widgets/StudyPanel.cpp" line="159" />
+        <location filename="../widgets/StudyPanel.cpp" line="165" />
         <source>Device profile</source>
         <translation>Profil de cible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="159" />
+        <location filename="../widgets/StudyPanel.cpp" line="160" />
         <source>Device profiles (*.toml);;All files (*)</source>
         <translation>Profils de cible (*.toml);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="179" />
+        <location filename="../widgets/StudyPanel.cpp" line="180" />
         <source>Worker processes for Ipopt (it cannot run in two threads of one process), threads for the fast solver</source>
         <translation>Processus de calcul pour Ipopt (il ne peut pas tourner dans deux fils d'un processus), fils pour le solveur rapide</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="182" />
+        <location filename="../widgets/StudyPanel.cpp" line="183" />
         <source>Recommended</source>
         <translation>Recommandé</translation>
     </message>
@@ -2164,47 +2185,47 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Le solveur rapide et la recherche d'alpha admissible : sur le PVTOL environ une minute pour l'étude à l'échelle de l'article, avec des réglages utiles (les valeurs par défaut de la ligne de commande)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="187" />
+        <location filename="../widgets/StudyPanel.cpp" line="188" />
         <source>Paper (Sec. V)</source>
         <translation>Article (sect. V)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="189" />
+        <location filename="../widgets/StudyPanel.cpp" line="190" />
         <source>Ipopt and the largest real-time-feasible alpha, as in the paper</source>
         <translation>Ipopt et le plus grand alpha réalisable en temps réel, comme dans l'article</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="198" />
+        <location filename="../widgets/StudyPanel.cpp" line="199" />
         <source>Preset</source>
         <translation>Préréglage</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="199" />
+        <location filename="../widgets/StudyPanel.cpp" line="200" />
         <source>Candidates N_trials</source>
         <translation>Candidats N_trials</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="200" />
+        <location filename="../widgets/StudyPanel.cpp" line="201" />
         <source>Scenario batches nb</source>
         <translation>Lots de scénarios nb</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="201" />
+        <location filename="../widgets/StudyPanel.cpp" line="202" />
         <source>Scenarios per batch nsb</source>
         <translation>Scénarios par lot nsb</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="202" />
+        <location filename="../widgets/StudyPanel.cpp" line="203" />
         <source>Contraction gamma</source>
         <translation>Contraction gamma</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="203" />
+        <location filename="../widgets/StudyPanel.cpp" line="204" />
         <source>Allowed violation c_max</source>
         <translation>Violation admise c_max</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="204" />
+        <location filename="../widgets/StudyPanel.cpp" line="205" />
         <source>Target speed-up dev_acc</source>
         <translation>Accélération de la cible dev_acc</translation>
     </message>
@@ -2213,12 +2234,12 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Durée d'un scénario T [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="184" />
+        <location filename="../widgets/StudyPanel.cpp" line="185" />
         <source>The fast solver, the cost / load front and the long run: on PVTOL about a minute for the paper-scale study, with a choice of certified settings (the command line's defaults)</source>
         <translation>Le solveur rapide, le front coût / charge et le long terme : sur PVTOL environ une minute pour l'étude à l'échelle de l'article, avec un choix de réglages certifiés (les valeurs par défaut de la ligne de commande)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="205" />
+        <location filename="../widgets/StudyPanel.cpp" line="206" />
         <source>Closed loops run</source>
         <translation>Boucles fermées simulées</translation>
     </message>
@@ -2227,142 +2248,142 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Fenêtre de contraction T [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="206" />
+        <location filename="../widgets/StudyPanel.cpp" line="207" />
         <source>Control applied</source>
         <translation>Commande appliquée</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="208" />
+        <location filename="../widgets/StudyPanel.cpp" line="209" />
         <source>Contraction window T (the document's time unit)</source>
         <translation>Fenêtre de contraction T (unité de temps du document)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="209" />
+        <location filename="../widgets/StudyPanel.cpp" line="210" />
         <source>Alpha precision eps</source>
         <translation>Précision sur alpha eps</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="210" />
+        <location filename="../widgets/StudyPanel.cpp" line="211" />
         <source>Phase 1 looks for</source>
         <translation>La phase 1 cherche</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="211" />
+        <location filename="../widgets/StudyPanel.cpp" line="212" />
         <source>Phase 2 order</source>
         <translation>Ordre de la phase 2</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="212" />
+        <location filename="../widgets/StudyPanel.cpp" line="213" />
         <source>Candidate seed</source>
         <translation>Graine des candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="213" />
+        <location filename="../widgets/StudyPanel.cpp" line="214" />
         <source>Scenario seed</source>
         <translation>Graine des scénarios</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="214" />
+        <location filename="../widgets/StudyPanel.cpp" line="215" />
         <source>Target device</source>
         <translation>Cible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="215" />
+        <location filename="../widgets/StudyPanel.cpp" line="216" />
         <source>Clock</source>
         <translation>Horloge</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="216" />
+        <location filename="../widgets/StudyPanel.cpp" line="217" />
         <source>Solver</source>
         <translation>Solveur</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="218" />
+        <location filename="../widgets/StudyPanel.cpp" line="219" />
         <source>Hessian</source>
         <translation>Hessien</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="219" />
+        <location filename="../widgets/StudyPanel.cpp" line="220" />
         <source>Jobs</source>
         <translation>Processus</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="220" />
+        <location filename="../widgets/StudyPanel.cpp" line="221" />
         <source>Study settings</source>
         <translation>Paramètres de l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="232" />
+        <location filename="../widgets/StudyPanel.cpp" line="233" />
         <source>conservative (unrounded K)</source>
         <translation>prudente (K non arrondi)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="233" />
+        <location filename="../widgets/StudyPanel.cpp" line="234" />
         <source>paper's Table I</source>
         <translation>table I de l'article</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="234" />
+        <location filename="../widgets/StudyPanel.cpp" line="235" />
         <source>exact binomial</source>
         <translation>binomiale exacte</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="240" />
+        <location filename="../widgets/StudyPanel.cpp" line="241" />
         <source>Size the batches from (eta, delta)</source>
         <translation>Dimensionner les lots depuis (eta, delta)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="242" />
+        <location filename="../widgets/StudyPanel.cpp" line="243" />
         <source>Failure probability eta</source>
         <translation>Probabilité d'échec eta</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="243" />
+        <location filename="../widgets/StudyPanel.cpp" line="244" />
         <source>Confidence parameter delta</source>
         <translation>Paramètre de confiance delta</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="244" />
+        <location filename="../widgets/StudyPanel.cpp" line="245" />
         <source>Admitted failures r</source>
         <translation>Échecs admis r</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="245" />
+        <location filename="../widgets/StudyPanel.cpp" line="246" />
         <source>Bound</source>
         <translation>Borne</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="246" />
+        <location filename="../widgets/StudyPanel.cpp" line="247" />
         <source>Scenarios needed</source>
         <translation>Scénarios nécessaires</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="248" />
+        <location filename="../widgets/StudyPanel.cpp" line="249" />
         <source>Current sizes give</source>
         <translation>Les tailles actuelles donnent</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="249" />
+        <location filename="../widgets/StudyPanel.cpp" line="250" />
         <source>Certification (paper Table I)</source>
         <translation>Certification (table I de l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="323" />
+        <location filename="../widgets/StudyPanel.cpp" line="324" />
         <source>%1 (%2 solver, margin %3)</source>
         <translation>%1 (solveur %2, marge %3)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="372" />
+        <location filename="../widgets/StudyPanel.cpp" line="373" />
         <source>With a device profile, solve times are modelled for that device</source>
         <translation>Avec un profil de cible, les temps de résolution sont modélisés pour cette cible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="380" />
+        <location filename="../widgets/StudyPanel.cpp" line="381" />
         <source>%1 scenarios</source>
         <translation>%1 scénarios</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="384" />
+        <location filename="../widgets/StudyPanel.cpp" line="385" />
         <source>%1 x %2 = %3 scenarios: with confidence %4, failure probability &lt;= %5 (no failure admitted)</source>
         <translation>%1 x %2 = %3 scénarios : avec une confiance %4, probabilité d'échec &lt;= %5 (aucun échec admis)</translation>
     </message>

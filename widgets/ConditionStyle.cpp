@@ -1,4 +1,6 @@
 #include "ConditionStyle.h"
+#include "Shown.h"
+#include "solver/SolverRegistry.h"
 
 #include <QCoreApplication>
 
@@ -17,10 +19,7 @@ QString conditionName(Condition c)
     return {};
 }
 
-QString solverName(SolverKind s)
-{
-    return s == SolverKind::Ipopt ? QStringLiteral("Ipopt") : QCoreApplication::translate("ConditionStyle", "fast");
-}
+QString solverName(SolverKind s) { return shown(Phrase(solverInfo(s).name)); }
 
 QColor conditionColour(Condition c)
 {

@@ -1,5 +1,7 @@
 #include "ExportDialog.h"
+#include "ConditionStyle.h"
 #include "Shown.h"
+#include "solver/SolverRegistry.h"
 
 #include <QFileInfo>
 
@@ -92,13 +94,14 @@ void ExportDialog::accept()
         try {
             const StudyRecord record = loadStudy(m_store, m_study);
             const Candidate& c = chooseCandidate(record, m_study, m_candidate->value());
-            if (c.solver == SolverKind::Ipopt) {
+            if (!solverInfo(c.solver).exportable) {
                 if (m_dialogs &&
                     QMessageBox::question(this, tr("Export"),
-                                          tr("Candidate %1 was certified with Ipopt, which cannot be exported as "
+                                          tr("Candidate %1 was certified with %2, which cannot be exported as "
                                              "dependency-free code. Certify it again with the fast solver (a new "
                                              "study of this project, on the same scenarios), then export that?")
-                                              .arg(c.index)) == QMessageBox::Yes) {
+                                              .arg(c.index)
+                                              .arg(solverName(c.solver))) == QMessageBox::Yes) {
                     m_recertify = c.index;
                     QDialog::accept();
                 }

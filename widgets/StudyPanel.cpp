@@ -1,6 +1,7 @@
 #include "StudyPanel.h"
 #include "ConditionStyle.h"
 #include "Shown.h"
+#include "solver/SolverRegistry.h"
 
 #include "design/Certification.h"
 #include "device/ProfileFile.h"
@@ -84,8 +85,8 @@ void StudyPanel::createChoices()
     m_hessian->addItem(tr("limited-memory (Ipopt)"), static_cast<int>(HessianMode::LimitedMemory));
     m_solver = new QComboBox(this);
     m_solver->setObjectName("solver");
-    m_solver->addItem(tr("Ipopt (as in the paper)"), static_cast<int>(SolverKind::Ipopt));
-    m_solver->addItem(tr("fast dense solver (thread-safe)"), static_cast<int>(SolverKind::Fast));
+    for (const SolverInfo& s : solvers())
+        m_solver->addItem(shown(Phrase(s.label)), static_cast<int>(s.kind));
     m_sampleSolver = new QCheckBox(tr("Draw the solver per candidate (design component)"), this);
     m_sampleSolver->setObjectName("sampleSolver");
     m_signals = new QCheckBox(tr("Meet the document's noise, disturbances and set-point steps"), this);

@@ -1,4 +1,5 @@
 #include "design/StudyOptions.h"
+#include "solver/SolverRegistry.h"
 
 #include <algorithm>
 #include <cmath>
@@ -38,8 +39,7 @@ void StudyOptions::validate() const
         need(!sampleSolver, "a re-certification runs one solver");
     }
     for (SolverKind k : solvers())
-        need(!(k == SolverKind::Fast && eval.solver.hessian == HessianMode::LimitedMemory),
-             "the fast solver takes the gauss-newton or the exact Hessian (--hessian); limited-memory is Ipopt's");
+        checkHessian(k, eval.solver.hessian);
     eval.checkDevices("");
     if (!eval.devices.empty()) {
         for (SolverKind k : solvers())

@@ -111,7 +111,7 @@ std::vector<Worst> worstPerLoop(const ModelClock::Costs& costs, const std::vecto
 
 } // namespace
 
-int defaultCalibrationSettings(SolverKind solver) { return solver == SolverKind::Ipopt ? 120 : 200; }
+int defaultCalibrationSettings(SolverKind solver) { return solverInfo(solver).calibrationSettings; }
 
 std::vector<TimedSolve> measureSolves(std::shared_ptr<const OcpModel> model, const CalibrationOptions& o,
                                       const std::function<void(int, int)>& progress,

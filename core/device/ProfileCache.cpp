@@ -5,6 +5,7 @@
 #include "ocp/OcpModel.h"
 #include "ocp/OcpNative.h"
 #include "solver/FastSolverSource.h"
+#include "solver/SolverRegistry.h"
 
 #include <cstdio>
 
@@ -16,7 +17,7 @@ std::string cachedProfilePath(const std::string& modelHash, SolverKind solver)
     // QP, say) and the evaluations' (the inline sin and cos made a PVTOL evaluation a fifth
     // cheaper), so a profile fitted to another build would mis-charge: their text is in the key.
     std::string key = machineSignature() + NativeKernels::modelIndependentSource();
-    if (solver == SolverKind::Fast)
+    if (solverInfo(solver).ownSource)
         key += std::string(fastSolverHeaderText()) + fastSolverSourceText();
     char machine[17];
     std::snprintf(machine, sizeof machine, "%016llx", fnv1a64(key));

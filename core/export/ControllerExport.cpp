@@ -1,6 +1,7 @@
 #include "export/ControllerExport.h"
 
 #include "export/Templates.h"
+#include "solver/SolverRegistry.h"
 
 #include "base/Escape.h"
 #include "base/Machine.h"
@@ -355,9 +356,9 @@ std::string ControllerText::readme() const
 std::vector<ExportedFile> exportController(const ExportContext& x, const Candidate& c,
                                            std::shared_ptr<const Model> model)
 {
-    if (c.solver != SolverKind::Fast)
-        throw StoreError("candidate " + std::to_string(c.index) +
-                         " was certified with Ipopt, which cannot be exported as dependency-free code: certify the "
+    if (!solverInfo(c.solver).exportable)
+        throw StoreError("candidate " + std::to_string(c.index) + " was certified with " + solverInfo(c.solver).name +
+                         ", which cannot be exported as dependency-free code: certify the "
                          "setting with the fast solver (mpctuner recertify " +
                          x.project + " --study " + std::to_string(x.studyId) + " --candidate " +
                          std::to_string(c.index) + " --solver fast) and export that");

@@ -1,6 +1,7 @@
 #include "export/Export.h"
 
 #include "base/Escape.h"
+#include "solver/SolverRegistry.h"
 
 #include "codec/Codec.h"
 #include "design/Certification.h"
@@ -44,8 +45,8 @@ ExportedController describeController(const ExportContext& x, const Candidate& c
     const EvalOptions& eval = x.options.eval;
     ExportedController d;
     d.solver = c.solver;
-    // Ipopt runs whatever Hessian the study asked for; the fast solver knows Gauss-Newton and exact.
-    d.hessian = c.solver == SolverKind::Fast && eval.solver.hessian == HessianMode::LimitedMemory
+    // A solver runs the Hessian the study asked for if it takes it; the others fall back on Gauss-Newton.
+    d.hessian = !solverInfo(c.solver).limitedMemory && eval.solver.hessian == HessianMode::LimitedMemory
                     ? HessianMode::GaussNewton
                     : eval.solver.hessian;
     d.tol = eval.solver.tol;

@@ -1,5 +1,6 @@
 #include "solver/SolverRegistry.h"
 
+#include "base/Phrase.h"
 #include "solver/FastSolver.h"
 #include "solver/IpoptSolver.h"
 
@@ -16,19 +17,41 @@ namespace {
 constexpr ModelClock::Costs kIpoptCosts{1.5e-3, 4.5e-4, 5.2e-8, 6.8e-8, 6.4e-8};
 constexpr ModelClock::Costs kFastCosts{5e-6, 3e-6, 5.2e-8, 6.8e-8, 6.4e-8};
 
-constexpr SolverInfo kSolvers[] = {
-    {SolverKind::Ipopt, false, false, kIpoptCosts},
-    {SolverKind::Fast, true, true, kFastCosts},
-};
-
 } // namespace
+
+const std::vector<SolverInfo>& solvers()
+{
+    static const std::vector<SolverInfo> all{
+        {SolverKind::Ipopt, MPCT_PHRASE("Phrase", "Ipopt"), MPCT_PHRASE("Phrase", "Ipopt (as in the paper)"), false,
+         false, true, false, 120, kIpoptCosts},
+        {SolverKind::Fast, MPCT_PHRASE("Phrase", "fast"), MPCT_PHRASE("Phrase", "fast dense solver (thread-safe)"),
+         true, true, false, true, 200, kFastCosts},
+    };
+    return all;
+}
 
 const SolverInfo& solverInfo(SolverKind kind)
 {
-    for (const SolverInfo& s : kSolvers)
+    for (const SolverInfo& s : solvers())
         if (s.kind == kind)
             return s;
     throw std::invalid_argument("solverInfo: no such solver");
+}
+
+void checkHessian(SolverKind solver, HessianMode hessian)
+{
+    if (hessian == HessianMode::LimitedMemory && !solverInfo(solver).limitedMemory)
+        throw std::invalid_argument("the " + std::string(toString(solver)) +
+                                    " solver takes the gauss-newton or the exact Hessian (--hessian); limited-memory "
+                                    "is Ipopt's");
+}
+
+std::string solverChoices()
+{
+    std::string s;
+    for (const SolverInfo& i : solvers())
+        s.append(s.empty() ? "" : " | ").append(toString(i.kind));
+    return s;
 }
 
 std::unique_ptr<Solver> makeSolver(SolverKind kind)
