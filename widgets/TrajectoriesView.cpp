@@ -395,7 +395,7 @@ void TrajectoriesView::addLoop(const StoredTrajectory& st, const QString& tag, i
     styleSeries(v, 0, style);
     out.viol << v;
     const Candidate* owner = m_selection->model()->candidate(st.candidate);
-    const double tauU = owner ? owner->pi.tauU(prob.tau) : r.m > 0 ? r.t.back() / r.m : 0.0;
+    const double tauU = r.tauU > 0 ? r.tauU : owner ? owner->pi.tauU(prob.tau) : 0.0;
     if (r.tSettle >= 0) {
         // Where the long run found it settled (and stopped, unless simulated on).
         double lo = INFINITY, hi = -INFINITY;

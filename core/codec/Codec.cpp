@@ -335,6 +335,7 @@ struct Record<ClosedLoopResult> {
         field("iterations", &T::iterations, atLeast(0)),
         Custom<T>{"status", &encodeStatuses, &decodeStatuses},
         field("m", &T::m, atLeast(0)),
+        optionalField("tau_u", &T::tauU, atLeast(0.0)), // stored before it was kept: 0
         field("budget", &T::budget, kAnyDouble),
         field("real_time", &T::realTime),
         field("constraints", &T::constraints),

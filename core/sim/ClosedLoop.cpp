@@ -597,6 +597,7 @@ ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVec
     r.clock = clock.kind();
     r.horizon = opt.horizon;
     r.m = windowUpdates(opt.T, tauU);
+    r.tauU = tauU;
     // The one conversion of the document's time into seconds of computation (method.md §2).
     r.budget = opt.devAcc * tauU * prob.secondsPerTimeUnit();
 

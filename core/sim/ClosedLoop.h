@@ -75,6 +75,9 @@ struct ClosedLoopResult {
     std::vector<double> violation;      ///< max_i max(0, c_i) at each plant sample
     std::vector<std::vector<double>> d; ///< [nd] the disturbances at each plant sample (empty without)
     std::vector<std::vector<double>> q; ///< [nq] the task parameters at each plant sample (empty without steps)
+    /// The updating period kappa tau, in the document's time unit (0: a loop stored before it was
+    /// kept, whose candidate's setting says it).
+    double tauU = 0.0;
     // ---- per update (m samples) ----
     std::vector<std::vector<double>> xMeasured; ///< [nx] the state the controller was given (empty without noise)
     std::vector<double> tSolver;                ///< s, as charged by the clock

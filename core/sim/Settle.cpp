@@ -21,7 +21,7 @@ SettleRule settleRule(const Problem& problem, const std::vector<double>& p, cons
     r.kappa = std::max(1, kappa);
     r.window = std::max(1, windowUpdates);
     r.gamma = gamma;
-    const double tauU = r.kappa * r.tau;
+    const double tauU = r.tauU();
     const double tMax = problem.settleTMax();
     const double dwell = std::min(problem.settle.dwell.value_or(windowSeconds), tMax); // checkHorizon refuses more
     // Counted in plant samples, so that 0.5 s at tau = 0.02 s is 25 steps whatever the rounding.
@@ -139,7 +139,7 @@ SettleVerdict SettleMonitor::finish(bool settled, const std::vector<std::string>
 {
     const double t0 = m_rule.t0;
     SettleVerdict v;
-    const double tauU = m_rule.kappa * m_rule.tau;
+    const double tauU = m_rule.tauU();
     // Every window, against the loop's lowest open-loop cost (its settled level). The first one is
     // the paper's (its contraction condition); a later one failing means the loop turned away.
     const double js = m_jol.empty() ? 0.0 : *std::min_element(m_jol.begin(), m_jol.end());
@@ -203,7 +203,7 @@ void SettleSegments::start(int k, long sample, const std::vector<double>& q, con
 {
     m_afterSetpoint = setpoint;
     SettleRule rule = settleRule(m_problem, m_p, q, m_kappa, m_window, m_gamma, m_windowSeconds);
-    rule.t0 = k * m_kappa * m_problem.tau;
+    rule.t0 = k * rule.tauU();
     if (m_signals) {
         rule.countedWindows = setpoint ? 1 : 0;
         for (const Distribution& n : m_problem.noise)

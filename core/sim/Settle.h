@@ -20,7 +20,9 @@ struct SettleRule {
     double t0 = 0.0;         ///< when the loop it holds starts: 0, or a set-point step's instant
     std::string unit = " s"; ///< that unit, as messages show it
     int kappa = 1;           ///< plant steps per update
-    int window = 1;          ///< w: contraction compares J_ol(k) with J_ol(k - w)
+    /// The updating period kappa tau, in the document's time unit.
+    double tauU() const { return kappa * tau; }
+    int window = 1; ///< w: contraction compares J_ol(k) with J_ol(k - w)
     double gamma = 0.98;
     int dwellSteps = 1; ///< D: the criterion must hold at D + 1 consecutive plant samples
     double tMax = 0.0;  ///< s

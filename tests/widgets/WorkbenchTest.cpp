@@ -19,6 +19,7 @@
 #include "design/Certificate.h"
 #include "device/ProfileCache.h"
 #include "model/Model.h"
+#include "session/Documents.h"
 #include "session/StudySession.h"
 #include "store/ProjectStore.h"
 #include "store/StudyRecord.h"
@@ -1022,6 +1023,50 @@ private slots:
     // The sequence that aborted the workbench: Run, Follow the run, tab switches while closed loops
     // arrive (a sample kept while the tab was hidden, drawn when it comes back), Cancel, Resume.
     // Every sample drawn must be one the job finished: its controls within their bounds.
+    // A loop's updates are drawn every tau_u, which the loop carries: a live long-run loop (no
+    // candidate in the table yet) ran 40 updates past its 10-update window, and was drawn 4 times
+    // too spread when tau_u was guessed from its duration over its window's m.
+    void aLoopsUpdatesAreDrawnEveryTauU()
+    {
+        const Document doc = readDocument(pvtolText(), "pvtol.toml");
+        QVERIFY(doc.problem);
+        StudyRecord record;
+        record.problem = *doc.problem;
+        record.study.options = smallDefaults(4, 2, 2, 3);
+        record.batches = {drawScenarios(record.problem, 1, 1)};
+        ResultsPanel panel;
+        panel.resize(1400, 900);
+        panel.show();
+        panel.showStudy(record, nullptr);
+        panel.tabs()->setCurrentWidget(panel.trajectories());
+        TrajectoriesView& view = *panel.trajectories();
+        auto sample = std::make_shared<ClosedLoopTap::Sample>();
+        ClosedLoopResult& r = sample->result;
+        r.tauU = 0.06; // kappa = 3 at tau = 0.02
+        r.m = 10;
+        const int updates = 50;
+        for (int i = 0; i <= updates * 3; ++i) {
+            r.t.push_back(i * 0.02);
+            r.x.push_back(std::vector<double>(6, 0.0));
+            r.u.push_back(std::vector<double>(2, 0.0));
+            r.violation.push_back(0.0);
+        }
+        for (int k = 0; k < updates; ++k) {
+            r.tSolver.push_back(1e-4);
+            r.Jol.push_back(100.0 / (k + 1));
+            r.iterations.push_back(3);
+        }
+        r.budget = 0.06;
+        view.showLive(sample);
+        QList<QPointF> jol;
+        for (QChart* c : view.charts())
+            for (QAbstractSeries* series : c->series())
+                if (series->name().startsWith("J_ol"))
+                    jol = qobject_cast<QXYSeries*>(series)->points();
+        QCOMPARE(jol.size(), updates);
+        QVERIFY2(std::abs(jol.back().x() - (updates - 1) * 0.06) < 1e-9, qPrintable(QString::number(jol.back().x())));
+    }
+
     void theLiveViewSurvivesTabSwitchesCancelAndResume()
     {
         MainWindow w(kNoDialogs);
