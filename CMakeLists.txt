@@ -67,6 +67,35 @@ if(MPCT_BUILD_GUI)
 endif()
 
 add_subdirectory(core)
+
+# The clients (app/, widgets/) reach core through core/session and these value headers only
+# (docs/architecture.md says why each): checked at build time, as the layers are.
+set(MPCT_CLIENT_HEADERS
+  base/Escape.h base/Files.h base/Machine.h base/Phrase.h
+  problem/Problem.h problem/Diagnostic.h
+  ocp/OcpBackend.h ocp/DesignVector.h
+  solver/Solver.h solver/SolverRegistry.h solver/DeviceProfile.h
+  sim/ClosedLoop.h sim/Condition.h
+  design/Candidate.h design/Certificate.h design/Certification.h design/DesignSpace.h design/Evaluation.h
+  design/Importance.h design/Study.h design/StudyOptions.h
+  codec/Codec.h codec/Differences.h
+  store/ProjectStore.h store/StudyRecord.h)
+# The command line is also a study's worker process and an MPI rank: it starts those executors.
+set(MPCT_CLI_HEADERS exec/WorkerPool.h cluster/MpiCluster.h)
+function(mpct_client_includes target client)
+  set(allowed ${MPCT_CLIENT_HEADERS} ${ARGN})
+  string(REPLACE ";" "," allowedList "${allowed}")
+  file(GLOB files ${PROJECT_SOURCE_DIR}/${client}/*.h ${PROJECT_SOURCE_DIR}/${client}/*.cpp)
+  set(stamp ${CMAKE_CURRENT_BINARY_DIR}/client-includes-${target}.stamp)
+  add_custom_command(OUTPUT ${stamp}
+    COMMAND ${CMAKE_COMMAND} -DCLIENT=${client} -DALLOWED=${allowedList} -DDIR=${PROJECT_SOURCE_DIR}
+            -DSTAMP=${stamp} -P ${PROJECT_SOURCE_DIR}/cmake/ClientIncludes.cmake
+    DEPENDS ${files} ${PROJECT_SOURCE_DIR}/cmake/ClientIncludes.cmake
+    COMMENT "Checking that ${client}/ reaches core through core/session")
+  add_custom_target(${target}_client_includes DEPENDS ${stamp})
+  add_dependencies(${target} ${target}_client_includes)
+endfunction()
+
 if(MPCT_BUILD_GUI)
   add_subdirectory(widgets)
 endif()

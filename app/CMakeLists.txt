@@ -19,6 +19,7 @@ if(MPCT_HAVE_MPI)
   target_link_libraries(mpctuner PRIVATE mpct_cluster MPI::MPI_C)
 endif()
 target_link_libraries(mpctuner PRIVATE mpct_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+mpct_client_includes(mpctuner app ${MPCT_CLI_HEADERS})
 # CLI11 is header-only (Debian ships no compiled form) and costs about 5 s per command file:
 # compiled once as the target's precompiled header.
 target_precompile_headers(mpctuner PRIVATE <CLI/CLI.hpp>)

@@ -2,9 +2,8 @@
 #include "Commands.h"
 
 #include "design/StudyOptions.h"
-#include "ocp/OcpModel.h"
-#include "ocp/OcpNative.h"
 #include "session/Documents.h"
+#include "session/Inspection.h"
 #include "sim/ClosedLoop.h"
 
 #include <cmath>
@@ -38,15 +37,14 @@ int runCheck(const std::string& file, bool listing, bool nativeSource, OcpBacken
         std::cerr << r.errorReport() << "\n";
         return 1;
     }
-    std::shared_ptr<const OcpModel> om;
+    ModelInspection model;
     try {
-        om = OcpModel::compile(*r.problem, file, backend);
+        model = inspectModel(*r.problem, file, backend, listing, nativeSource);
     } catch (const CompileError& e) {
         for (const auto& d : e.diagnostics)
             std::cerr << d.str() << "\n";
         return 1;
     }
-    const Model* m = &om->model();
     const Problem& p = *r.problem;
     std::cout << file << ": " << (p.name.empty() ? "(unnamed)" : p.name) << " is valid\n";
     std::cout << "  nx=" << p.nx() << " nu=" << p.nu() << " np=" << p.np() << " nq=" << p.nq()
@@ -103,29 +101,19 @@ int runCheck(const std::string& file, bool listing, bool nativeSource, OcpBacken
     std::cout << "  settle: " << describeSettle(p, 0.0) << ", by T_max = " << p.settleTMax() << p.unitSuffix()
               << (p.settle.tMax ? "" : " (500 tau)") << "\n";
     std::cout << "  instructions per function:\n";
-    const std::pair<const char*, const Tape*> functions[] = {
-        {"f", &m->dynamics()},       {"f, df/dx, df/du", &m->dynamicsJacobian()},
-        {"c", &m->constraints()},    {"c, dc/dx, dc/du", &m->constraintsJacobian()},
-        {"l", &m->stageCost()},      {"l, grad, Hess", &m->stageCostDerivatives()},
-        {"Psi", &m->terminalCost()}, {"Psi, grad, Hess", &m->terminalCostDerivatives()},
-    };
     // Structural zeros are skipped by the OCP's derivative sweeps: worth seeing.
-    for (const auto& [name, t] : functions) {
-        int nonzero = 0;
-        for (int i = 0; i < t->numOutputs(); ++i)
-            nonzero += !t->isZeroOutput(i);
+    for (const ModelInspection::Function& f : model.functions) {
         char label[16];
-        std::snprintf(label, sizeof label, "%-15s", name);
-        std::cout << "    " << label << ": " << t->numInstructions() << " (" << t->numOutputs()
-                  << (t->numOutputs() == 1 ? " output, " : " outputs, ") << nonzero << " not structurally zero)\n";
+        std::snprintf(label, sizeof label, "%-15s", f.name.c_str());
+        std::cout << "    " << label << ": " << f.instructions << " (" << f.outputs
+                  << (f.outputs == 1 ? " output, " : " outputs, ") << f.nonzero << " not structurally zero)\n";
     }
-    // Compiles the model's sweeps now if the cache does not have them yet.
-    std::cout << "  OCP sweeps: " << om->nativeStatus() << "\n";
+    std::cout << "  OCP sweeps: " << model.sweeps << "\n";
     if (listing)
-        for (const auto& [name, t] : functions)
-            std::cout << "\n# " << name << "\n" << t->listing();
+        for (const ModelInspection::Function& f : model.functions)
+            std::cout << "\n# " << f.name << "\n" << f.listing;
     if (nativeSource)
-        std::cout << "\n" << NativeKernels::source(*m);
+        std::cout << "\n" << model.nativeSource;
     return 0;
 }
 

@@ -5,7 +5,7 @@
 /// (core/ and widgets/ read none of them). Locations (MPCT_CACHE_DIR, XDG_CACHE_HOME, TMPDIR)
 /// and the compiler of the native code (CC) are read where they are used.
 
-#include "ocp/OcpModel.h"
+#include "ocp/OcpBackend.h"
 
 namespace mpct::app {
 

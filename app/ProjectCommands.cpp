@@ -1,9 +1,8 @@
 // `mpctuner resume | list | export`: working with a project file.
 #include "Commands.h"
 
-#include "export/ControllerExport.h"
-#include "export/Export.h"
 #include "session/Devices.h"
+#include "session/Exports.h"
 #include "session/Project.h"
 #include "session/StudySession.h"
 #include "solver/SolverRegistry.h"
@@ -109,9 +108,9 @@ int exportCmd(const ExportArgs& a)
         if (f == ExportFormat::Controller && a.out.empty())
             throw std::invalid_argument("--format controller writes a directory: give it with --out DIR");
         if (a.out.empty()) {
-            std::cout << exportFromProject(*store, sid, f, a.candidate);
+            std::cout << exportStudyText(*store, sid, f, a.candidate);
         } else {
-            exportToPath(*store, sid, f, a.candidate, a.out);
+            exportStudy(*store, sid, f, a.candidate, a.out);
             std::cerr << (f == ExportFormat::Controller
                               ? "controller written to " + a.out + "/ (build it with make; see its README.md)"
                               : "written to " + a.out)

@@ -6,12 +6,11 @@
 
 #include "design/Evaluation.h"
 #include "design/StudyOptions.h"
-#include "export/Export.h"
 #include "session/Devices.h"
 #include "session/Documents.h"
+#include "session/Exports.h"
 #include "session/Simulation.h"
 #include "sim/ClosedLoop.h"
-#include "sim/Signals.h"
 #include "solver/SolverRegistry.h"
 #include "store/ProjectStore.h"
 #include "store/StudyRecord.h"
@@ -107,15 +106,8 @@ FromSetting readFrom(const SimulateArgs& a)
                  toString(c.status) + ")";
         return f;
     }
-    const std::string text = slurp(a.from);
-    ExportedSetting e;
-    try {
-        e = codec::decode<ExportedSetting>(nlohmann::json::parse(text));
-    } catch (const std::exception& ex) {
-        throw std::runtime_error(a.from + ": neither a project file nor an exported setting (" + ex.what() + ")");
-    }
+    const ExportedSetting e = readExportedSetting(slurp(a.from), a.from);
     f.pi = e.setting;
-    f.pi.validate();
     f.solver = e.controller.solver;
     f.solverOptions.hessian = e.controller.hessian;
     f.solverOptions.tol = e.controller.tol;
@@ -340,38 +332,6 @@ EvalOptions evaluationOptions(const SimulateArgs& a, const std::optional<FromSet
     return eval;
 }
 
-/// What the plant and the sensor met at each plant sample of `r`, the file the exported replay's
-/// --signals reads: t, the disturbances, the task parameters, the noise of each measured state.
-void writeSignals(const std::string& path, const Problem& p, const Scenario& sc, const SimOptions& opt,
-                  const ClosedLoopResult& r)
-{
-    std::ofstream f(path);
-    if (!f)
-        throw std::runtime_error("cannot write " + path);
-    f << "t";
-    for (const auto& n : p.d)
-        f << "," << csvCell(n);
-    for (const auto& n : p.q)
-        f << "," << csvCell(n);
-    for (const auto& n : p.x)
-        f << "," << csvCell("noise " + n);
-    f << "\n";
-    const ScenarioSignals signals(p, sc, opt.scenarioSignals);
-    std::vector<double> d(p.d.size()), noise(p.x.size());
-    for (size_t i = 0; i < r.t.size(); ++i) {
-        signals.disturbances(static_cast<long>(i), d.data());
-        signals.noise(static_cast<long>(i), noise.data());
-        f << g17(r.t[i]);
-        for (double v : d)
-            f << "," << g17(v);
-        for (double v : r.q.empty() ? sc.q : r.q[i])
-            f << "," << g17(v);
-        for (double v : noise)
-            f << "," << g17(v);
-        f << "\n";
-    }
-}
-
 void printReport(const Problem& prob, const DesignVector& pi, SolverKind kind, const EvalOptions& eval,
                  const Scenario& sc, const ClosedLoopResult& r)
 {
@@ -486,7 +446,9 @@ int runSimulate(const SimulateArgs& a)
             std::cout << "trajectories written to " << a.out << "\n";
         }
         if (!a.signalsOut.empty()) {
-            writeSignals(a.signalsOut, prob, sc, eval.sim, r);
+            std::ofstream f(a.signalsOut);
+            if (!(f << signalsCsv(prob, sc, eval.sim, r)) || !f.flush())
+                throw std::runtime_error("cannot write " + a.signalsOut);
             std::cout << "signals written to " << a.signalsOut << " (the exported replay's --signals)\n";
         }
     } catch (const std::exception& e) {

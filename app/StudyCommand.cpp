@@ -8,13 +8,10 @@
 
 #include "StudyReport.h"
 #include "design/Study.h"
-#include "device/ProfileCache.h"
 #include "exec/WorkerPool.h"
 #ifdef MPCT_HAVE_MPI
 #include "cluster/MpiCluster.h"
 #endif
-#include "model/Model.h"
-#include "ocp/OcpModel.h"
 #include "session/Devices.h"
 #include "session/Documents.h"
 #include "session/StudyLaunch.h"

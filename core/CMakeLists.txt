@@ -3,6 +3,7 @@
 #   base < expr < problem < model < ocp < solver < sim < design < codec < {exec, store} < session
 #   store < export (the exports: the certified controller as C, its templates in export/templates)
 #   design < device (calibrations, device-profile files) < session
+#   export < session (the use cases: core/session is the clients' front door)
 #   exec < cluster (the MPI executor, when MPI is found)
 #
 # and two checks keep it so, at build time:
@@ -127,8 +128,9 @@ endforeach()
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/export/Templates.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/Templates.cpp @ONLY)
 mpct_layer(export SOURCES export/ControllerExport.cpp export/Export.cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/Templates.cpp
   LAYERS store)
-mpct_layer(session SOURCES session/Devices.cpp session/Documents.cpp session/Project.cpp session/Simulation.cpp session/StudyLaunch.cpp
-  session/StudySession.cpp LAYERS exec store device)
+mpct_layer(session SOURCES session/Devices.cpp session/Documents.cpp session/Exports.cpp session/Inspection.cpp
+  session/Project.cpp session/Simulation.cpp session/StudyLaunch.cpp
+  session/StudySession.cpp LAYERS exec store device export)
 
 # The MPI executor, beside the session (which takes any executor): only the command line links it.
 if(MPCT_HAVE_MPI)

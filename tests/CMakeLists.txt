@@ -13,6 +13,10 @@ add_subdirectory(core)
 add_test(NAME layer_include_bypasses
          COMMAND ${CMAKE_COMMAND} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/layers_tmp
                  -DCHECK=${PROJECT_SOURCE_DIR}/cmake/LayerIncludes.cmake -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/IncludeBypasses.cmake)
+# The clients' include check refuses every spelling of an include past core/session.
+add_test(NAME client_include_bypasses
+         COMMAND ${CMAKE_COMMAND} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/clients_tmp
+                 -DCHECK=${PROJECT_SOURCE_DIR}/cmake/ClientIncludes.cmake -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/ClientIncludeBypasses.cmake)
 
 # The command line through the real binary.
 add_executable(test_cli app/CliTest.cpp app/DamagedProjectTest.cpp app/HostileInputTest.cpp)

@@ -24,5 +24,6 @@ qt_add_library(mpct_widgets STATIC
   JobRunner.cpp
 )
 set_target_properties(mpct_widgets PROPERTIES AUTOMOC ON)
+mpct_client_includes(mpct_widgets widgets)
 target_include_directories(mpct_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mpct_widgets PUBLIC mpct_core Qt6::Widgets Qt6::Charts)

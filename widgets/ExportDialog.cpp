@@ -70,7 +70,7 @@ bool ExportDialog::exportTo(const ProjectStore& store, long studyId, ExportForma
                             const QString& path, QString* error)
 {
     try {
-        exportToPath(store, studyId, format, candidate, path.toStdString());
+        exportStudy(store, studyId, format, candidate, path.toStdString());
         return true;
     } catch (const std::exception& e) {
         if (error)

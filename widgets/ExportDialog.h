@@ -3,7 +3,7 @@
 /// Export of the chosen setting (JSON, C header, the certified controller as C code) or of the
 /// results (CSV), through the same exportToPath the command line uses.
 
-#include "export/Export.h"
+#include "session/Exports.h"
 
 #include <QDialog>
 

@@ -4,7 +4,7 @@
 /// Included by every header whose signals or slots use them, before moc sees those.
 
 #include "design/Study.h"
-#include "device/ProfileCache.h"
+#include "session/Devices.h"
 
 #include <QMetaType>
 

@@ -4,7 +4,7 @@
 #include "solver/SolverRegistry.h"
 
 #include "design/Certification.h"
-#include "device/ProfileFile.h"
+#include "session/Devices.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -332,7 +332,7 @@ QString StudyPanel::loadDeviceProfile(const QString& path)
 {
     try {
         // The profile is one solver's: that solver is selected with it, so that the study uses it.
-        selectProfile(readProfileFile(path.toStdString()));
+        selectProfile(readDeviceProfile(path.toStdString()));
         return {};
     } catch (const std::exception& e) {
         return shown(e.what());

@@ -3,7 +3,7 @@
 /// How the workbench runs, decided by its main() (app/Environment.h turns the environment into
 /// these) and passed to the window: nothing in widgets/ reads the environment.
 
-#include "ocp/OcpModel.h"
+#include "ocp/OcpBackend.h"
 
 namespace mpct::gui {
 

@@ -2,13 +2,17 @@
 
 #include "session/StudySession.h"
 
+#include "base/Escape.h"
 #include "ocp/Ocp.h"
 #include "ocp/OcpModel.h"
 #include "ocp/mpct_moves.h"
+#include "sim/Signals.h"
 #include "store/StudyRecord.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <sstream>
 
 namespace mpct {
 
@@ -117,6 +121,39 @@ std::vector<StoredTrajectory> simulateLonger(const ProjectStore& store, long stu
             progress(static_cast<int>(i + 1), static_cast<int>(chosen.size()));
     }
     return loops;
+}
+
+std::string signalsCsv(const Problem& p, const Scenario& sc, const SimOptions& opt, const ClosedLoopResult& r)
+{
+    std::ostringstream f;
+    auto g17 = [](double v) {
+        char b[40];
+        std::snprintf(b, sizeof b, "%.17g", v); // as replay reads it back
+        return std::string(b);
+    };
+    f << "t";
+    for (const auto& n : p.d)
+        f << "," << csvCell(n);
+    for (const auto& n : p.q)
+        f << "," << csvCell(n);
+    for (const auto& n : p.x)
+        f << "," << csvCell("noise " + n);
+    f << "\n";
+    const ScenarioSignals signals(p, sc, opt.scenarioSignals);
+    std::vector<double> d(p.d.size()), noise(p.x.size());
+    for (size_t i = 0; i < r.t.size(); ++i) {
+        signals.disturbances(static_cast<long>(i), d.data());
+        signals.noise(static_cast<long>(i), noise.data());
+        f << g17(r.t[i]);
+        for (double v : d)
+            f << "," << g17(v);
+        for (double v : r.q.empty() ? sc.q : r.q[i])
+            f << "," << g17(v);
+        for (double v : noise)
+            f << "," << g17(v);
+        f << "\n";
+    }
+    return f.str();
 }
 
 } // namespace mpct

@@ -38,6 +38,12 @@ struct Simulation {
 /// Throws CompileError for a problem that does not compile.
 Simulation simulate(const SimulationRequest& request);
 
+/// What the plant and the sensor met at each plant sample of `loop` (a loop of `scenario` under
+/// `options`), as CSV: t, the disturbances, the task parameters, the noise of each measured state,
+/// to 17 digits. The exported replay's --signals reads it to replay the loop bit for bit.
+std::string signalsCsv(const Problem& problem, const Scenario& scenario, const SimOptions& options,
+                       const ClosedLoopResult& loop);
+
 /// Candidate `candidate` of study `studyId` (as it stands: an interrupted study's candidates too)
 /// on the study's first batch, each closed loop stored for the charts. Throws StoreError naming
 /// what is not there. Stops between two loops when `cancelled` says so.

@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.25)
+# The client include check (cmake/ClientIncludes.cmake) against every way a client could reach
+# past core/session: a fake tree with core/session, core/ocp and core/store, and a client `app`
+# allowed store/Value.h alone; each include of ocp/ must be refused, whatever its spelling, and
+# session's, the allowed value header and the system's must pass.
+set(root ${WORK})
+file(REMOVE_RECURSE ${root})
+foreach(d core/session core/ocp core/store)
+  file(MAKE_DIRECTORY ${root}/${d})
+endforeach()
+file(WRITE ${root}/core/session/Use.h "#pragma once\n")
+file(WRITE ${root}/core/ocp/Ocp.h "#pragma once\n")
+file(WRITE ${root}/core/store/Value.h "#pragma once\n")
+file(WRITE ${root}/core/store/Other.h "#pragma once\n")
+function(expect what code)
+  file(REMOVE_RECURSE ${root}/app)
+  file(MAKE_DIRECTORY ${root}/app)
+  file(WRITE ${root}/app/A.cpp "${code}")
+  execute_process(COMMAND ${CMAKE_COMMAND} -DCLIENT=app -DALLOWED=store/Value.h -DDIR=${root} -P ${CHECK}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(what STREQUAL "refused" AND (rc EQUAL 0 OR NOT err MATCHES "reaches into core past core/session"))
+    message(FATAL_ERROR "not refused: ${code}")
+  elseif(what STREQUAL "accepted" AND NOT rc EQUAL 0)
+    message(FATAL_ERROR "refused: ${code}: ${err}")
+  endif()
+endfunction()
+expect(refused "#include \"ocp/Ocp.h\"\n")
+expect(refused "#include <ocp/Ocp.h>\n")
+expect(refused "#include \"../core/ocp/Ocp.h\"\n")
+expect(refused "#  include \"core/ocp/Ocp.h\"\n")
+expect(refused "#include \"store/Other.h\"\n")
+expect(accepted "#include \"session/Use.h\"\n#include \"store/Value.h\"\n#include <QString>\n#include <vector>\n")
+message(STATUS "every bypass refused")
