@@ -31,7 +31,7 @@ if(MPCT_BUILD_GUI)
   # into the binary's resources at :/i18n.
   file(GLOB widget_sources ${PROJECT_SOURCE_DIR}/widgets/*.cpp ${PROJECT_SOURCE_DIR}/widgets/*.h)
   # core's phrases (core/base/Phrase.h) are marked MPCT_PHRASE("Phrase", ...), read as QT_TRANSLATE_NOOP.
-  set(phrase_sources ${PROJECT_SOURCE_DIR}/core/sim/ClosedLoop.cpp ${PROJECT_SOURCE_DIR}/core/design/Certificate.cpp
+  set(phrase_sources ${PROJECT_SOURCE_DIR}/core/sim/Conditions.cpp ${PROJECT_SOURCE_DIR}/core/design/Certificate.cpp
                      ${PROJECT_SOURCE_DIR}/core/solver/SolverRegistry.cpp)
   qt_add_translations(mpctuner-workbench
     TS_FILES ${PROJECT_SOURCE_DIR}/translations/mpctuner_fr.ts

@@ -55,10 +55,21 @@ const Candidate* firstExcludedFor(const std::vector<Candidate>& cs, Condition wh
 
 void StudyReport::print(std::ostream& os) const
 {
-    const StudyResult& r = result;
-    const double tau = problem.tau;
-    const int n = static_cast<int>(r.candidates.size());
-    const auto adm = admissibleByCost(r.candidates);
+    const int n = static_cast<int>(result.candidates.size());
+    const auto adm = admissibleByCost(result.candidates);
+    // Identical settings (several sigma reach one) are one setting, listed once with how many
+    // candidates reached it.
+    const auto distinct = distinctSettings(adm);
+    printConditions(os, n);
+    printAdmissible(os, adm, distinct, n);
+    printFront(os, adm);
+    printExclusions(os);
+    printNotes(os, adm, distinct);
+    printVerdict(os, adm, n);
+}
+
+void StudyReport::printConditions(std::ostream& os, int n) const
+{
     os << "\n"
        << problem.name << ": " << n << " candidates, " << options.nBatches << " batches of " << options.batchSize
        << " scenarios, dev_acc = " << options.eval.sim.devAcc << ", gamma = " << options.eval.sim.gamma
@@ -80,9 +91,15 @@ void StudyReport::print(std::ostream& os) const
            << toString(options.recertified.front().solver) << ") with the " << toString(options.eval.solverKind)
            << " solver, on the same scenarios; N_trials stays " << options.nTrials << "\n";
     os << "\n";
+}
+
+void StudyReport::printAdmissible(std::ostream& os, const std::vector<const Candidate*>& adm, const Distinct& distinct,
+                                  int n) const
+{
+    const StudyResult& r = result;
+    const double tau = problem.tau;
     // Identical settings (several sigma reach one) are one setting, listed once with how many
     // candidates reached it.
-    const auto distinct = distinctSettings(adm);
     os << "admissible settings: " << adm.size() << " of " << n << " ("
        << fmt("%.0f", 100.0 * adm.size() / std::max(1, n)) << "%)";
     if (distinct.size() < adm.size())
@@ -115,6 +132,11 @@ void StudyReport::print(std::ostream& os) const
             os << "  " << name << " " << v.first << " of " << v.second << " admissible";
         os << "\n";
     }
+}
+
+void StudyReport::printFront(std::ostream& os, const std::vector<const Candidate*>& adm) const
+{
+    const StudyResult& r = result;
     if (options.alphaSearch == AlphaSearch::Front && !adm.empty()) {
         // The answer of the front search: for each load level, the cheapest certified setting.
         const auto front = certifiedFront(r.candidates);
@@ -139,6 +161,11 @@ void StudyReport::print(std::ostream& os) const
                << " (x" << fmt("%.1f", front.back()->load() / std::max(1e-12, front.front()->load())) << "), cost from "
                << fmt("%.4g", front.back()->meanCost()) << " to " << fmt("%.4g", front.front()->meanCost()) << "\n";
     }
+}
+
+void StudyReport::printExclusions(std::ostream& os) const
+{
+    const StudyResult& r = result;
     os << "\nexcluded after each batch:";
     for (int e : r.excludedAfterBatch)
         os << " " << e;
@@ -184,6 +211,12 @@ void StudyReport::print(std::ostream& os) const
         os << "  phase 2:      " << times(v) << " x " << k << instance('2', k) << "\n";
     if (phase1.empty() && phase2.empty())
         os << "  none\n";
+}
+
+void StudyReport::printNotes(std::ostream& os, const std::vector<const Candidate*>& adm, const Distinct& distinct) const
+{
+    const StudyResult& r = result;
+    const double tau = problem.tau;
     if (r.alphaZeroFailures > 0) {
         // Every sigma's alpha = 0 is the same setting, all components at their cheap ends: say
         // once what it is, why it failed and which bounds make it so.
@@ -217,6 +250,11 @@ void StudyReport::print(std::ostream& os) const
               "for\n"
               "  all of them) and that setting failed; --alpha-search admissible backs off to cheaper alphas that pass "
               "A0\n";
+}
+
+void StudyReport::printVerdict(std::ostream& os, const std::vector<const Candidate*>& adm, int n) const
+{
+    const StudyResult& r = result;
     if (!r.cancelled && adm.empty()) {
         // Nothing to certify: say what failed most and what to try, not a certificate sentence.
         std::map<Condition, int> all;

@@ -9,6 +9,8 @@
 
 #include <ostream>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace mpct::cli {
 
@@ -25,6 +27,18 @@ struct StudyReport {
 
     void print(std::ostream& os) const;
     std::string json() const;
+
+private:
+    /// Each distinct admissible setting with how many candidates reached it (distinctSettings).
+    using Distinct = std::vector<std::pair<const Candidate*, int>>;
+    void printConditions(std::ostream& os, int n) const;
+    void printAdmissible(std::ostream& os, const std::vector<const Candidate*>& adm, const Distinct& distinct,
+                         int n) const;
+    void printFront(std::ostream& os, const std::vector<const Candidate*>& adm) const;
+    void printExclusions(std::ostream& os) const;
+    void printNotes(std::ostream& os, const std::vector<const Candidate*>& adm, const Distinct& distinct) const;
+    /// The certificate, or why there is none, then what the study cost.
+    void printVerdict(std::ostream& os, const std::vector<const Candidate*>& adm, int n) const;
 };
 
 } // namespace mpct::cli

@@ -96,7 +96,7 @@ set_source_files_properties(solver/mpct_fast_solver.c PROPERTIES COMPILE_OPTIONS
 mpct_layer(solver SOURCES solver/Clock.cpp solver/DeviceProfile.cpp solver/FastSolver.cpp solver/IpoptTnlpAdapter.cpp solver/Solver.cpp
   solver/SolverRegistry.cpp solver/mpct_fast_solver.c ${CMAKE_CURRENT_BINARY_DIR}/generated/FastSolverSource.cpp
   LAYERS ocp PRIVATE PkgConfig::IPOPT)
-mpct_layer(sim SOURCES sim/ClosedLoop.cpp sim/Controller.cpp sim/Scenario.cpp sim/Settle.cpp sim/Signals.cpp LAYERS solver)
+mpct_layer(sim SOURCES sim/ClosedLoop.cpp sim/Conditions.cpp sim/Controller.cpp sim/Scenario.cpp sim/Settle.cpp sim/Signals.cpp LAYERS solver)
 mpct_layer(design SOURCES design/AdmissibleScan.cpp design/BatchCertification.cpp design/Candidate.cpp design/Certificate.cpp design/Certification.cpp design/DesignSpace.cpp design/Evaluation.cpp design/EvaluationCache.cpp design/Executor.cpp design/FailureClassifier.cpp design/FrontGrid.cpp design/Importance.cpp design/RealTimeDichotomy.cpp design/Study.cpp design/StudyOptions.cpp design/StudyRun.cpp
   LAYERS sim)
 mpct_layer(codec SOURCES codec/Codec.cpp codec/Differences.cpp LAYERS design PUBLIC nlohmann_json::nlohmann_json)

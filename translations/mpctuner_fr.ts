@@ -50,107 +50,107 @@
         <translation>, </translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="51" />
+        <location filename="../core/sim/Conditions.cpp" line="12" />
         <source>%1 %2</source>
         <translation>%1 %2</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="60" />
+        <location filename="../core/sim/Conditions.cpp" line="22" />
         <source>%1%2</source>
         <translation>%1%2</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="61" />
+        <location filename="../core/sim/Conditions.cpp" line="23" />
         <source>the study's window T</source>
         <translation>la fenêtre T de l'étude</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="63" />
+        <location filename="../core/sim/Conditions.cpp" line="25" />
         <source>at rest (every state moving by at most %1 of its range) for %2</source>
         <translation>au repos (chaque état bouge d'au plus %1 de son étendue) pendant %2</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="71" />
+        <location filename="../core/sim/Conditions.cpp" line="33" />
         <source>%1 within %2 of its set-point for %3</source>
         <translation>%1 à moins de %2 de sa consigne pendant %3</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="72" />
+        <location filename="../core/sim/Conditions.cpp" line="34" />
         <source>%1 within %2 of their set-points for %3</source>
         <translation>%1 à moins de %2 de leurs consignes pendant %3</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="90" />
+        <location filename="../core/sim/Conditions.cpp" line="52" />
         <source>%1: %2</source>
         <translation>%1 : %2</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="93" />
+        <location filename="../core/sim/Conditions.cpp" line="55" />
         <source>%1: a step of %2 at %3%4</source>
         <translation>%1 : un échelon de %2 à %3%4</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="100" />
+        <location filename="../core/sim/Conditions.cpp" line="62" />
         <source>%1: %2 every %3%4</source>
         <translation>%1 : %2 toutes les %3%4</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="118" />
+        <location filename="../core/sim/Conditions.cpp" line="80" />
         <source>each solve's control applied at the instant it was computed for (no computation delay)</source>
         <translation>la commande de chaque résolution appliquée à l'instant pour lequel elle a été calculée (sans délai de calcul)</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="122" />
+        <location filename="../core/sim/Conditions.cpp" line="84" />
         <source>each solve's control applied at the next updating instant, the controller optimising from the state it predicts there</source>
         <translation>la commande de chaque résolution appliquée à l'instant de mise à jour suivant, le contrôleur optimisant depuis l'état qu'il y prédit</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="126" />
+        <location filename="../core/sim/Conditions.cpp" line="88" />
         <source>each solve's control applied at the next updating instant, optimised from the state measured one updating period before</source>
         <translation>la commande de chaque résolution appliquée à l'instant de mise à jour suivant, optimisée depuis l'état mesuré une période de mise à jour plus tôt</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="130" />
+        <location filename="../core/sim/Conditions.cpp" line="92" />
         <source>%1, the state measured exactly</source>
         <translation>%1, l'état mesuré exactement</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="138" />
+        <location filename="../core/sim/Conditions.cpp" line="100" />
         <source>%1, the state measured with noise (%2)</source>
         <translation>%1, l'état mesuré avec du bruit (%2)</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="142" />
+        <location filename="../core/sim/Conditions.cpp" line="104" />
         <source>%1, disturbances the controller does not know (%2; it predicts with their nominal values)</source>
         <translation>%1, des perturbations que le contrôleur ne connaît pas (%2 ; il prédit avec leurs valeurs nominales)</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="153" />
+        <location filename="../core/sim/Conditions.cpp" line="115" />
         <source>%1, %2 set-point step (%3, each %4%5 after the one before), the loop settling again after each</source>
         <translation>%1, %2 échelon de consigne (%3, chacun %4%5 après le précédent), la boucle se stabilisant de nouveau après chacun</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="155" />
+        <location filename="../core/sim/Conditions.cpp" line="117" />
         <source>%1, %2 set-point steps (%3, each %4%5 after the one before), the loop settling again after each</source>
         <translation>%1, %2 échelons de consigne (%3, chacun %4%5 après le précédent), la boucle se stabilisant de nouveau après chacun</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="173" />
+        <location filename="../core/sim/Conditions.cpp" line="135" />
         <source>every solve within dev_acc tau_u (dev_acc = %1), every constraint violation at most c_max = %2, %3</source>
         <translation>chaque résolution en moins de dev_acc tau_u (dev_acc = %1), chaque violation de contrainte d'au plus c_max = %2, %3</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="180" />
+        <location filename="../core/sim/Conditions.cpp" line="142" />
         <source>over the paper's window T = %1%2: J_ol(m) &lt;= gamma J_ol(1) with gamma = %3, %4</source>
         <translation>sur la fenêtre de l'article T = %1%2 : J_ol(m) &lt;= gamma J_ol(1) avec gamma = %3, %4</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="187" />
+        <location filename="../core/sim/Conditions.cpp" line="149" />
         <source>each closed loop settled by T_max = %1%2 after the start and after every step (%3) and stayed so until the next, its open-loop cost contracting by gamma = %4 over the first %5%2 window after the start and after each set-point step, %6</source>
         <translation>chaque boucle fermée stabilisée avant T_max = %1%2 après le départ et après chaque échelon (%3) et restée ainsi jusqu'au suivant, son coût en boucle ouverte se contractant d'un facteur gamma = %4 sur la première fenêtre de %5%2 après le départ et après chaque échelon de consigne, %6</translation>
     </message>
     <message>
-        <location filename="../core/sim/ClosedLoop.cpp" line="197" />
+        <location filename="../core/sim/Conditions.cpp" line="159" />
         <source>each closed loop settled by T_max = %1%2 (%3), its open-loop cost contracting by gamma = %4 over every %5%2 window until then, %6</source>
         <translation>chaque boucle fermée stabilisée avant T_max = %1%2 (%3), son coût en boucle ouverte se contractant d'un facteur gamma = %4 sur chaque fenêtre de %5%2 jusque-là, %6</translation>
     </message>

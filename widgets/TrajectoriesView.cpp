@@ -312,9 +312,15 @@ std::vector<const StoredTrajectory*> TrajectoriesView::selectedLoops(std::set<in
 
 void TrajectoriesView::addLoop(const StoredTrajectory& st, const QString& tag, int style, Series& out) const
 {
-    const ClosedLoopResult& r = st.result;
+    addStates(st.result, tag, style, out);
+    addSetpoints(st, tag, out);
+    addControls(st.result, tag, style, out);
+    addSolver(st, tag, style, out);
+}
+
+void TrajectoriesView::addStates(const ClosedLoopResult& r, const QString& tag, int style, Series& out) const
+{
     const Problem& prob = m_record.problem;
-    const auto& scen = m_record.batches;
     for (int i = 0; i < prob.nx(); ++i) {
         auto* s = new QLineSeries();
         s->setName(QString::fromStdString(prob.x[static_cast<size_t>(i)]) + tag);
@@ -337,6 +343,13 @@ void TrajectoriesView::addLoop(const StoredTrajectory& st, const QString& tag, i
         s->setPen(pen);
         out.states << s;
     }
+}
+
+void TrajectoriesView::addSetpoints(const StoredTrajectory& st, const QString& tag, Series& out) const
+{
+    const ClosedLoopResult& r = st.result;
+    const Problem& prob = m_record.problem;
+    const auto& scen = m_record.batches;
     if (st.batch < static_cast<int>(scen.size()) &&
         st.scenario < static_cast<int>(scen[static_cast<size_t>(st.batch)].size())) {
         const Scenario& sc = scen[static_cast<size_t>(st.batch)][static_cast<size_t>(st.scenario)];
@@ -366,6 +379,11 @@ void TrajectoriesView::addLoop(const StoredTrajectory& st, const QString& tag, i
             }
         }
     }
+}
+
+void TrajectoriesView::addControls(const ClosedLoopResult& r, const QString& tag, int style, Series& out) const
+{
+    const Problem& prob = m_record.problem;
     // The disturbances the plant met, dashed beside the controls.
     for (int j = 0; j < prob.nd() && !r.d.empty(); ++j) {
         auto* s = new QLineSeries();
@@ -394,6 +412,12 @@ void TrajectoriesView::addLoop(const StoredTrajectory& st, const QString& tag, i
         v->append(r.t[k], r.violation[k]);
     styleSeries(v, 0, style);
     out.viol << v;
+}
+
+void TrajectoriesView::addSolver(const StoredTrajectory& st, const QString& tag, int style, Series& out) const
+{
+    const ClosedLoopResult& r = st.result;
+    const Problem& prob = m_record.problem;
     const Candidate* owner = m_selection->model()->candidate(st.candidate);
     const double tauU = r.tauU > 0 ? r.tauU : owner ? owner->pi.tauU(prob.tau) : 0.0;
     if (r.tSettle >= 0) {

@@ -84,6 +84,14 @@ private:
     /// One loop's states, set-points, settle mark, controls, violation, solve times and J_ol, each
     /// variable in its colour and the loop in line style `style` (styleSeries).
     void addLoop(const StoredTrajectory& st, const QString& tag, int style, Series& out) const;
+    /// Its states, and the state the controller was given when it was measured with noise.
+    void addStates(const ClosedLoopResult& r, const QString& tag, int style, Series& out) const;
+    /// Its scenario's set-points, stepping where they step.
+    void addSetpoints(const StoredTrajectory& st, const QString& tag, Series& out) const;
+    /// The disturbances it met, its controls and its violation.
+    void addControls(const ClosedLoopResult& r, const QString& tag, int style, Series& out) const;
+    /// Where it settled, its solve times and its J_ol, each update every tau_u.
+    void addSolver(const StoredTrajectory& st, const QString& tag, int style, Series& out) const;
     /// Bounds, set-points, c_max and the budgets of the loops `shown`.
     void addReferences(const std::vector<const StoredTrajectory*>& shown, double t1, Series& out) const;
     /// The caption for the closed loops drawn (`shown`).

@@ -151,7 +151,7 @@ StudyResult runStudy(const StudyOptions& o, const std::vector<Sigma>& sigmas, Ex
     // The learned order's classifier starts from every verdict phase 1 reaches with all conditions.
     FailureClassifier classifier;
     FailureClassifier* learned = o.workOrder == WorkOrder::Learned ? &classifier : nullptr;
-    AlphaSearchContext ctx{o, res, learned, {}};
+    AlphaSearchContext ctx{o, res, learned, {}, {}};
     if (recertification ? !recertifyOnA0(run) : !searchAlphas(run, ctx))
         return std::move(run.result);
     addFrontSettings(run, std::move(ctx.frontSettings));

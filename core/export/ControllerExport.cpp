@@ -107,6 +107,11 @@ public:
     std::string readme() const;
 
 private:
+    void readmeSetting(std::ostream& r, const ExportedController& d) const;
+    /// What the certificate says, under which conditions, over which scenarios.
+    void readmeCertificate(std::ostream& r, const ExportedController& d) const;
+    /// Building the directory and calling the controller, with its size in bytes.
+    void readmeUse(std::ostream& r) const;
     const ExportContext& x;
     const Candidate& c;
     const Model& model;
@@ -220,12 +225,6 @@ std::string ControllerText::source() const
 
 std::string ControllerText::readme() const
 {
-    // sizeof(mpct_controller) with 8-byte doubles and pointers, 4-byte ints
-    const long doubles = std::max(np, 1) + std::max(nq, 1) + std::max(np + nd, 1) + 2L * nz + nu + scratchDoubles +
-                         2L * nx + static_cast<long>(N) * nx * W + static_cast<long>(N) * W +
-                         static_cast<long>(N) * W * W + 2L * nx * nzp;
-    const long bytes = 8 * doubles + (4L * nz + 7) / 8 * 8 + 5 * 8;
-
     std::ostringstream r;
     const ExportedController d = describeController(x, c);
     r << "# The certified NMPC controller of " << markdownCode(prob.name) << "\n\n"
@@ -238,6 +237,14 @@ std::string ControllerText::readme() const
         r << "The study re-certified, with the fast solver and on the same scenarios, candidate "
           << x.options.recertified.front().index << " of an earlier study certified with "
           << toString(x.options.recertified.front().solver) << " (mpctuner recertify).\n\n";
+    readmeSetting(r, d);
+    readmeCertificate(r, d);
+    readmeUse(r);
+    return r.str();
+}
+
+void ControllerText::readmeSetting(std::ostream& r, const ExportedController& d) const
+{
     r << "## The setting\n\n"
       << "| component | value |\n|---|---|\n"
       << "| updating period tau_u = kappa tau | " << shortNumber(ocp.tauU(), 6) << prob.unitSuffix() << " (kappa "
@@ -267,6 +274,10 @@ std::string ControllerText::readme() const
         }
         r << ".\n\n";
     }
+}
+
+void ControllerText::readmeCertificate(std::ostream& r, const ExportedController& d) const
+{
     r << "## The certificate\n\n"
       << "With confidence " << shortNumber(1 - x.options.delta, 6)
       << ", the probability that a scenario drawn as below "
@@ -316,6 +327,16 @@ std::string ControllerText::readme() const
     dists("state", prob.x, prob.x0);
     dists("parameter", prob.p, prob.pDist);
     dists("task", prob.q, prob.qDist);
+}
+
+void ControllerText::readmeUse(std::ostream& r) const
+{
+    // sizeof(mpct_controller) with 8-byte doubles and pointers, 4-byte ints
+    const long doubles = std::max(np, 1) + std::max(nq, 1) + std::max(np + nd, 1) + 2L * nz + nu + scratchDoubles +
+                         2L * nx + static_cast<long>(N) * nx * W + static_cast<long>(N) * W +
+                         static_cast<long>(N) * W * W + 2L * nx * nzp;
+    const long bytes = 8 * doubles + (4L * nz + 7) / 8 * 8 + 5 * 8;
+
     r << "\n## Build and use\n\n"
       << "    make [ARCH=-march=native]   # replay, with cc -std=c99 -O3 -ffp-contract=off ... (see the Makefile)\n"
       << "    ./replay --x0 V,... [--p V,...] [--q V,...] [--T SECONDS] [--signals FILE] > loop.csv\n"
@@ -347,8 +368,6 @@ std::string ControllerText::readme() const
     r << "The step performs no allocation and no I/O, and touches nothing outside `c`: controllers run side by "
          "side. `mpct_controller_set_budget` installs an optional time-budget hook that may stop a solve after any "
          "iteration (the certified setting never needed it on the study's device).\n";
-
-    return r.str();
 }
 
 } // namespace

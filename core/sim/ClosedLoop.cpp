@@ -45,169 +45,7 @@ int windowUpdates(double T, double tauU) { return std::max(1, static_cast<int>(s
 namespace {
 std::string num(double v) { return shortNumber(v); }
 
-/// "name text": a component and the distribution or value written for it.
-Phrase named(const std::string& name, const std::string& text)
-{
-    return Phrase(MPCT_PHRASE("Phrase", "%1 %2")).name(name).name(text);
-}
 } // namespace
-
-Phrase settlePhrase(const Problem& problem, double window)
-{
-    const SettleSpec& s = problem.settle;
-    const Phrase dwell =
-        s.dwell || window > 0
-            ? Phrase(MPCT_PHRASE("Phrase", "%1%2")).number(s.dwell.value_or(window)).name(problem.unitSuffix())
-            : Phrase(MPCT_PHRASE("Phrase", "the study's window T"));
-    if (s.tolerances.empty())
-        return Phrase(MPCT_PHRASE("Phrase", "at rest (every state moving by at most %1 of its range) for %2"))
-            .number(s.rest)
-            .phrase(dwell);
-    std::vector<Phrase> names, tols;
-    for (const SettleSpec::Tolerance& t : s.tolerances) {
-        names.push_back(Phrase("%1").name(t.state));
-        tols.push_back(Phrase("%1").number(t.value));
-    }
-    return Phrase(s.tolerances.size() == 1 ? MPCT_PHRASE("Phrase", "%1 within %2 of its set-point for %3")
-                                           : MPCT_PHRASE("Phrase", "%1 within %2 of their set-points for %3"))
-        .list(names, Phrase::Joint::And)
-        .list(tols, Phrase::Joint::And)
-        .phrase(dwell);
-}
-
-std::string describeSettle(const Problem& problem, double window) { return render(settlePhrase(problem, window)); }
-
-namespace {
-
-/// The disturbances' signals, each as the document writes it.
-std::vector<Phrase> disturbanceSignals(const Problem& problem)
-{
-    std::vector<Phrase> d;
-    for (size_t j = 0; j < problem.d.size(); ++j) {
-        const Disturbance& v = problem.disturbances[j];
-        switch (v.kind) {
-        case Disturbance::Kind::Constant:
-            d.push_back(Phrase(MPCT_PHRASE("Phrase", "%1: %2")).name(problem.d[j]).name(v.value.text));
-            break;
-        case Disturbance::Kind::Step:
-            d.push_back(Phrase(MPCT_PHRASE("Phrase", "%1: a step of %2 at %3%4"))
-                            .name(problem.d[j])
-                            .name(v.value.text)
-                            .name(v.at.text)
-                            .name(problem.unitSuffix()));
-            break;
-        case Disturbance::Kind::Piecewise:
-            d.push_back(Phrase(MPCT_PHRASE("Phrase", "%1: %2 every %3%4"))
-                            .name(problem.d[j])
-                            .name(v.value.text)
-                            .name(v.period.text)
-                            .name(problem.unitSuffix()));
-            break;
-        }
-    }
-    return d;
-}
-
-} // namespace
-
-Phrase deploymentPhrase(const Problem& problem, const SimOptions& o)
-{
-    Phrase s;
-    switch (o.delay) {
-    case Delay::None:
-        s = Phrase(MPCT_PHRASE(
-            "Phrase", "each solve's control applied at the instant it was computed for (no computation delay)"));
-        break;
-    case Delay::Update:
-        s = Phrase(MPCT_PHRASE("Phrase", "each solve's control applied at the next updating instant, the controller "
-                                         "optimising from the state it predicts there"));
-        break;
-    case Delay::UpdateUncompensated:
-        s = Phrase(MPCT_PHRASE("Phrase", "each solve's control applied at the next updating instant, optimised from "
-                                         "the state measured one updating period before"));
-        break;
-    }
-    const Phrase exact = Phrase(MPCT_PHRASE("Phrase", "%1, the state measured exactly")).phrase(s);
-    if (!o.scenarioSignals || !problem.hasSignals())
-        return exact;
-    std::vector<Phrase> noise;
-    for (size_t i = 0; i < problem.noise.size(); ++i)
-        if (!(problem.noise[i].kind == Distribution::Kind::Constant && problem.noise[i].a == 0.0))
-            noise.push_back(named(problem.x[i], problem.noise[i].text));
-    s = noise.empty() ? exact
-                      : Phrase(MPCT_PHRASE("Phrase", "%1, the state measured with noise (%2)"))
-                            .phrase(s)
-                            .list(noise, Phrase::Joint::Comma);
-    if (!problem.d.empty())
-        s = Phrase(MPCT_PHRASE("Phrase",
-                               "%1, disturbances the controller does not know (%2; it predicts with their nominal "
-                               "values)"))
-                .phrase(s)
-                .list(disturbanceSignals(problem), Phrase::Joint::Comma);
-    if (problem.steps.count > 0) {
-        std::vector<Phrase> q;
-        for (size_t i = 0; i < problem.steps.q.size(); ++i)
-            if (problem.steps.q[i])
-                q.push_back(named(problem.q[i], problem.steps.q[i]->text));
-        s = Phrase(problem.steps.count == 1
-                       ? MPCT_PHRASE("Phrase", "%1, %2 set-point step (%3, each %4%5 after the one before), the loop "
-                                               "settling again after each")
-                       : MPCT_PHRASE("Phrase", "%1, %2 set-point steps (%3, each %4%5 after the one before), the loop "
-                                               "settling again after each"))
-                .phrase(s)
-                .integer(problem.steps.count)
-                .list(q, Phrase::Joint::Comma)
-                .name(problem.steps.at.text)
-                .name(problem.unitSuffix());
-    }
-    return s;
-}
-
-std::string describeDeployment(const Problem& problem, const SimOptions& o)
-{
-    return render(deploymentPhrase(problem, o));
-}
-
-Phrase conditionsPhrase(const Problem& problem, const SimOptions& o)
-{
-    const Phrase rest = Phrase(MPCT_PHRASE("Phrase", "every solve within dev_acc tau_u (dev_acc = %1), every "
-                                                     "constraint violation at most c_max = %2, %3"))
-                            .number(o.devAcc)
-                            .number(o.cMax)
-                            .phrase(deploymentPhrase(problem, o));
-    const std::string unit = problem.unitSuffix();
-    if (o.horizon == Horizon::Window)
-        return Phrase(MPCT_PHRASE("Phrase", "over the paper's window T = %1%2: J_ol(m) <= gamma J_ol(1) with gamma = "
-                                            "%3, %4"))
-            .number(o.T)
-            .name(unit)
-            .number(o.gamma)
-            .phrase(rest);
-    if (o.scenarioSignals && problem.hasSignals())
-        return Phrase(MPCT_PHRASE("Phrase", "each closed loop settled by T_max = %1%2 after the start and after every "
-                                            "step (%3) and stayed so until the next, its open-loop cost contracting "
-                                            "by gamma = %4 over the first %5%2 window after the start and after each "
-                                            "set-point step, %6"))
-            .number(problem.settleTMax())
-            .name(unit)
-            .phrase(settlePhrase(problem, o.T))
-            .number(o.gamma)
-            .number(o.T)
-            .phrase(rest);
-    return Phrase(MPCT_PHRASE("Phrase", "each closed loop settled by T_max = %1%2 (%3), its open-loop cost "
-                                        "contracting by gamma = %4 over every %5%2 window until then, %6"))
-        .number(problem.settleTMax())
-        .name(unit)
-        .phrase(settlePhrase(problem, o.T))
-        .number(o.gamma)
-        .number(o.T)
-        .phrase(rest);
-}
-
-std::string describeConditions(const Problem& problem, const SimOptions& o)
-{
-    return render(conditionsPhrase(problem, o));
-}
 
 double longRunBound(const Problem& problem) { return lastStepBound(problem) + problem.settleTMax(); }
 
@@ -568,16 +406,12 @@ ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVec
     return simulate(std::move(model), pi, sc, options, solver, *mem, clock, solverOptions);
 }
 
-ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVector& pi, const Scenario& sc,
-                          const SimOptions& opt, const Solver& solver, SolverMemory& mem, const Clock& clock,
-                          const SolverOptions& solverOptions)
-{
-    const Model& m = model->model();
-    const Problem& prob = m.problem();
-    const double tauU = pi.tauU(prob.tau);
+namespace {
 
-    // A scenario or options that do not fit the model are a caller's error (a damaged project
-    // file is refused before it gets here): refused, not read past their end.
+/// Refuses a scenario or options that do not fit the model (a caller's error: a damaged project
+/// file is refused before it gets here), not read past their end, and a loop beyond kMaxUpdates.
+void checkLoop(const Problem& prob, const Scenario& sc, const SimOptions& opt, double tauU)
+{
     if (sc.x0.size() != static_cast<size_t>(prob.nx()) || sc.p.size() != static_cast<size_t>(prob.np()) ||
         sc.q.size() != static_cast<size_t>(prob.nq()))
         throw std::invalid_argument("simulate: the scenario has " + std::to_string(sc.x0.size()) + ", " +
@@ -592,35 +426,23 @@ ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVec
         throw std::invalid_argument("simulate: " + std::to_string(updates) + " updates, at most " +
                                     std::to_string(kMaxUpdates));
     checkHorizon(prob, opt);
+}
 
-    ClosedLoopResult r;
-    r.clock = clock.kind();
-    r.horizon = opt.horizon;
-    r.m = windowUpdates(opt.T, tauU);
-    r.tauU = tauU;
-    // The one conversion of the document's time into seconds of computation (method.md §2).
-    r.budget = opt.devAcc * tauU * prob.secondsPerTimeUnit();
+/// Where the certified part ended: the next update's index, and whether the long run settled.
+struct CertifiedEnd {
+    int k = 0;
+    bool settled = false;
+};
 
-    SolverOptions so = solverOptions;
-    so.maxIter = pi.max_iter;
-    const bool abortOnBudget = opt.abortOnBudget || opt.stopAtFirstFailure;
+/// The certified part: m updates, or in the long run until settled, a failed window or T_max.
+CertifiedEnd runCertifiedPart(Run& run, SettleSegments& segments, ClosedLoopResult& r, const SimOptions& opt,
+                              double tauU)
+{
+    const bool longRun = opt.horizon == Horizon::LongRun;
     const bool stopOnRT = opt.stopOnRealTimeFailure || opt.stopAtFirstFailure;
     const bool stopOnCstr = opt.stopOnConstraintFailure || opt.stopAtFirstFailure;
-    if (abortOnBudget)
-        so.timeBudget = r.budget;
-
-    const bool longRun = opt.horizon == Horizon::LongRun;
-    Run run(model, pi, sc, opt, solver, mem, clock, so);
-    // The long run holds each set-point to the settle rule from where it starts: a set-point step
-    // ends one segment (which must have settled by then) and starts the next (method.md §5).
-    SettleSegments segments(prob, sc.p, pi.kappa, std::max(1, r.m - 1), opt.gamma, opt.T, opt.scenarioSignals);
-    if (longRun)
-        segments.start(0, 0, run.q(), run.x());
-
-    // The certified part: m updates, or in the long run until settled, a failed window or T_max.
-    bool settled = false;
-    int k = 0;
-    for (;; ++k) {
+    CertifiedEnd end;
+    for (int& k = end.k;; ++k) {
         if (!longRun && k == r.m)
             break;
         if (longRun) {
@@ -637,7 +459,7 @@ ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVec
             if (!open)
                 break; // not settled before a set-point step: the verdict is known
             if (settledNow && !run.stepsLeft()) {
-                settled = true;
+                end.settled = true;
                 break;
             }
             if (segments.pastTMax(k))
@@ -653,10 +475,13 @@ ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVec
             break;
         }
     }
-    if (!r.failed && !r.truncated)
-        run.finalSample(r, true);
-    r.tCertified = run.t();
+    return end;
+}
 
+/// The verdicts and indicators of the certified part.
+void judge(ClosedLoopResult& r, Run& run, SettleSegments& segments, bool settled, const Problem& prob,
+           const SimOptions& opt)
+{
     if (!r.violation.empty())
         r.cCstr = *std::max_element(r.violation.begin(), r.violation.begin() + run.certifiedSamples());
     r.constraints = r.cCstr <= opt.cMax;
@@ -665,7 +490,7 @@ ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVec
     if (!r.tSolver.empty())
         r.cRT = *std::max_element(r.tSolver.begin(), r.tSolver.end()) / r.budget - 1.0;
     r.realTime = r.cRT <= 0.0;
-    if (longRun) {
+    if (opt.horizon == Horizon::LongRun) {
         r.m = static_cast<int>(r.Jol.size());
         const SettleVerdict v = segments.finish(settled, run.x());
         r.contraction = v.contraction;
@@ -690,13 +515,50 @@ ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVec
         r.cost = run.meanL();
     }
     r.penalty = run.meanPenalty();
+}
+
+} // namespace
+
+ClosedLoopResult simulate(std::shared_ptr<const OcpModel> model, const DesignVector& pi, const Scenario& sc,
+                          const SimOptions& opt, const Solver& solver, SolverMemory& mem, const Clock& clock,
+                          const SolverOptions& solverOptions)
+{
+    const Problem& prob = model->model().problem();
+    const double tauU = pi.tauU(prob.tau);
+    checkLoop(prob, sc, opt, tauU);
+
+    ClosedLoopResult r;
+    r.clock = clock.kind();
+    r.horizon = opt.horizon;
+    r.m = windowUpdates(opt.T, tauU);
+    r.tauU = tauU;
+    // The one conversion of the document's time into seconds of computation (method.md §2).
+    r.budget = opt.devAcc * tauU * prob.secondsPerTimeUnit();
+
+    SolverOptions so = solverOptions;
+    so.maxIter = pi.max_iter;
+    if (opt.abortOnBudget || opt.stopAtFirstFailure)
+        so.timeBudget = r.budget;
+
+    Run run(model, pi, sc, opt, solver, mem, clock, so);
+    // The long run holds each set-point to the settle rule from where it starts: a set-point step
+    // ends one segment (which must have settled by then) and starts the next (method.md §5).
+    SettleSegments segments(prob, sc.p, pi.kappa, std::max(1, r.m - 1), opt.gamma, opt.T, opt.scenarioSignals);
+    if (opt.horizon == Horizon::LongRun)
+        segments.start(0, 0, run.q(), run.x());
+
+    const CertifiedEnd end = runCertifiedPart(run, segments, r, opt, tauU);
+    if (!r.failed && !r.truncated)
+        run.finalSample(r, true);
+    r.tCertified = run.t();
+    judge(r, run, segments, end.settled, prob, opt);
 
     // Beyond the certified part, for the trajectories only: round(duration / tau_u) updates in
     // all, as the exported controller's replay counts them for its --T.
     const long wanted = std::lround(opt.duration / tauU);
     if (!r.failed && !r.truncated && wanted > static_cast<long>(r.Jol.size())) {
         Run::dropFinalSample(r); // the final sample comes again
-        for (int j = k; run.periods() < wanted; ++j)
+        for (int j = end.k; run.periods() < wanted; ++j)
             if (run.update(j, r, nullptr, false) != Run::Step::Ok)
                 break;
         run.finalSample(r, false);

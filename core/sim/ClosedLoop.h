@@ -4,8 +4,8 @@
 /// at tau, the controller updated every kappa plant steps, and the success conditions with their
 /// indicators: the paper's three over one window T, or, in the long run, until the loop settles.
 
-#include "base/Phrase.h"
 #include "sim/Condition.h"
+#include "sim/Conditions.h"
 #include "sim/Controller.h"
 #include "sim/Scenario.h"
 
@@ -117,20 +117,6 @@ struct ClosedLoopResult {
     /// What is known of the failed condition beyond its name (the failure, or where the long run failed).
     std::string why() const { return failed ? failure : detail; }
 };
-
-/// What a closed loop of `problem` must do under `options`, for every place that states a
-/// certificate (report, JSON, export, workbench): "each closed loop settled by T_max = 10 s (...)".
-/// The phrase for a client to render in its language; describeConditions is it in English.
-Phrase conditionsPhrase(const Problem& problem, const SimOptions& options);
-std::string describeConditions(const Problem& problem, const SimOptions& options);
-/// How the loop is deployed: when a solve's control applies and from what state, and what the
-/// scenarios' signals add (noise, disturbances, set-point steps).
-Phrase deploymentPhrase(const Problem& problem, const SimOptions& options);
-std::string describeDeployment(const Problem& problem, const SimOptions& options);
-/// How "settled" is meant for `problem`: "y, z within 0.05, 0.05 of their set-points for 0.5 s"
-/// or "at rest (...) for 0.5 s" (`window`: the study's T, the dwell's default; 0: unknown).
-Phrase settlePhrase(const Problem& problem, double window);
-std::string describeSettle(const Problem& problem, double window);
 
 /// The longest a long run of `problem` can be certified for: T_max after the latest step (a
 /// set-point's or a disturbance's) its scenarios can draw. What a stored t_settle lies within.

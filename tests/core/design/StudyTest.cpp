@@ -841,9 +841,11 @@ TEST(FrontSearch, ASettingDominatedOnA0TakesItsSigmasPlaceWhenTheFrontFailsPhase
     EXPECT_EQ(certificateTrials(o, r.candidates), 2);
     EXPECT_EQ(r.excludedAfterBatch, (std::vector<int>{0, 0, 1, 1}));
     // Only the reserve's cheapest went on: 0.5, 0.75 and 1 never ran a batch after A0.
-    for (const EvalRequest& call : f.calls)
-        if (call.batch > 0)
+    for (const EvalRequest& call : f.calls) {
+        if (call.batch > 0) {
             EXPECT_TRUE(call.pi.rho_f == 0.0 || call.pi.rho_f == 0.25) << call.pi.rho_f << " on batch " << call.batch;
+        }
+    }
     // A study resumed from what was stored gives the same, with nothing evaluated again.
     Fake again;
     again.decide = [](double, int, int) -> ScenarioOutcome { throw std::logic_error("evaluated again"); };
