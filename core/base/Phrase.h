@@ -20,7 +20,7 @@ struct Phrase {
     enum class Joint { Comma, And }; ///< how a list's items are joined: "a, b, c" or "a, b and c"
 
     Phrase() = default;
-    explicit Phrase(std::string english) : text(std::move(english)) {}
+    explicit Phrase(std::string english);
     /// A number with `digits` significant digits.
     Phrase& number(double v, int digits = 4);
     Phrase& integer(long long v);
@@ -43,6 +43,10 @@ struct Phrase::Arg {
     std::vector<Phrase> phrases; ///< Phrase: one; List: the items
     Joint joint = Joint::Comma;
 };
+
+// Defined where Arg is complete: a constructor written inside the class would instantiate
+// std::vector<Arg>'s destructor while Arg is still only declared, which clang refuses.
+inline Phrase::Phrase(std::string english) : text(std::move(english)) {}
 
 /// The phrase in English, each number with its significant digits as the C locale prints it.
 std::string render(const Phrase& phrase);
