@@ -6,8 +6,8 @@ BUILD ?= build
 SAN_BUILD ?= build-san
 # The ThreadSanitizer build: only what runs threads, and the tests that drive them.
 TSAN_BUILD ?= build-tsan
-TSAN_TARGETS = test_exec test_design test_workbench
-TSAN_TESTS = ^(ThreadExecutor|ClosedLoopTap)[.]|^test_workbench_threads$$
+TSAN_TARGETS = test_exec test_design test_StudyJobsTest test_ResultsViewsTest test_TrajectoriesTest
+TSAN_TESTS = ^(ThreadExecutor|ClosedLoopTap)[.]|^test_[A-Za-z]+Test_threads$$
 JOBS ?= $(shell nproc)
 EXAMPLE ?= resources/examples/pvtol.toml
 # make fuzz: seconds per harness (CI runs FUZZ_SMOKE_SECONDS of each as part of make test).
