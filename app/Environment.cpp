@@ -13,4 +13,16 @@ OcpBackend ocpBackendFromEnvironment()
 
 bool noDialogsFromEnvironment() { return std::getenv("MPCT_NO_DIALOGS") != nullptr; }
 
+MpiLaunch mpiLaunchFromEnvironment()
+{
+    MpiLaunch launch;
+    for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
+        if (const char* n = std::getenv(v)) {
+            launch.ranks = std::atoi(n);
+            break;
+        }
+    launch.started = launch.ranks > 0 || std::getenv("PMIX_RANK") != nullptr;
+    return launch;
+}
+
 } // namespace mpct::app

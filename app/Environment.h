@@ -2,8 +2,9 @@
 /// \file Environment.h
 /// The environment variables that change what the two programs do, read here and nowhere else:
 /// main() of mpctuner and of the workbench turn them into typed options and pass those down
-/// (core/ and widgets/ read none of them). Locations (MPCT_CACHE_DIR, XDG_CACHE_HOME, TMPDIR)
-/// and the compiler of the native code (CC) are read where they are used.
+/// (core/ and widgets/ read none of them), except where the native code's compiler and cache
+/// live (MPCT_CC, MPCT_CACHE_DIR, XDG_CACHE_HOME, HOME, TMPDIR), which core/base reads itself:
+/// see docs/architecture.md, "Switches".
 
 #include "ocp/OcpBackend.h"
 
@@ -15,5 +16,13 @@ OcpBackend ocpBackendFromEnvironment();
 
 /// MPCT_NO_DIALOGS set (to anything): the workbench opens no modal box (tests, screenshots).
 bool noDialogsFromEnvironment();
+
+/// What an MPI launcher told this process: Open MPI's mpirun sets OMPI_COMM_WORLD_SIZE, PMI and
+/// PMIx launchers (srun, hydra) PMI_SIZE or PMIX_RANK.
+struct MpiLaunch {
+    bool started = false; ///< a launcher started this process
+    int ranks = 0;        ///< the rank count it announced, 0 if none
+};
+MpiLaunch mpiLaunchFromEnvironment();
 
 } // namespace mpct::app

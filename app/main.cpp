@@ -34,9 +34,9 @@ int main(int argc, char** argv)
 #ifdef MPCT_HAVE_MPI
     // Under an MPI launcher every rank starts here; ranks other than 0 only evaluate.
     std::unique_ptr<mpct::MpiCluster> cluster;
-    if (mpct::startedByMpiLauncher()) {
+    if (const mpct::app::MpiLaunch mpi = mpct::app::mpiLaunchFromEnvironment(); mpi.started) {
         try {
-            cluster = std::make_unique<mpct::MpiCluster>(&argc, &argv);
+            cluster = std::make_unique<mpct::MpiCluster>(&argc, &argv, mpi.ranks);
         } catch (const std::exception& e) {
             std::cerr << "mpctuner: " << e.what() << "\n";
             return 1;

@@ -12,6 +12,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -41,7 +42,9 @@ std::string slurp(const std::string& path)
 
 int main(int argc, char** argv)
 {
-    MpiCluster cluster(&argc, &argv);
+    // mpirun -n N (how this program runs) announces N; MPI must count the same.
+    const char* announced = std::getenv("OMPI_COMM_WORLD_SIZE");
+    MpiCluster cluster(&argc, &argv, announced ? std::atoi(announced) : 0);
     if (cluster.rank() > 0)
         return cluster.serve([](const std::string&, std::string&) {
             return std::make_unique<RemoteEvaluator>(std::make_unique<Canned>());

@@ -3,7 +3,6 @@
 #include <mpi.h>
 
 #include <chrono>
-#include <cstdlib>
 #include <deque>
 #include <limits>
 #include <map>
@@ -54,16 +53,6 @@ MPI_Status waitForMessage(int source, int tag)
         std::this_thread::sleep_for(nap);
         nap = std::min(nap * 2, std::chrono::microseconds(1000));
     }
-}
-
-/// The rank count the launcher put in the environment (Open MPI's mpirun, PMI launchers), 0 if
-/// none did.
-int launcherRanks()
-{
-    for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
-        if (const char* n = std::getenv(v))
-            return std::atoi(n);
-    return 0;
 }
 
 class MpiExecutor final : public Executor {
@@ -177,8 +166,6 @@ private:
 
 } // namespace
 
-bool startedByMpiLauncher() { return launcherRanks() > 0 || std::getenv("PMIX_RANK"); }
-
 std::string mpiLibraryVersion()
 {
     char text[MPI_MAX_LIBRARY_VERSION_STRING];
@@ -189,7 +176,7 @@ std::string mpiLibraryVersion()
     return end == std::string::npos ? s : s.substr(0, end);
 }
 
-MpiCluster::MpiCluster(int* argc, char*** argv)
+MpiCluster::MpiCluster(int* argc, char*** argv, int launcherRanks)
 {
     // Only the main thread talks to MPI (the study's observers run on it).
     int provided = 0;
@@ -199,7 +186,7 @@ MpiCluster::MpiCluster(int* argc, char*** argv)
     MPI_Comm_size(MPI_COMM_WORLD, &m_size);
     // Another library's MPI stand-ins (sequential MUMPS has some) answering instead of MPI's
     // would make every rank rank 0 of 1: all of them would run the study. Refuse instead.
-    if (const int launched = launcherRanks(); launched > 0 && launched != m_size)
+    if (const int launched = launcherRanks; launched > 0 && launched != m_size)
         throw std::runtime_error("the launcher started " + std::to_string(launched) + " ranks but MPI counts " +
                                  std::to_string(m_size) +
                                  ": the binary calls another library's MPI functions (see app/CMakeLists.txt)");

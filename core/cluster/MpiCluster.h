@@ -20,10 +20,6 @@
 
 namespace mpct {
 
-/// Whether an MPI launcher started this process: Open MPI's mpirun sets OMPI_COMM_WORLD_SIZE,
-/// PMI and PMIx launchers (srun, hydra) PMI_SIZE or PMIX_RANK.
-bool startedByMpiLauncher();
-
 /// The MPI library this binary was built with ("Open MPI v4.1.4, ..."), one line.
 std::string mpiLibraryVersion();
 
@@ -46,8 +42,11 @@ public:
     /// Requests handed to one evaluator rank before its first outcome comes back.
     static constexpr int kInFlight = 2;
 
-    /// Joins the job (MPI_Init). Throws std::runtime_error when MPI cannot start.
-    MpiCluster(int* argc, char*** argv);
+    /// Joins the job (MPI_Init). `launcherRanks` is the rank count the launcher announced (the
+    /// client reads it from the environment; 0: not known): when MPI counts otherwise, another
+    /// library's MPI stand-ins answer and every rank would run the study, so it throws
+    /// std::runtime_error, as when MPI cannot start.
+    MpiCluster(int* argc, char*** argv, int launcherRanks);
     /// Rank 0: tells every evaluator rank that the job is over. Then MPI_Finalize.
     ~MpiCluster();
     MpiCluster(const MpiCluster&) = delete;

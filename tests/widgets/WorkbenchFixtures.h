@@ -201,4 +201,3 @@ inline void configureSmallStudy(MainWindow& w, SolverKind solver = SolverKind::I
 } // namespace mpct::gui::test
 
 using namespace mpct::gui::test;
-

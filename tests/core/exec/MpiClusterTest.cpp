@@ -3,6 +3,7 @@
 #include "cluster/MpiCluster.h"
 #include "../TestProblems.h"
 
+#include <cstdlib>
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -139,7 +140,9 @@ TEST(MpiCluster, ARequestARankCannotEvaluateNamesTheRankAndTheRanksServeOn)
 
 int main(int argc, char** argv)
 {
-    MpiCluster cluster(&argc, &argv);
+    // mpirun -n N (how this program runs) announces N; MPI must count the same.
+    const char* announced = std::getenv("OMPI_COMM_WORLD_SIZE");
+    MpiCluster cluster(&argc, &argv, announced ? std::atoi(announced) : 0);
     if (cluster.rank() > 0)
         return cluster.serve();
     g_cluster = &cluster;
