@@ -44,9 +44,6 @@ public:
     int rowOf(int index) const;
     /// Candidate `index`, null if none.
     const Candidate* candidate(int index) const;
-    /// How many candidates of the study are the same setting as row `row` (the same effective
-    /// pi and solver, as the evaluation cache keys them: several sigma can reach one setting).
-    int multiplicity(int row) const { return m_same[static_cast<size_t>(row)]; }
     /// Whether row `row` is the first of its identical settings (a pending candidate is its own).
     bool firstOfItsSetting(int row) const { return m_first[static_cast<size_t>(row)]; }
     /// Distinct settings among the candidates.

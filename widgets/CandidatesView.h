@@ -18,8 +18,6 @@ class CandidatesView : public QWidget {
 public:
     CandidatesView(CandidateSelection* selection, QWidget* parent = nullptr);
     QTableView* table() const { return m_table; }
-    /// "One row per distinct setting".
-    QCheckBox* groupBox() const { return m_group; }
 
 private:
     QTableView* m_table;

@@ -86,8 +86,6 @@ public:
     bool simulateLonger(const QList<int>& candidates, int batch, int scenario, double duration);
     /// This machine's profile for `solver` on `problem`, measured as a job (cached).
     bool calibrate(const Problem& problem, const std::string& file, const StudyOptions& options, SolverKind solver);
-    /// This machine's profiles made in this session.
-    const std::vector<DeviceProfile>& machineProfiles() const { return m_machineProfiles; }
 
 signals:
     /// A study's job (run, resume, re-certify) recorded `studyId` and runs it.

@@ -64,7 +64,6 @@ public:
     ImportanceView* importance() const { return m_importance; }
     /// The five trajectory charts: states, controls, violation, solver time, J_ol.
     const std::vector<QChart*>& trajectoryCharts() const;
-    QProgressBar* progressBar() const { return m_progress; }
     QTabWidget* tabs() const { return m_tabs; }
     /// Selected candidate index (the current row), -1 if none.
     int selectedCandidate() const;

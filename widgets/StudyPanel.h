@@ -28,7 +28,6 @@ public:
     StudyOptions options() const;
     void setOptions(const StudyOptions& o);
     int jobs() const;
-    QLabel* certificateLabel() const { return m_certificate; }
     /// Reads a device profile (mpctuner calibrate) and selects it: the study's solve times are
     /// then modelled for that device. Returns the error (file:line:column: field) or empty.
     QString loadDeviceProfile(const QString& path);

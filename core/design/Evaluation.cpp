@@ -40,14 +40,6 @@ bool BatchEvaluation::allRealTime() const
     return !scenarios.empty();
 }
 
-bool BatchEvaluation::allSuccess() const
-{
-    for (const auto& s : scenarios)
-        if (!s.success())
-            return false;
-    return !scenarios.empty();
-}
-
 int BatchEvaluation::firstFailure() const
 {
     for (size_t i = 0; i < scenarios.size(); ++i)

@@ -71,7 +71,6 @@ struct BatchEvaluation {
     double seconds = 0.0;       ///< wall time of the evaluation (not part of the result)
     double solverSeconds = 0.0; ///< of which inside the solver (not part of the result)
     bool allRealTime() const;
-    bool allSuccess() const;
     int firstFailure() const; ///< index of the first failing scenario, -1 if none
     /// Same outcomes (timings are measurements, not results).
     bool operator==(const BatchEvaluation& o) const { return scenarios == o.scenarios; }

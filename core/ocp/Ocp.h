@@ -79,7 +79,6 @@ public:
     Ocp(std::shared_ptr<const OcpModel> model, const DesignVector& pi);
 
     const Model& model() const { return *m_model; }
-    const std::shared_ptr<const OcpModel>& ocpModel() const { return m_ocpModel; }
     const DesignVector& setting() const { return m_pi; }
     int nz() const { return m_pi.n_ctr * m_model->nu(); }
     int nSteps() const { return m_nSteps; }

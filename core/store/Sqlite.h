@@ -33,8 +33,6 @@ public:
     long integer(int c) const { return sqlite3_column_int64(m_s, c); }
     double real(int c) const { return sqlite3_column_double(m_s, c); }
     std::string text(int c) const;
-    /// The column is of SQLite type `type` (SQLITE_INTEGER, SQLITE_TEXT, ...).
-    bool isType(int c, int type) const { return sqlite3_column_type(m_s, c) == type; }
 
 private:
     sqlite3* m_db;
