@@ -112,9 +112,12 @@ int certificateTrials(const StudyOptions& options, const std::vector<Candidate>&
 
 std::vector<SolverKind> StudyOptions::solvers() const
 {
-    if (sampleSolver)
-        return {SolverKind::Ipopt, SolverKind::Fast};
-    return {eval.solverKind};
+    if (!sampleSolver)
+        return {eval.solverKind};
+    std::vector<SolverKind> all;
+    for (const SolverInfo& s : mpct::solvers())
+        all.push_back(s.kind);
+    return all;
 }
 
 StudyOptions recommendedStudyOptions()
@@ -159,9 +162,11 @@ std::vector<SolverKind> candidateSolvers(const StudyOptions& o)
 {
     std::vector<SolverKind> out(static_cast<size_t>(o.nTrials), o.eval.solverKind);
     if (o.sampleSolver) {
+        // One draw among the registry's solvers per trial (its order: Ipopt, then fast).
+        const std::vector<SolverKind> all = o.solvers();
         Rng rng(o.seed ^ 0x50173E5D50173E5Dull);
         for (auto& s : out)
-            s = rng.uniformInt(0, 1) ? SolverKind::Fast : SolverKind::Ipopt;
+            s = all[static_cast<size_t>(rng.uniformInt(0, static_cast<int>(all.size()) - 1))];
     }
     return out;
 }
