@@ -5,6 +5,16 @@ import sys
 import xml.etree.ElementTree as ET
 
 FR = {
+    "certified": "certifié", "passed so far": "réussi jusqu'ici",
+    "certified: passed every scenario of a finished study; passed so far: every scenario of the batches run until now; excluded: failed one; pending: not evaluated yet":
+        "certifié : a réussi chaque scénario d'une étude terminée ; réussi jusqu'ici : chaque scénario des lots déjà passés ; exclu : en a échoué un ; en attente : pas encore évalué",
+    "admissible (certified, or passed so far)": "admissibles (certifiés, ou réussis jusqu'ici)",
+    "Export the certified controller, a setting or the results": "Exporter le contrôleur certifié, un réglage ou les résultats",
+    "Export needs a finished study: what an unfinished one holds is not certified (Study > Resume finishes it)":
+        "L'export demande une étude terminée : ce que contient une étude inachevée n'est pas certifié (Étude > Reprendre la termine)",
+    "study %1 (unfinished: so far)": "étude %1 (inachevée : jusqu'ici)",
+    "Fronts (an unfinished study's: so far, not certified)": "Fronts (celui d'une étude inachevée : jusqu'ici, non certifié)",
+    "front so far (not certified yet)": "front jusqu'ici (pas encore certifié)",
     "fast": "rapide",
     "The window's size (default 1400x900).": "La taille de la fenêtre (par défaut 1400x900).",
     "solid": "plein", "dashed": "tirets", "dotted": "pointillés", "dash-dot": "tiret-point",

@@ -333,147 +333,160 @@
 <context>
     <name>mpct::gui::CandidateModel</name>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="92" />
+        <location filename="../widgets/CandidateModel.cpp" line="103" />
         <source>Candidate index (sigma drawn in this order; the front's further settings after them)</source>
         <translation>Indice du candidat (sigma tirés dans cet ordre ; les réglages supplémentaires du front ensuite)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="93" />
         <source>admissible: passed every scenario so far; excluded: failed one</source>
-        <translation>admissible : a réussi tous les scénarios jusqu'ici ; exclu : en a échoué un</translation>
+        <translation type="vanished">admissible : a réussi tous les scénarios jusqu'ici ; exclu : en a échoué un</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="94" />
+        <location filename="../widgets/CandidateModel.cpp" line="95" />
+        <source>certified</source>
+        <translation>certifié</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidateModel.cpp" line="95" />
+        <source>passed so far</source>
+        <translation>réussi jusqu'ici</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidateModel.cpp" line="105" />
+        <source>certified: passed every scenario of a finished study; passed so far: every scenario of the batches run until now; excluded: failed one; pending: not evaluated yet</source>
+        <translation>certifié : a réussi chaque scénario d'une étude terminée ; réussi jusqu'ici : chaque scénario des lots déjà passés ; exclu : en a échoué un ; en attente : pas encore évalué</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidateModel.cpp" line="107" />
         <source>How many candidates of the study are this same setting</source>
         <translation>Combien de candidats de l'étude sont ce même réglage</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="95" />
+        <location filename="../widgets/CandidateModel.cpp" line="108" />
         <source>The NMPC solver the candidate runs</source>
         <translation>Le solveur NMPC qu'utilise le candidat</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="96" />
+        <location filename="../widgets/CandidateModel.cpp" line="109" />
         <source>Plant sampling periods per controller update</source>
         <translation>Périodes d'échantillonnage du procédé par mise à jour du contrôleur</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="97" />
+        <location filename="../widgets/CandidateModel.cpp" line="110" />
         <source>Updating period kappa tau, in seconds</source>
         <translation>Période de mise à jour kappa tau, en secondes</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="98" />
+        <location filename="../widgets/CandidateModel.cpp" line="111" />
         <source>RK4 sub-steps per prediction step (from mu_d)</source>
         <translation>Sous-pas RK4 par pas de prédiction (selon mu_d)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="99" />
+        <location filename="../widgets/CandidateModel.cpp" line="112" />
         <source>Prediction steps of tau_u</source>
         <translation>Pas de prédiction de tau_u</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="100" />
+        <location filename="../widgets/CandidateModel.cpp" line="113" />
         <source>Prediction horizon N_pred tau_u, in seconds</source>
         <translation>Horizon de prédiction N_pred tau_u, en secondes</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="101" />
+        <location filename="../widgets/CandidateModel.cpp" line="114" />
         <source>Control blocks (degrees of freedom per control)</source>
         <translation>Blocs de commande (degrés de liberté par commande)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="102" />
+        <location filename="../widgets/CandidateModel.cpp" line="115" />
         <source>Terminal penalty weight</source>
         <translation>Poids de la pénalité terminale</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="103" />
+        <location filename="../widgets/CandidateModel.cpp" line="116" />
         <source>Soft-constraint penalty weight</source>
         <translation>Poids de la pénalité des contraintes souples</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="104" />
+        <location filename="../widgets/CandidateModel.cpp" line="117" />
         <source>Solver iteration limit per update</source>
         <translation>Limite d'itérations du solveur par mise à jour</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="105" />
+        <location filename="../widgets/CandidateModel.cpp" line="118" />
         <source>alpha_hat: where on the sigma curve the candidate sits (0 cheapest, 1 most precise)</source>
         <translation>alpha_hat : position du candidat sur la courbe sigma (0 le moins coûteux, 1 le plus précis)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="106" />
+        <location filename="../widgets/CandidateModel.cpp" line="119" />
         <source>Mean closed-loop cost over the scenarios passed (the problem's stage cost)</source>
         <translation>Coût moyen en boucle fermée sur les scénarios réussis (le coût d'étape du problème)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="107" />
+        <location filename="../widgets/CandidateModel.cpp" line="120" />
         <source>Worst real-time indicator: solve time / budget - 1 (&lt;= 0 holds)</source>
         <translation>Pire indicateur temps réel : temps de résolution / budget - 1 (tenu si &lt;= 0)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="108" />
+        <location filename="../widgets/CandidateModel.cpp" line="121" />
         <source>Worst contraction indicator (&lt;= 0 holds)</source>
         <translation>Pire indicateur de contraction (tenu si &lt;= 0)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="109" />
+        <location filename="../widgets/CandidateModel.cpp" line="122" />
         <source>Worst constraint violation max_i max(0, c_i) (&lt;= c_max holds)</source>
         <translation>Pire violation des contraintes max_i max(0, c_i) (tenue si &lt;= c_max)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="110" />
+        <location filename="../widgets/CandidateModel.cpp" line="123" />
         <source>Why and where it was excluded</source>
         <translation>Pourquoi et où il a été exclu</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="118" />
+        <location filename="../widgets/CandidateModel.cpp" line="131" />
         <source>same</source>
         <translation>identiques</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="120" />
+        <location filename="../widgets/CandidateModel.cpp" line="133" />
         <source>status</source>
         <translation>état</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="122" />
+        <location filename="../widgets/CandidateModel.cpp" line="135" />
         <source>cost</source>
         <translation>coût</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="124" />
+        <location filename="../widgets/CandidateModel.cpp" line="137" />
         <source>exclusion reason</source>
         <translation>motif d'exclusion</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="153" />
         <source>admissible</source>
-        <translation>admissible</translation>
+        <translation type="vanished">admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="153" />
+        <location filename="../widgets/CandidateModel.cpp" line="168" />
         <source>excluded</source>
         <translation>exclu</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="153" />
+        <location filename="../widgets/CandidateModel.cpp" line="168" />
         <source>pending</source>
         <translation>en attente</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="157" />
+        <location filename="../widgets/CandidateModel.cpp" line="172" />
         <source>x%1</source>
         <translation>x%1</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="159" />
+        <location filename="../widgets/CandidateModel.cpp" line="174" />
         <source>%1 candidates of this study are this same setting (their sigma reach the same effective pi)</source>
         <translation>%1 candidats de cette étude sont ce même réglage (leurs sigma donnent le même pi effectif)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="222" />
+        <location filename="../widgets/CandidateModel.cpp" line="237" />
         <source>%1 in batch %2, scenario %3 (alpha %4)</source>
         <translation>%1 au lot %2, scénario %3 (alpha %4)</translation>
     </message>
@@ -486,9 +499,13 @@
         <translation>tous les candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidatesView.cpp" line="42" />
         <source>admissible</source>
-        <translation>admissible</translation>
+        <translation type="vanished">admissible</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidatesView.cpp" line="42" />
+        <source>admissible (certified, or passed so far)</source>
+        <translation>admissibles (certifiés, ou réussis jusqu'ici)</translation>
     </message>
     <message>
         <location filename="../widgets/CandidatesView.cpp" line="43" />
@@ -496,17 +513,17 @@
         <translation>exclu</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidatesView.cpp" line="46" />
+        <location filename="../widgets/CandidatesView.cpp" line="49" />
         <source>One row per distinct setting</source>
         <translation>Une ligne par réglage distinct</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidatesView.cpp" line="48" />
+        <location filename="../widgets/CandidatesView.cpp" line="51" />
         <source>Several sigma can reach the same setting (the integer components round alike, or every component at its bound): show each once; the column "same" says how many candidates it stands for</source>
         <translation>Plusieurs sigma peuvent donner le même réglage (les composantes entières s'arrondissent pareil, ou chaque composante est à sa borne) : chacun n'est montré qu'une fois ; la colonne « identiques » dit combien de candidats il représente</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidatesView.cpp" line="54" />
+        <location filename="../widgets/CandidatesView.cpp" line="57" />
         <source>Show</source>
         <translation>Afficher</translation>
     </message>
@@ -764,22 +781,22 @@
         <translation>4 Résultats</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="113" />
+        <location filename="../widgets/MainWindow.cpp" line="114" />
         <source>Study %1 interrupted; Study &gt; Resume continues it</source>
         <translation>Étude %1 interrompue ; Étude &gt; Reprendre la poursuit</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="114" />
+        <location filename="../widgets/MainWindow.cpp" line="115" />
         <source>Study %1 finished</source>
         <translation>Étude %1 terminée</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="121" />
+        <location filename="../widgets/MainWindow.cpp" line="122" />
         <source>Study failed</source>
         <translation>Échec de l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="122" />
+        <location filename="../widgets/MainWindow.cpp" line="123" />
         <source>
 
 Everything evaluated so far is in the project file; Study &gt; Resume continues.</source>
@@ -788,56 +805,56 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
 Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprendre poursuit.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="192" />
+        <location filename="../widgets/MainWindow.cpp" line="193" />
         <source>problem valid</source>
         <translation>problème valide</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="192" />
+        <location filename="../widgets/MainWindow.cpp" line="193" />
         <source>problem has errors</source>
         <translation>le problème contient des erreurs</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="202" />
+        <location filename="../widgets/MainWindow.cpp" line="203" />
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="203" />
+        <location filename="../widgets/MainWindow.cpp" line="204" />
         <source>&amp;New project</source>
         <translation>&amp;Nouveau projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="213" />
+        <location filename="../widgets/MainWindow.cpp" line="215" />
         <source>&amp;Open project...</source>
         <translation>&amp;Ouvrir un projet...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="215" />
-        <location filename="../widgets/MainWindow.cpp" line="390" />
+        <location filename="../widgets/MainWindow.cpp" line="217" />
+        <location filename="../widgets/MainWindow.cpp" line="393" />
         <source>Open project</source>
         <translation>Ouvrir un projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="215" />
-        <location filename="../widgets/MainWindow.cpp" line="232" />
-        <location filename="../widgets/MainWindow.cpp" line="242" />
+        <location filename="../widgets/MainWindow.cpp" line="217" />
+        <location filename="../widgets/MainWindow.cpp" line="234" />
+        <location filename="../widgets/MainWindow.cpp" line="244" />
         <source>MPC Tuner projects (*.mpcproj)</source>
         <translation>Projets MPC Tuner (*.mpcproj)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="220" />
+        <location filename="../widgets/MainWindow.cpp" line="222" />
         <source>Open problem &amp;document...</source>
         <translation>Ouvrir un &amp;document de problème...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="222" />
-        <location filename="../widgets/MainWindow.cpp" line="226" />
+        <location filename="../widgets/MainWindow.cpp" line="224" />
+        <location filename="../widgets/MainWindow.cpp" line="228" />
         <source>Open problem</source>
         <translation>Ouvrir un problème</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="222" />
+        <location filename="../widgets/MainWindow.cpp" line="224" />
         <source>Problem documents (*.toml)</source>
         <translation>Documents de problème (*.toml)</translation>
     </message>
@@ -846,29 +863,29 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Impossible de lire %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="228" />
+        <location filename="../widgets/MainWindow.cpp" line="230" />
         <source>Open &amp;recent</source>
         <translation>Projets &amp;récents</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="229" />
+        <location filename="../widgets/MainWindow.cpp" line="231" />
         <source>&amp;Save</source>
         <translation>&amp;Enregistrer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="231" />
-        <location filename="../widgets/MainWindow.cpp" line="435" />
+        <location filename="../widgets/MainWindow.cpp" line="233" />
+        <location filename="../widgets/MainWindow.cpp" line="440" />
         <source>Save project</source>
         <translation>Enregistrer le projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="453" />
-        <location filename="../widgets/MainWindow.cpp" line="463" />
+        <location filename="../widgets/MainWindow.cpp" line="458" />
+        <location filename="../widgets/MainWindow.cpp" line="468" />
         <source>Saved %1</source>
         <translation>%1 enregistré</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="240" />
+        <location filename="../widgets/MainWindow.cpp" line="242" />
         <source>Save project &amp;as...</source>
         <translation>Enregistrer le projet &amp;sous...</translation>
     </message>
@@ -878,201 +895,211 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Études</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="125" />
+        <location filename="../widgets/MainWindow.cpp" line="126" />
         <source>This machine has no %1 profile for this problem yet: calibrating it first (once; it is cached), then the study runs</source>
         <translation>Cette machine n'a pas encore de profil %1 pour ce problème : elle est d'abord étalonnée (une fois ; le profil est mis en cache), puis l'étude s'exécute</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="241" />
+        <location filename="../widgets/MainWindow.cpp" line="243" />
         <source>Save project as</source>
         <translation>Enregistrer le projet sous</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="247" />
+        <location filename="../widgets/MainWindow.cpp" line="249" />
         <source>&amp;Export...</source>
         <translation>E&amp;xporter...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="631" />
+        <location filename="../widgets/MainWindow.cpp" line="648" />
         <source>Export</source>
         <translation>Exporter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="631" />
+        <location filename="../widgets/MainWindow.cpp" line="648" />
         <source>Run or open a finished study first.</source>
         <translation>Lancez ou ouvrez d'abord une étude terminée.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="250" />
+        <location filename="../widgets/MainWindow.cpp" line="253" />
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="271" />
+        <location filename="../widgets/MainWindow.cpp" line="274" />
         <source>E&amp;xamples</source>
         <translation>E&amp;xemples</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="273" />
+        <location filename="../widgets/MainWindow.cpp" line="276" />
         <source>PVTOL aircraft (paper Sec. V)</source>
         <translation>Avion PVTOL (article, sect. V)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="274" />
+        <location filename="../widgets/MainWindow.cpp" line="277" />
         <source>CSTR reactor</source>
         <translation>Réacteur CSTR</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="275" />
+        <location filename="../widgets/MainWindow.cpp" line="278" />
         <source>CSTR in hours (control moves, temperature bounds)</source>
         <translation>CSTR en heures (mouvements de commande, bornes de température)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="276" />
+        <location filename="../widgets/MainWindow.cpp" line="279" />
         <source>PVTOL as deployed (noise, an unknown force, a set-point step)</source>
         <translation>PVTOL tel que déployé (bruit, une force inconnue, un échelon de consigne)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="277" />
+        <location filename="../widgets/MainWindow.cpp" line="280" />
         <source>Cart-pole (an unstable open loop)</source>
         <translation>Pendule sur chariot (une boucle ouverte instable)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="278" />
+        <location filename="../widgets/MainWindow.cpp" line="281" />
         <source>Kinematic car (driven to a point)</source>
         <translation>Voiture cinématique (conduite jusqu'à un point)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="279" />
+        <location filename="../widgets/MainWindow.cpp" line="282" />
         <source>Furnace (slow, in minutes)</source>
         <translation>Four (lent, en minutes)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="286" />
+        <location filename="../widgets/MainWindow.cpp" line="289" />
         <source>&amp;Study</source>
         <translation>É&amp;tude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="287" />
+        <location filename="../widgets/MainWindow.cpp" line="290" />
         <source>&amp;Run</source>
         <translation>&amp;Lancer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="289" />
-        <location filename="../widgets/MainWindow.cpp" line="479" />
-        <location filename="../widgets/MainWindow.cpp" line="621" />
+        <location filename="../widgets/MainWindow.cpp" line="292" />
+        <location filename="../widgets/MainWindow.cpp" line="484" />
+        <location filename="../widgets/MainWindow.cpp" line="629" />
         <source>&amp;Pause</source>
         <translation>&amp;Pause</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="291" />
+        <location filename="../widgets/MainWindow.cpp" line="294" />
         <source>&amp;Cancel</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="293" />
+        <location filename="../widgets/MainWindow.cpp" line="296" />
         <source>Resume &amp;interrupted study</source>
         <translation>Reprendre l'étude &amp;interrompue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="301" />
+        <location filename="../widgets/MainWindow.cpp" line="304" />
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="303" />
+        <location filename="../widgets/MainWindow.cpp" line="306" />
         <source>System default</source>
         <translation>Langue du système</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="307" />
+        <location filename="../widgets/MainWindow.cpp" line="310" />
         <source>Language</source>
         <translation>Langue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="308" />
+        <location filename="../widgets/MainWindow.cpp" line="311" />
         <source>The language changes the next time the workbench starts.</source>
         <translation>La langue change au prochain démarrage de l'atelier.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="311" />
+        <location filename="../widgets/MainWindow.cpp" line="314" />
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="312" />
+        <location filename="../widgets/MainWindow.cpp" line="315" />
         <source>&amp;About</source>
         <translation>À &amp;propos</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="314" />
+        <location filename="../widgets/MainWindow.cpp" line="317" />
         <source>About MPC Tuner Workbench</source>
         <translation>À propos de MPC Tuner Workbench</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="315" />
+        <location filename="../widgets/MainWindow.cpp" line="318" />
         <source>&lt;b&gt;MPC Tuner Workbench&lt;/b&gt; %1&lt;p&gt;Chooses the implementation parameters of a nonlinear MPC controller (updating period, prediction precision, horizon, control parameterization, penalties, iteration limit) so that it is real-time feasible on a target device, keeps its constraints and contracts, certified over random scenarios.&lt;p&gt;Method: M. Alamir, &lt;i&gt;A real-time NMPC tuning package&lt;/i&gt; (the tractable sigma/alpha algorithm, Sec. III).</source>
         <translation>&lt;b&gt;MPC Tuner Workbench&lt;/b&gt; %1&lt;p&gt;Choisit les paramètres d'implémentation d'un contrôleur MPC non linéaire (période de mise à jour, précision de prédiction, horizon, paramétrisation de la commande, pénalités, limite d'itérations) pour qu'il tienne le temps réel sur une cible, respecte ses contraintes et se contracte, certifié sur des scénarios aléatoires.&lt;p&gt;Méthode : M. Alamir, &lt;i&gt;A real-time NMPC tuning package&lt;/i&gt; (l'algorithme sigma/alpha, sect. III).</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="644" />
+        <location filename="../widgets/MainWindow.cpp" line="640" />
+        <source>Export the certified controller, a setting or the results</source>
+        <translation>Exporter le contrôleur certifié, un réglage ou les résultats</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="641" />
+        <source>Export needs a finished study: what an unfinished one holds is not certified (Study &gt; Resume finishes it)</source>
+        <translation>L'export demande une étude terminée : ce que contient une étude inachevée n'est pas certifié (Étude &gt; Reprendre la termine)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/MainWindow.cpp" line="661" />
         <source>Simulating candidate %1...</source>
         <translation>Simulation du candidat %1...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="256" />
+        <location filename="../widgets/MainWindow.cpp" line="259" />
         <source>Study</source>
         <translation>Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="346" />
+        <location filename="../widgets/MainWindow.cpp" line="349" />
         <source>the problem has errors</source>
         <translation>le problème contient des erreurs</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="348" />
+        <location filename="../widgets/MainWindow.cpp" line="351" />
         <source>Run the study (F5)</source>
         <translation>Lancer l'étude (F5)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="348" />
-        <location filename="../widgets/MainWindow.cpp" line="350" />
+        <location filename="../widgets/MainWindow.cpp" line="351" />
+        <location filename="../widgets/MainWindow.cpp" line="353" />
         <source>Run is disabled: %1</source>
         <translation>Lancement impossible : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="374" />
+        <location filename="../widgets/MainWindow.cpp" line="377" />
         <source>(no project)</source>
         <translation>(pas de projet)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="375" />
+        <location filename="../widgets/MainWindow.cpp" line="378" />
         <source>%1 - MPC Tuner Workbench</source>
         <translation>%1 - MPC Tuner Workbench</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="76" />
+        <location filename="../widgets/MainWindow.cpp" line="77" />
         <source>Untitled projects with studies from earlier sessions: %1 (File &gt; Open recent)</source>
         <translation>Projets sans nom contenant des études de sessions précédentes : %1 (Fichier &gt; Projets récents)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="394" />
+        <location filename="../widgets/MainWindow.cpp" line="397" />
         <source>Opened read-only: %1</source>
         <translation>Ouvert en lecture seule : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="420" />
+        <location filename="../widgets/MainWindow.cpp" line="425" />
         <source>Show study</source>
         <translation>Afficher l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="490" />
+        <location filename="../widgets/MainWindow.cpp" line="495" />
         <source>%1: wait for the running job (%2) to finish, or cancel it</source>
         <translation>%1 : attendez la fin de la tâche en cours (%2), ou annulez-la</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="528" />
-        <location filename="../widgets/MainWindow.cpp" line="532" />
+        <location filename="../widgets/MainWindow.cpp" line="534" />
+        <location filename="../widgets/MainWindow.cpp" line="538" />
         <source>Calibrate</source>
         <translation>Étalonner</translation>
     </message>
@@ -1081,12 +1108,12 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Étalonnage de cette machine (solveur %1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="655" />
+        <location filename="../widgets/MainWindow.cpp" line="672" />
         <source>Simulating candidate %1 for %2 %3...</source>
         <translation>Simulation du candidat %1 sur %2 %3...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="656" />
+        <location filename="../widgets/MainWindow.cpp" line="673" />
         <source>Simulating %1 candidates for %2 %3...</source>
         <translation>Simulation de %1 candidats sur %2 %3...</translation>
     </message>
@@ -1107,7 +1134,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Cette machine n'a pas encore de profil pour ce problème : étalonnage d'abord (une fois ; il est mis en cache), puis l'étude démarre</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="536" />
+        <location filename="../widgets/MainWindow.cpp" line="542" />
         <source>Calibrating this machine...</source>
         <translation>Étalonnage de cette machine...</translation>
     </message>
@@ -1116,50 +1143,50 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Étalonnage annulé</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="166" />
+        <location filename="../widgets/MainWindow.cpp" line="167" />
         <source>Calibration failed: %1</source>
         <translation>Échec de l'étalonnage : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="542" />
+        <location filename="../widgets/MainWindow.cpp" line="548" />
         <source>This machine's %1 profile: worst solve predicted within %2 % (p95), margin %3; %4</source>
         <translation>Profil %1 de cette machine : pire résolution prédite à %2 % près (p95), marge %3 ; %4</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="546" />
+        <location filename="../widgets/MainWindow.cpp" line="552" />
         <source>not cached</source>
         <translation>non mis en cache</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="546" />
+        <location filename="../widgets/MainWindow.cpp" line="552" />
         <source>cached in %1</source>
         <translation>en cache dans %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="154" />
+        <location filename="../widgets/MainWindow.cpp" line="155" />
         <source>The longer closed loops are drawn over the stored ones</source>
         <translation>Les boucles fermées plus longues sont tracées par-dessus celles enregistrées</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="142" />
-        <location filename="../widgets/MainWindow.cpp" line="157" />
+        <location filename="../widgets/MainWindow.cpp" line="143" />
+        <location filename="../widgets/MainWindow.cpp" line="158" />
         <source>Simulation cancelled</source>
         <translation>Simulation annulée</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="157" />
+        <location filename="../widgets/MainWindow.cpp" line="158" />
         <source>Simulation failed: %1</source>
         <translation>Échec de la simulation : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="165" />
+        <location filename="../widgets/MainWindow.cpp" line="166" />
         <source>Calibration cancelled; nothing was stored</source>
         <translation>Étalonnage annulé ; rien n'a été enregistré</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="120" />
-        <location filename="../widgets/MainWindow.cpp" line="579" />
-        <location filename="../widgets/MainWindow.cpp" line="585" />
+        <location filename="../widgets/MainWindow.cpp" line="121" />
+        <location filename="../widgets/MainWindow.cpp" line="586" />
+        <location filename="../widgets/MainWindow.cpp" line="593" />
         <source>Re-certify</source>
         <translation>Recertifier</translation>
     </message>
@@ -1168,7 +1195,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">L'étude modélisait son matériel ; cette machine n'a pas encore de profil pour le solveur rapide : étalonnez-la d'abord (Étude &gt; Matériel cible &gt; Étalonner).</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="622" />
+        <location filename="../widgets/MainWindow.cpp" line="630" />
         <source>running</source>
         <translation>en cours</translation>
     </message>
@@ -1177,7 +1204,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Simulation du candidat %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="650" />
+        <location filename="../widgets/MainWindow.cpp" line="667" />
         <source>Simulate for longer</source>
         <translation>Simuler plus longtemps</translation>
     </message>
@@ -1186,72 +1213,72 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Simulation sur %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="668" />
-        <location filename="../widgets/MainWindow.cpp" line="682" />
+        <location filename="../widgets/MainWindow.cpp" line="685" />
+        <location filename="../widgets/MainWindow.cpp" line="699" />
         <source>Quit</source>
         <translation>Quitter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="668" />
+        <location filename="../widgets/MainWindow.cpp" line="685" />
         <source>The problem has changes that are not in the project. Save them first?</source>
         <translation>Le problème a des modifications absentes du projet. Les enregistrer d'abord ?</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="683" />
+        <location filename="../widgets/MainWindow.cpp" line="700" />
         <source>%1 is running. Cancel it and quit? (Everything finished is in the project file; a study resumes.)</source>
         <translation>%1 est en cours. L'annuler et quitter ? (Tout ce qui est terminé est dans le fichier de projet ; une étude reprend.)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="482" />
+        <location filename="../widgets/MainWindow.cpp" line="487" />
         <source>idle</source>
         <translation>inactif</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="120" />
-        <location filename="../widgets/MainWindow.cpp" line="496" />
+        <location filename="../widgets/MainWindow.cpp" line="121" />
         <location filename="../widgets/MainWindow.cpp" line="501" />
-        <location filename="../widgets/MainWindow.cpp" line="517" />
-        <location filename="../widgets/MainWindow.cpp" line="519" />
+        <location filename="../widgets/MainWindow.cpp" line="506" />
+        <location filename="../widgets/MainWindow.cpp" line="522" />
+        <location filename="../widgets/MainWindow.cpp" line="524" />
         <source>Run study</source>
         <translation>Lancer l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="501" />
-        <location filename="../widgets/MainWindow.cpp" line="532" />
+        <location filename="../widgets/MainWindow.cpp" line="506" />
+        <location filename="../widgets/MainWindow.cpp" line="538" />
         <source>The problem has errors; they are listed under the editor.</source>
         <translation>Le problème contient des erreurs ; elles sont listées sous l'éditeur.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="553" />
-        <location filename="../widgets/MainWindow.cpp" line="561" />
-        <location filename="../widgets/MainWindow.cpp" line="566" />
-        <location filename="../widgets/MainWindow.cpp" line="571" />
+        <location filename="../widgets/MainWindow.cpp" line="559" />
+        <location filename="../widgets/MainWindow.cpp" line="567" />
+        <location filename="../widgets/MainWindow.cpp" line="573" />
+        <location filename="../widgets/MainWindow.cpp" line="578" />
         <source>Resume study</source>
         <translation>Reprendre l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="599" />
+        <location filename="../widgets/MainWindow.cpp" line="607" />
         <source>This study may run up to %1 closed loops (%2 candidates, %3 x %4 scenarios), hours to days of computing. Run it?</source>
         <translation>Cette étude peut simuler jusqu'à %1 boucles fermées (%2 candidats, %3 x %4 scénarios), des heures à des jours de calcul. La lancer ?</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="606" />
+        <location filename="../widgets/MainWindow.cpp" line="614" />
         <source> (not run)</source>
         <translation> (non exécutée)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="621" />
+        <location filename="../widgets/MainWindow.cpp" line="629" />
         <source>Res&amp;ume</source>
         <translation>Rep&amp;rendre</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="622" />
+        <location filename="../widgets/MainWindow.cpp" line="630" />
         <source>paused</source>
         <translation>en pause</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="144" />
-        <location filename="../widgets/MainWindow.cpp" line="642" />
+        <location filename="../widgets/MainWindow.cpp" line="145" />
+        <location filename="../widgets/MainWindow.cpp" line="659" />
         <source>Simulate</source>
         <translation>Simuler</translation>
     </message>
@@ -1260,7 +1287,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Simulation du candidat %1 sur %2 scénarios...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="146" />
+        <location filename="../widgets/MainWindow.cpp" line="147" />
         <source>Candidate %1 simulated</source>
         <translation>Candidat %1 simulé</translation>
     </message>
@@ -1484,38 +1511,38 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">en direct : lot %1, scénario %2</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="113" />
-        <location filename="../widgets/ResultsPanel.cpp" line="229" />
+        <location filename="../widgets/ResultsPanel.cpp" line="117" />
+        <location filename="../widgets/ResultsPanel.cpp" line="236" />
         <source>Running: phase 1 (dichotomy on A0)...</source>
         <translation>En cours : phase 1 (dichotomie sur A0)...</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="164" />
+        <location filename="../widgets/ResultsPanel.cpp" line="171" />
         <source>Study %1: %2 admissible of %3 candidates</source>
         <translation>Étude %1 : %2 admissibles sur %3 candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="171" />
+        <location filename="../widgets/ResultsPanel.cpp" line="178" />
         <source>, 1 distinct setting</source>
         <translation>, 1 réglage distinct</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="171" />
+        <location filename="../widgets/ResultsPanel.cpp" line="178" />
         <source>, %1 distinct settings</source>
         <translation>, %1 réglages distincts</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="173" />
+        <location filename="../widgets/ResultsPanel.cpp" line="180" />
         <source> - the cost / load front (Study tab, alpha search) also tries cheaper settings</source>
         <translation> - le front coût / charge (onglet Étude, recherche d'alpha) essaie aussi des réglages moins coûteux</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="176" />
+        <location filename="../widgets/ResultsPanel.cpp" line="183" />
         <source> - they reached alpha = 1, the same setting for all, and it failed: on the Study tab, let phase 1 look for the largest admissible alpha</source>
         <translation> - ils ont atteint alpha = 1, le même réglage pour tous, et il a échoué : dans l'onglet Étude, faites chercher à la phase 1 le plus grand alpha admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="149" />
+        <location filename="../widgets/ResultsPanel.cpp" line="156" />
         <source>in phase 1 (the dichotomy on A0)</source>
         <translation>en phase 1 (la dichotomie sur A0)</translation>
     </message>
@@ -1525,62 +1552,62 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Importance</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="150" />
+        <location filename="../widgets/ResultsPanel.cpp" line="157" />
         <source>after batch %1 of %2</source>
         <translation>après le lot %1 sur %2</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="151" />
+        <location filename="../widgets/ResultsPanel.cpp" line="158" />
         <source>Study %1, %2 %3: %4 surviving so far (their costs over the batches they passed), %5 excluded, of %6 candidates; %7 evaluations stored. Resume continues from there without running them again.</source>
         <translation>Étude %1, %2 %3 : %4 encore en lice (leur coût sur les lots réussis), %5 exclus, sur %6 candidats ; %7 évaluations enregistrées. Reprendre continue à partir de là sans les refaire.</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="155" />
+        <location filename="../widgets/ResultsPanel.cpp" line="162" />
         <source>not finished (running, or stopped without a word)</source>
         <translation>non terminée (en cours, ou arrêtée sans prévenir)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="157" />
+        <location filename="../widgets/ResultsPanel.cpp" line="164" />
         <source>interrupted</source>
         <translation>interrompue</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="168" />
+        <location filename="../widgets/ResultsPanel.cpp" line="175" />
         <source> (1 distinct setting in all)</source>
         <translation> (1 réglage distinct en tout)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="169" />
+        <location filename="../widgets/ResultsPanel.cpp" line="176" />
         <source> (%1 distinct settings in all)</source>
         <translation> (%1 réglages distincts en tout)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="183" />
+        <location filename="../widgets/ResultsPanel.cpp" line="190" />
         <source>Certificate: %1</source>
         <translation>Certificat : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="209" />
+        <location filename="../widgets/ResultsPanel.cpp" line="216" />
         <source>, about %1 s left</source>
         <translation>, environ %1 s restantes</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="210" />
+        <location filename="../widgets/ResultsPanel.cpp" line="217" />
         <source>Paused</source>
         <translation>En pause</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="210" />
+        <location filename="../widgets/ResultsPanel.cpp" line="217" />
         <source>Running</source>
         <translation>En cours</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="211" />
+        <location filename="../widgets/ResultsPanel.cpp" line="218" />
         <source>%1: phase %2, batch %3/%4, %5 evaluations, %6 excluded, %7 s elapsed%8</source>
         <translation>%1 : phase %2, lot %3/%4, %5 évaluations, %6 exclus, %7 s écoulées%8</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="228" />
+        <location filename="../widgets/ResultsPanel.cpp" line="235" />
         <source>Paused: phase 1 (dichotomy on A0)</source>
         <translation>En pause : phase 1 (dichotomie sur A0)</translation>
     </message>
@@ -1894,6 +1921,8 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
     </message>
     <message>
         <location filename="../widgets/StudiesPanel.cpp" line="103" />
+        <location filename="../widgets/StudiesPanel.cpp" line="135" />
+        <location filename="../widgets/StudiesPanel.cpp" line="267" />
         <source>Certified fronts</source>
         <translation>Fronts certifiés</translation>
     </message>
@@ -1904,7 +1933,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
     </message>
     <message>
         <location filename="../widgets/StudiesPanel.cpp" line="114" />
-        <location filename="../widgets/StudiesPanel.cpp" line="136" />
+        <location filename="../widgets/StudiesPanel.cpp" line="137" />
         <source>Select two studies and press Compare.</source>
         <translation>Sélectionnez deux études et appuyez sur Comparer.</translation>
     </message>
@@ -1914,82 +1943,92 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Cliquez sur une étude pour l'afficher ; sélectionnez-en deux pour les comparer.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="164" />
+        <location filename="../widgets/StudiesPanel.cpp" line="165" />
         <source>finished</source>
         <translation>terminée</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="165" />
+        <location filename="../widgets/StudiesPanel.cpp" line="166" />
         <source>interrupted</source>
         <translation>interrompue</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="166" />
+        <location filename="../widgets/StudiesPanel.cpp" line="167" />
         <source>running or stopped</source>
         <translation>en cours ou arrêtée</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="169" />
+        <location filename="../widgets/StudiesPanel.cpp" line="170" />
         <source>(cannot be read)</source>
         <translation>(illisible)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="179" />
+        <location filename="../widgets/StudiesPanel.cpp" line="180" />
         <source>(the defaults)</source>
         <translation>(les valeurs par défaut)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="181" />
+        <location filename="../widgets/StudiesPanel.cpp" line="182" />
         <source> (+%1 more)</source>
         <translation> (+%1 autres)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="185" />
+        <location filename="../widgets/StudiesPanel.cpp" line="186" />
         <source>%1 so far</source>
         <translation>%1 jusqu'ici</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="229" />
+        <location filename="../widgets/StudiesPanel.cpp" line="234" />
         <source>study %1</source>
         <translation>étude %1</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="238" />
+        <location filename="../widgets/StudiesPanel.cpp" line="234" />
+        <source>study %1 (unfinished: so far)</source>
+        <translation>étude %1 (inachevée : jusqu'ici)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="243" />
         <source>%1, its settings</source>
         <translation>%1, ses réglages</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="266" />
+        <location filename="../widgets/StudiesPanel.cpp" line="267" />
+        <source>Fronts (an unfinished study's: so far, not certified)</source>
+        <translation>Fronts (celui d'une étude inachevée : jusqu'ici, non certifié)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudiesPanel.cpp" line="272" />
         <source>load: worst solve time / budget</source>
         <translation>charge : pire temps de résolution / budget</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="267" />
+        <location filename="../widgets/StudiesPanel.cpp" line="273" />
         <source>mean closed-loop cost</source>
         <translation>coût moyen en boucle fermée</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="280" />
+        <location filename="../widgets/StudiesPanel.cpp" line="286" />
         <source>batch</source>
         <translation>lot</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="288" />
+        <location filename="../widgets/StudiesPanel.cpp" line="294" />
         <source>excluded [% of candidates]</source>
         <translation>exclus [% des candidats]</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="302" />
+        <location filename="../widgets/StudiesPanel.cpp" line="308" />
         <source>problem: %1 / %2 (other texts)</source>
         <translation>problème : %1 / %2 (textes différents)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="304" />
+        <location filename="../widgets/StudiesPanel.cpp" line="310" />
         <source>Studies %1 / %2: the same options and problem.</source>
         <translation>Études %1 / %2 : mêmes options et même problème.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="305" />
+        <location filename="../widgets/StudiesPanel.cpp" line="311" />
         <source>Studies %1 / %2 differ in:
 %3</source>
         <translation>Les études %1 / %2 diffèrent par :
@@ -2405,27 +2444,31 @@ cost %4, load %5 (worst solve time / budget)</source>
 coût %4, charge %5 (pire temps de résolution / budget)</translation>
     </message>
     <message>
-        <location filename="../widgets/TradeOffView.cpp" line="70" />
         <source>admissible</source>
-        <translation>admissible</translation>
+        <translation type="vanished">admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/TradeOffView.cpp" line="73" />
+        <location filename="../widgets/TradeOffView.cpp" line="74" />
         <source>certified front</source>
         <translation>front certifié</translation>
     </message>
     <message>
-        <location filename="../widgets/TradeOffView.cpp" line="93" />
+        <location filename="../widgets/TradeOffView.cpp" line="74" />
+        <source>front so far (not certified yet)</source>
+        <translation>front jusqu'ici (pas encore certifié)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TradeOffView.cpp" line="94" />
         <source>load: worst solve time / budget (1 = the whole budget)</source>
         <translation>charge : pire temps de résolution / budget (1 = tout le budget)</translation>
     </message>
     <message>
-        <location filename="../widgets/TradeOffView.cpp" line="94" />
+        <location filename="../widgets/TradeOffView.cpp" line="95" />
         <source>cost</source>
         <translation>coût</translation>
     </message>
     <message>
-        <location filename="../widgets/TradeOffView.cpp" line="118" />
+        <location filename="../widgets/TradeOffView.cpp" line="119" />
         <source>selected</source>
         <translation>sélectionné</translation>
     </message>
@@ -2564,12 +2607,12 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
         <translation>%1 scénarios superposés (marqués [n])</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="330" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="336" />
         <source> measured</source>
         <translation> mesuré</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="372" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="390" />
         <source> (disturbance)</source>
         <translation> (perturbation)</translation>
     </message>
@@ -2628,68 +2671,68 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
         <translation type="vanished"> (jusqu'à %1 s)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="392" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="410" />
         <source>violation</source>
         <translation>violation</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="407" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="431" />
         <source>settled</source>
         <translation>stabilisé</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="419" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="443" />
         <source>t_solver [ms]</source>
         <translation>t_solveur [ms]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="422" />
-        <location filename="../widgets/TrajectoriesView.cpp" line="511" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="446" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="535" />
         <source>J_ol</source>
         <translation>J_ol</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="432" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="456" />
         <source>modelled</source>
         <translation>modélisé</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="434" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="458" />
         <source>measured</source>
         <translation>mesuré</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="458" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="482" />
         <source>min</source>
         <translation>min</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="459" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="483" />
         <source>max</source>
         <translation>max</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="463" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="487" />
         <source>c_max</source>
         <translation>c_max</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="468" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="492" />
         <source>budget</source>
         <translation>budget</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="497" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="521" />
         <source> (to %1 %2)</source>
         <translation> (jusqu'à %1 %2)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="506" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="530" />
         <source>t [%1]</source>
         <translation>t [%1]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="510" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="534" />
         <source>ms of computation</source>
         <translation>ms de calcul</translation>
     </message>
@@ -2702,17 +2745,17 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
         <translation type="vanished">t [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="507" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="531" />
         <source>x</source>
         <translation>x</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="508" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="532" />
         <source>u</source>
         <translation>u</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="509" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="533" />
         <source>max_i max(0, c_i)</source>
         <translation>max_i max(0, c_i)</translation>
     </message>

@@ -83,6 +83,17 @@ int CandidateModel::rowOf(int index) const
 int CandidateModel::rowCount(const QModelIndex& p) const { return p.isValid() ? 0 : static_cast<int>(m_c.size()); }
 int CandidateModel::columnCount(const QModelIndex& p) const { return p.isValid() ? 0 : ColumnCount; }
 
+void CandidateModel::setStudyFinished(bool finished)
+{
+    if (finished == m_finished)
+        return;
+    m_finished = finished;
+    if (!m_c.empty())
+        emit dataChanged(index(0, Status), index(rowCount() - 1, Status));
+}
+
+QString CandidateModel::admissibleName() const { return m_finished ? tr("certified") : tr("passed so far"); }
+
 QVariant CandidateModel::headerData(int s, Qt::Orientation o, int role) const
 {
     if (o != Qt::Horizontal || (role != Qt::DisplayRole && role != Qt::ToolTipRole))
@@ -90,7 +101,9 @@ QVariant CandidateModel::headerData(int s, Qt::Orientation o, int role) const
     if (role == Qt::ToolTipRole) {
         switch (s) {
         case Index: return tr("Candidate index (sigma drawn in this order; the front's further settings after them)");
-        case Status: return tr("admissible: passed every scenario so far; excluded: failed one");
+        case Status:
+            return tr("certified: passed every scenario of a finished study; passed so far: every scenario "
+                      "of the batches run until now; excluded: failed one; pending: not evaluated yet");
         case Same: return tr("How many candidates of the study are this same setting");
         case Solver: return tr("The NMPC solver the candidate runs");
         case Kappa: return tr("Plant sampling periods per controller update");
@@ -132,6 +145,8 @@ QVariant CandidateModel::data(const QModelIndex& idx, int role) const
     if (!idx.isValid())
         return {};
     const Candidate& c = m_c[static_cast<size_t>(idx.row())];
+    if (role == StatusRole)
+        return static_cast<int>(c.status);
     const bool adm = c.status == Candidate::Status::Admissible;
     const bool decided = c.status != Candidate::Status::Pending;
     if (role == Qt::ForegroundRole && c.status == Candidate::Status::Excluded)
@@ -150,7 +165,7 @@ QVariant CandidateModel::data(const QModelIndex& idx, int role) const
         break;
     case Status:
         num = static_cast<int>(c.status);
-        text = adm ? tr("admissible") : c.status == Candidate::Status::Excluded ? tr("excluded") : tr("pending");
+        text = adm ? admissibleName() : c.status == Candidate::Status::Excluded ? tr("excluded") : tr("pending");
         break;
     case Same:
         num = m_same[static_cast<size_t>(idx.row())];

@@ -36,10 +36,20 @@ public:
         ColumnCount
     };
 
+    /// The candidate's Candidate::Status as an int, in every column: what the status filter
+    /// matches (the words shown change when the study finishes).
+    static constexpr int StatusRole = Qt::UserRole + 1;
+
     explicit CandidateModel(QObject* parent = nullptr);
     /// `tau` and the times shown are in `unit`, the document's time unit.
     void setCandidates(const std::vector<Candidate>& c, double tau, const QString& unit = QStringLiteral("s"));
     const std::vector<Candidate>& candidates() const { return m_c; }
+    /// Whether the study is finished: its admissible candidates are then certified; before, they
+    /// have only passed the batches run so far, and every view says so.
+    void setStudyFinished(bool finished);
+    bool studyFinished() const { return m_finished; }
+    /// What an admissible candidate is called now: "certified" or "passed so far".
+    QString admissibleName() const;
     /// Row of candidate `index`, -1 if none.
     int rowOf(int index) const;
     /// Candidate `index`, null if none.
@@ -61,6 +71,7 @@ private:
     std::vector<bool> m_first;
     double m_tau = 0.0;
     QString m_unit = QStringLiteral("s");
+    bool m_finished = false;
 };
 
 } // namespace mpct::gui

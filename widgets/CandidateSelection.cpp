@@ -3,6 +3,7 @@
 #include "CandidateModel.h"
 
 #include <QItemSelectionModel>
+#include <QRegularExpression>
 #include <QSortFilterProxyModel>
 
 namespace mpct::gui {
@@ -48,11 +49,17 @@ CandidateSelection::CandidateSelection(CandidateModel* model, std::function<bool
     m_proxy->setSourceModel(model);
     m_proxy->setSortRole(Qt::UserRole);
     m_proxy->setFilterKeyColumn(CandidateModel::Status);
+    m_proxy->setFilterRole(CandidateModel::StatusRole);
     m_selection = new QItemSelectionModel(m_proxy, this);
     connect(m_selection, &QItemSelectionModel::selectionChanged, this, &CandidateSelection::changed);
 }
 
-void CandidateSelection::filterStatus(const QString& status) { m_proxy->setFilterFixedString(status); }
+void CandidateSelection::filterStatus(std::optional<Candidate::Status> status)
+{
+    // On the status's value, not its words, which change when the study ends.
+    m_proxy->setFilterRegularExpression(
+        status ? QRegularExpression(QStringLiteral("^%1$").arg(static_cast<int>(*status))) : QRegularExpression());
+}
 
 void CandidateSelection::refilter() { static_cast<CandidateFilter*>(m_proxy)->refilter(); }
 

@@ -4,17 +4,16 @@
 /// candidate model, as the table shows it): the table's rows, the point the trade-off chart
 /// rings, the closed loops the Trajectories tab draws. The current candidate comes first.
 
+#include "design/Candidate.h"
+
 #include <QList>
 #include <QObject>
 
 #include <functional>
+#include <optional>
 
 class QItemSelectionModel;
 class QSortFilterProxyModel;
-
-namespace mpct {
-struct Candidate;
-}
 
 namespace mpct::gui {
 
@@ -31,8 +30,8 @@ public:
     /// The candidates as the table shows them: filtered (status, brushes) and sortable.
     QSortFilterProxyModel* proxy() const { return m_proxy; }
     QItemSelectionModel* selectionModel() const { return m_selection; }
-    /// Keeps only the rows of `status` ("" : every row).
-    void filterStatus(const QString& status);
+    /// Keeps only the rows of `status` (none: every row).
+    void filterStatus(std::optional<Candidate::Status> status);
     /// The filters beyond the status changed (a brush).
     void refilter();
     /// One row per distinct setting (the first candidate of each), or every candidate.

@@ -38,11 +38,14 @@ CandidatesView::CandidatesView(CandidateSelection* selection, QWidget* parent) :
     });
     m_filter = new QComboBox(this);
     m_filter->setObjectName("statusFilter");
-    m_filter->addItem(tr("all candidates"), QString());
-    m_filter->addItem(tr("admissible"), tr("admissible"));
-    m_filter->addItem(tr("excluded"), tr("excluded"));
-    connect(m_filter, qOverload<int>(&QComboBox::currentIndexChanged), this,
-            [this, selection] { selection->filterStatus(m_filter->currentData().toString()); });
+    m_filter->addItem(tr("all candidates"), -1);
+    m_filter->addItem(tr("admissible (certified, or passed so far)"), static_cast<int>(Candidate::Status::Admissible));
+    m_filter->addItem(tr("excluded"), static_cast<int>(Candidate::Status::Excluded));
+    connect(m_filter, qOverload<int>(&QComboBox::currentIndexChanged), this, [this, selection] {
+        const int status = m_filter->currentData().toInt();
+        selection->filterStatus(status < 0 ? std::nullopt
+                                           : std::optional<Candidate::Status>(static_cast<Candidate::Status>(status)));
+    });
     m_group = new QCheckBox(tr("One row per distinct setting"), this);
     m_group->setObjectName("groupIdentical");
     m_group->setToolTip(tr("Several sigma can reach the same setting (the integer components round alike, or "

@@ -70,6 +70,7 @@ MainWindow::MainWindow(const WorkbenchOptions& options, QWidget* parent) : QMain
     if (!loadExample("pvtol"))
         loadProblemText(QString(), QString());
     updateTitle();
+    updateExportState();
     const QStringList untitled = ProjectController::offerUntitledProjects();
     refreshRecentMenu();
     if (!untitled.isEmpty())
@@ -207,6 +208,7 @@ void MainWindow::buildMenus()
         m_studies->setProject(nullptr, 0);
         loadExample("pvtol");
         m_results->clear(*m_editor->problem());
+        updateExportState();
         updateTitle();
     });
     newAct->setShortcut(QKeySequence::New);
@@ -246,6 +248,7 @@ void MainWindow::buildMenus()
     saveAs->setShortcut(QKeySequence::SaveAs);
     m_export = file->addAction(tr("&Export..."), this, &MainWindow::exportStudy);
     m_export->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+    m_export->setObjectName("exportAction");
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
@@ -399,6 +402,7 @@ bool MainWindow::openProject(const QString& path)
         m_space->setBounds(latest->study.options.bounds);
         m_studyPanel->setOptions(latest->study.options);
         m_results->showStudy(*latest, store());
+        updateExportState();
         m_resume->setEnabled(latest->study.status != StudyStatus::Finished);
         m_flow->setCurrentWidget(m_results);
     }
@@ -415,6 +419,7 @@ void MainWindow::showStoredStudy(long id)
     try {
         const StudyRecord record = m_project->study(id);
         m_results->showStudy(record, store());
+        updateExportState();
         m_resume->setEnabled(record.study.status != StudyStatus::Finished);
     } catch (const std::exception& e) {
         error(tr("Show study"), shown(e.what()));
@@ -473,7 +478,7 @@ void MainWindow::setRunning(bool running)
     m_results->setSimulationAllowed(!running);
     updateRunState();
     m_resume->setEnabled(!running);
-    m_export->setEnabled(!running);
+    updateExportState();
     m_pause->setEnabled(study);
     m_cancel->setEnabled(running);
     m_pause->setText(tr("&Pause"));
@@ -519,6 +524,7 @@ void MainWindow::runStudy()
     if (!confirmSize(launch.options, tr("Run study")))
         return;
     m_results->beginStudy(*m_editor->problem(), launch.options);
+    updateExportState();
     m_flow->setCurrentWidget(m_results);
     m_starting = m_project->runStudy(launch, m_studyPanel->jobs());
 }
@@ -562,6 +568,7 @@ void MainWindow::resumeStudy()
             return;
         m_project->setStudyId(id);
         m_results->beginStudy(record.problem, record.study.options);
+        updateExportState();
     } catch (const std::exception& e) {
         return error(tr("Resume study"), shown(e.what()));
     }
@@ -581,6 +588,7 @@ bool MainWindow::recertifyCandidate(int candidate)
     try {
         const StudyRecord record = m_project->study(studyId());
         m_results->beginStudy(record.problem, record.study.options);
+        updateExportState();
     } catch (const std::exception& e) {
         error(tr("Re-certify"), shown(e.what()));
         return false;
@@ -624,6 +632,15 @@ void MainWindow::togglePause()
 }
 
 void MainWindow::cancelStudy() { runner()->cancel(); }
+
+void MainWindow::updateExportState()
+{
+    const bool finished = m_results->showsFinishedStudy();
+    m_export->setEnabled(!runner()->isRunning() && finished);
+    m_export->setToolTip(finished ? tr("Export the certified controller, a setting or the results")
+                                  : tr("Export needs a finished study: what an unfinished one holds is not "
+                                       "certified (Study > Resume finishes it)"));
+}
 
 void MainWindow::exportStudy()
 {

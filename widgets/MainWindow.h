@@ -103,6 +103,8 @@ private:
     /// Run is enabled when nothing runs and the problem and the bounds can be studied; otherwise
     /// its tooltip and the status bar say why.
     void updateRunState();
+    /// Export is enabled for a finished study while nothing runs; otherwise its tooltip says why.
+    void updateExportState();
     /// True, and said in the status bar, while a job runs.
     bool refuseWhileBusy(const QString& what);
     void updateTitle();

@@ -101,6 +101,10 @@ void ResultsPanel::beginStudy(const Problem& problem, const StudyOptions& option
     running.study.options = options;
     m_trajectories->setStudy(running, nullptr);
     m_exclusions->setStudy(options, {});
+    // Nothing of the study shown before stays: its certificate least of all.
+    m_certificate->clear();
+    m_certificate->hide();
+    m_model->setStudyFinished(false);
     m_model->setCandidates({}, problem.tau, QString::fromLatin1(timeUnitSymbol(problem.timeUnit)));
     m_parallel->clearBrushes();
     m_parallel->setCandidates({}, options.bounds);
@@ -114,6 +118,8 @@ void ResultsPanel::beginStudy(const Problem& problem, const StudyOptions& option
     onBatchFinished(-1, 0);
     m_tabs->setCurrentIndex(0);
 }
+
+bool ResultsPanel::showsFinishedStudy() const { return m_model->studyFinished(); }
 
 void ResultsPanel::clear(const Problem& problem)
 {
@@ -133,6 +139,7 @@ void ResultsPanel::showStudy(const StudyRecord& record, const ProjectStore* stor
     m_options = options;
     m_exclusions->setStudy(options, excluded);
     m_trajectories->setStudy(record, store);
+    m_model->setStudyFinished(record.study.status == StudyStatus::Finished);
     m_model->setCandidates(candidates, problem.tau, QString::fromLatin1(timeUnitSymbol(problem.timeUnit)));
     m_parallel->setCandidates(candidates, options.bounds);
     m_importance->setCandidates(candidates, options.bounds);

@@ -65,6 +65,8 @@ public:
     /// The five trajectory charts: states, controls, violation, solver time, J_ol.
     const std::vector<QChart*>& trajectoryCharts() const;
     QTabWidget* tabs() const { return m_tabs; }
+    /// Whether the study shown is finished (what it holds is certified; Export needs it).
+    bool showsFinishedStudy() const;
     /// Selected candidate index (the current row), -1 if none.
     int selectedCandidate() const;
     /// Every selected candidate, the current one first: their closed loops are overlaid.

@@ -132,6 +132,7 @@ void StudiesPanel::setProject(const ProjectStore* store, long current)
     m_studies.clear();
     m_table->setRowCount(0);
     clearChart(m_fronts);
+    m_fronts->setTitle(tr("Certified fronts"));
     clearChart(m_exclusions);
     m_differences->setText(tr("Select two studies and press Compare."));
     const StudyOptions defaults = recommendedStudyOptions();
@@ -223,10 +224,15 @@ bool StudiesPanel::compare(long a, long b)
     clearChart(m_exclusions);
     double loadMax = 0, costMin = 1e300, costMax = -1e300, shareMax = 0;
     int batches = 1;
+    bool allFinished = true;
     std::vector<QAbstractSeries*> fronts, curves;
     for (int k = 0; k < 2; ++k) {
         const StudyRecord& r = pair[k]->record;
-        const QString name = tr("study %1").arg(r.study.id);
+        const bool finished = r.study.status == StudyStatus::Finished;
+        allFinished = allFinished && finished;
+        // An unfinished study's front is only what passed the batches run so far.
+        const QString name =
+            finished ? tr("study %1").arg(r.study.id) : tr("study %1 (unfinished: so far)").arg(r.study.id);
         QPen pen(kColour[k]);
         pen.setWidthF(2.0);
         pen.setStyle(kStyle[k]);
@@ -259,6 +265,8 @@ bool StudiesPanel::compare(long a, long b)
         batches = std::max(batches, static_cast<int>(r.excludedAfterBatch.size()));
         curves.push_back(curve);
     }
+    m_fronts->setTitle(allFinished ? tr("Certified fronts")
+                                   : tr("Fronts (an unfinished study's: so far, not certified)"));
     if (costMin > costMax) {
         costMin = 0;
         costMax = 1;

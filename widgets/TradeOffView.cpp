@@ -67,10 +67,11 @@ void TradeOffView::draw()
     // Every admissible setting as a point (load = worst solve time / budget, C_RT + 1), and the
     // certified front through the ones no other beats in both cost and load.
     auto* points = new QScatterSeries();
-    points->setName(tr("admissible"));
+    const bool finished = m_selection->model()->studyFinished();
+    points->setName(m_selection->model()->admissibleName());
     points->setMarkerSize(10);
     auto* front = new QLineSeries();
-    front->setName(tr("certified front"));
+    front->setName(finished ? tr("certified front") : tr("front so far (not certified yet)"));
     front->setPointsVisible(true);
     double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
     QList<int> indices;

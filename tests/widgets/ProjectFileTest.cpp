@@ -45,8 +45,18 @@ private slots:
             const int index = model->index(r, 0).data().toInt();
             const Candidate& c = stopped.candidates[static_cast<size_t>(index)];
             const QString shown = model->index(r, 1).data().toString();
-            QCOMPARE(shown, c.status == Candidate::Status::Excluded ? QString("excluded") : QString("admissible"));
+            QCOMPARE(shown, c.status == Candidate::Status::Excluded ? QString("excluded") : QString("passed so far"));
         }
+        // Nothing claims a certificate: the trade-off's front is "so far", Export is disabled.
+        QStringList names;
+        for (QAbstractSeries* s : w.results()->tradeOffChart()->series())
+            names << s->name();
+        QVERIFY2(names.contains("front so far (not certified yet)") && names.contains("passed so far") &&
+                     !names.contains("certified front"),
+                 qPrintable(names.join(", ")));
+        auto* exportAction = w.findChild<QAction*>("exportAction");
+        QVERIFY(exportAction && !exportAction->isEnabled());
+        QVERIFY2(exportAction->toolTip().contains("finished study"), qPrintable(exportAction->toolTip()));
         auto* resume = w.findChild<QAction*>("resumeAction");
         QVERIFY(resume && resume->isEnabled());
         QVERIFY2(w.results()->findChild<QLabel*>("certificate")->isHidden(), "no certificate for an unfinished study");

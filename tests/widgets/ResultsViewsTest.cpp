@@ -81,7 +81,7 @@ private slots:
         for (QAbstractSeries* s : w.results()->tradeOffChart()->series()) {
             if (s->name() == "certified front")
                 line = qobject_cast<QLineSeries*>(s);
-            if (s->name() == "admissible")
+            if (s->name() == "certified")
                 all = qobject_cast<QScatterSeries*>(s);
         }
         QVERIFY(line && all);

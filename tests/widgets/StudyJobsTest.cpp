@@ -293,6 +293,55 @@ private slots:
         QVERIFY(w.store()->study(id).options.workOrder == WorkOrder::Learned);
     }
 
+    // While a study runs, and once it is interrupted, no view claims what is not certified yet:
+    // the previous study's certificate is gone from the header the moment Run starts, rows and
+    // the trade-off say "passed so far", Export waits for a finished study.
+    void aStudyClaimsNothingUntilItIsCertified()
+    {
+        MainWindow w(kNoDialogs);
+        QVERIFY(w.saveProjectAs(tmpPath("gui_claims.mpcproj")));
+        configureSmallStudy(w);
+        QSignalSpy done(&w, &MainWindow::studyFinished);
+        w.runAction()->trigger();
+        QVERIFY(done.wait(180000));
+        auto* certificate = w.results()->findChild<QLabel*>("certificate");
+        auto* exportAction = w.findChild<QAction*>("exportAction");
+        QVERIFY2(!certificate->isHidden() && certificate->text().startsWith("Certificate:"),
+                 qPrintable(certificate->text()));
+        QVERIFY(exportAction->isEnabled());
+        auto statusWords = [&] {
+            QSet<QString> words;
+            for (int r = 0; r < w.results()->model()->rowCount(); ++r)
+                words << w.results()->model()->index(r, CandidateModel::Status).data().toString();
+            return words;
+        };
+        QVERIFY2(statusWords().contains("certified") && !statusWords().contains("passed so far"),
+                 qPrintable(QStringList(statusWords().values()).join(", ")));
+
+        QSignalSpy progress(w.runner(), &JobRunner::progress);
+        w.runAction()->trigger();
+        QVERIFY2(certificate->isHidden() && certificate->text().isEmpty(), qPrintable(certificate->text()));
+        QVERIFY(!exportAction->isEnabled());
+        QVERIFY(progress.wait(60000));
+        QVERIFY(certificate->isHidden());
+        w.cancelStudy();
+        QVERIFY(done.wait(30000));
+        QVERIFY(w.store()->study(w.studyId()).status == StudyStatus::Interrupted);
+        QVERIFY(certificate->isHidden());
+        QVERIFY(!exportAction->isEnabled());
+        QVERIFY(!statusWords().contains("certified"));
+        for (QAbstractSeries* s : w.results()->tradeOffChart()->series())
+            QVERIFY2(!s->name().contains("certified front"), qPrintable(s->name()));
+        // The status filter keeps the surviving rows whatever they are called now.
+        auto* filter = w.results()->findChild<QComboBox*>("statusFilter");
+        filter->setCurrentIndex(1);
+        int surviving = 0;
+        for (const Candidate& c : w.results()->model()->candidates())
+            surviving += c.status == Candidate::Status::Admissible;
+        QCOMPARE(w.results()->table()->model()->rowCount(), surviving);
+        filter->setCurrentIndex(0);
+    }
+
     void oneJobAtATimeAndClosingCancelsAndJoins()
     {
         const QString proj = tmpPath("gui_jobs.mpcproj");

@@ -29,6 +29,7 @@
 #include "session/StudySession.h"
 #include "store/ProjectStore.h"
 #include "store/StudyRecord.h"
+#include <QSet>
 #include <QSortFilterProxyModel>
 #include <set>
 
