@@ -742,18 +742,18 @@
 <context>
     <name>mpct::gui::JobRunner</name>
     <message>
-        <location filename="../widgets/JobRunner.cpp" line="44" />
-        <location filename="../widgets/JobRunner.cpp" line="110" />
+        <location filename="../widgets/JobRunner.cpp" line="45" />
+        <location filename="../widgets/JobRunner.cpp" line="113" />
         <source>Study %1</source>
         <translation>Étude %1</translation>
     </message>
     <message>
-        <location filename="../widgets/JobRunner.cpp" line="125" />
+        <location filename="../widgets/JobRunner.cpp" line="128" />
         <source>Study</source>
         <translation>Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/JobRunner.cpp" line="135" />
+        <location filename="../widgets/JobRunner.cpp" line="138" />
         <source>Re-certification</source>
         <translation>Re-certification</translation>
     </message>
@@ -1511,38 +1511,38 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">en direct : lot %1, scénario %2</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="117" />
-        <location filename="../widgets/ResultsPanel.cpp" line="236" />
+        <location filename="../widgets/ResultsPanel.cpp" line="120" />
+        <location filename="../widgets/ResultsPanel.cpp" line="257" />
         <source>Running: phase 1 (dichotomy on A0)...</source>
         <translation>En cours : phase 1 (dichotomie sur A0)...</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="171" />
+        <location filename="../widgets/ResultsPanel.cpp" line="174" />
         <source>Study %1: %2 admissible of %3 candidates</source>
         <translation>Étude %1 : %2 admissibles sur %3 candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="178" />
+        <location filename="../widgets/ResultsPanel.cpp" line="181" />
         <source>, 1 distinct setting</source>
         <translation>, 1 réglage distinct</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="178" />
+        <location filename="../widgets/ResultsPanel.cpp" line="181" />
         <source>, %1 distinct settings</source>
         <translation>, %1 réglages distincts</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="180" />
+        <location filename="../widgets/ResultsPanel.cpp" line="183" />
         <source> - the cost / load front (Study tab, alpha search) also tries cheaper settings</source>
         <translation> - le front coût / charge (onglet Étude, recherche d'alpha) essaie aussi des réglages moins coûteux</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="183" />
+        <location filename="../widgets/ResultsPanel.cpp" line="186" />
         <source> - they reached alpha = 1, the same setting for all, and it failed: on the Study tab, let phase 1 look for the largest admissible alpha</source>
         <translation> - ils ont atteint alpha = 1, le même réglage pour tous, et il a échoué : dans l'onglet Étude, faites chercher à la phase 1 le plus grand alpha admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="156" />
+        <location filename="../widgets/ResultsPanel.cpp" line="159" />
         <source>in phase 1 (the dichotomy on A0)</source>
         <translation>en phase 1 (la dichotomie sur A0)</translation>
     </message>
@@ -1552,62 +1552,62 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Importance</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="157" />
+        <location filename="../widgets/ResultsPanel.cpp" line="160" />
         <source>after batch %1 of %2</source>
         <translation>après le lot %1 sur %2</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="158" />
+        <location filename="../widgets/ResultsPanel.cpp" line="161" />
         <source>Study %1, %2 %3: %4 surviving so far (their costs over the batches they passed), %5 excluded, of %6 candidates; %7 evaluations stored. Resume continues from there without running them again.</source>
         <translation>Étude %1, %2 %3 : %4 encore en lice (leur coût sur les lots réussis), %5 exclus, sur %6 candidats ; %7 évaluations enregistrées. Reprendre continue à partir de là sans les refaire.</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="162" />
+        <location filename="../widgets/ResultsPanel.cpp" line="165" />
         <source>not finished (running, or stopped without a word)</source>
         <translation>non terminée (en cours, ou arrêtée sans prévenir)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="164" />
+        <location filename="../widgets/ResultsPanel.cpp" line="167" />
         <source>interrupted</source>
         <translation>interrompue</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="175" />
+        <location filename="../widgets/ResultsPanel.cpp" line="178" />
         <source> (1 distinct setting in all)</source>
         <translation> (1 réglage distinct en tout)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="176" />
+        <location filename="../widgets/ResultsPanel.cpp" line="179" />
         <source> (%1 distinct settings in all)</source>
         <translation> (%1 réglages distincts en tout)</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="190" />
+        <location filename="../widgets/ResultsPanel.cpp" line="193" />
         <source>Certificate: %1</source>
         <translation>Certificat : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="216" />
+        <location filename="../widgets/ResultsPanel.cpp" line="232" />
         <source>, about %1 s left</source>
         <translation>, environ %1 s restantes</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="217" />
+        <location filename="../widgets/ResultsPanel.cpp" line="234" />
         <source>Paused</source>
         <translation>En pause</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="217" />
+        <location filename="../widgets/ResultsPanel.cpp" line="234" />
         <source>Running</source>
         <translation>En cours</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="218" />
+        <location filename="../widgets/ResultsPanel.cpp" line="235" />
         <source>%1: phase %2, batch %3/%4, %5 evaluations, %6 excluded, %7 s elapsed%8</source>
         <translation>%1 : phase %2, lot %3/%4, %5 évaluations, %6 exclus, %7 s écoulées%8</translation>
     </message>
     <message>
-        <location filename="../widgets/ResultsPanel.cpp" line="235" />
+        <location filename="../widgets/ResultsPanel.cpp" line="256" />
         <source>Paused: phase 1 (dichotomy on A0)</source>
         <translation>En pause : phase 1 (dichotomie sur A0)</translation>
     </message>
@@ -1922,7 +1922,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
     <message>
         <location filename="../widgets/StudiesPanel.cpp" line="103" />
         <location filename="../widgets/StudiesPanel.cpp" line="135" />
-        <location filename="../widgets/StudiesPanel.cpp" line="267" />
+        <location filename="../widgets/StudiesPanel.cpp" line="268" />
         <source>Certified fronts</source>
         <translation>Fronts certifiés</translation>
     </message>
@@ -1978,57 +1978,57 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>%1 jusqu'ici</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="234" />
+        <location filename="../widgets/StudiesPanel.cpp" line="235" />
         <source>study %1</source>
         <translation>étude %1</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="234" />
+        <location filename="../widgets/StudiesPanel.cpp" line="235" />
         <source>study %1 (unfinished: so far)</source>
         <translation>étude %1 (inachevée : jusqu'ici)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="243" />
+        <location filename="../widgets/StudiesPanel.cpp" line="244" />
         <source>%1, its settings</source>
         <translation>%1, ses réglages</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="267" />
+        <location filename="../widgets/StudiesPanel.cpp" line="269" />
         <source>Fronts (an unfinished study's: so far, not certified)</source>
         <translation>Fronts (celui d'une étude inachevée : jusqu'ici, non certifié)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="272" />
+        <location filename="../widgets/StudiesPanel.cpp" line="274" />
         <source>load: worst solve time / budget</source>
         <translation>charge : pire temps de résolution / budget</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="273" />
+        <location filename="../widgets/StudiesPanel.cpp" line="275" />
         <source>mean closed-loop cost</source>
         <translation>coût moyen en boucle fermée</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="286" />
+        <location filename="../widgets/StudiesPanel.cpp" line="288" />
         <source>batch</source>
         <translation>lot</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="294" />
+        <location filename="../widgets/StudiesPanel.cpp" line="296" />
         <source>excluded [% of candidates]</source>
         <translation>exclus [% des candidats]</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="308" />
+        <location filename="../widgets/StudiesPanel.cpp" line="310" />
         <source>problem: %1 / %2 (other texts)</source>
         <translation>problème : %1 / %2 (textes différents)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="310" />
+        <location filename="../widgets/StudiesPanel.cpp" line="312" />
         <source>Studies %1 / %2: the same options and problem.</source>
         <translation>Études %1 / %2 : mêmes options et même problème.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudiesPanel.cpp" line="311" />
+        <location filename="../widgets/StudiesPanel.cpp" line="313" />
         <source>Studies %1 / %2 differ in:
 %3</source>
         <translation>Les études %1 / %2 diffèrent par :

@@ -27,6 +27,7 @@ public:
             std::this_thread::sleep_for(std::chrono::milliseconds(50));
         return m_r->m_cancel.load();
     }
+    double pausedSeconds() const override { return m_r->pausedSeconds(); }
 
 private:
     JobRunner* m_r;
@@ -54,6 +55,8 @@ void JobRunner::launch(std::function<void()> body)
 {
     m_paused = false;
     m_cancel = false;
+    m_pausedMs = 0;
+    m_pauseStartMs = -1;
     m_error.clear();
     m_result = StudyResult{};
     m_resultStudy = 0;
@@ -197,12 +200,36 @@ bool JobRunner::startTask(JobKind kind, const QString& title, Work work)
     return true;
 }
 
-void JobRunner::pause() { m_paused = true; }
-void JobRunner::resume() { m_paused = false; }
+namespace {
+long long steadyMs()
+{
+    return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+}
+} // namespace
+
+void JobRunner::pause()
+{
+    if (!m_paused.exchange(true))
+        m_pauseStartMs = steadyMs();
+}
+
+void JobRunner::resume()
+{
+    if (m_paused.exchange(false))
+        m_pausedMs += steadyMs() - m_pauseStartMs.exchange(-1);
+}
+
+double JobRunner::pausedSeconds() const
+{
+    const long long start = m_pauseStartMs.load();
+    return 1e-3 * static_cast<double>(m_pausedMs.load() + (start >= 0 ? steadyMs() - start : 0));
+}
+
 void JobRunner::cancel()
 {
     m_cancel = true;
-    m_paused = false;
+    resume();
 }
 
 void JobRunner::wait()

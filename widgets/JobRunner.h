@@ -45,6 +45,9 @@ public:
 
     bool isRunning() const { return m_thread != nullptr; }
     bool isPaused() const { return m_paused.load(); }
+    /// Seconds the current job has been held paused so far (not work: the project file's
+    /// recorded time and the elapsed time shown leave it out).
+    double pausedSeconds() const;
     /// The running job's kind (meaningful while isRunning()).
     JobKind kind() const { return m_kind; }
     /// What the running job does, for the status bar ("Study 3", "Calibrating ...").
@@ -121,6 +124,10 @@ private:
     bool m_startCancelled = false; ///< startStudy's calibration was cancelled: no study
     std::atomic<bool> m_paused{false};
     std::atomic<bool> m_cancel{false};
+    // The job's paused time, in steady-clock milliseconds: what has ended, and when the pause
+    // under way began (-1: none). Written by the GUI thread, read by the job's.
+    std::atomic<long long> m_pausedMs{0};
+    std::atomic<long long> m_pauseStartMs{-1};
     // Written by the worker thread before it ends, read after QThread::finished.
     StudyResult m_result;
     long m_resultStudy = 0;

@@ -567,7 +567,7 @@ void MainWindow::resumeStudy()
         if (!confirmSize(record.study.options, tr("Resume study")))
             return;
         m_project->setStudyId(id);
-        m_results->beginStudy(record.problem, record.study.options);
+        m_results->beginStudy(record.problem, record.study.options, record.study.wallSeconds);
         updateExportState();
     } catch (const std::exception& e) {
         return error(tr("Resume study"), shown(e.what()));

@@ -92,7 +92,7 @@ void ResultsPanel::reloadTrajectories() { m_trajectories->reload(); }
 void ResultsPanel::setSimulationAllowed(bool allowed) { m_trajectories->setSimulationAllowed(allowed); }
 void ResultsPanel::showLive(ClosedLoopTap::Snapshot sample) { m_trajectories->showLive(std::move(sample)); }
 
-void ResultsPanel::beginStudy(const Problem& problem, const StudyOptions& options)
+void ResultsPanel::beginStudy(const Problem& problem, const StudyOptions& options, double priorSeconds)
 {
     m_problem = problem;
     m_options = options;
@@ -112,6 +112,9 @@ void ResultsPanel::beginStudy(const Problem& problem, const StudyOptions& option
     m_progress->setRange(0, options.nBatches);
     m_progress->setValue(0);
     m_clock.start();
+    m_pausedMs = 0;
+    m_priorSeconds = priorSeconds;
+    m_rateFrom.reset();
     m_paused = false;
     m_lastProgress.reset();
     m_status->setText(tr("Running: phase 1 (dichotomy on A0)..."));
@@ -206,14 +209,28 @@ void ResultsPanel::showStudy(const StudyRecord& record, const ProjectStore* stor
         m_trajectories->reload();
 }
 
+double ResultsPanel::workSeconds() const
+{
+    if (!m_clock.isValid())
+        return m_priorSeconds;
+    const qint64 paused = m_pausedMs + (m_paused && m_pauseClock.isValid() ? m_pauseClock.elapsed() : 0);
+    return m_priorSeconds + std::max<qint64>(0, m_clock.elapsed() - paused) / 1000.0;
+}
+
 void ResultsPanel::onProgress(const StudyProgress& p)
 {
     m_lastProgress = p;
-    const double el = m_clock.isValid() ? m_clock.elapsed() / 1000.0 : 0.0;
+    const double el = workSeconds();
     const double done = p.phase == 1 ? 0.0 : p.phase2Done;
+    if (p.phase == 2 && !m_rateFrom)
+        m_rateFrom = std::make_pair(done, el);
     QString remaining;
-    if (done > 0.05 && !m_paused)
-        remaining = tr(", about %1 s left").arg(QLocale().toString(el * (1 - done) / done, 'f', 0));
+    // At this session's rate, once a twentieth of what it has left is done.
+    if (m_rateFrom && !m_paused) {
+        const auto [done0, el0] = *m_rateFrom;
+        if (const double gained = done - done0; gained > 0.05 * (1 - done0) && el > el0)
+            remaining = tr(", about %1 s left").arg(QLocale().toString((el - el0) * (1 - done) / gained, 'f', 0));
+    }
     const QString state = m_paused ? tr("Paused") : tr("Running");
     m_status->setText(tr("%1: phase %2, batch %3/%4, %5 evaluations, %6 excluded, %7 s elapsed%8")
                           .arg(state)
@@ -228,6 +245,10 @@ void ResultsPanel::onProgress(const StudyProgress& p)
 
 void ResultsPanel::setPaused(bool paused)
 {
+    if (paused && !m_paused)
+        m_pauseClock.start();
+    else if (!paused && m_paused && m_pauseClock.isValid())
+        m_pausedMs += m_pauseClock.elapsed();
     m_paused = paused;
     if (m_lastProgress)
         onProgress(*m_lastProgress);

@@ -46,7 +46,11 @@ public:
     explicit ResultsPanel(QWidget* parent = nullptr);
 
     /// Clears everything for a study about to run (nb batches, N_trials candidates).
-    void beginStudy(const Problem& problem, const StudyOptions& options);
+    /// `priorSeconds`: the work time the project file records for a study being resumed, so
+    /// that the elapsed time shown is the study's, not this session's.
+    void beginStudy(const Problem& problem, const StudyOptions& options, double priorSeconds = 0.0);
+    /// The study's work time so far: `priorSeconds` and this session's, paused time left out.
+    double workSeconds() const;
     /// Shows a stored study (after it ran, or when a project is reopened), as loadStudy checked it.
     void showStudy(const StudyRecord& record, const ProjectStore* store);
     /// Shows no study, for `problem`.
@@ -111,6 +115,13 @@ private:
     Problem m_problem;
     StudyOptions m_options;
     QElapsedTimer m_clock;
+    QElapsedTimer m_pauseClock; ///< the pause under way
+    qint64 m_pausedMs = 0;      ///< the pauses that ended, this session
+    double m_priorSeconds = 0.0;
+    /// Where the remaining time is measured from: phase 2's fraction done and the work time at
+    /// this session's first phase-2 report (a resumed study replays its stored part in an
+    /// instant; its rate is this session's).
+    std::optional<std::pair<double, double>> m_rateFrom;
     bool m_paused = false;
     std::optional<StudyProgress> m_lastProgress;
 };

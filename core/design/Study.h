@@ -40,6 +40,9 @@ public:
     /// The candidates after each round of phase 1 and each batch of phase 2 (live tables).
     virtual void candidatesUpdated(const std::vector<Candidate>&) {}
     virtual bool cancelRequested() { return false; }
+    /// Seconds the study has been held paused so far (inside cancelRequested): not work, so not
+    /// part of the time the project file records. Thread-safe, as cancelRequested.
+    virtual double pausedSeconds() const { return 0.0; }
 };
 
 struct StudyResult {

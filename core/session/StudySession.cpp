@@ -8,6 +8,7 @@
 #include "store/EvaluationWriter.h"
 #include "store/StudyRecord.h"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
@@ -28,7 +29,8 @@ class Recorder final : public StudyObserver {
 public:
     Recorder(ProjectStore* store, long study, StudyObserver* user)
         : m_store(store), m_study(study), m_user(user),
-          m_writer(store ? std::make_unique<EvaluationWriter>(*store, study) : nullptr)
+          m_writer(store ? std::make_unique<EvaluationWriter>(*store, study) : nullptr),
+          m_t0(std::chrono::steady_clock::now())
     {
     }
     void progress(const StudyProgress& p) override
@@ -48,6 +50,7 @@ public:
         if (m_store) {
             flush();
             m_store->setExcludedAfterBatch(m_study, batch, excluded);
+            m_store->addStudySeconds(m_study, unrecordedSeconds());
         }
         if (m_user)
             m_user->batchFinished(batch, excluded);
@@ -55,10 +58,21 @@ public:
     void candidatesUpdated(const std::vector<Candidate>& c) override
     {
         flush(); // a round is over: readers of the file see all of it
+        if (m_store)
+            m_store->addStudySeconds(m_study, unrecordedSeconds());
         if (m_user)
             m_user->candidatesUpdated(c);
     }
     bool cancelRequested() override { return m_user && m_user->cancelRequested(); }
+    /// The session's work time (paused time left out) not yet added to the study's record.
+    double unrecordedSeconds()
+    {
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_t0).count();
+        const double worked = std::max(0.0, elapsed - (m_user ? m_user->pausedSeconds() : 0.0));
+        const double add = std::max(0.0, worked - m_recorded);
+        m_recorded += add;
+        return add;
+    }
     /// Every evaluation so far committed (before the session's own writes).
     void flush()
     {
@@ -71,6 +85,8 @@ private:
     long m_study;
     StudyObserver* m_user;
     std::unique_ptr<EvaluationWriter> m_writer;
+    std::chrono::steady_clock::time_point m_t0;
+    double m_recorded = 0.0; ///< work seconds already added to the study's record
 };
 
 } // namespace
@@ -185,7 +201,6 @@ void StudySession::ownStore(std::unique_ptr<ProjectStore> store)
 
 StudyResult StudySession::run(const SessionOptions& so, StudyObserver* observer)
 {
-    const auto t0 = std::chrono::steady_clock::now();
     const auto sigmas = sampleCandidates(m_options);
     Recorder rec(m_store, m_studyId, observer);
     StudyResult res;
@@ -206,11 +221,10 @@ StudyResult StudySession::run(const SessionOptions& so, StudyObserver* observer)
         res = runStudy(m_options, sigmas, pool, m_cache, &rec);
     }
     rec.flush();
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!m_store)
         return res;
     if (res.cancelled) {
-        m_store->setStudyStatus(m_studyId, StudyStatus::Interrupted, wall);
+        m_store->setStudyStatus(m_studyId, StudyStatus::Interrupted, rec.unrecordedSeconds());
         return res;
     }
     m_store->saveCandidates(m_studyId, res.candidates);
@@ -221,7 +235,7 @@ StudyResult StudySession::run(const SessionOptions& so, StudyObserver* observer)
     for (size_t k = 0; k < best.size() && static_cast<int>(k) < so.trajectoriesFor; ++k)
         storeClosedLoops(*m_store, m_studyId, m_model, *best[k], m_options.eval, m_batches[0],
                          [observer] { return observer && observer->cancelRequested(); });
-    m_store->setStudyStatus(m_studyId, StudyStatus::Finished, wall);
+    m_store->setStudyStatus(m_studyId, StudyStatus::Finished, rec.unrecordedSeconds());
     return res;
 }
 

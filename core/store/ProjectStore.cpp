@@ -313,6 +313,14 @@ void ProjectStore::setStudyStatus(long id, StudyStatus status, double sessionSec
     u.step();
 }
 
+void ProjectStore::addStudySeconds(long id, double seconds)
+{
+    prepareWrite();
+    Stmt u(m_db, "UPDATE studies SET wall_seconds = wall_seconds + ? WHERE id = ?", m_path);
+    u.bind(1, seconds).bind(2, id);
+    u.step();
+}
+
 // ---- the study as it runs ---------------------------------------------------------------------
 
 std::vector<std::vector<Scenario>> ProjectStore::scenarios(long studyId) const

@@ -106,6 +106,9 @@ public:
     /// The study's status after a session that ran it for `sessionSeconds`: they add to the time
     /// of its earlier sessions (a study interrupted and resumed twice took all three).
     void setStudyStatus(long id, StudyStatus status, double sessionSeconds);
+    /// Adds work time to the study's recorded time as it runs, so that a study killed at any
+    /// instant keeps the time of every round it committed.
+    void addStudySeconds(long id, double seconds);
 
     // ---- the study as it runs ----
     std::vector<std::vector<Scenario>> scenarios(long studyId) const;

@@ -285,9 +285,14 @@ private slots:
         const long id = w.studyId();
         const int storedBefore = w.store()->evaluationCount(id);
         QVERIFY(w.store()->study(id).status == StudyStatus::Interrupted);
+        // The interrupted study's work time is recorded, and a resume counts on from it.
+        const double before = w.store()->study(id).wallSeconds;
+        QVERIFY2(before > 0.0, "an interrupted study records the time of what it did");
         w.resumeStudy();
+        QVERIFY(w.results()->workSeconds() >= before);
         QVERIFY(done.wait(180000));
         QVERIFY(w.store()->study(id).status == StudyStatus::Finished);
+        QVERIFY(w.store()->study(id).wallSeconds >= before);
         QVERIFY(w.store()->evaluationCount(id) >= storedBefore);
         QCOMPARE(w.results()->model()->rowCount(), 6);
         QVERIFY(w.store()->study(id).options.workOrder == WorkOrder::Learned);
@@ -340,6 +345,24 @@ private slots:
             surviving += c.status == Candidate::Status::Admissible;
         QCOMPARE(w.results()->table()->model()->rowCount(), surviving);
         filter->setCurrentIndex(0);
+    }
+
+    // Paused time is not work: the elapsed time shown stands still while the study is paused.
+    void pausedTimeIsNotCountedAsElapsed()
+    {
+        ResultsPanel panel;
+        const Document doc = readDocument(pvtolText(), "pvtol.toml");
+        QVERIFY(doc.problem);
+        panel.beginStudy(*doc.problem, smallDefaults(4, 2, 2, 1), 100.0);
+        QVERIFY(panel.workSeconds() >= 100.0);
+        panel.setPaused(true);
+        const double atPause = panel.workSeconds();
+        QTest::qWait(300);
+        QVERIFY2(panel.workSeconds() - atPause < 0.2,
+                 qPrintable(QString("%1 s counted during a 0.3 s pause").arg(panel.workSeconds() - atPause)));
+        panel.setPaused(false);
+        QTest::qWait(50);
+        QVERIFY(panel.workSeconds() > atPause);
     }
 
     void oneJobAtATimeAndClosingCancelsAndJoins()
