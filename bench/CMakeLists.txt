@@ -18,3 +18,9 @@ if(MPCT_HAVE_MPI)
   target_link_libraries(mpct_mpi_coordinator PRIVATE mpct_cluster MPI::MPI_C mpct_core)
   target_compile_definitions(mpct_mpi_coordinator PRIVATE MPCT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+if(MPCT_BUILD_GUI)
+  # The shipped examples are resources: the window loads PVTOL from them.
+  qt_add_executable(mpct_gui_latency GuiLatency.cpp ${PROJECT_SOURCE_DIR}/resources/resources.qrc)
+  target_link_libraries(mpct_gui_latency PRIVATE mpct_widgets Qt6::Widgets)
+endif()

@@ -5,6 +5,9 @@
 #include "session/StudySession.h"
 #include "store/ProjectStore.h"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <thread>
 
@@ -62,6 +65,11 @@ void JobRunner::launch(std::function<void()> body)
     m_resultStudy = 0;
     m_startCancelled = false;
     m_thread = QThread::create([this, body = std::move(body)] {
+        // Below the window's priority: a laptop is never idle, and the window must answer while
+        // the job and whatever else runs share the cores. Linux's nice value is per thread and
+        // inherited: the executor's threads and worker processes started from here have it too.
+        // (Qt's thread priorities do nothing under the default scheduling policy.)
+        setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10);
         try {
             body();
         } catch (const std::exception& e) {

@@ -167,21 +167,28 @@ private slots:
             w.show();
             QVERIFY(w.saveProjectAs(proj));
             configureSmallStudy(w, SolverKind::Fast);
-            int ticks = 0;
+            // What does not depend on the machine's load (its latency is measured by
+            // bench/gui_latency, not asserted): the study's work runs on a thread of its own, its
+            // reports reach the window through its event loop, and that loop turns while it runs.
+            int ticksWhileRunning = 0;
             QTimer beat;
-            connect(&beat, &QTimer::timeout, [&] { ++ticks; });
+            connect(&beat, &QTimer::timeout, [&] { ticksWhileRunning += w.runner()->isRunning(); });
             beat.start(20);
-            QElapsedTimer running;
-            running.start();
+            QSet<QThread*> reportedFrom, receivedOn;
+            connect(
+                w.runner(), &JobRunner::batchFinished, this,
+                [&](int, int) { reportedFrom << QThread::currentThread(); }, Qt::DirectConnection);
+            connect(w.runner(), &JobRunner::batchFinished, this,
+                    [&](int, int) { receivedOn << QThread::currentThread(); });
             QSignalSpy done(&w, &MainWindow::studyFinished);
             QSignalSpy batches(w.runner(), &JobRunner::batchFinished);
             w.runAction()->trigger();
             QVERIFY(w.runner()->isRunning());
             QVERIFY(done.wait(180000));
             beat.stop();
-            // The event loop kept turning during the run: at least one tick per 100 ms of it.
-            const qint64 ms = running.elapsed();
-            QVERIFY2(ticks >= ms / 100, qPrintable(QString("%1 ticks in %2 ms").arg(ticks).arg(ms)));
+            QVERIFY(!reportedFrom.isEmpty() && !reportedFrom.contains(QThread::currentThread()));
+            QCOMPARE(receivedOn, QSet<QThread*>{QThread::currentThread()});
+            QVERIFY2(ticksWhileRunning > 0, "the window's event loop did not turn while the study ran");
             QCOMPARE(batches.count(), 3);
             studyId = static_cast<int>(w.studyId());
             CandidateModel* m = w.results()->model();

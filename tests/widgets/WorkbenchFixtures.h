@@ -31,6 +31,7 @@
 #include "store/StudyRecord.h"
 #include <QSet>
 #include <QSortFilterProxyModel>
+#include <QThread>
 #include <set>
 
 #include <sqlite3.h>
