@@ -13,6 +13,7 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QCoreApplication>
 #include <QFile>
 #include <QLibraryInfo>
 #include <QLocale>
@@ -22,12 +23,66 @@
 #include <QTimer>
 #include <QTranslator>
 
+#include <cstring>
+
+namespace {
+
+struct Options {
+    QCommandLineOption project{"project", QCoreApplication::translate("QApplication", "Open this project file."),
+                               "file"};
+    QCommandLineOption problem{"problem", QCoreApplication::translate("QApplication", "Load this problem document."),
+                               "file"};
+    QCommandLineOption tab{"tab", QCoreApplication::translate("QApplication", "Show this flow tab (0-3)."), "n"};
+    QCommandLineOption resultsTab{"results-tab",
+                                  QCoreApplication::translate("QApplication", "Show this results tab (0-6)."), "n"};
+    QCommandLineOption compare{
+        "compare", QCoreApplication::translate("QApplication", "Compare these two studies of the project."), "a,b"};
+    QCommandLineOption shot{
+        "screenshot", QCoreApplication::translate("QApplication", "Save a screenshot of the window and exit."), "file"};
+    QCommandLineOption size{
+        "size", QCoreApplication::translate("QApplication", "The window's size (default 1400x900)."), "WxH"};
+
+    void addTo(QCommandLineParser& p) const
+    {
+        p.setApplicationDescription(QCoreApplication::translate("QApplication", "Real-time NMPC tuning workbench"));
+        p.addHelpOption();
+        p.addVersionOption();
+        p.addOptions({project, problem, tab, resultsTab, compare, shot, size});
+    }
+};
+
+void nameApplication()
+{
+    QCoreApplication::setOrganizationName("MPC Tuner");
+    QCoreApplication::setApplicationName("MPC Tuner Workbench");
+    QCoreApplication::setApplicationVersion("0.1.0");
+}
+
+/// --help and --version answer without a window system: a QApplication aborts where there is
+/// no display, and these need none.
+bool asksOnlyForText(int argc, char** argv)
+{
+    for (int i = 1; i < argc; ++i)
+        for (const char* o : {"-h", "--help", "--help-all", "-?", "-v", "--version"})
+            if (std::strcmp(argv[i], o) == 0)
+                return true;
+    return false;
+}
+
+} // namespace
+
 int main(int argc, char** argv)
 {
+    if (asksOnlyForText(argc, argv)) {
+        QCoreApplication text(argc, argv);
+        nameApplication();
+        QCommandLineParser p;
+        Options().addTo(p);
+        p.process(text); // prints and exits
+        return 0;
+    }
     QApplication app(argc, argv);
-    QApplication::setOrganizationName("MPC Tuner");
-    QApplication::setApplicationName("MPC Tuner Workbench");
-    QApplication::setApplicationVersion("0.1.0");
+    nameApplication();
 
     // Language: the menu's choice if any, else the system locale.
     const QString chosen = QSettings().value("language").toString();
@@ -40,18 +95,10 @@ int main(int argc, char** argv)
         app.installTranslator(&qt);
 
     QCommandLineParser p;
-    p.setApplicationDescription(QApplication::tr("Real-time NMPC tuning workbench"));
-    p.addHelpOption();
-    p.addVersionOption();
-    QCommandLineOption project("project", QApplication::tr("Open this project file."), "file");
-    QCommandLineOption problem("problem", QApplication::tr("Load this problem document."), "file");
-    QCommandLineOption tab("tab", QApplication::tr("Show this flow tab (0-3)."), "n");
-    QCommandLineOption resultsTab("results-tab", QApplication::tr("Show this results tab (0-6)."), "n");
-    QCommandLineOption compare("compare", QApplication::tr("Compare these two studies of the project."), "a,b");
-    QCommandLineOption shot("screenshot", QApplication::tr("Save a screenshot of the window and exit."), "file");
-    QCommandLineOption size("size", QApplication::tr("The window's size (default 1400x900)."), "WxH");
-    p.addOptions({project, problem, tab, resultsTab, compare, shot, size});
+    const Options o;
+    o.addTo(p);
     p.process(app);
+    const auto& [project, problem, tab, resultsTab, compare, shot, size] = o;
 
     mpct::gui::WorkbenchOptions options;
     options.dialogs = !mpct::app::noDialogsFromEnvironment();

@@ -51,3 +51,9 @@ mpct_workbench_subset(TrajectoriesTest
   X11 theLiveViewSurvivesTabSwitchesCancelAndResume)
 mpct_workbench_subset(ProjectFileTest
   X11 theStudyListSwitchesStudiesAndComparesTwo unsavedEditsAskBeforeQuitting)
+
+# --help and --version need no window system: without a display they print, they do not abort.
+add_test(NAME workbench_help_without_a_display COMMAND $<TARGET_FILE:mpctuner-workbench> --help)
+set_tests_properties(workbench_help_without_a_display PROPERTIES
+  ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=;QT_QPA_PLATFORM="
+  PASS_REGULAR_EXPRESSION "--screenshot <file>")
