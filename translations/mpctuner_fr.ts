@@ -203,32 +203,32 @@
 <context>
     <name>QApplication</name>
     <message>
-        <location filename="../app/workbench.cpp" line="43" />
+        <location filename="../app/workbench.cpp" line="47" />
         <source>Real-time NMPC tuning workbench</source>
         <translation>Atelier de réglage de NMPC temps réel</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="46" />
+        <location filename="../app/workbench.cpp" line="31" />
         <source>Open this project file.</source>
         <translation>Ouvrir ce fichier de projet.</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="47" />
+        <location filename="../app/workbench.cpp" line="33" />
         <source>Load this problem document.</source>
         <translation>Charger ce document de problème.</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="48" />
+        <location filename="../app/workbench.cpp" line="35" />
         <source>Show this flow tab (0-3).</source>
         <translation>Afficher cet onglet du flux (0-3).</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="49" />
+        <location filename="../app/workbench.cpp" line="37" />
         <source>Show this results tab (0-6).</source>
         <translation>Afficher cet onglet de résultats (0-6).</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="52" />
+        <location filename="../app/workbench.cpp" line="43" />
         <source>The window's size (default 1400x900).</source>
         <translation>La taille de la fenêtre (par défaut 1400x900).</translation>
     </message>
@@ -237,12 +237,12 @@
         <translation type="vanished">Afficher cet onglet des résultats (0-5).</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="50" />
+        <location filename="../app/workbench.cpp" line="39" />
         <source>Compare these two studies of the project.</source>
         <translation>Comparer ces deux études du projet.</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="51" />
+        <location filename="../app/workbench.cpp" line="41" />
         <source>Save a screenshot of the window and exit.</source>
         <translation>Enregistrer une capture de la fenêtre et quitter.</translation>
     </message>
@@ -588,94 +588,94 @@
 <context>
     <name>mpct::gui::ExportDialog</name>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="26" />
-        <location filename="../widgets/ExportDialog.cpp" line="86" />
-        <location filename="../widgets/ExportDialog.cpp" line="99" />
+        <location filename="../widgets/ExportDialog.cpp" line="43" />
+        <location filename="../widgets/ExportDialog.cpp" line="118" />
+        <location filename="../widgets/ExportDialog.cpp" line="131" />
         <source>Export</source>
         <translation>Exporter</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="29" />
+        <location filename="../widgets/ExportDialog.cpp" line="46" />
         <source>Chosen setting as JSON</source>
         <translation>Réglage choisi en JSON</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="30" />
+        <location filename="../widgets/ExportDialog.cpp" line="47" />
         <source>Chosen setting as a C header</source>
         <translation>Réglage choisi en en-tête C</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="31" />
+        <location filename="../widgets/ExportDialog.cpp" line="48" />
         <source>Admissible settings as CSV</source>
         <translation>Réglages admissibles en CSV</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="32" />
+        <location filename="../widgets/ExportDialog.cpp" line="49" />
         <source>Per-scenario indicators as CSV</source>
         <translation>Indicateurs par scénario en CSV</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="33" />
+        <location filename="../widgets/ExportDialog.cpp" line="50" />
         <source>Certified controller as C code (a directory)</source>
         <translation>Contrôleur certifié en code C (un répertoire)</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="36" />
+        <location filename="../widgets/ExportDialog.cpp" line="53" />
         <source>best admissible</source>
         <translation>meilleur admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="40" />
+        <location filename="../widgets/ExportDialog.cpp" line="57" />
         <source>Browse...</source>
         <translation>Parcourir...</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="44" />
+        <location filename="../widgets/ExportDialog.cpp" line="61" />
         <source>Export the controller into</source>
         <translation>Exporter le contrôleur dans</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="49" />
+        <location filename="../widgets/ExportDialog.cpp" line="66" />
         <source>JSON (*.json)</source>
         <translation>JSON (*.json)</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="50" />
+        <location filename="../widgets/ExportDialog.cpp" line="67" />
         <source>C header (*.h)</source>
         <translation>En-tête C (*.h)</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="51" />
+        <location filename="../widgets/ExportDialog.cpp" line="68" />
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="52" />
+        <location filename="../widgets/ExportDialog.cpp" line="69" />
         <source>Export to</source>
         <translation>Exporter vers</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="60" />
+        <location filename="../widgets/ExportDialog.cpp" line="77" />
         <source>Format</source>
         <translation>Format</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="61" />
+        <location filename="../widgets/ExportDialog.cpp" line="78" />
         <source>Candidate</source>
         <translation>Candidat</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="62" />
+        <location filename="../widgets/ExportDialog.cpp" line="79" />
         <source>File or directory</source>
         <translation>Fichier ou répertoire</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="87" />
+        <location filename="../widgets/ExportDialog.cpp" line="119" />
         <source>Choose a file (a directory for the controller) to export to.</source>
         <translation>Choisissez un fichier (un répertoire pour le contrôleur) de destination.</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="100" />
+        <location filename="../widgets/ExportDialog.cpp" line="132" />
         <source>Candidate %1 was certified with %2, which cannot be exported as dependency-free code. Certify it again with the fast solver (a new study of this project, on the same scenarios), then export that?</source>
         <translation>Le candidat %1 a été certifié avec %2, qui ne s'exporte pas en code sans dépendance. Le certifier de nouveau avec le solveur rapide (une nouvelle étude de ce projet, sur les mêmes scénarios), puis exporter celle-ci ?</translation>
     </message>
@@ -684,12 +684,12 @@
         <translation type="vanished">Le candidat %1 a été certifié avec Ipopt, qui ne s'exporte pas en code sans dépendance. Le certifier à nouveau avec le solveur rapide (une nouvelle étude de ce projet, sur les mêmes scénarios), puis exporter celle-ci ?</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="130" />
+        <location filename="../widgets/ExportDialog.cpp" line="165" />
         <source>The certified controller is in %1 (make there builds it and its replay; see its README.md)</source>
         <translation>Le contrôleur certifié est dans %1 (make y construit le contrôleur et son rejeu ; voir son README.md)</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="132" />
+        <location filename="../widgets/ExportDialog.cpp" line="167" />
         <source>Exported to %1</source>
         <translation>Exporté vers %1</translation>
     </message>
@@ -706,7 +706,7 @@
         <translation type="vanished">Choisissez un fichier de destination.</translation>
     </message>
     <message>
-        <location filename="../widgets/ExportDialog.cpp" line="117" />
+        <location filename="../widgets/ExportDialog.cpp" line="149" />
         <source>Export failed</source>
         <translation>Échec de l'export</translation>
     </message>
@@ -742,18 +742,18 @@
 <context>
     <name>mpct::gui::JobRunner</name>
     <message>
-        <location filename="../widgets/JobRunner.cpp" line="45" />
-        <location filename="../widgets/JobRunner.cpp" line="113" />
+        <location filename="../widgets/JobRunner.cpp" line="48" />
+        <location filename="../widgets/JobRunner.cpp" line="121" />
         <source>Study %1</source>
         <translation>Étude %1</translation>
     </message>
     <message>
-        <location filename="../widgets/JobRunner.cpp" line="128" />
+        <location filename="../widgets/JobRunner.cpp" line="136" />
         <source>Study</source>
         <translation>Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/JobRunner.cpp" line="138" />
+        <location filename="../widgets/JobRunner.cpp" line="146" />
         <source>Re-certification</source>
         <translation>Re-certification</translation>
     </message>

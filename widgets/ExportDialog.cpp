@@ -10,15 +10,32 @@
 
 #include <QComboBox>
 #include <QDialogButtonBox>
+#include <QDir>
 #include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QSettings>
 #include <QSpinBox>
 
 namespace mpct::gui {
+
+namespace {
+/// What the path is called when the user has not named it: per format, in the last folder.
+QString defaultName(int format)
+{
+    switch (static_cast<ExportFormat>(format)) {
+    case ExportFormat::SettingJson: return QStringLiteral("setting.json");
+    case ExportFormat::SettingHeader: return QStringLiteral("setting.h");
+    case ExportFormat::AdmissibleCsv: return QStringLiteral("admissible.csv");
+    case ExportFormat::IndicatorsCsv: return QStringLiteral("indicators.csv");
+    case ExportFormat::Controller: return QStringLiteral("controller");
+    }
+    return {};
+}
+} // namespace
 
 ExportDialog::ExportDialog(const ProjectStore& store, long studyId, int candidate, bool dialogs, QWidget* parent)
     : QDialog(parent), m_store(store), m_study(studyId), m_dialogs(dialogs)
@@ -64,6 +81,21 @@ ExportDialog::ExportDialog(const ProjectStore& store, long studyId, int candidat
     connect(buttons, &QDialogButtonBox::accepted, this, &ExportDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &ExportDialog::reject);
     form->addRow(buttons);
+    // The format and the folder of the last export are offered again (QSettings, as the window's
+    // geometry); a default name follows the format until the user types one.
+    const QSettings settings;
+    if (const int i = m_format->findData(settings.value("export/format", -1).toInt()); i >= 0)
+        m_format->setCurrentIndex(i);
+    if (const QString folder = settings.value("export/folder").toString(); !folder.isEmpty())
+        m_path->setText(QDir(folder).filePath(defaultName(m_format->currentData().toInt())));
+    connect(m_format, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] {
+        const QFileInfo now(m_path->text());
+        for (int i = 0; i < m_format->count(); ++i)
+            if (!m_path->text().isEmpty() && now.fileName() == defaultName(m_format->itemData(i).toInt())) {
+                m_path->setText(now.dir().filePath(defaultName(m_format->currentData().toInt())));
+                return;
+            }
+    });
 }
 
 bool ExportDialog::exportTo(const ProjectStore& store, long studyId, ExportFormat format, int candidate,
@@ -119,6 +151,9 @@ void ExportDialog::accept()
     }
     m_written = QFileInfo(m_path->text()).absoluteFilePath();
     m_writtenFormat = format;
+    QSettings settings;
+    settings.setValue("export/format", static_cast<int>(format));
+    settings.setValue("export/folder", QFileInfo(m_written).absolutePath());
     QDialog::accept();
 }
 

@@ -164,6 +164,16 @@ private slots:
         QVERIFY(lines.size() > 1);
         for (int i = 1; i < lines.size(); ++i)
             QCOMPARE(lines[i].section(',', 0, 0).toInt(), front.back()->index);
+        // The next export offers the same format in the same folder, and a default name follows
+        // the format.
+        ExportDialog again(*w.store(), w.studyId(), front.back()->index, false);
+        auto* formatAgain = again.findChild<QComboBox*>("exportFormat");
+        auto* pathAgain = again.findChild<QLineEdit*>("exportPath");
+        QCOMPARE(formatAgain->currentData().toInt(), static_cast<int>(ExportFormat::IndicatorsCsv));
+        QCOMPARE(QFileInfo(pathAgain->text()).absolutePath(), QFileInfo(csv).absolutePath());
+        formatAgain->setCurrentIndex(formatAgain->findData(static_cast<int>(ExportFormat::Controller)));
+        QCOMPARE(QFileInfo(pathAgain->text()).fileName(), QString("controller"));
+        QCOMPARE(QFileInfo(pathAgain->text()).absolutePath(), QFileInfo(csv).absolutePath());
     }
 
     // The paper's search on a fast device stops every candidate at alpha = 1, one and the same
