@@ -216,6 +216,7 @@ QHBoxLayout* SearchSpacePanel::shapeOptions()
     m_sigmaMax->setObjectName("sigma_max");
     m_sigmaMax->setRange(1, 20);
     m_logPenalties = new QCheckBox(tr("Interpolate rho_f and rho_cstr on a log scale"), this);
+    m_logPenalties->setObjectName("logPenalties");
     auto* extra = new QHBoxLayout();
     extra->addWidget(new QLabel(tr("sigma_max")));
     extra->addWidget(m_sigmaMax);
@@ -418,6 +419,22 @@ void plot(QChart* chart, const std::vector<std::pair<QString, std::vector<QPoint
 }
 } // namespace
 
+namespace {
+/// pi_i(alpha) for alpha in [0, 1], normalised to [lo, hi]. Where pi_i is not a number (a log
+/// scale over a range that includes 0, which checkBounds reports) the curve has no point.
+std::vector<QPointF> normalisedCurve(const Sigma& s, const DesignBounds& b, int component, double lo, double hi)
+{
+    std::vector<QPointF> pts;
+    for (int k = 0; k <= 50; ++k) {
+        const double a = k / 50.0;
+        const double v = componentValue(piOf(s, a, b), component);
+        if (std::isfinite(v))
+            pts.emplace_back(a, hi > lo ? (v - lo) / (hi - lo) : 0.0);
+    }
+    return pts;
+}
+} // namespace
+
 void SearchSpacePanel::updateChart()
 {
     if (m_updating)
@@ -430,13 +447,8 @@ void SearchSpacePanel::updateChart()
     for (int i = 0; i < kNumComponents; ++i) {
         const double lo = i == kNCtr ? b.nCtrMin : valueOf(m_min[static_cast<size_t>(i)]);
         const double hi = valueOf(m_max[static_cast<size_t>(i)]);
-        std::vector<QPointF> pts;
-        for (int k = 0; k <= 50; ++k) {
-            const double a = k / 50.0;
-            const double v = componentValue(piOf(s, a, b), i);
-            pts.emplace_back(a, hi > lo ? (v - lo) / (hi - lo) : 0.0);
-        }
-        curves.emplace_back(QString("%1 (sigma %2)").arg(componentName(i)).arg(s[static_cast<size_t>(i)]), pts);
+        curves.emplace_back(QString("%1 (sigma %2)").arg(componentName(i)).arg(s[static_cast<size_t>(i)]),
+                            normalisedCurve(s, b, i, lo, hi));
     }
     plot(m_chart, curves);
     m_chart->setTitle(tr("pi_i(alpha), each normalised to its range"));
@@ -454,13 +466,7 @@ void SearchSpacePanel::sampleCandidates()
     const double hi = valueOf(m_max[static_cast<size_t>(comp)]);
     for (int n = 0; n < m_sampleCount->value(); ++n) {
         const Sigma s = sampleSigma(rng, b.sigmaMax);
-        std::vector<QPointF> pts;
-        for (int k = 0; k <= 50; ++k) {
-            const double a = k / 50.0;
-            const double v = componentValue(piOf(s, a, b), comp);
-            pts.emplace_back(a, hi > lo ? (v - lo) / (hi - lo) : 0.0);
-        }
-        curves.emplace_back(QString("sigma %1").arg(s[static_cast<size_t>(comp)]), pts);
+        curves.emplace_back(QString("sigma %1").arg(s[static_cast<size_t>(comp)]), normalisedCurve(s, b, comp, lo, hi));
     }
     plot(m_chart, curves);
     m_chart->legend()->setVisible(m_sampleCount->value() <= 12);

@@ -133,6 +133,23 @@ private slots:
         QCOMPARE(shape->value(), -1);
     }
 
+    // A log scale over a range that starts at 0 is refused with its reason, and the chart is
+    // not fed the NaN that log(0) would give: that curve simply has no points.
+    void aLogScaleFromZeroDrawsNoNaN()
+    {
+        MainWindow w(kNoDialogs);
+        SearchSpacePanel* s = w.searchSpace();
+        s->findChild<QCheckBox*>("logPenalties")->setChecked(true);
+        qobject_cast<QDoubleSpinBox*>(s->minControl(kRhoF))->setValue(0.0);
+        QVERIFY(!w.runAction()->isEnabled());
+        for (QAbstractSeries* series : s->chart()->series())
+            if (auto* line = qobject_cast<QXYSeries*>(series))
+                for (const QPointF& p : line->points())
+                    QVERIFY2(std::isfinite(p.x()) && std::isfinite(p.y()), qPrintable(line->name()));
+        QVERIFY(pointsOf(s->chart(), kRhoF).isEmpty());
+        QVERIFY(!pointsOf(s->chart(), kKappa).isEmpty());
+    }
+
     // Bounds that cross are flagged on the field at once and keep Run disabled with the reason;
     // a preset, an example or "Reset bounds" start from the defaults again.
     void invertedBoundsDisableRunWithTheReason()
