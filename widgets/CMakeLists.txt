@@ -4,6 +4,7 @@ qt_add_library(mpct_widgets STATIC
   ConditionStyle.cpp
   ExportDialog.cpp
   MainWindow.cpp
+  MainWindowMenus.cpp
   ProblemEditor.cpp
   ProblemHighlighter.cpp
   ProjectController.cpp
