@@ -7,6 +7,7 @@
 //   --screenshot F.png    render the window, save it, exit (works under QT_QPA_PLATFORM=offscreen)
 //   --size WxH            the window's size (default 1400x900)
 #include "Environment.h"
+#include "Language.h"
 #include "MainWindow.h"
 #include "ResultsPanel.h"
 #include "StudiesPanel.h"
@@ -15,13 +16,11 @@
 #include <QCommandLineParser>
 #include <QCoreApplication>
 #include <QFile>
-#include <QLibraryInfo>
 #include <QLocale>
 #include <QSettings>
 #include <QSize>
 #include <QTabWidget>
 #include <QTimer>
-#include <QTranslator>
 
 #include <cstring>
 
@@ -88,11 +87,7 @@ int main(int argc, char** argv)
     const QString chosen = QSettings().value("language").toString();
     const QLocale locale = chosen.isEmpty() ? QLocale::system() : QLocale(chosen);
     QLocale::setDefault(locale); // numbers in the boxes, the charts, the table and the certificate follow the language
-    QTranslator ours, qt;
-    if (ours.load(locale, "mpctuner", "_", ":/i18n"))
-        app.installTranslator(&ours);
-    if (qt.load(locale, "qtbase", "_", QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
-        app.installTranslator(&qt);
+    const auto translations = mpct::gui::installTranslations(locale);
 
     QCommandLineParser p;
     const Options o;

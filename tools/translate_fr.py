@@ -5,6 +5,7 @@ import sys
 import xml.etree.ElementTree as ET
 
 FR = {
+    "solver": "solveur",
     "certified": "certifié", "passed so far": "réussi jusqu'ici",
     "certified: passed every scenario of a finished study; passed so far: every scenario of the batches run until now; excluded: failed one; pending: not evaluated yet":
         "certifié : a réussi chaque scénario d'une étude terminée ; réussi jusqu'ici : chaque scénario des lots déjà passés ; exclu : en a échoué un ; en attente : pas encore évalué",

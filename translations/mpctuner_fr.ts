@@ -203,32 +203,32 @@
 <context>
     <name>QApplication</name>
     <message>
-        <location filename="../app/workbench.cpp" line="47" />
+        <location filename="../app/workbench.cpp" line="46" />
         <source>Real-time NMPC tuning workbench</source>
         <translation>Atelier de réglage de NMPC temps réel</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="31" />
+        <location filename="../app/workbench.cpp" line="30" />
         <source>Open this project file.</source>
         <translation>Ouvrir ce fichier de projet.</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="33" />
+        <location filename="../app/workbench.cpp" line="32" />
         <source>Load this problem document.</source>
         <translation>Charger ce document de problème.</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="35" />
+        <location filename="../app/workbench.cpp" line="34" />
         <source>Show this flow tab (0-3).</source>
         <translation>Afficher cet onglet du flux (0-3).</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="37" />
+        <location filename="../app/workbench.cpp" line="36" />
         <source>Show this results tab (0-6).</source>
         <translation>Afficher cet onglet de résultats (0-6).</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="43" />
+        <location filename="../app/workbench.cpp" line="42" />
         <source>The window's size (default 1400x900).</source>
         <translation>La taille de la fenêtre (par défaut 1400x900).</translation>
     </message>
@@ -237,12 +237,12 @@
         <translation type="vanished">Afficher cet onglet des résultats (0-5).</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="39" />
+        <location filename="../app/workbench.cpp" line="38" />
         <source>Compare these two studies of the project.</source>
         <translation>Comparer ces deux études du projet.</translation>
     </message>
     <message>
-        <location filename="../app/workbench.cpp" line="41" />
+        <location filename="../app/workbench.cpp" line="40" />
         <source>Save a screenshot of the window and exit.</source>
         <translation>Enregistrer une capture de la fenêtre et quitter.</translation>
     </message>
@@ -250,12 +250,12 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="404" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="405" />
         <source>alpha</source>
         <translation>alpha</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="407" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="408" />
         <source>(pi_i - lower) / (upper - lower)</source>
         <translation>(pi_i - borne inf.) / (borne sup. - borne inf.)</translation>
     </message>
@@ -458,6 +458,11 @@
     </message>
     <message>
         <location filename="../widgets/CandidateModel.cpp" line="137" />
+        <source>solver</source>
+        <translation>solveur</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidateModel.cpp" line="139" />
         <source>exclusion reason</source>
         <translation>motif d'exclusion</translation>
     </message>
@@ -466,27 +471,27 @@
         <translation type="vanished">admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="168" />
+        <location filename="../widgets/CandidateModel.cpp" line="170" />
         <source>excluded</source>
         <translation>exclu</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="168" />
+        <location filename="../widgets/CandidateModel.cpp" line="170" />
         <source>pending</source>
         <translation>en attente</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="172" />
+        <location filename="../widgets/CandidateModel.cpp" line="174" />
         <source>x%1</source>
         <translation>x%1</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="174" />
+        <location filename="../widgets/CandidateModel.cpp" line="176" />
         <source>%1 candidates of this study are this same setting (their sigma reach the same effective pi)</source>
         <translation>%1 candidats de cette étude sont ce même réglage (leurs sigma donnent le même pi effectif)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="237" />
+        <location filename="../widgets/CandidateModel.cpp" line="239" />
         <source>%1 in batch %2, scenario %3 (alpha %4)</source>
         <translation>%1 au lot %2, scénario %3 (alpha %4)</translation>
     </message>
@@ -761,42 +766,42 @@
 <context>
     <name>mpct::gui::MainWindow</name>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="51" />
+        <location filename="../widgets/MainWindow.cpp" line="47" />
         <source>1 Problem</source>
         <translation>1 Problème</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="52" />
+        <location filename="../widgets/MainWindow.cpp" line="48" />
         <source>2 Search space</source>
         <translation>2 Espace de recherche</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="53" />
+        <location filename="../widgets/MainWindow.cpp" line="49" />
         <source>3 Study</source>
         <translation>3 Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="54" />
+        <location filename="../widgets/MainWindow.cpp" line="50" />
         <source>4 Results</source>
         <translation>4 Résultats</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="114" />
+        <location filename="../widgets/MainWindow.cpp" line="110" />
         <source>Study %1 interrupted; Study &gt; Resume continues it</source>
         <translation>Étude %1 interrompue ; Étude &gt; Reprendre la poursuit</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="115" />
+        <location filename="../widgets/MainWindow.cpp" line="111" />
         <source>Study %1 finished</source>
         <translation>Étude %1 terminée</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="122" />
+        <location filename="../widgets/MainWindow.cpp" line="118" />
         <source>Study failed</source>
         <translation>Échec de l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="123" />
+        <location filename="../widgets/MainWindow.cpp" line="119" />
         <source>
 
 Everything evaluated so far is in the project file; Study &gt; Resume continues.</source>
@@ -805,56 +810,56 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
 Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprendre poursuit.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="193" />
+        <location filename="../widgets/MainWindow.cpp" line="189" />
         <source>problem valid</source>
         <translation>problème valide</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="193" />
+        <location filename="../widgets/MainWindow.cpp" line="189" />
         <source>problem has errors</source>
         <translation>le problème contient des erreurs</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="203" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="24" />
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="204" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="25" />
         <source>&amp;New project</source>
         <translation>&amp;Nouveau projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="215" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="36" />
         <source>&amp;Open project...</source>
         <translation>&amp;Ouvrir un projet...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="217" />
-        <location filename="../widgets/MainWindow.cpp" line="393" />
+        <location filename="../widgets/MainWindow.cpp" line="255" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="38" />
         <source>Open project</source>
         <translation>Ouvrir un projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="217" />
-        <location filename="../widgets/MainWindow.cpp" line="234" />
-        <location filename="../widgets/MainWindow.cpp" line="244" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="38" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="55" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="65" />
         <source>MPC Tuner projects (*.mpcproj)</source>
         <translation>Projets MPC Tuner (*.mpcproj)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="222" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="43" />
         <source>Open problem &amp;document...</source>
         <translation>Ouvrir un &amp;document de problème...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="224" />
-        <location filename="../widgets/MainWindow.cpp" line="228" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="45" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="49" />
         <source>Open problem</source>
         <translation>Ouvrir un problème</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="224" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="45" />
         <source>Problem documents (*.toml)</source>
         <translation>Documents de problème (*.toml)</translation>
     </message>
@@ -863,243 +868,243 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Impossible de lire %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="230" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="51" />
         <source>Open &amp;recent</source>
         <translation>Projets &amp;récents</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="231" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="52" />
         <source>&amp;Save</source>
         <translation>&amp;Enregistrer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="233" />
-        <location filename="../widgets/MainWindow.cpp" line="440" />
+        <location filename="../widgets/MainWindow.cpp" line="302" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="54" />
         <source>Save project</source>
         <translation>Enregistrer le projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="458" />
-        <location filename="../widgets/MainWindow.cpp" line="468" />
+        <location filename="../widgets/MainWindow.cpp" line="320" />
+        <location filename="../widgets/MainWindow.cpp" line="330" />
         <source>Saved %1</source>
         <translation>%1 enregistré</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="242" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="63" />
         <source>Save project &amp;as...</source>
         <translation>Enregistrer le projet &amp;sous...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="48" />
+        <location filename="../widgets/MainWindow.cpp" line="44" />
         <source>Studies</source>
         <translation>Études</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="126" />
+        <location filename="../widgets/MainWindow.cpp" line="122" />
         <source>This machine has no %1 profile for this problem yet: calibrating it first (once; it is cached), then the study runs</source>
         <translation>Cette machine n'a pas encore de profil %1 pour ce problème : elle est d'abord étalonnée (une fois ; le profil est mis en cache), puis l'étude s'exécute</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="243" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="64" />
         <source>Save project as</source>
         <translation>Enregistrer le projet sous</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="249" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="70" />
         <source>&amp;Export...</source>
         <translation>E&amp;xporter...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="648" />
+        <location filename="../widgets/MainWindow.cpp" line="510" />
         <source>Export</source>
         <translation>Exporter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="648" />
+        <location filename="../widgets/MainWindow.cpp" line="510" />
         <source>Run or open a finished study first.</source>
         <translation>Lancez ou ouvrez d'abord une étude terminée.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="253" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="74" />
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="274" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="95" />
         <source>E&amp;xamples</source>
         <translation>E&amp;xemples</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="276" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="97" />
         <source>PVTOL aircraft (paper Sec. V)</source>
         <translation>Avion PVTOL (article, sect. V)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="277" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="98" />
         <source>CSTR reactor</source>
         <translation>Réacteur CSTR</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="278" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="99" />
         <source>CSTR in hours (control moves, temperature bounds)</source>
         <translation>CSTR en heures (mouvements de commande, bornes de température)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="279" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="100" />
         <source>PVTOL as deployed (noise, an unknown force, a set-point step)</source>
         <translation>PVTOL tel que déployé (bruit, une force inconnue, un échelon de consigne)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="280" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="101" />
         <source>Cart-pole (an unstable open loop)</source>
         <translation>Pendule sur chariot (une boucle ouverte instable)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="281" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="102" />
         <source>Kinematic car (driven to a point)</source>
         <translation>Voiture cinématique (conduite jusqu'à un point)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="282" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="103" />
         <source>Furnace (slow, in minutes)</source>
         <translation>Four (lent, en minutes)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="289" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="110" />
         <source>&amp;Study</source>
         <translation>É&amp;tude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="290" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="111" />
         <source>&amp;Run</source>
         <translation>&amp;Lancer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="292" />
-        <location filename="../widgets/MainWindow.cpp" line="484" />
-        <location filename="../widgets/MainWindow.cpp" line="629" />
+        <location filename="../widgets/MainWindow.cpp" line="346" />
+        <location filename="../widgets/MainWindow.cpp" line="491" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="113" />
         <source>&amp;Pause</source>
         <translation>&amp;Pause</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="294" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="115" />
         <source>&amp;Cancel</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="296" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="117" />
         <source>Resume &amp;interrupted study</source>
         <translation>Reprendre l'étude &amp;interrompue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="304" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="125" />
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="306" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="127" />
         <source>System default</source>
         <translation>Langue du système</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="310" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="131" />
         <source>Language</source>
         <translation>Langue</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="311" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="132" />
         <source>The language changes the next time the workbench starts.</source>
         <translation>La langue change au prochain démarrage de l'atelier.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="314" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="135" />
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="315" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="136" />
         <source>&amp;About</source>
         <translation>À &amp;propos</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="317" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="138" />
         <source>About MPC Tuner Workbench</source>
         <translation>À propos de MPC Tuner Workbench</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="318" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="139" />
         <source>&lt;b&gt;MPC Tuner Workbench&lt;/b&gt; %1&lt;p&gt;Chooses the implementation parameters of a nonlinear MPC controller (updating period, prediction precision, horizon, control parameterization, penalties, iteration limit) so that it is real-time feasible on a target device, keeps its constraints and contracts, certified over random scenarios.&lt;p&gt;Method: M. Alamir, &lt;i&gt;A real-time NMPC tuning package&lt;/i&gt; (the tractable sigma/alpha algorithm, Sec. III).</source>
         <translation>&lt;b&gt;MPC Tuner Workbench&lt;/b&gt; %1&lt;p&gt;Choisit les paramètres d'implémentation d'un contrôleur MPC non linéaire (période de mise à jour, précision de prédiction, horizon, paramétrisation de la commande, pénalités, limite d'itérations) pour qu'il tienne le temps réel sur une cible, respecte ses contraintes et se contracte, certifié sur des scénarios aléatoires.&lt;p&gt;Méthode : M. Alamir, &lt;i&gt;A real-time NMPC tuning package&lt;/i&gt; (l'algorithme sigma/alpha, sect. III).</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="640" />
+        <location filename="../widgets/MainWindow.cpp" line="502" />
         <source>Export the certified controller, a setting or the results</source>
         <translation>Exporter le contrôleur certifié, un réglage ou les résultats</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="641" />
+        <location filename="../widgets/MainWindow.cpp" line="503" />
         <source>Export needs a finished study: what an unfinished one holds is not certified (Study &gt; Resume finishes it)</source>
         <translation>L'export demande une étude terminée : ce que contient une étude inachevée n'est pas certifié (Étude &gt; Reprendre la termine)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="661" />
+        <location filename="../widgets/MainWindow.cpp" line="523" />
         <source>Simulating candidate %1...</source>
         <translation>Simulation du candidat %1...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="259" />
+        <location filename="../widgets/MainWindowMenus.cpp" line="80" />
         <source>Study</source>
         <translation>Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="349" />
+        <location filename="../widgets/MainWindow.cpp" line="219" />
         <source>the problem has errors</source>
         <translation>le problème contient des erreurs</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="351" />
+        <location filename="../widgets/MainWindow.cpp" line="221" />
         <source>Run the study (F5)</source>
         <translation>Lancer l'étude (F5)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="351" />
-        <location filename="../widgets/MainWindow.cpp" line="353" />
+        <location filename="../widgets/MainWindow.cpp" line="221" />
+        <location filename="../widgets/MainWindow.cpp" line="223" />
         <source>Run is disabled: %1</source>
         <translation>Lancement impossible : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="377" />
+        <location filename="../widgets/MainWindow.cpp" line="247" />
         <source>(no project)</source>
         <translation>(pas de projet)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="378" />
+        <location filename="../widgets/MainWindow.cpp" line="248" />
         <source>%1 - MPC Tuner Workbench</source>
         <translation>%1 - MPC Tuner Workbench</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="77" />
+        <location filename="../widgets/MainWindow.cpp" line="73" />
         <source>Untitled projects with studies from earlier sessions: %1 (File &gt; Open recent)</source>
         <translation>Projets sans nom contenant des études de sessions précédentes : %1 (Fichier &gt; Projets récents)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="397" />
+        <location filename="../widgets/MainWindow.cpp" line="259" />
         <source>Opened read-only: %1</source>
         <translation>Ouvert en lecture seule : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="425" />
+        <location filename="../widgets/MainWindow.cpp" line="287" />
         <source>Show study</source>
         <translation>Afficher l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="495" />
+        <location filename="../widgets/MainWindow.cpp" line="357" />
         <source>%1: wait for the running job (%2) to finish, or cancel it</source>
         <translation>%1 : attendez la fin de la tâche en cours (%2), ou annulez-la</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="534" />
-        <location filename="../widgets/MainWindow.cpp" line="538" />
+        <location filename="../widgets/MainWindow.cpp" line="396" />
+        <location filename="../widgets/MainWindow.cpp" line="400" />
         <source>Calibrate</source>
         <translation>Étalonner</translation>
     </message>
@@ -1108,12 +1113,12 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Étalonnage de cette machine (solveur %1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="672" />
+        <location filename="../widgets/MainWindow.cpp" line="534" />
         <source>Simulating candidate %1 for %2 %3...</source>
         <translation>Simulation du candidat %1 sur %2 %3...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="673" />
+        <location filename="../widgets/MainWindow.cpp" line="535" />
         <source>Simulating %1 candidates for %2 %3...</source>
         <translation>Simulation de %1 candidats sur %2 %3...</translation>
     </message>
@@ -1134,7 +1139,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Cette machine n'a pas encore de profil pour ce problème : étalonnage d'abord (une fois ; il est mis en cache), puis l'étude démarre</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="542" />
+        <location filename="../widgets/MainWindow.cpp" line="404" />
         <source>Calibrating this machine...</source>
         <translation>Étalonnage de cette machine...</translation>
     </message>
@@ -1143,50 +1148,50 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Étalonnage annulé</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="167" />
+        <location filename="../widgets/MainWindow.cpp" line="163" />
         <source>Calibration failed: %1</source>
         <translation>Échec de l'étalonnage : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="548" />
+        <location filename="../widgets/MainWindow.cpp" line="410" />
         <source>This machine's %1 profile: worst solve predicted within %2 % (p95), margin %3; %4</source>
         <translation>Profil %1 de cette machine : pire résolution prédite à %2 % près (p95), marge %3 ; %4</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="552" />
+        <location filename="../widgets/MainWindow.cpp" line="414" />
         <source>not cached</source>
         <translation>non mis en cache</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="552" />
+        <location filename="../widgets/MainWindow.cpp" line="414" />
         <source>cached in %1</source>
         <translation>en cache dans %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="155" />
+        <location filename="../widgets/MainWindow.cpp" line="151" />
         <source>The longer closed loops are drawn over the stored ones</source>
         <translation>Les boucles fermées plus longues sont tracées par-dessus celles enregistrées</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="143" />
-        <location filename="../widgets/MainWindow.cpp" line="158" />
+        <location filename="../widgets/MainWindow.cpp" line="139" />
+        <location filename="../widgets/MainWindow.cpp" line="154" />
         <source>Simulation cancelled</source>
         <translation>Simulation annulée</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="158" />
+        <location filename="../widgets/MainWindow.cpp" line="154" />
         <source>Simulation failed: %1</source>
         <translation>Échec de la simulation : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="166" />
+        <location filename="../widgets/MainWindow.cpp" line="162" />
         <source>Calibration cancelled; nothing was stored</source>
         <translation>Étalonnage annulé ; rien n'a été enregistré</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="121" />
-        <location filename="../widgets/MainWindow.cpp" line="586" />
-        <location filename="../widgets/MainWindow.cpp" line="593" />
+        <location filename="../widgets/MainWindow.cpp" line="117" />
+        <location filename="../widgets/MainWindow.cpp" line="448" />
+        <location filename="../widgets/MainWindow.cpp" line="455" />
         <source>Re-certify</source>
         <translation>Recertifier</translation>
     </message>
@@ -1195,7 +1200,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">L'étude modélisait son matériel ; cette machine n'a pas encore de profil pour le solveur rapide : étalonnez-la d'abord (Étude &gt; Matériel cible &gt; Étalonner).</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="630" />
+        <location filename="../widgets/MainWindow.cpp" line="492" />
         <source>running</source>
         <translation>en cours</translation>
     </message>
@@ -1204,7 +1209,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Simulation du candidat %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="667" />
+        <location filename="../widgets/MainWindow.cpp" line="529" />
         <source>Simulate for longer</source>
         <translation>Simuler plus longtemps</translation>
     </message>
@@ -1213,72 +1218,72 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Simulation sur %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="685" />
-        <location filename="../widgets/MainWindow.cpp" line="699" />
+        <location filename="../widgets/MainWindow.cpp" line="547" />
+        <location filename="../widgets/MainWindow.cpp" line="561" />
         <source>Quit</source>
         <translation>Quitter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="685" />
+        <location filename="../widgets/MainWindow.cpp" line="547" />
         <source>The problem has changes that are not in the project. Save them first?</source>
         <translation>Le problème a des modifications absentes du projet. Les enregistrer d'abord ?</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="700" />
+        <location filename="../widgets/MainWindow.cpp" line="562" />
         <source>%1 is running. Cancel it and quit? (Everything finished is in the project file; a study resumes.)</source>
         <translation>%1 est en cours. L'annuler et quitter ? (Tout ce qui est terminé est dans le fichier de projet ; une étude reprend.)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="487" />
+        <location filename="../widgets/MainWindow.cpp" line="349" />
         <source>idle</source>
         <translation>inactif</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="121" />
-        <location filename="../widgets/MainWindow.cpp" line="501" />
-        <location filename="../widgets/MainWindow.cpp" line="506" />
-        <location filename="../widgets/MainWindow.cpp" line="522" />
-        <location filename="../widgets/MainWindow.cpp" line="524" />
+        <location filename="../widgets/MainWindow.cpp" line="117" />
+        <location filename="../widgets/MainWindow.cpp" line="363" />
+        <location filename="../widgets/MainWindow.cpp" line="368" />
+        <location filename="../widgets/MainWindow.cpp" line="384" />
+        <location filename="../widgets/MainWindow.cpp" line="386" />
         <source>Run study</source>
         <translation>Lancer l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="506" />
-        <location filename="../widgets/MainWindow.cpp" line="538" />
+        <location filename="../widgets/MainWindow.cpp" line="368" />
+        <location filename="../widgets/MainWindow.cpp" line="400" />
         <source>The problem has errors; they are listed under the editor.</source>
         <translation>Le problème contient des erreurs ; elles sont listées sous l'éditeur.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="559" />
-        <location filename="../widgets/MainWindow.cpp" line="567" />
-        <location filename="../widgets/MainWindow.cpp" line="573" />
-        <location filename="../widgets/MainWindow.cpp" line="578" />
+        <location filename="../widgets/MainWindow.cpp" line="421" />
+        <location filename="../widgets/MainWindow.cpp" line="429" />
+        <location filename="../widgets/MainWindow.cpp" line="435" />
+        <location filename="../widgets/MainWindow.cpp" line="440" />
         <source>Resume study</source>
         <translation>Reprendre l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="607" />
+        <location filename="../widgets/MainWindow.cpp" line="469" />
         <source>This study may run up to %1 closed loops (%2 candidates, %3 x %4 scenarios), hours to days of computing. Run it?</source>
         <translation>Cette étude peut simuler jusqu'à %1 boucles fermées (%2 candidats, %3 x %4 scénarios), des heures à des jours de calcul. La lancer ?</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="614" />
+        <location filename="../widgets/MainWindow.cpp" line="476" />
         <source> (not run)</source>
         <translation> (non exécutée)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="629" />
+        <location filename="../widgets/MainWindow.cpp" line="491" />
         <source>Res&amp;ume</source>
         <translation>Rep&amp;rendre</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="630" />
+        <location filename="../widgets/MainWindow.cpp" line="492" />
         <source>paused</source>
         <translation>en pause</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="145" />
-        <location filename="../widgets/MainWindow.cpp" line="659" />
+        <location filename="../widgets/MainWindow.cpp" line="141" />
+        <location filename="../widgets/MainWindow.cpp" line="521" />
         <source>Simulate</source>
         <translation>Simuler</translation>
     </message>
@@ -1287,7 +1292,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Simulation du candidat %1 sur %2 scénarios...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="147" />
+        <location filename="../widgets/MainWindow.cpp" line="143" />
         <source>Candidate %1 simulated</source>
         <translation>Candidat %1 simulé</translation>
     </message>
@@ -1791,63 +1796,63 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Interpoler rho_f et rho_cstr en échelle logarithmique</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="220" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="221" />
         <source>sigma_max</source>
         <translation>sigma_max</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="233" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="234" />
         <source>Reset bounds</source>
         <translation>Réinitialiser les bornes</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="235" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="236" />
         <source>The bounds and shapes of the defaults (the Recommended preset)</source>
         <translation>Les bornes et les formes par défaut (le préréglage Recommandé)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="251" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="252" />
         <source>Sample candidates</source>
         <translation>Tirer des candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="253" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="254" />
         <source>Show shapes</source>
         <translation>Afficher les formes</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="254" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="255" />
         <source>Curves of</source>
         <translation>Courbes de</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="256" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="257" />
         <source>sampled candidates for</source>
         <translation>candidats tirés pour</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="273" />
-        <location filename="../widgets/SearchSpacePanel.cpp" line="442" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="274" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="454" />
         <source>pi_i(alpha), each normalised to its range</source>
         <translation>pi_i(alpha), chacune normalisée sur son intervalle</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="278" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="279" />
         <source>Bounds and shapes</source>
         <translation>Bornes et formes</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="358" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="359" />
         <source>%1: the lower bound %2 is above the upper bound %3</source>
         <translation>%1 : la borne inférieure %2 dépasse la borne supérieure %3</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="364" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="365" />
         <source>%1: a log scale needs a positive lower bound</source>
         <translation>%1 : une échelle logarithmique exige une borne inférieure positive</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="467" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="473" />
         <source>%1(alpha) for %2 sampled candidates</source>
         <translation>%1(alpha) pour %2 candidats tirés</translation>
     </message>

@@ -23,6 +23,7 @@ qt_add_library(mpct_widgets STATIC
   StudiesPanel.cpp
   StudyPanel.cpp
   JobRunner.cpp
+  Language.cpp
 )
 set_target_properties(mpct_widgets PROPERTIES AUTOMOC ON)
 mpct_client_includes(mpct_widgets widgets)

@@ -133,6 +133,8 @@ QVariant CandidateModel::headerData(int s, Qt::Orientation o, int role) const
         return tr("status");
     if (s == Cost)
         return tr("cost");
+    if (s == Solver)
+        return tr("solver");
     if (s == Reason)
         return tr("exclusion reason");
     if (s == TauU || s == TPred) // in the document's time unit

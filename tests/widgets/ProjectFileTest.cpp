@@ -62,6 +62,18 @@ private slots:
         QVERIFY2(w.results()->findChild<QLabel*>("certificate")->isHidden(), "no certificate for an unfinished study");
     }
 
+    // In French, the buttons Qt draws itself (the quit question's Save, Discard, Cancel) are
+    // French too: Qt's translations are part of the set-up.
+    void theFrenchInterfaceTranslatesQtsOwnButtons()
+    {
+        const auto translations = installTranslations(QLocale(QLocale::French, QLocale::France));
+        QDialogButtonBox box(QDialogButtonBox::Save | QDialogButtonBox::Discard | QDialogButtonBox::Cancel);
+        QCOMPARE(box.button(QDialogButtonBox::Save)->text(), QString("Enregistrer"));
+        QCOMPARE(box.button(QDialogButtonBox::Cancel)->text(), QString("Annuler"));
+        QVERIFY2(box.button(QDialogButtonBox::Discard)->text() != "Discard",
+                 qPrintable(box.button(QDialogButtonBox::Discard)->text()));
+    }
+
     // Quitting with edits that are not in the project asks: Cancel keeps the window, Save stores
     // the text, Discard drops it.
     void unsavedEditsAskBeforeQuitting()

@@ -13,6 +13,7 @@
 #include "ExportDialog.h"
 #include "ImportanceView.h"
 #include "JobRunner.h"
+#include "Language.h"
 #include "MainWindow.h"
 #include "ParallelCoordinates.h"
 #include "ProblemEditor.h"
@@ -43,6 +44,7 @@
 #include <QChart>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDialogButtonBox>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
