@@ -8,8 +8,8 @@ namespace mpct::gui {
 std::vector<std::unique_ptr<QTranslator>> installTranslations(const QLocale& locale)
 {
     std::vector<std::unique_ptr<QTranslator>> out;
-    const std::pair<const char*, QString> sources[] = {
-        {"mpctuner", QStringLiteral(":/i18n")}, {"qtbase", QLibraryInfo::path(QLibraryInfo::TranslationsPath)}};
+    const std::pair<const char*, QString> sources[] = {{"mpctuner", QStringLiteral(":/i18n")},
+                                                       {"qtbase", QLibraryInfo::path(QLibraryInfo::TranslationsPath)}};
     for (const auto& [name, folder] : sources) {
         auto t = std::make_unique<QTranslator>();
         if (t->load(locale, QString::fromLatin1(name), QStringLiteral("_"), folder)) {
