@@ -5,6 +5,8 @@ import sys
 import xml.etree.ElementTree as ET
 
 FR = {
+    "live: candidate %1, batch %2, scenario %3": "en direct : candidat %1, lot %2, scénario %3",
+    "States": "États",
     "solver": "solveur",
     "certified": "certifié", "passed so far": "réussi jusqu'ici",
     "certified: passed every scenario of a finished study; passed so far: every scenario of the batches run until now; excluded: failed one; pending: not evaluated yet":

@@ -810,12 +810,12 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
 Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprendre poursuit.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="189" />
+        <location filename="../widgets/MainWindow.cpp" line="194" />
         <source>problem valid</source>
         <translation>problème valide</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="189" />
+        <location filename="../widgets/MainWindow.cpp" line="194" />
         <source>problem has errors</source>
         <translation>le problème contient des erreurs</translation>
     </message>
@@ -835,7 +835,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>&amp;Ouvrir un projet...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="255" />
+        <location filename="../widgets/MainWindow.cpp" line="260" />
         <location filename="../widgets/MainWindowMenus.cpp" line="38" />
         <source>Open project</source>
         <translation>Ouvrir un projet</translation>
@@ -878,14 +878,14 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>&amp;Enregistrer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="302" />
+        <location filename="../widgets/MainWindow.cpp" line="307" />
         <location filename="../widgets/MainWindowMenus.cpp" line="54" />
         <source>Save project</source>
         <translation>Enregistrer le projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="320" />
-        <location filename="../widgets/MainWindow.cpp" line="330" />
+        <location filename="../widgets/MainWindow.cpp" line="325" />
+        <location filename="../widgets/MainWindow.cpp" line="335" />
         <source>Saved %1</source>
         <translation>%1 enregistré</translation>
     </message>
@@ -915,12 +915,12 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>E&amp;xporter...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="510" />
+        <location filename="../widgets/MainWindow.cpp" line="515" />
         <source>Export</source>
         <translation>Exporter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="510" />
+        <location filename="../widgets/MainWindow.cpp" line="515" />
         <source>Run or open a finished study first.</source>
         <translation>Lancez ou ouvrez d'abord une étude terminée.</translation>
     </message>
@@ -980,8 +980,8 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>&amp;Lancer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="346" />
-        <location filename="../widgets/MainWindow.cpp" line="491" />
+        <location filename="../widgets/MainWindow.cpp" line="351" />
+        <location filename="../widgets/MainWindow.cpp" line="496" />
         <location filename="../widgets/MainWindowMenus.cpp" line="113" />
         <source>&amp;Pause</source>
         <translation>&amp;Pause</translation>
@@ -1037,17 +1037,17 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>&lt;b&gt;MPC Tuner Workbench&lt;/b&gt; %1&lt;p&gt;Choisit les paramètres d'implémentation d'un contrôleur MPC non linéaire (période de mise à jour, précision de prédiction, horizon, paramétrisation de la commande, pénalités, limite d'itérations) pour qu'il tienne le temps réel sur une cible, respecte ses contraintes et se contracte, certifié sur des scénarios aléatoires.&lt;p&gt;Méthode : M. Alamir, &lt;i&gt;A real-time NMPC tuning package&lt;/i&gt; (l'algorithme sigma/alpha, sect. III).</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="502" />
+        <location filename="../widgets/MainWindow.cpp" line="507" />
         <source>Export the certified controller, a setting or the results</source>
         <translation>Exporter le contrôleur certifié, un réglage ou les résultats</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="503" />
+        <location filename="../widgets/MainWindow.cpp" line="508" />
         <source>Export needs a finished study: what an unfinished one holds is not certified (Study &gt; Resume finishes it)</source>
         <translation>L'export demande une étude terminée : ce que contient une étude inachevée n'est pas certifié (Étude &gt; Reprendre la termine)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="523" />
+        <location filename="../widgets/MainWindow.cpp" line="528" />
         <source>Simulating candidate %1...</source>
         <translation>Simulation du candidat %1...</translation>
     </message>
@@ -1057,28 +1057,28 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="219" />
+        <location filename="../widgets/MainWindow.cpp" line="224" />
         <source>the problem has errors</source>
         <translation>le problème contient des erreurs</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="221" />
+        <location filename="../widgets/MainWindow.cpp" line="226" />
         <source>Run the study (F5)</source>
         <translation>Lancer l'étude (F5)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="221" />
-        <location filename="../widgets/MainWindow.cpp" line="223" />
+        <location filename="../widgets/MainWindow.cpp" line="226" />
+        <location filename="../widgets/MainWindow.cpp" line="228" />
         <source>Run is disabled: %1</source>
         <translation>Lancement impossible : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="247" />
+        <location filename="../widgets/MainWindow.cpp" line="252" />
         <source>(no project)</source>
         <translation>(pas de projet)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="248" />
+        <location filename="../widgets/MainWindow.cpp" line="253" />
         <source>%1 - MPC Tuner Workbench</source>
         <translation>%1 - MPC Tuner Workbench</translation>
     </message>
@@ -1088,23 +1088,23 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Projets sans nom contenant des études de sessions précédentes : %1 (Fichier &gt; Projets récents)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="259" />
+        <location filename="../widgets/MainWindow.cpp" line="264" />
         <source>Opened read-only: %1</source>
         <translation>Ouvert en lecture seule : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="287" />
+        <location filename="../widgets/MainWindow.cpp" line="292" />
         <source>Show study</source>
         <translation>Afficher l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="357" />
+        <location filename="../widgets/MainWindow.cpp" line="362" />
         <source>%1: wait for the running job (%2) to finish, or cancel it</source>
         <translation>%1 : attendez la fin de la tâche en cours (%2), ou annulez-la</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="396" />
-        <location filename="../widgets/MainWindow.cpp" line="400" />
+        <location filename="../widgets/MainWindow.cpp" line="401" />
+        <location filename="../widgets/MainWindow.cpp" line="405" />
         <source>Calibrate</source>
         <translation>Étalonner</translation>
     </message>
@@ -1113,12 +1113,12 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Étalonnage de cette machine (solveur %1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="534" />
+        <location filename="../widgets/MainWindow.cpp" line="539" />
         <source>Simulating candidate %1 for %2 %3...</source>
         <translation>Simulation du candidat %1 sur %2 %3...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="535" />
+        <location filename="../widgets/MainWindow.cpp" line="540" />
         <source>Simulating %1 candidates for %2 %3...</source>
         <translation>Simulation de %1 candidats sur %2 %3...</translation>
     </message>
@@ -1139,7 +1139,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Cette machine n'a pas encore de profil pour ce problème : étalonnage d'abord (une fois ; il est mis en cache), puis l'étude démarre</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="404" />
+        <location filename="../widgets/MainWindow.cpp" line="409" />
         <source>Calibrating this machine...</source>
         <translation>Étalonnage de cette machine...</translation>
     </message>
@@ -1148,50 +1148,50 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Étalonnage annulé</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="163" />
+        <location filename="../widgets/MainWindow.cpp" line="168" />
         <source>Calibration failed: %1</source>
         <translation>Échec de l'étalonnage : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="410" />
+        <location filename="../widgets/MainWindow.cpp" line="415" />
         <source>This machine's %1 profile: worst solve predicted within %2 % (p95), margin %3; %4</source>
         <translation>Profil %1 de cette machine : pire résolution prédite à %2 % près (p95), marge %3 ; %4</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="414" />
+        <location filename="../widgets/MainWindow.cpp" line="419" />
         <source>not cached</source>
         <translation>non mis en cache</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="414" />
+        <location filename="../widgets/MainWindow.cpp" line="419" />
         <source>cached in %1</source>
         <translation>en cache dans %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="151" />
+        <location filename="../widgets/MainWindow.cpp" line="156" />
         <source>The longer closed loops are drawn over the stored ones</source>
         <translation>Les boucles fermées plus longues sont tracées par-dessus celles enregistrées</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="139" />
-        <location filename="../widgets/MainWindow.cpp" line="154" />
+        <location filename="../widgets/MainWindow.cpp" line="144" />
+        <location filename="../widgets/MainWindow.cpp" line="159" />
         <source>Simulation cancelled</source>
         <translation>Simulation annulée</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="154" />
+        <location filename="../widgets/MainWindow.cpp" line="159" />
         <source>Simulation failed: %1</source>
         <translation>Échec de la simulation : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="162" />
+        <location filename="../widgets/MainWindow.cpp" line="167" />
         <source>Calibration cancelled; nothing was stored</source>
         <translation>Étalonnage annulé ; rien n'a été enregistré</translation>
     </message>
     <message>
         <location filename="../widgets/MainWindow.cpp" line="117" />
-        <location filename="../widgets/MainWindow.cpp" line="448" />
-        <location filename="../widgets/MainWindow.cpp" line="455" />
+        <location filename="../widgets/MainWindow.cpp" line="453" />
+        <location filename="../widgets/MainWindow.cpp" line="460" />
         <source>Re-certify</source>
         <translation>Recertifier</translation>
     </message>
@@ -1200,7 +1200,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">L'étude modélisait son matériel ; cette machine n'a pas encore de profil pour le solveur rapide : étalonnez-la d'abord (Étude &gt; Matériel cible &gt; Étalonner).</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="492" />
+        <location filename="../widgets/MainWindow.cpp" line="497" />
         <source>running</source>
         <translation>en cours</translation>
     </message>
@@ -1209,7 +1209,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Simulation du candidat %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="529" />
+        <location filename="../widgets/MainWindow.cpp" line="534" />
         <source>Simulate for longer</source>
         <translation>Simuler plus longtemps</translation>
     </message>
@@ -1218,72 +1218,72 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Simulation sur %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="547" />
-        <location filename="../widgets/MainWindow.cpp" line="561" />
+        <location filename="../widgets/MainWindow.cpp" line="552" />
+        <location filename="../widgets/MainWindow.cpp" line="566" />
         <source>Quit</source>
         <translation>Quitter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="547" />
+        <location filename="../widgets/MainWindow.cpp" line="552" />
         <source>The problem has changes that are not in the project. Save them first?</source>
         <translation>Le problème a des modifications absentes du projet. Les enregistrer d'abord ?</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="562" />
+        <location filename="../widgets/MainWindow.cpp" line="567" />
         <source>%1 is running. Cancel it and quit? (Everything finished is in the project file; a study resumes.)</source>
         <translation>%1 est en cours. L'annuler et quitter ? (Tout ce qui est terminé est dans le fichier de projet ; une étude reprend.)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="349" />
+        <location filename="../widgets/MainWindow.cpp" line="354" />
         <source>idle</source>
         <translation>inactif</translation>
     </message>
     <message>
         <location filename="../widgets/MainWindow.cpp" line="117" />
-        <location filename="../widgets/MainWindow.cpp" line="363" />
         <location filename="../widgets/MainWindow.cpp" line="368" />
-        <location filename="../widgets/MainWindow.cpp" line="384" />
-        <location filename="../widgets/MainWindow.cpp" line="386" />
+        <location filename="../widgets/MainWindow.cpp" line="373" />
+        <location filename="../widgets/MainWindow.cpp" line="389" />
+        <location filename="../widgets/MainWindow.cpp" line="391" />
         <source>Run study</source>
         <translation>Lancer l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="368" />
-        <location filename="../widgets/MainWindow.cpp" line="400" />
+        <location filename="../widgets/MainWindow.cpp" line="373" />
+        <location filename="../widgets/MainWindow.cpp" line="405" />
         <source>The problem has errors; they are listed under the editor.</source>
         <translation>Le problème contient des erreurs ; elles sont listées sous l'éditeur.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="421" />
-        <location filename="../widgets/MainWindow.cpp" line="429" />
-        <location filename="../widgets/MainWindow.cpp" line="435" />
+        <location filename="../widgets/MainWindow.cpp" line="426" />
+        <location filename="../widgets/MainWindow.cpp" line="434" />
         <location filename="../widgets/MainWindow.cpp" line="440" />
+        <location filename="../widgets/MainWindow.cpp" line="445" />
         <source>Resume study</source>
         <translation>Reprendre l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="469" />
+        <location filename="../widgets/MainWindow.cpp" line="474" />
         <source>This study may run up to %1 closed loops (%2 candidates, %3 x %4 scenarios), hours to days of computing. Run it?</source>
         <translation>Cette étude peut simuler jusqu'à %1 boucles fermées (%2 candidats, %3 x %4 scénarios), des heures à des jours de calcul. La lancer ?</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="476" />
+        <location filename="../widgets/MainWindow.cpp" line="481" />
         <source> (not run)</source>
         <translation> (non exécutée)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="491" />
+        <location filename="../widgets/MainWindow.cpp" line="496" />
         <source>Res&amp;ume</source>
         <translation>Rep&amp;rendre</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="492" />
+        <location filename="../widgets/MainWindow.cpp" line="497" />
         <source>paused</source>
         <translation>en pause</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="141" />
-        <location filename="../widgets/MainWindow.cpp" line="521" />
+        <location filename="../widgets/MainWindow.cpp" line="146" />
+        <location filename="../widgets/MainWindow.cpp" line="526" />
         <source>Simulate</source>
         <translation>Simuler</translation>
     </message>
@@ -1292,7 +1292,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Simulation du candidat %1 sur %2 scénarios...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="143" />
+        <location filename="../widgets/MainWindow.cpp" line="148" />
         <source>Candidate %1 simulated</source>
         <translation>Candidat %1 simulé</translation>
     </message>
@@ -2482,6 +2482,7 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
     <name>mpct::gui::TrajectoriesView</name>
     <message>
         <location filename="../widgets/TrajectoriesView.cpp" line="30" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="552" />
         <source>States (dashed: set-points)</source>
         <translation>États (tirets : consignes)</translation>
     </message>
@@ -2612,12 +2613,17 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
         <translation>%1 scénarios superposés (marqués [n])</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="336" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="292" />
+        <source>live: candidate %1, batch %2, scenario %3</source>
+        <translation>en direct : candidat %1, lot %2, scénario %3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="354" />
         <source> measured</source>
         <translation> mesuré</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="390" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="411" />
         <source> (disturbance)</source>
         <translation> (perturbation)</translation>
     </message>
@@ -2667,7 +2673,7 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
         <translation>Les boucles fermées du candidat %1 ne peuvent pas être affichées : %2</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="280" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="296" />
         <source>live: batch %1, scenario %2</source>
         <translation>en direct : lot %1, scénario %2</translation>
     </message>
@@ -2676,68 +2682,73 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
         <translation type="vanished"> (jusqu'à %1 s)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="410" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="431" />
         <source>violation</source>
         <translation>violation</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="431" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="452" />
         <source>settled</source>
         <translation>stabilisé</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="443" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="464" />
         <source>t_solver [ms]</source>
         <translation>t_solveur [ms]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="446" />
-        <location filename="../widgets/TrajectoriesView.cpp" line="535" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="467" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="557" />
         <source>J_ol</source>
         <translation>J_ol</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="456" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="477" />
         <source>modelled</source>
         <translation>modélisé</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="458" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="479" />
         <source>measured</source>
         <translation>mesuré</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="482" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="503" />
         <source>min</source>
         <translation>min</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="483" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="504" />
         <source>max</source>
         <translation>max</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="487" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="508" />
         <source>c_max</source>
         <translation>c_max</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="492" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="513" />
         <source>budget</source>
         <translation>budget</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="521" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="542" />
         <source> (to %1 %2)</source>
         <translation> (jusqu'à %1 %2)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="530" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="551" />
         <source>t [%1]</source>
         <translation>t [%1]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="534" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="552" />
+        <source>States</source>
+        <translation>États</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="556" />
         <source>ms of computation</source>
         <translation>ms de calcul</translation>
     </message>
@@ -2750,17 +2761,17 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
         <translation type="vanished">t [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="531" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="553" />
         <source>x</source>
         <translation>x</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="532" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="554" />
         <source>u</source>
         <translation>u</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="533" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="555" />
         <source>max_i max(0, c_i)</source>
         <translation>max_i max(0, c_i)</translation>
     </message>

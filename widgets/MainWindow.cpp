@@ -127,7 +127,12 @@ void MainWindow::connectJobs()
         m_taskProgress->setVisible(true);
     });
     connect(m_project, &ProjectController::profileMade, this, &MainWindow::profileCalibrated);
-    connect(m_project, &ProjectController::studyStarted, this, [this](long) {
+    connect(m_project, &ProjectController::studyStarted, this, [this](long id) {
+        try { // its live loops are then drawn with their set-points
+            m_results->trajectories()->setScenarios(store()->scenarios(id));
+        } catch (const std::exception&) {
+            // drawn without them
+        }
         m_starting = false;
         m_editor->markSaved(); // the study recorded the text
         m_taskProgress->setVisible(false);

@@ -261,6 +261,11 @@ void TrajectoriesView::setSimulationAllowed(bool allowed)
     updateSimulateButton();
 }
 
+void TrajectoriesView::setScenarios(std::vector<std::vector<Scenario>> batches)
+{
+    m_record.batches = std::move(batches);
+}
+
 void TrajectoriesView::showLive(ClosedLoopTap::Snapshot live)
 {
     // By value: the pointer keeps the sample alive while the pending one is dropped below.
@@ -277,7 +282,19 @@ void TrajectoriesView::showLive(ClosedLoopTap::Snapshot live)
     m_keys = {{sample.request.batch, sample.scenario}};
     m_scenarios->blockSignals(true);
     m_scenarios->clear();
-    m_scenarios->addItem(tr("live: batch %1, scenario %2").arg(sample.request.batch + 1).arg(sample.scenario + 1));
+    // Which candidate it is: the first with this setting (identical settings share their loops).
+    int candidate = -1;
+    for (const Candidate& c : m_selection->model()->candidates())
+        if (c.pi == sample.request.pi && c.solver == sample.request.solver) {
+            candidate = c.index;
+            break;
+        }
+    m_scenarios->addItem(
+        candidate >= 0 ? tr("live: candidate %1, batch %2, scenario %3")
+                             .arg(candidate)
+                             .arg(sample.request.batch + 1)
+                             .arg(sample.scenario + 1)
+                       : tr("live: batch %1, scenario %2").arg(sample.request.batch + 1).arg(sample.scenario + 1));
     m_scenarios->item(0)->setToolTip(QString::fromStdString(sample.request.pi.str()));
     m_scenarios->item(0)->setSelected(true);
     m_scenarios->blockSignals(false);
@@ -354,9 +371,11 @@ void TrajectoriesView::addSetpoints(const StoredTrajectory& st, const QString& t
         st.scenario < static_cast<int>(scen[static_cast<size_t>(st.batch)].size())) {
         const Scenario& sc = scen[static_cast<size_t>(st.batch)][static_cast<size_t>(st.scenario)];
         if (r.q.empty()) {
-            for (const auto& [i, v] : prob.setpointValues(sc.p, sc.q))
+            for (const auto& [i, v] : prob.setpointValues(sc.p, sc.q)) {
                 out.states << line(QString::fromStdString(prob.x[static_cast<size_t>(i)]) + "_ref" + tag, 0, r.t.back(),
                                    v, seriesColour(i)); // dashed, in its state's colour
+                ++out.setpoints;
+            }
         } else {
             // Set-points that step: each one's steps, dashed in its state's colour.
             const auto first = prob.setpointValues(sc.p, r.q.front());
@@ -376,6 +395,7 @@ void TrajectoriesView::addSetpoints(const StoredTrajectory& st, const QString& t
                 }
                 l->append(r.t.back(), last);
                 out.states << l;
+                ++out.setpoints;
             }
         }
     }
@@ -528,6 +548,7 @@ void TrajectoriesView::draw()
     describe(shown);
     // The document's time unit on every time axis; solve times are milliseconds of computation.
     const QString t = tr("t [%1]").arg(unit);
+    m_charts[0]->setTitle(series.setpoints > 0 ? tr("States (dashed: set-points)") : tr("States"));
     fill(m_charts[0], series.states, t, tr("x"));
     fill(m_charts[1], series.controls, t, tr("u"));
     fill(m_charts[2], series.viol, t, tr("max_i max(0, c_i)"));

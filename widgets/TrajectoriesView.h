@@ -45,6 +45,9 @@ public:
 
     /// The study whose closed loops are shown (`store` null: none stored, a study running).
     void setStudy(const StudyRecord& record, const ProjectStore* store);
+    /// The running study's scenarios, once it has stored them: its live loops are then drawn
+    /// with their set-points.
+    void setScenarios(std::vector<std::vector<Scenario>> batches);
     /// Reloads the stored closed loops of the selected candidates.
     void reload();
     void setSimulationAllowed(bool allowed);
@@ -77,6 +80,7 @@ private:
     /// The series of every chart, filled loop by loop.
     struct Series {
         QList<QLineSeries*> states, controls, viol, solver, jol;
+        int setpoints = 0; ///< set-point lines drawn (the states chart's title says so only then)
     };
     /// The closed loops of the selected scenarios, each selected candidate's (the longer one
     /// where "Simulate for longer" ran), and the candidates among them.

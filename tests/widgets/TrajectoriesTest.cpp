@@ -192,7 +192,14 @@ private slots:
         QVERIFY(w.runner()->isRunning());
         QVERIFY(w.results()->liveShown() >= 1);
         QCOMPARE(list->count(), 1);
-        QVERIFY(list->item(0)->text().startsWith("live: batch "));
+        // It says which candidate it draws, and draws the set-points its title promises.
+        QVERIFY2(list->item(0)->text().startsWith("live: candidate "), qPrintable(list->item(0)->text()));
+        QChart* liveStates = w.results()->trajectoryCharts()[0];
+        QStringList liveNames;
+        for (QAbstractSeries* series : liveStates->series())
+            liveNames << series->name();
+        QVERIFY2(liveNames.filter("_ref").size() == 3, qPrintable(liveNames.join(", "))); // y, z, theta
+        QCOMPARE(liveStates->title(), QString("States (dashed: set-points)"));
         QVERIFY(!w.results()->trajectoryCharts()[0]->series().isEmpty());    // states
         QVERIFY(pointsOf(w.results()->trajectoryCharts()[3], 0).size() > 0); // solver times
         // The job writes through a connection of its own: the window's sees its evaluations
