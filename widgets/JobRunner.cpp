@@ -68,8 +68,10 @@ void JobRunner::launch(std::function<void()> body)
         // Below the window's priority: a laptop is never idle, and the window must answer while
         // the job and whatever else runs share the cores. Linux's nice value is per thread and
         // inherited: the executor's threads and worker processes started from here have it too.
-        // (Qt's thread priorities do nothing under the default scheduling policy.)
-        setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10);
+        // (Qt's thread priorities do nothing under the default scheduling policy.) Nice 5, not
+        // more: beside two busy processes it halves the window's p99 latency (36 to 19 ms) and
+        // the job still gets a share (90 s for a 24 s study; nice 10 took 230 s): bench/RESULTS.md.
+        setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 5);
         try {
             body();
         } catch (const std::exception& e) {
