@@ -25,6 +25,7 @@
 #include <QLocale>
 #include <QMessageBox>
 #include <QProgressBar>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -45,8 +46,15 @@ MainWindow::MainWindow(const WorkbenchOptions& options, QWidget* parent) : QMain
     m_flow = new QTabWidget(this);
     m_flow->setObjectName("flow");
     m_flow->addTab(m_editor, tr("1 Problem"));
-    m_flow->addTab(m_space, tr("2 Search space"));
-    m_flow->addTab(m_studyPanel, tr("3 Study"));
+    // The two forms scroll rather than widen the window: it fits a 1280x800 screen, in French too.
+    for (auto [page, title] : {std::pair<QWidget*, QString>{m_space, tr("2 Search space")},
+                               std::pair<QWidget*, QString>{m_studyPanel, tr("3 Study")}}) {
+        auto* scroll = new QScrollArea(this);
+        scroll->setWidget(page);
+        scroll->setWidgetResizable(true);
+        scroll->setFrameShape(QFrame::NoFrame);
+        m_flow->addTab(scroll, title);
+    }
     m_flow->addTab(m_results, tr("4 Results"));
     setCentralWidget(m_flow);
     m_statusLabel = new QLabel(this);

@@ -19,6 +19,7 @@
 #include <QPushButton>
 #include <QSpinBox>
 #include <QThread>
+#include <QVBoxLayout>
 
 namespace mpct::gui {
 
@@ -47,6 +48,12 @@ StudyPanel::StudyPanel(bool dialogs, QWidget* parent) : QWidget(parent)
     auto* l = new QHBoxLayout(this);
     l->addWidget(createSettings(createDeviceRow(dialogs)), 1);
     l->addWidget(createCertification(), 1);
+    // A choice's longest entry does not set the form's width (the list opens as wide as it needs):
+    // both columns fit a 1280-px window, in French too.
+    for (QComboBox* c : findChildren<QComboBox*>()) {
+        c->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+        c->setMinimumContentsLength(18);
+    }
 
     for (QSpinBox* b : {m_trials, m_batches, m_batchSize, m_failures})
         connect(b, qOverload<int>(&QSpinBox::valueChanged), this, &StudyPanel::updateCertification);
@@ -166,10 +173,14 @@ QLayout* StudyPanel::createDeviceRow(bool dialogs)
     });
     connect(m_device, qOverload<int>(&QComboBox::currentIndexChanged), this, &StudyPanel::deviceChanged);
     deviceChanged();
-    auto* deviceRow = new QHBoxLayout();
-    deviceRow->addWidget(m_device, 1);
-    deviceRow->addWidget(calibrate);
-    deviceRow->addWidget(loadDevice);
+    // The choice above its two buttons: side by side they set the form's width.
+    auto* buttons = new QHBoxLayout();
+    buttons->addWidget(calibrate);
+    buttons->addWidget(loadDevice);
+    buttons->addStretch(1);
+    auto* deviceRow = new QVBoxLayout();
+    deviceRow->addWidget(m_device);
+    deviceRow->addLayout(buttons);
     return deviceRow;
 }
 

@@ -95,7 +95,7 @@ private slots:
     {
         MainWindow w(kNoDialogs);
         w.show();
-        w.flow()->setCurrentWidget(w.searchSpace());
+        w.flow()->setCurrentIndex(1); // the search space
         SearchSpacePanel* s = w.searchSpace();
         auto* nmax = qobject_cast<QSpinBox*>(s->maxControl(kNPred));
         auto* slider = s->findChild<QSlider*>("N_pred_max_slider");
@@ -131,6 +131,21 @@ private slots:
         shape->setValue(0);
         QCOMPARE(s->shapeControl(kNPred)->value(), -1);
         QCOMPARE(shape->value(), -1);
+    }
+
+    // The window fits a 1280x800 screen with room for its title bar and a panel: the long forms
+    // (search space, study) scroll instead of widening it.
+    void theWindowFitsA1280x800Screen()
+    {
+        MainWindow w(kNoDialogs);
+        w.resize(1280, 800);
+        w.show();
+        QVERIFY2(w.minimumSizeHint().width() <= 1280 && w.minimumSizeHint().height() <= 740,
+                 qPrintable(QString("%1x%2").arg(w.minimumSizeHint().width()).arg(w.minimumSizeHint().height())));
+        for (int tab = 0; tab < w.flow()->count(); ++tab) {
+            w.flow()->setCurrentIndex(tab);
+            QCOMPARE(w.width(), 1280);
+        }
     }
 
     // A log scale over a range that starts at 0 is refused with its reason, and the chart is
