@@ -5,6 +5,9 @@ import sys
 import xml.etree.ElementTree as ET
 
 FR = {
+    "load": "charge",
+    "Computational load: the worst solve time over its budget (1 = the whole budget; C_RT + 1), the trade-off chart's axis":
+        "Charge de calcul : le pire temps de résolution rapporté à son budget (1 = tout le budget ; C_RT + 1), l'axe du graphique du compromis",
     "live: candidate %1, batch %2, scenario %3": "en direct : candidat %1, lot %2, scénario %3",
     "States": "États",
     "solver": "solveur",

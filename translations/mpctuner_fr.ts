@@ -422,47 +422,57 @@
         <translation>Coût moyen en boucle fermée sur les scénarios réussis (le coût d'étape du problème)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="120" />
+        <location filename="../widgets/CandidateModel.cpp" line="121" />
+        <source>Computational load: the worst solve time over its budget (1 = the whole budget; C_RT + 1), the trade-off chart's axis</source>
+        <translation>Charge de calcul : le pire temps de résolution rapporté à son budget (1 = tout le budget ; C_RT + 1), l'axe du graphique du compromis</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidateModel.cpp" line="123" />
         <source>Worst real-time indicator: solve time / budget - 1 (&lt;= 0 holds)</source>
         <translation>Pire indicateur temps réel : temps de résolution / budget - 1 (tenu si &lt;= 0)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="121" />
+        <location filename="../widgets/CandidateModel.cpp" line="124" />
         <source>Worst contraction indicator (&lt;= 0 holds)</source>
         <translation>Pire indicateur de contraction (tenu si &lt;= 0)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="122" />
+        <location filename="../widgets/CandidateModel.cpp" line="125" />
         <source>Worst constraint violation max_i max(0, c_i) (&lt;= c_max holds)</source>
         <translation>Pire violation des contraintes max_i max(0, c_i) (tenue si &lt;= c_max)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="123" />
+        <location filename="../widgets/CandidateModel.cpp" line="126" />
         <source>Why and where it was excluded</source>
         <translation>Pourquoi et où il a été exclu</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="131" />
+        <location filename="../widgets/CandidateModel.cpp" line="135" />
         <source>same</source>
         <translation>identiques</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="133" />
+        <location filename="../widgets/CandidateModel.cpp" line="137" />
         <source>status</source>
         <translation>état</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="135" />
+        <location filename="../widgets/CandidateModel.cpp" line="139" />
         <source>cost</source>
         <translation>coût</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="137" />
+        <location filename="../widgets/CandidateModel.cpp" line="141" />
         <source>solver</source>
         <translation>solveur</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="139" />
+        <location filename="../widgets/CandidateModel.cpp" line="143" />
+        <source>load</source>
+        <translation>charge</translation>
+    </message>
+    <message>
+        <location filename="../widgets/CandidateModel.cpp" line="145" />
         <source>exclusion reason</source>
         <translation>motif d'exclusion</translation>
     </message>
@@ -471,27 +481,27 @@
         <translation type="vanished">admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="170" />
+        <location filename="../widgets/CandidateModel.cpp" line="176" />
         <source>excluded</source>
         <translation>exclu</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="170" />
+        <location filename="../widgets/CandidateModel.cpp" line="176" />
         <source>pending</source>
         <translation>en attente</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="174" />
+        <location filename="../widgets/CandidateModel.cpp" line="180" />
         <source>x%1</source>
         <translation>x%1</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="176" />
+        <location filename="../widgets/CandidateModel.cpp" line="182" />
         <source>%1 candidates of this study are this same setting (their sigma reach the same effective pi)</source>
         <translation>%1 candidats de cette étude sont ce même réglage (leurs sigma donnent le même pi effectif)</translation>
     </message>
     <message>
-        <location filename="../widgets/CandidateModel.cpp" line="239" />
+        <location filename="../widgets/CandidateModel.cpp" line="249" />
         <source>%1 in batch %2, scenario %3 (alpha %4)</source>
         <translation>%1 au lot %2, scénario %3 (alpha %4)</translation>
     </message>
@@ -748,17 +758,17 @@
     <name>mpct::gui::JobRunner</name>
     <message>
         <location filename="../widgets/JobRunner.cpp" line="48" />
-        <location filename="../widgets/JobRunner.cpp" line="121" />
+        <location filename="../widgets/JobRunner.cpp" line="123" />
         <source>Study %1</source>
         <translation>Étude %1</translation>
     </message>
     <message>
-        <location filename="../widgets/JobRunner.cpp" line="136" />
+        <location filename="../widgets/JobRunner.cpp" line="138" />
         <source>Study</source>
         <translation>Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/JobRunner.cpp" line="146" />
+        <location filename="../widgets/JobRunner.cpp" line="148" />
         <source>Re-certification</source>
         <translation>Re-certification</translation>
     </message>
@@ -766,42 +776,42 @@
 <context>
     <name>mpct::gui::MainWindow</name>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="47" />
+        <location filename="../widgets/MainWindow.cpp" line="48" />
         <source>1 Problem</source>
         <translation>1 Problème</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="48" />
+        <location filename="../widgets/MainWindow.cpp" line="50" />
         <source>2 Search space</source>
         <translation>2 Espace de recherche</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="49" />
+        <location filename="../widgets/MainWindow.cpp" line="51" />
         <source>3 Study</source>
         <translation>3 Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="50" />
+        <location filename="../widgets/MainWindow.cpp" line="58" />
         <source>4 Results</source>
         <translation>4 Résultats</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="110" />
+        <location filename="../widgets/MainWindow.cpp" line="118" />
         <source>Study %1 interrupted; Study &gt; Resume continues it</source>
         <translation>Étude %1 interrompue ; Étude &gt; Reprendre la poursuit</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="111" />
+        <location filename="../widgets/MainWindow.cpp" line="119" />
         <source>Study %1 finished</source>
         <translation>Étude %1 terminée</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="118" />
+        <location filename="../widgets/MainWindow.cpp" line="126" />
         <source>Study failed</source>
         <translation>Échec de l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="119" />
+        <location filename="../widgets/MainWindow.cpp" line="127" />
         <source>
 
 Everything evaluated so far is in the project file; Study &gt; Resume continues.</source>
@@ -810,12 +820,12 @@ Everything evaluated so far is in the project file; Study &gt; Resume continues.
 Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprendre poursuit.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="194" />
+        <location filename="../widgets/MainWindow.cpp" line="202" />
         <source>problem valid</source>
         <translation>problème valide</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="194" />
+        <location filename="../widgets/MainWindow.cpp" line="202" />
         <source>problem has errors</source>
         <translation>le problème contient des erreurs</translation>
     </message>
@@ -835,7 +845,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>&amp;Ouvrir un projet...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="260" />
+        <location filename="../widgets/MainWindow.cpp" line="268" />
         <location filename="../widgets/MainWindowMenus.cpp" line="38" />
         <source>Open project</source>
         <translation>Ouvrir un projet</translation>
@@ -878,14 +888,14 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>&amp;Enregistrer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="307" />
+        <location filename="../widgets/MainWindow.cpp" line="315" />
         <location filename="../widgets/MainWindowMenus.cpp" line="54" />
         <source>Save project</source>
         <translation>Enregistrer le projet</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="325" />
-        <location filename="../widgets/MainWindow.cpp" line="335" />
+        <location filename="../widgets/MainWindow.cpp" line="333" />
+        <location filename="../widgets/MainWindow.cpp" line="343" />
         <source>Saved %1</source>
         <translation>%1 enregistré</translation>
     </message>
@@ -895,12 +905,12 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Enregistrer le projet &amp;sous...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="44" />
+        <location filename="../widgets/MainWindow.cpp" line="45" />
         <source>Studies</source>
         <translation>Études</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="122" />
+        <location filename="../widgets/MainWindow.cpp" line="130" />
         <source>This machine has no %1 profile for this problem yet: calibrating it first (once; it is cached), then the study runs</source>
         <translation>Cette machine n'a pas encore de profil %1 pour ce problème : elle est d'abord étalonnée (une fois ; le profil est mis en cache), puis l'étude s'exécute</translation>
     </message>
@@ -915,12 +925,12 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>E&amp;xporter...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="515" />
+        <location filename="../widgets/MainWindow.cpp" line="523" />
         <source>Export</source>
         <translation>Exporter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="515" />
+        <location filename="../widgets/MainWindow.cpp" line="523" />
         <source>Run or open a finished study first.</source>
         <translation>Lancez ou ouvrez d'abord une étude terminée.</translation>
     </message>
@@ -980,8 +990,8 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>&amp;Lancer</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="351" />
-        <location filename="../widgets/MainWindow.cpp" line="496" />
+        <location filename="../widgets/MainWindow.cpp" line="359" />
+        <location filename="../widgets/MainWindow.cpp" line="504" />
         <location filename="../widgets/MainWindowMenus.cpp" line="113" />
         <source>&amp;Pause</source>
         <translation>&amp;Pause</translation>
@@ -1037,17 +1047,17 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>&lt;b&gt;MPC Tuner Workbench&lt;/b&gt; %1&lt;p&gt;Choisit les paramètres d'implémentation d'un contrôleur MPC non linéaire (période de mise à jour, précision de prédiction, horizon, paramétrisation de la commande, pénalités, limite d'itérations) pour qu'il tienne le temps réel sur une cible, respecte ses contraintes et se contracte, certifié sur des scénarios aléatoires.&lt;p&gt;Méthode : M. Alamir, &lt;i&gt;A real-time NMPC tuning package&lt;/i&gt; (l'algorithme sigma/alpha, sect. III).</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="507" />
+        <location filename="../widgets/MainWindow.cpp" line="515" />
         <source>Export the certified controller, a setting or the results</source>
         <translation>Exporter le contrôleur certifié, un réglage ou les résultats</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="508" />
+        <location filename="../widgets/MainWindow.cpp" line="516" />
         <source>Export needs a finished study: what an unfinished one holds is not certified (Study &gt; Resume finishes it)</source>
         <translation>L'export demande une étude terminée : ce que contient une étude inachevée n'est pas certifié (Étude &gt; Reprendre la termine)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="528" />
+        <location filename="../widgets/MainWindow.cpp" line="536" />
         <source>Simulating candidate %1...</source>
         <translation>Simulation du candidat %1...</translation>
     </message>
@@ -1057,54 +1067,54 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation>Étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="224" />
+        <location filename="../widgets/MainWindow.cpp" line="232" />
         <source>the problem has errors</source>
         <translation>le problème contient des erreurs</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="226" />
+        <location filename="../widgets/MainWindow.cpp" line="234" />
         <source>Run the study (F5)</source>
         <translation>Lancer l'étude (F5)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="226" />
-        <location filename="../widgets/MainWindow.cpp" line="228" />
+        <location filename="../widgets/MainWindow.cpp" line="234" />
+        <location filename="../widgets/MainWindow.cpp" line="236" />
         <source>Run is disabled: %1</source>
         <translation>Lancement impossible : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="252" />
+        <location filename="../widgets/MainWindow.cpp" line="260" />
         <source>(no project)</source>
         <translation>(pas de projet)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="253" />
+        <location filename="../widgets/MainWindow.cpp" line="261" />
         <source>%1 - MPC Tuner Workbench</source>
         <translation>%1 - MPC Tuner Workbench</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="73" />
+        <location filename="../widgets/MainWindow.cpp" line="81" />
         <source>Untitled projects with studies from earlier sessions: %1 (File &gt; Open recent)</source>
         <translation>Projets sans nom contenant des études de sessions précédentes : %1 (Fichier &gt; Projets récents)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="264" />
+        <location filename="../widgets/MainWindow.cpp" line="272" />
         <source>Opened read-only: %1</source>
         <translation>Ouvert en lecture seule : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="292" />
+        <location filename="../widgets/MainWindow.cpp" line="300" />
         <source>Show study</source>
         <translation>Afficher l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="362" />
+        <location filename="../widgets/MainWindow.cpp" line="370" />
         <source>%1: wait for the running job (%2) to finish, or cancel it</source>
         <translation>%1 : attendez la fin de la tâche en cours (%2), ou annulez-la</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="401" />
-        <location filename="../widgets/MainWindow.cpp" line="405" />
+        <location filename="../widgets/MainWindow.cpp" line="409" />
+        <location filename="../widgets/MainWindow.cpp" line="413" />
         <source>Calibrate</source>
         <translation>Étalonner</translation>
     </message>
@@ -1113,12 +1123,12 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Étalonnage de cette machine (solveur %1)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="539" />
+        <location filename="../widgets/MainWindow.cpp" line="547" />
         <source>Simulating candidate %1 for %2 %3...</source>
         <translation>Simulation du candidat %1 sur %2 %3...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="540" />
+        <location filename="../widgets/MainWindow.cpp" line="548" />
         <source>Simulating %1 candidates for %2 %3...</source>
         <translation>Simulation de %1 candidats sur %2 %3...</translation>
     </message>
@@ -1139,7 +1149,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Cette machine n'a pas encore de profil pour ce problème : étalonnage d'abord (une fois ; il est mis en cache), puis l'étude démarre</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="409" />
+        <location filename="../widgets/MainWindow.cpp" line="417" />
         <source>Calibrating this machine...</source>
         <translation>Étalonnage de cette machine...</translation>
     </message>
@@ -1148,50 +1158,50 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Étalonnage annulé</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="168" />
+        <location filename="../widgets/MainWindow.cpp" line="176" />
         <source>Calibration failed: %1</source>
         <translation>Échec de l'étalonnage : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="415" />
+        <location filename="../widgets/MainWindow.cpp" line="423" />
         <source>This machine's %1 profile: worst solve predicted within %2 % (p95), margin %3; %4</source>
         <translation>Profil %1 de cette machine : pire résolution prédite à %2 % près (p95), marge %3 ; %4</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="419" />
+        <location filename="../widgets/MainWindow.cpp" line="427" />
         <source>not cached</source>
         <translation>non mis en cache</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="419" />
+        <location filename="../widgets/MainWindow.cpp" line="427" />
         <source>cached in %1</source>
         <translation>en cache dans %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="156" />
+        <location filename="../widgets/MainWindow.cpp" line="164" />
         <source>The longer closed loops are drawn over the stored ones</source>
         <translation>Les boucles fermées plus longues sont tracées par-dessus celles enregistrées</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="144" />
-        <location filename="../widgets/MainWindow.cpp" line="159" />
+        <location filename="../widgets/MainWindow.cpp" line="152" />
+        <location filename="../widgets/MainWindow.cpp" line="167" />
         <source>Simulation cancelled</source>
         <translation>Simulation annulée</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="159" />
+        <location filename="../widgets/MainWindow.cpp" line="167" />
         <source>Simulation failed: %1</source>
         <translation>Échec de la simulation : %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="167" />
+        <location filename="../widgets/MainWindow.cpp" line="175" />
         <source>Calibration cancelled; nothing was stored</source>
         <translation>Étalonnage annulé ; rien n'a été enregistré</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="117" />
-        <location filename="../widgets/MainWindow.cpp" line="453" />
-        <location filename="../widgets/MainWindow.cpp" line="460" />
+        <location filename="../widgets/MainWindow.cpp" line="125" />
+        <location filename="../widgets/MainWindow.cpp" line="461" />
+        <location filename="../widgets/MainWindow.cpp" line="468" />
         <source>Re-certify</source>
         <translation>Recertifier</translation>
     </message>
@@ -1200,7 +1210,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">L'étude modélisait son matériel ; cette machine n'a pas encore de profil pour le solveur rapide : étalonnez-la d'abord (Étude &gt; Matériel cible &gt; Étalonner).</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="497" />
+        <location filename="../widgets/MainWindow.cpp" line="505" />
         <source>running</source>
         <translation>en cours</translation>
     </message>
@@ -1209,7 +1219,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Simulation du candidat %1</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="534" />
+        <location filename="../widgets/MainWindow.cpp" line="542" />
         <source>Simulate for longer</source>
         <translation>Simuler plus longtemps</translation>
     </message>
@@ -1218,72 +1228,72 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Simulation sur %1 s</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="552" />
-        <location filename="../widgets/MainWindow.cpp" line="566" />
+        <location filename="../widgets/MainWindow.cpp" line="560" />
+        <location filename="../widgets/MainWindow.cpp" line="574" />
         <source>Quit</source>
         <translation>Quitter</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="552" />
+        <location filename="../widgets/MainWindow.cpp" line="560" />
         <source>The problem has changes that are not in the project. Save them first?</source>
         <translation>Le problème a des modifications absentes du projet. Les enregistrer d'abord ?</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="567" />
+        <location filename="../widgets/MainWindow.cpp" line="575" />
         <source>%1 is running. Cancel it and quit? (Everything finished is in the project file; a study resumes.)</source>
         <translation>%1 est en cours. L'annuler et quitter ? (Tout ce qui est terminé est dans le fichier de projet ; une étude reprend.)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="354" />
+        <location filename="../widgets/MainWindow.cpp" line="362" />
         <source>idle</source>
         <translation>inactif</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="117" />
-        <location filename="../widgets/MainWindow.cpp" line="368" />
-        <location filename="../widgets/MainWindow.cpp" line="373" />
-        <location filename="../widgets/MainWindow.cpp" line="389" />
-        <location filename="../widgets/MainWindow.cpp" line="391" />
+        <location filename="../widgets/MainWindow.cpp" line="125" />
+        <location filename="../widgets/MainWindow.cpp" line="376" />
+        <location filename="../widgets/MainWindow.cpp" line="381" />
+        <location filename="../widgets/MainWindow.cpp" line="397" />
+        <location filename="../widgets/MainWindow.cpp" line="399" />
         <source>Run study</source>
         <translation>Lancer l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="373" />
-        <location filename="../widgets/MainWindow.cpp" line="405" />
+        <location filename="../widgets/MainWindow.cpp" line="381" />
+        <location filename="../widgets/MainWindow.cpp" line="413" />
         <source>The problem has errors; they are listed under the editor.</source>
         <translation>Le problème contient des erreurs ; elles sont listées sous l'éditeur.</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="426" />
         <location filename="../widgets/MainWindow.cpp" line="434" />
-        <location filename="../widgets/MainWindow.cpp" line="440" />
-        <location filename="../widgets/MainWindow.cpp" line="445" />
+        <location filename="../widgets/MainWindow.cpp" line="442" />
+        <location filename="../widgets/MainWindow.cpp" line="448" />
+        <location filename="../widgets/MainWindow.cpp" line="453" />
         <source>Resume study</source>
         <translation>Reprendre l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="474" />
+        <location filename="../widgets/MainWindow.cpp" line="482" />
         <source>This study may run up to %1 closed loops (%2 candidates, %3 x %4 scenarios), hours to days of computing. Run it?</source>
         <translation>Cette étude peut simuler jusqu'à %1 boucles fermées (%2 candidats, %3 x %4 scénarios), des heures à des jours de calcul. La lancer ?</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="481" />
+        <location filename="../widgets/MainWindow.cpp" line="489" />
         <source> (not run)</source>
         <translation> (non exécutée)</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="496" />
+        <location filename="../widgets/MainWindow.cpp" line="504" />
         <source>Res&amp;ume</source>
         <translation>Rep&amp;rendre</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="497" />
+        <location filename="../widgets/MainWindow.cpp" line="505" />
         <source>paused</source>
         <translation>en pause</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="146" />
-        <location filename="../widgets/MainWindow.cpp" line="526" />
+        <location filename="../widgets/MainWindow.cpp" line="154" />
+        <location filename="../widgets/MainWindow.cpp" line="534" />
         <source>Simulate</source>
         <translation>Simuler</translation>
     </message>
@@ -1292,7 +1302,7 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Simulation du candidat %1 sur %2 scénarios...</translation>
     </message>
     <message>
-        <location filename="../widgets/MainWindow.cpp" line="148" />
+        <location filename="../widgets/MainWindow.cpp" line="156" />
         <source>Candidate %1 simulated</source>
         <translation>Candidat %1 simulé</translation>
     </message>
@@ -2043,32 +2053,32 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
 <context>
     <name>mpct::gui::StudyPanel</name>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="79" />
+        <location filename="../widgets/StudyPanel.cpp" line="86" />
         <source>thread CPU time</source>
         <translation>temps CPU du fil</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="80" />
+        <location filename="../widgets/StudyPanel.cpp" line="87" />
         <source>wall time (as in the paper)</source>
         <translation>temps réel écoulé (comme l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="81" />
+        <location filename="../widgets/StudyPanel.cpp" line="88" />
         <source>deterministic model</source>
         <translation>modèle déterministe</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="83" />
+        <location filename="../widgets/StudyPanel.cpp" line="90" />
         <source>Gauss-Newton</source>
         <translation>Gauss-Newton</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="84" />
+        <location filename="../widgets/StudyPanel.cpp" line="91" />
         <source>exact</source>
         <translation>exacte</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="85" />
+        <location filename="../widgets/StudyPanel.cpp" line="92" />
         <source>limited-memory (Ipopt)</source>
         <translation>mémoire limitée (Ipopt)</translation>
     </message>
@@ -2085,97 +2095,97 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">solveur dense rapide (sûr en parallèle)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="90" />
+        <location filename="../widgets/StudyPanel.cpp" line="97" />
         <source>Draw the solver per candidate (design component)</source>
         <translation>Tirer le solveur de chaque candidat (composante de réglage)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="92" />
+        <location filename="../widgets/StudyPanel.cpp" line="99" />
         <source>Meet the document's noise, disturbances and set-point steps</source>
         <translation>Subir le bruit, les perturbations et les échelons de consigne du document</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="94" />
+        <location filename="../widgets/StudyPanel.cpp" line="101" />
         <source>What the problem's [scenario.noise], [scenario.d] and [scenario.q_steps] declare, drawn per scenario: the controller sees the state with noise and does not know the disturbances, and every loop must settle again after each step. Off: the paper's loop (the exact state, nominal disturbances, constant set-points). Edit them in the problem and run again to see what they change.</source>
         <translation>Ce que déclarent [scenario.noise], [scenario.d] et [scenario.q_steps] du problème, tiré par scénario : le contrôleur voit l'état bruité et ne connaît pas les perturbations, et chaque boucle doit se stabiliser de nouveau après chaque échelon. Désactivé : la boucle de l'article (l'état exact, les perturbations nominales, des consignes constantes). Modifiez-les dans le problème et relancez pour voir ce qu'ils changent.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="101" />
+        <location filename="../widgets/StudyPanel.cpp" line="108" />
         <source>largest real-time alpha (as in the paper)</source>
         <translation>le plus grand alpha temps réel (comme l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="102" />
+        <location filename="../widgets/StudyPanel.cpp" line="109" />
         <source>largest admissible alpha</source>
         <translation>le plus grand alpha admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="103" />
+        <location filename="../widgets/StudyPanel.cpp" line="110" />
         <source>cost / load front</source>
         <translation>front coût / charge</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="105" />
+        <location filename="../widgets/StudyPanel.cpp" line="112" />
         <source>What phase 1 looks for on A0. On a fast device the paper's search stops every candidate at alpha = 1, the same setting for all; the admissible search backs off to a cheaper alpha that also keeps the constraints and the contraction.</source>
         <translation>Ce que la phase 1 cherche sur A0. Sur une cible rapide, la recherche de l'article arrête chaque candidat à alpha = 1, le même réglage pour tous ; la recherche admissible recule vers un alpha moins coûteux qui respecte aussi les contraintes et la contraction.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="110" />
+        <location filename="../widgets/StudyPanel.cpp" line="117" />
         <source>batch by batch (as in the paper)</source>
         <translation>lot par lot (comme dans l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="111" />
+        <location filename="../widgets/StudyPanel.cpp" line="118" />
         <source>learned: likely failures first</source>
         <translation>appris : échecs probables d'abord</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="113" />
+        <location filename="../widgets/StudyPanel.cpp" line="120" />
         <source>How phase 2 orders its work. The learned order runs the survivors in waves of %1, those a classifier of the verdicts so far finds likeliest to fail first, and each wave runs first the batches that excluded the most settings before it. The certified settings are the same; the settings that fail cost fewer closed loops.</source>
         <translation>Comment la phase 2 ordonne son travail. L'ordre appris fait passer les survivants par vagues de %1, d'abord ceux qu'un classifieur des verdicts déjà rendus juge les plus susceptibles d'échouer, et chaque vague passe d'abord les lots qui ont exclu le plus de réglages avant elle. Les réglages certifiés sont les mêmes ; ceux qui échouent coûtent moins de boucles fermées.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="120" />
+        <location filename="../widgets/StudyPanel.cpp" line="127" />
         <source>until it settles (long run)</source>
         <translation>jusqu'à stabilisation (long terme)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="121" />
+        <location filename="../widgets/StudyPanel.cpp" line="128" />
         <source>one window T (as in the paper)</source>
         <translation>une fenêtre T (comme dans l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="123" />
+        <location filename="../widgets/StudyPanel.cpp" line="130" />
         <source>How long each closed loop runs and what it must show. Long run: until it settles as the problem's [settle] section says (by its T_max), its open-loop cost contracting by gamma over every window T until then; the cost ranks the whole loop. The paper's: one window T, J_ol(m) &lt;= gamma J_ol(1), the cost over [0, T]; a setting that passes may diverge later.</source>
         <translation>Durée de chaque boucle fermée et ce qu'elle doit montrer. Long terme : jusqu'à stabilisation selon la section [settle] du problème (avant son T_max), le coût en boucle ouverte se contractant de gamma sur chaque fenêtre T jusque-là ; le coût classe toute la boucle. Celui de l'article : une fenêtre T, J_ol(m) &lt;= gamma J_ol(1), le coût sur [0, T] ; un réglage qui réussit peut diverger ensuite.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="129" />
+        <location filename="../widgets/StudyPanel.cpp" line="136" />
         <source>at the next update, from the predicted state (real time)</source>
         <translation>à la mise à jour suivante, depuis l'état prédit (temps réel)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="130" />
+        <location filename="../widgets/StudyPanel.cpp" line="137" />
         <source>at the next update, from the measured state</source>
         <translation>à la mise à jour suivante, depuis l'état mesuré</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="131" />
+        <location filename="../widgets/StudyPanel.cpp" line="138" />
         <source>at once (as in the paper)</source>
         <translation>aussitôt (comme dans l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="133" />
+        <location filename="../widgets/StudyPanel.cpp" line="140" />
         <source>When a solve's control reaches the plant. A real-time controller computes during the updating period and applies its result at the next instant, holding the control it committed meanwhile; it then optimises from the state it predicts there. The paper's loop applies it at once, as if the solve took no time: a setting certified so may diverge on the target.</source>
         <translation>Quand la commande d'une résolution atteint le procédé. Un contrôleur temps réel calcule pendant la période de mise à jour et applique son résultat à l'instant suivant, en maintenant entre-temps la commande engagée ; il optimise alors depuis l'état qu'il y prédit. La boucle de l'article l'applique aussitôt, comme si la résolution ne prenait aucun temps : un réglage certifié ainsi peut diverger sur la cible.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="143" />
+        <location filename="../widgets/StudyPanel.cpp" line="150" />
         <source>this machine, its profile (calibrated once, then cached)</source>
         <translation>cette machine, son profil (étalonné une fois, puis en cache)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="144" />
+        <location filename="../widgets/StudyPanel.cpp" line="151" />
         <source>this machine, timed by the clock</source>
         <translation>cette machine, chronométrée par l'horloge</translation>
     </message>
@@ -2184,43 +2194,43 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Un profil de cible (mpctuner calibrate) modélise les temps de résolution d'une cible : les verdicts sont alors les mêmes sur toute machine et sous toute charge, et dev_acc est relatif à cette cible.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="145" />
+        <location filename="../widgets/StudyPanel.cpp" line="152" />
         <source>A device profile (mpctuner calibrate) models the solve times of a device: the verdicts are then the same on every machine and under any load, and dev_acc is relative to that device. By default this machine's own profile, measured once per problem and solver, as the command line does.</source>
         <translation>Un profil de matériel (mpctuner calibrate) modélise les temps de résolution d'un matériel : les verdicts sont alors les mêmes sur toute machine et sous toute charge, et dev_acc est relatif à ce matériel. Par défaut, le profil de cette machine, mesuré une fois par problème et par solveur, comme en ligne de commande.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="149" />
+        <location filename="../widgets/StudyPanel.cpp" line="156" />
         <source>Calibrate this machine</source>
         <translation>Étalonner cette machine</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="151" />
+        <location filename="../widgets/StudyPanel.cpp" line="158" />
         <source>Measure this machine running this problem's solver path (a job with progress; the profile is cached and selected)</source>
         <translation>Mesurer cette machine sur le chemin de résolution de ce problème (une tâche avec progression ; le profil est mis en cache et choisi)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="154" />
+        <location filename="../widgets/StudyPanel.cpp" line="161" />
         <source>Load profile...</source>
         <translation>Charger un profil...</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="159" />
-        <location filename="../widgets/StudyPanel.cpp" line="165" />
+        <location filename="../widgets/StudyPanel.cpp" line="166" />
+        <location filename="../widgets/StudyPanel.cpp" line="172" />
         <source>Device profile</source>
         <translation>Profil de cible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="160" />
+        <location filename="../widgets/StudyPanel.cpp" line="167" />
         <source>Device profiles (*.toml);;All files (*)</source>
         <translation>Profils de cible (*.toml);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="180" />
+        <location filename="../widgets/StudyPanel.cpp" line="191" />
         <source>Worker processes for Ipopt (it cannot run in two threads of one process), threads for the fast solver</source>
         <translation>Processus de calcul pour Ipopt (il ne peut pas tourner dans deux fils d'un processus), fils pour le solveur rapide</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="183" />
+        <location filename="../widgets/StudyPanel.cpp" line="194" />
         <source>Recommended</source>
         <translation>Recommandé</translation>
     </message>
@@ -2229,47 +2239,47 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Le solveur rapide et la recherche d'alpha admissible : sur le PVTOL environ une minute pour l'étude à l'échelle de l'article, avec des réglages utiles (les valeurs par défaut de la ligne de commande)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="188" />
+        <location filename="../widgets/StudyPanel.cpp" line="199" />
         <source>Paper (Sec. V)</source>
         <translation>Article (sect. V)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="190" />
+        <location filename="../widgets/StudyPanel.cpp" line="201" />
         <source>Ipopt and the largest real-time-feasible alpha, as in the paper</source>
         <translation>Ipopt et le plus grand alpha réalisable en temps réel, comme dans l'article</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="199" />
+        <location filename="../widgets/StudyPanel.cpp" line="210" />
         <source>Preset</source>
         <translation>Préréglage</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="200" />
+        <location filename="../widgets/StudyPanel.cpp" line="211" />
         <source>Candidates N_trials</source>
         <translation>Candidats N_trials</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="201" />
+        <location filename="../widgets/StudyPanel.cpp" line="212" />
         <source>Scenario batches nb</source>
         <translation>Lots de scénarios nb</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="202" />
+        <location filename="../widgets/StudyPanel.cpp" line="213" />
         <source>Scenarios per batch nsb</source>
         <translation>Scénarios par lot nsb</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="203" />
+        <location filename="../widgets/StudyPanel.cpp" line="214" />
         <source>Contraction gamma</source>
         <translation>Contraction gamma</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="204" />
+        <location filename="../widgets/StudyPanel.cpp" line="215" />
         <source>Allowed violation c_max</source>
         <translation>Violation admise c_max</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="205" />
+        <location filename="../widgets/StudyPanel.cpp" line="216" />
         <source>Target speed-up dev_acc</source>
         <translation>Accélération de la cible dev_acc</translation>
     </message>
@@ -2278,12 +2288,12 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Durée d'un scénario T [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="185" />
+        <location filename="../widgets/StudyPanel.cpp" line="196" />
         <source>The fast solver, the cost / load front and the long run: on PVTOL about a minute for the paper-scale study, with a choice of certified settings (the command line's defaults)</source>
         <translation>Le solveur rapide, le front coût / charge et le long terme : sur PVTOL environ une minute pour l'étude à l'échelle de l'article, avec un choix de réglages certifiés (les valeurs par défaut de la ligne de commande)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="206" />
+        <location filename="../widgets/StudyPanel.cpp" line="217" />
         <source>Closed loops run</source>
         <translation>Boucles fermées simulées</translation>
     </message>
@@ -2292,142 +2302,142 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Fenêtre de contraction T [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="207" />
+        <location filename="../widgets/StudyPanel.cpp" line="218" />
         <source>Control applied</source>
         <translation>Commande appliquée</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="209" />
+        <location filename="../widgets/StudyPanel.cpp" line="220" />
         <source>Contraction window T (the document's time unit)</source>
         <translation>Fenêtre de contraction T (unité de temps du document)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="210" />
+        <location filename="../widgets/StudyPanel.cpp" line="221" />
         <source>Alpha precision eps</source>
         <translation>Précision sur alpha eps</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="211" />
+        <location filename="../widgets/StudyPanel.cpp" line="222" />
         <source>Phase 1 looks for</source>
         <translation>La phase 1 cherche</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="212" />
+        <location filename="../widgets/StudyPanel.cpp" line="223" />
         <source>Phase 2 order</source>
         <translation>Ordre de la phase 2</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="213" />
+        <location filename="../widgets/StudyPanel.cpp" line="224" />
         <source>Candidate seed</source>
         <translation>Graine des candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="214" />
+        <location filename="../widgets/StudyPanel.cpp" line="225" />
         <source>Scenario seed</source>
         <translation>Graine des scénarios</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="215" />
+        <location filename="../widgets/StudyPanel.cpp" line="226" />
         <source>Target device</source>
         <translation>Cible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="216" />
+        <location filename="../widgets/StudyPanel.cpp" line="227" />
         <source>Clock</source>
         <translation>Horloge</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="217" />
+        <location filename="../widgets/StudyPanel.cpp" line="228" />
         <source>Solver</source>
         <translation>Solveur</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="219" />
+        <location filename="../widgets/StudyPanel.cpp" line="230" />
         <source>Hessian</source>
         <translation>Hessien</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="220" />
+        <location filename="../widgets/StudyPanel.cpp" line="231" />
         <source>Jobs</source>
         <translation>Processus</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="221" />
+        <location filename="../widgets/StudyPanel.cpp" line="232" />
         <source>Study settings</source>
         <translation>Paramètres de l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="233" />
+        <location filename="../widgets/StudyPanel.cpp" line="244" />
         <source>conservative (unrounded K)</source>
         <translation>prudente (K non arrondi)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="234" />
+        <location filename="../widgets/StudyPanel.cpp" line="245" />
         <source>paper's Table I</source>
         <translation>table I de l'article</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="235" />
+        <location filename="../widgets/StudyPanel.cpp" line="246" />
         <source>exact binomial</source>
         <translation>binomiale exacte</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="241" />
+        <location filename="../widgets/StudyPanel.cpp" line="252" />
         <source>Size the batches from (eta, delta)</source>
         <translation>Dimensionner les lots depuis (eta, delta)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="243" />
+        <location filename="../widgets/StudyPanel.cpp" line="254" />
         <source>Failure probability eta</source>
         <translation>Probabilité d'échec eta</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="244" />
+        <location filename="../widgets/StudyPanel.cpp" line="255" />
         <source>Confidence parameter delta</source>
         <translation>Paramètre de confiance delta</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="245" />
+        <location filename="../widgets/StudyPanel.cpp" line="256" />
         <source>Admitted failures r</source>
         <translation>Échecs admis r</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="246" />
+        <location filename="../widgets/StudyPanel.cpp" line="257" />
         <source>Bound</source>
         <translation>Borne</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="247" />
+        <location filename="../widgets/StudyPanel.cpp" line="258" />
         <source>Scenarios needed</source>
         <translation>Scénarios nécessaires</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="249" />
+        <location filename="../widgets/StudyPanel.cpp" line="260" />
         <source>Current sizes give</source>
         <translation>Les tailles actuelles donnent</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="250" />
+        <location filename="../widgets/StudyPanel.cpp" line="261" />
         <source>Certification (paper Table I)</source>
         <translation>Certification (table I de l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="324" />
+        <location filename="../widgets/StudyPanel.cpp" line="335" />
         <source>%1 (%2 solver, margin %3)</source>
         <translation>%1 (solveur %2, marge %3)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="373" />
+        <location filename="../widgets/StudyPanel.cpp" line="384" />
         <source>With a device profile, solve times are modelled for that device</source>
         <translation>Avec un profil de cible, les temps de résolution sont modélisés pour cette cible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="381" />
+        <location filename="../widgets/StudyPanel.cpp" line="392" />
         <source>%1 scenarios</source>
         <translation>%1 scénarios</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="385" />
+        <location filename="../widgets/StudyPanel.cpp" line="396" />
         <source>%1 x %2 = %3 scenarios: with confidence %4, failure probability &lt;= %5 (no failure admitted)</source>
         <translation>%1 x %2 = %3 scénarios : avec une confiance %4, probabilité d'échec &lt;= %5 (aucun échec admis)</translation>
     </message>
@@ -2482,7 +2492,7 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
     <name>mpct::gui::TrajectoriesView</name>
     <message>
         <location filename="../widgets/TrajectoriesView.cpp" line="30" />
-        <location filename="../widgets/TrajectoriesView.cpp" line="552" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="551" />
         <source>States (dashed: set-points)</source>
         <translation>États (tirets : consignes)</translation>
     </message>
@@ -2613,17 +2623,17 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
         <translation>%1 scénarios superposés (marqués [n])</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="292" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="293" />
         <source>live: candidate %1, batch %2, scenario %3</source>
         <translation>en direct : candidat %1, lot %2, scénario %3</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="354" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="353" />
         <source> measured</source>
         <translation> mesuré</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="411" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="410" />
         <source> (disturbance)</source>
         <translation> (perturbation)</translation>
     </message>
@@ -2673,7 +2683,7 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
         <translation>Les boucles fermées du candidat %1 ne peuvent pas être affichées : %2</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="296" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="297" />
         <source>live: batch %1, scenario %2</source>
         <translation>en direct : lot %1, scénario %2</translation>
     </message>
@@ -2682,73 +2692,73 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
         <translation type="vanished"> (jusqu'à %1 s)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="431" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="430" />
         <source>violation</source>
         <translation>violation</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="452" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="451" />
         <source>settled</source>
         <translation>stabilisé</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="464" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="463" />
         <source>t_solver [ms]</source>
         <translation>t_solveur [ms]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="467" />
-        <location filename="../widgets/TrajectoriesView.cpp" line="557" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="466" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="556" />
         <source>J_ol</source>
         <translation>J_ol</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="477" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="476" />
         <source>modelled</source>
         <translation>modélisé</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="479" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="478" />
         <source>measured</source>
         <translation>mesuré</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="503" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="502" />
         <source>min</source>
         <translation>min</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="504" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="503" />
         <source>max</source>
         <translation>max</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="508" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="507" />
         <source>c_max</source>
         <translation>c_max</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="513" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="512" />
         <source>budget</source>
         <translation>budget</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="542" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="541" />
         <source> (to %1 %2)</source>
         <translation> (jusqu'à %1 %2)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="551" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="550" />
         <source>t [%1]</source>
         <translation>t [%1]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="552" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="551" />
         <source>States</source>
         <translation>États</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="556" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="555" />
         <source>ms of computation</source>
         <translation>ms de calcul</translation>
     </message>
@@ -2761,17 +2771,17 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
         <translation type="vanished">t [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="553" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="552" />
         <source>x</source>
         <translation>x</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="554" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="553" />
         <source>u</source>
         <translation>u</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="555" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="554" />
         <source>max_i max(0, c_i)</source>
         <translation>max_i max(0, c_i)</translation>
     </message>

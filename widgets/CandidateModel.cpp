@@ -117,6 +117,9 @@ QVariant CandidateModel::headerData(int s, Qt::Orientation o, int role) const
         case MaxIter: return tr("Solver iteration limit per update");
         case Alpha: return tr("alpha_hat: where on the sigma curve the candidate sits (0 cheapest, 1 most precise)");
         case Cost: return tr("Mean closed-loop cost over the scenarios passed (the problem's stage cost)");
+        case Load:
+            return tr("Computational load: the worst solve time over its budget (1 = the whole budget; C_RT + 1), the "
+                      "trade-off chart's axis");
         case CRT: return tr("Worst real-time indicator: solve time / budget - 1 (<= 0 holds)");
         case CGamma: return tr("Worst contraction indicator (<= 0 holds)");
         case CCstr: return tr("Worst constraint violation max_i max(0, c_i) (<= c_max holds)");
@@ -124,9 +127,10 @@ QVariant CandidateModel::headerData(int s, Qt::Orientation o, int role) const
         default: return {};
         }
     }
-    static const char* names[] = {"#",      "status",     "same",    "solver", "kappa",    "tau_u [s]", "n_steps",
-                                  "N_pred", "T_pred [s]", "n_ctr",   "rho_f",  "rho_cstr", "max_iter",  "alpha",
-                                  "cost",   "C_RT",       "C_gamma", "C_cstr", "reason"};
+    static const char* names[] = {"#",      "status",     "same",  "solver",  "kappa",    "tau_u [s]", "n_steps",
+                                  "N_pred", "T_pred [s]", "n_ctr", "rho_f",   "rho_cstr", "max_iter",  "alpha",
+                                  "cost",   "load",       "C_RT",  "C_gamma", "C_cstr",   "reason"};
+    static_assert(std::size(names) == ColumnCount, "one header per column");
     if (s == Same)
         return tr("same");
     if (s == Status)
@@ -135,6 +139,8 @@ QVariant CandidateModel::headerData(int s, Qt::Orientation o, int role) const
         return tr("cost");
     if (s == Solver)
         return tr("solver");
+    if (s == Load)
+        return tr("load");
     if (s == Reason)
         return tr("exclusion reason");
     if (s == TauU || s == TPred) // in the document's time unit
@@ -221,6 +227,10 @@ QVariant CandidateModel::data(const QModelIndex& idx, int role) const
     case Cost:
         num = adm ? c.meanCost() : 1e300;
         text = adm ? locale.toString(c.meanCost(), 'g', 6) : QString();
+        break;
+    case Load:
+        num = adm ? c.load() : 1e300;
+        text = adm ? locale.toString(c.load(), 'f', 3) : QString();
         break;
     case CRT:
         num = c.worstCRT;

@@ -29,6 +29,7 @@ public:
         MaxIter,
         Alpha,
         Cost,
+        Load,
         CRT,
         CGamma,
         CCstr,

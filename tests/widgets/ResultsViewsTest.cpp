@@ -213,6 +213,12 @@ private slots:
             QVERIFY2(!cost.contains('.'), qPrintable(cost));
             const QString crt = m->index(r, CandidateModel::CRT).data().toString();
             QVERIFY2(comma.match(crt).hasMatch(), qPrintable(crt));
+            // The trade-off's axis is a column too: load = C_RT + 1, sorted as a number.
+            const double load = m->index(r, CandidateModel::Load).data(Qt::UserRole).toDouble();
+            const double worstCRT = m->index(r, CandidateModel::CRT).data(Qt::UserRole).toDouble();
+            QCOMPARE(load, worstCRT + 1.0);
+            QVERIFY2(comma.match(m->index(r, CandidateModel::Load).data().toString()).hasMatch(),
+                     qPrintable(m->index(r, CandidateModel::Load).data().toString()));
         }
         QVERIFY(costs > 0);
         // A chart's axis labels, as drawn: the trade-off chart's tick labels in the scene.
