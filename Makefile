@@ -116,7 +116,9 @@ screenshots: build
 	QT_QPA_PLATFORM=offscreen $(BUILD)/app/mpctuner-workbench --tab 1 --size 1600x1000 --screenshot docs/screenshots/search-space.png
 	QT_QPA_PLATFORM=offscreen $(BUILD)/app/mpctuner-workbench --tab 2 --size 1600x1000 --screenshot docs/screenshots/study.png
 	for t in 0 1 2 3 4 5; do QT_QPA_PLATFORM=offscreen $(BUILD)/app/mpctuner-workbench --project $(PROJECT) --tab 3 --results-tab $$t --size 1600x1000 --screenshot docs/screenshots/results-$$t.png; done
-	for t in 3 4; do QT_QPA_PLATFORM=offscreen $(BUILD)/app/mpctuner-workbench --project $(PROJECT) --tab 3 --results-tab $$t --size 1280x800 --screenshot docs/screenshots/results-$$t-1280.png; done
+	# On a real 1280x800 screen (Xvfb): what a laptop shows, window decorations' limits included.
+	xvfb-run -a -s "-screen 0 1280x800x24" $(BUILD)/app/mpctuner-workbench --tab 2 --size 1280x800 --screenshot docs/screenshots/study-1280.png
+	for t in 1 3 4; do xvfb-run -a -s "-screen 0 1280x800x24" $(BUILD)/app/mpctuner-workbench --project $(PROJECT) --tab 3 --results-tab $$t --size 1280x800 --screenshot docs/screenshots/results-$$t-1280.png; done
 	@if [ -n "$(COMPARE)" ]; then \
 	  QT_QPA_PLATFORM=offscreen $(BUILD)/app/mpctuner-workbench --project $(PROJECT) --tab 3 --results-tab 6 \
 	    --compare $(COMPARE) --size 1600x1000 --screenshot docs/screenshots/studies.png; fi
