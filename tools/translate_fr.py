@@ -5,6 +5,8 @@ import sys
 import xml.etree.ElementTree as ET
 
 FR = {
+    "candidate %1 (%2), as the study runs it": "candidat %1 (%2), tel que l'étude le fait tourner",
+    "a setting phase 1 is trying (%1)": "un réglage que la phase 1 essaie (%1)",
     "load": "charge",
     "Computational load: the worst solve time over its budget (1 = the whole budget; C_RT + 1), the trade-off chart's axis":
         "Charge de calcul : le pire temps de résolution rapporté à son budget (1 = tout le budget ; C_RT + 1), l'axe du graphique du compromis",

@@ -250,12 +250,12 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="405" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="407" />
         <source>alpha</source>
         <translation>alpha</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="408" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="410" />
         <source>(pi_i - lower) / (upper - lower)</source>
         <translation>(pi_i - borne inf.) / (borne sup. - borne inf.)</translation>
     </message>
@@ -1726,143 +1726,143 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
 <context>
     <name>mpct::gui::SearchSpacePanel</name>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="139" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="141" />
         <source>Component</source>
         <translation>Composante</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="140" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="142" />
         <source>Lower bound</source>
         <translation>Borne inférieure</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="141" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="143" />
         <source>Upper bound</source>
         <translation>Borne supérieure</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="142" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="144" />
         <source>Shape sigma</source>
         <translation>Forme sigma</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="143" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="145" />
         <source>Lower / upper bound</source>
         <translation>Borne inférieure / supérieure</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="144" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="146" />
         <source>Shape</source>
         <translation>Forme</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="146" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="148" />
         <source>kappa (updating period / tau)</source>
         <translation>kappa (période de mise à jour / tau)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="146" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="148" />
         <source>mu_d (prediction precision)</source>
         <translation>mu_d (précision de prédiction)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="146" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="148" />
         <source>N_pred (horizon)</source>
         <translation>N_pred (horizon)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="147" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="149" />
         <source>n_ctr (control instants)</source>
         <translation>n_ctr (instants de commande)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="147" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="149" />
         <source>rho_f (terminal weight)</source>
         <translation>rho_f (poids terminal)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="147" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="149" />
         <source>rho_cstr (constraint weight)</source>
         <translation>rho_cstr (poids des contraintes)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="148" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="150" />
         <source>max_iter (solver iterations)</source>
         <translation>max_iter (itérations du solveur)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="178" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="180" />
         <source>n_ctr rises from n_ctr_min to N_pred(alpha)</source>
         <translation>n_ctr croît de n_ctr_min à N_pred(alpha)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="191" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="193" />
         <source>sigma &gt; 0: pi rises slowly then fast (alpha^sigma); sigma &lt; 0: fast then slowly</source>
         <translation>sigma &gt; 0 : pi monte lentement puis vite (alpha^sigma) ; sigma &lt; 0 : vite puis lentement</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="218" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="220" />
         <source>Interpolate rho_f and rho_cstr on a log scale</source>
         <translation>Interpoler rho_f et rho_cstr en échelle logarithmique</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="221" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="223" />
         <source>sigma_max</source>
         <translation>sigma_max</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="234" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="236" />
         <source>Reset bounds</source>
         <translation>Réinitialiser les bornes</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="236" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="238" />
         <source>The bounds and shapes of the defaults (the Recommended preset)</source>
         <translation>Les bornes et les formes par défaut (le préréglage Recommandé)</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="252" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="254" />
         <source>Sample candidates</source>
         <translation>Tirer des candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="254" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="256" />
         <source>Show shapes</source>
         <translation>Afficher les formes</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="255" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="257" />
         <source>Curves of</source>
         <translation>Courbes de</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="257" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="259" />
         <source>sampled candidates for</source>
         <translation>candidats tirés pour</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="274" />
-        <location filename="../widgets/SearchSpacePanel.cpp" line="454" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="276" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="458" />
         <source>pi_i(alpha), each normalised to its range</source>
         <translation>pi_i(alpha), chacune normalisée sur son intervalle</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="279" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="281" />
         <source>Bounds and shapes</source>
         <translation>Bornes et formes</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="359" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="361" />
         <source>%1: the lower bound %2 is above the upper bound %3</source>
         <translation>%1 : la borne inférieure %2 dépasse la borne supérieure %3</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="365" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="367" />
         <source>%1: a log scale needs a positive lower bound</source>
         <translation>%1 : une échelle logarithmique exige une borne inférieure positive</translation>
     </message>
     <message>
-        <location filename="../widgets/SearchSpacePanel.cpp" line="473" />
+        <location filename="../widgets/SearchSpacePanel.cpp" line="477" />
         <source>%1(alpha) for %2 sampled candidates</source>
         <translation>%1(alpha) pour %2 candidats tirés</translation>
     </message>
@@ -2445,12 +2445,12 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
 <context>
     <name>mpct::gui::TradeOffView</name>
     <message>
-        <location filename="../widgets/TradeOffView.cpp" line="27" />
+        <location filename="../widgets/TradeOffView.cpp" line="28" />
         <source>Cost vs computational load (admissible settings; click to select, then Export)</source>
         <translation>Coût en fonction de la charge de calcul (réglages admissibles ; cliquer pour choisir, puis Exporter)</translation>
     </message>
     <message>
-        <location filename="../widgets/TradeOffView.cpp" line="39" />
+        <location filename="../widgets/TradeOffView.cpp" line="40" />
         <source>Candidate %1 (%2 solver)
 %3
 cost %4, load %5 (worst solve time / budget)</source>
@@ -2463,27 +2463,27 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
         <translation type="vanished">admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/TradeOffView.cpp" line="74" />
+        <location filename="../widgets/TradeOffView.cpp" line="75" />
         <source>certified front</source>
         <translation>front certifié</translation>
     </message>
     <message>
-        <location filename="../widgets/TradeOffView.cpp" line="74" />
+        <location filename="../widgets/TradeOffView.cpp" line="75" />
         <source>front so far (not certified yet)</source>
         <translation>front jusqu'ici (pas encore certifié)</translation>
     </message>
     <message>
-        <location filename="../widgets/TradeOffView.cpp" line="94" />
+        <location filename="../widgets/TradeOffView.cpp" line="95" />
         <source>load: worst solve time / budget (1 = the whole budget)</source>
         <translation>charge : pire temps de résolution / budget (1 = tout le budget)</translation>
     </message>
     <message>
-        <location filename="../widgets/TradeOffView.cpp" line="95" />
+        <location filename="../widgets/TradeOffView.cpp" line="96" />
         <source>cost</source>
         <translation>coût</translation>
     </message>
     <message>
-        <location filename="../widgets/TradeOffView.cpp" line="119" />
+        <location filename="../widgets/TradeOffView.cpp" line="120" />
         <source>selected</source>
         <translation>sélectionné</translation>
     </message>
@@ -2491,149 +2491,158 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
 <context>
     <name>mpct::gui::TrajectoriesView</name>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="30" />
-        <location filename="../widgets/TrajectoriesView.cpp" line="551" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="31" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="558" />
         <source>States (dashed: set-points)</source>
         <translation>États (tirets : consignes)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="30" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="31" />
         <source>Controls (dashed: saturation)</source>
         <translation>Commandes (tirets : saturations)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="31" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="32" />
         <source>Constraint violation (dashed: c_max)</source>
         <translation>Violation des contraintes (tirets : c_max)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="31" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="32" />
         <source>Solver time per update (dashed: budget)</source>
         <translation>Temps de calcul par mise à jour (tirets : budget)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="32" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="33" />
         <source>Open-loop cost J_ol(k)</source>
         <translation>Coût en boucle ouverte J_ol(k)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="41" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="42" />
         <source>Simulate this candidate</source>
         <translation>Simuler ce candidat</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="44" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="45" />
         <source>Runs the selected setting in closed loop on the scenarios of A0 and stores the trajectories</source>
         <translation>Simule le réglage choisi en boucle fermée sur les scénarios de A0 et enregistre les trajectoires</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="50" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="51" />
         <source>Follow the run</source>
         <translation>Suivre le calcul</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="52" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="53" />
         <source>While a study runs, show a closed loop it has just simulated (4 times a second; studies in worker processes, Ipopt with several jobs, show none)</source>
         <translation>Pendant une étude, montrer une boucle fermée qu'elle vient de simuler (4 fois par seconde ; les études en processus séparés, Ipopt avec plusieurs tâches, n'en montrent pas)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="60" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="61" />
         <source>Scenarios (select several to overlay; Ctrl+click candidates in the table to compare them)</source>
         <translation>Scénarios (en choisir plusieurs pour les superposer ; Ctrl+clic sur des candidats du tableau pour les comparer)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="73" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="74" />
         <source> s</source>
         <translation> s</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="74" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="75" />
         <source>How long "Simulate for longer" runs the selected candidates' closed loops on the chosen scenario (by default 10 T, or twice the problem's T_max in the long run)</source>
         <translation>Durée pendant laquelle « Simuler plus longtemps » fait tourner les boucles fermées des candidats choisis sur le scénario choisi (par défaut 10 T, ou deux fois le T_max du problème en long terme)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="76" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="77" />
         <source>Simulate for longer</source>
         <translation>Simuler plus longtemps</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="78" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="79" />
         <source>Runs the selected candidates on the chosen scenario for the time beside, as a job, and draws those closed loops over the stored ones</source>
         <translation>Simule les candidats choisis sur le scénario choisi pendant la durée indiquée, comme une tâche, et trace ces boucles fermées par-dessus celles enregistrées</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="88" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="89" />
         <source>Run for longer:</source>
         <translation>Simuler plus longtemps :</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="131" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="132" />
         <source>Select a candidate in the table, the trade-off chart or the parallel coordinates to see its closed loops.</source>
         <translation>Choisissez un candidat dans le tableau, le graphique de compromis ou les coordonnées parallèles pour voir ses boucles fermées.</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="133" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="134" />
         <source>Candidate %1 has no stored closed loops: Simulate this candidate runs them on the scenarios of A0.</source>
         <translation>Le candidat %1 n'a pas de boucles fermées enregistrées : Simuler ce candidat les calcule sur les scénarios de A0.</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="136" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="137" />
         <source>Candidate %1: its closed loops are stored when the study ends.</source>
         <translation>Candidat %1 : ses boucles fermées sont enregistrées à la fin de l'étude.</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="148" />
-        <source>a closed loop the study has just simulated</source>
-        <translation>une boucle fermée que l'étude vient de simuler</translation>
+        <location filename="../widgets/TrajectoriesView.cpp" line="149" />
+        <source>candidate %1 (%2), as the study runs it</source>
+        <translation>candidat %1 (%2), tel que l'étude le fait tourner</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="149" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="152" />
+        <source>a setting phase 1 is trying (%1)</source>
+        <translation>un réglage que la phase 1 essaie (%1)</translation>
+    </message>
+    <message>
+        <source>a closed loop the study has just simulated</source>
+        <translation type="vanished">une boucle fermée que l'étude vient de simuler</translation>
+    </message>
+    <message>
+        <location filename="../widgets/TrajectoriesView.cpp" line="153" />
         <source>candidate %1 (%2)</source>
         <translation>candidat %1 (%2)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="150" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="154" />
         <source>candidate %1</source>
         <translation>candidat %1</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="155" />
-        <location filename="../widgets/TrajectoriesView.cpp" line="237" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="159" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="241" />
         <source>batch %1, scenario %2</source>
         <translation>lot %1, scénario %2</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="159" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="163" />
         <source>: x0 = %1</source>
         <translation> : x0 = %1</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="161" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="165" />
         <source>, p = %1</source>
         <translation>, p = %1</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="163" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="167" />
         <source>, q = %1</source>
         <translation>, q = %1</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="166" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="170" />
         <source>%1 scenarios overlaid (tagged [n])</source>
         <translation>%1 scénarios superposés (marqués [n])</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="293" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="300" />
         <source>live: candidate %1, batch %2, scenario %3</source>
         <translation>en direct : candidat %1, lot %2, scénario %3</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="353" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="360" />
         <source> measured</source>
         <translation> mesuré</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="410" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="417" />
         <source> (disturbance)</source>
         <translation> (perturbation)</translation>
     </message>
@@ -2658,32 +2667,32 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
         <translation type="vanished">tiret-point-point</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="172" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="176" />
         <source>%1 #%2 [%3]</source>
         <translation>%1 n°%2 [%3]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="176" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="180" />
         <source>. Lines: %1 (the legend names the first)</source>
         <translation>. Lignes : %1 (la légende nomme la première)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="178" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="182" />
         <source>; each red budget line has the style of its loop</source>
         <translation> ; chaque ligne rouge de budget a le style de sa boucle</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="180" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="184" />
         <source>%1 on %2</source>
         <translation>%1 sur %2</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="223" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="227" />
         <source>The closed loops of candidate %1 cannot be shown: %2</source>
         <translation>Les boucles fermées du candidat %1 ne peuvent pas être affichées : %2</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="297" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="304" />
         <source>live: batch %1, scenario %2</source>
         <translation>en direct : lot %1, scénario %2</translation>
     </message>
@@ -2692,73 +2701,73 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
         <translation type="vanished"> (jusqu'à %1 s)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="430" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="437" />
         <source>violation</source>
         <translation>violation</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="451" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="458" />
         <source>settled</source>
         <translation>stabilisé</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="463" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="470" />
         <source>t_solver [ms]</source>
         <translation>t_solveur [ms]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="466" />
-        <location filename="../widgets/TrajectoriesView.cpp" line="556" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="473" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="563" />
         <source>J_ol</source>
         <translation>J_ol</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="476" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="483" />
         <source>modelled</source>
         <translation>modélisé</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="478" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="485" />
         <source>measured</source>
         <translation>mesuré</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="502" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="509" />
         <source>min</source>
         <translation>min</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="503" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="510" />
         <source>max</source>
         <translation>max</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="507" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="514" />
         <source>c_max</source>
         <translation>c_max</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="512" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="519" />
         <source>budget</source>
         <translation>budget</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="541" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="548" />
         <source> (to %1 %2)</source>
         <translation> (jusqu'à %1 %2)</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="550" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="557" />
         <source>t [%1]</source>
         <translation>t [%1]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="551" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="558" />
         <source>States</source>
         <translation>États</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="555" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="562" />
         <source>ms of computation</source>
         <translation>ms de calcul</translation>
     </message>
@@ -2771,17 +2780,17 @@ coût %4, charge %5 (pire temps de résolution / budget)</translation>
         <translation type="vanished">t [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="552" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="559" />
         <source>x</source>
         <translation>x</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="553" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="560" />
         <source>u</source>
         <translation>u</translation>
     </message>
     <message>
-        <location filename="../widgets/TrajectoriesView.cpp" line="554" />
+        <location filename="../widgets/TrajectoriesView.cpp" line="561" />
         <source>max_i max(0, c_i)</source>
         <translation>max_i max(0, c_i)</translation>
     </message>

@@ -1,4 +1,6 @@
 #include "SearchSpacePanel.h"
+#include "Charts.h"
+#include "Shown.h"
 
 #include "design/Study.h"
 
@@ -408,9 +410,11 @@ void plot(QChart* chart, const std::vector<std::pair<QString, std::vector<QPoint
     ay->setTitleText(QObject::tr("(pi_i - lower) / (upper - lower)"));
     chart->addAxis(ax, Qt::AlignBottom);
     chart->addAxis(ay, Qt::AlignLeft);
+    int colour = 0; // each curve its own of the 12 (the theme's repeat after 5)
     for (const auto& [name, pts] : curves) {
         auto* s = new QLineSeries();
         s->setName(name);
+        s->setColor(seriesColour(colour++));
         s->append(QList<QPointF>(pts.begin(), pts.end()));
         chart->addSeries(s);
         s->attachAxis(ax);

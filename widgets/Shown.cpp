@@ -49,4 +49,17 @@ QString shown(const Phrase& p)
     return out;
 }
 
+QString settingText(const DesignVector& pi)
+{
+    const QLocale l;
+    return QStringLiteral("kappa %1, mu_d %2, N_pred %3, n_ctr %4, rho_f %5, rho_cstr %6, max_iter %7")
+        .arg(pi.kappa)
+        .arg(l.toString(pi.mu_d, 'g', 3))
+        .arg(pi.N_pred)
+        .arg(pi.n_ctr)
+        .arg(l.toString(pi.rho_f, 'g', 3))
+        .arg(l.toString(pi.rho_cstr, 'g', 3))
+        .arg(pi.max_iter);
+}
+
 } // namespace mpct::gui

@@ -7,6 +7,7 @@
 
 #include "base/Escape.h"
 #include "base/Phrase.h"
+#include "ocp/DesignVector.h"
 
 #include <QString>
 
@@ -18,5 +19,10 @@ inline QString shown(const std::string& text) { return QString::fromStdString(pr
 
 /// `phrase` translated (context "Phrase"), its names shown(), its numbers as QLocale() writes them.
 QString shown(const Phrase& phrase);
+
+/// A setting as a person reads it: "kappa 2, mu_d 0.55, N_pred 19, n_ctr 17, rho_f 3.53,
+/// rho_cstr 9.05e+06, max_iter 17", each real with 3 significant digits in the locale's format
+/// (the full precision is in the exports).
+QString settingText(const DesignVector& pi);
 
 } // namespace mpct::gui

@@ -1,5 +1,6 @@
 #include "TradeOffView.h"
 #include "ConditionStyle.h"
+#include "Shown.h"
 
 #include "CandidateModel.h"
 #include "CandidateSelection.h"
@@ -39,7 +40,7 @@ QString TradeOffView::tipFor(int index) const
     return tr("Candidate %1 (%2 solver)\n%3\ncost %4, load %5 (worst solve time / budget)")
         .arg(c->index)
         .arg(solverName(c->solver))
-        .arg(QString::fromStdString(c->pi.str()))
+        .arg(settingText(c->pi))
         .arg(QLocale().toString(c->meanCost(), 'g', 5))
         .arg(QLocale().toString(c->load(), 'g', 3));
 }

@@ -1,4 +1,5 @@
 #include "TrajectoriesView.h"
+#include "Shown.h"
 
 #include "CandidateModel.h"
 #include "CandidateSelection.h"
@@ -145,8 +146,11 @@ void TrajectoriesView::describe(const std::vector<const StoredTrajectory*>& show
     QStringList who;
     for (int idx : candidates) {
         const Candidate* c = m_selection->model()->candidate(idx);
-        who << (idx < 0 ? tr("a closed loop the study has just simulated")
-                : c     ? tr("candidate %1 (%2)").arg(idx).arg(QString::fromStdString(c->pi.str()))
+        who << (idx < 0 ? (m_liveCandidate >= 0 ? tr("candidate %1 (%2), as the study runs it")
+                                                      .arg(m_liveCandidate)
+                                                      .arg(settingText(m_livePi))
+                                                : tr("a setting phase 1 is trying (%1)").arg(settingText(m_livePi)))
+                : c     ? tr("candidate %1 (%2)").arg(idx).arg(settingText(c->pi))
                         : tr("candidate %1").arg(idx));
     }
     QString where;
@@ -282,20 +286,23 @@ void TrajectoriesView::showLive(ClosedLoopTap::Snapshot live)
     m_keys = {{sample.request.batch, sample.scenario}};
     m_scenarios->blockSignals(true);
     m_scenarios->clear();
-    // Which candidate it is: the first with this setting (identical settings share their loops).
+    // Which candidate it is: the first with this setting (identical settings share their loops);
+    // none while phase 1's search tries a setting on the way to a candidate's.
     int candidate = -1;
     for (const Candidate& c : m_selection->model()->candidates())
         if (c.pi == sample.request.pi && c.solver == sample.request.solver) {
             candidate = c.index;
             break;
         }
+    m_livePi = sample.request.pi;
+    m_liveCandidate = candidate;
     m_scenarios->addItem(
         candidate >= 0 ? tr("live: candidate %1, batch %2, scenario %3")
                              .arg(candidate)
                              .arg(sample.request.batch + 1)
                              .arg(sample.scenario + 1)
                        : tr("live: batch %1, scenario %2").arg(sample.request.batch + 1).arg(sample.scenario + 1));
-    m_scenarios->item(0)->setToolTip(QString::fromStdString(sample.request.pi.str()));
+    m_scenarios->item(0)->setToolTip(settingText(sample.request.pi));
     m_scenarios->item(0)->setSelected(true);
     m_scenarios->blockSignals(false);
     draw();

@@ -115,6 +115,10 @@ private:
     std::vector<std::pair<int, int>> m_keys; ///< (batch, scenario) of each scenario list row
     ClosedLoopTap::Snapshot m_pendingLive;   ///< arrived while the tab was hidden
     int m_liveShown = 0;
+    /// The live loop's setting, and the candidate that has it (-1 while phase 1 tries a setting
+    /// that is no candidate's yet).
+    DesignVector m_livePi;
+    int m_liveCandidate = -1;
     StudyRecord m_record; ///< the study shown (its scenarios give the set-points)
     const ProjectStore* m_store = nullptr;
 };

@@ -91,6 +91,18 @@ private slots:
         QCOMPARE(s->chart()->series().size(), 20); // the family of sampled curves
     }
 
+    // Each component's pi_i(alpha) in a colour of its own (the chart theme's repeat after five).
+    void eachComponentHasItsOwnColour()
+    {
+        MainWindow w(kNoDialogs);
+        QSet<QRgb> colours;
+        const auto series = w.searchSpace()->chart()->series();
+        for (QAbstractSeries* s : series)
+            colours << qobject_cast<QLineSeries*>(s)->color().rgb();
+        QCOMPARE(colours.size(), static_cast<int>(series.size()));
+        QVERIFY(series.size() >= 7);
+    }
+
     void boundAndShapeSlidersMoveTheBoxesAndTheChart()
     {
         MainWindow w(kNoDialogs);

@@ -97,7 +97,8 @@ private slots:
         emit line->hovered(line->at(0), true);
         const QString tip = tradeOff->lastTip();
         QVERIFY2(tip.startsWith(QString("Candidate %1 (").arg(front.front()->index)), qPrintable(tip));
-        QVERIFY2(tip.contains(QString::fromStdString(front.front()->pi.str())), qPrintable(tip));
+        // The setting as a person reads it, not the raw string of every digit.
+        QVERIFY2(tip.contains(settingText(front.front()->pi)) && !tip.contains("rho_f="), qPrintable(tip));
         QVERIFY2(tip.contains("cost ") && tip.contains("load "), qPrintable(tip));
         // A click next to the front's last point selects that setting (the table follows), which
         // Export then writes.

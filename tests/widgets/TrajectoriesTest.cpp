@@ -192,8 +192,11 @@ private slots:
         QVERIFY(w.runner()->isRunning());
         QVERIFY(w.results()->liveShown() >= 1);
         QCOMPARE(list->count(), 1);
-        // It says which candidate it draws, and draws the set-points its title promises.
-        QVERIFY2(list->item(0)->text().startsWith("live: candidate "), qPrintable(list->item(0)->text()));
+        // It says which setting it draws (a candidate's, or one phase 1 is trying), and draws the
+        // set-points its title promises.
+        QVERIFY2(list->item(0)->text().startsWith("live: "), qPrintable(list->item(0)->text()));
+        const QString liveCaption = w.results()->findChild<QLabel*>("trajectoriesCaption")->text();
+        QVERIFY2(liveCaption.contains("kappa ") && liveCaption.contains("max_iter "), qPrintable(liveCaption));
         QChart* liveStates = w.results()->trajectoryCharts()[0];
         QStringList liveNames;
         for (QAbstractSeries* series : liveStates->series())

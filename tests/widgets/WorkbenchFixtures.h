@@ -19,6 +19,7 @@
 #include "ProblemEditor.h"
 #include "ResultsPanel.h"
 #include "SearchSpacePanel.h"
+#include "Shown.h"
 #include "StudiesPanel.h"
 #include "StudyPanel.h"
 #include "TradeOffView.h"
