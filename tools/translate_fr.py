@@ -5,6 +5,10 @@ import sys
 import xml.etree.ElementTree as ET
 
 FR = {
+    "; the front search counts every setting that enters phase 2 (known after phase 1, up to %1): with %1, <= %2":
+        " ; la recherche du front compte chaque réglage qui entre en phase 2 (connu après la phase 1, jusqu'à %1) : avec %1, <= %2",
+    ". Short of eta = %1: %2 scenarios are needed (Size the batches from (eta, delta))":
+        ". Insuffisant pour eta = %1 : il faut %2 scénarios (Dimensionner les lots depuis (eta, delta))",
     "candidate %1 (%2), as the study runs it": "candidat %1 (%2), tel que l'étude le fait tourner",
     "a setting phase 1 is trying (%1)": "un réglage que la phase 1 essaie (%1)",
     "load": "charge",

@@ -2053,32 +2053,32 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
 <context>
     <name>mpct::gui::StudyPanel</name>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="86" />
+        <location filename="../widgets/StudyPanel.cpp" line="88" />
         <source>thread CPU time</source>
         <translation>temps CPU du fil</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="87" />
+        <location filename="../widgets/StudyPanel.cpp" line="89" />
         <source>wall time (as in the paper)</source>
         <translation>temps réel écoulé (comme l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="88" />
+        <location filename="../widgets/StudyPanel.cpp" line="90" />
         <source>deterministic model</source>
         <translation>modèle déterministe</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="90" />
+        <location filename="../widgets/StudyPanel.cpp" line="92" />
         <source>Gauss-Newton</source>
         <translation>Gauss-Newton</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="91" />
+        <location filename="../widgets/StudyPanel.cpp" line="93" />
         <source>exact</source>
         <translation>exacte</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="92" />
+        <location filename="../widgets/StudyPanel.cpp" line="94" />
         <source>limited-memory (Ipopt)</source>
         <translation>mémoire limitée (Ipopt)</translation>
     </message>
@@ -2095,97 +2095,97 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">solveur dense rapide (sûr en parallèle)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="97" />
+        <location filename="../widgets/StudyPanel.cpp" line="99" />
         <source>Draw the solver per candidate (design component)</source>
         <translation>Tirer le solveur de chaque candidat (composante de réglage)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="99" />
+        <location filename="../widgets/StudyPanel.cpp" line="101" />
         <source>Meet the document's noise, disturbances and set-point steps</source>
         <translation>Subir le bruit, les perturbations et les échelons de consigne du document</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="101" />
+        <location filename="../widgets/StudyPanel.cpp" line="103" />
         <source>What the problem's [scenario.noise], [scenario.d] and [scenario.q_steps] declare, drawn per scenario: the controller sees the state with noise and does not know the disturbances, and every loop must settle again after each step. Off: the paper's loop (the exact state, nominal disturbances, constant set-points). Edit them in the problem and run again to see what they change.</source>
         <translation>Ce que déclarent [scenario.noise], [scenario.d] et [scenario.q_steps] du problème, tiré par scénario : le contrôleur voit l'état bruité et ne connaît pas les perturbations, et chaque boucle doit se stabiliser de nouveau après chaque échelon. Désactivé : la boucle de l'article (l'état exact, les perturbations nominales, des consignes constantes). Modifiez-les dans le problème et relancez pour voir ce qu'ils changent.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="108" />
+        <location filename="../widgets/StudyPanel.cpp" line="110" />
         <source>largest real-time alpha (as in the paper)</source>
         <translation>le plus grand alpha temps réel (comme l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="109" />
+        <location filename="../widgets/StudyPanel.cpp" line="111" />
         <source>largest admissible alpha</source>
         <translation>le plus grand alpha admissible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="110" />
+        <location filename="../widgets/StudyPanel.cpp" line="112" />
         <source>cost / load front</source>
         <translation>front coût / charge</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="112" />
+        <location filename="../widgets/StudyPanel.cpp" line="114" />
         <source>What phase 1 looks for on A0. On a fast device the paper's search stops every candidate at alpha = 1, the same setting for all; the admissible search backs off to a cheaper alpha that also keeps the constraints and the contraction.</source>
         <translation>Ce que la phase 1 cherche sur A0. Sur une cible rapide, la recherche de l'article arrête chaque candidat à alpha = 1, le même réglage pour tous ; la recherche admissible recule vers un alpha moins coûteux qui respecte aussi les contraintes et la contraction.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="117" />
+        <location filename="../widgets/StudyPanel.cpp" line="119" />
         <source>batch by batch (as in the paper)</source>
         <translation>lot par lot (comme dans l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="118" />
+        <location filename="../widgets/StudyPanel.cpp" line="120" />
         <source>learned: likely failures first</source>
         <translation>appris : échecs probables d'abord</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="120" />
+        <location filename="../widgets/StudyPanel.cpp" line="122" />
         <source>How phase 2 orders its work. The learned order runs the survivors in waves of %1, those a classifier of the verdicts so far finds likeliest to fail first, and each wave runs first the batches that excluded the most settings before it. The certified settings are the same; the settings that fail cost fewer closed loops.</source>
         <translation>Comment la phase 2 ordonne son travail. L'ordre appris fait passer les survivants par vagues de %1, d'abord ceux qu'un classifieur des verdicts déjà rendus juge les plus susceptibles d'échouer, et chaque vague passe d'abord les lots qui ont exclu le plus de réglages avant elle. Les réglages certifiés sont les mêmes ; ceux qui échouent coûtent moins de boucles fermées.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="127" />
+        <location filename="../widgets/StudyPanel.cpp" line="129" />
         <source>until it settles (long run)</source>
         <translation>jusqu'à stabilisation (long terme)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="128" />
+        <location filename="../widgets/StudyPanel.cpp" line="130" />
         <source>one window T (as in the paper)</source>
         <translation>une fenêtre T (comme dans l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="130" />
+        <location filename="../widgets/StudyPanel.cpp" line="132" />
         <source>How long each closed loop runs and what it must show. Long run: until it settles as the problem's [settle] section says (by its T_max), its open-loop cost contracting by gamma over every window T until then; the cost ranks the whole loop. The paper's: one window T, J_ol(m) &lt;= gamma J_ol(1), the cost over [0, T]; a setting that passes may diverge later.</source>
         <translation>Durée de chaque boucle fermée et ce qu'elle doit montrer. Long terme : jusqu'à stabilisation selon la section [settle] du problème (avant son T_max), le coût en boucle ouverte se contractant de gamma sur chaque fenêtre T jusque-là ; le coût classe toute la boucle. Celui de l'article : une fenêtre T, J_ol(m) &lt;= gamma J_ol(1), le coût sur [0, T] ; un réglage qui réussit peut diverger ensuite.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="136" />
+        <location filename="../widgets/StudyPanel.cpp" line="138" />
         <source>at the next update, from the predicted state (real time)</source>
         <translation>à la mise à jour suivante, depuis l'état prédit (temps réel)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="137" />
+        <location filename="../widgets/StudyPanel.cpp" line="139" />
         <source>at the next update, from the measured state</source>
         <translation>à la mise à jour suivante, depuis l'état mesuré</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="138" />
+        <location filename="../widgets/StudyPanel.cpp" line="140" />
         <source>at once (as in the paper)</source>
         <translation>aussitôt (comme dans l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="140" />
+        <location filename="../widgets/StudyPanel.cpp" line="142" />
         <source>When a solve's control reaches the plant. A real-time controller computes during the updating period and applies its result at the next instant, holding the control it committed meanwhile; it then optimises from the state it predicts there. The paper's loop applies it at once, as if the solve took no time: a setting certified so may diverge on the target.</source>
         <translation>Quand la commande d'une résolution atteint le procédé. Un contrôleur temps réel calcule pendant la période de mise à jour et applique son résultat à l'instant suivant, en maintenant entre-temps la commande engagée ; il optimise alors depuis l'état qu'il y prédit. La boucle de l'article l'applique aussitôt, comme si la résolution ne prenait aucun temps : un réglage certifié ainsi peut diverger sur la cible.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="150" />
+        <location filename="../widgets/StudyPanel.cpp" line="152" />
         <source>this machine, its profile (calibrated once, then cached)</source>
         <translation>cette machine, son profil (étalonné une fois, puis en cache)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="151" />
+        <location filename="../widgets/StudyPanel.cpp" line="153" />
         <source>this machine, timed by the clock</source>
         <translation>cette machine, chronométrée par l'horloge</translation>
     </message>
@@ -2194,43 +2194,43 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Un profil de cible (mpctuner calibrate) modélise les temps de résolution d'une cible : les verdicts sont alors les mêmes sur toute machine et sous toute charge, et dev_acc est relatif à cette cible.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="152" />
+        <location filename="../widgets/StudyPanel.cpp" line="154" />
         <source>A device profile (mpctuner calibrate) models the solve times of a device: the verdicts are then the same on every machine and under any load, and dev_acc is relative to that device. By default this machine's own profile, measured once per problem and solver, as the command line does.</source>
         <translation>Un profil de matériel (mpctuner calibrate) modélise les temps de résolution d'un matériel : les verdicts sont alors les mêmes sur toute machine et sous toute charge, et dev_acc est relatif à ce matériel. Par défaut, le profil de cette machine, mesuré une fois par problème et par solveur, comme en ligne de commande.</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="156" />
+        <location filename="../widgets/StudyPanel.cpp" line="158" />
         <source>Calibrate this machine</source>
         <translation>Étalonner cette machine</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="158" />
+        <location filename="../widgets/StudyPanel.cpp" line="160" />
         <source>Measure this machine running this problem's solver path (a job with progress; the profile is cached and selected)</source>
         <translation>Mesurer cette machine sur le chemin de résolution de ce problème (une tâche avec progression ; le profil est mis en cache et choisi)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="161" />
+        <location filename="../widgets/StudyPanel.cpp" line="163" />
         <source>Load profile...</source>
         <translation>Charger un profil...</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="166" />
-        <location filename="../widgets/StudyPanel.cpp" line="172" />
+        <location filename="../widgets/StudyPanel.cpp" line="168" />
+        <location filename="../widgets/StudyPanel.cpp" line="174" />
         <source>Device profile</source>
         <translation>Profil de cible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="167" />
+        <location filename="../widgets/StudyPanel.cpp" line="169" />
         <source>Device profiles (*.toml);;All files (*)</source>
         <translation>Profils de cible (*.toml);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="191" />
+        <location filename="../widgets/StudyPanel.cpp" line="193" />
         <source>Worker processes for Ipopt (it cannot run in two threads of one process), threads for the fast solver</source>
         <translation>Processus de calcul pour Ipopt (il ne peut pas tourner dans deux fils d'un processus), fils pour le solveur rapide</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="194" />
+        <location filename="../widgets/StudyPanel.cpp" line="196" />
         <source>Recommended</source>
         <translation>Recommandé</translation>
     </message>
@@ -2239,47 +2239,47 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Le solveur rapide et la recherche d'alpha admissible : sur le PVTOL environ une minute pour l'étude à l'échelle de l'article, avec des réglages utiles (les valeurs par défaut de la ligne de commande)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="199" />
+        <location filename="../widgets/StudyPanel.cpp" line="201" />
         <source>Paper (Sec. V)</source>
         <translation>Article (sect. V)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="201" />
+        <location filename="../widgets/StudyPanel.cpp" line="203" />
         <source>Ipopt and the largest real-time-feasible alpha, as in the paper</source>
         <translation>Ipopt et le plus grand alpha réalisable en temps réel, comme dans l'article</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="210" />
+        <location filename="../widgets/StudyPanel.cpp" line="212" />
         <source>Preset</source>
         <translation>Préréglage</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="211" />
+        <location filename="../widgets/StudyPanel.cpp" line="213" />
         <source>Candidates N_trials</source>
         <translation>Candidats N_trials</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="212" />
+        <location filename="../widgets/StudyPanel.cpp" line="214" />
         <source>Scenario batches nb</source>
         <translation>Lots de scénarios nb</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="213" />
+        <location filename="../widgets/StudyPanel.cpp" line="215" />
         <source>Scenarios per batch nsb</source>
         <translation>Scénarios par lot nsb</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="214" />
+        <location filename="../widgets/StudyPanel.cpp" line="216" />
         <source>Contraction gamma</source>
         <translation>Contraction gamma</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="215" />
+        <location filename="../widgets/StudyPanel.cpp" line="217" />
         <source>Allowed violation c_max</source>
         <translation>Violation admise c_max</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="216" />
+        <location filename="../widgets/StudyPanel.cpp" line="218" />
         <source>Target speed-up dev_acc</source>
         <translation>Accélération de la cible dev_acc</translation>
     </message>
@@ -2288,12 +2288,12 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Durée d'un scénario T [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="196" />
+        <location filename="../widgets/StudyPanel.cpp" line="198" />
         <source>The fast solver, the cost / load front and the long run: on PVTOL about a minute for the paper-scale study, with a choice of certified settings (the command line's defaults)</source>
         <translation>Le solveur rapide, le front coût / charge et le long terme : sur PVTOL environ une minute pour l'étude à l'échelle de l'article, avec un choix de réglages certifiés (les valeurs par défaut de la ligne de commande)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="217" />
+        <location filename="../widgets/StudyPanel.cpp" line="219" />
         <source>Closed loops run</source>
         <translation>Boucles fermées simulées</translation>
     </message>
@@ -2302,144 +2302,154 @@ Tout ce qui a été évalué est dans le fichier de projet ; Étude &gt; Reprend
         <translation type="vanished">Fenêtre de contraction T [s]</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="218" />
+        <location filename="../widgets/StudyPanel.cpp" line="220" />
         <source>Control applied</source>
         <translation>Commande appliquée</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="220" />
+        <location filename="../widgets/StudyPanel.cpp" line="222" />
         <source>Contraction window T (the document's time unit)</source>
         <translation>Fenêtre de contraction T (unité de temps du document)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="221" />
+        <location filename="../widgets/StudyPanel.cpp" line="223" />
         <source>Alpha precision eps</source>
         <translation>Précision sur alpha eps</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="222" />
+        <location filename="../widgets/StudyPanel.cpp" line="224" />
         <source>Phase 1 looks for</source>
         <translation>La phase 1 cherche</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="223" />
+        <location filename="../widgets/StudyPanel.cpp" line="225" />
         <source>Phase 2 order</source>
         <translation>Ordre de la phase 2</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="224" />
+        <location filename="../widgets/StudyPanel.cpp" line="226" />
         <source>Candidate seed</source>
         <translation>Graine des candidats</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="225" />
+        <location filename="../widgets/StudyPanel.cpp" line="227" />
         <source>Scenario seed</source>
         <translation>Graine des scénarios</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="226" />
+        <location filename="../widgets/StudyPanel.cpp" line="228" />
         <source>Target device</source>
         <translation>Cible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="227" />
+        <location filename="../widgets/StudyPanel.cpp" line="229" />
         <source>Clock</source>
         <translation>Horloge</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="228" />
+        <location filename="../widgets/StudyPanel.cpp" line="230" />
         <source>Solver</source>
         <translation>Solveur</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="230" />
+        <location filename="../widgets/StudyPanel.cpp" line="232" />
         <source>Hessian</source>
         <translation>Hessien</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="231" />
+        <location filename="../widgets/StudyPanel.cpp" line="233" />
         <source>Jobs</source>
         <translation>Processus</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="232" />
+        <location filename="../widgets/StudyPanel.cpp" line="234" />
         <source>Study settings</source>
         <translation>Paramètres de l'étude</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="244" />
+        <location filename="../widgets/StudyPanel.cpp" line="246" />
         <source>conservative (unrounded K)</source>
         <translation>prudente (K non arrondi)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="245" />
+        <location filename="../widgets/StudyPanel.cpp" line="247" />
         <source>paper's Table I</source>
         <translation>table I de l'article</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="246" />
+        <location filename="../widgets/StudyPanel.cpp" line="248" />
         <source>exact binomial</source>
         <translation>binomiale exacte</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="252" />
+        <location filename="../widgets/StudyPanel.cpp" line="254" />
         <source>Size the batches from (eta, delta)</source>
         <translation>Dimensionner les lots depuis (eta, delta)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="254" />
+        <location filename="../widgets/StudyPanel.cpp" line="256" />
         <source>Failure probability eta</source>
         <translation>Probabilité d'échec eta</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="255" />
+        <location filename="../widgets/StudyPanel.cpp" line="257" />
         <source>Confidence parameter delta</source>
         <translation>Paramètre de confiance delta</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="256" />
+        <location filename="../widgets/StudyPanel.cpp" line="258" />
         <source>Admitted failures r</source>
         <translation>Échecs admis r</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="257" />
+        <location filename="../widgets/StudyPanel.cpp" line="259" />
         <source>Bound</source>
         <translation>Borne</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="258" />
+        <location filename="../widgets/StudyPanel.cpp" line="260" />
         <source>Scenarios needed</source>
         <translation>Scénarios nécessaires</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="260" />
+        <location filename="../widgets/StudyPanel.cpp" line="262" />
         <source>Current sizes give</source>
         <translation>Les tailles actuelles donnent</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="261" />
+        <location filename="../widgets/StudyPanel.cpp" line="263" />
         <source>Certification (paper Table I)</source>
         <translation>Certification (table I de l'article)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="335" />
+        <location filename="../widgets/StudyPanel.cpp" line="337" />
         <source>%1 (%2 solver, margin %3)</source>
         <translation>%1 (solveur %2, marge %3)</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="384" />
+        <location filename="../widgets/StudyPanel.cpp" line="386" />
         <source>With a device profile, solve times are modelled for that device</source>
         <translation>Avec un profil de cible, les temps de résolution sont modélisés pour cette cible</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="392" />
+        <location filename="../widgets/StudyPanel.cpp" line="408" />
         <source>%1 scenarios</source>
         <translation>%1 scénarios</translation>
     </message>
     <message>
-        <location filename="../widgets/StudyPanel.cpp" line="396" />
+        <location filename="../widgets/StudyPanel.cpp" line="412" />
         <source>%1 x %2 = %3 scenarios: with confidence %4, failure probability &lt;= %5 (no failure admitted)</source>
         <translation>%1 x %2 = %3 scénarios : avec une confiance %4, probabilité d'échec &lt;= %5 (aucun échec admis)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="421" />
+        <source>; the front search counts every setting that enters phase 2 (known after phase 1, up to %1): with %1, &lt;= %2</source>
+        <translation> ; la recherche du front compte chaque réglage qui entre en phase 2 (connu après la phase 1, jusqu'à %1) : avec %1, &lt;= %2</translation>
+    </message>
+    <message>
+        <location filename="../widgets/StudyPanel.cpp" line="427" />
+        <source>. Short of eta = %1: %2 scenarios are needed (Size the batches from (eta, delta))</source>
+        <translation>. Insuffisant pour eta = %1 : il faut %2 scénarios (Dimensionner les lots depuis (eta, delta))</translation>
     </message>
 </context>
 <context>

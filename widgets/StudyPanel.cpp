@@ -60,6 +60,8 @@ StudyPanel::StudyPanel(bool dialogs, QWidget* parent) : QWidget(parent)
     for (QDoubleSpinBox* b : {m_eta, m_delta})
         connect(b, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &StudyPanel::updateCertification);
     connect(m_bound, qOverload<int>(&QComboBox::currentIndexChanged), this, &StudyPanel::updateCertification);
+    connect(m_alphaSearch, qOverload<int>(&QComboBox::currentIndexChanged), this, &StudyPanel::updateCertification);
+    connect(m_eps, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &StudyPanel::updateCertification);
 
     m_eta->setValue(0.05);
     m_delta->setValue(1e-3);
@@ -384,21 +386,47 @@ void StudyPanel::deviceChanged()
     m_clock->setToolTip(profiled ? tr("With a device profile, solve times are modelled for that device") : QString());
 }
 
+int StudyPanel::mostCertifiedTrials() const
+{
+    // The front certifies several settings per sigma: its certificate counts every setting that
+    // enters phase 2 (known after phase 1), up to one per point of its grid.
+    if (static_cast<AlphaSearch>(m_alphaSearch->currentData().toInt()) != AlphaSearch::Front)
+        return m_trials->value();
+    StudyOptions o;
+    o.nTrials = m_trials->value();
+    o.eps = m_eps->value();
+    o.alphaSearch = AlphaSearch::Front;
+    return static_cast<int>(std::min<long long>(o.maxCandidates(), 1000000000));
+}
+
 void StudyPanel::updateCertification()
 {
     const auto b = static_cast<CertificationBound>(m_bound->currentData().toInt());
     try {
-        const long n = scenariosNeeded(m_trials->value(), m_eta->value(), m_delta->value(), m_failures->value(), b);
-        m_needed->setText(tr("%1 scenarios").arg(n));
+        const int most = mostCertifiedTrials();
+        const long need = scenariosNeeded(most, m_eta->value(), m_delta->value(), m_failures->value(), b);
+        m_needed->setText(tr("%1 scenarios").arg(need));
         const long have = static_cast<long>(m_batches->value()) * m_batchSize->value();
         const double eta = certifiedEta(have, m_trials->value(), m_delta->value(), 0, b);
-        m_certificate->setText(
-            tr("%1 x %2 = %3 scenarios: with confidence %4, failure probability <= %5 (no failure admitted)")
-                .arg(m_batches->value())
-                .arg(m_batchSize->value())
-                .arg(have)
-                .arg(QLocale().toString(1 - m_delta->value()))
-                .arg(QLocale().toString(eta, 'g', 4)));
+        QString text = tr("%1 x %2 = %3 scenarios: with confidence %4, failure probability <= %5 (no failure admitted)")
+                           .arg(m_batches->value())
+                           .arg(m_batchSize->value())
+                           .arg(have)
+                           .arg(QLocale().toString(1 - m_delta->value()))
+                           .arg(QLocale().toString(eta, 'g', 4));
+        double worst = eta;
+        if (most > m_trials->value()) {
+            worst = certifiedEta(have, most, m_delta->value(), 0, b);
+            text += tr("; the front search counts every setting that enters phase 2 (known after phase 1, up to "
+                       "%1): with %1, <= %2")
+                        .arg(most)
+                        .arg(QLocale().toString(worst, 'g', 4));
+        }
+        if (worst > m_eta->value())
+            text += tr(". Short of eta = %1: %2 scenarios are needed (Size the batches from (eta, delta))")
+                        .arg(QLocale().toString(m_eta->value()))
+                        .arg(need);
+        m_certificate->setText(text);
     } catch (const std::exception& e) {
         m_needed->setText(shown(e.what()));
     }
@@ -407,7 +435,7 @@ void StudyPanel::updateCertification()
 void StudyPanel::sizeFromCertificate()
 {
     const auto b = static_cast<CertificationBound>(m_bound->currentData().toInt());
-    const long n = scenariosNeeded(m_trials->value(), m_eta->value(), m_delta->value(), m_failures->value(), b);
+    const long n = scenariosNeeded(mostCertifiedTrials(), m_eta->value(), m_delta->value(), m_failures->value(), b);
     m_batches->setValue(static_cast<int>((n + m_batchSize->value() - 1) / m_batchSize->value()));
 }
 

@@ -48,6 +48,9 @@ signals:
 
 public slots:
     void updateCertification();
+    /// The most settings the certificate may count: N_trials, or with the front search one per
+    /// point of its grid per sigma (the count is known after phase 1).
+    int mostCertifiedTrials() const;
     /// Sets nb so that nb * nsb reaches what (eta, delta) need.
     void sizeFromCertificate();
 

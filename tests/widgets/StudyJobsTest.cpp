@@ -372,6 +372,33 @@ private slots:
         QVERIFY(panel.workSeconds() > atPause);
     }
 
+    // The calculator counts what the certificate will: with the front search every setting that
+    // enters phase 2 (up to one per grid point per sigma), and it says when the sizes fall short.
+    void theCalculatorCountsTheFrontsSettingsAndSaysWhenEtaIsOutOfReach()
+    {
+        StudyPanel panel(false);
+        panel.findChild<QSpinBox*>("trials")->setValue(50);
+        panel.findChild<QSpinBox*>("batches")->setValue(10);
+        panel.findChild<QSpinBox*>("batchSize")->setValue(10);
+        panel.findChild<QDoubleSpinBox*>("eta")->setValue(0.05);
+        auto* search = panel.findChild<QComboBox*>("alphaSearch");
+        search->setCurrentIndex(search->findData(static_cast<int>(AlphaSearch::Admissible)));
+        auto* label = panel.findChild<QLabel*>("certificate");
+        QVERIFY2(!label->text().contains("front search"), qPrintable(label->text()));
+        QVERIFY2(label->text().contains("Short of eta"), qPrintable(label->text())); // 100 scenarios, 50 trials
+        search->setCurrentIndex(search->findData(static_cast<int>(AlphaSearch::Front)));
+        StudyOptions o = panel.options();
+        QCOMPARE(panel.mostCertifiedTrials(), static_cast<int>(o.maxCandidates()));
+        QVERIFY(panel.mostCertifiedTrials() > 50);
+        QVERIFY2(label->text().contains(QString("up to %1").arg(o.maxCandidates())), qPrintable(label->text()));
+        QVERIFY2(label->text().contains("Short of eta"), qPrintable(label->text()));
+        // Sized from (eta, delta), the batches reach eta for the most settings the front may count.
+        panel.sizeFromCertificate();
+        const long have = static_cast<long>(panel.findChild<QSpinBox*>("batches")->value()) * 10;
+        QVERIFY(have >= scenariosNeeded(panel.mostCertifiedTrials(), 0.05, 1e-3, 0, CertificationBound::Conservative));
+        QVERIFY2(!label->text().contains("Short of eta"), qPrintable(label->text()));
+    }
+
     void oneJobAtATimeAndClosingCancelsAndJoins()
     {
         const QString proj = tmpPath("gui_jobs.mpcproj");
