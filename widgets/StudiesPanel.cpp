@@ -173,7 +173,14 @@ void StudiesPanel::setProject(const ProjectStore* store, long current)
             continue;
         }
         set(Problem, shown(item.record.problem.name));
-        const std::vector<std::string> diff = codec::differences(defaults, s.options);
+        // The defaults as a study starts with them: the launch gives it this machine's profiles
+        // (measured where it ran), which are then no choice of the user's to list.
+        StudyOptions base = defaults;
+        const std::vector<DeviceProfile>& devices = s.options.eval.devices;
+        if (!devices.empty() && std::all_of(devices.begin(), devices.end(),
+                                            [&](const DeviceProfile& d) { return d.processor == s.machine; }))
+            base.eval.devices = devices;
+        const std::vector<std::string> diff = codec::differences(base, s.options);
         QStringList lines;
         for (const std::string& d : diff)
             lines << shortLine(d);

@@ -157,6 +157,34 @@ private slots:
         QVERIFY(again.editor()->text().contains("# saved on quit"));
     }
 
+    // "Differs from the defaults" lists what the user chose: a device profile measured on the
+    // machine the study ran on is what the launch gives by default, one measured elsewhere is not.
+    void theDefaultDeviceIsNoDifference()
+    {
+        const QString proj = tmpPath("gui_devices.mpcproj");
+        const DeviceProfile shipped =
+            readDeviceProfile(std::string(MPCT_SOURCE_DIR) + "/resources/devices/pvtol.fast.device.toml");
+        {
+            auto store = ProjectStore::open(proj.toStdString(), ProjectStore::Mode::Create);
+            StudyOptions o = smallDefaults(4, 2, 2, 3);
+            o.eval.solverKind = SolverKind::Fast;
+            DeviceProfile here = shipped;
+            here.processor = machineDescription(); // this machine's, as the launch calibrates it
+            o.eval.devices = {here};
+            StudySession::create(store.get(), pvtolText(), "pvtol.toml", o)->run(SessionOptions{}, nullptr);
+            DeviceProfile elsewhere = shipped;
+            elsewhere.processor = "rig, ARM Cortex-A53, 4 cores"; // measured on a target: the user's choice
+            o.eval.devices = {elsewhere};
+            StudySession::create(store.get(), pvtolText(), "pvtol.toml", o)->run(SessionOptions{}, nullptr);
+        }
+        MainWindow w(kNoDialogs);
+        QVERIFY(w.openProject(proj));
+        QTableWidget* list = w.studies()->table();
+        QCOMPARE(list->rowCount(), 2);
+        QVERIFY2(!list->item(0, 3)->toolTip().contains("devices"), qPrintable(list->item(0, 3)->toolTip()));
+        QVERIFY2(list->item(1, 3)->toolTip().contains("devices"), qPrintable(list->item(1, 3)->toolTip()));
+    }
+
     // A project of two studies: both listed with what differs, a click shows one, and the two
     // compared overlay their fronts and exclusion curves and list the options they differ in.
     void theStudyListSwitchesStudiesAndComparesTwo()
