@@ -17,7 +17,7 @@ private slots:
         StudyResult stopped;
         {
             auto store = ProjectStore::open(proj.toStdString(), ProjectStore::Mode::Create);
-            auto session = StudySession::create(store.get(), pvtolText(), "pvtol.toml", smallDefaults(8, 5, 2, 4));
+            auto session = StudySession::create(store.get(), pvtolText(), "pvtol.toml", smallStudy(8, 5, 2, 4));
             struct StopAfterTwo final : StudyObserver {
                 bool stop = false;
                 void batchFinished(int batch, int) override { stop = stop || batch >= 2; }
@@ -123,7 +123,7 @@ private slots:
             QFile::remove(proj + ext);
         {
             auto store = ProjectStore::open(proj.toStdString(), ProjectStore::Mode::Create);
-            StudySession::create(store.get(), pvtolText(), "pvtol.toml", smallDefaults(4, 2, 2, 3))
+            StudySession::create(store.get(), pvtolText(), "pvtol.toml", smallStudy(4, 2, 2, 3))
                 ->run(SessionOptions{}, nullptr);
         }
         {
@@ -166,7 +166,7 @@ private slots:
             readDeviceProfile(std::string(MPCT_SOURCE_DIR) + "/resources/devices/pvtol.fast.device.toml");
         {
             auto store = ProjectStore::open(proj.toStdString(), ProjectStore::Mode::Create);
-            StudyOptions o = smallDefaults(4, 2, 2, 3);
+            StudyOptions o = smallStudy(4, 2, 2, 3);
             o.eval.solverKind = SolverKind::Fast;
             DeviceProfile here = shipped;
             here.processor = machineDescription(); // this machine's, as the launch calibrates it
@@ -193,7 +193,7 @@ private slots:
         {
             auto store = ProjectStore::open(proj.toStdString(), ProjectStore::Mode::Create);
             const std::string text = pvtolText();
-            StudyOptions o = smallDefaults(6, 3, 2, 3);
+            StudyOptions o = smallStudy(6, 3, 2, 3);
             StudySession::create(store.get(), text, "pvtol.toml", o)->run(SessionOptions{}, nullptr);
             o.alphaSearch = AlphaSearch::Admissible;
             o.bounds.nPredMax = 15;
@@ -257,7 +257,7 @@ private slots:
                 QFile::remove(p + ext);
         {
             auto store = ProjectStore::open(lost.toStdString(), ProjectStore::Mode::Create);
-            StudySession::create(store.get(), pvtolText(), "pvtol.toml", smallDefaults(2, 2, 1, 1))
+            StudySession::create(store.get(), pvtolText(), "pvtol.toml", smallStudy(2, 2, 1, 1))
                 ->run(SessionOptions{}, nullptr);
             ProjectStore::open(empty.toStdString(), ProjectStore::Mode::Create);
         }

@@ -20,7 +20,7 @@ private slots:
         QVERIFY(f.open(QIODevice::ReadOnly));
         {
             auto store = ProjectStore::open(proj.toStdString(), ProjectStore::Mode::Create);
-            StudyOptions o = smallDefaults(4, 2, 2, 2);
+            StudyOptions o = smallStudy(4, 2, 2, 2);
             o.eval.sim.horizon = Horizon::LongRun;
             o.eval.sim.scenarioSignals = true;
             StudySession::create(store.get(), f.readAll().toStdString(), "pvtol_deployed.toml", o)

@@ -360,7 +360,7 @@ private slots:
         ResultsPanel panel;
         const Document doc = readDocument(pvtolText(), "pvtol.toml");
         QVERIFY(doc.problem);
-        panel.beginStudy(*doc.problem, smallDefaults(4, 2, 2, 1), 100.0);
+        panel.beginStudy(*doc.problem, smallStudy(4, 2, 2, 1), 100.0);
         QVERIFY(panel.workSeconds() >= 100.0);
         panel.setPaused(true);
         const double atPause = panel.workSeconds();

@@ -71,7 +71,7 @@ private slots:
         QVERIFY(doc.problem);
         StudyRecord record;
         record.problem = *doc.problem;
-        record.study.options = smallDefaults(4, 2, 2, 3);
+        record.study.options = smallStudy(4, 2, 2, 3);
         record.batches = {drawScenarios(record.problem, 1, 1)};
         ResultsPanel panel;
         panel.resize(1400, 900);

@@ -5,6 +5,7 @@
 /// (ProblemViewsTest, StudyJobsTest, ProjectFileTest, ResultsViewsTest, TrajectoriesTest), each an
 /// executable that ctest runs beside the others.
 // The workbench driven through its real widgets under QT_QPA_PLATFORM=offscreen.
+#include "../core/session/SessionFixtures.h"
 #include "CandidateModel.h"
 #include "CandidateSelection.h"
 #include "Charts.h"
@@ -161,24 +162,7 @@ inline QList<QPointF> pointsOf(QChart* c, int series)
 }
 
 /// The shipped PVTOL document's text.
-inline std::string pvtolText()
-{
-    QFile f(QString(MPCT_SOURCE_DIR) + "/resources/examples/pvtol.toml");
-    return f.open(QIODevice::ReadOnly) ? f.readAll().toStdString() : std::string();
-}
-
-/// The defaults at a size the tests run in a blink: the model clock and the paper's window.
-inline StudyOptions smallDefaults(int trials, int batches, int batchSize, std::uint64_t seed)
-{
-    StudyOptions o = recommendedStudyOptions();
-    o.nTrials = trials;
-    o.nBatches = batches;
-    o.batchSize = batchSize;
-    o.seed = seed;
-    o.eval.clock = ClockKind::Model;
-    o.eval.sim.horizon = Horizon::Window;
-    return o;
-}
+inline std::string pvtolText() { return mpct::test::exampleText("pvtol.toml"); }
 
 /// A small study with the deterministic clock; with the fast solver it runs in well under a
 /// second, with Ipopt (the default) for a few seconds.
@@ -208,3 +192,4 @@ inline void configureSmallStudy(MainWindow& w, SolverKind solver = SolverKind::I
 } // namespace mpct::gui::test
 
 using namespace mpct::gui::test;
+using mpct::test::smallStudy;

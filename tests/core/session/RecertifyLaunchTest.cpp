@@ -1,26 +1,16 @@
 // The one re-certification policy both clients call (session/StudyLaunch.h): which device the
 // re-certification models, and what it refuses.
+#include "SessionFixtures.h"
 #include "session/Devices.h"
 #include "session/StudyLaunch.h"
 #include "store/StudyRecord.h"
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-
 using namespace mpct;
+using namespace mpct::test;
 
 namespace {
-
-std::string slurp(const std::string& path)
-{
-    std::ifstream f(path);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
 
 const std::string kResources = std::string(MPCT_SOURCE_DIR) + "/resources/";
 
@@ -35,22 +25,10 @@ struct Told final : LaunchObserver {
 /// clock's reference costs).
 std::unique_ptr<ProjectStore> finishedStudy(const std::string& name, const std::vector<DeviceProfile>& devices)
 {
-    const std::string dir = std::string(MPCT_BINARY_DIR) + "/tests/session_tmp";
-    std::filesystem::create_directories(dir);
-    const std::string path = dir + "/" + name;
-    for (const char* ext : {"", "-wal", "-shm"})
-        std::filesystem::remove(path + ext);
-    auto store = ProjectStore::open(path, ProjectStore::Mode::Create);
-    StudyOptions o = recommendedStudyOptions();
-    o.nTrials = 4;
-    o.nBatches = 2;
-    o.batchSize = 2;
-    o.seed = 3;
-    o.eval.clock = ClockKind::Model;
-    o.eval.sim.horizon = Horizon::Window;
+    auto store = ProjectStore::open(freshProjectPath(name), ProjectStore::Mode::Create);
+    StudyOptions o = smallStudy(4, 2, 2, 3);
     o.eval.devices = devices;
-    StudySession::create(store.get(), slurp(kResources + "examples/pvtol.toml"), "pvtol.toml", o)
-        ->run(SessionOptions{}, nullptr);
+    StudySession::create(store.get(), exampleText("pvtol.toml"), "pvtol.toml", o)->run(SessionOptions{}, nullptr);
     return store;
 }
 

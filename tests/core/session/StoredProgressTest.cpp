@@ -1,37 +1,15 @@
 // A study that did not finish, as its project file holds it: storedProgress replays the
 // algorithm over the stored evaluations alone and must land exactly where the run stopped.
+#include "SessionFixtures.h"
 #include "session/StudySession.h"
 #include "store/StudyRecord.h"
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-
 using namespace mpct;
+using namespace mpct::test;
 
 namespace {
-
-std::string pvtolText()
-{
-    std::ifstream f(std::string(MPCT_SOURCE_DIR) + "/resources/examples/pvtol.toml");
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
-
-StudyOptions smallStudy()
-{
-    StudyOptions o = recommendedStudyOptions();
-    o.nTrials = 8;
-    o.nBatches = 5;
-    o.batchSize = 2;
-    o.seed = 4;
-    o.eval.clock = ClockKind::Model;
-    o.eval.sim.horizon = Horizon::Window;
-    return o;
-}
 
 /// Cancels the study once `batches` batches of phase 2 are done.
 struct StopAfter final : StudyObserver {
@@ -46,13 +24,8 @@ struct StopAfter final : StudyObserver {
 
 TEST(StoredProgress, AnInterruptedStudyIsWhereItsRunStopped)
 {
-    const std::string dir = std::string(MPCT_BINARY_DIR) + "/tests/session_tmp";
-    std::filesystem::create_directories(dir);
-    const std::string path = dir + "/interrupted.mpcproj";
-    for (const char* ext : {"", "-wal", "-shm"})
-        std::filesystem::remove(path + ext);
-    auto store = ProjectStore::open(path, ProjectStore::Mode::Create);
-    auto session = StudySession::create(store.get(), pvtolText(), "pvtol.toml", smallStudy());
+    auto store = ProjectStore::open(freshProjectPath("interrupted.mpcproj"), ProjectStore::Mode::Create);
+    auto session = StudySession::create(store.get(), exampleText("pvtol.toml"), "pvtol.toml", smallStudy(8, 5, 2, 4));
     StopAfter observer(2);
     const StudyResult stopped = session->run(SessionOptions{}, &observer);
     ASSERT_TRUE(stopped.cancelled);

@@ -1,5 +1,6 @@
 // The time a project file records for a study: work time, written as the study runs (a kill
 // keeps the time of every committed round), with the time it was held paused left out.
+#include "SessionFixtures.h"
 #include "session/StudySession.h"
 #include "store/StudyRecord.h"
 
@@ -7,22 +8,12 @@
 
 #include <atomic>
 #include <chrono>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <thread>
 
 using namespace mpct;
+using namespace mpct::test;
 
 namespace {
-
-std::string pvtolText()
-{
-    std::ifstream f(std::string(MPCT_SOURCE_DIR) + "/resources/examples/pvtol.toml");
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
 
 /// Reads the recorded time after each batch, holds the study "paused" for a while after batch
 /// 1 (inside cancelRequested, as the workbench pauses), stops it after batch 2.
@@ -55,21 +46,9 @@ struct PauseThenStop final : StudyObserver {
 
 TEST(StudyTime, TheRecordedTimeGrowsAsTheStudyRunsAndLeavesPausesOut)
 {
-    const std::string dir = std::string(MPCT_BINARY_DIR) + "/tests/session_tmp";
-    std::filesystem::create_directories(dir);
-    const std::string path = dir + "/study-time.mpcproj";
-    for (const char* ext : {"", "-wal", "-shm"})
-        std::filesystem::remove(path + ext);
-    auto store = ProjectStore::open(path, ProjectStore::Mode::Create);
-    StudyOptions o = recommendedStudyOptions();
-    o.nTrials = 8;
-    o.nBatches = 5;
-    o.batchSize = 2;
-    o.seed = 4;
-    o.eval.clock = ClockKind::Model;
-    o.eval.sim.horizon = Horizon::Window;
+    auto store = ProjectStore::open(freshProjectPath("study-time.mpcproj"), ProjectStore::Mode::Create);
     const auto t0 = std::chrono::steady_clock::now();
-    auto session = StudySession::create(store.get(), pvtolText(), "pvtol.toml", o);
+    auto session = StudySession::create(store.get(), exampleText("pvtol.toml"), "pvtol.toml", smallStudy(8, 5, 2, 4));
     PauseThenStop observer;
     observer.store = store.get();
     observer.id = session->studyId();
