@@ -78,13 +78,6 @@ private slots:
     // the text, Discard drops it.
     void unsavedEditsAskBeforeQuitting()
     {
-        auto answer = [](QMessageBox::StandardButton b) {
-            QTimer::singleShot(100, [b] {
-                auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
-                if (box && box->button(b))
-                    box->button(b)->click();
-            });
-        };
         const QString proj = tmpPath("gui_unsaved.mpcproj");
         {
             MainWindow w; // with its dialogs: the questions are the test
@@ -100,16 +93,16 @@ private slots:
         text->moveCursor(QTextCursor::End);
         text->insertPlainText("\n# an edit\n");
         QVERIFY(w.editor()->isModified());
-        answer(QMessageBox::Cancel);
+        answerTheNextQuestion(QMessageBox::Cancel);
         QVERIFY(!w.close());
         QVERIFY(w.isVisible());
-        answer(QMessageBox::Save);
+        answerTheNextQuestion(QMessageBox::Save);
         QVERIFY(w.close());
         QVERIFY(w.store()->problems().back().text.find("# an edit") != std::string::npos);
         w.show();
         text->insertPlainText("# dropped\n");
         const size_t stored = w.store()->problems().size();
-        answer(QMessageBox::Discard);
+        answerTheNextQuestion(QMessageBox::Discard);
         QVERIFY(w.close());
         QCOMPARE(w.store()->problems().size(), stored);
     }
@@ -119,8 +112,6 @@ private slots:
     void anEditSavedOnQuitIsWhatReopensAndWhatTheNextStudyRuns()
     {
         const QString proj = tmpPath("gui_saved_on_quit.mpcproj");
-        for (const char* ext : {"", "-wal", "-shm"})
-            QFile::remove(proj + ext);
         {
             auto store = ProjectStore::open(proj.toStdString(), ProjectStore::Mode::Create);
             StudySession::create(store.get(), pvtolText(), "pvtol.toml", smallStudy(4, 2, 2, 3))
@@ -133,11 +124,7 @@ private slots:
             QPlainTextEdit* text = w.editor()->textEdit();
             text->moveCursor(QTextCursor::End);
             text->insertPlainText("\n# saved on quit\n");
-            QTimer::singleShot(100, [] {
-                auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
-                if (box && box->button(QMessageBox::Save))
-                    box->button(QMessageBox::Save)->click();
-            });
+            answerTheNextQuestion(QMessageBox::Save);
             QVERIFY(w.close());
         }
         MainWindow w(kNoDialogs);

@@ -155,6 +155,16 @@ inline QString studyByCommandLine(const QString& name, int trials, const QString
     return path;
 }
 
+/// Clicks `button` of the message box that opens next (a window built with its dialogs asks).
+inline void answerTheNextQuestion(QMessageBox::StandardButton button)
+{
+    QTimer::singleShot(100, [button] {
+        auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+        if (box && box->button(button))
+            box->button(button)->click();
+    });
+}
+
 inline QList<QPointF> pointsOf(QChart* c, int series)
 {
     auto* s = qobject_cast<QXYSeries*>(c->series().value(series));
