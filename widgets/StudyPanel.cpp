@@ -389,14 +389,8 @@ void StudyPanel::deviceChanged()
 int StudyPanel::mostCertifiedTrials() const
 {
     // The front certifies several settings per sigma: its certificate counts every setting that
-    // enters phase 2 (known after phase 1), up to one per point of its grid.
-    if (static_cast<AlphaSearch>(m_alphaSearch->currentData().toInt()) != AlphaSearch::Front)
-        return m_trials->value();
-    StudyOptions o;
-    o.nTrials = m_trials->value();
-    o.eps = m_eps->value();
-    o.alphaSearch = AlphaSearch::Front;
-    return static_cast<int>(std::min<long long>(o.maxCandidates(), 1000000000));
+    // enters phase 2 (known after phase 1), at most what StudyOptions::maxCandidates says.
+    return static_cast<int>(std::min<long long>(options().maxCandidates(), 1000000000));
 }
 
 void StudyPanel::updateCertification()
